@@ -1,0 +1,5 @@
+//! The library behind the `swingarm` command line: turning a validated description into
+//! the runtime's numbers, and the commands themselves.
+
+pub mod bridge;
+pub mod eval;

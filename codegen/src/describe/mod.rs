@@ -1,0 +1,102 @@
+//! Robot descriptions: reading a file into a validated [`Model`], or saying what is wrong.
+//!
+//! A description is read in two stages. A front end ([`parse_toml`] here; the
+//! `robot!` macro later) checks syntax, keys and value types and fills in a
+//! [`raw::RawArm<L>`] located by its own location type `L`. Then [`validate::validate`],
+//! shared by all front ends, checks what the values mean and builds the [`Model`].
+//! Each stage reports every problem it finds; the second runs only when the first
+//! found none.
+//!
+//! # The TOML format
+//!
+//! ```toml
+//! name = "Planar3R"                 # a Rust identifier; it names the generated type
+//! summary = "Three-link planar arm of Sec. 6.1"   # optional free text
+//! convention = "dh-paul"            # the only convention for now; required
+//! gravity_up = [0.0, 9.8, 0.0]      # UPWARD-pointing gravity vector in the base frame (m/s^2),
+//!                                   # the paper's g (Eqs. 4-5); non-zero, finite
+//!
+//! [[link]]                          # one table per link, base to hand; at least one
+//! a = 1.0                           # m
+//! d = 0.0                           # m
+//! alpha = 0.0                       # twist: number (rad) or exact "pi/2", "-pi/2", "3pi/4", "90deg"
+//! offset = 0.0                      # optional, default 0: theta_i = q_i + offset (same angle syntax)
+//! mass = 10.0                       # kg, finite, >= 0
+//! com = [-0.5, 0.0, 0.0]            # centre of mass in frame i (m)
+//! inertia = { ixx = 0.0, iyy = 0.8333333333333334, izz = 0.8333333333333334 }
+//!                                   # optional, kg m^2, about the centre of mass, in frame i;
+//!                                   # ixy, ixz, iyz default 0
+//! limits = "free"                   # or [lower, upper] with the angle syntax,
+//!                                   # e.g. [-3.141, 3.141] or ["-pi", "pi"]
+//! friction = 15.0                   # optional viscous friction V_ii (N m s/rad), default 0, >= 0
+//! ```
+//!
+//! The kinematics follow Paul's Denavit–Hartenberg convention (see
+//! [`Convention::DhPaul`](crate::model::Convention::DhPaul)): joint `i` turns about the z
+//! axis of frame `i − 1`, and link `i` is fixed in frame `i`, whose origin is at the far
+//! end of the link.
+//!
+//! Details:
+//!
+//! - An integer is accepted wherever a number is (`mass = 10`). `nan` and `inf` are not.
+//! - Angles (`alpha`, `offset`, the limits) are a number of radians, or a string: a
+//!   multiple of π (`"pi"`, `"-pi/2"`, `"3pi/4"`, `"3*pi/4"`, `"2pi"`), degrees
+//!   (`"90deg"`, `"-22.5deg"`), or a decimal (`"1.5708"`). Multiples of π and degrees are
+//!   exact, so `cos("pi/2")` is exactly 0 and the derived code drops the term. A number
+//!   within 1e-4 of a non-zero multiple of π/2 is kept as written, with a warning.
+//! - `ixy`, `ixz`, `iyz` are the off-diagonal entries of the tensor (as in URDF, where
+//!   `ixy = −∫ x y dm`). The tensor must be positive semi-definite and its principal
+//!   moments must satisfy the triangle inequality (`ixx + iyy >= izz` and so on), with a
+//!   relative slack of 1e-9: a thin rod sits exactly on the boundary.
+//! - `limits = [lower, upper]` needs `lower <= upper`; the span may exceed 2π.
+//! - Any key not listed above is an error, at every level.
+//!
+//! Errors and warnings print as `FILE:LINE:COLUMN: error: MESSAGE`, pointing at the
+//! offending value or key (a missing field points at its table: line 1 for the top level,
+//! the `[[link]]` header for a link).
+
+mod inertia;
+pub mod raw;
+mod toml;
+pub mod validate;
+
+pub use self::toml::Span;
+pub use self::validate::{Problem, Validated, validate};
+
+use crate::diagnostic::{Diagnostic, Errors};
+use crate::model::Model;
+
+/// A description that passed every check.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Described {
+    /// The validated arm.
+    pub model: Model,
+    /// Warnings (severity [`Warning`](crate::diagnostic::Severity::Warning)), in file order.
+    pub warnings: Vec<Diagnostic>,
+}
+
+/// Reads the TOML description `text`; `file` is the name messages print.
+pub fn parse_toml(text: &str, file: &str) -> Result<Described, Errors> {
+    let located = |problems: Vec<Problem<Span>>| -> Vec<Diagnostic> {
+        let mut diagnostics: Vec<Diagnostic> = (problems.into_iter())
+            .map(|p| Diagnostic::at_offset(file, text, p.at.start, p.severity, p.message))
+            .collect();
+        diagnostics.sort_by_key(|d| (d.line, d.column));
+        diagnostics
+    };
+    let failed = |problems| Errors::new(located(problems)).unwrap_or_else(|| internal(file));
+    let raw = self::toml::read(text).map_err(failed)?;
+    let validated = validate(&raw).map_err(failed)?;
+    Ok(Described {
+        model: validated.model,
+        warnings: located(validated.warnings),
+    })
+}
+
+/// The error for a rejection that came with no message (a bug; never expected).
+fn internal(file: &str) -> Errors {
+    Errors::from(Diagnostic::whole_file(
+        file,
+        "the description was rejected without a message (a bug in swingarm-codegen)",
+    ))
+}

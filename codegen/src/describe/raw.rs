@@ -1,0 +1,115 @@
+//! The unvalidated description, as a front end read it, with a location on every value.
+//!
+//! A front end (the TOML reader here; the `robot!` macro later) checks only what its
+//! syntax can: which keys exist and what type each value has. It fills in a
+//! [`RawArm<L>`], where `L` is its location type (a byte span for TOML, a
+//! `proc_macro2::Span` for the macro), leaving a field `None` when the description
+//! omits it. [`validate`](super::validate::validate) then does every semantic check,
+//! including "missing required field", for all front ends alike.
+
+/// A value together with where the description wrote it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Located<T, L> {
+    /// The value.
+    pub value: T,
+    /// Where it was written.
+    pub at: L,
+}
+
+impl<T, L> Located<T, L> {
+    /// `value` written at `at`.
+    pub fn new(value: T, at: L) -> Located<T, L> {
+        Located { value, at }
+    }
+}
+
+/// An angle as written: a number of radians, or text for [`Angle::parse`](crate::angle::Angle::parse).
+#[derive(Clone, Debug, PartialEq)]
+pub enum RawAngle {
+    /// A number, in radians.
+    Number(f64),
+    /// A string such as `"pi/2"` or `"90deg"`.
+    Text(String),
+}
+
+/// Joint limits as written.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RawLimits<L> {
+    /// A word; only `"free"` is valid.
+    Word(String),
+    /// A list of angles; only `[lower, upper]` is valid.
+    List(Vec<Located<RawAngle, L>>),
+}
+
+/// An inertia tensor as written (kg·m², about the centre of mass, in frame `i`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RawInertia<L> {
+    /// Where the tensor was written.
+    pub at: L,
+    /// `I_xx`, required.
+    pub ixx: Option<Located<f64, L>>,
+    /// `I_yy`, required.
+    pub iyy: Option<Located<f64, L>>,
+    /// `I_zz`, required.
+    pub izz: Option<Located<f64, L>>,
+    /// `I_xy`, default 0.
+    pub ixy: Option<Located<f64, L>>,
+    /// `I_xz`, default 0.
+    pub ixz: Option<Located<f64, L>>,
+    /// `I_yz`, default 0.
+    pub iyz: Option<Located<f64, L>>,
+}
+
+/// One link as written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RawLink<L> {
+    /// Where the link was written (for TOML, its `[[link]]` header); missing fields of
+    /// the link are reported here.
+    pub at: L,
+    /// `a` (m), required.
+    pub a: Option<Located<f64, L>>,
+    /// `d` (m), required.
+    pub d: Option<Located<f64, L>>,
+    /// `alpha`, required.
+    pub alpha: Option<Located<RawAngle, L>>,
+    /// `offset`, default 0.
+    pub offset: Option<Located<RawAngle, L>>,
+    /// `mass` (kg), required.
+    pub mass: Option<Located<f64, L>>,
+    /// `com` (m), required; valid with exactly three components.
+    pub com: Option<Located<Vec<Located<f64, L>>, L>>,
+    /// `inertia`, optional.
+    pub inertia: Option<RawInertia<L>>,
+    /// `limits`, required.
+    pub limits: Option<Located<RawLimits<L>, L>>,
+    /// `friction`, default 0.
+    pub friction: Option<Located<f64, L>>,
+}
+
+/// A whole description as written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RawArm<L> {
+    /// Where the description starts; missing top-level fields are reported here.
+    pub at: L,
+    /// `name`, required.
+    pub name: Option<Located<String, L>>,
+    /// `summary`, optional.
+    pub summary: Option<Located<String, L>>,
+    /// `convention`, required.
+    pub convention: Option<Located<String, L>>,
+    /// `gravity_up` (m/s²), required; valid with exactly three components.
+    pub gravity_up: Option<Located<Vec<Located<f64, L>>, L>>,
+    /// The `link` list, required and non-empty.
+    pub links: Option<Located<Vec<RawLink<L>>, L>>,
+}
+
+/// The keys a description may use at its top level, in documentation order.
+pub const ARM_KEYS: &[&str] = &["name", "summary", "convention", "gravity_up", "link"];
+
+/// The keys a link may use, in documentation order.
+pub const LINK_KEYS: &[&str] = &[
+    "a", "d", "alpha", "offset", "mass", "com", "inertia", "limits", "friction",
+];
+
+/// The keys an inertia table may use, in documentation order.
+pub const INERTIA_KEYS: &[&str] = &["ixx", "iyy", "izz", "ixy", "ixz", "iyz"];

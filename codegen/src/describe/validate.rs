@@ -1,0 +1,398 @@
+//! The semantic checks: a [`RawArm<L>`] from any front end becomes a [`Model`], or every
+//! problem found, each at the location `L` of the value (or table) it is about.
+//!
+//! Nothing here knows about TOML: the front end only read keys and value types.
+//! Checks are independent, so one pass reports all of them; joints and links are
+//! numbered from 1 in messages, as in the paper.
+
+use super::inertia::implausibility;
+use super::raw::{Located, RawAngle, RawArm, RawInertia, RawLimits, RawLink};
+use crate::angle::Angle;
+use crate::diagnostic::Severity;
+use crate::model::{Convention, Limits, Link, Model};
+
+/// One error or warning, at a front end's location.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem<L> {
+    /// Where the offending value (or, for a missing field, its table) was written.
+    pub at: L,
+    /// Error or warning.
+    pub severity: Severity,
+    /// What is wrong and what would be right.
+    pub message: String,
+}
+
+/// A model that passed every check, with the warnings it earned.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Validated<L> {
+    /// The model.
+    pub model: Model,
+    /// Warnings, in the order the checks found them.
+    pub warnings: Vec<Problem<L>>,
+}
+
+/// Checks `raw` and builds its [`Model`]; on failure, every error found (at least one),
+/// in the order the checks found them (warnings are dropped then).
+pub fn validate<L: Clone>(raw: &RawArm<L>) -> Result<Validated<L>, Vec<Problem<L>>> {
+    let mut checker = Checker {
+        problems: Vec::new(),
+    };
+    let model = checker.arm(raw);
+    let has_errors = checker
+        .problems
+        .iter()
+        .any(|p| p.severity == Severity::Error);
+    match model {
+        Some(model) if !has_errors => Ok(Validated {
+            model,
+            warnings: checker.problems,
+        }),
+        _ => Err(checker
+            .problems
+            .into_iter()
+            .filter(|p| p.severity == Severity::Error)
+            .collect()),
+    }
+}
+
+/// Words Rust reserves (strict and reserved keywords of the 2024 edition); none can name
+/// a type.
+const KEYWORDS: &[&str] = &[
+    "Self", "abstract", "as", "async", "await", "become", "box", "break", "const", "continue",
+    "crate", "do", "dyn", "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if",
+    "impl", "in", "let", "loop", "macro", "match", "mod", "move", "mut", "override", "priv", "pub",
+    "ref", "return", "self", "static", "struct", "super", "trait", "true", "try", "type", "typeof",
+    "unsafe", "unsized", "use", "virtual", "where", "while", "yield",
+];
+
+const NAME_HINT: &str = "a Rust identifier naming the generated type, e.g. \"Planar3R\"";
+const CONVENTION_HINT: &str = "the only convention for now is \"dh-paul\"";
+const GRAVITY_HINT: &str =
+    "the upward-pointing gravity vector in the base frame in m/s², e.g. [0.0, 9.8, 0.0]";
+const LINK_HINT: &str = "add at least one [[link]] table, base to hand";
+const LIMITS_HINT: &str =
+    "write \"free\" or [lower, upper], e.g. [\"-pi\", \"pi\"] or [-3.141, 3.141]";
+
+/// Collects problems while the checks run.
+struct Checker<L> {
+    problems: Vec<Problem<L>>,
+}
+
+impl<L: Clone> Checker<L> {
+    fn error(&mut self, at: &L, message: String) {
+        self.problems.push(Problem {
+            at: at.clone(),
+            severity: Severity::Error,
+            message,
+        });
+    }
+
+    fn warn(&mut self, at: &L, message: String) {
+        self.problems.push(Problem {
+            at: at.clone(),
+            severity: Severity::Warning,
+            message,
+        });
+    }
+
+    fn arm(&mut self, raw: &RawArm<L>) -> Option<Model> {
+        let name = self.name(raw);
+        let summary = raw.summary.as_ref().map(|s| s.value.clone());
+        let convention = self.convention(raw);
+        let gravity_up = self.gravity(raw);
+        let links = self.links(raw);
+        Some(Model {
+            name: name?,
+            summary,
+            convention: convention?,
+            gravity_up: gravity_up?,
+            links: links?,
+        })
+    }
+
+    /// Reports a missing required field (`ctx` prefixes the message, e.g. "link 2: ").
+    fn required<'a, T>(
+        &mut self,
+        field: &'a Option<T>,
+        table: &L,
+        ctx: &str,
+        key: &str,
+        hint: &str,
+    ) -> Option<&'a T> {
+        if field.is_none() {
+            self.error(
+                table,
+                format!("{ctx}missing required field `{key}` ({hint})"),
+            );
+        }
+        field.as_ref()
+    }
+
+    fn name(&mut self, raw: &RawArm<L>) -> Option<String> {
+        let name = self.required(&raw.name, &raw.at, "", "name", NAME_HINT)?;
+        let text = &name.value;
+        let mut chars = text.chars();
+        let well_formed = chars
+            .next()
+            .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+            && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+            && text != "_";
+        if !well_formed {
+            self.error(
+                &name.at,
+                format!(
+                    "`name` = {text:?} is not a Rust identifier; write ASCII letters, digits \
+                     and `_`, not starting with a digit, e.g. \"Planar3R\""
+                ),
+            );
+            return None;
+        }
+        if KEYWORDS.contains(&text.as_str()) {
+            self.error(
+                &name.at,
+                format!("`name` = {text:?} is a Rust keyword; choose another, e.g. \"Planar3R\""),
+            );
+            return None;
+        }
+        Some(text.clone())
+    }
+
+    fn convention(&mut self, raw: &RawArm<L>) -> Option<Convention> {
+        let convention =
+            self.required(&raw.convention, &raw.at, "", "convention", CONVENTION_HINT)?;
+        if convention.value == Convention::DhPaul.name() {
+            return Some(Convention::DhPaul);
+        }
+        let text = &convention.value;
+        self.error(
+            &convention.at,
+            format!("`convention` = {text:?} is unknown; {CONVENTION_HINT}"),
+        );
+        None
+    }
+
+    fn gravity(&mut self, raw: &RawArm<L>) -> Option<[f64; 3]> {
+        let gravity = self.required(&raw.gravity_up, &raw.at, "", "gravity_up", GRAVITY_HINT)?;
+        let g = self.vector(gravity, "", "gravity_up", GRAVITY_HINT)?;
+        if g.iter().all(|&x| x == 0.0) {
+            let message = format!("`gravity_up` is the zero vector; give {GRAVITY_HINT}");
+            self.error(&gravity.at, message);
+            return None;
+        }
+        Some(g)
+    }
+
+    fn links(&mut self, raw: &RawArm<L>) -> Option<Vec<Link>> {
+        let links = self.required(&raw.links, &raw.at, "", "link", LINK_HINT)?;
+        if links.value.is_empty() {
+            self.error(&links.at, format!("`link` is empty; {LINK_HINT}"));
+            return None;
+        }
+        let checked: Vec<Option<Link>> = (links.value.iter().enumerate())
+            .map(|(i, link)| self.link(link, &format!("link {}: ", i + 1)))
+            .collect();
+        checked.into_iter().collect()
+    }
+
+    fn link(&mut self, raw: &RawLink<L>, ctx: &str) -> Option<Link> {
+        let at = &raw.at;
+        let a = self.required(&raw.a, at, ctx, "a", "link length a_i in m");
+        let a = a.and_then(|a| self.finite(a, ctx, "`a`"));
+        let d = self.required(&raw.d, at, ctx, "d", "link offset d_i in m");
+        let d = d.and_then(|d| self.finite(d, ctx, "`d`"));
+        let alpha_hint = "twist alpha_i: a number of radians, or exact as \"pi/2\" or \"90deg\"";
+        let alpha = self.required(&raw.alpha, at, ctx, "alpha", alpha_hint);
+        let alpha = alpha.and_then(|alpha| self.angle(alpha, ctx, "`alpha`"));
+        let offset = match &raw.offset {
+            None => Some(Angle::ZERO),
+            Some(offset) => self.angle(offset, ctx, "`offset`"),
+        };
+        let mass = self.required(&raw.mass, at, ctx, "mass", "kg, a number >= 0");
+        let mass = mass.and_then(|m| self.non_negative(m, ctx, "mass", "kg"));
+        let com_hint = "the centre of mass in frame i in m, e.g. [-0.5, 0.0, 0.0]";
+        let com = self.required(&raw.com, at, ctx, "com", com_hint);
+        let com = com.and_then(|com| self.vector(com, ctx, "com", com_hint));
+        let inertia = match &raw.inertia {
+            None => Some(None),
+            Some(inertia) => self.inertia(inertia, ctx).map(Some),
+        };
+        let limits = self.required(&raw.limits, at, ctx, "limits", LIMITS_HINT);
+        let limits = limits.and_then(|limits| self.limits(limits, ctx));
+        let friction = match &raw.friction {
+            None => Some(0.0),
+            Some(f) => self.non_negative(f, ctx, "friction", "viscous friction V_ii, N·m·s/rad"),
+        };
+        Some(Link {
+            a: a?,
+            d: d?,
+            alpha: alpha?,
+            offset: offset?,
+            mass: mass?,
+            com: com?,
+            inertia: inertia?,
+            limits: limits?,
+            friction: friction?,
+        })
+    }
+
+    /// `label` names the value in the message, e.g. "`a`" or "the x component of `com`".
+    fn finite(&mut self, x: &Located<f64, L>, ctx: &str, label: &str) -> Option<f64> {
+        if x.value.is_finite() {
+            return Some(x.value);
+        }
+        let found = number(x.value);
+        self.error(
+            &x.at,
+            format!("{ctx}{label} must be a finite number, found {found}"),
+        );
+        None
+    }
+
+    fn non_negative(
+        &mut self,
+        x: &Located<f64, L>,
+        ctx: &str,
+        key: &str,
+        unit: &str,
+    ) -> Option<f64> {
+        let value = self.finite(x, ctx, &format!("`{key}`"))?;
+        if value >= 0.0 {
+            return Some(value);
+        }
+        let found = number(value);
+        self.error(
+            &x.at,
+            format!("{ctx}`{key}` must be >= 0 ({unit}), found {found}"),
+        );
+        None
+    }
+
+    fn vector(
+        &mut self,
+        v: &Located<Vec<Located<f64, L>>, L>,
+        ctx: &str,
+        key: &str,
+        hint: &str,
+    ) -> Option<[f64; 3]> {
+        let [x, y, z] = v.value.as_slice() else {
+            let n = v.value.len();
+            self.error(
+                &v.at,
+                format!("{ctx}`{key}` must have 3 components [x, y, z], found {n} ({hint})"),
+            );
+            return None;
+        };
+        let x = self.finite(x, ctx, &format!("the x component of `{key}`"));
+        let y = self.finite(y, ctx, &format!("the y component of `{key}`"));
+        let z = self.finite(z, ctx, &format!("the z component of `{key}`"));
+        Some([x?, y?, z?])
+    }
+
+    fn angle(&mut self, angle: &Located<RawAngle, L>, ctx: &str, label: &str) -> Option<Angle> {
+        let value = match &angle.value {
+            RawAngle::Number(x) if x.is_finite() => Angle::from_radians(*x),
+            RawAngle::Number(x) => {
+                let found = number(*x);
+                self.error(
+                    &angle.at,
+                    format!("{ctx}{label} must be a finite angle, found {found}"),
+                );
+                return None;
+            }
+            RawAngle::Text(text) => match Angle::parse(text) {
+                Ok(value) => value,
+                Err(message) => {
+                    self.error(&angle.at, format!("{ctx}{label} = {message}"));
+                    return None;
+                }
+            },
+        };
+        if let Some(exact) = value.near_quarter_turn() {
+            self.warn(
+                &angle.at,
+                format!(
+                    "{ctx}{label} = {value} is within 1e-4 of {exact}; write \"{exact}\" to \
+                     make it exact"
+                ),
+            );
+        }
+        Some(value)
+    }
+
+    fn limits(&mut self, limits: &Located<RawLimits<L>, L>, ctx: &str) -> Option<Limits> {
+        let [lower, upper] = match &limits.value {
+            RawLimits::Word(word) if word == "free" => return Some(Limits::Free),
+            RawLimits::Word(word) => {
+                let message = format!("{ctx}`limits` = {word:?} is not understood; {LIMITS_HINT}");
+                self.error(&limits.at, message);
+                return None;
+            }
+            RawLimits::List(list) => match list.as_slice() {
+                [lower, upper] => [lower, upper],
+                _ => {
+                    let n = list.len();
+                    let message = format!(
+                        "{ctx}`limits` must be [lower, upper], found {n} values; {LIMITS_HINT}"
+                    );
+                    self.error(&limits.at, message);
+                    return None;
+                }
+            },
+        };
+        let lower = self.angle(lower, ctx, "the lower limit in `limits`");
+        let upper = self.angle(upper, ctx, "the upper limit in `limits`");
+        let (lower, upper) = (lower?, upper?);
+        if lower.radians() > upper.radians() {
+            self.error(
+                &limits.at,
+                format!(
+                    "{ctx}the lower limit {lower} is above the upper limit {upper} in `limits`; \
+                     write [lower, upper]"
+                ),
+            );
+            return None;
+        }
+        Some(Limits::Range { lower, upper })
+    }
+
+    fn inertia(&mut self, raw: &RawInertia<L>, ctx: &str) -> Option<[[f64; 3]; 3]> {
+        let mut component = |field: &Option<Located<f64, L>>, key: &str, required: bool| {
+            let hint = "kg·m², about the centre of mass, in frame i";
+            match field {
+                None if !required => Some(0.0),
+                None => {
+                    let message =
+                        format!("{ctx}missing required field `{key}` of `inertia` ({hint})");
+                    self.error(&raw.at, message);
+                    None
+                }
+                Some(x) => self.finite(x, ctx, &format!("`{key}` of `inertia`")),
+            }
+        };
+        let xx = component(&raw.ixx, "ixx", true);
+        let yy = component(&raw.iyy, "iyy", true);
+        let zz = component(&raw.izz, "izz", true);
+        let xy = component(&raw.ixy, "ixy", false);
+        let xz = component(&raw.ixz, "ixz", false);
+        let yz = component(&raw.iyz, "iyz", false);
+        let (xx, yy, zz, xy, xz, yz) = (xx?, yy?, zz?, xy?, xz?, yz?);
+        let tensor = [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]];
+        if let Some(message) = implausibility(&tensor) {
+            self.error(&raw.at, format!("{ctx}{message}"));
+            return None;
+        }
+        Some(tensor)
+    }
+}
+
+/// A number as a message quotes it: `nan`, `inf` and `-inf` as TOML writes them, others
+/// in Rust's shortest round-trip form (`-1.0`, `1e-7`).
+fn number(x: f64) -> String {
+    if x.is_nan() {
+        "nan".to_owned()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.to_owned()
+    } else {
+        format!("{x:?}")
+    }
+}

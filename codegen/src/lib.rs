@@ -1,0 +1,52 @@
+//! The swingarm compiler: robot descriptions to a validated [`Model`], and onwards to
+//! closed-form swing-angle kinematics.
+//!
+//! Today it holds the first stage: [`load`] or [`parse_toml`] read a description (the
+//! format is documented in [`describe`]) and return the [`Model`] every later stage
+//! reads, or every error found, each at `FILE:LINE:COLUMN`.
+//!
+//! ```
+//! let text = r#"
+//! name = "Pendulum"
+//! convention = "dh-paul"
+//! gravity_up = [0.0, 9.8, 0.0]
+//!
+//! [[link]]
+//! a = 1.0
+//! d = 0.0
+//! alpha = "pi/2"
+//! mass = 2
+//! com = [-0.5, 0.0, 0.0]
+//! limits = "free"
+//! "#;
+//! let described = swingarm_codegen::parse_toml(text, "pendulum.toml")?;
+//! assert_eq!(described.model.dof(), 1);
+//! assert_eq!(described.model.links[0].alpha.cos_sin(), (0.0, 1.0));
+//! # Ok::<(), swingarm_codegen::Errors>(())
+//! ```
+
+pub mod angle;
+pub mod describe;
+pub mod diagnostic;
+pub mod model;
+
+use std::path::Path;
+
+pub use angle::Angle;
+pub use describe::{Described, parse_toml};
+pub use diagnostic::{Diagnostic, Errors, Severity};
+pub use model::{Convention, Limits, Link, Model};
+
+/// Reads and validates the TOML description at `path` (messages name it as given).
+///
+/// A file that cannot be read is one error naming the path and the OS error.
+pub fn load(path: &Path) -> Result<Described, Errors> {
+    let file = path.display().to_string();
+    match std::fs::read_to_string(path) {
+        Ok(text) => parse_toml(&text, &file),
+        Err(error) => Err(Errors::from(Diagnostic::whole_file(
+            &file,
+            format!("cannot read the description: {error}"),
+        ))),
+    }
+}

@@ -1,0 +1,33 @@
+//! swingarm: kinematics for robot arms that keep working after a joint fails.
+//!
+//! A failed joint can be locked by its brake or released to swing freely; moved slowly,
+//! gravity steers a free joint to where its *swing angle* is zero (English & Maciejewski,
+//! "Failure Tolerance through Active Braking: A Kinematic Approach", Eq. 6). This crate is
+//! the runtime: the traits that the compiler's generated code implements ([`Arm`],
+//! [`Kinematics`], [`SwingAngles`]), the data they share ([`Chain`], [`Joint`], [`Swing`]),
+//! and, with the default `std` feature, the numeric [`Reference`] that evaluates any
+//! chain at run time. With `default-features = false` the crate is `no_std` and allocates
+//! nothing.
+//!
+//! Joints are numbered from 1 wherever a user sees them, as in the paper.
+
+#![cfg_attr(not(feature = "std"), no_std)]
+
+mod chain;
+mod joint;
+#[cfg(feature = "std")]
+mod reference;
+mod swing;
+mod traits;
+
+pub use chain::{Chain, Frame, JointLimits, Link};
+pub use joint::Joint;
+#[cfg(feature = "std")]
+pub use reference::Reference;
+pub use swing::{AXIS_TOLERANCE, Derivatives, Gradient, INVERTED_TOLERANCE, Swing};
+pub use traits::{Arm, Config, Jacobian, Kinematics, Pose, SwingAngles};
+
+/// The README's examples, compiled and run as doc tests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
