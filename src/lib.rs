@@ -15,16 +15,24 @@
 
 mod chain;
 mod joint;
+pub mod math;
 #[cfg(feature = "std")]
 mod reference;
 mod swing;
 mod traits;
 
+/// The linear algebra crate the runtime's types come from, for generated code.
+pub use nalgebra;
+
 pub use chain::{Chain, Frame, JointLimits, Link};
 pub use joint::Joint;
 #[cfg(feature = "std")]
 pub use reference::Reference;
-pub use swing::{AXIS_TOLERANCE, Derivatives, Gradient, INVERTED_TOLERANCE, Swing};
+pub use swing::{
+    AXIS_TOLERANCE, Derivatives, FirstPartials, Gradient, INVERTED_TOLERANCE, SecondPartials,
+    Swing, Terms,
+};
+pub use swingarm_macros::robot;
 pub use traits::{Arm, Config, Jacobian, Kinematics, Pose, SwingAngles};
 
 /// The README's examples, compiled and run as doc tests.

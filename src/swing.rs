@@ -114,3 +114,109 @@ impl<const N: usize> Swing<Derivatives<N>> {
         self.derivatives().map(|d| &d.hessian)
     }
 }
+
+/// What the terms of Eq. 6 and their derivatives are, for [`Swing::from_terms`] and its
+/// kin: generated code computes them in closed form and hands them over here, where the
+/// paper's classification and the quotient rule (Eq. 8 and its derivative) run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Terms {
+    /// `u_i1` (Eq. 4).
+    pub u1: f64,
+    /// `u_i2` (Eq. 5).
+    pub u2: f64,
+    /// `‖s*_{i−1}‖ ‖g‖`, against which `|(u_i1, u_i2)|` is measured for Eq. 7.
+    pub scale: f64,
+}
+
+impl Swing<()> {
+    /// The swing angle from its terms.
+    pub fn from_terms(terms: Terms) -> Self {
+        Swing::classify(terms.u1, terms.u2, terms.scale, |_| ())
+    }
+}
+
+/// `∂u/∂q_j` for `u_i1` and `u_i2`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FirstPartials<const N: usize> {
+    /// `∂u_i1/∂q_j`.
+    pub u1: [f64; N],
+    /// `∂u_i2/∂q_j`.
+    pub u2: [f64; N],
+}
+
+/// `∂²u/∂q_j∂q_k` for `u_i1` and `u_i2`, row-major; only `j ≤ k` is read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SecondPartials<const N: usize> {
+    /// `∂²u_i1/∂q_j∂q_k`.
+    pub u1: [[f64; N]; N],
+    /// `∂²u_i2/∂q_j∂q_k`.
+    pub u2: [[f64; N]; N],
+}
+
+/// Eq. 8: `∂θ̂/∂q_j = (∂u1/∂q_j · u2 − ∂u2/∂q_j · u1) / (u1² + u2²)`; entry `unit` (when
+/// the compiler proved it) is exactly −1.
+fn quotient_gradient<const N: usize>(
+    t: &Terms,
+    d: &FirstPartials<N>,
+    unit: Option<usize>,
+) -> Gradient<N> {
+    let r2 = t.u1 * t.u1 + t.u2 * t.u2;
+    Gradient::from_fn(|j, _| {
+        if Some(j) == unit {
+            -1.0
+        } else {
+            (d.u1[j] * t.u2 - d.u2[j] * t.u1) / r2
+        }
+    })
+}
+
+impl<const N: usize> Swing<Gradient<N>> {
+    /// The swing angle and its gradient (Eq. 8) from the terms and their first partials.
+    /// `unit_slope` names the joint whose entry is identically −1 (joint `i` itself,
+    /// Sec. 3.2), which is then exact.
+    pub fn from_partials(
+        terms: Terms,
+        first: &FirstPartials<N>,
+        unit_slope: Option<usize>,
+    ) -> Self {
+        Swing::classify(terms.u1, terms.u2, terms.scale, |_| {
+            quotient_gradient(&terms, first, unit_slope)
+        })
+    }
+}
+
+impl<const N: usize> Swing<Derivatives<N>> {
+    /// The swing angle, its gradient and its Hessian from the terms and their first and
+    /// second partials, by the quotient rule applied numerically. With `unit_slope`, that
+    /// entry of the gradient is exactly −1 and its row and column of the Hessian exactly 0.
+    pub fn from_second_partials(
+        terms: Terms,
+        first: &FirstPartials<N>,
+        second: &SecondPartials<N>,
+        unit_slope: Option<usize>,
+    ) -> Self {
+        Swing::classify(terms.u1, terms.u2, terms.scale, |_| {
+            let gradient = quotient_gradient(&terms, first, unit_slope);
+            let (u1, u2) = (terms.u1, terms.u2);
+            let r2 = u1 * u1 + u2 * u2;
+            // ∂r²/∂q_k / r², shared by every row.
+            let dr: [f64; N] =
+                core::array::from_fn(|k| 2.0 * (u1 * first.u1[k] + u2 * first.u2[k]) / r2);
+            let mut hessian = SMatrix::<f64, N, N>::zeros();
+            for j in 0..N {
+                for k in j..N {
+                    if unit_slope == Some(j) || unit_slope == Some(k) {
+                        continue;
+                    }
+                    let numerator = second.u1[j][k] * u2 - second.u2[j][k] * u1
+                        + first.u1[j] * first.u2[k]
+                        - first.u2[j] * first.u1[k];
+                    let entry = numerator / r2 - gradient[j] * dr[k];
+                    hessian[(j, k)] = entry;
+                    hessian[(k, j)] = entry;
+                }
+            }
+            Derivatives { gradient, hessian }
+        })
+    }
+}

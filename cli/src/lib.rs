@@ -2,4 +2,5 @@
 //! the runtime's numbers, and the commands themselves.
 
 pub mod bridge;
+pub mod compile;
 pub mod eval;

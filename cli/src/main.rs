@@ -27,6 +27,14 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Compile a description to Rust implementing the runtime's traits.
+    Compile {
+        /// The robot description (TOML).
+        file: PathBuf,
+        /// Where to write the source file (standard output if absent).
+        #[arg(short, long, value_name = "OUT.rs")]
+        output: Option<PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -45,6 +53,9 @@ fn main() -> ExitCode {
 
 fn run(command: Command) -> Result<String, String> {
     match command {
+        Command::Compile { file, output } => {
+            swingarm_cli::compile::compile(&file, output.as_deref())
+        }
         Command::Eval { file, q, json } => {
             let described = swingarm_codegen::load(&file).map_err(|errors| errors.to_string())?;
             for warning in &described.warnings {

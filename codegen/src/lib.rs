@@ -26,15 +26,23 @@
 //! ```
 
 pub mod angle;
+pub mod derive;
 pub mod describe;
 pub mod diagnostic;
+pub mod emit;
+pub mod expand;
+pub mod expr;
+pub mod kinematics;
 pub mod model;
+pub mod ring;
+pub mod trig;
 
 use std::path::Path;
 
 pub use angle::Angle;
 pub use describe::{Described, parse_toml};
 pub use diagnostic::{Diagnostic, Errors, Severity};
+pub use expand::robot_macro;
 pub use model::{Convention, Limits, Link, Model};
 
 /// Reads and validates the TOML description at `path` (messages name it as given).

@@ -1,7 +1,16 @@
 //! Code the swingarm compiler emits for the bundled robots, checked in so that a
-//! controller can embed it with only the runtime as a dependency.
+//! controller can embed it with only the runtime as a dependency: no proc macro, no
+//! codegen, `no_std`, no allocation.
 //!
-//! It holds no arm yet: the compiler that writes these files is the next stage of the
-//! roadmap. Until then the numeric reference (`swingarm::Reference`) evaluates the
-//! bundled descriptions at run time.
+//! Each module is written by `cargo swingarm compile robots/NAME.toml -o
+//! generated/src/NAME.rs`; a test fails when a file differs from what the compiler emits
+//! now, and prints that command.
 #![no_std]
+
+#[rustfmt::skip]
+mod k1207i;
+#[rustfmt::skip]
+mod planar3r;
+
+pub use k1207i::K1207i;
+pub use planar3r::Planar3R;

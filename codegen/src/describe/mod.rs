@@ -57,6 +57,7 @@
 
 mod inertia;
 pub mod raw;
+pub mod tokens;
 mod toml;
 pub mod validate;
 

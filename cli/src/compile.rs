@@ -1,0 +1,26 @@
+//! `swingarm compile`: a description to a formatted Rust source file.
+
+use std::path::Path;
+
+/// The source file for the description at `file`; written to `output` when given (the
+/// header's regeneration command names both as the user wrote them), else returned.
+pub fn compile(file: &Path, output: Option<&Path>) -> Result<String, String> {
+    let described = swingarm_codegen::load(file).map_err(|errors| errors.to_string())?;
+    for warning in &described.warnings {
+        eprintln!("{warning}");
+    }
+    let source = file.display().to_string();
+    let command = match output {
+        Some(out) => format!("cargo swingarm compile {source} -o {}", out.display()),
+        None => format!("cargo swingarm compile {source}"),
+    };
+    let text = swingarm_codegen::emit::source_file(&described.model, &source, &command);
+    match output {
+        Some(out) => {
+            std::fs::write(out, &text)
+                .map_err(|why| format!("error: cannot write {}: {why}", out.display()))?;
+            Ok(String::new())
+        }
+        None => Ok(text),
+    }
+}

@@ -1,0 +1,116 @@
+//! Derivation: from a [`Model`], the closed forms every entry point needs, as nodes of one
+//! [`Arena`] — per joint `u_i1`, `u_i2` (Eqs. 4–5), `s*_{i−1}` (for Eq. 7's scale), their
+//! first and second partial derivatives; the hand pose and the geometric Jacobian.
+//!
+//! Structural facts decided at compile time prune the work: a joint whose swing angle is
+//! identically zero gets no terms at all, and where entry `i` of `∇θ̂_i` is identically −1
+//! the partials in `q_i` (row and column `i` of the Hessian) are never built.
+
+use crate::expr::{Arena, Id};
+use crate::kinematics;
+use crate::model::Model;
+
+/// What the compiler knows about one joint before emitting anything.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct JointFacts {
+    /// `u_i1 ≡ u_i2 ≡ 0`: Eq. 7 holds at every configuration (joint 7 of the K-1207i).
+    pub swing_identically_zero: bool,
+    /// `∂θ̂_i/∂q_i ≡ −1` (Sec. 3.2), so row and column `i` of the Hessian vanish.
+    pub unit_self_slope: bool,
+}
+
+/// The closed forms of one joint's swing angle.
+#[derive(Clone, Debug)]
+pub struct SwingForms {
+    /// The facts used.
+    pub facts: JointFacts,
+    /// `u_i1`.
+    pub u1: Id,
+    /// `u_i2`.
+    pub u2: Id,
+    /// `s*_{i−1}` in frame `i − 1`.
+    pub s_star: [Id; 3],
+    /// `∂u_i1/∂q_j`, `∂u_i2/∂q_j` for each `j` (zero where the facts prune them).
+    pub first: Vec<[Id; 2]>,
+    /// `∂²u/∂q_j∂q_k` for `j ≤ k`, row-major upper triangle (zero where pruned).
+    pub second: Vec<Vec<[Id; 2]>>,
+}
+
+/// Everything derived for one arm.
+pub struct Derivation {
+    /// The arena holding every expression.
+    pub arena: Arena,
+    /// One entry per joint, base to hand.
+    pub joints: Vec<SwingForms>,
+    /// `‖g‖`.
+    pub gravity_norm: f64,
+    /// Hand position in the base frame.
+    pub position: [Id; 3],
+    /// Hand rotation, row-major.
+    pub rotation: [[Id; 3]; 3],
+    /// Geometric Jacobian, six rows of `n`.
+    pub jacobian: Vec<Vec<Id>>,
+}
+
+/// Derives every closed form of `model`, using `facts` (one per joint).
+pub fn derive(model: &Model, facts: &[JointFacts]) -> Derivation {
+    let n = model.dof();
+    let mut arena = Arena::new();
+    let terms = kinematics::swing_terms(model, &mut arena);
+    let zero = arena.number(0.0);
+    let mut joints = Vec::with_capacity(n);
+    for (i, t) in terms.iter().enumerate() {
+        let facts = facts.get(i).copied().unwrap_or(JointFacts {
+            swing_identically_zero: false,
+            unit_self_slope: false,
+        });
+        let pruned = |j: usize| facts.swing_identically_zero || (facts.unit_self_slope && j == i);
+        let mut first = Vec::with_capacity(n);
+        for j in 0..n {
+            first.push(if pruned(j) {
+                [zero, zero]
+            } else {
+                [arena.derivative(t.u1, j), arena.derivative(t.u2, j)]
+            });
+        }
+        let mut second = Vec::with_capacity(n);
+        for j in 0..n {
+            let mut row = Vec::with_capacity(n);
+            for k in 0..n {
+                row.push(if k < j || pruned(j) || pruned(k) {
+                    [zero, zero]
+                } else {
+                    [
+                        arena.derivative(first[j][0], k),
+                        arena.derivative(first[j][1], k),
+                    ]
+                });
+            }
+            second.push(row);
+        }
+        joints.push(SwingForms {
+            facts,
+            u1: t.u1,
+            u2: t.u2,
+            s_star: t.s_star,
+            first,
+            second,
+        });
+    }
+    let frames = kinematics::frames(model, &mut arena);
+    let jacobian = kinematics::jacobian(&mut arena, &frames);
+    let hand = frames.last().cloned();
+    let (position, rotation) = match hand {
+        Some(hand) => (hand.origin, hand.rotation),
+        None => ([zero; 3], [[zero; 3]; 3]),
+    };
+    let g = model.gravity_up;
+    Derivation {
+        arena,
+        joints,
+        gravity_norm: (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt(),
+        position,
+        rotation,
+        jacobian,
+    }
+}

@@ -1,0 +1,249 @@
+//! The token level of the `robot!` front end: a table's tokens split into `key: value`
+//! entries, and each value sorted into a number, string, word, list or table.
+//!
+//! What a field's value must be is decided one level up; here a malformed entry is
+//! reported and skipped, so that one mistake does not hide the next.
+
+use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
+use syn::{Ident, Lit, LitStr};
+
+/// A value as written, before its field decides what it must be.
+pub(super) enum Value {
+    /// A number literal, maybe negated, or a non-finite constant; `written` as the user did.
+    Number {
+        value: f64,
+        written: String,
+        at: Span,
+    },
+    /// A string literal.
+    Str(LitStr),
+    /// An identifier or path, such as `free`.
+    Word { text: String, at: Span },
+    /// `[…]`.
+    List { items: Vec<Value>, at: Span },
+    /// `{ key: value, … }`.
+    Table { entries: Vec<Entry>, at: Span },
+    /// Anything else, described by `found`.
+    Other { found: String, at: Span },
+}
+
+impl Value {
+    /// Where the value was written.
+    pub(super) fn at(&self) -> Span {
+        match self {
+            Value::Str(text) => text.span(),
+            Value::Number { at, .. }
+            | Value::Word { at, .. }
+            | Value::List { at, .. }
+            | Value::Table { at, .. }
+            | Value::Other { at, .. } => *at,
+        }
+    }
+
+    /// How a message names the value, as the TOML reader does.
+    pub(super) fn found(&self) -> String {
+        match self {
+            Value::Number { written, .. } => format!("the number {written}"),
+            Value::Str(text) => format!("the string {:?}", text.value()),
+            Value::Word { text, .. } => format!("`{text}`"),
+            Value::List { .. } => "a list".to_owned(),
+            Value::Table { .. } => "a table".to_owned(),
+            Value::Other { found, .. } => found.clone(),
+        }
+    }
+}
+
+/// One `key: value` of a table.
+pub(super) struct Entry {
+    pub(super) key: Ident,
+    pub(super) value: Value,
+}
+
+/// The `key: value` entries of a table's tokens, in order; a malformed entry is
+/// reported to `errors` and skipped.
+pub(super) fn entries(tokens: TokenStream, errors: &mut Vec<syn::Error>) -> Vec<Entry> {
+    let mut entries = Vec::new();
+    for (tokens, comma) in split(tokens) {
+        let mut tokens = tokens.into_iter();
+        let key = match tokens.next() {
+            Some(TokenTree::Ident(key)) => key,
+            Some(other) => {
+                let message = format!("expected a field `name: value`, found `{other}`");
+                errors.push(syn::Error::new(other.span(), message));
+                continue;
+            }
+            None => {
+                if let Some(comma) = comma {
+                    let message = "expected a field `name: value` before this `,`";
+                    errors.push(syn::Error::new(comma, message));
+                }
+                continue;
+            }
+        };
+        let colon = match tokens.next() {
+            Some(TokenTree::Punct(colon)) if colon.as_char() == ':' => colon.span(),
+            other => {
+                let at = other.as_ref().map_or(key.span(), TokenTree::span);
+                let message = format!("expected `:` after `{key}`; write `{key}: value`");
+                errors.push(syn::Error::new(at, message));
+                continue;
+            }
+        };
+        let rest: Vec<TokenTree> = tokens.collect();
+        if rest.is_empty() {
+            let message = format!("expected a value after `{key}:`");
+            errors.push(syn::Error::new(colon, message));
+            continue;
+        }
+        let value = value(rest, errors);
+        entries.push(Entry { key, value });
+    }
+    entries
+}
+
+/// The value written as `tokens` (not empty).
+fn value(tokens: Vec<TokenTree>, errors: &mut Vec<syn::Error>) -> Value {
+    let tokens = transparent(tokens);
+    match tokens.as_slice() {
+        [TokenTree::Group(group)] if group.delimiter() == Delimiter::Bracket => {
+            let mut items = Vec::new();
+            for (item, comma) in split(group.stream()) {
+                match (item.is_empty(), comma) {
+                    (false, _) => items.push(value(item, errors)),
+                    (true, Some(comma)) => {
+                        let message = "expected a value before this `,`";
+                        errors.push(syn::Error::new(comma, message));
+                    }
+                    (true, None) => {}
+                }
+            }
+            Value::List {
+                items,
+                at: group.span(),
+            }
+        }
+        [TokenTree::Group(group)] if group.delimiter() == Delimiter::Brace => Value::Table {
+            entries: entries(group.stream(), errors),
+            at: group.span(),
+        },
+        _ => scalar(&tokens),
+    }
+}
+
+/// A number, string, word, or anything else, from tokens other than one `[…]` or `{…}`.
+fn scalar(tokens: &[TokenTree]) -> Value {
+    let at = tokens.first().map_or_else(Span::call_site, TokenTree::span);
+    let written = tokens.iter().cloned().collect::<TokenStream>().to_string();
+    let other = |found: String| Value::Other { found, at };
+    let (sign, unsigned) = match tokens {
+        [TokenTree::Punct(minus), rest @ ..] if minus.as_char() == '-' => (-1.0, rest),
+        _ => (1.0, tokens),
+    };
+    if let [TokenTree::Literal(literal)] = unsigned {
+        let number = match Lit::new(literal.clone()) {
+            Lit::Str(text) if sign > 0.0 => return Value::Str(text),
+            Lit::Int(n) if n.suffix().is_empty() => n.base10_parse::<f64>().ok(),
+            Lit::Float(x) if x.suffix().is_empty() => x.base10_parse::<f64>().ok(),
+            Lit::Int(_) | Lit::Float(_) => {
+                return other(format!("`{written}` (write the number without a type suffix)"));
+            }
+            _ => None,
+        };
+        return match number {
+            // A negative number points at its digits: on stable, a span cannot join the
+            // `-` to them.
+            Some(value) => Value::Number {
+                value: sign * value,
+                written: if sign < 0.0 { format!("-{literal}") } else { literal.to_string() },
+                at: literal.span(),
+            },
+            None => other(format!("`{written}`")),
+        };
+    }
+    let Some((text, last)) = path(unsigned) else {
+        return other(format!("`{written}`"));
+    };
+    let constant = (text.trim_start_matches("::"))
+        .trim_start_matches("core::")
+        .trim_start_matches("std::");
+    let value = match constant {
+        "nan" | "f64::NAN" => f64::NAN,
+        "inf" | "f64::INFINITY" => f64::INFINITY,
+        "f64::NEG_INFINITY" => f64::NEG_INFINITY,
+        _ if sign > 0.0 => return Value::Word { text, at: last },
+        _ => return other(format!("`{written}`")),
+    };
+    let value = sign * value;
+    let written = match value {
+        x if x.is_nan() => "nan",
+        x if x > 0.0 => "inf",
+        _ => "-inf",
+    };
+    Value::Number {
+        value,
+        written: written.to_owned(),
+        at: last,
+    }
+}
+
+/// `a::b::c` (or `::a::b`) as text, with the span of its last identifier, when `tokens`
+/// are exactly such a path.
+fn path(tokens: &[TokenTree]) -> Option<(String, Span)> {
+    let mut text = String::new();
+    let mut rest = tokens;
+    if let Some(tail) = double_colon(rest) {
+        text.push_str("::");
+        rest = tail;
+    }
+    loop {
+        let [TokenTree::Ident(ident), tail @ ..] = rest else {
+            return None;
+        };
+        text.push_str(&ident.to_string());
+        if tail.is_empty() {
+            return Some((text, ident.span()));
+        }
+        rest = double_colon(tail)?;
+        text.push_str("::");
+    }
+}
+
+/// What follows a leading `::` in `tokens`.
+fn double_colon(tokens: &[TokenTree]) -> Option<&[TokenTree]> {
+    match tokens {
+        [TokenTree::Punct(a), TokenTree::Punct(b), tail @ ..]
+            if a.as_char() == ':' && b.as_char() == ':' =>
+        {
+            Some(tail)
+        }
+        _ => None,
+    }
+}
+
+/// `tokens` with a lone invisible group (a `macro_rules!` fragment) opened up.
+fn transparent(tokens: Vec<TokenTree>) -> Vec<TokenTree> {
+    match tokens.as_slice() {
+        [TokenTree::Group(group)] if group.delimiter() == Delimiter::None => {
+            transparent(group.stream().into_iter().collect())
+        }
+        _ => tokens,
+    }
+}
+
+/// `tokens` split at top-level commas: each piece with the span of the comma after it.
+fn split(tokens: TokenStream) -> Vec<(Vec<TokenTree>, Option<Span>)> {
+    let mut pieces = Vec::new();
+    let mut piece = Vec::new();
+    for token in tokens {
+        match token {
+            TokenTree::Punct(comma) if comma.as_char() == ',' => {
+                pieces.push((std::mem::take(&mut piece), Some(comma.span())));
+            }
+            other => piece.push(other),
+        }
+    }
+    if !piece.is_empty() {
+        pieces.push((piece, None));
+    }
+    pieces
+}

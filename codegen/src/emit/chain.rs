@@ -1,0 +1,64 @@
+//! The `CHAIN` constant: the description's numbers as a `::swingarm::Chain` literal, with
+//! exact cosines and sines.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+use crate::kinematics::fixed_frame;
+use crate::model::{Limits, Model};
+
+/// A float literal with its sign as an operator.
+pub(super) fn float(value: f64) -> TokenStream {
+    let lit = Literal::f64_unsuffixed(value.abs());
+    if value < 0.0 {
+        quote!(-#lit)
+    } else {
+        quote!(#lit)
+    }
+}
+
+fn vector(v: &[f64; 3]) -> TokenStream {
+    let entries = v.iter().map(|&x| float(x));
+    quote!([#(#entries),*])
+}
+
+fn matrix(m: &[[f64; 3]; 3]) -> TokenStream {
+    let rows = m.iter().map(vector);
+    quote!([#(#rows),*])
+}
+
+/// `::swingarm::Chain { … }` for `model`.
+pub(super) fn chain(model: &Model) -> TokenStream {
+    let links = model.links.iter().map(|link| {
+        let (rotation, translation) = fixed_frame(link);
+        let (rotation, translation) = (matrix(&rotation), vector(&translation));
+        let (mass, com) = (float(link.mass), vector(&link.com));
+        let inertia = matrix(&link.inertia.unwrap_or([[0.0; 3]; 3]));
+        let limits = match link.limits {
+            Limits::Free => quote!(::swingarm::JointLimits::Free),
+            Limits::Range { lower, upper } => {
+                let (lower, upper) = (float(lower.radians()), float(upper.radians()));
+                quote!(::swingarm::JointLimits::Range { lower: #lower, upper: #upper })
+            }
+        };
+        let friction = float(link.friction);
+        quote! {
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame { rotation: #rotation, translation: #translation },
+                mass: #mass,
+                com: #com,
+                inertia: #inertia,
+                limits: #limits,
+                friction: #friction,
+            }
+        }
+    });
+    let gravity = vector(&model.gravity_up);
+    quote! {
+        ::swingarm::Chain {
+            base: ::swingarm::Frame::IDENTITY,
+            links: [#(#links),*],
+            gravity_up: #gravity,
+        }
+    }
+}

@@ -1,0 +1,413 @@
+//! Emission: the derived expressions of one arm as Rust tokens implementing the runtime's
+//! traits (`::swingarm::Arm`, `Kinematics`, `SwingAngles`) for a unit struct.
+//!
+//! The macro, the CLI that writes `generated/`, and the tests all call [`arm`]; it speaks
+//! `proc_macro2::TokenStream`, never `proc_macro`. Emitted code is straight-line,
+//! allocation-free and panic-free: one `sin_cos` per joint, shared nodes bound once,
+//! structural zeros never computed, and the paper's classification and quotient rule
+//! left to the runtime's `Swing::from_*` constructors.
+
+mod chain;
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::derive::{Derivation, JointFacts, SwingForms, derive};
+use crate::expr::{Arena, Id, emit_block};
+use crate::model::Model;
+
+/// How the user declared the type the code is emitted for.
+#[derive(Clone)]
+pub struct Declaration {
+    /// Attributes to put on the struct (doc comments among them).
+    pub attrs: Vec<syn::Attribute>,
+    /// Its visibility.
+    pub vis: syn::Visibility,
+    /// Its name.
+    pub name: syn::Ident,
+}
+
+/// The lints generated items allow, each for a reason: literals are the description's
+/// numbers as written (`approx_constant` would flag a limit of 3.141 as π), and the
+/// functions are long straight-line code by design.
+fn allowed_lints() -> TokenStream {
+    quote!(#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::many_single_char_names, clippy::similar_names)])
+}
+
+/// Structural facts of `model`'s joints decided on the expression arena.
+pub fn facts(model: &Model) -> Vec<JointFacts> {
+    let mut arena = Arena::new();
+    crate::kinematics::swing_terms(model, &mut arena)
+        .iter()
+        .map(|t| JointFacts {
+            swing_identically_zero: arena.constant(t.u1) == Some(0.0)
+                && arena.constant(t.u2) == Some(0.0),
+            unit_self_slope: false,
+        })
+        .collect()
+}
+
+/// The unit struct of `declaration` and its trait implementations for `model`.
+pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
+    let facts = facts(model);
+    let derivation = derive(model, &facts);
+    let Declaration { attrs, vis, name } = declaration;
+    let n = Literal::usize_unsuffixed(model.dof());
+    let name_text = name.to_string();
+    let lints = allowed_lints();
+    let chain = chain::chain(model);
+    let defined = facts.iter().map(|f| !f.swing_identically_zero);
+    let unit = facts.iter().map(|f| f.unit_self_slope);
+    let joint_fns = (0..model.dof()).map(|i| joint_functions(&derivation, i, model.dof()));
+    let all_fns = all_functions(&derivation, model.dof());
+    let kinematics = kinematics_functions(&derivation, model.dof());
+    let dispatch = dispatch(name, model.dof());
+    quote! {
+        #(#attrs)*
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        #vis struct #name;
+
+        #lints
+        impl #name {
+            /// The arm's numbers, as its description gives them.
+            pub const CHAIN: ::swingarm::Chain<#n> = #chain;
+            /// Joints whose swing angle is not identically zero; `false` where Eq. 7 holds
+            /// at every configuration.
+            pub const SWING_DEFINED: [bool; #n] = [#(#defined),*];
+            /// Joints `i` where entry `i` of `∇θ̂_i` is identically −1 (Sec. 3.2), so row
+            /// and column `i` of the Hessian vanish and are never computed.
+            pub const UNIT_SELF_SLOPE: [bool; #n] = [#(#unit),*];
+            #(#joint_fns)*
+            #all_fns
+            #kinematics
+        }
+
+        impl ::swingarm::Arm<#n> for #name {
+            fn name(&self) -> &str {
+                #name_text
+            }
+
+            fn chain(&self) -> &::swingarm::Chain<#n> {
+                &Self::CHAIN
+            }
+        }
+
+        impl ::swingarm::Kinematics<#n> for #name {
+            fn hand_pose(&self, q: &::swingarm::Config<#n>) -> ::swingarm::Pose {
+                Self::hand_pose_of(q)
+            }
+
+            fn jacobian(&self, q: &::swingarm::Config<#n>) -> ::swingarm::Jacobian<#n> {
+                Self::jacobian_of(q)
+            }
+        }
+
+        #dispatch
+    }
+}
+
+/// The `q` conversion, when the statements read it.
+fn read_q(reads: bool, n: usize) -> TokenStream {
+    let n = Literal::usize_unsuffixed(n);
+    if reads {
+        quote!(let q: [f64; #n] = (*q).into();)
+    } else {
+        quote!(let _ = q;)
+    }
+}
+
+/// The roots one joint's entry point of `order` (0 value, 1 gradient, 2 Hessian) needs.
+fn roots(joint: &SwingForms, norm: Id, order: usize) -> Vec<Id> {
+    let mut roots = vec![joint.u1, joint.u2, norm];
+    if order >= 1 {
+        roots.extend(joint.first.iter().flatten());
+    }
+    if order >= 2 {
+        roots.extend(joint.second.iter().flatten().flatten());
+    }
+    roots
+}
+
+/// The runtime call finishing one joint's swing angle of `order` from emitted values.
+fn finish(
+    d: &Derivation,
+    joint: &SwingForms,
+    i: usize,
+    norm: Id,
+    order: usize,
+    value: &dyn Fn(Id) -> TokenStream,
+) -> TokenStream {
+    if joint.facts.swing_identically_zero {
+        return quote!(::swingarm::Swing::AxisAligned);
+    }
+    let (u1, u2) = (value(joint.u1), value(joint.u2));
+    let g = Literal::f64_unsuffixed(d.gravity_norm);
+    let norm = value(norm);
+    let terms =
+        quote!(::swingarm::Terms { u1: #u1, u2: #u2, scale: ::swingarm::math::sqrt(#norm) * #g });
+    let unit = if joint.facts.unit_self_slope {
+        let i = Literal::usize_unsuffixed(i);
+        quote!(Some(#i))
+    } else {
+        quote!(None)
+    };
+    let first = |k: usize| {
+        let entries = joint.first.iter().map(|pair| value(pair[k]));
+        quote!([#(#entries),*])
+    };
+    let second = |k: usize| {
+        let rows = joint.second.iter().map(|row| {
+            let entries = row.iter().map(|pair| value(pair[k]));
+            quote!([#(#entries),*])
+        });
+        quote!([#(#rows),*])
+    };
+    match order {
+        0 => quote!(::swingarm::Swing::from_terms(#terms)),
+        1 => {
+            let (a, b) = (first(0), first(1));
+            quote!(::swingarm::Swing::from_partials(#terms, &::swingarm::FirstPartials { u1: #a, u2: #b }, #unit))
+        }
+        _ => {
+            let (a, b, c, e) = (first(0), first(1), second(0), second(1));
+            quote!(::swingarm::Swing::from_second_partials(
+                #terms,
+                &::swingarm::FirstPartials { u1: #a, u2: #b },
+                &::swingarm::SecondPartials { u1: #c, u2: #e },
+                #unit,
+            ))
+        }
+    }
+}
+
+/// `‖s*‖²` of a joint as a node, so zeros fold away.
+fn norm_squared(arena: &mut Arena, joint: &SwingForms) -> Id {
+    let squares: Vec<Id> = joint
+        .s_star
+        .iter()
+        .map(|&s| arena.product(&[s, s]))
+        .collect();
+    arena.sum(&squares)
+}
+
+/// Return types of the three orders.
+fn swing_type(order: usize, n: &Literal) -> TokenStream {
+    match order {
+        0 => quote!(::swingarm::Swing<()>),
+        1 => quote!(::swingarm::Swing<::swingarm::Gradient<#n>>),
+        _ => quote!(::swingarm::Swing<::swingarm::Derivatives<#n>>),
+    }
+}
+
+const ORDER_NAMES: [&str; 3] = ["value", "gradient", "hessian"];
+
+/// The three single-joint entry points of joint `i`.
+fn joint_functions(d: &Derivation, i: usize, n: usize) -> TokenStream {
+    let mut arena = d.arena.clone();
+    let joint = &d.joints[i];
+    let norm = norm_squared(&mut arena, joint);
+    let lit_n = Literal::usize_unsuffixed(n);
+    let mut out = TokenStream::new();
+    for (order, order_name) in ORDER_NAMES.iter().enumerate() {
+        let fn_name = format_ident!("{}_joint_{}", order_name, i + 1);
+        let ty = swing_type(order, &lit_n);
+        let block = if joint.facts.swing_identically_zero {
+            emit_block(&arena, &[])
+        } else {
+            emit_block(&arena, &roots(joint, norm, order))
+        };
+        let read = read_q(block.reads_q, n);
+        let statements = &block.statements;
+        let result = finish(d, joint, i, norm, order, &|id| block.value(id));
+        let doc = format!(
+            " Joint {}'s swing angle ({}).",
+            i + 1,
+            [
+                "value only",
+                "with its gradient",
+                "with its gradient and Hessian"
+            ][order]
+        );
+        out.extend(quote! {
+            #[doc = #doc]
+            pub fn #fn_name(q: &::swingarm::Config<#lit_n>) -> #ty {
+                #read
+                #statements
+                #result
+            }
+        });
+    }
+    out
+}
+
+/// The three all-joint entry points, sharing every node between joints.
+fn all_functions(d: &Derivation, n: usize) -> TokenStream {
+    let mut arena = d.arena.clone();
+    let norms: Vec<Id> = d
+        .joints
+        .iter()
+        .map(|j| norm_squared(&mut arena, j))
+        .collect();
+    let lit_n = Literal::usize_unsuffixed(n);
+    let mut out = TokenStream::new();
+    for (order, order_name) in ORDER_NAMES.iter().enumerate() {
+        let fn_name = format_ident!("{}s_all", order_name);
+        let ty = swing_type(order, &lit_n);
+        let all_roots: Vec<Id> = d
+            .joints
+            .iter()
+            .zip(&norms)
+            .filter(|(j, _)| !j.facts.swing_identically_zero)
+            .flat_map(|(j, &norm)| roots(j, norm, order))
+            .collect();
+        let block = emit_block(&arena, &all_roots);
+        let read = read_q(block.reads_q, n);
+        let statements = &block.statements;
+        let results = d
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| finish(d, j, i, norms[i], order, &|id| block.value(id)));
+        let doc = format!(
+            " Every joint's swing angle ({}), sharing all work.",
+            [
+                "value only",
+                "with its gradient",
+                "with its gradient and Hessian"
+            ][order]
+        );
+        out.extend(quote! {
+            #[doc = #doc]
+            pub fn #fn_name(q: &::swingarm::Config<#lit_n>) -> [#ty; #lit_n] {
+                #read
+                #statements
+                [#(#results),*]
+            }
+        });
+    }
+    out
+}
+
+/// `hand_pose_of` and `jacobian_of`.
+fn kinematics_functions(d: &Derivation, n: usize) -> TokenStream {
+    let lit_n = Literal::usize_unsuffixed(n);
+    let pose_roots: Vec<Id> = d
+        .position
+        .iter()
+        .chain(d.rotation.iter().flatten())
+        .copied()
+        .collect();
+    let pose = emit_block(&d.arena, &pose_roots);
+    let (read_pose, pose_statements) = (read_q(pose.reads_q, n), &pose.statements);
+    let position = d.position.iter().map(|&id| pose.value(id));
+    let rotation = d.rotation.iter().flatten().map(|&id| pose.value(id));
+    let jacobian_roots: Vec<Id> = d.jacobian.iter().flatten().copied().collect();
+    let jac = emit_block(&d.arena, &jacobian_roots);
+    let (read_jac, jac_statements) = (read_q(jac.reads_q, n), &jac.statements);
+    // Columns, as nalgebra's `From<[[T; R]; C]>` takes them.
+    let columns = (0..n).map(|k| {
+        let entries = d.jacobian.iter().map(|row| jac.value(row[k]));
+        quote!([#(#entries),*])
+    });
+    quote! {
+        /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
+        pub fn hand_pose_of(q: &::swingarm::Config<#lit_n>) -> ::swingarm::Pose {
+            #read_pose
+            #pose_statements
+            ::swingarm::Pose {
+                position: ::swingarm::nalgebra::Vector3::new(#(#position),*),
+                rotation: ::swingarm::nalgebra::Matrix3::new(#(#rotation),*),
+            }
+        }
+
+        /// The geometric Jacobian (Eq. 17).
+        pub fn jacobian_of(q: &::swingarm::Config<#lit_n>) -> ::swingarm::Jacobian<#lit_n> {
+            #read_jac
+            #jac_statements
+            ::swingarm::Jacobian::<#lit_n>::from([#(#columns),*])
+        }
+    }
+}
+
+/// `impl SwingAngles`: single-joint methods dispatch on the joint, all-joint methods call
+/// the shared entry points.
+fn dispatch(name: &syn::Ident, n: usize) -> TokenStream {
+    let lit_n = Literal::usize_unsuffixed(n);
+    let method = |order: usize| {
+        let arms = (0..n).map(|i| {
+            let f = format_ident!("{}_joint_{}", ORDER_NAMES[order], i + 1);
+            if i + 1 == n {
+                quote!(_ => Self::#f(q))
+            } else {
+                let index = Literal::usize_unsuffixed(i);
+                quote!(#index => Self::#f(q))
+            }
+        });
+        quote!(match joint.index() { #(#arms),* })
+    };
+    let (value, gradient, hessian) = (method(0), method(1), method(2));
+    quote! {
+        impl ::swingarm::SwingAngles<#lit_n> for #name {
+            fn swing_angle(&self, joint: ::swingarm::Joint<#lit_n>, q: &::swingarm::Config<#lit_n>) -> ::swingarm::Swing<()> {
+                #value
+            }
+
+            fn swing_gradient(&self, joint: ::swingarm::Joint<#lit_n>, q: &::swingarm::Config<#lit_n>) -> ::swingarm::Swing<::swingarm::Gradient<#lit_n>> {
+                #gradient
+            }
+
+            fn swing_hessian(&self, joint: ::swingarm::Joint<#lit_n>, q: &::swingarm::Config<#lit_n>) -> ::swingarm::Swing<::swingarm::Derivatives<#lit_n>> {
+                #hessian
+            }
+
+            fn swing_angles(&self, q: &::swingarm::Config<#lit_n>) -> [::swingarm::Swing<()>; #lit_n] {
+                Self::values_all(q)
+            }
+
+            fn swing_gradients(&self, q: &::swingarm::Config<#lit_n>) -> [::swingarm::Swing<::swingarm::Gradient<#lit_n>>; #lit_n] {
+                Self::gradients_all(q)
+            }
+
+            fn swing_hessians(&self, q: &::swingarm::Config<#lit_n>) -> [::swingarm::Swing<::swingarm::Derivatives<#lit_n>>; #lit_n] {
+                Self::hessians_all(q)
+            }
+        }
+    }
+}
+
+/// The declaration a description file implies: `pub struct NAME;` documented with its
+/// summary.
+pub fn declaration_of(model: &Model) -> Declaration {
+    let summary = model
+        .summary
+        .clone()
+        .unwrap_or_else(|| format!("The arm `{}`.", model.name));
+    let doc = format!(" {summary}");
+    let extra = " Generated by swingarm from its description; see the file header.";
+    Declaration {
+        attrs: vec![
+            syn::parse_quote!(#[doc = #doc]),
+            syn::parse_quote!(#[doc = ""]),
+            syn::parse_quote!(#[doc = #extra]),
+        ],
+        vis: syn::parse_quote!(pub),
+        name: format_ident!("{}", model.name),
+    }
+}
+
+/// A complete, prettyplease-formatted source file for `model`, opening with an
+/// `@generated` header naming `source` (the description, as the user named it) and the
+/// `command` that regenerates it.
+pub fn source_file(model: &Model, source: &str, command: &str) -> String {
+    let tokens = arm(model, &declaration_of(model));
+    let body = match syn::parse2::<syn::File>(tokens.clone()) {
+        Ok(file) => prettyplease::unparse(&file),
+        // The emitter builds its tokens from syntax it controls; should it ever produce
+        // something syn rejects, the raw tokens still compile-check downstream.
+        Err(_) => tokens.to_string(),
+    };
+    format!(
+        "// @generated by swingarm from `{source}`. Do not edit by hand: edit the description\n// and regenerate with `{command}`.\n//! Kinematics of `{}`, compiled from `{source}`.\n\n{body}",
+        model.name
+    )
+}

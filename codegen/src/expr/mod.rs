@@ -1,0 +1,330 @@
+//! The expression arena: hash-consed, flat, children always before parents.
+//!
+//! An [`Id`] names a node of one [`Arena`]. Construction simplifies as it goes —
+//! constants fold, sums and products flatten, like terms collect, exact zeros and ones
+//! vanish — and a memo map returns the existing node for a structurally equal one, so
+//! common subexpressions are shared by construction and topological order is the arena
+//! order. Differentiation is exact and memoised.
+
+mod emit;
+
+pub use emit::{Emitted, emit_block};
+
+use std::collections::{BTreeMap, HashMap};
+
+use crate::ring::Ring;
+
+/// A node of an [`Arena`]; ordered by creation, so children compare below parents.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Id(u32);
+
+impl Id {
+    /// Position in the arena.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// One node. Sums and products hold at least two children, sorted; a product's constant
+/// factor, if any, comes first and is neither 0 nor 1.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A finite constant, by its bits (`-0.0` is stored as `0.0`).
+    Num(u64),
+    /// `cos q_{k+1}`.
+    Cos(u16),
+    /// `sin q_{k+1}`.
+    Sin(u16),
+    /// A sum.
+    Add(Box<[Id]>),
+    /// A product.
+    Mul(Box<[Id]>),
+}
+
+/// The arena of one derivation.
+#[derive(Clone, Default)]
+pub struct Arena {
+    nodes: Vec<Node>,
+    /// Per node, a bit per joint it depends on.
+    deps: Vec<u64>,
+    memo: HashMap<Node, Id>,
+    derivatives: HashMap<(Id, u16), Id>,
+}
+
+impl Arena {
+    /// An empty arena.
+    pub fn new() -> Self {
+        Arena::default()
+    }
+
+    /// The node `id` names.
+    pub fn node(&self, id: Id) -> &Node {
+        &self.nodes[id.index()]
+    }
+
+    /// The number of nodes.
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// Whether the arena is empty.
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    /// The constant `id` is, if it is one.
+    pub fn constant(&self, id: Id) -> Option<f64> {
+        match self.node(id) {
+            Node::Num(bits) => Some(f64::from_bits(*bits)),
+            _ => None,
+        }
+    }
+
+    /// Whether `id` depends on joint `k` (zero-based).
+    pub fn depends_on(&self, id: Id, k: usize) -> bool {
+        self.deps[id.index()] & (1 << k) != 0
+    }
+
+    fn intern(&mut self, node: Node) -> Id {
+        if let Some(&id) = self.memo.get(&node) {
+            return id;
+        }
+        let id = Id(self.nodes.len() as u32);
+        let deps = match &node {
+            Node::Num(_) => 0,
+            Node::Cos(k) | Node::Sin(k) => 1 << k,
+            Node::Add(children) | Node::Mul(children) => {
+                debug_assert!(
+                    children.iter().all(|c| *c < id),
+                    "children come before parents"
+                );
+                children
+                    .iter()
+                    .fold(0, |deps, c| deps | self.deps[c.index()])
+            }
+        };
+        self.nodes.push(node.clone());
+        self.deps.push(deps);
+        self.memo.insert(node, id);
+        id
+    }
+
+    /// The constant `value`.
+    pub fn number(&mut self, value: f64) -> Id {
+        debug_assert!(value.is_finite(), "constants are finite");
+        let value = if value == 0.0 { 0.0 } else { value };
+        self.intern(Node::Num(value.to_bits()))
+    }
+
+    /// A product's constant factor and the rest (`None` for a bare constant).
+    fn split_coefficient(&mut self, id: Id) -> (f64, Option<Id>) {
+        match self.node(id).clone() {
+            Node::Num(bits) => (f64::from_bits(bits), None),
+            Node::Mul(children) => match self.constant(children[0]) {
+                Some(c) => (c, Some(self.product_of(children[1..].to_vec()))),
+                None => (1.0, Some(id)),
+            },
+            _ => (1.0, Some(id)),
+        }
+    }
+
+    /// A product of non-constant, flattened factors (no coefficient).
+    fn product_of(&mut self, mut factors: Vec<Id>) -> Id {
+        factors.sort_unstable();
+        match factors.len() {
+            0 => self.number(1.0),
+            1 => factors[0],
+            _ => self.intern(Node::Mul(factors.into())),
+        }
+    }
+
+    /// `Σ terms`, flattened, with like terms collected.
+    pub fn sum(&mut self, terms: &[Id]) -> Id {
+        let mut flat = Vec::with_capacity(terms.len());
+        for &t in terms {
+            match self.node(t) {
+                Node::Add(children) => flat.extend_from_slice(children),
+                _ => flat.push(t),
+            }
+        }
+        let mut collected: BTreeMap<Option<Id>, f64> = BTreeMap::new();
+        for t in flat {
+            let (c, base) = self.split_coefficient(t);
+            *collected.entry(base).or_insert(0.0) += c;
+        }
+        let mut out: Vec<Id> = Vec::with_capacity(collected.len());
+        for (base, c) in collected {
+            if c == 0.0 {
+                continue;
+            }
+            out.push(match base {
+                None => self.number(c),
+                Some(base) => self.scaled(c, base),
+            });
+        }
+        out.sort_unstable();
+        match out.len() {
+            0 => self.number(0.0),
+            1 => out[0],
+            _ => self.intern(Node::Add(out.into())),
+        }
+    }
+
+    /// `c · base` for a `base` without a coefficient.
+    fn scaled(&mut self, c: f64, base: Id) -> Id {
+        if c == 1.0 {
+            return base;
+        }
+        let coefficient = self.number(c);
+        let mut children = vec![coefficient];
+        match self.node(base) {
+            Node::Mul(factors) => children.extend_from_slice(factors),
+            _ => children.push(base),
+        }
+        self.intern(Node::Mul(children.into()))
+    }
+
+    /// `Π factors`, flattened, constants folded; a zero factor gives 0.
+    pub fn product(&mut self, factors: &[Id]) -> Id {
+        let mut c = 1.0;
+        let mut rest = Vec::with_capacity(factors.len());
+        for &f in factors {
+            match self.node(f) {
+                Node::Num(bits) => c *= f64::from_bits(*bits),
+                Node::Mul(children) => {
+                    for &child in children.iter() {
+                        match self.constant(child) {
+                            Some(k) => c *= k,
+                            None => rest.push(child),
+                        }
+                    }
+                }
+                _ => rest.push(f),
+            }
+        }
+        if c == 0.0 {
+            return self.number(0.0);
+        }
+        let base = self.product_of(rest);
+        if self.constant(base).is_some() {
+            self.number(c)
+        } else {
+            self.scaled(c, base)
+        }
+    }
+
+    /// `∂id/∂q_{k+1}`, exact and memoised.
+    pub fn derivative(&mut self, id: Id, k: usize) -> Id {
+        if !self.depends_on(id, k) {
+            return self.number(0.0);
+        }
+        if let Some(&d) = self.derivatives.get(&(id, k as u16)) {
+            return d;
+        }
+        let d = match self.node(id).clone() {
+            Node::Num(_) => self.number(0.0),
+            Node::Cos(j) => {
+                let s = self.intern(Node::Sin(j));
+                self.scaled(-1.0, s)
+            }
+            Node::Sin(j) => self.intern(Node::Cos(j)),
+            Node::Add(children) => {
+                let terms: Vec<Id> = children.iter().map(|&c| self.derivative(c, k)).collect();
+                self.sum(&terms)
+            }
+            Node::Mul(children) => {
+                let mut terms = Vec::new();
+                for (i, &child) in children.iter().enumerate() {
+                    if !self.depends_on(child, k) {
+                        continue;
+                    }
+                    let mut factors: Vec<Id> = children
+                        .iter()
+                        .enumerate()
+                        .filter(|&(l, _)| l != i)
+                        .map(|(_, &f)| f)
+                        .collect();
+                    factors.push(self.derivative(child, k));
+                    terms.push(self.product(&factors));
+                }
+                self.sum(&terms)
+            }
+        };
+        self.derivatives.insert((id, k as u16), d);
+        d
+    }
+
+    /// The value of every node at `q` (zero-based joints), in arena order.
+    pub fn evaluate(&self, q: &[f64]) -> Vec<f64> {
+        let mut values = Vec::with_capacity(self.nodes.len());
+        for node in &self.nodes {
+            let v = match node {
+                Node::Num(bits) => f64::from_bits(*bits),
+                Node::Cos(k) => q[*k as usize].cos(),
+                Node::Sin(k) => q[*k as usize].sin(),
+                Node::Add(children) => children.iter().map(|c| values[c.index()]).sum(),
+                Node::Mul(children) => children.iter().map(|c| values[c.index()]).product(),
+            };
+            values.push(v);
+        }
+        values
+    }
+
+    /// The arithmetic operations needed to compute `roots` once, sharing every node (an
+    /// n-ary sum or product costs n − 1); sines and cosines are not counted.
+    pub fn operation_count(&self, roots: &[Id]) -> usize {
+        self.reachable(roots)
+            .iter()
+            .map(|&id| match self.node(id) {
+                Node::Add(children) | Node::Mul(children) => children.len() - 1,
+                _ => 0,
+            })
+            .sum()
+    }
+
+    /// The nodes `roots` reach, in arena (topological) order.
+    pub fn reachable(&self, roots: &[Id]) -> Vec<Id> {
+        let mut seen = vec![false; self.nodes.len()];
+        let mut stack: Vec<Id> = roots.to_vec();
+        while let Some(id) = stack.pop() {
+            if std::mem::replace(&mut seen[id.index()], true) {
+                continue;
+            }
+            if let Node::Add(children) | Node::Mul(children) = self.node(id) {
+                stack.extend(children.iter().copied());
+            }
+        }
+        (0..self.nodes.len())
+            .filter(|&i| seen[i])
+            .map(|i| Id(i as u32))
+            .collect()
+    }
+}
+
+impl Ring for Arena {
+    type Expr = Id;
+
+    fn num(&mut self, value: f64) -> Id {
+        self.number(value)
+    }
+
+    fn cos(&mut self, joint: usize) -> Id {
+        self.intern(Node::Cos(joint as u16))
+    }
+
+    fn sin(&mut self, joint: usize) -> Id {
+        self.intern(Node::Sin(joint as u16))
+    }
+
+    fn add(&mut self, a: &Id, b: &Id) -> Id {
+        self.sum(&[*a, *b])
+    }
+
+    fn mul(&mut self, a: &Id, b: &Id) -> Id {
+        self.product(&[*a, *b])
+    }
+
+    fn diff(&mut self, a: &Id, joint: usize) -> Id {
+        self.derivative(*a, joint)
+    }
+}

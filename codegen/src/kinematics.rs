@@ -1,0 +1,216 @@
+//! The paper's recursions over any [`Ring`]: gravity pulled forward into each D-H frame,
+//! `s*` pushed back from the hand (Eq. 3), `u_i1` and `u_i2` (Eqs. 4–5), the frames, the
+//! hand pose and the geometric Jacobian.
+//!
+//! Constants come from the [`Model`] with exact cosines and sines, so a quarter-turn twist
+//! multiplies by an exact 0 or ±1 and whole terms vanish as the ring builds them.
+
+use crate::model::{Link, Model};
+use crate::ring::Ring;
+
+/// Three expressions: a vector in some frame.
+pub type Vec3<E> = [E; 3];
+
+/// A 3×3 matrix of expressions, row-major.
+pub type Mat3<E> = [[E; 3]; 3];
+
+/// The fixed part of a Paul D-H row, `RotZ(offset) · TransZ(d) · TransX(a) · RotX(α)`:
+/// rotation (row-major) and translation, with exact cosines and sines.
+pub fn fixed_frame(link: &Link) -> ([[f64; 3]; 3], [f64; 3]) {
+    let (ca, sa) = link.alpha.cos_sin();
+    let (co, so) = link.offset.cos_sin();
+    (
+        [
+            [co, -so * ca, so * sa],
+            [so, co * ca, -co * sa],
+            [0.0, sa, ca],
+        ],
+        [co * link.a, so * link.a, link.d],
+    )
+}
+
+/// What Eq. 6 needs for one joint `i`, all in frame `i − 1`.
+#[derive(Clone, Debug)]
+pub struct SwingTerms<E> {
+    /// `s*_{i−1}`: first moment of links `i..n` about the origin of frame `i − 1` (Eq. 3).
+    pub s_star: Vec3<E>,
+    /// The upward gravity vector `g` expressed in frame `i − 1`.
+    pub gravity: Vec3<E>,
+    /// `u_i1 = ẑ · (g × s*)` (Eq. 4).
+    pub u1: E,
+    /// `u_i2 = (s* × ẑ) · (ẑ × g)` (Eq. 5).
+    pub u2: E,
+}
+
+/// `m · v` for a constant matrix.
+fn mul_const<R: Ring>(ring: &mut R, m: &[[f64; 3]; 3], v: &Vec3<R::Expr>) -> Vec3<R::Expr> {
+    core::array::from_fn(|r| dot_const(ring, &m[r], v))
+}
+
+/// `mᵀ · v` for a constant matrix.
+fn mul_const_transposed<R: Ring>(
+    ring: &mut R,
+    m: &[[f64; 3]; 3],
+    v: &Vec3<R::Expr>,
+) -> Vec3<R::Expr> {
+    core::array::from_fn(|c| dot_const(ring, &[m[0][c], m[1][c], m[2][c]], v))
+}
+
+/// `w · v` for a constant `w`.
+fn dot_const<R: Ring>(ring: &mut R, w: &[f64; 3], v: &Vec3<R::Expr>) -> R::Expr {
+    let mut sum = ring.num(0.0);
+    for k in 0..3 {
+        let term = ring.scale(w[k], &v[k]);
+        sum = ring.add(&sum, &term);
+    }
+    sum
+}
+
+/// `RotZ(q_k) · v`, or its transpose.
+fn rot_z<R: Ring>(ring: &mut R, k: usize, v: &Vec3<R::Expr>, transposed: bool) -> Vec3<R::Expr> {
+    let (c, s) = (ring.cos(k), ring.sin(k));
+    let s = if transposed { ring.neg(&s) } else { s };
+    let (cx, sy) = (ring.mul(&c, &v[0]), ring.mul(&s, &v[1]));
+    let (sx, cy) = (ring.mul(&s, &v[0]), ring.mul(&c, &v[1]));
+    [ring.sub(&cx, &sy), ring.add(&sx, &cy), v[2].clone()]
+}
+
+/// Constant vector as expressions.
+fn constant<R: Ring>(ring: &mut R, v: &[f64; 3]) -> Vec3<R::Expr> {
+    core::array::from_fn(|k| ring.num(v[k]))
+}
+
+/// Eqs. 3–5 for every joint, base to hand.
+pub fn swing_terms<R: Ring>(model: &Model, ring: &mut R) -> Vec<SwingTerms<R::Expr>> {
+    let n = model.dof();
+    let mut composite = vec![0.0; n];
+    let mut total = 0.0;
+    for k in (0..n).rev() {
+        total += model.links[k].mass;
+        composite[k] = total;
+    }
+    // s*_{k} for k = n−1 down to 0 (zero-based link k is the paper's link k + 1).
+    let mut s_star = vec![constant(ring, &[0.0; 3]); n];
+    let mut s = constant(ring, &[0.0; 3]);
+    for k in (0..n).rev() {
+        let link = &model.links[k];
+        let (rotation, translation) = fixed_frame(link);
+        // p_{k→k+1} in frame k+1 is constant: Rᵀ t of the fixed part.
+        let p: [f64; 3] =
+            core::array::from_fn(|c| (0..3).map(|r| rotation[r][c] * translation[r]).sum());
+        let offset: [f64; 3] =
+            core::array::from_fn(|r| link.mass * link.com[r] + composite[k] * p[r]);
+        let offset = constant(ring, &offset);
+        let v: Vec3<R::Expr> = core::array::from_fn(|r| ring.add(&s[r], &offset[r]));
+        let turned = mul_const(ring, &rotation, &v);
+        s = rot_z(ring, k, &turned, false);
+        s_star[k] = s.clone();
+    }
+    let mut g = constant(ring, &model.gravity_up);
+    let mut terms = Vec::with_capacity(n);
+    for k in 0..n {
+        if k > 0 {
+            let (rotation, _) = fixed_frame(&model.links[k - 1]);
+            let turned = rot_z(ring, k - 1, &g, true);
+            g = mul_const_transposed(ring, &rotation, &turned);
+        }
+        let s = &s_star[k];
+        let (gx_sy, gy_sx) = (ring.mul(&g[0], &s[1]), ring.mul(&g[1], &s[0]));
+        let (sx_gx, sy_gy) = (ring.mul(&s[0], &g[0]), ring.mul(&s[1], &g[1]));
+        let u1 = ring.sub(&gx_sy, &gy_sx);
+        let dot = ring.add(&sx_gx, &sy_gy);
+        let u2 = ring.neg(&dot);
+        terms.push(SwingTerms {
+            s_star: s.clone(),
+            gravity: g.clone(),
+            u1,
+            u2,
+        });
+    }
+    terms
+}
+
+/// One frame in the base frame: rotation (row-major; column `c` is axis `c`) and origin.
+#[derive(Clone, Debug)]
+pub struct FrameExpr<E> {
+    /// Rotation matrix.
+    pub rotation: Mat3<E>,
+    /// Origin.
+    pub origin: Vec3<E>,
+}
+
+/// Frames `0..=n` in the base frame (frame 0 is the base).
+pub fn frames<R: Ring>(model: &Model, ring: &mut R) -> Vec<FrameExpr<R::Expr>> {
+    let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut current = FrameExpr {
+        rotation: identity.map(|row| row.map(|x| ring.num(x))),
+        origin: constant(ring, &[0.0; 3]),
+    };
+    let mut all = vec![current.clone()];
+    for (k, link) in model.links.iter().enumerate() {
+        let (rotation, translation) = fixed_frame(link);
+        // R · RotZ(q_k): each row of R times RotZ(q_k).
+        let turned: Mat3<R::Expr> = core::array::from_fn(|r| {
+            let row = [
+                current.rotation[r][0].clone(),
+                current.rotation[r][1].clone(),
+                current.rotation[r][2].clone(),
+            ];
+            // row · RotZ(q) = RotZ(q)ᵀ · rowᵀ.
+            rot_z(ring, k, &row, true)
+        });
+        let step = mul_rows_const(ring, &turned, &translation);
+        let origin: Vec3<R::Expr> =
+            core::array::from_fn(|r| ring.add(&current.origin[r], &step[r]));
+        let rot: Mat3<R::Expr> = core::array::from_fn(|r| {
+            core::array::from_fn(|c| {
+                dot_const(
+                    ring,
+                    &[rotation[0][c], rotation[1][c], rotation[2][c]],
+                    &turned[r],
+                )
+            })
+        });
+        current = FrameExpr {
+            rotation: rot,
+            origin,
+        };
+        all.push(current.clone());
+    }
+    all
+}
+
+/// `m · v` for an expression matrix and a constant vector.
+fn mul_rows_const<R: Ring>(ring: &mut R, m: &Mat3<R::Expr>, v: &[f64; 3]) -> Vec3<R::Expr> {
+    core::array::from_fn(|r| dot_const(ring, v, &m[r]))
+}
+
+/// The geometric Jacobian from the frames: column `k` is `[ẑ_k × (p_n − o_k); ẑ_k]`,
+/// returned as six rows of `n` entries.
+pub fn jacobian<R: Ring>(ring: &mut R, frames: &[FrameExpr<R::Expr>]) -> Vec<Vec<R::Expr>> {
+    let n = frames.len().saturating_sub(1);
+    let mut rows: Vec<Vec<R::Expr>> = (0..6).map(|_| Vec::with_capacity(n)).collect();
+    let Some(hand) = frames.last() else {
+        return rows;
+    };
+    for frame in &frames[..n] {
+        let z: Vec3<R::Expr> = core::array::from_fn(|r| frame.rotation[r][2].clone());
+        let d: Vec3<R::Expr> =
+            core::array::from_fn(|r| ring.sub(&hand.origin[r], &frame.origin[r]));
+        let linear = cross(ring, &z, &d);
+        for r in 0..3 {
+            rows[r].push(linear[r].clone());
+            rows[r + 3].push(z[r].clone());
+        }
+    }
+    rows
+}
+
+/// `a × b`.
+fn cross<R: Ring>(ring: &mut R, a: &Vec3<R::Expr>, b: &Vec3<R::Expr>) -> Vec3<R::Expr> {
+    core::array::from_fn(|r| {
+        let (i, j) = ((r + 1) % 3, (r + 2) % 3);
+        let (p, q) = (ring.mul(&a[i], &b[j]), ring.mul(&a[j], &b[i]));
+        ring.sub(&p, &q)
+    })
+}
