@@ -29,9 +29,10 @@ pub use joint::Joint;
 #[cfg(feature = "std")]
 pub use reference::Reference;
 pub use swing::{
-    AXIS_TOLERANCE, Derivatives, FirstPartials, Gradient, INVERTED_TOLERANCE, SecondPartials,
-    Swing, Terms,
+    AXIS_TOLERANCE, Derivatives, FirstPartials, Gradient, INVERTED_TOLERANCE, KnownEntries,
+    SecondPartials, Swing, Terms,
 };
+#[cfg(feature = "macros")]
 pub use swingarm_macros::robot;
 pub use traits::{Arm, Config, Jacobian, Kinematics, Pose, SwingAngles};
 

@@ -153,50 +153,43 @@ pub struct SecondPartials<const N: usize> {
     pub u2: [[f64; N]; N],
 }
 
-/// Eq. 8: `∂θ̂/∂q_j = (∂u1/∂q_j · u2 − ∂u2/∂q_j · u1) / (u1² + u2²)`; entry `unit` (when
-/// the compiler proved it) is exactly −1.
+/// Gradient entries the compiler proved constant (`known[j] = Some(c)` when
+/// `∂θ̂_i/∂q_j ≡ c`: −1 for the joint itself, Sec. 3.2; 0 where `u` does not depend on
+/// `q_j`); their partials are not computed, and their Hessian rows and columns are 0.
+pub type KnownEntries<const N: usize> = [Option<f64>; N];
+
+/// Eq. 8: `∂θ̂/∂q_j = (∂u1/∂q_j · u2 − ∂u2/∂q_j · u1) / (u1² + u2²)`, or the known value.
 fn quotient_gradient<const N: usize>(
     t: &Terms,
     d: &FirstPartials<N>,
-    unit: Option<usize>,
+    known: &KnownEntries<N>,
 ) -> Gradient<N> {
     let r2 = t.u1 * t.u1 + t.u2 * t.u2;
-    Gradient::from_fn(|j, _| {
-        if Some(j) == unit {
-            -1.0
-        } else {
-            (d.u1[j] * t.u2 - d.u2[j] * t.u1) / r2
-        }
-    })
+    Gradient::from_fn(|j, _| known[j].unwrap_or_else(|| (d.u1[j] * t.u2 - d.u2[j] * t.u1) / r2))
 }
 
 impl<const N: usize> Swing<Gradient<N>> {
-    /// The swing angle and its gradient (Eq. 8) from the terms and their first partials.
-    /// `unit_slope` names the joint whose entry is identically −1 (joint `i` itself,
-    /// Sec. 3.2), which is then exact.
-    pub fn from_partials(
-        terms: Terms,
-        first: &FirstPartials<N>,
-        unit_slope: Option<usize>,
-    ) -> Self {
+    /// The swing angle and its gradient (Eq. 8) from the terms and their first partials;
+    /// `known` entries are taken as given.
+    pub fn from_partials(terms: Terms, first: &FirstPartials<N>, known: &KnownEntries<N>) -> Self {
         Swing::classify(terms.u1, terms.u2, terms.scale, |_| {
-            quotient_gradient(&terms, first, unit_slope)
+            quotient_gradient(&terms, first, known)
         })
     }
 }
 
 impl<const N: usize> Swing<Derivatives<N>> {
     /// The swing angle, its gradient and its Hessian from the terms and their first and
-    /// second partials, by the quotient rule applied numerically. With `unit_slope`, that
-    /// entry of the gradient is exactly −1 and its row and column of the Hessian exactly 0.
+    /// second partials, by the quotient rule applied numerically. `known` entries of the
+    /// gradient are taken as given, and their rows and columns of the Hessian are 0.
     pub fn from_second_partials(
         terms: Terms,
         first: &FirstPartials<N>,
         second: &SecondPartials<N>,
-        unit_slope: Option<usize>,
+        known: &KnownEntries<N>,
     ) -> Self {
         Swing::classify(terms.u1, terms.u2, terms.scale, |_| {
-            let gradient = quotient_gradient(&terms, first, unit_slope);
+            let gradient = quotient_gradient(&terms, first, known);
             let (u1, u2) = (terms.u1, terms.u2);
             let r2 = u1 * u1 + u2 * u2;
             // ∂r²/∂q_k / r², shared by every row.
@@ -205,7 +198,7 @@ impl<const N: usize> Swing<Derivatives<N>> {
             let mut hessian = SMatrix::<f64, N, N>::zeros();
             for j in 0..N {
                 for k in j..N {
-                    if unit_slope == Some(j) || unit_slope == Some(k) {
+                    if known[j].is_some() || known[k].is_some() {
                         continue;
                     }
                     let numerator = second.u1[j][k] * u2 - second.u2[j][k] * u1

@@ -4,7 +4,8 @@ use std::path::Path;
 
 /// The source file for the description at `file`; written to `output` when given (the
 /// header's regeneration command names both as the user wrote them), else returned.
-pub fn compile(file: &Path, output: Option<&Path>) -> Result<String, String> {
+/// With `stats`, the line count and each entry point's operation counts go to stderr.
+pub fn compile(file: &Path, output: Option<&Path>, stats: bool) -> Result<String, String> {
     let described = swingarm_codegen::load(file).map_err(|errors| errors.to_string())?;
     for warning in &described.warnings {
         eprintln!("{warning}");
@@ -15,6 +16,16 @@ pub fn compile(file: &Path, output: Option<&Path>) -> Result<String, String> {
         None => format!("cargo swingarm compile {source}"),
     };
     let text = swingarm_codegen::emit::source_file(&described.model, &source, &command);
+    if stats {
+        eprintln!("{}: {} lines of Rust", source, text.lines().count());
+        eprintln!("{:<22} {:>12} {:>12}", "entry point", "as trees", "shared");
+        for entry in swingarm_codegen::emit::statistics(&described.model) {
+            eprintln!(
+                "{:<22} {:>12} {:>12}",
+                entry.name, entry.tree_operations, entry.operations
+            );
+        }
+    }
     match output {
         Some(out) => {
             std::fs::write(out, &text)

@@ -4,3 +4,4 @@
 pub mod bridge;
 pub mod compile;
 pub mod eval;
+pub mod formulas;

@@ -27,6 +27,17 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Print each joint's swing angle and gradient in closed form, as the paper writes them.
+    Formulas {
+        /// The robot description (TOML).
+        file: PathBuf,
+        /// Only this joint (numbered from 1).
+        #[arg(long)]
+        joint: Option<usize>,
+        /// LaTeX instead of text.
+        #[arg(long)]
+        latex: bool,
+    },
     /// Compile a description to Rust implementing the runtime's traits.
     Compile {
         /// The robot description (TOML).
@@ -34,6 +45,9 @@ enum Command {
         /// Where to write the source file (standard output if absent).
         #[arg(short, long, value_name = "OUT.rs")]
         output: Option<PathBuf>,
+        /// Print the line count and each entry point's operation counts to stderr.
+        #[arg(long)]
+        stats: bool,
     },
 }
 
@@ -53,8 +67,17 @@ fn main() -> ExitCode {
 
 fn run(command: Command) -> Result<String, String> {
     match command {
-        Command::Compile { file, output } => {
-            swingarm_cli::compile::compile(&file, output.as_deref())
+        Command::Compile {
+            file,
+            output,
+            stats,
+        } => swingarm_cli::compile::compile(&file, output.as_deref(), stats),
+        Command::Formulas { file, joint, latex } => {
+            let described = swingarm_codegen::load(&file).map_err(|errors| errors.to_string())?;
+            for warning in &described.warnings {
+                eprintln!("{warning}");
+            }
+            swingarm_cli::formulas::render(&described.model, joint, latex)
         }
         Command::Eval { file, q, json } => {
             let described = swingarm_codegen::load(&file).map_err(|errors| errors.to_string())?;

@@ -2,22 +2,16 @@
 //! [`Arena`] — per joint `u_i1`, `u_i2` (Eqs. 4–5), `s*_{i−1}` (for Eq. 7's scale), their
 //! first and second partial derivatives; the hand pose and the geometric Jacobian.
 //!
-//! Structural facts decided at compile time prune the work: a joint whose swing angle is
-//! identically zero gets no terms at all, and where entry `i` of `∇θ̂_i` is identically −1
-//! the partials in `q_i` (row and column `i` of the Hessian) are never built.
+//! Structural facts decided at compile time on the canonical trig-polynomial form
+//! ([`crate::trig::facts`]) prune the work: a joint whose swing angle is identically zero
+//! gets no terms at all, and where an entry of `∇θ̂_i` is identically constant (−1 for
+//! joint `i` itself, Sec. 3.2; 0 where `u` ignores a joint) its partials, and its row and
+//! column of the Hessian, are never built.
 
 use crate::expr::{Arena, Id};
 use crate::kinematics;
 use crate::model::Model;
-
-/// What the compiler knows about one joint before emitting anything.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct JointFacts {
-    /// `u_i1 ≡ u_i2 ≡ 0`: Eq. 7 holds at every configuration (joint 7 of the K-1207i).
-    pub swing_identically_zero: bool,
-    /// `∂θ̂_i/∂q_i ≡ −1` (Sec. 3.2), so row and column `i` of the Hessian vanish.
-    pub unit_self_slope: bool,
-}
+pub use crate::trig::JointFacts;
 
 /// The closed forms of one joint's swing angle.
 #[derive(Clone, Debug)]
@@ -52,19 +46,18 @@ pub struct Derivation {
     pub jacobian: Vec<Vec<Id>>,
 }
 
-/// Derives every closed form of `model`, using `facts` (one per joint).
-pub fn derive(model: &Model, facts: &[JointFacts]) -> Derivation {
+/// Derives every closed form of `model`, deciding its structural facts first.
+pub fn derive(model: &Model) -> Derivation {
     let n = model.dof();
     let mut arena = Arena::new();
     let terms = kinematics::swing_terms(model, &mut arena);
     let zero = arena.number(0.0);
     let mut joints = Vec::with_capacity(n);
-    for (i, t) in terms.iter().enumerate() {
-        let facts = facts.get(i).copied().unwrap_or(JointFacts {
-            swing_identically_zero: false,
-            unit_self_slope: false,
-        });
-        let pruned = |j: usize| facts.swing_identically_zero || (facts.unit_self_slope && j == i);
+    for (t, facts) in terms.iter().zip(crate::trig::facts(model)) {
+        let pruned = |j: usize| {
+            facts.swing_identically_zero
+                || facts.gradient_constant.get(j).is_some_and(Option::is_some)
+        };
         let mut first = Vec::with_capacity(n);
         for j in 0..n {
             first.push(if pruned(j) {

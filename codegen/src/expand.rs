@@ -49,11 +49,10 @@ pub fn robot_macro(input: TokenStream) -> TokenStream {
     }
 }
 
-/// The unit struct as declared, with no implementations: what an expansion that failed
-/// still defines.
+/// The unit struct as declared, with its derives but no implementations: what an
+/// expansion that failed still defines.
 pub fn stub(declaration: &Declaration) -> TokenStream {
-    let Declaration { attrs, vis, name } = declaration;
-    quote! { #(#attrs)* #vis struct #name; }
+    emit::unit_struct(declaration)
 }
 
 /// Reads and validates the TOML file `path` names, relative to `CARGO_MANIFEST_DIR`;
@@ -106,7 +105,11 @@ fn from_file(path: &LitStr) -> (syn::Result<Validated<Span>>, TokenStream) {
         Err(errors) => {
             let errors = errors.into_diagnostics().into_iter();
             let errors = errors.map(|e| syn::Error::new(path.span(), e.to_string()));
-            Err(combine(errors).unwrap_or_else(|| syn::Error::new(path.span(), "rejected")))
+            Err(combine(errors).unwrap_or_else(|| {
+                let message =
+                    format!("{written}: rejected without a message (a bug in swingarm-codegen)");
+                syn::Error::new(path.span(), message)
+            }))
         }
     };
     (described, rebuild)

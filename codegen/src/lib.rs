@@ -32,6 +32,7 @@ pub mod diagnostic;
 pub mod emit;
 pub mod expand;
 pub mod expr;
+pub mod formulas;
 pub mod kinematics;
 pub mod model;
 pub mod ring;

@@ -126,8 +126,272 @@ impl K1207i {
     pub const SWING_DEFINED: [bool; 7] = [true, true, true, true, true, true, false];
     /// Joints `i` where entry `i` of `∇θ̂_i` is identically −1 (Sec. 3.2), so row
     /// and column `i` of the Hessian vanish and are never computed.
-    pub const UNIT_SELF_SLOPE: [bool; 7] = [
-        false, false, false, false, false, false, false,
+    pub const UNIT_SELF_SLOPE: [bool; 7] = [true, true, true, true, true, true, false];
+    /// The swing angles and gradients in closed form, as `swingarm formulas` prints
+    /// them: snapshot-test them with `insta::assert_snapshot!(Self::formulas())`.
+    pub const FORMULAS: &str = ::core::concat!(
+        "K1207i: swing angles (Eq. 6) and their gradients (Eq. 8)\n",
+        "Robotics Research K-1207i, Sec. 6.2 (English & Maciejewski, Failure Tolerance through Active Braking)\n",
+        "7 joints q1 to q7 (rad); upward gravity g = (9.8, 0, 0) in the base frame.\n",
+        "Where u_i1 and u_i2 have a common positive factor it is divided out, as noted; that changes neither the swing angle nor its gradient.\n",
+        "Gradients hold where the swing angle is not pi (Sec. 2.1). Coefficients that are not small rationals show 6 digits.\n",
+        "\n", "Joint 1\n", "  θ\u{302}_1 = Atan2[u1, u2]\n",
+        "    u1 = u_1,1 = g_x·s*_y  (Eq. 4; 378 terms expanded)\n",
+        "    u2 = u_1,2 = -g_x·s*_x  (Eq. 5; 378 terms expanded)\n",
+        "    g, the upward gravity vector in frame 0:\n", "      g_x = 9.8\n",
+        "      g_y = 0\n",
+        "    s* = s*_0, the first moment of links 1 to 7 about the origin of frame 0 (Eq. 3):\n",
+        "      s*_x: 378 terms in q1, q2, q3, q4, q5, q6, not written out\n",
+        "      s*_y: 378 terms in q1, q2, q3, q4, q5, q6, not written out\n",
+        "  ∇θ\u{302}_1:\n", "    ∂θ\u{302}_1/∂q1 = -1\n",
+        "    ∂θ\u{302}_1/∂q2 = (∂u1/∂q2·u2 - ∂u2/∂q2·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_1/∂q3 = (∂u1/∂q3·u2 - ∂u2/∂q3·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_1/∂q4 = (∂u1/∂q4·u2 - ∂u2/∂q4·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_1/∂q5 = (∂u1/∂q5·u2 - ∂u2/∂q5·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_1/∂q6 = (∂u1/∂q6·u2 - ∂u2/∂q6·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_1/∂q7 = 0\n",
+        "  ¹∇θ\u{302}_1 = [∂θ\u{302}_1/∂q2, ∂θ\u{302}_1/∂q3, ∂θ\u{302}_1/∂q4, ∂θ\u{302}_1/∂q5, ∂θ\u{302}_1/∂q6, 0]  (∇θ\u{302}_1 without entry 1)\n",
+        "\n", "Joint 2\n", "  θ\u{302}_2 = Atan2[u1, u2]\n",
+        "    u1 = u_2,1 = g_x·s*_y  (Eq. 4; 276 terms expanded)\n",
+        "    u2 = u_2,2 = -g_x·s*_x  (Eq. 5; 276 terms expanded)\n",
+        "    g, the upward gravity vector in frame 1:\n", "      g_x = 9.8cos(q1)\n",
+        "      g_y = 0\n",
+        "    s* = s*_1, the first moment of links 2 to 7 about the origin of frame 1 (Eq. 3):\n",
+        "      s*_x: 138 terms in q2, q3, q4, q5, q6, not written out\n",
+        "      s*_y: 138 terms in q2, q3, q4, q5, q6, not written out\n",
+        "  ∇θ\u{302}_2:\n", "    ∂θ\u{302}_2/∂q1 = 0\n",
+        "    ∂θ\u{302}_2/∂q2 = -1\n",
+        "    ∂θ\u{302}_2/∂q3 = (∂u1/∂q3·u2 - ∂u2/∂q3·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_2/∂q4 = (∂u1/∂q4·u2 - ∂u2/∂q4·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_2/∂q5 = (∂u1/∂q5·u2 - ∂u2/∂q5·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_2/∂q6 = (∂u1/∂q6·u2 - ∂u2/∂q6·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_2/∂q7 = 0\n",
+        "  ²∇θ\u{302}_2 = [0, ∂θ\u{302}_2/∂q3, ∂θ\u{302}_2/∂q4, ∂θ\u{302}_2/∂q5, ∂θ\u{302}_2/∂q6, 0]  (∇θ\u{302}_2 without entry 2)\n",
+        "\n", "Joint 3\n", "  θ\u{302}_3 = Atan2[u1, u2]\n",
+        "    u1 = u_3,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 300 terms expanded)\n",
+        "    u2 = u_3,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 300 terms expanded)\n",
+        "    g, the upward gravity vector in frame 2:\n",
+        "      g_x = 4.9cos(q1 + q2) + 4.9cos(q1 - q2)\n", "      g_y = -9.8sin(q1)\n",
+        "    s* = s*_2, the first moment of links 3 to 7 about the origin of frame 2 (Eq. 3):\n",
+        "      s*_x = -2.0784cos(q3) - 0.0711232sin(q3) + 0.563006cos(q3 + q4) + 2.92095sin(q3 + q4)\n",
+        "             - 0.214001cos(q3 + q5) - 0.0288036sin(q3 + q5) + 0.214001cos(q3 - q5)\n",
+        "             - 0.0288036sin(q3 - q5) + 0.563006cos(q3 - q4) - 2.92095sin(q3 - q4)\n",
+        "             - 0.107001cos(q3 + q4 + q5) - 0.0144018sin(q3 + q4 + q5) + 0.0399812cos(q3 + q4 + q6)\n",
+        "             + 0.0853822sin(q3 + q4 + q6) - 0.0399812cos(q3 + q4 - q6) + 0.0853822sin(q3 + q4 - q6)\n",
+        "             - 0.107001cos(q3 + q4 - q5) + 0.0144018sin(q3 + q4 - q5) + 0.0399812cos(q3 + q5 + q6)\n",
+        "             + 0.0853822sin(q3 + q5 + q6) + 0.0399812cos(q3 + q5 - q6) - 0.0853822sin(q3 + q5 - q6)\n",
+        "             - 0.0399812cos(q3 - q5 + q6) - 0.0853822sin(q3 - q5 + q6) - 0.0399812cos(q3 - q5 - q6)\n",
+        "             + 0.0853822sin(q3 - q5 - q6) - 0.107001cos(q3 - q4 + q5) - 0.0144018sin(q3 - q4 + q5)\n",
+        "             - 0.0399812cos(q3 - q4 + q6) - 0.0853822sin(q3 - q4 + q6) + 0.0399812cos(q3 - q4 - q6)\n",
+        "             - 0.0853822sin(q3 - q4 - q6) - 0.107001cos(q3 - q4 - q5) + 0.0144018sin(q3 - q4 - q5)\n",
+        "             + 0.0199906cos(q3 + q4 + q5 + q6) + 0.0426911sin(q3 + q4 + q5 + q6)\n",
+        "             + 0.0199906cos(q3 + q4 + q5 - q6) - 0.0426911sin(q3 + q4 + q5 - q6)\n",
+        "             + 0.0199906cos(q3 + q4 - q5 + q6) + 0.0426911sin(q3 + q4 - q5 + q6)\n",
+        "             + 0.0199906cos(q3 + q4 - q5 - q6) - 0.0426911sin(q3 + q4 - q5 - q6)\n",
+        "             + 0.0199906cos(q3 - q4 + q5 + q6) + 0.0426911sin(q3 - q4 + q5 + q6)\n",
+        "             + 0.0199906cos(q3 - q4 + q5 - q6) - 0.0426911sin(q3 - q4 + q5 - q6)\n",
+        "             + 0.0199906cos(q3 - q4 - q5 + q6) + 0.0426911sin(q3 - q4 - q5 + q6)\n",
+        "             + 0.0199906cos(q3 - q4 - q5 - q6) - 0.0426911sin(q3 - q4 - q5 - q6)\n",
+        "      s*_y = 0.0711232cos(q3) - 2.0784sin(q3) - 2.92095cos(q3 + q4) + 0.563006sin(q3 + q4)\n",
+        "             + 0.0288036cos(q3 + q5) - 0.214001sin(q3 + q5) + 0.0288036cos(q3 - q5)\n",
+        "             + 0.214001sin(q3 - q5) + 2.92095cos(q3 - q4) + 0.563006sin(q3 - q4)\n",
+        "             + 0.0144018cos(q3 + q4 + q5) - 0.107001sin(q3 + q4 + q5) - 0.0853822cos(q3 + q4 + q6)\n",
+        "             + 0.0399812sin(q3 + q4 + q6) - 0.0853822cos(q3 + q4 - q6) - 0.0399812sin(q3 + q4 - q6)\n",
+        "             - 0.0144018cos(q3 + q4 - q5) - 0.107001sin(q3 + q4 - q5) - 0.0853822cos(q3 + q5 + q6)\n",
+        "             + 0.0399812sin(q3 + q5 + q6) + 0.0853822cos(q3 + q5 - q6) + 0.0399812sin(q3 + q5 - q6)\n",
+        "             + 0.0853822cos(q3 - q5 + q6) - 0.0399812sin(q3 - q5 + q6) - 0.0853822cos(q3 - q5 - q6)\n",
+        "             - 0.0399812sin(q3 - q5 - q6) + 0.0144018cos(q3 - q4 + q5) - 0.107001sin(q3 - q4 + q5)\n",
+        "             + 0.0853822cos(q3 - q4 + q6) - 0.0399812sin(q3 - q4 + q6) + 0.0853822cos(q3 - q4 - q6)\n",
+        "             + 0.0399812sin(q3 - q4 - q6) - 0.0144018cos(q3 - q4 - q5) - 0.107001sin(q3 - q4 - q5)\n",
+        "             - 0.0426911cos(q3 + q4 + q5 + q6) + 0.0199906sin(q3 + q4 + q5 + q6)\n",
+        "             + 0.0426911cos(q3 + q4 + q5 - q6) + 0.0199906sin(q3 + q4 + q5 - q6)\n",
+        "             - 0.0426911cos(q3 + q4 - q5 + q6) + 0.0199906sin(q3 + q4 - q5 + q6)\n",
+        "             + 0.0426911cos(q3 + q4 - q5 - q6) + 0.0199906sin(q3 + q4 - q5 - q6)\n",
+        "             - 0.0426911cos(q3 - q4 + q5 + q6) + 0.0199906sin(q3 - q4 + q5 + q6)\n",
+        "             + 0.0426911cos(q3 - q4 + q5 - q6) + 0.0199906sin(q3 - q4 + q5 - q6)\n",
+        "             - 0.0426911cos(q3 - q4 - q5 + q6) + 0.0199906sin(q3 - q4 - q5 + q6)\n",
+        "             + 0.0426911cos(q3 - q4 - q5 - q6) + 0.0199906sin(q3 - q4 - q5 - q6)\n",
+        "  ∇θ\u{302}_3:\n",
+        "    ∂θ\u{302}_3/∂q1 = (∂u1/∂q1·u2 - ∂u2/∂q1·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_3/∂q2 = (∂u1/∂q2·u2 - ∂u2/∂q2·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_3/∂q3 = -1\n",
+        "    ∂θ\u{302}_3/∂q4 = (∂u1/∂q4·u2 - ∂u2/∂q4·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_3/∂q5 = (∂u1/∂q5·u2 - ∂u2/∂q5·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_3/∂q6 = (∂u1/∂q6·u2 - ∂u2/∂q6·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_3/∂q7 = 0\n",
+        "  ³∇θ\u{302}_3 = [∂θ\u{302}_3/∂q1, ∂θ\u{302}_3/∂q2, ∂θ\u{302}_3/∂q4, ∂θ\u{302}_3/∂q5, ∂θ\u{302}_3/∂q6, 0]  (∇θ\u{302}_3 without entry 3)\n",
+        "\n", "Joint 4\n", "  θ\u{302}_4 = Atan2[u1, u2]\n",
+        "    u1 = u_4,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 288 terms expanded)\n",
+        "    u2 = u_4,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 288 terms expanded)\n",
+        "    g, the upward gravity vector in frame 3:\n",
+        "      g_x = 4.9cos(q1 + q3) - 4.9cos(q1 - q3) + 2.45cos(q1 + q2 + q3) + 2.45cos(q1 + q2 - q3)\n",
+        "            + 2.45cos(q1 - q2 + q3) + 2.45cos(q1 - q2 - q3)\n",
+        "      g_y = -4.9sin(q1 + q2) + 4.9sin(q1 - q2)\n",
+        "    s* = s*_3, the first moment of links 4 to 7 about the origin of frame 3 (Eq. 3):\n",
+        "      s*_x = 1.12601cos(q4) + 5.8419sin(q4) - 0.214001cos(q4 + q5) - 0.0288036sin(q4 + q5)\n",
+        "             + 0.0799623cos(q4 + q6) + 0.170764sin(q4 + q6) - 0.0799623cos(q4 - q6)\n",
+        "             + 0.170764sin(q4 - q6) - 0.214001cos(q4 - q5) + 0.0288036sin(q4 - q5)\n",
+        "             + 0.0399812cos(q4 + q5 + q6) + 0.0853822sin(q4 + q5 + q6) + 0.0399812cos(q4 + q5 - q6)\n",
+        "             - 0.0853822sin(q4 + q5 - q6) + 0.0399812cos(q4 - q5 + q6) + 0.0853822sin(q4 - q5 + q6)\n",
+        "             + 0.0399812cos(q4 - q5 - q6) - 0.0853822sin(q4 - q5 - q6)\n",
+        "      s*_y = -5.8419cos(q4) + 1.12601sin(q4) + 0.0288036cos(q4 + q5) - 0.214001sin(q4 + q5)\n",
+        "             - 0.170764cos(q4 + q6) + 0.0799623sin(q4 + q6) - 0.170764cos(q4 - q6)\n",
+        "             - 0.0799623sin(q4 - q6) - 0.0288036cos(q4 - q5) - 0.214001sin(q4 - q5)\n",
+        "             - 0.0853822cos(q4 + q5 + q6) + 0.0399812sin(q4 + q5 + q6) + 0.0853822cos(q4 + q5 - q6)\n",
+        "             + 0.0399812sin(q4 + q5 - q6) - 0.0853822cos(q4 - q5 + q6) + 0.0399812sin(q4 - q5 + q6)\n",
+        "             + 0.0853822cos(q4 - q5 - q6) + 0.0399812sin(q4 - q5 - q6)\n",
+        "  ∇θ\u{302}_4:\n",
+        "    ∂θ\u{302}_4/∂q1 = (∂u1/∂q1·u2 - ∂u2/∂q1·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_4/∂q2 = (∂u1/∂q2·u2 - ∂u2/∂q2·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_4/∂q3 = (∂u1/∂q3·u2 - ∂u2/∂q3·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_4/∂q4 = -1\n",
+        "    ∂θ\u{302}_4/∂q5 = (∂u1/∂q5·u2 - ∂u2/∂q5·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_4/∂q6 = (∂u1/∂q6·u2 - ∂u2/∂q6·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_4/∂q7 = 0\n",
+        "  ⁴∇θ\u{302}_4 = [∂θ\u{302}_4/∂q1, ∂θ\u{302}_4/∂q2, ∂θ\u{302}_4/∂q3, ∂θ\u{302}_4/∂q5, ∂θ\u{302}_4/∂q6, 0]  (∇θ\u{302}_4 without entry 4)\n",
+        "\n", "Joint 5\n", "  θ\u{302}_5 = Atan2[u1, u2]\n",
+        "    u1 = u_5,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 264 terms expanded)\n",
+        "    u2 = u_5,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 264 terms expanded)\n",
+        "    g, the upward gravity vector in frame 4:\n",
+        "      g_x = 2.45cos(q1 + q2 + q4) - 2.45cos(q1 + q2 - q4) + 2.45cos(q1 + q3 + q4)\n",
+        "            + 2.45cos(q1 + q3 - q4) - 2.45cos(q1 - q3 + q4) - 2.45cos(q1 - q3 - q4)\n",
+        "            - 2.45cos(q1 - q2 + q4) + 2.45cos(q1 - q2 - q4) + 1.225cos(q1 + q2 + q3 + q4)\n",
+        "            + 1.225cos(q1 + q2 + q3 - q4) + 1.225cos(q1 + q2 - q3 + q4)\n",
+        "            + 1.225cos(q1 + q2 - q3 - q4) + 1.225cos(q1 - q2 + q3 + q4)\n",
+        "            + 1.225cos(q1 - q2 + q3 - q4) + 1.225cos(q1 - q2 - q3 + q4)\n",
+        "            + 1.225cos(q1 - q2 - q3 - q4)\n",
+        "      g_y = -4.9sin(q1 + q3) - 4.9sin(q1 - q3) - 2.45sin(q1 + q2 + q3) + 2.45sin(q1 + q2 - q3)\n",
+        "            - 2.45sin(q1 - q2 + q3) + 2.45sin(q1 - q2 - q3)\n",
+        "    s* = s*_4, the first moment of links 5 to 7 about the origin of frame 4 (Eq. 3):\n",
+        "      s*_x = -0.428002cos(q5) - 0.0576072sin(q5) + 0.0799623cos(q5 + q6) + 0.170764sin(q5 + q6)\n",
+        "             + 0.0799623cos(q5 - q6) - 0.170764sin(q5 - q6)\n",
+        "      s*_y = 0.0576072cos(q5) - 0.428002sin(q5) - 0.170764cos(q5 + q6) + 0.0799623sin(q5 + q6)\n",
+        "             + 0.170764cos(q5 - q6) + 0.0799623sin(q5 - q6)\n",
+        "  ∇θ\u{302}_5:\n",
+        "    ∂θ\u{302}_5/∂q1 = (∂u1/∂q1·u2 - ∂u2/∂q1·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_5/∂q2 = (∂u1/∂q2·u2 - ∂u2/∂q2·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_5/∂q3 = (∂u1/∂q3·u2 - ∂u2/∂q3·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_5/∂q4 = (∂u1/∂q4·u2 - ∂u2/∂q4·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_5/∂q5 = -1\n",
+        "    ∂θ\u{302}_5/∂q6 = (∂u1/∂q6·u2 - ∂u2/∂q6·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_5/∂q7 = 0\n",
+        "  ⁵∇θ\u{302}_5 = [∂θ\u{302}_5/∂q1, ∂θ\u{302}_5/∂q2, ∂θ\u{302}_5/∂q3, ∂θ\u{302}_5/∂q4, ∂θ\u{302}_5/∂q6, 0]  (∇θ\u{302}_5 without entry 5)\n",
+        "\n", "Joint 6\n", "  θ\u{302}_6 = Atan2[u1, u2]\n",
+        "    u1 = u_6,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 240 terms expanded)\n",
+        "    u2 = u_6,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 240 terms expanded)\n",
+        "    g, the upward gravity vector in frame 5:\n",
+        "      g_x = 2.45cos(q1 + q3 + q5) - 2.45cos(q1 + q3 - q5) + 2.45cos(q1 - q3 + q5)\n",
+        "            - 2.45cos(q1 - q3 - q5) + 1.225cos(q1 + q2 + q3 + q5) - 1.225cos(q1 + q2 + q3 - q5)\n",
+        "            + 1.225cos(q1 + q2 + q4 + q5) + 1.225cos(q1 + q2 + q4 - q5)\n",
+        "            - 1.225cos(q1 + q2 - q4 + q5) - 1.225cos(q1 + q2 - q4 - q5)\n",
+        "            - 1.225cos(q1 + q2 - q3 + q5) + 1.225cos(q1 + q2 - q3 - q5)\n",
+        "            + 1.225cos(q1 + q3 + q4 + q5) + 1.225cos(q1 + q3 + q4 - q5)\n",
+        "            + 1.225cos(q1 + q3 - q4 + q5) + 1.225cos(q1 + q3 - q4 - q5)\n",
+        "            - 1.225cos(q1 - q3 + q4 + q5) - 1.225cos(q1 - q3 + q4 - q5)\n",
+        "            - 1.225cos(q1 - q3 - q4 + q5) - 1.225cos(q1 - q3 - q4 - q5)\n",
+        "            + 1.225cos(q1 - q2 + q3 + q5) - 1.225cos(q1 - q2 + q3 - q5)\n",
+        "            - 1.225cos(q1 - q2 + q4 + q5) - 1.225cos(q1 - q2 + q4 - q5)\n",
+        "            + 1.225cos(q1 - q2 - q4 + q5) + 1.225cos(q1 - q2 - q4 - q5)\n",
+        "            - 1.225cos(q1 - q2 - q3 + q5) + 1.225cos(q1 - q2 - q3 - q5)\n",
+        "            + 0.6125cos(q1 + q2 + q3 + q4 + q5) + 0.6125cos(q1 + q2 + q3 + q4 - q5)\n",
+        "            + 0.6125cos(q1 + q2 + q3 - q4 + q5) + 0.6125cos(q1 + q2 + q3 - q4 - q5)\n",
+        "            + 0.6125cos(q1 + q2 - q3 + q4 + q5) + 0.6125cos(q1 + q2 - q3 + q4 - q5)\n",
+        "            + 0.6125cos(q1 + q2 - q3 - q4 + q5) + 0.6125cos(q1 + q2 - q3 - q4 - q5)\n",
+        "            + 0.6125cos(q1 - q2 + q3 + q4 + q5) + 0.6125cos(q1 - q2 + q3 + q4 - q5)\n",
+        "            + 0.6125cos(q1 - q2 + q3 - q4 + q5) + 0.6125cos(q1 - q2 + q3 - q4 - q5)\n",
+        "            + 0.6125cos(q1 - q2 - q3 + q4 + q5) + 0.6125cos(q1 - q2 - q3 + q4 - q5)\n",
+        "            + 0.6125cos(q1 - q2 - q3 - q4 + q5) + 0.6125cos(q1 - q2 - q3 - q4 - q5)\n",
+        "      g_y = -2.45sin(q1 + q2 + q4) - 2.45sin(q1 + q2 - q4) - 2.45sin(q1 + q3 + q4)\n",
+        "            + 2.45sin(q1 + q3 - q4) + 2.45sin(q1 - q3 + q4) - 2.45sin(q1 - q3 - q4)\n",
+        "            + 2.45sin(q1 - q2 + q4) + 2.45sin(q1 - q2 - q4) - 1.225sin(q1 + q2 + q3 + q4)\n",
+        "            + 1.225sin(q1 + q2 + q3 - q4) - 1.225sin(q1 + q2 - q3 + q4)\n",
+        "            + 1.225sin(q1 + q2 - q3 - q4) - 1.225sin(q1 - q2 + q3 + q4)\n",
+        "            + 1.225sin(q1 - q2 + q3 - q4) - 1.225sin(q1 - q2 - q3 + q4)\n",
+        "            + 1.225sin(q1 - q2 - q3 - q4)\n",
+        "    s* = s*_5, the first moment of links 6 and 7 about the origin of frame 5 (Eq. 3):\n",
+        "      s*_x = 0.159925cos(q6) + 0.341529sin(q6)\n",
+        "      s*_y = -0.341529cos(q6) + 0.159925sin(q6)\n", "  ∇θ\u{302}_6:\n",
+        "    ∂θ\u{302}_6/∂q1 = (∂u1/∂q1·u2 - ∂u2/∂q1·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_6/∂q2 = (∂u1/∂q2·u2 - ∂u2/∂q2·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_6/∂q3 = (∂u1/∂q3·u2 - ∂u2/∂q3·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_6/∂q4 = (∂u1/∂q4·u2 - ∂u2/∂q4·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_6/∂q5 = (∂u1/∂q5·u2 - ∂u2/∂q5·u1) / (u1² + u2²)\n",
+        "    ∂θ\u{302}_6/∂q6 = -1\n", "    ∂θ\u{302}_6/∂q7 = 0\n",
+        "  ⁶∇θ\u{302}_6 = [∂θ\u{302}_6/∂q1, ∂θ\u{302}_6/∂q2, ∂θ\u{302}_6/∂q3, ∂θ\u{302}_6/∂q4, ∂θ\u{302}_6/∂q5, 0]  (∇θ\u{302}_6 without entry 6)\n",
+        "\n", "Joint 7\n",
+        "  θ\u{302}_7 ≡ 0 (Eq. 7: s*_6 is parallel to z_6 everywhere)\n",
+        "  ∇θ\u{302}_7 ≡ 0 (θ\u{302}_7 is constant)\n"
+    );
+    /// [`Self::FORMULAS`].
+    pub fn formulas() -> &'static str {
+        Self::FORMULAS
+    }
+    /// `KNOWN_GRADIENT[i][j] = Some(c)` where the compiler proved
+    /// `∂θ̂_{i+1}/∂q_{j+1} ≡ c`; those partials are never computed.
+    pub const KNOWN_GRADIENT: [[::core::option::Option<f64>; 7]; 7] = [
+        [
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::Some(0.0),
+        ],
+        [
+            ::core::option::Option::Some(0.0),
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::Some(0.0),
+        ],
+        [
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::Some(0.0),
+        ],
+        [
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::Some(0.0),
+        ],
+        [
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::None,
+            ::core::option::Option::Some(0.0),
+        ],
+        [
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::Some(0.0),
+        ],
+        [
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+        ],
     ];
     /// Joint 1's swing angle (value only).
     pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
@@ -153,11 +417,11 @@ impl K1207i {
         let t94 = t83 * s1 + t84 * c1;
         let t96 = 9.8 * t94;
         let t99 = -9.8 * t93;
-        let t1748 = t93 * t93 + t94 * t94 + t80 * t80;
+        let t1551 = t93 * t93 + t94 * t94 + t80 * t80;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: t96,
             u2: t99,
-            scale: ::swingarm::math::sqrt(t1748) * 9.8,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
         })
     }
     /// Joint 1's swing angle (with its gradient).
@@ -196,42 +460,48 @@ impl K1207i {
         let t93 = t83 * c1 - t84 * s1;
         let t94 = t83 * s1 + t84 * c1;
         let t96 = 9.8 * t94;
-        let t97 = 9.8 * t93;
         let t99 = -9.8 * t93;
-        let t198 = -9.8 * (-t83 * s1 - t84 * c1);
-        let t200 = t69 * c2 - t68 * s2;
-        let t202 = 9.8 * s1 * t200;
-        let t204 = -9.8 * c1 * t200;
-        let t207 = -t53 * s3 - t55 * c3;
-        let t212 = 9.8 * (c2 * s1 * t207 + t64 * c1);
-        let t216 = -9.8 * (c2 * c1 * t207 - t64 * s1);
-        let t218 = t38 * c4 - t37 * s4;
-        let t224 = c3 * c2 * t218 - (t42 + t43) * s2;
-        let t229 = 9.8 * (s1 * t224 + s3 * c1 * t218);
-        let t234 = -9.8 * (c1 * t224 - s3 * s1 * t218);
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t248 = c2 * (c4 * c3 * t237 - t33 * s3) - s4 * s2 * t237;
-        let t252 = c4 * s3 * t237 + t33 * c3;
-        let t255 = 9.8 * (s1 * t248 + c1 * t252);
-        let t260 = -9.8 * (c1 * t248 - s1 * t252);
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t270 = c5 * c4 * t264 - t17 * s4;
-        let t283 = c2 * (c3 * t270 - s5 * s3 * t264) - s2 * (c5 * s4 * t264 + t17 * c4);
-        let t287 = s3 * t270 + s5 * c3 * t264;
-        let t290 = 9.8 * (s1 * t283 + c1 * t287);
-        let t295 = -9.8 * (c1 * t283 - s1 * t287);
-        let t1748 = t93 * t93 + t94 * t94 + t80 * t80;
+        let t196 = t69 * c2 - t68 * s2;
+        let t198 = 9.8 * s1 * t196;
+        let t200 = -9.8 * c1 * t196;
+        let t203 = -t53 * s3 - t55 * c3;
+        let t208 = 9.8 * (c2 * s1 * t203 + t64 * c1);
+        let t212 = -9.8 * (c2 * c1 * t203 - t64 * s1);
+        let t214 = t38 * c4 - t37 * s4;
+        let t220 = c3 * c2 * t214 - (t42 + t43) * s2;
+        let t225 = 9.8 * (s1 * t220 + s3 * c1 * t214);
+        let t230 = -9.8 * (c1 * t220 - s3 * s1 * t214);
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t244 = c2 * (c4 * c3 * t233 - t33 * s3) - s4 * s2 * t233;
+        let t248 = c4 * s3 * t233 + t33 * c3;
+        let t251 = 9.8 * (s1 * t244 + c1 * t248);
+        let t256 = -9.8 * (c1 * t244 - s1 * t248);
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t266 = c5 * c4 * t260 - t17 * s4;
+        let t279 = c2 * (c3 * t266 - s5 * s3 * t260) - s2 * (c5 * s4 * t260 + t17 * c4);
+        let t283 = s3 * t266 + s5 * c3 * t260;
+        let t286 = 9.8 * (s1 * t279 + c1 * t283);
+        let t291 = -9.8 * (c1 * t279 - s1 * t283);
+        let t1551 = t93 * t93 + t94 * t94 + t80 * t80;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: t96,
                 u2: t99,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t97, t202, t212, t229, t255, t290, 0.0],
-                u2: [t198, t204, t216, t234, t260, t295, 0.0],
+                u1: [0.0, t198, t208, t225, t251, t286, 0.0],
+                u2: [0.0, t200, t212, t230, t256, t291, 0.0],
             },
-            None,
+            &[
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 1's swing angle (with its gradient and Hessian).
@@ -271,132 +541,122 @@ impl K1207i {
         let t93 = t83 * c1 - t84 * s1;
         let t94 = t83 * s1 + t84 * c1;
         let t96 = 9.8 * t94;
-        let t97 = 9.8 * t93;
         let t99 = -9.8 * t93;
-        let t197 = -t83 * s1 - t84 * c1;
-        let t198 = -9.8 * t197;
-        let t200 = t69 * c2 - t68 * s2;
-        let t202 = 9.8 * s1 * t200;
-        let t204 = -9.8 * c1 * t200;
-        let t207 = -t53 * s3 - t55 * c3;
-        let t212 = 9.8 * (c2 * s1 * t207 + t64 * c1);
-        let t215 = c2 * c1 * t207 - t64 * s1;
-        let t216 = -9.8 * t215;
-        let t218 = t38 * c4 - t37 * s4;
-        let t224 = c3 * c2 * t218 - t48 * s2;
-        let t229 = 9.8 * (s1 * t224 + s3 * c1 * t218);
-        let t233 = c1 * t224 - s3 * s1 * t218;
-        let t234 = -9.8 * t233;
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t242 = c4 * c3 * t237 - t33 * s3;
-        let t248 = c2 * t242 - s4 * s2 * t237;
-        let t252 = c4 * s3 * t237 + t33 * c3;
-        let t255 = 9.8 * (s1 * t248 + c1 * t252);
-        let t259 = c1 * t248 - s1 * t252;
-        let t260 = -9.8 * t259;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t270 = c5 * c4 * t264 - t17 * s4;
-        let t275 = c3 * t270 - s5 * s3 * t264;
-        let t279 = c5 * s4 * t264 + t17 * c4;
-        let t283 = c2 * t275 - s2 * t279;
-        let t287 = s3 * t270 + s5 * c3 * t264;
-        let t290 = 9.8 * (s1 * t283 + c1 * t287);
-        let t294 = c1 * t283 - s1 * t287;
-        let t295 = -9.8 * t294;
-        let t296 = 9.8 * t197;
-        let t299 = -9.8 * (t84 * s1 - t83 * c1);
-        let t300 = 9.8 * c1 * t200;
-        let t302 = 9.8 * t215;
-        let t306 = -9.8 * (-c2 * s1 * t207 - t64 * c1);
-        let t307 = 9.8 * t233;
-        let t311 = -9.8 * (-s1 * t224 - s3 * c1 * t218);
-        let t312 = 9.8 * t259;
-        let t316 = -9.8 * (-s1 * t248 - c1 * t252);
-        let t317 = 9.8 * t294;
-        let t321 = -9.8 * (-s1 * t283 - c1 * t287);
-        let t323 = -t69 * s2 - t68 * c2;
-        let t325 = 9.8 * s1 * t323;
-        let t327 = -9.8 * c1 * t323;
-        let t331 = -9.8 * s2 * s1 * t207;
-        let t333 = 9.8 * s2 * c1 * t207;
-        let t338 = -t48 * c2 - c3 * s2 * t218;
-        let t340 = 9.8 * s1 * t338;
-        let t342 = -9.8 * c1 * t338;
-        let t347 = -s4 * c2 * t237 - s2 * t242;
-        let t349 = 9.8 * s1 * t347;
-        let t351 = -9.8 * c1 * t347;
-        let t356 = -c2 * t279 - s2 * t275;
-        let t358 = 9.8 * s1 * t356;
-        let t360 = -9.8 * c1 * t356;
-        let t362 = t55 * s3 - t53 * c3;
-        let t366 = 9.8 * (c2 * s1 * t362 + c1 * t207);
-        let t371 = -9.8 * (c2 * c1 * t362 - s1 * t207);
-        let t377 = 9.8 * (-s3 * c2 * s1 * t218 + c3 * c1 * t218);
-        let t383 = -9.8 * (-s3 * c2 * c1 * t218 - c3 * s1 * t218);
-        let t386 = -c4 * s3 * t237 - t33 * c3;
-        let t390 = 9.8 * (c2 * s1 * t386 + c1 * t242);
-        let t395 = -9.8 * (c2 * c1 * t386 - s1 * t242);
-        let t398 = -s3 * t270 - s5 * c3 * t264;
-        let t402 = 9.8 * (c2 * s1 * t398 + c1 * t275);
-        let t407 = -9.8 * (c2 * c1 * t398 - s1 * t275);
-        let t409 = -t38 * s4 - t37 * c4;
-        let t413 = c3 * c2 * t409 - s2 * t218;
+        let t196 = t69 * c2 - t68 * s2;
+        let t198 = 9.8 * s1 * t196;
+        let t200 = -9.8 * c1 * t196;
+        let t203 = -t53 * s3 - t55 * c3;
+        let t208 = 9.8 * (c2 * s1 * t203 + t64 * c1);
+        let t212 = -9.8 * (c2 * c1 * t203 - t64 * s1);
+        let t214 = t38 * c4 - t37 * s4;
+        let t220 = c3 * c2 * t214 - t48 * s2;
+        let t225 = 9.8 * (s1 * t220 + s3 * c1 * t214);
+        let t230 = -9.8 * (c1 * t220 - s3 * s1 * t214);
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t238 = c4 * c3 * t233 - t33 * s3;
+        let t244 = c2 * t238 - s4 * s2 * t233;
+        let t248 = c4 * s3 * t233 + t33 * c3;
+        let t251 = 9.8 * (s1 * t244 + c1 * t248);
+        let t256 = -9.8 * (c1 * t244 - s1 * t248);
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t266 = c5 * c4 * t260 - t17 * s4;
+        let t271 = c3 * t266 - s5 * s3 * t260;
+        let t275 = c5 * s4 * t260 + t17 * c4;
+        let t279 = c2 * t271 - s2 * t275;
+        let t283 = s3 * t266 + s5 * c3 * t260;
+        let t286 = 9.8 * (s1 * t279 + c1 * t283);
+        let t291 = -9.8 * (c1 * t279 - s1 * t283);
+        let t293 = -t69 * s2 - t68 * c2;
+        let t295 = 9.8 * s1 * t293;
+        let t297 = -9.8 * c1 * t293;
+        let t301 = -9.8 * s2 * s1 * t203;
+        let t303 = 9.8 * s2 * c1 * t203;
+        let t308 = -t48 * c2 - c3 * s2 * t214;
+        let t310 = 9.8 * s1 * t308;
+        let t312 = -9.8 * c1 * t308;
+        let t317 = -s4 * c2 * t233 - s2 * t238;
+        let t319 = 9.8 * s1 * t317;
+        let t321 = -9.8 * c1 * t317;
+        let t326 = -c2 * t275 - s2 * t271;
+        let t328 = 9.8 * s1 * t326;
+        let t330 = -9.8 * c1 * t326;
+        let t332 = t55 * s3 - t53 * c3;
+        let t336 = 9.8 * (c2 * s1 * t332 + c1 * t203);
+        let t341 = -9.8 * (c2 * c1 * t332 - s1 * t203);
+        let t347 = 9.8 * (-s3 * c2 * s1 * t214 + c3 * c1 * t214);
+        let t353 = -9.8 * (-s3 * c2 * c1 * t214 - c3 * s1 * t214);
+        let t356 = -c4 * s3 * t233 - t33 * c3;
+        let t360 = 9.8 * (c2 * s1 * t356 + c1 * t238);
+        let t365 = -9.8 * (c2 * c1 * t356 - s1 * t238);
+        let t368 = -s3 * t266 - s5 * c3 * t260;
+        let t372 = 9.8 * (c2 * s1 * t368 + c1 * t271);
+        let t377 = -9.8 * (c2 * c1 * t368 - s1 * t271);
+        let t379 = -t38 * s4 - t37 * c4;
+        let t383 = c3 * c2 * t379 - s2 * t214;
+        let t387 = 9.8 * (s1 * t383 + s3 * c1 * t379);
+        let t392 = -9.8 * (c1 * t383 - s3 * s1 * t379);
+        let t397 = -s4 * c3 * c2 * t233 - c4 * s2 * t233;
+        let t402 = 9.8 * (s1 * t397 - s4 * s3 * c1 * t233);
+        let t406 = -9.8 * (c1 * t397 + s4 * s3 * s1 * t233);
+        let t409 = -t17 * c4 - c5 * s4 * t260;
+        let t413 = c3 * c2 * t409 - s2 * t266;
         let t417 = 9.8 * (s1 * t413 + s3 * c1 * t409);
         let t422 = -9.8 * (c1 * t413 - s3 * s1 * t409);
-        let t427 = -s4 * c3 * c2 * t237 - c4 * s2 * t237;
-        let t432 = 9.8 * (s1 * t427 - s4 * s3 * c1 * t237);
-        let t436 = -9.8 * (c1 * t427 + s4 * s3 * s1 * t237);
-        let t439 = -t17 * c4 - c5 * s4 * t264;
-        let t443 = c3 * c2 * t439 - s2 * t270;
-        let t447 = 9.8 * (s1 * t443 + s3 * c1 * t439);
-        let t452 = -9.8 * (c1 * t443 - s3 * s1 * t439);
-        let t454 = 0.05760719999999999 * s5 - t22 * c5;
-        let t462 = c2 * (c4 * c3 * t454 - s3 * t237) - s4 * s2 * t454;
-        let t466 = c4 * s3 * t454 + c3 * t237;
-        let t469 = 9.8 * (s1 * t462 + c1 * t466);
-        let t474 = -9.8 * (c1 * t462 - s1 * t466);
-        let t483 = c2 * (-s5 * c4 * c3 * t264 - c5 * s3 * t264) + s5 * s4 * s2 * t264;
-        let t488 = -s5 * c4 * s3 * t264 + c5 * c3 * t264;
-        let t491 = 9.8 * (s1 * t483 + c1 * t488);
-        let t496 = -9.8 * (c1 * t483 - s1 * t488);
-        let t498 = -0.34152889999999997 * s6 - 0.1599246 * c6;
-        let t502 = c5 * c4 * t498 - s4 * t264;
-        let t513 = c2 * (c3 * t502 - s5 * s3 * t498) - s2 * (c5 * s4 * t498 + c4 * t264);
-        let t517 = s3 * t502 + s5 * c3 * t498;
-        let t520 = 9.8 * (s1 * t513 + c1 * t517);
-        let t525 = -9.8 * (c1 * t513 - s1 * t517);
-        let t1748 = t93 * t93 + t94 * t94 + t80 * t80;
+        let t424 = 0.05760719999999999 * s5 - t22 * c5;
+        let t432 = c2 * (c4 * c3 * t424 - s3 * t233) - s4 * s2 * t424;
+        let t436 = c4 * s3 * t424 + c3 * t233;
+        let t439 = 9.8 * (s1 * t432 + c1 * t436);
+        let t444 = -9.8 * (c1 * t432 - s1 * t436);
+        let t453 = c2 * (-s5 * c4 * c3 * t260 - c5 * s3 * t260) + s5 * s4 * s2 * t260;
+        let t458 = -s5 * c4 * s3 * t260 + c5 * c3 * t260;
+        let t461 = 9.8 * (s1 * t453 + c1 * t458);
+        let t466 = -9.8 * (c1 * t453 - s1 * t458);
+        let t468 = -0.34152889999999997 * s6 - 0.1599246 * c6;
+        let t472 = c5 * c4 * t468 - s4 * t260;
+        let t483 = c2 * (c3 * t472 - s5 * s3 * t468) - s2 * (c5 * s4 * t468 + c4 * t260);
+        let t487 = s3 * t472 + s5 * c3 * t468;
+        let t490 = 9.8 * (s1 * t483 + c1 * t487);
+        let t495 = -9.8 * (c1 * t483 - s1 * t487);
+        let t1551 = t93 * t93 + t94 * t94 + t80 * t80;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: t96,
                 u2: t99,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t97, t202, t212, t229, t255, t290, 0.0],
-                u2: [t198, t204, t216, t234, t260, t295, 0.0],
+                u1: [0.0, t198, t208, t225, t251, t286, 0.0],
+                u2: [0.0, t200, t212, t230, t256, t291, 0.0],
             },
             &::swingarm::SecondPartials {
                 u1: [
-                    [t296, t300, t302, t307, t312, t317, 0.0],
-                    [0.0, t325, t331, t340, t349, t358, 0.0],
-                    [0.0, 0.0, t366, t377, t390, t402, 0.0],
-                    [0.0, 0.0, 0.0, t417, t432, t447, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t469, t491, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t520, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, t295, t301, t310, t319, t328, 0.0],
+                    [0.0, 0.0, t336, t347, t360, t372, 0.0],
+                    [0.0, 0.0, 0.0, t387, t402, t417, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t439, t461, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t490, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
                 u2: [
-                    [t299, t202, t306, t311, t316, t321, 0.0],
-                    [0.0, t327, t333, t342, t351, t360, 0.0],
-                    [0.0, 0.0, t371, t383, t395, t407, 0.0],
-                    [0.0, 0.0, 0.0, t422, t436, t452, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t474, t496, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t525, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, t297, t303, t312, t321, t330, 0.0],
+                    [0.0, 0.0, t341, t353, t365, t377, 0.0],
+                    [0.0, 0.0, 0.0, t392, t406, t422, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t444, t466, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t495, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
             },
-            None,
+            &[
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 2's swing angle (value only).
@@ -421,11 +681,11 @@ impl K1207i {
         let t80 = t68 * s2 - t69 * c2;
         let t104 = 9.8 * t80 * c1;
         let t107 = -9.8 * t79 * c1;
-        let t1748 = t79 * t79 + t80 * t80 + t65 * t65;
+        let t1551 = t79 * t79 + t80 * t80 + t65 * t65;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: t104,
             u2: t107,
-            scale: ::swingarm::math::sqrt(t1748) * 9.8,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
         })
     }
     /// Joint 2's swing angle (with its gradient).
@@ -433,7 +693,7 @@ impl K1207i {
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
         let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (_, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -459,38 +719,42 @@ impl K1207i {
         let t79 = t68 * c2 + t69 * s2;
         let t80 = t68 * s2 - t69 * c2;
         let t104 = 9.8 * t80 * c1;
-        let t106 = 9.8 * t79 * c1;
         let t107 = -9.8 * t79 * c1;
-        let t204 = -9.8 * c1 * (t69 * c2 - t68 * s2);
-        let t207 = -t53 * s3 - t55 * c3;
-        let t218 = t38 * c4 - t37 * s4;
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t242 = c4 * c3 * t237 - (t27 + t32) * s3;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t275 = c3 * (c5 * c4 * t264 - t17 * s4) - s5 * s3 * t264;
-        let t279 = c5 * s4 * t264 + t17 * c4;
-        let t333 = 9.8 * s2 * c1 * t207;
-        let t527 = -9.8 * t80 * s1;
-        let t529 = 9.8 * t79 * s1;
-        let t530 = -9.8 * c2 * c1 * t207;
-        let t533 = 9.8 * c1 * (t48 * c2 + c3 * s2 * t218);
-        let t534 = -9.8 * c1 * (c3 * c2 * t218 - t48 * s2);
-        let t537 = 9.8 * c1 * (s4 * c2 * t237 + s2 * t242);
-        let t538 = -9.8 * c1 * (c2 * t242 - s4 * s2 * t237);
-        let t541 = 9.8 * c1 * (c2 * t279 + s2 * t275);
-        let t542 = -9.8 * c1 * (c2 * t275 - s2 * t279);
-        let t1748 = t79 * t79 + t80 * t80 + t65 * t65;
+        let t203 = -t53 * s3 - t55 * c3;
+        let t214 = t38 * c4 - t37 * s4;
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t238 = c4 * c3 * t233 - (t27 + t32) * s3;
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t271 = c3 * (c5 * c4 * t260 - t17 * s4) - s5 * s3 * t260;
+        let t275 = c5 * s4 * t260 + t17 * c4;
+        let t303 = 9.8 * s2 * c1 * t203;
+        let t496 = -9.8 * c2 * c1 * t203;
+        let t499 = 9.8 * c1 * (t48 * c2 + c3 * s2 * t214);
+        let t500 = -9.8 * c1 * (c3 * c2 * t214 - t48 * s2);
+        let t503 = 9.8 * c1 * (s4 * c2 * t233 + s2 * t238);
+        let t504 = -9.8 * c1 * (c2 * t238 - s4 * s2 * t233);
+        let t507 = 9.8 * c1 * (c2 * t275 + s2 * t271);
+        let t508 = -9.8 * c1 * (c2 * t271 - s2 * t275);
+        let t1551 = t79 * t79 + t80 * t80 + t65 * t65;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: t104,
                 u2: t107,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t527, t106, t333, t533, t537, t541, 0.0],
-                u2: [t529, t204, t530, t534, t538, t542, 0.0],
+                u1: [0.0, 0.0, t303, t499, t503, t507, 0.0],
+                u2: [0.0, 0.0, t496, t500, t504, t508, 0.0],
             },
-            None,
+            &[
+                ::core::option::Option::Some(0.0),
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 2's swing angle (with its gradient and Hessian).
@@ -498,7 +762,7 @@ impl K1207i {
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
         let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (_, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -525,117 +789,94 @@ impl K1207i {
         let t79 = t68 * c2 + t69 * s2;
         let t80 = t68 * s2 - t69 * c2;
         let t104 = 9.8 * t80 * c1;
-        let t106 = 9.8 * t79 * c1;
         let t107 = -9.8 * t79 * c1;
-        let t200 = t69 * c2 - t68 * s2;
-        let t202 = 9.8 * s1 * t200;
-        let t204 = -9.8 * c1 * t200;
-        let t207 = -t53 * s3 - t55 * c3;
-        let t218 = t38 * c4 - t37 * s4;
-        let t224 = c3 * c2 * t218 - t48 * s2;
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t242 = c4 * c3 * t237 - t33 * s3;
-        let t248 = c2 * t242 - s4 * s2 * t237;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t270 = c5 * c4 * t264 - t17 * s4;
-        let t275 = c3 * t270 - s5 * s3 * t264;
-        let t279 = c5 * s4 * t264 + t17 * c4;
-        let t283 = c2 * t275 - s2 * t279;
-        let t300 = 9.8 * c1 * t200;
-        let t327 = -9.8 * c1 * (-t69 * s2 - t68 * c2);
-        let t331 = -9.8 * s2 * s1 * t207;
-        let t333 = 9.8 * s2 * c1 * t207;
-        let t342 = -9.8 * c1 * (-t48 * c2 - c3 * s2 * t218);
-        let t351 = -9.8 * c1 * (-s4 * c2 * t237 - s2 * t242);
-        let t360 = -9.8 * c1 * (-c2 * t279 - s2 * t275);
-        let t362 = t55 * s3 - t53 * c3;
-        let t386 = -c4 * s3 * t237 - t33 * c3;
-        let t398 = -s3 * t270 - s5 * c3 * t264;
-        let t409 = -t38 * s4 - t37 * c4;
-        let t439 = -t17 * c4 - c5 * s4 * t264;
-        let t454 = 0.05760719999999999 * s5 - t22 * c5;
-        let t458 = c4 * c3 * t454 - s3 * t237;
-        let t480 = -s5 * c4 * c3 * t264 - c5 * s3 * t264;
-        let t498 = -0.34152889999999997 * s6 - 0.1599246 * c6;
-        let t506 = c3 * (c5 * c4 * t498 - s4 * t264) - s5 * s3 * t498;
-        let t510 = c5 * s4 * t498 + c4 * t264;
-        let t527 = -9.8 * t80 * s1;
-        let t529 = 9.8 * t79 * s1;
-        let t530 = -9.8 * c2 * c1 * t207;
-        let t531 = t48 * c2 + c3 * s2 * t218;
-        let t533 = 9.8 * c1 * t531;
-        let t534 = -9.8 * c1 * t224;
-        let t535 = s4 * c2 * t237 + s2 * t242;
-        let t537 = 9.8 * c1 * t535;
-        let t538 = -9.8 * c1 * t248;
-        let t539 = c2 * t279 + s2 * t275;
-        let t541 = 9.8 * c1 * t539;
-        let t542 = -9.8 * c1 * t283;
-        let t543 = -9.8 * t80 * c1;
-        let t544 = -9.8 * t79 * s1;
-        let t545 = 9.8 * c2 * s1 * t207;
-        let t547 = -9.8 * s1 * t531;
-        let t548 = 9.8 * s1 * t224;
-        let t550 = -9.8 * s1 * t535;
-        let t551 = 9.8 * s1 * t248;
-        let t553 = -9.8 * s1 * t539;
-        let t554 = 9.8 * s1 * t283;
-        let t555 = 9.8 * c2 * c1 * t207;
-        let t556 = 9.8 * c1 * t224;
-        let t557 = 9.8 * c1 * t248;
-        let t558 = 9.8 * c1 * t283;
-        let t560 = 9.8 * s2 * c1 * t362;
-        let t561 = -9.8 * c2 * c1 * t362;
-        let t563 = -9.8 * s3 * s2 * c1 * t218;
-        let t564 = 9.8 * s3 * c2 * c1 * t218;
-        let t566 = 9.8 * s2 * c1 * t386;
-        let t567 = -9.8 * c2 * c1 * t386;
-        let t569 = 9.8 * s2 * c1 * t398;
-        let t570 = -9.8 * c2 * c1 * t398;
-        let t575 = 9.8 * c1 * (c2 * t218 + c3 * s2 * t409);
-        let t576 = -9.8 * c1 * (c3 * c2 * t409 - s2 * t218);
-        let t582 = 9.8 * c1 * (c4 * c2 * t237 - s4 * c3 * s2 * t237);
-        let t583 = -9.8 * c1 * (-s4 * c3 * c2 * t237 - c4 * s2 * t237);
-        let t588 = 9.8 * c1 * (c2 * t270 + c3 * s2 * t439);
-        let t589 = -9.8 * c1 * (c3 * c2 * t439 - s2 * t270);
-        let t594 = 9.8 * c1 * (s4 * c2 * t454 + s2 * t458);
-        let t595 = -9.8 * c1 * (c2 * t458 - s4 * s2 * t454);
-        let t601 = 9.8 * c1 * (-s5 * s4 * c2 * t264 + s2 * t480);
-        let t602 = -9.8 * c1 * (c2 * t480 + s5 * s4 * s2 * t264);
-        let t607 = 9.8 * c1 * (c2 * t510 + s2 * t506);
-        let t608 = -9.8 * c1 * (c2 * t506 - s2 * t510);
-        let t1748 = t79 * t79 + t80 * t80 + t65 * t65;
+        let t203 = -t53 * s3 - t55 * c3;
+        let t214 = t38 * c4 - t37 * s4;
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t238 = c4 * c3 * t233 - t33 * s3;
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t266 = c5 * c4 * t260 - t17 * s4;
+        let t271 = c3 * t266 - s5 * s3 * t260;
+        let t275 = c5 * s4 * t260 + t17 * c4;
+        let t303 = 9.8 * s2 * c1 * t203;
+        let t332 = t55 * s3 - t53 * c3;
+        let t356 = -c4 * s3 * t233 - t33 * c3;
+        let t368 = -s3 * t266 - s5 * c3 * t260;
+        let t379 = -t38 * s4 - t37 * c4;
+        let t409 = -t17 * c4 - c5 * s4 * t260;
+        let t424 = 0.05760719999999999 * s5 - t22 * c5;
+        let t428 = c4 * c3 * t424 - s3 * t233;
+        let t450 = -s5 * c4 * c3 * t260 - c5 * s3 * t260;
+        let t468 = -0.34152889999999997 * s6 - 0.1599246 * c6;
+        let t476 = c3 * (c5 * c4 * t468 - s4 * t260) - s5 * s3 * t468;
+        let t480 = c5 * s4 * t468 + c4 * t260;
+        let t496 = -9.8 * c2 * c1 * t203;
+        let t499 = 9.8 * c1 * (t48 * c2 + c3 * s2 * t214);
+        let t500 = -9.8 * c1 * (c3 * c2 * t214 - t48 * s2);
+        let t503 = 9.8 * c1 * (s4 * c2 * t233 + s2 * t238);
+        let t504 = -9.8 * c1 * (c2 * t238 - s4 * s2 * t233);
+        let t507 = 9.8 * c1 * (c2 * t275 + s2 * t271);
+        let t508 = -9.8 * c1 * (c2 * t271 - s2 * t275);
+        let t510 = 9.8 * s2 * c1 * t332;
+        let t511 = -9.8 * c2 * c1 * t332;
+        let t513 = -9.8 * s3 * s2 * c1 * t214;
+        let t514 = 9.8 * s3 * c2 * c1 * t214;
+        let t516 = 9.8 * s2 * c1 * t356;
+        let t517 = -9.8 * c2 * c1 * t356;
+        let t519 = 9.8 * s2 * c1 * t368;
+        let t520 = -9.8 * c2 * c1 * t368;
+        let t525 = 9.8 * c1 * (c2 * t214 + c3 * s2 * t379);
+        let t526 = -9.8 * c1 * (c3 * c2 * t379 - s2 * t214);
+        let t532 = 9.8 * c1 * (c4 * c2 * t233 - s4 * c3 * s2 * t233);
+        let t533 = -9.8 * c1 * (-s4 * c3 * c2 * t233 - c4 * s2 * t233);
+        let t538 = 9.8 * c1 * (c2 * t266 + c3 * s2 * t409);
+        let t539 = -9.8 * c1 * (c3 * c2 * t409 - s2 * t266);
+        let t544 = 9.8 * c1 * (s4 * c2 * t424 + s2 * t428);
+        let t545 = -9.8 * c1 * (c2 * t428 - s4 * s2 * t424);
+        let t551 = 9.8 * c1 * (-s5 * s4 * c2 * t260 + s2 * t450);
+        let t552 = -9.8 * c1 * (c2 * t450 + s5 * s4 * s2 * t260);
+        let t557 = 9.8 * c1 * (c2 * t480 + s2 * t476);
+        let t558 = -9.8 * c1 * (c2 * t476 - s2 * t480);
+        let t1551 = t79 * t79 + t80 * t80 + t65 * t65;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: t104,
                 u2: t107,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t527, t106, t333, t533, t537, t541, 0.0],
-                u2: [t529, t204, t530, t534, t538, t542, 0.0],
+                u1: [0.0, 0.0, t303, t499, t503, t507, 0.0],
+                u2: [0.0, 0.0, t496, t500, t504, t508, 0.0],
             },
             &::swingarm::SecondPartials {
                 u1: [
-                    [t543, t544, t331, t547, t550, t553, 0.0],
-                    [0.0, t300, t555, t556, t557, t558, 0.0],
-                    [0.0, 0.0, t560, t563, t566, t569, 0.0],
-                    [0.0, 0.0, 0.0, t575, t582, t588, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t594, t601, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t607, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, t510, t513, t516, t519, 0.0],
+                    [0.0, 0.0, 0.0, t525, t532, t538, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t544, t551, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t557, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
                 u2: [
-                    [t106, t202, t545, t548, t551, t554, 0.0],
-                    [0.0, t327, t333, t342, t351, t360, 0.0],
-                    [0.0, 0.0, t561, t564, t567, t570, 0.0],
-                    [0.0, 0.0, 0.0, t576, t583, t589, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t595, t602, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t608, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, t511, t514, t517, t520, 0.0],
+                    [0.0, 0.0, 0.0, t526, t533, t539, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t545, t552, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t558, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
             },
-            None,
+            &[
+                ::core::option::Option::Some(0.0),
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 3's swing angle (value only).
@@ -658,11 +899,11 @@ impl K1207i {
         let t65 = t53 * s3 + t55 * c3;
         let t123 = 9.8 * t65 * c2 * c1 + 9.8 * t64 * s1;
         let t125 = -(9.8 * t64 * c2 * c1 - 9.8 * t65 * s1);
-        let t1748 = t64 * t64 + t65 * t65 + t54 * t54;
+        let t1551 = t64 * t64 + t65 * t65 + t54 * t54;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: t123,
             u2: t125,
-            scale: ::swingarm::math::sqrt(t1748) * 9.8,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
         })
     }
     /// Joint 3's swing angle (with its gradient).
@@ -690,42 +931,46 @@ impl K1207i {
         let t55 = t22 * s5 + 0.05760719999999999 * c5 + 0.0711232;
         let t64 = t53 * c3 - t55 * s3;
         let t65 = t53 * s3 + t55 * c3;
-        let t119 = 9.8 * t64 * c2 * c1;
         let t123 = 9.8 * t65 * c2 * c1 + 9.8 * t64 * s1;
-        let t125 = -(t119 - 9.8 * t65 * s1);
-        let t207 = -t53 * s3 - t55 * c3;
-        let t218 = t38 * c4 - t37 * s4;
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t242 = c4 * c3 * t237 - t33 * s3;
-        let t252 = c4 * s3 * t237 + t33 * c3;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t270 = c5 * c4 * t264 - (t12 + t16) * s4;
-        let t275 = c3 * t270 - s5 * s3 * t264;
-        let t287 = s3 * t270 + s5 * c3 * t264;
-        let t612 = -9.8 * t65 * c2 * s1 + 9.8 * t64 * c1;
-        let t618 = -(-9.8 * t64 * c2 * s1 - 9.8 * t65 * c1);
-        let t620 = -9.8 * t65 * s2 * c1;
-        let t623 = 9.8 * t64 * s2 * c1;
-        let t625 = t119 + 9.8 * s1 * t207;
-        let t627 = -(-9.8 * t64 * s1 + 9.8 * c2 * c1 * t207);
-        let t629 = 9.8 * s3 * c2 * c1 * t218 + 9.8 * c3 * s1 * t218;
-        let t634 = -(9.8 * c3 * c2 * c1 * t218 - 9.8 * s3 * s1 * t218);
-        let t638 = 9.8 * c2 * c1 * t252 + 9.8 * s1 * t242;
-        let t643 = -(9.8 * c2 * c1 * t242 - 9.8 * s1 * t252);
-        let t647 = 9.8 * c2 * c1 * t287 + 9.8 * s1 * t275;
-        let t652 = -(9.8 * c2 * c1 * t275 - 9.8 * s1 * t287);
-        let t1748 = t64 * t64 + t65 * t65 + t54 * t54;
+        let t125 = -(9.8 * t64 * c2 * c1 - 9.8 * t65 * s1);
+        let t214 = t38 * c4 - t37 * s4;
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t238 = c4 * c3 * t233 - t33 * s3;
+        let t248 = c4 * s3 * t233 + t33 * c3;
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t266 = c5 * c4 * t260 - (t12 + t16) * s4;
+        let t271 = c3 * t266 - s5 * s3 * t260;
+        let t283 = s3 * t266 + s5 * c3 * t260;
+        let t562 = -9.8 * t65 * c2 * s1 + 9.8 * t64 * c1;
+        let t568 = -(-9.8 * t64 * c2 * s1 - 9.8 * t65 * c1);
+        let t570 = -9.8 * t65 * s2 * c1;
+        let t573 = 9.8 * t64 * s2 * c1;
+        let t575 = 9.8 * s3 * c2 * c1 * t214 + 9.8 * c3 * s1 * t214;
+        let t580 = -(9.8 * c3 * c2 * c1 * t214 - 9.8 * s3 * s1 * t214);
+        let t584 = 9.8 * c2 * c1 * t248 + 9.8 * s1 * t238;
+        let t589 = -(9.8 * c2 * c1 * t238 - 9.8 * s1 * t248);
+        let t593 = 9.8 * c2 * c1 * t283 + 9.8 * s1 * t271;
+        let t598 = -(9.8 * c2 * c1 * t271 - 9.8 * s1 * t283);
+        let t1551 = t64 * t64 + t65 * t65 + t54 * t54;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: t123,
                 u2: t125,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t612, t620, t625, t629, t638, t647, 0.0],
-                u2: [t618, t623, t627, t634, t643, t652, 0.0],
+                u1: [t562, t570, 0.0, t575, t584, t593, 0.0],
+                u2: [t568, t573, 0.0, t580, t589, t598, 0.0],
             },
-            None,
+            &[
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 3's swing angle (with its gradient and Hessian).
@@ -754,122 +999,107 @@ impl K1207i {
         let t55 = t22 * s5 + 0.05760719999999999 * c5 + 0.0711232;
         let t64 = t53 * c3 - t55 * s3;
         let t65 = t53 * s3 + t55 * c3;
-        let t117 = -9.8 * t64 * s1;
         let t119 = 9.8 * t64 * c2 * c1;
         let t123 = 9.8 * t65 * c2 * c1 + 9.8 * t64 * s1;
         let t125 = -(t119 - 9.8 * t65 * s1);
-        let t207 = -t53 * s3 - t55 * c3;
-        let t218 = t38 * c4 - t37 * s4;
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t242 = c4 * c3 * t237 - t33 * s3;
-        let t252 = c4 * s3 * t237 + t33 * c3;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t270 = c5 * c4 * t264 - t17 * s4;
-        let t275 = c3 * t270 - s5 * s3 * t264;
-        let t287 = s3 * t270 + s5 * c3 * t264;
-        let t333 = 9.8 * s2 * c1 * t207;
-        let t362 = t55 * s3 - t53 * c3;
-        let t386 = -c4 * s3 * t237 - t33 * c3;
-        let t398 = -s3 * t270 - s5 * c3 * t264;
-        let t409 = -t38 * s4 - t37 * c4;
-        let t439 = -t17 * c4 - c5 * s4 * t264;
-        let t454 = 0.05760719999999999 * s5 - t22 * c5;
-        let t458 = c4 * c3 * t454 - s3 * t237;
-        let t466 = c4 * s3 * t454 + c3 * t237;
-        let t480 = -s5 * c4 * c3 * t264 - c5 * s3 * t264;
-        let t488 = -s5 * c4 * s3 * t264 + c5 * c3 * t264;
-        let t498 = -0.34152889999999997 * s6 - 0.1599246 * c6;
-        let t502 = c5 * c4 * t498 - s4 * t264;
-        let t506 = c3 * t502 - s5 * s3 * t498;
-        let t517 = s3 * t502 + s5 * c3 * t498;
-        let t555 = 9.8 * c2 * c1 * t207;
-        let t563 = -9.8 * s3 * s2 * c1 * t218;
-        let t612 = -9.8 * t65 * c2 * s1 + 9.8 * t64 * c1;
-        let t614 = -9.8 * t64 * c2 * s1;
-        let t618 = -(t614 - 9.8 * t65 * c1);
-        let t620 = -9.8 * t65 * s2 * c1;
-        let t622 = -9.8 * t64 * s2 * c1;
-        let t623 = 9.8 * t64 * s2 * c1;
-        let t625 = t119 + 9.8 * s1 * t207;
-        let t627 = -(t117 + t555);
-        let t629 = 9.8 * s3 * c2 * c1 * t218 + 9.8 * c3 * s1 * t218;
-        let t633 = 9.8 * c3 * c2 * c1 * t218 - 9.8 * s3 * s1 * t218;
-        let t634 = -t633;
-        let t638 = 9.8 * c2 * c1 * t252 + 9.8 * s1 * t242;
-        let t640 = 9.8 * c2 * c1 * t242;
-        let t643 = -(t640 - 9.8 * s1 * t252);
-        let t647 = 9.8 * c2 * c1 * t287 + 9.8 * s1 * t275;
-        let t649 = 9.8 * c2 * c1 * t275;
-        let t652 = -(t649 - 9.8 * s1 * t287);
-        let t653 = -9.8 * t65 * c2 * c1;
-        let t654 = t117 + t653;
-        let t658 = -(-9.8 * t64 * c2 * c1 + 9.8 * t65 * s1);
-        let t660 = 9.8 * t65 * s2 * s1;
-        let t663 = -9.8 * t64 * s2 * s1;
-        let t665 = t614 + 9.8 * c1 * t207;
-        let t669 = -(-9.8 * c2 * s1 * t207 - 9.8 * t64 * c1);
-        let t672 = -9.8 * s3 * c2 * s1 * t218 + 9.8 * c3 * c1 * t218;
-        let t677 = -(-9.8 * c3 * c2 * s1 * t218 - 9.8 * s3 * c1 * t218);
-        let t681 = -9.8 * c2 * s1 * t252 + 9.8 * c1 * t242;
-        let t686 = -(-9.8 * c2 * s1 * t242 - 9.8 * c1 * t252);
-        let t690 = -9.8 * c2 * s1 * t287 + 9.8 * c1 * t275;
-        let t695 = -(-9.8 * c2 * s1 * t275 - 9.8 * c1 * t287);
-        let t697 = 9.8 * c3 * s2 * c1 * t218;
-        let t699 = -9.8 * s2 * c1 * t252;
-        let t701 = 9.8 * s2 * c1 * t242;
-        let t703 = -9.8 * s2 * c1 * t287;
-        let t705 = 9.8 * s2 * c1 * t275;
-        let t708 = t555 + 9.8 * s1 * t362;
-        let t712 = -(-9.8 * s1 * t207 + 9.8 * c2 * c1 * t362);
-        let t716 = -(-9.8 * c3 * s1 * t218 - 9.8 * s3 * c2 * c1 * t218);
-        let t719 = t640 + 9.8 * s1 * t386;
-        let t723 = -(-9.8 * s1 * t242 + 9.8 * c2 * c1 * t386);
-        let t726 = t649 + 9.8 * s1 * t398;
-        let t730 = -(-9.8 * s1 * t275 + 9.8 * c2 * c1 * t398);
-        let t735 = 9.8 * s3 * c2 * c1 * t409 + 9.8 * c3 * s1 * t409;
-        let t740 = -(9.8 * c3 * c2 * c1 * t409 - 9.8 * s3 * s1 * t409);
-        let t745 = -9.8 * s4 * s3 * c2 * c1 * t237 - 9.8 * s4 * c3 * s1 * t237;
-        let t750 = -(-9.8 * s4 * c3 * c2 * c1 * t237 + 9.8 * s4 * s3 * s1 * t237);
-        let t755 = 9.8 * s3 * c2 * c1 * t439 + 9.8 * c3 * s1 * t439;
-        let t760 = -(9.8 * c3 * c2 * c1 * t439 - 9.8 * s3 * s1 * t439);
-        let t765 = 9.8 * c2 * c1 * t466 + 9.8 * s1 * t458;
-        let t770 = -(9.8 * c2 * c1 * t458 - 9.8 * s1 * t466);
-        let t775 = 9.8 * c2 * c1 * t488 + 9.8 * s1 * t480;
-        let t780 = -(9.8 * c2 * c1 * t480 - 9.8 * s1 * t488);
-        let t785 = 9.8 * c2 * c1 * t517 + 9.8 * s1 * t506;
-        let t790 = -(9.8 * c2 * c1 * t506 - 9.8 * s1 * t517);
-        let t1748 = t64 * t64 + t65 * t65 + t54 * t54;
+        let t214 = t38 * c4 - t37 * s4;
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t238 = c4 * c3 * t233 - t33 * s3;
+        let t248 = c4 * s3 * t233 + t33 * c3;
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t266 = c5 * c4 * t260 - t17 * s4;
+        let t271 = c3 * t266 - s5 * s3 * t260;
+        let t283 = s3 * t266 + s5 * c3 * t260;
+        let t379 = -t38 * s4 - t37 * c4;
+        let t409 = -t17 * c4 - c5 * s4 * t260;
+        let t424 = 0.05760719999999999 * s5 - t22 * c5;
+        let t428 = c4 * c3 * t424 - s3 * t233;
+        let t436 = c4 * s3 * t424 + c3 * t233;
+        let t450 = -s5 * c4 * c3 * t260 - c5 * s3 * t260;
+        let t458 = -s5 * c4 * s3 * t260 + c5 * c3 * t260;
+        let t468 = -0.34152889999999997 * s6 - 0.1599246 * c6;
+        let t472 = c5 * c4 * t468 - s4 * t260;
+        let t476 = c3 * t472 - s5 * s3 * t468;
+        let t487 = s3 * t472 + s5 * c3 * t468;
+        let t513 = -9.8 * s3 * s2 * c1 * t214;
+        let t562 = -9.8 * t65 * c2 * s1 + 9.8 * t64 * c1;
+        let t568 = -(-9.8 * t64 * c2 * s1 - 9.8 * t65 * c1);
+        let t570 = -9.8 * t65 * s2 * c1;
+        let t573 = 9.8 * t64 * s2 * c1;
+        let t575 = 9.8 * s3 * c2 * c1 * t214 + 9.8 * c3 * s1 * t214;
+        let t580 = -(9.8 * c3 * c2 * c1 * t214 - 9.8 * s3 * s1 * t214);
+        let t584 = 9.8 * c2 * c1 * t248 + 9.8 * s1 * t238;
+        let t589 = -(9.8 * c2 * c1 * t238 - 9.8 * s1 * t248);
+        let t593 = 9.8 * c2 * c1 * t283 + 9.8 * s1 * t271;
+        let t598 = -(9.8 * c2 * c1 * t271 - 9.8 * s1 * t283);
+        let t599 = -9.8 * t65 * c2 * c1;
+        let t600 = -9.8 * t64 * s1 + t599;
+        let t604 = -(-9.8 * t64 * c2 * c1 + 9.8 * t65 * s1);
+        let t606 = 9.8 * t65 * s2 * s1;
+        let t609 = -9.8 * t64 * s2 * s1;
+        let t612 = -9.8 * s3 * c2 * s1 * t214 + 9.8 * c3 * c1 * t214;
+        let t617 = -(-9.8 * c3 * c2 * s1 * t214 - 9.8 * s3 * c1 * t214);
+        let t621 = -9.8 * c2 * s1 * t248 + 9.8 * c1 * t238;
+        let t626 = -(-9.8 * c2 * s1 * t238 - 9.8 * c1 * t248);
+        let t630 = -9.8 * c2 * s1 * t283 + 9.8 * c1 * t271;
+        let t635 = -(-9.8 * c2 * s1 * t271 - 9.8 * c1 * t283);
+        let t637 = 9.8 * c3 * s2 * c1 * t214;
+        let t639 = -9.8 * s2 * c1 * t248;
+        let t641 = 9.8 * s2 * c1 * t238;
+        let t643 = -9.8 * s2 * c1 * t283;
+        let t645 = 9.8 * s2 * c1 * t271;
+        let t650 = 9.8 * s3 * c2 * c1 * t379 + 9.8 * c3 * s1 * t379;
+        let t655 = -(9.8 * c3 * c2 * c1 * t379 - 9.8 * s3 * s1 * t379);
+        let t660 = -9.8 * s4 * s3 * c2 * c1 * t233 - 9.8 * s4 * c3 * s1 * t233;
+        let t665 = -(-9.8 * s4 * c3 * c2 * c1 * t233 + 9.8 * s4 * s3 * s1 * t233);
+        let t670 = 9.8 * s3 * c2 * c1 * t409 + 9.8 * c3 * s1 * t409;
+        let t675 = -(9.8 * c3 * c2 * c1 * t409 - 9.8 * s3 * s1 * t409);
+        let t680 = 9.8 * c2 * c1 * t436 + 9.8 * s1 * t428;
+        let t685 = -(9.8 * c2 * c1 * t428 - 9.8 * s1 * t436);
+        let t690 = 9.8 * c2 * c1 * t458 + 9.8 * s1 * t450;
+        let t695 = -(9.8 * c2 * c1 * t450 - 9.8 * s1 * t458);
+        let t700 = 9.8 * c2 * c1 * t487 + 9.8 * s1 * t476;
+        let t705 = -(9.8 * c2 * c1 * t476 - 9.8 * s1 * t487);
+        let t1551 = t64 * t64 + t65 * t65 + t54 * t54;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: t123,
                 u2: t125,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t612, t620, t625, t629, t638, t647, 0.0],
-                u2: [t618, t623, t627, t634, t643, t652, 0.0],
+                u1: [t562, t570, 0.0, t575, t584, t593, 0.0],
+                u2: [t568, t573, 0.0, t580, t589, t598, 0.0],
             },
             &::swingarm::SecondPartials {
                 u1: [
-                    [t654, t660, t665, t672, t681, t690, 0.0],
-                    [0.0, t653, t622, t563, t699, t703, 0.0],
-                    [0.0, 0.0, t708, t633, t719, t726, 0.0],
-                    [0.0, 0.0, 0.0, t735, t745, t755, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t765, t775, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t785, 0.0],
+                    [t600, t606, 0.0, t612, t621, t630, 0.0],
+                    [0.0, t599, 0.0, t513, t639, t643, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, t650, t660, t670, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t680, t690, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t700, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
                 u2: [
-                    [t658, t663, t669, t677, t686, t695, 0.0],
-                    [0.0, t119, t333, t697, t701, t705, 0.0],
-                    [0.0, 0.0, t712, t716, t723, t730, 0.0],
-                    [0.0, 0.0, 0.0, t740, t750, t760, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t770, t780, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t790, 0.0],
+                    [t604, t609, 0.0, t617, t626, t635, 0.0],
+                    [0.0, t119, 0.0, t637, t641, t645, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, t655, t665, t675, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t685, t695, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t705, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
             },
-            None,
+            &[
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 4's swing angle (value only).
@@ -891,11 +1121,11 @@ impl K1207i {
         let t136 = 9.8 * c3 * c2 * c1 - 9.8 * s3 * s1;
         let t145 = t49 * t136 + 9.8 * t48 * s2 * c1;
         let t147 = -(t48 * t136 - 9.8 * t49 * s2 * c1);
-        let t1748 = t48 * t48 + t49 * t49 + t34 * t34;
+        let t1551 = t48 * t48 + t49 * t49 + t34 * t34;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: t145,
             u2: t147,
-            scale: ::swingarm::math::sqrt(t1748) * 9.8,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
         })
     }
     /// Joint 4's swing angle (with its gradient).
@@ -921,39 +1151,43 @@ impl K1207i {
         let t49 = t37 * s4 - t38 * c4;
         let t136 = 9.8 * c3 * c2 * c1 - 9.8 * s3 * s1;
         let t137 = -9.8 * s3 * c2 * c1 - 9.8 * c3 * s1;
-        let t141 = t48 * t136;
         let t145 = t49 * t136 + 9.8 * t48 * s2 * c1;
-        let t147 = -(t141 - 9.8 * t49 * s2 * c1);
-        let t218 = t38 * c4 - t37 * s4;
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t270 = c5 * c4 * t264 - t17 * s4;
-        let t279 = c5 * s4 * t264 + t17 * c4;
-        let t795 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
-        let t799 = t49 * t795 - 9.8 * t48 * s2 * s1;
-        let t804 = -(t48 * t795 + 9.8 * t49 * s2 * s1);
-        let t811 = -9.8 * t49 * c3 * s2 * c1 + 9.8 * t48 * c2 * c1;
-        let t817 = -(-9.8 * t48 * c3 * s2 * c1 - 9.8 * t49 * c2 * c1);
-        let t818 = t49 * t137;
-        let t820 = -t48 * t137;
-        let t823 = t141 + 9.8 * s2 * c1 * t218;
-        let t826 = -(-9.8 * t48 * s2 * c1 + t136 * t218);
-        let t830 = s4 * t136 * t237 + 9.8 * c4 * s2 * c1 * t237;
-        let t835 = -(c4 * t136 * t237 - 9.8 * s4 * s2 * c1 * t237);
-        let t839 = t136 * t279 + 9.8 * s2 * c1 * t270;
-        let t844 = -(t136 * t270 - 9.8 * s2 * c1 * t279);
-        let t1748 = t48 * t48 + t49 * t49 + t34 * t34;
+        let t147 = -(t48 * t136 - 9.8 * t49 * s2 * c1);
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t266 = c5 * c4 * t260 - t17 * s4;
+        let t275 = c5 * s4 * t260 + t17 * c4;
+        let t710 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
+        let t714 = t49 * t710 - 9.8 * t48 * s2 * s1;
+        let t719 = -(t48 * t710 + 9.8 * t49 * s2 * s1);
+        let t726 = -9.8 * t49 * c3 * s2 * c1 + 9.8 * t48 * c2 * c1;
+        let t732 = -(-9.8 * t48 * c3 * s2 * c1 - 9.8 * t49 * c2 * c1);
+        let t733 = t49 * t137;
+        let t735 = -t48 * t137;
+        let t739 = s4 * t136 * t233 + 9.8 * c4 * s2 * c1 * t233;
+        let t744 = -(c4 * t136 * t233 - 9.8 * s4 * s2 * c1 * t233);
+        let t748 = t136 * t275 + 9.8 * s2 * c1 * t266;
+        let t753 = -(t136 * t266 - 9.8 * s2 * c1 * t275);
+        let t1551 = t48 * t48 + t49 * t49 + t34 * t34;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: t145,
                 u2: t147,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t799, t811, t818, t823, t830, t839, 0.0],
-                u2: [t804, t817, t820, t826, t835, t844, 0.0],
+                u1: [t714, t726, t733, 0.0, t739, t748, 0.0],
+                u2: [t719, t732, t735, 0.0, t744, t753, 0.0],
             },
-            None,
+            &[
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 4's swing angle (with its gradient and Hessian).
@@ -980,114 +1214,100 @@ impl K1207i {
         let t136 = 9.8 * c3 * c2 * c1 - 9.8 * s3 * s1;
         let t137 = -9.8 * s3 * c2 * c1 - 9.8 * c3 * s1;
         let t140 = -9.8 * t48 * s2 * c1;
-        let t141 = t48 * t136;
         let t145 = t49 * t136 + 9.8 * t48 * s2 * c1;
-        let t147 = -(t141 - 9.8 * t49 * s2 * c1);
-        let t218 = t38 * c4 - t37 * s4;
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t270 = c5 * c4 * t264 - t17 * s4;
-        let t279 = c5 * s4 * t264 + t17 * c4;
-        let t409 = -t38 * s4 - t37 * c4;
-        let t439 = -t17 * c4 - c5 * s4 * t264;
-        let t454 = 0.05760719999999999 * s5 - t22 * c5;
-        let t498 = -0.34152889999999997 * s6 - 0.1599246 * c6;
-        let t502 = c5 * c4 * t498 - s4 * t264;
-        let t510 = c5 * s4 * t498 + c4 * t264;
-        let t795 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
-        let t799 = t49 * t795 - 9.8 * t48 * s2 * s1;
-        let t800 = t48 * t795;
-        let t804 = -(t800 + 9.8 * t49 * s2 * s1);
-        let t811 = -9.8 * t49 * c3 * s2 * c1 + 9.8 * t48 * c2 * c1;
-        let t813 = -9.8 * t48 * c3 * s2 * c1;
-        let t817 = -(t813 - 9.8 * t49 * c2 * c1);
-        let t818 = t49 * t137;
-        let t819 = t48 * t137;
-        let t820 = -t48 * t137;
-        let t823 = t141 + 9.8 * s2 * c1 * t218;
-        let t824 = t136 * t218;
-        let t826 = -(t140 + t824);
-        let t830 = s4 * t136 * t237 + 9.8 * c4 * s2 * c1 * t237;
-        let t834 = c4 * t136 * t237 - 9.8 * s4 * s2 * c1 * t237;
-        let t835 = -t834;
-        let t839 = t136 * t279 + 9.8 * s2 * c1 * t270;
-        let t840 = t136 * t270;
-        let t844 = -(t840 - 9.8 * s2 * c1 * t279);
-        let t846 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
-        let t847 = t49 * t846;
-        let t848 = t140 + t847;
-        let t850 = 9.8 * t49 * s2 * c1;
-        let t852 = -(t48 * t846 + t850);
-        let t859 = 9.8 * t49 * c3 * s2 * s1 - 9.8 * t48 * c2 * s1;
-        let t865 = -(9.8 * t48 * c3 * s2 * s1 + 9.8 * t49 * c2 * s1);
-        let t870 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
-        let t871 = t49 * t870;
-        let t873 = -t48 * t870;
-        let t876 = t800 - 9.8 * s2 * s1 * t218;
-        let t880 = -(t218 * t795 + 9.8 * t48 * s2 * s1);
-        let t884 = s4 * t237 * t795 - 9.8 * c4 * s2 * s1 * t237;
-        let t889 = -(c4 * t237 * t795 + 9.8 * s4 * s2 * s1 * t237);
-        let t893 = t279 * t795 - 9.8 * s2 * s1 * t270;
-        let t898 = -(t270 * t795 + 9.8 * s2 * s1 * t279);
-        let t901 = t140 - 9.8 * t49 * c3 * c2 * c1;
-        let t905 = -(t850 - 9.8 * t48 * c3 * c2 * c1);
-        let t907 = 9.8 * t49 * s3 * s2 * c1;
-        let t910 = -9.8 * t48 * s3 * s2 * c1;
-        let t913 = t813 + 9.8 * c2 * c1 * t218;
-        let t917 = -(-9.8 * c3 * s2 * c1 * t218 - 9.8 * t48 * c2 * c1);
-        let t922 = -9.8 * s4 * c3 * s2 * c1 * t237 + 9.8 * c4 * c2 * c1 * t237;
-        let t928 = -(-9.8 * c4 * c3 * s2 * c1 * t237 - 9.8 * s4 * c2 * c1 * t237);
-        let t933 = -9.8 * c3 * s2 * c1 * t279 + 9.8 * c2 * c1 * t270;
-        let t939 = -(-9.8 * c3 * s2 * c1 * t270 - 9.8 * c2 * c1 * t279);
-        let t940 = -t48 * t846;
-        let t942 = -t137 * t218;
-        let t943 = s4 * t137 * t237;
-        let t945 = -c4 * t137 * t237;
-        let t946 = t137 * t279;
-        let t948 = -t137 * t270;
-        let t951 = t824 + 9.8 * s2 * c1 * t409;
-        let t955 = -(-9.8 * s2 * c1 * t218 + t136 * t409);
-        let t959 = -(-9.8 * c4 * s2 * c1 * t237 - s4 * t136 * t237);
-        let t962 = t840 + 9.8 * s2 * c1 * t439;
-        let t966 = -(-9.8 * s2 * c1 * t270 + t136 * t439);
-        let t970 = s4 * t136 * t454 + 9.8 * c4 * s2 * c1 * t454;
-        let t975 = -(c4 * t136 * t454 - 9.8 * s4 * s2 * c1 * t454);
-        let t980 = -s5 * s4 * t136 * t264 - 9.8 * s5 * c4 * s2 * c1 * t264;
-        let t986 = -(-s5 * c4 * t136 * t264 + 9.8 * s5 * s4 * s2 * c1 * t264);
-        let t990 = t136 * t510 + 9.8 * s2 * c1 * t502;
-        let t995 = -(t136 * t502 - 9.8 * s2 * c1 * t510);
-        let t1748 = t48 * t48 + t49 * t49 + t34 * t34;
+        let t147 = -(t48 * t136 - 9.8 * t49 * s2 * c1);
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t266 = c5 * c4 * t260 - t17 * s4;
+        let t275 = c5 * s4 * t260 + t17 * c4;
+        let t424 = 0.05760719999999999 * s5 - t22 * c5;
+        let t468 = -0.34152889999999997 * s6 - 0.1599246 * c6;
+        let t472 = c5 * c4 * t468 - s4 * t260;
+        let t480 = c5 * s4 * t468 + c4 * t260;
+        let t710 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
+        let t714 = t49 * t710 - 9.8 * t48 * s2 * s1;
+        let t719 = -(t48 * t710 + 9.8 * t49 * s2 * s1);
+        let t726 = -9.8 * t49 * c3 * s2 * c1 + 9.8 * t48 * c2 * c1;
+        let t732 = -(-9.8 * t48 * c3 * s2 * c1 - 9.8 * t49 * c2 * c1);
+        let t733 = t49 * t137;
+        let t735 = -t48 * t137;
+        let t739 = s4 * t136 * t233 + 9.8 * c4 * s2 * c1 * t233;
+        let t744 = -(c4 * t136 * t233 - 9.8 * s4 * s2 * c1 * t233);
+        let t748 = t136 * t275 + 9.8 * s2 * c1 * t266;
+        let t753 = -(t136 * t266 - 9.8 * s2 * c1 * t275);
+        let t755 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
+        let t756 = t49 * t755;
+        let t757 = t140 + t756;
+        let t759 = 9.8 * t49 * s2 * c1;
+        let t761 = -(t48 * t755 + t759);
+        let t768 = 9.8 * t49 * c3 * s2 * s1 - 9.8 * t48 * c2 * s1;
+        let t774 = -(9.8 * t48 * c3 * s2 * s1 + 9.8 * t49 * c2 * s1);
+        let t779 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
+        let t780 = t49 * t779;
+        let t782 = -t48 * t779;
+        let t786 = s4 * t233 * t710 - 9.8 * c4 * s2 * s1 * t233;
+        let t791 = -(c4 * t233 * t710 + 9.8 * s4 * s2 * s1 * t233);
+        let t795 = t275 * t710 - 9.8 * s2 * s1 * t266;
+        let t800 = -(t266 * t710 + 9.8 * s2 * s1 * t275);
+        let t803 = t140 - 9.8 * t49 * c3 * c2 * c1;
+        let t807 = -(t759 - 9.8 * t48 * c3 * c2 * c1);
+        let t809 = 9.8 * t49 * s3 * s2 * c1;
+        let t812 = -9.8 * t48 * s3 * s2 * c1;
+        let t817 = -9.8 * s4 * c3 * s2 * c1 * t233 + 9.8 * c4 * c2 * c1 * t233;
+        let t823 = -(-9.8 * c4 * c3 * s2 * c1 * t233 - 9.8 * s4 * c2 * c1 * t233);
+        let t828 = -9.8 * c3 * s2 * c1 * t275 + 9.8 * c2 * c1 * t266;
+        let t834 = -(-9.8 * c3 * s2 * c1 * t266 - 9.8 * c2 * c1 * t275);
+        let t835 = -t48 * t755;
+        let t836 = s4 * t137 * t233;
+        let t838 = -c4 * t137 * t233;
+        let t839 = t137 * t275;
+        let t841 = -t137 * t266;
+        let t845 = s4 * t136 * t424 + 9.8 * c4 * s2 * c1 * t424;
+        let t850 = -(c4 * t136 * t424 - 9.8 * s4 * s2 * c1 * t424);
+        let t855 = -s5 * s4 * t136 * t260 - 9.8 * s5 * c4 * s2 * c1 * t260;
+        let t861 = -(-s5 * c4 * t136 * t260 + 9.8 * s5 * s4 * s2 * c1 * t260);
+        let t865 = t136 * t480 + 9.8 * s2 * c1 * t472;
+        let t870 = -(t136 * t472 - 9.8 * s2 * c1 * t480);
+        let t1551 = t48 * t48 + t49 * t49 + t34 * t34;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: t145,
                 u2: t147,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t799, t811, t818, t823, t830, t839, 0.0],
-                u2: [t804, t817, t820, t826, t835, t844, 0.0],
+                u1: [t714, t726, t733, 0.0, t739, t748, 0.0],
+                u2: [t719, t732, t735, 0.0, t744, t753, 0.0],
             },
             &::swingarm::SecondPartials {
                 u1: [
-                    [t848, t859, t871, t876, t884, t893, 0.0],
-                    [0.0, t901, t907, t913, t922, t933, 0.0],
-                    [0.0, 0.0, t847, t819, t943, t946, 0.0],
-                    [0.0, 0.0, 0.0, t951, t834, t962, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t970, t980, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t990, 0.0],
+                    [t757, t768, t780, 0.0, t786, t795, 0.0],
+                    [0.0, t803, t809, 0.0, t817, t828, 0.0],
+                    [0.0, 0.0, t756, 0.0, t836, t839, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t845, t855, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t865, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
                 u2: [
-                    [t852, t865, t873, t880, t889, t898, 0.0],
-                    [0.0, t905, t910, t917, t928, t939, 0.0],
-                    [0.0, 0.0, t940, t942, t945, t948, 0.0],
-                    [0.0, 0.0, 0.0, t955, t959, t966, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t975, t986, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t995, 0.0],
+                    [t761, t774, t782, 0.0, t791, t800, 0.0],
+                    [0.0, t807, t812, 0.0, t823, t834, 0.0],
+                    [0.0, 0.0, t835, 0.0, t838, t841, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t850, t861, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t870, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
             },
-            None,
+            &[
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 5's swing angle (value only).
@@ -1107,11 +1327,11 @@ impl K1207i {
         let t157 = c4 * (9.8 * c3 * c2 * c1 - 9.8 * s3 * s1) - 9.8 * s4 * s2 * c1;
         let t165 = t34 * t157 - t33 * t137;
         let t167 = -(t33 * t157 + t34 * t137);
-        let t1748 = t33 * t33 + t34 * t34 + t23 * t23;
+        let t1551 = t33 * t33 + t34 * t34 + t23 * t23;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: t165,
             u2: t167,
-            scale: ::swingarm::math::sqrt(t1748) * 9.8,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
         })
     }
     /// Joint 5's swing angle (with its gradient).
@@ -1133,39 +1353,43 @@ impl K1207i {
         let t137 = -9.8 * s3 * c2 * c1 - 9.8 * c3 * s1;
         let t157 = c4 * t136 - 9.8 * s4 * s2 * c1;
         let t158 = -s4 * t136 - 9.8 * c4 * s2 * c1;
-        let t162 = t33 * t157;
         let t165 = t34 * t157 - t33 * t137;
-        let t167 = -(t162 + t34 * t137);
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t846 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
-        let t870 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
-        let t999 = c4 * (-9.8 * c3 * c2 * s1 - 9.8 * s3 * c1) + 9.8 * s4 * s2 * s1;
-        let t1003 = t34 * t999 - t33 * t870;
-        let t1007 = -(t33 * t999 + t34 * t870);
-        let t1012 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
-        let t1018 = t34 * t1012 - 9.8 * t33 * s3 * s2 * c1;
-        let t1023 = -(t33 * t1012 + 9.8 * t34 * s3 * s2 * c1);
-        let t1028 = t34 * c4 * t137 - t33 * t846;
-        let t1032 = -(t33 * c4 * t137 + t34 * t846);
-        let t1033 = t34 * t158;
-        let t1035 = -t33 * t158;
-        let t1038 = t162 - t137 * t237;
-        let t1041 = -(t33 * t137 + t157 * t237);
-        let t1045 = s5 * t157 * t264 - c5 * t137 * t264;
-        let t1049 = -(c5 * t157 * t264 + s5 * t137 * t264);
-        let t1748 = t33 * t33 + t34 * t34 + t23 * t23;
+        let t167 = -(t33 * t157 + t34 * t137);
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t755 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
+        let t779 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
+        let t874 = c4 * (-9.8 * c3 * c2 * s1 - 9.8 * s3 * c1) + 9.8 * s4 * s2 * s1;
+        let t878 = t34 * t874 - t33 * t779;
+        let t882 = -(t33 * t874 + t34 * t779);
+        let t887 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
+        let t893 = t34 * t887 - 9.8 * t33 * s3 * s2 * c1;
+        let t898 = -(t33 * t887 + 9.8 * t34 * s3 * s2 * c1);
+        let t903 = t34 * c4 * t137 - t33 * t755;
+        let t907 = -(t33 * c4 * t137 + t34 * t755);
+        let t908 = t34 * t158;
+        let t910 = -t33 * t158;
+        let t914 = s5 * t157 * t260 - c5 * t137 * t260;
+        let t918 = -(c5 * t157 * t260 + s5 * t137 * t260);
+        let t1551 = t33 * t33 + t34 * t34 + t23 * t23;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: t165,
                 u2: t167,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t1003, t1018, t1028, t1033, t1038, t1045, 0.0],
-                u2: [t1007, t1023, t1032, t1035, t1041, t1049, 0.0],
+                u1: [t878, t893, t903, t908, 0.0, t914, 0.0],
+                u2: [t882, t898, t907, t910, 0.0, t918, 0.0],
             },
-            None,
+            &[
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 5's swing angle (with its gradient and Hessian).
@@ -1188,118 +1412,105 @@ impl K1207i {
         let t151 = 9.8 * s4 * s2 * c1;
         let t157 = c4 * t136 - 9.8 * s4 * s2 * c1;
         let t158 = -s4 * t136 - 9.8 * c4 * s2 * c1;
-        let t162 = t33 * t157;
         let t165 = t34 * t157 - t33 * t137;
-        let t167 = -(t162 + t34 * t137);
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t454 = 0.05760719999999999 * s5 - t22 * c5;
-        let t498 = -0.34152889999999997 * s6 - 0.1599246 * c6;
-        let t795 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
-        let t846 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
-        let t870 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
-        let t999 = c4 * t795 + 9.8 * s4 * s2 * s1;
-        let t1003 = t34 * t999 - t33 * t870;
-        let t1004 = t33 * t999;
-        let t1007 = -(t1004 + t34 * t870);
-        let t1012 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
-        let t1018 = t34 * t1012 - 9.8 * t33 * s3 * s2 * c1;
-        let t1019 = t33 * t1012;
-        let t1023 = -(t1019 + 9.8 * t34 * s3 * s2 * c1);
-        let t1028 = t34 * c4 * t137 - t33 * t846;
-        let t1029 = t33 * c4 * t137;
-        let t1032 = -(t1029 + t34 * t846);
-        let t1033 = t34 * t158;
-        let t1034 = t33 * t158;
-        let t1035 = -t33 * t158;
-        let t1038 = t162 - t137 * t237;
-        let t1039 = t157 * t237;
-        let t1041 = -(t33 * t137 + t1039);
-        let t1045 = s5 * t157 * t264 - c5 * t137 * t264;
-        let t1048 = c5 * t157 * t264 + s5 * t137 * t264;
-        let t1049 = -t1048;
-        let t1051 = t151 + c4 * t846;
-        let t1055 = 9.8 * s3 * c2 * c1 + 9.8 * c3 * s1;
-        let t1057 = -t33 * t1055;
-        let t1058 = t34 * t1051 + t1057;
-        let t1060 = t34 * t1055;
-        let t1062 = -(t33 * t1051 + t1060);
-        let t1067 = 9.8 * c4 * c3 * s2 * s1 + 9.8 * s4 * c2 * s1;
-        let t1073 = t34 * t1067 + 9.8 * t33 * s3 * s2 * s1;
-        let t1078 = -(t33 * t1067 - 9.8 * t34 * s3 * s2 * s1);
-        let t1083 = 9.8 * c3 * c2 * s1 + 9.8 * s3 * c1;
-        let t1086 = t34 * c4 * t870 - t33 * t1083;
-        let t1090 = -(t33 * c4 * t870 + t34 * t1083);
-        let t1095 = -s4 * t795 + 9.8 * c4 * s2 * s1;
-        let t1096 = t34 * t1095;
-        let t1098 = -t33 * t1095;
-        let t1101 = t1004 - t237 * t870;
-        let t1104 = -(t33 * t870 + t237 * t999);
-        let t1108 = s5 * t264 * t999 - c5 * t264 * t870;
-        let t1112 = -(c5 * t264 * t999 + s5 * t264 * t870);
-        let t1115 = t151 - 9.8 * c4 * c3 * c2 * c1;
-        let t1119 = t34 * t1115 - 9.8 * t33 * s3 * c2 * c1;
-        let t1124 = -(t33 * t1115 + 9.8 * t34 * s3 * c2 * c1);
-        let t1131 = 9.8 * t34 * c4 * s3 * s2 * c1 - 9.8 * t33 * c3 * s2 * c1;
-        let t1137 = -(9.8 * t33 * c4 * s3 * s2 * c1 + 9.8 * t34 * c3 * s2 * c1);
-        let t1142 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
-        let t1143 = t34 * t1142;
-        let t1145 = -t33 * t1142;
-        let t1148 = t1019 - 9.8 * s3 * s2 * c1 * t237;
-        let t1152 = -(t237 * t1012 + 9.8 * t33 * s3 * s2 * c1);
-        let t1156 = s5 * t264 * t1012 - 9.8 * c5 * s3 * s2 * c1 * t264;
-        let t1161 = -(c5 * t264 * t1012 + 9.8 * s5 * s3 * s2 * c1 * t264);
-        let t1163 = t1057 + t34 * c4 * t846;
-        let t1166 = -(t1060 + t33 * c4 * t846);
-        let t1168 = -t34 * s4 * t137;
-        let t1169 = t33 * s4 * t137;
-        let t1173 = t1029 - t237 * t846;
-        let t1175 = -(c4 * t137 * t237 + t33 * t846);
-        let t1179 = s5 * c4 * t137 * t264 - c5 * t264 * t846;
-        let t1183 = -(c5 * c4 * t137 * t264 + s5 * t264 * t846);
-        let t1185 = t151 - c4 * t136;
-        let t1186 = t34 * t1185;
-        let t1188 = -t33 * t1185;
-        let t1190 = -t158 * t237;
-        let t1191 = s5 * t158 * t264;
-        let t1193 = -c5 * t158 * t264;
-        let t1196 = t1039 - t137 * t454;
-        let t1199 = -(t137 * t237 + t157 * t454);
-        let t1202 = -(c5 * t137 * t264 - s5 * t157 * t264);
-        let t1206 = s5 * t157 * t498 - c5 * t137 * t498;
-        let t1210 = -(c5 * t157 * t498 + s5 * t137 * t498);
-        let t1748 = t33 * t33 + t34 * t34 + t23 * t23;
+        let t167 = -(t33 * t157 + t34 * t137);
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t468 = -0.34152889999999997 * s6 - 0.1599246 * c6;
+        let t710 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
+        let t755 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
+        let t779 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
+        let t874 = c4 * t710 + 9.8 * s4 * s2 * s1;
+        let t878 = t34 * t874 - t33 * t779;
+        let t882 = -(t33 * t874 + t34 * t779);
+        let t887 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
+        let t893 = t34 * t887 - 9.8 * t33 * s3 * s2 * c1;
+        let t898 = -(t33 * t887 + 9.8 * t34 * s3 * s2 * c1);
+        let t903 = t34 * c4 * t137 - t33 * t755;
+        let t907 = -(t33 * c4 * t137 + t34 * t755);
+        let t908 = t34 * t158;
+        let t910 = -t33 * t158;
+        let t914 = s5 * t157 * t260 - c5 * t137 * t260;
+        let t918 = -(c5 * t157 * t260 + s5 * t137 * t260);
+        let t920 = t151 + c4 * t755;
+        let t924 = 9.8 * s3 * c2 * c1 + 9.8 * c3 * s1;
+        let t926 = -t33 * t924;
+        let t927 = t34 * t920 + t926;
+        let t929 = t34 * t924;
+        let t931 = -(t33 * t920 + t929);
+        let t936 = 9.8 * c4 * c3 * s2 * s1 + 9.8 * s4 * c2 * s1;
+        let t942 = t34 * t936 + 9.8 * t33 * s3 * s2 * s1;
+        let t947 = -(t33 * t936 - 9.8 * t34 * s3 * s2 * s1);
+        let t952 = 9.8 * c3 * c2 * s1 + 9.8 * s3 * c1;
+        let t955 = t34 * c4 * t779 - t33 * t952;
+        let t959 = -(t33 * c4 * t779 + t34 * t952);
+        let t964 = -s4 * t710 + 9.8 * c4 * s2 * s1;
+        let t965 = t34 * t964;
+        let t967 = -t33 * t964;
+        let t971 = s5 * t260 * t874 - c5 * t260 * t779;
+        let t975 = -(c5 * t260 * t874 + s5 * t260 * t779);
+        let t978 = t151 - 9.8 * c4 * c3 * c2 * c1;
+        let t982 = t34 * t978 - 9.8 * t33 * s3 * c2 * c1;
+        let t987 = -(t33 * t978 + 9.8 * t34 * s3 * c2 * c1);
+        let t994 = 9.8 * t34 * c4 * s3 * s2 * c1 - 9.8 * t33 * c3 * s2 * c1;
+        let t1000 = -(9.8 * t33 * c4 * s3 * s2 * c1 + 9.8 * t34 * c3 * s2 * c1);
+        let t1005 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
+        let t1006 = t34 * t1005;
+        let t1008 = -t33 * t1005;
+        let t1012 = s5 * t260 * t887 - 9.8 * c5 * s3 * s2 * c1 * t260;
+        let t1017 = -(c5 * t260 * t887 + 9.8 * s5 * s3 * s2 * c1 * t260);
+        let t1019 = t926 + t34 * c4 * t755;
+        let t1022 = -(t929 + t33 * c4 * t755);
+        let t1024 = -t34 * s4 * t137;
+        let t1025 = t33 * s4 * t137;
+        let t1030 = s5 * c4 * t137 * t260 - c5 * t260 * t755;
+        let t1034 = -(c5 * c4 * t137 * t260 + s5 * t260 * t755);
+        let t1036 = t151 - c4 * t136;
+        let t1037 = t34 * t1036;
+        let t1039 = -t33 * t1036;
+        let t1040 = s5 * t158 * t260;
+        let t1042 = -c5 * t158 * t260;
+        let t1046 = s5 * t157 * t468 - c5 * t137 * t468;
+        let t1050 = -(c5 * t157 * t468 + s5 * t137 * t468);
+        let t1551 = t33 * t33 + t34 * t34 + t23 * t23;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: t165,
                 u2: t167,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t1003, t1018, t1028, t1033, t1038, t1045, 0.0],
-                u2: [t1007, t1023, t1032, t1035, t1041, t1049, 0.0],
+                u1: [t878, t893, t903, t908, 0.0, t914, 0.0],
+                u2: [t882, t898, t907, t910, 0.0, t918, 0.0],
             },
             &::swingarm::SecondPartials {
                 u1: [
-                    [t1058, t1073, t1086, t1096, t1101, t1108, 0.0],
-                    [0.0, t1119, t1131, t1143, t1148, t1156, 0.0],
-                    [0.0, 0.0, t1163, t1168, t1173, t1179, 0.0],
-                    [0.0, 0.0, 0.0, t1186, t1034, t1191, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t1196, t1048, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t1206, 0.0],
+                    [t927, t942, t955, t965, 0.0, t971, 0.0],
+                    [0.0, t982, t994, t1006, 0.0, t1012, 0.0],
+                    [0.0, 0.0, t1019, t1024, 0.0, t1030, 0.0],
+                    [0.0, 0.0, 0.0, t1037, 0.0, t1040, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t1046, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
                 u2: [
-                    [t1062, t1078, t1090, t1098, t1104, t1112, 0.0],
-                    [0.0, t1124, t1137, t1145, t1152, t1161, 0.0],
-                    [0.0, 0.0, t1166, t1169, t1175, t1183, 0.0],
-                    [0.0, 0.0, 0.0, t1188, t1190, t1193, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t1199, t1202, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t1210, 0.0],
+                    [t931, t947, t959, t967, 0.0, t975, 0.0],
+                    [0.0, t987, t1000, t1008, 0.0, t1017, 0.0],
+                    [0.0, 0.0, t1022, t1025, 0.0, t1034, 0.0],
+                    [0.0, 0.0, 0.0, t1039, 0.0, t1042, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, t1050, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
             },
-            None,
+            &[
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 6's swing angle (value only).
@@ -1319,11 +1530,11 @@ impl K1207i {
             + s5 * (-9.8 * s3 * c2 * c1 - 9.8 * c3 * s1);
         let t182 = t18 * t175 - t17 * t158;
         let t184 = -(t17 * t175 + t18 * t158);
-        let t1747 = t17 * t17 + t18 * t18;
+        let t1550 = t17 * t17 + t18 * t18;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: t182,
             u2: t184,
-            scale: ::swingarm::math::sqrt(t1747) * 9.8,
+            scale: ::swingarm::math::sqrt(t1550) * 9.8,
         })
     }
     /// Joint 6's swing angle (with its gradient).
@@ -1345,43 +1556,47 @@ impl K1207i {
         let t158 = -s4 * t136 - 9.8 * c4 * s2 * c1;
         let t175 = c5 * t157 + s5 * t137;
         let t176 = -s5 * t157 + c5 * t137;
-        let t179 = t17 * t175;
         let t182 = t18 * t175 - t17 * t158;
-        let t184 = -(t179 + t18 * t158);
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t795 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
-        let t1095 = -s4 * t795 + 9.8 * c4 * s2 * s1;
-        let t1142 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
-        let t1185 = 9.8 * s4 * s2 * c1 - c4 * t136;
-        let t1213 = c5 * (c4 * t795 + 9.8 * s4 * s2 * s1)
+        let t184 = -(t17 * t175 + t18 * t158);
+        let t710 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
+        let t964 = -s4 * t710 + 9.8 * c4 * s2 * s1;
+        let t1005 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
+        let t1036 = 9.8 * s4 * s2 * c1 - c4 * t136;
+        let t1053 = c5 * (c4 * t710 + 9.8 * s4 * s2 * s1)
             + s5 * (9.8 * s3 * c2 * s1 - 9.8 * c3 * c1);
-        let t1217 = t18 * t1213 - t17 * t1095;
-        let t1221 = -(t17 * t1213 + t18 * t1095);
-        let t1225 = c5 * (-9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1)
+        let t1057 = t18 * t1053 - t17 * t964;
+        let t1061 = -(t17 * t1053 + t18 * t964);
+        let t1065 = c5 * (-9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1)
             + 9.8 * s5 * s3 * s2 * c1;
-        let t1229 = t18 * t1225 - t17 * t1142;
-        let t1233 = -(t17 * t1225 + t18 * t1142);
-        let t1236 = c5 * c4 * t137 + s5 * (9.8 * s3 * s1 - 9.8 * c3 * c2 * c1);
-        let t1241 = t18 * t1236 + t17 * s4 * t137;
-        let t1246 = -(t17 * t1236 - t18 * s4 * t137);
-        let t1251 = t18 * c5 * t158 - t17 * t1185;
-        let t1255 = -(t17 * c5 * t158 + t18 * t1185);
-        let t1256 = t18 * t176;
-        let t1258 = -t17 * t176;
-        let t1261 = t179 - t158 * t264;
-        let t1264 = -(t17 * t158 + t175 * t264);
-        let t1747 = t17 * t17 + t18 * t18;
+        let t1069 = t18 * t1065 - t17 * t1005;
+        let t1073 = -(t17 * t1065 + t18 * t1005);
+        let t1076 = c5 * c4 * t137 + s5 * (9.8 * s3 * s1 - 9.8 * c3 * c2 * c1);
+        let t1081 = t18 * t1076 + t17 * s4 * t137;
+        let t1086 = -(t17 * t1076 - t18 * s4 * t137);
+        let t1091 = t18 * c5 * t158 - t17 * t1036;
+        let t1095 = -(t17 * c5 * t158 + t18 * t1036);
+        let t1096 = t18 * t176;
+        let t1098 = -t17 * t176;
+        let t1550 = t17 * t17 + t18 * t18;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: t182,
                 u2: t184,
-                scale: ::swingarm::math::sqrt(t1747) * 9.8,
+                scale: ::swingarm::math::sqrt(t1550) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t1217, t1229, t1241, t1251, t1256, t1261, 0.0],
-                u2: [t1221, t1233, t1246, t1255, t1258, t1264, 0.0],
+                u1: [t1057, t1069, t1081, t1091, t1096, 0.0, 0.0],
+                u2: [t1061, t1073, t1086, t1095, t1098, 0.0, 0.0],
             },
-            None,
+            &[
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 6's swing angle (with its gradient and Hessian).
@@ -1404,132 +1619,118 @@ impl K1207i {
         let t158 = -s4 * t136 - 9.8 * c4 * s2 * c1;
         let t175 = c5 * t157 + s5 * t137;
         let t176 = -s5 * t157 + c5 * t137;
-        let t179 = t17 * t175;
         let t182 = t18 * t175 - t17 * t158;
-        let t184 = -(t179 + t18 * t158);
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t498 = -0.34152889999999997 * s6 - 0.1599246 * c6;
-        let t795 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
-        let t846 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
-        let t870 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
-        let t999 = c4 * t795 + 9.8 * s4 * s2 * s1;
-        let t1012 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
-        let t1095 = -s4 * t795 + 9.8 * c4 * s2 * s1;
-        let t1142 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
-        let t1185 = t151 - c4 * t136;
-        let t1213 = c5 * t999 + s5 * t870;
-        let t1217 = t18 * t1213 - t17 * t1095;
-        let t1218 = t17 * t1213;
-        let t1221 = -(t1218 + t18 * t1095);
-        let t1225 = c5 * t1012 + 9.8 * s5 * s3 * s2 * c1;
-        let t1229 = t18 * t1225 - t17 * t1142;
-        let t1230 = t17 * t1225;
-        let t1233 = -(t1230 + t18 * t1142);
-        let t1236 = c5 * c4 * t137 + s5 * t846;
-        let t1241 = t18 * t1236 + t17 * s4 * t137;
-        let t1242 = t17 * t1236;
-        let t1246 = -(t1242 - t18 * s4 * t137);
-        let t1251 = t18 * c5 * t158 - t17 * t1185;
-        let t1252 = t17 * c5 * t158;
-        let t1255 = -(t1252 + t18 * t1185);
-        let t1256 = t18 * t176;
-        let t1257 = t17 * t176;
-        let t1258 = -t17 * t176;
-        let t1261 = t179 - t158 * t264;
-        let t1262 = t175 * t264;
-        let t1264 = -(t17 * t158 + t1262);
-        let t1266 = s5 * (9.8 * s3 * c2 * c1 + 9.8 * c3 * s1);
-        let t1267 = c5 * (t151 + c4 * t846) + t1266;
-        let t1271 = 9.8 * c4 * s2 * c1;
-        let t1272 = -s4 * t846 + t1271;
-        let t1275 = t18 * t1267 - t17 * t1272;
-        let t1279 = -(t17 * t1267 + t18 * t1272);
-        let t1283 = c5 * (9.8 * c4 * c3 * s2 * s1 + 9.8 * s4 * c2 * s1)
+        let t184 = -(t17 * t175 + t18 * t158);
+        let t710 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
+        let t755 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
+        let t779 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
+        let t874 = c4 * t710 + 9.8 * s4 * s2 * s1;
+        let t887 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
+        let t964 = -s4 * t710 + 9.8 * c4 * s2 * s1;
+        let t1005 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
+        let t1036 = t151 - c4 * t136;
+        let t1053 = c5 * t874 + s5 * t779;
+        let t1057 = t18 * t1053 - t17 * t964;
+        let t1061 = -(t17 * t1053 + t18 * t964);
+        let t1065 = c5 * t887 + 9.8 * s5 * s3 * s2 * c1;
+        let t1069 = t18 * t1065 - t17 * t1005;
+        let t1073 = -(t17 * t1065 + t18 * t1005);
+        let t1076 = c5 * c4 * t137 + s5 * t755;
+        let t1081 = t18 * t1076 + t17 * s4 * t137;
+        let t1086 = -(t17 * t1076 - t18 * s4 * t137);
+        let t1091 = t18 * c5 * t158 - t17 * t1036;
+        let t1095 = -(t17 * c5 * t158 + t18 * t1036);
+        let t1096 = t18 * t176;
+        let t1098 = -t17 * t176;
+        let t1100 = s5 * (9.8 * s3 * c2 * c1 + 9.8 * c3 * s1);
+        let t1101 = c5 * (t151 + c4 * t755) + t1100;
+        let t1105 = 9.8 * c4 * s2 * c1;
+        let t1106 = -s4 * t755 + t1105;
+        let t1109 = t18 * t1101 - t17 * t1106;
+        let t1113 = -(t17 * t1101 + t18 * t1106);
+        let t1117 = c5 * (9.8 * c4 * c3 * s2 * s1 + 9.8 * s4 * c2 * s1)
             - 9.8 * s5 * s3 * s2 * s1;
-        let t1289 = -9.8 * s4 * c3 * s2 * s1 + 9.8 * c4 * c2 * s1;
-        let t1292 = t18 * t1283 - t17 * t1289;
-        let t1296 = -(t17 * t1283 + t18 * t1289);
-        let t1299 = c5 * c4 * t870 + s5 * (9.8 * c3 * c2 * s1 + 9.8 * s3 * c1);
-        let t1304 = t18 * t1299 + t17 * s4 * t870;
-        let t1309 = -(t17 * t1299 - t18 * s4 * t870);
-        let t1314 = -c4 * t795 - 9.8 * s4 * s2 * s1;
-        let t1317 = t18 * c5 * t1095 - t17 * t1314;
-        let t1321 = -(t17 * c5 * t1095 + t18 * t1314);
-        let t1325 = -s5 * t999 + c5 * t870;
-        let t1326 = t18 * t1325;
-        let t1328 = -t17 * t1325;
-        let t1331 = t1218 - t264 * t1095;
-        let t1334 = -(t17 * t1095 + t264 * t1213);
-        let t1338 = c5 * (t151 - 9.8 * c4 * c3 * c2 * c1) + 9.8 * s5 * s3 * c2 * c1;
-        let t1342 = t1271 + 9.8 * s4 * c3 * c2 * c1;
-        let t1345 = t18 * t1338 - t17 * t1342;
-        let t1349 = -(t17 * t1338 + t18 * t1342);
-        let t1354 = 9.8 * c5 * c4 * s3 * s2 * c1 + 9.8 * s5 * c3 * s2 * c1;
-        let t1360 = t18 * t1354 + 9.8 * t17 * s4 * s3 * s2 * c1;
-        let t1365 = -(t17 * t1354 - 9.8 * t18 * s4 * s3 * s2 * c1);
-        let t1370 = 9.8 * c4 * c3 * s2 * c1 + 9.8 * s4 * c2 * c1;
-        let t1373 = t18 * c5 * t1142 - t17 * t1370;
-        let t1377 = -(t17 * c5 * t1142 + t18 * t1370);
-        let t1382 = -s5 * t1012 + 9.8 * c5 * s3 * s2 * c1;
-        let t1383 = t18 * t1382;
-        let t1385 = -t17 * t1382;
-        let t1388 = t1230 - t264 * t1142;
-        let t1391 = -(t17 * t1142 + t264 * t1225);
-        let t1393 = t1266 + c5 * c4 * t846;
-        let t1396 = t18 * t1393 + t17 * s4 * t846;
-        let t1401 = -(t17 * t1393 - t18 * s4 * t846);
-        let t1407 = -t18 * c5 * s4 * t137 + t17 * c4 * t137;
-        let t1413 = -(-t17 * c5 * s4 * t137 - t18 * c4 * t137);
-        let t1417 = -s5 * c4 * t137 + c5 * t846;
-        let t1418 = t18 * t1417;
-        let t1420 = -t17 * t1417;
-        let t1422 = t1242 + s4 * t137 * t264;
-        let t1426 = -(t264 * t1236 - t17 * s4 * t137);
-        let t1428 = s4 * t136 + t1271;
-        let t1431 = t18 * c5 * t1185 - t17 * t1428;
-        let t1435 = -(t17 * c5 * t1185 + t18 * t1428);
-        let t1437 = -t18 * s5 * t158;
-        let t1438 = t17 * s5 * t158;
-        let t1442 = t1252 - t264 * t1185;
-        let t1444 = -(c5 * t158 * t264 + t17 * t1185);
-        let t1446 = -s5 * t137 - c5 * t157;
-        let t1447 = t18 * t1446;
-        let t1449 = -t17 * t1446;
-        let t1451 = -t176 * t264;
-        let t1454 = t1262 - t158 * t498;
-        let t1457 = -(t158 * t264 + t175 * t498);
-        let t1747 = t17 * t17 + t18 * t18;
+        let t1123 = -9.8 * s4 * c3 * s2 * s1 + 9.8 * c4 * c2 * s1;
+        let t1126 = t18 * t1117 - t17 * t1123;
+        let t1130 = -(t17 * t1117 + t18 * t1123);
+        let t1133 = c5 * c4 * t779 + s5 * (9.8 * c3 * c2 * s1 + 9.8 * s3 * c1);
+        let t1138 = t18 * t1133 + t17 * s4 * t779;
+        let t1143 = -(t17 * t1133 - t18 * s4 * t779);
+        let t1148 = -c4 * t710 - 9.8 * s4 * s2 * s1;
+        let t1151 = t18 * c5 * t964 - t17 * t1148;
+        let t1155 = -(t17 * c5 * t964 + t18 * t1148);
+        let t1159 = -s5 * t874 + c5 * t779;
+        let t1160 = t18 * t1159;
+        let t1162 = -t17 * t1159;
+        let t1166 = c5 * (t151 - 9.8 * c4 * c3 * c2 * c1) + 9.8 * s5 * s3 * c2 * c1;
+        let t1170 = t1105 + 9.8 * s4 * c3 * c2 * c1;
+        let t1173 = t18 * t1166 - t17 * t1170;
+        let t1177 = -(t17 * t1166 + t18 * t1170);
+        let t1182 = 9.8 * c5 * c4 * s3 * s2 * c1 + 9.8 * s5 * c3 * s2 * c1;
+        let t1188 = t18 * t1182 + 9.8 * t17 * s4 * s3 * s2 * c1;
+        let t1193 = -(t17 * t1182 - 9.8 * t18 * s4 * s3 * s2 * c1);
+        let t1198 = 9.8 * c4 * c3 * s2 * c1 + 9.8 * s4 * c2 * c1;
+        let t1201 = t18 * c5 * t1005 - t17 * t1198;
+        let t1205 = -(t17 * c5 * t1005 + t18 * t1198);
+        let t1210 = -s5 * t887 + 9.8 * c5 * s3 * s2 * c1;
+        let t1211 = t18 * t1210;
+        let t1213 = -t17 * t1210;
+        let t1215 = t1100 + c5 * c4 * t755;
+        let t1218 = t18 * t1215 + t17 * s4 * t755;
+        let t1223 = -(t17 * t1215 - t18 * s4 * t755);
+        let t1229 = -t18 * c5 * s4 * t137 + t17 * c4 * t137;
+        let t1235 = -(-t17 * c5 * s4 * t137 - t18 * c4 * t137);
+        let t1239 = -s5 * c4 * t137 + c5 * t755;
+        let t1240 = t18 * t1239;
+        let t1242 = -t17 * t1239;
+        let t1244 = s4 * t136 + t1105;
+        let t1247 = t18 * c5 * t1036 - t17 * t1244;
+        let t1251 = -(t17 * c5 * t1036 + t18 * t1244);
+        let t1253 = -t18 * s5 * t158;
+        let t1254 = t17 * s5 * t158;
+        let t1257 = -s5 * t137 - c5 * t157;
+        let t1258 = t18 * t1257;
+        let t1260 = -t17 * t1257;
+        let t1550 = t17 * t17 + t18 * t18;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: t182,
                 u2: t184,
-                scale: ::swingarm::math::sqrt(t1747) * 9.8,
+                scale: ::swingarm::math::sqrt(t1550) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t1217, t1229, t1241, t1251, t1256, t1261, 0.0],
-                u2: [t1221, t1233, t1246, t1255, t1258, t1264, 0.0],
+                u1: [t1057, t1069, t1081, t1091, t1096, 0.0, 0.0],
+                u2: [t1061, t1073, t1086, t1095, t1098, 0.0, 0.0],
             },
             &::swingarm::SecondPartials {
                 u1: [
-                    [t1275, t1292, t1304, t1317, t1326, t1331, 0.0],
-                    [0.0, t1345, t1360, t1373, t1383, t1388, 0.0],
-                    [0.0, 0.0, t1396, t1407, t1418, t1422, 0.0],
-                    [0.0, 0.0, 0.0, t1431, t1437, t1442, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t1447, t1257, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t1454, 0.0],
+                    [t1109, t1126, t1138, t1151, t1160, 0.0, 0.0],
+                    [0.0, t1173, t1188, t1201, t1211, 0.0, 0.0],
+                    [0.0, 0.0, t1218, t1229, t1240, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, t1247, t1253, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t1258, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
                 u2: [
-                    [t1279, t1296, t1309, t1321, t1328, t1334, 0.0],
-                    [0.0, t1349, t1365, t1377, t1385, t1391, 0.0],
-                    [0.0, 0.0, t1401, t1413, t1420, t1426, 0.0],
-                    [0.0, 0.0, 0.0, t1435, t1438, t1444, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, t1449, t1451, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, t1457, 0.0],
+                    [t1113, t1130, t1143, t1155, t1162, 0.0, 0.0],
+                    [0.0, t1177, t1193, t1205, t1213, 0.0, 0.0],
+                    [0.0, 0.0, t1223, t1235, t1242, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, t1251, t1254, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, t1260, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
             },
-            None,
+            &[
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::Some(0.0),
+            ],
         )
     }
     /// Joint 7's swing angle (value only).
@@ -1618,45 +1819,45 @@ impl K1207i {
         let t175 = c5 * t157 + s5 * t137;
         let t182 = t18 * t175 - t17 * t158;
         let t184 = -(t17 * t175 + t18 * t158);
-        let t1747 = t80 * t80;
-        let t1748 = t93 * t93 + t94 * t94 + t1747;
-        let t1750 = t65 * t65;
-        let t1751 = t1747 + t79 * t79 + t1750;
-        let t1754 = t1750 + t64 * t64 + t54 * t54;
-        let t1757 = t34 * t34;
-        let t1758 = t48 * t48 + t49 * t49 + t1757;
-        let t1761 = t1757 + t33 * t33 + t23 * t23;
-        let t1764 = t17 * t17 + t18 * t18;
+        let t1550 = t80 * t80;
+        let t1551 = t93 * t93 + t94 * t94 + t1550;
+        let t1553 = t65 * t65;
+        let t1554 = t1550 + t79 * t79 + t1553;
+        let t1557 = t1553 + t64 * t64 + t54 * t54;
+        let t1560 = t34 * t34;
+        let t1561 = t48 * t48 + t49 * t49 + t1560;
+        let t1564 = t1560 + t33 * t33 + t23 * t23;
+        let t1567 = t17 * t17 + t18 * t18;
         [
             ::swingarm::Swing::from_terms(::swingarm::Terms {
                 u1: t96,
                 u2: t99,
-                scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                scale: ::swingarm::math::sqrt(t1551) * 9.8,
             }),
             ::swingarm::Swing::from_terms(::swingarm::Terms {
                 u1: t104,
                 u2: t107,
-                scale: ::swingarm::math::sqrt(t1751) * 9.8,
+                scale: ::swingarm::math::sqrt(t1554) * 9.8,
             }),
             ::swingarm::Swing::from_terms(::swingarm::Terms {
                 u1: t123,
                 u2: t125,
-                scale: ::swingarm::math::sqrt(t1754) * 9.8,
+                scale: ::swingarm::math::sqrt(t1557) * 9.8,
             }),
             ::swingarm::Swing::from_terms(::swingarm::Terms {
                 u1: t145,
                 u2: t147,
-                scale: ::swingarm::math::sqrt(t1758) * 9.8,
+                scale: ::swingarm::math::sqrt(t1561) * 9.8,
             }),
             ::swingarm::Swing::from_terms(::swingarm::Terms {
                 u1: t165,
                 u2: t167,
-                scale: ::swingarm::math::sqrt(t1761) * 9.8,
+                scale: ::swingarm::math::sqrt(t1564) * 9.8,
             }),
             ::swingarm::Swing::from_terms(::swingarm::Terms {
                 u1: t182,
                 u2: t184,
-                scale: ::swingarm::math::sqrt(t1764) * 9.8,
+                scale: ::swingarm::math::sqrt(t1567) * 9.8,
             }),
             ::swingarm::Swing::AxisAligned,
         ]
@@ -1714,204 +1915,235 @@ impl K1207i {
         let t93 = t83 * c1 - t84 * s1;
         let t94 = t83 * s1 + t84 * c1;
         let t96 = 9.8 * t94;
-        let t97 = 9.8 * t93;
         let t99 = -9.8 * t93;
         let t104 = 9.8 * t80 * c1;
-        let t106 = 9.8 * t79 * c1;
         let t107 = -9.8 * t79 * c1;
-        let t119 = 9.8 * t64 * c2 * c1;
         let t123 = 9.8 * t65 * c2 * c1 + 9.8 * t64 * s1;
-        let t125 = -(t119 - 9.8 * t65 * s1);
+        let t125 = -(9.8 * t64 * c2 * c1 - 9.8 * t65 * s1);
         let t136 = 9.8 * c3 * c2 * c1 - 9.8 * s3 * s1;
         let t137 = -9.8 * s3 * c2 * c1 - 9.8 * c3 * s1;
-        let t141 = t48 * t136;
         let t145 = t49 * t136 + 9.8 * t48 * s2 * c1;
-        let t147 = -(t141 - 9.8 * t49 * s2 * c1);
+        let t147 = -(t48 * t136 - 9.8 * t49 * s2 * c1);
         let t157 = c4 * t136 - 9.8 * s4 * s2 * c1;
         let t158 = -s4 * t136 - 9.8 * c4 * s2 * c1;
-        let t162 = t33 * t157;
         let t165 = t34 * t157 - t33 * t137;
-        let t167 = -(t162 + t34 * t137);
+        let t167 = -(t33 * t157 + t34 * t137);
         let t175 = c5 * t157 + s5 * t137;
         let t176 = -s5 * t157 + c5 * t137;
-        let t179 = t17 * t175;
         let t182 = t18 * t175 - t17 * t158;
-        let t184 = -(t179 + t18 * t158);
-        let t198 = -9.8 * (-t83 * s1 - t84 * c1);
-        let t200 = t69 * c2 - t68 * s2;
-        let t202 = 9.8 * s1 * t200;
-        let t204 = -9.8 * c1 * t200;
-        let t207 = -t53 * s3 - t55 * c3;
-        let t212 = 9.8 * (c2 * s1 * t207 + t64 * c1);
-        let t216 = -9.8 * (c2 * c1 * t207 - t64 * s1);
-        let t218 = t38 * c4 - t37 * s4;
-        let t224 = c3 * c2 * t218 - t48 * s2;
-        let t229 = 9.8 * (s1 * t224 + s3 * c1 * t218);
-        let t234 = -9.8 * (c1 * t224 - s3 * s1 * t218);
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t242 = c4 * c3 * t237 - t33 * s3;
-        let t248 = c2 * t242 - s4 * s2 * t237;
-        let t252 = c4 * s3 * t237 + t33 * c3;
-        let t255 = 9.8 * (s1 * t248 + c1 * t252);
-        let t260 = -9.8 * (c1 * t248 - s1 * t252);
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t270 = c5 * c4 * t264 - t17 * s4;
-        let t275 = c3 * t270 - s5 * s3 * t264;
-        let t279 = c5 * s4 * t264 + t17 * c4;
-        let t283 = c2 * t275 - s2 * t279;
-        let t287 = s3 * t270 + s5 * c3 * t264;
-        let t290 = 9.8 * (s1 * t283 + c1 * t287);
-        let t295 = -9.8 * (c1 * t283 - s1 * t287);
-        let t333 = 9.8 * s2 * c1 * t207;
-        let t527 = -9.8 * t80 * s1;
-        let t529 = 9.8 * t79 * s1;
-        let t530 = -9.8 * c2 * c1 * t207;
-        let t533 = 9.8 * c1 * (t48 * c2 + c3 * s2 * t218);
-        let t534 = -9.8 * c1 * t224;
-        let t537 = 9.8 * c1 * (s4 * c2 * t237 + s2 * t242);
-        let t538 = -9.8 * c1 * t248;
-        let t541 = 9.8 * c1 * (c2 * t279 + s2 * t275);
-        let t542 = -9.8 * c1 * t283;
-        let t612 = -9.8 * t65 * c2 * s1 + 9.8 * t64 * c1;
-        let t618 = -(-9.8 * t64 * c2 * s1 - 9.8 * t65 * c1);
-        let t620 = -9.8 * t65 * s2 * c1;
-        let t623 = 9.8 * t64 * s2 * c1;
-        let t625 = t119 + 9.8 * s1 * t207;
-        let t627 = -(-9.8 * t64 * s1 + 9.8 * c2 * c1 * t207);
-        let t629 = 9.8 * s3 * c2 * c1 * t218 + 9.8 * c3 * s1 * t218;
-        let t634 = -(9.8 * c3 * c2 * c1 * t218 - 9.8 * s3 * s1 * t218);
-        let t638 = 9.8 * c2 * c1 * t252 + 9.8 * s1 * t242;
-        let t643 = -(9.8 * c2 * c1 * t242 - 9.8 * s1 * t252);
-        let t647 = 9.8 * c2 * c1 * t287 + 9.8 * s1 * t275;
-        let t652 = -(9.8 * c2 * c1 * t275 - 9.8 * s1 * t287);
-        let t795 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
-        let t799 = t49 * t795 - 9.8 * t48 * s2 * s1;
-        let t804 = -(t48 * t795 + 9.8 * t49 * s2 * s1);
-        let t811 = -9.8 * t49 * c3 * s2 * c1 + 9.8 * t48 * c2 * c1;
-        let t817 = -(-9.8 * t48 * c3 * s2 * c1 - 9.8 * t49 * c2 * c1);
-        let t818 = t49 * t137;
-        let t820 = -t48 * t137;
-        let t823 = t141 + 9.8 * s2 * c1 * t218;
-        let t826 = -(-9.8 * t48 * s2 * c1 + t136 * t218);
-        let t830 = s4 * t136 * t237 + 9.8 * c4 * s2 * c1 * t237;
-        let t835 = -(c4 * t136 * t237 - 9.8 * s4 * s2 * c1 * t237);
-        let t839 = t136 * t279 + 9.8 * s2 * c1 * t270;
-        let t844 = -(t136 * t270 - 9.8 * s2 * c1 * t279);
-        let t846 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
-        let t870 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
-        let t999 = c4 * t795 + 9.8 * s4 * s2 * s1;
-        let t1003 = t34 * t999 - t33 * t870;
-        let t1007 = -(t33 * t999 + t34 * t870);
-        let t1012 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
-        let t1018 = t34 * t1012 - 9.8 * t33 * s3 * s2 * c1;
-        let t1023 = -(t33 * t1012 + 9.8 * t34 * s3 * s2 * c1);
-        let t1028 = t34 * c4 * t137 - t33 * t846;
-        let t1032 = -(t33 * c4 * t137 + t34 * t846);
-        let t1033 = t34 * t158;
-        let t1035 = -t33 * t158;
-        let t1038 = t162 - t137 * t237;
-        let t1041 = -(t33 * t137 + t157 * t237);
-        let t1045 = s5 * t157 * t264 - c5 * t137 * t264;
-        let t1049 = -(c5 * t157 * t264 + s5 * t137 * t264);
-        let t1095 = -s4 * t795 + 9.8 * c4 * s2 * s1;
-        let t1142 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
-        let t1185 = 9.8 * s4 * s2 * c1 - c4 * t136;
-        let t1213 = c5 * t999 + s5 * t870;
-        let t1217 = t18 * t1213 - t17 * t1095;
-        let t1221 = -(t17 * t1213 + t18 * t1095);
-        let t1225 = c5 * t1012 + 9.8 * s5 * s3 * s2 * c1;
-        let t1229 = t18 * t1225 - t17 * t1142;
-        let t1233 = -(t17 * t1225 + t18 * t1142);
-        let t1236 = c5 * c4 * t137 + s5 * t846;
-        let t1241 = t18 * t1236 + t17 * s4 * t137;
-        let t1246 = -(t17 * t1236 - t18 * s4 * t137);
-        let t1251 = t18 * c5 * t158 - t17 * t1185;
-        let t1255 = -(t17 * c5 * t158 + t18 * t1185);
-        let t1256 = t18 * t176;
-        let t1258 = -t17 * t176;
-        let t1261 = t179 - t158 * t264;
-        let t1264 = -(t17 * t158 + t175 * t264);
-        let t1747 = t80 * t80;
-        let t1748 = t93 * t93 + t94 * t94 + t1747;
-        let t1750 = t65 * t65;
-        let t1751 = t1747 + t79 * t79 + t1750;
-        let t1754 = t1750 + t64 * t64 + t54 * t54;
-        let t1757 = t34 * t34;
-        let t1758 = t48 * t48 + t49 * t49 + t1757;
-        let t1761 = t1757 + t33 * t33 + t23 * t23;
-        let t1764 = t17 * t17 + t18 * t18;
+        let t184 = -(t17 * t175 + t18 * t158);
+        let t196 = t69 * c2 - t68 * s2;
+        let t198 = 9.8 * s1 * t196;
+        let t200 = -9.8 * c1 * t196;
+        let t203 = -t53 * s3 - t55 * c3;
+        let t208 = 9.8 * (c2 * s1 * t203 + t64 * c1);
+        let t212 = -9.8 * (c2 * c1 * t203 - t64 * s1);
+        let t214 = t38 * c4 - t37 * s4;
+        let t220 = c3 * c2 * t214 - t48 * s2;
+        let t225 = 9.8 * (s1 * t220 + s3 * c1 * t214);
+        let t230 = -9.8 * (c1 * t220 - s3 * s1 * t214);
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t238 = c4 * c3 * t233 - t33 * s3;
+        let t244 = c2 * t238 - s4 * s2 * t233;
+        let t248 = c4 * s3 * t233 + t33 * c3;
+        let t251 = 9.8 * (s1 * t244 + c1 * t248);
+        let t256 = -9.8 * (c1 * t244 - s1 * t248);
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t266 = c5 * c4 * t260 - t17 * s4;
+        let t271 = c3 * t266 - s5 * s3 * t260;
+        let t275 = c5 * s4 * t260 + t17 * c4;
+        let t279 = c2 * t271 - s2 * t275;
+        let t283 = s3 * t266 + s5 * c3 * t260;
+        let t286 = 9.8 * (s1 * t279 + c1 * t283);
+        let t291 = -9.8 * (c1 * t279 - s1 * t283);
+        let t303 = 9.8 * s2 * c1 * t203;
+        let t496 = -9.8 * c2 * c1 * t203;
+        let t499 = 9.8 * c1 * (t48 * c2 + c3 * s2 * t214);
+        let t500 = -9.8 * c1 * t220;
+        let t503 = 9.8 * c1 * (s4 * c2 * t233 + s2 * t238);
+        let t504 = -9.8 * c1 * t244;
+        let t507 = 9.8 * c1 * (c2 * t275 + s2 * t271);
+        let t508 = -9.8 * c1 * t279;
+        let t562 = -9.8 * t65 * c2 * s1 + 9.8 * t64 * c1;
+        let t568 = -(-9.8 * t64 * c2 * s1 - 9.8 * t65 * c1);
+        let t570 = -9.8 * t65 * s2 * c1;
+        let t573 = 9.8 * t64 * s2 * c1;
+        let t575 = 9.8 * s3 * c2 * c1 * t214 + 9.8 * c3 * s1 * t214;
+        let t580 = -(9.8 * c3 * c2 * c1 * t214 - 9.8 * s3 * s1 * t214);
+        let t584 = 9.8 * c2 * c1 * t248 + 9.8 * s1 * t238;
+        let t589 = -(9.8 * c2 * c1 * t238 - 9.8 * s1 * t248);
+        let t593 = 9.8 * c2 * c1 * t283 + 9.8 * s1 * t271;
+        let t598 = -(9.8 * c2 * c1 * t271 - 9.8 * s1 * t283);
+        let t710 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
+        let t714 = t49 * t710 - 9.8 * t48 * s2 * s1;
+        let t719 = -(t48 * t710 + 9.8 * t49 * s2 * s1);
+        let t726 = -9.8 * t49 * c3 * s2 * c1 + 9.8 * t48 * c2 * c1;
+        let t732 = -(-9.8 * t48 * c3 * s2 * c1 - 9.8 * t49 * c2 * c1);
+        let t733 = t49 * t137;
+        let t735 = -t48 * t137;
+        let t739 = s4 * t136 * t233 + 9.8 * c4 * s2 * c1 * t233;
+        let t744 = -(c4 * t136 * t233 - 9.8 * s4 * s2 * c1 * t233);
+        let t748 = t136 * t275 + 9.8 * s2 * c1 * t266;
+        let t753 = -(t136 * t266 - 9.8 * s2 * c1 * t275);
+        let t755 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
+        let t779 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
+        let t874 = c4 * t710 + 9.8 * s4 * s2 * s1;
+        let t878 = t34 * t874 - t33 * t779;
+        let t882 = -(t33 * t874 + t34 * t779);
+        let t887 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
+        let t893 = t34 * t887 - 9.8 * t33 * s3 * s2 * c1;
+        let t898 = -(t33 * t887 + 9.8 * t34 * s3 * s2 * c1);
+        let t903 = t34 * c4 * t137 - t33 * t755;
+        let t907 = -(t33 * c4 * t137 + t34 * t755);
+        let t908 = t34 * t158;
+        let t910 = -t33 * t158;
+        let t914 = s5 * t157 * t260 - c5 * t137 * t260;
+        let t918 = -(c5 * t157 * t260 + s5 * t137 * t260);
+        let t964 = -s4 * t710 + 9.8 * c4 * s2 * s1;
+        let t1005 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
+        let t1036 = 9.8 * s4 * s2 * c1 - c4 * t136;
+        let t1053 = c5 * t874 + s5 * t779;
+        let t1057 = t18 * t1053 - t17 * t964;
+        let t1061 = -(t17 * t1053 + t18 * t964);
+        let t1065 = c5 * t887 + 9.8 * s5 * s3 * s2 * c1;
+        let t1069 = t18 * t1065 - t17 * t1005;
+        let t1073 = -(t17 * t1065 + t18 * t1005);
+        let t1076 = c5 * c4 * t137 + s5 * t755;
+        let t1081 = t18 * t1076 + t17 * s4 * t137;
+        let t1086 = -(t17 * t1076 - t18 * s4 * t137);
+        let t1091 = t18 * c5 * t158 - t17 * t1036;
+        let t1095 = -(t17 * c5 * t158 + t18 * t1036);
+        let t1096 = t18 * t176;
+        let t1098 = -t17 * t176;
+        let t1550 = t80 * t80;
+        let t1551 = t93 * t93 + t94 * t94 + t1550;
+        let t1553 = t65 * t65;
+        let t1554 = t1550 + t79 * t79 + t1553;
+        let t1557 = t1553 + t64 * t64 + t54 * t54;
+        let t1560 = t34 * t34;
+        let t1561 = t48 * t48 + t49 * t49 + t1560;
+        let t1564 = t1560 + t33 * t33 + t23 * t23;
+        let t1567 = t17 * t17 + t18 * t18;
         [
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
                     u1: t96,
                     u2: t99,
-                    scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1551) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t97, t202, t212, t229, t255, t290, 0.0],
-                    u2: [t198, t204, t216, t234, t260, t295, 0.0],
+                    u1: [0.0, t198, t208, t225, t251, t286, 0.0],
+                    u2: [0.0, t200, t212, t230, t256, t291, 0.0],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
                     u1: t104,
                     u2: t107,
-                    scale: ::swingarm::math::sqrt(t1751) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1554) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t527, t106, t333, t533, t537, t541, 0.0],
-                    u2: [t529, t204, t530, t534, t538, t542, 0.0],
+                    u1: [0.0, 0.0, t303, t499, t503, t507, 0.0],
+                    u2: [0.0, 0.0, t496, t500, t504, t508, 0.0],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(0.0),
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
                     u1: t123,
                     u2: t125,
-                    scale: ::swingarm::math::sqrt(t1754) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1557) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t612, t620, t625, t629, t638, t647, 0.0],
-                    u2: [t618, t623, t627, t634, t643, t652, 0.0],
+                    u1: [t562, t570, 0.0, t575, t584, t593, 0.0],
+                    u2: [t568, t573, 0.0, t580, t589, t598, 0.0],
                 },
-                None,
+                &[
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
                     u1: t145,
                     u2: t147,
-                    scale: ::swingarm::math::sqrt(t1758) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1561) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t799, t811, t818, t823, t830, t839, 0.0],
-                    u2: [t804, t817, t820, t826, t835, t844, 0.0],
+                    u1: [t714, t726, t733, 0.0, t739, t748, 0.0],
+                    u2: [t719, t732, t735, 0.0, t744, t753, 0.0],
                 },
-                None,
+                &[
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
                     u1: t165,
                     u2: t167,
-                    scale: ::swingarm::math::sqrt(t1761) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1564) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t1003, t1018, t1028, t1033, t1038, t1045, 0.0],
-                    u2: [t1007, t1023, t1032, t1035, t1041, t1049, 0.0],
+                    u1: [t878, t893, t903, t908, 0.0, t914, 0.0],
+                    u2: [t882, t898, t907, t910, 0.0, t918, 0.0],
                 },
-                None,
+                &[
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
                     u1: t182,
                     u2: t184,
-                    scale: ::swingarm::math::sqrt(t1764) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1567) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t1217, t1229, t1241, t1251, t1256, t1261, 0.0],
-                    u2: [t1221, t1233, t1246, t1255, t1258, t1264, 0.0],
+                    u1: [t1057, t1069, t1081, t1091, t1096, 0.0, 0.0],
+                    u2: [t1061, t1073, t1086, t1095, t1098, 0.0, 0.0],
                 },
-                None,
+                &[
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::AxisAligned,
         ]
@@ -1969,640 +2201,576 @@ impl K1207i {
         let t93 = t83 * c1 - t84 * s1;
         let t94 = t83 * s1 + t84 * c1;
         let t96 = 9.8 * t94;
-        let t97 = 9.8 * t93;
         let t99 = -9.8 * t93;
         let t104 = 9.8 * t80 * c1;
-        let t106 = 9.8 * t79 * c1;
         let t107 = -9.8 * t79 * c1;
-        let t117 = -9.8 * t64 * s1;
         let t119 = 9.8 * t64 * c2 * c1;
         let t123 = 9.8 * t65 * c2 * c1 + 9.8 * t64 * s1;
         let t125 = -(t119 - 9.8 * t65 * s1);
         let t136 = 9.8 * c3 * c2 * c1 - 9.8 * s3 * s1;
         let t137 = -9.8 * s3 * c2 * c1 - 9.8 * c3 * s1;
         let t140 = -9.8 * t48 * s2 * c1;
-        let t141 = t48 * t136;
         let t145 = t49 * t136 + 9.8 * t48 * s2 * c1;
-        let t147 = -(t141 - 9.8 * t49 * s2 * c1);
+        let t147 = -(t48 * t136 - 9.8 * t49 * s2 * c1);
         let t151 = 9.8 * s4 * s2 * c1;
         let t157 = c4 * t136 - 9.8 * s4 * s2 * c1;
         let t158 = -s4 * t136 - 9.8 * c4 * s2 * c1;
-        let t162 = t33 * t157;
         let t165 = t34 * t157 - t33 * t137;
-        let t167 = -(t162 + t34 * t137);
+        let t167 = -(t33 * t157 + t34 * t137);
         let t175 = c5 * t157 + s5 * t137;
         let t176 = -s5 * t157 + c5 * t137;
-        let t179 = t17 * t175;
         let t182 = t18 * t175 - t17 * t158;
-        let t184 = -(t179 + t18 * t158);
-        let t197 = -t83 * s1 - t84 * c1;
-        let t198 = -9.8 * t197;
-        let t200 = t69 * c2 - t68 * s2;
-        let t202 = 9.8 * s1 * t200;
-        let t204 = -9.8 * c1 * t200;
-        let t207 = -t53 * s3 - t55 * c3;
-        let t212 = 9.8 * (c2 * s1 * t207 + t64 * c1);
-        let t215 = c2 * c1 * t207 - t64 * s1;
-        let t216 = -9.8 * t215;
-        let t218 = t38 * c4 - t37 * s4;
-        let t224 = c3 * c2 * t218 - t48 * s2;
-        let t229 = 9.8 * (s1 * t224 + s3 * c1 * t218);
-        let t233 = c1 * t224 - s3 * s1 * t218;
-        let t234 = -9.8 * t233;
-        let t237 = -t22 * s5 - 0.05760719999999999 * c5;
-        let t242 = c4 * c3 * t237 - t33 * s3;
-        let t248 = c2 * t242 - s4 * s2 * t237;
-        let t252 = c4 * s3 * t237 + t33 * c3;
-        let t255 = 9.8 * (s1 * t248 + c1 * t252);
-        let t259 = c1 * t248 - s1 * t252;
-        let t260 = -9.8 * t259;
-        let t264 = -0.1599246 * s6 + 0.34152889999999997 * c6;
-        let t270 = c5 * c4 * t264 - t17 * s4;
-        let t275 = c3 * t270 - s5 * s3 * t264;
-        let t279 = c5 * s4 * t264 + t17 * c4;
-        let t283 = c2 * t275 - s2 * t279;
-        let t287 = s3 * t270 + s5 * c3 * t264;
-        let t290 = 9.8 * (s1 * t283 + c1 * t287);
-        let t294 = c1 * t283 - s1 * t287;
-        let t295 = -9.8 * t294;
-        let t296 = 9.8 * t197;
-        let t299 = -9.8 * (t84 * s1 - t83 * c1);
-        let t300 = 9.8 * c1 * t200;
-        let t302 = 9.8 * t215;
-        let t306 = -9.8 * (-c2 * s1 * t207 - t64 * c1);
-        let t307 = 9.8 * t233;
-        let t311 = -9.8 * (-s1 * t224 - s3 * c1 * t218);
-        let t312 = 9.8 * t259;
-        let t316 = -9.8 * (-s1 * t248 - c1 * t252);
-        let t317 = 9.8 * t294;
-        let t321 = -9.8 * (-s1 * t283 - c1 * t287);
-        let t323 = -t69 * s2 - t68 * c2;
-        let t325 = 9.8 * s1 * t323;
-        let t327 = -9.8 * c1 * t323;
-        let t331 = -9.8 * s2 * s1 * t207;
-        let t333 = 9.8 * s2 * c1 * t207;
-        let t338 = -t48 * c2 - c3 * s2 * t218;
-        let t340 = 9.8 * s1 * t338;
-        let t342 = -9.8 * c1 * t338;
-        let t347 = -s4 * c2 * t237 - s2 * t242;
-        let t349 = 9.8 * s1 * t347;
-        let t351 = -9.8 * c1 * t347;
-        let t356 = -c2 * t279 - s2 * t275;
-        let t358 = 9.8 * s1 * t356;
-        let t360 = -9.8 * c1 * t356;
-        let t362 = t55 * s3 - t53 * c3;
-        let t366 = 9.8 * (c2 * s1 * t362 + c1 * t207);
-        let t371 = -9.8 * (c2 * c1 * t362 - s1 * t207);
-        let t377 = 9.8 * (-s3 * c2 * s1 * t218 + c3 * c1 * t218);
-        let t383 = -9.8 * (-s3 * c2 * c1 * t218 - c3 * s1 * t218);
-        let t386 = -c4 * s3 * t237 - t33 * c3;
-        let t390 = 9.8 * (c2 * s1 * t386 + c1 * t242);
-        let t395 = -9.8 * (c2 * c1 * t386 - s1 * t242);
-        let t398 = -s3 * t270 - s5 * c3 * t264;
-        let t402 = 9.8 * (c2 * s1 * t398 + c1 * t275);
-        let t407 = -9.8 * (c2 * c1 * t398 - s1 * t275);
-        let t409 = -t38 * s4 - t37 * c4;
-        let t413 = c3 * c2 * t409 - s2 * t218;
+        let t184 = -(t17 * t175 + t18 * t158);
+        let t196 = t69 * c2 - t68 * s2;
+        let t198 = 9.8 * s1 * t196;
+        let t200 = -9.8 * c1 * t196;
+        let t203 = -t53 * s3 - t55 * c3;
+        let t208 = 9.8 * (c2 * s1 * t203 + t64 * c1);
+        let t212 = -9.8 * (c2 * c1 * t203 - t64 * s1);
+        let t214 = t38 * c4 - t37 * s4;
+        let t220 = c3 * c2 * t214 - t48 * s2;
+        let t225 = 9.8 * (s1 * t220 + s3 * c1 * t214);
+        let t230 = -9.8 * (c1 * t220 - s3 * s1 * t214);
+        let t233 = -t22 * s5 - 0.05760719999999999 * c5;
+        let t238 = c4 * c3 * t233 - t33 * s3;
+        let t244 = c2 * t238 - s4 * s2 * t233;
+        let t248 = c4 * s3 * t233 + t33 * c3;
+        let t251 = 9.8 * (s1 * t244 + c1 * t248);
+        let t256 = -9.8 * (c1 * t244 - s1 * t248);
+        let t260 = -0.1599246 * s6 + 0.34152889999999997 * c6;
+        let t266 = c5 * c4 * t260 - t17 * s4;
+        let t271 = c3 * t266 - s5 * s3 * t260;
+        let t275 = c5 * s4 * t260 + t17 * c4;
+        let t279 = c2 * t271 - s2 * t275;
+        let t283 = s3 * t266 + s5 * c3 * t260;
+        let t286 = 9.8 * (s1 * t279 + c1 * t283);
+        let t291 = -9.8 * (c1 * t279 - s1 * t283);
+        let t293 = -t69 * s2 - t68 * c2;
+        let t295 = 9.8 * s1 * t293;
+        let t297 = -9.8 * c1 * t293;
+        let t301 = -9.8 * s2 * s1 * t203;
+        let t303 = 9.8 * s2 * c1 * t203;
+        let t308 = -t48 * c2 - c3 * s2 * t214;
+        let t310 = 9.8 * s1 * t308;
+        let t312 = -9.8 * c1 * t308;
+        let t317 = -s4 * c2 * t233 - s2 * t238;
+        let t319 = 9.8 * s1 * t317;
+        let t321 = -9.8 * c1 * t317;
+        let t326 = -c2 * t275 - s2 * t271;
+        let t328 = 9.8 * s1 * t326;
+        let t330 = -9.8 * c1 * t326;
+        let t332 = t55 * s3 - t53 * c3;
+        let t336 = 9.8 * (c2 * s1 * t332 + c1 * t203);
+        let t341 = -9.8 * (c2 * c1 * t332 - s1 * t203);
+        let t347 = 9.8 * (-s3 * c2 * s1 * t214 + c3 * c1 * t214);
+        let t353 = -9.8 * (-s3 * c2 * c1 * t214 - c3 * s1 * t214);
+        let t356 = -c4 * s3 * t233 - t33 * c3;
+        let t360 = 9.8 * (c2 * s1 * t356 + c1 * t238);
+        let t365 = -9.8 * (c2 * c1 * t356 - s1 * t238);
+        let t368 = -s3 * t266 - s5 * c3 * t260;
+        let t372 = 9.8 * (c2 * s1 * t368 + c1 * t271);
+        let t377 = -9.8 * (c2 * c1 * t368 - s1 * t271);
+        let t379 = -t38 * s4 - t37 * c4;
+        let t383 = c3 * c2 * t379 - s2 * t214;
+        let t387 = 9.8 * (s1 * t383 + s3 * c1 * t379);
+        let t392 = -9.8 * (c1 * t383 - s3 * s1 * t379);
+        let t397 = -s4 * c3 * c2 * t233 - c4 * s2 * t233;
+        let t402 = 9.8 * (s1 * t397 - s4 * s3 * c1 * t233);
+        let t406 = -9.8 * (c1 * t397 + s4 * s3 * s1 * t233);
+        let t409 = -t17 * c4 - c5 * s4 * t260;
+        let t413 = c3 * c2 * t409 - s2 * t266;
         let t417 = 9.8 * (s1 * t413 + s3 * c1 * t409);
         let t422 = -9.8 * (c1 * t413 - s3 * s1 * t409);
-        let t427 = -s4 * c3 * c2 * t237 - c4 * s2 * t237;
-        let t432 = 9.8 * (s1 * t427 - s4 * s3 * c1 * t237);
-        let t436 = -9.8 * (c1 * t427 + s4 * s3 * s1 * t237);
-        let t439 = -t17 * c4 - c5 * s4 * t264;
-        let t443 = c3 * c2 * t439 - s2 * t270;
-        let t447 = 9.8 * (s1 * t443 + s3 * c1 * t439);
-        let t452 = -9.8 * (c1 * t443 - s3 * s1 * t439);
-        let t454 = 0.05760719999999999 * s5 - t22 * c5;
-        let t458 = c4 * c3 * t454 - s3 * t237;
-        let t462 = c2 * t458 - s4 * s2 * t454;
-        let t466 = c4 * s3 * t454 + c3 * t237;
-        let t469 = 9.8 * (s1 * t462 + c1 * t466);
-        let t474 = -9.8 * (c1 * t462 - s1 * t466);
-        let t480 = -s5 * c4 * c3 * t264 - c5 * s3 * t264;
-        let t483 = c2 * t480 + s5 * s4 * s2 * t264;
-        let t488 = -s5 * c4 * s3 * t264 + c5 * c3 * t264;
-        let t491 = 9.8 * (s1 * t483 + c1 * t488);
-        let t496 = -9.8 * (c1 * t483 - s1 * t488);
-        let t498 = -0.34152889999999997 * s6 - 0.1599246 * c6;
-        let t502 = c5 * c4 * t498 - s4 * t264;
-        let t506 = c3 * t502 - s5 * s3 * t498;
-        let t510 = c5 * s4 * t498 + c4 * t264;
-        let t513 = c2 * t506 - s2 * t510;
-        let t517 = s3 * t502 + s5 * c3 * t498;
-        let t520 = 9.8 * (s1 * t513 + c1 * t517);
-        let t525 = -9.8 * (c1 * t513 - s1 * t517);
-        let t527 = -9.8 * t80 * s1;
-        let t529 = 9.8 * t79 * s1;
-        let t530 = -9.8 * c2 * c1 * t207;
-        let t531 = t48 * c2 + c3 * s2 * t218;
-        let t533 = 9.8 * c1 * t531;
-        let t534 = -9.8 * c1 * t224;
-        let t535 = s4 * c2 * t237 + s2 * t242;
-        let t537 = 9.8 * c1 * t535;
-        let t538 = -9.8 * c1 * t248;
-        let t539 = c2 * t279 + s2 * t275;
-        let t541 = 9.8 * c1 * t539;
-        let t542 = -9.8 * c1 * t283;
-        let t543 = -9.8 * t80 * c1;
-        let t544 = -9.8 * t79 * s1;
-        let t545 = 9.8 * c2 * s1 * t207;
-        let t547 = -9.8 * s1 * t531;
-        let t548 = 9.8 * s1 * t224;
-        let t550 = -9.8 * s1 * t535;
-        let t551 = 9.8 * s1 * t248;
-        let t553 = -9.8 * s1 * t539;
-        let t554 = 9.8 * s1 * t283;
-        let t555 = 9.8 * c2 * c1 * t207;
-        let t556 = 9.8 * c1 * t224;
-        let t557 = 9.8 * c1 * t248;
-        let t558 = 9.8 * c1 * t283;
-        let t560 = 9.8 * s2 * c1 * t362;
-        let t561 = -9.8 * c2 * c1 * t362;
-        let t563 = -9.8 * s3 * s2 * c1 * t218;
-        let t564 = 9.8 * s3 * c2 * c1 * t218;
-        let t566 = 9.8 * s2 * c1 * t386;
-        let t567 = -9.8 * c2 * c1 * t386;
-        let t569 = 9.8 * s2 * c1 * t398;
-        let t570 = -9.8 * c2 * c1 * t398;
-        let t575 = 9.8 * c1 * (c2 * t218 + c3 * s2 * t409);
-        let t576 = -9.8 * c1 * t413;
-        let t582 = 9.8 * c1 * (c4 * c2 * t237 - s4 * c3 * s2 * t237);
-        let t583 = -9.8 * c1 * t427;
-        let t588 = 9.8 * c1 * (c2 * t270 + c3 * s2 * t439);
-        let t589 = -9.8 * c1 * t443;
-        let t594 = 9.8 * c1 * (s4 * c2 * t454 + s2 * t458);
-        let t595 = -9.8 * c1 * t462;
-        let t601 = 9.8 * c1 * (-s5 * s4 * c2 * t264 + s2 * t480);
-        let t602 = -9.8 * c1 * t483;
-        let t607 = 9.8 * c1 * (c2 * t510 + s2 * t506);
-        let t608 = -9.8 * c1 * t513;
-        let t612 = -9.8 * t65 * c2 * s1 + 9.8 * t64 * c1;
-        let t614 = -9.8 * t64 * c2 * s1;
-        let t618 = -(t614 - 9.8 * t65 * c1);
-        let t620 = -9.8 * t65 * s2 * c1;
-        let t622 = -9.8 * t64 * s2 * c1;
-        let t623 = 9.8 * t64 * s2 * c1;
-        let t625 = t119 + 9.8 * s1 * t207;
-        let t627 = -(t117 + t555);
-        let t629 = t564 + 9.8 * c3 * s1 * t218;
-        let t633 = 9.8 * c3 * c2 * c1 * t218 - 9.8 * s3 * s1 * t218;
-        let t634 = -t633;
-        let t638 = 9.8 * c2 * c1 * t252 + 9.8 * s1 * t242;
-        let t640 = 9.8 * c2 * c1 * t242;
-        let t643 = -(t640 - 9.8 * s1 * t252);
-        let t647 = 9.8 * c2 * c1 * t287 + 9.8 * s1 * t275;
-        let t649 = 9.8 * c2 * c1 * t275;
-        let t652 = -(t649 - 9.8 * s1 * t287);
-        let t653 = -9.8 * t65 * c2 * c1;
-        let t654 = t117 + t653;
-        let t658 = -(-9.8 * t64 * c2 * c1 + 9.8 * t65 * s1);
-        let t660 = 9.8 * t65 * s2 * s1;
-        let t663 = -9.8 * t64 * s2 * s1;
-        let t665 = t614 + 9.8 * c1 * t207;
-        let t669 = -(-9.8 * c2 * s1 * t207 - 9.8 * t64 * c1);
-        let t672 = -9.8 * s3 * c2 * s1 * t218 + 9.8 * c3 * c1 * t218;
-        let t677 = -(-9.8 * c3 * c2 * s1 * t218 - 9.8 * s3 * c1 * t218);
-        let t681 = -9.8 * c2 * s1 * t252 + 9.8 * c1 * t242;
-        let t686 = -(-9.8 * c2 * s1 * t242 - 9.8 * c1 * t252);
-        let t690 = -9.8 * c2 * s1 * t287 + 9.8 * c1 * t275;
-        let t695 = -(-9.8 * c2 * s1 * t275 - 9.8 * c1 * t287);
-        let t697 = 9.8 * c3 * s2 * c1 * t218;
-        let t699 = -9.8 * s2 * c1 * t252;
-        let t701 = 9.8 * s2 * c1 * t242;
-        let t703 = -9.8 * s2 * c1 * t287;
-        let t705 = 9.8 * s2 * c1 * t275;
-        let t708 = t555 + 9.8 * s1 * t362;
-        let t712 = -(-9.8 * s1 * t207 + 9.8 * c2 * c1 * t362);
-        let t716 = -(-9.8 * c3 * s1 * t218 - 9.8 * s3 * c2 * c1 * t218);
-        let t719 = t640 + 9.8 * s1 * t386;
-        let t723 = -(-9.8 * s1 * t242 + 9.8 * c2 * c1 * t386);
-        let t726 = t649 + 9.8 * s1 * t398;
-        let t730 = -(-9.8 * s1 * t275 + 9.8 * c2 * c1 * t398);
-        let t735 = 9.8 * s3 * c2 * c1 * t409 + 9.8 * c3 * s1 * t409;
-        let t740 = -(9.8 * c3 * c2 * c1 * t409 - 9.8 * s3 * s1 * t409);
-        let t745 = -9.8 * s4 * s3 * c2 * c1 * t237 - 9.8 * s4 * c3 * s1 * t237;
-        let t750 = -(-9.8 * s4 * c3 * c2 * c1 * t237 + 9.8 * s4 * s3 * s1 * t237);
-        let t755 = 9.8 * s3 * c2 * c1 * t439 + 9.8 * c3 * s1 * t439;
-        let t760 = -(9.8 * c3 * c2 * c1 * t439 - 9.8 * s3 * s1 * t439);
-        let t765 = 9.8 * c2 * c1 * t466 + 9.8 * s1 * t458;
-        let t770 = -(9.8 * c2 * c1 * t458 - 9.8 * s1 * t466);
-        let t775 = 9.8 * c2 * c1 * t488 + 9.8 * s1 * t480;
-        let t780 = -(9.8 * c2 * c1 * t480 - 9.8 * s1 * t488);
-        let t785 = 9.8 * c2 * c1 * t517 + 9.8 * s1 * t506;
-        let t790 = -(9.8 * c2 * c1 * t506 - 9.8 * s1 * t517);
-        let t795 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
-        let t799 = t49 * t795 - 9.8 * t48 * s2 * s1;
-        let t800 = t48 * t795;
-        let t804 = -(t800 + 9.8 * t49 * s2 * s1);
-        let t811 = -9.8 * t49 * c3 * s2 * c1 + 9.8 * t48 * c2 * c1;
-        let t813 = -9.8 * t48 * c3 * s2 * c1;
-        let t817 = -(t813 - 9.8 * t49 * c2 * c1);
-        let t818 = t49 * t137;
-        let t819 = t48 * t137;
-        let t820 = -t48 * t137;
-        let t823 = t141 + 9.8 * s2 * c1 * t218;
-        let t824 = t136 * t218;
-        let t826 = -(t140 + t824);
-        let t830 = s4 * t136 * t237 + 9.8 * c4 * s2 * c1 * t237;
-        let t834 = c4 * t136 * t237 - 9.8 * s4 * s2 * c1 * t237;
-        let t835 = -t834;
-        let t839 = t136 * t279 + 9.8 * s2 * c1 * t270;
-        let t840 = t136 * t270;
-        let t844 = -(t840 - 9.8 * s2 * c1 * t279);
-        let t846 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
-        let t847 = t49 * t846;
-        let t848 = t140 + t847;
-        let t850 = 9.8 * t49 * s2 * c1;
-        let t852 = -(t48 * t846 + t850);
-        let t859 = 9.8 * t49 * c3 * s2 * s1 - 9.8 * t48 * c2 * s1;
-        let t865 = -(9.8 * t48 * c3 * s2 * s1 + 9.8 * t49 * c2 * s1);
-        let t870 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
-        let t871 = t49 * t870;
-        let t873 = -t48 * t870;
-        let t876 = t800 - 9.8 * s2 * s1 * t218;
-        let t880 = -(t218 * t795 + 9.8 * t48 * s2 * s1);
-        let t884 = s4 * t237 * t795 - 9.8 * c4 * s2 * s1 * t237;
-        let t889 = -(c4 * t237 * t795 + 9.8 * s4 * s2 * s1 * t237);
-        let t893 = t279 * t795 - 9.8 * s2 * s1 * t270;
-        let t898 = -(t270 * t795 + 9.8 * s2 * s1 * t279);
-        let t901 = t140 - 9.8 * t49 * c3 * c2 * c1;
-        let t905 = -(t850 - 9.8 * t48 * c3 * c2 * c1);
-        let t907 = 9.8 * t49 * s3 * s2 * c1;
-        let t910 = -9.8 * t48 * s3 * s2 * c1;
-        let t913 = t813 + 9.8 * c2 * c1 * t218;
-        let t917 = -(-9.8 * c3 * s2 * c1 * t218 - 9.8 * t48 * c2 * c1);
-        let t922 = -9.8 * s4 * c3 * s2 * c1 * t237 + 9.8 * c4 * c2 * c1 * t237;
-        let t928 = -(-9.8 * c4 * c3 * s2 * c1 * t237 - 9.8 * s4 * c2 * c1 * t237);
-        let t933 = -9.8 * c3 * s2 * c1 * t279 + 9.8 * c2 * c1 * t270;
-        let t939 = -(-9.8 * c3 * s2 * c1 * t270 - 9.8 * c2 * c1 * t279);
-        let t940 = -t48 * t846;
-        let t942 = -t137 * t218;
-        let t943 = s4 * t137 * t237;
-        let t945 = -c4 * t137 * t237;
-        let t946 = t137 * t279;
-        let t948 = -t137 * t270;
-        let t951 = t824 + 9.8 * s2 * c1 * t409;
-        let t955 = -(-9.8 * s2 * c1 * t218 + t136 * t409);
-        let t959 = -(-9.8 * c4 * s2 * c1 * t237 - s4 * t136 * t237);
-        let t962 = t840 + 9.8 * s2 * c1 * t439;
-        let t966 = -(-9.8 * s2 * c1 * t270 + t136 * t439);
-        let t970 = s4 * t136 * t454 + 9.8 * c4 * s2 * c1 * t454;
-        let t975 = -(c4 * t136 * t454 - 9.8 * s4 * s2 * c1 * t454);
-        let t980 = -s5 * s4 * t136 * t264 - 9.8 * s5 * c4 * s2 * c1 * t264;
-        let t986 = -(-s5 * c4 * t136 * t264 + 9.8 * s5 * s4 * s2 * c1 * t264);
-        let t990 = t136 * t510 + 9.8 * s2 * c1 * t502;
-        let t995 = -(t136 * t502 - 9.8 * s2 * c1 * t510);
-        let t999 = c4 * t795 + 9.8 * s4 * s2 * s1;
-        let t1003 = t34 * t999 - t33 * t870;
-        let t1004 = t33 * t999;
-        let t1007 = -(t1004 + t34 * t870);
-        let t1012 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
-        let t1018 = t34 * t1012 - 9.8 * t33 * s3 * s2 * c1;
-        let t1019 = t33 * t1012;
-        let t1023 = -(t1019 + 9.8 * t34 * s3 * s2 * c1);
-        let t1028 = t34 * c4 * t137 - t33 * t846;
-        let t1029 = t33 * c4 * t137;
-        let t1032 = -(t1029 + t34 * t846);
-        let t1033 = t34 * t158;
-        let t1034 = t33 * t158;
-        let t1035 = -t33 * t158;
-        let t1038 = t162 - t137 * t237;
-        let t1039 = t157 * t237;
-        let t1041 = -(t33 * t137 + t1039);
-        let t1045 = s5 * t157 * t264 - c5 * t137 * t264;
-        let t1048 = c5 * t157 * t264 + s5 * t137 * t264;
-        let t1049 = -t1048;
-        let t1051 = t151 + c4 * t846;
-        let t1055 = 9.8 * s3 * c2 * c1 + 9.8 * c3 * s1;
-        let t1057 = -t33 * t1055;
-        let t1058 = t34 * t1051 + t1057;
-        let t1060 = t34 * t1055;
-        let t1062 = -(t33 * t1051 + t1060);
-        let t1067 = 9.8 * c4 * c3 * s2 * s1 + 9.8 * s4 * c2 * s1;
-        let t1073 = t34 * t1067 + 9.8 * t33 * s3 * s2 * s1;
-        let t1078 = -(t33 * t1067 - 9.8 * t34 * s3 * s2 * s1);
-        let t1083 = 9.8 * c3 * c2 * s1 + 9.8 * s3 * c1;
-        let t1086 = t34 * c4 * t870 - t33 * t1083;
-        let t1090 = -(t33 * c4 * t870 + t34 * t1083);
-        let t1095 = -s4 * t795 + 9.8 * c4 * s2 * s1;
-        let t1096 = t34 * t1095;
-        let t1098 = -t33 * t1095;
-        let t1101 = t1004 - t237 * t870;
-        let t1104 = -(t33 * t870 + t237 * t999);
-        let t1108 = s5 * t264 * t999 - c5 * t264 * t870;
-        let t1112 = -(c5 * t264 * t999 + s5 * t264 * t870);
-        let t1115 = t151 - 9.8 * c4 * c3 * c2 * c1;
-        let t1119 = t34 * t1115 - 9.8 * t33 * s3 * c2 * c1;
-        let t1124 = -(t33 * t1115 + 9.8 * t34 * s3 * c2 * c1);
-        let t1131 = 9.8 * t34 * c4 * s3 * s2 * c1 - 9.8 * t33 * c3 * s2 * c1;
-        let t1137 = -(9.8 * t33 * c4 * s3 * s2 * c1 + 9.8 * t34 * c3 * s2 * c1);
-        let t1142 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
-        let t1143 = t34 * t1142;
-        let t1145 = -t33 * t1142;
-        let t1148 = t1019 - 9.8 * s3 * s2 * c1 * t237;
-        let t1152 = -(t237 * t1012 + 9.8 * t33 * s3 * s2 * c1);
-        let t1156 = s5 * t264 * t1012 - 9.8 * c5 * s3 * s2 * c1 * t264;
-        let t1161 = -(c5 * t264 * t1012 + 9.8 * s5 * s3 * s2 * c1 * t264);
-        let t1163 = t1057 + t34 * c4 * t846;
-        let t1166 = -(t1060 + t33 * c4 * t846);
-        let t1168 = -t34 * s4 * t137;
-        let t1169 = t33 * s4 * t137;
-        let t1173 = t1029 - t237 * t846;
-        let t1175 = -(c4 * t137 * t237 + t33 * t846);
-        let t1179 = s5 * c4 * t137 * t264 - c5 * t264 * t846;
-        let t1183 = -(c5 * c4 * t137 * t264 + s5 * t264 * t846);
-        let t1185 = t151 - c4 * t136;
-        let t1186 = t34 * t1185;
-        let t1188 = -t33 * t1185;
-        let t1190 = -t158 * t237;
-        let t1191 = s5 * t158 * t264;
-        let t1193 = -c5 * t158 * t264;
-        let t1196 = t1039 - t137 * t454;
-        let t1199 = -(t137 * t237 + t157 * t454);
-        let t1202 = -(c5 * t137 * t264 - s5 * t157 * t264);
-        let t1206 = s5 * t157 * t498 - c5 * t137 * t498;
-        let t1210 = -(c5 * t157 * t498 + s5 * t137 * t498);
-        let t1213 = c5 * t999 + s5 * t870;
-        let t1217 = t18 * t1213 - t17 * t1095;
-        let t1218 = t17 * t1213;
-        let t1221 = -(t1218 + t18 * t1095);
-        let t1225 = c5 * t1012 + 9.8 * s5 * s3 * s2 * c1;
-        let t1229 = t18 * t1225 - t17 * t1142;
-        let t1230 = t17 * t1225;
-        let t1233 = -(t1230 + t18 * t1142);
-        let t1236 = c5 * c4 * t137 + s5 * t846;
-        let t1241 = t18 * t1236 + t17 * s4 * t137;
-        let t1242 = t17 * t1236;
-        let t1246 = -(t1242 - t18 * s4 * t137);
-        let t1251 = t18 * c5 * t158 - t17 * t1185;
-        let t1252 = t17 * c5 * t158;
-        let t1255 = -(t1252 + t18 * t1185);
-        let t1256 = t18 * t176;
-        let t1257 = t17 * t176;
-        let t1258 = -t17 * t176;
-        let t1261 = t179 - t158 * t264;
-        let t1262 = t175 * t264;
-        let t1264 = -(t17 * t158 + t1262);
-        let t1266 = s5 * t1055;
-        let t1267 = c5 * t1051 + t1266;
-        let t1271 = 9.8 * c4 * s2 * c1;
-        let t1272 = -s4 * t846 + t1271;
-        let t1275 = t18 * t1267 - t17 * t1272;
-        let t1279 = -(t17 * t1267 + t18 * t1272);
-        let t1283 = c5 * t1067 - 9.8 * s5 * s3 * s2 * s1;
-        let t1289 = -9.8 * s4 * c3 * s2 * s1 + 9.8 * c4 * c2 * s1;
-        let t1292 = t18 * t1283 - t17 * t1289;
-        let t1296 = -(t17 * t1283 + t18 * t1289);
-        let t1299 = c5 * c4 * t870 + s5 * t1083;
-        let t1304 = t18 * t1299 + t17 * s4 * t870;
-        let t1309 = -(t17 * t1299 - t18 * s4 * t870);
-        let t1314 = -c4 * t795 - 9.8 * s4 * s2 * s1;
-        let t1317 = t18 * c5 * t1095 - t17 * t1314;
-        let t1321 = -(t17 * c5 * t1095 + t18 * t1314);
-        let t1325 = -s5 * t999 + c5 * t870;
-        let t1326 = t18 * t1325;
-        let t1328 = -t17 * t1325;
-        let t1331 = t1218 - t264 * t1095;
-        let t1334 = -(t17 * t1095 + t264 * t1213);
-        let t1338 = c5 * t1115 + 9.8 * s5 * s3 * c2 * c1;
-        let t1342 = t1271 + 9.8 * s4 * c3 * c2 * c1;
-        let t1345 = t18 * t1338 - t17 * t1342;
-        let t1349 = -(t17 * t1338 + t18 * t1342);
-        let t1354 = 9.8 * c5 * c4 * s3 * s2 * c1 + 9.8 * s5 * c3 * s2 * c1;
-        let t1360 = t18 * t1354 + 9.8 * t17 * s4 * s3 * s2 * c1;
-        let t1365 = -(t17 * t1354 - 9.8 * t18 * s4 * s3 * s2 * c1);
-        let t1370 = 9.8 * c4 * c3 * s2 * c1 + 9.8 * s4 * c2 * c1;
-        let t1373 = t18 * c5 * t1142 - t17 * t1370;
-        let t1377 = -(t17 * c5 * t1142 + t18 * t1370);
-        let t1382 = -s5 * t1012 + 9.8 * c5 * s3 * s2 * c1;
-        let t1383 = t18 * t1382;
-        let t1385 = -t17 * t1382;
-        let t1388 = t1230 - t264 * t1142;
-        let t1391 = -(t17 * t1142 + t264 * t1225);
-        let t1393 = t1266 + c5 * c4 * t846;
-        let t1396 = t18 * t1393 + t17 * s4 * t846;
-        let t1401 = -(t17 * t1393 - t18 * s4 * t846);
-        let t1407 = -t18 * c5 * s4 * t137 + t17 * c4 * t137;
-        let t1413 = -(-t17 * c5 * s4 * t137 - t18 * c4 * t137);
-        let t1417 = -s5 * c4 * t137 + c5 * t846;
-        let t1418 = t18 * t1417;
-        let t1420 = -t17 * t1417;
-        let t1422 = t1242 + s4 * t137 * t264;
-        let t1426 = -(t264 * t1236 - t17 * s4 * t137);
-        let t1428 = s4 * t136 + t1271;
-        let t1431 = t18 * c5 * t1185 - t17 * t1428;
-        let t1435 = -(t17 * c5 * t1185 + t18 * t1428);
-        let t1437 = -t18 * s5 * t158;
-        let t1438 = t17 * s5 * t158;
-        let t1442 = t1252 - t264 * t1185;
-        let t1444 = -(c5 * t158 * t264 + t17 * t1185);
-        let t1446 = -s5 * t137 - c5 * t157;
-        let t1447 = t18 * t1446;
-        let t1449 = -t17 * t1446;
-        let t1451 = -t176 * t264;
-        let t1454 = t1262 - t158 * t498;
-        let t1457 = -(t158 * t264 + t175 * t498);
-        let t1747 = t80 * t80;
-        let t1748 = t93 * t93 + t94 * t94 + t1747;
-        let t1750 = t65 * t65;
-        let t1751 = t1747 + t79 * t79 + t1750;
-        let t1754 = t1750 + t64 * t64 + t54 * t54;
-        let t1757 = t34 * t34;
-        let t1758 = t48 * t48 + t49 * t49 + t1757;
-        let t1761 = t1757 + t33 * t33 + t23 * t23;
-        let t1764 = t17 * t17 + t18 * t18;
+        let t424 = 0.05760719999999999 * s5 - t22 * c5;
+        let t428 = c4 * c3 * t424 - s3 * t233;
+        let t432 = c2 * t428 - s4 * s2 * t424;
+        let t436 = c4 * s3 * t424 + c3 * t233;
+        let t439 = 9.8 * (s1 * t432 + c1 * t436);
+        let t444 = -9.8 * (c1 * t432 - s1 * t436);
+        let t450 = -s5 * c4 * c3 * t260 - c5 * s3 * t260;
+        let t453 = c2 * t450 + s5 * s4 * s2 * t260;
+        let t458 = -s5 * c4 * s3 * t260 + c5 * c3 * t260;
+        let t461 = 9.8 * (s1 * t453 + c1 * t458);
+        let t466 = -9.8 * (c1 * t453 - s1 * t458);
+        let t468 = -0.34152889999999997 * s6 - 0.1599246 * c6;
+        let t472 = c5 * c4 * t468 - s4 * t260;
+        let t476 = c3 * t472 - s5 * s3 * t468;
+        let t480 = c5 * s4 * t468 + c4 * t260;
+        let t483 = c2 * t476 - s2 * t480;
+        let t487 = s3 * t472 + s5 * c3 * t468;
+        let t490 = 9.8 * (s1 * t483 + c1 * t487);
+        let t495 = -9.8 * (c1 * t483 - s1 * t487);
+        let t496 = -9.8 * c2 * c1 * t203;
+        let t499 = 9.8 * c1 * (t48 * c2 + c3 * s2 * t214);
+        let t500 = -9.8 * c1 * t220;
+        let t503 = 9.8 * c1 * (s4 * c2 * t233 + s2 * t238);
+        let t504 = -9.8 * c1 * t244;
+        let t507 = 9.8 * c1 * (c2 * t275 + s2 * t271);
+        let t508 = -9.8 * c1 * t279;
+        let t510 = 9.8 * s2 * c1 * t332;
+        let t511 = -9.8 * c2 * c1 * t332;
+        let t513 = -9.8 * s3 * s2 * c1 * t214;
+        let t514 = 9.8 * s3 * c2 * c1 * t214;
+        let t516 = 9.8 * s2 * c1 * t356;
+        let t517 = -9.8 * c2 * c1 * t356;
+        let t519 = 9.8 * s2 * c1 * t368;
+        let t520 = -9.8 * c2 * c1 * t368;
+        let t525 = 9.8 * c1 * (c2 * t214 + c3 * s2 * t379);
+        let t526 = -9.8 * c1 * t383;
+        let t532 = 9.8 * c1 * (c4 * c2 * t233 - s4 * c3 * s2 * t233);
+        let t533 = -9.8 * c1 * t397;
+        let t538 = 9.8 * c1 * (c2 * t266 + c3 * s2 * t409);
+        let t539 = -9.8 * c1 * t413;
+        let t544 = 9.8 * c1 * (s4 * c2 * t424 + s2 * t428);
+        let t545 = -9.8 * c1 * t432;
+        let t551 = 9.8 * c1 * (-s5 * s4 * c2 * t260 + s2 * t450);
+        let t552 = -9.8 * c1 * t453;
+        let t557 = 9.8 * c1 * (c2 * t480 + s2 * t476);
+        let t558 = -9.8 * c1 * t483;
+        let t562 = -9.8 * t65 * c2 * s1 + 9.8 * t64 * c1;
+        let t568 = -(-9.8 * t64 * c2 * s1 - 9.8 * t65 * c1);
+        let t570 = -9.8 * t65 * s2 * c1;
+        let t573 = 9.8 * t64 * s2 * c1;
+        let t575 = t514 + 9.8 * c3 * s1 * t214;
+        let t580 = -(9.8 * c3 * c2 * c1 * t214 - 9.8 * s3 * s1 * t214);
+        let t584 = 9.8 * c2 * c1 * t248 + 9.8 * s1 * t238;
+        let t589 = -(9.8 * c2 * c1 * t238 - 9.8 * s1 * t248);
+        let t593 = 9.8 * c2 * c1 * t283 + 9.8 * s1 * t271;
+        let t598 = -(9.8 * c2 * c1 * t271 - 9.8 * s1 * t283);
+        let t599 = -9.8 * t65 * c2 * c1;
+        let t600 = -9.8 * t64 * s1 + t599;
+        let t604 = -(-9.8 * t64 * c2 * c1 + 9.8 * t65 * s1);
+        let t606 = 9.8 * t65 * s2 * s1;
+        let t609 = -9.8 * t64 * s2 * s1;
+        let t612 = -9.8 * s3 * c2 * s1 * t214 + 9.8 * c3 * c1 * t214;
+        let t617 = -(-9.8 * c3 * c2 * s1 * t214 - 9.8 * s3 * c1 * t214);
+        let t621 = -9.8 * c2 * s1 * t248 + 9.8 * c1 * t238;
+        let t626 = -(-9.8 * c2 * s1 * t238 - 9.8 * c1 * t248);
+        let t630 = -9.8 * c2 * s1 * t283 + 9.8 * c1 * t271;
+        let t635 = -(-9.8 * c2 * s1 * t271 - 9.8 * c1 * t283);
+        let t637 = 9.8 * c3 * s2 * c1 * t214;
+        let t639 = -9.8 * s2 * c1 * t248;
+        let t641 = 9.8 * s2 * c1 * t238;
+        let t643 = -9.8 * s2 * c1 * t283;
+        let t645 = 9.8 * s2 * c1 * t271;
+        let t650 = 9.8 * s3 * c2 * c1 * t379 + 9.8 * c3 * s1 * t379;
+        let t655 = -(9.8 * c3 * c2 * c1 * t379 - 9.8 * s3 * s1 * t379);
+        let t660 = -9.8 * s4 * s3 * c2 * c1 * t233 - 9.8 * s4 * c3 * s1 * t233;
+        let t665 = -(-9.8 * s4 * c3 * c2 * c1 * t233 + 9.8 * s4 * s3 * s1 * t233);
+        let t670 = 9.8 * s3 * c2 * c1 * t409 + 9.8 * c3 * s1 * t409;
+        let t675 = -(9.8 * c3 * c2 * c1 * t409 - 9.8 * s3 * s1 * t409);
+        let t680 = 9.8 * c2 * c1 * t436 + 9.8 * s1 * t428;
+        let t685 = -(9.8 * c2 * c1 * t428 - 9.8 * s1 * t436);
+        let t690 = 9.8 * c2 * c1 * t458 + 9.8 * s1 * t450;
+        let t695 = -(9.8 * c2 * c1 * t450 - 9.8 * s1 * t458);
+        let t700 = 9.8 * c2 * c1 * t487 + 9.8 * s1 * t476;
+        let t705 = -(9.8 * c2 * c1 * t476 - 9.8 * s1 * t487);
+        let t710 = -9.8 * c3 * c2 * s1 - 9.8 * s3 * c1;
+        let t714 = t49 * t710 - 9.8 * t48 * s2 * s1;
+        let t719 = -(t48 * t710 + 9.8 * t49 * s2 * s1);
+        let t726 = -9.8 * t49 * c3 * s2 * c1 + 9.8 * t48 * c2 * c1;
+        let t732 = -(-9.8 * t48 * c3 * s2 * c1 - 9.8 * t49 * c2 * c1);
+        let t733 = t49 * t137;
+        let t735 = -t48 * t137;
+        let t739 = s4 * t136 * t233 + 9.8 * c4 * s2 * c1 * t233;
+        let t744 = -(c4 * t136 * t233 - 9.8 * s4 * s2 * c1 * t233);
+        let t748 = t136 * t275 + 9.8 * s2 * c1 * t266;
+        let t753 = -(t136 * t266 - 9.8 * s2 * c1 * t275);
+        let t755 = 9.8 * s3 * s1 - 9.8 * c3 * c2 * c1;
+        let t756 = t49 * t755;
+        let t757 = t140 + t756;
+        let t759 = 9.8 * t49 * s2 * c1;
+        let t761 = -(t48 * t755 + t759);
+        let t768 = 9.8 * t49 * c3 * s2 * s1 - 9.8 * t48 * c2 * s1;
+        let t774 = -(9.8 * t48 * c3 * s2 * s1 + 9.8 * t49 * c2 * s1);
+        let t779 = 9.8 * s3 * c2 * s1 - 9.8 * c3 * c1;
+        let t780 = t49 * t779;
+        let t782 = -t48 * t779;
+        let t786 = s4 * t233 * t710 - 9.8 * c4 * s2 * s1 * t233;
+        let t791 = -(c4 * t233 * t710 + 9.8 * s4 * s2 * s1 * t233);
+        let t795 = t275 * t710 - 9.8 * s2 * s1 * t266;
+        let t800 = -(t266 * t710 + 9.8 * s2 * s1 * t275);
+        let t803 = t140 - 9.8 * t49 * c3 * c2 * c1;
+        let t807 = -(t759 - 9.8 * t48 * c3 * c2 * c1);
+        let t809 = 9.8 * t49 * s3 * s2 * c1;
+        let t812 = -9.8 * t48 * s3 * s2 * c1;
+        let t817 = -9.8 * s4 * c3 * s2 * c1 * t233 + 9.8 * c4 * c2 * c1 * t233;
+        let t823 = -(-9.8 * c4 * c3 * s2 * c1 * t233 - 9.8 * s4 * c2 * c1 * t233);
+        let t828 = -9.8 * c3 * s2 * c1 * t275 + 9.8 * c2 * c1 * t266;
+        let t834 = -(-9.8 * c3 * s2 * c1 * t266 - 9.8 * c2 * c1 * t275);
+        let t835 = -t48 * t755;
+        let t836 = s4 * t137 * t233;
+        let t838 = -c4 * t137 * t233;
+        let t839 = t137 * t275;
+        let t841 = -t137 * t266;
+        let t845 = s4 * t136 * t424 + 9.8 * c4 * s2 * c1 * t424;
+        let t850 = -(c4 * t136 * t424 - 9.8 * s4 * s2 * c1 * t424);
+        let t855 = -s5 * s4 * t136 * t260 - 9.8 * s5 * c4 * s2 * c1 * t260;
+        let t861 = -(-s5 * c4 * t136 * t260 + 9.8 * s5 * s4 * s2 * c1 * t260);
+        let t865 = t136 * t480 + 9.8 * s2 * c1 * t472;
+        let t870 = -(t136 * t472 - 9.8 * s2 * c1 * t480);
+        let t874 = c4 * t710 + 9.8 * s4 * s2 * s1;
+        let t878 = t34 * t874 - t33 * t779;
+        let t882 = -(t33 * t874 + t34 * t779);
+        let t887 = -9.8 * c4 * c3 * s2 * c1 - 9.8 * s4 * c2 * c1;
+        let t893 = t34 * t887 - 9.8 * t33 * s3 * s2 * c1;
+        let t898 = -(t33 * t887 + 9.8 * t34 * s3 * s2 * c1);
+        let t903 = t34 * c4 * t137 - t33 * t755;
+        let t907 = -(t33 * c4 * t137 + t34 * t755);
+        let t908 = t34 * t158;
+        let t910 = -t33 * t158;
+        let t914 = s5 * t157 * t260 - c5 * t137 * t260;
+        let t918 = -(c5 * t157 * t260 + s5 * t137 * t260);
+        let t920 = t151 + c4 * t755;
+        let t924 = 9.8 * s3 * c2 * c1 + 9.8 * c3 * s1;
+        let t926 = -t33 * t924;
+        let t927 = t34 * t920 + t926;
+        let t929 = t34 * t924;
+        let t931 = -(t33 * t920 + t929);
+        let t936 = 9.8 * c4 * c3 * s2 * s1 + 9.8 * s4 * c2 * s1;
+        let t942 = t34 * t936 + 9.8 * t33 * s3 * s2 * s1;
+        let t947 = -(t33 * t936 - 9.8 * t34 * s3 * s2 * s1);
+        let t952 = 9.8 * c3 * c2 * s1 + 9.8 * s3 * c1;
+        let t955 = t34 * c4 * t779 - t33 * t952;
+        let t959 = -(t33 * c4 * t779 + t34 * t952);
+        let t964 = -s4 * t710 + 9.8 * c4 * s2 * s1;
+        let t965 = t34 * t964;
+        let t967 = -t33 * t964;
+        let t971 = s5 * t260 * t874 - c5 * t260 * t779;
+        let t975 = -(c5 * t260 * t874 + s5 * t260 * t779);
+        let t978 = t151 - 9.8 * c4 * c3 * c2 * c1;
+        let t982 = t34 * t978 - 9.8 * t33 * s3 * c2 * c1;
+        let t987 = -(t33 * t978 + 9.8 * t34 * s3 * c2 * c1);
+        let t994 = 9.8 * t34 * c4 * s3 * s2 * c1 - 9.8 * t33 * c3 * s2 * c1;
+        let t1000 = -(9.8 * t33 * c4 * s3 * s2 * c1 + 9.8 * t34 * c3 * s2 * c1);
+        let t1005 = 9.8 * s4 * c3 * s2 * c1 - 9.8 * c4 * c2 * c1;
+        let t1006 = t34 * t1005;
+        let t1008 = -t33 * t1005;
+        let t1012 = s5 * t260 * t887 - 9.8 * c5 * s3 * s2 * c1 * t260;
+        let t1017 = -(c5 * t260 * t887 + 9.8 * s5 * s3 * s2 * c1 * t260);
+        let t1019 = t926 + t34 * c4 * t755;
+        let t1022 = -(t929 + t33 * c4 * t755);
+        let t1024 = -t34 * s4 * t137;
+        let t1025 = t33 * s4 * t137;
+        let t1030 = s5 * c4 * t137 * t260 - c5 * t260 * t755;
+        let t1034 = -(c5 * c4 * t137 * t260 + s5 * t260 * t755);
+        let t1036 = t151 - c4 * t136;
+        let t1037 = t34 * t1036;
+        let t1039 = -t33 * t1036;
+        let t1040 = s5 * t158 * t260;
+        let t1042 = -c5 * t158 * t260;
+        let t1046 = s5 * t157 * t468 - c5 * t137 * t468;
+        let t1050 = -(c5 * t157 * t468 + s5 * t137 * t468);
+        let t1053 = c5 * t874 + s5 * t779;
+        let t1057 = t18 * t1053 - t17 * t964;
+        let t1061 = -(t17 * t1053 + t18 * t964);
+        let t1065 = c5 * t887 + 9.8 * s5 * s3 * s2 * c1;
+        let t1069 = t18 * t1065 - t17 * t1005;
+        let t1073 = -(t17 * t1065 + t18 * t1005);
+        let t1076 = c5 * c4 * t137 + s5 * t755;
+        let t1081 = t18 * t1076 + t17 * s4 * t137;
+        let t1086 = -(t17 * t1076 - t18 * s4 * t137);
+        let t1091 = t18 * c5 * t158 - t17 * t1036;
+        let t1095 = -(t17 * c5 * t158 + t18 * t1036);
+        let t1096 = t18 * t176;
+        let t1098 = -t17 * t176;
+        let t1100 = s5 * t924;
+        let t1101 = c5 * t920 + t1100;
+        let t1105 = 9.8 * c4 * s2 * c1;
+        let t1106 = -s4 * t755 + t1105;
+        let t1109 = t18 * t1101 - t17 * t1106;
+        let t1113 = -(t17 * t1101 + t18 * t1106);
+        let t1117 = c5 * t936 - 9.8 * s5 * s3 * s2 * s1;
+        let t1123 = -9.8 * s4 * c3 * s2 * s1 + 9.8 * c4 * c2 * s1;
+        let t1126 = t18 * t1117 - t17 * t1123;
+        let t1130 = -(t17 * t1117 + t18 * t1123);
+        let t1133 = c5 * c4 * t779 + s5 * t952;
+        let t1138 = t18 * t1133 + t17 * s4 * t779;
+        let t1143 = -(t17 * t1133 - t18 * s4 * t779);
+        let t1148 = -c4 * t710 - 9.8 * s4 * s2 * s1;
+        let t1151 = t18 * c5 * t964 - t17 * t1148;
+        let t1155 = -(t17 * c5 * t964 + t18 * t1148);
+        let t1159 = -s5 * t874 + c5 * t779;
+        let t1160 = t18 * t1159;
+        let t1162 = -t17 * t1159;
+        let t1166 = c5 * t978 + 9.8 * s5 * s3 * c2 * c1;
+        let t1170 = t1105 + 9.8 * s4 * c3 * c2 * c1;
+        let t1173 = t18 * t1166 - t17 * t1170;
+        let t1177 = -(t17 * t1166 + t18 * t1170);
+        let t1182 = 9.8 * c5 * c4 * s3 * s2 * c1 + 9.8 * s5 * c3 * s2 * c1;
+        let t1188 = t18 * t1182 + 9.8 * t17 * s4 * s3 * s2 * c1;
+        let t1193 = -(t17 * t1182 - 9.8 * t18 * s4 * s3 * s2 * c1);
+        let t1198 = 9.8 * c4 * c3 * s2 * c1 + 9.8 * s4 * c2 * c1;
+        let t1201 = t18 * c5 * t1005 - t17 * t1198;
+        let t1205 = -(t17 * c5 * t1005 + t18 * t1198);
+        let t1210 = -s5 * t887 + 9.8 * c5 * s3 * s2 * c1;
+        let t1211 = t18 * t1210;
+        let t1213 = -t17 * t1210;
+        let t1215 = t1100 + c5 * c4 * t755;
+        let t1218 = t18 * t1215 + t17 * s4 * t755;
+        let t1223 = -(t17 * t1215 - t18 * s4 * t755);
+        let t1229 = -t18 * c5 * s4 * t137 + t17 * c4 * t137;
+        let t1235 = -(-t17 * c5 * s4 * t137 - t18 * c4 * t137);
+        let t1239 = -s5 * c4 * t137 + c5 * t755;
+        let t1240 = t18 * t1239;
+        let t1242 = -t17 * t1239;
+        let t1244 = s4 * t136 + t1105;
+        let t1247 = t18 * c5 * t1036 - t17 * t1244;
+        let t1251 = -(t17 * c5 * t1036 + t18 * t1244);
+        let t1253 = -t18 * s5 * t158;
+        let t1254 = t17 * s5 * t158;
+        let t1257 = -s5 * t137 - c5 * t157;
+        let t1258 = t18 * t1257;
+        let t1260 = -t17 * t1257;
+        let t1550 = t80 * t80;
+        let t1551 = t93 * t93 + t94 * t94 + t1550;
+        let t1553 = t65 * t65;
+        let t1554 = t1550 + t79 * t79 + t1553;
+        let t1557 = t1553 + t64 * t64 + t54 * t54;
+        let t1560 = t34 * t34;
+        let t1561 = t48 * t48 + t49 * t49 + t1560;
+        let t1564 = t1560 + t33 * t33 + t23 * t23;
+        let t1567 = t17 * t17 + t18 * t18;
         [
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
                     u1: t96,
                     u2: t99,
-                    scale: ::swingarm::math::sqrt(t1748) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1551) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t97, t202, t212, t229, t255, t290, 0.0],
-                    u2: [t198, t204, t216, t234, t260, t295, 0.0],
+                    u1: [0.0, t198, t208, t225, t251, t286, 0.0],
+                    u2: [0.0, t200, t212, t230, t256, t291, 0.0],
                 },
                 &::swingarm::SecondPartials {
                     u1: [
-                        [t296, t300, t302, t307, t312, t317, 0.0],
-                        [0.0, t325, t331, t340, t349, t358, 0.0],
-                        [0.0, 0.0, t366, t377, t390, t402, 0.0],
-                        [0.0, 0.0, 0.0, t417, t432, t447, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t469, t491, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t520, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, t295, t301, t310, t319, t328, 0.0],
+                        [0.0, 0.0, t336, t347, t360, t372, 0.0],
+                        [0.0, 0.0, 0.0, t387, t402, t417, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t439, t461, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t490, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                     u2: [
-                        [t299, t202, t306, t311, t316, t321, 0.0],
-                        [0.0, t327, t333, t342, t351, t360, 0.0],
-                        [0.0, 0.0, t371, t383, t395, t407, 0.0],
-                        [0.0, 0.0, 0.0, t422, t436, t452, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t474, t496, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t525, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, t297, t303, t312, t321, t330, 0.0],
+                        [0.0, 0.0, t341, t353, t365, t377, 0.0],
+                        [0.0, 0.0, 0.0, t392, t406, t422, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t444, t466, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t495, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
                     u1: t104,
                     u2: t107,
-                    scale: ::swingarm::math::sqrt(t1751) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1554) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t527, t106, t333, t533, t537, t541, 0.0],
-                    u2: [t529, t204, t530, t534, t538, t542, 0.0],
+                    u1: [0.0, 0.0, t303, t499, t503, t507, 0.0],
+                    u2: [0.0, 0.0, t496, t500, t504, t508, 0.0],
                 },
                 &::swingarm::SecondPartials {
                     u1: [
-                        [t543, t544, t331, t547, t550, t553, 0.0],
-                        [0.0, t300, t555, t556, t557, t558, 0.0],
-                        [0.0, 0.0, t560, t563, t566, t569, 0.0],
-                        [0.0, 0.0, 0.0, t575, t582, t588, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t594, t601, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t607, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, t510, t513, t516, t519, 0.0],
+                        [0.0, 0.0, 0.0, t525, t532, t538, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t544, t551, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t557, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                     u2: [
-                        [t106, t202, t545, t548, t551, t554, 0.0],
-                        [0.0, t327, t333, t342, t351, t360, 0.0],
-                        [0.0, 0.0, t561, t564, t567, t570, 0.0],
-                        [0.0, 0.0, 0.0, t576, t583, t589, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t595, t602, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t608, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, t511, t514, t517, t520, 0.0],
+                        [0.0, 0.0, 0.0, t526, t533, t539, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t545, t552, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t558, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(0.0),
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
                     u1: t123,
                     u2: t125,
-                    scale: ::swingarm::math::sqrt(t1754) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1557) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t612, t620, t625, t629, t638, t647, 0.0],
-                    u2: [t618, t623, t627, t634, t643, t652, 0.0],
+                    u1: [t562, t570, 0.0, t575, t584, t593, 0.0],
+                    u2: [t568, t573, 0.0, t580, t589, t598, 0.0],
                 },
                 &::swingarm::SecondPartials {
                     u1: [
-                        [t654, t660, t665, t672, t681, t690, 0.0],
-                        [0.0, t653, t622, t563, t699, t703, 0.0],
-                        [0.0, 0.0, t708, t633, t719, t726, 0.0],
-                        [0.0, 0.0, 0.0, t735, t745, t755, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t765, t775, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t785, 0.0],
+                        [t600, t606, 0.0, t612, t621, t630, 0.0],
+                        [0.0, t599, 0.0, t513, t639, t643, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, t650, t660, t670, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t680, t690, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t700, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                     u2: [
-                        [t658, t663, t669, t677, t686, t695, 0.0],
-                        [0.0, t119, t333, t697, t701, t705, 0.0],
-                        [0.0, 0.0, t712, t716, t723, t730, 0.0],
-                        [0.0, 0.0, 0.0, t740, t750, t760, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t770, t780, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t790, 0.0],
+                        [t604, t609, 0.0, t617, t626, t635, 0.0],
+                        [0.0, t119, 0.0, t637, t641, t645, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, t655, t665, t675, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t685, t695, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t705, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                 },
-                None,
+                &[
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
                     u1: t145,
                     u2: t147,
-                    scale: ::swingarm::math::sqrt(t1758) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1561) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t799, t811, t818, t823, t830, t839, 0.0],
-                    u2: [t804, t817, t820, t826, t835, t844, 0.0],
+                    u1: [t714, t726, t733, 0.0, t739, t748, 0.0],
+                    u2: [t719, t732, t735, 0.0, t744, t753, 0.0],
                 },
                 &::swingarm::SecondPartials {
                     u1: [
-                        [t848, t859, t871, t876, t884, t893, 0.0],
-                        [0.0, t901, t907, t913, t922, t933, 0.0],
-                        [0.0, 0.0, t847, t819, t943, t946, 0.0],
-                        [0.0, 0.0, 0.0, t951, t834, t962, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t970, t980, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t990, 0.0],
+                        [t757, t768, t780, 0.0, t786, t795, 0.0],
+                        [0.0, t803, t809, 0.0, t817, t828, 0.0],
+                        [0.0, 0.0, t756, 0.0, t836, t839, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t845, t855, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t865, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                     u2: [
-                        [t852, t865, t873, t880, t889, t898, 0.0],
-                        [0.0, t905, t910, t917, t928, t939, 0.0],
-                        [0.0, 0.0, t940, t942, t945, t948, 0.0],
-                        [0.0, 0.0, 0.0, t955, t959, t966, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t975, t986, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t995, 0.0],
+                        [t761, t774, t782, 0.0, t791, t800, 0.0],
+                        [0.0, t807, t812, 0.0, t823, t834, 0.0],
+                        [0.0, 0.0, t835, 0.0, t838, t841, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t850, t861, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t870, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                 },
-                None,
+                &[
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
                     u1: t165,
                     u2: t167,
-                    scale: ::swingarm::math::sqrt(t1761) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1564) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t1003, t1018, t1028, t1033, t1038, t1045, 0.0],
-                    u2: [t1007, t1023, t1032, t1035, t1041, t1049, 0.0],
+                    u1: [t878, t893, t903, t908, 0.0, t914, 0.0],
+                    u2: [t882, t898, t907, t910, 0.0, t918, 0.0],
                 },
                 &::swingarm::SecondPartials {
                     u1: [
-                        [t1058, t1073, t1086, t1096, t1101, t1108, 0.0],
-                        [0.0, t1119, t1131, t1143, t1148, t1156, 0.0],
-                        [0.0, 0.0, t1163, t1168, t1173, t1179, 0.0],
-                        [0.0, 0.0, 0.0, t1186, t1034, t1191, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t1196, t1048, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t1206, 0.0],
+                        [t927, t942, t955, t965, 0.0, t971, 0.0],
+                        [0.0, t982, t994, t1006, 0.0, t1012, 0.0],
+                        [0.0, 0.0, t1019, t1024, 0.0, t1030, 0.0],
+                        [0.0, 0.0, 0.0, t1037, 0.0, t1040, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t1046, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                     u2: [
-                        [t1062, t1078, t1090, t1098, t1104, t1112, 0.0],
-                        [0.0, t1124, t1137, t1145, t1152, t1161, 0.0],
-                        [0.0, 0.0, t1166, t1169, t1175, t1183, 0.0],
-                        [0.0, 0.0, 0.0, t1188, t1190, t1193, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t1199, t1202, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t1210, 0.0],
+                        [t931, t947, t959, t967, 0.0, t975, 0.0],
+                        [0.0, t987, t1000, t1008, 0.0, t1017, 0.0],
+                        [0.0, 0.0, t1022, t1025, 0.0, t1034, 0.0],
+                        [0.0, 0.0, 0.0, t1039, 0.0, t1042, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, t1050, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                 },
-                None,
+                &[
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
                     u1: t182,
                     u2: t184,
-                    scale: ::swingarm::math::sqrt(t1764) * 9.8,
+                    scale: ::swingarm::math::sqrt(t1567) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t1217, t1229, t1241, t1251, t1256, t1261, 0.0],
-                    u2: [t1221, t1233, t1246, t1255, t1258, t1264, 0.0],
+                    u1: [t1057, t1069, t1081, t1091, t1096, 0.0, 0.0],
+                    u2: [t1061, t1073, t1086, t1095, t1098, 0.0, 0.0],
                 },
                 &::swingarm::SecondPartials {
                     u1: [
-                        [t1275, t1292, t1304, t1317, t1326, t1331, 0.0],
-                        [0.0, t1345, t1360, t1373, t1383, t1388, 0.0],
-                        [0.0, 0.0, t1396, t1407, t1418, t1422, 0.0],
-                        [0.0, 0.0, 0.0, t1431, t1437, t1442, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t1447, t1257, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t1454, 0.0],
+                        [t1109, t1126, t1138, t1151, t1160, 0.0, 0.0],
+                        [0.0, t1173, t1188, t1201, t1211, 0.0, 0.0],
+                        [0.0, 0.0, t1218, t1229, t1240, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, t1247, t1253, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t1258, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                     u2: [
-                        [t1279, t1296, t1309, t1321, t1328, t1334, 0.0],
-                        [0.0, t1349, t1365, t1377, t1385, t1391, 0.0],
-                        [0.0, 0.0, t1401, t1413, t1420, t1426, 0.0],
-                        [0.0, 0.0, 0.0, t1435, t1438, t1444, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t1449, t1451, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t1457, 0.0],
+                        [t1113, t1130, t1143, t1155, t1162, 0.0, 0.0],
+                        [0.0, t1177, t1193, t1205, t1213, 0.0, 0.0],
+                        [0.0, 0.0, t1223, t1235, t1242, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, t1251, t1254, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, t1260, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ],
                 },
-                None,
+                &[
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::Some(0.0),
+                ],
             ),
             ::swingarm::Swing::AxisAligned,
         ]
@@ -2617,57 +2785,57 @@ impl K1207i {
         let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
         let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
         let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
-        let t1475 = c3 * c2 * c1 - s3 * s1;
-        let t1476 = -s3 * c2 * c1 - c3 * s1;
-        let t1479 = c3 * c2 * s1 + s3 * c1;
-        let t1480 = c3 * c1 - s3 * c2 * s1;
-        let t1504 = c4 * t1475 - s4 * s2 * c1;
-        let t1505 = -s4 * t1475 - c4 * s2 * c1;
-        let t1511 = c4 * t1479 - s4 * s2 * s1;
-        let t1512 = -s4 * t1479 - c4 * s2 * s1;
-        let t1520 = -c4 * c3 * s2 - s4 * c2;
-        let t1521 = s4 * c3 * s2 - c4 * c2;
-        let t1537 = c5 * t1504 + s5 * t1476;
-        let t1538 = -s5 * t1504 + c5 * t1476;
-        let t1545 = c5 * t1511 + s5 * t1480;
-        let t1546 = -s5 * t1511 + c5 * t1480;
-        let t1553 = c5 * t1520 + s5 * s3 * s2;
-        let t1554 = -s5 * t1520 + c5 * s3 * s2;
-        let t1575 = c6 * t1537 + s6 * t1505;
-        let t1576 = -s6 * t1537 + c6 * t1505;
-        let t1583 = c6 * t1545 + s6 * t1512;
-        let t1584 = -s6 * t1545 + c6 * t1512;
-        let t1591 = c6 * t1553 + s6 * t1521;
-        let t1592 = -s6 * t1553 + c6 * t1521;
-        let t1600 = -t1576;
-        let t1601 = -t1584;
-        let t1602 = -t1592;
-        let t1610 = c7 * t1575 + s7 * t1538;
-        let t1611 = -s7 * t1575 + c7 * t1538;
-        let t1618 = c7 * t1583 + s7 * t1546;
-        let t1619 = -s7 * t1583 + c7 * t1546;
-        let t1626 = c7 * t1591 + s7 * t1554;
-        let t1627 = -s7 * t1591 + c7 * t1554;
-        let t1633 = -0.1016 * c1 + 0.1016 * c2 * c1 - 0.0857 * t1475 + 0.5461 * s2 * c1
-            + 0.0857 * t1504 - 0.0591 * t1537 - 0.5461 * t1505 + 0.0591 * t1575
-            - 0.1778 * t1576;
-        let t1634 = -0.1016 * s1 + 0.1016 * c2 * s1 - 0.0857 * t1479 + 0.5461 * s2 * s1
-            + 0.0857 * t1511 - 0.0591 * t1545 - 0.5461 * t1512 + 0.0591 * t1583
-            - 0.1778 * t1584;
-        let t1635 = -0.1016 * s2 + 0.0857 * c3 * s2 + 0.5461 * c2 + 0.0857 * t1520
-            - 0.0591 * t1553 - 0.5461 * t1521 + 0.0591 * t1591 - 0.1778 * t1592;
+        let t1278 = c3 * c2 * c1 - s3 * s1;
+        let t1279 = -s3 * c2 * c1 - c3 * s1;
+        let t1282 = c3 * c2 * s1 + s3 * c1;
+        let t1283 = c3 * c1 - s3 * c2 * s1;
+        let t1307 = c4 * t1278 - s4 * s2 * c1;
+        let t1308 = -s4 * t1278 - c4 * s2 * c1;
+        let t1314 = c4 * t1282 - s4 * s2 * s1;
+        let t1315 = -s4 * t1282 - c4 * s2 * s1;
+        let t1323 = -c4 * c3 * s2 - s4 * c2;
+        let t1324 = s4 * c3 * s2 - c4 * c2;
+        let t1340 = c5 * t1307 + s5 * t1279;
+        let t1341 = -s5 * t1307 + c5 * t1279;
+        let t1348 = c5 * t1314 + s5 * t1283;
+        let t1349 = -s5 * t1314 + c5 * t1283;
+        let t1356 = c5 * t1323 + s5 * s3 * s2;
+        let t1357 = -s5 * t1323 + c5 * s3 * s2;
+        let t1378 = c6 * t1340 + s6 * t1308;
+        let t1379 = -s6 * t1340 + c6 * t1308;
+        let t1386 = c6 * t1348 + s6 * t1315;
+        let t1387 = -s6 * t1348 + c6 * t1315;
+        let t1394 = c6 * t1356 + s6 * t1324;
+        let t1395 = -s6 * t1356 + c6 * t1324;
+        let t1403 = -t1379;
+        let t1404 = -t1387;
+        let t1405 = -t1395;
+        let t1413 = c7 * t1378 + s7 * t1341;
+        let t1414 = -s7 * t1378 + c7 * t1341;
+        let t1421 = c7 * t1386 + s7 * t1349;
+        let t1422 = -s7 * t1386 + c7 * t1349;
+        let t1429 = c7 * t1394 + s7 * t1357;
+        let t1430 = -s7 * t1394 + c7 * t1357;
+        let t1436 = -0.1016 * c1 + 0.1016 * c2 * c1 - 0.0857 * t1278 + 0.5461 * s2 * c1
+            + 0.0857 * t1307 - 0.0591 * t1340 - 0.5461 * t1308 + 0.0591 * t1378
+            - 0.1778 * t1379;
+        let t1437 = -0.1016 * s1 + 0.1016 * c2 * s1 - 0.0857 * t1282 + 0.5461 * s2 * s1
+            + 0.0857 * t1314 - 0.0591 * t1348 - 0.5461 * t1315 + 0.0591 * t1386
+            - 0.1778 * t1387;
+        let t1438 = -0.1016 * s2 + 0.0857 * c3 * s2 + 0.5461 * c2 + 0.0857 * t1323
+            - 0.0591 * t1356 - 0.5461 * t1324 + 0.0591 * t1394 - 0.1778 * t1395;
         ::swingarm::Pose {
-            position: ::swingarm::nalgebra::Vector3::new(t1633, t1634, t1635),
+            position: ::swingarm::nalgebra::Vector3::new(t1436, t1437, t1438),
             rotation: ::swingarm::nalgebra::Matrix3::new(
-                t1610,
-                t1611,
-                t1600,
-                t1618,
-                t1619,
-                t1601,
-                t1626,
-                t1627,
-                t1602,
+                t1413,
+                t1414,
+                t1403,
+                t1421,
+                t1422,
+                t1404,
+                t1429,
+                t1430,
+                t1405,
             ),
         }
     }
@@ -2682,122 +2850,122 @@ impl K1207i {
         let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
         let t100 = -s1;
         let t111 = s2 * c1;
-        let t1459 = -0.1016 * c1;
-        let t1460 = -0.1016 * s1;
-        let t1463 = s2 * s1;
-        let t1467 = 0.1016 * c2 * c1;
-        let t1468 = 0.1016 * c2 * s1;
-        let t1469 = -0.1016 * s2;
-        let t1475 = c3 * c2 * c1 - s3 * s1;
-        let t1476 = -s3 * c2 * c1 - c3 * s1;
-        let t1479 = c3 * c2 * s1 + s3 * c1;
-        let t1480 = c3 * c1 - s3 * c2 * s1;
-        let t1483 = s3 * s2;
-        let t1485 = -0.0857 * t1475;
-        let t1487 = 0.5461 * s2 * c1;
-        let t1489 = -0.0857 * t1479;
-        let t1490 = 0.5461 * s2 * s1;
-        let t1493 = 0.0857 * c3 * s2;
-        let t1494 = 0.5461 * c2;
-        let t1504 = c4 * t1475 - s4 * s2 * c1;
-        let t1505 = -s4 * t1475 - c4 * s2 * c1;
-        let t1511 = c4 * t1479 - s4 * s2 * s1;
-        let t1512 = -s4 * t1479 - c4 * s2 * s1;
-        let t1520 = -c4 * c3 * s2 - s4 * c2;
-        let t1521 = s4 * c3 * s2 - c4 * c2;
-        let t1522 = 0.0857 * t1504;
-        let t1523 = 0.0857 * t1511;
-        let t1524 = 0.0857 * t1520;
-        let t1528 = -t1505;
-        let t1529 = -t1512;
-        let t1530 = -t1521;
-        let t1537 = c5 * t1504 + s5 * t1476;
-        let t1538 = -s5 * t1504 + c5 * t1476;
-        let t1545 = c5 * t1511 + s5 * t1480;
-        let t1546 = -s5 * t1511 + c5 * t1480;
-        let t1553 = c5 * t1520 + s5 * s3 * s2;
-        let t1554 = -s5 * t1520 + c5 * s3 * s2;
-        let t1556 = -0.0591 * t1537;
-        let t1558 = -0.5461 * t1505;
-        let t1560 = -0.0591 * t1545;
-        let t1561 = -0.5461 * t1512;
-        let t1563 = -0.0591 * t1553;
-        let t1564 = -0.5461 * t1521;
-        let t1576 = -s6 * t1537 + c6 * t1505;
-        let t1584 = -s6 * t1545 + c6 * t1512;
-        let t1592 = -s6 * t1553 + c6 * t1521;
-        let t1594 = 0.0591 * (c6 * t1537 + s6 * t1505);
-        let t1595 = 0.0591 * (c6 * t1545 + s6 * t1512);
-        let t1596 = 0.0591 * (c6 * t1553 + s6 * t1521);
-        let t1600 = -t1576;
-        let t1601 = -t1584;
-        let t1602 = -t1592;
-        let t1630 = -0.1778 * t1576;
-        let t1631 = -0.1778 * t1584;
-        let t1632 = -0.1778 * t1592;
-        let t1633 = t1459 + t1467 + t1485 + t1487 + t1522 + t1556 + t1558 + t1594
-            + t1630;
-        let t1635 = t1469 + t1493 + t1494 + t1524 + t1563 + t1564 + t1596 + t1632;
-        let t1636 = -(t1460 + t1468 + t1489 + t1490 + t1523 + t1560 + t1561 + t1595
-            + t1631);
-        let t1641 = c1 * t1635;
-        let t1642 = s1 * t1635;
-        let t1648 = -s1 * (t1468 + t1489 + t1490 + t1523 + t1560 + t1561 + t1595 + t1631)
-            - c1 * (t1467 + t1485 + t1487 + t1522 + t1556 + t1558 + t1594 + t1630);
-        let t1650 = t1459 + t1467 + t1485 + t1487 + t1522 + t1556 + t1558 + t1594 + t1630
-            - (t1459 + t1467);
-        let t1652 = t1460 + t1468 + t1489 + t1490 + t1523 + t1560 + t1561 + t1595 + t1631
-            - (t1460 + t1468);
-        let t1654 = t1493 + t1494 + t1524 + t1563 + t1564 + t1596 + t1632;
-        let t1658 = s2 * s1 * t1654 - c2 * t1652;
-        let t1662 = c2 * t1650 - s2 * c1 * t1654;
-        let t1666 = s2 * c1 * t1652 - s2 * s1 * t1650;
-        let t1668 = t1459 + t1467 + t1485 + t1487 + t1522 + t1556 + t1558 + t1594 + t1630
-            - (t1459 + t1467 + t1485 + t1487);
-        let t1670 = t1460 + t1468 + t1489 + t1490 + t1523 + t1560 + t1561 + t1595 + t1631
-            - (t1460 + t1468 + t1489 + t1490);
-        let t1672 = t1469 + t1493 + t1494 + t1524 + t1563 + t1564 + t1596 + t1632
-            - (t1469 + t1493 + t1494);
-        let t1676 = t1480 * t1672 - s3 * s2 * t1670;
-        let t1680 = s3 * s2 * t1668 - t1476 * t1672;
-        let t1684 = t1476 * t1670 - t1480 * t1668;
-        let t1686 = t1459 + t1467 + t1485 + t1487 + t1522 + t1556 + t1558 + t1594 + t1630
-            - (t1459 + t1467 + t1485 + t1487 + t1522);
-        let t1688 = t1460 + t1468 + t1489 + t1490 + t1523 + t1560 + t1561 + t1595 + t1631
-            - (t1460 + t1468 + t1489 + t1490 + t1523);
-        let t1690 = t1469 + t1493 + t1494 + t1524 + t1563 + t1564 + t1596 + t1632
-            - (t1469 + t1493 + t1494 + t1524);
-        let t1695 = -t1512 * t1690 + t1521 * t1688;
-        let t1700 = -t1521 * t1686 + t1505 * t1690;
-        let t1705 = -t1505 * t1688 + t1512 * t1686;
-        let t1707 = t1459 + t1467 + t1485 + t1487 + t1522 + t1556 + t1558 + t1594 + t1630
-            - (t1459 + t1467 + t1485 + t1487 + t1522 + t1556 + t1558);
-        let t1709 = t1460 + t1468 + t1489 + t1490 + t1523 + t1560 + t1561 + t1595 + t1631
-            - (t1460 + t1468 + t1489 + t1490 + t1523 + t1560 + t1561);
-        let t1711 = t1469 + t1493 + t1494 + t1524 + t1563 + t1564 + t1596 + t1632
-            - (t1469 + t1493 + t1494 + t1524 + t1563 + t1564);
-        let t1715 = t1546 * t1711 - t1554 * t1709;
-        let t1719 = t1554 * t1707 - t1538 * t1711;
-        let t1723 = t1538 * t1709 - t1546 * t1707;
-        let t1725 = t1459 + t1467 + t1485 + t1487 + t1522 + t1556 + t1558 + t1594 + t1630
-            - (t1459 + t1467 + t1485 + t1487 + t1522 + t1556 + t1558 + t1594);
-        let t1727 = t1460 + t1468 + t1489 + t1490 + t1523 + t1560 + t1561 + t1595 + t1631
-            - (t1460 + t1468 + t1489 + t1490 + t1523 + t1560 + t1561 + t1595);
-        let t1729 = t1469 + t1493 + t1494 + t1524 + t1563 + t1564 + t1596 + t1632
-            - (t1469 + t1493 + t1494 + t1524 + t1563 + t1564 + t1596);
-        let t1734 = -t1584 * t1729 + t1592 * t1727;
-        let t1739 = -t1592 * t1725 + t1576 * t1729;
-        let t1744 = -t1576 * t1727 + t1584 * t1725;
+        let t1262 = -0.1016 * c1;
+        let t1263 = -0.1016 * s1;
+        let t1266 = s2 * s1;
+        let t1270 = 0.1016 * c2 * c1;
+        let t1271 = 0.1016 * c2 * s1;
+        let t1272 = -0.1016 * s2;
+        let t1278 = c3 * c2 * c1 - s3 * s1;
+        let t1279 = -s3 * c2 * c1 - c3 * s1;
+        let t1282 = c3 * c2 * s1 + s3 * c1;
+        let t1283 = c3 * c1 - s3 * c2 * s1;
+        let t1286 = s3 * s2;
+        let t1288 = -0.0857 * t1278;
+        let t1290 = 0.5461 * s2 * c1;
+        let t1292 = -0.0857 * t1282;
+        let t1293 = 0.5461 * s2 * s1;
+        let t1296 = 0.0857 * c3 * s2;
+        let t1297 = 0.5461 * c2;
+        let t1307 = c4 * t1278 - s4 * s2 * c1;
+        let t1308 = -s4 * t1278 - c4 * s2 * c1;
+        let t1314 = c4 * t1282 - s4 * s2 * s1;
+        let t1315 = -s4 * t1282 - c4 * s2 * s1;
+        let t1323 = -c4 * c3 * s2 - s4 * c2;
+        let t1324 = s4 * c3 * s2 - c4 * c2;
+        let t1325 = 0.0857 * t1307;
+        let t1326 = 0.0857 * t1314;
+        let t1327 = 0.0857 * t1323;
+        let t1331 = -t1308;
+        let t1332 = -t1315;
+        let t1333 = -t1324;
+        let t1340 = c5 * t1307 + s5 * t1279;
+        let t1341 = -s5 * t1307 + c5 * t1279;
+        let t1348 = c5 * t1314 + s5 * t1283;
+        let t1349 = -s5 * t1314 + c5 * t1283;
+        let t1356 = c5 * t1323 + s5 * s3 * s2;
+        let t1357 = -s5 * t1323 + c5 * s3 * s2;
+        let t1359 = -0.0591 * t1340;
+        let t1361 = -0.5461 * t1308;
+        let t1363 = -0.0591 * t1348;
+        let t1364 = -0.5461 * t1315;
+        let t1366 = -0.0591 * t1356;
+        let t1367 = -0.5461 * t1324;
+        let t1379 = -s6 * t1340 + c6 * t1308;
+        let t1387 = -s6 * t1348 + c6 * t1315;
+        let t1395 = -s6 * t1356 + c6 * t1324;
+        let t1397 = 0.0591 * (c6 * t1340 + s6 * t1308);
+        let t1398 = 0.0591 * (c6 * t1348 + s6 * t1315);
+        let t1399 = 0.0591 * (c6 * t1356 + s6 * t1324);
+        let t1403 = -t1379;
+        let t1404 = -t1387;
+        let t1405 = -t1395;
+        let t1433 = -0.1778 * t1379;
+        let t1434 = -0.1778 * t1387;
+        let t1435 = -0.1778 * t1395;
+        let t1436 = t1262 + t1270 + t1288 + t1290 + t1325 + t1359 + t1361 + t1397
+            + t1433;
+        let t1438 = t1272 + t1296 + t1297 + t1327 + t1366 + t1367 + t1399 + t1435;
+        let t1439 = -(t1263 + t1271 + t1292 + t1293 + t1326 + t1363 + t1364 + t1398
+            + t1434);
+        let t1444 = c1 * t1438;
+        let t1445 = s1 * t1438;
+        let t1451 = -s1 * (t1271 + t1292 + t1293 + t1326 + t1363 + t1364 + t1398 + t1434)
+            - c1 * (t1270 + t1288 + t1290 + t1325 + t1359 + t1361 + t1397 + t1433);
+        let t1453 = t1262 + t1270 + t1288 + t1290 + t1325 + t1359 + t1361 + t1397 + t1433
+            - (t1262 + t1270);
+        let t1455 = t1263 + t1271 + t1292 + t1293 + t1326 + t1363 + t1364 + t1398 + t1434
+            - (t1263 + t1271);
+        let t1457 = t1296 + t1297 + t1327 + t1366 + t1367 + t1399 + t1435;
+        let t1461 = s2 * s1 * t1457 - c2 * t1455;
+        let t1465 = c2 * t1453 - s2 * c1 * t1457;
+        let t1469 = s2 * c1 * t1455 - s2 * s1 * t1453;
+        let t1471 = t1262 + t1270 + t1288 + t1290 + t1325 + t1359 + t1361 + t1397 + t1433
+            - (t1262 + t1270 + t1288 + t1290);
+        let t1473 = t1263 + t1271 + t1292 + t1293 + t1326 + t1363 + t1364 + t1398 + t1434
+            - (t1263 + t1271 + t1292 + t1293);
+        let t1475 = t1272 + t1296 + t1297 + t1327 + t1366 + t1367 + t1399 + t1435
+            - (t1272 + t1296 + t1297);
+        let t1479 = t1283 * t1475 - s3 * s2 * t1473;
+        let t1483 = s3 * s2 * t1471 - t1279 * t1475;
+        let t1487 = t1279 * t1473 - t1283 * t1471;
+        let t1489 = t1262 + t1270 + t1288 + t1290 + t1325 + t1359 + t1361 + t1397 + t1433
+            - (t1262 + t1270 + t1288 + t1290 + t1325);
+        let t1491 = t1263 + t1271 + t1292 + t1293 + t1326 + t1363 + t1364 + t1398 + t1434
+            - (t1263 + t1271 + t1292 + t1293 + t1326);
+        let t1493 = t1272 + t1296 + t1297 + t1327 + t1366 + t1367 + t1399 + t1435
+            - (t1272 + t1296 + t1297 + t1327);
+        let t1498 = -t1315 * t1493 + t1324 * t1491;
+        let t1503 = -t1324 * t1489 + t1308 * t1493;
+        let t1508 = -t1308 * t1491 + t1315 * t1489;
+        let t1510 = t1262 + t1270 + t1288 + t1290 + t1325 + t1359 + t1361 + t1397 + t1433
+            - (t1262 + t1270 + t1288 + t1290 + t1325 + t1359 + t1361);
+        let t1512 = t1263 + t1271 + t1292 + t1293 + t1326 + t1363 + t1364 + t1398 + t1434
+            - (t1263 + t1271 + t1292 + t1293 + t1326 + t1363 + t1364);
+        let t1514 = t1272 + t1296 + t1297 + t1327 + t1366 + t1367 + t1399 + t1435
+            - (t1272 + t1296 + t1297 + t1327 + t1366 + t1367);
+        let t1518 = t1349 * t1514 - t1357 * t1512;
+        let t1522 = t1357 * t1510 - t1341 * t1514;
+        let t1526 = t1341 * t1512 - t1349 * t1510;
+        let t1528 = t1262 + t1270 + t1288 + t1290 + t1325 + t1359 + t1361 + t1397 + t1433
+            - (t1262 + t1270 + t1288 + t1290 + t1325 + t1359 + t1361 + t1397);
+        let t1530 = t1263 + t1271 + t1292 + t1293 + t1326 + t1363 + t1364 + t1398 + t1434
+            - (t1263 + t1271 + t1292 + t1293 + t1326 + t1363 + t1364 + t1398);
+        let t1532 = t1272 + t1296 + t1297 + t1327 + t1366 + t1367 + t1399 + t1435
+            - (t1272 + t1296 + t1297 + t1327 + t1366 + t1367 + t1399);
+        let t1537 = -t1387 * t1532 + t1395 * t1530;
+        let t1542 = -t1395 * t1528 + t1379 * t1532;
+        let t1547 = -t1379 * t1530 + t1387 * t1528;
         ::swingarm::Jacobian::<
             7,
         >::from([
-            [t1636, t1633, 0.0, 0.0, 0.0, 1.0],
-            [t1641, t1642, t1648, t100, c1, 0.0],
-            [t1658, t1662, t1666, t111, t1463, c2],
-            [t1676, t1680, t1684, t1476, t1480, t1483],
-            [t1695, t1700, t1705, t1528, t1529, t1530],
-            [t1715, t1719, t1723, t1538, t1546, t1554],
-            [t1734, t1739, t1744, t1600, t1601, t1602],
+            [t1439, t1436, 0.0, 0.0, 0.0, 1.0],
+            [t1444, t1445, t1451, t100, c1, 0.0],
+            [t1461, t1465, t1469, t111, t1266, c2],
+            [t1479, t1483, t1487, t1279, t1283, t1286],
+            [t1498, t1503, t1508, t1331, t1332, t1333],
+            [t1518, t1522, t1526, t1341, t1349, t1357],
+            [t1537, t1542, t1547, t1403, t1404, t1405],
         ])
     }
 }

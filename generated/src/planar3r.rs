@@ -73,7 +73,58 @@ impl Planar3R {
     pub const SWING_DEFINED: [bool; 3] = [true, true, true];
     /// Joints `i` where entry `i` of `∇θ̂_i` is identically −1 (Sec. 3.2), so row
     /// and column `i` of the Hessian vanish and are never computed.
-    pub const UNIT_SELF_SLOPE: [bool; 3] = [false, false, false];
+    pub const UNIT_SELF_SLOPE: [bool; 3] = [true, true, true];
+    /// The swing angles and gradients in closed form, as `swingarm formulas` prints
+    /// them: snapshot-test them with `insta::assert_snapshot!(Self::formulas())`.
+    pub const FORMULAS: &str = ::core::concat!(
+        "Planar3R: swing angles (Eq. 6) and their gradients (Eq. 8)\n",
+        "Three-link planar arm of Sec. 6.1 (English & Maciejewski, Failure Tolerance through Active Braking)\n",
+        "3 joints q1 to q3 (rad); upward gravity g = (0, 9.8, 0) in the base frame.\n",
+        "Where u_i1 and u_i2 have a common positive factor it is divided out, as noted; that changes neither the swing angle nor its gradient.\n",
+        "Gradients hold where the swing angle is not pi (Sec. 2.1). Coefficients that are not small rationals show 6 digits.\n",
+        "\n", "Joint 1\n",
+        "  θ\u{302}_1 = Atan2[-(5cos(q1) + 3cos(q1 + q2) + cos(q1 + q2 + q3)), -(5sin(q1) + 3sin(q1 + q2) + sin(q1 + q2 + q3))]\n",
+        "    (u_1,1 and u_1,2 divided by 49)\n", "  ∇θ\u{302}_1:\n",
+        "    ∂θ\u{302}_1/∂q1 = -1\n",
+        "    ∂θ\u{302}_1/∂q2 = (-10 - 15cos(q2) - 6cos(q3) - 5cos(q2 + q3)) / (35 + 30cos(q2) + 6cos(q3) + 10cos(q2 + q3))\n",
+        "    ∂θ\u{302}_1/∂q3 = (-1 - 3cos(q3) - 5cos(q2 + q3)) / (35 + 30cos(q2) + 6cos(q3) + 10cos(q2 + q3))\n",
+        "  ¹∇θ\u{302}_1 = [∂θ\u{302}_1/∂q2, ∂θ\u{302}_1/∂q3]  (∇θ\u{302}_1 without entry 1)\n",
+        "\n", "Joint 2\n",
+        "  θ\u{302}_2 = Atan2[-(3cos(q1 + q2) + cos(q1 + q2 + q3)), -(3sin(q1 + q2) + sin(q1 + q2 + q3))]\n",
+        "    (u_2,1 and u_2,2 divided by 49)\n", "  ∇θ\u{302}_2:\n",
+        "    ∂θ\u{302}_2/∂q1 = -1\n", "    ∂θ\u{302}_2/∂q2 = -1\n",
+        "    ∂θ\u{302}_2/∂q3 = (-1 - 3cos(q3)) / (10 + 6cos(q3))\n",
+        "  ²∇θ\u{302}_2 = [-1, ∂θ\u{302}_2/∂q3]  (∇θ\u{302}_2 without entry 2)\n",
+        "\n", "Joint 3\n",
+        "  θ\u{302}_3 = Atan2[-cos(q1 + q2 + q3), -sin(q1 + q2 + q3)]\n",
+        "    (u_3,1 and u_3,2 divided by 49)\n", "  ∇θ\u{302}_3:\n",
+        "    ∂θ\u{302}_3/∂q1 = -1\n", "    ∂θ\u{302}_3/∂q2 = -1\n",
+        "    ∂θ\u{302}_3/∂q3 = -1\n",
+        "  ³∇θ\u{302}_3 = [-1, -1]  (∇θ\u{302}_3 without entry 3)\n"
+    );
+    /// [`Self::FORMULAS`].
+    pub fn formulas() -> &'static str {
+        Self::FORMULAS
+    }
+    /// `KNOWN_GRADIENT[i][j] = Some(c)` where the compiler proved
+    /// `∂θ̂_{i+1}/∂q_{j+1} ≡ c`; those partials are never computed.
+    pub const KNOWN_GRADIENT: [[::core::option::Option<f64>; 3]; 3] = [
+        [
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::None,
+            ::core::option::Option::None,
+        ],
+        [
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::None,
+        ],
+        [
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::Some(-1.0),
+            ::core::option::Option::Some(-1.0),
+        ],
+    ];
     /// Joint 1's swing angle (value only).
     pub fn value_joint_1(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
         let q: [f64; 3] = (*q).into();
@@ -87,11 +138,11 @@ impl Planar3R {
         let t32 = t23 * s1 + t21 * c1;
         let t37 = -9.8 * t31;
         let t38 = -9.8 * t32;
-        let t235 = t31 * t31 + t32 * t32;
+        let t170 = t31 * t31 + t32 * t32;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: t37,
             u2: t38,
-            scale: ::swingarm::math::sqrt(t235) * 9.8,
+            scale: ::swingarm::math::sqrt(t170) * 9.8,
         })
     }
     /// Joint 1's swing angle (with its gradient).
@@ -112,27 +163,30 @@ impl Planar3R {
         let t32 = t23 * s1 + t21 * c1;
         let t37 = -9.8 * t31;
         let t38 = -9.8 * t32;
-        let t80 = -9.8 * (-t23 * s1 - t21 * c1);
-        let t82 = -5.0 * s3 * c2;
-        let t83 = -t9 * s2 + t82;
-        let t87 = -9.8 * (c1 * t83 - t20 * s1);
-        let t90 = -9.8 * (t20 * c1 + s1 * t83);
-        let t95 = t82 - 5.0 * c3 * s2;
-        let t99 = t19 + 5.0 * c3 * c2;
-        let t103 = -9.8 * (c1 * t95 - s1 * t99);
-        let t107 = -9.8 * (s1 * t95 + c1 * t99);
-        let t235 = t31 * t31 + t32 * t32;
+        let t78 = -5.0 * s3 * c2;
+        let t79 = -t9 * s2 + t78;
+        let t83 = -9.8 * (c1 * t79 - t20 * s1);
+        let t86 = -9.8 * (t20 * c1 + s1 * t79);
+        let t91 = t78 - 5.0 * c3 * s2;
+        let t95 = t19 + 5.0 * c3 * c2;
+        let t99 = -9.8 * (c1 * t91 - s1 * t95);
+        let t103 = -9.8 * (s1 * t91 + c1 * t95);
+        let t170 = t31 * t31 + t32 * t32;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: t37,
                 u2: t38,
-                scale: ::swingarm::math::sqrt(t235) * 9.8,
+                scale: ::swingarm::math::sqrt(t170) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t80, t87, t103],
-                u2: [t37, t90, t107],
+                u1: [0.0, t83, t99],
+                u2: [0.0, t86, t103],
             },
-            None,
+            &[
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+            ],
         )
     }
     /// Joint 1's swing angle (with its gradient and Hessian).
@@ -154,44 +208,42 @@ impl Planar3R {
         let t32 = t23 * s1 + t21 * c1;
         let t37 = -9.8 * t31;
         let t38 = -9.8 * t32;
-        let t80 = -9.8 * (-t23 * s1 - t21 * c1);
-        let t82 = -5.0 * s3 * c2;
-        let t83 = -t9 * s2 + t82;
-        let t84 = c1 * t83;
-        let t87 = -9.8 * (t84 - t20 * s1);
-        let t90 = -9.8 * (t20 * c1 + s1 * t83);
-        let t95 = t82 - 5.0 * c3 * s2;
-        let t96 = c1 * t95;
-        let t99 = t19 + 5.0 * c3 * c2;
-        let t103 = -9.8 * (t96 - s1 * t99);
-        let t107 = -9.8 * (s1 * t95 + c1 * t99);
-        let t110 = -9.8 * (t21 * s1 - t23 * c1);
-        let t111 = -s1 * t83;
-        let t114 = -9.8 * (t111 - t20 * c1);
-        let t115 = -s1 * t95;
-        let t118 = -9.8 * (t115 - c1 * t99);
-        let t120 = t14 - t9 * c2;
-        let t123 = -9.8 * (t111 + c1 * t120);
-        let t126 = -9.8 * (t84 + s1 * t120);
-        let t128 = t14 - 5.0 * c3 * c2;
-        let t131 = -9.8 * (t115 + c1 * t128);
-        let t134 = -9.8 * (t96 + s1 * t128);
-        let t235 = t31 * t31 + t32 * t32;
+        let t78 = -5.0 * s3 * c2;
+        let t79 = -t9 * s2 + t78;
+        let t80 = c1 * t79;
+        let t83 = -9.8 * (t80 - t20 * s1);
+        let t86 = -9.8 * (t20 * c1 + s1 * t79);
+        let t91 = t78 - 5.0 * c3 * s2;
+        let t92 = c1 * t91;
+        let t95 = t19 + 5.0 * c3 * c2;
+        let t99 = -9.8 * (t92 - s1 * t95);
+        let t103 = -9.8 * (s1 * t91 + c1 * t95);
+        let t105 = t14 - t9 * c2;
+        let t109 = -9.8 * (c1 * t105 - s1 * t79);
+        let t112 = -9.8 * (t80 + s1 * t105);
+        let t114 = t14 - 5.0 * c3 * c2;
+        let t118 = -9.8 * (c1 * t114 - s1 * t91);
+        let t121 = -9.8 * (t92 + s1 * t114);
+        let t170 = t31 * t31 + t32 * t32;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: t37,
                 u2: t38,
-                scale: ::swingarm::math::sqrt(t235) * 9.8,
+                scale: ::swingarm::math::sqrt(t170) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t80, t87, t103],
-                u2: [t37, t90, t107],
+                u1: [0.0, t83, t99],
+                u2: [0.0, t86, t103],
             },
             &::swingarm::SecondPartials {
-                u1: [[t110, t114, t118], [0.0, t123, t131], [0.0, 0.0, t131]],
-                u2: [[t80, t87, t103], [0.0, t126, t134], [0.0, 0.0, t134]],
+                u1: [[0.0, 0.0, 0.0], [0.0, t109, t118], [0.0, 0.0, t118]],
+                u2: [[0.0, 0.0, 0.0], [0.0, t112, t121], [0.0, 0.0, t121]],
             },
-            None,
+            &[
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+                ::core::option::Option::None,
+            ],
         )
     }
     /// Joint 2's swing angle (value only).
@@ -205,11 +257,11 @@ impl Planar3R {
         let t21 = t9 * s2 + 5.0 * s3 * c2;
         let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
         let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
-        let t235 = t20 * t20 + t21 * t21;
+        let t170 = t20 * t20 + t21 * t21;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: t50,
             u2: t52,
-            scale: ::swingarm::math::sqrt(t235) * 9.8,
+            scale: ::swingarm::math::sqrt(t170) * 9.8,
         })
     }
     /// Joint 2's swing angle (with its gradient).
@@ -224,32 +276,28 @@ impl Planar3R {
         let t19 = -5.0 * s3 * s2;
         let t20 = t9 * c2 + t19;
         let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t45 = 9.8 * t20 * c1;
-        let t47 = 9.8 * t20 * s1;
         let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t51 = t47 + 9.8 * t21 * c1;
-        let t52 = -t51;
-        let t82 = -5.0 * s3 * c2;
-        let t83 = -t9 * s2 + t82;
-        let t95 = t82 - 5.0 * c3 * s2;
-        let t99 = t19 + 5.0 * c3 * c2;
-        let t137 = -(t45 - 9.8 * t21 * s1);
-        let t139 = t47 - 9.8 * c1 * t83;
-        let t142 = -(t45 + 9.8 * s1 * t83);
-        let t145 = 9.8 * s1 * t99 - 9.8 * c1 * t95;
-        let t149 = -(9.8 * s1 * t95 + 9.8 * c1 * t99);
-        let t235 = t20 * t20 + t21 * t21;
+        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
+        let t91 = -5.0 * s3 * c2 - 5.0 * c3 * s2;
+        let t95 = t19 + 5.0 * c3 * c2;
+        let t124 = 9.8 * s1 * t95 - 9.8 * c1 * t91;
+        let t128 = -(9.8 * s1 * t91 + 9.8 * c1 * t95);
+        let t170 = t20 * t20 + t21 * t21;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: t50,
                 u2: t52,
-                scale: ::swingarm::math::sqrt(t235) * 9.8,
+                scale: ::swingarm::math::sqrt(t170) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t51, t139, t145],
-                u2: [t137, t142, t149],
+                u1: [0.0, 0.0, t124],
+                u2: [0.0, 0.0, t128],
             },
-            None,
+            &[
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+            ],
         )
     }
     /// Joint 2's swing angle (with its gradient and Hessian).
@@ -261,57 +309,39 @@ impl Planar3R {
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let t9 = 5.0 * c3 + 15.0;
-        let t14 = 5.0 * s3 * s2;
         let t19 = -5.0 * s3 * s2;
         let t20 = t9 * c2 + t19;
         let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t45 = 9.8 * t20 * c1;
-        let t47 = 9.8 * t20 * s1;
         let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t51 = t47 + 9.8 * t21 * c1;
-        let t52 = -t51;
-        let t82 = -5.0 * s3 * c2;
-        let t83 = -t9 * s2 + t82;
-        let t95 = t82 - 5.0 * c3 * s2;
-        let t99 = t19 + 5.0 * c3 * c2;
-        let t120 = t14 - t9 * c2;
-        let t128 = t14 - 5.0 * c3 * c2;
-        let t136 = t45 - 9.8 * t21 * s1;
-        let t137 = -t136;
-        let t139 = t47 - 9.8 * c1 * t83;
-        let t140 = 9.8 * s1 * t83;
-        let t141 = t45 + t140;
-        let t142 = -t141;
-        let t145 = 9.8 * s1 * t99 - 9.8 * c1 * t95;
-        let t146 = 9.8 * s1 * t95;
-        let t148 = t146 + 9.8 * c1 * t99;
-        let t149 = -t148;
-        let t150 = -9.8 * t20 * s1;
-        let t153 = -(t150 - 9.8 * t21 * c1);
-        let t154 = 9.8 * c1 * t83;
-        let t156 = -(t150 + t154);
-        let t157 = 9.8 * c1 * t95;
-        let t160 = -(t157 - 9.8 * s1 * t99);
-        let t162 = t140 - 9.8 * c1 * t120;
-        let t165 = -(t154 + 9.8 * s1 * t120);
-        let t167 = t146 - 9.8 * c1 * t128;
-        let t170 = -(t157 + 9.8 * s1 * t128);
-        let t235 = t20 * t20 + t21 * t21;
+        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
+        let t91 = -5.0 * s3 * c2 - 5.0 * c3 * s2;
+        let t95 = t19 + 5.0 * c3 * c2;
+        let t114 = 5.0 * s3 * s2 - 5.0 * c3 * c2;
+        let t124 = 9.8 * s1 * t95 - 9.8 * c1 * t91;
+        let t125 = 9.8 * s1 * t91;
+        let t128 = -(t125 + 9.8 * c1 * t95);
+        let t130 = t125 - 9.8 * c1 * t114;
+        let t134 = -(9.8 * s1 * t114 + 9.8 * c1 * t91);
+        let t170 = t20 * t20 + t21 * t21;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: t50,
                 u2: t52,
-                scale: ::swingarm::math::sqrt(t235) * 9.8,
+                scale: ::swingarm::math::sqrt(t170) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t51, t139, t145],
-                u2: [t137, t142, t149],
+                u1: [0.0, 0.0, t124],
+                u2: [0.0, 0.0, t128],
             },
             &::swingarm::SecondPartials {
-                u1: [[t136, t141, t148], [0.0, t162, t167], [0.0, 0.0, t167]],
-                u2: [[t153, t156, t160], [0.0, t165, t170], [0.0, 0.0, t170]],
+                u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t130]],
+                u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t134]],
             },
-            None,
+            &[
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::None,
+            ],
         )
     }
     /// Joint 3's swing angle (value only).
@@ -324,11 +354,11 @@ impl Planar3R {
         let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
         let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
         let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
-        let t237 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t172 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: t74,
             u2: t76,
-            scale: ::swingarm::math::sqrt(t237) * 9.8,
+            scale: ::swingarm::math::sqrt(t172) * 9.8,
         })
     }
     /// Joint 3's swing angle (with its gradient).
@@ -341,27 +371,24 @@ impl Planar3R {
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
         let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t68 = 5.0 * c3 * t64;
-        let t72 = 5.0 * s3 * t64;
         let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t75 = 5.0 * c3 * t63 + t72;
-        let t76 = -t75;
-        let t172 = -9.8 * s2 * c1 - 9.8 * c2 * s1;
-        let t175 = t72 - 5.0 * c3 * t172;
-        let t179 = -(t68 + 5.0 * s3 * t172);
-        let t182 = -(t68 - 5.0 * s3 * t63);
-        let t237 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
+        let t172 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: t74,
                 u2: t76,
-                scale: ::swingarm::math::sqrt(t237) * 9.8,
+                scale: ::swingarm::math::sqrt(t172) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t175, t175, t75],
-                u2: [t179, t179, t182],
+                u1: [0.0, 0.0, 0.0],
+                u2: [0.0, 0.0, 0.0],
             },
-            None,
+            &[
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::Some(-1.0),
+            ],
         )
     }
     /// Joint 3's swing angle (with its gradient and Hessian).
@@ -374,41 +401,28 @@ impl Planar3R {
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
         let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t68 = 5.0 * c3 * t64;
-        let t72 = 5.0 * s3 * t64;
         let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t75 = 5.0 * c3 * t63 + t72;
-        let t76 = -t75;
-        let t172 = -9.8 * s2 * c1 - 9.8 * c2 * s1;
-        let t175 = t72 - 5.0 * c3 * t172;
-        let t177 = 5.0 * s3 * t172;
-        let t178 = t68 + t177;
-        let t179 = -t178;
-        let t181 = t68 - 5.0 * s3 * t63;
-        let t182 = -t181;
-        let t185 = 9.8 * s2 * s1 - 9.8 * c2 * c1;
-        let t188 = t177 - 5.0 * c3 * t185;
-        let t189 = 5.0 * c3 * t172;
-        let t193 = -(t189 + 5.0 * s3 * t185);
-        let t194 = -5.0 * s3 * t64;
-        let t196 = -(t189 + t194);
-        let t199 = -(t194 - 5.0 * c3 * t63);
-        let t237 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
+        let t172 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: t74,
                 u2: t76,
-                scale: ::swingarm::math::sqrt(t237) * 9.8,
+                scale: ::swingarm::math::sqrt(t172) * 9.8,
             },
             &::swingarm::FirstPartials {
-                u1: [t175, t175, t75],
-                u2: [t179, t179, t182],
+                u1: [0.0, 0.0, 0.0],
+                u2: [0.0, 0.0, 0.0],
             },
             &::swingarm::SecondPartials {
-                u1: [[t188, t188, t178], [0.0, t188, t178], [0.0, 0.0, t181]],
-                u2: [[t193, t193, t196], [0.0, t193, t196], [0.0, 0.0, t199]],
+                u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
             },
-            None,
+            &[
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::Some(-1.0),
+                ::core::option::Option::Some(-1.0),
+            ],
         )
     }
     /// Every joint's swing angle (value only), sharing all work.
@@ -433,24 +447,24 @@ impl Planar3R {
         let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
         let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
         let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
-        let t235 = t31 * t31 + t32 * t32;
-        let t238 = t20 * t20 + t21 * t21;
-        let t243 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t170 = t31 * t31 + t32 * t32;
+        let t173 = t20 * t20 + t21 * t21;
+        let t178 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         [
             ::swingarm::Swing::from_terms(::swingarm::Terms {
                 u1: t37,
                 u2: t38,
-                scale: ::swingarm::math::sqrt(t235) * 9.8,
+                scale: ::swingarm::math::sqrt(t170) * 9.8,
             }),
             ::swingarm::Swing::from_terms(::swingarm::Terms {
                 u1: t50,
                 u2: t52,
-                scale: ::swingarm::math::sqrt(t238) * 9.8,
+                scale: ::swingarm::math::sqrt(t173) * 9.8,
             }),
             ::swingarm::Swing::from_terms(::swingarm::Terms {
                 u1: t74,
                 u2: t76,
-                scale: ::swingarm::math::sqrt(t243) * 9.8,
+                scale: ::swingarm::math::sqrt(t178) * 9.8,
             }),
         ]
     }
@@ -472,75 +486,73 @@ impl Planar3R {
         let t32 = t23 * s1 + t21 * c1;
         let t37 = -9.8 * t31;
         let t38 = -9.8 * t32;
-        let t45 = 9.8 * t20 * c1;
-        let t47 = 9.8 * t20 * s1;
         let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t51 = t47 + 9.8 * t21 * c1;
-        let t52 = -t51;
+        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
         let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
         let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t68 = 5.0 * c3 * t64;
-        let t72 = 5.0 * s3 * t64;
         let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t75 = 5.0 * c3 * t63 + t72;
-        let t76 = -t75;
-        let t80 = -9.8 * (-t23 * s1 - t21 * c1);
-        let t82 = -5.0 * s3 * c2;
-        let t83 = -t9 * s2 + t82;
-        let t87 = -9.8 * (c1 * t83 - t20 * s1);
-        let t90 = -9.8 * (t20 * c1 + s1 * t83);
-        let t95 = t82 - 5.0 * c3 * s2;
-        let t99 = t19 + 5.0 * c3 * c2;
-        let t103 = -9.8 * (c1 * t95 - s1 * t99);
-        let t107 = -9.8 * (s1 * t95 + c1 * t99);
-        let t137 = -(t45 - 9.8 * t21 * s1);
-        let t139 = t47 - 9.8 * c1 * t83;
-        let t142 = -(t45 + 9.8 * s1 * t83);
-        let t145 = 9.8 * s1 * t99 - 9.8 * c1 * t95;
-        let t149 = -(9.8 * s1 * t95 + 9.8 * c1 * t99);
-        let t172 = -9.8 * s2 * c1 - 9.8 * c2 * s1;
-        let t175 = t72 - 5.0 * c3 * t172;
-        let t179 = -(t68 + 5.0 * s3 * t172);
-        let t182 = -(t68 - 5.0 * s3 * t63);
-        let t235 = t31 * t31 + t32 * t32;
-        let t238 = t20 * t20 + t21 * t21;
-        let t243 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
+        let t78 = -5.0 * s3 * c2;
+        let t79 = -t9 * s2 + t78;
+        let t83 = -9.8 * (c1 * t79 - t20 * s1);
+        let t86 = -9.8 * (t20 * c1 + s1 * t79);
+        let t91 = t78 - 5.0 * c3 * s2;
+        let t95 = t19 + 5.0 * c3 * c2;
+        let t99 = -9.8 * (c1 * t91 - s1 * t95);
+        let t103 = -9.8 * (s1 * t91 + c1 * t95);
+        let t124 = 9.8 * s1 * t95 - 9.8 * c1 * t91;
+        let t128 = -(9.8 * s1 * t91 + 9.8 * c1 * t95);
+        let t170 = t31 * t31 + t32 * t32;
+        let t173 = t20 * t20 + t21 * t21;
+        let t178 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         [
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
                     u1: t37,
                     u2: t38,
-                    scale: ::swingarm::math::sqrt(t235) * 9.8,
+                    scale: ::swingarm::math::sqrt(t170) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t80, t87, t103],
-                    u2: [t37, t90, t107],
+                    u1: [0.0, t83, t99],
+                    u2: [0.0, t86, t103],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                ],
             ),
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
                     u1: t50,
                     u2: t52,
-                    scale: ::swingarm::math::sqrt(t238) * 9.8,
+                    scale: ::swingarm::math::sqrt(t173) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t51, t139, t145],
-                    u2: [t137, t142, t149],
+                    u1: [0.0, 0.0, t124],
+                    u2: [0.0, 0.0, t128],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                ],
             ),
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
                     u1: t74,
                     u2: t76,
-                    scale: ::swingarm::math::sqrt(t243) * 9.8,
+                    scale: ::swingarm::math::sqrt(t178) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t175, t175, t75],
-                    u2: [t179, t179, t182],
+                    u1: [0.0, 0.0, 0.0],
+                    u2: [0.0, 0.0, 0.0],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::Some(-1.0),
+                ],
             ),
         ]
     }
@@ -563,125 +575,96 @@ impl Planar3R {
         let t32 = t23 * s1 + t21 * c1;
         let t37 = -9.8 * t31;
         let t38 = -9.8 * t32;
-        let t45 = 9.8 * t20 * c1;
-        let t47 = 9.8 * t20 * s1;
         let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t51 = t47 + 9.8 * t21 * c1;
-        let t52 = -t51;
+        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
         let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
         let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t68 = 5.0 * c3 * t64;
-        let t72 = 5.0 * s3 * t64;
         let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t75 = 5.0 * c3 * t63 + t72;
-        let t76 = -t75;
-        let t80 = -9.8 * (-t23 * s1 - t21 * c1);
-        let t82 = -5.0 * s3 * c2;
-        let t83 = -t9 * s2 + t82;
-        let t84 = c1 * t83;
-        let t87 = -9.8 * (t84 - t20 * s1);
-        let t90 = -9.8 * (t20 * c1 + s1 * t83);
-        let t95 = t82 - 5.0 * c3 * s2;
-        let t96 = c1 * t95;
-        let t99 = t19 + 5.0 * c3 * c2;
-        let t103 = -9.8 * (t96 - s1 * t99);
-        let t107 = -9.8 * (s1 * t95 + c1 * t99);
-        let t110 = -9.8 * (t21 * s1 - t23 * c1);
-        let t111 = -s1 * t83;
-        let t114 = -9.8 * (t111 - t20 * c1);
-        let t115 = -s1 * t95;
-        let t118 = -9.8 * (t115 - c1 * t99);
-        let t120 = t14 - t9 * c2;
-        let t123 = -9.8 * (t111 + c1 * t120);
-        let t126 = -9.8 * (t84 + s1 * t120);
-        let t128 = t14 - 5.0 * c3 * c2;
-        let t131 = -9.8 * (t115 + c1 * t128);
-        let t134 = -9.8 * (t96 + s1 * t128);
-        let t136 = t45 - 9.8 * t21 * s1;
-        let t137 = -t136;
-        let t139 = t47 - 9.8 * c1 * t83;
-        let t140 = 9.8 * s1 * t83;
-        let t141 = t45 + t140;
-        let t142 = -t141;
-        let t145 = 9.8 * s1 * t99 - 9.8 * c1 * t95;
-        let t146 = 9.8 * s1 * t95;
-        let t148 = t146 + 9.8 * c1 * t99;
-        let t149 = -t148;
-        let t150 = -9.8 * t20 * s1;
-        let t153 = -(t150 - 9.8 * t21 * c1);
-        let t154 = 9.8 * c1 * t83;
-        let t156 = -(t150 + t154);
-        let t157 = 9.8 * c1 * t95;
-        let t160 = -(t157 - 9.8 * s1 * t99);
-        let t162 = t140 - 9.8 * c1 * t120;
-        let t165 = -(t154 + 9.8 * s1 * t120);
-        let t167 = t146 - 9.8 * c1 * t128;
-        let t170 = -(t157 + 9.8 * s1 * t128);
-        let t172 = -9.8 * s2 * c1 - 9.8 * c2 * s1;
-        let t175 = t72 - 5.0 * c3 * t172;
-        let t177 = 5.0 * s3 * t172;
-        let t178 = t68 + t177;
-        let t179 = -t178;
-        let t181 = t68 - 5.0 * s3 * t63;
-        let t182 = -t181;
-        let t185 = 9.8 * s2 * s1 - 9.8 * c2 * c1;
-        let t188 = t177 - 5.0 * c3 * t185;
-        let t189 = 5.0 * c3 * t172;
-        let t193 = -(t189 + 5.0 * s3 * t185);
-        let t194 = -5.0 * s3 * t64;
-        let t196 = -(t189 + t194);
-        let t199 = -(t194 - 5.0 * c3 * t63);
-        let t235 = t31 * t31 + t32 * t32;
-        let t238 = t20 * t20 + t21 * t21;
-        let t243 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
+        let t78 = -5.0 * s3 * c2;
+        let t79 = -t9 * s2 + t78;
+        let t80 = c1 * t79;
+        let t83 = -9.8 * (t80 - t20 * s1);
+        let t86 = -9.8 * (t20 * c1 + s1 * t79);
+        let t91 = t78 - 5.0 * c3 * s2;
+        let t92 = c1 * t91;
+        let t95 = t19 + 5.0 * c3 * c2;
+        let t99 = -9.8 * (t92 - s1 * t95);
+        let t103 = -9.8 * (s1 * t91 + c1 * t95);
+        let t105 = t14 - t9 * c2;
+        let t109 = -9.8 * (c1 * t105 - s1 * t79);
+        let t112 = -9.8 * (t80 + s1 * t105);
+        let t114 = t14 - 5.0 * c3 * c2;
+        let t118 = -9.8 * (c1 * t114 - s1 * t91);
+        let t121 = -9.8 * (t92 + s1 * t114);
+        let t124 = 9.8 * s1 * t95 - 9.8 * c1 * t91;
+        let t125 = 9.8 * s1 * t91;
+        let t128 = -(t125 + 9.8 * c1 * t95);
+        let t130 = t125 - 9.8 * c1 * t114;
+        let t134 = -(9.8 * s1 * t114 + 9.8 * c1 * t91);
+        let t170 = t31 * t31 + t32 * t32;
+        let t173 = t20 * t20 + t21 * t21;
+        let t178 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         [
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
                     u1: t37,
                     u2: t38,
-                    scale: ::swingarm::math::sqrt(t235) * 9.8,
+                    scale: ::swingarm::math::sqrt(t170) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t80, t87, t103],
-                    u2: [t37, t90, t107],
+                    u1: [0.0, t83, t99],
+                    u2: [0.0, t86, t103],
                 },
                 &::swingarm::SecondPartials {
-                    u1: [[t110, t114, t118], [0.0, t123, t131], [0.0, 0.0, t131]],
-                    u2: [[t80, t87, t103], [0.0, t126, t134], [0.0, 0.0, t134]],
+                    u1: [[0.0, 0.0, 0.0], [0.0, t109, t118], [0.0, 0.0, t118]],
+                    u2: [[0.0, 0.0, 0.0], [0.0, t112, t121], [0.0, 0.0, t121]],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                    ::core::option::Option::None,
+                ],
             ),
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
                     u1: t50,
                     u2: t52,
-                    scale: ::swingarm::math::sqrt(t238) * 9.8,
+                    scale: ::swingarm::math::sqrt(t173) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t51, t139, t145],
-                    u2: [t137, t142, t149],
+                    u1: [0.0, 0.0, t124],
+                    u2: [0.0, 0.0, t128],
                 },
                 &::swingarm::SecondPartials {
-                    u1: [[t136, t141, t148], [0.0, t162, t167], [0.0, 0.0, t167]],
-                    u2: [[t153, t156, t160], [0.0, t165, t170], [0.0, 0.0, t170]],
+                    u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t130]],
+                    u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t134]],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::None,
+                ],
             ),
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
                     u1: t74,
                     u2: t76,
-                    scale: ::swingarm::math::sqrt(t243) * 9.8,
+                    scale: ::swingarm::math::sqrt(t178) * 9.8,
                 },
                 &::swingarm::FirstPartials {
-                    u1: [t175, t175, t75],
-                    u2: [t179, t179, t182],
+                    u1: [0.0, 0.0, 0.0],
+                    u2: [0.0, 0.0, 0.0],
                 },
                 &::swingarm::SecondPartials {
-                    u1: [[t188, t188, t178], [0.0, t188, t178], [0.0, 0.0, t181]],
-                    u2: [[t193, t193, t196], [0.0, t193, t196], [0.0, 0.0, t199]],
+                    u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                    u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
                 },
-                None,
+                &[
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::Some(-1.0),
+                    ::core::option::Option::Some(-1.0),
+                ],
             ),
         ]
     }
@@ -694,28 +677,28 @@ impl Planar3R {
         let t54 = c2 * s1;
         let t56 = s2 * c1;
         let t60 = c2 * c1;
-        let t202 = -s2 * s1;
-        let t203 = t60 + t202;
-        let t204 = -s2 * c1 - c2 * s1;
-        let t205 = t54 + t56;
-        let t208 = c3 * t203;
-        let t209 = s3 * t204;
-        let t211 = s3 * t203;
-        let t214 = t208 + t209;
-        let t215 = -s3 * t203 + c3 * t204;
-        let t216 = c3 * t205;
-        let t219 = t211 + t216;
-        let t220 = t208 - s3 * t205;
-        let t221 = c1 + t60 + t202 + t208 + t209;
-        let t222 = s1 + t54 + t56 + t211 + t216;
+        let t137 = -s2 * s1;
+        let t138 = t60 + t137;
+        let t139 = -s2 * c1 - c2 * s1;
+        let t140 = t54 + t56;
+        let t143 = c3 * t138;
+        let t144 = s3 * t139;
+        let t146 = s3 * t138;
+        let t149 = t143 + t144;
+        let t150 = -s3 * t138 + c3 * t139;
+        let t151 = c3 * t140;
+        let t154 = t146 + t151;
+        let t155 = t143 - s3 * t140;
+        let t156 = c1 + t60 + t137 + t143 + t144;
+        let t157 = s1 + t54 + t56 + t146 + t151;
         ::swingarm::Pose {
-            position: ::swingarm::nalgebra::Vector3::new(t221, t222, 0.0),
+            position: ::swingarm::nalgebra::Vector3::new(t156, t157, 0.0),
             rotation: ::swingarm::nalgebra::Matrix3::new(
-                t214,
-                t215,
+                t149,
+                t150,
                 0.0,
-                t219,
-                t220,
+                t154,
+                t155,
                 0.0,
                 0.0,
                 0.0,
@@ -732,24 +715,24 @@ impl Planar3R {
         let t54 = c2 * s1;
         let t56 = s2 * c1;
         let t60 = c2 * c1;
-        let t202 = -s2 * s1;
-        let t203 = t60 + t202;
-        let t208 = c3 * t203;
-        let t209 = s3 * (-s2 * c1 - c2 * s1);
-        let t211 = s3 * t203;
-        let t216 = c3 * (t54 + t56);
-        let t221 = c1 + t60 + t202 + t208 + t209;
-        let t223 = -(s1 + t54 + t56 + t211 + t216);
-        let t225 = t60 + t202 + t208 + t209;
-        let t227 = -(t54 + t56 + t211 + t216);
-        let t229 = c1 + t60 + t202 + t208 + t209 - (c1 + t60 + t202);
-        let t232 = -(s1 + t54 + t56 + t211 + t216 - (s1 + t54 + t56));
+        let t137 = -s2 * s1;
+        let t138 = t60 + t137;
+        let t143 = c3 * t138;
+        let t144 = s3 * (-s2 * c1 - c2 * s1);
+        let t146 = s3 * t138;
+        let t151 = c3 * (t54 + t56);
+        let t156 = c1 + t60 + t137 + t143 + t144;
+        let t158 = -(s1 + t54 + t56 + t146 + t151);
+        let t160 = t60 + t137 + t143 + t144;
+        let t162 = -(t54 + t56 + t146 + t151);
+        let t164 = c1 + t60 + t137 + t143 + t144 - (c1 + t60 + t137);
+        let t167 = -(s1 + t54 + t56 + t146 + t151 - (s1 + t54 + t56));
         ::swingarm::Jacobian::<
             3,
         >::from([
-            [t223, t221, 0.0, 0.0, 0.0, 1.0],
-            [t227, t225, 0.0, 0.0, 0.0, 1.0],
-            [t232, t229, 0.0, 0.0, 0.0, 1.0],
+            [t158, t156, 0.0, 0.0, 0.0, 1.0],
+            [t162, t160, 0.0, 0.0, 0.0, 1.0],
+            [t167, t164, 0.0, 0.0, 0.0, 1.0],
         ])
     }
 }

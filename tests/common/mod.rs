@@ -7,6 +7,8 @@
     reason = "shared by several test crates, each using a part; a test fails by panicking"
 )]
 
+pub mod cross;
+
 use swingarm::{Config, JointLimits, Reference};
 
 /// Path of a bundled description.

@@ -132,8 +132,10 @@ fn body(stream: ParseStream<'_>, attrs: &[Attribute], name: &Ident) -> syn::Resu
         Ok(other) => return Err(syn::Error::new(other.span(), EXPECTED_BODY)),
         Err(_) => return Err(syn::Error::new(name.span(), EXPECTED_BODY)),
     };
-    let mut reader = Reader { errors: Vec::new() };
-    let arm = reader.arm(attrs, name, entries(group.stream(), &mut reader.errors));
+    let mut errors = Vec::new();
+    let entries = entries(group.stream(), &mut errors);
+    let mut reader = Reader { errors };
+    let arm = reader.arm(attrs, name, entries);
     let trailing = trailing(stream, "the closing `}`");
     match combine(reader.errors.into_iter().chain(trailing.err())) {
         Some(errors) => Err(errors),
@@ -162,9 +164,8 @@ impl Reader {
 
     fn arm(&mut self, attrs: &[Attribute], name: &Ident, entries: Vec<Entry>) -> RawArm<Span> {
         let fields = self.fields(&entries, INLINE_KEYS, "", " at the top level");
-        let string = |reader: &mut Reader, key: &str| {
-            (fields.get(key)).and_then(|v| reader.string(v, key))
-        };
+        let string =
+            |reader: &mut Reader, key: &str| (fields.get(key)).and_then(|v| reader.string(v, key));
         let summary = string(self, "summary").or_else(|| doc_summary(attrs));
         let gravity_up = fields.get("gravity_up");
         RawArm {
@@ -196,8 +197,7 @@ impl Reader {
             return None;
         };
         if items.is_empty() {
-            let message = format!("`links` is empty; write at least one link, base to hand: \
-                 {example}");
+            let message = format!("`links` is empty; write at least one link: {example}");
             self.error(*at, message);
             return None;
         }
@@ -311,7 +311,8 @@ impl Reader {
     ) -> Option<Located<Vec<Located<f64, Span>>, Span>> {
         let Value::List { items, at } = value else {
             let found = value.found();
-            let message = format!("{ctx}`{key}` must be a list [x, y, z] of numbers, found {found}");
+            let message =
+                format!("{ctx}`{key}` must be a list [x, y, z] of numbers, found {found}");
             self.error(value.at(), message);
             return None;
         };
@@ -393,7 +394,10 @@ struct Fields<'a>(Vec<(String, &'a Value)>);
 
 impl<'a> Fields<'a> {
     fn get(&self, key: &str) -> Option<&'a Value> {
-        self.0.iter().find(|(k, _)| k == key).map(|(_, value)| *value)
+        self.0
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, value)| *value)
     }
 }
 

@@ -34,38 +34,28 @@ fn allowed_lints() -> TokenStream {
     quote!(#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::many_single_char_names, clippy::similar_names)])
 }
 
-/// Structural facts of `model`'s joints decided on the expression arena.
-pub fn facts(model: &Model) -> Vec<JointFacts> {
-    let mut arena = Arena::new();
-    crate::kinematics::swing_terms(model, &mut arena)
-        .iter()
-        .map(|t| JointFacts {
-            swing_identically_zero: arena.constant(t.u1) == Some(0.0)
-                && arena.constant(t.u2) == Some(0.0),
-            unit_self_slope: false,
-        })
-        .collect()
-}
-
 /// The unit struct of `declaration` and its trait implementations for `model`.
 pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
-    let facts = facts(model);
-    let derivation = derive(model, &facts);
-    let Declaration { attrs, vis, name } = declaration;
+    let derivation = derive(model);
+    let facts: Vec<&JointFacts> = derivation.joints.iter().map(|j| &j.facts).collect();
+    let name = &declaration.name;
     let n = Literal::usize_unsuffixed(model.dof());
     let name_text = name.to_string();
     let lints = allowed_lints();
     let chain = chain::chain(model);
     let defined = facts.iter().map(|f| !f.swing_identically_zero);
-    let unit = facts.iter().map(|f| f.unit_self_slope);
+    let unit = facts.iter().map(|f| f.self_slope_is_minus_one);
+    let known = facts.iter().map(|f| known_entries(f));
     let joint_fns = (0..model.dof()).map(|i| joint_functions(&derivation, i, model.dof()));
     let all_fns = all_functions(&derivation, model.dof());
     let kinematics = kinematics_functions(&derivation, model.dof());
     let dispatch = dispatch(name, model.dof());
+    let structure = unit_struct(declaration);
+    let formulas = crate::formulas::formulas(model, None, crate::formulas::Style::Text);
+    // One literal per printed line, so a review of generated code reads the formulas.
+    let formula_lines = formulas.split_inclusive('\n');
     quote! {
-        #(#attrs)*
-        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-        #vis struct #name;
+        #structure
 
         #lints
         impl #name {
@@ -77,6 +67,16 @@ pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
             /// Joints `i` where entry `i` of `∇θ̂_i` is identically −1 (Sec. 3.2), so row
             /// and column `i` of the Hessian vanish and are never computed.
             pub const UNIT_SELF_SLOPE: [bool; #n] = [#(#unit),*];
+            /// The swing angles and gradients in closed form, as `swingarm formulas` prints
+            /// them: snapshot-test them with `insta::assert_snapshot!(Self::formulas())`.
+            pub const FORMULAS: &str = ::core::concat!(#(#formula_lines),*);
+            /// [`Self::FORMULAS`].
+            pub fn formulas() -> &'static str {
+                Self::FORMULAS
+            }
+            /// `KNOWN_GRADIENT[i][j] = Some(c)` where the compiler proved
+            /// `∂θ̂_{i+1}/∂q_{j+1} ≡ c`; those partials are never computed.
+            pub const KNOWN_GRADIENT: [[::core::option::Option<f64>; #n]; #n] = [#(#known),*];
             #(#joint_fns)*
             #all_fns
             #kinematics
@@ -103,6 +103,17 @@ pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
         }
 
         #dispatch
+    }
+}
+
+/// The unit struct as declared, with the derives every arm has. A failed `robot!`
+/// expansion emits this alone, so code using the type reports nothing more.
+pub fn unit_struct(declaration: &Declaration) -> TokenStream {
+    let Declaration { attrs, vis, name } = declaration;
+    quote! {
+        #(#attrs)*
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        #vis struct #name;
     }
 }
 
@@ -145,12 +156,8 @@ fn finish(
     let norm = value(norm);
     let terms =
         quote!(::swingarm::Terms { u1: #u1, u2: #u2, scale: ::swingarm::math::sqrt(#norm) * #g });
-    let unit = if joint.facts.unit_self_slope {
-        let i = Literal::usize_unsuffixed(i);
-        quote!(Some(#i))
-    } else {
-        quote!(None)
-    };
+    let _ = i;
+    let known = known_entries(&joint.facts);
     let first = |k: usize| {
         let entries = joint.first.iter().map(|pair| value(pair[k]));
         quote!([#(#entries),*])
@@ -166,7 +173,7 @@ fn finish(
         0 => quote!(::swingarm::Swing::from_terms(#terms)),
         1 => {
             let (a, b) = (first(0), first(1));
-            quote!(::swingarm::Swing::from_partials(#terms, &::swingarm::FirstPartials { u1: #a, u2: #b }, #unit))
+            quote!(::swingarm::Swing::from_partials(#terms, &::swingarm::FirstPartials { u1: #a, u2: #b }, &#known))
         }
         _ => {
             let (a, b, c, e) = (first(0), first(1), second(0), second(1));
@@ -174,10 +181,22 @@ fn finish(
                 #terms,
                 &::swingarm::FirstPartials { u1: #a, u2: #b },
                 &::swingarm::SecondPartials { u1: #c, u2: #e },
-                #unit,
+                &#known,
             ))
         }
     }
+}
+
+/// The proven-constant gradient entries of a joint, as an array literal.
+fn known_entries(facts: &JointFacts) -> TokenStream {
+    let entries = facts.gradient_constant.iter().map(|known| match known {
+        Some(c) => {
+            let c = chain::float(*c);
+            quote!(::core::option::Option::Some(#c))
+        }
+        None => quote!(::core::option::Option::None),
+    });
+    quote!([#(#entries),*])
 }
 
 /// `‖s*‖²` of a joint as a node, so zeros fold away.
@@ -373,6 +392,58 @@ fn dispatch(name: &syn::Ident, n: usize) -> TokenStream {
             }
         }
     }
+}
+
+/// The size of one emitted entry point.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct EntryStats {
+    /// The function's name.
+    pub name: String,
+    /// Arithmetic operations written out as trees, nothing shared.
+    pub tree_operations: u64,
+    /// Arithmetic operations emitted, every node computed once.
+    pub operations: usize,
+}
+
+/// Operation counts of every swing-angle entry point of `model`, before and after
+/// sharing (sines and cosines not counted; the runtime's quotient rule not included).
+pub fn statistics(model: &Model) -> Vec<EntryStats> {
+    let d = derive(model);
+    let mut arena = d.arena.clone();
+    let norms: Vec<Id> = d
+        .joints
+        .iter()
+        .map(|j| norm_squared(&mut arena, j))
+        .collect();
+    let mut stats = Vec::new();
+    let mut push = |name: String, roots: &[Id]| {
+        stats.push(EntryStats {
+            name,
+            tree_operations: arena.tree_operation_count(roots),
+            operations: arena.operation_count(roots),
+        });
+    };
+    for (order, order_name) in ORDER_NAMES.iter().enumerate() {
+        let live = || {
+            d.joints
+                .iter()
+                .zip(&norms)
+                .filter(|(j, _)| !j.facts.swing_identically_zero)
+        };
+        for (i, (joint, &norm)) in d.joints.iter().zip(&norms).enumerate() {
+            if !joint.facts.swing_identically_zero {
+                push(
+                    format!("{order_name}_joint_{}", i + 1),
+                    &roots(joint, norm, order),
+                );
+            }
+        }
+        let all: Vec<Id> = live()
+            .flat_map(|(j, &norm)| roots(j, norm, order))
+            .collect();
+        push(format!("{order_name}s_all"), &all);
+    }
+    stats
 }
 
 /// The declaration a description file implies: `pub struct NAME;` documented with its

@@ -282,6 +282,23 @@ impl Arena {
             .sum()
     }
 
+    /// The operations `roots` would cost written out as trees, nothing shared: the size
+    /// before common-subexpression elimination.
+    pub fn tree_operation_count(&self, roots: &[Id]) -> u64 {
+        let mut cost = vec![0u64; self.nodes.len()];
+        for (i, node) in self.nodes.iter().enumerate() {
+            if let Node::Add(children) | Node::Mul(children) = node {
+                let own = children.len() as u64 - 1;
+                cost[i] = children
+                    .iter()
+                    .fold(own, |sum, c| sum.saturating_add(cost[c.index()]));
+            }
+        }
+        roots
+            .iter()
+            .fold(0u64, |sum, r| sum.saturating_add(cost[r.index()]))
+    }
+
     /// The nodes `roots` reach, in arena (topological) order.
     pub fn reachable(&self, roots: &[Id]) -> Vec<Id> {
         let mut seen = vec![false; self.nodes.len()];

@@ -14,6 +14,9 @@ pub struct JointFacts {
     /// The x and y components of `s*_{i−1}` vanish identically: `s*_{i−1}` is zero or
     /// parallel to `z_{i−1}` everywhere.
     pub s_star_along_axis: bool,
+    /// `s*_{i−1} ≡ 0`: the links beyond joint `i` balance about its origin (or are
+    /// massless).
+    pub s_star_zero: bool,
     /// The x and y components of `g` in frame `i − 1` vanish identically: gravity is
     /// parallel to `z_{i−1}` everywhere.
     pub gravity_along_axis: bool,
@@ -77,6 +80,7 @@ pub fn joint_facts(joint: usize, n: usize, terms: &SwingTerms<TrigPoly>) -> Join
         joint,
         swing_identically_zero,
         s_star_along_axis: along_axis(&terms.s_star),
+        s_star_zero: terms.s_star.iter().all(TrigPoly::is_zero),
         gravity_along_axis: along_axis(&terms.gravity),
         self_slope_is_minus_one,
         u1_depends_on: (0..n).map(|j| u1.depends_on(j)).collect(),
@@ -85,28 +89,45 @@ pub fn joint_facts(joint: usize, n: usize, terms: &SwingTerms<TrigPoly>) -> Join
     }
 }
 
+/// The most pairs of terms a confirming expansion may multiply (`|u|²`); beyond it an
+/// entry is reported as not constant, which is safe (it is then computed, not assumed).
+/// The K-1207i needs at most 378² ≈ 143,000.
+const MAX_CONFIRMATION_PAIRS: usize = 1 << 22;
+
 /// `Some(c)` when `∂θ̂/∂q_{joint+1} ≡ c` for `θ̂ = Atan2[u1, u2]` (not both zero).
 ///
 /// Eq. 8 is constant exactly when `∂u1/∂q_j·u2 − ∂u2/∂q_j·u1 ≡ c·(u1² + u2²)`, decided in
 /// canonical form. Expanding those products is the costly part (hundreds of terms each
-/// for the K-1207i), so the quotient is first evaluated at a few fixed configurations and
-/// only a constant candidate is expanded and confirmed; the numbers never decide.
+/// for the K-1207i), so the quotient is first evaluated at a few configurations and only
+/// a constant candidate is expanded and confirmed: the numbers only propose, the
+/// canonical form decides.
 fn gradient_constant(u1: &TrigPoly, u2: &TrigPoly, joint: usize) -> Option<f64> {
     let (d1, d2) = (u1.diff(joint), u2.diff(joint));
     if d1.is_zero() && d2.is_zero() {
         return Some(0.0);
     }
+    let scale = (u1.max_abs() + u2.max_abs()).powi(2);
+    let n = u1
+        .joints()
+        .into_iter()
+        .chain(u2.joints())
+        .max()
+        .map_or(0, |j| j + 1);
     let quotient = |q: &[f64]| {
         let (a, b) = (u1.eval(q), u2.eval(q));
         let den = a * a + b * b;
-        (den > 0.0).then(|| (d1.eval(q) * b - d2.eval(q) * a) / den)
+        (den > 1e-9 * scale).then(|| (d1.eval(q) * b - d2.eval(q) * a) / den)
     };
-    let values: Vec<f64> = PROBES.iter().filter_map(|p| quotient(p)).collect();
+    let values: Vec<f64> = (0..PROBES).filter_map(|p| quotient(&probe(p, n))).collect();
     let first = *values.first()?;
     if values
         .iter()
         .any(|v| (v - first).abs() > 1e-8 * (1.0 + first.abs()))
     {
+        return None;
+    }
+    let longest = u1.len().max(u2.len());
+    if longest.saturating_mul(longest) > MAX_CONFIRMATION_PAIRS {
         return None;
     }
     let numerator = &(&d1 * u2) - &(&d2 * u1);
@@ -116,20 +137,19 @@ fn gradient_constant(u1: &TrigPoly, u2: &TrigPoly, joint: usize) -> Option<f64> 
     numerator.constant_ratio(&(&u1.square() + &u2.square()))
 }
 
-/// Fixed configurations with no special relation between the angles (a low-discrepancy
-/// sequence), for [`gradient_constant`]'s screening. Joints beyond the twelfth count as 0
-/// there; the screening only proposes, the canonical form decides.
-const PROBES: [[f64; 12]; 3] = [
-    [
-        0.4117, -2.0521, 1.3962, -0.7254, 2.6631, -1.6103, 0.9189, -2.8877, 1.8452, -0.2316,
-        2.2307, -1.1702,
-    ],
-    [
-        -1.3779, 0.8464, -2.4413, 1.9328, -0.1987, 2.9013, -2.1170, 0.5301, -0.9646, 2.4702,
-        -1.7758, 1.1025,
-    ],
-    [
-        2.1234, -0.5563, 0.2247, -2.6688, 1.4406, -1.0031, 2.7779, -1.9372, -0.4120, 1.6621,
-        -2.9414, 0.6787,
-    ],
-];
+/// How many configurations [`gradient_constant`] screens with.
+const PROBES: usize = 3;
+
+/// Configuration `p` of an arm of `n` joints for the screening: angles in `[−π, π)` with
+/// no special relation between them (an additive recurrence with the golden and plastic
+/// ratios).
+fn probe(p: usize, n: usize) -> Vec<f64> {
+    const GOLDEN: f64 = 0.618_033_988_749_894_9;
+    const PLASTIC: f64 = 0.754_877_666_246_692_7;
+    (0..n)
+        .map(|j| {
+            let x = (j + 1) as f64 * GOLDEN + (p + 1) as f64 * PLASTIC;
+            std::f64::consts::TAU * (x - x.floor()) - std::f64::consts::PI
+        })
+        .collect()
+}

@@ -145,7 +145,9 @@ fn scalar(tokens: &[TokenTree]) -> Value {
             Lit::Int(n) if n.suffix().is_empty() => n.base10_parse::<f64>().ok(),
             Lit::Float(x) if x.suffix().is_empty() => x.base10_parse::<f64>().ok(),
             Lit::Int(_) | Lit::Float(_) => {
-                return other(format!("`{written}` (write the number without a type suffix)"));
+                return other(format!(
+                    "`{written}` (write the number without a type suffix)"
+                ));
             }
             _ => None,
         };
@@ -154,7 +156,11 @@ fn scalar(tokens: &[TokenTree]) -> Value {
             // `-` to them.
             Some(value) => Value::Number {
                 value: sign * value,
-                written: if sign < 0.0 { format!("-{literal}") } else { literal.to_string() },
+                written: if sign < 0.0 {
+                    format!("-{literal}")
+                } else {
+                    literal.to_string()
+                },
                 at: literal.span(),
             },
             None => other(format!("`{written}`")),

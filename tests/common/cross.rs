@@ -1,0 +1,131 @@
+//! Cross-checks of compiled arms against the numeric reference: every joint, every
+//! entry point, value, gradient and Hessian, and the hand pose and Jacobian, at 1000
+//! pseudo-random configurations within limits, to 1e-10 (relative, with an absolute floor
+//! near zero).
+
+use swingarm::{Arm, Config, Joint, Kinematics, Reference, Swing, SwingAngles};
+
+use super::{Sampler, close};
+
+const TOLERANCE: f64 = 1e-10;
+
+fn same_swing<const N: usize, D>(
+    what: &str,
+    generated: &Swing<D>,
+    reference: &Swing<D>,
+    entries: impl Fn(&D) -> Vec<f64>,
+) {
+    match (generated, reference) {
+        (
+            Swing::Regular {
+                angle: a,
+                derivatives: da,
+            },
+            Swing::Regular {
+                angle: b,
+                derivatives: db,
+            },
+        ) => {
+            assert!(
+                close(*a, *b, TOLERANCE),
+                "{what}: angle {a} vs reference {b}"
+            );
+            for (k, (x, y)) in entries(da).iter().zip(entries(db)).enumerate() {
+                assert!(
+                    close(*x, y, TOLERANCE),
+                    "{what}: entry {k} is {x}, reference {y}"
+                );
+            }
+        }
+        (Swing::AxisAligned, Swing::AxisAligned) | (Swing::Inverted, Swing::Inverted) => {}
+        _ => panic!(
+            "{what}: generated {} vs reference {} differ in kind",
+            kind(generated),
+            kind(reference)
+        ),
+    }
+}
+
+fn kind<D>(swing: &Swing<D>) -> &'static str {
+    match swing {
+        Swing::Regular { .. } => "regular",
+        Swing::AxisAligned => "axis-aligned",
+        Swing::Inverted => "inverted",
+    }
+}
+
+/// Holds `arm` to `reference` at 1000 configurations drawn from `seed`.
+pub fn cross_check<const N: usize, A>(arm: &A, reference: &Reference<N>, seed: u64)
+where
+    A: Arm<N> + Kinematics<N> + SwingAngles<N>,
+{
+    assert_eq!(
+        arm.chain(),
+        reference.chain(),
+        "the generated CHAIN is the description's"
+    );
+    let mut sampler = Sampler::new(seed);
+    let limits = reference.chain().limits();
+    for _ in 0..1000 {
+        let q: Config<N> = sampler.config(&limits);
+        let (values, gradients, hessians) = (
+            arm.swing_angles(&q),
+            arm.swing_gradients(&q),
+            arm.swing_hessians(&q),
+        );
+        let expected = reference.swing_hessians(&q);
+        for joint in Joint::<N>::all() {
+            let i = joint.index();
+            let what = |entry: &str| format!("{} {joint} {entry} at q = {q:?}", arm.name());
+            let want = &expected[i];
+            let want_gradient = want.map(|d| d.gradient);
+            let want_value = want.map(|_| ());
+            same_swing::<N, _>(&what("all values"), &values[i], &want_value, |_| Vec::new());
+            same_swing::<N, _>(
+                &what("one value"),
+                &arm.swing_angle(joint, &q),
+                &want_value,
+                |_| Vec::new(),
+            );
+            same_swing::<N, _>(&what("all gradients"), &gradients[i], &want_gradient, |g| {
+                g.iter().copied().collect()
+            });
+            same_swing::<N, _>(
+                &what("one gradient"),
+                &arm.swing_gradient(joint, &q),
+                &want_gradient,
+                |g| g.iter().copied().collect(),
+            );
+            let flat = |d: &swingarm::Derivatives<N>| {
+                d.gradient.iter().chain(d.hessian.iter()).copied().collect()
+            };
+            same_swing::<N, _>(&what("all Hessians"), &hessians[i], want, flat);
+            same_swing::<N, _>(
+                &what("one Hessian"),
+                &arm.swing_hessian(joint, &q),
+                want,
+                flat,
+            );
+        }
+        let (pose, want) = (arm.hand_pose(&q), reference.hand_pose(&q));
+        for (x, y) in pose
+            .position
+            .iter()
+            .chain(pose.rotation.iter())
+            .zip(want.position.iter().chain(want.rotation.iter()))
+        {
+            assert!(
+                close(*x, *y, TOLERANCE),
+                "{} hand pose at {q:?}: {x} vs {y}",
+                arm.name()
+            );
+        }
+        for (x, y) in arm.jacobian(&q).iter().zip(reference.jacobian(&q).iter()) {
+            assert!(
+                close(*x, *y, TOLERANCE),
+                "{} Jacobian at {q:?}: {x} vs {y}",
+                arm.name()
+            );
+        }
+    }
+}

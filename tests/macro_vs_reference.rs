@@ -1,0 +1,57 @@
+//! Arms compiled by the `robot!` macro — inline and from a file — equal the numeric
+//! reference, like the checked-in `generated/` code (same emitter, same checks).
+
+#![allow(clippy::panic, reason = "a test fails by panicking")]
+
+mod common;
+
+use common::cross::cross_check;
+use common::reference;
+
+swingarm::robot!(
+    /// The K-1207i of Sec. 6.2, compiled from its description file.
+    pub struct K1207iFromFile = "robots/k1207i.toml"
+);
+
+swingarm::robot! {
+    /// The planar arm of Sec. 6.1, written inline.
+    pub struct Planar3R {
+        summary: "Three-link planar arm of Sec. 6.1 (English & Maciejewski, Failure Tolerance through Active Braking)",
+        convention: "dh-paul",
+        gravity_up: [0.0, 9.8, 0.0],
+        links: [
+            { a: 1.0, d: 0.0, alpha: 0.0, mass: 10.0, com: [-0.5, 0.0, 0.0],
+              inertia: { ixx: 0.0, iyy: 0.8333333333333334, izz: 0.8333333333333334 },
+              limits: free, friction: 15.0 },
+            { a: 1.0, d: 0.0, alpha: 0.0, mass: 10.0, com: [-0.5, 0.0, 0.0],
+              inertia: { ixx: 0.0, iyy: 0.8333333333333334, izz: 0.8333333333333334 },
+              limits: free },
+            { a: 1.0, d: 0.0, alpha: 0.0, mass: 10.0, com: [-0.5, 0.0, 0.0],
+              inertia: { ixx: 0.0, iyy: 0.8333333333333334, izz: 0.8333333333333334 },
+              limits: free },
+        ],
+    }
+}
+
+#[test]
+fn inline_planar_arm_matches_the_reference() {
+    cross_check(&Planar3R, &reference::<3>("planar3r.toml"), 33);
+}
+
+#[test]
+fn file_form_k1207i_matches_the_reference() {
+    cross_check(&K1207iFromFile, &reference::<7>("k1207i.toml"), 12071);
+}
+
+#[test]
+fn macro_and_generated_code_are_the_same_arm() {
+    assert_eq!(K1207iFromFile::CHAIN, swingarm_generated::K1207i::CHAIN);
+    assert_eq!(
+        K1207iFromFile::KNOWN_GRADIENT,
+        swingarm_generated::K1207i::KNOWN_GRADIENT
+    );
+    assert_eq!(
+        Planar3R::SWING_DEFINED,
+        swingarm_generated::Planar3R::SWING_DEFINED
+    );
+}
