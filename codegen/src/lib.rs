@@ -1,9 +1,20 @@
 //! The swingarm compiler: robot descriptions to a validated [`Model`], and onwards to
 //! closed-form swing-angle kinematics.
 //!
-//! Today it holds the first stage: [`load`] or [`parse_toml`] read a description (the
-//! format is documented in [`describe`]) and return the [`Model`] every later stage
-//! reads, or every error found, each at `FILE:LINE:COLUMN`.
+//! A pipeline of named stages, one module each:
+//!
+//! 1. [`describe`] — [`load`] or [`parse_toml`] (or the `robot!` tokens) to the validated
+//!    [`Model`], or every error found, each at `FILE:LINE:COLUMN` or at its token;
+//! 2. [`kinematics`] — the paper's recursions (Eqs. 3–5, frames, Jacobian) over a
+//!    [`ring::Ring`], run on two forms: the canonical [`trig`] polynomials, which decide
+//!    structural facts and print [`formulas`], and the hash-consed [`expr`] arena;
+//! 3. [`derive`](mod@derive) — per joint `u_i1`, `u_i2` and their partials, pruned by the facts;
+//! 4. [`emit`] — Rust tokens implementing the runtime's traits, for [`expand`] (the
+//!    `robot!` macro) and for `swingarm compile` alike.
+//!
+//! ```text
+//! emit::arm(&model, &declaration)  =  derive(model)  →  emit_block per entry point  →  quote!
+//! ```
 //!
 //! ```
 //! let text = r#"

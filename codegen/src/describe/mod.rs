@@ -1,7 +1,7 @@
 //! Robot descriptions: reading a file into a validated [`Model`], or saying what is wrong.
 //!
 //! A description is read in two stages. A front end ([`parse_toml`] here; the
-//! `robot!` macro later) checks syntax, keys and value types and fills in a
+//! `robot!` tokens in `tokens`) checks syntax, keys and value types and fills in a
 //! [`raw::RawArm<L>`] located by its own location type `L`. Then [`validate::validate`],
 //! shared by all front ends, checks what the values mean and builds the [`Model`].
 //! Each stage reports every problem it finds; the second runs only when the first

@@ -1,6 +1,6 @@
 //! The unvalidated description, as a front end read it, with a location on every value.
 //!
-//! A front end (the TOML reader here; the `robot!` macro later) checks only what its
+//! A front end (the TOML reader, or the `robot!` tokens) checks only what its
 //! syntax can: which keys exist and what type each value has. It fills in a
 //! [`RawArm<L>`], where `L` is its location type (a byte span for TOML, a
 //! `proc_macro2::Span` for the macro), leaving a field `None` when the description

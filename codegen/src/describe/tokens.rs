@@ -1,6 +1,6 @@
 //! The `robot!` front end: the macro's tokens, read with syn into a [`RawArm`] of
 //! `proc_macro2::Span`s, which [`validated`] checks with the shared
-//! [`validate`](super::validate::validate).
+//! [`super::validate::validate`].
 //!
 //! # Grammar
 //!
