@@ -26,7 +26,11 @@ fn pendulum_code() {
         Ok(described) => described.model,
         Err(errors) => panic!("{errors}"),
     };
-    let source = swingarm_codegen::emit::source_file(&model, "pendulum.toml", "cargo swingarm compile pendulum.toml");
+    let source = swingarm_codegen::emit::source_file(
+        &model,
+        "pendulum.toml",
+        "cargo swingarm compile pendulum.toml",
+    );
     insta::assert_snapshot!(source);
 }
 

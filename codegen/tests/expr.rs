@@ -9,7 +9,9 @@ use swingarm_codegen::ring::Ring;
 use swingarm_codegen::trig::TrigRing;
 
 fn load(file: &str) -> swingarm_codegen::Model {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots").join(file);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../robots")
+        .join(file);
     match swingarm_codegen::load(&path) {
         Ok(described) => described.model,
         Err(errors) => panic!("{errors}"),
@@ -77,14 +79,23 @@ fn arena_and_trig_forms_agree_on_the_bundled_robots() {
         for _ in 0..50 {
             let q: Vec<f64> = (0..n)
                 .map(|_| {
-                    seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    seed = seed
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
                     ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 6.0
                 })
                 .collect();
             let values = arena.evaluate(&q);
             for (i, (d, t)) in dag.iter().zip(&canonical).enumerate() {
-                for (x, y) in [(values[d.u1.index()], t.u1.eval(&q)), (values[d.u2.index()], t.u2.eval(&q))] {
-                    assert!((x - y).abs() <= 1e-12 * (1.0 + x.abs()), "{file} joint {}: {x} vs {y}", i + 1);
+                for (x, y) in [
+                    (values[d.u1.index()], t.u1.eval(&q)),
+                    (values[d.u2.index()], t.u2.eval(&q)),
+                ] {
+                    assert!(
+                        (x - y).abs() <= 1e-12 * (1.0 + x.abs()),
+                        "{file} joint {}: {x} vs {y}",
+                        i + 1
+                    );
                 }
             }
         }

@@ -113,3 +113,38 @@ pub const LINK_KEYS: &[&str] = &[
 
 /// The keys an inertia table may use, in documentation order.
 pub const INERTIA_KEYS: &[&str] = &["ixx", "iyy", "izz", "ixy", "ixz", "iyz"];
+
+/// The message for a `key` that is not in `allowed`, the same from every front end:
+/// a "did you mean" for a near miss, then the allowed keys. `ctx` prefixes it (e.g.
+/// "link 2: ") and `place` follows the key (e.g. " in `inertia`").
+pub(crate) fn unknown_field(key: &str, allowed: &[&str], ctx: &str, place: &str) -> String {
+    let suggestion = allowed
+        .iter()
+        .find(|candidate| {
+            let distance = edit_distance(key, candidate);
+            distance <= 3 && 3 * distance <= key.len().max(candidate.len())
+        })
+        .map(|candidate| format!("did you mean `{candidate}`? "))
+        .unwrap_or_default();
+    let list = allowed
+        .iter()
+        .map(|k| format!("`{k}`"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    format!("{ctx}unknown field `{key}`{place}; {suggestion}allowed fields are {list}")
+}
+
+/// Levenshtein distance, for "did you mean" (keys are short).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut previous: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut current = vec![i + 1];
+        for (j, &cb) in b.iter().enumerate() {
+            let substitute = previous[j] + usize::from(ca != cb);
+            current.push(substitute.min(previous[j + 1] + 1).min(current[j] + 1));
+        }
+        previous = current;
+    }
+    previous[b.len()]
+}

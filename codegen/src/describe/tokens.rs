@@ -408,17 +408,7 @@ fn unknown_field(key: &str, allowed: &[&str], ctx: &str, place: &str) -> String 
                 remove this field"
             .to_owned();
     }
-    let suggestion = (allowed.iter())
-        .find(|candidate| {
-            let distance = edit_distance(key, candidate);
-            distance <= 3 && 3 * distance <= key.len().max(candidate.len())
-        })
-        .map(|candidate| format!("did you mean `{candidate}`? "))
-        .unwrap_or_default();
-    let list = (allowed.iter().map(|k| format!("`{k}`")))
-        .collect::<Vec<_>>()
-        .join(", ");
-    format!("{ctx}unknown field `{key}`{place}; {suggestion}allowed fields are {list}")
+    super::raw::unknown_field(key, allowed, ctx, place)
 }
 
 /// The first paragraph of the doc comment, its lines trimmed and joined by spaces.
@@ -447,19 +437,4 @@ fn doc_summary(attrs: &[Attribute]) -> Option<Located<String, Span>> {
     }
     let at = at?;
     (!lines.is_empty()).then(|| Located::new(lines.join(" "), at))
-}
-
-/// Levenshtein distance, for "did you mean" (keys are short).
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut previous: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut current = vec![i + 1];
-        for (j, &cb) in b.iter().enumerate() {
-            let substitute = previous[j] + usize::from(ca != cb);
-            current.push(substitute.min(previous[j + 1] + 1).min(current[j] + 1));
-        }
-        previous = current;
-    }
-    previous[b.len()]
 }

@@ -64,23 +64,9 @@ impl Reader {
             if allowed.contains(&name) {
                 continue;
             }
-            let suggestion = (allowed.iter())
-                .find(|candidate| {
-                    let distance = edit_distance(name, candidate);
-                    distance <= 3 && 3 * distance <= name.len().max(candidate.len())
-                })
-                .map(|candidate| format!("did you mean `{candidate}`? "))
-                .unwrap_or_default();
-            let list = allowed
-                .iter()
-                .map(|k| format!("`{k}`"))
-                .collect::<Vec<_>>()
-                .join(", ");
             self.error(
                 key.span(),
-                format!(
-                    "{ctx}unknown field `{name}`{place}; {suggestion}allowed fields are {list}"
-                ),
+                super::raw::unknown_field(name, allowed, ctx, place),
             );
         }
     }
@@ -312,19 +298,4 @@ fn describe(value: &DeValue<'_>) -> String {
         DeValue::Array(_) => "an array".to_owned(),
         DeValue::Table(_) => "a table".to_owned(),
     }
-}
-
-/// Levenshtein distance, for "did you mean" (keys are short).
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut previous: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut current = vec![i + 1];
-        for (j, &cb) in b.iter().enumerate() {
-            let substitute = previous[j] + usize::from(ca != cb);
-            current.push(substitute.min(previous[j + 1] + 1).min(current[j] + 1));
-        }
-        previous = current;
-    }
-    previous[b.len()]
 }
