@@ -5,7 +5,7 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 use crate::chain::Chain;
 use crate::joint::Joint;
-use crate::swing::{Derivatives, Gradient, Swing};
+use crate::swing::{Derivatives, Gradient, Swing, Terms};
 
 /// A configuration `q = [q_1 … q_N]ᵀ` (Eq. 1), in radians.
 pub type Config<const N: usize> = SVector<f64, N>;
@@ -46,6 +46,11 @@ pub trait Kinematics<const N: usize>: Arm<N> {
 /// The single-joint methods are required; the all-joint methods default to calling them
 /// joint by joint, and implementations that share work between joints override them.
 pub trait SwingAngles<const N: usize>: Arm<N> {
+    /// The terms of Eq. 6, `u_i1` and `u_i2` (Eqs. 4–5), with `‖s*_{i−1}‖ ‖g‖`. Their
+    /// magnitude `|(u_i1, u_i2)| = ‖s*_{i−1} × ẑ_{i−1}‖ ‖ẑ_{i−1} × g‖` is the gravity
+    /// stiffness of the joint, which Eqs. 11–14 and 30 use.
+    fn swing_terms(&self, joint: Joint<N>, q: &Config<N>) -> Terms;
+
     /// `θ̂_i` alone.
     fn swing_angle(&self, joint: Joint<N>, q: &Config<N>) -> Swing<()>;
 

@@ -393,6 +393,37 @@ impl K1207i {
             ::core::option::Option::None,
         ],
     ];
+    /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
+        let q: [f64; 7] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let t22 = 0.1599246 * c6 + 0.34152889999999997 * s6 - 0.42800219999999994;
+        let t37 = t22 * c5 - 0.05760719999999999 * s5 + 1.1260123;
+        let t38 = -(0.1599246 * s6 - 0.34152889999999997 * c6 - 3.9548561999999996)
+            + 1.88704;
+        let t53 = t37 * c4 + t38 * s4 - 2.0783964;
+        let t55 = t22 * s5 + 0.05760719999999999 * c5 + 0.0711232;
+        let t68 = t53 * c3 - t55 * s3 + 3.4087816;
+        let t69 = -(t37 * s4 - t38 * c4 - 13.2440172) + 3.0119461;
+        let t80 = t68 * s2 - t69 * c2;
+        let t83 = t68 * c2 + t69 * s2 - 5.3443632;
+        let t84 = t53 * s3 + t55 * c3 - 0.057152999999999995;
+        let t93 = t83 * c1 - t84 * s1;
+        let t94 = t83 * s1 + t84 * c1;
+        let t96 = 9.8 * t94;
+        let t99 = -9.8 * t93;
+        let t1551 = t93 * t93 + t94 * t94 + t80 * t80;
+        ::swingarm::Terms {
+            u1: t96,
+            u2: t99,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
+        }
+    }
     /// Joint 1's swing angle (value only).
     pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
         let q: [f64; 7] = (*q).into();
@@ -659,6 +690,35 @@ impl K1207i {
             ],
         )
     }
+    /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
+        let q: [f64; 7] = (*q).into();
+        let (_, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let t22 = 0.1599246 * c6 + 0.34152889999999997 * s6 - 0.42800219999999994;
+        let t37 = t22 * c5 - 0.05760719999999999 * s5 + 1.1260123;
+        let t38 = -(0.1599246 * s6 - 0.34152889999999997 * c6 - 3.9548561999999996)
+            + 1.88704;
+        let t53 = t37 * c4 + t38 * s4 - 2.0783964;
+        let t55 = t22 * s5 + 0.05760719999999999 * c5 + 0.0711232;
+        let t65 = t53 * s3 + t55 * c3;
+        let t68 = t53 * c3 - t55 * s3 + 3.4087816;
+        let t69 = -(t37 * s4 - t38 * c4 - 13.2440172) + 3.0119461;
+        let t79 = t68 * c2 + t69 * s2;
+        let t80 = t68 * s2 - t69 * c2;
+        let t104 = 9.8 * t80 * c1;
+        let t107 = -9.8 * t79 * c1;
+        let t1551 = t79 * t79 + t80 * t80 + t65 * t65;
+        ::swingarm::Terms {
+            u1: t104,
+            u2: t107,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
+        }
+    }
     /// Joint 2's swing angle (value only).
     pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
         let q: [f64; 7] = (*q).into();
@@ -878,6 +938,33 @@ impl K1207i {
                 ::core::option::Option::Some(0.0),
             ],
         )
+    }
+    /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
+        let q: [f64; 7] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (_, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let t22 = 0.1599246 * c6 + 0.34152889999999997 * s6 - 0.42800219999999994;
+        let t37 = t22 * c5 - 0.05760719999999999 * s5 + 1.1260123;
+        let t38 = -(0.1599246 * s6 - 0.34152889999999997 * c6 - 3.9548561999999996)
+            + 1.88704;
+        let t53 = t37 * c4 + t38 * s4 - 2.0783964;
+        let t54 = t37 * s4 - t38 * c4 - 13.2440172;
+        let t55 = t22 * s5 + 0.05760719999999999 * c5 + 0.0711232;
+        let t64 = t53 * c3 - t55 * s3;
+        let t65 = t53 * s3 + t55 * c3;
+        let t123 = 9.8 * t65 * c2 * c1 + 9.8 * t64 * s1;
+        let t125 = -(9.8 * t64 * c2 * c1 - 9.8 * t65 * s1);
+        let t1551 = t64 * t64 + t65 * t65 + t54 * t54;
+        ::swingarm::Terms {
+            u1: t123,
+            u2: t125,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
+        }
     }
     /// Joint 3's swing angle (value only).
     pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
@@ -1102,6 +1189,32 @@ impl K1207i {
             ],
         )
     }
+    /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
+        let q: [f64; 7] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let t22 = 0.1599246 * c6 + 0.34152889999999997 * s6 - 0.42800219999999994;
+        let t34 = t22 * s5 + 0.05760719999999999 * c5;
+        let t37 = t22 * c5 - 0.05760719999999999 * s5 + 1.1260123;
+        let t38 = -(0.1599246 * s6 - 0.34152889999999997 * c6 - 3.9548561999999996)
+            + 1.88704;
+        let t48 = t37 * c4 + t38 * s4;
+        let t49 = t37 * s4 - t38 * c4;
+        let t136 = 9.8 * c3 * c2 * c1 - 9.8 * s3 * s1;
+        let t145 = t49 * t136 + 9.8 * t48 * s2 * c1;
+        let t147 = -(t48 * t136 - 9.8 * t49 * s2 * c1);
+        let t1551 = t48 * t48 + t49 * t49 + t34 * t34;
+        ::swingarm::Terms {
+            u1: t145,
+            u2: t147,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
+        }
+    }
     /// Joint 4's swing angle (value only).
     pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
         let q: [f64; 7] = (*q).into();
@@ -1310,6 +1423,30 @@ impl K1207i {
             ],
         )
     }
+    /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
+        let q: [f64; 7] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let t22 = 0.1599246 * c6 + 0.34152889999999997 * s6 - 0.42800219999999994;
+        let t23 = 0.1599246 * s6 - 0.34152889999999997 * c6 - 3.9548561999999996;
+        let t33 = t22 * c5 - 0.05760719999999999 * s5;
+        let t34 = t22 * s5 + 0.05760719999999999 * c5;
+        let t137 = -9.8 * s3 * c2 * c1 - 9.8 * c3 * s1;
+        let t157 = c4 * (9.8 * c3 * c2 * c1 - 9.8 * s3 * s1) - 9.8 * s4 * s2 * c1;
+        let t165 = t34 * t157 - t33 * t137;
+        let t167 = -(t33 * t157 + t34 * t137);
+        let t1551 = t33 * t33 + t34 * t34 + t23 * t23;
+        ::swingarm::Terms {
+            u1: t165,
+            u2: t167,
+            scale: ::swingarm::math::sqrt(t1551) * 9.8,
+        }
+    }
     /// Joint 5's swing angle (value only).
     pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
         let q: [f64; 7] = (*q).into();
@@ -1512,6 +1649,30 @@ impl K1207i {
                 ::core::option::Option::Some(0.0),
             ],
         )
+    }
+    /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
+        let q: [f64; 7] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let t17 = 0.1599246 * c6 + 0.34152889999999997 * s6;
+        let t18 = 0.1599246 * s6 - 0.34152889999999997 * c6;
+        let t136 = 9.8 * c3 * c2 * c1 - 9.8 * s3 * s1;
+        let t158 = -s4 * t136 - 9.8 * c4 * s2 * c1;
+        let t175 = c5 * (c4 * t136 - 9.8 * s4 * s2 * c1)
+            + s5 * (-9.8 * s3 * c2 * c1 - 9.8 * c3 * s1);
+        let t182 = t18 * t175 - t17 * t158;
+        let t184 = -(t17 * t175 + t18 * t158);
+        let t1550 = t17 * t17 + t18 * t18;
+        ::swingarm::Terms {
+            u1: t182,
+            u2: t184,
+            scale: ::swingarm::math::sqrt(t1550) * 9.8,
+        }
     }
     /// Joint 6's swing angle (value only).
     pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
@@ -1732,6 +1893,15 @@ impl K1207i {
                 ::core::option::Option::Some(0.0),
             ],
         )
+    }
+    /// Joint 7's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
+        let _ = q;
+        ::swingarm::Terms {
+            u1: 0.0,
+            u2: 0.0,
+            scale: ::swingarm::math::sqrt(0.0026301512250000002) * 9.8,
+        }
     }
     /// Joint 7's swing angle (value only).
     pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
@@ -2986,6 +3156,21 @@ impl ::swingarm::Kinematics<7> for K1207i {
     }
 }
 impl ::swingarm::SwingAngles<7> for K1207i {
+    fn swing_terms(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        match joint.index() {
+            0 => Self::terms_joint_1(q),
+            1 => Self::terms_joint_2(q),
+            2 => Self::terms_joint_3(q),
+            3 => Self::terms_joint_4(q),
+            4 => Self::terms_joint_5(q),
+            5 => Self::terms_joint_6(q),
+            _ => Self::terms_joint_7(q),
+        }
+    }
     fn swing_angle(
         &self,
         joint: ::swingarm::Joint<7>,

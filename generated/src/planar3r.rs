@@ -125,6 +125,26 @@ impl Planar3R {
             ::core::option::Option::Some(-1.0),
         ],
     ];
+    /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_1(q: &::swingarm::Config<3>) -> ::swingarm::Terms {
+        let q: [f64; 3] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let t9 = 5.0 * c3 + 15.0;
+        let t21 = t9 * s2 + 5.0 * s3 * c2;
+        let t23 = t9 * c2 - 5.0 * s3 * s2 + 25.0;
+        let t31 = t23 * c1 - t21 * s1;
+        let t32 = t23 * s1 + t21 * c1;
+        let t37 = -9.8 * t31;
+        let t38 = -9.8 * t32;
+        let t170 = t31 * t31 + t32 * t32;
+        ::swingarm::Terms {
+            u1: t37,
+            u2: t38,
+            scale: ::swingarm::math::sqrt(t170) * 9.8,
+        }
+    }
     /// Joint 1's swing angle (value only).
     pub fn value_joint_1(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
         let q: [f64; 3] = (*q).into();
@@ -246,6 +266,24 @@ impl Planar3R {
             ],
         )
     }
+    /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_2(q: &::swingarm::Config<3>) -> ::swingarm::Terms {
+        let q: [f64; 3] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let t9 = 5.0 * c3 + 15.0;
+        let t20 = t9 * c2 - 5.0 * s3 * s2;
+        let t21 = t9 * s2 + 5.0 * s3 * c2;
+        let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
+        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
+        let t170 = t20 * t20 + t21 * t21;
+        ::swingarm::Terms {
+            u1: t50,
+            u2: t52,
+            scale: ::swingarm::math::sqrt(t170) * 9.8,
+        }
+    }
     /// Joint 2's swing angle (value only).
     pub fn value_joint_2(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
         let q: [f64; 3] = (*q).into();
@@ -343,6 +381,23 @@ impl Planar3R {
                 ::core::option::Option::None,
             ],
         )
+    }
+    /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.
+    pub fn terms_joint_3(q: &::swingarm::Config<3>) -> ::swingarm::Terms {
+        let q: [f64; 3] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
+        let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
+        let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
+        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
+        let t172 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        ::swingarm::Terms {
+            u1: t74,
+            u2: t76,
+            scale: ::swingarm::math::sqrt(t172) * 9.8,
+        }
     }
     /// Joint 3's swing angle (value only).
     pub fn value_joint_3(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
@@ -753,6 +808,17 @@ impl ::swingarm::Kinematics<3> for Planar3R {
     }
 }
 impl ::swingarm::SwingAngles<3> for Planar3R {
+    fn swing_terms(
+        &self,
+        joint: ::swingarm::Joint<3>,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Terms {
+        match joint.index() {
+            0 => Self::terms_joint_1(q),
+            1 => Self::terms_joint_2(q),
+            _ => Self::terms_joint_3(q),
+        }
+    }
     fn swing_angle(
         &self,
         joint: ::swingarm::Joint<3>,

@@ -14,7 +14,7 @@ use num_dual::{Derivative, Dual2SVec64, DualSVec64};
 
 use crate::chain::{Chain, Frame};
 use crate::joint::Joint;
-use crate::swing::{Derivatives, Gradient, Swing};
+use crate::swing::{Derivatives, Gradient, Swing, Terms};
 use crate::traits::{Arm, Config, Jacobian, Kinematics, Pose, SwingAngles};
 use scalar::{Recursion, Scalar, SwingTerms, atan2};
 
@@ -160,6 +160,16 @@ fn derivatives_of<const N: usize>(theta: Dual2SVec64<N>) -> Derivatives<N> {
 }
 
 impl<const N: usize> SwingAngles<N> for Reference<N> {
+    fn swing_terms(&self, joint: Joint<N>, q: &Config<N>) -> Terms {
+        let q: [f64; N] = (*q).into();
+        let t = Recursion::new(&self.chain, &q).joint(joint.index());
+        Terms {
+            u1: t.u1,
+            u2: t.u2,
+            scale: t.scale,
+        }
+    }
+
     fn swing_angle(&self, joint: Joint<N>, q: &Config<N>) -> Swing<()> {
         let q: [f64; N] = (*q).into();
         swing(Recursion::new(&self.chain, &q).joint(joint.index()), |_| ())

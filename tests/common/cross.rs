@@ -78,6 +78,19 @@ where
             let i = joint.index();
             let what = |entry: &str| format!("{} {joint} {entry} at q = {q:?}", arm.name());
             let want = &expected[i];
+            let (terms, want_terms) =
+                (arm.swing_terms(joint, &q), reference.swing_terms(joint, &q));
+            for (x, y) in [
+                (terms.u1, want_terms.u1),
+                (terms.u2, want_terms.u2),
+                (terms.scale, want_terms.scale),
+            ] {
+                assert!(
+                    close(x, y, TOLERANCE),
+                    "{}: terms {terms:?} vs reference {want_terms:?}",
+                    what("terms")
+                );
+            }
             let want_gradient = want.map(|d| d.gradient);
             let want_value = want.map(|_| ());
             same_swing::<N, _>(&what("all values"), &values[i], &want_value, |_| Vec::new());

@@ -143,7 +143,6 @@ fn roots(joint: &SwingForms, norm: Id, order: usize) -> Vec<Id> {
 fn finish(
     d: &Derivation,
     joint: &SwingForms,
-    i: usize,
     norm: Id,
     order: usize,
     value: &dyn Fn(Id) -> TokenStream,
@@ -151,12 +150,7 @@ fn finish(
     if joint.facts.swing_identically_zero {
         return quote!(::swingarm::Swing::AxisAligned);
     }
-    let (u1, u2) = (value(joint.u1), value(joint.u2));
-    let g = Literal::f64_unsuffixed(d.gravity_norm);
-    let norm = value(norm);
-    let terms =
-        quote!(::swingarm::Terms { u1: #u1, u2: #u2, scale: ::swingarm::math::sqrt(#norm) * #g });
-    let _ = i;
+    let terms = terms_literal(d, value, joint, norm);
     let known = known_entries(&joint.facts);
     let first = |k: usize| {
         let entries = joint.first.iter().map(|pair| value(pair[k]));
@@ -220,13 +214,50 @@ fn swing_type(order: usize, n: &Literal) -> TokenStream {
 
 const ORDER_NAMES: [&str; 3] = ["value", "gradient", "hessian"];
 
+/// `terms_joint_i`: the terms of Eq. 6 alone (`u` and the scale of Eq. 7).
+fn terms_function(d: &Derivation, arena: &Arena, i: usize, norm: Id, n: usize) -> TokenStream {
+    let joint = &d.joints[i];
+    let lit_n = Literal::usize_unsuffixed(n);
+    let roots = [joint.u1, joint.u2, norm];
+    let block = emit_block(arena, &roots);
+    let read = read_q(block.reads_q, n);
+    let statements = &block.statements;
+    let terms = terms_literal(d, &|id| block.value(id), joint, norm);
+    let fn_name = format_ident!("terms_joint_{}", i + 1);
+    let doc = format!(
+        " Joint {}'s terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.",
+        i + 1
+    );
+    quote! {
+        #[doc = #doc]
+        pub fn #fn_name(q: &::swingarm::Config<#lit_n>) -> ::swingarm::Terms {
+            #read
+            #statements
+            #terms
+        }
+    }
+}
+
+/// `::swingarm::Terms { … }` from emitted values.
+fn terms_literal(
+    d: &Derivation,
+    value: &dyn Fn(Id) -> TokenStream,
+    joint: &SwingForms,
+    norm: Id,
+) -> TokenStream {
+    let (u1, u2) = (value(joint.u1), value(joint.u2));
+    let g = Literal::f64_unsuffixed(d.gravity_norm);
+    let norm = value(norm);
+    quote!(::swingarm::Terms { u1: #u1, u2: #u2, scale: ::swingarm::math::sqrt(#norm) * #g })
+}
+
 /// The three single-joint entry points of joint `i`.
 fn joint_functions(d: &Derivation, i: usize, n: usize) -> TokenStream {
     let mut arena = d.arena.clone();
     let joint = &d.joints[i];
     let norm = norm_squared(&mut arena, joint);
     let lit_n = Literal::usize_unsuffixed(n);
-    let mut out = TokenStream::new();
+    let mut out = terms_function(d, &arena, i, norm, n);
     for (order, order_name) in ORDER_NAMES.iter().enumerate() {
         let fn_name = format_ident!("{}_joint_{}", order_name, i + 1);
         let ty = swing_type(order, &lit_n);
@@ -237,7 +268,7 @@ fn joint_functions(d: &Derivation, i: usize, n: usize) -> TokenStream {
         };
         let read = read_q(block.reads_q, n);
         let statements = &block.statements;
-        let result = finish(d, joint, i, norm, order, &|id| block.value(id));
+        let result = finish(d, joint, norm, order, &|id| block.value(id));
         let doc = format!(
             " Joint {}'s swing angle ({}).",
             i + 1,
@@ -286,7 +317,7 @@ fn all_functions(d: &Derivation, n: usize) -> TokenStream {
             .joints
             .iter()
             .enumerate()
-            .map(|(i, j)| finish(d, j, i, norms[i], order, &|id| block.value(id)));
+            .map(|(i, j)| finish(d, j, norms[i], order, &|id| block.value(id)));
         let doc = format!(
             " Every joint's swing angle ({}), sharing all work.",
             [
@@ -365,8 +396,24 @@ fn dispatch(name: &syn::Ident, n: usize) -> TokenStream {
         quote!(match joint.index() { #(#arms),* })
     };
     let (value, gradient, hessian) = (method(0), method(1), method(2));
+    let terms = {
+        let arms = (0..n).map(|i| {
+            let f = format_ident!("terms_joint_{}", i + 1);
+            if i + 1 == n {
+                quote!(_ => Self::#f(q))
+            } else {
+                let index = Literal::usize_unsuffixed(i);
+                quote!(#index => Self::#f(q))
+            }
+        });
+        quote!(match joint.index() { #(#arms),* })
+    };
     quote! {
         impl ::swingarm::SwingAngles<#lit_n> for #name {
+            fn swing_terms(&self, joint: ::swingarm::Joint<#lit_n>, q: &::swingarm::Config<#lit_n>) -> ::swingarm::Terms {
+                #terms
+            }
+
             fn swing_angle(&self, joint: ::swingarm::Joint<#lit_n>, q: &::swingarm::Config<#lit_n>) -> ::swingarm::Swing<()> {
                 #value
             }
