@@ -14,12 +14,14 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 
 mod chain;
+pub mod failure;
 mod joint;
 pub mod math;
 #[cfg(feature = "std")]
 mod reference;
 mod swing;
 mod traits;
+pub mod trajectory;
 
 /// The linear algebra crate the runtime's types come from, for generated code.
 pub use nalgebra;

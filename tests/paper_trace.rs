@@ -1,0 +1,125 @@
+//! Sec. 6.1.3 kinematically: the planar arm with joint 1 free-swinging traces the line
+//! from (−0.75, −2.0) to (−0.75, 0.0) from its natural hanging configuration, and locked
+//! tracing keeps the locked joint still (Sec. 3.1).
+
+#![allow(clippy::panic, reason = "a test fails by panicking")]
+
+mod common;
+
+use nalgebra::{Matrix3, Vector3};
+use swingarm::failure::{FailedJoint, FailureKinematics, Mode, Task, Tolerances, Weight};
+use swingarm::trajectory::{Segment, Tracer, Trapezoid};
+use swingarm::{Config, Joint, Pose};
+use swingarm_generated::Planar3R;
+
+fn joint_one() -> Joint<3> {
+    Joint::new(1).expect("the planar arm has joint 1")
+}
+
+/// The natural hanging configuration with the hand at (−0.75, −2.0): joint 1 free, the
+/// hand placed there with θ̂_1 = 0, found from the paper's Fig. 1 guess.
+fn hanging_start() -> Config<3> {
+    let free = FailedJoint {
+        joint: joint_one(),
+        mode: Mode::FreeSwinging,
+    };
+    let target = Pose {
+        position: Vector3::new(-0.75, -2.0, 0.0),
+        rotation: Matrix3::identity(),
+    };
+    let guess = Config::<3>::new(-1.445, 0.0, -1.680);
+    match Planar3R.reach(
+        &free,
+        &guess,
+        &Weight::identity(),
+        Task::Position,
+        &target,
+        &Tolerances::default(),
+    ) {
+        Ok(q) => q,
+        Err(why) => panic!("no hanging configuration near the guess: {why}"),
+    }
+}
+
+#[test]
+fn hanging_configuration_is_near_the_papers() {
+    let q = hanging_start();
+    // Sec. 6.1.3 / Fig. 1: links 1–2 nearly in line, link 3 bent back, q ≈ (−1.445, 0.000, −1.680).
+    for (k, expected) in [-1.445, 0.000, -1.680].into_iter().enumerate() {
+        assert!(
+            (q[k] - expected).abs() < 0.01,
+            "q{} = {} vs about {expected}",
+            k + 1,
+            q[k]
+        );
+    }
+}
+
+#[test]
+fn free_swinging_joint_one_traces_the_line_of_sec_6_1_3() {
+    let start = hanging_start();
+    let line = Segment {
+        from: Vector3::new(-0.75, -2.0, 0.0),
+        to: Vector3::new(-0.75, 0.0, 0.0),
+    };
+    let profile = Trapezoid::new(8.0).expect("a valid profile");
+    let free = FailedJoint {
+        joint: joint_one(),
+        mode: Mode::FreeSwinging,
+    };
+    let weight = Weight::from_diagonal(&Vector3::new(9.0, 4.0, 1.0));
+    let mut samples = 0;
+    for sample in Tracer::new(&Planar3R, &line, profile, free, weight, start, 400) {
+        let sample = sample.unwrap_or_else(|why| panic!("tracing failed: {why}"));
+        assert!(
+            (sample.hand - sample.target).norm() < 1e-6,
+            "t = {}: hand {:?} off the path",
+            sample.t,
+            sample.hand
+        );
+        assert!(
+            (sample.hand.x + 0.75).abs() < 1e-6,
+            "t = {}: hand left the line x = -0.75",
+            sample.t
+        );
+        assert!(
+            sample.swing_angle.abs() < 1e-6,
+            "t = {}: θ̂_1 = {}",
+            sample.t,
+            sample.swing_angle
+        );
+        samples += 1;
+    }
+    assert_eq!(samples, 401);
+}
+
+#[test]
+fn locked_joint_one_stays_put_while_tracing() {
+    let start = Config::<3>::new(-1.2, 0.6, -1.1);
+    let hand = swingarm::Kinematics::hand_pose(&Planar3R, &start).position;
+    let line = Segment {
+        from: hand,
+        to: hand + Vector3::new(0.3, 0.4, 0.0),
+    };
+    let locked = FailedJoint {
+        joint: joint_one(),
+        mode: Mode::Locked { at: -1.2 },
+    };
+    let profile = Trapezoid::new(2.0).expect("a valid profile");
+    for sample in Tracer::new(
+        &Planar3R,
+        &line,
+        profile,
+        locked,
+        Weight::identity(),
+        start,
+        100,
+    ) {
+        let sample = sample.unwrap_or_else(|why| panic!("tracing failed: {why}"));
+        assert_eq!(
+            sample.q[0], -1.2,
+            "Eq. 20: the locked joint keeps its value"
+        );
+        assert!((sample.hand - sample.target).norm() < 1e-9);
+    }
+}
