@@ -18,6 +18,8 @@ pub mod failure;
 mod joint;
 pub mod math;
 #[cfg(feature = "std")]
+pub mod plan;
+#[cfg(feature = "std")]
 mod reference;
 mod swing;
 mod traits;
