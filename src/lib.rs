@@ -20,6 +20,8 @@ pub mod math;
 #[cfg(feature = "std")]
 pub mod plan;
 #[cfg(feature = "std")]
+pub mod ranges;
+#[cfg(feature = "std")]
 mod reference;
 mod swing;
 mod traits;
