@@ -24,6 +24,8 @@ pub mod ranges;
 #[cfg(feature = "std")]
 mod reference;
 mod swing;
+#[cfg(feature = "std")]
+pub mod table;
 mod traits;
 pub mod trajectory;
 

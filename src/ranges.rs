@@ -93,6 +93,9 @@ struct Bound {
     lower: f64,
     upper: f64,
     periodic: bool,
+    /// Whether the joint has no limits at all (else a periodic joint is wrapped back into
+    /// its limits, which span at least a turn).
+    free: bool,
 }
 
 /// The problem of one joint: `φ` over the healthy joints' box, measured from `cut`.
@@ -141,10 +144,18 @@ impl<A: SwingAngles<N>, const N: usize> Search<'_, A, N> {
         Some((sign * turn(angle - cut), gradient, hessian))
     }
 
-    /// Keeps `q` inside the box (periodic joints untouched).
+    /// Keeps `q` inside the box: clamped to narrow limits, wrapped by whole turns into
+    /// limits of a turn or more, free joints untouched.
     fn project(&self, q: &mut Config<N>) {
         for (k, b) in self.bounds.iter().enumerate() {
-            if !b.periodic && k != self.joint.index() {
+            if k == self.joint.index() || b.free {
+                continue;
+            }
+            if b.periodic {
+                if !(b.lower..=b.upper).contains(&q[k]) {
+                    q[k] = b.lower + (q[k] - b.lower).rem_euclid(TAU);
+                }
+            } else {
                 q[k] = q[k].clamp(b.lower, b.upper);
             }
         }
@@ -210,20 +221,21 @@ impl<A: SwingAngles<N>, const N: usize> Search<'_, A, N> {
         Some((q, sign * value))
     }
 
-    /// A healthy configuration with `φ ≡ target (mod 2π)`, by damped Newton from `start`.
+    /// A healthy configuration with `φ ≡ target (mod 2π)`, by damped Newton from `start`
+    /// on the swing angle at `q_i = target` (zero there exactly when `φ ≡ target`).
     fn solve_for(&self, start: &Config<N>, target: f64) -> Option<Config<N>> {
         let i = self.joint.index();
         let mut q = *start;
+        q[i] = target;
         for _ in 0..100 {
-            let mut at = q;
-            at[i] = 0.0;
-            let Swing::Regular { angle, derivatives } = self.arm.swing_gradient(self.joint, &at)
+            let Swing::Regular {
+                angle: miss,
+                derivatives,
+            } = self.arm.swing_gradient(self.joint, &q)
             else {
                 return None;
             };
-            let miss = (angle - target + PI).rem_euclid(TAU) - PI;
             if miss.abs() < 1e-12 {
-                q[i] = target;
                 return Some(q);
             }
             let mut g = derivatives;
@@ -251,18 +263,7 @@ pub fn joint_range<A: SwingAngles<N>, const N: usize>(
     options: &RangeOptions,
 ) -> JointRange<N> {
     let limits = arm.chain().limits();
-    let bounds: [Bound; N] = core::array::from_fn(|k| match limits[k] {
-        JointLimits::Free => Bound {
-            lower: -PI,
-            upper: PI,
-            periodic: true,
-        },
-        JointLimits::Range { lower, upper } => Bound {
-            lower,
-            upper,
-            periodic: upper - lower >= TAU,
-        },
-    });
+    let bounds: [Bound; N] = core::array::from_fn(|k| bound(limits[k]));
     let search = Search { arm, joint, bounds };
     let own = limits[joint.index()];
     let empty = JointRange {
@@ -482,6 +483,38 @@ fn arcs<A: SwingAngles<N>, const N: usize>(
         })
         .collect();
     Some(arcs)
+}
+
+/// A configuration near `near` (within the healthy joints' limits) where joint `joint`
+/// sits at `value` with zero swing angle, by damped Newton on the healthy joints; the
+/// global approach of Sec. 5.2 starts local methods from such configurations.
+pub fn configuration_for<A: SwingAngles<N>, const N: usize>(
+    arm: &A,
+    joint: Joint<N>,
+    value: f64,
+    near: &Config<N>,
+) -> Option<Config<N>> {
+    let limits = arm.chain().limits();
+    let bounds: [Bound; N] = core::array::from_fn(|k| bound(limits[k]));
+    Search { arm, joint, bounds }.solve_for(near, value)
+}
+
+/// The search box of a joint with `limits`.
+fn bound(limits: JointLimits) -> Bound {
+    match limits {
+        JointLimits::Free => Bound {
+            lower: -PI,
+            upper: PI,
+            periodic: true,
+            free: true,
+        },
+        JointLimits::Range { lower, upper } => Bound {
+            lower,
+            upper,
+            periodic: upper - lower >= TAU,
+            free: false,
+        },
+    }
 }
 
 /// `K_i` of every joint, base to hand.

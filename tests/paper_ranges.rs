@@ -6,7 +6,7 @@
 use std::f64::consts::PI;
 
 use swingarm::ranges::{JointRange, RangeOptions, joint_ranges};
-use swingarm::{Arm, Config, Joint, JointLimits, Swing, SwingAngles};
+use swingarm::{Config, Joint, JointLimits, Swing, SwingAngles};
 use swingarm_generated::{K1207i, Planar3R};
 
 /// Every witness puts the failed joint at its endpoint with zero swing angle and every
