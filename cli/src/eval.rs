@@ -89,18 +89,24 @@ impl std::error::Error for EvalError {}
 /// Parses `--q`: comma-separated joint values in radians, each a number or an exact angle
 /// (`3pi/4`, `-pi/2`, `90deg`).
 pub fn parse_q(text: &str) -> Result<Vec<f64>, String> {
+    parse_angles("--q", text)
+}
+
+/// Parses comma-separated angles given to `argument` (`eval`'s `--q` syntax); messages
+/// name the argument and the 1-based position of the bad value.
+pub fn parse_angles(argument: &str, text: &str) -> Result<Vec<f64>, String> {
     text.split(',')
         .enumerate()
         .map(|(k, entry)| {
             let entry = entry.trim();
             let angle = Angle::parse(entry)
-                .map_err(|why| format!("--q value {} (`{entry}`): {why}", k + 1))?;
+                .map_err(|why| format!("{argument} value {} (`{entry}`): {why}", k + 1))?;
             let radians = angle.radians();
             if radians.is_finite() {
                 Ok(radians)
             } else {
                 Err(format!(
-                    "--q value {} (`{entry}`) is not a finite angle",
+                    "{argument} value {} (`{entry}`) is not a finite angle",
                     k + 1
                 ))
             }

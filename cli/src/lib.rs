@@ -3,5 +3,8 @@
 
 pub mod bridge;
 pub mod compile;
+pub mod draw;
 pub mod eval;
 pub mod formulas;
+pub mod plan;
+pub mod trace;

@@ -1,0 +1,453 @@
+//! SVG drawings of an arm at key configurations (like the paper's Figs. 1 and 5): the
+//! x–y projection of the frame origins as links, joints as circles, the base marked,
+//! panels side by side on one scale, written with plotters' SVG backend.
+
+use std::path::Path;
+
+use plotters::backend::{DrawingBackend, SVGBackend};
+use plotters::coord::Shift;
+use plotters::drawing::{DrawingArea, IntoDrawingArea};
+use plotters::element::{Circle, Drawable, PathElement, PointCollection, Polygon, Rectangle, Text};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::{Color, IntoFont, RGBColor, ShapeStyle, WHITE};
+use plotters_backend::{BackendCoord, DrawingErrorKind};
+use swingarm::{Arm, Config, Reference};
+
+/// One panel: an arm drawn at a few configurations, in one failure mode.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Panel {
+    /// Written above the panel.
+    pub title: String,
+    /// Whether the failed joint swings freely here (else it is locked); sets the colour.
+    pub free_swinging: bool,
+    /// The configurations to draw, first to last, each the x–y projections of the frame
+    /// origins `0..=n` (base to hand); later ones are drawn stronger.
+    pub arms: Vec<Vec<[f64; 2]>>,
+    /// Index (from 0) of the failed joint, whose circle is drawn red.
+    pub failed: usize,
+    /// A hand path drawn as a thin line (empty: none).
+    pub hand_path: Vec<[f64; 2]>,
+    /// A target drawn as crosshairs.
+    pub target: Option<[f64; 2]>,
+}
+
+/// Panels side by side on one scale, with a caption below.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Drawing {
+    /// Written below the panels.
+    pub caption: String,
+    /// The panels, left to right.
+    pub panels: Vec<Panel>,
+}
+
+/// The x–y projections of the origins of frames `0..=N` of `arm` at `q`.
+pub fn origins<const N: usize>(arm: &Reference<N>, q: &Config<N>) -> Vec<[f64; 2]> {
+    let base = arm.chain().base.translation;
+    std::iter::once([base[0], base[1]])
+        .chain(
+            arm.frames(q)
+                .iter()
+                .map(|frame| [frame.translation[0], frame.translation[1]]),
+        )
+        .collect()
+}
+
+/// Up to `count` indices into a sequence of `len`, evenly spaced, first and last included,
+/// without repeats.
+pub fn pick(len: usize, count: usize) -> Vec<usize> {
+    if len == 0 || count == 0 {
+        return Vec::new();
+    }
+    let mut picked: Vec<usize> = (0..count)
+        .map(|k| match count {
+            1 => len - 1,
+            _ => (k * (len - 1) + (count - 1) / 2) / (count - 1),
+        })
+        .collect();
+    picked.dedup();
+    picked
+}
+
+/// Writes `drawing` as an SVG file at `path`.
+pub fn write(drawing: &Drawing, path: &Path) -> Result<(), String> {
+    let text = svg(drawing)?;
+    std::fs::write(path, text)
+        .map_err(|why| format!("error: --svg: cannot write {}: {why}", path.display()))
+}
+
+/// Widest plot area of one panel (px).
+const PLOT_WIDTH: f64 = 320.0;
+/// Tallest plot area of one panel (px).
+const PLOT_HEIGHT: f64 = 380.0;
+/// Room left of a plot for the y labels (px).
+const LEFT: i32 = 46;
+/// Room right of a plot (px).
+const RIGHT: i32 = 14;
+/// Room below a plot for the x labels (px).
+const BOTTOM: i32 = 28;
+/// Font size of panel titles as plotters takes it (it writes `size / 1.24` px).
+const TITLE_FONT: f64 = 18.0;
+/// Font size of tick labels.
+const LABEL_FONT: f64 = 14.0;
+/// Font size of the caption.
+const CAPTION_FONT: f64 = 16.0;
+/// Height of a line of title or caption text (px).
+const LINE: i32 = 19;
+
+const LOCKED: RGBColor = RGBColor(31, 90, 160);
+const FREE: RGBColor = RGBColor(200, 90, 0);
+const FAILED: RGBColor = RGBColor(210, 20, 20);
+const INK: RGBColor = RGBColor(60, 60, 60);
+const GRID: RGBColor = RGBColor(225, 225, 225);
+const PATH: RGBColor = RGBColor(0, 140, 70);
+
+/// The metric bounds every panel shows, and the one scale (px per m) of both axes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct View {
+    x: (f64, f64),
+    y: (f64, f64),
+    scale: f64,
+}
+
+impl View {
+    /// Bounds around everything drawn, with a margin, and the largest scale that fits.
+    fn fit(drawing: &Drawing) -> View {
+        let points = drawing.panels.iter().flat_map(|panel| {
+            panel
+                .arms
+                .iter()
+                .flatten()
+                .chain(&panel.hand_path)
+                .chain(&panel.target)
+        });
+        let (mut x, mut y) = ((0.0f64, 0.0f64), (0.0f64, 0.0f64));
+        for p in points.filter(|p| p[0].is_finite() && p[1].is_finite()) {
+            x = (x.0.min(p[0]), x.1.max(p[0]));
+            y = (y.0.min(p[1]), y.1.max(p[1]));
+        }
+        let margin = (0.08 * (x.1 - x.0).max(y.1 - y.0)).max(0.25);
+        let (x, y) = ((x.0 - margin, x.1 + margin), (y.0 - margin, y.1 + margin));
+        let scale = (PLOT_WIDTH / (x.1 - x.0)).min(PLOT_HEIGHT / (y.1 - y.0));
+        View { x, y, scale }
+    }
+
+    /// Plot size (px).
+    fn size(&self) -> (i32, i32) {
+        (
+            ((self.x.1 - self.x.0) * self.scale).round() as i32,
+            ((self.y.1 - self.y.0) * self.scale).round() as i32,
+        )
+    }
+
+    /// The pixel of a point in the plot whose top-left corner is `origin`.
+    fn pixel(&self, origin: BackendCoord, p: [f64; 2]) -> BackendCoord {
+        (
+            origin.0 + ((p[0] - self.x.0) * self.scale).round() as i32,
+            origin.1 + ((self.y.1 - p[1]) * self.scale).round() as i32,
+        )
+    }
+}
+
+/// A straight line in pixels, written as an SVG `<line>` (plotters' paths become
+/// `<polyline>`s, which the arms' links use).
+struct Rule {
+    ends: [BackendCoord; 2],
+    style: ShapeStyle,
+}
+
+impl<'a> PointCollection<'a, BackendCoord> for &'a Rule {
+    type Point = &'a BackendCoord;
+    type IntoIter = &'a [BackendCoord; 2];
+
+    fn point_iter(self) -> Self::IntoIter {
+        &self.ends
+    }
+}
+
+impl<DB: DrawingBackend> Drawable<DB> for Rule {
+    fn draw<I: Iterator<Item = BackendCoord>>(
+        &self,
+        mut pos: I,
+        backend: &mut DB,
+        _: (u32, u32),
+    ) -> Result<(), DrawingErrorKind<DB::ErrorType>> {
+        match (pos.next(), pos.next()) {
+            (Some(a), Some(b)) => backend.draw_line(a, b, &self.style),
+            _ => Ok(()),
+        }
+    }
+}
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+
+/// The drawing as SVG text.
+pub fn svg(drawing: &Drawing) -> Result<String, String> {
+    let view = View::fit(drawing);
+    let (plot_w, plot_h) = view.size();
+    let panel_w = LEFT + plot_w + RIGHT;
+    let count = drawing.panels.len().max(1) as i32;
+    let width = (panel_w * count + RIGHT).max(420);
+    let titles: Vec<Vec<String>> = drawing
+        .panels
+        .iter()
+        .map(|panel| wrap(&panel.title, plot_w + RIGHT, TITLE_FONT))
+        .collect();
+    let title_lines = titles.iter().map(Vec::len).max().unwrap_or(0) as i32;
+    let top = 10 + LINE * title_lines;
+    let caption = wrap(&drawing.caption, width - LEFT - RIGHT, CAPTION_FONT);
+    let height = top + plot_h + BOTTOM + 10 + LINE * caption.len() as i32;
+    let mut text = String::new();
+    {
+        let root =
+            SVGBackend::with_string(&mut text, (width as u32, height as u32)).into_drawing_area();
+        let fail = |why: String| format!("error: --svg: cannot draw: {why}");
+        root.fill(&WHITE).map_err(|e| fail(e.to_string()))?;
+        for (k, (panel, title)) in drawing.panels.iter().zip(&titles).enumerate() {
+            let origin = (k as i32 * panel_w + LEFT, top);
+            draw_panel(&root, &view, origin, panel).map_err(fail)?;
+            lines(&root, title, (origin.0, 8), TITLE_FONT).map_err(|e| fail(e.to_string()))?;
+        }
+        let below = (LEFT, top + plot_h + BOTTOM + 6);
+        lines(&root, &caption, below, CAPTION_FONT).map_err(|e| fail(e.to_string()))?;
+        root.present().map_err(|e| fail(e.to_string()))?;
+    }
+    Ok(text)
+}
+
+/// Lines of text, the first with its top at `at`.
+fn lines(
+    root: &Area<'_>,
+    lines: &[String],
+    at: BackendCoord,
+    size: f64,
+) -> Result<(), plotters::drawing::DrawingAreaErrorKind<std::io::Error>> {
+    let style = ("sans-serif", size).into_font().color(&INK);
+    for (k, line) in lines.iter().enumerate() {
+        root.draw(&Text::new(
+            line.clone(),
+            (at.0, at.1 + LINE * k as i32),
+            style.pos(Pos::new(HPos::Left, VPos::Top)),
+        ))?;
+    }
+    Ok(())
+}
+
+/// `text` broken at spaces into lines of about `width` px in a font of `size` (an
+/// estimate: SVG text is measured by the viewer, not here).
+fn wrap(text: &str, width: i32, size: f64) -> Vec<String> {
+    let per_line = ((f64::from(width) / (0.5 * size / 1.24)) as usize).max(10);
+    let mut out: Vec<String> = Vec::new();
+    for word in text.split_whitespace() {
+        match out.last_mut() {
+            Some(line) if line.chars().count() + 1 + word.chars().count() <= per_line => {
+                line.push(' ');
+                line.push_str(word);
+            }
+            _ => out.push(word.to_owned()),
+        }
+    }
+    out
+}
+
+/// One panel: grid and labels, base, hand path, target, arms.
+fn draw_panel(
+    root: &Area<'_>,
+    view: &View,
+    origin: BackendCoord,
+    panel: &Panel,
+) -> Result<(), String> {
+    let err = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
+    let (plot_w, plot_h) = view.size();
+    grid(root, view, origin).map_err(err)?;
+    let corner = (origin.0 + plot_w, origin.1 + plot_h);
+    root.draw(&Rectangle::new([origin, corner], INK.stroke_width(1)))
+        .map_err(err)?;
+    if let Some(base) = panel.arms.first().and_then(|arm| arm.first()) {
+        let (x, y) = view.pixel(origin, *base);
+        let triangle = vec![(x, y), (x - 9, y + 14), (x + 9, y + 14)];
+        root.draw(&Polygon::new(triangle, INK.mix(0.8).filled()))
+            .map_err(err)?;
+    }
+    if panel.hand_path.len() > 1 {
+        let path: Vec<_> = panel
+            .hand_path
+            .iter()
+            .map(|&p| view.pixel(origin, p))
+            .collect();
+        root.draw(&PathElement::new(path, PATH.stroke_width(2)))
+            .map_err(err)?;
+    }
+    if let Some(target) = panel.target {
+        crosshairs(root, view.pixel(origin, target)).map_err(err)?;
+    }
+    let color = if panel.free_swinging { FREE } else { LOCKED };
+    let count = panel.arms.len();
+    for (k, arm) in panel.arms.iter().enumerate() {
+        let strength = if count > 1 {
+            0.3 + 0.7 * k as f64 / (count - 1) as f64
+        } else {
+            1.0
+        };
+        let pixels: Vec<_> = arm.iter().map(|&p| view.pixel(origin, p)).collect();
+        draw_arm(root, &pixels, color, strength, panel.failed).map_err(err)?;
+    }
+    Ok(())
+}
+
+/// One configuration: the links as a polyline, joints as circles (the failed one red),
+/// the hand as a dot.
+fn draw_arm(
+    root: &Area<'_>,
+    pixels: &[BackendCoord],
+    color: RGBColor,
+    strength: f64,
+    failed: usize,
+) -> Result<(), plotters::drawing::DrawingAreaErrorKind<std::io::Error>> {
+    root.draw(&PathElement::new(
+        pixels.to_vec(),
+        color.mix(strength).stroke_width(3),
+    ))?;
+    let joints = pixels.len().saturating_sub(1);
+    for (k, &p) in pixels.iter().take(joints).enumerate() {
+        let ring = if k == failed { FAILED } else { color };
+        root.draw(&Circle::new(p, 5, WHITE.filled()))?;
+        root.draw(&Circle::new(p, 5, ring.mix(strength).stroke_width(2)))?;
+    }
+    if let Some(&hand) = pixels.last() {
+        root.draw(&Circle::new(hand, 3, color.mix(strength).filled()))?;
+    }
+    Ok(())
+}
+
+/// A target: a cross and a ring.
+fn crosshairs(
+    root: &Area<'_>,
+    (x, y): BackendCoord,
+) -> Result<(), plotters::drawing::DrawingAreaErrorKind<std::io::Error>> {
+    let style = FAILED.stroke_width(1);
+    root.draw(&Rule {
+        ends: [(x - 12, y), (x + 12, y)],
+        style,
+    })?;
+    root.draw(&Rule {
+        ends: [(x, y - 12), (x, y + 12)],
+        style,
+    })?;
+    root.draw(&Circle::new((x, y), 7, style))?;
+    Ok(())
+}
+
+/// Light grid lines at a round step, labelled in metres below and left of the plot.
+fn grid(
+    root: &Area<'_>,
+    view: &View,
+    origin: BackendCoord,
+) -> Result<(), plotters::drawing::DrawingAreaErrorKind<std::io::Error>> {
+    let step = round_step((view.x.1 - view.x.0).max(view.y.1 - view.y.0) / 6.0);
+    let (plot_w, plot_h) = view.size();
+    let label = ("sans-serif", LABEL_FONT).into_font().color(&INK);
+    for x in ticks(view.x, step) {
+        let (px, _) = view.pixel(origin, [x, 0.0]);
+        root.draw(&Rule {
+            ends: [(px, origin.1), (px, origin.1 + plot_h)],
+            style: GRID.stroke_width(1),
+        })?;
+        root.draw(&Text::new(
+            number(x, step),
+            (px, origin.1 + plot_h + 5),
+            label.pos(Pos::new(HPos::Center, VPos::Top)),
+        ))?;
+    }
+    for y in ticks(view.y, step) {
+        let (_, py) = view.pixel(origin, [0.0, y]);
+        root.draw(&Rule {
+            ends: [(origin.0, py), (origin.0 + plot_w, py)],
+            style: GRID.stroke_width(1),
+        })?;
+        root.draw(&Text::new(
+            number(y, step),
+            (origin.0 - 5, py),
+            label.pos(Pos::new(HPos::Right, VPos::Center)),
+        ))?;
+    }
+    Ok(())
+}
+
+/// The round number (1, 2 or 5 times a power of ten) at or above `rough`.
+fn round_step(rough: f64) -> f64 {
+    let power = 10f64.powf(rough.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|&s| s >= rough)
+        .unwrap_or(10.0 * power)
+}
+
+/// Multiples of `step` within `range`.
+fn ticks(range: (f64, f64), step: f64) -> impl Iterator<Item = f64> {
+    let first = (range.0 / step).ceil() as i64;
+    let last = (range.1 / step).floor() as i64;
+    (first..=last).map(move |k| k as f64 * step)
+}
+
+/// A tick label with as many decimals as the step needs.
+fn number(value: f64, step: f64) -> String {
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    let text = format!("{value:.decimals$}");
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        format!("{:.decimals$}", 0.0)
+    } else {
+        text
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn picks_first_middle_and_last() {
+        assert_eq!(pick(9, 3), [0, 4, 8]);
+        assert_eq!(pick(2, 3), [0, 1]);
+        assert_eq!(pick(1, 3), [0]);
+        assert_eq!(pick(0, 3), Vec::<usize>::new());
+        assert_eq!(pick(201, 5), [0, 50, 100, 150, 200]);
+    }
+
+    #[test]
+    fn steps_are_round() {
+        assert_eq!(round_step(0.7), 1.0);
+        assert_eq!(round_step(0.3), 0.5);
+        assert_eq!(round_step(0.15), 0.2);
+        assert_eq!(number(-0.0, 0.5), "0.0");
+        assert_eq!(number(-1.5, 0.5), "-1.5");
+        assert_eq!(number(2.0, 1.0), "2");
+    }
+
+    #[test]
+    fn both_axes_have_one_scale() {
+        let panel = Panel {
+            title: "t".into(),
+            free_swinging: false,
+            arms: vec![vec![[0.0, 0.0], [3.0, 0.0], [3.0, -1.0]]],
+            failed: 0,
+            hand_path: Vec::new(),
+            target: Some([-2.5, 0.0]),
+        };
+        let drawing = Drawing {
+            caption: "c".into(),
+            panels: vec![panel],
+        };
+        let view = View::fit(&drawing);
+        let (w, h) = view.size();
+        let metres = (view.x.1 - view.x.0, view.y.1 - view.y.0);
+        assert!((w as f64 / metres.0 - h as f64 / metres.1).abs() < 1.0);
+        let text = svg(&drawing).unwrap_or_default();
+        assert!(text.starts_with("<svg"), "{text}");
+        assert_eq!(text.matches("<polyline").count(), 1);
+    }
+}
