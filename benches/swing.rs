@@ -4,18 +4,13 @@
 
 #![allow(clippy::expect_used, missing_docs, reason = "benchmark harness")]
 
+mod common;
+
+use common::middle;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use swingarm::{Config, Joint, JointLimits, Reference, SwingAngles};
 use swingarm_generated::{K1207i, Planar3R};
-
-/// A configuration inside the limits, away from any degeneracy.
-fn middle<const N: usize>(limits: &[JointLimits; N]) -> Config<N> {
-    Config::from_fn(|k, _| match limits[k] {
-        JointLimits::Free => 0.3 + 0.2 * k as f64,
-        JointLimits::Range { lower, upper } => lower + (upper - lower) * (0.3 + 0.05 * k as f64),
-    })
-}
 
 fn bench_arm<const N: usize, A: SwingAngles<N>>(c: &mut Criterion, name: &str, arm: &A) {
     let reference = Reference::new(arm.name(), *arm.chain());

@@ -6,7 +6,8 @@
 
 mod common;
 
-use nalgebra::{Matrix3, Vector3};
+use common::hanging_start;
+use nalgebra::Vector3;
 use swingarm::failure::{FailedJoint, FailureKinematics, Mode, Task, Tolerances, Weight};
 use swingarm::trajectory::{Segment, Tracer, Trapezoid};
 use swingarm::{Config, Joint, Pose};
@@ -14,31 +15,6 @@ use swingarm_generated::Planar3R;
 
 fn joint_one() -> Joint<3> {
     Joint::new(1).expect("the planar arm has joint 1")
-}
-
-/// The natural hanging configuration with the hand at (−0.75, −2.0): joint 1 free, the
-/// hand placed there with θ̂_1 = 0, found from the paper's Fig. 1 guess.
-fn hanging_start() -> Config<3> {
-    let free = FailedJoint {
-        joint: joint_one(),
-        mode: Mode::FreeSwinging,
-    };
-    let target = Pose {
-        position: Vector3::new(-0.75, -2.0, 0.0),
-        rotation: Matrix3::identity(),
-    };
-    let guess = Config::<3>::new(-1.445, 0.0, -1.680);
-    match Planar3R.reach(
-        &free,
-        &guess,
-        &Weight::identity(),
-        Task::Position,
-        &target,
-        &Tolerances::default(),
-    ) {
-        Ok(q) => q,
-        Err(why) => panic!("no hanging configuration near the guess: {why}"),
-    }
 }
 
 #[test]

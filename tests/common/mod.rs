@@ -67,3 +67,31 @@ impl Sampler {
 pub fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * 1f64.max(a.abs()).max(b.abs())
 }
+
+/// The planar arm's natural hanging configuration with the hand at (−0.75, −2.0) and
+/// joint 1 free-swinging (θ̂_1 = 0): the start of Sec. 6.1.3, found by Newton from the
+/// paper's Fig. 1 guess q ≈ (−1.445, 0.000, −1.680).
+pub fn hanging_start() -> Config<3> {
+    use swingarm::failure::{FailedJoint, FailureKinematics, Mode, Task, Tolerances, Weight};
+    let joint = swingarm::Joint::new(1).unwrap_or_else(|| panic!("the planar arm has joint 1"));
+    let free = FailedJoint {
+        joint,
+        mode: Mode::FreeSwinging,
+    };
+    let target = swingarm::Pose {
+        position: nalgebra::Vector3::new(-0.75, -2.0, 0.0),
+        rotation: nalgebra::Matrix3::identity(),
+    };
+    let guess = Config::<3>::new(-1.445, 0.0, -1.680);
+    match swingarm_generated::Planar3R.reach(
+        &free,
+        &guess,
+        &Weight::identity(),
+        Task::Position,
+        &target,
+        &Tolerances::default(),
+    ) {
+        Ok(q) => q,
+        Err(why) => panic!("no hanging configuration near the guess: {why}"),
+    }
+}

@@ -379,35 +379,40 @@ fn kinematics_functions(d: &Derivation, n: usize) -> TokenStream {
     }
 }
 
+/// `Self::PREFIX_joint_1(q)` … by `joint.index()`: a `match` with the last joint as the
+/// catch-all (indices are below `N` by construction), or the call itself for a one-joint
+/// arm (a lone catch-all arm is what clippy's `match_single_binding` rejects).
+fn dispatch_on_joint(prefix: &str, n: usize) -> TokenStream {
+    let call = |i: usize| {
+        let f = format_ident!("{prefix}_joint_{}", i + 1);
+        quote!(Self::#f(q))
+    };
+    if n == 1 {
+        let only = call(0);
+        return quote!({ let _ = joint; #only });
+    }
+    let arms = (0..n).map(|i| {
+        let body = call(i);
+        if i + 1 == n {
+            quote!(_ => #body)
+        } else {
+            let index = Literal::usize_unsuffixed(i);
+            quote!(#index => #body)
+        }
+    });
+    quote!(match joint.index() { #(#arms),* })
+}
+
 /// `impl SwingAngles`: single-joint methods dispatch on the joint, all-joint methods call
 /// the shared entry points.
 fn dispatch(name: &syn::Ident, n: usize) -> TokenStream {
     let lit_n = Literal::usize_unsuffixed(n);
-    let method = |order: usize| {
-        let arms = (0..n).map(|i| {
-            let f = format_ident!("{}_joint_{}", ORDER_NAMES[order], i + 1);
-            if i + 1 == n {
-                quote!(_ => Self::#f(q))
-            } else {
-                let index = Literal::usize_unsuffixed(i);
-                quote!(#index => Self::#f(q))
-            }
-        });
-        quote!(match joint.index() { #(#arms),* })
-    };
-    let (value, gradient, hessian) = (method(0), method(1), method(2));
-    let terms = {
-        let arms = (0..n).map(|i| {
-            let f = format_ident!("terms_joint_{}", i + 1);
-            if i + 1 == n {
-                quote!(_ => Self::#f(q))
-            } else {
-                let index = Literal::usize_unsuffixed(i);
-                quote!(#index => Self::#f(q))
-            }
-        });
-        quote!(match joint.index() { #(#arms),* })
-    };
+    let terms = dispatch_on_joint("terms", n);
+    let (value, gradient, hessian) = (
+        dispatch_on_joint(ORDER_NAMES[0], n),
+        dispatch_on_joint(ORDER_NAMES[1], n),
+        dispatch_on_joint(ORDER_NAMES[2], n),
+    );
     quote! {
         impl ::swingarm::SwingAngles<#lit_n> for #name {
             fn swing_terms(&self, joint: ::swingarm::Joint<#lit_n>, q: &::swingarm::Config<#lit_n>) -> ::swingarm::Terms {
