@@ -13,7 +13,7 @@ use std::hint::black_box;
 use swingarm::dynamics::{
     Gravity, JointVector, Motor, forward_dynamics, mass_matrix, motion_terms, rnea, settling,
 };
-use swingarm::{Config, Joint, JointLimits, SwingAngles};
+use swingarm::{Joint, SwingAngles};
 use swingarm_generated::{K1207i, Planar3R};
 
 fn bench_arm<const N: usize, A: SwingAngles<N>>(c: &mut Criterion, name: &str, arm: &A) {

@@ -9,7 +9,7 @@ mod common;
 use common::middle;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use swingarm::{Config, Joint, JointLimits, Reference, SwingAngles};
+use swingarm::{Joint, Reference, SwingAngles};
 use swingarm_generated::{K1207i, Planar3R};
 
 fn bench_arm<const N: usize, A: SwingAngles<N>>(c: &mut Criterion, name: &str, arm: &A) {

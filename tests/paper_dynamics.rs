@@ -15,9 +15,9 @@ use swingarm::dynamics::{
     SimulationOptions, Tracking, forward_dynamics, gravity_torques, kinetic_energy, mass_matrix,
     motion_terms, oscillation_period, potential_energy, release, rk4, rnea, settling, track,
 };
-use swingarm::failure::{FailedJoint, FailureKinematics, Mode, Task, Tolerances, Weight};
+use swingarm::failure::{FailedJoint, Mode, Weight};
 use swingarm::trajectory::{Sample, Segment, Tracer, Trapezoid};
-use swingarm::{Arm, Chain, Config, Joint, Pose, Reference, SwingAngles};
+use swingarm::{Arm, Chain, Config, Joint, Reference, SwingAngles};
 use swingarm_generated::Planar3R;
 
 fn ok<T>(result: Result<T, DynamicsError>) -> T {

@@ -8,9 +8,9 @@ mod common;
 
 use common::hanging_start;
 use nalgebra::Vector3;
-use swingarm::failure::{FailedJoint, FailureKinematics, Mode, Task, Tolerances, Weight};
+use swingarm::failure::{FailedJoint, Mode, Weight};
 use swingarm::trajectory::{Segment, Tracer, Trapezoid};
-use swingarm::{Config, Joint, Pose};
+use swingarm::{Config, Joint};
 use swingarm_generated::Planar3R;
 
 fn joint_one() -> Joint<3> {
