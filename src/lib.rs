@@ -29,6 +29,8 @@ mod swing;
 pub mod table;
 mod traits;
 pub mod trajectory;
+#[cfg(feature = "std")]
+pub mod workspace;
 
 /// The linear algebra crate the runtime's types come from, for generated code.
 pub use nalgebra;
