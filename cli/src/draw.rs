@@ -90,15 +90,15 @@ const TITLE_FONT: f64 = 18.0;
 /// Font size of tick labels.
 const LABEL_FONT: f64 = 14.0;
 /// Font size of the caption.
-const CAPTION_FONT: f64 = 16.0;
+pub(crate) const CAPTION_FONT: f64 = 16.0;
 /// Height of a line of title or caption text (px).
-const LINE: i32 = 19;
+pub(crate) const LINE: i32 = 19;
 
 const LOCKED: RGBColor = RGBColor(31, 90, 160);
 const FREE: RGBColor = RGBColor(200, 90, 0);
 const FAILED: RGBColor = RGBColor(210, 20, 20);
-const INK: RGBColor = RGBColor(60, 60, 60);
-const GRID: RGBColor = RGBColor(225, 225, 225);
+pub(crate) const INK: RGBColor = RGBColor(60, 60, 60);
+pub(crate) const GRID: RGBColor = RGBColor(225, 225, 225);
 const PATH: RGBColor = RGBColor(0, 140, 70);
 
 /// The metric bounds every panel shows, and the one scale (px per m) of both axes.
@@ -178,7 +178,7 @@ impl<DB: DrawingBackend> Drawable<DB> for Rule {
     }
 }
 
-type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+pub(crate) type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 
 /// The drawing as SVG text.
 pub fn svg(drawing: &Drawing) -> Result<String, String> {
@@ -215,7 +215,7 @@ pub fn svg(drawing: &Drawing) -> Result<String, String> {
 }
 
 /// Lines of text, the first with its top at `at`.
-fn lines(
+pub(crate) fn lines(
     root: &Area<'_>,
     lines: &[String],
     at: BackendCoord,
@@ -234,7 +234,7 @@ fn lines(
 
 /// `text` broken at spaces into lines of about `width` px in a font of `size` (an
 /// estimate: SVG text is measured by the viewer, not here).
-fn wrap(text: &str, width: i32, size: f64) -> Vec<String> {
+pub(crate) fn wrap(text: &str, width: i32, size: f64) -> Vec<String> {
     let per_line = ((f64::from(width) / (0.5 * size / 1.24)) as usize).max(10);
     let mut out: Vec<String> = Vec::new();
     for word in text.split_whitespace() {

@@ -7,6 +7,9 @@ use clap::{Parser, Subcommand};
 use swingarm_cli::draw::{self, Drawing};
 use swingarm_cli::eval;
 use swingarm_cli::plan::{self, PlanRequest};
+use swingarm_cli::ranges;
+use swingarm_cli::settle;
+use swingarm_cli::table::{self, LookupRequest};
 use swingarm_cli::trace::{self, TraceMode, TraceRequest};
 use swingarm_codegen::model::Model;
 
@@ -123,9 +126,83 @@ enum Command {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
-        /// Also draw about five configurations and the hand's path to this SVG file.
+        /// Also draw about five configurations and the hand's path to this SVG file
+        /// (with --dynamics, Figs. 6 and 7 beside it as OUT_error.svg and OUT_hand.svg).
         #[arg(long, value_name = "OUT.svg")]
         svg: Option<PathBuf>,
+        /// Free-swinging only: also the settling figures along the path (Eqs. 13–14) and
+        /// Eq. 9 simulated with the failed joint passive (Figs. 6 and 7).
+        #[arg(long)]
+        dynamics: bool,
+        /// With --dynamics, also simulate these trajectory durations in seconds.
+        #[arg(long, requires = "dynamics", value_name = "T1,T2,…")]
+        durations: Option<String>,
+        /// With --dynamics, write one CSV per simulation into this directory.
+        #[arg(long, requires = "dynamics", value_name = "DIR")]
+        csv: Option<PathBuf>,
+    },
+    /// The settling figures of a free-swinging joint at a configuration (Eqs. 13–15).
+    Settle(settle::SettleArgs),
+    /// Let a joint go from an offset, the others held (Sec. 2.3, Fig. 3): Eq. 9 and Eq. 12.
+    Release(settle::ReleaseArgs),
+    /// Every joint's post-failure range K_i (Sec. 5.1), as the paper's Table 5, with the
+    /// configurations that attain each segment end.
+    Ranges {
+        /// The robot description (TOML).
+        file: PathBuf,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Tabulate a configuration for every 1° bin of every K_i (Sec. 5.2) and write the
+    /// table to a file; prints the coverage.
+    Table {
+        /// The robot description (TOML).
+        file: PathBuf,
+        /// Where to write the table.
+        #[arg(short, long, value_name = "OUT")]
+        output: PathBuf,
+        /// The robot name the table records (default: the description's name).
+        #[arg(long, value_name = "NAME")]
+        robot_name: Option<String>,
+    },
+    /// The guaranteed post-failure workspaces of a planar arm (Fig. 4): free-swinging,
+    /// locking and switching, per joint and for any joint.
+    Workspace {
+        /// The robot description (TOML) of a planar arm.
+        file: PathBuf,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Also draw the regions as SVG (like Fig. 4).
+        #[arg(long, value_name = "OUT.svg")]
+        svg: Option<PathBuf>,
+    },
+    /// Write the paper's results for each description (the bundled robots by default):
+    /// formulas, ranges, tables, workspaces, and a Markdown summary.
+    Report {
+        /// Robot descriptions (TOML); none means the bundled robots.
+        files: Vec<PathBuf>,
+        /// The folder to write (created if needed).
+        #[arg(short, long, value_name = "DIR", default_value = "report")]
+        output: PathBuf,
+    },
+    /// Print the tabulated configuration placing a failed joint nearest a value.
+    Lookup {
+        /// The table file written by `swingarm table`.
+        table: PathBuf,
+        /// The robot description (TOML) the table was built from.
+        #[arg(long, value_name = "FILE")]
+        description: PathBuf,
+        /// The failed joint, numbered from 1.
+        #[arg(long, allow_hyphen_values = true, value_name = "I")]
+        joint: usize,
+        /// The joint value wanted; angle syntax as for eval (-2.1, -120deg, -2pi/3).
+        #[arg(long, allow_hyphen_values = true, value_name = "X")]
+        value: String,
+        /// Print JSON instead of a report.
+        #[arg(long)]
+        json: bool,
     },
 }
 
@@ -201,6 +278,9 @@ fn run(command: Command) -> Result<String, String> {
             steps,
             json,
             svg,
+            dynamics,
+            durations,
+            csv,
         } => {
             let model = load(&file)?;
             let request = TraceRequest {
@@ -210,13 +290,78 @@ fn run(command: Command) -> Result<String, String> {
                 to,
                 duration,
                 steps,
+                dynamics,
+                durations,
             };
             let outcome = trace::trace(&model, &request)?;
             draw_to(&outcome.drawing, svg.as_deref())?;
+            wrote(&trace::write_dynamics(
+                &outcome,
+                svg.as_deref(),
+                csv.as_deref(),
+            )?);
             if json {
                 to_json(&outcome.report)
             } else {
                 Ok(trace::render_text(&outcome.report))
+            }
+        }
+        Command::Settle(args) => settle::run_settle(&load(&args.file)?, &args),
+        Command::Release(args) => {
+            let (text, written) = settle::run_release(&load(&args.settle.file)?, &args)?;
+            wrote(&written);
+            Ok(text)
+        }
+        Command::Workspace { file, json, svg } => {
+            let report = swingarm_cli::workspace::compute(&load(&file)?, svg.is_some())?;
+            if let (Some(path), Some(picture)) = (&svg, &report.svg) {
+                std::fs::write(path, picture)
+                    .map_err(|why| format!("error: cannot write {}: {why}", path.display()))?;
+                eprintln!("wrote {}", path.display());
+            }
+            if json {
+                to_json(&report)
+            } else {
+                Ok(swingarm_cli::workspace::render_text(&report))
+            }
+        }
+        Command::Report { files, output } => swingarm_cli::report::report(&files, &output),
+        Command::Ranges { file, json } => {
+            let report = ranges::ranges(&load(&file)?)?;
+            if json {
+                to_json(&report)
+            } else {
+                Ok(ranges::render_text(&report))
+            }
+        }
+        Command::Table {
+            file,
+            output,
+            robot_name,
+        } => {
+            let coverage = table::table(&load(&file)?, &output, robot_name.as_deref())?;
+            eprintln!("wrote {}", output.display());
+            Ok(table::render_coverage(&coverage))
+        }
+        Command::Lookup {
+            table,
+            description,
+            joint,
+            value,
+            json,
+        } => {
+            let model = load(&description)?;
+            let request = LookupRequest {
+                table,
+                description,
+                joint,
+                value,
+            };
+            let report = table::lookup(&model, &request)?;
+            if json {
+                to_json(&report)
+            } else {
+                Ok(table::render_lookup(&report))
             }
         }
     }
@@ -245,4 +390,11 @@ fn draw_to(drawing: &Drawing, svg: Option<&Path>) -> Result<(), String> {
         eprintln!("wrote {}", path.display());
     }
     Ok(())
+}
+
+/// Says on stderr which files were written.
+fn wrote(paths: &[PathBuf]) {
+    for path in paths {
+        eprintln!("wrote {}", path.display());
+    }
 }

@@ -2,6 +2,7 @@
 //! freely (Secs. 3.1, 3.2, 6.1.3), with the numeric reference; table, JSON, drawing.
 
 use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 use swingarm::failure::{FailedJoint, FailureKinematics, Mode, Weight};
@@ -13,6 +14,7 @@ use swingarm_codegen::model::Model;
 use crate::bridge::{WithDof, reference, with_dof};
 use crate::draw::{Drawing, Panel, origins, pick};
 use crate::plan::{check_failed, numbers, parse_point, parse_start, too_many};
+use crate::simulate::{self, Run, TraceDynamics};
 
 /// The most time steps a trace takes.
 pub const MAX_STEPS: usize = 100_000;
@@ -42,6 +44,10 @@ pub struct TraceRequest {
     pub duration: f64,
     /// `--steps`: equal time steps.
     pub steps: usize,
+    /// `--dynamics`: also the settling figures along the path and Eq. 9 simulated.
+    pub dynamics: bool,
+    /// `--durations`: more trajectory durations to simulate, `T1,T2,…` (s).
+    pub durations: Option<String>,
 }
 
 /// The trace; serialised, it is the `--json` output. Fields marked "not in the JSON"
@@ -64,6 +70,9 @@ pub struct TraceReport {
     /// The duration (s; not in the JSON).
     #[serde(skip)]
     pub duration: f64,
+    /// With `--dynamics`: the settling figures and the simulations' maxima.
+    #[serde(flatten)]
+    pub dynamics: Option<TraceDynamics>,
 }
 
 /// One sample.
@@ -86,6 +95,8 @@ pub struct TraceOutcome {
     pub report: TraceReport,
     /// One panel: about five configurations and the hand's path.
     pub drawing: Drawing,
+    /// With `--dynamics`: every simulation, sorted by duration.
+    pub runs: Vec<Run>,
 }
 
 /// Traces for `model` what `request` asks, with `W = I`.
@@ -95,6 +106,7 @@ pub fn trace(model: &Model, request: &TraceRequest) -> Result<TraceOutcome, Stri
     let to = parse_point("--to", &request.to)?;
     let profile =
         Trapezoid::new(request.duration).map_err(|why| format!("error: --duration: {why}"))?;
+    let durations = check_dynamics(request)?;
     if !(1..=MAX_STEPS).contains(&request.steps) {
         return Err(format!(
             "error: --steps {} must be from 1 to {MAX_STEPS}",
@@ -109,8 +121,28 @@ pub fn trace(model: &Model, request: &TraceRequest) -> Result<TraceOutcome, Stri
         to,
         profile,
         steps: request.steps,
+        dynamics: request.dynamics,
+        durations: durations.as_deref(),
     };
     with_dof(model.dof(), job).unwrap_or_else(|| Err(too_many(model)))
+}
+
+/// `--dynamics` and `--durations` checked: the durations, when given.
+fn check_dynamics(request: &TraceRequest) -> Result<Option<Vec<f64>>, String> {
+    if !request.dynamics {
+        return match request.durations {
+            Some(_) => Err("error: --durations needs --dynamics".into()),
+            None => Ok(None),
+        };
+    }
+    if request.mode == TraceMode::Locked {
+        return Err("error: --dynamics simulates a free-swinging failed joint (Eq. 9 with τ_i = 0); a locked joint does not swing: use --mode free".into());
+    }
+    request
+        .durations
+        .as_deref()
+        .map(simulate::parse_durations)
+        .transpose()
 }
 
 /// The tracing, once the joint count is a const generic.
@@ -122,6 +154,8 @@ struct TraceJob<'a> {
     to: [f64; 3],
     profile: Trapezoid,
     steps: usize,
+    dynamics: bool,
+    durations: Option<&'a [f64]>,
 }
 
 impl WithDof for TraceJob<'_> {
@@ -163,9 +197,19 @@ impl WithDof for TraceJob<'_> {
             samples.push(sample);
         }
         let drawing = drawing(&arm, joint, self.mode, &line, &samples, self.profile);
+        let mut report = report(self.model, joint, self.mode, &samples, self.profile);
+        let mut runs = Vec::new();
+        if self.dynamics {
+            let duration = self.profile.duration();
+            let (dynamics, all) =
+                simulate::dynamics(&arm, joint, &samples, duration, self.durations)?;
+            report.dynamics = Some(dynamics);
+            runs = all;
+        }
         Ok(TraceOutcome {
-            report: report(self.model, joint, self.mode, &samples, self.profile),
+            report,
             drawing,
+            runs,
         })
     }
 }
@@ -195,7 +239,25 @@ fn report<const N: usize>(
         max_path_error: max(&|s| (s.hand - s.target).norm()),
         max_swing_angle: max(&|s| s.swing_angle.abs()),
         duration: profile.duration(),
+        dynamics: None,
     }
+}
+
+/// With `--dynamics`, writes the plots of Figs. 6 and 7 beside `svg` and one CSV per
+/// simulation into `csv`; returns the paths written.
+pub fn write_dynamics(
+    outcome: &TraceOutcome,
+    svg: Option<&Path>,
+    csv: Option<&Path>,
+) -> Result<Vec<PathBuf>, String> {
+    if outcome.report.dynamics.is_none() {
+        return match csv {
+            Some(_) => Err("error: --csv needs --dynamics".into()),
+            None => Ok(Vec::new()),
+        };
+    }
+    let report = &outcome.report;
+    simulate::write(&report.robot, report.failed, &outcome.runs, svg, csv)
 }
 
 /// One panel: five configurations along the way and the hand's path.
@@ -283,5 +345,8 @@ pub fn render_text(report: &TraceReport) -> String {
         "max |swing angle|:   {:.3e} rad",
         report.max_swing_angle
     );
+    if let Some(dynamics) = &report.dynamics {
+        out.push_str(&simulate::render_text(dynamics, report.duration));
+    }
     out
 }

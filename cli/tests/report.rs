@@ -1,0 +1,132 @@
+//! `swingarm workspace` (Fig. 4) and `swingarm report` as a user runs them.
+
+#![allow(clippy::panic, reason = "a test fails by panicking")]
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn swingarm(args: &[&str]) -> Output {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+    match Command::new(env!("CARGO_BIN_EXE_swingarm"))
+        .args(args)
+        .current_dir(root)
+        .output()
+    {
+        Ok(output) => output,
+        Err(why) => panic!("cannot run swingarm: {why}"),
+    }
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("swingarm-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+#[test]
+fn planar_workspaces_are_fig_4() {
+    let svg = scratch("fig4").with_extension("svg");
+    let svg_arg = svg.display().to_string();
+    let output = swingarm(&[
+        "workspace",
+        "robots/planar3r.toml",
+        "--json",
+        "--svg",
+        &svg_arg,
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let json: Value =
+        serde_json::from_slice(&output.stdout).unwrap_or_else(|why| panic!("not JSON: {why}"));
+    let keys: Vec<&str> = json
+        .as_object()
+        .map(|o| o.keys().map(String::as_str).collect())
+        .unwrap_or_default();
+    assert_eq!(keys, ["robot", "free_swinging", "locking", "switching"]);
+    // Fig. 4's caption: 7.7, 0.0 and 19.8 m² for any joint.
+    for (kind, printed) in [
+        ("free_swinging", "7.7"),
+        ("locking", "0.0"),
+        ("switching", "19.8"),
+    ] {
+        let any = json[kind]["any"].as_f64().unwrap_or(f64::NAN);
+        assert_eq!(format!("{any:.1}"), printed, "{kind}: {any}");
+        assert_eq!(json[kind]["per_joint"].as_array().map(Vec::len), Some(3));
+    }
+    let picture = std::fs::read_to_string(&svg).unwrap_or_default();
+    assert!(
+        picture.starts_with("<svg") && picture.matches("<rect").count() > 100,
+        "the figure has its regions"
+    );
+    let _ = std::fs::remove_file(&svg);
+}
+
+#[test]
+fn a_spatial_arm_has_no_planar_workspace() {
+    let output = swingarm(&["workspace", "robots/k1207i.toml"]);
+    assert!(!output.status.success());
+    let message = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        message.contains("joint 2") && !message.contains("panicked"),
+        "{message}"
+    );
+}
+
+#[test]
+fn report_writes_the_papers_results() {
+    let dir = scratch("report");
+    let dir_arg = dir.display().to_string();
+    let output = swingarm(&["report", "-o", &dir_arg]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(String::from_utf8_lossy(&output.stdout).contains("summary.md"));
+    let summary = std::fs::read_to_string(dir.join("summary.md")).unwrap_or_default();
+    for expected in [
+        "## Planar3R",
+        "## K1207i",
+        "Post-failure joint ranges (Sec. 5.1)",
+        "[-2.2801, -1.2477]",
+        "19.8 m²",
+        "Atan2[",
+    ] {
+        assert!(
+            summary.contains(expected),
+            "summary lacks {expected:?}:\n{summary}"
+        );
+    }
+    for file in [
+        "planar3r/formulas.txt",
+        "planar3r/ranges.json",
+        "planar3r/planar3r.table",
+        "planar3r/workspace.svg",
+        "k1207i/formulas.tex",
+        "k1207i/k1207i.table",
+    ] {
+        assert!(dir.join(file).is_file(), "{file} missing");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn report_names_a_missing_file() {
+    let output = swingarm(&[
+        "report",
+        "robots/nowhere.toml",
+        "-o",
+        &scratch("missing").display().to_string(),
+    ]);
+    assert!(!output.status.success());
+    let message = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        message.contains("robots/nowhere.toml") && !message.contains("panicked"),
+        "{message}"
+    );
+}
