@@ -214,7 +214,7 @@ pub fn render_text(report: &EvalReport) -> String {
 }
 
 /// Numbers to six decimals, comma-separated, with `-0.000000` shown as `0.000000`.
-fn numbers(values: &[f64]) -> String {
+pub(crate) fn numbers(values: &[f64]) -> String {
     values
         .iter()
         .map(|&v| {

@@ -15,3 +15,23 @@ pub mod simulate;
 pub mod table;
 pub mod trace;
 pub mod workspace;
+
+use std::path::Path;
+
+use swingarm_codegen::Model;
+
+/// Reads and validates a description, printing its warnings to stderr.
+pub fn load(file: &Path) -> Result<Model, String> {
+    let described = swingarm_codegen::load(file).map_err(|errors| errors.to_string())?;
+    for warning in &described.warnings {
+        eprintln!("{warning}");
+    }
+    Ok(described.model)
+}
+
+/// Pretty JSON with a final newline.
+pub fn to_json(value: &impl serde::Serialize) -> Result<String, String> {
+    serde_json::to_string_pretty(value)
+        .map(|text| text + "\n")
+        .map_err(|why| format!("error: {why}"))
+}

@@ -11,7 +11,7 @@ use swingarm_cli::ranges;
 use swingarm_cli::settle;
 use swingarm_cli::table::{self, LookupRequest};
 use swingarm_cli::trace::{self, TraceMode, TraceRequest};
-use swingarm_codegen::model::Model;
+use swingarm_cli::{load, to_json};
 
 /// Kinematics for robot arms that keep working after a joint fails.
 #[derive(Parser)]
@@ -365,22 +365,6 @@ fn run(command: Command) -> Result<String, String> {
             }
         }
     }
-}
-
-/// Loads and validates a description, printing its warnings.
-fn load(file: &Path) -> Result<Model, String> {
-    let described = swingarm_codegen::load(file).map_err(|errors| errors.to_string())?;
-    for warning in &described.warnings {
-        eprintln!("{warning}");
-    }
-    Ok(described.model)
-}
-
-/// Pretty JSON with a final newline.
-fn to_json(value: &impl serde::Serialize) -> Result<String, String> {
-    serde_json::to_string_pretty(value)
-        .map(|text| text + "\n")
-        .map_err(|why| format!("error: {why}"))
 }
 
 /// Writes the drawing when `--svg` asked for it and says where on stderr.

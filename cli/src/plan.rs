@@ -13,6 +13,7 @@ use swingarm_codegen::model::{Limits, Model};
 use crate::bridge::{MAX_DOF, WithDof, reference, with_dof};
 use crate::draw::{Drawing, Panel, origins, pick};
 use crate::eval;
+pub(crate) use crate::eval::numbers;
 
 /// What the user asked `plan` for, as written on the command line.
 #[derive(Clone, Debug, PartialEq)]
@@ -391,20 +392,4 @@ pub fn render_text(report: &PlanReport) -> String {
     let _ = writeln!(out, "final hand: [{}]", numbers(&report.final_hand));
     let _ = writeln!(out, "hand error: {:.3e} m", report.hand_error);
     out
-}
-
-/// Numbers to six decimals, comma-separated, with `-0.000000` shown as `0.000000`.
-pub(crate) fn numbers(values: &[f64]) -> String {
-    values
-        .iter()
-        .map(|&v| {
-            let text = format!("{v:>9.6}");
-            if text.trim() == "-0.000000" {
-                format!("{:>9.6}", 0.0)
-            } else {
-                text
-            }
-        })
-        .collect::<Vec<_>>()
-        .join(", ")
 }

@@ -6,8 +6,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
-use swingarm_codegen::Model;
 use swingarm_codegen::formulas::{Style, formulas};
+
+use crate::{load, to_json};
 
 /// The bundled descriptions, reported when no file is named.
 pub const BUNDLED: [&str; 2] = ["robots/planar3r.toml", "robots/k1207i.toml"];
@@ -147,20 +148,4 @@ fn ranges_markdown(ranges: &crate::ranges::RangesReport) -> String {
         let _ = writeln!(out, "| {} | {limits} | {range} |", joint.joint);
     }
     out
-}
-
-/// A description, its warnings printed.
-fn load(file: &Path) -> Result<Model, String> {
-    let described = swingarm_codegen::load(file).map_err(|errors| errors.to_string())?;
-    for warning in &described.warnings {
-        eprintln!("{warning}");
-    }
-    Ok(described.model)
-}
-
-/// Pretty JSON with a final newline.
-fn to_json(value: &impl serde::Serialize) -> Result<String, String> {
-    serde_json::to_string_pretty(value)
-        .map(|text| text + "\n")
-        .map_err(|why| format!("error: {why}"))
 }

@@ -3,29 +3,11 @@
 
 #![allow(clippy::panic, reason = "a test helper fails the test by panicking")]
 
-use std::process::{Command, Output};
+mod common;
+
+use common::{stderr, stdout, swingarm};
 
 use serde_json::Value;
-
-fn swingarm(args: &[&str]) -> Output {
-    let robots = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-    match Command::new(env!("CARGO_BIN_EXE_swingarm"))
-        .args(args)
-        .current_dir(robots)
-        .output()
-    {
-        Ok(output) => output,
-        Err(why) => panic!("cannot run swingarm: {why}"),
-    }
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
 
 const SEC_6_2_1: &str = "3pi/4,-pi/2,-pi/2,-2.58,pi,0,0";
 

@@ -4,51 +4,14 @@
 
 #![allow(clippy::panic, reason = "a test helper fails the test by panicking")]
 
+mod common;
+
+use common::{json, keys, number, stderr, stdout, swingarm};
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 
 use serde_json::Value;
-
-fn swingarm(args: &[&str]) -> Output {
-    let robots = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-    match Command::new(env!("CARGO_BIN_EXE_swingarm"))
-        .args(args)
-        .current_dir(robots)
-        .output()
-    {
-        Ok(output) => output,
-        Err(why) => panic!("cannot run swingarm: {why}"),
-    }
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
-
-fn json(output: &Output) -> Value {
-    assert!(output.status.success(), "{}", stderr(output));
-    match serde_json::from_str(&stdout(output)) {
-        Ok(json) => json,
-        Err(why) => panic!("not JSON ({why}):\n{}", stdout(output)),
-    }
-}
-
-fn keys(value: &Value) -> Vec<&str> {
-    value
-        .as_object()
-        .map(|o| o.keys().map(String::as_str).collect())
-        .unwrap_or_default()
-}
-
-fn number(value: &Value) -> f64 {
-    value
-        .as_f64()
-        .unwrap_or_else(|| panic!("{value} is not a number"))
-}
 
 /// Where a test writes a drawing.
 fn svg_path(name: &str) -> PathBuf {

@@ -9,52 +9,14 @@
     reason = "Table 3 prints limits such as 3.1410 and 6.28; they are the paper's numbers, not pi"
 )]
 
+mod common;
+
+use common::{json, keys, number, stderr, stdout, swingarm};
+
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use serde_json::Value;
-
-fn swingarm(args: &[&str]) -> Output {
-    let robots = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-    match Command::new(env!("CARGO_BIN_EXE_swingarm"))
-        .args(args)
-        .current_dir(robots)
-        .output()
-    {
-        Ok(output) => output,
-        Err(why) => panic!("cannot run swingarm: {why}"),
-    }
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stdout).into_owned()
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8_lossy(&output.stderr).into_owned()
-}
-
-fn json(output: &Output) -> Value {
-    assert!(output.status.success(), "{}", stderr(output));
-    match serde_json::from_str(&stdout(output)) {
-        Ok(json) => json,
-        Err(why) => panic!("not JSON ({why}):\n{}", stdout(output)),
-    }
-}
-
-fn keys(value: &Value) -> Vec<&str> {
-    value
-        .as_object()
-        .map(|o| o.keys().map(String::as_str).collect())
-        .unwrap_or_default()
-}
-
-fn number(value: &Value) -> f64 {
-    value
-        .as_f64()
-        .unwrap_or_else(|| panic!("{value} is not a number"))
-}
 
 fn pair(value: &Value) -> (f64, f64) {
     match value.as_array().map(Vec::as_slice) {

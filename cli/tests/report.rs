@@ -2,22 +2,13 @@
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
 
+mod common;
+
+use common::swingarm;
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
 use serde_json::Value;
-
-fn swingarm(args: &[&str]) -> Output {
-    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-    match Command::new(env!("CARGO_BIN_EXE_swingarm"))
-        .args(args)
-        .current_dir(root)
-        .output()
-    {
-        Ok(output) => output,
-        Err(why) => panic!("cannot run swingarm: {why}"),
-    }
-}
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("swingarm-{name}-{}", std::process::id()));
