@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{json, keys, number, stderr, stdout, swingarm};
+use common::{SEC_6_1_3_START, json, keys, number, sec_6_1_3, stderr, stdout, swingarm};
 
 use std::path::PathBuf;
 use std::process::Output;
@@ -28,27 +28,6 @@ fn out_dir(name: &str) -> PathBuf {
 
 fn read(path: &PathBuf) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|why| panic!("no {}: {why}", path.display()))
-}
-
-/// Sec. 6.1.3's start, the hanging configuration with the hand at (−0.75, −2.0) (see
-/// cli/tests/plan.rs).
-const SEC_6_1_3_START: &str = "-1.445344724925507,-0.000371306315941414,-1.6802048967686498";
-
-fn sec_6_1_3(extra: &[&str]) -> Output {
-    let mut args = vec![
-        "trace",
-        "robots/planar3r.toml",
-        "--failed",
-        "1",
-        "--mode",
-        "free",
-        "--start",
-        SEC_6_1_3_START,
-        "--to",
-        "-0.75,0",
-    ];
-    args.extend_from_slice(extra);
-    swingarm(&args)
 }
 
 fn settle(joint: &str, extra: &[&str]) -> Output {

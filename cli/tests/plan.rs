@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{json, keys, number, stderr, stdout, swingarm};
+use common::{SEC_6_1_3_START, json, keys, number, sec_6_1_3, stderr, stdout, swingarm};
 
 use std::path::PathBuf;
 use std::process::Output;
@@ -49,28 +49,6 @@ const FIG_5: &[&str] = &[
     "--lock-range",
     "-2.498091544796509,-0.6435011087932844",
 ];
-
-/// Sec. 6.1.3's start: the hanging configuration with the hand at (−0.75, −2.0) and
-/// θ̂_1 = 0, found once by `FailureKinematics::reach` free-swinging (W = I) from the paper's
-/// Fig. 1 guess (−1.445, 0, −1.680), as tests/paper_trace.rs does, printed with `{:?}`.
-const SEC_6_1_3_START: &str = "-1.445344724925507,-0.000371306315941414,-1.6802048967686498";
-
-fn sec_6_1_3(extra: &[&str]) -> Output {
-    let mut args = vec![
-        "trace",
-        "robots/planar3r.toml",
-        "--failed",
-        "1",
-        "--mode",
-        "free",
-        "--start",
-        SEC_6_1_3_START,
-        "--to",
-        "-0.75,0",
-    ];
-    args.extend_from_slice(extra);
-    swingarm(&args)
-}
 
 #[test]
 fn fig_5_plan_from_the_command_line() {

@@ -56,3 +56,27 @@ pub(crate) fn number(value: &Value) -> f64 {
         .as_f64()
         .unwrap_or_else(|| panic!("{value} is not a number"))
 }
+
+/// Sec. 6.1.3's start: the hanging configuration with the hand at (−0.75, −2.0) and
+/// θ̂_1 = 0, found once by `FailureKinematics::reach` free-swinging (W = I) from the paper's
+/// Fig. 1 guess (−1.445, 0, −1.680), as tests/paper_trace.rs does, printed with `{:?}`.
+pub(crate) const SEC_6_1_3_START: &str =
+    "-1.445344724925507,-0.000371306315941414,-1.6802048967686498";
+
+/// `swingarm trace` of Sec. 6.1.3's line with joint 1 free-swinging, plus `extra` arguments.
+pub(crate) fn sec_6_1_3(extra: &[&str]) -> Output {
+    let mut args = vec![
+        "trace",
+        "robots/planar3r.toml",
+        "--failed",
+        "1",
+        "--mode",
+        "free",
+        "--start",
+        SEC_6_1_3_START,
+        "--to",
+        "-0.75,0",
+    ];
+    args.extend_from_slice(extra);
+    swingarm(&args)
+}
