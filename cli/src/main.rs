@@ -234,11 +234,7 @@ fn run(command: Command) -> Result<String, String> {
             let model = load(&file)?;
             let q = eval::parse_q(&q).map_err(|why| format!("error: {why}"))?;
             let report = eval::evaluate(&model, &q).map_err(|why| format!("error: {why}"))?;
-            if json {
-                to_json(&report)
-            } else {
-                Ok(eval::render_text(&report))
-            }
+            json_or_text(json, &report, eval::render_text)
         }
         Command::Plan {
             file,
@@ -262,11 +258,7 @@ fn run(command: Command) -> Result<String, String> {
             };
             let outcome = plan::plan(&model, &request)?;
             draw_to(&outcome.drawing, svg.as_deref())?;
-            if json {
-                to_json(&outcome.report)
-            } else {
-                Ok(plan::render_text(&outcome.report))
-            }
+            json_or_text(json, &outcome.report, plan::render_text)
         }
         Command::Trace {
             file,
@@ -300,11 +292,7 @@ fn run(command: Command) -> Result<String, String> {
                 svg.as_deref(),
                 csv.as_deref(),
             )?);
-            if json {
-                to_json(&outcome.report)
-            } else {
-                Ok(trace::render_text(&outcome.report))
-            }
+            json_or_text(json, &outcome.report, trace::render_text)
         }
         Command::Settle(args) => settle::run_settle(&load(&args.file)?, &args),
         Command::Release(args) => {
@@ -319,20 +307,12 @@ fn run(command: Command) -> Result<String, String> {
                     .map_err(|why| format!("error: cannot write {}: {why}", path.display()))?;
                 eprintln!("wrote {}", path.display());
             }
-            if json {
-                to_json(&report)
-            } else {
-                Ok(swingarm_cli::workspace::render_text(&report))
-            }
+            json_or_text(json, &report, swingarm_cli::workspace::render_text)
         }
         Command::Report { files, output } => swingarm_cli::report::report(&files, &output),
         Command::Ranges { file, json } => {
             let report = ranges::ranges(&load(&file)?)?;
-            if json {
-                to_json(&report)
-            } else {
-                Ok(ranges::render_text(&report))
-            }
+            json_or_text(json, &report, ranges::render_text)
         }
         Command::Table {
             file,
@@ -358,12 +338,21 @@ fn run(command: Command) -> Result<String, String> {
                 value,
             };
             let report = table::lookup(&model, &request)?;
-            if json {
-                to_json(&report)
-            } else {
-                Ok(table::render_lookup(&report))
-            }
+            json_or_text(json, &report, table::render_lookup)
         }
+    }
+}
+
+/// `report` as JSON when `json` is set, else as `text` renders it.
+fn json_or_text<T: serde::Serialize>(
+    json: bool,
+    report: &T,
+    text: impl FnOnce(&T) -> String,
+) -> Result<String, String> {
+    if json {
+        to_json(report)
+    } else {
+        Ok(text(report))
     }
 }
 
