@@ -41,7 +41,7 @@ pub use joint::Joint;
 pub use reference::Reference;
 pub use swing::{
     AXIS_TOLERANCE, Derivatives, FirstPartials, Gradient, INVERTED_TOLERANCE, KnownEntries,
-    SecondPartials, Swing, Terms,
+    SecondPartials, Swing, SwingState, Terms,
 };
 #[cfg(feature = "macros")]
 pub use swingarm_macros::robot;

@@ -32,6 +32,36 @@ pub enum Swing<D> {
     Inverted,
 }
 
+/// Which case of the paper a swing angle is, without its value or derivatives: what the
+/// flat entry points of generated code (`hessians_into` and its kin) return beside the
+/// arrays they fill.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SwingState {
+    /// Eq. 6 holds and the derivatives are defined.
+    Regular,
+    /// Eq. 7: `θ̂_i = 0`, the gradient is not defined.
+    AxisAligned,
+    /// `θ̂_i = π`, the gradient is not defined.
+    Inverted,
+}
+
+impl SwingState {
+    /// Classifies `Atan2(u1, u2)` given `(‖s*_{i−1}‖ ‖g‖)²`, returning the case and the
+    /// angle (0 by Eq. 7, π when inverted). Squares are compared, so no square root is
+    /// taken: `|(u1, u2)| ≤ ε s ⇔ u1² + u2² ≤ ε² s²`.
+    #[inline]
+    pub fn classify(u1: f64, u2: f64, scale_squared: f64) -> (Self, f64) {
+        if u1 * u1 + u2 * u2 <= AXIS_TOLERANCE * AXIS_TOLERANCE * scale_squared {
+            return (SwingState::AxisAligned, 0.0);
+        }
+        let angle = libm::atan2(u1, u2);
+        if core::f64::consts::PI - angle.abs() <= INVERTED_TOLERANCE {
+            return (SwingState::Inverted, core::f64::consts::PI);
+        }
+        (SwingState::Regular, angle)
+    }
+}
+
 /// The gradient `∇θ̂_i` (Eq. 8): entry `j` is `∂θ̂_i/∂q_j`.
 pub type Gradient<const N: usize> = SVector<f64, N>;
 
@@ -82,16 +112,22 @@ impl<D> Swing<D> {
     /// Classifies `Atan2(u1, u2)` as the paper does, given `‖s*_{i−1}‖ ‖g‖` to measure
     /// `|(u1, u2)|` against; `derivatives` is only called for a regular angle.
     pub fn classify(u1: f64, u2: f64, scale: f64, derivatives: impl FnOnce(f64) -> D) -> Swing<D> {
-        if libm::hypot(u1, u2) <= AXIS_TOLERANCE * scale {
-            return Swing::AxisAligned;
+        match SwingState::classify(u1, u2, scale * scale) {
+            (SwingState::Regular, angle) => Swing::Regular {
+                angle,
+                derivatives: derivatives(angle),
+            },
+            (SwingState::AxisAligned, _) => Swing::AxisAligned,
+            (SwingState::Inverted, _) => Swing::Inverted,
         }
-        let angle = libm::atan2(u1, u2);
-        if core::f64::consts::PI - angle.abs() <= INVERTED_TOLERANCE {
-            return Swing::Inverted;
-        }
-        Swing::Regular {
-            angle,
-            derivatives: derivatives(angle),
+    }
+
+    /// Which case of the paper this swing angle is.
+    pub fn state(&self) -> SwingState {
+        match self {
+            Swing::Regular { .. } => SwingState::Regular,
+            Swing::AxisAligned => SwingState::AxisAligned,
+            Swing::Inverted => SwingState::Inverted,
         }
     }
 }
@@ -164,8 +200,9 @@ fn quotient_gradient<const N: usize>(
     d: &FirstPartials<N>,
     known: &KnownEntries<N>,
 ) -> Gradient<N> {
-    let r2 = t.u1 * t.u1 + t.u2 * t.u2;
-    Gradient::from_fn(|j, _| known[j].unwrap_or_else(|| (d.u1[j] * t.u2 - d.u2[j] * t.u1) / r2))
+    let inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
+    let (p, m) = (t.u2 * inverse, t.u1 * inverse);
+    Gradient::from_fn(|j, _| known[j].unwrap_or_else(|| p * d.u1[j] - m * d.u2[j]))
 }
 
 impl<const N: usize> Swing<Gradient<N>> {
@@ -191,20 +228,22 @@ impl<const N: usize> Swing<Derivatives<N>> {
         Swing::classify(terms.u1, terms.u2, terms.scale, |_| {
             let gradient = quotient_gradient(&terms, first, known);
             let (u1, u2) = (terms.u1, terms.u2);
-            let r2 = u1 * u1 + u2 * u2;
-            // ∂r²/∂q_k / r², shared by every row.
-            let dr: [f64; N] =
-                core::array::from_fn(|k| 2.0 * (u1 * first.u1[k] + u2 * first.u2[k]) / r2);
+            let inverse = 1.0 / (u1 * u1 + u2 * u2);
+            let (p, m) = (u2 * inverse, u1 * inverse);
+            // ½ ∂ln r²/∂q_k, shared by every row.
+            let e: [f64; N] = core::array::from_fn(|k| m * first.u1[k] + p * first.u2[k]);
             let mut hessian = SMatrix::<f64, N, N>::zeros();
             for j in 0..N {
                 for k in j..N {
                     if known[j].is_some() || known[k].is_some() {
                         continue;
                     }
-                    let numerator = second.u1[j][k] * u2 - second.u2[j][k] * u1
-                        + first.u1[j] * first.u2[k]
-                        - first.u2[j] * first.u1[k];
-                    let entry = numerator / r2 - gradient[j] * dr[k];
+                    // The derivative of Eq. 8 in its symmetric form: the antisymmetric
+                    // products ∂u1/∂q_j ∂u2/∂q_k − ∂u2/∂q_j ∂u1/∂q_k cancel against the
+                    // antisymmetric part of ∂θ̂/∂q_j ∂ln r²/∂q_k.
+                    let entry = p * second.u1[j][k]
+                        - m * second.u2[j][k]
+                        - (gradient[j] * e[k] + gradient[k] * e[j]);
                     hessian[(j, k)] = entry;
                     hessian[(k, j)] = entry;
                 }

@@ -18,11 +18,14 @@ pub fn compile(file: &Path, output: Option<&Path>, stats: bool) -> Result<String
     let text = swingarm_codegen::emit::source_file(&described.model, &source, &command);
     if stats {
         eprintln!("{}: {} lines of Rust", source, text.lines().count());
-        eprintln!("{:<22} {:>12} {:>12}", "entry point", "as trees", "shared");
+        eprintln!(
+            "{:<22} {:>12} {:>12} {:>12}",
+            "entry point", "as trees", "shared", "after CSE"
+        );
         for entry in swingarm_codegen::emit::statistics(&described.model) {
             eprintln!(
-                "{:<22} {:>12} {:>12}",
-                entry.name, entry.tree_operations, entry.operations
+                "{:<22} {:>12} {:>12} {:>12}",
+                entry.name, entry.tree_operations, entry.operations, entry.emitted
             );
         }
     }

@@ -24,6 +24,11 @@ pub struct SwingForms {
     pub u2: Id,
     /// `s*_{i−1}` in frame `i − 1`.
     pub s_star: [Id; 3],
+    /// The upward gravity direction (unit length) in frame `i − 1`: it depends on
+    /// `q_1 … q_{i−1}` only, as `s*_{i−1}` depends on `q_i … q_n` only, so
+    /// `θ̂_i = arg(g_x + i g_y) − arg(s*_x + i s*_y) + π` splits, and its Hessian is
+    /// block-diagonal (what the flat entry points use).
+    pub gravity: [Id; 3],
     /// `∂u_i1/∂q_j`, `∂u_i2/∂q_j` for each `j` (zero where the facts prune them).
     pub first: Vec<[Id; 2]>,
     /// `∂²u/∂q_j∂q_k` for `j ≤ k`, row-major upper triangle (zero where pruned).
@@ -36,7 +41,8 @@ pub struct Derivation {
     pub arena: Arena,
     /// One entry per joint, base to hand.
     pub joints: Vec<SwingForms>,
-    /// `‖g‖`.
+    /// `‖g‖`. The swing terms are derived for unit gravity (the direction of `g`): the
+    /// physical `u_i1`, `u_i2` (torques, Eq. 30) are these times `‖g‖`.
     pub gravity_norm: f64,
     /// Hand position in the base frame.
     pub position: [Id; 3],
@@ -50,7 +56,15 @@ pub struct Derivation {
 pub fn derive(model: &Model) -> Derivation {
     let n = model.dof();
     let mut arena = Arena::new();
-    let terms = kinematics::swing_terms(model, &mut arena);
+    // θ̂ = Atan2(u1, u2) does not change when both terms scale, so they are derived for
+    // unit gravity: no node multiplies by ‖g‖. `terms_joint_i` scales back.
+    let g = model.gravity_up;
+    let gravity_norm = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+    let unit = Model {
+        gravity_up: g.map(|x| x / gravity_norm),
+        ..model.clone()
+    };
+    let terms = kinematics::swing_terms(&unit, &mut arena);
     let zero = arena.number(0.0);
     let mut joints = Vec::with_capacity(n);
     for (t, facts) in terms.iter().zip(crate::trig::facts(model)) {
@@ -86,6 +100,7 @@ pub fn derive(model: &Model) -> Derivation {
             u1: t.u1,
             u2: t.u2,
             s_star: t.s_star,
+            gravity: t.gravity,
             first,
             second,
         });
@@ -97,11 +112,10 @@ pub fn derive(model: &Model) -> Derivation {
         Some(hand) => (hand.origin, hand.rotation),
         None => ([zero; 3], [[zero; 3]; 3]),
     };
-    let g = model.gravity_up;
     Derivation {
         arena,
         joints,
-        gravity_norm: (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt(),
+        gravity_norm,
         position,
         rotation,
         jacobian,

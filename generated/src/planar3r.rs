@@ -131,18 +131,18 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t23 = t9 * c2 - 5.0 * s3 * s2 + 25.0;
-        let t31 = t23 * c1 - t21 * s1;
-        let t32 = t23 * s1 + t21 * c1;
-        let t37 = -9.8 * t31;
-        let t38 = -9.8 * t32;
-        let t170 = t31 * t31 + t32 * t32;
+        let t6 = 5.0 * c3 + 15.0;
+        let t16 = t6 * c2 + 25.0 - 5.0 * s3 * s2;
+        let t14 = t6 * s2 + 5.0 * s3 * c2;
+        let t23 = t16 * c1 - t14 * s1;
+        let t25 = -t23;
+        let t24 = t16 * s1 + t14 * c1;
+        let t26 = -t24;
+        let t29 = t23 * t23 + t24 * t24;
         ::swingarm::Terms {
-            u1: t37,
-            u2: t38,
-            scale: ::swingarm::math::sqrt(t170) * 9.8,
+            u1: t25 * 9.8,
+            u2: t26 * 9.8,
+            scale: ::swingarm::math::sqrt(t29) * 9.8,
         }
     }
     /// Joint 1's swing angle (value only).
@@ -151,18 +151,18 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t23 = t9 * c2 - 5.0 * s3 * s2 + 25.0;
-        let t31 = t23 * c1 - t21 * s1;
-        let t32 = t23 * s1 + t21 * c1;
-        let t37 = -9.8 * t31;
-        let t38 = -9.8 * t32;
-        let t170 = t31 * t31 + t32 * t32;
+        let t6 = 5.0 * c3 + 15.0;
+        let t16 = t6 * c2 + 25.0 - 5.0 * s3 * s2;
+        let t14 = t6 * s2 + 5.0 * s3 * c2;
+        let t23 = t16 * c1 - t14 * s1;
+        let t25 = -t23;
+        let t24 = t16 * s1 + t14 * c1;
+        let t26 = -t24;
+        let t29 = t23 * t23 + t24 * t24;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: t37,
-            u2: t38,
-            scale: ::swingarm::math::sqrt(t170) * 9.8,
+            u1: t25,
+            u2: t26,
+            scale: ::swingarm::math::sqrt(t29),
         })
     }
     /// Joint 1's swing angle (with its gradient).
@@ -173,34 +173,38 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t12 = t9 * c2;
-        let t19 = -5.0 * s3 * s2;
-        let t20 = t12 + t19;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t23 = t12 + t19 + 25.0;
-        let t31 = t23 * c1 - t21 * s1;
-        let t32 = t23 * s1 + t21 * c1;
-        let t37 = -9.8 * t31;
-        let t38 = -9.8 * t32;
-        let t78 = -5.0 * s3 * c2;
-        let t79 = -t9 * s2 + t78;
-        let t83 = -9.8 * (c1 * t79 - t20 * s1);
-        let t86 = -9.8 * (t20 * c1 + s1 * t79);
-        let t91 = t78 - 5.0 * c3 * s2;
-        let t95 = t19 + 5.0 * c3 * c2;
-        let t99 = -9.8 * (c1 * t91 - s1 * t95);
-        let t103 = -9.8 * (s1 * t91 + c1 * t95);
-        let t170 = t31 * t31 + t32 * t32;
+        let t4 = 5.0 * c3;
+        let t7 = t4 + 15.0;
+        let t57 = -5.0 * s2;
+        let t14 = s3 * t57;
+        let t15 = t7 * c2 + t14;
+        let t18 = t15 + 25.0;
+        let t11 = t7 * s2;
+        let t56 = s3 * c2;
+        let t16 = t11 + 5.0 * t56;
+        let t55 = -s1;
+        let t25 = t18 * c1 + t16 * t55;
+        let t27 = -t25;
+        let t26 = t18 * s1 + t16 * c1;
+        let t28 = -t26;
+        let t31 = -5.0 * t56;
+        let t32 = t31 - t11;
+        let t36 = -(c1 * t32 + t15 * t55);
+        let t39 = -(t15 * c1 + s1 * t32);
+        let t41 = t31 + c3 * t57;
+        let t44 = t14 + t4 * c2;
+        let t47 = -(c1 * t41 + t44 * t55);
+        let t51 = -(s1 * t41 + c1 * t44);
+        let t54 = t25 * t25 + t26 * t26;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
-                u1: t37,
-                u2: t38,
-                scale: ::swingarm::math::sqrt(t170) * 9.8,
+                u1: t27,
+                u2: t28,
+                scale: ::swingarm::math::sqrt(t54),
             },
             &::swingarm::FirstPartials {
-                u1: [0.0, t83, t99],
-                u2: [0.0, t86, t103],
+                u1: [0.0, t36, t47],
+                u2: [0.0, t39, t51],
             },
             &[
                 ::core::option::Option::Some(-1.0),
@@ -217,47 +221,52 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t12 = t9 * c2;
-        let t14 = 5.0 * s3 * s2;
-        let t19 = -5.0 * s3 * s2;
-        let t20 = t12 + t19;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t23 = t12 + t19 + 25.0;
-        let t31 = t23 * c1 - t21 * s1;
-        let t32 = t23 * s1 + t21 * c1;
-        let t37 = -9.8 * t31;
-        let t38 = -9.8 * t32;
-        let t78 = -5.0 * s3 * c2;
-        let t79 = -t9 * s2 + t78;
-        let t80 = c1 * t79;
-        let t83 = -9.8 * (t80 - t20 * s1);
-        let t86 = -9.8 * (t20 * c1 + s1 * t79);
-        let t91 = t78 - 5.0 * c3 * s2;
-        let t92 = c1 * t91;
-        let t95 = t19 + 5.0 * c3 * c2;
-        let t99 = -9.8 * (t92 - s1 * t95);
-        let t103 = -9.8 * (s1 * t91 + c1 * t95);
-        let t105 = t14 - t9 * c2;
-        let t109 = -9.8 * (c1 * t105 - s1 * t79);
-        let t112 = -9.8 * (t80 + s1 * t105);
-        let t114 = t14 - 5.0 * c3 * c2;
-        let t118 = -9.8 * (c1 * t114 - s1 * t91);
-        let t121 = -9.8 * (t92 + s1 * t114);
-        let t170 = t31 * t31 + t32 * t32;
+        let t4 = 5.0 * c3;
+        let t7 = t4 + 15.0;
+        let t77 = -5.0 * s3;
+        let t15 = s2 * t77;
+        let t16 = t7 * c2 + t15;
+        let t19 = t16 + 25.0;
+        let t75 = 5.0 * s3;
+        let t17 = t7 * s2 + c2 * t75;
+        let t74 = -s1;
+        let t26 = t19 * c1 + t17 * t74;
+        let t28 = -t26;
+        let t27 = t19 * s1 + t17 * c1;
+        let t29 = -t27;
+        let t78 = -t7;
+        let t32 = c2 * t77;
+        let t33 = s2 * t78 + t32;
+        let t34 = c1 * t33;
+        let t37 = -(t34 + t16 * t74);
+        let t40 = -(t16 * c1 + s1 * t33);
+        let t76 = -5.0 * c3;
+        let t42 = t32 + s2 * t76;
+        let t43 = c1 * t42;
+        let t45 = t15 + t4 * c2;
+        let t48 = -(t43 + t45 * t74);
+        let t52 = -(s1 * t42 + c1 * t45);
+        let t11 = s2 * t75;
+        let t54 = t11 + c2 * t78;
+        let t58 = -(c1 * t54 + t33 * t74);
+        let t61 = -(t34 + s1 * t54);
+        let t63 = t11 + c2 * t76;
+        let t67 = -(c1 * t63 + t42 * t74);
+        let t70 = -(t43 + s1 * t63);
+        let t73 = t26 * t26 + t27 * t27;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
-                u1: t37,
-                u2: t38,
-                scale: ::swingarm::math::sqrt(t170) * 9.8,
+                u1: t28,
+                u2: t29,
+                scale: ::swingarm::math::sqrt(t73),
             },
             &::swingarm::FirstPartials {
-                u1: [0.0, t83, t99],
-                u2: [0.0, t86, t103],
+                u1: [0.0, t37, t48],
+                u2: [0.0, t40, t52],
             },
             &::swingarm::SecondPartials {
-                u1: [[0.0, 0.0, 0.0], [0.0, t109, t118], [0.0, 0.0, t118]],
-                u2: [[0.0, 0.0, 0.0], [0.0, t112, t121], [0.0, 0.0, t121]],
+                u1: [[0.0, 0.0, 0.0], [0.0, t58, t67], [0.0, 0.0, t67]],
+                u2: [[0.0, 0.0, 0.0], [0.0, t61, t70], [0.0, 0.0, t70]],
             },
             &[
                 ::core::option::Option::Some(-1.0),
@@ -272,16 +281,16 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t20 = t9 * c2 - 5.0 * s3 * s2;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
-        let t170 = t20 * t20 + t21 * t21;
+        let t6 = 5.0 * c3 + 15.0;
+        let t15 = t6 * s2 + 5.0 * s3 * c2;
+        let t14 = t6 * c2 - 5.0 * s3 * s2;
+        let t22 = t15 * s1 - t14 * c1;
+        let t24 = -(t15 * c1 + t14 * s1);
+        let t27 = t14 * t14 + t15 * t15;
         ::swingarm::Terms {
-            u1: t50,
-            u2: t52,
-            scale: ::swingarm::math::sqrt(t170) * 9.8,
+            u1: t22 * 9.8,
+            u2: t24 * 9.8,
+            scale: ::swingarm::math::sqrt(t27) * 9.8,
         }
     }
     /// Joint 2's swing angle (value only).
@@ -290,16 +299,16 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t20 = t9 * c2 - 5.0 * s3 * s2;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
-        let t170 = t20 * t20 + t21 * t21;
+        let t6 = 5.0 * c3 + 15.0;
+        let t15 = t6 * s2 + 5.0 * s3 * c2;
+        let t14 = t6 * c2 - 5.0 * s3 * s2;
+        let t22 = t15 * s1 - t14 * c1;
+        let t24 = -(t15 * c1 + t14 * s1);
+        let t27 = t14 * t14 + t15 * t15;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: t50,
-            u2: t52,
-            scale: ::swingarm::math::sqrt(t170) * 9.8,
+            u1: t22,
+            u2: t24,
+            scale: ::swingarm::math::sqrt(t27),
         })
     }
     /// Joint 2's swing angle (with its gradient).
@@ -310,26 +319,30 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t19 = -5.0 * s3 * s2;
-        let t20 = t9 * c2 + t19;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
-        let t91 = -5.0 * s3 * c2 - 5.0 * c3 * s2;
-        let t95 = t19 + 5.0 * c3 * c2;
-        let t124 = 9.8 * s1 * t95 - 9.8 * c1 * t91;
-        let t128 = -(9.8 * s1 * t91 + 9.8 * c1 * t95);
-        let t170 = t20 * t20 + t21 * t21;
+        let t4 = 5.0 * c3;
+        let t7 = t4 + 15.0;
+        let t41 = s3 * c2;
+        let t16 = t7 * s2 + 5.0 * t41;
+        let t43 = -5.0 * s2;
+        let t14 = s3 * t43;
+        let t15 = t7 * c2 + t14;
+        let t42 = -c1;
+        let t23 = t16 * s1 + t15 * t42;
+        let t25 = -(t16 * c1 + t15 * s1);
+        let t28 = c3 * t43 - 5.0 * t41;
+        let t30 = t14 + t4 * c2;
+        let t35 = -(s1 * t28 + c1 * t30);
+        let t37 = s1 * t30 + t28 * t42;
+        let t40 = t15 * t15 + t16 * t16;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
-                u1: t50,
-                u2: t52,
-                scale: ::swingarm::math::sqrt(t170) * 9.8,
+                u1: t23,
+                u2: t25,
+                scale: ::swingarm::math::sqrt(t40),
             },
             &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, t124],
-                u2: [0.0, 0.0, t128],
+                u1: [0.0, 0.0, t37],
+                u2: [0.0, 0.0, t35],
             },
             &[
                 ::core::option::Option::Some(-1.0),
@@ -346,34 +359,39 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t19 = -5.0 * s3 * s2;
-        let t20 = t9 * c2 + t19;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
-        let t91 = -5.0 * s3 * c2 - 5.0 * c3 * s2;
-        let t95 = t19 + 5.0 * c3 * c2;
-        let t114 = 5.0 * s3 * s2 - 5.0 * c3 * c2;
-        let t124 = 9.8 * s1 * t95 - 9.8 * c1 * t91;
-        let t125 = 9.8 * s1 * t91;
-        let t128 = -(t125 + 9.8 * c1 * t95);
-        let t130 = t125 - 9.8 * c1 * t114;
-        let t134 = -(9.8 * s1 * t114 + 9.8 * c1 * t91);
-        let t170 = t20 * t20 + t21 * t21;
+        let t4 = 5.0 * c3;
+        let t7 = t4 + 15.0;
+        let t51 = 5.0 * s3;
+        let t17 = t7 * s2 + c2 * t51;
+        let t53 = -5.0 * s3;
+        let t15 = s2 * t53;
+        let t16 = t7 * c2 + t15;
+        let t50 = -c1;
+        let t24 = t17 * s1 + t16 * t50;
+        let t26 = -(t17 * c1 + t16 * s1);
+        let t52 = -5.0 * c3;
+        let t29 = c2 * t53 + s2 * t52;
+        let t34 = s1 * t29;
+        let t32 = t15 + t4 * c2;
+        let t37 = -(t34 + c1 * t32);
+        let t39 = s2 * t51 + c2 * t52;
+        let t42 = -(c1 * t29 + s1 * t39);
+        let t44 = s1 * t32 + t29 * t50;
+        let t46 = t34 + t39 * t50;
+        let t49 = t16 * t16 + t17 * t17;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
-                u1: t50,
-                u2: t52,
-                scale: ::swingarm::math::sqrt(t170) * 9.8,
+                u1: t24,
+                u2: t26,
+                scale: ::swingarm::math::sqrt(t49),
             },
             &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, t124],
-                u2: [0.0, 0.0, t128],
+                u1: [0.0, 0.0, t44],
+                u2: [0.0, 0.0, t37],
             },
             &::swingarm::SecondPartials {
-                u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t130]],
-                u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t134]],
+                u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t46]],
+                u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t42]],
             },
             &[
                 ::core::option::Option::Some(-1.0),
@@ -388,15 +406,16 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
-        let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
-        let t172 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t14 = c2 * s1 + s2 * c1;
+        let t26 = 5.0 * s3;
+        let t15 = c2 * c1 - s2 * s1;
+        let t20 = t14 * t26 - 5.0 * c3 * t15;
+        let t22 = -(5.0 * c3 * t14 + t15 * t26);
+        let t25 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         ::swingarm::Terms {
-            u1: t74,
-            u2: t76,
-            scale: ::swingarm::math::sqrt(t172) * 9.8,
+            u1: t20 * 9.8,
+            u2: t22 * 9.8,
+            scale: ::swingarm::math::sqrt(t25) * 9.8,
         }
     }
     /// Joint 3's swing angle (value only).
@@ -405,15 +424,16 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
-        let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
-        let t172 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t14 = c2 * s1 + s2 * c1;
+        let t26 = 5.0 * s3;
+        let t15 = c2 * c1 - s2 * s1;
+        let t20 = t14 * t26 - 5.0 * c3 * t15;
+        let t22 = -(5.0 * c3 * t14 + t15 * t26);
+        let t25 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: t74,
-            u2: t76,
-            scale: ::swingarm::math::sqrt(t172) * 9.8,
+            u1: t20,
+            u2: t22,
+            scale: ::swingarm::math::sqrt(t25),
         })
     }
     /// Joint 3's swing angle (with its gradient).
@@ -424,16 +444,17 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
-        let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
-        let t172 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t15 = c2 * s1 + s2 * c1;
+        let t27 = 5.0 * s3;
+        let t16 = c2 * c1 - s2 * s1;
+        let t21 = t15 * t27 - 5.0 * c3 * t16;
+        let t23 = -(5.0 * c3 * t15 + t16 * t27);
+        let t26 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
-                u1: t74,
-                u2: t76,
-                scale: ::swingarm::math::sqrt(t172) * 9.8,
+                u1: t21,
+                u2: t23,
+                scale: ::swingarm::math::sqrt(t26),
             },
             &::swingarm::FirstPartials {
                 u1: [0.0, 0.0, 0.0],
@@ -454,16 +475,17 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
-        let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
-        let t172 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t15 = c2 * s1 + s2 * c1;
+        let t27 = 5.0 * s3;
+        let t16 = c2 * c1 - s2 * s1;
+        let t21 = t15 * t27 - 5.0 * c3 * t16;
+        let t23 = -(5.0 * c3 * t15 + t16 * t27);
+        let t26 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
-                u1: t74,
-                u2: t76,
-                scale: ::swingarm::math::sqrt(t172) * 9.8,
+                u1: t21,
+                u2: t23,
+                scale: ::swingarm::math::sqrt(t26),
             },
             &::swingarm::FirstPartials {
                 u1: [0.0, 0.0, 0.0],
@@ -486,40 +508,42 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t12 = t9 * c2;
-        let t19 = -5.0 * s3 * s2;
-        let t20 = t12 + t19;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t23 = t12 + t19 + 25.0;
-        let t31 = t23 * c1 - t21 * s1;
-        let t32 = t23 * s1 + t21 * c1;
-        let t37 = -9.8 * t31;
-        let t38 = -9.8 * t32;
-        let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
-        let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
-        let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
-        let t170 = t31 * t31 + t32 * t32;
-        let t173 = t20 * t20 + t21 * t21;
-        let t178 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t3 = 5.0 * c3;
+        let t6 = t3 + 15.0;
+        let t14 = t6 * c2 - 5.0 * s3 * s2;
+        let t17 = t14 + 25.0;
+        let t56 = 5.0 * s3;
+        let t15 = t6 * s2 + c2 * t56;
+        let t57 = -s1;
+        let t25 = t17 * c1 + t15 * t57;
+        let t27 = -t25;
+        let t23 = t15 * c1;
+        let t26 = t17 * s1 + t23;
+        let t28 = -t26;
+        let t31 = t15 * s1 - t14 * c1;
+        let t33 = -(t23 + t14 * s1);
+        let t38 = c2 * s1 + s2 * c1;
+        let t39 = s2 * t57 + c2 * c1;
+        let t44 = t38 * t56 - 5.0 * c3 * t39;
+        let t46 = -(t3 * t38 + t39 * t56);
+        let t49 = t25 * t25 + t26 * t26;
+        let t52 = t14 * t14 + t15 * t15;
+        let t55 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         [
             ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t37,
-                u2: t38,
-                scale: ::swingarm::math::sqrt(t170) * 9.8,
+                u1: t27,
+                u2: t28,
+                scale: ::swingarm::math::sqrt(t49),
             }),
             ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t50,
-                u2: t52,
-                scale: ::swingarm::math::sqrt(t173) * 9.8,
+                u1: t31,
+                u2: t33,
+                scale: ::swingarm::math::sqrt(t52),
             }),
             ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t74,
-                u2: t76,
-                scale: ::swingarm::math::sqrt(t178) * 9.8,
+                u1: t44,
+                u2: t46,
+                scale: ::swingarm::math::sqrt(t55),
             }),
         ]
     }
@@ -531,45 +555,51 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t12 = t9 * c2;
-        let t19 = -5.0 * s3 * s2;
-        let t20 = t12 + t19;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t23 = t12 + t19 + 25.0;
-        let t31 = t23 * c1 - t21 * s1;
-        let t32 = t23 * s1 + t21 * c1;
-        let t37 = -9.8 * t31;
-        let t38 = -9.8 * t32;
-        let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
-        let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
-        let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
-        let t78 = -5.0 * s3 * c2;
-        let t79 = -t9 * s2 + t78;
-        let t83 = -9.8 * (c1 * t79 - t20 * s1);
-        let t86 = -9.8 * (t20 * c1 + s1 * t79);
-        let t91 = t78 - 5.0 * c3 * s2;
-        let t95 = t19 + 5.0 * c3 * c2;
-        let t99 = -9.8 * (c1 * t91 - s1 * t95);
-        let t103 = -9.8 * (s1 * t91 + c1 * t95);
-        let t124 = 9.8 * s1 * t95 - 9.8 * c1 * t91;
-        let t128 = -(9.8 * s1 * t91 + 9.8 * c1 * t95);
-        let t170 = t31 * t31 + t32 * t32;
-        let t173 = t20 * t20 + t21 * t21;
-        let t178 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t4 = 5.0 * c3;
+        let t7 = t4 + 15.0;
+        let t86 = -5.0 * s3;
+        let t14 = s2 * t86;
+        let t15 = t7 * c2 + t14;
+        let t18 = t15 + 25.0;
+        let t11 = t7 * s2;
+        let t84 = 5.0 * s3;
+        let t16 = t11 + c2 * t84;
+        let t83 = -s1;
+        let t26 = t18 * c1 + t16 * t83;
+        let t28 = -t26;
+        let t24 = t16 * c1;
+        let t27 = t18 * s1 + t24;
+        let t29 = -t27;
+        let t87 = -c1;
+        let t33 = t16 * s1 + t15 * t87;
+        let t35 = -(t24 + t15 * s1);
+        let t40 = c2 * s1 + s2 * c1;
+        let t41 = s2 * t83 + c2 * c1;
+        let t85 = -5.0 * c3;
+        let t46 = t40 * t84 + t41 * t85;
+        let t48 = -(t4 * t40 + t41 * t84);
+        let t50 = c2 * t86;
+        let t51 = t50 - t11;
+        let t55 = -(c1 * t51 + t15 * t83);
+        let t58 = -(t15 * c1 + s1 * t51);
+        let t60 = t50 + s2 * t85;
+        let t63 = t14 + t4 * c2;
+        let t67 = -(c1 * t60 + t63 * t83);
+        let t71 = -(s1 * t60 + c1 * t63);
+        let t73 = s1 * t63 + t60 * t87;
+        let t76 = t26 * t26 + t27 * t27;
+        let t79 = t15 * t15 + t16 * t16;
+        let t82 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         [
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
-                    u1: t37,
-                    u2: t38,
-                    scale: ::swingarm::math::sqrt(t170) * 9.8,
+                    u1: t28,
+                    u2: t29,
+                    scale: ::swingarm::math::sqrt(t76),
                 },
                 &::swingarm::FirstPartials {
-                    u1: [0.0, t83, t99],
-                    u2: [0.0, t86, t103],
+                    u1: [0.0, t55, t67],
+                    u2: [0.0, t58, t71],
                 },
                 &[
                     ::core::option::Option::Some(-1.0),
@@ -579,13 +609,13 @@ impl Planar3R {
             ),
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
-                    u1: t50,
-                    u2: t52,
-                    scale: ::swingarm::math::sqrt(t173) * 9.8,
+                    u1: t33,
+                    u2: t35,
+                    scale: ::swingarm::math::sqrt(t79),
                 },
                 &::swingarm::FirstPartials {
-                    u1: [0.0, 0.0, t124],
-                    u2: [0.0, 0.0, t128],
+                    u1: [0.0, 0.0, t73],
+                    u2: [0.0, 0.0, t71],
                 },
                 &[
                     ::core::option::Option::Some(-1.0),
@@ -595,9 +625,9 @@ impl Planar3R {
             ),
             ::swingarm::Swing::from_partials(
                 ::swingarm::Terms {
-                    u1: t74,
-                    u2: t76,
-                    scale: ::swingarm::math::sqrt(t178) * 9.8,
+                    u1: t46,
+                    u2: t48,
+                    scale: ::swingarm::math::sqrt(t82),
                 },
                 &::swingarm::FirstPartials {
                     u1: [0.0, 0.0, 0.0],
@@ -619,61 +649,66 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t9 = 5.0 * c3 + 15.0;
-        let t12 = t9 * c2;
-        let t14 = 5.0 * s3 * s2;
-        let t19 = -5.0 * s3 * s2;
-        let t20 = t12 + t19;
-        let t21 = t9 * s2 + 5.0 * s3 * c2;
-        let t23 = t12 + t19 + 25.0;
-        let t31 = t23 * c1 - t21 * s1;
-        let t32 = t23 * s1 + t21 * c1;
-        let t37 = -9.8 * t31;
-        let t38 = -9.8 * t32;
-        let t50 = 9.8 * t21 * s1 - 9.8 * t20 * c1;
-        let t52 = -(9.8 * t20 * s1 + 9.8 * t21 * c1);
-        let t63 = 9.8 * c2 * s1 + 9.8 * s2 * c1;
-        let t64 = -9.8 * s2 * s1 + 9.8 * c2 * c1;
-        let t74 = 5.0 * s3 * t63 - 5.0 * c3 * t64;
-        let t76 = -(5.0 * c3 * t63 + 5.0 * s3 * t64);
-        let t78 = -5.0 * s3 * c2;
-        let t79 = -t9 * s2 + t78;
-        let t80 = c1 * t79;
-        let t83 = -9.8 * (t80 - t20 * s1);
-        let t86 = -9.8 * (t20 * c1 + s1 * t79);
-        let t91 = t78 - 5.0 * c3 * s2;
-        let t92 = c1 * t91;
-        let t95 = t19 + 5.0 * c3 * c2;
-        let t99 = -9.8 * (t92 - s1 * t95);
-        let t103 = -9.8 * (s1 * t91 + c1 * t95);
-        let t105 = t14 - t9 * c2;
-        let t109 = -9.8 * (c1 * t105 - s1 * t79);
-        let t112 = -9.8 * (t80 + s1 * t105);
-        let t114 = t14 - 5.0 * c3 * c2;
-        let t118 = -9.8 * (c1 * t114 - s1 * t91);
-        let t121 = -9.8 * (t92 + s1 * t114);
-        let t124 = 9.8 * s1 * t95 - 9.8 * c1 * t91;
-        let t125 = 9.8 * s1 * t91;
-        let t128 = -(t125 + 9.8 * c1 * t95);
-        let t130 = t125 - 9.8 * c1 * t114;
-        let t134 = -(9.8 * s1 * t114 + 9.8 * c1 * t91);
-        let t170 = t31 * t31 + t32 * t32;
-        let t173 = t20 * t20 + t21 * t21;
-        let t178 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        let t4 = 5.0 * c3;
+        let t7 = t4 + 15.0;
+        let t108 = -5.0 * s3;
+        let t15 = s2 * t108;
+        let t16 = t7 * c2 + t15;
+        let t19 = t16 + 25.0;
+        let t105 = 5.0 * s3;
+        let t17 = t7 * s2 + c2 * t105;
+        let t104 = -s1;
+        let t27 = t19 * c1 + t17 * t104;
+        let t29 = -t27;
+        let t25 = t17 * c1;
+        let t28 = t19 * s1 + t25;
+        let t30 = -t28;
+        let t107 = -c1;
+        let t34 = t17 * s1 + t16 * t107;
+        let t36 = -(t25 + t16 * s1);
+        let t41 = c2 * s1 + s2 * c1;
+        let t42 = s2 * t104 + c2 * c1;
+        let t106 = -5.0 * c3;
+        let t47 = t41 * t105 + t42 * t106;
+        let t49 = -(t4 * t41 + t42 * t105);
+        let t109 = -t7;
+        let t51 = c2 * t108;
+        let t52 = s2 * t109 + t51;
+        let t53 = c1 * t52;
+        let t56 = -(t53 + t16 * t104);
+        let t59 = -(t16 * c1 + s1 * t52);
+        let t61 = t51 + s2 * t106;
+        let t62 = c1 * t61;
+        let t64 = t15 + t4 * c2;
+        let t68 = -(t62 + t64 * t104);
+        let t69 = s1 * t61;
+        let t72 = -(t69 + c1 * t64);
+        let t11 = s2 * t105;
+        let t74 = t11 + c2 * t109;
+        let t78 = -(c1 * t74 + t52 * t104);
+        let t81 = -(t53 + s1 * t74);
+        let t83 = t11 + c2 * t106;
+        let t87 = -(c1 * t83 + t61 * t104);
+        let t90 = -(t62 + s1 * t83);
+        let t92 = s1 * t64 + t61 * t107;
+        let t94 = t69 + t83 * t107;
+        let t97 = t27 * t27 + t28 * t28;
+        let t100 = t16 * t16 + t17 * t17;
+        let t103 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
         [
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
-                    u1: t37,
-                    u2: t38,
-                    scale: ::swingarm::math::sqrt(t170) * 9.8,
+                    u1: t29,
+                    u2: t30,
+                    scale: ::swingarm::math::sqrt(t97),
                 },
                 &::swingarm::FirstPartials {
-                    u1: [0.0, t83, t99],
-                    u2: [0.0, t86, t103],
+                    u1: [0.0, t56, t68],
+                    u2: [0.0, t59, t72],
                 },
                 &::swingarm::SecondPartials {
-                    u1: [[0.0, 0.0, 0.0], [0.0, t109, t118], [0.0, 0.0, t118]],
-                    u2: [[0.0, 0.0, 0.0], [0.0, t112, t121], [0.0, 0.0, t121]],
+                    u1: [[0.0, 0.0, 0.0], [0.0, t78, t87], [0.0, 0.0, t87]],
+                    u2: [[0.0, 0.0, 0.0], [0.0, t81, t90], [0.0, 0.0, t90]],
                 },
                 &[
                     ::core::option::Option::Some(-1.0),
@@ -683,17 +718,17 @@ impl Planar3R {
             ),
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
-                    u1: t50,
-                    u2: t52,
-                    scale: ::swingarm::math::sqrt(t173) * 9.8,
+                    u1: t34,
+                    u2: t36,
+                    scale: ::swingarm::math::sqrt(t100),
                 },
                 &::swingarm::FirstPartials {
-                    u1: [0.0, 0.0, t124],
-                    u2: [0.0, 0.0, t128],
+                    u1: [0.0, 0.0, t92],
+                    u2: [0.0, 0.0, t72],
                 },
                 &::swingarm::SecondPartials {
-                    u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t130]],
-                    u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t134]],
+                    u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t94]],
+                    u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t90]],
                 },
                 &[
                     ::core::option::Option::Some(-1.0),
@@ -703,9 +738,9 @@ impl Planar3R {
             ),
             ::swingarm::Swing::from_second_partials(
                 ::swingarm::Terms {
-                    u1: t74,
-                    u2: t76,
-                    scale: ::swingarm::math::sqrt(t178) * 9.8,
+                    u1: t47,
+                    u2: t49,
+                    scale: ::swingarm::math::sqrt(t103),
                 },
                 &::swingarm::FirstPartials {
                     u1: [0.0, 0.0, 0.0],
@@ -723,37 +758,297 @@ impl Planar3R {
             ),
         ]
     }
+    /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is `θ̂_{i+1}`, `gradient[3 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[9 i + 3 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The states say which joints are regular; the derivatives of the others are 0 (undefined there), their angles 0 (Eq. 7) or π.
+    pub fn values_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 3],
+    ) -> [::swingarm::SwingState; 3] {
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let mut states = [::swingarm::SwingState::AxisAligned; 3];
+        let t3 = 5.0 * c3;
+        let t6 = t3 + 15.0;
+        let t14 = t6 * c2 - 5.0 * s3 * s2;
+        let t17 = t14 + 25.0;
+        let t56 = 5.0 * s3;
+        let t15 = t6 * s2 + c2 * t56;
+        let t57 = -s1;
+        let t25 = t17 * c1 + t15 * t57;
+        let t27 = -t25;
+        let t23 = t15 * c1;
+        let t26 = t17 * s1 + t23;
+        let t28 = -t26;
+        let t49 = t25 * t25 + t26 * t26;
+        {
+            let (u1, u2) = (t27, t28);
+            let (state, angle) = ::swingarm::SwingState::classify(u1, u2, t49);
+            theta[0] = angle;
+            states[0] = state;
+        }
+        let t31 = t15 * s1 - t14 * c1;
+        let t33 = -(t23 + t14 * s1);
+        let t52 = t14 * t14 + t15 * t15;
+        {
+            let (u1, u2) = (t31, t33);
+            let (state, angle) = ::swingarm::SwingState::classify(u1, u2, t52);
+            theta[1] = angle;
+            states[1] = state;
+        }
+        let t38 = c2 * s1 + s2 * c1;
+        let t39 = s2 * t57 + c2 * c1;
+        let t44 = t38 * t56 - 5.0 * c3 * t39;
+        let t46 = -(t3 * t38 + t39 * t56);
+        let t55 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        {
+            let (u1, u2) = (t44, t46);
+            let (state, angle) = ::swingarm::SwingState::classify(u1, u2, t55);
+            theta[2] = angle;
+            states[2] = state;
+        }
+        states
+    }
+    /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]` is `θ̂_{i+1}`, `gradient[3 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[9 i + 3 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The states say which joints are regular; the derivatives of the others are 0 (undefined there), their angles 0 (Eq. 7) or π.
+    pub fn gradients_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 3],
+        gradient: &mut [f64; 9],
+    ) -> [::swingarm::SwingState; 3] {
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let mut states = [::swingarm::SwingState::AxisAligned; 3];
+        let t3 = 5.0 * c3;
+        let t6 = t3 + 15.0;
+        let t78 = -5.0 * s3;
+        let t13 = s2 * t78;
+        let t14 = t6 * c2 + t13;
+        let t10 = t6 * s2;
+        let t76 = 5.0 * s3;
+        let t15 = t10 + c2 * t76;
+        let t17 = t14 + 25.0;
+        let t75 = -s1;
+        let t25 = t17 * c1 + t15 * t75;
+        let t23 = t15 * c1;
+        let t26 = t17 * s1 + t23;
+        let t27 = -t25;
+        let t28 = -t26;
+        let t29 = t14 * c1;
+        let t77 = -5.0 * c3;
+        let t49 = c2 * t78;
+        let t57 = t49 + s2 * t77;
+        let t60 = t13 + t3 * c2;
+        let t68 = t25 * t25 + t26 * t26;
+        {
+            let (u1, u2) = (t27, t28);
+            let (state, angle) = ::swingarm::SwingState::classify(u1, u2, t68);
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let (x, y) = (t25, t26);
+                let inverse = 1.0 / (x * x + y * y);
+                let (sxn, syn) = (x * inverse, y * inverse);
+                let t50 = t49 - t10;
+                let t53 = c1 * t50 + t14 * t75;
+                let t55 = t29 + s1 * t50;
+                let sim2 = sxn * t55 - syn * t53;
+                gradient[1] = -sim2;
+                let t62 = c1 * t57 + t60 * t75;
+                let t65 = s1 * t57 + c1 * t60;
+                let sim3 = sxn * t65 - syn * t62;
+                gradient[2] = -sim3;
+                gradient[0] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+            }
+        }
+        let t32 = t15 * s1 - t29;
+        let t34 = -(t23 + t14 * s1);
+        let t71 = t14 * t14 + t15 * t15;
+        {
+            let (u1, u2) = (t32, t34);
+            let (state, angle) = ::swingarm::SwingState::classify(u1, u2, t71);
+            theta[1] = angle;
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let (x, y) = (t14, t15);
+                let inverse = 1.0 / (x * x + y * y);
+                let (sxn, syn) = (x * inverse, y * inverse);
+                let sim3 = sxn * t60 - syn * t57;
+                gradient[5] = -sim3;
+                gradient[3] = -1.0;
+                gradient[4] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 3, 3);
+            }
+        }
+        let t39 = c2 * s1 + s2 * c1;
+        let t40 = s2 * t75 + c2 * c1;
+        let t45 = t39 * t76 + t40 * t77;
+        let t47 = -(t3 * t39 + t40 * t76);
+        let t74 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        {
+            let (u1, u2) = (t45, t47);
+            let (state, angle) = ::swingarm::SwingState::classify(u1, u2, t74);
+            theta[2] = angle;
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[6] = -1.0;
+                gradient[7] = -1.0;
+                gradient[8] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 6, 3);
+            }
+        }
+        states
+    }
+    /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays: `theta[i]` is `θ̂_{i+1}`, `gradient[3 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[9 i + 3 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The states say which joints are regular; the derivatives of the others are 0 (undefined there), their angles 0 (Eq. 7) or π.
+    pub fn hessians_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 3],
+        gradient: &mut [f64; 9],
+        hessian: &mut [f64; 27],
+    ) -> [::swingarm::SwingState; 3] {
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let mut states = [::swingarm::SwingState::AxisAligned; 3];
+        let t3 = 5.0 * c3;
+        let t6 = t3 + 15.0;
+        let t93 = -5.0 * s3;
+        let t14 = s2 * t93;
+        let t15 = t6 * c2 + t14;
+        let t91 = 5.0 * s3;
+        let t16 = t6 * s2 + c2 * t91;
+        let t18 = t15 + 25.0;
+        let t90 = -s1;
+        let t26 = t18 * c1 + t16 * t90;
+        let t24 = t16 * c1;
+        let t27 = t18 * s1 + t24;
+        let t28 = -t26;
+        let t29 = -t27;
+        let t30 = t15 * c1;
+        let t92 = -5.0 * c3;
+        let t50 = c2 * t93;
+        let t58 = t50 + s2 * t92;
+        let t61 = t14 + t3 * c2;
+        let t10 = s2 * t91;
+        let t75 = t10 + c2 * t92;
+        let t83 = t26 * t26 + t27 * t27;
+        {
+            let (u1, u2) = (t28, t29);
+            let (state, angle) = ::swingarm::SwingState::classify(u1, u2, t83);
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let (x, y) = (t26, t27);
+                let inverse = 1.0 / (x * x + y * y);
+                let (sxn, syn) = (x * inverse, y * inverse);
+                let t94 = -t6;
+                let t51 = s2 * t94 + t50;
+                let t52 = c1 * t51;
+                let t54 = t52 + t15 * t90;
+                let t56 = t30 + s1 * t51;
+                let sim2 = sxn * t56 - syn * t54;
+                gradient[1] = -sim2;
+                let sre2 = sxn * t54 + syn * t56;
+                let t59 = c1 * t58;
+                let t63 = t59 + t61 * t90;
+                let t66 = s1 * t58 + c1 * t61;
+                let sim3 = sxn * t66 - syn * t63;
+                gradient[2] = -sim3;
+                let sre3 = sxn * t63 + syn * t66;
+                gradient[0] = -1.0;
+                let t68 = t10 + c2 * t94;
+                let t71 = c1 * t68 + t51 * t90;
+                let t73 = t52 + s1 * t68;
+                hessian[4] = 2.0 * sre2 * sim2 - (sxn * t73 - syn * t71);
+                let t78 = c1 * t75 + t58 * t90;
+                let t80 = t59 + s1 * t75;
+                let h2_3 = sre2 * sim3 + sim2 * sre3 - (sxn * t80 - syn * t78);
+                hessian[5] = h2_3;
+                hessian[7] = h2_3;
+                hessian[8] = 2.0 * sre3 * sim3 - (sxn * t80 - syn * t78);
+                ::swingarm::math::clear(hessian, 0, 4);
+                hessian[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+                ::swingarm::math::clear(hessian, 0, 9);
+            }
+        }
+        let t33 = t16 * s1 - t30;
+        let t35 = -(t24 + t15 * s1);
+        let t86 = t15 * t15 + t16 * t16;
+        {
+            let (u1, u2) = (t33, t35);
+            let (state, angle) = ::swingarm::SwingState::classify(u1, u2, t86);
+            theta[1] = angle;
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let (x, y) = (t15, t16);
+                let inverse = 1.0 / (x * x + y * y);
+                let (sxn, syn) = (x * inverse, y * inverse);
+                let sim3 = sxn * t61 - syn * t58;
+                gradient[5] = -sim3;
+                let sre3 = sxn * t58 + syn * t61;
+                gradient[3] = -1.0;
+                gradient[4] = -1.0;
+                hessian[17] = 2.0 * sre3 * sim3 - (sxn * t58 - syn * t75);
+                ::swingarm::math::clear(hessian, 9, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 3, 3);
+                ::swingarm::math::clear(hessian, 9, 9);
+            }
+        }
+        let t40 = c2 * s1 + s2 * c1;
+        let t41 = s2 * t90 + c2 * c1;
+        let t46 = t40 * t91 + t41 * t92;
+        let t48 = -(t3 * t40 + t41 * t91);
+        let t89 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
+        {
+            let (u1, u2) = (t46, t48);
+            let (state, angle) = ::swingarm::SwingState::classify(u1, u2, t89);
+            theta[2] = angle;
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[6] = -1.0;
+                gradient[7] = -1.0;
+                gradient[8] = -1.0;
+                ::swingarm::math::clear(hessian, 18, 9);
+            } else {
+                ::swingarm::math::clear(gradient, 6, 3);
+                ::swingarm::math::clear(hessian, 18, 9);
+            }
+        }
+        states
+    }
     /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
     pub fn hand_pose_of(q: &::swingarm::Config<3>) -> ::swingarm::Pose {
         let q: [f64; 3] = (*q).into();
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t54 = c2 * s1;
-        let t56 = s2 * c1;
-        let t60 = c2 * c1;
-        let t137 = -s2 * s1;
-        let t138 = t60 + t137;
-        let t139 = -s2 * c1 - c2 * s1;
-        let t140 = t54 + t56;
-        let t143 = c3 * t138;
-        let t144 = s3 * t139;
-        let t146 = s3 * t138;
-        let t149 = t143 + t144;
-        let t150 = -s3 * t138 + c3 * t139;
-        let t151 = c3 * t140;
-        let t154 = t146 + t151;
-        let t155 = t143 - s3 * t140;
-        let t156 = c1 + t60 + t137 + t143 + t144;
-        let t157 = s1 + t54 + t56 + t146 + t151;
+        let t32 = -s2;
+        let t15 = s1 * t32 + c2 * c1;
+        let t16 = c3 * t15;
+        let t9 = c2 * s1;
+        let t20 = c1 * t32 - t9;
+        let t24 = t16 + s3 * t20;
+        let t31 = -s3;
+        let t25 = t15 * t31 + c3 * t20;
+        let t14 = t9 + s2 * c1;
+        let t27 = c3 * t14 + s3 * t15;
+        let t28 = t16 + t14 * t31;
+        let t29 = c1 + t15 + t24;
+        let t30 = s1 + t14 + t27;
         ::swingarm::Pose {
-            position: ::swingarm::nalgebra::Vector3::new(t156, t157, 0.0),
+            position: ::swingarm::nalgebra::Vector3::new(t29, t30, 0.0),
             rotation: ::swingarm::nalgebra::Matrix3::new(
-                t149,
-                t150,
+                t24,
+                t25,
                 0.0,
-                t154,
-                t155,
+                t27,
+                t28,
                 0.0,
                 0.0,
                 0.0,
@@ -767,27 +1062,26 @@ impl Planar3R {
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t54 = c2 * s1;
-        let t56 = s2 * c1;
-        let t60 = c2 * c1;
-        let t137 = -s2 * s1;
-        let t138 = t60 + t137;
-        let t143 = c3 * t138;
-        let t144 = s3 * (-s2 * c1 - c2 * s1);
-        let t146 = s3 * t138;
-        let t151 = c3 * (t54 + t56);
-        let t156 = c1 + t60 + t137 + t143 + t144;
-        let t158 = -(s1 + t54 + t56 + t146 + t151);
-        let t160 = t60 + t137 + t143 + t144;
-        let t162 = -(t54 + t56 + t146 + t151);
-        let t164 = c1 + t60 + t137 + t143 + t144 - (c1 + t60 + t137);
-        let t167 = -(s1 + t54 + t56 + t146 + t151 - (s1 + t54 + t56));
+        let t41 = -s2;
+        let t15 = s1 * t41 + c2 * c1;
+        let t35 = c1 + t15;
+        let t9 = c2 * s1;
+        let t37 = c3 * t15 + s3 * (c1 * t41 - t9);
+        let t24 = t35 + t37;
+        let t14 = t9 + s2 * c1;
+        let t36 = s1 + t14;
+        let t38 = c3 * t14 + s3 * t15;
+        let t26 = -(t36 + t38);
+        let t27 = t15 + t37;
+        let t29 = -(t14 + t38);
+        let t31 = t35 + t37 - (c1 + t15);
+        let t34 = -(t36 + t38 - (s1 + t14));
         ::swingarm::Jacobian::<
             3,
         >::from([
-            [t158, t156, 0.0, 0.0, 0.0, 1.0],
-            [t162, t160, 0.0, 0.0, 0.0, 1.0],
-            [t167, t164, 0.0, 0.0, 0.0, 1.0],
+            [t26, t24, 0.0, 0.0, 0.0, 1.0],
+            [t29, t27, 0.0, 0.0, 0.0, 1.0],
+            [t34, t31, 0.0, 0.0, 0.0, 1.0],
         ])
     }
 }

@@ -8,6 +8,7 @@
 //! left to the runtime's `Swing::from_*` constructors.
 
 mod chain;
+mod flat;
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -48,6 +49,7 @@ pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
     let known = facts.iter().map(|f| known_entries(f));
     let joint_fns = (0..model.dof()).map(|i| joint_functions(&derivation, i, model.dof()));
     let all_fns = all_functions(&derivation, model.dof());
+    let flat_fns = flat::flat_functions(&derivation, model.dof());
     let kinematics = kinematics_functions(&derivation, model.dof());
     let dispatch = dispatch(name, model.dof());
     let structure = unit_struct(declaration);
@@ -79,6 +81,7 @@ pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
             pub const KNOWN_GRADIENT: [[::core::option::Option<f64>; #n]; #n] = [#(#known),*];
             #(#joint_fns)*
             #all_fns
+            #flat_fns
             #kinematics
         }
 
@@ -150,7 +153,7 @@ fn finish(
     if joint.facts.swing_identically_zero {
         return quote!(::swingarm::Swing::AxisAligned);
     }
-    let terms = terms_literal(d, value, joint, norm);
+    let terms = terms_literal(d, value, joint, norm, false);
     let known = known_entries(&joint.facts);
     let first = |k: usize| {
         let entries = joint.first.iter().map(|pair| value(pair[k]));
@@ -222,7 +225,7 @@ fn terms_function(d: &Derivation, arena: &Arena, i: usize, norm: Id, n: usize) -
     let block = emit_block(arena, &roots);
     let read = read_q(block.reads_q, n);
     let statements = &block.statements;
-    let terms = terms_literal(d, &|id| block.value(id), joint, norm);
+    let terms = terms_literal(d, &|id| block.value(id), joint, norm, true);
     let fn_name = format_ident!("terms_joint_{}", i + 1);
     let doc = format!(
         " Joint {}'s terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖`.",
@@ -238,17 +241,23 @@ fn terms_function(d: &Derivation, arena: &Arena, i: usize, norm: Id, n: usize) -
     }
 }
 
-/// `::swingarm::Terms { … }` from emitted values.
+/// `::swingarm::Terms { … }` from emitted values: the physical terms (times `‖g‖`) for
+/// `terms_joint_i`, the unit-gravity ones where only `θ̂` and its derivatives follow.
 fn terms_literal(
     d: &Derivation,
     value: &dyn Fn(Id) -> TokenStream,
     joint: &SwingForms,
     norm: Id,
+    physical: bool,
 ) -> TokenStream {
     let (u1, u2) = (value(joint.u1), value(joint.u2));
-    let g = Literal::f64_unsuffixed(d.gravity_norm);
     let norm = value(norm);
-    quote!(::swingarm::Terms { u1: #u1, u2: #u2, scale: ::swingarm::math::sqrt(#norm) * #g })
+    if physical {
+        let g = Literal::f64_unsuffixed(d.gravity_norm);
+        quote!(::swingarm::Terms { u1: #u1 * #g, u2: #u2 * #g, scale: ::swingarm::math::sqrt(#norm) * #g })
+    } else {
+        quote!(::swingarm::Terms { u1: #u1, u2: #u2, scale: ::swingarm::math::sqrt(#norm) })
+    }
 }
 
 /// The three single-joint entry points of joint `i`.
@@ -453,12 +462,16 @@ pub struct EntryStats {
     pub name: String,
     /// Arithmetic operations written out as trees, nothing shared.
     pub tree_operations: u64,
-    /// Arithmetic operations emitted, every node computed once.
+    /// Arithmetic operations with every node of the arena computed once.
     pub operations: usize,
+    /// Arithmetic operations emitted: the shared nodes after pairwise
+    /// common-subexpression elimination (`expr::emit_block`).
+    pub emitted: usize,
 }
 
 /// Operation counts of every swing-angle entry point of `model`, before and after
-/// sharing (sines and cosines not counted; the runtime's quotient rule not included).
+/// sharing and after pairwise elimination (sines and cosines not counted; the quotient
+/// rule of Eq. 8 not included).
 pub fn statistics(model: &Model) -> Vec<EntryStats> {
     let d = derive(model);
     let mut arena = d.arena.clone();
@@ -473,6 +486,7 @@ pub fn statistics(model: &Model) -> Vec<EntryStats> {
             name,
             tree_operations: arena.tree_operation_count(roots),
             operations: arena.operation_count(roots),
+            emitted: emit_block(&arena, roots).operations,
         });
     };
     for (order, order_name) in ORDER_NAMES.iter().enumerate() {

@@ -6,9 +6,10 @@
 //! common subexpressions are shared by construction and topological order is the arena
 //! order. Differentiation is exact and memoised.
 
+mod cse;
 mod emit;
 
-pub use emit::{Emitted, emit_block};
+pub use emit::{Emitted, Scope, Segment, emit_block, emit_segments};
 
 use std::collections::{BTreeMap, HashMap};
 
