@@ -252,3 +252,65 @@ impl<const N: usize> Swing<Derivatives<N>> {
         })
     }
 }
+
+impl Swing<()> {
+    /// Every joint's swing angle from what a flat entry point (`values_into`) wrote.
+    pub fn all_from_flat<const N: usize>(states: &[SwingState; N], theta: &[f64; N]) -> [Self; N] {
+        core::array::from_fn(|i| match (states[i], theta[i]) {
+            (SwingState::Regular, angle) => Swing::Regular {
+                angle,
+                derivatives: (),
+            },
+            (SwingState::AxisAligned, _) => Swing::AxisAligned,
+            (SwingState::Inverted, _) => Swing::Inverted,
+        })
+    }
+}
+
+impl<const N: usize> Swing<Gradient<N>> {
+    /// Every joint's swing angle and gradient from what `gradients_into` wrote
+    /// (`gradient[N i + j]`; entries past the slice's end read as 0).
+    pub fn all_from_flat(
+        states: &[SwingState; N],
+        theta: &[f64; N],
+        gradient: &[f64],
+    ) -> [Self; N] {
+        let at = |i: usize, j: usize| gradient.get(N * i + j).copied().unwrap_or(0.0);
+        core::array::from_fn(|i| match states[i] {
+            SwingState::Regular => Swing::Regular {
+                angle: theta[i],
+                derivatives: Gradient::from_fn(|j, _| at(i, j)),
+            },
+            SwingState::AxisAligned => Swing::AxisAligned,
+            SwingState::Inverted => Swing::Inverted,
+        })
+    }
+}
+
+impl<const N: usize> Swing<Derivatives<N>> {
+    /// Every joint's swing angle, gradient and Hessian from what `hessians_into` wrote
+    /// (`gradient[N i + j]`, `hessian[N² i + N j + k]`; entries past a slice's end read
+    /// as 0).
+    pub fn all_from_flat(
+        states: &[SwingState; N],
+        theta: &[f64; N],
+        gradient: &[f64],
+        hessian: &[f64],
+    ) -> [Self; N] {
+        let first = |i: usize, j: usize| gradient.get(N * i + j).copied().unwrap_or(0.0);
+        let second = |i: usize, j: usize, k: usize| {
+            hessian.get(N * N * i + N * j + k).copied().unwrap_or(0.0)
+        };
+        core::array::from_fn(|i| match states[i] {
+            SwingState::Regular => Swing::Regular {
+                angle: theta[i],
+                derivatives: Derivatives {
+                    gradient: Gradient::from_fn(|j, _| first(i, j)),
+                    hessian: SMatrix::from_fn(|j, k| second(i, j, k)),
+                },
+            },
+            SwingState::AxisAligned => Swing::AxisAligned,
+            SwingState::Inverted => Swing::Inverted,
+        })
+    }
+}

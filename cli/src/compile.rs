@@ -25,7 +25,12 @@ pub fn compile(file: &Path, output: Option<&Path>, stats: bool) -> Result<String
         for entry in swingarm_codegen::emit::statistics(&described.model) {
             eprintln!(
                 "{:<22} {:>12} {:>12} {:>12}",
-                entry.name, entry.tree_operations, entry.operations, entry.emitted
+                entry.name,
+                entry
+                    .tree_operations
+                    .map_or_else(|| "-".to_string(), |t| t.to_string()),
+                entry.operations,
+                entry.emitted
             );
         }
     }

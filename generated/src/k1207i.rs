@@ -2093,1082 +2093,38 @@ impl K1207i {
         let _ = q;
         ::swingarm::Swing::AxisAligned
     }
-    /// Every joint's swing angle (value only), sharing all work.
+    /// Every joint's swing angle (value only), sharing all work ([`Self::values_into`]).
     pub fn values_all(q: &::swingarm::Config<7>) -> [::swingarm::Swing<()>; 7] {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let t10 = 0.1599246 * c6 + 0.34152889999999997 * s6;
-        let t15 = t10 - 0.42800219999999994;
-        let t25 = t15 * c5 - 0.05760719999999999 * s5;
-        let t29 = t25 + 1.1260123;
-        let t11 = 0.1599246 * s6 - 0.34152889999999997 * c6;
-        let t16 = t11 - 3.9548561999999996;
-        let t30 = 1.88704 - t16;
-        let t37 = t29 * c4 + t30 * s4;
-        let t42 = t37 - 2.0783964;
-        let t26 = t15 * s5 + 0.05760719999999999 * c5;
-        let t44 = t26 + 0.0711232;
-        let t52 = t42 * c3 - t44 * s3;
-        let t56 = t52 + 3.4087816;
-        let t38 = t29 * s4 - t30 * c4;
-        let t43 = t38 - 13.2440172;
-        let t57 = 3.0119461 - t43;
-        let t64 = t56 * c2 + t57 * s2;
-        let t68 = t64 - 5.3443632;
-        let t53 = t42 * s3 + t44 * c3;
-        let t69 = t53 - 0.057152999999999995;
-        let t77 = t68 * s1 + t69 * c1;
-        let t145 = -s1;
-        let t76 = t68 * c1 + t69 * t145;
-        let t78 = -t76;
-        let t65 = t56 * s2 - t57 * c2;
-        let t79 = t65 * c1;
-        let t144 = -c1;
-        let t80 = t64 * t144;
-        let t146 = c2 * c1;
-        let t85 = t53 * t146 + t52 * s1;
-        let t87 = -(t52 * t146 + t53 * t145);
-        let t92 = c3 * t146 + s3 * t145;
-        let t98 = t38 * t92 + t37 * s2 * c1;
-        let t147 = s2 * t144;
-        let t100 = -(t37 * t92 + t38 * t147);
-        let t105 = c4 * t92 + s4 * t147;
-        let t93 = s3 * c2 * t144 + c3 * t145;
-        let t111 = t26 * t105 - t25 * t93;
-        let t113 = -(t25 * t105 + t26 * t93);
-        let t116 = c5 * t105 + s5 * t93;
-        let t106 = c4 * t147 - s4 * t92;
-        let t121 = t11 * t116 - t10 * t106;
-        let t123 = -(t10 * t116 + t11 * t106);
-        let t126 = t65 * t65;
-        let t127 = t76 * t76 + t77 * t77 + t126;
-        let t129 = t53 * t53;
-        let t130 = t126 + t64 * t64 + t129;
-        let t133 = t129 + t52 * t52 + t43 * t43;
-        let t136 = t26 * t26;
-        let t137 = t37 * t37 + t38 * t38 + t136;
-        let t140 = t136 + t25 * t25 + t16 * t16;
-        let t143 = t10 * t10 + t11 * t11;
-        [
-            ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t77,
-                u2: t78,
-                scale: ::swingarm::math::sqrt(t127),
-            }),
-            ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t79,
-                u2: t80,
-                scale: ::swingarm::math::sqrt(t130),
-            }),
-            ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t85,
-                u2: t87,
-                scale: ::swingarm::math::sqrt(t133),
-            }),
-            ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t98,
-                u2: t100,
-                scale: ::swingarm::math::sqrt(t137),
-            }),
-            ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t111,
-                u2: t113,
-                scale: ::swingarm::math::sqrt(t140),
-            }),
-            ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t121,
-                u2: t123,
-                scale: ::swingarm::math::sqrt(t143),
-            }),
-            ::swingarm::Swing::AxisAligned,
-        ]
+        let mut theta = [0.0; 7];
+        let states = Self::values_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::all_from_flat(&states, &theta)
     }
-    /// Every joint's swing angle (with its gradient), sharing all work.
+    /// Every joint's swing angle with its gradient, sharing all work
+    /// ([`Self::gradients_into`]).
     pub fn gradients_all(
         q: &::swingarm::Config<7>,
     ) -> [::swingarm::Swing<::swingarm::Gradient<7>>; 7] {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let t11 = 0.1599246 * c6 + 0.34152889999999997 * s6;
-        let t16 = t11 - 0.42800219999999994;
-        let t26 = t16 * c5 - 0.05760719999999999 * s5;
-        let t30 = t26 + 1.1260123;
-        let t12 = 0.1599246 * s6 - 0.34152889999999997 * c6;
-        let t17 = t12 - 3.9548561999999996;
-        let t31 = 1.88704 - t17;
-        let t39 = t30 * c4 + t31 * s4;
-        let t44 = t39 - 2.0783964;
-        let t27 = t16 * s5 + 0.05760719999999999 * c5;
-        let t46 = t27 + 0.0711232;
-        let t400 = -s3;
-        let t54 = t44 * c3 + t46 * t400;
-        let t58 = t54 + 3.4087816;
-        let t409 = -c4;
-        let t40 = t30 * s4 + t31 * t409;
-        let t45 = t40 - 13.2440172;
-        let t59 = 3.0119461 - t45;
-        let t67 = t58 * c2 + t59 * s2;
-        let t71 = t67 - 5.3443632;
-        let t52 = t46 * c3;
-        let t55 = t44 * s3 + t52;
-        let t72 = t55 - 0.057152999999999995;
-        let t80 = t71 * s1 + t72 * c1;
-        let t388 = -s1;
-        let t79 = t71 * c1 + t72 * t388;
-        let t81 = -t79;
-        let t65 = t59 * c2;
-        let t68 = t58 * s2 - t65;
-        let t82 = t68 * c1;
-        let t387 = -c1;
-        let t83 = t67 * t387;
-        let t389 = c2 * c1;
-        let t89 = t55 * t389 + t54 * s1;
-        let t91 = -(t54 * t389 + t55 * t388);
-        let t97 = c3 * t389 + s3 * t388;
-        let t391 = s2 * c1;
-        let t103 = t40 * t97 + t39 * t391;
-        let t390 = s2 * t387;
-        let t105 = -(t39 * t97 + t40 * t390);
-        let t111 = c4 * t97 + s4 * t390;
-        let t393 = c2 * t387;
-        let t98 = s3 * t393 + c3 * t388;
-        let t394 = -t26;
-        let t117 = t27 * t111 + t98 * t394;
-        let t119 = -(t26 * t111 + t27 * t98);
-        let t124 = c5 * t111 + s5 * t98;
-        let t395 = -s4;
-        let t112 = t97 * t395 + c4 * t390;
-        let t392 = -t11;
-        let t130 = t12 * t124 + t112 * t392;
-        let t128 = t12 * t112;
-        let t132 = -(t11 * t124 + t128);
-        let t401 = -s2;
-        let t134 = t65 + t58 * t401;
-        let t135 = s1 * t134;
-        let t136 = t134 * t387;
-        let t139 = t44 * t400 - t52;
-        let t141 = t54 * c1;
-        let t142 = c2 * s1 * t139 + t141;
-        let t145 = -(t54 * t388 + t139 * t389);
-        let t147 = t31 * c4 + t30 * t395;
-        let t399 = c3 * t147;
-        let t150 = c2 * t399 + t39 * t401;
-        let t405 = s3 * t147;
-        let t153 = s1 * t150 + c1 * t405;
-        let t155 = t388 * t405;
-        let t157 = -(c1 * t150 + t155);
-        let t408 = -s5;
-        let t160 = t16 * t408 - 0.05760719999999999 * c5;
-        let t398 = c4 * t160;
-        let t163 = c3 * t398 + s3 * t394;
-        let t166 = c2 * t163 + s2 * t160 * t395;
-        let t170 = s3 * t398 + t26 * c3;
-        let t172 = s1 * t166 + c1 * t170;
-        let t174 = t170 * t388;
-        let t176 = -(c1 * t166 + t174);
-        let t180 = 0.34152889999999997 * c6 - 0.1599246 * s6;
-        let t396 = c5 * t180;
-        let t183 = c4 * t396 + s4 * t392;
-        let t397 = s5 * t180;
-        let t186 = c3 * t183 + t397 * t400;
-        let t190 = s4 * t396 + t11 * c4;
-        let t192 = c2 * t186 + t190 * t401;
-        let t196 = s3 * t183 + c3 * t397;
-        let t198 = s1 * t192 + c1 * t196;
-        let t200 = t196 * t388;
-        let t202 = -(c1 * t192 + t200);
-        let t203 = t139 * t391;
-        let t214 = t139 * t393;
-        let t216 = c1 * (t39 * c2 + s2 * t399);
-        let t217 = t150 * t387;
-        let t403 = s4 * t160;
-        let t219 = c1 * (c2 * t403 + s2 * t163);
-        let t220 = t166 * t387;
-        let t222 = c1 * (c2 * t190 + s2 * t186);
-        let t223 = t192 * t387;
-        let t406 = c2 * t388;
-        let t225 = t141 + t55 * t406;
-        let t229 = -(t54 * t406 + t55 * t387);
-        let t230 = t55 * t390;
-        let t231 = t54 * t391;
-        let t232 = s1 * t399 + t389 * t405;
-        let t235 = -(t155 + t389 * t399);
-        let t237 = s1 * t163 + t170 * t389;
-        let t240 = -(t174 + t163 * t389);
-        let t242 = s1 * t186 + t196 * t389;
-        let t245 = -(t200 + t186 * t389);
-        let t248 = c3 * t406 + s3 * t387;
-        let t251 = t40 * t248 + t39 * s2 * t388;
-        let t407 = s2 * s1;
-        let t255 = -(t39 * t248 + t40 * t407);
-        let t404 = c3 * t390;
-        let t258 = t40 * t404 + t39 * t389;
-        let t262 = -(t39 * t404 + t40 * t393);
-        let t263 = t40 * t98;
-        let t410 = -t98;
-        let t264 = t39 * t410;
-        let t267 = t97 * t403 + t391 * t398;
-        let t271 = -(t97 * t398 + t390 * t403);
-        let t274 = t97 * t190 + t183 * t391;
-        let t278 = -(t97 * t183 + t190 * t390);
-        let t286 = c4 * t248 + s4 * t407;
-        let t93 = s3 * s1;
-        let t283 = c2 * t93 + c3 * t387;
-        let t289 = t27 * t286 + t283 * t394;
-        let t293 = -(t26 * t286 + t27 * t283);
-        let t296 = c4 * t404 + s4 * t393;
-        let t299 = t27 * t296 + t26 * s3 * t390;
-        let t412 = s3 * t391;
-        let t303 = -(t26 * t296 + t27 * t412);
-        let t402 = c4 * t98;
-        let t280 = t93 + c3 * t393;
-        let t306 = t27 * t402 + t280 * t394;
-        let t310 = -(t26 * t402 + t27 * t280);
-        let t311 = t27 * t112;
-        let t312 = t112 * t394;
-        let t315 = t111 * t397 + t396 * t410;
-        let t319 = -(t111 * t396 + t98 * t397);
-        let t330 = c5 * t286 + s5 * t283;
-        let t322 = t248 * t395 + c4 * t407;
-        let t333 = t12 * t330 + t322 * t392;
-        let t337 = -(t11 * t330 + t12 * t322);
-        let t340 = c5 * t296 + s5 * t412;
-        let t325 = c3 * s4 * t391 + c4 * t393;
-        let t343 = t12 * t340 + t325 * t392;
-        let t347 = -(t11 * t340 + t12 * t325);
-        let t350 = c5 * t402 + s5 * t280;
-        let t353 = t12 * t350 + t11 * s4 * t98;
-        let t357 = -(t11 * t350 + t12 * t98 * t395);
-        let t327 = s4 * t391 + t97 * t409;
-        let t360 = c5 * t128 + t327 * t392;
-        let t364 = -(t11 * c5 * t112 + t12 * t327);
-        let t125 = t111 * t408 + c5 * t98;
-        let t365 = t12 * t125;
-        let t366 = t125 * t392;
-        let t369 = t68 * t68;
-        let t370 = t79 * t79 + t80 * t80 + t369;
-        let t372 = t55 * t55;
-        let t373 = t369 + t67 * t67 + t372;
-        let t376 = t372 + t54 * t54 + t45 * t45;
-        let t379 = t27 * t27;
-        let t380 = t39 * t39 + t40 * t40 + t379;
-        let t383 = t379 + t26 * t26 + t17 * t17;
-        let t386 = t11 * t11 + t12 * t12;
-        [
-            ::swingarm::Swing::from_partials(
-                ::swingarm::Terms {
-                    u1: t80,
-                    u2: t81,
-                    scale: ::swingarm::math::sqrt(t370),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, t135, t142, t153, t172, t198, 0.0],
-                    u2: [0.0, t136, t145, t157, t176, t202, 0.0],
-                },
-                &[
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_partials(
-                ::swingarm::Terms {
-                    u1: t82,
-                    u2: t83,
-                    scale: ::swingarm::math::sqrt(t373),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, 0.0, t203, t216, t219, t222, 0.0],
-                    u2: [0.0, 0.0, t214, t217, t220, t223, 0.0],
-                },
-                &[
-                    ::core::option::Option::Some(0.0),
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_partials(
-                ::swingarm::Terms {
-                    u1: t89,
-                    u2: t91,
-                    scale: ::swingarm::math::sqrt(t376),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [t225, t230, 0.0, t232, t237, t242, 0.0],
-                    u2: [t229, t231, 0.0, t235, t240, t245, 0.0],
-                },
-                &[
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_partials(
-                ::swingarm::Terms {
-                    u1: t103,
-                    u2: t105,
-                    scale: ::swingarm::math::sqrt(t380),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [t251, t258, t263, 0.0, t267, t274, 0.0],
-                    u2: [t255, t262, t264, 0.0, t271, t278, 0.0],
-                },
-                &[
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_partials(
-                ::swingarm::Terms {
-                    u1: t117,
-                    u2: t119,
-                    scale: ::swingarm::math::sqrt(t383),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [t289, t299, t306, t311, 0.0, t315, 0.0],
-                    u2: [t293, t303, t310, t312, 0.0, t319, 0.0],
-                },
-                &[
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_partials(
-                ::swingarm::Terms {
-                    u1: t130,
-                    u2: t132,
-                    scale: ::swingarm::math::sqrt(t386),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [t333, t343, t353, t360, t365, 0.0, 0.0],
-                    u2: [t337, t347, t357, t364, t366, 0.0, 0.0],
-                },
-                &[
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::AxisAligned,
-        ]
+        let (mut theta, mut gradient) = ([0.0; 7], [0.0; 49]);
+        let states = Self::gradients_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<
+            ::swingarm::Gradient<7>,
+        >::all_from_flat(&states, &theta, &gradient)
     }
-    /// Every joint's swing angle (with its gradient and Hessian), sharing all work.
+    /// Every joint's swing angle with its gradient and Hessian, sharing all work
+    /// ([`Self::hessians_into`]).
     pub fn hessians_all(
         q: &::swingarm::Config<7>,
     ) -> [::swingarm::Swing<::swingarm::Derivatives<7>>; 7] {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let t12 = 0.1599246 * c6 + 0.34152889999999997 * s6;
-        let t17 = t12 - 0.42800219999999994;
-        let t28 = t17 * c5 - 0.05760719999999999 * s5;
-        let t32 = t28 + 1.1260123;
-        let t13 = 0.1599246 * s6 - 0.34152889999999997 * c6;
-        let t18 = t13 - 3.9548561999999996;
-        let t33 = 1.88704 - t18;
-        let t42 = t32 * c4 + t33 * s4;
-        let t47 = t42 - 2.0783964;
-        let t29 = t17 * s5 + 0.05760719999999999 * c5;
-        let t49 = t29 + 0.0711232;
-        let t960 = -s3;
-        let t58 = t47 * c3 + t49 * t960;
-        let t62 = t58 + 3.4087816;
-        let t947 = -c4;
-        let t43 = t32 * s4 + t33 * t947;
-        let t48 = t43 - 13.2440172;
-        let t63 = 3.0119461 - t48;
-        let t72 = t62 * c2 + t63 * s2;
-        let t76 = t72 - 5.3443632;
-        let t59 = t47 * s3 + t49 * c3;
-        let t77 = t59 - 0.057152999999999995;
-        let t85 = t76 * s1 + t77 * c1;
-        let t937 = -s1;
-        let t84 = t76 * c1 + t77 * t937;
-        let t86 = -t84;
-        let t979 = -c2;
-        let t73 = t62 * s2 + t63 * t979;
-        let t87 = t73 * c1;
-        let t936 = -c1;
-        let t88 = t72 * t936;
-        let t938 = c2 * c1;
-        let t92 = t58 * t938;
-        let t95 = t59 * t938 + t58 * s1;
-        let t97 = -(t92 + t59 * t937);
-        let t105 = c3 * t938 + s3 * t937;
-        let t939 = s2 * c1;
-        let t113 = t43 * t105 + t42 * t939;
-        let t940 = s2 * t936;
-        let t115 = -(t42 * t105 + t43 * t940);
-        let t123 = c4 * t105 + s4 * t940;
-        let t943 = c2 * t936;
-        let t106 = s3 * t943 + c3 * t937;
-        let t948 = -t28;
-        let t129 = t29 * t123 + t106 * t948;
-        let t131 = -(t28 * t123 + t29 * t106);
-        let t132 = c5 * t123;
-        let t133 = s5 * t106;
-        let t137 = t132 + t133;
-        let t941 = -s4;
-        let t124 = t105 * t941 + c4 * t940;
-        let t944 = -t12;
-        let t143 = t13 * t137 + t124 * t944;
-        let t141 = t13 * t124;
-        let t145 = -(t12 * t137 + t141);
-        let t949 = -s2;
-        let t147 = t63 * c2 + t62 * t949;
-        let t148 = s1 * t147;
-        let t149 = t147 * t936;
-        let t978 = -c3;
-        let t152 = t47 * t960 + t49 * t978;
-        let t955 = c2 * s1;
-        let t154 = t58 * c1;
-        let t155 = t152 * t955 + t154;
-        let t91 = t58 * t937;
-        let t158 = -(t91 + t152 * t938);
-        let t160 = t33 * c4 + t32 * t941;
-        let t953 = c3 * t160;
-        let t163 = c2 * t953 + t42 * t949;
-        let t959 = s3 * t160;
-        let t166 = s1 * t163 + c1 * t959;
-        let t168 = t937 * t959;
-        let t170 = -(c1 * t163 + t168);
-        let t958 = -s5;
-        let t173 = t17 * t958 - 0.05760719999999999 * c5;
-        let t952 = c4 * t173;
-        let t176 = c3 * t952 + s3 * t948;
-        let t976 = t173 * t941;
-        let t179 = c2 * t176 + s2 * t976;
-        let t183 = s3 * t952 + t28 * c3;
-        let t185 = s1 * t179 + c1 * t183;
-        let t187 = t183 * t937;
-        let t189 = -(c1 * t179 + t187);
-        let t193 = 0.34152889999999997 * c6 - 0.1599246 * s6;
-        let t945 = c5 * t193;
-        let t196 = c4 * t945 + t12 * t941;
-        let t942 = s5 * t193;
-        let t199 = c3 * t196 + t942 * t960;
-        let t203 = s4 * t945 + t12 * c4;
-        let t205 = c2 * t199 + t203 * t949;
-        let t209 = s3 * t196 + c3 * t942;
-        let t211 = s1 * t205 + c1 * t209;
-        let t213 = t209 * t937;
-        let t215 = -(c1 * t205 + t213);
-        let t217 = t63 * t949 + t62 * t979;
-        let t218 = s1 * t217;
-        let t219 = t217 * t936;
-        let t956 = s2 * t937;
-        let t220 = t152 * t956;
-        let t221 = t152 * t939;
-        let t966 = -t42;
-        let t226 = c2 * t966 + t949 * t953;
-        let t227 = s1 * t226;
-        let t228 = t226 * t936;
-        let t233 = c2 * t976 + t176 * t949;
-        let t234 = s1 * t233;
-        let t235 = t233 * t936;
-        let t240 = t203 * t979 + t199 * t949;
-        let t241 = s1 * t240;
-        let t242 = t240 * t936;
-        let t244 = t49 * s3 + t47 * t978;
-        let t247 = t244 * t955 + c1 * t152;
-        let t251 = -(t152 * t937 + t244 * t938);
-        let t950 = c2 * t937;
-        let t254 = t950 * t959 + c1 * t953;
-        let t257 = t938 * t959;
-        let t260 = -(t937 * t953 + t943 * t959);
-        let t986 = t173 * t947;
-        let t263 = s3 * t986 + c3 * t948;
-        let t265 = c1 * t176;
-        let t266 = t263 * t955 + t265;
-        let t271 = -(t176 * t937 + t263 * t938);
-        let t274 = t196 * t960 + t942 * t978;
-        let t276 = c1 * t199;
-        let t277 = t274 * t955 + t276;
-        let t282 = -(t199 * t937 + t274 * t938);
-        let t284 = t33 * t941 + t32 * t947;
-        let t971 = c3 * t284;
-        let t287 = c2 * t971 + t160 * t949;
-        let t511 = s3 * c1;
-        let t290 = s1 * t287 + t284 * t511;
-        let t984 = s3 * t937;
-        let t292 = t284 * t984;
-        let t294 = -(c1 * t287 + t292);
-        let t994 = c3 * t976;
-        let t297 = c2 * t994 + s2 * t986;
-        let t946 = s4 * t173;
-        let t300 = s1 * t297 + t946 * s3 * t936;
-        let t99 = s3 * s1;
-        let t302 = t99 * t946;
-        let t304 = -(c1 * t297 + t302);
-        let t307 = c4 * t944 + t941 * t945;
-        let t972 = c3 * t307;
-        let t310 = c2 * t972 + t196 * t949;
-        let t313 = s1 * t310 + t307 * t511;
-        let t315 = t307 * t984;
-        let t317 = -(c1 * t310 + t315);
-        let t977 = -c5;
-        let t319 = 0.05760719999999999 * s5 + t17 * t977;
-        let t970 = c4 * t319;
-        let t322 = c3 * t970 + t173 * t960;
-        let t325 = c2 * t322 + s2 * t319 * t941;
-        let t329 = s3 * t970 + c3 * t173;
-        let t331 = s1 * t325 + c1 * t329;
-        let t333 = t329 * t937;
-        let t335 = -(c1 * t325 + t333);
-        let t987 = t942 * t947;
-        let t338 = c3 * t987 + t945 * t960;
-        let t341 = c2 * t338 + s4 * s2 * t942;
-        let t345 = s3 * t987 + c3 * t945;
-        let t347 = s1 * t341 + c1 * t345;
-        let t349 = t345 * t937;
-        let t351 = -(c1 * t341 + t349);
-        let t353 = -0.34152889999999997 * s6 - 0.1599246 * c6;
-        let t969 = c5 * c4;
-        let t356 = t353 * t969 + t193 * t941;
-        let t359 = c3 * t356 + s3 * t353 * t958;
-        let t363 = c5 * s4 * t353 + c4 * t193;
-        let t365 = c2 * t359 + t363 * t949;
-        let t989 = s5 * t353;
-        let t369 = s3 * t356 + c3 * t989;
-        let t371 = s1 * t365 + c1 * t369;
-        let t373 = t369 * t937;
-        let t375 = -(c1 * t365 + t373);
-        let t376 = t152 * t943;
-        let t378 = c1 * (t42 * c2 + s2 * t953);
-        let t379 = t163 * t936;
-        let t381 = c1 * (c2 * t946 + s2 * t176);
-        let t382 = t179 * t936;
-        let t384 = c1 * (c2 * t203 + s2 * t199);
-        let t385 = t205 * t936;
-        let t386 = t244 * t939;
-        let t387 = t244 * t943;
-        let t388 = t940 * t959;
-        let t389 = t263 * t939;
-        let t390 = t263 * t943;
-        let t391 = t274 * t939;
-        let t392 = t274 * t943;
-        let t396 = c1 * (c2 * t160 + s2 * t971);
-        let t397 = t287 * t936;
-        let t401 = c1 * (c2 * t952 + s2 * t994);
-        let t402 = t297 * t936;
-        let t406 = c1 * (c2 * t196 + s2 * t972);
-        let t407 = t310 * t936;
-        let t982 = s4 * t319;
-        let t411 = c1 * (c2 * t982 + s2 * t322);
-        let t412 = t325 * t936;
-        let t416 = c1 * (c2 * t941 * t942 + s2 * t338);
-        let t417 = t341 * t936;
-        let t421 = c1 * (c2 * t363 + s2 * t359);
-        let t422 = t365 * t936;
-        let t424 = t154 + t59 * t950;
-        let t428 = -(t58 * t950 + t59 * t936);
-        let t429 = t59 * t940;
-        let t430 = t58 * t939;
-        let t431 = s1 * t953 + t257;
-        let t434 = -(t168 + t938 * t953);
-        let t436 = s1 * t176 + t183 * t938;
-        let t439 = -(t187 + t176 * t938);
-        let t441 = s1 * t199 + t209 * t938;
-        let t444 = -(t213 + t199 * t938);
-        let t445 = t59 * t943;
-        let t446 = t91 + t445;
-        let t449 = -(t59 * s1 + t58 * t943);
-        let t951 = s2 * s1;
-        let t450 = t59 * t951;
-        let t451 = t58 * t956;
-        let t455 = -(t950 * t953 + t936 * t959);
-        let t457 = t265 + t183 * t950;
-        let t461 = -(t176 * t950 + t183 * t936);
-        let t463 = t276 + t209 * t950;
-        let t467 = -(t199 * t950 + t209 * t936);
-        let t468 = t939 * t953;
-        let t469 = t183 * t940;
-        let t470 = t176 * t939;
-        let t471 = t209 * t940;
-        let t472 = t199 * t939;
-        let t965 = s3 * t938;
-        let t475 = s1 * t971 + t284 * t965;
-        let t478 = -(t292 + t938 * t971);
-        let t985 = s3 * t943;
-        let t481 = t946 * c3 * t937 + t946 * t985;
-        let t964 = c3 * t943;
-        let t484 = -(t302 + t946 * t964);
-        let t487 = s1 * t972 + t307 * t965;
-        let t490 = -(t315 + t938 * t972);
-        let t493 = s1 * t322 + t329 * t938;
-        let t496 = -(t333 + t322 * t938);
-        let t499 = s1 * t338 + t345 * t938;
-        let t502 = -(t349 + t338 * t938);
-        let t505 = s1 * t359 + t369 * t938;
-        let t508 = -(t373 + t359 * t938);
-        let t513 = c3 * t950 + s3 * t936;
-        let t516 = t43 * t513 + t42 * t956;
-        let t520 = -(t42 * t513 + t43 * t951);
-        let t957 = c3 * t940;
-        let t523 = t43 * t957 + t42 * t938;
-        let t527 = -(t42 * t957 + t43 * t943);
-        let t528 = t43 * t106;
-        let t529 = t106 * t966;
-        let t532 = t105 * t946 + t939 * t952;
-        let t536 = -(t105 * t952 + t940 * t946);
-        let t539 = t105 * t203 + t196 * t939;
-        let t543 = -(t105 * t196 + t203 * t940);
-        let t545 = t99 + c3 * t943;
-        let t546 = t43 * t545;
-        let t109 = t42 * t940;
-        let t547 = t109 + t546;
-        let t111 = t43 * t939;
-        let t550 = -(t111 + t42 * t545);
-        let t983 = c3 * t951;
-        let t553 = t43 * t983 + t42 * t950;
-        let t557 = -(t42 * t983 + t43 * t955);
-        let t560 = s3 * t955 + c3 * t936;
-        let t561 = t43 * t560;
-        let t562 = t560 * t966;
-        let t565 = t513 * t946 + t952 * t956;
-        let t569 = -(t513 * t952 + t946 * t951);
-        let t572 = t203 * t513 + t196 * t956;
-        let t576 = -(t196 * t513 + t203 * t951);
-        let t578 = t109 + t43 * t964;
-        let t581 = -(t111 + t42 * t964);
-        let t954 = s3 * t939;
-        let t582 = t43 * t954;
-        let t974 = s3 * t940;
-        let t583 = t42 * t974;
-        let t586 = t946 * t957 + t938 * t952;
-        let t590 = -(t952 * t957 + t943 * t946);
-        let t593 = t203 * t957 + t196 * t938;
-        let t597 = -(t196 * t957 + t203 * t943);
-        let t598 = t545 * t966;
-        let t599 = t106 * t946;
-        let t600 = t106 * t986;
-        let t601 = t106 * t203;
-        let t602 = -t106 * t196;
-        let t605 = t105 * t982 + t939 * t970;
-        let t609 = -(t105 * t970 + t940 * t982);
-        let t612 = t942 * t105 * t941 + t942 * c4 * t940;
-        let t616 = -(t105 * t987 + t942 * s4 * t939);
-        let t619 = t105 * t363 + t356 * t939;
-        let t623 = -(t105 * t356 + t363 * t940);
-        let t626 = c4 * t513 + s4 * t951;
-        let t629 = t29 * t626 + t560 * t948;
-        let t633 = -(t28 * t626 + t29 * t560);
-        let t638 = c4 * t957 + s4 * t943;
-        let t641 = t29 * t638 + t28 * t974;
-        let t645 = -(t28 * t638 + t29 * t954);
-        let t961 = c4 * t106;
-        let t648 = t29 * t961 + t545 * t948;
-        let t652 = -(t28 * t961 + t29 * t545);
-        let t653 = t29 * t124;
-        let t654 = t124 * t948;
-        let t967 = -t945;
-        let t657 = t123 * t942 + t106 * t967;
-        let t661 = -(t123 * t945 + t106 * t942);
-        let t117 = s4 * t939;
-        let t663 = t117 + c4 * t545;
-        let t665 = s3 * t938 + c3 * s1;
-        let t666 = t665 * t948;
-        let t667 = t29 * t663 + t666;
-        let t669 = t29 * t665;
-        let t671 = -(t28 * t663 + t669);
-        let t674 = c4 * t983 + s4 * t955;
-        let t677 = t29 * t674 + t28 * s3 * t951;
-        let t996 = s3 * t956;
-        let t681 = -(t28 * t674 + t29 * t996);
-        let t981 = t29 * c4;
-        let t683 = c3 * t955 + t511;
-        let t685 = t560 * t981 + t683 * t948;
-        let t980 = t28 * c4;
-        let t689 = -(t560 * t980 + t29 * t683);
-        let t692 = t513 * t941 + c4 * t951;
-        let t693 = t29 * t692;
-        let t694 = t692 * t948;
-        let t697 = t626 * t942 + t560 * t967;
-        let t701 = -(t626 * t945 + t560 * t942);
-        let t703 = t117 + c4 * t964;
-        let t706 = t29 * t703 + t28 * t985;
-        let t710 = -(t28 * t703 + t29 * t965);
-        let t713 = t954 * t981 + t28 * t957;
-        let t973 = c3 * t939;
-        let t717 = -(t954 * t980 + t29 * t973);
-        let t720 = s4 * t973 + c4 * t943;
-        let t721 = t29 * t720;
-        let t722 = t720 * t948;
-        let t725 = t638 * t942 + t945 * t974;
-        let t729 = -(t638 * t945 + t942 * t954);
-        let t731 = t666 + t545 * t981;
-        let t734 = -(t669 + t545 * t980);
-        let t975 = t106 * t941;
-        let t735 = t29 * t975;
-        let t736 = t28 * s4 * t106;
-        let t739 = t942 * t961 + t545 * t967;
-        let t743 = -(t945 * t961 + t545 * t942);
-        let t745 = t117 + t105 * t947;
-        let t746 = t29 * t745;
-        let t747 = t745 * t948;
-        let t748 = t124 * t942;
-        let t749 = t124 * t967;
-        let t752 = t123 * t989 + t106 * t353 * t977;
-        let t756 = -(t132 * t353 + t133 * t353);
-        let t759 = c5 * t626 + s5 * t560;
-        let t762 = t13 * t759 + t692 * t944;
-        let t766 = -(t12 * t759 + t13 * t692);
-        let t769 = c5 * t638 + s5 * t954;
-        let t772 = t13 * t769 + t720 * t944;
-        let t776 = -(t12 * t769 + t13 * t720);
-        let t779 = c5 * t961 + s5 * t545;
-        let t968 = t12 * s4;
-        let t782 = t13 * t779 + t106 * t968;
-        let t786 = -(t12 * t779 + t13 * t975);
-        let t963 = t13 * c5;
-        let t789 = t124 * t963 + t745 * t944;
-        let t962 = t12 * c5;
-        let t793 = -(t124 * t962 + t13 * t745);
-        let t138 = t123 * t958 + c5 * t106;
-        let t794 = t13 * t138;
-        let t795 = t138 * t944;
-        let t797 = s5 * t665;
-        let t798 = c5 * t663 + t797;
-        let t120 = c4 * t939;
-        let t801 = t120 + t545 * t941;
-        let t803 = t13 * t798 + t801 * t944;
-        let t807 = -(t12 * t798 + t13 * t801);
-        let t810 = c5 * t674 + s5 * t996;
-        let t991 = s4 * c3;
-        let t814 = t956 * t991 + c4 * t955;
-        let t816 = t13 * t810 + t814 * t944;
-        let t820 = -(t12 * t810 + t13 * t814);
-        let t823 = t560 * t969 + s5 * t683;
-        let t826 = t13 * t823 + t560 * t968;
-        let t988 = t13 * t941;
-        let t830 = -(t12 * t823 + t560 * t988);
-        let t834 = t513 * t947 + s4 * t956;
-        let t836 = t692 * t963 + t834 * t944;
-        let t840 = -(t692 * t962 + t13 * t834);
-        let t843 = t626 * t958 + c5 * t560;
-        let t844 = t13 * t843;
-        let t845 = t843 * t944;
-        let t848 = c5 * t703 + s5 * t965;
-        let t851 = t120 + t938 * t991;
-        let t853 = t13 * t848 + t851 * t944;
-        let t857 = -(t12 * t848 + t13 * t851);
-        let t860 = t954 * t969 + s5 * t973;
-        let t863 = t13 * t860 + t954 * t968;
-        let t867 = -(t12 * t860 + t13 * s4 * t974);
-        let t869 = c4 * t973 + s4 * t938;
-        let t871 = t720 * t963 + t869 * t944;
-        let t875 = -(t720 * t962 + t13 * t869);
-        let t878 = t638 * t958 + c5 * t954;
-        let t879 = t13 * t878;
-        let t880 = t878 * t944;
-        let t882 = t797 + t545 * t969;
-        let t885 = t13 * t882 + t545 * t968;
-        let t889 = -(t12 * t882 + t545 * t988);
-        let t892 = t963 * t975 + t12 * t961;
-        let t896 = -(t962 * t975 + t13 * t106 * t947);
-        let t899 = t133 * t947 + c5 * t545;
-        let t900 = t13 * t899;
-        let t901 = t899 * t944;
-        let t903 = s4 * t105 + t120;
-        let t905 = t745 * t963 + t903 * t944;
-        let t909 = -(t745 * t962 + t13 * t903);
-        let t910 = t141 * t958;
-        let t911 = t12 * s5 * t124;
-        let t913 = t106 * t958 + t123 * t977;
-        let t914 = t13 * t913;
-        let t915 = t913 * t944;
-        let t918 = t73 * t73;
-        let t919 = t84 * t84 + t85 * t85 + t918;
-        let t921 = t59 * t59;
-        let t922 = t918 + t72 * t72 + t921;
-        let t925 = t921 + t58 * t58 + t48 * t48;
-        let t928 = t29 * t29;
-        let t929 = t42 * t42 + t43 * t43 + t928;
-        let t932 = t928 + t28 * t28 + t18 * t18;
-        let t935 = t12 * t12 + t13 * t13;
-        [
-            ::swingarm::Swing::from_second_partials(
-                ::swingarm::Terms {
-                    u1: t85,
-                    u2: t86,
-                    scale: ::swingarm::math::sqrt(t919),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, t148, t155, t166, t185, t211, 0.0],
-                    u2: [0.0, t149, t158, t170, t189, t215, 0.0],
-                },
-                &::swingarm::SecondPartials {
-                    u1: [
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, t218, t220, t227, t234, t241, 0.0],
-                        [0.0, 0.0, t247, t254, t266, t277, 0.0],
-                        [0.0, 0.0, 0.0, t290, t300, t313, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t331, t347, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t371, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                    u2: [
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, t219, t221, t228, t235, t242, 0.0],
-                        [0.0, 0.0, t251, t260, t271, t282, 0.0],
-                        [0.0, 0.0, 0.0, t294, t304, t317, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t335, t351, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t375, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                },
-                &[
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_second_partials(
-                ::swingarm::Terms {
-                    u1: t87,
-                    u2: t88,
-                    scale: ::swingarm::math::sqrt(t922),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, 0.0, t221, t378, t381, t384, 0.0],
-                    u2: [0.0, 0.0, t376, t379, t382, t385, 0.0],
-                },
-                &::swingarm::SecondPartials {
-                    u1: [
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, t386, t388, t389, t391, 0.0],
-                        [0.0, 0.0, 0.0, t396, t401, t406, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t411, t416, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t421, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                    u2: [
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, t387, t257, t390, t392, 0.0],
-                        [0.0, 0.0, 0.0, t397, t402, t407, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t412, t417, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t422, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                },
-                &[
-                    ::core::option::Option::Some(0.0),
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_second_partials(
-                ::swingarm::Terms {
-                    u1: t95,
-                    u2: t97,
-                    scale: ::swingarm::math::sqrt(t925),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [t424, t429, 0.0, t431, t436, t441, 0.0],
-                    u2: [t428, t430, 0.0, t434, t439, t444, 0.0],
-                },
-                &::swingarm::SecondPartials {
-                    u1: [
-                        [t446, t450, 0.0, t254, t457, t463, 0.0],
-                        [0.0, t445, 0.0, t388, t469, t471, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, t475, t481, t487, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t493, t499, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t505, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                    u2: [
-                        [t449, t451, 0.0, t455, t461, t467, 0.0],
-                        [0.0, t92, 0.0, t468, t470, t472, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, t478, t484, t490, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t496, t502, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t508, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                },
-                &[
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_second_partials(
-                ::swingarm::Terms {
-                    u1: t113,
-                    u2: t115,
-                    scale: ::swingarm::math::sqrt(t929),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [t516, t523, t528, 0.0, t532, t539, 0.0],
-                    u2: [t520, t527, t529, 0.0, t536, t543, 0.0],
-                },
-                &::swingarm::SecondPartials {
-                    u1: [
-                        [t547, t553, t561, 0.0, t565, t572, 0.0],
-                        [0.0, t578, t582, 0.0, t586, t593, 0.0],
-                        [0.0, 0.0, t546, 0.0, t599, t601, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t605, t612, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t619, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                    u2: [
-                        [t550, t557, t562, 0.0, t569, t576, 0.0],
-                        [0.0, t581, t583, 0.0, t590, t597, 0.0],
-                        [0.0, 0.0, t598, 0.0, t600, t602, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t609, t616, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t623, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                },
-                &[
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_second_partials(
-                ::swingarm::Terms {
-                    u1: t129,
-                    u2: t131,
-                    scale: ::swingarm::math::sqrt(t932),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [t629, t641, t648, t653, 0.0, t657, 0.0],
-                    u2: [t633, t645, t652, t654, 0.0, t661, 0.0],
-                },
-                &::swingarm::SecondPartials {
-                    u1: [
-                        [t667, t677, t685, t693, 0.0, t697, 0.0],
-                        [0.0, t706, t713, t721, 0.0, t725, 0.0],
-                        [0.0, 0.0, t731, t735, 0.0, t739, 0.0],
-                        [0.0, 0.0, 0.0, t746, 0.0, t748, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t752, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                    u2: [
-                        [t671, t681, t689, t694, 0.0, t701, 0.0],
-                        [0.0, t710, t717, t722, 0.0, t729, 0.0],
-                        [0.0, 0.0, t734, t736, 0.0, t743, 0.0],
-                        [0.0, 0.0, 0.0, t747, 0.0, t749, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, t756, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                },
-                &[
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::from_second_partials(
-                ::swingarm::Terms {
-                    u1: t143,
-                    u2: t145,
-                    scale: ::swingarm::math::sqrt(t935),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [t762, t772, t782, t789, t794, 0.0, 0.0],
-                    u2: [t766, t776, t786, t793, t795, 0.0, 0.0],
-                },
-                &::swingarm::SecondPartials {
-                    u1: [
-                        [t803, t816, t826, t836, t844, 0.0, 0.0],
-                        [0.0, t853, t863, t871, t879, 0.0, 0.0],
-                        [0.0, 0.0, t885, t892, t900, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, t905, t910, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t914, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                    u2: [
-                        [t807, t820, t830, t840, t845, 0.0, 0.0],
-                        [0.0, t857, t867, t875, t880, 0.0, 0.0],
-                        [0.0, 0.0, t889, t896, t901, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, t909, t911, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, t915, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    ],
-                },
-                &[
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::Some(0.0),
-                ],
-            ),
-            ::swingarm::Swing::AxisAligned,
-        ]
+        let (mut theta, mut gradient, mut hessian) = ([0.0; 7], [0.0; 49], [0.0; 343]);
+        let states = Self::hessians_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::all_from_flat(&states, &theta, &gradient, &hessian)
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The states say which joints are regular; the derivatives of the others are 0 (undefined there), their angles 0 (Eq. 7) or π.
     pub fn values_into(
@@ -3352,24 +2308,24 @@ impl K1207i {
                 let t137 = t65 + t58 * t284;
                 let t138 = s1 * t137;
                 let t139 = c1 * t137;
-                let sim2 = sxn * t138 - syn * t139;
-                gradient[1] = -sim2;
+                let sim2 = syn * t139 - sxn * t138;
+                gradient[1] = sim2;
                 let t146 = s1 * t143 + t54 * c1;
                 let t148 = t54 * t82 + t85 * t142;
-                let sim3 = sxn * t146 - syn * t148;
-                gradient[2] = -sim3;
+                let sim3 = syn * t148 - sxn * t146;
+                gradient[2] = sim3;
                 let t158 = s1 * t154 + c1 * t156;
                 let t161 = c1 * t154 + t82 * t156;
-                let sim4 = sxn * t158 - syn * t161;
-                gradient[3] = -sim4;
+                let sim4 = syn * t161 - sxn * t158;
+                gradient[3] = sim4;
                 let t178 = s1 * t172 + c1 * t176;
                 let t181 = c1 * t172 + t82 * t176;
-                let sim5 = sxn * t178 - syn * t181;
-                gradient[4] = -sim5;
+                let sim5 = syn * t181 - sxn * t178;
+                gradient[4] = sim5;
                 let t205 = s1 * t199 + c1 * t203;
                 let t208 = c1 * t199 + t82 * t203;
-                let sim6 = sxn * t205 - syn * t208;
-                gradient[5] = -sim6;
+                let sim6 = syn * t208 - sxn * t205;
+                gradient[5] = sim6;
                 gradient[0] = -1.0;
                 gradient[6] = 0.0;
             } else {
@@ -3392,17 +2348,17 @@ impl K1207i {
                 let inverse = 1.0 / (x * x + y * y);
                 let (sxn, syn) = (x * inverse, y * inverse);
                 let t209 = s2 * t142;
-                let sim3 = sxn * t209 - syn * t143;
-                gradient[9] = -sim3;
+                let sim3 = syn * t143 - sxn * t209;
+                gradient[9] = sim3;
                 let t216 = t39 * c2 + s2 * t151;
-                let sim4 = sxn * t216 - syn * t154;
-                gradient[10] = -sim4;
+                let sim4 = syn * t154 - sxn * t216;
+                gradient[10] = sim4;
                 let t217 = c2 * t170 + s2 * t168;
-                let sim5 = sxn * t217 - syn * t172;
-                gradient[11] = -sim5;
+                let sim5 = syn * t172 - sxn * t217;
+                gradient[11] = sim5;
                 let t218 = c2 * t197 + s2 * t193;
-                let sim6 = sxn * t218 - syn * t199;
-                gradient[12] = -sim6;
+                let sim6 = syn * t199 - sxn * t218;
+                gradient[12] = sim6;
                 gradient[7] = 0.0;
                 gradient[8] = -1.0;
                 gradient[13] = 0.0;
@@ -3431,12 +2387,12 @@ impl K1207i {
                 gradient[14] = gim1;
                 let gim2 = -gyn * t86;
                 gradient[15] = gim2;
-                let sim4 = sxn * t156 - syn * t151;
-                gradient[17] = -sim4;
-                let sim5 = sxn * t176 - syn * t168;
-                gradient[18] = -sim5;
-                let sim6 = sxn * t203 - syn * t193;
-                gradient[19] = -sim6;
+                let sim4 = syn * t151 - sxn * t156;
+                gradient[17] = sim4;
+                let sim5 = syn * t168 - sxn * t176;
+                gradient[18] = sim5;
+                let sim6 = syn * t193 - sxn * t203;
+                gradient[19] = sim6;
                 gradient[16] = -1.0;
                 gradient[20] = 0.0;
             } else {
@@ -3474,10 +2430,10 @@ impl K1207i {
                 gradient[22] = gim2;
                 let gim3 = -gyn * t101;
                 gradient[23] = gim3;
-                let sim5 = sxn * t170 - syn * t165;
-                gradient[25] = -sim5;
-                let sim6 = sxn * t197 - syn * t189;
-                gradient[26] = -sim6;
+                let sim5 = syn * t165 - sxn * t170;
+                gradient[25] = sim5;
+                let sim6 = syn * t189 - sxn * t197;
+                gradient[26] = sim6;
                 gradient[24] = -1.0;
                 gradient[27] = 0.0;
             } else {
@@ -3516,8 +2472,8 @@ impl K1207i {
                 gradient[30] = gim3;
                 let gim4 = -gyn * t115;
                 gradient[31] = gim4;
-                let sim6 = sxn * t191 - syn * t186;
-                gradient[33] = -sim6;
+                let sim6 = syn * t186 - sxn * t191;
+                gradient[33] = sim6;
                 gradient[32] = -1.0;
                 gradient[34] = 0.0;
             } else {
@@ -3682,101 +2638,101 @@ impl K1207i {
                 let t148 = t63 * c2 + t62 * t535;
                 let t149 = s1 * t148;
                 let t150 = c1 * t148;
-                let sim2 = sxn * t149 - syn * t150;
-                gradient[1] = -sim2;
+                let sim2 = syn * t150 - sxn * t149;
+                gradient[1] = sim2;
                 let sre2 = sxn * t150 + syn * t149;
                 let t157 = t153 * t486 + t58 * c1;
                 let t159 = t58 * t87 + t90 * t153;
-                let sim3 = sxn * t157 - syn * t159;
-                gradient[2] = -sim3;
+                let sim3 = syn * t159 - sxn * t157;
+                gradient[2] = sim3;
                 let sre3 = sxn * t159 + syn * t157;
                 let t169 = s1 * t165 + t161 * t389;
                 let t548 = s1 * t536;
                 let t172 = c1 * t165 + t161 * t548;
-                let sim4 = sxn * t169 - syn * t172;
-                gradient[3] = -sim4;
+                let sim4 = syn * t172 - sxn * t169;
+                gradient[3] = sim4;
                 let sre4 = sxn * t172 + syn * t169;
                 let t189 = s1 * t183 + c1 * t187;
                 let t192 = c1 * t183 + t87 * t187;
-                let sim5 = sxn * t189 - syn * t192;
-                gradient[4] = -sim5;
+                let sim5 = syn * t192 - sxn * t189;
+                gradient[4] = sim5;
                 let sre5 = sxn * t192 + syn * t189;
                 let t216 = s1 * t210 + c1 * t214;
                 let t219 = c1 * t210 + t87 * t214;
-                let sim6 = sxn * t216 - syn * t219;
-                gradient[5] = -sim6;
+                let sim6 = syn * t219 - sxn * t216;
+                gradient[5] = sim6;
                 let sre6 = sxn * t219 + syn * t216;
                 gradient[0] = -1.0;
                 gradient[6] = 0.0;
                 let t221 = t63 * t535 + t62 * t545;
                 let t222 = s1 * t221;
                 let t223 = c1 * t221;
-                hessian[8] = 2.0 * sre2 * sim2 - (sxn * t222 - syn * t223);
+                hessian[8] = syn * t223 - sxn * t222 - (2.0 * sre2 * sim2);
                 let t225 = t153 * t544;
                 let t508 = t153 * t539;
-                let h2_3 = sre2 * sim3 + sim2 * sre3 - (sxn * t225 - syn * t508);
+                let h2_3 = syn * t508 - sxn * t225 - (sre2 * sim3 + sim2 * sre3);
                 hessian[9] = h2_3;
                 hessian[15] = h2_3;
                 let t230 = t42 * t545 + t162 * t535;
                 let t231 = s1 * t230;
                 let t232 = c1 * t230;
-                let h2_4 = sre2 * sim4 + sim2 * sre4 - (sxn * t231 - syn * t232);
+                let h2_4 = syn * t232 - sxn * t231 - (sre2 * sim4 + sim2 * sre4);
                 hessian[10] = h2_4;
                 hessian[22] = h2_4;
                 let t237 = c2 * t551 + t179 * t535;
                 let t238 = s1 * t237;
                 let t239 = c1 * t237;
-                let h2_5 = sre2 * sim5 + sim2 * sre5 - (sxn * t238 - syn * t239);
+                let h2_5 = syn * t239 - sxn * t238 - (sre2 * sim5 + sim2 * sre5);
                 hessian[11] = h2_5;
                 hessian[29] = h2_5;
                 let t244 = t208 * t545 + t204 * t535;
                 let t245 = s1 * t244;
                 let t246 = c1 * t244;
-                let h2_6 = sre2 * sim6 + sim2 * sre6 - (sxn * t245 - syn * t246);
+                let h2_6 = syn * t246 - sxn * t245 - (sre2 * sim6 + sim2 * sre6);
                 hessian[12] = h2_6;
                 hessian[36] = h2_6;
                 let t251 = t248 * t486 + c1 * t153;
                 let t254 = t87 * t153 + t90 * t248;
-                hessian[16] = 2.0 * sre3 * sim3 - (sxn * t251 - syn * t254);
+                hessian[16] = syn * t254 - sxn * t251 - (2.0 * sre3 * sim3);
                 let t257 = t486 * t550 + c1 * t162;
                 let t260 = t87 * t162 + t90 * t550;
-                let h3_4 = sre3 * sim4 + sim3 * sre4 - (sxn * t257 - syn * t260);
+                let h3_4 = syn * t260 - sxn * t257 - (sre3 * sim4 + sim3 * sre4);
                 hessian[17] = h3_4;
                 hessian[23] = h3_4;
                 let t266 = t263 * t486 + c1 * t179;
                 let t269 = t87 * t179 + t90 * t263;
-                let h3_5 = sre3 * sim5 + sim3 * sre5 - (sxn * t266 - syn * t269);
+                let h3_5 = syn * t269 - sxn * t266 - (sre3 * sim5 + sim3 * sre5);
                 hessian[18] = h3_5;
                 hessian[30] = h3_5;
                 let t275 = t272 * t486 + c1 * t204;
                 let t278 = t87 * t204 + t90 * t272;
-                let h3_6 = sre3 * sim6 + sim3 * sre6 - (sxn * t275 - syn * t278);
+                let h3_6 = syn * t278 - sxn * t275 - (sre3 * sim6 + sim3 * sre6);
                 hessian[19] = h3_6;
                 hessian[37] = h3_6;
                 let t286 = s1 * t283 + t280 * t389;
                 let t289 = c1 * t283 + t280 * t548;
-                hessian[24] = 2.0 * sre4 * sim4 - (sxn * t286 - syn * t289);
+                hessian[24] = syn * t289 - sxn * t286 - (2.0 * sre4 * sim4);
                 let t295 = s1 * t292 + t181 * c1 * t536;
                 let t298 = c1 * t292 + t102 * t181;
-                let h4_5 = sre4 * sim5 + sim4 * sre5 - (sxn * t295 - syn * t298);
+                let h4_5 = syn * t298 - sxn * t295 - (sre4 * sim5 + sim4 * sre5);
                 hessian[25] = h4_5;
                 hessian[31] = h4_5;
                 let t307 = s1 * t304 + t301 * t389;
                 let t310 = c1 * t304 + t301 * t548;
-                let h4_6 = sre4 * sim6 + sim4 * sre6 - (sxn * t307 - syn * t310);
+                let h4_6 = syn * t310 - sxn * t307 - (sre4 * sim6 + sim4 * sre6);
                 hessian[26] = h4_6;
                 hessian[38] = h4_6;
                 let t324 = s1 * t318 + c1 * t322;
                 let t327 = c1 * t318 + t87 * t322;
-                hessian[32] = 2.0 * sre5 * sim5 - (sxn * t324 - syn * t327);
+                hessian[32] = syn * t327 - sxn * t324 - (2.0 * sre5 * sim5);
                 let t339 = s1 * t333 + c1 * t337;
                 let t342 = c1 * t333 + t87 * t337;
-                let h5_6 = sre5 * sim6 + sim5 * sre6 - (sxn * t339 - syn * t342);
+                let h5_6 = syn * t342 - sxn * t339 - (sre5 * sim6 + sim5 * sre6);
                 hessian[33] = h5_6;
                 hessian[39] = h5_6;
                 let t362 = s1 * t356 + c1 * t360;
                 let t365 = c1 * t356 + t87 * t360;
-                hessian[40] = 2.0 * sre6 * sim6 - (sxn * t362 - syn * t365);
+                hessian[40] = syn * t365 - sxn * t362 - (2.0 * sre6 * sim6);
                 ::swingarm::math::clear(hessian, 0, 8);
                 ::swingarm::math::clear(hessian, 13, 2);
                 ::swingarm::math::clear(hessian, 20, 2);
@@ -3805,61 +2761,61 @@ impl K1207i {
                 let (sxn, syn) = (x * inverse, y * inverse);
                 let t154 = c2 * t153;
                 let t224 = s2 * t153;
-                let sim3 = sxn * t224 - syn * t154;
-                gradient[9] = -sim3;
+                let sim3 = syn * t154 - sxn * t224;
+                gradient[9] = sim3;
                 let sre3 = sxn * t154 + syn * t224;
                 let t366 = t42 * c2 + s2 * t162;
-                let sim4 = sxn * t366 - syn * t165;
-                gradient[10] = -sim4;
+                let sim4 = syn * t165 - sxn * t366;
+                gradient[10] = sim4;
                 let sre4 = sxn * t165 + syn * t366;
                 let t367 = c2 * t181 + s2 * t179;
-                let sim5 = sxn * t367 - syn * t183;
-                gradient[11] = -sim5;
+                let sim5 = syn * t183 - sxn * t367;
+                gradient[11] = sim5;
                 let sre5 = sxn * t183 + syn * t367;
                 let t368 = c2 * t208 + s2 * t204;
-                let sim6 = sxn * t368 - syn * t210;
-                gradient[12] = -sim6;
+                let sim6 = syn * t210 - sxn * t368;
+                gradient[12] = sim6;
                 let sre6 = sxn * t210 + syn * t368;
                 gradient[7] = 0.0;
                 gradient[8] = -1.0;
                 gradient[13] = 0.0;
                 let t509 = c2 * t248;
                 let t510 = s2 * t248;
-                hessian[65] = 2.0 * sre3 * sim3 - (sxn * t510 - syn * t509);
+                hessian[65] = syn * t509 - sxn * t510 - (2.0 * sre3 * sim3);
                 let t511 = c2 * t550;
                 let t512 = t167 * t535;
-                let h3_4 = sre3 * sim4 + sim3 * sre4 - (sxn * t512 - syn * t511);
+                let h3_4 = syn * t511 - sxn * t512 - (sre3 * sim4 + sim3 * sre4);
                 hessian[66] = h3_4;
                 hessian[72] = h3_4;
                 let t513 = c2 * t263;
                 let t514 = s2 * t263;
-                let h3_5 = sre3 * sim5 + sim3 * sre5 - (sxn * t514 - syn * t513);
+                let h3_5 = syn * t513 - sxn * t514 - (sre3 * sim5 + sim3 * sre5);
                 hessian[67] = h3_5;
                 hessian[79] = h3_5;
                 let t515 = c2 * t272;
                 let t516 = s2 * t272;
-                let h3_6 = sre3 * sim6 + sim3 * sre6 - (sxn * t516 - syn * t515);
+                let h3_6 = syn * t515 - sxn * t516 - (sre3 * sim6 + sim3 * sre6);
                 hessian[68] = h3_6;
                 hessian[86] = h3_6;
                 let t555 = c3 * s2;
                 let t371 = c2 * t161 + t280 * t555;
-                hessian[73] = 2.0 * sre4 * sim4 - (sxn * t371 - syn * t283);
+                hessian[73] = syn * t283 - sxn * t371 - (2.0 * sre4 * sim4);
                 let t374 = c2 * t176 + c3 * t181 * t535;
-                let h4_5 = sre4 * sim5 + sim4 * sre5 - (sxn * t374 - syn * t292);
+                let h4_5 = syn * t292 - sxn * t374 - (sre4 * sim5 + sim4 * sre5);
                 hessian[74] = h4_5;
                 hessian[80] = h4_5;
                 let t377 = c2 * t200 + t301 * t555;
-                let h4_6 = sre4 * sim6 + sim4 * sre6 - (sxn * t377 - syn * t304);
+                let h4_6 = syn * t304 - sxn * t377 - (sre4 * sim6 + sim4 * sre6);
                 hessian[75] = h4_6;
                 hessian[87] = h4_6;
                 let t380 = c2 * t527 + s2 * t315;
-                hessian[81] = 2.0 * sre5 * sim5 - (sxn * t380 - syn * t318);
+                hessian[81] = syn * t318 - sxn * t380 - (2.0 * sre5 * sim5);
                 let t383 = c2 * t202 * t537 + s2 * t330;
-                let h5_6 = sre5 * sim6 + sim5 * sre6 - (sxn * t383 - syn * t333);
+                let h5_6 = syn * t333 - sxn * t383 - (sre5 * sim6 + sim5 * sre6);
                 hessian[82] = h5_6;
                 hessian[88] = h5_6;
                 let t386 = c2 * t354 + s2 * t350;
-                hessian[89] = 2.0 * sre6 * sim6 - (sxn * t386 - syn * t356);
+                hessian[89] = syn * t356 - sxn * t386 - (2.0 * sre6 * sim6);
                 ::swingarm::math::clear(hessian, 49, 16);
                 ::swingarm::math::clear(hessian, 69, 3);
                 ::swingarm::math::clear(hessian, 76, 3);
@@ -3895,14 +2851,14 @@ impl K1207i {
                 let gim2 = -gyn * t92;
                 gradient[15] = gim2;
                 let gre2 = gxn * t92;
-                let sim4 = sxn * t167 - syn * t162;
-                gradient[17] = -sim4;
+                let sim4 = syn * t162 - sxn * t167;
+                gradient[17] = sim4;
                 let sre4 = sxn * t162 + syn * t167;
-                let sim5 = sxn * t187 - syn * t179;
-                gradient[18] = -sim5;
+                let sim5 = syn * t179 - sxn * t187;
+                gradient[18] = sim5;
                 let sre5 = sxn * t179 + syn * t187;
-                let sim6 = sxn * t214 - syn * t204;
-                gradient[19] = -sim6;
+                let sim6 = syn * t204 - sxn * t214;
+                gradient[19] = sim6;
                 let sre6 = sxn * t204 + syn * t214;
                 gradient[16] = -1.0;
                 gradient[20] = 0.0;
@@ -3913,22 +2869,22 @@ impl K1207i {
                 hessian[106] = -gyn * t519 - (2.0 * gre2 * gim2);
                 let t520 = c3 * t280;
                 let t521 = s3 * t280;
-                hessian[122] = 2.0 * sre4 * sim4 - (sxn * t521 - syn * t520);
+                hessian[122] = syn * t520 - sxn * t521 - (2.0 * sre4 * sim4);
                 let t522 = c3 * t551;
                 let t523 = t181 * t536;
-                let h4_5 = sre4 * sim5 + sim4 * sre5 - (sxn * t523 - syn * t522);
+                let h4_5 = syn * t522 - sxn * t523 - (sre4 * sim5 + sim4 * sre5);
                 hessian[123] = h4_5;
                 hessian[129] = h4_5;
                 let t524 = c3 * t301;
                 let t525 = s3 * t301;
-                let h4_6 = sre4 * sim6 + sim4 * sre6 - (sxn * t525 - syn * t524);
+                let h4_6 = syn * t524 - sxn * t525 - (sre4 * sim6 + sim4 * sre6);
                 hessian[124] = h4_6;
                 hessian[136] = h4_6;
-                hessian[130] = 2.0 * sre5 * sim5 - (sxn * t322 - syn * t315);
-                let h5_6 = sre5 * sim6 + sim5 * sre6 - (sxn * t337 - syn * t330);
+                hessian[130] = syn * t315 - sxn * t322 - (2.0 * sre5 * sim5);
+                let h5_6 = syn * t330 - sxn * t337 - (sre5 * sim6 + sim5 * sre6);
                 hessian[131] = h5_6;
                 hessian[137] = h5_6;
-                hessian[138] = 2.0 * sre6 * sim6 - (sxn * t360 - syn * t350);
+                hessian[138] = syn * t350 - sxn * t360 - (2.0 * sre6 * sim6);
                 ::swingarm::math::clear(hessian, 100, 5);
                 ::swingarm::math::clear(hessian, 107, 15);
                 ::swingarm::math::clear(hessian, 125, 4);
@@ -3973,11 +2929,11 @@ impl K1207i {
                 let gim3 = -gyn * t109;
                 gradient[23] = gim3;
                 let gre3 = gxn * t109;
-                let sim5 = sxn * t181 - syn * t176;
-                gradient[25] = -sim5;
+                let sim5 = syn * t176 - sxn * t181;
+                gradient[25] = sim5;
                 let sre5 = sxn * t176 + syn * t181;
-                let sim6 = sxn * t208 - syn * t200;
-                gradient[26] = -sim6;
+                let sim6 = syn * t200 - sxn * t208;
+                gradient[26] = sim6;
                 let sre6 = sxn * t200 + syn * t208;
                 gradient[24] = -1.0;
                 gradient[27] = 0.0;
@@ -3994,13 +2950,13 @@ impl K1207i {
                 hessian[156] = h2_3;
                 hessian[162] = h2_3;
                 hessian[163] = -gyn * t395 - (2.0 * gre3 * gim3);
-                hessian[179] = 2.0 * sre5 * sim5 - (sxn * t527 - syn * t526);
+                hessian[179] = syn * t526 - sxn * t527 - (2.0 * sre5 * sim5);
                 let t528 = t202 * t538;
                 let t529 = t202 * t537;
-                let h5_6 = sre5 * sim6 + sim5 * sre6 - (sxn * t529 - syn * t528);
+                let h5_6 = syn * t528 - sxn * t529 - (sre5 * sim6 + sim5 * sre6);
                 hessian[180] = h5_6;
                 hessian[186] = h5_6;
-                hessian[187] = 2.0 * sre6 * sim6 - (sxn * t354 - syn * t347);
+                hessian[187] = syn * t347 - sxn * t354 - (2.0 * sre6 * sim6);
                 ::swingarm::math::clear(hessian, 150, 4);
                 ::swingarm::math::clear(hessian, 157, 4);
                 ::swingarm::math::clear(hessian, 164, 15);
@@ -4057,8 +3013,8 @@ impl K1207i {
                 let gim4 = -gyn * t125;
                 gradient[31] = gim4;
                 let gre4 = gxn * t125;
-                let sim6 = sxn * t202 - syn * t197;
-                gradient[33] = -sim6;
+                let sim6 = syn * t197 - sxn * t202;
+                gradient[33] = sim6;
                 let sre6 = sxn * t197 + syn * t202;
                 gradient[32] = -1.0;
                 gradient[34] = 0.0;
@@ -4088,7 +3044,7 @@ impl K1207i {
                 hessian[213] = h3_4;
                 hessian[219] = h3_4;
                 hessian[220] = -gyn * t429 - (2.0 * gre4 * gim4);
-                hessian[236] = 2.0 * sre6 * sim6 - (sxn * t531 - syn * t530);
+                hessian[236] = syn * t530 - sxn * t531 - (2.0 * sre6 * sim6);
                 ::swingarm::math::clear(hessian, 200, 3);
                 ::swingarm::math::clear(hessian, 207, 3);
                 ::swingarm::math::clear(hessian, 214, 3);

@@ -502,261 +502,38 @@ impl Planar3R {
             ],
         )
     }
-    /// Every joint's swing angle (value only), sharing all work.
+    /// Every joint's swing angle (value only), sharing all work ([`Self::values_into`]).
     pub fn values_all(q: &::swingarm::Config<3>) -> [::swingarm::Swing<()>; 3] {
-        let q: [f64; 3] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t3 = 5.0 * c3;
-        let t6 = t3 + 15.0;
-        let t14 = t6 * c2 - 5.0 * s3 * s2;
-        let t17 = t14 + 25.0;
-        let t56 = 5.0 * s3;
-        let t15 = t6 * s2 + c2 * t56;
-        let t57 = -s1;
-        let t25 = t17 * c1 + t15 * t57;
-        let t27 = -t25;
-        let t23 = t15 * c1;
-        let t26 = t17 * s1 + t23;
-        let t28 = -t26;
-        let t31 = t15 * s1 - t14 * c1;
-        let t33 = -(t23 + t14 * s1);
-        let t38 = c2 * s1 + s2 * c1;
-        let t39 = s2 * t57 + c2 * c1;
-        let t44 = t38 * t56 - 5.0 * c3 * t39;
-        let t46 = -(t3 * t38 + t39 * t56);
-        let t49 = t25 * t25 + t26 * t26;
-        let t52 = t14 * t14 + t15 * t15;
-        let t55 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
-        [
-            ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t27,
-                u2: t28,
-                scale: ::swingarm::math::sqrt(t49),
-            }),
-            ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t31,
-                u2: t33,
-                scale: ::swingarm::math::sqrt(t52),
-            }),
-            ::swingarm::Swing::from_terms(::swingarm::Terms {
-                u1: t44,
-                u2: t46,
-                scale: ::swingarm::math::sqrt(t55),
-            }),
-        ]
+        let mut theta = [0.0; 3];
+        let states = Self::values_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::all_from_flat(&states, &theta)
     }
-    /// Every joint's swing angle (with its gradient), sharing all work.
+    /// Every joint's swing angle with its gradient, sharing all work
+    /// ([`Self::gradients_into`]).
     pub fn gradients_all(
         q: &::swingarm::Config<3>,
     ) -> [::swingarm::Swing<::swingarm::Gradient<3>>; 3] {
-        let q: [f64; 3] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t4 = 5.0 * c3;
-        let t7 = t4 + 15.0;
-        let t86 = -5.0 * s3;
-        let t14 = s2 * t86;
-        let t15 = t7 * c2 + t14;
-        let t18 = t15 + 25.0;
-        let t11 = t7 * s2;
-        let t84 = 5.0 * s3;
-        let t16 = t11 + c2 * t84;
-        let t83 = -s1;
-        let t26 = t18 * c1 + t16 * t83;
-        let t28 = -t26;
-        let t24 = t16 * c1;
-        let t27 = t18 * s1 + t24;
-        let t29 = -t27;
-        let t87 = -c1;
-        let t33 = t16 * s1 + t15 * t87;
-        let t35 = -(t24 + t15 * s1);
-        let t40 = c2 * s1 + s2 * c1;
-        let t41 = s2 * t83 + c2 * c1;
-        let t85 = -5.0 * c3;
-        let t46 = t40 * t84 + t41 * t85;
-        let t48 = -(t4 * t40 + t41 * t84);
-        let t50 = c2 * t86;
-        let t51 = t50 - t11;
-        let t55 = -(c1 * t51 + t15 * t83);
-        let t58 = -(t15 * c1 + s1 * t51);
-        let t60 = t50 + s2 * t85;
-        let t63 = t14 + t4 * c2;
-        let t67 = -(c1 * t60 + t63 * t83);
-        let t71 = -(s1 * t60 + c1 * t63);
-        let t73 = s1 * t63 + t60 * t87;
-        let t76 = t26 * t26 + t27 * t27;
-        let t79 = t15 * t15 + t16 * t16;
-        let t82 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
-        [
-            ::swingarm::Swing::from_partials(
-                ::swingarm::Terms {
-                    u1: t28,
-                    u2: t29,
-                    scale: ::swingarm::math::sqrt(t76),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, t55, t67],
-                    u2: [0.0, t58, t71],
-                },
-                &[
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                ],
-            ),
-            ::swingarm::Swing::from_partials(
-                ::swingarm::Terms {
-                    u1: t33,
-                    u2: t35,
-                    scale: ::swingarm::math::sqrt(t79),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, 0.0, t73],
-                    u2: [0.0, 0.0, t71],
-                },
-                &[
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                ],
-            ),
-            ::swingarm::Swing::from_partials(
-                ::swingarm::Terms {
-                    u1: t46,
-                    u2: t48,
-                    scale: ::swingarm::math::sqrt(t82),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, 0.0, 0.0],
-                    u2: [0.0, 0.0, 0.0],
-                },
-                &[
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::Some(-1.0),
-                ],
-            ),
-        ]
+        let (mut theta, mut gradient) = ([0.0; 3], [0.0; 9]);
+        let states = Self::gradients_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<
+            ::swingarm::Gradient<3>,
+        >::all_from_flat(&states, &theta, &gradient)
     }
-    /// Every joint's swing angle (with its gradient and Hessian), sharing all work.
+    /// Every joint's swing angle with its gradient and Hessian, sharing all work
+    /// ([`Self::hessians_into`]).
     pub fn hessians_all(
         q: &::swingarm::Config<3>,
     ) -> [::swingarm::Swing<::swingarm::Derivatives<3>>; 3] {
-        let q: [f64; 3] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let t4 = 5.0 * c3;
-        let t7 = t4 + 15.0;
-        let t108 = -5.0 * s3;
-        let t15 = s2 * t108;
-        let t16 = t7 * c2 + t15;
-        let t19 = t16 + 25.0;
-        let t105 = 5.0 * s3;
-        let t17 = t7 * s2 + c2 * t105;
-        let t104 = -s1;
-        let t27 = t19 * c1 + t17 * t104;
-        let t29 = -t27;
-        let t25 = t17 * c1;
-        let t28 = t19 * s1 + t25;
-        let t30 = -t28;
-        let t107 = -c1;
-        let t34 = t17 * s1 + t16 * t107;
-        let t36 = -(t25 + t16 * s1);
-        let t41 = c2 * s1 + s2 * c1;
-        let t42 = s2 * t104 + c2 * c1;
-        let t106 = -5.0 * c3;
-        let t47 = t41 * t105 + t42 * t106;
-        let t49 = -(t4 * t41 + t42 * t105);
-        let t109 = -t7;
-        let t51 = c2 * t108;
-        let t52 = s2 * t109 + t51;
-        let t53 = c1 * t52;
-        let t56 = -(t53 + t16 * t104);
-        let t59 = -(t16 * c1 + s1 * t52);
-        let t61 = t51 + s2 * t106;
-        let t62 = c1 * t61;
-        let t64 = t15 + t4 * c2;
-        let t68 = -(t62 + t64 * t104);
-        let t69 = s1 * t61;
-        let t72 = -(t69 + c1 * t64);
-        let t11 = s2 * t105;
-        let t74 = t11 + c2 * t109;
-        let t78 = -(c1 * t74 + t52 * t104);
-        let t81 = -(t53 + s1 * t74);
-        let t83 = t11 + c2 * t106;
-        let t87 = -(c1 * t83 + t61 * t104);
-        let t90 = -(t62 + s1 * t83);
-        let t92 = s1 * t64 + t61 * t107;
-        let t94 = t69 + t83 * t107;
-        let t97 = t27 * t27 + t28 * t28;
-        let t100 = t16 * t16 + t17 * t17;
-        let t103 = 25.0 * c3 * c3 + 25.0 * s3 * s3;
-        [
-            ::swingarm::Swing::from_second_partials(
-                ::swingarm::Terms {
-                    u1: t29,
-                    u2: t30,
-                    scale: ::swingarm::math::sqrt(t97),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, t56, t68],
-                    u2: [0.0, t59, t72],
-                },
-                &::swingarm::SecondPartials {
-                    u1: [[0.0, 0.0, 0.0], [0.0, t78, t87], [0.0, 0.0, t87]],
-                    u2: [[0.0, 0.0, 0.0], [0.0, t81, t90], [0.0, 0.0, t90]],
-                },
-                &[
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                    ::core::option::Option::None,
-                ],
-            ),
-            ::swingarm::Swing::from_second_partials(
-                ::swingarm::Terms {
-                    u1: t34,
-                    u2: t36,
-                    scale: ::swingarm::math::sqrt(t100),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, 0.0, t92],
-                    u2: [0.0, 0.0, t72],
-                },
-                &::swingarm::SecondPartials {
-                    u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t94]],
-                    u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, t90]],
-                },
-                &[
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::None,
-                ],
-            ),
-            ::swingarm::Swing::from_second_partials(
-                ::swingarm::Terms {
-                    u1: t47,
-                    u2: t49,
-                    scale: ::swingarm::math::sqrt(t103),
-                },
-                &::swingarm::FirstPartials {
-                    u1: [0.0, 0.0, 0.0],
-                    u2: [0.0, 0.0, 0.0],
-                },
-                &::swingarm::SecondPartials {
-                    u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
-                    u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
-                },
-                &[
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::Some(-1.0),
-                    ::core::option::Option::Some(-1.0),
-                ],
-            ),
-        ]
+        let (mut theta, mut gradient, mut hessian) = ([0.0; 3], [0.0; 9], [0.0; 27]);
+        let states = Self::hessians_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<3>,
+        >::all_from_flat(&states, &theta, &gradient, &hessian)
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is `θ̂_{i+1}`, `gradient[3 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[9 i + 3 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The states say which joints are regular; the derivatives of the others are 0 (undefined there), their angles 0 (Eq. 7) or π.
     pub fn values_into(
@@ -851,12 +628,12 @@ impl Planar3R {
                 let t50 = t49 - t10;
                 let t53 = c1 * t50 + t14 * t75;
                 let t55 = t29 + s1 * t50;
-                let sim2 = sxn * t55 - syn * t53;
-                gradient[1] = -sim2;
+                let sim2 = syn * t53 - sxn * t55;
+                gradient[1] = sim2;
                 let t62 = c1 * t57 + t60 * t75;
                 let t65 = s1 * t57 + c1 * t60;
-                let sim3 = sxn * t65 - syn * t62;
-                gradient[2] = -sim3;
+                let sim3 = syn * t62 - sxn * t65;
+                gradient[2] = sim3;
                 gradient[0] = -1.0;
             } else {
                 ::swingarm::math::clear(gradient, 0, 3);
@@ -874,8 +651,8 @@ impl Planar3R {
                 let (x, y) = (t14, t15);
                 let inverse = 1.0 / (x * x + y * y);
                 let (sxn, syn) = (x * inverse, y * inverse);
-                let sim3 = sxn * t60 - syn * t57;
-                gradient[5] = -sim3;
+                let sim3 = syn * t57 - sxn * t60;
+                gradient[5] = sim3;
                 gradient[3] = -1.0;
                 gradient[4] = -1.0;
             } else {
@@ -949,26 +726,26 @@ impl Planar3R {
                 let t52 = c1 * t51;
                 let t54 = t52 + t15 * t90;
                 let t56 = t30 + s1 * t51;
-                let sim2 = sxn * t56 - syn * t54;
-                gradient[1] = -sim2;
+                let sim2 = syn * t54 - sxn * t56;
+                gradient[1] = sim2;
                 let sre2 = sxn * t54 + syn * t56;
                 let t59 = c1 * t58;
                 let t63 = t59 + t61 * t90;
                 let t66 = s1 * t58 + c1 * t61;
-                let sim3 = sxn * t66 - syn * t63;
-                gradient[2] = -sim3;
+                let sim3 = syn * t63 - sxn * t66;
+                gradient[2] = sim3;
                 let sre3 = sxn * t63 + syn * t66;
                 gradient[0] = -1.0;
                 let t68 = t10 + c2 * t94;
                 let t71 = c1 * t68 + t51 * t90;
                 let t73 = t52 + s1 * t68;
-                hessian[4] = 2.0 * sre2 * sim2 - (sxn * t73 - syn * t71);
+                hessian[4] = syn * t71 - sxn * t73 - (2.0 * sre2 * sim2);
                 let t78 = c1 * t75 + t58 * t90;
                 let t80 = t59 + s1 * t75;
-                let h2_3 = sre2 * sim3 + sim2 * sre3 - (sxn * t80 - syn * t78);
+                let h2_3 = syn * t78 - sxn * t80 - (sre2 * sim3 + sim2 * sre3);
                 hessian[5] = h2_3;
                 hessian[7] = h2_3;
-                hessian[8] = 2.0 * sre3 * sim3 - (sxn * t80 - syn * t78);
+                hessian[8] = syn * t78 - sxn * t80 - (2.0 * sre3 * sim3);
                 ::swingarm::math::clear(hessian, 0, 4);
                 hessian[6] = 0.0;
             } else {
@@ -988,12 +765,12 @@ impl Planar3R {
                 let (x, y) = (t15, t16);
                 let inverse = 1.0 / (x * x + y * y);
                 let (sxn, syn) = (x * inverse, y * inverse);
-                let sim3 = sxn * t61 - syn * t58;
-                gradient[5] = -sim3;
+                let sim3 = syn * t58 - sxn * t61;
+                gradient[5] = sim3;
                 let sre3 = sxn * t58 + syn * t61;
                 gradient[3] = -1.0;
                 gradient[4] = -1.0;
-                hessian[17] = 2.0 * sre3 * sim3 - (sxn * t58 - syn * t75);
+                hessian[17] = syn * t75 - sxn * t58 - (2.0 * sre3 * sim3);
                 ::swingarm::math::clear(hessian, 9, 8);
             } else {
                 ::swingarm::math::clear(gradient, 3, 3);

@@ -11,7 +11,8 @@
 //! θ̂_i = arg G − arg S + π,   G depends on q_1 … q_{i−1},   S on q_i … q_n
 //! ∂θ̂/∂q_j      =  Im y_j            (j < i),   y_j = ∂G/∂q_j / G
 //!              = −Im y_j            (j ≥ i),   y_j = ∂S/∂q_j / S
-//! ∂²θ̂/∂q_j∂q_k = ±(Im(∂²G/∂q_j∂q_k / G) − Im(y_j y_k))   (both on one side; S: −)
+//! ∂²θ̂/∂q_j∂q_k = ±Im(∂²V/∂q_j∂q_k / V) − (Re y_j ∂θ̂/∂q_k + ∂θ̂/∂q_j Re y_k)
+//!                                   (both on one side, V = G with +, V = S with −)
 //!              = 0                  (j < i ≤ k)
 //! ```
 //!
@@ -32,6 +33,24 @@ use crate::expr::{Arena, Emitted, Id, Scope, Segment, emit_segments};
 
 /// `values_into`, `gradients_into` and `hessians_into`.
 pub(super) fn flat_functions(d: &Derivation, n: usize) -> TokenStream {
+    let (arena, norms, sides) = prepare(d, n);
+    (0..3)
+        .map(|order| flat_function(d, &arena, &norms, &sides, n, order))
+        .collect()
+}
+
+/// The arithmetic of each flat entry point (value, gradient, Hessian): binary operators
+/// and divisions in the emitted function, the quotient rule included (sines, cosines and
+/// `Atan2` not counted).
+pub(super) fn flat_operations(d: &Derivation, n: usize) -> [usize; 3] {
+    let (arena, norms, sides) = prepare(d, n);
+    core::array::from_fn(|order| {
+        binary_operators(flat_function(d, &arena, &norms, &sides, n, order))
+    })
+}
+
+/// The arena with each joint's `‖s*‖²` and its projected vectors' partials added.
+fn prepare(d: &Derivation, n: usize) -> (Arena, Vec<Id>, Vec<Sides>) {
     let mut arena = d.arena.clone();
     let norms: Vec<Id> = d
         .joints
@@ -44,9 +63,30 @@ pub(super) fn flat_functions(d: &Derivation, n: usize) -> TokenStream {
         .enumerate()
         .map(|(i, forms)| Sides::new(&mut arena, forms, i, n))
         .collect();
-    (0..3)
-        .map(|order| flat_function(d, &arena, &norms, &sides, n, order))
-        .collect()
+    (arena, norms, sides)
+}
+
+/// `+ - * /` used between two operands, in `tokens` and its groups.
+fn binary_operators(tokens: TokenStream) -> usize {
+    use proc_macro2::TokenTree;
+    let mut count = 0;
+    let mut after_operand = false;
+    for tree in tokens {
+        match tree {
+            TokenTree::Group(group) => {
+                count += binary_operators(group.stream());
+                after_operand = true;
+            }
+            TokenTree::Ident(_) | TokenTree::Literal(_) => after_operand = true,
+            TokenTree::Punct(punct) => {
+                if after_operand && matches!(punct.as_char(), '+' | '-' | '*' | '/') {
+                    count += 1;
+                }
+                after_operand = false;
+            }
+        }
+    }
+    count
 }
 
 /// Which projected vector a joint's angle moves: `G` (gravity, joints before `i`) or `S`
@@ -248,7 +288,8 @@ struct Joint<'a> {
     order: usize,
 }
 
-/// The names of one side's `conj(V)/|V|²` parts and the prefix of `y_j`'s.
+/// The names of one side's `conj(V)/|V|²` parts and the prefix of `y_j`'s (`re`, and
+/// `im` for `±Im y_j`, the gradient entry).
 fn names(side: Side) -> (&'static str, &'static str, &'static str) {
     match side {
         Side::Gravity => ("gxn", "gyn", "g"),
@@ -378,11 +419,16 @@ impl Joint<'_> {
         }
     }
 
-    /// `Im(V' · conj(V)/|V|²)` for a partial `V' = (x, y)`: `y·xn − x·yn`.
+    /// `±Im(V' · conj(V)/|V|²)` for a partial `V' = (x, y)`, `+` on the gravity side
+    /// (`y·xn − x·yn`), `−` on the mass side (`x·yn − y·xn`): the sign `θ̂` takes, so no
+    /// negation is emitted.
     fn imaginary(&self, block: &Emitted, v: [Id; 2], side: Side) -> TokenStream {
         let (xn, yn, _) = names(side);
-        self.combination(block, (v[1], xn), (v[0], yn), true)
-            .unwrap_or_else(|| quote!(0.0))
+        let value = match side {
+            Side::Gravity => self.combination(block, (v[1], xn), (v[0], yn), true),
+            Side::Mass => self.combination(block, (v[0], yn), (v[1], xn), true),
+        };
+        value.unwrap_or_else(|| quote!(0.0))
     }
 
     /// This joint's code, taking its segments' statements from `pieces` in the order of
@@ -468,11 +514,7 @@ impl Joint<'_> {
             );
             let imaginary = self.imaginary(block, v, side);
             let at = Literal::usize_unsuffixed(slot);
-            let entry = match side {
-                Side::Gravity => quote!(#im),
-                Side::Mass => quote!(-#im),
-            };
-            derivatives.extend(quote!(#statements let #im = #imaginary; gradient[#at] = #entry;));
+            derivatives.extend(quote!(#statements let #im = #imaginary; gradient[#at] = #im;));
             if self.order >= 2 {
                 let real = self
                     .combination(block, (v[0], xn), (v[1], yn), false)
@@ -523,10 +565,7 @@ impl Joint<'_> {
                 quote!(#rj * #ik + #ij * #rk)
             };
             let second = self.imaginary(block, self.sides.second[j][k], side);
-            let value = match side {
-                Side::Gravity => quote!(#second - (#product)),
-                Side::Mass => quote!(#product - (#second)),
-            };
+            let value = quote!(#second - (#product));
             let upper = Literal::usize_unsuffixed(base + n * j + k);
             if j == k {
                 out.extend(quote!(#statements hessian[#upper] = #value;));

@@ -48,7 +48,7 @@ pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
     let unit = facts.iter().map(|f| f.self_slope_is_minus_one);
     let known = facts.iter().map(|f| known_entries(f));
     let joint_fns = (0..model.dof()).map(|i| joint_functions(&derivation, i, model.dof()));
-    let all_fns = all_functions(&derivation, model.dof());
+    let all_fns = all_functions(model.dof());
     let flat_fns = flat::flat_functions(&derivation, model.dof());
     let kinematics = kinematics_functions(&derivation, model.dof());
     let dispatch = dispatch(name, model.dof());
@@ -299,52 +299,34 @@ fn joint_functions(d: &Derivation, i: usize, n: usize) -> TokenStream {
     out
 }
 
-/// The three all-joint entry points, sharing every node between joints.
-fn all_functions(d: &Derivation, n: usize) -> TokenStream {
-    let mut arena = d.arena.clone();
-    let norms: Vec<Id> = d
-        .joints
-        .iter()
-        .map(|j| norm_squared(&mut arena, j))
-        .collect();
-    let lit_n = Literal::usize_unsuffixed(n);
-    let mut out = TokenStream::new();
-    for (order, order_name) in ORDER_NAMES.iter().enumerate() {
-        let fn_name = format_ident!("{}s_all", order_name);
-        let ty = swing_type(order, &lit_n);
-        let all_roots: Vec<Id> = d
-            .joints
-            .iter()
-            .zip(&norms)
-            .filter(|(j, _)| !j.facts.swing_identically_zero)
-            .flat_map(|(j, &norm)| roots(j, norm, order))
-            .collect();
-        let block = emit_block(&arena, &all_roots);
-        let read = read_q(block.reads_q, n);
-        let statements = &block.statements;
-        let results = d
-            .joints
-            .iter()
-            .enumerate()
-            .map(|(i, j)| finish(d, j, norms[i], order, &|id| block.value(id)));
-        let doc = format!(
-            " Every joint's swing angle ({}), sharing all work.",
-            [
-                "value only",
-                "with its gradient",
-                "with its gradient and Hessian"
-            ][order]
-        );
-        out.extend(quote! {
-            #[doc = #doc]
-            pub fn #fn_name(q: &::swingarm::Config<#lit_n>) -> [#ty; #lit_n] {
-                #read
-                #statements
-                [#(#results),*]
-            }
-        });
+/// The three all-joint entry points: the flat ones (`flat.rs`), their arrays turned
+/// into `Swing`s.
+fn all_functions(n: usize) -> TokenStream {
+    let lit = Literal::usize_unsuffixed;
+    let (n1, n2, n3) = (lit(n), lit(n * n), lit(n * n * n));
+    let (value, gradient, hessian) = (swing_type(0, &n1), swing_type(1, &n1), swing_type(2, &n1));
+    quote! {
+        /// Every joint's swing angle (value only), sharing all work ([`Self::values_into`]).
+        pub fn values_all(q: &::swingarm::Config<#n1>) -> [#value; #n1] {
+            let mut theta = [0.0; #n1];
+            let states = Self::values_into(&(*q).into(), &mut theta);
+            ::swingarm::Swing::<()>::all_from_flat(&states, &theta)
+        }
+        /// Every joint's swing angle with its gradient, sharing all work
+        /// ([`Self::gradients_into`]).
+        pub fn gradients_all(q: &::swingarm::Config<#n1>) -> [#gradient; #n1] {
+            let (mut theta, mut gradient) = ([0.0; #n1], [0.0; #n2]);
+            let states = Self::gradients_into(&(*q).into(), &mut theta, &mut gradient);
+            ::swingarm::Swing::<::swingarm::Gradient<#n1>>::all_from_flat(&states, &theta, &gradient)
+        }
+        /// Every joint's swing angle with its gradient and Hessian, sharing all work
+        /// ([`Self::hessians_into`]).
+        pub fn hessians_all(q: &::swingarm::Config<#n1>) -> [#hessian; #n1] {
+            let (mut theta, mut gradient, mut hessian) = ([0.0; #n1], [0.0; #n2], [0.0; #n3]);
+            let states = Self::hessians_into(&(*q).into(), &mut theta, &mut gradient, &mut hessian);
+            ::swingarm::Swing::<::swingarm::Derivatives<#n1>>::all_from_flat(&states, &theta, &gradient, &hessian)
+        }
     }
-    out
 }
 
 /// `hand_pose_of` and `jacobian_of`.
@@ -460,8 +442,9 @@ fn dispatch(name: &syn::Ident, n: usize) -> TokenStream {
 pub struct EntryStats {
     /// The function's name.
     pub name: String,
-    /// Arithmetic operations written out as trees, nothing shared.
-    pub tree_operations: u64,
+    /// Arithmetic operations written out as trees, nothing shared (not counted for the
+    /// flat entry points, whose quotient rule is emitted as written).
+    pub tree_operations: Option<u64>,
     /// Arithmetic operations with every node of the arena computed once.
     pub operations: usize,
     /// Arithmetic operations emitted: the shared nodes after pairwise
@@ -484,18 +467,12 @@ pub fn statistics(model: &Model) -> Vec<EntryStats> {
     let mut push = |name: String, roots: &[Id]| {
         stats.push(EntryStats {
             name,
-            tree_operations: arena.tree_operation_count(roots),
+            tree_operations: Some(arena.tree_operation_count(roots)),
             operations: arena.operation_count(roots),
             emitted: emit_block(&arena, roots).operations,
         });
     };
     for (order, order_name) in ORDER_NAMES.iter().enumerate() {
-        let live = || {
-            d.joints
-                .iter()
-                .zip(&norms)
-                .filter(|(j, _)| !j.facts.swing_identically_zero)
-        };
         for (i, (joint, &norm)) in d.joints.iter().zip(&norms).enumerate() {
             if !joint.facts.swing_identically_zero {
                 push(
@@ -504,10 +481,19 @@ pub fn statistics(model: &Model) -> Vec<EntryStats> {
                 );
             }
         }
-        let all: Vec<Id> = live()
-            .flat_map(|(j, &norm)| roots(j, norm, order))
-            .collect();
-        push(format!("{order_name}s_all"), &all);
+    }
+    // The all-joint entry points run the flat ones; their arithmetic is counted in the
+    // emitted function, quotient rule included.
+    for (order, operations) in flat::flat_operations(&d, model.dof())
+        .into_iter()
+        .enumerate()
+    {
+        stats.push(EntryStats {
+            name: ["values_into", "gradients_into", "hessians_into"][order].to_string(),
+            tree_operations: None,
+            operations,
+            emitted: operations,
+        });
     }
     stats
 }

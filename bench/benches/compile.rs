@@ -1,0 +1,34 @@
+//! Compile cost: what `robot!` does for the K-1207i (load and validate the description,
+//! derive, decide the facts, emit every entry point) and what `swingarm compile` adds
+//! (formatting with prettyplease).
+
+#![allow(clippy::expect_used, missing_docs, reason = "benchmark harness")]
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use std::path::Path;
+
+fn compile(c: &mut Criterion) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/k1207i.toml");
+    let model = swingarm_codegen::load(&path)
+        .expect("the bundled K-1207i loads")
+        .model;
+    let declaration = swingarm_codegen::emit::declaration_of(&model);
+    let mut group = c.benchmark_group("compile_k1207i");
+    group.sample_size(10);
+    group.bench_function("load_and_emit", |b| {
+        b.iter(|| {
+            let model = swingarm_codegen::load(black_box(&path))
+                .expect("the bundled K-1207i loads")
+                .model;
+            swingarm_codegen::emit::arm(&model, &declaration)
+        })
+    });
+    group.bench_function("source_file", |b| {
+        b.iter(|| swingarm_codegen::emit::source_file(black_box(&model), "k1207i.toml", "-"))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, compile);
+criterion_main!(benches);
