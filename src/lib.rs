@@ -14,6 +14,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 
 mod chain;
+pub mod control;
 pub mod dynamics;
 pub mod failure;
 mod joint;

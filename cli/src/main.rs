@@ -187,6 +187,18 @@ enum Command {
         #[arg(short, long, value_name = "DIR", default_value = "report")]
         output: PathBuf,
     },
+    /// Run a bundled scenario: a controller at 1 kHz on generated code, a joint failing on
+    /// the way, braking and switching to finish the task; prints its timeline.
+    Scenario {
+        /// planar-fig5, planar-line or k1207i-joint2.
+        name: String,
+        /// Print JSON instead of a timeline.
+        #[arg(long)]
+        json: bool,
+        /// Also plot the timeline to this SVG file, and the arm beside it (OUT_arm.svg).
+        #[arg(long, value_name = "OUT.svg")]
+        svg: Option<PathBuf>,
+    },
     /// Print the tabulated configuration placing a failed joint nearest a value.
     Lookup {
         /// The table file written by `swingarm table`.
@@ -308,6 +320,13 @@ fn run(command: Command) -> Result<String, String> {
                 eprintln!("wrote {}", path.display());
             }
             json_or_text(json, &report, swingarm_cli::workspace::render_text)
+        }
+        Command::Scenario { name, json, svg } => {
+            let outcome = swingarm_cli::scenario::run(&name)?;
+            if let Some(path) = &svg {
+                wrote(&swingarm_cli::scenario::write(&outcome, path)?);
+            }
+            json_or_text(json, &outcome.report, swingarm_cli::scenario::render_text)
         }
         Command::Report { files, output } => swingarm_cli::report::report(&files, &output),
         Command::Ranges { file, json } => {

@@ -16,7 +16,8 @@ pub const BUNDLED: [&str; 2] = ["robots/planar3r.toml", "robots/k1207i.toml"];
 /// Writes the report of every description in `files` (the bundled robots when empty)
 /// under `out`, returning what to print: where everything went.
 pub fn report(files: &[PathBuf], out: &Path) -> Result<String, String> {
-    let files: Vec<PathBuf> = if files.is_empty() {
+    let bundled = files.is_empty();
+    let files: Vec<PathBuf> = if bundled {
         BUNDLED.iter().map(PathBuf::from).collect()
     } else {
         files.to_vec()
@@ -113,7 +114,15 @@ pub fn report(files: &[PathBuf], out: &Path) -> Result<String, String> {
                 let _ = write!(summary, "\n### Workspaces\n\nNot computed: {why}\n");
             }
         }
+        if bundled && model.name == "Planar3R" {
+            progress.set_message(format!("{}: dynamics", model.name));
+            summary.push_str(&crate::showcase::dynamics_section(model, &dir, &folder)?);
+        }
         progress.inc(2);
+    }
+    if bundled {
+        progress.set_message("scenarios");
+        summary.push_str(&crate::showcase::scenarios_section(out)?);
     }
     progress.finish_and_clear();
     let path = out.join("summary.md");

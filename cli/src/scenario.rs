@@ -1,0 +1,342 @@
+//! `swingarm scenario NAME`: a bundled end-to-end scenario — the controller of
+//! `swingarm::control` at 1 kHz on the generated code of a bundled robot, a joint failing
+//! on the way to the target — run and printed as a timeline; JSON; an SVG timeline plot
+//! and arm snapshots.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+use swingarm::control::scenario::{
+    K1207I_JOINT2, PLANAR_FIG5, PLANAR_LINE, Scenario, Timeline, lock_ranges,
+};
+use swingarm::control::{Event, FailureKind};
+use swingarm::failure::FailureKinematics;
+use swingarm::Reference;
+use swingarm_generated::{K1207i, Planar3R};
+
+use crate::draw::{self, Drawing, Panel};
+use crate::plots::{self, Plot, Series};
+
+/// The bundled scenarios' names.
+pub const NAMES: [&str; 3] = [PLANAR_FIG5.name, PLANAR_LINE.name, K1207I_JOINT2.name];
+
+/// Time between recorded samples (s).
+const RECORD: f64 = 0.02;
+
+/// A run as its JSON shows it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ScenarioReport {
+    /// The scenario's name.
+    pub scenario: String,
+    /// What it shows.
+    pub summary: String,
+    /// The arm.
+    pub robot: String,
+    /// The failed joint, from 1.
+    pub failed: usize,
+    /// How it failed: `locked` or `free-swinging`.
+    pub failure: String,
+    /// When (s).
+    pub failure_time: f64,
+    /// What the controller did and when.
+    pub events: Vec<EventReport>,
+    /// The recorded samples.
+    pub samples: Vec<SampleReport>,
+    /// The final configuration (rad).
+    pub final_q: Vec<f64>,
+    /// The final hand position (m).
+    pub final_hand: [f64; 3],
+    /// Its distance from the target (m).
+    pub hand_error: f64,
+    /// The slowest controller step (µs, wall-clock).
+    pub worst_step_us: f64,
+    /// The mean controller step (µs, wall-clock).
+    pub mean_step_us: f64,
+}
+
+/// One timed event.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct EventReport {
+    /// When (s).
+    pub t: f64,
+    /// `failure`, `detected`, `brake-applied`, `lock-chosen`, `brake-released`,
+    /// `arrived`, `fault`.
+    pub event: String,
+    /// What a person reads.
+    pub text: String,
+}
+
+/// One recorded sample.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SampleReport {
+    /// Time (s).
+    pub t: f64,
+    /// Configuration (rad).
+    pub q: Vec<f64>,
+    /// The failed joint's swing angle (rad).
+    pub swing_angle: f64,
+    /// Whether its brake holds it.
+    pub braked: bool,
+    /// The controller's phase.
+    pub phase: String,
+}
+
+/// What a run produced: the report and the two drawings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScenarioOutcome {
+    /// The report.
+    pub report: ScenarioReport,
+    /// Joint angles, swing angle and brake against time.
+    pub plot: Plot,
+    /// The arm at the start and end of each phase.
+    pub drawing: Drawing,
+}
+
+/// Runs the bundled scenario `name`.
+pub fn run(name: &str) -> Result<ScenarioOutcome, String> {
+    match name {
+        n if n == PLANAR_FIG5.name => run_on(&Planar3R, &PLANAR_FIG5),
+        n if n == PLANAR_LINE.name => run_on(&Planar3R, &PLANAR_LINE),
+        n if n == K1207I_JOINT2.name => run_on(&K1207i, &K1207I_JOINT2),
+        other => Err(format!(
+            "error: no scenario `{other}`; the bundled ones are {}",
+            NAMES.join(", ")
+        )),
+    }
+}
+
+/// Runs `scenario` on the generated `arm`, its lock ranges from the range finder on the
+/// numeric reference of the same chain.
+fn run_on<A: FailureKinematics<N>, const N: usize>(
+    arm: &A,
+    scenario: &Scenario<N>,
+) -> Result<ScenarioOutcome, String> {
+    let reference = Reference::new(arm.name(), *arm.chain());
+    let ranges = lock_ranges(&reference);
+    let timeline = scenario
+        .run(arm, ranges, RECORD)
+        .map_err(|why| format!("error: scenario {}: {why}", scenario.name))?;
+    let report = report(arm.name(), scenario, &timeline);
+    Ok(ScenarioOutcome {
+        plot: timeline_plot(&report),
+        drawing: snapshots(&reference, scenario, &timeline),
+        report,
+    })
+}
+
+/// The report of a run.
+fn report<const N: usize>(
+    robot: &str,
+    scenario: &Scenario<N>,
+    timeline: &Timeline<N>,
+) -> ScenarioReport {
+    let joint = scenario.failed;
+    let failure = match scenario.failure {
+        FailureKind::Locked => "locked",
+        FailureKind::FreeSwinging => "free-swinging",
+    };
+    let mut events = vec![EventReport {
+        t: timeline.failure_time,
+        event: "failure".into(),
+        text: format!("joint {joint} loses its torque ({failure})"),
+    }];
+    events.extend(
+        timeline
+            .events
+            .iter()
+            .map(|&(t, event)| event_report(t, event)),
+    );
+    ScenarioReport {
+        scenario: scenario.name.into(),
+        summary: scenario.summary.into(),
+        robot: robot.into(),
+        failed: joint,
+        failure: failure.into(),
+        failure_time: timeline.failure_time,
+        events,
+        samples: timeline
+            .records
+            .iter()
+            .map(|r| SampleReport {
+                t: r.t,
+                q: r.q.iter().copied().collect(),
+                swing_angle: r.swing_angle,
+                braked: r.braked,
+                phase: r.phase.into(),
+            })
+            .collect(),
+        final_q: timeline.final_q.iter().copied().collect(),
+        final_hand: timeline.final_hand.into(),
+        hand_error: timeline.hand_error,
+        worst_step_us: timeline.worst_step * 1e6,
+        mean_step_us: timeline.mean_step * 1e6,
+    }
+}
+
+/// An event as the timeline names and prints it.
+fn event_report<const N: usize>(t: f64, event: Event<N>) -> EventReport {
+    let (name, text) = match event {
+        Event::FailureDetected { joint, error } => (
+            "detected",
+            format!(
+                "failure of joint {} detected (torque residual {error:.1} N·m); brake applied, locked",
+                joint.number()
+            ),
+        ),
+        Event::LockChosen { joint, value } => (
+            "lock-chosen",
+            format!(
+                "lock value chosen in K_{0}: q{0} = {value:.4}",
+                joint.number()
+            ),
+        ),
+        Event::Released { joint, swing_angle } => (
+            "brake-released",
+            format!(
+                "swing angle {swing_angle:.1e} rad: brake of joint {} released, free-swinging",
+                joint.number()
+            ),
+        ),
+        Event::Locked { joint, at } => (
+            "brake-applied",
+            format!(
+                "brake applied at q{} = {at:.4}, locked; straight line to the target",
+                joint.number()
+            ),
+        ),
+        Event::Arrived { hand_error } => (
+            "arrived",
+            format!("line ended, holding (hand error {hand_error:.2e} m)"),
+        ),
+        Event::Fault(error) => ("fault", format!("fault: {error}")),
+    };
+    EventReport {
+        t,
+        event: name.into(),
+        text,
+    }
+}
+
+/// The timeline as a person reads it.
+pub fn render_text(report: &ScenarioReport) -> String {
+    let mut out = format!("{}: {}\n", report.scenario, report.summary);
+    let _ = writeln!(
+        out,
+        "controller: 1 kHz on the generated {} code; worst step {:.1} µs, mean {:.1} µs\n",
+        report.robot, report.worst_step_us, report.mean_step_us
+    );
+    out.push_str("    t (s)  event\n");
+    for event in &report.events {
+        let _ = writeln!(out, "{:>9.3}  {}", event.t, event.text);
+    }
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:>10.6}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let _ = write!(
+        out,
+        "\nfinal q:    [{}]\nfinal hand: [{}]\nhand error: {:.3e} m\n",
+        list(&report.final_q),
+        list(&report.final_hand),
+        report.hand_error
+    );
+    out
+}
+
+/// Joint angles, the failed joint's swing angle and its brake (1 engaged, 0 released)
+/// against time.
+pub fn timeline_plot(report: &ScenarioReport) -> Plot {
+    let samples = &report.samples;
+    let dof = samples.first().map_or(0, |s| s.q.len());
+    let series = |label: String, value: &dyn Fn(&SampleReport) -> f64, reference: bool| Series {
+        label,
+        points: samples.iter().map(|s| (s.t, value(s))).collect(),
+        reference,
+    };
+    let joints = (0..dof).map(|k| {
+        series(
+            format!("q{} (rad)", k + 1),
+            &|s| s.q.get(k).copied().unwrap_or(f64::NAN),
+            false,
+        )
+    });
+    let i = report.failed;
+    let swing = series(format!("swing angle θ̂{i} (rad)"), &|s| s.swing_angle, false);
+    let brake = series(
+        format!("brake {i}: 1 on, 0 off"),
+        &|s| f64::from(u8::from(s.braked)),
+        true,
+    );
+    let moments: Vec<String> = report
+        .events
+        .iter()
+        .map(|e| format!("{:.2} s {}", e.t, e.event))
+        .collect();
+    Plot {
+        title: format!("{}: joint {i} fails, the controller recovers", report.robot),
+        x_label: "t (s)".into(),
+        y_label: "rad".into(),
+        series: joints.chain([swing, brake]).collect(),
+        caption: format!(
+            "{}. Events: {}; final hand error {:.1e} m",
+            report.summary,
+            moments.join(", "),
+            report.hand_error
+        ),
+    }
+}
+
+/// One panel per phase after the failure (and one before), three configurations each.
+fn snapshots<const N: usize>(
+    arm: &Reference<N>,
+    scenario: &Scenario<N>,
+    timeline: &Timeline<N>,
+) -> Drawing {
+    let phases = ["tracking", "balancing", "swinging", "approaching"];
+    let panels = phases
+        .iter()
+        .filter_map(|&phase| {
+            let records: Vec<_> = timeline
+                .records
+                .iter()
+                .filter(|r| r.phase == phase)
+                .collect();
+            (!records.is_empty()).then(|| Panel {
+                title: phase.into(),
+                free_swinging: phase == "swinging",
+                arms: draw::pick(records.len(), 3)
+                    .into_iter()
+                    .filter_map(|k| records.get(k).map(|r| draw::origins(arm, &r.q)))
+                    .collect(),
+                failed: scenario.failed - 1,
+                hand_path: records
+                    .iter()
+                    .filter_map(|r| draw::origins(arm, &r.q).last().copied())
+                    .collect(),
+                target: Some([scenario.target[0], scenario.target[1]]),
+            })
+        })
+        .collect();
+    Drawing {
+        caption: format!(
+            "{}: the arm before the failure, balancing its swing angle locked (Eq. 29), free-swinging to the lock value (Eq. 32), and locked on a straight line to the target (Eq. 21)",
+            scenario.name
+        ),
+        panels,
+    }
+}
+
+/// Writes the timeline plot to `svg` and the snapshots beside it (`STEM_arm.svg`);
+/// returns the paths written.
+pub fn write(outcome: &ScenarioOutcome, svg: &Path) -> Result<Vec<PathBuf>, String> {
+    plots::write(&outcome.plot, svg, "--svg")?;
+    let stem = svg
+        .file_stem()
+        .map_or_else(|| "scenario".into(), |s| s.to_string_lossy());
+    let arm = svg.with_file_name(format!("{stem}_arm.svg"));
+    draw::write(&outcome.drawing, &arm)?;
+    Ok(vec![svg.to_path_buf(), arm])
+}
