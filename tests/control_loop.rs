@@ -1,23 +1,16 @@
 //! The failure-tolerant controller end to end (Sec. 4, Fig. 5; Sec. 6.1.3; Sec. 6.2 with
 //! Table 5): at 1 kHz on the generated code, a joint fails and the hand still reaches the
-//! target; the control loop allocates nothing and every step fits in the control period.
+//! target (the loop's allocations and step times: `tests/control_alloc.rs`).
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
 
-use std::alloc::System;
-use std::time::Instant;
-
-use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
+use swingarm::Config;
 use swingarm::control::scenario::{
     K1207I_JOINT2, PLANAR_FIG5, PLANAR_LINE, Scenario, ScenarioError, Timeline, lock_ranges,
 };
-use swingarm::control::{ControlError, Controller, Event, LockRange, Phase, Plant, Settings};
+use swingarm::control::{ControlError, Controller, Event, LockRange, Settings};
 use swingarm::failure::FailureKinematics;
-use swingarm::{Arm, Config, Joint};
 use swingarm_generated::{K1207i, Planar3R};
-
-#[global_allocator]
-static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
 /// `K_1` of the planar arm, `[atan(3/4) − π, −atan(3/4)]` (Sec. 6.1.1; the paper's
 /// `−atan(−3/4)` is a misprint), and full ranges for joints 2 and 3.
@@ -191,77 +184,4 @@ fn bad_settings_are_errors() {
         1.0,
     );
     assert!(matches!(nan, Err(ControlError::Invalid { .. })), "{nan:?}");
-}
-
-/// Runs Fig. 5's scenario tick by tick as an embedded controller would, with the plant
-/// stepped in between: no allocation in any tick (controller and plant), and each
-/// controller step — the least of `REPEATS` runs from the same state, which removes the
-/// other processes' interruptions — within the 1 ms control period.
-#[test]
-fn every_control_step_is_allocation_free_and_within_the_period() {
-    const REPEATS: usize = 3;
-    let scenario = PLANAR_FIG5;
-    let settings = scenario.settings();
-    let start = Config::from(scenario.start);
-    let ranges = planar_ranges();
-    let failed = Joint::new(scenario.failed).unwrap_or_else(|| panic!("joint 1"));
-    let mut controller = Controller::new(
-        &arm,
-        settings,
-        ranges,
-        &start,
-        scenario.target.into(),
-        scenario.duration,
-    )
-    .unwrap_or_else(|why| panic!("{why}"));
-    let arm = Planar3R;
-    let mut plant = Plant::new(arm.chain(), scenario.motor, start, 1);
-    let (mut worst, mut total, mut ticks) = (0.0f64, 0.0f64, 0usize);
-    let region = Region::new(GLOBAL);
-    let mut arrived = false;
-    while !arrived && ticks < 60_000 {
-        let t = controller.time();
-        if plant.failed().is_none() && t >= scenario.failure_time {
-            plant.fail(failed, scenario.failure);
-        }
-        let measured = plant.measure();
-        let mut best = f64::INFINITY;
-        let mut command = None;
-        for _ in 0..REPEATS {
-            let mut attempt = controller;
-            let clock = Instant::now();
-            let out = attempt.step(&measured);
-            best = best.min(clock.elapsed().as_secs_f64());
-            command = Some((attempt, out));
-        }
-        let Some((next, out)) = command else {
-            panic!("no step")
-        };
-        controller = next;
-        worst = worst.max(best);
-        total += best;
-        ticks += 1;
-        if let Err(why) = plant.advance(&out, settings.period) {
-            panic!("plant: {why}");
-        }
-        arrived = matches!(controller.phase(), Phase::Holding { .. });
-        assert!(!matches!(controller.phase(), Phase::Faulted { .. }));
-    }
-    let stats = region.change();
-    assert!(arrived, "the controller arrived within 60 s");
-    assert_eq!(
-        (stats.allocations, stats.reallocations),
-        (0, 0),
-        "allocations in the control loop"
-    );
-    println!(
-        "{ticks} control steps: worst {:.1} µs, mean {:.2} µs, period {} µs",
-        worst * 1e6,
-        total / ticks as f64 * 1e6,
-        settings.period * 1e6
-    );
-    assert!(
-        worst < settings.period,
-        "the slowest step took {worst:.2e} s, more than the control period"
-    );
 }

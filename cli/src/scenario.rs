@@ -7,12 +7,12 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use serde::Serialize;
+use swingarm::Reference;
 use swingarm::control::scenario::{
     K1207I_JOINT2, PLANAR_FIG5, PLANAR_LINE, Scenario, Timeline, lock_ranges,
 };
 use swingarm::control::{Event, FailureKind};
 use swingarm::failure::FailureKinematics;
-use swingarm::Reference;
 use swingarm_generated::{K1207i, Planar3R};
 
 use crate::draw::{self, Drawing, Panel};

@@ -87,6 +87,14 @@ fn report_writes_the_papers_results() {
         "[-2.2801, -1.2477]",
         "19.8 m²",
         "Atan2[",
+        "Dynamics of a free-swinging joint (Sec. 6.1.3, Figs. 3, 6, 7)",
+        "![release](planar3r/release.svg)",
+        "![joint error](planar3r/line_error.svg)",
+        "![hand paths](planar3r/line_hand.svg)",
+        "## A controller that survives a joint failure",
+        "### `planar-fig5`",
+        "### `k1207i-joint2`",
+        "brake applied at q2 =",
     ] {
         assert!(
             summary.contains(expected),
@@ -100,6 +108,12 @@ fn report_writes_the_papers_results() {
         "planar3r/workspace.svg",
         "k1207i/formulas.tex",
         "k1207i/k1207i.table",
+        "planar3r/release.svg",
+        "planar3r/line_error.svg",
+        "planar3r/line_hand.svg",
+        "scenarios/planar-fig5.svg",
+        "scenarios/planar-line_arm.svg",
+        "scenarios/k1207i-joint2.json",
     ] {
         assert!(dir.join(file).is_file(), "{file} missing");
     }

@@ -3,8 +3,9 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::phase::Phase;
 use super::search::LockSearch;
-use super::torque::{FailedDynamics, computed_torque, terms};
+use super::torque::{computed_torque, terms};
 use super::{Brake, Command, ControlError, Event, LockRange, Measurement, Settings, entry, set};
 use crate::dynamics::{JointVector, MotionTerms};
 use crate::failure::{
@@ -14,86 +15,6 @@ use crate::failure::{
 use crate::joint::Joint;
 use crate::traits::{Config, Pose};
 use crate::trajectory::{HandPath, Segment, Trapezoid};
-
-/// Where the controller is in the switching plan.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Phase<const N: usize> {
-    /// Every joint healthy: the hand follows the task's line.
-    Tracking,
-    /// `joint` failed and is locked at `at`: its swing angle is driven to zero (Eq. 29)
-    /// while the lock value is chosen.
-    Balancing {
-        /// The failed joint.
-        joint: Joint<N>,
-        /// Where its brake holds it (rad).
-        at: f64,
-    },
-    /// Brake released: the failed joint is moved to `lock` free-swinging (Eq. 32).
-    Swinging {
-        /// The failed joint.
-        joint: Joint<N>,
-        /// The lock value `ℓ` (rad).
-        lock: f64,
-    },
-    /// Locked at `at`: the hand follows `line` to the target on `profile` (Eq. 21),
-    /// starting at time `start`.
-    Approaching {
-        /// The failed joint.
-        joint: Joint<N>,
-        /// Where its brake holds it (rad).
-        at: f64,
-        /// The hand's line.
-        line: Segment,
-        /// Its timing.
-        profile: Trapezoid,
-        /// When it started (s).
-        start: f64,
-    },
-    /// At the target, holding; `joint` is the failed joint, locked.
-    Holding {
-        /// The failed joint, if one failed.
-        joint: Option<Joint<N>>,
-    },
-    /// Stopped by `error`, holding; a failed joint is locked.
-    Faulted {
-        /// The failed joint, if known.
-        joint: Option<Joint<N>>,
-        /// Why.
-        error: ControlError,
-    },
-}
-
-impl<const N: usize> Phase<N> {
-    /// The failed joint, once detected.
-    pub fn failed(&self) -> Option<Joint<N>> {
-        match *self {
-            Phase::Tracking => None,
-            Phase::Balancing { joint, .. }
-            | Phase::Swinging { joint, .. }
-            | Phase::Approaching { joint, .. } => Some(joint),
-            Phase::Holding { joint } | Phase::Faulted { joint, .. } => joint,
-        }
-    }
-
-    /// How the controller models the failed joint: locked by its brake except while
-    /// swinging.
-    fn dynamics(&self) -> FailedDynamics<N> {
-        FailedDynamics::of(self.failed(), !matches!(self, Phase::Swinging { .. }))
-    }
-
-    /// A short name: `tracking`, `balancing`, `swinging`, `approaching`, `holding`,
-    /// `faulted`.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Phase::Tracking => "tracking",
-            Phase::Balancing { .. } => "balancing",
-            Phase::Swinging { .. } => "swinging",
-            Phase::Approaching { .. } => "approaching",
-            Phase::Holding { .. } => "holding",
-            Phase::Faulted { .. } => "faulted",
-        }
-    }
-}
 
 /// What one tick decided: a brake switch, an event, and the reference for the next tick.
 type Decision<const N: usize> = (Option<Brake<N>>, Option<Event<N>>, Config<N>);
@@ -196,7 +117,11 @@ impl<'a, A: FailureKinematics<N>, const N: usize> Controller<'a, A, N> {
             &measured.qd,
         );
         let decided = model.map_err(ControlError::from).and_then(|model| {
-            let (brake, event, next) = self.advance(measured, &model, t)?;
+            // A plan that fails holds the measured configuration under computed torque.
+            let (brake, event, next) = self.advance(measured, &model, t).unwrap_or_else(|error| {
+                let (brake, event, next, _) = self.fault(error, measured);
+                (brake, event, next)
+            });
             Ok((brake, event, next, self.torque(measured, &model, &next)?))
         });
         let (brake, event, next, torque) =
@@ -210,8 +135,8 @@ impl<'a, A: FailureKinematics<N>, const N: usize> Controller<'a, A, N> {
         }
     }
 
-    /// Stops on `error`: holds the measured configuration with no torque, a swinging joint
-    /// braked, and reports the error once.
+    /// Stops on `error`: holds the measured configuration (with no torque when the
+    /// dynamics failed), a swinging joint braked, and reports the error once.
     fn fault(
         &mut self,
         error: ControlError,

@@ -32,13 +32,15 @@
 )]
 
 mod controller;
+mod phase;
 mod plant;
 #[cfg(feature = "std")]
 pub mod scenario;
 mod search;
 mod torque;
 
-pub use controller::{Controller, Phase};
+pub use controller::Controller;
+pub use phase::Phase;
 pub use plant::{FailureKind, Plant};
 pub use torque::{FailedDynamics, computed_torque};
 

@@ -244,13 +244,13 @@ impl<const N: usize> Scenario<N> {
                 timeline.events.push((t, event));
             }
             if tick % every == 0 || eventful {
-                timeline.record(
-                    arm,
-                    t,
-                    &measured.q,
-                    plant.braked() == Some(failed),
-                    &controller.phase(),
-                );
+                // The brake as it is for the coming period, after this tick's switch.
+                let braked = match command.brake {
+                    Some(Brake::Apply(joint)) => joint == failed,
+                    Some(Brake::Release(joint)) if joint == failed => false,
+                    _ => plant.braked() == Some(failed),
+                };
+                timeline.record(arm, t, &measured.q, braked, &controller.phase());
             }
             if let Phase::Faulted { error, .. } = controller.phase() {
                 return Err(ScenarioError::Control { t, error });
