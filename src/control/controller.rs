@@ -26,7 +26,7 @@ const ARRIVED: f64 = 1e-9;
 
 /// A failure-tolerant controller of the arm `A` (usually generated code): a hand line to
 /// a target, and the switching plan of Sec. 4 when a joint fails. See the module docs.
-#[derive(Clone, Copy, Debug)]
+#[derive(Debug)]
 pub struct Controller<'a, A, const N: usize> {
     arm: &'a A,
     settings: Settings<N>,
@@ -40,6 +40,15 @@ pub struct Controller<'a, A, const N: usize> {
     search: LockSearch,
     last: Option<(JointVector<N>, JointVector<N>)>,
 }
+
+// Copied (to try a step from the same state) whatever `A` is: only a reference to it is held.
+impl<A, const N: usize> Clone for Controller<'_, A, N> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<A, const N: usize> Copy for Controller<'_, A, N> {}
 
 impl<'a, A: FailureKinematics<N>, const N: usize> Controller<'a, A, N> {
     /// A controller moving the hand of `arm` from where `start` puts it to `target` in

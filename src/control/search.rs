@@ -54,10 +54,10 @@ impl LockSearch {
 
     /// Ends the current run of usable candidates at `end` (exclusive).
     fn close(&mut self, end: usize) {
-        if let Some(start) = self.run.take() {
-            if self.best.is_none_or(|(a, b)| end - start > b - a) {
-                self.best = Some((start, end));
-            }
+        if let Some(start) = self.run.take()
+            && self.best.is_none_or(|(a, b)| end - start > b - a)
+        {
+            self.best = Some((start, end));
         }
     }
 
