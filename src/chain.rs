@@ -104,15 +104,15 @@ impl<const N: usize> Chain<N> {
     pub fn composite_masses(&self) -> [f64; N] {
         let mut masses = [0.0; N];
         let mut total = 0.0;
-        for i in (0..N).rev() {
-            total += self.links[i].mass;
-            masses[i] = total;
+        for (composite, link) in masses.iter_mut().zip(&self.links).rev() {
+            total += link.mass;
+            *composite = total;
         }
         masses
     }
 
     /// Every joint's limits, base to hand.
     pub fn limits(&self) -> [JointLimits; N] {
-        core::array::from_fn(|i| self.links[i].limits)
+        self.links.map(|link| link.limits)
     }
 }

@@ -2,6 +2,8 @@
 
 use core::fmt;
 
+use nalgebra::{SMatrix, SVector};
+
 /// One joint of an arm with `N` joints. Holding a `Joint<N>` proves the joint exists,
 /// so indexing with it never fails.
 ///
@@ -54,6 +56,46 @@ impl<const N: usize> Joint<N> {
     /// Every joint, base to hand.
     pub fn all() -> impl DoubleEndedIterator<Item = Self> + ExactSizeIterator + Clone {
         (0..N).map(|index| Joint { index })
+    }
+}
+
+/// Per-joint entries, read and written through a `Joint<N>`: in bounds by construction,
+/// so control-rate code indexes without a check that could panic. This is the one place
+/// the runtime indexes by a number clippy cannot bound.
+#[allow(
+    clippy::indexing_slicing,
+    reason = "a Joint<N>'s index is below N: its field is private and every constructor checks"
+)]
+impl<const N: usize> Joint<N> {
+    /// This joint's entry of a per-joint array.
+    pub fn of<T>(self, entries: &[T; N]) -> &T {
+        &entries[self.index]
+    }
+
+    /// This joint's entry of a per-joint array, to change.
+    pub fn of_mut<T>(self, entries: &mut [T; N]) -> &mut T {
+        &mut entries[self.index]
+    }
+
+    /// This joint's entry of a per-joint vector (a configuration, rates, a gradient).
+    pub fn entry(self, v: &SVector<f64, N>) -> f64 {
+        v[self.index]
+    }
+
+    /// This joint's entry of a per-joint vector, to change.
+    pub fn entry_mut(self, v: &mut SVector<f64, N>) -> &mut f64 {
+        &mut v[self.index]
+    }
+
+    /// Entry `(self, column)` of a joint-by-joint matrix (a weight, a mass matrix, a
+    /// Hessian).
+    pub fn pair(self, column: Joint<N>, m: &SMatrix<f64, N, N>) -> f64 {
+        m[(self.index, column.index)]
+    }
+
+    /// Entry `(self, column)` of a joint-by-joint matrix, to change.
+    pub fn pair_mut(self, column: Joint<N>, m: &mut SMatrix<f64, N, N>) -> &mut f64 {
+        &mut m[(self.index, column.index)]
     }
 }
 

@@ -13,22 +13,36 @@
 
 #![cfg_attr(not(feature = "std"), no_std)]
 
-mod chain;
-pub mod dynamics;
-pub mod failure;
-mod joint;
-pub mod math;
+/// Declares the modules a real-time control loop calls, each held to the lints that keep
+/// panics out of it: no `unwrap`, `expect` or `panic!`, and no indexing that could go out
+/// of bounds. Per-joint entries are read through a [`Joint`] (`Joint::of`,
+/// `Joint::entry`, `Joint::pair`), whose index is below `N` by construction; other
+/// loops iterate.
+macro_rules! control_rate {
+    ($($vis:vis mod $name:ident;)*) => {$(
+        #[deny(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+        $vis mod $name;
+    )*};
+}
+
+control_rate! {
+    mod chain;
+    pub mod dynamics;
+    pub mod failure;
+    mod joint;
+    pub mod math;
+    mod swing;
+    mod traits;
+    pub mod trajectory;
+}
 #[cfg(feature = "std")]
 pub mod plan;
 #[cfg(feature = "std")]
 pub mod ranges;
 #[cfg(feature = "std")]
 mod reference;
-mod swing;
 #[cfg(feature = "std")]
 pub mod table;
-mod traits;
-pub mod trajectory;
 #[cfg(feature = "std")]
 pub mod workspace;
 

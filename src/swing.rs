@@ -3,6 +3,8 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use crate::joint::Joint;
+
 /// Relative size of `|(u_i1, u_i2)|` against `‖s*_{i−1}‖ ‖g‖` below which `s*_{i−1}` or `g`
 /// counts as parallel to `ẑ_{i−1}` (Eq. 7). `|(u_i1, u_i2)| = ‖s* × ẑ‖ ‖ẑ × g‖`, so this
 /// compares the sine of the smaller of the two angles with the axis.
@@ -165,7 +167,12 @@ fn quotient_gradient<const N: usize>(
     known: &KnownEntries<N>,
 ) -> Gradient<N> {
     let r2 = t.u1 * t.u1 + t.u2 * t.u2;
-    Gradient::from_fn(|j, _| known[j].unwrap_or_else(|| (d.u1[j] * t.u2 - d.u2[j] * t.u1) / r2))
+    let mut gradient = Gradient::<N>::zeros();
+    let partials = known.iter().zip(d.u1.iter().zip(&d.u2));
+    for (entry, (known, (&du1, &du2))) in gradient.iter_mut().zip(partials) {
+        *entry = known.unwrap_or_else(|| (du1 * t.u2 - du2 * t.u1) / r2);
+    }
+    gradient
 }
 
 impl<const N: usize> Swing<Gradient<N>> {
@@ -193,20 +200,22 @@ impl<const N: usize> Swing<Derivatives<N>> {
             let (u1, u2) = (terms.u1, terms.u2);
             let r2 = u1 * u1 + u2 * u2;
             // ∂r²/∂q_k / r², shared by every row.
-            let dr: [f64; N] =
-                core::array::from_fn(|k| 2.0 * (u1 * first.u1[k] + u2 * first.u2[k]) / r2);
+            let mut dr = [0.0; N];
+            for (d, (&du1, &du2)) in dr.iter_mut().zip(first.u1.iter().zip(&first.u2)) {
+                *d = 2.0 * (u1 * du1 + u2 * du2) / r2;
+            }
             let mut hessian = SMatrix::<f64, N, N>::zeros();
-            for j in 0..N {
-                for k in j..N {
-                    if known[j].is_some() || known[k].is_some() {
+            for j in Joint::<N>::all() {
+                for k in Joint::<N>::all().skip(j.index()) {
+                    if j.of(known).is_some() || k.of(known).is_some() {
                         continue;
                     }
-                    let numerator = second.u1[j][k] * u2 - second.u2[j][k] * u1
-                        + first.u1[j] * first.u2[k]
-                        - first.u2[j] * first.u1[k];
-                    let entry = numerator / r2 - gradient[j] * dr[k];
-                    hessian[(j, k)] = entry;
-                    hessian[(k, j)] = entry;
+                    let numerator = k.of(j.of(&second.u1)) * u2 - k.of(j.of(&second.u2)) * u1
+                        + j.of(&first.u1) * k.of(&first.u2)
+                        - j.of(&first.u2) * k.of(&first.u1);
+                    let entry = numerator / r2 - j.entry(&gradient) * k.of(&dr);
+                    *j.pair_mut(k, &mut hessian) = entry;
+                    *k.pair_mut(j, &mut hessian) = entry;
                 }
             }
             Derivatives { gradient, hessian }

@@ -150,18 +150,22 @@ pub struct Polyline<'a> {
     pub points: &'a [Vector3<f64>],
 }
 
+impl Polyline<'_> {
+    /// The segments between consecutive corners.
+    fn segments(&self) -> impl Iterator<Item = Segment> + '_ {
+        (self.points.iter().zip(self.points.iter().skip(1)))
+            .map(|(&from, &to)| Segment { from, to })
+    }
+}
+
 impl HandPath for Polyline<'_> {
     fn length(&self) -> f64 {
-        self.points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+        self.segments().map(|segment| segment.length()).sum()
     }
 
     fn point(&self, arc: f64) -> Vector3<f64> {
         let mut left = arc.max(0.0);
-        for w in self.points.windows(2) {
-            let segment = Segment {
-                from: w[0],
-                to: w[1],
-            };
+        for segment in self.segments() {
             let length = segment.length();
             if left <= length {
                 return segment.point(left);

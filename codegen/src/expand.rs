@@ -71,6 +71,13 @@ fn from_file(path: &LitStr) -> (syn::Result<Validated<Span>>, TokenStream) {
         );
     };
     let full = Path::new(&manifest_dir).join(&written);
+    let size = std::fs::metadata(&full).map(|m| m.len()).unwrap_or(0);
+    if let Some(errors) = crate::describe::oversized(&written, size) {
+        return (
+            Err(syn::Error::new(path.span(), errors.to_string())),
+            TokenStream::new(),
+        );
+    }
     let text = match std::fs::read_to_string(&full) {
         Ok(text) => text,
         Err(error) => {

@@ -59,9 +59,17 @@ pub use model::{Convention, Limits, Link, Model};
 
 /// Reads and validates the TOML description at `path` (messages name it as given).
 ///
-/// A file that cannot be read is one error naming the path and the OS error.
+/// A file that cannot be read, or is larger than [`describe::MAX_DESCRIPTION_BYTES`], is
+/// one error naming the path and the problem; an oversized file is refused unread.
 pub fn load(path: &Path) -> Result<Described, Errors> {
     let file = path.display().to_string();
+    let size = std::fs::metadata(path).map(|m| m.len());
+    if let Some(errors) = size
+        .ok()
+        .and_then(|bytes| describe::oversized(&file, bytes))
+    {
+        return Err(errors);
+    }
     match std::fs::read_to_string(path) {
         Ok(text) => parse_toml(&text, &file),
         Err(error) => Err(Errors::from(Diagnostic::whole_file(

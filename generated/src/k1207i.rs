@@ -15,6 +15,12 @@ pub struct K1207i;
     clippy::many_single_char_names,
     clippy::similar_names
 )]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 impl K1207i {
     /// The arm's numbers, as its description gives them.
     pub const CHAIN: ::swingarm::Chain<7> = ::swingarm::Chain {
@@ -3139,6 +3145,12 @@ impl K1207i {
         ])
     }
 }
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 impl ::swingarm::Arm<7> for K1207i {
     fn name(&self) -> &str {
         "K1207i"
@@ -3147,6 +3159,12 @@ impl ::swingarm::Arm<7> for K1207i {
         &Self::CHAIN
     }
 }
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 impl ::swingarm::Kinematics<7> for K1207i {
     fn hand_pose(&self, q: &::swingarm::Config<7>) -> ::swingarm::Pose {
         Self::hand_pose_of(q)
@@ -3155,6 +3173,12 @@ impl ::swingarm::Kinematics<7> for K1207i {
         Self::jacobian_of(q)
     }
 }
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 impl ::swingarm::SwingAngles<7> for K1207i {
     fn swing_terms(
         &self,

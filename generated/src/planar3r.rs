@@ -15,6 +15,12 @@ pub struct Planar3R;
     clippy::many_single_char_names,
     clippy::similar_names
 )]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 impl Planar3R {
     /// The arm's numbers, as its description gives them.
     pub const CHAIN: ::swingarm::Chain<3> = ::swingarm::Chain {
@@ -791,6 +797,12 @@ impl Planar3R {
         ])
     }
 }
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 impl ::swingarm::Arm<3> for Planar3R {
     fn name(&self) -> &str {
         "Planar3R"
@@ -799,6 +811,12 @@ impl ::swingarm::Arm<3> for Planar3R {
         &Self::CHAIN
     }
 }
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 impl ::swingarm::Kinematics<3> for Planar3R {
     fn hand_pose(&self, q: &::swingarm::Config<3>) -> ::swingarm::Pose {
         Self::hand_pose_of(q)
@@ -807,6 +825,12 @@ impl ::swingarm::Kinematics<3> for Planar3R {
         Self::jacobian_of(q)
     }
 }
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 impl ::swingarm::SwingAngles<3> for Planar3R {
     fn swing_terms(
         &self,

@@ -22,11 +22,15 @@
 mod rigid;
 mod settle;
 
+// The simulations run off-line, not at control rate: the real-time lints stop here.
 #[cfg(feature = "std")]
+#[allow(clippy::indexing_slicing, reason = "an off-line simulation, not control rate")]
 mod release;
 #[cfg(feature = "std")]
+#[allow(clippy::indexing_slicing, reason = "an off-line simulation, not control rate")]
 mod simulate;
 #[cfg(feature = "std")]
+#[allow(clippy::indexing_slicing, reason = "an off-line spline fit, not control rate")]
 mod spline;
 
 use core::fmt;
@@ -148,9 +152,8 @@ impl<const N: usize> MotionTerms<N> {
     /// The same terms with what `motor` adds to `joint`: its inertia to `M_ii`, its
     /// friction to `V_ii` (so `qd`, the rates the terms were computed at, is needed).
     pub fn with_motor(mut self, joint: Joint<N>, qd: &JointVector<N>, motor: Motor) -> Self {
-        let i = joint.index();
-        self.mass[(i, i)] += motor.inertia;
-        self.friction[i] += motor.friction * qd[i];
+        *joint.pair_mut(joint, &mut self.mass) += motor.inertia;
+        *joint.entry_mut(&mut self.friction) += motor.friction * joint.entry(qd);
         self
     }
 
@@ -229,7 +232,7 @@ pub fn friction_torques<const N: usize>(
 ) -> Result<JointVector<N>, DynamicsError> {
     finite(qd, "q̇")?;
     finite(
-        &JointVector::from_fn(|k, _| chain.links[k].friction * qd[k]),
+        &JointVector::from(chain.links.map(|link| link.friction)).component_mul(qd),
         "result",
     )
 }
@@ -279,7 +282,7 @@ pub fn potential_energy<const N: usize>(
     q: &Config<N>,
 ) -> Result<f64, DynamicsError> {
     let energy = geometry(chain, q)?.potential_energy(chain);
-    finite(&nalgebra::Vector1::new(energy), "result").map(|e| e[0])
+    finite(&nalgebra::Vector1::new(energy), "result").map(|e| e.x)
 }
 
 /// A state `(q, q̇)`.

@@ -8,6 +8,7 @@
 
 use super::{DynamicsError, Gravity, JointVector, MassMatrix, SINGULAR_TOLERANCE};
 use crate::chain::Chain;
+use crate::joint::Joint;
 use crate::traits::Config;
 
 // Plain arrays rather than nalgebra's types in these loops: the same arithmetic, and
@@ -50,17 +51,24 @@ fn apply(m: &M3, v: V3) -> V3 {
     [dot(m[0], v), dot(m[1], v), dot(m[2], v)]
 }
 
+/// `mᵀ`.
+fn transpose(m: &M3) -> M3 {
+    [
+        [m[0][0], m[1][0], m[2][0]],
+        [m[0][1], m[1][1], m[2][1]],
+        [m[0][2], m[1][2], m[2][2]],
+    ]
+}
+
 /// `a · b`.
 fn multiply(a: &M3, b: &M3) -> M3 {
-    core::array::from_fn(|r| {
-        core::array::from_fn(|c| a[r][0] * b[0][c] + a[r][1] * b[1][c] + a[r][2] * b[2][c])
-    })
+    let columns = transpose(b);
+    a.map(|row| columns.map(|column| dot(row, column)))
 }
 
 /// `r · m · rᵀ`: a tensor given in the frame of `r` expressed in the world.
 fn rotate_tensor(r: &M3, m: &M3) -> M3 {
-    let rm = multiply(r, m);
-    core::array::from_fn(|i| core::array::from_fn(|j| dot(rm[i], r[j])))
+    multiply(r, m).map(|row| r.map(|r_row| dot(row, r_row)))
 }
 
 /// The geometry of a chain at one configuration, zero-based by link.
@@ -89,16 +97,17 @@ impl<const N: usize> Geometry<N> {
             com: [ZERO; N],
             inertia: [[ZERO; 3]; N],
         };
-        for (k, link) in chain.links.iter().enumerate() {
-            geometry.axis[k] = [r[0][2], r[1][2], r[2][2]];
-            geometry.joint[k] = origin;
-            let (s, c) = libm::sincos(q[k]);
+        for k in Joint::<N>::all() {
+            let link = k.of(&chain.links);
+            *k.of_mut(&mut geometry.axis) = [r[0][2], r[1][2], r[2][2]];
+            *k.of_mut(&mut geometry.joint) = origin;
+            let (s, c) = libm::sincos(k.entry(q));
             let turned = multiply(&r, &[[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]);
             origin = add(origin, apply(&turned, link.fixed.translation));
             r = multiply(&turned, &link.fixed.rotation);
-            geometry.tip[k] = origin;
-            geometry.com[k] = add(origin, apply(&r, link.com));
-            geometry.inertia[k] = rotate_tensor(&r, &link.inertia);
+            *k.of_mut(&mut geometry.tip) = origin;
+            *k.of_mut(&mut geometry.com) = add(origin, apply(&r, link.com));
+            *k.of_mut(&mut geometry.inertia) = rotate_tensor(&r, &link.inertia);
         }
         geometry
     }
@@ -122,30 +131,33 @@ impl<const N: usize> Geometry<N> {
         };
         let mut force = [ZERO; N];
         let mut moment = [ZERO; N];
-        for (k, link) in chain.links.iter().enumerate() {
-            let z = self.axis[k];
-            alpha = add(alpha, add(scale(z, qdd[k]), scale(cross(omega, z), qd[k])));
-            omega = add(omega, scale(z, qd[k]));
+        for k in Joint::<N>::all() {
+            let z = *k.of(&self.axis);
+            let (rate, acceleration) = (k.entry(qd), k.entry(qdd));
+            alpha = add(alpha, add(scale(z, acceleration), scale(cross(omega, z), rate)));
+            omega = add(omega, scale(z, rate));
             // The acceleration of a point at `r` from the joint's point, fixed in link k.
             let at = |r: V3| add(accel, add(cross(alpha, r), cross(omega, cross(omega, r))));
-            let com_accel = at(sub(self.com[k], self.joint[k]));
-            accel = at(sub(self.tip[k], self.joint[k]));
-            force[k] = scale(com_accel, link.mass);
-            let inertia = &self.inertia[k];
-            moment[k] = add(apply(inertia, alpha), cross(omega, apply(inertia, omega)));
+            let joint = *k.of(&self.joint);
+            let com_accel = at(sub(*k.of(&self.com), joint));
+            accel = at(sub(*k.of(&self.tip), joint));
+            *k.of_mut(&mut force) = scale(com_accel, k.of(&chain.links).mass);
+            let inertia = k.of(&self.inertia);
+            *k.of_mut(&mut moment) = add(apply(inertia, alpha), cross(omega, apply(inertia, omega)));
         }
         let mut tau = JointVector::zeros();
         // What link k + 1 receives from link k: force, and moment about joint k + 1.
         let (mut f, mut n) = (ZERO, ZERO);
-        for k in (0..N).rev() {
-            let to_com = sub(self.com[k], self.joint[k]);
-            let to_tip = sub(self.tip[k], self.joint[k]);
+        for k in Joint::<N>::all().rev() {
+            let to_com = sub(*k.of(&self.com), *k.of(&self.joint));
+            let to_tip = sub(*k.of(&self.tip), *k.of(&self.joint));
+            let force = *k.of(&force);
             n = add(
-                add(moment[k], cross(to_com, force[k])),
+                add(*k.of(&moment), cross(to_com, force)),
                 add(n, cross(to_tip, f)),
             );
-            f = add(f, force[k]);
-            tau[k] = dot(self.axis[k], n);
+            f = add(f, force);
+            *k.entry_mut(&mut tau) = dot(*k.of(&self.axis), n);
         }
         tau
     }
@@ -158,27 +170,28 @@ impl<const N: usize> Geometry<N> {
     pub(super) fn mass_matrix(&self, chain: &Chain<N>) -> MassMatrix<N> {
         let mut mass_matrix = MassMatrix::zeros();
         let (mut mass, mut first, mut second) = (0.0, ZERO, [ZERO; 3]);
-        for j in (0..N).rev() {
-            let (m, c) = (chain.links[j].mass, self.com[j]);
+        for j in Joint::<N>::all().rev() {
+            let (m, c) = (j.of(&chain.links).mass, *j.of(&self.com));
             mass += m;
             first = add(first, scale(c, m));
             // I_c + m (|c|² 1 − c cᵀ): the inertia about the origin.
             let c2 = dot(c, c);
-            for r in 0..3 {
-                for s in 0..3 {
+            let rows = second.iter_mut().zip(j.of(&self.inertia)).zip(c);
+            for (r, ((row, inertia_row), c_r)) in rows.enumerate() {
+                for (s, ((entry, i_rs), c_s)) in row.iter_mut().zip(inertia_row).zip(c).enumerate() {
                     let identity = if r == s { c2 } else { 0.0 };
-                    second[r][s] += self.inertia[j][r][s] + m * (identity - c[r] * c[s]);
+                    *entry += i_rs + m * (identity - c_r * c_s);
                 }
             }
             // Turning about axis z through p, the world origin moves with p × z.
-            let (z, p) = (self.axis[j], self.joint[j]);
+            let (z, p) = (*j.of(&self.axis), *j.of(&self.joint));
             let origin_velocity = cross(p, z);
             let force = add(scale(origin_velocity, mass), cross(z, first));
             let moment = add(apply(&second, z), cross(first, origin_velocity));
-            for i in 0..=j {
-                let entry = dot(self.axis[i], sub(moment, cross(self.joint[i], force)));
-                mass_matrix[(i, j)] = entry;
-                mass_matrix[(j, i)] = entry;
+            for i in Joint::<N>::all().take(j.index() + 1) {
+                let entry = dot(*i.of(&self.axis), sub(moment, cross(*i.of(&self.joint), force)));
+                *i.pair_mut(j, &mut mass_matrix) = entry;
+                *j.pair_mut(i, &mut mass_matrix) = entry;
             }
         }
         mass_matrix
@@ -197,7 +210,7 @@ impl<const N: usize> Geometry<N> {
 
 /// What counts as zero inertia: [`SINGULAR_TOLERANCE`] times `M`'s largest diagonal entry.
 pub(super) fn zero_inertia<const N: usize>(mass: &MassMatrix<N>) -> f64 {
-    SINGULAR_TOLERANCE * (0..N).fold(0.0f64, |s, k| s.max(mass[(k, k)]))
+    SINGULAR_TOLERANCE * mass.diagonal().iter().fold(0.0f64, |s, &d| s.max(d))
 }
 
 /// The lower Cholesky factor `L` of `M = L Lᵀ`, or the first joint whose pivot is not
@@ -207,16 +220,17 @@ pub(super) fn cholesky<const N: usize>(
 ) -> Result<MassMatrix<N>, DynamicsError> {
     let zero = zero_inertia(mass);
     let mut lower = MassMatrix::zeros();
-    for j in 0..N {
-        let pivot = mass[(j, j)] - (0..j).map(|k| lower[(j, k)] * lower[(j, k)]).sum::<f64>();
+    for j in Joint::<N>::all() {
+        let before = || Joint::<N>::all().take(j.index());
+        let pivot = j.pair(j, mass) - before().map(|k| j.pair(k, &lower) * j.pair(k, &lower)).sum::<f64>();
         if !pivot.is_finite() || pivot <= zero {
-            return Err(DynamicsError::SingularMass { joint: j + 1 });
+            return Err(DynamicsError::SingularMass { joint: j.number() });
         }
         let diagonal = libm::sqrt(pivot);
-        lower[(j, j)] = diagonal;
-        for i in j + 1..N {
-            let dot: f64 = (0..j).map(|k| lower[(i, k)] * lower[(j, k)]).sum();
-            lower[(i, j)] = (mass[(i, j)] - dot) / diagonal;
+        *j.pair_mut(j, &mut lower) = diagonal;
+        for i in Joint::<N>::all().skip(j.number()) {
+            let dot: f64 = before().map(|k| i.pair(k, &lower) * j.pair(k, &lower)).sum();
+            *i.pair_mut(j, &mut lower) = (i.pair(j, mass) - dot) / diagonal;
         }
     }
     Ok(lower)
@@ -228,14 +242,16 @@ pub(super) fn solve_cholesky<const N: usize>(
     b: &JointVector<N>,
 ) -> JointVector<N> {
     let mut y = JointVector::<N>::zeros();
-    for i in 0..N {
-        let dot: f64 = (0..i).map(|k| lower[(i, k)] * y[k]).sum();
-        y[i] = (b[i] - dot) / lower[(i, i)];
+    for i in Joint::<N>::all() {
+        let before = Joint::<N>::all().take(i.index());
+        let dot: f64 = before.map(|k| i.pair(k, lower) * k.entry(&y)).sum();
+        *i.entry_mut(&mut y) = (i.entry(b) - dot) / i.pair(i, lower);
     }
     let mut x = JointVector::<N>::zeros();
-    for i in (0..N).rev() {
-        let dot: f64 = (i + 1..N).map(|k| lower[(k, i)] * x[k]).sum();
-        x[i] = (y[i] - dot) / lower[(i, i)];
+    for i in Joint::<N>::all().rev() {
+        let after = Joint::<N>::all().skip(i.number());
+        let dot: f64 = after.map(|k| k.pair(i, lower) * k.entry(&x)).sum();
+        *i.entry_mut(&mut x) = (i.entry(&y) - dot) / i.pair(i, lower);
     }
     x
 }

@@ -140,10 +140,9 @@ pub fn settling<A: SwingAngles<N>, const N: usize>(
 ) -> Result<Settling, DynamicsError> {
     let motor = motor.validated()?;
     let chain = arm.chain();
-    let i = joint.index();
     let mut mass = mass_matrix(chain, q)?;
-    mass[(i, i)] += motor.inertia;
-    let inertia = joint_inertia(&mass, i)?;
+    *joint.pair_mut(joint, &mut mass) += motor.inertia;
+    let inertia = joint_inertia(&mass, joint.index())?;
     let terms = arm.swing_terms(joint, q);
     if Swing::from_terms(terms).is_axis_aligned() {
         return Err(DynamicsError::ZeroStiffness {
@@ -153,7 +152,7 @@ pub fn settling<A: SwingAngles<N>, const N: usize>(
     Settling::new(
         joint.number(),
         inertia,
-        chain.links[i].friction + motor.friction,
+        joint.of(&chain.links).friction + motor.friction,
         libm::hypot(terms.u1, terms.u2),
     )
 }

@@ -142,14 +142,14 @@ pub fn locked_weight<const N: usize>(weight: &Weight<N>, joint: Joint<N>) -> Wei
     let mut reduced = *weight;
     reduced.row_mut(i).fill(0.0);
     reduced.column_mut(i).fill(0.0);
-    reduced[(i, i)] = 1.0;
+    *joint.pair_mut(joint, &mut reduced) = 1.0;
     reduced
 }
 
 /// `ⁱ∇θ̂_i`: the gradient with entry `i` removed (here: zeroed).
 pub fn reduced_gradient<const N: usize>(gradient: &Gradient<N>, joint: Joint<N>) -> Gradient<N> {
     let mut reduced = *gradient;
-    reduced[joint.index()] = 0.0;
+    *joint.entry_mut(&mut reduced) = 0.0;
     reduced
 }
 
@@ -174,10 +174,10 @@ pub fn free_weight<const N: usize>(
     let i = joint.index();
     let g = reduced_gradient(gradient, joint);
     let mut w_i = weight.column(i).into_owned();
-    w_i[i] = 0.0;
+    *joint.entry_mut(&mut w_i) = 0.0;
     // Entry i of g and of w_i is 0, so the failed joint's row and column stay the identity's.
     locked_weight(weight, joint)
-        + g * g.transpose() * weight[(i, i)]
+        + g * g.transpose() * joint.pair(joint, weight)
         + w_i * g.transpose()
         + g * w_i.transpose()
 }

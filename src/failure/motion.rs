@@ -7,7 +7,7 @@ use nalgebra::{Rotation3, SVector, Vector3};
 use super::solve::{Task, weighted_min_norm};
 use super::{
     FailedJoint, FailureError, Mode, Weight, free_jacobian, free_weight, locked_jacobian,
-    locked_weight,
+    locked_weight, reduced_gradient,
 };
 use crate::joint::Joint;
 use crate::swing::{Gradient, Swing};
@@ -128,21 +128,19 @@ pub trait FailureKinematics<const N: usize>: Kinematics<N> + SwingAngles<N> {
         xdot: &SVector<f64, 6>,
         null: Option<&Config<N>>,
     ) -> Result<Config<N>, FailureError> {
-        let i = failed.joint.index();
+        let joint = failed.joint;
         let null = null.map(|z| {
             let mut z = *z;
-            z[i] = 0.0;
+            *joint.entry_mut(&mut z) = 0.0;
             z
         });
         let jacobian = self.failure_jacobian(failed, q)?;
         let induced = self.failure_weight(failed, q, weight)?;
         let mut rates = task_rates(task, &jacobian, &induced, xdot, null.as_ref())?;
-        rates[i] = match failed.mode {
+        *joint.entry_mut(&mut rates) = match failed.mode {
             Mode::Locked { .. } => 0.0,
             Mode::FreeSwinging => {
-                let mut g = self.swing_gradient_of(failed.joint, q)?;
-                g[i] = 0.0;
-                g.dot(&rates)
+                reduced_gradient(&self.swing_gradient_of(joint, q)?, joint).dot(&rates)
             }
         };
         Ok(rates)
@@ -152,7 +150,7 @@ pub trait FailureKinematics<const N: usize>: Kinematics<N> + SwingAngles<N> {
     /// gravity settles it (`∂θ̂_i/∂q_i = −1`, so the new swing angle is zero).
     fn settle(&self, joint: Joint<N>, q: &Config<N>) -> Config<N> {
         let mut settled = *q;
-        settled[joint.index()] += self.swing_angle(joint, q).angle();
+        *joint.entry_mut(&mut settled) += self.swing_angle(joint, q).angle();
         settled
     }
 
@@ -171,7 +169,7 @@ pub trait FailureKinematics<const N: usize>: Kinematics<N> + SwingAngles<N> {
         let mut q = match failed.mode {
             Mode::Locked { at } => {
                 let mut q = *q;
-                q[failed.joint.index()] = at;
+                *failed.joint.entry_mut(&mut q) = at;
                 q
             }
             Mode::FreeSwinging => self.settle(failed.joint, q),
@@ -218,7 +216,7 @@ pub trait FailureKinematics<const N: usize>: Kinematics<N> + SwingAngles<N> {
     /// Applies the brake: the joint is frozen at its current value.
     fn apply_brake(&self, failed: &mut FailedJoint<N>, q: &Config<N>) {
         failed.mode = Mode::Locked {
-            at: q[failed.joint.index()],
+            at: failed.joint.entry(q),
         };
     }
 }

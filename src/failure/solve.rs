@@ -70,10 +70,9 @@ where
     let largest = eigenvalues.iter().fold(0.0f64, |m, &v| m.max(v.abs()));
     let pseudo_inverse = |v: &SVector<f64, M>| -> SVector<f64, M> {
         let projected = eigenvectors.transpose() * v;
-        let scaled = SVector::<f64, M>::from_fn(|k, _| {
-            let lambda = eigenvalues[k];
+        let scaled = projected.zip_map(&eigenvalues, |p, lambda| {
             if largest > 0.0 && lambda > RANK_TOLERANCE * largest {
-                projected[k] / lambda
+                p / lambda
             } else {
                 0.0
             }

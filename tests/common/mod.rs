@@ -8,6 +8,8 @@
 )]
 
 pub mod cross;
+pub mod fixtures;
+pub mod random_arm;
 
 use swingarm::{Config, JointLimits, Reference};
 

@@ -62,7 +62,7 @@ mod toml;
 pub mod validate;
 
 pub use self::toml::Span;
-pub use self::validate::{Problem, Validated, validate};
+pub use self::validate::{MAX_JOINTS, Problem, Validated, validate};
 
 use crate::diagnostic::{Diagnostic, Errors};
 use crate::model::Model;
@@ -76,8 +76,29 @@ pub struct Described {
     pub warnings: Vec<Diagnostic>,
 }
 
+/// The largest description accepted, in bytes: 1 MiB, hundreds of times a twelve-joint
+/// description with comments. Larger input is refused before it is parsed.
+pub const MAX_DESCRIPTION_BYTES: u64 = 1 << 20;
+
+/// The error for a description of `bytes` bytes, if that is above
+/// [`MAX_DESCRIPTION_BYTES`]; `file` is the name messages print.
+pub fn oversized(file: &str, bytes: u64) -> Option<Errors> {
+    (bytes > MAX_DESCRIPTION_BYTES).then(|| {
+        Errors::from(Diagnostic::whole_file(
+            file,
+            format!(
+                "the description is {bytes} bytes, more than the {MAX_DESCRIPTION_BYTES} bytes \
+                 (1 MiB) swingarm reads"
+            ),
+        ))
+    })
+}
+
 /// Reads the TOML description `text`; `file` is the name messages print.
 pub fn parse_toml(text: &str, file: &str) -> Result<Described, Errors> {
+    if let Some(errors) = oversized(file, text.len() as u64) {
+        return Err(errors);
+    }
     let located = |problems: Vec<Problem<Span>>| -> Vec<Diagnostic> {
         let mut diagnostics: Vec<Diagnostic> = (problems.into_iter())
             .map(|p| Diagnostic::at_offset(file, text, p.at.start, p.severity, p.message))

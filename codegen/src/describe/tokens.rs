@@ -71,9 +71,38 @@ pub enum Source {
     File(LitStr),
 }
 
+/// The deepest nesting of brackets, braces and parentheses `robot!` reads. A description
+/// nests four levels (the body, `links`, a link, its `inertia`); syn reads groups
+/// recursively, so far deeper input would overflow the stack rather than be answered.
+pub const MAX_NESTING: usize = 32;
+
+/// The first group nested deeper than [`MAX_NESTING`], found without recursion.
+fn too_deep(input: &TokenStream) -> Option<Span> {
+    let mut open = vec![input.clone().into_iter()];
+    while let Some(tokens) = open.last_mut() {
+        match tokens.next() {
+            Some(TokenTree::Group(group)) if open.len() > MAX_NESTING => return Some(group.span()),
+            Some(TokenTree::Group(group)) => open.push(group.stream().into_iter()),
+            Some(_) => {}
+            None => {
+                open.pop();
+            }
+        }
+    }
+    None
+}
+
 /// Reads a `robot!` input. `Err` only when not even `attr* vis struct IDENT` could be
-/// read; errors after the name are in [`Declared::source`].
+/// read (or the input nests deeper than [`MAX_NESTING`]); errors after the name are in
+/// [`Declared::source`].
 pub fn parse(input: TokenStream) -> syn::Result<Declared> {
+    if let Some(span) = too_deep(&input) {
+        let message = format!(
+            "the description nests deeper than {MAX_NESTING} levels of brackets; a robot \
+             description needs four"
+        );
+        return Err(syn::Error::new(span, message));
+    }
     let parser = |stream: ParseStream<'_>| -> syn::Result<Declared> {
         let attrs = stream.call(Attribute::parse_outer)?;
         let vis: Visibility = stream.parse()?;

@@ -70,6 +70,12 @@ const CONVENTION_HINT: &str = "the only convention for now is \"dh-paul\"";
 const GRAVITY_HINT: &str =
     "the upward-pointing gravity vector in the base frame in m/s², e.g. [0.0, 9.8, 0.0]";
 const LINK_HINT: &str = "add at least one [[link]] table, base to hand";
+
+/// The most joints a description may have. Every derived quantity grows with the joint
+/// count (the Hessians as its square, the symbolic forms faster), the command line
+/// instantiates the runtime for each count up to this one, and the expression arena
+/// tracks dependencies in one bit per joint; twelve covers every serial arm in use.
+pub const MAX_JOINTS: usize = 12;
 const LIMITS_HINT: &str =
     "write \"free\" or [lower, upper], e.g. [\"-pi\", \"pi\"] or [-3.141, 3.141]";
 
@@ -186,6 +192,15 @@ impl<L: Clone> Checker<L> {
         let links = self.required(&raw.links, &raw.at, "", "link", LINK_HINT)?;
         if links.value.is_empty() {
             self.error(&links.at, format!("`link` is empty; {LINK_HINT}"));
+            return None;
+        }
+        if links.value.len() > MAX_JOINTS {
+            let message = format!(
+                "{} links is more than swingarm compiles: a description has at most \
+                 {MAX_JOINTS} joints",
+                links.value.len()
+            );
+            self.error(&links.at, message);
             return None;
         }
         let checked: Vec<Option<Link>> = (links.value.iter().enumerate())

@@ -34,6 +34,12 @@ fn allowed_lints() -> TokenStream {
     quote!(#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::many_single_char_names, clippy::similar_names)])
 }
 
+/// The lints generated code is held to, denied on every emitted `impl`: a real-time loop
+/// runs it, so no `unwrap`, `expect`, `panic!` or indexing that can go out of bounds.
+fn denied_lints() -> TokenStream {
+    quote!(#[deny(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)])
+}
+
 /// The unit struct of `declaration` and its trait implementations for `model`.
 pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
     let derivation = derive(model);
@@ -42,6 +48,7 @@ pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
     let n = Literal::usize_unsuffixed(model.dof());
     let name_text = name.to_string();
     let lints = allowed_lints();
+    let denied = denied_lints();
     let chain = chain::chain(model);
     let defined = facts.iter().map(|f| !f.swing_identically_zero);
     let unit = facts.iter().map(|f| f.self_slope_is_minus_one);
@@ -58,6 +65,7 @@ pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
         #structure
 
         #lints
+        #denied
         impl #name {
             /// The arm's numbers, as its description gives them.
             pub const CHAIN: ::swingarm::Chain<#n> = #chain;
@@ -82,6 +90,7 @@ pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
             #kinematics
         }
 
+        #denied
         impl ::swingarm::Arm<#n> for #name {
             fn name(&self) -> &str {
                 #name_text
@@ -92,6 +101,7 @@ pub fn arm(model: &Model, declaration: &Declaration) -> TokenStream {
             }
         }
 
+        #denied
         impl ::swingarm::Kinematics<#n> for #name {
             fn hand_pose(&self, q: &::swingarm::Config<#n>) -> ::swingarm::Pose {
                 Self::hand_pose_of(q)
@@ -407,6 +417,7 @@ fn dispatch_on_joint(prefix: &str, n: usize) -> TokenStream {
 /// the shared entry points.
 fn dispatch(name: &syn::Ident, n: usize) -> TokenStream {
     let lit_n = Literal::usize_unsuffixed(n);
+    let denied = denied_lints();
     let terms = dispatch_on_joint("terms", n);
     let (value, gradient, hessian) = (
         dispatch_on_joint(ORDER_NAMES[0], n),
@@ -414,6 +425,7 @@ fn dispatch(name: &syn::Ident, n: usize) -> TokenStream {
         dispatch_on_joint(ORDER_NAMES[2], n),
     );
     quote! {
+        #denied
         impl ::swingarm::SwingAngles<#lit_n> for #name {
             fn swing_terms(&self, joint: ::swingarm::Joint<#lit_n>, q: &::swingarm::Config<#lit_n>) -> ::swingarm::Terms {
                 #terms
