@@ -11,7 +11,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use swingarm::{Arm, Config, JointLimits, Kinematics, Reference, SwingAngles};
+use swingarm::{Config, JointLimits, Kinematics, Reference, SwingAngles};
 use swingarm_generated::{K1207i, Planar3R};
 
 const CONFIGS: usize = 2000;

@@ -8,15 +8,19 @@
 mod common;
 
 #[rustfmt::skip]
+#[allow(dead_code, unreachable_pub, reason = "generated items this test does not all use")]
 #[path = "fixtures/random_arm_1.rs"]
 mod random_arm_1;
 #[rustfmt::skip]
+#[allow(dead_code, unreachable_pub, reason = "generated items this test does not all use")]
 #[path = "fixtures/random_arm_2.rs"]
 mod random_arm_2;
 #[rustfmt::skip]
+#[allow(dead_code, unreachable_pub, reason = "generated items this test does not all use")]
 #[path = "fixtures/random_arm_3.rs"]
 mod random_arm_3;
 #[rustfmt::skip]
+#[allow(dead_code, unreachable_pub, reason = "generated items this test does not all use")]
 #[path = "fixtures/random_arm_4.rs"]
 mod random_arm_4;
 

@@ -26,7 +26,8 @@ use swingarm_codegen::model::Model;
 use common::close;
 use common::random_arm::{ArmSpec, LinkSpec, Twist};
 
-/// Held between the evaluator and the reference (relative, floor 1 near zero).
+/// Held between the evaluator and the reference (relative, floor 1 near zero); for the
+/// derivatives times the square of Eq. 8's conditioning, as in `tests/common/cross.rs`.
 const AGREEMENT: f64 = 1e-9;
 /// Central-difference step and the agreement expected of it.
 const STEP: f64 = 1e-5;
@@ -162,7 +163,16 @@ impl WithDof for Check<'_> {
             }
             for joint in Joint::<N>::all() {
                 let ours = evaluator.swing(joint.index(), &q);
-                agrees(&ours, &reference.swing_hessian(joint, &q), joint, &q)?;
+                let terms = reference.swing_terms(joint, &q);
+                let c = (terms.scale / terms.u1.hypot(terms.u2)).max(1.0);
+                let tolerance = AGREEMENT * c * c;
+                agrees(
+                    &ours,
+                    &reference.swing_hessian(joint, &q),
+                    tolerance,
+                    joint,
+                    &q,
+                )?;
                 if let Swing::Regular { derivatives, .. } = &ours {
                     prop_assert_eq!(
                         derivatives.gradient[joint.index()],
@@ -182,6 +192,7 @@ impl WithDof for Check<'_> {
 fn agrees<const N: usize>(
     ours: &Swing<Derivatives<N>>,
     reference: &Swing<Derivatives<N>>,
+    tolerance: f64,
     joint: Joint<N>,
     q: &Config<N>,
 ) -> Result<(), TestCaseError> {
@@ -205,7 +216,7 @@ fn agrees<const N: usize>(
             };
             for (k, (x, y)) in entries(da).iter().zip(entries(db)).enumerate() {
                 prop_assert!(
-                    close(*x, y, AGREEMENT),
+                    close(*x, y, tolerance),
                     "{joint}: derivative entry {k} {x} vs reference {y} at {q:?}"
                 );
             }
@@ -296,7 +307,7 @@ fn relative_norm<const N: usize>(evaluator: &Evaluator<'_>, i: usize, q: &Config
 
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 40,
+        cases: 100,
         failure_persistence: Some(Box::new(FileFailurePersistence::Direct("proptest-regressions/random_arms.txt"))),
         ..ProptestConfig::default()
     })]

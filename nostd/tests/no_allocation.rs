@@ -117,10 +117,10 @@ fn entry_points(file: &str) -> BTreeSet<String> {
     for item in parsed.items {
         if let syn::Item::Impl(block) = item {
             for item in block.items {
-                if let syn::ImplItem::Fn(f) = item {
-                    if matches!(f.vis, syn::Visibility::Public(_)) {
-                        names.insert(f.sig.ident.to_string());
-                    }
+                if let syn::ImplItem::Fn(f) = item
+                    && matches!(f.vis, syn::Visibility::Public(_))
+                {
+                    names.insert(f.sig.ident.to_string());
                 }
             }
         }

@@ -1,7 +1,10 @@
 //! Cross-checks of compiled arms against the numeric reference: every joint, every
 //! entry point, value, gradient and Hessian, and the hand pose and Jacobian, at 1000
 //! pseudo-random configurations within limits, to 1e-10 (relative, with an absolute floor
-//! near zero).
+//! near zero). Derivatives are held to 1e-10 times the conditioning of Eq. 8's quotient,
+//! `c = max(1, ‖s*‖ ‖g‖ / |(u1, u2)|)` for the gradient and `c²` for the Hessian: near
+//! Eq. 7 the rounding of either side is amplified so (a gradient entry the compiler proved
+//! constant is exact, while the reference's is rounding divided by `|(u1, u2)|²`).
 
 use swingarm::{Arm, Config, Joint, Kinematics, Reference, Swing, SwingAngles};
 
@@ -13,6 +16,7 @@ fn same_swing<const N: usize, D>(
     what: &str,
     generated: &Swing<D>,
     reference: &Swing<D>,
+    tolerance: f64,
     entries: impl Fn(&D) -> Vec<f64>,
 ) {
     match (generated, reference) {
@@ -32,7 +36,7 @@ fn same_swing<const N: usize, D>(
             );
             for (k, (x, y)) in entries(da).iter().zip(entries(db)).enumerate() {
                 assert!(
-                    close(*x, y, TOLERANCE),
+                    close(*x, y, tolerance),
                     "{what}: entry {k} is {x}, reference {y}"
                 );
             }
@@ -91,32 +95,43 @@ where
                     what("terms")
                 );
             }
+            let c = (want_terms.scale / want_terms.u1.hypot(want_terms.u2)).max(1.0);
+            let (first, second) = (TOLERANCE * c, TOLERANCE * c * c);
             let want_gradient = want.map(|d| d.gradient);
             let want_value = want.map(|_| ());
-            same_swing::<N, _>(&what("all values"), &values[i], &want_value, |_| Vec::new());
+            same_swing::<N, _>(&what("all values"), &values[i], &want_value, 0.0, |_| {
+                Vec::new()
+            });
             same_swing::<N, _>(
                 &what("one value"),
                 &arm.swing_angle(joint, &q),
                 &want_value,
+                0.0,
                 |_| Vec::new(),
             );
-            same_swing::<N, _>(&what("all gradients"), &gradients[i], &want_gradient, |g| {
-                g.iter().copied().collect()
-            });
+            same_swing::<N, _>(
+                &what("all gradients"),
+                &gradients[i],
+                &want_gradient,
+                first,
+                |g| g.iter().copied().collect(),
+            );
             same_swing::<N, _>(
                 &what("one gradient"),
                 &arm.swing_gradient(joint, &q),
                 &want_gradient,
+                first,
                 |g| g.iter().copied().collect(),
             );
             let flat = |d: &swingarm::Derivatives<N>| {
                 d.gradient.iter().chain(d.hessian.iter()).copied().collect()
             };
-            same_swing::<N, _>(&what("all Hessians"), &hessians[i], want, flat);
+            same_swing::<N, _>(&what("all Hessians"), &hessians[i], want, second, flat);
             same_swing::<N, _>(
                 &what("one Hessian"),
                 &arm.swing_hessian(joint, &q),
                 want,
+                second,
                 flat,
             );
         }
