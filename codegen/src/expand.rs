@@ -71,16 +71,13 @@ fn from_file(path: &LitStr) -> (syn::Result<Validated<Span>>, TokenStream) {
         );
     };
     let full = Path::new(&manifest_dir).join(&written);
-    let size = std::fs::metadata(&full).map(|m| m.len()).unwrap_or(0);
-    if let Some(errors) = crate::describe::oversized(&written, size) {
-        return (
-            Err(syn::Error::new(path.span(), errors.to_string())),
-            TokenStream::new(),
-        );
-    }
-    let text = match std::fs::read_to_string(&full) {
+    let text = match crate::describe::read_file(&full, &written) {
         Ok(text) => text,
-        Err(error) => {
+        Err(Ok(oversized)) => {
+            let error = syn::Error::new(path.span(), oversized.to_string());
+            return (Err(error), TokenStream::new());
+        }
+        Err(Err(error)) => {
             let message = format!(
                 "cannot read the description {written:?} (relative to the directory of the \
                  crate's Cargo.toml): {error}"

@@ -63,16 +63,10 @@ pub use model::{Convention, Limits, Link, Model};
 /// one error naming the path and the problem; an oversized file is refused unread.
 pub fn load(path: &Path) -> Result<Described, Errors> {
     let file = path.display().to_string();
-    let size = std::fs::metadata(path).map(|m| m.len());
-    if let Some(errors) = size
-        .ok()
-        .and_then(|bytes| describe::oversized(&file, bytes))
-    {
-        return Err(errors);
-    }
-    match std::fs::read_to_string(path) {
+    match describe::read_file(path, &file) {
         Ok(text) => parse_toml(&text, &file),
-        Err(error) => Err(Errors::from(Diagnostic::whole_file(
+        Err(Ok(oversized)) => Err(oversized),
+        Err(Err(error)) => Err(Errors::from(Diagnostic::whole_file(
             &file,
             format!("cannot read the description: {error}"),
         ))),

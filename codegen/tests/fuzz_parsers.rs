@@ -201,7 +201,7 @@ fn config(cases: u32, file: &'static str) -> ProptestConfig {
 }
 
 proptest! {
-    #![proptest_config(config(300, "proptest-regressions/fuzz_parsers_mutated.txt"))]
+    #![proptest_config(config(1000, "proptest-regressions/fuzz_parsers_mutated.txt"))]
 
     #[test]
     fn mutated_corpus_inputs_are_answered(pick in any::<usize>(), mutations in prop::collection::vec(mutation(), 1..6)) {
@@ -212,7 +212,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(config(300, "proptest-regressions/fuzz_parsers_arbitrary.txt"))]
+    #![proptest_config(config(1000, "proptest-regressions/fuzz_parsers_arbitrary.txt"))]
 
     #[test]
     fn arbitrary_inputs_are_answered(text in "(?s).{0,300}", pieces in prop::collection::vec(any::<usize>(), 0..40)) {

@@ -75,3 +75,20 @@ fn a_50_megabyte_file_is_refused_unread() {
         "parse_toml refuses it too"
     );
 }
+
+/// A device without a size (it reads zeros without end) is read no further than the limit.
+#[test]
+fn an_endless_file_is_read_no_further_than_the_limit() {
+    let endless = std::path::Path::new("/dev/zero");
+    if !endless.exists() {
+        return;
+    }
+    let errors = load(endless)
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(
+        errors.contains("is more than the 1048576 bytes (1 MiB)"),
+        "{errors}"
+    );
+}

@@ -64,6 +64,9 @@ pub mod validate;
 pub use self::toml::Span;
 pub use self::validate::{MAX_JOINTS, Problem, Validated, validate};
 
+use std::io::Read;
+use std::path::Path;
+
 use crate::diagnostic::{Diagnostic, Errors};
 use crate::model::Model;
 
@@ -83,15 +86,39 @@ pub const MAX_DESCRIPTION_BYTES: u64 = 1 << 20;
 /// The error for a description of `bytes` bytes, if that is above
 /// [`MAX_DESCRIPTION_BYTES`]; `file` is the name messages print.
 pub fn oversized(file: &str, bytes: u64) -> Option<Errors> {
-    (bytes > MAX_DESCRIPTION_BYTES).then(|| {
-        Errors::from(Diagnostic::whole_file(
-            file,
-            format!(
-                "the description is {bytes} bytes, more than the {MAX_DESCRIPTION_BYTES} bytes \
-                 (1 MiB) swingarm reads"
-            ),
-        ))
-    })
+    (bytes > MAX_DESCRIPTION_BYTES).then(|| too_large(file, &format!("{bytes} bytes, more")))
+}
+
+fn too_large(file: &str, size: &str) -> Errors {
+    Errors::from(Diagnostic::whole_file(
+        file,
+        format!(
+            "the description is {size} than the {MAX_DESCRIPTION_BYTES} bytes (1 MiB) \
+             swingarm reads"
+        ),
+    ))
+}
+
+/// Reads the description file at `path` (messages name it `file`): refused unread when
+/// its size is above [`MAX_DESCRIPTION_BYTES`], and never read beyond that, so that a
+/// device or a pipe without a size cannot keep the compiler reading. `Err(Ok(errors))`
+/// for an oversized file, `Err(Err(error))` when it cannot be read.
+pub fn read_file(path: &Path, file: &str) -> Result<String, Result<Errors, std::io::Error>> {
+    let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
+    if let Some(errors) = oversized(file, size) {
+        return Err(Ok(errors));
+    }
+    let mut bytes = Vec::new();
+    let opened = std::fs::File::open(path).map_err(Err)?;
+    opened
+        .take(MAX_DESCRIPTION_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(Err)?;
+    if bytes.len() as u64 > MAX_DESCRIPTION_BYTES {
+        return Err(Ok(too_large(file, "more")));
+    }
+    String::from_utf8(bytes)
+        .map_err(|e| Err(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
 }
 
 /// Reads the TOML description `text`; `file` is the name messages print.
