@@ -3,6 +3,8 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use crate::joint::Joint;
+
 /// Relative size of `|(u_i1, u_i2)|` against `‖s*_{i−1}‖ ‖g‖` below which `s*_{i−1}` or `g`
 /// counts as parallel to `ẑ_{i−1}` (Eq. 7). `|(u_i1, u_i2)| = ‖s* × ẑ‖ ‖ẑ × g‖`, so this
 /// compares the sine of the smaller of the two angles with the axis.
@@ -202,7 +204,12 @@ fn quotient_gradient<const N: usize>(
 ) -> Gradient<N> {
     let inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
     let (p, m) = (t.u2 * inverse, t.u1 * inverse);
-    Gradient::from_fn(|j, _| known[j].unwrap_or_else(|| p * d.u1[j] - m * d.u2[j]))
+    let mut gradient = Gradient::<N>::zeros();
+    let partials = known.iter().zip(d.u1.iter().zip(&d.u2));
+    for (entry, (known, (&du1, &du2))) in gradient.iter_mut().zip(partials) {
+        *entry = known.unwrap_or_else(|| p * du1 - m * du2);
+    }
+    gradient
 }
 
 impl<const N: usize> Swing<Gradient<N>> {
@@ -231,21 +238,23 @@ impl<const N: usize> Swing<Derivatives<N>> {
             let inverse = 1.0 / (u1 * u1 + u2 * u2);
             let (p, m) = (u2 * inverse, u1 * inverse);
             // ½ ∂ln r²/∂q_k, shared by every row.
-            let e: [f64; N] = core::array::from_fn(|k| m * first.u1[k] + p * first.u2[k]);
+            let mut e = [0.0; N];
+            for (e, (&du1, &du2)) in e.iter_mut().zip(first.u1.iter().zip(&first.u2)) {
+                *e = m * du1 + p * du2;
+            }
             let mut hessian = SMatrix::<f64, N, N>::zeros();
-            for j in 0..N {
-                for k in j..N {
-                    if known[j].is_some() || known[k].is_some() {
+            for j in Joint::<N>::all() {
+                for k in Joint::<N>::all().skip(j.index()) {
+                    if j.of(known).is_some() || k.of(known).is_some() {
                         continue;
                     }
                     // The derivative of Eq. 8 in its symmetric form: the antisymmetric
                     // products ∂u1/∂q_j ∂u2/∂q_k − ∂u2/∂q_j ∂u1/∂q_k cancel against the
                     // antisymmetric part of ∂θ̂/∂q_j ∂ln r²/∂q_k.
-                    let entry = p * second.u1[j][k]
-                        - m * second.u2[j][k]
-                        - (gradient[j] * e[k] + gradient[k] * e[j]);
-                    hessian[(j, k)] = entry;
-                    hessian[(k, j)] = entry;
+                    let entry = p * k.of(j.of(&second.u1)) - m * k.of(j.of(&second.u2))
+                        - (j.entry(&gradient) * k.of(&e) + k.entry(&gradient) * j.of(&e));
+                    *j.pair_mut(k, &mut hessian) = entry;
+                    *k.pair_mut(j, &mut hessian) = entry;
                 }
             }
             Derivatives { gradient, hessian }
@@ -256,33 +265,31 @@ impl<const N: usize> Swing<Derivatives<N>> {
 impl Swing<()> {
     /// Every joint's swing angle from what a flat entry point (`values_into`) wrote.
     pub fn all_from_flat<const N: usize>(states: &[SwingState; N], theta: &[f64; N]) -> [Self; N] {
-        core::array::from_fn(|i| match (states[i], theta[i]) {
-            (SwingState::Regular, angle) => Swing::Regular {
-                angle,
-                derivatives: (),
-            },
-            (SwingState::AxisAligned, _) => Swing::AxisAligned,
-            (SwingState::Inverted, _) => Swing::Inverted,
-        })
+        Joint::<N>::each(|j| from_state(*j.of(states), *j.of(theta), ()))
     }
+}
+
+/// A swing angle of `state` with its angle and derivatives (used when regular).
+fn from_state<D>(state: SwingState, angle: f64, derivatives: D) -> Swing<D> {
+    match state {
+        SwingState::Regular => Swing::Regular { angle, derivatives },
+        SwingState::AxisAligned => Swing::AxisAligned,
+        SwingState::Inverted => Swing::Inverted,
+    }
+}
+
+/// Entry `at` of a flat array, 0 past its end.
+fn flat(values: &[f64], at: usize) -> f64 {
+    values.get(at).copied().unwrap_or(0.0)
 }
 
 impl<const N: usize> Swing<Gradient<N>> {
     /// Every joint's swing angle and gradient from what `gradients_into` wrote
     /// (`gradient[N i + j]`; entries past the slice's end read as 0).
-    pub fn all_from_flat(
-        states: &[SwingState; N],
-        theta: &[f64; N],
-        gradient: &[f64],
-    ) -> [Self; N] {
-        let at = |i: usize, j: usize| gradient.get(N * i + j).copied().unwrap_or(0.0);
-        core::array::from_fn(|i| match states[i] {
-            SwingState::Regular => Swing::Regular {
-                angle: theta[i],
-                derivatives: Gradient::from_fn(|j, _| at(i, j)),
-            },
-            SwingState::AxisAligned => Swing::AxisAligned,
-            SwingState::Inverted => Swing::Inverted,
+    pub fn all_from_flat(states: &[SwingState; N], theta: &[f64; N], gradient: &[f64]) -> [Self; N] {
+        Joint::<N>::each(|i| {
+            let row = Gradient::from_fn(|j, _| flat(gradient, N * i.index() + j));
+            from_state(*i.of(states), *i.of(theta), row)
         })
     }
 }
@@ -297,20 +304,12 @@ impl<const N: usize> Swing<Derivatives<N>> {
         gradient: &[f64],
         hessian: &[f64],
     ) -> [Self; N] {
-        let first = |i: usize, j: usize| gradient.get(N * i + j).copied().unwrap_or(0.0);
-        let second = |i: usize, j: usize, k: usize| {
-            hessian.get(N * N * i + N * j + k).copied().unwrap_or(0.0)
-        };
-        core::array::from_fn(|i| match states[i] {
-            SwingState::Regular => Swing::Regular {
-                angle: theta[i],
-                derivatives: Derivatives {
-                    gradient: Gradient::from_fn(|j, _| first(i, j)),
-                    hessian: SMatrix::from_fn(|j, k| second(i, j, k)),
-                },
-            },
-            SwingState::AxisAligned => Swing::AxisAligned,
-            SwingState::Inverted => Swing::Inverted,
+        Joint::<N>::each(|i| {
+            let derivatives = Derivatives {
+                gradient: Gradient::from_fn(|j, _| flat(gradient, N * i.index() + j)),
+                hessian: SMatrix::from_fn(|j, k| flat(hessian, N * N * i.index() + N * j + k)),
+            };
+            from_state(*i.of(states), *i.of(theta), derivatives)
         })
     }
 }

@@ -71,9 +71,13 @@ fn from_file(path: &LitStr) -> (syn::Result<Validated<Span>>, TokenStream) {
         );
     };
     let full = Path::new(&manifest_dir).join(&written);
-    let text = match std::fs::read_to_string(&full) {
+    let text = match crate::describe::read_file(&full, &written) {
         Ok(text) => text,
-        Err(error) => {
+        Err(Ok(oversized)) => {
+            let error = syn::Error::new(path.span(), oversized.to_string());
+            return (Err(error), TokenStream::new());
+        }
+        Err(Err(error)) => {
             let message = format!(
                 "cannot read the description {written:?} (relative to the directory of the \
                  crate's Cargo.toml): {error}"

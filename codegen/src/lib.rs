@@ -59,12 +59,14 @@ pub use model::{Convention, Limits, Link, Model};
 
 /// Reads and validates the TOML description at `path` (messages name it as given).
 ///
-/// A file that cannot be read is one error naming the path and the OS error.
+/// A file that cannot be read, or is larger than [`describe::MAX_DESCRIPTION_BYTES`], is
+/// one error naming the path and the problem; an oversized file is refused unread.
 pub fn load(path: &Path) -> Result<Described, Errors> {
     let file = path.display().to_string();
-    match std::fs::read_to_string(path) {
+    match describe::read_file(path, &file) {
         Ok(text) => parse_toml(&text, &file),
-        Err(error) => Err(Errors::from(Diagnostic::whole_file(
+        Err(Ok(oversized)) => Err(oversized),
+        Err(Err(error)) => Err(Errors::from(Diagnostic::whole_file(
             &file,
             format!("cannot read the description: {error}"),
         ))),
