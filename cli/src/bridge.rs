@@ -2,7 +2,7 @@
 //! joint count known only at run time to the const generic `N` the runtime wants.
 
 use swingarm::{Chain, Frame, JointLimits, Link, Reference};
-use swingarm_codegen::model::{Limits, Model};
+use swingarm_codegen::model::{Limits, Model, Transform};
 
 /// The most joints the command line evaluates (each count is its own instantiation).
 pub const MAX_DOF: usize = 12;
@@ -14,7 +14,7 @@ pub fn chain<const N: usize>(model: &Model) -> Option<Chain<N>> {
         .links
         .iter()
         .map(|link| Link {
-            fixed: Frame::dh(link.a, link.d, link.alpha.cos_sin(), link.offset.cos_sin()),
+            fixed: frame(&link.fixed()),
             mass: link.mass,
             com: link.com,
             inertia: link.inertia.unwrap_or([[0.0; 3]; 3]),
@@ -31,10 +31,18 @@ pub fn chain<const N: usize>(model: &Model) -> Option<Chain<N>> {
         .try_into()
         .ok()?;
     Some(Chain {
-        base: Frame::IDENTITY,
+        base: frame(&model.base),
         links,
         gravity_up: model.gravity_up,
     })
+}
+
+/// The runtime's frame for the compiler's transform (the same numbers).
+fn frame(transform: &Transform) -> Frame {
+    Frame {
+        rotation: transform.rotation,
+        translation: transform.translation,
+    }
 }
 
 /// The numeric reference for `model`, or `None` when it does not have `N` joints.

@@ -55,9 +55,9 @@ pub fn stub(declaration: &Declaration) -> TokenStream {
     emit::unit_struct(declaration)
 }
 
-/// Reads and validates the TOML file `path` names, relative to `CARGO_MANIFEST_DIR`;
-/// with the `include_str!` that makes the file a dependency of the build (empty when it
-/// could not be read). Messages name the file as written.
+/// Reads and validates the description `path` names (TOML, a TOML pointing to a URDF, or
+/// a `.urdf`), relative to `CARGO_MANIFEST_DIR`; with the `include_str!`s that make the
+/// files read dependencies of the build. Messages name the file as written.
 fn from_file(path: &LitStr) -> (syn::Result<Validated<Span>>, TokenStream) {
     let written = path.value();
     let Some(manifest_dir) = std::env::var_os("CARGO_MANIFEST_DIR") else {
@@ -71,31 +71,30 @@ fn from_file(path: &LitStr) -> (syn::Result<Validated<Span>>, TokenStream) {
         );
     };
     let full = Path::new(&manifest_dir).join(&written);
-    let text = match std::fs::read_to_string(&full) {
-        Ok(text) => text,
-        Err(error) => {
-            let message = format!(
-                "cannot read the description {written:?} (relative to the directory of the \
-                 crate's Cargo.toml): {error}"
-            );
-            return (
-                Err(syn::Error::new(path.span(), message)),
-                TokenStream::new(),
-            );
-        }
-    };
-    // A path that is not UTF-8 cannot be written in `include_str!`; such a file is
-    // still read, only not tracked.
-    let rebuild = match full.to_str() {
-        Some(full) => quote! { const _: &str = ::core::include_str!(#full); },
-        None => TokenStream::new(),
-    };
+    if let Err(error) = std::fs::metadata(&full) {
+        let message = format!(
+            "cannot read the description {written:?} (relative to the directory of the \
+             crate's Cargo.toml): {error}"
+        );
+        return (
+            Err(syn::Error::new(path.span(), message)),
+            TokenStream::new(),
+        );
+    }
+    let loaded = crate::describe::load(&full, &written);
+    // Every file read (the description and a URDF it points to) is a dependency of the
+    // build; a path that is not UTF-8 cannot be written in `include_str!`, so such a file
+    // is still read, only not tracked.
+    let tracked = (loaded.sources.iter())
+        .filter(|source| source.is_file())
+        .filter_map(|source| source.to_str());
+    let rebuild = quote! { #(const _: &str = ::core::include_str!(#tracked);)* };
     let at = |message: String, severity| Problem {
         at: path.span(),
         severity,
         message,
     };
-    let described = match crate::parse_toml(&text, &written) {
+    let described = match loaded.described {
         Ok(described) => Ok(Validated {
             model: described.model,
             warnings: (described.warnings.iter())

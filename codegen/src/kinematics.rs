@@ -1,11 +1,11 @@
-//! The paper's recursions over any [`Ring`]: gravity pulled forward into each D-H frame,
+//! The paper's recursions over any [`Ring`]: gravity pulled forward into each frame,
 //! `s*` pushed back from the hand (Eq. 3), `u_i1` and `u_i2` (Eqs. 4–5), the frames, the
 //! hand pose and the geometric Jacobian.
 //!
 //! Constants come from the [`Model`] with exact cosines and sines, so a quarter-turn twist
 //! multiplies by an exact 0 or ±1 and whole terms vanish as the ring builds them.
 
-use crate::model::{Link, Model};
+use crate::model::{Model, mat_vec, transpose};
 use crate::ring::Ring;
 
 /// Three expressions: a vector in some frame.
@@ -13,21 +13,6 @@ pub type Vec3<E> = [E; 3];
 
 /// A 3×3 matrix of expressions, row-major.
 pub type Mat3<E> = [[E; 3]; 3];
-
-/// The fixed part of a Paul D-H row, `RotZ(offset) · TransZ(d) · TransX(a) · RotX(α)`:
-/// rotation (row-major) and translation, with exact cosines and sines.
-pub fn fixed_frame(link: &Link) -> ([[f64; 3]; 3], [f64; 3]) {
-    let (ca, sa) = link.alpha.cos_sin();
-    let (co, so) = link.offset.cos_sin();
-    (
-        [
-            [co, -so * ca, so * sa],
-            [so, co * ca, -co * sa],
-            [0.0, sa, ca],
-        ],
-        [co * link.a, so * link.a, link.d],
-    )
-}
 
 /// What Eq. 6 needs for one joint `i`, all in frame `i − 1`.
 #[derive(Clone, Debug)]
@@ -94,7 +79,8 @@ pub fn swing_terms<R: Ring>(model: &Model, ring: &mut R) -> Vec<SwingTerms<R::Ex
     let mut s = constant(ring, &[0.0; 3]);
     for k in (0..n).rev() {
         let link = &model.links[k];
-        let (rotation, translation) = fixed_frame(link);
+        let fixed = link.fixed();
+        let (rotation, translation) = (fixed.rotation, fixed.translation);
         // p_{k→k+1} in frame k+1 is constant: Rᵀ t of the fixed part.
         let p: [f64; 3] =
             core::array::from_fn(|c| (0..3).map(|r| rotation[r][c] * translation[r]).sum());
@@ -106,11 +92,17 @@ pub fn swing_terms<R: Ring>(model: &Model, ring: &mut R) -> Vec<SwingTerms<R::Ex
         s = rot_z(ring, k, &turned, false);
         s_star[k] = s.clone();
     }
-    let mut g = constant(ring, &model.gravity_up);
+    // Gravity in frame 0; the base is the identity for a D-H table.
+    let g0 = if model.base == crate::model::Transform::IDENTITY {
+        model.gravity_up
+    } else {
+        mat_vec(&transpose(&model.base.rotation), &model.gravity_up)
+    };
+    let mut g = constant(ring, &g0);
     let mut terms = Vec::with_capacity(n);
     for k in 0..n {
         if k > 0 {
-            let (rotation, _) = fixed_frame(&model.links[k - 1]);
+            let rotation = model.links[k - 1].fixed().rotation;
             let turned = rot_z(ring, k - 1, &g, true);
             g = mul_const_transposed(ring, &rotation, &turned);
         }
@@ -139,16 +131,16 @@ pub struct FrameExpr<E> {
     pub origin: Vec3<E>,
 }
 
-/// Frames `0..=n` in the base frame (frame 0 is the base).
+/// Frames `0..=n` in the base frame (frame 0 is [`Model::base`]).
 pub fn frames<R: Ring>(model: &Model, ring: &mut R) -> Vec<FrameExpr<R::Expr>> {
-    let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     let mut current = FrameExpr {
-        rotation: identity.map(|row| row.map(|x| ring.num(x))),
-        origin: constant(ring, &[0.0; 3]),
+        rotation: model.base.rotation.map(|row| row.map(|x| ring.num(x))),
+        origin: constant(ring, &model.base.translation),
     };
     let mut all = vec![current.clone()];
     for (k, link) in model.links.iter().enumerate() {
-        let (rotation, translation) = fixed_frame(link);
+        let fixed = link.fixed();
+        let (rotation, translation) = (fixed.rotation, fixed.translation);
         // R · RotZ(q_k): each row of R times RotZ(q_k).
         let turned: Mat3<R::Expr> = core::array::from_fn(|r| {
             let row = [

@@ -32,7 +32,7 @@
 //! "#;
 //! let described = swingarm_codegen::parse_toml(text, "pendulum.toml")?;
 //! assert_eq!(described.model.dof(), 1);
-//! assert_eq!(described.model.links[0].alpha.cos_sin(), (0.0, 1.0));
+//! assert_eq!(described.model.links[0].fixed().rotation[2], [0.0, 1.0, 0.0]); // cos α = 0 exactly
 //! # Ok::<(), swingarm_codegen::Errors>(())
 //! ```
 
@@ -55,18 +55,12 @@ pub use angle::Angle;
 pub use describe::{Described, parse_toml};
 pub use diagnostic::{Diagnostic, Errors, Severity};
 pub use expand::robot_macro;
-pub use model::{Convention, Limits, Link, Model};
+pub use model::{Convention, DhRow, Geometry, Limits, Link, Model, Transform};
 
-/// Reads and validates the TOML description at `path` (messages name it as given).
+/// Reads and validates the description at `path` (messages name it as given): a TOML
+/// D-H table, a TOML file pointing to a URDF (`urdf = "arm.urdf"`), or a `.urdf` file.
 ///
 /// A file that cannot be read is one error naming the path and the OS error.
 pub fn load(path: &Path) -> Result<Described, Errors> {
-    let file = path.display().to_string();
-    match std::fs::read_to_string(path) {
-        Ok(text) => parse_toml(&text, &file),
-        Err(error) => Err(Errors::from(Diagnostic::whole_file(
-            &file,
-            format!("cannot read the description: {error}"),
-        ))),
-    }
+    describe::load(path, &path.display().to_string()).described
 }

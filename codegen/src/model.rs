@@ -12,6 +12,10 @@ pub enum Convention {
     /// Paul (1981): `A_i = RotZ(q_i + offset_i) · TransZ(d_i) · TransX(a_i) · RotX(α_i)`;
     /// joint `i` turns about the z axis of frame `i − 1`; link `i` is fixed in frame `i`.
     DhPaul,
+    /// A serial chain read from a URDF: each joint turns about its own unit axis after a
+    /// fixed origin (xyz + rpy). It is mapped onto the same frames: frame `i − 1` is
+    /// joint `i`'s frame turned so that z is its axis, and frame `n` is the tip link's.
+    Urdf,
 }
 
 impl Convention {
@@ -19,6 +23,7 @@ impl Convention {
     pub fn name(self) -> &'static str {
         match self {
             Convention::DhPaul => "dh-paul",
+            Convention::Urdf => "urdf",
         }
     }
 }
@@ -37,17 +42,101 @@ pub enum Limits {
     },
 }
 
-/// One link of the chain together with the joint that moves it (joint `i` moves link `i`).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Link {
-    /// D-H link length `a_i` (m).
+/// A rigid transform from a child frame to its parent: `p_parent = rotation · p_child +
+/// translation`, rotation row-major.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Transform {
+    /// Rotation matrix, row-major; column `c` is the child's axis `c` in the parent.
+    pub rotation: [[f64; 3]; 3],
+    /// The child's origin in the parent.
+    pub translation: [f64; 3],
+}
+
+impl Transform {
+    /// The identity.
+    pub const IDENTITY: Transform = Transform {
+        rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        translation: [0.0, 0.0, 0.0],
+    };
+
+    /// A pure rotation.
+    pub fn rotation(rotation: [[f64; 3]; 3]) -> Transform {
+        Transform {
+            rotation,
+            translation: [0.0; 3],
+        }
+    }
+
+    /// `self · child`: the child of `child` in `self`'s parent.
+    pub fn then(&self, child: &Transform) -> Transform {
+        Transform {
+            rotation: mat_mul(&self.rotation, &child.rotation),
+            translation: self.apply(&child.translation),
+        }
+    }
+
+    /// The inverse transform (parent in child).
+    pub fn inverse(&self) -> Transform {
+        let rotation = transpose(&self.rotation);
+        let t = mat_vec(&rotation, &self.translation);
+        Transform {
+            rotation,
+            translation: t.map(|x| -x),
+        }
+    }
+
+    /// A point of the child frame in the parent frame.
+    pub fn apply(&self, p: &[f64; 3]) -> [f64; 3] {
+        let r = mat_vec(&self.rotation, p);
+        core::array::from_fn(|k| r[k] + self.translation[k])
+    }
+}
+
+/// `a · b` for 3×3 matrices.
+pub fn mat_mul(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    core::array::from_fn(|r| core::array::from_fn(|c| (0..3).map(|k| a[r][k] * b[k][c]).sum()))
+}
+
+/// `m · v`.
+pub fn mat_vec(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
+    core::array::from_fn(|r| (0..3).map(|k| m[r][k] * v[k]).sum())
+}
+
+/// `mᵀ`.
+pub fn transpose(m: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    core::array::from_fn(|r| core::array::from_fn(|c| m[c][r]))
+}
+
+/// A Paul D-H row's constants: `RotZ(offset) · TransZ(d) · TransX(a) · RotX(α)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DhRow {
+    /// Link length `a_i` (m).
     pub a: f64,
-    /// D-H link offset `d_i` (m).
+    /// Link offset `d_i` (m).
     pub d: f64,
-    /// D-H twist `α_i`.
+    /// Twist `α_i`.
     pub alpha: Angle,
     /// Constant added to the joint variable: the D-H angle is `θ_i = q_i + offset`.
     pub offset: Angle,
+}
+
+/// Where frame `i` sits in frame `i − 1` turned through `q_i`: the constant part of one
+/// step of the chain.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Geometry {
+    /// A Paul D-H row.
+    Dh(DhRow),
+    /// A general rigid transform (a URDF chain's origins and axes, composed).
+    Transform(Transform),
+}
+
+/// One link of the chain together with the joint that moves it (joint `i` moves link `i`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link {
+    /// The joint's name in the source (a URDF joint), if it has one.
+    pub name: Option<String>,
+    /// `fixed_i`: frame `i` in frame `i − 1` turned through `q_i`.
+    pub geometry: Geometry,
     /// Link mass `m_i` (kg), finite and non-negative.
     pub mass: f64,
     /// Centre of mass of link `i`, expressed in frame `i` (m).
@@ -59,6 +148,41 @@ pub struct Link {
     pub limits: Limits,
     /// Viscous friction coefficient `V_ii` of joint `i` (N·m·s/rad), non-negative.
     pub friction: f64,
+}
+
+impl Link {
+    /// `fixed_i` as a transform, with exact cosines and sines for a D-H row
+    /// (`RotZ(offset) · TransZ(d) · TransX(a) · RotX(α)`).
+    pub fn fixed(&self) -> Transform {
+        match &self.geometry {
+            Geometry::Dh(DhRow {
+                a,
+                d,
+                alpha,
+                offset,
+            }) => {
+                let (ca, sa) = alpha.cos_sin();
+                let (co, so) = offset.cos_sin();
+                Transform {
+                    rotation: [
+                        [co, -so * ca, so * sa],
+                        [so, co * ca, -co * sa],
+                        [0.0, sa, ca],
+                    ],
+                    translation: [co * a, so * a, *d],
+                }
+            }
+            Geometry::Transform(transform) => *transform,
+        }
+    }
+
+    /// The D-H row, when the link was described by one.
+    pub fn dh(&self) -> Option<DhRow> {
+        match self.geometry {
+            Geometry::Dh(row) => Some(row),
+            Geometry::Transform(_) => None,
+        }
+    }
 }
 
 /// A validated serial arm.
@@ -73,6 +197,9 @@ pub struct Model {
     /// The UPWARD-pointing gravity vector `g` in the base frame (m/s²), as the paper's
     /// Eqs. 4–5 use it; never zero.
     pub gravity_up: [f64; 3],
+    /// Frame 0 in the base frame: the identity for a D-H table; for a URDF chain, where
+    /// the first joint's frame sits in the base link, turned so that z is its axis.
+    pub base: Transform,
     /// Links `1..=n`, base to hand; never empty.
     pub links: Vec<Link>,
 }

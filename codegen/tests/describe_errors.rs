@@ -361,6 +361,7 @@ fn integers_are_accepted_wherever_a_number_is() {
         ("[0.0, 9.8, 0.0]", "[0, 10, 0]"),
         ("a = 1.0\nd = 0.0\nalpha = 0.0", "a = 1\nd = 0\nalpha = 0"),
     ]);
-    let link = parse_toml(&text, "arm.toml").map(|d| (d.model.gravity_up, d.model.links[0].a));
+    let link = parse_toml(&text, "arm.toml")
+        .map(|d| (d.model.gravity_up, d.model.links[0].fixed().translation[0]));
     assert_eq!(link, Ok(([0.0, 10.0, 0.0], 1.0)));
 }

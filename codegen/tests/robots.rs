@@ -26,8 +26,9 @@ fn planar3r_is_the_arm_of_sec_6_1() -> Result<(), Errors> {
     assert_eq!(model.gravity_up, [0.0, 9.8, 0.0]);
     assert_eq!(model.dof(), 3);
     for (i, link) in model.links.iter().enumerate() {
+        let row = link.dh().expect("a D-H row");
         assert_eq!(
-            (link.a, link.d, link.alpha, link.offset),
+            (row.a, row.d, row.alpha, row.offset),
             (1.0, 0.0, Angle::ZERO, Angle::ZERO)
         );
         assert_eq!((link.mass, link.com), (10.0, [-0.5, 0.0, 0.0]));
@@ -53,7 +54,11 @@ fn k1207i_matches_tables_2_to_4() -> Result<(), Errors> {
     assert_eq!(model.dof(), 7);
     // Table 2, written exactly.
     let quarter = |k| Angle::PiRational { num: k, den: 2 };
-    let alphas: Vec<Angle> = model.links.iter().map(|l| l.alpha).collect();
+    let alphas: Vec<Angle> = model
+        .links
+        .iter()
+        .map(|l| l.dh().expect("a D-H row").alpha)
+        .collect();
     let expected = [
         quarter(-1),
         quarter(1),
@@ -64,10 +69,18 @@ fn k1207i_matches_tables_2_to_4() -> Result<(), Errors> {
     ];
     assert_eq!(alphas[..6], expected);
     assert_eq!(alphas[6], Angle::ZERO);
-    assert_eq!(model.links[0].alpha.cos_sin(), (0.0, -1.0));
-    let a: Vec<f64> = model.links.iter().map(|l| l.a).collect();
+    assert_eq!(alphas[0].cos_sin(), (0.0, -1.0));
+    let a: Vec<f64> = model
+        .links
+        .iter()
+        .map(|l| l.dh().expect("a D-H row").a)
+        .collect();
     assert_eq!(a, [-0.1016, 0.1016, -0.0857, 0.0857, -0.0591, 0.0591, 0.0]);
-    let d: Vec<f64> = model.links.iter().map(|l| l.d).collect();
+    let d: Vec<f64> = model
+        .links
+        .iter()
+        .map(|l| l.dh().expect("a D-H row").d)
+        .collect();
     assert_eq!(d, [0.0, 0.0, 0.5461, 0.0, 0.5461, 0.0, 0.1778]);
     // Table 3, [lower, upper] as printed.
     let limits: Vec<Limits> = model.links.iter().map(|l| l.limits).collect();

@@ -107,8 +107,9 @@ fn exact_and_negative_angles() -> Result<(), String> {
         limits: ["-90deg", 3]
     }))?;
     let link = &model.links[0];
-    assert_eq!(link.alpha.cos_sin(), (0.0, -1.0));
-    assert_eq!(link.offset.radians(), -1.25);
+    let row = link.dh().ok_or("a D-H row")?;
+    assert_eq!(row.alpha.cos_sin(), (0.0, -1.0));
+    assert_eq!(row.offset.radians(), -1.25);
     let swingarm_codegen::Limits::Range { lower, upper } = link.limits else {
         return Err(format!("limits {:?}", link.limits));
     };

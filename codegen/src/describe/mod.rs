@@ -56,11 +56,14 @@
 //! the `[[link]]` header for a link).
 
 mod inertia;
+mod load;
 pub mod raw;
 pub mod tokens;
 mod toml;
+pub mod urdf;
 pub mod validate;
 
+pub use self::load::{Loaded, load};
 pub use self::toml::Span;
 pub use self::validate::{Problem, Validated, validate};
 
@@ -76,21 +79,42 @@ pub struct Described {
     pub warnings: Vec<Diagnostic>,
 }
 
-/// Reads the TOML description `text`; `file` is the name messages print.
+/// Reads the TOML description `text`; `file` is the name messages print. A description
+/// that points to a URDF (`urdf = "…"`) names another file, so it is read by [`load`].
 pub fn parse_toml(text: &str, file: &str) -> Result<Described, Errors> {
-    let located = |problems: Vec<Problem<Span>>| -> Vec<Diagnostic> {
-        let mut diagnostics: Vec<Diagnostic> = (problems.into_iter())
-            .map(|p| Diagnostic::at_offset(file, text, p.at.start, p.severity, p.message))
-            .collect();
-        diagnostics.sort_by_key(|d| (d.line, d.column));
-        diagnostics
-    };
-    let failed = |problems| Errors::new(located(problems)).unwrap_or_else(|| internal(file));
-    let raw = self::toml::read(text).map_err(failed)?;
-    let validated = validate(&raw).map_err(failed)?;
+    let raw = self::toml::read(text).map_err(|problems| {
+        Errors::new(located(file, text, problems)).unwrap_or_else(|| internal(file))
+    })?;
+    if let Some(urdf) = &raw.urdf {
+        return Err(Errors::from(Diagnostic::at_offset(
+            file,
+            text,
+            urdf.path.at.start,
+            crate::diagnostic::Severity::Error,
+            "this description points to a URDF; read it from its file (`swingarm_codegen::load`) \
+             so that the path resolves",
+        )));
+    }
+    validated(&raw, text, file)
+}
+
+/// Problems at byte spans of `text` as diagnostics of `file`, in file order.
+fn located(file: &str, text: &str, problems: Vec<Problem<Span>>) -> Vec<Diagnostic> {
+    let mut diagnostics: Vec<Diagnostic> = (problems.into_iter())
+        .map(|p| Diagnostic::at_offset(file, text, p.at.start, p.severity, p.message))
+        .collect();
+    diagnostics.sort_by_key(|d| (d.line, d.column));
+    diagnostics
+}
+
+/// A D-H table validated.
+fn validated(raw: &raw::RawArm<Span>, text: &str, file: &str) -> Result<Described, Errors> {
+    let validated = validate(raw).map_err(|problems| {
+        Errors::new(located(file, text, problems)).unwrap_or_else(|| internal(file))
+    })?;
     Ok(Described {
         model: validated.model,
-        warnings: located(validated.warnings),
+        warnings: located(file, text, validated.warnings),
     })
 }
 

@@ -99,12 +99,38 @@ pub struct RawArm<L> {
     pub convention: Option<Located<String, L>>,
     /// `gravity_up` (m/s²), required; valid with exactly three components.
     pub gravity_up: Option<Located<Vec<Located<f64, L>>, L>>,
-    /// The `link` list, required and non-empty.
+    /// The `link` list, required and non-empty (absent when `urdf` is given).
     pub links: Option<Located<Vec<RawLink<L>>, L>>,
+    /// `urdf` and the keys that go with it, when the description points to a URDF.
+    pub urdf: Option<RawUrdf<L>>,
+}
+
+/// A description that points to a URDF: the file, the chain's ends, limit overrides.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RawUrdf<L> {
+    /// `urdf`: the file, relative to the description's folder.
+    pub path: Located<String, L>,
+    /// `base`: the base link, optional.
+    pub base: Option<Located<String, L>>,
+    /// `tip`: the tip link, optional.
+    pub tip: Option<Located<String, L>>,
+    /// `limits`: URDF joint name to limits, overriding the file's.
+    pub limits: Vec<(Located<String, L>, Located<RawLimits<L>, L>)>,
 }
 
 /// The keys a description may use at its top level, in documentation order.
 pub const ARM_KEYS: &[&str] = &["name", "summary", "convention", "gravity_up", "link"];
+
+/// The keys a description that points to a URDF may use, in documentation order.
+pub const URDF_KEYS: &[&str] = &[
+    "name",
+    "summary",
+    "urdf",
+    "base",
+    "tip",
+    "gravity_up",
+    "limits",
+];
 
 /// The keys a link may use, in documentation order.
 pub const LINK_KEYS: &[&str] = &[

@@ -175,6 +175,7 @@ impl Reader {
             convention: string(self, "convention"),
             gravity_up: gravity_up.and_then(|v| self.numbers(v, "", "gravity_up")),
             links: self.links(fields.get("links"), name.span()),
+            urdf: None,
         }
     }
 

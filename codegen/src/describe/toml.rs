@@ -12,6 +12,7 @@ use ::toml::de::{DeTable, DeValue};
 
 use super::raw::{
     ARM_KEYS, INERTIA_KEYS, LINK_KEYS, Located, RawAngle, RawArm, RawInertia, RawLimits, RawLink,
+    RawUrdf, URDF_KEYS,
 };
 use super::validate::Problem;
 use crate::diagnostic::Severity;
@@ -72,9 +73,25 @@ impl Reader {
     }
 
     fn arm(&mut self, table: &DeTable<'_>) -> RawArm<Span> {
-        self.known_keys(table, ARM_KEYS, "", " at the top level");
         let string =
             |reader: &mut Reader, key: &str| get(table, key).and_then(|v| reader.string(v, key));
+        let urdf = get(table, "urdf").and_then(|path| {
+            self.known_keys(
+                table,
+                URDF_KEYS,
+                "",
+                " in a description that points to a URDF",
+            );
+            Some(RawUrdf {
+                path: self.string(path, "urdf")?,
+                base: string(self, "base"),
+                tip: string(self, "tip"),
+                limits: get(table, "limits").map_or_else(Vec::new, |v| self.limit_overrides(v)),
+            })
+        });
+        if !table.contains_key("urdf") {
+            self.known_keys(table, ARM_KEYS, "", " at the top level");
+        }
         RawArm {
             at: 0..0,
             name: string(self, "name"),
@@ -82,7 +99,33 @@ impl Reader {
             convention: string(self, "convention"),
             gravity_up: get(table, "gravity_up").and_then(|v| self.numbers(v, "", "gravity_up")),
             links: get(table, "link").and_then(|v| self.links(v)),
+            urdf,
         }
+    }
+
+    /// `limits = { joint = [lower, upper] or "free", … }` beside `urdf`.
+    fn limit_overrides(
+        &mut self,
+        value: &Value<'_>,
+    ) -> Vec<(Located<String, Span>, Located<RawLimits<Span>, Span>)> {
+        let DeValue::Table(table) = value.get_ref() else {
+            let found = describe(value.get_ref());
+            let message = format!(
+                "`limits` must be a table of URDF joint names, e.g. {{ joint1 = [\"-pi/2\", \
+                 \"pi/2\"], joint7 = \"free\" }}, found {found}"
+            );
+            self.error(value.span(), message);
+            return Vec::new();
+        };
+        let mut overrides = Vec::new();
+        for (key, limits) in table.iter() {
+            let name = key.get_ref().to_string();
+            let ctx = format!("joint {name:?}: ");
+            if let Some(limits) = self.limits(limits, &ctx) {
+                overrides.push((Located::new(name, key.span()), limits));
+            }
+        }
+        overrides
     }
 
     fn links(&mut self, value: &Value<'_>) -> Option<Located<Vec<RawLink<Span>>, Span>> {

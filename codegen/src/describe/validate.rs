@@ -6,10 +6,11 @@
 //! numbered from 1 in messages, as in the paper.
 
 use super::inertia::implausibility;
-use super::raw::{Located, RawAngle, RawArm, RawInertia, RawLimits, RawLink};
+use super::raw::{Located, RawAngle, RawArm, RawInertia, RawLimits, RawLink, RawUrdf};
+use super::urdf::UrdfOptions;
 use crate::angle::Angle;
 use crate::diagnostic::Severity;
-use crate::model::{Convention, Limits, Link, Model};
+use crate::model::{Convention, DhRow, Geometry, Limits, Link, Model, Transform};
 
 /// One error or warning, at a front end's location.
 #[derive(Clone, Debug, PartialEq)]
@@ -38,21 +39,60 @@ pub fn validate<L: Clone>(raw: &RawArm<L>) -> Result<Validated<L>, Vec<Problem<L
         problems: Vec::new(),
     };
     let model = checker.arm(raw);
-    let has_errors = checker
-        .problems
-        .iter()
-        .any(|p| p.severity == Severity::Error);
-    match model {
-        Some(model) if !has_errors => Ok(Validated {
-            model,
-            warnings: checker.problems,
-        }),
-        _ => Err(checker
-            .problems
-            .into_iter()
-            .filter(|p| p.severity == Severity::Error)
-            .collect()),
-    }
+    checker
+        .finish(model)
+        .map(|(model, warnings)| Validated { model, warnings })
+}
+
+/// A description that points to a URDF, checked: what the URDF front end needs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pointer<L> {
+    /// The name, summary, ends and gravity (standard gravity along z when not given).
+    pub options: UrdfOptions,
+    /// The URDF file as written.
+    pub urdf: Located<String, L>,
+    /// Where `base` and `tip` were written.
+    pub base_at: Option<L>,
+    /// Where `tip` was written.
+    pub tip_at: Option<L>,
+    /// Limits overriding the URDF's, by joint name.
+    pub limits: Vec<(Located<String, L>, Limits)>,
+}
+
+/// Checks a description with `urdf = "…"`: the same checks of `name`, `gravity_up` and
+/// limits as a D-H table's, with the warnings they earn.
+pub fn validate_pointer<L: Clone>(
+    raw: &RawArm<L>,
+    urdf: &RawUrdf<L>,
+) -> Result<(Pointer<L>, Vec<Problem<L>>), Vec<Problem<L>>> {
+    let mut checker = Checker {
+        problems: Vec::new(),
+    };
+    let name = raw.name.as_ref().map(|_| checker.name(raw));
+    let gravity = raw.gravity_up.as_ref().map(|_| checker.gravity(raw));
+    let limits: Vec<Option<(Located<String, L>, Limits)>> = (urdf.limits.iter())
+        .map(|(joint, limits)| {
+            let ctx = format!("joint {:?}: ", joint.value);
+            Some((joint.clone(), checker.limits(limits, &ctx)?))
+        })
+        .collect();
+    let pointer = (|| {
+        let defaults = UrdfOptions::default();
+        Some(Pointer {
+            options: UrdfOptions {
+                name: name.map_or(Some(None), |n| n.map(Some))?,
+                summary: raw.summary.as_ref().map(|s| s.value.clone()),
+                base: urdf.base.as_ref().map(|b| b.value.clone()),
+                tip: urdf.tip.as_ref().map(|t| t.value.clone()),
+                gravity_up: gravity.unwrap_or(Some(defaults.gravity_up))?,
+            },
+            urdf: urdf.path.clone(),
+            base_at: urdf.base.as_ref().map(|b| b.at.clone()),
+            tip_at: urdf.tip.as_ref().map(|t| t.at.clone()),
+            limits: limits.into_iter().collect::<Option<Vec<_>>>()?,
+        })
+    })();
+    checker.finish(pointer)
 }
 
 /// Words Rust reserves (strict and reserved keywords of the 2024 edition); none can name
@@ -79,6 +119,19 @@ struct Checker<L> {
 }
 
 impl<L: Clone> Checker<L> {
+    /// `value` with the warnings, or every error found (warnings dropped then).
+    fn finish<T>(self, value: Option<T>) -> Result<(T, Vec<Problem<L>>), Vec<Problem<L>>> {
+        let has_errors = self.problems.iter().any(|p| p.severity == Severity::Error);
+        match value {
+            Some(value) if !has_errors => Ok((value, self.problems)),
+            _ => Err(self
+                .problems
+                .into_iter()
+                .filter(|p| p.severity == Severity::Error)
+                .collect()),
+        }
+    }
+
     fn error(&mut self, at: &L, message: String) {
         self.problems.push(Problem {
             at: at.clone(),
@@ -106,6 +159,7 @@ impl<L: Clone> Checker<L> {
             summary,
             convention: convention?,
             gravity_up: gravity_up?,
+            base: Transform::IDENTITY,
             links: links?,
         })
     }
@@ -223,10 +277,13 @@ impl<L: Clone> Checker<L> {
             Some(f) => self.non_negative(f, ctx, "friction", "viscous friction V_ii, N·m·s/rad"),
         };
         Some(Link {
-            a: a?,
-            d: d?,
-            alpha: alpha?,
-            offset: offset?,
+            name: None,
+            geometry: Geometry::Dh(DhRow {
+                a: a?,
+                d: d?,
+                alpha: alpha?,
+                offset: offset?,
+            }),
             mass: mass?,
             com: com?,
             inertia: inertia?,

@@ -4,8 +4,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-use crate::kinematics::fixed_frame;
-use crate::model::{Limits, Model};
+use crate::model::{Limits, Model, Transform};
 
 /// A float literal with its sign as an operator.
 pub(super) fn float(value: f64) -> TokenStream {
@@ -30,8 +29,8 @@ fn matrix(m: &[[f64; 3]; 3]) -> TokenStream {
 /// `::swingarm::Chain { … }` for `model`.
 pub(super) fn chain(model: &Model) -> TokenStream {
     let links = model.links.iter().map(|link| {
-        let (rotation, translation) = fixed_frame(link);
-        let (rotation, translation) = (matrix(&rotation), vector(&translation));
+        let fixed = link.fixed();
+        let (rotation, translation) = (matrix(&fixed.rotation), vector(&fixed.translation));
         let (mass, com) = (float(link.mass), vector(&link.com));
         let inertia = matrix(&link.inertia.unwrap_or([[0.0; 3]; 3]));
         let limits = match link.limits {
@@ -54,9 +53,18 @@ pub(super) fn chain(model: &Model) -> TokenStream {
         }
     });
     let gravity = vector(&model.gravity_up);
+    let base = if model.base == Transform::IDENTITY {
+        quote!(::swingarm::Frame::IDENTITY)
+    } else {
+        let (rotation, translation) = (
+            matrix(&model.base.rotation),
+            vector(&model.base.translation),
+        );
+        quote!(::swingarm::Frame { rotation: #rotation, translation: #translation })
+    };
     quote! {
         ::swingarm::Chain {
-            base: ::swingarm::Frame::IDENTITY,
+            base: #base,
             links: [#(#links),*],
             gravity_up: #gravity,
         }

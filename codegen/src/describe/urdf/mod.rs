@@ -1,0 +1,204 @@
+//! The URDF front end: a robot's `.urdf` file to a [`Model`] of the serial chain from a
+//! base link to a tip link.
+//!
+//! Three stages, one module each: [`xml`] reads the links and joints with their
+//! offsets; [`tree`] checks that they form a tree (no unknown link, no second parent, no
+//! cycle) and picks the chain; [`fold`] composes each joint's origin and axis into the
+//! model's frames and folds every link rigidly attached to a moving link into it.
+//!
+//! # How a URDF chain becomes the model's frames
+//!
+//! URDF joint `k` turns its child link about a unit `axis` after a fixed `origin`
+//! (`xyz`, then `rpy` = RotZ(yaw)·RotY(pitch)·RotX(roll)): `link_k = link_{k−1} ·
+//! origin_k · Rot(axis_k, q_k)`. swingarm's frames turn about z, so frame `k − 1` is joint
+//! `k`'s frame turned by the rotation `A_k` that takes z onto its axis (the identity for
+//! `0 0 1`; exact 0 and ±1 entries for any coordinate axis), and frame `n` is the tip
+//! link's. Then `frame_k = frame_{k−1} · RotZ(q_k) · fixed_k` with the constant
+//! `fixed_k = A_kᵀ · P_{k+1} · A_{k+1}` (`P` the origins between two moving joints,
+//! composed), and the base is `P_1 · A_1`. Every number stays as exact as the file wrote
+//! it: the double nearest a multiple of π/2 (`1.5707963267948966`) is that multiple.
+//!
+//! # What is read, and what is rejected
+//!
+//! - `revolute` joints (with `<limit lower upper>`) and `continuous` joints (free) on the
+//!   chain are the arm's joints; `<dynamics damping>` is their viscous friction.
+//! - `fixed` joints are folded: the child's mass, centre of mass and inertia are
+//!   combined into the moving link it is attached to (parallel-axis theorem); so are
+//!   links hanging off the chain or beyond the tip, with any joint there held at its zero
+//!   position (a warning names each such moving joint).
+//! - A moving link (the child of a chain joint) must have an `<inertial>`; links attached
+//!   by fixed joints without one are massless frames (tool flanges, TCPs).
+//! - A `prismatic`, `floating` or `planar` joint, or a `<mimic>` joint, on the chain is
+//!   an error naming it; so are malformed XML, a zero or non-unit axis, a link that is
+//!   not declared, a link with two parents, and a cycle.
+
+mod fold;
+mod tree;
+mod xml;
+
+use crate::diagnostic::{Diagnostic, Errors, Severity};
+use crate::model::Model;
+
+/// What a description adds to a URDF: the arm's name, the chain's ends, gravity.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UrdfOptions {
+    /// The arm's name (a Rust identifier); default: the `<robot name>` in UpperCamelCase.
+    pub name: Option<String>,
+    /// Free text describing the arm.
+    pub summary: Option<String>,
+    /// The base link; default: the root of the tree.
+    pub base: Option<String>,
+    /// The tip link; default: the single leaf below the base.
+    pub tip: Option<String>,
+    /// The upward gravity vector in the base link's frame (m/s²).
+    pub gravity_up: [f64; 3],
+}
+
+impl Default for UrdfOptions {
+    /// The tree's root and single leaf, under standard gravity along the base's z
+    /// (URDF's convention: z up).
+    fn default() -> Self {
+        UrdfOptions {
+            name: None,
+            summary: None,
+            base: None,
+            tip: None,
+            gravity_up: [0.0, 0.0, 9.81],
+        }
+    }
+}
+
+/// Where a problem is: in the URDF file, or about an option the caller gave.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Place {
+    /// A byte offset of the URDF text.
+    Offset(usize),
+    /// A line and column of the URDF text (1-based; XML syntax errors).
+    LineColumn(usize, usize),
+    /// The `base` option.
+    Base,
+    /// The `tip` option.
+    Tip,
+    /// The URDF as a whole.
+    Whole,
+}
+
+/// One error or warning of the URDF front end.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    /// Where it is.
+    pub place: Place,
+    /// Error or warning.
+    pub severity: Severity,
+    /// What is wrong and what would be right, naming the link or joint.
+    pub message: String,
+}
+
+impl Problem {
+    fn error(place: Place, message: String) -> Problem {
+        Problem {
+            place,
+            severity: Severity::Error,
+            message,
+        }
+    }
+
+    /// As a diagnostic of `file` (whose text is `text`); `option` places the `base` and
+    /// `tip` problems.
+    pub fn diagnostic(&self, file: &str, text: &str) -> Diagnostic {
+        match self.place {
+            Place::Offset(offset) => {
+                Diagnostic::at_offset(file, text, offset, self.severity, &self.message)
+            }
+            Place::LineColumn(line, column) => Diagnostic {
+                file: file.to_owned(),
+                line,
+                column,
+                message: self.message.clone(),
+                severity: self.severity,
+            },
+            Place::Base | Place::Tip | Place::Whole => Diagnostic {
+                severity: self.severity,
+                ..Diagnostic::whole_file(file, &self.message)
+            },
+        }
+    }
+}
+
+/// Problems in the order found.
+#[derive(Debug, Default)]
+pub(crate) struct UrdfProblems(Vec<Problem>);
+
+impl UrdfProblems {
+    fn push(&mut self, problem: Problem) {
+        self.0.push(problem);
+    }
+
+    fn error_at(&mut self, offset: usize, message: String) {
+        self.push(Problem::error(Place::Offset(offset), message));
+    }
+
+    fn warn_at(&mut self, offset: usize, message: String) {
+        self.push(Problem {
+            place: Place::Offset(offset),
+            severity: Severity::Warning,
+            message,
+        });
+    }
+
+    fn has_errors(&self) -> bool {
+        self.0.iter().any(|p| p.severity == Severity::Error)
+    }
+}
+
+/// A URDF chain that passed every check, with its warnings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UrdfModel {
+    /// The model (convention [`Urdf`](crate::model::Convention::Urdf); each link named
+    /// after its joint).
+    pub model: Model,
+    /// Warnings (near-exact angles, joints held off the chain).
+    pub warnings: Vec<Problem>,
+}
+
+/// Reads the URDF `text` and builds the model of the chain `options` chooses; on failure
+/// every error found (warnings dropped).
+pub fn read(text: &str, options: &UrdfOptions) -> Result<UrdfModel, Vec<Problem>> {
+    let mut problems = UrdfProblems::default();
+    let model = xml::read(text, &mut problems).and_then(|document| {
+        let tree = tree::Tree::new(&document, &mut problems)?;
+        let chain = tree.chain(
+            options.base.as_deref(),
+            options.tip.as_deref(),
+            &mut problems,
+        )?;
+        fold::model(&document, &tree, &chain, options, &mut problems)
+    });
+    match model {
+        Some(model) if !problems.has_errors() => Ok(UrdfModel {
+            model,
+            warnings: problems.0,
+        }),
+        _ => Err(problems
+            .0
+            .into_iter()
+            .filter(|p| p.severity == Severity::Error)
+            .collect()),
+    }
+}
+
+/// [`read`] with diagnostics located in `file`.
+pub fn parse(text: &str, file: &str, options: &UrdfOptions) -> Result<super::Described, Errors> {
+    let located = |problems: &[Problem]| -> Vec<Diagnostic> {
+        problems.iter().map(|p| p.diagnostic(file, text)).collect()
+    };
+    match read(text, options) {
+        Ok(read) => Ok(super::Described {
+            model: read.model,
+            warnings: located(&read.warnings),
+        }),
+        Err(problems) => {
+            Err(Errors::new(located(&problems)).unwrap_or_else(|| super::internal(file)))
+        }
+    }
+}

@@ -1,0 +1,443 @@
+//! The URDF elements swingarm reads — `<link>` with its `<inertial>`, `<joint>` with its
+//! origin, axis, limits, damping and mimic — from the XML tree, each with its byte offset.
+//!
+//! Only what the kinematics and the swing angles need is read; visuals, collisions,
+//! transmissions and plugins are skipped. Every problem is a [`Problem`] at the offset of
+//! the element or attribute it is about, naming the link or joint.
+
+use roxmltree::Node;
+
+use super::{Place, Problem, UrdfProblems};
+use crate::angle::Angle;
+
+/// A pose as URDF writes it: `xyz` (m) then `rpy` (roll, pitch, yaw about fixed x, y, z).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Pose {
+    pub xyz: [f64; 3],
+    pub rpy: [Angle; 3],
+}
+
+impl Pose {
+    const ZERO: Pose = Pose {
+        xyz: [0.0; 3],
+        rpy: [Angle::ZERO; 3],
+    };
+}
+
+/// A link's `<inertial>`: mass, centre of mass and inertia in the link frame.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct Inertial {
+    pub origin: Pose,
+    pub mass: f64,
+    /// About the centre of mass, in the `<origin>`'s rotated frame.
+    pub inertia: Option<[[f64; 3]; 3]>,
+}
+
+/// A `<link>`.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct UrdfLink {
+    pub name: String,
+    pub at: usize,
+    pub inertial: Option<Inertial>,
+}
+
+/// A joint's `type`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Kind {
+    Revolute,
+    Continuous,
+    Prismatic,
+    Fixed,
+    /// `floating` or `planar`: several degrees of freedom.
+    Other,
+}
+
+/// A `<joint>`.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct UrdfJoint {
+    pub name: String,
+    pub at: usize,
+    pub kind: Kind,
+    pub type_name: String,
+    pub origin: Pose,
+    pub parent: (String, usize),
+    pub child: (String, usize),
+    /// The unit axis (default `1 0 0`, as URDF says).
+    pub axis: [f64; 3],
+    /// `(lower, upper)` of `<limit>`, if written.
+    pub limit: Option<(f64, f64)>,
+    pub limit_at: usize,
+    /// `<dynamics damping>`, default 0.
+    pub damping: f64,
+    /// Where `<mimic>` was written, if it was.
+    pub mimic: Option<usize>,
+}
+
+/// The links and joints of a URDF, in file order.
+#[derive(Debug, Default)]
+pub(super) struct Document {
+    pub name: String,
+    pub links: Vec<UrdfLink>,
+    pub joints: Vec<UrdfJoint>,
+}
+
+/// How far (relative) an axis may be from unit length and still be read as unit.
+pub(super) const AXIS_TOLERANCE: f64 = 1e-6;
+
+/// Reads the `<robot>` element of `text`.
+pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> {
+    let tree = match roxmltree::Document::parse(text) {
+        Ok(tree) => tree,
+        Err(error) => {
+            let pos = error.pos();
+            problems.push(Problem::error(
+                Place::LineColumn(pos.row as usize, pos.col as usize),
+                format!("malformed XML: {error}"),
+            ));
+            return None;
+        }
+    };
+    let robot = tree.root_element();
+    if robot.tag_name().name() != "robot" {
+        let found = robot.tag_name().name();
+        problems.error_at(
+            robot.range().start,
+            format!("the top element is <{found}>; a URDF's is <robot name=\"…\">"),
+        );
+        return None;
+    }
+    let mut document = Document {
+        name: robot.attribute("name").unwrap_or_default().to_owned(),
+        ..Document::default()
+    };
+    for node in robot.children().filter(Node::is_element) {
+        match node.tag_name().name() {
+            "link" => document.links.extend(link(node, problems)),
+            "joint" => document.joints.extend(joint(node, problems)),
+            _ => {}
+        }
+    }
+    Some(document)
+}
+
+/// The element's `name`, or an error naming `what` (`"<link>"`).
+fn name(node: Node<'_, '_>, what: &str, problems: &mut UrdfProblems) -> Option<String> {
+    match node.attribute("name") {
+        Some(name) if !name.is_empty() => Some(name.to_owned()),
+        _ => {
+            problems.error_at(
+                node.range().start,
+                format!("{what} without a `name`; every {what} needs one"),
+            );
+            None
+        }
+    }
+}
+
+/// The first child element called `tag`.
+fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
+    node.children()
+        .find(|n| n.is_element() && n.tag_name().name() == tag)
+}
+
+/// The offset of attribute `key`'s value, or of the element.
+fn offset_of(node: Node<'_, '_>, key: &str) -> usize {
+    node.attribute_node(key)
+        .map_or(node.range().start, |a| a.range_value().start)
+}
+
+/// Attribute `key` of `node` as a finite number; `None` when absent or wrong (reported).
+fn number(
+    node: Node<'_, '_>,
+    key: &str,
+    ctx: &str,
+    problems: &mut UrdfProblems,
+) -> Option<Option<f64>> {
+    let Some(text) = node.attribute(key) else {
+        return Some(None);
+    };
+    match text.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() => Some(Some(x)),
+        _ => {
+            let tag = node.tag_name().name();
+            problems.error_at(
+                offset_of(node, key),
+                format!("{ctx}<{tag} {key}=\"{text}\">: {text:?} is not a finite number"),
+            );
+            None
+        }
+    }
+}
+
+/// Attribute `key` as three finite numbers, `default` when absent.
+fn triple(
+    node: Node<'_, '_>,
+    key: &str,
+    default: [f64; 3],
+    ctx: &str,
+    problems: &mut UrdfProblems,
+) -> Option<[f64; 3]> {
+    let Some(text) = node.attribute(key) else {
+        return Some(default);
+    };
+    let values: Vec<Option<f64>> = text
+        .split_whitespace()
+        .map(|word| word.parse::<f64>().ok().filter(|x| x.is_finite()))
+        .collect();
+    if let [Some(x), Some(y), Some(z)] = values[..] {
+        return Some([x, y, z]);
+    }
+    let tag = node.tag_name().name();
+    problems.error_at(
+        offset_of(node, key),
+        format!("{ctx}<{tag} {key}=\"{text}\">: write three finite numbers separated by spaces"),
+    );
+    None
+}
+
+/// An `<origin xyz rpy>` child of `node` (zero when absent).
+fn origin(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Option<Pose> {
+    let Some(origin) = child(node, "origin") else {
+        return Some(Pose::ZERO);
+    };
+    let xyz = triple(origin, "xyz", [0.0; 3], ctx, problems);
+    let rpy = triple(origin, "rpy", [0.0; 3], ctx, problems)?;
+    let at = offset_of(origin, "rpy");
+    let labels = ["roll", "pitch", "yaw"];
+    let rpy =
+        core::array::from_fn(|k| angle(rpy[k], at, &format!("{ctx}rpy {}", labels[k]), problems));
+    Some(Pose { xyz: xyz?, rpy })
+}
+
+/// How close (relative) a number must be to a multiple of π/2 to be read as that multiple:
+/// a few units in the last place, so only the double nearest `kπ/2` qualifies.
+const EXACT_QUARTER_TURN: f64 = 4.0 * f64::EPSILON;
+
+/// A URDF angle: the double nearest a multiple of π/2 (`1.5707963267948966`, all a double
+/// can say of π/2) is that multiple exactly; any other number is kept as written, and one
+/// within 1e-4 of a multiple earns a warning giving the double to write.
+fn angle(x: f64, at: usize, label: &str, problems: &mut UrdfProblems) -> Angle {
+    let k = (x / core::f64::consts::FRAC_PI_2).round();
+    if k.abs() <= 8.0
+        && (x - k * core::f64::consts::FRAC_PI_2).abs() <= EXACT_QUARTER_TURN * x.abs()
+    {
+        // |k| <= 8, so the cast is exact.
+        return Angle::pi_rational(k as i64, 2).unwrap_or(Angle::from_radians(x));
+    }
+    let value = Angle::from_radians(x);
+    if let Some(exact) = value.near_quarter_turn() {
+        let (cos, sin) = value.cos_sin();
+        let residue = if cos.abs() < sin.abs() { cos } else { sin };
+        problems.warn_at(
+            at,
+            format!(
+                "{label} = {x:?} is within 1e-4 of {exact}; write {:?} ({exact} to double \
+                 precision, read as exact) to drop the terms its residue of {residue:.1e} keeps",
+                exact.radians()
+            ),
+        );
+    }
+    value
+}
+
+fn link(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfLink> {
+    let name = name(node, "<link>", problems)?;
+    let ctx = format!("link {name:?}: ");
+    let inertial = match child(node, "inertial") {
+        None => None,
+        Some(inertial) => Some(self::inertial(inertial, &ctx, problems)?),
+    };
+    Some(UrdfLink {
+        name,
+        at: node.range().start,
+        inertial,
+    })
+}
+
+fn inertial(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Option<Inertial> {
+    let origin = origin(node, ctx, problems);
+    let mass = match child(node, "mass") {
+        Some(mass) => match number(mass, "value", ctx, problems)? {
+            Some(m) if m >= 0.0 => Some(m),
+            Some(m) => {
+                let message = format!("{ctx}<mass value=\"{m}\">: a mass is >= 0 kg");
+                problems.error_at(offset_of(mass, "value"), message);
+                None
+            }
+            None => {
+                let message = format!("{ctx}<mass> without `value` (kg)");
+                problems.error_at(mass.range().start, message);
+                None
+            }
+        },
+        None => {
+            let message = format!("{ctx}<inertial> without <mass value=\"…\"/> (kg)");
+            problems.error_at(node.range().start, message);
+            None
+        }
+    };
+    let inertia = match child(node, "inertia") {
+        None => Some(None),
+        Some(tensor) => {
+            let keys = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
+            let values: Vec<Option<f64>> = keys
+                .iter()
+                .map(|key| number(tensor, key, ctx, problems).map(Option::unwrap_or_default))
+                .collect();
+            match values[..] {
+                [Some(xx), Some(xy), Some(xz), Some(yy), Some(yz), Some(zz)] => {
+                    let tensor_value = [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]];
+                    match super::super::inertia::implausibility(&tensor_value) {
+                        None => Some(Some(tensor_value)),
+                        Some(why) => {
+                            problems.error_at(tensor.range().start, format!("{ctx}{why}"));
+                            None
+                        }
+                    }
+                }
+                _ => None,
+            }
+        }
+    };
+    Some(Inertial {
+        origin: origin?,
+        mass: mass?,
+        inertia: inertia?,
+    })
+}
+
+fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
+    let name = name(node, "<joint>", problems)?;
+    let ctx = format!("joint {name:?}: ");
+    let type_name = node.attribute("type").unwrap_or_default().to_owned();
+    let kind = match type_name.as_str() {
+        "revolute" => Kind::Revolute,
+        "continuous" => Kind::Continuous,
+        "prismatic" => Kind::Prismatic,
+        "fixed" => Kind::Fixed,
+        "floating" | "planar" => Kind::Other,
+        other => {
+            problems.error_at(
+                offset_of(node, "type"),
+                format!(
+                    "{ctx}type {other:?} is not a URDF joint type; write \"revolute\", \
+                     \"continuous\", \"prismatic\", \"fixed\", \"floating\" or \"planar\""
+                ),
+            );
+            return None;
+        }
+    };
+    let origin = origin(node, &ctx, problems);
+    let parent = end(node, "parent", &ctx, problems);
+    let child_link = end(node, "child", &ctx, problems);
+    let axis = match child(node, "axis") {
+        None => Some([1.0, 0.0, 0.0]),
+        Some(axis) => triple(axis, "xyz", [1.0, 0.0, 0.0], &ctx, problems)
+            .and_then(|xyz| unit(xyz, offset_of(axis, "xyz"), &ctx, kind, problems)),
+    };
+    let limit_node = child(node, "limit");
+    let limit = match limit_node {
+        None => Some(None),
+        Some(limit) => {
+            let lower = number(limit, "lower", &ctx, problems);
+            let upper = number(limit, "upper", &ctx, problems);
+            match (lower, upper) {
+                (Some(lower), Some(upper)) => {
+                    let (lower, upper) = (lower.unwrap_or(0.0), upper.unwrap_or(0.0));
+                    if lower > upper {
+                        problems.error_at(
+                            limit.range().start,
+                            format!(
+                                "{ctx}<limit lower=\"{lower}\" upper=\"{upper}\">: the lower \
+                                 limit is above the upper"
+                            ),
+                        );
+                        None
+                    } else {
+                        Some(Some((lower, upper)))
+                    }
+                }
+                _ => None,
+            }
+        }
+    };
+    let damping = match child(node, "dynamics") {
+        None => Some(0.0),
+        Some(dynamics) => match number(dynamics, "damping", &ctx, problems)? {
+            Some(d) if d < 0.0 => {
+                let message = format!("{ctx}<dynamics damping=\"{d}\">: damping is >= 0");
+                problems.error_at(offset_of(dynamics, "damping"), message);
+                None
+            }
+            d => Some(d.unwrap_or(0.0)),
+        },
+    };
+    Some(UrdfJoint {
+        at: node.range().start,
+        kind,
+        type_name,
+        origin: origin?,
+        parent: parent?,
+        child: child_link?,
+        axis: axis?,
+        limit: limit?,
+        limit_at: limit_node.map_or(node.range().start, |n| n.range().start),
+        damping: damping?,
+        mimic: child(node, "mimic").map(|n| n.range().start),
+        name,
+    })
+}
+
+/// `<parent link="…"/>` or `<child link="…"/>`.
+fn end(
+    node: Node<'_, '_>,
+    tag: &str,
+    ctx: &str,
+    problems: &mut UrdfProblems,
+) -> Option<(String, usize)> {
+    let found = child(node, tag).and_then(|n| Some((n.attribute("link")?, offset_of(n, "link"))));
+    match found {
+        Some((link, at)) if !link.is_empty() => Some((link.to_owned(), at)),
+        _ => {
+            problems.error_at(
+                node.range().start,
+                format!("{ctx}no <{tag} link=\"…\"/>; a joint names its parent and child links"),
+            );
+            None
+        }
+    }
+}
+
+/// `xyz` as a unit axis, or an error for a zero or non-unit one (fixed joints ignore it).
+fn unit(
+    xyz: [f64; 3],
+    at: usize,
+    ctx: &str,
+    kind: Kind,
+    problems: &mut UrdfProblems,
+) -> Option<[f64; 3]> {
+    if kind == Kind::Fixed {
+        return Some(xyz);
+    }
+    let norm = xyz.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let [x, y, z] = xyz;
+    if norm == 0.0 {
+        problems.error_at(
+            at,
+            format!("{ctx}<axis xyz=\"{x} {y} {z}\"> is zero; a joint turns about a unit axis"),
+        );
+        return None;
+    }
+    if (norm - 1.0).abs() > AXIS_TOLERANCE {
+        let [ux, uy, uz] = xyz.map(|c| c / norm);
+        problems.error_at(
+            at,
+            format!(
+                "{ctx}<axis xyz=\"{x} {y} {z}\"> has length {norm}, not 1; write the unit \
+                 vector \"{ux} {uy} {uz}\""
+            ),
+        );
+        return None;
+    }
+    Some(xyz.map(|c| c / norm))
+}
