@@ -10,7 +10,16 @@
 #[rustfmt::skip]
 mod k1207i;
 #[rustfmt::skip]
+mod panda;
+#[rustfmt::skip]
 mod planar3r;
+#[rustfmt::skip]
+mod ur5;
+#[rustfmt::skip]
+mod xarm7;
 
 pub use k1207i::K1207i;
+pub use panda::Panda;
 pub use planar3r::Planar3R;
+pub use ur5::UR5;
+pub use xarm7::XArm7;

@@ -5,9 +5,12 @@
 use std::path::Path;
 
 /// (description, checked-in file), both relative to the workspace root.
-const BUNDLED: [(&str, &str); 2] = [
+const BUNDLED: [(&str, &str); 5] = [
     ("robots/planar3r.toml", "generated/src/planar3r.rs"),
     ("robots/k1207i.toml", "generated/src/k1207i.rs"),
+    ("robots/panda.toml", "generated/src/panda.rs"),
+    ("robots/ur5.toml", "generated/src/ur5.rs"),
+    ("robots/xarm7.toml", "generated/src/xarm7.rs"),
 ];
 
 #[test]

@@ -337,6 +337,17 @@ impl Ring for Arena {
         self.sum(&[*a, *b])
     }
 
+    /// `a − b`, exactly zero for the same node (a sum minus itself is not collected term
+    /// by term: the negated sum is one term; a tip frame at the last joint's origin
+    /// subtracts an origin from itself in the Jacobian).
+    fn sub(&mut self, a: &Id, b: &Id) -> Id {
+        if a == b {
+            return self.number(0.0);
+        }
+        let minus_b = self.neg(b);
+        self.add(a, &minus_b)
+    }
+
     fn mul(&mut self, a: &Id, b: &Id) -> Id {
         self.product(&[*a, *b])
     }
