@@ -10,6 +10,7 @@ use super::{Sampler, close};
 const TOLERANCE: f64 = 1e-10;
 
 fn same_swing<const N: usize, D>(
+    (tolerance, conditioning): (f64, f64),
     what: &str,
     generated: &Swing<D>,
     reference: &Swing<D>,
@@ -27,13 +28,18 @@ fn same_swing<const N: usize, D>(
             },
         ) => {
             assert!(
-                close(*a, *b, TOLERANCE),
+                close(*a, *b, tolerance),
                 "{what}: angle {a} vs reference {b}"
             );
-            for (k, (x, y)) in entries(da).iter().zip(entries(db)).enumerate() {
+            // Derivatives are compared norm-wise, relative to their largest entry and to
+            // the conditioning of Eq. 8's quotient, (|s*|·|g|)² / (u1² + u2²): near a
+            // degenerate configuration it amplifies the rounding of u and its partials.
+            let (ours, theirs) = (entries(da), entries(db));
+            let scale = theirs.iter().fold(conditioning, |m, y| m.max(y.abs()));
+            for (k, (x, y)) in ours.iter().zip(&theirs).enumerate() {
                 assert!(
-                    close(*x, y, TOLERANCE),
-                    "{what}: entry {k} is {x}, reference {y}"
+                    (x - y).abs() <= tolerance * scale,
+                    "{what}: entry {k} is {x}, reference {y} (largest entry {scale})"
                 );
             }
         }
@@ -54,7 +60,7 @@ fn kind<D>(swing: &Swing<D>) -> &'static str {
     }
 }
 
-/// Holds `arm` to `reference` at 1000 configurations drawn from `seed`.
+/// Holds `arm` to `reference` at 1000 configurations drawn from `seed`, to 1e-10.
 pub fn cross_check<const N: usize, A>(arm: &A, reference: &Reference<N>, seed: u64)
 where
     A: Arm<N> + Kinematics<N> + SwingAngles<N>,
@@ -64,6 +70,18 @@ where
         reference.chain(),
         "the generated CHAIN is the description's"
     );
+    agree(arm, reference, seed, TOLERANCE);
+}
+
+/// Holds `arm` to `reference` (any other arm with the same joints) at 1000
+/// configurations within `reference`'s limits drawn from `seed`, to `tolerance`: swing
+/// terms, values, gradients and Hessians of every joint from every entry point, the hand
+/// pose and the Jacobian.
+pub fn agree<const N: usize, A, B>(arm: &A, reference: &B, seed: u64, tolerance: f64)
+where
+    A: Arm<N> + Kinematics<N> + SwingAngles<N>,
+    B: Arm<N> + Kinematics<N> + SwingAngles<N>,
+{
     let mut sampler = Sampler::new(seed);
     let limits = reference.chain().limits();
     for _ in 0..1000 {
@@ -86,24 +104,38 @@ where
                 (terms.scale, want_terms.scale),
             ] {
                 assert!(
-                    close(x, y, TOLERANCE),
+                    close(x, y, tolerance),
                     "{}: terms {terms:?} vs reference {want_terms:?}",
                     what("terms")
                 );
             }
+            let u2 = want_terms.u1 * want_terms.u1 + want_terms.u2 * want_terms.u2;
+            let conditioning = (want_terms.scale * want_terms.scale / u2).clamp(1.0, 1e12);
             let want_gradient = want.map(|d| d.gradient);
             let want_value = want.map(|_| ());
-            same_swing::<N, _>(&what("all values"), &values[i], &want_value, |_| Vec::new());
             same_swing::<N, _>(
+                (tolerance, conditioning),
+                &what("all values"),
+                &values[i],
+                &want_value,
+                |_| Vec::new(),
+            );
+            same_swing::<N, _>(
+                (tolerance, conditioning),
                 &what("one value"),
                 &arm.swing_angle(joint, &q),
                 &want_value,
                 |_| Vec::new(),
             );
-            same_swing::<N, _>(&what("all gradients"), &gradients[i], &want_gradient, |g| {
-                g.iter().copied().collect()
-            });
             same_swing::<N, _>(
+                (tolerance, conditioning),
+                &what("all gradients"),
+                &gradients[i],
+                &want_gradient,
+                |g| g.iter().copied().collect(),
+            );
+            same_swing::<N, _>(
+                (tolerance, conditioning),
                 &what("one gradient"),
                 &arm.swing_gradient(joint, &q),
                 &want_gradient,
@@ -112,8 +144,15 @@ where
             let flat = |d: &swingarm::Derivatives<N>| {
                 d.gradient.iter().chain(d.hessian.iter()).copied().collect()
             };
-            same_swing::<N, _>(&what("all Hessians"), &hessians[i], want, flat);
             same_swing::<N, _>(
+                (tolerance, conditioning),
+                &what("all Hessians"),
+                &hessians[i],
+                want,
+                flat,
+            );
+            same_swing::<N, _>(
+                (tolerance, conditioning),
                 &what("one Hessian"),
                 &arm.swing_hessian(joint, &q),
                 want,
@@ -128,14 +167,14 @@ where
             .zip(want.position.iter().chain(want.rotation.iter()))
         {
             assert!(
-                close(*x, *y, TOLERANCE),
+                close(*x, *y, tolerance),
                 "{} hand pose at {q:?}: {x} vs {y}",
                 arm.name()
             );
         }
         for (x, y) in arm.jacobian(&q).iter().zip(reference.jacobian(&q).iter()) {
             assert!(
-                close(*x, *y, TOLERANCE),
+                close(*x, *y, tolerance),
                 "{} Jacobian at {q:?}: {x} vs {y}",
                 arm.name()
             );
