@@ -35,6 +35,9 @@ pub struct RangeReport {
     /// The witness configurations in segment order, lower end then upper, skipping ends
     /// without one (rad).
     pub witnesses: Vec<Vec<f64>>,
+    /// Why the joint is degenerate (`θ̂_i ≡ 0` by Eq. 7 everywhere, decided exactly at
+    /// compile time), e.g. "its axis is parallel to gravity"; `None` otherwise.
+    pub degenerate: Option<&'static str>,
     /// Which segment end each witness attains, in the same order (not in the JSON).
     #[serde(skip)]
     pub witness_ends: Vec<WitnessEnd>,
@@ -66,9 +69,14 @@ impl WithDof for RangesJob<'_> {
 
     fn run<const N: usize>(self) -> Result<RangesReport, String> {
         let arm = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
+        let facts = swingarm_codegen::trig::facts(self.model);
         let joints = joint_ranges(&arm, &RangeOptions::default())
             .iter()
-            .map(joint_report)
+            .zip(&facts)
+            .map(|(range, facts)| RangeReport {
+                degenerate: facts.degeneracy(),
+                ..joint_report(range)
+            })
             .collect();
         Ok(RangesReport {
             robot: self.model.name.clone(),
@@ -111,6 +119,7 @@ fn joint_report<const N: usize>(range: &JointRange<N>) -> RangeReport {
             .collect(),
         witnesses,
         witness_ends,
+        degenerate: None,
     }
 }
 
@@ -170,8 +179,12 @@ pub fn render_text(report: &RangesReport) -> String {
     out
 }
 
-/// `K_i` in the last column: `full`, `none`, or its segments to four decimals.
-fn range_text(joint: &RangeReport) -> String {
+/// `K_i` in the last column: `full`, `none`, `none, degenerate: WHY …`, or its segments to four
+/// decimals.
+pub(crate) fn range_text(joint: &RangeReport) -> String {
+    if let Some(why) = joint.degenerate {
+        return format!("none, degenerate: {why} (θ̂_{} ≡ 0, Eq. 7)", joint.joint);
+    }
     if joint.full_range {
         return "full".to_owned();
     }

@@ -11,7 +11,13 @@ use swingarm_codegen::formulas::{Style, formulas};
 use crate::{load, to_json};
 
 /// The bundled descriptions, reported when no file is named.
-pub const BUNDLED: [&str; 2] = ["robots/planar3r.toml", "robots/k1207i.toml"];
+pub const BUNDLED: [&str; 5] = [
+    "robots/planar3r.toml",
+    "robots/k1207i.toml",
+    "robots/panda.toml",
+    "robots/ur5.toml",
+    "robots/xarm7.toml",
+];
 
 /// Writes the report of every description in `files` (the bundled robots when empty)
 /// under `out`, returning what to print: where everything went.
@@ -133,17 +139,10 @@ fn ranges_markdown(ranges: &crate::ranges::RangesReport) -> String {
             || "free".to_owned(),
             |[lo, hi]| format!("[{lo:.4}, {hi:.4}]"),
         );
-        let range = if joint.postfailure.is_empty() {
-            "none".to_owned()
-        } else if joint.full_range {
+        let range = if joint.full_range && joint.degenerate.is_none() {
             "all (unchanged)".to_owned()
         } else {
-            joint
-                .postfailure
-                .iter()
-                .map(|[lo, hi]| format!("[{lo:.4}, {hi:.4}]"))
-                .collect::<Vec<_>>()
-                .join(" ∪ ")
+            crate::ranges::range_text(joint)
         };
         let _ = writeln!(out, "| {} | {limits} | {range} |", joint.joint);
     }

@@ -36,6 +36,22 @@ pub struct JointFacts {
 }
 
 impl JointFacts {
+    /// Why the joint is degenerate — `θ̂_i ≡ 0` because Eq. 7 holds everywhere — in words;
+    /// `None` when its swing angle is not identically zero.
+    pub fn degeneracy(&self) -> Option<&'static str> {
+        if !self.swing_identically_zero {
+            return None;
+        }
+        Some(match (self.s_star_along_axis, self.gravity_along_axis) {
+            (true, true) => {
+                "its axis is parallel to gravity and the centre of mass it carries lies on it"
+            }
+            (false, true) => "its axis is parallel to gravity",
+            (true, false) => "the centre of mass it carries lies on its axis",
+            (false, false) => "u_i1 and u_i2 vanish everywhere",
+        })
+    }
+
     /// Whether `u_i1` or `u_i2` changes with `q_{joint+1}`; when neither does, entry
     /// `joint` of `∇θ̂_i` is identically 0 (and so is that row and column of the Hessian).
     pub fn depends_on(&self, joint: usize) -> bool {

@@ -84,7 +84,7 @@ pub(super) struct Document {
 /// How far (relative) an axis may be from unit length and still be read as unit.
 pub(super) const AXIS_TOLERANCE: f64 = 1e-6;
 
-/// Reads the `<robot>` element of `text`.
+/// Reads the `<robot>` element of `text`; `None` after any error.
 pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> {
     let tree = match roxmltree::Document::parse(text) {
         Ok(tree) => tree,
@@ -117,7 +117,9 @@ pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> 
             _ => {}
         }
     }
-    Some(document)
+    // The tree is built only from elements that all read well: a dropped joint would
+    // show up again as a second root.
+    (!problems.has_errors()).then_some(document)
 }
 
 /// The element's `name`, or an error naming `what` (`"<link>"`).

@@ -1,0 +1,185 @@
+//! The URDF front end: each mistake is one error naming the element and what is wrong, at
+//! its line and column; a good chain becomes the model the D-H conventions expect.
+
+use swingarm_codegen::describe::urdf::{UrdfOptions, parse};
+use swingarm_codegen::{Errors, Limits};
+
+/// A link with an inertial.
+fn link(name: &str) -> String {
+    format!(
+        r#"<link name="{name}"><inertial><origin xyz="0 0 0.1"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>"#
+    )
+}
+
+/// A joint of `kind` from `parent` to `child` with `extra` elements inside.
+fn joint(name: &str, kind: &str, parent: &str, child: &str, extra: &str) -> String {
+    format!(
+        r#"<joint name="{name}" type="{kind}"><origin xyz="0 0 0.3" rpy="0 0 0"/><parent link="{parent}"/><child link="{child}"/><axis xyz="0 1 0"/><limit lower="-1" upper="1"/>{extra}</joint>"#
+    )
+}
+
+fn robot(body: &[String]) -> String {
+    format!("<robot name=\"two_link\">\n{}\n</robot>\n", body.join("\n"))
+}
+
+/// A good two-joint arm.
+fn good() -> Vec<String> {
+    vec![
+        r#"<link name="base"/>"#.to_owned(),
+        link("upper"),
+        link("lower"),
+        joint("shoulder", "revolute", "base", "upper", ""),
+        joint("elbow", "continuous", "upper", "lower", ""),
+    ]
+}
+
+/// The single error `body` gives, as printed.
+fn error(body: &[String], options: &UrdfOptions) -> String {
+    match parse(&robot(body), "arm.urdf", options) {
+        Ok(_) => "accepted".to_owned(),
+        Err(errors) => errors.to_string(),
+    }
+}
+
+/// `body` is rejected with one message containing `expected` at `at` (`arm.urdf:LINE:COL`).
+fn check(body: &[String], expected: &str, at: &str) {
+    let text = error(body, &UrdfOptions::default());
+    assert!(text.contains(expected), "expected {expected:?} in:\n{text}");
+    assert!(text.starts_with(at), "expected it at {at}:\n{text}");
+    assert_eq!(text.lines().count(), 1, "one error only:\n{text}");
+}
+
+#[test]
+fn a_good_chain_is_read() -> Result<(), Errors> {
+    let model = parse(&robot(&good()), "arm.urdf", &UrdfOptions::default())?.model;
+    assert_eq!(model.name, "TwoLink");
+    assert_eq!(model.dof(), 2);
+    assert_eq!(model.links[0].name.as_deref(), Some("shoulder"));
+    assert!(matches!(model.links[0].limits, Limits::Range { .. }));
+    assert_eq!(model.links[1].limits, Limits::Free);
+    // The y axis is reached by an exact rotation: frame 0's z is the base's y.
+    assert_eq!(model.base.rotation, [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]);
+    assert_eq!(model.base.translation, [0.0, 0.0, 0.3]);
+    Ok(())
+}
+
+#[test]
+fn fixed_joints_are_folded_into_their_parent() -> Result<(), Errors> {
+    let mut body = good();
+    body.push(link("tool"));
+    body.push(r#"<joint name="flange" type="fixed"><origin xyz="0 0 0.5"/><parent link="lower"/><child link="tool"/></joint>"#.to_owned());
+    let model = parse(&robot(&body), "arm.urdf", &UrdfOptions::default())?.model;
+    let last = &model.links[1];
+    assert_eq!(last.mass, 2.0);
+    // Two unit masses at 0.1 and 0.6 along the link's z: the centre is 0.35 along it,
+    // which the tip frame (the tool's, 0.5 along) sees at −0.15.
+    assert!((last.com[2] + 0.15).abs() < 1e-15, "{:?}", last.com);
+    // Parallel axes: 0.01 + 0.01 + 2 · 0.25² about x and y, 0.02 about z.
+    let inertia = last.inertia.unwrap_or_default();
+    assert!((inertia[0][0] - 0.145).abs() < 1e-15, "{inertia:?}");
+    assert!((inertia[2][2] - 0.02).abs() < 1e-15, "{inertia:?}");
+    Ok(())
+}
+
+#[test]
+fn malformed_xml() {
+    check(&["<link name=\"base\">".to_owned()], "malformed XML", "arm.urdf:");
+}
+
+#[test]
+fn missing_inertial() {
+    let mut body = good();
+    body[1] = r#"<link name="upper"/>"#.to_owned();
+    check(&body, "link \"upper\" (moved by joint \"shoulder\", joint 1) has no <inertial>", "arm.urdf:3:1");
+}
+
+#[test]
+fn zero_axis() {
+    let mut body = good();
+    body[3] = body[3].replace("0 1 0", "0 0 0");
+    check(&body, "joint \"shoulder\": <axis xyz=\"0 0 0\"> is zero", "arm.urdf:5:");
+}
+
+#[test]
+fn non_unit_axis() {
+    let mut body = good();
+    body[4] = body[4].replace("0 1 0", "0 2 0");
+    check(&body, "joint \"elbow\": <axis xyz=\"0 2 0\"> has length 2, not 1", "arm.urdf:6:");
+}
+
+#[test]
+fn a_cycle() {
+    let mut body = good();
+    body[3] = joint("shoulder", "revolute", "lower", "upper", "");
+    body.push(r#"<link name="extra"/>"#.to_owned());
+    let text = error(&body, &UrdfOptions::default());
+    assert!(text.contains("form a cycle"), "{text}");
+    assert!(text.contains("\"shoulder\"") && text.contains("\"elbow\""), "{text}");
+}
+
+#[test]
+fn an_unknown_link() {
+    let mut body = good();
+    body[4] = joint("elbow", "revolute", "upper", "forearm", "");
+    check(&body, "joint \"elbow\": its child link \"forearm\" is not declared", "arm.urdf:6:");
+}
+
+#[test]
+fn a_mimic_joint_on_the_chain() {
+    let mut body = good();
+    body[4] = joint("elbow", "revolute", "upper", "lower", r#"<mimic joint="shoulder"/>"#);
+    check(&body, "joint \"elbow\" mimics another joint (<mimic>)", "arm.urdf:6:1");
+}
+
+#[test]
+fn a_prismatic_joint_on_the_chain() {
+    let mut body = good();
+    body[4] = joint("elbow", "prismatic", "upper", "lower", "");
+    check(&body, "joint \"elbow\" is prismatic", "arm.urdf:6:1");
+}
+
+#[test]
+fn several_leaves_without_a_tip() {
+    let mut body = good();
+    body.push(link("camera"));
+    body.push(joint("pan", "revolute", "upper", "camera", ""));
+    check(
+        &body,
+        "the tree below the base link \"base\" has several leaves (\"lower\", \"camera\"); choose the tip with `tip = \"…\"`",
+        "arm.urdf: error",
+    );
+    // With a tip, the camera is carried at its zero position, with a warning.
+    let options = UrdfOptions {
+        tip: Some("lower".to_owned()),
+        ..UrdfOptions::default()
+    };
+    let read = parse(&robot(&body), "arm.urdf", &options);
+    let warnings = read.map(|d| d.warnings.iter().map(ToString::to_string).collect::<Vec<_>>());
+    assert!(
+        warnings.as_ref().is_ok_and(|w| w.len() == 1 && w[0].contains("joint \"pan\" (revolute) is not on the chain")),
+        "{warnings:?}"
+    );
+}
+
+#[test]
+fn an_unknown_base_link() {
+    let options = UrdfOptions {
+        base: Some("pedestal".to_owned()),
+        ..UrdfOptions::default()
+    };
+    let text = error(&good(), &options);
+    assert!(text.contains("the base link \"pedestal\" is not a link of the URDF; its links are \"base\", \"upper\", \"lower\""), "{text}");
+}
+
+#[test]
+fn near_exact_angles_are_kept_and_warned() -> Result<(), Errors> {
+    let mut body = good();
+    body[4] = body[4].replace(r#"rpy="0 0 0""#, r#"rpy="1.5708 0 1.5707963267948966""#);
+    let described = parse(&robot(&body), "arm.urdf", &UrdfOptions::default())?;
+    let warnings: Vec<String> = described.warnings.iter().map(ToString::to_string).collect();
+    // The roll is kept as written, with the double to write; the yaw, written to double
+    // precision, is read as exactly pi/2 and earns nothing.
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(warnings[0].contains("rpy roll = 1.5708 is within 1e-4 of pi/2; write 1.5707963267948966"), "{warnings:?}");
+    Ok(())
+}
