@@ -130,3 +130,25 @@ fn bad_arguments_fail_with_a_clear_message() {
         );
     }
 }
+
+#[test]
+fn a_urdf_file_is_a_description() {
+    // The K-1207i's URDF, read directly: the root "base" to the single leaf "hand".
+    let output = swingarm(&["eval", "robots/k1207i.urdf", "--q", "0,-1,0,-1,0,0,0"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(
+        stdout(&output).starts_with("K1207i (7 joints)"),
+        "{}",
+        stdout(&output)
+    );
+    // A real arm with several leaves names them and asks for a tip.
+    let output = swingarm(&["eval", "robots/panda.urdf", "--q", "0,0,0,0,0,0,0"]);
+    assert!(!output.status.success());
+    let message = stderr(&output);
+    assert!(
+        message.contains("several leaves")
+            && message.contains("\"panda_hand_tcp\"")
+            && !message.contains("panicked"),
+        "{message}"
+    );
+}

@@ -96,7 +96,14 @@ fn planar_k1_is_bounded_by_atan_three_quarters() {
     for (k, joint) in joints.iter().enumerate() {
         assert_eq!(
             keys(joint),
-            ["joint", "limits", "full_range", "postfailure", "witnesses", "degenerate"]
+            [
+                "joint",
+                "limits",
+                "full_range",
+                "postfailure",
+                "witnesses",
+                "degenerate"
+            ]
         );
         assert_eq!(joint["joint"], k + 1, "joints are numbered from 1");
         assert!(

@@ -58,7 +58,10 @@ fn a_good_chain_is_read() -> Result<(), Errors> {
     assert!(matches!(model.links[0].limits, Limits::Range { .. }));
     assert_eq!(model.links[1].limits, Limits::Free);
     // The y axis is reached by an exact rotation: frame 0's z is the base's y.
-    assert_eq!(model.base.rotation, [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]);
+    assert_eq!(
+        model.base.rotation,
+        [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]
+    );
     assert_eq!(model.base.translation, [0.0, 0.0, 0.3]);
     Ok(())
 }
@@ -83,28 +86,44 @@ fn fixed_joints_are_folded_into_their_parent() -> Result<(), Errors> {
 
 #[test]
 fn malformed_xml() {
-    check(&["<link name=\"base\">".to_owned()], "malformed XML", "arm.urdf:");
+    check(
+        &["<link name=\"base\">".to_owned()],
+        "malformed XML",
+        "arm.urdf:",
+    );
 }
 
 #[test]
 fn missing_inertial() {
     let mut body = good();
     body[1] = r#"<link name="upper"/>"#.to_owned();
-    check(&body, "link \"upper\" (moved by joint \"shoulder\", joint 1) has no <inertial>", "arm.urdf:3:1");
+    check(
+        &body,
+        "link \"upper\" (moved by joint \"shoulder\", joint 1) has no <inertial>",
+        "arm.urdf:3:1",
+    );
 }
 
 #[test]
 fn zero_axis() {
     let mut body = good();
     body[3] = body[3].replace("0 1 0", "0 0 0");
-    check(&body, "joint \"shoulder\": <axis xyz=\"0 0 0\"> is zero", "arm.urdf:5:");
+    check(
+        &body,
+        "joint \"shoulder\": <axis xyz=\"0 0 0\"> is zero",
+        "arm.urdf:5:",
+    );
 }
 
 #[test]
 fn non_unit_axis() {
     let mut body = good();
     body[4] = body[4].replace("0 1 0", "0 2 0");
-    check(&body, "joint \"elbow\": <axis xyz=\"0 2 0\"> has length 2, not 1", "arm.urdf:6:");
+    check(
+        &body,
+        "joint \"elbow\": <axis xyz=\"0 2 0\"> has length 2, not 1",
+        "arm.urdf:6:",
+    );
 }
 
 #[test]
@@ -114,21 +133,38 @@ fn a_cycle() {
     body.push(r#"<link name="extra"/>"#.to_owned());
     let text = error(&body, &UrdfOptions::default());
     assert!(text.contains("form a cycle"), "{text}");
-    assert!(text.contains("\"shoulder\"") && text.contains("\"elbow\""), "{text}");
+    assert!(
+        text.contains("\"shoulder\"") && text.contains("\"elbow\""),
+        "{text}"
+    );
 }
 
 #[test]
 fn an_unknown_link() {
     let mut body = good();
     body[4] = joint("elbow", "revolute", "upper", "forearm", "");
-    check(&body, "joint \"elbow\": its child link \"forearm\" is not declared", "arm.urdf:6:");
+    check(
+        &body,
+        "joint \"elbow\": its child link \"forearm\" is not declared",
+        "arm.urdf:6:",
+    );
 }
 
 #[test]
 fn a_mimic_joint_on_the_chain() {
     let mut body = good();
-    body[4] = joint("elbow", "revolute", "upper", "lower", r#"<mimic joint="shoulder"/>"#);
-    check(&body, "joint \"elbow\" mimics another joint (<mimic>)", "arm.urdf:6:1");
+    body[4] = joint(
+        "elbow",
+        "revolute",
+        "upper",
+        "lower",
+        r#"<mimic joint="shoulder"/>"#,
+    );
+    check(
+        &body,
+        "joint \"elbow\" mimics another joint (<mimic>)",
+        "arm.urdf:6:1",
+    );
 }
 
 #[test]
@@ -154,9 +190,16 @@ fn several_leaves_without_a_tip() {
         ..UrdfOptions::default()
     };
     let read = parse(&robot(&body), "arm.urdf", &options);
-    let warnings = read.map(|d| d.warnings.iter().map(ToString::to_string).collect::<Vec<_>>());
+    let warnings = read.map(|d| {
+        d.warnings
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+    });
     assert!(
-        warnings.as_ref().is_ok_and(|w| w.len() == 1 && w[0].contains("joint \"pan\" (revolute) is not on the chain")),
+        warnings.as_ref().is_ok_and(
+            |w| w.len() == 1 && w[0].contains("joint \"pan\" (revolute) is not on the chain")
+        ),
         "{warnings:?}"
     );
 }
@@ -180,6 +223,66 @@ fn near_exact_angles_are_kept_and_warned() -> Result<(), Errors> {
     // The roll is kept as written, with the double to write; the yaw, written to double
     // precision, is read as exactly pi/2 and earns nothing.
     assert_eq!(warnings.len(), 1, "{warnings:?}");
-    assert!(warnings[0].contains("rpy roll = 1.5708 is within 1e-4 of pi/2; write 1.5707963267948966"), "{warnings:?}");
+    assert!(
+        warnings[0].contains("rpy roll = 1.5708 is within 1e-4 of pi/2; write 1.5707963267948966"),
+        "{warnings:?}"
+    );
     Ok(())
+}
+
+/// `files` written to a fresh folder; the path of the first.
+fn written(name: &str, files: &[(&str, &str)]) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("swingarm-urdf-{name}-{}", std::process::id()));
+    let _ = std::fs::create_dir_all(&dir);
+    for (file, text) in files {
+        let _ = std::fs::write(dir.join(file), text);
+    }
+    dir.join(files[0].0)
+}
+
+#[test]
+fn a_description_points_to_a_urdf() -> Result<(), Errors> {
+    let urdf = robot(&good());
+    let pointer = "urdf = \"arm.urdf\"\ngravity_up = [0.0, 9.8, 0.0]\nname = \"Arm\"\nlimits = { elbow = [\"-pi/2\", \"pi/2\"] }\n";
+    let path = written("pointer", &[("arm.toml", pointer), ("arm.urdf", &urdf)]);
+    let loaded = swingarm_codegen::describe::load(&path, "arm.toml");
+    let model = loaded.described?.model;
+    assert_eq!(
+        (model.name.as_str(), model.gravity_up),
+        ("Arm", [0.0, 9.8, 0.0])
+    );
+    assert!(matches!(model.links[1].limits, Limits::Range { .. }));
+    // Both files are sources, so that `robot!` rebuilds when either changes.
+    assert_eq!(loaded.sources.len(), 2);
+    Ok(())
+}
+
+#[test]
+fn a_limit_override_names_an_unknown_joint() {
+    let urdf = robot(&good());
+    let pointer = "urdf = \"arm.urdf\"\nlimits = { wrist = \"free\" }\n";
+    let path = written("override", &[("arm.toml", pointer), ("arm.urdf", &urdf)]);
+    let text =
+        swingarm_codegen::load(&path).map_or_else(|e| e.to_string(), |_| "accepted".to_owned());
+    assert!(
+        text.contains(":2:12: error: `limits`: \"wrist\" is not a joint of the chain"),
+        "{text}"
+    );
+    assert!(
+        text.contains("its joints are \"shoulder\", \"elbow\""),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_tip_that_is_not_a_link_is_named_where_it_was_written() {
+    let urdf = robot(&good());
+    let pointer = "urdf = \"arm.urdf\"\ntip = \"hand\"\n";
+    let path = written("tip", &[("arm.toml", pointer), ("arm.urdf", &urdf)]);
+    let text =
+        swingarm_codegen::load(&path).map_or_else(|e| e.to_string(), |_| "accepted".to_owned());
+    assert!(
+        text.contains("arm.toml:2:7: error: the tip link \"hand\" is not a link of the URDF"),
+        "{text}"
+    );
 }
