@@ -115,8 +115,11 @@ pub struct RawUrdf<L> {
     /// `tip`: the tip link, optional.
     pub tip: Option<Located<String, L>>,
     /// `limits`: URDF joint name to limits, overriding the file's.
-    pub limits: Vec<(Located<String, L>, Located<RawLimits<L>, L>)>,
+    pub limits: Vec<LimitOverride<L>>,
 }
+
+/// One entry of `limits` beside `urdf`: the joint's name and its limits.
+pub type LimitOverride<L> = (Located<String, L>, Located<RawLimits<L>, L>);
 
 /// The keys a description may use at its top level, in documentation order.
 pub const ARM_KEYS: &[&str] = &["name", "summary", "convention", "gravity_up", "link"];

@@ -66,7 +66,7 @@ pub struct Declared {
 /// Where a `robot!` input's description is.
 pub enum Source {
     /// The inline form, read but not yet validated.
-    Inline(RawArm<Span>),
+    Inline(Box<RawArm<Span>>),
     /// The file form: the path literal as written.
     File(LitStr),
 }
@@ -139,7 +139,7 @@ fn body(stream: ParseStream<'_>, attrs: &[Attribute], name: &Ident) -> syn::Resu
     let trailing = trailing(stream, "the closing `}`");
     match combine(reader.errors.into_iter().chain(trailing.err())) {
         Some(errors) => Err(errors),
-        None => Ok(Source::Inline(arm)),
+        None => Ok(Source::Inline(Box::new(arm))),
     }
 }
 

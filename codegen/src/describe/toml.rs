@@ -11,8 +11,8 @@ use ::toml::Spanned;
 use ::toml::de::{DeTable, DeValue};
 
 use super::raw::{
-    ARM_KEYS, INERTIA_KEYS, LINK_KEYS, Located, RawAngle, RawArm, RawInertia, RawLimits, RawLink,
-    RawUrdf, URDF_KEYS,
+    ARM_KEYS, INERTIA_KEYS, LINK_KEYS, LimitOverride, Located, RawAngle, RawArm, RawInertia,
+    RawLimits, RawLink, RawUrdf, URDF_KEYS,
 };
 use super::validate::Problem;
 use crate::diagnostic::Severity;
@@ -104,10 +104,7 @@ impl Reader {
     }
 
     /// `limits = { joint = [lower, upper] or "free", … }` beside `urdf`.
-    fn limit_overrides(
-        &mut self,
-        value: &Value<'_>,
-    ) -> Vec<(Located<String, Span>, Located<RawLimits<Span>, Span>)> {
+    fn limit_overrides(&mut self, value: &Value<'_>) -> Vec<LimitOverride<Span>> {
         let DeValue::Table(table) = value.get_ref() else {
             let found = describe(value.get_ref());
             let message = format!(

@@ -44,6 +44,9 @@ pub fn validate<L: Clone>(raw: &RawArm<L>) -> Result<Validated<L>, Vec<Problem<L
         .map(|(model, warnings)| Validated { model, warnings })
 }
 
+/// A value with its warnings, or every error found.
+pub type Checked<T, L> = Result<(T, Vec<Problem<L>>), Vec<Problem<L>>>;
+
 /// A description that points to a URDF, checked: what the URDF front end needs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Pointer<L> {
@@ -61,10 +64,7 @@ pub struct Pointer<L> {
 
 /// Checks a description with `urdf = "…"`: the same checks of `name`, `gravity_up` and
 /// limits as a D-H table's, with the warnings they earn.
-pub fn validate_pointer<L: Clone>(
-    raw: &RawArm<L>,
-    urdf: &RawUrdf<L>,
-) -> Result<(Pointer<L>, Vec<Problem<L>>), Vec<Problem<L>>> {
+pub fn validate_pointer<L: Clone>(raw: &RawArm<L>, urdf: &RawUrdf<L>) -> Checked<Pointer<L>, L> {
     let mut checker = Checker {
         problems: Vec::new(),
     };
@@ -120,7 +120,7 @@ struct Checker<L> {
 
 impl<L: Clone> Checker<L> {
     /// `value` with the warnings, or every error found (warnings dropped then).
-    fn finish<T>(self, value: Option<T>) -> Result<(T, Vec<Problem<L>>), Vec<Problem<L>>> {
+    fn finish<T>(self, value: Option<T>) -> Checked<T, L> {
         let has_errors = self.problems.iter().any(|p| p.severity == Severity::Error);
         match value {
             Some(value) if !has_errors => Ok((value, self.problems)),
