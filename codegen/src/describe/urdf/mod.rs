@@ -103,8 +103,8 @@ impl Problem {
         }
     }
 
-    /// As a diagnostic of `file` (whose text is `text`); `option` places the `base` and
-    /// `tip` problems.
+    /// As a diagnostic of `file` (whose text is `text`); problems about `base`, `tip` or
+    /// the whole URDF name the file without a position.
     pub fn diagnostic(&self, file: &str, text: &str) -> Diagnostic {
         match self.place {
             Place::Offset(offset) => {
