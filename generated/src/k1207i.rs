@@ -2310,7 +2310,8 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t79, t80);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let t137 = t65 + t58 * t284;
                 let t138 = s1 * t137;
                 let t139 = c1 * t137;
@@ -2352,7 +2353,8 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t67, t68);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let t209 = s2 * t142;
                 let sim3 = syn * t143 - sxn * t209;
                 gradient[9] = sim3;
@@ -2384,10 +2386,12 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t85, t82);
                 let inverse = 1.0 / (x * x + y * y);
-                let (gxn, gyn) = (x * inverse, y * inverse);
+                let gxn = x * inverse;
+                let gyn = y * inverse;
                 let (x, y) = (t54, t55);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let t276 = c2 * t82;
                 let gim1 = gxn * t277 - gyn * t276;
                 gradient[14] = gim1;
@@ -2424,10 +2428,12 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t100, t86);
                 let inverse = 1.0 / (x * x + y * y);
-                let (gxn, gyn) = (x * inverse, y * inverse);
+                let gxn = x * inverse;
+                let gyn = y * inverse;
                 let (x, y) = (t39, t40);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let gim1 = gxn * t255 - gyn * t221;
                 gradient[21] = gim1;
                 let t222 = c3 * t280;
@@ -2464,10 +2470,12 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t114, t101);
                 let inverse = 1.0 / (x * x + y * y);
-                let (gxn, gyn) = (x * inverse, y * inverse);
+                let gxn = x * inverse;
+                let gyn = y * inverse;
                 let (x, y) = (t26, t27);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let gim1 = gxn * t227 - gyn * t230;
                 gradient[28] = gim1;
                 let t234 = s3 * t282;
@@ -2498,7 +2506,8 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t127, t115);
                 let inverse = 1.0 / (x * x + y * y);
-                let (gxn, gyn) = (x * inverse, y * inverse);
+                let gxn = x * inverse;
+                let gyn = y * inverse;
                 let t238 = t221 * t279 + c4 * t255;
                 let t246 = c5 * t230 + s5 * t227;
                 let gim1 = gxn * t238 - gyn * t246;
@@ -2640,7 +2649,8 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t84, t85);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let t148 = t63 * c2 + t62 * t535;
                 let t149 = s1 * t148;
                 let t150 = c1 * t148;
@@ -2764,7 +2774,8 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t72, t73);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let t154 = c2 * t153;
                 let t224 = s2 * t153;
                 let sim3 = syn * t154 - sxn * t224;
@@ -2846,10 +2857,12 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t90, t87);
                 let inverse = 1.0 / (x * x + y * y);
-                let (gxn, gyn) = (x * inverse, y * inverse);
+                let gxn = x * inverse;
+                let gyn = y * inverse;
                 let (x, y) = (t58, t59);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let t517 = c2 * t87;
                 let gim1 = gxn * t518 - gyn * t517;
                 gradient[14] = gim1;
@@ -2921,10 +2934,12 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t108, t92);
                 let inverse = 1.0 / (x * x + y * y);
-                let (gxn, gyn) = (x * inverse, y * inverse);
+                let gxn = x * inverse;
+                let gyn = y * inverse;
                 let (x, y) = (t42, t43);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let gim1 = gxn * t487 - gyn * t391;
                 gradient[21] = gim1;
                 let gre1 = gxn * t391 + gyn * t487;
@@ -3002,10 +3017,12 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t124, t109);
                 let inverse = 1.0 / (x * x + y * y);
-                let (gxn, gyn) = (x * inverse, y * inverse);
+                let gxn = x * inverse;
+                let gyn = y * inverse;
                 let (x, y) = (t28, t29);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let gim1 = gxn * t399 - gyn * t402;
                 gradient[28] = gim1;
                 let gre1 = gxn * t402 + gyn * t399;
@@ -3074,7 +3091,8 @@ impl K1207i {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t138, t125);
                 let inverse = 1.0 / (x * x + y * y);
-                let (gxn, gyn) = (x * inverse, y * inverse);
+                let gxn = x * inverse;
+                let gyn = y * inverse;
                 let t432 = c5 * t402 + s5 * t399;
                 let gim1 = gxn * t421 - gyn * t432;
                 gradient[35] = gim1;

@@ -630,7 +630,8 @@ impl Planar3R {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t25, t26);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let t50 = t49 - t10;
                 let t53 = c1 * t50 + t14 * t75;
                 let t55 = t29 + s1 * t50;
@@ -656,7 +657,8 @@ impl Planar3R {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t14, t15);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let sim3 = syn * t57 - sxn * t60;
                 gradient[5] = sim3;
                 gradient[3] = -1.0;
@@ -726,7 +728,8 @@ impl Planar3R {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t26, t27);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let t94 = -t6;
                 let t51 = s2 * t94 + t50;
                 let t52 = c1 * t51;
@@ -770,7 +773,8 @@ impl Planar3R {
             if state == ::swingarm::SwingState::Regular {
                 let (x, y) = (t15, t16);
                 let inverse = 1.0 / (x * x + y * y);
-                let (sxn, syn) = (x * inverse, y * inverse);
+                let sxn = x * inverse;
+                let syn = y * inverse;
                 let sim3 = syn * t58 - sxn * t61;
                 gradient[5] = sim3;
                 let sre3 = sxn * t58 + syn * t61;

@@ -66,6 +66,15 @@ fn prepare(d: &Derivation, n: usize) -> (Arena, Vec<Id>, Vec<Sides>) {
     (arena, norms, sides)
 }
 
+/// Whether `tokens` or its groups contain the identifier `name`.
+fn mentions(tokens: &TokenStream, name: &proc_macro2::Ident) -> bool {
+    tokens.clone().into_iter().any(|tree| match tree {
+        proc_macro2::TokenTree::Ident(ident) => ident == *name,
+        proc_macro2::TokenTree::Group(group) => mentions(&group.stream(), name),
+        _ => false,
+    })
+}
+
 /// `+ - * /` used between two operands, in `tokens` and its groups.
 fn binary_operators(tokens: TokenStream) -> usize {
     use proc_macro2::TokenTree;
@@ -223,6 +232,12 @@ fn flat_function(
         ),
     };
     let name = format_ident!("{name}");
+    // Joints whose swing angle is identically zero keep the initial state.
+    let states = if d.joints.iter().any(|j| !j.facts.swing_identically_zero) {
+        quote!(let mut states = [::swingarm::SwingState::AxisAligned; #n1];)
+    } else {
+        quote!(let states = [::swingarm::SwingState::AxisAligned; #n1];)
+    };
     let doc = format!(
         " Every joint's swing angle ({doc}) written into flat arrays: `theta[i]` is \
          `θ̂_{{i+1}}`, `gradient[{n} i + j]` is `∂θ̂_{{i+1}}/∂q_{{j+1}}`, `hessian[{nn} i + {n} j + k]` \
@@ -236,7 +251,7 @@ fn flat_function(
         pub fn #name(q: &[f64; #n1], theta: &mut [f64; #n1], #params) -> [::swingarm::SwingState; #n1] {
             #read
             #top
-            let mut states = [::swingarm::SwingState::AxisAligned; #n1];
+            #states
             #(#bodies)*
             states
         }
@@ -477,7 +492,8 @@ impl Joint<'_> {
         if self.order == 0 {
             return quote!(#terms { #classify });
         }
-        // conj(V)/|V|² of each side used.
+        // conj(V)/|V|² of each side used (bound below, only the parts the entries read).
+        let mut normalisations = Vec::new();
         let mut derivatives = TokenStream::new();
         for side in self.used_sides() {
             let statements = next();
@@ -485,12 +501,7 @@ impl Joint<'_> {
             let (x, y) = (block.value(v[0]), block.value(v[1]));
             let (xn, yn, _) = names(side);
             let (xn, yn) = (format_ident!("{xn}"), format_ident!("{yn}"));
-            derivatives.extend(quote! {
-                #statements
-                let (x, y) = (#x, #y);
-                let inverse = 1.0 / (x * x + y * y);
-                let (#xn, #yn) = (x * inverse, y * inverse);
-            });
+            normalisations.push((statements, x, y, xn, yn));
         }
         // The gradient: known entries as constants, the others ±Im y_j.
         let mut gradient_slots = Vec::with_capacity(n);
@@ -526,6 +537,20 @@ impl Joint<'_> {
         if self.order >= 2 {
             derivatives.extend(self.hessian(block, &mut next));
         }
+        let mut prelude = TokenStream::new();
+        for (statements, x, y, xn, yn) in normalisations {
+            let parts = [(xn, quote!(x)), (yn, quote!(y))]
+                .into_iter()
+                .filter(|(name, _)| mentions(&derivatives, name))
+                .map(|(name, part)| quote!(let #name = #part * inverse;));
+            prelude.extend(quote! {
+                #statements
+                let (x, y) = (#x, #y);
+                let inverse = 1.0 / (x * x + y * y);
+                #(#parts)*
+            });
+        }
+        let derivatives = quote!(#prelude #derivatives);
         quote! {
             #terms
             {
