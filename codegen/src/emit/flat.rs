@@ -27,7 +27,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{ToTokens as _, format_ident, quote};
 
-use super::norm_squared;
+use super::with_norms;
 use crate::derive::{Derivation, SwingForms};
 use crate::expr::{Arena, Emitted, Id, Scope, Segment, emit_segments};
 
@@ -51,12 +51,7 @@ pub(super) fn flat_operations(d: &Derivation, n: usize) -> [usize; 3] {
 
 /// The arena with each joint's `‖s*‖²` and its projected vectors' partials added.
 fn prepare(d: &Derivation, n: usize) -> (Arena, Vec<Id>, Vec<Sides>) {
-    let mut arena = d.arena.clone();
-    let norms: Vec<Id> = d
-        .joints
-        .iter()
-        .map(|j| norm_squared(&mut arena, j))
-        .collect();
+    let (mut arena, norms) = with_norms(d);
     let sides: Vec<Sides> = d
         .joints
         .iter()

@@ -216,6 +216,17 @@ fn norm_squared(arena: &mut Arena, joint: &SwingForms) -> Id {
     arena.sum(&squares)
 }
 
+/// A copy of the derivation's arena with every joint's `‖s*‖²` added, and those nodes.
+fn with_norms(d: &Derivation) -> (Arena, Vec<Id>) {
+    let mut arena = d.arena.clone();
+    let norms = d
+        .joints
+        .iter()
+        .map(|j| norm_squared(&mut arena, j))
+        .collect();
+    (arena, norms)
+}
+
 /// Return types of the three orders.
 fn swing_type(order: usize, n: &Literal) -> TokenStream {
     match order {
@@ -234,7 +245,7 @@ fn terms_function(d: &Derivation, arena: &Arena, i: usize, norm: Id, n: usize) -
     let roots = [joint.u1, joint.u2, norm];
     let block = emit_block(arena, &roots);
     let read = read_q(block.reads_q, n);
-    let statements = &block.statements;
+    let statements = block.statements();
     let terms = terms_literal(d, &|id| block.value(id), joint, norm, true);
     let fn_name = format_ident!("terms_joint_{}", i + 1);
     let doc = format!(
@@ -286,7 +297,7 @@ fn joint_functions(d: &Derivation, i: usize, n: usize) -> TokenStream {
             emit_block(&arena, &roots(joint, norm, order))
         };
         let read = read_q(block.reads_q, n);
-        let statements = &block.statements;
+        let statements = block.statements();
         let result = finish(d, joint, norm, order, &|id| block.value(id));
         let doc = format!(
             " Joint {}'s swing angle ({}).",
@@ -349,12 +360,12 @@ fn kinematics_functions(d: &Derivation, n: usize) -> TokenStream {
         .copied()
         .collect();
     let pose = emit_block(&d.arena, &pose_roots);
-    let (read_pose, pose_statements) = (read_q(pose.reads_q, n), &pose.statements);
+    let (read_pose, pose_statements) = (read_q(pose.reads_q, n), pose.statements());
     let position = d.position.iter().map(|&id| pose.value(id));
     let rotation = d.rotation.iter().flatten().map(|&id| pose.value(id));
     let jacobian_roots: Vec<Id> = d.jacobian.iter().flatten().copied().collect();
     let jac = emit_block(&d.arena, &jacobian_roots);
-    let (read_jac, jac_statements) = (read_q(jac.reads_q, n), &jac.statements);
+    let (read_jac, jac_statements) = (read_q(jac.reads_q, n), jac.statements());
     // Columns, as nalgebra's `From<[[T; R]; C]>` takes them.
     let columns = (0..n).map(|k| {
         let entries = d.jacobian.iter().map(|row| jac.value(row[k]));
@@ -464,17 +475,13 @@ pub struct EntryStats {
     pub emitted: usize,
 }
 
-/// Operation counts of every swing-angle entry point of `model`, before and after
-/// sharing and after pairwise elimination (sines and cosines not counted; the quotient
-/// rule of Eq. 8 not included).
+/// Operation counts of every swing-angle entry point of `model` (sines and cosines not
+/// counted): for the single-joint ones as trees, shared and after pairwise elimination
+/// (the runtime's quotient rule not included); for the flat ones, the operators of the
+/// emitted function, quotient rule included.
 pub fn statistics(model: &Model) -> Vec<EntryStats> {
     let d = derive(model);
-    let mut arena = d.arena.clone();
-    let norms: Vec<Id> = d
-        .joints
-        .iter()
-        .map(|j| norm_squared(&mut arena, j))
-        .collect();
+    let (arena, norms) = with_norms(&d);
     let mut stats = Vec::new();
     let mut push = |name: String, roots: &[Id]| {
         stats.push(EntryStats {

@@ -10,10 +10,8 @@ use super::{Arena, Id, Node};
 
 /// The statements computing some roots, and how to name each root afterwards.
 pub struct Emitted {
-    /// `let` statements, sines and cosines first (all segments, for [`emit_block`]).
-    pub statements: TokenStream,
-    /// With [`emit_segments`], the statements of each segment, sines and cosines in the
-    /// first.
+    /// The statements of each segment ([`emit_segments`]; one for [`emit_block`]),
+    /// sines and cosines in the first.
     pub segments: Vec<TokenStream>,
     /// Whether the statements read the configuration `q`.
     pub reads_q: bool,
@@ -24,6 +22,11 @@ pub struct Emitted {
 }
 
 impl Emitted {
+    /// Every `let` statement, sines and cosines first: the segments in order.
+    pub fn statements(&self) -> TokenStream {
+        self.segments.iter().cloned().collect()
+    }
+
     /// The expression standing for `id` (a root passed to [`emit_block`]).
     pub fn value(&self, id: Id) -> TokenStream {
         self.names
@@ -74,15 +77,13 @@ pub struct Segment {
 /// Emits the statements computing `roots` from `q: [f64; N]`, after pairwise
 /// common-subexpression elimination ([`Program::share_pairs`]).
 pub fn emit_block(arena: &Arena, roots: &[Id]) -> Emitted {
-    let mut emitted = emit_segments(
+    emit_segments(
         arena,
         &[Segment {
             roots: roots.to_vec(),
             scope: Scope::Outside,
         }],
-    );
-    emitted.statements = emitted.segments.iter().cloned().collect();
-    emitted
+    )
 }
 
 /// Emits the statements computing each segment's roots, each node as late as it can be:
@@ -202,7 +203,6 @@ pub fn emit_segments(arena: &Arena, segments: &[Segment]) -> Emitted {
         names[id.index()] = exprs[n].as_ref().map(|(t, _)| t.clone());
     }
     Emitted {
-        statements: TokenStream::new(),
         segments: out,
         reads_q,
         names,
