@@ -37,7 +37,7 @@ fn reference<const N: usize>(number: usize) -> Reference<N> {
         Ok(described) => described.model,
         Err(errors) => panic!("{}: {errors}", f.toml_path),
     };
-    match swingarm_cli::bridge::reference::<N>(&model) {
+    match swingarm_bridge::reference::<N>(&model) {
         Some(arm) => arm,
         None => panic!("{} has {N} joints", f.toml_path),
     }

@@ -19,7 +19,7 @@ use swingarm::{
     Config, Derivatives, FirstPartials, Joint, Kinematics, KnownEntries, SecondPartials, Swing,
     SwingAngles, Terms,
 };
-use swingarm_cli::bridge::{WithDof, reference, with_dof};
+use swingarm_bridge::{WithDof, reference, with_dof};
 use swingarm_codegen::derive::{Derivation, derive};
 use swingarm_codegen::model::Model;
 

@@ -8,7 +8,7 @@ use swingarm::{Config, Joint, Kinematics, SwingAngles};
 use swingarm_codegen::angle::Angle;
 use swingarm_codegen::model::Model;
 
-use crate::bridge::{MAX_DOF, WithDof, reference, with_dof};
+use swingarm_bridge::{MAX_DOF, WithDof, reference, with_dof};
 
 /// What `eval` computed; serialised, it is the `--json` output scripts depend on.
 #[derive(Clone, Debug, PartialEq, Serialize)]

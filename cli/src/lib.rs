@@ -1,7 +1,6 @@
 //! The library behind the `swingarm` command line: turning a validated description into
 //! the runtime's numbers, and the commands themselves.
 
-pub mod bridge;
 pub mod compile;
 pub mod draw;
 pub mod eval;

@@ -10,10 +10,10 @@ use swingarm::plan::{BrakeEvent, LockChoice, Plan, PlanOptions, plan_switching};
 use swingarm::{Arm, Config, Joint, Reference};
 use swingarm_codegen::model::{Limits, Model};
 
-use crate::bridge::{MAX_DOF, WithDof, reference, with_dof};
 use crate::draw::{Drawing, Panel, origins, pick};
 use crate::eval;
 pub(crate) use crate::eval::numbers;
+use swingarm_bridge::{MAX_DOF, WithDof, reference, with_dof};
 
 /// What the user asked `plan` for, as written on the command line.
 #[derive(Clone, Debug, PartialEq)]

@@ -9,8 +9,8 @@ use swingarm::JointLimits;
 use swingarm::ranges::{JointRange, RangeOptions, joint_ranges};
 use swingarm_codegen::model::Model;
 
-use crate::bridge::{WithDof, reference, with_dof};
 use crate::plan::{numbers, too_many};
+use swingarm_bridge::{WithDof, reference, with_dof};
 
 /// Every joint's `K_i`; serialised, it is the `--json` output.
 #[derive(Clone, Debug, PartialEq, Serialize)]

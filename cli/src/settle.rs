@@ -12,10 +12,10 @@ use swingarm::dynamics::{
 use swingarm::{Config, Joint};
 use swingarm_codegen::model::Model;
 
-use crate::bridge::{WithDof, reference, with_dof};
 use crate::eval;
 use crate::plan::too_many;
 use crate::plots::{self, Plot, Series};
+use swingarm_bridge::{WithDof, reference, with_dof};
 
 /// The longest release `release` simulates (s).
 pub const MAX_RELEASE: f64 = 600.0;

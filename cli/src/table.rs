@@ -12,8 +12,8 @@ use swingarm::{Arm, Joint, Reference, SwingAngles};
 use swingarm_codegen::angle::Angle;
 use swingarm_codegen::model::Model;
 
-use crate::bridge::{WithDof, reference, with_dof};
 use crate::plan::{numbers, too_many};
+use swingarm_bridge::{WithDof, reference, with_dof};
 
 /// How much of each `K_i` the table covers, in 1° bins.
 #[derive(Clone, Debug, PartialEq)]

@@ -11,10 +11,10 @@ use swingarm::trajectory::{Sample, Segment, Tracer, Trapezoid};
 use swingarm::{Arm, Config, Joint, Kinematics, Reference};
 use swingarm_codegen::model::Model;
 
-use crate::bridge::{WithDof, reference, with_dof};
 use crate::draw::{Drawing, Panel, origins, pick};
 use crate::plan::{check_failed, numbers, parse_point, parse_start, too_many};
 use crate::simulate::{self, Run, TraceDynamics};
+use swingarm_bridge::{WithDof, reference, with_dof};
 
 /// The most time steps a trace takes.
 pub const MAX_STEPS: usize = 100_000;

@@ -7,7 +7,7 @@ use serde::Serialize;
 use swingarm::workspace::{Kind, Region, WorkspaceOptions, Workspaces, workspaces};
 use swingarm_codegen::Model;
 
-use crate::bridge::{WithDof, reference, with_dof};
+use swingarm_bridge::{WithDof, reference, with_dof};
 
 /// The areas of one kind of failure.
 #[derive(Clone, Debug, PartialEq, Serialize)]

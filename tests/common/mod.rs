@@ -26,7 +26,7 @@ pub fn reference<const N: usize>(file: &str) -> Reference<N> {
         Ok(described) => described,
         Err(errors) => panic!("bundled {file} must load:\n{errors}"),
     };
-    match swingarm_cli::bridge::reference::<N>(&described.model) {
+    match swingarm_bridge::reference::<N>(&described.model) {
         Some(arm) => arm,
         None => panic!("{file} does not have {N} joints"),
     }
