@@ -1,29 +1,51 @@
 //! `swingarm compile`: a description to a formatted Rust source file.
 
-use std::path::Path;
+use std::path::PathBuf;
 
-/// The source file for the description at `file`; written to `output` when given (the
-/// header's regeneration command names both as the user wrote them), else returned.
-/// With `stats`, the line count and each entry point's operation counts go to stderr.
-pub fn compile(file: &Path, output: Option<&Path>, stats: bool) -> Result<String, String> {
-    let described = swingarm_codegen::load(file).map_err(|errors| errors.to_string())?;
-    for warning in &described.warnings {
-        eprintln!("{warning}");
-    }
-    let source = file.display().to_string();
-    let command = match output {
+use crate::files::{Inputs, Outputs};
+use crate::{CliError, load, note};
+
+/// `swingarm compile`'s arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct CompileArgs {
+    /// The robot description (D-H TOML, TOML pointer or URDF).
+    pub file: PathBuf,
+    /// Where to write the source file (standard output if absent).
+    #[arg(short, long, value_name = "OUT.rs")]
+    pub output: Option<PathBuf>,
+    /// Print the line count and each entry point's operation counts to stderr.
+    #[arg(long)]
+    pub stats: bool,
+}
+
+/// The source file for the description `args.file`; written to `args.output` when given
+/// (the header's regeneration command names both as the user wrote them), else returned.
+/// With `args.stats`, the line count and each entry point's operation counts go to stderr.
+pub fn run(args: &CompileArgs) -> Result<String, CliError> {
+    let mut inputs = Inputs::new();
+    let model = load(&args.file, &mut inputs)?;
+    let output = match &args.output {
+        Some(path) => Some(Outputs::new(&inputs).file("-o", path)?),
+        None => None,
+    };
+    let source = args.file.display().to_string();
+    let command = match &args.output {
         Some(out) => format!("cargo swingarm compile {source} -o {}", out.display()),
         None => format!("cargo swingarm compile {source}"),
     };
-    let text = swingarm_codegen::emit::source_file(&described.model, &source, &command);
-    if stats {
-        eprintln!("{}: {} lines of Rust", source, text.lines().count());
-        eprintln!(
+    let text = swingarm_codegen::emit::source_file(&model, &source, &command);
+    if args.stats {
+        note(format_args!(
+            "{}: {} lines of Rust",
+            source,
+            text.lines().count()
+        ));
+        note(format_args!(
             "{:<22} {:>12} {:>12} {:>12}",
             "entry point", "as trees", "shared", "after CSE"
-        );
-        for entry in swingarm_codegen::emit::statistics(&described.model) {
-            eprintln!(
+        ));
+        for entry in swingarm_codegen::emit::statistics(&model) {
+            note(format_args!(
                 "{:<22} {:>12} {:>12} {:>12}",
                 entry.name,
                 entry
@@ -31,13 +53,13 @@ pub fn compile(file: &Path, output: Option<&Path>, stats: bool) -> Result<String
                     .map_or_else(|| "-".to_string(), |t| t.to_string()),
                 entry.operations,
                 entry.emitted
-            );
+            ));
         }
     }
     match output {
-        Some(out) => {
-            std::fs::write(out, &text)
-                .map_err(|why| format!("error: cannot write {}: {why}", out.display()))?;
+        Some(output) => {
+            output.write(text.as_bytes())?;
+            note(format_args!("wrote {}", output.path().display()));
             Ok(String::new())
         }
         None => Ok(text),

@@ -2,8 +2,6 @@
 //! x–y projection of the frame origins as links, joints as circles, the base marked,
 //! panels side by side on one scale, written with plotters' SVG backend.
 
-use std::path::Path;
-
 use plotters::backend::{DrawingBackend, SVGBackend};
 use plotters::coord::Shift;
 use plotters::drawing::{DrawingArea, IntoDrawingArea};
@@ -12,6 +10,9 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{Color, IntoFont, RGBColor, ShapeStyle, WHITE};
 use plotters_backend::{BackendCoord, DrawingErrorKind};
 use swingarm::{Arm, Config, Reference};
+
+use crate::files::Output;
+use crate::{CliError, note};
 
 /// One panel: an arm drawn at a few configurations, in one failure mode.
 #[derive(Clone, Debug, PartialEq)]
@@ -68,11 +69,42 @@ pub fn pick(len: usize, count: usize) -> Vec<usize> {
     picked
 }
 
-/// Writes `drawing` as an SVG file at `path`.
-pub fn write(drawing: &Drawing, path: &Path) -> Result<(), String> {
-    let text = svg(drawing)?;
-    std::fs::write(path, text)
-        .map_err(|why| format!("error: --svg: cannot write {}: {why}", path.display()))
+/// Plotters' error, as its text (its type is generic over the backend).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{0}")]
+pub struct DrawError(pub String);
+
+impl DrawError {
+    /// The error plotters gave.
+    pub(crate) fn of(error: impl std::fmt::Display) -> DrawError {
+        DrawError(error.to_string())
+    }
+}
+
+/// Writes `drawing` as an SVG file to `output`, saying so on stderr.
+pub fn write(drawing: &Drawing, output: &Output) -> Result<(), CliError> {
+    write_svg(svg(drawing), output)
+}
+
+/// The SVG drawn for the file `path` named by `argument`, or the error naming both.
+pub(crate) fn drawn(
+    svg: Result<String, DrawError>,
+    argument: &'static str,
+    path: &std::path::Path,
+) -> Result<String, CliError> {
+    svg.map_err(|why| CliError::Draw {
+        argument,
+        path: path.to_path_buf(),
+        message: why.0,
+    })
+}
+
+/// Writes an SVG drawn for `output` (or the error drawing it), saying so on stderr.
+pub(crate) fn write_svg(svg: Result<String, DrawError>, output: &Output) -> Result<(), CliError> {
+    let text = drawn(svg, output.argument(), output.path())?;
+    output.write(text.as_bytes())?;
+    note(format_args!("wrote {}", output.path().display()));
+    Ok(())
 }
 
 /// Widest plot area of one panel (px).
@@ -180,8 +212,11 @@ impl<DB: DrawingBackend> Drawable<DB> for Rule {
 
 pub(crate) type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 
+/// What drawing on an [`Area`] may fail with.
+pub(crate) type AreaError = plotters::drawing::DrawingAreaErrorKind<std::io::Error>;
+
 /// The drawing as SVG text.
-pub fn svg(drawing: &Drawing) -> Result<String, String> {
+pub fn svg(drawing: &Drawing) -> Result<String, DrawError> {
     let view = View::fit(drawing);
     let (plot_w, plot_h) = view.size();
     let panel_w = LEFT + plot_w + RIGHT;
@@ -200,16 +235,15 @@ pub fn svg(drawing: &Drawing) -> Result<String, String> {
     {
         let root =
             SVGBackend::with_string(&mut text, (width as u32, height as u32)).into_drawing_area();
-        let fail = |why: String| format!("error: --svg: cannot draw: {why}");
-        root.fill(&WHITE).map_err(|e| fail(e.to_string()))?;
+        root.fill(&WHITE).map_err(DrawError::of)?;
         for (k, (panel, title)) in drawing.panels.iter().zip(&titles).enumerate() {
             let origin = (k as i32 * panel_w + LEFT, top);
-            draw_panel(&root, &view, origin, panel).map_err(fail)?;
-            lines(&root, title, (origin.0, 8), TITLE_FONT).map_err(|e| fail(e.to_string()))?;
+            draw_panel(&root, &view, origin, panel).map_err(DrawError::of)?;
+            lines(&root, title, (origin.0, 8), TITLE_FONT).map_err(DrawError::of)?;
         }
         let below = (LEFT, top + plot_h + BOTTOM + 6);
-        lines(&root, &caption, below, CAPTION_FONT).map_err(|e| fail(e.to_string()))?;
-        root.present().map_err(|e| fail(e.to_string()))?;
+        lines(&root, &caption, below, CAPTION_FONT).map_err(DrawError::of)?;
+        root.present().map_err(DrawError::of)?;
     }
     Ok(text)
 }
@@ -220,7 +254,7 @@ pub(crate) fn lines(
     lines: &[String],
     at: BackendCoord,
     size: f64,
-) -> Result<(), plotters::drawing::DrawingAreaErrorKind<std::io::Error>> {
+) -> Result<(), AreaError> {
     let style = ("sans-serif", size).into_font().color(&INK);
     for (k, line) in lines.iter().enumerate() {
         root.draw(&Text::new(
@@ -255,18 +289,15 @@ fn draw_panel(
     view: &View,
     origin: BackendCoord,
     panel: &Panel,
-) -> Result<(), String> {
-    let err = |e: plotters::drawing::DrawingAreaErrorKind<_>| e.to_string();
+) -> Result<(), AreaError> {
     let (plot_w, plot_h) = view.size();
-    grid(root, view, origin).map_err(err)?;
+    grid(root, view, origin)?;
     let corner = (origin.0 + plot_w, origin.1 + plot_h);
-    root.draw(&Rectangle::new([origin, corner], INK.stroke_width(1)))
-        .map_err(err)?;
+    root.draw(&Rectangle::new([origin, corner], INK.stroke_width(1)))?;
     if let Some(base) = panel.arms.first().and_then(|arm| arm.first()) {
         let (x, y) = view.pixel(origin, *base);
         let triangle = vec![(x, y), (x - 9, y + 14), (x + 9, y + 14)];
-        root.draw(&Polygon::new(triangle, INK.mix(0.8).filled()))
-            .map_err(err)?;
+        root.draw(&Polygon::new(triangle, INK.mix(0.8).filled()))?;
     }
     if panel.hand_path.len() > 1 {
         let path: Vec<_> = panel
@@ -274,11 +305,10 @@ fn draw_panel(
             .iter()
             .map(|&p| view.pixel(origin, p))
             .collect();
-        root.draw(&PathElement::new(path, PATH.stroke_width(2)))
-            .map_err(err)?;
+        root.draw(&PathElement::new(path, PATH.stroke_width(2)))?;
     }
     if let Some(target) = panel.target {
-        crosshairs(root, view.pixel(origin, target)).map_err(err)?;
+        crosshairs(root, view.pixel(origin, target))?;
     }
     let color = if panel.free_swinging { FREE } else { LOCKED };
     let count = panel.arms.len();
@@ -289,7 +319,7 @@ fn draw_panel(
             1.0
         };
         let pixels: Vec<_> = arm.iter().map(|&p| view.pixel(origin, p)).collect();
-        draw_arm(root, &pixels, color, strength, panel.failed).map_err(err)?;
+        draw_arm(root, &pixels, color, strength, panel.failed)?;
     }
     Ok(())
 }
@@ -302,7 +332,7 @@ fn draw_arm(
     color: RGBColor,
     strength: f64,
     failed: usize,
-) -> Result<(), plotters::drawing::DrawingAreaErrorKind<std::io::Error>> {
+) -> Result<(), AreaError> {
     root.draw(&PathElement::new(
         pixels.to_vec(),
         color.mix(strength).stroke_width(3),
@@ -320,10 +350,7 @@ fn draw_arm(
 }
 
 /// A target: a cross and a ring.
-fn crosshairs(
-    root: &Area<'_>,
-    (x, y): BackendCoord,
-) -> Result<(), plotters::drawing::DrawingAreaErrorKind<std::io::Error>> {
+fn crosshairs(root: &Area<'_>, (x, y): BackendCoord) -> Result<(), AreaError> {
     let style = FAILED.stroke_width(1);
     root.draw(&Rule {
         ends: [(x - 12, y), (x + 12, y)],
@@ -338,11 +365,7 @@ fn crosshairs(
 }
 
 /// Light grid lines at a round step, labelled in metres below and left of the plot.
-fn grid(
-    root: &Area<'_>,
-    view: &View,
-    origin: BackendCoord,
-) -> Result<(), plotters::drawing::DrawingAreaErrorKind<std::io::Error>> {
+fn grid(root: &Area<'_>, view: &View, origin: BackendCoord) -> Result<(), AreaError> {
     let step = round_step((view.x.1 - view.x.0).max(view.y.1 - view.y.0) / 6.0);
     let (plot_w, plot_h) = view.size();
     let label = ("sans-serif", LABEL_FONT).into_font().color(&INK);

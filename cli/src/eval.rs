@@ -2,13 +2,17 @@
 //! one configuration, from the numeric reference.
 
 use std::fmt::Write as _;
+use std::path::PathBuf;
 
 use serde::Serialize;
 use swingarm::{Config, Joint, Kinematics, SwingAngles};
-use swingarm_codegen::angle::Angle;
+use swingarm_bridge::{WithDof, reference, with_dof};
 use swingarm_codegen::model::Model;
 
-use swingarm_bridge::{MAX_DOF, WithDof, reference, with_dof};
+use crate::args::{self, Angles};
+use crate::error::{CliError, per_joint};
+use crate::files::Inputs;
+use crate::{json_or_text, load};
 
 /// What `eval` computed; serialised, it is the `--json` output scripts depend on.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -49,83 +53,33 @@ pub struct HandReport {
     pub rotation: [[f64; 3]; 3],
 }
 
-/// Why `eval` could not run.
-#[derive(Clone, Debug, PartialEq)]
-pub enum EvalError {
-    /// `--q` gave a different number of values than the arm has joints.
-    WrongCount {
-        /// The arm's name.
-        robot: String,
-        /// Its number of joints.
-        dof: usize,
-        /// The number of values given.
-        given: usize,
-    },
-    /// The arm has more joints than the command line instantiates.
-    TooManyJoints(usize),
+/// `swingarm eval`'s arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct EvalArgs {
+    /// The robot description (D-H TOML, TOML pointer or URDF).
+    pub file: PathBuf,
+    /// Joint values q1,q2,… in radians, each within ±4π; exact forms such as 3pi/4 or
+    /// 90deg work too.
+    #[arg(long, allow_hyphen_values = true, value_name = "Q1,Q2,…", value_parser = args::angles)]
+    pub q: Angles,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
 }
 
-impl std::fmt::Display for EvalError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            EvalError::WrongCount { robot, dof, given } => {
-                write!(
-                    f,
-                    "--q gives {given} joint value(s) but {robot} has {dof} joints; give one value per joint, q1 to q{dof}"
-                )
-            }
-            EvalError::TooManyJoints(dof) => {
-                write!(
-                    f,
-                    "the arm has {dof} joints; the command line evaluates arms of 1 to {MAX_DOF} joints"
-                )
-            }
-        }
-    }
-}
-
-impl std::error::Error for EvalError {}
-
-/// Parses `--q`: comma-separated joint values in radians, each a number or an exact angle
-/// (`3pi/4`, `-pi/2`, `90deg`).
-pub fn parse_q(text: &str) -> Result<Vec<f64>, String> {
-    parse_angles("--q", text)
-}
-
-/// Parses comma-separated angles given to `argument` (`eval`'s `--q` syntax); messages
-/// name the argument and the 1-based position of the bad value.
-pub fn parse_angles(argument: &str, text: &str) -> Result<Vec<f64>, String> {
-    text.split(',')
-        .enumerate()
-        .map(|(k, entry)| {
-            let entry = entry.trim();
-            let angle = Angle::parse(entry)
-                .map_err(|why| format!("{argument} value {} (`{entry}`): {why}", k + 1))?;
-            let radians = angle.radians();
-            if radians.is_finite() {
-                Ok(radians)
-            } else {
-                Err(format!(
-                    "{argument} value {} (`{entry}`) is not a finite angle",
-                    k + 1
-                ))
-            }
-        })
-        .collect()
+/// Runs `eval`: the text or JSON to print.
+pub fn run(args: &EvalArgs) -> Result<String, CliError> {
+    let model = load(&args.file, &mut Inputs::new())?;
+    let report = evaluate(&model, &args.q.0)?;
+    json_or_text(args.json, &report, render_text)
 }
 
 /// Evaluates `model` at `q` with the numeric reference.
-pub fn evaluate(model: &Model, q: &[f64]) -> Result<EvalReport, EvalError> {
-    if q.len() != model.dof() {
-        return Err(EvalError::WrongCount {
-            robot: model.name.clone(),
-            dof: model.dof(),
-            given: q.len(),
-        });
-    }
+pub fn evaluate(model: &Model, q: &[f64]) -> Result<EvalReport, CliError> {
+    let q = per_joint(model, "--q", "joint value(s)", q)?;
     with_dof(model.dof(), Evaluate { model, q })
         .flatten()
-        .ok_or(EvalError::TooManyJoints(model.dof()))
+        .ok_or_else(|| CliError::too_many(model))
 }
 
 /// The evaluation, once the joint count is a const generic.

@@ -1,29 +1,42 @@
 //! `swingarm formulas`: each joint's swing angle and gradient as formulas, in text or
 //! LaTeX, from the compiler's canonical trig form.
 
+use std::path::PathBuf;
+
 use swingarm_codegen::Model;
 use swingarm_codegen::formulas::{Style, formulas};
+
+use crate::error::{ArgumentError, joint_of};
+use crate::files::Inputs;
+use crate::{CliError, load};
+
+/// `swingarm formulas`' arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct FormulasArgs {
+    /// The robot description (D-H TOML, TOML pointer or URDF).
+    pub file: PathBuf,
+    /// Only this joint (numbered from 1).
+    #[arg(long)]
+    pub joint: Option<usize>,
+    /// LaTeX instead of text.
+    #[arg(long)]
+    pub latex: bool,
+}
+
+/// Runs `formulas`: the text to print.
+pub fn run(args: &FormulasArgs) -> Result<String, CliError> {
+    let model = load(&args.file, &mut Inputs::new())?;
+    Ok(render(&model, args.joint, args.latex)?)
+}
 
 /// The formulas of `model`, of joint `joint` only (numbered from 1, as the user typed
 /// it) or of every joint for `None`, in LaTeX when `latex` is set.
 ///
 /// A joint that does not exist is an error naming the valid range.
-pub fn render(model: &Model, joint: Option<usize>, latex: bool) -> Result<String, String> {
-    let n = model.dof();
+pub fn render(model: &Model, joint: Option<usize>, latex: bool) -> Result<String, ArgumentError> {
     let joint = match joint {
         None => None,
-        Some(j) if (1..=n).contains(&j) => Some(j - 1),
-        Some(j) => {
-            let range = if n == 1 {
-                "1".to_string()
-            } else {
-                format!("1 to {n}")
-            };
-            return Err(format!(
-                "error: {} has no joint {j}; its joints are numbered {range}",
-                model.name
-            ));
-        }
+        Some(j) => Some(joint_of(model, "--joint", j)? - 1),
     };
     let style = if latex { Style::Latex } else { Style::Text };
     Ok(formulas(model, joint, style))
@@ -33,24 +46,18 @@ pub fn render(model: &Model, joint: Option<usize>, latex: bool) -> Result<String
 mod tests {
     use super::*;
 
-    fn planar() -> Result<Model, String> {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/planar3r.toml");
-        swingarm_codegen::load(&path)
-            .map(|d| d.model)
-            .map_err(|e| e.to_string())
-    }
-
     #[test]
-    fn joints_are_numbered_from_one() -> Result<(), String> {
-        let model = planar()?;
+    fn joints_are_numbered_from_one() -> Result<(), CliError> {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/planar3r.toml");
+        let model = load(&path, &mut Inputs::new())?;
         let first = render(&model, Some(1), false)?;
         assert!(first.contains("\nJoint 1\n") && !first.contains("Joint 2"));
         assert!(render(&model, None, true)?.contains("\\operatorname{Atan2}"));
         for wrong in [0, 4] {
             assert_eq!(
-                render(&model, Some(wrong), false),
+                render(&model, Some(wrong), false).map_err(|e| e.to_string()),
                 Err(format!(
-                    "error: Planar3R has no joint {wrong}; its joints are numbered 1 to 3"
+                    "--joint {wrong} is not a joint of Planar3R: give a joint from 1 to 3"
                 ))
             );
         }

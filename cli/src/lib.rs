@@ -1,9 +1,15 @@
-//! The library behind the `swingarm` command line: turning a validated description into
-//! the runtime's numbers, and the commands themselves.
+//! The library behind the `swingarm` command line: one module per command, each with its
+//! clap arguments (the typed request) and its `run`; the typed values of the arguments
+//! (`args`), the one way files are read and written (`files`), the one error type
+//! (`error`), and the drawings (`draw`, `plots`, `figure`).
 
+pub mod args;
 pub mod compile;
 pub mod draw;
+pub mod error;
 pub mod eval;
+pub mod figure;
+pub mod files;
 pub mod formulas;
 pub mod plan;
 pub mod plots;
@@ -17,22 +23,48 @@ pub mod table;
 pub mod trace;
 pub mod workspace;
 
+use std::io::Write as _;
 use std::path::Path;
 
 use swingarm_codegen::Model;
 
-/// Reads and validates a description, printing its warnings to stderr.
-pub fn load(file: &Path) -> Result<Model, String> {
-    let described = swingarm_codegen::load(file).map_err(|errors| errors.to_string())?;
-    for warning in &described.warnings {
-        eprintln!("{warning}");
+pub use error::CliError;
+use files::Inputs;
+
+/// Reads and validates the description at `path`, printing its warnings to stderr and
+/// remembering every file it read in `inputs` (so no output can be one of them).
+pub fn load(path: &Path, inputs: &mut Inputs) -> Result<Model, CliError> {
+    inputs.add(path)?;
+    let loaded = swingarm_bridge::load(path)?;
+    for warning in &loaded.warnings {
+        note(warning);
     }
-    Ok(described.model)
+    for file in &loaded.files {
+        inputs.add(file)?;
+    }
+    Ok(loaded.model)
+}
+
+/// Prints one line on stderr: a warning, or where a file was written. A stderr that
+/// cannot be written is no reason to fail the command, so errors are ignored.
+pub fn note(line: impl std::fmt::Display) {
+    let _ = writeln!(std::io::stderr(), "{line}");
 }
 
 /// Pretty JSON with a final newline.
-pub fn to_json(value: &impl serde::Serialize) -> Result<String, String> {
-    serde_json::to_string_pretty(value)
-        .map(|text| text + "\n")
-        .map_err(|why| format!("error: {why}"))
+pub fn to_json(value: &impl serde::Serialize) -> Result<String, CliError> {
+    Ok(serde_json::to_string_pretty(value)? + "\n")
+}
+
+/// `report` as JSON when `json` is set, else as `text` renders it.
+pub fn json_or_text<T: serde::Serialize>(
+    json: bool,
+    report: &T,
+    text: impl FnOnce(&T) -> String,
+) -> Result<String, CliError> {
+    if json {
+        to_json(report)
+    } else {
+        Ok(text(report))
+    }
 }

@@ -2,6 +2,7 @@
 //! brake (Sec. 4, Sec. 6.1.2, Fig. 5), with the numeric reference; report, JSON, drawing.
 
 use std::fmt::Write as _;
+use std::path::PathBuf;
 
 use serde::Serialize;
 use swingarm::failure::{Mode, Weight};
@@ -10,26 +11,66 @@ use swingarm::plan::{BrakeEvent, LockChoice, Plan, PlanOptions, plan_switching};
 use swingarm::{Arm, Config, Joint, Reference};
 use swingarm_codegen::model::{Limits, Model};
 
-use crate::draw::{Drawing, Panel, origins, pick};
-use crate::eval;
-pub(crate) use crate::eval::numbers;
-use swingarm_bridge::{MAX_DOF, WithDof, reference, with_dof};
+use swingarm_bridge::{WithDof, reference, with_dof};
 
-/// What the user asked `plan` for, as written on the command line.
-#[derive(Clone, Debug, PartialEq)]
-pub struct PlanRequest {
-    /// `--failed`: the failed joint, from 1.
+use crate::args::{self, Angles, LockRange, Point, Weights};
+use crate::draw::{self, Drawing, Panel, origins, pick};
+use crate::error::{CliError, joint_of, per_joint};
+pub(crate) use crate::eval::numbers;
+use crate::files::{Inputs, Outputs};
+use crate::{json_or_text, load};
+
+/// `swingarm plan`'s arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct PlanArgs {
+    /// The robot description (D-H TOML, TOML pointer or URDF).
+    pub file: PathBuf,
+    /// The failed joint, numbered from 1.
+    #[arg(long, allow_hyphen_values = true, value_name = "I")]
     pub failed: usize,
-    /// `--start`: joint values, angle syntax.
-    pub start: String,
-    /// `--target`: `x,y` or `x,y,z` (m).
-    pub target: String,
-    /// `--weights`: the diagonal of `W`, default all 1.
-    pub weights: Option<String>,
-    /// `--lock`: one lock value, angle syntax.
-    pub lock: Option<String>,
-    /// `--lock-range`: `LO,HI`, angle syntax.
-    pub lock_range: Option<String>,
+    /// The configuration when it failed, q1,q2,…; angle syntax as for eval (within ±4π).
+    #[arg(long, allow_hyphen_values = true, value_name = "Q1,Q2,…", value_parser = args::angles)]
+    pub start: Angles,
+    /// The hand target x,y or x,y,z in metres (z defaults to 0; each within ±1000 m).
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y[,Z]", value_parser = args::point)]
+    pub target: Point,
+    /// The diagonal of the joint-rate weight W, each from 1e-6 to 1e6 (default all 1;
+    /// Fig. 5 uses 9,4,1).
+    #[arg(long, allow_hyphen_values = true, value_name = "W1,W2,…", value_parser = args::weights)]
+    pub weights: Option<Weights>,
+    /// Lock the failed joint at exactly this value.
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "L",
+        conflicts_with = "lock_range",
+        value_parser = args::one_angle
+    )]
+    pub lock: Option<f64>,
+    /// Choose the lock value in LO,HI (default: the joint's limits, or -pi,pi when free).
+    #[arg(long, allow_hyphen_values = true, value_name = "LO,HI", value_parser = args::lock_range)]
+    pub lock_range: Option<LockRange>,
+    /// Print JSON instead of a report.
+    #[arg(long)]
+    pub json: bool,
+    /// Also draw three configurations of each step to this SVG file.
+    #[arg(long, value_name = "OUT.svg")]
+    pub svg: Option<PathBuf>,
+}
+
+/// Runs `plan`, writing `--svg`: the text or JSON to print.
+pub fn run(args: &PlanArgs) -> Result<String, CliError> {
+    let mut inputs = Inputs::new();
+    let model = load(&args.file, &mut inputs)?;
+    let svg = match &args.svg {
+        Some(path) => Some(Outputs::new(&inputs).file("--svg", path)?),
+        None => None,
+    };
+    let outcome = plan(&model, args)?;
+    if let Some(svg) = &svg {
+        draw::write(&outcome.drawing, svg)?;
+    }
+    json_or_text(args.json, &outcome.report, render_text)
 }
 
 /// The plan; serialised, it is the `--json` output. Fields marked "not in the JSON"
@@ -102,132 +143,35 @@ pub struct PlanOutcome {
     pub drawing: Drawing,
 }
 
-/// Plans for `model` what `request` asks, with the planner's default options.
-pub fn plan(model: &Model, request: &PlanRequest) -> Result<PlanOutcome, String> {
-    let failed = check_failed(model, request.failed)?;
-    let start = parse_start(model, &request.start)?;
-    let target = parse_point("--target", &request.target)?;
-    let weights = parse_weights(model, request.weights.as_deref())?;
-    let lock = parse_lock(model, failed, request)?;
+/// Plans for `model` what `args` asks, with the planner's default options.
+pub fn plan(model: &Model, args: &PlanArgs) -> Result<PlanOutcome, CliError> {
+    let failed = joint_of(model, "--failed", args.failed)?;
+    let start = per_joint(model, "--start", "joint value(s)", &args.start.0)?;
+    let ones = vec![1.0; model.dof()];
+    let weights = match &args.weights {
+        Some(weights) => per_joint(model, "--weights", "value(s)", &weights.0)?,
+        None => &ones,
+    };
     let job = PlanJob {
         model,
         failed,
-        start: &start,
-        target,
-        weights: &weights,
-        lock,
+        start,
+        target: args.target.0,
+        weights,
+        lock: lock_choice(model, failed, args),
     };
-    with_dof(model.dof(), job).unwrap_or_else(|| Err(too_many(model)))
-}
-
-/// The error for an arm the command line does not instantiate.
-pub(crate) fn too_many(model: &Model) -> String {
-    format!(
-        "error: {} has {} joints; the command line handles arms of 1 to {MAX_DOF} joints",
-        model.name,
-        model.dof()
-    )
-}
-
-/// `--failed`: a joint of `model`, from 1.
-pub(crate) fn check_failed(model: &Model, failed: usize) -> Result<usize, String> {
-    let dof = model.dof();
-    if (1..=dof).contains(&failed) {
-        Ok(failed)
-    } else {
-        Err(format!(
-            "error: --failed {failed} is not a joint of {}: give a joint from 1 to {dof}",
-            model.name
-        ))
-    }
-}
-
-/// `--start`: one value per joint in the angle syntax of `eval --q`.
-pub(crate) fn parse_start(model: &Model, text: &str) -> Result<Vec<f64>, String> {
-    let q = angles("--start", text)?;
-    if q.len() == model.dof() {
-        Ok(q)
-    } else {
-        Err(format!(
-            "error: --start gives {} joint value(s) but {} has {} joints; give one value per joint",
-            q.len(),
-            model.name,
-            model.dof()
-        ))
-    }
-}
-
-/// Comma-separated angles (`eval::parse_angles`), errors naming `argument`.
-fn angles(argument: &str, text: &str) -> Result<Vec<f64>, String> {
-    eval::parse_angles(argument, text).map_err(|why| format!("error: {why}"))
-}
-
-/// A point `x,y` or `x,y,z` in metres (z defaults to 0).
-pub(crate) fn parse_point(argument: &str, text: &str) -> Result<[f64; 3], String> {
-    let numbers: Option<Vec<f64>> = text
-        .split(',')
-        .map(|entry| entry.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
-        .collect();
-    match numbers.as_deref() {
-        Some(&[x, y]) => Ok([x, y, 0.0]),
-        Some(&[x, y, z]) => Ok([x, y, z]),
-        _ => Err(format!(
-            "error: {argument} `{text}` is not a point: give x,y or x,y,z in metres"
-        )),
-    }
-}
-
-/// `--weights`: the diagonal of `W`, one positive number per joint; all 1 when absent.
-pub(crate) fn parse_weights(model: &Model, text: Option<&str>) -> Result<Vec<f64>, String> {
-    let Some(text) = text else {
-        return Ok(vec![1.0; model.dof()]);
-    };
-    let weights = text
-        .split(',')
-        .enumerate()
-        .map(|(k, entry)| {
-            let entry = entry.trim();
-            match entry.parse::<f64>() {
-                Ok(w) if w.is_finite() && w > 0.0 => Ok(w),
-                _ => Err(format!(
-                    "error: --weights value {} (`{entry}`) must be a positive number",
-                    k + 1
-                )),
-            }
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    if weights.len() == model.dof() {
-        Ok(weights)
-    } else {
-        Err(format!(
-            "error: --weights gives {} value(s) but {} has {} joints; give the diagonal of W, one per joint",
-            weights.len(),
-            model.name,
-            model.dof()
-        ))
-    }
+    with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))
 }
 
 /// `--lock` or `--lock-range`; by default the failed joint's limits, or [−π, π] when free.
-fn parse_lock(model: &Model, failed: usize, request: &PlanRequest) -> Result<LockChoice, String> {
-    if let Some(text) = &request.lock {
-        return match *angles("--lock", text)?.as_slice() {
-            [value] => Ok(LockChoice::Value(value)),
-            _ => Err(format!("error: --lock `{text}` must be one angle")),
-        };
+fn lock_choice(model: &Model, failed: usize, args: &PlanArgs) -> LockChoice {
+    if let Some(value) = args.lock {
+        return LockChoice::Value(value);
     }
-    if let Some(text) = &request.lock_range {
-        return match *angles("--lock-range", text)?.as_slice() {
-            [lower, upper] if lower < upper => Ok(LockChoice::Within { lower, upper }),
-            [_, _] => Err(format!(
-                "error: --lock-range `{text}`: the lower end must be below the upper (use --lock for one value)"
-            )),
-            _ => Err(format!(
-                "error: --lock-range `{text}` must be two angles, LO,HI"
-            )),
-        };
+    if let Some(LockRange { lower, upper }) = args.lock_range {
+        return LockChoice::Within { lower, upper };
     }
-    Ok(match model.links.get(failed - 1).map(|link| link.limits) {
+    match model.links.get(failed - 1).map(|link| link.limits) {
         Some(Limits::Range { lower, upper }) => LockChoice::Within {
             lower: lower.radians(),
             upper: upper.radians(),
@@ -236,7 +180,7 @@ fn parse_lock(model: &Model, failed: usize, request: &PlanRequest) -> Result<Loc
             lower: -std::f64::consts::PI,
             upper: std::f64::consts::PI,
         },
-    })
+    }
 }
 
 /// The planning, once the joint count is a const generic.
@@ -250,11 +194,12 @@ struct PlanJob<'a> {
 }
 
 impl WithDof for PlanJob<'_> {
-    type Output = Result<PlanOutcome, String>;
+    type Output = Result<PlanOutcome, CliError>;
 
-    fn run<const N: usize>(self) -> Result<PlanOutcome, String> {
-        let arm = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
-        let joint = Joint::<N>::new(self.failed).ok_or_else(|| too_many(self.model))?;
+    fn run<const N: usize>(self) -> Result<PlanOutcome, CliError> {
+        let too_many = || CliError::too_many(self.model);
+        let arm = reference::<N>(self.model).ok_or_else(too_many)?;
+        let joint = Joint::<N>::new(self.failed).ok_or_else(too_many)?;
         let start = Config::<N>::from_row_slice(self.start);
         let weight = Weight::<N>::from_diagonal(&SVector::<f64, N>::from_row_slice(self.weights));
         let plan = plan_switching(
@@ -265,8 +210,7 @@ impl WithDof for PlanJob<'_> {
             &weight,
             self.lock,
             &PlanOptions::default(),
-        )
-        .map_err(|why| format!("error: {why}"))?;
+        )?;
         let drawing = drawing(&arm, &plan, self.target);
         Ok(PlanOutcome {
             report: report(self.model, &plan, self.target),

@@ -2,8 +2,6 @@
 //! plotters' chart builder on its SVG backend and its built-in fallback text (no font
 //! library): ticked axes with units, a legend, one colour per series, a caption below.
 
-use std::path::Path;
-
 use plotters::backend::SVGBackend;
 use plotters::chart::{ChartBuilder, SeriesLabelPosition};
 use plotters::drawing::IntoDrawingArea;
@@ -11,7 +9,9 @@ use plotters::element::PathElement;
 use plotters::series::{DashedLineSeries, LineSeries};
 use plotters::style::{Color, IntoFont, RGBColor, WHITE};
 
-use crate::draw::{self, CAPTION_FONT, GRID, INK, LINE};
+use crate::CliError;
+use crate::draw::{self, CAPTION_FONT, DrawError, GRID, INK, LINE};
+use crate::files::Output;
 
 /// One line of a plot.
 #[derive(Clone, Debug, PartialEq)]
@@ -52,23 +52,20 @@ pub const PALETTE: [RGBColor; 6] = [
 /// Plot size without the caption (px).
 const SIZE: (u32, u32) = (720, 440);
 
-/// Writes `plot` as an SVG file at `path`; errors name `argument` (`--svg`).
-pub fn write(plot: &Plot, path: &Path, argument: &str) -> Result<(), String> {
-    let text = svg(plot).map_err(|why| format!("error: {argument}: cannot draw: {why}"))?;
-    std::fs::write(path, text)
-        .map_err(|why| format!("error: {argument}: cannot write {}: {why}", path.display()))
+/// Writes `plot` as an SVG file to `output`, saying so on stderr.
+pub fn write(plot: &Plot, output: &Output) -> Result<(), CliError> {
+    draw::write_svg(svg(plot), output)
 }
 
 /// The plot as SVG text.
-pub fn svg(plot: &Plot) -> Result<String, String> {
+pub fn svg(plot: &Plot) -> Result<String, DrawError> {
     let caption = draw::wrap(&plot.caption, SIZE.0 as i32 - 40, CAPTION_FONT);
     let height = SIZE.1 + 10 + (LINE * caption.len() as i32) as u32;
     let (x, y) = bounds(plot);
     let mut text = String::new();
     {
         let root = SVGBackend::with_string(&mut text, (SIZE.0, height)).into_drawing_area();
-        let fail = |why: &dyn std::fmt::Display| why.to_string();
-        root.fill(&WHITE).map_err(|e| fail(&e))?;
+        root.fill(&WHITE).map_err(DrawError::of)?;
         let (top, bottom) = root.split_vertically(SIZE.1);
         let mut chart = ChartBuilder::on(&top)
             .caption(&plot.title, ("sans-serif", 18).into_font().color(&INK))
@@ -76,7 +73,7 @@ pub fn svg(plot: &Plot) -> Result<String, String> {
             .x_label_area_size(40)
             .y_label_area_size(70)
             .build_cartesian_2d(x.0..x.1, y.0..y.1)
-            .map_err(|e| fail(&e))?;
+            .map_err(DrawError::of)?;
         chart
             .configure_mesh()
             .light_line_style(GRID.mix(0.5))
@@ -89,7 +86,7 @@ pub fn svg(plot: &Plot) -> Result<String, String> {
             .x_labels(8)
             .y_labels(8)
             .draw()
-            .map_err(|e| fail(&e))?;
+            .map_err(DrawError::of)?;
         let mut colours = PALETTE.iter().cycle();
         for series in &plot.series {
             let points = series
@@ -100,11 +97,11 @@ pub fn svg(plot: &Plot) -> Result<String, String> {
             let (colour, annotation) = if series.reference {
                 let style = INK.stroke_width(1);
                 let line = DashedLineSeries::new(points, 6, 4, style);
-                (INK, chart.draw_series(line).map_err(|e| fail(&e))?)
+                (INK, chart.draw_series(line).map_err(DrawError::of)?)
             } else {
                 let colour = colours.next().copied().unwrap_or(INK);
                 let line = LineSeries::new(points, colour.stroke_width(2));
-                (colour, chart.draw_series(line).map_err(|e| fail(&e))?)
+                (colour, chart.draw_series(line).map_err(DrawError::of)?)
             };
             annotation
                 .label(series.label.as_str())
@@ -119,9 +116,9 @@ pub fn svg(plot: &Plot) -> Result<String, String> {
             .border_style(INK)
             .label_font(("sans-serif", 13).into_font().color(&INK))
             .draw()
-            .map_err(|e| fail(&e))?;
-        draw::lines(&bottom, &caption, (20, 4), CAPTION_FONT).map_err(|e| fail(&e))?;
-        root.present().map_err(|e| fail(&e))?;
+            .map_err(DrawError::of)?;
+        draw::lines(&bottom, &caption, (20, 4), CAPTION_FONT).map_err(DrawError::of)?;
+        root.present().map_err(DrawError::of)?;
     }
     Ok(text)
 }

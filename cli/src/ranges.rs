@@ -3,14 +3,18 @@
 //! attain each segment end (like Eqs. 53–54); text or JSON.
 
 use std::fmt::Write as _;
+use std::path::PathBuf;
 
 use serde::Serialize;
 use swingarm::JointLimits;
 use swingarm::ranges::{JointRange, RangeOptions, joint_ranges};
 use swingarm_codegen::model::Model;
 
-use crate::plan::{numbers, too_many};
 use swingarm_bridge::{WithDof, reference, with_dof};
+
+use crate::files::Inputs;
+use crate::plan::numbers;
+use crate::{CliError, json_or_text, load};
 
 /// Every joint's `K_i`; serialised, it is the `--json` output.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -54,9 +58,25 @@ pub struct WitnessEnd {
     pub value: f64,
 }
 
+/// `swingarm ranges`' arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct RangesArgs {
+    /// The robot description (D-H TOML, TOML pointer or URDF).
+    pub file: PathBuf,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs `ranges`: the text or JSON to print.
+pub fn run(args: &RangesArgs) -> Result<String, CliError> {
+    let model = load(&args.file, &mut Inputs::new())?;
+    json_or_text(args.json, &ranges(&model)?, render_text)
+}
+
 /// `K_i` of every joint of `model`, with the range finder's default options.
-pub fn ranges(model: &Model) -> Result<RangesReport, String> {
-    with_dof(model.dof(), RangesJob { model }).unwrap_or_else(|| Err(too_many(model)))
+pub fn ranges(model: &Model) -> Result<RangesReport, CliError> {
+    with_dof(model.dof(), RangesJob { model }).unwrap_or_else(|| Err(CliError::too_many(model)))
 }
 
 /// The search, once the joint count is a const generic.
@@ -65,10 +85,10 @@ struct RangesJob<'a> {
 }
 
 impl WithDof for RangesJob<'_> {
-    type Output = Result<RangesReport, String>;
+    type Output = Result<RangesReport, CliError>;
 
-    fn run<const N: usize>(self) -> Result<RangesReport, String> {
-        let arm = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
+    fn run<const N: usize>(self) -> Result<RangesReport, CliError> {
+        let arm = reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
         let facts = swingarm_codegen::trig::facts(self.model);
         let joints = joint_ranges(&arm, &RangeOptions::default())
             .iter()

@@ -16,6 +16,9 @@ use swingarm::failure::FailureKinematics;
 use swingarm_generated::{K1207i, Planar3R};
 
 use crate::draw::{self, Drawing, Panel};
+use crate::error::{ArgumentError, CliError};
+use crate::files::{FileError, Inputs, Output, Outputs};
+use crate::json_or_text;
 use crate::plots::{self, Plot, Series};
 
 /// The bundled scenarios' names.
@@ -93,16 +96,48 @@ pub struct ScenarioOutcome {
     pub drawing: Drawing,
 }
 
+/// `swingarm scenario`'s arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct ScenarioArgs {
+    /// The bundled scenario.
+    #[arg(value_parser = clap::builder::PossibleValuesParser::new(NAMES))]
+    pub name: String,
+    /// Print JSON instead of a timeline.
+    #[arg(long)]
+    pub json: bool,
+    /// Also plot the timeline to this SVG file, and the arm beside it (OUT_arm.svg).
+    #[arg(long, value_name = "OUT.svg")]
+    pub svg: Option<PathBuf>,
+}
+
+/// Runs `scenario`, writing `--svg` and the arm beside it: the text or JSON to print.
+pub fn run_command(args: &ScenarioArgs) -> Result<String, CliError> {
+    let inputs = Inputs::new();
+    let files = match &args.svg {
+        Some(svg) => Some(ScenarioFiles::plan(&mut Outputs::new(&inputs), svg)?),
+        None => None,
+    };
+    let outcome = run(&args.name)?;
+    if let Some(files) = &files {
+        files.write(&outcome)?;
+    }
+    json_or_text(args.json, &outcome.report, render_text)
+}
+
 /// Runs the bundled scenario `name`.
-pub fn run(name: &str) -> Result<ScenarioOutcome, String> {
+pub fn run(name: &str) -> Result<ScenarioOutcome, CliError> {
     match name {
         n if n == PLANAR_FIG5.name => run_on(&Planar3R, &PLANAR_FIG5),
         n if n == PLANAR_LINE.name => run_on(&Planar3R, &PLANAR_LINE),
         n if n == K1207I_JOINT2.name => run_on(&K1207i, &K1207I_JOINT2),
-        other => Err(format!(
-            "error: no scenario `{other}`; the bundled ones are {}",
-            NAMES.join(", ")
-        )),
+        other => Err(ArgumentError::Refused {
+            argument: "NAME",
+            message: format!(
+                "`{other}` is no scenario; the bundled ones are {}",
+                NAMES.join(", ")
+            ),
+        }
+        .into()),
     }
 }
 
@@ -111,12 +146,15 @@ pub fn run(name: &str) -> Result<ScenarioOutcome, String> {
 fn run_on<A: FailureKinematics<N>, const N: usize>(
     arm: &A,
     scenario: &Scenario<N>,
-) -> Result<ScenarioOutcome, String> {
+) -> Result<ScenarioOutcome, CliError> {
     let reference = Reference::new(arm.name(), *arm.chain());
     let ranges = lock_ranges(&reference);
     let timeline = scenario
         .run(arm, ranges, RECORD)
-        .map_err(|why| format!("error: scenario {}: {why}", scenario.name))?;
+        .map_err(|source| CliError::Scenario {
+            name: scenario.name,
+            source,
+        })?;
     let report = report(arm.name(), scenario, &timeline);
     Ok(ScenarioOutcome {
         plot: timeline_plot(&report),
@@ -329,14 +367,29 @@ fn snapshots<const N: usize>(
     }
 }
 
-/// Writes the timeline plot to `svg` and the snapshots beside it (`STEM_arm.svg`);
-/// returns the paths written.
-pub fn write(outcome: &ScenarioOutcome, svg: &Path) -> Result<Vec<PathBuf>, String> {
-    plots::write(&outcome.plot, svg, "--svg")?;
-    let stem = svg
-        .file_stem()
-        .map_or_else(|| "scenario".into(), |s| s.to_string_lossy());
-    let arm = svg.with_file_name(format!("{stem}_arm.svg"));
-    draw::write(&outcome.drawing, &arm)?;
-    Ok(vec![svg.to_path_buf(), arm])
+/// The files a scenario writes: the timeline plot and the arm beside it.
+#[derive(Clone, Debug)]
+pub struct ScenarioFiles {
+    plot: Output,
+    arm: Output,
+}
+
+impl ScenarioFiles {
+    /// Plans the timeline plot `svg` and the snapshots beside it (`STEM_arm.svg`).
+    pub fn plan(outputs: &mut Outputs<'_>, svg: &Path) -> Result<ScenarioFiles, FileError> {
+        let stem = svg
+            .file_stem()
+            .map_or_else(|| "scenario".into(), |s| s.to_string_lossy());
+        let arm = svg.with_file_name(format!("{stem}_arm.svg"));
+        Ok(ScenarioFiles {
+            plot: outputs.file("--svg", svg)?,
+            arm: outputs.file("--svg", &arm)?,
+        })
+    }
+
+    /// Writes the plot and the snapshots of `outcome`.
+    pub fn write(&self, outcome: &ScenarioOutcome) -> Result<(), CliError> {
+        plots::write(&outcome.plot, &self.plot)?;
+        draw::write(&outcome.drawing, &self.arm)
+    }
 }

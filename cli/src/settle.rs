@@ -7,31 +7,18 @@ use std::path::PathBuf;
 
 use serde::Serialize;
 use swingarm::dynamics::{
-    Motor, Release, ReleaseOptions, Settling, oscillation_period, release, settling,
+    DynamicsError, Motor, Release, ReleaseOptions, Settling, oscillation_period, release, settling,
 };
 use swingarm::{Config, Joint};
 use swingarm_codegen::model::Model;
 
-use crate::eval;
-use crate::plan::too_many;
-use crate::plots::{self, Plot, Series};
 use swingarm_bridge::{WithDof, reference, with_dof};
 
-/// The longest release `release` simulates (s).
-pub const MAX_RELEASE: f64 = 600.0;
-
-/// The joint, configuration and motor a `settle` or `release` asks about, as written.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SettleRequest {
-    /// `--joint`: the free-swinging joint, from 1.
-    pub joint: usize,
-    /// `--q`: joint values, angle syntax.
-    pub q: String,
-    /// `--motor-inertia`: added to `M_ii` (kg·m²).
-    pub motor_inertia: f64,
-    /// `--motor-friction`: added to `V_ii` (N·m·s/rad).
-    pub motor_friction: f64,
-}
+use crate::args::{self, Angles};
+use crate::error::{ArgumentError, CliError, joint_of, per_joint};
+use crate::files::{Inputs, Outputs};
+use crate::plots::{self, Plot, Series};
+use crate::{json_or_text, load, note};
 
 /// The settling figures; serialised, they are `settle --json`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -76,54 +63,35 @@ impl SettleReport {
     }
 }
 
-/// Eqs. 13–15 for `model` as `request` asks.
-pub fn settle(model: &Model, request: &SettleRequest) -> Result<SettleReport, String> {
-    let (q, motor) = check(model, request)?;
+/// Eqs. 13–15 for `model` as `args` asks.
+pub fn settle(model: &Model, args: &SettleArgs) -> Result<SettleReport, CliError> {
+    let (q, motor) = check(model, args)?;
     let job = SettleJob {
         model,
-        joint: request.joint,
-        q: &q,
+        joint: args.joint,
+        q,
         motor,
     };
-    with_dof(model.dof(), job).unwrap_or_else(|| Err(too_many(model)))
+    with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))
 }
 
-/// `--joint`, `--q` and the motor checked against `model`.
-fn check(model: &Model, request: &SettleRequest) -> Result<(Vec<f64>, Motor), String> {
-    let dof = model.dof();
-    if !(1..=dof).contains(&request.joint) {
-        return Err(format!(
-            "error: --joint {} is not a joint of {}: give a joint from 1 to {dof}",
-            request.joint, model.name
-        ));
-    }
-    let q = eval::parse_angles("--q", &request.q).map_err(|why| format!("error: {why}"))?;
-    if q.len() != dof {
-        return Err(format!(
-            "error: --q gives {} joint value(s) but {} has {dof} joints; give one value per joint",
-            q.len(),
-            model.name
-        ));
-    }
-    let part = |argument: &str, value: f64| {
-        if value.is_finite() && value >= 0.0 {
-            Ok(value)
-        } else {
-            Err(format!(
-                "error: {argument} {value} must be a finite number, zero or more"
-            ))
-        }
-    };
+/// `--joint` and `--q` checked against `model`, and the motor.
+fn check<'a>(model: &Model, args: &'a SettleArgs) -> Result<(&'a [f64], Motor), ArgumentError> {
+    joint_of(model, "--joint", args.joint)?;
+    let q = per_joint(model, "--q", "joint value(s)", &args.q.0)?;
     let motor = Motor {
-        inertia: part("--motor-inertia", request.motor_inertia)?,
-        friction: part("--motor-friction", request.motor_friction)?,
+        inertia: args.motor_inertia,
+        friction: args.motor_friction,
     };
     Ok((q, motor))
 }
 
-/// The runtime's error for joint `joint` at `--q`, as a message.
-fn failed(joint: usize, why: impl std::fmt::Display) -> String {
-    format!("error: joint {joint} at --q has no settling figures: {why}")
+/// The runtime's error for joint `joint` at `--q`.
+fn failed(joint: usize) -> impl Fn(DynamicsError) -> CliError {
+    move |source| CliError::Dynamics {
+        context: format!("joint {joint} at --q has no settling figures"),
+        source,
+    }
 }
 
 /// `settle`, once the joint count is a const generic.
@@ -135,13 +103,14 @@ struct SettleJob<'a> {
 }
 
 impl WithDof for SettleJob<'_> {
-    type Output = Result<SettleReport, String>;
+    type Output = Result<SettleReport, CliError>;
 
-    fn run<const N: usize>(self) -> Result<SettleReport, String> {
-        let arm = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
-        let joint = Joint::<N>::new(self.joint).ok_or_else(|| too_many(self.model))?;
+    fn run<const N: usize>(self) -> Result<SettleReport, CliError> {
+        let too_many = || CliError::too_many(self.model);
+        let arm = reference::<N>(self.model).ok_or_else(too_many)?;
+        let joint = Joint::<N>::new(self.joint).ok_or_else(too_many)?;
         let q = Config::<N>::from_row_slice(self.q);
-        let figures = settling(&arm, joint, &q, self.motor).map_err(|e| failed(self.joint, e))?;
+        let figures = settling(&arm, joint, &q, self.motor).map_err(failed(self.joint))?;
         Ok(SettleReport::new(&self.model.name, self.joint, &figures))
     }
 }
@@ -179,17 +148,6 @@ pub fn render_text(report: &SettleReport) -> String {
     out
 }
 
-/// What `release` asks for beyond the joint and configuration.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ReleaseRequest {
-    /// The joint, configuration (the other joints are held there) and motor.
-    pub settle: SettleRequest,
-    /// `--offset-deg`: where the joint is let go, from its equilibrium (degrees).
-    pub offset_deg: f64,
-    /// `--duration`: how long to simulate (s).
-    pub duration: f64,
-}
-
 /// The release experiment; serialised, it is `release --json`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ReleaseReport {
@@ -219,34 +177,22 @@ pub struct ReleaseReport {
     pub linear: Vec<f64>,
 }
 
-/// The release experiment for `model` as `request` asks.
-pub fn release_joint(model: &Model, request: &ReleaseRequest) -> Result<ReleaseReport, String> {
-    let (q, motor) = check(model, &request.settle)?;
-    if !request.offset_deg.is_finite() {
-        return Err(format!(
-            "error: --offset-deg {} must be a finite angle in degrees",
-            request.offset_deg
-        ));
-    }
-    if !(request.duration > 0.0 && request.duration <= MAX_RELEASE) {
-        return Err(format!(
-            "error: --duration {} must be positive and at most {MAX_RELEASE} s",
-            request.duration
-        ));
-    }
+/// The release experiment for `model` as `args` asks.
+pub fn release_joint(model: &Model, args: &ReleaseArgs) -> Result<ReleaseReport, CliError> {
+    let (q, motor) = check(model, &args.settle)?;
     let options = ReleaseOptions {
-        duration: request.duration,
+        duration: args.duration,
         motor,
         ..ReleaseOptions::default()
     };
     let job = ReleaseJob {
         model,
-        joint: request.settle.joint,
-        q: &q,
-        offset: request.offset_deg.to_radians(),
+        joint: args.settle.joint,
+        q,
+        offset: args.offset_deg.to_radians(),
         options,
     };
-    with_dof(model.dof(), job).unwrap_or_else(|| Err(too_many(model)))
+    with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))
 }
 
 /// `release`, once the joint count is a const generic.
@@ -259,14 +205,15 @@ struct ReleaseJob<'a> {
 }
 
 impl WithDof for ReleaseJob<'_> {
-    type Output = Result<ReleaseReport, String>;
+    type Output = Result<ReleaseReport, CliError>;
 
-    fn run<const N: usize>(self) -> Result<ReleaseReport, String> {
-        let arm = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
-        let joint = Joint::<N>::new(self.joint).ok_or_else(|| too_many(self.model))?;
+    fn run<const N: usize>(self) -> Result<ReleaseReport, CliError> {
+        let too_many = || CliError::too_many(self.model);
+        let arm = reference::<N>(self.model).ok_or_else(too_many)?;
+        let joint = Joint::<N>::new(self.joint).ok_or_else(too_many)?;
         let q = Config::<N>::from_row_slice(self.q);
-        let run: Release = release(&arm, joint, &q, self.offset, &self.options)
-            .map_err(|e| failed(self.joint, e))?;
+        let run: Release =
+            release(&arm, joint, &q, self.offset, &self.options).map_err(failed(self.joint))?;
         let period = |e: &[f64]| oscillation_period(&run.time, e, 0.0);
         Ok(ReleaseReport {
             settling: SettleReport::new(&self.model.name, self.joint, &run.settling),
@@ -354,45 +301,23 @@ pub fn release_csv(report: &ReleaseReport) -> String {
 /// `swingarm settle`'s arguments.
 #[derive(Clone, Debug, PartialEq, clap::Args)]
 pub struct SettleArgs {
-    /// The robot description (TOML).
+    /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
     /// The free-swinging joint, numbered from 1.
     #[arg(long, allow_hyphen_values = true, value_name = "I")]
     pub joint: usize,
-    /// The configuration q1,q2,…; angle syntax as for eval.
-    #[arg(long, allow_hyphen_values = true, value_name = "Q1,Q2,…")]
-    pub q: String,
-    /// Inertia of a still-engaged motor, added to M_ii (kg·m²).
-    #[arg(
-        long,
-        default_value_t = 0.0,
-        allow_hyphen_values = true,
-        value_name = "J"
-    )]
+    /// The configuration q1,q2,…; angle syntax as for eval (within ±4π).
+    #[arg(long, allow_hyphen_values = true, value_name = "Q1,Q2,…", value_parser = args::angles)]
+    pub q: Angles,
+    /// Inertia of a still-engaged motor, added to M_ii (kg·m², 0 to 1e6).
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_name = "J", value_parser = args::motor)]
     pub motor_inertia: f64,
-    /// Viscous friction of a still-engaged motor, added to V_ii (N·m·s/rad).
-    #[arg(
-        long,
-        default_value_t = 0.0,
-        allow_hyphen_values = true,
-        value_name = "F"
-    )]
+    /// Viscous friction of a still-engaged motor, added to V_ii (N·m·s/rad, 0 to 1e6).
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_name = "F", value_parser = args::motor)]
     pub motor_friction: f64,
     /// Print JSON instead of a list.
     #[arg(long)]
     pub json: bool,
-}
-
-impl SettleArgs {
-    /// The request these arguments make.
-    fn request(&self) -> SettleRequest {
-        SettleRequest {
-            joint: self.joint,
-            q: self.q.clone(),
-            motor_inertia: self.motor_inertia,
-            motor_friction: self.motor_friction,
-        }
-    }
 }
 
 /// `swingarm release`'s arguments.
@@ -401,21 +326,12 @@ pub struct ReleaseArgs {
     /// The joint, the configuration the other joints are held at, the motor, `--json`.
     #[command(flatten)]
     pub settle: SettleArgs,
-    /// Where the joint is let go, from its equilibrium (degrees; Sec. 2.3 used 25).
-    #[arg(
-        long,
-        default_value_t = 25.0,
-        allow_hyphen_values = true,
-        value_name = "DEG"
-    )]
+    /// Where the joint is let go, from its equilibrium (degrees, within ±180; Sec. 2.3
+    /// used 25).
+    #[arg(long, default_value = "25", allow_hyphen_values = true, value_name = "DEG", value_parser = args::offset_deg)]
     pub offset_deg: f64,
-    /// How long to simulate (s).
-    #[arg(
-        long,
-        default_value_t = 10.0,
-        allow_hyphen_values = true,
-        value_name = "T"
-    )]
+    /// How long to simulate (s, 0.1 to 600).
+    #[arg(long, default_value = "10", allow_hyphen_values = true, value_name = "T", value_parser = args::duration)]
     pub duration: f64,
     /// Also plot ε against time, nonlinear and linear (Fig. 3), to this SVG file.
     #[arg(long, value_name = "OUT.svg")]
@@ -425,46 +341,33 @@ pub struct ReleaseArgs {
     pub csv: Option<PathBuf>,
 }
 
-/// Pretty JSON with a final newline.
-fn json(value: &impl Serialize) -> Result<String, String> {
-    serde_json::to_string_pretty(value)
-        .map(|text| text + "\n")
-        .map_err(|why| format!("error: {why}"))
+/// Runs `settle`: the text or JSON to print.
+pub fn run_settle(args: &SettleArgs) -> Result<String, CliError> {
+    let model = load(&args.file, &mut Inputs::new())?;
+    let report = settle(&model, args)?;
+    json_or_text(args.json, &report, render_text)
 }
 
-/// Runs `settle` on `model`: the text or JSON to print.
-pub fn run_settle(model: &Model, args: &SettleArgs) -> Result<String, String> {
-    let report = settle(model, &args.request())?;
-    if args.json {
-        json(&report)
-    } else {
-        Ok(render_text(&report))
-    }
-}
-
-/// Runs `release` on `model`, writing `--svg` and `--csv`: the text or JSON to print,
-/// and the paths written.
-pub fn run_release(model: &Model, args: &ReleaseArgs) -> Result<(String, Vec<PathBuf>), String> {
-    let request = ReleaseRequest {
-        settle: args.settle.request(),
-        offset_deg: args.offset_deg,
-        duration: args.duration,
+/// Runs `release`, writing `--svg` and `--csv`: the text or JSON to print.
+pub fn run_release(args: &ReleaseArgs) -> Result<String, CliError> {
+    let mut inputs = Inputs::new();
+    let model = load(&args.settle.file, &mut inputs)?;
+    let mut outputs = Outputs::new(&inputs);
+    let svg = match &args.svg {
+        Some(path) => Some(outputs.file("--svg", path)?),
+        None => None,
     };
-    let report = release_joint(model, &request)?;
-    let mut written = Vec::new();
-    if let Some(path) = &args.svg {
-        plots::write(&release_plot(&report), path, "--svg")?;
-        written.push(path.clone());
-    }
-    if let Some(path) = &args.csv {
-        std::fs::write(path, release_csv(&report))
-            .map_err(|why| format!("error: --csv: cannot write {}: {why}", path.display()))?;
-        written.push(path.clone());
-    }
-    let text = if args.settle.json {
-        json(&report)?
-    } else {
-        render_release(&report)
+    let csv = match &args.csv {
+        Some(path) => Some(outputs.file("--csv", path)?),
+        None => None,
     };
-    Ok((text, written))
+    let report = release_joint(&model, args)?;
+    if let Some(svg) = &svg {
+        plots::write(&release_plot(&report), svg)?;
+    }
+    if let Some(csv) = &csv {
+        csv.write(release_csv(&report).as_bytes())?;
+        note(format_args!("wrote {}", csv.path().display()));
+    }
+    json_or_text(args.settle.json, &report, render_release)
 }

@@ -3,7 +3,7 @@
 //! (Sec. 6.1.3, Figs. 6 and 7); JSON additions, CSV files and the two plots.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use serde::Serialize;
 use swingarm::dynamics::{
@@ -12,7 +12,9 @@ use swingarm::dynamics::{
 use swingarm::trajectory::Sample;
 use swingarm::{Joint, Reference};
 
+use crate::files::{FileError, Output, Outputs};
 use crate::plots::{self, Plot, Series};
+use crate::{CliError, note};
 
 /// What the trace's dynamics add to its JSON (flattened into it).
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -73,28 +75,14 @@ fn options() -> SimulationOptions {
     }
 }
 
-/// `--durations`: comma-separated positive durations in seconds, none repeated.
-pub fn parse_durations(text: &str) -> Result<Vec<f64>, String> {
-    let mut durations: Vec<f64> = Vec::new();
-    for (k, entry) in text.split(',').enumerate() {
-        let entry = entry.trim();
-        match entry.parse::<f64>() {
-            Ok(t) if t.is_finite() && t > 0.0 && !durations.contains(&t) => durations.push(t),
-            Ok(t) if durations.contains(&t) => {
-                return Err(format!(
-                    "error: --durations value {} (`{entry}`) repeats an earlier one",
-                    k + 1
-                ));
-            }
-            _ => {
-                return Err(format!(
-                    "error: --durations value {} (`{entry}`) is not a positive number of seconds; give T1,T2,… such as 4,8,16,32",
-                    k + 1
-                ));
-            }
-        }
+/// The durations simulated: the trace's own and each of `durations`, sorted, once each.
+pub fn simulated(duration: f64, durations: Option<&[f64]>) -> Vec<f64> {
+    let mut wanted: Vec<f64> = durations.unwrap_or_default().to_vec();
+    if !wanted.contains(&duration) {
+        wanted.push(duration);
     }
-    Ok(durations)
+    wanted.sort_by(f64::total_cmp);
+    wanted
 }
 
 /// The dynamics of a free-swinging trace: `samples` traced in `duration` seconds, then
@@ -107,16 +95,15 @@ pub fn dynamics<const N: usize>(
     samples: &[Sample<N>],
     duration: f64,
     durations: Option<&[f64]>,
-) -> Result<(TraceDynamics, Vec<Run>), String> {
+) -> Result<(TraceDynamics, Vec<Run>), CliError> {
     let mut zeta = [f64::INFINITY, f64::NEG_INFINITY];
     let mut omega = zeta;
     for sample in samples {
-        let figures = settling(arm, joint, &sample.q, Motor::NONE).map_err(|why| {
-            format!(
-                "error: --dynamics: no settling figures at t = {:.3} s: {why}",
-                sample.t
-            )
-        })?;
+        let figures =
+            settling(arm, joint, &sample.q, Motor::NONE).map_err(|source| CliError::Dynamics {
+                context: format!("--dynamics: no settling figures at t = {:.3} s", sample.t),
+                source,
+            })?;
         zeta = [
             zeta[0].min(figures.damping_ratio),
             zeta[1].max(figures.damping_ratio),
@@ -126,11 +113,7 @@ pub fn dynamics<const N: usize>(
             omega[1].max(figures.natural_frequency),
         ];
     }
-    let mut wanted: Vec<f64> = durations.unwrap_or_default().to_vec();
-    if !wanted.contains(&duration) {
-        wanted.push(duration);
-    }
-    wanted.sort_by(f64::total_cmp);
+    let wanted = simulated(duration, durations);
     let runs = std::thread::scope(|scope| {
         let handles: Vec<_> = wanted
             .iter()
@@ -141,12 +124,14 @@ pub fn dynamics<const N: usize>(
             .map(|handle| {
                 handle
                     .join()
-                    .unwrap_or_else(|_| Err("error: --dynamics: a simulation failed".into()))
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
             })
-            .collect::<Result<Vec<Run>, String>>()
+            .collect::<Result<Vec<Run>, CliError>>()
     })?;
     let report_of = |t: f64| runs.iter().find(|run| run.report.duration == t);
-    let own = report_of(duration).ok_or("error: --dynamics: the trace's simulation is missing")?;
+    let own =
+        report_of(duration).ok_or(CliError::Internal("the trace's own simulation is missing"))?;
+    let (max_joint_error, max_hand_error) = (own.report.max_joint_error, own.report.max_hand_error);
     let simulations = durations.map(|list| {
         list.iter()
             .filter_map(|&t| report_of(t).map(|run| run.report.clone()))
@@ -155,8 +140,8 @@ pub fn dynamics<const N: usize>(
     let report = TraceDynamics {
         zeta_range: zeta,
         omega_n_range: omega,
-        max_joint_error: own.report.max_joint_error,
-        max_hand_error: own.report.max_hand_error,
+        max_joint_error,
+        max_hand_error,
         simulations,
     };
     Ok((report, runs))
@@ -169,7 +154,7 @@ fn simulate<const N: usize>(
     samples: &[Sample<N>],
     traced: f64,
     duration: f64,
-) -> Result<Run, String> {
+) -> Result<Run, CliError> {
     let scale = duration / traced;
     let scaled: Vec<Sample<N>> = samples
         .iter()
@@ -178,8 +163,9 @@ fn simulate<const N: usize>(
             ..*s
         })
         .collect();
-    let fail = |why: swingarm::dynamics::DynamicsError| {
-        format!("error: --dynamics: simulating {duration} s failed: {why}")
+    let fail = |source| CliError::Dynamics {
+        context: format!("--dynamics: simulating {duration} s failed"),
+        source,
     };
     let spline = JointSpline::from_samples(&scaled).map_err(fail)?;
     let run: Tracking<N> = track(arm, joint, &spline, &options()).map_err(fail)?;
@@ -219,8 +205,8 @@ pub fn csv(run: &Run) -> String {
 }
 
 /// The file name of a run's CSV: `trace_T{duration}s.csv`.
-pub fn csv_name(run: &Run) -> String {
-    format!("trace_T{}s.csv", run.report.duration)
+pub fn csv_name(duration: f64) -> String {
+    format!("trace_T{duration}s.csv")
 }
 
 /// Fig. 6: the failed joint's error against time, one line per duration.
@@ -273,40 +259,60 @@ pub fn hand_plot(robot: &str, joint: usize, runs: &[Run]) -> Plot {
     }
 }
 
-/// Writes `--svg`'s two plots beside `svg` (its stem + `_error.svg`, `_hand.svg`) and
-/// `--csv`'s files into `csv`, creating the directory; returns the paths written.
-pub fn write(
-    robot: &str,
-    joint: usize,
-    runs: &[Run],
-    svg: Option<&Path>,
-    csv_dir: Option<&Path>,
-) -> Result<Vec<PathBuf>, String> {
-    let mut written = Vec::new();
-    if let Some(svg) = svg {
-        let stem = svg
-            .file_stem()
-            .map_or_else(|| "trace".into(), |s| s.to_string_lossy());
-        for (suffix, plot) in [
-            ("_error.svg", error_plot(robot, joint, runs)),
-            ("_hand.svg", hand_plot(robot, joint, runs)),
-        ] {
-            let path = svg.with_file_name(format!("{stem}{suffix}"));
-            plots::write(&plot, &path, "--svg")?;
-            written.push(path);
+/// The files the dynamics write, planned before anything is computed.
+#[derive(Clone, Debug)]
+pub struct DynamicsFiles {
+    /// Figs. 6 and 7 beside the drawing (`STEM_error.svg`, `STEM_hand.svg`).
+    plots: Option<[Output; 2]>,
+    /// One CSV per simulated duration, in the order of [`simulated`].
+    csv: Vec<Output>,
+}
+
+impl DynamicsFiles {
+    /// Plans `--svg`'s two plots beside `svg` and, for each of `durations` (as
+    /// [`simulated`] lists them), a CSV in the folder `csv`.
+    pub fn plan(
+        outputs: &mut Outputs<'_>,
+        svg: Option<&Path>,
+        csv: Option<&Path>,
+        durations: &[f64],
+    ) -> Result<DynamicsFiles, FileError> {
+        let plots = match svg {
+            Some(svg) => {
+                let stem = svg
+                    .file_stem()
+                    .map_or_else(|| "trace".into(), |s| s.to_string_lossy());
+                let beside = |suffix: &str| svg.with_file_name(format!("{stem}{suffix}"));
+                Some([
+                    outputs.file("--svg", &beside("_error.svg"))?,
+                    outputs.file("--svg", &beside("_hand.svg"))?,
+                ])
+            }
+            None => None,
+        };
+        let mut files = Vec::new();
+        if let Some(dir) = csv {
+            outputs.folder("--csv", dir)?;
+            for &duration in durations {
+                files.push(outputs.created("--csv", &dir.join(csv_name(duration)))?);
+            }
         }
+        Ok(DynamicsFiles { plots, csv: files })
     }
-    if let Some(dir) = csv_dir {
-        std::fs::create_dir_all(dir)
-            .map_err(|why| format!("error: --csv: cannot create {}: {why}", dir.display()))?;
-        for run in runs {
-            let path = dir.join(csv_name(run));
-            std::fs::write(&path, csv(run))
-                .map_err(|why| format!("error: --csv: cannot write {}: {why}", path.display()))?;
-            written.push(path);
+
+    /// Writes the plots of Figs. 6 and 7 and one CSV per run (`runs` as [`dynamics`]
+    /// returns them), saying so on stderr.
+    pub fn write(&self, robot: &str, joint: usize, runs: &[Run]) -> Result<(), CliError> {
+        if let Some([error, hand]) = &self.plots {
+            plots::write(&error_plot(robot, joint, runs), error)?;
+            plots::write(&hand_plot(robot, joint, runs), hand)?;
         }
+        for (run, output) in runs.iter().zip(&self.csv) {
+            output.write(csv(run).as_bytes())?;
+            note(format_args!("wrote {}", output.path().display()));
+        }
+        Ok(())
     }
-    Ok(written)
 }
 
 /// The dynamics as a person reads them, after the trace's table.

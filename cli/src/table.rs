@@ -3,17 +3,21 @@
 //! written to a file, and looked up for one joint and value; coverage, text, JSON.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use serde::Serialize;
 use swingarm::ranges::{RangeOptions, joint_ranges};
 use swingarm::table::{JointTable, Table, TableError};
 use swingarm::{Arm, Joint, Reference, SwingAngles};
-use swingarm_codegen::angle::Angle;
 use swingarm_codegen::model::Model;
 
-use crate::plan::{numbers, too_many};
 use swingarm_bridge::{WithDof, reference, with_dof};
+
+use crate::args;
+use crate::error::{CliError, joint_of};
+use crate::files::{Inputs, Outputs};
+use crate::plan::numbers;
+use crate::{json_or_text, load, note};
 
 /// How much of each `K_i` the table covers, in 1° bins.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,24 +39,40 @@ pub struct JointCoverage {
     pub bins: usize,
 }
 
-/// Builds the table of `model` (its ranges with the default options, then
-/// `Table::build`) recording `robot_name` (default: the description's name), writes it to
-/// `output` and returns its coverage.
-pub fn table(model: &Model, output: &Path, robot_name: Option<&str>) -> Result<Coverage, String> {
-    let robot = match robot_name {
-        None => model.name.clone(),
-        Some(name) if !name.is_empty() && !name.contains(char::is_whitespace) => name.to_owned(),
-        Some(name) => {
-            return Err(format!(
-                "error: --robot-name `{name}` must be one word, without spaces, as the table file records it"
-            ));
-        }
-    };
-    let (text, coverage) =
-        with_dof(model.dof(), BuildJob { model, robot }).unwrap_or_else(|| Err(too_many(model)))?;
-    std::fs::write(output, text)
-        .map_err(|why| format!("error: cannot write {}: {why}", output.display()))?;
-    Ok(coverage)
+/// `swingarm table`'s arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct TableArgs {
+    /// The robot description (D-H TOML, TOML pointer or URDF).
+    pub file: PathBuf,
+    /// Where to write the table.
+    #[arg(short, long, value_name = "OUT")]
+    pub output: PathBuf,
+    /// The robot name the table records (default: the description's name): one word of
+    /// at most 64 characters.
+    #[arg(long, value_name = "NAME", value_parser = args::robot_name)]
+    pub robot_name: Option<String>,
+}
+
+/// Runs `table`, writing `-o`: the coverage to print.
+pub fn run_table(args: &TableArgs) -> Result<String, CliError> {
+    let mut inputs = Inputs::new();
+    let model = load(&args.file, &mut inputs)?;
+    let output = Outputs::new(&inputs).file("-o", &args.output)?;
+    let robot = args
+        .robot_name
+        .clone()
+        .unwrap_or_else(|| model.name.clone());
+    let (text, coverage) = build(&model, robot)?;
+    output.write(text.as_bytes())?;
+    note(format_args!("wrote {}", output.path().display()));
+    Ok(render_coverage(&coverage))
+}
+
+/// The table of `model` (its ranges with the default options, then `Table::build`)
+/// recording `robot`, as text, and its coverage.
+pub fn build(model: &Model, robot: String) -> Result<(String, Coverage), CliError> {
+    with_dof(model.dof(), BuildJob { model, robot })
+        .unwrap_or_else(|| Err(CliError::too_many(model)))
 }
 
 /// The building, once the joint count is a const generic.
@@ -62,10 +82,10 @@ struct BuildJob<'a> {
 }
 
 impl WithDof for BuildJob<'_> {
-    type Output = Result<(String, Coverage), String>;
+    type Output = Result<(String, Coverage), CliError>;
 
     fn run<const N: usize>(self) -> Self::Output {
-        let arm = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
+        let arm = reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
         let ranges = joint_ranges(&arm, &RangeOptions::default());
         let table = Table::build(&arm, &self.robot, &ranges);
         let joints = table
@@ -115,17 +135,33 @@ pub fn render_coverage(coverage: &Coverage) -> String {
     out
 }
 
-/// What the user asked `lookup` for, as written on the command line.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LookupRequest {
-    /// `TABLE`: the table file.
+/// `swingarm lookup`'s arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct LookupArgs {
+    /// The table file written by `swingarm table` (a regular file of at most 1 MiB).
     pub table: PathBuf,
-    /// `--description`: the description file the table should belong to.
+    /// The robot description (D-H TOML, TOML pointer or URDF) the table was built from.
+    #[arg(long, value_name = "FILE")]
     pub description: PathBuf,
-    /// `--joint`: the joint, from 1.
+    /// The failed joint, numbered from 1.
+    #[arg(long, allow_hyphen_values = true, value_name = "I")]
     pub joint: usize,
-    /// `--value`: the joint value, angle syntax.
-    pub value: String,
+    /// The joint value wanted; angle syntax as for eval (-2.1, -120deg, -2pi/3).
+    #[arg(long, allow_hyphen_values = true, value_name = "X", value_parser = args::one_angle)]
+    pub value: f64,
+    /// Print JSON instead of a report.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs `lookup`: the text or JSON to print.
+pub fn run_lookup(args: &LookupArgs) -> Result<String, CliError> {
+    let mut inputs = Inputs::new();
+    let model = load(&args.description, &mut inputs)?;
+    joint_of(&model, "--joint", args.joint)?;
+    let text = inputs.read(&args.table)?;
+    let report = lookup(&model, args, &text)?;
+    json_or_text(args.json, &report, render_lookup)
 }
 
 /// The tabulated configuration; serialised, it is the `--json` output. Fields marked
@@ -151,46 +187,23 @@ pub struct LookupReport {
     pub within_limits: bool,
 }
 
-/// Looks up in `request.table` the configuration for `request.joint` nearest
-/// `request.value`, refusing a table built for another description than `model`.
-pub fn lookup(model: &Model, request: &LookupRequest) -> Result<LookupReport, String> {
+/// Looks up in the table `text` (the file `args.table`) the configuration for
+/// `args.joint` nearest `args.value`, refusing a table built for another description
+/// than `model`.
+pub fn lookup(model: &Model, args: &LookupArgs, text: &str) -> Result<LookupReport, CliError> {
     let dof = model.dof();
-    if !(1..=dof).contains(&request.joint) {
-        return Err(format!(
-            "error: --joint {} is not a joint of {}: give a joint from 1 to {dof}",
-            request.joint, model.name
-        ));
+    if let Some((robot, joints)) = header(text).filter(|(_, joints)| *joints != dof) {
+        return Err(CliError::TableForOtherArm {
+            table: args.table.clone(),
+            robot,
+            joints,
+            arm: model.name.clone(),
+            dof,
+            advice: rebuild(args),
+        });
     }
-    let value = parse_value(&request.value)?;
-    let text = std::fs::read_to_string(&request.table)
-        .map_err(|why| format!("error: cannot read {}: {why}", request.table.display()))?;
-    if let Some((robot, joints)) = header(&text).filter(|(_, joints)| *joints != dof) {
-        return Err(format!(
-            "error: {}: the table was built for {robot} with {joints} joints, not for {} ({dof} joints); {}",
-            request.table.display(),
-            model.name,
-            rebuild(request)
-        ));
-    }
-    let job = LookupJob {
-        model,
-        request,
-        text: &text,
-        value,
-    };
-    with_dof(dof, job).unwrap_or_else(|| Err(too_many(model)))
-}
-
-/// `--value`: one angle in the syntax of `eval --q`.
-fn parse_value(text: &str) -> Result<f64, String> {
-    let value = Angle::parse(text)
-        .map_err(|why| format!("error: --value `{text}`: {why}"))?
-        .radians();
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(format!("error: --value `{text}` is not a finite angle"))
-    }
+    let job = LookupJob { model, args, text };
+    with_dof(dof, job).unwrap_or_else(|| Err(CliError::too_many(model)))
 }
 
 /// The robot name and joint count a table file's header states, if it states them as
@@ -211,49 +224,51 @@ fn header(text: &str) -> Option<(String, usize)> {
 }
 
 /// The advice for a table that belongs to another description.
-fn rebuild(request: &LookupRequest) -> String {
+fn rebuild(args: &LookupArgs) -> String {
     format!(
         "rebuild it with `swingarm table {} -o {}`",
-        request.description.display(),
-        request.table.display()
+        args.description.display(),
+        args.table.display()
     )
 }
 
 /// The lookup, once the joint count is a const generic.
 struct LookupJob<'a> {
     model: &'a Model,
-    request: &'a LookupRequest,
+    args: &'a LookupArgs,
     text: &'a str,
-    value: f64,
 }
 
 impl WithDof for LookupJob<'_> {
-    type Output = Result<LookupReport, String>;
+    type Output = Result<LookupReport, CliError>;
 
     fn run<const N: usize>(self) -> Self::Output {
-        let arm: Reference<N> = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
-        let joint = Joint::<N>::new(self.request.joint).ok_or_else(|| too_many(self.model))?;
-        let path = self.request.table.display();
-        let table = Table::<N>::from_text(self.text).map_err(|why| match why {
-            TableError::Format { line, message } if line > 0 => {
-                format!("error: {path}:{line}: {message}")
-            }
-            other => format!("error: {path}: {other}"),
-        })?;
+        let too_many = || CliError::too_many(self.model);
+        let arm: Reference<N> = reference::<N>(self.model).ok_or_else(too_many)?;
+        let joint = Joint::<N>::new(self.args.joint).ok_or_else(too_many)?;
+        let table_error = |source: TableError, advice: String| CliError::Table {
+            table: self.args.table.clone(),
+            source,
+            advice,
+        };
+        let table =
+            Table::<N>::from_text(self.text).map_err(|why| table_error(why, String::new()))?;
         let q = table
-            .lookup(&arm, joint, self.value)
+            .lookup(&arm, joint, self.args.value)
             .map_err(|why| match why {
                 TableError::OtherDescription { .. } => {
-                    format!(
-                        "error: {path}: {why} with `swingarm table {} -o {path}`",
-                        self.request.description.display()
-                    )
+                    let advice = format!(
+                        " with `swingarm table {} -o {}`",
+                        self.args.description.display(),
+                        self.args.table.display()
+                    );
+                    table_error(why, advice)
                 }
-                _ => format!(
-                    "error: --value {}: {why}; {}",
-                    self.request.value,
-                    tabulated(table.joints.iter().find(|t| t.joint == joint))
-                ),
+                _ => CliError::NotTabulated {
+                    value: self.args.value,
+                    source: why,
+                    tabulated: tabulated(table.joints.iter().find(|t| t.joint == joint)),
+                },
             })?;
         let within_limits = arm
             .chain()
@@ -263,7 +278,7 @@ impl WithDof for LookupJob<'_> {
             .all(|(limits, &x)| limits.contains(x));
         Ok(LookupReport {
             joint: joint.number(),
-            value: self.value,
+            value: self.args.value,
             q: q.iter().copied().collect(),
             robot: table.robot.clone(),
             swing_angle: arm.swing_angle(joint, q).angle(),

@@ -2,7 +2,7 @@
 //! freely (Secs. 3.1, 3.2, 6.1.3), with the numeric reference; table, JSON, drawing.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use serde::Serialize;
 use swingarm::failure::{FailedJoint, FailureKinematics, Mode, Weight};
@@ -11,13 +11,15 @@ use swingarm::trajectory::{Sample, Segment, Tracer, Trapezoid};
 use swingarm::{Arm, Config, Joint, Kinematics, Reference};
 use swingarm_codegen::model::Model;
 
-use crate::draw::{Drawing, Panel, origins, pick};
-use crate::plan::{check_failed, numbers, parse_point, parse_start, too_many};
-use crate::simulate::{self, Run, TraceDynamics};
 use swingarm_bridge::{WithDof, reference, with_dof};
 
-/// The most time steps a trace takes.
-pub const MAX_STEPS: usize = 100_000;
+use crate::args::{self, Angles, Durations, Point};
+use crate::draw::{self, Drawing, Panel, origins, pick};
+use crate::error::{ArgumentError, CliError, joint_of, per_joint};
+use crate::files::{Inputs, Outputs};
+use crate::plan::numbers;
+use crate::simulate::{self, DynamicsFiles, Run, TraceDynamics};
+use crate::{json_or_text, load};
 
 /// How the failed joint moves while tracing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
@@ -29,25 +31,79 @@ pub enum TraceMode {
     Locked,
 }
 
-/// What the user asked `trace` for, as written on the command line.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TraceRequest {
-    /// `--failed`: the failed joint, from 1.
+/// `swingarm trace`'s arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct TraceArgs {
+    /// The robot description (D-H TOML, TOML pointer or URDF).
+    pub file: PathBuf,
+    /// The failed joint, numbered from 1.
+    #[arg(long, allow_hyphen_values = true, value_name = "I")]
     pub failed: usize,
-    /// `--mode`.
+    /// How the failed joint moves: locked at its start value, or free-swinging.
+    #[arg(long, value_enum)]
     pub mode: TraceMode,
-    /// `--start`: joint values, angle syntax.
-    pub start: String,
-    /// `--to`: the line's end, `x,y` or `x,y,z` (m).
-    pub to: String,
-    /// `--duration` (s).
+    /// The start configuration q1,q2,… (within ±4π); free-swinging, it is settled first.
+    #[arg(long, allow_hyphen_values = true, value_name = "Q1,Q2,…", value_parser = args::angles)]
+    pub start: Angles,
+    /// The line's end x,y or x,y,z in metres (each within ±1000 m); it starts at the
+    /// start's hand.
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y[,Z]", value_parser = args::point)]
+    pub to: Point,
+    /// Duration in seconds, 0.1 to 600 (trapezoidal profile, 20 % speed-up and
+    /// slow-down).
+    #[arg(long, default_value = "8", allow_hyphen_values = true, value_name = "T", value_parser = args::duration)]
     pub duration: f64,
-    /// `--steps`: equal time steps.
+    /// Number of equal time steps, 1 to 100000.
+    #[arg(long, default_value = "200", allow_hyphen_values = true, value_name = "N", value_parser = args::steps)]
     pub steps: usize,
-    /// `--dynamics`: also the settling figures along the path and Eq. 9 simulated.
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Also draw about five configurations and the hand's path to this SVG file
+    /// (with --dynamics, Figs. 6 and 7 beside it as OUT_error.svg and OUT_hand.svg).
+    #[arg(long, value_name = "OUT.svg")]
+    pub svg: Option<PathBuf>,
+    /// Free-swinging only: also the settling figures along the path (Eqs. 13–14) and
+    /// Eq. 9 simulated with the failed joint passive (Figs. 6 and 7).
+    #[arg(long)]
     pub dynamics: bool,
-    /// `--durations`: more trajectory durations to simulate, `T1,T2,…` (s).
-    pub durations: Option<String>,
+    /// With --dynamics, also simulate these trajectory durations: at most 16, each 0.1 to
+    /// 600 s.
+    #[arg(long, requires = "dynamics", allow_hyphen_values = true, value_name = "T1,T2,…", value_parser = args::durations)]
+    pub durations: Option<Durations>,
+    /// With --dynamics, write one CSV per simulation into this directory.
+    #[arg(long, requires = "dynamics", value_name = "DIR")]
+    pub csv: Option<PathBuf>,
+}
+
+/// Runs `trace`, writing `--svg` (and with `--dynamics` its plots and `--csv`): the text
+/// or JSON to print.
+pub fn run(args: &TraceArgs) -> Result<String, CliError> {
+    let mut inputs = Inputs::new();
+    let model = load(&args.file, &mut inputs)?;
+    let mut outputs = Outputs::new(&inputs);
+    let svg = match &args.svg {
+        Some(path) => Some(outputs.file("--svg", path)?),
+        None => None,
+    };
+    let durations = args.durations.as_ref().map(|d| d.0.as_slice());
+    let dynamics = match args.dynamics {
+        true => Some(DynamicsFiles::plan(
+            &mut outputs,
+            args.svg.as_deref(),
+            args.csv.as_deref(),
+            &simulate::simulated(args.duration, durations),
+        )?),
+        false => None,
+    };
+    let outcome = trace(&model, args)?;
+    if let Some(svg) = &svg {
+        draw::write(&outcome.drawing, svg)?;
+    }
+    if let Some(files) = &dynamics {
+        files.write(&model.name, args.failed, &outcome.runs)?;
+    }
+    json_or_text(args.json, &outcome.report, render_text)
 }
 
 /// The trace; serialised, it is the `--json` output. Fields marked "not in the JSON"
@@ -99,50 +155,33 @@ pub struct TraceOutcome {
     pub runs: Vec<Run>,
 }
 
-/// Traces for `model` what `request` asks, with `W = I`.
-pub fn trace(model: &Model, request: &TraceRequest) -> Result<TraceOutcome, String> {
-    let failed = check_failed(model, request.failed)?;
-    let start = parse_start(model, &request.start)?;
-    let to = parse_point("--to", &request.to)?;
-    let profile =
-        Trapezoid::new(request.duration).map_err(|why| format!("error: --duration: {why}"))?;
-    let durations = check_dynamics(request)?;
-    if !(1..=MAX_STEPS).contains(&request.steps) {
-        return Err(format!(
-            "error: --steps {} must be from 1 to {MAX_STEPS}",
-            request.steps
-        ));
+/// Traces for `model` what `args` asks, with `W = I` (its files are not written here).
+pub fn trace(model: &Model, args: &TraceArgs) -> Result<TraceOutcome, CliError> {
+    let failed = joint_of(model, "--failed", args.failed)?;
+    let start = per_joint(model, "--start", "joint value(s)", &args.start.0)?;
+    let profile = Trapezoid::new(args.duration).map_err(|why| ArgumentError::Refused {
+        argument: "--duration",
+        message: why.to_string(),
+    })?;
+    if args.dynamics && args.mode == TraceMode::Locked {
+        return Err(ArgumentError::Refused {
+            argument: "--dynamics",
+            message: "simulates a free-swinging failed joint (Eq. 9 with τ_i = 0); a locked joint does not swing: use --mode free".into(),
+        }
+        .into());
     }
     let job = TraceJob {
         model,
         failed,
-        mode: request.mode,
-        start: &start,
-        to,
+        mode: args.mode,
+        start,
+        to: args.to.0,
         profile,
-        steps: request.steps,
-        dynamics: request.dynamics,
-        durations: durations.as_deref(),
+        steps: args.steps,
+        dynamics: args.dynamics,
+        durations: args.durations.as_ref().map(|d| d.0.as_slice()),
     };
-    with_dof(model.dof(), job).unwrap_or_else(|| Err(too_many(model)))
-}
-
-/// `--dynamics` and `--durations` checked: the durations, when given.
-fn check_dynamics(request: &TraceRequest) -> Result<Option<Vec<f64>>, String> {
-    if !request.dynamics {
-        return match request.durations {
-            Some(_) => Err("error: --durations needs --dynamics".into()),
-            None => Ok(None),
-        };
-    }
-    if request.mode == TraceMode::Locked {
-        return Err("error: --dynamics simulates a free-swinging failed joint (Eq. 9 with τ_i = 0); a locked joint does not swing: use --mode free".into());
-    }
-    request
-        .durations
-        .as_deref()
-        .map(simulate::parse_durations)
-        .transpose()
+    with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))
 }
 
 /// The tracing, once the joint count is a const generic.
@@ -159,11 +198,12 @@ struct TraceJob<'a> {
 }
 
 impl WithDof for TraceJob<'_> {
-    type Output = Result<TraceOutcome, String>;
+    type Output = Result<TraceOutcome, CliError>;
 
-    fn run<const N: usize>(self) -> Result<TraceOutcome, String> {
-        let arm = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
-        let joint = Joint::<N>::new(self.failed).ok_or_else(|| too_many(self.model))?;
+    fn run<const N: usize>(self) -> Result<TraceOutcome, CliError> {
+        let too_many = || CliError::too_many(self.model);
+        let arm = reference::<N>(self.model).ok_or_else(too_many)?;
+        let joint = Joint::<N>::new(self.failed).ok_or_else(too_many)?;
         let mut start = Config::<N>::from_row_slice(self.start);
         let mode = match self.mode {
             TraceMode::Locked => Mode::Locked {
@@ -190,9 +230,9 @@ impl WithDof for TraceJob<'_> {
         );
         let mut samples = Vec::with_capacity(self.steps + 1);
         for sample in tracer {
-            let sample = sample.map_err(|why| {
-                let t = self.profile.duration() * samples.len() as f64 / self.steps as f64;
-                format!("error: tracing failed at t = {t:.3} s: {why}")
+            let sample = sample.map_err(|source| CliError::Trace {
+                t: self.profile.duration() * samples.len() as f64 / self.steps as f64,
+                source,
             })?;
             samples.push(sample);
         }
@@ -241,23 +281,6 @@ fn report<const N: usize>(
         duration: profile.duration(),
         dynamics: None,
     }
-}
-
-/// With `--dynamics`, writes the plots of Figs. 6 and 7 beside `svg` and one CSV per
-/// simulation into `csv`; returns the paths written.
-pub fn write_dynamics(
-    outcome: &TraceOutcome,
-    svg: Option<&Path>,
-    csv: Option<&Path>,
-) -> Result<Vec<PathBuf>, String> {
-    if outcome.report.dynamics.is_none() {
-        return match csv {
-            Some(_) => Err("error: --csv needs --dynamics".into()),
-            None => Ok(Vec::new()),
-        };
-    }
-    let report = &outcome.report;
-    simulate::write(&report.robot, report.failed, &outcome.runs, svg, csv)
 }
 
 /// One panel: five configurations along the way and the hand's path.

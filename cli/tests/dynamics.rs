@@ -233,11 +233,11 @@ fn dynamics_errors_name_the_argument() {
         ),
         (
             sec_6_1_3(&["--dynamics", "--durations", "4,x"]),
-            "--durations value 2",
+            "for '--durations <T1,T2,…>': value 2",
         ),
         (
             sec_6_1_3(&["--dynamics", "--durations", "4,-8"]),
-            "--durations value 2",
+            "for '--durations <T1,T2,…>': value 2",
         ),
         (sec_6_1_3(&["--dynamics", "--durations", "4,4"]), "repeats"),
         (sec_6_1_3(&["--durations", "4"]), "--dynamics"),

@@ -100,15 +100,15 @@ fn bad_arguments_fail_with_a_clear_message() {
         ),
         (
             &["eval", "robots/planar3r.toml", "--q", "0,zero,0"],
-            "--q value 2 (`zero`)",
+            "for '--q <Q1,Q2,…>': value 2 (`zero`)",
         ),
         (
             &["eval", "robots/planar3r.toml", "--q", "0,,0"],
-            "--q value 2 (``)",
+            "value 2 (``)",
         ),
         (
             &["eval", "robots/planar3r.toml", "--q", "0,inf,0"],
-            "--q value 2",
+            "for '--q <Q1,Q2,…>': value 2",
         ),
         (
             &["eval", "robots/nowhere.toml", "--q", "0"],

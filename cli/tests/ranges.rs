@@ -379,11 +379,11 @@ fn bad_arguments_and_files_fail_with_a_clear_message() {
         ),
         (
             lookup(&table, planar, "1", "minus two"),
-            strings(&["--value `minus two`"]),
+            strings(&["for '--value <X>'", "`minus two`"]),
         ),
         (
             lookup(&table, planar, "1", "-2,-1"),
-            strings(&["--value `-2,-1`"]),
+            strings(&["for '--value <X>'", "give one angle"]),
         ),
         (
             lookup(&bad, planar, "1", "-2"),

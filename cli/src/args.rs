@@ -1,0 +1,260 @@
+//! The typed values of the command line, each parsed once by its clap `value_parser` and
+//! bounded: joint values and lock values (the angle syntax), hand positions, weights,
+//! durations, step counts, motor figures, names. A value out of its documented range is
+//! refused by clap, which names the argument; exit status 2.
+
+use swingarm_codegen::angle::Angle;
+
+/// The largest joint value accepted (rad): two turns either way, as joint limits.
+pub const MAX_ANGLE: f64 = 4.0 * std::f64::consts::PI;
+/// The largest hand coordinate accepted (m), as lengths in a description.
+pub const MAX_DISTANCE: f64 = 1e3;
+/// The smallest and largest joint-rate weight.
+pub const WEIGHTS: (f64, f64) = (1e-6, 1e6);
+/// The shortest and longest trajectory or simulation (s): a simulation's work grows with
+/// its duration (4 ms RK4 steps).
+pub const DURATIONS: (f64, f64) = (0.1, 600.0);
+/// The most `--durations` values.
+pub const MAX_RUNS: usize = 16;
+/// The most time steps of a trace.
+pub const MAX_STEPS: usize = 100_000;
+/// The largest release offset (degrees): half a turn from the equilibrium.
+pub const MAX_OFFSET_DEG: f64 = 180.0;
+/// The largest motor inertia (kg·m²) and friction (N·m·s/rad), as in a description.
+pub const MAX_MOTOR: f64 = 1e6;
+/// The longest robot name a table records (characters).
+pub const MAX_NAME: usize = 64;
+
+/// A value the command line refuses; clap prints it after the argument's name.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ValueError {
+    /// One entry of a list is not a number or angle.
+    #[error("value {position} (`{entry}`): {why}")]
+    Entry {
+        /// From 1.
+        position: usize,
+        /// As written.
+        entry: String,
+        /// Why.
+        why: String,
+    },
+    /// A list of the wrong length.
+    #[error("{given} value(s) given: {expected}")]
+    Count {
+        /// How many were given.
+        given: usize,
+        /// What is expected.
+        expected: &'static str,
+    },
+    /// A value out of order, repeated or otherwise wrong as a whole.
+    #[error("{0}")]
+    Whole(String),
+}
+
+/// Joint values, base to hand (rad), each within ±[`MAX_ANGLE`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Angles(pub Vec<f64>);
+
+/// A hand position (m), `x,y` (z = 0) or `x,y,z`, each within ±[`MAX_DISTANCE`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Point(pub [f64; 3]);
+
+/// The diagonal of the joint-rate weight `W`, each in [`WEIGHTS`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Weights(pub Vec<f64>);
+
+/// Trajectory durations (s), each in [`DURATIONS`], none repeated, at most [`MAX_RUNS`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Durations(pub Vec<f64>);
+
+/// A range of lock values `LO,HI` (rad), `LO < HI`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LockRange {
+    /// The lower end.
+    pub lower: f64,
+    /// The upper end.
+    pub upper: f64,
+}
+
+/// Comma-separated entries, each read by `read`.
+fn list<T>(text: &str, read: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T>, ValueError> {
+    text.split(',')
+        .enumerate()
+        .map(|(k, entry)| {
+            let entry = entry.trim();
+            read(entry).map_err(|why| ValueError::Entry {
+                position: k + 1,
+                entry: entry.to_owned(),
+                why,
+            })
+        })
+        .collect()
+}
+
+/// One joint value in the angle syntax (`-2.1`, `3pi/4`, `-120deg`), within ±4π.
+fn angle(entry: &str) -> Result<f64, String> {
+    let radians = Angle::parse(entry)?.radians();
+    if radians.is_finite() && radians.abs() <= MAX_ANGLE {
+        Ok(radians)
+    } else {
+        Err(format!(
+            "{radians} rad is beyond two turns; give a joint value within ±4π (±{MAX_ANGLE:.4} rad)"
+        ))
+    }
+}
+
+/// A plain finite number within `[lower, upper]`, `unit` naming what it measures.
+fn bounded(entry: &str, (lower, upper): (f64, f64), unit: &str) -> Result<f64, String> {
+    match entry.parse::<f64>() {
+        Ok(x) if x.is_finite() && (lower..=upper).contains(&x) => Ok(x),
+        Ok(x) if x.is_finite() => Err(format!("{x} is outside {lower} to {upper} {unit}")),
+        Ok(_) => Err(format!(
+            "not a finite number; give {lower} to {upper} {unit}"
+        )),
+        Err(_) => Err(format!("not a number; give {lower} to {upper} {unit}")),
+    }
+}
+
+/// `--q`, `--start`: joint values in the angle syntax.
+pub fn angles(text: &str) -> Result<Angles, ValueError> {
+    list(text, angle).map(Angles)
+}
+
+/// `--lock`, `--value`: one joint value in the angle syntax.
+pub fn one_angle(text: &str) -> Result<f64, ValueError> {
+    match angles(text)?.0.as_slice() {
+        [value] => Ok(*value),
+        values => Err(ValueError::Count {
+            given: values.len(),
+            expected: "give one angle",
+        }),
+    }
+}
+
+/// `--lock-range`: `LO,HI` in the angle syntax, the lower end below the upper.
+pub fn lock_range(text: &str) -> Result<LockRange, ValueError> {
+    match angles(text)?.0.as_slice() {
+        &[lower, upper] if lower < upper => Ok(LockRange { lower, upper }),
+        [_, _] => Err(ValueError::Whole(
+            "the lower end must be below the upper (use --lock for one value)".into(),
+        )),
+        values => Err(ValueError::Count {
+            given: values.len(),
+            expected: "give two angles, LO,HI",
+        }),
+    }
+}
+
+/// `--target`, `--to`: `x,y` or `x,y,z` in metres.
+pub fn point(text: &str) -> Result<Point, ValueError> {
+    let bound = (-MAX_DISTANCE, MAX_DISTANCE);
+    match list(text, |entry| bounded(entry, bound, "m"))?.as_slice() {
+        &[x, y] => Ok(Point([x, y, 0.0])),
+        &[x, y, z] => Ok(Point([x, y, z])),
+        values => Err(ValueError::Count {
+            given: values.len(),
+            expected: "give x,y or x,y,z in metres",
+        }),
+    }
+}
+
+/// `--weights`: positive numbers in [`WEIGHTS`].
+pub fn weights(text: &str) -> Result<Weights, ValueError> {
+    list(text, |entry| bounded(entry, WEIGHTS, "(a positive weight)")).map(Weights)
+}
+
+/// `--duration`: seconds in [`DURATIONS`].
+pub fn duration(text: &str) -> Result<f64, ValueError> {
+    bounded(text.trim(), DURATIONS, "s").map_err(ValueError::Whole)
+}
+
+/// `--durations`: seconds in [`DURATIONS`], none repeated, at most [`MAX_RUNS`].
+pub fn durations(text: &str) -> Result<Durations, ValueError> {
+    let values = list(text, |entry| bounded(entry, DURATIONS, "s"))?;
+    if values.len() > MAX_RUNS {
+        return Err(ValueError::Count {
+            given: values.len(),
+            expected: "give at most 16 durations",
+        });
+    }
+    for (k, t) in values.iter().enumerate() {
+        if values[..k].contains(t) {
+            return Err(ValueError::Entry {
+                position: k + 1,
+                entry: t.to_string(),
+                why: "repeats an earlier one".into(),
+            });
+        }
+    }
+    Ok(Durations(values))
+}
+
+/// `--steps`: a whole number from 1 to [`MAX_STEPS`].
+pub fn steps(text: &str) -> Result<usize, ValueError> {
+    match text.trim().parse::<usize>() {
+        Ok(n) if (1..=MAX_STEPS).contains(&n) => Ok(n),
+        _ => Err(ValueError::Whole(format!(
+            "give a whole number of steps from 1 to {MAX_STEPS}"
+        ))),
+    }
+}
+
+/// `--offset-deg`: degrees within ±[`MAX_OFFSET_DEG`].
+pub fn offset_deg(text: &str) -> Result<f64, ValueError> {
+    let bound = (-MAX_OFFSET_DEG, MAX_OFFSET_DEG);
+    bounded(text.trim(), bound, "degrees").map_err(ValueError::Whole)
+}
+
+/// `--motor-inertia`, `--motor-friction`: from 0 to [`MAX_MOTOR`].
+pub fn motor(text: &str) -> Result<f64, ValueError> {
+    bounded(text.trim(), (0.0, MAX_MOTOR), "(SI units)").map_err(ValueError::Whole)
+}
+
+/// `--robot-name`: one word of at most [`MAX_NAME`] characters, without spaces or control
+/// characters, as a table file records it.
+pub fn robot_name(text: &str) -> Result<String, ValueError> {
+    let plain = |c: char| !c.is_whitespace() && !c.is_control();
+    if !text.is_empty() && text.chars().count() <= MAX_NAME && text.chars().all(plain) {
+        Ok(text.to_owned())
+    } else {
+        Err(ValueError::Whole(format!(
+            "give one word of 1 to {MAX_NAME} characters, without spaces, as the table file records it"
+        )))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_are_bounded_and_named() {
+        assert_eq!(
+            angles("3pi/4, -pi/2,0"),
+            Ok(Angles(vec![
+                3.0 * std::f64::consts::FRAC_PI_4,
+                -std::f64::consts::FRAC_PI_2,
+                0.0
+            ]))
+        );
+        for bad in ["0,zero", "0,", "0,inf", "0,1e300", "0,nan", "0,13"] {
+            let error = angles(bad).map_err(|e| e.to_string());
+            assert!(
+                error.as_ref().is_err_and(|m| m.starts_with("value 2 (`")),
+                "{bad}: {error:?}"
+            );
+        }
+        assert!(point("1e300,0").is_err() && point("1,2,3,4").is_err());
+        assert_eq!(point("-2.5,0"), Ok(Point([-2.5, 0.0, 0.0])));
+        assert!(weights("9,1e300,1").is_err() && weights("9,0,1").is_err());
+        for bad in ["5e-324", "0", "-8", "1e5", "NaN", "inf"] {
+            assert!(duration(bad).is_err(), "{bad}");
+        }
+        assert!(durations("4,4").is_err() && durations("1e5").is_err());
+        assert!(durations(&vec!["1"; 17].join(",")).is_err());
+        assert!(steps("0").is_err() && steps("100001").is_err() && steps("200") == Ok(200));
+        assert!(lock_range("-0.6,-2.5").is_err() && lock_range("-2.5").is_err());
+        assert!(robot_name("two words").is_err() && robot_name("a\u{7}").is_err());
+        assert!(offset_deg("1e300").is_err() && motor("-1").is_err());
+    }
+}
