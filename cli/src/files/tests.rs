@@ -1,7 +1,9 @@
 //! The file guarantees one by one: an output is never an input, by whatever path; every
 //! write is atomic and leaves no temporary file; inputs are regular files of bounded size.
 
+use super::atomic::atomic_write;
 use super::*;
+use std::fs::File;
 
 /// A fresh folder for one test, removed when dropped.
 struct Scratch(PathBuf);
