@@ -25,6 +25,42 @@ pub const MAX_MOTOR: f64 = 1e6;
 /// The longest robot name a table records (characters).
 pub const MAX_NAME: usize = 64;
 
+/// Why one entry of a value is refused.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum EntryError {
+    /// Not in the angle syntax (the compiler's message, with the forms it accepts).
+    #[error("{0}")]
+    NotAnAngle(String),
+    /// An angle beyond two turns.
+    #[error("{0} rad is beyond two turns; give a joint value within ±4π (±{MAX_ANGLE:.4} rad)")]
+    BeyondTwoTurns(f64),
+    /// A number outside its range.
+    #[error("{value} is outside {lower} to {upper} {unit}")]
+    Outside {
+        /// The number.
+        value: f64,
+        /// The smallest accepted.
+        lower: f64,
+        /// The largest accepted.
+        upper: f64,
+        /// What it measures.
+        unit: &'static str,
+    },
+    /// Not a finite number, or not a number at all.
+    #[error("not a finite number; give {lower} to {upper} {unit}")]
+    NotANumber {
+        /// The smallest accepted.
+        lower: f64,
+        /// The largest accepted.
+        upper: f64,
+        /// What it measures.
+        unit: &'static str,
+    },
+    /// The same value twice.
+    #[error("repeats an earlier one")]
+    Repeated,
+}
+
 /// A value the command line refuses; clap prints it after the argument's name.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ValueError {
@@ -36,7 +72,7 @@ pub enum ValueError {
         /// As written.
         entry: String,
         /// Why.
-        why: String,
+        why: EntryError,
     },
     /// A list of the wrong length.
     #[error("{given} value(s) given: {expected}")]
@@ -46,7 +82,10 @@ pub enum ValueError {
         /// What is expected.
         expected: &'static str,
     },
-    /// A value out of order, repeated or otherwise wrong as a whole.
+    /// A single value that is refused.
+    #[error("{0}")]
+    Single(EntryError),
+    /// A value out of order or otherwise wrong as a whole.
     #[error("{0}")]
     Whole(String),
 }
@@ -77,7 +116,7 @@ pub struct LockRange {
 }
 
 /// Comma-separated entries, each read by `read`.
-fn list<T>(text: &str, read: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T>, ValueError> {
+fn list<T>(text: &str, read: impl Fn(&str) -> Result<T, EntryError>) -> Result<Vec<T>, ValueError> {
     text.split(',')
         .enumerate()
         .map(|(k, entry)| {
@@ -92,26 +131,28 @@ fn list<T>(text: &str, read: impl Fn(&str) -> Result<T, String>) -> Result<Vec<T
 }
 
 /// One joint value in the angle syntax (`-2.1`, `3pi/4`, `-120deg`), within ±4π.
-fn angle(entry: &str) -> Result<f64, String> {
-    let radians = Angle::parse(entry)?.radians();
+fn angle(entry: &str) -> Result<f64, EntryError> {
+    let radians = Angle::parse(entry)
+        .map_err(EntryError::NotAnAngle)?
+        .radians();
     if radians.is_finite() && radians.abs() <= MAX_ANGLE {
         Ok(radians)
     } else {
-        Err(format!(
-            "{radians} rad is beyond two turns; give a joint value within ±4π (±{MAX_ANGLE:.4} rad)"
-        ))
+        Err(EntryError::BeyondTwoTurns(radians))
     }
 }
 
 /// A plain finite number within `[lower, upper]`, `unit` naming what it measures.
-fn bounded(entry: &str, (lower, upper): (f64, f64), unit: &str) -> Result<f64, String> {
+fn bounded(entry: &str, (lower, upper): (f64, f64), unit: &'static str) -> Result<f64, EntryError> {
     match entry.parse::<f64>() {
-        Ok(x) if x.is_finite() && (lower..=upper).contains(&x) => Ok(x),
-        Ok(x) if x.is_finite() => Err(format!("{x} is outside {lower} to {upper} {unit}")),
-        Ok(_) => Err(format!(
-            "not a finite number; give {lower} to {upper} {unit}"
-        )),
-        Err(_) => Err(format!("not a number; give {lower} to {upper} {unit}")),
+        Ok(value) if value.is_finite() && (lower..=upper).contains(&value) => Ok(value),
+        Ok(value) if value.is_finite() => Err(EntryError::Outside {
+            value,
+            lower,
+            upper,
+            unit,
+        }),
+        _ => Err(EntryError::NotANumber { lower, upper, unit }),
     }
 }
 
@@ -165,7 +206,7 @@ pub fn weights(text: &str) -> Result<Weights, ValueError> {
 
 /// `--duration`: seconds in [`DURATIONS`].
 pub fn duration(text: &str) -> Result<f64, ValueError> {
-    bounded(text.trim(), DURATIONS, "s").map_err(ValueError::Whole)
+    bounded(text.trim(), DURATIONS, "s").map_err(ValueError::Single)
 }
 
 /// `--durations`: seconds in [`DURATIONS`], none repeated, at most [`MAX_RUNS`].
@@ -182,7 +223,7 @@ pub fn durations(text: &str) -> Result<Durations, ValueError> {
             return Err(ValueError::Entry {
                 position: k + 1,
                 entry: t.to_string(),
-                why: "repeats an earlier one".into(),
+                why: EntryError::Repeated,
             });
         }
     }
@@ -202,12 +243,12 @@ pub fn steps(text: &str) -> Result<usize, ValueError> {
 /// `--offset-deg`: degrees within ±[`MAX_OFFSET_DEG`].
 pub fn offset_deg(text: &str) -> Result<f64, ValueError> {
     let bound = (-MAX_OFFSET_DEG, MAX_OFFSET_DEG);
-    bounded(text.trim(), bound, "degrees").map_err(ValueError::Whole)
+    bounded(text.trim(), bound, "degrees").map_err(ValueError::Single)
 }
 
 /// `--motor-inertia`, `--motor-friction`: from 0 to [`MAX_MOTOR`].
 pub fn motor(text: &str) -> Result<f64, ValueError> {
-    bounded(text.trim(), (0.0, MAX_MOTOR), "(SI units)").map_err(ValueError::Whole)
+    bounded(text.trim(), (0.0, MAX_MOTOR), "(SI units)").map_err(ValueError::Single)
 }
 
 /// `--robot-name`: one word of at most [`MAX_NAME`] characters, without spaces or control
