@@ -91,16 +91,9 @@ fn bounded_work_every_sizing_number() {
 #[test]
 fn misleading_message_names_the_real_problem() {
     let plan = |extra: &[&str]| {
-        let mut args = [
-            "plan",
-            "robots/planar3r.toml",
-            "--failed",
-            "1",
-            "--start",
-            "-1.2,0.4,0.3",
-        ]
-        .map(str::to_owned)
-        .to_vec();
+        let mut args = ["plan", "robots/planar3r.toml", "--failed", "1"]
+            .map(str::to_owned)
+            .to_vec();
         args.extend(extra.iter().map(|s| (*s).to_owned()));
         args
     };
@@ -114,7 +107,14 @@ fn misleading_message_names_the_real_problem() {
             &["'--to", "outside -1000 to 1000 m"],
         ),
         (
-            plan(&["--target", "-2.5,0", "--weights", "1e300,1,1"]),
+            plan(&[
+                "--start",
+                "-1.2,0.4,0.3",
+                "--target",
+                "-2.5,0",
+                "--weights",
+                "1e300,1,1",
+            ]),
             &["'--weights", "value 1"],
         ),
         (
