@@ -32,10 +32,10 @@ pub enum EntryError {
     #[error("{0}")]
     NotAnAngle(String),
     /// An angle beyond two turns.
-    #[error("{0} rad is beyond two turns; give a joint value within ±4π (±{MAX_ANGLE:.4} rad)")]
+    #[error("{} rad is beyond two turns; give a joint value within ±4π (±{MAX_ANGLE:.4} rad)", shown(*.0))]
     BeyondTwoTurns(f64),
     /// A number outside its range.
-    #[error("{value} is outside {lower} to {upper} {unit}")]
+    #[error("{} is outside {lower} to {upper} {unit}", shown(*.value))]
     Outside {
         /// The number.
         value: f64,
@@ -59,6 +59,15 @@ pub enum EntryError {
     /// The same value twice.
     #[error("repeats an earlier one")]
     Repeated,
+}
+
+/// A number as a person reads it: exponent notation when very large or very small.
+fn shown(x: f64) -> String {
+    if x != 0.0 && !(1e-3..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 /// A value the command line refuses; clap prints it after the argument's name.
@@ -292,6 +301,8 @@ mod tests {
             assert!(duration(bad).is_err(), "{bad}");
         }
         assert!(durations("4,4").is_err() && durations("1e5").is_err());
+        let error = duration("5e-324").map_err(|e| e.to_string());
+        assert_eq!(error, Err("5e-324 is outside 0.1 to 600 s".to_owned()));
         assert!(durations(&vec!["1"; 17].join(",")).is_err());
         assert!(steps("0").is_err() && steps("100001").is_err() && steps("200") == Ok(200));
         assert!(lock_range("-0.6,-2.5").is_err() && lock_range("-2.5").is_err());

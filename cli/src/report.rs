@@ -88,7 +88,7 @@ pub fn run(args: &ReportArgs) -> Result<String, CliError> {
     let robots = read(&files, &mut inputs)?;
     distinct_folders(&robots, out)?;
     let mut outputs = Outputs::new(&inputs);
-    outputs.folder("-o", out)?;
+    outputs.folder_without_inputs("-o", out)?;
     let mut folders = robots
         .iter()
         .map(|robot| {

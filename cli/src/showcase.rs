@@ -75,10 +75,15 @@ pub fn dynamics_section(
         let svg = draw::drawn(plots::svg(&plot), "-o", &folder.path(file))?;
         folder.put(file, svg)?;
     }
+    Ok(dynamics_markdown(&outcome.report, name))
+}
+
+/// The dynamics section of the summary, the figures in the arm's folder `name`.
+fn dynamics_markdown(report: &crate::trace::TraceReport, name: &str) -> String {
     let mut out = String::from(
         "\n### Dynamics of a free-swinging joint (Sec. 6.1.3, Figs. 3, 6, 7)\n\nJoint 1 released 25° from its equilibrium at Sec. 6.1.3's hanging start (Fig. 3), and\nthe line from (−0.75, −2) to (−0.75, 0) traced with joint 1 free-swinging, simulated\nwith Eq. 9 for several durations: the slower, the closer to the kinematic prediction.\n\n",
     );
-    if let Some(dynamics) = &outcome.report.dynamics {
+    if let Some(dynamics) = &report.dynamics {
         let [z0, z1] = dynamics.zeta_range;
         let [w0, w1] = dynamics.omega_n_range;
         let _ = writeln!(
@@ -97,7 +102,7 @@ pub fn dynamics_section(
         out,
         "\n![release]({name}/release.svg)\n\n![joint error]({name}/line_error.svg)\n\n![hand paths]({name}/line_hand.svg)\n"
     );
-    Ok(out)
+    out
 }
 
 /// Plans the scenarios' files in the folder `dir`: per scenario its timeline (text,

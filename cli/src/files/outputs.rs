@@ -125,19 +125,27 @@ impl<'a> Outputs<'a> {
         Ok(output)
     }
 
-    /// Checks that the folder `path`, named by `argument`, holds none of the inputs (at
-    /// any depth) and is not a file; the files written into it are named with
-    /// [`Outputs::file`].
+    /// Checks that the folder `path`, named by `argument`, is a folder or can be made
+    /// one; the files written into it are named with [`Outputs::created`].
     pub fn folder(&mut self, argument: &'static str, path: &Path) -> Result<(), FileError> {
-        if let Ok(metadata) = fs::metadata(path)
-            && !metadata.is_dir()
-        {
-            return Err(FileError::NotWritable {
+        match fs::metadata(path) {
+            Ok(metadata) if !metadata.is_dir() => Err(FileError::NotWritable {
                 argument,
                 path: path.to_path_buf(),
                 kind: "not a folder",
-            });
+            }),
+            _ => Ok(()),
         }
+    }
+
+    /// As [`Outputs::folder`], and refuses a folder holding one of the inputs at any
+    /// depth (a report's folder, whose files are named after the arms).
+    pub fn folder_without_inputs(
+        &mut self,
+        argument: &'static str,
+        path: &Path,
+    ) -> Result<(), FileError> {
+        self.folder(argument, path)?;
         let folder = absolute(path).map_err(|source| FileError::Write {
             argument,
             path: path.to_path_buf(),

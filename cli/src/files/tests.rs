@@ -165,14 +165,24 @@ fn output_same_as_input_inside_an_output_folder() {
     let input = dir.file("arm.toml", "name = 1");
     let inputs = inputs(&[&input]);
     let mut outputs = Outputs::new(&inputs);
-    let error = outputs.folder("-o", &dir.0).map_err(|e| e.to_string());
+    assert!(
+        outputs.folder("--csv", &dir.0).is_ok(),
+        "a CSV folder may hold inputs"
+    );
+    let error = outputs
+        .folder_without_inputs("-o", &dir.0)
+        .map_err(|e| e.to_string());
     assert!(
         error
             .as_ref()
             .is_err_and(|m| m.contains("contains the input")),
         "{error:?}"
     );
-    assert!(outputs.folder("-o", &dir.0.join("report")).is_ok());
+    assert!(
+        outputs
+            .folder_without_inputs("-o", &dir.0.join("report"))
+            .is_ok()
+    );
     assert!(matches!(
         outputs.folder("-o", &input),
         Err(FileError::NotWritable { .. })
