@@ -38,7 +38,7 @@ pub struct PlanArgs {
     /// Fig. 5 uses 9,4,1).
     #[arg(long, allow_hyphen_values = true, value_name = "W1,W2,…", value_parser = args::weights)]
     pub weights: Option<Weights>,
-    /// Lock the failed joint at exactly this value.
+    /// Lock the failed joint at exactly this value (angle syntax, within ±4π).
     #[arg(
         long,
         allow_hyphen_values = true,
@@ -47,7 +47,8 @@ pub struct PlanArgs {
         value_parser = args::one_angle
     )]
     pub lock: Option<f64>,
-    /// Choose the lock value in LO,HI (default: the joint's limits, or -pi,pi when free).
+    /// Choose the lock value in LO,HI, LO below HI, each within ±4π (default: the joint's
+    /// limits, or -pi,pi when free).
     #[arg(long, allow_hyphen_values = true, value_name = "LO,HI", value_parser = args::lock_range)]
     pub lock_range: Option<LockRange>,
     /// Print JSON instead of a report.

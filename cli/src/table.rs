@@ -146,7 +146,8 @@ pub struct LookupArgs {
     /// The failed joint, numbered from 1.
     #[arg(long, allow_hyphen_values = true, value_name = "I")]
     pub joint: usize,
-    /// The joint value wanted; angle syntax as for eval (-2.1, -120deg, -2pi/3).
+    /// The joint value wanted; angle syntax as for eval (-2.1, -120deg, -2pi/3), within
+    /// ±4π.
     #[arg(long, allow_hyphen_values = true, value_name = "X", value_parser = args::one_angle)]
     pub value: f64,
     /// Print JSON instead of a report.
