@@ -58,8 +58,10 @@
 mod inertia;
 mod load;
 pub mod raw;
+pub mod read;
 pub mod tokens;
 mod toml;
+pub mod tree;
 pub mod urdf;
 pub mod validate;
 

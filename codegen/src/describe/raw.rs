@@ -1,11 +1,12 @@
-//! The unvalidated description, as a front end read it, with a location on every value.
+//! The unvalidated description, as the reader read it, with a location on every value.
 //!
-//! A front end (the TOML reader, or the `robot!` tokens) checks only what its
-//! syntax can: which keys exist and what type each value has. It fills in a
-//! [`RawArm<L>`], where `L` is its location type (a byte span for TOML, a
-//! `proc_macro2::Span` for the macro), leaving a field `None` when the description
-//! omits it. [`validate`](super::validate::validate) then does every semantic check,
+//! The [`read`](super::read)er checks only what the syntax can: which keys exist and
+//! what type each value has. It fills in a [`RawArm<L>`], where `L` is the front end's
+//! location type (a byte span for TOML, a `proc_macro2::Span` for the macro), leaving a
+//! field `None` when the description omits it. [`validate`](super::validate::validate) then does every semantic check,
 //! including "missing required field", for all front ends alike.
+
+use super::tree::Syntax;
 
 /// A value together with where the description wrote it.
 #[derive(Clone, Debug, PartialEq)]
@@ -89,6 +90,8 @@ pub struct RawLink<L> {
 /// A whole description as written.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RawArm<L> {
+    /// The syntax it was written in, for messages that quote it.
+    pub syntax: Syntax,
     /// Where the description starts; missing top-level fields are reported here.
     pub at: L,
     /// `name`, required.

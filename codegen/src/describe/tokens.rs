@@ -45,15 +45,13 @@ use syn::ext::IdentExt;
 use syn::parse::{ParseStream, Parser};
 use syn::{Attribute, Ident, Lit, LitStr, Token, Visibility};
 
-use self::value::{Entry, Value, entries};
-use super::raw::{
-    INERTIA_KEYS, LINK_KEYS, Located, RawAngle, RawArm, RawInertia, RawLimits, RawLink,
-};
+pub use super::read::INLINE_KEYS;
+
+use self::value::entries;
+use super::raw::{Located, RawArm};
+use super::tree::Syntax;
 use super::validate::{Validated, validate};
 use crate::emit::Declaration;
-
-/// The fields the inline form allows at its top level, in documentation order.
-pub const INLINE_KEYS: &[&str] = &["summary", "convention", "gravity_up", "links"];
 
 /// A `robot!` input whose declaration could be read.
 pub struct Declared {
@@ -125,11 +123,7 @@ pub fn parse(input: TokenStream) -> syn::Result<Declared> {
 pub fn validated(raw: &RawArm<Span>) -> syn::Result<Validated<Span>> {
     validate(raw).map_err(|problems| {
         let errors = (problems.into_iter()).map(|p| syn::Error::new(p.at, p.message));
-        combine(errors).unwrap_or_else(|| {
-            let message =
-                "the description was rejected without a message (a bug in swingarm-codegen)";
-            syn::Error::new(raw.at, message)
-        })
+        combine(errors).unwrap_or_else(|| internal(raw.at))
     })
 }
 
@@ -163,13 +157,27 @@ fn body(stream: ParseStream<'_>, attrs: &[Attribute], name: &Ident) -> syn::Resu
     };
     let mut errors = Vec::new();
     let entries = entries(group.stream(), &mut errors);
-    let mut reader = Reader { errors };
-    let arm = reader.arm(attrs, name, entries);
-    let trailing = trailing(stream, "the closing `}`");
-    match combine(reader.errors.into_iter().chain(trailing.err())) {
-        Some(errors) => Err(errors),
-        None => Ok(Source::Inline(Box::new(arm))),
+    let read = super::read::arm(&entries, name.span(), Syntax::Tokens);
+    let trailing = trailing(stream, "the closing `}`").err();
+    match read {
+        Ok(mut arm) if errors.is_empty() && trailing.is_none() => {
+            arm.name = Some(Located::new(name.unraw().to_string(), name.span()));
+            arm.summary = arm.summary.or_else(|| doc_summary(attrs));
+            Ok(Source::Inline(Box::new(arm)))
+        }
+        read => {
+            let problems = read.err().unwrap_or_default().into_iter();
+            let problems = problems.map(|p| syn::Error::new(p.at, p.message));
+            let all = errors.into_iter().chain(problems).chain(trailing);
+            Err(combine(all).unwrap_or_else(|| internal(name.span())))
+        }
     }
+}
+
+/// The error for a rejection that came with no message (a bug; never expected).
+fn internal(at: Span) -> syn::Error {
+    let message = "the description was rejected without a message (a bug in swingarm-codegen)";
+    syn::Error::new(at, message)
 }
 
 /// An error at anything left after `what`.
@@ -179,266 +187,6 @@ fn trailing(stream: ParseStream<'_>, what: &str) -> syn::Result<()> {
     }
     let message = format!("unexpected tokens after {what}; one `robot!` declares one arm");
     Err(syn::Error::new(stream.span(), message))
-}
-
-/// Maps values onto the fields of a [`RawArm`], collecting key and type errors.
-struct Reader {
-    errors: Vec<syn::Error>,
-}
-
-impl Reader {
-    fn error(&mut self, at: Span, message: String) {
-        self.errors.push(syn::Error::new(at, message));
-    }
-
-    fn arm(&mut self, attrs: &[Attribute], name: &Ident, entries: Vec<Entry>) -> RawArm<Span> {
-        let fields = self.fields(&entries, INLINE_KEYS, "", " at the top level");
-        let string =
-            |reader: &mut Reader, key: &str| (fields.get(key)).and_then(|v| reader.string(v, key));
-        let summary = string(self, "summary").or_else(|| doc_summary(attrs));
-        let gravity_up = fields.get("gravity_up");
-        RawArm {
-            at: name.span(),
-            name: Some(Located::new(name.unraw().to_string(), name.span())),
-            summary,
-            convention: string(self, "convention"),
-            gravity_up: gravity_up.and_then(|v| self.numbers(v, "", "gravity_up")),
-            links: self.links(fields.get("links"), name.span()),
-            urdf: None,
-        }
-    }
-
-    fn links(
-        &mut self,
-        value: Option<&Value>,
-        arm: Span,
-    ) -> Option<Located<Vec<RawLink<Span>>, Span>> {
-        let example = "`links: [{ a: …, d: …, alpha: …, mass: …, com: […], limits: … }, …]`";
-        let Some(value) = value else {
-            let message =
-                format!("missing required field `links` (the links, base to hand: {example})");
-            self.error(arm, message);
-            return None;
-        };
-        let Value::List { items, at } = value else {
-            let found = value.found();
-            let message = format!("`links` must be a list of links, {example}, found {found}");
-            self.error(value.at(), message);
-            return None;
-        };
-        if items.is_empty() {
-            let message = format!("`links` is empty; write at least one link: {example}");
-            self.error(*at, message);
-            return None;
-        }
-        let mut links = Vec::new();
-        for (i, item) in items.iter().enumerate() {
-            let ctx = format!("link {}: ", i + 1);
-            match item {
-                Value::Table { entries, at } => links.push(self.link(entries, *at, &ctx)),
-                other => {
-                    let found = other.found();
-                    let message =
-                        format!("{ctx}a link must be a table {{ a: …, d: …, … }}, found {found}");
-                    self.error(other.at(), message);
-                }
-            }
-        }
-        Some(Located::new(links, *at))
-    }
-
-    fn link(&mut self, entries: &[Entry], at: Span, ctx: &str) -> RawLink<Span> {
-        let fields = self.fields(entries, LINK_KEYS, ctx, "");
-        let number = |reader: &mut Reader, key: &str, hint: &str| {
-            let label = format!("`{key}`");
-            (fields.get(key)).and_then(|v| reader.number(v, ctx, &label, hint))
-        };
-        let angle = |reader: &mut Reader, key: &str| {
-            (fields.get(key)).and_then(|v| reader.angle(v, ctx, &format!("`{key}`")))
-        };
-        RawLink {
-            a: number(self, "a", "link length a_i in m"),
-            d: number(self, "d", "link offset d_i in m"),
-            alpha: angle(self, "alpha"),
-            offset: angle(self, "offset"),
-            mass: number(self, "mass", "kg, >= 0"),
-            com: fields.get("com").and_then(|v| self.numbers(v, ctx, "com")),
-            inertia: fields.get("inertia").and_then(|v| self.inertia(v, ctx)),
-            limits: fields.get("limits").and_then(|v| self.limits(v, ctx)),
-            friction: number(self, "friction", "viscous friction V_ii, N·m·s/rad, >= 0"),
-            at,
-        }
-    }
-
-    fn inertia(&mut self, value: &Value, ctx: &str) -> Option<RawInertia<Span>> {
-        let Value::Table { entries, at } = value else {
-            let found = value.found();
-            let message = format!(
-                "{ctx}`inertia` must be a table such as {{ ixx: 0.0, iyy: 0.8, izz: 0.8 }}, \
-                 found {found}"
-            );
-            self.error(value.at(), message);
-            return None;
-        };
-        let fields = self.fields(entries, INERTIA_KEYS, ctx, " in `inertia`");
-        let mut component = |key: &str| {
-            let label = format!("`{key}` of `inertia`");
-            (fields.get(key)).and_then(|v| self.number(v, ctx, &label, "kg·m²"))
-        };
-        Some(RawInertia {
-            ixx: component("ixx"),
-            iyy: component("iyy"),
-            izz: component("izz"),
-            ixy: component("ixy"),
-            ixz: component("ixz"),
-            iyz: component("iyz"),
-            at: *at,
-        })
-    }
-
-    fn limits(&mut self, value: &Value, ctx: &str) -> Option<Located<RawLimits<Span>, Span>> {
-        let limits = match value {
-            Value::Word { text, .. } => RawLimits::Word(text.clone()),
-            Value::Str(text) => RawLimits::Word(text.value()),
-            Value::List { items, .. } => {
-                let list = items.iter().enumerate().map(|(i, item)| {
-                    let label = format!("element {} of `limits`", i + 1);
-                    self.angle(item, ctx, &label)
-                });
-                // Collect first, so that every element is checked.
-                let list = list.collect::<Vec<_>>();
-                RawLimits::List(list.into_iter().collect::<Option<Vec<_>>>()?)
-            }
-            other => {
-                let found = other.found();
-                let message = format!(
-                    "{ctx}`limits` must be `free` or [lower, upper], e.g. [\"-pi\", \"pi\"], \
-                     found {found}"
-                );
-                self.error(other.at(), message);
-                return None;
-            }
-        };
-        Some(Located::new(limits, value.at()))
-    }
-
-    fn string(&mut self, value: &Value, key: &str) -> Option<Located<String, Span>> {
-        if let Value::Str(text) = value {
-            return Some(Located::new(text.value(), text.span()));
-        }
-        let found = value.found();
-        let message = format!("`{key}` must be a string, found {found}");
-        self.error(value.at(), message);
-        None
-    }
-
-    /// A list of numbers (its length is checked by validation).
-    fn numbers(
-        &mut self,
-        value: &Value,
-        ctx: &str,
-        key: &str,
-    ) -> Option<Located<Vec<Located<f64, Span>>, Span>> {
-        let Value::List { items, at } = value else {
-            let found = value.found();
-            let message =
-                format!("{ctx}`{key}` must be a list [x, y, z] of numbers, found {found}");
-            self.error(value.at(), message);
-            return None;
-        };
-        let components = items.iter().enumerate().map(|(i, item)| {
-            let label = format!("component {} of `{key}`", i + 1);
-            self.number(item, ctx, &label, "a number")
-        });
-        let components = components.collect::<Vec<_>>();
-        let components = components.into_iter().collect::<Option<Vec<_>>>()?;
-        Some(Located::new(components, *at))
-    }
-
-    fn number(
-        &mut self,
-        value: &Value,
-        ctx: &str,
-        label: &str,
-        hint: &str,
-    ) -> Option<Located<f64, Span>> {
-        if let Value::Number { value, at, .. } = value {
-            return Some(Located::new(*value, *at));
-        }
-        let found = value.found();
-        let hint = if hint == "a number" {
-            String::new()
-        } else {
-            format!(" ({hint})")
-        };
-        let message = format!("{ctx}{label} must be a number{hint}, found {found}");
-        self.error(value.at(), message);
-        None
-    }
-
-    fn angle(&mut self, value: &Value, ctx: &str, label: &str) -> Option<Located<RawAngle, Span>> {
-        let angle = match value {
-            Value::Number { value, .. } => RawAngle::Number(*value),
-            Value::Str(text) => RawAngle::Text(text.value()),
-            other => {
-                let found = other.found();
-                let message = format!(
-                    "{ctx}{label} must be an angle: a number of radians or a string such as \
-                     \"pi/2\", \"-3pi/4\" or \"90deg\", found {found}"
-                );
-                self.error(other.at(), message);
-                return None;
-            }
-        };
-        Some(Located::new(angle, value.at()))
-    }
-
-    /// The allowed entries of a table, each once; reports unknown and repeated keys.
-    /// `place` is e.g. " in `inertia`".
-    fn fields<'a>(
-        &mut self,
-        entries: &'a [Entry],
-        allowed: &[&str],
-        ctx: &str,
-        place: &str,
-    ) -> Fields<'a> {
-        let mut fields = Fields(Vec::new());
-        for entry in entries {
-            let key = entry.key.unraw().to_string();
-            let message = if fields.get(&key).is_some() {
-                format!("{ctx}duplicate field `{key}`{place}; give each field once")
-            } else if allowed.contains(&key.as_str()) {
-                fields.0.push((key, &entry.value));
-                continue;
-            } else {
-                unknown_field(&key, allowed, ctx, place)
-            };
-            self.error(entry.key.span(), message);
-        }
-        fields
-    }
-}
-
-/// The fields of one table that are allowed, each once, in order.
-struct Fields<'a>(Vec<(String, &'a Value)>);
-
-impl<'a> Fields<'a> {
-    fn get(&self, key: &str) -> Option<&'a Value> {
-        self.0
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, value)| *value)
-    }
-}
-
-/// The message for `key`, not in `allowed`; as the TOML reader words it.
-fn unknown_field(key: &str, allowed: &[&str], ctx: &str, place: &str) -> String {
-    if key == "name" && allowed == INLINE_KEYS {
-        return "`name` is not a field of `robot!`: the struct's name is the arm's name; \
-                remove this field"
-            .to_owned();
-    }
-    super::raw::unknown_field(key, allowed, ctx, place)
 }
 
 /// The first paragraph of the doc comment, its lines trimmed and joined by spaces.

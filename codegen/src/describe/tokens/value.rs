@@ -1,67 +1,20 @@
 //! The token level of the `robot!` front end: a table's tokens split into `key: value`
-//! entries, and each value sorted into a number, string, word, list or table.
+//! entries, and each value lowered to the located value [`tree`](super::super::tree) as a
+//! number, string, word, list or table.
 //!
-//! What a field's value must be is decided one level up; here a malformed entry is
-//! reported and skipped, so that one mistake does not hide the next.
+//! What a field's value must be is decided by the shared reader; here a malformed entry
+//! is reported and skipped, so that one mistake does not hide the next. The nesting was
+//! bounded before (`MAX_NESTING`), so the recursion is bounded too.
 
 use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
-use syn::{Ident, Lit, LitStr};
+use syn::Lit;
+use syn::ext::IdentExt;
 
-/// A value as written, before its field decides what it must be.
-pub(super) enum Value {
-    /// A number literal, maybe negated, or a non-finite constant; `written` as the user did.
-    Number {
-        value: f64,
-        written: String,
-        at: Span,
-    },
-    /// A string literal.
-    Str(LitStr),
-    /// An identifier or path, such as `free`.
-    Word { text: String, at: Span },
-    /// `[…]`.
-    List { items: Vec<Value>, at: Span },
-    /// `{ key: value, … }`.
-    Table { entries: Vec<Entry>, at: Span },
-    /// Anything else, described by `found`.
-    Other { found: String, at: Span },
-}
-
-impl Value {
-    /// Where the value was written.
-    pub(super) fn at(&self) -> Span {
-        match self {
-            Value::Str(text) => text.span(),
-            Value::Number { at, .. }
-            | Value::Word { at, .. }
-            | Value::List { at, .. }
-            | Value::Table { at, .. }
-            | Value::Other { at, .. } => *at,
-        }
-    }
-
-    /// How a message names the value, as the TOML reader does.
-    pub(super) fn found(&self) -> String {
-        match self {
-            Value::Number { written, .. } => format!("the number {written}"),
-            Value::Str(text) => format!("the string {:?}", text.value()),
-            Value::Word { text, .. } => format!("`{text}`"),
-            Value::List { .. } => "a list".to_owned(),
-            Value::Table { .. } => "a table".to_owned(),
-            Value::Other { found, .. } => found.clone(),
-        }
-    }
-}
-
-/// One `key: value` of a table.
-pub(super) struct Entry {
-    pub(super) key: Ident,
-    pub(super) value: Value,
-}
+use super::super::tree::{Entry, Kind, Value};
 
 /// The `key: value` entries of a table's tokens, in order; a malformed entry is
 /// reported to `errors` and skipped.
-pub(super) fn entries(tokens: TokenStream, errors: &mut Vec<syn::Error>) -> Vec<Entry> {
+pub(super) fn entries(tokens: TokenStream, errors: &mut Vec<syn::Error>) -> Vec<Entry<Span>> {
     let mut entries = Vec::new();
     for (tokens, comma) in split(tokens) {
         let mut tokens = tokens.into_iter();
@@ -96,13 +49,17 @@ pub(super) fn entries(tokens: TokenStream, errors: &mut Vec<syn::Error>) -> Vec<
             continue;
         }
         let value = value(rest, errors);
-        entries.push(Entry { key, value });
+        entries.push(Entry {
+            key: key.unraw().to_string(),
+            key_at: key.span(),
+            value,
+        });
     }
     entries
 }
 
 /// The value written as `tokens` (not empty).
-fn value(tokens: Vec<TokenTree>, errors: &mut Vec<syn::Error>) -> Value {
+fn value(tokens: Vec<TokenTree>, errors: &mut Vec<syn::Error>) -> Value<Span> {
     let tokens = transparent(tokens);
     match tokens.as_slice() {
         [TokenTree::Group(group)] if group.delimiter() == Delimiter::Bracket => {
@@ -117,13 +74,13 @@ fn value(tokens: Vec<TokenTree>, errors: &mut Vec<syn::Error>) -> Value {
                     (true, None) => {}
                 }
             }
-            Value::List {
-                items,
+            Value {
+                kind: Kind::List(items),
                 at: group.span(),
             }
         }
-        [TokenTree::Group(group)] if group.delimiter() == Delimiter::Brace => Value::Table {
-            entries: entries(group.stream(), errors),
+        [TokenTree::Group(group)] if group.delimiter() == Delimiter::Brace => Value {
+            kind: Kind::Table(entries(group.stream(), errors)),
             at: group.span(),
         },
         _ => scalar(&tokens),
@@ -131,17 +88,25 @@ fn value(tokens: Vec<TokenTree>, errors: &mut Vec<syn::Error>) -> Value {
 }
 
 /// A number, string, word, or anything else, from tokens other than one `[…]` or `{…}`.
-fn scalar(tokens: &[TokenTree]) -> Value {
+fn scalar(tokens: &[TokenTree]) -> Value<Span> {
     let at = tokens.first().map_or_else(Span::call_site, TokenTree::span);
     let written = tokens.iter().cloned().collect::<TokenStream>().to_string();
-    let other = |found: String| Value::Other { found, at };
+    let other = |found: String| Value {
+        kind: Kind::Other(found),
+        at,
+    };
     let (sign, unsigned) = match tokens {
         [TokenTree::Punct(minus), rest @ ..] if minus.as_char() == '-' => (-1.0, rest),
         _ => (1.0, tokens),
     };
     if let [TokenTree::Literal(literal)] = unsigned {
         let number = match Lit::new(literal.clone()) {
-            Lit::Str(text) if sign > 0.0 => return Value::Str(text),
+            Lit::Str(text) if sign > 0.0 => {
+                return Value {
+                    kind: Kind::Text(text.value()),
+                    at: text.span(),
+                };
+            }
             Lit::Int(n) if n.suffix().is_empty() => n.base10_parse::<f64>().ok(),
             Lit::Float(x) if x.suffix().is_empty() => x.base10_parse::<f64>().ok(),
             Lit::Int(_) | Lit::Float(_) => {
@@ -154,12 +119,14 @@ fn scalar(tokens: &[TokenTree]) -> Value {
         return match number {
             // A negative number points at its digits: on stable, a span cannot join the
             // `-` to them.
-            Some(value) => Value::Number {
-                value: sign * value,
-                written: if sign < 0.0 {
-                    format!("-{literal}")
-                } else {
-                    literal.to_string()
+            Some(value) => Value {
+                kind: Kind::Number {
+                    value: sign * value,
+                    written: if sign < 0.0 {
+                        format!("-{literal}")
+                    } else {
+                        literal.to_string()
+                    },
                 },
                 at: literal.span(),
             },
@@ -176,7 +143,12 @@ fn scalar(tokens: &[TokenTree]) -> Value {
         "nan" | "f64::NAN" => f64::NAN,
         "inf" | "f64::INFINITY" => f64::INFINITY,
         "f64::NEG_INFINITY" => f64::NEG_INFINITY,
-        _ if sign > 0.0 => return Value::Word { text, at: last },
+        _ if sign > 0.0 => {
+            return Value {
+                kind: Kind::Word(text),
+                at: last,
+            };
+        }
         _ => return other(format!("`{written}`")),
     };
     let value = sign * value;
@@ -185,9 +157,11 @@ fn scalar(tokens: &[TokenTree]) -> Value {
         x if x > 0.0 => "inf",
         _ => "-inf",
     };
-    Value::Number {
-        value,
-        written: written.to_owned(),
+    Value {
+        kind: Kind::Number {
+            value,
+            written: written.to_owned(),
+        },
         at: last,
     }
 }
