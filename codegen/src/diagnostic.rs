@@ -59,6 +59,27 @@ impl Diagnostic {
         }
     }
 
+    /// Diagnostics at byte offsets of `text` (the contents of `file`), in the order
+    /// given: one pass over the text for all of them, however many there are.
+    pub fn at_offsets(
+        file: &str,
+        text: &str,
+        located: impl IntoIterator<Item = (usize, Severity, String)>,
+    ) -> Vec<Diagnostic> {
+        let located: Vec<(usize, Severity, String)> = located.into_iter().collect();
+        let offsets: Vec<usize> = located.iter().map(|(offset, ..)| *offset).collect();
+        let places = line_columns(text, &offsets);
+        (located.into_iter().zip(places))
+            .map(|((_, severity, message), (line, column))| Diagnostic {
+                file: file.to_owned(),
+                line,
+                column,
+                message,
+                severity,
+            })
+            .collect()
+    }
+
     /// An error about the whole of `file`, with no position (line and column 0).
     pub fn whole_file(file: &str, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
@@ -160,9 +181,39 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
     (line, column)
 }
 
+/// [`line_column`] of each of `offsets`, in one pass over `text` (offsets sorted first).
+fn line_columns(text: &str, offsets: &[usize]) -> Vec<(usize, usize)> {
+    let mut order: Vec<usize> = (0..offsets.len()).collect();
+    order.sort_by_key(|&i| offsets[i]);
+    let bytes = text.as_bytes();
+    let mut places = vec![(1, 1); offsets.len()];
+    let (mut at, mut line, mut column) = (0, 1, 1);
+    for i in order {
+        let offset = offsets[i].min(bytes.len());
+        for &b in &bytes[at..offset] {
+            if b == b'\n' {
+                (line, column) = (line + 1, 1);
+            } else if (b & 0xC0) != 0x80 {
+                column += 1;
+            }
+        }
+        at = offset;
+        places[i] = (line, column);
+    }
+    places
+}
+
 #[cfg(test)]
 mod tests {
-    use super::line_column;
+    use super::{line_column, line_columns};
+
+    #[test]
+    fn one_pass_agrees_with_each_offset_alone() {
+        let text = "ab\nµx = 1\n\nlast";
+        let offsets = [9, 0, 3, 5, 2, 99, 12, 5];
+        let alone: Vec<_> = offsets.iter().map(|&o| line_column(text, o)).collect();
+        assert_eq!(line_columns(text, &offsets), alone);
+    }
 
     #[test]
     fn lines_and_columns_are_one_based_and_count_characters() {

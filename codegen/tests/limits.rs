@@ -76,9 +76,10 @@ fn a_50_megabyte_file_is_refused_unread() {
     );
 }
 
-/// A device without a size (it reads zeros without end) is read no further than the limit.
+/// A device is not a description: `/dev/zero` (which reads zeros without end) is refused
+/// before it is opened, as every file that is not a regular file is.
 #[test]
-fn an_endless_file_is_read_no_further_than_the_limit() {
+fn a_device_is_refused_unread() {
     let endless = std::path::Path::new("/dev/zero");
     if !endless.exists() {
         return;
@@ -87,8 +88,9 @@ fn an_endless_file_is_read_no_further_than_the_limit() {
         .err()
         .map(|e| e.to_string())
         .unwrap_or_default();
-    assert!(
-        errors.contains("is more than the 1048576 bytes (1 MiB)"),
-        "{errors}"
+    assert_eq!(
+        errors,
+        "/dev/zero: error: this is a device, not a regular file; a description is read from a \
+         regular file"
     );
 }

@@ -55,6 +55,8 @@
 //! offending value or key (a missing field points at its table: line 1 for the top level,
 //! the `[[link]]` header for a link).
 
+pub mod bounds;
+mod ident;
 mod inertia;
 mod load;
 pub mod raw;
@@ -65,12 +67,9 @@ pub mod tree;
 pub mod urdf;
 pub mod validate;
 
-pub use self::load::{Loaded, load};
+pub use self::load::{Loaded, Resolve, Unread, described, load, read_file};
 pub use self::toml::Span;
 pub use self::validate::{MAX_JOINTS, Problem, Validated, validate};
-
-use std::io::Read;
-use std::path::Path;
 
 use crate::diagnostic::{Diagnostic, Errors};
 use crate::model::Model;
@@ -94,7 +93,7 @@ pub fn oversized(file: &str, bytes: u64) -> Option<Errors> {
     (bytes > MAX_DESCRIPTION_BYTES).then(|| too_large(file, &format!("{bytes} bytes, more")))
 }
 
-fn too_large(file: &str, size: &str) -> Errors {
+pub(crate) fn too_large(file: &str, size: &str) -> Errors {
     Errors::from(Diagnostic::whole_file(
         file,
         format!(
@@ -102,28 +101,6 @@ fn too_large(file: &str, size: &str) -> Errors {
              swingarm reads"
         ),
     ))
-}
-
-/// Reads the description file at `path` (messages name it `file`): refused unread when
-/// its size is above [`MAX_DESCRIPTION_BYTES`], and never read beyond that, so that a
-/// device or a pipe without a size cannot keep the compiler reading. `Err(Ok(errors))`
-/// for an oversized file, `Err(Err(error))` when it cannot be read.
-pub fn read_file(path: &Path, file: &str) -> Result<String, Result<Errors, std::io::Error>> {
-    let size = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
-    if let Some(errors) = oversized(file, size) {
-        return Err(Ok(errors));
-    }
-    let mut bytes = Vec::new();
-    let opened = std::fs::File::open(path).map_err(Err)?;
-    opened
-        .take(MAX_DESCRIPTION_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(Err)?;
-    if bytes.len() as u64 > MAX_DESCRIPTION_BYTES {
-        return Err(Ok(too_large(file, "more")));
-    }
-    String::from_utf8(bytes)
-        .map_err(|e| Err(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
 }
 
 /// Reads the TOML description `text`; `file` is the name messages print. A description
@@ -150,9 +127,10 @@ pub fn parse_toml(text: &str, file: &str) -> Result<Described, Errors> {
 
 /// Problems at byte spans of `text` as diagnostics of `file`, in file order.
 fn located(file: &str, text: &str, problems: Vec<Problem<Span>>) -> Vec<Diagnostic> {
-    let mut diagnostics: Vec<Diagnostic> = (problems.into_iter())
-        .map(|p| Diagnostic::at_offset(file, text, p.at.start, p.severity, p.message))
-        .collect();
+    let located = problems
+        .into_iter()
+        .map(|p| (p.at.start, p.severity, p.message));
+    let mut diagnostics = Diagnostic::at_offsets(file, text, located);
     diagnostics.sort_by_key(|d| (d.line, d.column));
     diagnostics
 }

@@ -5,8 +5,11 @@
 //! Checks are independent, so one pass reports all of them; joints and links are
 //! numbered from 1 in messages, as in the paper.
 
+use super::bounds::{self, Quantity, number};
+use super::ident;
 use super::inertia::implausibility;
 use super::raw::{Located, RawAngle, RawArm, RawInertia, RawLimits, RawLink, RawUrdf};
+use super::tree::shortened;
 use super::urdf::UrdfOptions;
 use crate::angle::Angle;
 use crate::diagnostic::Severity;
@@ -95,16 +98,6 @@ pub fn validate_pointer<L: Clone>(raw: &RawArm<L>, urdf: &RawUrdf<L>) -> Checked
     checker.finish(pointer)
 }
 
-/// Words Rust reserves (strict and reserved keywords of the 2024 edition); none can name
-/// a type.
-const KEYWORDS: &[&str] = &[
-    "Self", "abstract", "as", "async", "await", "become", "box", "break", "const", "continue",
-    "crate", "do", "dyn", "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if",
-    "impl", "in", "let", "loop", "macro", "match", "mod", "move", "mut", "override", "priv", "pub",
-    "ref", "return", "self", "static", "struct", "super", "trait", "true", "try", "type", "typeof",
-    "unsafe", "unsized", "use", "virtual", "where", "while", "yield",
-];
-
 const NAME_HINT: &str = "a Rust identifier naming the generated type, e.g. \"Planar3R\"";
 const CONVENTION_HINT: &str = "the only convention for now is \"dh-paul\"";
 const GRAVITY_HINT: &str =
@@ -191,27 +184,9 @@ impl<L: Clone> Checker<L> {
     fn name(&mut self, raw: &RawArm<L>) -> Option<String> {
         let name = self.required(&raw.name, &raw.at, "", "name", NAME_HINT)?;
         let text = &name.value;
-        let mut chars = text.chars();
-        let well_formed = chars
-            .next()
-            .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-            && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
-            && text != "_";
-        if !well_formed {
-            self.error(
-                &name.at,
-                format!(
-                    "`name` = {text:?} is not a Rust identifier; write ASCII letters, digits \
-                     and `_`, not starting with a digit, e.g. \"Planar3R\""
-                ),
-            );
-            return None;
-        }
-        if KEYWORDS.contains(&text.as_str()) {
-            self.error(
-                &name.at,
-                format!("`name` = {text:?} is a Rust keyword; choose another, e.g. \"Planar3R\""),
-            );
+        if let Some(problem) = ident::problem(text) {
+            let message = format!("`name` = {:?} {problem}", shortened(text));
+            self.error(&name.at, message);
             return None;
         }
         Some(text.clone())
@@ -239,7 +214,7 @@ impl<L: Clone> Checker<L> {
             self.error(&gravity.at, message);
             return None;
         }
-        Some(g)
+        self.admitted(bounds::gravity(g, "`gravity_up`"), &gravity.at)
     }
 
     fn links(&mut self, raw: &RawArm<L>) -> Option<Vec<Link>> {
@@ -266,9 +241,9 @@ impl<L: Clone> Checker<L> {
     fn link(&mut self, raw: &RawLink<L>, ctx: &str) -> Option<Link> {
         let at = &raw.at;
         let a = self.required(&raw.a, at, ctx, "a", "link length a_i in m");
-        let a = a.and_then(|a| self.finite(a, ctx, "`a`"));
+        let a = a.and_then(|a| self.bounded(a, Quantity::Length, ctx, "`a`"));
         let d = self.required(&raw.d, at, ctx, "d", "link offset d_i in m");
-        let d = d.and_then(|d| self.finite(d, ctx, "`d`"));
+        let d = d.and_then(|d| self.bounded(d, Quantity::Length, ctx, "`d`"));
         let alpha_hint = "twist alpha_i: a number of radians, or exact as \"pi/2\" or \"90deg\"";
         let alpha = self.required(&raw.alpha, at, ctx, "alpha", alpha_hint);
         let alpha = alpha.and_then(|alpha| self.angle(alpha, ctx, "`alpha`"));
@@ -277,10 +252,10 @@ impl<L: Clone> Checker<L> {
             Some(offset) => self.angle(offset, ctx, "`offset`"),
         };
         let mass = self.required(&raw.mass, at, ctx, "mass", "kg, a number >= 0");
-        let mass = mass.and_then(|m| self.non_negative(m, ctx, "mass", "kg"));
+        let mass = mass.and_then(|m| self.non_negative(m, Quantity::Mass, ctx, "mass", "kg"));
         let com_hint = "the centre of mass in frame i in m, e.g. [-0.5, 0.0, 0.0]";
         let com = self.required(&raw.com, at, ctx, "com", com_hint);
-        let com = com.and_then(|com| self.vector(com, ctx, "com", com_hint));
+        let com = com.and_then(|com| self.position(com, ctx, "com", com_hint));
         let inertia = match &raw.inertia {
             None => Some(None),
             Some(inertia) => self.inertia(inertia, ctx).map(Some),
@@ -289,7 +264,10 @@ impl<L: Clone> Checker<L> {
         let limits = limits.and_then(|limits| self.limits(limits, ctx));
         let friction = match &raw.friction {
             None => Some(0.0),
-            Some(f) => self.non_negative(f, ctx, "friction", "viscous friction V_ii, N·m·s/rad"),
+            Some(f) => {
+                let unit = "viscous friction V_ii, N·m·s/rad";
+                self.non_negative(f, Quantity::Friction, ctx, "friction", unit)
+            }
         };
         Some(Link {
             name: None,
@@ -320,23 +298,63 @@ impl<L: Clone> Checker<L> {
         None
     }
 
+    /// A finite `x` within the range of `quantity`.
+    fn bounded(
+        &mut self,
+        x: &Located<f64, L>,
+        quantity: Quantity,
+        ctx: &str,
+        label: &str,
+    ) -> Option<f64> {
+        let value = self.finite(x, ctx, label)?;
+        let checked = quantity.check(value, &format!("{ctx}{label}"));
+        self.admitted(checked, &x.at)
+    }
+
+    /// A finite, non-negative `x` within the range of `quantity`.
     fn non_negative(
         &mut self,
         x: &Located<f64, L>,
+        quantity: Quantity,
         ctx: &str,
         key: &str,
         unit: &str,
     ) -> Option<f64> {
         let value = self.finite(x, ctx, &format!("`{key}`"))?;
-        if value >= 0.0 {
-            return Some(value);
+        if value < 0.0 {
+            let found = number(value);
+            self.error(
+                &x.at,
+                format!("{ctx}`{key}` must be >= 0 ({unit}), found {found}"),
+            );
+            return None;
         }
-        let found = number(value);
-        self.error(
-            &x.at,
-            format!("{ctx}`{key}` must be >= 0 ({unit}), found {found}"),
-        );
-        None
+        let checked = quantity.check(value, &format!("{ctx}`{key}`"));
+        self.admitted(checked, &x.at)
+    }
+
+    /// The value of `checked`, or its message reported at `at`.
+    fn admitted<T>(&mut self, checked: Result<T, String>, at: &L) -> Option<T> {
+        checked.map_err(|message| self.error(at, message)).ok()
+    }
+
+    /// A position: three lengths.
+    fn position(
+        &mut self,
+        v: &Located<Vec<Located<f64, L>>, L>,
+        ctx: &str,
+        key: &str,
+        hint: &str,
+    ) -> Option<[f64; 3]> {
+        let [x, y, z] = self.vector(v, ctx, key, hint)?;
+        let components = v.value.iter().zip([x, y, z]).zip(["x", "y", "z"]);
+        let checked: Vec<Option<f64>> = components
+            .map(|((at, value), axis)| {
+                let label = format!("{ctx}the {axis} component of `{key}`");
+                self.admitted(Quantity::Length.check(value, &label), &at.at)
+            })
+            .collect();
+        Some([checked[0]?, checked[1]?, checked[2]?])
     }
 
     fn vector(
@@ -411,8 +429,8 @@ impl<L: Clone> Checker<L> {
                 }
             },
         };
-        let lower = self.angle(lower, ctx, "the lower limit in `limits`");
-        let upper = self.angle(upper, ctx, "the upper limit in `limits`");
+        let lower = self.limit(lower, ctx, "the lower limit in `limits`");
+        let upper = self.limit(upper, ctx, "the upper limit in `limits`");
         let (lower, upper) = (lower?, upper?);
         if lower.radians() > upper.radians() {
             self.error(
@@ -427,6 +445,19 @@ impl<L: Clone> Checker<L> {
         Some(Limits::Range { lower, upper })
     }
 
+    /// A joint limit: an angle within `[-4π, 4π]`.
+    fn limit(&mut self, angle: &Located<RawAngle, L>, ctx: &str, label: &str) -> Option<Angle> {
+        let value = self.angle(angle, ctx, label)?;
+        if bounds::limit_admits(value) {
+            return Some(value);
+        }
+        self.error(
+            &angle.at,
+            bounds::limit_message(value, &format!("{ctx}{label}")),
+        );
+        None
+    }
+
     fn inertia(&mut self, raw: &RawInertia<L>, ctx: &str) -> Option<[[f64; 3]; 3]> {
         let mut component = |field: &Option<Located<f64, L>>, key: &str, required: bool| {
             let hint = "kg·m², about the centre of mass, in frame i";
@@ -438,7 +469,9 @@ impl<L: Clone> Checker<L> {
                     self.error(&raw.at, message);
                     None
                 }
-                Some(x) => self.finite(x, ctx, &format!("`{key}` of `inertia`")),
+                Some(x) => {
+                    self.bounded(x, Quantity::Inertia, ctx, &format!("`{key}` of `inertia`"))
+                }
             }
         };
         let xx = component(&raw.ixx, "ixx", true);
@@ -454,17 +487,5 @@ impl<L: Clone> Checker<L> {
             return None;
         }
         Some(tensor)
-    }
-}
-
-/// A number as a message quotes it: `nan`, `inf` and `-inf` as TOML writes them, others
-/// in Rust's shortest round-trip form (`-1.0`, `1e-7`).
-fn number(x: f64) -> String {
-    if x.is_nan() {
-        "nan".to_owned()
-    } else if x.is_infinite() {
-        if x > 0.0 { "inf" } else { "-inf" }.to_owned()
-    } else {
-        format!("{x:?}")
     }
 }

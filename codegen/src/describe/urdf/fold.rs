@@ -5,8 +5,11 @@
 
 use super::tree::{Chain, Tree};
 use super::xml::{Document, Kind, Pose, UrdfJoint};
-use super::{Place, Problem, UrdfOptions, UrdfProblems};
+use super::{Place, Problem, UrdfOptions, UrdfProblems, quoted};
 use crate::angle::Angle;
+use crate::describe::bounds::{self, Site};
+use crate::describe::ident;
+use crate::describe::validate::MAX_JOINTS;
 use crate::model::{Convention, Geometry, Limits, Link, Model, Transform, mat_mul, transpose};
 
 /// A body's mass properties in some frame.
@@ -111,32 +114,32 @@ fn body(document: &Document, l: usize, at: &Transform) -> Option<Body> {
 
 /// Why a chain joint cannot be one of the arm's joints, if it cannot.
 fn unusable(joint: &UrdfJoint) -> Option<String> {
-    let name = &joint.name;
+    let name = quoted(&joint.name);
     match joint.kind {
         _ if joint.mimic.is_some() && joint.kind != Kind::Fixed => Some(format!(
-            "joint {name:?} mimics another joint (<mimic>): it is driven by that joint, so it \
+            "joint {name} mimics another joint (<mimic>): it is driven by that joint, so it \
              can neither fail nor swing on its own; swingarm's chains have independent joints \
              only — choose `base` and `tip` so that it lies off the chain"
         )),
         Kind::Prismatic => Some(format!(
-            "joint {name:?} is prismatic: swingarm's chains have revolute joints, which swing \
+            "joint {name} is prismatic: swingarm's chains have revolute joints, which swing \
              under gravity when their brake is released; choose `base` and `tip` so that it \
              lies off the chain (it is then held at its zero position)"
         )),
         Kind::Other => Some(format!(
-            "joint {name:?} is {:?}: a joint with several degrees of freedom cannot be on \
+            "joint {name} is {:?}: a joint with several degrees of freedom cannot be on \
              swingarm's chain; choose `base` and `tip` so that it lies off the chain",
             joint.type_name
         )),
         Kind::Revolute if joint.limit.is_none() => Some(format!(
-            "joint {name:?} is revolute but has no <limit lower=\"…\" upper=\"…\">; write its \
+            "joint {name} is revolute but has no <limit lower=\"…\" upper=\"…\">; write its \
              limits, or make it \"continuous\""
         )),
         _ => None,
     }
 }
 
-/// The model of `chain`.
+/// The model of `chain`: its moving joints, the links each carries, the frames.
 pub(super) fn model(
     document: &Document,
     tree: &Tree,
@@ -144,101 +147,212 @@ pub(super) fn model(
     options: &UrdfOptions,
     problems: &mut UrdfProblems,
 ) -> Option<Model> {
-    let mut moving = Vec::new();
+    let moving = moving_joints(document, chain, problems)?;
+    let segments = Segments::walk(document, tree, chain, &moving, problems);
+    let name = name(document, options, problems);
+    let model = Model {
+        name: name?,
+        summary: options.summary.clone(),
+        convention: Convention::Urdf,
+        gravity_up: options.gravity_up,
+        base: segments.frame(0),
+        links: links(document, &moving, &segments),
+    };
+    for (site, message) in bounds::model(&model) {
+        let at = match site {
+            Site::Base => document.joints[moving.order[0]].at,
+            Site::Link(k) => document.joints[moving.order[k]].at,
+        };
+        let joint = match site {
+            Site::Base => 1,
+            Site::Link(k) => k + 1,
+        };
+        let name = quoted(&document.joints[moving.order[joint - 1]].name);
+        problems.error_at(at, format!("joint {name} (joint {joint}): {message}"));
+    }
+    Some(model)
+}
+
+/// The chain's revolute and continuous joints, base first, and each joint's place
+/// among them.
+struct Moving {
+    /// Joint indices of the arm's joints 1, 2, …
+    order: Vec<usize>,
+    /// `number[j]`: `Some(k)` when URDF joint `j` is the arm's joint `k + 1`.
+    number: Vec<Option<usize>>,
+}
+
+/// The moving joints of `chain`; `None` after an error: a joint that cannot be an arm's
+/// joint, none at all, or more than [`MAX_JOINTS`].
+fn moving_joints(
+    document: &Document,
+    chain: &Chain,
+    problems: &mut UrdfProblems,
+) -> Option<Moving> {
+    let mut order = Vec::new();
     for &j in &chain.path {
         let joint = &document.joints[j];
         if let Some(why) = unusable(joint) {
             problems.error_at(joint.at, why);
         } else if joint.kind != Kind::Fixed {
-            moving.push(j);
+            order.push(j);
         }
     }
     if problems.has_errors() {
         return None;
     }
-    let n = moving.len();
-    if n == 0 {
+    let (base, tip) = (
+        &document.links[chain.base].name,
+        &document.links[chain.tip].name,
+    );
+    if order.is_empty() {
         let message = format!(
-            "no revolute or continuous joint between the base link {:?} and the tip link {:?}",
-            document.links[chain.base].name, document.links[chain.tip].name
+            "no revolute or continuous joint between the base link {} and the tip link {}",
+            quoted(base),
+            quoted(tip)
         );
         problems.push(Problem::error(Place::Whole, message));
         return None;
     }
-    // Walk the tree from the base: each link's segment (how many moving joints above it)
-    // and its place in that segment's frame (the child link of the segment's joint).
-    let mut origins = vec![Transform::IDENTITY; n + 1];
-    let mut tip = Transform::IDENTITY;
-    let mut bodies: Vec<Vec<Body>> = vec![Vec::new(); n + 1];
-    let mut stack = vec![(chain.base, 0, Transform::IDENTITY)];
-    while let Some((l, segment, at)) = stack.pop() {
-        bodies[segment].extend(body(document, l, &at));
-        if l == chain.tip {
-            tip = at;
-        }
-        for &j in tree.children[l].iter().rev() {
-            let joint = &document.joints[j];
-            let child = tree.ends[j].1;
-            let placed = at.then(&pose(&joint.origin));
-            if let Some(k) = moving.iter().position(|&m| m == j) {
-                origins[k] = placed;
-                if document.links[child].inertial.is_none() {
-                    let message = format!(
-                        "link {:?} (moved by joint {:?}, joint {}) has no <inertial>: the swing \
-                         angles need the mass and centre of mass of every moving link; add \
-                         <inertial> with <mass value=\"…\"/> and <origin xyz=\"…\"/>",
-                        document.links[child].name,
-                        joint.name,
-                        k + 1
-                    );
-                    problems.error_at(document.links[child].at, message);
+    if let Some(&first_beyond) = order.get(MAX_JOINTS) {
+        let message = format!(
+            "the chain from {} to {} has {} revolute and continuous joints, more than \
+             swingarm compiles: a description has at most {MAX_JOINTS} joints; this is joint {}",
+            quoted(base),
+            quoted(tip),
+            order.len(),
+            MAX_JOINTS + 1
+        );
+        problems.error_at(document.joints[first_beyond].at, message);
+        return None;
+    }
+    let mut number = vec![None; document.joints.len()];
+    for (k, &j) in order.iter().enumerate() {
+        number[j] = Some(k);
+    }
+    Some(Moving { order, number })
+}
+
+/// The tree walked from the base, cut at each moving joint into segments: segment `k`
+/// holds the links moved by joint `k` (segment 0, the base's), each placed in the frame
+/// of the child link of that joint.
+struct Segments {
+    /// `origins[k]`: joint `k + 1`'s origin in its segment's frame.
+    origins: Vec<Transform>,
+    /// Joint `k + 1`'s axis turn `A_{k+1}`.
+    axes: Vec<Transform>,
+    /// The tip link in its segment's frame.
+    tip: Transform,
+    /// The bodies of each segment.
+    bodies: Vec<Vec<Body>>,
+}
+
+impl Segments {
+    fn walk(
+        document: &Document,
+        tree: &Tree,
+        chain: &Chain,
+        moving: &Moving,
+        problems: &mut UrdfProblems,
+    ) -> Segments {
+        let n = moving.order.len();
+        let mut segments = Segments {
+            origins: vec![Transform::IDENTITY; n],
+            axes: (moving.order.iter())
+                .map(|&j| Transform::rotation(onto_axis(document.joints[j].axis)))
+                .collect(),
+            tip: Transform::IDENTITY,
+            bodies: vec![Vec::new(); n + 1],
+        };
+        let mut stack = vec![(chain.base, 0, Transform::IDENTITY)];
+        while let Some((l, segment, at)) = stack.pop() {
+            segments.bodies[segment].extend(body(document, l, &at));
+            if l == chain.tip {
+                segments.tip = at;
+            }
+            for &j in tree.children[l].iter().rev() {
+                let child = tree.ends[j].1;
+                let placed = at.then(&pose(&document.joints[j].origin));
+                match moving.number[j] {
+                    Some(k) => {
+                        segments.origins[k] = placed;
+                        needs_inertial(document, j, child, k, problems);
+                        stack.push((child, k + 1, Transform::IDENTITY));
+                    }
+                    None => {
+                        held(document, chain, j, problems);
+                        stack.push((child, segment, placed));
+                    }
                 }
-                stack.push((child, k + 1, Transform::IDENTITY));
-            } else {
-                if joint.kind != Kind::Fixed {
-                    problems.warn_at(
-                        joint.at,
-                        format!(
-                            "joint {:?} ({}) is not on the chain from {:?} to {:?}; its links \
-                             are carried at its zero position",
-                            joint.name,
-                            joint.type_name,
-                            document.links[chain.base].name,
-                            document.links[chain.tip].name
-                        ),
-                    );
-                }
-                stack.push((child, segment, placed));
             }
         }
+        segments
     }
-    let axes: Vec<Transform> = moving
-        .iter()
-        .map(|&j| Transform::rotation(onto_axis(document.joints[j].axis)))
-        .collect();
-    // Frame k in the segment-k link: the next joint's frame turned onto its axis, or the tip.
-    let frame_in_segment = |k: usize| {
-        if k < n {
-            origins[k].then(&axes[k])
-        } else {
-            tip
+
+    /// Frame `k` in the segment-`k` link: the next joint's frame turned onto its axis,
+    /// or, for the last, the tip link's.
+    fn frame(&self, k: usize) -> Transform {
+        match self.origins.get(k) {
+            Some(origin) => origin.then(&self.axes[k]),
+            None => self.tip,
         }
-    };
-    let links = (1..=n)
+    }
+}
+
+/// Reports a moving link without `<inertial>`: its joint (`k`, 0-based) moves it.
+fn needs_inertial(
+    document: &Document,
+    j: usize,
+    child: usize,
+    k: usize,
+    problems: &mut UrdfProblems,
+) {
+    let link = &document.links[child];
+    if link.inertial.is_some() {
+        return;
+    }
+    let message = format!(
+        "link {} (moved by joint {}, joint {}) has no <inertial>: the swing angles need the \
+         mass and centre of mass of every moving link; add <inertial> with <mass \
+         value=\"…\"/> and <origin xyz=\"…\"/>",
+        quoted(&link.name),
+        quoted(&document.joints[j].name),
+        k + 1
+    );
+    problems.error_at(link.at, message);
+}
+
+/// Warns of a moving joint off the chain, held at its zero position.
+fn held(document: &Document, chain: &Chain, j: usize, problems: &mut UrdfProblems) {
+    let joint = &document.joints[j];
+    if joint.kind == Kind::Fixed {
+        return;
+    }
+    let message = format!(
+        "joint {} ({}) is not on the chain from {} to {}; its links are carried at its zero \
+         position",
+        quoted(&joint.name),
+        joint.type_name,
+        quoted(&document.links[chain.base].name),
+        quoted(&document.links[chain.tip].name)
+    );
+    problems.warn_at(joint.at, message);
+}
+
+/// The arm's links: each segment's bodies combined and seen from its frame.
+fn links(document: &Document, moving: &Moving, segments: &Segments) -> Vec<Link> {
+    (1..=moving.order.len())
         .map(|k| {
-            let joint = &document.joints[moving[k - 1]];
-            let unturn = axes[k - 1].inverse();
-            let frame = frame_in_segment(k);
+            let joint = &document.joints[moving.order[k - 1]];
+            let frame = segments.frame(k);
             let into_frame = frame.inverse();
-            let combined = combine(&bodies[k]);
+            let combined = combine(&segments.bodies[k]);
             Link {
                 name: Some(joint.name.clone()),
-                geometry: Geometry::Transform(unturn.then(&frame)),
+                geometry: Geometry::Transform(segments.axes[k - 1].inverse().then(&frame)),
                 mass: combined.mass,
                 com: into_frame.apply(&combined.com),
-                inertia: combined
-                    .inertia
-                    .map(|i| rotate_tensor(&into_frame.rotation, &i)),
+                inertia: (combined.inertia).map(|i| rotate_tensor(&into_frame.rotation, &i)),
                 limits: match (joint.kind, joint.limit) {
                     (Kind::Revolute, Some((lower, upper))) => Limits::Range {
                         lower: Angle::from_radians(lower),
@@ -249,18 +363,30 @@ pub(super) fn model(
                 friction: joint.damping,
             }
         })
-        .collect();
-    Some(Model {
-        name: options
-            .name
-            .clone()
-            .unwrap_or_else(|| type_name(&document.name)),
-        summary: options.summary.clone(),
-        convention: Convention::Urdf,
-        gravity_up: options.gravity_up,
-        base: frame_in_segment(0),
-        links,
-    })
+        .collect()
+}
+
+/// The arm's name: the option, or the `<robot name>` as a type name; checked by the rule
+/// of every front end, at the place it comes from.
+fn name(document: &Document, options: &UrdfOptions, problems: &mut UrdfProblems) -> Option<String> {
+    let (name, place) = match &options.name {
+        Some(name) => (name.clone(), Place::Whole),
+        None => (type_name(&document.name), Place::Offset(document.name_at)),
+    };
+    let Some(problem) = ident::problem(&name) else {
+        return Some(name);
+    };
+    let message = match &options.name {
+        Some(_) => format!("the name {} {problem}", quoted(&name)),
+        None => format!(
+            "<robot name={}> gives the type name {}, which {problem} (or name the arm in a TOML \
+             description that points to this URDF: `name = \"…\"`)",
+            quoted(&document.name),
+            quoted(&name)
+        ),
+    };
+    problems.push(Problem::error(place, message));
+    None
 }
 
 /// A `<robot name>` as a Rust type name: UpperCamelCase, `Urdf` before a leading digit.

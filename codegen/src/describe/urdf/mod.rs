@@ -125,6 +125,24 @@ impl Problem {
     }
 }
 
+/// A link's or joint's name as a message quotes it (cut when very long).
+pub(super) fn quoted(name: &str) -> String {
+    format!("{:?}", crate::describe::tree::shortened(name))
+}
+
+/// `names` quoted and joined: `"a", "b"`; after the first ten, how many more there are.
+pub(super) fn listed<'a>(names: impl IntoIterator<Item = &'a String>) -> String {
+    const SHOWN: usize = 10;
+    let mut names = names.into_iter();
+    let first: Vec<String> = names.by_ref().take(SHOWN).map(|n| quoted(n)).collect();
+    let more = names.count();
+    let mut list = first.join(", ");
+    if more > 0 {
+        list.push_str(&format!(" and {more} more"));
+    }
+    list
+}
+
 /// Problems in the order found.
 #[derive(Debug, Default)]
 pub(crate) struct UrdfProblems(Vec<Problem>);
@@ -159,6 +177,23 @@ pub struct UrdfModel {
     pub model: Model,
     /// Warnings (near-exact angles, joints held off the chain).
     pub warnings: Vec<Problem>,
+    /// The URDF's joints that are not the arm's, each with why: "a fixed joint" (folded)
+    /// or "off the chain" (held at zero).
+    pub other_joints: Vec<(String, &'static str)>,
+}
+
+/// Every problem as a diagnostic of `file` (whose text is `text`), in one pass over the
+/// text; problems about `base`, `tip` or the whole URDF name the file without a position.
+pub fn diagnostics(problems: &[Problem], file: &str, text: &str) -> Vec<Diagnostic> {
+    let (offsets, others): (Vec<&Problem>, Vec<&Problem>) =
+        (problems.iter()).partition(|p| matches!(p.place, Place::Offset(_)));
+    let located = offsets.into_iter().map(|p| match p.place {
+        Place::Offset(offset) => (offset, p.severity, p.message.clone()),
+        _ => (0, p.severity, p.message.clone()),
+    });
+    let mut diagnostics = Diagnostic::at_offsets(file, text, located);
+    diagnostics.extend(others.into_iter().map(|p| p.diagnostic(file, text)));
+    diagnostics
 }
 
 /// Reads the URDF `text` and builds the model of the chain `options` chooses; on failure
@@ -172,12 +207,14 @@ pub fn read(text: &str, options: &UrdfOptions) -> Result<UrdfModel, Vec<Problem>
             options.tip.as_deref(),
             &mut problems,
         )?;
-        fold::model(&document, &tree, &chain, options, &mut problems)
+        let model = fold::model(&document, &tree, &chain, options, &mut problems)?;
+        Some((model, other_joints(&document, &chain)))
     });
     match model {
-        Some(model) if !problems.has_errors() => Ok(UrdfModel {
+        Some((model, other_joints)) if !problems.has_errors() => Ok(UrdfModel {
             model,
             warnings: problems.0,
+            other_joints,
         }),
         _ => Err(problems
             .0
@@ -187,18 +224,29 @@ pub fn read(text: &str, options: &UrdfOptions) -> Result<UrdfModel, Vec<Problem>
     }
 }
 
+/// The joints of `document` that are not on `chain` or are fixed on it.
+fn other_joints(document: &xml::Document, chain: &tree::Chain) -> Vec<(String, &'static str)> {
+    let mut on_chain = vec![false; document.joints.len()];
+    for &j in &chain.path {
+        on_chain[j] = true;
+    }
+    (document.joints.iter().zip(on_chain))
+        .filter_map(|(joint, on)| match (on, joint.kind) {
+            (true, xml::Kind::Fixed) => Some((joint.name.clone(), "a fixed joint")),
+            (true, _) => None,
+            (false, _) => Some((joint.name.clone(), "off the chain")),
+        })
+        .collect()
+}
+
 /// [`read`] with diagnostics located in `file`.
 pub fn parse(text: &str, file: &str, options: &UrdfOptions) -> Result<super::Described, Errors> {
-    let located = |problems: &[Problem]| -> Vec<Diagnostic> {
-        problems.iter().map(|p| p.diagnostic(file, text)).collect()
-    };
     match read(text, options) {
         Ok(read) => Ok(super::Described {
             model: read.model,
-            warnings: located(&read.warnings),
+            warnings: diagnostics(&read.warnings, file, text),
         }),
-        Err(problems) => {
-            Err(Errors::new(located(&problems)).unwrap_or_else(|| super::internal(file)))
-        }
+        Err(problems) => Err(Errors::new(diagnostics(&problems, file, text))
+            .unwrap_or_else(|| super::internal(file))),
     }
 }

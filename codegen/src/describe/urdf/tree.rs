@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 
 use super::xml::Document;
-use super::{Place, Problem, UrdfProblems};
+use super::{Place, Problem, UrdfProblems, listed, quoted};
 
 /// Links and joints by index, with each link's parent joint and child joints.
 pub(super) struct Tree {
@@ -26,21 +26,22 @@ pub(super) struct Chain {
     pub path: Vec<usize>,
 }
 
-/// `names` quoted and joined: `"a", "b"`.
-fn listed<'a>(names: impl IntoIterator<Item = &'a String>) -> String {
-    let quoted: Vec<String> = names.into_iter().map(|n| format!("{n:?}")).collect();
-    quoted.join(", ")
-}
-
 impl Tree {
     /// The tree of `document`, or `None` after reporting why it is not one.
     pub(super) fn new(document: &Document, problems: &mut UrdfProblems) -> Option<Tree> {
+        if document.links.is_empty() {
+            let message = "the URDF declares no <link>; an arm is links joined by revolute or \
+                           continuous joints"
+                .to_owned();
+            problems.push(Problem::error(Place::Whole, message));
+            return None;
+        }
         let mut index = BTreeMap::new();
         for (l, link) in document.links.iter().enumerate() {
             if index.insert(link.name.clone(), l).is_some() {
                 let message = format!(
-                    "link {:?} is declared twice; link names are unique",
-                    link.name
+                    "link {} is declared twice; link names are unique",
+                    quoted(&link.name)
                 );
                 problems.error_at(link.at, message);
             }
@@ -54,8 +55,8 @@ impl Tree {
         for (j, joint) in document.joints.iter().enumerate() {
             if joint_names.insert(joint.name.clone(), j).is_some() {
                 let message = format!(
-                    "joint {:?} is declared twice; joint names are unique",
-                    joint.name
+                    "joint {} is declared twice; joint names are unique",
+                    quoted(&joint.name)
                 );
                 problems.error_at(joint.at, message);
             }
@@ -65,9 +66,9 @@ impl Tree {
                     problems.error_at(
                         *at,
                         format!(
-                            "joint {:?}: its {role} link {link:?} is not declared; the links \
-                             are {}",
-                            joint.name,
+                            "joint {}: its {role} link {} is not declared; the links are {}",
+                            quoted(&joint.name),
+                            quoted(link),
                             listed(document.links.iter().map(|l| &l.name))
                         ),
                     );
@@ -85,9 +86,11 @@ impl Tree {
                 problems.error_at(
                     joint.child.1,
                     format!(
-                        "link {:?} is the child of joints {other:?} and {:?}; a URDF is a tree, \
-                         each link has one parent joint",
-                        joint.child.0, joint.name
+                        "link {} is the child of joints {} and {}; a URDF is a tree, each link \
+                         has one parent joint",
+                        quoted(&joint.child.0),
+                        quoted(other),
+                        quoted(&joint.name)
                     ),
                 );
                 known = false;
@@ -109,18 +112,24 @@ impl Tree {
         tree.acyclic(document, problems).then_some(tree)
     }
 
-    /// Reports a cycle of joints, if any.
+    /// Reports a cycle of joints, if any. Each link is walked up from once: a walk stops
+    /// at a link an earlier walk finished, so the work is linear in the links.
     fn acyclic(&self, document: &Document, problems: &mut UrdfProblems) -> bool {
+        // Which walk last visited each link (`usize::MAX`: none), and whether it finished.
         let n = self.names.len();
+        let mut walk = vec![usize::MAX; n];
+        let mut finished = vec![false; n];
         for start in 0..n {
+            let mut path = Vec::new();
             let mut link = start;
-            let mut seen = Vec::new();
-            while let Some(j) = self.parent[link] {
-                if seen.contains(&j) {
-                    let cycle = seen.iter().skip_while(|&&s| s != j);
-                    let names = cycle.map(|&s| &document.joints[s].name);
+            while !finished[link] {
+                if walk[link] == start {
+                    let cycle = path.iter().skip_while(|&&l| l != link);
+                    let joints: Vec<usize> = cycle.filter_map(|&l| self.parent[l]).collect();
+                    let names = joints.iter().map(|&j| &document.joints[j].name);
+                    let at = joints.first().map_or(0, |&j| document.joints[j].at);
                     problems.error_at(
-                        document.joints[j].at,
+                        at,
                         format!(
                             "the joints {} form a cycle; a URDF's joints form a tree",
                             listed(names)
@@ -128,8 +137,15 @@ impl Tree {
                     );
                     return false;
                 }
-                seen.push(j);
-                link = self.ends[j].0;
+                walk[link] = start;
+                path.push(link);
+                match self.parent[link] {
+                    Some(j) => link = self.ends[j].0,
+                    None => break,
+                }
+            }
+            for l in path {
+                finished[l] = true;
             }
         }
         true
@@ -147,7 +163,8 @@ impl Tree {
             problems.push(Problem::error(
                 place,
                 format!(
-                    "the {role} link {name:?} is not a link of the URDF; its links are {}",
+                    "the {role} link {} is not a link of the URDF; its links are {}",
+                    quoted(name),
                     listed(&self.names)
                 ),
             ));
@@ -184,7 +201,8 @@ impl Tree {
                 let [root] = roots[..] else {
                     let names = listed(roots.iter().map(|&l| &self.names[l]));
                     let message = format!(
-                        "the URDF has several root links ({names}); choose the base with `base = \"…\"`"
+                        "the URDF has several root links ({names}); choose the base with \
+                         `base = \"…\"` in a TOML description that points to this URDF"
                     );
                     problems.push(Problem::error(Place::Whole, message));
                     return None;
@@ -199,9 +217,10 @@ impl Tree {
                 let [leaf] = leaves[..] else {
                     let names = listed(leaves.iter().map(|&l| &self.names[l]));
                     let message = format!(
-                        "the tree below the base link {:?} has several leaves ({names}); choose \
-                         the tip with `tip = \"…\"`",
-                        self.names[base]
+                        "the tree below the base link {} has several leaves ({names}); choose \
+                         the tip with `tip = \"…\"` in a TOML description that points to this \
+                         URDF",
+                        quoted(&self.names[base])
                     );
                     problems.push(Problem::error(Place::Tip, message));
                     return None;
@@ -209,13 +228,29 @@ impl Tree {
                 leaf
             }
         };
+        if tip == base {
+            let name = quoted(&self.names[base]);
+            let message = match self.children[base].is_empty() {
+                true => format!(
+                    "no joint below the link {name}; an arm needs at least one revolute or \
+                     continuous joint between its base and its tip"
+                ),
+                false => format!(
+                    "the tip link {name} is the base link; choose a tip below it, so that the \
+                     chain between them has joints"
+                ),
+            };
+            problems.push(Problem::error(Place::Tip, message));
+            return None;
+        }
         let mut path = Vec::new();
         let mut link = tip;
         while link != base {
             let Some(j) = self.parent[link] else {
                 let message = format!(
-                    "the tip link {:?} is not below the base link {:?}",
-                    self.names[tip], self.names[base]
+                    "the tip link {} is not below the base link {}",
+                    quoted(&self.names[tip]),
+                    quoted(&self.names[base])
                 );
                 problems.push(Problem::error(Place::Tip, message));
                 return None;

@@ -7,8 +7,10 @@
 
 use roxmltree::Node;
 
-use super::{Place, Problem, UrdfProblems};
+use super::{Place, Problem, UrdfProblems, quoted};
 use crate::angle::Angle;
+use crate::describe::bounds::{self, Quantity};
+use crate::describe::tree::shortened;
 
 /// A pose as URDF writes it: `xyz` (m) then `rpy` (roll, pitch, yaw about fixed x, y, z).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -77,6 +79,8 @@ pub(super) struct UrdfJoint {
 #[derive(Debug, Default)]
 pub(super) struct Document {
     pub name: String,
+    /// Where `<robot name>` was written (its value, or the element).
+    pub name_at: usize,
     pub links: Vec<UrdfLink>,
     pub joints: Vec<UrdfJoint>,
 }
@@ -108,6 +112,7 @@ pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> 
     }
     let mut document = Document {
         name: robot.attribute("name").unwrap_or_default().to_owned(),
+        name_at: offset_of(robot, "name"),
         ..Document::default()
     };
     for node in robot.children().filter(Node::is_element) {
@@ -126,11 +131,14 @@ pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> 
 fn name(node: Node<'_, '_>, what: &str, problems: &mut UrdfProblems) -> Option<String> {
     match node.attribute("name") {
         Some(name) if !name.is_empty() => Some(name.to_owned()),
-        _ => {
-            problems.error_at(
-                node.range().start,
-                format!("{what} without a `name`; every {what} needs one"),
-            );
+        Some(_) => {
+            let message = format!("{what} with an empty `name`; every {what} needs one");
+            problems.error_at(offset_of(node, "name"), message);
+            None
+        }
+        None => {
+            let message = format!("{what} without a `name`; every {what} needs one");
+            problems.error_at(node.range().start, message);
             None
         }
     }
@@ -162,6 +170,7 @@ fn number(
         Ok(x) if x.is_finite() => Some(Some(x)),
         _ => {
             let tag = node.tag_name().name();
+            let text = shortened(text);
             problems.error_at(
                 offset_of(node, key),
                 format!("{ctx}<{tag} {key}=\"{text}\">: {text:?} is not a finite number"),
@@ -169,6 +178,48 @@ fn number(
             None
         }
     }
+}
+
+/// Attribute `key` as a finite number within the range of `quantity`.
+fn bounded(
+    node: Node<'_, '_>,
+    key: &str,
+    quantity: Quantity,
+    ctx: &str,
+    problems: &mut UrdfProblems,
+) -> Option<Option<f64>> {
+    let value = number(node, key, ctx, problems)?;
+    let Some(x) = value else {
+        return Some(None);
+    };
+    let tag = node.tag_name().name();
+    match quantity.check(x, &format!("{ctx}<{tag} {key}>")) {
+        Ok(x) => Some(Some(x)),
+        Err(message) => {
+            problems.error_at(offset_of(node, key), message);
+            None
+        }
+    }
+}
+
+/// Attribute `key` as a position: three lengths, zero when absent.
+fn position(
+    node: Node<'_, '_>,
+    key: &str,
+    ctx: &str,
+    problems: &mut UrdfProblems,
+) -> Option<[f64; 3]> {
+    let xyz = triple(node, key, [0.0; 3], ctx, problems)?;
+    let tag = node.tag_name().name();
+    let mut admissible = true;
+    for (x, axis) in xyz.iter().zip(["x", "y", "z"]) {
+        let label = format!("{ctx}the {axis} component of <{tag} {key}>");
+        if let Err(message) = Quantity::Length.check(*x, &label) {
+            problems.error_at(offset_of(node, key), message);
+            admissible = false;
+        }
+    }
+    admissible.then_some(xyz)
 }
 
 /// Attribute `key` as three finite numbers, `default` when absent.
@@ -190,6 +241,7 @@ fn triple(
         return Some([x, y, z]);
     }
     let tag = node.tag_name().name();
+    let text = shortened(text);
     problems.error_at(
         offset_of(node, key),
         format!("{ctx}<{tag} {key}=\"{text}\">: write three finite numbers separated by spaces"),
@@ -202,7 +254,7 @@ fn origin(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Option<
     let Some(origin) = child(node, "origin") else {
         return Some(Pose::ZERO);
     };
-    let xyz = triple(origin, "xyz", [0.0; 3], ctx, problems);
+    let xyz = position(origin, "xyz", ctx, problems);
     let rpy = triple(origin, "rpy", [0.0; 3], ctx, problems)?;
     let at = offset_of(origin, "rpy");
     let labels = ["roll", "pitch", "yaw"];
@@ -244,7 +296,7 @@ fn angle(x: f64, at: usize, label: &str, problems: &mut UrdfProblems) -> Angle {
 
 fn link(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfLink> {
     let name = name(node, "<link>", problems)?;
-    let ctx = format!("link {name:?}: ");
+    let ctx = format!("link {}: ", quoted(&name));
     let inertial = match child(node, "inertial") {
         None => None,
         Some(inertial) => Some(self::inertial(inertial, &ctx, problems)?),
@@ -260,12 +312,18 @@ fn inertial(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Optio
     let origin = origin(node, ctx, problems);
     let mass = match child(node, "mass") {
         Some(mass) => match number(mass, "value", ctx, problems)? {
-            Some(m) if m >= 0.0 => Some(m),
-            Some(m) => {
+            Some(m) if m < 0.0 => {
                 let message = format!("{ctx}<mass value=\"{m}\">: a mass is >= 0 kg");
                 problems.error_at(offset_of(mass, "value"), message);
                 None
             }
+            Some(m) => match Quantity::Mass.check(m, &format!("{ctx}<mass value>")) {
+                Ok(m) => Some(m),
+                Err(message) => {
+                    problems.error_at(offset_of(mass, "value"), message);
+                    None
+                }
+            },
             None => {
                 let message = format!("{ctx}<mass> without `value` (kg)");
                 problems.error_at(mass.range().start, message);
@@ -284,7 +342,10 @@ fn inertial(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Optio
             let keys = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
             let values: Vec<Option<f64>> = keys
                 .iter()
-                .map(|key| number(tensor, key, ctx, problems).map(Option::unwrap_or_default))
+                .map(|key| {
+                    bounded(tensor, key, Quantity::Inertia, ctx, problems)
+                        .map(Option::unwrap_or_default)
+                })
                 .collect();
             match values[..] {
                 [Some(xx), Some(xy), Some(xz), Some(yy), Some(yz), Some(zz)] => {
@@ -310,7 +371,7 @@ fn inertial(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Optio
 
 fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
     let name = name(node, "<joint>", problems)?;
-    let ctx = format!("joint {name:?}: ");
+    let ctx = format!("joint {}: ", quoted(&name));
     let type_name = node.attribute("type").unwrap_or_default().to_owned();
     let kind = match type_name.as_str() {
         "revolute" => Kind::Revolute,
@@ -318,7 +379,18 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
         "prismatic" => Kind::Prismatic,
         "fixed" => Kind::Fixed,
         "floating" | "planar" => Kind::Other,
+        "" => {
+            problems.error_at(
+                offset_of(node, "type"),
+                format!(
+                    "{ctx}no `type`; write type=\"revolute\", \"continuous\", \"prismatic\", \
+                     \"fixed\", \"floating\" or \"planar\""
+                ),
+            );
+            return None;
+        }
         other => {
+            let other = shortened(other);
             problems.error_at(
                 offset_of(node, "type"),
                 format!(
@@ -341,8 +413,8 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
     let limit = match limit_node {
         None => Some(None),
         Some(limit) => {
-            let lower = number(limit, "lower", &ctx, problems);
-            let upper = number(limit, "upper", &ctx, problems);
+            let lower = self::limit(limit, "lower", &ctx, problems);
+            let upper = self::limit(limit, "upper", &ctx, problems);
             match (lower, upper) {
                 (Some(lower), Some(upper)) => {
                     let (lower, upper) = (lower.unwrap_or(0.0), upper.unwrap_or(0.0));
@@ -371,7 +443,14 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
                 problems.error_at(offset_of(dynamics, "damping"), message);
                 None
             }
-            d => Some(d.unwrap_or(0.0)),
+            None => Some(0.0),
+            Some(d) => match Quantity::Friction.check(d, &format!("{ctx}<dynamics damping>")) {
+                Ok(d) => Some(d),
+                Err(message) => {
+                    problems.error_at(offset_of(dynamics, "damping"), message);
+                    None
+                }
+            },
         },
     };
     Some(UrdfJoint {
@@ -388,6 +467,24 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
         mimic: child(node, "mimic").map(|n| n.range().start),
         name,
     })
+}
+
+/// Attribute `key` of `<limit>`: a finite joint limit within `[-4π, 4π]` rad.
+fn limit(
+    node: Node<'_, '_>,
+    key: &str,
+    ctx: &str,
+    problems: &mut UrdfProblems,
+) -> Option<Option<f64>> {
+    let value = number(node, key, ctx, problems)?;
+    match value.map(Angle::from_radians) {
+        Some(angle) if !bounds::limit_admits(angle) => {
+            let label = format!("{ctx}<limit {key}>");
+            problems.error_at(offset_of(node, key), bounds::limit_message(angle, &label));
+            None
+        }
+        _ => Some(value),
+    }
 }
 
 /// `<parent link="…"/>` or `<child link="…"/>`.
