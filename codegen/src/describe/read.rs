@@ -333,6 +333,10 @@ impl<L: Clone> Reader<L> {
         hint: &str,
     ) -> Option<Located<f64, L>> {
         if let Some(x) = value.number() {
+            if let Some(problem) = unrepresentable(value) {
+                self.error(&value.at, format!("{ctx}{label} = {problem}"));
+                return None;
+            }
             return Some(Located::new(x, value.at.clone()));
         }
         let found = value.found(self.syntax);
@@ -347,6 +351,10 @@ impl<L: Clone> Reader<L> {
     }
 
     fn angle(&mut self, value: &Value<L>, ctx: &str, label: &str) -> Option<Located<RawAngle, L>> {
+        if let Some(problem) = unrepresentable(value) {
+            self.error(&value.at, format!("{ctx}{label} = {problem}"));
+            return None;
+        }
         let angle = match (&value.kind, value.number()) {
             (_, Some(x)) => RawAngle::Number(x),
             (Kind::Text(text), None) => RawAngle::Text(text.clone()),
@@ -362,4 +370,33 @@ impl<L: Clone> Reader<L> {
         };
         Some(Located::new(angle, value.at.clone()))
     }
+}
+
+/// What is wrong with a number literal that a 64-bit float cannot hold: one too large
+/// (read as infinite) or too small (read as zero) for its digits. `None` for any other
+/// value, `nan` and `inf` written as such among them (validation refuses those).
+fn unrepresentable<L>(value: &Value<L>) -> Option<String> {
+    let (Kind::Number { value, written } | Kind::Integer { value, written }) = &value.kind else {
+        return None;
+    };
+    let digits = written.trim_start_matches(['-', '+']);
+    let mantissa = digits.split(['e', 'E']).next().unwrap_or_default();
+    let shown = shortened(written);
+    if value.is_infinite() && mantissa.bytes().any(|b| b.is_ascii_digit()) {
+        return Some(format!(
+            "{shown} is beyond the largest 64-bit float (about 1.8e308)"
+        ));
+    }
+    let nonzero = mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b));
+    if *value == 0.0
+        && nonzero
+        && !digits.starts_with("0x")
+        && !digits.starts_with("0b")
+        && !digits.starts_with("0o")
+    {
+        return Some(format!(
+            "{shown} is below the smallest 64-bit float (about 4.9e-324); write 0 for zero"
+        ));
+    }
+    None
 }

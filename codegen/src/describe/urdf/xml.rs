@@ -90,6 +90,11 @@ pub(super) const AXIS_TOLERANCE: f64 = 1e-6;
 
 /// Reads the `<robot>` element of `text`; `None` after any error.
 pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> {
+    if text.trim().is_empty() {
+        let message = "the URDF is empty; a URDF is a <robot name=\"…\"> element".to_owned();
+        problems.push(Problem::error(Place::Whole, message));
+        return None;
+    }
     let tree = match roxmltree::Document::parse(text) {
         Ok(tree) => tree,
         Err(error) => {
