@@ -365,3 +365,105 @@ fn integers_are_accepted_wherever_a_number_is() {
         .map(|d| (d.model.gravity_up, d.model.links[0].fixed().translation[0]));
     assert_eq!(link, Ok(([0.0, 10.0, 0.0], 1.0)));
 }
+
+/// The rule for a type name, the same from every front end, at the place the name comes
+/// from: keywords (`Self` and `self` among them), primitive type names, and anything
+/// that is not an ASCII Rust identifier are refused; the name of the generated type in
+/// TOML, the struct's name in `robot!`, `name` in a TOML pointing to a URDF, and the
+/// `<robot name>` of a URDF (as the type name it gives).
+#[test]
+fn type_names_follow_one_rule_for_every_front_end() {
+    let keyword = "is a Rust keyword";
+    let primitive = "is a Rust primitive type, which the generated code uses";
+    let malformed = "is not a Rust identifier";
+    let toml_cases = [
+        ("f64", primitive),
+        ("str", primitive),
+        ("bool", primitive),
+        ("u8", primitive),
+        ("i128", primitive),
+        ("usize", primitive),
+        ("char", primitive),
+        ("f16", primitive),
+        ("Self", keyword),
+        ("self", keyword),
+        ("crate", keyword),
+        ("_", malformed),
+        ("r#type", malformed),
+        ("", malformed),
+        ("Ärm", "is not an ASCII identifier"),
+    ];
+    for (name, why) in toml_cases {
+        let text = edit(&[("\"Arm\"", &format!("{name:?}"))]);
+        let errors = parse_toml(&text, "arm.toml").err().map(|e| e.to_string());
+        let expected = format!("arm.toml:1:8: error: `name` = {name:?} {why}");
+        assert!(
+            errors.as_ref().is_some_and(|e| e.starts_with(&expected)),
+            "{name:?}: {errors:?}"
+        );
+    }
+    for (name, why) in [
+        ("f64", primitive),
+        ("str", primitive),
+        ("r#struct", keyword),
+    ] {
+        let input = format!(
+            "pub struct {name} {{ convention: \"dh-paul\", gravity_up: [0.0, 9.8, 0.0], links: \
+             [{{ a: 1.0, d: 0.0, alpha: 0.0, mass: 1.0, com: [0.0, 0.0, 0.0], limits: free }}] }}"
+        );
+        let tokens = input.parse().unwrap_or_else(|e| panic!("{e}"));
+        let expanded = swingarm_codegen::robot_macro(tokens).to_string();
+        let unraw = name.trim_start_matches("r#");
+        assert!(
+            expanded.contains(&format!("`name` = \\\"{unraw}\\\" {why}")),
+            "{name}: {expanded}"
+        );
+    }
+    let urdf = "<robot name=\"self\"><link name=\"a\"/><link name=\"b\"><inertial><mass \
+                value=\"1\"/></inertial></link><joint name=\"j\" type=\"continuous\"><parent \
+                link=\"a\"/><child link=\"b\"/></joint></robot>";
+    let options = swingarm_codegen::describe::urdf::UrdfOptions::default();
+    let errors = swingarm_codegen::describe::urdf::parse(urdf, "arm.urdf", &options)
+        .err()
+        .map(|e| e.to_string());
+    assert_eq!(
+        errors.as_deref(),
+        Some(
+            "arm.urdf:1:14: error: <robot name=\"self\"> gives the type name \"Self\", which is \
+             a Rust keyword; choose another, e.g. \"Planar3R\" (or name the arm in a TOML \
+             description that points to this URDF: `name = \"…\"`)"
+        )
+    );
+    let mut resolve = |_: &str| Ok((urdf.to_owned(), "arm.urdf".to_owned()));
+    let pointer = "name = \"bool\"\nurdf = \"arm.urdf\"\n";
+    let errors = swingarm_codegen::describe::described(pointer, "arm.toml", &mut resolve)
+        .err()
+        .map(|e| e.to_string());
+    assert_eq!(
+        errors.as_deref(),
+        Some(&*format!(
+            "arm.toml:1:8: error: `name` = \"bool\" {primitive}; choose another, e.g. \"Planar3R\""
+        ))
+    );
+}
+
+/// Numbers a 64-bit float cannot hold are refused with what was written, not read as
+/// infinity or zero.
+#[test]
+fn unrepresentable_numbers_name_what_was_written() {
+    check(
+        &edit(&[("mass = 10.0", "mass = 1e400")]),
+        "arm.toml:9:8: error: link 1: `mass` = 1e400 is beyond the largest 64-bit float (about \
+         1.8e308)",
+    );
+    check(
+        &edit(&[("mass = 10.0", "mass = 1e-400")]),
+        "arm.toml:9:8: error: link 1: `mass` = 1e-400 is below the smallest 64-bit float (about \
+         4.9e-324); write 0 for zero",
+    );
+    check(
+        &edit(&[("alpha = 0.0", "alpha = -1e999")]),
+        "arm.toml:8:9: error: link 1: `alpha` = -1e999 is beyond the largest 64-bit float (about \
+         1.8e308)",
+    );
+}

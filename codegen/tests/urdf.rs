@@ -181,7 +181,8 @@ fn several_leaves_without_a_tip() {
     body.push(joint("pan", "revolute", "upper", "camera", ""));
     check(
         &body,
-        "the tree below the base link \"base\" has several leaves (\"lower\", \"camera\"); choose the tip with `tip = \"…\"`",
+        "the tree below the base link \"base\" has several leaves (\"lower\", \"camera\"); choose \
+         the tip with `tip = \"…\"` in a TOML description that points to this URDF",
         "arm.urdf: error",
     );
     // With a tip, the camera is carried at its zero position, with a warning.
@@ -285,4 +286,229 @@ fn a_tip_that_is_not_a_link_is_named_where_it_was_written() {
         text.contains("arm.toml:2:7: error: the tip link \"hand\" is not a link of the URDF"),
         "{text}"
     );
+}
+
+/// The URDF's errors, as printed, or `None` when it is accepted.
+fn refused(text: &str) -> Option<String> {
+    parse(text, "arm.urdf", &UrdfOptions::default())
+        .err()
+        .map(|e| e.to_string())
+}
+
+/// Each message names the real problem: a URDF without links, an empty file, a joint
+/// without a `type`, a link that is both base and tip, and several roots or leaves in a
+/// URDF read directly (the choice is made in a TOML that points to it).
+#[test]
+fn misleading_messages_name_the_real_problem() {
+    let cases: [(String, &str); 7] = [
+        (
+            "<robot name=\"empty\"/>".to_owned(),
+            "arm.urdf: error: the URDF declares no <link>; an arm is links joined by revolute or \
+             continuous joints",
+        ),
+        (
+            "<robot name=\"e\"><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child \
+             link=\"b\"/></joint></robot>"
+                .to_owned(),
+            "arm.urdf: error: the URDF declares no <link>",
+        ),
+        (
+            " \n".to_owned(),
+            "arm.urdf: error: the URDF is empty; a URDF is a <robot name=\"…\"> element",
+        ),
+        (
+            "<robot name=\"e\"><link name=\"a\"/></robot>".to_owned(),
+            "arm.urdf: error: no joint below the link \"a\"; an arm needs at least one revolute \
+             or continuous joint between its base and its tip",
+        ),
+        (
+            robot(&good()).replace(" type=\"continuous\"", ""),
+            "arm.urdf:6:1: error: joint \"elbow\": no `type`; write type=\"revolute\"",
+        ),
+        (
+            robot(&good()).replace(
+                "<link name=\"base\"/>",
+                "<link name=\"base\"/><link name=\"x\"/>",
+            ),
+            "arm.urdf: error: the URDF has several root links (\"base\", \"x\"); choose the base \
+             with `base = \"…\"` in a TOML description that points to this URDF",
+        ),
+        (
+            robot(&good()).replace("<link name=\"base\"/>", "<link name=\"\"/>"),
+            "arm.urdf:2:13: error: <link> with an empty `name`; every <link> needs one",
+        ),
+    ];
+    for (text, expected) in cases {
+        let errors = refused(&text).unwrap_or_else(|| "accepted".to_owned());
+        assert!(
+            errors.starts_with(expected),
+            "expected {expected:?}, got:\n{errors}"
+        );
+    }
+    let options = UrdfOptions {
+        base: Some("upper".to_owned()),
+        tip: Some("upper".to_owned()),
+        ..UrdfOptions::default()
+    };
+    assert_eq!(
+        error(&good(), &options),
+        "arm.urdf: error: the tip link \"upper\" is the base link; choose a tip below it, so \
+         that the chain between them has joints"
+    );
+}
+
+#[test]
+fn a_limit_override_of_a_fixed_joint_says_it_is_fixed() {
+    let mut body = good();
+    body.push(r#"<link name="tool"/>"#.to_owned());
+    body.push(
+        r#"<joint name="flange" type="fixed"><parent link="lower"/><child link="tool"/></joint>"#
+            .to_owned(),
+    );
+    let urdf = robot(&body);
+    let mut resolve = |_: &str| Ok((urdf.clone(), "arm.urdf".to_owned()));
+    let pointer = "urdf = \"arm.urdf\"\nlimits = { flange = \"free\" }\n";
+    let errors = swingarm_codegen::describe::described(pointer, "arm.toml", &mut resolve);
+    assert_eq!(
+        errors.err().map(|e| e.to_string()).as_deref(),
+        Some(
+            "arm.toml:2:12: error: `limits`: \"flange\" is a fixed joint in arm.urdf; its joints \
+             are \"shoulder\", \"elbow\""
+        )
+    );
+}
+
+/// Folded numbers are held to the admissible ranges too: twenty links of 1e6 kg fixed to
+/// the last moving link weigh 2e7 kg together, and origins of 900 m composed through
+/// fixed joints place the tip 4.5 km away; each is refused at the moving joint.
+#[test]
+fn folded_numbers_stay_in_the_admissible_ranges() {
+    let mut heavy = good();
+    let mut far = good();
+    for k in 0..20 {
+        let parent = if k == 0 {
+            "lower".to_owned()
+        } else {
+            format!("w{}", k - 1)
+        };
+        heavy.push(link(&format!("w{k}")).replace("value=\"1\"", "value=\"1e6\""));
+        heavy.push(format!(r#"<joint name="f{k}" type="fixed"><parent link="{parent}"/><child link="w{k}"/></joint>"#));
+    }
+    for k in 0..5 {
+        let parent = if k == 0 {
+            "lower".to_owned()
+        } else {
+            format!("t{}", k - 1)
+        };
+        far.push(format!(r#"<link name="t{k}"/>"#));
+        far.push(format!(r#"<joint name="g{k}" type="fixed"><origin xyz="900 0 0"/><parent link="{parent}"/><child link="t{k}"/></joint>"#));
+    }
+    let heavy = refused(&robot(&heavy)).unwrap_or_default();
+    assert!(
+        heavy.starts_with(
+            "arm.urdf:6:1: error: joint \"elbow\" (joint 2): the mass of the links it moves = \
+             20000001.0 kg is outside the admissible range 0, or 1e-6 kg <= m <= 1e6 kg"
+        ),
+        "{heavy}"
+    );
+    let far = refused(&robot(&far)).unwrap_or_default();
+    assert!(
+        far.contains(
+            "arm.urdf:6:1: error: joint \"elbow\" (joint 2): the x component of the origin of \
+             the next frame = 4500.0 m is outside the admissible range |x| <= 1e3 m"
+        ),
+        "{far}"
+    );
+}
+
+/// About a mebibyte of URDF in each hostile shape, the size limit: every one is answered
+/// well within a generous bound (the tree checks are linear; 9,500 fixed joints took
+/// more than 30 s when they were not), with messages of bounded size (lists of names
+/// are cut, long names shortened).
+#[test]
+fn hostile_urdf_shapes_are_answered_in_bounded_work() {
+    let line = |k: usize, parent: String, child: String, kind: &str| {
+        format!(
+            "<link name=\"{child}\"/><joint name=\"j{k}\" type=\"{kind}\"><parent \
+             link=\"{parent}\"/><child link=\"{child}\"/></joint>\n"
+        )
+    };
+    let shape = |count: usize, body: &dyn Fn(usize) -> String| -> String {
+        let mut text = String::from("<robot name=\"shape\">\n<link name=\"l0\"/>\n");
+        (1..=count).for_each(|k| text.push_str(&body(k)));
+        text + "</robot>\n"
+    };
+    let long = "n".repeat(500_000);
+    let shapes: Vec<(&str, String)> = vec![
+        (
+            "9,500 fixed joints in a chain",
+            shape(9_500, &|k| {
+                line(k, format!("l{}", k - 1), format!("l{k}"), "fixed")
+            }),
+        ),
+        (
+            "a chain of 9,000 continuous joints",
+            shape(9_000, &|k| {
+                line(k, format!("l{}", k - 1), format!("l{k}"), "continuous")
+            }),
+        ),
+        (
+            "9,500 leaves on one root",
+            shape(9_500, &|k| {
+                line(k, "l0".to_owned(), format!("l{k}"), "fixed")
+            }),
+        ),
+        (
+            "a cycle of 9,500 joints",
+            shape(9_500, &|k| {
+                line(
+                    k,
+                    format!("l{}", k % 9_500),
+                    format!("l{}", k % 9_500 + 1),
+                    "fixed",
+                )
+            })
+            .replace("<link name=\"l9500\"/>", ""),
+        ),
+        (
+            "9,000 undeclared parents",
+            shape(9_000, &|k| {
+                line(k, format!("missing{k}"), format!("l{k}"), "fixed")
+            }),
+        ),
+        (
+            "9,000 joints onto one child",
+            shape(9_000, &|k| {
+                line(k, "l0".to_owned(), "c".to_owned(), "fixed")
+            }),
+        ),
+        (
+            "30,000 roots",
+            shape(30_000, &|k| format!("<link name=\"r{k}\"/>\n")),
+        ),
+        (
+            "two links with 500 kB names",
+            robot(&good()).replace("\"lower\"", &format!("\"{long}\"")),
+        ),
+        (
+            "140,000 nested elements",
+            format!(
+                "<robot name=\"a\">{}{}</robot>",
+                "<a>".repeat(140_000),
+                "</a>".repeat(140_000)
+            ),
+        ),
+    ];
+    for (name, text) in shapes {
+        assert!(text.len() < 1 << 20, "{name}: {} bytes", text.len());
+        let start = std::time::Instant::now();
+        let answer = refused(&text).unwrap_or_default();
+        let elapsed = start.elapsed();
+        assert!(elapsed.as_secs() < 10, "{name}: {elapsed:?}");
+        assert!(
+            answer.len() < 4 * text.len(),
+            "{name}: {} bytes of messages",
+            answer.len()
+        );
+    }
 }
