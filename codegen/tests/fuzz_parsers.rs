@@ -1,14 +1,22 @@
-//! Bounded fuzzing of the description parsers: arbitrary text, and mutations of the
+//! Bounded fuzzing of every description format: arbitrary text, and mutations of the
 //! checked-in corpus (`tests/corpus/`), through each parser end to end — the TOML front
-//! end and validation (`parse_toml`), and the `robot!` expansion from token text
-//! (`robot_macro`, as the proc macro calls it). No input may panic, hang or overflow the
-//! stack: each gives a model or located errors. Deep nesting and oversized input are
-//! tried explicitly.
+//! end and validation (`parse_toml`), the `robot!` expansion from token text
+//! (`robot_macro`, as the proc macro calls it), the URDF front end, a TOML pointing to a
+//! URDF (both texts in one corpus file, split at [`SEPARATOR`]), and the angle syntax
+//! (`Angle::parse`, whose answers must print and parse back to themselves). No input may
+//! panic, hang or overflow the stack: each gives a model or located errors, and a model
+//! accepted is inside the admissible ranges. Deep nesting and oversized input are tried
+//! explicitly; structurally valid but hostile descriptions (extreme numbers, deep and
+//! wide trees, many links) are generated in `hostile.rs`.
 //!
-//! To fuzz another parser, add an entry to [`PARSERS`] and its corpus files (with its
-//! extension) to `tests/corpus/`.
+//! To fuzz another parser (table files, command lines), add an entry to [`PARSERS`] and
+//! its corpus files (with its extension) to `tests/corpus/`; the coverage-guided targets
+//! in `fuzz/` read the same corpus.
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
+
+#[path = "fuzz_parsers/hostile.rs"]
+mod hostile;
 
 use std::path::Path;
 use std::str::FromStr;
@@ -16,6 +24,13 @@ use std::str::FromStr;
 use proc_macro2::TokenStream;
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
+use swingarm_codegen::describe::tokens::{self, Source};
+use swingarm_codegen::describe::urdf::{self, UrdfOptions};
+use swingarm_codegen::describe::{MAX_JOINTS, Unread, bounds, described};
+use swingarm_codegen::{Angle, Model};
+
+/// Where a pointer corpus file's TOML ends and the URDF it points to begins.
+const SEPARATOR: &str = "\n---- urdf ----\n";
 
 /// A parser under test: its name, the extension of its corpus files, and a run of it on
 /// text that must return (whatever it returns).
@@ -36,17 +51,102 @@ const PARSERS: &[Parser] = &[
         extension: "tokens",
         run: tokens,
     },
+    Parser {
+        name: "URDF",
+        extension: "urdf",
+        run: urdf,
+    },
+    Parser {
+        name: "TOML pointing to a URDF",
+        extension: "pointer",
+        run: pointer,
+    },
+    Parser {
+        name: "angle syntax",
+        extension: "angle",
+        run: angles,
+    },
 ];
 
-fn toml(text: &str) {
-    let _ = swingarm_codegen::parse_toml(text, "fuzz.toml");
+/// A model accepted from any front end is inside every admissible range.
+pub(crate) fn admissible(model: &Model) {
+    assert!(
+        (1..=MAX_JOINTS).contains(&model.dof()),
+        "{} joints",
+        model.dof()
+    );
+    let outside = bounds::model(model);
+    assert!(
+        outside.is_empty(),
+        "accepted outside the ranges: {outside:?}"
+    );
+    let g = bounds::norm(&model.gravity_up);
+    assert!(
+        (bounds::MIN_GRAVITY..=bounds::MAX_GRAVITY).contains(&g),
+        "gravity {g}"
+    );
+    for link in &model.links {
+        if let Some(row) = link.dh() {
+            assert!(row.a.abs() <= bounds::MAX_LENGTH && row.d.abs() <= bounds::MAX_LENGTH);
+        }
+        assert!((0.0..=bounds::MAX_FRICTION).contains(&link.friction));
+    }
+}
+
+pub(crate) fn toml(text: &str) {
+    if let Ok(described) = swingarm_codegen::parse_toml(text, "fuzz.toml") {
+        admissible(&described.model);
+    }
 }
 
 /// Text that does not lex as Rust tokens never reaches the macro (rustc rejects it
-/// first); text that does is expanded.
-fn tokens(text: &str) {
+/// first); text that does is expanded, and an inline model accepted is admissible.
+pub(crate) fn tokens(text: &str) {
     if let Ok(input) = TokenStream::from_str(text) {
+        inline_model(input.clone());
         let _ = swingarm_codegen::robot_macro(input);
+    }
+}
+
+/// The inline form read and validated, its model checked.
+pub(crate) fn inline_model(input: TokenStream) {
+    if let Ok(Source::Inline(raw)) = tokens::parse(input).and_then(|d| d.source)
+        && let Ok(validated) = tokens::validated(&raw)
+    {
+        admissible(&validated.model);
+    }
+}
+
+pub(crate) fn urdf(text: &str) {
+    if let Ok(read) = urdf::parse(text, "fuzz.urdf", &UrdfOptions::default()) {
+        admissible(&read.model);
+    }
+}
+
+/// A pointer TOML and the URDF it points to, in one text.
+pub(crate) fn pointer(text: &str) {
+    let (toml, urdf) = text.split_once(SEPARATOR).unwrap_or((text, ""));
+    let mut resolve = |_: &str| -> Result<(String, String), Unread> {
+        Ok((urdf.to_owned(), "fuzz.urdf".to_owned()))
+    };
+    if let Ok(described) = described(toml, "fuzz.toml", &mut resolve) {
+        admissible(&described.model);
+    }
+}
+
+/// Each line and the whole text as an angle: an angle read prints as text that reads
+/// back as the same angle, with finite radians.
+fn angles(text: &str) {
+    for written in text.lines().chain([text]) {
+        if let Ok(angle) = Angle::parse(written) {
+            assert!(angle.radians().is_finite(), "{written:?}: {angle:?}");
+            let printed = angle.to_string();
+            assert_eq!(
+                Angle::parse(&printed),
+                Ok(angle),
+                "{written:?} printed {printed:?}"
+            );
+        }
     }
 }
 
@@ -122,6 +222,27 @@ const PIECES: &[&str] = &[
     "*/",
     "r#\"",
     "9999999999999999999999",
+    "<link name=\"x\"/>",
+    "<joint name=\"j\" type=\"fixed\">",
+    "</joint>",
+    "type=\"continuous\"",
+    "<parent link=\"base\"/>",
+    "<child link=\"x\"/>",
+    "<inertial><mass value=\"1e6\"/></inertial>",
+    "<origin xyz=\"1e3 0 -1e3\" rpy=\"0 1.5707963267948966 0\"/>",
+    "<limit lower=\"-12.566370614359172\" upper=\"1\"/>",
+    "<mimic joint=\"j\"/>",
+    "<!--",
+    "-->",
+    "&amp;",
+    "<![CDATA[",
+    "urdf = \"arm.urdf\"",
+    "tip = \"base\"",
+    "\n---- urdf ----\n",
+    "*pi/",
+    "deg",
+    "5e-324",
+    "-4pi",
 ];
 
 /// One edit of a text, on characters so that the result stays UTF-8.

@@ -418,8 +418,8 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
     let limit = match limit_node {
         None => Some(None),
         Some(limit) => {
-            let lower = self::limit(limit, "lower", &ctx, problems);
-            let upper = self::limit(limit, "upper", &ctx, problems);
+            let lower = self::limit(limit, "lower", &ctx, kind, problems);
+            let upper = self::limit(limit, "upper", &ctx, kind, problems);
             match (lower, upper) {
                 (Some(lower), Some(upper)) => {
                     let (lower, upper) = (lower.unwrap_or(0.0), upper.unwrap_or(0.0));
@@ -474,16 +474,18 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
     })
 }
 
-/// Attribute `key` of `<limit>`: a finite joint limit within `[-4π, 4π]` rad.
+/// Attribute `key` of `<limit>`: a finite number, and for a revolute joint (the only
+/// kind whose limits are read) a joint limit within `[-4π, 4π]` rad.
 fn limit(
     node: Node<'_, '_>,
     key: &str,
     ctx: &str,
+    kind: Kind,
     problems: &mut UrdfProblems,
 ) -> Option<Option<f64>> {
     let value = number(node, key, ctx, problems)?;
     match value.map(Angle::from_radians) {
-        Some(angle) if !bounds::limit_admits(angle) => {
+        Some(angle) if kind == Kind::Revolute && !bounds::limit_admits(angle) => {
             let label = format!("{ctx}<limit {key}>");
             problems.error_at(offset_of(node, key), bounds::limit_message(angle, &label));
             None
