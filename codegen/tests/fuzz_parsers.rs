@@ -26,7 +26,7 @@ use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use swingarm_codegen::describe::tokens::{self, Source};
 use swingarm_codegen::describe::urdf::{self, UrdfOptions};
-use swingarm_codegen::describe::{MAX_JOINTS, Unread, bounds, described};
+use swingarm_codegen::describe::{Unread, bounds, described};
 use swingarm_codegen::{Angle, Model};
 
 /// Where a pointer corpus file's TOML ends and the URDF it points to begins.
@@ -70,27 +70,11 @@ const PARSERS: &[Parser] = &[
 
 /// A model accepted from any front end is inside every admissible range.
 pub(crate) fn admissible(model: &Model) {
-    assert!(
-        (1..=MAX_JOINTS).contains(&model.dof()),
-        "{} joints",
-        model.dof()
-    );
     let outside = bounds::model(model);
     assert!(
         outside.is_empty(),
         "accepted outside the ranges: {outside:?}"
     );
-    let g = bounds::norm(&model.gravity_up);
-    assert!(
-        (bounds::MIN_GRAVITY..=bounds::MAX_GRAVITY).contains(&g),
-        "gravity {g}"
-    );
-    for link in &model.links {
-        if let Some(row) = link.dh() {
-            assert!(row.a.abs() <= bounds::MAX_LENGTH && row.d.abs() <= bounds::MAX_LENGTH);
-        }
-        assert!((0.0..=bounds::MAX_FRICTION).contains(&link.friction));
-    }
 }
 
 pub(crate) fn toml(text: &str) {

@@ -142,20 +142,34 @@ pub fn limit_message(angle: Angle, label: &str) -> String {
     )
 }
 
-/// Where a folded model's number lies.
+/// Where a model's number lies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Site {
+    /// The arm as a whole (its joint count, its gravity).
+    Arm,
     /// Frame 0 in the base.
     Base,
     /// Link `i` (0-based) or its joint.
     Link(usize),
 }
 
-/// Every number of `model` outside its range, with where it is: for a URDF, the folded
-/// masses, centres, inertias and composed origins (a D-H description's are the numbers
-/// it wrote, already checked).
+/// Every number of `model` outside its range (and a joint count outside 1 to
+/// [`MAX_JOINTS`](super::MAX_JOINTS)), with where it is. Front ends refuse values where
+/// they were written; this is what a URDF's folded masses, centres, inertias and composed
+/// origins are checked with, and what a model from any source can be checked with.
 pub fn model(model: &Model) -> Vec<(Site, String)> {
     let mut problems = Vec::new();
+    if !(1..=super::MAX_JOINTS).contains(&model.dof()) {
+        let message = format!(
+            "{} joints, outside the admissible 1 to {}",
+            model.dof(),
+            super::MAX_JOINTS
+        );
+        problems.push((Site::Arm, message));
+    }
+    if let Err(message) = gravity(model.gravity_up, "gravity") {
+        problems.push((Site::Arm, message));
+    }
     let translation = |site: Site, t: &[f64; 3], what: &str, problems: &mut Vec<_>| {
         for (x, axis) in t.iter().zip(["x", "y", "z"]) {
             if let Err(message) =

@@ -159,16 +159,21 @@ pub(super) fn model(
         links: links(document, &moving, &segments),
     };
     for (site, message) in bounds::model(&model) {
-        let at = match site {
-            Site::Base => document.joints[moving.order[0]].at,
-            Site::Link(k) => document.joints[moving.order[k]].at,
-        };
         let joint = match site {
-            Site::Base => 1,
-            Site::Link(k) => k + 1,
+            Site::Arm => {
+                problems.push(Problem::error(Place::Whole, message));
+                continue;
+            }
+            Site::Base => 0,
+            Site::Link(k) => k,
         };
-        let name = quoted(&document.joints[moving.order[joint - 1]].name);
-        problems.error_at(at, format!("joint {name} (joint {joint}): {message}"));
+        let joint_at = &document.joints[moving.order[joint]];
+        let message = format!(
+            "joint {} (joint {}): {message}",
+            quoted(&joint_at.name),
+            joint + 1
+        );
+        problems.error_at(joint_at.at, message);
     }
     Some(model)
 }
