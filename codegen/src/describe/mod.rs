@@ -1,34 +1,39 @@
 //! Robot descriptions: reading a file into a validated [`Model`], or saying what is wrong.
 //!
-//! A description is read in two stages. A front end ([`parse_toml`] here; the
-//! `robot!` tokens in `tokens`) checks syntax, keys and value types and fills in a
-//! [`raw::RawArm<L>`] located by its own location type `L`. Then [`validate::validate`],
-//! shared by all front ends, checks what the values mean and builds the [`Model`].
-//! Each stage reports every problem it finds; the second runs only when the first
-//! found none.
+//! A description is read in three stages. A front end ([`parse_toml`] here; the
+//! `robot!` tokens in [`tokens`]) checks its syntax and lowers it to the located value
+//! [`tree`], each value with its location `L`. The one [`read`]er maps that tree onto a
+//! [`raw::RawArm<L>`], checking keys and value types. Then [`validate::validate`], shared
+//! by all front ends, checks what the values mean and builds the [`Model`]. Each stage
+//! reports every problem it finds; the next runs only when it found none. The URDF front
+//! end ([`urdf`]) and a TOML pointing to a URDF ([`load`], [`described`]) apply the same
+//! rules: the admissible ranges of [`bounds`], the type-name rule, [`MAX_JOINTS`].
 //!
 //! # The TOML format
 //!
 //! ```toml
-//! name = "Planar3R"                 # a Rust identifier; it names the generated type
+//! name = "Planar3R"                 # an ASCII Rust identifier, not a keyword or a
+//!                                   # primitive type; it names the generated type
 //! summary = "Three-link planar arm of Sec. 6.1"   # optional free text
 //! convention = "dh-paul"            # the only convention for now; required
 //! gravity_up = [0.0, 9.8, 0.0]      # UPWARD-pointing gravity vector in the base frame (m/s^2),
-//!                                   # the paper's g (Eqs. 4-5); non-zero, finite
+//!                                   # the paper's g (Eqs. 4-5); 1e-6 <= |g| <= 1e3
 //!
 //! [[link]]                          # one table per link, base to hand; at least one
-//! a = 1.0                           # m
-//! d = 0.0                           # m
+//! a = 1.0                           # m, |a| <= 1e3
+//! d = 0.0                           # m, |d| <= 1e3
 //! alpha = 0.0                       # twist: number (rad) or exact "pi/2", "-pi/2", "3pi/4", "90deg"
 //! offset = 0.0                      # optional, default 0: theta_i = q_i + offset (same angle syntax)
-//! mass = 10.0                       # kg, finite, >= 0
-//! com = [-0.5, 0.0, 0.0]            # centre of mass in frame i (m)
+//! mass = 10.0                       # kg: 0, or 1e-6 <= mass <= 1e6
+//! com = [-0.5, 0.0, 0.0]            # centre of mass in frame i (m), each |x| <= 1e3
 //! inertia = { ixx = 0.0, iyy = 0.8333333333333334, izz = 0.8333333333333334 }
 //!                                   # optional, kg m^2, about the centre of mass, in frame i;
-//!                                   # ixy, ixz, iyz default 0
+//!                                   # ixy, ixz, iyz default 0; each |I| <= 1e6
 //! limits = "free"                   # or [lower, upper] with the angle syntax,
-//!                                   # e.g. [-3.141, 3.141] or ["-pi", "pi"]
-//! friction = 15.0                   # optional viscous friction V_ii (N m s/rad), default 0, >= 0
+//!                                   # e.g. [-3.141, 3.141] or ["-pi", "pi"],
+//!                                   # both within [-4pi, 4pi]
+//! friction = 15.0                   # optional viscous friction V_ii (N m s/rad),
+//!                                   # default 0, 0 <= friction <= 1e6
 //! ```
 //!
 //! The kinematics follow Paul's Denavit–Hartenberg convention (see
@@ -38,7 +43,9 @@
 //!
 //! Details:
 //!
-//! - An integer is accepted wherever a number is (`mass = 10`). `nan` and `inf` are not.
+//! - An integer is accepted wherever a number is (`mass = 10`). `nan` and `inf` are not,
+//!   nor a literal a 64-bit float cannot hold (`1e400`, `1e-400`). Every number must lie
+//!   in its admissible range ([`bounds`]).
 //! - Angles (`alpha`, `offset`, the limits) are a number of radians, or a string: a
 //!   multiple of π (`"pi"`, `"-pi/2"`, `"3pi/4"`, `"3*pi/4"`, `"2pi"`), degrees
 //!   (`"90deg"`, `"-22.5deg"`), or a decimal (`"1.5708"`). Multiples of π and degrees are
@@ -48,7 +55,8 @@
 //!   `ixy = −∫ x y dm`). The tensor must be positive semi-definite and its principal
 //!   moments must satisfy the triangle inequality (`ixx + iyy >= izz` and so on), with a
 //!   relative slack of 1e-9: a thin rod sits exactly on the boundary.
-//! - `limits = [lower, upper]` needs `lower <= upper`; the span may exceed 2π.
+//! - `limits = [lower, upper]` needs `lower <= upper`, both within two turns either way;
+//!   the span may exceed 2π.
 //! - Any key not listed above is an error, at every level.
 //!
 //! Errors and warnings print as `FILE:LINE:COLUMN: error: MESSAGE`, pointing at the

@@ -158,7 +158,14 @@ pub(super) fn model(
         base: segments.frame(0),
         links: links(document, &moving, &segments),
     };
-    for (site, message) in bounds::model(&model) {
+    admissible(&model, document, &moving, problems);
+    Some(model)
+}
+
+/// Reports every folded number of `model` outside its admissible range, at the moving
+/// joint whose link it belongs to.
+fn admissible(model: &Model, document: &Document, moving: &Moving, problems: &mut UrdfProblems) {
+    for (site, message) in bounds::model(model) {
         let joint = match site {
             Site::Arm => {
                 problems.push(Problem::error(Place::Whole, message));
@@ -175,7 +182,6 @@ pub(super) fn model(
         );
         problems.error_at(joint_at.at, message);
     }
-    Some(model)
 }
 
 /// The chain's revolute and continuous joints, base first, and each joint's place

@@ -2,7 +2,7 @@
 //! base link to a tip link.
 //!
 //! Three stages, one module each: [`xml`] reads the links and joints with their
-//! offsets; [`tree`] checks that they form a tree (no unknown link, no second parent, no
+//! offsets (their attributes through `attr`, each number checked against its range); [`tree`] checks that they form a tree (no unknown link, no second parent, no
 //! cycle) and picks the chain; [`fold`] composes each joint's origin and axis into the
 //! model's frames and folds every link rigidly attached to a moving link into it.
 //!
@@ -32,6 +32,7 @@
 //!   an error naming it; so are malformed XML, a zero or non-unit axis, a link that is
 //!   not declared, a link with two parents, and a cycle.
 
+mod attr;
 mod fold;
 mod tree;
 mod xml;
