@@ -7,8 +7,11 @@
 
 use roxmltree::Node;
 
-use super::{Place, Problem, UrdfProblems};
+use super::attr::{bounded, child, number, offset_of, origin, triple};
+use super::{Place, Problem, UrdfProblems, quoted};
 use crate::angle::Angle;
+use crate::describe::bounds::{self, Quantity};
+use crate::describe::tree::shortened;
 
 /// A pose as URDF writes it: `xyz` (m) then `rpy` (roll, pitch, yaw about fixed x, y, z).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,7 +21,7 @@ pub(super) struct Pose {
 }
 
 impl Pose {
-    const ZERO: Pose = Pose {
+    pub(super) const ZERO: Pose = Pose {
         xyz: [0.0; 3],
         rpy: [Angle::ZERO; 3],
     };
@@ -77,6 +80,8 @@ pub(super) struct UrdfJoint {
 #[derive(Debug, Default)]
 pub(super) struct Document {
     pub name: String,
+    /// Where `<robot name>` was written (its value, or the element).
+    pub name_at: usize,
     pub links: Vec<UrdfLink>,
     pub joints: Vec<UrdfJoint>,
 }
@@ -86,6 +91,11 @@ pub(super) const AXIS_TOLERANCE: f64 = 1e-6;
 
 /// Reads the `<robot>` element of `text`; `None` after any error.
 pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> {
+    if text.trim().is_empty() {
+        let message = "the URDF is empty; a URDF is a <robot name=\"…\"> element".to_owned();
+        problems.push(Problem::error(Place::Whole, message));
+        return None;
+    }
     let tree = match roxmltree::Document::parse(text) {
         Ok(tree) => tree,
         Err(error) => {
@@ -108,6 +118,7 @@ pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> 
     }
     let mut document = Document {
         name: robot.attribute("name").unwrap_or_default().to_owned(),
+        name_at: offset_of(robot, "name"),
         ..Document::default()
     };
     for node in robot.children().filter(Node::is_element) {
@@ -126,125 +137,22 @@ pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> 
 fn name(node: Node<'_, '_>, what: &str, problems: &mut UrdfProblems) -> Option<String> {
     match node.attribute("name") {
         Some(name) if !name.is_empty() => Some(name.to_owned()),
-        _ => {
-            problems.error_at(
-                node.range().start,
-                format!("{what} without a `name`; every {what} needs one"),
-            );
+        Some(_) => {
+            let message = format!("{what} with an empty `name`; every {what} needs one");
+            problems.error_at(offset_of(node, "name"), message);
+            None
+        }
+        None => {
+            let message = format!("{what} without a `name`; every {what} needs one");
+            problems.error_at(node.range().start, message);
             None
         }
     }
-}
-
-/// The first child element called `tag`.
-fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
-    node.children()
-        .find(|n| n.is_element() && n.tag_name().name() == tag)
-}
-
-/// The offset of attribute `key`'s value, or of the element.
-fn offset_of(node: Node<'_, '_>, key: &str) -> usize {
-    node.attribute_node(key)
-        .map_or(node.range().start, |a| a.range_value().start)
-}
-
-/// Attribute `key` of `node` as a finite number; `None` when absent or wrong (reported).
-fn number(
-    node: Node<'_, '_>,
-    key: &str,
-    ctx: &str,
-    problems: &mut UrdfProblems,
-) -> Option<Option<f64>> {
-    let Some(text) = node.attribute(key) else {
-        return Some(None);
-    };
-    match text.trim().parse::<f64>() {
-        Ok(x) if x.is_finite() => Some(Some(x)),
-        _ => {
-            let tag = node.tag_name().name();
-            problems.error_at(
-                offset_of(node, key),
-                format!("{ctx}<{tag} {key}=\"{text}\">: {text:?} is not a finite number"),
-            );
-            None
-        }
-    }
-}
-
-/// Attribute `key` as three finite numbers, `default` when absent.
-fn triple(
-    node: Node<'_, '_>,
-    key: &str,
-    default: [f64; 3],
-    ctx: &str,
-    problems: &mut UrdfProblems,
-) -> Option<[f64; 3]> {
-    let Some(text) = node.attribute(key) else {
-        return Some(default);
-    };
-    let values: Vec<Option<f64>> = text
-        .split_whitespace()
-        .map(|word| word.parse::<f64>().ok().filter(|x| x.is_finite()))
-        .collect();
-    if let [Some(x), Some(y), Some(z)] = values[..] {
-        return Some([x, y, z]);
-    }
-    let tag = node.tag_name().name();
-    problems.error_at(
-        offset_of(node, key),
-        format!("{ctx}<{tag} {key}=\"{text}\">: write three finite numbers separated by spaces"),
-    );
-    None
-}
-
-/// An `<origin xyz rpy>` child of `node` (zero when absent).
-fn origin(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Option<Pose> {
-    let Some(origin) = child(node, "origin") else {
-        return Some(Pose::ZERO);
-    };
-    let xyz = triple(origin, "xyz", [0.0; 3], ctx, problems);
-    let rpy = triple(origin, "rpy", [0.0; 3], ctx, problems)?;
-    let at = offset_of(origin, "rpy");
-    let labels = ["roll", "pitch", "yaw"];
-    let rpy =
-        core::array::from_fn(|k| angle(rpy[k], at, &format!("{ctx}rpy {}", labels[k]), problems));
-    Some(Pose { xyz: xyz?, rpy })
-}
-
-/// How close (relative) a number must be to a multiple of π/2 to be read as that multiple:
-/// a few units in the last place, so only the double nearest `kπ/2` qualifies.
-const EXACT_QUARTER_TURN: f64 = 4.0 * f64::EPSILON;
-
-/// A URDF angle: the double nearest a multiple of π/2 (`1.5707963267948966`, all a double
-/// can say of π/2) is that multiple exactly; any other number is kept as written, and one
-/// within 1e-4 of a multiple earns a warning giving the double to write.
-fn angle(x: f64, at: usize, label: &str, problems: &mut UrdfProblems) -> Angle {
-    let k = (x / core::f64::consts::FRAC_PI_2).round();
-    if k.abs() <= 8.0
-        && (x - k * core::f64::consts::FRAC_PI_2).abs() <= EXACT_QUARTER_TURN * x.abs()
-    {
-        // |k| <= 8, so the cast is exact.
-        return Angle::pi_rational(k as i64, 2).unwrap_or(Angle::from_radians(x));
-    }
-    let value = Angle::from_radians(x);
-    if let Some(exact) = value.near_quarter_turn() {
-        let (cos, sin) = value.cos_sin();
-        let residue = if cos.abs() < sin.abs() { cos } else { sin };
-        problems.warn_at(
-            at,
-            format!(
-                "{label} = {x:?} is within 1e-4 of {exact}; write {:?} ({exact} to double \
-                 precision, read as exact) to drop the terms its residue of {residue:.1e} keeps",
-                exact.radians()
-            ),
-        );
-    }
-    value
 }
 
 fn link(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfLink> {
     let name = name(node, "<link>", problems)?;
-    let ctx = format!("link {name:?}: ");
+    let ctx = format!("link {}: ", quoted(&name));
     let inertial = match child(node, "inertial") {
         None => None,
         Some(inertial) => Some(self::inertial(inertial, &ctx, problems)?),
@@ -260,12 +168,18 @@ fn inertial(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Optio
     let origin = origin(node, ctx, problems);
     let mass = match child(node, "mass") {
         Some(mass) => match number(mass, "value", ctx, problems)? {
-            Some(m) if m >= 0.0 => Some(m),
-            Some(m) => {
+            Some(m) if m < 0.0 => {
                 let message = format!("{ctx}<mass value=\"{m}\">: a mass is >= 0 kg");
                 problems.error_at(offset_of(mass, "value"), message);
                 None
             }
+            Some(m) => match Quantity::Mass.check(m, &format!("{ctx}<mass value>")) {
+                Ok(m) => Some(m),
+                Err(message) => {
+                    problems.error_at(offset_of(mass, "value"), message);
+                    None
+                }
+            },
             None => {
                 let message = format!("{ctx}<mass> without `value` (kg)");
                 problems.error_at(mass.range().start, message);
@@ -284,7 +198,10 @@ fn inertial(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Optio
             let keys = ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"];
             let values: Vec<Option<f64>> = keys
                 .iter()
-                .map(|key| number(tensor, key, ctx, problems).map(Option::unwrap_or_default))
+                .map(|key| {
+                    bounded(tensor, key, Quantity::Inertia, ctx, problems)
+                        .map(Option::unwrap_or_default)
+                })
                 .collect();
             match values[..] {
                 [Some(xx), Some(xy), Some(xz), Some(yy), Some(yz), Some(zz)] => {
@@ -310,7 +227,7 @@ fn inertial(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Optio
 
 fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
     let name = name(node, "<joint>", problems)?;
-    let ctx = format!("joint {name:?}: ");
+    let ctx = format!("joint {}: ", quoted(&name));
     let type_name = node.attribute("type").unwrap_or_default().to_owned();
     let kind = match type_name.as_str() {
         "revolute" => Kind::Revolute,
@@ -318,7 +235,18 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
         "prismatic" => Kind::Prismatic,
         "fixed" => Kind::Fixed,
         "floating" | "planar" => Kind::Other,
+        "" => {
+            problems.error_at(
+                offset_of(node, "type"),
+                format!(
+                    "{ctx}no `type`; write type=\"revolute\", \"continuous\", \"prismatic\", \
+                     \"fixed\", \"floating\" or \"planar\""
+                ),
+            );
+            return None;
+        }
         other => {
+            let other = shortened(other);
             problems.error_at(
                 offset_of(node, "type"),
                 format!(
@@ -341,8 +269,8 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
     let limit = match limit_node {
         None => Some(None),
         Some(limit) => {
-            let lower = number(limit, "lower", &ctx, problems);
-            let upper = number(limit, "upper", &ctx, problems);
+            let lower = self::limit(limit, "lower", &ctx, kind, problems);
+            let upper = self::limit(limit, "upper", &ctx, kind, problems);
             match (lower, upper) {
                 (Some(lower), Some(upper)) => {
                     let (lower, upper) = (lower.unwrap_or(0.0), upper.unwrap_or(0.0));
@@ -371,7 +299,14 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
                 problems.error_at(offset_of(dynamics, "damping"), message);
                 None
             }
-            d => Some(d.unwrap_or(0.0)),
+            None => Some(0.0),
+            Some(d) => match Quantity::Friction.check(d, &format!("{ctx}<dynamics damping>")) {
+                Ok(d) => Some(d),
+                Err(message) => {
+                    problems.error_at(offset_of(dynamics, "damping"), message);
+                    None
+                }
+            },
         },
     };
     Some(UrdfJoint {
@@ -388,6 +323,26 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
         mimic: child(node, "mimic").map(|n| n.range().start),
         name,
     })
+}
+
+/// Attribute `key` of `<limit>`: a finite number, and for a revolute joint (the only
+/// kind whose limits are read) a joint limit within `[-4π, 4π]` rad.
+fn limit(
+    node: Node<'_, '_>,
+    key: &str,
+    ctx: &str,
+    kind: Kind,
+    problems: &mut UrdfProblems,
+) -> Option<Option<f64>> {
+    let value = number(node, key, ctx, problems)?;
+    match value.map(Angle::from_radians) {
+        Some(angle) if kind == Kind::Revolute && !bounds::limit_admits(angle) => {
+            let label = format!("{ctx}<limit {key}>");
+            problems.error_at(offset_of(node, key), bounds::limit_message(angle, &label));
+            None
+        }
+        _ => Some(value),
+    }
 }
 
 /// `<parent link="…"/>` or `<child link="…"/>`.
