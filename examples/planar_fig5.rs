@@ -30,7 +30,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 
     // The plant stands in for the real arm: Eq. 9 on the same chain, integrated over each
     // control period with the commanded torques held.
-    let mut plant = Plant::new(arm.chain(), scenario.motor, start, 1);
+    let mut plant = Plant::new(arm.chain(), scenario.motor, start, 1)?;
     let joint_1 = Joint::new(1).ok_or("the arm has a joint 1")?;
 
     loop {

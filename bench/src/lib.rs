@@ -1,5 +1,6 @@
 //! The K-1207i's swing angles behind C-ABI-style entry points, for counting instructions
-//! (`bench/instructions.sh`, with `src/bin/instructions.rs`) and timing (`benches/flat.rs`).
+//! (`bench/instructions.sh`, with `src/bin/instructions.rs`) and timing (`benches/flat.rs`);
+//! [`control`], the controller's work per step, counted and under callgrind.
 //!
 //! Every entry point has the shape `fn(q: &[f64; 7], theta: &mut [f64; 7], grad: &mut
 //! [f64; 49], hess: &mut [f64; 343])` (row-major, both Hessian triangles, every entry
@@ -9,6 +10,8 @@
 //! entry points of the runtime's traits, copied into the same arrays; `reference/…` the
 //! numeric reference (plain `f64` for values, num-dual dual and hyper-dual numbers for
 //! derivatives).
+
+pub mod control;
 
 use std::sync::LazyLock;
 

@@ -17,12 +17,49 @@
 //!    (Eq. 21);
 //! 6. **holding** at the target.
 //!
-//! Each tick costs a bounded amount of work and allocates nothing: the controller uses
-//! [`crate::failure`], [`crate::trajectory`] and [`crate::dynamics`] only, on fixed-size
-//! arrays. The post-failure ranges `K_i` ([`crate::ranges`], which needs `std`) are found
-//! before the loop and handed in as [`LockRange`]s. [`Plant`] simulates the arm (Eq. 9)
-//! with actuators that can fail and brakes; with `std`, [`scenario`] runs the two
-//! together and records a timeline.
+//! Each tick costs a bounded amount of work ([`STEP_WORK`]) and allocates nothing: the
+//! controller uses [`crate::failure`], [`crate::trajectory`] and [`crate::dynamics`] only,
+//! on fixed-size arrays. The post-failure ranges `K_i` ([`crate::ranges`], which needs
+//! `std`) are found before the loop and handed in as [`LockRange`]s. [`Plant`] simulates
+//! the arm (Eq. 9) with actuators that can fail and brakes; with `std`, [`scenario`] runs
+//! the two together and records a timeline.
+//!
+//! # The safe state
+//!
+//! Whatever it is fed, the controller never commands a non-finite torque. A **fault** is
+//! anything after which its plan cannot be trusted:
+//!
+//! - a measurement that is not finite, or not plausible for an arm within
+//!   [`SensorBounds`] (`v` its fastest joint rate, `a` its largest acceleration, `r` its
+//!   sensors' resolution, `T` the control period): a rate `|q̇_i| > v`; a value that moved
+//!   `|Δq_i| > v T + r` since the last tick; a rate that changed `|Δq̇_i| > a T` without
+//!   coming to rest (`|q̇_i| ≤ a T`: a brake stops a joint faster than any actuator);
+//!   a **frozen sensor**, `q_i` and `q̇_i` repeated bit for bit while
+//!   `|q̇_i| T − a T²/4 > r` — a joint moving at `q̇_i` at both ends of a tick covers at
+//!   least `|q̇_i| T − a T²/4`, so its reading must have changed (a sensor frozen while
+//!   its joint is slower than that cannot be told from a healthy one at rest, and is not
+//!   reported). The first measurement is compared with the start, at rest;
+//! - a numerical failure: the dynamics, a swing angle that is not a finite regular value
+//!   (Eq. 7's degenerate case is the value 0), a reference or a torque that is not finite,
+//!   or a failure-mode computation without an answer ([`ControlError`]);
+//! - a plan that cannot go on: no `K_i` for the failed joint, no lock value in it that lets
+//!   the hand reach the target, a healthy joint's reference leaving its limits.
+//!
+//! On the tick of the fault the controller enters [`Phase::Faulted`]: the command of that
+//! tick applies **every** brake ([`Brakes::APPLY_ALL`]), and so does every later command,
+//! so a lost command cannot leave a brake released. The torque is the one that holds the
+//! arm against gravity at the last valid measurement (the failed joint's entry zero), for
+//! [`Settings::brake_time`], the time the brakes take to hold; from then on it is exactly
+//! zero. This is a stop in the manner of IEC 60204-1's category 1: the actuators carry the
+//! arm's weight while the brakes engage, so it does not drop, and then they are switched
+//! off, so no stale or corrupt measurement can drive them; the torques come from a
+//! configuration that passed every check, never from the faulty input. The fault is
+//! reported once, as [`Event::Fault`] in the command of that tick, and latched: only
+//! [`Controller::resume`], with the arm at rest under its brakes, leaves it.
+//!
+//! Parameters are checked when the controller and the plant are built
+//! ([`Settings`]' bounds, the lock ranges against the joints' limits, [`Plant::new`]),
+//! never later.
 
 #![deny(
     clippy::unwrap_used,
@@ -31,29 +68,39 @@
     clippy::panic
 )]
 
+mod brake;
 mod controller;
+mod error;
 mod phase;
 mod plant;
 #[cfg(feature = "std")]
 pub mod scenario;
 mod search;
+mod sensing;
+mod settings;
+mod switching;
 mod torque;
+mod work;
 
+pub use brake::{Brake, Brakes};
 pub use controller::Controller;
-pub use phase::Phase;
-pub use plant::{FailureKind, Plant};
+pub use error::{ControlError, SensorFault};
+pub use phase::{Line, Phase};
+pub use plant::{FailureKind, MAX_PLANT_PERIOD, MAX_SUBSTEPS, Plant};
+pub use search::LockSearch;
+pub use settings::{
+    Gains, MAX_CANDIDATES, MAX_PERIOD, MIN_PERIOD, MIN_RESOLUTION, SensorBounds, Settings,
+};
 pub use torque::{FailedDynamics, computed_torque};
+pub use work::{LINE_ITERATIONS, LOCK_ITERATIONS, STEP_CALLS, STEP_WORK, Work};
 
-use core::fmt;
-
-use crate::dynamics::{DynamicsError, JointVector, Motor};
-use crate::failure::{FailureError, Weight};
+use crate::dynamics::JointVector;
 use crate::joint::Joint;
 use crate::traits::Config;
-use crate::trajectory::ProfileError;
 
 /// The values a failed joint can be locked at after switching: one segment of `K_i`
-/// (Sec. 5.1), found by the range finder before the loop.
+/// (Sec. 5.1), found by the range finder before the loop. [`Controller::new`] requires
+/// both ends finite, `lower ≤ upper`, and inside the joint's limits.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LockRange {
     /// Lower end (rad).
@@ -62,84 +109,13 @@ pub struct LockRange {
     pub upper: f64,
 }
 
-/// Feedback gains of the joint loop on top of the computed torque:
-/// `q̈* = stiffness (q_ref − q) + damping (q̇_ref − q̇)`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Gains {
-    /// Position gain (1/s²).
-    pub stiffness: f64,
-    /// Velocity gain (1/s).
-    pub damping: f64,
-}
-
-/// How the controller runs.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Settings<const N: usize> {
-    /// The control period (s).
-    pub period: f64,
-    /// The joint-rate weight `W` (Eq. 19).
-    pub weight: Weight<N>,
-    /// The joint loop's gains.
-    pub gains: Gains,
-    /// What each joint's motor adds to the arm's inertia and friction, in the controller's
-    /// model as in the arm.
-    pub motor: Motor,
-    /// Torque residual of a joint that counts as its actuator's failure (N·m): the part of
-    /// the last command that Eq. 9 says did not act.
-    pub detection: f64,
-    /// The largest `|θ̂_i|` at which the brake is released (rad, Sec. 4).
-    pub release: f64,
-    /// How near `ℓ`, and how slow, the failed joint must be for the brake to be applied
-    /// (rad, rad/s).
-    pub lock_tolerance: f64,
-    /// Top speed of the swing angle in step 3 and of the failed joint in step 4 (rad/s).
-    pub joint_speed: f64,
-    /// Their acceleration (rad/s²).
-    pub joint_acceleration: f64,
-    /// Hand speed of the final approach (m/s), on a trapezoidal profile.
-    pub hand_speed: f64,
-    /// Lock values tried in `K_i`.
-    pub candidates: usize,
-}
-
-impl<const N: usize> Default for Settings<N> {
-    /// 1 kHz, `W = I`, a joint loop critically damped at 20 rad/s, no motor.
-    fn default() -> Self {
-        Settings {
-            period: 1e-3,
-            weight: Weight::identity(),
-            gains: Gains {
-                stiffness: 400.0,
-                damping: 40.0,
-            },
-            motor: Motor::NONE,
-            detection: 5.0,
-            release: 2e-3,
-            lock_tolerance: 5e-3,
-            joint_speed: 0.25,
-            joint_acceleration: 0.25,
-            hand_speed: 0.25,
-            candidates: 41,
-        }
-    }
-}
-
 /// What the controller reads each tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Measurement<const N: usize> {
-    /// Joint values (rad).
+    /// Joint values (rad), continuous (not wrapped to `(−π, π]`).
     pub q: Config<N>,
-    /// Joint rates (rad/s).
+    /// Joint rates (rad/s), at the same instant.
     pub qd: JointVector<N>,
-}
-
-/// A brake switch.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Brake<const N: usize> {
-    /// Apply the joint's brake: it stops where it is.
-    Apply(Joint<N>),
-    /// Release it.
-    Release(Joint<N>),
 }
 
 /// What happened in a tick.
@@ -178,108 +154,27 @@ pub enum Event<const N: usize> {
         /// Distance from the measured hand to the target (m).
         hand_error: f64,
     },
-    /// The controller cannot go on; it holds where it is.
+    /// The controller faulted: every brake is applied and the fault is latched (see the
+    /// module's safe state). Reported once, on the tick of the fault.
     Fault(ControlError),
 }
 
 /// What the controller commands each tick.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Command<const N: usize> {
-    /// Joint torques (N·m); a failed joint's entry is 0.
+    /// Joint torques (N·m), always finite; a failed joint's entry is 0.
     pub torque: JointVector<N>,
-    /// A brake switch, if any.
-    pub brake: Option<Brake<N>>,
+    /// The brake switches, one per joint, applied before the torques.
+    pub brakes: Brakes<N>,
     /// What happened, if anything.
     pub event: Option<Event<N>>,
 }
 
-/// Why the controller stopped; never NaN.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum ControlError {
-    /// A setting is out of range.
-    Invalid {
-        /// Which, and what it must be.
-        what: &'static str,
-    },
-    /// A failure-mode computation had no answer.
-    Failure(FailureError),
-    /// The dynamics had no answer.
-    Dynamics(DynamicsError),
-    /// No `K_i` was handed in for the failed joint.
-    NoRange {
-        /// The joint's number, from 1.
-        joint: usize,
-    },
-    /// No lock value in `K_i` lets the hand reach the target.
-    Unreachable {
-        /// The failed joint's number, from 1.
-        joint: usize,
-    },
-    /// A healthy joint's reference would leave its limits.
-    JointLimit {
-        /// The joint's number, from 1.
-        joint: usize,
-        /// The value it would take (rad).
-        value: f64,
-    },
-}
-
-impl fmt::Display for ControlError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ControlError::Invalid { what } => write!(f, "invalid setting: {what}"),
-            ControlError::Failure(error) => write!(f, "{error}"),
-            ControlError::Dynamics(error) => write!(f, "{error}"),
-            ControlError::NoRange { joint } => {
-                write!(
-                    f,
-                    "no post-failure range K_{joint} was given for joint {joint}"
-                )
-            }
-            ControlError::Unreachable { joint } => write!(
-                f,
-                "the target is unreachable: no lock value of joint {joint} in K_{joint} lets the hand reach it"
-            ),
-            ControlError::JointLimit { joint, value } => {
-                write!(
-                    f,
-                    "joint {joint} would leave its limits (at {value:.4} rad)"
-                )
-            }
-        }
-    }
-}
-
-impl core::error::Error for ControlError {}
-
-impl From<FailureError> for ControlError {
-    fn from(error: FailureError) -> Self {
-        ControlError::Failure(error)
-    }
-}
-
-impl From<DynamicsError> for ControlError {
-    fn from(error: DynamicsError) -> Self {
-        ControlError::Dynamics(error)
-    }
-}
-
-impl From<ProfileError> for ControlError {
-    fn from(_: ProfileError) -> Self {
-        ControlError::Invalid {
-            what: "the task's duration must be positive",
-        }
-    }
-}
-
-/// Entry `joint` of a joint vector (a [`Joint`] is always in range).
-fn entry<const N: usize>(v: &JointVector<N>, joint: Joint<N>) -> f64 {
-    v.get(joint.index()).copied().unwrap_or(0.0)
-}
-
-/// Sets entry `joint` of a joint vector.
-fn set<const N: usize>(v: &mut JointVector<N>, joint: Joint<N>, value: f64) {
-    if let Some(x) = v.get_mut(joint.index()) {
-        *x = value;
+/// `Ok` when every entry of `v` is finite, else a numerical failure naming `what`.
+fn finite<const N: usize>(v: &JointVector<N>, what: &'static str) -> Result<(), ControlError> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(ControlError::Numerical { what })
     }
 }

@@ -1,13 +1,20 @@
 //! The arm a controller drives, simulated: Eq. 9 integrated with fixed RK4 steps, the
 //! torque held over each control period, actuators that can fail and brakes that hold a
-//! joint still. Allocation-free.
+//! joint still. Allocation-free; every parameter checked.
 
-use super::torque::{FailedDynamics, locked_accelerations, terms};
-use super::{Brake, Command, Measurement, set};
+use super::torque::{FailedDynamics, braked_accelerations, terms};
+use super::{Brake, Command, Measurement};
 use crate::chain::Chain;
 use crate::dynamics::{DynamicsError, JointVector, Motor, rk4};
 use crate::joint::Joint;
 use crate::traits::Config;
+
+/// The most RK4 steps per control period [`Plant::new`] accepts.
+pub const MAX_SUBSTEPS: usize = 1000;
+/// The longest period [`Plant::advance`] integrates at once (s).
+pub const MAX_PLANT_PERIOD: f64 = 1.0;
+/// The largest motor inertia (kg·m²) and friction (N·m·s/rad), as for the links.
+const MAX_MOTOR: f64 = 1e6;
 
 /// How a joint fails.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -18,7 +25,7 @@ pub enum FailureKind {
     FreeSwinging,
 }
 
-/// A simulated arm: the state `(q, q̇)`, which actuator has failed and whose brake holds.
+/// A simulated arm: the state `(q, q̇)`, which actuator has failed and which brakes hold.
 /// Brakes are ideal: applied, they stop the joint within the step and hold it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plant<'a, const N: usize> {
@@ -28,23 +35,46 @@ pub struct Plant<'a, const N: usize> {
     q: Config<N>,
     qd: JointVector<N>,
     failed: Option<Joint<N>>,
-    braked: Option<Joint<N>>,
+    braked: [bool; N],
 }
 
 impl<'a, const N: usize> Plant<'a, N> {
     /// The arm of `chain` at rest at `q`, every joint driven through a `motor` (its
-    /// inertia and friction added to every joint's), each control period integrated in
-    /// `steps` RK4 steps.
-    pub fn new(chain: &'a Chain<N>, motor: Motor, q: Config<N>, steps: usize) -> Self {
-        Plant {
+    /// inertia and friction, each 0 to 1e6, added to every joint's), each control period
+    /// integrated in `steps` RK4 steps (1 to [`MAX_SUBSTEPS`]); `q` finite.
+    pub fn new(
+        chain: &'a Chain<N>,
+        motor: Motor,
+        q: Config<N>,
+        steps: usize,
+    ) -> Result<Self, DynamicsError> {
+        let part = |x: f64| (0.0..=MAX_MOTOR).contains(&x);
+        let checks = [
+            (
+                (1..=MAX_SUBSTEPS).contains(&steps),
+                "Plant::new: steps must be 1 to 1000 RK4 steps per period",
+            ),
+            (
+                q.iter().all(|x| x.is_finite()),
+                "Plant::new: the configuration q must be finite",
+            ),
+            (
+                part(motor.inertia) && part(motor.friction),
+                "Plant::new: the motor's inertia and friction must be 0 to 1e6",
+            ),
+        ];
+        if let Some(&(_, what)) = checks.iter().find(|(ok, _)| !ok) {
+            return Err(DynamicsError::Invalid { what });
+        }
+        Ok(Plant {
             chain,
             motor,
-            steps: steps.max(1),
+            steps,
             q,
             qd: JointVector::zeros(),
             failed: None,
-            braked: None,
-        }
+            braked: [false; N],
+        })
     }
 
     /// What a controller measures: the joint values and rates.
@@ -60,9 +90,9 @@ impl<'a, const N: usize> Plant<'a, N> {
         self.failed
     }
 
-    /// The joint whose brake holds it, if any.
-    pub fn braked(&self) -> Option<Joint<N>> {
-        self.braked
+    /// Whether `joint`'s brake holds it.
+    pub fn braked(&self, joint: Joint<N>) -> bool {
+        *joint.of(&self.braked)
     }
 
     /// `joint`'s actuator fails now, in the manner of `kind`.
@@ -70,43 +100,58 @@ impl<'a, const N: usize> Plant<'a, N> {
         self.failed = Some(joint);
         match kind {
             FailureKind::Locked => self.hold(joint),
-            FailureKind::FreeSwinging => self.braked = None,
+            FailureKind::FreeSwinging => *joint.of_mut(&mut self.braked) = false,
         }
     }
 
-    /// Applies `command` for `period` seconds: its brake switch first, then the torques
-    /// (a failed actuator's ignored) held while Eq. 9 is integrated.
+    /// Applies `command` for `period` seconds (positive, at most [`MAX_PLANT_PERIOD`]):
+    /// its brake switches first, then its torques (finite; a failed actuator's ignored)
+    /// held while Eq. 9 is integrated. An error leaves the state as it was.
     pub fn advance(&mut self, command: &Command<N>, period: f64) -> Result<(), DynamicsError> {
-        match command.brake {
-            Some(Brake::Apply(joint)) => self.hold(joint),
-            Some(Brake::Release(joint)) if self.braked == Some(joint) => self.braked = None,
-            Some(Brake::Release(_)) | None => {}
+        if !(period > 0.0 && period <= MAX_PLANT_PERIOD) {
+            return Err(DynamicsError::Invalid {
+                what: "Plant::advance: the period must be above 0 s and at most 1 s",
+            });
+        }
+        if !command.torque.iter().all(|x| x.is_finite()) {
+            return Err(DynamicsError::NonFinite {
+                what: "the commanded τ",
+            });
+        }
+        let mut switched = *self;
+        for (joint, brake) in command.brakes.switches() {
+            match brake {
+                Brake::Apply => switched.hold(joint),
+                Brake::Release => *joint.of_mut(&mut switched.braked) = false,
+            }
         }
         let mut tau = command.torque;
         if let Some(joint) = self.failed {
-            set(&mut tau, joint, 0.0);
+            *joint.entry_mut(&mut tau) = 0.0;
         }
-        let (chain, motor, braked) = (self.chain, self.motor, self.braked);
+        let (chain, motor, braked) = (self.chain, self.motor, switched.braked);
         let accelerations = |_: f64, q: &Config<N>, qd: &JointVector<N>| {
-            let terms = terms(chain, motor, q, qd)?;
-            match braked {
-                Some(joint) => locked_accelerations(terms, joint, tau),
-                None => terms.accelerations(&tau),
-            }
+            braked_accelerations(terms(chain, motor, q, qd)?, &braked, tau)
         };
         let dt = period / self.steps as f64;
-        let mut state = (self.q, self.qd);
+        let mut state = (switched.q, switched.qd);
         for step in 0..self.steps {
             state = rk4(step as f64 * dt, dt, state, accelerations)?;
         }
-        (self.q, self.qd) = state;
+        if !(state.0.iter().chain(state.1.iter())).all(|x| x.is_finite()) {
+            return Err(DynamicsError::NonFinite {
+                what: "the integrated state",
+            });
+        }
+        (switched.q, switched.qd) = state;
+        *self = switched;
         Ok(())
     }
 
     /// Engages `joint`'s brake: it stops now.
     fn hold(&mut self, joint: Joint<N>) {
-        self.braked = Some(joint);
-        set(&mut self.qd, joint, 0.0);
+        *joint.of_mut(&mut self.braked) = true;
+        *joint.entry_mut(&mut self.qd) = 0.0;
     }
 }
 

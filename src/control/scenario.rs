@@ -1,13 +1,15 @@
 //! End-to-end scenarios: a [`Controller`] at 1 kHz driving a simulated [`Plant`] along a
 //! hand line, a joint failing on the way, the switching plan carrying the hand to the
-//! target anyway; the bundled cases and a recorded timeline.
+//! target anyway; the bundled cases, a recorded timeline, and [`Run`], the same loop tick
+//! by tick for a caller that alters what the controller reads.
 
 use std::time::Instant;
 
 use nalgebra::Vector3;
 
 use super::{
-    Brake, ControlError, Controller, Event, FailureKind, LockRange, Phase, Plant, Settings,
+    Brake, Command, ControlError, Controller, Event, FailureKind, LockRange, Measurement, Phase,
+    Plant, Settings,
 };
 use crate::dynamics::Motor;
 use crate::failure::{FailureKinematics, Weight};
@@ -38,9 +40,12 @@ pub struct Scenario<const N: usize> {
     pub weights: [f64; N],
     /// What every joint's motor adds to its inertia and friction.
     pub motor: Motor,
-    /// The longest the scenario may run (s).
+    /// The longest the scenario may run (s), above 0 and at most [`MAX_TIME_LIMIT`].
     pub time_limit: f64,
 }
+
+/// The longest a scenario may run (s): 600 000 ticks at 1 kHz.
+pub const MAX_TIME_LIMIT: f64 = 600.0;
 
 /// Fig. 5's task: the planar arm of Sec. 6.1 from `(−1.2, 0.4, 0.3)` toward `(−2.5, 0)`
 /// with `W = diag(9, 4, 1)` (Eq. 48); joint 1 fails and its brake locks it half a second
@@ -116,6 +121,17 @@ pub struct Record<const N: usize> {
     pub phase: &'static str,
 }
 
+/// One brake switch a run commanded.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BrakeRecord<const N: usize> {
+    /// When (s).
+    pub t: f64,
+    /// The joint.
+    pub joint: Joint<N>,
+    /// The switch.
+    pub brake: Brake,
+}
+
 /// What a run did.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Timeline<const N: usize> {
@@ -127,8 +143,8 @@ pub struct Timeline<const N: usize> {
     pub records: Vec<Record<N>>,
     /// The controller's events, timed.
     pub events: Vec<(f64, Event<N>)>,
-    /// The brake switches it commanded, timed.
-    pub brakes: Vec<(f64, Brake<N>)>,
+    /// The brake switches it commanded.
+    pub brakes: Vec<BrakeRecord<N>>,
     /// The final configuration.
     pub final_q: Config<N>,
     /// The final hand position.
@@ -144,7 +160,7 @@ pub struct Timeline<const N: usize> {
 /// Why a scenario did not run to its end.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ScenarioError {
-    /// The controller faulted at time `t`.
+    /// The controller faulted at time `t` (or could not be built, at 0).
     Control {
         /// When (s).
         t: f64,
@@ -155,6 +171,11 @@ pub enum ScenarioError {
     NoJoint(usize),
     /// The time limit passed before the controller arrived.
     TimeLimit(f64),
+    /// A parameter of the scenario or the run is out of range.
+    Invalid {
+        /// Which, and what it must be.
+        what: &'static str,
+    },
 }
 
 impl core::fmt::Display for ScenarioError {
@@ -165,6 +186,7 @@ impl core::fmt::Display for ScenarioError {
             ScenarioError::TimeLimit(limit) => {
                 write!(f, "the controller had not arrived after {limit} s")
             }
+            ScenarioError::Invalid { what } => write!(f, "invalid scenario: {what}"),
         }
     }
 }
@@ -200,81 +222,184 @@ impl<const N: usize> Scenario<N> {
 
     /// Runs the scenario on `arm` (controller and plant alike; the plant integrates Eq. 9
     /// with the arm's chain) with the lock ranges `ranges`, recording every
-    /// `record_interval` seconds.
+    /// `record_interval` seconds (positive; at least every tick).
     pub fn run<A: FailureKinematics<N>>(
         &self,
         arm: &A,
         ranges: [Option<LockRange>; N],
         record_interval: f64,
     ) -> Result<Timeline<N>, ScenarioError> {
-        let failed = Joint::new(self.failed).ok_or(ScenarioError::NoJoint(self.failed))?;
-        let settings = self.settings();
-        let start = Config::from(self.start);
-        let fault = |t: f64| move |error: ControlError| ScenarioError::Control { t, error };
-        let mut controller = Controller::new(
-            arm,
-            settings,
-            ranges,
-            &start,
-            self.target.into(),
-            self.duration,
-        )
-        .map_err(fault(0.0))?;
-        let mut plant = Plant::new(arm.chain(), self.motor, start, 1);
-        let period = settings.period;
+        if !(record_interval.is_finite() && record_interval > 0.0) {
+            return Err(ScenarioError::Invalid {
+                what: "the record interval must be positive and finite",
+            });
+        }
+        let mut run = Run::new(self, arm, ranges)?;
+        let failed = run.failed();
+        let period = run.controller().settings().period;
         let every = (record_interval / period).round().max(1.0) as u64;
         let mut timeline = Timeline::new(failed, self.failure_time);
-        let (mut tick, mut arrived, mut total) = (0u64, None::<f64>, 0.0);
+        let (mut arrived, mut total) = (None::<f64>, 0.0);
         loop {
-            let t = tick as f64 * period;
-            if plant.failed().is_none() && t >= self.failure_time {
-                plant.fail(failed, self.failure);
-            }
-            let measured = plant.measure();
+            let (tick, t) = (run.tick(), run.time());
+            let measured = run.measure();
             let clock = Instant::now();
-            let command = controller.step(&measured);
+            let command = run.step(&measured);
             let spent = clock.elapsed().as_secs_f64();
             timeline.worst_step = timeline.worst_step.max(spent);
             total += spent;
-            if let Some(brake) = command.brake {
-                timeline.brakes.push((t, brake));
-            }
-            let eventful = command.event.is_some() || command.brake.is_some();
-            if let Some(event) = command.event {
-                timeline.events.push((t, event));
-            }
-            if tick % every == 0 || eventful {
+            timeline.log(t, &command);
+            if tick % every == 0 || command.event.is_some() || !command.brakes.is_empty() {
                 // The brake as it is for the coming period, after this tick's switch.
-                let braked = match command.brake {
-                    Some(Brake::Apply(joint)) => joint == failed,
-                    Some(Brake::Release(joint)) if joint == failed => false,
-                    _ => plant.braked() == Some(failed),
+                let braked = match command.brakes.get(failed) {
+                    Some(brake) => brake == Brake::Apply,
+                    None => run.plant().braked(failed),
                 };
-                timeline.record(arm, t, &measured.q, braked, &controller.phase());
+                timeline.record(arm, t, &measured.q, braked, &run.controller().phase());
             }
-            if let Phase::Faulted { error, .. } = controller.phase() {
+            let phase = run.controller().phase();
+            if let Phase::Faulted { error, .. } = phase {
                 return Err(ScenarioError::Control { t, error });
             }
-            if matches!(controller.phase(), Phase::Holding { .. }) {
+            if matches!(phase, Phase::Holding { .. }) {
                 arrived = arrived.or(Some(t));
             }
             if arrived.is_some_and(|at| t >= at + HOLD) {
+                timeline.mean_step = total / (tick + 1) as f64;
                 break;
             }
             if t > self.time_limit {
                 return Err(ScenarioError::TimeLimit(self.time_limit));
             }
-            plant
-                .advance(&command, period)
-                .map_err(|why| ScenarioError::Control {
-                    t,
-                    error: why.into(),
-                })?;
-            tick += 1;
+            run.actuate(&command)?;
         }
-        timeline.mean_step = total / (tick + 1) as f64;
-        timeline.finish(arm, &plant.measure().q, controller.target());
+        timeline.finish(arm, &run.plant().measure().q, run.controller().target());
         Ok(timeline)
+    }
+
+    /// `Ok` when the failure time is finite and not negative and the time limit within
+    /// `(0, MAX_TIME_LIMIT]`; the rest is checked by the controller and the plant.
+    fn validate(&self) -> Result<(), ScenarioError> {
+        if !(self.failure_time.is_finite() && self.failure_time >= 0.0) {
+            return Err(ScenarioError::Invalid {
+                what: "the failure time must be finite and not negative",
+            });
+        }
+        if !(self.time_limit > 0.0 && self.time_limit <= MAX_TIME_LIMIT) {
+            return Err(ScenarioError::Invalid {
+                what: "the time limit must be above 0 s and at most 600 s",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// A scenario run tick by tick: [`Run::measure`], [`Run::step`] (on that measurement or
+/// one altered, to inject a fault), [`Run::actuate`]. The joint fails when its time comes.
+#[derive(Debug)]
+pub struct Run<'a, A, const N: usize> {
+    scenario: Scenario<N>,
+    failed: Joint<N>,
+    controller: Controller<'a, A, N>,
+    plant: Plant<'a, N>,
+    tick: u64,
+}
+
+// Copied (to go on from the same tick twice) whatever `A` is: only a reference to it is held.
+impl<A, const N: usize> Clone for Run<'_, A, N> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<A, const N: usize> Copy for Run<'_, A, N> {}
+
+impl<'a, A: FailureKinematics<N>, const N: usize> Run<'a, A, N> {
+    /// The scenario at its start on `arm`, with the lock ranges `ranges`.
+    pub fn new(
+        scenario: &Scenario<N>,
+        arm: &'a A,
+        ranges: [Option<LockRange>; N],
+    ) -> Result<Self, ScenarioError> {
+        scenario.validate()?;
+        let failed = Joint::new(scenario.failed).ok_or(ScenarioError::NoJoint(scenario.failed))?;
+        let start = Config::from(scenario.start);
+        let at_start = |error| ScenarioError::Control { t: 0.0, error };
+        let controller = Controller::new(
+            arm,
+            scenario.settings(),
+            ranges,
+            &start,
+            scenario.target.into(),
+            scenario.duration,
+        )
+        .map_err(at_start)?;
+        let plant = Plant::new(arm.chain(), scenario.motor, start, 1)
+            .map_err(|why| at_start(why.into()))?;
+        Ok(Run {
+            scenario: *scenario,
+            failed,
+            controller,
+            plant,
+            tick: 0,
+        })
+    }
+
+    /// The tick, from 0.
+    pub fn tick(&self) -> u64 {
+        self.tick
+    }
+
+    /// The time of this tick (s).
+    pub fn time(&self) -> f64 {
+        self.tick as f64 * self.controller.settings().period
+    }
+
+    /// The joint that fails.
+    pub fn failed(&self) -> Joint<N> {
+        self.failed
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &Controller<'a, A, N> {
+        &self.controller
+    }
+
+    /// The controller, to resume it.
+    pub fn controller_mut(&mut self) -> &mut Controller<'a, A, N> {
+        &mut self.controller
+    }
+
+    /// The simulated arm.
+    pub fn plant(&self) -> &Plant<'a, N> {
+        &self.plant
+    }
+
+    /// What the controller measures at this tick; the joint fails first if its time has
+    /// come.
+    pub fn measure(&mut self) -> Measurement<N> {
+        if self.plant.failed().is_none() && self.time() >= self.scenario.failure_time {
+            self.plant.fail(self.failed, self.scenario.failure);
+        }
+        self.plant.measure()
+    }
+
+    /// The controller's step on `measured`.
+    pub fn step(&mut self, measured: &Measurement<N>) -> Command<N> {
+        self.controller.step(measured)
+    }
+
+    /// The plant under `command` for one period; then the next tick.
+    pub fn actuate(&mut self, command: &Command<N>) -> Result<(), ScenarioError> {
+        let period = self.controller.settings().period;
+        self.plant
+            .advance(command, period)
+            .map_err(|why| ScenarioError::Control {
+                t: self.time(),
+                error: why.into(),
+            })?;
+        self.tick += 1;
+        Ok(())
     }
 }
 
@@ -292,6 +417,19 @@ impl<const N: usize> Timeline<N> {
             hand_error: 0.0,
             worst_step: 0.0,
             mean_step: 0.0,
+        }
+    }
+
+    /// Logs the event and brake switches of the command of time `t`.
+    fn log(&mut self, t: f64, command: &Command<N>) {
+        self.brakes.extend(
+            command
+                .brakes
+                .switches()
+                .map(|(joint, brake)| BrakeRecord { t, joint, brake }),
+        );
+        if let Some(event) = command.event {
+            self.events.push((t, event));
         }
     }
 

@@ -5,14 +5,22 @@
 use super::LockRange;
 
 /// An incremental search over `count` candidates strictly inside a [`LockRange`] (its
-/// ends, where `ⁱ∇θ̂_i = 0`, are left out).
+/// ends, where `ⁱ∇θ̂_i = 0`, are left out): the balancing phase's progress in choosing
+/// `ℓ`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct LockSearch {
+pub struct LockSearch {
     range: LockRange,
     count: usize,
     next: usize,
     run: Option<usize>,
-    best: Option<(usize, usize)>,
+    best: Option<Span>,
+}
+
+/// Candidates `start..end`, all usable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Span {
+    start: usize,
+    end: usize,
 }
 
 impl LockSearch {
@@ -33,8 +41,23 @@ impl LockSearch {
         lower + (upper - lower) * (k + 1) as f64 / (self.count + 1) as f64
     }
 
+    /// The range searched.
+    pub fn range(&self) -> LockRange {
+        self.range
+    }
+
+    /// How many candidates were tried.
+    pub fn tried(&self) -> usize {
+        self.next
+    }
+
+    /// How many candidates there are.
+    pub fn count(&self) -> usize {
+        self.count
+    }
+
     /// The candidate to try next; `None` once all were tried.
-    pub(super) fn pending(&self) -> Option<f64> {
+    pub fn pending(&self) -> Option<f64> {
         (self.next < self.count).then(|| self.candidate(self.next))
     }
 
@@ -55,15 +78,15 @@ impl LockSearch {
     /// Ends the current run of usable candidates at `end` (exclusive).
     fn close(&mut self, end: usize) {
         if let Some(start) = self.run.take()
-            && self.best.is_none_or(|(a, b)| end - start > b - a)
+            && self.best.is_none_or(|best| end - start > best.end - best.start)
         {
-            self.best = Some((start, end));
+            self.best = Some(Span { start, end });
         }
     }
 
     /// The middle of the longest run of usable candidates, once the search is over.
-    pub(super) fn chosen(&self) -> Option<f64> {
-        let (a, b) = self.best.filter(|_| self.pending().is_none())?;
-        Some(self.candidate((a + b - 1) / 2))
+    pub fn chosen(&self) -> Option<f64> {
+        let best = self.best.filter(|_| self.pending().is_none())?;
+        Some(self.candidate((best.start + best.end - 1) / 2))
     }
 }

@@ -1,9 +1,8 @@
 //! Computed torque with a failed joint (Eq. 9): the healthy joints get the accelerations
 //! asked for exactly, a locked joint none, a free-swinging one what gravity, friction and
-//! the coupling give it with `τ_i = 0`; and the dynamics of an arm whose failed joint is
-//! held by its brake.
+//! the coupling give it with `τ_i = 0`; and the dynamics of an arm whose braked joints
+//! are held still.
 
-use super::{entry, set};
 use crate::chain::Chain;
 use crate::dynamics::{DynamicsError, JointVector, MassMatrix, MotionTerms, Motor, motion_terms};
 use crate::joint::Joint;
@@ -45,48 +44,44 @@ pub fn computed_torque<const N: usize>(
         FailedDynamics::None => return Ok(terms.torques(&wanted)),
         FailedDynamics::Locked(joint) | FailedDynamics::Free(joint) => joint,
     };
-    set(&mut wanted, joint, 0.0);
+    *joint.entry_mut(&mut wanted) = 0.0;
     if let FailedDynamics::Free(_) = failed {
         let column = terms.mass.column(joint.index()).into_owned();
-        let inertia = entry(&column, joint);
+        let inertia = joint.entry(&column);
         if !(inertia.is_finite() && inertia > 0.0) {
             return Err(DynamicsError::ZeroInertia {
                 joint: joint.number(),
             });
         }
         let coupled = column.dot(&wanted);
-        set(
-            &mut wanted,
-            joint,
-            -(coupled + entry(&terms.bias(), joint)) / inertia,
-        );
+        *joint.entry_mut(&mut wanted) = -(coupled + joint.entry(&terms.bias())) / inertia;
     }
     let mut tau = terms.torques(&wanted);
-    set(&mut tau, joint, 0.0);
+    *joint.entry_mut(&mut tau) = 0.0;
     Ok(tau)
 }
 
-/// Forward dynamics with `locked` held by its brake: its row and column of `M` replaced by
-/// the identity's and its bias by zero, so `q̈_i = 0` and the others solve the reduced
-/// Eq. 9 exactly.
-pub(super) fn locked_accelerations<const N: usize>(
+/// Forward dynamics with the joints of `braked` held by their brakes: their rows and
+/// columns of `M` replaced by the identity's and their bias by zero, so `q̈_i = 0` for
+/// each and the others solve the reduced Eq. 9 exactly.
+pub(super) fn braked_accelerations<const N: usize>(
     mut terms: MotionTerms<N>,
-    locked: Joint<N>,
+    braked: &[bool; N],
     mut tau: JointVector<N>,
 ) -> Result<JointVector<N>, DynamicsError> {
-    let i = locked.index();
-    terms.mass.row_mut(i).fill(0.0);
-    terms.mass.column_mut(i).fill(0.0);
-    if let Some(m) = terms.mass.get_mut((i, i)) {
-        *m = 1.0;
-    }
-    for v in [
-        &mut terms.coriolis,
-        &mut terms.gravity,
-        &mut terms.friction,
-        &mut tau,
-    ] {
-        set(v, locked, 0.0);
+    for joint in Joint::<N>::all().filter(|joint| *joint.of(braked)) {
+        let i = joint.index();
+        terms.mass.row_mut(i).fill(0.0);
+        terms.mass.column_mut(i).fill(0.0);
+        *joint.pair_mut(joint, &mut terms.mass) = 1.0;
+        for v in [
+            &mut terms.coriolis,
+            &mut terms.gravity,
+            &mut terms.friction,
+            &mut tau,
+        ] {
+            *joint.entry_mut(v) = 0.0;
+        }
     }
     terms.accelerations(&tau)
 }
