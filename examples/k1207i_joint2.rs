@@ -15,8 +15,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!("K_2 = [{:.4}, {:.4}] (Table 5)", k2.lower, k2.upper);
     }
     let timeline = K1207I_JOINT2.run(&K1207i, ranges, 0.1)?;
-    for (t, event) in &timeline.events {
-        match event {
+    for record in &timeline.events {
+        let t = record.t;
+        match record.event {
             Event::Locked { at, .. } => {
                 println!("{t:8.3} s  brake applied: q2 = {at:.4}, inside K_2")
             }

@@ -16,8 +16,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         timeline.failed.number(),
         timeline.failure_time
     );
-    for (t, event) in &timeline.events {
-        println!("{t:8.3} s  {event:?}");
+    for event in &timeline.events {
+        println!("{:8.3} s  {:?}", event.t, event.event);
     }
     // Every half second: time, the failed joint's swing angle and brake, the phase.
     for record in &timeline.records {

@@ -45,7 +45,7 @@ fn names<const N: usize>(timeline: &Timeline<N>) -> Vec<&'static str> {
     timeline
         .events
         .iter()
-        .map(|(_, event)| match event {
+        .map(|record| match record.event {
             Event::FailureDetected { .. } => "detected",
             Event::LockChosen { .. } => "lock chosen",
             Event::Released { .. } => "released",
@@ -61,8 +61,8 @@ fn locked_at<const N: usize>(timeline: &Timeline<N>) -> f64 {
     timeline
         .events
         .iter()
-        .find_map(|(_, event)| match event {
-            Event::Locked { at, .. } => Some(*at),
+        .find_map(|record| match record.event {
+            Event::Locked { at, .. } => Some(at),
             _ => None,
         })
         .unwrap_or(f64::NAN)
@@ -75,7 +75,7 @@ fn check_recovery<const N: usize>(timeline: &Timeline<N>, failed: usize) {
         names(timeline),
         ["detected", "lock chosen", "released", "locked", "arrived"]
     );
-    let (t, detected) = timeline.events[0];
+    let (t, detected) = (timeline.events[0].t, timeline.events[0].event);
     let Event::FailureDetected { joint, .. } = detected else {
         panic!("{detected:?}")
     };

@@ -145,7 +145,7 @@ fn report<const N: usize>(
         timeline
             .events
             .iter()
-            .map(|&(t, event)| event_report(t, event)),
+            .map(|record| event_report(record.t, record.event)),
     );
     ScenarioReport {
         scenario: scenario.name.into(),

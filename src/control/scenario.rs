@@ -121,6 +121,15 @@ pub struct Record<const N: usize> {
     pub phase: &'static str,
 }
 
+/// One event of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EventRecord<const N: usize> {
+    /// When (s).
+    pub t: f64,
+    /// What happened.
+    pub event: Event<N>,
+}
+
 /// One brake switch a run commanded.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BrakeRecord<const N: usize> {
@@ -141,8 +150,8 @@ pub struct Timeline<const N: usize> {
     pub failure_time: f64,
     /// Every `record_interval`, and at each event.
     pub records: Vec<Record<N>>,
-    /// The controller's events, timed.
-    pub events: Vec<(f64, Event<N>)>,
+    /// The controller's events.
+    pub events: Vec<EventRecord<N>>,
     /// The brake switches it commanded.
     pub brakes: Vec<BrakeRecord<N>>,
     /// The final configuration.
@@ -429,7 +438,7 @@ impl<const N: usize> Timeline<N> {
                 .map(|(joint, brake)| BrakeRecord { t, joint, brake }),
         );
         if let Some(event) = command.event {
-            self.events.push((t, event));
+            self.events.push(EventRecord { t, event });
         }
     }
 
