@@ -31,14 +31,14 @@ pub(super) struct Last<const N: usize> {
 pub struct Controller<'a, A, const N: usize> {
     pub(super) arm: &'a A,
     pub(super) settings: Settings<N>,
-    pub(super) ranges: [Option<LockRange>; N],
+    ranges: [Option<LockRange>; N],
     pub(super) target: Vector3<f64>,
     pub(super) phase: Phase<N>,
-    pub(super) ticks: u64,
+    ticks: u64,
     pub(super) reference: Config<N>,
     pub(super) last: Last<N>,
     /// `g(q)` at the last accepted measurement: what the safe state holds the arm with.
-    pub(super) gravity: JointVector<N>,
+    gravity: JointVector<N>,
     /// The brakes as the commands so far left them (all released at the start).
     engaged: [bool; N],
 }
