@@ -16,7 +16,7 @@ fn analyses(c: &mut Criterion) {
     group.bench_function("k1207i/ranges", |b| {
         b.iter(|| joint_ranges(&K1207i, black_box(&options)))
     });
-    let ranges = joint_ranges(&K1207i, &options);
+    let ranges = joint_ranges(&K1207i, &options).expect("the K-1207i is admissible");
     group.bench_function("k1207i/table", |b| {
         b.iter(|| Table::build(&K1207i, "K1207i", black_box(&ranges)))
     });

@@ -5,7 +5,11 @@
 //! `frame_i = frame_{i−1} · RotZ(q_i) · fixed_i`. For a D-H row,
 //! `fixed_i = RotZ(offset_i) · TransZ(d_i) · TransX(a_i) · RotX(α_i)` ([`Frame::dh`]).
 //! Everything here is plain data (arrays, no heap), so generated code can hold a
-//! [`Chain`] in a `const`.
+//! [`Chain`] in a `const`. [`Chain::check`] holds a chain to the admissible ranges.
+
+mod check;
+
+pub use check::{ChainError, Place, Quantity};
 
 /// A rigid transform from a child frame to its parent: `p_parent = rotation · p_child +
 /// translation`.

@@ -5,9 +5,12 @@
 //! "Failure Tolerance through Active Braking: A Kinematic Approach", Eq. 6). This crate is
 //! the runtime: the traits that the compiler's generated code implements ([`Arm`],
 //! [`Kinematics`], [`SwingAngles`]), the data they share ([`Chain`], [`Joint`], [`Swing`]),
-//! and, with the default `std` feature, the numeric [`Reference`] that evaluates any
-//! chain at run time. With `default-features = false` the crate is `no_std` and allocates
-//! nothing.
+//! with the `std` feature, the numeric [`Reference`] that evaluates any chain at run time,
+//! and with the `analysis` feature (which implies `std`) the off-line analyses: post-failure
+//! ranges, tables, the switching planner, workspaces and the simulations. Both are on by
+//! default; with `default-features = false` the crate is `no_std` and allocates nothing.
+//! Every analysis checks its chain against the [`admissible`] ranges and its parameters
+//! against documented bounds, so it does bounded work for any input.
 //!
 //! Joints are numbered from 1 wherever a user sees them, as in the paper.
 
@@ -26,32 +29,36 @@ macro_rules! control_rate {
 }
 
 control_rate! {
+    pub mod admissible;
     mod chain;
     pub mod control;
     pub mod dynamics;
     pub mod failure;
     mod joint;
     pub mod math;
+    mod parameter;
+    pub mod sample;
     mod swing;
     mod traits;
     pub mod trajectory;
 }
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 pub mod plan;
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 pub mod ranges;
 #[cfg(feature = "std")]
 mod reference;
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 pub mod table;
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 pub mod workspace;
 
 /// The linear algebra crate the runtime's types come from, for generated code.
 pub use nalgebra;
 
-pub use chain::{Chain, Frame, JointLimits, Link};
+pub use chain::{Chain, ChainError, Frame, JointLimits, Link};
 pub use joint::Joint;
+pub use parameter::ParameterError;
 #[cfg(feature = "std")]
 pub use reference::Reference;
 pub use swing::{

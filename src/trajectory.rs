@@ -1,9 +1,18 @@
 //! Hand trajectories (Sec. 3.2, Sec. 6.1.3): a path, a trapezoidal velocity profile, and a
 //! tracer that follows them in a failure mode, one allocation-free sample at a time.
+//!
+//! Bounded work: a profile lasts from [`MIN_DURATION`] to [`MAX_DURATION`]; a tracer takes
+//! at most [`MAX_PATH_SAMPLES`] samples, each at most `Tolerances::max_iterations` Newton
+//! steps, along a path whose points lie within [`MAX_HAND_DISTANCE`] of the base.
+
+use core::fmt;
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::admissible::{MAX_DURATION, MAX_HAND_DISTANCE, MAX_PATH_SAMPLES, MIN_DURATION};
+use crate::chain::ChainError;
 use crate::failure::{FailedJoint, FailureError, FailureKinematics, Task, Tolerances, Weight};
+use crate::parameter::ParameterError;
 use crate::traits::{Config, Pose};
 
 /// A trapezoidal velocity profile over `duration`: constant acceleration for the
@@ -16,10 +25,10 @@ pub struct Trapezoid {
     slow_down: f64,
 }
 
-/// Why a profile or a path cannot be built.
+/// Why a profile cannot be built.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ProfileError {
-    /// The duration is not a positive finite number.
+    /// The duration is not a number of seconds from [`MIN_DURATION`] to [`MAX_DURATION`].
     Duration(f64),
     /// The speed-up and slow-down fractions are not within `[0, 1]` with a sum of at most 1.
     Fractions(f64, f64),
@@ -30,7 +39,7 @@ impl core::fmt::Display for ProfileError {
         match self {
             ProfileError::Duration(d) => write!(
                 f,
-                "the duration must be a positive number of seconds, not {d}"
+                "the duration must be from {MIN_DURATION:e} to {MAX_DURATION:e} s, not {d:e}"
             ),
             ProfileError::Fractions(a, b) => {
                 write!(
@@ -50,13 +59,14 @@ impl Trapezoid {
         Trapezoid::with_fractions(duration, 0.2, 0.2)
     }
 
-    /// A profile with the given speed-up and slow-down fractions.
+    /// A profile with the given speed-up and slow-down fractions; the duration from
+    /// [`MIN_DURATION`] to [`MAX_DURATION`] seconds.
     pub fn with_fractions(
         duration: f64,
         speed_up: f64,
         slow_down: f64,
     ) -> Result<Self, ProfileError> {
-        if !(duration.is_finite() && duration > 0.0) {
+        if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
             return Err(ProfileError::Duration(duration));
         }
         let fraction = |x: f64| (0.0..=1.0).contains(&x);
@@ -208,8 +218,72 @@ pub struct Tracer<'a, A, P, const N: usize> {
     next: usize,
 }
 
+/// Why a tracer cannot be made.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TraceError {
+    /// The arm's chain is outside the admissible ranges.
+    Chain(ChainError),
+    /// A parameter is out of range: the steps, the start, the locked value, the weight,
+    /// the path or the tolerances.
+    Parameter(ParameterError),
+}
+
+impl fmt::Display for TraceError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TraceError::Chain(error) => error.fmt(f),
+            TraceError::Parameter(error) => error.fmt(f),
+        }
+    }
+}
+
+impl core::error::Error for TraceError {}
+
+impl From<ChainError> for TraceError {
+    fn from(error: ChainError) -> Self {
+        TraceError::Chain(error)
+    }
+}
+
+impl From<ParameterError> for TraceError {
+    fn from(error: ParameterError) -> Self {
+        TraceError::Parameter(error)
+    }
+}
+
+/// `Ok` when every entry of `values` is finite and at most `bound` in magnitude.
+fn bounded<'v>(
+    name: &'static str,
+    values: impl IntoIterator<Item = &'v f64>,
+    bound: f64,
+    admissible: &'static str,
+) -> Result<(), ParameterError> {
+    match values.into_iter().find(|x| x.is_nan() || x.abs() > bound) {
+        Some(&value) => Err(ParameterError {
+            name,
+            value,
+            admissible,
+        }),
+        None => Ok(()),
+    }
+}
+
+/// `Ok` when `path` has a finite length of at most `10 · MAX_HAND_DISTANCE` and ends
+/// within [`MAX_HAND_DISTANCE`] of the base.
+fn check_path(path: &impl HandPath) -> Result<(), ParameterError> {
+    let length = path.length();
+    let admissible = "finite, at most 1e6 m";
+    ParameterError::within("HandPath::length", length, (0.0, 1e6), admissible)?;
+    let (first, last) = (path.point(0.0), path.point(length));
+    let ends = first.iter().chain(last.iter());
+    bounded("HandPath::point", ends, MAX_HAND_DISTANCE, "within 1e5 m of the base")
+}
+
 impl<'a, A: FailureKinematics<N>, P: HandPath, const N: usize> Tracer<'a, A, P, N> {
-    /// A tracer from `start` along `path` in `steps` equal time steps.
+    /// A tracer from `start` along `path` in `steps` equal time steps, after checking the
+    /// chain and every parameter: 1 to [`MAX_PATH_SAMPLES`] steps; `start` (and a locked
+    /// value) finite within ±4π rad; a finite weight; a path of finite length (at most
+    /// 1e6 m) whose ends lie within [`MAX_HAND_DISTANCE`] of the base.
     pub fn new(
         arm: &'a A,
         path: &'a P,
@@ -218,8 +292,19 @@ impl<'a, A: FailureKinematics<N>, P: HandPath, const N: usize> Tracer<'a, A, P, 
         weight: Weight<N>,
         start: Config<N>,
         steps: usize,
-    ) -> Self {
-        Tracer {
+    ) -> Result<Self, TraceError> {
+        arm.chain().check()?;
+        let range = (1, MAX_PATH_SAMPLES);
+        ParameterError::count("Tracer::new steps", steps, range, "from 1 to 1000000")?;
+        let travel = crate::admissible::MAX_TRAVEL;
+        let within_travel = "finite, within [-4pi, 4pi] rad";
+        bounded("Tracer::new start", start.iter(), travel, within_travel)?;
+        if let crate::failure::Mode::Locked { at } = failed.mode {
+            bounded("Mode::Locked at", [at].iter(), travel, within_travel)?;
+        }
+        bounded("Tracer::new weight", weight.iter(), f64::MAX, "finite")?;
+        check_path(path)?;
+        Ok(Tracer {
             arm,
             path,
             profile,
@@ -227,15 +312,17 @@ impl<'a, A: FailureKinematics<N>, P: HandPath, const N: usize> Tracer<'a, A, P, 
             weight,
             tolerances: Tolerances::default(),
             q: start,
-            steps: steps.max(1),
+            steps,
             next: 0,
-        }
+        })
     }
 
-    /// The same tracer with other tolerances.
-    pub fn with_tolerances(mut self, tolerances: Tolerances) -> Self {
+    /// The same tracer with other tolerances, once they are within their bounds
+    /// ([`Tolerances::check`]).
+    pub fn with_tolerances(mut self, tolerances: Tolerances) -> Result<Self, TraceError> {
+        tolerances.check()?;
         self.tolerances = tolerances;
-        self
+        Ok(self)
     }
 }
 

@@ -34,21 +34,24 @@ use core::fmt;
 
 pub use grid::Grid;
 
+use crate::admissible::{MAX_WORKSPACE_BYTES, MAX_WORKSPACE_EVALUATIONS};
+use crate::chain::ChainError;
 use crate::failure::FailureKinematics;
 use crate::joint::Joint;
-use crate::ranges::{RangeOptions, joint_ranges};
+use crate::parameter::ParameterError;
+use crate::ranges::{RangeError, RangeOptions, joint_ranges};
 
 /// How finely to rasterise and sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WorkspaceOptions {
     /// Cells along each side of the square raster, which spans the reach `ΣL` about the
-    /// base and one cell more on each side; 16 to 16384.
+    /// base and one cell more on each side; 16 to 16384 (and see [`WorkspaceOptions::check`]).
     pub cells: usize,
     /// Samples per turn of each of the two healthy joints that parametrise a
     /// free-swinging workspace; 8 to 4096.
     pub samples: usize,
     /// Samples per turn of every further healthy joint (arms of four joints or more),
-    /// swept: the cost grows as `sweep^(N − 3)`; at least 1.
+    /// swept: the cost grows as `sweep^(N − 3)`; 1 to 4096, within the work bound.
     pub sweep: usize,
     /// The search for `K_i`.
     pub ranges: RangeOptions,
@@ -165,15 +168,25 @@ impl Workspaces {
 }
 
 /// Why no workspace was computed.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum WorkspaceError {
+    /// The chain is outside the admissible ranges.
+    #[error(transparent)]
+    Chain(#[from] ChainError),
     /// Joint `joint` (numbered from 1) turns about an axis not parallel to joint 1's, so
     /// the hand does not move in a plane.
+    #[error(
+        "the arm is not planar: joint {joint}'s axis is not parallel to joint 1's (link {}'s fixed frame turns about more than its z axis); workspaces are computed only for planar arms",
+        .joint.saturating_sub(1)
+    )]
     NotPlanar {
         /// The first joint whose axis is tilted.
         joint: usize,
     },
     /// Joint `joint` (numbered from 1) has limits narrower than a turn.
+    #[error(
+        "joint {joint} has limits [{lower}, {upper}]; workspaces are computed only for planar arms whose joints all turn freely"
+    )]
     Limited {
         /// The joint.
         joint: usize,
@@ -182,41 +195,84 @@ pub enum WorkspaceError {
         /// Its upper limit (rad).
         upper: f64,
     },
-    /// The links have no length in the plane (or a length is not finite): the hand
-    /// does not move.
+    /// The links have no length in the plane: the hand does not move.
+    #[error("the links have no length in the plane: the hand does not move")]
     NoReach,
-    /// An option is out of range; the text says which and what is allowed.
-    Options(&'static str),
+    /// An option is out of range.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// The options ask for more work or memory than the bound.
+    #[error(
+        "the options need {needed} {quantity}, more than the {bound} a workspace computation may take; lower {advice}"
+    )]
+    Budget {
+        /// What is counted: `swing-angle evaluations` or `bytes`.
+        quantity: &'static str,
+        /// How many the options need.
+        needed: u64,
+        /// The bound ([`MAX_WORKSPACE_EVALUATIONS`], [`MAX_WORKSPACE_BYTES`]).
+        bound: u64,
+        /// Which options to lower.
+        advice: &'static str,
+    },
+    /// The range finder refused its options.
+    #[error("the range finder: {0}")]
+    Ranges(#[from] RangeError),
 }
 
-impl fmt::Display for WorkspaceError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            WorkspaceError::NotPlanar { joint } => write!(
-                f,
-                "the arm is not planar: joint {joint}'s axis is not parallel to joint 1's \
-                 (link {}'s fixed frame turns about more than its z axis); workspaces are \
-                 computed only for planar arms",
-                joint.saturating_sub(1)
-            ),
-            WorkspaceError::Limited {
-                joint,
-                lower,
-                upper,
-            } => write!(
-                f,
-                "joint {joint} has limits [{lower}, {upper}]; workspaces are computed only \
-                 for planar arms whose joints all turn freely"
-            ),
-            WorkspaceError::NoReach => {
-                f.write_str("the links have no length in the plane: the hand does not move")
-            }
-            WorkspaceError::Options(what) => write!(f, "bad workspace options: {what}"),
+impl WorkspaceOptions {
+    /// `Ok` when every option is within its bounds and, for an arm of `joints` joints, the
+    /// work (`joints · samples² · sweep^(joints − 3)` swing-angle evaluations) and the
+    /// memory (`3 · joints + 4` rasters of `cells²` bits and `samples²` sampled points)
+    /// are within [`MAX_WORKSPACE_EVALUATIONS`] and [`MAX_WORKSPACE_BYTES`].
+    pub fn check(&self, joints: usize) -> Result<(), WorkspaceError> {
+        let cells = "from 16 to 16384";
+        ParameterError::count("WorkspaceOptions::cells", self.cells, (16, 16_384), cells)?;
+        let samples = "from 8 to 4096";
+        ParameterError::count(
+            "WorkspaceOptions::samples",
+            self.samples,
+            (8, 4096),
+            samples,
+        )?;
+        ParameterError::count(
+            "WorkspaceOptions::sweep",
+            self.sweep,
+            (1, 4096),
+            "from 1 to 4096",
+        )?;
+        self.ranges.check()?;
+        let wide = |x: usize| x as u64;
+        let square = wide(self.samples) * wide(self.samples);
+        let swept = u32::try_from(joints.saturating_sub(3))
+            .ok()
+            .and_then(|power| wide(self.sweep).checked_pow(power));
+        let evaluations = swept
+            .and_then(|swept| swept.checked_mul(square))
+            .and_then(|each| each.checked_mul(wide(joints)))
+            .unwrap_or(u64::MAX);
+        if evaluations > MAX_WORKSPACE_EVALUATIONS {
+            return Err(WorkspaceError::Budget {
+                quantity: "swing-angle evaluations",
+                needed: evaluations,
+                bound: MAX_WORKSPACE_EVALUATIONS,
+                advice: "sweep or samples",
+            });
         }
+        let raster = (wide(self.cells) * wide(self.cells)).div_ceil(64) * 8;
+        let points = square * core::mem::size_of::<Option<[f64; 2]>>() as u64;
+        let bytes = (3 * wide(joints) + 4) * raster + points;
+        if bytes > MAX_WORKSPACE_BYTES {
+            return Err(WorkspaceError::Budget {
+                quantity: "bytes",
+                needed: bytes,
+                bound: MAX_WORKSPACE_BYTES,
+                advice: "cells or samples",
+            });
+        }
+        Ok(())
     }
 }
-
-impl std::error::Error for WorkspaceError {}
 
 /// The guaranteed post-failure workspaces of a planar arm (Fig. 4): free-swinging,
 /// locking and switching, for each joint and for any joint.
@@ -239,16 +295,9 @@ pub fn workspaces<A, const N: usize>(
 where
     A: FailureKinematics<N>,
 {
+    arm.chain().check()?;
     let plane = planar::Plane::of(arm.chain())?;
-    if !(16..=16_384).contains(&options.cells) {
-        return Err(WorkspaceError::Options("cells must be from 16 to 16384"));
-    }
-    if !(8..=4096).contains(&options.samples) {
-        return Err(WorkspaceError::Options("samples must be from 8 to 4096"));
-    }
-    if options.sweep < 1 {
-        return Err(WorkspaceError::Options("sweep must be at least 1"));
-    }
+    options.check(N)?;
     // `cells` cells span [−R − cell, R + cell].
     let reach = plane.reach();
     let cell = 2.0 * reach / (options.cells - 2) as f64;
@@ -258,7 +307,7 @@ where
         options.cells,
         options.cells,
     );
-    let ranges = joint_ranges(arm, &options.ranges);
+    let ranges = joint_ranges(arm, &options.ranges)?;
     let whole_turn = (-PI, PI);
     let mut free = Vec::with_capacity(N);
     let mut locking = Vec::with_capacity(N);

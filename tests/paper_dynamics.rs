@@ -17,7 +17,7 @@ use swingarm::dynamics::{
 };
 use swingarm::failure::{FailedJoint, Mode, Weight};
 use swingarm::trajectory::{Sample, Segment, Tracer, Trapezoid};
-use swingarm::{Arm, Chain, Config, Joint, Reference, SwingAngles};
+use swingarm::{Arm, Chain, Config, Joint, ParameterError, Reference, SwingAngles};
 use swingarm_generated::Planar3R;
 
 fn ok<T>(result: Result<T, DynamicsError>) -> T {
@@ -255,6 +255,7 @@ fn line_samples() -> &'static [Sample<3>] {
         let weight = Weight::from_diagonal(&Vector3::new(9.0, 4.0, 1.0));
         let start = hanging_start();
         Tracer::new(&Planar3R, &line, profile, free, weight, start, 200)
+            .unwrap_or_else(|why| panic!("a valid tracer: {why}"))
             .map(|sample| sample.unwrap_or_else(|why| panic!("tracing failed: {why}")))
             .collect()
     })
@@ -440,15 +441,21 @@ fn fig_3_release_from_25_degrees_linear_and_nonlinear_agree() {
 
 #[test]
 fn degenerate_input_is_an_error_never_nan() {
-    use DynamicsError::{Invalid, NonFinite, ZeroInertia, ZeroStiffness};
+    use DynamicsError::{NonFinite, Parameter, ZeroInertia, ZeroStiffness};
     let planar = reference::<3>("planar3r.toml");
     let (chain, one) = (planar.chain(), joint_one());
     let nan = Config::<3>::new(f64::NAN, 0.0, 0.0);
     let zero = JointVector::<3>::zeros();
     let infinite = JointVector::repeat(f64::INFINITY);
     let motor = |inertia, friction| Motor { inertia, friction };
-    let bad_motor = "the motor's inertia and friction must be finite and not negative";
-    let samples = "a trajectory needs two or more samples at increasing times";
+    let parameter = |name, value, admissible| {
+        Parameter(ParameterError {
+            name,
+            value,
+            admissible,
+        })
+    };
+    let samples = "two or more samples at increasing times, one per value";
     let still = JointSpline::<3>::new(vec![0.0, 1.0], vec![hanging_start(); 2]);
     let no_step = SimulationOptions {
         step: 0.0,
@@ -466,21 +473,19 @@ fn degenerate_input_is_an_error_never_nan() {
         ),
         (
             settling(&planar, one, &zero, motor(-1.0, 0.0)).err(),
-            Invalid { what: bad_motor },
+            parameter("Motor::inertia", -1.0, "from 0 to 1e6 kg m^2"),
         ),
         (
             JointSpline::<3>::new(vec![0.0], vec![zero]).err(),
-            Invalid { what: samples },
+            parameter("JointSpline::new times", 1.0, samples),
         ),
         (
             JointSpline::<3>::new(vec![0.0; 2], vec![zero; 2]).err(),
-            Invalid { what: samples },
+            parameter("JointSpline::new times", 2.0, samples),
         ),
         (
             track(&Planar3R, one, &ok(still), &no_step).err(),
-            Invalid {
-                what: "the step and the record interval must be positive",
-            },
+            parameter("SimulationOptions::step", 0.0, "from 1e-6 to 1 s"),
         ),
     ];
     for (got, expected) in cases {

@@ -47,7 +47,7 @@ fn check_witnesses<const N: usize, A: SwingAngles<N>>(arm: &A, range: &JointRang
 fn planar_k1_is_bounded_by_atan_three_quarters() {
     // Sec. 6.1.1 prints K_1 = [atan(3/4) − π, −atan(−3/4)]; the upper end is a misprint:
     // physics (the arm hangs below joint one) and Fig. 4's 19.8 m² give −atan(3/4).
-    let ranges = joint_ranges(&Planar3R, &RangeOptions::default());
+    let ranges = joint_ranges(&Planar3R, &RangeOptions::default()).expect("admissible");
     let k1 = &ranges[0];
     assert_eq!(k1.segments.len(), 1);
     let (lower, upper) = (k1.segments[0].lower, k1.segments[0].upper);
@@ -110,7 +110,7 @@ fn planar_zero_gradient_sets_of_sec_6_1_1() {
 
 #[test]
 fn k1207i_ranges_are_table_5() {
-    let ranges = joint_ranges(&K1207i, &RangeOptions::default());
+    let ranges = joint_ranges(&K1207i, &RangeOptions::default()).expect("admissible");
     // Table 5, joint 2: [−2.2801, −1.2476] (the paper rounds one end and truncates the other).
     let k2 = &ranges[1];
     assert_eq!(k2.segments.len(), 1, "{k2:?}");

@@ -1,6 +1,7 @@
 //! The post-failure table of Sec. 5.2: for each joint and each 1° bin of K_i a
 //! configuration within limits with θ̂_i = 0 and q_i within half a degree of the bin's
-//! centre; the file round-trips and refuses other descriptions.
+//! centre; the file round-trips and refuses other descriptions. How a damaged or edited
+//! file is refused is `tests/table_files.rs`.
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
 
@@ -12,11 +13,9 @@ use swingarm::{Arm, Joint, Reference, SwingAngles};
 use swingarm_generated::{K1207i, Planar3R};
 
 fn k1207i_table() -> Table<7> {
-    Table::build(
-        &K1207i,
-        "K1207i",
-        &joint_ranges(&K1207i, &RangeOptions::default()),
-    )
+    let ranges =
+        joint_ranges(&K1207i, &RangeOptions::default()).expect("the K-1207i is admissible");
+    Table::build(&K1207i, "K1207i", &ranges).expect("its ranges are its own")
 }
 
 #[test]
@@ -62,11 +61,8 @@ fn k1207i_table_covers_every_bin_of_every_range() {
 
 #[test]
 fn planar_table_is_complete() {
-    let table = Table::build(
-        &Planar3R,
-        "Planar3R",
-        &joint_ranges(&Planar3R, &RangeOptions::default()),
-    );
+    let ranges = joint_ranges(&Planar3R, &RangeOptions::default()).expect("admissible");
+    let table = Table::build(&Planar3R, "Planar3R", &ranges).expect("its ranges are its own");
     let (filled, bins) = table.coverage();
     assert_eq!(filled, bins);
 }
@@ -75,8 +71,8 @@ fn planar_table_is_complete() {
 fn the_file_round_trips_and_lookups_refuse_other_descriptions() {
     let table = k1207i_table();
     let text = table.to_text();
-    assert!(text.starts_with("swingarm-table 1\nrobot K1207i\ndescription "));
-    let back = Table::<7>::from_text(&text).unwrap_or_else(|why| panic!("{why}"));
+    assert!(text.starts_with("swingarm-table 2\nrobot K1207i\ndescription "));
+    let back = Table::<7>::read(&text, &K1207i).unwrap_or_else(|why| panic!("{why}"));
     assert_eq!(back, table);
     let two = Joint::<7>::new(2).expect("joint 2");
     let q = back
@@ -98,45 +94,4 @@ fn the_file_round_trips_and_lookups_refuse_other_descriptions() {
         back.lookup(&other, two, -2.0),
         Err(TableError::OtherDescription { .. })
     ));
-}
-
-#[test]
-fn malformed_files_name_the_line() {
-    let cases = [
-        ("swingarm-table 2\n", 1, "format version 2"),
-        (
-            "swingarm-table 1\nrobot K\ndescription xyz\n",
-            3,
-            "hexadecimal",
-        ),
-        (
-            "swingarm-table 1\nrobot K\ndescription 00ff\ndof 3\n",
-            4,
-            "3 joints",
-        ),
-        (
-            "swingarm-table 1\nrobot K\ndescription 00ff\ndof 7\nentry 2 10 0 0 0 0 0 0 0\n",
-            5,
-            "outside its `joint` section",
-        ),
-        (
-            "swingarm-table 1\nrobot K\ndescription 00ff\ndof 7\njoint 2 bins 3\nentry 2 10 0 0 nan 0 0 0 0\n",
-            6,
-            "q3",
-        ),
-        (
-            "swingarm-table 1\nrobot K\ndescription 00ff\ndof 7\njoint 9 bins 3\n",
-            5,
-            "no joint 9",
-        ),
-    ];
-    for (text, line, expected) in cases {
-        match Table::<7>::from_text(text) {
-            Err(TableError::Format { line: at, message }) => {
-                assert_eq!(at, line, "{text:?}: {message}");
-                assert!(message.contains(expected), "{text:?}: {message}");
-            }
-            other => panic!("{text:?} should be malformed, got {other:?}"),
-        }
-    }
 }

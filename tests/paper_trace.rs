@@ -45,7 +45,8 @@ fn free_swinging_joint_one_traces_the_line_of_sec_6_1_3() {
     };
     let weight = Weight::from_diagonal(&Vector3::new(9.0, 4.0, 1.0));
     let mut samples = 0;
-    for sample in Tracer::new(&Planar3R, &line, profile, free, weight, start, 400) {
+    let tracer = Tracer::new(&Planar3R, &line, profile, free, weight, start, 400);
+    for sample in tracer.unwrap_or_else(|why| panic!("a valid tracer: {why}")) {
         let sample = sample.unwrap_or_else(|why| panic!("tracing failed: {why}"));
         assert!(
             (sample.hand - sample.target).norm() < 1e-6,
@@ -82,7 +83,7 @@ fn locked_joint_one_stays_put_while_tracing() {
         mode: Mode::Locked { at: -1.2 },
     };
     let profile = Trapezoid::new(2.0).expect("a valid profile");
-    for sample in Tracer::new(
+    let tracer = Tracer::new(
         &Planar3R,
         &line,
         profile,
@@ -90,7 +91,8 @@ fn locked_joint_one_stays_put_while_tracing() {
         Weight::identity(),
         start,
         100,
-    ) {
+    );
+    for sample in tracer.unwrap_or_else(|why| panic!("a valid tracer: {why}")) {
         let sample = sample.unwrap_or_else(|why| panic!("tracing failed: {why}"));
         assert_eq!(
             sample.q[0], -1.2,

@@ -228,7 +228,7 @@ fn arms_that_are_not_planar_or_free_are_refused() {
     let tiny = WorkspaceOptions { cells: 4, ..COARSE };
     let error = workspaces(&Planar3R, &tiny).err();
     assert!(
-        matches!(error, Some(WorkspaceError::Options(_))),
+        matches!(error, Some(WorkspaceError::Parameter(p)) if p.name == "WorkspaceOptions::cells"),
         "{error:?}"
     );
 }

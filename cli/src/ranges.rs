@@ -71,6 +71,7 @@ impl WithDof for RangesJob<'_> {
         let arm = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
         let facts = swingarm_codegen::trig::facts(self.model);
         let joints = joint_ranges(&arm, &RangeOptions::default())
+            .map_err(|why| format!("error: {}: {why}", self.model.name))?
             .iter()
             .zip(&facts)
             .map(|(range, facts)| RangeReport {

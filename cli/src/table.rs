@@ -66,8 +66,9 @@ impl WithDof for BuildJob<'_> {
 
     fn run<const N: usize>(self) -> Self::Output {
         let arm = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
-        let ranges = joint_ranges(&arm, &RangeOptions::default());
-        let table = Table::build(&arm, &self.robot, &ranges);
+        let fail = |why: &dyn std::fmt::Display| format!("error: {}: {why}", self.model.name);
+        let ranges = joint_ranges(&arm, &RangeOptions::default()).map_err(|why| fail(&why))?;
+        let table = Table::build(&arm, &self.robot, &ranges).map_err(|why| fail(&why))?;
         let joints = table
             .joints
             .iter()
@@ -234,10 +235,12 @@ impl WithDof for LookupJob<'_> {
         let arm: Reference<N> = reference::<N>(self.model).ok_or_else(|| too_many(self.model))?;
         let joint = Joint::<N>::new(self.request.joint).ok_or_else(|| too_many(self.model))?;
         let path = self.request.table.display();
-        let table = Table::<N>::from_text(self.text).map_err(|why| match why {
-            TableError::Format { line, message } if line > 0 => {
-                format!("error: {path}:{line}: {message}")
-            }
+        let table = Table::<N>::read(self.text, &arm).map_err(|why| match why {
+            TableError::File { line, problem } => format!("error: {path}:{line}: {problem}"),
+            TableError::OtherDescription { .. } => format!(
+                "error: {path}: {why} with `swingarm table {} -o {path}`",
+                self.request.description.display()
+            ),
             other => format!("error: {path}: {other}"),
         })?;
         let q = table

@@ -187,7 +187,8 @@ impl WithDof for TraceJob<'_> {
             Weight::<N>::identity(),
             start,
             self.steps,
-        );
+        )
+        .map_err(|why| format!("error: {why}"))?;
         let mut samples = Vec::with_capacity(self.steps + 1);
         for sample in tracer {
             let sample = sample.map_err(|why| {

@@ -224,7 +224,7 @@ fn k1207i_table_then_lookup_round_trips() {
         rows[7].starts_with("total") && rows[7].ends_with(" 100.0 %"),
         "{coverage}"
     );
-    assert!(read(&table).starts_with("swingarm-table 1\nrobot K1207i\ndescription "));
+    assert!(read(&table).starts_with("swingarm-table 2\nrobot K1207i\ndescription "));
     // Joint 2 at −120°, inside Table 5's [−2.2801, −1.2476].
     let lookup = |extra: &[&str]| {
         let mut args = vec![
@@ -288,7 +288,7 @@ fn the_robot_name_is_recorded() {
         "{}",
         stdout(&output)
     );
-    assert!(read(&table).starts_with("swingarm-table 1\nrobot Fig4Arm\n"));
+    assert!(read(&table).starts_with("swingarm-table 2\nrobot Fig4Arm\n"));
 }
 
 #[test]

@@ -177,8 +177,9 @@ where
         to: *to,
     };
     let weight = Weight::<N>::identity();
-    let tracer = Tracer::new(arm, &line, profile, failed, weight, *q, 1);
-    for sample in tracer.with_tolerances(tolerances).flatten() {
+    let tracer = Tracer::new(arm, &line, profile, failed, weight, *q, 1)
+        .and_then(|tracer| tracer.with_tolerances(tolerances));
+    for sample in tracer.into_iter().flatten().flatten() {
         sum.add(sample.t + sample.swing_angle);
         sum.all(sample.q.iter().chain(sample.hand.iter()));
     }

@@ -34,7 +34,7 @@
 mod controller;
 mod phase;
 mod plant;
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 pub mod scenario;
 mod search;
 mod torque;

@@ -178,6 +178,7 @@ const HOLD: f64 = 1.0;
 pub fn lock_ranges<A: SwingAngles<N>, const N: usize>(arm: &A) -> [Option<LockRange>; N] {
     Joint::each(|joint| {
         joint_range(arm, joint, &RangeOptions::default())
+            .ok()?
             .segments
             .iter()
             .map(|s| LockRange {

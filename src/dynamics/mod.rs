@@ -1,5 +1,5 @@
 //! Rigid-body dynamics of a serial chain (Eq. 9), the settling figures of a free-swinging
-//! joint (Eqs. 13–15) and, with `std`, simulations of Figs. 3, 6 and 7.
+//! joint (Eqs. 13–15) and, with `analysis`, simulations of Figs. 3, 6 and 7.
 //!
 //! Everything works from a [`Chain`], so it runs for the numeric reference and for any
 //! generated arm through [`Arm::chain`](crate::Arm::chain). The sign convention is that of
@@ -23,13 +23,13 @@ mod rigid;
 mod settle;
 
 // The simulations run off-line, not at control rate: the real-time lints stop here.
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 #[allow(clippy::indexing_slicing, reason = "an off-line simulation, not control rate")]
 mod release;
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 #[allow(clippy::indexing_slicing, reason = "an off-line simulation, not control rate")]
 mod simulate;
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 #[allow(clippy::indexing_slicing, reason = "an off-line spline fit, not control rate")]
 mod spline;
 
@@ -37,17 +37,18 @@ use core::fmt;
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::chain::Chain;
+use crate::chain::{Chain, ChainError};
 use crate::joint::Joint;
+use crate::parameter::ParameterError;
 use crate::traits::Config;
 use rigid::{Geometry, cholesky, solve_cholesky};
 
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 pub use release::{Release, ReleaseOptions, release};
 pub use settle::{Motor, Settling, settling};
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 pub use simulate::{Gains, SimulationOptions, Tracking, oscillation_period, track};
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 pub use spline::JointSpline;
 
 /// A vector with one entry per joint: rates, accelerations or torques.
@@ -96,10 +97,21 @@ pub enum DynamicsError {
         joint: usize,
     },
     /// A parameter is out of range (a step, a duration, a gain, a motor, a trajectory).
-    Invalid {
-        /// Which parameter, and what it must be.
-        what: &'static str,
-    },
+    Parameter(ParameterError),
+    /// The chain is outside the admissible ranges.
+    Chain(ChainError),
+}
+
+impl From<ParameterError> for DynamicsError {
+    fn from(error: ParameterError) -> Self {
+        DynamicsError::Parameter(error)
+    }
+}
+
+impl From<ChainError> for DynamicsError {
+    fn from(error: ChainError) -> Self {
+        DynamicsError::Chain(error)
+    }
 }
 
 impl fmt::Display for DynamicsError {
@@ -118,7 +130,8 @@ impl fmt::Display for DynamicsError {
                 f,
                 "gravity does not restore joint {joint}: its axis or the links' first moment is vertical (Eq. 7)"
             ),
-            DynamicsError::Invalid { what } => write!(f, "invalid parameter: {what}"),
+            DynamicsError::Parameter(error) => error.fmt(f),
+            DynamicsError::Chain(error) => error.fmt(f),
         }
     }
 }

@@ -3,6 +3,9 @@
 //! with the linear model of Eq. 12.
 
 use super::settle::joint_inertia;
+use super::simulate::{STEP, steps};
+use crate::admissible::{MAX_DURATION, MIN_DURATION};
+use crate::parameter::ParameterError;
 use super::{DynamicsError, JointVector, Motor, Settling, motion_terms, rk4, settling};
 use crate::joint::Joint;
 use crate::traits::{Config, SwingAngles};
@@ -33,6 +36,23 @@ impl Default for ReleaseOptions {
     }
 }
 
+impl ReleaseOptions {
+    /// `Ok` when every option is within its bounds: `step` from 1e-6 to 1 s, `duration`
+    /// from 1e-6 s to [`MAX_DURATION`] (and at most [`MAX_SIMULATION_STEPS`] steps),
+    /// `record_interval` from 1e-6 s to [`MAX_DURATION`], the motor's parts from 0 to 1e6.
+    ///
+    /// [`MAX_SIMULATION_STEPS`]: crate::admissible::MAX_SIMULATION_STEPS
+    pub fn check(&self) -> Result<(), DynamicsError> {
+        let within = ParameterError::within;
+        within("ReleaseOptions::step", self.step, STEP, "from 1e-6 to 1 s")?;
+        let time = (MIN_DURATION, MAX_DURATION);
+        within("ReleaseOptions::duration", self.duration, time, "from 1e-6 to 1e6 s")?;
+        let name = "ReleaseOptions::record_interval";
+        within(name, self.record_interval, time, "from 1e-6 to 1e6 s")?;
+        self.motor.validated().map(|_| ())
+    }
+}
+
 /// A released joint's offset from its equilibrium over time, nonlinear and linear.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Release {
@@ -49,7 +69,7 @@ pub struct Release {
 }
 
 /// Releases `joint` at `offset` (rad) from its equilibrium, the other joints held at
-/// their values in `q`, and records `ε` under Eq. 9 (row `i` with `τ_i = 0`, the held
+/// their values in `q`, after checking the chain and the options, and records `ε` under Eq. 9 (row `i` with `τ_i = 0`, the held
 /// joints' rates and accelerations zero) and under Eq. 12.
 pub fn release<A: SwingAngles<N>, const N: usize>(
     arm: &A,
@@ -58,13 +78,8 @@ pub fn release<A: SwingAngles<N>, const N: usize>(
     offset: f64,
     options: &ReleaseOptions,
 ) -> Result<Release, DynamicsError> {
-    let positive = |x: f64| x.is_finite() && x > 0.0;
-    if !(positive(options.step) && positive(options.duration) && positive(options.record_interval))
-    {
-        return Err(DynamicsError::Invalid {
-            what: "the step, the duration and the record interval must be positive",
-        });
-    }
+    arm.chain().check()?;
+    options.check()?;
     if !offset.is_finite() {
         return Err(DynamicsError::NonFinite { what: "the offset" });
     }
@@ -88,7 +103,7 @@ pub fn release<A: SwingAngles<N>, const N: usize>(
     let mut full = (start, JointVector::zeros());
     let mut model = (Config::<1>::new(offset), JointVector::<1>::zeros());
     let dt = options.step;
-    let steps = libm::ceil(options.duration / dt) as usize;
+    let steps = steps(options.duration, dt, 0)?;
     let every = libm::round(options.record_interval / dt).max(1.0) as usize;
     let mut run = Release {
         equilibrium,

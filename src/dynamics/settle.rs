@@ -2,6 +2,8 @@
 //! damping ratio, natural frequency and time constant (Eqs. 13–15).
 
 use super::rigid::zero_inertia;
+use crate::admissible::{MAX_FRICTION, MAX_INERTIA};
+use crate::parameter::ParameterError;
 use super::{DynamicsError, MassMatrix, mass_matrix};
 use crate::joint::Joint;
 use crate::swing::Swing;
@@ -26,16 +28,14 @@ impl Motor {
         friction: 0.0,
     };
 
-    /// `Ok` when both parts are finite and not negative.
+    /// `Ok` when the inertia is from 0 to [`MAX_INERTIA`] and the friction from 0 to
+    /// [`MAX_FRICTION`].
     pub(super) fn validated(self) -> Result<Motor, DynamicsError> {
-        let part = |x: f64| x.is_finite() && x >= 0.0;
-        if part(self.inertia) && part(self.friction) {
-            Ok(self)
-        } else {
-            Err(DynamicsError::Invalid {
-                what: "the motor's inertia and friction must be finite and not negative",
-            })
-        }
+        let inertia = "from 0 to 1e6 kg m^2";
+        ParameterError::within("Motor::inertia", self.inertia, (0.0, MAX_INERTIA), inertia)?;
+        let friction = "from 0 to 1e6 N m s/rad";
+        ParameterError::within("Motor::friction", self.friction, (0.0, MAX_FRICTION), friction)?;
+        Ok(self)
     }
 }
 
@@ -93,9 +93,11 @@ impl Settling {
             return Err(DynamicsError::ZeroStiffness { joint });
         }
         if friction < 0.0 {
-            return Err(DynamicsError::Invalid {
-                what: "the joint's friction must not be negative",
-            });
+            return Err(DynamicsError::Parameter(ParameterError {
+                name: "Link::friction",
+                value: friction,
+                admissible: "not negative",
+            }));
         }
         Ok(Settling {
             inertia,

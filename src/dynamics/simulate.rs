@@ -5,6 +5,8 @@
 use nalgebra::Vector3;
 
 use super::settle::joint_inertia;
+use crate::admissible::{MAX_DURATION, MAX_SIMULATION_STEPS, MIN_DURATION};
+use crate::parameter::ParameterError;
 use super::{DynamicsError, JointSpline, JointVector, MotionTerms, Motor, motion_terms, rk4};
 use crate::joint::Joint;
 use crate::traits::{Config, Kinematics};
@@ -53,27 +55,35 @@ impl Default for SimulationOptions {
 }
 
 impl SimulationOptions {
-    /// `Ok` unless a step, interval, time or gain is out of range.
-    fn validate(&self) -> Result<(), DynamicsError> {
-        let positive = |x: f64| x.is_finite() && x > 0.0;
-        let gains = self.gains;
-        if !positive(self.step) || !positive(self.record_interval) {
-            return Err(DynamicsError::Invalid {
-                what: "the step and the record interval must be positive",
-            });
-        }
-        if !(self.settle.is_finite() && self.settle >= 0.0) {
-            return Err(DynamicsError::Invalid {
-                what: "the settling time must not be negative",
-            });
-        }
-        if !(gains.stiffness.is_finite() && gains.damping.is_finite()) {
-            return Err(DynamicsError::Invalid {
-                what: "the gains must be finite",
-            });
-        }
+    /// `Ok` when every option is within its bounds: `step` from 1e-6 to 1 s, `settle`
+    /// from 0 to [`MAX_DURATION`], `record_interval` from 1e-6 s to [`MAX_DURATION`], the
+    /// gains from 0 to 1e6, the motor's parts from 0 to 1e6.
+    pub fn check(&self) -> Result<(), DynamicsError> {
+        let within = ParameterError::within;
+        within("SimulationOptions::step", self.step, STEP, "from 1e-6 to 1 s")?;
+        let time = "from 0 to 1e6 s";
+        within("SimulationOptions::settle", self.settle, (0.0, MAX_DURATION), time)?;
+        let interval = (MIN_DURATION, MAX_DURATION);
+        let name = "SimulationOptions::record_interval";
+        within(name, self.record_interval, interval, "from 1e-6 to 1e6 s")?;
+        let gain = (0.0, 1e6);
+        within("Gains::stiffness", self.gains.stiffness, gain, "from 0 to 1e6 1/s^2")?;
+        within("Gains::damping", self.gains.damping, gain, "from 0 to 1e6 1/s")?;
         self.motor.validated().map(|_| ())
     }
+}
+
+/// The RK4 step of a simulation (s).
+pub(super) const STEP: (f64, f64) = (1e-6, 1.0);
+
+/// The number of RK4 steps of at most `step` over `length` seconds, when the simulation
+/// stays within [`MAX_SIMULATION_STEPS`] (`so_far` steps taken before).
+pub(super) fn steps(length: f64, step: f64, so_far: usize) -> Result<usize, DynamicsError> {
+    let steps = libm::ceil(length / step);
+    let total = steps + so_far as f64;
+    let admissible = "at most 2^24 steps: shorten the motion or lengthen the step";
+    ParameterError::within("the simulation's steps (duration / step)", total, (0.0, MAX_SIMULATION_STEPS as f64), admissible)?;
+    Ok(steps as usize)
 }
 
 /// A simulated trajectory with a free-swinging joint: time series at the recorded
@@ -123,7 +133,8 @@ fn computed_torque<const N: usize>(
 }
 
 /// Simulates Eq. 9 from rest at the trajectory's start until `options.settle` after its
-/// end: `joint` free-swinging (`τ_i = 0`, its friction and the motor's acting), the
+/// end, after checking the chain, the options and the length (at most
+/// [`MAX_DURATION`] and [`MAX_SIMULATION_STEPS`] steps in all): `joint` free-swinging (`τ_i = 0`, its friction and the motor's acting), the
 /// healthy joints under computed-torque control with PD feedback toward `trajectory`. The
 /// controller's model is exact, so it and the plant share `M`, `C q̇`, `V q̇` and `g` at
 /// each state; the plant's `q̈` comes from forward dynamics (Cholesky).
@@ -133,7 +144,8 @@ pub fn track<A: Kinematics<N>, const N: usize>(
     trajectory: &JointSpline<N>,
     options: &SimulationOptions,
 ) -> Result<Tracking<N>, DynamicsError> {
-    options.validate()?;
+    arm.chain().check()?;
+    options.check()?;
     let (chain, i, gains) = (arm.chain(), joint.index(), options.gains);
     let closed_loop = |moving: bool| {
         move |t: f64, q: &Config<N>, qd: &JointVector<N>| {
@@ -149,12 +161,18 @@ pub fn track<A: Kinematics<N>, const N: usize>(
         }
     };
     let (start, end) = (trajectory.start(), trajectory.end());
+    let duration = "from 0 to 1e6 s";
+    ParameterError::within("JointSpline duration", end - start, (0.0, MAX_DURATION), duration)?;
+    let moving = steps(end - start, options.step, 0)?;
+    let phases = [
+        (start, end - start, true, moving),
+        (end, options.settle, false, steps(options.settle, options.step, moving)?),
+    ];
     let mut run = Tracking::new(joint, end);
     let mut state = (trajectory.at(start).0, JointVector::zeros());
     // Moving, then stopped, each phase a whole number of equal steps no longer than
     // `options.step`: no step straddles the stop, where the wanted acceleration jumps.
-    for (from, length, moving) in [(start, end - start, true), (end, options.settle, false)] {
-        let steps = libm::ceil(length / options.step) as usize;
+    for (from, length, moving, steps) in phases {
         let dt = length / steps.max(1) as f64;
         let every = libm::round(options.record_interval / dt).max(1.0) as usize;
         let derivative = closed_loop(moving);

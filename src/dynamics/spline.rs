@@ -3,6 +3,7 @@
 //! samples of a [`Tracer`](crate::trajectory::Tracer).
 
 use super::{DynamicsError, JointVector};
+use crate::parameter::ParameterError;
 use crate::traits::Config;
 use crate::trajectory::Sample;
 
@@ -34,9 +35,11 @@ impl<const N: usize> JointSpline<N> {
     pub fn new(times: Vec<f64>, values: Vec<Config<N>>) -> Result<Self, DynamicsError> {
         let increasing = times.windows(2).all(|w| w[0] < w[1]);
         if times.len() < 2 || times.len() != values.len() || !increasing {
-            return Err(DynamicsError::Invalid {
-                what: "a trajectory needs two or more samples at increasing times",
-            });
+            return Err(DynamicsError::Parameter(ParameterError {
+                name: "JointSpline::new times",
+                value: times.len() as f64,
+                admissible: "two or more samples at increasing times, one per value",
+            }));
         }
         if !times.iter().all(|t| t.is_finite())
             || !values.iter().all(|q| q.iter().all(|x| x.is_finite()))
@@ -46,6 +49,11 @@ impl<const N: usize> JointSpline<N> {
             });
         }
         let curvature = clamped_curvature(&times, &values);
+        if !curvature.iter().all(|m| m.iter().all(|x| x.is_finite())) {
+            return Err(DynamicsError::NonFinite {
+                what: "the spline's curvature (samples too close in time)",
+            });
+        }
         Ok(JointSpline {
             times,
             values,

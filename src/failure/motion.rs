@@ -2,6 +2,8 @@
 //! Jacobians and weights, resolved rates, the free-swinging correction, Newton steps
 //! toward a hand target, and the brake.
 
+use core::f64::consts::{PI, TAU};
+
 use nalgebra::{Rotation3, SVector, Vector3};
 
 use super::solve::{Task, weighted_min_norm};
@@ -9,7 +11,9 @@ use super::{
     FailedJoint, FailureError, Mode, Weight, free_jacobian, free_weight, locked_jacobian,
     locked_weight, reduced_gradient,
 };
+use crate::admissible::MAX_ITERATIONS;
 use crate::joint::Joint;
+use crate::parameter::ParameterError;
 use crate::swing::{Gradient, Swing};
 use crate::traits::{Config, Jacobian, Kinematics, Pose, SwingAngles};
 
@@ -24,6 +28,23 @@ pub struct Tolerances {
     pub max_step: f64,
     /// Iterations before giving up.
     pub max_iterations: usize,
+}
+
+impl Tolerances {
+    /// `Ok` when every tolerance is within its bounds: `release` from 0 to π rad, `hand`
+    /// from 1e-15 to 1, `max_step` from 1e-9 to 2π rad, `max_iterations` from 1 to
+    /// [`MAX_ITERATIONS`].
+    pub fn check(&self) -> Result<(), ParameterError> {
+        let within = ParameterError::within;
+        within("Tolerances::release", self.release, (0.0, PI), "from 0 to pi rad")?;
+        within("Tolerances::hand", self.hand, (1e-15, 1.0), "from 1e-15 to 1 (m, rad)")?;
+        let step = "from 1e-9 to 2 pi rad";
+        within("Tolerances::max_step", self.max_step, (1e-9, TAU), step)?;
+        let iterations = "from 1 to 10000";
+        let bounds = (1, MAX_ITERATIONS);
+        ParameterError::count("Tolerances::max_iterations", self.max_iterations, bounds, iterations)?;
+        Ok(())
+    }
 }
 
 impl Default for Tolerances {
@@ -76,8 +97,13 @@ pub trait FailureKinematics<const N: usize>: Kinematics<N> + SwingAngles<N> {
         q: &Config<N>,
     ) -> Result<Gradient<N>, FailureError> {
         match self.swing_gradient(joint, q) {
-            Swing::Regular { derivatives, .. } => Ok(derivatives),
-            Swing::AxisAligned | Swing::Inverted => Err(FailureError::SwingUndefined),
+            Swing::Regular { angle, derivatives }
+                if angle.is_finite() && derivatives.iter().all(|x| x.is_finite()) =>
+            {
+                Ok(derivatives)
+            }
+            // Eq. 7, `θ̂_i = π`, or no finite answer.
+            _ => Err(FailureError::SwingUndefined),
         }
     }
 

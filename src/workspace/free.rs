@@ -69,14 +69,16 @@ pub(super) fn fill<A, const N: usize>(
                 q[*u] = -PI + step * a as f64;
                 q[*v] = -PI + step * b as f64;
                 q[failed] = 0.0;
-                points[a * samples + b] = match arm.swing_angle(joint, &q) {
-                    Swing::AxisAligned => None,
-                    swing => {
-                        q[failed] = swing.angle(); // settled: θ̂_i = 0
-                        let p = arm.hand_pose(&q).position;
-                        Some(in_plane(&base, [p.x, p.y, p.z]))
-                    }
+                let settled = match arm.swing_angle(joint, &q) {
+                    Swing::Regular { angle, .. } if angle.is_finite() => Some(angle),
+                    Swing::Inverted => Some(PI),
+                    _ => None, // Eq. 7, or no finite answer: holds nothing
                 };
+                points[a * samples + b] = settled.map(|angle| {
+                    q[failed] = angle; // settled: θ̂_i = 0
+                    let p = arm.hand_pose(&q).position;
+                    in_plane(&base, [p.x, p.y, p.z])
+                });
             }
         }
         for a in 0..samples {

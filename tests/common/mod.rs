@@ -10,8 +10,9 @@
 pub mod cross;
 pub mod fixtures;
 pub mod random_arm;
+pub mod table_fuzz;
 
-use swingarm::{Config, JointLimits, Reference};
+use swingarm::{Config, Reference};
 
 /// Path of a bundled description.
 pub fn robot_path(file: &str) -> std::path::PathBuf {
@@ -32,38 +33,8 @@ pub fn reference<const N: usize>(file: &str) -> Reference<N> {
     }
 }
 
-/// A small reproducible generator (SplitMix64), so failures name a seed and repeat.
-pub struct Sampler(u64);
-
-impl Sampler {
-    /// A generator for `seed`.
-    pub fn new(seed: u64) -> Self {
-        Sampler(seed)
-    }
-
-    /// A uniform number in `[0, 1)`.
-    pub fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// A uniform number in `[lower, upper)`.
-    pub fn between(&mut self, lower: f64, upper: f64) -> f64 {
-        lower + (upper - lower) * self.unit()
-    }
-
-    /// A configuration within the joint limits (free joints in `[−π, π)`).
-    pub fn config<const N: usize>(&mut self, limits: &[JointLimits; N]) -> Config<N> {
-        Config::from_fn(|k, _| match limits[k] {
-            JointLimits::Free => self.between(-std::f64::consts::PI, std::f64::consts::PI),
-            JointLimits::Range { lower, upper } => self.between(lower, upper),
-        })
-    }
-}
+/// The runtime's reproducible generator (SplitMix64), so failures name a seed and repeat.
+pub use swingarm::sample::Sampler;
 
 /// `|a − b| ≤ tol · max(1, |a|, |b|)`: relative, with an absolute floor near zero.
 pub fn close(a: f64, b: f64, tol: f64) -> bool {

@@ -1,0 +1,316 @@
+//! The switching planner (Sec. 4, Sec. 6.1.2, Fig. 5): reach a hand target after a joint
+//! has failed by locking it where the target is reachable.
+//!
+//! From a locked failure the plan has three steps: (1) locked, drive the swing angle to
+//! zero with Eq. 29 and release the brake; (2) free-swinging, drive the failed joint to
+//! the lock value `ℓ` with Eq. 32 and apply the brake; (3) locked at `ℓ`, move the hand
+//! along a straight line to the target with Eq. 21.
+//!
+//! Bounded work: each candidate lock value costs at most `50 · max_iterations` steps of
+//! Eq. 29 and one Newton search of 400 iterations; steps 1 and 2 at most
+//! `50 · max_iterations` steps each; step 3 `approach_samples` samples of at most
+//! `max_iterations` Newton steps. [`PlanOptions::check`] bounds every count.
+
+mod steps;
+
+use nalgebra::Vector3;
+
+use crate::admissible::{MAX_HAND_DISTANCE, MAX_LOCK_CANDIDATES, MAX_PATH_SAMPLES, MAX_TRAVEL};
+use crate::chain::ChainError;
+use crate::failure::{FailedJoint, FailureError, FailureKinematics, Mode, Tolerances, Weight};
+use crate::joint::Joint;
+use crate::parameter::ParameterError;
+use crate::traits::Config;
+use crate::trajectory::{Segment, TraceError, Tracer, Trapezoid};
+use steps::Planner;
+
+/// Where the lock value may be chosen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LockChoice {
+    /// Exactly this value.
+    Value(f64),
+    /// Somewhere in `[lower, upper]` (typically `K_i` from the range finder, or a part
+    /// of it): the planner tries evenly spaced candidates.
+    Within {
+        /// Lower end (rad).
+        lower: f64,
+        /// Upper end (rad).
+        upper: f64,
+    },
+}
+
+/// Step sizes and tolerances of a plan; [`PlanOptions::check`] gives their bounds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanOptions {
+    /// Tolerances (brake release, hand, Newton steps).
+    pub tolerances: Tolerances,
+    /// Largest change of the swing angle per sample in step 1 (rad).
+    pub swing_step: f64,
+    /// Largest change of the failed joint per sample in step 2 (rad).
+    pub joint_step: f64,
+    /// Samples of the straight-line approach in step 3.
+    pub approach_samples: usize,
+    /// Candidates tried for a [`LockChoice::Within`].
+    pub candidates: usize,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        PlanOptions {
+            tolerances: Tolerances::default(),
+            swing_step: 0.02,
+            joint_step: 0.02,
+            approach_samples: 100,
+            candidates: 61,
+        }
+    }
+}
+
+/// What the brake does at the end of a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BrakeEvent {
+    /// Released, with the swing angle it was released at.
+    Release {
+        /// `θ̂_i` at release (rad).
+        swing_angle: f64,
+    },
+    /// Applied, freezing the joint at `at`.
+    Apply {
+        /// The locked value (rad).
+        at: f64,
+    },
+}
+
+/// One step of a plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step<const N: usize> {
+    /// The failed joint's mode during the step.
+    pub mode: Mode,
+    /// The brake event that ends it, if any.
+    pub brake_after: Option<BrakeEvent>,
+    /// The configurations it passes through, first to last.
+    pub path: Vec<Config<N>>,
+}
+
+/// A complete plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan<const N: usize> {
+    /// The failed joint.
+    pub failed: Joint<N>,
+    /// The value it ends locked at.
+    pub lock_value: f64,
+    /// The steps, in order.
+    pub steps: Vec<Step<N>>,
+    /// The final configuration.
+    pub final_q: Config<N>,
+    /// The final hand position.
+    pub final_hand: Vector3<f64>,
+    /// Distance from the final hand to the target (m).
+    pub hand_error: f64,
+}
+
+impl PlanOptions {
+    /// `Ok` when every option is within its bounds: the tolerances
+    /// ([`Tolerances::check`]), `swing_step` and
+    /// `joint_step` from 1e-6 to π rad, `approach_samples` from 1 to
+    /// [`MAX_PATH_SAMPLES`], `candidates` from 2 to [`MAX_LOCK_CANDIDATES`].
+    pub fn check(&self) -> Result<(), ParameterError> {
+        self.tolerances.check()?;
+        let step = (1e-6, core::f64::consts::PI);
+        let admissible = "from 1e-6 to pi rad";
+        ParameterError::within("PlanOptions::swing_step", self.swing_step, step, admissible)?;
+        ParameterError::within("PlanOptions::joint_step", self.joint_step, step, admissible)?;
+        let samples = (1, MAX_PATH_SAMPLES);
+        let name = "PlanOptions::approach_samples";
+        ParameterError::count(name, self.approach_samples, samples, "from 1 to 1000000")?;
+        let candidates = (2, MAX_LOCK_CANDIDATES);
+        let name = "PlanOptions::candidates";
+        ParameterError::count(name, self.candidates, candidates, "from 2 to 10000")?;
+        Ok(())
+    }
+}
+
+/// Why there is no plan.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum PlanError {
+    /// The chain is outside the admissible ranges.
+    #[error(transparent)]
+    Chain(#[from] ChainError),
+    /// A parameter is out of range: an option, the start, the target, the weight or the
+    /// lock choice.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// No candidate lock value lets the failed joint be locked there and the hand reach
+    /// the target.
+    #[error(
+        "the target is unreachable: no lock value of joint {joint} in [{lower:.4}, {upper:.4}] both zeroes its swing angle and lets the hand reach the target"
+    )]
+    Unreachable {
+        /// The failed joint's number, from 1.
+        joint: usize,
+        /// The values tried.
+        lower: f64,
+        /// The values tried.
+        upper: f64,
+    },
+    /// A step failed.
+    #[error("step {step} failed: {error}")]
+    Step {
+        /// Which step, from 1.
+        step: usize,
+        /// What went wrong.
+        error: FailureError,
+    },
+    /// A healthy joint would leave its limits.
+    #[error("joint {joint} would leave its limits (at {value:.4} rad)")]
+    JointLimit {
+        /// The joint's number, from 1.
+        joint: usize,
+        /// The value it would take.
+        value: f64,
+    },
+}
+
+impl From<TraceError> for PlanError {
+    fn from(error: TraceError) -> Self {
+        match error {
+            TraceError::Chain(error) => PlanError::Chain(error),
+            TraceError::Parameter(error) => PlanError::Parameter(error),
+        }
+    }
+}
+
+/// `Ok` when `value` is finite and at most `bound` in magnitude.
+fn bounded(
+    name: &'static str,
+    value: f64,
+    bound: f64,
+    admissible: &'static str,
+) -> Result<(), ParameterError> {
+    ParameterError::within(name, value, (-bound, bound), admissible).map(|_| ())
+}
+
+/// `Ok` when the start, target, weight and lock choice are admissible: finite, the start
+/// and the lock values within ±4π rad, the target within [`MAX_HAND_DISTANCE`].
+fn check_inputs<const N: usize>(
+    start: &Config<N>,
+    target: &Vector3<f64>,
+    weight: &Weight<N>,
+    lock: LockChoice,
+) -> Result<(), ParameterError> {
+    let travel = "finite, within [-4pi, 4pi] rad";
+    for &x in start.iter() {
+        bounded("plan_switching start", x, MAX_TRAVEL, travel)?;
+    }
+    for &x in target.iter() {
+        bounded(
+            "plan_switching target",
+            x,
+            MAX_HAND_DISTANCE,
+            "within 1e5 m of the base",
+        )?;
+    }
+    for &x in weight.iter() {
+        bounded("plan_switching weight", x, f64::MAX, "finite")?;
+    }
+    let (lower, upper) = match lock {
+        LockChoice::Value(v) => (v, v),
+        LockChoice::Within { lower, upper } => (lower, upper),
+    };
+    bounded("LockChoice lower", lower, MAX_TRAVEL, travel)?;
+    bounded("LockChoice upper", upper, MAX_TRAVEL, travel)
+}
+
+/// Plans the three steps from `start`, where `failed` is locked at its current value,
+/// to the hand position `target`, with joint-rate weight `weight` (Eq. 48 for Fig. 5),
+/// after checking the chain, the options and every input.
+pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
+    arm: &A,
+    failed: Joint<N>,
+    start: &Config<N>,
+    target: Vector3<f64>,
+    weight: &Weight<N>,
+    lock: LockChoice,
+    options: &PlanOptions,
+) -> Result<Plan<N>, PlanError> {
+    arm.chain().check()?;
+    options.check()?;
+    check_inputs(start, &target, weight, lock)?;
+    let planner = Planner {
+        arm,
+        failed,
+        target,
+        weight,
+        options,
+    };
+    let i = failed.index();
+    let lock_value = planner.choose_lock(start, lock)?;
+    let at = |step: usize| move |error: FailureError| PlanError::Step { step, error };
+    // Step 1: locked where it failed, swing angle to zero (Eq. 29), release.
+    let mut state = FailedJoint {
+        joint: failed,
+        mode: Mode::Locked { at: start[i] },
+    };
+    let first = planner.zero_swing(start).map_err(at(1))?;
+    let released_at = first.last().copied().unwrap_or(*start);
+    let swing_angle = arm.swing_angle(failed, &released_at).angle();
+    arm.release_brake(&mut state, &released_at, options.tolerances.release)
+        .map_err(at(1))?;
+    // Step 2: free-swinging, the failed joint to the lock value (Eq. 32), apply.
+    let second = planner
+        .move_free_joint(&released_at, lock_value)
+        .map_err(at(2))?;
+    let locked_at = second.last().copied().unwrap_or(released_at);
+    arm.apply_brake(&mut state, &locked_at);
+    // Step 3: locked, a straight hand line to the target (Eq. 21).
+    let from = arm.hand_pose(&locked_at).position;
+    let line = Segment { from, to: target };
+    let profile = Trapezoid::new(1.0).map_err(|_| PlanError::Step {
+        step: 3,
+        error: FailureError::NoConvergence { remaining: 0.0 },
+    })?;
+    let tracer = Tracer::new(
+        arm,
+        &line,
+        profile,
+        state,
+        *weight,
+        locked_at,
+        options.approach_samples,
+    )?
+    .with_tolerances(options.tolerances)?;
+    let third = tracer
+        .map(|sample| sample.map(|s| s.q))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(at(3))?;
+    let final_q = third.last().copied().unwrap_or(locked_at);
+    let final_hand = arm.hand_pose(&final_q).position;
+    let steps = vec![
+        Step {
+            mode: Mode::Locked { at: start[i] },
+            brake_after: Some(BrakeEvent::Release { swing_angle }),
+            path: first,
+        },
+        Step {
+            mode: Mode::FreeSwinging,
+            brake_after: Some(BrakeEvent::Apply { at: locked_at[i] }),
+            path: second,
+        },
+        Step {
+            mode: Mode::Locked { at: locked_at[i] },
+            brake_after: None,
+            path: third,
+        },
+    ];
+    for step in &steps {
+        planner.check_limits(&step.path)?;
+    }
+    Ok(Plan {
+        failed,
+        lock_value: locked_at[i],
+        steps,
+        final_q,
+        final_hand,
+        hand_error: (final_hand - target).norm(),
+    })
+}

@@ -1,0 +1,193 @@
+//! The planner's parts: the choice of the lock value and the first two steps, Eq. 29 with
+//! the joint locked and Eq. 32 with it free-swinging.
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::{LockChoice, PlanError, PlanOptions};
+use crate::failure::{
+    FailedJoint, FailureError, FailureKinematics, Mode, Task, Tolerances, Weight, locked_weight,
+    rates_for_joint_rate, rates_for_swing_rate, reduced_gradient,
+};
+use crate::joint::Joint;
+use crate::traits::{Config, Pose};
+
+/// Steps of Eq. 29 or Eq. 32 per iteration of the tolerances, before giving up.
+const STEPS_PER_ITERATION: usize = 50;
+
+/// How close the failed joint comes to the lock value in step 2 (rad).
+const LOCK_REACHED: f64 = 1e-9;
+
+/// One planning problem: the arm, its failed joint, the target, the weight and options
+/// (all checked).
+pub(super) struct Planner<'a, A, const N: usize> {
+    pub(super) arm: &'a A,
+    pub(super) failed: Joint<N>,
+    pub(super) target: Vector3<f64>,
+    pub(super) weight: &'a Weight<N>,
+    pub(super) options: &'a PlanOptions,
+}
+
+impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
+    /// The iterations of step 1 or 2 before giving up.
+    fn step_budget(&self) -> usize {
+        self.options.tolerances.max_iterations * STEPS_PER_ITERATION
+    }
+
+    /// `Ok` when every configuration of `path` is within the chain's limits.
+    pub(super) fn check_limits(&self, path: &[Config<N>]) -> Result<(), PlanError> {
+        let limits = self.arm.chain().limits();
+        for q in path {
+            for (k, limit) in limits.iter().enumerate() {
+                if !limit.contains(q[k]) {
+                    return Err(PlanError::JointLimit {
+                        joint: k + 1,
+                        value: q[k],
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The lock value: the given one, or the middle of the longest run of candidates at
+    /// which the swing angle can be zeroed with the joint locked there (so the value is
+    /// in `K_i`) and the hand can then reach the target.
+    pub(super) fn choose_lock(
+        &self,
+        start: &Config<N>,
+        lock: LockChoice,
+    ) -> Result<f64, PlanError> {
+        let (lower, upper) = match lock {
+            LockChoice::Value(v) => (v, v),
+            LockChoice::Within { lower, upper } => (lower.min(upper), lower.max(upper)),
+        };
+        let count = if lower == upper {
+            1
+        } else {
+            self.options.candidates
+        };
+        let candidate = |k: usize| {
+            if count == 1 {
+                lower
+            } else {
+                lower + (upper - lower) * k as f64 / (count - 1) as f64
+            }
+        };
+        let usable: Vec<bool> = (0..count)
+            .map(|k| self.lockable(start, candidate(k)))
+            .collect();
+        let unreachable = PlanError::Unreachable {
+            joint: self.failed.number(),
+            lower,
+            upper,
+        };
+        let (a, b) = longest_run(&usable).ok_or(unreachable)?;
+        Ok(candidate((a + b - 1) / 2))
+    }
+
+    /// Whether the joint can be locked at `value` with zero swing angle and the hand then
+    /// reach the target.
+    fn lockable(&self, start: &Config<N>, value: f64) -> bool {
+        let mut seed = *start;
+        seed[self.failed.index()] = value;
+        let Ok(path) = self.zero_swing(&seed) else {
+            return false;
+        };
+        let balanced = path.last().copied().unwrap_or(seed);
+        let locked = FailedJoint {
+            joint: self.failed,
+            mode: Mode::Locked { at: value },
+        };
+        let goal = Pose {
+            position: self.target,
+            rotation: Matrix3::identity(),
+        };
+        let tolerances = Tolerances {
+            max_iterations: 400,
+            ..self.options.tolerances
+        };
+        let reached = self.arm.reach(
+            &locked,
+            &balanced,
+            self.weight,
+            Task::Position,
+            &goal,
+            &tolerances,
+        );
+        reached.is_ok()
+    }
+
+    /// Step 1: with the joint locked, Eq. 29 in steps of at most `swing_step` until the
+    /// swing angle is below a thousandth of the release tolerance.
+    pub(super) fn zero_swing(&self, start: &Config<N>) -> Result<Vec<Config<N>>, FailureError> {
+        let (arm, failed, options) = (self.arm, self.failed, self.options);
+        let reduced_weight = locked_weight(self.weight, failed);
+        let mut q = *start;
+        let mut path = vec![q];
+        let goal = options.tolerances.release * 1e-3;
+        for _ in 0..self.step_budget() {
+            let theta = arm.swing_angle(failed, &q).angle();
+            if theta.abs() <= goal {
+                return Ok(path);
+            }
+            let gradient = reduced_gradient(&arm.swing_gradient_of(failed, &q)?, failed);
+            let change = (-theta).clamp(-options.swing_step, options.swing_step);
+            q += rates_for_swing_rate(&reduced_weight, &gradient, change)?;
+            path.push(q);
+        }
+        Err(FailureError::NoConvergence {
+            remaining: arm.swing_angle(failed, &q).angle().abs(),
+        })
+    }
+
+    /// Step 2: free-swinging, Eq. 32 in steps of at most `joint_step`, each followed by
+    /// the free-swinging correction, until the joint is within 1e-9 rad of `value`.
+    pub(super) fn move_free_joint(
+        &self,
+        start: &Config<N>,
+        value: f64,
+    ) -> Result<Vec<Config<N>>, FailureError> {
+        let (arm, failed, options) = (self.arm, self.failed, self.options);
+        let i = failed.index();
+        let free = FailedJoint {
+            joint: failed,
+            mode: Mode::FreeSwinging,
+        };
+        let mut q = *start;
+        let mut path = vec![q];
+        for _ in 0..self.step_budget() {
+            let left = value - q[i];
+            if left.abs() <= LOCK_REACHED {
+                return Ok(path);
+            }
+            let gradient = reduced_gradient(&arm.swing_gradient_of(failed, &q)?, failed);
+            let induced = arm.failure_weight(&free, &q, self.weight)?;
+            let change = left.clamp(-options.joint_step, options.joint_step);
+            q += rates_for_joint_rate(&induced, &gradient, change)?;
+            q = arm.settle(failed, &q);
+            path.push(q);
+        }
+        Err(FailureError::NoConvergence {
+            remaining: (value - q[i]).abs(),
+        })
+    }
+}
+
+/// The longest run of `true` in `usable`, as `(first, one past the last)`; the first of
+/// equally long runs.
+fn longest_run(usable: &[bool]) -> Option<(usize, usize)> {
+    let (mut best, mut run_start) = (None::<(usize, usize)>, None);
+    for (k, &ok) in usable.iter().chain([false].iter()).enumerate() {
+        match (ok, run_start) {
+            (true, None) => run_start = Some(k),
+            (false, Some(s)) => {
+                if best.is_none_or(|(a, b)| k - s > b - a) {
+                    best = Some((s, k));
+                }
+                run_start = None;
+            }
+            _ => {}
+        }
+    }
+    best
+}
