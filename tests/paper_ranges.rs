@@ -1,13 +1,33 @@
 //! Post-failure joint ranges (Sec. 5.1): the planar arm's K_1 (Sec. 6.1.1) and the
-//! zero-gradient sets that bound it, and Table 5 of the K-1207i (Sec. 6.2).
+//! zero-gradient sets that bound it, Table 5 of the K-1207i (Sec. 6.2), the same ranges
+//! at the extremes of the admissible numbers, and no range called full for want of
+//! usable numbers.
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
 
-use std::f64::consts::PI;
+mod common;
 
-use swingarm::ranges::{JointRange, RangeOptions, joint_ranges};
-use swingarm::{Config, Joint, JointLimits, Swing, SwingAngles};
+use std::f64::consts::{PI, TAU};
+
+use common::degraded::{Degraded, Spoil};
+use common::scaled_planar;
+use swingarm::ranges::{JointRange, RangeError, RangeOptions, joint_ranges};
+use swingarm::{Arm, Config, Joint, JointLimits, Reference, Swing, SwingAngles};
 use swingarm_generated::{K1207i, Planar3R};
+
+/// `K_1` of the planar arm (Sec. 6.1.1, the misprint corrected).
+const K1: (f64, f64) = (-2.498091544796509, -0.6435011087932844);
+
+/// Every joint's range as `(full, [(lower, upper)…])`.
+fn ends<const N: usize>(ranges: &[JointRange<N>]) -> Vec<(bool, Vec<(f64, f64)>)> {
+    let segments = |r: &JointRange<N>| r.segments.iter().map(|s| (s.lower, s.upper)).collect();
+    ranges.iter().map(|r| (r.full_range, segments(r))).collect()
+}
+
+/// The ranges of `arm`, which must be admissible.
+fn ranges_of<const N: usize, A: SwingAngles<N>>(arm: &A) -> Vec<JointRange<N>> {
+    joint_ranges(arm, &RangeOptions::default()).unwrap_or_else(|e| panic!("{}: {e}", arm.name()))
+}
 
 /// Every witness puts the failed joint at its endpoint with zero swing angle and every
 /// joint within its limits.
@@ -158,5 +178,187 @@ fn k1207i_ranges_are_table_5() {
     assert!(ranges[6].segments.is_empty(), "K_7 is empty");
     for range in &ranges {
         check_witnesses(&K1207i, range);
+    }
+}
+
+#[test]
+fn ranges_do_not_depend_on_the_scale_of_masses_gravity_or_lengths() {
+    // θ̂ is unchanged by a common scale of the masses, of gravity or of the lengths, so
+    // K_i is too, at every extreme of the admissible ranges (swingarm::admissible).
+    let nominal = ends(&ranges_of(&Planar3R));
+    let ones = [1.0; 3];
+    let arms = [
+        ("masses 1e-6 kg", scaled_planar([1e-6; 3], 9.8, ones)),
+        ("masses 1e6 kg", scaled_planar([1e6; 3], 9.8, ones)),
+        ("gravity 1e-6", scaled_planar([10.0; 3], 1e-6, ones)),
+        ("gravity 1e3", scaled_planar([10.0; 3], 1e3, ones)),
+        ("lengths 1e-9 m", scaled_planar([10.0; 3], 9.8, [1e-9; 3])),
+        ("lengths 1e3 m", scaled_planar([10.0; 3], 9.8, [1e3; 3])),
+        ("all small", scaled_planar([1e-6; 3], 1e-6, [1e-9; 3])),
+        ("all large", scaled_planar([1e6; 3], 1e3, [1e3; 3])),
+    ];
+    for (name, arm) in &arms {
+        let found = ends(&ranges_of(arm));
+        for ((full, segments), (nominal_full, nominal_segments)) in found.iter().zip(&nominal) {
+            assert_eq!(full, nominal_full, "{name}: {found:?}");
+            assert_eq!(segments.len(), nominal_segments.len(), "{name}: {found:?}");
+            for (a, b) in segments.iter().zip(nominal_segments) {
+                let close = (a.0 - b.0).abs() < 1e-7 && (a.1 - b.1).abs() < 1e-7;
+                assert!(close, "{name}: {a:?} vs {b:?}");
+            }
+        }
+    }
+}
+
+/// The arc of `φ_1` over a `n × n` grid of the planar arm's `(q2, q3)`: `(lower, upper)`
+/// in `[0, 2π)`, the complement of the largest gap between sampled angles.
+fn dense_k1(arm: &Reference<3>, n: usize) -> (f64, f64) {
+    let one = Joint::<3>::new(1).expect("joint 1");
+    let mut phis: Vec<f64> = Vec::with_capacity(n * n);
+    for a in 0..n {
+        for b in 0..n {
+            let at = |k: usize| -PI + TAU * k as f64 / n as f64;
+            let q = Config::<3>::new(0.0, at(a), at(b));
+            if let Swing::Regular { angle, .. } = arm.swing_angle(one, &q) {
+                phis.push(angle.rem_euclid(TAU));
+            }
+        }
+    }
+    phis.sort_by(f64::total_cmp);
+    let count = phis.len();
+    let gap = |k: usize| (phis[(k + 1) % count] - phis[k]).rem_euclid(TAU);
+    let widest = (0..count)
+        .max_by(|&a, &b| gap(a).total_cmp(&gap(b)))
+        .unwrap_or(0);
+    (phis[(widest + 1) % count], phis[widest])
+}
+
+#[test]
+fn ranges_of_mixed_extremes_match_a_dense_sampling() {
+    // Masses and lengths at opposite ends of their ranges in one arm: K_1 against the arc
+    // a 600 × 600 grid of (q2, q3) covers, whose ends it must contain, to the grid's step.
+    let ones = [1.0; 3];
+    let arms = [
+        (
+            "masses 1e6, 1e-6, 1e6",
+            scaled_planar([1e6, 1e-6, 1e6], 9.8, ones),
+        ),
+        (
+            "masses 1e-6, 1e6, 1e-6",
+            scaled_planar([1e-6, 1e6, 1e-6], 9.8, ones),
+        ),
+        (
+            "lengths 1e3, 1e-9, 1",
+            scaled_planar([10.0; 3], 9.8, [1e3, 1e-9, 1.0]),
+        ),
+        (
+            "masses 1e6, 1e-6, 1e6 at 1e-6 gravity",
+            scaled_planar([1e6, 1e-6, 1e6], 1e-6, ones),
+        ),
+    ];
+    for (name, arm) in &arms {
+        let (lower, upper) = dense_k1(arm, 600);
+        let k1 = &ranges_of(arm)[0];
+        assert!(
+            !k1.full_range && k1.segments.len() == 1,
+            "{name}: {:?}",
+            ends(std::slice::from_ref(k1))
+        );
+        let found = (
+            k1.segments[0].lower.rem_euclid(TAU),
+            k1.segments[0].upper.rem_euclid(TAU),
+        );
+        let apart = |a: f64, b: f64| ((a - b + PI).rem_euclid(TAU) - PI).abs();
+        assert!(
+            apart(found.0, lower) < 2e-2 && apart(found.1, upper) < 2e-2,
+            "{name}: K_1 = {found:?}, the grid covers [{lower}, {upper}]"
+        );
+        check_witnesses(arm, k1);
+    }
+}
+
+#[test]
+fn unusable_swing_angles_never_make_a_range_full() {
+    // NaN swing angles on part of the box (q2 > 2, which holds one end of K_1), or NaN
+    // derivatives everywhere (no refinement can run): K_1 stays an arc within the true
+    // one, never the whole turn. K_2 and K_3 are whole turns; without derivatives no
+    // refinement closes the widest gap between the sampled angles, so they are the arcs
+    // the samples cover, short of full by less than 0.05 rad, and not called full.
+    for spoil in [Spoil::ValueAbove2, Spoil::Derivatives] {
+        let arm = Degraded {
+            arm: Planar3R,
+            spoil,
+        };
+        let ranges = ranges_of(&arm);
+        let k1 = &ranges[0];
+        assert!(
+            !k1.full_range && k1.segments.len() == 1,
+            "{spoil:?}: {:?}",
+            ends(&ranges)
+        );
+        let (lower, upper) = (k1.segments[0].lower, k1.segments[0].upper);
+        assert!(
+            K1.0 - 1e-9 <= lower && upper <= K1.1 + 1e-9 && upper - lower > 1.0,
+            "{spoil:?}: K_1 = [{lower}, {upper}] is not within [{}, {}]",
+            K1.0,
+            K1.1
+        );
+        for range in &ranges[1..] {
+            let covered: f64 = range.segments.iter().map(|s| s.upper - s.lower).sum();
+            match spoil {
+                Spoil::ValueAbove2 => assert!(range.full_range, "{}", range.joint),
+                Spoil::Derivatives => assert!(
+                    !range.full_range && covered > TAU - 0.05,
+                    "{}: {:?}",
+                    range.joint,
+                    ends(std::slice::from_ref(range))
+                ),
+            }
+        }
+    }
+}
+
+#[test]
+fn chains_and_options_out_of_range_are_errors() {
+    let mut chain = *Planar3R.chain();
+    chain.links[0].limits = JointLimits::Range {
+        lower: -1e9,
+        upper: 1e9,
+    };
+    let wide = Reference::new("Wide", chain);
+    let refused = joint_ranges(&wide, &RangeOptions::default());
+    assert!(matches!(refused, Err(RangeError::Chain(_))), "{refused:?}");
+    let message = refused.map(|_| ()).unwrap_err().to_string();
+    assert!(
+        message.contains("joint 1: limits") && message.contains("4pi"),
+        "{message}"
+    );
+    for (options, name) in [
+        (
+            RangeOptions {
+                samples: 0,
+                ..RangeOptions::default()
+            },
+            "RangeOptions::samples",
+        ),
+        (
+            RangeOptions {
+                samples: usize::MAX,
+                ..RangeOptions::default()
+            },
+            "RangeOptions::samples",
+        ),
+        (
+            RangeOptions {
+                starts: 0,
+                ..RangeOptions::default()
+            },
+            "RangeOptions::starts",
+        ),
+    ] {
+        match joint_ranges(&Planar3R, &options) {
+            Err(RangeError::Parameter(p)) => assert_eq!(p.name, name),
+            other => panic!("{options:?}: {other:?}"),
+        }
     }
 }

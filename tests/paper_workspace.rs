@@ -232,3 +232,77 @@ fn arms_that_are_not_planar_or_free_are_refused() {
         "{error:?}"
     );
 }
+
+/// Cells set in every region of `a` and `b` differ by at most two per region (rasters of
+/// arms that differ by a scale: the cells scale with the reach).
+fn assert_same_cells(what: &str, a: &Workspaces, b: &Workspaces) {
+    for kind in Kind::ALL {
+        let (x, y) = (a.get(kind), b.get(kind));
+        let pairs = x.joints.iter().zip(&y.joints).chain([(&x.any, &y.any)]);
+        for (n, (x, y)) in pairs.enumerate() {
+            let (p, q) = (x.grid.count(), y.grid.count());
+            assert!(
+                p.abs_diff(q) <= 2,
+                "{what}, {kind}, region {}: {p} vs {q} cells",
+                n + 1
+            );
+        }
+    }
+}
+
+#[test]
+fn workspaces_scale_with_the_arm_at_the_extremes_of_the_admissible_ranges() {
+    // A common scale of masses or gravity changes nothing; one of lengths scales every
+    // region (the cells with it): no guaranteed area is over-stated for such arms.
+    let nominal = computed(&Planar3R);
+    let ones = [1.0; 3];
+    let arms = [
+        (
+            "masses 1e-6 kg",
+            common::scaled_planar([1e-6; 3], 9.8, ones),
+        ),
+        (
+            "masses 1e6 kg, gravity 1e3",
+            common::scaled_planar([1e6; 3], 1e3, ones),
+        ),
+        ("gravity 1e-6", common::scaled_planar([10.0; 3], 1e-6, ones)),
+        (
+            "lengths 1e-9 m",
+            common::scaled_planar([10.0; 3], 9.8, [1e-9; 3]),
+        ),
+        (
+            "lengths 1e3 m",
+            common::scaled_planar([10.0; 3], 9.8, [1e3; 3]),
+        ),
+    ];
+    for (name, arm) in &arms {
+        assert_same_cells(name, &nominal, &computed(arm));
+    }
+}
+
+#[test]
+fn unusable_swing_angles_never_over_state_a_workspace() {
+    // With no usable derivatives K_1 is the sampled arc, within the true one: the
+    // switching workspace for any joint is at most Fig. 4's 19.8 m², not the 9π m² of
+    // the whole reach a full K_1 would give.
+    use common::degraded::{Degraded, Spoil};
+    let nominal = computed(&Planar3R);
+    for spoil in [Spoil::ValueAbove2, Spoil::Derivatives] {
+        let found = computed(&Degraded {
+            arm: Planar3R,
+            spoil,
+        });
+        for kind in Kind::ALL {
+            let extra = outside(&found.get(kind).any, &nominal.get(kind).any);
+            assert!(
+                extra <= 2,
+                "{spoil:?}, {kind}: {extra} cells beyond the true region"
+            );
+        }
+        assert!(
+            found.switching.any.area < 20.0,
+            "{spoil:?}: {}",
+            found.switching.any.area
+        );
+    }
+}

@@ -8,6 +8,7 @@
 )]
 
 pub mod cross;
+pub mod degraded;
 pub mod fixtures;
 pub mod random_arm;
 pub mod table_fuzz;
@@ -67,4 +68,22 @@ pub fn hanging_start() -> Config<3> {
         Ok(q) => q,
         Err(why) => panic!("no hanging configuration near the guess: {why}"),
     }
+}
+
+/// The planar arm of Sec. 6.1 with its link masses `mass` (kg), gravity of magnitude
+/// `gravity` (m/s², downward along the base y axis) and its lengths and centres of mass
+/// scaled by `length`: extremes of the admissible ranges for the analyses. The inertias
+/// stay those of thin rods, capped at the admissible 1e6 kg·m².
+pub fn scaled_planar(mass: [f64; 3], gravity: f64, length: [f64; 3]) -> Reference<3> {
+    use swingarm::Arm;
+    let mut chain = *swingarm_generated::Planar3R.chain();
+    for ((link, &m), &l) in chain.links.iter_mut().zip(&mass).zip(&length) {
+        link.mass = m;
+        link.fixed.translation[0] *= l;
+        link.com[0] *= l;
+        let rod = (m * l * l / 12.0).min(swingarm::admissible::MAX_INERTIA);
+        link.inertia = [[0.0, 0.0, 0.0], [0.0, rod, 0.0], [0.0, 0.0, rod]];
+    }
+    chain.gravity_up = [0.0, gravity, 0.0];
+    Reference::new("ScaledPlanar3R", chain)
 }
