@@ -13,25 +13,8 @@ swingarm::robot!(
     pub struct K1207iFromFile = "robots/k1207i.toml"
 );
 
-swingarm::robot! {
-    /// The planar arm of Sec. 6.1, written inline.
-    pub struct Planar3R {
-        summary: "Three-link planar arm of Sec. 6.1 (English & Maciejewski, Failure Tolerance through Active Braking)",
-        convention: "dh-paul",
-        gravity_up: [0.0, 9.8, 0.0],
-        links: [
-            { a: 1.0, d: 0.0, alpha: 0.0, mass: 10.0, com: [-0.5, 0.0, 0.0],
-              inertia: { ixx: 0.0, iyy: 0.8333333333333334, izz: 0.8333333333333334 },
-              limits: free, friction: 15.0 },
-            { a: 1.0, d: 0.0, alpha: 0.0, mass: 10.0, com: [-0.5, 0.0, 0.0],
-              inertia: { ixx: 0.0, iyy: 0.8333333333333334, izz: 0.8333333333333334 },
-              limits: free },
-            { a: 1.0, d: 0.0, alpha: 0.0, mass: 10.0, com: [-0.5, 0.0, 0.0],
-              inertia: { ixx: 0.0, iyy: 0.8333333333333334, izz: 0.8333333333333334 },
-              limits: free },
-        ],
-    }
-}
+// The planar arm of Sec. 6.1, written inline (the fixture the macro's tests share).
+include!("fixtures/planar3r_inline.rs");
 
 #[test]
 fn inline_planar_arm_matches_the_reference() {

@@ -8,7 +8,7 @@ mod common;
 
 use std::sync::OnceLock;
 
-use common::{Sampler, hanging_start, reference};
+use common::{Sampler, hanging_start, joint_one, reference, sec_6_1_3_line};
 use nalgebra::{Matrix3, SMatrix, Vector3};
 use swingarm::dynamics::{
     DynamicsError, Gravity, JointSpline, JointVector, Motor, ReleaseOptions, Settling,
@@ -16,16 +16,12 @@ use swingarm::dynamics::{
     motion_terms, oscillation_period, potential_energy, release, rk4, rnea, settling, track,
 };
 use swingarm::failure::{FailedJoint, Mode, Weight};
-use swingarm::trajectory::{Sample, Segment, Tracer, Trapezoid};
+use swingarm::trajectory::{Sample, Tracer, Trapezoid};
 use swingarm::{Arm, Chain, Config, Joint, ParameterError, Reference, SwingAngles};
 use swingarm_generated::Planar3R;
 
 fn ok<T>(result: Result<T, DynamicsError>) -> T {
     result.unwrap_or_else(|why| panic!("{why}"))
-}
-
-fn joint_one() -> Joint<3> {
-    Joint::new(1).expect("the planar arm has joint 1")
 }
 
 /// Random configurations of a bundled robot within its limits.
@@ -243,10 +239,7 @@ const TRACED_FOR: f64 = 8.0;
 fn line_samples() -> &'static [Sample<3>] {
     static SAMPLES: OnceLock<Vec<Sample<3>>> = OnceLock::new();
     SAMPLES.get_or_init(|| {
-        let line = Segment {
-            from: Vector3::new(-0.75, -2.0, 0.0),
-            to: Vector3::new(-0.75, 0.0, 0.0),
-        };
+        let line = sec_6_1_3_line();
         let free = FailedJoint {
             joint: joint_one(),
             mode: Mode::FreeSwinging,

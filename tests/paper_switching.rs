@@ -10,15 +10,14 @@
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
 
+mod common;
+
+use common::joint_one;
 use nalgebra::Vector3;
 use swingarm::failure::{Mode, Weight};
 use swingarm::plan::{BrakeEvent, LockChoice, PlanError, PlanOptions, plan_switching};
-use swingarm::{Config, Joint, SwingAngles};
+use swingarm::{Config, SwingAngles};
 use swingarm_generated::Planar3R;
-
-fn joint_one() -> Joint<3> {
-    Joint::new(1).expect("the planar arm has joint 1")
-}
 
 fn k1() -> LockChoice {
     LockChoice::Within {
@@ -115,4 +114,138 @@ fn an_unreachable_target_is_an_error_not_a_plan() {
     );
     let message = result.err().map(|e| e.to_string()).unwrap_or_default();
     assert!(message.contains("joint 1"), "{message}");
+}
+
+#[test]
+fn options_and_inputs_out_of_range_are_errors() {
+    // Each used to panic in `clamp` or overflow; each is now an error naming the parameter.
+    let weight = Weight::from_diagonal(&Vector3::new(9.0, 4.0, 1.0));
+    let start = Config::from([-1.2, 0.4, 0.3]);
+    let target = Vector3::new(-2.5, 0.0, 0.0);
+    let default = PlanOptions::default();
+    let iterations = swingarm::failure::Tolerances {
+        max_iterations: usize::MAX,
+        ..default.tolerances
+    };
+    let options = [
+        (
+            PlanOptions {
+                swing_step: -0.02,
+                ..default
+            },
+            "PlanOptions::swing_step",
+        ),
+        (
+            PlanOptions {
+                swing_step: f64::NAN,
+                ..default
+            },
+            "PlanOptions::swing_step",
+        ),
+        (
+            PlanOptions {
+                joint_step: 0.0,
+                ..default
+            },
+            "PlanOptions::joint_step",
+        ),
+        (
+            PlanOptions {
+                candidates: usize::MAX,
+                ..default
+            },
+            "PlanOptions::candidates",
+        ),
+        (
+            PlanOptions {
+                approach_samples: 0,
+                ..default
+            },
+            "PlanOptions::approach_samples",
+        ),
+        (
+            PlanOptions {
+                tolerances: iterations,
+                ..default
+            },
+            "Tolerances::max_iterations",
+        ),
+    ];
+    for (options, name) in options {
+        match plan_switching(
+            &Planar3R,
+            joint_one(),
+            &start,
+            target,
+            &weight,
+            k1(),
+            &options,
+        ) {
+            Err(PlanError::Parameter(p)) => {
+                assert_eq!(p.name, name);
+                assert!(p.to_string().starts_with(name), "{p}");
+            }
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+    let inputs = [
+        (
+            Config::from([f64::NAN, 0.4, 0.3]),
+            target,
+            k1(),
+            "plan_switching start",
+        ),
+        (
+            start,
+            Vector3::new(1e300, 0.0, 0.0),
+            k1(),
+            "plan_switching target",
+        ),
+        (
+            start,
+            target,
+            LockChoice::Value(f64::NAN),
+            "LockChoice lower",
+        ),
+    ];
+    for (start, target, lock, name) in inputs {
+        match plan_switching(
+            &Planar3R,
+            joint_one(),
+            &start,
+            target,
+            &weight,
+            lock,
+            &default,
+        ) {
+            Err(PlanError::Parameter(p)) => assert_eq!(p.name, name),
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+    // A chain with NaN limits, built by hand.
+    let mut chain = *swingarm::Arm::chain(&Planar3R);
+    chain.links[1].limits = swingarm::JointLimits::Range {
+        lower: f64::NAN,
+        upper: f64::NAN,
+    };
+    let broken = swingarm::Reference::new("Broken", chain);
+    let planned = plan_switching(
+        &broken,
+        joint_one(),
+        &start,
+        target,
+        &weight,
+        k1(),
+        &default,
+    );
+    assert!(
+        matches!(
+            planned,
+            Err(PlanError::Chain(swingarm::ChainError::Limits {
+                joint: 2,
+                ..
+            }))
+        ),
+        "{planned:?}"
+    );
 }

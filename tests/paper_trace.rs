@@ -6,16 +6,12 @@
 
 mod common;
 
-use common::hanging_start;
+use common::{hanging_start, joint_one, sec_6_1_3_line};
 use nalgebra::Vector3;
 use swingarm::failure::{FailedJoint, Mode, Weight};
 use swingarm::trajectory::{Segment, Tracer, Trapezoid};
-use swingarm::{Config, Joint};
+use swingarm::Config;
 use swingarm_generated::Planar3R;
-
-fn joint_one() -> Joint<3> {
-    Joint::new(1).expect("the planar arm has joint 1")
-}
 
 #[test]
 fn hanging_configuration_is_near_the_papers() {
@@ -34,10 +30,7 @@ fn hanging_configuration_is_near_the_papers() {
 #[test]
 fn free_swinging_joint_one_traces_the_line_of_sec_6_1_3() {
     let start = hanging_start();
-    let line = Segment {
-        from: Vector3::new(-0.75, -2.0, 0.0),
-        to: Vector3::new(-0.75, 0.0, 0.0),
-    };
+    let line = sec_6_1_3_line();
     let profile = Trapezoid::new(8.0).expect("a valid profile");
     let free = FailedJoint {
         joint: joint_one(),

@@ -27,35 +27,25 @@ fn inline(input: TokenStream) -> Result<Model, String> {
     }
 }
 
-/// `robots/planar3r.toml` written inline, its summary in the doc comment.
-fn planar3r_inline() -> TokenStream {
-    quote! {
-        /// Three-link planar arm of Sec. 6.1 (English & Maciejewski, Failure Tolerance
-        /// through Active Braking)
-        ///
-        /// Only the first paragraph is the summary.
-        pub struct Planar3R {
-            convention: "dh-paul",
-            gravity_up: [0.0, 9.8, 0.0],
-            links: [
-                { a: 1.0, d: 0.0, alpha: 0.0, mass: 10.0, com: [-0.5, 0.0, 0.0],
-                  inertia: { ixx: 0.0, iyy: 0.8333333333333334, izz: 0.8333333333333334 },
-                  limits: free, friction: 15.0 },
-                { a: 1.0, d: 0.0, alpha: 0.0, mass: 10.0, com: [-0.5, 0.0, 0.0],
-                  inertia: { ixx: 0.0, iyy: 0.8333333333333334, izz: 0.8333333333333334 },
-                  limits: free },
-                { a: 1.0, d: 0.0, alpha: 0.0, mass: 10.0, com: [-0.5, 0.0, 0.0],
-                  inertia: { ixx: 0.0, iyy: 0.8333333333333334, izz: 0.8333333333333334 },
-                  limits: free },
-            ],
-        }
-    }
+/// `robots/planar3r.toml` written inline, its summary in the doc comment: the tokens of
+/// the `robot!` invocation in the fixture the tests share.
+fn planar3r_inline() -> Result<TokenStream, String> {
+    let fixture = include_str!("../../tests/fixtures/planar3r_inline.rs");
+    let file = syn::parse_file(fixture).map_err(|e| format!("the fixture parses: {e}"))?;
+    let robot = |path: &syn::Path| path.segments.last().is_some_and(|s| s.ident == "robot");
+    file.items
+        .into_iter()
+        .find_map(|item| match item {
+            syn::Item::Macro(item) if robot(&item.mac.path) => Some(item.mac.tokens),
+            _ => None,
+        })
+        .ok_or_else(|| "the fixture invokes robot!".to_owned())
 }
 
 #[test]
 fn inline_planar3r_is_the_toml_planar3r() -> Result<(), String> {
     let toml = planar3r_toml().map_err(|e| e.to_string())?;
-    assert_eq!(inline(planar3r_inline())?, toml);
+    assert_eq!(inline(planar3r_inline()?)?, toml);
     Ok(())
 }
 

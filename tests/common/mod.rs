@@ -42,6 +42,19 @@ pub fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * 1f64.max(a.abs()).max(b.abs())
 }
 
+/// Joint 1 of the planar arm, which fails in Sec. 6.1.
+pub fn joint_one() -> swingarm::Joint<3> {
+    swingarm::Joint::new(1).unwrap_or_else(|| panic!("the planar arm has joint 1"))
+}
+
+/// The straight hand line of Sec. 6.1.3, from (−0.75, −2.0) up to (−0.75, 0.0).
+pub fn sec_6_1_3_line() -> swingarm::trajectory::Segment {
+    swingarm::trajectory::Segment {
+        from: nalgebra::Vector3::new(-0.75, -2.0, 0.0),
+        to: nalgebra::Vector3::new(-0.75, 0.0, 0.0),
+    }
+}
+
 /// The planar arm's natural hanging configuration with the hand at (−0.75, −2.0) and
 /// joint 1 free-swinging (θ̂_1 = 0): the start of Sec. 6.1.3, found by Newton from the
 /// paper's Fig. 1 guess q ≈ (−1.445, 0.000, −1.680).
