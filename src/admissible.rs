@@ -57,12 +57,12 @@ pub const MIN_DURATION: f64 = 1e-6;
 pub const MAX_DURATION: f64 = 1e6;
 
 /// The most samples of one traced path or one planned straight line.
-pub const MAX_PATH_SAMPLES: usize = 1_000_000;
+pub const MAX_PATH_SAMPLES: usize = 100_000;
 
 /// The most iterations of one iterative method ([`Tolerances::max_iterations`]).
 ///
 /// [`Tolerances::max_iterations`]: crate::failure::Tolerances::max_iterations
-pub const MAX_ITERATIONS: usize = 10_000;
+pub const MAX_ITERATIONS: usize = 1_000;
 
 /// The most integration steps of one simulation (RK4 steps over its whole length).
 pub const MAX_SIMULATION_STEPS: usize = 1 << 24;
@@ -74,11 +74,11 @@ pub const MAX_RANGE_SAMPLES: usize = 1 << 20;
 pub const MAX_RANGE_STARTS: usize = 256;
 
 /// The most lock values the switching planner tries.
-pub const MAX_LOCK_CANDIDATES: usize = 10_000;
+pub const MAX_LOCK_CANDIDATES: usize = 1_000;
 
 /// The most swing-angle evaluations of one free-swinging workspace:
 /// `samples² · sweep^(N − 3)` per joint.
-pub const MAX_WORKSPACE_EVALUATIONS: u64 = 1 << 30;
+pub const MAX_WORKSPACE_EVALUATIONS: u64 = 1 << 27;
 
 /// The most bytes of the rasters and sample tables of one workspace computation.
 pub const MAX_WORKSPACE_BYTES: u64 = 1 << 30;

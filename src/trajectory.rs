@@ -295,7 +295,7 @@ impl<'a, A: FailureKinematics<N>, P: HandPath, const N: usize> Tracer<'a, A, P, 
     ) -> Result<Self, TraceError> {
         arm.chain().check()?;
         let range = (1, MAX_PATH_SAMPLES);
-        ParameterError::count("Tracer::new steps", steps, range, "from 1 to 1000000")?;
+        ParameterError::count("Tracer::new steps", steps, range, "from 1 to 100000")?;
         let travel = crate::admissible::MAX_TRAVEL;
         let within_travel = "finite, within [-4pi, 4pi] rad";
         bounded("Tracer::new start", start.iter(), travel, within_travel)?;

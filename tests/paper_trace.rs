@@ -8,9 +8,9 @@ mod common;
 
 use common::{hanging_start, joint_one, sec_6_1_3_line};
 use nalgebra::Vector3;
+use swingarm::Config;
 use swingarm::failure::{FailedJoint, Mode, Weight};
 use swingarm::trajectory::{Segment, Tracer, Trapezoid};
-use swingarm::Config;
 use swingarm_generated::Planar3R;
 
 #[test]

@@ -195,7 +195,7 @@ fn parse_value(text: &str) -> Result<f64, String> {
 }
 
 /// The robot name and joint count a table file's header states, if it states them as
-/// `swingarm::table` writes them (lines 2 and 4); `Table::from_text` checks the rest.
+/// `swingarm::table` writes them (lines 2 and 4); `Table::read` checks the rest.
 fn header(text: &str) -> Option<(String, usize)> {
     let lines: Vec<Vec<&str>> = text
         .lines()

@@ -40,7 +40,7 @@ impl Tolerances {
         within("Tolerances::hand", self.hand, (1e-15, 1.0), "from 1e-15 to 1 (m, rad)")?;
         let step = "from 1e-9 to 2 pi rad";
         within("Tolerances::max_step", self.max_step, (1e-9, TAU), step)?;
-        let iterations = "from 1 to 10000";
+        let iterations = "from 1 to 1000";
         let bounds = (1, MAX_ITERATIONS);
         ParameterError::count("Tolerances::max_iterations", self.max_iterations, bounds, iterations)?;
         Ok(())

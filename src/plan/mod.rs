@@ -122,10 +122,10 @@ impl PlanOptions {
         ParameterError::within("PlanOptions::joint_step", self.joint_step, step, admissible)?;
         let samples = (1, MAX_PATH_SAMPLES);
         let name = "PlanOptions::approach_samples";
-        ParameterError::count(name, self.approach_samples, samples, "from 1 to 1000000")?;
+        ParameterError::count(name, self.approach_samples, samples, "from 1 to 100000")?;
         let candidates = (2, MAX_LOCK_CANDIDATES);
         let name = "PlanOptions::candidates";
-        ParameterError::count(name, self.candidates, candidates, "from 2 to 10000")?;
+        ParameterError::count(name, self.candidates, candidates, "from 2 to 1000")?;
         Ok(())
     }
 }

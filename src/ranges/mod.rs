@@ -19,7 +19,7 @@ mod search;
 
 use core::f64::consts::PI;
 
-use crate::admissible::{MAX_RANGE_SAMPLES, MAX_RANGE_STARTS};
+use crate::admissible::{MAX_RANGE_SAMPLES, MAX_RANGE_STARTS, MAX_TRAVEL};
 use crate::chain::{ChainError, JointLimits};
 use crate::joint::Joint;
 use crate::parameter::ParameterError;
@@ -208,9 +208,10 @@ pub fn joint_range<A: SwingAngles<N>, const N: usize>(
 }
 
 /// A configuration near `near` (within the healthy joints' limits) where joint `joint`
-/// sits at `value` with zero swing angle, by damped Newton on the healthy joints; the
-/// global approach of Sec. 5.2 starts local methods from such configurations. `Ok(None)`
-/// when Newton finds none; an error for a chain outside the admissible ranges.
+/// sits at `value` with zero swing angle, by damped Newton on the healthy joints (at most
+/// 100 iterations); the global approach of Sec. 5.2 starts local methods from such
+/// configurations. `Ok(None)` when Newton finds none; an error for a chain outside the
+/// admissible ranges, or a `value` or `near` not finite within ±4π rad.
 pub fn configuration_for<A: SwingAngles<N>, const N: usize>(
     arm: &A,
     joint: Joint<N>,
@@ -218,6 +219,12 @@ pub fn configuration_for<A: SwingAngles<N>, const N: usize>(
     near: &Config<N>,
 ) -> Result<Option<Config<N>>, RangeError> {
     arm.chain().check()?;
+    let travel = (-MAX_TRAVEL, MAX_TRAVEL);
+    let admissible = "finite, within [-4pi, 4pi] rad";
+    ParameterError::within("configuration_for value", value, travel, admissible)?;
+    for &x in near.iter() {
+        ParameterError::within("configuration_for near", x, travel, admissible)?;
+    }
     Ok(settle_at(arm, joint, value, near))
 }
 
