@@ -251,25 +251,26 @@ impl WorkspaceOptions {
             .and_then(|swept| swept.checked_mul(square))
             .and_then(|each| each.checked_mul(wide(joints)))
             .unwrap_or(u64::MAX);
-        if evaluations > MAX_WORKSPACE_EVALUATIONS {
-            return Err(WorkspaceError::Budget {
-                quantity: "swing-angle evaluations",
-                needed: evaluations,
-                bound: MAX_WORKSPACE_EVALUATIONS,
-                advice: "sweep or samples",
-            });
-        }
+        let within = |quantity, needed: u64, bound: u64, advice| {
+            let error = WorkspaceError::Budget {
+                quantity,
+                needed,
+                bound,
+                advice,
+            };
+            if needed <= bound { Ok(()) } else { Err(error) }
+        };
+        let evaluations_bound = MAX_WORKSPACE_EVALUATIONS;
+        within(
+            "swing-angle evaluations",
+            evaluations,
+            evaluations_bound,
+            "sweep or samples",
+        )?;
         let raster = (wide(self.cells) * wide(self.cells)).div_ceil(64) * 8;
         let points = square * core::mem::size_of::<Option<[f64; 2]>>() as u64;
         let bytes = (3 * wide(joints) + 4) * raster + points;
-        if bytes > MAX_WORKSPACE_BYTES {
-            return Err(WorkspaceError::Budget {
-                quantity: "bytes",
-                needed: bytes,
-                bound: MAX_WORKSPACE_BYTES,
-                advice: "cells or samples",
-            });
-        }
+        within("bytes", bytes, MAX_WORKSPACE_BYTES, "cells or samples")?;
         Ok(())
     }
 }

@@ -171,16 +171,19 @@ fn options_and_inputs_out_of_range_are_errors() {
             "Tolerances::max_iterations",
         ),
     ];
-    for (options, name) in options {
-        match plan_switching(
+    let plan = |start: &Config<3>, target, lock, options: &PlanOptions| {
+        plan_switching(
             &Planar3R,
             joint_one(),
-            &start,
+            start,
             target,
             &weight,
-            k1(),
-            &options,
-        ) {
+            lock,
+            options,
+        )
+    };
+    for (options, name) in options {
+        match plan(&start, target, k1(), &options) {
             Err(PlanError::Parameter(p)) => {
                 assert_eq!(p.name, name);
                 assert!(p.to_string().starts_with(name), "{p}");
@@ -209,15 +212,7 @@ fn options_and_inputs_out_of_range_are_errors() {
         ),
     ];
     for (start, target, lock, name) in inputs {
-        match plan_switching(
-            &Planar3R,
-            joint_one(),
-            &start,
-            target,
-            &weight,
-            lock,
-            &default,
-        ) {
+        match plan(&start, target, lock, &default) {
             Err(PlanError::Parameter(p)) => assert_eq!(p.name, name),
             other => panic!("{name}: {other:?}"),
         }

@@ -8,23 +8,11 @@
 
 mod common;
 
-use std::sync::OnceLock;
-
-use common::table_fuzz::{body, sealed};
+use common::table_fuzz::{body, planar_text, sealed};
 use swingarm::ranges::{RangeOptions, joint_ranges};
 use swingarm::table::{ENTRY_TOLERANCE, FileProblem, Table, TableError};
 use swingarm::{Arm, JointLimits, Reference};
 use swingarm_generated::{K1207i, Planar3R};
-
-/// The planar arm's table file, built once.
-fn planar_text() -> &'static str {
-    static TEXT: OnceLock<String> = OnceLock::new();
-    TEXT.get_or_init(|| {
-        let ranges = joint_ranges(&Planar3R, &RangeOptions::default()).expect("admissible");
-        let table = Table::build(&Planar3R, "Planar3R", &ranges).expect("its own ranges");
-        table.to_text()
-    })
-}
 
 /// The body of the planar table as lines, each with its newline.
 fn lines() -> Vec<String> {

@@ -8,23 +8,10 @@
 
 mod common;
 
-use std::sync::OnceLock;
-
-use common::table_fuzz::{body, fuzz_table, sealed};
+use common::table_fuzz::{body, fuzz_table, planar_text, sealed};
 use proptest::prelude::*;
-use swingarm::ranges::{RangeOptions, joint_ranges};
 use swingarm::table::Table;
 use swingarm_generated::Planar3R;
-
-/// The planar arm's table file, built once.
-fn planar_text() -> &'static str {
-    static TEXT: OnceLock<String> = OnceLock::new();
-    TEXT.get_or_init(|| {
-        let ranges = joint_ranges(&Planar3R, &RangeOptions::default()).expect("admissible");
-        let table = Table::build(&Planar3R, "Planar3R", &ranges).expect("its own ranges");
-        table.to_text()
-    })
-}
 
 /// One change to the lines of a table.
 #[derive(Clone, Debug)]

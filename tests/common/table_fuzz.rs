@@ -12,9 +12,25 @@
     reason = "shared by the property tests and a fuzz target; a failed check panics"
 )]
 
+use std::sync::OnceLock;
+
+use swingarm::ranges::{RangeOptions, joint_ranges};
 use swingarm::table::{ENTRY_TOLERANCE, MAX_BINS, Table};
 use swingarm::{JointLimits, Swing, SwingAngles};
 use swingarm_generated::{K1207i, Planar3R};
+
+/// The planar arm's table file, built once: the seed of the mutations and the corpus.
+pub fn planar_text() -> &'static str {
+    static TEXT: OnceLock<String> = OnceLock::new();
+    TEXT.get_or_init(|| {
+        let ranges = joint_ranges(&Planar3R, &RangeOptions::default());
+        let ranges = ranges.unwrap_or_else(|e| panic!("the planar arm is admissible: {e}"));
+        let table = Table::build(&Planar3R, "Planar3R", &ranges);
+        table
+            .unwrap_or_else(|e| panic!("its ranges are its own: {e}"))
+            .to_text()
+    })
+}
 
 /// CRC-32 (IEEE, reflected `0xEDB88320`), bit by bit: written apart from the reader's
 /// table-driven one, so the two check each other.
