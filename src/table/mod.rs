@@ -296,7 +296,8 @@ pub enum TableError {
     },
     /// The value is in no tabulated bin of the joint (outside `K_i`).
     #[error(
-        "joint {joint} has no tabulated configuration within half a degree of {value:.6} rad (outside K_{joint}?)"
+        "joint {joint} has no tabulated configuration within half a degree of {} rad (outside K_{joint}?)",
+        radians(*.value)
     )]
     NotTabulated {
         /// The joint, from 1.
@@ -304,6 +305,15 @@ pub enum TableError {
         /// The value asked for (rad).
         value: f64,
     },
+}
+
+/// `value` to six decimals, or in scientific notation when it is not of a joint's size.
+fn radians(value: f64) -> String {
+    if value.abs() < 1e6 {
+        format!("{value:.6}")
+    } else {
+        format!("{value:e}")
+    }
 }
 
 impl<const N: usize> Table<N> {
