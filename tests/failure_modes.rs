@@ -14,6 +14,7 @@ use swingarm::failure::{
 };
 use swingarm::trajectory::{HandPath, Polyline, Trapezoid};
 use swingarm::{Arm, Config, Joint, Kinematics, Reference, SwingAngles};
+use swingarm_generated::Planar3R;
 
 /// A symmetric positive-definite weight with off-diagonal terms.
 fn weight<const N: usize>() -> Weight<N> {
@@ -286,6 +287,22 @@ fn the_brake_releases_only_at_zero_swing_angle() {
         swing_from_torque(20.0, 10.0),
         Err(FailureError::TorqueOutOfRange { ratio: -2.0 })
     );
+    // A swing angle that is not finite never releases the brake (NaN compares false
+    // with any tolerance); nor has it a gradient.
+    let spoiled = common::degraded::Degraded {
+        arm: Planar3R,
+        spoil: common::degraded::Spoil::ValueAbove2,
+    };
+    let beyond = Config::<3>::new(-1.2, 2.5, 0.3);
+    let mut failed = FailedJoint {
+        joint: one,
+        mode: Mode::Locked { at: -1.2 },
+    };
+    let refused = spoiled.release_brake(&mut failed, &beyond, 1e-6);
+    assert_eq!(refused, Err(FailureError::SwingUndefined));
+    assert_eq!(failed.mode, Mode::Locked { at: -1.2 });
+    let gradient = spoiled.swing_gradient_of(one, &beyond);
+    assert_eq!(gradient, Err(FailureError::SwingUndefined));
 }
 
 #[test]

@@ -221,7 +221,8 @@ pub trait FailureKinematics<const N: usize>: Kinematics<N> + SwingAngles<N> {
     }
 
     /// Releases the brake of a locked joint: allowed only when `|θ̂_i| ≤ tolerance`
-    /// (Sec. 4), else the joint stays locked.
+    /// (Sec. 4), else the joint stays locked; a swing angle that is not finite never
+    /// releases it.
     fn release_brake(
         &self,
         failed: &mut FailedJoint<N>,
@@ -229,6 +230,9 @@ pub trait FailureKinematics<const N: usize>: Kinematics<N> + SwingAngles<N> {
         tolerance: f64,
     ) -> Result<(), FailureError> {
         let swing_angle = self.swing_angle(failed.joint, q).angle();
+        if !swing_angle.is_finite() {
+            return Err(FailureError::SwingUndefined);
+        }
         if swing_angle.abs() > tolerance {
             return Err(FailureError::SwingTooLarge {
                 swing_angle,

@@ -355,6 +355,7 @@ impl<const N: usize> Table<N> {
         joint: Joint<N>,
         value: f64,
     ) -> Result<&Config<N>, TableError> {
+        arm.chain().check()?;
         self.same_description(arm.chain())?;
         let missing = TableError::NotTabulated {
             joint: joint.number(),
