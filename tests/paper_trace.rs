@@ -6,16 +6,12 @@
 
 mod common;
 
-use common::hanging_start;
+use common::{hanging_start, joint_one, sec_6_1_3_line};
 use nalgebra::Vector3;
+use swingarm::Config;
 use swingarm::failure::{FailedJoint, Mode, Weight};
 use swingarm::trajectory::{Segment, Tracer, Trapezoid};
-use swingarm::{Config, Joint};
 use swingarm_generated::Planar3R;
-
-fn joint_one() -> Joint<3> {
-    Joint::new(1).expect("the planar arm has joint 1")
-}
 
 #[test]
 fn hanging_configuration_is_near_the_papers() {
@@ -34,10 +30,7 @@ fn hanging_configuration_is_near_the_papers() {
 #[test]
 fn free_swinging_joint_one_traces_the_line_of_sec_6_1_3() {
     let start = hanging_start();
-    let line = Segment {
-        from: Vector3::new(-0.75, -2.0, 0.0),
-        to: Vector3::new(-0.75, 0.0, 0.0),
-    };
+    let line = sec_6_1_3_line();
     let profile = Trapezoid::new(8.0).expect("a valid profile");
     let free = FailedJoint {
         joint: joint_one(),
@@ -45,7 +38,8 @@ fn free_swinging_joint_one_traces_the_line_of_sec_6_1_3() {
     };
     let weight = Weight::from_diagonal(&Vector3::new(9.0, 4.0, 1.0));
     let mut samples = 0;
-    for sample in Tracer::new(&Planar3R, &line, profile, free, weight, start, 400) {
+    let tracer = Tracer::new(&Planar3R, &line, profile, free, weight, start, 400);
+    for sample in tracer.unwrap_or_else(|why| panic!("a valid tracer: {why}")) {
         let sample = sample.unwrap_or_else(|why| panic!("tracing failed: {why}"));
         assert!(
             (sample.hand - sample.target).norm() < 1e-6,
@@ -82,7 +76,7 @@ fn locked_joint_one_stays_put_while_tracing() {
         mode: Mode::Locked { at: -1.2 },
     };
     let profile = Trapezoid::new(2.0).expect("a valid profile");
-    for sample in Tracer::new(
+    let tracer = Tracer::new(
         &Planar3R,
         &line,
         profile,
@@ -90,7 +84,8 @@ fn locked_joint_one_stays_put_while_tracing() {
         Weight::identity(),
         start,
         100,
-    ) {
+    );
+    for sample in tracer.unwrap_or_else(|why| panic!("a valid tracer: {why}")) {
         let sample = sample.unwrap_or_else(|why| panic!("tracing failed: {why}"));
         assert_eq!(
             sample.q[0], -1.2,

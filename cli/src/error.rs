@@ -7,7 +7,9 @@ use swingarm::control::scenario::ScenarioError;
 use swingarm::dynamics::DynamicsError;
 use swingarm::failure::FailureError;
 use swingarm::plan::PlanError;
+use swingarm::ranges::RangeError;
 use swingarm::table::TableError;
+use swingarm::trajectory::TraceError;
 use swingarm::workspace::WorkspaceError;
 use swingarm_bridge::MAX_DOF;
 use swingarm_codegen::Errors;
@@ -74,6 +76,33 @@ pub enum CliError {
         source: TableError,
         /// Which bins the table fills.
         tabulated: String,
+    },
+    /// The range finder refused the arm or its options.
+    #[error("{robot}: {source}")]
+    Ranges {
+        /// The arm's name.
+        robot: String,
+        /// Why.
+        #[source]
+        source: RangeError,
+    },
+    /// A table could not be built for the arm.
+    #[error("{robot}: {source}")]
+    TableBuild {
+        /// The arm's name.
+        robot: String,
+        /// Why.
+        #[source]
+        source: TableError,
+    },
+    /// A tracer could not be set up for the arm and the arguments.
+    #[error("{robot}: {source}")]
+    Tracer {
+        /// The arm's name.
+        robot: String,
+        /// Why.
+        #[source]
+        source: TraceError,
     },
     /// The switching planner could not carry the plan out.
     #[error(transparent)]
@@ -142,8 +171,8 @@ pub enum CliError {
 /// `TABLE:LINE: message` for a line at fault, else `TABLE: error`; then the advice.
 fn table_message(table: &std::path::Path, source: &TableError, advice: &str) -> String {
     match source {
-        TableError::Format { line, message } if *line > 0 => {
-            format!("{}:{line}: {message}{advice}", table.display())
+        TableError::File { line, problem } => {
+            format!("{}:{line}: {problem}{advice}", table.display())
         }
         other => format!("{}: {other}{advice}", table.display()),
     }

@@ -91,6 +91,10 @@ impl WithDof for RangesJob<'_> {
         let arm = reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
         let facts = swingarm_codegen::trig::facts(self.model);
         let joints = joint_ranges(&arm, &RangeOptions::default())
+            .map_err(|source| CliError::Ranges {
+                robot: self.model.name.clone(),
+                source,
+            })?
             .iter()
             .zip(&facts)
             .map(|(range, facts)| RangeReport {

@@ -227,7 +227,11 @@ impl WithDof for TraceJob<'_> {
             Weight::<N>::identity(),
             start,
             self.steps,
-        );
+        )
+        .map_err(|source| CliError::Tracer {
+            robot: self.model.name.clone(),
+            source,
+        })?;
         let mut samples = Vec::with_capacity(self.steps + 1);
         for sample in tracer {
             let sample = sample.map_err(|source| CliError::Trace {
