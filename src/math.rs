@@ -24,3 +24,13 @@ pub fn clear(values: &mut [f64], start: usize, len: usize) {
         .take(len)
         .for_each(|v| *v = 0.0);
 }
+
+/// Whether every entry of `q` is finite: the check every generated swing-angle entry
+/// point makes first, answering `Invalid` otherwise. No entry is skipped (no early exit),
+/// so it compiles to straight-line code.
+#[inline]
+#[allow(clippy::eq_op, reason = "x − x is NaN exactly when x is not finite")]
+pub fn finite<const N: usize>(q: &[f64; N]) -> bool {
+    // `x − x` is 0 for a finite `x` and NaN for an infinity or NaN, which the sum keeps.
+    q.iter().map(|x| x - x).reduce(|sum, d| sum + d).is_none_or(|sum| sum == 0.0)
+}

@@ -118,7 +118,7 @@ impl<A: SwingAngles<N>, const N: usize> Search<'_, A, N> {
         match self.arm.swing_angle(self.joint, &q) {
             Swing::Regular { angle, .. } => Some(angle),
             Swing::Inverted => Some(PI),
-            Swing::AxisAligned => None,
+            Swing::AxisAligned | Swing::Invalid => None,
         }
     }
 

@@ -32,6 +32,10 @@ pub enum Swing<D> {
     /// `θ̂_i = π`: the links beyond the joint balance straight above its axis; the
     /// gradient is undefined.
     Inverted,
+    /// The configuration is not finite (a joint angle is NaN or infinite): there is no
+    /// swing angle to speak of. Generated code and the reference answer this for every
+    /// joint of such a configuration.
+    Invalid,
 }
 
 /// Which case of the paper a swing angle is, without its value or derivatives: what the
@@ -45,12 +49,18 @@ pub enum SwingState {
     AxisAligned,
     /// `θ̂_i = π`, the gradient is not defined.
     Inverted,
+    /// The configuration is not finite; the flat entry points write 0 for the angle and
+    /// every derivative.
+    Invalid,
 }
 
 impl SwingState {
     /// Classifies `Atan2(u1, u2)` given `(‖s*_{i−1}‖ ‖g‖)²`, returning the case and the
     /// angle (0 by Eq. 7, π when inverted). Squares are compared, so no square root is
-    /// taken: `|(u1, u2)| ≤ ε s ⇔ u1² + u2² ≤ ε² s²`.
+    /// taken: `|(u1, u2)| ≤ ε s ⇔ u1² + u2² ≤ ε² s²`. The terms are those of a finite
+    /// configuration: the flat entry points answer any other `Invalid` before they
+    /// classify (and [`Swing::classify`] checks its terms), so the regular path pays for
+    /// no check here.
     #[inline]
     pub fn classify(u1: f64, u2: f64, scale_squared: f64) -> (Self, f64) {
         if u1 * u1 + u2 * u2 <= AXIS_TOLERANCE * AXIS_TOLERANCE * scale_squared {
@@ -77,12 +87,22 @@ pub struct Derivatives<const N: usize> {
 }
 
 impl<D> Swing<D> {
-    /// The swing angle: Eq. 6, or 0 by Eq. 7, or π.
+    /// The swing angle: Eq. 6, or 0 by Eq. 7, or π; NaN for [`Swing::Invalid`], which
+    /// has none (match on the variant, or use [`Swing::defined_angle`], to tell).
     pub fn angle(&self) -> f64 {
         match self {
             Swing::Regular { angle, .. } => *angle,
             Swing::AxisAligned => 0.0,
             Swing::Inverted => core::f64::consts::PI,
+            Swing::Invalid => f64::NAN,
+        }
+    }
+
+    /// The swing angle, `None` for a configuration that is not finite.
+    pub fn defined_angle(&self) -> Option<f64> {
+        match self {
+            Swing::Invalid => None,
+            other => Some(other.angle()),
         }
     }
 
@@ -90,8 +110,13 @@ impl<D> Swing<D> {
     pub fn derivatives(&self) -> Option<&D> {
         match self {
             Swing::Regular { derivatives, .. } => Some(derivatives),
-            Swing::AxisAligned | Swing::Inverted => None,
+            Swing::AxisAligned | Swing::Inverted | Swing::Invalid => None,
         }
+    }
+
+    /// Whether the configuration was not finite.
+    pub fn is_invalid(&self) -> bool {
+        matches!(self, Swing::Invalid)
     }
 
     /// Whether Eq. 7 applies: `s*_{i−1}` or `g` is parallel to the joint axis.
@@ -108,12 +133,17 @@ impl<D> Swing<D> {
             },
             Swing::AxisAligned => Swing::AxisAligned,
             Swing::Inverted => Swing::Inverted,
+            Swing::Invalid => Swing::Invalid,
         }
     }
 
     /// Classifies `Atan2(u1, u2)` as the paper does, given `‖s*_{i−1}‖ ‖g‖` to measure
-    /// `|(u1, u2)|` against; `derivatives` is only called for a regular angle.
+    /// `|(u1, u2)|` against; `derivatives` is only called for a regular angle. Terms that
+    /// are not finite (or a scale that is not) are [`Swing::Invalid`].
     pub fn classify(u1: f64, u2: f64, scale: f64, derivatives: impl FnOnce(f64) -> D) -> Swing<D> {
+        if !(u1.is_finite() && u2.is_finite() && scale.is_finite()) {
+            return Swing::Invalid;
+        }
         match SwingState::classify(u1, u2, scale * scale) {
             (SwingState::Regular, angle) => Swing::Regular {
                 angle,
@@ -121,6 +151,7 @@ impl<D> Swing<D> {
             },
             (SwingState::AxisAligned, _) => Swing::AxisAligned,
             (SwingState::Inverted, _) => Swing::Inverted,
+            (SwingState::Invalid, _) => Swing::Invalid,
         }
     }
 
@@ -130,6 +161,7 @@ impl<D> Swing<D> {
             Swing::Regular { .. } => SwingState::Regular,
             Swing::AxisAligned => SwingState::AxisAligned,
             Swing::Inverted => SwingState::Inverted,
+            Swing::Invalid => SwingState::Invalid,
         }
     }
 }
@@ -275,6 +307,7 @@ fn from_state<D>(state: SwingState, angle: f64, derivatives: D) -> Swing<D> {
         SwingState::Regular => Swing::Regular { angle, derivatives },
         SwingState::AxisAligned => Swing::AxisAligned,
         SwingState::Inverted => Swing::Inverted,
+        SwingState::Invalid => Swing::Invalid,
     }
 }
 

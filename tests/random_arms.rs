@@ -241,7 +241,7 @@ fn differences<const N: usize>(
     let i = joint.index();
     let near_degenerate = |q: &Config<N>| match evaluator.swing(i, q) {
         Swing::Regular { angle, .. } => PI - angle.abs() < MARGIN,
-        Swing::AxisAligned | Swing::Inverted => true,
+        Swing::AxisAligned | Swing::Inverted | Swing::Invalid => true,
     };
     let steps: Vec<(Config<N>, Config<N>)> = (0..N)
         .map(|j| {

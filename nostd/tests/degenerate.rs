@@ -88,6 +88,7 @@ fn kind<D>(swing: &Swing<D>) -> &'static str {
         Swing::Regular { .. } => "regular",
         Swing::AxisAligned => "axis-aligned",
         Swing::Inverted => "inverted",
+        Swing::Invalid => "invalid",
     }
 }
 

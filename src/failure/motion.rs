@@ -77,7 +77,9 @@ pub trait FailureKinematics<const N: usize>: Kinematics<N> + SwingAngles<N> {
     ) -> Result<Gradient<N>, FailureError> {
         match self.swing_gradient(joint, q) {
             Swing::Regular { derivatives, .. } => Ok(derivatives),
-            Swing::AxisAligned | Swing::Inverted => Err(FailureError::SwingUndefined),
+            Swing::AxisAligned | Swing::Inverted | Swing::Invalid => {
+                Err(FailureError::SwingUndefined)
+            }
         }
     }
 

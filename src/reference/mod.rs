@@ -159,23 +159,39 @@ fn derivatives_of<const N: usize>(theta: Dual2SVec64<N>) -> Derivatives<N> {
     Derivatives { gradient, hessian }
 }
 
+/// Whether every joint angle of `q` is finite; the reference answers [`Swing::Invalid`]
+/// for every joint of any other configuration.
+fn finite<const N: usize>(q: &Config<N>) -> bool {
+    q.iter().all(|x| x.is_finite())
+}
+
 impl<const N: usize> SwingAngles<N> for Reference<N> {
+    /// The physical terms (torques, Eq. 30): the recursion's, for unit gravity and mass
+    /// fractions, times `‖g‖` and the total mass. NaN for a configuration that is not
+    /// finite.
     fn swing_terms(&self, joint: Joint<N>, q: &Config<N>) -> Terms {
         let q: [f64; N] = (*q).into();
-        let t = Recursion::new(&self.chain, &q).joint(joint.index());
+        let recursion = Recursion::new(&self.chain, &q);
+        let (t, physical) = (recursion.joint(joint.index()), recursion.physical());
         Terms {
-            u1: t.u1,
-            u2: t.u2,
-            scale: t.scale,
+            u1: t.u1 * physical,
+            u2: t.u2 * physical,
+            scale: t.scale * physical,
         }
     }
 
     fn swing_angle(&self, joint: Joint<N>, q: &Config<N>) -> Swing<()> {
+        if !finite(q) {
+            return Swing::Invalid;
+        }
         let q: [f64; N] = (*q).into();
         swing(Recursion::new(&self.chain, &q).joint(joint.index()), |_| ())
     }
 
     fn swing_gradient(&self, joint: Joint<N>, q: &Config<N>) -> Swing<Gradient<N>> {
+        if !finite(q) {
+            return Swing::Invalid;
+        }
         let q = seed_first(q);
         swing(
             Recursion::new(&self.chain, &q).joint(joint.index()),
@@ -184,6 +200,9 @@ impl<const N: usize> SwingAngles<N> for Reference<N> {
     }
 
     fn swing_hessian(&self, joint: Joint<N>, q: &Config<N>) -> Swing<Derivatives<N>> {
+        if !finite(q) {
+            return Swing::Invalid;
+        }
         let q = seed_second(q);
         swing(
             Recursion::new(&self.chain, &q).joint(joint.index()),
@@ -192,6 +211,9 @@ impl<const N: usize> SwingAngles<N> for Reference<N> {
     }
 
     fn swing_angles(&self, q: &Config<N>) -> [Swing<()>; N] {
+        if !finite(q) {
+            return [Swing::Invalid; N];
+        }
         let q: [f64; N] = (*q).into();
         Recursion::new(&self.chain, &q)
             .all()
@@ -199,6 +221,9 @@ impl<const N: usize> SwingAngles<N> for Reference<N> {
     }
 
     fn swing_gradients(&self, q: &Config<N>) -> [Swing<Gradient<N>>; N] {
+        if !finite(q) {
+            return [Swing::Invalid; N];
+        }
         let q = seed_first(q);
         Recursion::new(&self.chain, &q)
             .all()
@@ -206,6 +231,9 @@ impl<const N: usize> SwingAngles<N> for Reference<N> {
     }
 
     fn swing_hessians(&self, q: &Config<N>) -> [Swing<Derivatives<N>>; N] {
+        if !finite(q) {
+            return [Swing::Invalid; N];
+        }
         let q = seed_second(q);
         Recursion::new(&self.chain, &q)
             .all()

@@ -4,6 +4,14 @@
 //! Frame quantities are plain `[D; 3]` arrays expressed in a D-H frame, as in the paper:
 //! `g` pulled forward from the base (frame `i − 1` sees `g_{i−1} = ⁰R_{i−1}ᵀ g`) and `s*`
 //! pushed back from the hand (Eq. 3).
+//!
+//! The swing angle does not depend on a common scale of the masses, of gravity or of the
+//! lengths, so the recursions run on gravity of unit length, on the masses divided by
+//! the power of two at or below their total and on the lengths divided by the one at or
+//! below the largest: every number is at most a few units, and no magnitude of mass,
+//! gravity or length overflows or underflows them. Powers of two divide exactly, so the
+//! terms are the physical ones scaled, bit for bit. The physical terms (torques) are those
+//! times [`Recursion::physical`].
 
 use num_dual::DualNum;
 
@@ -17,7 +25,8 @@ pub(crate) trait Scalar: DualNum<Primitive = f64> + Copy {}
 impl<D: DualNum<Primitive = f64> + Copy> Scalar for D {}
 
 /// The two terms of Eq. 6 for one joint, and the scale `‖s*_{i−1}‖ ‖g‖` that says how
-/// small they may be before Eq. 7 applies.
+/// small they may be before Eq. 7 applies; all for unit gravity and masses divided by
+/// the total.
 #[derive(Clone, Copy)]
 pub(crate) struct SwingTerms<D> {
     /// `u_i1 = ẑ_{i−1} · (g × s*_{i−1})` (Eq. 4).
@@ -57,25 +66,92 @@ fn norm<D: Scalar>(v: &V3<D>) -> f64 {
 pub(crate) struct Recursion<'a, D, const N: usize> {
     chain: &'a Chain<N>,
     sin_cos: [(D, D); N],
+    /// The link masses, normalised.
+    masses: [f64; N],
+    /// The composite masses (Eq. 2), normalised.
     composite: [f64; N],
-    gravity_norm: f64,
+    /// The direction of gravity.
+    gravity: [f64; 3],
+    /// The largest length (translation or centre of mass) of the links.
+    length: f64,
+    /// `‖g‖` times the total mass times the largest length.
+    physical: f64,
+}
+
+/// `g / ‖g‖` and `‖g‖`, the components divided by the largest first so that nothing
+/// overflows or underflows (`[0, 0, 0]` and 0 for zero gravity).
+fn direction(g: [f64; 3]) -> ([f64; 3], f64) {
+    let largest = g.iter().fold(0.0_f64, |m, x| m.max(libm::fabs(*x)));
+    if largest == 0.0 {
+        return ([0.0; 3], 0.0);
+    }
+    let h = g.map(|x| x / largest);
+    let norm = libm::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    (h.map(|x| x / norm), largest * norm)
+}
+
+/// `2^⌊log₂ x⌋`, exactly, for a positive finite `x`; 1 otherwise.
+fn binade(x: f64) -> f64 {
+    if x > 0.0 && x.is_finite() {
+        libm::scalbn(1.0, libm::frexp(x).1 - 1)
+    } else {
+        1.0
+    }
+}
+
+/// The masses divided by the power of two at or below their total, and that power (as a
+/// factor, infinite only when the total is); the largest is divided out first, so that no
+/// sum overflows.
+fn fractions<const N: usize>(chain: &Chain<N>) -> ([f64; N], f64) {
+    let first = binade(chain.links.iter().fold(0.0_f64, |m, l| m.max(l.mass)));
+    let relative: [f64; N] = core::array::from_fn(|k| chain.links[k].mass / first);
+    let second = binade(relative.iter().sum());
+    (relative.map(|m| m / second), first * second)
+}
+
+/// The power of two at or below the largest length of `chain`'s links (their
+/// translations and centres of mass), 1 for an arm of points.
+fn length_scale<const N: usize>(chain: &Chain<N>) -> f64 {
+    let lengths = chain
+        .links
+        .iter()
+        .flat_map(|l| l.fixed.translation.into_iter().chain(l.com));
+    binade(lengths.fold(0.0_f64, |m, x| m.max(libm::fabs(x))))
 }
 
 impl<'a, D: Scalar, const N: usize> Recursion<'a, D, N> {
-    /// Prepares the sines and cosines of `q` and the composite masses (Eq. 2).
+    /// Prepares the sines and cosines of `q`, the mass fractions, their composites
+    /// (Eq. 2), the direction of gravity and the scale of the lengths.
     pub(crate) fn new(chain: &'a Chain<N>, q: &[D; N]) -> Self {
-        let g = chain.gravity_up;
+        let (gravity, gravity_norm) = direction(chain.gravity_up);
+        let (masses, total) = fractions(chain);
+        let length = length_scale(chain);
+        let mut composite = [0.0; N];
+        let mut sum = 0.0;
+        for k in (0..N).rev() {
+            sum += masses[k];
+            composite[k] = sum;
+        }
         Recursion {
             chain,
             sin_cos: core::array::from_fn(|k| q[k].sin_cos()),
-            composite: chain.composite_masses(),
-            gravity_norm: libm::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]),
+            masses,
+            composite,
+            gravity,
+            length,
+            physical: gravity_norm * total * length,
         }
+    }
+
+    /// What the terms are multiplied by to give the physical ones: `‖g‖` times the scales
+    /// of the masses and of the lengths.
+    pub(crate) fn physical(&self) -> f64 {
+        self.physical
     }
 
     /// `g` expressed in frame 0.
     fn gravity_base(&self) -> V3<D> {
-        let g = self.chain.gravity_up.map(D::from);
+        let g = self.gravity.map(D::from);
         mul_transposed(&self.chain.base.rotation, g)
     }
 
@@ -94,9 +170,12 @@ impl<'a, D: Scalar, const N: usize> Recursion<'a, D, N> {
         let link: &Link = &self.chain.links[k];
         let fixed = &link.fixed;
         // p_{k−1→k} in frame k: the fixed translation seen from the rotated frame.
-        let p = mul_transposed(&fixed.rotation, fixed.translation.map(D::from));
+        let translation = fixed.translation.map(|x| D::from(x / self.length));
+        let p = mul_transposed(&fixed.rotation, translation);
         let v: V3<D> = core::array::from_fn(|r| {
-            s_star[r] + p[r] * self.composite[k] + D::from(link.mass * link.com[r])
+            s_star[r]
+                + p[r] * self.composite[k]
+                + D::from(self.masses[k] * (link.com[r] / self.length))
         });
         rot_z(self.sin_cos[k], mul(&fixed.rotation, v))
     }
@@ -106,7 +185,7 @@ impl<'a, D: Scalar, const N: usize> Recursion<'a, D, N> {
         SwingTerms {
             u1: g[0] * s[1] - g[1] * s[0],
             u2: -(s[0] * g[0] + s[1] * g[1]),
-            scale: norm(&s) * self.gravity_norm,
+            scale: norm(&s),
         }
     }
 

@@ -70,7 +70,7 @@ pub(super) fn fill<A, const N: usize>(
                 q[*v] = -PI + step * b as f64;
                 q[failed] = 0.0;
                 points[a * samples + b] = match arm.swing_angle(joint, &q) {
-                    Swing::AxisAligned => None,
+                    Swing::AxisAligned | Swing::Invalid => None,
                     swing => {
                         q[failed] = swing.angle(); // settled: θ̂_i = 0
                         let p = arm.hand_pose(&q).position;

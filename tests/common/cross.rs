@@ -43,7 +43,9 @@ fn same_swing<const N: usize, D>(
                 );
             }
         }
-        (Swing::AxisAligned, Swing::AxisAligned) | (Swing::Inverted, Swing::Inverted) => {}
+        (Swing::AxisAligned, Swing::AxisAligned)
+        | (Swing::Inverted, Swing::Inverted)
+        | (Swing::Invalid, Swing::Invalid) => {}
         _ => panic!(
             "{what}: generated {} vs reference {} differ in kind",
             kind(generated),
@@ -57,6 +59,7 @@ fn kind<D>(swing: &Swing<D>) -> &'static str {
         Swing::Regular { .. } => "regular",
         Swing::AxisAligned => "axis-aligned",
         Swing::Inverted => "inverted",
+        Swing::Invalid => "invalid",
     }
 }
 
