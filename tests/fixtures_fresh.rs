@@ -1,5 +1,6 @@
 //! The compiled fixture set (`tests/fixtures/`) is what the random-arm generator and the
-//! compiler make now; with `SWINGARM_UPDATE_FIXTURES=1` the test rewrites it instead.
+//! compiler make now: a stale file is rewritten and the test fails naming it
+//! (`swingarm_codegen::fresh`, as for `generated/`), so that the next run passes.
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
 
@@ -7,31 +8,25 @@ mod common;
 
 use std::path::Path;
 
-use common::fixtures::{FIXTURES, UPDATE, fixture};
+use common::fixtures::{COMMAND, FIXTURES, fixture};
 
 #[test]
 fn the_compiled_fixtures_are_fresh() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let update = std::env::var_os(UPDATE).is_some();
-    let mut stale = Vec::new();
-    for (k, &seeded) in FIXTURES.iter().enumerate() {
-        let f = fixture(k + 1, seeded);
-        for (path, expected) in [(&f.toml_path, &f.toml), (&f.rust_path, &f.rust)] {
-            let path = root.join(path);
-            if std::fs::read_to_string(&path).unwrap_or_default() == *expected {
-                continue;
-            }
-            if update {
-                std::fs::write(&path, expected)
-                    .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-            } else {
-                stale.push(path.display().to_string());
-            }
-        }
-    }
-    assert!(
-        stale.is_empty(),
-        "the compiled fixtures are stale:\n{}\nregenerate them with `{UPDATE}=1 cargo test --test fixtures_fresh`",
-        stale.join("\n")
+    let fixtures: Vec<_> = (FIXTURES.iter().enumerate())
+        .map(|(k, &seeded)| fixture(k + 1, seeded))
+        .collect();
+    let files = fixtures.iter().flat_map(|f| {
+        [(&f.toml_path, &f.toml), (&f.rust_path, &f.rust)]
+            .map(|(path, text)| (root.join(path), text.as_str()))
+    });
+    let files: Vec<_> = files.collect();
+    let fresh = swingarm_codegen::fresh::ensure_all(
+        files
+            .iter()
+            .map(|(path, text)| (path.as_path(), *text, COMMAND)),
     );
+    if let Err(stale) = fresh {
+        panic!("{stale}");
+    }
 }

@@ -32,9 +32,14 @@ const AGREEMENT: f64 = 1e-9;
 /// Central-difference step and the agreement expected of it.
 const STEP: f64 = 1e-5;
 const DIFFERENCE: f64 = 1e-5;
-/// Configurations closer than this (relative `|(u1, u2)|`, or distance of `θ̂` from π)
-/// to a degenerate case are skipped for the finite differences, whose error grows there.
+/// Configurations closer than this (distance of `θ̂` from π) to a degenerate case are
+/// skipped for the finite differences, whose error grows there.
 const MARGIN: f64 = 1e-3;
+/// The same for Eq. 7: `|(u1, u2)| / (‖s*‖ ‖g‖)`, the sine of the angle between the
+/// axis and `s*` or `g`. (The evaluator's terms are normalised, so the ratio is the sine
+/// itself; it once divided unit-gravity terms by `‖g‖` as well, which for the usual
+/// `‖g‖ = 9.8` skipped below about 1e-2.)
+const AXIS_MARGIN: f64 = 1e-2;
 
 fn twist() -> impl Strategy<Value = Twist> {
     prop_oneof![
@@ -101,7 +106,7 @@ impl Evaluator<'_> {
         let terms = Terms {
             u1: at(joint.u1),
             u2: at(joint.u2),
-            scale: norm.sqrt() * self.d.gravity_norm,
+            scale: norm.sqrt(),
         };
         let first = FirstPartials {
             u1: std::array::from_fn(|j| at(joint.first[j][0])),
@@ -139,7 +144,7 @@ impl WithDof for Check<'_> {
         let Some(reference) = reference::<N>(self.model) else {
             return Err(TestCaseError::fail("the model has N joints"));
         };
-        let d = derive(self.model);
+        let d = derive(self.model).map_err(|e| TestCaseError::fail(e.to_string()))?;
         let evaluator = Evaluator { d: &d };
         for q in self.configs {
             let q = Config::<N>::from_column_slice(q);
@@ -251,7 +256,7 @@ fn differences<const N: usize>(
         })
         .collect();
     let conditioned = evaluator.d.joints[i].facts.swing_identically_zero
-        || relative_norm(evaluator, i, q) < MARGIN;
+        || relative_norm(evaluator, i, q) < AXIS_MARGIN;
     if conditioned
         || near_degenerate(q)
         || steps
@@ -300,7 +305,7 @@ fn relative_norm<const N: usize>(evaluator: &Evaluator<'_>, i: usize, q: &Config
         .iter()
         .map(|&s| v[s.index()] * v[s.index()])
         .sum();
-    let scale = norm.sqrt() * evaluator.d.gravity_norm;
+    let scale = norm.sqrt();
     let r = v[joint.u1.index()].hypot(v[joint.u2.index()]);
     if scale > 0.0 { r / scale } else { 0.0 }
 }

@@ -1,5 +1,7 @@
 //! What the README promises a user: an arm's formulas snapshot-tested in one line, for an
-//! arm declared with `robot!` and for the checked-in generated code.
+//! arm declared with `robot!`. (The bundled arms' formulas are snapshotted once, by
+//! `codegen/tests/formulas.rs`; the checked-in code holds the same text, kept fresh by
+//! `generated/tests/fresh.rs`.)
 
 swingarm::robot! {
     /// A two-link planar arm, declared inline as a user would.
@@ -16,9 +18,4 @@ swingarm::robot! {
 #[test]
 fn formulas_of_an_inline_arm() {
     insta::assert_snapshot!(Planar2R::formulas());
-}
-
-#[test]
-fn formulas_of_the_generated_planar_arm() {
-    insta::assert_snapshot!(swingarm_generated::Planar3R::formulas());
 }

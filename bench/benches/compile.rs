@@ -13,7 +13,7 @@ fn compile(c: &mut Criterion) {
     let model = swingarm_codegen::load(&path)
         .expect("the bundled K-1207i loads")
         .model;
-    let declaration = swingarm_codegen::emit::declaration_of(&model);
+    let declaration = swingarm_codegen::describe::declaration_of(&model);
     let mut group = c.benchmark_group("compile_k1207i");
     group.sample_size(10);
     group.bench_function("load_and_emit", |b| {
@@ -21,11 +21,12 @@ fn compile(c: &mut Criterion) {
             let model = swingarm_codegen::load(black_box(&path))
                 .expect("the bundled K-1207i loads")
                 .model;
-            swingarm_codegen::emit::arm(&model, &declaration)
+            let derivation = swingarm_codegen::derive(&model).expect("the K-1207i derives");
+            swingarm_codegen::emit::arm(&derivation, &declaration)
         })
     });
     group.bench_function("source_file", |b| {
-        b.iter(|| swingarm_codegen::emit::source_file(black_box(&model), "k1207i.toml", "-"))
+        b.iter(|| swingarm_codegen::source_file(black_box(&model), "k1207i.toml", "-"))
     });
     group.finish();
 }

@@ -15,22 +15,23 @@ pub fn compile(file: &Path, output: Option<&Path>, stats: bool) -> Result<String
         Some(out) => format!("cargo swingarm compile {source} -o {}", out.display()),
         None => format!("cargo swingarm compile {source}"),
     };
-    let text = swingarm_codegen::emit::source_file(&described.model, &source, &command);
+    let model = &described.model;
+    let derivation = swingarm_codegen::derive(model)
+        .map_err(|e| format!("error: {source}: {}: {e}", model.name))?;
+    let text = swingarm_codegen::emit::source_file(&derivation, &source, &command)
+        .map_err(|e| format!("error: {e}"))?;
     if stats {
         eprintln!("{}: {} lines of Rust", source, text.lines().count());
         eprintln!(
             "{:<22} {:>12} {:>12} {:>12}",
             "entry point", "as trees", "shared", "after CSE"
         );
-        for entry in swingarm_codegen::emit::statistics(&described.model) {
+        for entry in derivation.statistics() {
+            let ops = entry.operations;
+            let tree = ops.tree.map_or_else(|| "-".to_string(), |t| t.to_string());
             eprintln!(
                 "{:<22} {:>12} {:>12} {:>12}",
-                entry.name,
-                entry
-                    .tree_operations
-                    .map_or_else(|| "-".to_string(), |t| t.to_string()),
-                entry.operations,
-                entry.emitted
+                entry.name, tree, ops.shared, ops.emitted
             );
         }
     }

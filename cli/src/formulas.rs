@@ -26,7 +26,7 @@ pub fn render(model: &Model, joint: Option<usize>, latex: bool) -> Result<String
         }
     };
     let style = if latex { Style::Latex } else { Style::Text };
-    Ok(formulas(model, joint, style))
+    formulas(model, joint, style).map_err(|e| format!("error: {}: {e}", model.name))
 }
 
 #[cfg(test)]

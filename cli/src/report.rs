@@ -55,17 +55,17 @@ pub fn report(files: &[PathBuf], out: &Path) -> Result<String, String> {
         progress.set_message(format!("{}: formulas", model.name));
         write(
             &dir.join("formulas.txt"),
-            &formulas(model, None, Style::Text),
+            &formulas(model, None, Style::Text).map_err(|e| format!("error: {e}"))?,
         )?;
         write(
             &dir.join("formulas.tex"),
-            &formulas(model, None, Style::Latex),
+            &formulas(model, None, Style::Latex).map_err(|e| format!("error: {e}"))?,
         )?;
         let _ = write!(
             summary,
             "### Swing angles\n\nJoint 1 (all joints in `{0}/formulas.txt`, LaTeX in `{0}/formulas.tex`):\n\n```text\n{1}```\n\n",
             folder,
-            formulas(model, Some(0), Style::Text)
+            formulas(model, Some(0), Style::Text).map_err(|e| format!("error: {e}"))?
         );
         progress.inc(1);
         progress.set_message(format!("{}: ranges", model.name));

@@ -8,12 +8,16 @@
 //! 2. [`kinematics`] — the paper's recursions (Eqs. 3–5, frames, Jacobian) over a
 //!    [`ring::Ring`], run on two forms: the canonical [`trig`] polynomials, which decide
 //!    structural facts and print [`formulas`], and the hash-consed [`expr`] arena;
-//! 3. [`derive`](mod@derive) — per joint `u_i1`, `u_i2` and their partials, pruned by the facts;
-//! 4. [`emit`] — Rust tokens implementing the runtime's traits, for [`expand`] (the
-//!    `robot!` macro) and for `swingarm compile` alike.
+//! 3. [`derive`](mod@derive) — every expression the entry points need (per joint
+//!    `u_i1`, `u_i2`, `s*`, gravity and their partials, pruned by the facts; frames and
+//!    Jacobian), built once, normalised, and the table of entry points
+//!    ([`derive::EntryPoint`]: name, [`derive::Order`], code, outputs, operation counts);
+//! 4. printers of that table: [`emit`] — Rust tokens implementing the runtime's traits,
+//!    for [`expand`] (the `robot!` macro) and for `swingarm compile` alike — and
+//!    [`formulas`].
 //!
 //! ```text
-//! emit::arm(&model, &declaration)  =  derive(model)  →  emit_block per entry point  →  quote!
+//! source_file(model)  =  derive(model)?  →  emit::source_file(&derivation)?
 //! ```
 //!
 //! ```
@@ -40,10 +44,12 @@ pub mod angle;
 pub mod derive;
 pub mod describe;
 pub mod diagnostic;
+pub mod doc;
 pub mod emit;
 pub mod expand;
 pub mod expr;
 pub mod formulas;
+pub mod fresh;
 pub mod kinematics;
 pub mod model;
 pub mod ring;
@@ -52,8 +58,10 @@ pub mod trig;
 use std::path::Path;
 
 pub use angle::Angle;
-pub use describe::{Described, parse_toml};
+pub use derive::{DeriveError, derive};
+pub use describe::{Declaration, Described, parse_toml};
 pub use diagnostic::{Diagnostic, Errors, Severity};
+pub use emit::EmitError;
 pub use expand::robot_macro;
 pub use model::{Convention, DhRow, Geometry, Limits, Link, Model, Transform};
 
@@ -64,4 +72,29 @@ pub use model::{Convention, DhRow, Geometry, Limits, Link, Model, Transform};
 /// one error naming the path and the problem; an oversized file is refused unread.
 pub fn load(path: &Path) -> Result<Described, Errors> {
     describe::load(path, &path.display().to_string()).described
+}
+
+/// Why a validated model could not be compiled.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CompileError {
+    /// Its numbers cannot be carried through the derivation.
+    #[error("{arm}: {error}")]
+    Derive {
+        /// The arm.
+        arm: String,
+        /// What went wrong.
+        error: DeriveError,
+    },
+    /// The emitted code could not be made a source file.
+    #[error(transparent)]
+    Emit(#[from] EmitError),
+}
+
+/// The formatted source file of `model` (see [`emit::source_file`]), derived once.
+pub fn source_file(model: &Model, source: &str, command: &str) -> Result<String, CompileError> {
+    let derivation = derive(model).map_err(|error| CompileError::Derive {
+        arm: model.name.clone(),
+        error,
+    })?;
+    Ok(emit::source_file(&derivation, source, command)?)
 }

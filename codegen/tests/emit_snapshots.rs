@@ -1,47 +1,52 @@
-//! Snapshots of formatted compiler output, one fixture per case: the code emitted for a
-//! one-joint pendulum, and what a failed expansion emits (errors, then the stub).
+//! Snapshots of formatted compiler output, one fixture per case as logos keeps them:
+//! each description in `tests/emit/` and the code emitted for it, and what a failed
+//! expansion emits (its errors, then the stub of the arm).
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
 
-use quote::quote;
+use std::path::{Path, PathBuf};
 
-const PENDULUM: &str = r#"
-name = "Pendulum"
-summary = "One 1 m link of 2 kg turning about a horizontal axis, twisted a quarter turn"
-convention = "dh-paul"
-gravity_up = [0.0, 9.8, 0.0]
+use proc_macro2::TokenStream;
 
-[[link]]
-a = 1.0
-d = 0.0
-alpha = "pi/2"
-mass = 2.0
-com = [-0.5, 0.0, 0.0]
-limits = ["-pi", "pi"]
-"#;
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/emit")
+        .join(name)
+}
 
-#[test]
-fn pendulum_code() {
-    let model = match swingarm_codegen::parse_toml(PENDULUM, "pendulum.toml") {
+/// The source file the compiler writes for `tests/emit/CASE.toml`.
+fn emitted(case: &str) -> String {
+    let path = fixture(&format!("{case}.toml"));
+    let model = match swingarm_codegen::load(&path) {
         Ok(described) => described.model,
         Err(errors) => panic!("{errors}"),
     };
-    let source = swingarm_codegen::emit::source_file(
-        &model,
-        "pendulum.toml",
-        "cargo swingarm compile pendulum.toml",
-    );
-    insta::assert_snapshot!(source);
+    let source = format!("{case}.toml");
+    let command = format!("cargo swingarm compile {source}");
+    swingarm_codegen::source_file(&model, &source, &command).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// One test and one snapshot per description.
+macro_rules! cases {
+    ($($case:ident),* $(,)?) => {$(
+        #[test]
+        fn $case() {
+            insta::assert_snapshot!(stringify!($case), emitted(stringify!($case)));
+        }
+    )*};
+}
+
+cases!(pendulum, axis_aligned);
+
+/// `tests/emit/broken.tokens` expanded: its errors, then the stub of the arm.
 #[test]
-fn failed_expansion() {
-    let expanded = swingarm_codegen::robot_macro(quote! {
-        /// An arm with two mistakes.
-        pub struct Broken { convention: "dh-paul", gravity_up: [0.0, 0.0, 0.0], links: [
-            { a: 1.0, d: 0.0, alpha: "pi/", mass: 1.0, com: [0.0, 0.0, 0.0], limits: free },
-        ] }
-    });
+fn broken() {
+    let text = std::fs::read_to_string(fixture("broken.tokens")).unwrap_or_else(|e| panic!("{e}"));
+    let input: TokenStream = text.parse().unwrap_or_else(|e| panic!("{e}"));
+    let expanded = swingarm_codegen::robot_macro(input);
     let file = syn::parse2::<syn::File>(expanded).map(|f| prettyplease::unparse(&f));
-    insta::assert_snapshot!(file.unwrap_or_else(|e| format!("not a file: {e}")));
+    insta::assert_snapshot!(
+        "broken",
+        file.unwrap_or_else(|e| format!("not a file: {e}"))
+    );
 }

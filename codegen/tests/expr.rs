@@ -105,8 +105,142 @@ fn arena_and_trig_forms_agree_on_the_bundled_robots() {
 #[test]
 fn emission_is_deterministic() {
     let model = load("k1207i.toml");
-    let declaration = swingarm_codegen::emit::declaration_of(&model);
-    let first = swingarm_codegen::emit::arm(&model, &declaration).to_string();
-    let second = swingarm_codegen::emit::arm(&model, &declaration).to_string();
+    let declaration = swingarm_codegen::describe::declaration_of(&model);
+    let emit = || match swingarm_codegen::derive(&model) {
+        Ok(derivation) => swingarm_codegen::emit::arm(&derivation, &declaration).to_string(),
+        Err(e) => panic!("{e}"),
+    };
+    let (first, second) = (emit(), emit());
     assert_eq!(first, second);
+}
+
+/// The lines of the function `name` (from its signature to its closing brace) in a
+/// formatted source file.
+fn function<'a>(lines: &[&'a str], name: &str) -> Vec<&'a str> {
+    let signature = format!("    pub fn {name}(");
+    let start = lines
+        .iter()
+        .position(|l| l.starts_with(&signature))
+        .unwrap_or_else(|| panic!("no function {name}"));
+    let end = (start..lines.len())
+        .find(|&k| lines[k] == "    }")
+        .unwrap_or(lines.len());
+    lines[start..=end.min(lines.len() - 1)].to_vec()
+}
+
+/// The identifiers and numbers of a line.
+fn words(line: &str) -> impl Iterator<Item = &str> {
+    line.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '.'))
+        .filter(|w| !w.is_empty())
+}
+
+/// Generated code reads as a diff: editing one mass of the K-1207i (link 3's, 11.113 kg
+/// to 12.0 kg) changes only the lines that depend on it. The bound: the file keeps every
+/// line in place; a changed line holds a value the edit changed (a new number, or the
+/// name of a node whose value changed: anonymous nodes are named by what they compute);
+/// and everything that cannot depend on link 3's mass — the terms, swing angles and
+/// partials of joints 4 to 7 (`s*_3` … `s*_6` carry links 4 to 7 only), the hand pose
+/// and the Jacobian — is unchanged to the byte. (The normalisation divides the masses by
+/// a power of two near their total, 32 kg here before and after; an edit that crosses a
+/// power of two rescales every moment and so every swing term.)
+#[test]
+fn a_mass_changes_only_the_lines_that_depend_on_it() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/k1207i.toml");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(text.matches("mass = 11.113\n").count(), 1);
+    let edited = text.replace("mass = 11.113\n", "mass = 12.0\n");
+    let emit = |text: &str| {
+        let model = match swingarm_codegen::parse_toml(text, "k1207i.toml") {
+            Ok(described) => described.model,
+            Err(errors) => panic!("{errors}"),
+        };
+        swingarm_codegen::source_file(&model, "k1207i.toml", "-").unwrap_or_else(|e| panic!("{e}"))
+    };
+    let (before, after) = (emit(&text), emit(&edited));
+    let (old, new): (Vec<&str>, Vec<&str>) = (before.lines().collect(), after.lines().collect());
+    assert_eq!(old.len(), new.len(), "the edit moves no line");
+    let known: std::collections::HashSet<&str> = old.iter().flat_map(|l| words(l)).collect();
+    let mut changed = 0;
+    for (k, (a, b)) in old.iter().zip(&new).enumerate() {
+        if a != b {
+            changed += 1;
+            assert!(
+                words(b).any(|w| !known.contains(w)),
+                "line {} changed without a changed value:\n- {a}\n+ {b}",
+                k + 1
+            );
+        }
+    }
+    assert!(changed > 0 && new.iter().any(|l| l.trim() == "mass: 12.0,"));
+    let mut untouched = vec!["hand_pose_of".to_string(), "jacobian_of".to_string()];
+    for joint in 4..=7 {
+        for prefix in ["terms", "value", "gradient", "hessian"] {
+            untouched.push(format!("{prefix}_joint_{joint}"));
+        }
+    }
+    for name in &untouched {
+        assert_eq!(function(&old, name), function(&new, name), "{name} changed");
+    }
+}
+
+/// Issue class "numbers that validate but break the arithmetic": models past the
+/// admissible ranges, built directly (as an API user may), with masses, lengths and
+/// gravity from 5e-324 to 1e308. The compiler never panics and never prints NaN or an
+/// infinity: it derives (the swing terms are normalised, so masses and gravity of any
+/// finite magnitude derive) or it answers an error naming the problem.
+#[test]
+fn numbers_that_break_the_arithmetic_are_derived_or_refused() {
+    let planar = load("planar3r.toml");
+    let mut cases: Vec<(String, swingarm_codegen::Model)> = Vec::new();
+    for mass in [1e308, 1e155, 1e-160, 5e-324, f64::MAX] {
+        let mut m = planar.clone();
+        m.links.iter_mut().for_each(|l| l.mass = mass);
+        cases.push((format!("masses {mass:e}"), m.clone()));
+        m.links[1].mass = 1.0;
+        cases.push((format!("masses {mass:e} and 1"), m));
+    }
+    for length in [1e308, 1e200, 1e-300] {
+        let mut m = planar.clone();
+        for link in &mut m.links {
+            link.geometry = swingarm_codegen::Geometry::Transform(swingarm_codegen::Transform {
+                translation: [length, 0.0, 0.0],
+                ..swingarm_codegen::Transform::IDENTITY
+            });
+            link.com = [-length / 2.0, 0.0, 0.0];
+        }
+        cases.push((format!("lengths {length:e}"), m));
+    }
+    for gravity in [1e-170, 5e-324, 1e300, f64::MAX] {
+        let mut m = planar.clone();
+        m.gravity_up = [0.0, gravity, gravity];
+        cases.push((format!("gravity {gravity:e}"), m));
+    }
+    let mut m = planar.clone();
+    m.links[2].mass = f64::NAN;
+    cases.push(("a NaN mass".to_string(), m));
+    let mut m = planar.clone();
+    m.gravity_up = [0.0; 3];
+    cases.push(("no gravity".to_string(), m));
+    let finite = |text: &str| !text.contains("NaN") && !text.contains("inf");
+    for (what, model) in &cases {
+        let formulas = swingarm_codegen::formulas::formulas(
+            model,
+            None,
+            swingarm_codegen::formulas::Style::Text,
+        );
+        let source = swingarm_codegen::source_file(model, "hostile.toml", "-");
+        match (&formulas, &source) {
+            (Ok(f), Ok(s)) => {
+                // Doc comments speak of NaN; code and formulas never hold one.
+                let code = s.lines().filter(|l| !l.trim_start().starts_with("//"));
+                let bad: Vec<&str> = code.chain(f.lines()).filter(|l| !finite(l)).collect();
+                assert!(bad.is_empty(), "{what}: {bad:?}");
+            }
+            (Err(a), Err(b)) => assert!(!a.to_string().is_empty() && !b.to_string().is_empty()),
+            _ => panic!(
+                "{what}: formulas {formulas:?} but code {:?}",
+                source.map(|_| ())
+            ),
+        }
+    }
 }

@@ -8,11 +8,25 @@
 //! term by term (Eqs. 44, 49). The strings below are the paper's equations in the
 //! printer's spelling (`15cos(q2)` for `15 cos(q_2)`), in the paper's term order.
 
+#![allow(clippy::panic, reason = "a test fails by panicking")]
+
 use std::path::Path;
 
-use swingarm_codegen::formulas::{Entry, Form, Style, formulas, joint_formulas};
+use swingarm_codegen::formulas::{Entry, Form, JointFormulas, Style};
 use swingarm_codegen::trig::{JointFacts, facts, swing_polynomials};
 use swingarm_codegen::{Errors, Model, load, parse_toml};
+
+/// The formulas of a model whose numbers derive (every one here does).
+fn formulas(model: &Model, joint: Option<usize>, style: Style) -> String {
+    swingarm_codegen::formulas::formulas(model, joint, style)
+        .unwrap_or_else(|e| panic!("{}: {e}", model.name))
+}
+
+/// Every joint's formulas of a model whose numbers derive.
+fn joint_formulas(model: &Model) -> Vec<JointFormulas> {
+    swingarm_codegen::formulas::joint_formulas(model)
+        .unwrap_or_else(|e| panic!("{}: {e}", model.name))
+}
 
 /// The bundled description `file`.
 fn robot(file: &str) -> Result<Model, Errors> {

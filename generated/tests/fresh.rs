@@ -1,8 +1,9 @@
-//! The checked-in files are what the compiler emits now.
+//! The checked-in files are what the compiler emits now: a stale one is rewritten and
+//! the test fails naming it (`swingarm_codegen::fresh`), so that the next run passes.
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// (description, checked-in file), both relative to the workspace root.
 const BUNDLED: [(&str, &str); 5] = [
@@ -15,23 +16,28 @@ const BUNDLED: [(&str, &str); 5] = [
 
 #[test]
 fn checked_in_code_is_fresh() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut stale = Vec::new();
-    for (description, file) in BUNDLED {
-        let command = format!("cargo swingarm compile {description} -o {file}");
-        let model = match swingarm_codegen::load(&root.join(description)) {
-            Ok(described) => described.model,
-            Err(errors) => panic!("{description} must load:\n{errors}"),
-        };
-        let expected = swingarm_codegen::emit::source_file(&model, description, &command);
-        let actual = std::fs::read_to_string(root.join(file)).unwrap_or_default();
-        if actual != expected {
-            stale.push(command);
-        }
-    }
-    assert!(
-        stale.is_empty(),
-        "generated code is stale; regenerate it from the workspace root with:\n{}",
-        stale.join("\n")
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = manifest.parent().unwrap_or(manifest);
+    let files: Vec<(PathBuf, String, String)> = BUNDLED
+        .iter()
+        .map(|(description, file)| {
+            let command = format!("cargo swingarm compile {description} -o {file}");
+            let model = match swingarm_codegen::load(&root.join(description)) {
+                Ok(described) => described.model,
+                Err(errors) => panic!("{description} must load:\n{errors}"),
+            };
+            match swingarm_codegen::source_file(&model, description, &command) {
+                Ok(text) => (root.join(file), text, command),
+                Err(error) => panic!("{description} must compile:\n{error}"),
+            }
+        })
+        .collect();
+    let fresh = swingarm_codegen::fresh::ensure_all(
+        files
+            .iter()
+            .map(|(p, t, c)| (p.as_path(), t.as_str(), c.as_str())),
     );
+    if let Err(stale) = fresh {
+        panic!("{stale}");
+    }
 }

@@ -265,3 +265,48 @@ fn the_file_form_reads_the_file_and_tracks_it() {
     assert!(missing.contains(message), "{missing}");
     assert!(!missing.contains("include_str"), "{missing}");
 }
+
+#[test]
+fn the_file_form_names_the_arm_as_declared() {
+    let text = robot_macro(quote!(pub struct Planar = "../robots/planar3r.toml";)).to_string();
+    assert!(
+        text.contains("fn name (& self) -> & str { \"Planar\" }"),
+        "{text}"
+    );
+    assert!(text.contains("Planar: swing angles (Eq. 6)"), "{text}");
+    assert!(!text.contains("Planar3R"), "{text}");
+}
+
+#[test]
+fn a_file_error_says_error_once() {
+    let expanded =
+        robot_macro(quote!(pub struct Arm = "tests/ui/fixtures/negative_mass.toml")).to_string();
+    assert!(
+        expanded.contains("negative_mass.toml:9:8: link 1: `mass` must be >= 0"),
+        "{expanded}"
+    );
+    assert!(!expanded.contains(": error:"), "{expanded}");
+}
+
+#[test]
+fn a_failed_expansion_stubs_every_item_of_the_arm() {
+    let expanded = robot_macro(quote! {
+        pub struct Arm { convention: "dh-paul", gravity_up: [0.0, 9.8, 0.0], links: [
+            { a: 1.0, d: 0.0, alpha: 0.0, mass: -1.0, com: [0.0, 0.0, 0.0], limits: free },
+            { a: 1.0, d: 0.0, alpha: "pi/", mass: 1.0, com: [0.0, 0.0, 0.0], limits: free },
+        ] }
+    })
+    .to_string();
+    assert_eq!(expanded.matches("compile_error").count(), 2, "{expanded}");
+    for item in [
+        "impl :: swingarm :: Arm < 2 > for Arm",
+        "impl :: swingarm :: Kinematics < 2 > for Arm",
+        "impl :: swingarm :: SwingAngles < 2 > for Arm",
+        "pub const CHAIN : :: swingarm :: Chain < 2 >",
+        "pub fn hessian_joint_2",
+        "pub fn hessians_into",
+        "pub fn jacobian_of",
+    ] {
+        assert!(expanded.contains(item), "{item} in {expanded}");
+    }
+}

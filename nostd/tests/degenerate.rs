@@ -4,13 +4,14 @@
 //! (Eq. 7), an arm folded onto itself — every generated entry point, every control-rate
 //! runtime function ([`swingarm_nostd_check::cycle`]) and the numeric reference return
 //! finite numbers or an error value; and at the case itself the swing angle says which
-//! case it is.
+//! case it is. A configuration that is not finite is its own case, `Invalid`, from
+//! generated code (the flat entry points then write zeros) and the reference alike.
 
 #![allow(clippy::panic, reason = "a test fails by panicking")]
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use swingarm::{Config, Joint, Kinematics, Reference, Swing, SwingAngles};
+use swingarm::{Config, Joint, Kinematics, Reference, Swing, SwingAngles, SwingState};
 use swingarm_generated::{K1207i, Planar3R};
 use swingarm_nostd_check::cycle;
 
@@ -166,4 +167,36 @@ fn toward_an_arm_folded_onto_itself() {
     // The K-1207i's elbow folded: joints 4 and 6 at their limits' ends.
     let q = Config::<7>::from([0.3, -1.9, -2.0, -3.051, 1.0, -2.967, 0.7]);
     sweep(&K1207i, q, 4, "the K-1207i folded at joints 4 and 6");
+}
+
+#[test]
+fn a_configuration_that_is_not_finite_is_invalid() {
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for k in 0..7 {
+            let mut q = [0.3, -1.9, -2.0, -1.1, 1.0, -0.4, 0.7];
+            q[k] = bad;
+            let config = Config::<7>::from(q);
+            for joint in Joint::<7>::all() {
+                classified(&K1207i, joint.number(), &config, "invalid");
+                assert_eq!(K1207i.swing_angle(joint, &config), Swing::Invalid);
+                assert_eq!(K1207i.swing_gradient(joint, &config), Swing::Invalid);
+            }
+            let (mut theta, mut gradient, mut hessian) = ([1.0; 7], [1.0; 49], [1.0; 343]);
+            let states = K1207i::hessians_into(&q, &mut theta, &mut gradient, &mut hessian);
+            assert_eq!(states, [SwingState::Invalid; 7], "q = {q:?}");
+            let written = theta.iter().chain(&gradient).chain(&hessian);
+            assert!(written.into_iter().all(|&x| x == 0.0), "zeros at q = {q:?}");
+            let mut theta = [1.0; 7];
+            assert_eq!(
+                K1207i::values_into(&q, &mut theta),
+                [SwingState::Invalid; 7]
+            );
+            assert_eq!(theta, [0.0; 7]);
+        }
+        let q = Config::<2>::new(0.4, bad);
+        classified(&Tower, 1, &q, "invalid");
+        classified(&Tower, 2, &q, "invalid");
+        let q = Config::<3>::new(bad, 0.4, 0.3);
+        classified(&Planar3R, 3, &q, "invalid");
+    }
 }

@@ -1,7 +1,8 @@
 //! Cross-checks of compiled arms against the numeric reference: every joint, every
 //! entry point, value, gradient and Hessian, and the hand pose and Jacobian, at 1000
 //! pseudo-random configurations within limits, to 1e-10 (relative, with an absolute floor
-//! near zero).
+//! near zero); and at configurations that are not finite (NaN or an infinity in each
+//! joint), `Swing::Invalid` from every swing-angle entry point of both.
 
 use swingarm::{Arm, Config, Joint, Kinematics, Reference, Swing, SwingAngles};
 
@@ -63,6 +64,53 @@ fn kind<D>(swing: &Swing<D>) -> &'static str {
     }
 }
 
+/// `q` with joint `k` (zero-based) set to each value that is not finite.
+fn not_finite<const N: usize>(q: Config<N>) -> impl Iterator<Item = Config<N>> {
+    (0..N).flat_map(move |k| {
+        [f64::NAN, f64::INFINITY, f64::NEG_INFINITY].map(|x| {
+            let mut bad = q;
+            bad[k] = x;
+            bad
+        })
+    })
+}
+
+/// Every swing-angle entry point of `arm` answers `Invalid` for every joint of a
+/// configuration that is not finite, as the reference `reference` does.
+pub fn invalid_everywhere<const N: usize, A>(arm: &A, q: Config<N>)
+where
+    A: Arm<N> + SwingAngles<N>,
+{
+    for bad in not_finite(q) {
+        let what = |entry: &str| format!("{} {entry} at q = {bad:?}", arm.name());
+        let all = [arm.swing_angles(&bad).map(|s| s.state())]
+            .into_iter()
+            .chain([arm.swing_gradients(&bad).map(|s| s.state())])
+            .chain([arm.swing_hessians(&bad).map(|s| s.state())]);
+        for states in all {
+            assert!(
+                states.iter().all(|s| *s == swingarm::SwingState::Invalid),
+                "{}: {states:?}",
+                what("all joints")
+            );
+        }
+        for joint in Joint::<N>::all() {
+            for swing in [
+                arm.swing_angle(joint, &bad).state(),
+                arm.swing_gradient(joint, &bad).state(),
+                arm.swing_hessian(joint, &bad).state(),
+            ] {
+                assert_eq!(
+                    swing,
+                    swingarm::SwingState::Invalid,
+                    "{}",
+                    what("one joint")
+                );
+            }
+        }
+    }
+}
+
 /// Holds `arm` to `reference` at 1000 configurations drawn from `seed`, to 1e-10.
 pub fn cross_check<const N: usize, A>(arm: &A, reference: &Reference<N>, seed: u64)
 where
@@ -87,8 +135,12 @@ where
 {
     let mut sampler = Sampler::new(seed);
     let limits = reference.chain().limits();
-    for _ in 0..1000 {
+    for round in 0..1000 {
         let q: Config<N> = sampler.config(&limits);
+        if round == 0 {
+            invalid_everywhere(arm, q);
+            invalid_everywhere(reference, q);
+        }
         let (values, gradients, hessians) = (
             arm.swing_angles(&q),
             arm.swing_gradients(&q),

@@ -8,8 +8,8 @@ use super::random_arm::ArmSpec;
 /// `(seed, joints)` of each fixture; fixture `K` is entry `K − 1`.
 pub const FIXTURES: [(u64, usize); 4] = [(11, 2), (23, 3), (37, 4), (41, 5)];
 
-/// The environment variable that makes the freshness test rewrite the fixtures.
-pub const UPDATE: &str = "SWINGARM_UPDATE_FIXTURES";
+/// The command that rewrites the fixtures (the freshness test does, when they are stale).
+pub const COMMAND: &str = "cargo test --test fixtures_fresh";
 
 /// One fixture: its type name, files (relative to the workspace root) and contents.
 pub struct Fixture {
@@ -31,8 +31,8 @@ pub fn fixture(number: usize, (seed, joints): (u64, usize)) -> Fixture {
     let spec = ArmSpec::sampled(&mut Sampler::new(seed), joints);
     let toml_path = format!("tests/fixtures/random_arm_{number}.toml");
     let rust_path = format!("tests/fixtures/random_arm_{number}.rs");
-    let command = format!("{UPDATE}=1 cargo test --test fixtures_fresh");
-    let rust = swingarm_codegen::emit::source_file(&spec.model(&name), &toml_path, &command);
+    let rust = swingarm_codegen::source_file(&spec.model(&name), &toml_path, COMMAND)
+        .unwrap_or_else(|e| e.to_string());
     Fixture {
         toml: spec.toml(&name),
         name,

@@ -55,6 +55,7 @@
 //! offending value or key (a missing field points at its table: line 1 for the top level,
 //! the `[[link]]` header for a link).
 
+pub mod declaration;
 mod inertia;
 mod load;
 pub mod raw;
@@ -63,6 +64,7 @@ mod toml;
 pub mod urdf;
 pub mod validate;
 
+pub use self::declaration::{Declaration, declaration_of};
 pub use self::load::{Loaded, load};
 pub use self::toml::Span;
 pub use self::validate::{MAX_JOINTS, Problem, Validated, validate};

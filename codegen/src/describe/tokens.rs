@@ -46,11 +46,11 @@ use syn::parse::{ParseStream, Parser};
 use syn::{Attribute, Ident, Lit, LitStr, Token, Visibility};
 
 use self::value::{Entry, Value, entries};
+use super::declaration::Declaration;
 use super::raw::{
     INERTIA_KEYS, LINK_KEYS, Located, RawAngle, RawArm, RawInertia, RawLimits, RawLink,
 };
 use super::validate::{Validated, validate};
-use crate::emit::Declaration;
 
 /// The fields the inline form allows at its top level, in documentation order.
 pub const INLINE_KEYS: &[&str] = &["summary", "convention", "gravity_up", "links"];

@@ -1,20 +1,11 @@
 //! The `CHAIN` constant: the description's numbers as a `::swingarm::Chain` literal, with
 //! exact cosines and sines.
 
-use proc_macro2::{Literal, TokenStream};
+use proc_macro2::TokenStream;
 use quote::quote;
 
+use super::print::float;
 use crate::model::{Limits, Model, Transform};
-
-/// A float literal with its sign as an operator.
-pub(super) fn float(value: f64) -> TokenStream {
-    let lit = Literal::f64_unsuffixed(value.abs());
-    if value < 0.0 {
-        quote!(-#lit)
-    } else {
-        quote!(#lit)
-    }
-}
 
 fn vector(v: &[f64; 3]) -> TokenStream {
     let entries = v.iter().map(|&x| float(x));

@@ -4,12 +4,15 @@
 //! constants fold, sums and products flatten, like terms collect, exact zeros and ones
 //! vanish — and a memo map returns the existing node for a structurally equal one, so
 //! common subexpressions are shared by construction and topological order is the arena
-//! order. Differentiation is exact and memoised.
+//! order. Differentiation is exact and memoised. [`schedule`] turns the nodes an entry
+//! point reads into straight-line [`Code`].
 
+mod code;
 mod cse;
-mod emit;
+mod schedule;
 
-pub use emit::{Emitted, Scope, Segment, emit_block, emit_segments};
+pub use code::{Code, Expr, Let, Name, Trig};
+pub use schedule::{Names, Scope, Segment, schedule};
 
 use std::collections::{BTreeMap, HashMap};
 
@@ -50,6 +53,9 @@ pub struct Arena {
     deps: Vec<u64>,
     memo: HashMap<Node, Id>,
     derivatives: HashMap<(Id, u16), Id>,
+    /// Whether some constant came out infinite or NaN (an overflow of the description's
+    /// numbers); it is stored as 0 and [`Arena::overflowed`] says so.
+    overflowed: bool,
 }
 
 impl Arena {
@@ -61,6 +67,12 @@ impl Arena {
     /// The node `id` names.
     pub fn node(&self, id: Id) -> &Node {
         &self.nodes[id.index()]
+    }
+
+    /// Whether a constant overflowed to infinity or NaN while the arena was built (see
+    /// [`Arena::number`]); a derivation refuses such an arena.
+    pub fn overflowed(&self) -> bool {
+        self.overflowed
     }
 
     /// The number of nodes.
@@ -110,10 +122,18 @@ impl Arena {
         id
     }
 
-    /// The constant `value`.
+    /// The constant `value`. A value that is not finite (numbers too large for `f64`
+    /// multiplied or added) is recorded, for [`Arena::overflowed`], and stands as 0: the
+    /// arena is then not to be emitted.
     pub fn number(&mut self, value: f64) -> Id {
-        debug_assert!(value.is_finite(), "constants are finite");
-        let value = if value == 0.0 { 0.0 } else { value };
+        if !value.is_finite() {
+            self.overflowed = true;
+        }
+        let value = if value == 0.0 || !value.is_finite() {
+            0.0
+        } else {
+            value
+        };
         self.intern(Node::Num(value.to_bits()))
     }
 
@@ -271,16 +291,27 @@ impl Arena {
         values
     }
 
-    /// The arithmetic operations needed to compute `roots` once, sharing every node (an
-    /// n-ary sum or product costs n − 1); sines and cosines are not counted.
+    /// The arithmetic operations needed to compute `roots` once, sharing every node: the
+    /// binary operations as written (an n-ary sum costs n − 1, a product one fewer than
+    /// its factors and its coefficient unless that is ±1; a negation is free), as
+    /// [`Expr::operations`] counts them. Sines and cosines are not counted.
     pub fn operation_count(&self, roots: &[Id]) -> usize {
         self.reachable(roots)
             .iter()
-            .map(|&id| match self.node(id) {
-                Node::Add(children) | Node::Mul(children) => children.len() - 1,
-                _ => 0,
-            })
+            .map(|&id| self.own_operations(id))
             .sum()
+    }
+
+    /// The binary operations node `id` itself performs as written.
+    fn own_operations(&self, id: Id) -> usize {
+        match self.node(id) {
+            Node::Add(children) => children.len() - 1,
+            Node::Mul(children) => {
+                let unit = self.constant(children[0]).is_some_and(|c| c.abs() == 1.0);
+                children.len() - 1 - usize::from(unit)
+            }
+            _ => 0,
+        }
     }
 
     /// The operations `roots` would cost written out as trees, nothing shared: the size
@@ -289,7 +320,7 @@ impl Arena {
         let mut cost = vec![0u64; self.nodes.len()];
         for (i, node) in self.nodes.iter().enumerate() {
             if let Node::Add(children) | Node::Mul(children) = node {
-                let own = children.len() as u64 - 1;
+                let own = self.own_operations(Id(i as u32)) as u64;
                 cost[i] = children
                     .iter()
                     .fold(own, |sum, c| sum.saturating_add(cost[c.index()]));

@@ -22,10 +22,11 @@ mod print;
 mod render;
 mod text;
 
+use crate::derive::{Canonical, DeriveError, canonical};
 use crate::model::Model;
-use crate::trig::{JointFacts, TrigPoly, joint_facts, swing_polynomials};
+use crate::trig::{JointFacts, TrigPoly};
 
-pub use render::formulas;
+pub use render::{formulas, render};
 
 /// The most terms an expanded numerator or denominator may have; a joint with a larger
 /// one is printed in a structured form.
@@ -117,28 +118,27 @@ impl JointFormulas {
     }
 }
 
-/// The formulas of every joint of `model`, base to hand.
-pub fn joint_formulas(model: &Model) -> Vec<JointFormulas> {
-    selected_formulas(model, None)
+/// The formulas of every joint of `model`, base to hand; an error where its numbers
+/// cannot be carried through `f64` (see [`crate::derive::normalise`]).
+pub fn joint_formulas(model: &Model) -> Result<Vec<JointFormulas>, DeriveError> {
+    Ok(selected_formulas(&canonical(model)?, None))
 }
 
-/// The formulas of joint `joint` (zero-based) only, or of every joint for `None`.
-fn selected_formulas(model: &Model, joint: Option<usize>) -> Vec<JointFormulas> {
-    let n = model.dof();
-    swing_polynomials(model)
-        .into_iter()
+/// The formulas of joint `joint` (zero-based) only, or of every joint for `None`, in
+/// physical units.
+fn selected_formulas(canonical: &Canonical, joint: Option<usize>) -> Vec<JointFormulas> {
+    (canonical.physical.iter().zip(&canonical.facts))
         .enumerate()
         .filter(|(i, _)| joint.is_none_or(|j| j == *i))
-        .map(|(joint, terms)| {
-            let facts = joint_facts(joint, n, &terms);
-            let [gx, gy, _] = terms.gravity;
-            let [sx, sy, _] = terms.s_star;
+        .map(|(joint, (terms, facts))| {
+            let [gx, gy, _] = terms.gravity.clone();
+            let [sx, sy, _] = terms.s_star.clone();
             shape(JointFormulas {
                 joint,
-                facts,
+                facts: facts.clone(),
                 form: Form::Zero,
-                u1: terms.u1,
-                u2: terms.u2,
+                u1: terms.u1.clone(),
+                u2: terms.u2.clone(),
                 factor: 1.0,
                 gravity: [gx, gy],
                 s_star: [sx, sy],

@@ -6,13 +6,21 @@ use std::fmt::Write as _;
 use super::number::Number;
 use super::print::{self, fraction, grouped, joint_variable};
 use super::{Entry, Form, JointFormulas, Style, selected_formulas};
+use crate::derive::{Canonical, DeriveError, canonical};
 use crate::model::Model;
 use crate::trig::TrigPoly;
 
 /// The formulas of `model`: a header naming the robot, then joint `joint` (zero-based)
 /// or, for `None`, every joint, numbered from 1. A joint that does not exist gets a line
-/// saying which do.
-pub fn formulas(model: &Model, joint: Option<usize>, style: Style) -> String {
+/// saying which do. An error where the model's numbers cannot be carried through `f64`
+/// (see [`crate::derive::normalise`]): a formula never shows an infinity or NaN.
+pub fn formulas(model: &Model, joint: Option<usize>, style: Style) -> Result<String, DeriveError> {
+    Ok(render(&canonical(model)?, joint, style))
+}
+
+/// [`formulas`] from a canonical form already derived (as the emitter has one).
+pub fn render(canonical: &Canonical, joint: Option<usize>, style: Style) -> String {
+    let model = &canonical.model;
     let mut out = header(model, style);
     if let Some(j) = joint.filter(|&j| j >= model.dof()) {
         let line = format!(
@@ -23,7 +31,7 @@ pub fn formulas(model: &Model, joint: Option<usize>, style: Style) -> String {
         let _ = writeln!(out, "\n{}{line}", comment(style));
         return out;
     }
-    for formulas in selected_formulas(model, joint) {
+    for formulas in selected_formulas(canonical, joint) {
         out.push('\n');
         out.push_str(&formulas.render(style));
     }
