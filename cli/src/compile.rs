@@ -33,7 +33,11 @@ pub fn run(args: &CompileArgs) -> Result<String, CliError> {
         Some(out) => format!("cargo swingarm compile {source} -o {}", out.display()),
         None => format!("cargo swingarm compile {source}"),
     };
-    let text = swingarm_codegen::emit::source_file(&model, &source, &command);
+    let derivation = swingarm_codegen::derive(&model).map_err(|source| CliError::Derive {
+        robot: model.name.clone(),
+        source,
+    })?;
+    let text = swingarm_codegen::emit::source_file(&derivation, &source, &command)?;
     if args.stats {
         note(format_args!(
             "{}: {} lines of Rust",
@@ -44,15 +48,12 @@ pub fn run(args: &CompileArgs) -> Result<String, CliError> {
             "{:<22} {:>12} {:>12} {:>12}",
             "entry point", "as trees", "shared", "after CSE"
         ));
-        for entry in swingarm_codegen::emit::statistics(&model) {
+        for entry in derivation.statistics() {
+            let ops = entry.operations;
+            let tree = ops.tree.map_or_else(|| "-".to_string(), |t| t.to_string());
             note(format_args!(
                 "{:<22} {:>12} {:>12} {:>12}",
-                entry.name,
-                entry
-                    .tree_operations
-                    .map_or_else(|| "-".to_string(), |t| t.to_string()),
-                entry.operations,
-                entry.emitted
+                entry.name, tree, ops.shared, ops.emitted
             ));
         }
     }

@@ -12,7 +12,7 @@ use swingarm::table::TableError;
 use swingarm::trajectory::TraceError;
 use swingarm::workspace::WorkspaceError;
 use swingarm_bridge::MAX_DOF;
-use swingarm_codegen::Errors;
+use swingarm_codegen::{DeriveError, EmitError, Errors};
 
 use crate::files::FileError;
 
@@ -22,6 +22,18 @@ pub enum CliError {
     /// A description that does not load: each diagnostic `FILE:LINE:COLUMN: error: …`.
     #[error("{0}")]
     Description(#[from] Errors),
+    /// An arm the compiler cannot derive closed forms for.
+    #[error("{robot}: {source}")]
+    Derive {
+        /// The arm's name.
+        robot: String,
+        /// Why.
+        #[source]
+        source: DeriveError,
+    },
+    /// Generated code that could not be formatted.
+    #[error(transparent)]
+    Emit(#[from] EmitError),
     /// An argument that does not fit the arm or the other arguments.
     #[error(transparent)]
     Argument(#[from] ArgumentError),

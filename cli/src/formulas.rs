@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use swingarm_codegen::Model;
 use swingarm_codegen::formulas::{Style, formulas};
 
-use crate::error::{ArgumentError, joint_of};
+use crate::error::joint_of;
 use crate::files::Inputs;
 use crate::{CliError, load};
 
@@ -26,20 +26,28 @@ pub struct FormulasArgs {
 /// Runs `formulas`: the text to print.
 pub fn run(args: &FormulasArgs) -> Result<String, CliError> {
     let model = load(&args.file, &mut Inputs::new())?;
-    Ok(render(&model, args.joint, args.latex)?)
+    render(&model, args.joint, args.latex)
 }
 
 /// The formulas of `model`, of joint `joint` only (numbered from 1, as the user typed
 /// it) or of every joint for `None`, in LaTeX when `latex` is set.
 ///
 /// A joint that does not exist is an error naming the valid range.
-pub fn render(model: &Model, joint: Option<usize>, latex: bool) -> Result<String, ArgumentError> {
+pub fn render(model: &Model, joint: Option<usize>, latex: bool) -> Result<String, CliError> {
     let joint = match joint {
         None => None,
         Some(j) => Some(joint_of(model, "--joint", j)? - 1),
     };
     let style = if latex { Style::Latex } else { Style::Text };
-    Ok(formulas(model, joint, style))
+    formulas(model, joint, style).map_err(|source| derive_error(model, source))
+}
+
+/// The error of an arm the compiler cannot derive.
+pub fn derive_error(model: &Model, source: swingarm_codegen::DeriveError) -> CliError {
+    CliError::Derive {
+        robot: model.name.clone(),
+        source,
+    }
 }
 
 #[cfg(test)]

@@ -229,12 +229,15 @@ type Stage = fn(&Robot, &mut Folder) -> Result<String, CliError>;
 /// The swing angles in closed form.
 fn formulas_section(robot: &Robot, folder: &mut Folder) -> Result<String, CliError> {
     let model = &robot.model;
-    folder.put("formulas.txt", formulas(model, None, Style::Text))?;
-    folder.put("formulas.tex", formulas(model, None, Style::Latex))?;
+    let printed = |joint, style| {
+        formulas(model, joint, style).map_err(|e| crate::formulas::derive_error(model, e))
+    };
+    folder.put("formulas.txt", printed(None, Style::Text)?)?;
+    folder.put("formulas.tex", printed(None, Style::Latex)?)?;
     Ok(format!(
         "### Swing angles\n\nJoint 1 (all joints in `{0}/formulas.txt`, LaTeX in `{0}/formulas.tex`):\n\n```text\n{1}```\n\n",
         robot.folder,
-        formulas(model, Some(0), Style::Text)
+        printed(Some(0), Style::Text)?
     ))
 }
 

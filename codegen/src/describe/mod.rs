@@ -64,6 +64,7 @@
 //! the `[[link]]` header for a link).
 
 pub mod bounds;
+pub mod declaration;
 mod ident;
 mod inertia;
 mod load;
@@ -75,6 +76,7 @@ pub mod tree;
 pub mod urdf;
 pub mod validate;
 
+pub use self::declaration::{Declaration, declaration_of};
 pub use self::load::{Loaded, Resolve, Unread, described, load, read_file};
 pub use self::toml::Span;
 pub use self::validate::{MAX_JOINTS, Problem, Validated, validate};

@@ -48,10 +48,10 @@ use syn::{Attribute, Ident, Lit, LitStr, Token, Visibility};
 pub use super::read::INLINE_KEYS;
 
 use self::value::entries;
+use super::declaration::Declaration;
 use super::raw::{Located, RawArm};
 use super::tree::Syntax;
 use super::validate::{Validated, validate};
-use crate::emit::Declaration;
 
 /// A `robot!` input whose declaration could be read.
 pub struct Declared {
