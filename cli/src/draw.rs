@@ -1,6 +1,8 @@
 //! SVG drawings of an arm at key configurations (like the paper's Figs. 1 and 5): the
 //! x–y projection of the frame origins as links, joints as circles, the base marked,
-//! panels side by side on one scale, written with plotters' SVG backend.
+//! panels side by side on one scale, axes in metres, written with plotters' SVG backend;
+//! the axes (`axes`) and the layout every figure declares (`layout`) are shared by the
+//! other figures.
 
 use plotters::backend::{DrawingBackend, SVGBackend};
 use plotters::coord::Shift;
@@ -13,6 +15,12 @@ use swingarm::{Arm, Config, Reference};
 
 use crate::files::Output;
 use crate::{CliError, note};
+
+pub(crate) mod axes;
+pub mod layout;
+
+use axes::{Frame, Labels};
+use layout::Layout;
 
 /// One panel: an arm drawn at a few configurations, in one failure mode.
 #[derive(Clone, Debug, PartialEq)]
@@ -111,24 +119,22 @@ pub(crate) fn write_svg(svg: Result<String, DrawError>, output: &Output) -> Resu
 const PLOT_WIDTH: f64 = 320.0;
 /// Tallest plot area of one panel (px).
 const PLOT_HEIGHT: f64 = 380.0;
-/// Room left of a plot for the y labels (px).
-const LEFT: i32 = 46;
+/// Room left of a plot for the y tick numbers and the axis label (px).
+const LEFT: i32 = axes::TICK_ROOM.1 + axes::LABEL_ROOM + 8;
 /// Room right of a plot (px).
 const RIGHT: i32 = 14;
-/// Room below a plot for the x labels (px).
-const BOTTOM: i32 = 28;
+/// Room below a plot for the x tick numbers and the axis label (px).
+const BOTTOM: i32 = axes::TICK_ROOM.0 + axes::LABEL_ROOM + 6;
 /// Font size of panel titles as plotters takes it (it writes `size / 1.24` px).
 const TITLE_FONT: f64 = 18.0;
-/// Font size of tick labels.
-const LABEL_FONT: f64 = 14.0;
 /// Font size of the caption.
 pub(crate) const CAPTION_FONT: f64 = 16.0;
 /// Height of a line of title or caption text (px).
 pub(crate) const LINE: i32 = 19;
 
-const LOCKED: RGBColor = RGBColor(31, 90, 160);
-const FREE: RGBColor = RGBColor(200, 90, 0);
-const FAILED: RGBColor = RGBColor(210, 20, 20);
+pub(crate) const LOCKED: RGBColor = RGBColor(31, 90, 160);
+pub(crate) const FREE: RGBColor = RGBColor(200, 90, 0);
+pub(crate) const FAILED: RGBColor = RGBColor(210, 20, 20);
 pub(crate) const INK: RGBColor = RGBColor(60, 60, 60);
 pub(crate) const GRID: RGBColor = RGBColor(225, 225, 225);
 const PATH: RGBColor = RGBColor(0, 140, 70);
@@ -163,28 +169,22 @@ impl View {
         View { x, y, scale }
     }
 
-    /// Plot size (px).
-    fn size(&self) -> (i32, i32) {
-        (
-            ((self.x.1 - self.x.0) * self.scale).round() as i32,
-            ((self.y.1 - self.y.0) * self.scale).round() as i32,
-        )
-    }
-
-    /// The pixel of a point in the plot whose top-left corner is `origin`.
-    fn pixel(&self, origin: BackendCoord, p: [f64; 2]) -> BackendCoord {
-        (
-            origin.0 + ((p[0] - self.x.0) * self.scale).round() as i32,
-            origin.1 + ((self.y.1 - p[1]) * self.scale).round() as i32,
-        )
+    /// The frame of a panel whose plot's top-left corner is `origin`.
+    fn frame(&self, origin: BackendCoord) -> Frame {
+        Frame {
+            origin,
+            x: self.x,
+            y: self.y,
+            scale: self.scale,
+        }
     }
 }
 
 /// A straight line in pixels, written as an SVG `<line>` (plotters' paths become
 /// `<polyline>`s, which the arms' links use).
-struct Rule {
-    ends: [BackendCoord; 2],
-    style: ShapeStyle,
+pub(crate) struct Rule {
+    pub(crate) ends: [BackendCoord; 2],
+    pub(crate) style: ShapeStyle,
 }
 
 impl<'a> PointCollection<'a, BackendCoord> for &'a Rule {
@@ -215,10 +215,24 @@ pub(crate) type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 /// What drawing on an [`Area`] may fail with.
 pub(crate) type AreaError = plotters::drawing::DrawingAreaErrorKind<std::io::Error>;
 
+/// A drawing as SVG text, with the frame of each panel (to draw more on it).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Rendered {
+    /// The SVG text, its layout declared.
+    pub(crate) svg: String,
+    /// Each panel's frame, left to right.
+    pub(crate) frames: Vec<Frame>,
+}
+
 /// The drawing as SVG text.
 pub fn svg(drawing: &Drawing) -> Result<String, DrawError> {
+    render(drawing).map(|rendered| rendered.svg)
+}
+
+/// The drawing as SVG text with the frames of its panels.
+pub(crate) fn render(drawing: &Drawing) -> Result<Rendered, DrawError> {
     let view = View::fit(drawing);
-    let (plot_w, plot_h) = view.size();
+    let (plot_w, plot_h) = view.frame((0, 0)).size();
     let panel_w = LEFT + plot_w + RIGHT;
     let count = drawing.panels.len().max(1) as i32;
     let width = (panel_w * count + RIGHT).max(420);
@@ -232,20 +246,27 @@ pub fn svg(drawing: &Drawing) -> Result<String, DrawError> {
     let caption = wrap(&drawing.caption, width - LEFT - RIGHT, CAPTION_FONT);
     let height = top + plot_h + BOTTOM + 10 + LINE * caption.len() as i32;
     let mut text = String::new();
+    let mut layout = Layout::default();
+    let mut frames = Vec::with_capacity(drawing.panels.len());
     {
         let root =
             SVGBackend::with_string(&mut text, (width as u32, height as u32)).into_drawing_area();
         root.fill(&WHITE).map_err(DrawError::of)?;
         for (k, (panel, title)) in drawing.panels.iter().zip(&titles).enumerate() {
-            let origin = (k as i32 * panel_w + LEFT, top);
-            draw_panel(&root, &view, origin, panel).map_err(DrawError::of)?;
-            lines(&root, title, (origin.0, 8), TITLE_FONT).map_err(DrawError::of)?;
+            let frame = view.frame((k as i32 * panel_w + LEFT, top));
+            draw_panel(&root, &frame, panel).map_err(DrawError::of)?;
+            lines(&root, title, (frame.origin.0, 8), TITLE_FONT).map_err(DrawError::of)?;
+            frame.declare(&mut layout);
+            frames.push(frame);
         }
         let below = (LEFT, top + plot_h + BOTTOM + 6);
         lines(&root, &caption, below, CAPTION_FONT).map_err(DrawError::of)?;
         root.present().map_err(DrawError::of)?;
     }
-    Ok(text)
+    Ok(Rendered {
+        svg: layout.insert_into(text),
+        frames,
+    })
 }
 
 /// Lines of text, the first with its top at `at`.
@@ -283,32 +304,21 @@ pub(crate) fn wrap(text: &str, width: i32, size: f64) -> Vec<String> {
     out
 }
 
-/// One panel: grid and labels, base, hand path, target, arms.
-fn draw_panel(
-    root: &Area<'_>,
-    view: &View,
-    origin: BackendCoord,
-    panel: &Panel,
-) -> Result<(), AreaError> {
-    let (plot_w, plot_h) = view.size();
-    grid(root, view, origin)?;
-    let corner = (origin.0 + plot_w, origin.1 + plot_h);
-    root.draw(&Rectangle::new([origin, corner], INK.stroke_width(1)))?;
+/// One panel: grid, axes and labels, base, hand path, target, arms.
+fn draw_panel(root: &Area<'_>, frame: &Frame, panel: &Panel) -> Result<(), AreaError> {
+    let (plot_w, plot_h) = frame.size();
+    axes::metric(root, frame, Labels::ALL, 0.0)?;
+    let corner = (frame.origin.0 + plot_w, frame.origin.1 + plot_h);
+    root.draw(&Rectangle::new([frame.origin, corner], INK.stroke_width(1)))?;
     if let Some(base) = panel.arms.first().and_then(|arm| arm.first()) {
-        let (x, y) = view.pixel(origin, *base);
-        let triangle = vec![(x, y), (x - 9, y + 14), (x + 9, y + 14)];
-        root.draw(&Polygon::new(triangle, INK.mix(0.8).filled()))?;
+        base_mark(root, frame.pixel(*base))?;
     }
     if panel.hand_path.len() > 1 {
-        let path: Vec<_> = panel
-            .hand_path
-            .iter()
-            .map(|&p| view.pixel(origin, p))
-            .collect();
+        let path: Vec<_> = panel.hand_path.iter().map(|&p| frame.pixel(p)).collect();
         root.draw(&PathElement::new(path, PATH.stroke_width(2)))?;
     }
     if let Some(target) = panel.target {
-        crosshairs(root, view.pixel(origin, target))?;
+        crosshairs(root, frame.pixel(target))?;
     }
     let color = if panel.free_swinging { FREE } else { LOCKED };
     let count = panel.arms.len();
@@ -318,9 +328,16 @@ fn draw_panel(
         } else {
             1.0
         };
-        let pixels: Vec<_> = arm.iter().map(|&p| view.pixel(origin, p)).collect();
+        let pixels: Vec<_> = arm.iter().map(|&p| frame.pixel(p)).collect();
         draw_arm(root, &pixels, color, strength, panel.failed)?;
     }
+    Ok(())
+}
+
+/// The base: a dark triangle under the pixel `(x, y)`.
+pub(crate) fn base_mark(root: &Area<'_>, (x, y): BackendCoord) -> Result<(), AreaError> {
+    let triangle = vec![(x, y), (x - 9, y + 14), (x + 9, y + 14)];
+    root.draw(&Polygon::new(triangle, INK.mix(0.8).filled()))?;
     Ok(())
 }
 
@@ -364,70 +381,6 @@ fn crosshairs(root: &Area<'_>, (x, y): BackendCoord) -> Result<(), AreaError> {
     Ok(())
 }
 
-/// Light grid lines at a round step, labelled in metres below and left of the plot.
-fn grid(root: &Area<'_>, view: &View, origin: BackendCoord) -> Result<(), AreaError> {
-    let step = round_step((view.x.1 - view.x.0).max(view.y.1 - view.y.0) / 6.0);
-    let (plot_w, plot_h) = view.size();
-    let label = ("sans-serif", LABEL_FONT).into_font().color(&INK);
-    for x in ticks(view.x, step) {
-        let (px, _) = view.pixel(origin, [x, 0.0]);
-        root.draw(&Rule {
-            ends: [(px, origin.1), (px, origin.1 + plot_h)],
-            style: GRID.stroke_width(1),
-        })?;
-        root.draw(&Text::new(
-            number(x, step),
-            (px, origin.1 + plot_h + 5),
-            label.pos(Pos::new(HPos::Center, VPos::Top)),
-        ))?;
-    }
-    for y in ticks(view.y, step) {
-        let (_, py) = view.pixel(origin, [0.0, y]);
-        root.draw(&Rule {
-            ends: [(origin.0, py), (origin.0 + plot_w, py)],
-            style: GRID.stroke_width(1),
-        })?;
-        root.draw(&Text::new(
-            number(y, step),
-            (origin.0 - 5, py),
-            label.pos(Pos::new(HPos::Right, VPos::Center)),
-        ))?;
-    }
-    Ok(())
-}
-
-/// The round number (1, 2 or 5 times a power of ten) at or above `rough`.
-fn round_step(rough: f64) -> f64 {
-    let power = 10f64.powf(rough.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * power)
-        .find(|&s| s >= rough)
-        .unwrap_or(10.0 * power)
-}
-
-/// Multiples of `step` within `range`.
-fn ticks(range: (f64, f64), step: f64) -> impl Iterator<Item = f64> {
-    let first = (range.0 / step).ceil() as i64;
-    let last = (range.1 / step).floor() as i64;
-    (first..=last).map(move |k| k as f64 * step)
-}
-
-/// A tick label with as many decimals as the step needs.
-fn number(value: f64, step: f64) -> String {
-    let decimals = (-step.log10().floor()).max(0.0) as usize;
-    let text = format!("{value:.decimals$}");
-    if text
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        format!("{:.decimals$}", 0.0)
-    } else {
-        text
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -439,16 +392,6 @@ mod tests {
         assert_eq!(pick(1, 3), [0]);
         assert_eq!(pick(0, 3), Vec::<usize>::new());
         assert_eq!(pick(201, 5), [0, 50, 100, 150, 200]);
-    }
-
-    #[test]
-    fn steps_are_round() {
-        assert_eq!(round_step(0.7), 1.0);
-        assert_eq!(round_step(0.3), 0.5);
-        assert_eq!(round_step(0.15), 0.2);
-        assert_eq!(number(-0.0, 0.5), "0.0");
-        assert_eq!(number(-1.5, 0.5), "-1.5");
-        assert_eq!(number(2.0, 1.0), "2");
     }
 
     #[test]
@@ -466,11 +409,13 @@ mod tests {
             panels: vec![panel],
         };
         let view = View::fit(&drawing);
-        let (w, h) = view.size();
+        let (w, h) = view.frame((0, 0)).size();
         let metres = (view.x.1 - view.x.0, view.y.1 - view.y.0);
         assert!((w as f64 / metres.0 - h as f64 / metres.1).abs() < 1.0);
         let text = svg(&drawing).unwrap_or_default();
         assert!(text.starts_with("<svg"), "{text}");
         assert_eq!(text.matches("<polyline").count(), 1);
+        assert!(text.contains("x (m)") && text.contains("y (m)"), "{text}");
+        assert!(text.contains("<g class=\"layout\""), "{text}");
     }
 }

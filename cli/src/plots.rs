@@ -1,16 +1,21 @@
 //! Line plots of time series and paths (the paper's Figs. 3, 6 and 7) as SVG, with
 //! plotters' chart builder on its SVG backend and its built-in fallback text (no font
-//! library): ticked axes with units, a legend, one colour per series, a caption below.
+//! library): ticked axes with units, one colour per series, a legend beside the data
+//! (never over it) whose marks are drawn as the lines are, a caption below; paths of
+//! positions at one scale on both axes.
 
 use plotters::backend::SVGBackend;
-use plotters::chart::{ChartBuilder, SeriesLabelPosition};
-use plotters::drawing::IntoDrawingArea;
-use plotters::element::PathElement;
+use plotters::chart::ChartBuilder;
+use plotters::coord::Shift;
+use plotters::drawing::{DrawingArea, IntoDrawingArea};
+use plotters::element::{PathElement, Rectangle, Text};
 use plotters::series::{DashedLineSeries, LineSeries};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters::style::{Color, IntoFont, RGBColor, WHITE};
 
 use crate::CliError;
-use crate::draw::{self, CAPTION_FONT, DrawError, GRID, INK, LINE};
+use crate::draw::layout::{Axis, Layout, PixelBox};
+use crate::draw::{self, Area, AreaError, CAPTION_FONT, DrawError, GRID, INK, LINE};
 use crate::files::Output;
 
 /// One line of a plot.
@@ -22,6 +27,16 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// A reference (a prediction, a plan): drawn dashed in ink instead of in a colour.
     pub reference: bool,
+}
+
+/// How the two axes of a plot are scaled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Aspect {
+    /// Each axis fills the plot: for quantities of different kinds (time and angle).
+    Free,
+    /// One scale (px per unit) on both axes, the data centred: for positions, so that a
+    /// path is drawn with its true shape.
+    Equal,
 }
 
 /// A plot: series on one pair of axes.
@@ -37,6 +52,8 @@ pub struct Plot {
     pub series: Vec<Series>,
     /// Written below the axes (wrapped).
     pub caption: String,
+    /// How the axes are scaled.
+    pub aspect: Aspect,
 }
 
 /// The colours of the series, in turn (Tableau 10's first six).
@@ -49,78 +66,201 @@ pub const PALETTE: [RGBColor; 6] = [
     RGBColor(140, 86, 75),
 ];
 
-/// Plot size without the caption (px).
-const SIZE: (u32, u32) = (720, 440);
+/// Width of the whole plot (px).
+const WIDTH: i32 = 800;
+/// Height of the title, the axes and the legend beside them, without the caption (px).
+const BODY: i32 = 440;
+/// Height of the title row (px).
+const TITLE: i32 = 30;
+/// Font size of the title, as plotters takes it.
+const TITLE_FONT: f64 = 18.0;
+/// Font size of tick labels and legend entries.
+const SMALL_FONT: f64 = 14.0;
+/// Font size of the axis labels.
+const AXIS_FONT: f64 = 15.0;
+/// Room around the chart (px).
+const MARGIN: i32 = 12;
+/// Room below the axes for the x labels, and left of them for the y labels (px).
+const LABEL_AREA: (i32, i32) = (44, 76);
+/// Height of one legend entry (px).
+const ENTRY: i32 = 20;
+/// Length of a legend entry's mark (px).
+const MARK: i32 = 26;
 
 /// Writes `plot` as an SVG file to `output`, saying so on stderr.
 pub fn write(plot: &Plot, output: &Output) -> Result<(), CliError> {
     draw::write_svg(svg(plot), output)
 }
 
-/// The plot as SVG text.
+/// The plot as SVG text, its layout declared.
 pub fn svg(plot: &Plot) -> Result<String, DrawError> {
-    let caption = draw::wrap(&plot.caption, SIZE.0 as i32 - 40, CAPTION_FONT);
-    let height = SIZE.1 + 10 + (LINE * caption.len() as i32) as u32;
-    let (x, y) = bounds(plot);
+    let caption = draw::wrap(&plot.caption, WIDTH - 40, CAPTION_FONT);
+    let height = BODY + 10 + LINE * caption.len() as i32;
+    let legend_width = legend_width(plot);
     let mut text = String::new();
+    let mut layout = Layout::default();
     {
-        let root = SVGBackend::with_string(&mut text, (SIZE.0, height)).into_drawing_area();
+        let root =
+            SVGBackend::with_string(&mut text, (WIDTH as u32, height as u32)).into_drawing_area();
         root.fill(&WHITE).map_err(DrawError::of)?;
-        let (top, bottom) = root.split_vertically(SIZE.1);
-        let mut chart = ChartBuilder::on(&top)
-            .caption(&plot.title, ("sans-serif", 18).into_font().color(&INK))
-            .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
-            .build_cartesian_2d(x.0..x.1, y.0..y.1)
-            .map_err(DrawError::of)?;
-        chart
-            .configure_mesh()
-            .light_line_style(GRID.mix(0.5))
-            .bold_line_style(GRID)
-            .axis_style(INK)
-            .label_style(("sans-serif", 13).into_font().color(&INK))
-            .axis_desc_style(("sans-serif", 14).into_font().color(&INK))
-            .x_desc(plot.x_label.as_str())
-            .y_desc(plot.y_label.as_str())
-            .x_labels(8)
-            .y_labels(8)
-            .draw()
-            .map_err(DrawError::of)?;
-        let mut colours = PALETTE.iter().cycle();
-        for series in &plot.series {
-            let points = series
-                .points
-                .iter()
-                .copied()
-                .filter(|(a, b)| a.is_finite() && b.is_finite());
-            let (colour, annotation) = if series.reference {
-                let style = INK.stroke_width(1);
-                let line = DashedLineSeries::new(points, 6, 4, style);
-                (INK, chart.draw_series(line).map_err(DrawError::of)?)
-            } else {
-                let colour = colours.next().copied().unwrap_or(INK);
-                let line = LineSeries::new(points, colour.stroke_width(2));
-                (colour, chart.draw_series(line).map_err(DrawError::of)?)
-            };
-            annotation
-                .label(series.label.as_str())
-                .legend(move |(px, py)| {
-                    PathElement::new(vec![(px, py), (px + 20, py)], colour.stroke_width(2))
-                });
+        let (body, bottom) = root.split_vertically(BODY);
+        let (head, chart_row) = body.split_vertically(TITLE);
+        let title = ("sans-serif", TITLE_FONT).into_font().color(&INK);
+        let centred = title.pos(Pos::new(HPos::Center, VPos::Center));
+        head.draw(&Text::new(
+            plot.title.as_str(),
+            (WIDTH / 2, TITLE / 2 + 2),
+            centred,
+        ))
+        .map_err(DrawError::of)?;
+        let (chart_area, legend_area) = chart_row.split_horizontally(WIDTH - legend_width);
+        let area = chart(&chart_area, plot, &mut layout)?;
+        if !plot.series.is_empty() {
+            let offset = legend_area.get_base_pixel();
+            let at = (offset.0 + 4, area.y);
+            let legend =
+                legend(&root, plot, at, legend_width - 4 - MARGIN).map_err(DrawError::of)?;
+            layout.legend(legend);
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(INK)
-            .label_font(("sans-serif", 13).into_font().color(&INK))
-            .draw()
-            .map_err(DrawError::of)?;
         draw::lines(&bottom, &caption, (20, 4), CAPTION_FONT).map_err(DrawError::of)?;
         root.present().map_err(DrawError::of)?;
     }
-    Ok(text)
+    Ok(layout.insert_into(text))
+}
+
+/// The axes and the series on `area`, declared in `layout`: the plotting area's box.
+fn chart(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    plot: &Plot,
+    layout: &mut Layout,
+) -> Result<PixelBox, DrawError> {
+    let (mut x, mut y) = bounds(plot);
+    let builder = |x: (f64, f64), y: (f64, f64)| {
+        ChartBuilder::on(area)
+            .margin(MARGIN)
+            .x_label_area_size(LABEL_AREA.0)
+            .y_label_area_size(LABEL_AREA.1)
+            .build_cartesian_2d(x.0..x.1, y.0..y.1)
+            .map_err(DrawError::of)
+    };
+    if plot.aspect == Aspect::Equal {
+        // Building draws nothing: measure the plotting area, then build at one scale.
+        let (w, h) = builder(x, y)?.plotting_area().dim_in_pixel();
+        (x, y) = equal(x, y, f64::from(w), f64::from(h));
+    }
+    let mut chart = builder(x, y)?;
+    chart
+        .configure_mesh()
+        .light_line_style(GRID.mix(0.5))
+        .bold_line_style(GRID)
+        .axis_style(INK)
+        .label_style(("sans-serif", SMALL_FONT).into_font().color(&INK))
+        .axis_desc_style(("sans-serif", AXIS_FONT).into_font().color(&INK))
+        .x_desc(plot.x_label.as_str())
+        .y_desc(plot.y_label.as_str())
+        .x_labels(8)
+        .y_labels(8)
+        .draw()
+        .map_err(DrawError::of)?;
+    let mut colours = PALETTE.iter().cycle();
+    for series in &plot.series {
+        let points = series
+            .points
+            .iter()
+            .copied()
+            .filter(|(a, b)| a.is_finite() && b.is_finite());
+        if series.reference {
+            let line = DashedLineSeries::new(points, 6, 4, INK.stroke_width(1));
+            chart.draw_series(line).map_err(DrawError::of)?;
+        } else {
+            let colour = colours.next().copied().unwrap_or(INK);
+            let line = LineSeries::new(points, colour.stroke_width(2));
+            chart.draw_series(line).map_err(DrawError::of)?;
+        }
+    }
+    let (px, py) = chart.plotting_area().get_pixel_range();
+    let drawn = PixelBox::corners((px.start, py.start), (px.end, py.end));
+    layout.data(
+        drawn,
+        Axis::new(x.0, x.1, unit(&plot.x_label)),
+        Axis::new(y.0, y.1, unit(&plot.y_label)),
+    );
+    Ok(drawn)
+}
+
+/// The unit an axis label names in its last parentheses: `m` of `x (m)`.
+pub fn unit(label: &str) -> &str {
+    label
+        .rfind('(')
+        .and_then(|open| {
+            let rest = &label[open + 1..];
+            rest.find(')').map(|close| &rest[..close])
+        })
+        .unwrap_or("")
+}
+
+/// The ranges `x`, `y` widened about their centres so that a plotting area of `w × h`
+/// px shows both at one scale.
+fn equal(x: (f64, f64), y: (f64, f64), w: f64, h: f64) -> ((f64, f64), (f64, f64)) {
+    let scale = (w / (x.1 - x.0)).min(h / (y.1 - y.0));
+    let around = |(lo, hi): (f64, f64), px: f64| {
+        let half = 0.5 * px / scale;
+        let centre = 0.5 * (lo + hi);
+        (centre - half, centre + half)
+    };
+    (around(x, w), around(y, h))
+}
+
+/// The width of the legend column: the longest entry's estimated width and the mark.
+fn legend_width(plot: &Plot) -> i32 {
+    let longest = plot
+        .series
+        .iter()
+        .map(|s| s.label.chars().count())
+        .max()
+        .unwrap_or(0);
+    let char_px = 0.6 * SMALL_FONT / 1.24;
+    (f64::from(MARK + 34 + MARGIN) + char_px * longest as f64).ceil() as i32
+}
+
+/// The legend with its top-left corner at `at`, `width` px wide: a framed box with one
+/// entry per series, its mark solid and coloured or dashed in ink as the line is drawn.
+fn legend(root: &Area<'_>, plot: &Plot, at: (i32, i32), width: i32) -> Result<PixelBox, AreaError> {
+    let height = 8 + ENTRY * plot.series.len() as i32;
+    let frame = PixelBox::corners(at, (at.0 + width, at.1 + height));
+    root.draw(&Rectangle::new(
+        [at, (at.0 + width, at.1 + height)],
+        WHITE.filled(),
+    ))?;
+    root.draw(&Rectangle::new(
+        [at, (at.0 + width, at.1 + height)],
+        INK.stroke_width(1),
+    ))?;
+    let font = ("sans-serif", SMALL_FONT).into_font().color(&INK);
+    let mut colours = PALETTE.iter().cycle();
+    for (k, series) in plot.series.iter().enumerate() {
+        let y = at.1 + 4 + ENTRY * k as i32 + ENTRY / 2;
+        let x = at.0 + 8;
+        if series.reference {
+            for dash in 0..3 {
+                let start = x + dash * 10;
+                let end = (start + 6).min(x + MARK);
+                root.draw(&PathElement::new(
+                    vec![(start, y), (end, y)],
+                    INK.stroke_width(1),
+                ))?;
+            }
+        } else {
+            let colour = colours.next().copied().unwrap_or(INK);
+            root.draw(&PathElement::new(
+                vec![(x, y), (x + MARK, y)],
+                colour.stroke_width(2),
+            ))?;
+        }
+        let left = font.pos(Pos::new(HPos::Left, VPos::Center));
+        root.draw(&Text::new(series.label.as_str(), (x + MARK + 8, y), left))?;
+    }
+    Ok(frame)
 }
 
 /// The ranges of x and y over every finite point, y widened by 8 % each side; a range of
@@ -162,6 +302,7 @@ mod tests {
             y_label: "error (rad)".into(),
             series,
             caption: "caption".into(),
+            aspect: Aspect::Free,
         }
     }
 

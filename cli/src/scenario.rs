@@ -19,7 +19,7 @@ use crate::draw::{self, Drawing, Panel};
 use crate::error::{ArgumentError, CliError};
 use crate::files::{FileError, Inputs, Output, Outputs};
 use crate::json_or_text;
-use crate::plots::{self, Plot, Series};
+use crate::plots::{self, Aspect, Plot, Series};
 
 /// The bundled scenarios' names.
 pub const NAMES: [&str; 3] = [PLANAR_FIG5.name, PLANAR_LINE.name, K1207I_JOINT2.name];
@@ -316,7 +316,7 @@ pub fn timeline_plot(report: &ScenarioReport) -> Plot {
     Plot {
         title: format!("{}: joint {i} fails, the controller recovers", report.robot),
         x_label: "t (s)".into(),
-        y_label: "rad".into(),
+        y_label: "angle (rad)".into(),
         series: joints.chain([swing, brake]).collect(),
         caption: format!(
             "{}. Events: {}; final hand error {:.1e} m",
@@ -324,6 +324,7 @@ pub fn timeline_plot(report: &ScenarioReport) -> Plot {
             moments.join(", "),
             report.hand_error
         ),
+        aspect: Aspect::Free,
     }
 }
 

@@ -17,7 +17,7 @@ use swingarm_bridge::{WithDof, reference, with_dof};
 use crate::args::{self, Angles};
 use crate::error::{ArgumentError, CliError, joint_of, per_joint};
 use crate::files::{Inputs, Outputs};
-use crate::plots::{self, Plot, Series};
+use crate::plots::{self, Aspect, Plot, Series};
 use crate::{json_or_text, load, note};
 
 /// The settling figures; serialised, they are `settle --json`.
@@ -281,6 +281,7 @@ pub fn release_plot(report: &ReleaseReport) -> Plot {
             report.settling.zeta,
             report.settling.omega_n
         ),
+        aspect: Aspect::Free,
     }
 }
 

@@ -13,7 +13,7 @@ use swingarm::trajectory::Sample;
 use swingarm::{Joint, Reference};
 
 use crate::files::{FileError, Output, Outputs};
-use crate::plots::{self, Plot, Series};
+use crate::plots::{self, Aspect, Plot, Series};
 use crate::{CliError, note};
 
 /// What the trace's dynamics add to its JSON (flattened into it).
@@ -231,6 +231,7 @@ pub fn error_plot(robot: &str, joint: usize, runs: &[Run]) -> Plot {
         caption: format!(
             "Fig. 6: joint {joint}'s error against the kinematic prediction (Eq. 9 with τ{joint} = 0, the healthy joints tracking the trace), until 8 s after the stop"
         ),
+        aspect: Aspect::Free,
     }
 }
 
@@ -255,7 +256,8 @@ pub fn hand_plot(robot: &str, joint: usize, runs: &[Run]) -> Plot {
         x_label: "x (m)".into(),
         y_label: "y (m)".into(),
         series: planned.into_iter().chain(simulated).collect(),
-        caption: "Fig. 7: the planned hand path (dashed) and the simulated ones; the errors include both components. x is stretched to show them".into(),
+        caption: "Fig. 7: the planned hand path (dashed) and the simulated ones, at one scale on both axes; the errors include both components".into(),
+        aspect: Aspect::Equal,
     }
 }
 

@@ -17,6 +17,7 @@
 //! Eqs. 4–5 in terms of the components of `g` and `s*_{i−1}`.
 
 mod latex;
+mod mathml;
 mod number;
 mod print;
 mod render;
