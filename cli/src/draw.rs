@@ -115,10 +115,10 @@ pub(crate) fn write_svg(svg: Result<String, DrawError>, output: &Output) -> Resu
     Ok(())
 }
 
-/// Widest plot area of one panel (px).
-const PLOT_WIDTH: f64 = 320.0;
-/// Tallest plot area of one panel (px).
-const PLOT_HEIGHT: f64 = 380.0;
+/// Widest and tallest plot area of one panel of a drawing of several (px).
+const PANEL_SIZE: (f64, f64) = (320.0, 380.0);
+/// Widest and tallest plot area of a drawing's one panel when it is drawn large (px).
+pub(crate) const LARGE: (f64, f64) = (620.0, 480.0);
 /// Room left of a plot for the y tick numbers and the axis label (px).
 const LEFT: i32 = axes::TICK_ROOM.1 + axes::LABEL_ROOM + 8;
 /// Room right of a plot (px).
@@ -148,16 +148,21 @@ struct View {
 }
 
 impl View {
-    /// Bounds around everything drawn, with a margin, and the largest scale that fits.
-    fn fit(drawing: &Drawing) -> View {
-        let points = drawing.panels.iter().flat_map(|panel| {
-            panel
-                .arms
-                .iter()
-                .flatten()
-                .chain(&panel.hand_path)
-                .chain(&panel.target)
-        });
+    /// Bounds around everything drawn and the points `also`, with a margin, and the
+    /// largest scale that fits a plot area of `size` px.
+    fn fit(drawing: &Drawing, also: &[[f64; 2]], size: (f64, f64)) -> View {
+        let points = drawing
+            .panels
+            .iter()
+            .flat_map(|panel| {
+                panel
+                    .arms
+                    .iter()
+                    .flatten()
+                    .chain(&panel.hand_path)
+                    .chain(&panel.target)
+            })
+            .chain(also);
         let (mut x, mut y) = ((0.0f64, 0.0f64), (0.0f64, 0.0f64));
         for p in points.filter(|p| p[0].is_finite() && p[1].is_finite()) {
             x = (x.0.min(p[0]), x.1.max(p[0]));
@@ -165,7 +170,7 @@ impl View {
         }
         let margin = (0.08 * (x.1 - x.0).max(y.1 - y.0)).max(0.25);
         let (x, y) = ((x.0 - margin, x.1 + margin), (y.0 - margin, y.1 + margin));
-        let scale = (PLOT_WIDTH / (x.1 - x.0)).min(PLOT_HEIGHT / (y.1 - y.0));
+        let scale = (size.0 / (x.1 - x.0)).min(size.1 / (y.1 - y.0));
         View { x, y, scale }
     }
 
@@ -226,12 +231,17 @@ pub(crate) struct Rendered {
 
 /// The drawing as SVG text.
 pub fn svg(drawing: &Drawing) -> Result<String, DrawError> {
-    render(drawing).map(|rendered| rendered.svg)
+    render(drawing, &[], PANEL_SIZE).map(|rendered| rendered.svg)
 }
 
-/// The drawing as SVG text with the frames of its panels.
-pub(crate) fn render(drawing: &Drawing) -> Result<Rendered, DrawError> {
-    let view = View::fit(drawing);
+/// The drawing as SVG text with the frames of its panels, each at most `size` px, which
+/// also show the points `also` (what will be drawn on them later).
+pub(crate) fn render(
+    drawing: &Drawing,
+    also: &[[f64; 2]],
+    size: (f64, f64),
+) -> Result<Rendered, DrawError> {
+    let view = View::fit(drawing, also, size);
     let (plot_w, plot_h) = view.frame((0, 0)).size();
     let panel_w = LEFT + plot_w + RIGHT;
     let count = drawing.panels.len().max(1) as i32;
@@ -408,7 +418,7 @@ mod tests {
             caption: "c".into(),
             panels: vec![panel],
         };
-        let view = View::fit(&drawing);
+        let view = View::fit(&drawing, &[], PANEL_SIZE);
         let (w, h) = view.frame((0, 0)).size();
         let metres = (view.x.1 - view.x.0, view.y.1 - view.y.0);
         assert!((w as f64 / metres.0 - h as f64 / metres.1).abs() < 1.0);

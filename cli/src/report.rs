@@ -1,17 +1,37 @@
 //! `swingarm report`: the paper's results for each description — formulas, post-failure
 //! ranges (Table 5), the tabulation of Sec. 5.2, and for planar arms the workspaces of
-//! Fig. 4 — written to a folder with a Markdown summary. Every file is planned and
-//! checked before anything is computed, and written once everything has been.
+//! Fig. 4 — written to a folder with a Markdown summary and one self-contained page,
+//! `index.html` (`page`: figures inlined, formulas as MathML, the scenarios' playback in
+//! `playback`). Every file is planned and checked before anything is computed, and
+//! written once everything has been. The stages of one arm are in `arm`.
+
+mod arm;
+mod page;
+mod playback;
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use swingarm_codegen::Model;
-use swingarm_codegen::formulas::{Style, formulas};
 
 use crate::files::{Folder, Inputs, Outputs};
-use crate::{CliError, draw, load, to_json};
+use crate::{CliError, draw, load};
+
+pub(crate) use page::{Level, Page, escape, figure, paragraph, table};
+
+/// The playback figure of the scenario `name` (its timeline drawn for `path`), or the
+/// error naming the file.
+pub(crate) fn playback(
+    name: &str,
+    outcome: &crate::scenario::ScenarioOutcome,
+    path: &Path,
+) -> Result<String, CliError> {
+    let caption = format!(
+        "Fig. 5 played back: {name}'s arm at the sample the slider chooses (the last one until it is moved), the hand's whole path (green) and the target; the arm is blue while the failed joint's brake holds it and orange while it swings freely (Eqs. 29, 32, 21). Without scripts the figure shows the end of the run."
+    );
+    draw::drawn(playback::figure(name, outcome, &caption), "-o", path)
+}
 
 /// The bundled descriptions, reported when no file is named.
 pub const BUNDLED: [&str; 5] = [
@@ -107,30 +127,55 @@ pub fn run(args: &ReportArgs) -> Result<String, CliError> {
         )?),
         false => None,
     };
-    let mut top = Folder::plan(&mut outputs, "-o", out, &["summary.md".to_owned()])?;
-    // Five stages per description; drawn only on a terminal.
-    let progress = ProgressBar::new(5 * robots.len() as u64);
+    let top_files = ["summary.md".to_owned(), "index.html".to_owned()];
+    let mut top = Folder::plan(&mut outputs, "-o", out, &top_files)?;
+    // Five stages per description, one per scenario, and the page; drawn only on a
+    // terminal (stderr).
+    let scenario_count = if bundled {
+        crate::scenario::NAMES.len()
+    } else {
+        0
+    };
+    let progress = ProgressBar::new((5 * robots.len() + scenario_count + 1) as u64);
     if let Ok(style) = ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}") {
         progress.set_style(style);
     }
     let mut summary = String::from(HEADER);
+    let mut page = Page::default();
     for (robot, folder) in robots.iter().zip(&mut folders) {
-        summary.push_str(&section(robot, folder, bundled, &progress)?);
+        summary.push_str(&section(robot, folder, bundled, &progress, &mut page)?);
     }
     if let Some(folder) = &mut scenarios {
-        progress.set_message("scenarios");
-        summary.push_str(&crate::showcase::scenarios_section(folder)?);
+        summary.push_str(&crate::showcase::scenarios_section(
+            folder, &mut page, &progress,
+        )?);
     }
-    progress.finish_and_clear();
+    progress.set_message("page");
     top.put("summary.md", summary)?;
+    top.put("index.html", page.html(&intro()))?;
+    progress.inc(1);
+    progress.finish_and_clear();
     for folder in folders.iter().chain(&scenarios).chain([&top]) {
         folder.write()?;
     }
+    let index = top.path("index.html");
+    let shown = std::fs::canonicalize(&index).unwrap_or(index);
     Ok(format!(
-        "wrote the report to {} (summary: {})\n",
+        "wrote the report to {}\nopen {} in a browser (summary: {})\n",
         out.display(),
+        shown.display(),
         top.path("summary.md").display()
     ))
+}
+
+/// The page's introduction: what the report holds and how it was computed.
+fn intro() -> String {
+    let text = HEADER.trim_start_matches("# swingarm report").trim();
+    let mut out = page::paragraph(&text.replace('\n', " "));
+    out.push_str(&page::paragraph(
+        "Each arm's section gives its description, its swing angles in closed form, the post-failure ranges, the tabulated configurations and, for planar arms, the workspaces; the bundled planar arm adds the dynamics of Sec. 6.1.3, and the last section runs the controller through a joint failure, with a time slider to play each run back. Every figure names the paper's figure or equation it reproduces; the files beside this page hold the same results as text, JSON, LaTeX and SVG.",
+    ));
+    out
 }
 
 /// Every description loaded, its files remembered as inputs.
@@ -187,27 +232,24 @@ fn showcased(robot: &Robot, bundled: bool) -> bool {
     bundled && robot.model.name == "Planar3R"
 }
 
-/// One arm's section of the summary, its files put in `folder`.
+/// One arm's section of the summary, its files put in `folder` and its chapter on
+/// `page`.
 fn section(
     robot: &Robot,
     folder: &mut Folder,
     bundled: bool,
     progress: &ProgressBar,
+    page: &mut Page,
 ) -> Result<String, CliError> {
     let model = &robot.model;
     let mut summary = format!("\n## {} (`{}`)\n\n", model.name, robot.file.display());
     if let Some(text) = &model.summary {
         let _ = writeln!(summary, "{text}; {} joints.\n", model.dof());
     }
-    let stages: [(&str, Stage); 4] = [
-        ("formulas", formulas_section),
-        ("ranges", ranges_section),
-        ("table", table_section),
-        ("workspaces", workspace_section),
-    ];
-    for (stage, run) in stages {
+    arm::chapter(robot, page);
+    for (stage, run) in arm::STAGES {
         progress.set_message(format!("{}: {stage}", model.name));
-        summary.push_str(&run(robot, folder)?);
+        summary.push_str(&run(robot, folder, page)?);
         progress.inc(1);
     }
     if showcased(robot, bundled) {
@@ -217,91 +259,9 @@ fn section(
             model,
             folder,
             &robot.folder,
+            page,
         )?);
     }
     progress.inc(1);
     Ok(summary)
-}
-
-/// A stage of an arm's report: its files put in the folder, its part of the summary.
-type Stage = fn(&Robot, &mut Folder) -> Result<String, CliError>;
-
-/// The swing angles in closed form.
-fn formulas_section(robot: &Robot, folder: &mut Folder) -> Result<String, CliError> {
-    let model = &robot.model;
-    folder.put("formulas.txt", formulas(model, None, Style::Text))?;
-    folder.put("formulas.tex", formulas(model, None, Style::Latex))?;
-    Ok(format!(
-        "### Swing angles\n\nJoint 1 (all joints in `{0}/formulas.txt`, LaTeX in `{0}/formulas.tex`):\n\n```text\n{1}```\n\n",
-        robot.folder,
-        formulas(model, Some(0), Style::Text)
-    ))
-}
-
-/// The post-failure ranges (Table 5).
-fn ranges_section(robot: &Robot, folder: &mut Folder) -> Result<String, CliError> {
-    let ranges = crate::ranges::ranges(&robot.model)?;
-    folder.put("ranges.txt", crate::ranges::render_text(&ranges))?;
-    folder.put("ranges.json", to_json(&ranges)?)?;
-    Ok(format!(
-        "### Post-failure joint ranges (Sec. 5.1)\n\n{}",
-        ranges_markdown(&ranges)
-    ))
-}
-
-/// The tabulated configurations (Sec. 5.2).
-fn table_section(robot: &Robot, folder: &mut Folder) -> Result<String, CliError> {
-    let (text, coverage) = crate::table::build(&robot.model, robot.model.name.clone())?;
-    let name = table_name(robot);
-    folder.put(&name, text)?;
-    let (filled, bins) = coverage
-        .joints
-        .iter()
-        .fold((0, 0), |(f, b), j| (f + j.filled, b + j.bins));
-    let percent = if bins == 0 {
-        100.0
-    } else {
-        100.0 * filled as f64 / bins as f64
-    };
-    Ok(format!(
-        "\n### Tabulated configurations (Sec. 5.2)\n\n`{}/{name}`: {filled} of {bins} one-degree bins of the ranges filled ({percent:.1} %).\n",
-        robot.folder
-    ))
-}
-
-/// The workspaces of Fig. 4, or why there are none.
-fn workspace_section(robot: &Robot, folder: &mut Folder) -> Result<String, CliError> {
-    let areas = match crate::workspace::compute(&robot.model, true) {
-        Ok(areas) => areas,
-        Err(why) => return Ok(format!("\n### Workspaces\n\nNot computed: {why}\n")),
-    };
-    let text = crate::workspace::render_text(&areas);
-    folder.put("workspace.txt", text.as_str())?;
-    folder.put("workspace.json", to_json(&areas)?)?;
-    if let Some(svg) = areas.svg.clone() {
-        let path = folder.path("workspace.svg");
-        folder.put("workspace.svg", draw::drawn(svg, "-o", &path)?)?;
-    }
-    Ok(format!(
-        "\n### Guaranteed post-failure workspaces (Fig. 4)\n\nFor any single joint failure the hand can still reach {:.1} m² if the joint swings\nfreely, {:.1} m² if it is locked where it failed, and {:.1} m² when the brake can switch\nit between the two.\n\n```text\n{text}```\n\n![workspaces]({}/workspace.svg)\n",
-        areas.free_swinging.any, areas.locking.any, areas.switching.any, robot.folder
-    ))
-}
-
-/// The ranges as a Markdown table in the manner of Table 5.
-fn ranges_markdown(ranges: &crate::ranges::RangesReport) -> String {
-    let mut out = String::from("| joint | limits | post-failure range |\n|---|---|---|\n");
-    for joint in &ranges.joints {
-        let limits = joint.limits.map_or_else(
-            || "free".to_owned(),
-            |[lo, hi]| format!("[{lo:.4}, {hi:.4}]"),
-        );
-        let range = if joint.full_range && joint.degenerate.is_none() {
-            "all (unchanged)".to_owned()
-        } else {
-            crate::ranges::range_text(joint)
-        };
-        let _ = writeln!(out, "| {} | {limits} | {range} |", joint.joint);
-    }
-    out
 }

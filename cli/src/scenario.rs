@@ -94,6 +94,9 @@ pub struct ScenarioOutcome {
     pub plot: Plot,
     /// The arm at the start and end of each phase.
     pub drawing: Drawing,
+    /// The x–y projections of the frame origins (base to hand) at every recorded
+    /// sample, as [`draw::origins`] gives them: what the report's playback draws.
+    pub frames: Vec<Vec<[f64; 2]>>,
 }
 
 /// `swingarm scenario`'s arguments.
@@ -159,6 +162,11 @@ fn run_on<A: FailureKinematics<N>, const N: usize>(
     Ok(ScenarioOutcome {
         plot: timeline_plot(&report),
         drawing: snapshots(&reference, scenario, &timeline),
+        frames: timeline
+            .records
+            .iter()
+            .map(|r| draw::origins(&reference, &r.q))
+            .collect(),
         report,
     })
 }

@@ -1,6 +1,6 @@
 //! The report's dynamics and controller sections for the bundled planar arm: the release
-//! response of Fig. 3, the simulated Sec. 6.1.3 line of Figs. 6 and 7, and every bundled
-//! scenario's timeline with its plots.
+//! response of Fig. 3, the Sec. 6.1.3 line of Figs. 1, 6 and 7, and every bundled
+//! scenario's timeline with its plots and its playback, in the summary and on the page.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -9,6 +9,8 @@ use swingarm_codegen::model::Model;
 
 use crate::args::Angles;
 use crate::files::{FileError, Folder, Outputs};
+use crate::plots::Series;
+use crate::report::{Level, Page};
 use crate::settle::{ReleaseArgs, SettleArgs, release_joint, release_plot};
 use crate::simulate::{error_plot, hand_plot};
 use crate::trace::{TraceArgs, TraceMode, trace};
@@ -22,16 +24,22 @@ pub const SEC_6_1_3_START: [f64; 3] = [
 ];
 
 /// The files the dynamics section adds to the planar arm's folder.
-pub const DYNAMICS_FILES: [&str; 3] = ["release.svg", "line_error.svg", "line_hand.svg"];
+pub const DYNAMICS_FILES: [&str; 4] = [
+    "release.svg",
+    "line_arm.svg",
+    "line_error.svg",
+    "line_hand.svg",
+];
 
-/// Puts the figures of the planar arm's dynamics (Figs. 3, 6, 7) of the description
-/// `file` into `folder` (the report's folder `name` for the arm) and returns their
-/// Markdown section.
-pub fn dynamics_section(
+/// Puts the figures of the planar arm's dynamics (Figs. 1, 3, 6, 7) of the description
+/// `file` into `folder` (the report's folder `name` for the arm), adds them to `page`
+/// and returns their Markdown section.
+pub(crate) fn dynamics_section(
     file: PathBuf,
     model: &Model,
     folder: &mut Folder,
     name: &str,
+    page: &mut Page,
 ) -> Result<String, CliError> {
     let settle = SettleArgs {
         file: file.clone(),
@@ -66,16 +74,80 @@ pub fn dynamics_section(
             csv: None,
         },
     )?;
+    let mut hand = hand_plot(&model.name, 1, &outcome.runs);
+    if let Some(start) = outcome.drawing.panels.first().and_then(|p| p.arms.first()) {
+        hand.series.push(Series {
+            label: "the arm at the start".into(),
+            points: start.iter().map(|p| (p[0], p[1])).collect(),
+            reference: true,
+        });
+        hand.caption
+            .push_str("; the arm at the start, dashed, as in the paper");
+    }
     let figures = [
-        ("release.svg", release_plot(&release)),
-        ("line_error.svg", error_plot(&model.name, 1, &outcome.runs)),
-        ("line_hand.svg", hand_plot(&model.name, 1, &outcome.runs)),
+        ("release.svg", plots::svg(&release_plot(&release)), FIG_3),
+        ("line_arm.svg", draw::svg(&outcome.drawing), FIG_1),
+        (
+            "line_error.svg",
+            plots::svg(&error_plot(&model.name, 1, &outcome.runs)),
+            FIG_6,
+        ),
+        ("line_hand.svg", plots::svg(&hand), FIG_7),
     ];
-    for (file, plot) in figures {
-        let svg = draw::drawn(plots::svg(&plot), "-o", &folder.path(file))?;
+    let mut body = dynamics_html(&outcome.report);
+    for (file, svg, caption) in figures {
+        let svg = draw::drawn(svg, "-o", &folder.path(file))?;
+        body.push_str(&crate::report::figure(&svg, caption));
         folder.put(file, svg)?;
     }
+    page.push(
+        Level::Part,
+        &format!("{name}-dynamics"),
+        "Dynamics of a free-swinging joint (Sec. 6.1.3, Figs. 1, 3, 6, 7)",
+        body,
+    );
     Ok(dynamics_markdown(&outcome.report, name))
+}
+
+/// The captions of the dynamics' figures on the page.
+const FIG_3: &str = "Fig. 3: joint 1 released 25° from its equilibrium at Sec. 6.1.3's hanging start, the other joints held: the nonlinear response (Eq. 9) and the linearised one (Eq. 12, dashed).";
+const FIG_1: &str = "Fig. 1: the arm along the Sec. 6.1.3 line from (−0.75, −2) to (−0.75, 0) with joint 1 free-swinging, as the kinematics of Sec. 3.2 trace it (Eq. 32), at one scale on both axes.";
+const FIG_6: &str = "Fig. 6: joint 1's error against the kinematic prediction when the line is simulated with Eq. 9 for several durations: the slower, the smaller.";
+const FIG_7: &str = "Fig. 7: the planned hand path (dashed) and the simulated ones, at one scale on both axes, with the maximum endpoint error of each (both components) and the arm at the start.";
+
+/// The dynamics' figures of Eqs. 13–15 along the line, and the simulated errors, as HTML.
+fn dynamics_html(report: &crate::trace::TraceReport) -> String {
+    let mut out = crate::report::paragraph(
+        "Joint 1 released 25° from its equilibrium at Sec. 6.1.3's hanging start (Fig. 3), and the line from (−0.75, −2) to (−0.75, 0) traced with joint 1 free-swinging (Fig. 1), simulated with Eq. 9 for several durations (Figs. 6 and 7).",
+    );
+    if let Some(dynamics) = &report.dynamics {
+        let [z0, z1] = dynamics.zeta_range;
+        let [w0, w1] = dynamics.omega_n_range;
+        out.push_str(&crate::report::paragraph(&format!(
+            "Along the line ζ rises from {z0:.3} to {z1:.3} and ω_n from {w0:.2} to {w1:.2} rad/s (Eqs. 13–14; the paper: ζ ∈ [0.046, 0.145], ω_n ∈ [2.40, 3.08])."
+        )));
+        let rows: Vec<Vec<String>> = dynamics
+            .simulations
+            .iter()
+            .flatten()
+            .map(|run| {
+                vec![
+                    run.duration.to_string(),
+                    format!("{:.4}", run.max_joint_error),
+                    format!("{:.4}", run.max_hand_error),
+                ]
+            })
+            .collect();
+        out.push_str(&crate::report::table(
+            &[
+                "duration (s)",
+                "max joint 1 error (rad)",
+                "max hand error (m)",
+            ],
+            &rows,
+        ));
+    }
+    out
 }
 
 /// The dynamics section of the summary, the figures in the arm's folder `name`.
@@ -100,7 +172,7 @@ fn dynamics_markdown(report: &crate::trace::TraceReport, name: &str) -> String {
     }
     let _ = write!(
         out,
-        "\n![release]({name}/release.svg)\n\n![joint error]({name}/line_error.svg)\n\n![hand paths]({name}/line_hand.svg)\n"
+        "\n![release]({name}/release.svg)\n\n![the arm along the line]({name}/line_arm.svg)\n\n![joint error]({name}/line_error.svg)\n\n![hand paths]({name}/line_hand.svg)\n"
     );
     out
 }
@@ -118,30 +190,90 @@ pub fn plan_scenarios(outputs: &mut Outputs<'_>, dir: &Path) -> Result<Folder, F
 }
 
 /// Runs every bundled scenario, puts its timeline (text, JSON) and plots into `folder`
-/// (the report's `scenarios/`), and returns the Markdown section.
-pub fn scenarios_section(folder: &mut Folder) -> Result<String, CliError> {
-    let mut section = String::from(
-        "\n## A controller that survives a joint failure\n\nEach scenario runs the controller of `swingarm::control` at 1 kHz on the generated code\nof a bundled arm, simulated with Eq. 9: a joint fails on the way to the target, and the\ncontroller detects it, brakes, balances the swing angle (Eq. 29), releases, moves the\njoint to a lock value inside `K_i` (Eq. 32), brakes again and finishes on a straight\nline (Eq. 21). `swingarm scenario NAME` runs one.\n",
+/// (the report's `scenarios/`), adds the scenarios' chapter to `page` (a part per
+/// scenario, with its playback) and returns the Markdown section.
+pub(crate) fn scenarios_section(
+    folder: &mut Folder,
+    page: &mut Page,
+    progress: &indicatif::ProgressBar,
+) -> Result<String, CliError> {
+    let mut section = format!("\n## A controller that survives a joint failure\n\n{SCENARIOS}\n");
+    page.push(
+        Level::Chapter,
+        "scenarios",
+        "A controller that survives a joint failure",
+        crate::report::paragraph(&SCENARIOS.replace('\n', " ")),
     );
     for name in scenario::NAMES {
+        progress.set_message(format!("scenario {name}"));
         let outcome = scenario::run(name)?;
         let text = scenario::render_text(&outcome.report);
         folder.put(&format!("{name}.txt"), text.as_str())?;
         folder.put(&format!("{name}.json"), to_json(&outcome.report)?)?;
         let plot = format!("{name}.svg");
-        folder.put(
-            &plot,
-            draw::drawn(plots::svg(&outcome.plot), "-o", &folder.path(&plot))?,
-        )?;
+        let timeline = draw::drawn(plots::svg(&outcome.plot), "-o", &folder.path(&plot))?;
         let arm = format!("{name}_arm.svg");
-        folder.put(
-            &arm,
-            draw::drawn(draw::svg(&outcome.drawing), "-o", &folder.path(&arm))?,
-        )?;
+        let snapshots = draw::drawn(draw::svg(&outcome.drawing), "-o", &folder.path(&arm))?;
+        let playback = crate::report::playback(name, &outcome, &folder.path(&plot))?;
+        page.push(
+            Level::Part,
+            &format!("scenario-{name}"),
+            &format!("Scenario {name}"),
+            scenario_html(name, &outcome, &timeline, &snapshots, &playback),
+        );
+        folder.put(&plot, timeline)?;
+        folder.put(&arm, snapshots)?;
         let _ = write!(
             section,
             "\n### `{name}`\n\n```text\n{text}```\n\n![{name} timeline](scenarios/{name}.svg)\n\n![{name} arm](scenarios/{name}_arm.svg)\n"
         );
+        progress.inc(1);
     }
     Ok(section)
+}
+
+/// What the scenarios show, in the summary and on the page.
+const SCENARIOS: &str =
+    "Each scenario runs the controller of `swingarm::control` at 1 kHz on the generated code
+of a bundled arm, simulated with Eq. 9: a joint fails on the way to the target, and the
+controller detects it, brakes, balances the swing angle (Eq. 29), releases, moves the
+joint to a lock value inside `K_i` (Eq. 32), brakes again and finishes on a straight
+line (Eq. 21). `swingarm scenario NAME` runs one.";
+
+/// One scenario's part of the page: its events, the playback, the timeline and the
+/// snapshots.
+fn scenario_html(
+    name: &str,
+    outcome: &scenario::ScenarioOutcome,
+    timeline: &str,
+    snapshots: &str,
+    playback: &str,
+) -> String {
+    let report = &outcome.report;
+    let mut body = crate::report::paragraph(&report.summary);
+    let rows: Vec<Vec<String>> = report
+        .events
+        .iter()
+        .map(|e| vec![format!("{:.3}", e.t), crate::report::escape(&e.text)])
+        .collect();
+    body.push_str(&crate::report::table(&["t (s)", "event"], &rows));
+    body.push_str(&crate::report::paragraph(&format!(
+        "Final hand error {:.2e} m; controller step {:.1} µs at worst, {:.1} µs on average (wall-clock, this run). The files: scenarios/{name}.txt, scenarios/{name}.json.",
+        report.hand_error, report.worst_step_us, report.mean_step_us
+    )));
+    body.push_str(playback);
+    body.push_str(&crate::report::figure(
+        timeline,
+        &format!(
+            "Fig. 5 as a timeline: {name}'s joint angles, the failed joint's swing angle θ̂{0} (Eq. 6) and its brake against time, through detection, balancing (Eq. 29), free swinging to the lock value (Eq. 32) and the locked line (Eq. 21).",
+            report.failed
+        ),
+    ));
+    body.push_str(&crate::report::figure(
+        snapshots,
+        &format!(
+            "Fig. 5 as snapshots: {name}'s arm before the failure, balancing its swing angle locked (Eq. 29), free-swinging to the lock value (Eq. 32) and locked on a straight line to the target (Eq. 21); the failed joint ringed red, later configurations stronger."
+        ),
+    ));
+    body
 }
