@@ -85,20 +85,23 @@ pub(crate) fn dynamics_section(
             .push_str("; the arm at the start, dashed, as in the paper");
     }
     let figures = [
-        ("release.svg", plots::svg(&release_plot(&release)), FIG_3),
-        ("line_arm.svg", draw::svg(&outcome.drawing), FIG_1),
+        ("release.svg", Shown::Plot(release_plot(&release)), FIG_3),
+        (
+            "line_arm.svg",
+            Shown::Drawing(outcome.drawing.clone()),
+            FIG_1,
+        ),
         (
             "line_error.svg",
-            plots::svg(&error_plot(&model.name, 1, &outcome.runs)),
+            Shown::Plot(error_plot(&model.name, 1, &outcome.runs)),
             FIG_6,
         ),
-        ("line_hand.svg", plots::svg(&hand), FIG_7),
+        ("line_hand.svg", Shown::Plot(hand), FIG_7),
     ];
     let mut body = dynamics_html(&outcome.report);
-    for (file, svg, caption) in figures {
-        let svg = draw::drawn(svg, "-o", &folder.path(file))?;
+    for (file, shown, caption) in figures {
+        let svg = put_figure(folder, file, &shown)?;
         body.push_str(&crate::report::figure(&svg, caption));
-        folder.put(file, svg)?;
     }
     page.push(
         Level::Part,
@@ -148,6 +151,42 @@ fn dynamics_html(report: &crate::trace::TraceReport) -> String {
         ));
     }
     out
+}
+
+/// A figure of the report, a plot or a drawing.
+enum Shown {
+    Plot(plots::Plot),
+    Drawing(draw::Drawing),
+}
+
+impl Shown {
+    /// Its SVG, with its caption or without (on the page, which captions it).
+    fn svg(&self, captioned: bool) -> Result<String, draw::DrawError> {
+        let caption = |text: &str| {
+            if captioned {
+                text.to_owned()
+            } else {
+                String::new()
+            }
+        };
+        match self {
+            Shown::Plot(plot) => plots::svg(&plots::Plot {
+                caption: caption(&plot.caption),
+                ..plot.clone()
+            }),
+            Shown::Drawing(drawing) => draw::svg(&draw::Drawing {
+                caption: caption(&drawing.caption),
+                ..drawing.clone()
+            }),
+        }
+    }
+}
+
+/// Puts `shown` into `folder` as `file`, captioned, and returns its SVG for the page.
+fn put_figure(folder: &mut Folder, file: &str, shown: &Shown) -> Result<String, CliError> {
+    let path = folder.path(file);
+    folder.put(file, draw::drawn(shown.svg(true), "-o", &path)?)?;
+    draw::drawn(shown.svg(false), "-o", &path)
 }
 
 /// The dynamics section of the summary, the figures in the arm's folder `name`.
@@ -211,9 +250,9 @@ pub(crate) fn scenarios_section(
         folder.put(&format!("{name}.txt"), text.as_str())?;
         folder.put(&format!("{name}.json"), to_json(&outcome.report)?)?;
         let plot = format!("{name}.svg");
-        let timeline = draw::drawn(plots::svg(&outcome.plot), "-o", &folder.path(&plot))?;
+        let timeline = put_figure(folder, &plot, &Shown::Plot(outcome.plot.clone()))?;
         let arm = format!("{name}_arm.svg");
-        let snapshots = draw::drawn(draw::svg(&outcome.drawing), "-o", &folder.path(&arm))?;
+        let snapshots = put_figure(folder, &arm, &Shown::Drawing(outcome.drawing.clone()))?;
         let playback = crate::report::playback(name, &outcome, &folder.path(&plot))?;
         page.push(
             Level::Part,
@@ -221,8 +260,6 @@ pub(crate) fn scenarios_section(
             &format!("Scenario {name}"),
             scenario_html(name, &outcome, &timeline, &snapshots, &playback),
         );
-        folder.put(&plot, timeline)?;
-        folder.put(&arm, snapshots)?;
         let _ = write!(
             section,
             "\n### `{name}`\n\n```text\n{text}```\n\n![{name} timeline](scenarios/{name}.svg)\n\n![{name} arm](scenarios/{name}_arm.svg)\n"
