@@ -311,8 +311,8 @@ fn plant_parameters_out_of_range_are_errors() {
     let chain = Planar3R.chain();
     let q = Config::from(PLANAR_FIG5.start);
     let invalid = |made: Result<Plant<'_, 3>, DynamicsError>, what: &str| match made {
-        Err(DynamicsError::Invalid { what: message }) => {
-            assert!(message.contains(what), "{message}");
+        Err(DynamicsError::Parameter(error)) => {
+            assert!(error.name.contains(what), "{error}");
         }
         other => panic!("{what}: {other:?}"),
     };
@@ -321,7 +321,7 @@ fn plant_parameters_out_of_range_are_errors() {
     invalid(Plant::new(chain, Motor::NONE, q, MAX_SUBSTEPS + 1), "steps");
     invalid(
         Plant::new(chain, Motor::NONE, Config::from([0.0, f64::NAN, 0.0]), 1),
-        "configuration",
+        "q",
     );
     let negative = Motor {
         inertia: -0.1,
@@ -339,7 +339,7 @@ fn plant_parameters_out_of_range_are_errors() {
     for period in [0.0, -1e-3, f64::NAN, f64::INFINITY, 2.0] {
         let advanced = plant.advance(&still, period);
         assert!(
-            matches!(advanced, Err(DynamicsError::Invalid { what }) if what.contains("period")),
+            matches!(advanced, Err(DynamicsError::Parameter(error)) if error.name.contains("period")),
             "{period}: {advanced:?}"
         );
     }

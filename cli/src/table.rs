@@ -86,8 +86,17 @@ impl WithDof for BuildJob<'_> {
 
     fn run<const N: usize>(self) -> Self::Output {
         let arm = reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
-        let ranges = joint_ranges(&arm, &RangeOptions::default());
-        let table = Table::build(&arm, &self.robot, &ranges);
+        let robot = || self.model.name.clone();
+        let ranges =
+            joint_ranges(&arm, &RangeOptions::default()).map_err(|source| CliError::Ranges {
+                robot: robot(),
+                source,
+            })?;
+        let table =
+            Table::build(&arm, &self.robot, &ranges).map_err(|source| CliError::TableBuild {
+                robot: robot(),
+                source,
+            })?;
         let joints = table
             .joints
             .iter()
@@ -208,7 +217,7 @@ pub fn lookup(model: &Model, args: &LookupArgs, text: &str) -> Result<LookupRepo
 }
 
 /// The robot name and joint count a table file's header states, if it states them as
-/// `swingarm::table` writes them (lines 2 and 4); `Table::from_text` checks the rest.
+/// `swingarm::table` writes them (lines 2 and 4); `Table::read` checks the rest.
 fn header(text: &str) -> Option<(String, usize)> {
     let lines: Vec<Vec<&str>> = text
         .lines()
@@ -252,8 +261,17 @@ impl WithDof for LookupJob<'_> {
             source,
             advice,
         };
-        let table =
-            Table::<N>::from_text(self.text).map_err(|why| table_error(why, String::new()))?;
+        let table = Table::<N>::read(self.text, &arm).map_err(|why| match why {
+            TableError::OtherDescription { .. } => {
+                let advice = format!(
+                    " with `swingarm table {} -o {}`",
+                    self.args.description.display(),
+                    self.args.table.display()
+                );
+                table_error(why, advice)
+            }
+            other => table_error(other, String::new()),
+        })?;
         let q = table
             .lookup(&arm, joint, self.args.value)
             .map_err(|why| match why {

@@ -73,7 +73,7 @@ mod controller;
 mod error;
 mod phase;
 mod plant;
-#[cfg(feature = "std")]
+#[cfg(feature = "analysis")]
 pub mod scenario;
 mod search;
 mod sensing;

@@ -7,6 +7,7 @@ use super::{Brake, Command, Measurement};
 use crate::chain::Chain;
 use crate::dynamics::{DynamicsError, JointVector, Motor, rk4};
 use crate::joint::Joint;
+use crate::parameter::ParameterError;
 use crate::traits::Config;
 
 /// The most RK4 steps per control period [`Plant::new`] accepts.
@@ -48,23 +49,21 @@ impl<'a, const N: usize> Plant<'a, N> {
         q: Config<N>,
         steps: usize,
     ) -> Result<Self, DynamicsError> {
-        let part = |x: f64| (0.0..=MAX_MOTOR).contains(&x);
-        let checks = [
-            (
-                (1..=MAX_SUBSTEPS).contains(&steps),
-                "Plant::new: steps must be 1 to 1000 RK4 steps per period",
-            ),
-            (
-                q.iter().all(|x| x.is_finite()),
-                "Plant::new: the configuration q must be finite",
-            ),
-            (
-                part(motor.inertia) && part(motor.friction),
-                "Plant::new: the motor's inertia and friction must be 0 to 1e6",
-            ),
-        ];
-        if let Some(&(_, what)) = checks.iter().find(|(ok, _)| !ok) {
-            return Err(DynamicsError::Invalid { what });
+        chain.check()?;
+        ParameterError::count(
+            "Plant::new steps",
+            steps,
+            (1, MAX_SUBSTEPS),
+            "1 to 1000 RK4 steps per period",
+        )?;
+        for &x in q.iter() {
+            ParameterError::check("Plant::new q", x, "finite", x.is_finite())?;
+        }
+        for (name, x) in [
+            ("Plant::new motor.inertia", motor.inertia),
+            ("Plant::new motor.friction", motor.friction),
+        ] {
+            ParameterError::within(name, x, (0.0, MAX_MOTOR), "0 to 1e6")?;
         }
         Ok(Plant {
             chain,
@@ -109,9 +108,11 @@ impl<'a, const N: usize> Plant<'a, N> {
     /// held while Eq. 9 is integrated. An error leaves the state as it was.
     pub fn advance(&mut self, command: &Command<N>, period: f64) -> Result<(), DynamicsError> {
         if !(period > 0.0 && period <= MAX_PLANT_PERIOD) {
-            return Err(DynamicsError::Invalid {
-                what: "Plant::advance: the period must be above 0 s and at most 1 s",
-            });
+            return Err(DynamicsError::Parameter(ParameterError {
+                name: "Plant::advance period",
+                value: period,
+                admissible: "above 0 s and at most 1 s",
+            }));
         }
         if !command.torque.iter().all(|x| x.is_finite()) {
             return Err(DynamicsError::NonFinite {

@@ -8,10 +8,12 @@
 )]
 
 pub mod cross;
+pub mod degraded;
 pub mod fixtures;
 pub mod random_arm;
+pub mod table_fuzz;
 
-use swingarm::{Config, JointLimits, Reference};
+use swingarm::{Config, Reference};
 
 /// Path of a bundled description.
 pub fn robot_path(file: &str) -> std::path::PathBuf {
@@ -32,42 +34,25 @@ pub fn reference<const N: usize>(file: &str) -> Reference<N> {
     }
 }
 
-/// A small reproducible generator (SplitMix64), so failures name a seed and repeat.
-pub struct Sampler(u64);
-
-impl Sampler {
-    /// A generator for `seed`.
-    pub fn new(seed: u64) -> Self {
-        Sampler(seed)
-    }
-
-    /// A uniform number in `[0, 1)`.
-    pub fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// A uniform number in `[lower, upper)`.
-    pub fn between(&mut self, lower: f64, upper: f64) -> f64 {
-        lower + (upper - lower) * self.unit()
-    }
-
-    /// A configuration within the joint limits (free joints in `[−π, π)`).
-    pub fn config<const N: usize>(&mut self, limits: &[JointLimits; N]) -> Config<N> {
-        Config::from_fn(|k, _| match limits[k] {
-            JointLimits::Free => self.between(-std::f64::consts::PI, std::f64::consts::PI),
-            JointLimits::Range { lower, upper } => self.between(lower, upper),
-        })
-    }
-}
+/// The runtime's reproducible generator (SplitMix64), so failures name a seed and repeat.
+pub use swingarm::sample::Sampler;
 
 /// `|a − b| ≤ tol · max(1, |a|, |b|)`: relative, with an absolute floor near zero.
 pub fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * 1f64.max(a.abs()).max(b.abs())
+}
+
+/// Joint 1 of the planar arm, which fails in Sec. 6.1.
+pub fn joint_one() -> swingarm::Joint<3> {
+    swingarm::Joint::new(1).unwrap_or_else(|| panic!("the planar arm has joint 1"))
+}
+
+/// The straight hand line of Sec. 6.1.3, from (−0.75, −2.0) up to (−0.75, 0.0).
+pub fn sec_6_1_3_line() -> swingarm::trajectory::Segment {
+    swingarm::trajectory::Segment {
+        from: nalgebra::Vector3::new(-0.75, -2.0, 0.0),
+        to: nalgebra::Vector3::new(-0.75, 0.0, 0.0),
+    }
 }
 
 /// The planar arm's natural hanging configuration with the hand at (−0.75, −2.0) and
@@ -96,4 +81,22 @@ pub fn hanging_start() -> Config<3> {
         Ok(q) => q,
         Err(why) => panic!("no hanging configuration near the guess: {why}"),
     }
+}
+
+/// The planar arm of Sec. 6.1 with its link masses `mass` (kg), gravity of magnitude
+/// `gravity` (m/s², downward along the base y axis) and its lengths and centres of mass
+/// scaled by `length`: extremes of the admissible ranges for the analyses. The inertias
+/// stay those of thin rods, capped at the admissible 1e6 kg·m².
+pub fn scaled_planar(mass: [f64; 3], gravity: f64, length: [f64; 3]) -> Reference<3> {
+    use swingarm::Arm;
+    let mut chain = *swingarm_generated::Planar3R.chain();
+    for ((link, &m), &l) in chain.links.iter_mut().zip(&mass).zip(&length) {
+        link.mass = m;
+        link.fixed.translation[0] *= l;
+        link.com[0] *= l;
+        let rod = (m * l * l / 12.0).min(swingarm::admissible::MAX_INERTIA);
+        link.inertia = [[0.0, 0.0, 0.0], [0.0, rod, 0.0], [0.0, 0.0, rod]];
+    }
+    chain.gravity_up = [0.0, gravity, 0.0];
+    Reference::new("ScaledPlanar3R", chain)
 }
