@@ -48,7 +48,7 @@ pub(super) fn chapter(robot: &Robot, page: &mut Page) {
             model
                 .links
                 .iter()
-                .map(|l| format!("{}", l.mass))
+                .map(|l| l.mass.to_string())
                 .collect::<Vec<_>>()
                 .join(", "),
         ),
