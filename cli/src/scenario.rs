@@ -19,7 +19,7 @@ use crate::draw::{self, Drawing, Panel};
 use crate::error::{ArgumentError, CliError};
 use crate::files::{FileError, Inputs, Output, Outputs};
 use crate::json_or_text;
-use crate::plots::{self, Plot, Series};
+use crate::plots::{self, Aspect, Plot, Series};
 
 /// The bundled scenarios' names.
 pub const NAMES: [&str; 3] = [PLANAR_FIG5.name, PLANAR_LINE.name, K1207I_JOINT2.name];
@@ -94,6 +94,9 @@ pub struct ScenarioOutcome {
     pub plot: Plot,
     /// The arm at the start and end of each phase.
     pub drawing: Drawing,
+    /// The x–y projections of the frame origins (base to hand) at every recorded
+    /// sample, as [`draw::origins`] gives them: what the report's playback draws.
+    pub frames: Vec<Vec<[f64; 2]>>,
 }
 
 /// `swingarm scenario`'s arguments.
@@ -159,6 +162,11 @@ fn run_on<A: FailureKinematics<N>, const N: usize>(
     Ok(ScenarioOutcome {
         plot: timeline_plot(&report),
         drawing: snapshots(&reference, scenario, &timeline),
+        frames: timeline
+            .records
+            .iter()
+            .map(|r| draw::origins(&reference, &r.q))
+            .collect(),
         report,
     })
 }
@@ -316,7 +324,7 @@ pub fn timeline_plot(report: &ScenarioReport) -> Plot {
     Plot {
         title: format!("{}: joint {i} fails, the controller recovers", report.robot),
         x_label: "t (s)".into(),
-        y_label: "rad".into(),
+        y_label: "angle (rad)".into(),
         series: joints.chain([swing, brake]).collect(),
         caption: format!(
             "{}. Events: {}; final hand error {:.1e} m",
@@ -324,6 +332,7 @@ pub fn timeline_plot(report: &ScenarioReport) -> Plot {
             moments.join(", "),
             report.hand_error
         ),
+        aspect: Aspect::Free,
     }
 }
 
