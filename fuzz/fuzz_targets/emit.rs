@@ -16,8 +16,14 @@ fn magnitude(u: &mut Unstructured<'_>, (lower, upper): (f64, f64), signed: bool)
         return Ok(0.0);
     }
     let t = f64::from(u.int_in_range(0..=u16::MAX)?) / f64::from(u16::MAX);
-    let x = (lower.ln() + t * (upper.ln() - lower.ln())).exp().clamp(lower, upper);
-    Ok(if signed && u.arbitrary::<bool>()? { -x } else { x })
+    let x = (lower.ln() + t * (upper.ln() - lower.ln()))
+        .exp()
+        .clamp(lower, upper);
+    Ok(if signed && u.arbitrary::<bool>()? {
+        -x
+    } else {
+        x
+    })
 }
 
 /// A twist: an exact quarter turn or a plain angle.
@@ -79,7 +85,9 @@ fuzz_target!(|data: &[u8]| {
     }
     let n = model.dof();
     for k in 0..4 {
-        let q: Vec<f64> = (0..n).map(|j| ((k * 7 + j * 3) as f64).sin() * 3.0).collect();
+        let q: Vec<f64> = (0..n)
+            .map(|j| ((k * 7 + j * 3) as f64).sin() * 3.0)
+            .collect();
         let values = derivation.arena.evaluate(&q);
         for joint in &derivation.joints {
             for id in [joint.u1, joint.u2] {
