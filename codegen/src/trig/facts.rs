@@ -1,8 +1,96 @@
-//! Structural facts of each joint's swing angle, decided exactly in canonical form.
+//! Structural facts of each joint's swing angle, decided exactly: on the chain's
+//! [`Train`]s (what the compiler uses, polynomial in the joint count) or on the canonical
+//! form (the exhaustive expansion, which the tests hold the trains to).
 
-use super::{TrigPoly, swing_polynomials};
+use super::chain::swing_trains;
+use super::train::Train;
+use super::TrigPoly;
 use crate::kinematics::SwingTerms;
 use crate::model::Model;
+
+/// What deciding the facts needs of a form of trig polynomials: exact zero tests, exact
+/// derivatives, sums, products, values (for screening) and constant ratios.
+pub trait Exact: Clone {
+    /// Whether it is identically zero.
+    fn vanishes(&self) -> bool;
+    /// `∂/∂q_{joint+1}`.
+    fn derivative(&self, joint: usize) -> Self;
+    /// `self + other`.
+    fn plus(&self, other: &Self) -> Self;
+    /// `self − other`.
+    fn minus(&self, other: &Self) -> Self;
+    /// `self · other`.
+    fn times(&self, other: &Self) -> Self;
+    /// The value at `q`.
+    fn value(&self, q: &[f64]) -> f64;
+    /// An upper bound of the magnitude of its coefficients, for the screening's floor.
+    fn size(&self) -> f64;
+    /// `Some(c)` when `self ≡ c · other`.
+    fn ratio(&self, other: &Self) -> Option<f64>;
+    /// Whether the products of Eq. 8's confirmation are affordable in this form.
+    fn may_expand(u1: &Self, u2: &Self) -> bool;
+}
+
+impl Exact for TrigPoly {
+    fn vanishes(&self) -> bool {
+        self.is_zero()
+    }
+    fn derivative(&self, joint: usize) -> Self {
+        self.diff(joint)
+    }
+    fn plus(&self, other: &Self) -> Self {
+        self + other
+    }
+    fn minus(&self, other: &Self) -> Self {
+        self - other
+    }
+    fn times(&self, other: &Self) -> Self {
+        self * other
+    }
+    fn value(&self, q: &[f64]) -> f64 {
+        self.eval(q)
+    }
+    fn size(&self) -> f64 {
+        self.max_abs()
+    }
+    fn ratio(&self, other: &Self) -> Option<f64> {
+        self.constant_ratio(other)
+    }
+    fn may_expand(u1: &Self, u2: &Self) -> bool {
+        let longest = u1.len().max(u2.len());
+        longest.saturating_mul(longest) <= MAX_CONFIRMATION_PAIRS
+    }
+}
+
+impl Exact for Train {
+    fn vanishes(&self) -> bool {
+        self.is_zero()
+    }
+    fn derivative(&self, joint: usize) -> Self {
+        self.diff(joint)
+    }
+    fn plus(&self, other: &Self) -> Self {
+        self.add(other)
+    }
+    fn minus(&self, other: &Self) -> Self {
+        self.sub(other)
+    }
+    fn times(&self, other: &Self) -> Self {
+        self.mul(other)
+    }
+    fn value(&self, q: &[f64]) -> f64 {
+        self.eval(q)
+    }
+    fn size(&self) -> f64 {
+        self.magnitude_norm()
+    }
+    fn ratio(&self, other: &Self) -> Option<f64> {
+        self.constant_ratio(other)
+    }
+    fn may_expand(_: &Self, _: &Self) -> bool {
+        true
+    }
+}
 
 /// What is true of joint `i`'s `u_i1`, `u_i2` at every configuration.
 #[derive(Clone, Debug, PartialEq)]
@@ -60,10 +148,10 @@ impl JointFacts {
     }
 }
 
-/// The facts of every joint of `model`, base to hand.
+/// The facts of every joint of `model`, base to hand, decided on its trains.
 pub fn facts(model: &Model) -> Vec<JointFacts> {
     let n = model.dof();
-    swing_polynomials(model)
+    swing_trains(model)
         .iter()
         .enumerate()
         .map(|(joint, terms)| joint_facts(joint, n, terms))
@@ -71,13 +159,13 @@ pub fn facts(model: &Model) -> Vec<JointFacts> {
 }
 
 /// The facts of joint `joint` (zero-based) of an arm of `n` joints, from its swing terms
-/// in canonical form.
-pub fn joint_facts(joint: usize, n: usize, terms: &SwingTerms<TrigPoly>) -> JointFacts {
+/// in either form.
+pub fn joint_facts<P: Exact>(joint: usize, n: usize, terms: &SwingTerms<P>) -> JointFacts {
     let (u1, u2) = (&terms.u1, &terms.u2);
-    let swing_identically_zero = u1.is_zero() && u2.is_zero();
+    let swing_identically_zero = u1.vanishes() && u2.vanishes();
     let self_slope_is_minus_one = !swing_identically_zero
-        && (&u1.diff(joint) + u2).is_zero()
-        && (&u2.diff(joint) - u1).is_zero();
+        && u1.derivative(joint).plus(u2).vanishes()
+        && u2.derivative(joint).minus(u1).vanishes();
     let gradient_constant = if swing_identically_zero {
         vec![None; n]
     } else {
@@ -91,16 +179,16 @@ pub fn joint_facts(joint: usize, n: usize, terms: &SwingTerms<TrigPoly>) -> Join
             })
             .collect()
     };
-    let along_axis = |v: &[TrigPoly; 3]| v[0].is_zero() && v[1].is_zero();
+    let along_axis = |v: &[P; 3]| v[0].vanishes() && v[1].vanishes();
     JointFacts {
         joint,
         swing_identically_zero,
         s_star_along_axis: along_axis(&terms.s_star),
-        s_star_zero: terms.s_star.iter().all(TrigPoly::is_zero),
+        s_star_zero: terms.s_star.iter().all(P::vanishes),
         gravity_along_axis: along_axis(&terms.gravity),
         self_slope_is_minus_one,
-        u1_depends_on: (0..n).map(|j| u1.depends_on(j)).collect(),
-        u2_depends_on: (0..n).map(|j| u2.depends_on(j)).collect(),
+        u1_depends_on: (0..n).map(|j| !u1.derivative(j).vanishes()).collect(),
+        u2_depends_on: (0..n).map(|j| !u2.derivative(j).vanishes()).collect(),
         gradient_constant,
     }
 }
@@ -112,27 +200,21 @@ const MAX_CONFIRMATION_PAIRS: usize = 1 << 22;
 
 /// `Some(c)` when `∂θ̂/∂q_{joint+1} ≡ c` for `θ̂ = Atan2[u1, u2]` (not both zero).
 ///
-/// Eq. 8 is constant exactly when `∂u1/∂q_j·u2 − ∂u2/∂q_j·u1 ≡ c·(u1² + u2²)`, decided in
-/// canonical form. Expanding those products is the costly part (hundreds of terms each
-/// for the K-1207i), so the quotient is first evaluated at a few configurations and only
-/// a constant candidate is expanded and confirmed: the numbers only propose, the
-/// canonical form decides.
-fn gradient_constant(u1: &TrigPoly, u2: &TrigPoly, joint: usize) -> Option<f64> {
-    let (d1, d2) = (u1.diff(joint), u2.diff(joint));
-    if d1.is_zero() && d2.is_zero() {
+/// Eq. 8 is constant exactly when `∂u1/∂q_j·u2 − ∂u2/∂q_j·u1 ≡ c·(u1² + u2²)`, decided
+/// exactly. Forming those products is the costly part, so the quotient is first evaluated
+/// at a few configurations and only a constant candidate is multiplied out and
+/// confirmed: the numbers only propose, the exact form decides.
+fn gradient_constant<P: Exact>(u1: &P, u2: &P, joint: usize) -> Option<f64> {
+    let (d1, d2) = (u1.derivative(joint), u2.derivative(joint));
+    if d1.vanishes() && d2.vanishes() {
         return Some(0.0);
     }
-    let scale = (u1.max_abs() + u2.max_abs()).powi(2);
-    let n = u1
-        .joints()
-        .into_iter()
-        .chain(u2.joints())
-        .max()
-        .map_or(0, |j| j + 1);
+    let scale = (u1.size() + u2.size()).powi(2);
+    let n = PROBE_JOINTS;
     let quotient = |q: &[f64]| {
-        let (a, b) = (u1.eval(q), u2.eval(q));
+        let (a, b) = (u1.value(q), u2.value(q));
         let den = a * a + b * b;
-        (den > 1e-9 * scale).then(|| (d1.eval(q) * b - d2.eval(q) * a) / den)
+        (den > 1e-9 * scale).then(|| (d1.value(q) * b - d2.value(q) * a) / den)
     };
     let values: Vec<f64> = (0..PROBES).filter_map(|p| quotient(&probe(p, n))).collect();
     let first = *values.first()?;
@@ -142,24 +224,27 @@ fn gradient_constant(u1: &TrigPoly, u2: &TrigPoly, joint: usize) -> Option<f64> 
     {
         return None;
     }
-    let longest = u1.len().max(u2.len());
-    if longest.saturating_mul(longest) > MAX_CONFIRMATION_PAIRS {
+    if !P::may_expand(u1, u2) {
         return None;
     }
-    let numerator = &(&d1 * u2) - &(&d2 * u1);
-    if numerator.is_zero() {
+    let numerator = d1.times(u2).minus(&d2.times(u1));
+    if numerator.vanishes() {
         return Some(0.0);
     }
-    numerator.constant_ratio(&(&u1.square() + &u2.square()))
+    numerator.ratio(&u1.times(u1).plus(&u2.times(u2)))
 }
 
+/// The screening configurations give every joint of any arm an angle (entry `j` does not
+/// depend on the length asked for).
+const PROBE_JOINTS: usize = crate::describe::MAX_JOINTS;
+
 /// How many configurations [`gradient_constant`] screens with.
-const PROBES: usize = 3;
+pub(super) const PROBES: usize = 3;
 
 /// Configuration `p` of an arm of `n` joints for the screening: angles in `[−π, π)` with
 /// no special relation between them (an additive recurrence with the golden and plastic
 /// ratios).
-fn probe(p: usize, n: usize) -> Vec<f64> {
+pub(super) fn probe(p: usize, n: usize) -> Vec<f64> {
     const GOLDEN: f64 = 0.618_033_988_749_894_9;
     const PLASTIC: f64 = 0.754_877_666_246_692_7;
     (0..n)

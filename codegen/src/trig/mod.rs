@@ -37,13 +37,17 @@
 //! empty), so polynomials of arms of any size combine without padding; entry `j` of a
 //! shorter frequency is 0.
 
+mod chain;
 mod facts;
 mod ops;
 mod ring;
+mod train;
 
 use std::collections::BTreeMap;
 
-pub use facts::{JointFacts, facts, joint_facts};
+pub use chain::swing_trains;
+pub use facts::{Exact, JointFacts, facts, joint_facts};
+pub use train::{TRAIN_TOLERANCE, Train, TrigMatrix};
 pub use ring::{TrigRing, swing_polynomials};
 
 /// Coefficients at most this fraction of an operation's scale are rounding residues and

@@ -164,3 +164,43 @@ fn dense_and_sparse_products_agree() {
     let difference = &dense - &sparse;
     assert!(difference.is_zero(), "{difference:?}");
 }
+
+#[test]
+fn trains_agree_with_the_canonical_form() {
+    for file in [
+        "planar3r.toml",
+        "k1207i.toml",
+        "k1207i_urdf.toml",
+        "panda.toml",
+        "ur5.toml",
+        "xarm7.toml",
+    ] {
+        let Some(model) = robot(file) else {
+            unreachable!("{file} loads")
+        };
+        let n = model.dof();
+        let polys = swing_polynomials(&model);
+        let trains = super::swing_trains(&model);
+        for step in 0..3 {
+            let q: Vec<f64> = (0..n)
+                .map(|j| 0.9 * (step as f64 + 1.0) - 0.7 * j as f64)
+                .collect();
+            for (p, t) in polys.iter().zip(&trains) {
+                assert!(close(p.u1.eval(&q), t.u1.eval(&q)), "{file}: u1 at {q:?}");
+                assert!(close(p.u2.eval(&q), t.u2.eval(&q)), "{file}: u2 at {q:?}");
+                for k in 0..3 {
+                    assert!(close(p.s_star[k].eval(&q), t.s_star[k].eval(&q)), "{file}: s*");
+                    assert!(close(p.gravity[k].eval(&q), t.gravity[k].eval(&q)), "{file}: g");
+                }
+            }
+        }
+        for (joint, (p, t)) in polys.iter().zip(&trains).enumerate() {
+            assert_eq!(
+                super::joint_facts(joint, n, p),
+                super::joint_facts(joint, n, t),
+                "{file}: joint {}",
+                joint + 1
+            );
+        }
+    }
+}
