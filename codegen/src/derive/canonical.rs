@@ -1,13 +1,14 @@
-//! The canonical trig-polynomial form of each joint's swing terms, and the structural
-//! facts decided on it: what [`super::derive`] prunes by and [`crate::formulas`] prints.
+//! The structural facts of each joint's swing terms, decided on the chain's trains (what
+//! [`super::derive`] prunes by), and the canonical trig-polynomial form where it is small
+//! (what [`crate::formulas`] prints).
 
 use super::DeriveError;
 use super::normalise::{Scales, normalised};
 use crate::kinematics::SwingTerms;
 use crate::model::Model;
-use crate::trig::{JointFacts, TrigPoly, joint_facts, swing_polynomials};
+use crate::trig::{JointFacts, TrigPoly, joint_facts, swing_expansions, swing_trains};
 
-/// The swing terms of every joint in canonical form, for the normalised model.
+/// The facts of every joint and its swing terms in canonical form where small.
 #[derive(Clone, Debug)]
 pub struct Canonical {
     /// The model as described (its name, summary and gravity are what formulas print).
@@ -17,12 +18,12 @@ pub struct Canonical {
     pub normalised: Model,
     /// What the normalised terms are multiplied by to give the physical ones.
     pub scales: Scales,
-    /// `s*_{i−1}`, `g` in frame `i − 1`, `u_i1`, `u_i2` of each joint, normalised.
-    pub terms: Vec<SwingTerms<TrigPoly>>,
-    /// The same in physical units (`u` times [`Scales::terms`], `g` times `‖g‖`, `s*`
-    /// times [`Scales::moments`]), as formulas print them; every coefficient finite.
-    pub physical: Vec<SwingTerms<TrigPoly>>,
-    /// The structural facts of each joint.
+    /// `s*_{i−1}`, `g` in frame `i − 1`, `u_i1`, `u_i2` of each joint in physical units
+    /// (`u` times [`Scales::terms`], `g` times `‖g‖`, `s*` times [`Scales::moments`]), as
+    /// formulas print them, every coefficient finite; `None` where the canonical form is
+    /// too large to expand ([`crate::trig::MAX_EXPANDED_TERMS`]).
+    pub physical: Vec<SwingTerms<Option<TrigPoly>>>,
+    /// The structural facts of each joint, decided on trains.
     pub facts: Vec<JointFacts>,
 }
 
@@ -30,22 +31,21 @@ pub struct Canonical {
 pub fn canonical(model: &Model) -> Result<Canonical, DeriveError> {
     let (normalised, scales) = normalised(model)?;
     let n = model.dof();
-    let terms = swing_polynomials(&normalised);
-    let physical = (terms.iter().enumerate())
+    let expansions = swing_expansions(&normalised);
+    let physical = (expansions.iter().enumerate())
         .map(|(i, t)| {
             physical(t, &scales).ok_or_else(|| DeriveError::Overflow {
                 what: format!("the torques of joint {}", i + 1),
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let facts = (terms.iter().enumerate())
+    let facts = (swing_trains(&normalised).iter().enumerate())
         .map(|(joint, t)| joint_facts(joint, n, t))
         .collect();
     Ok(Canonical {
         model: model.clone(),
         normalised,
         scales,
-        terms,
         physical,
         facts,
     })
@@ -53,9 +53,16 @@ pub fn canonical(model: &Model) -> Result<Canonical, DeriveError> {
 
 /// `terms` in physical units, `None` when a coefficient would not be finite (the
 /// canonical form drops what it cannot carry, so that is checked before scaling).
-fn physical(terms: &SwingTerms<TrigPoly>, scales: &Scales) -> Option<SwingTerms<TrigPoly>> {
-    let scale =
-        |p: &TrigPoly, factor: f64| (p.max_abs() * factor).is_finite().then(|| p.scale(factor));
+fn physical(
+    terms: &SwingTerms<Option<TrigPoly>>,
+    scales: &Scales,
+) -> Option<SwingTerms<Option<TrigPoly>>> {
+    let scale = |p: &Option<TrigPoly>, factor: f64| match p {
+        None => Some(None),
+        Some(p) => (p.max_abs() * factor)
+            .is_finite()
+            .then(|| Some(p.scale(factor))),
+    };
     let [sx, sy, sz] = &terms.s_star;
     let [gx, gy, gz] = &terms.gravity;
     let moments = scales.moments();

@@ -37,7 +37,7 @@ impl JointFormulas {
                 let (u1, u2) = (self.u(1, Style::Latex), self.u(2, Style::Latex));
                 latex_definitions(
                     &mut out,
-                    &[(u1.as_str(), &self.u1), (u2.as_str(), &self.u2)],
+                    &[(u1.as_str(), self.u1.as_ref()), (u2.as_str(), self.u2.as_ref())],
                 );
             }
             Form::Decomposed => {
@@ -48,7 +48,7 @@ impl JointFormulas {
                     self.u(1, Style::Latex),
                     self.u(2, Style::Latex)
                 );
-                let pieces: Vec<(&str, &TrigPoly)> = self
+                let pieces: Vec<(&str, Option<&TrigPoly>)> = self
                     .pieces()
                     .iter()
                     .map(|&(_, latex, p)| (latex, p))
@@ -83,9 +83,14 @@ fn bmatrix(entries: &[String]) -> String {
 
 /// Definitions `name = poly` in an `aligned` block, long ones broken; too large ones as a
 /// comment with their size.
-fn latex_definitions(out: &mut String, definitions: &[(&str, &TrigPoly)]) {
+fn latex_definitions(out: &mut String, definitions: &[(&str, Option<&TrigPoly>)]) {
     let mut rows = Vec::new();
     for &(name, poly) in definitions {
+        let Some(poly) = poly else {
+            let size = super::text::expanded_size(None);
+            let _ = writeln!(out, "% {name}: {size}, not written out");
+            continue;
+        };
         if poly.len() > MAX_DEFINED_TERMS {
             let _ = writeln!(
                 out,

@@ -32,8 +32,8 @@ impl JointFormulas {
         )];
         match self.form {
             Form::Named => {
-                out.push(definition(&u(i, 1), &self.u1));
-                out.push(definition(&u(i, 2), &self.u2));
+                out.push(definition(&u(i, 1), self.u1.as_ref()));
+                out.push(definition(&u(i, 2), self.u2.as_ref()));
             }
             Form::Decomposed => {
                 out.extend(self.eq4_eq5_mathml());
@@ -61,7 +61,10 @@ impl JointFormulas {
     /// `Atan2[u1, u2]`, written out when expanded.
     fn swing_mathml(&self) -> String {
         let (first, second) = match self.form {
-            Form::Expanded => (grouped(&self.u1), grouped(&self.u2)),
+            Form::Expanded => (
+                grouped(self.u1.as_ref().unwrap_or(&TrigPoly::zero())),
+                grouped(self.u2.as_ref().unwrap_or(&TrigPoly::zero())),
+            ),
             _ => (u(self.joint + 1, 1), u(self.joint + 1, 2)),
         };
         row(&[mi("Atan2"), mo("["), first, mo(","), second, mo("]")].concat())
@@ -111,7 +114,8 @@ impl JointFormulas {
     /// `u1 = g_x s*_y − g_y s*_x` and `u2 = −(g_x s*_x + g_y s*_y)` (Eqs. 4–5), products of
     /// an identically zero component left out.
     fn eq4_eq5_mathml(&self) -> Vec<String> {
-        let [gx, gy, sx, sy] = self.pieces_mathml().map(|(name, p)| (name, p.is_zero()));
+        let [gx, gy, sx, sy] = self.pieces_mathml()
+            .map(|(name, p)| (name, p.is_some_and(TrigPoly::is_zero)));
         let product = |a: &(String, bool), b: &(String, bool)| {
             (!a.1 && !b.1).then(|| [a.0.clone(), b.0.clone()].concat())
         };
@@ -134,21 +138,25 @@ impl JointFormulas {
     }
 
     /// The components Eqs. 4–5 combine, named: `g_x`, `g_y`, `s*_x`, `s*_y`.
-    fn pieces_mathml(&self) -> [(String, &TrigPoly); 4] {
+    fn pieces_mathml(&self) -> [(String, Option<&TrigPoly>); 4] {
         let g = |axis: &str| msub(&mi("g"), &mi(axis));
         let s = |axis: &str| msubsup(&mi("s"), &mi(axis), &mo("*"));
         [
-            (g("x"), &self.gravity[0]),
-            (g("y"), &self.gravity[1]),
-            (s("x"), &self.s_star[0]),
-            (s("y"), &self.s_star[1]),
+            (g("x"), self.gravity[0].as_ref()),
+            (g("y"), self.gravity[1].as_ref()),
+            (s("x"), self.s_star[0].as_ref()),
+            (s("y"), self.s_star[1].as_ref()),
         ]
     }
 }
 
 /// `name = poly`, a long sum broken over the rows of a table; one too large to write out
 /// described by its size.
-fn definition(name: &str, poly: &TrigPoly) -> String {
+fn definition(name: &str, poly: Option<&TrigPoly>) -> String {
+    let Some(poly) = poly else {
+        let note = format!("{}, not written out", super::text::expanded_size(None));
+        return math(&[name.to_owned(), mo(":"), mspace(), mtext(&note)].concat());
+    };
     if poly.len() > MAX_DEFINED_TERMS {
         let joints: Vec<String> = poly
             .joints()

@@ -94,16 +94,19 @@ pub struct JointFormulas {
     pub facts: JointFacts,
     /// How the formulas are shaped.
     pub form: Form,
-    /// `u_i1 / factor` (Eq. 4).
-    pub u1: TrigPoly,
-    /// `u_i2 / factor` (Eq. 5).
-    pub u2: TrigPoly,
+    /// `u_i1 / factor` (Eq. 4), `None` when too large to expand (see
+    /// [`crate::trig::MAX_EXPANDED_TERMS`]).
+    pub u1: Option<TrigPoly>,
+    /// `u_i2 / factor` (Eq. 5), `None` when too large to expand.
+    pub u2: Option<TrigPoly>,
     /// The positive factor divided out of `u_i1` and `u_i2` (1 when none was found).
     pub factor: f64,
-    /// `g_x`, `g_y`: the upward gravity vector in frame `i − 1`, x and y components.
-    pub gravity: [TrigPoly; 2],
-    /// `s*_x`, `s*_y`: `s*_{i−1}` (Eq. 3), x and y components.
-    pub s_star: [TrigPoly; 2],
+    /// `g_x`, `g_y`: the upward gravity vector in frame `i − 1`, x and y components
+    /// (`None` when too large to expand).
+    pub gravity: [Option<TrigPoly>; 2],
+    /// `s*_x`, `s*_y`: `s*_{i−1}` (Eq. 3), x and y components (`None` when too large to
+    /// expand).
+    pub s_star: [Option<TrigPoly>; 2],
     /// `∂θ̂_i/∂q_j` for every joint `j`; empty for [`Form::Zero`].
     pub gradient: Vec<Entry>,
 }
@@ -155,18 +158,21 @@ fn shape(mut formulas: JointFormulas) -> JointFormulas {
     if formulas.facts.swing_identically_zero {
         return formulas;
     }
-    let printable = |p: &TrigPoly| p.len() <= MAX_DEFINED_TERMS;
-    if !(printable(&formulas.u1) && printable(&formulas.u2)) {
+    fn printable(p: &Option<TrigPoly>) -> Option<TrigPoly> {
+        p.as_ref().filter(|p| p.len() <= MAX_DEFINED_TERMS).cloned()
+    }
+    let (Some(u1), Some(u2)) = (printable(&formulas.u1), printable(&formulas.u2)) else {
         formulas.form = Form::Decomposed;
         formulas.gradient = quotients(&formulas);
         return formulas;
-    }
-    let factor =
-        number::common_factor(formulas.u1.coefficients().chain(formulas.u2.coefficients()));
+    };
+    let factor = number::common_factor(u1.coefficients().chain(u2.coefficients()));
+    let (u1, u2) = (u1.scale(1.0 / factor), u2.scale(1.0 / factor));
     formulas.factor = factor;
-    formulas.u1 = formulas.u1.scale(1.0 / factor);
-    formulas.u2 = formulas.u2.scale(1.0 / factor);
-    match ratios(&formulas) {
+    let expanded = ratios(&formulas.facts, &u1, &u2);
+    formulas.u1 = Some(u1);
+    formulas.u2 = Some(u2);
+    match expanded {
         Some(gradient) => {
             formulas.form = Form::Expanded;
             formulas.gradient = gradient;
@@ -181,14 +187,13 @@ fn shape(mut formulas: JointFormulas) -> JointFormulas {
 
 /// Every entry expanded, or `None` when a numerator or the denominator would have more
 /// than [`MAX_PRINTED_TERMS`] terms.
-fn ratios(formulas: &JointFormulas) -> Option<Vec<Entry>> {
-    let (u1, u2) = (&formulas.u1, &formulas.u2);
+fn ratios(facts: &JointFacts, u1: &TrigPoly, u2: &TrigPoly) -> Option<Vec<Entry>> {
     let denominator = &u1.square() + &u2.square();
     if denominator.len() > MAX_PRINTED_TERMS {
         return None;
     }
-    let mut gradient = Vec::with_capacity(formulas.facts.gradient_constant.len());
-    for (j, constant) in formulas.facts.gradient_constant.iter().enumerate() {
+    let mut gradient = Vec::with_capacity(facts.gradient_constant.len());
+    for (j, constant) in facts.gradient_constant.iter().enumerate() {
         if let Some(c) = *constant {
             gradient.push(Entry::Constant(c));
             continue;
@@ -209,7 +214,7 @@ fn ratios(formulas: &JointFormulas) -> Option<Vec<Entry>> {
 
 /// Every entry as a constant or Eq. 8 in terms of the named `u1`, `u2`.
 fn quotients(formulas: &JointFormulas) -> Vec<Entry> {
-    let (u1, u2) = (&formulas.u1, &formulas.u2);
+    let facts = &formulas.facts;
     formulas
         .facts
         .gradient_constant
@@ -218,8 +223,8 @@ fn quotients(formulas: &JointFormulas) -> Vec<Entry> {
         .map(|(j, constant)| match *constant {
             Some(c) => Entry::Constant(c),
             None => Entry::Quotient {
-                u1_constant: !u1.depends_on(j),
-                u2_constant: !u2.depends_on(j),
+                u1_constant: !facts.u1_depends_on[j],
+                u2_constant: !facts.u2_depends_on[j],
             },
         })
         .collect()

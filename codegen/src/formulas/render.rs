@@ -96,8 +96,8 @@ impl JointFormulas {
             Form::Zero => "0".to_string(),
             Form::Expanded => format!(
                 "{open}{}, {}{close}",
-                grouped(&self.u1, style),
-                grouped(&self.u2, style)
+                grouped(self.u1.as_ref().unwrap_or(&TrigPoly::zero()), style),
+                grouped(self.u2.as_ref().unwrap_or(&TrigPoly::zero()), style)
             ),
             Form::Named | Form::Decomposed => {
                 format!("{open}{}, {}{close}", self.u(1, style), self.u(2, style))
@@ -205,12 +205,12 @@ impl JointFormulas {
 
     /// The pieces Eqs. 4–5 combine, for [`Form::Decomposed`]: `(text name, LaTeX name,
     /// polynomial)`.
-    pub(super) fn pieces(&self) -> [(&'static str, &'static str, &TrigPoly); 4] {
+    pub(super) fn pieces(&self) -> [(&'static str, &'static str, Option<&TrigPoly>); 4] {
         [
-            ("g_x", "g_x", &self.gravity[0]),
-            ("g_y", "g_y", &self.gravity[1]),
-            ("s*_x", "s^*_x", &self.s_star[0]),
-            ("s*_y", "s^*_y", &self.s_star[1]),
+            ("g_x", "g_x", self.gravity[0].as_ref()),
+            ("g_y", "g_y", self.gravity[1].as_ref()),
+            ("s*_x", "s^*_x", self.s_star[0].as_ref()),
+            ("s*_y", "s^*_y", self.s_star[1].as_ref()),
         ]
     }
 
@@ -222,7 +222,8 @@ impl JointFormulas {
                 Style::Text => text,
                 Style::Latex => latex,
             };
-            (name, p.is_zero())
+            // A piece too large to expand is not zero: it has that many terms.
+            (name, p.is_some_and(TrigPoly::is_zero))
         });
         let times = if style == Style::Text { "·" } else { " " };
         let product = |a: (&str, bool), b: (&str, bool)| {

@@ -33,8 +33,8 @@ impl JointFormulas {
                 } else {
                     format!(", divided by {}", Number::of(self.factor).text())
                 };
-                text_definition(&mut out, &format!("u1 = u_{i},1{scaled} ="), &self.u1);
-                text_definition(&mut out, &format!("u2 = u_{i},2{scaled} ="), &self.u2);
+                text_definition(&mut out, &format!("u1 = u_{i},1{scaled} ="), self.u1.as_ref());
+                text_definition(&mut out, &format!("u2 = u_{i},2{scaled} ="), self.u2.as_ref());
             }
             Form::Decomposed => self.text_decomposition(&mut out),
             _ => {}
@@ -70,13 +70,13 @@ impl JointFormulas {
         let (u1, u2) = self.eq4_eq5(Style::Text);
         let _ = writeln!(
             out,
-            "    u1 = u_{i},1 = {u1}  (Eq. 4; {} terms expanded)",
-            self.u1.len()
+            "    u1 = u_{i},1 = {u1}  (Eq. 4; {})",
+            expanded_size(self.u1.as_ref())
         );
         let _ = writeln!(
             out,
-            "    u2 = u_{i},2 = {u2}  (Eq. 5; {} terms expanded)",
-            self.u2.len()
+            "    u2 = u_{i},2 = {u2}  (Eq. 5; {})",
+            expanded_size(self.u2.as_ref())
         );
         let _ = writeln!(
             out,
@@ -110,9 +110,13 @@ fn links(first: usize, last: usize) -> String {
 }
 
 /// `    {lead} poly`, broken into lines, or a note of its size when it is too large.
-fn text_definition(out: &mut String, lead: &str, poly: &TrigPoly) {
+fn text_definition(out: &mut String, lead: &str, poly: Option<&TrigPoly>) {
+    let name = lead.trim_end_matches(" =");
+    let Some(poly) = poly else {
+        let _ = writeln!(out, "    {name}: {}, not written out", expanded_size(None));
+        return;
+    };
     if poly.len() > MAX_DEFINED_TERMS {
-        let name = lead.trim_end_matches(" =");
         let _ = writeln!(
             out,
             "    {name}: {} terms in {}, not written out",
@@ -129,6 +133,18 @@ fn text_definition(out: &mut String, lead: &str, poly: &TrigPoly) {
         } else {
             let _ = writeln!(out, "{indent}{line}");
         }
+    }
+}
+
+/// `378 terms expanded`, or `more than 4096 terms, not expanded` for a polynomial the
+/// canonical form does not expand.
+pub(super) fn expanded_size(poly: Option<&TrigPoly>) -> String {
+    match poly {
+        Some(p) => format!("{} terms expanded", p.len()),
+        None => format!(
+            "more than {} terms, not expanded",
+            crate::trig::MAX_EXPANDED_TERMS
+        ),
     }
 }
 
