@@ -1,6 +1,7 @@
 //! The K-1207i's swing angles behind C-ABI-style entry points, for counting instructions
 //! (`bench/instructions.sh`, with `src/bin/instructions.rs`) and timing (`benches/flat.rs`);
-//! [`control`], the controller's work per step, counted and under callgrind.
+//! [`control`], the controller's work per step, counted and under callgrind; [`chain`],
+//! the general spatial chains of the compile-cost benchmark.
 //!
 //! Every entry point has the shape `fn(q: &[f64; 7], theta: &mut [f64; 7], grad: &mut
 //! [f64; 49], hess: &mut [f64; 343])` (row-major, both Hessian triangles, every entry
@@ -11,6 +12,7 @@
 //! numeric reference (plain `f64` for values, num-dual dual and hyper-dual numbers for
 //! derivatives).
 
+pub mod chain;
 pub mod control;
 
 use std::sync::LazyLock;

@@ -204,6 +204,12 @@ impl Train {
         Train { cores }
     }
 
+    /// The number of coefficients stored (every joint's matrices): the train's size, which
+    /// grows linearly with the joint count for the chain's quantities.
+    pub fn entries(&self) -> usize {
+        self.cores.iter().map(|c| c.data.len()).sum()
+    }
+
     /// The number of joints.
     pub fn dof(&self) -> usize {
         self.cores.len()

@@ -1,0 +1,95 @@
+//! The compiler's cost on general spatial chains grows polynomially in the joint count,
+//! asserted on the sizes of its stages (never on time), and its structural facts on them
+//! are the ones the exhaustive canonical form decides.
+
+#![allow(clippy::expect_used, reason = "test harness")]
+
+use swingarm_bench::chain;
+use swingarm_codegen::Model;
+use swingarm_codegen::describe::urdf::{UrdfOptions, parse};
+use swingarm_codegen::trig::{self, MAX_EXPANDED_TERMS, joint_facts, swing_polynomials};
+
+fn model(joints: usize) -> Model {
+    let text = chain::urdf(joints);
+    parse(&text, &format!("chain{joints}.urdf"), &UrdfOptions::default())
+        .expect("the generated chain is a valid URDF")
+        .model
+}
+
+#[test]
+fn facts_on_trains_are_those_of_the_expansion() {
+    for joints in 2..=6 {
+        let model = model(joints);
+        let decided = trig::facts(&model);
+        let expanded = swing_polynomials(&model);
+        for (joint, (facts, terms)) in decided.iter().zip(&expanded).enumerate() {
+            assert_eq!(facts, &joint_facts(joint, joints, terms), "{joints} joints, joint {}", joint + 1);
+            // Sec. 3.2: a revolute joint's own entry is −1, proven on every general chain.
+            assert!(facts.self_slope_is_minus_one, "{joints} joints, joint {}", joint + 1);
+            assert!(!facts.swing_identically_zero);
+        }
+    }
+}
+
+/// The sizes of one derivation's stages.
+struct Sizes {
+    /// Coefficients stored in the trains of every joint's `u_i1`, `u_i2`.
+    train_entries: usize,
+    /// Nodes of the expression arena.
+    arena_nodes: usize,
+    /// Operations of the flat all-joint Hessian entry point, as emitted.
+    hessian_operations: usize,
+}
+
+fn sizes(joints: usize) -> Sizes {
+    let model = model(joints);
+    let train_entries = (trig::swing_trains(&model).iter())
+        .map(|t| t.u1.entries() + t.u2.entries())
+        .sum();
+    let derivation = swingarm_codegen::derive(&model).expect("the general chain derives");
+    for (joint, (facts, terms)) in (derivation.facts().iter())
+        .zip(&derivation.canonical.physical)
+        .enumerate()
+    {
+        // Proven on the trains at every size: the facts the expansion cannot afford.
+        assert!(facts.self_slope_is_minus_one, "{joints} joints, joint {}", joint + 1);
+        assert_eq!(facts.gradient_constant[joint], Some(-1.0));
+        for p in [&terms.u1, &terms.u2].into_iter().flatten() {
+            assert!(p.len() <= MAX_EXPANDED_TERMS);
+        }
+    }
+    let hessian = (derivation.statistics().into_iter())
+        .find(|s| s.name == "hessians_into")
+        .expect("a flat Hessian entry point");
+    Sizes {
+        train_entries,
+        arena_nodes: derivation.arena.len(),
+        hessian_operations: hessian.operations.emitted,
+    }
+}
+
+#[test]
+fn stages_grow_polynomially_to_twelve_joints() {
+    let (six, twelve) = (sizes(6), sizes(12));
+    // Each train has one matrix of at most 3 · 4 · 4 coefficients per joint: 2n trains of
+    // n joints, quadratic in n (the expansion of joint 1's u alone has about 3ⁿ/2 terms).
+    assert!(twelve.train_entries <= 2 * 12 * 12 * 48, "{}", twelve.train_entries);
+    // Doubling the joints multiplies the arena and the all-joint Hessian (n³ entries) by
+    // at most 2³; exponential growth of the old expansion was 3⁶ = 729 times.
+    assert!(
+        twelve.arena_nodes <= 8 * six.arena_nodes,
+        "arena: {} nodes at 6 joints, {} at 12",
+        six.arena_nodes,
+        twelve.arena_nodes
+    );
+    assert!(
+        twelve.hessian_operations <= 8 * six.hessian_operations,
+        "Hessian: {} operations at 6 joints, {} at 12",
+        six.hessian_operations,
+        twelve.hessian_operations
+    );
+    // Joint 1 of a general 12-joint chain is beyond what the canonical form expands.
+    let model = model(12);
+    let expansions = trig::swing_expansions(&model);
+    assert!(expansions[0].u1.is_none() && expansions[0].u2.is_none());
+}
