@@ -7,7 +7,9 @@
 use swingarm_bench::chain;
 use swingarm_codegen::Model;
 use swingarm_codegen::describe::urdf::{UrdfOptions, parse};
-use swingarm_codegen::trig::{self, MAX_EXPANDED_TERMS, joint_facts, swing_polynomials};
+use swingarm_codegen::trig::{
+    self, MAX_EXPANDED_TERMS, TRAIN_TOLERANCE, joint_facts, swing_polynomials,
+};
 
 fn model(joints: usize) -> Model {
     let text = chain::urdf(joints);
@@ -92,4 +94,19 @@ fn stages_grow_polynomially_to_twelve_joints() {
     let model = model(12);
     let expansions = trig::swing_expansions(&model);
     assert!(expansions[0].u1.is_none() && expansions[0].u2.is_none());
+}
+
+/// The zero test separates by orders of magnitude on a 12-joint chain: an exact identity
+/// (Sec. 3.2's `∂u_i1/∂q_i + u_i2 ≡ 0`) leaves rounding of about `1e-16` of the scale, a
+/// quantity that does not vanish keeps a share near 1, and the tolerance lies between.
+#[test]
+fn zero_tests_have_margins_on_both_sides() {
+    let model = model(12);
+    for (i, t) in trig::swing_trains(&model).iter().enumerate() {
+        let identity = t.u1.diff(i).add(&t.u2);
+        let residual = identity.norm() / identity.magnitude_norm();
+        assert!(residual < 1e-4 * TRAIN_TOLERANCE, "joint {}: {residual:e}", i + 1);
+        let share = t.u1.norm() / t.u1.magnitude_norm();
+        assert!(share > 1e6 * TRAIN_TOLERANCE, "joint {}: {share:e}", i + 1);
+    }
 }
