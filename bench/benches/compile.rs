@@ -1,6 +1,7 @@
 //! Compile cost: what `robot!` does for the K-1207i (load and validate the description,
 //! derive, decide the facts, emit every entry point) and what `swingarm compile` adds
-//! (formatting with prettyplease).
+//! (formatting with prettyplease); the same for general spatial chains of 4, 8 and 12
+//! joints (`swingarm_bench::chain`; `bench/compile_cost.sh` adds peak memory, 2 to 12).
 
 #![allow(clippy::expect_used, missing_docs, reason = "benchmark harness")]
 
@@ -31,5 +32,25 @@ fn compile(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, compile);
+fn chains(c: &mut Criterion) {
+    let mut group = c.benchmark_group("compile_chain");
+    group.sample_size(10);
+    for joints in [4, 8, 12] {
+        let text = swingarm_bench::chain::urdf(joints);
+        let options = swingarm_codegen::describe::urdf::UrdfOptions::default();
+        let file = format!("chain{joints}.urdf");
+        group.bench_function(format!("{joints}_joints"), |b| {
+            b.iter(|| {
+                let model =
+                    swingarm_codegen::describe::urdf::parse(black_box(&text), &file, &options)
+                        .expect("the generated chain is valid")
+                        .model;
+                swingarm_codegen::source_file(&model, &file, "-").expect("the chain compiles")
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, compile, chains);
 criterion_main!(benches);

@@ -13,9 +13,13 @@ use swingarm_codegen::trig::{
 
 fn model(joints: usize) -> Model {
     let text = chain::urdf(joints);
-    parse(&text, &format!("chain{joints}.urdf"), &UrdfOptions::default())
-        .expect("the generated chain is a valid URDF")
-        .model
+    parse(
+        &text,
+        &format!("chain{joints}.urdf"),
+        &UrdfOptions::default(),
+    )
+    .expect("the generated chain is a valid URDF")
+    .model
 }
 
 #[test]
@@ -25,9 +29,18 @@ fn facts_on_trains_are_those_of_the_expansion() {
         let decided = trig::facts(&model);
         let expanded = swing_polynomials(&model);
         for (joint, (facts, terms)) in decided.iter().zip(&expanded).enumerate() {
-            assert_eq!(facts, &joint_facts(joint, joints, terms), "{joints} joints, joint {}", joint + 1);
+            assert_eq!(
+                facts,
+                &joint_facts(joint, joints, terms),
+                "{joints} joints, joint {}",
+                joint + 1
+            );
             // Sec. 3.2: a revolute joint's own entry is −1, proven on every general chain.
-            assert!(facts.self_slope_is_minus_one, "{joints} joints, joint {}", joint + 1);
+            assert!(
+                facts.self_slope_is_minus_one,
+                "{joints} joints, joint {}",
+                joint + 1
+            );
             assert!(!facts.swing_identically_zero);
         }
     }
@@ -54,7 +67,11 @@ fn sizes(joints: usize) -> Sizes {
         .enumerate()
     {
         // Proven on the trains at every size: the facts the expansion cannot afford.
-        assert!(facts.self_slope_is_minus_one, "{joints} joints, joint {}", joint + 1);
+        assert!(
+            facts.self_slope_is_minus_one,
+            "{joints} joints, joint {}",
+            joint + 1
+        );
         assert_eq!(facts.gradient_constant[joint], Some(-1.0));
         for p in [&terms.u1, &terms.u2].into_iter().flatten() {
             assert!(p.len() <= MAX_EXPANDED_TERMS);
@@ -75,7 +92,11 @@ fn stages_grow_polynomially_to_twelve_joints() {
     let (six, twelve) = (sizes(6), sizes(12));
     // Each train has one matrix of at most 3 · 4 · 4 coefficients per joint: 2n trains of
     // n joints, quadratic in n (the expansion of joint 1's u alone has about 3ⁿ/2 terms).
-    assert!(twelve.train_entries <= 2 * 12 * 12 * 48, "{}", twelve.train_entries);
+    assert!(
+        twelve.train_entries <= 2 * 12 * 12 * 48,
+        "{}",
+        twelve.train_entries
+    );
     // Doubling the joints multiplies the arena and the all-joint Hessian (n³ entries) by
     // at most 2³; exponential growth of the old expansion was 3⁶ = 729 times.
     assert!(
@@ -105,7 +126,11 @@ fn zero_tests_have_margins_on_both_sides() {
     for (i, t) in trig::swing_trains(&model).iter().enumerate() {
         let identity = t.u1.diff(i).add(&t.u2);
         let residual = identity.norm() / identity.magnitude_norm();
-        assert!(residual < 1e-4 * TRAIN_TOLERANCE, "joint {}: {residual:e}", i + 1);
+        assert!(
+            residual < 1e-4 * TRAIN_TOLERANCE,
+            "joint {}: {residual:e}",
+            i + 1
+        );
         let share = t.u1.norm() / t.u1.magnitude_norm();
         assert!(share > 1e6 * TRAIN_TOLERANCE, "joint {}: {share:e}", i + 1);
     }

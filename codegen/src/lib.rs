@@ -6,8 +6,9 @@
 //! 1. [`describe`] — [`load`] or [`parse_toml`] (or the `robot!` tokens) to the validated
 //!    [`Model`], or every error found, each at `FILE:LINE:COLUMN` or at its token;
 //! 2. [`kinematics`] — the paper's recursions (Eqs. 3–5, frames, Jacobian) over a
-//!    [`ring::Ring`], run on two forms: the canonical [`trig`] polynomials, which decide
-//!    structural facts and print [`formulas`], and the hash-consed [`expr`] arena;
+//!    [`ring::Ring`], run on the canonical [`trig`] polynomials (where small), which
+//!    print [`formulas`], and on the hash-consed [`expr`] arena; the structural facts are
+//!    decided on the chain's [`trig::Train`]s, in time polynomial in the joint count;
 //! 3. [`derive`](mod@derive) — every expression the entry points need (per joint
 //!    `u_i1`, `u_i2`, `s*`, gravity and their partials, pruned by the facts; frames and
 //!    Jacobian), built once, normalised, and the table of entry points

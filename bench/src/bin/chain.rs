@@ -4,7 +4,9 @@
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    let joints = std::env::args().nth(1).and_then(|a| a.parse::<usize>().ok());
+    let joints = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse::<usize>().ok());
     match joints {
         Some(n @ 1..=12) => {
             print!("{}", swingarm_bench::chain::urdf(n));

@@ -37,7 +37,10 @@ impl JointFormulas {
                 let (u1, u2) = (self.u(1, Style::Latex), self.u(2, Style::Latex));
                 latex_definitions(
                     &mut out,
-                    &[(u1.as_str(), self.u1.as_ref()), (u2.as_str(), self.u2.as_ref())],
+                    &[
+                        (u1.as_str(), self.u1.as_ref()),
+                        (u2.as_str(), self.u2.as_ref()),
+                    ],
                 );
             }
             Form::Decomposed => {

@@ -114,7 +114,8 @@ impl JointFormulas {
     /// `u1 = g_x s*_y − g_y s*_x` and `u2 = −(g_x s*_x + g_y s*_y)` (Eqs. 4–5), products of
     /// an identically zero component left out.
     fn eq4_eq5_mathml(&self) -> Vec<String> {
-        let [gx, gy, sx, sy] = self.pieces_mathml()
+        let [gx, gy, sx, sy] = self
+            .pieces_mathml()
             .map(|(name, p)| (name, p.is_some_and(TrigPoly::is_zero)));
         let product = |a: &(String, bool), b: &(String, bool)| {
             (!a.1 && !b.1).then(|| [a.0.clone(), b.0.clone()].concat())

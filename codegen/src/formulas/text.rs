@@ -33,8 +33,16 @@ impl JointFormulas {
                 } else {
                     format!(", divided by {}", Number::of(self.factor).text())
                 };
-                text_definition(&mut out, &format!("u1 = u_{i},1{scaled} ="), self.u1.as_ref());
-                text_definition(&mut out, &format!("u2 = u_{i},2{scaled} ="), self.u2.as_ref());
+                text_definition(
+                    &mut out,
+                    &format!("u1 = u_{i},1{scaled} ="),
+                    self.u1.as_ref(),
+                );
+                text_definition(
+                    &mut out,
+                    &format!("u2 = u_{i},2{scaled} ="),
+                    self.u2.as_ref(),
+                );
             }
             Form::Decomposed => self.text_decomposition(&mut out),
             _ => {}

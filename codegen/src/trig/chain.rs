@@ -22,7 +22,11 @@ const ROT_Z: [[[f64; 3]; 3]; 3] = [
 
 /// `X · R` for each part `X` of `RotZ`.
 fn turned(rotation: &[[f64; 3]; 3]) -> [[[f64; 3]; 3]; 3] {
-    ROT_Z.map(|x| core::array::from_fn(|r| core::array::from_fn(|c| (0..3).map(|k| x[r][k] * rotation[k][c]).sum())))
+    ROT_Z.map(|x| {
+        core::array::from_fn(|r| {
+            core::array::from_fn(|c| (0..3).map(|k| x[r][k] * rotation[k][c]).sum())
+        })
+    })
 }
 
 /// `RotZ(q_k) · R_k` as the gravity recursion's 3 × 3 matrix.
@@ -133,8 +137,16 @@ pub fn swing_trains(model: &Model) -> Vec<SwingTerms<Train>> {
                 m.extend((i..n).map(|_| None));
                 Train::chain(&g0, &m, &unit(a, 3))
             });
-            let u1 = Train::chain(&g0, &through_gravity(Some(contracted(&EQ4, &steps[i]))), &e4);
-            let u2 = Train::chain(&g0, &through_gravity(Some(contracted(&EQ5, &steps[i]))), &e4);
+            let u1 = Train::chain(
+                &g0,
+                &through_gravity(Some(contracted(&EQ4, &steps[i]))),
+                &e4,
+            );
+            let u2 = Train::chain(
+                &g0,
+                &through_gravity(Some(contracted(&EQ5, &steps[i]))),
+                &e4,
+            );
             SwingTerms {
                 s_star,
                 gravity: g,

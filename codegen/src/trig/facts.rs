@@ -2,9 +2,9 @@
 //! [`Train`]s (what the compiler uses, polynomial in the joint count) or on the canonical
 //! form (the exhaustive expansion, which the tests hold the trains to).
 
+use super::TrigPoly;
 use super::chain::swing_trains;
 use super::train::Train;
-use super::TrigPoly;
 use crate::kinematics::SwingTerms;
 use crate::model::Model;
 

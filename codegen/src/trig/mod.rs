@@ -47,11 +47,11 @@ use std::collections::BTreeMap;
 
 pub use chain::swing_trains;
 pub use facts::{Exact, JointFacts, facts, joint_facts};
-pub use train::{TRAIN_TOLERANCE, Train, TrigMatrix};
 pub use ring::{
     BoundedRing, MAX_EXPANDED_PAIRS, MAX_EXPANDED_TERMS, TrigRing, swing_expansions,
     swing_polynomials,
 };
+pub use train::{TRAIN_TOLERANCE, Train, TrigMatrix};
 
 /// Coefficients at most this fraction of an operation's scale are rounding residues and
 /// are dropped (see the [module documentation](self)).

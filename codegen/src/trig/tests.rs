@@ -189,8 +189,14 @@ fn trains_agree_with_the_canonical_form() {
                 assert!(close(p.u1.eval(&q), t.u1.eval(&q)), "{file}: u1 at {q:?}");
                 assert!(close(p.u2.eval(&q), t.u2.eval(&q)), "{file}: u2 at {q:?}");
                 for k in 0..3 {
-                    assert!(close(p.s_star[k].eval(&q), t.s_star[k].eval(&q)), "{file}: s*");
-                    assert!(close(p.gravity[k].eval(&q), t.gravity[k].eval(&q)), "{file}: g");
+                    assert!(
+                        close(p.s_star[k].eval(&q), t.s_star[k].eval(&q)),
+                        "{file}: s*"
+                    );
+                    assert!(
+                        close(p.gravity[k].eval(&q), t.gravity[k].eval(&q)),
+                        "{file}: g"
+                    );
                 }
             }
         }

@@ -91,8 +91,11 @@ impl Core {
         out
     }
 
-    /// `row · self`, a row vector of `left` entries times each mode's matrix, as the
-    /// `modes × right` matrix stacked by mode (rows `m`, the contracted form of the sweep).
+    /// `R · C[m]` for every mode `m`, stacked: the rows of `r` (the sweep's triangular
+    /// factor so far, rows of `left` entries) times each mode's matrix, `modes · r.len()`
+    /// rows of `right` entries. If the part contracted so far is `Q R` with `Q`
+    /// orthonormal, the part one joint further is `(Q ⊗ I)` times this, so both have the
+    /// same triangular factor.
     fn contract_left(&self, r: &[Vec<f64>]) -> Vec<Vec<f64>> {
         let mut rows = Vec::with_capacity(self.modes() * r.len());
         for m in 0..self.modes() {
@@ -119,7 +122,11 @@ fn basis(m: usize, q: f64) -> f64 {
         return 1.0;
     }
     let f = m.div_ceil(2) as f64;
-    if m % 2 == 1 { (f * q).cos() } else { (f * q).sin() }
+    if m % 2 == 1 {
+        (f * q).cos()
+    } else {
+        (f * q).sin()
+    }
 }
 
 /// `φ_{m1} · φ_{m2}` as at most two `(m, coefficient)` pairs (product to sum; a zero
@@ -441,7 +448,10 @@ fn triangular_factor(mut rows: Vec<Vec<f64>>, cols: usize) -> Vec<Vec<f64>> {
     let height = rows.len();
     let k = height.min(cols);
     for j in 0..k {
-        let norm = (j..height).map(|i| rows[i][j] * rows[i][j]).sum::<f64>().sqrt();
+        let norm = (j..height)
+            .map(|i| rows[i][j] * rows[i][j])
+            .sum::<f64>()
+            .sqrt();
         if norm == 0.0 {
             continue;
         }
