@@ -135,3 +135,15 @@ fn zero_tests_have_margins_on_both_sides() {
         assert!(share > 1e6 * TRAIN_TOLERANCE, "joint {}: {share:e}", i + 1);
     }
 }
+
+/// Formulas of a general 12-joint chain name what they do not expand, and still print the
+/// facts proven on trains (`∂θ̂_1/∂q1 = -1`).
+#[test]
+fn formulas_of_a_long_chain_say_what_is_not_expanded() {
+    use swingarm_codegen::formulas::{Style, formulas};
+    let text = formulas(&model(12), Some(0), Style::Text).expect("the chain's formulas");
+    let note = format!("more than {MAX_EXPANDED_TERMS} terms, not expanded");
+    assert!(text.contains(&format!("(Eq. 4; {note})")), "{text}");
+    assert!(text.contains(&format!("s*_x: {note}\n")), "{text}");
+    assert!(text.contains("∂θ̂_1/∂q1 = -1\n"), "{text}");
+}

@@ -91,7 +91,7 @@ fn latex_definitions(out: &mut String, definitions: &[(&str, Option<&TrigPoly>)]
     for &(name, poly) in definitions {
         let Some(poly) = poly else {
             let size = super::text::expanded_size(None);
-            let _ = writeln!(out, "% {name}: {size}, not written out");
+            let _ = writeln!(out, "% {name}: {size}");
             continue;
         };
         if poly.len() > MAX_DEFINED_TERMS {

@@ -155,7 +155,7 @@ impl JointFormulas {
 /// described by its size.
 fn definition(name: &str, poly: Option<&TrigPoly>) -> String {
     let Some(poly) = poly else {
-        let note = format!("{}, not written out", super::text::expanded_size(None));
+        let note = super::text::expanded_size(None);
         return math(&[name.to_owned(), mo(":"), mspace(), mtext(&note)].concat());
     };
     if poly.len() > MAX_DEFINED_TERMS {

@@ -121,7 +121,7 @@ fn links(first: usize, last: usize) -> String {
 fn text_definition(out: &mut String, lead: &str, poly: Option<&TrigPoly>) {
     let name = lead.trim_end_matches(" =");
     let Some(poly) = poly else {
-        let _ = writeln!(out, "    {name}: {}, not written out", expanded_size(None));
+        let _ = writeln!(out, "    {name}: {}", expanded_size(None));
         return;
     };
     if poly.len() > MAX_DEFINED_TERMS {
