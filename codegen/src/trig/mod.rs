@@ -37,14 +37,21 @@
 //! empty), so polynomials of arms of any size combine without padding; entry `j` of a
 //! shorter frequency is 0.
 
+mod chain;
 mod facts;
 mod ops;
 mod ring;
+mod train;
 
 use std::collections::BTreeMap;
 
-pub use facts::{JointFacts, facts, joint_facts};
-pub use ring::{TrigRing, swing_polynomials};
+pub use chain::swing_trains;
+pub use facts::{Exact, JointFacts, facts, joint_facts};
+pub use ring::{
+    BoundedRing, MAX_EXPANDED_PAIRS, MAX_EXPANDED_TERMS, TrigRing, swing_expansions,
+    swing_polynomials,
+};
+pub use train::{TRAIN_TOLERANCE, Train, TrigMatrix};
 
 /// Coefficients at most this fraction of an operation's scale are rounding residues and
 /// are dropped (see the [module documentation](self)).
