@@ -1,16 +1,43 @@
-//! The few functions of libm that generated code calls, under stable paths
-//! (`::swingarm::math::…`), so a controller needs no other dependency and no `std`.
+//! The functions generated code calls, under stable paths (`::swingarm::math::…`), so a
+//! controller needs no other dependency and no `std`.
+//!
+//! Each compiles to the instruction set of the build, in `no_std` too: the sine, cosine
+//! and arctangent are polynomials in plain Rust ([`trig`]), and the square root is the
+//! hardware instruction through `f64::sqrt` with `std`, a pure-Rust Newton iteration
+//! without it ([`root`]). None is inline assembly, so an AVX build pays no transitions
+//! between legacy-SSE and AVX encodings. Arguments outside the range the fast paths
+//! serve (joint angles beyond ±2¹⁹ rad, non-finite values, zeros of `atan2`) are passed
+//! to libm.
 
-/// `(sin x, cos x)`.
+mod root;
+mod trig;
+
+/// `(sin x, cos x)`, within an ulp or two of the exact values (fdlibm's kernels after a
+/// Cody–Waite reduction by π/2).
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    libm::sincos(x)
+    trig::sin_cos(x)
 }
 
-/// `√x`.
+/// `atan2(y, x)` in `[−π, π]`, within an ulp or two of the exact value (fdlibm's
+/// polynomial after one reduction and one division).
+#[inline]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    trig::atan2(y, x)
+}
+
+/// `√x`: the hardware instruction with `std`; without it, correctly rounded but for
+/// rare ties ([`root`]).
 #[inline]
 pub fn sqrt(x: f64) -> f64 {
-    libm::sqrt(x)
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        root::sqrt(x)
+    }
 }
 
 /// Sets the `len` entries of `values` from `start` to 0 (entries past the end are not

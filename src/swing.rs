@@ -66,7 +66,7 @@ impl SwingState {
         if u1 * u1 + u2 * u2 <= AXIS_TOLERANCE * AXIS_TOLERANCE * scale_squared {
             return (SwingState::AxisAligned, 0.0);
         }
-        let angle = libm::atan2(u1, u2);
+        let angle = crate::math::atan2(u1, u2);
         if core::f64::consts::PI - angle.abs() <= INVERTED_TOLERANCE {
             return (SwingState::Inverted, core::f64::consts::PI);
         }
@@ -344,5 +344,40 @@ impl<const N: usize> Swing<Derivatives<N>> {
             };
             from_state(*i.of(states), *i.of(theta), derivatives)
         })
+    }
+}
+
+impl Swing<()> {
+    /// One joint's swing angle from what its flat entry point (`value_joint_i_into`)
+    /// wrote.
+    pub fn from_flat(state: SwingState, theta: [f64; 1]) -> Self {
+        let [angle] = theta;
+        from_state(state, angle, ())
+    }
+}
+
+impl<const N: usize> Swing<Gradient<N>> {
+    /// One joint's swing angle and gradient from what `gradient_joint_i_into` wrote.
+    pub fn from_flat(state: SwingState, theta: [f64; 1], gradient: &[f64; N]) -> Self {
+        let [angle] = theta;
+        from_state(state, angle, Gradient::from_fn(|j, _| flat(gradient, j)))
+    }
+}
+
+impl<const N: usize> Swing<Derivatives<N>> {
+    /// One joint's swing angle, gradient and Hessian from what `hessian_joint_i_into`
+    /// wrote (`hessian[N j + k]`; entries past the slice's end read as 0).
+    pub fn from_flat(
+        state: SwingState,
+        theta: [f64; 1],
+        gradient: &[f64; N],
+        hessian: &[f64],
+    ) -> Self {
+        let [angle] = theta;
+        let derivatives = Derivatives {
+            gradient: Gradient::from_fn(|j, _| flat(gradient, j)),
+            hessian: SMatrix::from_fn(|j, k| flat(hessian, N * j + k)),
+        };
+        from_state(state, angle, derivatives)
     }
 }

@@ -6,7 +6,8 @@
 //! [f64; 49], hess: &mut [f64; 343])` (row-major, both Hessian triangles, every entry
 //! written) or its prefix, and is `#[inline(never)]` so that a profiler sees one call per
 //! evaluation. `generated/…` variants call the flat entry points the compiler emits
-//! (`K1207i::hessians_into` and its kin); `structured/…` ones the `Swing`-returning
+//! (`K1207i::hessians_into`, `K1207i::hessian_joint_2_into` and their kin; the joint-2
+//! ones write row 2 of the arrays); `structured/…` ones the `Swing`-returning
 //! entry points of the runtime's traits, copied into the same arrays; `reference/…` the
 //! numeric reference (plain `f64` for values, num-dual dual and hyper-dual numbers for
 //! derivatives).
@@ -65,22 +66,33 @@ pub struct Variant {
 }
 
 /// Every variant, generated first.
-pub const VARIANTS: [Variant; 15] = [
+pub const VARIANTS: [Variant; 18] = [
     variant("generated/values", Order::Value, generated_values),
     variant("generated/gradients", Order::Gradient, generated_gradients),
     variant("generated/hessians", Order::Hessian, generated_hessians),
+    variant("generated/joint2_value", Order::Value, generated_joint2_value),
     variant(
-        "generated/joint2_value",
+        "generated/joint2_gradient",
+        Order::Gradient,
+        generated_joint2_gradient,
+    ),
+    variant(
+        "generated/joint2_hessian",
+        Order::Hessian,
+        generated_joint2_hessian,
+    ),
+    variant(
+        "structured/joint2_value",
         Order::Value,
         structured_joint2_value,
     ),
     variant(
-        "generated/joint2_gradient",
+        "structured/joint2_gradient",
         Order::Gradient,
         structured_joint2_gradient,
     ),
     variant(
-        "generated/joint2_hessian",
+        "structured/joint2_hessian",
         Order::Hessian,
         structured_joint2_hessian,
     ),
@@ -164,6 +176,56 @@ pub fn k1207i_hessians(
     hess: &mut [f64; N * N * N],
 ) {
     let _ = K1207i::hessians_into(q, theta, grad, hess);
+}
+
+/// θ̂_2 alone, by its flat entry point.
+#[inline(never)]
+pub fn k1207i_joint2_value(q: &[f64; N], theta: &mut [f64; 1]) {
+    let _ = K1207i::value_joint_2_into(q, theta);
+}
+
+/// θ̂_2 and ∇θ̂_2.
+#[inline(never)]
+pub fn k1207i_joint2_gradient(q: &[f64; N], theta: &mut [f64; 1], grad: &mut [f64; N]) {
+    let _ = K1207i::gradient_joint_2_into(q, theta, grad);
+}
+
+/// θ̂_2, ∇θ̂_2 and its Hessian.
+#[inline(never)]
+pub fn k1207i_joint2_hessian(
+    q: &[f64; N],
+    theta: &mut [f64; 1],
+    grad: &mut [f64; N],
+    hess: &mut [f64; N * N],
+) {
+    let _ = K1207i::hessian_joint_2_into(q, theta, grad, hess);
+}
+
+/// Row `row` of a flat array of rows `W` wide.
+fn row<const W: usize>(values: &mut [f64], row: usize) -> Option<&mut [f64; W]> {
+    values.get_mut(W * row..)?.first_chunk_mut::<W>()
+}
+
+fn generated_joint2_value(q: &[f64; N], out: &mut Outputs) {
+    if let Some(theta) = row::<1>(&mut out.theta, 1) {
+        k1207i_joint2_value(q, theta);
+    }
+}
+
+fn generated_joint2_gradient(q: &[f64; N], out: &mut Outputs) {
+    if let (Some(theta), Some(grad)) = (row::<1>(&mut out.theta, 1), row::<N>(&mut out.gradient, 1)) {
+        k1207i_joint2_gradient(q, theta, grad);
+    }
+}
+
+fn generated_joint2_hessian(q: &[f64; N], out: &mut Outputs) {
+    if let (Some(theta), Some(grad), Some(hess)) = (
+        row::<1>(&mut out.theta, 1),
+        row::<N>(&mut out.gradient, 1),
+        row::<{ N * N }>(&mut out.hessian, 1),
+    ) {
+        k1207i_joint2_hessian(q, theta, grad, hess);
+    }
 }
 
 fn generated_values(q: &[f64; N], out: &mut Outputs) {

@@ -402,12 +402,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_0_norm2) * 156.8,
         }
     }
-    /// Joint 1's swing angle (value only).
-    pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -433,20 +441,41 @@ Joint 7
         let s_star_1_y = t7f470e * s2 - t8393a8 * c2;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
             + s_star_1_y * s_star_1_y;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j1,
-            u2: u2_j1,
-            scale: ::swingarm::math::sqrt(s_star_0_norm2),
-        })
-    }
-    /// Joint 1's swing angle (with its gradient).
-    pub fn gradient_joint_1(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j1,
+                u2_j1,
+                s_star_0_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (value only): [`Self::value_joint_1_into`] as a `Swing`.
+    pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -473,68 +502,107 @@ Joint 7
         let t378bd9 = t7f470e * c2 + t8393a8 * s2 - 0.3340227;
         let t367274 = tb0de39 * c3;
         let teea9d4 = t635696 * s3 + t367274 - 0.0035720624999999997;
-        let u1_j1 = t378bd9 * s1 + teea9d4 * c1;
         let t21ef89 = -s1;
         let s_star_0_x = t378bd9 * c1 + teea9d4 * t21ef89;
+        let u1_j1 = t378bd9 * s1 + teea9d4 * c1;
         let u2_j1 = -s_star_0_x;
         let t4c9bd1 = t8393a8 * c2;
         let s_star_1_y = t7f470e * s2 - t4c9bd1;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
             + s_star_1_y * s_star_1_y;
-        let t752b98 = -s2;
-        let tfe6459 = t4c9bd1 + t7f470e * t752b98;
-        let du1_j1_q2 = s1 * tfe6459;
-        let du2_j1_q2 = -c1 * tfe6459;
-        let t006e3f = c2 * (t635696 * tf4b02b - t367274);
-        let du1_j1_q3 = s1 * t006e3f + s_star_2_x * c1;
-        let ds_star_0_x_q3 = s_star_2_x * t21ef89 + c1 * t006e3f;
-        let du2_j1_q3 = -ds_star_0_x_q3;
-        let tbb04d9 = -s4;
-        let t6a3d46 = t4f190c + t4d3a23 * tbb04d9;
-        let ds_star_1_x_q4 = c3 * c2 * t6a3d46 + s_star_3_x * t752b98;
-        let du1_j1_q4 = s1 * ds_star_1_x_q4 + s3 * c1 * t6a3d46;
-        let ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + s1 * t6a3d46 * tf4b02b;
-        let du2_j1_q4 = -ds_star_0_x_q4;
-        let t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
-        let t5ac7d5 = c4 * t3dedb7;
-        let ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
-        let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s4 * t3dedb7 * t752b98;
-        let ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
-        let du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
-        let ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
-        let du2_j1_q5 = -ds_star_0_x_q5;
-        let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-        let tca9867 = c5 * t91dee3;
-        let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-        let tb5dda1 = s5 * t91dee3;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-        let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-        let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
-        let du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
-        let ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
-        let du2_j1_q6 = -ds_star_0_x_q6;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j1,
-                u2: u2_j1,
-                scale: ::swingarm::math::sqrt(s_star_0_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j1_q2, du1_j1_q3, du1_j1_q4, du1_j1_q5, du1_j1_q6, 0.0],
-                u2: [0.0, du2_j1_q2, du2_j1_q3, du2_j1_q4, du2_j1_q5, du2_j1_q6, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[0],
-        )
-    }
-    /// Joint 1's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_1(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j1,
+                u2_j1,
+                s_star_0_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = u1_j1 * s_star_0_inverse;
+                let t752b98 = -s2;
+                let tfe6459 = t4c9bd1 + t7f470e * t752b98;
+                let du1_j1_q2 = s1 * tfe6459;
+                let ds_star_0_x_q2 = c1 * tfe6459;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * du1_j1_q2;
+                gradient[1] = dtheta_j1_q2;
+                let t006e3f = c2 * (t635696 * tf4b02b - t367274);
+                let du1_j1_q3 = s1 * t006e3f + s_star_2_x * c1;
+                let ds_star_0_x_q3 = s_star_2_x * t21ef89 + c1 * t006e3f;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * du1_j1_q3;
+                gradient[2] = dtheta_j1_q3;
+                let tbb04d9 = -s4;
+                let t6a3d46 = t4f190c + t4d3a23 * tbb04d9;
+                let ds_star_1_x_q4 = c3 * c2 * t6a3d46 + s_star_3_x * t752b98;
+                let du1_j1_q4 = s1 * ds_star_1_x_q4 + s3 * c1 * t6a3d46;
+                let ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + s1 * t6a3d46 * tf4b02b;
+                let dtheta_j1_q4 = s_star_0_yn * ds_star_0_x_q4
+                    - s_star_0_xn * du1_j1_q4;
+                gradient[3] = dtheta_j1_q4;
+                let t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
+                let t5ac7d5 = c4 * t3dedb7;
+                let ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s4 * t3dedb7 * t752b98;
+                let ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
+                let du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
+                let ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
+                let dtheta_j1_q5 = s_star_0_yn * ds_star_0_x_q5
+                    - s_star_0_xn * du1_j1_q5;
+                gradient[4] = dtheta_j1_q5;
+                let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+                let tca9867 = c5 * t91dee3;
+                let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+                let tb5dda1 = s5 * t91dee3;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+                let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
+                let du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
+                let ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
+                let dtheta_j1_q6 = s_star_0_yn * ds_star_0_x_q6
+                    - s_star_0_xn * du1_j1_q6;
+                gradient[5] = dtheta_j1_q6;
+                gradient[0] = -1.0;
+                gradient[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient): [`Self::gradient_joint_1_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_1(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_1_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -559,193 +627,247 @@ Joint 7
         let t8393a8 = s_star_2_z + 0.18824663125;
         let t378bd9 = t7f470e * c2 + t8393a8 * s2 - 0.3340227;
         let teea9d4 = t635696 * s3 + tb0de39 * c3 - 0.0035720624999999997;
-        let u1_j1 = t378bd9 * s1 + teea9d4 * c1;
         let t21ef89 = -s1;
         let s_star_0_x = t378bd9 * c1 + teea9d4 * t21ef89;
+        let u1_j1 = t378bd9 * s1 + teea9d4 * c1;
         let u2_j1 = -s_star_0_x;
         let td7d561 = -c2;
         let s_star_1_y = t7f470e * s2 + t8393a8 * td7d561;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
             + s_star_1_y * s_star_1_y;
-        let t752b98 = -s2;
-        let tfe6459 = t8393a8 * c2 + t7f470e * t752b98;
-        let du1_j1_q2 = s1 * tfe6459;
-        let t4d5b2f = -c1;
-        let du2_j1_q2 = tfe6459 * t4d5b2f;
-        let t923469 = -c3;
-        let td70c27 = t635696 * tf4b02b + tb0de39 * t923469;
-        let t9936a7 = c2 * s1;
-        let du1_j1_q3 = td70c27 * t9936a7 + s_star_2_x * c1;
-        let tddb974 = c2 * c1;
-        let ds_star_0_x_q3 = s_star_2_x * t21ef89 + td70c27 * tddb974;
-        let du2_j1_q3 = -ds_star_0_x_q3;
-        let tbb04d9 = -s4;
-        let t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
-        let t5bdf83 = c3 * c2;
-        let ds_star_1_x_q4 = t6a3d46 * t5bdf83 + s_star_3_x * t752b98;
-        let t662bc1 = s3 * c1;
-        let du1_j1_q4 = s1 * ds_star_1_x_q4 + t6a3d46 * t662bc1;
-        let t3d5631 = s1 * tf4b02b;
-        let ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + t6a3d46 * t3d5631;
-        let du2_j1_q4 = -ds_star_0_x_q4;
-        let t7fabc3 = -td16f28;
-        let t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
-        let t5ac7d5 = c4 * t3dedb7;
-        let ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
-        let t5e6182 = s4 * t3dedb7;
-        let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t752b98 * t5e6182;
-        let ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
-        let du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
-        let ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
-        let du2_j1_q5 = -ds_star_0_x_q5;
-        let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-        let tca9867 = c5 * t91dee3;
-        let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-        let tb5dda1 = s5 * t91dee3;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-        let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-        let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
-        let du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
-        let ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
-        let du2_j1_q6 = -ds_star_0_x_q6;
-        let t6ec664 = t8393a8 * t752b98 + t7f470e * td7d561;
-        let d2u1_j1_q2_q2 = s1 * t6ec664;
-        let d2u2_j1_q2_q2 = t6ec664 * t4d5b2f;
-        let d2u1_j1_q2_q3 = s1 * td70c27 * t752b98;
-        let t1e682b = c1 * td70c27;
-        let d2u2_j1_q2_q3 = s2 * t1e682b;
-        let t306402 = c3 * t6a3d46;
-        let t5a2f7d = s_star_3_x * td7d561 + t752b98 * t306402;
-        let d2u1_j1_q2_q4 = s1 * t5a2f7d;
-        let d2u2_j1_q2_q4 = t5a2f7d * t4d5b2f;
-        let taa622c = t3dedb7 * tbb04d9;
-        let t1a2df3 = c2 * taa622c + ds_star_2_x_q5 * t752b98;
-        let d2u1_j1_q2_q5 = s1 * t1a2df3;
-        let d2u2_j1_q2_q5 = t1a2df3 * t4d5b2f;
-        let teccf84 = ds_star_3_y_q6 * td7d561 + ds_star_2_x_q6 * t752b98;
-        let d2u1_j1_q2_q6 = s1 * teccf84;
-        let d2u2_j1_q2_q6 = teccf84 * t4d5b2f;
-        let t12009e = tb0de39 * s3 + t635696 * t923469;
-        let d2u1_j1_q3_q3 = t12009e * t9936a7 + t1e682b;
-        let d2s_star_0_x_q3_q3 = td70c27 * t21ef89 + t12009e * tddb974;
-        let d2u2_j1_q3_q3 = -d2s_star_0_x_q3_q3;
-        let t2b34cf = t6a3d46 * tf4b02b;
-        let d2u1_j1_q3_q4 = t9936a7 * t2b34cf + c1 * t306402;
-        let d2s_star_0_x_q3_q4 = t21ef89 * t306402 + tddb974 * t2b34cf;
-        let d2u2_j1_q3_q4 = -d2s_star_0_x_q3_q4;
-        let tc6aad5 = tf4b02b * t5ac7d5 + s_star_4_x * t923469;
-        let d2u1_j1_q3_q5 = tc6aad5 * t9936a7 + c1 * ds_star_2_x_q5;
-        let d2s_star_0_x_q3_q5 = ds_star_2_x_q5 * t21ef89 + tc6aad5 * tddb974;
-        let d2u2_j1_q3_q5 = -d2s_star_0_x_q3_q5;
-        let t0bc008 = ds_star_3_x_q6 * tf4b02b + tb5dda1 * t923469;
-        let d2u1_j1_q3_q6 = t0bc008 * t9936a7 + c1 * ds_star_2_x_q6;
-        let d2s_star_0_x_q3_q6 = ds_star_2_x_q6 * t21ef89 + t0bc008 * tddb974;
-        let d2u2_j1_q3_q6 = -d2s_star_0_x_q3_q6;
-        let t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
-        let d2s_star_1_x_q4_q4 = t900829 * t5bdf83 + t6a3d46 * t752b98;
-        let d2u1_j1_q4_q4 = s1 * d2s_star_1_x_q4_q4 + t900829 * t662bc1;
-        let d2s_star_0_x_q4_q4 = c1 * d2s_star_1_x_q4_q4 + t900829 * t3d5631;
-        let d2u2_j1_q4_q4 = -d2s_star_0_x_q4_q4;
-        let d2s_star_1_x_q4_q5 = t5bdf83 * taa622c + t752b98 * t5ac7d5;
-        let d2u1_j1_q4_q5 = s1 * d2s_star_1_x_q4_q5 + c1 * tf4b02b * t5e6182;
-        let d2s_star_0_x_q4_q5 = c1 * d2s_star_1_x_q4_q5 + s3 * s1 * t5e6182;
-        let d2u2_j1_q4_q5 = -d2s_star_0_x_q4_q5;
-        let tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
-        let d2s_star_1_x_q4_q6 = tcad55a * t5bdf83 + ds_star_3_x_q6 * t752b98;
-        let d2u1_j1_q4_q6 = s1 * d2s_star_1_x_q4_q6 + tcad55a * t662bc1;
-        let d2s_star_0_x_q4_q6 = c1 * d2s_star_1_x_q4_q6 + tcad55a * t3d5631;
-        let d2u2_j1_q4_q6 = -d2s_star_0_x_q4_q6;
-        let tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
-        let t563c06 = c4 * tba9275;
-        let d2s_star_2_x_q5_q5 = c3 * t563c06 + t3dedb7 * tf4b02b;
-        let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + s4 * tba9275 * t752b98;
-        let d2s_star_2_y_q5_q5 = s3 * t563c06 + c3 * t3dedb7;
-        let d2u1_j1_q5_q5 = s1 * d2s_star_1_x_q5_q5 + c1 * d2s_star_2_y_q5_q5;
-        let d2s_star_0_x_q5_q5 = c1 * d2s_star_1_x_q5_q5 + d2s_star_2_y_q5_q5 * t21ef89;
-        let d2u2_j1_q5_q5 = -d2s_star_0_x_q5_q5;
-        let td42d54 = c4 * tb5dda1;
-        let d2s_star_2_x_q5_q6 = t923469 * td42d54 + tf4b02b * tca9867;
-        let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * tb5dda1;
-        let d2s_star_2_y_q5_q6 = tf4b02b * td42d54 + c3 * tca9867;
-        let d2u1_j1_q5_q6 = s1 * d2s_star_1_x_q5_q6 + c1 * d2s_star_2_y_q5_q6;
-        let d2s_star_0_x_q5_q6 = c1 * d2s_star_1_x_q5_q6 + d2s_star_2_y_q5_q6 * t21ef89;
-        let d2u2_j1_q5_q6 = -d2s_star_0_x_q5_q6;
-        let t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-        let t338472 = c5 * t3d6875;
-        let d2s_star_3_x_q6_q6 = c4 * t338472 + t91dee3 * tbb04d9;
-        let td9e4d1 = s5 * t3d6875;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * td9e4d1;
-        let d2s_star_3_y_q6_q6 = s4 * t338472 + c4 * t91dee3;
-        let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + d2s_star_3_y_q6_q6 * t752b98;
-        let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * td9e4d1;
-        let d2u1_j1_q6_q6 = s1 * d2s_star_1_x_q6_q6 + c1 * d2s_star_2_y_q6_q6;
-        let d2s_star_0_x_q6_q6 = c1 * d2s_star_1_x_q6_q6 + d2s_star_2_y_q6_q6 * t21ef89;
-        let d2u2_j1_q6_q6 = -d2s_star_0_x_q6_q6;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j1,
-                u2: u2_j1,
-                scale: ::swingarm::math::sqrt(s_star_0_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j1_q2, du1_j1_q3, du1_j1_q4, du1_j1_q5, du1_j1_q6, 0.0],
-                u2: [0.0, du2_j1_q2, du2_j1_q3, du2_j1_q4, du2_j1_q5, du2_j1_q6, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j1_q2_q2,
-                        d2u1_j1_q2_q3,
-                        d2u1_j1_q2_q4,
-                        d2u1_j1_q2_q5,
-                        d2u1_j1_q2_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j1_q3_q3,
-                        d2u1_j1_q3_q4,
-                        d2u1_j1_q3_q5,
-                        d2u1_j1_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j1_q4_q4, d2u1_j1_q4_q5, d2u1_j1_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j1_q5_q5, d2u1_j1_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j1_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j1_q2_q2,
-                        d2u2_j1_q2_q3,
-                        d2u2_j1_q2_q4,
-                        d2u2_j1_q2_q5,
-                        d2u2_j1_q2_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j1_q3_q3,
-                        d2u2_j1_q3_q4,
-                        d2u2_j1_q3_q5,
-                        d2u2_j1_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j1_q4_q4, d2u2_j1_q4_q5, d2u2_j1_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j1_q5_q5, d2u2_j1_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j1_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[0],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j1,
+                u2_j1,
+                s_star_0_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = u1_j1 * s_star_0_inverse;
+                let t752b98 = -s2;
+                let tfe6459 = t8393a8 * c2 + t7f470e * t752b98;
+                let du1_j1_q2 = s1 * tfe6459;
+                let ds_star_0_x_q2 = c1 * tfe6459;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * du1_j1_q2;
+                gradient[1] = dtheta_j1_q2;
+                let dln_s_star_0_q2 = s_star_0_xn * ds_star_0_x_q2
+                    + s_star_0_yn * du1_j1_q2;
+                let t923469 = -c3;
+                let td70c27 = t635696 * tf4b02b + tb0de39 * t923469;
+                let t9936a7 = c2 * s1;
+                let du1_j1_q3 = td70c27 * t9936a7 + s_star_2_x * c1;
+                let tddb974 = c2 * c1;
+                let ds_star_0_x_q3 = s_star_2_x * t21ef89 + td70c27 * tddb974;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * du1_j1_q3;
+                gradient[2] = dtheta_j1_q3;
+                let dln_s_star_0_q3 = s_star_0_xn * ds_star_0_x_q3
+                    + s_star_0_yn * du1_j1_q3;
+                let tbb04d9 = -s4;
+                let t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
+                let t5bdf83 = c3 * c2;
+                let ds_star_1_x_q4 = t6a3d46 * t5bdf83 + s_star_3_x * t752b98;
+                let t662bc1 = s3 * c1;
+                let du1_j1_q4 = s1 * ds_star_1_x_q4 + t6a3d46 * t662bc1;
+                let t3d5631 = s1 * tf4b02b;
+                let ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + t6a3d46 * t3d5631;
+                let dtheta_j1_q4 = s_star_0_yn * ds_star_0_x_q4
+                    - s_star_0_xn * du1_j1_q4;
+                gradient[3] = dtheta_j1_q4;
+                let dln_s_star_0_q4 = s_star_0_xn * ds_star_0_x_q4
+                    + s_star_0_yn * du1_j1_q4;
+                let t7fabc3 = -td16f28;
+                let t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
+                let t5ac7d5 = c4 * t3dedb7;
+                let ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
+                let t5e6182 = s4 * t3dedb7;
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t752b98 * t5e6182;
+                let ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
+                let du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
+                let ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
+                let dtheta_j1_q5 = s_star_0_yn * ds_star_0_x_q5
+                    - s_star_0_xn * du1_j1_q5;
+                gradient[4] = dtheta_j1_q5;
+                let dln_s_star_0_q5 = s_star_0_xn * ds_star_0_x_q5
+                    + s_star_0_yn * du1_j1_q5;
+                let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+                let tca9867 = c5 * t91dee3;
+                let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+                let tb5dda1 = s5 * t91dee3;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+                let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
+                let du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
+                let ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
+                let dtheta_j1_q6 = s_star_0_yn * ds_star_0_x_q6
+                    - s_star_0_xn * du1_j1_q6;
+                gradient[5] = dtheta_j1_q6;
+                let dln_s_star_0_q6 = s_star_0_xn * ds_star_0_x_q6
+                    + s_star_0_yn * du1_j1_q6;
+                gradient[0] = -1.0;
+                gradient[6] = 0.0;
+                let t6ec664 = t8393a8 * t752b98 + t7f470e * td7d561;
+                let d2u1_j1_q2_q2 = s1 * t6ec664;
+                let d2s_star_0_x_q2_q2 = c1 * t6ec664;
+                hessian[8] = s_star_0_yn * d2s_star_0_x_q2_q2
+                    - s_star_0_xn * d2u1_j1_q2_q2 - 2.0 * dln_s_star_0_q2 * dtheta_j1_q2;
+                let d2u1_j1_q2_q3 = s1 * td70c27 * t752b98;
+                let t1e682b = c1 * td70c27;
+                let d2s_star_0_x_q2_q3 = t1e682b * t752b98;
+                let d2theta_j1_q2_q3 = s_star_0_yn * d2s_star_0_x_q2_q3
+                    - s_star_0_xn * d2u1_j1_q2_q3
+                    - (dln_s_star_0_q2 * dtheta_j1_q3 + dtheta_j1_q2 * dln_s_star_0_q3);
+                hessian[9] = d2theta_j1_q2_q3;
+                hessian[15] = d2theta_j1_q2_q3;
+                let t306402 = c3 * t6a3d46;
+                let t5a2f7d = s_star_3_x * td7d561 + t752b98 * t306402;
+                let d2u1_j1_q2_q4 = s1 * t5a2f7d;
+                let d2s_star_0_x_q2_q4 = c1 * t5a2f7d;
+                let d2theta_j1_q2_q4 = s_star_0_yn * d2s_star_0_x_q2_q4
+                    - s_star_0_xn * d2u1_j1_q2_q4
+                    - (dln_s_star_0_q2 * dtheta_j1_q4 + dtheta_j1_q2 * dln_s_star_0_q4);
+                hessian[10] = d2theta_j1_q2_q4;
+                hessian[22] = d2theta_j1_q2_q4;
+                let taa622c = t3dedb7 * tbb04d9;
+                let t1a2df3 = c2 * taa622c + ds_star_2_x_q5 * t752b98;
+                let d2u1_j1_q2_q5 = s1 * t1a2df3;
+                let d2s_star_0_x_q2_q5 = c1 * t1a2df3;
+                let d2theta_j1_q2_q5 = s_star_0_yn * d2s_star_0_x_q2_q5
+                    - s_star_0_xn * d2u1_j1_q2_q5
+                    - (dln_s_star_0_q2 * dtheta_j1_q5 + dtheta_j1_q2 * dln_s_star_0_q5);
+                hessian[11] = d2theta_j1_q2_q5;
+                hessian[29] = d2theta_j1_q2_q5;
+                let teccf84 = ds_star_3_y_q6 * td7d561 + ds_star_2_x_q6 * t752b98;
+                let d2u1_j1_q2_q6 = s1 * teccf84;
+                let d2s_star_0_x_q2_q6 = c1 * teccf84;
+                let d2theta_j1_q2_q6 = s_star_0_yn * d2s_star_0_x_q2_q6
+                    - s_star_0_xn * d2u1_j1_q2_q6
+                    - (dln_s_star_0_q2 * dtheta_j1_q6 + dtheta_j1_q2 * dln_s_star_0_q6);
+                hessian[12] = d2theta_j1_q2_q6;
+                hessian[36] = d2theta_j1_q2_q6;
+                let t12009e = tb0de39 * s3 + t635696 * t923469;
+                let d2u1_j1_q3_q3 = t12009e * t9936a7 + t1e682b;
+                let d2s_star_0_x_q3_q3 = td70c27 * t21ef89 + t12009e * tddb974;
+                hessian[16] = s_star_0_yn * d2s_star_0_x_q3_q3
+                    - s_star_0_xn * d2u1_j1_q3_q3 - 2.0 * dln_s_star_0_q3 * dtheta_j1_q3;
+                let t2b34cf = t6a3d46 * tf4b02b;
+                let d2u1_j1_q3_q4 = t9936a7 * t2b34cf + c1 * t306402;
+                let d2s_star_0_x_q3_q4 = t21ef89 * t306402 + tddb974 * t2b34cf;
+                let d2theta_j1_q3_q4 = s_star_0_yn * d2s_star_0_x_q3_q4
+                    - s_star_0_xn * d2u1_j1_q3_q4
+                    - (dln_s_star_0_q3 * dtheta_j1_q4 + dtheta_j1_q3 * dln_s_star_0_q4);
+                hessian[17] = d2theta_j1_q3_q4;
+                hessian[23] = d2theta_j1_q3_q4;
+                let tc6aad5 = tf4b02b * t5ac7d5 + s_star_4_x * t923469;
+                let d2u1_j1_q3_q5 = tc6aad5 * t9936a7 + c1 * ds_star_2_x_q5;
+                let d2s_star_0_x_q3_q5 = ds_star_2_x_q5 * t21ef89 + tc6aad5 * tddb974;
+                let d2theta_j1_q3_q5 = s_star_0_yn * d2s_star_0_x_q3_q5
+                    - s_star_0_xn * d2u1_j1_q3_q5
+                    - (dln_s_star_0_q3 * dtheta_j1_q5 + dtheta_j1_q3 * dln_s_star_0_q5);
+                hessian[18] = d2theta_j1_q3_q5;
+                hessian[30] = d2theta_j1_q3_q5;
+                let t0bc008 = ds_star_3_x_q6 * tf4b02b + tb5dda1 * t923469;
+                let d2u1_j1_q3_q6 = t0bc008 * t9936a7 + c1 * ds_star_2_x_q6;
+                let d2s_star_0_x_q3_q6 = ds_star_2_x_q6 * t21ef89 + t0bc008 * tddb974;
+                let d2theta_j1_q3_q6 = s_star_0_yn * d2s_star_0_x_q3_q6
+                    - s_star_0_xn * d2u1_j1_q3_q6
+                    - (dln_s_star_0_q3 * dtheta_j1_q6 + dtheta_j1_q3 * dln_s_star_0_q6);
+                hessian[19] = d2theta_j1_q3_q6;
+                hessian[37] = d2theta_j1_q3_q6;
+                let t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
+                let d2s_star_1_x_q4_q4 = t900829 * t5bdf83 + t6a3d46 * t752b98;
+                let d2u1_j1_q4_q4 = s1 * d2s_star_1_x_q4_q4 + t900829 * t662bc1;
+                let d2s_star_0_x_q4_q4 = c1 * d2s_star_1_x_q4_q4 + t900829 * t3d5631;
+                hessian[24] = s_star_0_yn * d2s_star_0_x_q4_q4
+                    - s_star_0_xn * d2u1_j1_q4_q4 - 2.0 * dln_s_star_0_q4 * dtheta_j1_q4;
+                let d2s_star_1_x_q4_q5 = t5bdf83 * taa622c + t752b98 * t5ac7d5;
+                let d2u1_j1_q4_q5 = s1 * d2s_star_1_x_q4_q5 + c1 * tf4b02b * t5e6182;
+                let d2s_star_0_x_q4_q5 = c1 * d2s_star_1_x_q4_q5 + s3 * s1 * t5e6182;
+                let d2theta_j1_q4_q5 = s_star_0_yn * d2s_star_0_x_q4_q5
+                    - s_star_0_xn * d2u1_j1_q4_q5
+                    - (dln_s_star_0_q4 * dtheta_j1_q5 + dtheta_j1_q4 * dln_s_star_0_q5);
+                hessian[25] = d2theta_j1_q4_q5;
+                hessian[31] = d2theta_j1_q4_q5;
+                let tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
+                let d2s_star_1_x_q4_q6 = tcad55a * t5bdf83 + ds_star_3_x_q6 * t752b98;
+                let d2u1_j1_q4_q6 = s1 * d2s_star_1_x_q4_q6 + tcad55a * t662bc1;
+                let d2s_star_0_x_q4_q6 = c1 * d2s_star_1_x_q4_q6 + tcad55a * t3d5631;
+                let d2theta_j1_q4_q6 = s_star_0_yn * d2s_star_0_x_q4_q6
+                    - s_star_0_xn * d2u1_j1_q4_q6
+                    - (dln_s_star_0_q4 * dtheta_j1_q6 + dtheta_j1_q4 * dln_s_star_0_q6);
+                hessian[26] = d2theta_j1_q4_q6;
+                hessian[38] = d2theta_j1_q4_q6;
+                let tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
+                let t563c06 = c4 * tba9275;
+                let d2s_star_2_x_q5_q5 = c3 * t563c06 + t3dedb7 * tf4b02b;
+                let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5
+                    + s4 * tba9275 * t752b98;
+                let d2s_star_2_y_q5_q5 = s3 * t563c06 + c3 * t3dedb7;
+                let d2u1_j1_q5_q5 = s1 * d2s_star_1_x_q5_q5 + c1 * d2s_star_2_y_q5_q5;
+                let d2s_star_0_x_q5_q5 = c1 * d2s_star_1_x_q5_q5
+                    + d2s_star_2_y_q5_q5 * t21ef89;
+                hessian[32] = s_star_0_yn * d2s_star_0_x_q5_q5
+                    - s_star_0_xn * d2u1_j1_q5_q5 - 2.0 * dln_s_star_0_q5 * dtheta_j1_q5;
+                let td42d54 = c4 * tb5dda1;
+                let d2s_star_2_x_q5_q6 = t923469 * td42d54 + tf4b02b * tca9867;
+                let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * tb5dda1;
+                let d2s_star_2_y_q5_q6 = tf4b02b * td42d54 + c3 * tca9867;
+                let d2u1_j1_q5_q6 = s1 * d2s_star_1_x_q5_q6 + c1 * d2s_star_2_y_q5_q6;
+                let d2s_star_0_x_q5_q6 = c1 * d2s_star_1_x_q5_q6
+                    + d2s_star_2_y_q5_q6 * t21ef89;
+                let d2theta_j1_q5_q6 = s_star_0_yn * d2s_star_0_x_q5_q6
+                    - s_star_0_xn * d2u1_j1_q5_q6
+                    - (dln_s_star_0_q5 * dtheta_j1_q6 + dtheta_j1_q5 * dln_s_star_0_q6);
+                hessian[33] = d2theta_j1_q5_q6;
+                hessian[39] = d2theta_j1_q5_q6;
+                let t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
+                let t338472 = c5 * t3d6875;
+                let d2s_star_3_x_q6_q6 = c4 * t338472 + t91dee3 * tbb04d9;
+                let td9e4d1 = s5 * t3d6875;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * td9e4d1;
+                let d2s_star_3_y_q6_q6 = s4 * t338472 + c4 * t91dee3;
+                let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6
+                    + d2s_star_3_y_q6_q6 * t752b98;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * td9e4d1;
+                let d2u1_j1_q6_q6 = s1 * d2s_star_1_x_q6_q6 + c1 * d2s_star_2_y_q6_q6;
+                let d2s_star_0_x_q6_q6 = c1 * d2s_star_1_x_q6_q6
+                    + d2s_star_2_y_q6_q6 * t21ef89;
+                hessian[40] = s_star_0_yn * d2s_star_0_x_q6_q6
+                    - s_star_0_xn * d2u1_j1_q6_q6 - 2.0 * dln_s_star_0_q6 * dtheta_j1_q6;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 13, 2);
+                ::swingarm::math::clear(hessian, 20, 2);
+                ::swingarm::math::clear(hessian, 27, 2);
+                ::swingarm::math::clear(hessian, 34, 2);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_1_into`] as a `Swing`.
+    pub fn hessian_joint_1(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_1_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -781,12 +903,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_1_norm2) * 156.8,
         }
     }
-    /// Joint 2's swing angle (value only).
-    pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (_, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -811,20 +941,41 @@ Joint 7
         let s_star_1_z = t635696 * s3 + tb0de39 * c3;
         let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
             + s_star_1_z * s_star_1_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j2,
-            u2: u2_j2,
-            scale: ::swingarm::math::sqrt(s_star_1_norm2),
-        })
-    }
-    /// Joint 2's swing angle (with its gradient).
-    pub fn gradient_joint_2(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only): [`Self::value_joint_2_into`] as a `Swing`.
+    pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (_, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -847,61 +998,96 @@ Joint 7
         let t4f190c = t056d04 * c4;
         let s_star_2_z = -(t4d3a23 * s4 - t4f190c - 0.827751075);
         let t8393a8 = s_star_2_z + 0.18824663125;
+        let s_star_1_x = t7f470e * c2 + t8393a8 * s2;
         let s_star_1_y = t7f470e * s2 - t8393a8 * c2;
         let u1_j2 = s_star_1_y * c1;
-        let s_star_1_x = t7f470e * c2 + t8393a8 * s2;
-        let t4d5b2f = -c1;
-        let u2_j2 = s_star_1_x * t4d5b2f;
+        let u2_j2 = -s_star_1_x * c1;
         let t367274 = tb0de39 * c3;
-        let td70c27 = t635696 * tf4b02b - t367274;
-        let d2u2_j1_q2_q3 = s2 * c1 * td70c27;
         let s_star_1_z = t635696 * s3 + t367274;
         let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
             + s_star_1_z * s_star_1_z;
-        let du2_j2_q3 = c2 * td70c27 * t4d5b2f;
-        let tbb04d9 = -s4;
-        let t306402 = c3 * (t4f190c + t4d3a23 * tbb04d9);
-        let ds_star_1_y_q4 = s_star_3_x * c2 + s2 * t306402;
-        let du1_j2_q4 = c1 * ds_star_1_y_q4;
-        let t752b98 = -s2;
-        let ds_star_1_x_q4 = c2 * t306402 + s_star_3_x * t752b98;
-        let du2_j2_q4 = ds_star_1_x_q4 * t4d5b2f;
-        let t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
-        let ds_star_2_x_q5 = c4 * c3 * t3dedb7 + s_star_4_x * tf4b02b;
-        let ds_star_1_y_q5 = s4 * c2 * t3dedb7 + s2 * ds_star_2_x_q5;
-        let du1_j2_q5 = c1 * ds_star_1_y_q5;
-        let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * t3dedb7 * tbb04d9;
-        let du2_j2_q5 = ds_star_1_x_q5 * t4d5b2f;
-        let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-        let tca9867 = c5 * t91dee3;
-        let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-        let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t91dee3 * tf4b02b;
-        let ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
-        let du1_j2_q6 = c1 * ds_star_1_y_q6;
-        let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
-        let du2_j2_q6 = ds_star_1_x_q6 * t4d5b2f;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, d2u2_j1_q2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, 0.0],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
-    }
-    /// Joint 2's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_2(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let td70c27 = t635696 * tf4b02b - t367274;
+                let ds_star_1_x_q3 = c2 * td70c27;
+                let ds_star_1_y_q3 = s2 * td70c27;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let tbb04d9 = -s4;
+                let t306402 = c3 * (t4f190c + t4d3a23 * tbb04d9);
+                let t752b98 = -s2;
+                let ds_star_1_x_q4 = c2 * t306402 + s_star_3_x * t752b98;
+                let ds_star_1_y_q4 = s_star_3_x * c2 + s2 * t306402;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
+                let ds_star_2_x_q5 = c4 * c3 * t3dedb7 + s_star_4_x * tf4b02b;
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * t3dedb7 * tbb04d9;
+                let ds_star_1_y_q5 = s4 * c2 * t3dedb7 + s2 * ds_star_2_x_q5;
+                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[4] = dtheta_j2_q5;
+                let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+                let tca9867 = c5 * t91dee3;
+                let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t91dee3 * tf4b02b;
+                let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+                let ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
+                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[5] = dtheta_j2_q6;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient): [`Self::gradient_joint_2_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_2(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_2_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (_, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -923,143 +1109,185 @@ Joint 7
         let t2a3c33 = -c4;
         let s_star_2_z = -(t4d3a23 * s4 + t056d04 * t2a3c33 - 0.827751075);
         let t8393a8 = s_star_2_z + 0.18824663125;
+        let s_star_1_x = t7f470e * c2 + t8393a8 * s2;
         let s_star_1_y = t7f470e * s2 - t8393a8 * c2;
         let u1_j2 = s_star_1_y * c1;
-        let s_star_1_x = t7f470e * c2 + t8393a8 * s2;
-        let t4d5b2f = -c1;
-        let u2_j2 = s_star_1_x * t4d5b2f;
-        let t923469 = -c3;
-        let td70c27 = t635696 * tf4b02b + tb0de39 * t923469;
-        let tf9c895 = s2 * c1;
-        let d2u2_j1_q2_q3 = td70c27 * tf9c895;
-        let tbb04d9 = -s4;
-        let t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
-        let tdb09e3 = s3 * t6a3d46;
-        let d2u2_j2_q3_q4 = c2 * c1 * tdb09e3;
+        let u2_j2 = -s_star_1_x * c1;
         let s_star_1_z = t635696 * s3 + tb0de39 * c3;
         let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
             + s_star_1_z * s_star_1_z;
-        let t0eca1d = c2 * t4d5b2f;
-        let du2_j2_q3 = td70c27 * t0eca1d;
-        let t3708eb = c3 * s2;
-        let ds_star_1_y_q4 = s_star_3_x * c2 + t6a3d46 * t3708eb;
-        let du1_j2_q4 = c1 * ds_star_1_y_q4;
-        let t5bdf83 = c3 * c2;
-        let t752b98 = -s2;
-        let ds_star_1_x_q4 = t6a3d46 * t5bdf83 + s_star_3_x * t752b98;
-        let du2_j2_q4 = ds_star_1_x_q4 * t4d5b2f;
-        let t7fabc3 = -td16f28;
-        let t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
-        let teca7bd = s4 * c2;
-        let t5ac7d5 = c4 * t3dedb7;
-        let ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
-        let ds_star_1_y_q5 = t3dedb7 * teca7bd + s2 * ds_star_2_x_q5;
-        let du1_j2_q5 = c1 * ds_star_1_y_q5;
-        let taa622c = t3dedb7 * tbb04d9;
-        let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * taa622c;
-        let du2_j2_q5 = ds_star_1_x_q5 * t4d5b2f;
-        let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-        let tca9867 = c5 * t91dee3;
-        let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-        let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-        let tb5dda1 = s5 * t91dee3;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-        let ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
-        let du1_j2_q6 = c1 * ds_star_1_y_q6;
-        let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
-        let du2_j2_q6 = ds_star_1_x_q6 * t4d5b2f;
-        let t12009e = tb0de39 * s3 + t635696 * t923469;
-        let d2u1_j2_q3_q3 = t12009e * tf9c895;
-        let d2u2_j2_q3_q3 = t12009e * t0eca1d;
-        let d2u1_j2_q3_q4 = s2 * t4d5b2f * tdb09e3;
-        let tc6aad5 = tf4b02b * t5ac7d5 + s_star_4_x * t923469;
-        let d2u1_j2_q3_q5 = tc6aad5 * tf9c895;
-        let d2u2_j2_q3_q5 = tc6aad5 * t0eca1d;
-        let t0bc008 = ds_star_3_x_q6 * tf4b02b + t923469 * tb5dda1;
-        let d2u1_j2_q3_q6 = t0bc008 * tf9c895;
-        let d2u2_j2_q3_q6 = t0bc008 * t0eca1d;
-        let t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
-        let d2s_star_1_y_q4_q4 = c2 * t6a3d46 + t900829 * t3708eb;
-        let d2u1_j2_q4_q4 = c1 * d2s_star_1_y_q4_q4;
-        let d2s_star_1_x_q4_q4 = t900829 * t5bdf83 + t6a3d46 * t752b98;
-        let d2u2_j2_q4_q4 = d2s_star_1_x_q4_q4 * t4d5b2f;
-        let d2s_star_1_y_q4_q5 = c2 * t5ac7d5 + t3708eb * taa622c;
-        let d2u1_j2_q4_q5 = c1 * d2s_star_1_y_q4_q5;
-        let d2s_star_1_x_q4_q5 = t5bdf83 * taa622c + t752b98 * t5ac7d5;
-        let d2u2_j2_q4_q5 = d2s_star_1_x_q4_q5 * t4d5b2f;
-        let tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
-        let d2s_star_1_y_q4_q6 = c2 * ds_star_3_x_q6 + tcad55a * t3708eb;
-        let d2u1_j2_q4_q6 = c1 * d2s_star_1_y_q4_q6;
-        let d2s_star_1_x_q4_q6 = tcad55a * t5bdf83 + ds_star_3_x_q6 * t752b98;
-        let d2u2_j2_q4_q6 = d2s_star_1_x_q4_q6 * t4d5b2f;
-        let tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
-        let d2s_star_2_x_q5_q5 = c4 * c3 * tba9275 + t3dedb7 * tf4b02b;
-        let d2s_star_1_y_q5_q5 = tba9275 * teca7bd + s2 * d2s_star_2_x_q5_q5;
-        let d2u1_j2_q5_q5 = c1 * d2s_star_1_y_q5_q5;
-        let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + s2 * tba9275 * tbb04d9;
-        let d2u2_j2_q5_q5 = d2s_star_1_x_q5_q5 * t4d5b2f;
-        let d2s_star_2_x_q5_q6 = c4 * t923469 * tb5dda1 + tf4b02b * tca9867;
-        let d2s_star_1_y_q5_q6 = c2 * tbb04d9 * tb5dda1 + s2 * d2s_star_2_x_q5_q6;
-        let d2u1_j2_q5_q6 = c1 * d2s_star_1_y_q5_q6;
-        let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * tb5dda1;
-        let d2u2_j2_q5_q6 = d2s_star_1_x_q5_q6 * t4d5b2f;
-        let t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-        let t338472 = c5 * t3d6875;
-        let d2s_star_3_y_q6_q6 = s4 * t338472 + c4 * t91dee3;
-        let d2s_star_3_x_q6_q6 = c4 * t338472 + t91dee3 * tbb04d9;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + s5 * t3d6875 * tf4b02b;
-        let d2s_star_1_y_q6_q6 = c2 * d2s_star_3_y_q6_q6 + s2 * d2s_star_2_x_q6_q6;
-        let d2u1_j2_q6_q6 = c1 * d2s_star_1_y_q6_q6;
-        let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + d2s_star_3_y_q6_q6 * t752b98;
-        let d2u2_j2_q6_q6 = d2s_star_1_x_q6_q6 * t4d5b2f;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, d2u2_j1_q2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, 0.0],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j2_q3_q3,
-                        d2u1_j2_q3_q4,
-                        d2u1_j2_q3_q5,
-                        d2u1_j2_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j2_q4_q4, d2u1_j2_q4_q5, d2u1_j2_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j2_q5_q5, d2u1_j2_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j2_q3_q3,
-                        d2u2_j2_q3_q4,
-                        d2u2_j2_q3_q5,
-                        d2u2_j2_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j2_q4_q4, d2u2_j2_q4_q5, d2u2_j2_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j2_q5_q5, d2u2_j2_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t923469 = -c3;
+                let td70c27 = t635696 * tf4b02b + tb0de39 * t923469;
+                let ds_star_1_x_q3 = c2 * td70c27;
+                let ds_star_1_y_q3 = s2 * td70c27;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                let tbb04d9 = -s4;
+                let t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
+                let t5bdf83 = c3 * c2;
+                let t752b98 = -s2;
+                let ds_star_1_x_q4 = t6a3d46 * t5bdf83 + s_star_3_x * t752b98;
+                let t3708eb = c3 * s2;
+                let ds_star_1_y_q4 = s_star_3_x * c2 + t6a3d46 * t3708eb;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+                let t7fabc3 = -td16f28;
+                let t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
+                let t5ac7d5 = c4 * t3dedb7;
+                let ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
+                let taa622c = t3dedb7 * tbb04d9;
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * taa622c;
+                let teca7bd = s4 * c2;
+                let ds_star_1_y_q5 = t3dedb7 * teca7bd + s2 * ds_star_2_x_q5;
+                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[4] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * ds_star_1_x_q5
+                    + s_star_1_yn * ds_star_1_y_q5;
+                let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+                let tca9867 = c5 * t91dee3;
+                let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+                let tb5dda1 = s5 * t91dee3;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+                let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+                let ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
+                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[5] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * ds_star_1_x_q6
+                    + s_star_1_yn * ds_star_1_y_q6;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[6] = 0.0;
+                let t12009e = tb0de39 * s3 + t635696 * t923469;
+                let d2s_star_1_x_q3_q3 = c2 * t12009e;
+                let d2s_star_1_y_q3_q3 = s2 * t12009e;
+                hessian[16] = s_star_1_yn * d2s_star_1_x_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let t93f468 = c2 * t6a3d46;
+                let d2s_star_1_x_q3_q4 = t93f468 * tf4b02b;
+                let d2s_star_1_y_q3_q4 = s2 * t6a3d46 * tf4b02b;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[17] = d2theta_j2_q3_q4;
+                hessian[23] = d2theta_j2_q3_q4;
+                let tc6aad5 = tf4b02b * t5ac7d5 + s_star_4_x * t923469;
+                let d2s_star_1_x_q3_q5 = c2 * tc6aad5;
+                let d2s_star_1_y_q3_q5 = s2 * tc6aad5;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2s_star_1_x_q3_q5
+                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[18] = d2theta_j2_q3_q5;
+                hessian[30] = d2theta_j2_q3_q5;
+                let t0bc008 = ds_star_3_x_q6 * tf4b02b + t923469 * tb5dda1;
+                let d2s_star_1_x_q3_q6 = c2 * t0bc008;
+                let d2s_star_1_y_q3_q6 = s2 * t0bc008;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2s_star_1_x_q3_q6
+                    - s_star_1_xn * d2s_star_1_y_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[19] = d2theta_j2_q3_q6;
+                hessian[37] = d2theta_j2_q3_q6;
+                let t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
+                let d2s_star_1_x_q4_q4 = t900829 * t5bdf83 + t6a3d46 * t752b98;
+                let d2s_star_1_y_q4_q4 = t93f468 + t900829 * t3708eb;
+                hessian[24] = s_star_1_yn * d2s_star_1_x_q4_q4
+                    - s_star_1_xn * d2s_star_1_y_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let d2s_star_1_x_q4_q5 = t5bdf83 * taa622c + t752b98 * t5ac7d5;
+                let d2s_star_1_y_q4_q5 = c2 * t5ac7d5 + t3708eb * taa622c;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2s_star_1_x_q4_q5
+                    - s_star_1_xn * d2s_star_1_y_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[25] = d2theta_j2_q4_q5;
+                hessian[31] = d2theta_j2_q4_q5;
+                let tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
+                let d2s_star_1_x_q4_q6 = tcad55a * t5bdf83 + ds_star_3_x_q6 * t752b98;
+                let d2s_star_1_y_q4_q6 = c2 * ds_star_3_x_q6 + tcad55a * t3708eb;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2s_star_1_x_q4_q6
+                    - s_star_1_xn * d2s_star_1_y_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[26] = d2theta_j2_q4_q6;
+                hessian[38] = d2theta_j2_q4_q6;
+                let tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
+                let d2s_star_2_x_q5_q5 = c4 * c3 * tba9275 + t3dedb7 * tf4b02b;
+                let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5
+                    + s2 * tba9275 * tbb04d9;
+                let d2s_star_1_y_q5_q5 = tba9275 * teca7bd + s2 * d2s_star_2_x_q5_q5;
+                hessian[32] = s_star_1_yn * d2s_star_1_x_q5_q5
+                    - s_star_1_xn * d2s_star_1_y_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2s_star_2_x_q5_q6 = c4 * t923469 * tb5dda1 + tf4b02b * tca9867;
+                let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * tb5dda1;
+                let d2s_star_1_y_q5_q6 = c2 * tbb04d9 * tb5dda1
+                    + s2 * d2s_star_2_x_q5_q6;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2s_star_1_x_q5_q6
+                    - s_star_1_xn * d2s_star_1_y_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[33] = d2theta_j2_q5_q6;
+                hessian[39] = d2theta_j2_q5_q6;
+                let t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
+                let t338472 = c5 * t3d6875;
+                let d2s_star_3_x_q6_q6 = c4 * t338472 + t91dee3 * tbb04d9;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6
+                    + s5 * t3d6875 * tf4b02b;
+                let d2s_star_3_y_q6_q6 = s4 * t338472 + c4 * t91dee3;
+                let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6
+                    + d2s_star_3_y_q6_q6 * t752b98;
+                let d2s_star_1_y_q6_q6 = c2 * d2s_star_3_y_q6_q6
+                    + s2 * d2s_star_2_x_q6_q6;
+                hessian[40] = s_star_1_yn * d2s_star_1_x_q6_q6
+                    - s_star_1_xn * d2s_star_1_y_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                ::swingarm::math::clear(hessian, 0, 16);
+                ::swingarm::math::clear(hessian, 20, 3);
+                ::swingarm::math::clear(hessian, 27, 3);
+                ::swingarm::math::clear(hessian, 34, 3);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_2_into`] as a `Swing`.
+    pub fn hessian_joint_2(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_2_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -1094,12 +1322,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_2_norm2) * 156.8,
         }
     }
-    /// Joint 3's swing angle (value only).
-    pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (_, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -1123,20 +1359,41 @@ Joint 7
         let t846e1a = t4d3a23 * s4 - t056d04 * c4 - 0.827751075;
         let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
             + t846e1a * t846e1a;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j3,
-            u2: u2_j3,
-            scale: ::swingarm::math::sqrt(s_star_2_norm2),
-        })
-    }
-    /// Joint 3's swing angle (with its gradient).
-    pub fn gradient_joint_3(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (value only): [`Self::value_joint_3_into`] as a `Swing`.
+    pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -1153,64 +1410,99 @@ Joint 7
         let t635696 = t4d3a23 * c4 + t056d04 * s4 - 0.129899775;
         let t200e0a = td16f28 * s5;
         let tb0de39 = t200e0a + 0.0036004499999999994 * c5 + 0.0044452;
-        let s_star_1_z = t635696 * s3 + tb0de39 * c3;
-        let tddb974 = c2 * c1;
         let tf4b02b = -s3;
         let s_star_2_x = t635696 * c3 + tb0de39 * tf4b02b;
-        let u1_j3 = s_star_1_z * tddb974 + s_star_2_x * s1;
-        let d2u2_j3_q2_q2 = s_star_2_x * tddb974;
-        let t21ef89 = -s1;
-        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * t21ef89);
+        let s_star_1_z = t635696 * s3 + tb0de39 * c3;
+        let g_1_z = -s1;
+        let g_2_x = c2 * c1;
+        let u1_j3 = s_star_1_z * g_2_x + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * g_2_x;
+        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
         let t4f190c = t056d04 * c4;
         let t846e1a = t4d3a23 * s4 - t4f190c - 0.827751075;
         let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
             + t846e1a * t846e1a;
-        let tc8e269 = s_star_2_x * c1;
-        let du1_j3_q1 = tc8e269 + c2 * s_star_1_z * t21ef89;
-        let t9f29e4 = -s_star_1_z;
-        let du2_j3_q1 = -(s_star_2_x * c2 * t21ef89 + c1 * t9f29e4);
-        let du1_j3_q2 = s2 * c1 * t9f29e4;
-        let du2_j3_q2 = s2 * tc8e269;
-        let tbb04d9 = -s4;
-        let t6a3d46 = t4f190c + t4d3a23 * tbb04d9;
-        let t306402 = c3 * t6a3d46;
-        let tdb09e3 = s3 * t6a3d46;
-        let d2u2_j2_q3_q4 = tddb974 * tdb09e3;
-        let du1_j3_q4 = s1 * t306402 + d2u2_j2_q3_q4;
-        let du2_j3_q4 = -(t21ef89 * tdb09e3 + tddb974 * t306402);
-        let t5ac7d5 = c4 * (-t200e0a - 0.0036004499999999994 * c5);
-        let ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
-        let ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
-        let du1_j3_q5 = s1 * ds_star_2_x_q5 + ds_star_2_y_q5 * tddb974;
-        let du2_j3_q5 = -(ds_star_2_y_q5 * t21ef89 + ds_star_2_x_q5 * tddb974);
-        let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-        let ds_star_3_x_q6 = c5 * c4 * t91dee3 + s_star_5_x * tbb04d9;
-        let tb5dda1 = s5 * t91dee3;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
-        let du1_j3_q6 = s1 * ds_star_2_x_q6 + ds_star_2_y_q6 * tddb974;
-        let du2_j3_q6 = -(ds_star_2_y_q6 * t21ef89 + ds_star_2_x_q6 * tddb974);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [du1_j3_q1, du1_j3_q2, 0.0, du1_j3_q4, du1_j3_q5, du1_j3_q6, 0.0],
-                u2: [du2_j3_q1, du2_j3_q2, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
-    }
-    /// Joint 3's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_3(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
+                let g_2_xn = g_2_x * g_2_inverse;
+                let g_2_yn = g_1_z * g_2_inverse;
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_1_z * s_star_1_z);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_1_z * s_star_2_inverse;
+                let dg_2_y_q1 = -c1;
+                let dg_2_x_q1 = c2 * g_1_z;
+                let dtheta_j3_q1 = g_2_xn * dg_2_y_q1 - g_2_yn * dg_2_x_q1;
+                gradient[0] = dtheta_j3_q1;
+                let g_3_y = s2 * dg_2_y_q1;
+                let dtheta_j3_q2 = -g_2_yn * g_3_y;
+                gradient[1] = dtheta_j3_q2;
+                let tbb04d9 = -s4;
+                let t6a3d46 = t4f190c + t4d3a23 * tbb04d9;
+                let ds_star_2_x_q4 = c3 * t6a3d46;
+                let ds_star_2_y_q4 = s3 * t6a3d46;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let t5ac7d5 = c4 * (-t200e0a - 0.0036004499999999994 * c5);
+                let ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
+                let ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+                let ds_star_3_x_q6 = c5 * c4 * t91dee3 + s_star_5_x * tbb04d9;
+                let tb5dda1 = s5 * t91dee3;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                gradient[2] = -1.0;
+                gradient[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient): [`Self::gradient_joint_3_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_3(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_3_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -1228,163 +1520,153 @@ Joint 7
         let tb0de39 = td16f28 * s5 + 0.0036004499999999994 * c5 + 0.0044452;
         let tf4b02b = -s3;
         let s_star_2_x = t635696 * c3 + tb0de39 * tf4b02b;
-        let tddb974 = c2 * c1;
-        let d2u2_j3_q2_q2 = s_star_2_x * tddb974;
         let s_star_1_z = t635696 * s3 + tb0de39 * c3;
-        let u1_j3 = s_star_1_z * tddb974 + s_star_2_x * s1;
-        let t21ef89 = -s1;
-        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * t21ef89);
-        let t6ee86b = c2 * t21ef89;
-        let tbb04d9 = -s4;
-        let t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
-        let tdb09e3 = s3 * t6a3d46;
-        let t306402 = c3 * t6a3d46;
-        let d2u1_j1_q3_q4 = t6ee86b * tdb09e3 + c1 * t306402;
-        let tf9c895 = s2 * c1;
-        let t2b34cf = t6a3d46 * tf4b02b;
-        let d2u1_j2_q3_q4 = tf9c895 * t2b34cf;
+        let g_1_z = -s1;
+        let g_2_x = c2 * c1;
+        let u1_j3 = s_star_1_z * g_2_x + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * g_2_x;
+        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
         let t2a3c33 = -c4;
         let t846e1a = t4d3a23 * s4 + t056d04 * t2a3c33 - 0.827751075;
         let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
             + t846e1a * t846e1a;
-        let du1_j3_q1 = s_star_2_x * c1 + s_star_1_z * t6ee86b;
-        let t9f29e4 = -s_star_1_z;
-        let du2_j3_q1 = -(s_star_2_x * t6ee86b + c1 * t9f29e4);
-        let du1_j3_q2 = tf9c895 * t9f29e4;
-        let du2_j3_q2 = s_star_2_x * tf9c895;
-        let d2u2_j2_q3_q4 = tddb974 * tdb09e3;
-        let du1_j3_q4 = s1 * t306402 + d2u2_j2_q3_q4;
-        let du2_j3_q4 = -(t21ef89 * tdb09e3 + tddb974 * t306402);
-        let t7fabc3 = -td16f28;
-        let t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
-        let t9f6f8a = c3 * t3dedb7;
-        let ds_star_2_x_q5 = c4 * t9f6f8a + s_star_4_x * tf4b02b;
-        let t692ceb = c4 * s3;
-        let ds_star_2_y_q5 = t3dedb7 * t692ceb + s_star_4_x * c3;
-        let du1_j3_q5 = s1 * ds_star_2_x_q5 + ds_star_2_y_q5 * tddb974;
-        let du2_j3_q5 = -(ds_star_2_y_q5 * t21ef89 + ds_star_2_x_q5 * tddb974);
-        let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-        let tca9867 = c5 * t91dee3;
-        let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-        let tb5dda1 = s5 * t91dee3;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
-        let du1_j3_q6 = s1 * ds_star_2_x_q6 + ds_star_2_y_q6 * tddb974;
-        let du2_j3_q6 = -(ds_star_2_y_q6 * t21ef89 + ds_star_2_x_q6 * tddb974);
-        let d2u1_j3_q2_q2 = tddb974 * t9f29e4;
-        let d2u1_j3_q1_q1 = s_star_2_x * t21ef89 + d2u1_j3_q2_q2;
-        let t2ba5dd = s_star_1_z * s1;
-        let d2u2_j3_q1_q1 = -(t2ba5dd - s_star_2_x * tddb974);
-        let d2u1_j3_q1_q2 = s2 * t2ba5dd;
-        let d2u2_j3_q1_q2 = s2 * s_star_2_x * t21ef89;
-        let d2u2_j3_q1_q4 = -(t6ee86b * t306402 + c1 * t2b34cf);
-        let d2u1_j3_q1_q5 = c1 * ds_star_2_x_q5 + ds_star_2_y_q5 * t6ee86b;
-        let t4d5b2f = -c1;
-        let d2u2_j3_q1_q5 = -(ds_star_2_x_q5 * t6ee86b + ds_star_2_y_q5 * t4d5b2f);
-        let d2u1_j3_q1_q6 = c1 * ds_star_2_x_q6 + ds_star_2_y_q6 * t6ee86b;
-        let d2u2_j3_q1_q6 = -(ds_star_2_x_q6 * t6ee86b + ds_star_2_y_q6 * t4d5b2f);
-        let d2u2_j3_q2_q4 = tf9c895 * t306402;
-        let tb33f5e = -tf9c895;
-        let d2u1_j3_q2_q5 = ds_star_2_y_q5 * tb33f5e;
-        let d2u2_j3_q2_q5 = ds_star_2_x_q5 * tf9c895;
-        let d2u1_j3_q2_q6 = ds_star_2_y_q6 * tb33f5e;
-        let d2u2_j3_q2_q6 = ds_star_2_x_q6 * tf9c895;
-        let t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
-        let t668ee7 = c3 * s1;
-        let t2394fc = s3 * t900829;
-        let d2u1_j3_q4_q4 = t900829 * t668ee7 + tddb974 * t2394fc;
-        let t72272f = c3 * tddb974;
-        let d2u2_j3_q4_q4 = -(t21ef89 * t2394fc + t900829 * t72272f);
-        let t5e6182 = s4 * t3dedb7;
-        let d2u1_j3_q4_q5 = s4 * t9f6f8a * t21ef89 + tddb974 * tf4b02b * t5e6182;
-        let d2u2_j3_q4_q5 = -(s3 * s1 * t5e6182 + t9f6f8a * tddb974 * tbb04d9);
-        let tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
-        let t7a128d = s3 * tcad55a;
-        let d2u1_j3_q4_q6 = tcad55a * t668ee7 + tddb974 * t7a128d;
-        let d2u2_j3_q4_q6 = -(t21ef89 * t7a128d + tcad55a * t72272f);
-        let tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
-        let d2s_star_2_x_q5_q5 = c4 * c3 * tba9275 + t3dedb7 * tf4b02b;
-        let d2s_star_2_y_q5_q5 = tba9275 * t692ceb + t9f6f8a;
-        let d2u1_j3_q5_q5 = s1 * d2s_star_2_x_q5_q5 + d2s_star_2_y_q5_q5 * tddb974;
-        let d2u2_j3_q5_q5 = -(d2s_star_2_y_q5_q5 * t21ef89
-            + d2s_star_2_x_q5_q5 * tddb974);
-        let d2s_star_2_x_q5_q6 = t2a3c33 * c3 * tb5dda1 + tf4b02b * tca9867;
-        let d2s_star_2_y_q5_q6 = c4 * tf4b02b * tb5dda1 + c3 * tca9867;
-        let d2u1_j3_q5_q6 = s1 * d2s_star_2_x_q5_q6 + d2s_star_2_y_q5_q6 * tddb974;
-        let d2u2_j3_q5_q6 = -(d2s_star_2_y_q5_q6 * t21ef89
-            + d2s_star_2_x_q5_q6 * tddb974);
-        let t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-        let d2s_star_3_x_q6_q6 = c5 * c4 * t3d6875 + t91dee3 * tbb04d9;
-        let td9e4d1 = s5 * t3d6875;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * td9e4d1;
-        let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * td9e4d1;
-        let d2u1_j3_q6_q6 = s1 * d2s_star_2_x_q6_q6 + d2s_star_2_y_q6_q6 * tddb974;
-        let d2u2_j3_q6_q6 = -(d2s_star_2_y_q6_q6 * t21ef89
-            + d2s_star_2_x_q6_q6 * tddb974);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [du1_j3_q1, du1_j3_q2, 0.0, du1_j3_q4, du1_j3_q5, du1_j3_q6, 0.0],
-                u2: [du2_j3_q1, du2_j3_q2, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [
-                        d2u1_j3_q1_q1,
-                        d2u1_j3_q1_q2,
-                        0.0,
-                        d2u1_j1_q3_q4,
-                        d2u1_j3_q1_q5,
-                        d2u1_j3_q1_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        d2u1_j3_q2_q2,
-                        0.0,
-                        d2u1_j2_q3_q4,
-                        d2u1_j3_q2_q5,
-                        d2u1_j3_q2_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u1_j3_q4_q4, d2u1_j3_q4_q5, d2u1_j3_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j3_q5_q5, d2u1_j3_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [
-                        d2u2_j3_q1_q1,
-                        d2u2_j3_q1_q2,
-                        0.0,
-                        d2u2_j3_q1_q4,
-                        d2u2_j3_q1_q5,
-                        d2u2_j3_q1_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        d2u2_j3_q2_q2,
-                        0.0,
-                        d2u2_j3_q2_q4,
-                        d2u2_j3_q2_q5,
-                        d2u2_j3_q2_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u2_j3_q4_q4, d2u2_j3_q4_q5, d2u2_j3_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j3_q5_q5, d2u2_j3_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
+                let g_2_xn = g_2_x * g_2_inverse;
+                let g_2_yn = g_1_z * g_2_inverse;
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_1_z * s_star_1_z);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_1_z * s_star_2_inverse;
+                let dg_2_y_q1 = -c1;
+                let dg_2_x_q1 = c2 * g_1_z;
+                let dtheta_j3_q1 = g_2_xn * dg_2_y_q1 - g_2_yn * dg_2_x_q1;
+                gradient[0] = dtheta_j3_q1;
+                let dln_g_2_q1 = g_2_xn * dg_2_x_q1 + g_2_yn * dg_2_y_q1;
+                let g_3_y = s2 * dg_2_y_q1;
+                let dtheta_j3_q2 = -g_2_yn * g_3_y;
+                gradient[1] = dtheta_j3_q2;
+                let dln_g_2_q2 = g_2_xn * g_3_y;
+                let tbb04d9 = -s4;
+                let t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
+                let ds_star_2_x_q4 = c3 * t6a3d46;
+                let ds_star_2_y_q4 = s3 * t6a3d46;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let t7fabc3 = -td16f28;
+                let t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
+                let t9f6f8a = c3 * t3dedb7;
+                let ds_star_2_x_q5 = c4 * t9f6f8a + s_star_4_x * tf4b02b;
+                let t692ceb = c4 * s3;
+                let ds_star_2_y_q5 = t3dedb7 * t692ceb + s_star_4_x * c3;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+                let tca9867 = c5 * t91dee3;
+                let ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+                let tb5dda1 = s5 * t91dee3;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                gradient[2] = -1.0;
+                gradient[6] = 0.0;
+                let d2g_2_x_q1_q1 = -g_2_x;
+                hessian[0] = g_2_xn * s1 - g_2_yn * d2g_2_x_q1_q1
+                    - 2.0 * dln_g_2_q1 * dtheta_j3_q1;
+                let d2g_2_x_q1_q2 = s2 * s1;
+                let d2theta_j3_q1_q2 = -g_2_yn * d2g_2_x_q1_q2
+                    - (dln_g_2_q1 * dtheta_j3_q2 + dtheta_j3_q1 * dln_g_2_q2);
+                hessian[1] = d2theta_j3_q1_q2;
+                hessian[7] = d2theta_j3_q1_q2;
+                hessian[8] = -g_2_yn * d2g_2_x_q1_q1 - 2.0 * dln_g_2_q2 * dtheta_j3_q2;
+                let t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
+                let d2s_star_2_x_q4_q4 = c3 * t900829;
+                let d2s_star_2_y_q4_q4 = s3 * t900829;
+                hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let d2s_star_2_x_q4_q5 = t9f6f8a * tbb04d9;
+                let d2s_star_2_y_q4_q5 = s4 * t3dedb7 * tf4b02b;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[25] = d2theta_j3_q4_q5;
+                hessian[31] = d2theta_j3_q4_q5;
+                let tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
+                let d2s_star_2_x_q4_q6 = c3 * tcad55a;
+                let d2s_star_2_y_q4_q6 = s3 * tcad55a;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[26] = d2theta_j3_q4_q6;
+                hessian[38] = d2theta_j3_q4_q6;
+                let tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
+                let d2s_star_2_x_q5_q5 = c4 * c3 * tba9275 + t3dedb7 * tf4b02b;
+                let d2s_star_2_y_q5_q5 = tba9275 * t692ceb + t9f6f8a;
+                hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2s_star_2_x_q5_q6 = t2a3c33 * c3 * tb5dda1 + tf4b02b * tca9867;
+                let d2s_star_2_y_q5_q6 = c4 * tf4b02b * tb5dda1 + c3 * tca9867;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[33] = d2theta_j3_q5_q6;
+                hessian[39] = d2theta_j3_q5_q6;
+                let t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
+                let d2s_star_3_x_q6_q6 = c5 * c4 * t3d6875 + t91dee3 * tbb04d9;
+                let td9e4d1 = s5 * t3d6875;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * td9e4d1;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * td9e4d1;
+                hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                ::swingarm::math::clear(hessian, 2, 5);
+                ::swingarm::math::clear(hessian, 9, 15);
+                ::swingarm::math::clear(hessian, 27, 4);
+                ::swingarm::math::clear(hessian, 34, 4);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_3_into`] as a `Swing`.
+    pub fn hessian_joint_3(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_3_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -1417,12 +1699,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_3_norm2) * 156.8,
         }
     }
-    /// Joint 4's swing angle (value only).
-    pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -1444,20 +1734,41 @@ Joint 7
         let s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j4,
-            u2: u2_j4,
-            scale: ::swingarm::math::sqrt(s_star_3_norm2),
-        })
-    }
-    /// Joint 4's swing angle (with its gradient).
-    pub fn gradient_joint_4(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (value only): [`Self::value_joint_4_into`] as a `Swing`.
+    pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -1470,59 +1781,96 @@ Joint 7
         let s_star_4_z = -(0.0099952875 * s6 - 0.021345556249999998 * c6
             - 0.24717851249999997);
         let t056d04 = s_star_4_z + 0.11794;
+        let s_star_3_x = t4d3a23 * c4 + t056d04 * s4;
         let s_star_3_y = t4d3a23 * s4 - t056d04 * c4;
+        let t4d5b2f = -c1;
         let t5bdf83 = c3 * c2;
         let t21ef89 = -s1;
         let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
-        let s_star_3_x = t4d3a23 * c4 + t056d04 * s4;
-        let tf9c895 = s2 * c1;
-        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * tf9c895;
-        let t4d5b2f = -c1;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * s2 * c1;
         let tb33f5e = s2 * t4d5b2f;
         let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * tb33f5e);
         let t200e0a = td16f28 * s5;
         let s_star_3_z = t200e0a + 0.0036004499999999994 * c5;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
-        let du1_j4_q1 = s_star_3_y * dg_3_x_q1 + s_star_3_x * s2 * t21ef89;
-        let du2_j4_q1 = -(s_star_3_x * dg_3_x_q1 + s_star_3_y * s2 * s1);
-        let du1_j4_q2 = c3 * s_star_3_y * tb33f5e + s_star_3_x * c2 * c1;
-        let du2_j4_q2 = -(s_star_3_x * c3 * tb33f5e + s_star_3_y * c2 * t4d5b2f);
-        let g_3_z = c2 * s3 * t4d5b2f + c3 * t21ef89;
-        let du1_j4_q3 = s_star_3_y * g_3_z;
-        let du2_j4_q3 = -s_star_3_x * g_3_z;
-        let t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
-        let t5e6182 = s4 * t3dedb7;
-        let t5ac7d5 = c4 * t3dedb7;
-        let du1_j4_q5 = g_3_x * t5e6182 + tf9c895 * t5ac7d5;
-        let du2_j4_q5 = -(g_3_x * t5ac7d5 + tb33f5e * t5e6182);
-        let tca9867 = c5 * (0.021345556249999998 * c6 - 0.0099952875 * s6);
-        let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-        let ds_star_3_x_q6 = c4 * tca9867 - s_star_5_x * s4;
-        let du1_j4_q6 = g_3_x * ds_star_3_y_q6 + ds_star_3_x_q6 * tf9c895;
-        let du2_j4_q6 = -(g_3_x * ds_star_3_x_q6 + ds_star_3_y_q6 * tb33f5e);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [du1_j4_q1, du1_j4_q2, du1_j4_q3, 0.0, du1_j4_q5, du1_j4_q6, 0.0],
-                u2: [du2_j4_q1, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
-    }
-    /// Joint 4's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_4(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_y = s2 * t4d5b2f;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = g_3_y * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let d2g_2_x_q1_q2 = s2 * s1;
+                let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+                let dtheta_j4_q1 = g_3_xn * d2g_2_x_q1_q2 - g_3_yn * dg_3_x_q1;
+                gradient[0] = dtheta_j4_q1;
+                let d2g_2_x_q1_q1 = c2 * t4d5b2f;
+                let dg_3_x_q2 = c3 * tb33f5e;
+                let dtheta_j4_q2 = g_3_xn * d2g_2_x_q1_q1 - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let g_3_z = c2 * s3 * t4d5b2f + c3 * t21ef89;
+                let dtheta_j4_q3 = -g_3_yn * g_3_z;
+                gradient[2] = dtheta_j4_q3;
+                let t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
+                let ds_star_3_x_q5 = c4 * t3dedb7;
+                let ds_star_3_y_q5 = s4 * t3dedb7;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let tca9867 = c5 * (0.021345556249999998 * c6 - 0.0099952875 * s6);
+                let ds_star_3_x_q6 = c4 * tca9867 - s_star_5_x * s4;
+                let ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                gradient[3] = -1.0;
+                gradient[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient): [`Self::gradient_joint_4_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_4(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_4_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -1531,162 +1879,147 @@ Joint 7
         let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
-        let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
+        let t350375 = td16f28 * c5;
+        let t4d3a23 = t350375 + 0.07037576875 - 0.0036004499999999994 * s5;
         let s_star_4_z = -(0.0099952875 * s6 - 0.021345556249999998 * c6
             - 0.24717851249999997);
         let t056d04 = s_star_4_z + 0.11794;
-        let t2a3c33 = -c4;
-        let s_star_3_y = t4d3a23 * s4 + t056d04 * t2a3c33;
-        let tddb974 = c2 * c1;
-        let t2875e2 = s3 * s1;
-        let g_3_x = c3 * tddb974 - t2875e2;
         let s_star_3_x = t4d3a23 * c4 + t056d04 * s4;
-        let tf9c895 = s2 * c1;
-        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * tf9c895;
+        let s_star_3_y = t4d3a23 * s4 - t056d04 * c4;
+        let g_2_z = s2 * c1;
         let t4d5b2f = -c1;
+        let t5bdf83 = c3 * c2;
+        let t21ef89 = -s1;
+        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * g_2_z;
         let tb33f5e = s2 * t4d5b2f;
         let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * tb33f5e);
         let s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        let t9936a7 = c2 * s1;
-        let t923469 = -c3;
-        let dg_3_x_q1 = t9936a7 * t923469 + s3 * t4d5b2f;
-        let tb7fe42 = s2 * s1;
-        let tc412f8 = -s_star_3_x;
-        let du1_j4_q1 = s_star_3_y * dg_3_x_q1 + tb7fe42 * tc412f8;
-        let du2_j4_q1 = -(s_star_3_x * dg_3_x_q1 + s_star_3_y * tb7fe42);
-        let t7c7991 = c3 * tb33f5e;
-        let du1_j4_q2 = s_star_3_y * t7c7991 + s_star_3_x * tddb974;
-        let t0eca1d = c2 * t4d5b2f;
-        let du2_j4_q2 = -(s_star_3_x * t7c7991 + s_star_3_y * t0eca1d);
-        let g_3_z = s3 * t0eca1d + s1 * t923469;
-        let du1_j4_q3 = s_star_3_y * g_3_z;
-        let du2_j4_q3 = g_3_z * tc412f8;
-        let t7fabc3 = -td16f28;
-        let t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
-        let t5e6182 = s4 * t3dedb7;
-        let t5ac7d5 = c4 * t3dedb7;
-        let du1_j4_q5 = g_3_x * t5e6182 + tf9c895 * t5ac7d5;
-        let du2_j4_q5 = -(g_3_x * t5ac7d5 + tb33f5e * t5e6182);
-        let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-        let t8b78bc = c5 * s4;
-        let ds_star_3_y_q6 = t91dee3 * t8b78bc + s_star_5_x * c4;
-        let t028cfa = c5 * c4;
-        let tbb04d9 = -s4;
-        let ds_star_3_x_q6 = t91dee3 * t028cfa + s_star_5_x * tbb04d9;
-        let du1_j4_q6 = g_3_x * ds_star_3_y_q6 + ds_star_3_x_q6 * tf9c895;
-        let du2_j4_q6 = -(g_3_x * ds_star_3_x_q6 + ds_star_3_y_q6 * tb33f5e);
-        let d2g_3_x_q2_q2 = c3 * t0eca1d;
-        let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
-        let d2u1_j4_q3_q3 = s_star_3_y * d2g_3_x_q1_q1;
-        let t7023ce = s_star_3_x * tb33f5e;
-        let d2u1_j4_q1_q1 = t7023ce + d2u1_j4_q3_q3;
-        let t5b2f34 = s_star_3_y * tf9c895;
-        let d2u2_j4_q1_q1 = -(t5b2f34 + s_star_3_x * d2g_3_x_q1_q1);
-        let d2u1_j4_q1_q2 = c3 * s_star_3_y * tb7fe42 + tc412f8 * t9936a7;
-        let d2u2_j4_q1_q2 = -(s_star_3_x * c3 * tb7fe42 + s_star_3_y * t9936a7);
-        let d2g_3_x_q1_q3 = s3 * t9936a7 + c3 * t4d5b2f;
-        let d2u1_j4_q1_q3 = s_star_3_y * d2g_3_x_q1_q3;
-        let d2u2_j4_q1_q3 = d2g_3_x_q1_q3 * tc412f8;
-        let t2f3a6d = -tb7fe42;
-        let d2u1_j4_q1_q5 = dg_3_x_q1 * t5e6182 + t5ac7d5 * t2f3a6d;
-        let d2u2_j4_q1_q5 = -(dg_3_x_q1 * t5ac7d5 + tb7fe42 * t5e6182);
-        let d2u1_j4_q1_q6 = ds_star_3_y_q6 * dg_3_x_q1 + ds_star_3_x_q6 * t2f3a6d;
-        let d2u2_j4_q1_q6 = -(ds_star_3_x_q6 * dg_3_x_q1 + ds_star_3_y_q6 * tb7fe42);
-        let t88cdf5 = c3 * t0eca1d;
-        let d2u1_j4_q2_q2 = t7023ce + s_star_3_y * t88cdf5;
-        let d2u2_j4_q2_q2 = -(t5b2f34 + s_star_3_x * t88cdf5);
-        let d2u1_j4_q2_q3 = s3 * s_star_3_y * tf9c895;
-        let d2u2_j4_q2_q3 = s3 * s_star_3_x * tb33f5e;
-        let d2u1_j4_q2_q5 = t5e6182 * t7c7991 + t5ac7d5 * tddb974;
-        let d2u2_j4_q2_q5 = -(t5ac7d5 * t7c7991 + t5e6182 * t0eca1d);
-        let d2u1_j4_q2_q6 = ds_star_3_y_q6 * t7c7991 + ds_star_3_x_q6 * tddb974;
-        let d2u2_j4_q2_q6 = -(ds_star_3_x_q6 * t7c7991 + ds_star_3_y_q6 * t0eca1d);
-        let d2u2_j4_q3_q3 = d2g_3_x_q1_q1 * tc412f8;
-        let d2u1_j4_q3_q5 = g_3_z * t5e6182;
-        let te8f42d = -g_3_z;
-        let d2u2_j4_q3_q5 = t5ac7d5 * te8f42d;
-        let d2u1_j4_q3_q6 = g_3_z * ds_star_3_y_q6;
-        let d2u2_j4_q3_q6 = ds_star_3_x_q6 * te8f42d;
-        let tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
-        let t653697 = s4 * tba9275;
-        let t563c06 = c4 * tba9275;
-        let d2u1_j4_q5_q5 = g_3_x * t653697 + tf9c895 * t563c06;
-        let d2u2_j4_q5_q5 = -(g_3_x * t563c06 + tb33f5e * t653697);
-        let tb5dda1 = s5 * t91dee3;
-        let ta77b3c = g_3_x * tb5dda1;
-        let d2u1_j4_q5_q6 = tbb04d9 * ta77b3c + c4 * tb33f5e * tb5dda1;
-        let d2u2_j4_q5_q6 = -(t2a3c33 * ta77b3c + s4 * tf9c895 * tb5dda1);
-        let t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-        let d2s_star_3_y_q6_q6 = t3d6875 * t8b78bc + c4 * t91dee3;
-        let d2s_star_3_x_q6_q6 = t3d6875 * t028cfa + t91dee3 * tbb04d9;
-        let d2u1_j4_q6_q6 = g_3_x * d2s_star_3_y_q6_q6 + d2s_star_3_x_q6_q6 * tf9c895;
-        let d2u2_j4_q6_q6 = -(g_3_x * d2s_star_3_x_q6_q6 + d2s_star_3_y_q6_q6 * tb33f5e);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [du1_j4_q1, du1_j4_q2, du1_j4_q3, 0.0, du1_j4_q5, du1_j4_q6, 0.0],
-                u2: [du2_j4_q1, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [
-                        d2u1_j4_q1_q1,
-                        d2u1_j4_q1_q2,
-                        d2u1_j4_q1_q3,
-                        0.0,
-                        d2u1_j4_q1_q5,
-                        d2u1_j4_q1_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        d2u1_j4_q2_q2,
-                        d2u1_j4_q2_q3,
-                        0.0,
-                        d2u1_j4_q2_q5,
-                        d2u1_j4_q2_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, d2u1_j4_q3_q3, 0.0, d2u1_j4_q3_q5, d2u1_j4_q3_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j4_q5_q5, d2u1_j4_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [
-                        d2u2_j4_q1_q1,
-                        d2u2_j4_q1_q2,
-                        d2u2_j4_q1_q3,
-                        0.0,
-                        d2u2_j4_q1_q5,
-                        d2u2_j4_q1_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        d2u2_j4_q2_q2,
-                        d2u2_j4_q2_q3,
-                        0.0,
-                        d2u2_j4_q2_q5,
-                        d2u2_j4_q2_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, d2u2_j4_q3_q3, 0.0, d2u2_j4_q3_q5, d2u2_j4_q3_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j4_q5_q5, d2u2_j4_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_y = s2 * t4d5b2f;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = g_3_y * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let d2g_2_x_q1_q2 = s2 * s1;
+                let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+                let dtheta_j4_q1 = g_3_xn * d2g_2_x_q1_q2 - g_3_yn * dg_3_x_q1;
+                gradient[0] = dtheta_j4_q1;
+                let dln_g_3_q1 = g_3_xn * dg_3_x_q1 + g_3_yn * d2g_2_x_q1_q2;
+                let d2g_2_x_q1_q1 = c2 * t4d5b2f;
+                let dg_3_x_q2 = c3 * tb33f5e;
+                let dtheta_j4_q2 = g_3_xn * d2g_2_x_q1_q1 - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * d2g_2_x_q1_q1;
+                let t3b1529 = s3 * c2;
+                let g_3_z = t4d5b2f * t3b1529 + c3 * t21ef89;
+                let dtheta_j4_q3 = -g_3_yn * g_3_z;
+                gradient[2] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * g_3_z;
+                let tfdaace = -s5;
+                let t3dedb7 = td16f28 * tfdaace - 0.0036004499999999994 * c5;
+                let ds_star_3_x_q5 = c4 * t3dedb7;
+                let ds_star_3_y_q5 = s4 * t3dedb7;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+                let tbff30b = c4 * t91dee3;
+                let ds_star_3_x_q6 = c5 * tbff30b - s_star_5_x * s4;
+                let t3597f9 = s4 * t91dee3;
+                let ds_star_3_y_q6 = c5 * t3597f9 + s_star_5_x * c4;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                gradient[3] = -1.0;
+                gradient[6] = 0.0;
+                let d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
+                let d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
+                hessian[0] = g_3_xn * g_2_z - g_3_yn * d2g_3_x_q1_q1
+                    - 2.0 * dln_g_3_q1 * dtheta_j4_q1;
+                let d2g_3_y_q1_q2 = c2 * s1;
+                let d2g_3_x_q1_q2 = c3 * d2g_2_x_q1_q2;
+                let d2theta_j4_q1_q2 = g_3_xn * d2g_3_y_q1_q2 - g_3_yn * d2g_3_x_q1_q2
+                    - (dln_g_3_q1 * dtheta_j4_q2 + dtheta_j4_q1 * dln_g_3_q2);
+                hessian[1] = d2theta_j4_q1_q2;
+                hessian[7] = d2theta_j4_q1_q2;
+                let d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
+                let d2theta_j4_q1_q3 = -g_3_yn * d2g_3_x_q1_q3
+                    - (dln_g_3_q1 * dtheta_j4_q3 + dtheta_j4_q1 * dln_g_3_q3);
+                hessian[2] = d2theta_j4_q1_q3;
+                hessian[14] = d2theta_j4_q1_q3;
+                hessian[8] = g_3_xn * g_2_z - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2g_3_x_q2_q3 = s3 * g_2_z;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[9] = d2theta_j4_q2_q3;
+                hessian[15] = d2theta_j4_q2_q3;
+                hessian[16] = -g_3_yn * d2g_3_x_q1_q1 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let tba9275 = 0.0036004499999999994 * s5 - t350375;
+                let d2s_star_3_x_q5_q5 = c4 * tba9275;
+                let d2s_star_3_y_q5_q5 = s4 * tba9275;
+                hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = tbff30b * tfdaace;
+                let d2s_star_3_y_q5_q6 = tfdaace * t3597f9;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[33] = d2theta_j4_q5_q6;
+                hessian[39] = d2theta_j4_q5_q6;
+                let t338472 = c5 * (-0.021345556249999998 * s6 - 0.0099952875 * c6);
+                let d2s_star_3_x_q6_q6 = c4 * t338472 - t3597f9;
+                let d2s_star_3_y_q6_q6 = s4 * t338472 + tbff30b;
+                hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                ::swingarm::math::clear(hessian, 3, 4);
+                ::swingarm::math::clear(hessian, 10, 4);
+                ::swingarm::math::clear(hessian, 17, 15);
+                ::swingarm::math::clear(hessian, 34, 5);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_4_into`] as a `Swing`.
+    pub fn hessian_joint_4(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_4_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -1719,12 +2052,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_4_norm2) * 156.8,
         }
     }
-    /// Joint 5's swing angle (value only).
-    pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -1746,20 +2087,141 @@ Joint 7
             - 0.24717851249999997;
         let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
             + tc71427 * tc71427;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j5,
-            u2: u2_j5,
-            scale: ::swingarm::math::sqrt(s_star_4_norm2),
-        })
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 5's swing angle (with its gradient).
+    /// Joint 5's swing angle (value only): [`Self::value_joint_5_into`] as a `Swing`.
+    pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
+            - 0.026750137499999996;
+        let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
+        let s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
+        let t4d5b2f = -c1;
+        let t3b1529 = s3 * c2;
+        let t21ef89 = -s1;
+        let g_3_z = t4d5b2f * t3b1529 + c3 * t21ef89;
+        let t5bdf83 = c3 * c2;
+        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+        let tb33f5e = s2 * t4d5b2f;
+        let g_4_x = c4 * g_3_x + s4 * tb33f5e;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
+        let tc71427 = 0.0099952875 * s6 - 0.021345556249999998 * c6
+            - 0.24717851249999997;
+        let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
+            + tc71427 * tc71427;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_3_z * s_star_3_z);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_3_z * s_star_4_inverse;
+                let d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
+                let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * s2 * s1;
+                let dtheta_j5_q1 = g_4_xn * d2g_3_x_q1_q3 - g_4_yn * dg_4_x_q1;
+                gradient[0] = dtheta_j5_q1;
+                let d2g_3_x_q2_q3 = s3 * s2 * c1;
+                let dg_4_x_q2 = c3 * c4 * tb33f5e + s4 * c2 * t4d5b2f;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
+                let d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
+                let dg_4_x_q3 = c4 * g_3_z;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q1_q1 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let g_5_y = c4 * tb33f5e - s4 * g_3_x;
+                let dtheta_j5_q4 = -g_4_yn * g_5_y;
+                gradient[3] = dtheta_j5_q4;
+                let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+                let ds_star_4_x_q6 = c5 * t91dee3;
+                let ds_star_4_y_q6 = s5 * t91dee3;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                gradient[4] = -1.0;
+                gradient[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient): [`Self::gradient_joint_5_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_5(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_5_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -1768,236 +2230,157 @@ Joint 7
         let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
-        let s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
-        let t5bdf83 = c3 * c2;
-        let t21ef89 = -s1;
-        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
-        let t4d5b2f = -c1;
-        let tb33f5e = s2 * t4d5b2f;
-        let g_4_x = c4 * g_3_x + s4 * tb33f5e;
-        let t3b1529 = s3 * c2;
-        let g_3_z = t4d5b2f * t3b1529 + c3 * t21ef89;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
-        let t603400 = -s_star_4_x;
-        let u1_j5 = s_star_3_z * g_4_x + g_3_z * t603400;
-        let t8184d2 = s_star_3_z * g_3_z;
-        let u2_j5 = -(s_star_4_x * g_4_x + t8184d2);
+        let s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
+        let t4d5b2f = -c1;
+        let t0eca1d = c2 * t4d5b2f;
+        let t21ef89 = -s1;
+        let g_3_z = s3 * t0eca1d + c3 * t21ef89;
+        let t5bdf83 = c3 * c2;
+        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+        let t83468f = c4 * g_3_x;
+        let t0c4bbe = s4 * s2;
+        let g_4_x = t83468f + t4d5b2f * t0c4bbe;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
         let tc71427 = 0.0099952875 * s6 - 0.021345556249999998 * c6
             - 0.24717851249999997;
         let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
             + tc71427 * tc71427;
-        let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
-        let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * s2 * s1;
-        let d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
-        let du1_j5_q1 = s_star_3_z * dg_4_x_q1 + d2g_3_x_q1_q3 * t603400;
-        let du2_j5_q1 = -(s_star_4_x * dg_4_x_q1 + s_star_3_z * d2g_3_x_q1_q3);
-        let dg_4_x_q2 = c3 * c4 * tb33f5e + s4 * c2 * t4d5b2f;
-        let du1_j5_q2 = s_star_3_z * dg_4_x_q2 + s_star_4_x * s3 * tb33f5e;
-        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_3_z * s3 * s2 * c1);
-        let d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
-        let d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
-        let du1_j5_q3 = c4 * t8184d2 + d2g_3_x_q1_q1 * t603400;
-        let du2_j5_q3 = -(s_star_4_x * c4 * g_3_z + s_star_3_z * d2g_3_x_q1_q1);
-        let g_5_y = c4 * tb33f5e - s4 * g_3_x;
-        let du1_j5_q4 = s_star_3_z * g_5_y;
-        let du2_j5_q4 = g_5_y * t603400;
-        let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-        let tb5dda1 = s5 * t91dee3;
-        let tca9867 = c5 * t91dee3;
-        let du1_j5_q6 = g_4_x * tb5dda1 - g_3_z * tca9867;
-        let du2_j5_q6 = -(g_4_x * tca9867 + g_3_z * tb5dda1);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j5,
-                u2: u2_j5,
-                scale: ::swingarm::math::sqrt(s_star_4_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [du1_j5_q1, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, 0.0],
-                u2: [du2_j5_q1, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[4],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_3_z * s_star_3_z);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_3_z * s_star_4_inverse;
+                let t2875e2 = s3 * s1;
+                let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+                let dg_3_x_q1 = t5bdf83 * t21ef89 + s3 * t4d5b2f;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
+                let dtheta_j5_q1 = g_4_xn * d2g_3_x_q1_q3 - g_4_yn * dg_4_x_q1;
+                gradient[0] = dtheta_j5_q1;
+                let dln_g_4_q1 = g_4_xn * dg_4_x_q1 + g_4_yn * d2g_3_x_q1_q3;
+                let t662bc1 = s3 * c1;
+                let tecdb3b = c4 * s2;
+                let d2g_3_x_q2_q3 = s2 * t662bc1;
+                let dg_4_x_q2 = tecdb3b * c3 * t4d5b2f + s4 * t0eca1d;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * d2g_3_x_q2_q3;
+                let d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
+                let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+                let dg_4_x_q3 = c4 * g_3_z;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q1_q1 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * d2g_3_x_q1_q1;
+                let tbb04d9 = -s4;
+                let g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
+                let dtheta_j5_q4 = -g_4_yn * g_5_y;
+                gradient[3] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * g_5_y;
+                let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+                let ds_star_4_x_q6 = c5 * t91dee3;
+                let ds_star_4_y_q6 = s5 * t91dee3;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                gradient[4] = -1.0;
+                gradient[6] = 0.0;
+                let d2g_4_y_q2_q2 = c2 * t662bc1;
+                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
+                let t890575 = c1 * t0c4bbe;
+                let d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
+                let t668ee7 = c3 * s1;
+                let d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + t668ee7;
+                hessian[0] = g_4_xn * d2g_4_y_q1_q1 - g_4_yn * d2g_4_x_q1_q1
+                    - 2.0 * dln_g_4_q1 * dtheta_j5_q1;
+                let d2g_4_x_q1_q2 = t668ee7 * tecdb3b + s4 * c2 * s1;
+                let d2g_4_y_q1_q2 = s2 * s3 * t21ef89;
+                let d2theta_j5_q1_q2 = g_4_xn * d2g_4_y_q1_q2 - g_4_yn * d2g_4_x_q1_q2
+                    - (dln_g_4_q1 * dtheta_j5_q2 + dtheta_j5_q1 * dln_g_4_q2);
+                hessian[1] = d2theta_j5_q1_q2;
+                hessian[7] = d2theta_j5_q1_q2;
+                let d2g_4_x_q1_q3 = c4 * d2g_3_x_q1_q3;
+                let d2g_4_y_q1_q3 = s1 * t5bdf83 + t662bc1;
+                let d2theta_j5_q1_q3 = g_4_xn * d2g_4_y_q1_q3 - g_4_yn * d2g_4_x_q1_q3
+                    - (dln_g_4_q1 * dtheta_j5_q3 + dtheta_j5_q1 * dln_g_4_q3);
+                hessian[2] = d2theta_j5_q1_q3;
+                hessian[14] = d2theta_j5_q1_q3;
+                let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
+                let d2theta_j5_q1_q4 = -g_4_yn * d2g_4_x_q1_q4
+                    - (dln_g_4_q1 * dtheta_j5_q4 + dtheta_j5_q1 * dln_g_4_q4);
+                hessian[3] = d2theta_j5_q1_q4;
+                hessian[21] = d2theta_j5_q1_q4;
+                let d2g_4_x_q2_q2 = t890575 + c4 * t4d5b2f * t5bdf83;
+                hessian[8] = g_4_xn * d2g_4_y_q2_q2 - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let tead130 = c3 * c1;
+                let d2g_4_y_q2_q3 = s2 * tead130;
+                let d2g_4_x_q2_q3 = t662bc1 * tecdb3b;
+                let d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[9] = d2theta_j5_q2_q3;
+                hessian[15] = d2theta_j5_q2_q3;
+                let d2g_4_x_q2_q4 = t0c4bbe * tead130 + c4 * t0eca1d;
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[10] = d2theta_j5_q2_q4;
+                hessian[22] = d2theta_j5_q2_q4;
+                hessian[16] = g_4_xn * d2g_4_y_q1_q1 - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[17] = d2theta_j5_q3_q4;
+                hessian[23] = d2theta_j5_q3_q4;
+                let d2g_4_x_q4_q4 = t890575 - t83468f;
+                hessian[24] = -g_4_yn * d2g_4_x_q4_q4 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                let t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
+                let d2s_star_4_x_q6_q6 = c5 * t3d6875;
+                let d2s_star_4_y_q6_q6 = s5 * t3d6875;
+                hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                ::swingarm::math::clear(hessian, 4, 3);
+                ::swingarm::math::clear(hessian, 11, 3);
+                ::swingarm::math::clear(hessian, 18, 3);
+                ::swingarm::math::clear(hessian, 25, 15);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 5's swing angle (with its gradient and Hessian).
+    /// Joint 5's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_5_into`] as a `Swing`.
     pub fn hessian_joint_5(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
-            - 0.026750137499999996;
-        let s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
-        let t5bdf83 = c3 * c2;
-        let t21ef89 = -s1;
-        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
-        let t83468f = c4 * g_3_x;
-        let t4d5b2f = -c1;
-        let t0c4bbe = s4 * s2;
-        let g_4_x = t83468f + t4d5b2f * t0c4bbe;
-        let t0eca1d = c2 * t4d5b2f;
-        let g_3_z = s3 * t0eca1d + c3 * t21ef89;
-        let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
-        let t603400 = -s_star_4_x;
-        let u1_j5 = s_star_3_z * g_4_x + g_3_z * t603400;
-        let t8184d2 = s_star_3_z * g_3_z;
-        let u2_j5 = -(s_star_4_x * g_4_x + t8184d2);
-        let tc71427 = 0.0099952875 * s6 - 0.021345556249999998 * c6
-            - 0.24717851249999997;
-        let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
-            + tc71427 * tc71427;
-        let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
-        let dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
-        let t3b1529 = s3 * c2;
-        let d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
-        let du1_j5_q1 = s_star_3_z * dg_4_x_q1 + d2g_3_x_q1_q3 * t603400;
-        let du2_j5_q1 = -(s_star_4_x * dg_4_x_q1 + s_star_3_z * d2g_3_x_q1_q3);
-        let t3708eb = c3 * s2;
-        let tc980aa = c4 * t3708eb;
-        let dg_4_x_q2 = t4d5b2f * tc980aa + s4 * t0eca1d;
-        let te65141 = s3 * s2;
-        let t27e342 = s_star_4_x * t4d5b2f;
-        let du1_j5_q2 = s_star_3_z * dg_4_x_q2 + te65141 * t27e342;
-        let tb2cfb1 = c1 * te65141;
-        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_3_z * tb2cfb1);
-        let t959cd1 = s_star_3_z * c4;
-        let d2g_3_x_q2_q2 = c3 * t0eca1d;
-        let d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
-        let du1_j5_q3 = g_3_z * t959cd1 + d2g_3_x_q1_q1 * t603400;
-        let t2a7ba2 = s_star_4_x * c4;
-        let du2_j5_q3 = -(g_3_z * t2a7ba2 + s_star_3_z * d2g_3_x_q1_q1);
-        let tbb04d9 = -s4;
-        let tecdb3b = c4 * s2;
-        let g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
-        let du1_j5_q4 = s_star_3_z * g_5_y;
-        let du2_j5_q4 = g_5_y * t603400;
-        let t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-        let tb5dda1 = s5 * t91dee3;
-        let tca9867 = c5 * t91dee3;
-        let t64fbd6 = -tca9867;
-        let du1_j5_q6 = g_4_x * tb5dda1 + g_3_z * t64fbd6;
-        let du2_j5_q6 = -(g_4_x * tca9867 + g_3_z * tb5dda1);
-        let t890575 = c1 * t0c4bbe;
-        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
-        let d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
-        let d2g_4_y_q2_q2 = c1 * t3b1529;
-        let d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + c3 * s1;
-        let t05b70a = d2g_4_y_q1_q1 * t603400;
-        let d2u1_j5_q1_q1 = s_star_3_z * d2g_4_x_q1_q1 + t05b70a;
-        let t02e9b7 = s_star_3_z * d2g_4_y_q1_q1;
-        let d2u2_j5_q1_q1 = -(s_star_4_x * d2g_4_x_q1_q1 + t02e9b7);
-        let d2g_4_x_q1_q2 = s1 * tc980aa + s4 * c2 * s1;
-        let d2u1_j5_q1_q2 = s_star_3_z * d2g_4_x_q1_q2 + s_star_4_x * s1 * te65141;
-        let d2u2_j5_q1_q2 = -(s_star_4_x * d2g_4_x_q1_q2
-            + s_star_3_z * te65141 * t21ef89);
-        let d2g_4_y_q1_q3 = s1 * t5bdf83 + s3 * c1;
-        let d2u1_j5_q1_q3 = d2g_3_x_q1_q3 * t959cd1 + d2g_4_y_q1_q3 * t603400;
-        let d2u2_j5_q1_q3 = -(d2g_3_x_q1_q3 * t2a7ba2 + s_star_3_z * d2g_4_y_q1_q3);
-        let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
-        let d2u1_j5_q1_q4 = s_star_3_z * d2g_4_x_q1_q4;
-        let d2u2_j5_q1_q4 = d2g_4_x_q1_q4 * t603400;
-        let d2u1_j5_q1_q6 = dg_4_x_q1 * tb5dda1 + d2g_3_x_q1_q3 * t64fbd6;
-        let d2u2_j5_q1_q6 = -(dg_4_x_q1 * tca9867 + d2g_3_x_q1_q3 * tb5dda1);
-        let d2g_4_x_q2_q2 = t890575 + c3 * c4 * t0eca1d;
-        let d2u1_j5_q2_q2 = s_star_3_z * d2g_4_x_q2_q2 + s_star_4_x * s3 * t0eca1d;
-        let te6f41d = s_star_3_z * c1;
-        let d2u2_j5_q2_q2 = -(s_star_4_x * d2g_4_x_q2_q2 + t3b1529 * te6f41d);
-        let d2u1_j5_q2_q3 = t959cd1 * tb2cfb1 + t3708eb * t27e342;
-        let d2u2_j5_q2_q3 = -(t2a7ba2 * tb2cfb1 + t3708eb * te6f41d);
-        let d2g_4_x_q2_q4 = s4 * c1 * t3708eb + c4 * t0eca1d;
-        let d2u1_j5_q2_q4 = s_star_3_z * d2g_4_x_q2_q4;
-        let d2u2_j5_q2_q4 = d2g_4_x_q2_q4 * t603400;
-        let d2u1_j5_q2_q6 = dg_4_x_q2 * tb5dda1 + t4d5b2f * tca9867 * te65141;
-        let d2u2_j5_q2_q6 = -(dg_4_x_q2 * tca9867 + tb5dda1 * tb2cfb1);
-        let d2u1_j5_q3_q3 = t05b70a + d2g_3_x_q1_q1 * t959cd1;
-        let d2u2_j5_q3_q3 = -(t02e9b7 + d2g_3_x_q1_q1 * t2a7ba2);
-        let d2u1_j5_q3_q4 = t8184d2 * tbb04d9;
-        let d2u2_j5_q3_q4 = s_star_4_x * s4 * g_3_z;
-        let t5af4e5 = c4 * g_3_z;
-        let d2u1_j5_q3_q6 = tb5dda1 * t5af4e5 + d2g_3_x_q1_q1 * t64fbd6;
-        let d2u2_j5_q3_q6 = -(tca9867 * t5af4e5 + d2g_3_x_q1_q1 * tb5dda1);
-        let d2g_4_x_q4_q4 = t890575 - t83468f;
-        let d2u1_j5_q4_q4 = s_star_3_z * d2g_4_x_q4_q4;
-        let d2u2_j5_q4_q4 = d2g_4_x_q4_q4 * t603400;
-        let d2u1_j5_q4_q6 = g_5_y * tb5dda1;
-        let d2u2_j5_q4_q6 = g_5_y * t64fbd6;
-        let t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-        let td9e4d1 = s5 * t3d6875;
-        let t338472 = c5 * t3d6875;
-        let d2u1_j5_q6_q6 = g_4_x * td9e4d1 - g_3_z * t338472;
-        let d2u2_j5_q6_q6 = -(g_4_x * t338472 + g_3_z * td9e4d1);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j5,
-                u2: u2_j5,
-                scale: ::swingarm::math::sqrt(s_star_4_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [du1_j5_q1, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, 0.0],
-                u2: [du2_j5_q1, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [
-                        d2u1_j5_q1_q1,
-                        d2u1_j5_q1_q2,
-                        d2u1_j5_q1_q3,
-                        d2u1_j5_q1_q4,
-                        0.0,
-                        d2u1_j5_q1_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        d2u1_j5_q2_q2,
-                        d2u1_j5_q2_q3,
-                        d2u1_j5_q2_q4,
-                        0.0,
-                        d2u1_j5_q2_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, d2u1_j5_q3_q3, d2u1_j5_q3_q4, 0.0, d2u1_j5_q3_q6, 0.0],
-                    [0.0, 0.0, 0.0, d2u1_j5_q4_q4, 0.0, d2u1_j5_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [
-                        d2u2_j5_q1_q1,
-                        d2u2_j5_q1_q2,
-                        d2u2_j5_q1_q3,
-                        d2u2_j5_q1_q4,
-                        0.0,
-                        d2u2_j5_q1_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        d2u2_j5_q2_q2,
-                        d2u2_j5_q2_q3,
-                        d2u2_j5_q2_q4,
-                        0.0,
-                        d2u2_j5_q2_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, d2u2_j5_q3_q3, d2u2_j5_q3_q4, 0.0, d2u2_j5_q3_q6, 0.0],
-                    [0.0, 0.0, 0.0, d2u2_j5_q4_q4, 0.0, d2u2_j5_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[4],
-        )
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_5_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -2028,12 +2411,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_5_norm2) * 156.8,
         }
     }
-    /// Joint 6's swing angle (value only).
-    pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -2053,104 +2444,154 @@ Joint 7
         let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
         let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j6,
-            u2: u2_j6,
-            scale: ::swingarm::math::sqrt(s_star_5_norm2),
-        })
-    }
-    /// Joint 6's swing angle (with its gradient).
-    pub fn gradient_joint_6(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (value only): [`Self::value_joint_6_into`] as a `Swing`.
+    pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
         let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
         let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
         let t5bdf83 = c3 * c2;
         let t21ef89 = -s1;
         let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
-        let t83468f = c4 * g_3_x;
+        let tbb04d9 = -s4;
         let t4d5b2f = -c1;
+        let tecdb3b = c4 * s2;
+        let g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
+        let t83468f = c4 * g_3_x;
         let t0c4bbe = s4 * s2;
         let g_4_x = t83468f + t4d5b2f * t0c4bbe;
         let t0eca1d = c2 * t4d5b2f;
         let g_3_z = s3 * t0eca1d + c3 * t21ef89;
         let g_5_x = c5 * g_4_x + s5 * g_3_z;
-        let tbb04d9 = -s4;
-        let tecdb3b = c4 * s2;
-        let g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
+        let s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
-        let t40ce91 = -s_star_5_x;
-        let u1_j6 = s_star_5_y * g_5_x + g_5_y * t40ce91;
-        let te87ea7 = s_star_5_y * g_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + te87ea7);
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
-        let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
-        let dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
-        let t2875e2 = s3 * s1;
-        let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
-        let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
-        let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
-        let du1_j6_q1 = s_star_5_y * dg_5_x_q1 + d2g_4_x_q1_q4 * t40ce91;
-        let du2_j6_q1 = -(s_star_5_x * dg_5_x_q1 + s_star_5_y * d2g_4_x_q1_q4);
-        let dg_4_x_q2 = tecdb3b * c3 * t4d5b2f + s4 * t0eca1d;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * s2 * c1;
-        let d2g_4_x_q2_q4 = c3 * c1 * t0c4bbe + c4 * t0eca1d;
-        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + d2g_4_x_q2_q4 * t40ce91;
-        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * d2g_4_x_q2_q4);
-        let ted17dd = c5 * g_3_z;
-        let d2g_3_x_q2_q2 = c3 * t0eca1d;
-        let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
-        let dg_5_x_q3 = c4 * ted17dd + s5 * d2g_3_x_q1_q1;
-        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + s_star_5_x * s4 * g_3_z;
-        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * g_3_z * tbb04d9);
-        let d2g_4_x_q4_q4 = c1 * t0c4bbe - t83468f;
-        let du1_j6_q4 = c5 * te87ea7 + d2g_4_x_q4_q4 * t40ce91;
-        let du2_j6_q4 = -(s_star_5_x * c5 * g_5_y + s_star_5_y * d2g_4_x_q4_q4);
-        let g_5_z = ted17dd - s5 * g_4_x;
-        let du1_j6_q5 = s_star_5_y * g_5_z;
-        let du2_j6_q5 = g_5_z * t40ce91;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j6,
-                u2: u2_j6,
-                scale: ::swingarm::math::sqrt(s_star_5_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [du1_j6_q1, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, 0.0],
-                u2: [du2_j6_q1, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[5],
-        )
-    }
-    /// Joint 6's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_6(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+                let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
+                let t2875e2 = s3 * s1;
+                let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+                let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+                let dtheta_j6_q1 = g_5_xn * d2g_4_x_q1_q4 - g_5_yn * dg_5_x_q1;
+                gradient[0] = dtheta_j6_q1;
+                let d2g_4_x_q2_q4 = c3 * c1 * t0c4bbe + c4 * t0eca1d;
+                let dg_4_x_q2 = tecdb3b * c3 * t4d5b2f + s4 * t0eca1d;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * s2 * c1;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let ted17dd = c5 * g_3_z;
+                let d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+                let d2g_3_x_q2_q2 = c3 * t0eca1d;
+                let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+                let dg_5_x_q3 = c4 * ted17dd + s5 * d2g_3_x_q1_q1;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let d2g_4_x_q4_q4 = c1 * t0c4bbe - t83468f;
+                let dg_5_x_q4 = c5 * g_5_y;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q4_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let g_5_z = ted17dd - s5 * g_4_x;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[4] = dtheta_j6_q5;
+                gradient[5] = -1.0;
+                gradient[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient): [`Self::gradient_joint_6_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_6(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_6_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
         let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
         let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
         let tddb974 = c2 * c1;
         let t2875e2 = s3 * s1;
         let g_3_x = c3 * tddb974 - t2875e2;
-        let tf9c895 = s2 * c1;
         let tbb04d9 = -s4;
+        let tf9c895 = s2 * c1;
+        let t2a3c33 = -c4;
+        let g_5_y = g_3_x * tbb04d9 + tf9c895 * t2a3c33;
         let g_4_x = c4 * g_3_x + tf9c895 * tbb04d9;
         let t3324c8 = c5 * g_4_x;
         let t4a782a = s3 * tddb974;
@@ -2158,172 +2599,177 @@ Joint 7
         let g_3_z = -t4a782a - t668ee7;
         let t7c3087 = s5 * g_3_z;
         let g_5_x = t3324c8 + t7c3087;
-        let t2a3c33 = -c4;
-        let g_5_y = g_3_x * tbb04d9 + tf9c895 * t2a3c33;
+        let s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
-        let t40ce91 = -s_star_5_x;
-        let u1_j6 = s_star_5_y * g_5_x + g_5_y * t40ce91;
-        let te87ea7 = s_star_5_y * g_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + te87ea7);
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
-        let t4d5b2f = -c1;
-        let dg_3_x_q1 = c2 * (-t668ee7) + s3 * t4d5b2f;
-        let tb7fe42 = s2 * s1;
-        let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * tb7fe42;
-        let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
-        let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
-        let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + c4 * tb7fe42;
-        let du1_j6_q1 = s_star_5_y * dg_5_x_q1 + d2g_4_x_q1_q4 * t40ce91;
-        let du2_j6_q1 = -(s_star_5_x * dg_5_x_q1 + s_star_5_y * d2g_4_x_q1_q4);
-        let tbb4fbe = c3 * tf9c895;
-        let dg_4_x_q2 = t2a3c33 * tbb4fbe + tbb04d9 * tddb974;
-        let tb2cfb1 = s3 * tf9c895;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb2cfb1;
-        let d2g_4_x_q2_q4 = s4 * tbb4fbe + tddb974 * t2a3c33;
-        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + d2g_4_x_q2_q4 * t40ce91;
-        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * d2g_4_x_q2_q4);
-        let t028cfa = c5 * c4;
-        let t72272f = c3 * tddb974;
-        let d2g_3_x_q2_q2 = -t72272f;
-        let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
-        let dg_5_x_q3 = g_3_z * t028cfa + s5 * d2g_3_x_q1_q1;
-        let tba44c9 = s_star_5_x * s4;
-        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + g_3_z * tba44c9;
-        let t05b61a = s_star_5_y * tbb04d9;
-        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + g_3_z * t05b61a);
-        let t4d0012 = s_star_5_y * c5;
-        let t890575 = s4 * tf9c895;
-        let d2g_4_x_q4_q4 = t890575 + g_3_x * t2a3c33;
-        let du1_j6_q4 = g_5_y * t4d0012 + d2g_4_x_q4_q4 * t40ce91;
-        let t2aa49c = s_star_5_x * c5;
-        let du2_j6_q4 = -(g_5_y * t2aa49c + s_star_5_y * d2g_4_x_q4_q4);
-        let tfdaace = -s5;
-        let ted17dd = c5 * g_3_z;
-        let g_5_z = g_4_x * tfdaace + ted17dd;
-        let du1_j6_q5 = s_star_5_y * g_5_z;
-        let du2_j6_q5 = g_5_z * t40ce91;
-        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
-        let d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
-        let d2g_4_y_q2_q2 = s3 * tddb974;
-        let d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + t668ee7;
-        let t6ba01d = s5 * d2g_4_y_q1_q1;
-        let d2g_5_x_q1_q1 = c5 * d2g_4_x_q1_q1 + t6ba01d;
-        let t58d4f6 = c4 * tf9c895;
-        let d2g_5_y_q3_q3 = d2g_3_x_q1_q1 * tbb04d9;
-        let d2g_5_y_q1_q1 = t58d4f6 + d2g_5_y_q3_q3;
-        let d2u1_j6_q1_q1 = s_star_5_y * d2g_5_x_q1_q1 + d2g_5_y_q1_q1 * t40ce91;
-        let d2u2_j6_q1_q1 = -(s_star_5_x * d2g_5_x_q1_q1 + s_star_5_y * d2g_5_y_q1_q1);
-        let t82ba8b = s2 * t668ee7;
-        let t9936a7 = c2 * s1;
-        let d2g_4_x_q1_q2 = c4 * t82ba8b + s4 * t9936a7;
-        let d2g_5_x_q1_q2 = c5 * d2g_4_x_q1_q2 + s2 * t2875e2 * tfdaace;
-        let d2g_5_y_q1_q2 = tbb04d9 * t82ba8b + c4 * t9936a7;
-        let d2u1_j6_q1_q2 = s_star_5_y * d2g_5_x_q1_q2 + d2g_5_y_q1_q2 * t40ce91;
-        let d2u2_j6_q1_q2 = -(s_star_5_x * d2g_5_x_q1_q2 + s_star_5_y * d2g_5_y_q1_q2);
-        let d2g_4_y_q1_q3 = c2 * t668ee7 + s3 * c1;
-        let d2g_5_x_q1_q3 = d2g_3_x_q1_q3 * t028cfa + s5 * d2g_4_y_q1_q3;
-        let d2u1_j6_q1_q3 = s_star_5_y * d2g_5_x_q1_q3 + d2g_3_x_q1_q3 * tba44c9;
-        let d2u2_j6_q1_q3 = -(s_star_5_x * d2g_5_x_q1_q3 + d2g_3_x_q1_q3 * t05b61a);
-        let d2g_5_y_q1_q4 = dg_3_x_q1 * t2a3c33 + tbb04d9 * tb7fe42;
-        let d2u1_j6_q1_q4 = d2g_4_x_q1_q4 * t4d0012 + d2g_5_y_q1_q4 * t40ce91;
-        let d2u2_j6_q1_q4 = -(d2g_4_x_q1_q4 * t2aa49c + s_star_5_y * d2g_5_y_q1_q4);
-        let d2g_5_x_q1_q5 = dg_4_x_q1 * tfdaace + c5 * d2g_3_x_q1_q3;
-        let d2u1_j6_q1_q5 = s_star_5_y * d2g_5_x_q1_q5;
-        let d2u2_j6_q1_q5 = d2g_5_x_q1_q5 * t40ce91;
-        let d2g_4_x_q2_q2 = t890575 + t2a3c33 * t72272f;
-        let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * t4a782a;
-        let d2g_5_y_q2_q2 = t58d4f6 + s4 * t72272f;
-        let d2u1_j6_q2_q2 = s_star_5_y * d2g_5_x_q2_q2 + d2g_5_y_q2_q2 * t40ce91;
-        let d2u2_j6_q2_q2 = -(s_star_5_x * d2g_5_x_q2_q2 + s_star_5_y * d2g_5_y_q2_q2);
-        let d2g_5_x_q2_q3 = tb2cfb1 * t028cfa + s5 * tbb4fbe;
-        let d2u1_j6_q2_q3 = s_star_5_y * d2g_5_x_q2_q3 + tb2cfb1 * tba44c9;
-        let d2u2_j6_q2_q3 = -(s_star_5_x * d2g_5_x_q2_q3 + tb2cfb1 * t05b61a);
-        let d2g_5_y_q2_q4 = c4 * tbb4fbe + s4 * tddb974;
-        let d2u1_j6_q2_q4 = d2g_4_x_q2_q4 * t4d0012 + d2g_5_y_q2_q4 * t40ce91;
-        let d2u2_j6_q2_q4 = -(d2g_4_x_q2_q4 * t2aa49c + s_star_5_y * d2g_5_y_q2_q4);
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb2cfb1;
-        let d2u1_j6_q2_q5 = s_star_5_y * d2g_5_x_q2_q5;
-        let d2u2_j6_q2_q5 = d2g_5_x_q2_q5 * t40ce91;
-        let d2g_5_x_q3_q3 = t6ba01d + d2g_3_x_q1_q1 * t028cfa;
-        let d2u1_j6_q3_q3 = s_star_5_y * d2g_5_x_q3_q3 + d2g_3_x_q1_q1 * tba44c9;
-        let d2u2_j6_q3_q3 = -(s_star_5_x * d2g_5_x_q3_q3 + d2g_3_x_q1_q1 * t05b61a);
-        let d2u1_j6_q3_q4 = g_3_z * tbb04d9 * t4d0012 + s_star_5_x * c4 * g_3_z;
-        let d2u2_j6_q3_q4 = -(s4 * ted17dd * t40ce91 + s_star_5_y * g_3_z * t2a3c33);
-        let d2g_5_x_q3_q5 = t7c3087 * t2a3c33 + c5 * d2g_3_x_q1_q1;
-        let d2u1_j6_q3_q5 = s_star_5_y * d2g_5_x_q3_q5;
-        let d2u2_j6_q3_q5 = d2g_5_x_q3_q5 * t40ce91;
-        let d2g_5_y_q4_q4 = s4 * g_3_x + t58d4f6;
-        let d2u1_j6_q4_q4 = d2g_4_x_q4_q4 * t4d0012 + d2g_5_y_q4_q4 * t40ce91;
-        let d2u2_j6_q4_q4 = -(d2g_4_x_q4_q4 * t2aa49c + s_star_5_y * d2g_5_y_q4_q4);
-        let d2u1_j6_q4_q5 = te87ea7 * tfdaace;
-        let d2u2_j6_q4_q5 = s_star_5_x * s5 * g_5_y;
-        let d2g_5_x_q5_q5 = g_3_z * tfdaace - t3324c8;
-        let d2u1_j6_q5_q5 = s_star_5_y * d2g_5_x_q5_q5;
-        let d2u2_j6_q5_q5 = d2g_5_x_q5_q5 * t40ce91;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j6,
-                u2: u2_j6,
-                scale: ::swingarm::math::sqrt(s_star_5_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [du1_j6_q1, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, 0.0],
-                u2: [du2_j6_q1, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [
-                        d2u1_j6_q1_q1,
-                        d2u1_j6_q1_q2,
-                        d2u1_j6_q1_q3,
-                        d2u1_j6_q1_q4,
-                        d2u1_j6_q1_q5,
-                        0.0,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        d2u1_j6_q2_q2,
-                        d2u1_j6_q2_q3,
-                        d2u1_j6_q2_q4,
-                        d2u1_j6_q2_q5,
-                        0.0,
-                        0.0,
-                    ],
-                    [0.0, 0.0, d2u1_j6_q3_q3, d2u1_j6_q3_q4, d2u1_j6_q3_q5, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u1_j6_q4_q4, d2u1_j6_q4_q5, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j6_q5_q5, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [
-                        d2u2_j6_q1_q1,
-                        d2u2_j6_q1_q2,
-                        d2u2_j6_q1_q3,
-                        d2u2_j6_q1_q4,
-                        d2u2_j6_q1_q5,
-                        0.0,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        d2u2_j6_q2_q2,
-                        d2u2_j6_q2_q3,
-                        d2u2_j6_q2_q4,
-                        d2u2_j6_q2_q5,
-                        0.0,
-                        0.0,
-                    ],
-                    [0.0, 0.0, d2u2_j6_q3_q3, d2u2_j6_q3_q4, d2u2_j6_q3_q5, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u2_j6_q4_q4, d2u2_j6_q4_q5, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j6_q5_q5, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[5],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let t4d5b2f = -c1;
+                let dg_3_x_q1 = c2 * (-t668ee7) + s3 * t4d5b2f;
+                let tb7fe42 = s2 * s1;
+                let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + c4 * tb7fe42;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * tb7fe42;
+                let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+                let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+                let dtheta_j6_q1 = g_5_xn * d2g_4_x_q1_q4 - g_5_yn * dg_5_x_q1;
+                gradient[0] = dtheta_j6_q1;
+                let dln_g_5_q1 = g_5_xn * dg_5_x_q1 + g_5_yn * d2g_4_x_q1_q4;
+                let tbb4fbe = c3 * tf9c895;
+                let d2g_4_x_q2_q4 = s4 * tbb4fbe + tddb974 * t2a3c33;
+                let dg_4_x_q2 = t2a3c33 * tbb4fbe + tbb04d9 * tddb974;
+                let tb2cfb1 = s3 * tf9c895;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb2cfb1;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * d2g_4_x_q2_q4;
+                let d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+                let t028cfa = c5 * c4;
+                let t72272f = c3 * tddb974;
+                let d2g_3_x_q2_q2 = -t72272f;
+                let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+                let dg_5_x_q3 = g_3_z * t028cfa + s5 * d2g_3_x_q1_q1;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * d2g_4_x_q3_q4;
+                let t890575 = s4 * tf9c895;
+                let d2g_4_x_q4_q4 = t890575 + g_3_x * t2a3c33;
+                let dg_5_x_q4 = c5 * g_5_y;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q4_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * d2g_4_x_q4_q4;
+                let tfdaace = -s5;
+                let ted17dd = c5 * g_3_z;
+                let g_5_z = g_4_x * tfdaace + ted17dd;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[4] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * g_5_z;
+                gradient[5] = -1.0;
+                gradient[6] = 0.0;
+                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
+                let d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
+                let d2g_4_y_q2_q2 = s3 * tddb974;
+                let d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + t668ee7;
+                let t6ba01d = s5 * d2g_4_y_q1_q1;
+                let d2g_5_x_q1_q1 = c5 * d2g_4_x_q1_q1 + t6ba01d;
+                let d2g_5_y_q3_q3 = d2g_3_x_q1_q1 * tbb04d9;
+                let t58d4f6 = c4 * tf9c895;
+                let d2g_5_y_q1_q1 = t58d4f6 + d2g_5_y_q3_q3;
+                hessian[0] = g_5_xn * d2g_5_y_q1_q1 - g_5_yn * d2g_5_x_q1_q1
+                    - 2.0 * dln_g_5_q1 * dtheta_j6_q1;
+                let t82ba8b = s2 * t668ee7;
+                let t9936a7 = c2 * s1;
+                let d2g_4_x_q1_q2 = c4 * t82ba8b + s4 * t9936a7;
+                let d2g_5_x_q1_q2 = c5 * d2g_4_x_q1_q2 + s2 * t2875e2 * tfdaace;
+                let d2g_5_y_q1_q2 = tbb04d9 * t82ba8b + c4 * t9936a7;
+                let d2theta_j6_q1_q2 = g_5_xn * d2g_5_y_q1_q2 - g_5_yn * d2g_5_x_q1_q2
+                    - (dln_g_5_q1 * dtheta_j6_q2 + dtheta_j6_q1 * dln_g_5_q2);
+                hessian[1] = d2theta_j6_q1_q2;
+                hessian[7] = d2theta_j6_q1_q2;
+                let d2g_4_y_q1_q3 = c2 * t668ee7 + s3 * c1;
+                let d2g_5_x_q1_q3 = d2g_3_x_q1_q3 * t028cfa + s5 * d2g_4_y_q1_q3;
+                let d2g_5_y_q1_q3 = d2g_3_x_q1_q3 * tbb04d9;
+                let d2theta_j6_q1_q3 = g_5_xn * d2g_5_y_q1_q3 - g_5_yn * d2g_5_x_q1_q3
+                    - (dln_g_5_q1 * dtheta_j6_q3 + dtheta_j6_q1 * dln_g_5_q3);
+                hessian[2] = d2theta_j6_q1_q3;
+                hessian[14] = d2theta_j6_q1_q3;
+                let d2g_5_x_q1_q4 = c5 * d2g_4_x_q1_q4;
+                let d2g_5_y_q1_q4 = dg_3_x_q1 * t2a3c33 + tbb04d9 * tb7fe42;
+                let d2theta_j6_q1_q4 = g_5_xn * d2g_5_y_q1_q4 - g_5_yn * d2g_5_x_q1_q4
+                    - (dln_g_5_q1 * dtheta_j6_q4 + dtheta_j6_q1 * dln_g_5_q4);
+                hessian[3] = d2theta_j6_q1_q4;
+                hessian[21] = d2theta_j6_q1_q4;
+                let d2g_5_x_q1_q5 = dg_4_x_q1 * tfdaace + c5 * d2g_3_x_q1_q3;
+                let d2theta_j6_q1_q5 = -g_5_yn * d2g_5_x_q1_q5
+                    - (dln_g_5_q1 * dtheta_j6_q5 + dtheta_j6_q1 * dln_g_5_q5);
+                hessian[4] = d2theta_j6_q1_q5;
+                hessian[28] = d2theta_j6_q1_q5;
+                let d2g_4_x_q2_q2 = t890575 + t2a3c33 * t72272f;
+                let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * t4a782a;
+                let d2g_5_y_q2_q2 = t58d4f6 + s4 * t72272f;
+                hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_x_q2_q3 = t028cfa * tb2cfb1 + s5 * tbb4fbe;
+                let d2g_5_y_q2_q3 = tbb04d9 * tb2cfb1;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[9] = d2theta_j6_q2_q3;
+                hessian[15] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2g_5_y_q2_q4 = c4 * tbb4fbe + s4 * tddb974;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[10] = d2theta_j6_q2_q4;
+                hessian[22] = d2theta_j6_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb2cfb1;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[11] = d2theta_j6_q2_q5;
+                hessian[29] = d2theta_j6_q2_q5;
+                let d2g_5_x_q3_q3 = t6ba01d + d2g_3_x_q1_q1 * t028cfa;
+                hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let d2g_5_x_q3_q4 = ted17dd * tbb04d9;
+                let d2g_5_y_q3_q4 = g_3_z * t2a3c33;
+                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[17] = d2theta_j6_q3_q4;
+                hessian[23] = d2theta_j6_q3_q4;
+                let d2g_5_x_q3_q5 = t7c3087 * t2a3c33 + c5 * d2g_3_x_q1_q1;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[18] = d2theta_j6_q3_q5;
+                hessian[30] = d2theta_j6_q3_q5;
+                let d2g_5_y_q4_q4 = s4 * g_3_x + t58d4f6;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4;
+                hessian[24] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_x_q4_q5 = g_5_y * tfdaace;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[25] = d2theta_j6_q4_q5;
+                hessian[31] = d2theta_j6_q4_q5;
+                let d2g_5_x_q5_q5 = g_3_z * tfdaace - t3324c8;
+                hessian[32] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                ::swingarm::math::clear(hessian, 5, 2);
+                ::swingarm::math::clear(hessian, 12, 2);
+                ::swingarm::math::clear(hessian, 19, 2);
+                ::swingarm::math::clear(hessian, 26, 2);
+                ::swingarm::math::clear(hessian, 33, 16);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_6_into`] as a `Swing`.
+    pub fn hessian_joint_6(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_6_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 7's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -2335,33 +2781,104 @@ Joint 7
             scale: ::swingarm::math::sqrt(0.000010274028222656251) * 156.8,
         }
     }
-    /// Joint 7's swing angle (value only).
-    pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 7's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_7`,
+    /// `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_7/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 7's swing angle (with its gradient).
+    /// Joint 7's swing angle (value only): [`Self::value_joint_7_into`] as a `Swing`.
+    pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_7_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 7's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient): [`Self::gradient_joint_7_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_7(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_7_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 7's swing angle (with its gradient and Hessian).
+    /// Joint 7's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        ::swingarm::math::clear(hessian, 0, 49);
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_7_into`] as a `Swing`.
     pub fn hessian_joint_7(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_7_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
     /// `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j + k]`

@@ -438,33 +438,104 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_0_norm2) * 39.24,
         }
     }
-    /// Joint 1's swing angle (value only).
-    pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 1's swing angle (with its gradient).
+    /// Joint 1's swing angle (value only): [`Self::value_joint_1_into`] as a `Swing`.
+    pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient): [`Self::gradient_joint_1_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_1(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_1_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 1's swing angle (with its gradient and Hessian).
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        ::swingarm::math::clear(hessian, 0, 49);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_1_into`] as a `Swing`.
     pub fn hessian_joint_1(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_1_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -498,12 +569,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_1_norm2) * 39.24,
         }
     }
-    /// Joint 2's swing angle (value only).
-    pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -526,20 +605,41 @@ Joint 7
         let u2_j2 = t50f292 * s2 - tc44ee9 * c2;
         let s_star_1_z = t67d877 * s3 + 0.0005652515924999999 - t886bbf * c3;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j2,
-            u2: u2_j2,
-            scale: ::swingarm::math::sqrt(s_star_1_norm2),
-        })
-    }
-    /// Joint 2's swing angle (with its gradient).
-    pub fn gradient_joint_2(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only): [`Self::value_joint_2_into`] as a `Swing`.
+    pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -572,59 +672,97 @@ Joint 7
         let t448d8b = t886bbf * c3;
         let s_star_1_z = t67d877 * s3 + 0.0005652515924999999 - t448d8b;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
-        let tf4b02b = -s3;
-        let ta5532e = t448d8b + t67d877 * tf4b02b;
-        let du1_j2_q3 = c2 * ta5532e;
-        let du2_j2_q3 = s2 * ta5532e;
-        let t53da59 = c3 * (t1cb690 * tbb04d9 - t37b760);
-        let du1_j2_q4 = c2 * t53da59 + s_star_3_x * s2;
-        let du2_j3_q4 = s2 * t53da59;
-        let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
-        let tdddd1a = t5278f6 * c5 - t67afe8;
-        let ds_star_2_x_q5 = c4 * c3 * tdddd1a + s_star_4_x * tf4b02b;
-        let du1_j2_q5 = c2 * ds_star_2_x_q5 + s4 * s2 * tdddd1a;
-        let du2_j3_q5 = s2 * ds_star_2_x_q5;
-        let du2_j2_q5 = du2_j3_q5 + c2 * tdddd1a * tbb04d9;
-        let t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
-        let t9231ba = c5 * t2e5c00;
-        let ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t2e5c00 * tf4b02b;
-        let ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
-        let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
-        let du2_j3_q6 = s2 * ds_star_2_x_q6;
-        let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
-        let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-        let t372cd1 = c6 * te5e83c;
-        let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-        let t930fc0 = s6 * te5e83c;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-        let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
-        let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
-        let du2_j3_q7 = s2 * ds_star_2_x_q7;
-        let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, du1_j2_q7],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, du2_j2_q7],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
-    }
-    /// Joint 2's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_2(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let tf4b02b = -s3;
+                let ta5532e = t448d8b + t67d877 * tf4b02b;
+                let du1_j2_q3 = c2 * ta5532e;
+                let du2_j2_q3 = s2 * ta5532e;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[2] = dtheta_j2_q3;
+                let t53da59 = c3 * (t1cb690 * tbb04d9 - t37b760);
+                let du1_j2_q4 = c2 * t53da59 + s_star_3_x * s2;
+                let du2_j3_q4 = s2 * t53da59;
+                let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[3] = dtheta_j2_q4;
+                let tdddd1a = t5278f6 * c5 - t67afe8;
+                let ds_star_2_x_q5 = c4 * c3 * tdddd1a + s_star_4_x * tf4b02b;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + s4 * s2 * tdddd1a;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let du2_j2_q5 = du2_j3_q5 + c2 * tdddd1a * tbb04d9;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[4] = dtheta_j2_q5;
+                let t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
+                let t9231ba = c5 * t2e5c00;
+                let ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t2e5c00 * tf4b02b;
+                let ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[5] = dtheta_j2_q6;
+                let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+                let t372cd1 = c6 * te5e83c;
+                let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+                let t930fc0 = s6 * te5e83c;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+                let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[6] = dtheta_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient): [`Self::gradient_joint_2_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_2(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_2_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -654,183 +792,238 @@ Joint 7
         let t923469 = -c3;
         let s_star_1_z = t67d877 * s3 + t886bbf * t923469 + 0.0005652515924999999;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
-        let tf4b02b = -s3;
-        let ta5532e = t886bbf * c3 + t67d877 * tf4b02b;
-        let du1_j2_q3 = c2 * ta5532e;
-        let du2_j2_q3 = s2 * ta5532e;
-        let t2a3c33 = -c4;
-        let t1db255 = t1cb690 * tbb04d9 + t87ac5f * t2a3c33;
-        let t5bdf83 = c3 * c2;
-        let du1_j2_q4 = t1db255 * t5bdf83 + s_star_3_x * s2;
-        let t3708eb = c3 * s2;
-        let du2_j3_q4 = t1db255 * t3708eb;
-        let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
-        let tfdaace = -s5;
-        let tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
-        let t65914c = c4 * tdddd1a;
-        let ds_star_2_x_q5 = c3 * t65914c + s_star_4_x * tf4b02b;
-        let t0c4bbe = s4 * s2;
-        let du1_j2_q5 = c2 * ds_star_2_x_q5 + tdddd1a * t0c4bbe;
-        let du2_j3_q5 = s2 * ds_star_2_x_q5;
-        let t7ce44a = c2 * tbb04d9;
-        let du2_j2_q5 = du2_j3_q5 + tdddd1a * t7ce44a;
-        let tcfb80d = -t3ae08c;
-        let t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
-        let t9231ba = c5 * t2e5c00;
-        let ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
-        let t9f1028 = s5 * t2e5c00;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
-        let ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
-        let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
-        let du2_j3_q6 = s2 * ds_star_2_x_q6;
-        let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
-        let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-        let t372cd1 = c6 * te5e83c;
-        let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-        let t930fc0 = s6 * te5e83c;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-        let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
-        let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
-        let du2_j3_q7 = s2 * ds_star_2_x_q7;
-        let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
-        let t607482 = t886bbf * tf4b02b + t67d877 * t923469;
-        let d2u1_j2_q3_q3 = c2 * t607482;
-        let d2u2_j2_q3_q3 = s2 * t607482;
-        let d2u1_j2_q3_q4 = c2 * t1db255 * tf4b02b;
-        let ta9a1f3 = s2 * t1db255;
-        let d2u2_j2_q3_q4 = ta9a1f3 * tf4b02b;
-        let t571bd6 = s_star_4_x * t923469 + tf4b02b * t65914c;
-        let d2u1_j2_q3_q5 = c2 * t571bd6;
-        let d2u2_j2_q3_q5 = s2 * t571bd6;
-        let t714225 = t923469 * t9f1028 + ds_star_3_x_q6 * tf4b02b;
-        let d2u1_j2_q3_q6 = c2 * t714225;
-        let d2u2_j2_q3_q6 = s2 * t714225;
-        let t0e41db = ds_star_4_y_q7 * t923469 + ds_star_3_x_q7 * tf4b02b;
-        let d2u1_j2_q3_q7 = c2 * t0e41db;
-        let d2u2_j2_q3_q7 = s2 * t0e41db;
-        let te36311 = t87ac5f * s4 + t1cb690 * t2a3c33;
-        let d2u1_j2_q4_q4 = te36311 * t5bdf83 + ta9a1f3;
-        let d2u2_j3_q4_q4 = te36311 * t3708eb;
-        let d2u2_j2_q4_q4 = t1db255 * td7d561 + d2u2_j3_q4_q4;
-        let tb5b4ce = tdddd1a * tbb04d9;
-        let d2u1_j2_q4_q5 = t5bdf83 * tb5b4ce + s2 * t65914c;
-        let d2u2_j3_q4_q5 = t3708eb * tb5b4ce;
-        let d2u2_j2_q4_q5 = td7d561 * t65914c + d2u2_j3_q4_q5;
-        let te71a6f = tbb04d9 * t9231ba + s_star_5_x * t2a3c33;
-        let d2u1_j2_q4_q6 = te71a6f * t5bdf83 + s2 * ds_star_3_x_q6;
-        let d2u2_j3_q4_q6 = te71a6f * t3708eb;
-        let d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
-        let t4f5839 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t930fc0;
-        let d2u1_j2_q4_q7 = t4f5839 * t5bdf83 + s2 * ds_star_3_x_q7;
-        let d2u2_j3_q4_q7 = t4f5839 * t3708eb;
-        let d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
-        let t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
-        let ta0e5b1 = c4 * c3;
-        let d2s_star_2_x_q5_q5 = t4682eb * ta0e5b1 + tdddd1a * tf4b02b;
-        let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t4682eb * t0c4bbe;
-        let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
-        let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + t4682eb * t7ce44a;
-        let d2s_star_2_x_q5_q6 = c3 * t2a3c33 * t9f1028 + tf4b02b * t9231ba;
-        let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * tbb04d9 * t9f1028;
-        let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
-        let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * t9f1028;
-        let te9003b = s_star_6_x * c5 + t372cd1 * tfdaace;
-        let d2s_star_2_x_q5_q7 = te9003b * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
-        let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + te9003b * t0c4bbe;
-        let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
-        let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + te9003b * t7ce44a;
-        let t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
-        let t6a4251 = c5 * t9a5b8e;
-        let d2s_star_3_x_q6_q6 = c4 * t6a4251 + t2e5c00 * tbb04d9;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + s5 * t9a5b8e * tf4b02b;
-        let d2s_star_3_y_q6_q6 = s4 * t6a4251 + c4 * t2e5c00;
-        let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
-        let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
-        let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
-        let t74ef8b = c5 * t930fc0;
-        let d2s_star_3_x_q6_q7 = t2a3c33 * t74ef8b + tbb04d9 * t372cd1;
-        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t930fc0;
-        let d2s_star_3_y_q6_q7 = tbb04d9 * t74ef8b + c4 * t372cd1;
-        let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
-        let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
-        let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
-        let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-        let t117e78 = c6 * ta8ff7b;
-        let d2s_star_4_x_q7_q7 = c5 * t117e78 + s5 * te5e83c;
-        let tba78a6 = s6 * ta8ff7b;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tba78a6;
-        let d2s_star_4_y_q7_q7 = s5 * t117e78 + te5e83c * t1023df;
-        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * tf4b02b;
-        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tba78a6;
-        let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
-        let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
-        let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, du1_j2_q7],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, du2_j2_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j2_q3_q3,
-                        d2u1_j2_q3_q4,
-                        d2u1_j2_q3_q5,
-                        d2u1_j2_q3_q6,
-                        d2u1_j2_q3_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u1_j2_q4_q4,
-                        d2u1_j2_q4_q5,
-                        d2u1_j2_q4_q6,
-                        d2u1_j2_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j2_q5_q5, d2u1_j2_q5_q6, d2u1_j2_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q6_q6, d2u1_j2_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j2_q3_q3,
-                        d2u2_j2_q3_q4,
-                        d2u2_j2_q3_q5,
-                        d2u2_j2_q3_q6,
-                        d2u2_j2_q3_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u2_j2_q4_q4,
-                        d2u2_j2_q4_q5,
-                        d2u2_j2_q4_q6,
-                        d2u2_j2_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j2_q5_q5, d2u2_j2_q5_q6, d2u2_j2_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q6_q6, d2u2_j2_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let tf4b02b = -s3;
+                let ta5532e = t886bbf * c3 + t67d877 * tf4b02b;
+                let du1_j2_q3 = c2 * ta5532e;
+                let du2_j2_q3 = s2 * ta5532e;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+                let t2a3c33 = -c4;
+                let t1db255 = t1cb690 * tbb04d9 + t87ac5f * t2a3c33;
+                let t5bdf83 = c3 * c2;
+                let du1_j2_q4 = t1db255 * t5bdf83 + s_star_3_x * s2;
+                let t3708eb = c3 * s2;
+                let du2_j3_q4 = t1db255 * t3708eb;
+                let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+                let tfdaace = -s5;
+                let tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
+                let t65914c = c4 * tdddd1a;
+                let ds_star_2_x_q5 = c3 * t65914c + s_star_4_x * tf4b02b;
+                let t0c4bbe = s4 * s2;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + tdddd1a * t0c4bbe;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let t7ce44a = c2 * tbb04d9;
+                let du2_j2_q5 = du2_j3_q5 + tdddd1a * t7ce44a;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[4] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+                let tcfb80d = -t3ae08c;
+                let t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
+                let t9231ba = c5 * t2e5c00;
+                let ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
+                let t9f1028 = s5 * t2e5c00;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
+                let ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[5] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+                let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+                let t372cd1 = c6 * te5e83c;
+                let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+                let t930fc0 = s6 * te5e83c;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+                let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[6] = dtheta_j2_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                let t607482 = t886bbf * tf4b02b + t67d877 * t923469;
+                let d2u1_j2_q3_q3 = c2 * t607482;
+                let d2u2_j2_q3_q3 = s2 * t607482;
+                hessian[16] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let d2u1_j2_q3_q4 = c2 * t1db255 * tf4b02b;
+                let ta9a1f3 = s2 * t1db255;
+                let d2u2_j2_q3_q4 = ta9a1f3 * tf4b02b;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[17] = d2theta_j2_q3_q4;
+                hessian[23] = d2theta_j2_q3_q4;
+                let t571bd6 = s_star_4_x * t923469 + tf4b02b * t65914c;
+                let d2u1_j2_q3_q5 = c2 * t571bd6;
+                let d2u2_j2_q3_q5 = s2 * t571bd6;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[18] = d2theta_j2_q3_q5;
+                hessian[30] = d2theta_j2_q3_q5;
+                let t714225 = t923469 * t9f1028 + ds_star_3_x_q6 * tf4b02b;
+                let d2u1_j2_q3_q6 = c2 * t714225;
+                let d2u2_j2_q3_q6 = s2 * t714225;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[19] = d2theta_j2_q3_q6;
+                hessian[37] = d2theta_j2_q3_q6;
+                let t0e41db = ds_star_4_y_q7 * t923469 + ds_star_3_x_q7 * tf4b02b;
+                let d2u1_j2_q3_q7 = c2 * t0e41db;
+                let d2u2_j2_q3_q7 = s2 * t0e41db;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+                hessian[20] = d2theta_j2_q3_q7;
+                hessian[44] = d2theta_j2_q3_q7;
+                let te36311 = t87ac5f * s4 + t1cb690 * t2a3c33;
+                let d2u1_j2_q4_q4 = te36311 * t5bdf83 + ta9a1f3;
+                let d2u2_j3_q4_q4 = te36311 * t3708eb;
+                let d2u2_j2_q4_q4 = t1db255 * td7d561 + d2u2_j3_q4_q4;
+                hessian[24] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let tb5b4ce = tdddd1a * tbb04d9;
+                let d2u1_j2_q4_q5 = t5bdf83 * tb5b4ce + s2 * t65914c;
+                let d2u2_j3_q4_q5 = t3708eb * tb5b4ce;
+                let d2u2_j2_q4_q5 = td7d561 * t65914c + d2u2_j3_q4_q5;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[25] = d2theta_j2_q4_q5;
+                hessian[31] = d2theta_j2_q4_q5;
+                let te71a6f = tbb04d9 * t9231ba + s_star_5_x * t2a3c33;
+                let d2u1_j2_q4_q6 = te71a6f * t5bdf83 + s2 * ds_star_3_x_q6;
+                let d2u2_j3_q4_q6 = te71a6f * t3708eb;
+                let d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[26] = d2theta_j2_q4_q6;
+                hessian[38] = d2theta_j2_q4_q6;
+                let t4f5839 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t930fc0;
+                let d2u1_j2_q4_q7 = t4f5839 * t5bdf83 + s2 * ds_star_3_x_q7;
+                let d2u2_j3_q4_q7 = t4f5839 * t3708eb;
+                let d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+                hessian[27] = d2theta_j2_q4_q7;
+                hessian[45] = d2theta_j2_q4_q7;
+                let t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
+                let ta0e5b1 = c4 * c3;
+                let d2s_star_2_x_q5_q5 = t4682eb * ta0e5b1 + tdddd1a * tf4b02b;
+                let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t4682eb * t0c4bbe;
+                let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+                let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + t4682eb * t7ce44a;
+                hessian[32] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2s_star_2_x_q5_q6 = c3 * t2a3c33 * t9f1028 + tf4b02b * t9231ba;
+                let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * tbb04d9 * t9f1028;
+                let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+                let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * t9f1028;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[33] = d2theta_j2_q5_q6;
+                hessian[39] = d2theta_j2_q5_q6;
+                let te9003b = s_star_6_x * c5 + t372cd1 * tfdaace;
+                let d2s_star_2_x_q5_q7 = te9003b * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+                let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + te9003b * t0c4bbe;
+                let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+                let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + te9003b * t7ce44a;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+                hessian[34] = d2theta_j2_q5_q7;
+                hessian[46] = d2theta_j2_q5_q7;
+                let t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
+                let t6a4251 = c5 * t9a5b8e;
+                let d2s_star_3_x_q6_q6 = c4 * t6a4251 + t2e5c00 * tbb04d9;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6
+                    + s5 * t9a5b8e * tf4b02b;
+                let d2s_star_3_y_q6_q6 = s4 * t6a4251 + c4 * t2e5c00;
+                let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+                let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+                let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
+                hessian[40] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                let t74ef8b = c5 * t930fc0;
+                let d2s_star_3_x_q6_q7 = t2a3c33 * t74ef8b + tbb04d9 * t372cd1;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t930fc0;
+                let d2s_star_3_y_q6_q7 = tbb04d9 * t74ef8b + c4 * t372cd1;
+                let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+                let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+                let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+                hessian[41] = d2theta_j2_q6_q7;
+                hessian[47] = d2theta_j2_q6_q7;
+                let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+                let t117e78 = c6 * ta8ff7b;
+                let d2s_star_4_x_q7_q7 = c5 * t117e78 + s5 * te5e83c;
+                let tba78a6 = s6 * ta8ff7b;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tba78a6;
+                let d2s_star_4_y_q7_q7 = s5 * t117e78 + te5e83c * t1023df;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * tf4b02b;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tba78a6;
+                let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+                let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+                let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
+                hessian[48] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+                ::swingarm::math::clear(hessian, 0, 16);
+                ::swingarm::math::clear(hessian, 21, 2);
+                ::swingarm::math::clear(hessian, 28, 2);
+                ::swingarm::math::clear(hessian, 35, 2);
+                ::swingarm::math::clear(hessian, 42, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_2_into`] as a `Swing`.
+    pub fn hessian_joint_2(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_2_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -865,12 +1058,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_2_norm2) * 39.24,
         }
     }
-    /// Joint 3's swing angle (value only).
-    pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, _) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -894,20 +1095,41 @@ Joint 7
         let s_star_2_z = t1cb690 * s4 + t87ac5f * c4 - 0.053677155802;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j3,
-            u2: u2_j3,
-            scale: ::swingarm::math::sqrt(s_star_2_norm2),
-        })
-    }
-    /// Joint 3's swing angle (with its gradient).
-    pub fn gradient_joint_3(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (value only): [`Self::value_joint_3_into`] as a `Swing`.
+    pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, _) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -930,61 +1152,95 @@ Joint 7
         let t1023df = -c5;
         let s_star_3_z = -(t67afe8 + t5278f6 * t1023df - 0.0246255173325);
         let t886bbf = s_star_3_z - 0.031682291052;
-        let s_star_2_y = t67d877 * s3 - t886bbf * c3;
-        let t752b98 = -s2;
-        let u1_j3 = s_star_2_y * t752b98;
         let s_star_2_x = t67d877 * c3 + t886bbf * s3;
+        let s_star_2_y = t67d877 * s3 - t886bbf * c3;
+        let u1_j3 = -s_star_2_y * s2;
         let u2_j3 = s_star_2_x * s2;
         let t37b760 = t87ac5f * c4;
-        let t1db255 = t1cb690 * tbb04d9 - t37b760;
-        let du2_j3_q4 = c3 * s2 * t1db255;
-        let t65914c = c4 * (t5278f6 * c5 - t67afe8);
-        let tf4b02b = -s3;
-        let ds_star_2_x_q5 = c3 * t65914c + s_star_4_x * tf4b02b;
-        let du2_j3_q5 = s2 * ds_star_2_x_q5;
-        let t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
-        let ds_star_3_x_q6 = c5 * c4 * t2e5c00 + s_star_5_x * tbb04d9;
-        let t9f1028 = s5 * t2e5c00;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
-        let du2_j3_q6 = s2 * ds_star_2_x_q6;
-        let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-        let t372cd1 = c6 * te5e83c;
-        let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * te5e83c * tbb04d9;
-        let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
-        let du2_j3_q7 = s2 * ds_star_2_x_q7;
-        let d2u2_j2_q3_q4 = s3 * t1db255 * t752b98;
         let s_star_2_z = t1cb690 * s4 + t37b760 - 0.053677155802;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        let ds_star_2_y_q5 = s_star_4_x * c3 + s3 * t65914c;
-        let du1_j3_q5 = ds_star_2_y_q5 * t752b98;
-        let ds_star_2_y_q6 = c3 * t9f1028 + s3 * ds_star_3_x_q6;
-        let du1_j3_q6 = ds_star_2_y_q6 * t752b98;
-        let ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
-        let du1_j3_q7 = ds_star_2_y_q7 * t752b98;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, d2u2_j2_q3_q4, du1_j3_q5, du1_j3_q6, du1_j3_q7],
-                u2: [0.0, 0.0, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
-    }
-    /// Joint 3's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_3(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t1db255 = t1cb690 * tbb04d9 - t37b760;
+                let ds_star_2_x_q4 = c3 * t1db255;
+                let ds_star_2_y_q4 = s3 * t1db255;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let t65914c = c4 * (t5278f6 * c5 - t67afe8);
+                let tf4b02b = -s3;
+                let ds_star_2_x_q5 = c3 * t65914c + s_star_4_x * tf4b02b;
+                let ds_star_2_y_q5 = s_star_4_x * c3 + s3 * t65914c;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
+                let ds_star_3_x_q6 = c5 * c4 * t2e5c00 + s_star_5_x * tbb04d9;
+                let t9f1028 = s5 * t2e5c00;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
+                let ds_star_2_y_q6 = c3 * t9f1028 + s3 * ds_star_3_x_q6;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+                let t372cd1 = c6 * te5e83c;
+                let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * te5e83c * tbb04d9;
+                let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                ::swingarm::math::clear(gradient, 0, 2);
+                gradient[2] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient): [`Self::gradient_joint_3_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_3(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_3_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, _) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1005,143 +1261,182 @@ Joint 7
         let t1023df = -c5;
         let s_star_3_z = -(t9e4ee1 * s5 + t5278f6 * t1023df - 0.0246255173325);
         let t886bbf = s_star_3_z - 0.031682291052;
-        let s_star_2_y = t67d877 * s3 - t886bbf * c3;
-        let t752b98 = -s2;
-        let u1_j3 = s_star_2_y * t752b98;
         let s_star_2_x = t67d877 * c3 + t886bbf * s3;
+        let s_star_2_y = t67d877 * s3 - t886bbf * c3;
+        let u1_j3 = -s_star_2_y * s2;
         let u2_j3 = s_star_2_x * s2;
-        let t2a3c33 = -c4;
-        let t1db255 = t1cb690 * tbb04d9 + t87ac5f * t2a3c33;
-        let t3708eb = c3 * s2;
-        let du2_j3_q4 = t1db255 * t3708eb;
-        let tfdaace = -s5;
-        let tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
-        let ta0e5b1 = c4 * c3;
-        let tf4b02b = -s3;
-        let ds_star_2_x_q5 = tdddd1a * ta0e5b1 + s_star_4_x * tf4b02b;
-        let du2_j3_q5 = s2 * ds_star_2_x_q5;
-        let tcfb80d = -t3ae08c;
-        let t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
-        let t9231ba = c5 * t2e5c00;
-        let ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
-        let t9f1028 = s5 * t2e5c00;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
-        let du2_j3_q6 = s2 * ds_star_2_x_q6;
-        let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-        let t372cd1 = c6 * te5e83c;
-        let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-        let t930fc0 = s6 * te5e83c;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-        let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
-        let du2_j3_q7 = s2 * ds_star_2_x_q7;
-        let t8a25ef = s3 * t752b98;
-        let d2u2_j2_q3_q4 = t1db255 * t8a25ef;
-        let te36311 = t87ac5f * s4 + t1cb690 * t2a3c33;
-        let d2u2_j3_q4_q4 = te36311 * t3708eb;
-        let t71f156 = s4 * tdddd1a;
-        let d2u2_j3_q4_q5 = c3 * t752b98 * t71f156;
-        let te71a6f = tbb04d9 * t9231ba + s_star_5_x * t2a3c33;
-        let d2u2_j3_q4_q6 = te71a6f * t3708eb;
-        let t4f5839 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t930fc0;
-        let d2u2_j3_q4_q7 = t4f5839 * t3708eb;
-        let t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
-        let d2s_star_2_x_q5_q5 = t4682eb * ta0e5b1 + tdddd1a * tf4b02b;
-        let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
-        let d2s_star_2_x_q5_q6 = t2a3c33 * c3 * t9f1028 + tf4b02b * t9231ba;
-        let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
-        let te9003b = s_star_6_x * c5 + tfdaace * t372cd1;
-        let d2s_star_2_x_q5_q7 = te9003b * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
-        let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
-        let t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
-        let d2s_star_3_x_q6_q6 = c5 * c4 * t9a5b8e + t2e5c00 * tbb04d9;
-        let t5a266b = s5 * t9a5b8e;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * t5a266b;
-        let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
-        let d2s_star_3_x_q6_q7 = c5 * t2a3c33 * t930fc0 + tbb04d9 * t372cd1;
-        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t930fc0;
-        let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
-        let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-        let t117e78 = c6 * ta8ff7b;
-        let d2s_star_4_x_q7_q7 = c5 * t117e78 + s5 * te5e83c;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s6 * ta8ff7b * tbb04d9;
-        let d2s_star_4_y_q7_q7 = s5 * t117e78 + te5e83c * t1023df;
-        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * tf4b02b;
-        let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
         let s_star_2_z = t1cb690 * s4 + t87ac5f * c4 - 0.053677155802;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        let t692ceb = c4 * s3;
-        let ds_star_2_y_q5 = s_star_4_x * c3 + tdddd1a * t692ceb;
-        let du1_j3_q5 = ds_star_2_y_q5 * t752b98;
-        let ds_star_2_y_q6 = c3 * t9f1028 + s3 * ds_star_3_x_q6;
-        let du1_j3_q6 = ds_star_2_y_q6 * t752b98;
-        let ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
-        let du1_j3_q7 = ds_star_2_y_q7 * t752b98;
-        let d2u1_j3_q4_q4 = te36311 * t8a25ef;
-        let d2u1_j3_q4_q5 = s3 * s2 * t71f156;
-        let d2u1_j3_q4_q6 = te71a6f * t8a25ef;
-        let d2u1_j3_q4_q7 = t4f5839 * t8a25ef;
-        let d2s_star_2_y_q5_q5 = c3 * tdddd1a + t4682eb * t692ceb;
-        let d2u1_j3_q5_q5 = d2s_star_2_y_q5_q5 * t752b98;
-        let d2s_star_2_y_q5_q6 = c3 * t9231ba + c4 * tf4b02b * t9f1028;
-        let d2u1_j3_q5_q6 = d2s_star_2_y_q5_q6 * t752b98;
-        let d2s_star_2_y_q5_q7 = c3 * ds_star_4_x_q7 + te9003b * t692ceb;
-        let d2u1_j3_q5_q7 = d2s_star_2_y_q5_q7 * t752b98;
-        let d2s_star_2_y_q6_q6 = c3 * t5a266b + s3 * d2s_star_3_x_q6_q6;
-        let d2u1_j3_q6_q6 = d2s_star_2_y_q6_q6 * t752b98;
-        let d2s_star_2_y_q6_q7 = c3 * t930fc0 * tfdaace + s3 * d2s_star_3_x_q6_q7;
-        let d2u1_j3_q6_q7 = d2s_star_2_y_q6_q7 * t752b98;
-        let d2s_star_2_y_q7_q7 = c3 * d2s_star_4_y_q7_q7 + s3 * d2s_star_3_x_q7_q7;
-        let d2u1_j3_q7_q7 = d2s_star_2_y_q7_q7 * t752b98;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, d2u2_j2_q3_q4, du1_j3_q5, du1_j3_q6, du1_j3_q7],
-                u2: [0.0, 0.0, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u1_j3_q4_q4,
-                        d2u1_j3_q4_q5,
-                        d2u1_j3_q4_q6,
-                        d2u1_j3_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j3_q5_q5, d2u1_j3_q5_q6, d2u1_j3_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q6_q6, d2u1_j3_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u2_j3_q4_q4,
-                        d2u2_j3_q4_q5,
-                        d2u2_j3_q4_q6,
-                        d2u2_j3_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j3_q5_q5, d2u2_j3_q5_q6, d2u2_j3_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q6_q6, d2u2_j3_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t2a3c33 = -c4;
+                let t1db255 = t1cb690 * tbb04d9 + t87ac5f * t2a3c33;
+                let ds_star_2_x_q4 = c3 * t1db255;
+                let ds_star_2_y_q4 = s3 * t1db255;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let tfdaace = -s5;
+                let tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
+                let ta0e5b1 = c4 * c3;
+                let tf4b02b = -s3;
+                let ds_star_2_x_q5 = tdddd1a * ta0e5b1 + s_star_4_x * tf4b02b;
+                let t692ceb = c4 * s3;
+                let ds_star_2_y_q5 = s_star_4_x * c3 + tdddd1a * t692ceb;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let tcfb80d = -t3ae08c;
+                let t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
+                let t9231ba = c5 * t2e5c00;
+                let ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
+                let t9f1028 = s5 * t2e5c00;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
+                let ds_star_2_y_q6 = c3 * t9f1028 + s3 * ds_star_3_x_q6;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+                let t372cd1 = c6 * te5e83c;
+                let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+                let t930fc0 = s6 * te5e83c;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+                let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+                ::swingarm::math::clear(gradient, 0, 2);
+                gradient[2] = -1.0;
+                let te36311 = t87ac5f * s4 + t1cb690 * t2a3c33;
+                let d2s_star_2_x_q4_q4 = c3 * te36311;
+                let d2s_star_2_y_q4_q4 = s3 * te36311;
+                hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let t09bfff = c3 * tdddd1a;
+                let d2s_star_2_x_q4_q5 = t09bfff * tbb04d9;
+                let d2s_star_2_y_q4_q5 = s3 * tdddd1a * tbb04d9;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[25] = d2theta_j3_q4_q5;
+                hessian[31] = d2theta_j3_q4_q5;
+                let te71a6f = tbb04d9 * t9231ba + s_star_5_x * t2a3c33;
+                let d2s_star_2_x_q4_q6 = c3 * te71a6f;
+                let d2s_star_2_y_q4_q6 = s3 * te71a6f;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[26] = d2theta_j3_q4_q6;
+                hessian[38] = d2theta_j3_q4_q6;
+                let t4f5839 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t930fc0;
+                let d2s_star_2_x_q4_q7 = c3 * t4f5839;
+                let d2s_star_2_y_q4_q7 = s3 * t4f5839;
+                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+                hessian[27] = d2theta_j3_q4_q7;
+                hessian[45] = d2theta_j3_q4_q7;
+                let t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
+                let d2s_star_2_x_q5_q5 = t4682eb * ta0e5b1 + tdddd1a * tf4b02b;
+                let d2s_star_2_y_q5_q5 = t09bfff + t4682eb * t692ceb;
+                hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2s_star_2_x_q5_q6 = t2a3c33 * c3 * t9f1028 + tf4b02b * t9231ba;
+                let d2s_star_2_y_q5_q6 = c3 * t9231ba + c4 * tf4b02b * t9f1028;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[33] = d2theta_j3_q5_q6;
+                hessian[39] = d2theta_j3_q5_q6;
+                let te9003b = s_star_6_x * c5 + tfdaace * t372cd1;
+                let d2s_star_2_x_q5_q7 = te9003b * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+                let d2s_star_2_y_q5_q7 = c3 * ds_star_4_x_q7 + te9003b * t692ceb;
+                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+                hessian[34] = d2theta_j3_q5_q7;
+                hessian[46] = d2theta_j3_q5_q7;
+                let t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
+                let d2s_star_3_x_q6_q6 = c5 * c4 * t9a5b8e + t2e5c00 * tbb04d9;
+                let t5a266b = s5 * t9a5b8e;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * t5a266b;
+                let d2s_star_2_y_q6_q6 = c3 * t5a266b + s3 * d2s_star_3_x_q6_q6;
+                hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let d2s_star_3_x_q6_q7 = c5 * t2a3c33 * t930fc0 + tbb04d9 * t372cd1;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t930fc0;
+                let d2s_star_2_y_q6_q7 = c3 * t930fc0 * tfdaace
+                    + s3 * d2s_star_3_x_q6_q7;
+                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+                hessian[41] = d2theta_j3_q6_q7;
+                hessian[47] = d2theta_j3_q6_q7;
+                let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+                let t117e78 = c6 * ta8ff7b;
+                let d2s_star_4_x_q7_q7 = c5 * t117e78 + s5 * te5e83c;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7
+                    + s6 * ta8ff7b * tbb04d9;
+                let d2s_star_4_y_q7_q7 = s5 * t117e78 + te5e83c * t1023df;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * tf4b02b;
+                let d2s_star_2_y_q7_q7 = c3 * d2s_star_4_y_q7_q7
+                    + s3 * d2s_star_3_x_q7_q7;
+                hessian[48] = s_star_2_yn * d2s_star_2_x_q7_q7
+                    - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+                ::swingarm::math::clear(hessian, 0, 24);
+                ::swingarm::math::clear(hessian, 28, 3);
+                ::swingarm::math::clear(hessian, 35, 3);
+                ::swingarm::math::clear(hessian, 42, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_3_into`] as a `Swing`.
+    pub fn hessian_joint_3(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_3_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -1176,12 +1471,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_3_norm2) * 39.24,
         }
     }
-    /// Joint 4's swing angle (value only).
-    pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (_, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1205,20 +1508,41 @@ Joint 7
         let t801ccf = t9e4ee1 * s5 - t5278f6 * c5 - 0.0246255173325;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j4,
-            u2: u2_j4,
-            scale: ::swingarm::math::sqrt(s_star_3_norm2),
-        })
-    }
-    /// Joint 4's swing angle (with its gradient).
-    pub fn gradient_joint_4(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (value only): [`Self::value_joint_4_into`] as a `Swing`.
+    pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1234,73 +1558,100 @@ Joint 7
         let t1cb690 = t9e4ee1 * c5 + t5278f6 * s5 - 0.13819506866250003;
         let tb0d1f4 = t3ae08c * s6;
         let t87ac5f = tb0d1f4 + 0.5031308884007499 - 0.04345117639225001 * c6;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t1cb690 * c4 + t87ac5f * tbb04d9;
         let s_star_3_y = t1cb690 * s4 + t87ac5f * c4;
         let t923469 = -c3;
         let t4d2f99 = s2 * t923469;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t1cb690 * c4 + t87ac5f * tbb04d9;
-        let td7d561 = -c2;
-        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+        let u1_j4 = s_star_3_y * t4d2f99 - s_star_3_x * c2;
         let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
-        let t71349b = s_star_3_y * c2;
-        let u2_j4 = -(d2u2_j4_q3_q3 + t71349b);
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
         let t5f30ae = t5278f6 * c5;
         let t67afe8 = t9e4ee1 * s5;
-        let tdddd1a = t5f30ae - t67afe8;
-        let t65914c = c4 * tdddd1a;
-        let t71f156 = s4 * tdddd1a;
-        let d2u2_j3_q4_q5 = t4d2f99 * t71f156;
-        let d2u2_j2_q4_q5 = td7d561 * t65914c + d2u2_j3_q4_q5;
         let t801ccf = t67afe8 - t5f30ae - 0.0246255173325;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
-        let du1_j4_q2 = s_star_3_x * s2 + t71349b * t923469;
-        let t752b98 = -s2;
-        let du2_j4_q2 = -(s_star_3_x * c2 * t923469 + s_star_3_y * t752b98);
-        let du1_j4_q3 = s_star_3_y * s3 * s2;
-        let du2_j4_q3 = s_star_3_x * s3 * t752b98;
-        let du2_j4_q5 = -(c2 * t71f156 + t4d2f99 * t65914c);
-        let t9231ba = c5 * (0.04345117639225001 * c6 - tb0d1f4);
-        let ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
-        let ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
-        let du1_j4_q6 = ds_star_3_x_q6 * td7d561 + ds_star_3_y_q6 * t4d2f99;
-        let du2_j4_q6 = -(c2 * ds_star_3_y_q6 + ds_star_3_x_q6 * t4d2f99);
-        let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-        let ds_star_4_x_q7 = c6 * c5 * te5e83c + s_star_6_x * s5;
-        let t930fc0 = s6 * te5e83c;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
-        let du1_j4_q7 = ds_star_3_x_q7 * td7d561 + ds_star_3_y_q7 * t4d2f99;
-        let du2_j4_q7 = -(c2 * ds_star_3_y_q7 + ds_star_3_x_q7 * t4d2f99);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [
-                    0.0,
-                    du1_j4_q2,
-                    du1_j4_q3,
-                    0.0,
-                    d2u2_j2_q4_q5,
-                    du1_j4_q6,
-                    du1_j4_q7,
-                ],
-                u2: [0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, du2_j4_q7],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
-    }
-    /// Joint 4's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_4(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = s2 * t923469;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let g_2_x = -s2;
+                let dg_3_x_q2 = c2 * t923469;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let g_4_y = s3 * s2;
+                let dtheta_j4_q3 = -g_3_yn * g_4_y;
+                gradient[2] = dtheta_j4_q3;
+                let tdddd1a = t5f30ae - t67afe8;
+                let ds_star_3_x_q5 = c4 * tdddd1a;
+                let ds_star_3_y_q5 = s4 * tdddd1a;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let t9231ba = c5 * (0.04345117639225001 * c6 - tb0d1f4);
+                let ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
+                let ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+                let ds_star_4_x_q7 = c6 * c5 * te5e83c + s_star_6_x * s5;
+                let t930fc0 = s6 * te5e83c;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient): [`Self::gradient_joint_4_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_4(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_4_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1315,172 +1666,157 @@ Joint 7
             - 0.01696765785625;
         let t1cb690 = t9e4ee1 * c5 + t5278f6 * s5 - 0.13819506866250003;
         let t87ac5f = t3ae08c * s6 + 0.5031308884007499 - 0.04345117639225001 * c6;
-        let s_star_3_y = t1cb690 * s4 + t87ac5f * c4;
-        let t3708eb = c3 * s2;
-        let d2u1_j4_q3_q3 = s_star_3_y * t3708eb;
         let tbb04d9 = -s4;
         let s_star_3_x = t1cb690 * c4 + t87ac5f * tbb04d9;
+        let s_star_3_y = t1cb690 * s4 + t87ac5f * c4;
+        let d2g_3_y_q2_q2 = -c2;
         let t923469 = -c3;
         let t4d2f99 = s2 * t923469;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * d2g_3_y_q2_q2;
         let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
-        let td7d561 = -c2;
-        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
-        let t71349b = s_star_3_y * c2;
-        let u2_j4 = -(d2u2_j4_q3_q3 + t71349b);
-        let t08e3a0 = c2 * t923469;
-        let tfdaace = -s5;
-        let tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
-        let t71f156 = s4 * tdddd1a;
-        let t65914c = c4 * tdddd1a;
-        let d2u1_j2_q4_q5 = t08e3a0 * t71f156 + s2 * t65914c;
-        let d2u2_j3_q4_q5 = t4d2f99 * t71f156;
-        let d2u2_j2_q4_q5 = td7d561 * t65914c + d2u2_j3_q4_q5;
-        let te65141 = s3 * s2;
-        let d2u1_j3_q4_q5 = te65141 * t71f156;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
         let t1023df = -c5;
         let t801ccf = t9e4ee1 * s5 + t5278f6 * t1023df - 0.0246255173325;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
-        let du1_j4_q2 = s_star_3_x * s2 + s_star_3_y * t08e3a0;
-        let t752b98 = -s2;
-        let du2_j4_q2 = -(s_star_3_x * t08e3a0 + s_star_3_y * t752b98);
-        let du1_j4_q3 = s_star_3_y * te65141;
-        let t8a25ef = -te65141;
-        let du2_j4_q3 = s_star_3_x * t8a25ef;
-        let du2_j4_q5 = -(c2 * t71f156 + t4d2f99 * t65914c);
-        let tcfb80d = -t3ae08c;
-        let t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
-        let t028cfa = c5 * c4;
-        let ds_star_3_x_q6 = t2e5c00 * t028cfa + s_star_5_x * tbb04d9;
-        let t8b78bc = c5 * s4;
-        let ds_star_3_y_q6 = t2e5c00 * t8b78bc + s_star_5_x * c4;
-        let du1_j4_q6 = ds_star_3_x_q6 * td7d561 + ds_star_3_y_q6 * t4d2f99;
-        let du2_j4_q6 = -(c2 * ds_star_3_y_q6 + ds_star_3_x_q6 * t4d2f99);
-        let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-        let t372cd1 = c6 * te5e83c;
-        let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-        let t930fc0 = s6 * te5e83c;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
-        let du1_j4_q7 = ds_star_3_x_q7 * td7d561 + ds_star_3_y_q7 * t4d2f99;
-        let du2_j4_q7 = -(c2 * ds_star_3_y_q7 + ds_star_3_x_q7 * t4d2f99);
-        let d2u1_j4_q2_q2 = d2u1_j4_q3_q3 + s_star_3_x * c2;
-        let d2u2_j4_q2_q2 = -(s_star_3_x * t3708eb + s_star_3_y * td7d561);
-        let d2u1_j4_q2_q3 = s3 * t71349b;
-        let d2u2_j4_q2_q3 = s3 * s_star_3_x * td7d561;
-        let d2u2_j4_q2_q5 = -(t08e3a0 * t65914c + s2 * tdddd1a * tbb04d9);
-        let d2u1_j4_q2_q6 = s2 * ds_star_3_x_q6 + ds_star_3_y_q6 * t08e3a0;
-        let d2u2_j4_q2_q6 = -(ds_star_3_x_q6 * t08e3a0 + ds_star_3_y_q6 * t752b98);
-        let d2u1_j4_q2_q7 = s2 * ds_star_3_x_q7 + ds_star_3_y_q7 * t08e3a0;
-        let d2u2_j4_q2_q7 = -(ds_star_3_x_q7 * t08e3a0 + ds_star_3_y_q7 * t752b98);
-        let d2u2_j4_q3_q5 = t65914c * t8a25ef;
-        let d2u1_j4_q3_q6 = ds_star_3_y_q6 * te65141;
-        let d2u2_j4_q3_q6 = ds_star_3_x_q6 * t8a25ef;
-        let d2u1_j4_q3_q7 = ds_star_3_y_q7 * te65141;
-        let d2u2_j4_q3_q7 = ds_star_3_x_q7 * t8a25ef;
-        let t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
-        let t7261ff = c4 * t4682eb;
-        let td2ca6a = s4 * t4d2f99;
-        let d2u1_j4_q5_q5 = td7d561 * t7261ff + t4682eb * td2ca6a;
-        let teca7bd = s4 * c2;
-        let d2u2_j4_q5_q5 = -(t4682eb * teca7bd + t4d2f99 * t7261ff);
-        let t9f1028 = s5 * t2e5c00;
-        let tb7d875 = c4 * t9f1028;
-        let t28c1ef = s4 * t9f1028;
-        let d2u1_j4_q5_q6 = c2 * tb7d875 + t3708eb * t28c1ef;
-        let d2u2_j4_q5_q6 = -(td7d561 * t28c1ef + t3708eb * tb7d875);
-        let te9003b = s_star_6_x * c5 + t372cd1 * tfdaace;
-        let t2e0e1c = c4 * te9003b;
-        let d2u1_j4_q5_q7 = td7d561 * t2e0e1c + te9003b * td2ca6a;
-        let d2u2_j4_q5_q7 = -(te9003b * teca7bd + t4d2f99 * t2e0e1c);
-        let t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
-        let d2s_star_3_x_q6_q6 = t9a5b8e * t028cfa + t2e5c00 * tbb04d9;
-        let d2s_star_3_y_q6_q6 = t9a5b8e * t8b78bc + c4 * t2e5c00;
-        let d2u1_j4_q6_q6 = d2s_star_3_x_q6_q6 * td7d561 + d2s_star_3_y_q6_q6 * t4d2f99;
-        let d2u2_j4_q6_q6 = -(c2 * d2s_star_3_y_q6_q6 + d2s_star_3_x_q6_q6 * t4d2f99);
-        let d2s_star_3_x_q6_q7 = t1023df * c4 * t930fc0 + tbb04d9 * t372cd1;
-        let d2s_star_3_y_q6_q7 = c5 * tbb04d9 * t930fc0 + c4 * t372cd1;
-        let d2u1_j4_q6_q7 = d2s_star_3_x_q6_q7 * td7d561 + d2s_star_3_y_q6_q7 * t4d2f99;
-        let d2u2_j4_q6_q7 = -(c2 * d2s_star_3_y_q6_q7 + d2s_star_3_x_q6_q7 * t4d2f99);
-        let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-        let d2s_star_4_x_q7_q7 = c6 * c5 * ta8ff7b + s5 * te5e83c;
-        let tba78a6 = s6 * ta8ff7b;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tba78a6;
-        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tba78a6;
-        let d2u1_j4_q7_q7 = d2s_star_3_x_q7_q7 * td7d561 + d2s_star_3_y_q7_q7 * t4d2f99;
-        let d2u2_j4_q7_q7 = -(c2 * d2s_star_3_y_q7_q7 + d2s_star_3_x_q7_q7 * t4d2f99);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [
-                    0.0,
-                    du1_j4_q2,
-                    du1_j4_q3,
-                    0.0,
-                    d2u2_j2_q4_q5,
-                    du1_j4_q6,
-                    du1_j4_q7,
-                ],
-                u2: [0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, du2_j4_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j4_q2_q2,
-                        d2u1_j4_q2_q3,
-                        0.0,
-                        d2u1_j2_q4_q5,
-                        d2u1_j4_q2_q6,
-                        d2u1_j4_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j4_q3_q3,
-                        0.0,
-                        d2u1_j3_q4_q5,
-                        d2u1_j4_q3_q6,
-                        d2u1_j4_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j4_q5_q5, d2u1_j4_q5_q6, d2u1_j4_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q6_q6, d2u1_j4_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j4_q2_q2,
-                        d2u2_j4_q2_q3,
-                        0.0,
-                        d2u2_j4_q2_q5,
-                        d2u2_j4_q2_q6,
-                        d2u2_j4_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j4_q3_q3,
-                        0.0,
-                        d2u2_j4_q3_q5,
-                        d2u2_j4_q3_q6,
-                        d2u2_j4_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j4_q5_q5, d2u2_j4_q5_q6, d2u2_j4_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q6_q6, d2u2_j4_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = s2 * t923469;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let g_2_x = -s2;
+                let dg_3_x_q2 = c2 * t923469;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+                let g_4_y = s3 * s2;
+                let dtheta_j4_q3 = -g_3_yn * g_4_y;
+                gradient[2] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * g_4_y;
+                let tfdaace = -s5;
+                let tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
+                let ds_star_3_x_q5 = c4 * tdddd1a;
+                let ds_star_3_y_q5 = s4 * tdddd1a;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let tcfb80d = -t3ae08c;
+                let t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
+                let ta13909 = c4 * t2e5c00;
+                let ds_star_3_x_q6 = c5 * ta13909 + s_star_5_x * tbb04d9;
+                let t8b78bc = c5 * s4;
+                let ds_star_3_y_q6 = t2e5c00 * t8b78bc + s_star_5_x * c4;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+                let t372cd1 = c6 * te5e83c;
+                let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+                let t930fc0 = s6 * te5e83c;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+                let d2g_3_x_q2_q2 = c3 * s2;
+                hessian[8] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2g_3_x_q2_q3 = s3 * c2;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[9] = d2theta_j4_q2_q3;
+                hessian[15] = d2theta_j4_q2_q3;
+                hessian[16] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
+                let d2s_star_3_x_q5_q5 = c4 * t4682eb;
+                let d2s_star_3_y_q5_q5 = s4 * t4682eb;
+                hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = ta13909 * tfdaace;
+                let d2s_star_3_y_q5_q6 = s5 * t2e5c00 * tbb04d9;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[33] = d2theta_j4_q5_q6;
+                hessian[39] = d2theta_j4_q5_q6;
+                let te9003b = s_star_6_x * c5 + tfdaace * t372cd1;
+                let d2s_star_3_x_q5_q7 = c4 * te9003b;
+                let d2s_star_3_y_q5_q7 = s4 * te9003b;
+                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+                hessian[34] = d2theta_j4_q5_q7;
+                hessian[46] = d2theta_j4_q5_q7;
+                let t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
+                let d2s_star_3_x_q6_q6 = c5 * c4 * t9a5b8e + t2e5c00 * tbb04d9;
+                let d2s_star_3_y_q6_q6 = t9a5b8e * t8b78bc + ta13909;
+                hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                let d2s_star_3_x_q6_q7 = t1023df * c4 * t930fc0 + tbb04d9 * t372cd1;
+                let d2s_star_3_y_q6_q7 = c5 * tbb04d9 * t930fc0 + c4 * t372cd1;
+                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+                hessian[41] = d2theta_j4_q6_q7;
+                hessian[47] = d2theta_j4_q6_q7;
+                let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+                let d2s_star_4_x_q7_q7 = c6 * c5 * ta8ff7b + s5 * te5e83c;
+                let tba78a6 = s6 * ta8ff7b;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tba78a6;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tba78a6;
+                hessian[48] = s_star_3_yn * d2s_star_3_x_q7_q7
+                    - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 10, 5);
+                ::swingarm::math::clear(hessian, 17, 15);
+                ::swingarm::math::clear(hessian, 35, 4);
+                ::swingarm::math::clear(hessian, 42, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_4_into`] as a `Swing`.
+    pub fn hessian_joint_4(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_4_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -1512,12 +1848,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_4_norm2) * 39.24,
         }
     }
-    /// Joint 5's swing angle (value only).
-    pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1538,20 +1882,41 @@ Joint 7
         let s_star_4_z = t3ae08c * s6 - 0.04345117639225001 * c6 - 0.0117804216005;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j5,
-            u2: u2_j5,
-            scale: ::swingarm::math::sqrt(s_star_4_norm2),
-        })
-    }
-    /// Joint 5's swing angle (with its gradient).
-    pub fn gradient_joint_5(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (value only): [`Self::value_joint_5_into`] as a `Swing`.
+    pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1563,59 +1928,95 @@ Joint 7
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
         let t5278f6 = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7
             - 0.01696765785625;
+        let s_star_4_x = t9e4ee1 * c5 + t5278f6 * s5;
         let t1023df = -c5;
         let s_star_4_y = t9e4ee1 * s5 + t5278f6 * t1023df;
-        let t3708eb = c3 * s2;
+        let d2g_3_x_q2_q2 = c3 * s2;
+        let g_4_y = s3 * s2;
         let t2a3c33 = -c4;
-        let g_4_x = t3708eb * t2a3c33 + s4 * c2;
-        let te65141 = s3 * s2;
-        let s_star_4_x = t9e4ee1 * c5 + t5278f6 * s5;
-        let t0f981d = -s_star_4_x;
-        let u1_j5 = s_star_4_y * g_4_x + te65141 * t0f981d;
-        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * te65141);
+        let g_4_x = d2g_3_x_q2_q2 * t2a3c33 + s4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
         let tb0d1f4 = t3ae08c * s6;
         let s_star_4_z = tb0d1f4 - 0.04345117639225001 * c6 - 0.0117804216005;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        let dg_4_x_q2 = c3 * c2 * t2a3c33 - s4 * s2;
-        let t3b1529 = s3 * c2;
-        let du1_j5_q2 = s_star_4_y * dg_4_x_q2 + t0f981d * t3b1529;
-        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * t3b1529);
-        let du1_j5_q3 = c4 * s_star_4_y * te65141 + t0f981d * t3708eb;
-        let du2_j5_q3 = -(s_star_4_x * c4 * te65141 + s_star_4_y * t3708eb);
-        let g_4_z = s4 * t3708eb + c4 * c2;
-        let du1_j5_q4 = s_star_4_y * g_4_z;
-        let du2_j5_q4 = g_4_z * t0f981d;
-        let t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
-        let t9f1028 = s5 * t2e5c00;
-        let du1_j5_q6 = g_4_x * t9f1028 + t2e5c00 * te65141 * t1023df;
-        let du2_j5_q6 = -(c5 * g_4_x * t2e5c00 + te65141 * t9f1028);
-        let t372cd1 = c6 * (-0.0006434013428345505 * s7 - 0.0005086099896654491 * c7);
-        let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-        let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-        let du1_j5_q7 = g_4_x * ds_star_4_y_q7 - ds_star_4_x_q7 * te65141;
-        let du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + ds_star_4_y_q7 * te65141);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j5,
-                u2: u2_j5,
-                scale: ::swingarm::math::sqrt(s_star_4_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, du1_j5_q7],
-                u2: [0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, du2_j5_q7],
-            },
-            &Self::KNOWN_GRADIENT[4],
-        )
-    }
-    /// Joint 5's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_5(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_4_y * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let d2g_3_x_q2_q3 = s3 * c2;
+                let dg_4_x_q2 = c3 * c2 * t2a3c33 - s4 * s2;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let dg_4_x_q3 = c4 * g_4_y;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q2_q2 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let g_4_z = s4 * d2g_3_x_q2_q2 + c4 * c2;
+                let dtheta_j5_q4 = -g_4_yn * g_4_z;
+                gradient[3] = dtheta_j5_q4;
+                let t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
+                let ds_star_4_x_q6 = c5 * t2e5c00;
+                let ds_star_4_y_q6 = s5 * t2e5c00;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let t372cd1 = c6
+                    * (-0.0006434013428345505 * s7 - 0.0005086099896654491 * c7);
+                let ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+                let ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient): [`Self::gradient_joint_5_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_5(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_5_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1627,154 +2028,143 @@ Joint 7
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
         let t5278f6 = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7
             - 0.01696765785625;
+        let s_star_4_x = t9e4ee1 * c5 + t5278f6 * s5;
         let t1023df = -c5;
         let s_star_4_y = t9e4ee1 * s5 + t5278f6 * t1023df;
-        let t3708eb = c3 * s2;
-        let tc980aa = c4 * t3708eb;
-        let g_4_x = s4 * c2 - tc980aa;
-        let te65141 = s3 * s2;
-        let s_star_4_x = t9e4ee1 * c5 + t5278f6 * s5;
-        let t0f981d = -s_star_4_x;
-        let u1_j5 = s_star_4_y * g_4_x + te65141 * t0f981d;
-        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * te65141);
+        let g_4_y = s3 * s2;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let teca7bd = s4 * c2;
+        let g_4_x = t752b98 * ta0e5b1 + teca7bd;
+        let t8a25ef = s3 * t752b98;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * t8a25ef;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
         let s_star_4_z = t3ae08c * s6 - 0.04345117639225001 * c6 - 0.0117804216005;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        let t5bdf83 = c3 * c2;
-        let t2a3c33 = -c4;
-        let tbb04d9 = -s4;
-        let dg_4_x_q2 = t5bdf83 * t2a3c33 + s2 * tbb04d9;
-        let t3b1529 = s3 * c2;
-        let du1_j5_q2 = s_star_4_y * dg_4_x_q2 + t3b1529 * t0f981d;
-        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * t3b1529);
-        let t322b58 = c4 * te65141;
-        let du1_j5_q3 = s_star_4_y * t322b58 + t3708eb * t0f981d;
-        let du2_j5_q3 = -(s_star_4_x * t322b58 + s_star_4_y * t3708eb);
-        let g_4_z = s4 * t3708eb + c4 * c2;
-        let du1_j5_q4 = s_star_4_y * g_4_z;
-        let du2_j5_q4 = g_4_z * t0f981d;
-        let tcfb80d = -t3ae08c;
-        let t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
-        let t9f1028 = s5 * t2e5c00;
-        let te6c630 = t2e5c00 * t1023df;
-        let du1_j5_q6 = g_4_x * t9f1028 + te65141 * te6c630;
-        let t9231ba = c5 * t2e5c00;
-        let du2_j5_q6 = -(g_4_x * t9231ba + te65141 * t9f1028);
-        let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-        let t620010 = c6 * s5;
-        let ds_star_4_y_q7 = te5e83c * t620010 + s_star_6_x * t1023df;
-        let t64d4b7 = c6 * c5;
-        let ds_star_4_x_q7 = te5e83c * t64d4b7 + s_star_6_x * s5;
-        let t8a25ef = -te65141;
-        let du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * t8a25ef;
-        let du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + ds_star_4_y_q7 * te65141);
-        let d2g_4_x_q3_q3 = c4 * t3708eb;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + c2 * tbb04d9;
-        let d2u1_j5_q4_q4 = s_star_4_y * d2g_4_x_q2_q2;
-        let tc0b148 = s_star_4_x * te65141;
-        let d2u1_j5_q2_q2 = tc0b148 + d2u1_j5_q4_q4;
-        let t8f6b5e = s_star_4_y * t8a25ef;
-        let d2u2_j5_q2_q2 = -(s_star_4_x * d2g_4_x_q2_q2 + t8f6b5e);
-        let d2u1_j5_q2_q3 = c4 * s_star_4_y * t3b1529 + t0f981d * t5bdf83;
-        let d2u2_j5_q2_q3 = -(s_star_4_x * c4 * t3b1529 + s_star_4_y * t5bdf83);
-        let d2g_4_x_q2_q4 = s4 * t5bdf83 + s2 * t2a3c33;
-        let d2u1_j5_q2_q4 = s_star_4_y * d2g_4_x_q2_q4;
-        let d2u2_j5_q2_q4 = d2g_4_x_q2_q4 * t0f981d;
-        let d2u1_j5_q2_q6 = dg_4_x_q2 * t9f1028 + t3b1529 * te6c630;
-        let d2u2_j5_q2_q6 = -(dg_4_x_q2 * t9231ba + t3b1529 * t9f1028);
-        let t84cee0 = -ds_star_4_x_q7;
-        let d2u1_j5_q2_q7 = ds_star_4_y_q7 * dg_4_x_q2 + t3b1529 * t84cee0;
-        let d2u2_j5_q2_q7 = -(ds_star_4_x_q7 * dg_4_x_q2 + ds_star_4_y_q7 * t3b1529);
-        let d2u1_j5_q3_q3 = tc0b148 + s_star_4_y * tc980aa;
-        let d2u2_j5_q3_q3 = -(t8f6b5e + s_star_4_x * tc980aa);
-        let d2u1_j5_q3_q4 = s4 * s_star_4_y * t8a25ef;
-        let d2u2_j5_q3_q4 = s4 * s_star_4_x * te65141;
-        let d2u1_j5_q3_q6 = t9f1028 * t322b58 + t3708eb * te6c630;
-        let d2u2_j5_q3_q6 = -(t322b58 * t9231ba + t3708eb * t9f1028);
-        let d2u1_j5_q3_q7 = ds_star_4_y_q7 * t322b58 + t3708eb * t84cee0;
-        let d2u2_j5_q3_q7 = -(ds_star_4_x_q7 * t322b58 + ds_star_4_y_q7 * t3708eb);
-        let d2u2_j5_q4_q4 = d2g_4_x_q2_q2 * t0f981d;
-        let d2u1_j5_q4_q6 = g_4_z * t9f1028;
-        let d2u2_j5_q4_q6 = g_4_z * te6c630;
-        let d2u1_j5_q4_q7 = g_4_z * ds_star_4_y_q7;
-        let d2u2_j5_q4_q7 = g_4_z * t84cee0;
-        let t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
-        let t664a12 = s5 * g_4_x;
-        let tbc9a59 = t9a5b8e * te65141;
-        let d2u1_j5_q6_q6 = t9a5b8e * t664a12 + t1023df * tbc9a59;
-        let d2u2_j5_q6_q6 = -(c5 * g_4_x * t9a5b8e + s5 * tbc9a59);
-        let t930fc0 = s6 * te5e83c;
-        let d2u1_j5_q6_q7 = c5 * te65141 * t930fc0 - t930fc0 * t664a12;
-        let d2u2_j5_q6_q7 = -(g_4_x * t1023df * t930fc0 + s5 * t8a25ef * t930fc0);
-        let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-        let d2s_star_4_y_q7_q7 = ta8ff7b * t620010 + te5e83c * t1023df;
-        let d2s_star_4_x_q7_q7 = ta8ff7b * t64d4b7 + s5 * te5e83c;
-        let d2u1_j5_q7_q7 = g_4_x * d2s_star_4_y_q7_q7 + d2s_star_4_x_q7_q7 * t8a25ef;
-        let d2u2_j5_q7_q7 = -(g_4_x * d2s_star_4_x_q7_q7 + d2s_star_4_y_q7_q7 * te65141);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j5,
-                u2: u2_j5,
-                scale: ::swingarm::math::sqrt(s_star_4_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, du1_j5_q7],
-                u2: [0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, du2_j5_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j5_q2_q2,
-                        d2u1_j5_q2_q3,
-                        d2u1_j5_q2_q4,
-                        0.0,
-                        d2u1_j5_q2_q6,
-                        d2u1_j5_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j5_q3_q3,
-                        d2u1_j5_q3_q4,
-                        0.0,
-                        d2u1_j5_q3_q6,
-                        d2u1_j5_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j5_q4_q4, 0.0, d2u1_j5_q4_q6, d2u1_j5_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q6_q6, d2u1_j5_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j5_q2_q2,
-                        d2u2_j5_q2_q3,
-                        d2u2_j5_q2_q4,
-                        0.0,
-                        d2u2_j5_q2_q6,
-                        d2u2_j5_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j5_q3_q3,
-                        d2u2_j5_q3_q4,
-                        0.0,
-                        d2u2_j5_q3_q6,
-                        d2u2_j5_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j5_q4_q4, 0.0, d2u2_j5_q4_q6, d2u2_j5_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q6_q6, d2u2_j5_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[4],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_4_y * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let d2g_3_x_q2_q3 = s3 * c2;
+                let dg_4_x_q2 = s4 * t752b98 - c2 * ta0e5b1;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * d2g_3_x_q2_q3;
+                let d2g_3_x_q2_q2 = c3 * s2;
+                let dg_4_x_q3 = c4 * g_4_y;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q2_q2 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * d2g_3_x_q2_q2;
+                let t46469f = c4 * c2;
+                let g_4_z = s4 * d2g_3_x_q2_q2 + t46469f;
+                let dtheta_j5_q4 = -g_4_yn * g_4_z;
+                gradient[3] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * g_4_z;
+                let tcfb80d = -t3ae08c;
+                let t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
+                let ds_star_4_x_q6 = c5 * t2e5c00;
+                let ds_star_4_y_q6 = s5 * t2e5c00;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+                let t64d4b7 = c6 * c5;
+                let ds_star_4_x_q7 = te5e83c * t64d4b7 + s_star_6_x * s5;
+                let t99ec2c = s5 * te5e83c;
+                let ds_star_4_y_q7 = c6 * t99ec2c + s_star_6_x * t1023df;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+                let g_3_z = s3 * t752b98;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+                hessian[8] = g_4_xn * g_3_z - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let d2g_4_y_q2_q3 = c3 * c2;
+                let d2g_4_x_q2_q3 = s3 * t46469f;
+                let d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[9] = d2theta_j5_q2_q3;
+                hessian[15] = d2theta_j5_q2_q3;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[10] = d2theta_j5_q2_q4;
+                hessian[22] = d2theta_j5_q2_q4;
+                hessian[16] = g_4_xn * g_3_z - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2g_4_x_q3_q4 = s4 * t8a25ef;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[17] = d2theta_j5_q3_q4;
+                hessian[23] = d2theta_j5_q3_q4;
+                hessian[24] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                let t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
+                let d2s_star_4_x_q6_q6 = c5 * t9a5b8e;
+                let d2s_star_4_y_q6_q6 = s5 * t9a5b8e;
+                hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let d2s_star_4_x_q6_q7 = s6 * te5e83c * t1023df;
+                let d2s_star_4_y_q6_q7 = -s6 * t99ec2c;
+                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+                hessian[41] = d2theta_j5_q6_q7;
+                hessian[47] = d2theta_j5_q6_q7;
+                let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+                let d2s_star_4_x_q7_q7 = ta8ff7b * t64d4b7 + t99ec2c;
+                let d2s_star_4_y_q7_q7 = c6 * s5 * ta8ff7b + te5e83c * t1023df;
+                hessian[48] = s_star_4_yn * d2s_star_4_x_q7_q7
+                    - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 11, 4);
+                ::swingarm::math::clear(hessian, 18, 4);
+                ::swingarm::math::clear(hessian, 25, 15);
+                ::swingarm::math::clear(hessian, 42, 5);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_5_into`] as a `Swing`.
+    pub fn hessian_joint_5(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_5_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -1806,12 +2196,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_5_norm2) * 39.24,
         }
     }
-    /// Joint 6's swing angle (value only).
-    pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1832,20 +2230,141 @@ Joint 7
             - 0.0043817897337500005;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j6,
-            u2: u2_j6,
-            scale: ::swingarm::math::sqrt(s_star_5_norm2),
-        })
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 6's swing angle (with its gradient).
+    /// Joint 6's swing angle (value only): [`Self::value_joint_6_into`] as a `Swing`.
+    pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
+            - 0.0005086099896654491 * s7;
+        let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
+        let s_star_5_y = t3ae08c * s6 - 0.04345117639225001 * c6;
+        let t3708eb = c3 * s2;
+        let g_4_z = s4 * t3708eb + c4 * c2;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let teca7bd = s4 * c2;
+        let g_4_x = t752b98 * ta0e5b1 + teca7bd;
+        let te65141 = s3 * s2;
+        let g_5_x = c5 * g_4_x + s5 * te65141;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let s_star_5_z = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7
+            - 0.0043817897337500005;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let dg_4_x_q2 = s4 * t752b98 - c2 * ta0e5b1;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * c2;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let d2g_4_x_q3_q4 = s3 * s4 * t752b98;
+                let dg_5_x_q3 = c4 * c5 * te65141 + s5 * t3708eb;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+                let dg_5_x_q4 = c5 * g_4_z;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q2_q2 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
+                let dtheta_j6_q5 = -g_5_yn * dg_5_x_q5;
+                gradient[4] = dtheta_j6_q5;
+                let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+                let ds_star_5_x_q7 = c6 * te5e83c;
+                let ds_star_5_y_q7 = s6 * te5e83c;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient): [`Self::gradient_joint_6_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_6(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_6_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1854,233 +2373,157 @@ Joint 7
         let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
+        let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
         let s_star_5_y = t3ae08c * s6 - 0.04345117639225001 * c6;
         let t3708eb = c3 * s2;
-        let t2a3c33 = -c4;
+        let t46469f = c4 * c2;
+        let g_4_z = s4 * t3708eb + t46469f;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
         let teca7bd = s4 * c2;
-        let g_4_x = t3708eb * t2a3c33 + teca7bd;
-        let te65141 = s3 * s2;
-        let g_5_x = c5 * g_4_x + s5 * te65141;
-        let g_4_z = s4 * t3708eb + c4 * c2;
-        let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
-        let t33a1eb = -s_star_5_x;
-        let u1_j6 = s_star_5_y * g_5_x + g_4_z * t33a1eb;
-        let t359b30 = s_star_5_y * g_4_z;
-        let u2_j6 = -(s_star_5_x * g_5_x + t359b30);
+        let g_4_x = t752b98 * ta0e5b1 + teca7bd;
+        let tcdc2bc = c5 * g_4_x;
+        let t8fdf8a = s5 * s3;
+        let g_5_x = tcdc2bc + s2 * t8fdf8a;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
         let s_star_5_z = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7
             - 0.0043817897337500005;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
-        let tbb04d9 = -s4;
-        let dg_4_x_q2 = c3 * c2 * t2a3c33 + s2 * tbb04d9;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * c2;
-        let d2g_4_x_q2_q4 = c3 * teca7bd + s2 * t2a3c33;
-        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + d2g_4_x_q2_q4 * t33a1eb;
-        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * d2g_4_x_q2_q4);
-        let dg_5_x_q3 = c4 * c5 * te65141 + s5 * t3708eb;
-        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + s_star_5_x * s4 * te65141;
-        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * te65141 * tbb04d9);
-        let d2g_4_x_q3_q3 = c4 * t3708eb;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + c2 * tbb04d9;
-        let du1_j6_q4 = c5 * t359b30 + d2g_4_x_q2_q2 * t33a1eb;
-        let du2_j6_q4 = -(s_star_5_x * c5 * g_4_z + s_star_5_y * d2g_4_x_q2_q2);
-        let dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
-        let du1_j6_q5 = s_star_5_y * dg_5_x_q5;
-        let du2_j6_q5 = dg_5_x_q5 * t33a1eb;
-        let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-        let t930fc0 = s6 * te5e83c;
-        let t372cd1 = c6 * te5e83c;
-        let du1_j6_q7 = g_5_x * t930fc0 - g_4_z * t372cd1;
-        let du2_j6_q7 = -(g_5_x * t372cd1 + g_4_z * t930fc0);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j6,
-                u2: u2_j6,
-                scale: ::swingarm::math::sqrt(s_star_5_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, du1_j6_q7],
-                u2: [0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, du2_j6_q7],
-            },
-            &Self::KNOWN_GRADIENT[5],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let td7d561 = -c2;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let dg_4_x_q2 = ta0e5b1 * td7d561 + s4 * t752b98;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + c2 * t8fdf8a;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * d2g_4_x_q2_q4;
+                let t155102 = c5 * s3;
+                let t28b4df = s4 * t752b98;
+                let d2g_4_x_q3_q4 = s3 * t28b4df;
+                let dg_5_x_q3 = c4 * s2 * t155102 + s5 * t3708eb;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * d2g_4_x_q3_q4;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_5_x_q4 = c5 * g_4_z;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q2_q2 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * d2g_4_x_q2_q2;
+                let tfdaace = -s5;
+                let dg_5_x_q5 = g_4_x * tfdaace + s2 * t155102;
+                let dtheta_j6_q5 = -g_5_yn * dg_5_x_q5;
+                gradient[4] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * dg_5_x_q5;
+                let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+                let ds_star_5_x_q7 = c6 * te5e83c;
+                let ds_star_5_y_q7 = s6 * te5e83c;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+                let tdc581d = t752b98 * t8fdf8a;
+                let d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
+                let d2g_5_y_q3_q3 = c3 * t28b4df;
+                let d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c4 * td7d561;
+                hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_x_q2_q3 = t46469f * t155102 + s5 * c3 * c2;
+                let d2g_5_y_q2_q3 = s3 * s4 * td7d561;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[9] = d2theta_j6_q2_q3;
+                hessian[15] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2g_5_y_q2_q4 = c2 * ta0e5b1 + s4 * s2;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[10] = d2theta_j6_q2_q4;
+                hessian[22] = d2theta_j6_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c2 * t155102;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[11] = d2theta_j6_q2_q5;
+                hessian[29] = d2theta_j6_q2_q5;
+                let d2g_5_x_q3_q3 = tdc581d + c5 * s2 * ta0e5b1;
+                hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let d2g_5_x_q3_q4 = t155102 * t28b4df;
+                let tffa91e = c4 * t752b98;
+                let d2g_5_y_q3_q4 = s3 * tffa91e;
+                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[17] = d2theta_j6_q3_q4;
+                hessian[23] = d2theta_j6_q3_q4;
+                let d2g_5_x_q3_q5 = t8fdf8a * tffa91e + c5 * t3708eb;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[18] = d2theta_j6_q3_q5;
+                hessian[30] = d2theta_j6_q3_q5;
+                hessian[24] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_x_q4_q5 = g_4_z * tfdaace;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[25] = d2theta_j6_q4_q5;
+                hessian[31] = d2theta_j6_q4_q5;
+                let d2g_5_x_q5_q5 = tdc581d - tcdc2bc;
+                hessian[32] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+                let d2s_star_5_x_q7_q7 = c6 * ta8ff7b;
+                let d2s_star_5_y_q7_q7 = s6 * ta8ff7b;
+                hessian[48] = s_star_5_yn * d2s_star_5_x_q7_q7
+                    - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 12, 3);
+                ::swingarm::math::clear(hessian, 19, 3);
+                ::swingarm::math::clear(hessian, 26, 3);
+                ::swingarm::math::clear(hessian, 33, 15);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 6's swing angle (with its gradient and Hessian).
+    /// Joint 6's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_6_into`] as a `Swing`.
     pub fn hessian_joint_6(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
-        let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
-            - 0.0005086099896654491 * s7;
-        let s_star_5_y = t3ae08c * s6 - 0.04345117639225001 * c6;
-        let t3708eb = c3 * s2;
-        let t2a3c33 = -c4;
-        let g_4_x = t3708eb * t2a3c33 + s4 * c2;
-        let tcdc2bc = c5 * g_4_x;
-        let te65141 = s3 * s2;
-        let g_5_x = tcdc2bc + s5 * te65141;
-        let g_4_z = s4 * t3708eb + c4 * c2;
-        let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
-        let t33a1eb = -s_star_5_x;
-        let u1_j6 = s_star_5_y * g_5_x + g_4_z * t33a1eb;
-        let t359b30 = s_star_5_y * g_4_z;
-        let u2_j6 = -(s_star_5_x * g_5_x + t359b30);
-        let s_star_5_z = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7
-            - 0.0043817897337500005;
-        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-        let t5bdf83 = c3 * c2;
-        let tbb04d9 = -s4;
-        let dg_4_x_q2 = t2a3c33 * t5bdf83 + s2 * tbb04d9;
-        let t3b1529 = s3 * c2;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * t3b1529;
-        let d2g_4_x_q2_q4 = s4 * t5bdf83 + s2 * t2a3c33;
-        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + d2g_4_x_q2_q4 * t33a1eb;
-        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * d2g_4_x_q2_q4);
-        let t028cfa = c5 * c4;
-        let dg_5_x_q3 = te65141 * t028cfa + s5 * t3708eb;
-        let t745fa3 = s_star_5_x * s4;
-        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + te65141 * t745fa3;
-        let t9813f7 = s_star_5_y * tbb04d9;
-        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + te65141 * t9813f7);
-        let tf8f044 = s_star_5_y * c5;
-        let d2g_4_x_q3_q3 = c4 * t3708eb;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + c2 * tbb04d9;
-        let du1_j6_q4 = g_4_z * tf8f044 + d2g_4_x_q2_q2 * t33a1eb;
-        let t55e50d = s_star_5_x * c5;
-        let du2_j6_q4 = -(g_4_z * t55e50d + s_star_5_y * d2g_4_x_q2_q2);
-        let tfdaace = -s5;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * te65141;
-        let du1_j6_q5 = s_star_5_y * dg_5_x_q5;
-        let du2_j6_q5 = dg_5_x_q5 * t33a1eb;
-        let te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-        let t930fc0 = s6 * te5e83c;
-        let t372cd1 = c6 * te5e83c;
-        let tff9a96 = -t372cd1;
-        let du1_j6_q7 = g_5_x * t930fc0 + g_4_z * tff9a96;
-        let du2_j6_q7 = -(g_5_x * t372cd1 + g_4_z * t930fc0);
-        let tdc581d = te65141 * tfdaace;
-        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
-        let d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
-        let d2g_5_y_q3_q3 = t3708eb * tbb04d9;
-        let d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c2 * t2a3c33;
-        let t9543c1 = d2g_5_y_q2_q2 * t33a1eb;
-        let d2u1_j6_q2_q2 = s_star_5_y * d2g_5_x_q2_q2 + t9543c1;
-        let tf4b738 = s_star_5_y * d2g_5_y_q2_q2;
-        let d2u2_j6_q2_q2 = -(s_star_5_x * d2g_5_x_q2_q2 + tf4b738);
-        let d2g_5_x_q2_q3 = t3b1529 * t028cfa + s5 * t5bdf83;
-        let d2u1_j6_q2_q3 = s_star_5_y * d2g_5_x_q2_q3 + t3b1529 * t745fa3;
-        let d2u2_j6_q2_q3 = -(s_star_5_x * d2g_5_x_q2_q3 + t3b1529 * t9813f7);
-        let d2g_5_y_q2_q4 = c4 * t5bdf83 + s4 * s2;
-        let d2u1_j6_q2_q4 = d2g_4_x_q2_q4 * tf8f044 + d2g_5_y_q2_q4 * t33a1eb;
-        let d2u2_j6_q2_q4 = -(d2g_4_x_q2_q4 * t55e50d + s_star_5_y * d2g_5_y_q2_q4);
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * t3b1529;
-        let d2u1_j6_q2_q5 = s_star_5_y * d2g_5_x_q2_q5;
-        let d2u2_j6_q2_q5 = d2g_5_x_q2_q5 * t33a1eb;
-        let d2u1_j6_q2_q7 = dg_5_x_q2 * t930fc0 + d2g_4_x_q2_q4 * tff9a96;
-        let d2u2_j6_q2_q7 = -(dg_5_x_q2 * t372cd1 + d2g_4_x_q2_q4 * t930fc0);
-        let d2g_5_x_q3_q3 = tdc581d + t3708eb * t028cfa;
-        let d2u1_j6_q3_q3 = s_star_5_y * d2g_5_x_q3_q3 + t3708eb * t745fa3;
-        let d2u2_j6_q3_q3 = -(s_star_5_x * d2g_5_x_q3_q3 + t3708eb * t9813f7);
-        let tce53b5 = te65141 * tbb04d9;
-        let d2u1_j6_q3_q4 = tf8f044 * tce53b5 + s_star_5_x * c4 * te65141;
-        let d2u2_j6_q3_q4 = -(s4 * t33a1eb * c5 * te65141
-            + s_star_5_y * te65141 * t2a3c33);
-        let d2g_5_x_q3_q5 = t2a3c33 * s5 * te65141 + c5 * t3708eb;
-        let d2u1_j6_q3_q5 = s_star_5_y * d2g_5_x_q3_q5;
-        let d2u2_j6_q3_q5 = d2g_5_x_q3_q5 * t33a1eb;
-        let d2u1_j6_q3_q7 = dg_5_x_q3 * t930fc0 + s4 * te65141 * t372cd1;
-        let d2u2_j6_q3_q7 = -(dg_5_x_q3 * t372cd1 + t930fc0 * tce53b5);
-        let d2u1_j6_q4_q4 = t9543c1 + d2g_4_x_q2_q2 * tf8f044;
-        let d2u2_j6_q4_q4 = -(tf4b738 + d2g_4_x_q2_q2 * t55e50d);
-        let d2u1_j6_q4_q5 = t359b30 * tfdaace;
-        let d2u2_j6_q4_q5 = s_star_5_x * s5 * g_4_z;
-        let t5f2f78 = c5 * g_4_z;
-        let d2u1_j6_q4_q7 = t930fc0 * t5f2f78 + d2g_4_x_q2_q2 * tff9a96;
-        let d2u2_j6_q4_q7 = -(t372cd1 * t5f2f78 + d2g_4_x_q2_q2 * t930fc0);
-        let d2g_5_x_q5_q5 = tdc581d - tcdc2bc;
-        let d2u1_j6_q5_q5 = s_star_5_y * d2g_5_x_q5_q5;
-        let d2u2_j6_q5_q5 = d2g_5_x_q5_q5 * t33a1eb;
-        let d2u1_j6_q5_q7 = dg_5_x_q5 * t930fc0;
-        let d2u2_j6_q5_q7 = dg_5_x_q5 * tff9a96;
-        let ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-        let tba78a6 = s6 * ta8ff7b;
-        let t117e78 = c6 * ta8ff7b;
-        let d2u1_j6_q7_q7 = g_5_x * tba78a6 - g_4_z * t117e78;
-        let d2u2_j6_q7_q7 = -(g_5_x * t117e78 + g_4_z * tba78a6);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j6,
-                u2: u2_j6,
-                scale: ::swingarm::math::sqrt(s_star_5_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, du1_j6_q7],
-                u2: [0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, du2_j6_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j6_q2_q2,
-                        d2u1_j6_q2_q3,
-                        d2u1_j6_q2_q4,
-                        d2u1_j6_q2_q5,
-                        0.0,
-                        d2u1_j6_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j6_q3_q3,
-                        d2u1_j6_q3_q4,
-                        d2u1_j6_q3_q5,
-                        0.0,
-                        d2u1_j6_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j6_q4_q4, d2u1_j6_q4_q5, 0.0, d2u1_j6_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j6_q5_q5, 0.0, d2u1_j6_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j6_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j6_q2_q2,
-                        d2u2_j6_q2_q3,
-                        d2u2_j6_q2_q4,
-                        d2u2_j6_q2_q5,
-                        0.0,
-                        d2u2_j6_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j6_q3_q3,
-                        d2u2_j6_q3_q4,
-                        d2u2_j6_q3_q5,
-                        0.0,
-                        d2u2_j6_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j6_q4_q4, d2u2_j6_q4_q5, 0.0, d2u2_j6_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j6_q5_q5, 0.0, d2u2_j6_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j6_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[5],
-        )
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_6_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 7's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -2111,12 +2554,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_6_norm2) * 39.24,
         }
     }
-    /// Joint 7's swing angle (value only).
-    pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 7's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_7`,
+    /// `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_7/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -2136,31 +2587,55 @@ Joint 7
         let u2_j7 = -(s_star_6_x * g_6_x - s_star_6_y * dg_5_x_q5);
         let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j7,
-            u2: u2_j7,
-            scale: ::swingarm::math::sqrt(s_star_6_norm2),
-        })
-    }
-    /// Joint 7's swing angle (with its gradient).
-    pub fn gradient_joint_7(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j7,
+                u2_j7,
+                s_star_6_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (value only): [`Self::value_joint_7_into`] as a `Swing`.
+    pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_7_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 7's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
         let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
         let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
         let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
-        let s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
         let t752b98 = -s2;
         let tffa91e = c4 * t752b98;
         let teca7bd = s4 * c2;
         let g_4_x = c3 * tffa91e + teca7bd;
+        let tfdaace = -s5;
+        let t155102 = c5 * s3;
+        let dg_5_x_q5 = g_4_x * tfdaace + s2 * t155102;
+        let g_5_z = -dg_5_x_q5;
         let tcdc2bc = c5 * g_4_x;
         let t8fdf8a = s5 * s3;
         let g_5_x = tcdc2bc + s2 * t8fdf8a;
@@ -2168,247 +2643,284 @@ Joint 7
         let t46469f = c4 * c2;
         let g_4_z = s4 * t3708eb + t46469f;
         let g_6_x = c6 * g_5_x + s6 * g_4_z;
+        let s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
-        let tfdaace = -s5;
-        let t155102 = c5 * s3;
-        let dg_5_x_q5 = g_4_x * tfdaace + s2 * t155102;
-        let tcd9fbf = s_star_6_x * dg_5_x_q5;
-        let u1_j7 = s_star_6_y * g_6_x + tcd9fbf;
-        let t30e1b6 = -s_star_6_y;
-        let u2_j7 = -(s_star_6_x * g_6_x + dg_5_x_q5 * t30e1b6);
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_5_z);
         let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
-        let dg_4_x_q2 = s4 * t752b98 - c3 * t46469f;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + c2 * t8fdf8a;
-        let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
-        let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c2 * t155102;
-        let du1_j7_q2 = s_star_6_y * dg_6_x_q2 + s_star_6_x * d2g_5_x_q2_q5;
-        let du2_j7_q2 = -(s_star_6_x * dg_6_x_q2 + d2g_5_x_q2_q5 * t30e1b6);
-        let dg_5_x_q3 = c4 * s2 * t155102 + s5 * t3708eb;
-        let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s3 * s4 * t752b98;
-        let d2g_5_x_q3_q5 = t8fdf8a * tffa91e + c5 * t3708eb;
-        let du1_j7_q3 = s_star_6_y * dg_6_x_q3 + s_star_6_x * d2g_5_x_q3_q5;
-        let du2_j7_q3 = -(s_star_6_x * dg_6_x_q3 + d2g_5_x_q3_q5 * t30e1b6);
-        let t2b169e = c6 * g_4_z;
-        let d2g_4_x_q3_q3 = c4 * t3708eb;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
-        let dg_6_x_q4 = c5 * t2b169e + s6 * d2g_4_x_q2_q2;
-        let du1_j7_q4 = s_star_6_y * dg_6_x_q4 + s_star_6_x * g_4_z * tfdaace;
-        let du2_j7_q4 = -(s_star_6_x * dg_6_x_q4 + s_star_6_y * s5 * g_4_z);
-        let d2g_5_x_q5_q5 = t752b98 * t8fdf8a - tcdc2bc;
-        let du1_j7_q5 = s_star_6_y * c6 * dg_5_x_q5 + s_star_6_x * d2g_5_x_q5_q5;
-        let du2_j7_q5 = -(c6 * tcd9fbf + d2g_5_x_q5_q5 * t30e1b6);
-        let dg_6_x_q6 = t2b169e - s6 * g_5_x;
-        let du1_j7_q6 = s_star_6_y * dg_6_x_q6;
-        let du2_j7_q6 = -s_star_6_x * dg_6_x_q6;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j7,
-                u2: u2_j7,
-                scale: ::swingarm::math::sqrt(s_star_6_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6, 0.0],
-                u2: [0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[6],
-        )
-    }
-    /// Joint 7's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_7(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j7,
+                u2_j7,
+                s_star_6_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let dg_4_x_q2 = s4 * t752b98 - c3 * t46469f;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + c2 * t8fdf8a;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c2 * t155102;
+                let dg_6_y_q2 = -d2g_5_x_q2_q5;
+                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let dg_5_x_q3 = c4 * s2 * t155102 + s5 * t3708eb;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s3 * s4 * t752b98;
+                let d2g_5_x_q3_q5 = t8fdf8a * tffa91e + c5 * t3708eb;
+                let dg_6_y_q3 = -d2g_5_x_q3_q5;
+                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let t2b169e = c6 * g_4_z;
+                let dg_6_y_q4 = s5 * g_4_z;
+                let d2g_4_x_q3_q3 = c4 * t3708eb;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+                let dg_6_x_q4 = c5 * t2b169e + s6 * d2g_4_x_q2_q2;
+                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let dg_6_x_q5 = c6 * dg_5_x_q5;
+                let d2g_5_x_q5_q5 = t752b98 * t8fdf8a - tcdc2bc;
+                let dg_6_y_q5 = -d2g_5_x_q5_q5;
+                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let dg_6_x_q6 = t2b169e - s6 * g_5_x;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[5] = dtheta_j7_q6;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient): [`Self::gradient_joint_7_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_7(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_7_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
         let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
         let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
         let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
-        let s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
         let t752b98 = -s2;
         let ta0e5b1 = c4 * c3;
         let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
-        let t8fdf8a = s5 * s3;
-        let g_5_x = c5 * g_4_x + s2 * t8fdf8a;
+        let tfdaace = -s5;
+        let tb9e370 = c5 * s2;
+        let dg_5_x_q5 = g_4_x * tfdaace + s3 * tb9e370;
+        let g_5_z = -dg_5_x_q5;
+        let g_5_x = c5 * g_4_x + s5 * s3 * s2;
         let t8a6b17 = c6 * g_5_x;
         let tea5dc5 = s4 * c3;
         let g_4_z = s2 * tea5dc5 + c4 * c2;
         let g_6_x = t8a6b17 + s6 * g_4_z;
+        let s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
-        let tfdaace = -s5;
-        let tb9e370 = c5 * s2;
-        let dg_5_x_q5 = g_4_x * tfdaace + s3 * tb9e370;
-        let tcd9fbf = s_star_6_x * dg_5_x_q5;
-        let u1_j7 = s_star_6_y * g_6_x + tcd9fbf;
-        let t30e1b6 = -s_star_6_y;
-        let u2_j7 = -(s_star_6_x * g_6_x + dg_5_x_q5 * t30e1b6);
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_5_z);
         let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
-        let td7d561 = -c2;
-        let dg_4_x_q2 = ta0e5b1 * td7d561 + s4 * t752b98;
-        let t3b1529 = s3 * c2;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * t3b1529;
-        let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
-        let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * t3b1529;
-        let du1_j7_q2 = s_star_6_y * dg_6_x_q2 + s_star_6_x * d2g_5_x_q2_q5;
-        let du2_j7_q2 = -(s_star_6_x * dg_6_x_q2 + d2g_5_x_q2_q5 * t30e1b6);
-        let t709462 = s5 * c3;
-        let dg_5_x_q3 = c4 * s3 * tb9e370 + s2 * t709462;
-        let t8a25ef = s3 * t752b98;
-        let tce53b5 = s4 * t8a25ef;
-        let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * tce53b5;
-        let t1a9c5f = c4 * t8a25ef;
-        let d2g_5_x_q3_q5 = s5 * t1a9c5f + c3 * tb9e370;
-        let du1_j7_q3 = s_star_6_y * dg_6_x_q3 + s_star_6_x * d2g_5_x_q3_q5;
-        let du2_j7_q3 = -(s_star_6_x * dg_6_x_q3 + d2g_5_x_q3_q5 * t30e1b6);
-        let t64d4b7 = c6 * c5;
-        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
-        let dg_6_x_q4 = g_4_z * t64d4b7 + s6 * d2g_4_x_q2_q2;
-        let tec745d = -s_star_6_x;
-        let ta61346 = s5 * tec745d;
-        let du1_j7_q4 = s_star_6_y * dg_6_x_q4 + g_4_z * ta61346;
-        let t8a66c0 = s_star_6_y * s5;
-        let du2_j7_q4 = -(s_star_6_x * dg_6_x_q4 + g_4_z * t8a66c0);
-        let tcd004a = s_star_6_y * c6;
-        let tdc581d = s5 * t8a25ef;
-        let t1023df = -c5;
-        let d2g_5_x_q5_q5 = tdc581d + g_4_x * t1023df;
-        let du1_j7_q5 = dg_5_x_q5 * tcd004a + s_star_6_x * d2g_5_x_q5_q5;
-        let t7866a9 = s_star_6_x * c6;
-        let du2_j7_q5 = -(dg_5_x_q5 * t7866a9 + d2g_5_x_q5_q5 * t30e1b6);
-        let ta04ab9 = -s6;
-        let t2b169e = c6 * g_4_z;
-        let dg_6_x_q6 = g_5_x * ta04ab9 + t2b169e;
-        let du1_j7_q6 = s_star_6_y * dg_6_x_q6;
-        let du2_j7_q6 = dg_6_x_q6 * tec745d;
-        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
-        let d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
-        let d2g_5_y_q3_q3 = t752b98 * tea5dc5;
-        let d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c4 * td7d561;
-        let t9315e6 = s6 * d2g_5_y_q2_q2;
-        let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t9315e6;
-        let t6fa933 = c5 * t8a25ef;
-        let td7a282 = d2g_4_x_q2_q2 * tfdaace + t6fa933;
-        let d2u1_j7_q2_q2 = s_star_6_y * d2g_6_x_q2_q2 + s_star_6_x * td7a282;
-        let d2u2_j7_q2_q2 = -(s_star_6_x * d2g_6_x_q2_q2 + td7a282 * t30e1b6);
-        let d2g_5_x_q2_q3 = c4 * c5 * t3b1529 + c2 * t709462;
-        let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s4 * ta04ab9 * t3b1529;
-        let t125dcd = c4 * t3b1529 * tfdaace + c5 * c3 * c2;
-        let d2u1_j7_q2_q3 = s_star_6_y * d2g_6_x_q2_q3 + s_star_6_x * t125dcd;
-        let d2u2_j7_q2_q3 = -(s_star_6_x * d2g_6_x_q2_q3 + t125dcd * t30e1b6);
-        let t0c4bbe = s4 * s2;
-        let d2g_5_y_q2_q4 = c2 * ta0e5b1 + t0c4bbe;
-        let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + s6 * d2g_5_y_q2_q4;
-        let d2u1_j7_q2_q4 = s_star_6_y * d2g_6_x_q2_q4 + d2g_4_x_q2_q4 * ta61346;
-        let d2u2_j7_q2_q4 = -(s_star_6_x * d2g_6_x_q2_q4 + d2g_4_x_q2_q4 * t8a66c0);
-        let t26ea19 = dg_4_x_q2 * t1023df + t3b1529 * tfdaace;
-        let d2u1_j7_q2_q5 = d2g_5_x_q2_q5 * tcd004a + s_star_6_x * t26ea19;
-        let d2u2_j7_q2_q5 = -(d2g_5_x_q2_q5 * t7866a9 + t26ea19 * t30e1b6);
-        let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * d2g_4_x_q2_q4;
-        let d2u1_j7_q2_q6 = s_star_6_y * d2g_6_x_q2_q6;
-        let d2u2_j7_q2_q6 = d2g_6_x_q2_q6 * tec745d;
-        let d2g_5_x_q3_q3 = tdc581d + ta0e5b1 * tb9e370;
-        let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * t752b98 * tea5dc5;
-        let t5da899 = t6fa933 + s5 * t752b98 * ta0e5b1;
-        let d2u1_j7_q3_q3 = s_star_6_y * d2g_6_x_q3_q3 + s_star_6_x * t5da899;
-        let d2u2_j7_q3_q3 = -(s_star_6_x * d2g_6_x_q3_q3 + t5da899 * t30e1b6);
-        let d2g_6_x_q3_q4 = t64d4b7 * tce53b5 + s6 * t1a9c5f;
-        let d2u1_j7_q3_q4 = s_star_6_y * d2g_6_x_q3_q4 + s_star_6_x * t0c4bbe * t8fdf8a;
-        let d2u2_j7_q3_q4 = -(s_star_6_x * d2g_6_x_q3_q4 + t8a66c0 * tce53b5);
-        let t53a0ff = c5 * t1a9c5f + t752b98 * t709462;
-        let d2u1_j7_q3_q5 = d2g_5_x_q3_q5 * tcd004a + s_star_6_x * t53a0ff;
-        let d2u2_j7_q3_q5 = -(d2g_5_x_q3_q5 * t7866a9 + t53a0ff * t30e1b6);
-        let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * tce53b5;
-        let d2u1_j7_q3_q6 = s_star_6_y * d2g_6_x_q3_q6;
-        let d2u2_j7_q3_q6 = d2g_6_x_q3_q6 * tec745d;
-        let d2g_6_x_q4_q4 = t9315e6 + d2g_4_x_q2_q2 * t64d4b7;
-        let d2u1_j7_q4_q4 = s_star_6_y * d2g_6_x_q4_q4 + d2g_4_x_q2_q2 * ta61346;
-        let d2u2_j7_q4_q4 = -(s_star_6_x * d2g_6_x_q4_q4 + d2g_4_x_q2_q2 * t8a66c0);
-        let t5f2f78 = c5 * g_4_z;
-        let d2u1_j7_q4_q5 = s5 * t2b169e * t30e1b6 + tec745d * t5f2f78;
-        let d2u2_j7_q4_q5 = -(t2b169e * ta61346 + s_star_6_y * t5f2f78);
-        let d2g_6_x_q4_q6 = ta04ab9 * t5f2f78 + c6 * d2g_4_x_q2_q2;
-        let d2u1_j7_q4_q6 = s_star_6_y * d2g_6_x_q4_q6;
-        let d2u2_j7_q4_q6 = d2g_6_x_q4_q6 * tec745d;
-        let t686218 = s5 * g_4_x + t6fa933;
-        let d2u1_j7_q5_q5 = d2g_5_x_q5_q5 * tcd004a + s_star_6_x * t686218;
-        let d2u2_j7_q5_q5 = -(d2g_5_x_q5_q5 * t7866a9 + t686218 * t30e1b6);
-        let d2u1_j7_q5_q6 = s6 * dg_5_x_q5 * t30e1b6;
-        let d2u2_j7_q5_q6 = s6 * tcd9fbf;
-        let d2g_6_x_q6_q6 = g_4_z * ta04ab9 - t8a6b17;
-        let d2u1_j7_q6_q6 = s_star_6_y * d2g_6_x_q6_q6;
-        let d2u2_j7_q6_q6 = d2g_6_x_q6_q6 * tec745d;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j7,
-                u2: u2_j7,
-                scale: ::swingarm::math::sqrt(s_star_6_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6, 0.0],
-                u2: [0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j7_q2_q2,
-                        d2u1_j7_q2_q3,
-                        d2u1_j7_q2_q4,
-                        d2u1_j7_q2_q5,
-                        d2u1_j7_q2_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j7_q3_q3,
-                        d2u1_j7_q3_q4,
-                        d2u1_j7_q3_q5,
-                        d2u1_j7_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j7_q4_q4, d2u1_j7_q4_q5, d2u1_j7_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j7_q5_q5, d2u1_j7_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j7_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j7_q2_q2,
-                        d2u2_j7_q2_q3,
-                        d2u2_j7_q2_q4,
-                        d2u2_j7_q2_q5,
-                        d2u2_j7_q2_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j7_q3_q3,
-                        d2u2_j7_q3_q4,
-                        d2u2_j7_q3_q5,
-                        d2u2_j7_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j7_q4_q4, d2u2_j7_q4_q5, d2u2_j7_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j7_q5_q5, d2u2_j7_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j7_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[6],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j7,
+                u2_j7,
+                s_star_6_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = ta0e5b1 * td7d561 + s4 * t752b98;
+                let t3b1529 = s3 * c2;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * t3b1529;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * t3b1529;
+                let dg_6_y_q2 = -d2g_5_x_q2_q5;
+                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * dg_6_y_q2;
+                let t709462 = s5 * c3;
+                let dg_5_x_q3 = c4 * s3 * tb9e370 + s2 * t709462;
+                let t8a25ef = s3 * t752b98;
+                let tce53b5 = s4 * t8a25ef;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * tce53b5;
+                let t1a9c5f = c4 * t8a25ef;
+                let d2g_5_x_q3_q5 = s5 * t1a9c5f + c3 * tb9e370;
+                let dg_6_y_q3 = -d2g_5_x_q3_q5;
+                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * dg_6_y_q3;
+                let dg_6_y_q4 = s5 * g_4_z;
+                let t64d4b7 = c6 * c5;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_6_x_q4 = g_4_z * t64d4b7 + s6 * d2g_4_x_q2_q2;
+                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * dg_6_y_q4;
+                let dg_6_x_q5 = c6 * dg_5_x_q5;
+                let tdc581d = s5 * t8a25ef;
+                let t1023df = -c5;
+                let d2g_5_x_q5_q5 = tdc581d + g_4_x * t1023df;
+                let dg_6_y_q5 = -d2g_5_x_q5_q5;
+                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * dg_6_y_q5;
+                let ta04ab9 = -s6;
+                let t2b169e = c6 * g_4_z;
+                let dg_6_x_q6 = g_5_x * ta04ab9 + t2b169e;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[5] = dtheta_j7_q6;
+                let dln_g_6_q6 = g_6_xn * dg_6_x_q6;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+                let d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
+                let d2g_5_y_q3_q3 = t752b98 * tea5dc5;
+                let d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c4 * td7d561;
+                let t9315e6 = s6 * d2g_5_y_q2_q2;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t9315e6;
+                let t6fa933 = c5 * t8a25ef;
+                let d2g_6_y_q2_q2 = -(d2g_4_x_q2_q2 * tfdaace + t6fa933);
+                hessian[8] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+                let d2g_5_x_q2_q3 = c4 * c5 * t3b1529 + c2 * t709462;
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s4 * ta04ab9 * t3b1529;
+                let d2g_6_y_q2_q3 = -(c4 * tfdaace * t3b1529 + c5 * c3 * c2);
+                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+                hessian[9] = d2theta_j7_q2_q3;
+                hessian[15] = d2theta_j7_q2_q3;
+                let d2g_5_y_q2_q4 = c2 * ta0e5b1 + s4 * s2;
+                let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + s6 * d2g_5_y_q2_q4;
+                let d2g_6_y_q2_q4 = s5 * d2g_4_x_q2_q4;
+                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+                hessian[10] = d2theta_j7_q2_q4;
+                hessian[22] = d2theta_j7_q2_q4;
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+                let d2g_6_y_q2_q5 = -(dg_4_x_q2 * t1023df + tfdaace * t3b1529);
+                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+                hessian[11] = d2theta_j7_q2_q5;
+                hessian[29] = d2theta_j7_q2_q5;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * d2g_4_x_q2_q4;
+                let d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+                hessian[12] = d2theta_j7_q2_q6;
+                hessian[36] = d2theta_j7_q2_q6;
+                let d2g_5_x_q3_q3 = tdc581d + ta0e5b1 * tb9e370;
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * t752b98 * tea5dc5;
+                let d2g_6_y_q3_q3 = -(t6fa933 + s5 * t752b98 * ta0e5b1);
+                hessian[16] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+                let d2g_6_x_q3_q4 = t64d4b7 * tce53b5 + s6 * t1a9c5f;
+                let d2g_6_y_q3_q4 = s5 * tce53b5;
+                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+                hessian[17] = d2theta_j7_q3_q4;
+                hessian[23] = d2theta_j7_q3_q4;
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+                let d2g_6_y_q3_q5 = -(c5 * t1a9c5f + t752b98 * t709462);
+                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+                hessian[18] = d2theta_j7_q3_q5;
+                hessian[30] = d2theta_j7_q3_q5;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * tce53b5;
+                let d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+                hessian[19] = d2theta_j7_q3_q6;
+                hessian[37] = d2theta_j7_q3_q6;
+                let d2g_6_y_q4_q4 = s5 * d2g_4_x_q2_q2;
+                let d2g_6_x_q4_q4 = t9315e6 + d2g_4_x_q2_q2 * t64d4b7;
+                hessian[24] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+                let dg_5_x_q4 = c5 * g_4_z;
+                let d2g_6_x_q4_q5 = t2b169e * tfdaace;
+                let d2theta_j7_q4_q5 = g_6_xn * dg_5_x_q4 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+                hessian[25] = d2theta_j7_q4_q5;
+                hessian[31] = d2theta_j7_q4_q5;
+                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * d2g_4_x_q2_q2;
+                let d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+                hessian[26] = d2theta_j7_q4_q6;
+                hessian[38] = d2theta_j7_q4_q6;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+                let d2g_6_y_q5_q5 = -(s5 * g_4_x + t6fa933);
+                hessian[32] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+                let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9;
+                let d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+                hessian[33] = d2theta_j7_q5_q6;
+                hessian[39] = d2theta_j7_q5_q6;
+                let d2g_6_x_q6_q6 = g_4_z * ta04ab9 - t8a6b17;
+                hessian[40] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 13, 2);
+                ::swingarm::math::clear(hessian, 20, 2);
+                ::swingarm::math::clear(hessian, 27, 2);
+                ::swingarm::math::clear(hessian, 34, 2);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_7_into`] as a `Swing`.
+    pub fn hessian_joint_7(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_7_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
     /// `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j + k]`

@@ -153,12 +153,20 @@ Joint 3
             scale: ::swingarm::math::sqrt(s_star_0_norm2) * 156.8,
         }
     }
-    /// Joint 1's swing angle (value only).
-    pub fn value_joint_1(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
-        let q: [f64; 3] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[3 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -171,20 +179,41 @@ Joint 3
         let s_star_0_y = t56f86c * s1 + s_star_1_y * c1;
         let u2_j1 = -s_star_0_y;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j1,
-            u2: u2_j1,
-            scale: ::swingarm::math::sqrt(s_star_0_norm2),
-        })
-    }
-    /// Joint 1's swing angle (with its gradient).
-    pub fn gradient_joint_1(
-        q: &::swingarm::Config<3>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<3>> {
-        let q: [f64; 3] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j1,
+                u2_j1,
+                s_star_0_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (value only): [`Self::value_joint_1_into`] as a `Swing`.
+    pub fn value_joint_1(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -199,43 +228,73 @@ Joint 3
         let s_star_1_y = td3ec73 + 0.3125 * t3b1529;
         let t21ef89 = -s1;
         let s_star_0_x = t56f86c * c1 + s_star_1_y * t21ef89;
-        let u1_j1 = -s_star_0_x;
         let s_star_0_y = t56f86c * s1 + s_star_1_y * c1;
+        let u1_j1 = -s_star_0_x;
         let u2_j1 = -s_star_0_y;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
-        let tfbf3c7 = -0.3125 * t3b1529;
-        let tf31267 = tfbf3c7 - td3ec73;
-        let ds_star_0_x_q2 = c1 * tf31267 + s_star_1_x * t21ef89;
-        let du1_j1_q2 = -ds_star_0_x_q2;
-        let ds_star_0_y_q2 = s_star_1_x * c1 + s1 * tf31267;
-        let du2_j1_q2 = -ds_star_0_y_q2;
-        let ds_star_1_x_q3 = tfbf3c7 + c3 * t4a506d;
-        let ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
-        let ds_star_0_x_q3 = c1 * ds_star_1_x_q3 + ds_star_1_y_q3 * t21ef89;
-        let du1_j1_q3 = -ds_star_0_x_q3;
-        let ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
-        let du2_j1_q3 = -ds_star_0_y_q3;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j1,
-                u2: u2_j1,
-                scale: ::swingarm::math::sqrt(s_star_0_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j1_q2, du1_j1_q3],
-                u2: [0.0, du2_j1_q2, du2_j1_q3],
-            },
-            &Self::KNOWN_GRADIENT[0],
-        )
-    }
-    /// Joint 1's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_1(
-        q: &::swingarm::Config<3>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<3>> {
-        let q: [f64; 3] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j1,
+                u2_j1,
+                s_star_0_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0
+                    / (s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = s_star_0_y * s_star_0_inverse;
+                let tfbf3c7 = -0.3125 * t3b1529;
+                let tf31267 = tfbf3c7 - td3ec73;
+                let ds_star_0_x_q2 = c1 * tf31267 + s_star_1_x * t21ef89;
+                let ds_star_0_y_q2 = s_star_1_x * c1 + s1 * tf31267;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * ds_star_0_y_q2;
+                gradient[1] = dtheta_j1_q2;
+                let ds_star_1_x_q3 = tfbf3c7 + c3 * t4a506d;
+                let ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
+                let ds_star_0_x_q3 = c1 * ds_star_1_x_q3 + ds_star_1_y_q3 * t21ef89;
+                let ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * ds_star_0_y_q3;
+                gradient[2] = dtheta_j1_q3;
+                gradient[0] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient): [`Self::gradient_joint_1_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_1(
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<3>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 3]);
+        let state = Self::gradient_joint_1_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<3>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+        hessian: &mut [f64; 9],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            *hessian = [0.0; 9];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -249,61 +308,90 @@ Joint 3
         let s_star_1_y = t794422 * s2 + c2 * t5db9b7;
         let t21ef89 = -s1;
         let s_star_0_x = t56f86c * c1 + s_star_1_y * t21ef89;
-        let u1_j1 = -s_star_0_x;
         let s_star_0_y = t56f86c * s1 + s_star_1_y * c1;
+        let u1_j1 = -s_star_0_x;
         let u2_j1 = -s_star_0_y;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
-        let t156ed9 = -t794422;
-        let tfbf3c7 = c2 * t80c9c0;
-        let tf31267 = s2 * t156ed9 + tfbf3c7;
-        let t2aa36d = c1 * tf31267;
-        let ds_star_0_x_q2 = t2aa36d + s_star_1_x * t21ef89;
-        let du1_j1_q2 = -ds_star_0_x_q2;
-        let ds_star_0_y_q2 = s_star_1_x * c1 + s1 * tf31267;
-        let du2_j1_q2 = -ds_star_0_y_q2;
-        let t0cf932 = -0.3125 * c3;
-        let ds_star_1_x_q3 = tfbf3c7 + s2 * t0cf932;
-        let t54a6c1 = c1 * ds_star_1_x_q3;
-        let ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
-        let ds_star_0_x_q3 = t54a6c1 + ds_star_1_y_q3 * t21ef89;
-        let du1_j1_q3 = -ds_star_0_x_q3;
-        let ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
-        let du2_j1_q3 = -ds_star_0_y_q3;
-        let tdd6bcc = s2 * t5db9b7;
-        let t12cb6c = tdd6bcc + c2 * t156ed9;
-        let d2s_star_0_x_q2_q2 = c1 * t12cb6c + tf31267 * t21ef89;
-        let d2u1_j1_q2_q2 = -d2s_star_0_x_q2_q2;
-        let d2s_star_0_y_q2_q2 = t2aa36d + s1 * t12cb6c;
-        let d2u2_j1_q2_q2 = -d2s_star_0_y_q2_q2;
-        let d2s_star_1_x_q3_q3 = tdd6bcc + c2 * t0cf932;
-        let d2s_star_0_x_q2_q3 = c1 * d2s_star_1_x_q3_q3 + ds_star_1_x_q3 * t21ef89;
-        let d2u1_j1_q2_q3 = -d2s_star_0_x_q2_q3;
-        let d2s_star_0_y_q2_q3 = t54a6c1 + s1 * d2s_star_1_x_q3_q3;
-        let d2u2_j1_q2_q3 = -d2s_star_0_y_q2_q3;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j1,
-                u2: u2_j1,
-                scale: ::swingarm::math::sqrt(s_star_0_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j1_q2, du1_j1_q3],
-                u2: [0.0, du2_j1_q2, du2_j1_q3],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0],
-                    [0.0, d2u1_j1_q2_q2, d2u1_j1_q2_q3],
-                    [0.0, 0.0, d2u1_j1_q2_q3],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0],
-                    [0.0, d2u2_j1_q2_q2, d2u2_j1_q2_q3],
-                    [0.0, 0.0, d2u2_j1_q2_q3],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[0],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j1,
+                u2_j1,
+                s_star_0_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0
+                    / (s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = s_star_0_y * s_star_0_inverse;
+                let t156ed9 = -t794422;
+                let tfbf3c7 = c2 * t80c9c0;
+                let tf31267 = s2 * t156ed9 + tfbf3c7;
+                let t2aa36d = c1 * tf31267;
+                let ds_star_0_x_q2 = t2aa36d + s_star_1_x * t21ef89;
+                let ds_star_0_y_q2 = s_star_1_x * c1 + s1 * tf31267;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * ds_star_0_y_q2;
+                gradient[1] = dtheta_j1_q2;
+                let dln_s_star_0_q2 = s_star_0_xn * ds_star_0_x_q2
+                    + s_star_0_yn * ds_star_0_y_q2;
+                let t0cf932 = -0.3125 * c3;
+                let ds_star_1_x_q3 = tfbf3c7 + s2 * t0cf932;
+                let t54a6c1 = c1 * ds_star_1_x_q3;
+                let ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
+                let ds_star_0_x_q3 = t54a6c1 + ds_star_1_y_q3 * t21ef89;
+                let ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * ds_star_0_y_q3;
+                gradient[2] = dtheta_j1_q3;
+                let dln_s_star_0_q3 = s_star_0_xn * ds_star_0_x_q3
+                    + s_star_0_yn * ds_star_0_y_q3;
+                gradient[0] = -1.0;
+                let tdd6bcc = s2 * t5db9b7;
+                let t12cb6c = tdd6bcc + c2 * t156ed9;
+                let d2s_star_0_x_q2_q2 = c1 * t12cb6c + tf31267 * t21ef89;
+                let d2s_star_0_y_q2_q2 = t2aa36d + s1 * t12cb6c;
+                hessian[4] = s_star_0_yn * d2s_star_0_x_q2_q2
+                    - s_star_0_xn * d2s_star_0_y_q2_q2
+                    - 2.0 * dln_s_star_0_q2 * dtheta_j1_q2;
+                let d2s_star_1_x_q3_q3 = tdd6bcc + c2 * t0cf932;
+                let d2s_star_0_x_q2_q3 = c1 * d2s_star_1_x_q3_q3
+                    + ds_star_1_x_q3 * t21ef89;
+                let d2s_star_0_y_q2_q3 = t54a6c1 + s1 * d2s_star_1_x_q3_q3;
+                let d2theta_j1_q2_q3 = s_star_0_yn * d2s_star_0_x_q2_q3
+                    - s_star_0_xn * d2s_star_0_y_q2_q3
+                    - (dln_s_star_0_q2 * dtheta_j1_q3 + dtheta_j1_q2 * dln_s_star_0_q3);
+                hessian[5] = d2theta_j1_q2_q3;
+                hessian[7] = d2theta_j1_q2_q3;
+                hessian[8] = s_star_0_yn * d2s_star_0_x_q2_q3
+                    - s_star_0_xn * d2s_star_0_y_q2_q3
+                    - 2.0 * dln_s_star_0_q3 * dtheta_j1_q3;
+                ::swingarm::math::clear(hessian, 0, 4);
+                hessian[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+                ::swingarm::math::clear(hessian, 0, 9);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_1_into`] as a `Swing`.
+    pub fn hessian_joint_1(
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<3>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 3], [0.0; 9]);
+        let state = Self::hessian_joint_1_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<3>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -325,12 +413,20 @@ Joint 3
             scale: ::swingarm::math::sqrt(s_star_1_norm2) * 156.8,
         }
     }
-    /// Joint 2's swing angle (value only).
-    pub fn value_joint_2(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
-        let q: [f64; 3] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[3 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -341,101 +437,173 @@ Joint 3
         let u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
         let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j2,
-            u2: u2_j2,
-            scale: ::swingarm::math::sqrt(s_star_1_norm2),
-        })
-    }
-    /// Joint 2's swing angle (with its gradient).
-    pub fn gradient_joint_2(
-        q: &::swingarm::Config<3>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<3>> {
-        let q: [f64; 3] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only): [`Self::value_joint_2_into`] as a `Swing`.
+    pub fn value_joint_2(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
-        let t3b1529 = s3 * c2;
-        let s_star_1_y = t794422 * s2 + 0.3125 * t3b1529;
         let t4a506d = -0.3125 * s2;
         let t330d1e = s3 * t4a506d;
         let s_star_1_x = t794422 * c2 + t330d1e;
-        let t4d5b2f = -c1;
-        let u1_j2 = s_star_1_y * s1 + s_star_1_x * t4d5b2f;
+        let t3b1529 = s3 * c2;
+        let s_star_1_y = t794422 * s2 + 0.3125 * t3b1529;
+        let u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
         let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
-        let ds_star_1_x_q3 = c3 * t4a506d - 0.3125 * t3b1529;
-        let ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
-        let ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
-        let du2_j1_q3 = -ds_star_0_y_q3;
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
-        let du1_j2_q3 = s1 * ds_star_1_y_q3 + ds_star_1_x_q3 * t4d5b2f;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3],
-                u2: [0.0, 0.0, du2_j1_q3],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
-    }
-    /// Joint 2's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_2(
-        q: &::swingarm::Config<3>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<3>> {
-        let q: [f64; 3] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let ds_star_1_x_q3 = c3 * t4a506d - 0.3125 * t3b1529;
+                let ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                gradient[0] = -1.0;
+                gradient[1] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient): [`Self::gradient_joint_2_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_2(
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<3>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 3]);
+        let state = Self::gradient_joint_2_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<3>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+        hessian: &mut [f64; 9],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            *hessian = [0.0; 9];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
-        let t5db9b7 = 0.3125 * s3;
-        let s_star_1_y = t794422 * s2 + c2 * t5db9b7;
         let t80c9c0 = -0.3125 * s3;
         let t330d1e = s2 * t80c9c0;
         let s_star_1_x = t794422 * c2 + t330d1e;
-        let t4d5b2f = -c1;
-        let u1_j2 = s_star_1_y * s1 + s_star_1_x * t4d5b2f;
+        let t5db9b7 = 0.3125 * s3;
+        let s_star_1_y = t794422 * s2 + c2 * t5db9b7;
+        let u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
         let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
-        let t0cf932 = -0.3125 * c3;
-        let ds_star_1_x_q3 = c2 * t80c9c0 + s2 * t0cf932;
-        let t40a12e = s1 * ds_star_1_x_q3;
-        let ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
-        let ds_star_0_y_q3 = t40a12e + c1 * ds_star_1_y_q3;
-        let du2_j1_q3 = -ds_star_0_y_q3;
-        let d2s_star_1_x_q3_q3 = s2 * t5db9b7 + c2 * t0cf932;
-        let d2s_star_0_y_q2_q3 = c1 * ds_star_1_x_q3 + s1 * d2s_star_1_x_q3_q3;
-        let d2u2_j1_q2_q3 = -d2s_star_0_y_q2_q3;
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
-        let du1_j2_q3 = s1 * ds_star_1_y_q3 + ds_star_1_x_q3 * t4d5b2f;
-        let d2u1_j2_q3_q3 = t40a12e + d2s_star_1_x_q3_q3 * t4d5b2f;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3],
-                u2: [0.0, 0.0, du2_j1_q3],
-            },
-            &::swingarm::SecondPartials {
-                u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, d2u1_j2_q3_q3]],
-                u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, d2u2_j1_q2_q3]],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t0cf932 = -0.3125 * c3;
+                let ds_star_1_x_q3 = c2 * t80c9c0 + s2 * t0cf932;
+                let ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                gradient[0] = -1.0;
+                gradient[1] = -1.0;
+                let d2s_star_1_x_q3_q3 = s2 * t5db9b7 + c2 * t0cf932;
+                hessian[8] = s_star_1_yn * d2s_star_1_x_q3_q3
+                    - s_star_1_xn * ds_star_1_x_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                ::swingarm::math::clear(hessian, 0, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+                ::swingarm::math::clear(hessian, 0, 9);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_2_into`] as a `Swing`.
+    pub fn hessian_joint_2(
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<3>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 3], [0.0; 9]);
+        let state = Self::hessian_joint_2_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<3>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -456,12 +624,20 @@ Joint 3
             scale: ::swingarm::math::sqrt(s_star_2_norm2) * 156.8,
         }
     }
-    /// Joint 3's swing angle (value only).
-    pub fn value_joint_3(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
-        let q: [f64; 3] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[3 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -471,20 +647,97 @@ Joint 3
         let u1_j3 = g_2_x * t5db9b7 - 0.3125 * c3 * g_2_y;
         let u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
         let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j3,
-            u2: u2_j3,
-            scale: ::swingarm::math::sqrt(s_star_2_norm2),
-        })
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 3's swing angle (with its gradient).
+    /// Joint 3's swing angle (value only): [`Self::value_joint_3_into`] as a `Swing`.
+    pub fn value_joint_3(q: &::swingarm::Config<3>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let g_2_x = c2 * s1 + s2 * c1;
+        let t5db9b7 = 0.3125 * s3;
+        let g_2_y = c2 * c1 - s2 * s1;
+        let u1_j3 = g_2_x * t5db9b7 - 0.3125 * c3 * g_2_y;
+        let u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
+        let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[0] = -1.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient): [`Self::gradient_joint_3_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_3(
         q: &::swingarm::Config<3>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<3>> {
-        let q: [f64; 3] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        let (mut theta, mut gradient) = ([0.0], [0.0; 3]);
+        let state = Self::gradient_joint_3_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<3>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_into(
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+        hessian: &mut [f64; 9],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            *hessian = [0.0; 9];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
@@ -494,52 +747,42 @@ Joint 3
         let u1_j3 = g_2_x * t5db9b7 - 0.3125 * c3 * g_2_y;
         let u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
         let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[0] = -1.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                ::swingarm::math::clear(hessian, 0, 9);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+                ::swingarm::math::clear(hessian, 0, 9);
+            }
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 3's swing angle (with its gradient and Hessian).
+    /// Joint 3's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_3_into`] as a `Swing`.
     pub fn hessian_joint_3(
         q: &::swingarm::Config<3>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<3>> {
-        let q: [f64; 3] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let g_2_x = c2 * s1 + s2 * c1;
-        let t5db9b7 = 0.3125 * s3;
-        let g_2_y = c2 * c1 - s2 * s1;
-        let u1_j3 = g_2_x * t5db9b7 - 0.3125 * c3 * g_2_y;
-        let u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
-        let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
-                u2: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 3], [0.0; 9]);
+        let state = Self::hessian_joint_3_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<3>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
     /// `θ̂_{i+1}`, `gradient[3 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[9 i + 3 j + k]` is

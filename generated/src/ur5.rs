@@ -261,33 +261,104 @@ Joint 6
             scale: ::swingarm::math::sqrt(s_star_0_norm2) * 39.24,
         }
     }
-    /// Joint 1's swing angle (value only).
-    pub fn value_joint_1(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 1's swing angle (with its gradient).
+    /// Joint 1's swing angle (value only): [`Self::value_joint_1_into`] as a `Swing`.
+    pub fn value_joint_1(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient): [`Self::gradient_joint_1_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_1(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_1_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 1's swing angle (with its gradient and Hessian).
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        ::swingarm::math::clear(hessian, 0, 36);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_1_into`] as a `Swing`.
     pub fn hessian_joint_1(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_1_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -317,12 +388,20 @@ Joint 6
             scale: ::swingarm::math::sqrt(s_star_1_norm2) * 39.24,
         }
     }
-    /// Joint 2's swing angle (value only).
-    pub fn value_joint_2(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -341,20 +420,41 @@ Joint 6
         let u2_j2 = -s_star_0_z;
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j2,
-            u2: u2_j2,
-            scale: ::swingarm::math::sqrt(s_star_1_norm2),
-        })
-    }
-    /// Joint 2's swing angle (with its gradient).
-    pub fn gradient_joint_2(
-        q: &::swingarm::Config<6>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only): [`Self::value_joint_2_into`] as a `Swing`.
+    pub fn value_joint_2(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -377,42 +477,74 @@ Joint 6
         let u2_j2 = -s_star_0_z;
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
-        let t7a2806 = tfad59b * tf4b02b - t2c21f4;
-        let ds_star_1_x_q3 = c2 * t7a2806 + s_star_2_x * t752b98;
-        let ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-        let du1_j2_q3 = 0.0000000000048965888601467475 * ds_star_1_x_q3 - ds_star_1_y_q3;
-        let du2_j2_q3 = -(-ds_star_1_x_q3
-            - 0.0000000000048965888601467475 * ds_star_1_y_q3);
-        let t9decc9 = 0.000000000000021771133820415502 * c4 - 0.0044461837500000025 * s4;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-        let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
-        let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-        let du1_j2_q4 = 0.0000000000048965888601467475 * ds_star_1_x_q4 - ds_star_1_y_q4;
-        let du2_j2_q4 = -(-ds_star_1_x_q4
-            - 0.0000000000048965888601467475 * ds_star_1_y_q4);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, 0.0, 0.0],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, 0.0, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
-    }
-    /// Joint 2's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_2(
-        q: &::swingarm::Config<6>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t7a2806 = tfad59b * tf4b02b - t2c21f4;
+                let ds_star_1_x_q3 = c2 * t7a2806 + s_star_2_x * t752b98;
+                let ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let t9decc9 = 0.000000000000021771133820415502 * c4
+                    - 0.0044461837500000025 * s4;
+                let t7da8d4 = 0.0044461837500000025 * c4
+                    + 0.000000000000021771133820415502 * s4;
+                let ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
+                let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
+                let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient): [`Self::gradient_joint_2_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_2(
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_2_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -434,79 +566,98 @@ Joint 6
         let u2_j2 = -s_star_0_z;
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
-        let t923469 = -c3;
-        let t7a2806 = tfad59b * tf4b02b + t5d7fad * t923469;
-        let t35cb3e = c2 * t7a2806;
-        let ds_star_1_x_q3 = t35cb3e + s_star_2_x * t752b98;
-        let ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-        let du1_j2_q3 = 0.0000000000048965888601467475 * ds_star_1_x_q3 - ds_star_1_y_q3;
-        let du2_j2_q3 = -(-ds_star_1_x_q3
-            - 0.0000000000048965888601467475 * ds_star_1_y_q3);
-        let t9decc9 = 0.000000000000021771133820415502 * c4 - 0.0044461837500000025 * s4;
-        let t9a0599 = c3 * t9decc9;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
-        let te520aa = c2 * ds_star_2_x_q4;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-        let ds_star_1_x_q4 = te520aa + ds_star_2_y_q4 * t752b98;
-        let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-        let du1_j2_q4 = 0.0000000000048965888601467475 * ds_star_1_x_q4 - ds_star_1_y_q4;
-        let du2_j2_q4 = -(-ds_star_1_x_q4
-            - 0.0000000000048965888601467475 * ds_star_1_y_q4);
-        let t6976fe = t5d7fad * s3 + tfad59b * t923469;
-        let d2s_star_1_x_q3_q3 = c2 * t6976fe + t7a2806 * t752b98;
-        let d2s_star_1_y_q3_q3 = t35cb3e + s2 * t6976fe;
-        let d2u1_j2_q3_q3 = 0.0000000000048965888601467475 * d2s_star_1_x_q3_q3
-            - d2s_star_1_y_q3_q3;
-        let d2u2_j2_q3_q3 = -(-d2s_star_1_x_q3_q3
-            - 0.0000000000048965888601467475 * d2s_star_1_y_q3_q3);
-        let te119e1 = t9decc9 * tf4b02b;
-        let t9ddc96 = te119e1 + t7da8d4 * t923469;
-        let d2s_star_1_x_q3_q4 = c2 * t9ddc96 + ds_star_2_x_q4 * t752b98;
-        let d2s_star_1_y_q3_q4 = te520aa + s2 * t9ddc96;
-        let d2u1_j2_q3_q4 = 0.0000000000048965888601467475 * d2s_star_1_x_q3_q4
-            - d2s_star_1_y_q3_q4;
-        let d2u2_j2_q3_q4 = -(-d2s_star_1_x_q3_q4
-            - 0.0000000000048965888601467475 * d2s_star_1_y_q3_q4);
-        let tf0af64 = s_star_3_y - 0.000000000000021771133820415502 * s4;
-        let d2s_star_2_x_q4_q4 = te119e1 + c3 * tf0af64;
-        let d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
-        let d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4 + d2s_star_2_y_q4_q4 * t752b98;
-        let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * d2s_star_2_y_q4_q4;
-        let d2u1_j2_q4_q4 = 0.0000000000048965888601467475 * d2s_star_1_x_q4_q4
-            - d2s_star_1_y_q4_q4;
-        let d2u2_j2_q4_q4 = -(-d2s_star_1_x_q4_q4
-            - 0.0000000000048965888601467475 * d2s_star_1_y_q4_q4);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, 0.0, 0.0],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, 0.0, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, d2u1_j2_q3_q3, d2u1_j2_q3_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u1_j2_q4_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, d2u2_j2_q3_q3, d2u2_j2_q3_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u2_j2_q4_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t923469 = -c3;
+                let t7a2806 = tfad59b * tf4b02b + t5d7fad * t923469;
+                let t35cb3e = c2 * t7a2806;
+                let ds_star_1_x_q3 = t35cb3e + s_star_2_x * t752b98;
+                let ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                let t9decc9 = 0.000000000000021771133820415502 * c4
+                    - 0.0044461837500000025 * s4;
+                let t9a0599 = c3 * t9decc9;
+                let t7da8d4 = 0.0044461837500000025 * c4
+                    + 0.000000000000021771133820415502 * s4;
+                let ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
+                let te520aa = c2 * ds_star_2_x_q4;
+                let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
+                let ds_star_1_x_q4 = te520aa + ds_star_2_y_q4 * t752b98;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+                let t6976fe = t5d7fad * s3 + tfad59b * t923469;
+                let d2s_star_1_x_q3_q3 = c2 * t6976fe + t7a2806 * t752b98;
+                let d2s_star_1_y_q3_q3 = t35cb3e + s2 * t6976fe;
+                hessian[14] = s_star_1_yn * d2s_star_1_x_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let te119e1 = t9decc9 * tf4b02b;
+                let t9ddc96 = te119e1 + t7da8d4 * t923469;
+                let d2s_star_1_x_q3_q4 = c2 * t9ddc96 + ds_star_2_x_q4 * t752b98;
+                let d2s_star_1_y_q3_q4 = te520aa + s2 * t9ddc96;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[15] = d2theta_j2_q3_q4;
+                hessian[20] = d2theta_j2_q3_q4;
+                let tf0af64 = s_star_3_y - 0.000000000000021771133820415502 * s4;
+                let d2s_star_2_x_q4_q4 = te119e1 + c3 * tf0af64;
+                let d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
+                let d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4
+                    + d2s_star_2_y_q4_q4 * t752b98;
+                let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4
+                    + c2 * d2s_star_2_y_q4_q4;
+                hessian[21] = s_star_1_yn * d2s_star_1_x_q4_q4
+                    - s_star_1_xn * d2s_star_1_y_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                ::swingarm::math::clear(hessian, 0, 14);
+                ::swingarm::math::clear(hessian, 16, 4);
+                ::swingarm::math::clear(hessian, 22, 14);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_2_into`] as a `Swing`.
+    pub fn hessian_joint_2(
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_2_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -535,12 +686,20 @@ Joint 6
             scale: ::swingarm::math::sqrt(s_star_2_norm2) * 39.24,
         }
     }
-    /// Joint 3's swing angle (value only).
-    pub fn value_joint_3(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -558,20 +717,120 @@ Joint 6
         let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j3,
-            u2: u2_j3,
-            scale: ::swingarm::math::sqrt(s_star_2_norm2),
-        })
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 3's swing angle (with its gradient).
+    /// Joint 3's swing angle (value only): [`Self::value_joint_3_into`] as a `Swing`.
+    pub fn value_joint_3(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let s_star_3_x = 0.0044461837500000025 * s4;
+        let t782dcd = s_star_3_x - 0.39968981875;
+        let s_star_3_y = -0.0044461837500000025 * c4;
+        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
+        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
+        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
+        let tf4b02b = -s3;
+        let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
+        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
+        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
+        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + 0.001069971903680625;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t9decc9 = 0.000000000000021771133820415502 * c4
+                    - 0.0044461837500000025 * s4;
+                let t7da8d4 = 0.0044461837500000025 * c4
+                    + 0.000000000000021771133820415502 * s4;
+                let ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
+                let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient): [`Self::gradient_joint_3_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_3(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_3_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -581,104 +840,75 @@ Joint 6
         let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
         let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
         let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
         let tf4b02b = -s3;
         let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
+        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
+        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
         let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6b66cb = -g_2_y;
-        let u1_j3 = s_star_2_y * g_2_x + s_star_2_x * t6b66cb;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
         let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
-        let t9decc9 = 0.000000000000021771133820415502 * c4 - 0.0044461837500000025 * s4;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-        let ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
-        let du1_j3_q4 = g_2_x * ds_star_2_y_q4 + ds_star_2_x_q4 * t6b66cb;
-        let du2_j3_q4 = -(g_2_x * ds_star_2_x_q4 + g_2_y * ds_star_2_y_q4);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, du1_j3_q4, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0, du2_j3_q4, 0.0, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t9decc9 = 0.000000000000021771133820415502 * c4
+                    - 0.0044461837500000025 * s4;
+                let t9a0599 = c3 * t9decc9;
+                let t7da8d4 = 0.0044461837500000025 * c4
+                    + 0.000000000000021771133820415502 * s4;
+                let ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
+                let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+                let tf0af64 = s_star_3_y - 0.000000000000021771133820415502 * s4;
+                let d2s_star_2_x_q4_q4 = t9decc9 * tf4b02b + c3 * tf0af64;
+                let d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
+                hessian[21] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                ::swingarm::math::clear(hessian, 0, 21);
+                ::swingarm::math::clear(hessian, 22, 14);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 3's swing angle (with its gradient and Hessian).
+    /// Joint 3's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_3_into`] as a `Swing`.
     pub fn hessian_joint_3(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let s_star_3_x = 0.0044461837500000025 * s4;
-        let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let tf4b02b = -s3;
-        let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6b66cb = -g_2_y;
-        let u1_j3 = s_star_2_y * g_2_x + s_star_2_x * t6b66cb;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
-        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
-            + 0.001069971903680625;
-        let t9decc9 = 0.000000000000021771133820415502 * c4 - 0.0044461837500000025 * s4;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-        let t9a0599 = c3 * t9decc9;
-        let ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
-        let du1_j3_q4 = g_2_x * ds_star_2_y_q4 + ds_star_2_x_q4 * t6b66cb;
-        let du2_j3_q4 = -(g_2_x * ds_star_2_x_q4 + g_2_y * ds_star_2_y_q4);
-        let tf0af64 = s_star_3_y - 0.000000000000021771133820415502 * s4;
-        let d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
-        let d2s_star_2_x_q4_q4 = t9decc9 * tf4b02b + c3 * tf0af64;
-        let d2u1_j3_q4_q4 = g_2_x * d2s_star_2_y_q4_q4 + d2s_star_2_x_q4_q4 * t6b66cb;
-        let d2u2_j3_q4_q4 = -(g_2_x * d2s_star_2_x_q4_q4 + g_2_y * d2s_star_2_y_q4_q4);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, du1_j3_q4, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0, du2_j3_q4, 0.0, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u1_j3_q4_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u2_j3_q4_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_3_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -704,12 +934,20 @@ Joint 6
             scale: ::swingarm::math::sqrt(s_star_3_norm2) * 39.24,
         }
     }
-    /// Joint 4's swing angle (value only).
-    pub fn value_joint_4(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -724,20 +962,104 @@ Joint 6
         let u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j4,
-            u2: u2_j4,
-            scale: ::swingarm::math::sqrt(s_star_3_norm2),
-        })
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 4's swing angle (with its gradient).
+    /// Joint 4's swing angle (value only): [`Self::value_joint_4_into`] as a `Swing`.
+    pub fn value_joint_4(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
+        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
+        let t6cee4f = c3 * g_2_y - s3 * g_2_x;
+        let t83c966 = c3 * g_2_x + s3 * g_2_y;
+        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
+        let tff6523 = -0.0044461837500000025 * c4;
+        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
+        let u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
+        let u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
+        let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
+            + 0.000019768549938764084 * c4 * c4;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                gradient[3] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient): [`Self::gradient_joint_4_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_4(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_4_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -752,71 +1074,44 @@ Joint 6
         let u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                gradient[3] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+                ::swingarm::math::clear(hessian, 0, 36);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        let [state] = states;
+        state
     }
-    /// Joint 4's swing angle (with its gradient and Hessian).
+    /// Joint 4's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_4_into`] as a `Swing`.
     pub fn hessian_joint_4(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6cee4f = c3 * g_2_y - s3 * g_2_x;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
-        let tff6523 = -0.0044461837500000025 * c4;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
-        let u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
-        let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
-            + 0.000019768549938764084 * c4 * c4;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_4_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -828,33 +1123,104 @@ Joint 6
             scale: ::swingarm::math::sqrt(0.000019768549938764084) * 39.24,
         }
     }
-    /// Joint 5's swing angle (value only).
-    pub fn value_joint_5(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 5's swing angle (with its gradient).
+    /// Joint 5's swing angle (value only): [`Self::value_joint_5_into`] as a `Swing`.
+    pub fn value_joint_5(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient): [`Self::gradient_joint_5_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_5(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_5_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 5's swing angle (with its gradient and Hessian).
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        ::swingarm::math::clear(hessian, 0, 36);
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_5_into`] as a `Swing`.
     pub fn hessian_joint_5(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_5_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -866,33 +1232,104 @@ Joint 6
             scale: ::swingarm::math::sqrt(0.0) * 39.24,
         }
     }
-    /// Joint 6's swing angle (value only).
-    pub fn value_joint_6(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 6's swing angle (with its gradient).
+    /// Joint 6's swing angle (value only): [`Self::value_joint_6_into`] as a `Swing`.
+    pub fn value_joint_6(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient): [`Self::gradient_joint_6_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_6(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_6_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 6's swing angle (with its gradient and Hessian).
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        ::swingarm::math::clear(hessian, 0, 36);
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_6_into`] as a `Swing`.
     pub fn hessian_joint_6(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_6_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
     /// `θ̂_{i+1}`, `gradient[6 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[36 i + 6 j + k]`

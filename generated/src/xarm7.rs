@@ -499,33 +499,104 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_0_norm2) * 19.62,
         }
     }
-    /// Joint 1's swing angle (value only).
-    pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 1's swing angle (with its gradient).
+    /// Joint 1's swing angle (value only): [`Self::value_joint_1_into`] as a `Swing`.
+    pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient): [`Self::gradient_joint_1_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_1(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_1_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 1's swing angle (with its gradient and Hessian).
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        ::swingarm::math::clear(hessian, 0, 49);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_1_into`] as a `Swing`.
     pub fn hessian_joint_1(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_1_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -575,12 +646,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_1_norm2) * 19.62,
         }
     }
-    /// Joint 2's swing angle (value only).
-    pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -619,20 +698,41 @@ Joint 7
             - 0.000003673205103346574 * t0af84d;
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + s_star_1_z * s_star_1_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j2,
-            u2: u2_j2,
-            scale: ::swingarm::math::sqrt(s_star_1_norm2),
-        })
-    }
-    /// Joint 2's swing angle (with its gradient).
-    pub fn gradient_joint_2(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only): [`Self::value_joint_2_into`] as a `Swing`.
+    pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -677,111 +777,153 @@ Joint 7
         let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
         let t752b98 = -s2;
         let s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-        let u1_j2 = 0.9999999999932537 * s_star_1_x;
         let s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
+        let u1_j2 = 0.9999999999932537 * s_star_1_x;
         let u2_j2 = 0.9999999999932537 * s_star_1_y;
         let s_star_1_z = 0.9999999999932537 * t83cabd
             - 0.000003673205103346574 * t0af84d;
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + s_star_1_z * s_star_1_z;
-        let t118324 = t26ace8 * tf4b02b - tc36bf3;
-        let ds_star_1_x_q3 = c2 * t118324 + 0.000003673205103346574 * s_star_2_x * s2;
-        let du1_j2_q3 = 0.9999999999932537 * ds_star_1_x_q3;
-        let ds_star_1_y_q3 = s2 * t118324 - 0.000003673205103346574 * s_star_2_x * c2;
-        let du2_j2_q3 = 0.9999999999932537 * ds_star_1_y_q3;
-        let tf00c71 = t6d873b * tbb04d9 - tafbc6b;
-        let ds_star_2_x_q4 = c3 * tf00c71 + 0.000003673205103346574 * s_star_3_x * s3;
-        let ds_star_2_y_q4 = s3 * tf00c71 - 0.000003673205103346574 * s_star_3_x * c3;
-        let t2d6f82 = -0.000003673205103346574 * ds_star_2_y_q4
-            - 0.9999999999865075 * s_star_3_x;
-        let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-        let du1_j2_q4 = 0.9999999999932537 * ds_star_1_x_q4;
-        let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-        let du2_j2_q4 = 0.9999999999932537 * ds_star_1_y_q4;
-        let tebffb4 = t738028 * tfdaace - t96d9bb;
-        let ds_star_3_x_q5 = c4 * tebffb4 + 0.000003673205103346574 * s_star_4_x * s4;
-        let ds_star_3_y_q5 = s4 * tebffb4 - 0.000003673205103346574 * s_star_4_x * c4;
-        let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-        let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-        let t7d4065 = -0.000003673205103346574 * ds_star_2_y_q5
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_3_y_q5
-                    - 0.0000036732051033217936 * s_star_4_x);
-        let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-        let du1_j2_q5 = 0.9999999999932537 * ds_star_1_x_q5;
-        let ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-        let du2_j2_q5 = 0.9999999999932537 * ds_star_1_y_q5;
-        let t370950 = c6 * t412bdc - t00481b;
-        let ds_star_4_x_q6 = c5 * t370950 + 0.000003673205103346574 * s_star_5_x * s5;
-        let ds_star_4_y_q6 = s5 * t370950 - 0.000003673205103346574 * s_star_5_x * c5;
-        let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-        let t367555 = 0.9999999999932537 * ds_star_4_y_q6
-            - 0.0000036732051033217936 * s_star_5_x;
-        let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-            - 0.9999999999932537 * t367555;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-        let ta7571f = -0.000003673205103346574 * ds_star_2_y_q6
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_3_y_q6
-                    - 0.000003673205103346574 * t367555);
-        let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-        let du1_j2_q6 = 0.9999999999932537 * ds_star_1_x_q6;
-        let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-        let du2_j2_q6 = 0.9999999999932537 * ds_star_1_y_q6;
-        let ta5379b = 0.00057545 * c7;
-        let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-        let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-            + 0.0000000021137458767065265 * s7;
-        let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-        let t67b25a = 0.9999999999932537 * ds_star_4_y_q7
-            - 0.000003673205103346574 * t1a6990;
-        let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-            - 0.9999999999932537 * t67b25a;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-        let ta642dc = -0.000003673205103346574 * ds_star_2_y_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_3_y_q7
-                    - 0.000003673205103346574 * t67b25a);
-        let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-        let du1_j2_q7 = 0.9999999999932537 * ds_star_1_x_q7;
-        let ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-        let du2_j2_q7 = 0.9999999999932537 * ds_star_1_y_q7;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, du1_j2_q7],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, du2_j2_q7],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
-    }
-    /// Joint 2's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_2(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t118324 = t26ace8 * tf4b02b - tc36bf3;
+                let ds_star_1_x_q3 = c2 * t118324
+                    + 0.000003673205103346574 * s_star_2_x * s2;
+                let ds_star_1_y_q3 = s2 * t118324
+                    - 0.000003673205103346574 * s_star_2_x * c2;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let tf00c71 = t6d873b * tbb04d9 - tafbc6b;
+                let ds_star_2_x_q4 = c3 * tf00c71
+                    + 0.000003673205103346574 * s_star_3_x * s3;
+                let ds_star_2_y_q4 = s3 * tf00c71
+                    - 0.000003673205103346574 * s_star_3_x * c3;
+                let t2d6f82 = -0.000003673205103346574 * ds_star_2_y_q4
+                    - 0.9999999999865075 * s_star_3_x;
+                let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let tebffb4 = t738028 * tfdaace - t96d9bb;
+                let ds_star_3_x_q5 = c4 * tebffb4
+                    + 0.000003673205103346574 * s_star_4_x * s4;
+                let ds_star_3_y_q5 = s4 * tebffb4
+                    - 0.000003673205103346574 * s_star_4_x * c4;
+                let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
+                    - 0.9999999999865075 * s_star_4_x;
+                let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
+                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
+                let t7d4065 = -0.000003673205103346574 * ds_star_2_y_q5
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_3_y_q5
+                            - 0.0000036732051033217936 * s_star_4_x);
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
+                let ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
+                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[4] = dtheta_j2_q5;
+                let t370950 = c6 * t412bdc - t00481b;
+                let ds_star_4_x_q6 = c5 * t370950
+                    + 0.000003673205103346574 * s_star_5_x * s5;
+                let ds_star_4_y_q6 = s5 * t370950
+                    - 0.000003673205103346574 * s_star_5_x * c5;
+                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
+                    - 0.9999999999865075 * s_star_5_x;
+                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
+                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
+                let t367555 = 0.9999999999932537 * ds_star_4_y_q6
+                    - 0.0000036732051033217936 * s_star_5_x;
+                let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
+                    - 0.9999999999932537 * t367555;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
+                let ta7571f = -0.000003673205103346574 * ds_star_2_y_q6
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_3_y_q6
+                            - 0.000003673205103346574 * t367555);
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
+                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
+                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[5] = dtheta_j2_q6;
+                let ta5379b = 0.00057545 * c7;
+                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
+                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
+                let t522fde = 0.0005754499999922358 * s7
+                    - 0.000003673205103346574 * ds_star_5_y_q7;
+                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
+                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
+                let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
+                    + 0.0000000021137458767065265 * s7;
+                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
+                    - 0.9999999999932537 * t1a6990;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
+                let t67b25a = 0.9999999999932537 * ds_star_4_y_q7
+                    - 0.000003673205103346574 * t1a6990;
+                let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
+                    - 0.9999999999932537 * t67b25a;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
+                let ta642dc = -0.000003673205103346574 * ds_star_2_y_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_3_y_q7
+                            - 0.000003673205103346574 * t67b25a);
+                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
+                let ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
+                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
+                    - s_star_1_xn * ds_star_1_y_q7;
+                gradient[6] = dtheta_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient): [`Self::gradient_joint_2_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_2(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_2_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -822,345 +964,380 @@ Joint 7
         let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
         let t752b98 = -s2;
         let s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-        let u1_j2 = 0.9999999999932537 * s_star_1_x;
         let s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
+        let u1_j2 = 0.9999999999932537 * s_star_1_x;
         let u2_j2 = 0.9999999999932537 * s_star_1_y;
         let s_star_1_z = 0.9999999999932537 * t83cabd
             - 0.000003673205103346574 * t0af84d;
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + s_star_1_z * s_star_1_z;
-        let t923469 = -c3;
-        let t118324 = t26ace8 * tf4b02b + t381678 * t923469;
-        let t84eb0f = 0.000003673205103346574 * s2;
-        let ds_star_1_x_q3 = c2 * t118324 + s_star_2_x * t84eb0f;
-        let du1_j2_q3 = 0.9999999999932537 * ds_star_1_x_q3;
-        let tb25378 = -0.000003673205103346574 * c2;
-        let ds_star_1_y_q3 = s2 * t118324 + s_star_2_x * tb25378;
-        let du2_j2_q3 = 0.9999999999932537 * ds_star_1_y_q3;
-        let t2a3c33 = -c4;
-        let tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-        let tec24ac = 0.000003673205103346574 * s3;
-        let ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
-        let t3196bb = -0.000003673205103346574 * c3;
-        let ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
-        let t2d6f82 = -0.000003673205103346574 * ds_star_2_y_q4
-            - 0.9999999999865075 * s_star_3_x;
-        let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-        let du1_j2_q4 = 0.9999999999932537 * ds_star_1_x_q4;
-        let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-        let du2_j2_q4 = 0.9999999999932537 * ds_star_1_y_q4;
-        let t1023df = -c5;
-        let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-        let t5eea71 = 0.000003673205103346574 * s4;
-        let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-        let t8e99ed = -0.000003673205103346574 * c4;
-        let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-        let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-        let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-        let t7d4065 = -0.000003673205103346574 * ds_star_2_y_q5
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_3_y_q5
-                    - 0.0000036732051033217936 * s_star_4_x);
-        let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-        let du1_j2_q5 = 0.9999999999932537 * ds_star_1_x_q5;
-        let ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-        let du2_j2_q5 = 0.9999999999932537 * ds_star_1_y_q5;
-        let t21c74c = -t993d1c;
-        let t370950 = s6 * t21c74c + c6 * t412bdc;
-        let tb742ab = 0.000003673205103346574 * s5;
-        let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-        let tf1eeee = -0.000003673205103346574 * c5;
-        let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-        let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-        let t367555 = 0.9999999999932537 * ds_star_4_y_q6
-            - 0.0000036732051033217936 * s_star_5_x;
-        let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-            - 0.9999999999932537 * t367555;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-        let ta7571f = -0.000003673205103346574 * ds_star_2_y_q6
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_3_y_q6
-                    - 0.000003673205103346574 * t367555);
-        let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-        let du1_j2_q6 = 0.9999999999932537 * ds_star_1_x_q6;
-        let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-        let du2_j2_q6 = 0.9999999999932537 * ds_star_1_y_q6;
-        let t800523 = c7 * c6;
-        let t8c5ac8 = s7 * s6;
-        let ds_star_5_x_q7 = 0.00057545 * t800523 + 0.000000002113745876720786 * t8c5ac8;
-        let t32a4a4 = c7 * s6;
-        let t9c470f = s7 * c6;
-        let ds_star_5_y_q7 = 0.00057545 * t32a4a4 - 0.000000002113745876720786 * t9c470f;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-            + 0.0000000021137458767065265 * s7;
-        let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-        let t67b25a = 0.9999999999932537 * ds_star_4_y_q7
-            - 0.000003673205103346574 * t1a6990;
-        let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-            - 0.9999999999932537 * t67b25a;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-        let ta642dc = -0.000003673205103346574 * ds_star_2_y_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_3_y_q7
-                    - 0.000003673205103346574 * t67b25a);
-        let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-        let du1_j2_q7 = 0.9999999999932537 * ds_star_1_x_q7;
-        let ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-        let du2_j2_q7 = 0.9999999999932537 * ds_star_1_y_q7;
-        let tdbde99 = t381678 * s3 + t26ace8 * t923469;
-        let d2s_star_1_x_q3_q3 = c2 * tdbde99 + t118324 * t84eb0f;
-        let d2u1_j2_q3_q3 = 0.9999999999932537 * d2s_star_1_x_q3_q3;
-        let d2s_star_1_y_q3_q3 = s2 * tdbde99 + t118324 * tb25378;
-        let d2u2_j2_q3_q3 = 0.9999999999932537 * d2s_star_1_y_q3_q3;
-        let t81bbff = tf00c71 * tf4b02b + 0.000003673205103346574 * s_star_3_x * c3;
-        let d2s_star_1_x_q3_q4 = c2 * t81bbff + ds_star_2_x_q4 * t84eb0f;
-        let d2u1_j2_q3_q4 = 0.9999999999932537 * d2s_star_1_x_q3_q4;
-        let d2s_star_1_y_q3_q4 = s2 * t81bbff + ds_star_2_x_q4 * tb25378;
-        let d2u2_j2_q3_q4 = 0.9999999999932537 * d2s_star_1_y_q3_q4;
-        let t9096f5 = ds_star_3_x_q5 * tf4b02b + tdade24 * t923469;
-        let d2s_star_1_x_q3_q5 = c2 * t9096f5 + ds_star_2_x_q5 * t84eb0f;
-        let d2u1_j2_q3_q5 = 0.9999999999932537 * d2s_star_1_x_q3_q5;
-        let d2s_star_1_y_q3_q5 = s2 * t9096f5 + ds_star_2_x_q5 * tb25378;
-        let d2u2_j2_q3_q5 = 0.9999999999932537 * d2s_star_1_y_q3_q5;
-        let t83024f = ds_star_3_x_q6 * tf4b02b + t192c8b * t923469;
-        let d2s_star_1_x_q3_q6 = c2 * t83024f + ds_star_2_x_q6 * t84eb0f;
-        let d2u1_j2_q3_q6 = 0.9999999999932537 * d2s_star_1_x_q3_q6;
-        let d2s_star_1_y_q3_q6 = s2 * t83024f + ds_star_2_x_q6 * tb25378;
-        let d2u2_j2_q3_q6 = 0.9999999999932537 * d2s_star_1_y_q3_q6;
-        let t9dffd0 = ds_star_3_x_q7 * tf4b02b + tf3475b * t923469;
-        let d2s_star_1_x_q3_q7 = c2 * t9dffd0 + ds_star_2_x_q7 * t84eb0f;
-        let d2u1_j2_q3_q7 = 0.9999999999932537 * d2s_star_1_x_q3_q7;
-        let d2s_star_1_y_q3_q7 = s2 * t9dffd0 + ds_star_2_x_q7 * tb25378;
-        let d2u2_j2_q3_q7 = 0.9999999999932537 * d2s_star_1_y_q3_q7;
-        let t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
-        let d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
-        let d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
-        let td99cf0 = -0.000003673205103346574 * d2s_star_2_y_q4_q4
-            - 0.9999999999865075 * tf00c71;
-        let d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4 + td99cf0 * t752b98;
-        let d2u1_j2_q4_q4 = 0.9999999999932537 * d2s_star_1_x_q4_q4;
-        let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * td99cf0;
-        let d2u2_j2_q4_q4 = 0.9999999999932537 * d2s_star_1_y_q4_q4;
-        let tc81821 = tebffb4 * tbb04d9 + 0.000003673205103346574 * s_star_4_x * c4;
-        let d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
-        let d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
-        let ta5ebae = -0.000003673205103346574 * d2s_star_2_y_q4_q5
-            - 0.9999999999865075 * ds_star_3_x_q5;
-        let d2s_star_1_x_q4_q5 = c2 * d2s_star_2_x_q4_q5 + ta5ebae * t752b98;
-        let d2u1_j2_q4_q5 = 0.9999999999932537 * d2s_star_1_x_q4_q5;
-        let d2s_star_1_y_q4_q5 = s2 * d2s_star_2_x_q4_q5 + c2 * ta5ebae;
-        let d2u2_j2_q4_q5 = 0.9999999999932537 * d2s_star_1_y_q4_q5;
-        let t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
-        let d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
-        let d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
-        let t0d48ea = -0.000003673205103346574 * d2s_star_2_y_q4_q6
-            - 0.9999999999865075 * ds_star_3_x_q6;
-        let d2s_star_1_x_q4_q6 = c2 * d2s_star_2_x_q4_q6 + t0d48ea * t752b98;
-        let d2u1_j2_q4_q6 = 0.9999999999932537 * d2s_star_1_x_q4_q6;
-        let d2s_star_1_y_q4_q6 = s2 * d2s_star_2_x_q4_q6 + c2 * t0d48ea;
-        let d2u2_j2_q4_q6 = 0.9999999999932537 * d2s_star_1_y_q4_q6;
-        let t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
-        let d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
-        let d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
-        let tfe59eb = -0.000003673205103346574 * d2s_star_2_y_q4_q7
-            - 0.9999999999865075 * ds_star_3_x_q7;
-        let d2s_star_1_x_q4_q7 = c2 * d2s_star_2_x_q4_q7 + tfe59eb * t752b98;
-        let d2u1_j2_q4_q7 = 0.9999999999932537 * d2s_star_1_x_q4_q7;
-        let d2s_star_1_y_q4_q7 = s2 * d2s_star_2_x_q4_q7 + c2 * tfe59eb;
-        let d2u2_j2_q4_q7 = 0.9999999999932537 * d2s_star_1_y_q4_q7;
-        let t928b68 = t02de1f * s5 + t738028 * t1023df;
-        let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-        let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-        let tb3de89 = -0.000003673205103346574 * d2s_star_3_y_q5_q5
-            - 0.9999999999865075 * tebffb4;
-        let d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
-        let d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
-        let t75c140 = -0.000003673205103346574 * d2s_star_2_y_q5_q5
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_3_y_q5_q5
-                    - 0.0000036732051033217936 * tebffb4);
-        let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t75c140 * t752b98;
-        let d2u1_j2_q5_q5 = 0.9999999999932537 * d2s_star_1_x_q5_q5;
-        let d2s_star_1_y_q5_q5 = s2 * d2s_star_2_x_q5_q5 + c2 * t75c140;
-        let d2u2_j2_q5_q5 = 0.9999999999932537 * d2s_star_1_y_q5_q5;
-        let ta5b451 = t370950 * tfdaace + 0.000003673205103346574 * s_star_5_x * c5;
-        let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-        let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-        let td1e323 = -0.000003673205103346574 * d2s_star_3_y_q5_q6
-            - 0.9999999999865075 * ds_star_4_x_q6;
-        let d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
-        let d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
-        let tc96596 = -0.000003673205103346574 * d2s_star_2_y_q5_q6
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_3_y_q5_q6
-                    - 0.0000036732051033217936 * ds_star_4_x_q6);
-        let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + tc96596 * t752b98;
-        let d2u1_j2_q5_q6 = 0.9999999999932537 * d2s_star_1_x_q5_q6;
-        let d2s_star_1_y_q5_q6 = s2 * d2s_star_2_x_q5_q6 + c2 * tc96596;
-        let d2u2_j2_q5_q6 = 0.9999999999932537 * d2s_star_1_y_q5_q6;
-        let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-        let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-        let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-        let tb430af = -0.000003673205103346574 * d2s_star_3_y_q5_q7
-            - 0.9999999999865075 * ds_star_4_x_q7;
-        let d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
-        let d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
-        let t882233 = -0.000003673205103346574 * d2s_star_2_y_q5_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_3_y_q5_q7
-                    - 0.0000036732051033217936 * ds_star_4_x_q7);
-        let d2s_star_1_x_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t882233 * t752b98;
-        let d2u1_j2_q5_q7 = 0.9999999999932537 * d2s_star_1_x_q5_q7;
-        let d2s_star_1_y_q5_q7 = s2 * d2s_star_2_x_q5_q7 + c2 * t882233;
-        let d2u2_j2_q5_q7 = 0.9999999999932537 * d2s_star_1_y_q5_q7;
-        let t07a145 = t983ed4 * s6 + c6 * t21c74c;
-        let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-        let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-        let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
-            - 0.9999999999865075 * t370950;
-        let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-        let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-        let tbbe50d = 0.9999999999932537 * d2s_star_4_y_q6_q6
-            - 0.0000036732051033217936 * t370950;
-        let tbd41f8 = -0.000003673205103346574 * d2s_star_3_y_q6_q6
-            - 0.9999999999932537 * tbbe50d;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
-        let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
-        let tafa0e4 = -0.000003673205103346574 * d2s_star_2_y_q6_q6
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_3_y_q6_q6
-                    - 0.000003673205103346574 * tbbe50d);
-        let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + tafa0e4 * t752b98;
-        let d2u1_j2_q6_q6 = 0.9999999999932537 * d2s_star_1_x_q6_q6;
-        let d2s_star_1_y_q6_q6 = s2 * d2s_star_2_x_q6_q6 + c2 * tafa0e4;
-        let d2u2_j2_q6_q6 = 0.9999999999932537 * d2s_star_1_y_q6_q6;
-        let t0de70b = 0.000000002113745876720786 * t9c470f - 0.00057545 * t32a4a4;
-        let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-        let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-        let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
-            - 0.9999999999865075 * ds_star_5_x_q7;
-        let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-        let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-        let t9c32e3 = 0.9999999999932537 * d2s_star_4_y_q6_q7
-            - 0.0000036732051033217936 * ds_star_5_x_q7;
-        let tdfdef0 = -0.000003673205103346574 * d2s_star_3_y_q6_q7
-            - 0.9999999999932537 * t9c32e3;
-        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
-        let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
-        let t635bb0 = -0.000003673205103346574 * d2s_star_2_y_q6_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_3_y_q6_q7
-                    - 0.000003673205103346574 * t9c32e3);
-        let d2s_star_1_x_q6_q7 = c2 * d2s_star_2_x_q6_q7 + t635bb0 * t752b98;
-        let d2u1_j2_q6_q7 = 0.9999999999932537 * d2s_star_1_x_q6_q7;
-        let d2s_star_1_y_q6_q7 = s2 * d2s_star_2_x_q6_q7 + c2 * t635bb0;
-        let d2u2_j2_q6_q7 = 0.9999999999932537 * d2s_star_1_y_q6_q7;
-        let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
-            - 0.00057545 * t9c470f;
-        let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
-            - 0.000000002113745876720786 * t800523;
-        let t0b80e9 = 0.0005754499999922358 * c7
-            - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
-        let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-        let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-        let t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7
-            + 0.0000000021137458767065265 * c7;
-        let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
-            - 0.9999999999932537 * t8bce76;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-        let tc80f62 = 0.9999999999932537 * d2s_star_4_y_q7_q7
-            - 0.000003673205103346574 * t8bce76;
-        let t5da11d = -0.000003673205103346574 * d2s_star_3_y_q7_q7
-            - 0.9999999999932537 * tc80f62;
-        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
-        let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
-        let ta516c0 = -0.000003673205103346574 * d2s_star_2_y_q7_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_3_y_q7_q7
-                    - 0.000003673205103346574 * tc80f62);
-        let d2s_star_1_x_q7_q7 = c2 * d2s_star_2_x_q7_q7 + ta516c0 * t752b98;
-        let d2u1_j2_q7_q7 = 0.9999999999932537 * d2s_star_1_x_q7_q7;
-        let d2s_star_1_y_q7_q7 = s2 * d2s_star_2_x_q7_q7 + c2 * ta516c0;
-        let d2u2_j2_q7_q7 = 0.9999999999932537 * d2s_star_1_y_q7_q7;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, du1_j2_q7],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, du2_j2_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j2_q3_q3,
-                        d2u1_j2_q3_q4,
-                        d2u1_j2_q3_q5,
-                        d2u1_j2_q3_q6,
-                        d2u1_j2_q3_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u1_j2_q4_q4,
-                        d2u1_j2_q4_q5,
-                        d2u1_j2_q4_q6,
-                        d2u1_j2_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j2_q5_q5, d2u1_j2_q5_q6, d2u1_j2_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q6_q6, d2u1_j2_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j2_q3_q3,
-                        d2u2_j2_q3_q4,
-                        d2u2_j2_q3_q5,
-                        d2u2_j2_q3_q6,
-                        d2u2_j2_q3_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u2_j2_q4_q4,
-                        d2u2_j2_q4_q5,
-                        d2u2_j2_q4_q6,
-                        d2u2_j2_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j2_q5_q5, d2u2_j2_q5_q6, d2u2_j2_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q6_q6, d2u2_j2_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t923469 = -c3;
+                let t118324 = t26ace8 * tf4b02b + t381678 * t923469;
+                let t84eb0f = 0.000003673205103346574 * s2;
+                let ds_star_1_x_q3 = c2 * t118324 + s_star_2_x * t84eb0f;
+                let tb25378 = -0.000003673205103346574 * c2;
+                let ds_star_1_y_q3 = s2 * t118324 + s_star_2_x * tb25378;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                let t2a3c33 = -c4;
+                let tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
+                let tec24ac = 0.000003673205103346574 * s3;
+                let ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
+                let t3196bb = -0.000003673205103346574 * c3;
+                let ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
+                let t2d6f82 = -0.000003673205103346574 * ds_star_2_y_q4
+                    - 0.9999999999865075 * s_star_3_x;
+                let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+                let t1023df = -c5;
+                let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
+                let t5eea71 = 0.000003673205103346574 * s4;
+                let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
+                let t8e99ed = -0.000003673205103346574 * c4;
+                let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
+                let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
+                    - 0.9999999999865075 * s_star_4_x;
+                let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
+                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
+                let t7d4065 = -0.000003673205103346574 * ds_star_2_y_q5
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_3_y_q5
+                            - 0.0000036732051033217936 * s_star_4_x);
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
+                let ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
+                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[4] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * ds_star_1_x_q5
+                    + s_star_1_yn * ds_star_1_y_q5;
+                let t21c74c = -t993d1c;
+                let t370950 = s6 * t21c74c + c6 * t412bdc;
+                let tb742ab = 0.000003673205103346574 * s5;
+                let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
+                let tf1eeee = -0.000003673205103346574 * c5;
+                let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
+                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
+                    - 0.9999999999865075 * s_star_5_x;
+                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
+                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
+                let t367555 = 0.9999999999932537 * ds_star_4_y_q6
+                    - 0.0000036732051033217936 * s_star_5_x;
+                let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
+                    - 0.9999999999932537 * t367555;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
+                let ta7571f = -0.000003673205103346574 * ds_star_2_y_q6
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_3_y_q6
+                            - 0.000003673205103346574 * t367555);
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
+                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
+                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[5] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * ds_star_1_x_q6
+                    + s_star_1_yn * ds_star_1_y_q6;
+                let t800523 = c7 * c6;
+                let t8c5ac8 = s7 * s6;
+                let ds_star_5_x_q7 = 0.00057545 * t800523
+                    + 0.000000002113745876720786 * t8c5ac8;
+                let t32a4a4 = c7 * s6;
+                let t9c470f = s7 * c6;
+                let ds_star_5_y_q7 = 0.00057545 * t32a4a4
+                    - 0.000000002113745876720786 * t9c470f;
+                let t522fde = 0.0005754499999922358 * s7
+                    - 0.000003673205103346574 * ds_star_5_y_q7;
+                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
+                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
+                let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
+                    + 0.0000000021137458767065265 * s7;
+                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
+                    - 0.9999999999932537 * t1a6990;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
+                let t67b25a = 0.9999999999932537 * ds_star_4_y_q7
+                    - 0.000003673205103346574 * t1a6990;
+                let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
+                    - 0.9999999999932537 * t67b25a;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
+                let ta642dc = -0.000003673205103346574 * ds_star_2_y_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_3_y_q7
+                            - 0.000003673205103346574 * t67b25a);
+                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
+                let ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
+                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
+                    - s_star_1_xn * ds_star_1_y_q7;
+                gradient[6] = dtheta_j2_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * ds_star_1_x_q7
+                    + s_star_1_yn * ds_star_1_y_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                let tdbde99 = t381678 * s3 + t26ace8 * t923469;
+                let d2s_star_1_x_q3_q3 = c2 * tdbde99 + t118324 * t84eb0f;
+                let d2s_star_1_y_q3_q3 = s2 * tdbde99 + t118324 * tb25378;
+                hessian[16] = s_star_1_yn * d2s_star_1_x_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let t81bbff = tf00c71 * tf4b02b
+                    + 0.000003673205103346574 * s_star_3_x * c3;
+                let d2s_star_1_x_q3_q4 = c2 * t81bbff + ds_star_2_x_q4 * t84eb0f;
+                let d2s_star_1_y_q3_q4 = s2 * t81bbff + ds_star_2_x_q4 * tb25378;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[17] = d2theta_j2_q3_q4;
+                hessian[23] = d2theta_j2_q3_q4;
+                let t9096f5 = ds_star_3_x_q5 * tf4b02b + tdade24 * t923469;
+                let d2s_star_1_x_q3_q5 = c2 * t9096f5 + ds_star_2_x_q5 * t84eb0f;
+                let d2s_star_1_y_q3_q5 = s2 * t9096f5 + ds_star_2_x_q5 * tb25378;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2s_star_1_x_q3_q5
+                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[18] = d2theta_j2_q3_q5;
+                hessian[30] = d2theta_j2_q3_q5;
+                let t83024f = ds_star_3_x_q6 * tf4b02b + t192c8b * t923469;
+                let d2s_star_1_x_q3_q6 = c2 * t83024f + ds_star_2_x_q6 * t84eb0f;
+                let d2s_star_1_y_q3_q6 = s2 * t83024f + ds_star_2_x_q6 * tb25378;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2s_star_1_x_q3_q6
+                    - s_star_1_xn * d2s_star_1_y_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[19] = d2theta_j2_q3_q6;
+                hessian[37] = d2theta_j2_q3_q6;
+                let t9dffd0 = ds_star_3_x_q7 * tf4b02b + tf3475b * t923469;
+                let d2s_star_1_x_q3_q7 = c2 * t9dffd0 + ds_star_2_x_q7 * t84eb0f;
+                let d2s_star_1_y_q3_q7 = s2 * t9dffd0 + ds_star_2_x_q7 * tb25378;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2s_star_1_x_q3_q7
+                    - s_star_1_xn * d2s_star_1_y_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+                hessian[20] = d2theta_j2_q3_q7;
+                hessian[44] = d2theta_j2_q3_q7;
+                let t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
+                let d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
+                let d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
+                let td99cf0 = -0.000003673205103346574 * d2s_star_2_y_q4_q4
+                    - 0.9999999999865075 * tf00c71;
+                let d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4 + td99cf0 * t752b98;
+                let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * td99cf0;
+                hessian[24] = s_star_1_yn * d2s_star_1_x_q4_q4
+                    - s_star_1_xn * d2s_star_1_y_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let tc81821 = tebffb4 * tbb04d9
+                    + 0.000003673205103346574 * s_star_4_x * c4;
+                let d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
+                let d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
+                let ta5ebae = -0.000003673205103346574 * d2s_star_2_y_q4_q5
+                    - 0.9999999999865075 * ds_star_3_x_q5;
+                let d2s_star_1_x_q4_q5 = c2 * d2s_star_2_x_q4_q5 + ta5ebae * t752b98;
+                let d2s_star_1_y_q4_q5 = s2 * d2s_star_2_x_q4_q5 + c2 * ta5ebae;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2s_star_1_x_q4_q5
+                    - s_star_1_xn * d2s_star_1_y_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[25] = d2theta_j2_q4_q5;
+                hessian[31] = d2theta_j2_q4_q5;
+                let t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
+                let d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
+                let d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
+                let t0d48ea = -0.000003673205103346574 * d2s_star_2_y_q4_q6
+                    - 0.9999999999865075 * ds_star_3_x_q6;
+                let d2s_star_1_x_q4_q6 = c2 * d2s_star_2_x_q4_q6 + t0d48ea * t752b98;
+                let d2s_star_1_y_q4_q6 = s2 * d2s_star_2_x_q4_q6 + c2 * t0d48ea;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2s_star_1_x_q4_q6
+                    - s_star_1_xn * d2s_star_1_y_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[26] = d2theta_j2_q4_q6;
+                hessian[38] = d2theta_j2_q4_q6;
+                let t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
+                let d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
+                let d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
+                let tfe59eb = -0.000003673205103346574 * d2s_star_2_y_q4_q7
+                    - 0.9999999999865075 * ds_star_3_x_q7;
+                let d2s_star_1_x_q4_q7 = c2 * d2s_star_2_x_q4_q7 + tfe59eb * t752b98;
+                let d2s_star_1_y_q4_q7 = s2 * d2s_star_2_x_q4_q7 + c2 * tfe59eb;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2s_star_1_x_q4_q7
+                    - s_star_1_xn * d2s_star_1_y_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+                hessian[27] = d2theta_j2_q4_q7;
+                hessian[45] = d2theta_j2_q4_q7;
+                let t928b68 = t02de1f * s5 + t738028 * t1023df;
+                let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
+                let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
+                let tb3de89 = -0.000003673205103346574 * d2s_star_3_y_q5_q5
+                    - 0.9999999999865075 * tebffb4;
+                let d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
+                let d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
+                let t75c140 = -0.000003673205103346574 * d2s_star_2_y_q5_q5
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_3_y_q5_q5
+                            - 0.0000036732051033217936 * tebffb4);
+                let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t75c140 * t752b98;
+                let d2s_star_1_y_q5_q5 = s2 * d2s_star_2_x_q5_q5 + c2 * t75c140;
+                hessian[32] = s_star_1_yn * d2s_star_1_x_q5_q5
+                    - s_star_1_xn * d2s_star_1_y_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let ta5b451 = t370950 * tfdaace
+                    + 0.000003673205103346574 * s_star_5_x * c5;
+                let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
+                let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
+                let td1e323 = -0.000003673205103346574 * d2s_star_3_y_q5_q6
+                    - 0.9999999999865075 * ds_star_4_x_q6;
+                let d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
+                let d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
+                let tc96596 = -0.000003673205103346574 * d2s_star_2_y_q5_q6
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_3_y_q5_q6
+                            - 0.0000036732051033217936 * ds_star_4_x_q6);
+                let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + tc96596 * t752b98;
+                let d2s_star_1_y_q5_q6 = s2 * d2s_star_2_x_q5_q6 + c2 * tc96596;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2s_star_1_x_q5_q6
+                    - s_star_1_xn * d2s_star_1_y_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[33] = d2theta_j2_q5_q6;
+                hessian[39] = d2theta_j2_q5_q6;
+                let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
+                let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
+                let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
+                let tb430af = -0.000003673205103346574 * d2s_star_3_y_q5_q7
+                    - 0.9999999999865075 * ds_star_4_x_q7;
+                let d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
+                let d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
+                let t882233 = -0.000003673205103346574 * d2s_star_2_y_q5_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_3_y_q5_q7
+                            - 0.0000036732051033217936 * ds_star_4_x_q7);
+                let d2s_star_1_x_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t882233 * t752b98;
+                let d2s_star_1_y_q5_q7 = s2 * d2s_star_2_x_q5_q7 + c2 * t882233;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2s_star_1_x_q5_q7
+                    - s_star_1_xn * d2s_star_1_y_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+                hessian[34] = d2theta_j2_q5_q7;
+                hessian[46] = d2theta_j2_q5_q7;
+                let t07a145 = t983ed4 * s6 + c6 * t21c74c;
+                let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
+                let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
+                let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
+                    - 0.9999999999865075 * t370950;
+                let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
+                let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
+                let tbbe50d = 0.9999999999932537 * d2s_star_4_y_q6_q6
+                    - 0.0000036732051033217936 * t370950;
+                let tbd41f8 = -0.000003673205103346574 * d2s_star_3_y_q6_q6
+                    - 0.9999999999932537 * tbbe50d;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
+                let tafa0e4 = -0.000003673205103346574 * d2s_star_2_y_q6_q6
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_3_y_q6_q6
+                            - 0.000003673205103346574 * tbbe50d);
+                let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + tafa0e4 * t752b98;
+                let d2s_star_1_y_q6_q6 = s2 * d2s_star_2_x_q6_q6 + c2 * tafa0e4;
+                hessian[40] = s_star_1_yn * d2s_star_1_x_q6_q6
+                    - s_star_1_xn * d2s_star_1_y_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                let t0de70b = 0.000000002113745876720786 * t9c470f
+                    - 0.00057545 * t32a4a4;
+                let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
+                let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
+                let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
+                    - 0.9999999999865075 * ds_star_5_x_q7;
+                let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
+                let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
+                let t9c32e3 = 0.9999999999932537 * d2s_star_4_y_q6_q7
+                    - 0.0000036732051033217936 * ds_star_5_x_q7;
+                let tdfdef0 = -0.000003673205103346574 * d2s_star_3_y_q6_q7
+                    - 0.9999999999932537 * t9c32e3;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
+                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
+                let t635bb0 = -0.000003673205103346574 * d2s_star_2_y_q6_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_3_y_q6_q7
+                            - 0.000003673205103346574 * t9c32e3);
+                let d2s_star_1_x_q6_q7 = c2 * d2s_star_2_x_q6_q7 + t635bb0 * t752b98;
+                let d2s_star_1_y_q6_q7 = s2 * d2s_star_2_x_q6_q7 + c2 * t635bb0;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2s_star_1_x_q6_q7
+                    - s_star_1_xn * d2s_star_1_y_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+                hessian[41] = d2theta_j2_q6_q7;
+                hessian[47] = d2theta_j2_q6_q7;
+                let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
+                    - 0.00057545 * t9c470f;
+                let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
+                    - 0.000000002113745876720786 * t800523;
+                let t0b80e9 = 0.0005754499999922358 * c7
+                    - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
+                let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
+                let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
+                let t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7
+                    + 0.0000000021137458767065265 * c7;
+                let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
+                    - 0.9999999999932537 * t8bce76;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
+                let tc80f62 = 0.9999999999932537 * d2s_star_4_y_q7_q7
+                    - 0.000003673205103346574 * t8bce76;
+                let t5da11d = -0.000003673205103346574 * d2s_star_3_y_q7_q7
+                    - 0.9999999999932537 * tc80f62;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
+                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
+                let ta516c0 = -0.000003673205103346574 * d2s_star_2_y_q7_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_3_y_q7_q7
+                            - 0.000003673205103346574 * tc80f62);
+                let d2s_star_1_x_q7_q7 = c2 * d2s_star_2_x_q7_q7 + ta516c0 * t752b98;
+                let d2s_star_1_y_q7_q7 = s2 * d2s_star_2_x_q7_q7 + c2 * ta516c0;
+                hessian[48] = s_star_1_yn * d2s_star_1_x_q7_q7
+                    - s_star_1_xn * d2s_star_1_y_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+                ::swingarm::math::clear(hessian, 0, 16);
+                ::swingarm::math::clear(hessian, 21, 2);
+                ::swingarm::math::clear(hessian, 28, 2);
+                ::swingarm::math::clear(hessian, 35, 2);
+                ::swingarm::math::clear(hessian, 42, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_2_into`] as a `Swing`.
+    pub fn hessian_joint_2(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_2_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -1207,12 +1384,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_2_norm2) * 19.62,
         }
     }
-    /// Joint 3's swing angle (value only).
-    pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1248,20 +1433,41 @@ Joint 7
             - 0.000003673205103346574 * te48228;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j3,
-            u2: u2_j3,
-            scale: ::swingarm::math::sqrt(s_star_2_norm2),
-        })
-    }
-    /// Joint 3's swing angle (with its gradient).
-    pub fn gradient_joint_3(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (value only): [`Self::value_joint_3_into`] as a `Swing`.
+    pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1296,94 +1502,134 @@ Joint 7
         let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
             - 0.000003673205103346574 * t68d4ef;
         let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
-        let t240f38 = -0.9999999999932537 * s2;
         let tf4b02b = -s3;
         let s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
+        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
+        let g_2_x = -0.9999999999932537 * s2;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let t5bf904 = -g_2_y;
-        let u1_j3 = s_star_2_y * t240f38 + s_star_2_x * t5bf904;
-        let u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
         let s_star_2_z = 0.9999999999932537 * t5cd4fa
             - 0.000003673205103346574 * te48228;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        let t1bb97c = -0.9999999999932537 * c2;
-        let du1_j3_q2 = s_star_2_y * t1bb97c
-            + 0.0000036732051033217936 * s_star_2_x * s2;
-        let du2_j3_q2 = -(s_star_2_x * t1bb97c
-            - 0.0000036732051033217936 * s_star_2_y * s2);
-        let tf00c71 = t6d873b * tbb04d9 - tafbc6b;
-        let ds_star_2_y_q4 = s3 * tf00c71 - 0.000003673205103346574 * s_star_3_x * c3;
-        let ds_star_2_x_q4 = c3 * tf00c71 + 0.000003673205103346574 * s_star_3_x * s3;
-        let du1_j3_q4 = ds_star_2_y_q4 * t240f38 + ds_star_2_x_q4 * t5bf904;
-        let du2_j3_q4 = -(ds_star_2_x_q4 * t240f38 + g_2_y * ds_star_2_y_q4);
-        let tebffb4 = t738028 * tfdaace - t96d9bb;
-        let ds_star_3_x_q5 = c4 * tebffb4 + 0.000003673205103346574 * s_star_4_x * s4;
-        let ds_star_3_y_q5 = s4 * tebffb4 - 0.000003673205103346574 * s_star_4_x * c4;
-        let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-        let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-        let du1_j3_q5 = ds_star_2_y_q5 * t240f38 + ds_star_2_x_q5 * t5bf904;
-        let du2_j3_q5 = -(ds_star_2_x_q5 * t240f38 + g_2_y * ds_star_2_y_q5);
-        let t370950 = c6 * t412bdc - t00481b;
-        let ds_star_4_x_q6 = c5 * t370950 + 0.000003673205103346574 * s_star_5_x * s5;
-        let ds_star_4_y_q6 = s5 * t370950 - 0.000003673205103346574 * s_star_5_x * c5;
-        let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-        let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_4_y_q6
-                    - 0.0000036732051033217936 * s_star_5_x);
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-        let du1_j3_q6 = ds_star_2_y_q6 * t240f38 + ds_star_2_x_q6 * t5bf904;
-        let du2_j3_q6 = -(ds_star_2_x_q6 * t240f38 + g_2_y * ds_star_2_y_q6);
-        let ta5379b = 0.00057545 * c7;
-        let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-        let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-            + 0.0000000021137458767065265 * s7;
-        let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-        let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_4_y_q7
-                    - 0.000003673205103346574 * t1a6990);
-        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-        let du1_j3_q7 = ds_star_2_y_q7 * t240f38 + ds_star_2_x_q7 * t5bf904;
-        let du2_j3_q7 = -(ds_star_2_x_q7 * t240f38 + g_2_y * ds_star_2_y_q7);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j3_q2, 0.0, du1_j3_q4, du1_j3_q5, du1_j3_q6, du1_j3_q7],
-                u2: [0.0, du2_j3_q2, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
-    }
-    /// Joint 3's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_3(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
+                let g_2_xn = g_2_x * g_2_inverse;
+                let g_2_yn = g_2_y * g_2_inverse;
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let dg_2_x_q2 = -0.9999999999932537 * c2;
+                let dg_2_y_q2 = -0.0000036732051033217936 * s2;
+                let dtheta_j3_q2 = g_2_xn * dg_2_y_q2 - g_2_yn * dg_2_x_q2;
+                gradient[1] = dtheta_j3_q2;
+                let tf00c71 = t6d873b * tbb04d9 - tafbc6b;
+                let ds_star_2_x_q4 = c3 * tf00c71
+                    + 0.000003673205103346574 * s_star_3_x * s3;
+                let ds_star_2_y_q4 = s3 * tf00c71
+                    - 0.000003673205103346574 * s_star_3_x * c3;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let tebffb4 = t738028 * tfdaace - t96d9bb;
+                let ds_star_3_x_q5 = c4 * tebffb4
+                    + 0.000003673205103346574 * s_star_4_x * s4;
+                let ds_star_3_y_q5 = s4 * tebffb4
+                    - 0.000003673205103346574 * s_star_4_x * c4;
+                let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
+                    - 0.9999999999865075 * s_star_4_x;
+                let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
+                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let t370950 = c6 * t412bdc - t00481b;
+                let ds_star_4_x_q6 = c5 * t370950
+                    + 0.000003673205103346574 * s_star_5_x * s5;
+                let ds_star_4_y_q6 = s5 * t370950
+                    - 0.000003673205103346574 * s_star_5_x * c5;
+                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
+                    - 0.9999999999865075 * s_star_5_x;
+                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
+                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
+                let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_4_y_q6
+                            - 0.0000036732051033217936 * s_star_5_x);
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let ta5379b = 0.00057545 * c7;
+                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
+                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
+                let t522fde = 0.0005754499999922358 * s7
+                    - 0.000003673205103346574 * ds_star_5_y_q7;
+                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
+                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
+                let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
+                    + 0.0000000021137458767065265 * s7;
+                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
+                    - 0.9999999999932537 * t1a6990;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
+                let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_4_y_q7
+                            - 0.000003673205103346574 * t1a6990);
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                gradient[0] = 0.0;
+                gradient[2] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient): [`Self::gradient_joint_3_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_3(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_3_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1415,261 +1661,272 @@ Joint 7
         let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
             - 0.000003673205103346574 * t68d4ef;
         let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
-        let t240f38 = -0.9999999999932537 * s2;
         let tf4b02b = -s3;
         let s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-        let te33ae5 = 0.0000036732051033217936 * c2;
-        let g_2_y = te33ae5 - 0.0000036732051033217936;
-        let t5bf904 = -g_2_y;
-        let u1_j3 = s_star_2_y * t240f38 + s_star_2_x * t5bf904;
-        let u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
+        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
+        let g_2_x = -0.9999999999932537 * s2;
+        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
         let s_star_2_z = 0.9999999999932537 * t5cd4fa
             - 0.000003673205103346574 * te48228;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        let t1bb97c = -0.9999999999932537 * c2;
-        let tbd5c8a = 0.0000036732051033217936 * s2;
-        let du1_j3_q2 = s_star_2_y * t1bb97c + s_star_2_x * tbd5c8a;
-        let t650893 = -0.0000036732051033217936 * s2;
-        let du2_j3_q2 = -(s_star_2_x * t1bb97c + s_star_2_y * t650893);
-        let t2a3c33 = -c4;
-        let tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-        let t3196bb = -0.000003673205103346574 * c3;
-        let ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
-        let tec24ac = 0.000003673205103346574 * s3;
-        let ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
-        let du1_j3_q4 = ds_star_2_y_q4 * t240f38 + ds_star_2_x_q4 * t5bf904;
-        let du2_j3_q4 = -(ds_star_2_x_q4 * t240f38 + g_2_y * ds_star_2_y_q4);
-        let t1023df = -c5;
-        let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-        let t5eea71 = 0.000003673205103346574 * s4;
-        let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-        let t8e99ed = -0.000003673205103346574 * c4;
-        let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-        let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-        let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-        let du1_j3_q5 = ds_star_2_y_q5 * t240f38 + ds_star_2_x_q5 * t5bf904;
-        let du2_j3_q5 = -(ds_star_2_x_q5 * t240f38 + g_2_y * ds_star_2_y_q5);
-        let t21c74c = -t993d1c;
-        let t370950 = s6 * t21c74c + c6 * t412bdc;
-        let tb742ab = 0.000003673205103346574 * s5;
-        let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-        let tf1eeee = -0.000003673205103346574 * c5;
-        let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-        let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-        let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_4_y_q6
-                    - 0.0000036732051033217936 * s_star_5_x);
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-        let du1_j3_q6 = ds_star_2_y_q6 * t240f38 + ds_star_2_x_q6 * t5bf904;
-        let du2_j3_q6 = -(ds_star_2_x_q6 * t240f38 + g_2_y * ds_star_2_y_q6);
-        let t800523 = c7 * c6;
-        let t8c5ac8 = s7 * s6;
-        let ds_star_5_x_q7 = 0.00057545 * t800523 + 0.000000002113745876720786 * t8c5ac8;
-        let t32a4a4 = c7 * s6;
-        let t9c470f = s7 * c6;
-        let ds_star_5_y_q7 = 0.00057545 * t32a4a4 - 0.000000002113745876720786 * t9c470f;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-            + 0.0000000021137458767065265 * s7;
-        let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-        let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_4_y_q7
-                    - 0.000003673205103346574 * t1a6990);
-        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-        let du1_j3_q7 = ds_star_2_y_q7 * t240f38 + ds_star_2_x_q7 * t5bf904;
-        let du2_j3_q7 = -(ds_star_2_x_q7 * t240f38 + g_2_y * ds_star_2_y_q7);
-        let tc46dba = 0.9999999999932537 * s2;
-        let d2u1_j3_q2_q2 = s_star_2_y * tc46dba + s_star_2_x * te33ae5;
-        let d2u2_j3_q2_q2 = -(s_star_2_x * tc46dba
-            - 0.0000036732051033217936 * s_star_2_y * c2);
-        let d2u1_j3_q2_q4 = ds_star_2_y_q4 * t1bb97c + ds_star_2_x_q4 * tbd5c8a;
-        let d2u2_j3_q2_q4 = -(ds_star_2_x_q4 * t1bb97c + ds_star_2_y_q4 * t650893);
-        let d2u1_j3_q2_q5 = ds_star_2_y_q5 * t1bb97c + ds_star_2_x_q5 * tbd5c8a;
-        let d2u2_j3_q2_q5 = -(ds_star_2_x_q5 * t1bb97c + ds_star_2_y_q5 * t650893);
-        let d2u1_j3_q2_q6 = ds_star_2_y_q6 * t1bb97c + ds_star_2_x_q6 * tbd5c8a;
-        let d2u2_j3_q2_q6 = -(ds_star_2_x_q6 * t1bb97c + ds_star_2_y_q6 * t650893);
-        let d2u1_j3_q2_q7 = ds_star_2_y_q7 * t1bb97c + ds_star_2_x_q7 * tbd5c8a;
-        let d2u2_j3_q2_q7 = -(ds_star_2_x_q7 * t1bb97c + ds_star_2_y_q7 * t650893);
-        let t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
-        let d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
-        let d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
-        let d2u1_j3_q4_q4 = d2s_star_2_y_q4_q4 * t240f38 + d2s_star_2_x_q4_q4 * t5bf904;
-        let d2u2_j3_q4_q4 = -(d2s_star_2_x_q4_q4 * t240f38 + g_2_y * d2s_star_2_y_q4_q4);
-        let tc81821 = tebffb4 * tbb04d9 + 0.000003673205103346574 * s_star_4_x * c4;
-        let d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
-        let d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
-        let d2u1_j3_q4_q5 = d2s_star_2_y_q4_q5 * t240f38 + d2s_star_2_x_q4_q5 * t5bf904;
-        let d2u2_j3_q4_q5 = -(d2s_star_2_x_q4_q5 * t240f38 + g_2_y * d2s_star_2_y_q4_q5);
-        let t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
-        let d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
-        let d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
-        let d2u1_j3_q4_q6 = d2s_star_2_y_q4_q6 * t240f38 + d2s_star_2_x_q4_q6 * t5bf904;
-        let d2u2_j3_q4_q6 = -(d2s_star_2_x_q4_q6 * t240f38 + g_2_y * d2s_star_2_y_q4_q6);
-        let t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
-        let d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
-        let d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
-        let d2u1_j3_q4_q7 = d2s_star_2_y_q4_q7 * t240f38 + d2s_star_2_x_q4_q7 * t5bf904;
-        let d2u2_j3_q4_q7 = -(d2s_star_2_x_q4_q7 * t240f38 + g_2_y * d2s_star_2_y_q4_q7);
-        let t928b68 = t02de1f * s5 + t738028 * t1023df;
-        let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-        let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-        let tb3de89 = -0.000003673205103346574 * d2s_star_3_y_q5_q5
-            - 0.9999999999865075 * tebffb4;
-        let d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
-        let d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
-        let d2u1_j3_q5_q5 = d2s_star_2_y_q5_q5 * t240f38 + d2s_star_2_x_q5_q5 * t5bf904;
-        let d2u2_j3_q5_q5 = -(d2s_star_2_x_q5_q5 * t240f38 + g_2_y * d2s_star_2_y_q5_q5);
-        let ta5b451 = t370950 * tfdaace + 0.000003673205103346574 * s_star_5_x * c5;
-        let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-        let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-        let td1e323 = -0.000003673205103346574 * d2s_star_3_y_q5_q6
-            - 0.9999999999865075 * ds_star_4_x_q6;
-        let d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
-        let d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
-        let d2u1_j3_q5_q6 = d2s_star_2_y_q5_q6 * t240f38 + d2s_star_2_x_q5_q6 * t5bf904;
-        let d2u2_j3_q5_q6 = -(d2s_star_2_x_q5_q6 * t240f38 + g_2_y * d2s_star_2_y_q5_q6);
-        let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-        let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-        let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-        let tb430af = -0.000003673205103346574 * d2s_star_3_y_q5_q7
-            - 0.9999999999865075 * ds_star_4_x_q7;
-        let d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
-        let d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
-        let d2u1_j3_q5_q7 = d2s_star_2_y_q5_q7 * t240f38 + d2s_star_2_x_q5_q7 * t5bf904;
-        let d2u2_j3_q5_q7 = -(d2s_star_2_x_q5_q7 * t240f38 + g_2_y * d2s_star_2_y_q5_q7);
-        let t07a145 = t983ed4 * s6 + c6 * t21c74c;
-        let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-        let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-        let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
-            - 0.9999999999865075 * t370950;
-        let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-        let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-        let tbd41f8 = -0.000003673205103346574 * d2s_star_3_y_q6_q6
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_4_y_q6_q6
-                    - 0.0000036732051033217936 * t370950);
-        let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
-        let d2u1_j3_q6_q6 = d2s_star_2_y_q6_q6 * t240f38 + d2s_star_2_x_q6_q6 * t5bf904;
-        let d2u2_j3_q6_q6 = -(d2s_star_2_x_q6_q6 * t240f38 + g_2_y * d2s_star_2_y_q6_q6);
-        let t0de70b = 0.000000002113745876720786 * t9c470f - 0.00057545 * t32a4a4;
-        let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-        let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-        let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
-            - 0.9999999999865075 * ds_star_5_x_q7;
-        let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-        let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-        let tdfdef0 = -0.000003673205103346574 * d2s_star_3_y_q6_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_4_y_q6_q7
-                    - 0.0000036732051033217936 * ds_star_5_x_q7);
-        let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
-        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
-        let d2u1_j3_q6_q7 = d2s_star_2_y_q6_q7 * t240f38 + d2s_star_2_x_q6_q7 * t5bf904;
-        let d2u2_j3_q6_q7 = -(d2s_star_2_x_q6_q7 * t240f38 + g_2_y * d2s_star_2_y_q6_q7);
-        let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
-            - 0.00057545 * t9c470f;
-        let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
-            - 0.000000002113745876720786 * t800523;
-        let t0b80e9 = 0.0005754499999922358 * c7
-            - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
-        let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-        let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-        let t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7
-            + 0.0000000021137458767065265 * c7;
-        let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
-            - 0.9999999999932537 * t8bce76;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-        let t5da11d = -0.000003673205103346574 * d2s_star_3_y_q7_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_4_y_q7_q7
-                    - 0.000003673205103346574 * t8bce76);
-        let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
-        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
-        let d2u1_j3_q7_q7 = d2s_star_2_y_q7_q7 * t240f38 + d2s_star_2_x_q7_q7 * t5bf904;
-        let d2u2_j3_q7_q7 = -(d2s_star_2_x_q7_q7 * t240f38 + g_2_y * d2s_star_2_y_q7_q7);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j3_q2, 0.0, du1_j3_q4, du1_j3_q5, du1_j3_q6, du1_j3_q7],
-                u2: [0.0, du2_j3_q2, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j3_q2_q2,
-                        0.0,
-                        d2u1_j3_q2_q4,
-                        d2u1_j3_q2_q5,
-                        d2u1_j3_q2_q6,
-                        d2u1_j3_q2_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u1_j3_q4_q4,
-                        d2u1_j3_q4_q5,
-                        d2u1_j3_q4_q6,
-                        d2u1_j3_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j3_q5_q5, d2u1_j3_q5_q6, d2u1_j3_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q6_q6, d2u1_j3_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j3_q2_q2,
-                        0.0,
-                        d2u2_j3_q2_q4,
-                        d2u2_j3_q2_q5,
-                        d2u2_j3_q2_q6,
-                        d2u2_j3_q2_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u2_j3_q4_q4,
-                        d2u2_j3_q4_q5,
-                        d2u2_j3_q4_q6,
-                        d2u2_j3_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j3_q5_q5, d2u2_j3_q5_q6, d2u2_j3_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q6_q6, d2u2_j3_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
+                let g_2_xn = g_2_x * g_2_inverse;
+                let g_2_yn = g_2_y * g_2_inverse;
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let dg_2_x_q2 = -0.9999999999932537 * c2;
+                let dg_2_y_q2 = -0.0000036732051033217936 * s2;
+                let dtheta_j3_q2 = g_2_xn * dg_2_y_q2 - g_2_yn * dg_2_x_q2;
+                gradient[1] = dtheta_j3_q2;
+                let dln_g_2_q2 = g_2_xn * dg_2_x_q2 + g_2_yn * dg_2_y_q2;
+                let t2a3c33 = -c4;
+                let tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
+                let tec24ac = 0.000003673205103346574 * s3;
+                let ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
+                let t3196bb = -0.000003673205103346574 * c3;
+                let ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let t1023df = -c5;
+                let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
+                let t5eea71 = 0.000003673205103346574 * s4;
+                let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
+                let t8e99ed = -0.000003673205103346574 * c4;
+                let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
+                let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
+                    - 0.9999999999865075 * s_star_4_x;
+                let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
+                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let t21c74c = -t993d1c;
+                let t370950 = s6 * t21c74c + c6 * t412bdc;
+                let tb742ab = 0.000003673205103346574 * s5;
+                let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
+                let tf1eeee = -0.000003673205103346574 * c5;
+                let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
+                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
+                    - 0.9999999999865075 * s_star_5_x;
+                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
+                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
+                let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_4_y_q6
+                            - 0.0000036732051033217936 * s_star_5_x);
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                let t800523 = c7 * c6;
+                let t8c5ac8 = s7 * s6;
+                let ds_star_5_x_q7 = 0.00057545 * t800523
+                    + 0.000000002113745876720786 * t8c5ac8;
+                let t32a4a4 = c7 * s6;
+                let t9c470f = s7 * c6;
+                let ds_star_5_y_q7 = 0.00057545 * t32a4a4
+                    - 0.000000002113745876720786 * t9c470f;
+                let t522fde = 0.0005754499999922358 * s7
+                    - 0.000003673205103346574 * ds_star_5_y_q7;
+                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
+                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
+                let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
+                    + 0.0000000021137458767065265 * s7;
+                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
+                    - 0.9999999999932537 * t1a6990;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
+                let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_4_y_q7
+                            - 0.000003673205103346574 * t1a6990);
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+                gradient[0] = 0.0;
+                gradient[2] = -1.0;
+                let d2g_2_x_q2_q2 = 0.9999999999932537 * s2;
+                let d2g_2_y_q2_q2 = -0.0000036732051033217936 * c2;
+                hessian[8] = g_2_xn * d2g_2_y_q2_q2 - g_2_yn * d2g_2_x_q2_q2
+                    - 2.0 * dln_g_2_q2 * dtheta_j3_q2;
+                let t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
+                let d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
+                let d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
+                hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let tc81821 = tebffb4 * tbb04d9
+                    + 0.000003673205103346574 * s_star_4_x * c4;
+                let d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
+                let d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[25] = d2theta_j3_q4_q5;
+                hessian[31] = d2theta_j3_q4_q5;
+                let t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
+                let d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
+                let d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[26] = d2theta_j3_q4_q6;
+                hessian[38] = d2theta_j3_q4_q6;
+                let t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
+                let d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
+                let d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
+                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+                hessian[27] = d2theta_j3_q4_q7;
+                hessian[45] = d2theta_j3_q4_q7;
+                let t928b68 = t02de1f * s5 + t738028 * t1023df;
+                let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
+                let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
+                let tb3de89 = -0.000003673205103346574 * d2s_star_3_y_q5_q5
+                    - 0.9999999999865075 * tebffb4;
+                let d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
+                let d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
+                hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let ta5b451 = t370950 * tfdaace
+                    + 0.000003673205103346574 * s_star_5_x * c5;
+                let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
+                let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
+                let td1e323 = -0.000003673205103346574 * d2s_star_3_y_q5_q6
+                    - 0.9999999999865075 * ds_star_4_x_q6;
+                let d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
+                let d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[33] = d2theta_j3_q5_q6;
+                hessian[39] = d2theta_j3_q5_q6;
+                let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
+                let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
+                let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
+                let tb430af = -0.000003673205103346574 * d2s_star_3_y_q5_q7
+                    - 0.9999999999865075 * ds_star_4_x_q7;
+                let d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
+                let d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
+                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+                hessian[34] = d2theta_j3_q5_q7;
+                hessian[46] = d2theta_j3_q5_q7;
+                let t07a145 = t983ed4 * s6 + c6 * t21c74c;
+                let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
+                let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
+                let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
+                    - 0.9999999999865075 * t370950;
+                let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
+                let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
+                let tbd41f8 = -0.000003673205103346574 * d2s_star_3_y_q6_q6
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_4_y_q6_q6
+                            - 0.0000036732051033217936 * t370950);
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
+                hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let t0de70b = 0.000000002113745876720786 * t9c470f
+                    - 0.00057545 * t32a4a4;
+                let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
+                let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
+                let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
+                    - 0.9999999999865075 * ds_star_5_x_q7;
+                let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
+                let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
+                let tdfdef0 = -0.000003673205103346574 * d2s_star_3_y_q6_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_4_y_q6_q7
+                            - 0.0000036732051033217936 * ds_star_5_x_q7);
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
+                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
+                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+                hessian[41] = d2theta_j3_q6_q7;
+                hessian[47] = d2theta_j3_q6_q7;
+                let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
+                    - 0.00057545 * t9c470f;
+                let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
+                    - 0.000000002113745876720786 * t800523;
+                let t0b80e9 = 0.0005754499999922358 * c7
+                    - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
+                let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
+                let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
+                let t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7
+                    + 0.0000000021137458767065265 * c7;
+                let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
+                    - 0.9999999999932537 * t8bce76;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
+                let t5da11d = -0.000003673205103346574 * d2s_star_3_y_q7_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_4_y_q7_q7
+                            - 0.000003673205103346574 * t8bce76);
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
+                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
+                hessian[48] = s_star_2_yn * d2s_star_2_x_q7_q7
+                    - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 9, 15);
+                ::swingarm::math::clear(hessian, 28, 3);
+                ::swingarm::math::clear(hessian, 35, 3);
+                ::swingarm::math::clear(hessian, 42, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_3_into`] as a `Swing`.
+    pub fn hessian_joint_3(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_3_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -1714,12 +1971,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_3_norm2) * 19.62,
         }
     }
-    /// Joint 4's swing angle (value only).
-    pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1753,20 +2018,41 @@ Joint 7
             - 0.000003673205103346574 * t68d4ef;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j4,
-            u2: u2_j4,
-            scale: ::swingarm::math::sqrt(s_star_3_norm2),
-        })
-    }
-    /// Joint 4's swing angle (with its gradient).
-    pub fn gradient_joint_4(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (value only): [`Self::value_joint_4_into`] as a `Swing`.
+    pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1793,86 +2079,123 @@ Joint 7
         let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
             - 0.000003673205103346574 * t7e32b9;
         let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
         let s_star_3_y = t6d873b * s4 + t2d0837 * c4;
         let t3708eb = c3 * s2;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
         let t47842c = s3 * g_2_y;
         let g_3_x = t47842c - 0.9999999999932537 * t3708eb;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
         let td34353 = 0.9999999999932537 * s3;
         let dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
         let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
         let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let t8c7de2 = -g_3_y;
-        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t8c7de2;
+        let u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
         let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
         let s_star_3_z = 0.9999999999932537 * t409128
             - 0.000003673205103346574 * t68d4ef;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
-            - 0.0000036732051033217936 * s3 * s2;
-        let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let du1_j4_q2 = s_star_3_y * dg_3_x_q2 - s_star_3_x * dg_3_y_q2;
-        let du2_j4_q2 = -(s_star_3_x * dg_3_x_q2 + s_star_3_y * dg_3_y_q2);
-        let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-        let du1_j4_q3 = s_star_3_y * dg_3_x_q3
-            + 0.000003673205103346574 * s_star_3_x * d2g_3_x_q3_q3;
-        let du2_j4_q3 = -(s_star_3_x * dg_3_x_q3
-            - 0.000003673205103346574 * s_star_3_y * d2g_3_x_q3_q3);
-        let tebffb4 = t738028 * tfdaace - t96d9bb;
-        let ds_star_3_y_q5 = s4 * tebffb4 - 0.000003673205103346574 * s_star_4_x * c4;
-        let ds_star_3_x_q5 = c4 * tebffb4 + 0.000003673205103346574 * s_star_4_x * s4;
-        let du1_j4_q5 = g_3_x * ds_star_3_y_q5 + ds_star_3_x_q5 * t8c7de2;
-        let du2_j4_q5 = -(g_3_x * ds_star_3_x_q5 + g_3_y * ds_star_3_y_q5);
-        let t370950 = c6 * t412bdc - t00481b;
-        let ds_star_4_x_q6 = c5 * t370950 + 0.000003673205103346574 * s_star_5_x * s5;
-        let ds_star_4_y_q6 = s5 * t370950 - 0.000003673205103346574 * s_star_5_x * c5;
-        let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-        let du1_j4_q6 = g_3_x * ds_star_3_y_q6 + ds_star_3_x_q6 * t8c7de2;
-        let du2_j4_q6 = -(g_3_x * ds_star_3_x_q6 + g_3_y * ds_star_3_y_q6);
-        let ta5379b = 0.00057545 * c7;
-        let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-        let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_5_y_q7
-                    + 0.0000000021137458767065265 * s7);
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-        let du1_j4_q7 = g_3_x * ds_star_3_y_q7 + ds_star_3_x_q7 * t8c7de2;
-        let du2_j4_q7 = -(g_3_x * ds_star_3_x_q7 + g_3_y * ds_star_3_y_q7);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j4_q2, du1_j4_q3, 0.0, du1_j4_q5, du1_j4_q6, du1_j4_q7],
-                u2: [0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, du2_j4_q7],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
-    }
-    /// Joint 4's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_4(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = g_3_y * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
+                    - 0.0000036732051033217936 * s3 * s2;
+                let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
+                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
+                    - 0.9999999999797612 * s2;
+                let dtheta_j4_q2 = g_3_xn * dg_3_y_q2 - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
+                let dg_3_y_q3 = -0.000003673205103346574 * d2g_3_x_q3_q3;
+                let dtheta_j4_q3 = g_3_xn * dg_3_y_q3 - g_3_yn * dg_3_x_q3;
+                gradient[2] = dtheta_j4_q3;
+                let tebffb4 = t738028 * tfdaace - t96d9bb;
+                let ds_star_3_x_q5 = c4 * tebffb4
+                    + 0.000003673205103346574 * s_star_4_x * s4;
+                let ds_star_3_y_q5 = s4 * tebffb4
+                    - 0.000003673205103346574 * s_star_4_x * c4;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let t370950 = c6 * t412bdc - t00481b;
+                let ds_star_4_x_q6 = c5 * t370950
+                    + 0.000003673205103346574 * s_star_5_x * s5;
+                let ds_star_4_y_q6 = s5 * t370950
+                    - 0.000003673205103346574 * s_star_5_x * c5;
+                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
+                    - 0.9999999999865075 * s_star_5_x;
+                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
+                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let ta5379b = 0.00057545 * c7;
+                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
+                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
+                let t522fde = 0.0005754499999922358 * s7
+                    - 0.000003673205103346574 * ds_star_5_y_q7;
+                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
+                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
+                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_5_y_q7
+                            + 0.0000000021137458767065265 * s7);
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient): [`Self::gradient_joint_4_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_4(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_4_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -1897,218 +2220,215 @@ Joint 7
         let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
             - 0.000003673205103346574 * t7e32b9;
         let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
         let s_star_3_y = t6d873b * s4 + t2d0837 * c4;
         let t3708eb = c3 * s2;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
         let g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
         let te65141 = s3 * s2;
         let dg_3_x_q3 = 0.9999999999932537 * te65141 + c3 * g_2_y;
         let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
         let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let t8c7de2 = -g_3_y;
-        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t8c7de2;
+        let u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
         let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
         let s_star_3_z = 0.9999999999932537 * t409128
             - 0.000003673205103346574 * t68d4ef;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        let t5bdf83 = c3 * c2;
-        let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
-            - 0.0000036732051033217936 * te65141;
-        let t3b1529 = s3 * c2;
-        let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
-            - 0.0000036732051033217936 * t3708eb;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let t253b53 = -dg_3_y_q2;
-        let du1_j4_q2 = s_star_3_y * dg_3_x_q2 + s_star_3_x * t253b53;
-        let du2_j4_q2 = -(s_star_3_x * dg_3_x_q2 + s_star_3_y * dg_3_y_q2);
-        let t5bf904 = -g_2_y;
-        let t764bec = 0.9999999999932537 * t3708eb;
-        let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-        let t3d5028 = 0.000003673205103346574 * d2g_3_x_q3_q3;
-        let du1_j4_q3 = s_star_3_y * dg_3_x_q3 + s_star_3_x * t3d5028;
-        let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
-        let du2_j4_q3 = -(s_star_3_x * dg_3_x_q3 + s_star_3_y * tcfbe5e);
-        let t1023df = -c5;
-        let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-        let t8e99ed = -0.000003673205103346574 * c4;
-        let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-        let t5eea71 = 0.000003673205103346574 * s4;
-        let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-        let du1_j4_q5 = g_3_x * ds_star_3_y_q5 + ds_star_3_x_q5 * t8c7de2;
-        let du2_j4_q5 = -(g_3_x * ds_star_3_x_q5 + g_3_y * ds_star_3_y_q5);
-        let t21c74c = -t993d1c;
-        let t370950 = s6 * t21c74c + c6 * t412bdc;
-        let tb742ab = 0.000003673205103346574 * s5;
-        let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-        let tf1eeee = -0.000003673205103346574 * c5;
-        let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-        let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-        let du1_j4_q6 = g_3_x * ds_star_3_y_q6 + ds_star_3_x_q6 * t8c7de2;
-        let du2_j4_q6 = -(g_3_x * ds_star_3_x_q6 + g_3_y * ds_star_3_y_q6);
-        let t800523 = c7 * c6;
-        let t8c5ac8 = s7 * s6;
-        let ds_star_5_x_q7 = 0.00057545 * t800523 + 0.000000002113745876720786 * t8c5ac8;
-        let t32a4a4 = c7 * s6;
-        let t9c470f = s7 * c6;
-        let ds_star_5_y_q7 = 0.00057545 * t32a4a4 - 0.000000002113745876720786 * t9c470f;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * ds_star_5_y_q7
-                    + 0.0000000021137458767065265 * s7);
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-        let du1_j4_q7 = g_3_x * ds_star_3_y_q7 + ds_star_3_x_q7 * t8c7de2;
-        let du2_j4_q7 = -(g_3_x * ds_star_3_x_q7 + g_3_y * ds_star_3_y_q7);
-        let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
-        let tf17785 = -0.9999999999932537 * te65141;
-        let d2g_3_y_q2_q2 = -0.000003673205103346574
-            * (tf17785 - 0.0000036732051033217936 * t5bdf83) - 0.9999999999797612 * c2;
-        let d2u1_j4_q2_q2 = s_star_3_y * d2g_3_x_q2_q2 - s_star_3_x * d2g_3_y_q2_q2;
-        let d2u2_j4_q2_q2 = -(s_star_3_x * d2g_3_x_q2_q2 + s_star_3_y * d2g_3_y_q2_q2);
-        let t0f2886 = 0.9999999999932537 * t5bdf83 + 0.0000036732051033217936 * te65141;
-        let t344839 = 0.000003673205103346574 * s_star_3_x;
-        let d2u1_j4_q2_q3 = s_star_3_y * d2g_3_x_q2_q3 + t0f2886 * t344839;
-        let t22167a = -0.000003673205103346574 * s_star_3_y;
-        let d2u2_j4_q2_q3 = -(s_star_3_x * d2g_3_x_q2_q3 + t0f2886 * t22167a);
-        let d2u1_j4_q2_q5 = ds_star_3_y_q5 * dg_3_x_q2 + ds_star_3_x_q5 * t253b53;
-        let d2u2_j4_q2_q5 = -(ds_star_3_x_q5 * dg_3_x_q2 + ds_star_3_y_q5 * dg_3_y_q2);
-        let d2u1_j4_q2_q6 = ds_star_3_y_q6 * dg_3_x_q2 + ds_star_3_x_q6 * t253b53;
-        let d2u2_j4_q2_q6 = -(ds_star_3_x_q6 * dg_3_x_q2 + ds_star_3_y_q6 * dg_3_y_q2);
-        let d2u1_j4_q2_q7 = ds_star_3_y_q7 * dg_3_x_q2 + ds_star_3_x_q7 * t253b53;
-        let d2u2_j4_q2_q7 = -(ds_star_3_x_q7 * dg_3_x_q2 + ds_star_3_y_q7 * dg_3_y_q2);
-        let t1393c5 = tf17785 + c3 * t5bf904;
-        let d2u1_j4_q3_q3 = s_star_3_y * d2g_3_x_q3_q3 + t1393c5 * t344839;
-        let d2u2_j4_q3_q3 = -(s_star_3_x * d2g_3_x_q3_q3 + t1393c5 * t22167a);
-        let d2u1_j4_q3_q5 = dg_3_x_q3 * ds_star_3_y_q5 + ds_star_3_x_q5 * t3d5028;
-        let d2u2_j4_q3_q5 = -(dg_3_x_q3 * ds_star_3_x_q5 + ds_star_3_y_q5 * tcfbe5e);
-        let d2u1_j4_q3_q6 = dg_3_x_q3 * ds_star_3_y_q6 + ds_star_3_x_q6 * t3d5028;
-        let d2u2_j4_q3_q6 = -(dg_3_x_q3 * ds_star_3_x_q6 + ds_star_3_y_q6 * tcfbe5e);
-        let d2u1_j4_q3_q7 = dg_3_x_q3 * ds_star_3_y_q7 + ds_star_3_x_q7 * t3d5028;
-        let d2u2_j4_q3_q7 = -(dg_3_x_q3 * ds_star_3_x_q7 + ds_star_3_y_q7 * tcfbe5e);
-        let t928b68 = t02de1f * s5 + t738028 * t1023df;
-        let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-        let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-        let d2u1_j4_q5_q5 = g_3_x * d2s_star_3_y_q5_q5 + d2s_star_3_x_q5_q5 * t8c7de2;
-        let d2u2_j4_q5_q5 = -(g_3_x * d2s_star_3_x_q5_q5 + g_3_y * d2s_star_3_y_q5_q5);
-        let ta5b451 = t370950 * tfdaace + 0.000003673205103346574 * s_star_5_x * c5;
-        let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-        let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-        let d2u1_j4_q5_q6 = g_3_x * d2s_star_3_y_q5_q6 + d2s_star_3_x_q5_q6 * t8c7de2;
-        let d2u2_j4_q5_q6 = -(g_3_x * d2s_star_3_x_q5_q6 + g_3_y * d2s_star_3_y_q5_q6);
-        let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-        let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-        let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-        let d2u1_j4_q5_q7 = g_3_x * d2s_star_3_y_q5_q7 + d2s_star_3_x_q5_q7 * t8c7de2;
-        let d2u2_j4_q5_q7 = -(g_3_x * d2s_star_3_x_q5_q7 + g_3_y * d2s_star_3_y_q5_q7);
-        let t07a145 = t983ed4 * s6 + c6 * t21c74c;
-        let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-        let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-        let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
-            - 0.9999999999865075 * t370950;
-        let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-        let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-        let d2u1_j4_q6_q6 = g_3_x * d2s_star_3_y_q6_q6 + d2s_star_3_x_q6_q6 * t8c7de2;
-        let d2u2_j4_q6_q6 = -(g_3_x * d2s_star_3_x_q6_q6 + g_3_y * d2s_star_3_y_q6_q6);
-        let t0de70b = 0.000000002113745876720786 * t9c470f - 0.00057545 * t32a4a4;
-        let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-        let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-        let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
-            - 0.9999999999865075 * ds_star_5_x_q7;
-        let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-        let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-        let d2u1_j4_q6_q7 = g_3_x * d2s_star_3_y_q6_q7 + d2s_star_3_x_q6_q7 * t8c7de2;
-        let d2u2_j4_q6_q7 = -(g_3_x * d2s_star_3_x_q6_q7 + g_3_y * d2s_star_3_y_q6_q7);
-        let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
-            - 0.00057545 * t9c470f;
-        let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
-            - 0.000000002113745876720786 * t800523;
-        let t0b80e9 = 0.0005754499999922358 * c7
-            - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
-        let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-        let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-        let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
-            - 0.9999999999932537
-                * (0.9999999999932537 * d2s_star_5_y_q7_q7
-                    + 0.0000000021137458767065265 * c7);
-        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-        let d2u1_j4_q7_q7 = g_3_x * d2s_star_3_y_q7_q7 + d2s_star_3_x_q7_q7 * t8c7de2;
-        let d2u2_j4_q7_q7 = -(g_3_x * d2s_star_3_x_q7_q7 + g_3_y * d2s_star_3_y_q7_q7);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j4_q2, du1_j4_q3, 0.0, du1_j4_q5, du1_j4_q6, du1_j4_q7],
-                u2: [0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, du2_j4_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j4_q2_q2,
-                        d2u1_j4_q2_q3,
-                        0.0,
-                        d2u1_j4_q2_q5,
-                        d2u1_j4_q2_q6,
-                        d2u1_j4_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j4_q3_q3,
-                        0.0,
-                        d2u1_j4_q3_q5,
-                        d2u1_j4_q3_q6,
-                        d2u1_j4_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j4_q5_q5, d2u1_j4_q5_q6, d2u1_j4_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q6_q6, d2u1_j4_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j4_q2_q2,
-                        d2u2_j4_q2_q3,
-                        0.0,
-                        d2u2_j4_q2_q5,
-                        d2u2_j4_q2_q6,
-                        d2u2_j4_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j4_q3_q3,
-                        0.0,
-                        d2u2_j4_q3_q5,
-                        d2u2_j4_q3_q6,
-                        d2u2_j4_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j4_q5_q5, d2u2_j4_q5_q6, d2u2_j4_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q6_q6, d2u2_j4_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = g_3_y * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let t5bdf83 = c3 * c2;
+                let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
+                    - 0.0000036732051033217936 * te65141;
+                let t3b1529 = s3 * c2;
+                let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
+                    - 0.0000036732051033217936 * t3708eb;
+                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
+                    - 0.9999999999797612 * s2;
+                let dtheta_j4_q2 = g_3_xn * dg_3_y_q2 - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * dg_3_y_q2;
+                let t5bf904 = -g_2_y;
+                let t764bec = 0.9999999999932537 * t3708eb;
+                let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
+                let dg_3_y_q3 = -0.000003673205103346574 * d2g_3_x_q3_q3;
+                let dtheta_j4_q3 = g_3_xn * dg_3_y_q3 - g_3_yn * dg_3_x_q3;
+                gradient[2] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * dg_3_x_q3 + g_3_yn * dg_3_y_q3;
+                let t1023df = -c5;
+                let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
+                let t5eea71 = 0.000003673205103346574 * s4;
+                let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
+                let t8e99ed = -0.000003673205103346574 * c4;
+                let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let t21c74c = -t993d1c;
+                let t370950 = s6 * t21c74c + c6 * t412bdc;
+                let tb742ab = 0.000003673205103346574 * s5;
+                let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
+                let tf1eeee = -0.000003673205103346574 * c5;
+                let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
+                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
+                    - 0.9999999999865075 * s_star_5_x;
+                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
+                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                let t800523 = c7 * c6;
+                let t8c5ac8 = s7 * s6;
+                let ds_star_5_x_q7 = 0.00057545 * t800523
+                    + 0.000000002113745876720786 * t8c5ac8;
+                let t32a4a4 = c7 * s6;
+                let t9c470f = s7 * c6;
+                let ds_star_5_y_q7 = 0.00057545 * t32a4a4
+                    - 0.000000002113745876720786 * t9c470f;
+                let t522fde = 0.0005754499999922358 * s7
+                    - 0.000003673205103346574 * ds_star_5_y_q7;
+                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
+                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
+                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * ds_star_5_y_q7
+                            + 0.0000000021137458767065265 * s7);
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+                let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
+                let tf17785 = -0.9999999999932537 * te65141;
+                let d2g_3_y_q2_q2 = -0.000003673205103346574
+                    * (tf17785 - 0.0000036732051033217936 * t5bdf83)
+                    - 0.9999999999797612 * c2;
+                hessian[8] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2g_3_y_q2_q3 = -0.000003673205103346574
+                    * (0.9999999999932537 * t5bdf83
+                        + 0.0000036732051033217936 * te65141);
+                let d2theta_j4_q2_q3 = g_3_xn * d2g_3_y_q2_q3 - g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[9] = d2theta_j4_q2_q3;
+                hessian[15] = d2theta_j4_q2_q3;
+                let d2g_3_y_q3_q3 = -0.000003673205103346574 * (tf17785 + c3 * t5bf904);
+                hessian[16] = g_3_xn * d2g_3_y_q3_q3 - g_3_yn * d2g_3_x_q3_q3
+                    - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let t928b68 = t02de1f * s5 + t738028 * t1023df;
+                let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
+                let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
+                hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let ta5b451 = t370950 * tfdaace
+                    + 0.000003673205103346574 * s_star_5_x * c5;
+                let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
+                let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[33] = d2theta_j4_q5_q6;
+                hessian[39] = d2theta_j4_q5_q6;
+                let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
+                let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
+                let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
+                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+                hessian[34] = d2theta_j4_q5_q7;
+                hessian[46] = d2theta_j4_q5_q7;
+                let t07a145 = t983ed4 * s6 + c6 * t21c74c;
+                let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
+                let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
+                let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
+                    - 0.9999999999865075 * t370950;
+                let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
+                let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
+                hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                let t0de70b = 0.000000002113745876720786 * t9c470f
+                    - 0.00057545 * t32a4a4;
+                let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
+                let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
+                let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
+                    - 0.9999999999865075 * ds_star_5_x_q7;
+                let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
+                let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
+                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+                hessian[41] = d2theta_j4_q6_q7;
+                hessian[47] = d2theta_j4_q6_q7;
+                let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
+                    - 0.00057545 * t9c470f;
+                let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
+                    - 0.000000002113745876720786 * t800523;
+                let t0b80e9 = 0.0005754499999922358 * c7
+                    - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
+                let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
+                let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
+                let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
+                    - 0.9999999999932537
+                        * (0.9999999999932537 * d2s_star_5_y_q7_q7
+                            + 0.0000000021137458767065265 * c7);
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
+                hessian[48] = s_star_3_yn * d2s_star_3_x_q7_q7
+                    - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 10, 5);
+                ::swingarm::math::clear(hessian, 17, 15);
+                ::swingarm::math::clear(hessian, 35, 4);
+                ::swingarm::math::clear(hessian, 42, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_4_into`] as a `Swing`.
+    pub fn hessian_joint_4(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_4_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -2152,12 +2472,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_4_norm2) * 19.62,
         }
     }
-    /// Joint 5's swing angle (value only).
-    pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -2190,20 +2518,41 @@ Joint 7
             - 0.000003673205103346574 * t7e32b9;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j5,
-            u2: u2_j5,
-            scale: ::swingarm::math::sqrt(s_star_4_norm2),
-        })
-    }
-    /// Joint 5's swing angle (with its gradient).
-    pub fn gradient_joint_5(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (value only): [`Self::value_joint_5_into`] as a `Swing`.
+    pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -2222,6 +2571,8 @@ Joint 7
         let tc82ca1 = t00481b + t983ed4 * c6 - 0.017163938894740445;
         let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
         let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
+        let tfdaace = -s5;
+        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
         let s_star_4_y = t738028 * s5 + t02de1f * c5;
         let t3708eb = c3 * s2;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
@@ -2237,76 +2588,107 @@ Joint 7
         let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
         let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
         let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let tbee6f4 = -s_star_4_x;
-        let u1_j5 = s_star_4_y * g_4_x + g_4_y * tbee6f4;
+        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
         let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
         let s_star_4_z = 0.9999999999932537 * tc82ca1
             - 0.000003673205103346574 * t7e32b9;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
-            - 0.0000036732051033217936 * s3 * s2;
-        let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-        let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-        let dg_4_y_q2 = 0.9999999999932537
-            * (0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3)
-            - 0.000003673205103346574 * d2g_4_x_q2_q4;
-        let du1_j5_q2 = s_star_4_y * dg_4_x_q2 + dg_4_y_q2 * tbee6f4;
-        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * dg_4_y_q2);
-        let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-        let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
-        let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
-        let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
-        let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-        let du1_j5_q3 = s_star_4_y * dg_4_x_q3 + dg_4_y_q3 * tbee6f4;
-        let du2_j5_q3 = -(s_star_4_x * dg_4_x_q3 + s_star_4_y * dg_4_y_q3);
-        let d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
-        let du1_j5_q4 = s_star_4_y * dg_4_x_q4
-            + 0.000003673205103346574 * s_star_4_x * d2g_4_x_q4_q4;
-        let du2_j5_q4 = -(s_star_4_x * dg_4_x_q4
-            - 0.000003673205103346574 * s_star_4_y * d2g_4_x_q4_q4);
-        let t370950 = c6 * t412bdc - t00481b;
-        let ds_star_4_y_q6 = s5 * t370950 - 0.000003673205103346574 * s_star_5_x * c5;
-        let ds_star_4_x_q6 = c5 * t370950 + 0.000003673205103346574 * s_star_5_x * s5;
-        let t0eb214 = -g_4_y;
-        let du1_j5_q6 = g_4_x * ds_star_4_y_q6 + ds_star_4_x_q6 * t0eb214;
-        let du2_j5_q6 = -(g_4_x * ds_star_4_x_q6 + g_4_y * ds_star_4_y_q6);
-        let ta5379b = 0.00057545 * c7;
-        let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-        let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * t0eb214;
-        let du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + g_4_y * ds_star_4_y_q7);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j5,
-                u2: u2_j5,
-                scale: ::swingarm::math::sqrt(s_star_4_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, du1_j5_q7],
-                u2: [0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, du2_j5_q7],
-            },
-            &Self::KNOWN_GRADIENT[4],
-        )
-    }
-    /// Joint 5's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_5(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_4_y * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
+                    - 0.0000036732051033217936 * s3 * s2;
+                let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
+                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
+                    - 0.9999999999797612 * s2;
+                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
+                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
+                let dg_4_y_q2 = 0.9999999999932537
+                    * (0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3)
+                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
+                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
+                let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
+                let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
+                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
+                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
+                    - 0.9999999999865075 * d2g_3_x_q3_q3;
+                let dtheta_j5_q3 = g_4_xn * dg_4_y_q3 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
+                let dg_4_y_q4 = -0.000003673205103346574 * d2g_4_x_q4_q4;
+                let dtheta_j5_q4 = g_4_xn * dg_4_y_q4 - g_4_yn * dg_4_x_q4;
+                gradient[3] = dtheta_j5_q4;
+                let t370950 = c6 * t412bdc - t00481b;
+                let ds_star_4_x_q6 = c5 * t370950
+                    + 0.000003673205103346574 * s_star_5_x * s5;
+                let ds_star_4_y_q6 = s5 * t370950
+                    - 0.000003673205103346574 * s_star_5_x * c5;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let ta5379b = 0.00057545 * c7;
+                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
+                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
+                let t522fde = 0.0005754499999922358 * s7
+                    - 0.000003673205103346574 * ds_star_5_y_q7;
+                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
+                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient): [`Self::gradient_joint_5_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_5(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_5_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -2324,6 +2706,8 @@ Joint 7
         let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
         let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
         let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
+        let tfdaace = -s5;
+        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
         let s_star_4_y = t738028 * s5 + t02de1f * c5;
         let t3708eb = c3 * s2;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
@@ -2337,201 +2721,192 @@ Joint 7
         let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
         let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
         let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let tbee6f4 = -s_star_4_x;
-        let u1_j5 = s_star_4_y * g_4_x + g_4_y * tbee6f4;
+        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
         let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
         let s_star_4_z = 0.9999999999932537 * tc82ca1
             - 0.000003673205103346574 * t7e32b9;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        let t5bdf83 = c3 * c2;
-        let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
-            - 0.0000036732051033217936 * te65141;
-        let t3b1529 = s3 * c2;
-        let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
-            - 0.0000036732051033217936 * t3708eb;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-        let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-        let dg_4_y_q2 = 0.9999999999932537
-            * (0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3)
-            - 0.000003673205103346574 * d2g_4_x_q2_q4;
-        let du1_j5_q2 = s_star_4_y * dg_4_x_q2 + dg_4_y_q2 * tbee6f4;
-        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * dg_4_y_q2);
-        let t5bf904 = -g_2_y;
-        let t764bec = 0.9999999999932537 * t3708eb;
-        let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-        let td23afc = -0.000003673205103346574 * s4;
-        let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-        let t8e99ed = -0.000003673205103346574 * c4;
-        let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-        let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-        let du1_j5_q3 = s_star_4_y * dg_4_x_q3 + dg_4_y_q3 * tbee6f4;
-        let du2_j5_q3 = -(s_star_4_x * dg_4_x_q3 + s_star_4_y * dg_4_y_q3);
-        let t2a3c33 = -c4;
-        let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-        let tfdf23e = 0.000003673205103346574 * s_star_4_x;
-        let du1_j5_q4 = s_star_4_y * dg_4_x_q4 + d2g_4_x_q4_q4 * tfdf23e;
-        let tdb26e9 = -0.000003673205103346574 * s_star_4_y;
-        let du2_j5_q4 = -(s_star_4_x * dg_4_x_q4 + d2g_4_x_q4_q4 * tdb26e9);
-        let t21c74c = -t993d1c;
-        let t370950 = s6 * t21c74c + c6 * t412bdc;
-        let tf1eeee = -0.000003673205103346574 * c5;
-        let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-        let tb742ab = 0.000003673205103346574 * s5;
-        let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-        let t0eb214 = -g_4_y;
-        let du1_j5_q6 = g_4_x * ds_star_4_y_q6 + ds_star_4_x_q6 * t0eb214;
-        let du2_j5_q6 = -(g_4_x * ds_star_4_x_q6 + g_4_y * ds_star_4_y_q6);
-        let t800523 = c7 * c6;
-        let t8c5ac8 = s7 * s6;
-        let ds_star_5_x_q7 = 0.00057545 * t800523 + 0.000000002113745876720786 * t8c5ac8;
-        let t32a4a4 = c7 * s6;
-        let t9c470f = s7 * c6;
-        let ds_star_5_y_q7 = 0.00057545 * t32a4a4 - 0.000000002113745876720786 * t9c470f;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * t0eb214;
-        let du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + g_4_y * ds_star_4_y_q7);
-        let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
-        let tf17785 = -0.9999999999932537 * te65141;
-        let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
-        let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f - 0.9999999999797612 * c2;
-        let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-        let d2g_4_y_q2_q2 = 0.9999999999932537
-            * (0.000003673205103297013 * c2 - 0.9999999999932537 * t1ba48f)
-            - 0.000003673205103346574 * (d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2);
-        let d2u1_j5_q2_q2 = s_star_4_y * d2g_4_x_q2_q2 + d2g_4_y_q2_q2 * tbee6f4;
-        let d2u2_j5_q2_q2 = -(s_star_4_x * d2g_4_x_q2_q2 + s_star_4_y * d2g_4_y_q2_q2);
-        let t0f2886 = 0.9999999999932537 * t5bdf83 + 0.0000036732051033217936 * te65141;
-        let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-        let d2g_4_y_q2_q3 = -0.000003673205103346574
-            * (d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed)
-            - 0.9999999999865075 * t0f2886;
-        let d2u1_j5_q2_q3 = s_star_4_y * d2g_4_x_q2_q3 + d2g_4_y_q2_q3 * tbee6f4;
-        let d2u2_j5_q2_q3 = -(s_star_4_x * d2g_4_x_q2_q3 + s_star_4_y * d2g_4_y_q2_q3);
-        let t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-        let d2u1_j5_q2_q4 = s_star_4_y * d2g_4_x_q2_q4 + t411fcc * tfdf23e;
-        let d2u2_j5_q2_q4 = -(s_star_4_x * d2g_4_x_q2_q4 + t411fcc * tdb26e9);
-        let tb87693 = -ds_star_4_x_q6;
-        let d2u1_j5_q2_q6 = ds_star_4_y_q6 * dg_4_x_q2 + dg_4_y_q2 * tb87693;
-        let d2u2_j5_q2_q6 = -(ds_star_4_x_q6 * dg_4_x_q2 + ds_star_4_y_q6 * dg_4_y_q2);
-        let t7cc0b1 = -ds_star_4_x_q7;
-        let d2u1_j5_q2_q7 = ds_star_4_y_q7 * dg_4_x_q2 + dg_4_y_q2 * t7cc0b1;
-        let d2u2_j5_q2_q7 = -(ds_star_4_x_q7 * dg_4_x_q2 + ds_star_4_y_q7 * dg_4_y_q2);
-        let t1393c5 = tf17785 + c3 * t5bf904;
-        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-        let d2g_4_y_q3_q3 = -0.000003673205103346574
-            * (d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed)
-            - 0.9999999999865075 * t1393c5;
-        let d2u1_j5_q3_q3 = s_star_4_y * d2g_4_x_q3_q3 + d2g_4_y_q3_q3 * tbee6f4;
-        let d2u2_j5_q3_q3 = -(s_star_4_x * d2g_4_x_q3_q3 + s_star_4_y * d2g_4_y_q3_q3);
-        let t118692 = dg_3_x_q3 * t2a3c33 + 0.000003673205103346574 * s4 * d2g_3_x_q3_q3;
-        let d2u1_j5_q3_q4 = s_star_4_y * d2g_4_x_q3_q4 + t118692 * tfdf23e;
-        let d2u2_j5_q3_q4 = -(s_star_4_x * d2g_4_x_q3_q4 + t118692 * tdb26e9);
-        let d2u1_j5_q3_q6 = ds_star_4_y_q6 * dg_4_x_q3 + dg_4_y_q3 * tb87693;
-        let d2u2_j5_q3_q6 = -(ds_star_4_x_q6 * dg_4_x_q3 + ds_star_4_y_q6 * dg_4_y_q3);
-        let d2u1_j5_q3_q7 = ds_star_4_y_q7 * dg_4_x_q3 + dg_4_y_q3 * t7cc0b1;
-        let d2u2_j5_q3_q7 = -(ds_star_4_x_q7 * dg_4_x_q3 + ds_star_4_y_q7 * dg_4_y_q3);
-        let t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
-        let d2u1_j5_q4_q4 = s_star_4_y * d2g_4_x_q4_q4 + t05e6dc * tfdf23e;
-        let d2u2_j5_q4_q4 = -(s_star_4_x * d2g_4_x_q4_q4 + t05e6dc * tdb26e9);
-        let te5ce33 = 0.000003673205103346574 * d2g_4_x_q4_q4;
-        let d2u1_j5_q4_q6 = dg_4_x_q4 * ds_star_4_y_q6 + ds_star_4_x_q6 * te5ce33;
-        let ta00c54 = -0.000003673205103346574 * d2g_4_x_q4_q4;
-        let d2u2_j5_q4_q6 = -(dg_4_x_q4 * ds_star_4_x_q6 + ds_star_4_y_q6 * ta00c54);
-        let d2u1_j5_q4_q7 = dg_4_x_q4 * ds_star_4_y_q7 + ds_star_4_x_q7 * te5ce33;
-        let d2u2_j5_q4_q7 = -(dg_4_x_q4 * ds_star_4_x_q7 + ds_star_4_y_q7 * ta00c54);
-        let t07a145 = t983ed4 * s6 + c6 * t21c74c;
-        let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-        let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-        let d2u1_j5_q6_q6 = g_4_x * d2s_star_4_y_q6_q6 + d2s_star_4_x_q6_q6 * t0eb214;
-        let d2u2_j5_q6_q6 = -(g_4_x * d2s_star_4_x_q6_q6 + g_4_y * d2s_star_4_y_q6_q6);
-        let t0de70b = 0.000000002113745876720786 * t9c470f - 0.00057545 * t32a4a4;
-        let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-        let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-        let d2u1_j5_q6_q7 = g_4_x * d2s_star_4_y_q6_q7 + d2s_star_4_x_q6_q7 * t0eb214;
-        let d2u2_j5_q6_q7 = -(g_4_x * d2s_star_4_x_q6_q7 + g_4_y * d2s_star_4_y_q6_q7);
-        let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
-            - 0.00057545 * t9c470f;
-        let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
-            - 0.000000002113745876720786 * t800523;
-        let t0b80e9 = 0.0005754499999922358 * c7
-            - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
-        let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-        let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-        let d2u1_j5_q7_q7 = g_4_x * d2s_star_4_y_q7_q7 + d2s_star_4_x_q7_q7 * t0eb214;
-        let d2u2_j5_q7_q7 = -(g_4_x * d2s_star_4_x_q7_q7 + g_4_y * d2s_star_4_y_q7_q7);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j5,
-                u2: u2_j5,
-                scale: ::swingarm::math::sqrt(s_star_4_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, du1_j5_q7],
-                u2: [0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, du2_j5_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j5_q2_q2,
-                        d2u1_j5_q2_q3,
-                        d2u1_j5_q2_q4,
-                        0.0,
-                        d2u1_j5_q2_q6,
-                        d2u1_j5_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j5_q3_q3,
-                        d2u1_j5_q3_q4,
-                        0.0,
-                        d2u1_j5_q3_q6,
-                        d2u1_j5_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j5_q4_q4, 0.0, d2u1_j5_q4_q6, d2u1_j5_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q6_q6, d2u1_j5_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j5_q2_q2,
-                        d2u2_j5_q2_q3,
-                        d2u2_j5_q2_q4,
-                        0.0,
-                        d2u2_j5_q2_q6,
-                        d2u2_j5_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j5_q3_q3,
-                        d2u2_j5_q3_q4,
-                        0.0,
-                        d2u2_j5_q3_q6,
-                        d2u2_j5_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j5_q4_q4, 0.0, d2u2_j5_q4_q6, d2u2_j5_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q6_q6, d2u2_j5_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[4],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_4_y * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let t5bdf83 = c3 * c2;
+                let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
+                    - 0.0000036732051033217936 * te65141;
+                let t3b1529 = s3 * c2;
+                let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
+                    - 0.0000036732051033217936 * t3708eb;
+                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
+                    - 0.9999999999797612 * s2;
+                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
+                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
+                let dg_4_y_q2 = 0.9999999999932537
+                    * (0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3)
+                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
+                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * dg_4_y_q2;
+                let t5bf904 = -g_2_y;
+                let t764bec = 0.9999999999932537 * t3708eb;
+                let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
+                let td23afc = -0.000003673205103346574 * s4;
+                let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
+                let t8e99ed = -0.000003673205103346574 * c4;
+                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
+                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
+                    - 0.9999999999865075 * d2g_3_x_q3_q3;
+                let dtheta_j5_q3 = g_4_xn * dg_4_y_q3 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * dg_4_y_q3;
+                let t2a3c33 = -c4;
+                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
+                let dg_4_y_q4 = -0.000003673205103346574 * d2g_4_x_q4_q4;
+                let dtheta_j5_q4 = g_4_xn * dg_4_y_q4 - g_4_yn * dg_4_x_q4;
+                gradient[3] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * dg_4_x_q4 + g_4_yn * dg_4_y_q4;
+                let t21c74c = -t993d1c;
+                let t370950 = s6 * t21c74c + c6 * t412bdc;
+                let tb742ab = 0.000003673205103346574 * s5;
+                let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
+                let tf1eeee = -0.000003673205103346574 * c5;
+                let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                let t800523 = c7 * c6;
+                let t8c5ac8 = s7 * s6;
+                let ds_star_5_x_q7 = 0.00057545 * t800523
+                    + 0.000000002113745876720786 * t8c5ac8;
+                let t32a4a4 = c7 * s6;
+                let t9c470f = s7 * c6;
+                let ds_star_5_y_q7 = 0.00057545 * t32a4a4
+                    - 0.000000002113745876720786 * t9c470f;
+                let t522fde = 0.0005754499999922358 * s7
+                    - 0.000003673205103346574 * ds_star_5_y_q7;
+                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
+                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+                let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
+                let tf17785 = -0.9999999999932537 * te65141;
+                let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
+                let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f
+                    - 0.9999999999797612 * c2;
+                let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
+                let d2g_4_y_q2_q2 = 0.9999999999932537
+                    * (0.000003673205103297013 * c2 - 0.9999999999932537 * t1ba48f)
+                    - 0.000003673205103346574
+                        * (d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2);
+                hessian[8] = g_4_xn * d2g_4_y_q2_q2 - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let t0f2886 = 0.9999999999932537 * t5bdf83
+                    + 0.0000036732051033217936 * te65141;
+                let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
+                let d2g_4_y_q2_q3 = -0.000003673205103346574
+                    * (d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed)
+                    - 0.9999999999865075 * t0f2886;
+                let d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[9] = d2theta_j5_q2_q3;
+                hessian[15] = d2theta_j5_q2_q3;
+                let d2g_4_y_q2_q4 = -0.000003673205103346574
+                    * (dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9);
+                let d2theta_j5_q2_q4 = g_4_xn * d2g_4_y_q2_q4 - g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[10] = d2theta_j5_q2_q4;
+                hessian[22] = d2theta_j5_q2_q4;
+                let t1393c5 = tf17785 + c3 * t5bf904;
+                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
+                let d2g_4_y_q3_q3 = -0.000003673205103346574
+                    * (d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed)
+                    - 0.9999999999865075 * t1393c5;
+                hessian[16] = g_4_xn * d2g_4_y_q3_q3 - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2g_4_y_q3_q4 = -0.000003673205103346574
+                    * (dg_3_x_q3 * t2a3c33
+                        + 0.000003673205103346574 * s4 * d2g_3_x_q3_q3);
+                let d2theta_j5_q3_q4 = g_4_xn * d2g_4_y_q3_q4 - g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[17] = d2theta_j5_q3_q4;
+                hessian[23] = d2theta_j5_q3_q4;
+                let d2g_4_y_q4_q4 = -0.000003673205103346574
+                    * (s4 * g_3_x + g_3_y * t2a3c33);
+                hessian[24] = g_4_xn * d2g_4_y_q4_q4 - g_4_yn * d2g_4_x_q4_q4
+                    - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                let t07a145 = t983ed4 * s6 + c6 * t21c74c;
+                let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
+                let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
+                hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let t0de70b = 0.000000002113745876720786 * t9c470f
+                    - 0.00057545 * t32a4a4;
+                let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
+                let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
+                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+                hessian[41] = d2theta_j5_q6_q7;
+                hessian[47] = d2theta_j5_q6_q7;
+                let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
+                    - 0.00057545 * t9c470f;
+                let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
+                    - 0.000000002113745876720786 * t800523;
+                let t0b80e9 = 0.0005754499999922358 * c7
+                    - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
+                let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
+                let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
+                hessian[48] = s_star_4_yn * d2s_star_4_x_q7_q7
+                    - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 11, 4);
+                ::swingarm::math::clear(hessian, 18, 4);
+                ::swingarm::math::clear(hessian, 25, 15);
+                ::swingarm::math::clear(hessian, 42, 5);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_5_into`] as a `Swing`.
+    pub fn hessian_joint_5(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_5_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -2574,12 +2949,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_5_norm2) * 19.62,
         }
     }
-    /// Joint 6's swing angle (value only).
-    pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -2611,20 +2994,41 @@ Joint 7
         let s_star_5_z = -0.9999999999932537 * ta7b2d8 - 0.00000010662725930310339;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j6,
-            u2: u2_j6,
-            scale: ::swingarm::math::sqrt(s_star_5_norm2),
-        })
-    }
-    /// Joint 6's swing angle (with its gradient).
-    pub fn gradient_joint_6(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (value only): [`Self::value_joint_6_into`] as a `Swing`.
+    pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -2636,6 +3040,7 @@ Joint 7
         let s_star_6_y = -0.00057545 * c7;
         let ta7b2d8 = s_star_6_y - 0.014184235055557314;
         let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
+        let s_star_5_x = t993d1c * c6 - t983ed4 * s6;
         let s_star_5_y = t993d1c * s6 + t983ed4 * c6;
         let t3708eb = c3 * s2;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
@@ -2657,83 +3062,115 @@ Joint 7
         let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
         let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
         let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-        let tda0092 = -s_star_5_x;
-        let u1_j6 = s_star_5_y * g_5_x + g_5_y * tda0092;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
         let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_z = -0.9999999999932537 * ta7b2d8 - 0.00000010662725930310339;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
-        let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
-            - 0.0000036732051033217936 * s3 * s2;
-        let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-        let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-        let ta72606 = 0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-        let dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 0.000003673205103346574 * d2g_4_x_q2_q4;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-        let dg_5_y_q2 = 0.9999999999932537
-            * (-0.9999999999932537 * d2g_4_x_q2_q4 - 0.000003673205103346574 * ta72606)
-            - 0.000003673205103346574 * d2g_5_x_q2_q5;
-        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + dg_5_y_q2 * tda0092;
-        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * dg_5_y_q2);
-        let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-        let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
-        let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
-        let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
-        let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-        let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-        let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-        let dg_5_y_q3 = 0.9999999999932537
-            * (0.0000036732051033217936 * d2g_3_x_q3_q3
-                - 0.9999999999932537 * d2g_4_x_q3_q4)
-            - 0.000003673205103346574 * d2g_5_x_q3_q5;
-        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + dg_5_y_q3 * tda0092;
-        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * dg_5_y_q3);
-        let d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
-        let ta00c54 = -0.000003673205103346574 * d2g_4_x_q4_q4;
-        let dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * ta00c54;
-        let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * ta00c54;
-        let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-        let du1_j6_q4 = s_star_5_y * dg_5_x_q4 + dg_5_y_q4 * tda0092;
-        let du2_j6_q4 = -(s_star_5_x * dg_5_x_q4 + s_star_5_y * dg_5_y_q4);
-        let d2g_5_x_q5_q5 = g_4_y * tfdaace - t38d1d1;
-        let du1_j6_q5 = s_star_5_y * dg_5_x_q5
-            + 0.000003673205103346574 * s_star_5_x * d2g_5_x_q5_q5;
-        let du2_j6_q5 = -(s_star_5_x * dg_5_x_q5
-            - 0.000003673205103346574 * s_star_5_y * d2g_5_x_q5_q5);
-        let ta5379b = 0.00057545 * c7;
-        let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-        let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-        let du1_j6_q7 = g_5_x * ds_star_5_y_q7 - g_5_y * ds_star_5_x_q7;
-        let du2_j6_q7 = -(g_5_x * ds_star_5_x_q7 + g_5_y * ds_star_5_y_q7);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j6,
-                u2: u2_j6,
-                scale: ::swingarm::math::sqrt(s_star_5_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, du1_j6_q7],
-                u2: [0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, du2_j6_q7],
-            },
-            &Self::KNOWN_GRADIENT[5],
-        )
-    }
-    /// Joint 6's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_6(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
+                    - 0.0000036732051033217936 * s3 * s2;
+                let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
+                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
+                    - 0.9999999999797612 * s2;
+                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
+                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
+                let ta72606 = 0.000003673205103297013 * s2
+                    - 0.9999999999932537 * d2g_3_x_q2_q3;
+                let dg_4_y_q2 = 0.9999999999932537 * ta72606
+                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
+                let dg_5_y_q2 = 0.9999999999932537
+                    * (-0.9999999999932537 * d2g_4_x_q2_q4
+                        - 0.000003673205103346574 * ta72606)
+                    - 0.000003673205103346574 * d2g_5_x_q2_q5;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
+                let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
+                let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
+                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
+                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
+                    - 0.9999999999865075 * d2g_3_x_q3_q3;
+                let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
+                let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
+                let dg_5_y_q3 = 0.9999999999932537
+                    * (0.0000036732051033217936 * d2g_3_x_q3_q3
+                        - 0.9999999999932537 * d2g_4_x_q3_q4)
+                    - 0.000003673205103346574 * d2g_5_x_q3_q5;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
+                let ta00c54 = -0.000003673205103346574 * d2g_4_x_q4_q4;
+                let dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * ta00c54;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * ta00c54;
+                let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
+                    - 0.9999999999865075 * d2g_4_x_q4_q4;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let d2g_5_x_q5_q5 = g_4_y * tfdaace - t38d1d1;
+                let dg_5_y_q5 = -0.000003673205103346574 * d2g_5_x_q5_q5;
+                let dtheta_j6_q5 = g_5_xn * dg_5_y_q5 - g_5_yn * dg_5_x_q5;
+                gradient[4] = dtheta_j6_q5;
+                let ta5379b = 0.00057545 * c7;
+                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
+                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient): [`Self::gradient_joint_6_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_6(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_6_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -2745,6 +3182,7 @@ Joint 7
         let s_star_6_y = -0.00057545 * c7;
         let ta7b2d8 = s_star_6_y - 0.014184235055557314;
         let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
+        let s_star_5_x = t993d1c * c6 - t983ed4 * s6;
         let s_star_5_y = t993d1c * s6 + t983ed4 * c6;
         let t3708eb = c3 * s2;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
@@ -2763,223 +3201,225 @@ Joint 7
         let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
         let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
         let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-        let tda0092 = -s_star_5_x;
-        let u1_j6 = s_star_5_y * g_5_x + g_5_y * tda0092;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
         let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_z = -0.9999999999932537 * ta7b2d8 - 0.00000010662725930310339;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
-        let t5bdf83 = c3 * c2;
-        let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
-            - 0.0000036732051033217936 * te65141;
-        let t3b1529 = s3 * c2;
-        let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
-            - 0.0000036732051033217936 * t3708eb;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-        let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-        let ta72606 = 0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-        let dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 0.000003673205103346574 * d2g_4_x_q2_q4;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-        let dg_5_y_q2 = 0.9999999999932537
-            * (-0.9999999999932537 * d2g_4_x_q2_q4 - 0.000003673205103346574 * ta72606)
-            - 0.000003673205103346574 * d2g_5_x_q2_q5;
-        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + dg_5_y_q2 * tda0092;
-        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * dg_5_y_q2);
-        let t5bf904 = -g_2_y;
-        let t764bec = 0.9999999999932537 * t3708eb;
-        let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-        let td23afc = -0.000003673205103346574 * s4;
-        let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-        let t8e99ed = -0.000003673205103346574 * c4;
-        let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-        let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-        let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-        let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-        let dg_5_y_q3 = 0.9999999999932537
-            * (0.0000036732051033217936 * d2g_3_x_q3_q3
-                - 0.9999999999932537 * d2g_4_x_q3_q4)
-            - 0.000003673205103346574 * d2g_5_x_q3_q5;
-        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + dg_5_y_q3 * tda0092;
-        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * dg_5_y_q3);
-        let t2a3c33 = -c4;
-        let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-        let tae5792 = -0.000003673205103346574 * s5;
-        let dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
-        let tf1eeee = -0.000003673205103346574 * c5;
-        let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
-        let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-        let du1_j6_q4 = s_star_5_y * dg_5_x_q4 + dg_5_y_q4 * tda0092;
-        let du2_j6_q4 = -(s_star_5_x * dg_5_x_q4 + s_star_5_y * dg_5_y_q4);
-        let t1023df = -c5;
-        let d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-        let t1a11d5 = 0.000003673205103346574 * s_star_5_x;
-        let du1_j6_q5 = s_star_5_y * dg_5_x_q5 + d2g_5_x_q5_q5 * t1a11d5;
-        let t425b49 = -0.000003673205103346574 * s_star_5_y;
-        let du2_j6_q5 = -(s_star_5_x * dg_5_x_q5 + d2g_5_x_q5_q5 * t425b49);
-        let ta5379b = 0.00057545 * c7;
-        let tcb155b = -0.000000002113745876720786 * c6;
-        let ds_star_5_y_q7 = s6 * ta5379b + s7 * tcb155b;
-        let tab050b = 0.000000002113745876720786 * s6;
-        let ds_star_5_x_q7 = c6 * ta5379b + s7 * tab050b;
-        let tb78a9c = -ds_star_5_x_q7;
-        let du1_j6_q7 = g_5_x * ds_star_5_y_q7 + g_5_y * tb78a9c;
-        let du2_j6_q7 = -(g_5_x * ds_star_5_x_q7 + g_5_y * ds_star_5_y_q7);
-        let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
-        let tf17785 = -0.9999999999932537 * te65141;
-        let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
-        let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f - 0.9999999999797612 * c2;
-        let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-        let t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
-        let t7eeec0 = 0.000003673205103297013 * c2 - 0.9999999999932537 * t1ba48f;
-        let d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0
-            - 0.000003673205103346574 * t527c62;
-        let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
-        let d2g_5_y_q2_q2 = 0.9999999999932537
-            * (-0.9999999999932537 * t527c62 - 0.000003673205103346574 * t7eeec0)
-            - 0.000003673205103346574 * (d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2);
-        let d2u1_j6_q2_q2 = s_star_5_y * d2g_5_x_q2_q2 + d2g_5_y_q2_q2 * tda0092;
-        let d2u2_j6_q2_q2 = -(s_star_5_x * d2g_5_x_q2_q2 + s_star_5_y * d2g_5_y_q2_q2);
-        let t0f2886 = 0.9999999999932537 * t5bdf83 + 0.0000036732051033217936 * te65141;
-        let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-        let tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
-        let d2g_4_y_q2_q3 = -0.000003673205103346574 * tf97fa4
-            - 0.9999999999865075 * t0f2886;
-        let d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
-        let d2g_5_y_q2_q3 = 0.9999999999932537
-            * (0.0000036732051033217936 * t0f2886 - 0.9999999999932537 * tf97fa4)
-            - 0.000003673205103346574 * (d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3);
-        let d2u1_j6_q2_q3 = s_star_5_y * d2g_5_x_q2_q3 + d2g_5_y_q2_q3 * tda0092;
-        let d2u2_j6_q2_q3 = -(s_star_5_x * d2g_5_x_q2_q3 + s_star_5_y * d2g_5_y_q2_q3);
-        let t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-        let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
-        let d2g_5_y_q2_q4 = -0.000003673205103346574
-            * (d2g_4_x_q2_q4 * tfdaace + t411fcc * tf1eeee)
-            - 0.9999999999865075 * t411fcc;
-        let d2u1_j6_q2_q4 = s_star_5_y * d2g_5_x_q2_q4 + d2g_5_y_q2_q4 * tda0092;
-        let d2u2_j6_q2_q4 = -(s_star_5_x * d2g_5_x_q2_q4 + s_star_5_y * d2g_5_y_q2_q4);
-        let t8fef29 = dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace;
-        let d2u1_j6_q2_q5 = s_star_5_y * d2g_5_x_q2_q5 + t8fef29 * t1a11d5;
-        let d2u2_j6_q2_q5 = -(s_star_5_x * d2g_5_x_q2_q5 + t8fef29 * t425b49);
-        let d2u1_j6_q2_q7 = ds_star_5_y_q7 * dg_5_x_q2 + dg_5_y_q2 * tb78a9c;
-        let d2u2_j6_q2_q7 = -(ds_star_5_x_q7 * dg_5_x_q2 + ds_star_5_y_q7 * dg_5_y_q2);
-        let t1393c5 = tf17785 + c3 * t5bf904;
-        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-        let t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
-        let d2g_4_y_q3_q3 = -0.000003673205103346574 * t8efa1d
-            - 0.9999999999865075 * t1393c5;
-        let d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
-        let d2g_5_y_q3_q3 = 0.9999999999932537
-            * (0.0000036732051033217936 * t1393c5 - 0.9999999999932537 * t8efa1d)
-            - 0.000003673205103346574 * (d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3);
-        let d2u1_j6_q3_q3 = s_star_5_y * d2g_5_x_q3_q3 + d2g_5_y_q3_q3 * tda0092;
-        let d2u2_j6_q3_q3 = -(s_star_5_x * d2g_5_x_q3_q3 + s_star_5_y * d2g_5_y_q3_q3);
-        let t118692 = dg_3_x_q3 * t2a3c33 + 0.000003673205103346574 * s4 * d2g_3_x_q3_q3;
-        let d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
-        let d2g_5_y_q3_q4 = -0.000003673205103346574
-            * (d2g_4_x_q3_q4 * tfdaace + t118692 * tf1eeee)
-            - 0.9999999999865075 * t118692;
-        let d2u1_j6_q3_q4 = s_star_5_y * d2g_5_x_q3_q4 + d2g_5_y_q3_q4 * tda0092;
-        let d2u2_j6_q3_q4 = -(s_star_5_x * d2g_5_x_q3_q4 + s_star_5_y * d2g_5_y_q3_q4);
-        let tcb4947 = dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace;
-        let d2u1_j6_q3_q5 = s_star_5_y * d2g_5_x_q3_q5 + tcb4947 * t1a11d5;
-        let d2u2_j6_q3_q5 = -(s_star_5_x * d2g_5_x_q3_q5 + tcb4947 * t425b49);
-        let d2u1_j6_q3_q7 = ds_star_5_y_q7 * dg_5_x_q3 + dg_5_y_q3 * tb78a9c;
-        let d2u2_j6_q3_q7 = -(ds_star_5_x_q7 * dg_5_x_q3 + ds_star_5_y_q7 * dg_5_y_q3);
-        let t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
-        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
-        let d2g_5_y_q4_q4 = -0.000003673205103346574
-            * (d2g_4_x_q4_q4 * tfdaace + t05e6dc * tf1eeee)
-            - 0.9999999999865075 * t05e6dc;
-        let d2u1_j6_q4_q4 = s_star_5_y * d2g_5_x_q4_q4 + d2g_5_y_q4_q4 * tda0092;
-        let d2u2_j6_q4_q4 = -(s_star_5_x * d2g_5_x_q4_q4 + s_star_5_y * d2g_5_y_q4_q4);
-        let t84a619 = dg_4_x_q4 * t1023df + 0.000003673205103346574 * s5 * d2g_4_x_q4_q4;
-        let d2u1_j6_q4_q5 = s_star_5_y * d2g_5_x_q4_q5 + t84a619 * t1a11d5;
-        let d2u2_j6_q4_q5 = -(s_star_5_x * d2g_5_x_q4_q5 + t84a619 * t425b49);
-        let d2u1_j6_q4_q7 = ds_star_5_y_q7 * dg_5_x_q4 + dg_5_y_q4 * tb78a9c;
-        let d2u2_j6_q4_q7 = -(ds_star_5_x_q7 * dg_5_x_q4 + ds_star_5_y_q7 * dg_5_y_q4);
-        let t5d2b6d = s5 * g_4_x + g_4_y * t1023df;
-        let d2u1_j6_q5_q5 = s_star_5_y * d2g_5_x_q5_q5 + t5d2b6d * t1a11d5;
-        let d2u2_j6_q5_q5 = -(s_star_5_x * d2g_5_x_q5_q5 + t5d2b6d * t425b49);
-        let d2u1_j6_q5_q7 = dg_5_x_q5 * ds_star_5_y_q7
-            + 0.000003673205103346574 * ds_star_5_x_q7 * d2g_5_x_q5_q5;
-        let d2u2_j6_q5_q7 = -(dg_5_x_q5 * ds_star_5_x_q7
-            - 0.000003673205103346574 * ds_star_5_y_q7 * d2g_5_x_q5_q5);
-        let t0fedbc = -0.00057545 * s7;
-        let d2s_star_5_y_q7_q7 = s6 * t0fedbc + c7 * tcb155b;
-        let d2s_star_5_x_q7_q7 = c6 * t0fedbc + c7 * tab050b;
-        let d2u1_j6_q7_q7 = g_5_x * d2s_star_5_y_q7_q7 - g_5_y * d2s_star_5_x_q7_q7;
-        let d2u2_j6_q7_q7 = -(g_5_x * d2s_star_5_x_q7_q7 + g_5_y * d2s_star_5_y_q7_q7);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j6,
-                u2: u2_j6,
-                scale: ::swingarm::math::sqrt(s_star_5_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, du1_j6_q7],
-                u2: [0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, du2_j6_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j6_q2_q2,
-                        d2u1_j6_q2_q3,
-                        d2u1_j6_q2_q4,
-                        d2u1_j6_q2_q5,
-                        0.0,
-                        d2u1_j6_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j6_q3_q3,
-                        d2u1_j6_q3_q4,
-                        d2u1_j6_q3_q5,
-                        0.0,
-                        d2u1_j6_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j6_q4_q4, d2u1_j6_q4_q5, 0.0, d2u1_j6_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j6_q5_q5, 0.0, d2u1_j6_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j6_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j6_q2_q2,
-                        d2u2_j6_q2_q3,
-                        d2u2_j6_q2_q4,
-                        d2u2_j6_q2_q5,
-                        0.0,
-                        d2u2_j6_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j6_q3_q3,
-                        d2u2_j6_q3_q4,
-                        d2u2_j6_q3_q5,
-                        0.0,
-                        d2u2_j6_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j6_q4_q4, d2u2_j6_q4_q5, 0.0, d2u2_j6_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j6_q5_q5, 0.0, d2u2_j6_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j6_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[5],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let t5bdf83 = c3 * c2;
+                let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
+                    - 0.0000036732051033217936 * te65141;
+                let t3b1529 = s3 * c2;
+                let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
+                    - 0.0000036732051033217936 * t3708eb;
+                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
+                    - 0.9999999999797612 * s2;
+                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
+                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
+                let ta72606 = 0.000003673205103297013 * s2
+                    - 0.9999999999932537 * d2g_3_x_q2_q3;
+                let dg_4_y_q2 = 0.9999999999932537 * ta72606
+                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
+                let dg_5_y_q2 = 0.9999999999932537
+                    * (-0.9999999999932537 * d2g_4_x_q2_q4
+                        - 0.000003673205103346574 * ta72606)
+                    - 0.000003673205103346574 * d2g_5_x_q2_q5;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+                let t5bf904 = -g_2_y;
+                let t764bec = 0.9999999999932537 * t3708eb;
+                let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
+                let td23afc = -0.000003673205103346574 * s4;
+                let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
+                let t8e99ed = -0.000003673205103346574 * c4;
+                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
+                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
+                    - 0.9999999999865075 * d2g_3_x_q3_q3;
+                let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
+                let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
+                let dg_5_y_q3 = 0.9999999999932537
+                    * (0.0000036732051033217936 * d2g_3_x_q3_q3
+                        - 0.9999999999932537 * d2g_4_x_q3_q4)
+                    - 0.000003673205103346574 * d2g_5_x_q3_q5;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * dg_5_y_q3;
+                let t2a3c33 = -c4;
+                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
+                let tae5792 = -0.000003673205103346574 * s5;
+                let dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
+                let tf1eeee = -0.000003673205103346574 * c5;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
+                let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
+                    - 0.9999999999865075 * d2g_4_x_q4_q4;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
+                let t1023df = -c5;
+                let d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
+                let dg_5_y_q5 = -0.000003673205103346574 * d2g_5_x_q5_q5;
+                let dtheta_j6_q5 = g_5_xn * dg_5_y_q5 - g_5_yn * dg_5_x_q5;
+                gradient[4] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * dg_5_x_q5 + g_5_yn * dg_5_y_q5;
+                let ta5379b = 0.00057545 * c7;
+                let tab050b = 0.000000002113745876720786 * s6;
+                let ds_star_5_x_q7 = c6 * ta5379b + s7 * tab050b;
+                let tcb155b = -0.000000002113745876720786 * c6;
+                let ds_star_5_y_q7 = s6 * ta5379b + s7 * tcb155b;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+                let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
+                let tf17785 = -0.9999999999932537 * te65141;
+                let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
+                let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f
+                    - 0.9999999999797612 * c2;
+                let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
+                let t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
+                let t7eeec0 = 0.000003673205103297013 * c2
+                    - 0.9999999999932537 * t1ba48f;
+                let d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0
+                    - 0.000003673205103346574 * t527c62;
+                let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
+                let d2g_5_y_q2_q2 = 0.9999999999932537
+                    * (-0.9999999999932537 * t527c62 - 0.000003673205103346574 * t7eeec0)
+                    - 0.000003673205103346574
+                        * (d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2);
+                hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let t0f2886 = 0.9999999999932537 * t5bdf83
+                    + 0.0000036732051033217936 * te65141;
+                let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
+                let tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
+                let d2g_4_y_q2_q3 = -0.000003673205103346574 * tf97fa4
+                    - 0.9999999999865075 * t0f2886;
+                let d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
+                let d2g_5_y_q2_q3 = 0.9999999999932537
+                    * (0.0000036732051033217936 * t0f2886 - 0.9999999999932537 * tf97fa4)
+                    - 0.000003673205103346574
+                        * (d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3);
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[9] = d2theta_j6_q2_q3;
+                hessian[15] = d2theta_j6_q2_q3;
+                let t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
+                let d2g_5_y_q2_q4 = -0.000003673205103346574
+                    * (d2g_4_x_q2_q4 * tfdaace + t411fcc * tf1eeee)
+                    - 0.9999999999865075 * t411fcc;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[10] = d2theta_j6_q2_q4;
+                hessian[22] = d2theta_j6_q2_q4;
+                let d2g_5_y_q2_q5 = -0.000003673205103346574
+                    * (dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace);
+                let d2theta_j6_q2_q5 = g_5_xn * d2g_5_y_q2_q5 - g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[11] = d2theta_j6_q2_q5;
+                hessian[29] = d2theta_j6_q2_q5;
+                let t1393c5 = tf17785 + c3 * t5bf904;
+                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
+                let t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
+                let d2g_4_y_q3_q3 = -0.000003673205103346574 * t8efa1d
+                    - 0.9999999999865075 * t1393c5;
+                let d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
+                let d2g_5_y_q3_q3 = 0.9999999999932537
+                    * (0.0000036732051033217936 * t1393c5 - 0.9999999999932537 * t8efa1d)
+                    - 0.000003673205103346574
+                        * (d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3);
+                hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let t118692 = dg_3_x_q3 * t2a3c33
+                    + 0.000003673205103346574 * s4 * d2g_3_x_q3_q3;
+                let d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
+                let d2g_5_y_q3_q4 = -0.000003673205103346574
+                    * (d2g_4_x_q3_q4 * tfdaace + t118692 * tf1eeee)
+                    - 0.9999999999865075 * t118692;
+                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[17] = d2theta_j6_q3_q4;
+                hessian[23] = d2theta_j6_q3_q4;
+                let d2g_5_y_q3_q5 = -0.000003673205103346574
+                    * (dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace);
+                let d2theta_j6_q3_q5 = g_5_xn * d2g_5_y_q3_q5 - g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[18] = d2theta_j6_q3_q5;
+                hessian[30] = d2theta_j6_q3_q5;
+                let t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
+                let d2g_5_y_q4_q4 = -0.000003673205103346574
+                    * (d2g_4_x_q4_q4 * tfdaace + t05e6dc * tf1eeee)
+                    - 0.9999999999865075 * t05e6dc;
+                hessian[24] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_y_q4_q5 = -0.000003673205103346574
+                    * (dg_4_x_q4 * t1023df
+                        + 0.000003673205103346574 * s5 * d2g_4_x_q4_q4);
+                let d2theta_j6_q4_q5 = g_5_xn * d2g_5_y_q4_q5 - g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[25] = d2theta_j6_q4_q5;
+                hessian[31] = d2theta_j6_q4_q5;
+                let d2g_5_y_q5_q5 = -0.000003673205103346574
+                    * (s5 * g_4_x + g_4_y * t1023df);
+                hessian[32] = g_5_xn * d2g_5_y_q5_q5 - g_5_yn * d2g_5_x_q5_q5
+                    - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                let t0fedbc = -0.00057545 * s7;
+                let d2s_star_5_x_q7_q7 = c6 * t0fedbc + c7 * tab050b;
+                let d2s_star_5_y_q7_q7 = s6 * t0fedbc + c7 * tcb155b;
+                hessian[48] = s_star_5_yn * d2s_star_5_x_q7_q7
+                    - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 12, 3);
+                ::swingarm::math::clear(hessian, 19, 3);
+                ::swingarm::math::clear(hessian, 26, 3);
+                ::swingarm::math::clear(hessian, 33, 15);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_6_into`] as a `Swing`.
+    pub fn hessian_joint_6(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_6_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 7's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -3019,12 +3459,20 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_6_norm2) * 19.62,
         }
     }
-    /// Joint 7's swing angle (value only).
-    pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 7's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_7`,
+    /// `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_7/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -3053,20 +3501,41 @@ Joint 7
         let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j7,
-            u2: u2_j7,
-            scale: ::swingarm::math::sqrt(s_star_6_norm2),
-        })
-    }
-    /// Joint 7's swing angle (with its gradient).
-    pub fn gradient_joint_7(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j7,
+                u2_j7,
+                s_star_6_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (value only): [`Self::value_joint_7_into`] as a `Swing`.
+    pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_7_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 7's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -3095,108 +3564,135 @@ Joint 7
         let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
         let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
         let g_6_x = t51cdd9 + s6 * g_5_y;
-        let tfc0a70 = -0.00057545 * c7;
         let ta04ab9 = -s6;
         let dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
         let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
         let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
-        let t0fedbc = -0.00057545 * s7;
-        let u1_j7 = g_6_x * tfc0a70 + g_6_y * t0fedbc;
-        let t491d0d = 0.00057545 * s7;
-        let u2_j7 = -(g_6_x * t491d0d + g_6_y * tfc0a70);
+        let tfc0a70 = -0.00057545 * c7;
+        let u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
+        let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
-        let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
-            - 0.0000036732051033217936 * s3 * s2;
-        let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-        let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-        let ta72606 = 0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-        let dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 0.000003673205103346574 * d2g_4_x_q2_q4;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-        let t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4
-            - 0.000003673205103346574 * ta72606;
-        let dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-            - 0.000003673205103346574 * d2g_5_x_q2_q5;
-        let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-        let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-        let dg_6_y_q2 = -0.000003673205103346574 * d2g_6_x_q2_q6
-            - 0.9999999999932537
-                * (-0.9999999999932537 * d2g_5_x_q2_q5
-                    - 0.000003673205103346574 * t7c3a75);
-        let du1_j7_q2 = dg_6_x_q2 * tfc0a70 + dg_6_y_q2 * t0fedbc;
-        let du2_j7_q2 = -(dg_6_x_q2 * t491d0d + dg_6_y_q2 * tfc0a70);
-        let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-        let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
-        let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
-        let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
-        let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-        let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-        let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-        let tfb6dc0 = 0.0000036732051033217936 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4;
-        let dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-            - 0.000003673205103346574 * d2g_5_x_q3_q5;
-        let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-        let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-        let dg_6_y_q3 = -0.000003673205103346574 * d2g_6_x_q3_q6
-            - 0.9999999999932537
-                * (-0.9999999999932537 * d2g_5_x_q3_q5
-                    - 0.000003673205103346574 * tfb6dc0);
-        let du1_j7_q3 = dg_6_x_q3 * tfc0a70 + dg_6_y_q3 * t0fedbc;
-        let du2_j7_q3 = -(dg_6_x_q3 * t491d0d + dg_6_y_q3 * tfc0a70);
-        let d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
-        let ta00c54 = -0.000003673205103346574 * d2g_4_x_q4_q4;
-        let dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * ta00c54;
-        let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * ta00c54;
-        let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-        let dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-        let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-        let dg_6_y_q4 = -0.000003673205103346574 * d2g_6_x_q4_q6
-            - 0.9999999999932537
-                * (0.0000036732051033217936 * d2g_4_x_q4_q4
-                    - 0.9999999999932537 * d2g_5_x_q4_q5);
-        let du1_j7_q4 = dg_6_x_q4 * tfc0a70 + dg_6_y_q4 * t0fedbc;
-        let du2_j7_q4 = -(dg_6_x_q4 * t491d0d + dg_6_y_q4 * tfc0a70);
-        let d2g_5_x_q5_q5 = g_4_y * tfdaace - t38d1d1;
-        let t3c79c9 = -0.000003673205103346574 * d2g_5_x_q5_q5;
-        let dg_6_x_q5 = c6 * dg_5_x_q5 + s6 * t3c79c9;
-        let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + c6 * t3c79c9;
-        let dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-            - 0.000003673205103346574 * d2g_6_x_q5_q6;
-        let du1_j7_q5 = dg_6_x_q5 * tfc0a70 + dg_6_y_q5 * t0fedbc;
-        let du2_j7_q5 = -(dg_6_x_q5 * t491d0d + dg_6_y_q5 * tfc0a70);
-        let d2g_6_x_q6_q6 = g_5_y * ta04ab9 - t51cdd9;
-        let t287130 = 0.000000002113745876720786 * d2g_6_x_q6_q6;
-        let du1_j7_q6 = dg_6_x_q6 * tfc0a70 + s7 * t287130;
-        let du2_j7_q6 = -(dg_6_x_q6 * t491d0d + c7 * t287130);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j7,
-                u2: u2_j7,
-                scale: ::swingarm::math::sqrt(s_star_6_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6, 0.0],
-                u2: [0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[6],
-        )
-    }
-    /// Joint 7's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_7(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j7,
+                u2_j7,
+                s_star_6_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_6_y * g_6_inverse;
+                let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
+                    - 0.0000036732051033217936 * s3 * s2;
+                let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
+                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
+                    - 0.9999999999797612 * s2;
+                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
+                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
+                let ta72606 = 0.000003673205103297013 * s2
+                    - 0.9999999999932537 * d2g_3_x_q2_q3;
+                let dg_4_y_q2 = 0.9999999999932537 * ta72606
+                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
+                let t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4
+                    - 0.000003673205103346574 * ta72606;
+                let dg_5_y_q2 = 0.9999999999932537 * t7c3a75
+                    - 0.000003673205103346574 * d2g_5_x_q2_q5;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
+                let dg_6_y_q2 = -0.000003673205103346574 * d2g_6_x_q2_q6
+                    - 0.9999999999932537
+                        * (-0.9999999999932537 * d2g_5_x_q2_q5
+                            - 0.000003673205103346574 * t7c3a75);
+                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
+                let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
+                let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
+                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
+                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
+                    - 0.9999999999865075 * d2g_3_x_q3_q3;
+                let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
+                let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
+                let tfb6dc0 = 0.0000036732051033217936 * d2g_3_x_q3_q3
+                    - 0.9999999999932537 * d2g_4_x_q3_q4;
+                let dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
+                    - 0.000003673205103346574 * d2g_5_x_q3_q5;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
+                let dg_6_y_q3 = -0.000003673205103346574 * d2g_6_x_q3_q6
+                    - 0.9999999999932537
+                        * (-0.9999999999932537 * d2g_5_x_q3_q5
+                            - 0.000003673205103346574 * tfb6dc0);
+                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
+                let ta00c54 = -0.000003673205103346574 * d2g_4_x_q4_q4;
+                let dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * ta00c54;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * ta00c54;
+                let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
+                    - 0.9999999999865075 * d2g_4_x_q4_q4;
+                let dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
+                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
+                let dg_6_y_q4 = -0.000003673205103346574 * d2g_6_x_q4_q6
+                    - 0.9999999999932537
+                        * (0.0000036732051033217936 * d2g_4_x_q4_q4
+                            - 0.9999999999932537 * d2g_5_x_q4_q5);
+                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let d2g_5_x_q5_q5 = g_4_y * tfdaace - t38d1d1;
+                let t3c79c9 = -0.000003673205103346574 * d2g_5_x_q5_q5;
+                let dg_6_x_q5 = c6 * dg_5_x_q5 + s6 * t3c79c9;
+                let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + c6 * t3c79c9;
+                let dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
+                    - 0.000003673205103346574 * d2g_6_x_q5_q6;
+                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let d2g_6_x_q6_q6 = g_5_y * ta04ab9 - t51cdd9;
+                let dg_6_y_q6 = -0.000003673205103346574 * d2g_6_x_q6_q6;
+                let dtheta_j7_q6 = g_6_xn * dg_6_y_q6 - g_6_yn * dg_6_x_q6;
+                gradient[5] = dtheta_j7_q6;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient): [`Self::gradient_joint_7_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_7(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_7_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
@@ -3221,293 +3717,319 @@ Joint 7
         let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
         let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
         let g_6_x = c6 * g_5_x + s6 * g_5_y;
-        let tfc0a70 = -0.00057545 * c7;
         let ta04ab9 = -s6;
         let dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
         let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
         let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
-        let t0fedbc = -0.00057545 * s7;
-        let u1_j7 = g_6_x * tfc0a70 + g_6_y * t0fedbc;
-        let t491d0d = 0.00057545 * s7;
-        let u2_j7 = -(g_6_x * t491d0d + g_6_y * tfc0a70);
+        let tfc0a70 = -0.00057545 * c7;
+        let u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
+        let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
-        let t5bdf83 = c3 * c2;
-        let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
-            - 0.0000036732051033217936 * te65141;
-        let t3b1529 = s3 * c2;
-        let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
-            - 0.0000036732051033217936 * t3708eb;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-        let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-        let ta72606 = 0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-        let dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 0.000003673205103346574 * d2g_4_x_q2_q4;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-        let t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4
-            - 0.000003673205103346574 * ta72606;
-        let dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-            - 0.000003673205103346574 * d2g_5_x_q2_q5;
-        let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-        let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-        let dg_6_y_q2 = -0.000003673205103346574 * d2g_6_x_q2_q6
-            - 0.9999999999932537
-                * (-0.9999999999932537 * d2g_5_x_q2_q5
-                    - 0.000003673205103346574 * t7c3a75);
-        let du1_j7_q2 = dg_6_x_q2 * tfc0a70 + dg_6_y_q2 * t0fedbc;
-        let du2_j7_q2 = -(dg_6_x_q2 * t491d0d + dg_6_y_q2 * tfc0a70);
-        let t5bf904 = -g_2_y;
-        let t764bec = 0.9999999999932537 * t3708eb;
-        let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-        let td23afc = -0.000003673205103346574 * s4;
-        let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-        let t8e99ed = -0.000003673205103346574 * c4;
-        let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-        let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-        let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-        let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-        let tfb6dc0 = 0.0000036732051033217936 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4;
-        let dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-            - 0.000003673205103346574 * d2g_5_x_q3_q5;
-        let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-        let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-        let dg_6_y_q3 = -0.000003673205103346574 * d2g_6_x_q3_q6
-            - 0.9999999999932537
-                * (-0.9999999999932537 * d2g_5_x_q3_q5
-                    - 0.000003673205103346574 * tfb6dc0);
-        let du1_j7_q3 = dg_6_x_q3 * tfc0a70 + dg_6_y_q3 * t0fedbc;
-        let du2_j7_q3 = -(dg_6_x_q3 * t491d0d + dg_6_y_q3 * tfc0a70);
-        let t2a3c33 = -c4;
-        let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-        let tae5792 = -0.000003673205103346574 * s5;
-        let dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
-        let tf1eeee = -0.000003673205103346574 * c5;
-        let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
-        let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-        let dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-        let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-        let dg_6_y_q4 = -0.000003673205103346574 * d2g_6_x_q4_q6
-            - 0.9999999999932537
-                * (0.0000036732051033217936 * d2g_4_x_q4_q4
-                    - 0.9999999999932537 * d2g_5_x_q4_q5);
-        let du1_j7_q4 = dg_6_x_q4 * tfc0a70 + dg_6_y_q4 * t0fedbc;
-        let du2_j7_q4 = -(dg_6_x_q4 * t491d0d + dg_6_y_q4 * tfc0a70);
-        let t1023df = -c5;
-        let d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-        let te314e8 = -0.000003673205103346574 * s6;
-        let dg_6_x_q5 = c6 * dg_5_x_q5 + d2g_5_x_q5_q5 * te314e8;
-        let t6b486b = -0.000003673205103346574 * c6;
-        let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + d2g_5_x_q5_q5 * t6b486b;
-        let dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-            - 0.000003673205103346574 * d2g_6_x_q5_q6;
-        let du1_j7_q5 = dg_6_x_q5 * tfc0a70 + dg_6_y_q5 * t0fedbc;
-        let du2_j7_q5 = -(dg_6_x_q5 * t491d0d + dg_6_y_q5 * tfc0a70);
-        let t9e0756 = -c6;
-        let d2g_6_x_q6_q6 = g_5_y * ta04ab9 + g_5_x * t9e0756;
-        let t5afb69 = 0.000000002113745876720786 * s7;
-        let du1_j7_q6 = dg_6_x_q6 * tfc0a70 + d2g_6_x_q6_q6 * t5afb69;
-        let t576ea4 = 0.000000002113745876720786 * c7;
-        let du2_j7_q6 = -(dg_6_x_q6 * t491d0d + d2g_6_x_q6_q6 * t576ea4);
-        let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
-        let tf17785 = -0.9999999999932537 * te65141;
-        let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
-        let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f - 0.9999999999797612 * c2;
-        let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-        let t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
-        let t7eeec0 = 0.000003673205103297013 * c2 - 0.9999999999932537 * t1ba48f;
-        let d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0
-            - 0.000003673205103346574 * t527c62;
-        let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
-        let t408d19 = d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2;
-        let tcb47ce = -0.9999999999932537 * t527c62 - 0.000003673205103346574 * t7eeec0;
-        let d2g_5_y_q2_q2 = 0.9999999999932537 * tcb47ce
-            - 0.000003673205103346574 * t408d19;
-        let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + s6 * d2g_5_y_q2_q2;
-        let d2g_6_y_q2_q2 = -0.000003673205103346574
-            * (d2g_5_x_q2_q2 * ta04ab9 + c6 * d2g_5_y_q2_q2)
-            - 0.9999999999932537
-                * (-0.9999999999932537 * t408d19 - 0.000003673205103346574 * tcb47ce);
-        let d2u1_j7_q2_q2 = d2g_6_x_q2_q2 * tfc0a70 + d2g_6_y_q2_q2 * t0fedbc;
-        let d2u2_j7_q2_q2 = -(d2g_6_x_q2_q2 * t491d0d + d2g_6_y_q2_q2 * tfc0a70);
-        let t0f2886 = 0.9999999999932537 * t5bdf83 + 0.0000036732051033217936 * te65141;
-        let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-        let tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
-        let d2g_4_y_q2_q3 = -0.000003673205103346574 * tf97fa4
-            - 0.9999999999865075 * t0f2886;
-        let d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
-        let teff395 = d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3;
-        let t5cc748 = 0.0000036732051033217936 * t0f2886 - 0.9999999999932537 * tf97fa4;
-        let d2g_5_y_q2_q3 = 0.9999999999932537 * t5cc748
-            - 0.000003673205103346574 * teff395;
-        let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * d2g_5_y_q2_q3;
-        let d2g_6_y_q2_q3 = -0.000003673205103346574
-            * (d2g_5_x_q2_q3 * ta04ab9 + c6 * d2g_5_y_q2_q3)
-            - 0.9999999999932537
-                * (-0.9999999999932537 * teff395 - 0.000003673205103346574 * t5cc748);
-        let d2u1_j7_q2_q3 = d2g_6_x_q2_q3 * tfc0a70 + d2g_6_y_q2_q3 * t0fedbc;
-        let d2u2_j7_q2_q3 = -(d2g_6_x_q2_q3 * t491d0d + d2g_6_y_q2_q3 * tfc0a70);
-        let t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-        let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
-        let t500670 = d2g_4_x_q2_q4 * tfdaace + t411fcc * tf1eeee;
-        let d2g_5_y_q2_q4 = -0.000003673205103346574 * t500670
-            - 0.9999999999865075 * t411fcc;
-        let d2g_6_x_q2_q4 = c6 * d2g_5_x_q2_q4 + s6 * d2g_5_y_q2_q4;
-        let d2g_6_y_q2_q4 = -0.000003673205103346574
-            * (d2g_5_x_q2_q4 * ta04ab9 + c6 * d2g_5_y_q2_q4)
-            - 0.9999999999932537
-                * (0.0000036732051033217936 * t411fcc - 0.9999999999932537 * t500670);
-        let d2u1_j7_q2_q4 = d2g_6_x_q2_q4 * tfc0a70 + d2g_6_y_q2_q4 * t0fedbc;
-        let d2u2_j7_q2_q4 = -(d2g_6_x_q2_q4 * t491d0d + d2g_6_y_q2_q4 * tfc0a70);
-        let t8fef29 = dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace;
-        let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5 + t8fef29 * te314e8;
-        let d2g_6_y_q2_q5 = 0.9999999999865075 * t8fef29
-            - 0.000003673205103346574 * (d2g_5_x_q2_q5 * ta04ab9 + t8fef29 * t6b486b);
-        let d2u1_j7_q2_q5 = d2g_6_x_q2_q5 * tfc0a70 + d2g_6_y_q2_q5 * t0fedbc;
-        let d2u2_j7_q2_q5 = -(d2g_6_x_q2_q5 * t491d0d + d2g_6_y_q2_q5 * tfc0a70);
-        let t452cd4 = dg_5_x_q2 * t9e0756 + dg_5_y_q2 * ta04ab9;
-        let d2u1_j7_q2_q6 = d2g_6_x_q2_q6 * tfc0a70 + t452cd4 * t5afb69;
-        let d2u2_j7_q2_q6 = -(d2g_6_x_q2_q6 * t491d0d + t452cd4 * t576ea4);
-        let t1393c5 = tf17785 + c3 * t5bf904;
-        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-        let t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
-        let d2g_4_y_q3_q3 = -0.000003673205103346574 * t8efa1d
-            - 0.9999999999865075 * t1393c5;
-        let d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
-        let t908d6c = d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3;
-        let t8a9823 = 0.0000036732051033217936 * t1393c5 - 0.9999999999932537 * t8efa1d;
-        let d2g_5_y_q3_q3 = 0.9999999999932537 * t8a9823
-            - 0.000003673205103346574 * t908d6c;
-        let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * d2g_5_y_q3_q3;
-        let d2g_6_y_q3_q3 = -0.000003673205103346574
-            * (d2g_5_x_q3_q3 * ta04ab9 + c6 * d2g_5_y_q3_q3)
-            - 0.9999999999932537
-                * (-0.9999999999932537 * t908d6c - 0.000003673205103346574 * t8a9823);
-        let d2u1_j7_q3_q3 = d2g_6_x_q3_q3 * tfc0a70 + d2g_6_y_q3_q3 * t0fedbc;
-        let d2u2_j7_q3_q3 = -(d2g_6_x_q3_q3 * t491d0d + d2g_6_y_q3_q3 * tfc0a70);
-        let t118692 = dg_3_x_q3 * t2a3c33 + 0.000003673205103346574 * s4 * d2g_3_x_q3_q3;
-        let d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
-        let t906311 = d2g_4_x_q3_q4 * tfdaace + t118692 * tf1eeee;
-        let d2g_5_y_q3_q4 = -0.000003673205103346574 * t906311
-            - 0.9999999999865075 * t118692;
-        let d2g_6_x_q3_q4 = c6 * d2g_5_x_q3_q4 + s6 * d2g_5_y_q3_q4;
-        let d2g_6_y_q3_q4 = -0.000003673205103346574
-            * (d2g_5_x_q3_q4 * ta04ab9 + c6 * d2g_5_y_q3_q4)
-            - 0.9999999999932537
-                * (0.0000036732051033217936 * t118692 - 0.9999999999932537 * t906311);
-        let d2u1_j7_q3_q4 = d2g_6_x_q3_q4 * tfc0a70 + d2g_6_y_q3_q4 * t0fedbc;
-        let d2u2_j7_q3_q4 = -(d2g_6_x_q3_q4 * t491d0d + d2g_6_y_q3_q4 * tfc0a70);
-        let tcb4947 = dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace;
-        let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5 + tcb4947 * te314e8;
-        let d2g_6_y_q3_q5 = 0.9999999999865075 * tcb4947
-            - 0.000003673205103346574 * (d2g_5_x_q3_q5 * ta04ab9 + tcb4947 * t6b486b);
-        let d2u1_j7_q3_q5 = d2g_6_x_q3_q5 * tfc0a70 + d2g_6_y_q3_q5 * t0fedbc;
-        let d2u2_j7_q3_q5 = -(d2g_6_x_q3_q5 * t491d0d + d2g_6_y_q3_q5 * tfc0a70);
-        let t7bb632 = dg_5_x_q3 * t9e0756 + dg_5_y_q3 * ta04ab9;
-        let d2u1_j7_q3_q6 = d2g_6_x_q3_q6 * tfc0a70 + t7bb632 * t5afb69;
-        let d2u2_j7_q3_q6 = -(d2g_6_x_q3_q6 * t491d0d + t7bb632 * t576ea4);
-        let t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
-        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
-        let t189eae = d2g_4_x_q4_q4 * tfdaace + t05e6dc * tf1eeee;
-        let d2g_5_y_q4_q4 = -0.000003673205103346574 * t189eae
-            - 0.9999999999865075 * t05e6dc;
-        let d2g_6_x_q4_q4 = c6 * d2g_5_x_q4_q4 + s6 * d2g_5_y_q4_q4;
-        let d2g_6_y_q4_q4 = -0.000003673205103346574
-            * (d2g_5_x_q4_q4 * ta04ab9 + c6 * d2g_5_y_q4_q4)
-            - 0.9999999999932537
-                * (0.0000036732051033217936 * t05e6dc - 0.9999999999932537 * t189eae);
-        let d2u1_j7_q4_q4 = d2g_6_x_q4_q4 * tfc0a70 + d2g_6_y_q4_q4 * t0fedbc;
-        let d2u2_j7_q4_q4 = -(d2g_6_x_q4_q4 * t491d0d + d2g_6_y_q4_q4 * tfc0a70);
-        let t84a619 = dg_4_x_q4 * t1023df + 0.000003673205103346574 * s5 * d2g_4_x_q4_q4;
-        let d2g_6_x_q4_q5 = c6 * d2g_5_x_q4_q5 + t84a619 * te314e8;
-        let d2g_6_y_q4_q5 = 0.9999999999865075 * t84a619
-            - 0.000003673205103346574 * (d2g_5_x_q4_q5 * ta04ab9 + t84a619 * t6b486b);
-        let d2u1_j7_q4_q5 = d2g_6_x_q4_q5 * tfc0a70 + d2g_6_y_q4_q5 * t0fedbc;
-        let d2u2_j7_q4_q5 = -(d2g_6_x_q4_q5 * t491d0d + d2g_6_y_q4_q5 * tfc0a70);
-        let te81935 = dg_5_x_q4 * t9e0756 + dg_5_y_q4 * ta04ab9;
-        let d2u1_j7_q4_q6 = d2g_6_x_q4_q6 * tfc0a70 + te81935 * t5afb69;
-        let d2u2_j7_q4_q6 = -(d2g_6_x_q4_q6 * t491d0d + te81935 * t576ea4);
-        let t5d2b6d = s5 * g_4_x + g_4_y * t1023df;
-        let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5 + t5d2b6d * te314e8;
-        let d2g_6_y_q5_q5 = 0.9999999999865075 * t5d2b6d
-            - 0.000003673205103346574 * (d2g_5_x_q5_q5 * ta04ab9 + t5d2b6d * t6b486b);
-        let d2u1_j7_q5_q5 = d2g_6_x_q5_q5 * tfc0a70 + d2g_6_y_q5_q5 * t0fedbc;
-        let d2u2_j7_q5_q5 = -(d2g_6_x_q5_q5 * t491d0d + d2g_6_y_q5_q5 * tfc0a70);
-        let tec6d02 = dg_5_x_q5 * t9e0756 + 0.000003673205103346574 * s6 * d2g_5_x_q5_q5;
-        let d2u1_j7_q5_q6 = d2g_6_x_q5_q6 * tfc0a70 + tec6d02 * t5afb69;
-        let d2u2_j7_q5_q6 = -(d2g_6_x_q5_q6 * t491d0d + tec6d02 * t576ea4);
-        let t0f7e87 = s6 * g_5_x + g_5_y * t9e0756;
-        let d2u1_j7_q6_q6 = d2g_6_x_q6_q6 * tfc0a70 + t0f7e87 * t5afb69;
-        let d2u2_j7_q6_q6 = -(d2g_6_x_q6_q6 * t491d0d + t0f7e87 * t576ea4);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j7,
-                u2: u2_j7,
-                scale: ::swingarm::math::sqrt(s_star_6_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6, 0.0],
-                u2: [0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j7_q2_q2,
-                        d2u1_j7_q2_q3,
-                        d2u1_j7_q2_q4,
-                        d2u1_j7_q2_q5,
-                        d2u1_j7_q2_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j7_q3_q3,
-                        d2u1_j7_q3_q4,
-                        d2u1_j7_q3_q5,
-                        d2u1_j7_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j7_q4_q4, d2u1_j7_q4_q5, d2u1_j7_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j7_q5_q5, d2u1_j7_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j7_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j7_q2_q2,
-                        d2u2_j7_q2_q3,
-                        d2u2_j7_q2_q4,
-                        d2u2_j7_q2_q5,
-                        d2u2_j7_q2_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j7_q3_q3,
-                        d2u2_j7_q3_q4,
-                        d2u2_j7_q3_q5,
-                        d2u2_j7_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j7_q4_q4, d2u2_j7_q4_q5, d2u2_j7_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j7_q5_q5, d2u2_j7_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j7_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[6],
-        )
+        {
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j7,
+                u2_j7,
+                s_star_6_norm2,
+            );
+            theta[0] = angle;
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_6_y * g_6_inverse;
+                let t5bdf83 = c3 * c2;
+                let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
+                    - 0.0000036732051033217936 * te65141;
+                let t3b1529 = s3 * c2;
+                let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
+                    - 0.0000036732051033217936 * t3708eb;
+                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
+                    - 0.9999999999797612 * s2;
+                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
+                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
+                let ta72606 = 0.000003673205103297013 * s2
+                    - 0.9999999999932537 * d2g_3_x_q2_q3;
+                let dg_4_y_q2 = 0.9999999999932537 * ta72606
+                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
+                let t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4
+                    - 0.000003673205103346574 * ta72606;
+                let dg_5_y_q2 = 0.9999999999932537 * t7c3a75
+                    - 0.000003673205103346574 * d2g_5_x_q2_q5;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
+                let dg_6_y_q2 = -0.000003673205103346574 * d2g_6_x_q2_q6
+                    - 0.9999999999932537
+                        * (-0.9999999999932537 * d2g_5_x_q2_q5
+                            - 0.000003673205103346574 * t7c3a75);
+                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * dg_6_y_q2;
+                let t5bf904 = -g_2_y;
+                let t764bec = 0.9999999999932537 * t3708eb;
+                let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
+                let td23afc = -0.000003673205103346574 * s4;
+                let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
+                let t8e99ed = -0.000003673205103346574 * c4;
+                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
+                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
+                    - 0.9999999999865075 * d2g_3_x_q3_q3;
+                let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
+                let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
+                let tfb6dc0 = 0.0000036732051033217936 * d2g_3_x_q3_q3
+                    - 0.9999999999932537 * d2g_4_x_q3_q4;
+                let dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
+                    - 0.000003673205103346574 * d2g_5_x_q3_q5;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
+                let dg_6_y_q3 = -0.000003673205103346574 * d2g_6_x_q3_q6
+                    - 0.9999999999932537
+                        * (-0.9999999999932537 * d2g_5_x_q3_q5
+                            - 0.000003673205103346574 * tfb6dc0);
+                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * dg_6_y_q3;
+                let t2a3c33 = -c4;
+                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
+                let tae5792 = -0.000003673205103346574 * s5;
+                let dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
+                let tf1eeee = -0.000003673205103346574 * c5;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
+                let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
+                    - 0.9999999999865075 * d2g_4_x_q4_q4;
+                let dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
+                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
+                let dg_6_y_q4 = -0.000003673205103346574 * d2g_6_x_q4_q6
+                    - 0.9999999999932537
+                        * (0.0000036732051033217936 * d2g_4_x_q4_q4
+                            - 0.9999999999932537 * d2g_5_x_q4_q5);
+                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * dg_6_y_q4;
+                let t1023df = -c5;
+                let d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
+                let te314e8 = -0.000003673205103346574 * s6;
+                let dg_6_x_q5 = c6 * dg_5_x_q5 + d2g_5_x_q5_q5 * te314e8;
+                let t6b486b = -0.000003673205103346574 * c6;
+                let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + d2g_5_x_q5_q5 * t6b486b;
+                let dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
+                    - 0.000003673205103346574 * d2g_6_x_q5_q6;
+                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * dg_6_y_q5;
+                let t9e0756 = -c6;
+                let d2g_6_x_q6_q6 = g_5_y * ta04ab9 + g_5_x * t9e0756;
+                let dg_6_y_q6 = -0.000003673205103346574 * d2g_6_x_q6_q6;
+                let dtheta_j7_q6 = g_6_xn * dg_6_y_q6 - g_6_yn * dg_6_x_q6;
+                gradient[5] = dtheta_j7_q6;
+                let dln_g_6_q6 = g_6_xn * dg_6_x_q6 + g_6_yn * dg_6_y_q6;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+                let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
+                let tf17785 = -0.9999999999932537 * te65141;
+                let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
+                let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f
+                    - 0.9999999999797612 * c2;
+                let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
+                let t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
+                let t7eeec0 = 0.000003673205103297013 * c2
+                    - 0.9999999999932537 * t1ba48f;
+                let d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0
+                    - 0.000003673205103346574 * t527c62;
+                let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
+                let t408d19 = d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2;
+                let tcb47ce = -0.9999999999932537 * t527c62
+                    - 0.000003673205103346574 * t7eeec0;
+                let d2g_5_y_q2_q2 = 0.9999999999932537 * tcb47ce
+                    - 0.000003673205103346574 * t408d19;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + s6 * d2g_5_y_q2_q2;
+                let d2g_6_y_q2_q2 = -0.000003673205103346574
+                    * (d2g_5_x_q2_q2 * ta04ab9 + c6 * d2g_5_y_q2_q2)
+                    - 0.9999999999932537
+                        * (-0.9999999999932537 * t408d19
+                            - 0.000003673205103346574 * tcb47ce);
+                hessian[8] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+                let t0f2886 = 0.9999999999932537 * t5bdf83
+                    + 0.0000036732051033217936 * te65141;
+                let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
+                let tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
+                let d2g_4_y_q2_q3 = -0.000003673205103346574 * tf97fa4
+                    - 0.9999999999865075 * t0f2886;
+                let d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
+                let teff395 = d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3;
+                let t5cc748 = 0.0000036732051033217936 * t0f2886
+                    - 0.9999999999932537 * tf97fa4;
+                let d2g_5_y_q2_q3 = 0.9999999999932537 * t5cc748
+                    - 0.000003673205103346574 * teff395;
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * d2g_5_y_q2_q3;
+                let d2g_6_y_q2_q3 = -0.000003673205103346574
+                    * (d2g_5_x_q2_q3 * ta04ab9 + c6 * d2g_5_y_q2_q3)
+                    - 0.9999999999932537
+                        * (-0.9999999999932537 * teff395
+                            - 0.000003673205103346574 * t5cc748);
+                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+                hessian[9] = d2theta_j7_q2_q3;
+                hessian[15] = d2theta_j7_q2_q3;
+                let t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
+                let t500670 = d2g_4_x_q2_q4 * tfdaace + t411fcc * tf1eeee;
+                let d2g_5_y_q2_q4 = -0.000003673205103346574 * t500670
+                    - 0.9999999999865075 * t411fcc;
+                let d2g_6_x_q2_q4 = c6 * d2g_5_x_q2_q4 + s6 * d2g_5_y_q2_q4;
+                let d2g_6_y_q2_q4 = -0.000003673205103346574
+                    * (d2g_5_x_q2_q4 * ta04ab9 + c6 * d2g_5_y_q2_q4)
+                    - 0.9999999999932537
+                        * (0.0000036732051033217936 * t411fcc
+                            - 0.9999999999932537 * t500670);
+                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+                hessian[10] = d2theta_j7_q2_q4;
+                hessian[22] = d2theta_j7_q2_q4;
+                let t8fef29 = dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace;
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5 + t8fef29 * te314e8;
+                let d2g_6_y_q2_q5 = 0.9999999999865075 * t8fef29
+                    - 0.000003673205103346574
+                        * (d2g_5_x_q2_q5 * ta04ab9 + t8fef29 * t6b486b);
+                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+                hessian[11] = d2theta_j7_q2_q5;
+                hessian[29] = d2theta_j7_q2_q5;
+                let d2g_6_y_q2_q6 = -0.000003673205103346574
+                    * (dg_5_x_q2 * t9e0756 + dg_5_y_q2 * ta04ab9);
+                let d2theta_j7_q2_q6 = g_6_xn * d2g_6_y_q2_q6 - g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+                hessian[12] = d2theta_j7_q2_q6;
+                hessian[36] = d2theta_j7_q2_q6;
+                let t1393c5 = tf17785 + c3 * t5bf904;
+                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
+                let t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
+                let d2g_4_y_q3_q3 = -0.000003673205103346574 * t8efa1d
+                    - 0.9999999999865075 * t1393c5;
+                let d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
+                let t908d6c = d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3;
+                let t8a9823 = 0.0000036732051033217936 * t1393c5
+                    - 0.9999999999932537 * t8efa1d;
+                let d2g_5_y_q3_q3 = 0.9999999999932537 * t8a9823
+                    - 0.000003673205103346574 * t908d6c;
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * d2g_5_y_q3_q3;
+                let d2g_6_y_q3_q3 = -0.000003673205103346574
+                    * (d2g_5_x_q3_q3 * ta04ab9 + c6 * d2g_5_y_q3_q3)
+                    - 0.9999999999932537
+                        * (-0.9999999999932537 * t908d6c
+                            - 0.000003673205103346574 * t8a9823);
+                hessian[16] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+                let t118692 = dg_3_x_q3 * t2a3c33
+                    + 0.000003673205103346574 * s4 * d2g_3_x_q3_q3;
+                let d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
+                let t906311 = d2g_4_x_q3_q4 * tfdaace + t118692 * tf1eeee;
+                let d2g_5_y_q3_q4 = -0.000003673205103346574 * t906311
+                    - 0.9999999999865075 * t118692;
+                let d2g_6_x_q3_q4 = c6 * d2g_5_x_q3_q4 + s6 * d2g_5_y_q3_q4;
+                let d2g_6_y_q3_q4 = -0.000003673205103346574
+                    * (d2g_5_x_q3_q4 * ta04ab9 + c6 * d2g_5_y_q3_q4)
+                    - 0.9999999999932537
+                        * (0.0000036732051033217936 * t118692
+                            - 0.9999999999932537 * t906311);
+                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+                hessian[17] = d2theta_j7_q3_q4;
+                hessian[23] = d2theta_j7_q3_q4;
+                let tcb4947 = dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace;
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5 + tcb4947 * te314e8;
+                let d2g_6_y_q3_q5 = 0.9999999999865075 * tcb4947
+                    - 0.000003673205103346574
+                        * (d2g_5_x_q3_q5 * ta04ab9 + tcb4947 * t6b486b);
+                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+                hessian[18] = d2theta_j7_q3_q5;
+                hessian[30] = d2theta_j7_q3_q5;
+                let d2g_6_y_q3_q6 = -0.000003673205103346574
+                    * (dg_5_x_q3 * t9e0756 + dg_5_y_q3 * ta04ab9);
+                let d2theta_j7_q3_q6 = g_6_xn * d2g_6_y_q3_q6 - g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+                hessian[19] = d2theta_j7_q3_q6;
+                hessian[37] = d2theta_j7_q3_q6;
+                let t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
+                let t189eae = d2g_4_x_q4_q4 * tfdaace + t05e6dc * tf1eeee;
+                let d2g_5_y_q4_q4 = -0.000003673205103346574 * t189eae
+                    - 0.9999999999865075 * t05e6dc;
+                let d2g_6_x_q4_q4 = c6 * d2g_5_x_q4_q4 + s6 * d2g_5_y_q4_q4;
+                let d2g_6_y_q4_q4 = -0.000003673205103346574
+                    * (d2g_5_x_q4_q4 * ta04ab9 + c6 * d2g_5_y_q4_q4)
+                    - 0.9999999999932537
+                        * (0.0000036732051033217936 * t05e6dc
+                            - 0.9999999999932537 * t189eae);
+                hessian[24] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+                let t84a619 = dg_4_x_q4 * t1023df
+                    + 0.000003673205103346574 * s5 * d2g_4_x_q4_q4;
+                let d2g_6_x_q4_q5 = c6 * d2g_5_x_q4_q5 + t84a619 * te314e8;
+                let d2g_6_y_q4_q5 = 0.9999999999865075 * t84a619
+                    - 0.000003673205103346574
+                        * (d2g_5_x_q4_q5 * ta04ab9 + t84a619 * t6b486b);
+                let d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+                hessian[25] = d2theta_j7_q4_q5;
+                hessian[31] = d2theta_j7_q4_q5;
+                let d2g_6_y_q4_q6 = -0.000003673205103346574
+                    * (dg_5_x_q4 * t9e0756 + dg_5_y_q4 * ta04ab9);
+                let d2theta_j7_q4_q6 = g_6_xn * d2g_6_y_q4_q6 - g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+                hessian[26] = d2theta_j7_q4_q6;
+                hessian[38] = d2theta_j7_q4_q6;
+                let t5d2b6d = s5 * g_4_x + g_4_y * t1023df;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5 + t5d2b6d * te314e8;
+                let d2g_6_y_q5_q5 = 0.9999999999865075 * t5d2b6d
+                    - 0.000003673205103346574
+                        * (d2g_5_x_q5_q5 * ta04ab9 + t5d2b6d * t6b486b);
+                hessian[32] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+                let d2g_6_y_q5_q6 = -0.000003673205103346574
+                    * (dg_5_x_q5 * t9e0756
+                        + 0.000003673205103346574 * s6 * d2g_5_x_q5_q5);
+                let d2theta_j7_q5_q6 = g_6_xn * d2g_6_y_q5_q6 - g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+                hessian[33] = d2theta_j7_q5_q6;
+                hessian[39] = d2theta_j7_q5_q6;
+                let d2g_6_y_q6_q6 = -0.000003673205103346574
+                    * (s6 * g_5_x + g_5_y * t9e0756);
+                hessian[40] = g_6_xn * d2g_6_y_q6_q6 - g_6_yn * d2g_6_x_q6_q6
+                    - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 13, 2);
+                ::swingarm::math::clear(hessian, 20, 2);
+                ::swingarm::math::clear(hessian, 27, 2);
+                ::swingarm::math::clear(hessian, 34, 2);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_7_into`] as a `Swing`.
+    pub fn hessian_joint_7(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_7_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
     /// `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j + k]`

@@ -1,6 +1,7 @@
-//! The flat entry points (`values_into`, `gradients_into`, `hessians_into`): every
-//! joint's swing angle, gradient and Hessian written into plain row-major arrays, the
-//! form a controller or a C caller wants.
+//! The flat entry points (`values_into`, `gradients_into`, `hessians_into`: every
+//! joint; `value_joint_i_into` and its kin: one joint): swing angles, gradients and
+//! Hessians written into plain row-major arrays, the form a controller or a C caller
+//! wants.
 //!
 //! The swing angle is classified from `u_i1`, `u_i2` (Eqs. 4–7) as everywhere; its
 //! derivatives use the structure of Eq. 6. With `G = g_x + i g_y` the upward gravity
@@ -35,7 +36,7 @@ use super::forms::{Side, SwingForms};
 use super::table::{Array, Body, EntryPoint, Kind, Operations, Order, Step};
 use crate::expr::{Arena, Code, Expr, Id, Let, Name, Names, Scope, Segment, schedule};
 
-/// The flat entry point of `order`.
+/// The flat entry point of `order`: every joint.
 pub(super) fn flat(
     arena: &Arena,
     names: &Names,
@@ -44,11 +45,49 @@ pub(super) fn flat(
 ) -> EntryPoint {
     let n = joints.len();
     let plans: Vec<Plan> = (joints.iter().enumerate())
-        .map(|(i, forms)| Plan { forms, i, n, order })
+        .map(|(i, forms)| Plan {
+            forms,
+            i,
+            row: i,
+            n,
+            order,
+        })
         .collect();
+    entry_point(arena, names, &plans, Kind::Flat { order }, None)
+}
+
+/// The flat entry point of joint `i` (zero-based) and `order` (`hessian_joint_2_into`
+/// and its kin): the same steps as [`flat`]'s for that joint, into arrays of one row
+/// (`theta[0]`, `gradient[j]`, `hessian[n j + k]`).
+pub(super) fn joint(
+    arena: &Arena,
+    names: &Names,
+    joints: &[SwingForms],
+    i: usize,
+    order: Order,
+) -> EntryPoint {
+    let plan = Plan {
+        forms: &joints[i],
+        i,
+        row: 0,
+        n: joints.len(),
+        order,
+    };
+    let tree = Some(arena.tree_operation_count(&plan.roots()));
+    entry_point(arena, names, &[plan], Kind::Swing { joint: i, order }, tree)
+}
+
+/// The entry point of `kind` writing the rows of `plans`.
+fn entry_point(
+    arena: &Arena,
+    names: &Names,
+    plans: &[Plan],
+    kind: Kind,
+    tree: Option<u64>,
+) -> EntryPoint {
     let mut segments = vec![Segment::outside(Vec::new())];
-    let mut first_segment = Vec::with_capacity(n);
-    for plan in &plans {
+    let mut first_segment = Vec::with_capacity(plans.len());
+    for plan in plans {
         first_segment.push(segments.len());
         segments.extend(plan.segments());
     }
@@ -63,9 +102,9 @@ pub(super) fn flat(
         .collect();
     let quotient_rule: usize = steps.iter().map(step_operations).sum();
     EntryPoint {
-        kind: Kind::Flat { order },
+        kind,
         operations: Operations {
-            tree: None,
+            tree,
             shared: arena.operation_count(&roots) + quotient_rule,
             emitted: code.operations() + quotient_rule,
         },
@@ -90,7 +129,10 @@ fn step_operations(step: &Step) -> usize {
 /// One joint's part of a flat entry point.
 struct Plan<'a> {
     forms: &'a SwingForms,
+    /// The joint, zero-based.
     i: usize,
+    /// Its row of the output arrays: `i` in the all-joint arrays, 0 in its own.
+    row: usize,
     n: usize,
     order: Order,
 }
@@ -174,12 +216,19 @@ impl Plan<'_> {
         out
     }
 
+    /// Every root of this joint's segments.
+    fn roots(&self) -> Vec<Id> {
+        (self.segments().iter())
+            .flat_map(|s| s.roots.iter().copied())
+            .collect()
+    }
+
     /// The clears of a joint whose derivatives are undefined.
     fn undefined(&self) -> Vec<Step> {
-        let (n, i) = (self.n, self.i);
+        let (n, row) = (self.n, self.row);
         let clear = |array, width: usize| Step::Clear {
             array,
-            start: width * i,
+            start: width * row,
             len: width,
         };
         match self.order {
@@ -194,7 +243,7 @@ impl Plan<'_> {
         if self.forms.is_zero() {
             let mut steps = vec![Step::Store {
                 array: Array::Theta,
-                slot: self.i,
+                slot: self.row,
                 value: Expr::Number(0.0),
             }];
             steps.extend(self.undefined());
@@ -319,7 +368,7 @@ impl Quotient<'_> {
     /// The steps of a regular angle: the normalisations, the gradient, the Hessian.
     fn derivatives(&mut self) -> Vec<Step> {
         let plan = self.plan;
-        let (n, i) = (plan.n, plan.i);
+        let (n, row) = (plan.n, plan.row);
         let vectors: Vec<(Side, Step, Vec<Expr>)> = (plan.used_sides().into_iter())
             .map(|side| {
                 let (step, values) = self.segment();
@@ -329,7 +378,7 @@ impl Quotient<'_> {
         let mut entries = Vec::new();
         let mut gradient = Vec::with_capacity(n);
         for j in 0..n {
-            let slot = n * i + j;
+            let slot = n * row + j;
             if !plan.forms.computed(j) {
                 gradient.push((slot, plan.forms.known(j).filter(|&c| c != 0.0)));
                 continue;
@@ -386,7 +435,7 @@ impl Quotient<'_> {
     fn hessian(&mut self) -> Vec<Step> {
         let plan = self.plan;
         let n = plan.n;
-        let base = n * n * plan.i;
+        let base = n * n * plan.row;
         let mut steps = Vec::new();
         let mut written = BTreeSet::new();
         for (j, k) in plan.pairs() {

@@ -76,7 +76,8 @@ pub struct Derivation {
     /// Geometric Jacobian, six rows of `n`.
     pub jacobian: Vec<Vec<Id>>,
     /// The entry points, in the order a printer writes them: per joint `terms_joint_i`,
-    /// `value_joint_i`, `gradient_joint_i`, `hessian_joint_i`; then the flat ones
+    /// `value_joint_i_into`, `gradient_joint_i_into`, `hessian_joint_i_into`; then the
+    /// all-joint ones
     /// (value, gradient, Hessian); then `hand_pose_of` and `jacobian_of`.
     pub entry_points: Vec<EntryPoint>,
 }
@@ -109,7 +110,7 @@ pub fn derive(model: &Model) -> Result<Derivation, DeriveError> {
     for (i, joint) in joints.iter().enumerate() {
         entry_points.push(single::terms(&arena, &names, joint, i, scale));
         for order in Order::ALL {
-            entry_points.push(single::swing(&arena, &names, joint, i, order));
+            entry_points.push(flat::joint(&arena, &names, &joints, i, order));
         }
     }
     for order in Order::ALL {
@@ -145,11 +146,15 @@ impl Derivation {
     }
 
     /// The operation counts of the swing-angle entry points, as `swingarm compile
-    /// --stats` prints them: the single-joint ones of every joint that has a swing angle,
+    /// --stats` prints them: the single-joint ones of every joint whose swing angle is not
+    /// identically zero,
     /// by order, then the flat ones.
     pub fn statistics(&self) -> Vec<EntryStats> {
         let mut single: Vec<&EntryPoint> = (self.entry_points.iter())
-            .filter(|e| matches!(e.body, Body::Swing { .. }))
+            .filter(|e| match e.kind {
+                Kind::Swing { joint, .. } => !self.joints[joint].is_zero(),
+                _ => false,
+            })
             .collect();
         single.sort_by_key(|e| (e.kind.order(), e.kind));
         let flat = (self.entry_points.iter()).filter(|e| matches!(e.kind, Kind::Flat { .. }));

@@ -1,9 +1,8 @@
-//! The entry points of one joint (`terms_joint_i`, `value_joint_i`, `gradient_joint_i`,
-//! `hessian_joint_i`: the terms and partials of `u`, finished by the runtime) and the
-//! kinematics (`hand_pose_of`, `jacobian_of`).
+//! The terms of one joint (`terms_joint_i`) and the kinematics (`hand_pose_of`,
+//! `jacobian_of`); a joint's swing angle and its derivatives are [`super::flat`]'s.
 
 use super::forms::SwingForms;
-use super::table::{Body, EntryPoint, Kind, Operations, Order, TermsOut};
+use super::table::{Body, EntryPoint, Kind, Operations, TermsOut};
 use crate::expr::{Arena, Expr, Id, Names, Segment, schedule};
 
 /// `terms_joint_i`: the physical terms, `scale` times the normalised ones.
@@ -26,64 +25,6 @@ pub(super) fn terms(
             norm_squared,
             scale,
         }),
-        code,
-        operations,
-    }
-}
-
-/// `value_joint_i` and its kin: the terms and, by the order, the partials of `u`.
-pub(super) fn swing(
-    arena: &Arena,
-    names: &Names,
-    joint: &SwingForms,
-    i: usize,
-    order: Order,
-) -> EntryPoint {
-    let kind = Kind::Swing { joint: i, order };
-    if joint.is_zero() {
-        let code = schedule(arena, &[], names);
-        let operations = operations(arena, &[], 0, Some(0));
-        return EntryPoint {
-            kind,
-            code,
-            body: Body::AxisAligned,
-            operations,
-        };
-    }
-    let n = joint.first.len();
-    let mut roots = vec![joint.u1, joint.u2, joint.norm_squared];
-    if order >= Order::Gradient {
-        for k in 0..2 {
-            roots.extend(joint.first.iter().map(|pair| pair[k]));
-        }
-    }
-    if order == Order::Hessian {
-        for k in 0..2 {
-            roots.extend(joint.second.iter().flatten().map(|pair| pair[k]));
-        }
-    }
-    let code = schedule(arena, &[Segment::outside(roots.clone())], names);
-    let values = &code.roots[0];
-    let [u1, u2, norm_squared] = take::<3>(values, 0);
-    let vector = |at: usize| values[at..at + n].to_vec();
-    let first = (order >= Order::Gradient).then(|| [vector(3), vector(3 + n)]);
-    let matrix = |at: usize| (0..n).map(|j| vector(at + n * j)).collect();
-    let second = (order == Order::Hessian).then(|| [matrix(3 + 2 * n), matrix(3 + 2 * n + n * n)]);
-    let tree = arena.tree_operation_count(&roots);
-    let operations = operations(arena, &roots, code.operations(), Some(tree));
-    EntryPoint {
-        kind,
-        body: Body::Swing {
-            joint: i,
-            terms: TermsOut {
-                u1,
-                u2,
-                norm_squared,
-                scale: 1.0,
-            },
-            first,
-            second,
-        },
         code,
         operations,
     }

@@ -46,7 +46,10 @@ pub enum Kind {
         /// The joint.
         joint: usize,
     },
-    /// `value_joint_i` and its kin: one joint's swing angle of an order.
+    /// `value_joint_i_into` and its kin: one joint's swing angle of an order into flat
+    /// arrays of one row (`theta[0]`, `gradient[j]`, `hessian[n j + k]`), with the steps
+    /// of that joint in the all-joint ones; a printer also gives it the form returning a
+    /// `Swing` (`value_joint_i`).
     Swing {
         /// The joint, zero-based.
         joint: usize,
@@ -65,11 +68,14 @@ pub enum Kind {
 }
 
 impl Kind {
-    /// The entry point's name: `terms_joint_2`, `gradient_joint_2`, `hessians_into`, ….
+    /// The entry point's name: `terms_joint_2`, `gradient_joint_2_into`, `hessians_into`,
+    /// ….
     pub fn name(&self) -> String {
         match self {
             Kind::Terms { joint } => format!("terms_joint_{}", joint + 1),
-            Kind::Swing { joint, order } => format!("{}_joint_{}", order.name(), joint + 1),
+            Kind::Swing { joint, order } => {
+                format!("{}_joint_{}_into", order.name(), joint + 1)
+            }
             Kind::Flat { order } => match order {
                 Order::Value => "values_into",
                 Order::Gradient => "gradients_into",
@@ -107,7 +113,8 @@ pub struct EntryPoint {
 /// counted).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Operations {
-    /// Written out as trees, nothing shared (single-joint swing angles only).
+    /// Written out as trees, nothing shared (single-joint swing angles only: the
+    /// partials of `G` and `S` they read).
     pub tree: Option<u64>,
     /// With every node of the arena computed once (an n-ary sum or product costs
     /// n − 1), plus the quotient rule where the entry point writes it.
@@ -137,23 +144,8 @@ pub struct TermsOut {
 pub enum Body {
     /// `terms_joint_i`: the physical terms.
     Terms(TermsOut),
-    /// A swing angle identically zero (Eq. 7 everywhere): `Swing::AxisAligned`, for a
-    /// finite configuration.
-    AxisAligned,
-    /// A swing angle finished by the runtime (`Swing::from_terms`, `from_partials`,
-    /// `from_second_partials` by the order), row `joint` of the known gradient entries
-    /// taken as given.
-    Swing {
-        /// The joint, zero-based.
-        joint: usize,
-        /// The terms (scale 1).
-        terms: TermsOut,
-        /// `∂u_i1/∂q_j` and `∂u_i2/∂q_j` (gradient and Hessian orders).
-        first: Option<[Vec<Expr>; 2]>,
-        /// `∂²u/∂q_j∂q_k`, row-major, for `u_i1` and `u_i2` (Hessian order).
-        second: Option<[Vec<Vec<Expr>>; 2]>,
-    },
-    /// A flat entry point: its steps, which place the code's segments.
+    /// A flat entry point (all joints or one): its steps, which place the code's
+    /// segments.
     Flat(Vec<Step>),
     /// The hand pose: position and rotation (row-major).
     Pose {
@@ -205,7 +197,8 @@ pub enum Step {
         len: usize,
     },
     /// Joint `joint`'s angle classified from its terms (`SwingState::classify`): its
-    /// state and `theta[joint]` set.
+    /// state and its entry of `theta` set (`theta[joint]`, or `theta[0]` in a
+    /// single-joint entry point).
     Classify {
         /// The joint, zero-based.
         joint: usize,

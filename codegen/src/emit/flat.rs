@@ -1,6 +1,6 @@
-//! The flat entry points as Rust: `values_into`, `gradients_into` and `hessians_into`
-//! print their table's [`Step`]s (see [`crate::derive`] for the quotient rule they
-//! write).
+//! The flat entry points as Rust: `values_into`, `gradients_into` and `hessians_into`,
+//! and per joint `value_joint_i_into` and its kin, print their table's [`Step`]s (see
+//! [`crate::derive`] for the quotient rule they write).
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -39,7 +39,7 @@ pub(super) fn function(entry: &EntryPoint, steps: &[Step], order: Order, n: usiz
     } else {
         quote!(let states = [::swingarm::SwingState::AxisAligned; #n1];)
     };
-    let body: TokenStream = steps.iter().map(|s| step(code, s)).collect();
+    let body: TokenStream = steps.iter().map(|s| step(code, s, false)).collect();
     let nn = n * n;
     let doc = doc(&format!(
         "Every joint's swing angle ({}) written into flat arrays: `theta[i]` is \
@@ -67,6 +67,72 @@ pub(super) fn function(entry: &EntryPoint, steps: &[Step], order: Order, n: usiz
     }
 }
 
+/// The flat entry point `entry` of joint `joint` (zero-based, of `order`) of an arm of
+/// `n` joints, from its steps: `theta[0]`, `gradient[j]`, `hessian[n j + k]`.
+pub(super) fn joint_function(
+    entry: &EntryPoint,
+    steps: &[Step],
+    joint: usize,
+    order: Order,
+    n: usize,
+) -> TokenStream {
+    let lit = Literal::usize_unsuffixed;
+    let (n1, n2) = (lit(n), lit(n * n));
+    let (params, invalid) = match order {
+        Order::Value => (quote!(), quote!()),
+        Order::Gradient => (
+            quote!(gradient: &mut [f64; #n1]),
+            quote!(*gradient = [0.0; #n1];),
+        ),
+        Order::Hessian => (
+            quote!(gradient: &mut [f64; #n1], hessian: &mut [f64; #n2]),
+            quote!(*gradient = [0.0; #n1]; *hessian = [0.0; #n2];),
+        ),
+    };
+    let name = format_ident!("{}", entry.kind.name());
+    let code = &entry.code;
+    let read = if code.reads_q() {
+        TokenStream::new()
+    } else {
+        quote!(let _ = q;)
+    };
+    // A joint whose swing angle is identically zero keeps the initial state.
+    let states = if steps.iter().any(classifies) {
+        quote!(let mut states = [::swingarm::SwingState::AxisAligned];)
+    } else {
+        quote!(let states = [::swingarm::SwingState::AxisAligned];)
+    };
+    let body: TokenStream = steps.iter().map(|s| step(code, s, true)).collect();
+    let doc = doc(&format!(
+        "Joint {}'s swing angle ({}) written into flat arrays: `theta[0]` is `θ̂_{}`, \
+         `gradient[j]` is `∂θ̂_{}/∂q_{{j+1}}`, `hessian[{n} j + k]` is \
+         `∂²θ̂_{}/∂q_{{j+1}}∂q_{{k+1}}` (both triangles); every entry is written once. The \
+         state says whether it is regular; if not, the derivatives are 0 (undefined there) \
+         and the angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 \
+         everywhere and answers `Invalid`.",
+        joint + 1,
+        order.describe(),
+        joint + 1,
+        joint + 1,
+        joint + 1,
+    ));
+    quote! {
+        #doc
+        pub fn #name(q: &[f64; #n1], theta: &mut [f64; 1], #params) -> ::swingarm::SwingState {
+            if !::swingarm::math::finite(q) {
+                *theta = [0.0];
+                #invalid
+                return ::swingarm::SwingState::Invalid;
+            }
+            #read
+            #states
+            #body
+            let [state] = states;
+            state
+        }
+    }
+}
+
 /// Whether `s` classifies a joint (so the states change).
 fn classifies(s: &Step) -> bool {
     match s {
@@ -86,8 +152,9 @@ fn array(a: Array) -> proc_macro2::Ident {
     }
 }
 
-/// One step as Rust.
-fn step(code: &Code, s: &Step) -> TokenStream {
+/// One step as Rust; `single` for a single-joint entry point, whose `theta` and states
+/// have one entry.
+fn step(code: &Code, s: &Step, single: bool) -> TokenStream {
     match s {
         Step::Code(0) => {
             let mut out = trig(code);
@@ -122,7 +189,7 @@ fn step(code: &Code, s: &Step) -> TokenStream {
             u2,
             scale_squared,
         } => {
-            let index = Literal::usize_unsuffixed(*joint);
+            let index = Literal::usize_unsuffixed(if single { 0 } else { *joint });
             let (u1, u2, s) = (expr(u1), expr(u2), expr(scale_squared));
             quote! {
                 let (state, angle) = ::swingarm::SwingState::classify(#u1, #u2, #s);
@@ -131,8 +198,10 @@ fn step(code: &Code, s: &Step) -> TokenStream {
             }
         }
         Step::Regular { then, otherwise } => {
-            let then: TokenStream = then.iter().map(|s| step(code, s)).collect();
-            let otherwise: TokenStream = otherwise.iter().map(|s| step(code, s)).collect();
+            let then: TokenStream = then.iter().map(|s| step(code, s, single)).collect();
+            let otherwise: TokenStream = (otherwise.iter())
+                .map(|s| step(code, s, single))
+                .collect();
             quote! {
                 if state == ::swingarm::SwingState::Regular {
                     #then
@@ -142,7 +211,7 @@ fn step(code: &Code, s: &Step) -> TokenStream {
             }
         }
         Step::Scope(steps) => {
-            let steps: TokenStream = steps.iter().map(|s| step(code, s)).collect();
+            let steps: TokenStream = steps.iter().map(|s| step(code, s, single)).collect();
             quote!({ #steps })
         }
     }

@@ -1,6 +1,6 @@
-//! The functions of one joint (`terms_joint_i`, `value_joint_i` …, finished by the
-//! runtime's `Swing::from_*`) and of the kinematics (`hand_pose_of`, `jacobian_of`) as
-//! Rust; the flat ones are [`super::flat`]'s.
+//! The functions of one joint (`terms_joint_i`; `value_joint_i` and its kin, which call
+//! the flat `value_joint_i_into` and its kin) and of the kinematics (`hand_pose_of`,
+//! `jacobian_of`) as Rust; the flat ones are [`super::flat`]'s.
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -16,7 +16,11 @@ pub(super) fn function(entry: &EntryPoint, n: usize) -> TokenStream {
     match (&entry.kind, &entry.body) {
         (Kind::Flat { order }, Body::Flat(steps)) => flat::function(entry, steps, *order, n),
         (Kind::Terms { joint }, Body::Terms(terms)) => terms_function(entry, *joint, terms, n),
-        (Kind::Swing { joint, order }, body) => swing_function(entry, *joint, *order, body, n),
+        (Kind::Swing { joint, order }, Body::Flat(steps)) => {
+            let mut out = flat::joint_function(entry, steps, *joint, *order, n);
+            out.extend(swing_function(*joint, *order, n));
+            out
+        }
         (Kind::HandPose, Body::Pose { position, rotation }) => {
             pose_function(entry, position, rotation, n)
         }
@@ -51,35 +55,40 @@ fn terms_function(entry: &EntryPoint, joint: usize, terms: &TermsOut, n: usize) 
     }
 }
 
-/// `value_joint_i` and its kin: `Invalid` for a configuration that is not finite.
-fn swing_function(
-    entry: &EntryPoint,
-    joint: usize,
-    order: Order,
-    body: &Body,
-    n: usize,
-) -> TokenStream {
-    let (lit_n, name) = (
-        Literal::usize_unsuffixed(n),
-        format_ident!("{}", entry.kind.name()),
-    );
+/// `value_joint_i` and its kin: the flat entry point (`value_joint_i_into`) into arrays
+/// of its own, turned into a `Swing`.
+fn swing_function(joint: usize, order: Order, n: usize) -> TokenStream {
+    let lit = Literal::usize_unsuffixed;
+    let (n1, n2) = (lit(n), lit(n * n));
+    let name = format_ident!("{}_joint_{}", order.name(), joint + 1);
+    let into = format_ident!("{}_joint_{}_into", order.name(), joint + 1);
     let doc = doc(&format!(
-        "Joint {}'s swing angle ({}).",
+        "Joint {}'s swing angle ({}): [`Self::{into}`] as a `Swing`.",
         joint + 1,
         order.describe()
     ));
-    let ty = swing_type(order, &lit_n);
-    let statements = statements(&entry.code);
-    let result = finish(body, order);
+    let ty = swing_type(order, &n1);
+    let body = match order {
+        Order::Value => quote! {
+            let mut theta = [0.0];
+            let state = Self::#into(&(*q).into(), &mut theta);
+            ::swingarm::Swing::<()>::from_flat(state, theta)
+        },
+        Order::Gradient => quote! {
+            let (mut theta, mut gradient) = ([0.0], [0.0; #n1]);
+            let state = Self::#into(&(*q).into(), &mut theta, &mut gradient);
+            ::swingarm::Swing::<::swingarm::Gradient<#n1>>::from_flat(state, theta, &gradient)
+        },
+        Order::Hessian => quote! {
+            let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; #n1], [0.0; #n2]);
+            let state = Self::#into(&(*q).into(), &mut theta, &mut gradient, &mut hessian);
+            ::swingarm::Swing::<::swingarm::Derivatives<#n1>>::from_flat(state, theta, &gradient, &hessian)
+        },
+    };
     quote! {
         #doc
-        pub fn #name(q: &::swingarm::Config<#lit_n>) -> #ty {
-            let q: [f64; #lit_n] = (*q).into();
-            if !::swingarm::math::finite(&q) {
-                return ::swingarm::Swing::Invalid;
-            }
-            #statements
-            #result
+        pub fn #name(q: &::swingarm::Config<#n1>) -> #ty {
+            #body
         }
     }
 }
@@ -143,49 +152,6 @@ fn terms_literal(terms: &TermsOut) -> TokenStream {
     } else {
         let g = float(terms.scale);
         quote!(::swingarm::Terms { u1: #u1 * #g, u2: #u2 * #g, scale: ::swingarm::math::sqrt(#norm) * #g })
-    }
-}
-
-/// The runtime call finishing a single-joint swing angle from the code's values.
-fn finish(body: &Body, order: Order) -> TokenStream {
-    let Body::Swing {
-        joint,
-        terms,
-        first,
-        second,
-    } = body
-    else {
-        return quote!(::swingarm::Swing::AxisAligned);
-    };
-    let terms = terms_literal(terms);
-    let known = Literal::usize_unsuffixed(*joint);
-    let known = quote!(&Self::KNOWN_GRADIENT[#known]);
-    let vector = |v: &Vec<_>| {
-        let entries = v.iter().map(expr);
-        quote!([#(#entries),*])
-    };
-    let matrix = |m: &Vec<Vec<_>>| {
-        let rows = m.iter().map(vector);
-        quote!([#(#rows),*])
-    };
-    match (order, first, second) {
-        (Order::Gradient, Some([a, b]), _) => {
-            let (a, b) = (vector(a), vector(b));
-            quote!(::swingarm::Swing::from_partials(#terms, &::swingarm::FirstPartials { u1: #a, u2: #b }, #known))
-        }
-        (Order::Hessian, Some([a, b]), Some([c, e])) => {
-            let (a, b, c, e) = (vector(a), vector(b), matrix(c), matrix(e));
-            quote!(::swingarm::Swing::from_second_partials(
-                #terms,
-                &::swingarm::FirstPartials { u1: #a, u2: #b },
-                &::swingarm::SecondPartials { u1: #c, u2: #e },
-                #known,
-            ))
-        }
-        (Order::Value, None, None) => quote!(::swingarm::Swing::from_terms(#terms)),
-        _ => quote!(::core::compile_error!(
-            "the table's partials do not match the order"
-        )),
     }
 }
 
