@@ -5,14 +5,23 @@
 # reference, cancel). Deterministic: the same binary gives the same counts.
 #
 #   bench/instructions.sh [VARIANT…]      (default: every variant; needs valgrind)
+#   CPU=x86-64-v3 bench/instructions.sh …  (built with -C target-cpu=CPU in its own
+#                                           target folder; default: the baseline x86-64)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if ! command -v valgrind >/dev/null; then
     echo "error: valgrind is not installed (Debian: apt-get install valgrind)" >&2
     exit 1
 fi
-cargo build --quiet --release -p swingarm-bench --bin instructions
-bin=target/release/instructions
+if [ -n "${CPU:-}" ]; then
+    dir=target/cpu-$CPU
+    RUSTFLAGS="-C target-cpu=$CPU" cargo build --quiet --release -p swingarm-bench \
+        --bin instructions --target-dir "$dir"
+    bin=$dir/release/instructions
+else
+    cargo build --quiet --release -p swingarm-bench --bin instructions
+    bin=target/release/instructions
+fi
 count() {
     valgrind --tool=callgrind --callgrind-out-file=/dev/null \
         --toggle-collect='swingarm_bench::evaluate' "$bin" "$1" "$2" 2>&1 |

@@ -19,11 +19,26 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     trig::sin_cos(x)
 }
 
+/// `(sin q_k, cos q_k)` for every `k`, as two arrays: the values of [`sin_cos`],
+/// computed four at a time in vector registers (what generated code calls once per entry
+/// point).
+#[inline]
+pub fn sin_cos_all<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
+    trig::sin_cos_all(q)
+}
+
 /// `atan2(y, x)` in `[−π, π]`, within an ulp or two of the exact value (fdlibm's
 /// polynomial after one reduction and one division).
 #[inline]
 pub fn atan2(y: f64, x: f64) -> f64 {
     trig::atan2(y, x)
+}
+
+/// `atan2(y_k, x_k)` for every `k`: the values of [`atan2`], computed four at a time in
+/// vector registers (what a flat entry point calls once for the angles of its joints).
+#[inline]
+pub fn atan2_all<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
+    trig::atan2_all(y, x)
 }
 
 /// `√x`: the hardware instruction with `std`; without it, correctly rounded but for
@@ -45,11 +60,10 @@ pub fn sqrt(x: f64) -> f64 {
 /// derivatives are undefined, and runs of structural zeros.
 #[inline]
 pub fn clear(values: &mut [f64], start: usize, len: usize) {
-    values
-        .iter_mut()
-        .skip(start)
-        .take(len)
-        .for_each(|v| *v = 0.0);
+    let end = start.saturating_add(len).min(values.len());
+    if let Some(run) = values.get_mut(start..end) {
+        run.fill(0.0);
+    }
 }
 
 /// Whether every entry of `q` is finite: the check every generated swing-angle entry

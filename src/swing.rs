@@ -56,21 +56,46 @@ pub enum SwingState {
 
 impl SwingState {
     /// Classifies `Atan2(u1, u2)` given `(‖s*_{i−1}‖ ‖g‖)²`, returning the case and the
-    /// angle (0 by Eq. 7, π when inverted). Squares are compared, so no square root is
-    /// taken: `|(u1, u2)| ≤ ε s ⇔ u1² + u2² ≤ ε² s²`. The terms are those of a finite
-    /// configuration: the flat entry points answer any other `Invalid` before they
-    /// classify (and [`Swing::classify`] checks its terms), so the regular path pays for
-    /// no check here.
+    /// angle (0 by Eq. 7, π when inverted): [`SwingState::of`] and [`SwingState::angle`].
+    /// The terms are those of a finite configuration: the flat entry points answer any
+    /// other `Invalid` before they classify (and [`Swing::classify`] checks its terms), so
+    /// the regular path pays for no check here.
     #[inline]
     pub fn classify(u1: f64, u2: f64, scale_squared: f64) -> (Self, f64) {
+        let state = SwingState::of(u1, u2, scale_squared);
+        let angle = match state {
+            SwingState::Regular => crate::math::atan2(u1, u2),
+            _ => state.angle(0.0),
+        };
+        (state, angle)
+    }
+
+    /// The case of `Atan2(u1, u2)` given `(‖s*_{i−1}‖ ‖g‖)²`, without the angle: squares
+    /// are compared for Eq. 7, so no square root is taken (`|(u1, u2)| ≤ ε s ⇔ u1² + u2² ≤
+    /// ε² s²`), and `π − |θ̂| ≤ δ` is decided without the arctangent, as `u2 < 0` and
+    /// `|u1| ≤ tan δ · (−u2)` (`tan δ` is `δ` to double precision for `δ = 1e-12`). The
+    /// flat entry points classify every joint so and then take the arctangents of the
+    /// regular ones together ([`crate::math::atan2_all`]).
+    #[inline]
+    pub fn of(u1: f64, u2: f64, scale_squared: f64) -> Self {
         if u1 * u1 + u2 * u2 <= AXIS_TOLERANCE * AXIS_TOLERANCE * scale_squared {
-            return (SwingState::AxisAligned, 0.0);
+            SwingState::AxisAligned
+        } else if u2 < 0.0 && u1.abs() <= INVERTED_TOLERANCE * -u2 {
+            SwingState::Inverted
+        } else {
+            SwingState::Regular
         }
-        let angle = crate::math::atan2(u1, u2);
-        if core::f64::consts::PI - angle.abs() <= INVERTED_TOLERANCE {
-            return (SwingState::Inverted, core::f64::consts::PI);
+    }
+
+    /// The swing angle of this case: `atan2` (`Atan2(u1, u2)`) where regular, 0 by Eq. 7
+    /// (and for `Invalid`, as the flat entry points write it), π when inverted.
+    #[inline]
+    pub fn angle(self, atan2: f64) -> f64 {
+        match self {
+            SwingState::Regular => atan2,
+            SwingState::Inverted => core::f64::consts::PI,
+            SwingState::AxisAligned | SwingState::Invalid => 0.0,
         }
-        (SwingState::Regular, angle)
     }
 }
 

@@ -370,13 +370,10 @@ Joint 7
     /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
@@ -416,12 +413,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
@@ -442,14 +436,10 @@ Joint 7
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
             + s_star_1_y * s_star_1_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
         let [state] = states;
         state
     }
@@ -476,12 +466,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -511,12 +498,7 @@ Joint 7
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
             + s_star_1_y * s_star_1_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
@@ -572,6 +554,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
         let [state] = states;
         state
     }
@@ -603,12 +586,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -636,12 +616,7 @@ Joint 7
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
             + s_star_1_y * s_star_1_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
@@ -850,6 +825,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
         let [state] = states;
         state
     }
@@ -872,13 +848,10 @@ Joint 7
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (_, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
@@ -917,12 +890,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (_, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([_, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
@@ -942,14 +912,10 @@ Joint 7
         let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
             + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -976,12 +942,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (_, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([_, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -1007,12 +970,7 @@ Joint 7
         let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
             + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -1057,6 +1015,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -1088,12 +1047,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (_, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([_, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -1117,12 +1073,7 @@ Joint 7
         let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
             + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -1270,6 +1221,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -1292,13 +1244,10 @@ Joint 7
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (_, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, _, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
@@ -1336,12 +1285,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (_, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, _, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
@@ -1360,14 +1306,10 @@ Joint 7
         let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
             + t846e1a * t846e1a;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -1394,12 +1336,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -1423,12 +1362,7 @@ Joint 7
         let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
             + t846e1a * t846e1a;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
@@ -1472,6 +1406,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -1503,12 +1438,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -1531,12 +1463,7 @@ Joint 7
         let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
             + t846e1a * t846e1a;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
@@ -1649,6 +1576,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -1671,13 +1599,10 @@ Joint 7
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
@@ -1713,12 +1638,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
@@ -1735,14 +1657,10 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -1769,12 +1687,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
@@ -1795,12 +1710,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_y = s2 * t4d5b2f;
@@ -1840,6 +1750,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -1871,12 +1782,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let t350375 = td16f28 * c5;
@@ -1898,12 +1806,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_y = s2 * t4d5b2f;
@@ -2002,6 +1905,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -2024,13 +1928,10 @@ Joint 7
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
@@ -2066,12 +1967,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
@@ -2088,14 +1986,10 @@ Joint 7
         let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
             + tc71427 * tc71427;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
         let [state] = states;
         state
     }
@@ -2122,12 +2016,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -2147,12 +2038,7 @@ Joint 7
         let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
             + tc71427 * tc71427;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
@@ -2191,6 +2077,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
         let [state] = states;
         state
     }
@@ -2222,12 +2109,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6
             - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -2248,12 +2132,7 @@ Joint 7
         let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
             + tc71427 * tc71427;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
@@ -2363,6 +2242,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
         let [state] = states;
         state
     }
@@ -2385,13 +2265,10 @@ Joint 7
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
         let t21ef89 = -s1;
         let g_3_x = c3 * c2 * c1 + s3 * t21ef89;
@@ -2425,12 +2302,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
         let t21ef89 = -s1;
         let g_3_x = c3 * c2 * c1 + s3 * t21ef89;
@@ -2445,14 +2319,10 @@ Joint 7
         let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
         let [state] = states;
         state
     }
@@ -2479,12 +2349,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t5bdf83 = c3 * c2;
         let t21ef89 = -s1;
         let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
@@ -2504,12 +2371,7 @@ Joint 7
         let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
@@ -2548,6 +2410,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
         let [state] = states;
         state
     }
@@ -2579,12 +2442,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let tddb974 = c2 * c1;
         let t2875e2 = s3 * s1;
         let g_3_x = c3 * tddb974 - t2875e2;
@@ -2605,12 +2465,7 @@ Joint 7
         let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
@@ -2752,6 +2607,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
         let [state] = states;
         state
     }
@@ -2895,12 +2751,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -2931,12 +2784,7 @@ Joint 7
         let ta45f5d = s_star_1_y * s_star_1_y;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1 + ta45f5d;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
         }
         let u1_j2 = s_star_1_y * c1;
@@ -2945,12 +2793,7 @@ Joint 7
         let ta8e038 = s_star_1_z * s_star_1_z;
         let s_star_1_norm2 = ta45f5d + s_star_1_x * s_star_1_x + ta8e038;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
         }
         let tddb974 = c2 * c1;
@@ -2959,12 +2802,7 @@ Joint 7
         let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * t21ef89);
         let s_star_2_norm2 = ta8e038 + s_star_2_x * s_star_2_x + t846e1a * t846e1a;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
         }
         let g_3_x = c3 * tddb974 + s3 * t21ef89;
@@ -2974,12 +2812,7 @@ Joint 7
         let t757b31 = s_star_3_z * s_star_3_z;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y + t757b31;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
         }
         let g_4_x = c4 * g_3_x + s4 * tb33f5e;
@@ -2988,12 +2821,7 @@ Joint 7
         let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
         let s_star_4_norm2 = t757b31 + s_star_4_x * s_star_4_x + tc71427 * tc71427;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
         }
         let g_5_x = c5 * g_4_x + s5 * g_3_z;
@@ -3002,15 +2830,20 @@ Joint 7
         let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
         }
         theta[6] = 0.0;
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3, u1_j4, u1_j5, u1_j6],
+            &[u2_j1, u2_j2, u2_j3, u2_j4, u2_j5, u2_j6],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        theta[3] = states[3].angle(angles[3]);
+        theta[4] = states[4].angle(angles[4]);
+        theta[5] = states[5].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
@@ -3030,12 +2863,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -3093,12 +2923,7 @@ Joint 7
         let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
         let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * ds_star_4_y_q6;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
@@ -3143,12 +2968,7 @@ Joint 7
         let ta8e038 = s_star_1_z * s_star_1_z;
         let s_star_1_norm2 = ta45f5d + s_star_1_x * s_star_1_x + ta8e038;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -3184,12 +3004,7 @@ Joint 7
         let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
         let s_star_2_norm2 = ta8e038 + s_star_2_x * s_star_2_x + t846e1a * t846e1a;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
@@ -3231,12 +3046,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y + t757b31;
         let dg_3_x_q1 = c2 * c3 * g_1_z + s3 * dg_2_y_q1;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
@@ -3278,12 +3088,7 @@ Joint 7
         let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * d2g_2_x_q1_q2;
         let dg_4_x_q2 = c3 * c4 * t02c75c + s4 * t730014;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
@@ -3317,12 +3122,7 @@ Joint 7
         let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
@@ -3356,6 +3156,16 @@ Joint 7
         }
         theta[6] = 0.0;
         ::swingarm::math::clear(gradient, 42, 7);
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3, u1_j4, u1_j5, u1_j6],
+            &[u2_j1, u2_j2, u2_j3, u2_j4, u2_j5, u2_j6],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        theta[3] = states[3].angle(angles[3]);
+        theta[4] = states[4].angle(angles[4]);
+        theta[5] = states[5].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
@@ -3377,12 +3187,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
         let td16f28 = s_star_5_x - 0.026750137499999996;
         let s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
@@ -3476,12 +3283,7 @@ Joint 7
         let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + d2s_star_3_y_q6_q6 * t752b98;
         let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * d2s_star_4_y_q6_q6;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
@@ -3643,12 +3445,7 @@ Joint 7
         let ta8e038 = s_star_1_z * s_star_1_z;
         let s_star_1_norm2 = ta45f5d + s_star_1_x * s_star_1_x + ta8e038;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -3762,12 +3559,7 @@ Joint 7
         let d2g_2_x_q1_q1 = -g_2_x;
         let d2g_2_x_q1_q2 = s2 * s1;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
@@ -3861,12 +3653,7 @@ Joint 7
         let d2g_3_x_q1_q3 = s3 * d2g_3_y_q1_q2 + c1 * t923469;
         let d2g_3_x_q2_q3 = s3 * g_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
@@ -3961,12 +3748,7 @@ Joint 7
         let d2g_4_x_q4_q4 = t890575 + g_3_x * t2a3c33;
         let d2g_4_x_q3_q4 = g_3_z * tbb04d9;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
@@ -4050,12 +3832,7 @@ Joint 7
         let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
@@ -4174,18 +3951,24 @@ Joint 7
         theta[6] = 0.0;
         ::swingarm::math::clear(gradient, 42, 7);
         ::swingarm::math::clear(hessian, 294, 49);
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3, u1_j4, u1_j5, u1_j6],
+            &[u2_j1, u2_j2, u2_j3, u2_j4, u2_j5, u2_j6],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        theta[3] = states[3].angle(angles[3]);
+        theta[4] = states[4].angle(angles[4]);
+        theta[5] = states[5].angle(angles[5]);
         states
     }
     /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
     pub fn hand_pose_of(q: &::swingarm::Config<7>) -> ::swingarm::Pose {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let tddb974 = c2 * c1;
         let tf4b02b = -s3;
         let g_3_x = c3 * tddb974 + s1 * tf4b02b;
@@ -4257,13 +4040,10 @@ Joint 7
     }
     /// The geometric Jacobian (Eq. 17).
     pub fn jacobian_of(q: &::swingarm::Config<7>) -> ::swingarm::Jacobian<7> {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_1_z = -s1;
         let g_2_z = s2 * c1;
         let t662bc1 = s3 * c1;

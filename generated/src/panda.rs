@@ -405,14 +405,10 @@ Joint 7
     /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -540,13 +536,10 @@ Joint 7
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -583,12 +576,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -606,14 +596,10 @@ Joint 7
         let s_star_1_z = t67d877 * s3 + 0.0005652515924999999 - t886bbf * c3;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -640,12 +626,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
         let t3ae08c = s_star_6_x + 0.057961888173750004;
         let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -673,12 +656,7 @@ Joint 7
         let s_star_1_z = t67d877 * s3 + 0.0005652515924999999 - t448d8b;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
@@ -732,6 +710,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -763,12 +742,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
         let t3ae08c = s_star_6_x + 0.057961888173750004;
         let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -793,12 +769,7 @@ Joint 7
         let s_star_1_z = t67d877 * s3 + t886bbf * t923469 + 0.0005652515924999999;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
@@ -1006,6 +977,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -1028,13 +1000,10 @@ Joint 7
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1072,12 +1041,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1096,14 +1062,10 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -1130,12 +1092,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
         let t3ae08c = s_star_6_x + 0.057961888173750004;
         let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -1161,12 +1120,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -1210,6 +1164,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -1241,12 +1196,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
         let t3ae08c = s_star_6_x + 0.057961888173750004;
         let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -1269,12 +1221,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -1419,6 +1366,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -1441,13 +1389,10 @@ Joint 7
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (_, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, _, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1485,12 +1430,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (_, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, _, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1509,14 +1451,10 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -1543,12 +1481,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
         let t3ae08c = s_star_6_x + 0.057961888173750004;
         let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -1572,12 +1507,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_x = s2 * t923469;
@@ -1621,6 +1551,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -1652,12 +1583,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
         let t3ae08c = s_star_6_x + 0.057961888173750004;
         let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -1680,12 +1608,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_x = s2 * t923469;
@@ -1799,6 +1722,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -1821,13 +1745,10 @@ Joint 7
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1862,12 +1783,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1883,14 +1801,10 @@ Joint 7
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
         let [state] = states;
         state
     }
@@ -1917,12 +1831,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
         let t3ae08c = s_star_6_x + 0.057961888173750004;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1942,12 +1853,7 @@ Joint 7
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
@@ -1986,6 +1892,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
         let [state] = states;
         state
     }
@@ -2017,12 +1924,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
         let t3ae08c = s_star_6_x + 0.057961888173750004;
         let t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -2043,12 +1947,7 @@ Joint 7
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
@@ -2147,6 +2046,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
         let [state] = states;
         state
     }
@@ -2169,13 +2069,10 @@ Joint 7
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let s_star_5_y = t3ae08c * s6 - 0.04345117639225001 * c6;
@@ -2210,12 +2107,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let s_star_5_y = t3ae08c * s6 - 0.04345117639225001 * c6;
@@ -2231,14 +2125,10 @@ Joint 7
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
         let [state] = states;
         state
     }
@@ -2265,12 +2155,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -2290,12 +2177,7 @@ Joint 7
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
@@ -2334,6 +2216,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
         let [state] = states;
         state
     }
@@ -2365,12 +2248,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
         let s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -2392,12 +2272,7 @@ Joint 7
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
@@ -2506,6 +2381,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
         let [state] = states;
         state
     }
@@ -2528,13 +2404,10 @@ Joint 7
     /// Joint 7's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
         let t3708eb = c3 * s2;
         let g_4_x = s4 * c2 - c4 * t3708eb;
@@ -2568,12 +2441,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
         let t3708eb = c3 * s2;
         let g_4_x = s4 * c2 - c4 * t3708eb;
@@ -2588,14 +2458,10 @@ Joint 7
         let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
         let [state] = states;
         state
     }
@@ -2622,12 +2488,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t752b98 = -s2;
         let tffa91e = c4 * t752b98;
         let teca7bd = s4 * c2;
@@ -2650,12 +2513,7 @@ Joint 7
         let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
@@ -2696,6 +2554,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
         let [state] = states;
         state
     }
@@ -2727,12 +2586,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t752b98 = -s2;
         let ta0e5b1 = c4 * c3;
         let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
@@ -2752,12 +2608,7 @@ Joint 7
         let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
@@ -2903,6 +2754,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
         let [state] = states;
         state
     }
@@ -2937,12 +2789,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
         let t3ae08c = s_star_6_x + 0.057961888173750004;
@@ -2971,12 +2820,7 @@ Joint 7
         let s_star_1_z = s_star_2_y + 0.0005652515924999999;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
         }
         let t752b98 = -s2;
@@ -2986,12 +2830,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
         }
         let t4d2f99 = c3 * t752b98;
@@ -3001,12 +2840,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
         }
         let g_4_x = c4 * t4d2f99 + s4 * c2;
@@ -3017,12 +2851,7 @@ Joint 7
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
         }
         let g_5_x = c5 * g_4_x + s5 * te65141;
@@ -3033,12 +2862,7 @@ Joint 7
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
         }
         let g_6_x = c6 * g_5_x + s6 * g_4_z;
@@ -3048,14 +2872,19 @@ Joint 7
         let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[6] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[6] = state;
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
@@ -3075,12 +2904,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 7);
         let s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
@@ -3138,12 +2964,7 @@ Joint 7
         let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
         let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * ds_star_5_y_q7;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
@@ -3188,12 +3009,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -3230,12 +3046,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_x = c3 * g_2_x;
@@ -3278,12 +3089,7 @@ Joint 7
             + s_star_4_z * s_star_4_z;
         let dg_4_x_q2 = c4 * c3 * td7d561 + s4 * g_2_x;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
@@ -3325,12 +3131,7 @@ Joint 7
         let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * d2g_3_x_q2_q3;
         let dg_5_x_q3 = c4 * c5 * g_4_y + s5 * d2g_3_x_q2_q2;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
@@ -3366,12 +3167,7 @@ Joint 7
         let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[6] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[6] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
@@ -3406,6 +3202,16 @@ Joint 7
                 ::swingarm::math::clear(gradient, 42, 7);
             }
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
@@ -3427,12 +3233,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 7);
         ::swingarm::math::clear(hessian, 0, 49);
@@ -3527,12 +3330,7 @@ Joint 7
         let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * tf4b02b;
         let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * d2s_star_5_y_q7_q7;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
@@ -3695,12 +3493,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -3814,12 +3607,7 @@ Joint 7
             + t801ccf * t801ccf;
         let d2g_3_x_q2_q3 = s3 * c2;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_x = -d2g_3_x_q2_q2;
@@ -3914,12 +3702,7 @@ Joint 7
         let d2g_4_x_q2_q4 = s4 * d2g_4_y_q2_q3 + s2 * t2a3c33;
         let d2g_4_x_q3_q4 = s4 * t8a25ef;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
@@ -4017,12 +3800,7 @@ Joint 7
         let d2g_5_x_q3_q5 = s5 * t1a9c5f + c5 * d2g_3_x_q2_q2;
         let d2g_5_x_q5_q5 = tdc581d + g_4_x * t1023df;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
@@ -4107,12 +3885,7 @@ Joint 7
         let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[6] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[6] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
@@ -4231,18 +4004,24 @@ Joint 7
                 ::swingarm::math::clear(hessian, 294, 49);
             }
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
     pub fn hand_pose_of(q: &::swingarm::Config<7>) -> ::swingarm::Pose {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let tecdb3b = c4 * s2;
         let t923469 = -c3;
         let g_4_x = tecdb3b * t923469 + s4 * c2;
@@ -4318,13 +4097,10 @@ Joint 7
     }
     /// The geometric Jacobian (Eq. 17).
     pub fn jacobian_of(q: &::swingarm::Config<7>) -> ::swingarm::Jacobian<7> {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let r_1_13 = -s1;
         let te65141 = s3 * s2;
         let g_3_z = -te65141;

@@ -134,10 +134,8 @@ Joint 3
     /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_1(q: &::swingarm::Config<3>) -> ::swingarm::Terms {
-        let q: [f64; 3] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let q: &[f64; 3] = &(*q).into();
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let t56f86c = t794422 * c2 + 1.5625 - 0.3125 * s3 * s2;
@@ -167,9 +165,7 @@ Joint 3
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let t56f86c = t794422 * c2 + 1.5625 - 0.3125 * s3 * s2;
@@ -180,14 +176,10 @@ Joint 3
         let u2_j1 = -s_star_0_y;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
         let [state] = states;
         state
     }
@@ -214,9 +206,7 @@ Joint 3
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let t4a506d = -0.3125 * s2;
@@ -233,12 +223,7 @@ Joint 3
         let u2_j1 = -s_star_0_y;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_0_inverse = 1.0
@@ -264,6 +249,7 @@ Joint 3
                 ::swingarm::math::clear(gradient, 0, 3);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
         let [state] = states;
         state
     }
@@ -295,9 +281,7 @@ Joint 3
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let t80c9c0 = -0.3125 * s3;
@@ -313,12 +297,7 @@ Joint 3
         let u2_j1 = -s_star_0_y;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_0_inverse = 1.0
@@ -374,6 +353,7 @@ Joint 3
                 ::swingarm::math::clear(hessian, 0, 9);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
         let [state] = states;
         state
     }
@@ -396,10 +376,8 @@ Joint 3
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_2(q: &::swingarm::Config<3>) -> ::swingarm::Terms {
-        let q: [f64; 3] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let q: &[f64; 3] = &(*q).into();
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let s_star_1_y = t794422 * s2 + 0.3125 * s3 * c2;
@@ -427,9 +405,7 @@ Joint 3
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let s_star_1_y = t794422 * s2 + 0.3125 * s3 * c2;
@@ -438,14 +414,10 @@ Joint 3
         let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -472,9 +444,7 @@ Joint 3
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let t4a506d = -0.3125 * s2;
@@ -486,12 +456,7 @@ Joint 3
         let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -509,6 +474,7 @@ Joint 3
                 ::swingarm::math::clear(gradient, 0, 3);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -540,9 +506,7 @@ Joint 3
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let t80c9c0 = -0.3125 * s3;
@@ -554,12 +518,7 @@ Joint 3
         let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -586,6 +545,7 @@ Joint 3
                 ::swingarm::math::clear(hessian, 0, 9);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -608,10 +568,8 @@ Joint 3
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_3(q: &::swingarm::Config<3>) -> ::swingarm::Terms {
-        let q: [f64; 3] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let q: &[f64; 3] = &(*q).into();
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let g_2_x = c2 * s1 + s2 * c1;
         let t5db9b7 = 0.3125 * s3;
         let g_2_y = c2 * c1 - s2 * s1;
@@ -638,9 +596,7 @@ Joint 3
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let g_2_x = c2 * s1 + s2 * c1;
         let t5db9b7 = 0.3125 * s3;
         let g_2_y = c2 * c1 - s2 * s1;
@@ -648,14 +604,10 @@ Joint 3
         let u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
         let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -682,9 +634,7 @@ Joint 3
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let g_2_x = c2 * s1 + s2 * c1;
         let t5db9b7 = 0.3125 * s3;
         let g_2_y = c2 * c1 - s2 * s1;
@@ -692,12 +642,7 @@ Joint 3
         let u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
         let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[0] = -1.0;
@@ -707,6 +652,7 @@ Joint 3
                 ::swingarm::math::clear(gradient, 0, 3);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -738,9 +684,7 @@ Joint 3
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let g_2_x = c2 * s1 + s2 * c1;
         let t5db9b7 = 0.3125 * s3;
         let g_2_y = c2 * c1 - s2 * s1;
@@ -748,12 +692,7 @@ Joint 3
         let u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
         let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[0] = -1.0;
@@ -765,6 +704,7 @@ Joint 3
                 ::swingarm::math::clear(hessian, 0, 9);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -799,9 +739,7 @@ Joint 3
             return [::swingarm::SwingState::Invalid; 3];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 3];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let s_star_1_x = t794422 * c2 - 0.3125 * s3 * s2;
@@ -816,24 +754,14 @@ Joint 3
         let u2_j1 = -s_star_0_y;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
         }
         let u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
         let u2_j2 = -(t4f36b5 + s_star_1_x * s1);
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
         }
         let g_2_x = c2 * s1 + s2 * c1;
@@ -842,14 +770,16 @@ Joint 3
         let u2_j3 = -(s_star_2_x * g_2_x + g_2_y * t5db9b7);
         let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3],
+            &[u2_j1, u2_j2, u2_j3],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
         states
     }
     /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
@@ -869,9 +799,7 @@ Joint 3
             return [::swingarm::SwingState::Invalid; 3];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 3];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let t80c9c0 = -0.3125 * s3;
@@ -894,12 +822,7 @@ Joint 3
         let ds_star_1_x_q3 = tfbf3c7 + s2 * t0cf932;
         let ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_0_inverse = 1.0
@@ -926,12 +849,7 @@ Joint 3
         let u2_j2 = -(t4f36b5 + s_star_1_x * s1);
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -953,12 +871,7 @@ Joint 3
         let u2_j3 = -(s_star_2_x * g_2_x + g_2_y * t5db9b7);
         let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[6] = -1.0;
@@ -968,6 +881,13 @@ Joint 3
                 ::swingarm::math::clear(gradient, 6, 3);
             }
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3],
+            &[u2_j1, u2_j2, u2_j3],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
         states
     }
     /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
@@ -989,9 +909,7 @@ Joint 3
             return [::swingarm::SwingState::Invalid; 3];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 3];
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let s_star_2_x = 0.3125 * c3;
         let t794422 = s_star_2_x + 0.9375;
         let t80c9c0 = -0.3125 * s3;
@@ -1015,12 +933,7 @@ Joint 3
         let tdd6bcc = s2 * t5db9b7;
         let d2s_star_1_x_q3_q3 = tdd6bcc + c2 * t0cf932;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j1,
-                u2_j1,
-                s_star_0_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_0_inverse = 1.0
@@ -1074,12 +987,7 @@ Joint 3
         let u2_j2 = -(t4f36b5 + s_star_1_x * s1);
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -1108,12 +1016,7 @@ Joint 3
         let u2_j3 = -(s_star_2_x * g_2_x + g_2_y * t5db9b7);
         let s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[6] = -1.0;
@@ -1125,14 +1028,19 @@ Joint 3
                 ::swingarm::math::clear(hessian, 18, 9);
             }
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3],
+            &[u2_j1, u2_j2, u2_j3],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
         states
     }
     /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
     pub fn hand_pose_of(q: &::swingarm::Config<3>) -> ::swingarm::Pose {
-        let q: [f64; 3] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let q: &[f64; 3] = &(*q).into();
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let t752b98 = -s2;
         let g_2_y = s1 * t752b98 + c2 * c1;
         let t7c37f7 = c3 * g_2_y;
@@ -1163,10 +1071,8 @@ Joint 3
     }
     /// The geometric Jacobian (Eq. 17).
     pub fn jacobian_of(q: &::swingarm::Config<3>) -> ::swingarm::Jacobian<3> {
-        let q: [f64; 3] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let q: &[f64; 3] = &(*q).into();
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
         let t752b98 = -s2;
         let g_2_y = s1 * t752b98 + c2 * c1;
         let ta194e2 = c1 + g_2_y;

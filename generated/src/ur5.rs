@@ -234,11 +234,10 @@ Joint 6
     /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_1(q: &::swingarm::Config<6>) -> ::swingarm::Terms {
-        let q: [f64; 6] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([s1, s2, s3, s4, ..], [c1, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
         let s_star_3_y = -0.0044461837500000025 * c4;
@@ -363,10 +362,10 @@ Joint 6
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_2(q: &::swingarm::Config<6>) -> ::swingarm::Terms {
-        let q: [f64; 6] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
         let s_star_3_y = -0.0044461837500000025 * c4;
@@ -402,9 +401,9 @@ Joint 6
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
         let s_star_3_y = -0.0044461837500000025 * c4;
@@ -421,14 +420,10 @@ Joint 6
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -455,9 +450,9 @@ Joint 6
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
         let s_star_3_y = -0.0044461837500000025 * c4;
@@ -478,12 +473,7 @@ Joint 6
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -514,6 +504,7 @@ Joint 6
                 ::swingarm::math::clear(gradient, 0, 6);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -545,9 +536,9 @@ Joint 6
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
         let s_star_3_y = -0.0044461837500000025 * c4;
@@ -567,12 +558,7 @@ Joint 6
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -640,6 +626,7 @@ Joint 6
                 ::swingarm::math::clear(hessian, 0, 36);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -662,10 +649,10 @@ Joint 6
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_3(q: &::swingarm::Config<6>) -> ::swingarm::Terms {
-        let q: [f64; 6] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
         let s_star_3_y = -0.0044461837500000025 * c4;
@@ -700,9 +687,9 @@ Joint 6
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
         let s_star_3_y = -0.0044461837500000025 * c4;
@@ -718,14 +705,10 @@ Joint 6
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -752,9 +735,9 @@ Joint 6
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
         let s_star_3_y = -0.0044461837500000025 * c4;
@@ -771,12 +754,7 @@ Joint 6
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -800,6 +778,7 @@ Joint 6
                 ::swingarm::math::clear(gradient, 0, 6);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -831,9 +810,9 @@ Joint 6
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
         let s_star_3_y = -0.0044461837500000025 * c4;
@@ -850,12 +829,7 @@ Joint 6
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -891,6 +865,7 @@ Joint 6
                 ::swingarm::math::clear(hessian, 0, 36);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -913,10 +888,10 @@ Joint 6
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_4(q: &::swingarm::Config<6>) -> ::swingarm::Terms {
-        let q: [f64; 6] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
         let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
         let t6cee4f = c3 * g_2_y - s3 * g_2_x;
@@ -948,9 +923,9 @@ Joint 6
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
         let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
         let t6cee4f = c3 * g_2_y - s3 * g_2_x;
@@ -963,14 +938,10 @@ Joint 6
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -997,9 +968,9 @@ Joint 6
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
         let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
         let t6cee4f = c3 * g_2_y - s3 * g_2_x;
@@ -1012,12 +983,7 @@ Joint 6
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[0] = 0.0;
@@ -1029,6 +995,7 @@ Joint 6
                 ::swingarm::math::clear(gradient, 0, 6);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -1060,9 +1027,9 @@ Joint 6
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
         let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
         let t6cee4f = c3 * g_2_y - s3 * g_2_x;
@@ -1075,12 +1042,7 @@ Joint 6
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[0] = 0.0;
@@ -1094,6 +1056,7 @@ Joint 6
                 ::swingarm::math::clear(hessian, 0, 36);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -1346,9 +1309,9 @@ Joint 6
             return [::swingarm::SwingState::Invalid; 6];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 6];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
@@ -1368,12 +1331,7 @@ Joint 6
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
         }
         let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
@@ -1383,12 +1341,7 @@ Joint 6
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
         }
         let t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
@@ -1400,16 +1353,18 @@ Joint 6
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
         }
         theta[4] = 0.0;
         theta[5] = 0.0;
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4],
+            &[u2_j2, u2_j3, u2_j4],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
         states
     }
     /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
@@ -1429,9 +1384,9 @@ Joint 6
             return [::swingarm::SwingState::Invalid; 6];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 6];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 6);
         let s_star_3_x = 0.0044461837500000025 * s4;
@@ -1460,12 +1415,7 @@ Joint 6
         let ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
         let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -1497,12 +1447,7 @@ Joint 6
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -1529,12 +1474,7 @@ Joint 6
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[18] = 0.0;
@@ -1550,6 +1490,13 @@ Joint 6
         ::swingarm::math::clear(gradient, 24, 6);
         theta[5] = 0.0;
         ::swingarm::math::clear(gradient, 30, 6);
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4],
+            &[u2_j2, u2_j3, u2_j4],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
         states
     }
     /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
@@ -1571,9 +1518,9 @@ Joint 6
             return [::swingarm::SwingState::Invalid; 6];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 6];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 6);
         ::swingarm::math::clear(hessian, 0, 36);
@@ -1607,12 +1554,7 @@ Joint 6
         let d2s_star_2_x_q4_q4 = te119e1 + c3 * tf0af64;
         let d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -1676,12 +1618,7 @@ Joint 6
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -1716,12 +1653,7 @@ Joint 6
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[18] = 0.0;
@@ -1741,17 +1673,21 @@ Joint 6
         theta[5] = 0.0;
         ::swingarm::math::clear(gradient, 30, 6);
         ::swingarm::math::clear(hessian, 180, 36);
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4],
+            &[u2_j2, u2_j3, u2_j4],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
         states
     }
     /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
     pub fn hand_pose_of(q: &::swingarm::Config<6>) -> ::swingarm::Pose {
-        let q: [f64; 6] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let tf5e3c8 = 0.0000000000048965888601467475 * c2;
         let t752b98 = -s2;
         let r_2_11 = c1 * tf5e3c8 + c1 * t752b98;
@@ -1826,12 +1762,10 @@ Joint 6
     }
     /// The geometric Jacobian (Eq. 17).
     pub fn jacobian_of(q: &::swingarm::Config<6>) -> ::swingarm::Jacobian<6> {
-        let q: [f64; 6] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, ..], [c1, c2, c3, c4, c5, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let r_1_13 = -s1;
         let t9c8b26 = -0.0000000000048965888601467475 * s2;
         let g_2_x = t9c8b26 - c2;

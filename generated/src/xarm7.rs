@@ -450,14 +450,10 @@ Joint 7
     /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -601,13 +597,10 @@ Joint 7
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -660,12 +653,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -699,14 +689,10 @@ Joint 7
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -733,12 +719,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -785,12 +768,7 @@ Joint 7
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -893,6 +871,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -924,12 +903,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -972,12 +948,7 @@ Joint 7
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -1320,6 +1291,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
         let [state] = states;
         state
     }
@@ -1342,13 +1314,10 @@ Joint 7
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -1398,12 +1367,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -1434,14 +1400,10 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -1468,12 +1430,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -1514,12 +1473,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
@@ -1599,6 +1553,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -1630,12 +1585,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -1673,12 +1625,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
@@ -1909,6 +1856,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
         let [state] = states;
         state
     }
@@ -1931,13 +1879,10 @@ Joint 7
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -1985,12 +1930,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -2019,14 +1961,10 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -2053,12 +1991,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -2097,12 +2032,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
@@ -2165,6 +2095,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -2196,12 +2127,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -2237,12 +2165,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
@@ -2411,6 +2334,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
         let [state] = states;
         state
     }
@@ -2433,13 +2357,10 @@ Joint 7
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -2486,12 +2407,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -2519,14 +2437,10 @@ Joint 7
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
         let [state] = states;
         state
     }
@@ -2553,12 +2467,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -2595,12 +2506,7 @@ Joint 7
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
@@ -2658,6 +2564,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
         let [state] = states;
         state
     }
@@ -2689,12 +2596,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -2728,12 +2632,7 @@ Joint 7
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
@@ -2889,6 +2788,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
         let [state] = states;
         state
     }
@@ -2911,13 +2811,10 @@ Joint 7
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -2963,12 +2860,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -2995,14 +2889,10 @@ Joint 7
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
         let [state] = states;
         state
     }
@@ -3029,12 +2919,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -3068,12 +2955,7 @@ Joint 7
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
@@ -3140,6 +3022,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
         let [state] = states;
         state
     }
@@ -3171,12 +3054,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_6_y = -0.00057545 * c7;
@@ -3207,12 +3087,7 @@ Joint 7
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
@@ -3402,6 +3277,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
         let [state] = states;
         state
     }
@@ -3424,13 +3300,10 @@ Joint 7
     /// Joint 7's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
         let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
         let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
@@ -3473,12 +3346,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
         let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
         let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
@@ -3502,14 +3372,10 @@ Joint 7
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[0] = state;
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
         let [state] = states;
         state
     }
@@ -3536,12 +3402,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3708eb = c3 * s2;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
         let t47842c = s3 * g_2_y;
@@ -3574,12 +3437,7 @@ Joint 7
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
@@ -3662,6 +3520,7 @@ Joint 7
                 ::swingarm::math::clear(gradient, 0, 7);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
         let [state] = states;
         state
     }
@@ -3693,12 +3552,9 @@ Joint 7
             return ::swingarm::SwingState::Invalid;
         }
         let mut states = [::swingarm::SwingState::AxisAligned];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3708eb = c3 * s2;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
         let g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
@@ -3727,12 +3583,7 @@ Joint 7
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[0] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[0] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
@@ -4012,6 +3863,7 @@ Joint 7
                 ::swingarm::math::clear(hessian, 0, 49);
             }
         }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
         let [state] = states;
         state
     }
@@ -4046,12 +3898,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
@@ -4101,12 +3950,7 @@ Joint 7
         let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
             + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
         }
         let t240f38 = -0.9999999999932537 * s2;
@@ -4116,12 +3960,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
         }
         let g_3_x = c3 * t240f38 + s3 * g_2_y;
@@ -4133,12 +3972,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
         }
         let g_4_x = c4 * g_3_x + s4 * g_3_y;
@@ -4150,12 +3984,7 @@ Joint 7
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
         }
         let g_5_x = c5 * g_4_x + s5 * g_4_y;
@@ -4168,12 +3997,7 @@ Joint 7
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
         }
         let g_6_x = c6 * g_5_x + s6 * g_5_y;
@@ -4185,14 +4009,19 @@ Joint 7
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[6] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[6] = state;
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
@@ -4212,12 +4041,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 7);
         let s_star_6_x = 0.00057545 * s7;
@@ -4316,12 +4142,7 @@ Joint 7
         let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
         let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -4385,12 +4206,7 @@ Joint 7
             + s_star_2_z * s_star_2_z;
         let dg_2_y_q2 = -0.0000036732051033217936 * s2;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
@@ -4436,12 +4252,7 @@ Joint 7
         let d2g_3_x_q3_q3 = g_2_y * tf4b02b + 0.9999999999932537 * c3 * s2;
         let dg_3_y_q3 = -0.000003673205103346574 * d2g_3_x_q3_q3;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
@@ -4490,12 +4301,7 @@ Joint 7
         let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
         let dg_4_y_q4 = -0.000003673205103346574 * d2g_4_x_q4_q4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
@@ -4551,12 +4357,7 @@ Joint 7
         let d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
         let dg_5_y_q5 = -0.000003673205103346574 * d2g_5_x_q5_q5;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
@@ -4592,12 +4393,7 @@ Joint 7
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[6] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[6] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
@@ -4643,6 +4439,16 @@ Joint 7
                 ::swingarm::math::clear(gradient, 42, 7);
             }
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
@@ -4664,12 +4470,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 7);
         ::swingarm::math::clear(hessian, 0, 49);
@@ -4855,12 +4658,7 @@ Joint 7
         let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
         let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0
@@ -5073,12 +4871,7 @@ Joint 7
             + s_star_2_z * s_star_2_z;
         let dg_2_y_q2 = -0.0000036732051033217936 * s2;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
@@ -5192,12 +4985,7 @@ Joint 7
         let t0f2886 = 0.9999999999932537 * t5bdf83 + 0.0000036732051033217936 * s3 * s2;
         let t1393c5 = tf17785 + g_2_y * t923469;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
@@ -5311,12 +5099,7 @@ Joint 7
         let t118692 = dg_3_x_q3 * t2a3c33 + d2g_3_x_q3_q3 * t5eea71;
         let t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
@@ -5449,12 +5232,7 @@ Joint 7
         let t84a619 = dg_4_x_q4 * t1023df + d2g_4_x_q4_q4 * tb742ab;
         let t5d2b6d = s5 * g_4_x + g_4_y * t1023df;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
@@ -5542,12 +5320,7 @@ Joint 7
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[6] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[6] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
@@ -5720,18 +5493,24 @@ Joint 7
                 ::swingarm::math::clear(hessian, 294, 49);
             }
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
     pub fn hand_pose_of(q: &::swingarm::Config<7>) -> ::swingarm::Pose {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
         let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
         let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
@@ -5829,13 +5608,10 @@ Joint 7
     }
     /// The geometric Jacobian (Eq. 17).
     pub fn jacobian_of(q: &::swingarm::Config<7>) -> ::swingarm::Jacobian<7> {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
         let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
         let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;

@@ -35,6 +35,54 @@ pub(super) fn sin_cos(x: f64) -> (f64, f64) {
     (flip(a, quadrant), flip(b, quadrant.wrapping_add(1)))
 }
 
+/// Lanes of the batched sine and cosine: four, so that one AVX register or two SSE2
+/// registers hold a batch.
+const LANES: usize = 4;
+
+/// `(sin q_k, cos q_k)` of every entry, as two arrays: the same values as [`sin_cos`],
+/// computed in batches of [`LANES`] with no branch inside a batch (the quadrant read from
+/// the bits of the rounded `2x/π`, the swap and the signs applied as bit masks), so the
+/// compiler keeps each batch in vector registers.
+#[inline]
+pub(super) fn sin_cos_all<const N: usize>(q: &[f64; N]) -> ([f64; N], [f64; N]) {
+    let (mut sines, mut cosines) = ([0.0; N], [0.0; N]);
+    let reducible = q.iter().fold(true, |ok, x| ok & (x.abs() <= REDUCTION_LIMIT));
+    if !reducible {
+        for ((s, c), &x) in sines.iter_mut().zip(cosines.iter_mut()).zip(q) {
+            (*s, *c) = sin_cos(x);
+        }
+        return (sines, cosines);
+    }
+    let batches = q.chunks(LANES).zip(sines.chunks_mut(LANES).zip(cosines.chunks_mut(LANES)));
+    for (x, (s, c)) in batches {
+        let mut lanes = [0.0; LANES];
+        lanes.iter_mut().zip(x).for_each(|(l, &x)| *l = x);
+        let (bs, bc) = batch(&lanes);
+        s.iter_mut().zip(&bs).for_each(|(s, &v)| *s = v);
+        c.iter_mut().zip(&bc).for_each(|(c, &v)| *c = v);
+    }
+    (sines, cosines)
+}
+
+/// One batch of [`sin_cos_all`], every lane reducible.
+#[inline(always)]
+fn batch(x: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
+    let (mut sines, mut cosines) = ([0.0; LANES], [0.0; LANES]);
+    for ((sine, cosine), &x) in sines.iter_mut().zip(cosines.iter_mut()).zip(x) {
+        let shifted = x * INV_PIO2 + TO_INT;
+        let k = shifted - TO_INT;
+        let r = (x - k * PIO2_1) - k * PIO2_1T;
+        let (s, c) = (kernel_sin(r).to_bits(), kernel_cos(r).to_bits());
+        // `shifted` is 2⁵² + 2⁵¹ + k in a binade of unit spacing: its low bits are k's.
+        let bits = shifted.to_bits();
+        let swap = 0_u64.wrapping_sub(bits & 1);
+        let (a, b) = ((s & !swap) | (c & swap), (c & !swap) | (s & swap));
+        *sine = f64::from_bits(a ^ ((bits & 2) << 62));
+        *cosine = f64::from_bits(b ^ ((bits.wrapping_add(1) & 2) << 62));
+    }
+    (sines, cosines)
+}
+
 /// sin r for |r| ≤ π/4 (fdlibm `__kernel_sin` with no tail).
 #[inline]
 fn kernel_sin(x: f64) -> f64 {
@@ -82,25 +130,88 @@ const PI_LO: f64 = 1.224_646_799_147_353_207_2e-16;
 /// `atan2(y, x)`.
 #[inline]
 pub(super) fn atan2(y: f64, x: f64) -> f64 {
-    let (ax, ay) = (x.abs(), y.abs());
-    let sum = ax + ay;
-    // Zeros, infinities, NaN and sums beyond f64 go to libm.
-    if !(sum > 0.0 && sum <= f64::MAX) {
+    if !reducible(y, x) {
         return libm::atan2(y, x);
     }
+    atan2_reducible(y, x)
+}
+
+/// `atan2(y_k, x_k)` of every pair: the values of [`atan2`], computed in batches of
+/// [`LANES`] with no branch inside a batch (if a pair is one [`atan2`] passes to libm,
+/// all are computed one at a time), so the compiler keeps each batch, its division too,
+/// in vector registers.
+#[inline]
+pub(super) fn atan2_all<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
+    let mut out = [0.0; N];
+    let fast = (y.iter().zip(x)).fold(true, |ok, (&y, &x)| ok & reducible(y, x));
+    if !fast {
+        for (o, (&y, &x)) in out.iter_mut().zip(y.iter().zip(x)) {
+            *o = atan2(y, x);
+        }
+        return out;
+    }
+    let (ys, y_rest) = y.as_chunks::<LANES>();
+    let (xs, x_rest) = x.as_chunks::<LANES>();
+    let (outs, out_rest) = out.as_chunks_mut::<LANES>();
+    for (o, (y, x)) in outs.iter_mut().zip(ys.iter().zip(xs)) {
+        *o = atan2_batch(y, x);
+    }
+    // The last, partial batch; unused lanes hold atan2(0, 1).
+    let (mut ly, mut lx) = ([0.0; LANES], [1.0; LANES]);
+    ly.iter_mut().zip(y_rest).for_each(|(l, &v)| *l = v);
+    lx.iter_mut().zip(x_rest).for_each(|(l, &v)| *l = v);
+    let last = atan2_batch(&ly, &lx);
+    out_rest.iter_mut().zip(&last).for_each(|(o, &a)| *o = a);
+    out
+}
+
+/// One batch of [`atan2_all`], every pair reducible.
+#[inline(always)]
+fn atan2_batch(y: &[f64; LANES], x: &[f64; LANES]) -> [f64; LANES] {
+    let mut angles = [0.0; LANES];
+    for (a, (&y, &x)) in angles.iter_mut().zip(y.iter().zip(x)) {
+        *a = atan2_reducible(y, x);
+    }
+    angles
+}
+
+/// `if mask { a } else { b }` for a mask of all ones or all zeros, as bit operations
+/// (what a vector register does).
+#[inline(always)]
+fn select(mask: u64, a: f64, b: f64) -> f64 {
+    f64::from_bits((a.to_bits() & mask) | (b.to_bits() & !mask))
+}
+
+/// All ones if `condition`, else all zeros.
+#[inline(always)]
+fn mask(condition: bool) -> u64 {
+    0_u64.wrapping_sub(u64::from(condition))
+}
+
+/// Whether [`atan2_reducible`] serves `(y, x)`: the larger magnitude positive and finite
+/// (a NaN in the smaller propagates through it).
+#[inline(always)]
+fn reducible(y: f64, x: f64) -> bool {
+    let (ax, ay) = (x.abs(), y.abs());
+    let d = if ay > ax { ay } else { ax };
+    d > 0.0 && d <= f64::MAX
+}
+
+/// `atan2(y, x)` for a pair [`reducible`] admits, with bit-mask selects only.
+#[inline(always)]
+fn atan2_reducible(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
     // atan(n/d) with n ≤ d, reduced to |t| ≤ tan(π/8) by one division.
-    let swap = ay > ax;
-    let (n, d) = if swap { (ax, ay) } else { (ay, ax) };
-    let reduce = n > TAN_PI_8 * d;
-    let (p, q, hi, lo) = if reduce {
-        (n - d, n + d, PIO4_HI, PIO4_LO)
-    } else {
-        (n, d, 0.0, 0.0)
-    };
+    let swap = mask(ay > ax);
+    let (n, d) = (select(swap, ax, ay), select(swap, ay, ax));
+    let reduce = mask(n > TAN_PI_8 * d);
+    let p = select(reduce, n - d, n);
+    let q = select(reduce, n + d, d);
+    let (hi, lo) = (select(reduce, PIO4_HI, 0.0), select(reduce, PIO4_LO, 0.0));
     let t = p / q;
     let a = hi - ((t * atan_series(t) - lo) - t);
-    let a = if swap { (PIO2_HI - a) + PIO2_LO } else { a };
-    let a = if x.is_sign_negative() { (PI_HI - a) + PI_LO } else { a };
+    let a = select(swap, (PIO2_HI - a) + PIO2_LO, a);
+    let a = select(mask(x.is_sign_negative()), (PI_HI - a) + PI_LO, a);
     a.copysign(y)
 }
 
@@ -156,6 +267,36 @@ mod tests {
             let (s, c) = sin_cos(x);
             assert!(s.is_nan() && c.is_nan());
         }
+    }
+
+    #[test]
+    fn the_batches_agree_with_one_at_a_time() {
+        let q = [0.3, -2.9, 7.5, 1.0e-9, -0.0, 3.0e5, 12.0];
+        let (s, c) = super::sin_cos_all(&q);
+        for k in 0..q.len() {
+            assert_eq!((s[k].to_bits(), c[k].to_bits()), {
+                let (a, b) = sin_cos(q[k]);
+                (a.to_bits(), b.to_bits())
+            });
+        }
+        let far = [1.0, 1.0e7, f64::NAN];
+        let (s, c) = super::sin_cos_all(&far);
+        assert_eq!(s[1], libm::sin(1.0e7));
+        assert_eq!(c[0], sin_cos(1.0).1);
+        assert!(s[2].is_nan() && c[2].is_nan());
+    }
+
+    #[test]
+    fn the_batched_arctangents_agree_with_one_at_a_time() {
+        let y = [0.3, -2.9, 0.0, 1.0e-9, -0.0, 3.0e5, 12.0, f64::NAN, 1.0];
+        let x = [-1.0, 0.2, -3.0, 1.0e-9, 4.0, -0.1, 0.0, 1.0, 0.0];
+        let all = super::atan2_all(&y, &x);
+        for k in 0..y.len() {
+            let one = atan2(y[k], x[k]);
+            assert!(all[k].to_bits() == one.to_bits() || (all[k].is_nan() && one.is_nan()));
+        }
+        let zeros = super::atan2_all(&[0.0, -0.0, 1.0], &[0.0, -1.0, 1.0]);
+        assert_eq!(zeros, [libm::atan2(0.0, 0.0), libm::atan2(-0.0, -1.0), libm::atan2(1.0, 1.0)]);
     }
 
     #[test]

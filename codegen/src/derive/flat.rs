@@ -33,7 +33,7 @@
 use std::collections::BTreeSet;
 
 use super::forms::{Side, SwingForms};
-use super::table::{Array, Body, EntryPoint, Kind, Operations, Order, Step};
+use super::table::{Angle, Array, Body, EntryPoint, Kind, Operations, Order, Step};
 use crate::expr::{Arena, Code, Expr, Id, Let, Name, Names, Scope, Segment, schedule};
 
 /// The flat entry point of `order`: every joint.
@@ -93,8 +93,20 @@ fn entry_point(
     }
     let code = schedule(arena, &segments, names);
     let mut steps = vec![Step::Code(0)];
+    let mut angles = Vec::new();
     for (plan, &at) in plans.iter().zip(&first_segment) {
         steps.extend(plan.steps(&code, at));
+        if !plan.forms.is_zero() {
+            let terms = &code.roots[at];
+            angles.push(Angle {
+                joint: plan.i,
+                u1: terms[0].clone(),
+                u2: terms[1].clone(),
+            });
+        }
+    }
+    if !angles.is_empty() {
+        steps.push(Step::Angles(angles));
     }
     let roots: Vec<Id> = segments
         .iter()
@@ -122,7 +134,7 @@ fn step_operations(step: &Step) -> usize {
             then.iter().chain(otherwise).map(step_operations).sum()
         }
         Step::Scope(steps) => steps.iter().map(step_operations).sum(),
-        Step::Code(_) | Step::Clear { .. } | Step::Classify { .. } => 0,
+        Step::Code(_) | Step::Clear { .. } | Step::Classify { .. } | Step::Angles(_) => 0,
     }
 }
 

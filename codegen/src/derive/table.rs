@@ -196,9 +196,10 @@ pub enum Step {
         /// How many.
         len: usize,
     },
-    /// Joint `joint`'s angle classified from its terms (`SwingState::classify`): its
-    /// state and its entry of `theta` set (`theta[joint]`, or `theta[0]` in a
-    /// single-joint entry point).
+    /// Joint `joint`'s angle classified from its terms (`SwingState::of`): its state set
+    /// (`states[joint]`, or the one state of a single-joint entry point) and named
+    /// `state` for the [`Step::Regular`] that follows; its angle is written by the
+    /// entry point's [`Step::Angles`].
     Classify {
         /// The joint, zero-based.
         joint: usize,
@@ -209,6 +210,10 @@ pub enum Step {
         /// `‖s*_{i−1}‖²`.
         scale_squared: Expr,
     },
+    /// The angles of the joints classified, last: `Atan2(u1, u2)` of each, taken together
+    /// (`math::atan2_all`), written to its entry of `theta` by its state
+    /// (`SwingState::angle`: the arctangent where regular, 0 by Eq. 7, π inverted).
+    Angles(Vec<Angle>),
     /// Steps for a regular angle (the one just classified), and the others'.
     Regular {
         /// Where the state is `Regular`.
@@ -218,6 +223,18 @@ pub enum Step {
     },
     /// Steps in a block of their own.
     Scope(Vec<Step>),
+}
+
+/// One joint's angle in a [`Step::Angles`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Angle {
+    /// The joint, zero-based (its entry of `theta` and of the states; the only one in a
+    /// single-joint entry point).
+    pub joint: usize,
+    /// `u_i1`.
+    pub u1: Expr,
+    /// `u_i2`.
+    pub u2: Expr,
 }
 
 /// The size of one entry point, as `swingarm compile --stats` prints it.

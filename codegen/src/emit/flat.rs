@@ -6,7 +6,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::print::{binding, expr, segment, trig};
-use crate::derive::{Array, EntryPoint, Order, Step};
+use crate::derive::{Angle, Array, EntryPoint, Order, Step};
 use crate::doc::doc;
 use crate::expr::Code;
 
@@ -133,6 +133,25 @@ pub(super) fn joint_function(
     }
 }
 
+/// The angles of the classified joints: one `atan2`, or every arctangent in one
+/// `atan2_all`.
+fn angles_step(angles: &[Angle], single: bool) -> TokenStream {
+    let index = |a: &Angle| Literal::usize_unsuffixed(if single { 0 } else { a.joint });
+    if let [a] = angles {
+        let (i, u1, u2) = (index(a), expr(&a.u1), expr(&a.u2));
+        return quote!(theta[#i] = states[#i].angle(::swingarm::math::atan2(#u1, #u2)););
+    }
+    let (u1, u2): (Vec<_>, Vec<_>) = angles.iter().map(|a| (expr(&a.u1), expr(&a.u2))).unzip();
+    let stores = angles.iter().enumerate().map(|(k, a)| {
+        let (i, k) = (index(a), Literal::usize_unsuffixed(k));
+        quote!(theta[#i] = states[#i].angle(angles[#k]);)
+    });
+    quote! {
+        let angles = ::swingarm::math::atan2_all(&[#(#u1),*], &[#(#u2),*]);
+        #(#stores)*
+    }
+}
+
 /// Whether `s` classifies a joint (so the states change).
 fn classifies(s: &Step) -> bool {
     match s {
@@ -192,11 +211,11 @@ fn step(code: &Code, s: &Step, single: bool) -> TokenStream {
             let index = Literal::usize_unsuffixed(if single { 0 } else { *joint });
             let (u1, u2, s) = (expr(u1), expr(u2), expr(scale_squared));
             quote! {
-                let (state, angle) = ::swingarm::SwingState::classify(#u1, #u2, #s);
-                theta[#index] = angle;
+                let state = ::swingarm::SwingState::of(#u1, #u2, #s);
                 states[#index] = state;
             }
         }
+        Step::Angles(angles) => angles_step(angles, single),
         Step::Regular { then, otherwise } => {
             let then: TokenStream = then.iter().map(|s| step(code, s, single)).collect();
             let otherwise: TokenStream = (otherwise.iter())

@@ -1,4 +1,4 @@
-//! Straight-line [`Code`] as Rust: one `sin_cos` per joint read, then `let`s, each
+//! Straight-line [`Code`] as Rust: the joints' sines and cosines, then `let`s, each
 //! expression parenthesised only where Rust's precedence needs it.
 
 use proc_macro2::{Ident, Literal, TokenStream};
@@ -146,25 +146,36 @@ pub(super) fn segment(code: &Code, k: usize) -> TokenStream {
         .collect()
 }
 
-/// One `sin_cos` per joint the code reads, naming only what it reads.
+/// The sines and cosines the code reads, naming only those: one `sin_cos_all` for all
+/// joints up to the last read (batched in vector registers), or one `sin_cos` when the
+/// code reads a single joint.
 pub(super) fn trig(code: &Code) -> TokenStream {
-    code.trig
-        .iter()
-        .map(|t| {
-            let s = if t.sin {
-                format_ident!("s{}", t.joint + 1).into_token_stream()
-            } else {
-                quote!(_)
-            };
-            let c = if t.cos {
-                format_ident!("c{}", t.joint + 1).into_token_stream()
-            } else {
-                quote!(_)
-            };
-            let index = Literal::usize_unsuffixed(t.joint);
-            quote!(let (#s, #c) = ::swingarm::math::sin_cos(q[#index]);)
+    let name = |prefix: &str, joint: usize, used: bool| {
+        if used {
+            format_ident!("{prefix}{}", joint + 1).into_token_stream()
+        } else {
+            quote!(_)
+        }
+    };
+    if let [t] = code.trig.as_slice() {
+        let (s, c) = (name("s", t.joint, t.sin), name("c", t.joint, t.cos));
+        let index = Literal::usize_unsuffixed(t.joint);
+        return quote!(let (#s, #c) = ::swingarm::math::sin_cos(q[#index]););
+    }
+    let Some(last) = code.trig.iter().map(|t| t.joint).max() else {
+        return TokenStream::new();
+    };
+    let read = |joint: usize| code.trig.iter().find(|t| t.joint == joint);
+    let (sines, cosines): (Vec<_>, Vec<_>) = (0..=last)
+        .map(|j| {
+            let t = read(j);
+            (
+                name("s", j, t.is_some_and(|t| t.sin)),
+                name("c", j, t.is_some_and(|t| t.cos)),
+            )
         })
-        .collect()
+        .unzip();
+    quote!(let ([#(#sines,)* ..], [#(#cosines,)* ..]) = ::swingarm::math::sin_cos_all(q);)
 }
 
 /// The trig lines and every segment, in order: a function body's straight-line part.

@@ -138,7 +138,7 @@ fn jacobian_function(entry: &EntryPoint, columns: &[[Expr; 6]], n: usize) -> Tok
 fn read_q(entry: &EntryPoint, n: usize) -> TokenStream {
     let n = Literal::usize_unsuffixed(n);
     if entry.code.reads_q() {
-        quote!(let q: [f64; #n] = (*q).into();)
+        quote!(let q: &[f64; #n] = &(*q).into();)
     } else {
         quote!(let _ = q;)
     }
