@@ -129,7 +129,8 @@ fn entry_points(file: &str) -> BTreeSet<String> {
 }
 
 /// What `cycle` reaches through the traits: each joint's four single-joint functions
-/// (`swing_terms`, `swing_angle`, `swing_gradient`, `swing_hessian` dispatch to them), the
+/// (`swing_terms`, `swing_angle`, `swing_gradient`, `swing_hessian` dispatch to them) and
+/// the flat ones the last three run (`value_joint_i_into` …), the
 /// three all-joint functions and the flat ones they run (`values_into` …), the pose and the
 /// Jacobian; `formulas` is a constant string.
 fn reached(joints: usize) -> BTreeSet<String> {
@@ -142,6 +143,9 @@ fn reached(joints: usize) -> BTreeSet<String> {
     for joint in 1..=joints {
         for prefix in ["terms", "value", "gradient", "hessian"] {
             names.insert(format!("{prefix}_joint_{joint}"));
+        }
+        for prefix in ["value", "gradient", "hessian"] {
+            names.insert(format!("{prefix}_joint_{joint}_into"));
         }
     }
     names
