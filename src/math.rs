@@ -2,9 +2,9 @@
 //! controller needs no other dependency and no `std`.
 //!
 //! Each compiles to the instruction set of the build, in `no_std` too: the sine, cosine
-//! and arctangent are polynomials in plain Rust ([`trig`]), and the square root is the
+//! and arctangent are polynomials in plain Rust (`trig`), and the square root is the
 //! hardware instruction through `f64::sqrt` with `std`, a pure-Rust Newton iteration
-//! without it ([`root`]). None is inline assembly, so an AVX build pays no transitions
+//! without it (`root`). None is inline assembly, so an AVX build pays no transitions
 //! between legacy-SSE and AVX encodings. Arguments outside the range the fast paths
 //! serve (joint angles beyond ±2¹⁹ rad, non-finite values, zeros of `atan2`) are passed
 //! to libm.
@@ -41,8 +41,8 @@ pub fn atan2_all<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
     trig::atan2_all(y, x)
 }
 
-/// `√x`: the hardware instruction with `std`; without it, correctly rounded but for
-/// rare ties ([`root`]).
+/// `√x`: the hardware instruction with `std`; without it, faithfully rounded (within an
+/// ulp, almost always the correctly rounded value; see `root`).
 #[inline]
 pub fn sqrt(x: f64) -> f64 {
     #[cfg(feature = "std")]

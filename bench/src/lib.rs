@@ -70,7 +70,11 @@ pub const VARIANTS: [Variant; 18] = [
     variant("generated/values", Order::Value, generated_values),
     variant("generated/gradients", Order::Gradient, generated_gradients),
     variant("generated/hessians", Order::Hessian, generated_hessians),
-    variant("generated/joint2_value", Order::Value, generated_joint2_value),
+    variant(
+        "generated/joint2_value",
+        Order::Value,
+        generated_joint2_value,
+    ),
     variant(
         "generated/joint2_gradient",
         Order::Gradient,
@@ -213,7 +217,8 @@ fn generated_joint2_value(q: &[f64; N], out: &mut Outputs) {
 }
 
 fn generated_joint2_gradient(q: &[f64; N], out: &mut Outputs) {
-    if let (Some(theta), Some(grad)) = (row::<1>(&mut out.theta, 1), row::<N>(&mut out.gradient, 1)) {
+    if let (Some(theta), Some(grad)) = (row::<1>(&mut out.theta, 1), row::<N>(&mut out.gradient, 1))
+    {
         k1207i_joint2_gradient(q, theta, grad);
     }
 }

@@ -8,10 +8,10 @@
 /// relative before the last rounding, so it is correctly rounded unless `√x` lies that
 /// close to a midpoint). `√0 = 0` (sign kept), NaN for a negative number or NaN, `√∞ = ∞`.
 pub(super) fn sqrt(x: f64) -> f64 {
-    if x >= f64::MIN_POSITIVE && x < TWO_1000 {
+    if (f64::MIN_POSITIVE..TWO_1000).contains(&x) {
         return normal(x);
     }
-    if x >= TWO_1000 && x <= f64::MAX {
+    if (TWO_1000..=f64::MAX).contains(&x) {
         // Scaled down so that the residual's products cannot overflow.
         return normal(x * TWO_MINUS_108) * TWO_54;
     }
@@ -59,6 +59,11 @@ fn two_square(s: f64) -> (f64, f64) {
 }
 
 #[cfg(test)]
+#[allow(
+    clippy::indexing_slicing,
+    clippy::panic,
+    reason = "a test indexes its fixed inputs and fails by panicking"
+)]
 mod tests {
     use super::sqrt;
 

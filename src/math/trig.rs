@@ -3,13 +3,17 @@
 //! generated code sees — joint angles of moderate size and the finite, non-zero terms of
 //! a regular swing angle — so they compile to short straight-line code in the build's
 //! instruction set. Anything else goes to libm.
+#![allow(
+    clippy::excessive_precision,
+    reason = "fdlibm's constants, written as it publishes them"
+)]
 
 /// Above this `|x|` the two-part Cody–Waite reduction by π/2 loses accuracy; libm's
 /// reduction takes over.
 const REDUCTION_LIMIT: f64 = 524_288.0; // 2¹⁹
 
 /// 2/π.
-const INV_PIO2: f64 = 6.366_197_723_675_813_824_33e-1;
+const INV_PIO2: f64 = core::f64::consts::FRAC_2_PI;
 /// The first 33 bits of π/2 (so `k · PIO2_1` is exact for `|k| < 2²⁰`).
 const PIO2_1: f64 = 1.570_796_326_734_125_614_17;
 /// π/2 − `PIO2_1`.
@@ -20,7 +24,8 @@ const TO_INT: f64 = 6_755_399_441_055_744.0;
 /// `(sin x, cos x)`.
 #[inline]
 pub(super) fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() <= REDUCTION_LIMIT) {
+    let reducible = x.abs() <= REDUCTION_LIMIT;
+    if !reducible {
         return libm::sincos(x);
     }
     // x = k π/2 + r, |r| ≤ π/4 (plus rounding).
@@ -118,13 +123,13 @@ fn kernel_cos(x: f64) -> f64 {
 /// tan(π/8): above it `atan t = π/4 + atan((t − 1)/(t + 1))`.
 const TAN_PI_8: f64 = 0.414_213_562_373_095_1;
 /// π/4 in two parts.
-const PIO4_HI: f64 = 7.853_981_633_974_482_789_99e-1;
+const PIO4_HI: f64 = core::f64::consts::FRAC_PI_4;
 const PIO4_LO: f64 = 3.061_616_997_868_383_017_93e-17;
 /// π/2 in two parts.
-const PIO2_HI: f64 = 1.570_796_326_794_896_558_00;
+const PIO2_HI: f64 = core::f64::consts::FRAC_PI_2;
 const PIO2_LO: f64 = 6.123_233_995_736_766_035_87e-17;
 /// π in two parts.
-const PI_HI: f64 = 3.141_592_653_589_793_116;
+const PI_HI: f64 = core::f64::consts::PI;
 const PI_LO: f64 = 1.224_646_799_147_353_207_2e-16;
 
 /// `atan2(y, x)`.
@@ -239,6 +244,11 @@ fn atan_series(t: f64) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(
+    clippy::indexing_slicing,
+    clippy::panic,
+    reason = "a test indexes its fixed inputs and fails by panicking"
+)]
 mod tests {
     use super::{atan2, sin_cos};
 

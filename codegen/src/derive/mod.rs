@@ -30,7 +30,9 @@ pub use crate::trig::JointFacts;
 pub use canonical::{Canonical, canonical};
 pub use forms::{Side, SwingForms};
 pub use normalise::Scales;
-pub use table::{Angle, Array, Body, EntryPoint, EntryStats, Kind, Operations, Order, Step, TermsOut};
+pub use table::{
+    Angle, Array, Body, EntryPoint, EntryStats, Kind, Operations, Order, Step, TermsOut,
+};
 
 use crate::expr::{Arena, Id};
 use crate::kinematics;

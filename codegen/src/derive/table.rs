@@ -141,6 +141,10 @@ pub struct TermsOut {
 
 /// What an entry point does with its code's values.
 #[derive(Clone, Debug, PartialEq)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "a handful of bodies per arm, read in place by the printers"
+)]
 pub enum Body {
     /// `terms_joint_i`: the physical terms.
     Terms(TermsOut),

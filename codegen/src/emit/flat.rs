@@ -218,9 +218,8 @@ fn step(code: &Code, s: &Step, single: bool) -> TokenStream {
         Step::Angles(angles) => angles_step(angles, single),
         Step::Regular { then, otherwise } => {
             let then: TokenStream = then.iter().map(|s| step(code, s, single)).collect();
-            let otherwise: TokenStream = (otherwise.iter())
-                .map(|s| step(code, s, single))
-                .collect();
+            let otherwise: TokenStream =
+                (otherwise.iter()).map(|s| step(code, s, single)).collect();
             quote! {
                 if state == ::swingarm::SwingState::Regular {
                     #then
