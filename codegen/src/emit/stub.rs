@@ -28,7 +28,22 @@ pub fn stub(declaration: &Declaration, joints: Option<usize>) -> TokenStream {
         let orders = Order::ALL.map(|order| {
             let f = format_ident!("{}_joint_{j}", order.name());
             let ty = swing_type(order, &n1);
-            quote!(pub fn #f(#config) -> #ty { let _ = q; #never })
+            let into = format_ident!("{}_joint_{j}_into", order.name());
+            let (params, names) = match order {
+                Order::Value => (quote!(), quote!()),
+                Order::Gradient => (quote!(gradient: &mut [f64; #n1]), quote!(gradient)),
+                Order::Hessian => (
+                    quote!(gradient: &mut [f64; #n1], hessian: &mut [f64; #n2]),
+                    quote!(gradient, hessian),
+                ),
+            };
+            quote! {
+                pub fn #f(#config) -> #ty { let _ = q; #never }
+                pub fn #into(q: &[f64; #n1], theta: &mut [f64; 1], #params) -> ::swingarm::SwingState {
+                    let _ = (q, theta, #names);
+                    #never
+                }
+            }
         });
         quote! {
             pub fn #terms(#config) -> ::swingarm::Terms { let _ = q; #never }
