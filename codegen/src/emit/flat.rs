@@ -1,12 +1,12 @@
-//! The flat entry points as Rust: `values_into`, `gradients_into` and `hessians_into`
-//! print their table's [`Step`]s (see [`crate::derive`] for the quotient rule they
-//! write).
+//! The flat entry points as Rust: `values_into`, `gradients_into` and `hessians_into`,
+//! and per joint `value_joint_i_into` and its kin, print their table's [`Step`]s (see
+//! [`crate::derive`] for the quotient rule they write).
 
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::print::{binding, expr, segment, trig};
-use crate::derive::{Array, EntryPoint, Order, Step};
+use crate::derive::{Angle, Array, EntryPoint, Order, Step};
 use crate::doc::doc;
 use crate::expr::Code;
 
@@ -39,7 +39,7 @@ pub(super) fn function(entry: &EntryPoint, steps: &[Step], order: Order, n: usiz
     } else {
         quote!(let states = [::swingarm::SwingState::AxisAligned; #n1];)
     };
-    let body: TokenStream = steps.iter().map(|s| step(code, s)).collect();
+    let body: TokenStream = steps.iter().map(|s| step(code, s, false)).collect();
     let nn = n * n;
     let doc = doc(&format!(
         "Every joint's swing angle ({}) written into flat arrays: `theta[i]` is \
@@ -67,6 +67,91 @@ pub(super) fn function(entry: &EntryPoint, steps: &[Step], order: Order, n: usiz
     }
 }
 
+/// The flat entry point `entry` of joint `joint` (zero-based, of `order`) of an arm of
+/// `n` joints, from its steps: `theta[0]`, `gradient[j]`, `hessian[n j + k]`.
+pub(super) fn joint_function(
+    entry: &EntryPoint,
+    steps: &[Step],
+    joint: usize,
+    order: Order,
+    n: usize,
+) -> TokenStream {
+    let lit = Literal::usize_unsuffixed;
+    let (n1, n2) = (lit(n), lit(n * n));
+    let (params, invalid) = match order {
+        Order::Value => (quote!(), quote!()),
+        Order::Gradient => (
+            quote!(gradient: &mut [f64; #n1]),
+            quote!(*gradient = [0.0; #n1];),
+        ),
+        Order::Hessian => (
+            quote!(gradient: &mut [f64; #n1], hessian: &mut [f64; #n2]),
+            quote!(*gradient = [0.0; #n1]; *hessian = [0.0; #n2];),
+        ),
+    };
+    let name = format_ident!("{}", entry.kind.name());
+    let code = &entry.code;
+    let read = if code.reads_q() {
+        TokenStream::new()
+    } else {
+        quote!(let _ = q;)
+    };
+    // A joint whose swing angle is identically zero keeps the initial state.
+    let states = if steps.iter().any(classifies) {
+        quote!(let mut states = [::swingarm::SwingState::AxisAligned];)
+    } else {
+        quote!(let states = [::swingarm::SwingState::AxisAligned];)
+    };
+    let body: TokenStream = steps.iter().map(|s| step(code, s, true)).collect();
+    let doc = doc(&format!(
+        "Joint {}'s swing angle ({}) written into flat arrays: `theta[0]` is `θ̂_{}`, \
+         `gradient[j]` is `∂θ̂_{}/∂q_{{j+1}}`, `hessian[{n} j + k]` is \
+         `∂²θ̂_{}/∂q_{{j+1}}∂q_{{k+1}}` (both triangles); every entry is written once. The \
+         state says whether it is regular; if not, the derivatives are 0 (undefined there) \
+         and the angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 \
+         everywhere and answers `Invalid`.",
+        joint + 1,
+        order.describe(),
+        joint + 1,
+        joint + 1,
+        joint + 1,
+    ));
+    quote! {
+        #doc
+        pub fn #name(q: &[f64; #n1], theta: &mut [f64; 1], #params) -> ::swingarm::SwingState {
+            if !::swingarm::math::finite(q) {
+                *theta = [0.0];
+                #invalid
+                return ::swingarm::SwingState::Invalid;
+            }
+            #read
+            #states
+            #body
+            let [state] = states;
+            state
+        }
+    }
+}
+
+/// The angles of the classified joints: one `atan2`, or every arctangent in one
+/// `atan2_all`.
+fn angles_step(angles: &[Angle], single: bool) -> TokenStream {
+    let index = |a: &Angle| Literal::usize_unsuffixed(if single { 0 } else { a.joint });
+    if let [a] = angles {
+        let (i, u1, u2) = (index(a), expr(&a.u1), expr(&a.u2));
+        return quote!(theta[#i] = states[#i].angle(::swingarm::math::atan2(#u1, #u2)););
+    }
+    let (u1, u2): (Vec<_>, Vec<_>) = angles.iter().map(|a| (expr(&a.u1), expr(&a.u2))).unzip();
+    let stores = angles.iter().enumerate().map(|(k, a)| {
+        let (i, k) = (index(a), Literal::usize_unsuffixed(k));
+        quote!(theta[#i] = states[#i].angle(angles[#k]);)
+    });
+    quote! {
+        let angles = ::swingarm::math::atan2_all(&[#(#u1),*], &[#(#u2),*]);
+        #(#stores)*
+    }
+}
+
 /// Whether `s` classifies a joint (so the states change).
 fn classifies(s: &Step) -> bool {
     match s {
@@ -86,8 +171,9 @@ fn array(a: Array) -> proc_macro2::Ident {
     }
 }
 
-/// One step as Rust.
-fn step(code: &Code, s: &Step) -> TokenStream {
+/// One step as Rust; `single` for a single-joint entry point, whose `theta` and states
+/// have one entry.
+fn step(code: &Code, s: &Step, single: bool) -> TokenStream {
     match s {
         Step::Code(0) => {
             let mut out = trig(code);
@@ -122,17 +208,18 @@ fn step(code: &Code, s: &Step) -> TokenStream {
             u2,
             scale_squared,
         } => {
-            let index = Literal::usize_unsuffixed(*joint);
+            let index = Literal::usize_unsuffixed(if single { 0 } else { *joint });
             let (u1, u2, s) = (expr(u1), expr(u2), expr(scale_squared));
             quote! {
-                let (state, angle) = ::swingarm::SwingState::classify(#u1, #u2, #s);
-                theta[#index] = angle;
+                let state = ::swingarm::SwingState::of(#u1, #u2, #s);
                 states[#index] = state;
             }
         }
+        Step::Angles(angles) => angles_step(angles, single),
         Step::Regular { then, otherwise } => {
-            let then: TokenStream = then.iter().map(|s| step(code, s)).collect();
-            let otherwise: TokenStream = otherwise.iter().map(|s| step(code, s)).collect();
+            let then: TokenStream = then.iter().map(|s| step(code, s, single)).collect();
+            let otherwise: TokenStream =
+                (otherwise.iter()).map(|s| step(code, s, single)).collect();
             quote! {
                 if state == ::swingarm::SwingState::Regular {
                     #then
@@ -142,7 +229,7 @@ fn step(code: &Code, s: &Step) -> TokenStream {
             }
         }
         Step::Scope(steps) => {
-            let steps: TokenStream = steps.iter().map(|s| step(code, s)).collect();
+            let steps: TokenStream = steps.iter().map(|s| step(code, s, single)).collect();
             quote!({ #steps })
         }
     }
