@@ -1,18 +1,33 @@
-//! `swingarm compile`: a description to a formatted Rust source file.
+//! `swingarm compile`: a description to a formatted Rust source file, or with
+//! `--lang c` to a C99 header and source file in a folder.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use crate::files::{Inputs, Outputs};
+use crate::files::{Folder, Inputs, Outputs};
 use crate::{CliError, load, note};
+
+/// The language `swingarm compile` prints.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum Lang {
+    /// One Rust source file implementing the runtime's traits.
+    #[default]
+    Rust,
+    /// `DIR/<name>.h` and `DIR/<name>.c`: C99 needing `<math.h>` only.
+    C,
+}
 
 /// `swingarm compile`'s arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct CompileArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
-    /// Where to write the source file (standard output if absent).
-    #[arg(short, long, value_name = "OUT.rs")]
+    /// Where to write the source file (standard output if absent); with `--lang c`, the
+    /// folder the header and source file are written to (required).
+    #[arg(short, long, value_name = "OUT.rs|DIR", required_if_eq("lang", "c"))]
     pub output: Option<PathBuf>,
+    /// The language to print: `rust`, or `c` for `DIR/<name>.h` and `DIR/<name>.c`.
+    #[arg(long, value_enum, default_value_t = Lang::Rust)]
+    pub lang: Lang,
     /// Print the line count and each entry point's operation counts to stderr.
     #[arg(long)]
     pub stats: bool,
@@ -24,6 +39,9 @@ pub struct CompileArgs {
 pub fn run(args: &CompileArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
     let model = load(&args.file, &mut inputs)?;
+    if let (Lang::C, Some(dir)) = (args.lang, &args.output) {
+        return run_c(args, &model, &inputs, dir);
+    }
     let output = match &args.output {
         Some(path) => Some(Outputs::new(&inputs).file("-o", path)?),
         None => None,
@@ -65,4 +83,41 @@ pub fn run(args: &CompileArgs) -> Result<String, CliError> {
         }
         None => Ok(text),
     }
+}
+
+/// `--lang c`: the header and the source file, planned in `dir` (created when missing)
+/// before anything is derived and written together.
+fn run_c(
+    args: &CompileArgs,
+    model: &swingarm_codegen::Model,
+    inputs: &Inputs,
+    dir: &Path,
+) -> Result<String, CliError> {
+    let mut outputs = Outputs::new(inputs);
+    outputs.folder("-o", dir)?;
+    let stem = swingarm_codegen::c::stem(model);
+    let names = [format!("{stem}.h"), format!("{stem}.c")];
+    let mut folder = Folder::plan(&mut outputs, "-o", dir, &names)?;
+    let source = args.file.display().to_string();
+    let command = format!("cargo swingarm compile {source} --lang c -o {}", dir.display());
+    let derivation = swingarm_codegen::derive(model).map_err(|source| CliError::Derive {
+        robot: model.name.clone(),
+        source,
+    })?;
+    let files = swingarm_codegen::c::files(&derivation, &source, &command);
+    if args.stats {
+        note(format_args!(
+            "{}: {} lines of C ({} in the header)",
+            source,
+            files.header.lines().count() + files.source.lines().count(),
+            files.header.lines().count()
+        ));
+    }
+    folder.put(&names[0], files.header)?;
+    folder.put(&names[1], files.source)?;
+    folder.write()?;
+    for name in &names {
+        note(format_args!("wrote {}", folder.path(name).display()));
+    }
+    Ok(String::new())
 }

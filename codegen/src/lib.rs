@@ -13,8 +13,8 @@
 //!    Jacobian), built once, normalised, and the table of entry points
 //!    ([`derive::EntryPoint`]: name, [`derive::Order`], code, outputs, operation counts);
 //! 4. printers of that table: [`emit`] — Rust tokens implementing the runtime's traits,
-//!    for [`expand`] (the `robot!` macro) and for `swingarm compile` alike — and
-//!    [`formulas`].
+//!    for [`expand`] (the `robot!` macro) and for `swingarm compile` alike — [`c`], a C99
+//!    header and source file (`swingarm compile --lang c`), and [`formulas`].
 //!
 //! ```text
 //! source_file(model)  =  derive(model)?  →  emit::source_file(&derivation)?
@@ -41,6 +41,7 @@
 //! ```
 
 pub mod angle;
+pub mod c;
 pub mod derive;
 pub mod describe;
 pub mod diagnostic;
@@ -97,4 +98,13 @@ pub fn source_file(model: &Model, source: &str, command: &str) -> Result<String,
         error,
     })?;
     Ok(emit::source_file(&derivation, source, command)?)
+}
+
+/// The C header and source file of `model` (see [`c::files`]), derived once.
+pub fn c_files(model: &Model, source: &str, command: &str) -> Result<c::CFiles, CompileError> {
+    let derivation = derive(model).map_err(|error| CompileError::Derive {
+        arm: model.name.clone(),
+        error,
+    })?;
+    Ok(c::files(&derivation, source, command))
 }
