@@ -66,7 +66,9 @@ fn root() -> &'static Path {
 
 /// A fresh folder for `name`'s build.
 fn scratch(name: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("c_backend").join(name);
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("c_backend")
+        .join(name);
     let _ = std::fs::remove_dir_all(&dir);
     if let Err(e) = std::fs::create_dir_all(&dir) {
         panic!("{}: {e}", dir.display());
@@ -144,7 +146,10 @@ fn check<A: Flat<N>, const N: usize>(
         .output()
         .map_err(|e| format!("the driver: {e}"))?;
     if !output.status.success() {
-        return Err(format!("{stem} ({compiler}): the driver failed: {}", output.status));
+        return Err(format!(
+            "{stem} ({compiler}): the driver failed: {}",
+            output.status
+        ));
     }
     let stdout = String::from_utf8_lossy(&output.stdout);
     let lines: Vec<&str> = stdout.lines().collect();
@@ -221,9 +226,11 @@ fn the_bundled_arms_c_agrees_with_their_rust() {
     let Some(tools) = tools::tools("the C backend's bundled arms") else {
         return;
     };
-    let copy = |stem: &'static str| move |dir: &Path| {
-        bundled(stem, dir);
-        stem.to_string()
+    let copy = |stem: &'static str| {
+        move |dir: &Path| {
+            bundled(stem, dir);
+            stem.to_string()
+        }
     };
     check_all(&Planar3R, &tools, "planar3r", copy("planar3r"), 1);
     check_all(&K1207i, &tools, "k1207i", copy("k1207i"), 2);
@@ -260,7 +267,8 @@ fn every_header_compiles_as_c_and_cxx_together_and_the_sources_as_one_unit() {
         all_sources.push_str(&format!("#include \"{stem}.c\"\n"));
     }
     // Twice: the include guards hold.
-    let headers = format!("{all_headers}{all_headers}int main(void) {{ return PLANAR3R_DOF - 3; }}\n");
+    let headers =
+        format!("{all_headers}{all_headers}int main(void) {{ return PLANAR3R_DOF - 3; }}\n");
     write(&dir.join("headers.c"), &headers);
     write(&dir.join("headers.cpp"), &headers.replace("(void)", "()"));
     write(&dir.join("unity.c"), &all_sources);
@@ -292,7 +300,10 @@ fn the_generated_c_needs_only_math_h() {
                 .lines()
                 .filter(|l| l.trim_start().starts_with("#include"))
                 .collect();
-            let allowed = [format!("#include \"{stem}.h\""), "#include <math.h>".to_string()];
+            let allowed = [
+                format!("#include \"{stem}.h\""),
+                "#include <math.h>".to_string(),
+            ];
             for include in includes {
                 assert!(
                     allowed.iter().any(|a| a == include),

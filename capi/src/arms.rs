@@ -3,8 +3,8 @@
 //! the C types and the runtime's. Nothing here reads a pointer.
 
 use swingarm::control::{
-    Brake, Brakes, Command, Controller, Event, FailureKind, Gains, LockRange, Measurement,
-    Phase, Plant, SensorBounds, Settings, scenario::lock_ranges,
+    Brake, Brakes, Command, Controller, Event, FailureKind, Gains, LockRange, Measurement, Phase,
+    Plant, SensorBounds, Settings, scenario::lock_ranges,
 };
 use swingarm::dynamics::{JointVector, Motor};
 use swingarm::failure::{
@@ -355,7 +355,11 @@ impl AnyPlant {
         let kind = match mode {
             MODE_LOCKED => FailureKind::Locked,
             MODE_FREE_SWINGING => FailureKind::FreeSwinging,
-            _ => return Err(CapiError::Argument("mode is not MODE_LOCKED or MODE_FREE_SWINGING")),
+            _ => {
+                return Err(CapiError::Argument(
+                    "mode is not MODE_LOCKED or MODE_FREE_SWINGING",
+                ));
+            }
         };
         each!(AnyPlant, self, p => {
             p.fail(joint_of(joint)?, kind);
@@ -397,7 +401,11 @@ fn runtime_command<const N: usize>(c: &SwingarmCommand) -> Result<Command<N>, Ca
             BRAKE_NONE => continue,
             BRAKE_APPLY => Brake::Apply,
             BRAKE_RELEASE => Brake::Release,
-            _ => return Err(CapiError::Argument("a brake switch is not BRAKE_NONE, _APPLY or _RELEASE")),
+            _ => {
+                return Err(CapiError::Argument(
+                    "a brake switch is not BRAKE_NONE, _APPLY or _RELEASE",
+                ));
+            }
         };
         brakes = brakes.with(joint, brake);
     }
@@ -413,7 +421,9 @@ fn joint_of<const N: usize>(number: i32) -> Result<Joint<N>, CapiError> {
     usize::try_from(number)
         .ok()
         .and_then(Joint::new)
-        .ok_or(CapiError::Argument("joint is not one of the arm's, numbered from 1"))
+        .ok_or(CapiError::Argument(
+            "joint is not one of the arm's, numbered from 1",
+        ))
 }
 
 /// The hand's position at `q` (`n` numbers).
@@ -472,15 +482,28 @@ fn rates_of<A: FailureKinematics<N>, const N: usize>(
     let solved: Config<N> = match rates {
         Rates::Hand { mode, velocity } => {
             let mode = match mode {
-                MODE_LOCKED => Mode::Locked { at: joint.entry(&q) },
+                MODE_LOCKED => Mode::Locked {
+                    at: joint.entry(&q),
+                },
                 MODE_FREE_SWINGING => Mode::FreeSwinging,
-                _ => return Err(CapiError::Argument("mode is not MODE_LOCKED or MODE_FREE_SWINGING")),
+                _ => {
+                    return Err(CapiError::Argument(
+                        "mode is not MODE_LOCKED or MODE_FREE_SWINGING",
+                    ));
+                }
             };
             if !velocity.iter().all(|v| v.is_finite()) {
                 return Err(CapiError::Argument("the hand velocity must be finite"));
             }
             let xdot = nalgebra_xdot(velocity);
-            arm.failure_rates(&FailedJoint { joint, mode }, &q, &w, Task::Position, &xdot, None)?
+            arm.failure_rates(
+                &FailedJoint { joint, mode },
+                &q,
+                &w,
+                Task::Position,
+                &xdot,
+                None,
+            )?
         }
         Rates::SwingRate(rate) | Rates::JointRate(rate) if !rate.is_finite() => {
             return Err(CapiError::Argument("the rate must be finite"));

@@ -72,7 +72,11 @@ unsafe fn write<'a, T>(p: *mut T, what: &'static str) -> Result<&'a mut T, CapiE
 ///
 /// # Safety
 /// `p` is null or points to `len` readable numbers.
-unsafe fn numbers<'a>(p: *const f64, len: usize, what: &'static str) -> Result<&'a [f64], CapiError> {
+unsafe fn numbers<'a>(
+    p: *const f64,
+    len: usize,
+    what: &'static str,
+) -> Result<&'a [f64], CapiError> {
     if p.is_null() {
         return Err(CapiError::Null(what));
     }
@@ -308,9 +312,17 @@ pub unsafe extern "C" fn swingarm_plant_free(plant: *mut SwingarmPlant) {
 /// # Safety
 /// `plant` is from `swingarm_plant_new`.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn swingarm_plant_fail(plant: *mut SwingarmPlant, joint: i32, mode: i32) -> i32 {
+pub unsafe extern "C" fn swingarm_plant_fail(
+    plant: *mut SwingarmPlant,
+    joint: i32,
+    mode: i32,
+) -> i32 {
     // SAFETY: no message buffer; the pointer as the caller's contract gives it.
-    unsafe { guard(core::ptr::null_mut(), 0, || write(plant, "plant")?.0.fail(joint, mode)) }
+    unsafe {
+        guard(core::ptr::null_mut(), 0, || {
+            write(plant, "plant")?.0.fail(joint, mode)
+        })
+    }
 }
 
 /// What the plant's sensors read, into `*measured`.
@@ -357,7 +369,11 @@ pub unsafe extern "C" fn swingarm_plant_advance(
 /// # Safety
 /// `q` is null or `n` numbers, `position` null or 3 writable numbers.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn swingarm_hand_position(arm: i32, q: *const f64, position: *mut f64) -> i32 {
+pub unsafe extern "C" fn swingarm_hand_position(
+    arm: i32,
+    q: *const f64,
+    position: *mut f64,
+) -> i32 {
     // SAFETY: no message buffer; the pointers as the caller's contract gives them.
     unsafe {
         guard(core::ptr::null_mut(), 0, || {
@@ -377,7 +393,10 @@ pub unsafe extern "C" fn swingarm_hand_position(arm: i32, q: *const f64, positio
 ///
 /// # Safety
 /// As each of them.
-#[allow(clippy::too_many_arguments, reason = "the C functions' arguments, passed on")]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the C functions' arguments, passed on"
+)]
 unsafe fn rates(
     arm: i32,
     joint: i32,
@@ -435,7 +454,16 @@ pub unsafe extern "C" fn swingarm_failure_rates(
             Ok(v) => [v[0], v[1], v[2]],
             Err(e) => return guard(message, len, || Err(e)),
         };
-        rates(arm, joint, q, weights, Rates::Hand { mode, velocity: v }, rates_out, message, len)
+        rates(
+            arm,
+            joint,
+            q,
+            weights,
+            Rates::Hand { mode, velocity: v },
+            rates_out,
+            message,
+            len,
+        )
     }
 }
 
@@ -456,7 +484,18 @@ pub unsafe extern "C" fn swingarm_rates_for_swing_rate(
     len: usize,
 ) -> i32 {
     // SAFETY: the pointers as the caller's contract gives them.
-    unsafe { rates(arm, joint, q, weights, Rates::SwingRate(swing_rate), rates_out, message, len) }
+    unsafe {
+        rates(
+            arm,
+            joint,
+            q,
+            weights,
+            Rates::SwingRate(swing_rate),
+            rates_out,
+            message,
+            len,
+        )
+    }
 }
 
 /// Eq. 32: healthy joint rates (`n` into `rates`) moving free-swinging joint `joint` at
@@ -476,7 +515,18 @@ pub unsafe extern "C" fn swingarm_rates_for_joint_rate(
     len: usize,
 ) -> i32 {
     // SAFETY: the pointers as the caller's contract gives them.
-    unsafe { rates(arm, joint, q, weights, Rates::JointRate(joint_rate), rates_out, message, len) }
+    unsafe {
+        rates(
+            arm,
+            joint,
+            q,
+            weights,
+            Rates::JointRate(joint_rate),
+            rates_out,
+            message,
+            len,
+        )
+    }
 }
 
 /// [`guard`], for the crate's tests.

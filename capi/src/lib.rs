@@ -24,13 +24,18 @@ mod tests {
         std::panic::set_hook(Box::new(|_| {}));
         // SAFETY: 64 writable bytes.
         let code = unsafe {
-            crate::ffi::guard_for_tests(buffer.as_mut_ptr(), buffer.len(), || -> Result<(), CapiError> {
-                panic!("a bug")
-            })
+            crate::ffi::guard_for_tests(
+                buffer.as_mut_ptr(),
+                buffer.len(),
+                || -> Result<(), CapiError> { panic!("a bug") },
+            )
         };
         std::panic::set_hook(hook);
         assert_eq!(code, PANIC);
         let message = unsafe { core::ffi::CStr::from_ptr(buffer.as_ptr()) };
-        assert_eq!(message.to_str(), Ok("swingarm panicked (a bug); the call did nothing"));
+        assert_eq!(
+            message.to_str(),
+            Ok("swingarm panicked (a bug); the call did nothing")
+        );
     }
 }

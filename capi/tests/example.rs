@@ -43,7 +43,10 @@ fn root() -> PathBuf {
 /// The static library cargo built beside this test (`target/<profile>/`).
 fn library() -> PathBuf {
     let exe = std::env::current_exe().unwrap_or_else(|e| panic!("{e}"));
-    let profile = exe.parent().and_then(Path::parent).unwrap_or_else(|| panic!("{exe:?}"));
+    let profile = exe
+        .parent()
+        .and_then(Path::parent)
+        .unwrap_or_else(|| panic!("{exe:?}"));
     let lib = profile.join("libswingarm_capi.a");
     assert!(lib.is_file(), "{} was not built", lib.display());
     lib
@@ -76,9 +79,28 @@ fn the_c_example_runs_fig_5_to_the_rust_scenarios_hand_error() {
     let (lib, exe) = (library(), out.join("fig5"));
     let include = format!("-I{}", root.join("capi/include").display());
     let source = root.join("examples/c/fig5.c");
-    let mut args = vec!["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", &include];
-    let (source, lib, exe_arg) = (source.display().to_string(), lib.display().to_string(), exe.display().to_string());
-    args.extend([source.as_str(), lib.as_str(), "-lpthread", "-ldl", "-lm", "-o", exe_arg.as_str()]);
+    let mut args = vec![
+        "-std=c99",
+        "-Wall",
+        "-Wextra",
+        "-Wpedantic",
+        "-Werror",
+        &include,
+    ];
+    let (source, lib, exe_arg) = (
+        source.display().to_string(),
+        lib.display().to_string(),
+        exe.display().to_string(),
+    );
+    args.extend([
+        source.as_str(),
+        lib.as_str(),
+        "-lpthread",
+        "-ldl",
+        "-lm",
+        "-o",
+        exe_arg.as_str(),
+    ]);
     run(&cc, &args, &out);
     let printed = run(&exe_arg, &[], &out);
     let c_error: f64 = printed
@@ -96,7 +118,13 @@ fn the_c_example_runs_fig_5_to_the_rust_scenarios_hand_error() {
     );
     // Fig. 5's task is done: the hand is at the target.
     assert!(rust_error < 1e-6, "{rust_error:e} m");
-    for event in ["event 1, joint 1", "event 2, joint 1", "event 3, joint 1", "event 4, joint 1", "event 5"] {
+    for event in [
+        "event 1, joint 1",
+        "event 2, joint 1",
+        "event 3, joint 1",
+        "event 4, joint 1",
+        "event 5",
+    ] {
         assert!(printed.contains(event), "{event} in:\n{printed}");
     }
 }
@@ -111,7 +139,8 @@ fn the_header_compiles_as_c_and_as_cxx() {
     let include = format!("-I{}", root().join("capi/include").display());
     let text = "#include \"swingarm.h\"\n#include \"swingarm.h\"\nint main(void) { return SWINGARM_OK; }\n";
     std::fs::write(out.join("header.c"), text).unwrap_or_else(|e| panic!("{e}"));
-    std::fs::write(out.join("header.cpp"), text.replace("(void)", "()")).unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(out.join("header.cpp"), text.replace("(void)", "()"))
+        .unwrap_or_else(|e| panic!("{e}"));
     let strict = ["-Wall", "-Wextra", "-Wpedantic", "-Werror", "-fsyntax-only"];
     let mut args = vec!["-std=c99", &include];
     args.extend(strict);

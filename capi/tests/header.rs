@@ -46,7 +46,12 @@ fn c_type(ty: &syn::Type) -> String {
             }
         }
         syn::Type::Path(p) => {
-            let name = p.path.segments.last().map(|s| s.ident.to_string()).unwrap_or_default();
+            let name = p
+                .path
+                .segments
+                .last()
+                .map(|s| s.ident.to_string())
+                .unwrap_or_default();
             match name.as_str() {
                 "i32" => "int32_t".to_string(),
                 "u32" => "uint32_t".to_string(),
@@ -71,7 +76,9 @@ fn words(text: &str) -> String {
     let mut rest = text;
     while let Some(start) = rest.find("/*") {
         out.push_str(&rest[..start]);
-        rest = rest[start..].find("*/").map_or("", |end| &rest[start + end + 2..]);
+        rest = rest[start..]
+            .find("*/")
+            .map_or("", |end| &rest[start + end + 2..]);
     }
     out.push_str(rest);
     let out = out.replace('*', " * ");
@@ -86,7 +93,9 @@ fn declared(text: &str) -> (String, String) {
         None => (text, String::new()),
     };
     let parts: Vec<&str> = text.split(' ').filter(|w| !w.is_empty()).collect();
-    let (name, ty) = parts.split_last().unwrap_or_else(|| panic!("empty declaration"));
+    let (name, ty) = parts
+        .split_last()
+        .unwrap_or_else(|| panic!("empty declaration"));
     (format!("{}{array}", ty.join(" ")), name.to_string())
 }
 
@@ -99,7 +108,9 @@ fn prototypes(header: &str) -> BTreeMap<String, (String, Vec<(String, String)>)>
         if statement.contains("typedef") || !statement.ends_with(')') {
             continue;
         }
-        let Some(open) = statement.find('(') else { continue };
+        let Some(open) = statement.find('(') else {
+            continue;
+        };
         let head = statement[..open].rsplit('#').next().unwrap_or_default();
         // A preprocessor line ends before the declaration: keep what follows the last
         // `#define … value` by taking the words after the last number or `extern "C" {`.
@@ -145,7 +156,9 @@ fn every_function_has_its_prototype() {
         let params: Vec<(String, String)> = (f.sig.inputs.iter())
             .map(|input| match input {
                 syn::FnArg::Typed(p) => {
-                    let syn::Pat::Ident(id) = &*p.pat else { panic!("{name}: a pattern") };
+                    let syn::Pat::Ident(id) = &*p.pat else {
+                        panic!("{name}: a pattern")
+                    };
                     (c_type(&p.ty), id.ident.to_string())
                 }
                 syn::FnArg::Receiver(_) => panic!("{name}: a receiver"),
@@ -153,7 +166,12 @@ fn every_function_has_its_prototype() {
             .collect();
         exported.insert(name, (ret, params));
     }
-    assert_eq!(exported.len(), 17, "the exported functions: {:?}", exported.keys());
+    assert_eq!(
+        exported.len(),
+        17,
+        "the exported functions: {:?}",
+        exported.keys()
+    );
     for (name, signature) in &exported {
         match declared.get(name) {
             Some(found) => assert_eq!(found, signature, "{name}: header against Rust"),
@@ -161,7 +179,10 @@ fn every_function_has_its_prototype() {
         }
     }
     for name in declared.keys() {
-        assert!(exported.contains_key(name), "{name} is declared but not exported");
+        assert!(
+            exported.contains_key(name),
+            "{name} is declared but not exported"
+        );
     }
 }
 
@@ -240,8 +261,12 @@ fn every_constant_has_its_define() {
     for file in ["src/types.rs", "src/error.rs"] {
         for item in &rust(file).items {
             let syn::Item::Const(c) = item else { continue };
-            let syn::Expr::Lit(lit) = &*c.expr else { continue };
-            let syn::Lit::Int(value) = &lit.lit else { continue };
+            let syn::Expr::Lit(lit) = &*c.expr else {
+                continue;
+            };
+            let syn::Lit::Int(value) = &lit.lit else {
+                continue;
+            };
             let name = format!("SWINGARM_{}", c.ident);
             assert_eq!(
                 defines.get(&name).map(String::as_str),

@@ -99,7 +99,10 @@ fn run_c(
     let names = [format!("{stem}.h"), format!("{stem}.c")];
     let mut folder = Folder::plan(&mut outputs, "-o", dir, &names)?;
     let source = args.file.display().to_string();
-    let command = format!("cargo swingarm compile {source} --lang c -o {}", dir.display());
+    let command = format!(
+        "cargo swingarm compile {source} --lang c -o {}",
+        dir.display()
+    );
     let derivation = swingarm_codegen::derive(model).map_err(|source| CliError::Derive {
         robot: model.name.clone(),
         source,

@@ -128,7 +128,10 @@ pub fn input<const N: usize>(q: &[f64; N]) -> String {
 pub fn parse(line: &str) -> Result<Vec<Word>, String> {
     line.split_whitespace()
         .map(|word| match word.strip_prefix('s') {
-            Some(state) => state.parse().map(Word::State).map_err(|e| format!("{word}: {e}")),
+            Some(state) => state
+                .parse()
+                .map(Word::State)
+                .map_err(|e| format!("{word}: {e}")),
             None => u64::from_str_radix(word, 16)
                 .map(|bits| Word::Number(f64::from_bits(bits)))
                 .map_err(|e| format!("{word}: {e}")),
@@ -247,8 +250,11 @@ pub fn expected<A: Flat<N>, const N: usize>(arm: &A, q: &[f64; N]) -> Vec<Word> 
     out.extend(states.map(state));
     num(&mut out, &theta);
     num(&mut out, &gradient);
-    let (mut theta, mut gradient, mut hessian) =
-        ([SENTINEL; N], vec![SENTINEL; N * N], vec![SENTINEL; N * N * N]);
+    let (mut theta, mut gradient, mut hessian) = (
+        [SENTINEL; N],
+        vec![SENTINEL; N * N],
+        vec![SENTINEL; N * N * N],
+    );
     let states = A::hessians(q, &mut theta, &mut gradient, &mut hessian);
     out.extend(states.map(state));
     num(&mut out, &theta);

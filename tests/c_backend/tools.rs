@@ -51,10 +51,14 @@ pub fn tools(what: &str) -> Option<Tools> {
     if runs("clang") && !c.iter().any(|p| p == "clang") {
         c.push("clang".to_string());
     }
-    let cxx = [std::env::var("CXX").ok(), Some("c++".into()), Some("g++".into())]
-        .into_iter()
-        .flatten()
-        .find(|p| runs(p));
+    let cxx = [
+        std::env::var("CXX").ok(),
+        Some("c++".into()),
+        Some("g++".into()),
+    ]
+    .into_iter()
+    .flatten()
+    .find(|p| runs(p));
     if cxx.is_none() && std::env::var_os("SWINGARM_CI").is_some() {
         panic!("SWINGARM_CI is set but there is no C++ compiler for {what}");
     }

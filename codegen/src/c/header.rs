@@ -49,8 +49,12 @@ pub(super) fn header(arm: &Arm<'_>, banner: &str, source: &str) -> String {
 fn constants(lines: &mut Lines, arm: &Arm<'_>) {
     let (upper, stem, n) = (arm.macro_prefix(), arm.stem, arm.n);
     let name = &arm.derivation.model().name;
-    lines.line(&format!("/* The number of joints. */\n#define {upper}_DOF {n}"));
-    lines.line(&format!("/* The arm's name, as described. */\n#define {upper}_NAME \"{name}\""));
+    lines.line(&format!(
+        "/* The number of joints. */\n#define {upper}_DOF {n}"
+    ));
+    lines.line(&format!(
+        "/* The arm's name, as described. */\n#define {upper}_NAME \"{name}\""
+    ));
     lines.line("");
     lines.comment(
         "Joints whose swing angle is not identically zero (1); 0 where Eq. 7 holds at \
@@ -75,7 +79,10 @@ fn constants(lines: &mut Lines, arm: &Arm<'_>) {
 
 /// What an entry point computes, for its comment.
 fn describe(kind: &Kind, body: &Body, n: usize) -> String {
-    let (nn, layout) = (n * n, "Returns the state; where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.");
+    let (nn, layout) = (
+        n * n,
+        "Returns the state; where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.",
+    );
     match kind {
         Kind::Terms { joint } => format!(
             "Joint {}'s terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a \

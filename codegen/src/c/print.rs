@@ -163,9 +163,7 @@ impl Lines {
             depth += word.matches(['(', '{']).count() as i64;
             depth -= word.matches([')', '}']).count() as i64;
         }
-        let strong = |i: usize| {
-            matches!(words[i], "+" | "-") || words[i - 1].ends_with(',')
-        };
+        let strong = |i: usize| matches!(words[i], "+" | "-") || words[i - 1].ends_with(',');
         let weak = |i: usize| matches!(words[i], "*" | "/");
         let mut start = 0;
         let mut continued = false;
@@ -242,10 +240,18 @@ pub(super) fn segment(lines: &mut Lines, code: &Code, k: usize) {
 pub(super) fn trig(lines: &mut Lines, code: &Code) {
     for t in &code.trig {
         if t.sin {
-            lines.line(&format!("const double s{} = sin(q[{}]);", t.joint + 1, t.joint));
+            lines.line(&format!(
+                "const double s{} = sin(q[{}]);",
+                t.joint + 1,
+                t.joint
+            ));
         }
         if t.cos {
-            lines.line(&format!("const double c{} = cos(q[{}]);", t.joint + 1, t.joint));
+            lines.line(&format!(
+                "const double c{} = cos(q[{}]);",
+                t.joint + 1,
+                t.joint
+            ));
         }
     }
 }

@@ -1,9 +1,9 @@
 //! The source file: the constants' definitions, the runtime ([`super::runtime`]) and one
 //! function per entry point of the table, each printed from its code and body.
 
+use super::Arm;
 use super::print::{Lines, binding, expr, float, segment, statements, trig};
 use super::runtime::RUNTIME;
-use super::Arm;
 use crate::derive::{Array, Body, EntryPoint, Kind, Order, Step, TermsOut};
 use crate::expr::{Code, Expr};
 
@@ -38,8 +38,12 @@ fn constants(lines: &mut Lines, arm: &Arm<'_>) {
     };
     let defined = flags(&|i| facts.get(i).is_some_and(|f| !f.swing_identically_zero));
     let unit = flags(&|i| facts.get(i).is_some_and(|f| f.self_slope_is_minus_one));
-    lines.line(&format!("const int {stem}_swing_defined[{n}] = {{{defined}}};"));
-    lines.line(&format!("const int {stem}_unit_self_slope[{n}] = {{{unit}}};"));
+    lines.line(&format!(
+        "const int {stem}_swing_defined[{n}] = {{{defined}}};"
+    ));
+    lines.line(&format!(
+        "const int {stem}_unit_self_slope[{n}] = {{{unit}}};"
+    ));
     lines.open(&format!(
         "const swingarm_known_entry {stem}_known_gradient[{}] = {{",
         n * n
@@ -85,7 +89,10 @@ pub(super) fn prototype(arm: &Arm<'_>, kind: &Kind) -> String {
     match kind {
         Kind::Terms { .. } => format!("swingarm_terms {name}({q})"),
         Kind::Swing { order, .. } => {
-            format!("swingarm_swing_state {name}({q}, {})", outputs(*order, n, false))
+            format!(
+                "swingarm_swing_state {name}({q}, {})",
+                outputs(*order, n, false)
+            )
         }
         Kind::Flat { order } => format!(
             "void {name}({q}, {}, swingarm_swing_state states[{n}])",
@@ -210,8 +217,14 @@ fn swing(lines: &mut Lines, arm: &Arm<'_>, entry: &EntryPoint, order: Order, bod
             lines.open("{");
             lines.statement(&format!("const double first_u1[{n}] = {{{}}};", list(a)));
             lines.statement(&format!("const double first_u2[{n}] = {{{}}};", list(b)));
-            lines.statement(&format!("const double second_u1[{nn}] = {{{}}};", matrix(c)));
-            lines.statement(&format!("const double second_u2[{nn}] = {{{}}};", matrix(e)));
+            lines.statement(&format!(
+                "const double second_u1[{nn}] = {{{}}};",
+                matrix(c)
+            ));
+            lines.statement(&format!(
+                "const double second_u2[{nn}] = {{{}}};",
+                matrix(e)
+            ));
             lines.statement(&format!(
                 "return swingarm_from_second_partials({n}, {terms}, first_u1, first_u2, \
                  second_u1, second_u2, {known}, theta, gradient, hessian);"
@@ -233,7 +246,9 @@ fn flat(lines: &mut Lines, arm: &Arm<'_>, entry: &EntryPoint, order: Order, step
     lines.line("return;");
     lines.close("}");
     // Joints whose swing angle is identically zero keep this state.
-    lines.line(&format!("swingarm_fill(states, {n}, SWINGARM_AXIS_ALIGNED);"));
+    lines.line(&format!(
+        "swingarm_fill(states, {n}, SWINGARM_AXIS_ALIGNED);"
+    ));
     let mut printer = Steps {
         lines,
         code: &entry.code,
