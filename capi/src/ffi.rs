@@ -529,16 +529,31 @@ pub unsafe extern "C" fn swingarm_rates_for_joint_rate(
     }
 }
 
-/// [`guard`], for the crate's tests.
-///
-/// # Safety
-/// As [`guard`].
 #[cfg(test)]
-pub(crate) unsafe fn guard_for_tests(
-    message: *mut c_char,
-    len: usize,
-    f: impl FnOnce() -> Result<(), CapiError>,
-) -> i32 {
-    // SAFETY: as the caller's contract.
-    unsafe { guard(message, len, f) }
+mod tests {
+    use super::{CapiError, guard};
+    use crate::error::PANIC;
+
+    #[test]
+    fn a_panic_is_a_status_code_and_a_message() {
+        let mut buffer = [0 as core::ffi::c_char; 64];
+        let hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        // SAFETY: 64 writable bytes.
+        let code = unsafe {
+            guard(
+                buffer.as_mut_ptr(),
+                buffer.len(),
+                || -> Result<(), CapiError> { panic!("a bug") },
+            )
+        };
+        std::panic::set_hook(hook);
+        assert_eq!(code, PANIC);
+        // SAFETY: `guard` wrote a NUL-terminated message into the buffer.
+        let message = unsafe { core::ffi::CStr::from_ptr(buffer.as_ptr()) };
+        assert_eq!(
+            message.to_str(),
+            Ok("swingarm panicked (a bug); the call did nothing")
+        );
+    }
 }

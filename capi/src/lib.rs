@@ -12,30 +12,3 @@ pub mod arms;
 pub mod error;
 pub mod ffi;
 pub mod types;
-
-#[cfg(test)]
-mod tests {
-    use crate::error::{CapiError, PANIC};
-
-    #[test]
-    fn a_panic_is_a_status_code_and_a_message() {
-        let mut buffer = [0 as core::ffi::c_char; 64];
-        let hook = std::panic::take_hook();
-        std::panic::set_hook(Box::new(|_| {}));
-        // SAFETY: 64 writable bytes.
-        let code = unsafe {
-            crate::ffi::guard_for_tests(
-                buffer.as_mut_ptr(),
-                buffer.len(),
-                || -> Result<(), CapiError> { panic!("a bug") },
-            )
-        };
-        std::panic::set_hook(hook);
-        assert_eq!(code, PANIC);
-        let message = unsafe { core::ffi::CStr::from_ptr(buffer.as_ptr()) };
-        assert_eq!(
-            message.to_str(),
-            Ok("swingarm panicked (a bug); the call did nothing")
-        );
-    }
-}

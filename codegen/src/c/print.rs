@@ -263,3 +263,94 @@ pub(super) fn statements(lines: &mut Lines, code: &Code) {
         segment(lines, code, k);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{Lines, WIDTH, expr, float};
+    use crate::expr::{Expr, Name};
+
+    fn var(name: &str) -> Expr {
+        Expr::Var(Name::new(name))
+    }
+
+    #[test]
+    fn literals_read_back_exactly_as_doubles() {
+        for x in [
+            0.3125,
+            156.8,
+            1e-7,
+            2.0,
+            1e20,
+            0.1,
+            -3.5,
+            std::f64::consts::PI,
+        ] {
+            let text = float(x);
+            assert!(text.contains(['.', 'e']), "{text} is a double literal");
+            assert_eq!(text.parse::<f64>(), Ok(x), "{text}");
+        }
+    }
+
+    #[test]
+    fn parentheses_only_where_c_needs_them() {
+        let (a, b, c) = (var("a"), var("b"), var("c"));
+        let sum = Expr::Sum(vec![b.clone(), c.clone()]);
+        let cases = [
+            (
+                Expr::Sum(vec![a.clone(), Expr::product(-1.0, vec![sum.clone()])]),
+                "a - (b + c)",
+            ),
+            (
+                Expr::product(2.0, vec![sum.clone(), a.clone()]),
+                "2.0 * (b + c) * a",
+            ),
+            (
+                Expr::Quotient(
+                    Box::new(a.clone()),
+                    Box::new(Expr::product(1.0, vec![b.clone(), c.clone()])),
+                ),
+                "a / (b * c)",
+            ),
+            (
+                Expr::Quotient(Box::new(sum.clone()), Box::new(c.clone())),
+                "(b + c) / c",
+            ),
+            (
+                Expr::Sum(vec![
+                    Expr::product(-1.0, vec![a.clone()]),
+                    Expr::Number(-2.5),
+                ]),
+                "-a - 2.5",
+            ),
+            (
+                Expr::Sum(vec![a.clone(), Expr::Cos(0), Expr::Sin(2)]),
+                "a + c1 + s3",
+            ),
+        ];
+        for (e, written) in cases {
+            assert_eq!(expr(&e), written);
+        }
+    }
+
+    #[test]
+    fn long_statements_break_before_an_operator_within_the_width() {
+        let terms: Vec<String> = (0..40)
+            .map(|k| format!("t{k:06x} * s{}", k % 7 + 1))
+            .collect();
+        let statement = format!("const double x = {};", terms.join(" + "));
+        let mut lines = Lines::default();
+        lines.open("{");
+        lines.statement(&statement);
+        lines.close("}");
+        let text = lines.finish();
+        let body: Vec<&str> = text.lines().skip(1).take_while(|l| *l != "}").collect();
+        assert!(body.len() > 1, "{text}");
+        assert!(body.iter().all(|l| l.len() <= WIDTH), "{text}");
+        assert!(
+            body.iter().skip(1).all(|l| l.starts_with("            + ")),
+            "{text}"
+        );
+        let joined: Vec<&str> = body.iter().map(|l| l.trim()).collect();
+        assert_eq!(joined.join(" "), statement);
+    }
+}
