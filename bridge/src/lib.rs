@@ -6,7 +6,8 @@
 use std::path::{Path, PathBuf};
 
 use swingarm::{Chain, Frame, JointLimits, Link, Reference};
-use swingarm_codegen::describe::MAX_JOINTS;
+use swingarm_codegen::describe::snap::Snapped;
+use swingarm_codegen::describe::{Choice, MAX_JOINTS};
 use swingarm_codegen::model::{Limits, Model, Transform};
 use swingarm_codegen::{Diagnostic, Errors};
 
@@ -28,17 +29,26 @@ pub struct Loaded {
     pub warnings: Vec<Diagnostic>,
     /// Every file read, as opened: the description, and the URDF a TOML pointer names.
     pub files: Vec<PathBuf>,
+    /// What snapping changed, when it was asked for.
+    pub snapped: Option<Snapped>,
 }
 
 /// Reads and validates the description at `path` (a D-H TOML, a TOML pointer to a URDF,
 /// or a URDF; messages name it as given), returning the files it read with it.
 pub fn load(path: &Path) -> Result<Loaded, Errors> {
-    let loaded = swingarm_codegen::describe::load(path, &path.display().to_string());
+    load_chosen(path, &Choice::default())
+}
+
+/// [`load`] with the chain's ends and the snapping `choice` makes over the description's.
+pub fn load_chosen(path: &Path, choice: &Choice) -> Result<Loaded, Errors> {
+    let shown = path.display().to_string();
+    let loaded = swingarm_codegen::describe::load_chosen(path, &shown, choice);
     let described = loaded.described?;
     Ok(Loaded {
         model: described.model,
         warnings: described.warnings,
         files: loaded.sources,
+        snapped: described.snapped,
     })
 }
 

@@ -4,6 +4,8 @@
 //! refused by clap, which names the argument; exit status 2.
 
 use swingarm_codegen::angle::Angle;
+use swingarm_codegen::describe::Choice;
+use swingarm_codegen::describe::snap::{MAX_SNAP, Snap};
 
 /// The largest joint value accepted (rad): two turns either way, as joint limits.
 pub const MAX_ANGLE: f64 = 4.0 * std::f64::consts::PI;
@@ -273,9 +275,76 @@ pub fn robot_name(text: &str) -> Result<String, ValueError> {
     }
 }
 
+/// The longest link name `--base` and `--tip` accept (characters).
+pub const MAX_LINK_NAME: usize = 256;
+
+/// How the chain of a description is chosen and read, shared by every command that
+/// takes a description: each given flag overrides what a TOML pointer says.
+#[derive(Clone, Debug, Default, PartialEq, clap::Args)]
+pub struct DescriptionArgs {
+    /// The URDF link the chain starts at (overrides a pointer's `base`; default: the
+    /// tree's root). `swingarm inspect FILE.urdf` lists the links.
+    #[arg(long, value_name = "LINK", value_parser = link_name)]
+    pub base: Option<String>,
+    /// The URDF link the chain ends at (overrides a pointer's `tip`; default: the single
+    /// leaf below the base).
+    #[arg(long, value_name = "LINK", value_parser = link_name)]
+    pub tip: Option<String>,
+    /// Read a URDF's angles within TOL rad of a multiple of π/2 as exact, and its joint
+    /// axes within TOL of a coordinate axis as that axis (overrides a pointer's `snap`);
+    /// 0 < TOL <= 0.01, e.g. 1e-4 for numbers written to four decimals.
+    #[arg(long, value_name = "TOL", allow_hyphen_values = true, value_parser = snap)]
+    pub snap: Option<Snap>,
+}
+
+impl DescriptionArgs {
+    /// The compiler's choice these flags make.
+    pub fn choice(&self) -> Choice {
+        Choice {
+            base: self.base.clone(),
+            tip: self.tip.clone(),
+            snap: self.snap,
+        }
+    }
+}
+
+/// `--base`, `--tip`: a link name, non-empty, at most [`MAX_LINK_NAME`] characters.
+pub fn link_name(text: &str) -> Result<String, ValueError> {
+    if !text.is_empty() && text.chars().count() <= MAX_LINK_NAME && !text.contains(char::is_control)
+    {
+        Ok(text.to_owned())
+    } else {
+        Err(ValueError::Whole(format!(
+            "give a URDF link's name: 1 to {MAX_LINK_NAME} characters, no control characters"
+        )))
+    }
+}
+
+/// `--snap`: a tolerance (rad) above 0 and at most the compiler's `MAX_SNAP`.
+pub fn snap(text: &str) -> Result<Snap, ValueError> {
+    let value: f64 = text.trim().parse().map_err(|_| {
+        ValueError::Single(EntryError::NotANumber {
+            lower: 0.0,
+            upper: MAX_SNAP,
+            unit: "rad",
+        })
+    })?;
+    Snap::new(value).map_err(ValueError::Whole)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn description_flags_are_bounded() {
+        assert_eq!(snap("1e-4").map(Snap::tolerance), Ok(1e-4));
+        for bad in ["0", "-1e-4", "0.5", "nan", "x"] {
+            assert!(snap(bad).is_err(), "{bad}");
+        }
+        assert!(link_name("").is_err() && link_name("a\nb").is_err());
+        assert_eq!(link_name("tool0"), Ok("tool0".to_owned()));
+    }
 
     #[test]
     fn values_are_bounded_and_named() {

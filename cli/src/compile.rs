@@ -2,6 +2,7 @@
 
 use std::path::PathBuf;
 
+use crate::args::DescriptionArgs;
 use crate::files::{Inputs, Outputs};
 use crate::{CliError, load, note};
 
@@ -10,6 +11,9 @@ use crate::{CliError, load, note};
 pub struct CompileArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// Where to write the source file (standard output if absent).
     #[arg(short, long, value_name = "OUT.rs")]
     pub output: Option<PathBuf>,
@@ -23,7 +27,7 @@ pub struct CompileArgs {
 /// With `args.stats`, the line count and each entry point's operation counts go to stderr.
 pub fn run(args: &CompileArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
-    let model = load(&args.file, &mut inputs)?;
+    let model = load(&args.file, &args.chain, &mut inputs)?;
     let output = match &args.output {
         Some(path) => Some(Outputs::new(&inputs).file("-o", path)?),
         None => None,

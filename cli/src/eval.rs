@@ -9,6 +9,7 @@ use swingarm::{Config, Joint, Kinematics, SwingAngles};
 use swingarm_bridge::{WithDof, reference, with_dof};
 use swingarm_codegen::model::Model;
 
+use crate::args::DescriptionArgs;
 use crate::args::{self, Angles};
 use crate::error::{CliError, per_joint};
 use crate::files::Inputs;
@@ -58,6 +59,9 @@ pub struct HandReport {
 pub struct EvalArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// Joint values q1,q2,… in radians, each within ±4π; exact forms such as 3pi/4 or
     /// 90deg work too.
     #[arg(long, allow_hyphen_values = true, value_name = "Q1,Q2,…", value_parser = args::angles)]
@@ -69,7 +73,7 @@ pub struct EvalArgs {
 
 /// Runs `eval`: the text or JSON to print.
 pub fn run(args: &EvalArgs) -> Result<String, CliError> {
-    let model = load(&args.file, &mut Inputs::new())?;
+    let model = load(&args.file, &args.chain, &mut Inputs::new())?;
     let report = evaluate(&model, &args.q.0)?;
     json_or_text(args.json, &report, render_text)
 }

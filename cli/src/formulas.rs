@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use swingarm_codegen::Model;
 use swingarm_codegen::formulas::{Style, formulas};
 
+use crate::args::DescriptionArgs;
 use crate::error::joint_of;
 use crate::files::Inputs;
 use crate::{CliError, load};
@@ -15,6 +16,9 @@ use crate::{CliError, load};
 pub struct FormulasArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// Only this joint (numbered from 1).
     #[arg(long)]
     pub joint: Option<usize>,
@@ -25,7 +29,7 @@ pub struct FormulasArgs {
 
 /// Runs `formulas`: the text to print.
 pub fn run(args: &FormulasArgs) -> Result<String, CliError> {
-    let model = load(&args.file, &mut Inputs::new())?;
+    let model = load(&args.file, &args.chain, &mut Inputs::new())?;
     render(&model, args.joint, args.latex)
 }
 
@@ -57,7 +61,7 @@ mod tests {
     #[test]
     fn joints_are_numbered_from_one() -> Result<(), CliError> {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/planar3r.toml");
-        let model = load(&path, &mut Inputs::new())?;
+        let model = load(&path, &DescriptionArgs::default(), &mut Inputs::new())?;
         let first = render(&model, Some(1), false)?;
         assert!(first.contains("\nJoint 1\n") && !first.contains("Joint 2"));
         assert!(render(&model, None, true)?.contains("\\operatorname{Atan2}"));

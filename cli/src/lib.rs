@@ -11,6 +11,7 @@ pub mod eval;
 pub mod figure;
 pub mod files;
 pub mod formulas;
+pub mod inspect;
 pub mod plan;
 pub mod plots;
 pub mod ranges;
@@ -28,16 +29,21 @@ use std::path::Path;
 
 use swingarm_codegen::Model;
 
+use args::DescriptionArgs;
 pub use error::CliError;
 use files::Inputs;
 
-/// Reads and validates the description at `path`, printing its warnings to stderr and
-/// remembering every file it read in `inputs` (so no output can be one of them).
-pub fn load(path: &Path, inputs: &mut Inputs) -> Result<Model, CliError> {
+/// Reads and validates the description at `path` with the chain `choice` chooses,
+/// printing its warnings (and what snapping changed) to stderr and remembering every file
+/// it read in `inputs` (so no output can be one of them).
+pub fn load(path: &Path, choice: &DescriptionArgs, inputs: &mut Inputs) -> Result<Model, CliError> {
     inputs.add(path)?;
-    let loaded = swingarm_bridge::load(path)?;
+    let loaded = swingarm_bridge::load_chosen(path, &choice.choice())?;
     for warning in &loaded.warnings {
         note(warning);
+    }
+    if let Some(snapped) = &loaded.snapped {
+        note(format!("{}: note: {snapped}", path.display()));
     }
     for file in &loaded.files {
         inputs.add(file)?;

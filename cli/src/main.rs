@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use clap::error::ErrorKind;
 use clap::{Parser, Subcommand};
 use swingarm_cli::{
-    CliError, compile, eval, formulas, plan, ranges, report, scenario, settle, table, trace,
+    CliError, compile, eval, formulas, inspect, plan, ranges, report, scenario, settle, table, trace,
     workspace,
 };
 
@@ -28,6 +28,8 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Print each joint's swing angle and gradient in closed form, as the paper writes them.
     Formulas(formulas::FormulasArgs),
+    /// Print a URDF's kinematic tree (links, masses, joints, limits, leaves) to choose a chain.
+    Inspect(inspect::InspectArgs),
     /// Compile a description to Rust implementing the runtime's traits.
     Compile(compile::CompileArgs),
     /// After a joint fails locked, reach a hand target by switching its brake (Fig. 5):
@@ -64,6 +66,7 @@ impl Command {
         match self {
             Command::Eval(args) => eval::run(args),
             Command::Formulas(args) => formulas::run(args),
+            Command::Inspect(args) => inspect::run(args),
             Command::Compile(args) => compile::run(args),
             Command::Plan(args) => plan::run(args),
             Command::Trace(args) => trace::run(args),

@@ -13,6 +13,7 @@ use swingarm_codegen::model::{Limits, Model};
 
 use swingarm_bridge::{WithDof, reference, with_dof};
 
+use crate::args::DescriptionArgs;
 use crate::args::{self, Angles, LockRange, Point, Weights};
 use crate::draw::{self, Drawing, Panel, origins, pick};
 use crate::error::{CliError, joint_of, per_joint};
@@ -25,6 +26,9 @@ use crate::{json_or_text, load};
 pub struct PlanArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// The failed joint, numbered from 1.
     #[arg(long, allow_hyphen_values = true, value_name = "I")]
     pub failed: usize,
@@ -62,7 +66,7 @@ pub struct PlanArgs {
 /// Runs `plan`, writing `--svg`: the text or JSON to print.
 pub fn run(args: &PlanArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
-    let model = load(&args.file, &mut inputs)?;
+    let model = load(&args.file, &args.chain, &mut inputs)?;
     let svg = match &args.svg {
         Some(path) => Some(Outputs::new(&inputs).file("--svg", path)?),
         None => None,

@@ -12,6 +12,7 @@ use swingarm_codegen::model::Model;
 
 use swingarm_bridge::{WithDof, reference, with_dof};
 
+use crate::args::DescriptionArgs;
 use crate::files::Inputs;
 use crate::plan::numbers;
 use crate::{CliError, json_or_text, load};
@@ -63,6 +64,9 @@ pub struct WitnessEnd {
 pub struct RangesArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -70,7 +74,7 @@ pub struct RangesArgs {
 
 /// Runs `ranges`: the text or JSON to print.
 pub fn run(args: &RangesArgs) -> Result<String, CliError> {
-    let model = load(&args.file, &mut Inputs::new())?;
+    let model = load(&args.file, &args.chain, &mut Inputs::new())?;
     json_or_text(args.json, &ranges(&model)?, render_text)
 }
 

@@ -15,6 +15,7 @@ use std::path::{Path, PathBuf};
 use indicatif::{ProgressBar, ProgressStyle};
 use swingarm_codegen::Model;
 
+use crate::args::DescriptionArgs;
 use crate::files::{Folder, Inputs, Outputs};
 use crate::{CliError, draw, load};
 
@@ -183,7 +184,7 @@ fn read(files: &[PathBuf], inputs: &mut Inputs) -> Result<Vec<Robot>, CliError> 
     files
         .iter()
         .map(|file| {
-            let model = load(file, inputs)?;
+            let model = load(file, &DescriptionArgs::default(), inputs)?;
             Ok(Robot {
                 file: file.clone(),
                 folder: model.name.to_lowercase(),

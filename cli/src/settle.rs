@@ -14,6 +14,7 @@ use swingarm_codegen::model::Model;
 
 use swingarm_bridge::{WithDof, reference, with_dof};
 
+use crate::args::DescriptionArgs;
 use crate::args::{self, Angles};
 use crate::error::{ArgumentError, CliError, joint_of, per_joint};
 use crate::files::{Inputs, Outputs};
@@ -304,6 +305,9 @@ pub fn release_csv(report: &ReleaseReport) -> String {
 pub struct SettleArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// The free-swinging joint, numbered from 1.
     #[arg(long, allow_hyphen_values = true, value_name = "I")]
     pub joint: usize,
@@ -344,7 +348,7 @@ pub struct ReleaseArgs {
 
 /// Runs `settle`: the text or JSON to print.
 pub fn run_settle(args: &SettleArgs) -> Result<String, CliError> {
-    let model = load(&args.file, &mut Inputs::new())?;
+    let model = load(&args.file, &args.chain, &mut Inputs::new())?;
     let report = settle(&model, args)?;
     json_or_text(args.json, &report, render_text)
 }
@@ -352,7 +356,7 @@ pub fn run_settle(args: &SettleArgs) -> Result<String, CliError> {
 /// Runs `release`, writing `--svg` and `--csv`: the text or JSON to print.
 pub fn run_release(args: &ReleaseArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
-    let model = load(&args.settle.file, &mut inputs)?;
+    let model = load(&args.settle.file, &args.settle.chain, &mut inputs)?;
     let mut outputs = Outputs::new(&inputs);
     let svg = match &args.svg {
         Some(path) => Some(outputs.file("--svg", path)?),

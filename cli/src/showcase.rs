@@ -43,6 +43,7 @@ pub(crate) fn dynamics_section(
 ) -> Result<String, CliError> {
     let settle = SettleArgs {
         file: file.clone(),
+        chain: crate::args::DescriptionArgs::default(),
         joint: 1,
         q: Angles(SEC_6_1_3_START.to_vec()),
         motor_inertia: 0.0,
@@ -51,6 +52,7 @@ pub(crate) fn dynamics_section(
     };
     let line = TraceArgs {
         file,
+        chain: crate::args::DescriptionArgs::default(),
         failed: 1,
         mode: TraceMode::Free,
         start: Angles(SEC_6_1_3_START.to_vec()),

@@ -13,6 +13,7 @@ use swingarm_codegen::model::Model;
 
 use swingarm_bridge::{WithDof, reference, with_dof};
 
+use crate::args::DescriptionArgs;
 use crate::args;
 use crate::error::{CliError, joint_of};
 use crate::files::{Inputs, Outputs};
@@ -44,6 +45,9 @@ pub struct JointCoverage {
 pub struct TableArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// Where to write the table.
     #[arg(short, long, value_name = "OUT")]
     pub output: PathBuf,
@@ -56,7 +60,7 @@ pub struct TableArgs {
 /// Runs `table`, writing `-o`: the coverage to print.
 pub fn run_table(args: &TableArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
-    let model = load(&args.file, &mut inputs)?;
+    let model = load(&args.file, &args.chain, &mut inputs)?;
     let output = Outputs::new(&inputs).file("-o", &args.output)?;
     let robot = args
         .robot_name
@@ -152,6 +156,9 @@ pub struct LookupArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF) the table was built from.
     #[arg(long, value_name = "FILE")]
     pub description: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// The failed joint, numbered from 1.
     #[arg(long, allow_hyphen_values = true, value_name = "I")]
     pub joint: usize,
@@ -167,7 +174,7 @@ pub struct LookupArgs {
 /// Runs `lookup`: the text or JSON to print.
 pub fn run_lookup(args: &LookupArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
-    let model = load(&args.description, &mut inputs)?;
+    let model = load(&args.description, &args.chain, &mut inputs)?;
     joint_of(&model, "--joint", args.joint)?;
     let text = inputs.read(&args.table)?;
     let report = lookup(&model, args, &text)?;

@@ -13,6 +13,7 @@ use swingarm_codegen::model::Model;
 
 use swingarm_bridge::{WithDof, reference, with_dof};
 
+use crate::args::DescriptionArgs;
 use crate::args::{self, Angles, Durations, Point};
 use crate::draw::{self, Drawing, Panel, origins, pick};
 use crate::error::{ArgumentError, CliError, joint_of, per_joint};
@@ -36,6 +37,9 @@ pub enum TraceMode {
 pub struct TraceArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// The failed joint, numbered from 1.
     #[arg(long, allow_hyphen_values = true, value_name = "I")]
     pub failed: usize,
@@ -80,7 +84,7 @@ pub struct TraceArgs {
 /// or JSON to print.
 pub fn run(args: &TraceArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
-    let model = load(&args.file, &mut inputs)?;
+    let model = load(&args.file, &args.chain, &mut inputs)?;
     let mut outputs = Outputs::new(&inputs);
     let svg = match &args.svg {
         Some(path) => Some(outputs.file("--svg", path)?),

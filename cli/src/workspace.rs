@@ -9,6 +9,7 @@ use swingarm::workspace::{Kind, WorkspaceOptions, workspaces};
 use swingarm_bridge::{WithDof, reference, with_dof};
 use swingarm_codegen::Model;
 
+use crate::args::DescriptionArgs;
 use crate::draw::{self, DrawError};
 use crate::files::{Inputs, Outputs};
 use crate::{CliError, figure, json_or_text, load};
@@ -43,6 +44,9 @@ pub struct WorkspaceReport {
 pub struct WorkspaceArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF) of a planar arm.
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
@@ -54,7 +58,7 @@ pub struct WorkspaceArgs {
 /// Runs `workspace`, writing `--svg`: the text or JSON to print.
 pub fn run(args: &WorkspaceArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
-    let model = load(&args.file, &mut inputs)?;
+    let model = load(&args.file, &args.chain, &mut inputs)?;
     let svg = match &args.svg {
         Some(path) => Some(Outputs::new(&inputs).file("--svg", path)?),
         None => None,

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use super::toml::Span;
 use super::urdf::{self, Place, UrdfOptions};
+use super::snap::Snap;
 use super::validate::{Pointer, validate_pointer};
 use super::{Described, MAX_DESCRIPTION_BYTES, internal, located, oversized, too_large};
 use crate::diagnostic::{Diagnostic, Errors, Severity};
@@ -21,19 +22,56 @@ pub struct Loaded {
     pub sources: Vec<PathBuf>,
 }
 
+/// How the caller (the command line's `--base`, `--tip`, `--snap`) chooses and reads the
+/// chain of a URDF, over what a description says: each given field overrides the
+/// description's.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Choice {
+    /// The base link.
+    pub base: Option<String>,
+    /// The tip link.
+    pub tip: Option<String>,
+    /// The snapping tolerance.
+    pub snap: Option<Snap>,
+}
+
+impl Choice {
+    /// Whether the choice chooses links (which a D-H table has no names for).
+    fn names_links(&self) -> bool {
+        self.base.is_some() || self.tip.is_some()
+    }
+
+    /// `options` with this choice applied over them.
+    fn over(&self, options: &UrdfOptions) -> UrdfOptions {
+        UrdfOptions {
+            base: self.base.clone().or_else(|| options.base.clone()),
+            tip: self.tip.clone().or_else(|| options.tip.clone()),
+            snap: self.snap.or(options.snap),
+            ..options.clone()
+        }
+    }
+}
+
 /// Reads the description at `path`; messages name it `shown` (and a URDF it points to by
 /// `shown`'s folder joined with the path written). A `.urdf` file is read with the
 /// default [`UrdfOptions`]: the tree's root and single leaf, gravity up along z.
 pub fn load(path: &Path, shown: &str) -> Loaded {
+    load_chosen(path, shown, &Choice::default())
+}
+
+/// [`load`], with the chain's ends and the snapping chosen by the caller over what the
+/// description says. A D-H table names no links, so `base` and `tip` are an error there;
+/// snapping applies to URDFs (a D-H table writes its quarter turns exactly: `"pi/2"`).
+pub fn load_chosen(path: &Path, shown: &str, choice: &Choice) -> Loaded {
     let mut sources = vec![path.to_path_buf()];
     let described = read(path, shown).and_then(|text| {
         if path
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
         {
-            return urdf::parse(&text, shown, &UrdfOptions::default());
+            return urdf::parse(&text, shown, &choice.over(&UrdfOptions::default()));
         }
-        described(&text, shown, &mut |written: &str| {
+        described_chosen(&text, shown, choice, &mut |written: &str| {
             let (opened, named) = pointed(path, shown, written);
             sources.push(opened.clone());
             let text = read_file(&opened, &named).map_err(|error| match error {
@@ -62,21 +100,46 @@ pub type Resolve<'a> = dyn FnMut(&str) -> Result<(String, String), Unread> + 'a;
 /// read through `resolve`. [`load`] resolves paths against the description's folder; a
 /// caller with both texts in memory (a test, a fuzzer) hands the URDF's text back.
 pub fn described(text: &str, shown: &str, resolve: &mut Resolve<'_>) -> Result<Described, Errors> {
+    described_chosen(text, shown, &Choice::default(), resolve)
+}
+
+/// [`described`], with the caller's [`Choice`] over the description's.
+pub fn described_chosen(
+    text: &str,
+    shown: &str,
+    choice: &Choice,
+    resolve: &mut Resolve<'_>,
+) -> Result<Described, Errors> {
     if let Some(errors) = oversized(shown, text.len() as u64) {
         return Err(errors);
     }
     let raw = super::toml::read(text).map_err(|p| failed(shown, text, p))?;
     let Some(pointer) = &raw.urdf else {
+        if choice.names_links() {
+            return Err(Errors::from(Diagnostic::whole_file(
+                shown,
+                "this is a D-H table: its links have no names, so `--base` and `--tip` \
+                 cannot choose among them; they choose the chain of a URDF",
+            )));
+        }
         return super::validated(&raw, text, shown);
     };
-    let (pointer, warnings) =
+    let (mut pointer, warnings) =
         validate_pointer(&raw, pointer).map_err(|p| failed(shown, text, p))?;
+    pointer.options = choice.over(&pointer.options);
+    if choice.base.is_some() {
+        pointer.base_at = None;
+    }
+    if choice.tip.is_some() {
+        pointer.tip_at = None;
+    }
     let mut warnings = located(shown, text, warnings);
     let mut described = from_pointer(&pointer, resolve, shown, text)?;
     warnings.append(&mut described.warnings);
     Ok(Described {
         model: described.model,
         warnings,
+        snapped: described.snapped,
     })
 }
 
@@ -233,11 +296,30 @@ fn from_pointer(
             }
         }
     }
+    for joint in &pointer.held {
+        let off = (read.other_joints.iter()).any(|(name, why)| {
+            *name == joint.value && *why == "off the chain"
+        });
+        if !off {
+            errors.push(at(
+                &joint.at,
+                format!(
+                    "`held`: {} is not a moving joint off the chain in {named}; `held` names \
+                     the joints carried at their zero position",
+                    quoted(&joint.value)
+                ),
+            ));
+        }
+    }
     if let Some(errors) = Errors::new(errors) {
         return Err(errors);
     }
     let warnings = urdf::diagnostics(&read.warnings, &named, &urdf);
-    Ok(Described { model, warnings })
+    Ok(Described {
+        model,
+        warnings,
+        snapped: read.snapped,
+    })
 }
 
 fn quoted(name: &str) -> String {

@@ -70,6 +70,7 @@ mod inertia;
 mod load;
 pub mod raw;
 pub mod read;
+pub mod snap;
 pub mod tokens;
 mod toml;
 pub mod tree;
@@ -77,7 +78,9 @@ pub mod urdf;
 pub mod validate;
 
 pub use self::declaration::{Declaration, declaration_of};
-pub use self::load::{Loaded, Resolve, Unread, described, load, read_file};
+pub use self::load::{
+    Choice, Loaded, Resolve, Unread, described, described_chosen, load, load_chosen, read_file,
+};
 pub use self::toml::Span;
 pub use self::validate::{MAX_JOINTS, Problem, Validated, validate};
 
@@ -91,6 +94,8 @@ pub struct Described {
     pub model: Model,
     /// Warnings (severity [`Warning`](crate::diagnostic::Severity::Warning)), in file order.
     pub warnings: Vec<Diagnostic>,
+    /// What snapping changed, when it was asked for: reported once, as a summary.
+    pub snapped: Option<snap::Snapped>,
 }
 
 /// The largest description accepted, in bytes: 1 MiB, hundreds of times a twelve-joint
@@ -153,6 +158,7 @@ fn validated(raw: &raw::RawArm<Span>, text: &str, file: &str) -> Result<Describe
     Ok(Described {
         model: validated.model,
         warnings: located(file, text, validated.warnings),
+        snapped: None,
     })
 }
 

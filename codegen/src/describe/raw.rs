@@ -119,6 +119,10 @@ pub struct RawUrdf<L> {
     pub tip: Option<Located<String, L>>,
     /// `limits`: URDF joint name to limits, overriding the file's.
     pub limits: Vec<LimitOverride<L>>,
+    /// `snap`: the snapping tolerance (rad), optional.
+    pub snap: Option<Located<f64, L>>,
+    /// `held`: joints off the chain carried at their zero position on purpose.
+    pub held: Vec<Located<String, L>>,
 }
 
 /// One entry of `limits` beside `urdf`: the joint's name and its limits.
@@ -136,6 +140,8 @@ pub const URDF_KEYS: &[&str] = &[
     "tip",
     "gravity_up",
     "limits",
+    "snap",
+    "held",
 ];
 
 /// The keys a link may use, in documentation order.

@@ -120,6 +120,9 @@ impl<L: Clone> Reader<L> {
                     base: string(self, "base"),
                     tip: string(self, "tip"),
                     limits: (fields.get("limits")).map_or_else(Vec::new, |v| self.overrides(v)),
+                    snap: (fields.get("snap"))
+                        .and_then(|v| self.number(v, "", "`snap`", "a tolerance in radians")),
+                    held: (fields.get("held")).map_or_else(Vec::new, |v| self.strings(v, "held")),
                 })
             }),
             at,
@@ -287,6 +290,21 @@ impl<L: Clone> Reader<L> {
             }
         };
         Some(Located::new(limits, value.at.clone()))
+    }
+
+    /// A list of strings (joint names).
+    fn strings(&mut self, value: &Value<L>, key: &str) -> Vec<Located<String, L>> {
+        let Kind::List(items) = &value.kind else {
+            let found = value.found(self.syntax);
+            let message = format!(
+                "`{key}` must be a list of joint names, e.g. [\"finger_joint1\"], found {found}"
+            );
+            self.error(&value.at, message);
+            return Vec::new();
+        };
+        (items.iter())
+            .filter_map(|item| self.string(item, key))
+            .collect()
     }
 
     fn string(&mut self, value: &Value<L>, key: &str) -> Option<Located<String, L>> {

@@ -7,9 +7,10 @@
 
 use super::bounds::{self, Quantity, number};
 use super::ident;
-use super::inertia::implausibility;
+use super::inertia::{Plausible, check};
 use super::raw::{Located, RawAngle, RawArm, RawInertia, RawLimits, RawLink, RawUrdf};
 use super::tree::shortened;
+use super::snap::Snap;
 use super::urdf::UrdfOptions;
 use crate::angle::Angle;
 use crate::diagnostic::Severity;
@@ -63,6 +64,8 @@ pub struct Pointer<L> {
     pub tip_at: Option<L>,
     /// Limits overriding the URDF's, by joint name.
     pub limits: Vec<(Located<String, L>, Limits)>,
+    /// The joints of `held`, where they were written.
+    pub held: Vec<Located<String, L>>,
 }
 
 /// Checks a description with `urdf = "…"`: the same checks of `name`, `gravity_up` and
@@ -79,6 +82,11 @@ pub fn validate_pointer<L: Clone>(raw: &RawArm<L>, urdf: &RawUrdf<L>) -> Checked
             Some((joint.clone(), checker.limits(limits, &ctx)?))
         })
         .collect();
+    let snap = urdf.snap.as_ref().map(|tolerance| {
+        Snap::new(tolerance.value)
+            .map_err(|why| checker.error(&tolerance.at, format!("`snap`: {why}")))
+            .ok()
+    });
     let pointer = (|| {
         let defaults = UrdfOptions::default();
         Some(Pointer {
@@ -88,11 +96,14 @@ pub fn validate_pointer<L: Clone>(raw: &RawArm<L>, urdf: &RawUrdf<L>) -> Checked
                 base: urdf.base.as_ref().map(|b| b.value.clone()),
                 tip: urdf.tip.as_ref().map(|t| t.value.clone()),
                 gravity_up: gravity.unwrap_or(Some(defaults.gravity_up))?,
+                snap: snap.unwrap_or(None),
+                held: urdf.held.iter().map(|h| h.value.clone()).collect(),
             },
             urdf: urdf.path.clone(),
             base_at: urdf.base.as_ref().map(|b| b.at.clone()),
             tip_at: urdf.tip.as_ref().map(|t| t.at.clone()),
             limits: limits.into_iter().collect::<Option<Vec<_>>>()?,
+            held: urdf.held.clone(),
         })
     })();
     checker.finish(pointer)
@@ -482,10 +493,16 @@ impl<L: Clone> Checker<L> {
         let yz = component(&raw.iyz, "iyz", false);
         let (xx, yy, zz, xy, xz, yz) = (xx?, yy?, zz?, xy?, xz?, yz?);
         let tensor = [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]];
-        if let Some(message) = implausibility(&tensor) {
-            self.error(&raw.at, format!("{ctx}{message}"));
-            return None;
+        match check(&tensor) {
+            Ok(Plausible::AsWritten) => Some(tensor),
+            Ok(Plausible::Clamped(clamped, what)) => {
+                self.warn(&raw.at, format!("{ctx}{what}"));
+                Some(clamped)
+            }
+            Err(message) => {
+                self.error(&raw.at, format!("{ctx}{message}"));
+                None
+            }
         }
-        Some(tensor)
     }
 }

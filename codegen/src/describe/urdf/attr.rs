@@ -4,7 +4,7 @@
 
 use roxmltree::Node;
 
-use super::UrdfProblems;
+use super::{Group, UrdfProblems};
 use super::xml::Pose;
 use crate::angle::Angle;
 use crate::describe::bounds::Quantity;
@@ -134,7 +134,8 @@ pub(super) fn origin(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems)
 const EXACT_QUARTER_TURN: f64 = 4.0 * f64::EPSILON;
 
 /// A URDF angle: the double nearest a multiple of π/2 (`1.5707963267948966`, all a double
-/// can say of π/2) is that multiple exactly; any other number is kept as written, and one
+/// can say of π/2) is that multiple exactly; under snapping, so is any number within the
+/// tolerance (counted for the summary); any other number is kept as written, and one
 /// within 1e-4 of a multiple earns a warning giving the double to write.
 fn angle(x: f64, at: usize, label: &str, problems: &mut UrdfProblems) -> Angle {
     let k = (x / core::f64::consts::FRAC_PI_2).round();
@@ -144,15 +145,23 @@ fn angle(x: f64, at: usize, label: &str, problems: &mut UrdfProblems) -> Angle {
         // |k| <= 8, so the cast is exact.
         return Angle::pi_rational(k as i64, 2).unwrap_or(Angle::from_radians(x));
     }
+    if let Some((exact, change)) = problems.snap.and_then(|snap| snap.angle(x)) {
+        if let Some(snapped) = &mut problems.snapped {
+            snapped.angle(change);
+        }
+        return exact;
+    }
     let value = Angle::from_radians(x);
     if let Some(exact) = value.near_quarter_turn() {
         let (cos, sin) = value.cos_sin();
         let residue = if cos.abs() < sin.abs() { cos } else { sin };
         problems.warn_at(
             at,
+            Group::NearQuarterTurn,
             format!(
                 "{label} = {x:?} is within 1e-4 of {exact}; write {:?} ({exact} to double \
-                 precision, read as exact) to drop the terms its residue of {residue:.1e} keeps",
+                 precision, read as exact) to drop the terms its residue of {residue:.1e} keeps, \
+                 or read every such angle as exact with `snap = 1e-4` (`--snap 1e-4`)",
                 exact.radians()
             ),
         );

@@ -5,7 +5,7 @@
 
 use super::tree::{Chain, Tree};
 use super::xml::{Document, Kind, Pose, UrdfJoint};
-use super::{Place, Problem, UrdfOptions, UrdfProblems, quoted};
+use super::{Group, Owner, Place, Problem, UrdfOptions, UrdfProblems, quoted};
 use crate::angle::Angle;
 use crate::describe::bounds::{self, Site};
 use crate::describe::ident;
@@ -148,7 +148,21 @@ pub(super) fn model(
     problems: &mut UrdfProblems,
 ) -> Option<Model> {
     let moving = moving_joints(document, chain, problems)?;
-    let segments = Segments::walk(document, tree, chain, &moving, problems);
+    let segments = Segments::walk(document, tree, chain, &moving, options, problems);
+    let on_chain: Vec<bool> = {
+        let mut on = vec![false; document.joints.len()];
+        chain.path.iter().for_each(|&j| on[j] = true);
+        on
+    };
+    // What the chain carries: the links its joints move, the joints on it or among them.
+    let moved = |l: usize| segments.segment_of[l].is_some_and(|s| s > 0);
+    problems.settle(|owner| match owner {
+        Owner::Link(l) => moved(l),
+        Owner::Joint(j) => on_chain[j] || moved(tree.ends[j].0),
+    });
+    if problems.has_errors() {
+        return None;
+    }
     let name = name(document, options, problems);
     let model = Model {
         name: name?,
@@ -256,6 +270,8 @@ struct Segments {
     tip: Transform,
     /// The bodies of each segment.
     bodies: Vec<Vec<Body>>,
+    /// `segment_of[l]`: the segment of link `l`; `None` for a link not below the base.
+    segment_of: Vec<Option<usize>>,
 }
 
 impl Segments {
@@ -264,6 +280,7 @@ impl Segments {
         tree: &Tree,
         chain: &Chain,
         moving: &Moving,
+        options: &UrdfOptions,
         problems: &mut UrdfProblems,
     ) -> Segments {
         let n = moving.order.len();
@@ -274,9 +291,11 @@ impl Segments {
                 .collect(),
             tip: Transform::IDENTITY,
             bodies: vec![Vec::new(); n + 1],
+            segment_of: vec![None; document.links.len()],
         };
         let mut stack = vec![(chain.base, 0, Transform::IDENTITY)];
         while let Some((l, segment, at)) = stack.pop() {
+            segments.segment_of[l] = Some(segment);
             segments.bodies[segment].extend(body(document, l, &at));
             if l == chain.tip {
                 segments.tip = at;
@@ -291,7 +310,9 @@ impl Segments {
                         stack.push((child, k + 1, Transform::IDENTITY));
                     }
                     None => {
-                        held(document, chain, j, problems);
+                        if segment > 0 && !options.held.contains(&document.joints[j].name) {
+                            held(document, chain, j, problems);
+                        }
                         stack.push((child, segment, placed));
                     }
                 }
@@ -319,7 +340,7 @@ fn needs_inertial(
     problems: &mut UrdfProblems,
 ) {
     let link = &document.links[child];
-    if link.inertial.is_some() {
+    if link.inertial.is_some() || link.refused {
         return;
     }
     let message = format!(
@@ -341,13 +362,13 @@ fn held(document: &Document, chain: &Chain, j: usize, problems: &mut UrdfProblem
     }
     let message = format!(
         "joint {} ({}) is not on the chain from {} to {}; its links are carried at its zero \
-         position",
+         position (say so with `held = [\"…\"]` in a TOML description that points to this URDF)",
         quoted(&joint.name),
         joint.type_name,
         quoted(&document.links[chain.base].name),
         quoted(&document.links[chain.tip].name)
     );
-    problems.warn_at(joint.at, message);
+    problems.warn_at(joint.at, Group::Held, message);
 }
 
 /// The arm's links: each segment's bodies combined and seen from its frame.

@@ -34,9 +34,13 @@
 
 mod attr;
 mod fold;
+mod inspect;
 mod tree;
 mod xml;
 
+pub use self::inspect::{Inspection, JointView, LinkView, inspect};
+
+use crate::describe::snap::{Snap, Snapped};
 use crate::diagnostic::{Diagnostic, Errors, Severity};
 use crate::model::Model;
 
@@ -53,6 +57,12 @@ pub struct UrdfOptions {
     pub tip: Option<String>,
     /// The upward gravity vector in the base link's frame (m/s²).
     pub gravity_up: [f64; 3],
+    /// Read angles and axes within this tolerance of quarter turns and coordinate axes as
+    /// exact ([`snap`](crate::describe::snap)); `None`: as written.
+    pub snap: Option<Snap>,
+    /// Joints off the chain that the description carries at their zero position on
+    /// purpose (a gripper's fingers): held without a warning.
+    pub held: Vec<String>,
 }
 
 impl Default for UrdfOptions {
@@ -65,6 +75,8 @@ impl Default for UrdfOptions {
             base: None,
             tip: None,
             gravity_up: [0.0, 0.0, 9.81],
+            snap: None,
+            held: Vec::new(),
         }
     }
 }
@@ -93,6 +105,30 @@ pub struct Problem {
     pub severity: Severity,
     /// What is wrong and what would be right, naming the link or joint.
     pub message: String,
+    /// The kind of a warning that may repeat: warnings of one kind are printed as one,
+    /// with their count and lines.
+    pub group: Option<Group>,
+}
+
+/// A kind of warning that a file may earn many times.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Group {
+    /// An angle within 1e-4 of a quarter turn, kept as written.
+    NearQuarterTurn,
+    /// A moving joint off the chain, carried at its zero position.
+    Held,
+    /// An inertia tensor clamped within rounding.
+    Clamped,
+}
+
+/// Whom a problem found while the file is read concerns: it is reported only when the
+/// chosen chain carries that link or joint (validation follows the chain).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Owner {
+    /// Link `l` of the document.
+    Link(usize),
+    /// Joint `j` of the document.
+    Joint(usize),
 }
 
 impl Problem {
@@ -101,6 +137,7 @@ impl Problem {
             place,
             severity: Severity::Error,
             message,
+            group: None,
         }
     }
 
@@ -144,29 +181,79 @@ pub(super) fn listed<'a>(names: impl IntoIterator<Item = &'a String>) -> String 
     list
 }
 
-/// Problems in the order found.
+/// Problems in the order found, each with whom it concerns, and how numbers are read.
 #[derive(Debug, Default)]
-pub(crate) struct UrdfProblems(Vec<Problem>);
+pub(crate) struct UrdfProblems {
+    list: Vec<(Problem, Option<Owner>)>,
+    /// Whom the problems pushed now concern (set while an element's contents are read).
+    owner: Option<Owner>,
+    /// Whether errors wait for the chain too (a link's `<inertial>`, which only matters
+    /// when the chain carries the link), or only warnings.
+    owned_errors: bool,
+    /// The snapping tolerance, if asked for.
+    snap: Option<Snap>,
+    /// What snapping changed.
+    snapped: Option<Snapped>,
+}
 
 impl UrdfProblems {
+    fn new(snap: Option<Snap>) -> UrdfProblems {
+        UrdfProblems {
+            snap,
+            snapped: snap.map(Snapped::under),
+            ..UrdfProblems::default()
+        }
+    }
+
     fn push(&mut self, problem: Problem) {
-        self.0.push(problem);
+        let waits = problem.severity == Severity::Warning || self.owned_errors;
+        let owner = if waits { self.owner } else { None };
+        self.list.push((problem, owner));
+    }
+
+    /// Reads what `read` reads with its problems concerning `owner` (errors too, when
+    /// `errors` is set).
+    fn owned<T>(&mut self, owner: Owner, errors: bool, read: impl FnOnce(&mut Self) -> T) -> T {
+        let outer = (self.owner, self.owned_errors);
+        (self.owner, self.owned_errors) = (Some(owner), errors);
+        let value = read(self);
+        (self.owner, self.owned_errors) = outer;
+        value
     }
 
     fn error_at(&mut self, offset: usize, message: String) {
         self.push(Problem::error(Place::Offset(offset), message));
     }
 
-    fn warn_at(&mut self, offset: usize, message: String) {
+    fn warn_at(&mut self, offset: usize, group: Group, message: String) {
         self.push(Problem {
             place: Place::Offset(offset),
             severity: Severity::Warning,
             message,
+            group: Some(group),
         });
     }
 
+    /// Whether an error was found that stops the reading: one not waiting for the chain.
     fn has_errors(&self) -> bool {
-        self.0.iter().any(|p| p.severity == Severity::Error)
+        (self.list.iter()).any(|(p, owner)| p.severity == Severity::Error && owner.is_none())
+    }
+
+    /// Keeps the problems of the links and joints the chain carries (`carried`), dropping
+    /// the others: nothing off the chain is validated or warned about.
+    fn settle(&mut self, carried: impl Fn(Owner) -> bool) {
+        self.list.retain(|(_, owner)| owner.is_none_or(&carried));
+        for (_, owner) in &mut self.list {
+            *owner = None;
+        }
+    }
+
+    /// The problems that do not wait for the chain.
+    fn into_problems(self) -> Vec<Problem> {
+        (self.list.into_iter())
+            .filter(|(_, owner)| owner.is_none())
+            .map(|(p, _)| p)
+            .collect()
     }
 }
 
@@ -181,26 +268,68 @@ pub struct UrdfModel {
     /// The URDF's joints that are not the arm's, each with why: "a fixed joint" (folded)
     /// or "off the chain" (held at zero).
     pub other_joints: Vec<(String, &'static str)>,
+    /// What snapping changed, when it was asked for.
+    pub snapped: Option<Snapped>,
 }
 
 /// Every problem as a diagnostic of `file` (whose text is `text`), in one pass over the
 /// text; problems about `base`, `tip` or the whole URDF name the file without a position.
+/// Warnings of one [`Group`] are printed as one, at the first, with their count and lines.
 pub fn diagnostics(problems: &[Problem], file: &str, text: &str) -> Vec<Diagnostic> {
     let (offsets, others): (Vec<&Problem>, Vec<&Problem>) =
         (problems.iter()).partition(|p| matches!(p.place, Place::Offset(_)));
-    let located = offsets.into_iter().map(|p| match p.place {
+    let located = offsets.iter().map(|p| match p.place {
         Place::Offset(offset) => (offset, p.severity, p.message.clone()),
         _ => (0, p.severity, p.message.clone()),
     });
-    let mut diagnostics = Diagnostic::at_offsets(file, text, located);
+    let located = Diagnostic::at_offsets(file, text, located);
+    let mut diagnostics: Vec<Diagnostic> = Vec::new();
+    let mut groups: Vec<(Group, usize, Vec<usize>)> = Vec::new();
+    for (problem, diagnostic) in offsets.iter().zip(located) {
+        let Some(group) = problem.group else {
+            diagnostics.push(diagnostic);
+            continue;
+        };
+        match groups.iter_mut().find(|(g, ..)| *g == group) {
+            Some((_, _, lines)) => lines.push(diagnostic.line),
+            None => {
+                groups.push((group, diagnostics.len(), vec![diagnostic.line]));
+                diagnostics.push(diagnostic);
+            }
+        }
+    }
+    for (_, first, lines) in groups {
+        if let [_, more @ ..] = &lines[..]
+            && !more.is_empty()
+        {
+            let first = &mut diagnostics[first];
+            first.message = format!(
+                "{} (and {} more like it, at lines {})",
+                first.message,
+                more.len(),
+                lines_listed(more)
+            );
+        }
+    }
     diagnostics.extend(others.into_iter().map(|p| p.diagnostic(file, text)));
     diagnostics
+}
+
+/// Line numbers joined, the first twenty and how many more.
+fn lines_listed(lines: &[usize]) -> String {
+    const SHOWN: usize = 20;
+    let shown: Vec<String> = lines.iter().take(SHOWN).map(usize::to_string).collect();
+    let mut list = shown.join(", ");
+    if lines.len() > SHOWN {
+        list.push_str(&format!(" and {} more", lines.len() - SHOWN));
+    }
+    list
 }
 
 /// Reads the URDF `text` and builds the model of the chain `options` chooses; on failure
 /// every error found (warnings dropped).
 pub fn read(text: &str, options: &UrdfOptions) -> Result<UrdfModel, Vec<Problem>> {
-    let mut problems = UrdfProblems::default();
+    let mut problems = UrdfProblems::new(options.snap);
     let model = xml::read(text, &mut problems).and_then(|document| {
         let tree = tree::Tree::new(&document, &mut problems)?;
         let chain = tree.chain(
@@ -211,14 +340,17 @@ pub fn read(text: &str, options: &UrdfOptions) -> Result<UrdfModel, Vec<Problem>
         let model = fold::model(&document, &tree, &chain, options, &mut problems)?;
         Some((model, other_joints(&document, &chain)))
     });
+    let snapped = problems.snapped;
+    let problems = problems.into_problems();
+    let has_errors = problems.iter().any(|p| p.severity == Severity::Error);
     match model {
-        Some((model, other_joints)) if !problems.has_errors() => Ok(UrdfModel {
+        Some((model, other_joints)) if !has_errors => Ok(UrdfModel {
             model,
-            warnings: problems.0,
+            warnings: problems,
             other_joints,
+            snapped,
         }),
         _ => Err(problems
-            .0
             .into_iter()
             .filter(|p| p.severity == Severity::Error)
             .collect()),
@@ -246,6 +378,7 @@ pub fn parse(text: &str, file: &str, options: &UrdfOptions) -> Result<super::Des
         Ok(read) => Ok(super::Described {
             model: read.model,
             warnings: diagnostics(&read.warnings, file, text),
+            snapped: read.snapped,
         }),
         Err(problems) => Err(Errors::new(diagnostics(&problems, file, text))
             .unwrap_or_else(|| super::internal(file))),

@@ -8,7 +8,8 @@
 use roxmltree::Node;
 
 use super::attr::{bounded, child, number, offset_of, origin, triple};
-use super::{Place, Problem, UrdfProblems, quoted};
+use super::{Group, Owner, Place, Problem, UrdfProblems, quoted};
+use crate::describe::inertia::Plausible;
 use crate::angle::Angle;
 use crate::describe::bounds::{self, Quantity};
 use crate::describe::tree::shortened;
@@ -42,6 +43,8 @@ pub(super) struct UrdfLink {
     pub name: String,
     pub at: usize,
     pub inertial: Option<Inertial>,
+    /// Its `<inertial>` was refused (the errors say why, if the chain carries it).
+    pub refused: bool,
 }
 
 /// A joint's `type`.
@@ -123,8 +126,15 @@ pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> 
     };
     for node in robot.children().filter(Node::is_element) {
         match node.tag_name().name() {
-            "link" => document.links.extend(link(node, problems)),
-            "joint" => document.joints.extend(joint(node, problems)),
+            "link" => {
+                let owner = Owner::Link(document.links.len());
+                document.links.extend(link(node, owner, problems));
+            }
+            "joint" => {
+                let owner = Owner::Joint(document.joints.len());
+                let joint = problems.owned(owner, false, |problems| joint(node, problems));
+                document.joints.extend(joint);
+            }
             _ => {}
         }
     }
@@ -150,17 +160,24 @@ fn name(node: Node<'_, '_>, what: &str, problems: &mut UrdfProblems) -> Option<S
     }
 }
 
-fn link(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfLink> {
+/// A `<link>`: its name now, its `<inertial>` checked for the chain (a link the chain
+/// does not carry is not validated, so a problem there waits for the chain).
+fn link(node: Node<'_, '_>, owner: Owner, problems: &mut UrdfProblems) -> Option<UrdfLink> {
     let name = name(node, "<link>", problems)?;
     let ctx = format!("link {}: ", quoted(&name));
-    let inertial = match child(node, "inertial") {
-        None => None,
-        Some(inertial) => Some(self::inertial(inertial, &ctx, problems)?),
+    let (inertial, refused) = match child(node, "inertial") {
+        None => (None, false),
+        Some(inertial) => {
+            let read = problems.owned(owner, true, |p| self::inertial(inertial, &ctx, p));
+            let refused = read.is_none();
+            (read, refused)
+        }
     };
     Some(UrdfLink {
         name,
         at: node.range().start,
         inertial,
+        refused,
     })
 }
 
@@ -206,9 +223,17 @@ fn inertial(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems) -> Optio
             match values[..] {
                 [Some(xx), Some(xy), Some(xz), Some(yy), Some(yz), Some(zz)] => {
                     let tensor_value = [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]];
-                    match super::super::inertia::implausibility(&tensor_value) {
-                        None => Some(Some(tensor_value)),
-                        Some(why) => {
+                    match super::super::inertia::check(&tensor_value) {
+                        Ok(Plausible::AsWritten) => Some(Some(tensor_value)),
+                        Ok(Plausible::Clamped(clamped, what)) => {
+                            problems.warn_at(
+                                tensor.range().start,
+                                Group::Clamped,
+                                format!("{ctx}{what}"),
+                            );
+                            Some(Some(clamped))
+                        }
+                        Err(why) => {
                             problems.error_at(tensor.range().start, format!("{ctx}{why}"));
                             None
                         }
@@ -263,7 +288,8 @@ fn joint(node: Node<'_, '_>, problems: &mut UrdfProblems) -> Option<UrdfJoint> {
     let axis = match child(node, "axis") {
         None => Some([1.0, 0.0, 0.0]),
         Some(axis) => triple(axis, "xyz", [1.0, 0.0, 0.0], &ctx, problems)
-            .and_then(|xyz| unit(xyz, offset_of(axis, "xyz"), &ctx, kind, problems)),
+            .and_then(|xyz| unit(xyz, offset_of(axis, "xyz"), &ctx, kind, problems))
+            .map(|unit| snapped_axis(unit, kind, problems)),
     };
     let limit_node = child(node, "limit");
     let limit = match limit_node {
@@ -362,6 +388,23 @@ fn end(
             );
             None
         }
+    }
+}
+
+/// A moving joint's unit axis as a coordinate axis, when snapping asks for it and it is
+/// within the tolerance (counted for the summary).
+fn snapped_axis(axis: [f64; 3], kind: Kind, problems: &mut UrdfProblems) -> [f64; 3] {
+    if kind == Kind::Fixed {
+        return axis;
+    }
+    match problems.snap.and_then(|snap| snap.axis(axis)) {
+        Some((snapped, change)) => {
+            if let Some(summary) = &mut problems.snapped {
+                summary.axis(change);
+            }
+            snapped
+        }
+        None => axis,
     }
 }
 
