@@ -3,6 +3,8 @@
 //! [`with_dof`], which turns a joint count known only at run time into the const generic
 //! `N` the runtime wants. [`load`] reads a description and says which files it read.
 
+pub mod interpret;
+
 use std::path::{Path, PathBuf};
 
 use swingarm::{Chain, Frame, JointLimits, Link, Reference};

@@ -32,18 +32,14 @@ impl UR5 {
         links: [
             ::swingarm::Link {
                 fixed: ::swingarm::Frame {
-                    rotation: [
-                        [0.0000000000048965888601467475, -1.0, 0.0],
-                        [0.0, 0.0, 1.0],
-                        [-1.0, -0.0000000000048965888601467475, 0.0],
-                    ],
+                    rotation: [[0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]],
                     translation: [0.0, 0.13585, 0.0],
                 },
                 mass: 3.7,
                 com: [0.0, 0.0, -0.13585],
                 inertia: [
-                    [0.00666, -0.000000000000017664424202688945, 0.0],
-                    [-0.000000000000017664424202688945, 0.010267495893, 0.0],
+                    [0.00666, 0.0, 0.0],
+                    [0.0, 0.010267495893, 0.0],
                     [0.0, 0.0, 0.010267495893],
                 ],
                 limits: ::swingarm::JointLimits::Range {
@@ -72,18 +68,14 @@ impl UR5 {
             },
             ::swingarm::Link {
                 fixed: ::swingarm::Frame {
-                    rotation: [
-                        [0.0000000000048965888601467475, -1.0, 0.0],
-                        [1.0, 0.0000000000048965888601467475, 0.0],
-                        [0.0, 0.0, 1.0],
-                    ],
+                    rotation: [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]],
                     translation: [0.0, -0.39225, 0.0],
                 },
                 mass: 2.275,
-                com: [0.14225, 0.0000000000006965397653558746, 0.0],
+                com: [0.14225, 0.0, 0.0],
                 inertia: [
-                    [0.004095, -0.00000000000022205204698475132, 0.0],
-                    [-0.00000000000022205204698475132, 0.049443313556, 0.0],
+                    [0.004095, 0.0, 0.0],
+                    [0.0, 0.049443313556, 0.0],
                     [0.0, 0.0, 0.049443313556],
                 ],
                 limits: ::swingarm::JointLimits::Range {
@@ -130,19 +122,15 @@ impl UR5 {
             },
             ::swingarm::Link {
                 fixed: ::swingarm::Frame {
-                    rotation: [
-                        [1.0, 0.0, 0.0],
-                        [0.0, 1.0, -0.0000000000048965888601467475],
-                        [0.0, 0.0000000000048965888601467475, 1.0],
-                    ],
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
                     translation: [0.0, 0.0, 0.0823],
                 },
                 mass: 0.1879,
-                com: [0.0, -0.0000000000004029892631900773, -0.0823],
+                com: [0.0, 0.0, -0.0823],
                 inertia: [
                     [0.0171364731454, 0.0, 0.0],
-                    [0.0, 0.033822, -0.00000000000008170216492191375],
-                    [0.0, -0.00000000000008170216492191375, 0.0171364731454],
+                    [0.0, 0.033822, 0.0],
+                    [0.0, 0.0, 0.0171364731454],
                 ],
                 limits: ::swingarm::JointLimits::Range {
                     lower: -6.28318530718,
@@ -172,31 +160,30 @@ Joint 1
   ∇θ̂_1 ≡ 0 (θ̂_1 is constant)
 
 Joint 2
-  θ̂_2 = Atan2[43.487cos(q2) + 2.12938e-10sin(q2) + 15.6838cos(q2 + q3) + 7.67973e-11sin(q2 + q3) - 0.174468sin(q2 + q3 + q4), -2.12938e-10cos(q2) + 43.487sin(q2) - 7.67973e-11cos(q2 + q3) + 15.6838sin(q2 + q3) + 0.174468cos(q2 + q3 + q4)]
+  θ̂_2 = Atan2[43.487cos(q2) + 15.6838cos(q2 + q3) - 0.174468sin(q2 + q3 + q4), 43.487sin(q2) + 15.6838sin(q2 + q3) + 0.174468cos(q2 + q3 + q4)]
   ∇θ̂_2:
     ∂θ̂_2/∂q1 = 0
     ∂θ̂_2/∂q2 = -1
     ∂θ̂_2/∂q3 = (-246.013 - 682.042cos(q3) + 5.47266sin(q4) + 7.5871sin(q3 + q4)) / (2137.13 + 1364.08cos(q3) - 5.47266sin(q4) - 15.1742sin(q3 + q4))
-    ∂θ̂_2/∂q4 = (-0.0304392 + 2.73633sin(q4) + 3.71509e-11cos(q3 + q4) + 7.5871sin(q3 + q4)) / (2137.13 + 1364.08cos(q3) - 5.47266sin(q4) - 15.1742sin(q3 + q4))
+    ∂θ̂_2/∂q4 = (-0.0304392 + 2.73633sin(q4) + 7.5871sin(q3 + q4)) / (2137.13 + 1364.08cos(q3) - 5.47266sin(q4) - 15.1742sin(q3 + q4))
     ∂θ̂_2/∂q5 = 0
     ∂θ̂_2/∂q6 = 0
   ²∇θ̂_2 = [0, ∂θ̂_2/∂q3, ∂θ̂_2/∂q4, 0, 0]  (∇θ̂_2 without entry 2)
 
 Joint 3
-  θ̂_3 = Atan2[204223803255cos(q2 + q3) + sin(q2 + q3) - 2271803065sin(q2 + q3 + q4), -cos(q2 + q3) + 204223803255sin(q2 + q3) + 2271803065cos(q2 + q3 + q4)]
-    (u_3,1 and u_3,2 divided by 7.67973e-11)
+  θ̂_3 = Atan2[15.6838cos(q2 + q3) - 0.174468sin(q2 + q3 + q4), 15.6838sin(q2 + q3) + 0.174468cos(q2 + q3 + q4)]
   ∇θ̂_3:
     ∂θ̂_3/∂q1 = 0
     ∂θ̂_3/∂q2 = -1
     ∂θ̂_3/∂q3 = -1
-    ∂θ̂_3/∂q4 = (-5.16109e18 + 2271803065cos(q4) + 4.63956e20sin(q4)) / (4.17125e22 - 9.27913e20sin(q4))
+    ∂θ̂_3/∂q4 = (-0.0304392 + 2.73633sin(q4)) / (246.013 - 5.47266sin(q4))
     ∂θ̂_3/∂q5 = 0
     ∂θ̂_3/∂q6 = 0
   ³∇θ̂_3 = [0, -1, ∂θ̂_3/∂q4, 0, 0]  (∇θ̂_3 without entry 3)
 
 Joint 4
-  θ̂_4 = Atan2[cos(q2 + q3 + q4) - 102111901627sin(q2 + q3 + q4), 102111901627cos(q2 + q3 + q4) + sin(q2 + q3 + q4)]
-    (u_4,1 and u_4,2 divided by 1.7086e-12)
+  θ̂_4 = Atan2[-sin(q2 + q3 + q4), cos(q2 + q3 + q4)]
+    (u_4,1 and u_4,2 divided by 0.174468)
   ∇θ̂_4:
     ∂θ̂_4/∂q1 = 0
     ∂θ̂_4/∂q2 = -1
@@ -239,22 +226,18 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-        let t53f7cc = tfad59b * s3 + t5d7fad * c3 - 1.108230625;
-        let s_star_1_x = s_star_2_x * c2 - t53f7cc * s2;
-        let s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-        let u1_j2 = 0.0000000000048965888601467475 * s_star_1_x - s_star_1_y;
-        let s_star_0_x = u1_j2 * c1 - 0.33754507124999994 * s1;
-        let s_star_0_y = u1_j2 * s1 + 0.33754507124999994 * c1;
-        let s_star_0_z = -s_star_1_x - 0.0000000000048965888601467475 * s_star_1_y;
+        let s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+        let t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
+        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+        let t5f7010 = -s_star_1_y;
+        let s_star_0_x = c1 * t5f7010 - 0.33754507124999994 * s1;
+        let s_star_0_y = s1 * t5f7010 + 0.33754507124999994 * c1;
+        let u2_j2 = s_star_2_x * c2 - t76de64 * s2;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
-            + s_star_0_z * s_star_0_z;
+            + u2_j2 * u2_j2;
         ::swingarm::Terms {
             u1: 0.0 * 39.24,
             u2: 0.0 * 39.24,
@@ -296,20 +279,15 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-        let t53f7cc = tfad59b * s3 + t5d7fad * c3 - 1.108230625;
-        let s_star_1_x = s_star_2_x * c2 - t53f7cc * s2;
-        let s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-        let u1_j2 = 0.0000000000048965888601467475 * s_star_1_x - s_star_1_y;
-        let s_star_0_z = -s_star_1_x - 0.0000000000048965888601467475 * s_star_1_y;
-        let u2_j2 = -s_star_0_z;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
+        let s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+        let t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
+        let u2_j2 = s_star_2_x * c2 - t76de64 * s2;
+        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
         ::swingarm::Terms {
             u1: u1_j2 * 39.24,
@@ -326,20 +304,15 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-        let t53f7cc = tfad59b * s3 + t5d7fad * c3 - 1.108230625;
-        let s_star_1_x = s_star_2_x * c2 - t53f7cc * s2;
-        let s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-        let u1_j2 = 0.0000000000048965888601467475 * s_star_1_x - s_star_1_y;
-        let s_star_0_z = -s_star_1_x - 0.0000000000048965888601467475 * s_star_1_y;
-        let u2_j2 = -s_star_0_z;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
+        let s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+        let t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
+        let u2_j2 = s_star_2_x * c2 - t76de64 * s2;
+        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
             u1: u1_j2,
@@ -358,40 +331,31 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let t42fbbd = 0.0044461837500000025 * c4;
+        let td44387 = c3 * t42fbbd;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let tf4b02b = -s3;
-        let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-        let t28f3a9 = s_star_2_x * c2;
-        let t2c21f4 = t5d7fad * c3;
-        let t53f7cc = tfad59b * s3 + t2c21f4 - 1.108230625;
+        let t264801 = -t782dcd;
+        let s_star_2_x = td44387 + s3 * t264801;
+        let ta0d192 = s_star_2_x * c2;
+        let t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
         let t752b98 = -s2;
-        let s_star_1_x = t28f3a9 + t53f7cc * t752b98;
-        let s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-        let u1_j2 = 0.0000000000048965888601467475 * s_star_1_x - s_star_1_y;
-        let s_star_0_z = -s_star_1_x - 0.0000000000048965888601467475 * s_star_1_y;
-        let u2_j2 = -s_star_0_z;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
+        let u2_j2 = ta0d192 + t76de64 * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
-        let t7a2806 = tfad59b * tf4b02b - t2c21f4;
-        let ds_star_1_x_q3 = c2 * t7a2806 + s_star_2_x * t752b98;
-        let ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-        let du1_j2_q3 = 0.0000000000048965888601467475 * ds_star_1_x_q3 - ds_star_1_y_q3;
-        let du2_j2_q3 = -(-ds_star_1_x_q3
-            - 0.0000000000048965888601467475 * ds_star_1_y_q3);
-        let t9decc9 = 0.000000000000021771133820415502 * c4 - 0.0044461837500000025 * s4;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-        let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
+        let te7f335 = -0.0044461837500000025 * c4 * s3;
+        let t60ba0f = te7f335 + c3 * t264801;
+        let ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+        let du1_j2_q3 = -ds_star_1_y_q3;
+        let du2_j2_q3 = s_star_2_x * t752b98 + c2 * t60ba0f;
+        let t4d94f5 = -0.0044461837500000025 * s4;
+        let ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
         let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-        let du1_j2_q4 = 0.0000000000048965888601467475 * ds_star_1_x_q4 - ds_star_1_y_q4;
-        let du2_j2_q4 = -(-ds_star_1_x_q4
-            - 0.0000000000048965888601467475 * ds_star_1_y_q4);
+        let du1_j2_q4 = -ds_star_1_y_q4;
+        let du2_j2_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: u1_j2,
@@ -416,67 +380,43 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let t42fbbd = 0.0044461837500000025 * c4;
+        let td44387 = c3 * t42fbbd;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let tf4b02b = -s3;
-        let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-        let t28f3a9 = s_star_2_x * c2;
-        let t53f7cc = tfad59b * s3 + t5d7fad * c3 - 1.108230625;
+        let t264801 = -t782dcd;
+        let s_star_2_x = td44387 + s3 * t264801;
+        let ta0d192 = s_star_2_x * c2;
+        let t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
         let t752b98 = -s2;
-        let s_star_1_x = t28f3a9 + t53f7cc * t752b98;
-        let s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-        let u1_j2 = 0.0000000000048965888601467475 * s_star_1_x - s_star_1_y;
-        let s_star_0_z = -s_star_1_x - 0.0000000000048965888601467475 * s_star_1_y;
-        let u2_j2 = -s_star_0_z;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
+        let u2_j2 = ta0d192 + t76de64 * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
-        let t923469 = -c3;
-        let t7a2806 = tfad59b * tf4b02b + t5d7fad * t923469;
-        let t35cb3e = c2 * t7a2806;
-        let ds_star_1_x_q3 = t35cb3e + s_star_2_x * t752b98;
-        let ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-        let du1_j2_q3 = 0.0000000000048965888601467475 * ds_star_1_x_q3 - ds_star_1_y_q3;
-        let du2_j2_q3 = -(-ds_star_1_x_q3
-            - 0.0000000000048965888601467475 * ds_star_1_y_q3);
-        let t9decc9 = 0.000000000000021771133820415502 * c4 - 0.0044461837500000025 * s4;
-        let t9a0599 = c3 * t9decc9;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
-        let te520aa = c2 * ds_star_2_x_q4;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-        let ds_star_1_x_q4 = te520aa + ds_star_2_y_q4 * t752b98;
+        let tff6523 = -0.0044461837500000025 * c4;
+        let te7f335 = s3 * tff6523;
+        let t60ba0f = te7f335 + c3 * t264801;
+        let ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+        let du1_j2_q3 = -ds_star_1_y_q3;
+        let te895f9 = c2 * t60ba0f;
+        let du2_j2_q3 = s_star_2_x * t752b98 + te895f9;
+        let t4d94f5 = -0.0044461837500000025 * s4;
+        let ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
         let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-        let du1_j2_q4 = 0.0000000000048965888601467475 * ds_star_1_x_q4 - ds_star_1_y_q4;
-        let du2_j2_q4 = -(-ds_star_1_x_q4
-            - 0.0000000000048965888601467475 * ds_star_1_y_q4);
-        let t6976fe = t5d7fad * s3 + tfad59b * t923469;
-        let d2s_star_1_x_q3_q3 = c2 * t6976fe + t7a2806 * t752b98;
-        let d2s_star_1_y_q3_q3 = t35cb3e + s2 * t6976fe;
-        let d2u1_j2_q3_q3 = 0.0000000000048965888601467475 * d2s_star_1_x_q3_q3
-            - d2s_star_1_y_q3_q3;
-        let d2u2_j2_q3_q3 = -(-d2s_star_1_x_q3_q3
-            - 0.0000000000048965888601467475 * d2s_star_1_y_q3_q3);
-        let te119e1 = t9decc9 * tf4b02b;
-        let t9ddc96 = te119e1 + t7da8d4 * t923469;
-        let d2s_star_1_x_q3_q4 = c2 * t9ddc96 + ds_star_2_x_q4 * t752b98;
-        let d2s_star_1_y_q3_q4 = te520aa + s2 * t9ddc96;
-        let d2u1_j2_q3_q4 = 0.0000000000048965888601467475 * d2s_star_1_x_q3_q4
-            - d2s_star_1_y_q3_q4;
-        let d2u2_j2_q3_q4 = -(-d2s_star_1_x_q3_q4
-            - 0.0000000000048965888601467475 * d2s_star_1_y_q3_q4);
-        let tf0af64 = s_star_3_y - 0.000000000000021771133820415502 * s4;
-        let d2s_star_2_x_q4_q4 = te119e1 + c3 * tf0af64;
-        let d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
-        let d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4 + d2s_star_2_y_q4_q4 * t752b98;
-        let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * d2s_star_2_y_q4_q4;
-        let d2u1_j2_q4_q4 = 0.0000000000048965888601467475 * d2s_star_1_x_q4_q4
-            - d2s_star_1_y_q4_q4;
-        let d2u2_j2_q4_q4 = -(-d2s_star_1_x_q4_q4
-            - 0.0000000000048965888601467475 * d2s_star_1_y_q4_q4);
+        let du1_j2_q4 = -ds_star_1_y_q4;
+        let ta2f976 = c2 * ds_star_2_x_q4;
+        let du2_j2_q4 = ta2f976 + ds_star_2_y_q4 * t752b98;
+        let t0e4319 = c3 * tff6523;
+        let t1ff0db = t782dcd * s3 + t0e4319;
+        let d2s_star_1_y_q3_q3 = te895f9 + s2 * t1ff0db;
+        let d2u1_j2_q3_q3 = -d2s_star_1_y_q3_q3;
+        let d2u2_j2_q3_q3 = t60ba0f * t752b98 + c2 * t1ff0db;
+        let d2s_star_2_x_q4_q4 = t0e4319 + s_star_3_x * s3;
+        let d2s_star_1_y_q3_q4 = ta2f976 + s2 * d2s_star_2_x_q4_q4;
+        let d2u1_j2_q3_q4 = -d2s_star_1_y_q3_q4;
+        let d2u2_j2_q3_q4 = ds_star_2_x_q4 * t752b98 + c2 * d2s_star_2_x_q4_q4;
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: u1_j2,
@@ -492,7 +432,7 @@ Joint 6
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     [0.0, 0.0, d2u1_j2_q3_q3, d2u1_j2_q3_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u1_j2_q4_q4, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, d2u1_j2_q3_q4, 0.0, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
@@ -500,7 +440,7 @@ Joint 6
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     [0.0, 0.0, d2u2_j2_q3_q3, d2u2_j2_q3_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u2_j2_q4_q4, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, d2u2_j2_q3_q4, 0.0, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                 ],
@@ -515,18 +455,14 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+        let s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+        let tca84fe = -s_star_2_x;
+        let u1_j3 = s2 * tca84fe - s_star_2_y * c2;
+        let u2_j3 = -(c2 * tca84fe + s_star_2_y * s2);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         ::swingarm::Terms {
@@ -544,18 +480,14 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+        let s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+        let tca84fe = -s_star_2_x;
+        let u1_j3 = s2 * tca84fe - s_star_2_y * c2;
+        let u2_j3 = -(c2 * tca84fe + s_star_2_y * s2);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
@@ -575,28 +507,23 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let tf4b02b = -s3;
-        let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6b66cb = -g_2_y;
-        let u1_j3 = s_star_2_y * g_2_x + s_star_2_x * t6b66cb;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+        let td7d561 = -c2;
+        let td44387 = c3 * t42fbbd;
+        let s_star_2_x = td44387 - t782dcd * s3;
+        let t752b98 = -s2;
+        let u1_j3 = s_star_2_y * td7d561 + s_star_2_x * t752b98;
+        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
-        let t9decc9 = 0.000000000000021771133820415502 * c4 - 0.0044461837500000025 * s4;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-        let ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
-        let du1_j3_q4 = g_2_x * ds_star_2_y_q4 + ds_star_2_x_q4 * t6b66cb;
-        let du2_j3_q4 = -(g_2_x * ds_star_2_x_q4 + g_2_y * ds_star_2_y_q4);
+        let t4d94f5 = -0.0044461837500000025 * s4;
+        let ds_star_2_x_q4 = c3 * t4d94f5 - 0.0044461837500000025 * c4 * s3;
+        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+        let du1_j3_q4 = ds_star_2_x_q4 * t752b98 + ds_star_2_y_q4 * td7d561;
+        let du2_j3_q4 = -(s2 * ds_star_2_y_q4 + ds_star_2_x_q4 * td7d561);
         ::swingarm::Swing::from_partials(
             ::swingarm::Terms {
                 u1: u1_j3,
@@ -621,34 +548,28 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let tf4b02b = -s3;
-        let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6b66cb = -g_2_y;
-        let u1_j3 = s_star_2_y * g_2_x + s_star_2_x * t6b66cb;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+        let td7d561 = -c2;
+        let td44387 = c3 * t42fbbd;
+        let s_star_2_x = td44387 - t782dcd * s3;
+        let t752b98 = -s2;
+        let u1_j3 = s_star_2_y * td7d561 + s_star_2_x * t752b98;
+        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
-        let t9decc9 = 0.000000000000021771133820415502 * c4 - 0.0044461837500000025 * s4;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-        let t9a0599 = c3 * t9decc9;
-        let ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
-        let du1_j3_q4 = g_2_x * ds_star_2_y_q4 + ds_star_2_x_q4 * t6b66cb;
-        let du2_j3_q4 = -(g_2_x * ds_star_2_x_q4 + g_2_y * ds_star_2_y_q4);
-        let tf0af64 = s_star_3_y - 0.000000000000021771133820415502 * s4;
-        let d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
-        let d2s_star_2_x_q4_q4 = t9decc9 * tf4b02b + c3 * tf0af64;
-        let d2u1_j3_q4_q4 = g_2_x * d2s_star_2_y_q4_q4 + d2s_star_2_x_q4_q4 * t6b66cb;
-        let d2u2_j3_q4_q4 = -(g_2_x * d2s_star_2_x_q4_q4 + g_2_y * d2s_star_2_y_q4_q4);
+        let tff6523 = -0.0044461837500000025 * c4;
+        let t4d94f5 = -0.0044461837500000025 * s4;
+        let ds_star_2_x_q4 = s3 * tff6523 + c3 * t4d94f5;
+        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+        let du1_j3_q4 = ds_star_2_x_q4 * t752b98 + ds_star_2_y_q4 * td7d561;
+        let ta91193 = ds_star_2_x_q4 * td7d561;
+        let du2_j3_q4 = -(s2 * ds_star_2_y_q4 + ta91193);
+        let d2s_star_2_x_q4_q4 = c3 * tff6523 + s_star_3_x * s3;
+        let d2u1_j3_q4_q4 = ta91193 + d2s_star_2_x_q4_q4 * t752b98;
+        let d2u2_j3_q4_q4 = -(s2 * ds_star_2_x_q4 + d2s_star_2_x_q4_q4 * td7d561);
         ::swingarm::Swing::from_second_partials(
             ::swingarm::Terms {
                 u1: u1_j3,
@@ -687,15 +608,11 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6cee4f = c3 * g_2_y - s3 * g_2_x;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
-        let tff6523 = -0.0044461837500000025 * c4;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
-        let u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let t68ef41 = 0.0044461837500000025 * s4;
+        let u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
+        let u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         ::swingarm::Terms {
@@ -713,15 +630,11 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6cee4f = c3 * g_2_y - s3 * g_2_x;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
-        let tff6523 = -0.0044461837500000025 * c4;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
-        let u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let t68ef41 = 0.0044461837500000025 * s4;
+        let u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
+        let u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         ::swingarm::Swing::from_terms(::swingarm::Terms {
@@ -741,15 +654,11 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6cee4f = c3 * g_2_y - s3 * g_2_x;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
-        let tff6523 = -0.0044461837500000025 * c4;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
-        let u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let t68ef41 = 0.0044461837500000025 * s4;
+        let u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
+        let u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         ::swingarm::Swing::from_partials(
@@ -776,15 +685,11 @@ Joint 6
         let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6cee4f = c3 * g_2_y - s3 * g_2_x;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
-        let tff6523 = -0.0044461837500000025 * c4;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
-        let u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let t68ef41 = 0.0044461837500000025 * s4;
+        let u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
+        let u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         ::swingarm::Swing::from_second_partials(
@@ -913,22 +818,17 @@ Joint 6
         let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
         theta[0] = 0.0;
+        let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let tf4b02b = -s3;
-        let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-        let t53f7cc = s_star_2_y - 1.108230625;
-        let s_star_1_x = s_star_2_x * c2 - t53f7cc * s2;
-        let s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-        let u1_j2 = 0.0000000000048965888601467475 * s_star_1_x - s_star_1_y;
-        let s_star_0_z = -s_star_1_x - 0.0000000000048965888601467475 * s_star_1_y;
-        let u2_j2 = -s_star_0_z;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
+        let s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+        let t76de64 = s_star_2_y - 1.108230625;
+        let t752b98 = -s2;
+        let u2_j2 = s_star_2_x * c2 + t76de64 * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
         {
             let (state, angle) = ::swingarm::SwingState::classify(
@@ -939,10 +839,9 @@ Joint 6
             theta[1] = angle;
             states[1] = state;
         }
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let td7d561 = -c2;
+        let u1_j3 = s_star_2_y * td7d561 + s_star_2_x * t752b98;
+        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
@@ -954,12 +853,10 @@ Joint 6
             theta[2] = angle;
             states[2] = state;
         }
-        let t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let u1_j4 = s_star_3_y * g_3_x - 0.0044461837500000025 * s4 * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = c3 * td7d561 + s3 * s2;
+        let u1_j4 = s_star_3_x * t953b8b - 0.0044461837500000025 * c4 * g_3_x;
+        let u2_j4 = -(s_star_3_x * g_3_x + t953b8b * t42fbbd);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
@@ -997,31 +894,27 @@ Joint 6
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 6);
+        let t42fbbd = 0.0044461837500000025 * c4;
+        let td44387 = c3 * t42fbbd;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let tf4b02b = -s3;
-        let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-        let t2c21f4 = t5d7fad * c3;
-        let s_star_2_y = tfad59b * s3 + t2c21f4;
-        let t28f3a9 = s_star_2_x * c2;
-        let t53f7cc = s_star_2_y - 1.108230625;
+        let t264801 = -t782dcd;
+        let s_star_2_x = td44387 + s3 * t264801;
+        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+        let ta0d192 = s_star_2_x * c2;
+        let t76de64 = s_star_2_y - 1.108230625;
         let t752b98 = -s2;
-        let s_star_1_x = t28f3a9 + t53f7cc * t752b98;
-        let s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-        let u1_j2 = 0.0000000000048965888601467475 * s_star_1_x - s_star_1_y;
-        let s_star_0_z = -s_star_1_x - 0.0000000000048965888601467475 * s_star_1_y;
-        let u2_j2 = -s_star_0_z;
-        let t4d94f5 = -0.0044461837500000025 * s4;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
+        let u2_j2 = ta0d192 + t76de64 * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+        let u1_j2 = -s_star_1_y;
+        let tc685b3 = s_star_2_x * t752b98;
+        let tff6523 = -0.0044461837500000025 * c4;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
-        let t9decc9 = t4d94f5 + 0.000000000000021771133820415502 * c4;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
+        let te7f335 = s3 * tff6523;
+        let t4d94f5 = -0.0044461837500000025 * s4;
+        let ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
         {
             let (state, angle) = ::swingarm::SwingState::classify(
                 u1_j2,
@@ -1031,19 +924,18 @@ Joint 6
             theta[1] = angle;
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
-                let s_star_1_inverse = 1.0
-                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
-                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = u2_j2 * s_star_1_inverse;
                 let s_star_1_yn = s_star_1_y * s_star_1_inverse;
-                let t7a2806 = tfad59b * tf4b02b - t2c21f4;
-                let ds_star_1_x_q3 = c2 * t7a2806 + s_star_2_x * t752b98;
-                let ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                let t60ba0f = te7f335 + c3 * t264801;
+                let ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+                let du2_j2_q3 = tc685b3 + c2 * t60ba0f;
+                let dtheta_j2_q3 = s_star_1_yn * du2_j2_q3
                     - s_star_1_xn * ds_star_1_y_q3;
                 gradient[8] = dtheta_j2_q3;
-                let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
                 let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                let du2_j2_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
+                let dtheta_j2_q4 = s_star_1_yn * du2_j2_q4
                     - s_star_1_xn * ds_star_1_y_q4;
                 gradient[9] = dtheta_j2_q4;
                 gradient[6] = 0.0;
@@ -1053,10 +945,9 @@ Joint 6
                 ::swingarm::math::clear(gradient, 6, 6);
             }
         }
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let td7d561 = -c2;
+        let u1_j3 = s_star_2_y * td7d561 + tc685b3;
+        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
@@ -1083,12 +974,10 @@ Joint 6
                 ::swingarm::math::clear(gradient, 12, 6);
             }
         }
-        let t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let u1_j4 = s_star_3_y * g_3_x + t4d94f5 * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = c3 * td7d561 + s3 * s2;
+        let u1_j4 = g_3_x * tff6523 + s_star_3_x * t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x + t953b8b * t42fbbd);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
@@ -1140,35 +1029,29 @@ Joint 6
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 6);
         ::swingarm::math::clear(hessian, 0, 36);
+        let t42fbbd = 0.0044461837500000025 * c4;
+        let td44387 = c3 * t42fbbd;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_3_y = -0.0044461837500000025 * c4;
-        let tebabfb = s_star_3_y - 0.0000000000019571167140053227;
-        let tfad59b = 0.0000000000048965888601467475 * t782dcd - tebabfb;
-        let t5d7fad = t782dcd + 0.0000000000048965888601467475 * tebabfb;
-        let tf4b02b = -s3;
-        let s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-        let s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-        let t28f3a9 = s_star_2_x * c2;
-        let t53f7cc = s_star_2_y - 1.108230625;
+        let t264801 = -t782dcd;
+        let s_star_2_x = td44387 + s3 * t264801;
+        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+        let ta0d192 = s_star_2_x * c2;
+        let t76de64 = s_star_2_y - 1.108230625;
         let t752b98 = -s2;
-        let s_star_1_x = t28f3a9 + t53f7cc * t752b98;
-        let s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-        let u1_j2 = 0.0000000000048965888601467475 * s_star_1_x - s_star_1_y;
-        let s_star_0_z = -s_star_1_x - 0.0000000000048965888601467475 * s_star_1_y;
-        let u2_j2 = -s_star_0_z;
-        let t4d94f5 = -0.0044461837500000025 * s4;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
+        let u2_j2 = ta0d192 + t76de64 * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+        let u1_j2 = -s_star_1_y;
+        let tc685b3 = s_star_2_x * t752b98;
+        let tff6523 = -0.0044461837500000025 * c4;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
-        let t9decc9 = t4d94f5 + 0.000000000000021771133820415502 * c4;
-        let t9a0599 = c3 * t9decc9;
-        let t7da8d4 = 0.0044461837500000025 * c4 + 0.000000000000021771133820415502 * s4;
-        let ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
-        let ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-        let te119e1 = t9decc9 * tf4b02b;
-        let tf0af64 = s_star_3_y - 0.000000000000021771133820415502 * s4;
-        let d2s_star_2_x_q4_q4 = te119e1 + c3 * tf0af64;
-        let d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
+        let te7f335 = s3 * tff6523;
+        let t4d94f5 = -0.0044461837500000025 * s4;
+        let ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+        let t0e4319 = c3 * tff6523;
+        let d2s_star_2_x_q4_q4 = t0e4319 + s_star_3_x * s3;
         {
             let (state, angle) = ::swingarm::SwingState::classify(
                 u1_j2,
@@ -1178,51 +1061,44 @@ Joint 6
             theta[1] = angle;
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
-                let s_star_1_inverse = 1.0
-                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
-                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = u2_j2 * s_star_1_inverse;
                 let s_star_1_yn = s_star_1_y * s_star_1_inverse;
-                let t923469 = -c3;
-                let t7a2806 = tfad59b * tf4b02b + t5d7fad * t923469;
-                let t35cb3e = c2 * t7a2806;
-                let ds_star_1_x_q3 = t35cb3e + s_star_2_x * t752b98;
-                let ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                let t60ba0f = te7f335 + c3 * t264801;
+                let ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+                let te895f9 = c2 * t60ba0f;
+                let du2_j2_q3 = tc685b3 + te895f9;
+                let dtheta_j2_q3 = s_star_1_yn * du2_j2_q3
                     - s_star_1_xn * ds_star_1_y_q3;
                 gradient[8] = dtheta_j2_q3;
-                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                let dln_s_star_1_q3 = s_star_1_xn * du2_j2_q3
                     + s_star_1_yn * ds_star_1_y_q3;
-                let te520aa = c2 * ds_star_2_x_q4;
-                let ds_star_1_x_q4 = te520aa + ds_star_2_y_q4 * t752b98;
                 let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                let ta2f976 = c2 * ds_star_2_x_q4;
+                let du2_j2_q4 = ta2f976 + ds_star_2_y_q4 * t752b98;
+                let dtheta_j2_q4 = s_star_1_yn * du2_j2_q4
                     - s_star_1_xn * ds_star_1_y_q4;
                 gradient[9] = dtheta_j2_q4;
-                let dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
+                let dln_s_star_1_q4 = s_star_1_xn * du2_j2_q4
                     + s_star_1_yn * ds_star_1_y_q4;
                 gradient[6] = 0.0;
                 gradient[7] = -1.0;
                 ::swingarm::math::clear(gradient, 10, 2);
-                let t6976fe = t5d7fad * s3 + tfad59b * t923469;
-                let d2s_star_1_x_q3_q3 = c2 * t6976fe + t7a2806 * t752b98;
-                let d2s_star_1_y_q3_q3 = t35cb3e + s2 * t6976fe;
-                hessian[50] = s_star_1_yn * d2s_star_1_x_q3_q3
+                let t1ff0db = t782dcd * s3 + t0e4319;
+                let d2s_star_1_y_q3_q3 = te895f9 + s2 * t1ff0db;
+                let d2u2_j2_q3_q3 = t60ba0f * t752b98 + c2 * t1ff0db;
+                hessian[50] = s_star_1_yn * d2u2_j2_q3_q3
                     - s_star_1_xn * d2s_star_1_y_q3_q3
                     - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
-                let t9ddc96 = te119e1 + t7da8d4 * t923469;
-                let d2s_star_1_x_q3_q4 = c2 * t9ddc96 + ds_star_2_x_q4 * t752b98;
-                let d2s_star_1_y_q3_q4 = te520aa + s2 * t9ddc96;
-                let d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
+                let d2s_star_1_y_q3_q4 = ta2f976 + s2 * d2s_star_2_x_q4_q4;
+                let d2u2_j2_q3_q4 = ds_star_2_x_q4 * t752b98 + c2 * d2s_star_2_x_q4_q4;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u2_j2_q3_q4
                     - s_star_1_xn * d2s_star_1_y_q3_q4
                     - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
                 hessian[51] = d2theta_j2_q3_q4;
                 hessian[56] = d2theta_j2_q3_q4;
-                let d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4
-                    + d2s_star_2_y_q4_q4 * t752b98;
-                let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4
-                    + c2 * d2s_star_2_y_q4_q4;
-                hessian[57] = s_star_1_yn * d2s_star_1_x_q4_q4
-                    - s_star_1_xn * d2s_star_1_y_q4_q4
+                hessian[57] = s_star_1_yn * d2u2_j2_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
                     - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
                 ::swingarm::math::clear(hessian, 36, 14);
                 ::swingarm::math::clear(hessian, 52, 4);
@@ -1232,10 +1108,9 @@ Joint 6
                 ::swingarm::math::clear(hessian, 36, 36);
             }
         }
-        let g_2_x = -c2 - 0.0000000000048965888601467475 * s2;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let td7d561 = -c2;
+        let u1_j3 = s_star_2_y * td7d561 + tc685b3;
+        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
@@ -1261,7 +1136,7 @@ Joint 6
                 gradient[14] = -1.0;
                 ::swingarm::math::clear(gradient, 16, 2);
                 hessian[93] = s_star_2_yn * d2s_star_2_x_q4_q4
-                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - s_star_2_xn * ds_star_2_x_q4
                     - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
                 ::swingarm::math::clear(hessian, 72, 21);
                 ::swingarm::math::clear(hessian, 94, 14);
@@ -1270,12 +1145,10 @@ Joint 6
                 ::swingarm::math::clear(hessian, 72, 36);
             }
         }
-        let t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let u1_j4 = s_star_3_y * g_3_x + t4d94f5 * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = c3 * td7d561 + s3 * s2;
+        let u1_j4 = g_3_x * tff6523 + s_star_3_x * t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x + t953b8b * t42fbbd);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
@@ -1315,75 +1188,59 @@ Joint 6
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
         let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
         let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let tf5e3c8 = 0.0000000000048965888601467475 * c2;
-        let t752b98 = -s2;
-        let r_2_11 = c1 * tf5e3c8 + c1 * t752b98;
-        let tf4b02b = -s3;
-        let t9c8b26 = -0.0000000000048965888601467475 * s2;
-        let td7d561 = -c2;
-        let r_2_12 = c1 * t9c8b26 + c1 * td7d561;
-        let t5bc524 = r_2_11 * tf4b02b + c3 * r_2_12;
-        let t94bfd6 = c3 * r_2_11 + s3 * r_2_12;
-        let r_3_11 = t5bc524 + 0.0000000000048965888601467475 * t94bfd6;
-        let r_3_12 = 0.0000000000048965888601467475 * t5bc524 - t94bfd6;
-        let r_4_11 = c4 * r_3_11 + s4 * r_3_12;
-        let tfdaace = -s5;
-        let r_5_11 = c5 * r_4_11 + s1 * tfdaace;
+        let t3b1529 = s3 * c2;
+        let g_3_x = t3b1529 + c3 * s2;
+        let t923469 = -c3;
+        let te65141 = s3 * s2;
+        let t953b8b = c2 * t923469 + te65141;
         let tbb04d9 = -s4;
-        let r_5_12 = r_3_11 * tbb04d9 + c4 * r_3_12;
-        let r_6_11 = c6 * r_5_11 + s6 * r_5_12;
-        let r_2_21 = s1 * tf5e3c8 + s1 * t752b98;
-        let r_2_22 = s1 * t9c8b26 + s1 * td7d561;
-        let t9de3be = r_2_21 * tf4b02b + c3 * r_2_22;
-        let tfac458 = c3 * r_2_21 + s3 * r_2_22;
-        let r_3_21 = t9de3be + 0.0000000000048965888601467475 * tfac458;
-        let r_3_22 = 0.0000000000048965888601467475 * t9de3be - tfac458;
-        let r_4_21 = c4 * r_3_21 + s4 * r_3_22;
-        let r_5_21 = c5 * r_4_21 + s5 * c1;
-        let r_5_22 = r_3_21 * tbb04d9 + c4 * r_3_22;
-        let r_6_21 = c6 * r_5_21 + s6 * r_5_22;
-        let g_2_x = td7d561 + t9c8b26;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let tff7663 = c5 * g_4_x;
-        let g_5_y = c4 * g_3_y + g_3_x * tbb04d9;
-        let r_6_31 = c6 * tff7663 + s6 * g_5_y;
-        let r_5_13 = r_4_11 * tfdaace - c5 * s1;
-        let p_6_x = 0.0823 * r_5_13 - 0.425 * r_2_12 - 0.39225 * t5bc524 - 0.10915 * s1
-            - 0.09465 * r_5_12;
-        let r_5_23 = r_4_21 * tfdaace + c5 * c1;
-        let p_6_y = 0.10915 * c1 + 0.0823 * r_5_23 - 0.425 * r_2_22 - 0.39225 * t9de3be
-            - 0.09465 * r_5_22;
-        let tbc31e1 = s5 * g_4_x;
-        let p_6_z = 0.089159 - 0.425 * g_2_y - 0.39225 * t6cee4f - 0.09465 * g_5_y
-            - 0.0823 * tbc31e1;
-        let ta04ab9 = -s6;
-        let te0b49a = r_5_11 * ta04ab9 + c6 * r_5_12;
-        let r_6_12 = te0b49a + 0.0000000000048965888601467475 * r_5_13;
-        let r_6_13 = r_5_13 - 0.0000000000048965888601467475 * te0b49a;
-        let t5af888 = r_5_21 * ta04ab9 + c6 * r_5_22;
-        let r_6_22 = t5af888 + 0.0000000000048965888601467475 * r_5_23;
-        let r_6_23 = r_5_23 - 0.0000000000048965888601467475 * t5af888;
-        let t24f6b5 = ta04ab9 * tff7663 + c6 * g_5_y;
-        let r_6_32 = t24f6b5 - 0.0000000000048965888601467475 * tbc31e1;
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+        let tfdaace = -s5;
         let g_5_z = g_4_x * tfdaace;
-        let r_6_33 = g_5_z - 0.0000000000048965888601467475 * t24f6b5;
+        let t08e3a0 = c2 * t923469;
+        let r_3_11 = c1 * te65141 + c1 * t08e3a0;
+        let t4d2f99 = s2 * t923469;
+        let t10c9da = c1 * t4d2f99 - c1 * t3b1529;
+        let r_4_11 = c4 * r_3_11 + t10c9da * tbb04d9;
+        let t21ef89 = -s1;
+        let r_5_13 = r_4_11 * tfdaace + c5 * t21ef89;
+        let r_3_21 = s1 * te65141 + s1 * t08e3a0;
+        let t46abbe = s1 * t4d2f99 + t3b1529 * t21ef89;
+        let r_4_21 = c4 * r_3_21 + t46abbe * tbb04d9;
+        let r_5_23 = r_4_21 * tfdaace + c5 * c1;
+        let r_5_11 = c5 * r_4_11 + s1 * tfdaace;
+        let t2a3c33 = -c4;
+        let r_5_12 = r_3_11 * tbb04d9 + t10c9da * t2a3c33;
+        let r_6_11 = c6 * r_5_11 + s6 * r_5_12;
+        let ta04ab9 = -s6;
+        let r_6_12 = r_5_11 * ta04ab9 + c6 * r_5_12;
+        let r_5_21 = c5 * r_4_21 + s5 * c1;
+        let r_5_22 = r_3_21 * tbb04d9 + t46abbe * t2a3c33;
+        let r_6_21 = c6 * r_5_21 + s6 * r_5_22;
+        let r_6_22 = r_5_21 * ta04ab9 + c6 * r_5_22;
+        let t6aa0ec = c5 * g_4_x;
+        let g_5_y = g_3_x * tbb04d9 + t953b8b * t2a3c33;
+        let r_6_31 = c6 * t6aa0ec + s6 * g_5_y;
+        let r_6_32 = ta04ab9 * t6aa0ec + c6 * g_5_y;
+        let t85f8e0 = 0.425 * c2;
+        let p_6_x = c1 * t85f8e0 + 0.0823 * r_5_13 - 0.39225 * r_3_11 - 0.10915 * s1
+            - 0.09465 * r_5_12;
+        let p_6_y = s1 * t85f8e0 + 0.10915 * c1 + 0.0823 * r_5_23 - 0.39225 * r_3_21
+            - 0.09465 * r_5_22;
+        let p_6_z = 0.089159 - 0.425 * s2 - 0.39225 * g_3_x - 0.09465 * g_5_y
+            - 0.0823 * s5 * g_4_x;
         ::swingarm::Pose {
             position: ::swingarm::nalgebra::Vector3::new(p_6_x, p_6_y, p_6_z),
             rotation: ::swingarm::nalgebra::Matrix3::new(
                 r_6_11,
                 r_6_12,
-                r_6_13,
+                r_5_13,
                 r_6_21,
                 r_6_22,
-                r_6_23,
+                r_5_23,
                 r_6_31,
                 r_6_32,
-                r_6_33,
+                g_5_z,
             ),
         }
     }
@@ -1396,103 +1253,94 @@ Joint 6
         let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
         let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
         let r_1_13 = -s1;
-        let t9c8b26 = -0.0000000000048965888601467475 * s2;
-        let g_2_x = t9c8b26 - c2;
-        let g_2_y = s2 - 0.0000000000048965888601467475 * c2;
-        let t83c966 = c3 * g_2_x + s3 * g_2_y;
-        let tf4b02b = -s3;
-        let t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-        let g_3_y = 0.0000000000048965888601467475 * t6cee4f - t83c966;
-        let g_3_x = t6cee4f + 0.0000000000048965888601467475 * t83c966;
+        let t3b1529 = s3 * c2;
+        let t3708eb = c3 * s2;
+        let g_3_x = t3b1529 + t3708eb;
         let tbb04d9 = -s4;
-        let g_5_y = c4 * g_3_y + g_3_x * tbb04d9;
+        let t5bdf83 = c3 * c2;
+        let te65141 = s3 * s2;
+        let t953b8b = te65141 - t5bdf83;
+        let t2a3c33 = -c4;
+        let g_5_y = g_3_x * tbb04d9 + t953b8b * t2a3c33;
         let g_4_z = -g_5_y;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
         let tfdaace = -s5;
         let g_5_z = g_4_x * tfdaace;
-        let tf5e3c8 = 0.0000000000048965888601467475 * c2;
         let t4d5b2f = -c1;
-        let r_2_11 = c1 * tf5e3c8 + s2 * t4d5b2f;
-        let r_2_12 = c1 * t9c8b26 + c2 * t4d5b2f;
-        let t5bc524 = r_2_11 * tf4b02b + c3 * r_2_12;
-        let t94bfd6 = c3 * r_2_11 + s3 * r_2_12;
-        let r_3_11 = t5bc524 + 0.0000000000048965888601467475 * t94bfd6;
-        let r_3_12 = 0.0000000000048965888601467475 * t5bc524 - t94bfd6;
-        let r_5_12 = r_3_11 * tbb04d9 + c4 * r_3_12;
+        let r_3_11 = c1 * te65141 + t4d5b2f * t5bdf83;
+        let t10c9da = t3708eb * t4d5b2f + t3b1529 * t4d5b2f;
+        let r_5_12 = r_3_11 * tbb04d9 + t10c9da * t2a3c33;
         let r_4_13 = -r_5_12;
-        let r_2_21 = s1 * tf5e3c8 + s2 * r_1_13;
-        let r_2_22 = s1 * t9c8b26 + c2 * r_1_13;
-        let t9de3be = r_2_21 * tf4b02b + c3 * r_2_22;
-        let tfac458 = c3 * r_2_21 + s3 * r_2_22;
-        let r_3_21 = t9de3be + 0.0000000000048965888601467475 * tfac458;
-        let r_3_22 = 0.0000000000048965888601467475 * t9de3be - tfac458;
-        let r_5_22 = r_3_21 * tbb04d9 + c4 * r_3_22;
+        let r_3_21 = s1 * te65141 + r_1_13 * t5bdf83;
+        let t46abbe = r_1_13 * t3708eb + r_1_13 * t3b1529;
+        let r_5_22 = r_3_21 * tbb04d9 + t46abbe * t2a3c33;
         let r_4_23 = -r_5_22;
-        let r_4_11 = c4 * r_3_11 + s4 * r_3_12;
+        let r_4_11 = c4 * r_3_11 + t10c9da * tbb04d9;
         let r_5_13 = r_4_11 * tfdaace + c5 * r_1_13;
-        let r_4_21 = c4 * r_3_21 + s4 * r_3_22;
+        let r_4_21 = c4 * r_3_21 + t46abbe * tbb04d9;
         let r_5_23 = r_4_21 * tfdaace + c5 * c1;
         let t1afba9 = -0.10915 * s1;
-        let tf65ef4 = -0.425 * r_2_12;
-        let t28f6cf = tf65ef4 - 0.39225 * t5bc524;
-        let tc43dd8 = t1afba9 + t28f6cf;
-        let ta3f7b5 = -0.09465 * r_5_12;
-        let tbe0bc3 = ta3f7b5 + 0.0823 * r_5_13;
-        let p_6_x = tc43dd8 + tbe0bc3;
+        let t85f8e0 = 0.425 * c2;
+        let t8e1894 = c1 * t85f8e0;
+        let t212c3d = t8e1894 - 0.39225 * r_3_11;
+        let t8aea78 = t1afba9 + t212c3d;
+        let t3edad1 = -0.09465 * r_5_12;
+        let tb59882 = t3edad1 + 0.0823 * r_5_13;
+        let p_6_x = t8aea78 + tb59882;
         let tc98822 = 0.10915 * c1;
-        let t0bd97c = -0.425 * r_2_22;
-        let t20f2da = t0bd97c - 0.39225 * t9de3be;
-        let t88184f = tc98822 + t20f2da;
-        let t1f2dbb = -0.09465 * r_5_22;
-        let tb8c18a = t1f2dbb + 0.0823 * r_5_23;
-        let p_6_y = t88184f + tb8c18a;
+        let tb5a5a1 = s1 * t85f8e0;
+        let t9de6ff = tb5a5a1 - 0.39225 * r_3_21;
+        let ta26168 = tc98822 + t9de6ff;
+        let t3361d3 = -0.09465 * r_5_22;
+        let te2fb55 = t3361d3 + 0.0823 * r_5_23;
+        let p_6_y = ta26168 + te2fb55;
         let jacobian_1_1 = -p_6_y;
-        let ta6eb4d = -0.425 * g_2_y;
-        let t0bd389 = -0.39225 * t6cee4f;
-        let tdb253a = -0.09465 * g_5_y;
-        let tbc31e1 = s5 * g_4_x;
-        let tb24721 = tdb253a - 0.0823 * tbc31e1;
-        let t26ceaf = ta6eb4d + t0bd389 + tb24721;
-        let jacobian_1_2 = c1 * t26ceaf;
-        let jacobian_2_2 = s1 * t26ceaf;
-        let jacobian_3_2 = r_1_13 * (t20f2da + tb8c18a - 0.0267 * c1)
-            + (0.0267 * s1 + t28f6cf + tbe0bc3) * t4d5b2f;
-        let p_2_z = 0.089159 + ta6eb4d;
-        let tb81a4f = p_2_z + t0bd389;
-        let t23a8bc = tb81a4f + tb24721;
-        let t32cf0c = t23a8bc - p_2_z;
-        let jacobian_1_3 = c1 * t32cf0c;
-        let jacobian_2_3 = s1 * t32cf0c;
+        let t2c7176 = -0.425 * s2;
+        let tb98ddf = -0.39225 * g_3_x;
+        let t6f381b = -0.09465 * g_5_y;
+        let t25181c = s5 * g_4_x;
+        let td4ed2b = t6f381b - 0.0823 * t25181c;
+        let tcb758c = t2c7176 + tb98ddf + td4ed2b;
+        let jacobian_1_2 = c1 * tcb758c;
+        let jacobian_2_2 = s1 * tcb758c;
+        let jacobian_3_2 = r_1_13 * (t9de6ff + te2fb55 - 0.0267 * c1)
+            + (0.0267 * s1 + t212c3d + tb59882) * t4d5b2f;
+        let p_2_z = 0.089159 + t2c7176;
+        let t09d353 = p_2_z + tb98ddf;
+        let t186c89 = t09d353 + td4ed2b;
+        let t50b8b6 = t186c89 - p_2_z;
+        let jacobian_1_3 = c1 * t50b8b6;
+        let jacobian_2_3 = s1 * t50b8b6;
         let t4a6e73 = 0.016149999999999998 * c1;
-        let p_2_y = t0bd97c + t4a6e73;
-        let t0e69ac = t88184f + tb8c18a;
+        let p_2_y = tb5a5a1 + t4a6e73;
+        let t885e4f = ta26168 + te2fb55;
         let t47479d = -0.016149999999999998 * s1;
-        let p_2_x = tf65ef4 + t47479d;
-        let tf76e34 = tc43dd8 + tbe0bc3;
-        let jacobian_3_3 = r_1_13 * (t0e69ac - p_2_y) + (tf76e34 - p_2_x) * t4d5b2f;
-        let p_3_z = p_2_z + t0bd389;
-        let tf1c3a3 = t23a8bc - p_3_z;
-        let jacobian_1_4 = c1 * tf1c3a3;
-        let jacobian_2_4 = s1 * tf1c3a3;
-        let p_3_y = t4a6e73 + t20f2da;
-        let p_3_x = t47479d + t28f6cf;
-        let jacobian_3_4 = r_1_13 * (t0e69ac - p_3_y) + (tf76e34 - p_3_x) * t4d5b2f;
-        let p_4_y = tc98822 + t20f2da;
-        let tcbf3c7 = t0e69ac - p_4_y;
-        let jacobian_1_5 = r_4_23 * tf1c3a3 + g_5_y * tcbf3c7;
-        let p_4_x = t1afba9 + t28f6cf;
-        let tdafcad = tf76e34 - p_4_x;
-        let jacobian_2_5 = g_4_z * tdafcad + r_5_12 * tf1c3a3;
-        let jacobian_3_5 = r_4_13 * tcbf3c7 + r_5_22 * tdafcad;
-        let p_5_z = tdb253a + tb81a4f;
-        let t801a71 = t23a8bc - p_5_z;
-        let p_5_y = t1f2dbb + t88184f;
-        let tf48b3c = t0e69ac - p_5_y;
-        let jacobian_1_6 = r_5_23 * t801a71 + tf48b3c * tbc31e1;
-        let p_5_x = ta3f7b5 + tc43dd8;
-        let t7105b4 = tf76e34 - p_5_x;
-        let jacobian_2_6 = t7105b4 * g_4_x * tfdaace - r_5_13 * t801a71;
-        let jacobian_3_6 = r_5_13 * tf48b3c - r_5_23 * t7105b4;
+        let p_2_x = t8e1894 + t47479d;
+        let t387b43 = t8aea78 + tb59882;
+        let jacobian_3_3 = r_1_13 * (t885e4f - p_2_y) + (t387b43 - p_2_x) * t4d5b2f;
+        let p_3_z = p_2_z + tb98ddf;
+        let te54f03 = t186c89 - p_3_z;
+        let jacobian_1_4 = c1 * te54f03;
+        let jacobian_2_4 = s1 * te54f03;
+        let p_3_y = t4a6e73 + t9de6ff;
+        let p_3_x = t47479d + t212c3d;
+        let jacobian_3_4 = r_1_13 * (t885e4f - p_3_y) + (t387b43 - p_3_x) * t4d5b2f;
+        let p_4_y = tc98822 + t9de6ff;
+        let tae45a6 = t885e4f - p_4_y;
+        let jacobian_1_5 = r_4_23 * te54f03 + g_5_y * tae45a6;
+        let p_4_x = t1afba9 + t212c3d;
+        let t654640 = t387b43 - p_4_x;
+        let jacobian_2_5 = g_4_z * t654640 + r_5_12 * te54f03;
+        let jacobian_3_5 = r_4_13 * tae45a6 + r_5_22 * t654640;
+        let p_5_z = t6f381b + t09d353;
+        let t93219e = t186c89 - p_5_z;
+        let p_5_y = t3361d3 + ta26168;
+        let t8d280a = t885e4f - p_5_y;
+        let jacobian_1_6 = r_5_23 * t93219e + t8d280a * t25181c;
+        let p_5_x = t3edad1 + t8aea78;
+        let t8664c5 = t387b43 - p_5_x;
+        let jacobian_2_6 = t8664c5 * g_4_x * tfdaace - r_5_13 * t93219e;
+        let jacobian_3_6 = r_5_13 * t8d280a - r_5_23 * t8664c5;
         ::swingarm::Jacobian::<
             6,
         >::from([
