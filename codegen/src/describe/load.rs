@@ -136,6 +136,9 @@ pub fn described_chosen(
     let mut warnings = located(shown, text, warnings);
     let mut described = from_pointer(&pointer, resolve, shown, text)?;
     warnings.append(&mut described.warnings);
+    if pointer.quiet {
+        warnings.clear();
+    }
     Ok(Described {
         model: described.model,
         warnings,

@@ -106,6 +106,9 @@ pub struct RawArm<L> {
     pub links: Option<Located<Vec<RawLink<L>>, L>>,
     /// `urdf` and the keys that go with it, when the description points to a URDF.
     pub urdf: Option<RawUrdf<L>>,
+    /// `warnings`: `"warn"` (the default) or `"allow"`, which silences the description's
+    /// warnings (in `robot!` and on the command line alike).
+    pub warnings: Option<Located<String, L>>,
 }
 
 /// A description that points to a URDF: the file, the chain's ends, limit overrides.
@@ -129,7 +132,14 @@ pub struct RawUrdf<L> {
 pub type LimitOverride<L> = (Located<String, L>, Located<RawLimits<L>, L>);
 
 /// The keys a description may use at its top level, in documentation order.
-pub const ARM_KEYS: &[&str] = &["name", "summary", "convention", "gravity_up", "link"];
+pub const ARM_KEYS: &[&str] = &[
+    "name",
+    "summary",
+    "convention",
+    "gravity_up",
+    "link",
+    "warnings",
+];
 
 /// The keys a description that points to a URDF may use, in documentation order.
 pub const URDF_KEYS: &[&str] = &[
@@ -142,6 +152,7 @@ pub const URDF_KEYS: &[&str] = &[
     "limits",
     "snap",
     "held",
+    "warnings",
 ];
 
 /// The keys a link may use, in documentation order.

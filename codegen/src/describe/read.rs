@@ -14,7 +14,7 @@ use super::validate::Problem;
 use crate::diagnostic::Severity;
 
 /// The fields `robot!`'s inline form allows at its top level, in documentation order.
-pub const INLINE_KEYS: &[&str] = &["summary", "convention", "gravity_up", "links"];
+pub const INLINE_KEYS: &[&str] = &["summary", "convention", "gravity_up", "links", "warnings"];
 
 /// How `robot!` asks for its links.
 const LINKS_EXAMPLE: &str = "`links: [{ a: …, d: …, alpha: …, mass: …, com: […], limits: … }, …]`";
@@ -109,6 +109,7 @@ impl<L: Clone> Reader<L> {
             name: string(self, "name"),
             summary: string(self, "summary"),
             convention: string(self, "convention"),
+            warnings: string(self, "warnings"),
             gravity_up: (fields.get("gravity_up")).and_then(|v| self.numbers(v, "", "gravity_up")),
             links: match self.syntax {
                 Syntax::Toml => fields.get("link").and_then(|v| self.links(v)),

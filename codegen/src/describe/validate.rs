@@ -43,9 +43,11 @@ pub fn validate<L: Clone>(raw: &RawArm<L>) -> Result<Validated<L>, Vec<Problem<L
         problems: Vec::new(),
     };
     let model = checker.arm(raw);
-    checker
-        .finish(model)
-        .map(|(model, warnings)| Validated { model, warnings })
+    let quiet = checker.quiet(raw);
+    checker.finish(model).map(|(model, warnings)| Validated {
+        model,
+        warnings: if quiet { Vec::new() } else { warnings },
+    })
 }
 
 /// A value with its warnings, or every error found.
@@ -66,6 +68,8 @@ pub struct Pointer<L> {
     pub limits: Vec<(Located<String, L>, Limits)>,
     /// The joints of `held`, where they were written.
     pub held: Vec<Located<String, L>>,
+    /// `warnings = "allow"`: the description's warnings, and its URDF's, are silenced.
+    pub quiet: bool,
 }
 
 /// Checks a description with `urdf = "…"`: the same checks of `name`, `gravity_up` and
@@ -82,6 +86,7 @@ pub fn validate_pointer<L: Clone>(raw: &RawArm<L>, urdf: &RawUrdf<L>) -> Checked
             Some((joint.clone(), checker.limits(limits, &ctx)?))
         })
         .collect();
+    let quiet = checker.quiet(raw);
     let snap = urdf.snap.as_ref().map(|tolerance| {
         Snap::new(tolerance.value)
             .map_err(|why| checker.error(&tolerance.at, format!("`snap`: {why}")))
@@ -104,6 +109,7 @@ pub fn validate_pointer<L: Clone>(raw: &RawArm<L>, urdf: &RawUrdf<L>) -> Checked
             tip_at: urdf.tip.as_ref().map(|t| t.at.clone()),
             limits: limits.into_iter().collect::<Option<Vec<_>>>()?,
             held: urdf.held.clone(),
+            quiet,
         })
     })();
     checker.finish(pointer)
@@ -156,6 +162,27 @@ impl<L: Clone> Checker<L> {
             severity: Severity::Warning,
             message,
         });
+    }
+
+    /// Whether `warnings = "allow"` silences the description's warnings; an error for a
+    /// value other than `"warn"` or `"allow"`.
+    fn quiet(&mut self, raw: &RawArm<L>) -> bool {
+        let Some(warnings) = &raw.warnings else {
+            return false;
+        };
+        match warnings.value.as_str() {
+            "allow" => true,
+            "warn" => false,
+            other => {
+                let message = format!(
+                    "`warnings` = {:?}: write \"warn\" (the default) or \"allow\" (silences this \
+                     description's warnings)",
+                    shortened(other)
+                );
+                self.error(&warnings.at, message);
+                false
+            }
+        }
     }
 
     fn arm(&mut self, raw: &RawArm<L>) -> Option<Model> {
