@@ -144,6 +144,25 @@ fn k1207i_ranges_are_table_5() {
         "K_2 upper end {}",
         k2.segments[0].upper
     );
+    // Table 5's K_2 upper end, converged: an independent 40-digit evaluation of the
+    // boundary gives −1.2476675 (to the seven decimals given here); the range finder's
+    // ends are Newton-converged, so a second sampling seed finds the same ends to 1e-9.
+    assert!(
+        (k2.segments[0].upper + 1.2476675).abs() < 1e-7,
+        "Table 5 K_2 upper end {:.10}",
+        k2.segments[0].upper
+    );
+    let reseeded = RangeOptions {
+        seed: 0x0dd5_eed5,
+        ..RangeOptions::default()
+    };
+    let again = joint_ranges(&K1207i, &reseeded).expect("admissible");
+    for (a, b) in [
+        (k2.segments[0].lower, again[1].segments[0].lower),
+        (k2.segments[0].upper, again[1].segments[0].upper),
+    ] {
+        assert!((a - b).abs() < 1e-9, "Table 5 K_2 ends {a:.12} and {b:.12} with another seed");
+    }
     // The witness of the lower end is Eq. 54's configuration, up to q1 (∂θ̂_2/∂q1 ≡ 0) and
     // q7 (which θ̂_2 ignores), to its two printed decimals.
     let eq54 = [-2.28, -3.13, -2.54, 3.29, -0.70];

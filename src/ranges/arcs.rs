@@ -181,3 +181,135 @@ pub(super) fn merge<const N: usize>(mut pieces: Vec<RangeSegment<N>>) -> Vec<Ran
     }
     segments
 }
+
+/// How close (rad) two ends of arcs found separately must be to be one point: the arcs'
+/// ends are refined to about 1e-9 rad, so ends that meet agree to far better than this.
+pub(super) const ABUT: f64 = 1e-7;
+
+/// `K_i` of a continuous joint as a set on the circle, from the copies of its arcs (each
+/// starting in `[−π, π)`): abutting and overlapping arcs merged, across ±π too. `None`
+/// when they cover the whole circle (the joint's range is full). The segments are written
+/// within `[−π, π]`, ascending; an arc through ±π is written as its two parts, `[a, π]`
+/// and `[−π, b]`, which meet there.
+pub(super) fn on_circle<const N: usize>(
+    mut pieces: Vec<RangeSegment<N>>,
+) -> Option<Vec<RangeSegment<N>>> {
+    pieces.sort_by(|a, b| a.lower.total_cmp(&b.lower));
+    let mut merged: Vec<RangeSegment<N>> = Vec::new();
+    for piece in pieces {
+        match merged.last_mut() {
+            Some(last) if piece.lower <= last.upper + ABUT => {
+                if piece.upper > last.upper {
+                    last.upper = piece.upper;
+                    last.upper_witness = piece.upper_witness;
+                }
+            }
+            _ => merged.push(piece),
+        }
+    }
+    // The last arc may run past π onto the first.
+    if merged.len() > 1
+        && let (Some(first), Some(last)) = (merged.first(), merged.last())
+        && last.upper + ABUT >= first.lower + TAU
+    {
+        let first = merged.remove(0);
+        if let Some(last) = merged.last_mut()
+            && first.upper + TAU > last.upper
+        {
+            last.upper = first.upper + TAU;
+            last.upper_witness = first.upper_witness;
+        }
+    }
+    let covered: f64 = merged.iter().map(|s| s.upper - s.lower).sum();
+    if merged.len() == 1 && covered + ABUT >= TAU {
+        return None;
+    }
+    let mut segments = Vec::new();
+    for segment in merged {
+        if segment.upper > PI {
+            segments.push(RangeSegment {
+                lower: segment.lower,
+                upper: PI,
+                lower_witness: segment.lower_witness,
+                upper_witness: None,
+            });
+            segments.push(RangeSegment {
+                lower: -PI,
+                upper: segment.upper - TAU,
+                lower_witness: None,
+                upper_witness: segment.upper_witness,
+            });
+        } else {
+            segments.push(segment);
+        }
+    }
+    segments.sort_by(|a, b| a.lower.total_cmp(&b.lower));
+    Some(segments)
+}
+
+/// `q` with every continuous joint's value (by `free`) turned into `(−π, π]`.
+pub(super) fn normalised<const N: usize>(q: &Config<N>, free: &[bool; N]) -> Config<N> {
+    Config::<N>::from_fn(|k, _| {
+        let x = q[k];
+        if !free[k] {
+            return x;
+        }
+        let wrapped = (x + PI).rem_euclid(TAU) - PI;
+        if wrapped == -PI { PI } else { wrapped }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn piece(lower: f64, upper: f64) -> RangeSegment<2> {
+        RangeSegment {
+            lower,
+            upper,
+            lower_witness: None,
+            upper_witness: None,
+        }
+    }
+
+    fn ends(segments: &[RangeSegment<2>]) -> Vec<(f64, f64)> {
+        segments.iter().map(|s| (s.lower, s.upper)).collect()
+    }
+
+    #[test]
+    fn abutting_arcs_that_close_the_circle_are_full() {
+        // The Jaco's K_4 as three arcs found separately: together one turn.
+        let (a, b) = (-1.3773, 1.5568);
+        let pieces = vec![
+            piece(-2.4690, a),
+            piece(a + 1e-9, b),
+            piece(b - 1e-9, -2.4690 + TAU),
+        ];
+        assert!(on_circle(pieces).is_none());
+    }
+
+    #[test]
+    fn an_arc_through_pi_is_written_in_two_parts_and_merges_across() {
+        let pieces = vec![piece(2.0, 3.5), piece(-1.0, -0.5), piece(-2.5, -2.2)];
+        let segments = on_circle(pieces).unwrap_or_default();
+        let expected = vec![(-PI, 3.5 - TAU), (-2.5, -2.2), (-1.0, -0.5), (2.0, PI)];
+        assert_eq!(ends(&segments).len(), expected.len(), "{:?}", ends(&segments));
+        for (found, want) in ends(&segments).iter().zip(&expected) {
+            assert!((found.0 - want.0).abs() < 1e-12 && (found.1 - want.1).abs() < 1e-12);
+        }
+        // The last arc reaches the first across ±π: one arc, written in two parts.
+        let pieces = vec![piece(-3.0, -2.0), piece(2.5, -3.0 + TAU)];
+        let segments = on_circle(pieces).unwrap_or_default();
+        assert_eq!(ends(&segments), vec![(-PI, -2.0), (2.5, PI)]);
+    }
+
+    #[test]
+    fn witnesses_of_continuous_joints_are_turned_into_one_turn() {
+        let q = Config::<2>::new(241.9, 241.9);
+        let turned = normalised(&q, &[true, false]);
+        assert!(turned[0] > -PI && turned[0] <= PI, "{turned}");
+        assert!(((turned[0] - 241.9) / TAU - ((turned[0] - 241.9) / TAU).round()).abs() < 1e-12);
+        assert_eq!(turned[1], 241.9);
+        assert_eq!(normalised(&Config::<2>::new(-PI, 0.0), &[true, true])[0], PI);
+    }
+}

@@ -25,7 +25,7 @@ use crate::joint::Joint;
 use crate::parameter::ParameterError;
 use crate::sample::Sampler;
 use crate::traits::{Config, SwingAngles};
-use arcs::{Arc, arcs, copies, merge};
+use arcs::{Arc, arcs, copies, merge, normalised, on_circle};
 use search::{Search, turn};
 
 /// How thoroughly to search.
@@ -170,6 +170,12 @@ fn on_limits<A: SwingAngles<N>, const N: usize>(
         .iter()
         .flat_map(|arc| copies(search, samples, arc, (lo, hi, free)))
         .collect();
+    if free {
+        return match on_circle(pieces) {
+            Some(segments) => (segments, false),
+            None => (whole_circle(search, samples, own), true),
+        };
+    }
     let segments = merge(pieces);
     let full = !free && segments.len() == 1 && segments[0].lower == lo && segments[0].upper == hi;
     (segments, full)
@@ -199,6 +205,14 @@ pub fn joint_range<A: SwingAngles<N>, const N: usize>(
             Some(arcs) => on_limits(&search, &samples, &arcs, own),
         }
     };
+    let free: [bool; N] = core::array::from_fn(|k| arm.chain().links[k].limits == JointLimits::Free);
+    let segments = (segments.into_iter())
+        .map(|segment| RangeSegment {
+            lower_witness: segment.lower_witness.map(|q| normalised(&q, &free)),
+            upper_witness: segment.upper_witness.map(|q| normalised(&q, &free)),
+            ..segment
+        })
+        .collect();
     Ok(JointRange {
         joint,
         limits: own,

@@ -14,6 +14,10 @@ use crate::traits::{Config, SwingAngles};
 /// Iterations of one climb; each tries at most two directions with [`BACKTRACKS`] halvings.
 const CLIMB_ITERATIONS: usize = 400;
 
+/// The shifts (relative to the free Hessian block's largest entry) tried to make it
+/// definite for a Newton step, smallest first.
+const SHIFTS: [f64; 5] = [0.0, 1e-12, 1e-9, 1e-6, 1e-3];
+
 /// Halvings of a step before a direction is given up.
 const BACKTRACKS: usize = 40;
 
@@ -188,8 +192,11 @@ impl<'a, A: SwingAngles<N>, const N: usize> Search<'a, A, N> {
     }
 
     /// Maximises `sign · ψ` from `start` by projected Newton steps where the free
-    /// Hessian block is negative definite, else projected gradient steps, each with
-    /// backtracking; returns the best configuration and `ψ` there.
+    /// Hessian block is negative definite (or is after the smallest of [`SHIFTS`]: a joint
+    /// the swing angle ignores leaves a zero row, and plain gradient steps would crawl and
+    /// stop short of the end by 1e-6 rad), else projected gradient steps, each with
+    /// backtracking; returns the best configuration and `ψ` there. An end converges until
+    /// the free gradient is below 1e-13, far inside 1e-9 rad.
     pub(super) fn climb(&self, start: &Config<N>, cut: f64, sign: f64) -> Option<(Config<N>, f64)> {
         let mut q = *start;
         let (mut value, mut gradient, mut hessian) = self.objective(&q, cut, sign)?;
@@ -198,7 +205,14 @@ impl<'a, A: SwingAngles<N>, const N: usize> Search<'a, A, N> {
             if g.norm() < 1e-13 {
                 break;
             }
-            let newton = h.cholesky().map(|c| c.solve(&g));
+            // Newton where the free block is negative definite, else with the smallest
+            // shift that makes it so (a joint `θ̂_i` ignores leaves a zero row), then plain
+            // gradient ascent.
+            let size = h.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+            let newton = SHIFTS.iter().find_map(|&shift| {
+                let shifted = h + SMatrix::<f64, N, N>::identity() * (shift * size);
+                shifted.cholesky().map(|c| c.solve(&g))
+            });
             let step = newton
                 .into_iter()
                 .chain(core::iter::once(g))
