@@ -303,6 +303,14 @@ fn ranges_are_clean(arm: &Arm, model: &Model, ranges: &RangesReport) -> Vec<usiz
                 arm.name,
                 joint.joint
             );
+            // A continuous joint's K_i is a set on the circle, written within [−π, π].
+            let pi = std::f64::consts::PI;
+            assert!(
+                joint.limits.is_some() || (-pi <= *lower && *upper <= pi),
+                "{}: K_{} of a continuous joint has [{lower}, {upper}]",
+                arm.name,
+                joint.joint
+            );
         }
         assert_eq!(
             joint.degenerate.is_some(),

@@ -252,7 +252,17 @@ fn k1207i_table_then_lookup_round_trips() {
         "q2 = {} is within half a degree of -120°",
         q[1]
     );
-    for (k, (lower, upper)) in [(0, (-3.051, -0.0543)), (5, (-2.967, 0.61))] {
+    // Every joint within its Table 3 limits.
+    let table_3 = [
+        (-3.141, 3.141),
+        (-3.051, -0.0543),
+        (-6.28, 0.0),
+        (-3.051, 0.0),
+        (-6.28, 6.28),
+        (-2.967, 0.61),
+        (-6.28, 6.28),
+    ];
+    for (k, (lower, upper)) in table_3.into_iter().enumerate() {
         assert!(
             (lower..=upper).contains(&number(&q[k])),
             "q{} = {}",

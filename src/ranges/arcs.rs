@@ -182,9 +182,11 @@ pub(super) fn merge<const N: usize>(mut pieces: Vec<RangeSegment<N>>) -> Vec<Ran
     segments
 }
 
-/// How close (rad) two ends of arcs found separately must be to be one point: the arcs'
-/// ends are refined to about 1e-9 rad, so ends that meet agree to far better than this.
-pub(super) const ABUT: f64 = 1e-7;
+/// How close (rad) two ends of arcs found separately must be to be one point. An end is
+/// where a climb from the samples converges; where `φ` folds over itself, climbs from the
+/// two sides of a cut stop at different local ends a few 1e-6 rad apart (the Jaco 2's
+/// joint 4), so a gap narrower than 1e-5 rad is below what the search resolves: no gap.
+pub(super) const ABUT: f64 = 1e-5;
 
 /// `K_i` of a continuous joint as a set on the circle, from the copies of its arcs (each
 /// starting in `[−π, π)`): abutting and overlapping arcs merged, across ±π too. `None`
@@ -279,11 +281,11 @@ mod tests {
     #[test]
     fn abutting_arcs_that_close_the_circle_are_full() {
         // The Jaco's K_4 as three arcs found separately: together one turn.
-        let (a, b) = (-1.3773, 1.5568);
+        let (a, b) = (-1.377259382701384, 1.5567607913410697);
         let pieces = vec![
             piece(-2.4690, a),
-            piece(a + 1e-9, b),
-            piece(b - 1e-9, -2.4690 + TAU),
+            piece(-1.3772559188241917, b),
+            piece(1.5567610363017153, -2.4690 + TAU),
         ];
         assert!(on_circle(pieces).is_none());
     }
