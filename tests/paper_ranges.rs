@@ -161,7 +161,10 @@ fn k1207i_ranges_are_table_5() {
         (k2.segments[0].lower, again[1].segments[0].lower),
         (k2.segments[0].upper, again[1].segments[0].upper),
     ] {
-        assert!((a - b).abs() < 1e-9, "Table 5 K_2 ends {a:.12} and {b:.12} with another seed");
+        assert!(
+            (a - b).abs() < 1e-9,
+            "Table 5 K_2 ends {a:.12} and {b:.12} with another seed"
+        );
     }
     // The witness of the lower end is Eq. 54's configuration, up to q1 (∂θ̂_2/∂q1 ≡ 0) and
     // q7 (which θ̂_2 ignores), to its two printed decimals.

@@ -27,15 +27,14 @@ pub fn run(args: &InspectArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
     inputs.add(&args.file)?;
     let shown = args.file.display().to_string();
-    let text = swingarm_codegen::describe::read_file(&args.file, &shown).map_err(|error| {
-        match error {
+    let text =
+        swingarm_codegen::describe::read_file(&args.file, &shown).map_err(|error| match error {
             Ok(refused) => refused,
             Err(error) => Errors::from(Diagnostic::whole_file(
                 &shown,
                 format!("cannot read the URDF: {error}"),
             )),
-        }
-    })?;
+        })?;
     let inspection = urdf::inspect(&text).map_err(|problems| {
         let diagnostics = urdf::diagnostics(&problems, &shown, &text);
         Errors::new(diagnostics).unwrap_or_else(|| {
@@ -71,7 +70,12 @@ pub fn render(tree: &Inspection, shown: &str) -> String {
                     None => "no mass".to_owned(),
                 };
                 let _ = writeln!(out, "{}{} ({mass})", indent(depth), link.name);
-                stack.extend(link.children.iter().rev().map(|&j| Item::Joint(j, depth + 1)));
+                stack.extend(
+                    link.children
+                        .iter()
+                        .rev()
+                        .map(|&j| Item::Joint(j, depth + 1)),
+                );
             }
             Item::Joint(j, depth) => {
                 let joint = &tree.joints[j];

@@ -8,8 +8,8 @@ use std::process::ExitCode;
 use clap::error::ErrorKind;
 use clap::{Parser, Subcommand};
 use swingarm_cli::{
-    CliError, compile, eval, formulas, inspect, plan, ranges, report, scenario, settle, table, trace,
-    workspace,
+    CliError, compile, eval, formulas, inspect, plan, ranges, report, scenario, settle, table,
+    trace, workspace,
 };
 
 /// Kinematics for robot arms that keep working after a joint fails: compile a robot

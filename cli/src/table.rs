@@ -13,8 +13,8 @@ use swingarm_codegen::model::Model;
 
 use swingarm_bridge::{WithDof, reference, with_dof};
 
-use crate::args::DescriptionArgs;
 use crate::args;
+use crate::args::DescriptionArgs;
 use crate::error::{CliError, joint_of};
 use crate::files::{Inputs, Outputs};
 use crate::plan::numbers;

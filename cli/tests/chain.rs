@@ -60,14 +60,22 @@ fn a_tip_that_is_not_a_link_is_an_error_naming_it() {
 fn a_d_h_table_has_no_links_to_choose() {
     let output = swingarm(&["formulas", "robots/planar3r.toml", "--base", "link1"]);
     assert_eq!(output.status.code(), Some(1));
-    assert!(stderr(&output).contains("this is a D-H table"), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("this is a D-H table"),
+        "{}",
+        stderr(&output)
+    );
 }
 
 #[test]
 fn snapping_is_summarised_once_and_replaces_the_warnings() {
     let args = ["eval", "robots/xarm7.urdf", "--q", "0,0,0,0,0,0,0"];
     let warned = stderr(&swingarm(&args));
-    assert_eq!(warned.matches("warning:").count(), 1, "grouped into one: {warned}");
+    assert_eq!(
+        warned.matches("warning:").count(),
+        1,
+        "grouped into one: {warned}"
+    );
     assert!(
         warned.contains("within 1e-4 of") && warned.contains("more like it, at lines"),
         "{warned}"
@@ -77,7 +85,10 @@ fn snapping_is_summarised_once_and_replaces_the_warnings() {
     let text = stderr(&snapped);
     assert!(!text.contains("warning:"), "{text}");
     assert_eq!(text.matches("note: snapped").count(), 1, "{text}");
-    assert!(text.contains("snapped 6 angles to multiples of π/2"), "{text}");
+    assert!(
+        text.contains("snapped 6 angles to multiples of π/2"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -85,7 +96,11 @@ fn snap_tolerances_are_bounded() {
     for bad in ["0", "0.5", "-1e-4", "tiny"] {
         let output = swingarm(&["formulas", "robots/xarm7.urdf", "--snap", bad]);
         assert_eq!(output.status.code(), Some(2), "{bad}");
-        assert!(stderr(&output).contains("--snap"), "{bad}: {}", stderr(&output));
+        assert!(
+            stderr(&output).contains("--snap"),
+            "{bad}: {}",
+            stderr(&output)
+        );
     }
 }
 

@@ -62,8 +62,22 @@ const fn arm(
 /// robots (TIAGo, PR2, Baxter) and a humanoid's (TALOS), the SO-100 and the Panda as the
 /// package ships it.
 const ARMS: &[Arm] = &[
-    arm("UR3", "ur_description/urdf/ur3_robot.urdf", None, Some("tool0"), Some(1e-4), 6),
-    arm("UR10", "ur_description/urdf/ur10_robot.urdf", None, Some("tool0"), Some(1e-4), 6),
+    arm(
+        "UR3",
+        "ur_description/urdf/ur3_robot.urdf",
+        None,
+        Some("tool0"),
+        Some(1e-4),
+        6,
+    ),
+    arm(
+        "UR10",
+        "ur_description/urdf/ur10_robot.urdf",
+        None,
+        Some("tool0"),
+        Some(1e-4),
+        6,
+    ),
     arm(
         "Kinova Jaco 2 (j2s6s200)",
         "kinova_description/robots/kinova.urdf",
@@ -72,7 +86,14 @@ const ARMS: &[Arm] = &[
         Some(1e-4),
         6,
     ),
-    arm("Unitree Z1", "z1_description/urdf/z1.urdf", None, None, Some(1e-4), 7),
+    arm(
+        "Unitree Z1",
+        "z1_description/urdf/z1.urdf",
+        None,
+        None,
+        Some(1e-4),
+        7,
+    ),
     arm(
         "Double pendulum (continuous)",
         "double_pendulum_description/urdf/double_pendulum_continuous.urdf",
@@ -113,7 +134,14 @@ const ARMS: &[Arm] = &[
         Some(1e-4),
         7,
     ),
-    arm("SO-100", "so_arm_description/urdf/so100.urdf", None, None, Some(1e-4), 6),
+    arm(
+        "SO-100",
+        "so_arm_description/urdf/so100.urdf",
+        None,
+        None,
+        Some(1e-4),
+        6,
+    ),
     arm(
         "Panda (package)",
         "panda_description/urdf/panda.urdf",
@@ -170,7 +198,9 @@ fn load(robots: &Path, arm: &Arm) -> Model {
     let choice = Choice {
         base: arm.base.map(str::to_owned),
         tip: arm.tip.map(str::to_owned),
-        snap: arm.snap.map(|t| Snap::new(t).unwrap_or_else(|why| panic!("{why}"))),
+        snap: arm
+            .snap
+            .map(|t| Snap::new(t).unwrap_or_else(|why| panic!("{why}"))),
     };
     match swingarm_bridge::load_chosen(&path, &choice) {
         Ok(loaded) => loaded.model,
@@ -203,7 +233,8 @@ impl WithDof for Check<'_> {
 /// The compiler's code for every joint's swing angle and gradient, run as numbers, against
 /// the reference at 1,000 configurations within the limits, to 1e-9.
 fn code_equals_reference<const N: usize>(arm: &Arm, model: &Model, reference: &Reference<N>) {
-    let derivation = swingarm_codegen::derive(model).unwrap_or_else(|e| panic!("{}: {e}", arm.name));
+    let derivation =
+        swingarm_codegen::derive(model).unwrap_or_else(|e| panic!("{}: {e}", arm.name));
     let mut sampler = Sampler::new(0x5eed_c0de);
     for sample in 0..1000 {
         let limits = core::array::from_fn(|k| reference.chain().links[k].limits);
@@ -235,7 +266,11 @@ fn code_equals_reference<const N: usize>(arm: &Arm, model: &Model, reference: &R
                     }
                 }
                 (Swing::AxisAligned, Swing::AxisAligned) | (Swing::Inverted, Swing::Inverted) => {}
-                _ => panic!("{what}: the code says {:?}, the reference {:?}", code.state(), numeric.state()),
+                _ => panic!(
+                    "{what}: the code says {:?}, the reference {:?}",
+                    code.state(),
+                    numeric.state()
+                ),
             }
         }
     }
@@ -246,7 +281,10 @@ fn code_equals_reference<const N: usize>(arm: &Arm, model: &Model, reference: &R
 /// (`1.57079632679`: 4.9e-12 of the terms it multiplies), noise; products of a real
 /// arm's small offsets stay above it (the Jaco's smallest, 7e-10).
 fn no_noise_coefficients(arm: &Arm, formulas: &str) {
-    for line in formulas.lines().filter(|l| l.contains("Atan2[") || l.contains("∂θ̂")) {
+    for line in formulas
+        .lines()
+        .filter(|l| l.contains("Atan2[") || l.contains("∂θ̂"))
+    {
         let numbers = numbers_in(line);
         let largest = numbers.iter().fold(0.0_f64, |m, x| m.max(*x));
         let smallest = numbers.iter().fold(f64::INFINITY, |m, x| m.min(*x));
@@ -320,7 +358,11 @@ fn ranges_are_clean(arm: &Arm, model: &Model, ranges: &RangesReport) -> Vec<usiz
             joint.joint
         );
         if joint.degenerate.is_some() {
-            assert!(joint.postfailure.is_empty() || joint.full_range, "{}", arm.name);
+            assert!(
+                joint.postfailure.is_empty() || joint.full_range,
+                "{}",
+                arm.name
+            );
             degenerate.push(joint.joint);
         }
     }
@@ -332,7 +374,9 @@ fn row(arm: &Arm, ranges: &RangesReport, degenerate: &[usize]) -> String {
     let degenerate = if degenerate.is_empty() {
         "none".to_owned()
     } else {
-        (degenerate.iter().map(usize::to_string)).collect::<Vec<_>>().join(", ")
+        (degenerate.iter().map(usize::to_string))
+            .collect::<Vec<_>>()
+            .join(", ")
     };
     let k: Vec<String> = (ranges.joints.iter())
         .map(|joint| {

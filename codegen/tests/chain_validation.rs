@@ -92,7 +92,11 @@ fn repeated_warnings_are_one_with_the_lines_and_snapping_replaces_them() -> Resu
         "{warning}"
     );
     assert_eq!(kept.snapped, None);
-    let snapped = parse(&robot(), "mobile.urdf", &options("torso", "lower", Some(1e-4)))?;
+    let snapped = parse(
+        &robot(),
+        "mobile.urdf",
+        &options("torso", "lower", Some(1e-4)),
+    )?;
     assert!(snapped.warnings.is_empty(), "{:?}", snapped.warnings);
     let summary = snapped.snapped.map(|s| (s.angles, s.axes));
     assert_eq!(summary, Some((2, 0)));
@@ -146,11 +150,22 @@ fn a_pointer_snaps_holds_and_silences() -> Result<(), Errors> {
     let quiet = pointer(&format!("{head}warnings = \"allow\"\n"))?;
     assert!(quiet.warnings.is_empty() && quiet.snapped.is_none());
     for (bad, expected) in [
-        ("snap = 0.5\n", "`snap`: a snapping tolerance is a number of radians above 0"),
-        ("warnings = \"off\"\n", "`warnings` = \"off\": write \"warn\""),
-        ("held = [\"shoulder\"]\n", "`held`: \"shoulder\" is not a moving joint off the chain"),
+        (
+            "snap = 0.5\n",
+            "`snap`: a snapping tolerance is a number of radians above 0",
+        ),
+        (
+            "warnings = \"off\"\n",
+            "`warnings` = \"off\": write \"warn\"",
+        ),
+        (
+            "held = [\"shoulder\"]\n",
+            "`held`: \"shoulder\" is not a moving joint off the chain",
+        ),
     ] {
-        let message = pointer(&format!("{head}{bad}")).err().map(|e| e.to_string());
+        let message = pointer(&format!("{head}{bad}"))
+            .err()
+            .map(|e| e.to_string());
         assert!(
             message.as_deref().is_some_and(|m| m.contains(expected)),
             "{bad}: {message:?}"
@@ -166,7 +181,8 @@ fn a_d_h_table_silences_its_warnings_with_warnings_allow() -> Result<(), Errors>
                  limits = \"free\"\n";
     let warned = swingarm_codegen::parse_toml(table, "arm.toml")?;
     assert_eq!(warned.warnings.len(), 1, "{:?}", warned.warnings);
-    let quiet = swingarm_codegen::parse_toml(&format!("warnings = \"allow\"\n{table}"), "arm.toml")?;
+    let quiet =
+        swingarm_codegen::parse_toml(&format!("warnings = \"allow\"\n{table}"), "arm.toml")?;
     assert!(quiet.warnings.is_empty());
     Ok(())
 }

@@ -295,7 +295,12 @@ mod tests {
         let pieces = vec![piece(2.0, 3.5), piece(-1.0, -0.5), piece(-2.5, -2.2)];
         let segments = on_circle(pieces).unwrap_or_default();
         let expected = vec![(-PI, 3.5 - TAU), (-2.5, -2.2), (-1.0, -0.5), (2.0, PI)];
-        assert_eq!(ends(&segments).len(), expected.len(), "{:?}", ends(&segments));
+        assert_eq!(
+            ends(&segments).len(),
+            expected.len(),
+            "{:?}",
+            ends(&segments)
+        );
         for (found, want) in ends(&segments).iter().zip(&expected) {
             assert!((found.0 - want.0).abs() < 1e-12 && (found.1 - want.1).abs() < 1e-12);
         }
@@ -312,6 +317,9 @@ mod tests {
         assert!(turned[0] > -PI && turned[0] <= PI, "{turned}");
         assert!(((turned[0] - 241.9) / TAU - ((turned[0] - 241.9) / TAU).round()).abs() < 1e-12);
         assert_eq!(turned[1], 241.9);
-        assert_eq!(normalised(&Config::<2>::new(-PI, 0.0), &[true, true])[0], PI);
+        assert_eq!(
+            normalised(&Config::<2>::new(-PI, 0.0), &[true, true])[0],
+            PI
+        );
     }
 }

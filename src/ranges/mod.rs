@@ -205,7 +205,8 @@ pub fn joint_range<A: SwingAngles<N>, const N: usize>(
             Some(arcs) => on_limits(&search, &samples, &arcs, own),
         }
     };
-    let free: [bool; N] = core::array::from_fn(|k| arm.chain().links[k].limits == JointLimits::Free);
+    let free: [bool; N] =
+        core::array::from_fn(|k| arm.chain().links[k].limits == JointLimits::Free);
     let segments = (segments.into_iter())
         .map(|segment| RangeSegment {
             lower_witness: segment.lower_witness.map(|q| normalised(&q, &free)),

@@ -212,7 +212,10 @@ mod tests {
         assert!(message.contains("to 0"), "{message}");
         let (mut moments, _) = eigen(&clamped);
         moments.sort_by(f64::total_cmp);
-        assert!(moments[0].abs() < 1e-12 && (moments[1] - 1.0).abs() < 1e-12, "{moments:?}");
+        assert!(
+            moments[0].abs() < 1e-12 && (moments[1] - 1.0).abs() < 1e-12,
+            "{moments:?}"
+        );
         // Beyond rounding: refused.
         let tensor = [[-1e-3, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         assert!(check(&tensor).is_err());

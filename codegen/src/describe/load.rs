@@ -5,9 +5,9 @@
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
+use super::snap::Snap;
 use super::toml::Span;
 use super::urdf::{self, Place, UrdfOptions};
-use super::snap::Snap;
 use super::validate::{Pointer, validate_pointer};
 use super::{Described, MAX_DESCRIPTION_BYTES, internal, located, oversized, too_large};
 use crate::diagnostic::{Diagnostic, Errors, Severity};
@@ -300,9 +300,8 @@ fn from_pointer(
         }
     }
     for joint in &pointer.held {
-        let off = (read.other_joints.iter()).any(|(name, why)| {
-            *name == joint.value && *why == "off the chain"
-        });
+        let off = (read.other_joints.iter())
+            .any(|(name, why)| *name == joint.value && *why == "off the chain");
         if !off {
             errors.push(at(
                 &joint.at,

@@ -54,7 +54,11 @@
 //! - `ixy`, `ixz`, `iyz` are the off-diagonal entries of the tensor (as in URDF, where
 //!   `ixy = −∫ x y dm`). The tensor must be positive semi-definite and its principal
 //!   moments must satisfy the triangle inequality (`ixx + iyy >= izz` and so on), with a
-//!   relative slack of 1e-9: a thin rod sits exactly on the boundary.
+//!   relative slack of 1e-9: a thin rod sits exactly on the boundary. A tensor that misses
+//!   by at most 1e-4 of its largest principal moment (the rounding a file carries) is
+//!   clamped onto the boundary, with a warning saying what was clamped.
+//! - `warnings = "allow"` (top level; default `"warn"`) silences the description's
+//!   warnings, in `robot!` and on the command line alike.
 //! - `limits = [lower, upper]` needs `lower <= upper`, both within two turns either way;
 //!   the span may exceed 2π.
 //! - Any key not listed above is an error, at every level.

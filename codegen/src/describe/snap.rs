@@ -115,9 +115,8 @@ impl fmt::Display for Snapped {
     /// `snapped 14 angles to multiples of π/2 (by at most 3.7e-6 rad) and 0 axes (within
     /// 1e-4 rad)`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let plural = |n: usize, one: &str, many: &str| {
-            format!("{n} {}", if n == 1 { one } else { many })
-        };
+        let plural =
+            |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
         write!(
             f,
             "snapped {} to multiples of π/2",
@@ -147,6 +146,10 @@ mod tests {
     }
 
     #[test]
+    #[allow(
+        clippy::approx_constant,
+        reason = "the rounded quarter turns vendors write are the point"
+    )]
     fn rounded_quarter_turns_snap_and_others_do_not() {
         let s = snap(1e-4);
         let cases = [
@@ -173,7 +176,11 @@ mod tests {
         let (axis, change) = s.axis(tilted).unwrap_or(([9.0; 3], 9.0));
         assert_eq!(axis, [0.0, 0.0, -1.0]);
         assert!((change - 2e-5).abs() < 1e-12, "{change}");
-        assert_eq!(s.axis([0.0, 0.0, 1.0]), None, "an exact axis is not counted");
+        assert_eq!(
+            s.axis([0.0, 0.0, 1.0]),
+            None,
+            "an exact axis is not counted"
+        );
         assert_eq!(s.axis([0.6, 0.8, 0.0]), None);
     }
 

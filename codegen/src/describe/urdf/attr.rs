@@ -4,8 +4,8 @@
 
 use roxmltree::Node;
 
-use super::{Group, UrdfProblems};
 use super::xml::Pose;
+use super::{Group, UrdfProblems};
 use crate::angle::Angle;
 use crate::describe::bounds::Quantity;
 use crate::describe::tree::shortened;

@@ -9,9 +9,9 @@ use roxmltree::Node;
 
 use super::attr::{bounded, child, number, offset_of, origin, triple};
 use super::{Group, Owner, Place, Problem, UrdfProblems, quoted};
-use crate::describe::inertia::Plausible;
 use crate::angle::Angle;
 use crate::describe::bounds::{self, Quantity};
+use crate::describe::inertia::Plausible;
 use crate::describe::tree::shortened;
 
 /// A pose as URDF writes it: `xyz` (m) then `rpy` (roll, pitch, yaw about fixed x, y, z).
