@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::args::DescriptionArgs;
 use crate::files::{Folder, Inputs, Outputs};
 use crate::{CliError, load, note};
 
@@ -21,6 +22,9 @@ pub enum Lang {
 pub struct CompileArgs {
     /// The robot description (D-H TOML, TOML pointer or URDF).
     pub file: PathBuf,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
     /// Where to write the source file (standard output if absent); with `--lang c`, the
     /// folder the header and source file are written to (required).
     #[arg(short, long, value_name = "OUT.rs|DIR", required_if_eq("lang", "c"))]
@@ -38,7 +42,7 @@ pub struct CompileArgs {
 /// With `args.stats`, the line count and each entry point's operation counts go to stderr.
 pub fn run(args: &CompileArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
-    let model = load(&args.file, &mut inputs)?;
+    let model = load(&args.file, &args.chain, &mut inputs)?;
     if let (Lang::C, Some(dir)) = (args.lang, &args.output) {
         return run_c(args, &model, &inputs, dir);
     }

@@ -32,27 +32,15 @@ impl XArm7 {
         links: [
             ::swingarm::Link {
                 fixed: ::swingarm::Frame {
-                    rotation: [
-                        [1.0, 0.0, 0.0],
-                        [0.0, -0.000003673205103346574, 0.9999999999932537],
-                        [0.0, -0.9999999999932537, -0.000003673205103346574],
-                    ],
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
                     translation: [0.0, 0.0, 0.0],
                 },
                 mass: 2.382,
-                com: [-0.0002, 0.012329893293308566, 0.029050045290422943],
+                com: [-0.0002, 0.01233, 0.029049999999999996],
                 inertia: [
-                    [0.0056905, -0.000005124942000056843, -0.000015790018825069632],
-                    [
-                        -0.000005124942000056843,
-                        0.0033166475838290735,
-                        0.0008733719761184155,
-                    ],
-                    [
-                        -0.000015790018825069632,
-                        0.0008733719761184155,
-                        0.004956606416170926,
-                    ],
+                    [0.0056905, -0.000005125, -0.00001579],
+                    [-0.000005125, 0.003316654, 0.000873378],
+                    [-0.00001579, 0.000873378, 0.0049566],
                 ],
                 limits: ::swingarm::JointLimits::Range {
                     lower: -6.283185307179586,
@@ -62,27 +50,15 @@ impl XArm7 {
             },
             ::swingarm::Link {
                 fixed: ::swingarm::Frame {
-                    rotation: [
-                        [1.0, 0.0, 0.0],
-                        [0.0, -0.000003673205103346574, -0.9999999999932537],
-                        [0.0, 0.9999999999932537, -0.000003673205103346574],
-                    ],
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
                     translation: [0.0, -0.293, 0.0],
                 },
                 mass: 1.869,
-                com: [0.00022, 0.017349395978035757, -0.1644400637289992],
+                com: [0.00022, 0.01735, -0.16443999999999998],
                 inertia: [
-                    [0.0095989, 0.000005559994339553427, -0.0000015410204230099785],
-                    [
-                        0.000005559994339553427,
-                        0.00756569229953028,
-                        0.0031715462586414576,
-                    ],
-                    [
-                        -0.0000015410204230099785,
-                        0.0031715462586414576,
-                        0.003824696700469719,
-                    ],
+                    [0.0095989, 0.00000556, -0.000001541],
+                    [0.00000556, 0.007565669, 0.00317156],
+                    [-0.000001541, 0.00317156, 0.00382472],
                 ],
                 limits: ::swingarm::JointLimits::Range {
                     lower: -2.059,
@@ -92,31 +68,15 @@ impl XArm7 {
             },
             ::swingarm::Link {
                 fixed: ::swingarm::Frame {
-                    rotation: [
-                        [1.0, 0.0, 0.0],
-                        [0.0, -0.000003673205103346574, -0.9999999999932537],
-                        [0.0, 0.9999999999932537, -0.000003673205103346574],
-                    ],
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
                     translation: [0.0525, 0.0, 0.0],
                 },
                 mass: 1.6383,
-                com: [
-                    -0.005899999999999989,
-                    -0.007679909528906494,
-                    0.024630028210049032,
-                ],
+                com: [-0.005899999999999989, -0.00768, 0.02463],
                 inertia: [
-                    [0.00310955, -0.0005845311327023143, -0.00030836785289934055],
-                    [
-                        -0.0005845311327023143,
-                        0.0026623975103527687,
-                        -0.00033889306452906866,
-                    ],
-                    [
-                        -0.00030836785289934055,
-                        -0.00033889306452906866,
-                        0.0026448324896472305,
-                    ],
+                    [0.00310955, -0.00058453, -0.00030837],
+                    [-0.00058453, 0.0026624, -0.000338893],
+                    [-0.00030837, -0.000338893, 0.00264483],
                 ],
                 limits: ::swingarm::JointLimits::Range {
                     lower: -6.283185307179586,
@@ -126,23 +86,15 @@ impl XArm7 {
             },
             ::swingarm::Link {
                 fixed: ::swingarm::Frame {
-                    rotation: [
-                        [1.0, 0.0, 0.0],
-                        [0.0, -0.000003673205103346574, -0.9999999999932537],
-                        [0.0, 0.9999999999932537, -0.000003673205103346574],
-                    ],
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
                     translation: [0.0775, -0.3425, 0.0],
                 },
                 mass: 1.7269,
-                com: [-0.007029999999999995, 0.01199916710066186, -0.22675004407693156],
+                com: [-0.007029999999999995, 0.012, -0.22675],
                 inertia: [
-                    [0.005889, 0.0008814249635890723, -0.0013711232376639243],
-                    [0.0008814249635890723, 0.005432452945488713, 0.0017621482581150697],
-                    [
-                        -0.0013711232376639243,
-                        0.0017621482581150695,
-                        0.0035970170545112858,
-                    ],
+                    [0.005889, 0.00088143, -0.00137112],
+                    [0.00088143, 0.00543244, 0.001762155],
+                    [-0.00137112, 0.001762155, 0.00359703],
                 ],
                 limits: ::swingarm::JointLimits::Range {
                     lower: -0.19198,
@@ -152,27 +104,15 @@ impl XArm7 {
             },
             ::swingarm::Link {
                 fixed: ::swingarm::Frame {
-                    rotation: [
-                        [1.0, 0.0, 0.0],
-                        [0.0, -0.000003673205103346574, -0.9999999999932537],
-                        [0.0, 0.9999999999932537, -0.000003673205103346574],
-                    ],
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
                     translation: [0.0, 0.0, 0.0],
                 },
                 mass: 1.3203,
-                com: [-0.00032, -0.026000058918034454, -0.016039904496559104],
+                com: [-0.00032, -0.026, -0.01604],
                 inertia: [
-                    [0.00534665, -0.0000003690555278390579, -0.000015116998644485334],
-                    [
-                        -0.0000003690555278390579,
-                        0.0013624016259562886,
-                        0.00022133328046707872,
-                    ],
-                    [
-                        -0.000015116998644485334,
-                        0.00022133328046707875,
-                        0.00497789837404371,
-                    ],
+                    [0.00534665, -0.000000369, -0.000015117],
+                    [-0.000000369, 0.0013624, 0.00022132],
+                    [-0.000015117, 0.00022132, 0.0049779],
                 ],
                 limits: ::swingarm::JointLimits::Range {
                     lower: -6.283185307179586,
@@ -182,27 +122,15 @@ impl XArm7 {
             },
             ::swingarm::Link {
                 fixed: ::swingarm::Frame {
-                    rotation: [
-                        [1.0, 0.0, 0.0],
-                        [0.0, -0.000003673205103346574, 0.9999999999932537],
-                        [0.0, -0.9999999999932537, -0.000003673205103346574],
-                    ],
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
                     translation: [0.076, 0.097, 0.0],
                 },
                 mass: 1.325,
-                com: [-0.01131, -0.021409764106623826, -0.06422007864288802],
+                com: [-0.01131, -0.02141, -0.06422],
                 inertia: [
-                    [0.0014745, -0.00029529820747391743, -0.0004880010846941748],
-                    [
-                        -0.00029529820747391743,
-                        0.002365201083515814,
-                        -0.0001474883048118648,
-                    ],
-                    [
-                        -0.0004880010846941748,
-                        -0.00014748830481186483,
-                        0.0019036989164841853,
-                    ],
+                    [0.0014745, -0.0002953, -0.000488],
+                    [-0.0002953, 0.0023652, -0.00014749],
+                    [-0.000488, -0.00014749, 0.0019037],
                 ],
                 limits: ::swingarm::JointLimits::Range {
                     lower: -1.69297,
@@ -251,14 +179,14 @@ Joint 1
 
 Joint 2
   θ̂_2 = Atan2[u1, u2]
-    u1 = u_2,1 = -g_y·s*_x  (Eq. 4; 310 terms expanded)
-    u2 = u_2,2 = -g_y·s*_y  (Eq. 5; 310 terms expanded)
+    u1 = u_2,1 = -g_y·s*_x  (Eq. 4; 258 terms expanded)
+    u2 = u_2,2 = -g_y·s*_y  (Eq. 5; 258 terms expanded)
     g, the upward gravity vector in frame 1:
       g_x = 0
       g_y = -9.81
     s* = s*_1, the first moment of links 2 to 7 about the origin of frame 1 (Eq. 3):
-      s*_x: 310 terms in q2, q3, q4, q5, q6, q7, not written out
-      s*_y: 310 terms in q2, q3, q4, q5, q6, q7, not written out
+      s*_x: 258 terms in q2, q3, q4, q5, q6, q7, not written out
+      s*_y: 258 terms in q2, q3, q4, q5, q6, q7, not written out
   ∇θ̂_2:
     ∂θ̂_2/∂q1 = 0
     ∂θ̂_2/∂q2 = -1
@@ -271,61 +199,58 @@ Joint 2
 
 Joint 3
   θ̂_3 = Atan2[u1, u2]
-    u1 = u_3,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 310 terms expanded)
-    u2 = u_3,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 310 terms expanded)
+    u1 = u_3,1 = g_x·s*_y  (Eq. 4; 188 terms expanded)
+    u2 = u_3,2 = -g_x·s*_x  (Eq. 5; 188 terms expanded)
     g, the upward gravity vector in frame 2:
       g_x = -9.81sin(q2)
-      g_y = -3.60341e-5 + 3.60341e-5cos(q2)
+      g_y = 0
     s* = s*_2, the first moment of links 3 to 7 about the origin of frame 2 (Eq. 3):
-      s*_x: 106 terms in q3, q4, q5, q6, q7, not written out
-      s*_y: 106 terms in q3, q4, q5, q6, q7, not written out
+      s*_x: 94 terms in q3, q4, q5, q6, q7, not written out
+      s*_y: 94 terms in q3, q4, q5, q6, q7, not written out
   ∇θ̂_3:
     ∂θ̂_3/∂q1 = 0
-    ∂θ̂_3/∂q2 = (∂u1/∂q2·u2 - ∂u2/∂q2·u1) / (u1² + u2²)
+    ∂θ̂_3/∂q2 = 0
     ∂θ̂_3/∂q3 = -1
     ∂θ̂_3/∂q4 = (∂u1/∂q4·u2 - ∂u2/∂q4·u1) / (u1² + u2²)
     ∂θ̂_3/∂q5 = (∂u1/∂q5·u2 - ∂u2/∂q5·u1) / (u1² + u2²)
     ∂θ̂_3/∂q6 = (∂u1/∂q6·u2 - ∂u2/∂q6·u1) / (u1² + u2²)
     ∂θ̂_3/∂q7 = (∂u1/∂q7·u2 - ∂u2/∂q7·u1) / (u1² + u2²)
-  ³∇θ̂_3 = [0, ∂θ̂_3/∂q2, ∂θ̂_3/∂q4, ∂θ̂_3/∂q5, ∂θ̂_3/∂q6, ∂θ̂_3/∂q7]  (∇θ̂_3 without entry 3)
+  ³∇θ̂_3 = [0, 0, ∂θ̂_3/∂q4, ∂θ̂_3/∂q5, ∂θ̂_3/∂q6, ∂θ̂_3/∂q7]  (∇θ̂_3 without entry 3)
 
 Joint 4
   θ̂_4 = Atan2[u1, u2]
-    u1 = u_4,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 286 terms expanded)
-    u2 = u_4,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 286 terms expanded)
+    u1 = u_4,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 204 terms expanded)
+    u2 = u_4,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 204 terms expanded)
     g, the upward gravity vector in frame 3:
-      g_x = -3.60341e-5sin(q3) - 4.90498sin(q2 + q3) - 4.90502sin(q2 - q3)
-      g_y = 1.32361e-10 + 9.81cos(q2) + 1.32361e-10cos(q3) + 1.8017e-5cos(q2 + q3)
-            - 1.80171e-5cos(q2 - q3)
+      g_x = -4.905sin(q2 + q3) - 4.905sin(q2 - q3)
+      g_y = 9.81cos(q2)
     s* = s*_3, the first moment of links 4 to 7 about the origin of frame 3 (Eq. 3):
-      s*_x = 0.33988cos(q4) + 1.1298sin(q4) - 2.11247e-4cos(q4 + q5) + 0.00359531sin(q4 + q5)
-             - 0.0493171cos(q4 + q6) + 0.0290284sin(q4 + q6) - 2.11375e-9sin(q4 + q7)
-             - 2.11375e-9sin(q4 - q7) + 0.0493171cos(q4 - q6) + 0.0290284sin(q4 - q6)
-             - 2.11249e-4cos(q4 - q5) - 0.00359534sin(q4 - q5) + 0.0246584cos(q4 + q5 + q6)
-             - 0.0145141sin(q4 + q5 + q6) + 2.87724e-4sin(q4 + q5 + q7) + 2.87724e-4sin(q4 + q5 - q7)
-             + 0.0246586cos(q4 + q5 - q6) + 0.0145142sin(q4 + q5 - q6) - 2.87724e-4sin(q4 + q6 + q7)
-             + 2.87726e-4sin(q4 + q6 - q7) + 2.87726e-4sin(q4 - q6 + q7)
-             - 2.87724e-4sin(q4 - q6 - q7) + 0.0246587cos(q4 - q5 + q6) - 0.0145143sin(q4 - q5 + q6)
-             - 2.87726e-4sin(q4 - q5 + q7) - 2.87726e-4sin(q4 - q5 - q7) + 0.0246586cos(q4 - q5 - q6)
-             + 0.0145142sin(q4 - q5 - q6) + 1.43861e-4sin(q4 + q5 + q6 + q7)
-             - 1.43862e-4sin(q4 + q5 + q6 - q7) + 1.43863e-4sin(q4 + q5 - q6 + q7)
-             - 1.43862e-4sin(q4 + q5 - q6 - q7) + 1.43863e-4sin(q4 - q5 + q6 + q7)
-             - 1.43864e-4sin(q4 - q5 + q6 - q7) + 1.43863e-4sin(q4 - q5 - q6 + q7)
-             - 1.43862e-4sin(q4 - q5 - q6 - q7)
-      s*_y = -1.1298cos(q4) + 0.33988sin(q4) - 0.00359531cos(q4 + q5) - 2.11247e-4sin(q4 + q5)
-             - 0.0290284cos(q4 + q6) - 0.0493171sin(q4 + q6) + 2.11375e-9cos(q4 + q7)
-             + 2.11375e-9cos(q4 - q7) - 0.0290284cos(q4 - q6) + 0.0493171sin(q4 - q6)
-             + 0.00359534cos(q4 - q5) - 2.11249e-4sin(q4 - q5) + 0.0145141cos(q4 + q5 + q6)
-             + 0.0246584sin(q4 + q5 + q6) - 2.87724e-4cos(q4 + q5 + q7) - 2.87724e-4cos(q4 + q5 - q7)
-             - 0.0145142cos(q4 + q5 - q6) + 0.0246586sin(q4 + q5 - q6) + 2.87724e-4cos(q4 + q6 + q7)
-             - 2.87726e-4cos(q4 + q6 - q7) - 2.87726e-4cos(q4 - q6 + q7)
-             + 2.87724e-4cos(q4 - q6 - q7) + 0.0145143cos(q4 - q5 + q6) + 0.0246587sin(q4 - q5 + q6)
-             + 2.87726e-4cos(q4 - q5 + q7) + 2.87726e-4cos(q4 - q5 - q7) - 0.0145142cos(q4 - q5 - q6)
-             + 0.0246586sin(q4 - q5 - q6) - 1.43861e-4cos(q4 + q5 + q6 + q7)
-             + 1.43862e-4cos(q4 + q5 + q6 - q7) - 1.43863e-4cos(q4 + q5 - q6 + q7)
-             + 1.43862e-4cos(q4 + q5 - q6 - q7) - 1.43863e-4cos(q4 - q5 + q6 + q7)
-             + 1.43864e-4cos(q4 - q5 + q6 - q7) - 1.43863e-4cos(q4 - q5 - q6 + q7)
-             + 1.43862e-4cos(q4 - q5 - q6 - q7)
+      s*_x = 0.33988cos(q4) + 1.1298sin(q4) - 2.11248e-4cos(q4 + q5) + 0.00359532sin(q4 + q5)
+             - 0.0493171cos(q4 + q6) + 0.0290285sin(q4 + q6) + 0.0493171cos(q4 - q6)
+             + 0.0290285sin(q4 - q6) - 2.11248e-4cos(q4 - q5) - 0.00359532sin(q4 - q5)
+             + 0.0246586cos(q4 + q5 + q6) - 0.0145142sin(q4 + q5 + q6) + 2.87725e-4sin(q4 + q5 + q7)
+             + 2.87725e-4sin(q4 + q5 - q7) + 0.0246586cos(q4 + q5 - q6) + 0.0145142sin(q4 + q5 - q6)
+             - 2.87725e-4sin(q4 + q6 + q7) + 2.87725e-4sin(q4 + q6 - q7)
+             + 2.87725e-4sin(q4 - q6 + q7) - 2.87725e-4sin(q4 - q6 - q7) + 0.0246586cos(q4 - q5 + q6)
+             - 0.0145142sin(q4 - q5 + q6) - 2.87725e-4sin(q4 - q5 + q7) - 2.87725e-4sin(q4 - q5 - q7)
+             + 0.0246586cos(q4 - q5 - q6) + 0.0145142sin(q4 - q5 - q6)
+             + 1.43863e-4sin(q4 + q5 + q6 + q7) - 1.43863e-4sin(q4 + q5 + q6 - q7)
+             + 1.43863e-4sin(q4 + q5 - q6 + q7) - 1.43863e-4sin(q4 + q5 - q6 - q7)
+             + 1.43863e-4sin(q4 - q5 + q6 + q7) - 1.43863e-4sin(q4 - q5 + q6 - q7)
+             + 1.43863e-4sin(q4 - q5 - q6 + q7) - 1.43863e-4sin(q4 - q5 - q6 - q7)
+      s*_y = -1.1298cos(q4) + 0.33988sin(q4) - 0.00359532cos(q4 + q5) - 2.11248e-4sin(q4 + q5)
+             - 0.0290285cos(q4 + q6) - 0.0493171sin(q4 + q6) - 0.0290285cos(q4 - q6)
+             + 0.0493171sin(q4 - q6) + 0.00359532cos(q4 - q5) - 2.11248e-4sin(q4 - q5)
+             + 0.0145142cos(q4 + q5 + q6) + 0.0246586sin(q4 + q5 + q6) - 2.87725e-4cos(q4 + q5 + q7)
+             - 2.87725e-4cos(q4 + q5 - q7) - 0.0145142cos(q4 + q5 - q6) + 0.0246586sin(q4 + q5 - q6)
+             + 2.87725e-4cos(q4 + q6 + q7) - 2.87725e-4cos(q4 + q6 - q7)
+             - 2.87725e-4cos(q4 - q6 + q7) + 2.87725e-4cos(q4 - q6 - q7) + 0.0145142cos(q4 - q5 + q6)
+             + 0.0246586sin(q4 - q5 + q6) + 2.87725e-4cos(q4 - q5 + q7) + 2.87725e-4cos(q4 - q5 - q7)
+             - 0.0145142cos(q4 - q5 - q6) + 0.0246586sin(q4 - q5 - q6)
+             - 1.43863e-4cos(q4 + q5 + q6 + q7) + 1.43863e-4cos(q4 + q5 + q6 - q7)
+             - 1.43863e-4cos(q4 + q5 - q6 + q7) + 1.43863e-4cos(q4 + q5 - q6 - q7)
+             - 1.43863e-4cos(q4 - q5 + q6 + q7) + 1.43863e-4cos(q4 - q5 + q6 - q7)
+             - 1.43863e-4cos(q4 - q5 - q6 + q7) + 1.43863e-4cos(q4 - q5 - q6 - q7)
   ∇θ̂_4:
     ∂θ̂_4/∂q1 = 0
     ∂θ̂_4/∂q2 = (∂u1/∂q2·u2 - ∂u2/∂q2·u1) / (u1² + u2²)
@@ -338,25 +263,21 @@ Joint 4
 
 Joint 5
   θ̂_5 = Atan2[u1, u2]
-    u1 = u_5,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 298 terms expanded)
-    u2 = u_5,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 298 terms expanded)
+    u1 = u_5,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 192 terms expanded)
+    u2 = u_5,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 192 terms expanded)
     g, the upward gravity vector in frame 4:
-      g_x = 1.32361e-10sin(q4) + 4.905sin(q2 + q4) - 4.905sin(q2 - q4) - 1.8017e-5sin(q3 + q4)
-            - 1.80171e-5sin(q3 - q4) - 2.45248sin(q2 + q3 + q4) - 2.4525sin(q2 + q3 - q4)
-            - 2.45252sin(q2 - q3 + q4) - 2.4525sin(q2 - q3 - q4)
-      g_y = -3.60341e-5cos(q2) + 3.60341e-5cos(q3) + 4.90498cos(q2 + q3) - 1.80171e-5cos(q2 + q4)
-            - 1.80171e-5cos(q2 - q4) - 4.90502cos(q2 - q3) + 6.61802e-11cos(q3 + q4)
-            - 6.61806e-11cos(q3 - q4) + 9.00847e-6cos(q2 + q3 + q4) - 9.00854e-6cos(q2 + q3 - q4)
-            + 9.0086e-6cos(q2 - q3 + q4) - 9.00854e-6cos(q2 - q3 - q4)
+      g_x = 4.905sin(q2 + q4) - 4.905sin(q2 - q4) - 2.4525sin(q2 + q3 + q4)
+            - 2.4525sin(q2 + q3 - q4) - 2.4525sin(q2 - q3 + q4) - 2.4525sin(q2 - q3 - q4)
+      g_y = 4.905cos(q2 + q3) - 4.905cos(q2 - q3)
     s* = s*_4, the first moment of links 5 to 7 about the origin of frame 4 (Eq. 3):
-      s*_x = -4.22496e-4cos(q5) + 0.00719064sin(q5) + 0.0493169cos(q5 + q6) - 0.0290283sin(q5 + q6)
-             + 5.7545e-4sin(q5 + q7) + 5.7545e-4sin(q5 - q7) + 0.0493173cos(q5 - q6)
-             + 0.0290286sin(q5 - q6) + 2.87723e-4sin(q5 + q6 + q7) - 2.87725e-4sin(q5 + q6 - q7)
-             + 2.87727e-4sin(q5 - q6 + q7) - 2.87725e-4sin(q5 - q6 - q7)
-      s*_y = -0.00719064cos(q5) - 4.22496e-4sin(q5) + 0.0290283cos(q5 + q6) + 0.0493169sin(q5 + q6)
-             - 5.7545e-4cos(q5 + q7) - 5.7545e-4cos(q5 - q7) - 0.0290286cos(q5 - q6)
-             + 0.0493173sin(q5 - q6) - 2.87723e-4cos(q5 + q6 + q7) + 2.87725e-4cos(q5 + q6 - q7)
-             - 2.87727e-4cos(q5 - q6 + q7) + 2.87725e-4cos(q5 - q6 - q7)
+      s*_x = -4.22496e-4cos(q5) + 0.00719064sin(q5) + 0.0493171cos(q5 + q6) - 0.0290285sin(q5 + q6)
+             + 5.7545e-4sin(q5 + q7) + 5.7545e-4sin(q5 - q7) + 0.0493171cos(q5 - q6)
+             + 0.0290285sin(q5 - q6) + 2.87725e-4sin(q5 + q6 + q7) - 2.87725e-4sin(q5 + q6 - q7)
+             + 2.87725e-4sin(q5 - q6 + q7) - 2.87725e-4sin(q5 - q6 - q7)
+      s*_y = -0.00719064cos(q5) - 4.22496e-4sin(q5) + 0.0290285cos(q5 + q6) + 0.0493171sin(q5 + q6)
+             - 5.7545e-4cos(q5 + q7) - 5.7545e-4cos(q5 - q7) - 0.0290285cos(q5 - q6)
+             + 0.0493171sin(q5 - q6) - 2.87725e-4cos(q5 + q6 + q7) + 2.87725e-4cos(q5 + q6 - q7)
+             - 2.87725e-4cos(q5 - q6 + q7) + 2.87725e-4cos(q5 - q6 - q7)
   ∇θ̂_5:
     ∂θ̂_5/∂q1 = 0
     ∂θ̂_5/∂q2 = (∂u1/∂q2·u2 - ∂u2/∂q2·u1) / (u1² + u2²)
@@ -369,36 +290,21 @@ Joint 5
 
 Joint 6
   θ̂_6 = Atan2[u1, u2]
-    u1 = u_6,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 292 terms expanded)
-    u2 = u_6,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 292 terms expanded)
+    u1 = u_6,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 176 terms expanded)
+    u2 = u_6,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 176 terms expanded)
     g, the upward gravity vector in frame 5:
-      g_x = -1.80171e-5sin(q2 + q5) + 1.80171e-5sin(q2 - q5) + 1.80171e-5sin(q3 + q5)
-            - 1.80171e-5sin(q3 - q5) + 6.61804e-11sin(q4 + q5) + 6.61804e-11sin(q4 - q5)
-            + 2.45249sin(q2 + q3 + q5) - 2.45249sin(q2 + q3 - q5) + 2.45249sin(q2 + q4 + q5)
-            + 2.45251sin(q2 + q4 - q5) - 2.45251sin(q2 - q4 + q5) - 2.45249sin(q2 - q4 - q5)
-            - 2.45251sin(q2 - q3 + q5) + 2.45251sin(q2 - q3 - q5) - 9.00847e-6sin(q3 + q4 + q5)
-            - 9.00854e-6sin(q3 + q4 - q5) - 9.0086e-6sin(q3 - q4 + q5) - 9.00854e-6sin(q3 - q4 - q5)
-            - 1.22624sin(q2 + q3 + q4 + q5) - 1.22625sin(q2 + q3 + q4 - q5)
-            - 1.22625sin(q2 + q3 - q4 + q5) - 1.22625sin(q2 + q3 - q4 - q5)
-            - 1.22625sin(q2 - q3 + q4 + q5) - 1.22626sin(q2 - q3 + q4 - q5)
-            - 1.22625sin(q2 - q3 - q4 + q5) - 1.22625sin(q2 - q3 - q4 - q5)
-      g_y = 1.32361e-10cos(q2) - 1.32361e-10cos(q3) - 1.32361e-10cos(q4) - 1.8017e-5cos(q2 + q3)
-            - 4.905cos(q2 + q4) + 6.61804e-11cos(q2 + q5) + 6.61804e-11cos(q2 - q5)
-            - 4.905cos(q2 - q4) + 1.80171e-5cos(q2 - q3) + 1.8017e-5cos(q3 + q4)
-            - 6.61804e-11cos(q3 + q5) - 6.61804e-11cos(q3 - q5) - 1.80171e-5cos(q3 - q4)
-            + 2.45248cos(q2 + q3 + q4) - 9.0085e-6cos(q2 + q3 + q5) - 9.0085e-6cos(q2 + q3 - q5)
-            - 2.4525cos(q2 + q3 - q4) - 9.0085e-6cos(q2 + q4 + q5) + 9.00857e-6cos(q2 + q4 - q5)
-            + 9.00857e-6cos(q2 - q4 + q5) - 9.0085e-6cos(q2 - q4 - q5) + 2.45252cos(q2 - q3 + q4)
-            + 9.00857e-6cos(q2 - q3 + q5) + 9.00857e-6cos(q2 - q3 - q5) - 2.4525cos(q2 - q3 - q4)
-            + 3.309e-11cos(q3 + q4 + q5) - 3.30902e-11cos(q3 + q4 - q5)
-            + 3.30904e-11cos(q3 - q4 + q5) - 3.30902e-11cos(q3 - q4 - q5)
-            + 4.50422e-6cos(q2 + q3 + q4 + q5) - 4.50425e-6cos(q2 + q3 + q4 - q5)
-            + 4.50428e-6cos(q2 + q3 - q4 + q5) - 4.50425e-6cos(q2 + q3 - q4 - q5)
-            + 4.50428e-6cos(q2 - q3 + q4 + q5) - 4.50432e-6cos(q2 - q3 + q4 - q5)
-            + 4.50428e-6cos(q2 - q3 - q4 + q5) - 4.50425e-6cos(q2 - q3 - q4 - q5)
+      g_x = 2.4525sin(q2 + q3 + q5) - 2.4525sin(q2 + q3 - q5) + 2.4525sin(q2 + q4 + q5)
+            + 2.4525sin(q2 + q4 - q5) - 2.4525sin(q2 - q4 + q5) - 2.4525sin(q2 - q4 - q5)
+            - 2.4525sin(q2 - q3 + q5) + 2.4525sin(q2 - q3 - q5) - 1.22625sin(q2 + q3 + q4 + q5)
+            - 1.22625sin(q2 + q3 + q4 - q5) - 1.22625sin(q2 + q3 - q4 + q5)
+            - 1.22625sin(q2 + q3 - q4 - q5) - 1.22625sin(q2 - q3 + q4 + q5)
+            - 1.22625sin(q2 - q3 + q4 - q5) - 1.22625sin(q2 - q3 - q4 + q5)
+            - 1.22625sin(q2 - q3 - q4 - q5)
+      g_y = -4.905cos(q2 + q4) - 4.905cos(q2 - q4) + 2.4525cos(q2 + q3 + q4)
+            - 2.4525cos(q2 + q3 - q4) + 2.4525cos(q2 - q3 + q4) - 2.4525cos(q2 - q3 - q4)
     s* = s*_5, the first moment of links 6 and 7 about the origin of frame 5 (Eq. 3):
-      s*_x = 0.0986342cos(q6) - 0.0580569sin(q6) + 5.75448e-4sin(q6 + q7) - 5.75452e-4sin(q6 - q7)
-      s*_y = 0.0580569cos(q6) + 0.0986342sin(q6) - 5.75448e-4cos(q6 + q7) + 5.75452e-4cos(q6 - q7)
+      s*_x = 0.0986342cos(q6) - 0.0580569sin(q6) + 5.7545e-4sin(q6 + q7) - 5.7545e-4sin(q6 - q7)
+      s*_y = 0.0580569cos(q6) + 0.0986342sin(q6) - 5.7545e-4cos(q6 + q7) + 5.7545e-4cos(q6 - q7)
   ∇θ̂_6:
     ∂θ̂_6/∂q1 = 0
     ∂θ̂_6/∂q2 = (∂u1/∂q2·u2 - ∂u2/∂q2·u1) / (u1² + u2²)
@@ -411,11 +317,38 @@ Joint 6
 
 Joint 7
   θ̂_7 = Atan2[u1, u2]
-    u1 = u_7,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 228 terms expanded)
-    u2 = u_7,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 228 terms expanded)
+    u1 = u_7,1 = g_x·s*_y - g_y·s*_x  (Eq. 4; 120 terms expanded)
+    u2 = u_7,2 = -(g_x·s*_x + g_y·s*_y)  (Eq. 5; 120 terms expanded)
     g, the upward gravity vector in frame 6:
-      g_x: 78 terms in q2, q3, q4, q5, q6, not written out
-      g_y: 104 terms in q2, q3, q4, q5, q6, not written out
+      g_x = -2.4525sin(q2 + q4 + q6) + 2.4525sin(q2 + q4 - q6) - 2.4525sin(q2 - q4 + q6)
+            + 2.4525sin(q2 - q4 - q6) + 1.22625sin(q2 + q3 + q4 + q6)
+            - 1.22625sin(q2 + q3 + q4 - q6) + 1.22625sin(q2 + q3 + q5 + q6)
+            + 1.22625sin(q2 + q3 + q5 - q6) - 1.22625sin(q2 + q3 - q5 + q6)
+            - 1.22625sin(q2 + q3 - q5 - q6) - 1.22625sin(q2 + q3 - q4 + q6)
+            + 1.22625sin(q2 + q3 - q4 - q6) + 1.22625sin(q2 + q4 + q5 + q6)
+            + 1.22625sin(q2 + q4 + q5 - q6) + 1.22625sin(q2 + q4 - q5 + q6)
+            + 1.22625sin(q2 + q4 - q5 - q6) - 1.22625sin(q2 - q4 + q5 + q6)
+            - 1.22625sin(q2 - q4 + q5 - q6) - 1.22625sin(q2 - q4 - q5 + q6)
+            - 1.22625sin(q2 - q4 - q5 - q6) + 1.22625sin(q2 - q3 + q4 + q6)
+            - 1.22625sin(q2 - q3 + q4 - q6) - 1.22625sin(q2 - q3 + q5 + q6)
+            - 1.22625sin(q2 - q3 + q5 - q6) + 1.22625sin(q2 - q3 - q5 + q6)
+            + 1.22625sin(q2 - q3 - q5 - q6) - 1.22625sin(q2 - q3 - q4 + q6)
+            + 1.22625sin(q2 - q3 - q4 - q6) - 0.613125sin(q2 + q3 + q4 + q5 + q6)
+            - 0.613125sin(q2 + q3 + q4 + q5 - q6) - 0.613125sin(q2 + q3 + q4 - q5 + q6)
+            - 0.613125sin(q2 + q3 + q4 - q5 - q6) - 0.613125sin(q2 + q3 - q4 + q5 + q6)
+            - 0.613125sin(q2 + q3 - q4 + q5 - q6) - 0.613125sin(q2 + q3 - q4 - q5 + q6)
+            - 0.613125sin(q2 + q3 - q4 - q5 - q6) - 0.613125sin(q2 - q3 + q4 + q5 + q6)
+            - 0.613125sin(q2 - q3 + q4 + q5 - q6) - 0.613125sin(q2 - q3 + q4 - q5 + q6)
+            - 0.613125sin(q2 - q3 + q4 - q5 - q6) - 0.613125sin(q2 - q3 - q4 + q5 + q6)
+            - 0.613125sin(q2 - q3 - q4 + q5 - q6) - 0.613125sin(q2 - q3 - q4 - q5 + q6)
+            - 0.613125sin(q2 - q3 - q4 - q5 - q6)
+      g_y = 2.4525cos(q2 + q3 + q5) + 2.4525cos(q2 + q3 - q5) + 2.4525cos(q2 + q4 + q5)
+            - 2.4525cos(q2 + q4 - q5) - 2.4525cos(q2 - q4 + q5) + 2.4525cos(q2 - q4 - q5)
+            - 2.4525cos(q2 - q3 + q5) - 2.4525cos(q2 - q3 - q5) - 1.22625cos(q2 + q3 + q4 + q5)
+            + 1.22625cos(q2 + q3 + q4 - q5) - 1.22625cos(q2 + q3 - q4 + q5)
+            + 1.22625cos(q2 + q3 - q4 - q5) - 1.22625cos(q2 - q3 + q4 + q5)
+            + 1.22625cos(q2 - q3 + q4 - q5) - 1.22625cos(q2 - q3 - q4 + q5)
+            + 1.22625cos(q2 - q3 - q4 - q5)
     s* = s*_6, the first moment of link 7 about the origin of frame 6 (Eq. 3):
       s*_x = 0.0011509sin(q7)
       s*_y = -0.0011509cos(q7)
@@ -440,7 +373,7 @@ Joint 7
         [
             [None, None, None, None, None, None, None],
             [Some(0.0), Some(-1.0), None, None, None, None, None],
-            [Some(0.0), None, Some(-1.0), None, None, None, None],
+            [Some(0.0), Some(0.0), Some(-1.0), None, None, None, None],
             [Some(0.0), None, None, Some(-1.0), None, None, None],
             [Some(0.0), None, None, None, Some(-1.0), None, None],
             [Some(0.0), None, None, None, None, Some(-1.0), None],
@@ -450,901 +383,460 @@ Joint 7
     /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: &[f64; 7] = &(*q).into();
-        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let q: [f64; 7] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-        let t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-        let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 0.000003673205103346574 * t68d4ef;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let t7bc581 = t26ace8 * c3 + 0.00020559000000000002 - t381678 * s3;
-        let t83cabd = t26ace8 * s3 + t381678 * c3 + 0.016217342175020643;
-        let t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 0.000003673205103346574 * te48228;
-        let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
-        let t476d0a = t7bc581 * c2 - t88e0ab * s2 - 0.00023820000000000002;
-        let t61d365 = t7bc581 * s2 + t88e0ab * c2 + 0.014684902912330502;
-        let t610fdd = 0.9999999999932537 * t83cabd + 0.03459860394089373
-            - 0.000003673205103346574 * t0af84d;
-        let t010d04 = 0.9999999999932537 * t610fdd - 0.000003673205103346574 * t61d365;
-        let s_star_0_x = t476d0a * c1 - t010d04 * s1;
-        let s_star_0_y = t476d0a * s1 + t010d04 * c1;
-        let s_star_0_z = -0.9999999999932537 * t61d365
-            - 0.000003673205103346574 * t610fdd;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+        let t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+        let tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
+        let te3a21e = t7b09b5 * s4 + 1.0192914979999999 - t8f1e53 * c4;
+        let t3a3393 = tc4860d * c2 + te3a21e * s2 - 0.00023820000000000002;
+        let t247092 = tbaaa43 * s3 + 0.050812125 - t7c7ac4 * c3;
+        let s_star_0_x = t3a3393 * c1 - t247092 * s1;
+        let s_star_0_y = t3a3393 * s1 + t247092 * c1;
+        let t4baf20 = tc4860d * s2 + 0.014685030000000002 - te3a21e * c2;
         let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
-            + s_star_0_z * s_star_0_z;
+            + t4baf20 * t4baf20;
         ::swingarm::Terms {
             u1: 0.0 * 19.62,
             u2: 0.0 * 19.62,
             scale: ::swingarm::math::sqrt(s_star_0_norm2) * 19.62,
         }
     }
-    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
-    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
-    /// (both triangles); every entry is written once. The state says whether it is regular;
-    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
-    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
-    pub fn value_joint_1_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            return ::swingarm::SwingState::Invalid;
-        }
-        let _ = q;
-        let states = [::swingarm::SwingState::AxisAligned];
-        theta[0] = 0.0;
-        let [state] = states;
-        state
-    }
-    /// Joint 1's swing angle (value only): [`Self::value_joint_1_into`] as a `Swing`.
+    /// Joint 1's swing angle (value only).
     pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let mut theta = [0.0];
-        let state = Self::value_joint_1_into(&(*q).into(), &mut theta);
-        ::swingarm::Swing::<()>::from_flat(state, theta)
-    }
-    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
-    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn gradient_joint_1_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let _ = q;
-        let states = [::swingarm::SwingState::AxisAligned];
-        theta[0] = 0.0;
-        ::swingarm::math::clear(gradient, 0, 7);
-        let [state] = states;
-        state
+        ::swingarm::Swing::AxisAligned
     }
-    /// Joint 1's swing angle (with its gradient): [`Self::gradient_joint_1_into`] as a
-    /// `Swing`.
+    /// Joint 1's swing angle (with its gradient).
     pub fn gradient_joint_1(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
-        let state = Self::gradient_joint_1_into(&(*q).into(), &mut theta, &mut gradient);
-        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
-    }
-    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
-    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn hessian_joint_1_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-        hessian: &mut [f64; 49],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            *hessian = [0.0; 49];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let _ = q;
-        let states = [::swingarm::SwingState::AxisAligned];
-        theta[0] = 0.0;
-        ::swingarm::math::clear(gradient, 0, 7);
-        ::swingarm::math::clear(hessian, 0, 49);
-        let [state] = states;
-        state
+        ::swingarm::Swing::AxisAligned
     }
-    /// Joint 1's swing angle (with its gradient and Hessian):
-    /// [`Self::hessian_joint_1_into`] as a `Swing`.
+    /// Joint 1's swing angle (with its gradient and Hessian).
     pub fn hessian_joint_1(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
-        let state = Self::hessian_joint_1_into(
-            &(*q).into(),
-            &mut theta,
-            &mut gradient,
-            &mut hessian,
-        );
-        ::swingarm::Swing::<
-            ::swingarm::Derivatives<7>,
-        >::from_flat(state, theta, &gradient, &hessian)
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
+        }
+        ::swingarm::Swing::AxisAligned
     }
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: &[f64; 7] = &(*q).into();
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let q: [f64; 7] = (*q).into();
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-        let t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-        let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 0.000003673205103346574 * t68d4ef;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let t7bc581 = t26ace8 * c3 + 0.00020559000000000002 - t381678 * s3;
-        let t83cabd = t26ace8 * s3 + t381678 * c3 + 0.016217342175020643;
-        let t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 0.000003673205103346574 * te48228;
-        let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
-        let s_star_1_x = t7bc581 * c2 - t88e0ab * s2;
-        let u1_j2 = 0.9999999999932537 * s_star_1_x;
-        let s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-        let u2_j2 = 0.9999999999932537 * s_star_1_y;
-        let s_star_1_z = 0.9999999999932537 * t83cabd
-            - 0.000003673205103346574 * t0af84d;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+        let t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+        let tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
+        let te3a21e = t7b09b5 * s4 + 1.0192914979999999 - t8f1e53 * c4;
+        let u1_j2 = tc4860d * c2 + te3a21e * s2;
+        let u2_j2 = tc4860d * s2 - te3a21e * c2;
+        let s_star_1_z = tbaaa43 * s3 + 0.016213575 - t7c7ac4 * c3;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
         ::swingarm::Terms {
             u1: u1_j2 * 19.62,
             u2: u2_j2 * 19.62,
             scale: ::swingarm::math::sqrt(s_star_1_norm2) * 19.62,
         }
     }
-    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
-    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
-    /// (both triangles); every entry is written once. The state says whether it is regular;
-    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
-    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
-    pub fn value_joint_2_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            return ::swingarm::SwingState::Invalid;
-        }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let s_star_6_x = 0.00057545 * s7;
-        let t993d1c = s_star_6_x + 0.04931712499999999;
-        let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-        let t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-        let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 0.000003673205103346574 * t68d4ef;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let t7bc581 = t26ace8 * c3 + 0.00020559000000000002 - t381678 * s3;
-        let t83cabd = t26ace8 * s3 + t381678 * c3 + 0.016217342175020643;
-        let t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 0.000003673205103346574 * te48228;
-        let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
-        let s_star_1_x = t7bc581 * c2 - t88e0ab * s2;
-        let u1_j2 = 0.9999999999932537 * s_star_1_x;
-        let s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-        let u2_j2 = 0.9999999999932537 * s_star_1_y;
-        let s_star_1_z = 0.9999999999932537 * t83cabd
-            - 0.000003673205103346574 * t0af84d;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
-            states[0] = state;
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
-        let [state] = states;
-        state
-    }
-    /// Joint 2's swing angle (value only): [`Self::value_joint_2_into`] as a `Swing`.
+    /// Joint 2's swing angle (value only).
     pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let mut theta = [0.0];
-        let state = Self::value_joint_2_into(&(*q).into(), &mut theta);
-        ::swingarm::Swing::<()>::from_flat(state, theta)
-    }
-    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
-    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn gradient_joint_2_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t412bdc = -t983ed4;
-        let s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let t00481b = t993d1c * s6;
-        let tc82ca1 = t00481b + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let t6d873b = s_star_4_x + 0.16994019649999997;
-        let t96d9bb = t02de1f * c5;
-        let t409128 = t738028 * s5 + t96d9bb + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-        let t26ace8 = s_star_3_x + 0.15740514;
-        let tafbc6b = t2d0837 * c4;
-        let t5cd4fa = t6d873b * s4 + tafbc6b - 0.006290997890603754;
-        let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 0.000003673205103346574 * t68d4ef;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let tf4b02b = -s3;
-        let s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-        let t7bc581 = s_star_2_x + 0.00020559000000000002;
-        let tc36bf3 = t381678 * c3;
-        let t83cabd = t26ace8 * s3 + tc36bf3 + 0.016217342175020643;
-        let t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 0.000003673205103346574 * te48228;
-        let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
-        let t752b98 = -s2;
-        let s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-        let s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-        let u1_j2 = 0.9999999999932537 * s_star_1_x;
-        let u2_j2 = 0.9999999999932537 * s_star_1_y;
-        let s_star_1_z = 0.9999999999932537 * t83cabd
-            - 0.000003673205103346574 * t0af84d;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let s_star_1_inverse = 1.0
-                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
-                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
-                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
-                let t118324 = t26ace8 * tf4b02b - tc36bf3;
-                let ds_star_1_x_q3 = c2 * t118324
-                    + 0.000003673205103346574 * s_star_2_x * s2;
-                let ds_star_1_y_q3 = s2 * t118324
-                    - 0.000003673205103346574 * s_star_2_x * c2;
-                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
-                    - s_star_1_xn * ds_star_1_y_q3;
-                gradient[2] = dtheta_j2_q3;
-                let tf00c71 = t6d873b * tbb04d9 - tafbc6b;
-                let ds_star_2_x_q4 = c3 * tf00c71
-                    + 0.000003673205103346574 * s_star_3_x * s3;
-                let ds_star_2_y_q4 = s3 * tf00c71
-                    - 0.000003673205103346574 * s_star_3_x * c3;
-                let t2d6f82 = -0.000003673205103346574 * ds_star_2_y_q4
-                    - 0.9999999999865075 * s_star_3_x;
-                let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
-                    - s_star_1_xn * ds_star_1_y_q4;
-                gradient[3] = dtheta_j2_q4;
-                let tebffb4 = t738028 * tfdaace - t96d9bb;
-                let ds_star_3_x_q5 = c4 * tebffb4
-                    + 0.000003673205103346574 * s_star_4_x * s4;
-                let ds_star_3_y_q5 = s4 * tebffb4
-                    - 0.000003673205103346574 * s_star_4_x * c4;
-                let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-                    - 0.9999999999865075 * s_star_4_x;
-                let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-                let t7d4065 = -0.000003673205103346574 * ds_star_2_y_q5
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q5
-                            - 0.0000036732051033217936 * s_star_4_x);
-                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-                let ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
-                    - s_star_1_xn * ds_star_1_y_q5;
-                gradient[4] = dtheta_j2_q5;
-                let t370950 = c6 * t412bdc - t00481b;
-                let ds_star_4_x_q6 = c5 * t370950
-                    + 0.000003673205103346574 * s_star_5_x * s5;
-                let ds_star_4_y_q6 = s5 * t370950
-                    - 0.000003673205103346574 * s_star_5_x * c5;
-                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-                    - 0.9999999999865075 * s_star_5_x;
-                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-                let t367555 = 0.9999999999932537 * ds_star_4_y_q6
-                    - 0.0000036732051033217936 * s_star_5_x;
-                let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-                    - 0.9999999999932537 * t367555;
-                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-                let ta7571f = -0.000003673205103346574 * ds_star_2_y_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q6
-                            - 0.000003673205103346574 * t367555);
-                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
-                    - s_star_1_xn * ds_star_1_y_q6;
-                gradient[5] = dtheta_j2_q6;
-                let ta5379b = 0.00057545 * c7;
-                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-                let t522fde = 0.0005754499999922358 * s7
-                    - 0.000003673205103346574 * ds_star_5_y_q7;
-                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-                let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-                    + 0.0000000021137458767065265 * s7;
-                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-                    - 0.9999999999932537 * t1a6990;
-                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-                let t67b25a = 0.9999999999932537 * ds_star_4_y_q7
-                    - 0.000003673205103346574 * t1a6990;
-                let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-                    - 0.9999999999932537 * t67b25a;
-                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-                let ta642dc = -0.000003673205103346574 * ds_star_2_y_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q7
-                            - 0.000003673205103346574 * t67b25a);
-                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-                let ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
-                    - s_star_1_xn * ds_star_1_y_q7;
-                gradient[6] = dtheta_j2_q7;
-                gradient[0] = 0.0;
-                gradient[1] = -1.0;
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
-        let [state] = states;
-        state
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+        let t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+        let tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
+        let te3a21e = t7b09b5 * s4 + 1.0192914979999999 - t8f1e53 * c4;
+        let u1_j2 = tc4860d * c2 + te3a21e * s2;
+        let u2_j2 = tc4860d * s2 - te3a21e * c2;
+        let s_star_1_z = tbaaa43 * s3 + 0.016213575 - t7c7ac4 * c3;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        ::swingarm::Swing::from_terms(::swingarm::Terms {
+            u1: u1_j2,
+            u2: u2_j2,
+            scale: ::swingarm::math::sqrt(s_star_1_norm2),
+        })
     }
-    /// Joint 2's swing angle (with its gradient): [`Self::gradient_joint_2_into`] as a
-    /// `Swing`.
+    /// Joint 2's swing angle (with its gradient).
     pub fn gradient_joint_2(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
-        let state = Self::gradient_joint_2_into(&(*q).into(), &mut theta, &mut gradient);
-        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
-    }
-    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
-    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn hessian_joint_2_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-        hessian: &mut [f64; 49],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            *hessian = [0.0; 49];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let t854e7d = s_star_5_x - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t412bdc = -t983ed4;
-        let s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let t6d873b = s_star_4_x + 0.16994019649999997;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-        let t26ace8 = s_star_3_x + 0.15740514;
-        let t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-        let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 0.000003673205103346574 * t68d4ef;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let tf4b02b = -s3;
-        let s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-        let t7bc581 = s_star_2_x + 0.00020559000000000002;
-        let t83cabd = t26ace8 * s3 + t381678 * c3 + 0.016217342175020643;
-        let t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 0.000003673205103346574 * te48228;
-        let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
-        let t752b98 = -s2;
-        let s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-        let s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-        let u1_j2 = 0.9999999999932537 * s_star_1_x;
-        let u2_j2 = 0.9999999999932537 * s_star_1_y;
-        let s_star_1_z = 0.9999999999932537 * t83cabd
-            - 0.000003673205103346574 * t0af84d;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let s_star_1_inverse = 1.0
-                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
-                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
-                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
-                let t923469 = -c3;
-                let t118324 = t26ace8 * tf4b02b + t381678 * t923469;
-                let t84eb0f = 0.000003673205103346574 * s2;
-                let ds_star_1_x_q3 = c2 * t118324 + s_star_2_x * t84eb0f;
-                let tb25378 = -0.000003673205103346574 * c2;
-                let ds_star_1_y_q3 = s2 * t118324 + s_star_2_x * tb25378;
-                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
-                    - s_star_1_xn * ds_star_1_y_q3;
-                gradient[2] = dtheta_j2_q3;
-                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
-                    + s_star_1_yn * ds_star_1_y_q3;
-                let t2a3c33 = -c4;
-                let tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-                let tec24ac = 0.000003673205103346574 * s3;
-                let ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
-                let t3196bb = -0.000003673205103346574 * c3;
-                let ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
-                let t2d6f82 = -0.000003673205103346574 * ds_star_2_y_q4
-                    - 0.9999999999865075 * s_star_3_x;
-                let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
-                    - s_star_1_xn * ds_star_1_y_q4;
-                gradient[3] = dtheta_j2_q4;
-                let dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
-                    + s_star_1_yn * ds_star_1_y_q4;
-                let t1023df = -c5;
-                let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-                let t5eea71 = 0.000003673205103346574 * s4;
-                let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-                let t8e99ed = -0.000003673205103346574 * c4;
-                let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-                let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-                    - 0.9999999999865075 * s_star_4_x;
-                let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-                let t7d4065 = -0.000003673205103346574 * ds_star_2_y_q5
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q5
-                            - 0.0000036732051033217936 * s_star_4_x);
-                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-                let ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
-                    - s_star_1_xn * ds_star_1_y_q5;
-                gradient[4] = dtheta_j2_q5;
-                let dln_s_star_1_q5 = s_star_1_xn * ds_star_1_x_q5
-                    + s_star_1_yn * ds_star_1_y_q5;
-                let t21c74c = -t993d1c;
-                let t370950 = s6 * t21c74c + c6 * t412bdc;
-                let tb742ab = 0.000003673205103346574 * s5;
-                let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-                let tf1eeee = -0.000003673205103346574 * c5;
-                let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-                    - 0.9999999999865075 * s_star_5_x;
-                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-                let t367555 = 0.9999999999932537 * ds_star_4_y_q6
-                    - 0.0000036732051033217936 * s_star_5_x;
-                let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-                    - 0.9999999999932537 * t367555;
-                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-                let ta7571f = -0.000003673205103346574 * ds_star_2_y_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q6
-                            - 0.000003673205103346574 * t367555);
-                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
-                    - s_star_1_xn * ds_star_1_y_q6;
-                gradient[5] = dtheta_j2_q6;
-                let dln_s_star_1_q6 = s_star_1_xn * ds_star_1_x_q6
-                    + s_star_1_yn * ds_star_1_y_q6;
-                let t800523 = c7 * c6;
-                let t8c5ac8 = s7 * s6;
-                let ds_star_5_x_q7 = 0.00057545 * t800523
-                    + 0.000000002113745876720786 * t8c5ac8;
-                let t32a4a4 = c7 * s6;
-                let t9c470f = s7 * c6;
-                let ds_star_5_y_q7 = 0.00057545 * t32a4a4
-                    - 0.000000002113745876720786 * t9c470f;
-                let t522fde = 0.0005754499999922358 * s7
-                    - 0.000003673205103346574 * ds_star_5_y_q7;
-                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-                let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-                    + 0.0000000021137458767065265 * s7;
-                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-                    - 0.9999999999932537 * t1a6990;
-                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-                let t67b25a = 0.9999999999932537 * ds_star_4_y_q7
-                    - 0.000003673205103346574 * t1a6990;
-                let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-                    - 0.9999999999932537 * t67b25a;
-                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-                let ta642dc = -0.000003673205103346574 * ds_star_2_y_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q7
-                            - 0.000003673205103346574 * t67b25a);
-                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-                let ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
-                    - s_star_1_xn * ds_star_1_y_q7;
-                gradient[6] = dtheta_j2_q7;
-                let dln_s_star_1_q7 = s_star_1_xn * ds_star_1_x_q7
-                    + s_star_1_yn * ds_star_1_y_q7;
-                gradient[0] = 0.0;
-                gradient[1] = -1.0;
-                let tdbde99 = t381678 * s3 + t26ace8 * t923469;
-                let d2s_star_1_x_q3_q3 = c2 * tdbde99 + t118324 * t84eb0f;
-                let d2s_star_1_y_q3_q3 = s2 * tdbde99 + t118324 * tb25378;
-                hessian[16] = s_star_1_yn * d2s_star_1_x_q3_q3
-                    - s_star_1_xn * d2s_star_1_y_q3_q3
-                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
-                let t81bbff = tf00c71 * tf4b02b
-                    + 0.000003673205103346574 * s_star_3_x * c3;
-                let d2s_star_1_x_q3_q4 = c2 * t81bbff + ds_star_2_x_q4 * t84eb0f;
-                let d2s_star_1_y_q3_q4 = s2 * t81bbff + ds_star_2_x_q4 * tb25378;
-                let d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
-                    - s_star_1_xn * d2s_star_1_y_q3_q4
-                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
-                hessian[17] = d2theta_j2_q3_q4;
-                hessian[23] = d2theta_j2_q3_q4;
-                let t9096f5 = ds_star_3_x_q5 * tf4b02b + tdade24 * t923469;
-                let d2s_star_1_x_q3_q5 = c2 * t9096f5 + ds_star_2_x_q5 * t84eb0f;
-                let d2s_star_1_y_q3_q5 = s2 * t9096f5 + ds_star_2_x_q5 * tb25378;
-                let d2theta_j2_q3_q5 = s_star_1_yn * d2s_star_1_x_q3_q5
-                    - s_star_1_xn * d2s_star_1_y_q3_q5
-                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
-                hessian[18] = d2theta_j2_q3_q5;
-                hessian[30] = d2theta_j2_q3_q5;
-                let t83024f = ds_star_3_x_q6 * tf4b02b + t192c8b * t923469;
-                let d2s_star_1_x_q3_q6 = c2 * t83024f + ds_star_2_x_q6 * t84eb0f;
-                let d2s_star_1_y_q3_q6 = s2 * t83024f + ds_star_2_x_q6 * tb25378;
-                let d2theta_j2_q3_q6 = s_star_1_yn * d2s_star_1_x_q3_q6
-                    - s_star_1_xn * d2s_star_1_y_q3_q6
-                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
-                hessian[19] = d2theta_j2_q3_q6;
-                hessian[37] = d2theta_j2_q3_q6;
-                let t9dffd0 = ds_star_3_x_q7 * tf4b02b + tf3475b * t923469;
-                let d2s_star_1_x_q3_q7 = c2 * t9dffd0 + ds_star_2_x_q7 * t84eb0f;
-                let d2s_star_1_y_q3_q7 = s2 * t9dffd0 + ds_star_2_x_q7 * tb25378;
-                let d2theta_j2_q3_q7 = s_star_1_yn * d2s_star_1_x_q3_q7
-                    - s_star_1_xn * d2s_star_1_y_q3_q7
-                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
-                hessian[20] = d2theta_j2_q3_q7;
-                hessian[44] = d2theta_j2_q3_q7;
-                let t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
-                let d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
-                let d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
-                let td99cf0 = -0.000003673205103346574 * d2s_star_2_y_q4_q4
-                    - 0.9999999999865075 * tf00c71;
-                let d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4 + td99cf0 * t752b98;
-                let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * td99cf0;
-                hessian[24] = s_star_1_yn * d2s_star_1_x_q4_q4
-                    - s_star_1_xn * d2s_star_1_y_q4_q4
-                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
-                let tc81821 = tebffb4 * tbb04d9
-                    + 0.000003673205103346574 * s_star_4_x * c4;
-                let d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
-                let d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
-                let ta5ebae = -0.000003673205103346574 * d2s_star_2_y_q4_q5
-                    - 0.9999999999865075 * ds_star_3_x_q5;
-                let d2s_star_1_x_q4_q5 = c2 * d2s_star_2_x_q4_q5 + ta5ebae * t752b98;
-                let d2s_star_1_y_q4_q5 = s2 * d2s_star_2_x_q4_q5 + c2 * ta5ebae;
-                let d2theta_j2_q4_q5 = s_star_1_yn * d2s_star_1_x_q4_q5
-                    - s_star_1_xn * d2s_star_1_y_q4_q5
-                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
-                hessian[25] = d2theta_j2_q4_q5;
-                hessian[31] = d2theta_j2_q4_q5;
-                let t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
-                let d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
-                let d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
-                let t0d48ea = -0.000003673205103346574 * d2s_star_2_y_q4_q6
-                    - 0.9999999999865075 * ds_star_3_x_q6;
-                let d2s_star_1_x_q4_q6 = c2 * d2s_star_2_x_q4_q6 + t0d48ea * t752b98;
-                let d2s_star_1_y_q4_q6 = s2 * d2s_star_2_x_q4_q6 + c2 * t0d48ea;
-                let d2theta_j2_q4_q6 = s_star_1_yn * d2s_star_1_x_q4_q6
-                    - s_star_1_xn * d2s_star_1_y_q4_q6
-                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
-                hessian[26] = d2theta_j2_q4_q6;
-                hessian[38] = d2theta_j2_q4_q6;
-                let t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
-                let d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
-                let d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
-                let tfe59eb = -0.000003673205103346574 * d2s_star_2_y_q4_q7
-                    - 0.9999999999865075 * ds_star_3_x_q7;
-                let d2s_star_1_x_q4_q7 = c2 * d2s_star_2_x_q4_q7 + tfe59eb * t752b98;
-                let d2s_star_1_y_q4_q7 = s2 * d2s_star_2_x_q4_q7 + c2 * tfe59eb;
-                let d2theta_j2_q4_q7 = s_star_1_yn * d2s_star_1_x_q4_q7
-                    - s_star_1_xn * d2s_star_1_y_q4_q7
-                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
-                hessian[27] = d2theta_j2_q4_q7;
-                hessian[45] = d2theta_j2_q4_q7;
-                let t928b68 = t02de1f * s5 + t738028 * t1023df;
-                let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-                let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-                let tb3de89 = -0.000003673205103346574 * d2s_star_3_y_q5_q5
-                    - 0.9999999999865075 * tebffb4;
-                let d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
-                let d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
-                let t75c140 = -0.000003673205103346574 * d2s_star_2_y_q5_q5
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q5_q5
-                            - 0.0000036732051033217936 * tebffb4);
-                let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t75c140 * t752b98;
-                let d2s_star_1_y_q5_q5 = s2 * d2s_star_2_x_q5_q5 + c2 * t75c140;
-                hessian[32] = s_star_1_yn * d2s_star_1_x_q5_q5
-                    - s_star_1_xn * d2s_star_1_y_q5_q5
-                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
-                let ta5b451 = t370950 * tfdaace
-                    + 0.000003673205103346574 * s_star_5_x * c5;
-                let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-                let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-                let td1e323 = -0.000003673205103346574 * d2s_star_3_y_q5_q6
-                    - 0.9999999999865075 * ds_star_4_x_q6;
-                let d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
-                let d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
-                let tc96596 = -0.000003673205103346574 * d2s_star_2_y_q5_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q5_q6
-                            - 0.0000036732051033217936 * ds_star_4_x_q6);
-                let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + tc96596 * t752b98;
-                let d2s_star_1_y_q5_q6 = s2 * d2s_star_2_x_q5_q6 + c2 * tc96596;
-                let d2theta_j2_q5_q6 = s_star_1_yn * d2s_star_1_x_q5_q6
-                    - s_star_1_xn * d2s_star_1_y_q5_q6
-                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
-                hessian[33] = d2theta_j2_q5_q6;
-                hessian[39] = d2theta_j2_q5_q6;
-                let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-                let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-                let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-                let tb430af = -0.000003673205103346574 * d2s_star_3_y_q5_q7
-                    - 0.9999999999865075 * ds_star_4_x_q7;
-                let d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
-                let d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
-                let t882233 = -0.000003673205103346574 * d2s_star_2_y_q5_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q5_q7
-                            - 0.0000036732051033217936 * ds_star_4_x_q7);
-                let d2s_star_1_x_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t882233 * t752b98;
-                let d2s_star_1_y_q5_q7 = s2 * d2s_star_2_x_q5_q7 + c2 * t882233;
-                let d2theta_j2_q5_q7 = s_star_1_yn * d2s_star_1_x_q5_q7
-                    - s_star_1_xn * d2s_star_1_y_q5_q7
-                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
-                hessian[34] = d2theta_j2_q5_q7;
-                hessian[46] = d2theta_j2_q5_q7;
-                let t07a145 = t983ed4 * s6 + c6 * t21c74c;
-                let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-                let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-                let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
-                    - 0.9999999999865075 * t370950;
-                let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-                let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-                let tbbe50d = 0.9999999999932537 * d2s_star_4_y_q6_q6
-                    - 0.0000036732051033217936 * t370950;
-                let tbd41f8 = -0.000003673205103346574 * d2s_star_3_y_q6_q6
-                    - 0.9999999999932537 * tbbe50d;
-                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
-                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
-                let tafa0e4 = -0.000003673205103346574 * d2s_star_2_y_q6_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q6_q6
-                            - 0.000003673205103346574 * tbbe50d);
-                let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + tafa0e4 * t752b98;
-                let d2s_star_1_y_q6_q6 = s2 * d2s_star_2_x_q6_q6 + c2 * tafa0e4;
-                hessian[40] = s_star_1_yn * d2s_star_1_x_q6_q6
-                    - s_star_1_xn * d2s_star_1_y_q6_q6
-                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
-                let t0de70b = 0.000000002113745876720786 * t9c470f
-                    - 0.00057545 * t32a4a4;
-                let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-                let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-                let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
-                    - 0.9999999999865075 * ds_star_5_x_q7;
-                let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-                let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-                let t9c32e3 = 0.9999999999932537 * d2s_star_4_y_q6_q7
-                    - 0.0000036732051033217936 * ds_star_5_x_q7;
-                let tdfdef0 = -0.000003673205103346574 * d2s_star_3_y_q6_q7
-                    - 0.9999999999932537 * t9c32e3;
-                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
-                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
-                let t635bb0 = -0.000003673205103346574 * d2s_star_2_y_q6_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q6_q7
-                            - 0.000003673205103346574 * t9c32e3);
-                let d2s_star_1_x_q6_q7 = c2 * d2s_star_2_x_q6_q7 + t635bb0 * t752b98;
-                let d2s_star_1_y_q6_q7 = s2 * d2s_star_2_x_q6_q7 + c2 * t635bb0;
-                let d2theta_j2_q6_q7 = s_star_1_yn * d2s_star_1_x_q6_q7
-                    - s_star_1_xn * d2s_star_1_y_q6_q7
-                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
-                hessian[41] = d2theta_j2_q6_q7;
-                hessian[47] = d2theta_j2_q6_q7;
-                let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
-                    - 0.00057545 * t9c470f;
-                let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
-                    - 0.000000002113745876720786 * t800523;
-                let t0b80e9 = 0.0005754499999922358 * c7
-                    - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
-                let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-                let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-                let t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7
-                    + 0.0000000021137458767065265 * c7;
-                let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
-                    - 0.9999999999932537 * t8bce76;
-                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-                let tc80f62 = 0.9999999999932537 * d2s_star_4_y_q7_q7
-                    - 0.000003673205103346574 * t8bce76;
-                let t5da11d = -0.000003673205103346574 * d2s_star_3_y_q7_q7
-                    - 0.9999999999932537 * tc80f62;
-                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
-                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
-                let ta516c0 = -0.000003673205103346574 * d2s_star_2_y_q7_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q7_q7
-                            - 0.000003673205103346574 * tc80f62);
-                let d2s_star_1_x_q7_q7 = c2 * d2s_star_2_x_q7_q7 + ta516c0 * t752b98;
-                let d2s_star_1_y_q7_q7 = s2 * d2s_star_2_x_q7_q7 + c2 * ta516c0;
-                hessian[48] = s_star_1_yn * d2s_star_1_x_q7_q7
-                    - s_star_1_xn * d2s_star_1_y_q7_q7
-                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
-                ::swingarm::math::clear(hessian, 0, 16);
-                ::swingarm::math::clear(hessian, 21, 2);
-                ::swingarm::math::clear(hessian, 28, 2);
-                ::swingarm::math::clear(hessian, 35, 2);
-                ::swingarm::math::clear(hessian, 42, 2);
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-                ::swingarm::math::clear(hessian, 0, 49);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
-        let [state] = states;
-        state
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
+        let t7b09b5 = s_star_4_x + 0.16994019649999997;
+        let t00481b = t993d1c * s6;
+        let t8f1e53 = t00481b + 0.02902845 * c6 + 0.5649005625;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let tbaaa43 = s_star_3_x + 0.15740514;
+        let tebaa11 = t854e7d * s5;
+        let td75e2c = t782617 * c5;
+        let t7c7ac4 = tebaa11 + 0.030537064500000002 - td75e2c;
+        let tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
+        let t57c8f3 = t7b09b5 * s4;
+        let t2a3c33 = -c4;
+        let te3a21e = t57c8f3 + t8f1e53 * t2a3c33 + 1.0192914979999999;
+        let u1_j2 = tc4860d * c2 + te3a21e * s2;
+        let td7d561 = -c2;
+        let u2_j2 = tc4860d * s2 + te3a21e * td7d561;
+        let tabf096 = tbaaa43 * s3;
+        let ta0f3a0 = t7c7ac4 * c3;
+        let s_star_1_z = tabf096 + 0.016213575 - ta0f3a0;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let t779793 = ta0f3a0 - tabf096;
+        let du1_j2_q3 = c2 * t779793;
+        let du2_j2_q3 = s2 * t779793;
+        let t9b8ad8 = c3 * (t8f1e53 * c4 - t57c8f3);
+        let du1_j2_q4 = c2 * t9b8ad8 + s_star_3_x * s2;
+        let du2_j3_q4 = s2 * t9b8ad8;
+        let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+        let t35bfe0 = td75e2c - tebaa11;
+        let ds_star_2_x_q5 = c4 * c3 * t35bfe0 + s_star_4_x * s3;
+        let t9d0eb8 = s4 * t35bfe0;
+        let du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * t9d0eb8;
+        let du2_j3_q5 = s2 * ds_star_2_x_q5;
+        let du2_j2_q5 = du2_j3_q5 + td7d561 * t9d0eb8;
+        let t44497b = -t00481b - 0.02902845 * c6;
+        let t6f2255 = c5 * t44497b;
+        let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * s3 * t44497b;
+        let ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
+        let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+        let du2_j3_q6 = s2 * ds_star_2_x_q6;
+        let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+        let ta5379b = 0.00057545 * c7;
+        let tb5f853 = c6 * ta5379b;
+        let ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
+        let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
+        let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+        let du2_j3_q7 = s2 * ds_star_2_x_q7;
+        let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+        ::swingarm::Swing::from_partials(
+            ::swingarm::Terms {
+                u1: u1_j2,
+                u2: u2_j2,
+                scale: ::swingarm::math::sqrt(s_star_1_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, du1_j2_q7],
+                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, du2_j2_q7],
+            },
+            &Self::KNOWN_GRADIENT[1],
+        )
     }
-    /// Joint 2's swing angle (with its gradient and Hessian):
-    /// [`Self::hessian_joint_2_into`] as a `Swing`.
+    /// Joint 2's swing angle (with its gradient and Hessian).
     pub fn hessian_joint_2(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
-        let state = Self::hessian_joint_2_into(
-            &(*q).into(),
-            &mut theta,
-            &mut gradient,
-            &mut hessian,
-        );
-        ::swingarm::Swing::<
-            ::swingarm::Derivatives<7>,
-        >::from_flat(state, theta, &gradient, &hessian)
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
+        }
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let s_star_6_x = 0.00057545 * s7;
+        let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let t854e7d = s_star_5_x - 0.00021124800000000003;
+        let s_star_6_y = -0.00057545 * c7;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
+        let t7b09b5 = s_star_4_x + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let tbaaa43 = s_star_3_x + 0.15740514;
+        let t3dfed3 = -t782617;
+        let t7c7ac4 = t854e7d * s5 + c5 * t3dfed3 + 0.030537064500000002;
+        let tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
+        let t2a3c33 = -c4;
+        let te3a21e = t7b09b5 * s4 + t8f1e53 * t2a3c33 + 1.0192914979999999;
+        let u1_j2 = tc4860d * c2 + te3a21e * s2;
+        let td7d561 = -c2;
+        let u2_j2 = tc4860d * s2 + te3a21e * td7d561;
+        let t923469 = -c3;
+        let s_star_1_z = tbaaa43 * s3 + t7c7ac4 * t923469 + 0.016213575;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let tf4b02b = -s3;
+        let t779793 = t7c7ac4 * c3 + tbaaa43 * tf4b02b;
+        let du1_j2_q3 = c2 * t779793;
+        let du2_j2_q3 = s2 * t779793;
+        let tbb04d9 = -s4;
+        let t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
+        let t5bdf83 = c3 * c2;
+        let du1_j2_q4 = t9230a3 * t5bdf83 + s_star_3_x * s2;
+        let t3708eb = c3 * s2;
+        let du2_j3_q4 = t9230a3 * t3708eb;
+        let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+        let t5a4b54 = -t854e7d;
+        let t35bfe0 = t782617 * c5 + s5 * t5a4b54;
+        let ta0e5b1 = c4 * c3;
+        let ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
+        let t0c4bbe = s4 * s2;
+        let du1_j2_q5 = c2 * ds_star_2_x_q5 + t35bfe0 * t0c4bbe;
+        let du2_j3_q5 = s2 * ds_star_2_x_q5;
+        let t7ce44a = s4 * td7d561;
+        let du2_j2_q5 = du2_j3_q5 + t35bfe0 * t7ce44a;
+        let t21c74c = -t993d1c;
+        let t44497b = s6 * t21c74c - 0.02902845 * c6;
+        let t6f2255 = c5 * t44497b;
+        let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+        let t412d33 = s5 * t44497b;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t412d33;
+        let ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
+        let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+        let du2_j3_q6 = s2 * ds_star_2_x_q6;
+        let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+        let ta5379b = 0.00057545 * c7;
+        let t64d4b7 = c6 * c5;
+        let t0fedbc = -0.00057545 * s7;
+        let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+        let t81ce10 = s6 * s4;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
+        let t620010 = c6 * s5;
+        let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+        let tb406fa = s_star_6_y * s6;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
+        let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+        let du2_j3_q7 = s2 * ds_star_2_x_q7;
+        let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+        let ta464ac = t7c7ac4 * tf4b02b + tbaaa43 * t923469;
+        let d2u1_j2_q3_q3 = c2 * ta464ac;
+        let d2u2_j2_q3_q3 = s2 * ta464ac;
+        let d2u1_j2_q3_q4 = s3 * t9230a3 * td7d561;
+        let t2da708 = s2 * t9230a3;
+        let d2u2_j2_q3_q4 = t2da708 * tf4b02b;
+        let t078935 = s3 * t35bfe0;
+        let tc43cd3 = s_star_4_x * c3 + t078935 * t2a3c33;
+        let d2u1_j2_q3_q5 = c2 * tc43cd3;
+        let d2u2_j2_q3_q5 = s2 * tc43cd3;
+        let t8adbbe = c3 * t412d33 + ds_star_3_x_q6 * tf4b02b;
+        let d2u1_j2_q3_q6 = c2 * t8adbbe;
+        let d2u2_j2_q3_q6 = s2 * t8adbbe;
+        let t1043de = c3 * ds_star_4_y_q7 + ds_star_3_x_q7 * tf4b02b;
+        let d2u1_j2_q3_q7 = c2 * t1043de;
+        let d2u2_j2_q3_q7 = s2 * t1043de;
+        let tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
+        let d2u1_j2_q4_q4 = tc4e772 * t5bdf83 + t2da708;
+        let d2u2_j3_q4_q4 = tc4e772 * t3708eb;
+        let d2u2_j2_q4_q4 = t9230a3 * td7d561 + d2u2_j3_q4_q4;
+        let t5f9b77 = c4 * t35bfe0;
+        let d2u1_j2_q4_q5 = c3 * t35bfe0 * t7ce44a + s2 * t5f9b77;
+        let d2u2_j3_q4_q5 = t35bfe0 * tbb04d9 * t3708eb;
+        let d2u2_j2_q4_q5 = td7d561 * t5f9b77 + d2u2_j3_q4_q5;
+        let tbd83ab = s_star_5_x * c4 + tbb04d9 * t6f2255;
+        let d2u1_j2_q4_q6 = tbd83ab * t5bdf83 + s2 * ds_star_3_x_q6;
+        let d2u2_j3_q4_q6 = tbd83ab * t3708eb;
+        let d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
+        let td49244 = s6 * c4;
+        let t7a048d = ta5379b * td49244 + ds_star_4_x_q7 * tbb04d9;
+        let d2u1_j2_q4_q7 = t7a048d * t5bdf83 + s2 * ds_star_3_x_q7;
+        let d2u2_j3_q4_q7 = t7a048d * t3708eb;
+        let d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
+        let te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
+        let d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + t078935;
+        let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + te561c4 * t0c4bbe;
+        let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+        let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + te561c4 * t7ce44a;
+        let d2s_star_2_x_q5_q6 = t2a3c33 * c3 * t412d33 + s3 * t6f2255;
+        let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * tbb04d9 * t412d33;
+        let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+        let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * t412d33;
+        let t64479a = c5 * t0fedbc + s_star_6_y * t620010;
+        let d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
+        let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t64479a * t0c4bbe;
+        let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+        let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t64479a * t7ce44a;
+        let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+        let t028cfa = c5 * c4;
+        let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
+        let t8fdf8a = s5 * s3;
+        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
+        let t8b78bc = c5 * s4;
+        let d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
+        let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+        let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+        let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
+        let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
+        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tb406fa * t8fdf8a;
+        let d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + s_star_6_y * c6 * c4;
+        let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+        let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+        let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
+        let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
+        let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
+        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * td49244;
+        let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+        let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+        let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
+        ::swingarm::Swing::from_second_partials(
+            ::swingarm::Terms {
+                u1: u1_j2,
+                u2: u2_j2,
+                scale: ::swingarm::math::sqrt(s_star_1_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, du1_j2_q7],
+                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, du2_j2_q7],
+            },
+            &::swingarm::SecondPartials {
+                u1: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        0.0,
+                        d2u1_j2_q3_q3,
+                        d2u1_j2_q3_q4,
+                        d2u1_j2_q3_q5,
+                        d2u1_j2_q3_q6,
+                        d2u1_j2_q3_q7,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        0.0,
+                        d2u1_j2_q4_q4,
+                        d2u1_j2_q4_q5,
+                        d2u1_j2_q4_q6,
+                        d2u1_j2_q4_q7,
+                    ],
+                    [0.0, 0.0, 0.0, 0.0, d2u1_j2_q5_q5, d2u1_j2_q5_q6, d2u1_j2_q5_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q6_q6, d2u1_j2_q6_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q7_q7],
+                ],
+                u2: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        0.0,
+                        d2u2_j2_q3_q3,
+                        d2u2_j2_q3_q4,
+                        d2u2_j2_q3_q5,
+                        d2u2_j2_q3_q6,
+                        d2u2_j2_q3_q7,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        0.0,
+                        d2u2_j2_q4_q4,
+                        d2u2_j2_q4_q5,
+                        d2u2_j2_q4_q6,
+                        d2u2_j2_q4_q7,
+                    ],
+                    [0.0, 0.0, 0.0, 0.0, d2u2_j2_q5_q5, d2u2_j2_q5_q6, d2u2_j2_q5_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q6_q6, d2u2_j2_q6_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q7_q7],
+                ],
+            },
+            &Self::KNOWN_GRADIENT[1],
+        )
     }
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: &[f64; 7] = &(*q).into();
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let q: [f64; 7] = (*q).into();
+        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-        let t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-        let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 0.000003673205103346574 * t68d4ef;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
-        let t240f38 = -0.9999999999932537 * s2;
-        let s_star_2_x = t26ace8 * c3 - t381678 * s3;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let u1_j3 = s_star_2_y * t240f38 - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
-        let s_star_2_z = 0.9999999999932537 * t5cd4fa
-            - 0.000003673205103346574 * te48228;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+        let t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+        let s_star_2_y = tbaaa43 * s3 - t7c7ac4 * c3;
+        let u1_j3 = -s_star_2_y * s2;
+        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = t7b09b5 * s4 - t8f1e53 * c4 - 0.006291072000000001;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         ::swingarm::Terms {
@@ -1353,561 +845,312 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_2_norm2) * 19.62,
         }
     }
-    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
-    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
-    /// (both triangles); every entry is written once. The state says whether it is regular;
-    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
-    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
-    pub fn value_joint_3_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            return ::swingarm::SwingState::Invalid;
-        }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let s_star_6_x = 0.00057545 * s7;
-        let t993d1c = s_star_6_x + 0.04931712499999999;
-        let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-        let t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-        let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 0.000003673205103346574 * t68d4ef;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
-        let t240f38 = -0.9999999999932537 * s2;
-        let s_star_2_x = t26ace8 * c3 - t381678 * s3;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let u1_j3 = s_star_2_y * t240f38 - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
-        let s_star_2_z = 0.9999999999932537 * t5cd4fa
-            - 0.000003673205103346574 * te48228;
-        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
-            + s_star_2_z * s_star_2_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
-            states[0] = state;
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
-        let [state] = states;
-        state
-    }
-    /// Joint 3's swing angle (value only): [`Self::value_joint_3_into`] as a `Swing`.
+    /// Joint 3's swing angle (value only).
     pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let mut theta = [0.0];
-        let state = Self::value_joint_3_into(&(*q).into(), &mut theta);
-        ::swingarm::Swing::<()>::from_flat(state, theta)
-    }
-    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
-    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn gradient_joint_3_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t412bdc = -t983ed4;
-        let s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let t00481b = t993d1c * s6;
-        let tc82ca1 = t00481b + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let t6d873b = s_star_4_x + 0.16994019649999997;
-        let t96d9bb = t02de1f * c5;
-        let t409128 = t738028 * s5 + t96d9bb + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-        let t26ace8 = s_star_3_x + 0.15740514;
-        let tafbc6b = t2d0837 * c4;
-        let t5cd4fa = t6d873b * s4 + tafbc6b - 0.006290997890603754;
-        let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 0.000003673205103346574 * t68d4ef;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let tf4b02b = -s3;
-        let s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
-        let g_2_x = -0.9999999999932537 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
-        let s_star_2_z = 0.9999999999932537 * t5cd4fa
-            - 0.000003673205103346574 * te48228;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+        let t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+        let s_star_2_y = tbaaa43 * s3 - t7c7ac4 * c3;
+        let u1_j3 = -s_star_2_y * s2;
+        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = t7b09b5 * s4 - t8f1e53 * c4 - 0.006291072000000001;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
-                let g_2_xn = g_2_x * g_2_inverse;
-                let g_2_yn = g_2_y * g_2_inverse;
-                let s_star_2_inverse = 1.0
-                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
-                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
-                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
-                let dg_2_x_q2 = -0.9999999999932537 * c2;
-                let dg_2_y_q2 = -0.0000036732051033217936 * s2;
-                let dtheta_j3_q2 = g_2_xn * dg_2_y_q2 - g_2_yn * dg_2_x_q2;
-                gradient[1] = dtheta_j3_q2;
-                let tf00c71 = t6d873b * tbb04d9 - tafbc6b;
-                let ds_star_2_x_q4 = c3 * tf00c71
-                    + 0.000003673205103346574 * s_star_3_x * s3;
-                let ds_star_2_y_q4 = s3 * tf00c71
-                    - 0.000003673205103346574 * s_star_3_x * c3;
-                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
-                    - s_star_2_xn * ds_star_2_y_q4;
-                gradient[3] = dtheta_j3_q4;
-                let tebffb4 = t738028 * tfdaace - t96d9bb;
-                let ds_star_3_x_q5 = c4 * tebffb4
-                    + 0.000003673205103346574 * s_star_4_x * s4;
-                let ds_star_3_y_q5 = s4 * tebffb4
-                    - 0.000003673205103346574 * s_star_4_x * c4;
-                let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-                    - 0.9999999999865075 * s_star_4_x;
-                let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
-                    - s_star_2_xn * ds_star_2_y_q5;
-                gradient[4] = dtheta_j3_q5;
-                let t370950 = c6 * t412bdc - t00481b;
-                let ds_star_4_x_q6 = c5 * t370950
-                    + 0.000003673205103346574 * s_star_5_x * s5;
-                let ds_star_4_y_q6 = s5 * t370950
-                    - 0.000003673205103346574 * s_star_5_x * c5;
-                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-                    - 0.9999999999865075 * s_star_5_x;
-                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-                let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_4_y_q6
-                            - 0.0000036732051033217936 * s_star_5_x);
-                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
-                    - s_star_2_xn * ds_star_2_y_q6;
-                gradient[5] = dtheta_j3_q6;
-                let ta5379b = 0.00057545 * c7;
-                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-                let t522fde = 0.0005754499999922358 * s7
-                    - 0.000003673205103346574 * ds_star_5_y_q7;
-                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-                let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-                    + 0.0000000021137458767065265 * s7;
-                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-                    - 0.9999999999932537 * t1a6990;
-                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-                let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_4_y_q7
-                            - 0.000003673205103346574 * t1a6990);
-                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
-                    - s_star_2_xn * ds_star_2_y_q7;
-                gradient[6] = dtheta_j3_q7;
-                gradient[0] = 0.0;
-                gradient[2] = -1.0;
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
-        let [state] = states;
-        state
+        ::swingarm::Swing::from_terms(::swingarm::Terms {
+            u1: u1_j3,
+            u2: u2_j3,
+            scale: ::swingarm::math::sqrt(s_star_2_norm2),
+        })
     }
-    /// Joint 3's swing angle (with its gradient): [`Self::gradient_joint_3_into`] as a
-    /// `Swing`.
+    /// Joint 3's swing angle (with its gradient).
     pub fn gradient_joint_3(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
-        let state = Self::gradient_joint_3_into(&(*q).into(), &mut theta, &mut gradient);
-        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
-    }
-    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
-    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn hessian_joint_3_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-        hessian: &mut [f64; 49],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            *hessian = [0.0; 49];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let t854e7d = s_star_5_x - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t412bdc = -t983ed4;
-        let s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let t6d873b = s_star_4_x + 0.16994019649999997;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-        let t26ace8 = s_star_3_x + 0.15740514;
-        let t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-        let te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 0.000003673205103346574 * t68d4ef;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let tf4b02b = -s3;
-        let s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
-        let g_2_x = -0.9999999999932537 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
-        let s_star_2_z = 0.9999999999932537 * t5cd4fa
-            - 0.000003673205103346574 * te48228;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
+        let t7b09b5 = s_star_4_x + 0.16994019649999997;
+        let t00481b = t993d1c * s6;
+        let t8f1e53 = t00481b + 0.02902845 * c6 + 0.5649005625;
+        let tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+        let tebaa11 = t854e7d * s5;
+        let td75e2c = t782617 * c5;
+        let t7c7ac4 = tebaa11 + 0.030537064500000002 - td75e2c;
+        let t923469 = -c3;
+        let s_star_2_y = tbaaa43 * s3 + t7c7ac4 * t923469;
+        let t752b98 = -s2;
+        let u1_j3 = s_star_2_y * t752b98;
+        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+        let u2_j3 = s_star_2_x * s2;
+        let tdd23e4 = t8f1e53 * c4;
+        let t57c8f3 = t7b09b5 * s4;
+        let t9230a3 = tdd23e4 - t57c8f3;
+        let du2_j3_q4 = c3 * s2 * t9230a3;
+        let t5f9b77 = c4 * (td75e2c - tebaa11);
+        let ds_star_2_x_q5 = c3 * t5f9b77 + s_star_4_x * s3;
+        let du2_j3_q5 = s2 * ds_star_2_x_q5;
+        let t44497b = -t00481b - 0.02902845 * c6;
+        let ds_star_3_x_q6 = c5 * c4 * t44497b + s_star_5_x * s4;
+        let t412d33 = s5 * t44497b;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t412d33;
+        let du2_j3_q6 = s2 * ds_star_2_x_q6;
+        let ta5379b = 0.00057545 * c7;
+        let tb5f853 = c6 * ta5379b;
+        let ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
+        let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+        let du2_j3_q7 = s2 * ds_star_2_x_q7;
+        let d2u2_j2_q3_q4 = s3 * t9230a3 * t752b98;
+        let s_star_2_z = t57c8f3 - tdd23e4 - 0.006291072000000001;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
-                let g_2_xn = g_2_x * g_2_inverse;
-                let g_2_yn = g_2_y * g_2_inverse;
-                let s_star_2_inverse = 1.0
-                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
-                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
-                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
-                let dg_2_x_q2 = -0.9999999999932537 * c2;
-                let dg_2_y_q2 = -0.0000036732051033217936 * s2;
-                let dtheta_j3_q2 = g_2_xn * dg_2_y_q2 - g_2_yn * dg_2_x_q2;
-                gradient[1] = dtheta_j3_q2;
-                let dln_g_2_q2 = g_2_xn * dg_2_x_q2 + g_2_yn * dg_2_y_q2;
-                let t2a3c33 = -c4;
-                let tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-                let tec24ac = 0.000003673205103346574 * s3;
-                let ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
-                let t3196bb = -0.000003673205103346574 * c3;
-                let ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
-                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
-                    - s_star_2_xn * ds_star_2_y_q4;
-                gradient[3] = dtheta_j3_q4;
-                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
-                    + s_star_2_yn * ds_star_2_y_q4;
-                let t1023df = -c5;
-                let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-                let t5eea71 = 0.000003673205103346574 * s4;
-                let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-                let t8e99ed = -0.000003673205103346574 * c4;
-                let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-                let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-                    - 0.9999999999865075 * s_star_4_x;
-                let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
-                    - s_star_2_xn * ds_star_2_y_q5;
-                gradient[4] = dtheta_j3_q5;
-                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
-                    + s_star_2_yn * ds_star_2_y_q5;
-                let t21c74c = -t993d1c;
-                let t370950 = s6 * t21c74c + c6 * t412bdc;
-                let tb742ab = 0.000003673205103346574 * s5;
-                let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-                let tf1eeee = -0.000003673205103346574 * c5;
-                let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-                    - 0.9999999999865075 * s_star_5_x;
-                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-                let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_4_y_q6
-                            - 0.0000036732051033217936 * s_star_5_x);
-                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
-                    - s_star_2_xn * ds_star_2_y_q6;
-                gradient[5] = dtheta_j3_q6;
-                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
-                    + s_star_2_yn * ds_star_2_y_q6;
-                let t800523 = c7 * c6;
-                let t8c5ac8 = s7 * s6;
-                let ds_star_5_x_q7 = 0.00057545 * t800523
-                    + 0.000000002113745876720786 * t8c5ac8;
-                let t32a4a4 = c7 * s6;
-                let t9c470f = s7 * c6;
-                let ds_star_5_y_q7 = 0.00057545 * t32a4a4
-                    - 0.000000002113745876720786 * t9c470f;
-                let t522fde = 0.0005754499999922358 * s7
-                    - 0.000003673205103346574 * ds_star_5_y_q7;
-                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-                let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-                    + 0.0000000021137458767065265 * s7;
-                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-                    - 0.9999999999932537 * t1a6990;
-                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-                let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_4_y_q7
-                            - 0.000003673205103346574 * t1a6990);
-                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
-                    - s_star_2_xn * ds_star_2_y_q7;
-                gradient[6] = dtheta_j3_q7;
-                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
-                    + s_star_2_yn * ds_star_2_y_q7;
-                gradient[0] = 0.0;
-                gradient[2] = -1.0;
-                let d2g_2_x_q2_q2 = 0.9999999999932537 * s2;
-                let d2g_2_y_q2_q2 = -0.0000036732051033217936 * c2;
-                hessian[8] = g_2_xn * d2g_2_y_q2_q2 - g_2_yn * d2g_2_x_q2_q2
-                    - 2.0 * dln_g_2_q2 * dtheta_j3_q2;
-                let t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
-                let d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
-                let d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
-                hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4
-                    - s_star_2_xn * d2s_star_2_y_q4_q4
-                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
-                let tc81821 = tebffb4 * tbb04d9
-                    + 0.000003673205103346574 * s_star_4_x * c4;
-                let d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
-                let d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
-                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
-                    - s_star_2_xn * d2s_star_2_y_q4_q5
-                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
-                hessian[25] = d2theta_j3_q4_q5;
-                hessian[31] = d2theta_j3_q4_q5;
-                let t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
-                let d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
-                let d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
-                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
-                    - s_star_2_xn * d2s_star_2_y_q4_q6
-                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
-                hessian[26] = d2theta_j3_q4_q6;
-                hessian[38] = d2theta_j3_q4_q6;
-                let t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
-                let d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
-                let d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
-                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
-                    - s_star_2_xn * d2s_star_2_y_q4_q7
-                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
-                hessian[27] = d2theta_j3_q4_q7;
-                hessian[45] = d2theta_j3_q4_q7;
-                let t928b68 = t02de1f * s5 + t738028 * t1023df;
-                let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-                let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-                let tb3de89 = -0.000003673205103346574 * d2s_star_3_y_q5_q5
-                    - 0.9999999999865075 * tebffb4;
-                let d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
-                let d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
-                hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5
-                    - s_star_2_xn * d2s_star_2_y_q5_q5
-                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
-                let ta5b451 = t370950 * tfdaace
-                    + 0.000003673205103346574 * s_star_5_x * c5;
-                let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-                let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-                let td1e323 = -0.000003673205103346574 * d2s_star_3_y_q5_q6
-                    - 0.9999999999865075 * ds_star_4_x_q6;
-                let d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
-                let d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
-                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
-                    - s_star_2_xn * d2s_star_2_y_q5_q6
-                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
-                hessian[33] = d2theta_j3_q5_q6;
-                hessian[39] = d2theta_j3_q5_q6;
-                let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-                let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-                let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-                let tb430af = -0.000003673205103346574 * d2s_star_3_y_q5_q7
-                    - 0.9999999999865075 * ds_star_4_x_q7;
-                let d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
-                let d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
-                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
-                    - s_star_2_xn * d2s_star_2_y_q5_q7
-                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
-                hessian[34] = d2theta_j3_q5_q7;
-                hessian[46] = d2theta_j3_q5_q7;
-                let t07a145 = t983ed4 * s6 + c6 * t21c74c;
-                let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-                let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-                let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
-                    - 0.9999999999865075 * t370950;
-                let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-                let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-                let tbd41f8 = -0.000003673205103346574 * d2s_star_3_y_q6_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_4_y_q6_q6
-                            - 0.0000036732051033217936 * t370950);
-                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
-                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
-                hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6
-                    - s_star_2_xn * d2s_star_2_y_q6_q6
-                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
-                let t0de70b = 0.000000002113745876720786 * t9c470f
-                    - 0.00057545 * t32a4a4;
-                let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-                let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-                let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
-                    - 0.9999999999865075 * ds_star_5_x_q7;
-                let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-                let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-                let tdfdef0 = -0.000003673205103346574 * d2s_star_3_y_q6_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_4_y_q6_q7
-                            - 0.0000036732051033217936 * ds_star_5_x_q7);
-                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
-                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
-                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
-                    - s_star_2_xn * d2s_star_2_y_q6_q7
-                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
-                hessian[41] = d2theta_j3_q6_q7;
-                hessian[47] = d2theta_j3_q6_q7;
-                let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
-                    - 0.00057545 * t9c470f;
-                let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
-                    - 0.000000002113745876720786 * t800523;
-                let t0b80e9 = 0.0005754499999922358 * c7
-                    - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
-                let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-                let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-                let t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7
-                    + 0.0000000021137458767065265 * c7;
-                let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
-                    - 0.9999999999932537 * t8bce76;
-                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-                let t5da11d = -0.000003673205103346574 * d2s_star_3_y_q7_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_4_y_q7_q7
-                            - 0.000003673205103346574 * t8bce76);
-                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
-                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
-                hessian[48] = s_star_2_yn * d2s_star_2_x_q7_q7
-                    - s_star_2_xn * d2s_star_2_y_q7_q7
-                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
-                ::swingarm::math::clear(hessian, 0, 8);
-                ::swingarm::math::clear(hessian, 9, 15);
-                ::swingarm::math::clear(hessian, 28, 3);
-                ::swingarm::math::clear(hessian, 35, 3);
-                ::swingarm::math::clear(hessian, 42, 3);
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-                ::swingarm::math::clear(hessian, 0, 49);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
-        let [state] = states;
-        state
+        let ds_star_2_y_q5 = s3 * t5f9b77 + s_star_4_x * t923469;
+        let du1_j3_q5 = ds_star_2_y_q5 * t752b98;
+        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t923469 * t412d33;
+        let du1_j3_q6 = ds_star_2_y_q6 * t752b98;
+        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+        let du1_j3_q7 = ds_star_2_y_q7 * t752b98;
+        ::swingarm::Swing::from_partials(
+            ::swingarm::Terms {
+                u1: u1_j3,
+                u2: u2_j3,
+                scale: ::swingarm::math::sqrt(s_star_2_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, 0.0, 0.0, d2u2_j2_q3_q4, du1_j3_q5, du1_j3_q6, du1_j3_q7],
+                u2: [0.0, 0.0, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7],
+            },
+            &Self::KNOWN_GRADIENT[2],
+        )
     }
-    /// Joint 3's swing angle (with its gradient and Hessian):
-    /// [`Self::hessian_joint_3_into`] as a `Swing`.
+    /// Joint 3's swing angle (with its gradient and Hessian).
     pub fn hessian_joint_3(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
-        let state = Self::hessian_joint_3_into(
-            &(*q).into(),
-            &mut theta,
-            &mut gradient,
-            &mut hessian,
-        );
-        ::swingarm::Swing::<
-            ::swingarm::Derivatives<7>,
-        >::from_flat(state, theta, &gradient, &hessian)
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
+        }
+        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let s_star_6_x = 0.00057545 * s7;
+        let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let t854e7d = s_star_5_x - 0.00021124800000000003;
+        let s_star_6_y = -0.00057545 * c7;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
+        let t7b09b5 = s_star_4_x + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+        let t3dfed3 = -t782617;
+        let t7c7ac4 = t854e7d * s5 + c5 * t3dfed3 + 0.030537064500000002;
+        let t923469 = -c3;
+        let s_star_2_y = tbaaa43 * s3 + t7c7ac4 * t923469;
+        let t752b98 = -s2;
+        let u1_j3 = s_star_2_y * t752b98;
+        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+        let u2_j3 = s_star_2_x * s2;
+        let tbb04d9 = -s4;
+        let t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
+        let t3708eb = c3 * s2;
+        let du2_j3_q4 = t9230a3 * t3708eb;
+        let t5a4b54 = -t854e7d;
+        let t35bfe0 = t782617 * c5 + s5 * t5a4b54;
+        let ta0e5b1 = c4 * c3;
+        let ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
+        let du2_j3_q5 = s2 * ds_star_2_x_q5;
+        let t21c74c = -t993d1c;
+        let t44497b = s6 * t21c74c - 0.02902845 * c6;
+        let t6f2255 = c5 * t44497b;
+        let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+        let t8fdf8a = s5 * s3;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t44497b * t8fdf8a;
+        let du2_j3_q6 = s2 * ds_star_2_x_q6;
+        let ta5379b = 0.00057545 * c7;
+        let t64d4b7 = c6 * c5;
+        let t0fedbc = -0.00057545 * s7;
+        let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+        let t23e8a3 = s6 * ta5379b;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t23e8a3;
+        let t620010 = c6 * s5;
+        let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+        let du2_j3_q7 = s2 * ds_star_2_x_q7;
+        let t8a25ef = s3 * t752b98;
+        let d2u2_j2_q3_q4 = t9230a3 * t8a25ef;
+        let t2a3c33 = -c4;
+        let tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
+        let d2u2_j3_q4_q4 = tc4e772 * t3708eb;
+        let t9d0eb8 = s4 * t35bfe0;
+        let d2u2_j3_q4_q5 = c3 * t752b98 * t9d0eb8;
+        let tbd83ab = s_star_5_x * c4 + tbb04d9 * t6f2255;
+        let d2u2_j3_q4_q6 = tbd83ab * t3708eb;
+        let t7a048d = c4 * t23e8a3 + ds_star_4_x_q7 * tbb04d9;
+        let d2u2_j3_q4_q7 = t7a048d * t3708eb;
+        let te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
+        let d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + s3 * t35bfe0;
+        let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+        let t8fe81b = s5 * t923469;
+        let d2s_star_2_x_q5_q6 = c4 * t44497b * t8fe81b + s3 * t6f2255;
+        let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+        let t64479a = c5 * t0fedbc + s_star_6_y * t620010;
+        let d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
+        let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+        let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+        let t028cfa = c5 * c4;
+        let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
+        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
+        let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+        let tb406fa = s_star_6_y * s6;
+        let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
+        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + t8fdf8a * tb406fa;
+        let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+        let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s6 * s4 * t0fedbc;
+        let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
+        let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+        let s_star_2_z = t7b09b5 * s4 + t8f1e53 * t2a3c33 - 0.006291072000000001;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        let t692ceb = c4 * s3;
+        let ds_star_2_y_q5 = t35bfe0 * t692ceb + s_star_4_x * t923469;
+        let du1_j3_q5 = ds_star_2_y_q5 * t752b98;
+        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t44497b * t8fe81b;
+        let du1_j3_q6 = ds_star_2_y_q6 * t752b98;
+        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+        let du1_j3_q7 = ds_star_2_y_q7 * t752b98;
+        let d2u1_j3_q4_q4 = tc4e772 * t8a25ef;
+        let d2u1_j3_q4_q5 = s3 * s2 * t9d0eb8;
+        let d2u1_j3_q4_q6 = tbd83ab * t8a25ef;
+        let d2u1_j3_q4_q7 = t7a048d * t8a25ef;
+        let d2s_star_2_y_q5_q5 = te561c4 * t692ceb + t35bfe0 * t923469;
+        let d2u1_j3_q5_q5 = d2s_star_2_y_q5_q5 * t752b98;
+        let d2s_star_2_y_q5_q6 = t2a3c33 * t44497b * t8fdf8a + t923469 * t6f2255;
+        let d2u1_j3_q5_q6 = d2s_star_2_y_q5_q6 * t752b98;
+        let d2s_star_2_y_q5_q7 = t64479a * t692ceb + ds_star_4_x_q7 * t923469;
+        let d2u1_j3_q5_q7 = d2s_star_2_y_q5_q7 * t752b98;
+        let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fe81b;
+        let d2u1_j3_q6_q6 = d2s_star_2_y_q6_q6 * t752b98;
+        let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + s5 * c3 * t23e8a3;
+        let d2u1_j3_q6_q7 = d2s_star_2_y_q6_q7 * t752b98;
+        let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * t923469;
+        let d2u1_j3_q7_q7 = d2s_star_2_y_q7_q7 * t752b98;
+        ::swingarm::Swing::from_second_partials(
+            ::swingarm::Terms {
+                u1: u1_j3,
+                u2: u2_j3,
+                scale: ::swingarm::math::sqrt(s_star_2_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, 0.0, 0.0, d2u2_j2_q3_q4, du1_j3_q5, du1_j3_q6, du1_j3_q7],
+                u2: [0.0, 0.0, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7],
+            },
+            &::swingarm::SecondPartials {
+                u1: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        0.0,
+                        0.0,
+                        d2u1_j3_q4_q4,
+                        d2u1_j3_q4_q5,
+                        d2u1_j3_q4_q6,
+                        d2u1_j3_q4_q7,
+                    ],
+                    [0.0, 0.0, 0.0, 0.0, d2u1_j3_q5_q5, d2u1_j3_q5_q6, d2u1_j3_q5_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q6_q6, d2u1_j3_q6_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q7_q7],
+                ],
+                u2: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        0.0,
+                        0.0,
+                        d2u2_j3_q4_q4,
+                        d2u2_j3_q4_q5,
+                        d2u2_j3_q4_q6,
+                        d2u2_j3_q4_q7,
+                    ],
+                    [0.0, 0.0, 0.0, 0.0, d2u2_j3_q5_q5, d2u2_j3_q5_q6, d2u2_j3_q5_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q6_q6, d2u2_j3_q6_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q7_q7],
+                ],
+            },
+            &Self::KNOWN_GRADIENT[2],
+        )
     }
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: &[f64; 7] = &(*q).into();
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let q: [f64; 7] = (*q).into();
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (_, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let s_star_3_x = t6d873b * c4 - t2d0837 * s4;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
-        let s_star_3_z = 0.9999999999932537 * t409128
-            - 0.000003673205103346574 * t68d4ef;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let s_star_3_y = t7b09b5 * s4 - t8f1e53 * c4;
+        let t3708eb = c3 * s2;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let tb7260b = -s_star_3_x;
+        let u1_j4 = c2 * tb7260b - s_star_3_y * t3708eb;
+        let d2u2_j4_q3_q3 = tb7260b * t3708eb;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = t854e7d * s5 + 0.010361400000000002 - t782617 * c5;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         ::swingarm::Terms {
@@ -1916,475 +1159,338 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_3_norm2) * 19.62,
         }
     }
-    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
-    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
-    /// (both triangles); every entry is written once. The state says whether it is regular;
-    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
-    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
-    pub fn value_joint_4_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            return ::swingarm::SwingState::Invalid;
-        }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let s_star_6_x = 0.00057545 * s7;
-        let t993d1c = s_star_6_x + 0.04931712499999999;
-        let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let s_star_3_x = t6d873b * c4 - t2d0837 * s4;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
-        let s_star_3_z = 0.9999999999932537 * t409128
-            - 0.000003673205103346574 * t68d4ef;
-        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
-            + s_star_3_z * s_star_3_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
-            states[0] = state;
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
-        let [state] = states;
-        state
-    }
-    /// Joint 4's swing angle (value only): [`Self::value_joint_4_into`] as a `Swing`.
+    /// Joint 4's swing angle (value only).
     pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let mut theta = [0.0];
-        let state = Self::value_joint_4_into(&(*q).into(), &mut theta);
-        ::swingarm::Swing::<()>::from_flat(state, theta)
-    }
-    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
-    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn gradient_joint_4_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (_, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t412bdc = -t983ed4;
-        let s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let t00481b = t993d1c * s6;
-        let tc82ca1 = t00481b + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let t6d873b = s_star_4_x + 0.16994019649999997;
-        let t96d9bb = t02de1f * c5;
-        let t409128 = t738028 * s5 + t96d9bb + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-        let s_star_3_y = t6d873b * s4 + t2d0837 * c4;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let s_star_3_y = t7b09b5 * s4 - t8f1e53 * c4;
         let t3708eb = c3 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let t47842c = s3 * g_2_y;
-        let g_3_x = t47842c - 0.9999999999932537 * t3708eb;
-        let td34353 = 0.9999999999932537 * s3;
-        let dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
-        let s_star_3_z = 0.9999999999932537 * t409128
-            - 0.000003673205103346574 * t68d4ef;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let tb7260b = -s_star_3_x;
+        let u1_j4 = c2 * tb7260b - s_star_3_y * t3708eb;
+        let d2u2_j4_q3_q3 = tb7260b * t3708eb;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = t854e7d * s5 + 0.010361400000000002 - t782617 * c5;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
-                let g_3_xn = g_3_x * g_3_inverse;
-                let g_3_yn = g_3_y * g_3_inverse;
-                let s_star_3_inverse = 1.0
-                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
-                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
-                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
-                let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
-                    - 0.0000036732051033217936 * s3 * s2;
-                let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
-                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-                    - 0.9999999999797612 * s2;
-                let dtheta_j4_q2 = g_3_xn * dg_3_y_q2 - g_3_yn * dg_3_x_q2;
-                gradient[1] = dtheta_j4_q2;
-                let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-                let dg_3_y_q3 = -0.000003673205103346574 * d2g_3_x_q3_q3;
-                let dtheta_j4_q3 = g_3_xn * dg_3_y_q3 - g_3_yn * dg_3_x_q3;
-                gradient[2] = dtheta_j4_q3;
-                let tebffb4 = t738028 * tfdaace - t96d9bb;
-                let ds_star_3_x_q5 = c4 * tebffb4
-                    + 0.000003673205103346574 * s_star_4_x * s4;
-                let ds_star_3_y_q5 = s4 * tebffb4
-                    - 0.000003673205103346574 * s_star_4_x * c4;
-                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
-                    - s_star_3_xn * ds_star_3_y_q5;
-                gradient[4] = dtheta_j4_q5;
-                let t370950 = c6 * t412bdc - t00481b;
-                let ds_star_4_x_q6 = c5 * t370950
-                    + 0.000003673205103346574 * s_star_5_x * s5;
-                let ds_star_4_y_q6 = s5 * t370950
-                    - 0.000003673205103346574 * s_star_5_x * c5;
-                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-                    - 0.9999999999865075 * s_star_5_x;
-                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
-                    - s_star_3_xn * ds_star_3_y_q6;
-                gradient[5] = dtheta_j4_q6;
-                let ta5379b = 0.00057545 * c7;
-                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-                let t522fde = 0.0005754499999922358 * s7
-                    - 0.000003673205103346574 * ds_star_5_y_q7;
-                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_5_y_q7
-                            + 0.0000000021137458767065265 * s7);
-                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
-                    - s_star_3_xn * ds_star_3_y_q7;
-                gradient[6] = dtheta_j4_q7;
-                gradient[0] = 0.0;
-                gradient[3] = -1.0;
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
-        let [state] = states;
-        state
+        ::swingarm::Swing::from_terms(::swingarm::Terms {
+            u1: u1_j4,
+            u2: u2_j4,
+            scale: ::swingarm::math::sqrt(s_star_3_norm2),
+        })
     }
-    /// Joint 4's swing angle (with its gradient): [`Self::gradient_joint_4_into`] as a
-    /// `Swing`.
+    /// Joint 4's swing angle (with its gradient).
     pub fn gradient_joint_4(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
-        let state = Self::gradient_joint_4_into(&(*q).into(), &mut theta, &mut gradient);
-        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
-    }
-    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
-    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn hessian_joint_4_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-        hessian: &mut [f64; 49],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            *hessian = [0.0; 49];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let t854e7d = s_star_5_x - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t412bdc = -t983ed4;
-        let s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let t6d873b = s_star_4_x + 0.16994019649999997;
-        let t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-        let t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 0.000003673205103346574 * t7e32b9;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-        let s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-        let t3708eb = c3 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
-        let te65141 = s3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * te65141 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
-        let s_star_3_z = 0.9999999999932537 * t409128
-            - 0.000003673205103346574 * t68d4ef;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+        let t00481b = t993d1c * s6;
+        let t8f1e53 = t00481b + 0.02902845 * c6 + 0.5649005625;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t7b09b5 * s4 + t8f1e53 * t2a3c33;
+        let t923469 = -c3;
+        let t4d2f99 = s2 * t923469;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let td7d561 = -c2;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let t9bff2f = s_star_3_y * c2;
+        let u2_j4 = -(d2u2_j4_q3_q3 + t9bff2f);
+        let td75e2c = t782617 * c5;
+        let tebaa11 = t854e7d * s5;
+        let t35bfe0 = td75e2c - tebaa11;
+        let t5f9b77 = c4 * t35bfe0;
+        let t9d0eb8 = s4 * t35bfe0;
+        let d2u2_j3_q4_q5 = t4d2f99 * t9d0eb8;
+        let d2u2_j2_q4_q5 = td7d561 * t5f9b77 + d2u2_j3_q4_q5;
+        let s_star_3_z = tebaa11 + 0.010361400000000002 - td75e2c;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
-                let g_3_xn = g_3_x * g_3_inverse;
-                let g_3_yn = g_3_y * g_3_inverse;
-                let s_star_3_inverse = 1.0
-                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
-                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
-                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
-                let t5bdf83 = c3 * c2;
-                let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
-                    - 0.0000036732051033217936 * te65141;
-                let t3b1529 = s3 * c2;
-                let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
-                    - 0.0000036732051033217936 * t3708eb;
-                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-                    - 0.9999999999797612 * s2;
-                let dtheta_j4_q2 = g_3_xn * dg_3_y_q2 - g_3_yn * dg_3_x_q2;
-                gradient[1] = dtheta_j4_q2;
-                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * dg_3_y_q2;
-                let t5bf904 = -g_2_y;
-                let t764bec = 0.9999999999932537 * t3708eb;
-                let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-                let dg_3_y_q3 = -0.000003673205103346574 * d2g_3_x_q3_q3;
-                let dtheta_j4_q3 = g_3_xn * dg_3_y_q3 - g_3_yn * dg_3_x_q3;
-                gradient[2] = dtheta_j4_q3;
-                let dln_g_3_q3 = g_3_xn * dg_3_x_q3 + g_3_yn * dg_3_y_q3;
-                let t1023df = -c5;
-                let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-                let t5eea71 = 0.000003673205103346574 * s4;
-                let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-                let t8e99ed = -0.000003673205103346574 * c4;
-                let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
-                    - s_star_3_xn * ds_star_3_y_q5;
-                gradient[4] = dtheta_j4_q5;
-                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
-                    + s_star_3_yn * ds_star_3_y_q5;
-                let t21c74c = -t993d1c;
-                let t370950 = s6 * t21c74c + c6 * t412bdc;
-                let tb742ab = 0.000003673205103346574 * s5;
-                let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-                let tf1eeee = -0.000003673205103346574 * c5;
-                let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-                let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-                    - 0.9999999999865075 * s_star_5_x;
-                let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-                let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
-                    - s_star_3_xn * ds_star_3_y_q6;
-                gradient[5] = dtheta_j4_q6;
-                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
-                    + s_star_3_yn * ds_star_3_y_q6;
-                let t800523 = c7 * c6;
-                let t8c5ac8 = s7 * s6;
-                let ds_star_5_x_q7 = 0.00057545 * t800523
-                    + 0.000000002113745876720786 * t8c5ac8;
-                let t32a4a4 = c7 * s6;
-                let t9c470f = s7 * c6;
-                let ds_star_5_y_q7 = 0.00057545 * t32a4a4
-                    - 0.000000002113745876720786 * t9c470f;
-                let t522fde = 0.0005754499999922358 * s7
-                    - 0.000003673205103346574 * ds_star_5_y_q7;
-                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-                let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_5_y_q7
-                            + 0.0000000021137458767065265 * s7);
-                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
-                    - s_star_3_xn * ds_star_3_y_q7;
-                gradient[6] = dtheta_j4_q7;
-                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
-                    + s_star_3_yn * ds_star_3_y_q7;
-                gradient[0] = 0.0;
-                gradient[3] = -1.0;
-                let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
-                let tf17785 = -0.9999999999932537 * te65141;
-                let d2g_3_y_q2_q2 = -0.000003673205103346574
-                    * (tf17785 - 0.0000036732051033217936 * t5bdf83)
-                    - 0.9999999999797612 * c2;
-                hessian[8] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
-                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
-                let d2g_3_y_q2_q3 = -0.000003673205103346574
-                    * (0.9999999999932537 * t5bdf83
-                        + 0.0000036732051033217936 * te65141);
-                let d2theta_j4_q2_q3 = g_3_xn * d2g_3_y_q2_q3 - g_3_yn * d2g_3_x_q2_q3
-                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
-                hessian[9] = d2theta_j4_q2_q3;
-                hessian[15] = d2theta_j4_q2_q3;
-                let d2g_3_y_q3_q3 = -0.000003673205103346574 * (tf17785 + c3 * t5bf904);
-                hessian[16] = g_3_xn * d2g_3_y_q3_q3 - g_3_yn * d2g_3_x_q3_q3
-                    - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
-                let t928b68 = t02de1f * s5 + t738028 * t1023df;
-                let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-                let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-                hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5
-                    - s_star_3_xn * d2s_star_3_y_q5_q5
-                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
-                let ta5b451 = t370950 * tfdaace
-                    + 0.000003673205103346574 * s_star_5_x * c5;
-                let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-                let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
-                    - s_star_3_xn * d2s_star_3_y_q5_q6
-                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
-                hessian[33] = d2theta_j4_q5_q6;
-                hessian[39] = d2theta_j4_q5_q6;
-                let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-                let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-                let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
-                    - s_star_3_xn * d2s_star_3_y_q5_q7
-                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
-                hessian[34] = d2theta_j4_q5_q7;
-                hessian[46] = d2theta_j4_q5_q7;
-                let t07a145 = t983ed4 * s6 + c6 * t21c74c;
-                let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-                let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-                let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
-                    - 0.9999999999865075 * t370950;
-                let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-                let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-                hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6
-                    - s_star_3_xn * d2s_star_3_y_q6_q6
-                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
-                let t0de70b = 0.000000002113745876720786 * t9c470f
-                    - 0.00057545 * t32a4a4;
-                let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-                let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-                let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
-                    - 0.9999999999865075 * ds_star_5_x_q7;
-                let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-                let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
-                    - s_star_3_xn * d2s_star_3_y_q6_q7
-                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
-                hessian[41] = d2theta_j4_q6_q7;
-                hessian[47] = d2theta_j4_q6_q7;
-                let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
-                    - 0.00057545 * t9c470f;
-                let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
-                    - 0.000000002113745876720786 * t800523;
-                let t0b80e9 = 0.0005754499999922358 * c7
-                    - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
-                let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-                let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-                let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_5_y_q7_q7
-                            + 0.0000000021137458767065265 * c7);
-                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-                hessian[48] = s_star_3_yn * d2s_star_3_x_q7_q7
-                    - s_star_3_xn * d2s_star_3_y_q7_q7
-                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
-                ::swingarm::math::clear(hessian, 0, 8);
-                ::swingarm::math::clear(hessian, 10, 5);
-                ::swingarm::math::clear(hessian, 17, 15);
-                ::swingarm::math::clear(hessian, 35, 4);
-                ::swingarm::math::clear(hessian, 42, 4);
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-                ::swingarm::math::clear(hessian, 0, 49);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
-        let [state] = states;
-        state
+        let du1_j4_q2 = s_star_3_x * s2 + t9bff2f * t923469;
+        let t752b98 = -s2;
+        let du2_j4_q2 = -(s_star_3_x * c2 * t923469 + s_star_3_y * t752b98);
+        let du1_j4_q3 = s_star_3_y * s3 * s2;
+        let du2_j4_q3 = s_star_3_x * s3 * t752b98;
+        let du2_j4_q5 = -(c2 * t9d0eb8 + t4d2f99 * t5f9b77);
+        let t6f2255 = c5 * (-t00481b - 0.02902845 * c6);
+        let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+        let ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
+        let du1_j4_q6 = ds_star_3_x_q6 * td7d561 + ds_star_3_y_q6 * t4d2f99;
+        let du2_j4_q6 = -(c2 * ds_star_3_y_q6 + ds_star_3_x_q6 * t4d2f99);
+        let ta5379b = 0.00057545 * c7;
+        let ds_star_4_x_q7 = c6 * c5 * ta5379b - 0.00057545 * s7 * s5;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
+        let du1_j4_q7 = ds_star_3_x_q7 * td7d561 + ds_star_3_y_q7 * t4d2f99;
+        let du2_j4_q7 = -(c2 * ds_star_3_y_q7 + ds_star_3_x_q7 * t4d2f99);
+        ::swingarm::Swing::from_partials(
+            ::swingarm::Terms {
+                u1: u1_j4,
+                u2: u2_j4,
+                scale: ::swingarm::math::sqrt(s_star_3_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [
+                    0.0,
+                    du1_j4_q2,
+                    du1_j4_q3,
+                    0.0,
+                    d2u2_j2_q4_q5,
+                    du1_j4_q6,
+                    du1_j4_q7,
+                ],
+                u2: [0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, du2_j4_q7],
+            },
+            &Self::KNOWN_GRADIENT[3],
+        )
     }
-    /// Joint 4's swing angle (with its gradient and Hessian):
-    /// [`Self::hessian_joint_4_into`] as a `Swing`.
+    /// Joint 4's swing angle (with its gradient and Hessian).
     pub fn hessian_joint_4(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
-        let state = Self::hessian_joint_4_into(
-            &(*q).into(),
-            &mut theta,
-            &mut gradient,
-            &mut hessian,
-        );
-        ::swingarm::Swing::<
-            ::swingarm::Derivatives<7>,
-        >::from_flat(state, theta, &gradient, &hessian)
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
+        }
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let s_star_6_x = 0.00057545 * s7;
+        let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let t854e7d = s_star_5_x - 0.00021124800000000003;
+        let s_star_6_y = -0.00057545 * c7;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+        let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t7b09b5 * s4 + t8f1e53 * t2a3c33;
+        let t3708eb = c3 * s2;
+        let d2u1_j4_q3_q3 = s_star_3_y * t3708eb;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let t923469 = -c3;
+        let t4d2f99 = s2 * t923469;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let td7d561 = -c2;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+        let t9bff2f = s_star_3_y * c2;
+        let u2_j4 = -(d2u2_j4_q3_q3 + t9bff2f);
+        let t08e3a0 = c2 * t923469;
+        let t5a4b54 = -t854e7d;
+        let t35bfe0 = t782617 * c5 + s5 * t5a4b54;
+        let t9d0eb8 = s4 * t35bfe0;
+        let t5f9b77 = c4 * t35bfe0;
+        let d2u1_j2_q4_q5 = t08e3a0 * t9d0eb8 + s2 * t5f9b77;
+        let d2u2_j3_q4_q5 = t4d2f99 * t9d0eb8;
+        let d2u2_j2_q4_q5 = td7d561 * t5f9b77 + d2u2_j3_q4_q5;
+        let te65141 = s3 * s2;
+        let d2u1_j3_q4_q5 = t9d0eb8 * te65141;
+        let t3dfed3 = -t782617;
+        let s_star_3_z = t854e7d * s5 + c5 * t3dfed3 + 0.010361400000000002;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        let du1_j4_q2 = s_star_3_x * s2 + s_star_3_y * t08e3a0;
+        let t752b98 = -s2;
+        let du2_j4_q2 = -(s_star_3_x * t08e3a0 + s_star_3_y * t752b98);
+        let du1_j4_q3 = s_star_3_y * te65141;
+        let t8a25ef = s3 * t752b98;
+        let du2_j4_q3 = s_star_3_x * t8a25ef;
+        let du2_j4_q5 = -(c2 * t9d0eb8 + t4d2f99 * t5f9b77);
+        let t21c74c = -t993d1c;
+        let t44497b = s6 * t21c74c - 0.02902845 * c6;
+        let t028cfa = c5 * c4;
+        let ds_star_3_x_q6 = t44497b * t028cfa + s_star_5_x * s4;
+        let t8b78bc = c5 * s4;
+        let ds_star_3_y_q6 = t44497b * t8b78bc + s_star_5_x * t2a3c33;
+        let du1_j4_q6 = ds_star_3_x_q6 * td7d561 + ds_star_3_y_q6 * t4d2f99;
+        let du2_j4_q6 = -(c2 * ds_star_3_y_q6 + ds_star_3_x_q6 * t4d2f99);
+        let ta5379b = 0.00057545 * c7;
+        let t64d4b7 = c6 * c5;
+        let t0fedbc = -0.00057545 * s7;
+        let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+        let t81ce10 = s6 * s4;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
+        let tb406fa = s_star_6_y * s6;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
+        let du1_j4_q7 = ds_star_3_x_q7 * td7d561 + ds_star_3_y_q7 * t4d2f99;
+        let du2_j4_q7 = -(c2 * ds_star_3_y_q7 + ds_star_3_x_q7 * t4d2f99);
+        let d2u1_j4_q2_q2 = d2u1_j4_q3_q3 + s_star_3_x * c2;
+        let d2u2_j4_q2_q2 = -(s_star_3_x * t3708eb + s_star_3_y * td7d561);
+        let d2u1_j4_q2_q3 = s3 * t9bff2f;
+        let d2u2_j4_q2_q3 = s3 * s_star_3_x * td7d561;
+        let d2u2_j4_q2_q5 = -(t08e3a0 * t5f9b77 + t752b98 * t9d0eb8);
+        let d2u1_j4_q2_q6 = s2 * ds_star_3_x_q6 + ds_star_3_y_q6 * t08e3a0;
+        let d2u2_j4_q2_q6 = -(ds_star_3_x_q6 * t08e3a0 + ds_star_3_y_q6 * t752b98);
+        let d2u1_j4_q2_q7 = s2 * ds_star_3_x_q7 + ds_star_3_y_q7 * t08e3a0;
+        let d2u2_j4_q2_q7 = -(ds_star_3_x_q7 * t08e3a0 + ds_star_3_y_q7 * t752b98);
+        let d2u2_j4_q3_q5 = t5f9b77 * t8a25ef;
+        let d2u1_j4_q3_q6 = ds_star_3_y_q6 * te65141;
+        let d2u2_j4_q3_q6 = ds_star_3_x_q6 * t8a25ef;
+        let d2u1_j4_q3_q7 = ds_star_3_y_q7 * te65141;
+        let d2u2_j4_q3_q7 = ds_star_3_x_q7 * t8a25ef;
+        let te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
+        let t7b058d = c4 * te561c4;
+        let td2ca6a = s4 * t4d2f99;
+        let d2u1_j4_q5_q5 = td7d561 * t7b058d + te561c4 * td2ca6a;
+        let teca7bd = s4 * c2;
+        let d2u2_j4_q5_q5 = -(te561c4 * teca7bd + t4d2f99 * t7b058d);
+        let t412d33 = s5 * t44497b;
+        let t435787 = c4 * t412d33;
+        let t94e916 = s4 * t412d33;
+        let d2u1_j4_q5_q6 = c2 * t435787 + t3708eb * t94e916;
+        let d2u2_j4_q5_q6 = -(td7d561 * t94e916 + t3708eb * t435787);
+        let t3458a3 = s_star_6_y * c6;
+        let t64479a = c5 * t0fedbc + s5 * t3458a3;
+        let t1e7777 = c4 * t64479a;
+        let d2u1_j4_q5_q7 = td7d561 * t1e7777 + t64479a * td2ca6a;
+        let d2u2_j4_q5_q7 = -(t64479a * teca7bd + t4d2f99 * t1e7777);
+        let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+        let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
+        let d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
+        let d2u1_j4_q6_q6 = d2s_star_3_x_q6_q6 * td7d561 + d2s_star_3_y_q6_q6 * t4d2f99;
+        let d2u2_j4_q6_q6 = -(c2 * d2s_star_3_y_q6_q6 + d2s_star_3_x_q6_q6 * t4d2f99);
+        let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
+        let d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + c4 * t3458a3;
+        let d2u1_j4_q6_q7 = d2s_star_3_x_q6_q7 * td7d561 + d2s_star_3_y_q6_q7 * t4d2f99;
+        let d2u2_j4_q6_q7 = -(c2 * d2s_star_3_y_q6_q7 + d2s_star_3_x_q6_q7 * t4d2f99);
+        let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
+        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * s6 * c4;
+        let d2u1_j4_q7_q7 = d2s_star_3_x_q7_q7 * td7d561 + d2s_star_3_y_q7_q7 * t4d2f99;
+        let d2u2_j4_q7_q7 = -(c2 * d2s_star_3_y_q7_q7 + d2s_star_3_x_q7_q7 * t4d2f99);
+        ::swingarm::Swing::from_second_partials(
+            ::swingarm::Terms {
+                u1: u1_j4,
+                u2: u2_j4,
+                scale: ::swingarm::math::sqrt(s_star_3_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [
+                    0.0,
+                    du1_j4_q2,
+                    du1_j4_q3,
+                    0.0,
+                    d2u2_j2_q4_q5,
+                    du1_j4_q6,
+                    du1_j4_q7,
+                ],
+                u2: [0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, du2_j4_q7],
+            },
+            &::swingarm::SecondPartials {
+                u1: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        d2u1_j4_q2_q2,
+                        d2u1_j4_q2_q3,
+                        0.0,
+                        d2u1_j2_q4_q5,
+                        d2u1_j4_q2_q6,
+                        d2u1_j4_q2_q7,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        d2u1_j4_q3_q3,
+                        0.0,
+                        d2u1_j3_q4_q5,
+                        d2u1_j4_q3_q6,
+                        d2u1_j4_q3_q7,
+                    ],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, d2u1_j4_q5_q5, d2u1_j4_q5_q6, d2u1_j4_q5_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q6_q6, d2u1_j4_q6_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q7_q7],
+                ],
+                u2: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        d2u2_j4_q2_q2,
+                        d2u2_j4_q2_q3,
+                        0.0,
+                        d2u2_j4_q2_q5,
+                        d2u2_j4_q2_q6,
+                        d2u2_j4_q2_q7,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        d2u2_j4_q3_q3,
+                        0.0,
+                        d2u2_j4_q3_q5,
+                        d2u2_j4_q3_q6,
+                        d2u2_j4_q3_q7,
+                    ],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, d2u2_j4_q5_q5, d2u2_j4_q5_q6, d2u2_j4_q5_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q6_q6, d2u2_j4_q6_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q7_q7],
+                ],
+            },
+            &Self::KNOWN_GRADIENT[3],
+        )
     }
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: &[f64; 7] = &(*q).into();
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let q: [f64; 7] = (*q).into();
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let s_star_4_y = t738028 * s5 + t02de1f * c5;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let s_star_4_x = t738028 * c5 - t02de1f * s5;
-        let dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
-        let s_star_4_z = 0.9999999999932537 * tc82ca1
-            - 0.000003673205103346574 * t7e32b9;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_y = t854e7d * s5 - t782617 * c5;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * s2;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * t752b98);
+        let s_star_4_z = t993d1c * s6 + 0.02902845 * c6 - 0.0171639;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         ::swingarm::Terms {
@@ -2393,935 +1499,609 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_4_norm2) * 19.62,
         }
     }
-    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
-    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
-    /// (both triangles); every entry is written once. The state says whether it is regular;
-    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
-    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
-    pub fn value_joint_5_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            return ::swingarm::SwingState::Invalid;
-        }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let s_star_6_x = 0.00057545 * s7;
-        let t993d1c = s_star_6_x + 0.04931712499999999;
-        let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let s_star_4_y = t738028 * s5 + t02de1f * c5;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let s_star_4_x = t738028 * c5 - t02de1f * s5;
-        let dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
-        let s_star_4_z = 0.9999999999932537 * tc82ca1
-            - 0.000003673205103346574 * t7e32b9;
-        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
-            + s_star_4_z * s_star_4_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
-            states[0] = state;
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
-        let [state] = states;
-        state
-    }
-    /// Joint 5's swing angle (value only): [`Self::value_joint_5_into`] as a `Swing`.
+    /// Joint 5's swing angle (value only).
     pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let mut theta = [0.0];
-        let state = Self::value_joint_5_into(&(*q).into(), &mut theta);
-        ::swingarm::Swing::<()>::from_flat(state, theta)
-    }
-    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
-    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn gradient_joint_5_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t412bdc = -t983ed4;
-        let s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let t00481b = t993d1c * s6;
-        let tc82ca1 = t00481b + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let s_star_4_y = t738028 * s5 + t02de1f * c5;
-        let t3708eb = c3 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let t47842c = s3 * g_2_y;
-        let g_3_x = t47842c - 0.9999999999932537 * t3708eb;
-        let tdab41f = c4 * g_3_x;
-        let td34353 = 0.9999999999932537 * s3;
-        let dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = tdab41f + s4 * g_3_y;
-        let tbb04d9 = -s4;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
-        let s_star_4_z = 0.9999999999932537 * tc82ca1
-            - 0.000003673205103346574 * t7e32b9;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_y = t854e7d * s5 - t782617 * c5;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * s2;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * t752b98);
+        let s_star_4_z = t993d1c * s6 + 0.02902845 * c6 - 0.0171639;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
-                let g_4_xn = g_4_x * g_4_inverse;
-                let g_4_yn = g_4_y * g_4_inverse;
-                let s_star_4_inverse = 1.0
-                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
-                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
-                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
-                let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
-                    - 0.0000036732051033217936 * s3 * s2;
-                let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
-                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-                    - 0.9999999999797612 * s2;
-                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-                let dg_4_y_q2 = 0.9999999999932537
-                    * (0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3)
-                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
-                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
-                gradient[1] = dtheta_j5_q2;
-                let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-                let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
-                let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
-                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
-                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-                    - 0.9999999999865075 * d2g_3_x_q3_q3;
-                let dtheta_j5_q3 = g_4_xn * dg_4_y_q3 - g_4_yn * dg_4_x_q3;
-                gradient[2] = dtheta_j5_q3;
-                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
-                let dg_4_y_q4 = -0.000003673205103346574 * d2g_4_x_q4_q4;
-                let dtheta_j5_q4 = g_4_xn * dg_4_y_q4 - g_4_yn * dg_4_x_q4;
-                gradient[3] = dtheta_j5_q4;
-                let t370950 = c6 * t412bdc - t00481b;
-                let ds_star_4_x_q6 = c5 * t370950
-                    + 0.000003673205103346574 * s_star_5_x * s5;
-                let ds_star_4_y_q6 = s5 * t370950
-                    - 0.000003673205103346574 * s_star_5_x * c5;
-                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
-                    - s_star_4_xn * ds_star_4_y_q6;
-                gradient[5] = dtheta_j5_q6;
-                let ta5379b = 0.00057545 * c7;
-                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-                let t522fde = 0.0005754499999922358 * s7
-                    - 0.000003673205103346574 * ds_star_5_y_q7;
-                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
-                    - s_star_4_xn * ds_star_4_y_q7;
-                gradient[6] = dtheta_j5_q7;
-                gradient[0] = 0.0;
-                gradient[4] = -1.0;
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
-        let [state] = states;
-        state
+        ::swingarm::Swing::from_terms(::swingarm::Terms {
+            u1: u1_j5,
+            u2: u2_j5,
+            scale: ::swingarm::math::sqrt(s_star_4_norm2),
+        })
     }
-    /// Joint 5's swing angle (with its gradient): [`Self::gradient_joint_5_into`] as a
-    /// `Swing`.
+    /// Joint 5's swing angle (with its gradient).
     pub fn gradient_joint_5(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
-        let state = Self::gradient_joint_5_into(&(*q).into(), &mut theta, &mut gradient);
-        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
-    }
-    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
-    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn hessian_joint_5_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-        hessian: &mut [f64; 49],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            *hessian = [0.0; 49];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let t412bdc = -t983ed4;
-        let s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-        let t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let s_star_4_y = t738028 * s5 + t02de1f * c5;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_y = t854e7d * s5 - t782617 * c5;
         let t3708eb = c3 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
+        let t2a3c33 = -c4;
+        let g_4_x = t3708eb * t2a3c33 + s4 * c2;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
         let te65141 = s3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * te65141 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let tbb04d9 = -s4;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
-        let s_star_4_z = 0.9999999999932537 * tc82ca1
-            - 0.000003673205103346574 * t7e32b9;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * te65141;
+        let t4fde97 = -s_star_4_y;
+        let u2_j5 = -(s_star_4_x * g_4_x + te65141 * t4fde97);
+        let t00481b = t993d1c * s6;
+        let s_star_4_z = t00481b + 0.02902845 * c6 - 0.0171639;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
-                let g_4_xn = g_4_x * g_4_inverse;
-                let g_4_yn = g_4_y * g_4_inverse;
-                let s_star_4_inverse = 1.0
-                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
-                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
-                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
-                let t5bdf83 = c3 * c2;
-                let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
-                    - 0.0000036732051033217936 * te65141;
-                let t3b1529 = s3 * c2;
-                let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
-                    - 0.0000036732051033217936 * t3708eb;
-                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-                    - 0.9999999999797612 * s2;
-                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-                let dg_4_y_q2 = 0.9999999999932537
-                    * (0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3)
-                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
-                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
-                gradient[1] = dtheta_j5_q2;
-                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * dg_4_y_q2;
-                let t5bf904 = -g_2_y;
-                let t764bec = 0.9999999999932537 * t3708eb;
-                let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-                let td23afc = -0.000003673205103346574 * s4;
-                let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-                let t8e99ed = -0.000003673205103346574 * c4;
-                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-                    - 0.9999999999865075 * d2g_3_x_q3_q3;
-                let dtheta_j5_q3 = g_4_xn * dg_4_y_q3 - g_4_yn * dg_4_x_q3;
-                gradient[2] = dtheta_j5_q3;
-                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * dg_4_y_q3;
-                let t2a3c33 = -c4;
-                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-                let dg_4_y_q4 = -0.000003673205103346574 * d2g_4_x_q4_q4;
-                let dtheta_j5_q4 = g_4_xn * dg_4_y_q4 - g_4_yn * dg_4_x_q4;
-                gradient[3] = dtheta_j5_q4;
-                let dln_g_4_q4 = g_4_xn * dg_4_x_q4 + g_4_yn * dg_4_y_q4;
-                let t21c74c = -t993d1c;
-                let t370950 = s6 * t21c74c + c6 * t412bdc;
-                let tb742ab = 0.000003673205103346574 * s5;
-                let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-                let tf1eeee = -0.000003673205103346574 * c5;
-                let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
-                    - s_star_4_xn * ds_star_4_y_q6;
-                gradient[5] = dtheta_j5_q6;
-                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
-                    + s_star_4_yn * ds_star_4_y_q6;
-                let t800523 = c7 * c6;
-                let t8c5ac8 = s7 * s6;
-                let ds_star_5_x_q7 = 0.00057545 * t800523
-                    + 0.000000002113745876720786 * t8c5ac8;
-                let t32a4a4 = c7 * s6;
-                let t9c470f = s7 * c6;
-                let ds_star_5_y_q7 = 0.00057545 * t32a4a4
-                    - 0.000000002113745876720786 * t9c470f;
-                let t522fde = 0.0005754499999922358 * s7
-                    - 0.000003673205103346574 * ds_star_5_y_q7;
-                let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-                let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
-                    - s_star_4_xn * ds_star_4_y_q7;
-                gradient[6] = dtheta_j5_q7;
-                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
-                    + s_star_4_yn * ds_star_4_y_q7;
-                gradient[0] = 0.0;
-                gradient[4] = -1.0;
-                let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
-                let tf17785 = -0.9999999999932537 * te65141;
-                let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
-                let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f
-                    - 0.9999999999797612 * c2;
-                let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-                let d2g_4_y_q2_q2 = 0.9999999999932537
-                    * (0.000003673205103297013 * c2 - 0.9999999999932537 * t1ba48f)
-                    - 0.000003673205103346574
-                        * (d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2);
-                hessian[8] = g_4_xn * d2g_4_y_q2_q2 - g_4_yn * d2g_4_x_q2_q2
-                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
-                let t0f2886 = 0.9999999999932537 * t5bdf83
-                    + 0.0000036732051033217936 * te65141;
-                let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-                let d2g_4_y_q2_q3 = -0.000003673205103346574
-                    * (d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed)
-                    - 0.9999999999865075 * t0f2886;
-                let d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
-                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
-                hessian[9] = d2theta_j5_q2_q3;
-                hessian[15] = d2theta_j5_q2_q3;
-                let d2g_4_y_q2_q4 = -0.000003673205103346574
-                    * (dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9);
-                let d2theta_j5_q2_q4 = g_4_xn * d2g_4_y_q2_q4 - g_4_yn * d2g_4_x_q2_q4
-                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
-                hessian[10] = d2theta_j5_q2_q4;
-                hessian[22] = d2theta_j5_q2_q4;
-                let t1393c5 = tf17785 + c3 * t5bf904;
-                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-                let d2g_4_y_q3_q3 = -0.000003673205103346574
-                    * (d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed)
-                    - 0.9999999999865075 * t1393c5;
-                hessian[16] = g_4_xn * d2g_4_y_q3_q3 - g_4_yn * d2g_4_x_q3_q3
-                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
-                let d2g_4_y_q3_q4 = -0.000003673205103346574
-                    * (dg_3_x_q3 * t2a3c33
-                        + 0.000003673205103346574 * s4 * d2g_3_x_q3_q3);
-                let d2theta_j5_q3_q4 = g_4_xn * d2g_4_y_q3_q4 - g_4_yn * d2g_4_x_q3_q4
-                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
-                hessian[17] = d2theta_j5_q3_q4;
-                hessian[23] = d2theta_j5_q3_q4;
-                let d2g_4_y_q4_q4 = -0.000003673205103346574
-                    * (s4 * g_3_x + g_3_y * t2a3c33);
-                hessian[24] = g_4_xn * d2g_4_y_q4_q4 - g_4_yn * d2g_4_x_q4_q4
-                    - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
-                let t07a145 = t983ed4 * s6 + c6 * t21c74c;
-                let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-                let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-                hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6
-                    - s_star_4_xn * d2s_star_4_y_q6_q6
-                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
-                let t0de70b = 0.000000002113745876720786 * t9c470f
-                    - 0.00057545 * t32a4a4;
-                let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-                let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
-                    - s_star_4_xn * d2s_star_4_y_q6_q7
-                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
-                hessian[41] = d2theta_j5_q6_q7;
-                hessian[47] = d2theta_j5_q6_q7;
-                let d2s_star_5_x_q7_q7 = 0.000000002113745876720786 * t32a4a4
-                    - 0.00057545 * t9c470f;
-                let d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8
-                    - 0.000000002113745876720786 * t800523;
-                let t0b80e9 = 0.0005754499999922358 * c7
-                    - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
-                let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-                let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-                hessian[48] = s_star_4_yn * d2s_star_4_x_q7_q7
-                    - s_star_4_xn * d2s_star_4_y_q7_q7
-                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
-                ::swingarm::math::clear(hessian, 0, 8);
-                ::swingarm::math::clear(hessian, 11, 4);
-                ::swingarm::math::clear(hessian, 18, 4);
-                ::swingarm::math::clear(hessian, 25, 15);
-                ::swingarm::math::clear(hessian, 42, 5);
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-                ::swingarm::math::clear(hessian, 0, 49);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
-        let [state] = states;
-        state
+        let dg_4_x_q2 = c3 * c2 * t2a3c33 - s4 * s2;
+        let t3b1529 = s3 * c2;
+        let du1_j5_q2 = s_star_4_y * dg_4_x_q2 + s_star_4_x * t3b1529;
+        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + t4fde97 * t3b1529);
+        let du1_j5_q3 = s_star_4_y * c4 * te65141 + s_star_4_x * t3708eb;
+        let du2_j5_q3 = -(c4 * s_star_4_x * te65141 + t3708eb * t4fde97);
+        let d2g_5_y_q3_q3 = s4 * t3708eb;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let du1_j5_q4 = s_star_4_y * dg_4_x_q4;
+        let du2_j5_q4 = -s_star_4_x * dg_4_x_q4;
+        let t44497b = -t00481b - 0.02902845 * c6;
+        let t412d33 = s5 * t44497b;
+        let t6f2255 = c5 * t44497b;
+        let du1_j5_q6 = g_4_x * t412d33 + te65141 * t6f2255;
+        let t8a25ef = -te65141;
+        let du2_j5_q6 = -(g_4_x * t6f2255 + t8a25ef * t412d33);
+        let tb5f853 = c6 * 0.00057545 * c7;
+        let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+        let ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
+        let du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * te65141;
+        let du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + ds_star_4_y_q7 * t8a25ef);
+        ::swingarm::Swing::from_partials(
+            ::swingarm::Terms {
+                u1: u1_j5,
+                u2: u2_j5,
+                scale: ::swingarm::math::sqrt(s_star_4_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, du1_j5_q7],
+                u2: [0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, du2_j5_q7],
+            },
+            &Self::KNOWN_GRADIENT[4],
+        )
     }
-    /// Joint 5's swing angle (with its gradient and Hessian):
-    /// [`Self::hessian_joint_5_into`] as a `Swing`.
+    /// Joint 5's swing angle (with its gradient and Hessian).
     pub fn hessian_joint_5(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
-        let state = Self::hessian_joint_5_into(
-            &(*q).into(),
-            &mut theta,
-            &mut gradient,
-            &mut hessian,
-        );
-        ::swingarm::Swing::<
-            ::swingarm::Derivatives<7>,
-        >::from_flat(state, theta, &gradient, &hessian)
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
+        }
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let s_star_6_x = 0.00057545 * s7;
+        let t993d1c = s_star_6_x + 0.04931712499999999;
+        let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
+        let s_star_6_y = -0.00057545 * c7;
+        let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_y = t854e7d * s5 - t782617 * c5;
+        let t3708eb = c3 * s2;
+        let t4d2f99 = -t3708eb;
+        let g_4_x = c4 * t4d2f99 + s4 * c2;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
+        let te65141 = s3 * s2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * te65141;
+        let t8a25ef = -te65141;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t8a25ef);
+        let s_star_4_z = t993d1c * s6 + 0.02902845 * c6 - 0.0171639;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        let t5bdf83 = c3 * c2;
+        let t2a3c33 = -c4;
+        let tbb04d9 = -s4;
+        let dg_4_x_q2 = t5bdf83 * t2a3c33 + s2 * tbb04d9;
+        let t3b1529 = s3 * c2;
+        let du1_j5_q2 = s_star_4_y * dg_4_x_q2 + s_star_4_x * t3b1529;
+        let tb47c76 = -t3b1529;
+        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * tb47c76);
+        let t322b58 = c4 * te65141;
+        let du1_j5_q3 = s_star_4_y * t322b58 + s_star_4_x * t3708eb;
+        let du2_j5_q3 = -(s_star_4_x * t322b58 + s_star_4_y * t4d2f99);
+        let d2g_5_y_q3_q3 = s4 * t3708eb;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let du1_j5_q4 = s_star_4_y * dg_4_x_q4;
+        let t3892f6 = -s_star_4_x;
+        let du2_j5_q4 = dg_4_x_q4 * t3892f6;
+        let t21c74c = -t993d1c;
+        let t44497b = s6 * t21c74c - 0.02902845 * c6;
+        let t412d33 = s5 * t44497b;
+        let t6f2255 = c5 * t44497b;
+        let du1_j5_q6 = g_4_x * t412d33 + te65141 * t6f2255;
+        let du2_j5_q6 = -(g_4_x * t6f2255 + t8a25ef * t412d33);
+        let ta5379b = 0.00057545 * c7;
+        let t620010 = c6 * s5;
+        let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+        let t64d4b7 = c6 * c5;
+        let t0fedbc = -0.00057545 * s7;
+        let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+        let du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * te65141;
+        let du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + ds_star_4_y_q7 * t8a25ef);
+        let d2g_4_x_q3_q3 = c4 * t3708eb;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + c2 * tbb04d9;
+        let d2u1_j5_q4_q4 = s_star_4_y * d2g_4_x_q2_q2;
+        let taf37d4 = s_star_4_x * t8a25ef;
+        let d2u1_j5_q2_q2 = taf37d4 + d2u1_j5_q4_q4;
+        let t82d7ac = s_star_4_y * te65141;
+        let d2u2_j5_q2_q2 = -(t82d7ac + s_star_4_x * d2g_4_x_q2_q2);
+        let d2u1_j5_q2_q3 = s_star_4_y * c4 * t3b1529 + s_star_4_x * t5bdf83;
+        let d2u2_j5_q2_q3 = -(c4 * s_star_4_x * t3b1529 - s_star_4_y * t5bdf83);
+        let d2g_4_x_q2_q4 = s4 * t5bdf83 + s2 * t2a3c33;
+        let d2u1_j5_q2_q4 = s_star_4_y * d2g_4_x_q2_q4;
+        let d2u2_j5_q2_q4 = d2g_4_x_q2_q4 * t3892f6;
+        let d2u1_j5_q2_q6 = dg_4_x_q2 * t412d33 + t3b1529 * t6f2255;
+        let d2u2_j5_q2_q6 = -(dg_4_x_q2 * t6f2255 + t412d33 * tb47c76);
+        let d2u1_j5_q2_q7 = ds_star_4_y_q7 * dg_4_x_q2 + ds_star_4_x_q7 * t3b1529;
+        let d2u2_j5_q2_q7 = -(ds_star_4_x_q7 * dg_4_x_q2 + ds_star_4_y_q7 * tb47c76);
+        let tc980aa = c4 * t3708eb;
+        let d2u1_j5_q3_q3 = taf37d4 + s_star_4_y * tc980aa;
+        let d2u2_j5_q3_q3 = -(t82d7ac + s_star_4_x * tc980aa);
+        let d2u1_j5_q3_q4 = s4 * s_star_4_y * t8a25ef;
+        let d2u2_j5_q3_q4 = s4 * s_star_4_x * te65141;
+        let d2u1_j5_q3_q6 = t412d33 * t322b58 + t3708eb * t6f2255;
+        let d2u2_j5_q3_q6 = -(t6f2255 * t322b58 + t412d33 * t4d2f99);
+        let d2u1_j5_q3_q7 = ds_star_4_y_q7 * t322b58 + ds_star_4_x_q7 * t3708eb;
+        let d2u2_j5_q3_q7 = -(ds_star_4_x_q7 * t322b58 + ds_star_4_y_q7 * t4d2f99);
+        let d2u2_j5_q4_q4 = d2g_4_x_q2_q2 * t3892f6;
+        let d2u1_j5_q4_q6 = dg_4_x_q4 * t412d33;
+        let t5f614b = -dg_4_x_q4;
+        let d2u2_j5_q4_q6 = t6f2255 * t5f614b;
+        let d2u1_j5_q4_q7 = dg_4_x_q4 * ds_star_4_y_q7;
+        let d2u2_j5_q4_q7 = ds_star_4_x_q7 * t5f614b;
+        let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+        let t664a12 = s5 * g_4_x;
+        let teddbe2 = c5 * te65141;
+        let d2u1_j5_q6_q6 = t9ad724 * t664a12 + t9ad724 * teddbe2;
+        let tcdc2bc = c5 * g_4_x;
+        let d2u2_j5_q6_q6 = -(t9ad724 * tcdc2bc + s5 * t9ad724 * t8a25ef);
+        let tb406fa = s_star_6_y * s6;
+        let d2u1_j5_q6_q7 = tb406fa * t664a12 + tb406fa * teddbe2;
+        let d2u2_j5_q6_q7 = -(tb406fa * tcdc2bc + s6 * s5 * te65141 * ta5379b);
+        let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+        let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+        let d2u1_j5_q7_q7 = g_4_x * d2s_star_4_y_q7_q7 + d2s_star_4_x_q7_q7 * te65141;
+        let d2u2_j5_q7_q7 = -(g_4_x * d2s_star_4_x_q7_q7 + d2s_star_4_y_q7_q7 * t8a25ef);
+        ::swingarm::Swing::from_second_partials(
+            ::swingarm::Terms {
+                u1: u1_j5,
+                u2: u2_j5,
+                scale: ::swingarm::math::sqrt(s_star_4_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, du1_j5_q7],
+                u2: [0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, du2_j5_q7],
+            },
+            &::swingarm::SecondPartials {
+                u1: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        d2u1_j5_q2_q2,
+                        d2u1_j5_q2_q3,
+                        d2u1_j5_q2_q4,
+                        0.0,
+                        d2u1_j5_q2_q6,
+                        d2u1_j5_q2_q7,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        d2u1_j5_q3_q3,
+                        d2u1_j5_q3_q4,
+                        0.0,
+                        d2u1_j5_q3_q6,
+                        d2u1_j5_q3_q7,
+                    ],
+                    [0.0, 0.0, 0.0, d2u1_j5_q4_q4, 0.0, d2u1_j5_q4_q6, d2u1_j5_q4_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q6_q6, d2u1_j5_q6_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q7_q7],
+                ],
+                u2: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        d2u2_j5_q2_q2,
+                        d2u2_j5_q2_q3,
+                        d2u2_j5_q2_q4,
+                        0.0,
+                        d2u2_j5_q2_q6,
+                        d2u2_j5_q2_q7,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        d2u2_j5_q3_q3,
+                        d2u2_j5_q3_q4,
+                        0.0,
+                        d2u2_j5_q3_q6,
+                        d2u2_j5_q3_q7,
+                    ],
+                    [0.0, 0.0, 0.0, d2u2_j5_q4_q4, 0.0, d2u2_j5_q4_q6, d2u2_j5_q4_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q6_q6, d2u2_j5_q6_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q7_q7],
+                ],
+            },
+            &Self::KNOWN_GRADIENT[4],
+        )
     }
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: &[f64; 7] = &(*q).into();
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let q: [f64; 7] = (*q).into();
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let g_5_x = c5 * g_4_x + s5 * s3 * t752b98;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x - s_star_5_y * dg_4_x_q4);
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-        let dg_5_x_q5 = c5 * g_4_y - s5 * g_4_x;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-        let s_star_5_z = -0.9999999999932537 * ta7b2d8 - 0.00000010662725930310339;
+        let t7a1e2d = s_star_6_y - 0.014184124999999999;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
+            + t7a1e2d * t7a1e2d;
         ::swingarm::Terms {
             u1: u1_j6 * 19.62,
             u2: u2_j6 * 19.62,
             scale: ::swingarm::math::sqrt(s_star_5_norm2) * 19.62,
         }
     }
-    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
-    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
-    /// (both triangles); every entry is written once. The state says whether it is regular;
-    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
-    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
-    pub fn value_joint_6_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            return ::swingarm::SwingState::Invalid;
-        }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let s_star_6_x = 0.00057545 * s7;
-        let t993d1c = s_star_6_x + 0.04931712499999999;
-        let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-        let dg_5_x_q5 = c5 * g_4_y - s5 * g_4_x;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-        let s_star_5_z = -0.9999999999932537 * ta7b2d8 - 0.00000010662725930310339;
-        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
-            states[0] = state;
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
-        let [state] = states;
-        state
-    }
-    /// Joint 6's swing angle (value only): [`Self::value_joint_6_into`] as a `Swing`.
+    /// Joint 6's swing angle (value only).
     pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let mut theta = [0.0];
-        let state = Self::value_joint_6_into(&(*q).into(), &mut theta);
-        ::swingarm::Swing::<()>::from_flat(state, theta)
-    }
-    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
-    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn gradient_joint_6_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let g_5_x = c5 * g_4_x + s5 * s3 * t752b98;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x - s_star_5_y * dg_4_x_q4);
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-        let s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-        let t3708eb = c3 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let t47842c = s3 * g_2_y;
-        let g_3_x = t47842c - 0.9999999999932537 * t3708eb;
-        let tdab41f = c4 * g_3_x;
-        let td34353 = 0.9999999999932537 * s3;
-        let dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = tdab41f + s4 * g_3_y;
-        let t38d1d1 = c5 * g_4_x;
-        let tbb04d9 = -s4;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let g_5_x = t38d1d1 + s5 * g_4_y;
-        let tfdaace = -s5;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-        let s_star_5_z = -0.9999999999932537 * ta7b2d8 - 0.00000010662725930310339;
+        let t7a1e2d = s_star_6_y - 0.014184124999999999;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
-                let g_5_xn = g_5_x * g_5_inverse;
-                let g_5_yn = g_5_y * g_5_inverse;
-                let s_star_5_inverse = 1.0
-                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
-                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
-                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
-                let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
-                    - 0.0000036732051033217936 * s3 * s2;
-                let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
-                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-                    - 0.9999999999797612 * s2;
-                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-                let ta72606 = 0.000003673205103297013 * s2
-                    - 0.9999999999932537 * d2g_3_x_q2_q3;
-                let dg_4_y_q2 = 0.9999999999932537 * ta72606
-                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
-                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-                let dg_5_y_q2 = 0.9999999999932537
-                    * (-0.9999999999932537 * d2g_4_x_q2_q4
-                        - 0.000003673205103346574 * ta72606)
-                    - 0.000003673205103346574 * d2g_5_x_q2_q5;
-                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
-                gradient[1] = dtheta_j6_q2;
-                let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-                let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
-                let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
-                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
-                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-                    - 0.9999999999865075 * d2g_3_x_q3_q3;
-                let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-                let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-                let dg_5_y_q3 = 0.9999999999932537
-                    * (0.0000036732051033217936 * d2g_3_x_q3_q3
-                        - 0.9999999999932537 * d2g_4_x_q3_q4)
-                    - 0.000003673205103346574 * d2g_5_x_q3_q5;
-                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
-                gradient[2] = dtheta_j6_q3;
-                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
-                let ta00c54 = -0.000003673205103346574 * d2g_4_x_q4_q4;
-                let dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * ta00c54;
-                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * ta00c54;
-                let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-                    - 0.9999999999865075 * d2g_4_x_q4_q4;
-                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
-                gradient[3] = dtheta_j6_q4;
-                let d2g_5_x_q5_q5 = g_4_y * tfdaace - t38d1d1;
-                let dg_5_y_q5 = -0.000003673205103346574 * d2g_5_x_q5_q5;
-                let dtheta_j6_q5 = g_5_xn * dg_5_y_q5 - g_5_yn * dg_5_x_q5;
-                gradient[4] = dtheta_j6_q5;
-                let ta5379b = 0.00057545 * c7;
-                let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-                let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
-                    - s_star_5_xn * ds_star_5_y_q7;
-                gradient[6] = dtheta_j6_q7;
-                gradient[0] = 0.0;
-                gradient[5] = -1.0;
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
-        let [state] = states;
-        state
+            + t7a1e2d * t7a1e2d;
+        ::swingarm::Swing::from_terms(::swingarm::Terms {
+            u1: u1_j6,
+            u2: u2_j6,
+            scale: ::swingarm::math::sqrt(s_star_5_norm2),
+        })
     }
-    /// Joint 6's swing angle (with its gradient): [`Self::gradient_joint_6_into`] as a
-    /// `Swing`.
+    /// Joint 6's swing angle (with its gradient).
     pub fn gradient_joint_6(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
-        let state = Self::gradient_joint_6_into(&(*q).into(), &mut theta, &mut gradient);
-        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
-    }
-    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
-    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn hessian_joint_6_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-        hessian: &mut [f64; 49],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            *hessian = [0.0; 49];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let t8a25ef = s3 * t752b98;
+        let g_5_x = c5 * g_4_x + s5 * t8a25ef;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let tea5dc5 = s4 * c3;
+        let d2g_5_y_q3_q3 = s2 * tea5dc5;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let t651b98 = s_star_5_x * dg_4_x_q4;
+        let u1_j6 = s_star_5_y * g_5_x + t651b98;
+        let tb588d2 = -s_star_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + dg_4_x_q4 * tb588d2);
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-        let s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-        let t3708eb = c3 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
-        let te65141 = s3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * te65141 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let tbb04d9 = -s4;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let tfdaace = -s5;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-        let s_star_5_z = -0.9999999999932537 * ta7b2d8 - 0.00000010662725930310339;
+        let t7a1e2d = s_star_6_y - 0.014184124999999999;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-        {
-            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
-                let g_5_xn = g_5_x * g_5_inverse;
-                let g_5_yn = g_5_y * g_5_inverse;
-                let s_star_5_inverse = 1.0
-                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
-                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
-                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
-                let t5bdf83 = c3 * c2;
-                let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
-                    - 0.0000036732051033217936 * te65141;
-                let t3b1529 = s3 * c2;
-                let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
-                    - 0.0000036732051033217936 * t3708eb;
-                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-                    - 0.9999999999797612 * s2;
-                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-                let ta72606 = 0.000003673205103297013 * s2
-                    - 0.9999999999932537 * d2g_3_x_q2_q3;
-                let dg_4_y_q2 = 0.9999999999932537 * ta72606
-                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
-                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-                let dg_5_y_q2 = 0.9999999999932537
-                    * (-0.9999999999932537 * d2g_4_x_q2_q4
-                        - 0.000003673205103346574 * ta72606)
-                    - 0.000003673205103346574 * d2g_5_x_q2_q5;
-                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
-                gradient[1] = dtheta_j6_q2;
-                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
-                let t5bf904 = -g_2_y;
-                let t764bec = 0.9999999999932537 * t3708eb;
-                let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-                let td23afc = -0.000003673205103346574 * s4;
-                let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-                let t8e99ed = -0.000003673205103346574 * c4;
-                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-                    - 0.9999999999865075 * d2g_3_x_q3_q3;
-                let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-                let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-                let dg_5_y_q3 = 0.9999999999932537
-                    * (0.0000036732051033217936 * d2g_3_x_q3_q3
-                        - 0.9999999999932537 * d2g_4_x_q3_q4)
-                    - 0.000003673205103346574 * d2g_5_x_q3_q5;
-                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
-                gradient[2] = dtheta_j6_q3;
-                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * dg_5_y_q3;
-                let t2a3c33 = -c4;
-                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-                let tae5792 = -0.000003673205103346574 * s5;
-                let dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
-                let tf1eeee = -0.000003673205103346574 * c5;
-                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
-                let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-                    - 0.9999999999865075 * d2g_4_x_q4_q4;
-                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
-                gradient[3] = dtheta_j6_q4;
-                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
-                let t1023df = -c5;
-                let d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-                let dg_5_y_q5 = -0.000003673205103346574 * d2g_5_x_q5_q5;
-                let dtheta_j6_q5 = g_5_xn * dg_5_y_q5 - g_5_yn * dg_5_x_q5;
-                gradient[4] = dtheta_j6_q5;
-                let dln_g_5_q5 = g_5_xn * dg_5_x_q5 + g_5_yn * dg_5_y_q5;
-                let ta5379b = 0.00057545 * c7;
-                let tab050b = 0.000000002113745876720786 * s6;
-                let ds_star_5_x_q7 = c6 * ta5379b + s7 * tab050b;
-                let tcb155b = -0.000000002113745876720786 * c6;
-                let ds_star_5_y_q7 = s6 * ta5379b + s7 * tcb155b;
-                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
-                    - s_star_5_xn * ds_star_5_y_q7;
-                gradient[6] = dtheta_j6_q7;
-                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
-                    + s_star_5_yn * ds_star_5_y_q7;
-                gradient[0] = 0.0;
-                gradient[5] = -1.0;
-                let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
-                let tf17785 = -0.9999999999932537 * te65141;
-                let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
-                let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f
-                    - 0.9999999999797612 * c2;
-                let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-                let t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
-                let t7eeec0 = 0.000003673205103297013 * c2
-                    - 0.9999999999932537 * t1ba48f;
-                let d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0
-                    - 0.000003673205103346574 * t527c62;
-                let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
-                let d2g_5_y_q2_q2 = 0.9999999999932537
-                    * (-0.9999999999932537 * t527c62 - 0.000003673205103346574 * t7eeec0)
-                    - 0.000003673205103346574
-                        * (d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2);
-                hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
-                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
-                let t0f2886 = 0.9999999999932537 * t5bdf83
-                    + 0.0000036732051033217936 * te65141;
-                let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-                let tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
-                let d2g_4_y_q2_q3 = -0.000003673205103346574 * tf97fa4
-                    - 0.9999999999865075 * t0f2886;
-                let d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
-                let d2g_5_y_q2_q3 = 0.9999999999932537
-                    * (0.0000036732051033217936 * t0f2886 - 0.9999999999932537 * tf97fa4)
-                    - 0.000003673205103346574
-                        * (d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3);
-                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
-                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
-                hessian[9] = d2theta_j6_q2_q3;
-                hessian[15] = d2theta_j6_q2_q3;
-                let t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
-                let d2g_5_y_q2_q4 = -0.000003673205103346574
-                    * (d2g_4_x_q2_q4 * tfdaace + t411fcc * tf1eeee)
-                    - 0.9999999999865075 * t411fcc;
-                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
-                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
-                hessian[10] = d2theta_j6_q2_q4;
-                hessian[22] = d2theta_j6_q2_q4;
-                let d2g_5_y_q2_q5 = -0.000003673205103346574
-                    * (dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace);
-                let d2theta_j6_q2_q5 = g_5_xn * d2g_5_y_q2_q5 - g_5_yn * d2g_5_x_q2_q5
-                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
-                hessian[11] = d2theta_j6_q2_q5;
-                hessian[29] = d2theta_j6_q2_q5;
-                let t1393c5 = tf17785 + c3 * t5bf904;
-                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-                let t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
-                let d2g_4_y_q3_q3 = -0.000003673205103346574 * t8efa1d
-                    - 0.9999999999865075 * t1393c5;
-                let d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
-                let d2g_5_y_q3_q3 = 0.9999999999932537
-                    * (0.0000036732051033217936 * t1393c5 - 0.9999999999932537 * t8efa1d)
-                    - 0.000003673205103346574
-                        * (d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3);
-                hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
-                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
-                let t118692 = dg_3_x_q3 * t2a3c33
-                    + 0.000003673205103346574 * s4 * d2g_3_x_q3_q3;
-                let d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
-                let d2g_5_y_q3_q4 = -0.000003673205103346574
-                    * (d2g_4_x_q3_q4 * tfdaace + t118692 * tf1eeee)
-                    - 0.9999999999865075 * t118692;
-                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
-                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
-                hessian[17] = d2theta_j6_q3_q4;
-                hessian[23] = d2theta_j6_q3_q4;
-                let d2g_5_y_q3_q5 = -0.000003673205103346574
-                    * (dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace);
-                let d2theta_j6_q3_q5 = g_5_xn * d2g_5_y_q3_q5 - g_5_yn * d2g_5_x_q3_q5
-                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
-                hessian[18] = d2theta_j6_q3_q5;
-                hessian[30] = d2theta_j6_q3_q5;
-                let t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
-                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
-                let d2g_5_y_q4_q4 = -0.000003673205103346574
-                    * (d2g_4_x_q4_q4 * tfdaace + t05e6dc * tf1eeee)
-                    - 0.9999999999865075 * t05e6dc;
-                hessian[24] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
-                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
-                let d2g_5_y_q4_q5 = -0.000003673205103346574
-                    * (dg_4_x_q4 * t1023df
-                        + 0.000003673205103346574 * s5 * d2g_4_x_q4_q4);
-                let d2theta_j6_q4_q5 = g_5_xn * d2g_5_y_q4_q5 - g_5_yn * d2g_5_x_q4_q5
-                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
-                hessian[25] = d2theta_j6_q4_q5;
-                hessian[31] = d2theta_j6_q4_q5;
-                let d2g_5_y_q5_q5 = -0.000003673205103346574
-                    * (s5 * g_4_x + g_4_y * t1023df);
-                hessian[32] = g_5_xn * d2g_5_y_q5_q5 - g_5_yn * d2g_5_x_q5_q5
-                    - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
-                let t0fedbc = -0.00057545 * s7;
-                let d2s_star_5_x_q7_q7 = c6 * t0fedbc + c7 * tab050b;
-                let d2s_star_5_y_q7_q7 = s6 * t0fedbc + c7 * tcb155b;
-                hessian[48] = s_star_5_yn * d2s_star_5_x_q7_q7
-                    - s_star_5_xn * d2s_star_5_y_q7_q7
-                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
-                ::swingarm::math::clear(hessian, 0, 8);
-                ::swingarm::math::clear(hessian, 12, 3);
-                ::swingarm::math::clear(hessian, 19, 3);
-                ::swingarm::math::clear(hessian, 26, 3);
-                ::swingarm::math::clear(hessian, 33, 15);
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-                ::swingarm::math::clear(hessian, 0, 49);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
-        let [state] = states;
-        state
+            + t7a1e2d * t7a1e2d;
+        let td7d561 = -c2;
+        let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * td7d561;
+        let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + s_star_5_x * d2g_4_x_q2_q4;
+        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + d2g_4_x_q2_q4 * tb588d2);
+        let te65141 = s3 * s2;
+        let dg_5_x_q3 = c5 * c4 * te65141 + s5 * c3 * t752b98;
+        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + s_star_5_x * s4 * t8a25ef;
+        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * s4 * te65141);
+        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+        let du1_j6_q4 = s_star_5_y * c5 * dg_4_x_q4 + s_star_5_x * d2g_4_x_q2_q2;
+        let du2_j6_q4 = -(c5 * t651b98 + d2g_4_x_q2_q2 * tb588d2);
+        let g_6_y = c5 * t8a25ef - s5 * g_4_x;
+        let du1_j6_q5 = s_star_5_y * g_6_y;
+        let du2_j6_q5 = -s_star_5_x * g_6_y;
+        let ta5379b = 0.00057545 * c7;
+        let tb5f853 = c6 * ta5379b;
+        let du1_j6_q7 = s6 * g_5_x * ta5379b + dg_4_x_q4 * tb5f853;
+        let du2_j6_q7 = -(g_5_x * tb5f853 + s_star_6_y * s6 * dg_4_x_q4);
+        ::swingarm::Swing::from_partials(
+            ::swingarm::Terms {
+                u1: u1_j6,
+                u2: u2_j6,
+                scale: ::swingarm::math::sqrt(s_star_5_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, du1_j6_q7],
+                u2: [0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, du2_j6_q7],
+            },
+            &Self::KNOWN_GRADIENT[5],
+        )
     }
-    /// Joint 6's swing angle (with its gradient and Hessian):
-    /// [`Self::hessian_joint_6_into`] as a `Swing`.
+    /// Joint 6's swing angle (with its gradient and Hessian).
     pub fn hessian_joint_6(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
-        let state = Self::hessian_joint_6_into(
-            &(*q).into(),
-            &mut theta,
-            &mut gradient,
-            &mut hessian,
-        );
-        ::swingarm::Swing::<
-            ::swingarm::Derivatives<7>,
-        >::from_flat(state, theta, &gradient, &hessian)
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
+        }
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let s_star_6_x = 0.00057545 * s7;
+        let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let tcdc2bc = c5 * g_4_x;
+        let t8fdf8a = s5 * s3;
+        let g_5_x = tcdc2bc + t752b98 * t8fdf8a;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let tea5dc5 = s4 * c3;
+        let d2g_5_y_q3_q3 = s2 * tea5dc5;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let t651b98 = s_star_5_x * dg_4_x_q4;
+        let u1_j6 = s_star_5_y * g_5_x + t651b98;
+        let tb588d2 = -s_star_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + dg_4_x_q4 * tb588d2);
+        let s_star_6_y = -0.00057545 * c7;
+        let t7a1e2d = s_star_6_y - 0.014184124999999999;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + t7a1e2d * t7a1e2d;
+        let td7d561 = -c2;
+        let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
+        let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + s_star_5_x * d2g_4_x_q2_q4;
+        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + d2g_4_x_q2_q4 * tb588d2);
+        let t692ceb = c4 * s3;
+        let tb9e370 = c5 * s2;
+        let t709462 = s5 * c3;
+        let dg_5_x_q3 = t692ceb * tb9e370 + t752b98 * t709462;
+        let tbbc076 = s4 * s3;
+        let t679b63 = s_star_5_x * t752b98;
+        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + tbbc076 * t679b63;
+        let td0fc4f = s_star_5_y * s2;
+        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + tbbc076 * td0fc4f);
+        let tdfaca4 = s_star_5_y * c5;
+        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+        let du1_j6_q4 = dg_4_x_q4 * tdfaca4 + s_star_5_x * d2g_4_x_q2_q2;
+        let t7562c1 = s_star_5_x * c5;
+        let du2_j6_q4 = -(dg_4_x_q4 * t7562c1 + d2g_4_x_q2_q2 * tb588d2);
+        let tfdaace = -s5;
+        let t155102 = c5 * s3;
+        let g_6_y = g_4_x * tfdaace + t752b98 * t155102;
+        let du1_j6_q5 = s_star_5_y * g_6_y;
+        let ta67772 = -s_star_5_x;
+        let du2_j6_q5 = g_6_y * ta67772;
+        let ta5379b = 0.00057545 * c7;
+        let t23e8a3 = s6 * ta5379b;
+        let tb5f853 = c6 * ta5379b;
+        let du1_j6_q7 = g_5_x * t23e8a3 + dg_4_x_q4 * tb5f853;
+        let tb406fa = s_star_6_y * s6;
+        let du2_j6_q7 = -(g_5_x * tb5f853 + dg_4_x_q4 * tb406fa);
+        let t913132 = s2 * t8fdf8a;
+        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+        let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+        let t36b04e = t752b98 * tea5dc5 + c4 * td7d561;
+        let t44d54f = s_star_5_x * t36b04e;
+        let d2u1_j6_q2_q2 = s_star_5_y * d2g_5_x_q2_q2 + t44d54f;
+        let tc3e179 = t36b04e * tb588d2;
+        let d2u2_j6_q2_q2 = -(s_star_5_x * d2g_5_x_q2_q2 + tc3e179);
+        let d2g_5_x_q2_q3 = c5 * c2 * t692ceb + td7d561 * t709462;
+        let d2u1_j6_q2_q3 = s_star_5_y * d2g_5_x_q2_q3 + s_star_5_x * tbbc076 * td7d561;
+        let d2u2_j6_q2_q3 = -(s_star_5_x * d2g_5_x_q2_q3 + s_star_5_y * c2 * tbbc076);
+        let t4b197f = c2 * ta0e5b1 + s4 * s2;
+        let d2u1_j6_q2_q4 = d2g_4_x_q2_q4 * tdfaca4 + s_star_5_x * t4b197f;
+        let d2u2_j6_q2_q4 = -(d2g_4_x_q2_q4 * t7562c1 + t4b197f * tb588d2);
+        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
+        let d2u1_j6_q2_q5 = s_star_5_y * d2g_5_x_q2_q5;
+        let d2u2_j6_q2_q5 = d2g_5_x_q2_q5 * ta67772;
+        let d2u1_j6_q2_q7 = dg_5_x_q2 * t23e8a3 + d2g_4_x_q2_q4 * tb5f853;
+        let d2u2_j6_q2_q7 = -(dg_5_x_q2 * tb5f853 + d2g_4_x_q2_q4 * tb406fa);
+        let d2g_5_x_q3_q3 = t913132 + ta0e5b1 * tb9e370;
+        let d2u1_j6_q3_q3 = s_star_5_y * d2g_5_x_q3_q3 + tea5dc5 * t679b63;
+        let d2u2_j6_q3_q3 = -(s_star_5_x * d2g_5_x_q3_q3 + tea5dc5 * td0fc4f);
+        let tce53b5 = t752b98 * tbbc076;
+        let d2u1_j6_q3_q4 = tdfaca4 * tce53b5 + t692ceb * t679b63;
+        let d2u2_j6_q3_q4 = -(t7562c1 * tce53b5 + t692ceb * td0fc4f);
+        let d2g_5_x_q3_q5 = s5 * t752b98 * t692ceb + c5 * c3 * t752b98;
+        let d2u1_j6_q3_q5 = s_star_5_y * d2g_5_x_q3_q5;
+        let d2u2_j6_q3_q5 = d2g_5_x_q3_q5 * ta67772;
+        let t3458a3 = s_star_6_y * c6;
+        let te7116d = s2 * tbbc076;
+        let d2u1_j6_q3_q7 = dg_5_x_q3 * t23e8a3 + t3458a3 * te7116d;
+        let d2u2_j6_q3_q7 = -(dg_5_x_q3 * tb5f853 + t23e8a3 * te7116d);
+        let d2u1_j6_q4_q4 = t44d54f + d2g_4_x_q2_q2 * tdfaca4;
+        let d2u2_j6_q4_q4 = -(tc3e179 + d2g_4_x_q2_q2 * t7562c1);
+        let d2u1_j6_q4_q5 = s5 * dg_4_x_q4 * tb588d2;
+        let d2u2_j6_q4_q5 = s5 * t651b98;
+        let t5f2f78 = c5 * dg_4_x_q4;
+        let d2u1_j6_q4_q7 = t23e8a3 * t5f2f78 + d2g_4_x_q2_q2 * tb5f853;
+        let d2u2_j6_q4_q7 = -(tb5f853 * t5f2f78 + d2g_4_x_q2_q2 * tb406fa);
+        let d2g_5_x_q5_q5 = t913132 - tcdc2bc;
+        let d2u1_j6_q5_q5 = s_star_5_y * d2g_5_x_q5_q5;
+        let d2u2_j6_q5_q5 = d2g_5_x_q5_q5 * ta67772;
+        let d2u1_j6_q5_q7 = g_6_y * t23e8a3;
+        let d2u2_j6_q5_q7 = g_6_y * t3458a3;
+        let t0fedbc = -0.00057545 * s7;
+        let t9c8fce = c6 * t0fedbc;
+        let d2u1_j6_q7_q7 = s6 * g_5_x * t0fedbc + dg_4_x_q4 * t9c8fce;
+        let d2u2_j6_q7_q7 = -(g_5_x * t9c8fce + s_star_6_x * s6 * dg_4_x_q4);
+        ::swingarm::Swing::from_second_partials(
+            ::swingarm::Terms {
+                u1: u1_j6,
+                u2: u2_j6,
+                scale: ::swingarm::math::sqrt(s_star_5_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, du1_j6_q7],
+                u2: [0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, du2_j6_q7],
+            },
+            &::swingarm::SecondPartials {
+                u1: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        d2u1_j6_q2_q2,
+                        d2u1_j6_q2_q3,
+                        d2u1_j6_q2_q4,
+                        d2u1_j6_q2_q5,
+                        0.0,
+                        d2u1_j6_q2_q7,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        d2u1_j6_q3_q3,
+                        d2u1_j6_q3_q4,
+                        d2u1_j6_q3_q5,
+                        0.0,
+                        d2u1_j6_q3_q7,
+                    ],
+                    [0.0, 0.0, 0.0, d2u1_j6_q4_q4, d2u1_j6_q4_q5, 0.0, d2u1_j6_q4_q7],
+                    [0.0, 0.0, 0.0, 0.0, d2u1_j6_q5_q5, 0.0, d2u1_j6_q5_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j6_q7_q7],
+                ],
+                u2: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        d2u2_j6_q2_q2,
+                        d2u2_j6_q2_q3,
+                        d2u2_j6_q2_q4,
+                        d2u2_j6_q2_q5,
+                        0.0,
+                        d2u2_j6_q2_q7,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        d2u2_j6_q3_q3,
+                        d2u2_j6_q3_q4,
+                        d2u2_j6_q3_q5,
+                        0.0,
+                        d2u2_j6_q3_q7,
+                    ],
+                    [0.0, 0.0, 0.0, d2u2_j6_q4_q4, d2u2_j6_q4_q5, 0.0, d2u2_j6_q4_q7],
+                    [0.0, 0.0, 0.0, 0.0, d2u2_j6_q5_q5, 0.0, d2u2_j6_q5_q7],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j6_q7_q7],
+                ],
+            },
+            &Self::KNOWN_GRADIENT[5],
+        )
     }
     /// Joint 7's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: &[f64; 7] = &(*q).into();
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let dg_5_x_q5 = c5 * g_4_y - s5 * g_4_x;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let g_6_x = c6 * g_5_x + s6 * g_5_y;
+        let q: [f64; 7] = (*q).into();
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let t8a25ef = s3 * t752b98;
+        let g_5_x = c5 * g_4_x + s5 * t8a25ef;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let g_6_x = c6 * g_5_x - s6 * dg_4_x_q4;
         let tfc0a70 = -0.00057545 * c7;
-        let dg_6_x_q6 = c6 * g_5_y - s6 * g_5_x;
-        let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
-        let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+        let g_6_y = c5 * t8a25ef - s5 * g_4_x;
         let u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
         let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
@@ -3332,556 +2112,310 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_6_norm2) * 19.62,
         }
     }
-    /// Joint 7's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_7`,
-    /// `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_7/∂q_{j+1}∂q_{k+1}`
-    /// (both triangles); every entry is written once. The state says whether it is regular;
-    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
-    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
-    pub fn value_joint_7_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            return ::swingarm::SwingState::Invalid;
-        }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let dg_5_x_q5 = c5 * g_4_y - s5 * g_4_x;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let g_6_x = c6 * g_5_x + s6 * g_5_y;
-        let tfc0a70 = -0.00057545 * c7;
-        let dg_6_x_q6 = c6 * g_5_y - s6 * g_5_x;
-        let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
-        let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
-        let u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
-        let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
-        let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
-            + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
-        {
-            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
-            states[0] = state;
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
-        let [state] = states;
-        state
-    }
-    /// Joint 7's swing angle (value only): [`Self::value_joint_7_into`] as a `Swing`.
+    /// Joint 7's swing angle (value only).
     pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let mut theta = [0.0];
-        let state = Self::value_joint_7_into(&(*q).into(), &mut theta);
-        ::swingarm::Swing::<()>::from_flat(state, theta)
-    }
-    /// Joint 7's swing angle (with its gradient) written into flat arrays: `theta[0]` is
-    /// `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn gradient_joint_7_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let t3708eb = c3 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let t47842c = s3 * g_2_y;
-        let g_3_x = t47842c - 0.9999999999932537 * t3708eb;
-        let tdab41f = c4 * g_3_x;
-        let td34353 = 0.9999999999932537 * s3;
-        let dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = tdab41f + s4 * g_3_y;
-        let t38d1d1 = c5 * g_4_x;
-        let tbb04d9 = -s4;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let g_5_x = t38d1d1 + s5 * g_4_y;
-        let t51cdd9 = c6 * g_5_x;
-        let tfdaace = -s5;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let g_6_x = t51cdd9 + s6 * g_5_y;
-        let ta04ab9 = -s6;
-        let dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-        let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
-        let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let t8a25ef = s3 * t752b98;
+        let g_5_x = c5 * g_4_x + s5 * t8a25ef;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let g_6_x = c6 * g_5_x - s6 * dg_4_x_q4;
         let tfc0a70 = -0.00057545 * c7;
+        let g_6_y = c5 * t8a25ef - s5 * g_4_x;
         let u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
         let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
-        {
-            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
-                let g_6_xn = g_6_x * g_6_inverse;
-                let g_6_yn = g_6_y * g_6_inverse;
-                let dg_3_x_q2 = -0.9999999999932537 * c3 * c2
-                    - 0.0000036732051033217936 * s3 * s2;
-                let d2g_3_x_q2_q3 = c2 * td34353 - 0.0000036732051033217936 * t3708eb;
-                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-                    - 0.9999999999797612 * s2;
-                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-                let ta72606 = 0.000003673205103297013 * s2
-                    - 0.9999999999932537 * d2g_3_x_q2_q3;
-                let dg_4_y_q2 = 0.9999999999932537 * ta72606
-                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
-                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-                let t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4
-                    - 0.000003673205103346574 * ta72606;
-                let dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-                    - 0.000003673205103346574 * d2g_5_x_q2_q5;
-                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-                let dg_6_y_q2 = -0.000003673205103346574 * d2g_6_x_q2_q6
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * d2g_5_x_q2_q5
-                            - 0.000003673205103346574 * t7c3a75);
-                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
-                gradient[1] = dtheta_j7_q2;
-                let d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-                let tcfbe5e = -0.000003673205103346574 * d2g_3_x_q3_q3;
-                let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
-                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
-                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-                    - 0.9999999999865075 * d2g_3_x_q3_q3;
-                let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-                let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-                let tfb6dc0 = 0.0000036732051033217936 * d2g_3_x_q3_q3
-                    - 0.9999999999932537 * d2g_4_x_q3_q4;
-                let dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-                    - 0.000003673205103346574 * d2g_5_x_q3_q5;
-                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-                let dg_6_y_q3 = -0.000003673205103346574 * d2g_6_x_q3_q6
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * d2g_5_x_q3_q5
-                            - 0.000003673205103346574 * tfb6dc0);
-                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
-                gradient[2] = dtheta_j7_q3;
-                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
-                let ta00c54 = -0.000003673205103346574 * d2g_4_x_q4_q4;
-                let dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * ta00c54;
-                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * ta00c54;
-                let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-                    - 0.9999999999865075 * d2g_4_x_q4_q4;
-                let dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-                let dg_6_y_q4 = -0.000003673205103346574 * d2g_6_x_q4_q6
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * d2g_4_x_q4_q4
-                            - 0.9999999999932537 * d2g_5_x_q4_q5);
-                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
-                gradient[3] = dtheta_j7_q4;
-                let d2g_5_x_q5_q5 = g_4_y * tfdaace - t38d1d1;
-                let t3c79c9 = -0.000003673205103346574 * d2g_5_x_q5_q5;
-                let dg_6_x_q5 = c6 * dg_5_x_q5 + s6 * t3c79c9;
-                let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + c6 * t3c79c9;
-                let dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-                    - 0.000003673205103346574 * d2g_6_x_q5_q6;
-                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
-                gradient[4] = dtheta_j7_q5;
-                let d2g_6_x_q6_q6 = g_5_y * ta04ab9 - t51cdd9;
-                let dg_6_y_q6 = -0.000003673205103346574 * d2g_6_x_q6_q6;
-                let dtheta_j7_q6 = g_6_xn * dg_6_y_q6 - g_6_yn * dg_6_x_q6;
-                gradient[5] = dtheta_j7_q6;
-                gradient[0] = 0.0;
-                gradient[6] = -1.0;
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
-        let [state] = states;
-        state
+        ::swingarm::Swing::from_terms(::swingarm::Terms {
+            u1: u1_j7,
+            u2: u2_j7,
+            scale: ::swingarm::math::sqrt(s_star_6_norm2),
+        })
     }
-    /// Joint 7's swing angle (with its gradient): [`Self::gradient_joint_7_into`] as a
-    /// `Swing`.
+    /// Joint 7's swing angle (with its gradient).
     pub fn gradient_joint_7(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
-        let state = Self::gradient_joint_7_into(&(*q).into(), &mut theta, &mut gradient);
-        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
-    }
-    /// Joint 7's swing angle (with its gradient and Hessian) written into flat arrays:
-    /// `theta[0]` is `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
-    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
-    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
-    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
-    /// answers `Invalid`.
-    pub fn hessian_joint_7_into(
-        q: &[f64; 7],
-        theta: &mut [f64; 1],
-        gradient: &mut [f64; 7],
-        hessian: &mut [f64; 49],
-    ) -> ::swingarm::SwingState {
-        if !::swingarm::math::finite(q) {
-            *theta = [0.0];
-            *gradient = [0.0; 7];
-            *hessian = [0.0; 49];
-            return ::swingarm::SwingState::Invalid;
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
         }
-        let mut states = [::swingarm::SwingState::AxisAligned];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let t3708eb = c3 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
-        let te65141 = s3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * te65141 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let tbb04d9 = -s4;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let tfdaace = -s5;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let g_6_x = c6 * g_5_x + s6 * g_5_y;
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let tcdc2bc = c5 * g_4_x;
+        let t8fdf8a = s5 * s3;
+        let g_5_x = tcdc2bc + t752b98 * t8fdf8a;
+        let tea5dc5 = s4 * c3;
+        let d2g_5_y_q3_q3 = s2 * tea5dc5;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
         let ta04ab9 = -s6;
-        let dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-        let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
-        let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
         let tfc0a70 = -0.00057545 * c7;
-        let u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
-        let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
+        let tfdaace = -s5;
+        let t155102 = c5 * s3;
+        let g_6_y = g_4_x * tfdaace + t752b98 * t155102;
+        let t0fedbc = -0.00057545 * s7;
+        let u1_j7 = g_6_x * tfc0a70 + g_6_y * t0fedbc;
+        let t491d0d = 0.00057545 * s7;
+        let u2_j7 = -(g_6_x * t491d0d + g_6_y * tfc0a70);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
-        {
-            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
-            states[0] = state;
-            if state == ::swingarm::SwingState::Regular {
-                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
-                let g_6_xn = g_6_x * g_6_inverse;
-                let g_6_yn = g_6_y * g_6_inverse;
-                let t5bdf83 = c3 * c2;
-                let dg_3_x_q2 = -0.9999999999932537 * t5bdf83
-                    - 0.0000036732051033217936 * te65141;
-                let t3b1529 = s3 * c2;
-                let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529
-                    - 0.0000036732051033217936 * t3708eb;
-                let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-                    - 0.9999999999797612 * s2;
-                let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-                let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-                let ta72606 = 0.000003673205103297013 * s2
-                    - 0.9999999999932537 * d2g_3_x_q2_q3;
-                let dg_4_y_q2 = 0.9999999999932537 * ta72606
-                    - 0.000003673205103346574 * d2g_4_x_q2_q4;
-                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-                let t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4
-                    - 0.000003673205103346574 * ta72606;
-                let dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-                    - 0.000003673205103346574 * d2g_5_x_q2_q5;
-                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-                let dg_6_y_q2 = -0.000003673205103346574 * d2g_6_x_q2_q6
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * d2g_5_x_q2_q5
-                            - 0.000003673205103346574 * t7c3a75);
-                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
-                gradient[1] = dtheta_j7_q2;
-                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * dg_6_y_q2;
-                let t5bf904 = -g_2_y;
-                let t764bec = 0.9999999999932537 * t3708eb;
-                let d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-                let td23afc = -0.000003673205103346574 * s4;
-                let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-                let t8e99ed = -0.000003673205103346574 * c4;
-                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-                let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-                    - 0.9999999999865075 * d2g_3_x_q3_q3;
-                let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-                let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-                let tfb6dc0 = 0.0000036732051033217936 * d2g_3_x_q3_q3
-                    - 0.9999999999932537 * d2g_4_x_q3_q4;
-                let dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-                    - 0.000003673205103346574 * d2g_5_x_q3_q5;
-                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-                let dg_6_y_q3 = -0.000003673205103346574 * d2g_6_x_q3_q6
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * d2g_5_x_q3_q5
-                            - 0.000003673205103346574 * tfb6dc0);
-                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
-                gradient[2] = dtheta_j7_q3;
-                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * dg_6_y_q3;
-                let t2a3c33 = -c4;
-                let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-                let tae5792 = -0.000003673205103346574 * s5;
-                let dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
-                let tf1eeee = -0.000003673205103346574 * c5;
-                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
-                let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-                    - 0.9999999999865075 * d2g_4_x_q4_q4;
-                let dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-                let dg_6_y_q4 = -0.000003673205103346574 * d2g_6_x_q4_q6
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * d2g_4_x_q4_q4
-                            - 0.9999999999932537 * d2g_5_x_q4_q5);
-                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
-                gradient[3] = dtheta_j7_q4;
-                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * dg_6_y_q4;
-                let t1023df = -c5;
-                let d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-                let te314e8 = -0.000003673205103346574 * s6;
-                let dg_6_x_q5 = c6 * dg_5_x_q5 + d2g_5_x_q5_q5 * te314e8;
-                let t6b486b = -0.000003673205103346574 * c6;
-                let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + d2g_5_x_q5_q5 * t6b486b;
-                let dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-                    - 0.000003673205103346574 * d2g_6_x_q5_q6;
-                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
-                gradient[4] = dtheta_j7_q5;
-                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * dg_6_y_q5;
-                let t9e0756 = -c6;
-                let d2g_6_x_q6_q6 = g_5_y * ta04ab9 + g_5_x * t9e0756;
-                let dg_6_y_q6 = -0.000003673205103346574 * d2g_6_x_q6_q6;
-                let dtheta_j7_q6 = g_6_xn * dg_6_y_q6 - g_6_yn * dg_6_x_q6;
-                gradient[5] = dtheta_j7_q6;
-                let dln_g_6_q6 = g_6_xn * dg_6_x_q6 + g_6_yn * dg_6_y_q6;
-                gradient[0] = 0.0;
-                gradient[6] = -1.0;
-                let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
-                let tf17785 = -0.9999999999932537 * te65141;
-                let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
-                let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f
-                    - 0.9999999999797612 * c2;
-                let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-                let t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
-                let t7eeec0 = 0.000003673205103297013 * c2
-                    - 0.9999999999932537 * t1ba48f;
-                let d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0
-                    - 0.000003673205103346574 * t527c62;
-                let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
-                let t408d19 = d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2;
-                let tcb47ce = -0.9999999999932537 * t527c62
-                    - 0.000003673205103346574 * t7eeec0;
-                let d2g_5_y_q2_q2 = 0.9999999999932537 * tcb47ce
-                    - 0.000003673205103346574 * t408d19;
-                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + s6 * d2g_5_y_q2_q2;
-                let d2g_6_y_q2_q2 = -0.000003673205103346574
-                    * (d2g_5_x_q2_q2 * ta04ab9 + c6 * d2g_5_y_q2_q2)
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * t408d19
-                            - 0.000003673205103346574 * tcb47ce);
-                hessian[8] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
-                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
-                let t0f2886 = 0.9999999999932537 * t5bdf83
-                    + 0.0000036732051033217936 * te65141;
-                let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-                let tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
-                let d2g_4_y_q2_q3 = -0.000003673205103346574 * tf97fa4
-                    - 0.9999999999865075 * t0f2886;
-                let d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
-                let teff395 = d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3;
-                let t5cc748 = 0.0000036732051033217936 * t0f2886
-                    - 0.9999999999932537 * tf97fa4;
-                let d2g_5_y_q2_q3 = 0.9999999999932537 * t5cc748
-                    - 0.000003673205103346574 * teff395;
-                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * d2g_5_y_q2_q3;
-                let d2g_6_y_q2_q3 = -0.000003673205103346574
-                    * (d2g_5_x_q2_q3 * ta04ab9 + c6 * d2g_5_y_q2_q3)
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * teff395
-                            - 0.000003673205103346574 * t5cc748);
-                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
-                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
-                hessian[9] = d2theta_j7_q2_q3;
-                hessian[15] = d2theta_j7_q2_q3;
-                let t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
-                let t500670 = d2g_4_x_q2_q4 * tfdaace + t411fcc * tf1eeee;
-                let d2g_5_y_q2_q4 = -0.000003673205103346574 * t500670
-                    - 0.9999999999865075 * t411fcc;
-                let d2g_6_x_q2_q4 = c6 * d2g_5_x_q2_q4 + s6 * d2g_5_y_q2_q4;
-                let d2g_6_y_q2_q4 = -0.000003673205103346574
-                    * (d2g_5_x_q2_q4 * ta04ab9 + c6 * d2g_5_y_q2_q4)
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * t411fcc
-                            - 0.9999999999932537 * t500670);
-                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
-                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
-                hessian[10] = d2theta_j7_q2_q4;
-                hessian[22] = d2theta_j7_q2_q4;
-                let t8fef29 = dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace;
-                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5 + t8fef29 * te314e8;
-                let d2g_6_y_q2_q5 = 0.9999999999865075 * t8fef29
-                    - 0.000003673205103346574
-                        * (d2g_5_x_q2_q5 * ta04ab9 + t8fef29 * t6b486b);
-                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
-                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
-                hessian[11] = d2theta_j7_q2_q5;
-                hessian[29] = d2theta_j7_q2_q5;
-                let d2g_6_y_q2_q6 = -0.000003673205103346574
-                    * (dg_5_x_q2 * t9e0756 + dg_5_y_q2 * ta04ab9);
-                let d2theta_j7_q2_q6 = g_6_xn * d2g_6_y_q2_q6 - g_6_yn * d2g_6_x_q2_q6
-                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
-                hessian[12] = d2theta_j7_q2_q6;
-                hessian[36] = d2theta_j7_q2_q6;
-                let t1393c5 = tf17785 + c3 * t5bf904;
-                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-                let t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
-                let d2g_4_y_q3_q3 = -0.000003673205103346574 * t8efa1d
-                    - 0.9999999999865075 * t1393c5;
-                let d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
-                let t908d6c = d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3;
-                let t8a9823 = 0.0000036732051033217936 * t1393c5
-                    - 0.9999999999932537 * t8efa1d;
-                let d2g_5_y_q3_q3 = 0.9999999999932537 * t8a9823
-                    - 0.000003673205103346574 * t908d6c;
-                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * d2g_5_y_q3_q3;
-                let d2g_6_y_q3_q3 = -0.000003673205103346574
-                    * (d2g_5_x_q3_q3 * ta04ab9 + c6 * d2g_5_y_q3_q3)
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * t908d6c
-                            - 0.000003673205103346574 * t8a9823);
-                hessian[16] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
-                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
-                let t118692 = dg_3_x_q3 * t2a3c33
-                    + 0.000003673205103346574 * s4 * d2g_3_x_q3_q3;
-                let d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
-                let t906311 = d2g_4_x_q3_q4 * tfdaace + t118692 * tf1eeee;
-                let d2g_5_y_q3_q4 = -0.000003673205103346574 * t906311
-                    - 0.9999999999865075 * t118692;
-                let d2g_6_x_q3_q4 = c6 * d2g_5_x_q3_q4 + s6 * d2g_5_y_q3_q4;
-                let d2g_6_y_q3_q4 = -0.000003673205103346574
-                    * (d2g_5_x_q3_q4 * ta04ab9 + c6 * d2g_5_y_q3_q4)
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * t118692
-                            - 0.9999999999932537 * t906311);
-                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
-                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
-                hessian[17] = d2theta_j7_q3_q4;
-                hessian[23] = d2theta_j7_q3_q4;
-                let tcb4947 = dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace;
-                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5 + tcb4947 * te314e8;
-                let d2g_6_y_q3_q5 = 0.9999999999865075 * tcb4947
-                    - 0.000003673205103346574
-                        * (d2g_5_x_q3_q5 * ta04ab9 + tcb4947 * t6b486b);
-                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
-                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
-                hessian[18] = d2theta_j7_q3_q5;
-                hessian[30] = d2theta_j7_q3_q5;
-                let d2g_6_y_q3_q6 = -0.000003673205103346574
-                    * (dg_5_x_q3 * t9e0756 + dg_5_y_q3 * ta04ab9);
-                let d2theta_j7_q3_q6 = g_6_xn * d2g_6_y_q3_q6 - g_6_yn * d2g_6_x_q3_q6
-                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
-                hessian[19] = d2theta_j7_q3_q6;
-                hessian[37] = d2theta_j7_q3_q6;
-                let t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
-                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
-                let t189eae = d2g_4_x_q4_q4 * tfdaace + t05e6dc * tf1eeee;
-                let d2g_5_y_q4_q4 = -0.000003673205103346574 * t189eae
-                    - 0.9999999999865075 * t05e6dc;
-                let d2g_6_x_q4_q4 = c6 * d2g_5_x_q4_q4 + s6 * d2g_5_y_q4_q4;
-                let d2g_6_y_q4_q4 = -0.000003673205103346574
-                    * (d2g_5_x_q4_q4 * ta04ab9 + c6 * d2g_5_y_q4_q4)
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * t05e6dc
-                            - 0.9999999999932537 * t189eae);
-                hessian[24] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
-                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
-                let t84a619 = dg_4_x_q4 * t1023df
-                    + 0.000003673205103346574 * s5 * d2g_4_x_q4_q4;
-                let d2g_6_x_q4_q5 = c6 * d2g_5_x_q4_q5 + t84a619 * te314e8;
-                let d2g_6_y_q4_q5 = 0.9999999999865075 * t84a619
-                    - 0.000003673205103346574
-                        * (d2g_5_x_q4_q5 * ta04ab9 + t84a619 * t6b486b);
-                let d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
-                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
-                hessian[25] = d2theta_j7_q4_q5;
-                hessian[31] = d2theta_j7_q4_q5;
-                let d2g_6_y_q4_q6 = -0.000003673205103346574
-                    * (dg_5_x_q4 * t9e0756 + dg_5_y_q4 * ta04ab9);
-                let d2theta_j7_q4_q6 = g_6_xn * d2g_6_y_q4_q6 - g_6_yn * d2g_6_x_q4_q6
-                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
-                hessian[26] = d2theta_j7_q4_q6;
-                hessian[38] = d2theta_j7_q4_q6;
-                let t5d2b6d = s5 * g_4_x + g_4_y * t1023df;
-                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5 + t5d2b6d * te314e8;
-                let d2g_6_y_q5_q5 = 0.9999999999865075 * t5d2b6d
-                    - 0.000003673205103346574
-                        * (d2g_5_x_q5_q5 * ta04ab9 + t5d2b6d * t6b486b);
-                hessian[32] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
-                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
-                let d2g_6_y_q5_q6 = -0.000003673205103346574
-                    * (dg_5_x_q5 * t9e0756
-                        + 0.000003673205103346574 * s6 * d2g_5_x_q5_q5);
-                let d2theta_j7_q5_q6 = g_6_xn * d2g_6_y_q5_q6 - g_6_yn * d2g_6_x_q5_q6
-                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
-                hessian[33] = d2theta_j7_q5_q6;
-                hessian[39] = d2theta_j7_q5_q6;
-                let d2g_6_y_q6_q6 = -0.000003673205103346574
-                    * (s6 * g_5_x + g_5_y * t9e0756);
-                hessian[40] = g_6_xn * d2g_6_y_q6_q6 - g_6_yn * d2g_6_x_q6_q6
-                    - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
-                ::swingarm::math::clear(hessian, 0, 8);
-                ::swingarm::math::clear(hessian, 13, 2);
-                ::swingarm::math::clear(hessian, 20, 2);
-                ::swingarm::math::clear(hessian, 27, 2);
-                ::swingarm::math::clear(hessian, 34, 2);
-                ::swingarm::math::clear(hessian, 41, 8);
-            } else {
-                ::swingarm::math::clear(gradient, 0, 7);
-                ::swingarm::math::clear(hessian, 0, 49);
-            }
-        }
-        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
-        let [state] = states;
-        state
+        let td7d561 = -c2;
+        let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
+        let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+        let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
+        let du1_j7_q2 = dg_6_x_q2 * tfc0a70 + d2g_5_x_q2_q5 * t0fedbc;
+        let du2_j7_q2 = -(dg_6_x_q2 * t491d0d + d2g_5_x_q2_q5 * tfc0a70);
+        let t4d2f99 = c3 * t752b98;
+        let dg_5_x_q3 = c4 * s2 * t155102 + s5 * t4d2f99;
+        let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s4 * s3 * s2;
+        let d2g_5_x_q3_q5 = t8fdf8a * c4 * t752b98 + c5 * t4d2f99;
+        let du1_j7_q3 = dg_6_x_q3 * tfc0a70 + d2g_5_x_q3_q5 * t0fedbc;
+        let du2_j7_q3 = -(dg_6_x_q3 * t491d0d + d2g_5_x_q3_q5 * tfc0a70);
+        let t2b169e = c6 * dg_4_x_q4;
+        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+        let dg_6_x_q4 = c5 * t2b169e + d2g_4_x_q2_q2 * ta04ab9;
+        let tf43a8f = s5 * dg_4_x_q4;
+        let du1_j7_q4 = dg_6_x_q4 * tfc0a70 + t491d0d * tf43a8f;
+        let du2_j7_q4 = -(dg_6_x_q4 * t491d0d + 0.00057545 * c7 * tf43a8f);
+        let t7ce136 = c6 * g_6_y;
+        let d2u2_j6_q5_q7 = tfc0a70 * t7ce136;
+        let d2g_5_x_q5_q5 = s2 * t8fdf8a - tcdc2bc;
+        let du1_j7_q5 = d2u2_j6_q5_q7 + d2g_5_x_q5_q5 * t0fedbc;
+        let du2_j7_q5 = -(t491d0d * t7ce136 + d2g_5_x_q5_q5 * tfc0a70);
+        let g_6_z = g_5_x * ta04ab9 - t2b169e;
+        let du1_j7_q6 = g_6_z * tfc0a70;
+        let du2_j7_q6 = g_6_z * t0fedbc;
+        ::swingarm::Swing::from_partials(
+            ::swingarm::Terms {
+                u1: u1_j7,
+                u2: u2_j7,
+                scale: ::swingarm::math::sqrt(s_star_6_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6, 0.0],
+                u2: [0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6, 0.0],
+            },
+            &Self::KNOWN_GRADIENT[6],
+        )
     }
-    /// Joint 7's swing angle (with its gradient and Hessian):
-    /// [`Self::hessian_joint_7_into`] as a `Swing`.
+    /// Joint 7's swing angle (with its gradient and Hessian).
     pub fn hessian_joint_7(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
-        let state = Self::hessian_joint_7_into(
-            &(*q).into(),
-            &mut theta,
-            &mut gradient,
-            &mut hessian,
-        );
-        ::swingarm::Swing::<
-            ::swingarm::Derivatives<7>,
-        >::from_flat(state, theta, &gradient, &hessian)
+        let q: [f64; 7] = (*q).into();
+        if !::swingarm::math::finite(&q) {
+            return ::swingarm::Swing::Invalid;
+        }
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let t3708eb = c3 * s2;
+        let tc980aa = c4 * t3708eb;
+        let teca7bd = s4 * c2;
+        let g_4_x = teca7bd - tc980aa;
+        let te65141 = s3 * s2;
+        let tfdaace = -s5;
+        let g_5_x = c5 * g_4_x + te65141 * tfdaace;
+        let d2g_5_y_q3_q3 = s4 * t3708eb;
+        let t46469f = c4 * c2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
+        let ta04ab9 = -s6;
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let tfc0a70 = -0.00057545 * c7;
+        let t1023df = -c5;
+        let g_6_y = g_4_x * tfdaace + te65141 * t1023df;
+        let t0fedbc = -0.00057545 * s7;
+        let u1_j7 = g_6_x * tfc0a70 + g_6_y * t0fedbc;
+        let t491d0d = 0.00057545 * s7;
+        let u2_j7 = -(g_6_x * t491d0d + g_6_y * tfc0a70);
+        let ta5379b = 0.00057545 * c7;
+        let t9e9307 = s6 * g_6_y;
+        let d2u1_j6_q5_q7 = ta5379b * t9e9307;
+        let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
+            + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
+        let t752b98 = -s2;
+        let dg_4_x_q2 = c3 * (-t46469f) + s4 * t752b98;
+        let t3b1529 = s3 * c2;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + tfdaace * t3b1529;
+        let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+        let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + t1023df * t3b1529;
+        let du1_j7_q2 = dg_6_x_q2 * tfc0a70 + d2g_5_x_q2_q5 * t0fedbc;
+        let du2_j7_q2 = -(dg_6_x_q2 * t491d0d + d2g_5_x_q2_q5 * tfc0a70);
+        let t322b58 = c4 * te65141;
+        let dg_5_x_q3 = c5 * t322b58 + tfdaace * t3708eb;
+        let te7116d = s4 * te65141;
+        let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * te7116d;
+        let d2g_5_x_q3_q5 = tfdaace * t322b58 + t3708eb * t1023df;
+        let du1_j7_q3 = dg_6_x_q3 * tfc0a70 + d2g_5_x_q3_q5 * t0fedbc;
+        let du2_j7_q3 = -(dg_6_x_q3 * t491d0d + d2g_5_x_q3_q5 * tfc0a70);
+        let t5f2f78 = c5 * dg_4_x_q4;
+        let d2g_4_x_q3_q3 = c4 * t3708eb;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+        let dg_6_x_q4 = c6 * t5f2f78 + d2g_4_x_q2_q2 * ta04ab9;
+        let tf43a8f = s5 * dg_4_x_q4;
+        let du1_j7_q4 = dg_6_x_q4 * tfc0a70 + t491d0d * tf43a8f;
+        let du2_j7_q4 = -(dg_6_x_q4 * t491d0d + ta5379b * tf43a8f);
+        let tbed21b = c6 * tfc0a70;
+        let d2u2_j6_q5_q7 = g_6_y * tbed21b;
+        let t913132 = s5 * te65141;
+        let d2g_5_x_q5_q5 = t913132 + g_4_x * t1023df;
+        let du1_j7_q5 = d2u2_j6_q5_q7 + d2g_5_x_q5_q5 * t0fedbc;
+        let t3bc305 = c6 * t491d0d;
+        let du2_j7_q5 = -(g_6_y * t3bc305 + d2g_5_x_q5_q5 * tfc0a70);
+        let t9e0756 = -c6;
+        let g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+        let du1_j7_q6 = g_6_z * tfc0a70;
+        let du2_j7_q6 = g_6_z * t0fedbc;
+        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+        let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+        let te54326 = s4 * t3708eb;
+        let t47a50e = (-te54326 - t46469f) * ta04ab9;
+        let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t47a50e;
+        let teddbe2 = c5 * te65141;
+        let d2g_6_y_q4_q4 = d2g_4_x_q2_q2 * tfdaace;
+        let d2g_6_y_q2_q2 = teddbe2 + d2g_6_y_q4_q4;
+        let d2u1_j7_q2_q2 = d2g_6_x_q2_q2 * tfc0a70 + d2g_6_y_q2_q2 * t0fedbc;
+        let d2u2_j7_q2_q2 = -(d2g_6_x_q2_q2 * t491d0d + d2g_6_y_q2_q2 * tfc0a70);
+        let tf4c212 = s3 * t46469f;
+        let t5bdf83 = c3 * c2;
+        let d2g_5_x_q2_q3 = c5 * tf4c212 + tfdaace * t5bdf83;
+        let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * s3 * teca7bd;
+        let d2g_6_y_q2_q3 = tfdaace * tf4c212 + t1023df * t5bdf83;
+        let d2u1_j7_q2_q3 = d2g_6_x_q2_q3 * tfc0a70 + d2g_6_y_q2_q3 * t0fedbc;
+        let d2u2_j7_q2_q3 = -(d2g_6_x_q2_q3 * t491d0d + d2g_6_y_q2_q3 * tfc0a70);
+        let t64d4b7 = c6 * c5;
+        let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + (c3 * t46469f + s4 * s2) * ta04ab9;
+        let t503d9b = s5 * d2g_4_x_q2_q4;
+        let d2u1_j7_q2_q4 = d2g_6_x_q2_q4 * tfc0a70 + t491d0d * t503d9b;
+        let d2u2_j7_q2_q4 = -(d2g_6_x_q2_q4 * t491d0d + ta5379b * t503d9b);
+        let d2g_6_y_q2_q5 = s5 * t3b1529 + dg_4_x_q2 * t1023df;
+        let d2u1_j7_q2_q5 = d2g_5_x_q2_q5 * tbed21b + d2g_6_y_q2_q5 * t0fedbc;
+        let d2u2_j7_q2_q5 = -(d2g_5_x_q2_q5 * t3bc305 + d2g_6_y_q2_q5 * tfc0a70);
+        let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + d2g_4_x_q2_q4 * t9e0756;
+        let d2u1_j7_q2_q6 = d2g_6_x_q2_q6 * tfc0a70;
+        let d2u2_j7_q2_q6 = d2g_6_x_q2_q6 * t0fedbc;
+        let d2g_5_x_q3_q3 = t913132 + c5 * tc980aa;
+        let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * te54326;
+        let d2g_6_y_q3_q3 = teddbe2 + tfdaace * tc980aa;
+        let d2u1_j7_q3_q3 = d2g_6_x_q3_q3 * tfc0a70 + d2g_6_y_q3_q3 * t0fedbc;
+        let d2u2_j7_q3_q3 = -(d2g_6_x_q3_q3 * t491d0d + d2g_6_y_q3_q3 * tfc0a70);
+        let d2g_6_x_q3_q4 = t1023df * c6 * te7116d + s6 * t322b58;
+        let t769c49 = s5 * te7116d;
+        let d2u1_j7_q3_q4 = d2g_6_x_q3_q4 * tfc0a70 + t0fedbc * t769c49;
+        let d2u2_j7_q3_q4 = -(d2g_6_x_q3_q4 * t491d0d + tfc0a70 * t769c49);
+        let d2g_6_y_q3_q5 = s5 * t3708eb + t1023df * t322b58;
+        let d2u1_j7_q3_q5 = d2g_5_x_q3_q5 * tbed21b + d2g_6_y_q3_q5 * t0fedbc;
+        let d2u2_j7_q3_q5 = -(d2g_5_x_q3_q5 * t3bc305 + d2g_6_y_q3_q5 * tfc0a70);
+        let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * te7116d;
+        let d2u1_j7_q3_q6 = d2g_6_x_q3_q6 * tfc0a70;
+        let d2u2_j7_q3_q6 = d2g_6_x_q3_q6 * t0fedbc;
+        let d2g_6_x_q4_q4 = t47a50e + d2g_4_x_q2_q2 * t64d4b7;
+        let t82a747 = s5 * d2g_4_x_q2_q2;
+        let d2u1_j7_q4_q4 = d2g_6_x_q4_q4 * tfc0a70 + t491d0d * t82a747;
+        let d2u2_j7_q4_q4 = -(d2g_6_x_q4_q4 * t491d0d + ta5379b * t82a747);
+        let t399e3d = c6 * tf43a8f;
+        let d2u1_j7_q4_q5 = ta5379b * t399e3d + t491d0d * t5f2f78;
+        let d2u2_j7_q4_q5 = -(t0fedbc * t399e3d + ta5379b * t5f2f78);
+        let d2g_6_x_q4_q6 = ta04ab9 * t5f2f78 + d2g_4_x_q2_q2 * t9e0756;
+        let d2u1_j7_q4_q6 = d2g_6_x_q4_q6 * tfc0a70;
+        let d2u2_j7_q4_q6 = d2g_6_x_q4_q6 * t0fedbc;
+        let d2g_6_y_q5_q5 = s5 * g_4_x + teddbe2;
+        let d2u1_j7_q5_q5 = d2g_5_x_q5_q5 * tbed21b + d2g_6_y_q5_q5 * t0fedbc;
+        let d2u2_j7_q5_q5 = -(d2g_5_x_q5_q5 * t3bc305 + d2g_6_y_q5_q5 * tfc0a70);
+        let d2u2_j7_q5_q6 = t491d0d * t9e9307;
+        let d2g_6_x_q6_q6 = s6 * dg_4_x_q4 + g_5_x * t9e0756;
+        let d2u1_j7_q6_q6 = d2g_6_x_q6_q6 * tfc0a70;
+        let d2u2_j7_q6_q6 = d2g_6_x_q6_q6 * t0fedbc;
+        ::swingarm::Swing::from_second_partials(
+            ::swingarm::Terms {
+                u1: u1_j7,
+                u2: u2_j7,
+                scale: ::swingarm::math::sqrt(s_star_6_norm2),
+            },
+            &::swingarm::FirstPartials {
+                u1: [0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6, 0.0],
+                u2: [0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6, 0.0],
+            },
+            &::swingarm::SecondPartials {
+                u1: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        d2u1_j7_q2_q2,
+                        d2u1_j7_q2_q3,
+                        d2u1_j7_q2_q4,
+                        d2u1_j7_q2_q5,
+                        d2u1_j7_q2_q6,
+                        0.0,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        d2u1_j7_q3_q3,
+                        d2u1_j7_q3_q4,
+                        d2u1_j7_q3_q5,
+                        d2u1_j7_q3_q6,
+                        0.0,
+                    ],
+                    [0.0, 0.0, 0.0, d2u1_j7_q4_q4, d2u1_j7_q4_q5, d2u1_j7_q4_q6, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, d2u1_j7_q5_q5, d2u1_j6_q5_q7, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j7_q6_q6, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                ],
+                u2: [
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        0.0,
+                        d2u2_j7_q2_q2,
+                        d2u2_j7_q2_q3,
+                        d2u2_j7_q2_q4,
+                        d2u2_j7_q2_q5,
+                        d2u2_j7_q2_q6,
+                        0.0,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        d2u2_j7_q3_q3,
+                        d2u2_j7_q3_q4,
+                        d2u2_j7_q3_q5,
+                        d2u2_j7_q3_q6,
+                        0.0,
+                    ],
+                    [0.0, 0.0, 0.0, d2u2_j7_q4_q4, d2u2_j7_q4_q5, d2u2_j7_q4_q6, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, d2u2_j7_q5_q5, d2u2_j7_q5_q6, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j7_q6_q6, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                ],
+            },
+            &Self::KNOWN_GRADIENT[6],
+        )
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
     /// `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j + k]`
@@ -3898,130 +2432,127 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         theta[0] = 0.0;
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let t854e7d = s_star_5_x - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let ta04ab9 = -s6;
-        let s_star_5_x = t993d1c * c6 + t983ed4 * ta04ab9;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-        let tc82ca1 = s_star_5_y - 0.017163938894740445;
-        let t49c86c = -0.9999999999932537 * ta7b2d8;
-        let t7e32b9 = t49c86c - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let t6d873b = s_star_4_x + 0.16994019649999997;
-        let s_star_4_y = t738028 * s5 + t02de1f * c5;
-        let t409128 = s_star_4_y + 0.010363538042084232;
-        let s_star_4_z = 0.9999999999932537 * tc82ca1
-            - 0.000003673205103346574 * t7e32b9;
-        let t68d4ef = s_star_4_z + 0.5820644244365258;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-        let t26ace8 = s_star_3_x + 0.15740514;
-        let s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-        let t5cd4fa = s_star_3_y - 0.006290997890603754;
-        let s_star_3_z = 0.9999999999932537 * t409128
-            - 0.000003673205103346574 * t68d4ef;
-        let te48228 = s_star_3_z + 0.020175687608261664;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let s_star_2_x = t26ace8 * c3 - t381678 * s3;
-        let t7bc581 = s_star_2_x + 0.00020559000000000002;
-        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
-        let t83cabd = s_star_2_y + 0.016217342175020643;
-        let s_star_2_z = 0.9999999999932537 * t5cd4fa
-            - 0.000003673205103346574 * te48228;
-        let t0af84d = s_star_2_z + 1.0255825104372949;
-        let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
-        let s_star_1_x = t7bc581 * c2 - t88e0ab * s2;
-        let u1_j2 = 0.9999999999932537 * s_star_1_x;
-        let s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-        let u2_j2 = 0.9999999999932537 * s_star_1_y;
-        let s_star_1_z = 0.9999999999932537 * t83cabd
-            - 0.000003673205103346574 * t0af84d;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
+        let t7a1e2d = s_star_6_y - 0.014184124999999999;
+        let s_star_5_z = -t7a1e2d;
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
+        let t7b09b5 = s_star_4_x + 0.16994019649999997;
+        let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+        let t8f1e53 = s_star_5_y + 0.5649005625;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let tbaaa43 = s_star_3_x + 0.15740514;
+        let s_star_4_y = t854e7d * s5 - t782617 * c5;
+        let t7c7ac4 = s_star_4_y + 0.030537064500000002;
+        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+        let tc4860d = s_star_2_x + 0.00020559000000000002;
+        let s_star_3_y = t7b09b5 * s4 - t8f1e53 * c4;
+        let te3a21e = s_star_3_y + 1.0192914979999999;
+        let u1_j2 = tc4860d * c2 + te3a21e * s2;
+        let td7d561 = -c2;
+        let u2_j2 = tc4860d * s2 + te3a21e * td7d561;
+        let s_star_2_y = tbaaa43 * s3 - t7c7ac4 * c3;
+        let s_star_1_z = s_star_2_y + 0.016213575;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
         {
-            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[1] = angle;
             states[1] = state;
         }
-        let t240f38 = -0.9999999999932537 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let u1_j3 = s_star_2_y * t240f38 - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
+        let t752b98 = -s2;
+        let u1_j3 = s_star_2_y * t752b98;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = s_star_3_y - 0.006291072000000001;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[2] = angle;
             states[2] = state;
         }
-        let g_3_x = c3 * t240f38 + s3 * g_2_y;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+        let t4d2f99 = c3 * t752b98;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = s_star_4_y + 0.010361400000000002;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[3] = angle;
             states[3] = state;
         }
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+        let g_4_x = c4 * t4d2f99 + s4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * s2;
+        let t8a25ef = s3 * t752b98;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t8a25ef);
+        let s_star_4_z = s_star_5_y - 0.0171639;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[4] = angle;
             states[4] = state;
         }
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-        let s_star_5_z = t49c86c - 0.00000010662725930310339;
+        let g_5_x = c5 * g_4_x + s5 * t8a25ef;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let t5f614b = -dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * t5f614b);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
+            + t7a1e2d * t7a1e2d;
         {
-            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[5] = angle;
             states[5] = state;
         }
-        let g_6_x = c6 * g_5_x + s6 * g_5_y;
-        let dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-        let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
-        let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+        let g_6_x = c6 * g_5_x + s6 * t5f614b;
+        let g_6_y = c5 * t8a25ef - s5 * g_4_x;
         let u1_j7 = s_star_6_y * g_6_x - 0.00057545 * s7 * g_6_y;
         let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j7,
+                u2_j7,
+                s_star_6_norm2,
+            );
+            theta[6] = angle;
             states[6] = state;
         }
-        let angles = ::swingarm::math::atan2_all(
-            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
-            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
-        );
-        theta[1] = states[1].angle(angles[0]);
-        theta[2] = states[2].angle(angles[1]);
-        theta[3] = states[3].angle(angles[2]);
-        theta[4] = states[4].angle(angles[3]);
-        theta[5] = states[5].angle(angles[4]);
-        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
@@ -4041,155 +2572,105 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 7);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+        let t854e7d = s_star_5_x - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let ta04ab9 = -s6;
-        let s_star_5_x = t993d1c * c6 + t983ed4 * ta04ab9;
-        let s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let tc82ca1 = s_star_5_y - 0.017163938894740445;
-        let t49c86c = -0.9999999999932537 * ta7b2d8;
-        let t7e32b9 = t49c86c - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let s_star_4_y = t738028 * s5 + t02de1f * c5;
-        let t6d873b = s_star_4_x + 0.16994019649999997;
-        let t409128 = s_star_4_y + 0.010363538042084232;
-        let s_star_4_z = 0.9999999999932537 * tc82ca1
-            - 0.000003673205103346574 * t7e32b9;
-        let t68d4ef = s_star_4_z + 0.5820644244365258;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-        let s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-        let t26ace8 = s_star_3_x + 0.15740514;
-        let t5cd4fa = s_star_3_y - 0.006290997890603754;
-        let s_star_3_z = 0.9999999999932537 * t409128
-            - 0.000003673205103346574 * t68d4ef;
-        let te48228 = s_star_3_z + 0.020175687608261664;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let tf4b02b = -s3;
-        let s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-        let tc36bf3 = t381678 * c3;
-        let s_star_2_y = t26ace8 * s3 + tc36bf3;
-        let t7bc581 = s_star_2_x + 0.00020559000000000002;
-        let t83cabd = s_star_2_y + 0.016217342175020643;
-        let s_star_2_z = 0.9999999999932537 * t5cd4fa
-            - 0.000003673205103346574 * te48228;
-        let t0af84d = s_star_2_z + 1.0255825104372949;
-        let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
-        let t752b98 = -s2;
-        let s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-        let s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-        let u1_j2 = 0.9999999999932537 * s_star_1_x;
-        let u2_j2 = 0.9999999999932537 * s_star_1_y;
-        let s_star_1_z = 0.9999999999932537 * t83cabd
-            - 0.000003673205103346574 * t0af84d;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-        let t2a3c33 = -c4;
-        let tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-        let ds_star_2_x_q4 = c3 * tf00c71 + 0.000003673205103346574 * s_star_3_x * s3;
-        let ds_star_2_y_q4 = s3 * tf00c71 - 0.000003673205103346574 * s_star_3_x * c3;
+        let t7a1e2d = s_star_6_y - 0.014184124999999999;
+        let s_star_5_z = -t7a1e2d;
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
         let t1023df = -c5;
-        let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-        let ds_star_3_x_q5 = c4 * tebffb4 + 0.000003673205103346574 * s_star_4_x * s4;
-        let ds_star_3_y_q5 = s4 * tebffb4 - 0.000003673205103346574 * s_star_4_x * c4;
-        let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-        let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-        let t9e0756 = -c6;
-        let t370950 = t993d1c * ta04ab9 + t983ed4 * t9e0756;
-        let ds_star_4_x_q6 = c5 * t370950 + 0.000003673205103346574 * s_star_5_x * s5;
-        let ds_star_4_y_q6 = s5 * t370950 - 0.000003673205103346574 * s_star_5_x * c5;
-        let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-        let t367555 = 0.9999999999932537 * ds_star_4_y_q6
-            - 0.0000036732051033217936 * s_star_5_x;
-        let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-            - 0.9999999999932537 * t367555;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
+        let s_star_4_y = t854e7d * s5 + t782617 * t1023df;
+        let t7b09b5 = s_star_4_x + 0.16994019649999997;
+        let t8f1e53 = s_star_5_y + 0.5649005625;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let t57c8f3 = t7b09b5 * s4;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t57c8f3 + t8f1e53 * t2a3c33;
+        let tbaaa43 = s_star_3_x + 0.15740514;
+        let t7c7ac4 = s_star_4_y + 0.030537064500000002;
+        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+        let tabf096 = tbaaa43 * s3;
+        let t923469 = -c3;
+        let s_star_2_y = tabf096 + t7c7ac4 * t923469;
+        let tc4860d = s_star_2_x + 0.00020559000000000002;
+        let te3a21e = s_star_3_y + 1.0192914979999999;
+        let u1_j2 = tc4860d * c2 + te3a21e * s2;
+        let td7d561 = -c2;
+        let u2_j2 = tc4860d * s2 + te3a21e * td7d561;
+        let t623917 = s_star_3_x * td7d561;
+        let tfdaace = -s5;
+        let ta04ab9 = -s6;
+        let t0fedbc = -0.00057545 * s7;
+        let s_star_1_z = s_star_2_y + 0.016213575;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let t9230a3 = t8f1e53 * c4 - t57c8f3;
+        let ds_star_2_x_q4 = c3 * t9230a3;
+        let t35bfe0 = t782617 * c5 + t854e7d * tfdaace;
+        let ta0e5b1 = c4 * c3;
+        let ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
+        let ds_star_3_y_q5 = s4 * t35bfe0;
+        let t44497b = t993d1c * ta04ab9 - 0.02902845 * c6;
+        let ds_star_4_x_q6 = c5 * t44497b;
+        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + s_star_5_x * s4;
+        let ds_star_4_y_q6 = s5 * t44497b;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * ds_star_4_y_q6;
+        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + s_star_5_x * t2a3c33;
         let ta5379b = 0.00057545 * c7;
-        let ds_star_5_x_q7 = c6 * ta5379b + 0.000000002113745876720786 * s7 * s6;
-        let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * s7 * c6;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-            + 0.0000000021137458767065265 * s7;
-        let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-        let t67b25a = 0.9999999999932537 * ds_star_4_y_q7
-            - 0.000003673205103346574 * t1a6990;
-        let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-            - 0.9999999999932537 * t67b25a;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
+        let tb5f853 = c6 * ta5379b;
+        let ds_star_4_x_q7 = c5 * tb5f853 + s5 * t0fedbc;
+        let t81ce10 = s6 * s4;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
+        let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
         {
-            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[1] = angle;
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
-                let s_star_1_inverse = 1.0
-                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
-                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
-                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
-                let t118324 = t26ace8 * tf4b02b - tc36bf3;
-                let ds_star_1_x_q3 = c2 * t118324
-                    + 0.000003673205103346574 * s_star_2_x * s2;
-                let ds_star_1_y_q3 = s2 * t118324
-                    - 0.000003673205103346574 * s_star_2_x * c2;
-                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
-                    - s_star_1_xn * ds_star_1_y_q3;
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let t779793 = t7c7ac4 * c3 - tabf096;
+                let du1_j2_q3 = c2 * t779793;
+                let du2_j2_q3 = s2 * t779793;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
                 gradient[9] = dtheta_j2_q3;
-                let t2d6f82 = -0.000003673205103346574 * ds_star_2_y_q4
-                    - 0.9999999999865075 * s_star_3_x;
-                let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
-                    - s_star_1_xn * ds_star_1_y_q4;
+                let du1_j2_q4 = c2 * ds_star_2_x_q4 + s_star_3_x * s2;
+                let du2_j3_q4 = s2 * ds_star_2_x_q4;
+                let du2_j2_q4 = t623917 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
                 gradient[10] = dtheta_j2_q4;
-                let t7d4065 = -0.000003673205103346574 * ds_star_2_y_q5
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q5
-                            - 0.0000036732051033217936 * s_star_4_x);
-                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-                let ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
-                    - s_star_1_xn * ds_star_1_y_q5;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * ds_star_3_y_q5;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let du2_j2_q5 = du2_j3_q5 + ds_star_3_y_q5 * td7d561;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
                 gradient[11] = dtheta_j2_q5;
-                let ta7571f = -0.000003673205103346574 * ds_star_2_y_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q6
-                            - 0.000003673205103346574 * t367555);
-                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
-                    - s_star_1_xn * ds_star_1_y_q6;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
                 gradient[12] = dtheta_j2_q6;
-                let ta642dc = -0.000003673205103346574 * ds_star_2_y_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q7
-                            - 0.000003673205103346574 * t67b25a);
-                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-                let ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
-                    - s_star_1_xn * ds_star_1_y_q7;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
                 gradient[13] = dtheta_j2_q7;
                 gradient[7] = 0.0;
                 gradient[8] = -1.0;
@@ -4197,74 +2678,77 @@ Joint 7
                 ::swingarm::math::clear(gradient, 7, 7);
             }
         }
-        let dg_2_x_q2 = -0.9999999999932537 * c2;
-        let g_2_x = -0.9999999999932537 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let g_2_x = -s2;
+        let u1_j3 = s_star_2_y * g_2_x;
+        let u2_j3 = s_star_2_x * s2;
+        let ds_star_3_x_q5 = c4 * t35bfe0;
+        let s_star_2_z = s_star_3_y - 0.006291072000000001;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        let dg_2_y_q2 = -0.0000036732051033217936 * s2;
         {
-            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[2] = angle;
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
-                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
-                let g_2_xn = g_2_x * g_2_inverse;
-                let g_2_yn = g_2_y * g_2_inverse;
                 let s_star_2_inverse = 1.0
                     / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
                 let s_star_2_xn = s_star_2_x * s_star_2_inverse;
                 let s_star_2_yn = s_star_2_y * s_star_2_inverse;
-                let dtheta_j3_q2 = g_2_xn * dg_2_y_q2 - g_2_yn * dg_2_x_q2;
-                gradient[15] = dtheta_j3_q2;
+                let ds_star_2_y_q4 = s3 * t9230a3;
                 let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
                     - s_star_2_xn * ds_star_2_y_q4;
                 gradient[17] = dtheta_j3_q4;
+                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + s_star_4_x * t923469;
                 let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
                     - s_star_2_xn * ds_star_2_y_q5;
                 gradient[18] = dtheta_j3_q5;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t44497b * tfdaace;
                 let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
                     - s_star_2_xn * ds_star_2_y_q6;
                 gradient[19] = dtheta_j3_q6;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
                 let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
                     - s_star_2_xn * ds_star_2_y_q7;
                 gradient[20] = dtheta_j3_q7;
-                gradient[14] = 0.0;
+                ::swingarm::math::clear(gradient, 14, 2);
                 gradient[16] = -1.0;
             } else {
                 ::swingarm::math::clear(gradient, 14, 7);
             }
         }
-        let g_3_x = c3 * g_2_x + s3 * g_2_y;
-        let td34353 = 0.9999999999932537 * s3;
-        let dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+        let g_3_x = c3 * g_2_x;
+        let dg_3_x_q3 = s3 * s2;
+        let td05918 = c3 * g_2_x;
+        let u1_j4 = s_star_3_y * td05918 + t623917;
+        let d2u2_j4_q3_q3 = s_star_3_x * td05918;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = s_star_4_y + 0.010361400000000002;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        let dg_3_x_q2 = c3 * dg_2_x_q2 + s3 * dg_2_y_q2;
-        let d2g_3_x_q2_q3 = c2 * td34353 + c3 * dg_2_y_q2;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let d2g_3_x_q3_q3 = g_2_y * tf4b02b + 0.9999999999932537 * c3 * s2;
-        let dg_3_y_q3 = -0.000003673205103346574 * d2g_3_x_q3_q3;
         {
-            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[3] = angle;
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
-                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
                 let g_3_xn = g_3_x * g_3_inverse;
-                let g_3_yn = g_3_y * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
                 let s_star_3_inverse = 1.0
                     / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
                 let s_star_3_xn = s_star_3_x * s_star_3_inverse;
                 let s_star_3_yn = s_star_3_y * s_star_3_inverse;
-                let dtheta_j4_q2 = g_3_xn * dg_3_y_q2 - g_3_yn * dg_3_x_q2;
+                let dg_3_x_q2 = c3 * td7d561;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
                 gradient[22] = dtheta_j4_q2;
-                let dtheta_j4_q3 = g_3_xn * dg_3_y_q3 - g_3_yn * dg_3_x_q3;
+                let dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
                 gradient[23] = dtheta_j4_q3;
                 let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
                     - s_star_3_xn * ds_star_3_y_q5;
@@ -4281,41 +2765,41 @@ Joint 7
                 ::swingarm::math::clear(gradient, 21, 7);
             }
         }
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+        let g_4_x = c4 * td05918 + s4 * c2;
+        let tea5dc5 = s4 * c3;
+        let d2g_5_y_q3_q3 = s2 * tea5dc5;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * dg_3_x_q3;
+        let t7cb6c7 = s3 * g_2_x;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t7cb6c7);
+        let s_star_4_z = s_star_5_y - 0.0171639;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-        let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-        let ta72606 = 0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-        let dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 0.000003673205103346574 * d2g_4_x_q2_q4;
-        let dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * dg_3_y_q3;
-        let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * dg_3_y_q3;
-        let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-        let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-        let dg_4_y_q4 = -0.000003673205103346574 * d2g_4_x_q4_q4;
+        let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * g_2_x;
         {
-            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[4] = angle;
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
-                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_3_z = s3 * g_2_x;
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
                 let g_4_xn = g_4_x * g_4_inverse;
-                let g_4_yn = g_4_y * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
                 let s_star_4_inverse = 1.0
                     / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
                 let s_star_4_xn = s_star_4_x * s_star_4_inverse;
                 let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let dg_4_y_q2 = s3 * td7d561;
                 let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
                 gradient[29] = dtheta_j5_q2;
-                let dtheta_j5_q3 = g_4_xn * dg_4_y_q3 - g_4_yn * dg_4_x_q3;
+                let dg_4_x_q3 = c4 * dg_3_x_q3;
+                let dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
                 gradient[30] = dtheta_j5_q3;
-                let dtheta_j5_q4 = g_4_xn * dg_4_y_q4 - g_4_yn * dg_4_x_q4;
+                let dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
                 gradient[31] = dtheta_j5_q4;
                 let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
                     - s_star_4_xn * ds_star_4_y_q6;
@@ -4329,52 +2813,49 @@ Joint 7
                 ::swingarm::math::clear(gradient, 28, 7);
             }
         }
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-        let s_star_5_z = t49c86c - 0.00000010662725930310339;
+        let g_4_z = -dg_4_x_q4;
+        let g_5_x = c5 * g_4_x + s5 * t7cb6c7;
+        let g_6_y = g_4_x * tfdaace + c5 * t7cb6c7;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-        let t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4
-            - 0.000003673205103346574 * ta72606;
-        let dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-            - 0.000003673205103346574 * d2g_5_x_q2_q5;
-        let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-        let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-        let tfb6dc0 = 0.0000036732051033217936 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4;
-        let dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-            - 0.000003673205103346574 * d2g_5_x_q3_q5;
-        let dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * dg_4_y_q4;
-        let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * dg_4_y_q4;
-        let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-        let d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-        let dg_5_y_q5 = -0.000003673205103346574 * d2g_5_x_q5_q5;
+            + t7a1e2d * t7a1e2d;
+        let tb47c76 = s3 * td7d561;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb47c76;
+        let dg_5_x_q3 = c5 * c4 * dg_3_x_q3 + s5 * td05918;
+        let dg_5_x_q4 = c5 * dg_4_x_q4;
+        let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * g_2_x;
+        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
         {
-            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[5] = angle;
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
-                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
                 let g_5_xn = g_5_x * g_5_inverse;
-                let g_5_yn = g_5_y * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
                 let s_star_5_inverse = 1.0
                     / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
                 let s_star_5_xn = s_star_5_x * s_star_5_inverse;
                 let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dg_5_y_q2 = -d2g_4_x_q2_q4;
                 let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
                 gradient[36] = dtheta_j6_q2;
+                let dg_5_y_q3 = s4 * dg_3_x_q3;
                 let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
                 gradient[37] = dtheta_j6_q3;
+                let dg_5_y_q4 = -d2g_4_x_q2_q2;
                 let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
                 gradient[38] = dtheta_j6_q4;
-                let dtheta_j6_q5 = g_5_xn * dg_5_y_q5 - g_5_yn * dg_5_x_q5;
+                let dtheta_j6_q5 = -g_5_yn * g_6_y;
                 gradient[39] = dtheta_j6_q5;
+                let ds_star_5_x_q7 = c6 * ta5379b;
+                let ds_star_5_y_q7 = s6 * ta5379b;
                 let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
                     - s_star_5_xn * ds_star_5_y_q7;
                 gradient[41] = dtheta_j6_q7;
@@ -4384,54 +2865,41 @@ Joint 7
                 ::swingarm::math::clear(gradient, 35, 7);
             }
         }
-        let g_6_x = c6 * g_5_x + s6 * g_5_y;
-        let dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-        let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
-        let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
-        let u1_j7 = s_star_6_y * g_6_x - 0.00057545 * s7 * g_6_y;
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let u1_j7 = s_star_6_y * g_6_x + g_6_y * t0fedbc;
         let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j7,
+                u2_j7,
+                s_star_6_norm2,
+            );
+            theta[6] = angle;
             states[6] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
                 let g_6_xn = g_6_x * g_6_inverse;
                 let g_6_yn = g_6_y * g_6_inverse;
-                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-                let dg_6_y_q2 = -0.000003673205103346574 * d2g_6_x_q2_q6
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * d2g_5_x_q2_q5
-                            - 0.000003673205103346574 * t7c3a75);
-                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb47c76;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
                 gradient[43] = dtheta_j7_q2;
-                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-                let dg_6_y_q3 = -0.000003673205103346574 * d2g_6_x_q3_q6
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * d2g_5_x_q3_q5
-                            - 0.000003673205103346574 * tfb6dc0);
-                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                let d2g_5_x_q3_q5 = c4 * s5 * t7cb6c7 + c5 * td05918;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + dg_3_x_q3 * t81ce10;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
                 gradient[44] = dtheta_j7_q3;
-                let dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-                let dg_6_y_q4 = -0.000003673205103346574 * d2g_6_x_q4_q6
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * d2g_4_x_q4_q4
-                            - 0.9999999999932537 * d2g_5_x_q4_q5);
-                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+                let dg_6_x_q4 = c6 * dg_5_x_q4 + d2g_4_x_q2_q2 * ta04ab9;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
                 gradient[45] = dtheta_j7_q4;
-                let dg_6_x_q5 = c6 * dg_5_x_q5 + s6 * dg_5_y_q5;
-                let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + c6 * dg_5_y_q5;
-                let dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-                    - 0.000003673205103346574 * d2g_6_x_q5_q6;
-                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                let d2g_5_x_q5_q5 = s5 * dg_3_x_q3 + g_4_x * t1023df;
+                let dg_6_x_q5 = c6 * g_6_y;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
                 gradient[46] = dtheta_j7_q5;
-                let d2g_6_x_q6_q6 = g_5_y * ta04ab9 + g_5_x * t9e0756;
-                let dg_6_y_q6 = -0.000003673205103346574 * d2g_6_x_q6_q6;
-                let dtheta_j7_q6 = g_6_xn * dg_6_y_q6 - g_6_yn * dg_6_x_q6;
+                let g_6_z = g_5_x * ta04ab9 + c6 * g_4_z;
+                let dtheta_j7_q6 = -g_6_yn * g_6_z;
                 gradient[47] = dtheta_j7_q6;
                 gradient[42] = 0.0;
                 gradient[48] = -1.0;
@@ -4439,16 +2907,6 @@ Joint 7
                 ::swingarm::math::clear(gradient, 42, 7);
             }
         }
-        let angles = ::swingarm::math::atan2_all(
-            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
-            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
-        );
-        theta[1] = states[1].angle(angles[0]);
-        theta[2] = states[2].angle(angles[1]);
-        theta[3] = states[3].angle(angles[2]);
-        theta[4] = states[4].angle(angles[3]);
-        theta[5] = states[5].angle(angles[4]);
-        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
@@ -4470,387 +2928,258 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 7);
         ::swingarm::math::clear(hessian, 0, 49);
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+        let t854e7d = s_star_5_x - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
-        let ta7b2d8 = s_star_6_y - 0.014184235055557314;
-        let t983ed4 = 0.02902839789840169 - 0.000003673205103346574 * ta7b2d8;
-        let ta04ab9 = -s6;
-        let s_star_5_x = t993d1c * c6 + t983ed4 * ta04ab9;
-        let s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-        let t738028 = s_star_5_x - 0.00021124800000000003;
-        let tc82ca1 = s_star_5_y - 0.017163938894740445;
-        let t49c86c = -0.9999999999932537 * ta7b2d8;
-        let t7e32b9 = t49c86c - 0.010588849580662796;
-        let t02de1f = -0.000003673205103346574 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-        let tfdaace = -s5;
-        let s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-        let s_star_4_y = t738028 * s5 + t02de1f * c5;
-        let t6d873b = s_star_4_x + 0.16994019649999997;
-        let t409128 = s_star_4_y + 0.010363538042084232;
-        let s_star_4_z = 0.9999999999932537 * tc82ca1
-            - 0.000003673205103346574 * t7e32b9;
-        let t68d4ef = s_star_4_z + 0.5820644244365258;
-        let t2d0837 = -0.000003673205103346574 * t409128 - 0.9999999999932537 * t68d4ef;
-        let tbb04d9 = -s4;
-        let s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-        let s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-        let t26ace8 = s_star_3_x + 0.15740514;
-        let t5cd4fa = s_star_3_y - 0.006290997890603754;
-        let s_star_3_z = 0.9999999999932537 * t409128
-            - 0.000003673205103346574 * t68d4ef;
-        let te48228 = s_star_3_z + 0.020175687608261664;
-        let t381678 = -0.000003673205103346574 * t5cd4fa - 0.9999999999932537 * te48228;
-        let tf4b02b = -s3;
-        let s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-        let s_star_2_y = t26ace8 * s3 + t381678 * c3;
-        let t7bc581 = s_star_2_x + 0.00020559000000000002;
-        let t83cabd = s_star_2_y + 0.016217342175020643;
-        let s_star_2_z = 0.9999999999932537 * t5cd4fa
-            - 0.000003673205103346574 * te48228;
-        let t0af84d = s_star_2_z + 1.0255825104372949;
-        let t88e0ab = -0.000003673205103346574 * t83cabd - 0.9999999999932537 * t0af84d;
-        let t752b98 = -s2;
-        let s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-        let s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-        let u1_j2 = 0.9999999999932537 * s_star_1_x;
-        let u2_j2 = 0.9999999999932537 * s_star_1_y;
-        let t0fedbc = -0.00057545 * s7;
-        let s_star_1_z = 0.9999999999932537 * t83cabd
-            - 0.000003673205103346574 * t0af84d;
-        let s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-        let t923469 = -c3;
-        let t2a3c33 = -c4;
-        let tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-        let tec24ac = 0.000003673205103346574 * s3;
-        let ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
-        let t3196bb = -0.000003673205103346574 * c3;
-        let ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
+        let t7a1e2d = s_star_6_y - 0.014184124999999999;
+        let s_star_5_z = -t7a1e2d;
+        let t782617 = s_star_5_z - 0.010588806;
+        let s_star_4_x = t854e7d * c5 + t782617 * s5;
         let t1023df = -c5;
-        let tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-        let t5eea71 = 0.000003673205103346574 * s4;
-        let ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-        let t8e99ed = -0.000003673205103346574 * c4;
-        let ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-        let tdade24 = -0.000003673205103346574 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-        let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
+        let s_star_4_y = t854e7d * s5 + t782617 * t1023df;
+        let t7b09b5 = s_star_4_x + 0.16994019649999997;
+        let t8f1e53 = s_star_5_y + 0.5649005625;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t7b09b5 * s4 + t8f1e53 * t2a3c33;
+        let tbaaa43 = s_star_3_x + 0.15740514;
+        let t7c7ac4 = s_star_4_y + 0.030537064500000002;
+        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+        let t923469 = -c3;
+        let s_star_2_y = tbaaa43 * s3 + t7c7ac4 * t923469;
+        let tc4860d = s_star_2_x + 0.00020559000000000002;
+        let te3a21e = s_star_3_y + 1.0192914979999999;
+        let u1_j2 = tc4860d * c2 + te3a21e * s2;
+        let d2g_3_y_q2_q2 = -c2;
+        let u2_j2 = tc4860d * s2 + te3a21e * d2g_3_y_q2_q2;
+        let g_2_x = -s2;
+        let d2g_3_x_q2_q2 = c3 * s2;
+        let td05918 = c3 * g_2_x;
+        let t623917 = s_star_3_x * d2g_3_y_q2_q2;
+        let ta0e5b1 = c4 * c3;
+        let tacab9e = s_star_4_x * s3;
+        let t7cb6c7 = s3 * g_2_x;
+        let t8fdf8a = s5 * s3;
+        let tfdaace = -s5;
+        let t155102 = c5 * s3;
+        let ta04ab9 = -s6;
         let t9e0756 = -c6;
-        let t370950 = t993d1c * ta04ab9 + t983ed4 * t9e0756;
-        let tb742ab = 0.000003673205103346574 * s5;
-        let ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-        let tf1eeee = -0.000003673205103346574 * c5;
-        let ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-        let t3466e6 = -0.000003673205103346574 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-        let t367555 = 0.9999999999932537 * ds_star_4_y_q6
-            - 0.0000036732051033217936 * s_star_5_x;
-        let t192c8b = -0.000003673205103346574 * ds_star_3_y_q6
-            - 0.9999999999932537 * t367555;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
+        let t0fedbc = -0.00057545 * s7;
+        let s_star_1_z = s_star_2_y + 0.016213575;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let tbb04d9 = -s4;
+        let t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
+        let t5bdf83 = c3 * c2;
+        let t35bfe0 = t782617 * c5 + t854e7d * tfdaace;
+        let ds_star_3_x_q5 = c4 * t35bfe0;
+        let ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + tacab9e;
+        let ds_star_3_y_q5 = s4 * t35bfe0;
+        let t44497b = t993d1c * ta04ab9 - 0.02902845 * c6;
+        let t028cfa = c5 * c4;
+        let ds_star_3_x_q6 = t44497b * t028cfa + s_star_5_x * s4;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t44497b * t8fdf8a;
+        let t43147e = s4 * t44497b;
+        let ds_star_3_y_q6 = c5 * t43147e + s_star_5_x * t2a3c33;
         let ta5379b = 0.00057545 * c7;
-        let tab050b = 0.000000002113745876720786 * s6;
-        let ds_star_5_x_q7 = c6 * ta5379b + s7 * tab050b;
-        let t9c470f = s7 * c6;
-        let ds_star_5_y_q7 = s6 * ta5379b - 0.000000002113745876720786 * t9c470f;
-        let t522fde = 0.0005754499999922358 * s7
-            - 0.000003673205103346574 * ds_star_5_y_q7;
-        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-        let t1a6990 = 0.9999999999932537 * ds_star_5_y_q7
-            + 0.0000000021137458767065265 * s7;
-        let t79f148 = -0.000003673205103346574 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-        let t67b25a = 0.9999999999932537 * ds_star_4_y_q7
-            - 0.000003673205103346574 * t1a6990;
-        let tf3475b = -0.000003673205103346574 * ds_star_3_y_q7
-            - 0.9999999999932537 * t67b25a;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-        let t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
-        let d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
-        let d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
-        let tc81821 = tebffb4 * tbb04d9 + 0.000003673205103346574 * s_star_4_x * c4;
-        let d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
-        let d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
-        let t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
-        let d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
-        let d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
-        let t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
-        let d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
-        let d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
-        let t928b68 = t02de1f * s5 + t738028 * t1023df;
-        let d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-        let d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-        let tb3de89 = -0.000003673205103346574 * d2s_star_3_y_q5_q5
-            - 0.9999999999865075 * tebffb4;
-        let d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
-        let d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
-        let ta5b451 = t370950 * tfdaace + 0.000003673205103346574 * s_star_5_x * c5;
-        let d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-        let d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-        let td1e323 = -0.000003673205103346574 * d2s_star_3_y_q5_q6
-            - 0.9999999999865075 * ds_star_4_x_q6;
-        let d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
-        let d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
-        let tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-        let d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-        let d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-        let tb430af = -0.000003673205103346574 * d2s_star_3_y_q5_q7
-            - 0.9999999999865075 * ds_star_4_x_q7;
-        let d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
-        let d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
-        let t07a145 = t983ed4 * s6 + t993d1c * t9e0756;
-        let d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-        let d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-        let tfb8341 = -0.000003673205103346574 * d2s_star_4_y_q6_q6
-            - 0.9999999999865075 * t370950;
-        let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-        let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-        let tbbe50d = 0.9999999999932537 * d2s_star_4_y_q6_q6
-            - 0.0000036732051033217936 * t370950;
-        let tbd41f8 = -0.000003673205103346574 * d2s_star_3_y_q6_q6
-            - 0.9999999999932537 * tbbe50d;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
-        let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
-        let t0de70b = s_star_6_y * s6 + 0.000000002113745876720786 * t9c470f;
-        let d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-        let d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-        let t9103d6 = -0.000003673205103346574 * d2s_star_4_y_q6_q7
-            - 0.9999999999865075 * ds_star_5_x_q7;
-        let d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-        let d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-        let t9c32e3 = 0.9999999999932537 * d2s_star_4_y_q6_q7
-            - 0.0000036732051033217936 * ds_star_5_x_q7;
-        let tdfdef0 = -0.000003673205103346574 * d2s_star_3_y_q6_q7
-            - 0.9999999999932537 * t9c32e3;
-        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
-        let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
-        let d2s_star_5_x_q7_q7 = c6 * t0fedbc + c7 * tab050b;
-        let d2s_star_5_y_q7_q7 = s6 * t0fedbc - 0.000000002113745876720786 * c7 * c6;
-        let t0b80e9 = 0.0005754499999922358 * c7
-            - 0.000003673205103346574 * d2s_star_5_y_q7_q7;
-        let d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-        let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-        let t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7
-            + 0.0000000021137458767065265 * c7;
-        let tc7e8a1 = -0.000003673205103346574 * d2s_star_4_y_q7_q7
-            - 0.9999999999932537 * t8bce76;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-        let tc80f62 = 0.9999999999932537 * d2s_star_4_y_q7_q7
-            - 0.000003673205103346574 * t8bce76;
-        let t5da11d = -0.000003673205103346574 * d2s_star_3_y_q7_q7
-            - 0.9999999999932537 * tc80f62;
-        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
-        let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
+        let t64d4b7 = c6 * c5;
+        let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+        let t23e8a3 = s6 * ta5379b;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t23e8a3;
+        let t620010 = c6 * s5;
+        let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+        let tb406fa = s_star_6_y * s6;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
+        let t692ceb = c4 * s3;
+        let tc505ad = -t35bfe0;
+        let t709462 = s5 * c3;
+        let tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
+        let t900198 = c3 * d2g_3_y_q2_q2;
+        let tbd83ab = s_star_5_x * c4 + t43147e * t1023df;
+        let t7a048d = c4 * t23e8a3 + ds_star_4_x_q7 * tbb04d9;
+        let te561c4 = t782617 * tfdaace + t854e7d * t1023df;
+        let d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + s3 * t35bfe0;
+        let t0c4bbe = s4 * s2;
+        let tec45d3 = t44497b * tfdaace;
+        let d2s_star_2_x_q5_q6 = ta0e5b1 * tec45d3 + t44497b * t155102;
+        let tb592d2 = s5 * g_2_x;
+        let t64479a = c5 * t0fedbc + s_star_6_y * t620010;
+        let d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
+        let t9ad724 = 0.02902845 * s6 + t993d1c * t9e0756;
+        let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + t43147e;
+        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
+        let t8b78bc = c5 * s4;
+        let d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
+        let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + s4 * c6 * ta5379b;
+        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + t8fdf8a * tb406fa;
+        let d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + s_star_6_y * c6 * c4;
+        let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+        let t81ce10 = s6 * s4;
+        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
+        let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
+        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * s6 * c4;
         {
-            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j2,
+                u2_j2,
+                s_star_1_norm2,
+            );
+            theta[1] = angle;
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
-                let s_star_1_inverse = 1.0
-                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
-                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
-                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
-                let t118324 = t26ace8 * tf4b02b + t381678 * t923469;
-                let t84eb0f = 0.000003673205103346574 * s2;
-                let ds_star_1_x_q3 = c2 * t118324 + s_star_2_x * t84eb0f;
-                let tb25378 = -0.000003673205103346574 * c2;
-                let ds_star_1_y_q3 = s2 * t118324 + s_star_2_x * tb25378;
-                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
-                    - s_star_1_xn * ds_star_1_y_q3;
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let tf4b02b = -s3;
+                let t779793 = t7c7ac4 * c3 + tbaaa43 * tf4b02b;
+                let du1_j2_q3 = c2 * t779793;
+                let du2_j2_q3 = s2 * t779793;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
                 gradient[9] = dtheta_j2_q3;
-                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
-                    + s_star_1_yn * ds_star_1_y_q3;
-                let t2d6f82 = -0.000003673205103346574 * ds_star_2_y_q4
-                    - 0.9999999999865075 * s_star_3_x;
-                let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
-                    - s_star_1_xn * ds_star_1_y_q4;
+                let dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+                let du1_j2_q4 = t9230a3 * t5bdf83 + s_star_3_x * s2;
+                let du2_j3_q4 = d2g_3_x_q2_q2 * t9230a3;
+                let du2_j2_q4 = t623917 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
                 gradient[10] = dtheta_j2_q4;
-                let dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
-                    + s_star_1_yn * ds_star_1_y_q4;
-                let t7d4065 = -0.000003673205103346574 * ds_star_2_y_q5
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q5
-                            - 0.0000036732051033217936 * s_star_4_x);
-                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-                let ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
-                    - s_star_1_xn * ds_star_1_y_q5;
+                let dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * ds_star_3_y_q5;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let du2_j2_q5 = du2_j3_q5 + d2g_3_y_q2_q2 * ds_star_3_y_q5;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
                 gradient[11] = dtheta_j2_q5;
-                let dln_s_star_1_q5 = s_star_1_xn * ds_star_1_x_q5
-                    + s_star_1_yn * ds_star_1_y_q5;
-                let ta7571f = -0.000003673205103346574 * ds_star_2_y_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q6
-                            - 0.000003673205103346574 * t367555);
-                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
-                    - s_star_1_xn * ds_star_1_y_q6;
+                let dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + d2g_3_y_q2_q2 * ds_star_3_y_q6;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
                 gradient[12] = dtheta_j2_q6;
-                let dln_s_star_1_q6 = s_star_1_xn * ds_star_1_x_q6
-                    + s_star_1_yn * ds_star_1_y_q6;
-                let ta642dc = -0.000003673205103346574 * ds_star_2_y_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * ds_star_3_y_q7
-                            - 0.000003673205103346574 * t67b25a);
-                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-                let ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
-                    - s_star_1_xn * ds_star_1_y_q7;
+                let dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + d2g_3_y_q2_q2 * ds_star_3_y_q7;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
                 gradient[13] = dtheta_j2_q7;
-                let dln_s_star_1_q7 = s_star_1_xn * ds_star_1_x_q7
-                    + s_star_1_yn * ds_star_1_y_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
                 gradient[7] = 0.0;
                 gradient[8] = -1.0;
-                let tdbde99 = t381678 * s3 + t26ace8 * t923469;
-                let d2s_star_1_x_q3_q3 = c2 * tdbde99 + t118324 * t84eb0f;
-                let d2s_star_1_y_q3_q3 = s2 * tdbde99 + t118324 * tb25378;
-                hessian[65] = s_star_1_yn * d2s_star_1_x_q3_q3
-                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                let ta464ac = t7c7ac4 * tf4b02b + tbaaa43 * t923469;
+                let d2u1_j2_q3_q3 = c2 * ta464ac;
+                let d2u2_j2_q3_q3 = s2 * ta464ac;
+                hessian[65] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
                     - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
-                let t81bbff = tf00c71 * tf4b02b
-                    + 0.000003673205103346574 * s_star_3_x * c3;
-                let d2s_star_1_x_q3_q4 = c2 * t81bbff + ds_star_2_x_q4 * t84eb0f;
-                let d2s_star_1_y_q3_q4 = s2 * t81bbff + ds_star_2_x_q4 * tb25378;
-                let d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
-                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                let d2u1_j2_q3_q4 = t9230a3 * s3 * d2g_3_y_q2_q2;
+                let d2u2_j2_q3_q4 = t9230a3 * t7cb6c7;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
                     - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
                 hessian[66] = d2theta_j2_q3_q4;
                 hessian[72] = d2theta_j2_q3_q4;
-                let t9096f5 = ds_star_3_x_q5 * tf4b02b + tdade24 * t923469;
-                let d2s_star_1_x_q3_q5 = c2 * t9096f5 + ds_star_2_x_q5 * t84eb0f;
-                let d2s_star_1_y_q3_q5 = s2 * t9096f5 + ds_star_2_x_q5 * tb25378;
-                let d2theta_j2_q3_q5 = s_star_1_yn * d2s_star_1_x_q3_q5
-                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                let tc43cd3 = s_star_4_x * c3 + t692ceb * tc505ad;
+                let d2u1_j2_q3_q5 = c2 * tc43cd3;
+                let d2u2_j2_q3_q5 = s2 * tc43cd3;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
                     - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
                 hessian[67] = d2theta_j2_q3_q5;
                 hessian[79] = d2theta_j2_q3_q5;
-                let t83024f = ds_star_3_x_q6 * tf4b02b + t192c8b * t923469;
-                let d2s_star_1_x_q3_q6 = c2 * t83024f + ds_star_2_x_q6 * t84eb0f;
-                let d2s_star_1_y_q3_q6 = s2 * t83024f + ds_star_2_x_q6 * tb25378;
-                let d2theta_j2_q3_q6 = s_star_1_yn * d2s_star_1_x_q3_q6
-                    - s_star_1_xn * d2s_star_1_y_q3_q6
+                let t8adbbe = t44497b * t709462 + ds_star_3_x_q6 * tf4b02b;
+                let d2u1_j2_q3_q6 = c2 * t8adbbe;
+                let d2u2_j2_q3_q6 = s2 * t8adbbe;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
                     - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
                 hessian[68] = d2theta_j2_q3_q6;
                 hessian[86] = d2theta_j2_q3_q6;
-                let t9dffd0 = ds_star_3_x_q7 * tf4b02b + tf3475b * t923469;
-                let d2s_star_1_x_q3_q7 = c2 * t9dffd0 + ds_star_2_x_q7 * t84eb0f;
-                let d2s_star_1_y_q3_q7 = s2 * t9dffd0 + ds_star_2_x_q7 * tb25378;
-                let d2theta_j2_q3_q7 = s_star_1_yn * d2s_star_1_x_q3_q7
-                    - s_star_1_xn * d2s_star_1_y_q3_q7
+                let t1043de = c3 * ds_star_4_y_q7 + ds_star_3_x_q7 * tf4b02b;
+                let d2u1_j2_q3_q7 = c2 * t1043de;
+                let d2u2_j2_q3_q7 = s2 * t1043de;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
                     - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
                 hessian[69] = d2theta_j2_q3_q7;
                 hessian[93] = d2theta_j2_q3_q7;
-                let td99cf0 = -0.000003673205103346574 * d2s_star_2_y_q4_q4
-                    - 0.9999999999865075 * tf00c71;
-                let d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4 + td99cf0 * t752b98;
-                let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * td99cf0;
-                hessian[73] = s_star_1_yn * d2s_star_1_x_q4_q4
-                    - s_star_1_xn * d2s_star_1_y_q4_q4
+                let d2u1_j2_q4_q4 = tc4e772 * t5bdf83 + s2 * t9230a3;
+                let d2u2_j3_q4_q4 = d2g_3_x_q2_q2 * tc4e772;
+                let d2u2_j2_q4_q4 = d2g_3_y_q2_q2 * t9230a3 + d2u2_j3_q4_q4;
+                hessian[73] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
                     - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
-                let ta5ebae = -0.000003673205103346574 * d2s_star_2_y_q4_q5
-                    - 0.9999999999865075 * ds_star_3_x_q5;
-                let d2s_star_1_x_q4_q5 = c2 * d2s_star_2_x_q4_q5 + ta5ebae * t752b98;
-                let d2s_star_1_y_q4_q5 = s2 * d2s_star_2_x_q4_q5 + c2 * ta5ebae;
-                let d2theta_j2_q4_q5 = s_star_1_yn * d2s_star_1_x_q4_q5
-                    - s_star_1_xn * d2s_star_1_y_q4_q5
+                let d2u1_j2_q4_q5 = ds_star_3_y_q5 * t900198 + s2 * ds_star_3_x_q5;
+                let d2u2_j3_q4_q5 = ds_star_3_y_q5 * td05918;
+                let d2u2_j2_q4_q5 = d2g_3_y_q2_q2 * ds_star_3_x_q5 + d2u2_j3_q4_q5;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
                     - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
                 hessian[74] = d2theta_j2_q4_q5;
                 hessian[80] = d2theta_j2_q4_q5;
-                let t0d48ea = -0.000003673205103346574 * d2s_star_2_y_q4_q6
-                    - 0.9999999999865075 * ds_star_3_x_q6;
-                let d2s_star_1_x_q4_q6 = c2 * d2s_star_2_x_q4_q6 + t0d48ea * t752b98;
-                let d2s_star_1_y_q4_q6 = s2 * d2s_star_2_x_q4_q6 + c2 * t0d48ea;
-                let d2theta_j2_q4_q6 = s_star_1_yn * d2s_star_1_x_q4_q6
-                    - s_star_1_xn * d2s_star_1_y_q4_q6
+                let d2u1_j2_q4_q6 = tbd83ab * t5bdf83 + s2 * ds_star_3_x_q6;
+                let d2u2_j3_q4_q6 = d2g_3_x_q2_q2 * tbd83ab;
+                let d2u2_j2_q4_q6 = d2g_3_y_q2_q2 * ds_star_3_x_q6 + d2u2_j3_q4_q6;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
                     - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
                 hessian[75] = d2theta_j2_q4_q6;
                 hessian[87] = d2theta_j2_q4_q6;
-                let tfe59eb = -0.000003673205103346574 * d2s_star_2_y_q4_q7
-                    - 0.9999999999865075 * ds_star_3_x_q7;
-                let d2s_star_1_x_q4_q7 = c2 * d2s_star_2_x_q4_q7 + tfe59eb * t752b98;
-                let d2s_star_1_y_q4_q7 = s2 * d2s_star_2_x_q4_q7 + c2 * tfe59eb;
-                let d2theta_j2_q4_q7 = s_star_1_yn * d2s_star_1_x_q4_q7
-                    - s_star_1_xn * d2s_star_1_y_q4_q7
+                let d2u1_j2_q4_q7 = t7a048d * t5bdf83 + s2 * ds_star_3_x_q7;
+                let d2u2_j3_q4_q7 = d2g_3_x_q2_q2 * t7a048d;
+                let d2u2_j2_q4_q7 = d2g_3_y_q2_q2 * ds_star_3_x_q7 + d2u2_j3_q4_q7;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
                     - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
                 hessian[76] = d2theta_j2_q4_q7;
                 hessian[94] = d2theta_j2_q4_q7;
-                let t75c140 = -0.000003673205103346574 * d2s_star_2_y_q5_q5
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q5_q5
-                            - 0.0000036732051033217936 * tebffb4);
-                let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t75c140 * t752b98;
-                let d2s_star_1_y_q5_q5 = s2 * d2s_star_2_x_q5_q5 + c2 * t75c140;
-                hessian[81] = s_star_1_yn * d2s_star_1_x_q5_q5
-                    - s_star_1_xn * d2s_star_1_y_q5_q5
+                let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + te561c4 * t0c4bbe;
+                let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+                let ta91814 = s4 * d2g_3_y_q2_q2;
+                let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + te561c4 * ta91814;
+                hessian[81] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
                     - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
-                let tc96596 = -0.000003673205103346574 * d2s_star_2_y_q5_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q5_q6
-                            - 0.0000036732051033217936 * ds_star_4_x_q6);
-                let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + tc96596 * t752b98;
-                let d2s_star_1_y_q5_q6 = s2 * d2s_star_2_x_q5_q6 + c2 * tc96596;
-                let d2theta_j2_q5_q6 = s_star_1_yn * d2s_star_1_x_q5_q6
-                    - s_star_1_xn * d2s_star_1_y_q5_q6
+                let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + t43147e * tb592d2;
+                let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+                let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s5 * c2 * t43147e;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
                     - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
                 hessian[82] = d2theta_j2_q5_q6;
                 hessian[88] = d2theta_j2_q5_q6;
-                let t882233 = -0.000003673205103346574 * d2s_star_2_y_q5_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q5_q7
-                            - 0.0000036732051033217936 * ds_star_4_x_q7);
-                let d2s_star_1_x_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t882233 * t752b98;
-                let d2s_star_1_y_q5_q7 = s2 * d2s_star_2_x_q5_q7 + c2 * t882233;
-                let d2theta_j2_q5_q7 = s_star_1_yn * d2s_star_1_x_q5_q7
-                    - s_star_1_xn * d2s_star_1_y_q5_q7
+                let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t64479a * t0c4bbe;
+                let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+                let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t64479a * ta91814;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
                     - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
                 hessian[83] = d2theta_j2_q5_q7;
                 hessian[95] = d2theta_j2_q5_q7;
-                let tafa0e4 = -0.000003673205103346574 * d2s_star_2_y_q6_q6
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q6_q6
-                            - 0.000003673205103346574 * tbbe50d);
-                let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + tafa0e4 * t752b98;
-                let d2s_star_1_y_q6_q6 = s2 * d2s_star_2_x_q6_q6 + c2 * tafa0e4;
-                hessian[89] = s_star_1_yn * d2s_star_1_x_q6_q6
-                    - s_star_1_xn * d2s_star_1_y_q6_q6
+                let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+                let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+                let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2g_3_y_q2_q2 * d2s_star_3_y_q6_q6;
+                hessian[89] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
                     - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
-                let t635bb0 = -0.000003673205103346574 * d2s_star_2_y_q6_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q6_q7
-                            - 0.000003673205103346574 * t9c32e3);
-                let d2s_star_1_x_q6_q7 = c2 * d2s_star_2_x_q6_q7 + t635bb0 * t752b98;
-                let d2s_star_1_y_q6_q7 = s2 * d2s_star_2_x_q6_q7 + c2 * t635bb0;
-                let d2theta_j2_q6_q7 = s_star_1_yn * d2s_star_1_x_q6_q7
-                    - s_star_1_xn * d2s_star_1_y_q6_q7
+                let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+                let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+                let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2g_3_y_q2_q2 * d2s_star_3_y_q6_q7;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
                     - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
                 hessian[90] = d2theta_j2_q6_q7;
                 hessian[96] = d2theta_j2_q6_q7;
-                let ta516c0 = -0.000003673205103346574 * d2s_star_2_y_q7_q7
-                    - 0.9999999999932537
-                        * (0.9999999999932537 * d2s_star_3_y_q7_q7
-                            - 0.000003673205103346574 * tc80f62);
-                let d2s_star_1_x_q7_q7 = c2 * d2s_star_2_x_q7_q7 + ta516c0 * t752b98;
-                let d2s_star_1_y_q7_q7 = s2 * d2s_star_2_x_q7_q7 + c2 * ta516c0;
-                hessian[97] = s_star_1_yn * d2s_star_1_x_q7_q7
-                    - s_star_1_xn * d2s_star_1_y_q7_q7
+                let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+                let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+                let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2g_3_y_q2_q2 * d2s_star_3_y_q7_q7;
+                hessian[97] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
                     - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
                 ::swingarm::math::clear(hessian, 49, 16);
                 ::swingarm::math::clear(hessian, 70, 2);
@@ -4862,98 +3191,112 @@ Joint 7
                 ::swingarm::math::clear(hessian, 49, 49);
             }
         }
-        let d2g_2_x_q2_q2 = 0.9999999999932537 * s2;
-        let g_2_x = -0.9999999999932537 * s2;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let u1_j3 = s_star_2_y * g_2_x;
+        let u2_j3 = s_star_2_x * s2;
+        let ds_star_4_x_q6 = c5 * t44497b;
+        let s_star_2_z = s_star_3_y - 0.006291072000000001;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        let dg_2_y_q2 = -0.0000036732051033217936 * s2;
+        let tbbc076 = s4 * s3;
         {
-            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j3,
+                u2_j3,
+                s_star_2_norm2,
+            );
+            theta[2] = angle;
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
-                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
-                let g_2_xn = g_2_x * g_2_inverse;
-                let g_2_yn = g_2_y * g_2_inverse;
                 let s_star_2_inverse = 1.0
                     / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
                 let s_star_2_xn = s_star_2_x * s_star_2_inverse;
                 let s_star_2_yn = s_star_2_y * s_star_2_inverse;
-                let dg_2_x_q2 = -0.9999999999932537 * c2;
-                let dtheta_j3_q2 = g_2_xn * dg_2_y_q2 - g_2_yn * dg_2_x_q2;
-                gradient[15] = dtheta_j3_q2;
-                let dln_g_2_q2 = g_2_xn * dg_2_x_q2 + g_2_yn * dg_2_y_q2;
+                let ds_star_2_x_q4 = c3 * t9230a3;
+                let ds_star_2_y_q4 = s3 * t9230a3;
                 let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
                     - s_star_2_xn * ds_star_2_y_q4;
                 gradient[17] = dtheta_j3_q4;
                 let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
                     + s_star_2_yn * ds_star_2_y_q4;
+                let ds_star_2_y_q5 = t35bfe0 * t692ceb + s_star_4_x * t923469;
                 let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
                     - s_star_2_xn * ds_star_2_y_q5;
                 gradient[18] = dtheta_j3_q5;
                 let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
                     + s_star_2_yn * ds_star_2_y_q5;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tec45d3;
                 let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
                     - s_star_2_xn * ds_star_2_y_q6;
                 gradient[19] = dtheta_j3_q6;
                 let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
                     + s_star_2_yn * ds_star_2_y_q6;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
                 let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
                     - s_star_2_xn * ds_star_2_y_q7;
                 gradient[20] = dtheta_j3_q7;
                 let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
                     + s_star_2_yn * ds_star_2_y_q7;
-                gradient[14] = 0.0;
+                ::swingarm::math::clear(gradient, 14, 2);
                 gradient[16] = -1.0;
-                let d2g_2_y_q2_q2 = -0.0000036732051033217936 * c2;
-                hessian[106] = g_2_xn * d2g_2_y_q2_q2 - g_2_yn * d2g_2_x_q2_q2
-                    - 2.0 * dln_g_2_q2 * dtheta_j3_q2;
+                let d2s_star_2_x_q4_q4 = c3 * tc4e772;
+                let d2s_star_2_y_q4_q4 = s3 * tc4e772;
                 hessian[122] = s_star_2_yn * d2s_star_2_x_q4_q4
                     - s_star_2_xn * d2s_star_2_y_q4_q4
                     - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let d2s_star_2_x_q4_q5 = ds_star_3_y_q5 * t923469;
+                let d2s_star_2_y_q4_q5 = tbbc076 * tc505ad;
                 let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
                     - s_star_2_xn * d2s_star_2_y_q4_q5
                     - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
                 hessian[123] = d2theta_j3_q4_q5;
                 hessian[129] = d2theta_j3_q4_q5;
+                let d2s_star_2_x_q4_q6 = c3 * tbd83ab;
+                let d2s_star_2_y_q4_q6 = s3 * tbd83ab;
                 let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
                     - s_star_2_xn * d2s_star_2_y_q4_q6
                     - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
                 hessian[124] = d2theta_j3_q4_q6;
                 hessian[136] = d2theta_j3_q4_q6;
+                let d2s_star_2_x_q4_q7 = c3 * t7a048d;
+                let d2s_star_2_y_q4_q7 = s3 * t7a048d;
                 let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
                     - s_star_2_xn * d2s_star_2_y_q4_q7
                     - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
                 hessian[125] = d2theta_j3_q4_q7;
                 hessian[143] = d2theta_j3_q4_q7;
+                let d2s_star_2_y_q5_q5 = te561c4 * t692ceb + t35bfe0 * t923469;
                 hessian[130] = s_star_2_yn * d2s_star_2_x_q5_q5
                     - s_star_2_xn * d2s_star_2_y_q5_q5
                     - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2s_star_2_y_q5_q6 = t692ceb * tec45d3 + ds_star_4_x_q6 * t923469;
                 let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
                     - s_star_2_xn * d2s_star_2_y_q5_q6
                     - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
                 hessian[131] = d2theta_j3_q5_q6;
                 hessian[137] = d2theta_j3_q5_q6;
+                let d2s_star_2_y_q5_q7 = t64479a * t692ceb + ds_star_4_x_q7 * t923469;
                 let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
                     - s_star_2_xn * d2s_star_2_y_q5_q7
                     - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
                 hessian[132] = d2theta_j3_q5_q7;
                 hessian[144] = d2theta_j3_q5_q7;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6
+                    + c3 * t9ad724 * tfdaace;
                 hessian[138] = s_star_2_yn * d2s_star_2_x_q6_q6
                     - s_star_2_xn * d2s_star_2_y_q6_q6
                     - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + t23e8a3 * t709462;
                 let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
                     - s_star_2_xn * d2s_star_2_y_q6_q7
                     - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
                 hessian[139] = d2theta_j3_q6_q7;
                 hessian[145] = d2theta_j3_q6_q7;
+                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * t923469;
                 hessian[146] = s_star_2_yn * d2s_star_2_x_q7_q7
                     - s_star_2_xn * d2s_star_2_y_q7_q7
                     - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
-                ::swingarm::math::clear(hessian, 98, 8);
-                ::swingarm::math::clear(hessian, 107, 15);
+                ::swingarm::math::clear(hessian, 98, 24);
                 ::swingarm::math::clear(hessian, 126, 3);
                 ::swingarm::math::clear(hessian, 133, 3);
                 ::swingarm::math::clear(hessian, 140, 3);
@@ -4962,46 +3305,37 @@ Joint 7
                 ::swingarm::math::clear(hessian, 98, 49);
             }
         }
-        let g_3_x = c3 * g_2_x + s3 * g_2_y;
-        let dg_3_x_q3 = s3 * d2g_2_x_q2_q2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+        let g_3_x = c3 * g_2_x;
+        let dg_3_x_q3 = s3 * s2;
+        let u1_j4 = s_star_3_y * td05918 + t623917;
+        let d2u2_j4_q3_q3 = s_star_3_x * td05918;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = s_star_4_y + 0.010361400000000002;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        let t5bdf83 = c3 * c2;
-        let dg_3_x_q2 = s3 * dg_2_y_q2 - 0.9999999999932537 * t5bdf83;
-        let t3b1529 = s3 * c2;
-        let d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529 + c3 * dg_2_y_q2;
-        let dg_3_y_q2 = -0.000003673205103346574 * d2g_3_x_q2_q3
-            - 0.9999999999797612 * s2;
-        let t764bec = c3 * d2g_2_x_q2_q2;
-        let d2g_3_x_q3_q3 = g_2_y * tf4b02b + t764bec;
-        let d2g_3_x_q2_q2 = t764bec - 0.0000036732051033217936 * t3b1529;
-        let tf17785 = s3 * g_2_x;
-        let t1ba48f = tf17785 - 0.0000036732051033217936 * t5bdf83;
-        let d2g_3_y_q2_q2 = -0.000003673205103346574 * t1ba48f - 0.9999999999797612 * c2;
-        let t0f2886 = 0.9999999999932537 * t5bdf83 + 0.0000036732051033217936 * s3 * s2;
-        let t1393c5 = tf17785 + g_2_y * t923469;
+        let dg_3_x_q2 = c3 * d2g_3_y_q2_q2;
         {
-            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j4,
+                u2_j4,
+                s_star_3_norm2,
+            );
+            theta[3] = angle;
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
-                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
                 let g_3_xn = g_3_x * g_3_inverse;
-                let g_3_yn = g_3_y * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
                 let s_star_3_inverse = 1.0
                     / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
                 let s_star_3_xn = s_star_3_x * s_star_3_inverse;
                 let s_star_3_yn = s_star_3_y * s_star_3_inverse;
-                let dtheta_j4_q2 = g_3_xn * dg_3_y_q2 - g_3_yn * dg_3_x_q2;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
                 gradient[22] = dtheta_j4_q2;
-                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * dg_3_y_q2;
-                let dg_3_y_q3 = -0.000003673205103346574 * d2g_3_x_q3_q3;
-                let dtheta_j4_q3 = g_3_xn * dg_3_y_q3 - g_3_yn * dg_3_x_q3;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+                let dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
                 gradient[23] = dtheta_j4_q3;
-                let dln_g_3_q3 = g_3_xn * dg_3_x_q3 + g_3_yn * dg_3_y_q3;
+                let dln_g_3_q3 = g_3_xn * dg_3_x_q3;
                 let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
                     - s_star_3_xn * ds_star_3_y_q5;
                 gradient[25] = dtheta_j4_q5;
@@ -5021,22 +3355,26 @@ Joint 7
                 gradient[24] = -1.0;
                 hessian[155] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
                     - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
-                let d2g_3_y_q2_q3 = -0.000003673205103346574 * t0f2886;
-                let d2theta_j4_q2_q3 = g_3_xn * d2g_3_y_q2_q3 - g_3_yn * d2g_3_x_q2_q3
+                let d2g_3_x_q2_q3 = s3 * c2;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
                     - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
                 hessian[156] = d2theta_j4_q2_q3;
                 hessian[162] = d2theta_j4_q2_q3;
-                let d2g_3_y_q3_q3 = -0.000003673205103346574 * t1393c5;
-                hessian[163] = g_3_xn * d2g_3_y_q3_q3 - g_3_yn * d2g_3_x_q3_q3
-                    - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                hessian[163] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let d2s_star_3_x_q5_q5 = c4 * te561c4;
+                let d2s_star_3_y_q5_q5 = s4 * te561c4;
                 hessian[179] = s_star_3_yn * d2s_star_3_x_q5_q5
                     - s_star_3_xn * d2s_star_3_y_q5_q5
                     - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = c4 * tec45d3;
+                let d2s_star_3_y_q5_q6 = t43147e * tfdaace;
                 let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
                     - s_star_3_xn * d2s_star_3_y_q5_q6
                     - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
                 hessian[180] = d2theta_j4_q5_q6;
                 hessian[186] = d2theta_j4_q5_q6;
+                let d2s_star_3_x_q5_q7 = c4 * t64479a;
+                let d2s_star_3_y_q5_q7 = s4 * t64479a;
                 let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
                     - s_star_3_xn * d2s_star_3_y_q5_q7
                     - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
@@ -5063,62 +3401,47 @@ Joint 7
                 ::swingarm::math::clear(hessian, 147, 49);
             }
         }
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+        let d2g_5_y_q3_q3 = s4 * d2g_3_x_q2_q2;
+        let g_4_x = g_2_x * ta0e5b1 + s4 * c2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s2 * tacab9e;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t7cb6c7);
+        let s_star_4_z = s_star_5_y - 0.0171639;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        let dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-        let d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-        let ta72606 = 0.000003673205103297013 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-        let dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 0.000003673205103346574 * d2g_4_x_q2_q4;
-        let td23afc = -0.000003673205103346574 * s4;
-        let dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-        let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-        let dg_4_y_q3 = -0.000003673205103346574 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-        let d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-        let d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-        let t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
-        let t7eeec0 = 0.000003673205103297013 * c2 - 0.9999999999932537 * t1ba48f;
-        let d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0
-            - 0.000003673205103346574 * t527c62;
-        let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-        let tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
-        let d2g_4_y_q2_q3 = -0.000003673205103346574 * tf97fa4
-            - 0.9999999999865075 * t0f2886;
-        let t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-        let t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
-        let d2g_4_y_q3_q3 = -0.000003673205103346574 * t8efa1d
-            - 0.9999999999865075 * t1393c5;
-        let t118692 = dg_3_x_q3 * t2a3c33 + d2g_3_x_q3_q3 * t5eea71;
-        let t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
+        let dg_4_x_q2 = d2g_3_y_q2_q2 * ta0e5b1 + s4 * g_2_x;
+        let dg_4_x_q3 = s2 * t692ceb;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * d2g_3_y_q2_q2;
+        let d2g_4_x_q2_q4 = s4 * t5bdf83 + c4 * g_2_x;
         {
-            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j5,
+                u2_j5,
+                s_star_4_norm2,
+            );
+            theta[4] = angle;
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
-                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_3_z = s3 * g_2_x;
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
                 let g_4_xn = g_4_x * g_4_inverse;
-                let g_4_yn = g_4_y * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
                 let s_star_4_inverse = 1.0
                     / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
                 let s_star_4_xn = s_star_4_x * s_star_4_inverse;
                 let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let dg_4_y_q2 = s3 * d2g_3_y_q2_q2;
                 let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
                 gradient[29] = dtheta_j5_q2;
                 let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * dg_4_y_q2;
-                let dtheta_j5_q3 = g_4_xn * dg_4_y_q3 - g_4_yn * dg_4_x_q3;
+                let dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
                 gradient[30] = dtheta_j5_q3;
-                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * dg_4_y_q3;
-                let dg_4_y_q4 = -0.000003673205103346574 * d2g_4_x_q4_q4;
-                let dtheta_j5_q4 = g_4_xn * dg_4_y_q4 - g_4_yn * dg_4_x_q4;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * g_3_x;
+                let dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
                 gradient[31] = dtheta_j5_q4;
-                let dln_g_4_q4 = g_4_xn * dg_4_x_q4 + g_4_yn * dg_4_y_q4;
+                let dln_g_4_q4 = g_4_xn * dg_4_x_q4;
+                let ds_star_4_y_q6 = s5 * t44497b;
                 let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
                     - s_star_4_xn * ds_star_4_y_q6;
                 gradient[33] = dtheta_j5_q6;
@@ -5131,30 +3454,32 @@ Joint 7
                     + s_star_4_yn * ds_star_4_y_q7;
                 gradient[28] = 0.0;
                 gradient[32] = -1.0;
-                hessian[204] = g_4_xn * d2g_4_y_q2_q2 - g_4_yn * d2g_4_x_q2_q2
+                hessian[204] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q2_q2
                     - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
-                let d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                let d2g_4_x_q2_q3 = c2 * t692ceb;
+                let d2theta_j5_q2_q3 = g_4_xn * dg_3_x_q2 - g_4_yn * d2g_4_x_q2_q3
                     - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
                 hessian[205] = d2theta_j5_q2_q3;
                 hessian[211] = d2theta_j5_q2_q3;
-                let d2g_4_y_q2_q4 = -0.000003673205103346574 * t411fcc;
-                let d2theta_j5_q2_q4 = g_4_xn * d2g_4_y_q2_q4 - g_4_yn * d2g_4_x_q2_q4
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
                     - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
                 hessian[206] = d2theta_j5_q2_q4;
                 hessian[218] = d2theta_j5_q2_q4;
-                hessian[212] = g_4_xn * d2g_4_y_q3_q3 - g_4_yn * d2g_4_x_q3_q3
+                hessian[212] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q3_q3
                     - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
-                let d2g_4_y_q3_q4 = -0.000003673205103346574 * t118692;
-                let d2theta_j5_q3_q4 = g_4_xn * d2g_4_y_q3_q4 - g_4_yn * d2g_4_x_q3_q4
+                let d2g_4_x_q3_q4 = g_2_x * tbbc076;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
                     - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
                 hessian[213] = d2theta_j5_q3_q4;
                 hessian[219] = d2theta_j5_q3_q4;
-                let d2g_4_y_q4_q4 = -0.000003673205103346574 * t05e6dc;
-                hessian[220] = g_4_xn * d2g_4_y_q4_q4 - g_4_yn * d2g_4_x_q4_q4
-                    - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                hessian[220] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                let d2s_star_4_x_q6_q6 = c5 * t9ad724;
+                let d2s_star_4_y_q6_q6 = s5 * t9ad724;
                 hessian[236] = s_star_4_yn * d2s_star_4_x_q6_q6
                     - s_star_4_xn * d2s_star_4_y_q6_q6
                     - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let d2s_star_4_x_q6_q7 = c5 * tb406fa;
+                let d2s_star_4_y_q6_q7 = s5 * tb406fa;
                 let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
                     - s_star_4_xn * d2s_star_4_y_q6_q7
                     - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
@@ -5173,88 +3498,62 @@ Joint 7
                 ::swingarm::math::clear(hessian, 196, 49);
             }
         }
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-        let s_star_5_z = t49c86c - 0.00000010662725930310339;
+        let g_4_z = -dg_4_x_q4;
+        let g_5_x = c5 * g_4_x + g_2_x * t8fdf8a;
+        let g_6_y = g_4_x * tfdaace + g_2_x * t155102;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-        let t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4
-            - 0.000003673205103346574 * ta72606;
-        let dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-            - 0.000003673205103346574 * d2g_5_x_q2_q5;
-        let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-        let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-        let tfb6dc0 = 0.0000036732051033217936 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4;
-        let dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-            - 0.000003673205103346574 * d2g_5_x_q3_q5;
-        let tae5792 = -0.000003673205103346574 * s5;
-        let dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
-        let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
-        let dg_5_y_q4 = -0.000003673205103346574 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-        let d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-        let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
-        let t408d19 = d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2;
-        let tcb47ce = -0.9999999999932537 * t527c62 - 0.000003673205103346574 * t7eeec0;
-        let d2g_5_y_q2_q2 = 0.9999999999932537 * tcb47ce
-            - 0.000003673205103346574 * t408d19;
-        let d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
-        let teff395 = d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3;
-        let t5cc748 = 0.0000036732051033217936 * t0f2886 - 0.9999999999932537 * tf97fa4;
-        let d2g_5_y_q2_q3 = 0.9999999999932537 * t5cc748
-            - 0.000003673205103346574 * teff395;
-        let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
-        let t500670 = d2g_4_x_q2_q4 * tfdaace + t411fcc * tf1eeee;
-        let d2g_5_y_q2_q4 = -0.000003673205103346574 * t500670
-            - 0.9999999999865075 * t411fcc;
-        let t8fef29 = dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace;
-        let d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
-        let t908d6c = d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3;
-        let t8a9823 = 0.0000036732051033217936 * t1393c5 - 0.9999999999932537 * t8efa1d;
-        let d2g_5_y_q3_q3 = 0.9999999999932537 * t8a9823
-            - 0.000003673205103346574 * t908d6c;
-        let d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
-        let t906311 = d2g_4_x_q3_q4 * tfdaace + t118692 * tf1eeee;
-        let d2g_5_y_q3_q4 = -0.000003673205103346574 * t906311
-            - 0.9999999999865075 * t118692;
-        let tcb4947 = dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace;
-        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
-        let t189eae = d2g_4_x_q4_q4 * tfdaace + t05e6dc * tf1eeee;
-        let d2g_5_y_q4_q4 = -0.000003673205103346574 * t189eae
-            - 0.9999999999865075 * t05e6dc;
-        let t84a619 = dg_4_x_q4 * t1023df + d2g_4_x_q4_q4 * tb742ab;
-        let t5d2b6d = s5 * g_4_x + g_4_y * t1023df;
+            + t7a1e2d * t7a1e2d;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + d2g_3_y_q2_q2 * t8fdf8a;
+        let t1fcbb4 = c5 * t692ceb;
+        let dg_5_x_q3 = s2 * t1fcbb4 + s5 * td05918;
+        let dg_5_x_q4 = c5 * dg_4_x_q4;
+        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+        let t913132 = s2 * t8fdf8a;
+        let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+        let d2g_5_x_q2_q3 = c2 * t1fcbb4 + s5 * t900198;
+        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + d2g_3_y_q2_q2 * t155102;
+        let d2g_5_x_q3_q3 = t913132 + c5 * s2 * ta0e5b1;
+        let t32171e = g_2_x * tbbc076;
+        let d2g_5_x_q3_q5 = t692ceb * tb592d2 + c5 * td05918;
+        let d2g_5_x_q5_q5 = t913132 + g_4_x * t1023df;
+        let t36b04e = s4 * td05918 + c4 * d2g_3_y_q2_q2;
+        let t4b197f = c2 * ta0e5b1 + t0c4bbe;
+        let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
         {
-            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j6,
+                u2_j6,
+                s_star_5_norm2,
+            );
+            theta[5] = angle;
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
-                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
                 let g_5_xn = g_5_x * g_5_inverse;
-                let g_5_yn = g_5_y * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
                 let s_star_5_inverse = 1.0
                     / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
                 let s_star_5_xn = s_star_5_x * s_star_5_inverse;
                 let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dg_5_y_q2 = -d2g_4_x_q2_q4;
                 let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
                 gradient[36] = dtheta_j6_q2;
                 let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+                let dg_5_y_q3 = s2 * tbbc076;
                 let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
                 gradient[37] = dtheta_j6_q3;
                 let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * dg_5_y_q3;
+                let dg_5_y_q4 = -d2g_4_x_q2_q2;
                 let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
                 gradient[38] = dtheta_j6_q4;
                 let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
-                let dg_5_y_q5 = -0.000003673205103346574 * d2g_5_x_q5_q5;
-                let dtheta_j6_q5 = g_5_xn * dg_5_y_q5 - g_5_yn * dg_5_x_q5;
+                let dtheta_j6_q5 = -g_5_yn * g_6_y;
                 gradient[39] = dtheta_j6_q5;
-                let dln_g_5_q5 = g_5_xn * dg_5_x_q5 + g_5_yn * dg_5_y_q5;
+                let dln_g_5_q5 = g_5_xn * g_6_y;
+                let ds_star_5_x_q7 = c6 * ta5379b;
+                let ds_star_5_y_q7 = s6 * ta5379b;
                 let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
                     - s_star_5_xn * ds_star_5_y_q7;
                 gradient[41] = dtheta_j6_q7;
@@ -5262,42 +3561,44 @@ Joint 7
                     + s_star_5_yn * ds_star_5_y_q7;
                 gradient[35] = 0.0;
                 gradient[40] = -1.0;
+                let d2g_5_y_q2_q2 = -t36b04e;
                 hessian[253] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
                     - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_y_q2_q3 = c2 * tbbc076;
                 let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
                     - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
                 hessian[254] = d2theta_j6_q2_q3;
                 hessian[260] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2g_5_y_q2_q4 = -t4b197f;
                 let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
                     - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
                 hessian[255] = d2theta_j6_q2_q4;
                 hessian[267] = d2theta_j6_q2_q4;
-                let d2g_5_y_q2_q5 = -0.000003673205103346574 * t8fef29;
-                let d2theta_j6_q2_q5 = g_5_xn * d2g_5_y_q2_q5 - g_5_yn * d2g_5_x_q2_q5
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
                     - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
                 hessian[256] = d2theta_j6_q2_q5;
                 hessian[274] = d2theta_j6_q2_q5;
                 hessian[261] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
                     - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
-                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                let d2g_5_x_q3_q4 = c5 * t32171e;
+                let d2theta_j6_q3_q4 = g_5_xn * dg_4_x_q3 - g_5_yn * d2g_5_x_q3_q4
                     - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
                 hessian[262] = d2theta_j6_q3_q4;
                 hessian[268] = d2theta_j6_q3_q4;
-                let d2g_5_y_q3_q5 = -0.000003673205103346574 * tcb4947;
-                let d2theta_j6_q3_q5 = g_5_xn * d2g_5_y_q3_q5 - g_5_yn * d2g_5_x_q3_q5
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
                     - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
                 hessian[263] = d2theta_j6_q3_q5;
                 hessian[275] = d2theta_j6_q3_q5;
-                hessian[269] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
+                hessian[269] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
                     - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
-                let d2g_5_y_q4_q5 = -0.000003673205103346574 * t84a619;
-                let d2theta_j6_q4_q5 = g_5_xn * d2g_5_y_q4_q5 - g_5_yn * d2g_5_x_q4_q5
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
                     - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
                 hessian[270] = d2theta_j6_q4_q5;
                 hessian[276] = d2theta_j6_q4_q5;
-                let d2g_5_y_q5_q5 = -0.000003673205103346574 * t5d2b6d;
-                hessian[277] = g_5_xn * d2g_5_y_q5_q5 - g_5_yn * d2g_5_x_q5_q5
-                    - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                hessian[277] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                let d2s_star_5_x_q7_q7 = c6 * t0fedbc;
+                let d2s_star_5_y_q7_q7 = s6 * t0fedbc;
                 hessian[293] = s_star_5_yn * d2s_star_5_x_q7_q7
                     - s_star_5_xn * d2s_star_5_y_q7_q7
                     - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
@@ -5311,177 +3612,122 @@ Joint 7
                 ::swingarm::math::clear(hessian, 245, 49);
             }
         }
-        let g_6_x = c6 * g_5_x + s6 * g_5_y;
-        let dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-        let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
-        let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
         let u1_j7 = s_star_6_y * g_6_x + g_6_y * t0fedbc;
         let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            let (state, angle) = ::swingarm::SwingState::classify(
+                u1_j7,
+                u2_j7,
+                s_star_6_norm2,
+            );
+            theta[6] = angle;
             states[6] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
                 let g_6_xn = g_6_x * g_6_inverse;
                 let g_6_yn = g_6_y * g_6_inverse;
-                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-                let dg_6_y_q2 = -0.000003673205103346574 * d2g_6_x_q2_q6
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * d2g_5_x_q2_q5
-                            - 0.000003673205103346574 * t7c3a75);
-                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
                 gradient[43] = dtheta_j7_q2;
-                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * dg_6_y_q2;
-                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-                let dg_6_y_q3 = -0.000003673205103346574 * d2g_6_x_q3_q6
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * d2g_5_x_q3_q5
-                            - 0.000003673205103346574 * tfb6dc0);
-                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * d2g_5_x_q2_q5;
+                let te7116d = s2 * tbbc076;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * te7116d;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
                 gradient[44] = dtheta_j7_q3;
-                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * dg_6_y_q3;
-                let dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-                let dg_6_y_q4 = -0.000003673205103346574 * d2g_6_x_q4_q6
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * d2g_4_x_q4_q4
-                            - 0.9999999999932537 * d2g_5_x_q4_q5);
-                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * d2g_5_x_q3_q5;
+                let dg_6_x_q4 = dg_4_x_q4 * t64d4b7 + d2g_4_x_q2_q2 * ta04ab9;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
                 gradient[45] = dtheta_j7_q4;
-                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * dg_6_y_q4;
-                let te314e8 = -0.000003673205103346574 * s6;
-                let dg_6_x_q5 = c6 * dg_5_x_q5 + d2g_5_x_q5_q5 * te314e8;
-                let t6b486b = -0.000003673205103346574 * c6;
-                let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + d2g_5_x_q5_q5 * t6b486b;
-                let dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-                    - 0.000003673205103346574 * d2g_6_x_q5_q6;
-                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * d2g_5_x_q4_q5;
+                let dg_6_x_q5 = c6 * g_6_y;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
                 gradient[46] = dtheta_j7_q5;
-                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * dg_6_y_q5;
-                let d2g_6_x_q6_q6 = g_5_y * ta04ab9 + g_5_x * t9e0756;
-                let dg_6_y_q6 = -0.000003673205103346574 * d2g_6_x_q6_q6;
-                let dtheta_j7_q6 = g_6_xn * dg_6_y_q6 - g_6_yn * dg_6_x_q6;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * d2g_5_x_q5_q5;
+                let g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+                let dtheta_j7_q6 = -g_6_yn * g_6_z;
                 gradient[47] = dtheta_j7_q6;
-                let dln_g_6_q6 = g_6_xn * dg_6_x_q6 + g_6_yn * dg_6_y_q6;
+                let dln_g_6_q6 = g_6_xn * g_6_z;
                 gradient[42] = 0.0;
                 gradient[48] = -1.0;
-                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + s6 * d2g_5_y_q2_q2;
-                let d2g_6_y_q2_q2 = -0.000003673205103346574
-                    * (d2g_5_x_q2_q2 * ta04ab9 + c6 * d2g_5_y_q2_q2)
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * t408d19
-                            - 0.000003673205103346574 * tcb47ce);
+                let t47a50e = t36b04e * ta04ab9;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t47a50e;
+                let d2g_6_y_q4_q4 = d2g_4_x_q2_q2 * tfdaace;
+                let teddbe2 = s2 * t155102;
+                let d2g_6_y_q2_q2 = teddbe2 + d2g_6_y_q4_q4;
                 hessian[302] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
                     - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
-                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * d2g_5_y_q2_q3;
-                let d2g_6_y_q2_q3 = -0.000003673205103346574
-                    * (d2g_5_x_q2_q3 * ta04ab9 + c6 * d2g_5_y_q2_q3)
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * teff395
-                            - 0.000003673205103346574 * t5cc748);
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * c2 * tbbc076;
+                let d2g_6_y_q2_q3 = s5 * d2g_3_y_q2_q2 * t692ceb + c5 * t900198;
                 let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
                     - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
                 hessian[303] = d2theta_j7_q2_q3;
                 hessian[309] = d2theta_j7_q2_q3;
-                let d2g_6_x_q2_q4 = c6 * d2g_5_x_q2_q4 + s6 * d2g_5_y_q2_q4;
-                let d2g_6_y_q2_q4 = -0.000003673205103346574
-                    * (d2g_5_x_q2_q4 * ta04ab9 + c6 * d2g_5_y_q2_q4)
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * t411fcc
-                            - 0.9999999999932537 * t500670);
+                let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + t4b197f * ta04ab9;
+                let d2g_6_y_q2_q4 = d2g_4_x_q2_q4 * tfdaace;
                 let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
                     - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
                 hessian[304] = d2theta_j7_q2_q4;
                 hessian[316] = d2theta_j7_q2_q4;
-                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5 + t8fef29 * te314e8;
-                let d2g_6_y_q2_q5 = 0.9999999999865075 * t8fef29
-                    - 0.000003673205103346574
-                        * (d2g_5_x_q2_q5 * ta04ab9 + t8fef29 * t6b486b);
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+                let d2g_6_y_q2_q5 = c2 * t8fdf8a + dg_4_x_q2 * t1023df;
                 let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
                     - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
                 hessian[305] = d2theta_j7_q2_q5;
                 hessian[323] = d2theta_j7_q2_q5;
-                let d2g_6_y_q2_q6 = -0.000003673205103346574
-                    * (dg_5_x_q2 * t9e0756 + dg_5_y_q2 * ta04ab9);
-                let d2theta_j7_q2_q6 = g_6_xn * d2g_6_y_q2_q6 - g_6_yn * d2g_6_x_q2_q6
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + d2g_4_x_q2_q4 * t9e0756;
+                let d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
                     - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
                 hessian[306] = d2theta_j7_q2_q6;
                 hessian[330] = d2theta_j7_q2_q6;
-                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * d2g_5_y_q3_q3;
-                let d2g_6_y_q3_q3 = -0.000003673205103346574
-                    * (d2g_5_x_q3_q3 * ta04ab9 + c6 * d2g_5_y_q3_q3)
-                    - 0.9999999999932537
-                        * (-0.9999999999932537 * t908d6c
-                            - 0.000003673205103346574 * t8a9823);
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + d2g_3_x_q2_q2 * t81ce10;
+                let d2g_6_y_q3_q3 = teddbe2 + ta0e5b1 * tb592d2;
                 hessian[310] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
                     - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
-                let d2g_6_x_q3_q4 = c6 * d2g_5_x_q3_q4 + s6 * d2g_5_y_q3_q4;
-                let d2g_6_y_q3_q4 = -0.000003673205103346574
-                    * (d2g_5_x_q3_q4 * ta04ab9 + c6 * d2g_5_y_q3_q4)
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * t118692
-                            - 0.9999999999932537 * t906311);
+                let d2g_6_x_q3_q4 = t64d4b7 * t32171e + s6 * s2 * t692ceb;
+                let d2g_6_y_q3_q4 = s5 * te7116d;
                 let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
                     - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
                 hessian[311] = d2theta_j7_q3_q4;
                 hessian[317] = d2theta_j7_q3_q4;
-                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5 + tcb4947 * te314e8;
-                let d2g_6_y_q3_q5 = 0.9999999999865075 * tcb4947
-                    - 0.000003673205103346574
-                        * (d2g_5_x_q3_q5 * ta04ab9 + tcb4947 * t6b486b);
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+                let d2g_6_y_q3_q5 = s5 * d2g_3_x_q2_q2 + g_2_x * t1fcbb4;
                 let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
                     - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
                 hessian[312] = d2theta_j7_q3_q5;
                 hessian[324] = d2theta_j7_q3_q5;
-                let d2g_6_y_q3_q6 = -0.000003673205103346574
-                    * (dg_5_x_q3 * t9e0756 + dg_5_y_q3 * ta04ab9);
-                let d2theta_j7_q3_q6 = g_6_xn * d2g_6_y_q3_q6 - g_6_yn * d2g_6_x_q3_q6
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * te7116d;
+                let d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
                     - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
                 hessian[313] = d2theta_j7_q3_q6;
                 hessian[331] = d2theta_j7_q3_q6;
-                let d2g_6_x_q4_q4 = c6 * d2g_5_x_q4_q4 + s6 * d2g_5_y_q4_q4;
-                let d2g_6_y_q4_q4 = -0.000003673205103346574
-                    * (d2g_5_x_q4_q4 * ta04ab9 + c6 * d2g_5_y_q4_q4)
-                    - 0.9999999999932537
-                        * (0.0000036732051033217936 * t05e6dc
-                            - 0.9999999999932537 * t189eae);
+                let d2g_6_x_q4_q4 = t47a50e + d2g_4_x_q2_q2 * t64d4b7;
                 hessian[318] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
                     - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
-                let d2g_6_x_q4_q5 = c6 * d2g_5_x_q4_q5 + t84a619 * te314e8;
-                let d2g_6_y_q4_q5 = 0.9999999999865075 * t84a619
-                    - 0.000003673205103346574
-                        * (d2g_5_x_q4_q5 * ta04ab9 + t84a619 * t6b486b);
+                let d2g_6_x_q4_q5 = c6 * dg_4_x_q4 * tfdaace;
+                let d2g_6_y_q4_q5 = dg_4_x_q4 * t1023df;
                 let d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
                     - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
                 hessian[319] = d2theta_j7_q4_q5;
                 hessian[325] = d2theta_j7_q4_q5;
-                let d2g_6_y_q4_q6 = -0.000003673205103346574
-                    * (dg_5_x_q4 * t9e0756 + dg_5_y_q4 * ta04ab9);
-                let d2theta_j7_q4_q6 = g_6_xn * d2g_6_y_q4_q6 - g_6_yn * d2g_6_x_q4_q6
+                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + d2g_4_x_q2_q2 * t9e0756;
+                let d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
                     - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
                 hessian[320] = d2theta_j7_q4_q6;
                 hessian[332] = d2theta_j7_q4_q6;
-                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5 + t5d2b6d * te314e8;
-                let d2g_6_y_q5_q5 = 0.9999999999865075 * t5d2b6d
-                    - 0.000003673205103346574
-                        * (d2g_5_x_q5_q5 * ta04ab9 + t5d2b6d * t6b486b);
+                let d2g_6_y_q5_q5 = s5 * g_4_x + teddbe2;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
                 hessian[326] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
                     - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
-                let d2g_6_y_q5_q6 = -0.000003673205103346574
-                    * (dg_5_x_q5 * t9e0756
-                        + 0.000003673205103346574 * s6 * d2g_5_x_q5_q5);
-                let d2theta_j7_q5_q6 = g_6_xn * d2g_6_y_q5_q6 - g_6_yn * d2g_6_x_q5_q6
+                let d2g_6_x_q5_q6 = g_6_y * ta04ab9;
+                let d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
                     - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
                 hessian[327] = d2theta_j7_q5_q6;
                 hessian[333] = d2theta_j7_q5_q6;
-                let d2g_6_y_q6_q6 = -0.000003673205103346574
-                    * (s6 * g_5_x + g_5_y * t9e0756);
-                hessian[334] = g_6_xn * d2g_6_y_q6_q6 - g_6_yn * d2g_6_x_q6_q6
-                    - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                let d2g_6_x_q6_q6 = s6 * dg_4_x_q4 + g_5_x * t9e0756;
+                hessian[334] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
                 ::swingarm::math::clear(hessian, 294, 8);
                 ::swingarm::math::clear(hessian, 307, 2);
                 ::swingarm::math::clear(hessian, 314, 2);
@@ -5493,102 +3739,66 @@ Joint 7
                 ::swingarm::math::clear(hessian, 294, 49);
             }
         }
-        let angles = ::swingarm::math::atan2_all(
-            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
-            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
-        );
-        theta[1] = states[1].angle(angles[0]);
-        theta[2] = states[2].angle(angles[1]);
-        theta[3] = states[3].angle(angles[2]);
-        theta[4] = states[4].angle(angles[3]);
-        theta[5] = states[5].angle(angles[4]);
-        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
     pub fn hand_pose_of(q: &::swingarm::Config<7>) -> ::swingarm::Pose {
-        let q: &[f64; 7] = &(*q).into();
-        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let tbb04d9 = -s4;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let ta04ab9 = -s6;
+        let q: [f64; 7] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let tecdb3b = c4 * s2;
+        let t923469 = -c3;
+        let g_4_x = tecdb3b * t923469 + s4 * c2;
         let tfdaace = -s5;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-        let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
-        let g_6_z = 0.9999999999932537 * dg_6_x_q6 - 0.000003673205103346574 * g_5_z;
-        let t752b98 = -s2;
-        let t9936a7 = c2 * s1;
-        let t409c13 = c1 * t752b98 + 0.000003673205103346574 * t9936a7;
-        let p_2_x = -0.293 * t409c13;
-        let r_2_11 = c2 * c1 + 0.000003673205103346574 * s2 * s1;
-        let r_2_12 = -0.000003673205103346574 * t409c13 - 0.9999999999865075 * s1;
-        let r_3_11 = c3 * r_2_11 + s3 * r_2_12;
+        let g_5_x = c5 * g_4_x + s3 * s2 * tfdaace;
+        let ta04ab9 = -s6;
+        let t0c4bbe = s4 * s2;
+        let d2g_5_y_q3_q3 = c3 * t0c4bbe;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let t9e0756 = -c6;
+        let g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+        let t5bdf83 = c3 * c2;
         let tf4b02b = -s3;
-        let tf8b84b = r_2_11 * tf4b02b + c3 * r_2_12;
-        let r_2_13 = 0.0000036732051033217936 * s1 - 0.9999999999932537 * t409c13;
-        let r_3_12 = 0.9999999999932537 * r_2_13 - 0.000003673205103346574 * tf8b84b;
-        let r_4_11 = c4 * r_3_11 + s4 * r_3_12;
-        let tf64698 = r_3_11 * tbb04d9 + c4 * r_3_12;
-        let r_3_13 = -0.9999999999932537 * tf8b84b - 0.000003673205103346574 * r_2_13;
-        let r_4_12 = 0.9999999999932537 * r_3_13 - 0.000003673205103346574 * tf64698;
-        let r_5_11 = c5 * r_4_11 + s5 * r_4_12;
-        let t7c7477 = r_4_11 * tfdaace + c5 * r_4_12;
-        let r_4_13 = -0.9999999999932537 * tf64698 - 0.000003673205103346574 * r_3_13;
-        let r_5_12 = 0.9999999999932537 * r_4_13 - 0.000003673205103346574 * t7c7477;
-        let r_6_11 = c6 * r_5_11 + s6 * r_5_12;
-        let t2fe612 = r_5_11 * ta04ab9 + c6 * r_5_12;
+        let r_3_11 = c1 * t5bdf83 + s1 * tf4b02b;
+        let r_4_11 = c4 * r_3_11 + c1 * t0c4bbe;
+        let tb47c76 = c2 * tf4b02b;
+        let t6492f9 = c1 * tb47c76 + s1 * t923469;
+        let r_5_11 = c5 * r_4_11 + t6492f9 * tfdaace;
+        let tbb04d9 = -s4;
+        let t9e11f3 = r_3_11 * tbb04d9 + c1 * tecdb3b;
+        let r_6_13 = r_5_11 * ta04ab9 + t9e11f3 * t9e0756;
+        let r_3_21 = s1 * t5bdf83 + s3 * c1;
+        let r_4_21 = c4 * r_3_21 + s1 * t0c4bbe;
+        let tee2df2 = s1 * tb47c76 + c3 * c1;
+        let r_5_21 = c5 * r_4_21 + tee2df2 * tfdaace;
+        let t256b6a = r_3_21 * tbb04d9 + s1 * tecdb3b;
+        let r_6_23 = r_5_21 * ta04ab9 + t256b6a * t9e0756;
+        let t624938 = 0.293 * s2;
+        let p_2_x = c1 * t624938;
+        let r_6_11 = c6 * r_5_11 + t9e11f3 * ta04ab9;
         let p_6_x = p_2_x + 0.0525 * r_3_11 + 0.0775 * r_4_11 + 0.076 * r_6_11
-            + 0.097 * t2fe612 - 0.3425 * tf64698;
-        let t6fdf06 = -0.000003673205103346574 * c1;
-        let t2a97f6 = s1 * t752b98 + c2 * t6fdf06;
-        let p_2_y = -0.293 * t2a97f6;
-        let r_2_21 = t9936a7 + s2 * t6fdf06;
-        let r_2_22 = 0.9999999999865075 * c1 - 0.000003673205103346574 * t2a97f6;
-        let r_3_21 = c3 * r_2_21 + s3 * r_2_22;
-        let t6079bc = r_2_21 * tf4b02b + c3 * r_2_22;
-        let r_2_23 = -0.9999999999932537 * t2a97f6 - 0.0000036732051033217936 * c1;
-        let r_3_22 = 0.9999999999932537 * r_2_23 - 0.000003673205103346574 * t6079bc;
-        let r_4_21 = c4 * r_3_21 + s4 * r_3_22;
-        let tb5487f = r_3_21 * tbb04d9 + c4 * r_3_22;
-        let r_3_23 = -0.9999999999932537 * t6079bc - 0.000003673205103346574 * r_2_23;
-        let r_4_22 = 0.9999999999932537 * r_3_23 - 0.000003673205103346574 * tb5487f;
-        let r_5_21 = c5 * r_4_21 + s5 * r_4_22;
-        let tacf304 = r_4_21 * tfdaace + c5 * r_4_22;
-        let r_4_23 = -0.9999999999932537 * tb5487f - 0.000003673205103346574 * r_3_23;
-        let r_5_22 = 0.9999999999932537 * r_4_23 - 0.000003673205103346574 * tacf304;
-        let r_6_21 = c6 * r_5_21 + s6 * r_5_22;
-        let tbeaf96 = r_5_21 * ta04ab9 + c6 * r_5_22;
+            + 0.097 * r_6_13 - 0.3425 * t9e11f3;
+        let p_2_y = s1 * t624938;
+        let r_6_21 = c6 * r_5_21 + t256b6a * ta04ab9;
         let p_6_y = p_2_y + 0.0525 * r_3_21 + 0.0775 * r_4_21 + 0.076 * r_6_21
-            + 0.097 * tbeaf96 - 0.3425 * tb5487f;
-        let g_6_x = c6 * g_5_x + s6 * g_5_y;
-        let p_6_z = 0.267 + 0.29299999999802334 * c2 + 0.0525 * g_3_x + 0.0775 * g_4_x
-            + 0.076 * g_6_x + 0.097 * dg_6_x_q6 - 0.3425 * dg_4_x_q4;
-        let r_5_13 = -0.9999999999932537 * t7c7477 - 0.000003673205103346574 * r_4_13;
-        let r_6_13 = 0.9999999999932537 * t2fe612 - 0.000003673205103346574 * r_5_13;
-        let r_5_23 = -0.9999999999932537 * tacf304 - 0.000003673205103346574 * r_4_23;
-        let r_6_23 = 0.9999999999932537 * tbeaf96 - 0.000003673205103346574 * r_5_23;
-        let r_6_12 = -0.000003673205103346574 * t2fe612 - 0.9999999999932537 * r_5_13;
+            + 0.097 * r_6_23 - 0.3425 * t256b6a;
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let p_6_z = 0.267 + 0.293 * c2 + 0.0775 * g_4_x + 0.076 * g_6_x + 0.097 * g_6_z
+            - 0.0525 * c3 * s2 - 0.3425 * dg_4_x_q4;
+        let t1023df = -c5;
+        let r_6_12 = r_4_11 * tfdaace + t6492f9 * t1023df;
         let r_7_11 = c7 * r_6_11 + s7 * r_6_12;
         let tae8632 = -s7;
         let r_7_12 = r_6_11 * tae8632 + c7 * r_6_12;
-        let r_6_22 = -0.000003673205103346574 * tbeaf96 - 0.9999999999932537 * r_5_23;
+        let r_6_22 = r_4_21 * tfdaace + tee2df2 * t1023df;
         let r_7_21 = c7 * r_6_21 + s7 * r_6_22;
         let r_7_22 = r_6_21 * tae8632 + c7 * r_6_22;
-        let g_6_y = -0.000003673205103346574 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+        let g_6_y = g_4_x * tfdaace + c5 * s2 * tf4b02b;
         let r_7_31 = c7 * g_6_x + s7 * g_6_y;
         let r_7_32 = c7 * g_6_y + g_6_x * tae8632;
         ::swingarm::Pose {
@@ -5608,144 +3818,116 @@ Joint 7
     }
     /// The geometric Jacobian (Eq. 17).
     pub fn jacobian_of(q: &::swingarm::Config<7>) -> ::swingarm::Jacobian<7> {
-        let q: &[f64; 7] = &(*q).into();
-        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
-            q,
-        );
-        let g_2_z = 0.9999999999865075 * c2 + 0.000000000013492435731251315;
-        let g_2_y = 0.0000036732051033217936 * c2 - 0.0000036732051033217936;
-        let dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-        let g_3_z = -0.9999999999932537 * dg_3_x_q3 - 0.000003673205103346574 * g_2_z;
-        let g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-        let tbb04d9 = -s4;
-        let g_3_y = 0.9999999999932537 * g_2_z - 0.000003673205103346574 * dg_3_x_q3;
-        let dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-        let g_4_z = -0.9999999999932537 * dg_4_x_q4 - 0.000003673205103346574 * g_3_z;
-        let g_4_x = c4 * g_3_x + s4 * g_3_y;
-        let tfdaace = -s5;
-        let g_4_y = 0.9999999999932537 * g_3_z - 0.000003673205103346574 * dg_4_x_q4;
-        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-        let g_5_z = -0.9999999999932537 * dg_5_x_q5 - 0.000003673205103346574 * g_4_z;
-        let g_5_x = c5 * g_4_x + s5 * g_4_y;
-        let ta04ab9 = -s6;
-        let g_5_y = 0.9999999999932537 * g_4_z - 0.000003673205103346574 * dg_5_x_q5;
-        let dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-        let g_6_z = 0.9999999999932537 * dg_6_x_q6 - 0.000003673205103346574 * g_5_z;
-        let r_1_13 = -0.9999999999932537 * s1;
-        let r_1_23 = 0.9999999999932537 * c1;
-        let t752b98 = -s2;
-        let t9936a7 = c2 * s1;
-        let t409c13 = c1 * t752b98 + 0.000003673205103346574 * t9936a7;
-        let r_2_13 = 0.0000036732051033217936 * s1 - 0.9999999999932537 * t409c13;
-        let t6fdf06 = -0.000003673205103346574 * c1;
-        let t2a97f6 = s1 * t752b98 + c2 * t6fdf06;
-        let r_2_23 = -0.9999999999932537 * t2a97f6 - 0.0000036732051033217936 * c1;
-        let r_2_11 = c2 * c1 + 0.000003673205103346574 * s2 * s1;
+        let q: [f64; 7] = (*q).into();
+        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
+        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
+        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
+        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let r_1_13 = -s1;
         let tf4b02b = -s3;
-        let r_2_12 = -0.000003673205103346574 * t409c13 - 0.9999999999865075 * s1;
-        let tf8b84b = r_2_11 * tf4b02b + c3 * r_2_12;
-        let r_3_13 = -0.9999999999932537 * tf8b84b - 0.000003673205103346574 * r_2_13;
-        let r_2_21 = t9936a7 + s2 * t6fdf06;
-        let r_2_22 = 0.9999999999865075 * c1 - 0.000003673205103346574 * t2a97f6;
-        let t6079bc = r_2_21 * tf4b02b + c3 * r_2_22;
-        let r_3_23 = -0.9999999999932537 * t6079bc - 0.000003673205103346574 * r_2_23;
-        let r_3_11 = c3 * r_2_11 + s3 * r_2_12;
-        let r_3_12 = 0.9999999999932537 * r_2_13 - 0.000003673205103346574 * tf8b84b;
-        let tf64698 = r_3_11 * tbb04d9 + c4 * r_3_12;
-        let r_4_13 = -0.9999999999932537 * tf64698 - 0.000003673205103346574 * r_3_13;
-        let r_3_21 = c3 * r_2_21 + s3 * r_2_22;
-        let r_3_22 = 0.9999999999932537 * r_2_23 - 0.000003673205103346574 * t6079bc;
-        let tb5487f = r_3_21 * tbb04d9 + c4 * r_3_22;
-        let r_4_23 = -0.9999999999932537 * tb5487f - 0.000003673205103346574 * r_3_23;
-        let r_4_11 = c4 * r_3_11 + s4 * r_3_12;
-        let r_4_12 = 0.9999999999932537 * r_3_13 - 0.000003673205103346574 * tf64698;
-        let t7c7477 = r_4_11 * tfdaace + c5 * r_4_12;
-        let r_5_13 = -0.9999999999932537 * t7c7477 - 0.000003673205103346574 * r_4_13;
-        let r_4_21 = c4 * r_3_21 + s4 * r_3_22;
-        let r_4_22 = 0.9999999999932537 * r_3_23 - 0.000003673205103346574 * tb5487f;
-        let tacf304 = r_4_21 * tfdaace + c5 * r_4_22;
-        let r_5_23 = -0.9999999999932537 * tacf304 - 0.000003673205103346574 * r_4_23;
-        let p_2_x = -0.293 * t409c13;
-        let te1e6f0 = 0.0525 * r_3_11;
-        let p_3_x = p_2_x + te1e6f0;
-        let t40b873 = 0.0775 * r_4_11 - 0.3425 * tf64698;
-        let t0b61be = p_3_x + t40b873;
-        let r_5_11 = c5 * r_4_11 + s5 * r_4_12;
-        let r_5_12 = 0.9999999999932537 * r_4_13 - 0.000003673205103346574 * t7c7477;
-        let r_6_11 = c6 * r_5_11 + s6 * r_5_12;
-        let t2fe612 = r_5_11 * ta04ab9 + c6 * r_5_12;
-        let ted991a = 0.076 * r_6_11 + 0.097 * t2fe612;
-        let p_6_x = t0b61be + ted991a;
-        let r_6_13 = 0.9999999999932537 * t2fe612 - 0.000003673205103346574 * r_5_13;
-        let r_5_21 = c5 * r_4_21 + s5 * r_4_22;
-        let r_5_22 = 0.9999999999932537 * r_4_23 - 0.000003673205103346574 * tacf304;
-        let tbeaf96 = r_5_21 * ta04ab9 + c6 * r_5_22;
-        let r_6_23 = 0.9999999999932537 * tbeaf96 - 0.000003673205103346574 * r_5_23;
-        let p_2_y = -0.293 * t2a97f6;
-        let t48e945 = 0.0525 * r_3_21;
-        let p_3_y = p_2_y + t48e945;
-        let t45d833 = 0.0775 * r_4_21 - 0.3425 * tb5487f;
-        let t1a7311 = p_3_y + t45d833;
-        let r_6_21 = c6 * r_5_21 + s6 * r_5_22;
-        let tcb8bbb = 0.076 * r_6_21 + 0.097 * tbeaf96;
-        let p_6_y = t1a7311 + tcb8bbb;
+        let g_3_z = s2 * tf4b02b;
+        let t3708eb = c3 * s2;
+        let d2g_5_y_q3_q3 = s4 * t3708eb;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let g_4_z = -dg_4_x_q4;
+        let g_4_x = s4 * c2 - c4 * t3708eb;
+        let tfdaace = -s5;
+        let t8a25ef = s2 * tf4b02b;
+        let g_6_y = g_4_x * tfdaace + c5 * t8a25ef;
+        let g_5_z = -g_6_y;
+        let g_5_x = c5 * g_4_x + s5 * t8a25ef;
+        let ta04ab9 = -s6;
+        let t9e0756 = -c6;
+        let g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+        let r_2_13 = s2 * c1;
+        let r_2_23 = s2 * s1;
+        let tb47c76 = c2 * tf4b02b;
+        let t6492f9 = c1 * tb47c76 + c3 * r_1_13;
+        let r_3_13 = -t6492f9;
+        let tee2df2 = s1 * tb47c76 + c3 * c1;
+        let r_3_23 = -tee2df2;
+        let t5bdf83 = c3 * c2;
+        let r_3_11 = c1 * t5bdf83 + s1 * tf4b02b;
+        let tbb04d9 = -s4;
+        let t9e11f3 = r_3_11 * tbb04d9 + c4 * r_2_13;
+        let r_4_13 = -t9e11f3;
+        let r_3_21 = s1 * t5bdf83 + s3 * c1;
+        let t256b6a = r_3_21 * tbb04d9 + c4 * r_2_23;
+        let r_4_23 = -t256b6a;
+        let r_4_11 = c4 * r_3_11 + s4 * r_2_13;
+        let r_6_12 = r_4_11 * tfdaace + c5 * r_3_13;
+        let r_5_13 = -r_6_12;
+        let r_4_21 = c4 * r_3_21 + s4 * r_2_23;
+        let r_6_22 = r_4_21 * tfdaace + c5 * r_3_23;
+        let r_5_23 = -r_6_22;
+        let r_5_11 = c5 * r_4_11 + t6492f9 * tfdaace;
+        let r_6_13 = r_5_11 * ta04ab9 + t9e11f3 * t9e0756;
+        let r_5_21 = c5 * r_4_21 + tee2df2 * tfdaace;
+        let r_6_23 = r_5_21 * ta04ab9 + t256b6a * t9e0756;
+        let p_2_x = 0.293 * r_2_13;
+        let t5e2f65 = 0.0525 * r_3_11;
+        let p_3_x = p_2_x + t5e2f65;
+        let tc36348 = 0.0775 * r_4_11 - 0.3425 * t9e11f3;
+        let t1e4188 = p_3_x + tc36348;
+        let r_6_11 = c6 * r_5_11 + t9e11f3 * ta04ab9;
+        let tfa395a = 0.076 * r_6_11 + 0.097 * r_6_13;
+        let p_6_x = t1e4188 + tfa395a;
+        let p_2_y = 0.293 * r_2_23;
+        let t1fe265 = 0.0525 * r_3_21;
+        let p_3_y = p_2_y + t1fe265;
+        let tcd62cb = 0.0775 * r_4_21 - 0.3425 * t256b6a;
+        let t200a12 = p_3_y + tcd62cb;
+        let r_6_21 = c6 * r_5_21 + t256b6a * ta04ab9;
+        let t216a43 = 0.076 * r_6_21 + 0.097 * r_6_23;
+        let p_6_y = t200a12 + t216a43;
         let jacobian_1_1 = -p_6_y;
-        let tf3fc45 = 0.29299999999802334 * c2;
-        let t396ab3 = 0.0525 * g_3_x;
-        let t581476 = 0.0775 * g_4_x - 0.3425 * dg_4_x_q4;
-        let g_6_x = c6 * g_5_x + s6 * g_5_y;
-        let t89bd95 = 0.076 * g_6_x + 0.097 * dg_6_x_q6;
-        let t6777bd = tf3fc45 + t396ab3 + t581476 + t89bd95;
-        let jacobian_1_2 = r_1_23 * t6777bd + 0.000003673205103346574 * p_6_y;
-        let jacobian_2_2 = 0.9999999999932537 * s1 * t6777bd
-            - 0.000003673205103346574 * p_6_x;
-        let jacobian_3_2 = r_1_13 * p_6_y - 0.9999999999932537 * c1 * p_6_x;
-        let p_2_z = 0.267 + tf3fc45;
-        let t54770e = p_2_z + t396ab3;
-        let te5c671 = t89bd95 + (t54770e + t581476);
-        let t78a6ef = te5c671 - p_2_z;
-        let t7f888a = t48e945 + t45d833 + tcb8bbb;
-        let jacobian_1_3 = r_2_23 * t78a6ef - g_2_z * t7f888a;
-        let t611c6a = te1e6f0 + t40b873 + ted991a;
-        let jacobian_2_3 = g_2_z * t611c6a - r_2_13 * t78a6ef;
-        let jacobian_3_3 = r_2_13 * t7f888a - r_2_23 * t611c6a;
-        let p_3_z = p_2_z + t396ab3;
-        let tf24b80 = te5c671 - p_3_z;
-        let tfa88f5 = t1a7311 + tcb8bbb;
-        let t76b182 = tfa88f5 - p_3_y;
-        let jacobian_1_4 = r_3_23 * tf24b80 - g_3_z * t76b182;
-        let t77b30f = t0b61be + ted991a;
-        let t935a43 = t77b30f - p_3_x;
-        let jacobian_2_4 = g_3_z * t935a43 - r_3_13 * tf24b80;
-        let jacobian_3_4 = r_3_13 * t76b182 - r_3_23 * t935a43;
-        let p_4_z = t54770e + t581476;
-        let t6a0b07 = te5c671 - p_4_z;
-        let p_4_y = p_3_y + t45d833;
-        let t38659a = tfa88f5 - p_4_y;
-        let tea67ad = -t38659a;
-        let jacobian_1_5 = r_4_23 * t6a0b07 + g_4_z * tea67ad;
-        let p_4_x = p_3_x + t40b873;
-        let te9ca88 = t77b30f - p_4_x;
-        let t1d3714 = -t6a0b07;
-        let jacobian_2_5 = g_4_z * te9ca88 + r_4_13 * t1d3714;
-        let t389a5c = -te9ca88;
-        let jacobian_3_5 = r_4_13 * t38659a + r_4_23 * t389a5c;
-        let jacobian_1_6 = r_5_23 * t6a0b07 + g_5_z * tea67ad;
-        let jacobian_2_6 = g_5_z * te9ca88 + r_5_13 * t1d3714;
-        let jacobian_3_6 = r_5_13 * t38659a + r_5_23 * t389a5c;
+        let t795871 = 0.293 * c2;
+        let te01801 = -0.0525 * t3708eb;
+        let tf258bf = 0.0775 * g_4_x - 0.3425 * dg_4_x_q4;
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let t518e65 = 0.076 * g_6_x + 0.097 * g_6_z;
+        let t67f6b8 = t795871 + te01801 + tf258bf + t518e65;
+        let jacobian_1_2 = c1 * t67f6b8;
+        let jacobian_2_2 = s1 * t67f6b8;
+        let jacobian_3_2 = r_1_13 * p_6_y - c1 * p_6_x;
+        let p_2_z = 0.267 + t795871;
+        let t803c69 = p_2_z + te01801;
+        let t59033a = t518e65 + (t803c69 + tf258bf);
+        let t0ddd5e = t59033a - p_2_z;
+        let t44794f = t1fe265 + tcd62cb + t216a43;
+        let jacobian_1_3 = r_2_23 * t0ddd5e - c2 * t44794f;
+        let t98113c = t5e2f65 + tc36348 + tfa395a;
+        let jacobian_2_3 = c2 * t98113c - r_2_13 * t0ddd5e;
+        let jacobian_3_3 = r_2_13 * t44794f - r_2_23 * t98113c;
+        let p_3_z = p_2_z + te01801;
+        let tfb1763 = t59033a - p_3_z;
+        let t268f79 = t200a12 + t216a43;
+        let t1f92ad = t268f79 - p_3_y;
+        let jacobian_1_4 = r_3_23 * tfb1763 + s3 * s2 * t1f92ad;
+        let t1db83f = t1e4188 + tfa395a;
+        let t536b66 = t1db83f - p_3_x;
+        let jacobian_2_4 = t536b66 * t8a25ef + t6492f9 * tfb1763;
+        let jacobian_3_4 = r_3_13 * t1f92ad + tee2df2 * t536b66;
+        let p_4_z = t803c69 + tf258bf;
+        let t853201 = t59033a - p_4_z;
+        let p_4_y = p_3_y + tcd62cb;
+        let t5c1f0b = t268f79 - p_4_y;
+        let jacobian_1_5 = r_4_23 * t853201 + dg_4_x_q4 * t5c1f0b;
+        let p_4_x = p_3_x + tc36348;
+        let t868b01 = t1db83f - p_4_x;
+        let jacobian_2_5 = g_4_z * t868b01 + t9e11f3 * t853201;
+        let jacobian_3_5 = r_4_13 * t5c1f0b + t256b6a * t868b01;
+        let jacobian_1_6 = r_5_23 * t853201 + g_6_y * t5c1f0b;
+        let jacobian_2_6 = g_5_z * t868b01 + r_6_12 * t853201;
+        let jacobian_3_6 = r_5_13 * t5c1f0b + r_6_22 * t868b01;
         ::swingarm::Jacobian::<
             7,
         >::from([
             [jacobian_1_1, p_6_x, 0.0, 0.0, 0.0, 1.0],
-            [
-                jacobian_1_2,
-                jacobian_2_2,
-                jacobian_3_2,
-                r_1_13,
-                r_1_23,
-                -0.000003673205103346574,
-            ],
-            [jacobian_1_3, jacobian_2_3, jacobian_3_3, r_2_13, r_2_23, g_2_z],
+            [jacobian_1_2, jacobian_2_2, jacobian_3_2, r_1_13, c1, 0.0],
+            [jacobian_1_3, jacobian_2_3, jacobian_3_3, r_2_13, r_2_23, c2],
             [jacobian_1_4, jacobian_2_4, jacobian_3_4, r_3_13, r_3_23, g_3_z],
             [jacobian_1_5, jacobian_2_5, jacobian_3_5, r_4_13, r_4_23, g_4_z],
             [jacobian_1_6, jacobian_2_6, jacobian_3_6, r_5_13, r_5_23, g_5_z],

@@ -54,7 +54,11 @@
 //! - `ixy`, `ixz`, `iyz` are the off-diagonal entries of the tensor (as in URDF, where
 //!   `ixy = −∫ x y dm`). The tensor must be positive semi-definite and its principal
 //!   moments must satisfy the triangle inequality (`ixx + iyy >= izz` and so on), with a
-//!   relative slack of 1e-9: a thin rod sits exactly on the boundary.
+//!   relative slack of 1e-9: a thin rod sits exactly on the boundary. A tensor that misses
+//!   by at most 1e-4 of its largest principal moment (the rounding a file carries) is
+//!   clamped onto the boundary, with a warning saying what was clamped.
+//! - `warnings = "allow"` (top level; default `"warn"`) silences the description's
+//!   warnings, in `robot!` and on the command line alike.
 //! - `limits = [lower, upper]` needs `lower <= upper`, both within two turns either way;
 //!   the span may exceed 2π.
 //! - Any key not listed above is an error, at every level.
@@ -70,6 +74,7 @@ mod inertia;
 mod load;
 pub mod raw;
 pub mod read;
+pub mod snap;
 pub mod tokens;
 mod toml;
 pub mod tree;
@@ -77,7 +82,9 @@ pub mod urdf;
 pub mod validate;
 
 pub use self::declaration::{Declaration, declaration_of};
-pub use self::load::{Loaded, Resolve, Unread, described, load, read_file};
+pub use self::load::{
+    Choice, Loaded, Resolve, Unread, described, described_chosen, load, load_chosen, read_file,
+};
 pub use self::toml::Span;
 pub use self::validate::{MAX_JOINTS, Problem, Validated, validate};
 
@@ -91,6 +98,8 @@ pub struct Described {
     pub model: Model,
     /// Warnings (severity [`Warning`](crate::diagnostic::Severity::Warning)), in file order.
     pub warnings: Vec<Diagnostic>,
+    /// What snapping changed, when it was asked for: reported once, as a summary.
+    pub snapped: Option<snap::Snapped>,
 }
 
 /// The largest description accepted, in bytes: 1 MiB, hundreds of times a twelve-joint
@@ -153,6 +162,7 @@ fn validated(raw: &raw::RawArm<Span>, text: &str, file: &str) -> Result<Describe
     Ok(Described {
         model: validated.model,
         warnings: located(file, text, validated.warnings),
+        snapped: None,
     })
 }
 

@@ -106,6 +106,9 @@ pub struct RawArm<L> {
     pub links: Option<Located<Vec<RawLink<L>>, L>>,
     /// `urdf` and the keys that go with it, when the description points to a URDF.
     pub urdf: Option<RawUrdf<L>>,
+    /// `warnings`: `"warn"` (the default) or `"allow"`, which silences the description's
+    /// warnings (in `robot!` and on the command line alike).
+    pub warnings: Option<Located<String, L>>,
 }
 
 /// A description that points to a URDF: the file, the chain's ends, limit overrides.
@@ -119,13 +122,24 @@ pub struct RawUrdf<L> {
     pub tip: Option<Located<String, L>>,
     /// `limits`: URDF joint name to limits, overriding the file's.
     pub limits: Vec<LimitOverride<L>>,
+    /// `snap`: the snapping tolerance (rad), optional.
+    pub snap: Option<Located<f64, L>>,
+    /// `held`: joints off the chain carried at their zero position on purpose.
+    pub held: Vec<Located<String, L>>,
 }
 
 /// One entry of `limits` beside `urdf`: the joint's name and its limits.
 pub type LimitOverride<L> = (Located<String, L>, Located<RawLimits<L>, L>);
 
 /// The keys a description may use at its top level, in documentation order.
-pub const ARM_KEYS: &[&str] = &["name", "summary", "convention", "gravity_up", "link"];
+pub const ARM_KEYS: &[&str] = &[
+    "name",
+    "summary",
+    "convention",
+    "gravity_up",
+    "link",
+    "warnings",
+];
 
 /// The keys a description that points to a URDF may use, in documentation order.
 pub const URDF_KEYS: &[&str] = &[
@@ -136,6 +150,9 @@ pub const URDF_KEYS: &[&str] = &[
     "tip",
     "gravity_up",
     "limits",
+    "snap",
+    "held",
+    "warnings",
 ];
 
 /// The keys a link may use, in documentation order.

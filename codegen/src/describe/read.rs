@@ -14,7 +14,7 @@ use super::validate::Problem;
 use crate::diagnostic::Severity;
 
 /// The fields `robot!`'s inline form allows at its top level, in documentation order.
-pub const INLINE_KEYS: &[&str] = &["summary", "convention", "gravity_up", "links"];
+pub const INLINE_KEYS: &[&str] = &["summary", "convention", "gravity_up", "links", "warnings"];
 
 /// How `robot!` asks for its links.
 const LINKS_EXAMPLE: &str = "`links: [{ a: …, d: …, alpha: …, mass: …, com: […], limits: … }, …]`";
@@ -109,6 +109,7 @@ impl<L: Clone> Reader<L> {
             name: string(self, "name"),
             summary: string(self, "summary"),
             convention: string(self, "convention"),
+            warnings: string(self, "warnings"),
             gravity_up: (fields.get("gravity_up")).and_then(|v| self.numbers(v, "", "gravity_up")),
             links: match self.syntax {
                 Syntax::Toml => fields.get("link").and_then(|v| self.links(v)),
@@ -120,6 +121,9 @@ impl<L: Clone> Reader<L> {
                     base: string(self, "base"),
                     tip: string(self, "tip"),
                     limits: (fields.get("limits")).map_or_else(Vec::new, |v| self.overrides(v)),
+                    snap: (fields.get("snap"))
+                        .and_then(|v| self.number(v, "", "`snap`", "a tolerance in radians")),
+                    held: (fields.get("held")).map_or_else(Vec::new, |v| self.strings(v, "held")),
                 })
             }),
             at,
@@ -287,6 +291,21 @@ impl<L: Clone> Reader<L> {
             }
         };
         Some(Located::new(limits, value.at.clone()))
+    }
+
+    /// A list of strings (joint names).
+    fn strings(&mut self, value: &Value<L>, key: &str) -> Vec<Located<String, L>> {
+        let Kind::List(items) = &value.kind else {
+            let found = value.found(self.syntax);
+            let message = format!(
+                "`{key}` must be a list of joint names, e.g. [\"finger_joint1\"], found {found}"
+            );
+            self.error(&value.at, message);
+            return Vec::new();
+        };
+        (items.iter())
+            .filter_map(|item| self.string(item, key))
+            .collect()
     }
 
     fn string(&mut self, value: &Value<L>, key: &str) -> Option<Located<String, L>> {
