@@ -28,6 +28,7 @@
 mod free;
 mod grid;
 mod planar;
+pub mod spatial;
 
 use core::f64::consts::PI;
 use core::fmt;

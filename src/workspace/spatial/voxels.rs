@@ -1,0 +1,272 @@
+//! A cubic raster of frame 0, one bit per voxel: set where the region holds the voxel's
+//! centre. Centres sit on the lattice `h·ℤ³`, so the raster at `h/2` holds every centre
+//! of the raster at `h`.
+
+/// A raster of one region of frame 0's space, one bit per cubic voxel of side `cell`,
+/// set where the region holds the voxel's centre. Voxel `(x, y, z)` (each from 0) has its
+/// centre at `(x − half, y − half, z − half_z)·cell`: the centres are the lattice points
+/// within `half` cells of the base, and `half_z = 0` for a section (one layer, `z = 0`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Voxels {
+    /// The side of a voxel (m).
+    pub cell: f64,
+    /// Voxels along x and along y: `2·half + 1`.
+    pub width: usize,
+    /// Layers along z: `2·half + 1`, or 1 for a section of the plane `z = 0`.
+    pub layers: usize,
+    half: usize,
+    bits: Vec<u64>,
+}
+
+/// A voxel's coordinates, each from 0.
+pub type Cell = [usize; 3];
+
+impl Voxels {
+    /// An empty raster of centres within `half` cells of the base along each axis; a
+    /// `section` holds only the layer `z = 0`.
+    pub(crate) fn empty(cell: f64, half: usize, section: bool) -> Voxels {
+        let width = 2 * half + 1;
+        let layers = if section { 1 } else { width };
+        Voxels {
+            cell,
+            width,
+            layers,
+            half,
+            bits: vec![0; (width * width * layers).div_ceil(64)],
+        }
+    }
+
+    /// Whether this is a section of the plane `z = 0` (one layer) rather than a volume.
+    pub fn is_section(&self) -> bool {
+        self.layers == 1
+    }
+
+    /// The number of voxels.
+    pub fn len(&self) -> usize {
+        self.width * self.width * self.layers
+    }
+
+    /// Whether the raster has no voxels at all (never: it has at least one).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    pub(crate) fn index(&self, [x, y, z]: Cell) -> usize {
+        (z * self.width + y) * self.width + x
+    }
+
+    pub(crate) fn cell_of(&self, index: usize) -> Cell {
+        let x = index % self.width;
+        let y = index / self.width % self.width;
+        [x, y, index / (self.width * self.width)]
+    }
+
+    /// The centre of a voxel: `(x, y, z)` in frame 0 (m).
+    pub fn centre(&self, [x, y, z]: Cell) -> [f64; 3] {
+        let half_z = if self.is_section() { 0 } else { self.half };
+        let at = |k: usize, half: usize| (k as f64 - half as f64) * self.cell;
+        [at(x, self.half), at(y, self.half), at(z, half_z)]
+    }
+
+    /// The voxel whose centre is nearest `p` (frame 0, m), if it is in the raster.
+    pub fn nearest(&self, p: [f64; 3]) -> Option<Cell> {
+        let half_z = if self.is_section() { 0 } else { self.half };
+        let along = |v: f64, half: usize, n: usize| {
+            let k = (v / self.cell).round() + half as f64;
+            (k.is_finite() && k >= 0.0 && k < n as f64).then_some(k as usize)
+        };
+        Some([
+            along(p[0], self.half, self.width)?,
+            along(p[1], self.half, self.width)?,
+            along(p[2], half_z, self.layers)?,
+        ])
+    }
+
+    /// Whether the region holds voxel `cell`'s centre; `false` outside the raster.
+    pub fn contains(&self, [x, y, z]: Cell) -> bool {
+        if x >= self.width || y >= self.width || z >= self.layers {
+            return false;
+        }
+        self.holds(self.index([x, y, z]))
+    }
+
+    pub(crate) fn holds(&self, index: usize) -> bool {
+        self.bits[index / 64] >> (index % 64) & 1 == 1
+    }
+
+    pub(crate) fn set(&mut self, index: usize) {
+        self.bits[index / 64] |= 1 << (index % 64);
+    }
+
+    pub(crate) fn clear(&mut self, index: usize) {
+        self.bits[index / 64] &= !(1 << (index % 64));
+    }
+
+    /// The same voxels, none set.
+    pub(crate) fn cleared(&self) -> Voxels {
+        Voxels {
+            cell: self.cell,
+            width: self.width,
+            layers: self.layers,
+            half: self.half,
+            bits: vec![0; self.bits.len()],
+        }
+    }
+
+    /// The number of voxels set.
+    pub fn count(&self) -> usize {
+        self.bits.iter().map(|w| w.count_ones() as usize).sum()
+    }
+
+    /// The region's measure: its volume (m³), or its area (m²) for a section.
+    pub fn measure(&self) -> f64 {
+        self.count() as f64 * self.unit()
+    }
+
+    /// The voxels on the region's boundary: set with a face neighbour not set, or not
+    /// set with a face neighbour set. Their measure is the resolution's error of
+    /// [`Voxels::measure`]: a centre count errs only in voxels the boundary crosses.
+    pub fn boundary(&self) -> usize {
+        (0..self.len())
+            .filter(|&k| {
+                let here = self.holds(k);
+                let edge = self.neighbours(k).count() < if self.is_section() { 4 } else { 6 };
+                (here && edge) || self.neighbours(k).any(|n| self.holds(n) != here)
+            })
+            .count()
+    }
+
+    /// The measure of one voxel: `h³`, or `h²` for a section.
+    pub fn unit(&self) -> f64 {
+        if self.is_section() {
+            self.cell * self.cell
+        } else {
+            self.cell * self.cell * self.cell
+        }
+    }
+
+    /// Every voxel set, as indices, ascending.
+    pub(crate) fn members(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.len()).filter(|&k| self.holds(k))
+    }
+
+    /// The voxels set, as cells, ascending.
+    pub fn cells(&self) -> impl Iterator<Item = Cell> + '_ {
+        self.members().map(|k| self.cell_of(k))
+    }
+
+    /// The face neighbours of a voxel within the raster (4 in a section, else up to 6).
+    pub(crate) fn neighbours(&self, index: usize) -> impl Iterator<Item = usize> + '_ {
+        let [x, y, z] = self.cell_of(index);
+        let steps: [(usize, isize); 6] = [(0, -1), (0, 1), (1, -1), (1, 1), (2, -1), (2, 1)];
+        steps.into_iter().filter_map(move |(axis, step)| {
+            let mut c = [x, y, z];
+            let n = [self.width, self.width, self.layers][axis];
+            c[axis] = c[axis].checked_add_signed(step).filter(|&v| v < n)?;
+            Some(self.index(c))
+        })
+    }
+
+    fn same_cells(&self, other: &Voxels) -> bool {
+        self.cell == other.cell
+            && self.width == other.width
+            && self.layers == other.layers
+            && self.half == other.half
+    }
+
+    /// Keeps only the voxels `other` holds too (rasters of the same voxels; else empties).
+    pub(crate) fn intersect(&mut self, other: &Voxels) {
+        if !self.same_cells(other) {
+            self.bits.fill(0);
+            return;
+        }
+        for (a, b) in self.bits.iter_mut().zip(&other.bits) {
+            *a &= b;
+        }
+    }
+
+    /// Adds the voxels `other` holds (rasters of the same voxels; else nothing).
+    pub(crate) fn unite(&mut self, other: &Voxels) {
+        if self.same_cells(other) {
+            for (a, b) in self.bits.iter_mut().zip(&other.bits) {
+                *a |= b;
+            }
+        }
+    }
+
+    /// The number of voxels set here but not in `other`, or `None` when the two rasters
+    /// do not cover the same voxels.
+    pub fn outside(&self, other: &Voxels) -> Option<usize> {
+        self.same_cells(other).then(|| {
+            self.bits
+                .iter()
+                .zip(&other.bits)
+                .map(|(a, b)| (a & !b).count_ones() as usize)
+                .sum()
+        })
+    }
+
+    /// The erosion by `radius` (m): a voxel stays only when every centre of the lattice
+    /// within `radius` of its own is set (centres beyond the raster count as not set).
+    pub(crate) fn eroded(&self, radius: f64) -> Voxels {
+        let reach = (radius / self.cell).floor() as isize;
+        let r2 = (radius / self.cell) * (radius / self.cell);
+        let flat = self.is_section();
+        let mut offsets = Vec::new();
+        for dz in if flat { 0..=0 } else { -reach..=reach } {
+            for dy in -reach..=reach {
+                for dx in -reach..=reach {
+                    let d2 = (dx * dx + dy * dy + dz * dz) as f64;
+                    if d2 > 0.0 && d2 <= r2 + 1e-9 {
+                        offsets.push([dx, dy, dz]);
+                    }
+                }
+            }
+        }
+        let mut out = Voxels::empty(self.cell, self.half, flat);
+        let n = [self.width, self.width, self.layers];
+        for k in self.members() {
+            let c = self.cell_of(k);
+            let kept = offsets.iter().all(|o| {
+                let moved: Option<Vec<usize>> = (0..3)
+                    .map(|a| c[a].checked_add_signed(o[a]).filter(|&v| v < n[a]))
+                    .collect();
+                moved.is_some_and(|m| self.contains([m[0], m[1], m[2]]))
+            });
+            if kept {
+                out.set(k);
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn centres_sit_on_the_lattice_and_erosion_peels_a_ball() {
+        let mut v = Voxels::empty(0.5, 4, false);
+        assert_eq!(v.centre([4, 4, 4]), [0.0, 0.0, 0.0]);
+        assert_eq!(v.nearest([0.26, -0.24, 2.0]), Some([5, 4, 8]));
+        assert_eq!(v.nearest([0.0, 0.0, 2.3]), None);
+        // A ball of radius 1.5 m: centres of norm ≤ 1.5.
+        for k in 0..v.len() {
+            let p = v.centre(v.cell_of(k));
+            if p.iter().map(|x| x * x).sum::<f64>() <= 2.25 {
+                v.set(k);
+            }
+        }
+        assert_eq!(v.count(), 123);
+        let e = v.eroded(0.5);
+        // What stays has every face neighbour set: the ball of norm ≤ 1 (and a few more).
+        assert!(e.count() < v.count() && e.contains([4, 4, 4]) && !e.contains([7, 4, 4]));
+        assert_eq!(e.outside(&v), Some(0));
+        let mut s = Voxels::empty(0.5, 4, true);
+        assert_eq!(s.len(), 81);
+        s.set(s.index([4, 4, 0]));
+        assert_eq!(s.neighbours(s.index([4, 4, 0])).count(), 4);
+        assert_eq!(s.measure(), 0.25);
+    }
+}
