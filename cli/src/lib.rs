@@ -14,6 +14,7 @@ pub mod formulas;
 pub mod plan;
 pub mod plots;
 pub mod ranges;
+pub mod reach;
 pub mod report;
 pub mod scenario;
 pub mod settle;

@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use clap::error::ErrorKind;
 use clap::{Parser, Subcommand};
 use swingarm_cli::{
-    CliError, compile, eval, formulas, plan, ranges, report, scenario, settle, table, trace,
+    CliError, compile, eval, formulas, plan, ranges, reach, report, scenario, settle, table, trace,
     workspace,
 };
 
@@ -50,6 +50,9 @@ enum Command {
     /// The guaranteed post-failure workspaces of a planar arm (Fig. 4): free-swinging,
     /// locking and switching, per joint and for any joint.
     Workspace(workspace::WorkspaceArgs),
+    /// After joint I fails, whether the hand still reaches a target: locked (at which lock
+    /// values), free-swinging, switching (with a plan); else the nearest reachable point.
+    Reach(reach::ReachArgs),
     /// Write the paper's results for each description (the bundled robots by default):
     /// formulas, ranges, tables, workspaces, and a Markdown summary.
     Report(report::ReportArgs),
@@ -73,6 +76,7 @@ impl Command {
             Command::Table(args) => table::run_table(args),
             Command::Lookup(args) => table::run_lookup(args),
             Command::Workspace(args) => workspace::run(args),
+            Command::Reach(args) => reach::run(args),
             Command::Report(args) => report::run(args),
             Command::Scenario(args) => scenario::run_command(args),
         }

@@ -1,0 +1,155 @@
+//! `swingarm reach` as a user runs it: Sec. 6.1.2's target after joint 1 of the planar
+//! arm fails (reachable by switching, with a plan), a target beyond the reach (the
+//! nearest point instead), a spatial arm, the JSON shape, and arguments refused.
+
+#![allow(clippy::panic, reason = "a test helper fails the test by panicking")]
+
+mod common;
+
+use common::{json, keys, number, stderr, stdout, swingarm};
+
+#[test]
+fn sec_6_1_2_target_is_reached_by_switching_with_a_plan() {
+    let out = swingarm(&[
+        "reach",
+        "robots/planar3r.toml",
+        "--failed",
+        "1",
+        "--target",
+        "-2.5,0",
+        "--json",
+    ]);
+    let v = json(&out);
+    assert_eq!(
+        keys(&v),
+        [
+            "robot",
+            "failed",
+            "target",
+            "reachable",
+            "modes",
+            "locked",
+            "free_swinging",
+            "switching",
+            "nearest"
+        ]
+    );
+    assert_eq!(v["reachable"], true);
+    assert_eq!(v["modes"], serde_json::json!(["locked", "switching"]));
+    assert!(v["nearest"].is_null() && v["free_swinging"].is_null());
+    // Locked: cos q1 ≤ −13/20 (Sec. 6.1.2), two runs about ±π.
+    let runs = v["locked"]["runs"].as_array().cloned().unwrap_or_default();
+    assert_eq!(runs.len(), 2);
+    let edge = (-13.0f64 / 20.0).acos();
+    let step = number(&v["locked"]["lock_step"]);
+    assert!((number(&runs[1]["lower"]) - edge).abs() <= step);
+    // K_1 = [atan(3/4) − π, −atan(3/4)] (Sec. 6.1.1), and a plan locking q1 in it.
+    let k = &v["switching"]["k_segments"][0];
+    assert!((number(&k[0]) - (0.75f64.atan() - std::f64::consts::PI)).abs() < 1e-6);
+    let plan = &v["switching"]["plan"];
+    assert_eq!(plan["steps"].as_array().map(Vec::len), Some(3));
+    let lock = number(&plan["lock_value"]);
+    assert!(lock.cos() <= -0.65 && lock >= number(&k[0]), "{lock}");
+    assert!(number(&plan["hand_error"]) < 1e-6);
+    let text = stdout(&swingarm(&[
+        "reach",
+        "robots/planar3r.toml",
+        "--failed",
+        "1",
+        "--target",
+        "-2.5,0",
+    ]));
+    assert!(
+        text.contains("reachable: locked, switching") && text.contains("plan:"),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_target_beyond_the_reach_is_unreachable_with_the_nearest_point() {
+    let args = [
+        "reach",
+        "robots/planar3r.toml",
+        "--failed",
+        "1",
+        "--target",
+        "4,0",
+    ];
+    let text = stdout(&swingarm(&args));
+    assert!(
+        text.contains("unreachable") && text.contains("nearest reachable point"),
+        "{text}"
+    );
+    let mut with_json = args.to_vec();
+    with_json.push("--json");
+    let v = json(&swingarm(&with_json));
+    assert_eq!(v["reachable"], false);
+    assert_eq!(v["modes"], serde_json::json!([]));
+    let p = &v["nearest"]["point"];
+    // Two metres (links 2 and 3 stretched) from link 1's end at the end of K_1 nearest
+    // the target, q1 = −atan(3/4): (0.8, −0.6).
+    let r = (number(&p[0]) - 0.8).hypot(number(&p[1]) + 0.6);
+    assert!((r - 2.0).abs() < 1e-6, "links 2 and 3 stretched: {p}");
+    assert!((number(&v["nearest"]["distance"]) - 1.2558).abs() < 1e-3);
+}
+
+#[test]
+fn a_spatial_arm_answers_in_every_mode() {
+    let v = json(&swingarm(&[
+        "reach",
+        "robots/k1207i.toml",
+        "--failed",
+        "1",
+        "--target",
+        "0.5,0.3,0.4",
+        "--json",
+    ]));
+    assert_eq!(
+        v["modes"],
+        serde_json::json!(["locking", "locked", "free-swinging", "switching"])
+    );
+    assert_eq!(v["locked"]["every_lock_value"], true);
+    assert!(number(&v["switching"]["plan"]["hand_error"]) < 1e-6);
+    // Joint 7's swing angle is undefined everywhere (Eq. 7): no free swinging, no K_7.
+    let v = json(&swingarm(&[
+        "reach",
+        "robots/k1207i.toml",
+        "--failed",
+        "7",
+        "--target",
+        "0.5,0.3,0.4",
+        "--json",
+    ]));
+    assert_eq!(v["modes"], serde_json::json!(["locking", "locked"]));
+    assert_eq!(v["switching"]["k_segments"], serde_json::json!([]));
+}
+
+#[test]
+fn bad_arguments_are_refused_with_their_names() {
+    for (args, expected) in [
+        (vec!["--failed", "0", "--target", "1,0"], "--failed"),
+        (vec!["--failed", "4", "--target", "1,0"], "--failed"),
+        (vec!["--failed", "1", "--target", "1,0,0,0"], "--target"),
+        (vec!["--failed", "1", "--target", "1e9,0"], "--target"),
+        (vec!["--failed", "1", "--target", "nan,0"], "--target"),
+        (
+            vec!["--failed", "1", "--target", "1,0", "--start", "0,0"],
+            "--start",
+        ),
+    ] {
+        let mut all = vec!["reach", "robots/planar3r.toml"];
+        all.extend(args.iter().copied());
+        let out = swingarm(&all);
+        assert!(!out.status.success(), "{all:?}");
+        assert!(stderr(&out).contains(expected), "{all:?}: {}", stderr(&out));
+    }
+    let out = swingarm(&[
+        "reach",
+        "robots/missing.toml",
+        "--failed",
+        "1",
+        "--target",
+        "1,0",
+    ]);
+    assert!(!out.status.success() && stderr(&out).contains("missing.toml"));
+}
