@@ -20,6 +20,7 @@ pub mod scenario;
 pub mod settle;
 pub mod showcase;
 pub mod simulate;
+pub mod spatial;
 pub mod table;
 pub mod trace;
 pub mod workspace;

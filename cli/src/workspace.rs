@@ -46,15 +46,30 @@ pub struct WorkspaceArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
-    /// Also draw the regions as SVG (like Fig. 4).
+    /// Also draw the regions as SVG (like Fig. 4; planar arms).
     #[arg(long, value_name = "OUT.svg")]
     pub svg: Option<PathBuf>,
+    /// The voxel lattice's step (m, 0.005 to 2; default 0.2): the spatial computation,
+    /// volumes (a planar arm: its section z = 0, areas). Spatial arms always use it.
+    #[arg(long, allow_hyphen_values = true, value_name = "H", value_parser = crate::spatial::voxel, conflicts_with = "svg")]
+    pub voxel: Option<f64>,
+    /// With the voxel lattice: also at H/2 and H/4, with an error estimate.
+    #[arg(long, conflicts_with = "svg")]
+    pub convergence: bool,
+    /// With the voxel lattice: write each region's voxel centres as a PLY point cloud
+    /// into this folder, one file per mode and joint (`locking-joint2.ply`, `switching-any.ply`).
+    #[arg(long, value_name = "DIR", conflicts_with = "svg")]
+    pub ply: Option<PathBuf>,
 }
 
 /// Runs `workspace`, writing `--svg`: the text or JSON to print.
 pub fn run(args: &WorkspaceArgs) -> Result<String, CliError> {
     let mut inputs = Inputs::new();
     let model = load(&args.file, &mut inputs)?;
+    let voxels = args.voxel.is_some() || args.convergence || args.ply.is_some();
+    if voxels || !crate::spatial::planar(&model)? {
+        return crate::spatial::run(&model, args, &inputs);
+    }
     let svg = match &args.svg {
         Some(path) => Some(Outputs::new(&inputs).file("--svg", path)?),
         None => None,

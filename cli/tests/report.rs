@@ -58,13 +58,22 @@ fn planar_workspaces_are_fig_4() {
 }
 
 #[test]
-fn a_spatial_arm_has_no_planar_workspace() {
-    let output = swingarm(&["workspace", "robots/k1207i.toml"]);
-    assert!(!output.status.success());
+fn a_spatial_arm_answers_on_the_voxel_lattice() {
+    let output = swingarm(&[
+        "workspace",
+        "robots/k1207i.toml",
+        "--voxel",
+        "0.4",
+        "--json",
+    ]);
     let message = String::from_utf8_lossy(&output.stderr);
-    assert!(
-        message.contains("joint 2") && !message.contains("panicked"),
-        "{message}"
+    assert!(output.status.success(), "{message}");
+    let json: Value =
+        serde_json::from_slice(&output.stdout).unwrap_or_else(|why| panic!("not JSON: {why}"));
+    assert_eq!(json["unit"], "m³");
+    assert_eq!(
+        json["locking"]["per_joint"].as_array().map(Vec::len),
+        Some(7)
     );
 }
 

@@ -456,6 +456,34 @@ pub struct Convergence {
     pub error: Measures,
 }
 
+impl Convergence {
+    /// The table of `rows` (coarsest first, each voxel half the last; at least two),
+    /// with the error estimate of the last; `None` with fewer than two rows.
+    pub fn from_rows(rows: Vec<Measures>) -> Option<Convergence> {
+        let [.., coarse, fine] = rows.as_slice() else {
+            return None;
+        };
+        let error = Measures {
+            voxel: fine.voxel,
+            joints: core::array::from_fn(|k| {
+                fine.joints[k]
+                    .iter()
+                    .zip(&coarse.joints[k])
+                    .map(|(a, b)| (a - b).abs())
+                    .collect()
+            }),
+            any: core::array::from_fn(|k| (fine.any[k] - coarse.any[k]).abs()),
+        };
+        Some(Convergence { rows, error })
+    }
+}
+
+/// Whether the planar workspaces ([`workspaces`](super::workspaces)) apply to `chain`:
+/// every joint axis parallel to joint 1's, every joint turning freely.
+pub fn is_planar<const N: usize>(chain: &crate::chain::Chain<N>) -> bool {
+    super::planar::Plane::of(chain).is_ok()
+}
+
 /// Runs [`spatial_workspaces`] at `options.voxel`, half of it, … for `levels`
 /// resolutions and estimates the error of the finest.
 pub fn convergence<A, const N: usize>(
@@ -473,17 +501,9 @@ where
         let found = spatial_workspaces(arm, &SpatialOptions { voxel, ..*options })?;
         rows.push(Measures::of(&found));
     }
-    let (fine, coarse) = (&rows[levels - 1], &rows[levels - 2]);
-    let error = Measures {
-        voxel: fine.voxel,
-        joints: core::array::from_fn(|k| {
-            fine.joints[k]
-                .iter()
-                .zip(&coarse.joints[k])
-                .map(|(a, b)| (a - b).abs())
-                .collect()
-        }),
-        any: core::array::from_fn(|k| (fine.any[k] - coarse.any[k]).abs()),
-    };
-    Ok(Convergence { rows, error })
+    Convergence::from_rows(rows).ok_or(WorkspaceError::Parameter(ParameterError {
+        name: "convergence levels",
+        value: levels as f64,
+        admissible: "from 2 to 4",
+    }))
 }
