@@ -157,14 +157,7 @@ pub fn run(model: &Model, args: &WorkspaceArgs, inputs: &Inputs) -> Result<Strin
         }
         None => None,
     };
-    let job = Job {
-        model,
-        voxel,
-        section,
-        convergence: args.convergence,
-    };
-    let (report, found) =
-        with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))?;
+    let (report, found) = compute(model, voxel, section, args.convergence)?;
     if let (Some(folder), Some(dir)) = (&mut folder, &args.ply) {
         for (name, voxels) in names.iter().zip(regions(&found)) {
             folder.put(name, ply(&model.name, name, voxels))?;
@@ -177,6 +170,23 @@ pub fn run(model: &Model, args: &WorkspaceArgs, inputs: &Inputs) -> Result<Strin
         ));
     }
     json_or_text(args.json, &report, render_text)
+}
+
+/// The regions of `model` on voxels of side `voxel` (sections `z = 0` when `section`),
+/// with the convergence table when asked: the report and the regions.
+pub fn compute(
+    model: &Model,
+    voxel: f64,
+    section: bool,
+    convergence: bool,
+) -> Result<(SpatialReport, SpatialWorkspaces), CliError> {
+    let job = Job {
+        model,
+        voxel,
+        section,
+        convergence,
+    };
+    with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))
 }
 
 /// The PLY files: each kind per joint, then for any joint.

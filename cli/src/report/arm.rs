@@ -259,6 +259,9 @@ fn workspace_section(
     let title = "Guaranteed post-failure workspaces (Sec. 6.1.1, Fig. 4)";
     let areas = match crate::workspace::compute(&robot.model, true) {
         Ok(areas) => areas,
+        Err(_) if !crate::spatial::planar(&robot.model)? => {
+            return spatial_section(robot, folder, page, &id);
+        }
         Err(why) => {
             let text = format!("Not computed: {why}");
             page.push(
@@ -293,6 +296,37 @@ fn workspace_section(
     Ok(format!(
         "\n### Guaranteed post-failure workspaces (Fig. 4)\n\nFor any single joint failure the hand can still reach {:.1} m² if the joint swings\nfreely, {:.1} m² if it is locked where it failed, and {:.1} m² when the brake can switch\nit between the two.\n\n```text\n{text}```\n\n![workspaces]({}/workspace.svg)\n",
         areas.free_swinging.any, areas.locking.any, areas.switching.any, robot.folder
+    ))
+}
+
+/// The voxel of a report's spatial workspaces (m): seconds per arm.
+const REPORT_VOXEL: f64 = 0.3;
+
+/// A spatial arm's post-failure volumes on the voxel lattice (issue 22).
+fn spatial_section(
+    robot: &Robot,
+    folder: &mut Folder,
+    page: &mut Page,
+    id: &str,
+) -> Result<String, CliError> {
+    let (report, _) = crate::spatial::compute(&robot.model, REPORT_VOXEL, false, false)?;
+    let text = crate::spatial::render_text(&report);
+    folder.put("workspace.txt", text.as_str())?;
+    folder.put("workspace.json", to_json(&report)?)?;
+    let summary = format!(
+        "For any single joint failure the hand can still reach {:.2} m³ if the joint swings freely, {:.2} m³ if it is locked where it failed (whatever the value), and {:.2} m³ when the brake can switch it between the two; on {} m voxels, each counted only where a configuration within every limit reaches its centre (`swingarm workspace --convergence` refines them).",
+        report.free_swinging.any, report.locking.any, report.switching.any, REPORT_VOXEL
+    );
+    let mut body = format!("<p>{}</p>\n", escape(&summary));
+    body.push_str(&page::preformatted(&text));
+    page.push(
+        Level::Part,
+        id,
+        "Post-failure volumes (Fig. 4 in three dimensions)",
+        body,
+    );
+    Ok(format!(
+        "\n### Post-failure volumes (Fig. 4 in three dimensions)\n\n{summary}\n\n```text\n{text}```\n"
     ))
 }
 
