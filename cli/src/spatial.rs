@@ -64,6 +64,8 @@ pub struct JointReport {
     pub locks: usize,
     /// Its erosion radius (m).
     pub margin: f64,
+    /// Voxels reached at every sampled lock value, before the erosion.
+    pub sampled_voxels: usize,
     /// The region locked at a few lock values.
     pub per_lock: Vec<LockReport>,
     /// K_i's segments (rad).
@@ -294,6 +296,7 @@ fn report(
                 lock_range: [j.lock_range.0, j.lock_range.1],
                 locks: j.locks,
                 margin: j.margin,
+                sampled_voxels: j.sampled,
                 per_lock: j
                     .per_lock
                     .iter()
@@ -361,12 +364,13 @@ pub fn render_text(report: &SpatialReport) -> String {
             .collect();
         let _ = writeln!(
             out,
-            "  joint {}: {}; {} lock values over [{:.4}, {:.4}], eroded {:.3} m",
+            "  joint {}: {}; {} lock values over [{:.4}, {:.4}], {} voxels at all, eroded {:.3} m",
             j.joint,
             values.join(", "),
             j.locks,
             j.lock_range[0],
             j.lock_range[1],
+            j.sampled_voxels,
             j.margin
         );
     }

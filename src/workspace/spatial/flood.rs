@@ -86,12 +86,18 @@ pub(crate) fn fill<A: Kinematics<N> + SwingAngles<N>, const N: usize>(
     }
 }
 
+/// Random starts a voxel gets at one lock value when neither its own witness nor a
+/// neighbour's leads to one.
+const RESTARTS: usize = 8;
+
 /// Carries a region to the next lock value: each voxel of `previous` is searched from
-/// its own witness first, then the voxels left are filled from their solved neighbours
-/// (within `previous` only: the intersection cannot grow).
+/// its own witness first, then the voxels left are filled from their solved neighbours,
+/// then from [`RESTARTS`] random configurations (`seed`) each (within `previous` only:
+/// the intersection cannot grow).
 pub(crate) fn carry<A: Kinematics<N> + SwingAngles<N>, const N: usize>(
     solver: &Solver<'_, A, N>,
     previous: &Filled<N>,
+    seed: u64,
 ) -> Filled<N> {
     let mut voxels = previous.voxels.cleared();
     let mut witnesses = Vec::with_capacity(previous.witnesses.len());
@@ -125,6 +131,27 @@ pub(crate) fn carry<A: Kinematics<N> + SwingAngles<N>, const N: usize>(
         allowed.clear(k);
     }
     let refill = fill(solver, &voxels, starts, Some(&allowed));
+    searches += refill.searches;
+    voxels.unite(&refill.voxels);
+    witnesses.extend(refill.witnesses);
+    // What is still missed, from random starts; each found one seeds its neighbours.
+    let limits = solver.arm.chain().limits();
+    let mut sampler = Sampler::new(seed);
+    let mut found = Vec::new();
+    for &k in missed.iter().filter(|&&k| !voxels.holds(k)) {
+        let target = centre(&voxels, k);
+        for _ in 0..RESTARTS {
+            searches += 1;
+            if let Some(q) = solver.solve(&sampler.config(&limits), &target) {
+                found.push((k, q));
+                break;
+            }
+        }
+    }
+    for &(k, _) in &witnesses {
+        allowed.clear(k);
+    }
+    let refill = fill(solver, &voxels, found, Some(&allowed));
     searches += refill.searches;
     voxels.unite(&refill.voxels);
     witnesses.extend(refill.witnesses);

@@ -178,6 +178,8 @@ pub struct JointWorkspace {
     pub lever: f64,
     /// Locked where it failed, whatever the value: the guaranteed region.
     pub locking: Voxels,
+    /// Voxels reached at every sampled lock value, before the erosion.
+    pub sampled: usize,
     /// `reach(i, ℓ)` at the reported lock values.
     pub per_lock: Vec<LockMeasure>,
     /// Swinging freely.
@@ -365,7 +367,8 @@ fn one_joint<A: FailureKinematics<N>, const N: usize>(
         let fine = (span * lever / options.voxel).ceil().min(MAX_LOCKS as f64) as usize + 1;
         fine.clamp(3, MAX_LOCKS)
     });
-    let at = |k: usize, of: usize| lower + span * k as f64 / (of - 1).max(1) as f64;
+    // Within the limits exactly: `lower + span` may round above `upper`.
+    let at = |k: usize, of: usize| (lower + span * k as f64 / (of - 1).max(1) as f64).min(upper);
     let seed = |k: u64| options.seed ^ ((i as u64 + 1) << 40) ^ k.wrapping_mul(0x9e37_79b9);
     let searches = core::cell::Cell::new(0);
     let count = |n: u64| searches.set(searches.get() + n);
@@ -381,7 +384,7 @@ fn one_joint<A: FailureKinematics<N>, const N: usize>(
     let per_lock_first = kept.voxels.measure();
     for k in 1..locks {
         let solver = Solver::new(arm, joint, Failed::Locked(at(k, locks)), reach);
-        kept = carry(&solver, &kept);
+        kept = carry(&solver, &kept, seed(1000 + k as u64));
         count(kept.searches);
     }
     let diagonal = if options.section { 2f64 } else { 3f64 }.sqrt();
@@ -412,6 +415,7 @@ fn one_joint<A: FailureKinematics<N>, const N: usize>(
         locks,
         margin,
         lever,
+        sampled: kept.voxels.count(),
         locking,
         per_lock,
         free_swinging,

@@ -167,7 +167,7 @@ pub fn reach<A: FailureKinematics<N>, const N: usize>(
     let target_v = Vector3::from(target);
     let mut hits: Vec<Option<Config<N>>> = Vec::with_capacity(options.locks);
     for k in 0..options.locks {
-        let at = lower + step * k as f64;
+        let at = (lower + step * k as f64).min(upper); // never rounded past the limit
         let solver = Solver::new(arm, joint, Failed::Locked(at), lever);
         let carried = hits
             .last()
@@ -176,7 +176,7 @@ pub fn reach<A: FailureKinematics<N>, const N: usize>(
             .and_then(|q| solver.solve(&q, &target_v));
         hits.push(carried.or_else(|| find(Hold::Locked(at), k as u64)));
     }
-    let locked = runs(&hits, lower, step);
+    let locked = runs(&hits, (lower, upper), step);
     let every_lock = hits.iter().all(Option::is_some);
     let free_swinging = find(Hold::FreeSwinging, 1 << 32);
     let ranges = joint_ranges(arm, &options.ranges)?;
@@ -208,7 +208,11 @@ pub fn reach<A: FailureKinematics<N>, const N: usize>(
 }
 
 /// The runs of consecutive hits, each with the witness nearest its middle.
-fn runs<const N: usize>(hits: &[Option<Config<N>>], lower: f64, step: f64) -> Vec<LockRun<N>> {
+fn runs<const N: usize>(
+    hits: &[Option<Config<N>>],
+    (lower, upper): (f64, f64),
+    step: f64,
+) -> Vec<LockRun<N>> {
     let mut out = Vec::new();
     let mut k = 0;
     while k < hits.len() {
@@ -224,7 +228,7 @@ fn runs<const N: usize>(hits: &[Option<Config<N>>], lower: f64, step: f64) -> Ve
         if let Some(witness) = hits[middle] {
             out.push(LockRun {
                 lower: lower + step * first as f64,
-                upper: lower + step * (k - 1) as f64,
+                upper: (lower + step * (k - 1) as f64).min(upper),
                 witness,
             });
         }
