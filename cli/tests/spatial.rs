@@ -72,6 +72,7 @@ fn a_spatial_arm_has_volumes_per_mode_and_joint() {
             "lock_range",
             "locks",
             "margin",
+            "sampled_voxels",
             "per_lock",
             "k_segments"
         ]
