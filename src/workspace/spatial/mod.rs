@@ -273,7 +273,7 @@ where
     arm.chain().check()?;
     let levers = levers(arm);
     let reach = levers.first().copied().unwrap_or(0.0);
-    if !(reach > 0.0) {
+    if reach.is_nan() || reach <= 0.0 {
         return Err(WorkspaceError::NoReach);
     }
     options.check(reach)?;

@@ -162,7 +162,7 @@ impl<'a, A: Kinematics<N> + SwingAngles<N>, const N: usize> Solver<'a, A, N> {
             if size <= WITNESS_TOLERANCE {
                 return self.admits(&q).then_some((q, size));
             }
-            if !size.is_finite() || (give_up && !(size < 4.0 * last)) {
+            if !size.is_finite() || (give_up && size >= 4.0 * last) {
                 return None; // diverging (or NaN)
             }
             last = size;
