@@ -1,13 +1,14 @@
-//! The compiler's straight-line code run as numbers: the [`Derivation`]'s single-joint
-//! entry points evaluated at a configuration, finished by the runtime exactly as the
-//! emitted Rust finishes them (`Swing::from_partials` with the proven-constant entries).
-//! This holds what `compile` would emit to the reference for an arm read at run time (a
+//! The compiler's table of entry points run as numbers: a [`Derivation`]'s single-joint
+//! flat entry point (`gradient_joint_i_into`) executed step by step at a configuration —
+//! its code's `let`s, the classification (`SwingState::of`), the arctangents, the
+//! stores and clears, the branch on a regular angle — as the emitted Rust runs it. This
+//! holds what `compile` would emit to the reference for an arm read at run time (a
 //! vendor's URDF from an installed package) without building a crate for it.
 
 use std::collections::BTreeMap;
 
-use swingarm::{FirstPartials, Gradient, KnownEntries, Swing, Terms};
-use swingarm_codegen::derive::{Body, Derivation, Kind, Order};
+use swingarm::{Gradient, Swing, SwingState};
+use swingarm_codegen::derive::{Array, Body, Derivation, Kind, Order, Step};
 use swingarm_codegen::expr::{Code, Expr, Name};
 
 /// What went wrong running the code (a bug in the compiler, never the arm's fault).
@@ -35,16 +36,6 @@ pub enum InterpretError {
         /// The arm's joints.
         dof: usize,
     },
-}
-
-/// The values of `code`'s `let`s at `q`, every segment in order.
-fn run(code: &Code, q: &[f64], entry: &str) -> Result<BTreeMap<Name, f64>, InterpretError> {
-    let mut values = BTreeMap::new();
-    for binding in code.lets() {
-        let value = eval(&binding.value, q, &values, entry)?;
-        values.insert(binding.name.clone(), value);
-    }
-    Ok(values)
 }
 
 /// `expr` at `q` with the bound `values`.
@@ -84,7 +75,7 @@ fn eval(
 }
 
 /// Joint `joint`'s (zero-based) swing angle and gradient at `q` as the emitted
-/// `gradient_joint_i` computes them.
+/// `gradient_joint_i_into` computes them (and `gradient_joint_i` returns them).
 pub fn swing_gradient<const N: usize>(
     derivation: &Derivation,
     joint: usize,
@@ -105,35 +96,114 @@ pub fn swing_gradient<const N: usize>(
     if q.iter().any(|x| !x.is_finite()) {
         return Ok(Swing::Invalid);
     }
-    let (terms, first) = match &entry.body {
-        Body::AxisAligned => return Ok(Swing::AxisAligned),
-        Body::Swing {
-            terms,
-            first: Some(first),
-            ..
-        } => (terms, first),
-        _ => return Err(InterpretError::Body(name)),
+    let Body::Flat(steps) = &entry.body else {
+        return Err(InterpretError::Body(name));
     };
-    let values = run(&entry.code, q, &name)?;
-    let at = |e: &Expr| eval(e, q, &values, &name);
-    let scale = terms.scale;
-    let terms = Terms {
-        u1: at(&terms.u1)? * scale,
-        u2: at(&terms.u2)? * scale,
-        scale: at(&terms.norm_squared)?.sqrt() * scale,
+    let mut machine = Machine {
+        q,
+        code: &entry.code,
+        entry: &name,
+        values: BTreeMap::new(),
+        theta: [0.0],
+        gradient: [0.0; N],
+        // A joint whose swing angle is identically zero is never classified.
+        state: SwingState::AxisAligned,
     };
-    let mut partials = FirstPartials {
-        u1: [0.0; N],
-        u2: [0.0; N],
-    };
-    for j in 0..N {
-        partials.u1[j] = at(&first[0][j])?;
-        partials.u2[j] = at(&first[1][j])?;
+    for step in steps {
+        machine.step(step)?;
     }
-    let mut known: KnownEntries<N> = [None; N];
-    let facts = &derivation.facts()[joint];
-    for (j, entry) in known.iter_mut().enumerate() {
-        *entry = facts.gradient_constant.get(j).copied().flatten();
+    let Machine {
+        theta,
+        gradient,
+        state,
+        ..
+    } = machine;
+    Ok(Swing::<Gradient<N>>::from_flat(state, theta, &gradient))
+}
+
+/// A single-joint gradient entry point being run: the values bound so far and what it
+/// has written.
+struct Machine<'a, const N: usize> {
+    q: &'a [f64; N],
+    code: &'a Code,
+    entry: &'a str,
+    values: BTreeMap<Name, f64>,
+    theta: [f64; 1],
+    gradient: [f64; N],
+    state: SwingState,
+}
+
+impl<const N: usize> Machine<'_, N> {
+    fn eval(&self, expr: &Expr) -> Result<f64, InterpretError> {
+        eval(expr, self.q, &self.values, self.entry)
     }
-    Ok(Swing::from_partials(terms, &partials, &known))
+
+    /// `array[slot]`, for the arrays a gradient entry point writes.
+    fn entry(&mut self, array: Array, slot: usize) -> Result<&mut f64, InterpretError> {
+        let place = match array {
+            Array::Theta => self.theta.get_mut(slot),
+            Array::Gradient => self.gradient.get_mut(slot),
+            Array::Hessian => None,
+        };
+        place.ok_or_else(|| InterpretError::Body(self.entry.to_owned()))
+    }
+
+    fn step(&mut self, step: &Step) -> Result<(), InterpretError> {
+        match step {
+            Step::Code(k) => {
+                let code = self.code;
+                for binding in code.segments.get(*k).into_iter().flatten() {
+                    let value = self.eval(&binding.value)?;
+                    self.values.insert(binding.name.clone(), value);
+                }
+            }
+            Step::Let(binding) => {
+                let value = self.eval(&binding.value)?;
+                self.values.insert(binding.name.clone(), value);
+            }
+            Step::Store { array, slot, value } => {
+                let value = self.eval(value)?;
+                *self.entry(*array, *slot)? = value;
+            }
+            Step::Clear { array, start, len } => {
+                // As the runtime's `math::clear`: entries past the end are not touched.
+                for slot in *start..start + len {
+                    if let Ok(entry) = self.entry(*array, slot) {
+                        *entry = 0.0;
+                    }
+                }
+            }
+            Step::Classify {
+                u1,
+                u2,
+                scale_squared,
+                ..
+            } => {
+                let (u1, u2, s) = (self.eval(u1)?, self.eval(u2)?, self.eval(scale_squared)?);
+                self.state = SwingState::of(u1, u2, s);
+            }
+            Step::Angles(angles) => {
+                for angle in angles {
+                    let (u1, u2) = (self.eval(&angle.u1)?, self.eval(&angle.u2)?);
+                    self.theta[0] = self.state.angle(libm::atan2(u1, u2));
+                }
+            }
+            Step::Regular { then, otherwise } => {
+                let steps = if self.state == SwingState::Regular {
+                    then
+                } else {
+                    otherwise
+                };
+                for step in steps {
+                    self.step(step)?;
+                }
+            }
+            Step::Scope(steps) => {
+                for step in steps {
+                    self.step(step)?;
+                }
+            }
+        }
+        Ok(())
+    }
 }

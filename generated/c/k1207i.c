@@ -53,105 +53,36 @@ static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scal
     return terms;
 }
 
-/* Atan2(u1, u2) classified given (||s*|| ||g||)^2, its angle written to *angle (0 by
-   Eq. 7, pi when inverted). The terms are those of a finite configuration. */
-static inline swingarm_swing_state swingarm_classify(double u1, double u2,
-                                                     double scale_squared, double *angle)
+/* Which case Atan2(u1, u2) is, given (||s*|| ||g||)^2, without the arctangent: Eq. 7
+   when u is negligible against the scale, inverted when the angle is within the
+   tolerance of pi. The terms are those of a finite configuration. */
+static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
+                                                     double scale_squared)
 {
     const double tolerance = SWINGARM_AXIS_TOLERANCE * SWINGARM_AXIS_TOLERANCE;
     if (u1 * u1 + u2 * u2 <= tolerance * scale_squared) {
-        *angle = 0.0;
         return SWINGARM_AXIS_ALIGNED;
     }
-    const double a = atan2(u1, u2);
-    if (SWINGARM_PI - fabs(a) <= SWINGARM_INVERTED_TOLERANCE) {
-        *angle = SWINGARM_PI;
+    if (u2 < 0.0 && fabs(u1) <= SWINGARM_INVERTED_TOLERANCE * -u2) {
         return SWINGARM_INVERTED;
     }
-    *angle = a;
     return SWINGARM_REGULAR;
 }
 
-/* The swing angle from its terms: Invalid (and 0) for terms that are not finite. */
-static inline swingarm_swing_state swingarm_from_terms(swingarm_terms t, double *theta)
+/* The swing angle of a state: the arctangent where regular, 0 by Eq. 7 (and where
+   invalid), pi when inverted. */
+static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
 {
-    if (!(isfinite(t.u1) && isfinite(t.u2) && isfinite(t.scale))) {
-        *theta = 0.0;
-        return SWINGARM_INVALID;
+    switch (state) {
+    case SWINGARM_REGULAR:
+        return arctangent;
+    case SWINGARM_INVERTED:
+        return SWINGARM_PI;
+    case SWINGARM_AXIS_ALIGNED:
+    case SWINGARM_INVALID:
+    default:
+        return 0.0;
     }
-    return swingarm_classify(t.u1, t.u2, t.scale * t.scale, theta);
-}
-
-/* Eq. 8: (du1_j u2 - du2_j u1) / (u1^2 + u2^2), or the known value. */
-static inline void swingarm_quotient_gradient(int n, swingarm_terms t, const double *du1,
-                                              const double *du2,
-                                              const swingarm_known_entry *known,
-                                              double *gradient)
-{
-    const double inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    const double p = t.u2 * inverse;
-    const double m = t.u1 * inverse;
-    int j;
-    for (j = 0; j < n; ++j) {
-        gradient[j] = known[j].known ? known[j].value : p * du1[j] - m * du2[j];
-    }
-}
-
-/* The swing angle and its gradient from the terms and their first partials. */
-static inline swingarm_swing_state swingarm_from_partials(int n, swingarm_terms t,
-                                                          const double *du1,
-                                                          const double *du2,
-                                                          const swingarm_known_entry *known,
-                                                          double *theta, double *gradient)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    return state;
-}
-
-/* The swing angle, its gradient and its Hessian (row-major, n by n) from the terms and
-   their first and second partials (row-major; only j <= k is read). Known entries of
-   the gradient are taken as given, their rows and columns of the Hessian are 0. */
-static inline swingarm_swing_state swingarm_from_second_partials(
-    int n, swingarm_terms t, const double *du1, const double *du2, const double *d2u1,
-    const double *d2u2, const swingarm_known_entry *known, double *theta, double *gradient,
-    double *hessian)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    double inverse;
-    double p;
-    double m;
-    int j;
-    int k;
-    swingarm_clear(hessian, n * n);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    p = t.u2 * inverse;
-    m = t.u1 * inverse;
-    for (j = 0; j < n; ++j) {
-        for (k = j; k < n; ++k) {
-            /* Half of d ln r^2 / dq, for j and k. */
-            const double ej = m * du1[j] + p * du2[j];
-            const double ek = m * du1[k] + p * du2[k];
-            double entry;
-            if (known[j].known || known[k].known) {
-                continue;
-            }
-            entry = p * d2u1[n * j + k] - m * d2u2[n * j + k]
-                    - (gradient[j] * ek + gradient[k] * ej);
-            hessian[n * j + k] = entry;
-            hessian[n * k + j] = entry;
-        }
-    }
-    return state;
 }
 #endif
 
@@ -203,13 +134,15 @@ swingarm_terms k1207i_terms_joint_1(const double q[7])
     return swingarm_terms_of(u1_j1 * 156.8, u2_j1 * 156.8, sqrt(s_star_0_norm2) * 156.8);
 }
 
-/* value_joint_1. */
-swingarm_swing_state k1207i_value_joint_1(const double q[7], double *theta)
+/* value_joint_1_into. */
+swingarm_swing_state k1207i_value_joint_1_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -240,18 +173,24 @@ swingarm_swing_state k1207i_value_joint_1(const double q[7], double *theta)
     const double s_star_1_y = t7f470e * s2 - t8393a8 * c2;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
             + s_star_1_y * s_star_1_y;
-    return swingarm_from_terms(swingarm_terms_of(u1_j1, u2_j1, sqrt(s_star_0_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    return states[0];
 }
 
-/* gradient_joint_1. */
-swingarm_swing_state k1207i_gradient_joint_1(const double q[7], double *theta,
+/* gradient_joint_1_into. */
+swingarm_swing_state k1207i_gradient_joint_1_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -284,67 +223,81 @@ swingarm_swing_state k1207i_gradient_joint_1(const double q[7], double *theta,
     const double t378bd9 = t7f470e * c2 + t8393a8 * s2 - 0.3340227;
     const double t367274 = tb0de39 * c3;
     const double teea9d4 = t635696 * s3 + t367274 - 0.0035720624999999997;
-    const double u1_j1 = t378bd9 * s1 + teea9d4 * c1;
     const double t21ef89 = -s1;
     const double s_star_0_x = t378bd9 * c1 + teea9d4 * t21ef89;
+    const double u1_j1 = t378bd9 * s1 + teea9d4 * c1;
     const double u2_j1 = -s_star_0_x;
     const double t4c9bd1 = t8393a8 * c2;
     const double s_star_1_y = t7f470e * s2 - t4c9bd1;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
             + s_star_1_y * s_star_1_y;
-    const double t752b98 = -s2;
-    const double tfe6459 = t4c9bd1 + t7f470e * t752b98;
-    const double du1_j1_q2 = s1 * tfe6459;
-    const double du2_j1_q2 = -c1 * tfe6459;
-    const double t006e3f = c2 * (t635696 * tf4b02b - t367274);
-    const double du1_j1_q3 = s1 * t006e3f + s_star_2_x * c1;
-    const double ds_star_0_x_q3 = s_star_2_x * t21ef89 + c1 * t006e3f;
-    const double du2_j1_q3 = -ds_star_0_x_q3;
-    const double tbb04d9 = -s4;
-    const double t6a3d46 = t4f190c + t4d3a23 * tbb04d9;
-    const double ds_star_1_x_q4 = c3 * c2 * t6a3d46 + s_star_3_x * t752b98;
-    const double du1_j1_q4 = s1 * ds_star_1_x_q4 + s3 * c1 * t6a3d46;
-    const double ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + s1 * t6a3d46 * tf4b02b;
-    const double du2_j1_q4 = -ds_star_0_x_q4;
-    const double t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
-    const double t5ac7d5 = c4 * t3dedb7;
-    const double ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
-    const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s4 * t3dedb7 * t752b98;
-    const double ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
-    const double du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
-    const double ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
-    const double du2_j1_q5 = -ds_star_0_x_q5;
-    const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-    const double tca9867 = c5 * t91dee3;
-    const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-    const double tb5dda1 = s5 * t91dee3;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-    const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-    const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
-    const double du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
-    const double ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
-    const double du2_j1_q6 = -ds_star_0_x_q6;
     {
-        const double first_u1[7] = {0.0, du1_j1_q2, du1_j1_q3, du1_j1_q4, du1_j1_q5, du1_j1_q6,
-                0.0};
-        const double first_u2[7] = {0.0, du2_j1_q2, du2_j1_q3, du2_j1_q4, du2_j1_q5, du2_j1_q6,
-                0.0};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j1, u2_j1, sqrt(s_star_0_norm2)),
-                first_u1, first_u2, &k1207i_known_gradient[0], theta, gradient);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
+            const double s_star_0_xn = s_star_0_x * s_star_0_inverse;
+            const double s_star_0_yn = u1_j1 * s_star_0_inverse;
+            const double t752b98 = -s2;
+            const double tfe6459 = t4c9bd1 + t7f470e * t752b98;
+            const double du1_j1_q2 = s1 * tfe6459;
+            const double ds_star_0_x_q2 = c1 * tfe6459;
+            const double dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2 - s_star_0_xn * du1_j1_q2;
+            gradient[1] = dtheta_j1_q2;
+            const double t006e3f = c2 * (t635696 * tf4b02b - t367274);
+            const double du1_j1_q3 = s1 * t006e3f + s_star_2_x * c1;
+            const double ds_star_0_x_q3 = s_star_2_x * t21ef89 + c1 * t006e3f;
+            const double dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3 - s_star_0_xn * du1_j1_q3;
+            gradient[2] = dtheta_j1_q3;
+            const double tbb04d9 = -s4;
+            const double t6a3d46 = t4f190c + t4d3a23 * tbb04d9;
+            const double ds_star_1_x_q4 = c3 * c2 * t6a3d46 + s_star_3_x * t752b98;
+            const double du1_j1_q4 = s1 * ds_star_1_x_q4 + s3 * c1 * t6a3d46;
+            const double ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + s1 * t6a3d46 * tf4b02b;
+            const double dtheta_j1_q4 = s_star_0_yn * ds_star_0_x_q4 - s_star_0_xn * du1_j1_q4;
+            gradient[3] = dtheta_j1_q4;
+            const double t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
+            const double t5ac7d5 = c4 * t3dedb7;
+            const double ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
+            const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s4 * t3dedb7 * t752b98;
+            const double ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
+            const double du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
+            const double ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
+            const double dtheta_j1_q5 = s_star_0_yn * ds_star_0_x_q5 - s_star_0_xn * du1_j1_q5;
+            gradient[4] = dtheta_j1_q5;
+            const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+            const double tca9867 = c5 * t91dee3;
+            const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+            const double tb5dda1 = s5 * t91dee3;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+            const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+            const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+            const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
+            const double du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
+            const double ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
+            const double dtheta_j1_q6 = s_star_0_yn * ds_star_0_x_q6 - s_star_0_xn * du1_j1_q6;
+            gradient[5] = dtheta_j1_q6;
+            gradient[0] = -1.0;
+            gradient[6] = 0.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    return states[0];
 }
 
-/* hessian_joint_1. */
-swingarm_swing_state k1207i_hessian_joint_1(const double q[7], double *theta,
+/* hessian_joint_1_into. */
+swingarm_swing_state k1207i_hessian_joint_1_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -375,150 +328,219 @@ swingarm_swing_state k1207i_hessian_joint_1(const double q[7], double *theta,
     const double t8393a8 = s_star_2_z + 0.18824663125;
     const double t378bd9 = t7f470e * c2 + t8393a8 * s2 - 0.3340227;
     const double teea9d4 = t635696 * s3 + tb0de39 * c3 - 0.0035720624999999997;
-    const double u1_j1 = t378bd9 * s1 + teea9d4 * c1;
     const double t21ef89 = -s1;
     const double s_star_0_x = t378bd9 * c1 + teea9d4 * t21ef89;
+    const double u1_j1 = t378bd9 * s1 + teea9d4 * c1;
     const double u2_j1 = -s_star_0_x;
     const double td7d561 = -c2;
     const double s_star_1_y = t7f470e * s2 + t8393a8 * td7d561;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
             + s_star_1_y * s_star_1_y;
-    const double t752b98 = -s2;
-    const double tfe6459 = t8393a8 * c2 + t7f470e * t752b98;
-    const double du1_j1_q2 = s1 * tfe6459;
-    const double t4d5b2f = -c1;
-    const double du2_j1_q2 = tfe6459 * t4d5b2f;
-    const double t923469 = -c3;
-    const double td70c27 = t635696 * tf4b02b + tb0de39 * t923469;
-    const double t9936a7 = c2 * s1;
-    const double du1_j1_q3 = td70c27 * t9936a7 + s_star_2_x * c1;
-    const double tddb974 = c2 * c1;
-    const double ds_star_0_x_q3 = s_star_2_x * t21ef89 + td70c27 * tddb974;
-    const double du2_j1_q3 = -ds_star_0_x_q3;
-    const double tbb04d9 = -s4;
-    const double t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
-    const double t5bdf83 = c3 * c2;
-    const double ds_star_1_x_q4 = t6a3d46 * t5bdf83 + s_star_3_x * t752b98;
-    const double t662bc1 = s3 * c1;
-    const double du1_j1_q4 = s1 * ds_star_1_x_q4 + t6a3d46 * t662bc1;
-    const double t3d5631 = s1 * tf4b02b;
-    const double ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + t6a3d46 * t3d5631;
-    const double du2_j1_q4 = -ds_star_0_x_q4;
-    const double t7fabc3 = -td16f28;
-    const double t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
-    const double t5ac7d5 = c4 * t3dedb7;
-    const double ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
-    const double t5e6182 = s4 * t3dedb7;
-    const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t752b98 * t5e6182;
-    const double ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
-    const double du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
-    const double ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
-    const double du2_j1_q5 = -ds_star_0_x_q5;
-    const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-    const double tca9867 = c5 * t91dee3;
-    const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-    const double tb5dda1 = s5 * t91dee3;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-    const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-    const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
-    const double du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
-    const double ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
-    const double du2_j1_q6 = -ds_star_0_x_q6;
-    const double t6ec664 = t8393a8 * t752b98 + t7f470e * td7d561;
-    const double d2u1_j1_q2_q2 = s1 * t6ec664;
-    const double d2u2_j1_q2_q2 = t6ec664 * t4d5b2f;
-    const double d2u1_j1_q2_q3 = s1 * td70c27 * t752b98;
-    const double t1e682b = c1 * td70c27;
-    const double d2u2_j1_q2_q3 = s2 * t1e682b;
-    const double t306402 = c3 * t6a3d46;
-    const double t5a2f7d = s_star_3_x * td7d561 + t752b98 * t306402;
-    const double d2u1_j1_q2_q4 = s1 * t5a2f7d;
-    const double d2u2_j1_q2_q4 = t5a2f7d * t4d5b2f;
-    const double taa622c = t3dedb7 * tbb04d9;
-    const double t1a2df3 = c2 * taa622c + ds_star_2_x_q5 * t752b98;
-    const double d2u1_j1_q2_q5 = s1 * t1a2df3;
-    const double d2u2_j1_q2_q5 = t1a2df3 * t4d5b2f;
-    const double teccf84 = ds_star_3_y_q6 * td7d561 + ds_star_2_x_q6 * t752b98;
-    const double d2u1_j1_q2_q6 = s1 * teccf84;
-    const double d2u2_j1_q2_q6 = teccf84 * t4d5b2f;
-    const double t12009e = tb0de39 * s3 + t635696 * t923469;
-    const double d2u1_j1_q3_q3 = t12009e * t9936a7 + t1e682b;
-    const double d2s_star_0_x_q3_q3 = td70c27 * t21ef89 + t12009e * tddb974;
-    const double d2u2_j1_q3_q3 = -d2s_star_0_x_q3_q3;
-    const double t2b34cf = t6a3d46 * tf4b02b;
-    const double d2u1_j1_q3_q4 = t9936a7 * t2b34cf + c1 * t306402;
-    const double d2s_star_0_x_q3_q4 = t21ef89 * t306402 + tddb974 * t2b34cf;
-    const double d2u2_j1_q3_q4 = -d2s_star_0_x_q3_q4;
-    const double tc6aad5 = tf4b02b * t5ac7d5 + s_star_4_x * t923469;
-    const double d2u1_j1_q3_q5 = tc6aad5 * t9936a7 + c1 * ds_star_2_x_q5;
-    const double d2s_star_0_x_q3_q5 = ds_star_2_x_q5 * t21ef89 + tc6aad5 * tddb974;
-    const double d2u2_j1_q3_q5 = -d2s_star_0_x_q3_q5;
-    const double t0bc008 = ds_star_3_x_q6 * tf4b02b + tb5dda1 * t923469;
-    const double d2u1_j1_q3_q6 = t0bc008 * t9936a7 + c1 * ds_star_2_x_q6;
-    const double d2s_star_0_x_q3_q6 = ds_star_2_x_q6 * t21ef89 + t0bc008 * tddb974;
-    const double d2u2_j1_q3_q6 = -d2s_star_0_x_q3_q6;
-    const double t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
-    const double d2s_star_1_x_q4_q4 = t900829 * t5bdf83 + t6a3d46 * t752b98;
-    const double d2u1_j1_q4_q4 = s1 * d2s_star_1_x_q4_q4 + t900829 * t662bc1;
-    const double d2s_star_0_x_q4_q4 = c1 * d2s_star_1_x_q4_q4 + t900829 * t3d5631;
-    const double d2u2_j1_q4_q4 = -d2s_star_0_x_q4_q4;
-    const double d2s_star_1_x_q4_q5 = t5bdf83 * taa622c + t752b98 * t5ac7d5;
-    const double d2u1_j1_q4_q5 = s1 * d2s_star_1_x_q4_q5 + c1 * tf4b02b * t5e6182;
-    const double d2s_star_0_x_q4_q5 = c1 * d2s_star_1_x_q4_q5 + s3 * s1 * t5e6182;
-    const double d2u2_j1_q4_q5 = -d2s_star_0_x_q4_q5;
-    const double tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
-    const double d2s_star_1_x_q4_q6 = tcad55a * t5bdf83 + ds_star_3_x_q6 * t752b98;
-    const double d2u1_j1_q4_q6 = s1 * d2s_star_1_x_q4_q6 + tcad55a * t662bc1;
-    const double d2s_star_0_x_q4_q6 = c1 * d2s_star_1_x_q4_q6 + tcad55a * t3d5631;
-    const double d2u2_j1_q4_q6 = -d2s_star_0_x_q4_q6;
-    const double tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
-    const double t563c06 = c4 * tba9275;
-    const double d2s_star_2_x_q5_q5 = c3 * t563c06 + t3dedb7 * tf4b02b;
-    const double d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + s4 * tba9275 * t752b98;
-    const double d2s_star_2_y_q5_q5 = s3 * t563c06 + c3 * t3dedb7;
-    const double d2u1_j1_q5_q5 = s1 * d2s_star_1_x_q5_q5 + c1 * d2s_star_2_y_q5_q5;
-    const double d2s_star_0_x_q5_q5 = c1 * d2s_star_1_x_q5_q5 + d2s_star_2_y_q5_q5 * t21ef89;
-    const double d2u2_j1_q5_q5 = -d2s_star_0_x_q5_q5;
-    const double td42d54 = c4 * tb5dda1;
-    const double d2s_star_2_x_q5_q6 = t923469 * td42d54 + tf4b02b * tca9867;
-    const double d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * tb5dda1;
-    const double d2s_star_2_y_q5_q6 = tf4b02b * td42d54 + c3 * tca9867;
-    const double d2u1_j1_q5_q6 = s1 * d2s_star_1_x_q5_q6 + c1 * d2s_star_2_y_q5_q6;
-    const double d2s_star_0_x_q5_q6 = c1 * d2s_star_1_x_q5_q6 + d2s_star_2_y_q5_q6 * t21ef89;
-    const double d2u2_j1_q5_q6 = -d2s_star_0_x_q5_q6;
-    const double t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-    const double t338472 = c5 * t3d6875;
-    const double d2s_star_3_x_q6_q6 = c4 * t338472 + t91dee3 * tbb04d9;
-    const double td9e4d1 = s5 * t3d6875;
-    const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * td9e4d1;
-    const double d2s_star_3_y_q6_q6 = s4 * t338472 + c4 * t91dee3;
-    const double d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + d2s_star_3_y_q6_q6 * t752b98;
-    const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * td9e4d1;
-    const double d2u1_j1_q6_q6 = s1 * d2s_star_1_x_q6_q6 + c1 * d2s_star_2_y_q6_q6;
-    const double d2s_star_0_x_q6_q6 = c1 * d2s_star_1_x_q6_q6 + d2s_star_2_y_q6_q6 * t21ef89;
-    const double d2u2_j1_q6_q6 = -d2s_star_0_x_q6_q6;
     {
-        const double first_u1[7] = {0.0, du1_j1_q2, du1_j1_q3, du1_j1_q4, du1_j1_q5, du1_j1_q6,
-                0.0};
-        const double first_u2[7] = {0.0, du2_j1_q2, du2_j1_q3, du2_j1_q4, du2_j1_q5, du2_j1_q6,
-                0.0};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j1_q2_q2,
-                d2u1_j1_q2_q3, d2u1_j1_q2_q4, d2u1_j1_q2_q5, d2u1_j1_q2_q6, 0.0, 0.0, 0.0,
-                d2u1_j1_q3_q3, d2u1_j1_q3_q4, d2u1_j1_q3_q5, d2u1_j1_q3_q6, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j1_q4_q4, d2u1_j1_q4_q5, d2u1_j1_q4_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j1_q5_q5, d2u1_j1_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j1_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j1_q2_q2,
-                d2u2_j1_q2_q3, d2u2_j1_q2_q4, d2u2_j1_q2_q5, d2u2_j1_q2_q6, 0.0, 0.0, 0.0,
-                d2u2_j1_q3_q3, d2u2_j1_q3_q4, d2u2_j1_q3_q5, d2u2_j1_q3_q6, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j1_q4_q4, d2u2_j1_q4_q5, d2u2_j1_q4_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j1_q5_q5, d2u2_j1_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j1_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j1, u2_j1, sqrt(s_star_0_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &k1207i_known_gradient[0], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
+            const double s_star_0_xn = s_star_0_x * s_star_0_inverse;
+            const double s_star_0_yn = u1_j1 * s_star_0_inverse;
+            const double t752b98 = -s2;
+            const double tfe6459 = t8393a8 * c2 + t7f470e * t752b98;
+            const double du1_j1_q2 = s1 * tfe6459;
+            const double ds_star_0_x_q2 = c1 * tfe6459;
+            const double dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2 - s_star_0_xn * du1_j1_q2;
+            gradient[1] = dtheta_j1_q2;
+            const double dln_s_star_0_q2 = s_star_0_xn * ds_star_0_x_q2
+                    + s_star_0_yn * du1_j1_q2;
+            const double t923469 = -c3;
+            const double td70c27 = t635696 * tf4b02b + tb0de39 * t923469;
+            const double t9936a7 = c2 * s1;
+            const double du1_j1_q3 = td70c27 * t9936a7 + s_star_2_x * c1;
+            const double tddb974 = c2 * c1;
+            const double ds_star_0_x_q3 = s_star_2_x * t21ef89 + td70c27 * tddb974;
+            const double dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3 - s_star_0_xn * du1_j1_q3;
+            gradient[2] = dtheta_j1_q3;
+            const double dln_s_star_0_q3 = s_star_0_xn * ds_star_0_x_q3
+                    + s_star_0_yn * du1_j1_q3;
+            const double tbb04d9 = -s4;
+            const double t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
+            const double t5bdf83 = c3 * c2;
+            const double ds_star_1_x_q4 = t6a3d46 * t5bdf83 + s_star_3_x * t752b98;
+            const double t662bc1 = s3 * c1;
+            const double du1_j1_q4 = s1 * ds_star_1_x_q4 + t6a3d46 * t662bc1;
+            const double t3d5631 = s1 * tf4b02b;
+            const double ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + t6a3d46 * t3d5631;
+            const double dtheta_j1_q4 = s_star_0_yn * ds_star_0_x_q4 - s_star_0_xn * du1_j1_q4;
+            gradient[3] = dtheta_j1_q4;
+            const double dln_s_star_0_q4 = s_star_0_xn * ds_star_0_x_q4
+                    + s_star_0_yn * du1_j1_q4;
+            const double t7fabc3 = -td16f28;
+            const double t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
+            const double t5ac7d5 = c4 * t3dedb7;
+            const double ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
+            const double t5e6182 = s4 * t3dedb7;
+            const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t752b98 * t5e6182;
+            const double ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
+            const double du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
+            const double ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
+            const double dtheta_j1_q5 = s_star_0_yn * ds_star_0_x_q5 - s_star_0_xn * du1_j1_q5;
+            gradient[4] = dtheta_j1_q5;
+            const double dln_s_star_0_q5 = s_star_0_xn * ds_star_0_x_q5
+                    + s_star_0_yn * du1_j1_q5;
+            const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+            const double tca9867 = c5 * t91dee3;
+            const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+            const double tb5dda1 = s5 * t91dee3;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+            const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+            const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+            const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
+            const double du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
+            const double ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
+            const double dtheta_j1_q6 = s_star_0_yn * ds_star_0_x_q6 - s_star_0_xn * du1_j1_q6;
+            gradient[5] = dtheta_j1_q6;
+            const double dln_s_star_0_q6 = s_star_0_xn * ds_star_0_x_q6
+                    + s_star_0_yn * du1_j1_q6;
+            gradient[0] = -1.0;
+            gradient[6] = 0.0;
+            const double t6ec664 = t8393a8 * t752b98 + t7f470e * td7d561;
+            const double d2u1_j1_q2_q2 = s1 * t6ec664;
+            const double d2s_star_0_x_q2_q2 = c1 * t6ec664;
+            hessian[8] = s_star_0_yn * d2s_star_0_x_q2_q2 - s_star_0_xn * d2u1_j1_q2_q2
+                    - 2.0 * dln_s_star_0_q2 * dtheta_j1_q2;
+            const double d2u1_j1_q2_q3 = s1 * td70c27 * t752b98;
+            const double t1e682b = c1 * td70c27;
+            const double d2s_star_0_x_q2_q3 = t1e682b * t752b98;
+            const double d2theta_j1_q2_q3 = s_star_0_yn * d2s_star_0_x_q2_q3
+                    - s_star_0_xn * d2u1_j1_q2_q3
+                    - (dln_s_star_0_q2 * dtheta_j1_q3 + dtheta_j1_q2 * dln_s_star_0_q3);
+            hessian[9] = d2theta_j1_q2_q3;
+            hessian[15] = d2theta_j1_q2_q3;
+            const double t306402 = c3 * t6a3d46;
+            const double t5a2f7d = s_star_3_x * td7d561 + t752b98 * t306402;
+            const double d2u1_j1_q2_q4 = s1 * t5a2f7d;
+            const double d2s_star_0_x_q2_q4 = c1 * t5a2f7d;
+            const double d2theta_j1_q2_q4 = s_star_0_yn * d2s_star_0_x_q2_q4
+                    - s_star_0_xn * d2u1_j1_q2_q4
+                    - (dln_s_star_0_q2 * dtheta_j1_q4 + dtheta_j1_q2 * dln_s_star_0_q4);
+            hessian[10] = d2theta_j1_q2_q4;
+            hessian[22] = d2theta_j1_q2_q4;
+            const double taa622c = t3dedb7 * tbb04d9;
+            const double t1a2df3 = c2 * taa622c + ds_star_2_x_q5 * t752b98;
+            const double d2u1_j1_q2_q5 = s1 * t1a2df3;
+            const double d2s_star_0_x_q2_q5 = c1 * t1a2df3;
+            const double d2theta_j1_q2_q5 = s_star_0_yn * d2s_star_0_x_q2_q5
+                    - s_star_0_xn * d2u1_j1_q2_q5
+                    - (dln_s_star_0_q2 * dtheta_j1_q5 + dtheta_j1_q2 * dln_s_star_0_q5);
+            hessian[11] = d2theta_j1_q2_q5;
+            hessian[29] = d2theta_j1_q2_q5;
+            const double teccf84 = ds_star_3_y_q6 * td7d561 + ds_star_2_x_q6 * t752b98;
+            const double d2u1_j1_q2_q6 = s1 * teccf84;
+            const double d2s_star_0_x_q2_q6 = c1 * teccf84;
+            const double d2theta_j1_q2_q6 = s_star_0_yn * d2s_star_0_x_q2_q6
+                    - s_star_0_xn * d2u1_j1_q2_q6
+                    - (dln_s_star_0_q2 * dtheta_j1_q6 + dtheta_j1_q2 * dln_s_star_0_q6);
+            hessian[12] = d2theta_j1_q2_q6;
+            hessian[36] = d2theta_j1_q2_q6;
+            const double t12009e = tb0de39 * s3 + t635696 * t923469;
+            const double d2u1_j1_q3_q3 = t12009e * t9936a7 + t1e682b;
+            const double d2s_star_0_x_q3_q3 = td70c27 * t21ef89 + t12009e * tddb974;
+            hessian[16] = s_star_0_yn * d2s_star_0_x_q3_q3 - s_star_0_xn * d2u1_j1_q3_q3
+                    - 2.0 * dln_s_star_0_q3 * dtheta_j1_q3;
+            const double t2b34cf = t6a3d46 * tf4b02b;
+            const double d2u1_j1_q3_q4 = t9936a7 * t2b34cf + c1 * t306402;
+            const double d2s_star_0_x_q3_q4 = t21ef89 * t306402 + tddb974 * t2b34cf;
+            const double d2theta_j1_q3_q4 = s_star_0_yn * d2s_star_0_x_q3_q4
+                    - s_star_0_xn * d2u1_j1_q3_q4
+                    - (dln_s_star_0_q3 * dtheta_j1_q4 + dtheta_j1_q3 * dln_s_star_0_q4);
+            hessian[17] = d2theta_j1_q3_q4;
+            hessian[23] = d2theta_j1_q3_q4;
+            const double tc6aad5 = tf4b02b * t5ac7d5 + s_star_4_x * t923469;
+            const double d2u1_j1_q3_q5 = tc6aad5 * t9936a7 + c1 * ds_star_2_x_q5;
+            const double d2s_star_0_x_q3_q5 = ds_star_2_x_q5 * t21ef89 + tc6aad5 * tddb974;
+            const double d2theta_j1_q3_q5 = s_star_0_yn * d2s_star_0_x_q3_q5
+                    - s_star_0_xn * d2u1_j1_q3_q5
+                    - (dln_s_star_0_q3 * dtheta_j1_q5 + dtheta_j1_q3 * dln_s_star_0_q5);
+            hessian[18] = d2theta_j1_q3_q5;
+            hessian[30] = d2theta_j1_q3_q5;
+            const double t0bc008 = ds_star_3_x_q6 * tf4b02b + tb5dda1 * t923469;
+            const double d2u1_j1_q3_q6 = t0bc008 * t9936a7 + c1 * ds_star_2_x_q6;
+            const double d2s_star_0_x_q3_q6 = ds_star_2_x_q6 * t21ef89 + t0bc008 * tddb974;
+            const double d2theta_j1_q3_q6 = s_star_0_yn * d2s_star_0_x_q3_q6
+                    - s_star_0_xn * d2u1_j1_q3_q6
+                    - (dln_s_star_0_q3 * dtheta_j1_q6 + dtheta_j1_q3 * dln_s_star_0_q6);
+            hessian[19] = d2theta_j1_q3_q6;
+            hessian[37] = d2theta_j1_q3_q6;
+            const double t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
+            const double d2s_star_1_x_q4_q4 = t900829 * t5bdf83 + t6a3d46 * t752b98;
+            const double d2u1_j1_q4_q4 = s1 * d2s_star_1_x_q4_q4 + t900829 * t662bc1;
+            const double d2s_star_0_x_q4_q4 = c1 * d2s_star_1_x_q4_q4 + t900829 * t3d5631;
+            hessian[24] = s_star_0_yn * d2s_star_0_x_q4_q4 - s_star_0_xn * d2u1_j1_q4_q4
+                    - 2.0 * dln_s_star_0_q4 * dtheta_j1_q4;
+            const double d2s_star_1_x_q4_q5 = t5bdf83 * taa622c + t752b98 * t5ac7d5;
+            const double d2u1_j1_q4_q5 = s1 * d2s_star_1_x_q4_q5 + c1 * tf4b02b * t5e6182;
+            const double d2s_star_0_x_q4_q5 = c1 * d2s_star_1_x_q4_q5 + s3 * s1 * t5e6182;
+            const double d2theta_j1_q4_q5 = s_star_0_yn * d2s_star_0_x_q4_q5
+                    - s_star_0_xn * d2u1_j1_q4_q5
+                    - (dln_s_star_0_q4 * dtheta_j1_q5 + dtheta_j1_q4 * dln_s_star_0_q5);
+            hessian[25] = d2theta_j1_q4_q5;
+            hessian[31] = d2theta_j1_q4_q5;
+            const double tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
+            const double d2s_star_1_x_q4_q6 = tcad55a * t5bdf83 + ds_star_3_x_q6 * t752b98;
+            const double d2u1_j1_q4_q6 = s1 * d2s_star_1_x_q4_q6 + tcad55a * t662bc1;
+            const double d2s_star_0_x_q4_q6 = c1 * d2s_star_1_x_q4_q6 + tcad55a * t3d5631;
+            const double d2theta_j1_q4_q6 = s_star_0_yn * d2s_star_0_x_q4_q6
+                    - s_star_0_xn * d2u1_j1_q4_q6
+                    - (dln_s_star_0_q4 * dtheta_j1_q6 + dtheta_j1_q4 * dln_s_star_0_q6);
+            hessian[26] = d2theta_j1_q4_q6;
+            hessian[38] = d2theta_j1_q4_q6;
+            const double tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
+            const double t563c06 = c4 * tba9275;
+            const double d2s_star_2_x_q5_q5 = c3 * t563c06 + t3dedb7 * tf4b02b;
+            const double d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + s4 * tba9275 * t752b98;
+            const double d2s_star_2_y_q5_q5 = s3 * t563c06 + c3 * t3dedb7;
+            const double d2u1_j1_q5_q5 = s1 * d2s_star_1_x_q5_q5 + c1 * d2s_star_2_y_q5_q5;
+            const double d2s_star_0_x_q5_q5 = c1 * d2s_star_1_x_q5_q5
+                    + d2s_star_2_y_q5_q5 * t21ef89;
+            hessian[32] = s_star_0_yn * d2s_star_0_x_q5_q5 - s_star_0_xn * d2u1_j1_q5_q5
+                    - 2.0 * dln_s_star_0_q5 * dtheta_j1_q5;
+            const double td42d54 = c4 * tb5dda1;
+            const double d2s_star_2_x_q5_q6 = t923469 * td42d54 + tf4b02b * tca9867;
+            const double d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * tb5dda1;
+            const double d2s_star_2_y_q5_q6 = tf4b02b * td42d54 + c3 * tca9867;
+            const double d2u1_j1_q5_q6 = s1 * d2s_star_1_x_q5_q6 + c1 * d2s_star_2_y_q5_q6;
+            const double d2s_star_0_x_q5_q6 = c1 * d2s_star_1_x_q5_q6
+                    + d2s_star_2_y_q5_q6 * t21ef89;
+            const double d2theta_j1_q5_q6 = s_star_0_yn * d2s_star_0_x_q5_q6
+                    - s_star_0_xn * d2u1_j1_q5_q6
+                    - (dln_s_star_0_q5 * dtheta_j1_q6 + dtheta_j1_q5 * dln_s_star_0_q6);
+            hessian[33] = d2theta_j1_q5_q6;
+            hessian[39] = d2theta_j1_q5_q6;
+            const double t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
+            const double t338472 = c5 * t3d6875;
+            const double d2s_star_3_x_q6_q6 = c4 * t338472 + t91dee3 * tbb04d9;
+            const double td9e4d1 = s5 * t3d6875;
+            const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * td9e4d1;
+            const double d2s_star_3_y_q6_q6 = s4 * t338472 + c4 * t91dee3;
+            const double d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6
+                    + d2s_star_3_y_q6_q6 * t752b98;
+            const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * td9e4d1;
+            const double d2u1_j1_q6_q6 = s1 * d2s_star_1_x_q6_q6 + c1 * d2s_star_2_y_q6_q6;
+            const double d2s_star_0_x_q6_q6 = c1 * d2s_star_1_x_q6_q6
+                    + d2s_star_2_y_q6_q6 * t21ef89;
+            hessian[40] = s_star_0_yn * d2s_star_0_x_q6_q6 - s_star_0_xn * d2u1_j1_q6_q6
+                    - 2.0 * dln_s_star_0_q6 * dtheta_j1_q6;
+            swingarm_clear(&hessian[0], 8);
+            swingarm_clear(&hessian[13], 2);
+            swingarm_clear(&hessian[20], 2);
+            swingarm_clear(&hessian[27], 2);
+            swingarm_clear(&hessian[34], 2);
+            swingarm_clear(&hessian[41], 8);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    return states[0];
 }
 
 /* terms_joint_2. */
@@ -555,13 +577,15 @@ swingarm_terms k1207i_terms_joint_2(const double q[7])
     return swingarm_terms_of(u1_j2 * 156.8, u2_j2 * 156.8, sqrt(s_star_1_norm2) * 156.8);
 }
 
-/* value_joint_2. */
-swingarm_swing_state k1207i_value_joint_2(const double q[7], double *theta)
+/* value_joint_2_into. */
+swingarm_swing_state k1207i_value_joint_2_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
@@ -590,18 +614,24 @@ swingarm_swing_state k1207i_value_joint_2(const double q[7], double *theta)
     const double s_star_1_z = t635696 * s3 + tb0de39 * c3;
     const double s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
             + s_star_1_z * s_star_1_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* gradient_joint_2. */
-swingarm_swing_state k1207i_gradient_joint_2(const double q[7], double *theta,
+/* gradient_joint_2_into. */
+swingarm_swing_state k1207i_gradient_joint_2_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
@@ -629,59 +659,75 @@ swingarm_swing_state k1207i_gradient_joint_2(const double q[7], double *theta,
     const double t4f190c = t056d04 * c4;
     const double s_star_2_z = -(t4d3a23 * s4 - t4f190c - 0.827751075);
     const double t8393a8 = s_star_2_z + 0.18824663125;
+    const double s_star_1_x = t7f470e * c2 + t8393a8 * s2;
     const double s_star_1_y = t7f470e * s2 - t8393a8 * c2;
     const double u1_j2 = s_star_1_y * c1;
-    const double s_star_1_x = t7f470e * c2 + t8393a8 * s2;
-    const double t4d5b2f = -c1;
-    const double u2_j2 = s_star_1_x * t4d5b2f;
+    const double u2_j2 = -s_star_1_x * c1;
     const double t367274 = tb0de39 * c3;
-    const double td70c27 = t635696 * tf4b02b - t367274;
-    const double d2u2_j1_q2_q3 = s2 * c1 * td70c27;
     const double s_star_1_z = t635696 * s3 + t367274;
     const double s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
             + s_star_1_z * s_star_1_z;
-    const double du2_j2_q3 = c2 * td70c27 * t4d5b2f;
-    const double tbb04d9 = -s4;
-    const double t306402 = c3 * (t4f190c + t4d3a23 * tbb04d9);
-    const double ds_star_1_y_q4 = s_star_3_x * c2 + s2 * t306402;
-    const double du1_j2_q4 = c1 * ds_star_1_y_q4;
-    const double t752b98 = -s2;
-    const double ds_star_1_x_q4 = c2 * t306402 + s_star_3_x * t752b98;
-    const double du2_j2_q4 = ds_star_1_x_q4 * t4d5b2f;
-    const double t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
-    const double ds_star_2_x_q5 = c4 * c3 * t3dedb7 + s_star_4_x * tf4b02b;
-    const double ds_star_1_y_q5 = s4 * c2 * t3dedb7 + s2 * ds_star_2_x_q5;
-    const double du1_j2_q5 = c1 * ds_star_1_y_q5;
-    const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * t3dedb7 * tbb04d9;
-    const double du2_j2_q5 = ds_star_1_x_q5 * t4d5b2f;
-    const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-    const double tca9867 = c5 * t91dee3;
-    const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-    const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t91dee3 * tf4b02b;
-    const double ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
-    const double du1_j2_q6 = c1 * ds_star_1_y_q6;
-    const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
-    const double du2_j2_q6 = ds_star_1_x_q6 * t4d5b2f;
     {
-        const double first_u1[7] = {0.0, 0.0, d2u2_j1_q2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6,
-                0.0};
-        const double first_u2[7] = {0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, 0.0};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)),
-                first_u1, first_u2, &k1207i_known_gradient[7], theta, gradient);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
+                    + s_star_1_y * s_star_1_y);
+            const double s_star_1_xn = s_star_1_x * s_star_1_inverse;
+            const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
+            const double td70c27 = t635696 * tf4b02b - t367274;
+            const double ds_star_1_x_q3 = c2 * td70c27;
+            const double ds_star_1_y_q3 = s2 * td70c27;
+            const double dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+            gradient[2] = dtheta_j2_q3;
+            const double tbb04d9 = -s4;
+            const double t306402 = c3 * (t4f190c + t4d3a23 * tbb04d9);
+            const double t752b98 = -s2;
+            const double ds_star_1_x_q4 = c2 * t306402 + s_star_3_x * t752b98;
+            const double ds_star_1_y_q4 = s_star_3_x * c2 + s2 * t306402;
+            const double dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+            gradient[3] = dtheta_j2_q4;
+            const double t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
+            const double ds_star_2_x_q5 = c4 * c3 * t3dedb7 + s_star_4_x * tf4b02b;
+            const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * t3dedb7 * tbb04d9;
+            const double ds_star_1_y_q5 = s4 * c2 * t3dedb7 + s2 * ds_star_2_x_q5;
+            const double dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+            gradient[4] = dtheta_j2_q5;
+            const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+            const double tca9867 = c5 * t91dee3;
+            const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t91dee3 * tf4b02b;
+            const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+            const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+            const double ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
+            const double dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+            gradient[5] = dtheta_j2_q6;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            gradient[6] = 0.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* hessian_joint_2. */
-swingarm_swing_state k1207i_hessian_joint_2(const double q[7], double *theta,
+/* hessian_joint_2_into. */
+swingarm_swing_state k1207i_hessian_joint_2_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
@@ -708,113 +754,155 @@ swingarm_swing_state k1207i_hessian_joint_2(const double q[7], double *theta,
     const double t2a3c33 = -c4;
     const double s_star_2_z = -(t4d3a23 * s4 + t056d04 * t2a3c33 - 0.827751075);
     const double t8393a8 = s_star_2_z + 0.18824663125;
+    const double s_star_1_x = t7f470e * c2 + t8393a8 * s2;
     const double s_star_1_y = t7f470e * s2 - t8393a8 * c2;
     const double u1_j2 = s_star_1_y * c1;
-    const double s_star_1_x = t7f470e * c2 + t8393a8 * s2;
-    const double t4d5b2f = -c1;
-    const double u2_j2 = s_star_1_x * t4d5b2f;
-    const double t923469 = -c3;
-    const double td70c27 = t635696 * tf4b02b + tb0de39 * t923469;
-    const double tf9c895 = s2 * c1;
-    const double d2u2_j1_q2_q3 = td70c27 * tf9c895;
-    const double tbb04d9 = -s4;
-    const double t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
-    const double tdb09e3 = s3 * t6a3d46;
-    const double d2u2_j2_q3_q4 = c2 * c1 * tdb09e3;
+    const double u2_j2 = -s_star_1_x * c1;
     const double s_star_1_z = t635696 * s3 + tb0de39 * c3;
     const double s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
             + s_star_1_z * s_star_1_z;
-    const double t0eca1d = c2 * t4d5b2f;
-    const double du2_j2_q3 = td70c27 * t0eca1d;
-    const double t3708eb = c3 * s2;
-    const double ds_star_1_y_q4 = s_star_3_x * c2 + t6a3d46 * t3708eb;
-    const double du1_j2_q4 = c1 * ds_star_1_y_q4;
-    const double t5bdf83 = c3 * c2;
-    const double t752b98 = -s2;
-    const double ds_star_1_x_q4 = t6a3d46 * t5bdf83 + s_star_3_x * t752b98;
-    const double du2_j2_q4 = ds_star_1_x_q4 * t4d5b2f;
-    const double t7fabc3 = -td16f28;
-    const double t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
-    const double teca7bd = s4 * c2;
-    const double t5ac7d5 = c4 * t3dedb7;
-    const double ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
-    const double ds_star_1_y_q5 = t3dedb7 * teca7bd + s2 * ds_star_2_x_q5;
-    const double du1_j2_q5 = c1 * ds_star_1_y_q5;
-    const double taa622c = t3dedb7 * tbb04d9;
-    const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * taa622c;
-    const double du2_j2_q5 = ds_star_1_x_q5 * t4d5b2f;
-    const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-    const double tca9867 = c5 * t91dee3;
-    const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-    const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-    const double tb5dda1 = s5 * t91dee3;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-    const double ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
-    const double du1_j2_q6 = c1 * ds_star_1_y_q6;
-    const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
-    const double du2_j2_q6 = ds_star_1_x_q6 * t4d5b2f;
-    const double t12009e = tb0de39 * s3 + t635696 * t923469;
-    const double d2u1_j2_q3_q3 = t12009e * tf9c895;
-    const double d2u2_j2_q3_q3 = t12009e * t0eca1d;
-    const double d2u1_j2_q3_q4 = s2 * t4d5b2f * tdb09e3;
-    const double tc6aad5 = tf4b02b * t5ac7d5 + s_star_4_x * t923469;
-    const double d2u1_j2_q3_q5 = tc6aad5 * tf9c895;
-    const double d2u2_j2_q3_q5 = tc6aad5 * t0eca1d;
-    const double t0bc008 = ds_star_3_x_q6 * tf4b02b + t923469 * tb5dda1;
-    const double d2u1_j2_q3_q6 = t0bc008 * tf9c895;
-    const double d2u2_j2_q3_q6 = t0bc008 * t0eca1d;
-    const double t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
-    const double d2s_star_1_y_q4_q4 = c2 * t6a3d46 + t900829 * t3708eb;
-    const double d2u1_j2_q4_q4 = c1 * d2s_star_1_y_q4_q4;
-    const double d2s_star_1_x_q4_q4 = t900829 * t5bdf83 + t6a3d46 * t752b98;
-    const double d2u2_j2_q4_q4 = d2s_star_1_x_q4_q4 * t4d5b2f;
-    const double d2s_star_1_y_q4_q5 = c2 * t5ac7d5 + t3708eb * taa622c;
-    const double d2u1_j2_q4_q5 = c1 * d2s_star_1_y_q4_q5;
-    const double d2s_star_1_x_q4_q5 = t5bdf83 * taa622c + t752b98 * t5ac7d5;
-    const double d2u2_j2_q4_q5 = d2s_star_1_x_q4_q5 * t4d5b2f;
-    const double tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
-    const double d2s_star_1_y_q4_q6 = c2 * ds_star_3_x_q6 + tcad55a * t3708eb;
-    const double d2u1_j2_q4_q6 = c1 * d2s_star_1_y_q4_q6;
-    const double d2s_star_1_x_q4_q6 = tcad55a * t5bdf83 + ds_star_3_x_q6 * t752b98;
-    const double d2u2_j2_q4_q6 = d2s_star_1_x_q4_q6 * t4d5b2f;
-    const double tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
-    const double d2s_star_2_x_q5_q5 = c4 * c3 * tba9275 + t3dedb7 * tf4b02b;
-    const double d2s_star_1_y_q5_q5 = tba9275 * teca7bd + s2 * d2s_star_2_x_q5_q5;
-    const double d2u1_j2_q5_q5 = c1 * d2s_star_1_y_q5_q5;
-    const double d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + s2 * tba9275 * tbb04d9;
-    const double d2u2_j2_q5_q5 = d2s_star_1_x_q5_q5 * t4d5b2f;
-    const double d2s_star_2_x_q5_q6 = c4 * t923469 * tb5dda1 + tf4b02b * tca9867;
-    const double d2s_star_1_y_q5_q6 = c2 * tbb04d9 * tb5dda1 + s2 * d2s_star_2_x_q5_q6;
-    const double d2u1_j2_q5_q6 = c1 * d2s_star_1_y_q5_q6;
-    const double d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * tb5dda1;
-    const double d2u2_j2_q5_q6 = d2s_star_1_x_q5_q6 * t4d5b2f;
-    const double t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-    const double t338472 = c5 * t3d6875;
-    const double d2s_star_3_y_q6_q6 = s4 * t338472 + c4 * t91dee3;
-    const double d2s_star_3_x_q6_q6 = c4 * t338472 + t91dee3 * tbb04d9;
-    const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + s5 * t3d6875 * tf4b02b;
-    const double d2s_star_1_y_q6_q6 = c2 * d2s_star_3_y_q6_q6 + s2 * d2s_star_2_x_q6_q6;
-    const double d2u1_j2_q6_q6 = c1 * d2s_star_1_y_q6_q6;
-    const double d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + d2s_star_3_y_q6_q6 * t752b98;
-    const double d2u2_j2_q6_q6 = d2s_star_1_x_q6_q6 * t4d5b2f;
     {
-        const double first_u1[7] = {0.0, 0.0, d2u2_j1_q2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6,
-                0.0};
-        const double first_u2[7] = {0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, 0.0};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q3_q3, d2u1_j2_q3_q4, d2u1_j2_q3_q5,
-                d2u1_j2_q3_q6, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q4_q4, d2u1_j2_q4_q5, d2u1_j2_q4_q6,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q5_q5, d2u1_j2_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, d2u1_j2_q6_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q3_q3, d2u2_j2_q3_q4, d2u2_j2_q3_q5,
-                d2u2_j2_q3_q6, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q4_q4, d2u2_j2_q4_q5, d2u2_j2_q4_q6,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q5_q5, d2u2_j2_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, d2u2_j2_q6_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &k1207i_known_gradient[7], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
+                    + s_star_1_y * s_star_1_y);
+            const double s_star_1_xn = s_star_1_x * s_star_1_inverse;
+            const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
+            const double t923469 = -c3;
+            const double td70c27 = t635696 * tf4b02b + tb0de39 * t923469;
+            const double ds_star_1_x_q3 = c2 * td70c27;
+            const double ds_star_1_y_q3 = s2 * td70c27;
+            const double dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+            gradient[2] = dtheta_j2_q3;
+            const double dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+            const double tbb04d9 = -s4;
+            const double t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
+            const double t5bdf83 = c3 * c2;
+            const double t752b98 = -s2;
+            const double ds_star_1_x_q4 = t6a3d46 * t5bdf83 + s_star_3_x * t752b98;
+            const double t3708eb = c3 * s2;
+            const double ds_star_1_y_q4 = s_star_3_x * c2 + t6a3d46 * t3708eb;
+            const double dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+            gradient[3] = dtheta_j2_q4;
+            const double dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+            const double t7fabc3 = -td16f28;
+            const double t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
+            const double t5ac7d5 = c4 * t3dedb7;
+            const double ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
+            const double taa622c = t3dedb7 * tbb04d9;
+            const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * taa622c;
+            const double teca7bd = s4 * c2;
+            const double ds_star_1_y_q5 = t3dedb7 * teca7bd + s2 * ds_star_2_x_q5;
+            const double dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+            gradient[4] = dtheta_j2_q5;
+            const double dln_s_star_1_q5 = s_star_1_xn * ds_star_1_x_q5
+                    + s_star_1_yn * ds_star_1_y_q5;
+            const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+            const double tca9867 = c5 * t91dee3;
+            const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+            const double tb5dda1 = s5 * t91dee3;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+            const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+            const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+            const double ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
+            const double dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+            gradient[5] = dtheta_j2_q6;
+            const double dln_s_star_1_q6 = s_star_1_xn * ds_star_1_x_q6
+                    + s_star_1_yn * ds_star_1_y_q6;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            gradient[6] = 0.0;
+            const double t12009e = tb0de39 * s3 + t635696 * t923469;
+            const double d2s_star_1_x_q3_q3 = c2 * t12009e;
+            const double d2s_star_1_y_q3_q3 = s2 * t12009e;
+            hessian[16] = s_star_1_yn * d2s_star_1_x_q3_q3 - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+            const double t93f468 = c2 * t6a3d46;
+            const double d2s_star_1_x_q3_q4 = t93f468 * tf4b02b;
+            const double d2s_star_1_y_q3_q4 = s2 * t6a3d46 * tf4b02b;
+            const double d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+            hessian[17] = d2theta_j2_q3_q4;
+            hessian[23] = d2theta_j2_q3_q4;
+            const double tc6aad5 = tf4b02b * t5ac7d5 + s_star_4_x * t923469;
+            const double d2s_star_1_x_q3_q5 = c2 * tc6aad5;
+            const double d2s_star_1_y_q3_q5 = s2 * tc6aad5;
+            const double d2theta_j2_q3_q5 = s_star_1_yn * d2s_star_1_x_q3_q5
+                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+            hessian[18] = d2theta_j2_q3_q5;
+            hessian[30] = d2theta_j2_q3_q5;
+            const double t0bc008 = ds_star_3_x_q6 * tf4b02b + t923469 * tb5dda1;
+            const double d2s_star_1_x_q3_q6 = c2 * t0bc008;
+            const double d2s_star_1_y_q3_q6 = s2 * t0bc008;
+            const double d2theta_j2_q3_q6 = s_star_1_yn * d2s_star_1_x_q3_q6
+                    - s_star_1_xn * d2s_star_1_y_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+            hessian[19] = d2theta_j2_q3_q6;
+            hessian[37] = d2theta_j2_q3_q6;
+            const double t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
+            const double d2s_star_1_x_q4_q4 = t900829 * t5bdf83 + t6a3d46 * t752b98;
+            const double d2s_star_1_y_q4_q4 = t93f468 + t900829 * t3708eb;
+            hessian[24] = s_star_1_yn * d2s_star_1_x_q4_q4 - s_star_1_xn * d2s_star_1_y_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+            const double d2s_star_1_x_q4_q5 = t5bdf83 * taa622c + t752b98 * t5ac7d5;
+            const double d2s_star_1_y_q4_q5 = c2 * t5ac7d5 + t3708eb * taa622c;
+            const double d2theta_j2_q4_q5 = s_star_1_yn * d2s_star_1_x_q4_q5
+                    - s_star_1_xn * d2s_star_1_y_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+            hessian[25] = d2theta_j2_q4_q5;
+            hessian[31] = d2theta_j2_q4_q5;
+            const double tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
+            const double d2s_star_1_x_q4_q6 = tcad55a * t5bdf83 + ds_star_3_x_q6 * t752b98;
+            const double d2s_star_1_y_q4_q6 = c2 * ds_star_3_x_q6 + tcad55a * t3708eb;
+            const double d2theta_j2_q4_q6 = s_star_1_yn * d2s_star_1_x_q4_q6
+                    - s_star_1_xn * d2s_star_1_y_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+            hessian[26] = d2theta_j2_q4_q6;
+            hessian[38] = d2theta_j2_q4_q6;
+            const double tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
+            const double d2s_star_2_x_q5_q5 = c4 * c3 * tba9275 + t3dedb7 * tf4b02b;
+            const double d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + s2 * tba9275 * tbb04d9;
+            const double d2s_star_1_y_q5_q5 = tba9275 * teca7bd + s2 * d2s_star_2_x_q5_q5;
+            hessian[32] = s_star_1_yn * d2s_star_1_x_q5_q5 - s_star_1_xn * d2s_star_1_y_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+            const double d2s_star_2_x_q5_q6 = c4 * t923469 * tb5dda1 + tf4b02b * tca9867;
+            const double d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * tb5dda1;
+            const double d2s_star_1_y_q5_q6 = c2 * tbb04d9 * tb5dda1 + s2 * d2s_star_2_x_q5_q6;
+            const double d2theta_j2_q5_q6 = s_star_1_yn * d2s_star_1_x_q5_q6
+                    - s_star_1_xn * d2s_star_1_y_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+            hessian[33] = d2theta_j2_q5_q6;
+            hessian[39] = d2theta_j2_q5_q6;
+            const double t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
+            const double t338472 = c5 * t3d6875;
+            const double d2s_star_3_x_q6_q6 = c4 * t338472 + t91dee3 * tbb04d9;
+            const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + s5 * t3d6875 * tf4b02b;
+            const double d2s_star_3_y_q6_q6 = s4 * t338472 + c4 * t91dee3;
+            const double d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6
+                    + d2s_star_3_y_q6_q6 * t752b98;
+            const double d2s_star_1_y_q6_q6 = c2 * d2s_star_3_y_q6_q6 + s2 * d2s_star_2_x_q6_q6;
+            hessian[40] = s_star_1_yn * d2s_star_1_x_q6_q6 - s_star_1_xn * d2s_star_1_y_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+            swingarm_clear(&hessian[0], 16);
+            swingarm_clear(&hessian[20], 3);
+            swingarm_clear(&hessian[27], 3);
+            swingarm_clear(&hessian[34], 3);
+            swingarm_clear(&hessian[41], 8);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
 /* terms_joint_3. */
@@ -850,13 +938,15 @@ swingarm_terms k1207i_terms_joint_3(const double q[7])
     return swingarm_terms_of(u1_j3 * 156.8, u2_j3 * 156.8, sqrt(s_star_2_norm2) * 156.8);
 }
 
-/* value_joint_3. */
-swingarm_swing_state k1207i_value_joint_3(const double q[7], double *theta)
+/* value_joint_3_into. */
+swingarm_swing_state k1207i_value_joint_3_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double c2 = cos(q[1]);
@@ -884,18 +974,24 @@ swingarm_swing_state k1207i_value_joint_3(const double q[7], double *theta)
     const double t846e1a = t4d3a23 * s4 - t056d04 * c4 - 0.827751075;
     const double s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
             + t846e1a * t846e1a;
-    return swingarm_from_terms(swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
-/* gradient_joint_3. */
-swingarm_swing_state k1207i_gradient_joint_3(const double q[7], double *theta,
+/* gradient_joint_3_into. */
+swingarm_swing_state k1207i_gradient_joint_3_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -918,63 +1014,78 @@ swingarm_swing_state k1207i_gradient_joint_3(const double q[7], double *theta,
     const double t635696 = t4d3a23 * c4 + t056d04 * s4 - 0.129899775;
     const double t200e0a = td16f28 * s5;
     const double tb0de39 = t200e0a + 0.0036004499999999994 * c5 + 0.0044452;
-    const double s_star_1_z = t635696 * s3 + tb0de39 * c3;
-    const double tddb974 = c2 * c1;
     const double tf4b02b = -s3;
     const double s_star_2_x = t635696 * c3 + tb0de39 * tf4b02b;
-    const double u1_j3 = s_star_1_z * tddb974 + s_star_2_x * s1;
-    const double d2u2_j3_q2_q2 = s_star_2_x * tddb974;
-    const double t21ef89 = -s1;
-    const double u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * t21ef89);
+    const double s_star_1_z = t635696 * s3 + tb0de39 * c3;
+    const double g_1_z = -s1;
+    const double g_2_x = c2 * c1;
+    const double u1_j3 = s_star_1_z * g_2_x + s_star_2_x * s1;
+    const double d2u2_j3_q2_q2 = s_star_2_x * g_2_x;
+    const double u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
     const double t4f190c = t056d04 * c4;
     const double t846e1a = t4d3a23 * s4 - t4f190c - 0.827751075;
     const double s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
             + t846e1a * t846e1a;
-    const double tc8e269 = s_star_2_x * c1;
-    const double du1_j3_q1 = tc8e269 + c2 * s_star_1_z * t21ef89;
-    const double t9f29e4 = -s_star_1_z;
-    const double du2_j3_q1 = -(s_star_2_x * c2 * t21ef89 + c1 * t9f29e4);
-    const double du1_j3_q2 = s2 * c1 * t9f29e4;
-    const double du2_j3_q2 = s2 * tc8e269;
-    const double tbb04d9 = -s4;
-    const double t6a3d46 = t4f190c + t4d3a23 * tbb04d9;
-    const double t306402 = c3 * t6a3d46;
-    const double tdb09e3 = s3 * t6a3d46;
-    const double d2u2_j2_q3_q4 = tddb974 * tdb09e3;
-    const double du1_j3_q4 = s1 * t306402 + d2u2_j2_q3_q4;
-    const double du2_j3_q4 = -(t21ef89 * tdb09e3 + tddb974 * t306402);
-    const double t5ac7d5 = c4 * (-t200e0a - 0.0036004499999999994 * c5);
-    const double ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
-    const double ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
-    const double du1_j3_q5 = s1 * ds_star_2_x_q5 + ds_star_2_y_q5 * tddb974;
-    const double du2_j3_q5 = -(ds_star_2_y_q5 * t21ef89 + ds_star_2_x_q5 * tddb974);
-    const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-    const double ds_star_3_x_q6 = c5 * c4 * t91dee3 + s_star_5_x * tbb04d9;
-    const double tb5dda1 = s5 * t91dee3;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
-    const double du1_j3_q6 = s1 * ds_star_2_x_q6 + ds_star_2_y_q6 * tddb974;
-    const double du2_j3_q6 = -(ds_star_2_y_q6 * t21ef89 + ds_star_2_x_q6 * tddb974);
     {
-        const double first_u1[7] = {du1_j3_q1, du1_j3_q2, 0.0, du1_j3_q4, du1_j3_q5, du1_j3_q6,
-                0.0};
-        const double first_u2[7] = {du2_j3_q1, du2_j3_q2, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6,
-                0.0};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)),
-                first_u1, first_u2, &k1207i_known_gradient[14], theta, gradient);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
+            const double g_2_xn = g_2_x * g_2_inverse;
+            const double g_2_yn = g_1_z * g_2_inverse;
+            const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
+                    + s_star_1_z * s_star_1_z);
+            const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
+            const double s_star_2_yn = s_star_1_z * s_star_2_inverse;
+            const double dg_2_y_q1 = -c1;
+            const double dg_2_x_q1 = c2 * g_1_z;
+            const double dtheta_j3_q1 = g_2_xn * dg_2_y_q1 - g_2_yn * dg_2_x_q1;
+            gradient[0] = dtheta_j3_q1;
+            const double g_3_y = s2 * dg_2_y_q1;
+            const double dtheta_j3_q2 = -g_2_yn * g_3_y;
+            gradient[1] = dtheta_j3_q2;
+            const double tbb04d9 = -s4;
+            const double t6a3d46 = t4f190c + t4d3a23 * tbb04d9;
+            const double ds_star_2_x_q4 = c3 * t6a3d46;
+            const double ds_star_2_y_q4 = s3 * t6a3d46;
+            const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+            gradient[3] = dtheta_j3_q4;
+            const double t5ac7d5 = c4 * (-t200e0a - 0.0036004499999999994 * c5);
+            const double ds_star_2_x_q5 = c3 * t5ac7d5 + s_star_4_x * tf4b02b;
+            const double ds_star_2_y_q5 = s3 * t5ac7d5 + s_star_4_x * c3;
+            const double dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+            gradient[4] = dtheta_j3_q5;
+            const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+            const double ds_star_3_x_q6 = c5 * c4 * t91dee3 + s_star_5_x * tbb04d9;
+            const double tb5dda1 = s5 * t91dee3;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+            const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
+            const double dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+            gradient[5] = dtheta_j3_q6;
+            gradient[2] = -1.0;
+            gradient[6] = 0.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
-/* hessian_joint_3. */
-swingarm_swing_state k1207i_hessian_joint_3(const double q[7], double *theta,
+/* hessian_joint_3_into. */
+swingarm_swing_state k1207i_hessian_joint_3_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -998,117 +1109,127 @@ swingarm_swing_state k1207i_hessian_joint_3(const double q[7], double *theta,
     const double tb0de39 = td16f28 * s5 + 0.0036004499999999994 * c5 + 0.0044452;
     const double tf4b02b = -s3;
     const double s_star_2_x = t635696 * c3 + tb0de39 * tf4b02b;
-    const double tddb974 = c2 * c1;
-    const double d2u2_j3_q2_q2 = s_star_2_x * tddb974;
     const double s_star_1_z = t635696 * s3 + tb0de39 * c3;
-    const double u1_j3 = s_star_1_z * tddb974 + s_star_2_x * s1;
-    const double t21ef89 = -s1;
-    const double u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * t21ef89);
-    const double t6ee86b = c2 * t21ef89;
-    const double tbb04d9 = -s4;
-    const double t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
-    const double tdb09e3 = s3 * t6a3d46;
-    const double t306402 = c3 * t6a3d46;
-    const double d2u1_j1_q3_q4 = t6ee86b * tdb09e3 + c1 * t306402;
-    const double tf9c895 = s2 * c1;
-    const double t2b34cf = t6a3d46 * tf4b02b;
-    const double d2u1_j2_q3_q4 = tf9c895 * t2b34cf;
+    const double g_1_z = -s1;
+    const double g_2_x = c2 * c1;
+    const double u1_j3 = s_star_1_z * g_2_x + s_star_2_x * s1;
+    const double d2u2_j3_q2_q2 = s_star_2_x * g_2_x;
+    const double u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
     const double t2a3c33 = -c4;
     const double t846e1a = t4d3a23 * s4 + t056d04 * t2a3c33 - 0.827751075;
     const double s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
             + t846e1a * t846e1a;
-    const double du1_j3_q1 = s_star_2_x * c1 + s_star_1_z * t6ee86b;
-    const double t9f29e4 = -s_star_1_z;
-    const double du2_j3_q1 = -(s_star_2_x * t6ee86b + c1 * t9f29e4);
-    const double du1_j3_q2 = tf9c895 * t9f29e4;
-    const double du2_j3_q2 = s_star_2_x * tf9c895;
-    const double d2u2_j2_q3_q4 = tddb974 * tdb09e3;
-    const double du1_j3_q4 = s1 * t306402 + d2u2_j2_q3_q4;
-    const double du2_j3_q4 = -(t21ef89 * tdb09e3 + tddb974 * t306402);
-    const double t7fabc3 = -td16f28;
-    const double t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
-    const double t9f6f8a = c3 * t3dedb7;
-    const double ds_star_2_x_q5 = c4 * t9f6f8a + s_star_4_x * tf4b02b;
-    const double t692ceb = c4 * s3;
-    const double ds_star_2_y_q5 = t3dedb7 * t692ceb + s_star_4_x * c3;
-    const double du1_j3_q5 = s1 * ds_star_2_x_q5 + ds_star_2_y_q5 * tddb974;
-    const double du2_j3_q5 = -(ds_star_2_y_q5 * t21ef89 + ds_star_2_x_q5 * tddb974);
-    const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-    const double tca9867 = c5 * t91dee3;
-    const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
-    const double tb5dda1 = s5 * t91dee3;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
-    const double du1_j3_q6 = s1 * ds_star_2_x_q6 + ds_star_2_y_q6 * tddb974;
-    const double du2_j3_q6 = -(ds_star_2_y_q6 * t21ef89 + ds_star_2_x_q6 * tddb974);
-    const double d2u1_j3_q2_q2 = tddb974 * t9f29e4;
-    const double d2u1_j3_q1_q1 = s_star_2_x * t21ef89 + d2u1_j3_q2_q2;
-    const double t2ba5dd = s_star_1_z * s1;
-    const double d2u2_j3_q1_q1 = -(t2ba5dd - s_star_2_x * tddb974);
-    const double d2u1_j3_q1_q2 = s2 * t2ba5dd;
-    const double d2u2_j3_q1_q2 = s2 * s_star_2_x * t21ef89;
-    const double d2u2_j3_q1_q4 = -(t6ee86b * t306402 + c1 * t2b34cf);
-    const double d2u1_j3_q1_q5 = c1 * ds_star_2_x_q5 + ds_star_2_y_q5 * t6ee86b;
-    const double t4d5b2f = -c1;
-    const double d2u2_j3_q1_q5 = -(ds_star_2_x_q5 * t6ee86b + ds_star_2_y_q5 * t4d5b2f);
-    const double d2u1_j3_q1_q6 = c1 * ds_star_2_x_q6 + ds_star_2_y_q6 * t6ee86b;
-    const double d2u2_j3_q1_q6 = -(ds_star_2_x_q6 * t6ee86b + ds_star_2_y_q6 * t4d5b2f);
-    const double d2u2_j3_q2_q4 = tf9c895 * t306402;
-    const double tb33f5e = -tf9c895;
-    const double d2u1_j3_q2_q5 = ds_star_2_y_q5 * tb33f5e;
-    const double d2u2_j3_q2_q5 = ds_star_2_x_q5 * tf9c895;
-    const double d2u1_j3_q2_q6 = ds_star_2_y_q6 * tb33f5e;
-    const double d2u2_j3_q2_q6 = ds_star_2_x_q6 * tf9c895;
-    const double t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
-    const double t668ee7 = c3 * s1;
-    const double t2394fc = s3 * t900829;
-    const double d2u1_j3_q4_q4 = t900829 * t668ee7 + tddb974 * t2394fc;
-    const double t72272f = c3 * tddb974;
-    const double d2u2_j3_q4_q4 = -(t21ef89 * t2394fc + t900829 * t72272f);
-    const double t5e6182 = s4 * t3dedb7;
-    const double d2u1_j3_q4_q5 = s4 * t9f6f8a * t21ef89 + tddb974 * tf4b02b * t5e6182;
-    const double d2u2_j3_q4_q5 = -(s3 * s1 * t5e6182 + t9f6f8a * tddb974 * tbb04d9);
-    const double tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
-    const double t7a128d = s3 * tcad55a;
-    const double d2u1_j3_q4_q6 = tcad55a * t668ee7 + tddb974 * t7a128d;
-    const double d2u2_j3_q4_q6 = -(t21ef89 * t7a128d + tcad55a * t72272f);
-    const double tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
-    const double d2s_star_2_x_q5_q5 = c4 * c3 * tba9275 + t3dedb7 * tf4b02b;
-    const double d2s_star_2_y_q5_q5 = tba9275 * t692ceb + t9f6f8a;
-    const double d2u1_j3_q5_q5 = s1 * d2s_star_2_x_q5_q5 + d2s_star_2_y_q5_q5 * tddb974;
-    const double d2u2_j3_q5_q5 = -(d2s_star_2_y_q5_q5 * t21ef89 + d2s_star_2_x_q5_q5 * tddb974);
-    const double d2s_star_2_x_q5_q6 = t2a3c33 * c3 * tb5dda1 + tf4b02b * tca9867;
-    const double d2s_star_2_y_q5_q6 = c4 * tf4b02b * tb5dda1 + c3 * tca9867;
-    const double d2u1_j3_q5_q6 = s1 * d2s_star_2_x_q5_q6 + d2s_star_2_y_q5_q6 * tddb974;
-    const double d2u2_j3_q5_q6 = -(d2s_star_2_y_q5_q6 * t21ef89 + d2s_star_2_x_q5_q6 * tddb974);
-    const double t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-    const double d2s_star_3_x_q6_q6 = c5 * c4 * t3d6875 + t91dee3 * tbb04d9;
-    const double td9e4d1 = s5 * t3d6875;
-    const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * td9e4d1;
-    const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * td9e4d1;
-    const double d2u1_j3_q6_q6 = s1 * d2s_star_2_x_q6_q6 + d2s_star_2_y_q6_q6 * tddb974;
-    const double d2u2_j3_q6_q6 = -(d2s_star_2_y_q6_q6 * t21ef89 + d2s_star_2_x_q6_q6 * tddb974);
     {
-        const double first_u1[7] = {du1_j3_q1, du1_j3_q2, 0.0, du1_j3_q4, du1_j3_q5, du1_j3_q6,
-                0.0};
-        const double first_u2[7] = {du2_j3_q1, du2_j3_q2, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6,
-                0.0};
-        const double second_u1[49] = {d2u1_j3_q1_q1, d2u1_j3_q1_q2, 0.0, d2u1_j1_q3_q4,
-                d2u1_j3_q1_q5, d2u1_j3_q1_q6, 0.0, 0.0, d2u1_j3_q2_q2, 0.0, d2u1_j2_q3_q4,
-                d2u1_j3_q2_q5, d2u1_j3_q2_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, d2u1_j3_q4_q4, d2u1_j3_q4_q5, d2u1_j3_q4_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j3_q5_q5, d2u1_j3_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[49] = {d2u2_j3_q1_q1, d2u2_j3_q1_q2, 0.0, d2u2_j3_q1_q4,
-                d2u2_j3_q1_q5, d2u2_j3_q1_q6, 0.0, 0.0, d2u2_j3_q2_q2, 0.0, d2u2_j3_q2_q4,
-                d2u2_j3_q2_q5, d2u2_j3_q2_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, d2u2_j3_q4_q4, d2u2_j3_q4_q5, d2u2_j3_q4_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j3_q5_q5, d2u2_j3_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &k1207i_known_gradient[14], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
+            const double g_2_xn = g_2_x * g_2_inverse;
+            const double g_2_yn = g_1_z * g_2_inverse;
+            const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
+                    + s_star_1_z * s_star_1_z);
+            const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
+            const double s_star_2_yn = s_star_1_z * s_star_2_inverse;
+            const double dg_2_y_q1 = -c1;
+            const double dg_2_x_q1 = c2 * g_1_z;
+            const double dtheta_j3_q1 = g_2_xn * dg_2_y_q1 - g_2_yn * dg_2_x_q1;
+            gradient[0] = dtheta_j3_q1;
+            const double dln_g_2_q1 = g_2_xn * dg_2_x_q1 + g_2_yn * dg_2_y_q1;
+            const double g_3_y = s2 * dg_2_y_q1;
+            const double dtheta_j3_q2 = -g_2_yn * g_3_y;
+            gradient[1] = dtheta_j3_q2;
+            const double dln_g_2_q2 = g_2_xn * g_3_y;
+            const double tbb04d9 = -s4;
+            const double t6a3d46 = t056d04 * c4 + t4d3a23 * tbb04d9;
+            const double ds_star_2_x_q4 = c3 * t6a3d46;
+            const double ds_star_2_y_q4 = s3 * t6a3d46;
+            const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+            gradient[3] = dtheta_j3_q4;
+            const double dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+            const double t7fabc3 = -td16f28;
+            const double t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
+            const double t9f6f8a = c3 * t3dedb7;
+            const double ds_star_2_x_q5 = c4 * t9f6f8a + s_star_4_x * tf4b02b;
+            const double t692ceb = c4 * s3;
+            const double ds_star_2_y_q5 = t3dedb7 * t692ceb + s_star_4_x * c3;
+            const double dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+            gradient[4] = dtheta_j3_q5;
+            const double dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+            const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+            const double tca9867 = c5 * t91dee3;
+            const double ds_star_3_x_q6 = c4 * tca9867 + s_star_5_x * tbb04d9;
+            const double tb5dda1 = s5 * t91dee3;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * tb5dda1;
+            const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tb5dda1;
+            const double dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+            gradient[5] = dtheta_j3_q6;
+            const double dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+            gradient[2] = -1.0;
+            gradient[6] = 0.0;
+            const double d2g_2_x_q1_q1 = -g_2_x;
+            hessian[0] = g_2_xn * s1 - g_2_yn * d2g_2_x_q1_q1 - 2.0 * dln_g_2_q1 * dtheta_j3_q1;
+            const double d2g_2_x_q1_q2 = s2 * s1;
+            const double d2theta_j3_q1_q2 = -g_2_yn * d2g_2_x_q1_q2
+                    - (dln_g_2_q1 * dtheta_j3_q2 + dtheta_j3_q1 * dln_g_2_q2);
+            hessian[1] = d2theta_j3_q1_q2;
+            hessian[7] = d2theta_j3_q1_q2;
+            hessian[8] = -g_2_yn * d2g_2_x_q1_q1 - 2.0 * dln_g_2_q2 * dtheta_j3_q2;
+            const double t900829 = t056d04 * tbb04d9 + t4d3a23 * t2a3c33;
+            const double d2s_star_2_x_q4_q4 = c3 * t900829;
+            const double d2s_star_2_y_q4_q4 = s3 * t900829;
+            hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4 - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+            const double d2s_star_2_x_q4_q5 = t9f6f8a * tbb04d9;
+            const double d2s_star_2_y_q4_q5 = s4 * t3dedb7 * tf4b02b;
+            const double d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+            hessian[25] = d2theta_j3_q4_q5;
+            hessian[31] = d2theta_j3_q4_q5;
+            const double tcad55a = s_star_5_x * t2a3c33 + tbb04d9 * tca9867;
+            const double d2s_star_2_x_q4_q6 = c3 * tcad55a;
+            const double d2s_star_2_y_q4_q6 = s3 * tcad55a;
+            const double d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+            hessian[26] = d2theta_j3_q4_q6;
+            hessian[38] = d2theta_j3_q4_q6;
+            const double tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
+            const double d2s_star_2_x_q5_q5 = c4 * c3 * tba9275 + t3dedb7 * tf4b02b;
+            const double d2s_star_2_y_q5_q5 = tba9275 * t692ceb + t9f6f8a;
+            hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5 - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+            const double d2s_star_2_x_q5_q6 = t2a3c33 * c3 * tb5dda1 + tf4b02b * tca9867;
+            const double d2s_star_2_y_q5_q6 = c4 * tf4b02b * tb5dda1 + c3 * tca9867;
+            const double d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+            hessian[33] = d2theta_j3_q5_q6;
+            hessian[39] = d2theta_j3_q5_q6;
+            const double t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
+            const double d2s_star_3_x_q6_q6 = c5 * c4 * t3d6875 + t91dee3 * tbb04d9;
+            const double td9e4d1 = s5 * t3d6875;
+            const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * td9e4d1;
+            const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * td9e4d1;
+            hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6 - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+            swingarm_clear(&hessian[2], 5);
+            swingarm_clear(&hessian[9], 15);
+            swingarm_clear(&hessian[27], 4);
+            swingarm_clear(&hessian[34], 4);
+            swingarm_clear(&hessian[41], 8);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
 /* terms_joint_4. */
@@ -1143,13 +1264,15 @@ swingarm_terms k1207i_terms_joint_4(const double q[7])
     return swingarm_terms_of(u1_j4 * 156.8, u2_j4 * 156.8, sqrt(s_star_3_norm2) * 156.8);
 }
 
-/* value_joint_4. */
-swingarm_swing_state k1207i_value_joint_4(const double q[7], double *theta)
+/* value_joint_4_into. */
+swingarm_swing_state k1207i_value_joint_4_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -1176,18 +1299,24 @@ swingarm_swing_state k1207i_value_joint_4(const double q[7], double *theta)
     const double s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
-/* gradient_joint_4. */
-swingarm_swing_state k1207i_gradient_joint_4(const double q[7], double *theta,
+/* gradient_joint_4_into. */
+swingarm_swing_state k1207i_gradient_joint_4_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -1206,58 +1335,75 @@ swingarm_swing_state k1207i_gradient_joint_4(const double q[7], double *theta,
     const double s_star_4_z = -(0.0099952875 * s6 - 0.021345556249999998 * c6
             - 0.24717851249999997);
     const double t056d04 = s_star_4_z + 0.11794;
+    const double s_star_3_x = t4d3a23 * c4 + t056d04 * s4;
     const double s_star_3_y = t4d3a23 * s4 - t056d04 * c4;
+    const double t4d5b2f = -c1;
     const double t5bdf83 = c3 * c2;
     const double t21ef89 = -s1;
     const double g_3_x = c1 * t5bdf83 + s3 * t21ef89;
-    const double s_star_3_x = t4d3a23 * c4 + t056d04 * s4;
-    const double tf9c895 = s2 * c1;
-    const double u1_j4 = s_star_3_y * g_3_x + s_star_3_x * tf9c895;
-    const double t4d5b2f = -c1;
+    const double u1_j4 = s_star_3_y * g_3_x + s_star_3_x * s2 * c1;
     const double tb33f5e = s2 * t4d5b2f;
     const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * tb33f5e);
     const double t200e0a = td16f28 * s5;
     const double s_star_3_z = t200e0a + 0.0036004499999999994 * c5;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-    const double dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
-    const double du1_j4_q1 = s_star_3_y * dg_3_x_q1 + s_star_3_x * s2 * t21ef89;
-    const double du2_j4_q1 = -(s_star_3_x * dg_3_x_q1 + s_star_3_y * s2 * s1);
-    const double du1_j4_q2 = c3 * s_star_3_y * tb33f5e + s_star_3_x * c2 * c1;
-    const double du2_j4_q2 = -(s_star_3_x * c3 * tb33f5e + s_star_3_y * c2 * t4d5b2f);
-    const double g_3_z = c2 * s3 * t4d5b2f + c3 * t21ef89;
-    const double du1_j4_q3 = s_star_3_y * g_3_z;
-    const double du2_j4_q3 = -s_star_3_x * g_3_z;
-    const double t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
-    const double t5e6182 = s4 * t3dedb7;
-    const double t5ac7d5 = c4 * t3dedb7;
-    const double du1_j4_q5 = g_3_x * t5e6182 + tf9c895 * t5ac7d5;
-    const double du2_j4_q5 = -(g_3_x * t5ac7d5 + tb33f5e * t5e6182);
-    const double tca9867 = c5 * (0.021345556249999998 * c6 - 0.0099952875 * s6);
-    const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
-    const double ds_star_3_x_q6 = c4 * tca9867 - s_star_5_x * s4;
-    const double du1_j4_q6 = g_3_x * ds_star_3_y_q6 + ds_star_3_x_q6 * tf9c895;
-    const double du2_j4_q6 = -(g_3_x * ds_star_3_x_q6 + ds_star_3_y_q6 * tb33f5e);
     {
-        const double first_u1[7] = {du1_j4_q1, du1_j4_q2, du1_j4_q3, 0.0, du1_j4_q5, du1_j4_q6,
-                0.0};
-        const double first_u2[7] = {du2_j4_q1, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6,
-                0.0};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)),
-                first_u1, first_u2, &k1207i_known_gradient[21], theta, gradient);
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_3_y = s2 * t4d5b2f;
+            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+            const double g_3_xn = g_3_x * g_3_inverse;
+            const double g_3_yn = g_3_y * g_3_inverse;
+            const double s_star_3_inverse = 1.0 / (s_star_3_x * s_star_3_x
+                    + s_star_3_y * s_star_3_y);
+            const double s_star_3_xn = s_star_3_x * s_star_3_inverse;
+            const double s_star_3_yn = s_star_3_y * s_star_3_inverse;
+            const double d2g_2_x_q1_q2 = s2 * s1;
+            const double dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+            const double dtheta_j4_q1 = g_3_xn * d2g_2_x_q1_q2 - g_3_yn * dg_3_x_q1;
+            gradient[0] = dtheta_j4_q1;
+            const double d2g_2_x_q1_q1 = c2 * t4d5b2f;
+            const double dg_3_x_q2 = c3 * tb33f5e;
+            const double dtheta_j4_q2 = g_3_xn * d2g_2_x_q1_q1 - g_3_yn * dg_3_x_q2;
+            gradient[1] = dtheta_j4_q2;
+            const double g_3_z = c2 * s3 * t4d5b2f + c3 * t21ef89;
+            const double dtheta_j4_q3 = -g_3_yn * g_3_z;
+            gradient[2] = dtheta_j4_q3;
+            const double t3dedb7 = -t200e0a - 0.0036004499999999994 * c5;
+            const double ds_star_3_x_q5 = c4 * t3dedb7;
+            const double ds_star_3_y_q5 = s4 * t3dedb7;
+            const double dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+            gradient[4] = dtheta_j4_q5;
+            const double tca9867 = c5 * (0.021345556249999998 * c6 - 0.0099952875 * s6);
+            const double ds_star_3_x_q6 = c4 * tca9867 - s_star_5_x * s4;
+            const double ds_star_3_y_q6 = s4 * tca9867 + s_star_5_x * c4;
+            const double dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+            gradient[5] = dtheta_j4_q6;
+            gradient[3] = -1.0;
+            gradient[6] = 0.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
-/* hessian_joint_4. */
-swingarm_swing_state k1207i_hessian_joint_4(const double q[7], double *theta,
+/* hessian_joint_4_into. */
+swingarm_swing_state k1207i_hessian_joint_4_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -1272,119 +1418,123 @@ swingarm_swing_state k1207i_hessian_joint_4(const double q[7], double *theta,
     const double c6 = cos(q[5]);
     const double s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
     const double td16f28 = s_star_5_x - 0.026750137499999996;
-    const double t4d3a23 = td16f28 * c5 + 0.07037576875 - 0.0036004499999999994 * s5;
+    const double t350375 = td16f28 * c5;
+    const double t4d3a23 = t350375 + 0.07037576875 - 0.0036004499999999994 * s5;
     const double s_star_4_z = -(0.0099952875 * s6 - 0.021345556249999998 * c6
             - 0.24717851249999997);
     const double t056d04 = s_star_4_z + 0.11794;
-    const double t2a3c33 = -c4;
-    const double s_star_3_y = t4d3a23 * s4 + t056d04 * t2a3c33;
-    const double tddb974 = c2 * c1;
-    const double t2875e2 = s3 * s1;
-    const double g_3_x = c3 * tddb974 - t2875e2;
     const double s_star_3_x = t4d3a23 * c4 + t056d04 * s4;
-    const double tf9c895 = s2 * c1;
-    const double u1_j4 = s_star_3_y * g_3_x + s_star_3_x * tf9c895;
+    const double s_star_3_y = t4d3a23 * s4 - t056d04 * c4;
+    const double g_2_z = s2 * c1;
     const double t4d5b2f = -c1;
+    const double t5bdf83 = c3 * c2;
+    const double t21ef89 = -s1;
+    const double g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+    const double u1_j4 = s_star_3_y * g_3_x + s_star_3_x * g_2_z;
     const double tb33f5e = s2 * t4d5b2f;
     const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * tb33f5e);
     const double s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-    const double t9936a7 = c2 * s1;
-    const double t923469 = -c3;
-    const double dg_3_x_q1 = t9936a7 * t923469 + s3 * t4d5b2f;
-    const double tb7fe42 = s2 * s1;
-    const double tc412f8 = -s_star_3_x;
-    const double du1_j4_q1 = s_star_3_y * dg_3_x_q1 + tb7fe42 * tc412f8;
-    const double du2_j4_q1 = -(s_star_3_x * dg_3_x_q1 + s_star_3_y * tb7fe42);
-    const double t7c7991 = c3 * tb33f5e;
-    const double du1_j4_q2 = s_star_3_y * t7c7991 + s_star_3_x * tddb974;
-    const double t0eca1d = c2 * t4d5b2f;
-    const double du2_j4_q2 = -(s_star_3_x * t7c7991 + s_star_3_y * t0eca1d);
-    const double g_3_z = s3 * t0eca1d + s1 * t923469;
-    const double du1_j4_q3 = s_star_3_y * g_3_z;
-    const double du2_j4_q3 = g_3_z * tc412f8;
-    const double t7fabc3 = -td16f28;
-    const double t3dedb7 = s5 * t7fabc3 - 0.0036004499999999994 * c5;
-    const double t5e6182 = s4 * t3dedb7;
-    const double t5ac7d5 = c4 * t3dedb7;
-    const double du1_j4_q5 = g_3_x * t5e6182 + tf9c895 * t5ac7d5;
-    const double du2_j4_q5 = -(g_3_x * t5ac7d5 + tb33f5e * t5e6182);
-    const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-    const double t8b78bc = c5 * s4;
-    const double ds_star_3_y_q6 = t91dee3 * t8b78bc + s_star_5_x * c4;
-    const double t028cfa = c5 * c4;
-    const double tbb04d9 = -s4;
-    const double ds_star_3_x_q6 = t91dee3 * t028cfa + s_star_5_x * tbb04d9;
-    const double du1_j4_q6 = g_3_x * ds_star_3_y_q6 + ds_star_3_x_q6 * tf9c895;
-    const double du2_j4_q6 = -(g_3_x * ds_star_3_x_q6 + ds_star_3_y_q6 * tb33f5e);
-    const double d2g_3_x_q2_q2 = c3 * t0eca1d;
-    const double d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
-    const double d2u1_j4_q3_q3 = s_star_3_y * d2g_3_x_q1_q1;
-    const double t7023ce = s_star_3_x * tb33f5e;
-    const double d2u1_j4_q1_q1 = t7023ce + d2u1_j4_q3_q3;
-    const double t5b2f34 = s_star_3_y * tf9c895;
-    const double d2u2_j4_q1_q1 = -(t5b2f34 + s_star_3_x * d2g_3_x_q1_q1);
-    const double d2u1_j4_q1_q2 = c3 * s_star_3_y * tb7fe42 + tc412f8 * t9936a7;
-    const double d2u2_j4_q1_q2 = -(s_star_3_x * c3 * tb7fe42 + s_star_3_y * t9936a7);
-    const double d2g_3_x_q1_q3 = s3 * t9936a7 + c3 * t4d5b2f;
-    const double d2u1_j4_q1_q3 = s_star_3_y * d2g_3_x_q1_q3;
-    const double d2u2_j4_q1_q3 = d2g_3_x_q1_q3 * tc412f8;
-    const double t2f3a6d = -tb7fe42;
-    const double d2u1_j4_q1_q5 = dg_3_x_q1 * t5e6182 + t5ac7d5 * t2f3a6d;
-    const double d2u2_j4_q1_q5 = -(dg_3_x_q1 * t5ac7d5 + tb7fe42 * t5e6182);
-    const double d2u1_j4_q1_q6 = ds_star_3_y_q6 * dg_3_x_q1 + ds_star_3_x_q6 * t2f3a6d;
-    const double d2u2_j4_q1_q6 = -(ds_star_3_x_q6 * dg_3_x_q1 + ds_star_3_y_q6 * tb7fe42);
-    const double t88cdf5 = c3 * t0eca1d;
-    const double d2u1_j4_q2_q2 = t7023ce + s_star_3_y * t88cdf5;
-    const double d2u2_j4_q2_q2 = -(t5b2f34 + s_star_3_x * t88cdf5);
-    const double d2u1_j4_q2_q3 = s3 * s_star_3_y * tf9c895;
-    const double d2u2_j4_q2_q3 = s3 * s_star_3_x * tb33f5e;
-    const double d2u1_j4_q2_q5 = t5e6182 * t7c7991 + t5ac7d5 * tddb974;
-    const double d2u2_j4_q2_q5 = -(t5ac7d5 * t7c7991 + t5e6182 * t0eca1d);
-    const double d2u1_j4_q2_q6 = ds_star_3_y_q6 * t7c7991 + ds_star_3_x_q6 * tddb974;
-    const double d2u2_j4_q2_q6 = -(ds_star_3_x_q6 * t7c7991 + ds_star_3_y_q6 * t0eca1d);
-    const double d2u2_j4_q3_q3 = d2g_3_x_q1_q1 * tc412f8;
-    const double d2u1_j4_q3_q5 = g_3_z * t5e6182;
-    const double te8f42d = -g_3_z;
-    const double d2u2_j4_q3_q5 = t5ac7d5 * te8f42d;
-    const double d2u1_j4_q3_q6 = g_3_z * ds_star_3_y_q6;
-    const double d2u2_j4_q3_q6 = ds_star_3_x_q6 * te8f42d;
-    const double tba9275 = 0.0036004499999999994 * s5 + c5 * t7fabc3;
-    const double t653697 = s4 * tba9275;
-    const double t563c06 = c4 * tba9275;
-    const double d2u1_j4_q5_q5 = g_3_x * t653697 + tf9c895 * t563c06;
-    const double d2u2_j4_q5_q5 = -(g_3_x * t563c06 + tb33f5e * t653697);
-    const double tb5dda1 = s5 * t91dee3;
-    const double ta77b3c = g_3_x * tb5dda1;
-    const double d2u1_j4_q5_q6 = tbb04d9 * ta77b3c + c4 * tb33f5e * tb5dda1;
-    const double d2u2_j4_q5_q6 = -(t2a3c33 * ta77b3c + s4 * tf9c895 * tb5dda1);
-    const double t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-    const double d2s_star_3_y_q6_q6 = t3d6875 * t8b78bc + c4 * t91dee3;
-    const double d2s_star_3_x_q6_q6 = t3d6875 * t028cfa + t91dee3 * tbb04d9;
-    const double d2u1_j4_q6_q6 = g_3_x * d2s_star_3_y_q6_q6 + d2s_star_3_x_q6_q6 * tf9c895;
-    const double d2u2_j4_q6_q6 = -(g_3_x * d2s_star_3_x_q6_q6 + d2s_star_3_y_q6_q6 * tb33f5e);
     {
-        const double first_u1[7] = {du1_j4_q1, du1_j4_q2, du1_j4_q3, 0.0, du1_j4_q5, du1_j4_q6,
-                0.0};
-        const double first_u2[7] = {du2_j4_q1, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6,
-                0.0};
-        const double second_u1[49] = {d2u1_j4_q1_q1, d2u1_j4_q1_q2, d2u1_j4_q1_q3, 0.0,
-                d2u1_j4_q1_q5, d2u1_j4_q1_q6, 0.0, 0.0, d2u1_j4_q2_q2, d2u1_j4_q2_q3, 0.0,
-                d2u1_j4_q2_q5, d2u1_j4_q2_q6, 0.0, 0.0, 0.0, d2u1_j4_q3_q3, 0.0, d2u1_j4_q3_q5,
-                d2u1_j4_q3_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j4_q5_q5, d2u1_j4_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[49] = {d2u2_j4_q1_q1, d2u2_j4_q1_q2, d2u2_j4_q1_q3, 0.0,
-                d2u2_j4_q1_q5, d2u2_j4_q1_q6, 0.0, 0.0, d2u2_j4_q2_q2, d2u2_j4_q2_q3, 0.0,
-                d2u2_j4_q2_q5, d2u2_j4_q2_q6, 0.0, 0.0, 0.0, d2u2_j4_q3_q3, 0.0, d2u2_j4_q3_q5,
-                d2u2_j4_q3_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j4_q5_q5, d2u2_j4_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &k1207i_known_gradient[21], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_3_y = s2 * t4d5b2f;
+            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+            const double g_3_xn = g_3_x * g_3_inverse;
+            const double g_3_yn = g_3_y * g_3_inverse;
+            const double s_star_3_inverse = 1.0 / (s_star_3_x * s_star_3_x
+                    + s_star_3_y * s_star_3_y);
+            const double s_star_3_xn = s_star_3_x * s_star_3_inverse;
+            const double s_star_3_yn = s_star_3_y * s_star_3_inverse;
+            const double d2g_2_x_q1_q2 = s2 * s1;
+            const double dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+            const double dtheta_j4_q1 = g_3_xn * d2g_2_x_q1_q2 - g_3_yn * dg_3_x_q1;
+            gradient[0] = dtheta_j4_q1;
+            const double dln_g_3_q1 = g_3_xn * dg_3_x_q1 + g_3_yn * d2g_2_x_q1_q2;
+            const double d2g_2_x_q1_q1 = c2 * t4d5b2f;
+            const double dg_3_x_q2 = c3 * tb33f5e;
+            const double dtheta_j4_q2 = g_3_xn * d2g_2_x_q1_q1 - g_3_yn * dg_3_x_q2;
+            gradient[1] = dtheta_j4_q2;
+            const double dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * d2g_2_x_q1_q1;
+            const double t3b1529 = s3 * c2;
+            const double g_3_z = t4d5b2f * t3b1529 + c3 * t21ef89;
+            const double dtheta_j4_q3 = -g_3_yn * g_3_z;
+            gradient[2] = dtheta_j4_q3;
+            const double dln_g_3_q3 = g_3_xn * g_3_z;
+            const double tfdaace = -s5;
+            const double t3dedb7 = td16f28 * tfdaace - 0.0036004499999999994 * c5;
+            const double ds_star_3_x_q5 = c4 * t3dedb7;
+            const double ds_star_3_y_q5 = s4 * t3dedb7;
+            const double dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+            gradient[4] = dtheta_j4_q5;
+            const double dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+            const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+            const double tbff30b = c4 * t91dee3;
+            const double ds_star_3_x_q6 = c5 * tbff30b - s_star_5_x * s4;
+            const double t3597f9 = s4 * t91dee3;
+            const double ds_star_3_y_q6 = c5 * t3597f9 + s_star_5_x * c4;
+            const double dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+            gradient[5] = dtheta_j4_q6;
+            const double dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+            gradient[3] = -1.0;
+            gradient[6] = 0.0;
+            const double d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
+            const double d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
+            hessian[0] = g_3_xn * g_2_z - g_3_yn * d2g_3_x_q1_q1
+                    - 2.0 * dln_g_3_q1 * dtheta_j4_q1;
+            const double d2g_3_y_q1_q2 = c2 * s1;
+            const double d2g_3_x_q1_q2 = c3 * d2g_2_x_q1_q2;
+            const double d2theta_j4_q1_q2 = g_3_xn * d2g_3_y_q1_q2 - g_3_yn * d2g_3_x_q1_q2
+                    - (dln_g_3_q1 * dtheta_j4_q2 + dtheta_j4_q1 * dln_g_3_q2);
+            hessian[1] = d2theta_j4_q1_q2;
+            hessian[7] = d2theta_j4_q1_q2;
+            const double d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
+            const double d2theta_j4_q1_q3 = -g_3_yn * d2g_3_x_q1_q3
+                    - (dln_g_3_q1 * dtheta_j4_q3 + dtheta_j4_q1 * dln_g_3_q3);
+            hessian[2] = d2theta_j4_q1_q3;
+            hessian[14] = d2theta_j4_q1_q3;
+            hessian[8] = g_3_xn * g_2_z - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+            const double d2g_3_x_q2_q3 = s3 * g_2_z;
+            const double d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+            hessian[9] = d2theta_j4_q2_q3;
+            hessian[15] = d2theta_j4_q2_q3;
+            hessian[16] = -g_3_yn * d2g_3_x_q1_q1 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+            const double tba9275 = 0.0036004499999999994 * s5 - t350375;
+            const double d2s_star_3_x_q5_q5 = c4 * tba9275;
+            const double d2s_star_3_y_q5_q5 = s4 * tba9275;
+            hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5 - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+            const double d2s_star_3_x_q5_q6 = tbff30b * tfdaace;
+            const double d2s_star_3_y_q5_q6 = tfdaace * t3597f9;
+            const double d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+            hessian[33] = d2theta_j4_q5_q6;
+            hessian[39] = d2theta_j4_q5_q6;
+            const double t338472 = c5 * (-0.021345556249999998 * s6 - 0.0099952875 * c6);
+            const double d2s_star_3_x_q6_q6 = c4 * t338472 - t3597f9;
+            const double d2s_star_3_y_q6_q6 = s4 * t338472 + tbff30b;
+            hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6 - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+            swingarm_clear(&hessian[3], 4);
+            swingarm_clear(&hessian[10], 4);
+            swingarm_clear(&hessian[17], 15);
+            swingarm_clear(&hessian[34], 5);
+            swingarm_clear(&hessian[41], 8);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
 /* terms_joint_5. */
@@ -1418,13 +1568,15 @@ swingarm_terms k1207i_terms_joint_5(const double q[7])
     return swingarm_terms_of(u1_j5 * 156.8, u2_j5 * 156.8, sqrt(s_star_4_norm2) * 156.8);
 }
 
-/* value_joint_5. */
-swingarm_swing_state k1207i_value_joint_5(const double q[7], double *theta)
+/* value_joint_5_into. */
+swingarm_swing_state k1207i_value_joint_5_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -1450,18 +1602,24 @@ swingarm_swing_state k1207i_value_joint_5(const double q[7], double *theta)
     const double tc71427 = 0.0099952875 * s6 - 0.021345556249999998 * c6 - 0.24717851249999997;
     const double s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
             + tc71427 * tc71427;
-    return swingarm_from_terms(swingarm_terms_of(u1_j5, u2_j5, sqrt(s_star_4_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    return states[0];
 }
 
-/* gradient_joint_5. */
-swingarm_swing_state k1207i_gradient_joint_5(const double q[7], double *theta,
+/* gradient_joint_5_into. */
+swingarm_swing_state k1207i_gradient_joint_5_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -1475,63 +1633,76 @@ swingarm_swing_state k1207i_gradient_joint_5(const double q[7], double *theta,
     const double s6 = sin(q[5]);
     const double c6 = cos(q[5]);
     const double td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6 - 0.026750137499999996;
+    const double s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
     const double s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
-    const double t5bdf83 = c3 * c2;
-    const double t21ef89 = -s1;
-    const double g_3_x = c1 * t5bdf83 + s3 * t21ef89;
     const double t4d5b2f = -c1;
+    const double t3b1529 = s3 * c2;
+    const double t21ef89 = -s1;
+    const double g_3_z = t4d5b2f * t3b1529 + c3 * t21ef89;
+    const double t5bdf83 = c3 * c2;
+    const double g_3_x = c1 * t5bdf83 + s3 * t21ef89;
     const double tb33f5e = s2 * t4d5b2f;
     const double g_4_x = c4 * g_3_x + s4 * tb33f5e;
-    const double t3b1529 = s3 * c2;
-    const double g_3_z = t4d5b2f * t3b1529 + c3 * t21ef89;
-    const double s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
-    const double t603400 = -s_star_4_x;
-    const double u1_j5 = s_star_3_z * g_4_x + g_3_z * t603400;
-    const double t8184d2 = s_star_3_z * g_3_z;
-    const double u2_j5 = -(s_star_4_x * g_4_x + t8184d2);
+    const double u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
     const double tc71427 = 0.0099952875 * s6 - 0.021345556249999998 * c6 - 0.24717851249999997;
     const double s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
             + tc71427 * tc71427;
-    const double dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
-    const double dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * s2 * s1;
-    const double d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
-    const double du1_j5_q1 = s_star_3_z * dg_4_x_q1 + d2g_3_x_q1_q3 * t603400;
-    const double du2_j5_q1 = -(s_star_4_x * dg_4_x_q1 + s_star_3_z * d2g_3_x_q1_q3);
-    const double dg_4_x_q2 = c3 * c4 * tb33f5e + s4 * c2 * t4d5b2f;
-    const double du1_j5_q2 = s_star_3_z * dg_4_x_q2 + s_star_4_x * s3 * tb33f5e;
-    const double du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_3_z * s3 * s2 * c1);
-    const double d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
-    const double d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
-    const double du1_j5_q3 = c4 * t8184d2 + d2g_3_x_q1_q1 * t603400;
-    const double du2_j5_q3 = -(s_star_4_x * c4 * g_3_z + s_star_3_z * d2g_3_x_q1_q1);
-    const double g_5_y = c4 * tb33f5e - s4 * g_3_x;
-    const double du1_j5_q4 = s_star_3_z * g_5_y;
-    const double du2_j5_q4 = g_5_y * t603400;
-    const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-    const double tb5dda1 = s5 * t91dee3;
-    const double tca9867 = c5 * t91dee3;
-    const double du1_j5_q6 = g_4_x * tb5dda1 - g_3_z * tca9867;
-    const double du2_j5_q6 = -(g_4_x * tca9867 + g_3_z * tb5dda1);
     {
-        const double first_u1[7] = {du1_j5_q1, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6,
-                0.0};
-        const double first_u2[7] = {du2_j5_q1, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6,
-                0.0};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j5, u2_j5, sqrt(s_star_4_norm2)),
-                first_u1, first_u2, &k1207i_known_gradient[28], theta, gradient);
+        states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+            const double g_4_xn = g_4_x * g_4_inverse;
+            const double g_4_yn = g_3_z * g_4_inverse;
+            const double s_star_4_inverse = 1.0 / (s_star_4_x * s_star_4_x
+                    + s_star_3_z * s_star_3_z);
+            const double s_star_4_xn = s_star_4_x * s_star_4_inverse;
+            const double s_star_4_yn = s_star_3_z * s_star_4_inverse;
+            const double d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
+            const double dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+            const double dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * s2 * s1;
+            const double dtheta_j5_q1 = g_4_xn * d2g_3_x_q1_q3 - g_4_yn * dg_4_x_q1;
+            gradient[0] = dtheta_j5_q1;
+            const double d2g_3_x_q2_q3 = s3 * s2 * c1;
+            const double dg_4_x_q2 = c3 * c4 * tb33f5e + s4 * c2 * t4d5b2f;
+            const double dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+            gradient[1] = dtheta_j5_q2;
+            const double d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
+            const double d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
+            const double dg_4_x_q3 = c4 * g_3_z;
+            const double dtheta_j5_q3 = g_4_xn * d2g_3_x_q1_q1 - g_4_yn * dg_4_x_q3;
+            gradient[2] = dtheta_j5_q3;
+            const double g_5_y = c4 * tb33f5e - s4 * g_3_x;
+            const double dtheta_j5_q4 = -g_4_yn * g_5_y;
+            gradient[3] = dtheta_j5_q4;
+            const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+            const double ds_star_4_x_q6 = c5 * t91dee3;
+            const double ds_star_4_y_q6 = s5 * t91dee3;
+            const double dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+            gradient[5] = dtheta_j5_q6;
+            gradient[4] = -1.0;
+            gradient[6] = 0.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    return states[0];
 }
 
-/* hessian_joint_5. */
-swingarm_swing_state k1207i_hessian_joint_5(const double q[7], double *theta,
+/* hessian_joint_5_into. */
+swingarm_swing_state k1207i_hessian_joint_5_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -1545,124 +1716,133 @@ swingarm_swing_state k1207i_hessian_joint_5(const double q[7], double *theta,
     const double s6 = sin(q[5]);
     const double c6 = cos(q[5]);
     const double td16f28 = 0.0099952875 * c6 + 0.021345556249999998 * s6 - 0.026750137499999996;
+    const double s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
     const double s_star_3_z = td16f28 * s5 + 0.0036004499999999994 * c5;
-    const double t5bdf83 = c3 * c2;
+    const double t4d5b2f = -c1;
+    const double t0eca1d = c2 * t4d5b2f;
     const double t21ef89 = -s1;
+    const double g_3_z = s3 * t0eca1d + c3 * t21ef89;
+    const double t5bdf83 = c3 * c2;
     const double g_3_x = c1 * t5bdf83 + s3 * t21ef89;
     const double t83468f = c4 * g_3_x;
-    const double t4d5b2f = -c1;
     const double t0c4bbe = s4 * s2;
     const double g_4_x = t83468f + t4d5b2f * t0c4bbe;
-    const double t0eca1d = c2 * t4d5b2f;
-    const double g_3_z = s3 * t0eca1d + c3 * t21ef89;
-    const double s_star_4_x = td16f28 * c5 - 0.0036004499999999994 * s5;
-    const double t603400 = -s_star_4_x;
-    const double u1_j5 = s_star_3_z * g_4_x + g_3_z * t603400;
-    const double t8184d2 = s_star_3_z * g_3_z;
-    const double u2_j5 = -(s_star_4_x * g_4_x + t8184d2);
+    const double u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
     const double tc71427 = 0.0099952875 * s6 - 0.021345556249999998 * c6 - 0.24717851249999997;
     const double s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
             + tc71427 * tc71427;
-    const double dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
-    const double dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
-    const double t3b1529 = s3 * c2;
-    const double d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
-    const double du1_j5_q1 = s_star_3_z * dg_4_x_q1 + d2g_3_x_q1_q3 * t603400;
-    const double du2_j5_q1 = -(s_star_4_x * dg_4_x_q1 + s_star_3_z * d2g_3_x_q1_q3);
-    const double t3708eb = c3 * s2;
-    const double tc980aa = c4 * t3708eb;
-    const double dg_4_x_q2 = t4d5b2f * tc980aa + s4 * t0eca1d;
-    const double te65141 = s3 * s2;
-    const double t27e342 = s_star_4_x * t4d5b2f;
-    const double du1_j5_q2 = s_star_3_z * dg_4_x_q2 + te65141 * t27e342;
-    const double tb2cfb1 = c1 * te65141;
-    const double du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_3_z * tb2cfb1);
-    const double t959cd1 = s_star_3_z * c4;
-    const double d2g_3_x_q2_q2 = c3 * t0eca1d;
-    const double d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
-    const double du1_j5_q3 = g_3_z * t959cd1 + d2g_3_x_q1_q1 * t603400;
-    const double t2a7ba2 = s_star_4_x * c4;
-    const double du2_j5_q3 = -(g_3_z * t2a7ba2 + s_star_3_z * d2g_3_x_q1_q1);
-    const double tbb04d9 = -s4;
-    const double tecdb3b = c4 * s2;
-    const double g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
-    const double du1_j5_q4 = s_star_3_z * g_5_y;
-    const double du2_j5_q4 = g_5_y * t603400;
-    const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
-    const double tb5dda1 = s5 * t91dee3;
-    const double tca9867 = c5 * t91dee3;
-    const double t64fbd6 = -tca9867;
-    const double du1_j5_q6 = g_4_x * tb5dda1 + g_3_z * t64fbd6;
-    const double du2_j5_q6 = -(g_4_x * tca9867 + g_3_z * tb5dda1);
-    const double t890575 = c1 * t0c4bbe;
-    const double d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
-    const double d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
-    const double d2g_4_y_q2_q2 = c1 * t3b1529;
-    const double d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + c3 * s1;
-    const double t05b70a = d2g_4_y_q1_q1 * t603400;
-    const double d2u1_j5_q1_q1 = s_star_3_z * d2g_4_x_q1_q1 + t05b70a;
-    const double t02e9b7 = s_star_3_z * d2g_4_y_q1_q1;
-    const double d2u2_j5_q1_q1 = -(s_star_4_x * d2g_4_x_q1_q1 + t02e9b7);
-    const double d2g_4_x_q1_q2 = s1 * tc980aa + s4 * c2 * s1;
-    const double d2u1_j5_q1_q2 = s_star_3_z * d2g_4_x_q1_q2 + s_star_4_x * s1 * te65141;
-    const double d2u2_j5_q1_q2 = -(s_star_4_x * d2g_4_x_q1_q2 + s_star_3_z * te65141 * t21ef89);
-    const double d2g_4_y_q1_q3 = s1 * t5bdf83 + s3 * c1;
-    const double d2u1_j5_q1_q3 = d2g_3_x_q1_q3 * t959cd1 + d2g_4_y_q1_q3 * t603400;
-    const double d2u2_j5_q1_q3 = -(d2g_3_x_q1_q3 * t2a7ba2 + s_star_3_z * d2g_4_y_q1_q3);
-    const double d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
-    const double d2u1_j5_q1_q4 = s_star_3_z * d2g_4_x_q1_q4;
-    const double d2u2_j5_q1_q4 = d2g_4_x_q1_q4 * t603400;
-    const double d2u1_j5_q1_q6 = dg_4_x_q1 * tb5dda1 + d2g_3_x_q1_q3 * t64fbd6;
-    const double d2u2_j5_q1_q6 = -(dg_4_x_q1 * tca9867 + d2g_3_x_q1_q3 * tb5dda1);
-    const double d2g_4_x_q2_q2 = t890575 + c3 * c4 * t0eca1d;
-    const double d2u1_j5_q2_q2 = s_star_3_z * d2g_4_x_q2_q2 + s_star_4_x * s3 * t0eca1d;
-    const double te6f41d = s_star_3_z * c1;
-    const double d2u2_j5_q2_q2 = -(s_star_4_x * d2g_4_x_q2_q2 + t3b1529 * te6f41d);
-    const double d2u1_j5_q2_q3 = t959cd1 * tb2cfb1 + t3708eb * t27e342;
-    const double d2u2_j5_q2_q3 = -(t2a7ba2 * tb2cfb1 + t3708eb * te6f41d);
-    const double d2g_4_x_q2_q4 = s4 * c1 * t3708eb + c4 * t0eca1d;
-    const double d2u1_j5_q2_q4 = s_star_3_z * d2g_4_x_q2_q4;
-    const double d2u2_j5_q2_q4 = d2g_4_x_q2_q4 * t603400;
-    const double d2u1_j5_q2_q6 = dg_4_x_q2 * tb5dda1 + t4d5b2f * tca9867 * te65141;
-    const double d2u2_j5_q2_q6 = -(dg_4_x_q2 * tca9867 + tb5dda1 * tb2cfb1);
-    const double d2u1_j5_q3_q3 = t05b70a + d2g_3_x_q1_q1 * t959cd1;
-    const double d2u2_j5_q3_q3 = -(t02e9b7 + d2g_3_x_q1_q1 * t2a7ba2);
-    const double d2u1_j5_q3_q4 = t8184d2 * tbb04d9;
-    const double d2u2_j5_q3_q4 = s_star_4_x * s4 * g_3_z;
-    const double t5af4e5 = c4 * g_3_z;
-    const double d2u1_j5_q3_q6 = tb5dda1 * t5af4e5 + d2g_3_x_q1_q1 * t64fbd6;
-    const double d2u2_j5_q3_q6 = -(tca9867 * t5af4e5 + d2g_3_x_q1_q1 * tb5dda1);
-    const double d2g_4_x_q4_q4 = t890575 - t83468f;
-    const double d2u1_j5_q4_q4 = s_star_3_z * d2g_4_x_q4_q4;
-    const double d2u2_j5_q4_q4 = d2g_4_x_q4_q4 * t603400;
-    const double d2u1_j5_q4_q6 = g_5_y * tb5dda1;
-    const double d2u2_j5_q4_q6 = g_5_y * t64fbd6;
-    const double t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
-    const double td9e4d1 = s5 * t3d6875;
-    const double t338472 = c5 * t3d6875;
-    const double d2u1_j5_q6_q6 = g_4_x * td9e4d1 - g_3_z * t338472;
-    const double d2u2_j5_q6_q6 = -(g_4_x * t338472 + g_3_z * td9e4d1);
     {
-        const double first_u1[7] = {du1_j5_q1, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6,
-                0.0};
-        const double first_u2[7] = {du2_j5_q1, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6,
-                0.0};
-        const double second_u1[49] = {d2u1_j5_q1_q1, d2u1_j5_q1_q2, d2u1_j5_q1_q3,
-                d2u1_j5_q1_q4, 0.0, d2u1_j5_q1_q6, 0.0, 0.0, d2u1_j5_q2_q2, d2u1_j5_q2_q3,
-                d2u1_j5_q2_q4, 0.0, d2u1_j5_q2_q6, 0.0, 0.0, 0.0, d2u1_j5_q3_q3, d2u1_j5_q3_q4,
-                0.0, d2u1_j5_q3_q6, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q4_q4, 0.0, d2u1_j5_q4_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[49] = {d2u2_j5_q1_q1, d2u2_j5_q1_q2, d2u2_j5_q1_q3,
-                d2u2_j5_q1_q4, 0.0, d2u2_j5_q1_q6, 0.0, 0.0, d2u2_j5_q2_q2, d2u2_j5_q2_q3,
-                d2u2_j5_q2_q4, 0.0, d2u2_j5_q2_q6, 0.0, 0.0, 0.0, d2u2_j5_q3_q3, d2u2_j5_q3_q4,
-                0.0, d2u2_j5_q3_q6, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q4_q4, 0.0, d2u2_j5_q4_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j5, u2_j5, sqrt(s_star_4_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &k1207i_known_gradient[28], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+            const double g_4_xn = g_4_x * g_4_inverse;
+            const double g_4_yn = g_3_z * g_4_inverse;
+            const double s_star_4_inverse = 1.0 / (s_star_4_x * s_star_4_x
+                    + s_star_3_z * s_star_3_z);
+            const double s_star_4_xn = s_star_4_x * s_star_4_inverse;
+            const double s_star_4_yn = s_star_3_z * s_star_4_inverse;
+            const double t2875e2 = s3 * s1;
+            const double d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+            const double dg_3_x_q1 = t5bdf83 * t21ef89 + s3 * t4d5b2f;
+            const double dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
+            const double dtheta_j5_q1 = g_4_xn * d2g_3_x_q1_q3 - g_4_yn * dg_4_x_q1;
+            gradient[0] = dtheta_j5_q1;
+            const double dln_g_4_q1 = g_4_xn * dg_4_x_q1 + g_4_yn * d2g_3_x_q1_q3;
+            const double t662bc1 = s3 * c1;
+            const double tecdb3b = c4 * s2;
+            const double d2g_3_x_q2_q3 = s2 * t662bc1;
+            const double dg_4_x_q2 = tecdb3b * c3 * t4d5b2f + s4 * t0eca1d;
+            const double dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+            gradient[1] = dtheta_j5_q2;
+            const double dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * d2g_3_x_q2_q3;
+            const double d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
+            const double d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+            const double dg_4_x_q3 = c4 * g_3_z;
+            const double dtheta_j5_q3 = g_4_xn * d2g_3_x_q1_q1 - g_4_yn * dg_4_x_q3;
+            gradient[2] = dtheta_j5_q3;
+            const double dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * d2g_3_x_q1_q1;
+            const double tbb04d9 = -s4;
+            const double g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
+            const double dtheta_j5_q4 = -g_4_yn * g_5_y;
+            gradient[3] = dtheta_j5_q4;
+            const double dln_g_4_q4 = g_4_xn * g_5_y;
+            const double t91dee3 = 0.021345556249999998 * c6 - 0.0099952875 * s6;
+            const double ds_star_4_x_q6 = c5 * t91dee3;
+            const double ds_star_4_y_q6 = s5 * t91dee3;
+            const double dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+            gradient[5] = dtheta_j5_q6;
+            const double dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+            gradient[4] = -1.0;
+            gradient[6] = 0.0;
+            const double d2g_4_y_q2_q2 = c2 * t662bc1;
+            const double d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
+            const double t890575 = c1 * t0c4bbe;
+            const double d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
+            const double t668ee7 = c3 * s1;
+            const double d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + t668ee7;
+            hessian[0] = g_4_xn * d2g_4_y_q1_q1 - g_4_yn * d2g_4_x_q1_q1
+                    - 2.0 * dln_g_4_q1 * dtheta_j5_q1;
+            const double d2g_4_x_q1_q2 = t668ee7 * tecdb3b + s4 * c2 * s1;
+            const double d2g_4_y_q1_q2 = s2 * s3 * t21ef89;
+            const double d2theta_j5_q1_q2 = g_4_xn * d2g_4_y_q1_q2 - g_4_yn * d2g_4_x_q1_q2
+                    - (dln_g_4_q1 * dtheta_j5_q2 + dtheta_j5_q1 * dln_g_4_q2);
+            hessian[1] = d2theta_j5_q1_q2;
+            hessian[7] = d2theta_j5_q1_q2;
+            const double d2g_4_x_q1_q3 = c4 * d2g_3_x_q1_q3;
+            const double d2g_4_y_q1_q3 = s1 * t5bdf83 + t662bc1;
+            const double d2theta_j5_q1_q3 = g_4_xn * d2g_4_y_q1_q3 - g_4_yn * d2g_4_x_q1_q3
+                    - (dln_g_4_q1 * dtheta_j5_q3 + dtheta_j5_q1 * dln_g_4_q3);
+            hessian[2] = d2theta_j5_q1_q3;
+            hessian[14] = d2theta_j5_q1_q3;
+            const double d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
+            const double d2theta_j5_q1_q4 = -g_4_yn * d2g_4_x_q1_q4
+                    - (dln_g_4_q1 * dtheta_j5_q4 + dtheta_j5_q1 * dln_g_4_q4);
+            hessian[3] = d2theta_j5_q1_q4;
+            hessian[21] = d2theta_j5_q1_q4;
+            const double d2g_4_x_q2_q2 = t890575 + c4 * t4d5b2f * t5bdf83;
+            hessian[8] = g_4_xn * d2g_4_y_q2_q2 - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+            const double tead130 = c3 * c1;
+            const double d2g_4_y_q2_q3 = s2 * tead130;
+            const double d2g_4_x_q2_q3 = t662bc1 * tecdb3b;
+            const double d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+            hessian[9] = d2theta_j5_q2_q3;
+            hessian[15] = d2theta_j5_q2_q3;
+            const double d2g_4_x_q2_q4 = t0c4bbe * tead130 + c4 * t0eca1d;
+            const double d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+            hessian[10] = d2theta_j5_q2_q4;
+            hessian[22] = d2theta_j5_q2_q4;
+            hessian[16] = g_4_xn * d2g_4_y_q1_q1 - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+            const double d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+            const double d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+            hessian[17] = d2theta_j5_q3_q4;
+            hessian[23] = d2theta_j5_q3_q4;
+            const double d2g_4_x_q4_q4 = t890575 - t83468f;
+            hessian[24] = -g_4_yn * d2g_4_x_q4_q4 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+            const double t3d6875 = -0.021345556249999998 * s6 - 0.0099952875 * c6;
+            const double d2s_star_4_x_q6_q6 = c5 * t3d6875;
+            const double d2s_star_4_y_q6_q6 = s5 * t3d6875;
+            hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6 - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+            swingarm_clear(&hessian[4], 3);
+            swingarm_clear(&hessian[11], 3);
+            swingarm_clear(&hessian[18], 3);
+            swingarm_clear(&hessian[25], 15);
+            swingarm_clear(&hessian[41], 8);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    return states[0];
 }
 
 /* terms_joint_6. */
@@ -1696,13 +1876,15 @@ swingarm_terms k1207i_terms_joint_6(const double q[7])
     return swingarm_terms_of(u1_j6 * 156.8, u2_j6 * 156.8, sqrt(s_star_5_norm2) * 156.8);
 }
 
-/* value_joint_6. */
-swingarm_swing_state k1207i_value_joint_6(const double q[7], double *theta)
+/* value_joint_6_into. */
+swingarm_swing_state k1207i_value_joint_6_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -1728,18 +1910,24 @@ swingarm_swing_state k1207i_value_joint_6(const double q[7], double *theta)
     const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
     const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
-    return swingarm_from_terms(swingarm_terms_of(u1_j6, u2_j6, sqrt(s_star_5_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    return states[0];
 }
 
-/* gradient_joint_6. */
-swingarm_swing_state k1207i_gradient_joint_6(const double q[7], double *theta,
+/* gradient_joint_6_into. */
+swingarm_swing_state k1207i_gradient_joint_6_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -1752,71 +1940,79 @@ swingarm_swing_state k1207i_gradient_joint_6(const double q[7], double *theta,
     const double c5 = cos(q[4]);
     const double s6 = sin(q[5]);
     const double c6 = cos(q[5]);
-    const double s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
     const double t5bdf83 = c3 * c2;
     const double t21ef89 = -s1;
     const double g_3_x = c1 * t5bdf83 + s3 * t21ef89;
-    const double t83468f = c4 * g_3_x;
+    const double tbb04d9 = -s4;
     const double t4d5b2f = -c1;
+    const double tecdb3b = c4 * s2;
+    const double g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
+    const double t83468f = c4 * g_3_x;
     const double t0c4bbe = s4 * s2;
     const double g_4_x = t83468f + t4d5b2f * t0c4bbe;
     const double t0eca1d = c2 * t4d5b2f;
     const double g_3_z = s3 * t0eca1d + c3 * t21ef89;
     const double g_5_x = c5 * g_4_x + s5 * g_3_z;
-    const double tbb04d9 = -s4;
-    const double tecdb3b = c4 * s2;
-    const double g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
+    const double s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
     const double s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
-    const double t40ce91 = -s_star_5_x;
-    const double u1_j6 = s_star_5_y * g_5_x + g_5_y * t40ce91;
-    const double te87ea7 = s_star_5_y * g_5_y;
-    const double u2_j6 = -(s_star_5_x * g_5_x + te87ea7);
+    const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
-    const double dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
-    const double dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
-    const double t2875e2 = s3 * s1;
-    const double d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
-    const double dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
-    const double d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
-    const double du1_j6_q1 = s_star_5_y * dg_5_x_q1 + d2g_4_x_q1_q4 * t40ce91;
-    const double du2_j6_q1 = -(s_star_5_x * dg_5_x_q1 + s_star_5_y * d2g_4_x_q1_q4);
-    const double dg_4_x_q2 = tecdb3b * c3 * t4d5b2f + s4 * t0eca1d;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * s2 * c1;
-    const double d2g_4_x_q2_q4 = c3 * c1 * t0c4bbe + c4 * t0eca1d;
-    const double du1_j6_q2 = s_star_5_y * dg_5_x_q2 + d2g_4_x_q2_q4 * t40ce91;
-    const double du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * d2g_4_x_q2_q4);
-    const double ted17dd = c5 * g_3_z;
-    const double d2g_3_x_q2_q2 = c3 * t0eca1d;
-    const double d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
-    const double dg_5_x_q3 = c4 * ted17dd + s5 * d2g_3_x_q1_q1;
-    const double du1_j6_q3 = s_star_5_y * dg_5_x_q3 + s_star_5_x * s4 * g_3_z;
-    const double du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * g_3_z * tbb04d9);
-    const double d2g_4_x_q4_q4 = c1 * t0c4bbe - t83468f;
-    const double du1_j6_q4 = c5 * te87ea7 + d2g_4_x_q4_q4 * t40ce91;
-    const double du2_j6_q4 = -(s_star_5_x * c5 * g_5_y + s_star_5_y * d2g_4_x_q4_q4);
-    const double g_5_z = ted17dd - s5 * g_4_x;
-    const double du1_j6_q5 = s_star_5_y * g_5_z;
-    const double du2_j6_q5 = g_5_z * t40ce91;
     {
-        const double first_u1[7] = {du1_j6_q1, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0,
-                0.0};
-        const double first_u2[7] = {du2_j6_q1, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0,
-                0.0};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j6, u2_j6, sqrt(s_star_5_norm2)),
-                first_u1, first_u2, &k1207i_known_gradient[35], theta, gradient);
+        states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+            const double g_5_xn = g_5_x * g_5_inverse;
+            const double g_5_yn = g_5_y * g_5_inverse;
+            const double dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+            const double d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
+            const double dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
+            const double t2875e2 = s3 * s1;
+            const double d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+            const double dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+            const double dtheta_j6_q1 = g_5_xn * d2g_4_x_q1_q4 - g_5_yn * dg_5_x_q1;
+            gradient[0] = dtheta_j6_q1;
+            const double d2g_4_x_q2_q4 = c3 * c1 * t0c4bbe + c4 * t0eca1d;
+            const double dg_4_x_q2 = tecdb3b * c3 * t4d5b2f + s4 * t0eca1d;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * s2 * c1;
+            const double dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+            gradient[1] = dtheta_j6_q2;
+            const double ted17dd = c5 * g_3_z;
+            const double d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+            const double d2g_3_x_q2_q2 = c3 * t0eca1d;
+            const double d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+            const double dg_5_x_q3 = c4 * ted17dd + s5 * d2g_3_x_q1_q1;
+            const double dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+            gradient[2] = dtheta_j6_q3;
+            const double d2g_4_x_q4_q4 = c1 * t0c4bbe - t83468f;
+            const double dg_5_x_q4 = c5 * g_5_y;
+            const double dtheta_j6_q4 = g_5_xn * d2g_4_x_q4_q4 - g_5_yn * dg_5_x_q4;
+            gradient[3] = dtheta_j6_q4;
+            const double g_5_z = ted17dd - s5 * g_4_x;
+            const double dtheta_j6_q5 = -g_5_yn * g_5_z;
+            gradient[4] = dtheta_j6_q5;
+            gradient[5] = -1.0;
+            gradient[6] = 0.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    return states[0];
 }
 
-/* hessian_joint_6. */
-swingarm_swing_state k1207i_hessian_joint_6(const double q[7], double *theta,
+/* hessian_joint_6_into. */
+swingarm_swing_state k1207i_hessian_joint_6_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -1829,12 +2025,13 @@ swingarm_swing_state k1207i_hessian_joint_6(const double q[7], double *theta,
     const double c5 = cos(q[4]);
     const double s6 = sin(q[5]);
     const double c6 = cos(q[5]);
-    const double s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
     const double tddb974 = c2 * c1;
     const double t2875e2 = s3 * s1;
     const double g_3_x = c3 * tddb974 - t2875e2;
-    const double tf9c895 = s2 * c1;
     const double tbb04d9 = -s4;
+    const double tf9c895 = s2 * c1;
+    const double t2a3c33 = -c4;
+    const double g_5_y = g_3_x * tbb04d9 + tf9c895 * t2a3c33;
     const double g_4_x = c4 * g_3_x + tf9c895 * tbb04d9;
     const double t3324c8 = c5 * g_4_x;
     const double t4a782a = s3 * tddb974;
@@ -1842,129 +2039,155 @@ swingarm_swing_state k1207i_hessian_joint_6(const double q[7], double *theta,
     const double g_3_z = -t4a782a - t668ee7;
     const double t7c3087 = s5 * g_3_z;
     const double g_5_x = t3324c8 + t7c3087;
-    const double t2a3c33 = -c4;
-    const double g_5_y = g_3_x * tbb04d9 + tf9c895 * t2a3c33;
+    const double s_star_5_y = 0.0099952875 * s6 - 0.021345556249999998 * c6;
     const double s_star_5_x = 0.0099952875 * c6 + 0.021345556249999998 * s6;
-    const double t40ce91 = -s_star_5_x;
-    const double u1_j6 = s_star_5_y * g_5_x + g_5_y * t40ce91;
-    const double te87ea7 = s_star_5_y * g_5_y;
-    const double u2_j6 = -(s_star_5_x * g_5_x + te87ea7);
+    const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
-    const double t4d5b2f = -c1;
-    const double dg_3_x_q1 = c2 * (-t668ee7) + s3 * t4d5b2f;
-    const double tb7fe42 = s2 * s1;
-    const double dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * tb7fe42;
-    const double d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
-    const double dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
-    const double d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + c4 * tb7fe42;
-    const double du1_j6_q1 = s_star_5_y * dg_5_x_q1 + d2g_4_x_q1_q4 * t40ce91;
-    const double du2_j6_q1 = -(s_star_5_x * dg_5_x_q1 + s_star_5_y * d2g_4_x_q1_q4);
-    const double tbb4fbe = c3 * tf9c895;
-    const double dg_4_x_q2 = t2a3c33 * tbb4fbe + tbb04d9 * tddb974;
-    const double tb2cfb1 = s3 * tf9c895;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb2cfb1;
-    const double d2g_4_x_q2_q4 = s4 * tbb4fbe + tddb974 * t2a3c33;
-    const double du1_j6_q2 = s_star_5_y * dg_5_x_q2 + d2g_4_x_q2_q4 * t40ce91;
-    const double du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * d2g_4_x_q2_q4);
-    const double t028cfa = c5 * c4;
-    const double t72272f = c3 * tddb974;
-    const double d2g_3_x_q2_q2 = -t72272f;
-    const double d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
-    const double dg_5_x_q3 = g_3_z * t028cfa + s5 * d2g_3_x_q1_q1;
-    const double tba44c9 = s_star_5_x * s4;
-    const double du1_j6_q3 = s_star_5_y * dg_5_x_q3 + g_3_z * tba44c9;
-    const double t05b61a = s_star_5_y * tbb04d9;
-    const double du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + g_3_z * t05b61a);
-    const double t4d0012 = s_star_5_y * c5;
-    const double t890575 = s4 * tf9c895;
-    const double d2g_4_x_q4_q4 = t890575 + g_3_x * t2a3c33;
-    const double du1_j6_q4 = g_5_y * t4d0012 + d2g_4_x_q4_q4 * t40ce91;
-    const double t2aa49c = s_star_5_x * c5;
-    const double du2_j6_q4 = -(g_5_y * t2aa49c + s_star_5_y * d2g_4_x_q4_q4);
-    const double tfdaace = -s5;
-    const double ted17dd = c5 * g_3_z;
-    const double g_5_z = g_4_x * tfdaace + ted17dd;
-    const double du1_j6_q5 = s_star_5_y * g_5_z;
-    const double du2_j6_q5 = g_5_z * t40ce91;
-    const double d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
-    const double d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
-    const double d2g_4_y_q2_q2 = s3 * tddb974;
-    const double d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + t668ee7;
-    const double t6ba01d = s5 * d2g_4_y_q1_q1;
-    const double d2g_5_x_q1_q1 = c5 * d2g_4_x_q1_q1 + t6ba01d;
-    const double t58d4f6 = c4 * tf9c895;
-    const double d2g_5_y_q3_q3 = d2g_3_x_q1_q1 * tbb04d9;
-    const double d2g_5_y_q1_q1 = t58d4f6 + d2g_5_y_q3_q3;
-    const double d2u1_j6_q1_q1 = s_star_5_y * d2g_5_x_q1_q1 + d2g_5_y_q1_q1 * t40ce91;
-    const double d2u2_j6_q1_q1 = -(s_star_5_x * d2g_5_x_q1_q1 + s_star_5_y * d2g_5_y_q1_q1);
-    const double t82ba8b = s2 * t668ee7;
-    const double t9936a7 = c2 * s1;
-    const double d2g_4_x_q1_q2 = c4 * t82ba8b + s4 * t9936a7;
-    const double d2g_5_x_q1_q2 = c5 * d2g_4_x_q1_q2 + s2 * t2875e2 * tfdaace;
-    const double d2g_5_y_q1_q2 = tbb04d9 * t82ba8b + c4 * t9936a7;
-    const double d2u1_j6_q1_q2 = s_star_5_y * d2g_5_x_q1_q2 + d2g_5_y_q1_q2 * t40ce91;
-    const double d2u2_j6_q1_q2 = -(s_star_5_x * d2g_5_x_q1_q2 + s_star_5_y * d2g_5_y_q1_q2);
-    const double d2g_4_y_q1_q3 = c2 * t668ee7 + s3 * c1;
-    const double d2g_5_x_q1_q3 = d2g_3_x_q1_q3 * t028cfa + s5 * d2g_4_y_q1_q3;
-    const double d2u1_j6_q1_q3 = s_star_5_y * d2g_5_x_q1_q3 + d2g_3_x_q1_q3 * tba44c9;
-    const double d2u2_j6_q1_q3 = -(s_star_5_x * d2g_5_x_q1_q3 + d2g_3_x_q1_q3 * t05b61a);
-    const double d2g_5_y_q1_q4 = dg_3_x_q1 * t2a3c33 + tbb04d9 * tb7fe42;
-    const double d2u1_j6_q1_q4 = d2g_4_x_q1_q4 * t4d0012 + d2g_5_y_q1_q4 * t40ce91;
-    const double d2u2_j6_q1_q4 = -(d2g_4_x_q1_q4 * t2aa49c + s_star_5_y * d2g_5_y_q1_q4);
-    const double d2g_5_x_q1_q5 = dg_4_x_q1 * tfdaace + c5 * d2g_3_x_q1_q3;
-    const double d2u1_j6_q1_q5 = s_star_5_y * d2g_5_x_q1_q5;
-    const double d2u2_j6_q1_q5 = d2g_5_x_q1_q5 * t40ce91;
-    const double d2g_4_x_q2_q2 = t890575 + t2a3c33 * t72272f;
-    const double d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * t4a782a;
-    const double d2g_5_y_q2_q2 = t58d4f6 + s4 * t72272f;
-    const double d2u1_j6_q2_q2 = s_star_5_y * d2g_5_x_q2_q2 + d2g_5_y_q2_q2 * t40ce91;
-    const double d2u2_j6_q2_q2 = -(s_star_5_x * d2g_5_x_q2_q2 + s_star_5_y * d2g_5_y_q2_q2);
-    const double d2g_5_x_q2_q3 = tb2cfb1 * t028cfa + s5 * tbb4fbe;
-    const double d2u1_j6_q2_q3 = s_star_5_y * d2g_5_x_q2_q3 + tb2cfb1 * tba44c9;
-    const double d2u2_j6_q2_q3 = -(s_star_5_x * d2g_5_x_q2_q3 + tb2cfb1 * t05b61a);
-    const double d2g_5_y_q2_q4 = c4 * tbb4fbe + s4 * tddb974;
-    const double d2u1_j6_q2_q4 = d2g_4_x_q2_q4 * t4d0012 + d2g_5_y_q2_q4 * t40ce91;
-    const double d2u2_j6_q2_q4 = -(d2g_4_x_q2_q4 * t2aa49c + s_star_5_y * d2g_5_y_q2_q4);
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb2cfb1;
-    const double d2u1_j6_q2_q5 = s_star_5_y * d2g_5_x_q2_q5;
-    const double d2u2_j6_q2_q5 = d2g_5_x_q2_q5 * t40ce91;
-    const double d2g_5_x_q3_q3 = t6ba01d + d2g_3_x_q1_q1 * t028cfa;
-    const double d2u1_j6_q3_q3 = s_star_5_y * d2g_5_x_q3_q3 + d2g_3_x_q1_q1 * tba44c9;
-    const double d2u2_j6_q3_q3 = -(s_star_5_x * d2g_5_x_q3_q3 + d2g_3_x_q1_q1 * t05b61a);
-    const double d2u1_j6_q3_q4 = g_3_z * tbb04d9 * t4d0012 + s_star_5_x * c4 * g_3_z;
-    const double d2u2_j6_q3_q4 = -(s4 * ted17dd * t40ce91 + s_star_5_y * g_3_z * t2a3c33);
-    const double d2g_5_x_q3_q5 = t7c3087 * t2a3c33 + c5 * d2g_3_x_q1_q1;
-    const double d2u1_j6_q3_q5 = s_star_5_y * d2g_5_x_q3_q5;
-    const double d2u2_j6_q3_q5 = d2g_5_x_q3_q5 * t40ce91;
-    const double d2g_5_y_q4_q4 = s4 * g_3_x + t58d4f6;
-    const double d2u1_j6_q4_q4 = d2g_4_x_q4_q4 * t4d0012 + d2g_5_y_q4_q4 * t40ce91;
-    const double d2u2_j6_q4_q4 = -(d2g_4_x_q4_q4 * t2aa49c + s_star_5_y * d2g_5_y_q4_q4);
-    const double d2u1_j6_q4_q5 = te87ea7 * tfdaace;
-    const double d2u2_j6_q4_q5 = s_star_5_x * s5 * g_5_y;
-    const double d2g_5_x_q5_q5 = g_3_z * tfdaace - t3324c8;
-    const double d2u1_j6_q5_q5 = s_star_5_y * d2g_5_x_q5_q5;
-    const double d2u2_j6_q5_q5 = d2g_5_x_q5_q5 * t40ce91;
     {
-        const double first_u1[7] = {du1_j6_q1, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0,
-                0.0};
-        const double first_u2[7] = {du2_j6_q1, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0,
-                0.0};
-        const double second_u1[49] = {d2u1_j6_q1_q1, d2u1_j6_q1_q2, d2u1_j6_q1_q3,
-                d2u1_j6_q1_q4, d2u1_j6_q1_q5, 0.0, 0.0, 0.0, d2u1_j6_q2_q2, d2u1_j6_q2_q3,
-                d2u1_j6_q2_q4, d2u1_j6_q2_q5, 0.0, 0.0, 0.0, 0.0, d2u1_j6_q3_q3, d2u1_j6_q3_q4,
-                d2u1_j6_q3_q5, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j6_q4_q4, d2u1_j6_q4_q5, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u1_j6_q5_q5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[49] = {d2u2_j6_q1_q1, d2u2_j6_q1_q2, d2u2_j6_q1_q3,
-                d2u2_j6_q1_q4, d2u2_j6_q1_q5, 0.0, 0.0, 0.0, d2u2_j6_q2_q2, d2u2_j6_q2_q3,
-                d2u2_j6_q2_q4, d2u2_j6_q2_q5, 0.0, 0.0, 0.0, 0.0, d2u2_j6_q3_q3, d2u2_j6_q3_q4,
-                d2u2_j6_q3_q5, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j6_q4_q4, d2u2_j6_q4_q5, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u2_j6_q5_q5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j6, u2_j6, sqrt(s_star_5_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &k1207i_known_gradient[35], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+            const double g_5_xn = g_5_x * g_5_inverse;
+            const double g_5_yn = g_5_y * g_5_inverse;
+            const double t4d5b2f = -c1;
+            const double dg_3_x_q1 = c2 * (-t668ee7) + s3 * t4d5b2f;
+            const double tb7fe42 = s2 * s1;
+            const double d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + c4 * tb7fe42;
+            const double dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * tb7fe42;
+            const double d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+            const double dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+            const double dtheta_j6_q1 = g_5_xn * d2g_4_x_q1_q4 - g_5_yn * dg_5_x_q1;
+            gradient[0] = dtheta_j6_q1;
+            const double dln_g_5_q1 = g_5_xn * dg_5_x_q1 + g_5_yn * d2g_4_x_q1_q4;
+            const double tbb4fbe = c3 * tf9c895;
+            const double d2g_4_x_q2_q4 = s4 * tbb4fbe + tddb974 * t2a3c33;
+            const double dg_4_x_q2 = t2a3c33 * tbb4fbe + tbb04d9 * tddb974;
+            const double tb2cfb1 = s3 * tf9c895;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb2cfb1;
+            const double dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+            gradient[1] = dtheta_j6_q2;
+            const double dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * d2g_4_x_q2_q4;
+            const double d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+            const double t028cfa = c5 * c4;
+            const double t72272f = c3 * tddb974;
+            const double d2g_3_x_q2_q2 = -t72272f;
+            const double d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+            const double dg_5_x_q3 = g_3_z * t028cfa + s5 * d2g_3_x_q1_q1;
+            const double dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+            gradient[2] = dtheta_j6_q3;
+            const double dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * d2g_4_x_q3_q4;
+            const double t890575 = s4 * tf9c895;
+            const double d2g_4_x_q4_q4 = t890575 + g_3_x * t2a3c33;
+            const double dg_5_x_q4 = c5 * g_5_y;
+            const double dtheta_j6_q4 = g_5_xn * d2g_4_x_q4_q4 - g_5_yn * dg_5_x_q4;
+            gradient[3] = dtheta_j6_q4;
+            const double dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * d2g_4_x_q4_q4;
+            const double tfdaace = -s5;
+            const double ted17dd = c5 * g_3_z;
+            const double g_5_z = g_4_x * tfdaace + ted17dd;
+            const double dtheta_j6_q5 = -g_5_yn * g_5_z;
+            gradient[4] = dtheta_j6_q5;
+            const double dln_g_5_q5 = g_5_xn * g_5_z;
+            gradient[5] = -1.0;
+            gradient[6] = 0.0;
+            const double d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
+            const double d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
+            const double d2g_4_y_q2_q2 = s3 * tddb974;
+            const double d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + t668ee7;
+            const double t6ba01d = s5 * d2g_4_y_q1_q1;
+            const double d2g_5_x_q1_q1 = c5 * d2g_4_x_q1_q1 + t6ba01d;
+            const double d2g_5_y_q3_q3 = d2g_3_x_q1_q1 * tbb04d9;
+            const double t58d4f6 = c4 * tf9c895;
+            const double d2g_5_y_q1_q1 = t58d4f6 + d2g_5_y_q3_q3;
+            hessian[0] = g_5_xn * d2g_5_y_q1_q1 - g_5_yn * d2g_5_x_q1_q1
+                    - 2.0 * dln_g_5_q1 * dtheta_j6_q1;
+            const double t82ba8b = s2 * t668ee7;
+            const double t9936a7 = c2 * s1;
+            const double d2g_4_x_q1_q2 = c4 * t82ba8b + s4 * t9936a7;
+            const double d2g_5_x_q1_q2 = c5 * d2g_4_x_q1_q2 + s2 * t2875e2 * tfdaace;
+            const double d2g_5_y_q1_q2 = tbb04d9 * t82ba8b + c4 * t9936a7;
+            const double d2theta_j6_q1_q2 = g_5_xn * d2g_5_y_q1_q2 - g_5_yn * d2g_5_x_q1_q2
+                    - (dln_g_5_q1 * dtheta_j6_q2 + dtheta_j6_q1 * dln_g_5_q2);
+            hessian[1] = d2theta_j6_q1_q2;
+            hessian[7] = d2theta_j6_q1_q2;
+            const double d2g_4_y_q1_q3 = c2 * t668ee7 + s3 * c1;
+            const double d2g_5_x_q1_q3 = d2g_3_x_q1_q3 * t028cfa + s5 * d2g_4_y_q1_q3;
+            const double d2g_5_y_q1_q3 = d2g_3_x_q1_q3 * tbb04d9;
+            const double d2theta_j6_q1_q3 = g_5_xn * d2g_5_y_q1_q3 - g_5_yn * d2g_5_x_q1_q3
+                    - (dln_g_5_q1 * dtheta_j6_q3 + dtheta_j6_q1 * dln_g_5_q3);
+            hessian[2] = d2theta_j6_q1_q3;
+            hessian[14] = d2theta_j6_q1_q3;
+            const double d2g_5_x_q1_q4 = c5 * d2g_4_x_q1_q4;
+            const double d2g_5_y_q1_q4 = dg_3_x_q1 * t2a3c33 + tbb04d9 * tb7fe42;
+            const double d2theta_j6_q1_q4 = g_5_xn * d2g_5_y_q1_q4 - g_5_yn * d2g_5_x_q1_q4
+                    - (dln_g_5_q1 * dtheta_j6_q4 + dtheta_j6_q1 * dln_g_5_q4);
+            hessian[3] = d2theta_j6_q1_q4;
+            hessian[21] = d2theta_j6_q1_q4;
+            const double d2g_5_x_q1_q5 = dg_4_x_q1 * tfdaace + c5 * d2g_3_x_q1_q3;
+            const double d2theta_j6_q1_q5 = -g_5_yn * d2g_5_x_q1_q5
+                    - (dln_g_5_q1 * dtheta_j6_q5 + dtheta_j6_q1 * dln_g_5_q5);
+            hessian[4] = d2theta_j6_q1_q5;
+            hessian[28] = d2theta_j6_q1_q5;
+            const double d2g_4_x_q2_q2 = t890575 + t2a3c33 * t72272f;
+            const double d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * t4a782a;
+            const double d2g_5_y_q2_q2 = t58d4f6 + s4 * t72272f;
+            hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+            const double d2g_5_x_q2_q3 = t028cfa * tb2cfb1 + s5 * tbb4fbe;
+            const double d2g_5_y_q2_q3 = tbb04d9 * tb2cfb1;
+            const double d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+            hessian[9] = d2theta_j6_q2_q3;
+            hessian[15] = d2theta_j6_q2_q3;
+            const double d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+            const double d2g_5_y_q2_q4 = c4 * tbb4fbe + s4 * tddb974;
+            const double d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+            hessian[10] = d2theta_j6_q2_q4;
+            hessian[22] = d2theta_j6_q2_q4;
+            const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb2cfb1;
+            const double d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+            hessian[11] = d2theta_j6_q2_q5;
+            hessian[29] = d2theta_j6_q2_q5;
+            const double d2g_5_x_q3_q3 = t6ba01d + d2g_3_x_q1_q1 * t028cfa;
+            hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+            const double d2g_5_x_q3_q4 = ted17dd * tbb04d9;
+            const double d2g_5_y_q3_q4 = g_3_z * t2a3c33;
+            const double d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+            hessian[17] = d2theta_j6_q3_q4;
+            hessian[23] = d2theta_j6_q3_q4;
+            const double d2g_5_x_q3_q5 = t7c3087 * t2a3c33 + c5 * d2g_3_x_q1_q1;
+            const double d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+            hessian[18] = d2theta_j6_q3_q5;
+            hessian[30] = d2theta_j6_q3_q5;
+            const double d2g_5_y_q4_q4 = s4 * g_3_x + t58d4f6;
+            const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4;
+            hessian[24] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+            const double d2g_5_x_q4_q5 = g_5_y * tfdaace;
+            const double d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+            hessian[25] = d2theta_j6_q4_q5;
+            hessian[31] = d2theta_j6_q4_q5;
+            const double d2g_5_x_q5_q5 = g_3_z * tfdaace - t3324c8;
+            hessian[32] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+            swingarm_clear(&hessian[5], 2);
+            swingarm_clear(&hessian[12], 2);
+            swingarm_clear(&hessian[19], 2);
+            swingarm_clear(&hessian[26], 2);
+            swingarm_clear(&hessian[33], 16);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    return states[0];
 }
 
 /* terms_joint_7. */
@@ -1974,45 +2197,51 @@ swingarm_terms k1207i_terms_joint_7(const double q[7])
     return swingarm_terms_of(0.0 * 156.8, 0.0 * 156.8, sqrt(1.0274028222656251e-5) * 156.8);
 }
 
-/* value_joint_7. */
-swingarm_swing_state k1207i_value_joint_7(const double q[7], double *theta)
+/* value_joint_7_into. */
+swingarm_swing_state k1207i_value_joint_7_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    return states[0];
 }
 
-/* gradient_joint_7. */
-swingarm_swing_state k1207i_gradient_joint_7(const double q[7], double *theta,
+/* gradient_joint_7_into. */
+swingarm_swing_state k1207i_gradient_joint_7_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 7);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 7);
+    return states[0];
 }
 
-/* hessian_joint_7. */
-swingarm_swing_state k1207i_hessian_joint_7(const double q[7], double *theta,
+/* hessian_joint_7_into. */
+swingarm_swing_state k1207i_hessian_joint_7_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 7);
-    swingarm_clear(hessian, 49);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 7);
+    swingarm_clear(&hessian[0], 49);
+    return states[0];
 }
 
 /* values_into. */
@@ -2066,7 +2295,7 @@ void k1207i_values_into(const double q[7], double theta[7], swingarm_swing_state
     const double ta45f5d = s_star_1_y * s_star_1_y;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1 + ta45f5d;
     {
-        states[0] = swingarm_classify(u1_j1, u2_j1, s_star_0_norm2, &theta[0]);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
     }
     const double u1_j2 = s_star_1_y * c1;
     const double t4d5b2f = -c1;
@@ -2074,7 +2303,7 @@ void k1207i_values_into(const double q[7], double theta[7], swingarm_swing_state
     const double ta8e038 = s_star_1_z * s_star_1_z;
     const double s_star_1_norm2 = ta45f5d + s_star_1_x * s_star_1_x + ta8e038;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
     }
     const double tddb974 = c2 * c1;
     const double u1_j3 = s_star_1_z * tddb974 + s_star_2_x * s1;
@@ -2082,7 +2311,7 @@ void k1207i_values_into(const double q[7], double theta[7], swingarm_swing_state
     const double u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * t21ef89);
     const double s_star_2_norm2 = ta8e038 + s_star_2_x * s_star_2_x + t846e1a * t846e1a;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
     }
     const double g_3_x = c3 * tddb974 + s3 * t21ef89;
     const double u1_j4 = s_star_3_y * g_3_x + s_star_3_x * s2 * c1;
@@ -2091,7 +2320,7 @@ void k1207i_values_into(const double q[7], double theta[7], swingarm_swing_state
     const double t757b31 = s_star_3_z * s_star_3_z;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y + t757b31;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
     }
     const double g_4_x = c4 * g_3_x + s4 * tb33f5e;
     const double g_3_z = s3 * c2 * t4d5b2f + c3 * t21ef89;
@@ -2099,7 +2328,7 @@ void k1207i_values_into(const double q[7], double theta[7], swingarm_swing_state
     const double u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
     const double s_star_4_norm2 = t757b31 + s_star_4_x * s_star_4_x + tc71427 * tc71427;
     {
-        states[4] = swingarm_classify(u1_j5, u2_j5, s_star_4_norm2, &theta[4]);
+        states[4] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
     }
     const double g_5_x = c5 * g_4_x + s5 * g_3_z;
     const double g_5_y = c4 * tb33f5e - s4 * g_3_x;
@@ -2107,9 +2336,15 @@ void k1207i_values_into(const double q[7], double theta[7], swingarm_swing_state
     const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
     {
-        states[5] = swingarm_classify(u1_j6, u2_j6, s_star_5_norm2, &theta[5]);
+        states[5] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
     }
     theta[6] = 0.0;
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
+    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
+    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
 }
 
 /* gradients_into. */
@@ -2192,7 +2427,7 @@ void k1207i_gradients_into(const double q[7], double theta[7], double gradient[4
     const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
     const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * ds_star_4_y_q6;
     {
-        states[0] = swingarm_classify(u1_j1, u2_j1, s_star_0_norm2, &theta[0]);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
         if (states[0] == SWINGARM_REGULAR) {
             const double s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
             const double s_star_0_xn = s_star_0_x * s_star_0_inverse;
@@ -2231,7 +2466,7 @@ void k1207i_gradients_into(const double q[7], double theta[7], double gradient[4
     const double ta8e038 = s_star_1_z * s_star_1_z;
     const double s_star_1_norm2 = ta45f5d + s_star_1_x * s_star_1_x + ta8e038;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
             const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
                     + s_star_1_y * s_star_1_y);
@@ -2266,7 +2501,7 @@ void k1207i_gradients_into(const double q[7], double theta[7], double gradient[4
     const double u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
     const double s_star_2_norm2 = ta8e038 + s_star_2_x * s_star_2_x + t846e1a * t846e1a;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
             const double g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
             const double g_2_xn = g_2_x * g_2_inverse;
@@ -2307,7 +2542,7 @@ void k1207i_gradients_into(const double q[7], double theta[7], double gradient[4
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y + t757b31;
     const double dg_3_x_q1 = c2 * c3 * g_1_z + s3 * dg_2_y_q1;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
         if (states[3] == SWINGARM_REGULAR) {
             const double g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
             const double g_3_xn = g_3_x * g_3_inverse;
@@ -2348,7 +2583,7 @@ void k1207i_gradients_into(const double q[7], double theta[7], double gradient[4
     const double dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * d2g_2_x_q1_q2;
     const double dg_4_x_q2 = c3 * c4 * t02c75c + s4 * t730014;
     {
-        states[4] = swingarm_classify(u1_j5, u2_j5, s_star_4_norm2, &theta[4]);
+        states[4] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
         if (states[4] == SWINGARM_REGULAR) {
             const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
             const double g_4_xn = g_4_x * g_4_inverse;
@@ -2381,7 +2616,7 @@ void k1207i_gradients_into(const double q[7], double theta[7], double gradient[4
     const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
     {
-        states[5] = swingarm_classify(u1_j6, u2_j6, s_star_5_norm2, &theta[5]);
+        states[5] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
         if (states[5] == SWINGARM_REGULAR) {
             const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
             const double g_5_xn = g_5_x * g_5_inverse;
@@ -2414,6 +2649,12 @@ void k1207i_gradients_into(const double q[7], double theta[7], double gradient[4
     }
     theta[6] = 0.0;
     swingarm_clear(&gradient[42], 7);
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
+    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
+    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
 }
 
 /* hessians_into. */
@@ -2532,7 +2773,7 @@ void k1207i_hessians_into(const double q[7], double theta[7], double gradient[49
     const double d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + d2s_star_3_y_q6_q6 * t752b98;
     const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * d2s_star_4_y_q6_q6;
     {
-        states[0] = swingarm_classify(u1_j1, u2_j1, s_star_0_norm2, &theta[0]);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
         if (states[0] == SWINGARM_REGULAR) {
             const double s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
             const double s_star_0_xn = s_star_0_x * s_star_0_inverse;
@@ -2688,7 +2929,7 @@ void k1207i_hessians_into(const double q[7], double theta[7], double gradient[49
     const double ta8e038 = s_star_1_z * s_star_1_z;
     const double s_star_1_norm2 = ta45f5d + s_star_1_x * s_star_1_x + ta8e038;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
             const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
                     + s_star_1_y * s_star_1_y);
@@ -2795,7 +3036,7 @@ void k1207i_hessians_into(const double q[7], double theta[7], double gradient[49
     const double d2g_2_x_q1_q1 = -g_2_x;
     const double d2g_2_x_q1_q2 = s2 * s1;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
             const double g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
             const double g_2_xn = g_2_x * g_2_inverse;
@@ -2885,7 +3126,7 @@ void k1207i_hessians_into(const double q[7], double theta[7], double gradient[49
     const double d2g_3_x_q1_q3 = s3 * d2g_3_y_q1_q2 + c1 * t923469;
     const double d2g_3_x_q2_q3 = s3 * g_2_z;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
         if (states[3] == SWINGARM_REGULAR) {
             const double g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
             const double g_3_xn = g_3_x * g_3_inverse;
@@ -2977,7 +3218,7 @@ void k1207i_hessians_into(const double q[7], double theta[7], double gradient[49
     const double d2g_4_x_q4_q4 = t890575 + g_3_x * t2a3c33;
     const double d2g_4_x_q3_q4 = g_3_z * tbb04d9;
     {
-        states[4] = swingarm_classify(u1_j5, u2_j5, s_star_4_norm2, &theta[4]);
+        states[4] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
         if (states[4] == SWINGARM_REGULAR) {
             const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
             const double g_4_xn = g_4_x * g_4_inverse;
@@ -3059,7 +3300,7 @@ void k1207i_hessians_into(const double q[7], double theta[7], double gradient[49
     const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y;
     {
-        states[5] = swingarm_classify(u1_j6, u2_j6, s_star_5_norm2, &theta[5]);
+        states[5] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
         if (states[5] == SWINGARM_REGULAR) {
             const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
             const double g_5_xn = g_5_x * g_5_inverse;
@@ -3177,6 +3418,12 @@ void k1207i_hessians_into(const double q[7], double theta[7], double gradient[49
     theta[6] = 0.0;
     swingarm_clear(&gradient[42], 7);
     swingarm_clear(&hessian[294], 49);
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
+    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
+    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
 }
 
 /* hand_pose_of. */

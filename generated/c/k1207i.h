@@ -73,28 +73,28 @@ extern const swingarm_known_entry k1207i_known_gradient[49];
 swingarm_terms k1207i_terms_joint_1(const double q[7]);
 
 /**
- * Joint 1's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 1's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_value_joint_1(const double q[7], double *theta);
+swingarm_swing_state k1207i_value_joint_1_into(const double q[7], double theta[1]);
 
 /**
- * Joint 1's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 1's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_gradient_joint_1(const double q[7], double *theta,
+swingarm_swing_state k1207i_gradient_joint_1_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 1's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 1's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_hessian_joint_1(const double q[7], double *theta,
+swingarm_swing_state k1207i_hessian_joint_1_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49]);
 
 /**
@@ -104,28 +104,28 @@ swingarm_swing_state k1207i_hessian_joint_1(const double q[7], double *theta,
 swingarm_terms k1207i_terms_joint_2(const double q[7]);
 
 /**
- * Joint 2's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 2's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_value_joint_2(const double q[7], double *theta);
+swingarm_swing_state k1207i_value_joint_2_into(const double q[7], double theta[1]);
 
 /**
- * Joint 2's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 2's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_gradient_joint_2(const double q[7], double *theta,
+swingarm_swing_state k1207i_gradient_joint_2_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 2's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 2's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_hessian_joint_2(const double q[7], double *theta,
+swingarm_swing_state k1207i_hessian_joint_2_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49]);
 
 /**
@@ -135,28 +135,28 @@ swingarm_swing_state k1207i_hessian_joint_2(const double q[7], double *theta,
 swingarm_terms k1207i_terms_joint_3(const double q[7]);
 
 /**
- * Joint 3's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 3's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_value_joint_3(const double q[7], double *theta);
+swingarm_swing_state k1207i_value_joint_3_into(const double q[7], double theta[1]);
 
 /**
- * Joint 3's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 3's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_gradient_joint_3(const double q[7], double *theta,
+swingarm_swing_state k1207i_gradient_joint_3_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 3's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 3's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_hessian_joint_3(const double q[7], double *theta,
+swingarm_swing_state k1207i_hessian_joint_3_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49]);
 
 /**
@@ -166,28 +166,28 @@ swingarm_swing_state k1207i_hessian_joint_3(const double q[7], double *theta,
 swingarm_terms k1207i_terms_joint_4(const double q[7]);
 
 /**
- * Joint 4's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 4's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_value_joint_4(const double q[7], double *theta);
+swingarm_swing_state k1207i_value_joint_4_into(const double q[7], double theta[1]);
 
 /**
- * Joint 4's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 4's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_gradient_joint_4(const double q[7], double *theta,
+swingarm_swing_state k1207i_gradient_joint_4_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 4's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 4's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_hessian_joint_4(const double q[7], double *theta,
+swingarm_swing_state k1207i_hessian_joint_4_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49]);
 
 /**
@@ -197,28 +197,28 @@ swingarm_swing_state k1207i_hessian_joint_4(const double q[7], double *theta,
 swingarm_terms k1207i_terms_joint_5(const double q[7]);
 
 /**
- * Joint 5's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 5's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_value_joint_5(const double q[7], double *theta);
+swingarm_swing_state k1207i_value_joint_5_into(const double q[7], double theta[1]);
 
 /**
- * Joint 5's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 5's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_gradient_joint_5(const double q[7], double *theta,
+swingarm_swing_state k1207i_gradient_joint_5_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 5's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 5's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_hessian_joint_5(const double q[7], double *theta,
+swingarm_swing_state k1207i_hessian_joint_5_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49]);
 
 /**
@@ -228,28 +228,28 @@ swingarm_swing_state k1207i_hessian_joint_5(const double q[7], double *theta,
 swingarm_terms k1207i_terms_joint_6(const double q[7]);
 
 /**
- * Joint 6's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 6's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_value_joint_6(const double q[7], double *theta);
+swingarm_swing_state k1207i_value_joint_6_into(const double q[7], double theta[1]);
 
 /**
- * Joint 6's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 6's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_gradient_joint_6(const double q[7], double *theta,
+swingarm_swing_state k1207i_gradient_joint_6_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 6's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 6's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_hessian_joint_6(const double q[7], double *theta,
+swingarm_swing_state k1207i_hessian_joint_6_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49]);
 
 /**
@@ -259,31 +259,31 @@ swingarm_swing_state k1207i_hessian_joint_6(const double q[7], double *theta,
 swingarm_terms k1207i_terms_joint_7(const double q[7]);
 
 /**
- * Joint 7's swing angle (value only) into *theta. Identically zero (Eq. 7):
+ * Joint 7's swing angle (value only) into theta[0]. Identically zero (Eq. 7):
  * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_value_joint_7(const double q[7], double *theta);
+swingarm_swing_state k1207i_value_joint_7_into(const double q[7], double theta[1]);
 
 /**
- * Joint 7's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 7's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Identically zero (Eq. 7): SWINGARM_AXIS_ALIGNED for every finite configuration.
  * Returns the state; where it is not regular the derivatives are 0 (undefined there) and the
  * angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and returns
  * SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_gradient_joint_7(const double q[7], double *theta,
+swingarm_swing_state k1207i_gradient_joint_7_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 7's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Identically zero (Eq. 7):
- * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
+ * Joint 7's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Identically zero (Eq.
+ * 7): SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state k1207i_hessian_joint_7(const double q[7], double *theta,
+swingarm_swing_state k1207i_hessian_joint_7_into(const double q[7], double theta[1],
         double gradient[7], double hessian[49]);
 
 /**

@@ -53,105 +53,36 @@ static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scal
     return terms;
 }
 
-/* Atan2(u1, u2) classified given (||s*|| ||g||)^2, its angle written to *angle (0 by
-   Eq. 7, pi when inverted). The terms are those of a finite configuration. */
-static inline swingarm_swing_state swingarm_classify(double u1, double u2,
-                                                     double scale_squared, double *angle)
+/* Which case Atan2(u1, u2) is, given (||s*|| ||g||)^2, without the arctangent: Eq. 7
+   when u is negligible against the scale, inverted when the angle is within the
+   tolerance of pi. The terms are those of a finite configuration. */
+static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
+                                                     double scale_squared)
 {
     const double tolerance = SWINGARM_AXIS_TOLERANCE * SWINGARM_AXIS_TOLERANCE;
     if (u1 * u1 + u2 * u2 <= tolerance * scale_squared) {
-        *angle = 0.0;
         return SWINGARM_AXIS_ALIGNED;
     }
-    const double a = atan2(u1, u2);
-    if (SWINGARM_PI - fabs(a) <= SWINGARM_INVERTED_TOLERANCE) {
-        *angle = SWINGARM_PI;
+    if (u2 < 0.0 && fabs(u1) <= SWINGARM_INVERTED_TOLERANCE * -u2) {
         return SWINGARM_INVERTED;
     }
-    *angle = a;
     return SWINGARM_REGULAR;
 }
 
-/* The swing angle from its terms: Invalid (and 0) for terms that are not finite. */
-static inline swingarm_swing_state swingarm_from_terms(swingarm_terms t, double *theta)
+/* The swing angle of a state: the arctangent where regular, 0 by Eq. 7 (and where
+   invalid), pi when inverted. */
+static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
 {
-    if (!(isfinite(t.u1) && isfinite(t.u2) && isfinite(t.scale))) {
-        *theta = 0.0;
-        return SWINGARM_INVALID;
+    switch (state) {
+    case SWINGARM_REGULAR:
+        return arctangent;
+    case SWINGARM_INVERTED:
+        return SWINGARM_PI;
+    case SWINGARM_AXIS_ALIGNED:
+    case SWINGARM_INVALID:
+    default:
+        return 0.0;
     }
-    return swingarm_classify(t.u1, t.u2, t.scale * t.scale, theta);
-}
-
-/* Eq. 8: (du1_j u2 - du2_j u1) / (u1^2 + u2^2), or the known value. */
-static inline void swingarm_quotient_gradient(int n, swingarm_terms t, const double *du1,
-                                              const double *du2,
-                                              const swingarm_known_entry *known,
-                                              double *gradient)
-{
-    const double inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    const double p = t.u2 * inverse;
-    const double m = t.u1 * inverse;
-    int j;
-    for (j = 0; j < n; ++j) {
-        gradient[j] = known[j].known ? known[j].value : p * du1[j] - m * du2[j];
-    }
-}
-
-/* The swing angle and its gradient from the terms and their first partials. */
-static inline swingarm_swing_state swingarm_from_partials(int n, swingarm_terms t,
-                                                          const double *du1,
-                                                          const double *du2,
-                                                          const swingarm_known_entry *known,
-                                                          double *theta, double *gradient)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    return state;
-}
-
-/* The swing angle, its gradient and its Hessian (row-major, n by n) from the terms and
-   their first and second partials (row-major; only j <= k is read). Known entries of
-   the gradient are taken as given, their rows and columns of the Hessian are 0. */
-static inline swingarm_swing_state swingarm_from_second_partials(
-    int n, swingarm_terms t, const double *du1, const double *du2, const double *d2u1,
-    const double *d2u2, const swingarm_known_entry *known, double *theta, double *gradient,
-    double *hessian)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    double inverse;
-    double p;
-    double m;
-    int j;
-    int k;
-    swingarm_clear(hessian, n * n);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    p = t.u2 * inverse;
-    m = t.u1 * inverse;
-    for (j = 0; j < n; ++j) {
-        for (k = j; k < n; ++k) {
-            /* Half of d ln r^2 / dq, for j and k. */
-            const double ej = m * du1[j] + p * du2[j];
-            const double ek = m * du1[k] + p * du2[k];
-            double entry;
-            if (known[j].known || known[k].known) {
-                continue;
-            }
-            entry = p * d2u1[n * j + k] - m * d2u2[n * j + k]
-                    - (gradient[j] * ek + gradient[k] * ej);
-            hessian[n * j + k] = entry;
-            hessian[n * k + j] = entry;
-        }
-    }
-    return state;
 }
 #endif
 
@@ -206,45 +137,51 @@ swingarm_terms panda_terms_joint_1(const double q[7])
     return swingarm_terms_of(0.0 * 39.24, 0.0 * 39.24, sqrt(s_star_0_norm2) * 39.24);
 }
 
-/* value_joint_1. */
-swingarm_swing_state panda_value_joint_1(const double q[7], double *theta)
+/* value_joint_1_into. */
+swingarm_swing_state panda_value_joint_1_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    return states[0];
 }
 
-/* gradient_joint_1. */
-swingarm_swing_state panda_gradient_joint_1(const double q[7], double *theta,
+/* gradient_joint_1_into. */
+swingarm_swing_state panda_gradient_joint_1_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 7);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 7);
+    return states[0];
 }
 
-/* hessian_joint_1. */
-swingarm_swing_state panda_hessian_joint_1(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_1_into. */
+swingarm_swing_state panda_hessian_joint_1_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 7);
-    swingarm_clear(hessian, 49);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 7);
+    swingarm_clear(&hessian[0], 49);
+    return states[0];
 }
 
 /* terms_joint_2. */
@@ -281,13 +218,15 @@ swingarm_terms panda_terms_joint_2(const double q[7])
     return swingarm_terms_of(u1_j2 * 39.24, u2_j2 * 39.24, sqrt(s_star_1_norm2) * 39.24);
 }
 
-/* value_joint_2. */
-swingarm_swing_state panda_value_joint_2(const double q[7], double *theta)
+/* value_joint_2_into. */
+swingarm_swing_state panda_value_joint_2_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -316,18 +255,24 @@ swingarm_swing_state panda_value_joint_2(const double q[7], double *theta)
     const double u2_j2 = t50f292 * s2 - tc44ee9 * c2;
     const double s_star_1_z = t67d877 * s3 + 0.0005652515924999999 - t886bbf * c3;
     const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* gradient_joint_2. */
-swingarm_swing_state panda_gradient_joint_2(const double q[7], double *theta,
+/* gradient_joint_2_into. */
+swingarm_swing_state panda_gradient_joint_2_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -366,58 +311,76 @@ swingarm_swing_state panda_gradient_joint_2(const double q[7], double *theta,
     const double t448d8b = t886bbf * c3;
     const double s_star_1_z = t67d877 * s3 + 0.0005652515924999999 - t448d8b;
     const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
-    const double tf4b02b = -s3;
-    const double ta5532e = t448d8b + t67d877 * tf4b02b;
-    const double du1_j2_q3 = c2 * ta5532e;
-    const double du2_j2_q3 = s2 * ta5532e;
-    const double t53da59 = c3 * (t1cb690 * tbb04d9 - t37b760);
-    const double du1_j2_q4 = c2 * t53da59 + s_star_3_x * s2;
-    const double du2_j3_q4 = s2 * t53da59;
-    const double du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
-    const double tdddd1a = t5278f6 * c5 - t67afe8;
-    const double ds_star_2_x_q5 = c4 * c3 * tdddd1a + s_star_4_x * tf4b02b;
-    const double du1_j2_q5 = c2 * ds_star_2_x_q5 + s4 * s2 * tdddd1a;
-    const double du2_j3_q5 = s2 * ds_star_2_x_q5;
-    const double du2_j2_q5 = du2_j3_q5 + c2 * tdddd1a * tbb04d9;
-    const double t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
-    const double t9231ba = c5 * t2e5c00;
-    const double ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t2e5c00 * tf4b02b;
-    const double ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
-    const double du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
-    const double du2_j3_q6 = s2 * ds_star_2_x_q6;
-    const double du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
-    const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-    const double t372cd1 = c6 * te5e83c;
-    const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-    const double t930fc0 = s6 * te5e83c;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-    const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
-    const double du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
-    const double du2_j3_q7 = s2 * ds_star_2_x_q7;
-    const double du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
     {
-        const double first_u1[7] = {0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6,
-                du1_j2_q7};
-        const double first_u2[7] = {0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6,
-                du2_j2_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)),
-                first_u1, first_u2, &panda_known_gradient[7], theta, gradient);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+            const double s_star_1_xn = u1_j2 * s_star_1_inverse;
+            const double s_star_1_yn = u2_j2 * s_star_1_inverse;
+            const double tf4b02b = -s3;
+            const double ta5532e = t448d8b + t67d877 * tf4b02b;
+            const double du1_j2_q3 = c2 * ta5532e;
+            const double du2_j2_q3 = s2 * ta5532e;
+            const double dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+            gradient[2] = dtheta_j2_q3;
+            const double t53da59 = c3 * (t1cb690 * tbb04d9 - t37b760);
+            const double du1_j2_q4 = c2 * t53da59 + s_star_3_x * s2;
+            const double du2_j3_q4 = s2 * t53da59;
+            const double du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+            const double dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+            gradient[3] = dtheta_j2_q4;
+            const double tdddd1a = t5278f6 * c5 - t67afe8;
+            const double ds_star_2_x_q5 = c4 * c3 * tdddd1a + s_star_4_x * tf4b02b;
+            const double du1_j2_q5 = c2 * ds_star_2_x_q5 + s4 * s2 * tdddd1a;
+            const double du2_j3_q5 = s2 * ds_star_2_x_q5;
+            const double du2_j2_q5 = du2_j3_q5 + c2 * tdddd1a * tbb04d9;
+            const double dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+            gradient[4] = dtheta_j2_q5;
+            const double t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
+            const double t9231ba = c5 * t2e5c00;
+            const double ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t2e5c00 * tf4b02b;
+            const double ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
+            const double du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+            const double du2_j3_q6 = s2 * ds_star_2_x_q6;
+            const double du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+            const double dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+            gradient[5] = dtheta_j2_q6;
+            const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+            const double t372cd1 = c6 * te5e83c;
+            const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+            const double t930fc0 = s6 * te5e83c;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+            const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+            const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+            const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
+            const double du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+            const double du2_j3_q7 = s2 * ds_star_2_x_q7;
+            const double du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+            const double dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+            gradient[6] = dtheta_j2_q7;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* hessian_joint_2. */
-swingarm_swing_state panda_hessian_joint_2(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_2_into. */
+swingarm_swing_state panda_hessian_joint_2_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -453,140 +416,215 @@ swingarm_swing_state panda_hessian_joint_2(const double q[7], double *theta, dou
     const double t923469 = -c3;
     const double s_star_1_z = t67d877 * s3 + t886bbf * t923469 + 0.0005652515924999999;
     const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
-    const double tf4b02b = -s3;
-    const double ta5532e = t886bbf * c3 + t67d877 * tf4b02b;
-    const double du1_j2_q3 = c2 * ta5532e;
-    const double du2_j2_q3 = s2 * ta5532e;
-    const double t2a3c33 = -c4;
-    const double t1db255 = t1cb690 * tbb04d9 + t87ac5f * t2a3c33;
-    const double t5bdf83 = c3 * c2;
-    const double du1_j2_q4 = t1db255 * t5bdf83 + s_star_3_x * s2;
-    const double t3708eb = c3 * s2;
-    const double du2_j3_q4 = t1db255 * t3708eb;
-    const double du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
-    const double tfdaace = -s5;
-    const double tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
-    const double t65914c = c4 * tdddd1a;
-    const double ds_star_2_x_q5 = c3 * t65914c + s_star_4_x * tf4b02b;
-    const double t0c4bbe = s4 * s2;
-    const double du1_j2_q5 = c2 * ds_star_2_x_q5 + tdddd1a * t0c4bbe;
-    const double du2_j3_q5 = s2 * ds_star_2_x_q5;
-    const double t7ce44a = c2 * tbb04d9;
-    const double du2_j2_q5 = du2_j3_q5 + tdddd1a * t7ce44a;
-    const double tcfb80d = -t3ae08c;
-    const double t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
-    const double t9231ba = c5 * t2e5c00;
-    const double ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
-    const double t9f1028 = s5 * t2e5c00;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
-    const double ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
-    const double du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
-    const double du2_j3_q6 = s2 * ds_star_2_x_q6;
-    const double du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
-    const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-    const double t372cd1 = c6 * te5e83c;
-    const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-    const double t930fc0 = s6 * te5e83c;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-    const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
-    const double du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
-    const double du2_j3_q7 = s2 * ds_star_2_x_q7;
-    const double du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
-    const double t607482 = t886bbf * tf4b02b + t67d877 * t923469;
-    const double d2u1_j2_q3_q3 = c2 * t607482;
-    const double d2u2_j2_q3_q3 = s2 * t607482;
-    const double d2u1_j2_q3_q4 = c2 * t1db255 * tf4b02b;
-    const double ta9a1f3 = s2 * t1db255;
-    const double d2u2_j2_q3_q4 = ta9a1f3 * tf4b02b;
-    const double t571bd6 = s_star_4_x * t923469 + tf4b02b * t65914c;
-    const double d2u1_j2_q3_q5 = c2 * t571bd6;
-    const double d2u2_j2_q3_q5 = s2 * t571bd6;
-    const double t714225 = t923469 * t9f1028 + ds_star_3_x_q6 * tf4b02b;
-    const double d2u1_j2_q3_q6 = c2 * t714225;
-    const double d2u2_j2_q3_q6 = s2 * t714225;
-    const double t0e41db = ds_star_4_y_q7 * t923469 + ds_star_3_x_q7 * tf4b02b;
-    const double d2u1_j2_q3_q7 = c2 * t0e41db;
-    const double d2u2_j2_q3_q7 = s2 * t0e41db;
-    const double te36311 = t87ac5f * s4 + t1cb690 * t2a3c33;
-    const double d2u1_j2_q4_q4 = te36311 * t5bdf83 + ta9a1f3;
-    const double d2u2_j3_q4_q4 = te36311 * t3708eb;
-    const double d2u2_j2_q4_q4 = t1db255 * td7d561 + d2u2_j3_q4_q4;
-    const double tb5b4ce = tdddd1a * tbb04d9;
-    const double d2u1_j2_q4_q5 = t5bdf83 * tb5b4ce + s2 * t65914c;
-    const double d2u2_j3_q4_q5 = t3708eb * tb5b4ce;
-    const double d2u2_j2_q4_q5 = td7d561 * t65914c + d2u2_j3_q4_q5;
-    const double te71a6f = tbb04d9 * t9231ba + s_star_5_x * t2a3c33;
-    const double d2u1_j2_q4_q6 = te71a6f * t5bdf83 + s2 * ds_star_3_x_q6;
-    const double d2u2_j3_q4_q6 = te71a6f * t3708eb;
-    const double d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
-    const double t4f5839 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t930fc0;
-    const double d2u1_j2_q4_q7 = t4f5839 * t5bdf83 + s2 * ds_star_3_x_q7;
-    const double d2u2_j3_q4_q7 = t4f5839 * t3708eb;
-    const double d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
-    const double t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
-    const double ta0e5b1 = c4 * c3;
-    const double d2s_star_2_x_q5_q5 = t4682eb * ta0e5b1 + tdddd1a * tf4b02b;
-    const double d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t4682eb * t0c4bbe;
-    const double d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
-    const double d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + t4682eb * t7ce44a;
-    const double d2s_star_2_x_q5_q6 = c3 * t2a3c33 * t9f1028 + tf4b02b * t9231ba;
-    const double d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * tbb04d9 * t9f1028;
-    const double d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
-    const double d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * t9f1028;
-    const double te9003b = s_star_6_x * c5 + t372cd1 * tfdaace;
-    const double d2s_star_2_x_q5_q7 = te9003b * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
-    const double d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + te9003b * t0c4bbe;
-    const double d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
-    const double d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + te9003b * t7ce44a;
-    const double t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
-    const double t6a4251 = c5 * t9a5b8e;
-    const double d2s_star_3_x_q6_q6 = c4 * t6a4251 + t2e5c00 * tbb04d9;
-    const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + s5 * t9a5b8e * tf4b02b;
-    const double d2s_star_3_y_q6_q6 = s4 * t6a4251 + c4 * t2e5c00;
-    const double d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
-    const double d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
-    const double d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
-    const double t74ef8b = c5 * t930fc0;
-    const double d2s_star_3_x_q6_q7 = t2a3c33 * t74ef8b + tbb04d9 * t372cd1;
-    const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t930fc0;
-    const double d2s_star_3_y_q6_q7 = tbb04d9 * t74ef8b + c4 * t372cd1;
-    const double d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
-    const double d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
-    const double d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
-    const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-    const double t117e78 = c6 * ta8ff7b;
-    const double d2s_star_4_x_q7_q7 = c5 * t117e78 + s5 * te5e83c;
-    const double tba78a6 = s6 * ta8ff7b;
-    const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tba78a6;
-    const double d2s_star_4_y_q7_q7 = s5 * t117e78 + te5e83c * t1023df;
-    const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * tf4b02b;
-    const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tba78a6;
-    const double d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
-    const double d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
-    const double d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
     {
-        const double first_u1[7] = {0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6,
-                du1_j2_q7};
-        const double first_u2[7] = {0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6,
-                du2_j2_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q3_q3, d2u1_j2_q3_q4, d2u1_j2_q3_q5,
-                d2u1_j2_q3_q6, d2u1_j2_q3_q7, 0.0, 0.0, 0.0, d2u1_j2_q4_q4, d2u1_j2_q4_q5,
-                d2u1_j2_q4_q6, d2u1_j2_q4_q7, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q5_q5, d2u1_j2_q5_q6,
-                d2u1_j2_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q6_q6, d2u1_j2_q6_q7, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u1_j2_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q3_q3, d2u2_j2_q3_q4, d2u2_j2_q3_q5,
-                d2u2_j2_q3_q6, d2u2_j2_q3_q7, 0.0, 0.0, 0.0, d2u2_j2_q4_q4, d2u2_j2_q4_q5,
-                d2u2_j2_q4_q6, d2u2_j2_q4_q7, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q5_q5, d2u2_j2_q5_q6,
-                d2u2_j2_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q6_q6, d2u2_j2_q6_q7, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u2_j2_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &panda_known_gradient[7], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+            const double s_star_1_xn = u1_j2 * s_star_1_inverse;
+            const double s_star_1_yn = u2_j2 * s_star_1_inverse;
+            const double tf4b02b = -s3;
+            const double ta5532e = t886bbf * c3 + t67d877 * tf4b02b;
+            const double du1_j2_q3 = c2 * ta5532e;
+            const double du2_j2_q3 = s2 * ta5532e;
+            const double dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+            gradient[2] = dtheta_j2_q3;
+            const double dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+            const double t2a3c33 = -c4;
+            const double t1db255 = t1cb690 * tbb04d9 + t87ac5f * t2a3c33;
+            const double t5bdf83 = c3 * c2;
+            const double du1_j2_q4 = t1db255 * t5bdf83 + s_star_3_x * s2;
+            const double t3708eb = c3 * s2;
+            const double du2_j3_q4 = t1db255 * t3708eb;
+            const double du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+            const double dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+            gradient[3] = dtheta_j2_q4;
+            const double dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+            const double tfdaace = -s5;
+            const double tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
+            const double t65914c = c4 * tdddd1a;
+            const double ds_star_2_x_q5 = c3 * t65914c + s_star_4_x * tf4b02b;
+            const double t0c4bbe = s4 * s2;
+            const double du1_j2_q5 = c2 * ds_star_2_x_q5 + tdddd1a * t0c4bbe;
+            const double du2_j3_q5 = s2 * ds_star_2_x_q5;
+            const double t7ce44a = c2 * tbb04d9;
+            const double du2_j2_q5 = du2_j3_q5 + tdddd1a * t7ce44a;
+            const double dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+            gradient[4] = dtheta_j2_q5;
+            const double dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+            const double tcfb80d = -t3ae08c;
+            const double t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
+            const double t9231ba = c5 * t2e5c00;
+            const double ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
+            const double t9f1028 = s5 * t2e5c00;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
+            const double ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
+            const double du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+            const double du2_j3_q6 = s2 * ds_star_2_x_q6;
+            const double du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+            const double dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+            gradient[5] = dtheta_j2_q6;
+            const double dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+            const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+            const double t372cd1 = c6 * te5e83c;
+            const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+            const double t930fc0 = s6 * te5e83c;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+            const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+            const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+            const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
+            const double du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+            const double du2_j3_q7 = s2 * ds_star_2_x_q7;
+            const double du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+            const double dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+            gradient[6] = dtheta_j2_q7;
+            const double dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            const double t607482 = t886bbf * tf4b02b + t67d877 * t923469;
+            const double d2u1_j2_q3_q3 = c2 * t607482;
+            const double d2u2_j2_q3_q3 = s2 * t607482;
+            hessian[16] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+            const double d2u1_j2_q3_q4 = c2 * t1db255 * tf4b02b;
+            const double ta9a1f3 = s2 * t1db255;
+            const double d2u2_j2_q3_q4 = ta9a1f3 * tf4b02b;
+            const double d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+            hessian[17] = d2theta_j2_q3_q4;
+            hessian[23] = d2theta_j2_q3_q4;
+            const double t571bd6 = s_star_4_x * t923469 + tf4b02b * t65914c;
+            const double d2u1_j2_q3_q5 = c2 * t571bd6;
+            const double d2u2_j2_q3_q5 = s2 * t571bd6;
+            const double d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+            hessian[18] = d2theta_j2_q3_q5;
+            hessian[30] = d2theta_j2_q3_q5;
+            const double t714225 = t923469 * t9f1028 + ds_star_3_x_q6 * tf4b02b;
+            const double d2u1_j2_q3_q6 = c2 * t714225;
+            const double d2u2_j2_q3_q6 = s2 * t714225;
+            const double d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+            hessian[19] = d2theta_j2_q3_q6;
+            hessian[37] = d2theta_j2_q3_q6;
+            const double t0e41db = ds_star_4_y_q7 * t923469 + ds_star_3_x_q7 * tf4b02b;
+            const double d2u1_j2_q3_q7 = c2 * t0e41db;
+            const double d2u2_j2_q3_q7 = s2 * t0e41db;
+            const double d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+            hessian[20] = d2theta_j2_q3_q7;
+            hessian[44] = d2theta_j2_q3_q7;
+            const double te36311 = t87ac5f * s4 + t1cb690 * t2a3c33;
+            const double d2u1_j2_q4_q4 = te36311 * t5bdf83 + ta9a1f3;
+            const double d2u2_j3_q4_q4 = te36311 * t3708eb;
+            const double d2u2_j2_q4_q4 = t1db255 * td7d561 + d2u2_j3_q4_q4;
+            hessian[24] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+            const double tb5b4ce = tdddd1a * tbb04d9;
+            const double d2u1_j2_q4_q5 = t5bdf83 * tb5b4ce + s2 * t65914c;
+            const double d2u2_j3_q4_q5 = t3708eb * tb5b4ce;
+            const double d2u2_j2_q4_q5 = td7d561 * t65914c + d2u2_j3_q4_q5;
+            const double d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+            hessian[25] = d2theta_j2_q4_q5;
+            hessian[31] = d2theta_j2_q4_q5;
+            const double te71a6f = tbb04d9 * t9231ba + s_star_5_x * t2a3c33;
+            const double d2u1_j2_q4_q6 = te71a6f * t5bdf83 + s2 * ds_star_3_x_q6;
+            const double d2u2_j3_q4_q6 = te71a6f * t3708eb;
+            const double d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
+            const double d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+            hessian[26] = d2theta_j2_q4_q6;
+            hessian[38] = d2theta_j2_q4_q6;
+            const double t4f5839 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t930fc0;
+            const double d2u1_j2_q4_q7 = t4f5839 * t5bdf83 + s2 * ds_star_3_x_q7;
+            const double d2u2_j3_q4_q7 = t4f5839 * t3708eb;
+            const double d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
+            const double d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+            hessian[27] = d2theta_j2_q4_q7;
+            hessian[45] = d2theta_j2_q4_q7;
+            const double t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
+            const double ta0e5b1 = c4 * c3;
+            const double d2s_star_2_x_q5_q5 = t4682eb * ta0e5b1 + tdddd1a * tf4b02b;
+            const double d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t4682eb * t0c4bbe;
+            const double d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+            const double d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + t4682eb * t7ce44a;
+            hessian[32] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+            const double d2s_star_2_x_q5_q6 = c3 * t2a3c33 * t9f1028 + tf4b02b * t9231ba;
+            const double d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * tbb04d9 * t9f1028;
+            const double d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+            const double d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * t9f1028;
+            const double d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+            hessian[33] = d2theta_j2_q5_q6;
+            hessian[39] = d2theta_j2_q5_q6;
+            const double te9003b = s_star_6_x * c5 + t372cd1 * tfdaace;
+            const double d2s_star_2_x_q5_q7 = te9003b * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+            const double d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + te9003b * t0c4bbe;
+            const double d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+            const double d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + te9003b * t7ce44a;
+            const double d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+            hessian[34] = d2theta_j2_q5_q7;
+            hessian[46] = d2theta_j2_q5_q7;
+            const double t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
+            const double t6a4251 = c5 * t9a5b8e;
+            const double d2s_star_3_x_q6_q6 = c4 * t6a4251 + t2e5c00 * tbb04d9;
+            const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + s5 * t9a5b8e * tf4b02b;
+            const double d2s_star_3_y_q6_q6 = s4 * t6a4251 + c4 * t2e5c00;
+            const double d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+            const double d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+            const double d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
+            hessian[40] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+            const double t74ef8b = c5 * t930fc0;
+            const double d2s_star_3_x_q6_q7 = t2a3c33 * t74ef8b + tbb04d9 * t372cd1;
+            const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t930fc0;
+            const double d2s_star_3_y_q6_q7 = tbb04d9 * t74ef8b + c4 * t372cd1;
+            const double d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+            const double d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+            const double d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
+            const double d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+            hessian[41] = d2theta_j2_q6_q7;
+            hessian[47] = d2theta_j2_q6_q7;
+            const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+            const double t117e78 = c6 * ta8ff7b;
+            const double d2s_star_4_x_q7_q7 = c5 * t117e78 + s5 * te5e83c;
+            const double tba78a6 = s6 * ta8ff7b;
+            const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tba78a6;
+            const double d2s_star_4_y_q7_q7 = s5 * t117e78 + te5e83c * t1023df;
+            const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * tf4b02b;
+            const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tba78a6;
+            const double d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+            const double d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+            const double d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
+            hessian[48] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+            swingarm_clear(&hessian[0], 16);
+            swingarm_clear(&hessian[21], 2);
+            swingarm_clear(&hessian[28], 2);
+            swingarm_clear(&hessian[35], 2);
+            swingarm_clear(&hessian[42], 2);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
 /* terms_joint_3. */
@@ -623,13 +661,15 @@ swingarm_terms panda_terms_joint_3(const double q[7])
     return swingarm_terms_of(u1_j3 * 39.24, u2_j3 * 39.24, sqrt(s_star_2_norm2) * 39.24);
 }
 
-/* value_joint_3. */
-swingarm_swing_state panda_value_joint_3(const double q[7], double *theta)
+/* value_joint_3_into. */
+swingarm_swing_state panda_value_joint_3_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
@@ -658,18 +698,24 @@ swingarm_swing_state panda_value_joint_3(const double q[7], double *theta)
     const double s_star_2_z = t1cb690 * s4 + t87ac5f * c4 - 0.053677155802;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
-/* gradient_joint_3. */
-swingarm_swing_state panda_gradient_joint_3(const double q[7], double *theta,
+/* gradient_joint_3_into. */
+swingarm_swing_state panda_gradient_joint_3_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
@@ -697,59 +743,74 @@ swingarm_swing_state panda_gradient_joint_3(const double q[7], double *theta,
     const double t1023df = -c5;
     const double s_star_3_z = -(t67afe8 + t5278f6 * t1023df - 0.0246255173325);
     const double t886bbf = s_star_3_z - 0.031682291052;
-    const double s_star_2_y = t67d877 * s3 - t886bbf * c3;
-    const double t752b98 = -s2;
-    const double u1_j3 = s_star_2_y * t752b98;
     const double s_star_2_x = t67d877 * c3 + t886bbf * s3;
+    const double s_star_2_y = t67d877 * s3 - t886bbf * c3;
+    const double u1_j3 = -s_star_2_y * s2;
     const double u2_j3 = s_star_2_x * s2;
     const double t37b760 = t87ac5f * c4;
-    const double t1db255 = t1cb690 * tbb04d9 - t37b760;
-    const double du2_j3_q4 = c3 * s2 * t1db255;
-    const double t65914c = c4 * (t5278f6 * c5 - t67afe8);
-    const double tf4b02b = -s3;
-    const double ds_star_2_x_q5 = c3 * t65914c + s_star_4_x * tf4b02b;
-    const double du2_j3_q5 = s2 * ds_star_2_x_q5;
-    const double t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
-    const double ds_star_3_x_q6 = c5 * c4 * t2e5c00 + s_star_5_x * tbb04d9;
-    const double t9f1028 = s5 * t2e5c00;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
-    const double du2_j3_q6 = s2 * ds_star_2_x_q6;
-    const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-    const double t372cd1 = c6 * te5e83c;
-    const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * te5e83c * tbb04d9;
-    const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
-    const double du2_j3_q7 = s2 * ds_star_2_x_q7;
-    const double d2u2_j2_q3_q4 = s3 * t1db255 * t752b98;
     const double s_star_2_z = t1cb690 * s4 + t37b760 - 0.053677155802;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-    const double ds_star_2_y_q5 = s_star_4_x * c3 + s3 * t65914c;
-    const double du1_j3_q5 = ds_star_2_y_q5 * t752b98;
-    const double ds_star_2_y_q6 = c3 * t9f1028 + s3 * ds_star_3_x_q6;
-    const double du1_j3_q6 = ds_star_2_y_q6 * t752b98;
-    const double ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
-    const double du1_j3_q7 = ds_star_2_y_q7 * t752b98;
     {
-        const double first_u1[7] = {0.0, 0.0, 0.0, d2u2_j2_q3_q4, du1_j3_q5, du1_j3_q6,
-                du1_j3_q7};
-        const double first_u2[7] = {0.0, 0.0, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)),
-                first_u1, first_u2, &panda_known_gradient[14], theta, gradient);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
+                    + s_star_2_y * s_star_2_y);
+            const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
+            const double s_star_2_yn = s_star_2_y * s_star_2_inverse;
+            const double t1db255 = t1cb690 * tbb04d9 - t37b760;
+            const double ds_star_2_x_q4 = c3 * t1db255;
+            const double ds_star_2_y_q4 = s3 * t1db255;
+            const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+            gradient[3] = dtheta_j3_q4;
+            const double t65914c = c4 * (t5278f6 * c5 - t67afe8);
+            const double tf4b02b = -s3;
+            const double ds_star_2_x_q5 = c3 * t65914c + s_star_4_x * tf4b02b;
+            const double ds_star_2_y_q5 = s_star_4_x * c3 + s3 * t65914c;
+            const double dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+            gradient[4] = dtheta_j3_q5;
+            const double t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
+            const double ds_star_3_x_q6 = c5 * c4 * t2e5c00 + s_star_5_x * tbb04d9;
+            const double t9f1028 = s5 * t2e5c00;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
+            const double ds_star_2_y_q6 = c3 * t9f1028 + s3 * ds_star_3_x_q6;
+            const double dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+            gradient[5] = dtheta_j3_q6;
+            const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+            const double t372cd1 = c6 * te5e83c;
+            const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * te5e83c * tbb04d9;
+            const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+            const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+            const double ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
+            const double dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+            gradient[6] = dtheta_j3_q7;
+            swingarm_clear(&gradient[0], 2);
+            gradient[2] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
-/* hessian_joint_3. */
-swingarm_swing_state panda_hessian_joint_3(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_3_into. */
+swingarm_swing_state panda_hessian_joint_3_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
@@ -775,113 +836,153 @@ swingarm_swing_state panda_hessian_joint_3(const double q[7], double *theta, dou
     const double t1023df = -c5;
     const double s_star_3_z = -(t9e4ee1 * s5 + t5278f6 * t1023df - 0.0246255173325);
     const double t886bbf = s_star_3_z - 0.031682291052;
-    const double s_star_2_y = t67d877 * s3 - t886bbf * c3;
-    const double t752b98 = -s2;
-    const double u1_j3 = s_star_2_y * t752b98;
     const double s_star_2_x = t67d877 * c3 + t886bbf * s3;
+    const double s_star_2_y = t67d877 * s3 - t886bbf * c3;
+    const double u1_j3 = -s_star_2_y * s2;
     const double u2_j3 = s_star_2_x * s2;
-    const double t2a3c33 = -c4;
-    const double t1db255 = t1cb690 * tbb04d9 + t87ac5f * t2a3c33;
-    const double t3708eb = c3 * s2;
-    const double du2_j3_q4 = t1db255 * t3708eb;
-    const double tfdaace = -s5;
-    const double tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
-    const double ta0e5b1 = c4 * c3;
-    const double tf4b02b = -s3;
-    const double ds_star_2_x_q5 = tdddd1a * ta0e5b1 + s_star_4_x * tf4b02b;
-    const double du2_j3_q5 = s2 * ds_star_2_x_q5;
-    const double tcfb80d = -t3ae08c;
-    const double t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
-    const double t9231ba = c5 * t2e5c00;
-    const double ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
-    const double t9f1028 = s5 * t2e5c00;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
-    const double du2_j3_q6 = s2 * ds_star_2_x_q6;
-    const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-    const double t372cd1 = c6 * te5e83c;
-    const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-    const double t930fc0 = s6 * te5e83c;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-    const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
-    const double du2_j3_q7 = s2 * ds_star_2_x_q7;
-    const double t8a25ef = s3 * t752b98;
-    const double d2u2_j2_q3_q4 = t1db255 * t8a25ef;
-    const double te36311 = t87ac5f * s4 + t1cb690 * t2a3c33;
-    const double d2u2_j3_q4_q4 = te36311 * t3708eb;
-    const double t71f156 = s4 * tdddd1a;
-    const double d2u2_j3_q4_q5 = c3 * t752b98 * t71f156;
-    const double te71a6f = tbb04d9 * t9231ba + s_star_5_x * t2a3c33;
-    const double d2u2_j3_q4_q6 = te71a6f * t3708eb;
-    const double t4f5839 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t930fc0;
-    const double d2u2_j3_q4_q7 = t4f5839 * t3708eb;
-    const double t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
-    const double d2s_star_2_x_q5_q5 = t4682eb * ta0e5b1 + tdddd1a * tf4b02b;
-    const double d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
-    const double d2s_star_2_x_q5_q6 = t2a3c33 * c3 * t9f1028 + tf4b02b * t9231ba;
-    const double d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
-    const double te9003b = s_star_6_x * c5 + tfdaace * t372cd1;
-    const double d2s_star_2_x_q5_q7 = te9003b * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
-    const double d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
-    const double t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
-    const double d2s_star_3_x_q6_q6 = c5 * c4 * t9a5b8e + t2e5c00 * tbb04d9;
-    const double t5a266b = s5 * t9a5b8e;
-    const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * t5a266b;
-    const double d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
-    const double d2s_star_3_x_q6_q7 = c5 * t2a3c33 * t930fc0 + tbb04d9 * t372cd1;
-    const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t930fc0;
-    const double d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
-    const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-    const double t117e78 = c6 * ta8ff7b;
-    const double d2s_star_4_x_q7_q7 = c5 * t117e78 + s5 * te5e83c;
-    const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s6 * ta8ff7b * tbb04d9;
-    const double d2s_star_4_y_q7_q7 = s5 * t117e78 + te5e83c * t1023df;
-    const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * tf4b02b;
-    const double d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
     const double s_star_2_z = t1cb690 * s4 + t87ac5f * c4 - 0.053677155802;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-    const double t692ceb = c4 * s3;
-    const double ds_star_2_y_q5 = s_star_4_x * c3 + tdddd1a * t692ceb;
-    const double du1_j3_q5 = ds_star_2_y_q5 * t752b98;
-    const double ds_star_2_y_q6 = c3 * t9f1028 + s3 * ds_star_3_x_q6;
-    const double du1_j3_q6 = ds_star_2_y_q6 * t752b98;
-    const double ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
-    const double du1_j3_q7 = ds_star_2_y_q7 * t752b98;
-    const double d2u1_j3_q4_q4 = te36311 * t8a25ef;
-    const double d2u1_j3_q4_q5 = s3 * s2 * t71f156;
-    const double d2u1_j3_q4_q6 = te71a6f * t8a25ef;
-    const double d2u1_j3_q4_q7 = t4f5839 * t8a25ef;
-    const double d2s_star_2_y_q5_q5 = c3 * tdddd1a + t4682eb * t692ceb;
-    const double d2u1_j3_q5_q5 = d2s_star_2_y_q5_q5 * t752b98;
-    const double d2s_star_2_y_q5_q6 = c3 * t9231ba + c4 * tf4b02b * t9f1028;
-    const double d2u1_j3_q5_q6 = d2s_star_2_y_q5_q6 * t752b98;
-    const double d2s_star_2_y_q5_q7 = c3 * ds_star_4_x_q7 + te9003b * t692ceb;
-    const double d2u1_j3_q5_q7 = d2s_star_2_y_q5_q7 * t752b98;
-    const double d2s_star_2_y_q6_q6 = c3 * t5a266b + s3 * d2s_star_3_x_q6_q6;
-    const double d2u1_j3_q6_q6 = d2s_star_2_y_q6_q6 * t752b98;
-    const double d2s_star_2_y_q6_q7 = c3 * t930fc0 * tfdaace + s3 * d2s_star_3_x_q6_q7;
-    const double d2u1_j3_q6_q7 = d2s_star_2_y_q6_q7 * t752b98;
-    const double d2s_star_2_y_q7_q7 = c3 * d2s_star_4_y_q7_q7 + s3 * d2s_star_3_x_q7_q7;
-    const double d2u1_j3_q7_q7 = d2s_star_2_y_q7_q7 * t752b98;
     {
-        const double first_u1[7] = {0.0, 0.0, 0.0, d2u2_j2_q3_q4, du1_j3_q5, du1_j3_q6,
-                du1_j3_q7};
-        const double first_u2[7] = {0.0, 0.0, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q4_q4,
-                d2u1_j3_q4_q5, d2u1_j3_q4_q6, d2u1_j3_q4_q7, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q5_q5,
-                d2u1_j3_q5_q6, d2u1_j3_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q6_q6,
-                d2u1_j3_q6_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q4_q4,
-                d2u2_j3_q4_q5, d2u2_j3_q4_q6, d2u2_j3_q4_q7, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q5_q5,
-                d2u2_j3_q5_q6, d2u2_j3_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q6_q6,
-                d2u2_j3_q6_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &panda_known_gradient[14], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
+                    + s_star_2_y * s_star_2_y);
+            const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
+            const double s_star_2_yn = s_star_2_y * s_star_2_inverse;
+            const double t2a3c33 = -c4;
+            const double t1db255 = t1cb690 * tbb04d9 + t87ac5f * t2a3c33;
+            const double ds_star_2_x_q4 = c3 * t1db255;
+            const double ds_star_2_y_q4 = s3 * t1db255;
+            const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+            gradient[3] = dtheta_j3_q4;
+            const double dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+            const double tfdaace = -s5;
+            const double tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
+            const double ta0e5b1 = c4 * c3;
+            const double tf4b02b = -s3;
+            const double ds_star_2_x_q5 = tdddd1a * ta0e5b1 + s_star_4_x * tf4b02b;
+            const double t692ceb = c4 * s3;
+            const double ds_star_2_y_q5 = s_star_4_x * c3 + tdddd1a * t692ceb;
+            const double dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+            gradient[4] = dtheta_j3_q5;
+            const double dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+            const double tcfb80d = -t3ae08c;
+            const double t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
+            const double t9231ba = c5 * t2e5c00;
+            const double ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
+            const double t9f1028 = s5 * t2e5c00;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t9f1028;
+            const double ds_star_2_y_q6 = c3 * t9f1028 + s3 * ds_star_3_x_q6;
+            const double dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+            gradient[5] = dtheta_j3_q6;
+            const double dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+            const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+            const double t372cd1 = c6 * te5e83c;
+            const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+            const double t930fc0 = s6 * te5e83c;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+            const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+            const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+            const double ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
+            const double dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+            gradient[6] = dtheta_j3_q7;
+            const double dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+            swingarm_clear(&gradient[0], 2);
+            gradient[2] = -1.0;
+            const double te36311 = t87ac5f * s4 + t1cb690 * t2a3c33;
+            const double d2s_star_2_x_q4_q4 = c3 * te36311;
+            const double d2s_star_2_y_q4_q4 = s3 * te36311;
+            hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4 - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+            const double t09bfff = c3 * tdddd1a;
+            const double d2s_star_2_x_q4_q5 = t09bfff * tbb04d9;
+            const double d2s_star_2_y_q4_q5 = s3 * tdddd1a * tbb04d9;
+            const double d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+            hessian[25] = d2theta_j3_q4_q5;
+            hessian[31] = d2theta_j3_q4_q5;
+            const double te71a6f = tbb04d9 * t9231ba + s_star_5_x * t2a3c33;
+            const double d2s_star_2_x_q4_q6 = c3 * te71a6f;
+            const double d2s_star_2_y_q4_q6 = s3 * te71a6f;
+            const double d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+            hessian[26] = d2theta_j3_q4_q6;
+            hessian[38] = d2theta_j3_q4_q6;
+            const double t4f5839 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t930fc0;
+            const double d2s_star_2_x_q4_q7 = c3 * t4f5839;
+            const double d2s_star_2_y_q4_q7 = s3 * t4f5839;
+            const double d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+            hessian[27] = d2theta_j3_q4_q7;
+            hessian[45] = d2theta_j3_q4_q7;
+            const double t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
+            const double d2s_star_2_x_q5_q5 = t4682eb * ta0e5b1 + tdddd1a * tf4b02b;
+            const double d2s_star_2_y_q5_q5 = t09bfff + t4682eb * t692ceb;
+            hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5 - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+            const double d2s_star_2_x_q5_q6 = t2a3c33 * c3 * t9f1028 + tf4b02b * t9231ba;
+            const double d2s_star_2_y_q5_q6 = c3 * t9231ba + c4 * tf4b02b * t9f1028;
+            const double d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+            hessian[33] = d2theta_j3_q5_q6;
+            hessian[39] = d2theta_j3_q5_q6;
+            const double te9003b = s_star_6_x * c5 + tfdaace * t372cd1;
+            const double d2s_star_2_x_q5_q7 = te9003b * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+            const double d2s_star_2_y_q5_q7 = c3 * ds_star_4_x_q7 + te9003b * t692ceb;
+            const double d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+            hessian[34] = d2theta_j3_q5_q7;
+            hessian[46] = d2theta_j3_q5_q7;
+            const double t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
+            const double d2s_star_3_x_q6_q6 = c5 * c4 * t9a5b8e + t2e5c00 * tbb04d9;
+            const double t5a266b = s5 * t9a5b8e;
+            const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * t5a266b;
+            const double d2s_star_2_y_q6_q6 = c3 * t5a266b + s3 * d2s_star_3_x_q6_q6;
+            hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6 - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+            const double d2s_star_3_x_q6_q7 = c5 * t2a3c33 * t930fc0 + tbb04d9 * t372cd1;
+            const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t930fc0;
+            const double d2s_star_2_y_q6_q7 = c3 * t930fc0 * tfdaace + s3 * d2s_star_3_x_q6_q7;
+            const double d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+            hessian[41] = d2theta_j3_q6_q7;
+            hessian[47] = d2theta_j3_q6_q7;
+            const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+            const double t117e78 = c6 * ta8ff7b;
+            const double d2s_star_4_x_q7_q7 = c5 * t117e78 + s5 * te5e83c;
+            const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s6 * ta8ff7b * tbb04d9;
+            const double d2s_star_4_y_q7_q7 = s5 * t117e78 + te5e83c * t1023df;
+            const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * tf4b02b;
+            const double d2s_star_2_y_q7_q7 = c3 * d2s_star_4_y_q7_q7 + s3 * d2s_star_3_x_q7_q7;
+            hessian[48] = s_star_2_yn * d2s_star_2_x_q7_q7 - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+            swingarm_clear(&hessian[0], 24);
+            swingarm_clear(&hessian[28], 3);
+            swingarm_clear(&hessian[35], 3);
+            swingarm_clear(&hessian[42], 3);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
 /* terms_joint_4. */
@@ -918,13 +1019,15 @@ swingarm_terms panda_terms_joint_4(const double q[7])
     return swingarm_terms_of(u1_j4 * 39.24, u2_j4 * 39.24, sqrt(s_star_3_norm2) * 39.24);
 }
 
-/* value_joint_4. */
-swingarm_swing_state panda_value_joint_4(const double q[7], double *theta)
+/* value_joint_4_into. */
+swingarm_swing_state panda_value_joint_4_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double c3 = cos(q[2]);
@@ -953,18 +1056,24 @@ swingarm_swing_state panda_value_joint_4(const double q[7], double *theta)
     const double t801ccf = t9e4ee1 * s5 - t5278f6 * c5 - 0.0246255173325;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
-    return swingarm_from_terms(swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
-/* gradient_joint_4. */
-swingarm_swing_state panda_gradient_joint_4(const double q[7], double *theta,
+/* gradient_joint_4_into. */
+swingarm_swing_state panda_gradient_joint_4_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -986,64 +1095,79 @@ swingarm_swing_state panda_gradient_joint_4(const double q[7], double *theta,
     const double t1cb690 = t9e4ee1 * c5 + t5278f6 * s5 - 0.13819506866250003;
     const double tb0d1f4 = t3ae08c * s6;
     const double t87ac5f = tb0d1f4 + 0.5031308884007499 - 0.04345117639225001 * c6;
+    const double tbb04d9 = -s4;
+    const double s_star_3_x = t1cb690 * c4 + t87ac5f * tbb04d9;
     const double s_star_3_y = t1cb690 * s4 + t87ac5f * c4;
     const double t923469 = -c3;
     const double t4d2f99 = s2 * t923469;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t1cb690 * c4 + t87ac5f * tbb04d9;
-    const double td7d561 = -c2;
-    const double u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+    const double u1_j4 = s_star_3_y * t4d2f99 - s_star_3_x * c2;
     const double d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
-    const double t71349b = s_star_3_y * c2;
-    const double u2_j4 = -(d2u2_j4_q3_q3 + t71349b);
+    const double u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
     const double t5f30ae = t5278f6 * c5;
     const double t67afe8 = t9e4ee1 * s5;
-    const double tdddd1a = t5f30ae - t67afe8;
-    const double t65914c = c4 * tdddd1a;
-    const double t71f156 = s4 * tdddd1a;
-    const double d2u2_j3_q4_q5 = t4d2f99 * t71f156;
-    const double d2u2_j2_q4_q5 = td7d561 * t65914c + d2u2_j3_q4_q5;
     const double t801ccf = t67afe8 - t5f30ae - 0.0246255173325;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
-    const double du1_j4_q2 = s_star_3_x * s2 + t71349b * t923469;
-    const double t752b98 = -s2;
-    const double du2_j4_q2 = -(s_star_3_x * c2 * t923469 + s_star_3_y * t752b98);
-    const double du1_j4_q3 = s_star_3_y * s3 * s2;
-    const double du2_j4_q3 = s_star_3_x * s3 * t752b98;
-    const double du2_j4_q5 = -(c2 * t71f156 + t4d2f99 * t65914c);
-    const double t9231ba = c5 * (0.04345117639225001 * c6 - tb0d1f4);
-    const double ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
-    const double ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
-    const double du1_j4_q6 = ds_star_3_x_q6 * td7d561 + ds_star_3_y_q6 * t4d2f99;
-    const double du2_j4_q6 = -(c2 * ds_star_3_y_q6 + ds_star_3_x_q6 * t4d2f99);
-    const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-    const double ds_star_4_x_q7 = c6 * c5 * te5e83c + s_star_6_x * s5;
-    const double t930fc0 = s6 * te5e83c;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
-    const double du1_j4_q7 = ds_star_3_x_q7 * td7d561 + ds_star_3_y_q7 * t4d2f99;
-    const double du2_j4_q7 = -(c2 * ds_star_3_y_q7 + ds_star_3_x_q7 * t4d2f99);
     {
-        const double first_u1[7] = {0.0, du1_j4_q2, du1_j4_q3, 0.0, d2u2_j2_q4_q5, du1_j4_q6,
-                du1_j4_q7};
-        const double first_u2[7] = {0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6,
-                du2_j4_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)),
-                first_u1, first_u2, &panda_known_gradient[21], theta, gradient);
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_3_x = s2 * t923469;
+            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+            const double g_3_xn = g_3_x * g_3_inverse;
+            const double g_3_yn = c2 * g_3_inverse;
+            const double s_star_3_inverse = 1.0 / (s_star_3_x * s_star_3_x
+                    + s_star_3_y * s_star_3_y);
+            const double s_star_3_xn = s_star_3_x * s_star_3_inverse;
+            const double s_star_3_yn = s_star_3_y * s_star_3_inverse;
+            const double g_2_x = -s2;
+            const double dg_3_x_q2 = c2 * t923469;
+            const double dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+            gradient[1] = dtheta_j4_q2;
+            const double g_4_y = s3 * s2;
+            const double dtheta_j4_q3 = -g_3_yn * g_4_y;
+            gradient[2] = dtheta_j4_q3;
+            const double tdddd1a = t5f30ae - t67afe8;
+            const double ds_star_3_x_q5 = c4 * tdddd1a;
+            const double ds_star_3_y_q5 = s4 * tdddd1a;
+            const double dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+            gradient[4] = dtheta_j4_q5;
+            const double t9231ba = c5 * (0.04345117639225001 * c6 - tb0d1f4);
+            const double ds_star_3_x_q6 = c4 * t9231ba + s_star_5_x * tbb04d9;
+            const double ds_star_3_y_q6 = s4 * t9231ba + s_star_5_x * c4;
+            const double dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+            gradient[5] = dtheta_j4_q6;
+            const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+            const double ds_star_4_x_q7 = c6 * c5 * te5e83c + s_star_6_x * s5;
+            const double t930fc0 = s6 * te5e83c;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+            const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
+            const double dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+            gradient[6] = dtheta_j4_q7;
+            gradient[0] = 0.0;
+            gradient[3] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
-/* hessian_joint_4. */
-swingarm_swing_state panda_hessian_joint_4(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_4_into. */
+swingarm_swing_state panda_hessian_joint_4_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1064,121 +1188,132 @@ swingarm_swing_state panda_hessian_joint_4(const double q[7], double *theta, dou
             - 0.01696765785625;
     const double t1cb690 = t9e4ee1 * c5 + t5278f6 * s5 - 0.13819506866250003;
     const double t87ac5f = t3ae08c * s6 + 0.5031308884007499 - 0.04345117639225001 * c6;
-    const double s_star_3_y = t1cb690 * s4 + t87ac5f * c4;
-    const double t3708eb = c3 * s2;
-    const double d2u1_j4_q3_q3 = s_star_3_y * t3708eb;
     const double tbb04d9 = -s4;
     const double s_star_3_x = t1cb690 * c4 + t87ac5f * tbb04d9;
+    const double s_star_3_y = t1cb690 * s4 + t87ac5f * c4;
+    const double d2g_3_y_q2_q2 = -c2;
     const double t923469 = -c3;
     const double t4d2f99 = s2 * t923469;
+    const double u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * d2g_3_y_q2_q2;
     const double d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
-    const double td7d561 = -c2;
-    const double u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
-    const double t71349b = s_star_3_y * c2;
-    const double u2_j4 = -(d2u2_j4_q3_q3 + t71349b);
-    const double t08e3a0 = c2 * t923469;
-    const double tfdaace = -s5;
-    const double tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
-    const double t71f156 = s4 * tdddd1a;
-    const double t65914c = c4 * tdddd1a;
-    const double d2u1_j2_q4_q5 = t08e3a0 * t71f156 + s2 * t65914c;
-    const double d2u2_j3_q4_q5 = t4d2f99 * t71f156;
-    const double d2u2_j2_q4_q5 = td7d561 * t65914c + d2u2_j3_q4_q5;
-    const double te65141 = s3 * s2;
-    const double d2u1_j3_q4_q5 = te65141 * t71f156;
+    const double u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
     const double t1023df = -c5;
     const double t801ccf = t9e4ee1 * s5 + t5278f6 * t1023df - 0.0246255173325;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
-    const double du1_j4_q2 = s_star_3_x * s2 + s_star_3_y * t08e3a0;
-    const double t752b98 = -s2;
-    const double du2_j4_q2 = -(s_star_3_x * t08e3a0 + s_star_3_y * t752b98);
-    const double du1_j4_q3 = s_star_3_y * te65141;
-    const double t8a25ef = -te65141;
-    const double du2_j4_q3 = s_star_3_x * t8a25ef;
-    const double du2_j4_q5 = -(c2 * t71f156 + t4d2f99 * t65914c);
-    const double tcfb80d = -t3ae08c;
-    const double t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
-    const double t028cfa = c5 * c4;
-    const double ds_star_3_x_q6 = t2e5c00 * t028cfa + s_star_5_x * tbb04d9;
-    const double t8b78bc = c5 * s4;
-    const double ds_star_3_y_q6 = t2e5c00 * t8b78bc + s_star_5_x * c4;
-    const double du1_j4_q6 = ds_star_3_x_q6 * td7d561 + ds_star_3_y_q6 * t4d2f99;
-    const double du2_j4_q6 = -(c2 * ds_star_3_y_q6 + ds_star_3_x_q6 * t4d2f99);
-    const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-    const double t372cd1 = c6 * te5e83c;
-    const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-    const double t930fc0 = s6 * te5e83c;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
-    const double du1_j4_q7 = ds_star_3_x_q7 * td7d561 + ds_star_3_y_q7 * t4d2f99;
-    const double du2_j4_q7 = -(c2 * ds_star_3_y_q7 + ds_star_3_x_q7 * t4d2f99);
-    const double d2u1_j4_q2_q2 = d2u1_j4_q3_q3 + s_star_3_x * c2;
-    const double d2u2_j4_q2_q2 = -(s_star_3_x * t3708eb + s_star_3_y * td7d561);
-    const double d2u1_j4_q2_q3 = s3 * t71349b;
-    const double d2u2_j4_q2_q3 = s3 * s_star_3_x * td7d561;
-    const double d2u2_j4_q2_q5 = -(t08e3a0 * t65914c + s2 * tdddd1a * tbb04d9);
-    const double d2u1_j4_q2_q6 = s2 * ds_star_3_x_q6 + ds_star_3_y_q6 * t08e3a0;
-    const double d2u2_j4_q2_q6 = -(ds_star_3_x_q6 * t08e3a0 + ds_star_3_y_q6 * t752b98);
-    const double d2u1_j4_q2_q7 = s2 * ds_star_3_x_q7 + ds_star_3_y_q7 * t08e3a0;
-    const double d2u2_j4_q2_q7 = -(ds_star_3_x_q7 * t08e3a0 + ds_star_3_y_q7 * t752b98);
-    const double d2u2_j4_q3_q5 = t65914c * t8a25ef;
-    const double d2u1_j4_q3_q6 = ds_star_3_y_q6 * te65141;
-    const double d2u2_j4_q3_q6 = ds_star_3_x_q6 * t8a25ef;
-    const double d2u1_j4_q3_q7 = ds_star_3_y_q7 * te65141;
-    const double d2u2_j4_q3_q7 = ds_star_3_x_q7 * t8a25ef;
-    const double t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
-    const double t7261ff = c4 * t4682eb;
-    const double td2ca6a = s4 * t4d2f99;
-    const double d2u1_j4_q5_q5 = td7d561 * t7261ff + t4682eb * td2ca6a;
-    const double teca7bd = s4 * c2;
-    const double d2u2_j4_q5_q5 = -(t4682eb * teca7bd + t4d2f99 * t7261ff);
-    const double t9f1028 = s5 * t2e5c00;
-    const double tb7d875 = c4 * t9f1028;
-    const double t28c1ef = s4 * t9f1028;
-    const double d2u1_j4_q5_q6 = c2 * tb7d875 + t3708eb * t28c1ef;
-    const double d2u2_j4_q5_q6 = -(td7d561 * t28c1ef + t3708eb * tb7d875);
-    const double te9003b = s_star_6_x * c5 + t372cd1 * tfdaace;
-    const double t2e0e1c = c4 * te9003b;
-    const double d2u1_j4_q5_q7 = td7d561 * t2e0e1c + te9003b * td2ca6a;
-    const double d2u2_j4_q5_q7 = -(te9003b * teca7bd + t4d2f99 * t2e0e1c);
-    const double t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
-    const double d2s_star_3_x_q6_q6 = t9a5b8e * t028cfa + t2e5c00 * tbb04d9;
-    const double d2s_star_3_y_q6_q6 = t9a5b8e * t8b78bc + c4 * t2e5c00;
-    const double d2u1_j4_q6_q6 = d2s_star_3_x_q6_q6 * td7d561 + d2s_star_3_y_q6_q6 * t4d2f99;
-    const double d2u2_j4_q6_q6 = -(c2 * d2s_star_3_y_q6_q6 + d2s_star_3_x_q6_q6 * t4d2f99);
-    const double d2s_star_3_x_q6_q7 = t1023df * c4 * t930fc0 + tbb04d9 * t372cd1;
-    const double d2s_star_3_y_q6_q7 = c5 * tbb04d9 * t930fc0 + c4 * t372cd1;
-    const double d2u1_j4_q6_q7 = d2s_star_3_x_q6_q7 * td7d561 + d2s_star_3_y_q6_q7 * t4d2f99;
-    const double d2u2_j4_q6_q7 = -(c2 * d2s_star_3_y_q6_q7 + d2s_star_3_x_q6_q7 * t4d2f99);
-    const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-    const double d2s_star_4_x_q7_q7 = c6 * c5 * ta8ff7b + s5 * te5e83c;
-    const double tba78a6 = s6 * ta8ff7b;
-    const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tba78a6;
-    const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tba78a6;
-    const double d2u1_j4_q7_q7 = d2s_star_3_x_q7_q7 * td7d561 + d2s_star_3_y_q7_q7 * t4d2f99;
-    const double d2u2_j4_q7_q7 = -(c2 * d2s_star_3_y_q7_q7 + d2s_star_3_x_q7_q7 * t4d2f99);
     {
-        const double first_u1[7] = {0.0, du1_j4_q2, du1_j4_q3, 0.0, d2u2_j2_q4_q5, du1_j4_q6,
-                du1_j4_q7};
-        const double first_u2[7] = {0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6,
-                du2_j4_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q2_q2,
-                d2u1_j4_q2_q3, 0.0, d2u1_j2_q4_q5, d2u1_j4_q2_q6, d2u1_j4_q2_q7, 0.0, 0.0,
-                d2u1_j4_q3_q3, 0.0, d2u1_j3_q4_q5, d2u1_j4_q3_q6, d2u1_j4_q3_q7, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q5_q5, d2u1_j4_q5_q6,
-                d2u1_j4_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q6_q6, d2u1_j4_q6_q7, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u1_j4_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q2_q2,
-                d2u2_j4_q2_q3, 0.0, d2u2_j4_q2_q5, d2u2_j4_q2_q6, d2u2_j4_q2_q7, 0.0, 0.0,
-                d2u2_j4_q3_q3, 0.0, d2u2_j4_q3_q5, d2u2_j4_q3_q6, d2u2_j4_q3_q7, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q5_q5, d2u2_j4_q5_q6,
-                d2u2_j4_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q6_q6, d2u2_j4_q6_q7, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u2_j4_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &panda_known_gradient[21], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_3_x = s2 * t923469;
+            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+            const double g_3_xn = g_3_x * g_3_inverse;
+            const double g_3_yn = c2 * g_3_inverse;
+            const double s_star_3_inverse = 1.0 / (s_star_3_x * s_star_3_x
+                    + s_star_3_y * s_star_3_y);
+            const double s_star_3_xn = s_star_3_x * s_star_3_inverse;
+            const double s_star_3_yn = s_star_3_y * s_star_3_inverse;
+            const double g_2_x = -s2;
+            const double dg_3_x_q2 = c2 * t923469;
+            const double dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+            gradient[1] = dtheta_j4_q2;
+            const double dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+            const double g_4_y = s3 * s2;
+            const double dtheta_j4_q3 = -g_3_yn * g_4_y;
+            gradient[2] = dtheta_j4_q3;
+            const double dln_g_3_q3 = g_3_xn * g_4_y;
+            const double tfdaace = -s5;
+            const double tdddd1a = t5278f6 * c5 + t9e4ee1 * tfdaace;
+            const double ds_star_3_x_q5 = c4 * tdddd1a;
+            const double ds_star_3_y_q5 = s4 * tdddd1a;
+            const double dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+            gradient[4] = dtheta_j4_q5;
+            const double dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+            const double tcfb80d = -t3ae08c;
+            const double t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
+            const double ta13909 = c4 * t2e5c00;
+            const double ds_star_3_x_q6 = c5 * ta13909 + s_star_5_x * tbb04d9;
+            const double t8b78bc = c5 * s4;
+            const double ds_star_3_y_q6 = t2e5c00 * t8b78bc + s_star_5_x * c4;
+            const double dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+            gradient[5] = dtheta_j4_q6;
+            const double dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+            const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+            const double t372cd1 = c6 * te5e83c;
+            const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+            const double t930fc0 = s6 * te5e83c;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t930fc0;
+            const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t930fc0;
+            const double dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+            gradient[6] = dtheta_j4_q7;
+            const double dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+            gradient[0] = 0.0;
+            gradient[3] = -1.0;
+            const double d2g_3_x_q2_q2 = c3 * s2;
+            hessian[8] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+            const double d2g_3_x_q2_q3 = s3 * c2;
+            const double d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+            hessian[9] = d2theta_j4_q2_q3;
+            hessian[15] = d2theta_j4_q2_q3;
+            hessian[16] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+            const double t4682eb = t5278f6 * tfdaace + t9e4ee1 * t1023df;
+            const double d2s_star_3_x_q5_q5 = c4 * t4682eb;
+            const double d2s_star_3_y_q5_q5 = s4 * t4682eb;
+            hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5 - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+            const double d2s_star_3_x_q5_q6 = ta13909 * tfdaace;
+            const double d2s_star_3_y_q5_q6 = s5 * t2e5c00 * tbb04d9;
+            const double d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+            hessian[33] = d2theta_j4_q5_q6;
+            hessian[39] = d2theta_j4_q5_q6;
+            const double te9003b = s_star_6_x * c5 + tfdaace * t372cd1;
+            const double d2s_star_3_x_q5_q7 = c4 * te9003b;
+            const double d2s_star_3_y_q5_q7 = s4 * te9003b;
+            const double d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+            hessian[34] = d2theta_j4_q5_q7;
+            hessian[46] = d2theta_j4_q5_q7;
+            const double t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
+            const double d2s_star_3_x_q6_q6 = c5 * c4 * t9a5b8e + t2e5c00 * tbb04d9;
+            const double d2s_star_3_y_q6_q6 = t9a5b8e * t8b78bc + ta13909;
+            hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6 - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+            const double d2s_star_3_x_q6_q7 = t1023df * c4 * t930fc0 + tbb04d9 * t372cd1;
+            const double d2s_star_3_y_q6_q7 = c5 * tbb04d9 * t930fc0 + c4 * t372cd1;
+            const double d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+            hessian[41] = d2theta_j4_q6_q7;
+            hessian[47] = d2theta_j4_q6_q7;
+            const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+            const double d2s_star_4_x_q7_q7 = c6 * c5 * ta8ff7b + s5 * te5e83c;
+            const double tba78a6 = s6 * ta8ff7b;
+            const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tba78a6;
+            const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tba78a6;
+            hessian[48] = s_star_3_yn * d2s_star_3_x_q7_q7 - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+            swingarm_clear(&hessian[0], 8);
+            swingarm_clear(&hessian[10], 5);
+            swingarm_clear(&hessian[17], 15);
+            swingarm_clear(&hessian[35], 4);
+            swingarm_clear(&hessian[42], 4);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
 /* terms_joint_5. */
@@ -1213,13 +1348,15 @@ swingarm_terms panda_terms_joint_5(const double q[7])
     return swingarm_terms_of(u1_j5 * 39.24, u2_j5 * 39.24, sqrt(s_star_4_norm2) * 39.24);
 }
 
-/* value_joint_5. */
-swingarm_swing_state panda_value_joint_5(const double q[7], double *theta)
+/* value_joint_5_into. */
+swingarm_swing_state panda_value_joint_5_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1246,18 +1383,24 @@ swingarm_swing_state panda_value_joint_5(const double q[7], double *theta)
     const double s_star_4_z = t3ae08c * s6 - 0.04345117639225001 * c6 - 0.0117804216005;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j5, u2_j5, sqrt(s_star_4_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    return states[0];
 }
 
-/* gradient_joint_5. */
-swingarm_swing_state panda_gradient_joint_5(const double q[7], double *theta,
+/* gradient_joint_5_into. */
+swingarm_swing_state panda_gradient_joint_5_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1275,58 +1418,74 @@ swingarm_swing_state panda_gradient_joint_5(const double q[7], double *theta,
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
     const double t5278f6 = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7
             - 0.01696765785625;
+    const double s_star_4_x = t9e4ee1 * c5 + t5278f6 * s5;
     const double t1023df = -c5;
     const double s_star_4_y = t9e4ee1 * s5 + t5278f6 * t1023df;
-    const double t3708eb = c3 * s2;
+    const double d2g_3_x_q2_q2 = c3 * s2;
+    const double g_4_y = s3 * s2;
     const double t2a3c33 = -c4;
-    const double g_4_x = t3708eb * t2a3c33 + s4 * c2;
-    const double te65141 = s3 * s2;
-    const double s_star_4_x = t9e4ee1 * c5 + t5278f6 * s5;
-    const double t0f981d = -s_star_4_x;
-    const double u1_j5 = s_star_4_y * g_4_x + te65141 * t0f981d;
-    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * te65141);
+    const double g_4_x = d2g_3_x_q2_q2 * t2a3c33 + s4 * c2;
+    const double u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
     const double tb0d1f4 = t3ae08c * s6;
     const double s_star_4_z = tb0d1f4 - 0.04345117639225001 * c6 - 0.0117804216005;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-    const double dg_4_x_q2 = c3 * c2 * t2a3c33 - s4 * s2;
-    const double t3b1529 = s3 * c2;
-    const double du1_j5_q2 = s_star_4_y * dg_4_x_q2 + t0f981d * t3b1529;
-    const double du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * t3b1529);
-    const double du1_j5_q3 = c4 * s_star_4_y * te65141 + t0f981d * t3708eb;
-    const double du2_j5_q3 = -(s_star_4_x * c4 * te65141 + s_star_4_y * t3708eb);
-    const double g_4_z = s4 * t3708eb + c4 * c2;
-    const double du1_j5_q4 = s_star_4_y * g_4_z;
-    const double du2_j5_q4 = g_4_z * t0f981d;
-    const double t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
-    const double t9f1028 = s5 * t2e5c00;
-    const double du1_j5_q6 = g_4_x * t9f1028 + t2e5c00 * te65141 * t1023df;
-    const double du2_j5_q6 = -(c5 * g_4_x * t2e5c00 + te65141 * t9f1028);
-    const double t372cd1 = c6 * (-0.0006434013428345505 * s7 - 0.0005086099896654491 * c7);
-    const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
-    const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
-    const double du1_j5_q7 = g_4_x * ds_star_4_y_q7 - ds_star_4_x_q7 * te65141;
-    const double du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + ds_star_4_y_q7 * te65141);
     {
-        const double first_u1[7] = {0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6,
-                du1_j5_q7};
-        const double first_u2[7] = {0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6,
-                du2_j5_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j5, u2_j5, sqrt(s_star_4_norm2)),
-                first_u1, first_u2, &panda_known_gradient[28], theta, gradient);
+        states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+            const double g_4_xn = g_4_x * g_4_inverse;
+            const double g_4_yn = g_4_y * g_4_inverse;
+            const double s_star_4_inverse = 1.0 / (s_star_4_x * s_star_4_x
+                    + s_star_4_y * s_star_4_y);
+            const double s_star_4_xn = s_star_4_x * s_star_4_inverse;
+            const double s_star_4_yn = s_star_4_y * s_star_4_inverse;
+            const double d2g_3_x_q2_q3 = s3 * c2;
+            const double dg_4_x_q2 = c3 * c2 * t2a3c33 - s4 * s2;
+            const double dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+            gradient[1] = dtheta_j5_q2;
+            const double dg_4_x_q3 = c4 * g_4_y;
+            const double dtheta_j5_q3 = g_4_xn * d2g_3_x_q2_q2 - g_4_yn * dg_4_x_q3;
+            gradient[2] = dtheta_j5_q3;
+            const double g_4_z = s4 * d2g_3_x_q2_q2 + c4 * c2;
+            const double dtheta_j5_q4 = -g_4_yn * g_4_z;
+            gradient[3] = dtheta_j5_q4;
+            const double t2e5c00 = 0.04345117639225001 * c6 - tb0d1f4;
+            const double ds_star_4_x_q6 = c5 * t2e5c00;
+            const double ds_star_4_y_q6 = s5 * t2e5c00;
+            const double dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+            gradient[5] = dtheta_j5_q6;
+            const double t372cd1 = c6 * (-0.0006434013428345505 * s7
+                    - 0.0005086099896654491 * c7);
+            const double ds_star_4_x_q7 = c5 * t372cd1 + s_star_6_x * s5;
+            const double ds_star_4_y_q7 = s5 * t372cd1 + s_star_6_x * t1023df;
+            const double dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+            gradient[6] = dtheta_j5_q7;
+            gradient[0] = 0.0;
+            gradient[4] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    return states[0];
 }
 
-/* hessian_joint_5. */
-swingarm_swing_state panda_hessian_joint_5(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_5_into. */
+swingarm_swing_state panda_hessian_joint_5_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1344,111 +1503,119 @@ swingarm_swing_state panda_hessian_joint_5(const double q[7], double *theta, dou
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
     const double t5278f6 = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7
             - 0.01696765785625;
+    const double s_star_4_x = t9e4ee1 * c5 + t5278f6 * s5;
     const double t1023df = -c5;
     const double s_star_4_y = t9e4ee1 * s5 + t5278f6 * t1023df;
-    const double t3708eb = c3 * s2;
-    const double tc980aa = c4 * t3708eb;
-    const double g_4_x = s4 * c2 - tc980aa;
-    const double te65141 = s3 * s2;
-    const double s_star_4_x = t9e4ee1 * c5 + t5278f6 * s5;
-    const double t0f981d = -s_star_4_x;
-    const double u1_j5 = s_star_4_y * g_4_x + te65141 * t0f981d;
-    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * te65141);
+    const double g_4_y = s3 * s2;
+    const double t752b98 = -s2;
+    const double ta0e5b1 = c4 * c3;
+    const double teca7bd = s4 * c2;
+    const double g_4_x = t752b98 * ta0e5b1 + teca7bd;
+    const double t8a25ef = s3 * t752b98;
+    const double u1_j5 = s_star_4_y * g_4_x + s_star_4_x * t8a25ef;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
     const double s_star_4_z = t3ae08c * s6 - 0.04345117639225001 * c6 - 0.0117804216005;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-    const double t5bdf83 = c3 * c2;
-    const double t2a3c33 = -c4;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q2 = t5bdf83 * t2a3c33 + s2 * tbb04d9;
-    const double t3b1529 = s3 * c2;
-    const double du1_j5_q2 = s_star_4_y * dg_4_x_q2 + t3b1529 * t0f981d;
-    const double du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * t3b1529);
-    const double t322b58 = c4 * te65141;
-    const double du1_j5_q3 = s_star_4_y * t322b58 + t3708eb * t0f981d;
-    const double du2_j5_q3 = -(s_star_4_x * t322b58 + s_star_4_y * t3708eb);
-    const double g_4_z = s4 * t3708eb + c4 * c2;
-    const double du1_j5_q4 = s_star_4_y * g_4_z;
-    const double du2_j5_q4 = g_4_z * t0f981d;
-    const double tcfb80d = -t3ae08c;
-    const double t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
-    const double t9f1028 = s5 * t2e5c00;
-    const double te6c630 = t2e5c00 * t1023df;
-    const double du1_j5_q6 = g_4_x * t9f1028 + te65141 * te6c630;
-    const double t9231ba = c5 * t2e5c00;
-    const double du2_j5_q6 = -(g_4_x * t9231ba + te65141 * t9f1028);
-    const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-    const double t620010 = c6 * s5;
-    const double ds_star_4_y_q7 = te5e83c * t620010 + s_star_6_x * t1023df;
-    const double t64d4b7 = c6 * c5;
-    const double ds_star_4_x_q7 = te5e83c * t64d4b7 + s_star_6_x * s5;
-    const double t8a25ef = -te65141;
-    const double du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * t8a25ef;
-    const double du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + ds_star_4_y_q7 * te65141);
-    const double d2g_4_x_q3_q3 = c4 * t3708eb;
-    const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + c2 * tbb04d9;
-    const double d2u1_j5_q4_q4 = s_star_4_y * d2g_4_x_q2_q2;
-    const double tc0b148 = s_star_4_x * te65141;
-    const double d2u1_j5_q2_q2 = tc0b148 + d2u1_j5_q4_q4;
-    const double t8f6b5e = s_star_4_y * t8a25ef;
-    const double d2u2_j5_q2_q2 = -(s_star_4_x * d2g_4_x_q2_q2 + t8f6b5e);
-    const double d2u1_j5_q2_q3 = c4 * s_star_4_y * t3b1529 + t0f981d * t5bdf83;
-    const double d2u2_j5_q2_q3 = -(s_star_4_x * c4 * t3b1529 + s_star_4_y * t5bdf83);
-    const double d2g_4_x_q2_q4 = s4 * t5bdf83 + s2 * t2a3c33;
-    const double d2u1_j5_q2_q4 = s_star_4_y * d2g_4_x_q2_q4;
-    const double d2u2_j5_q2_q4 = d2g_4_x_q2_q4 * t0f981d;
-    const double d2u1_j5_q2_q6 = dg_4_x_q2 * t9f1028 + t3b1529 * te6c630;
-    const double d2u2_j5_q2_q6 = -(dg_4_x_q2 * t9231ba + t3b1529 * t9f1028);
-    const double t84cee0 = -ds_star_4_x_q7;
-    const double d2u1_j5_q2_q7 = ds_star_4_y_q7 * dg_4_x_q2 + t3b1529 * t84cee0;
-    const double d2u2_j5_q2_q7 = -(ds_star_4_x_q7 * dg_4_x_q2 + ds_star_4_y_q7 * t3b1529);
-    const double d2u1_j5_q3_q3 = tc0b148 + s_star_4_y * tc980aa;
-    const double d2u2_j5_q3_q3 = -(t8f6b5e + s_star_4_x * tc980aa);
-    const double d2u1_j5_q3_q4 = s4 * s_star_4_y * t8a25ef;
-    const double d2u2_j5_q3_q4 = s4 * s_star_4_x * te65141;
-    const double d2u1_j5_q3_q6 = t9f1028 * t322b58 + t3708eb * te6c630;
-    const double d2u2_j5_q3_q6 = -(t322b58 * t9231ba + t3708eb * t9f1028);
-    const double d2u1_j5_q3_q7 = ds_star_4_y_q7 * t322b58 + t3708eb * t84cee0;
-    const double d2u2_j5_q3_q7 = -(ds_star_4_x_q7 * t322b58 + ds_star_4_y_q7 * t3708eb);
-    const double d2u2_j5_q4_q4 = d2g_4_x_q2_q2 * t0f981d;
-    const double d2u1_j5_q4_q6 = g_4_z * t9f1028;
-    const double d2u2_j5_q4_q6 = g_4_z * te6c630;
-    const double d2u1_j5_q4_q7 = g_4_z * ds_star_4_y_q7;
-    const double d2u2_j5_q4_q7 = g_4_z * t84cee0;
-    const double t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
-    const double t664a12 = s5 * g_4_x;
-    const double tbc9a59 = t9a5b8e * te65141;
-    const double d2u1_j5_q6_q6 = t9a5b8e * t664a12 + t1023df * tbc9a59;
-    const double d2u2_j5_q6_q6 = -(c5 * g_4_x * t9a5b8e + s5 * tbc9a59);
-    const double t930fc0 = s6 * te5e83c;
-    const double d2u1_j5_q6_q7 = c5 * te65141 * t930fc0 - t930fc0 * t664a12;
-    const double d2u2_j5_q6_q7 = -(g_4_x * t1023df * t930fc0 + s5 * t8a25ef * t930fc0);
-    const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-    const double d2s_star_4_y_q7_q7 = ta8ff7b * t620010 + te5e83c * t1023df;
-    const double d2s_star_4_x_q7_q7 = ta8ff7b * t64d4b7 + s5 * te5e83c;
-    const double d2u1_j5_q7_q7 = g_4_x * d2s_star_4_y_q7_q7 + d2s_star_4_x_q7_q7 * t8a25ef;
-    const double d2u2_j5_q7_q7 = -(g_4_x * d2s_star_4_x_q7_q7 + d2s_star_4_y_q7_q7 * te65141);
     {
-        const double first_u1[7] = {0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6,
-                du1_j5_q7};
-        const double first_u2[7] = {0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6,
-                du2_j5_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q2_q2,
-                d2u1_j5_q2_q3, d2u1_j5_q2_q4, 0.0, d2u1_j5_q2_q6, d2u1_j5_q2_q7, 0.0, 0.0,
-                d2u1_j5_q3_q3, d2u1_j5_q3_q4, 0.0, d2u1_j5_q3_q6, d2u1_j5_q3_q7, 0.0, 0.0, 0.0,
-                d2u1_j5_q4_q4, 0.0, d2u1_j5_q4_q6, d2u1_j5_q4_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q6_q6, d2u1_j5_q6_q7, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, d2u1_j5_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q2_q2,
-                d2u2_j5_q2_q3, d2u2_j5_q2_q4, 0.0, d2u2_j5_q2_q6, d2u2_j5_q2_q7, 0.0, 0.0,
-                d2u2_j5_q3_q3, d2u2_j5_q3_q4, 0.0, d2u2_j5_q3_q6, d2u2_j5_q3_q7, 0.0, 0.0, 0.0,
-                d2u2_j5_q4_q4, 0.0, d2u2_j5_q4_q6, d2u2_j5_q4_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q6_q6, d2u2_j5_q6_q7, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, d2u2_j5_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j5, u2_j5, sqrt(s_star_4_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &panda_known_gradient[28], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+            const double g_4_xn = g_4_x * g_4_inverse;
+            const double g_4_yn = g_4_y * g_4_inverse;
+            const double s_star_4_inverse = 1.0 / (s_star_4_x * s_star_4_x
+                    + s_star_4_y * s_star_4_y);
+            const double s_star_4_xn = s_star_4_x * s_star_4_inverse;
+            const double s_star_4_yn = s_star_4_y * s_star_4_inverse;
+            const double d2g_3_x_q2_q3 = s3 * c2;
+            const double dg_4_x_q2 = s4 * t752b98 - c2 * ta0e5b1;
+            const double dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+            gradient[1] = dtheta_j5_q2;
+            const double dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * d2g_3_x_q2_q3;
+            const double d2g_3_x_q2_q2 = c3 * s2;
+            const double dg_4_x_q3 = c4 * g_4_y;
+            const double dtheta_j5_q3 = g_4_xn * d2g_3_x_q2_q2 - g_4_yn * dg_4_x_q3;
+            gradient[2] = dtheta_j5_q3;
+            const double dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * d2g_3_x_q2_q2;
+            const double t46469f = c4 * c2;
+            const double g_4_z = s4 * d2g_3_x_q2_q2 + t46469f;
+            const double dtheta_j5_q4 = -g_4_yn * g_4_z;
+            gradient[3] = dtheta_j5_q4;
+            const double dln_g_4_q4 = g_4_xn * g_4_z;
+            const double tcfb80d = -t3ae08c;
+            const double t2e5c00 = s6 * tcfb80d + 0.04345117639225001 * c6;
+            const double ds_star_4_x_q6 = c5 * t2e5c00;
+            const double ds_star_4_y_q6 = s5 * t2e5c00;
+            const double dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+            gradient[5] = dtheta_j5_q6;
+            const double dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+            const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+            const double t64d4b7 = c6 * c5;
+            const double ds_star_4_x_q7 = te5e83c * t64d4b7 + s_star_6_x * s5;
+            const double t99ec2c = s5 * te5e83c;
+            const double ds_star_4_y_q7 = c6 * t99ec2c + s_star_6_x * t1023df;
+            const double dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+            gradient[6] = dtheta_j5_q7;
+            const double dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+            gradient[0] = 0.0;
+            gradient[4] = -1.0;
+            const double g_3_z = s3 * t752b98;
+            const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+            hessian[8] = g_4_xn * g_3_z - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+            const double d2g_4_y_q2_q3 = c3 * c2;
+            const double d2g_4_x_q2_q3 = s3 * t46469f;
+            const double d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+            hessian[9] = d2theta_j5_q2_q3;
+            hessian[15] = d2theta_j5_q2_q3;
+            const double d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+            const double d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+            hessian[10] = d2theta_j5_q2_q4;
+            hessian[22] = d2theta_j5_q2_q4;
+            hessian[16] = g_4_xn * g_3_z - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+            const double d2g_4_x_q3_q4 = s4 * t8a25ef;
+            const double d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+            hessian[17] = d2theta_j5_q3_q4;
+            hessian[23] = d2theta_j5_q3_q4;
+            hessian[24] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+            const double t9a5b8e = c6 * tcfb80d - 0.04345117639225001 * s6;
+            const double d2s_star_4_x_q6_q6 = c5 * t9a5b8e;
+            const double d2s_star_4_y_q6_q6 = s5 * t9a5b8e;
+            hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6 - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+            const double d2s_star_4_x_q6_q7 = s6 * te5e83c * t1023df;
+            const double d2s_star_4_y_q6_q7 = -s6 * t99ec2c;
+            const double d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+            hessian[41] = d2theta_j5_q6_q7;
+            hessian[47] = d2theta_j5_q6_q7;
+            const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+            const double d2s_star_4_x_q7_q7 = ta8ff7b * t64d4b7 + t99ec2c;
+            const double d2s_star_4_y_q7_q7 = c6 * s5 * ta8ff7b + te5e83c * t1023df;
+            hessian[48] = s_star_4_yn * d2s_star_4_x_q7_q7 - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+            swingarm_clear(&hessian[0], 8);
+            swingarm_clear(&hessian[11], 4);
+            swingarm_clear(&hessian[18], 4);
+            swingarm_clear(&hessian[25], 15);
+            swingarm_clear(&hessian[42], 5);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    return states[0];
 }
 
 /* terms_joint_6. */
@@ -1483,13 +1650,15 @@ swingarm_terms panda_terms_joint_6(const double q[7])
     return swingarm_terms_of(u1_j6 * 39.24, u2_j6 * 39.24, sqrt(s_star_5_norm2) * 39.24);
 }
 
-/* value_joint_6. */
-swingarm_swing_state panda_value_joint_6(const double q[7], double *theta)
+/* value_joint_6_into. */
+swingarm_swing_state panda_value_joint_6_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1516,18 +1685,24 @@ swingarm_swing_state panda_value_joint_6(const double q[7], double *theta)
             - 0.0043817897337500005;
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j6, u2_j6, sqrt(s_star_5_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    return states[0];
 }
 
-/* gradient_joint_6. */
-swingarm_swing_state panda_gradient_joint_6(const double q[7], double *theta,
+/* gradient_joint_6_into. */
+swingarm_swing_state panda_gradient_joint_6_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1542,64 +1717,77 @@ swingarm_swing_state panda_gradient_joint_6(const double q[7], double *theta,
     const double c7 = cos(q[6]);
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
+    const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
     const double s_star_5_y = t3ae08c * s6 - 0.04345117639225001 * c6;
     const double t3708eb = c3 * s2;
-    const double t2a3c33 = -c4;
+    const double g_4_z = s4 * t3708eb + c4 * c2;
+    const double t752b98 = -s2;
+    const double ta0e5b1 = c4 * c3;
     const double teca7bd = s4 * c2;
-    const double g_4_x = t3708eb * t2a3c33 + teca7bd;
+    const double g_4_x = t752b98 * ta0e5b1 + teca7bd;
     const double te65141 = s3 * s2;
     const double g_5_x = c5 * g_4_x + s5 * te65141;
-    const double g_4_z = s4 * t3708eb + c4 * c2;
-    const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
-    const double t33a1eb = -s_star_5_x;
-    const double u1_j6 = s_star_5_y * g_5_x + g_4_z * t33a1eb;
-    const double t359b30 = s_star_5_y * g_4_z;
-    const double u2_j6 = -(s_star_5_x * g_5_x + t359b30);
+    const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
     const double s_star_5_z = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7
             - 0.0043817897337500005;
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q2 = c3 * c2 * t2a3c33 + s2 * tbb04d9;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * c2;
-    const double d2g_4_x_q2_q4 = c3 * teca7bd + s2 * t2a3c33;
-    const double du1_j6_q2 = s_star_5_y * dg_5_x_q2 + d2g_4_x_q2_q4 * t33a1eb;
-    const double du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * d2g_4_x_q2_q4);
-    const double dg_5_x_q3 = c4 * c5 * te65141 + s5 * t3708eb;
-    const double du1_j6_q3 = s_star_5_y * dg_5_x_q3 + s_star_5_x * s4 * te65141;
-    const double du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * te65141 * tbb04d9);
-    const double d2g_4_x_q3_q3 = c4 * t3708eb;
-    const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + c2 * tbb04d9;
-    const double du1_j6_q4 = c5 * t359b30 + d2g_4_x_q2_q2 * t33a1eb;
-    const double du2_j6_q4 = -(s_star_5_x * c5 * g_4_z + s_star_5_y * d2g_4_x_q2_q2);
-    const double dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
-    const double du1_j6_q5 = s_star_5_y * dg_5_x_q5;
-    const double du2_j6_q5 = dg_5_x_q5 * t33a1eb;
-    const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-    const double t930fc0 = s6 * te5e83c;
-    const double t372cd1 = c6 * te5e83c;
-    const double du1_j6_q7 = g_5_x * t930fc0 - g_4_z * t372cd1;
-    const double du2_j6_q7 = -(g_5_x * t372cd1 + g_4_z * t930fc0);
     {
-        const double first_u1[7] = {0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0,
-                du1_j6_q7};
-        const double first_u2[7] = {0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0,
-                du2_j6_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j6, u2_j6, sqrt(s_star_5_norm2)),
-                first_u1, first_u2, &panda_known_gradient[35], theta, gradient);
+        states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+            const double g_5_xn = g_5_x * g_5_inverse;
+            const double g_5_yn = g_4_z * g_5_inverse;
+            const double s_star_5_inverse = 1.0 / (s_star_5_x * s_star_5_x
+                    + s_star_5_y * s_star_5_y);
+            const double s_star_5_xn = s_star_5_x * s_star_5_inverse;
+            const double s_star_5_yn = s_star_5_y * s_star_5_inverse;
+            const double d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+            const double dg_4_x_q2 = s4 * t752b98 - c2 * ta0e5b1;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * c2;
+            const double dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+            gradient[1] = dtheta_j6_q2;
+            const double d2g_4_x_q3_q4 = s3 * s4 * t752b98;
+            const double dg_5_x_q3 = c4 * c5 * te65141 + s5 * t3708eb;
+            const double dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+            gradient[2] = dtheta_j6_q3;
+            const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+            const double dg_5_x_q4 = c5 * g_4_z;
+            const double dtheta_j6_q4 = g_5_xn * d2g_4_x_q2_q2 - g_5_yn * dg_5_x_q4;
+            gradient[3] = dtheta_j6_q4;
+            const double dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
+            const double dtheta_j6_q5 = -g_5_yn * dg_5_x_q5;
+            gradient[4] = dtheta_j6_q5;
+            const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+            const double ds_star_5_x_q7 = c6 * te5e83c;
+            const double ds_star_5_y_q7 = s6 * te5e83c;
+            const double dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+            gradient[6] = dtheta_j6_q7;
+            gradient[0] = 0.0;
+            gradient[5] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    return states[0];
 }
 
-/* hessian_joint_6. */
-swingarm_swing_state panda_hessian_joint_6(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_6_into. */
+swingarm_swing_state panda_hessian_joint_6_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1614,123 +1802,134 @@ swingarm_swing_state panda_hessian_joint_6(const double q[7], double *theta, dou
     const double c7 = cos(q[6]);
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
+    const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
     const double s_star_5_y = t3ae08c * s6 - 0.04345117639225001 * c6;
     const double t3708eb = c3 * s2;
-    const double t2a3c33 = -c4;
-    const double g_4_x = t3708eb * t2a3c33 + s4 * c2;
+    const double t46469f = c4 * c2;
+    const double g_4_z = s4 * t3708eb + t46469f;
+    const double t752b98 = -s2;
+    const double ta0e5b1 = c4 * c3;
+    const double teca7bd = s4 * c2;
+    const double g_4_x = t752b98 * ta0e5b1 + teca7bd;
     const double tcdc2bc = c5 * g_4_x;
-    const double te65141 = s3 * s2;
-    const double g_5_x = tcdc2bc + s5 * te65141;
-    const double g_4_z = s4 * t3708eb + c4 * c2;
-    const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
-    const double t33a1eb = -s_star_5_x;
-    const double u1_j6 = s_star_5_y * g_5_x + g_4_z * t33a1eb;
-    const double t359b30 = s_star_5_y * g_4_z;
-    const double u2_j6 = -(s_star_5_x * g_5_x + t359b30);
+    const double t8fdf8a = s5 * s3;
+    const double g_5_x = tcdc2bc + s2 * t8fdf8a;
+    const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
     const double s_star_5_z = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7
             - 0.0043817897337500005;
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
-    const double t5bdf83 = c3 * c2;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q2 = t2a3c33 * t5bdf83 + s2 * tbb04d9;
-    const double t3b1529 = s3 * c2;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * t3b1529;
-    const double d2g_4_x_q2_q4 = s4 * t5bdf83 + s2 * t2a3c33;
-    const double du1_j6_q2 = s_star_5_y * dg_5_x_q2 + d2g_4_x_q2_q4 * t33a1eb;
-    const double du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * d2g_4_x_q2_q4);
-    const double t028cfa = c5 * c4;
-    const double dg_5_x_q3 = te65141 * t028cfa + s5 * t3708eb;
-    const double t745fa3 = s_star_5_x * s4;
-    const double du1_j6_q3 = s_star_5_y * dg_5_x_q3 + te65141 * t745fa3;
-    const double t9813f7 = s_star_5_y * tbb04d9;
-    const double du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + te65141 * t9813f7);
-    const double tf8f044 = s_star_5_y * c5;
-    const double d2g_4_x_q3_q3 = c4 * t3708eb;
-    const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + c2 * tbb04d9;
-    const double du1_j6_q4 = g_4_z * tf8f044 + d2g_4_x_q2_q2 * t33a1eb;
-    const double t55e50d = s_star_5_x * c5;
-    const double du2_j6_q4 = -(g_4_z * t55e50d + s_star_5_y * d2g_4_x_q2_q2);
-    const double tfdaace = -s5;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * te65141;
-    const double du1_j6_q5 = s_star_5_y * dg_5_x_q5;
-    const double du2_j6_q5 = dg_5_x_q5 * t33a1eb;
-    const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
-    const double t930fc0 = s6 * te5e83c;
-    const double t372cd1 = c6 * te5e83c;
-    const double tff9a96 = -t372cd1;
-    const double du1_j6_q7 = g_5_x * t930fc0 + g_4_z * tff9a96;
-    const double du2_j6_q7 = -(g_5_x * t372cd1 + g_4_z * t930fc0);
-    const double tdc581d = te65141 * tfdaace;
-    const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
-    const double d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
-    const double d2g_5_y_q3_q3 = t3708eb * tbb04d9;
-    const double d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c2 * t2a3c33;
-    const double t9543c1 = d2g_5_y_q2_q2 * t33a1eb;
-    const double d2u1_j6_q2_q2 = s_star_5_y * d2g_5_x_q2_q2 + t9543c1;
-    const double tf4b738 = s_star_5_y * d2g_5_y_q2_q2;
-    const double d2u2_j6_q2_q2 = -(s_star_5_x * d2g_5_x_q2_q2 + tf4b738);
-    const double d2g_5_x_q2_q3 = t3b1529 * t028cfa + s5 * t5bdf83;
-    const double d2u1_j6_q2_q3 = s_star_5_y * d2g_5_x_q2_q3 + t3b1529 * t745fa3;
-    const double d2u2_j6_q2_q3 = -(s_star_5_x * d2g_5_x_q2_q3 + t3b1529 * t9813f7);
-    const double d2g_5_y_q2_q4 = c4 * t5bdf83 + s4 * s2;
-    const double d2u1_j6_q2_q4 = d2g_4_x_q2_q4 * tf8f044 + d2g_5_y_q2_q4 * t33a1eb;
-    const double d2u2_j6_q2_q4 = -(d2g_4_x_q2_q4 * t55e50d + s_star_5_y * d2g_5_y_q2_q4);
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * t3b1529;
-    const double d2u1_j6_q2_q5 = s_star_5_y * d2g_5_x_q2_q5;
-    const double d2u2_j6_q2_q5 = d2g_5_x_q2_q5 * t33a1eb;
-    const double d2u1_j6_q2_q7 = dg_5_x_q2 * t930fc0 + d2g_4_x_q2_q4 * tff9a96;
-    const double d2u2_j6_q2_q7 = -(dg_5_x_q2 * t372cd1 + d2g_4_x_q2_q4 * t930fc0);
-    const double d2g_5_x_q3_q3 = tdc581d + t3708eb * t028cfa;
-    const double d2u1_j6_q3_q3 = s_star_5_y * d2g_5_x_q3_q3 + t3708eb * t745fa3;
-    const double d2u2_j6_q3_q3 = -(s_star_5_x * d2g_5_x_q3_q3 + t3708eb * t9813f7);
-    const double tce53b5 = te65141 * tbb04d9;
-    const double d2u1_j6_q3_q4 = tf8f044 * tce53b5 + s_star_5_x * c4 * te65141;
-    const double d2u2_j6_q3_q4 = -(s4 * t33a1eb * c5 * te65141
-            + s_star_5_y * te65141 * t2a3c33);
-    const double d2g_5_x_q3_q5 = t2a3c33 * s5 * te65141 + c5 * t3708eb;
-    const double d2u1_j6_q3_q5 = s_star_5_y * d2g_5_x_q3_q5;
-    const double d2u2_j6_q3_q5 = d2g_5_x_q3_q5 * t33a1eb;
-    const double d2u1_j6_q3_q7 = dg_5_x_q3 * t930fc0 + s4 * te65141 * t372cd1;
-    const double d2u2_j6_q3_q7 = -(dg_5_x_q3 * t372cd1 + t930fc0 * tce53b5);
-    const double d2u1_j6_q4_q4 = t9543c1 + d2g_4_x_q2_q2 * tf8f044;
-    const double d2u2_j6_q4_q4 = -(tf4b738 + d2g_4_x_q2_q2 * t55e50d);
-    const double d2u1_j6_q4_q5 = t359b30 * tfdaace;
-    const double d2u2_j6_q4_q5 = s_star_5_x * s5 * g_4_z;
-    const double t5f2f78 = c5 * g_4_z;
-    const double d2u1_j6_q4_q7 = t930fc0 * t5f2f78 + d2g_4_x_q2_q2 * tff9a96;
-    const double d2u2_j6_q4_q7 = -(t372cd1 * t5f2f78 + d2g_4_x_q2_q2 * t930fc0);
-    const double d2g_5_x_q5_q5 = tdc581d - tcdc2bc;
-    const double d2u1_j6_q5_q5 = s_star_5_y * d2g_5_x_q5_q5;
-    const double d2u2_j6_q5_q5 = d2g_5_x_q5_q5 * t33a1eb;
-    const double d2u1_j6_q5_q7 = dg_5_x_q5 * t930fc0;
-    const double d2u2_j6_q5_q7 = dg_5_x_q5 * tff9a96;
-    const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
-    const double tba78a6 = s6 * ta8ff7b;
-    const double t117e78 = c6 * ta8ff7b;
-    const double d2u1_j6_q7_q7 = g_5_x * tba78a6 - g_4_z * t117e78;
-    const double d2u2_j6_q7_q7 = -(g_5_x * t117e78 + g_4_z * tba78a6);
     {
-        const double first_u1[7] = {0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0,
-                du1_j6_q7};
-        const double first_u2[7] = {0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0,
-                du2_j6_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j6_q2_q2,
-                d2u1_j6_q2_q3, d2u1_j6_q2_q4, d2u1_j6_q2_q5, 0.0, d2u1_j6_q2_q7, 0.0, 0.0,
-                d2u1_j6_q3_q3, d2u1_j6_q3_q4, d2u1_j6_q3_q5, 0.0, d2u1_j6_q3_q7, 0.0, 0.0, 0.0,
-                d2u1_j6_q4_q4, d2u1_j6_q4_q5, 0.0, d2u1_j6_q4_q7, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j6_q5_q5, 0.0, d2u1_j6_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u1_j6_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j6_q2_q2,
-                d2u2_j6_q2_q3, d2u2_j6_q2_q4, d2u2_j6_q2_q5, 0.0, d2u2_j6_q2_q7, 0.0, 0.0,
-                d2u2_j6_q3_q3, d2u2_j6_q3_q4, d2u2_j6_q3_q5, 0.0, d2u2_j6_q3_q7, 0.0, 0.0, 0.0,
-                d2u2_j6_q4_q4, d2u2_j6_q4_q5, 0.0, d2u2_j6_q4_q7, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j6_q5_q5, 0.0, d2u2_j6_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u2_j6_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j6, u2_j6, sqrt(s_star_5_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &panda_known_gradient[35], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+            const double g_5_xn = g_5_x * g_5_inverse;
+            const double g_5_yn = g_4_z * g_5_inverse;
+            const double s_star_5_inverse = 1.0 / (s_star_5_x * s_star_5_x
+                    + s_star_5_y * s_star_5_y);
+            const double s_star_5_xn = s_star_5_x * s_star_5_inverse;
+            const double s_star_5_yn = s_star_5_y * s_star_5_inverse;
+            const double td7d561 = -c2;
+            const double d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+            const double dg_4_x_q2 = ta0e5b1 * td7d561 + s4 * t752b98;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + c2 * t8fdf8a;
+            const double dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+            gradient[1] = dtheta_j6_q2;
+            const double dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * d2g_4_x_q2_q4;
+            const double t155102 = c5 * s3;
+            const double t28b4df = s4 * t752b98;
+            const double d2g_4_x_q3_q4 = s3 * t28b4df;
+            const double dg_5_x_q3 = c4 * s2 * t155102 + s5 * t3708eb;
+            const double dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+            gradient[2] = dtheta_j6_q3;
+            const double dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * d2g_4_x_q3_q4;
+            const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+            const double dg_5_x_q4 = c5 * g_4_z;
+            const double dtheta_j6_q4 = g_5_xn * d2g_4_x_q2_q2 - g_5_yn * dg_5_x_q4;
+            gradient[3] = dtheta_j6_q4;
+            const double dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * d2g_4_x_q2_q2;
+            const double tfdaace = -s5;
+            const double dg_5_x_q5 = g_4_x * tfdaace + s2 * t155102;
+            const double dtheta_j6_q5 = -g_5_yn * dg_5_x_q5;
+            gradient[4] = dtheta_j6_q5;
+            const double dln_g_5_q5 = g_5_xn * dg_5_x_q5;
+            const double te5e83c = -0.0006434013428345505 * s7 - 0.0005086099896654491 * c7;
+            const double ds_star_5_x_q7 = c6 * te5e83c;
+            const double ds_star_5_y_q7 = s6 * te5e83c;
+            const double dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+            gradient[6] = dtheta_j6_q7;
+            const double dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+            gradient[0] = 0.0;
+            gradient[5] = -1.0;
+            const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+            const double tdc581d = t752b98 * t8fdf8a;
+            const double d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
+            const double d2g_5_y_q3_q3 = c3 * t28b4df;
+            const double d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c4 * td7d561;
+            hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+            const double d2g_5_x_q2_q3 = t46469f * t155102 + s5 * c3 * c2;
+            const double d2g_5_y_q2_q3 = s3 * s4 * td7d561;
+            const double d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+            hessian[9] = d2theta_j6_q2_q3;
+            hessian[15] = d2theta_j6_q2_q3;
+            const double d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+            const double d2g_5_y_q2_q4 = c2 * ta0e5b1 + s4 * s2;
+            const double d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+            hessian[10] = d2theta_j6_q2_q4;
+            hessian[22] = d2theta_j6_q2_q4;
+            const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c2 * t155102;
+            const double d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+            hessian[11] = d2theta_j6_q2_q5;
+            hessian[29] = d2theta_j6_q2_q5;
+            const double d2g_5_x_q3_q3 = tdc581d + c5 * s2 * ta0e5b1;
+            hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+            const double d2g_5_x_q3_q4 = t155102 * t28b4df;
+            const double tffa91e = c4 * t752b98;
+            const double d2g_5_y_q3_q4 = s3 * tffa91e;
+            const double d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+            hessian[17] = d2theta_j6_q3_q4;
+            hessian[23] = d2theta_j6_q3_q4;
+            const double d2g_5_x_q3_q5 = t8fdf8a * tffa91e + c5 * t3708eb;
+            const double d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+            hessian[18] = d2theta_j6_q3_q5;
+            hessian[30] = d2theta_j6_q3_q5;
+            hessian[24] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+            const double d2g_5_x_q4_q5 = g_4_z * tfdaace;
+            const double d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+            hessian[25] = d2theta_j6_q4_q5;
+            hessian[31] = d2theta_j6_q4_q5;
+            const double d2g_5_x_q5_q5 = tdc581d - tcdc2bc;
+            hessian[32] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+            const double ta8ff7b = 0.0005086099896654491 * s7 - 0.0006434013428345505 * c7;
+            const double d2s_star_5_x_q7_q7 = c6 * ta8ff7b;
+            const double d2s_star_5_y_q7_q7 = s6 * ta8ff7b;
+            hessian[48] = s_star_5_yn * d2s_star_5_x_q7_q7 - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+            swingarm_clear(&hessian[0], 8);
+            swingarm_clear(&hessian[12], 3);
+            swingarm_clear(&hessian[19], 3);
+            swingarm_clear(&hessian[26], 3);
+            swingarm_clear(&hessian[33], 15);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    return states[0];
 }
 
 /* terms_joint_7. */
@@ -1764,13 +1963,15 @@ swingarm_terms panda_terms_joint_7(const double q[7])
     return swingarm_terms_of(u1_j7 * 39.24, u2_j7 * 39.24, sqrt(s_star_6_norm2) * 39.24);
 }
 
-/* value_joint_7. */
-swingarm_swing_state panda_value_joint_7(const double q[7], double *theta)
+/* value_joint_7_into. */
+swingarm_swing_state panda_value_joint_7_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1796,18 +1997,24 @@ swingarm_swing_state panda_value_joint_7(const double q[7], double *theta)
     const double u2_j7 = -(s_star_6_x * g_6_x - s_star_6_y * dg_5_x_q5);
     const double s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
-    return swingarm_from_terms(swingarm_terms_of(u1_j7, u2_j7, sqrt(s_star_6_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j7, u2_j7));
+    return states[0];
 }
 
-/* gradient_joint_7. */
-swingarm_swing_state panda_gradient_joint_7(const double q[7], double *theta,
+/* gradient_joint_7_into. */
+swingarm_swing_state panda_gradient_joint_7_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1820,11 +2027,14 @@ swingarm_swing_state panda_gradient_joint_7(const double q[7], double *theta,
     const double c6 = cos(q[5]);
     const double s7 = sin(q[6]);
     const double c7 = cos(q[6]);
-    const double s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
     const double t752b98 = -s2;
     const double tffa91e = c4 * t752b98;
     const double teca7bd = s4 * c2;
     const double g_4_x = c3 * tffa91e + teca7bd;
+    const double tfdaace = -s5;
+    const double t155102 = c5 * s3;
+    const double dg_5_x_q5 = g_4_x * tfdaace + s2 * t155102;
+    const double g_5_z = -dg_5_x_q5;
     const double tcdc2bc = c5 * g_4_x;
     const double t8fdf8a = s5 * s3;
     const double g_5_x = tcdc2bc + s2 * t8fdf8a;
@@ -1832,60 +2042,69 @@ swingarm_swing_state panda_gradient_joint_7(const double q[7], double *theta,
     const double t46469f = c4 * c2;
     const double g_4_z = s4 * t3708eb + t46469f;
     const double g_6_x = c6 * g_5_x + s6 * g_4_z;
+    const double s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
-    const double tfdaace = -s5;
-    const double t155102 = c5 * s3;
-    const double dg_5_x_q5 = g_4_x * tfdaace + s2 * t155102;
-    const double tcd9fbf = s_star_6_x * dg_5_x_q5;
-    const double u1_j7 = s_star_6_y * g_6_x + tcd9fbf;
-    const double t30e1b6 = -s_star_6_y;
-    const double u2_j7 = -(s_star_6_x * g_6_x + dg_5_x_q5 * t30e1b6);
+    const double u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+    const double u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_5_z);
     const double s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
-    const double dg_4_x_q2 = s4 * t752b98 - c3 * t46469f;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + c2 * t8fdf8a;
-    const double d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
-    const double dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c2 * t155102;
-    const double du1_j7_q2 = s_star_6_y * dg_6_x_q2 + s_star_6_x * d2g_5_x_q2_q5;
-    const double du2_j7_q2 = -(s_star_6_x * dg_6_x_q2 + d2g_5_x_q2_q5 * t30e1b6);
-    const double dg_5_x_q3 = c4 * s2 * t155102 + s5 * t3708eb;
-    const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s3 * s4 * t752b98;
-    const double d2g_5_x_q3_q5 = t8fdf8a * tffa91e + c5 * t3708eb;
-    const double du1_j7_q3 = s_star_6_y * dg_6_x_q3 + s_star_6_x * d2g_5_x_q3_q5;
-    const double du2_j7_q3 = -(s_star_6_x * dg_6_x_q3 + d2g_5_x_q3_q5 * t30e1b6);
-    const double t2b169e = c6 * g_4_z;
-    const double d2g_4_x_q3_q3 = c4 * t3708eb;
-    const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
-    const double dg_6_x_q4 = c5 * t2b169e + s6 * d2g_4_x_q2_q2;
-    const double du1_j7_q4 = s_star_6_y * dg_6_x_q4 + s_star_6_x * g_4_z * tfdaace;
-    const double du2_j7_q4 = -(s_star_6_x * dg_6_x_q4 + s_star_6_y * s5 * g_4_z);
-    const double d2g_5_x_q5_q5 = t752b98 * t8fdf8a - tcdc2bc;
-    const double du1_j7_q5 = s_star_6_y * c6 * dg_5_x_q5 + s_star_6_x * d2g_5_x_q5_q5;
-    const double du2_j7_q5 = -(c6 * tcd9fbf + d2g_5_x_q5_q5 * t30e1b6);
-    const double dg_6_x_q6 = t2b169e - s6 * g_5_x;
-    const double du1_j7_q6 = s_star_6_y * dg_6_x_q6;
-    const double du2_j7_q6 = -s_star_6_x * dg_6_x_q6;
     {
-        const double first_u1[7] = {0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6,
-                0.0};
-        const double first_u2[7] = {0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6,
-                0.0};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j7, u2_j7, sqrt(s_star_6_norm2)),
-                first_u1, first_u2, &panda_known_gradient[42], theta, gradient);
+        states[0] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+            const double g_6_xn = g_6_x * g_6_inverse;
+            const double g_6_yn = g_5_z * g_6_inverse;
+            const double dg_4_x_q2 = s4 * t752b98 - c3 * t46469f;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + c2 * t8fdf8a;
+            const double d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+            const double dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+            const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c2 * t155102;
+            const double dg_6_y_q2 = -d2g_5_x_q2_q5;
+            const double dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+            gradient[1] = dtheta_j7_q2;
+            const double dg_5_x_q3 = c4 * s2 * t155102 + s5 * t3708eb;
+            const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s3 * s4 * t752b98;
+            const double d2g_5_x_q3_q5 = t8fdf8a * tffa91e + c5 * t3708eb;
+            const double dg_6_y_q3 = -d2g_5_x_q3_q5;
+            const double dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+            gradient[2] = dtheta_j7_q3;
+            const double t2b169e = c6 * g_4_z;
+            const double dg_6_y_q4 = s5 * g_4_z;
+            const double d2g_4_x_q3_q3 = c4 * t3708eb;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+            const double dg_6_x_q4 = c5 * t2b169e + s6 * d2g_4_x_q2_q2;
+            const double dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+            gradient[3] = dtheta_j7_q4;
+            const double dg_6_x_q5 = c6 * dg_5_x_q5;
+            const double d2g_5_x_q5_q5 = t752b98 * t8fdf8a - tcdc2bc;
+            const double dg_6_y_q5 = -d2g_5_x_q5_q5;
+            const double dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+            gradient[4] = dtheta_j7_q5;
+            const double dg_6_x_q6 = t2b169e - s6 * g_5_x;
+            const double dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+            gradient[5] = dtheta_j7_q6;
+            gradient[0] = 0.0;
+            gradient[6] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j7, u2_j7));
+    return states[0];
 }
 
-/* hessian_joint_7. */
-swingarm_swing_state panda_hessian_joint_7(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_7_into. */
+swingarm_swing_state panda_hessian_joint_7_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1898,143 +2117,172 @@ swingarm_swing_state panda_hessian_joint_7(const double q[7], double *theta, dou
     const double c6 = cos(q[5]);
     const double s7 = sin(q[6]);
     const double c7 = cos(q[6]);
-    const double s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
     const double t752b98 = -s2;
     const double ta0e5b1 = c4 * c3;
     const double g_4_x = t752b98 * ta0e5b1 + s4 * c2;
-    const double t8fdf8a = s5 * s3;
-    const double g_5_x = c5 * g_4_x + s2 * t8fdf8a;
+    const double tfdaace = -s5;
+    const double tb9e370 = c5 * s2;
+    const double dg_5_x_q5 = g_4_x * tfdaace + s3 * tb9e370;
+    const double g_5_z = -dg_5_x_q5;
+    const double g_5_x = c5 * g_4_x + s5 * s3 * s2;
     const double t8a6b17 = c6 * g_5_x;
     const double tea5dc5 = s4 * c3;
     const double g_4_z = s2 * tea5dc5 + c4 * c2;
     const double g_6_x = t8a6b17 + s6 * g_4_z;
+    const double s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
-    const double tfdaace = -s5;
-    const double tb9e370 = c5 * s2;
-    const double dg_5_x_q5 = g_4_x * tfdaace + s3 * tb9e370;
-    const double tcd9fbf = s_star_6_x * dg_5_x_q5;
-    const double u1_j7 = s_star_6_y * g_6_x + tcd9fbf;
-    const double t30e1b6 = -s_star_6_y;
-    const double u2_j7 = -(s_star_6_x * g_6_x + dg_5_x_q5 * t30e1b6);
+    const double u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+    const double u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_5_z);
     const double s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
-    const double td7d561 = -c2;
-    const double dg_4_x_q2 = ta0e5b1 * td7d561 + s4 * t752b98;
-    const double t3b1529 = s3 * c2;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * t3b1529;
-    const double d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
-    const double dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * t3b1529;
-    const double du1_j7_q2 = s_star_6_y * dg_6_x_q2 + s_star_6_x * d2g_5_x_q2_q5;
-    const double du2_j7_q2 = -(s_star_6_x * dg_6_x_q2 + d2g_5_x_q2_q5 * t30e1b6);
-    const double t709462 = s5 * c3;
-    const double dg_5_x_q3 = c4 * s3 * tb9e370 + s2 * t709462;
-    const double t8a25ef = s3 * t752b98;
-    const double tce53b5 = s4 * t8a25ef;
-    const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * tce53b5;
-    const double t1a9c5f = c4 * t8a25ef;
-    const double d2g_5_x_q3_q5 = s5 * t1a9c5f + c3 * tb9e370;
-    const double du1_j7_q3 = s_star_6_y * dg_6_x_q3 + s_star_6_x * d2g_5_x_q3_q5;
-    const double du2_j7_q3 = -(s_star_6_x * dg_6_x_q3 + d2g_5_x_q3_q5 * t30e1b6);
-    const double t64d4b7 = c6 * c5;
-    const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
-    const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
-    const double dg_6_x_q4 = g_4_z * t64d4b7 + s6 * d2g_4_x_q2_q2;
-    const double tec745d = -s_star_6_x;
-    const double ta61346 = s5 * tec745d;
-    const double du1_j7_q4 = s_star_6_y * dg_6_x_q4 + g_4_z * ta61346;
-    const double t8a66c0 = s_star_6_y * s5;
-    const double du2_j7_q4 = -(s_star_6_x * dg_6_x_q4 + g_4_z * t8a66c0);
-    const double tcd004a = s_star_6_y * c6;
-    const double tdc581d = s5 * t8a25ef;
-    const double t1023df = -c5;
-    const double d2g_5_x_q5_q5 = tdc581d + g_4_x * t1023df;
-    const double du1_j7_q5 = dg_5_x_q5 * tcd004a + s_star_6_x * d2g_5_x_q5_q5;
-    const double t7866a9 = s_star_6_x * c6;
-    const double du2_j7_q5 = -(dg_5_x_q5 * t7866a9 + d2g_5_x_q5_q5 * t30e1b6);
-    const double ta04ab9 = -s6;
-    const double t2b169e = c6 * g_4_z;
-    const double dg_6_x_q6 = g_5_x * ta04ab9 + t2b169e;
-    const double du1_j7_q6 = s_star_6_y * dg_6_x_q6;
-    const double du2_j7_q6 = dg_6_x_q6 * tec745d;
-    const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
-    const double d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
-    const double d2g_5_y_q3_q3 = t752b98 * tea5dc5;
-    const double d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c4 * td7d561;
-    const double t9315e6 = s6 * d2g_5_y_q2_q2;
-    const double d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t9315e6;
-    const double t6fa933 = c5 * t8a25ef;
-    const double td7a282 = d2g_4_x_q2_q2 * tfdaace + t6fa933;
-    const double d2u1_j7_q2_q2 = s_star_6_y * d2g_6_x_q2_q2 + s_star_6_x * td7a282;
-    const double d2u2_j7_q2_q2 = -(s_star_6_x * d2g_6_x_q2_q2 + td7a282 * t30e1b6);
-    const double d2g_5_x_q2_q3 = c4 * c5 * t3b1529 + c2 * t709462;
-    const double d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s4 * ta04ab9 * t3b1529;
-    const double t125dcd = c4 * t3b1529 * tfdaace + c5 * c3 * c2;
-    const double d2u1_j7_q2_q3 = s_star_6_y * d2g_6_x_q2_q3 + s_star_6_x * t125dcd;
-    const double d2u2_j7_q2_q3 = -(s_star_6_x * d2g_6_x_q2_q3 + t125dcd * t30e1b6);
-    const double t0c4bbe = s4 * s2;
-    const double d2g_5_y_q2_q4 = c2 * ta0e5b1 + t0c4bbe;
-    const double d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + s6 * d2g_5_y_q2_q4;
-    const double d2u1_j7_q2_q4 = s_star_6_y * d2g_6_x_q2_q4 + d2g_4_x_q2_q4 * ta61346;
-    const double d2u2_j7_q2_q4 = -(s_star_6_x * d2g_6_x_q2_q4 + d2g_4_x_q2_q4 * t8a66c0);
-    const double t26ea19 = dg_4_x_q2 * t1023df + t3b1529 * tfdaace;
-    const double d2u1_j7_q2_q5 = d2g_5_x_q2_q5 * tcd004a + s_star_6_x * t26ea19;
-    const double d2u2_j7_q2_q5 = -(d2g_5_x_q2_q5 * t7866a9 + t26ea19 * t30e1b6);
-    const double d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * d2g_4_x_q2_q4;
-    const double d2u1_j7_q2_q6 = s_star_6_y * d2g_6_x_q2_q6;
-    const double d2u2_j7_q2_q6 = d2g_6_x_q2_q6 * tec745d;
-    const double d2g_5_x_q3_q3 = tdc581d + ta0e5b1 * tb9e370;
-    const double d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * t752b98 * tea5dc5;
-    const double t5da899 = t6fa933 + s5 * t752b98 * ta0e5b1;
-    const double d2u1_j7_q3_q3 = s_star_6_y * d2g_6_x_q3_q3 + s_star_6_x * t5da899;
-    const double d2u2_j7_q3_q3 = -(s_star_6_x * d2g_6_x_q3_q3 + t5da899 * t30e1b6);
-    const double d2g_6_x_q3_q4 = t64d4b7 * tce53b5 + s6 * t1a9c5f;
-    const double d2u1_j7_q3_q4 = s_star_6_y * d2g_6_x_q3_q4 + s_star_6_x * t0c4bbe * t8fdf8a;
-    const double d2u2_j7_q3_q4 = -(s_star_6_x * d2g_6_x_q3_q4 + t8a66c0 * tce53b5);
-    const double t53a0ff = c5 * t1a9c5f + t752b98 * t709462;
-    const double d2u1_j7_q3_q5 = d2g_5_x_q3_q5 * tcd004a + s_star_6_x * t53a0ff;
-    const double d2u2_j7_q3_q5 = -(d2g_5_x_q3_q5 * t7866a9 + t53a0ff * t30e1b6);
-    const double d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * tce53b5;
-    const double d2u1_j7_q3_q6 = s_star_6_y * d2g_6_x_q3_q6;
-    const double d2u2_j7_q3_q6 = d2g_6_x_q3_q6 * tec745d;
-    const double d2g_6_x_q4_q4 = t9315e6 + d2g_4_x_q2_q2 * t64d4b7;
-    const double d2u1_j7_q4_q4 = s_star_6_y * d2g_6_x_q4_q4 + d2g_4_x_q2_q2 * ta61346;
-    const double d2u2_j7_q4_q4 = -(s_star_6_x * d2g_6_x_q4_q4 + d2g_4_x_q2_q2 * t8a66c0);
-    const double t5f2f78 = c5 * g_4_z;
-    const double d2u1_j7_q4_q5 = s5 * t2b169e * t30e1b6 + tec745d * t5f2f78;
-    const double d2u2_j7_q4_q5 = -(t2b169e * ta61346 + s_star_6_y * t5f2f78);
-    const double d2g_6_x_q4_q6 = ta04ab9 * t5f2f78 + c6 * d2g_4_x_q2_q2;
-    const double d2u1_j7_q4_q6 = s_star_6_y * d2g_6_x_q4_q6;
-    const double d2u2_j7_q4_q6 = d2g_6_x_q4_q6 * tec745d;
-    const double t686218 = s5 * g_4_x + t6fa933;
-    const double d2u1_j7_q5_q5 = d2g_5_x_q5_q5 * tcd004a + s_star_6_x * t686218;
-    const double d2u2_j7_q5_q5 = -(d2g_5_x_q5_q5 * t7866a9 + t686218 * t30e1b6);
-    const double d2u1_j7_q5_q6 = s6 * dg_5_x_q5 * t30e1b6;
-    const double d2u2_j7_q5_q6 = s6 * tcd9fbf;
-    const double d2g_6_x_q6_q6 = g_4_z * ta04ab9 - t8a6b17;
-    const double d2u1_j7_q6_q6 = s_star_6_y * d2g_6_x_q6_q6;
-    const double d2u2_j7_q6_q6 = d2g_6_x_q6_q6 * tec745d;
     {
-        const double first_u1[7] = {0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6,
-                0.0};
-        const double first_u2[7] = {0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6,
-                0.0};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j7_q2_q2,
-                d2u1_j7_q2_q3, d2u1_j7_q2_q4, d2u1_j7_q2_q5, d2u1_j7_q2_q6, 0.0, 0.0, 0.0,
-                d2u1_j7_q3_q3, d2u1_j7_q3_q4, d2u1_j7_q3_q5, d2u1_j7_q3_q6, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j7_q4_q4, d2u1_j7_q4_q5, d2u1_j7_q4_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j7_q5_q5, d2u1_j7_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j7_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j7_q2_q2,
-                d2u2_j7_q2_q3, d2u2_j7_q2_q4, d2u2_j7_q2_q5, d2u2_j7_q2_q6, 0.0, 0.0, 0.0,
-                d2u2_j7_q3_q3, d2u2_j7_q3_q4, d2u2_j7_q3_q5, d2u2_j7_q3_q6, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j7_q4_q4, d2u2_j7_q4_q5, d2u2_j7_q4_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j7_q5_q5, d2u2_j7_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j7_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j7, u2_j7, sqrt(s_star_6_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &panda_known_gradient[42], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+            const double g_6_xn = g_6_x * g_6_inverse;
+            const double g_6_yn = g_5_z * g_6_inverse;
+            const double td7d561 = -c2;
+            const double dg_4_x_q2 = ta0e5b1 * td7d561 + s4 * t752b98;
+            const double t3b1529 = s3 * c2;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * t3b1529;
+            const double d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+            const double dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+            const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * t3b1529;
+            const double dg_6_y_q2 = -d2g_5_x_q2_q5;
+            const double dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+            gradient[1] = dtheta_j7_q2;
+            const double dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * dg_6_y_q2;
+            const double t709462 = s5 * c3;
+            const double dg_5_x_q3 = c4 * s3 * tb9e370 + s2 * t709462;
+            const double t8a25ef = s3 * t752b98;
+            const double tce53b5 = s4 * t8a25ef;
+            const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * tce53b5;
+            const double t1a9c5f = c4 * t8a25ef;
+            const double d2g_5_x_q3_q5 = s5 * t1a9c5f + c3 * tb9e370;
+            const double dg_6_y_q3 = -d2g_5_x_q3_q5;
+            const double dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+            gradient[2] = dtheta_j7_q3;
+            const double dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * dg_6_y_q3;
+            const double dg_6_y_q4 = s5 * g_4_z;
+            const double t64d4b7 = c6 * c5;
+            const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+            const double dg_6_x_q4 = g_4_z * t64d4b7 + s6 * d2g_4_x_q2_q2;
+            const double dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+            gradient[3] = dtheta_j7_q4;
+            const double dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * dg_6_y_q4;
+            const double dg_6_x_q5 = c6 * dg_5_x_q5;
+            const double tdc581d = s5 * t8a25ef;
+            const double t1023df = -c5;
+            const double d2g_5_x_q5_q5 = tdc581d + g_4_x * t1023df;
+            const double dg_6_y_q5 = -d2g_5_x_q5_q5;
+            const double dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+            gradient[4] = dtheta_j7_q5;
+            const double dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * dg_6_y_q5;
+            const double ta04ab9 = -s6;
+            const double t2b169e = c6 * g_4_z;
+            const double dg_6_x_q6 = g_5_x * ta04ab9 + t2b169e;
+            const double dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+            gradient[5] = dtheta_j7_q6;
+            const double dln_g_6_q6 = g_6_xn * dg_6_x_q6;
+            gradient[0] = 0.0;
+            gradient[6] = -1.0;
+            const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+            const double d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
+            const double d2g_5_y_q3_q3 = t752b98 * tea5dc5;
+            const double d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c4 * td7d561;
+            const double t9315e6 = s6 * d2g_5_y_q2_q2;
+            const double d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t9315e6;
+            const double t6fa933 = c5 * t8a25ef;
+            const double d2g_6_y_q2_q2 = -(d2g_4_x_q2_q2 * tfdaace + t6fa933);
+            hessian[8] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+            const double d2g_5_x_q2_q3 = c4 * c5 * t3b1529 + c2 * t709462;
+            const double d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s4 * ta04ab9 * t3b1529;
+            const double d2g_6_y_q2_q3 = -(c4 * tfdaace * t3b1529 + c5 * c3 * c2);
+            const double d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+            hessian[9] = d2theta_j7_q2_q3;
+            hessian[15] = d2theta_j7_q2_q3;
+            const double d2g_5_y_q2_q4 = c2 * ta0e5b1 + s4 * s2;
+            const double d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + s6 * d2g_5_y_q2_q4;
+            const double d2g_6_y_q2_q4 = s5 * d2g_4_x_q2_q4;
+            const double d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+            hessian[10] = d2theta_j7_q2_q4;
+            hessian[22] = d2theta_j7_q2_q4;
+            const double d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+            const double d2g_6_y_q2_q5 = -(dg_4_x_q2 * t1023df + tfdaace * t3b1529);
+            const double d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+            hessian[11] = d2theta_j7_q2_q5;
+            hessian[29] = d2theta_j7_q2_q5;
+            const double d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * d2g_4_x_q2_q4;
+            const double d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+            hessian[12] = d2theta_j7_q2_q6;
+            hessian[36] = d2theta_j7_q2_q6;
+            const double d2g_5_x_q3_q3 = tdc581d + ta0e5b1 * tb9e370;
+            const double d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * t752b98 * tea5dc5;
+            const double d2g_6_y_q3_q3 = -(t6fa933 + s5 * t752b98 * ta0e5b1);
+            hessian[16] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+            const double d2g_6_x_q3_q4 = t64d4b7 * tce53b5 + s6 * t1a9c5f;
+            const double d2g_6_y_q3_q4 = s5 * tce53b5;
+            const double d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+            hessian[17] = d2theta_j7_q3_q4;
+            hessian[23] = d2theta_j7_q3_q4;
+            const double d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+            const double d2g_6_y_q3_q5 = -(c5 * t1a9c5f + t752b98 * t709462);
+            const double d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+            hessian[18] = d2theta_j7_q3_q5;
+            hessian[30] = d2theta_j7_q3_q5;
+            const double d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * tce53b5;
+            const double d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+            hessian[19] = d2theta_j7_q3_q6;
+            hessian[37] = d2theta_j7_q3_q6;
+            const double d2g_6_y_q4_q4 = s5 * d2g_4_x_q2_q2;
+            const double d2g_6_x_q4_q4 = t9315e6 + d2g_4_x_q2_q2 * t64d4b7;
+            hessian[24] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+            const double dg_5_x_q4 = c5 * g_4_z;
+            const double d2g_6_x_q4_q5 = t2b169e * tfdaace;
+            const double d2theta_j7_q4_q5 = g_6_xn * dg_5_x_q4 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+            hessian[25] = d2theta_j7_q4_q5;
+            hessian[31] = d2theta_j7_q4_q5;
+            const double d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * d2g_4_x_q2_q2;
+            const double d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+            hessian[26] = d2theta_j7_q4_q6;
+            hessian[38] = d2theta_j7_q4_q6;
+            const double d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+            const double d2g_6_y_q5_q5 = -(s5 * g_4_x + t6fa933);
+            hessian[32] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+            const double d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9;
+            const double d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+            hessian[33] = d2theta_j7_q5_q6;
+            hessian[39] = d2theta_j7_q5_q6;
+            const double d2g_6_x_q6_q6 = g_4_z * ta04ab9 - t8a6b17;
+            hessian[40] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+            swingarm_clear(&hessian[0], 8);
+            swingarm_clear(&hessian[13], 2);
+            swingarm_clear(&hessian[20], 2);
+            swingarm_clear(&hessian[27], 2);
+            swingarm_clear(&hessian[34], 2);
+            swingarm_clear(&hessian[41], 8);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j7, u2_j7));
+    return states[0];
 }
 
 /* values_into. */
@@ -2086,7 +2334,7 @@ void panda_values_into(const double q[7], double theta[7], swingarm_swing_state 
     const double s_star_1_z = s_star_2_y + 0.0005652515924999999;
     const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
     }
     const double t752b98 = -s2;
     const double u1_j3 = s_star_2_y * t752b98;
@@ -2095,7 +2343,7 @@ void panda_values_into(const double q[7], double theta[7], swingarm_swing_state 
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
     }
     const double t4d2f99 = c3 * t752b98;
     const double u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
@@ -2104,7 +2352,7 @@ void panda_values_into(const double q[7], double theta[7], swingarm_swing_state 
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
     }
     const double g_4_x = c4 * t4d2f99 + s4 * c2;
     const double u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * t752b98;
@@ -2114,7 +2362,7 @@ void panda_values_into(const double q[7], double theta[7], swingarm_swing_state 
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
     {
-        states[4] = swingarm_classify(u1_j5, u2_j5, s_star_4_norm2, &theta[4]);
+        states[4] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
     }
     const double g_5_x = c5 * g_4_x + s5 * te65141;
     const double g_4_z = s4 * c3 * s2 + c4 * c2;
@@ -2124,7 +2372,7 @@ void panda_values_into(const double q[7], double theta[7], swingarm_swing_state 
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + s_star_5_z * s_star_5_z;
     {
-        states[5] = swingarm_classify(u1_j6, u2_j6, s_star_5_norm2, &theta[5]);
+        states[5] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
     }
     const double g_6_x = c6 * g_5_x + s6 * g_4_z;
     const double dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
@@ -2133,8 +2381,14 @@ void panda_values_into(const double q[7], double theta[7], swingarm_swing_state 
     const double s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
     {
-        states[6] = swingarm_classify(u1_j7, u2_j7, s_star_6_norm2, &theta[6]);
+        states[6] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
     }
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
+    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
+    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
+    theta[6] = swingarm_angle(states[6], atan2(u1_j7, u2_j7));
 }
 
 /* gradients_into. */
@@ -2217,7 +2471,7 @@ void panda_gradients_into(const double q[7], double theta[7], double gradient[49
     const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
     const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * ds_star_5_y_q7;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
             const double s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
             const double s_star_1_xn = u1_j2 * s_star_1_inverse;
@@ -2261,7 +2515,7 @@ void panda_gradients_into(const double q[7], double theta[7], double gradient[49
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
             const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
                     + s_star_2_y * s_star_2_y);
@@ -2297,7 +2551,7 @@ void panda_gradients_into(const double q[7], double theta[7], double gradient[49
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + t801ccf * t801ccf;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
         if (states[3] == SWINGARM_REGULAR) {
             const double g_3_x = c3 * g_2_x;
             const double g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
@@ -2339,7 +2593,7 @@ void panda_gradients_into(const double q[7], double theta[7], double gradient[49
             + s_star_4_z * s_star_4_z;
     const double dg_4_x_q2 = c4 * c3 * td7d561 + s4 * g_2_x;
     {
-        states[4] = swingarm_classify(u1_j5, u2_j5, s_star_4_norm2, &theta[4]);
+        states[4] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
         if (states[4] == SWINGARM_REGULAR) {
             const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
             const double g_4_xn = g_4_x * g_4_inverse;
@@ -2380,7 +2634,7 @@ void panda_gradients_into(const double q[7], double theta[7], double gradient[49
     const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * d2g_3_x_q2_q3;
     const double dg_5_x_q3 = c4 * c5 * g_4_y + s5 * d2g_3_x_q2_q2;
     {
-        states[5] = swingarm_classify(u1_j6, u2_j6, s_star_5_norm2, &theta[5]);
+        states[5] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
         if (states[5] == SWINGARM_REGULAR) {
             const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
             const double g_5_xn = g_5_x * g_5_inverse;
@@ -2415,7 +2669,7 @@ void panda_gradients_into(const double q[7], double theta[7], double gradient[49
     const double s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
     {
-        states[6] = swingarm_classify(u1_j7, u2_j7, s_star_6_norm2, &theta[6]);
+        states[6] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
         if (states[6] == SWINGARM_REGULAR) {
             const double g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
             const double g_6_xn = g_6_x * g_6_inverse;
@@ -2449,6 +2703,12 @@ void panda_gradients_into(const double q[7], double theta[7], double gradient[49
             swingarm_clear(&gradient[42], 7);
         }
     }
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
+    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
+    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
+    theta[6] = swingarm_angle(states[6], atan2(u1_j7, u2_j7));
 }
 
 /* hessians_into. */
@@ -2569,7 +2829,7 @@ void panda_hessians_into(const double q[7], double theta[7], double gradient[49]
     const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * tf4b02b;
     const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * d2s_star_5_y_q7_q7;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
             const double s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
             const double s_star_1_xn = u1_j2 * s_star_1_inverse;
@@ -2731,7 +2991,7 @@ void panda_hessians_into(const double q[7], double theta[7], double gradient[49]
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
             const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
                     + s_star_2_y * s_star_2_y);
@@ -2838,7 +3098,7 @@ void panda_hessians_into(const double q[7], double theta[7], double gradient[49]
             + t801ccf * t801ccf;
     const double d2g_3_x_q2_q3 = s3 * c2;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
         if (states[3] == SWINGARM_REGULAR) {
             const double g_3_x = -d2g_3_x_q2_q2;
             const double g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
@@ -2929,7 +3189,7 @@ void panda_hessians_into(const double q[7], double theta[7], double gradient[49]
     const double d2g_4_x_q2_q4 = s4 * d2g_4_y_q2_q3 + s2 * t2a3c33;
     const double d2g_4_x_q3_q4 = s4 * t8a25ef;
     {
-        states[4] = swingarm_classify(u1_j5, u2_j5, s_star_4_norm2, &theta[4]);
+        states[4] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
         if (states[4] == SWINGARM_REGULAR) {
             const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
             const double g_4_xn = g_4_x * g_4_inverse;
@@ -3024,7 +3284,7 @@ void panda_hessians_into(const double q[7], double theta[7], double gradient[49]
     const double d2g_5_x_q3_q5 = s5 * t1a9c5f + c5 * d2g_3_x_q2_q2;
     const double d2g_5_x_q5_q5 = tdc581d + g_4_x * t1023df;
     {
-        states[5] = swingarm_classify(u1_j6, u2_j6, s_star_5_norm2, &theta[5]);
+        states[5] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
         if (states[5] == SWINGARM_REGULAR) {
             const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
             const double g_5_xn = g_5_x * g_5_inverse;
@@ -3107,7 +3367,7 @@ void panda_hessians_into(const double q[7], double theta[7], double gradient[49]
     const double s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
             + 0.0014114663653526972;
     {
-        states[6] = swingarm_classify(u1_j7, u2_j7, s_star_6_norm2, &theta[6]);
+        states[6] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
         if (states[6] == SWINGARM_REGULAR) {
             const double g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
             const double g_6_xn = g_6_x * g_6_inverse;
@@ -3225,6 +3485,12 @@ void panda_hessians_into(const double q[7], double theta[7], double gradient[49]
             swingarm_clear(&hessian[294], 49);
         }
     }
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
+    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
+    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
+    theta[6] = swingarm_angle(states[6], atan2(u1_j7, u2_j7));
 }
 
 /* hand_pose_of. */

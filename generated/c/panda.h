@@ -73,32 +73,32 @@ extern const swingarm_known_entry panda_known_gradient[49];
 swingarm_terms panda_terms_joint_1(const double q[7]);
 
 /**
- * Joint 1's swing angle (value only) into *theta. Identically zero (Eq. 7):
+ * Joint 1's swing angle (value only) into theta[0]. Identically zero (Eq. 7):
  * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_value_joint_1(const double q[7], double *theta);
+swingarm_swing_state panda_value_joint_1_into(const double q[7], double theta[1]);
 
 /**
- * Joint 1's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 1's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Identically zero (Eq. 7): SWINGARM_AXIS_ALIGNED for every finite configuration.
  * Returns the state; where it is not regular the derivatives are 0 (undefined there) and the
  * angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and returns
  * SWINGARM_INVALID.
  */
-swingarm_swing_state panda_gradient_joint_1(const double q[7], double *theta,
+swingarm_swing_state panda_gradient_joint_1_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 1's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Identically zero (Eq. 7):
- * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
+ * Joint 1's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Identically zero (Eq.
+ * 7): SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_hessian_joint_1(const double q[7], double *theta, double gradient[7],
-        double hessian[49]);
+swingarm_swing_state panda_hessian_joint_1_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49]);
 
 /**
  * Joint 2's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -107,29 +107,29 @@ swingarm_swing_state panda_hessian_joint_1(const double q[7], double *theta, dou
 swingarm_terms panda_terms_joint_2(const double q[7]);
 
 /**
- * Joint 2's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 2's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_value_joint_2(const double q[7], double *theta);
+swingarm_swing_state panda_value_joint_2_into(const double q[7], double theta[1]);
 
 /**
- * Joint 2's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 2's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_gradient_joint_2(const double q[7], double *theta,
+swingarm_swing_state panda_gradient_joint_2_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 2's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 2's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_hessian_joint_2(const double q[7], double *theta, double gradient[7],
-        double hessian[49]);
+swingarm_swing_state panda_hessian_joint_2_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49]);
 
 /**
  * Joint 3's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -138,29 +138,29 @@ swingarm_swing_state panda_hessian_joint_2(const double q[7], double *theta, dou
 swingarm_terms panda_terms_joint_3(const double q[7]);
 
 /**
- * Joint 3's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 3's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_value_joint_3(const double q[7], double *theta);
+swingarm_swing_state panda_value_joint_3_into(const double q[7], double theta[1]);
 
 /**
- * Joint 3's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 3's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_gradient_joint_3(const double q[7], double *theta,
+swingarm_swing_state panda_gradient_joint_3_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 3's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 3's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_hessian_joint_3(const double q[7], double *theta, double gradient[7],
-        double hessian[49]);
+swingarm_swing_state panda_hessian_joint_3_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49]);
 
 /**
  * Joint 4's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -169,29 +169,29 @@ swingarm_swing_state panda_hessian_joint_3(const double q[7], double *theta, dou
 swingarm_terms panda_terms_joint_4(const double q[7]);
 
 /**
- * Joint 4's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 4's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_value_joint_4(const double q[7], double *theta);
+swingarm_swing_state panda_value_joint_4_into(const double q[7], double theta[1]);
 
 /**
- * Joint 4's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 4's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_gradient_joint_4(const double q[7], double *theta,
+swingarm_swing_state panda_gradient_joint_4_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 4's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 4's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_hessian_joint_4(const double q[7], double *theta, double gradient[7],
-        double hessian[49]);
+swingarm_swing_state panda_hessian_joint_4_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49]);
 
 /**
  * Joint 5's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -200,29 +200,29 @@ swingarm_swing_state panda_hessian_joint_4(const double q[7], double *theta, dou
 swingarm_terms panda_terms_joint_5(const double q[7]);
 
 /**
- * Joint 5's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 5's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_value_joint_5(const double q[7], double *theta);
+swingarm_swing_state panda_value_joint_5_into(const double q[7], double theta[1]);
 
 /**
- * Joint 5's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 5's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_gradient_joint_5(const double q[7], double *theta,
+swingarm_swing_state panda_gradient_joint_5_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 5's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 5's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_hessian_joint_5(const double q[7], double *theta, double gradient[7],
-        double hessian[49]);
+swingarm_swing_state panda_hessian_joint_5_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49]);
 
 /**
  * Joint 6's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -231,29 +231,29 @@ swingarm_swing_state panda_hessian_joint_5(const double q[7], double *theta, dou
 swingarm_terms panda_terms_joint_6(const double q[7]);
 
 /**
- * Joint 6's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 6's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_value_joint_6(const double q[7], double *theta);
+swingarm_swing_state panda_value_joint_6_into(const double q[7], double theta[1]);
 
 /**
- * Joint 6's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 6's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_gradient_joint_6(const double q[7], double *theta,
+swingarm_swing_state panda_gradient_joint_6_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 6's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 6's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_hessian_joint_6(const double q[7], double *theta, double gradient[7],
-        double hessian[49]);
+swingarm_swing_state panda_hessian_joint_6_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49]);
 
 /**
  * Joint 7's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -262,29 +262,29 @@ swingarm_swing_state panda_hessian_joint_6(const double q[7], double *theta, dou
 swingarm_terms panda_terms_joint_7(const double q[7]);
 
 /**
- * Joint 7's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 7's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_value_joint_7(const double q[7], double *theta);
+swingarm_swing_state panda_value_joint_7_into(const double q[7], double theta[1]);
 
 /**
- * Joint 7's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 7's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_gradient_joint_7(const double q[7], double *theta,
+swingarm_swing_state panda_gradient_joint_7_into(const double q[7], double theta[1],
         double gradient[7]);
 
 /**
- * Joint 7's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 7's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[7j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state panda_hessian_joint_7(const double q[7], double *theta, double gradient[7],
-        double hessian[49]);
+swingarm_swing_state panda_hessian_joint_7_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49]);
 
 /**
  * Every joint's swing angle (value only) written into flat arrays, sharing all work: theta[i]

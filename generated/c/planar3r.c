@@ -53,105 +53,36 @@ static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scal
     return terms;
 }
 
-/* Atan2(u1, u2) classified given (||s*|| ||g||)^2, its angle written to *angle (0 by
-   Eq. 7, pi when inverted). The terms are those of a finite configuration. */
-static inline swingarm_swing_state swingarm_classify(double u1, double u2,
-                                                     double scale_squared, double *angle)
+/* Which case Atan2(u1, u2) is, given (||s*|| ||g||)^2, without the arctangent: Eq. 7
+   when u is negligible against the scale, inverted when the angle is within the
+   tolerance of pi. The terms are those of a finite configuration. */
+static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
+                                                     double scale_squared)
 {
     const double tolerance = SWINGARM_AXIS_TOLERANCE * SWINGARM_AXIS_TOLERANCE;
     if (u1 * u1 + u2 * u2 <= tolerance * scale_squared) {
-        *angle = 0.0;
         return SWINGARM_AXIS_ALIGNED;
     }
-    const double a = atan2(u1, u2);
-    if (SWINGARM_PI - fabs(a) <= SWINGARM_INVERTED_TOLERANCE) {
-        *angle = SWINGARM_PI;
+    if (u2 < 0.0 && fabs(u1) <= SWINGARM_INVERTED_TOLERANCE * -u2) {
         return SWINGARM_INVERTED;
     }
-    *angle = a;
     return SWINGARM_REGULAR;
 }
 
-/* The swing angle from its terms: Invalid (and 0) for terms that are not finite. */
-static inline swingarm_swing_state swingarm_from_terms(swingarm_terms t, double *theta)
+/* The swing angle of a state: the arctangent where regular, 0 by Eq. 7 (and where
+   invalid), pi when inverted. */
+static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
 {
-    if (!(isfinite(t.u1) && isfinite(t.u2) && isfinite(t.scale))) {
-        *theta = 0.0;
-        return SWINGARM_INVALID;
+    switch (state) {
+    case SWINGARM_REGULAR:
+        return arctangent;
+    case SWINGARM_INVERTED:
+        return SWINGARM_PI;
+    case SWINGARM_AXIS_ALIGNED:
+    case SWINGARM_INVALID:
+    default:
+        return 0.0;
     }
-    return swingarm_classify(t.u1, t.u2, t.scale * t.scale, theta);
-}
-
-/* Eq. 8: (du1_j u2 - du2_j u1) / (u1^2 + u2^2), or the known value. */
-static inline void swingarm_quotient_gradient(int n, swingarm_terms t, const double *du1,
-                                              const double *du2,
-                                              const swingarm_known_entry *known,
-                                              double *gradient)
-{
-    const double inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    const double p = t.u2 * inverse;
-    const double m = t.u1 * inverse;
-    int j;
-    for (j = 0; j < n; ++j) {
-        gradient[j] = known[j].known ? known[j].value : p * du1[j] - m * du2[j];
-    }
-}
-
-/* The swing angle and its gradient from the terms and their first partials. */
-static inline swingarm_swing_state swingarm_from_partials(int n, swingarm_terms t,
-                                                          const double *du1,
-                                                          const double *du2,
-                                                          const swingarm_known_entry *known,
-                                                          double *theta, double *gradient)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    return state;
-}
-
-/* The swing angle, its gradient and its Hessian (row-major, n by n) from the terms and
-   their first and second partials (row-major; only j <= k is read). Known entries of
-   the gradient are taken as given, their rows and columns of the Hessian are 0. */
-static inline swingarm_swing_state swingarm_from_second_partials(
-    int n, swingarm_terms t, const double *du1, const double *du2, const double *d2u1,
-    const double *d2u2, const swingarm_known_entry *known, double *theta, double *gradient,
-    double *hessian)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    double inverse;
-    double p;
-    double m;
-    int j;
-    int k;
-    swingarm_clear(hessian, n * n);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    p = t.u2 * inverse;
-    m = t.u1 * inverse;
-    for (j = 0; j < n; ++j) {
-        for (k = j; k < n; ++k) {
-            /* Half of d ln r^2 / dq, for j and k. */
-            const double ej = m * du1[j] + p * du2[j];
-            const double ek = m * du1[k] + p * du2[k];
-            double entry;
-            if (known[j].known || known[k].known) {
-                continue;
-            }
-            entry = p * d2u1[n * j + k] - m * d2u2[n * j + k]
-                    - (gradient[j] * ek + gradient[k] * ej);
-            hessian[n * j + k] = entry;
-            hessian[n * k + j] = entry;
-        }
-    }
-    return state;
 }
 #endif
 
@@ -184,13 +115,15 @@ swingarm_terms planar3r_terms_joint_1(const double q[3])
     return swingarm_terms_of(u1_j1 * 156.8, u2_j1 * 156.8, sqrt(s_star_0_norm2) * 156.8);
 }
 
-/* value_joint_1. */
-swingarm_swing_state planar3r_value_joint_1(const double q[3], double *theta)
+/* value_joint_1_into. */
+swingarm_swing_state planar3r_value_joint_1_into(const double q[3], double theta[1])
 {
     if (!swingarm_finite(q, 3)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -206,18 +139,24 @@ swingarm_swing_state planar3r_value_joint_1(const double q[3], double *theta)
     const double s_star_0_y = t56f86c * s1 + s_star_1_y * c1;
     const double u2_j1 = -s_star_0_y;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
-    return swingarm_from_terms(swingarm_terms_of(u1_j1, u2_j1, sqrt(s_star_0_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    return states[0];
 }
 
-/* gradient_joint_1. */
-swingarm_swing_state planar3r_gradient_joint_1(const double q[3], double *theta,
+/* gradient_joint_1_into. */
+swingarm_swing_state planar3r_gradient_joint_1_into(const double q[3], double theta[1],
         double gradient[3])
 {
     if (!swingarm_finite(q, 3)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 3);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -235,40 +174,52 @@ swingarm_swing_state planar3r_gradient_joint_1(const double q[3], double *theta,
     const double s_star_1_y = td3ec73 + 0.3125 * t3b1529;
     const double t21ef89 = -s1;
     const double s_star_0_x = t56f86c * c1 + s_star_1_y * t21ef89;
-    const double u1_j1 = -s_star_0_x;
     const double s_star_0_y = t56f86c * s1 + s_star_1_y * c1;
+    const double u1_j1 = -s_star_0_x;
     const double u2_j1 = -s_star_0_y;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
-    const double tfbf3c7 = -0.3125 * t3b1529;
-    const double tf31267 = tfbf3c7 - td3ec73;
-    const double ds_star_0_x_q2 = c1 * tf31267 + s_star_1_x * t21ef89;
-    const double du1_j1_q2 = -ds_star_0_x_q2;
-    const double ds_star_0_y_q2 = s_star_1_x * c1 + s1 * tf31267;
-    const double du2_j1_q2 = -ds_star_0_y_q2;
-    const double ds_star_1_x_q3 = tfbf3c7 + c3 * t4a506d;
-    const double ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
-    const double ds_star_0_x_q3 = c1 * ds_star_1_x_q3 + ds_star_1_y_q3 * t21ef89;
-    const double du1_j1_q3 = -ds_star_0_x_q3;
-    const double ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
-    const double du2_j1_q3 = -ds_star_0_y_q3;
     {
-        const double first_u1[3] = {0.0, du1_j1_q2, du1_j1_q3};
-        const double first_u2[3] = {0.0, du2_j1_q2, du2_j1_q3};
-        return swingarm_from_partials(3, swingarm_terms_of(u1_j1, u2_j1, sqrt(s_star_0_norm2)),
-                first_u1, first_u2, &planar3r_known_gradient[0], theta, gradient);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x
+                    + s_star_0_y * s_star_0_y);
+            const double s_star_0_xn = s_star_0_x * s_star_0_inverse;
+            const double s_star_0_yn = s_star_0_y * s_star_0_inverse;
+            const double tfbf3c7 = -0.3125 * t3b1529;
+            const double tf31267 = tfbf3c7 - td3ec73;
+            const double ds_star_0_x_q2 = c1 * tf31267 + s_star_1_x * t21ef89;
+            const double ds_star_0_y_q2 = s_star_1_x * c1 + s1 * tf31267;
+            const double dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * ds_star_0_y_q2;
+            gradient[1] = dtheta_j1_q2;
+            const double ds_star_1_x_q3 = tfbf3c7 + c3 * t4a506d;
+            const double ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
+            const double ds_star_0_x_q3 = c1 * ds_star_1_x_q3 + ds_star_1_y_q3 * t21ef89;
+            const double ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
+            const double dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * ds_star_0_y_q3;
+            gradient[2] = dtheta_j1_q3;
+            gradient[0] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 3);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    return states[0];
 }
 
-/* hessian_joint_1. */
-swingarm_swing_state planar3r_hessian_joint_1(const double q[3], double *theta,
+/* hessian_joint_1_into. */
+swingarm_swing_state planar3r_hessian_joint_1_into(const double q[3], double theta[1],
         double gradient[3], double hessian[9])
 {
     if (!swingarm_finite(q, 3)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 3);
         swingarm_clear(hessian, 9);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -285,48 +236,66 @@ swingarm_swing_state planar3r_hessian_joint_1(const double q[3], double *theta,
     const double s_star_1_y = t794422 * s2 + c2 * t5db9b7;
     const double t21ef89 = -s1;
     const double s_star_0_x = t56f86c * c1 + s_star_1_y * t21ef89;
-    const double u1_j1 = -s_star_0_x;
     const double s_star_0_y = t56f86c * s1 + s_star_1_y * c1;
+    const double u1_j1 = -s_star_0_x;
     const double u2_j1 = -s_star_0_y;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
-    const double t156ed9 = -t794422;
-    const double tfbf3c7 = c2 * t80c9c0;
-    const double tf31267 = s2 * t156ed9 + tfbf3c7;
-    const double t2aa36d = c1 * tf31267;
-    const double ds_star_0_x_q2 = t2aa36d + s_star_1_x * t21ef89;
-    const double du1_j1_q2 = -ds_star_0_x_q2;
-    const double ds_star_0_y_q2 = s_star_1_x * c1 + s1 * tf31267;
-    const double du2_j1_q2 = -ds_star_0_y_q2;
-    const double t0cf932 = -0.3125 * c3;
-    const double ds_star_1_x_q3 = tfbf3c7 + s2 * t0cf932;
-    const double t54a6c1 = c1 * ds_star_1_x_q3;
-    const double ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
-    const double ds_star_0_x_q3 = t54a6c1 + ds_star_1_y_q3 * t21ef89;
-    const double du1_j1_q3 = -ds_star_0_x_q3;
-    const double ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
-    const double du2_j1_q3 = -ds_star_0_y_q3;
-    const double tdd6bcc = s2 * t5db9b7;
-    const double t12cb6c = tdd6bcc + c2 * t156ed9;
-    const double d2s_star_0_x_q2_q2 = c1 * t12cb6c + tf31267 * t21ef89;
-    const double d2u1_j1_q2_q2 = -d2s_star_0_x_q2_q2;
-    const double d2s_star_0_y_q2_q2 = t2aa36d + s1 * t12cb6c;
-    const double d2u2_j1_q2_q2 = -d2s_star_0_y_q2_q2;
-    const double d2s_star_1_x_q3_q3 = tdd6bcc + c2 * t0cf932;
-    const double d2s_star_0_x_q2_q3 = c1 * d2s_star_1_x_q3_q3 + ds_star_1_x_q3 * t21ef89;
-    const double d2u1_j1_q2_q3 = -d2s_star_0_x_q2_q3;
-    const double d2s_star_0_y_q2_q3 = t54a6c1 + s1 * d2s_star_1_x_q3_q3;
-    const double d2u2_j1_q2_q3 = -d2s_star_0_y_q2_q3;
     {
-        const double first_u1[3] = {0.0, du1_j1_q2, du1_j1_q3};
-        const double first_u2[3] = {0.0, du2_j1_q2, du2_j1_q3};
-        const double second_u1[9] = {0.0, 0.0, 0.0, 0.0, d2u1_j1_q2_q2, d2u1_j1_q2_q3, 0.0, 0.0,
-                d2u1_j1_q2_q3};
-        const double second_u2[9] = {0.0, 0.0, 0.0, 0.0, d2u2_j1_q2_q2, d2u2_j1_q2_q3, 0.0, 0.0,
-                d2u2_j1_q2_q3};
-        return swingarm_from_second_partials(3,
-                swingarm_terms_of(u1_j1, u2_j1, sqrt(s_star_0_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &planar3r_known_gradient[0], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x
+                    + s_star_0_y * s_star_0_y);
+            const double s_star_0_xn = s_star_0_x * s_star_0_inverse;
+            const double s_star_0_yn = s_star_0_y * s_star_0_inverse;
+            const double t156ed9 = -t794422;
+            const double tfbf3c7 = c2 * t80c9c0;
+            const double tf31267 = s2 * t156ed9 + tfbf3c7;
+            const double t2aa36d = c1 * tf31267;
+            const double ds_star_0_x_q2 = t2aa36d + s_star_1_x * t21ef89;
+            const double ds_star_0_y_q2 = s_star_1_x * c1 + s1 * tf31267;
+            const double dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * ds_star_0_y_q2;
+            gradient[1] = dtheta_j1_q2;
+            const double dln_s_star_0_q2 = s_star_0_xn * ds_star_0_x_q2
+                    + s_star_0_yn * ds_star_0_y_q2;
+            const double t0cf932 = -0.3125 * c3;
+            const double ds_star_1_x_q3 = tfbf3c7 + s2 * t0cf932;
+            const double t54a6c1 = c1 * ds_star_1_x_q3;
+            const double ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
+            const double ds_star_0_x_q3 = t54a6c1 + ds_star_1_y_q3 * t21ef89;
+            const double ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
+            const double dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * ds_star_0_y_q3;
+            gradient[2] = dtheta_j1_q3;
+            const double dln_s_star_0_q3 = s_star_0_xn * ds_star_0_x_q3
+                    + s_star_0_yn * ds_star_0_y_q3;
+            gradient[0] = -1.0;
+            const double tdd6bcc = s2 * t5db9b7;
+            const double t12cb6c = tdd6bcc + c2 * t156ed9;
+            const double d2s_star_0_x_q2_q2 = c1 * t12cb6c + tf31267 * t21ef89;
+            const double d2s_star_0_y_q2_q2 = t2aa36d + s1 * t12cb6c;
+            hessian[4] = s_star_0_yn * d2s_star_0_x_q2_q2 - s_star_0_xn * d2s_star_0_y_q2_q2
+                    - 2.0 * dln_s_star_0_q2 * dtheta_j1_q2;
+            const double d2s_star_1_x_q3_q3 = tdd6bcc + c2 * t0cf932;
+            const double d2s_star_0_x_q2_q3 = c1 * d2s_star_1_x_q3_q3
+                    + ds_star_1_x_q3 * t21ef89;
+            const double d2s_star_0_y_q2_q3 = t54a6c1 + s1 * d2s_star_1_x_q3_q3;
+            const double d2theta_j1_q2_q3 = s_star_0_yn * d2s_star_0_x_q2_q3
+                    - s_star_0_xn * d2s_star_0_y_q2_q3
+                    - (dln_s_star_0_q2 * dtheta_j1_q3 + dtheta_j1_q2 * dln_s_star_0_q3);
+            hessian[5] = d2theta_j1_q2_q3;
+            hessian[7] = d2theta_j1_q2_q3;
+            hessian[8] = s_star_0_yn * d2s_star_0_x_q2_q3 - s_star_0_xn * d2s_star_0_y_q2_q3
+                    - 2.0 * dln_s_star_0_q3 * dtheta_j1_q3;
+            swingarm_clear(&hessian[0], 4);
+            hessian[6] = 0.0;
+        } else {
+            swingarm_clear(&gradient[0], 3);
+            swingarm_clear(&hessian[0], 9);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    return states[0];
 }
 
 /* terms_joint_2. */
@@ -348,13 +317,15 @@ swingarm_terms planar3r_terms_joint_2(const double q[3])
     return swingarm_terms_of(u1_j2 * 156.8, u2_j2 * 156.8, sqrt(s_star_1_norm2) * 156.8);
 }
 
-/* value_joint_2. */
-swingarm_swing_state planar3r_value_joint_2(const double q[3], double *theta)
+/* value_joint_2_into. */
+swingarm_swing_state planar3r_value_joint_2_into(const double q[3], double theta[1])
 {
     if (!swingarm_finite(q, 3)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -368,18 +339,24 @@ swingarm_swing_state planar3r_value_joint_2(const double q[3], double *theta)
     const double u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
     const double u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
     const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
-    return swingarm_from_terms(swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* gradient_joint_2. */
-swingarm_swing_state planar3r_gradient_joint_2(const double q[3], double *theta,
+/* gradient_joint_2_into. */
+swingarm_swing_state planar3r_gradient_joint_2_into(const double q[3], double theta[1],
         double gradient[3])
 {
     if (!swingarm_finite(q, 3)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 3);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -388,38 +365,48 @@ swingarm_swing_state planar3r_gradient_joint_2(const double q[3], double *theta,
     const double c3 = cos(q[2]);
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
-    const double t3b1529 = s3 * c2;
-    const double s_star_1_y = t794422 * s2 + 0.3125 * t3b1529;
     const double t4a506d = -0.3125 * s2;
     const double t330d1e = s3 * t4a506d;
     const double s_star_1_x = t794422 * c2 + t330d1e;
-    const double t4d5b2f = -c1;
-    const double u1_j2 = s_star_1_y * s1 + s_star_1_x * t4d5b2f;
+    const double t3b1529 = s3 * c2;
+    const double s_star_1_y = t794422 * s2 + 0.3125 * t3b1529;
+    const double u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
     const double u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
-    const double ds_star_1_x_q3 = c3 * t4a506d - 0.3125 * t3b1529;
-    const double ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
-    const double ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
-    const double du2_j1_q3 = -ds_star_0_y_q3;
     const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
-    const double du1_j2_q3 = s1 * ds_star_1_y_q3 + ds_star_1_x_q3 * t4d5b2f;
     {
-        const double first_u1[3] = {0.0, 0.0, du1_j2_q3};
-        const double first_u2[3] = {0.0, 0.0, du2_j1_q3};
-        return swingarm_from_partials(3, swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)),
-                first_u1, first_u2, &planar3r_known_gradient[3], theta, gradient);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
+                    + s_star_1_y * s_star_1_y);
+            const double s_star_1_xn = s_star_1_x * s_star_1_inverse;
+            const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
+            const double ds_star_1_x_q3 = c3 * t4a506d - 0.3125 * t3b1529;
+            const double ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
+            const double dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+            gradient[2] = dtheta_j2_q3;
+            gradient[0] = -1.0;
+            gradient[1] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 3);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* hessian_joint_2. */
-swingarm_swing_state planar3r_hessian_joint_2(const double q[3], double *theta,
+/* hessian_joint_2_into. */
+swingarm_swing_state planar3r_hessian_joint_2_into(const double q[3], double theta[1],
         double gradient[3], double hessian[9])
 {
     if (!swingarm_finite(q, 3)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 3);
         swingarm_clear(hessian, 9);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -428,35 +415,42 @@ swingarm_swing_state planar3r_hessian_joint_2(const double q[3], double *theta,
     const double c3 = cos(q[2]);
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
-    const double t5db9b7 = 0.3125 * s3;
-    const double s_star_1_y = t794422 * s2 + c2 * t5db9b7;
     const double t80c9c0 = -0.3125 * s3;
     const double t330d1e = s2 * t80c9c0;
     const double s_star_1_x = t794422 * c2 + t330d1e;
-    const double t4d5b2f = -c1;
-    const double u1_j2 = s_star_1_y * s1 + s_star_1_x * t4d5b2f;
+    const double t5db9b7 = 0.3125 * s3;
+    const double s_star_1_y = t794422 * s2 + c2 * t5db9b7;
+    const double u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
     const double u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
-    const double t0cf932 = -0.3125 * c3;
-    const double ds_star_1_x_q3 = c2 * t80c9c0 + s2 * t0cf932;
-    const double t40a12e = s1 * ds_star_1_x_q3;
-    const double ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
-    const double ds_star_0_y_q3 = t40a12e + c1 * ds_star_1_y_q3;
-    const double du2_j1_q3 = -ds_star_0_y_q3;
-    const double d2s_star_1_x_q3_q3 = s2 * t5db9b7 + c2 * t0cf932;
-    const double d2s_star_0_y_q2_q3 = c1 * ds_star_1_x_q3 + s1 * d2s_star_1_x_q3_q3;
-    const double d2u2_j1_q2_q3 = -d2s_star_0_y_q2_q3;
     const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
-    const double du1_j2_q3 = s1 * ds_star_1_y_q3 + ds_star_1_x_q3 * t4d5b2f;
-    const double d2u1_j2_q3_q3 = t40a12e + d2s_star_1_x_q3_q3 * t4d5b2f;
     {
-        const double first_u1[3] = {0.0, 0.0, du1_j2_q3};
-        const double first_u2[3] = {0.0, 0.0, du2_j1_q3};
-        const double second_u1[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q3_q3};
-        const double second_u2[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j1_q2_q3};
-        return swingarm_from_second_partials(3,
-                swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &planar3r_known_gradient[3], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
+                    + s_star_1_y * s_star_1_y);
+            const double s_star_1_xn = s_star_1_x * s_star_1_inverse;
+            const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
+            const double t0cf932 = -0.3125 * c3;
+            const double ds_star_1_x_q3 = c2 * t80c9c0 + s2 * t0cf932;
+            const double ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
+            const double dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+            gradient[2] = dtheta_j2_q3;
+            const double dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+            gradient[0] = -1.0;
+            gradient[1] = -1.0;
+            const double d2s_star_1_x_q3_q3 = s2 * t5db9b7 + c2 * t0cf932;
+            hessian[8] = s_star_1_yn * d2s_star_1_x_q3_q3 - s_star_1_xn * ds_star_1_x_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+            swingarm_clear(&hessian[0], 8);
+        } else {
+            swingarm_clear(&gradient[0], 3);
+            swingarm_clear(&hessian[0], 9);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
 /* terms_joint_3. */
@@ -477,37 +471,15 @@ swingarm_terms planar3r_terms_joint_3(const double q[3])
     return swingarm_terms_of(u1_j3 * 156.8, u2_j3 * 156.8, sqrt(s_star_2_norm2) * 156.8);
 }
 
-/* value_joint_3. */
-swingarm_swing_state planar3r_value_joint_3(const double q[3], double *theta)
+/* value_joint_3_into. */
+swingarm_swing_state planar3r_value_joint_3_into(const double q[3], double theta[1])
 {
     if (!swingarm_finite(q, 3)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double g_2_x = c2 * s1 + s2 * c1;
-    const double t5db9b7 = 0.3125 * s3;
-    const double g_2_y = c2 * c1 - s2 * s1;
-    const double u1_j3 = g_2_x * t5db9b7 - 0.3125 * c3 * g_2_y;
-    const double u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
-    const double s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
-    return swingarm_from_terms(swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), theta);
-}
-
-/* gradient_joint_3. */
-swingarm_swing_state planar3r_gradient_joint_3(const double q[3], double *theta,
-        double gradient[3])
-{
-    if (!swingarm_finite(q, 3)) {
-        *theta = 0.0;
-        swingarm_clear(gradient, 3);
-        return SWINGARM_INVALID;
-    }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -521,23 +493,61 @@ swingarm_swing_state planar3r_gradient_joint_3(const double q[3], double *theta,
     const double u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
     const double s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
     {
-        const double first_u1[3] = {0.0, 0.0, 0.0};
-        const double first_u2[3] = {0.0, 0.0, 0.0};
-        return swingarm_from_partials(3, swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)),
-                first_u1, first_u2, &planar3r_known_gradient[6], theta, gradient);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
-/* hessian_joint_3. */
-swingarm_swing_state planar3r_hessian_joint_3(const double q[3], double *theta,
+/* gradient_joint_3_into. */
+swingarm_swing_state planar3r_gradient_joint_3_into(const double q[3], double theta[1],
+        double gradient[3])
+{
+    if (!swingarm_finite(q, 3)) {
+        swingarm_clear(theta, 1);
+        swingarm_clear(gradient, 3);
+        return SWINGARM_INVALID;
+    }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    const double s1 = sin(q[0]);
+    const double c1 = cos(q[0]);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double g_2_x = c2 * s1 + s2 * c1;
+    const double t5db9b7 = 0.3125 * s3;
+    const double g_2_y = c2 * c1 - s2 * s1;
+    const double u1_j3 = g_2_x * t5db9b7 - 0.3125 * c3 * g_2_y;
+    const double u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
+    const double s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
+    {
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            gradient[0] = -1.0;
+            gradient[1] = -1.0;
+            gradient[2] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 3);
+        }
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
+}
+
+/* hessian_joint_3_into. */
+swingarm_swing_state planar3r_hessian_joint_3_into(const double q[3], double theta[1],
         double gradient[3], double hessian[9])
 {
     if (!swingarm_finite(q, 3)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 3);
         swingarm_clear(hessian, 9);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s1 = sin(q[0]);
     const double c1 = cos(q[0]);
     const double s2 = sin(q[1]);
@@ -551,14 +561,19 @@ swingarm_swing_state planar3r_hessian_joint_3(const double q[3], double *theta,
     const double u2_j3 = -(0.3125 * c3 * g_2_x + g_2_y * t5db9b7);
     const double s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
     {
-        const double first_u1[3] = {0.0, 0.0, 0.0};
-        const double first_u2[3] = {0.0, 0.0, 0.0};
-        const double second_u1[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(3,
-                swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &planar3r_known_gradient[6], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            gradient[0] = -1.0;
+            gradient[1] = -1.0;
+            gradient[2] = -1.0;
+            swingarm_clear(&hessian[0], 9);
+        } else {
+            swingarm_clear(&gradient[0], 3);
+            swingarm_clear(&hessian[0], 9);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
 /* values_into. */
@@ -590,13 +605,13 @@ void planar3r_values_into(const double q[3], double theta[3], swingarm_swing_sta
     const double u2_j1 = -s_star_0_y;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y;
     {
-        states[0] = swingarm_classify(u1_j1, u2_j1, s_star_0_norm2, &theta[0]);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
     }
     const double u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
     const double u2_j2 = -(t4f36b5 + s_star_1_x * s1);
     const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
     }
     const double g_2_x = c2 * s1 + s2 * c1;
     const double g_2_y = s2 * t21ef89 + c2 * c1;
@@ -604,8 +619,11 @@ void planar3r_values_into(const double q[3], double theta[3], swingarm_swing_sta
     const double u2_j3 = -(s_star_2_x * g_2_x + g_2_y * t5db9b7);
     const double s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
 }
 
 /* gradients_into. */
@@ -647,7 +665,7 @@ void planar3r_gradients_into(const double q[3], double theta[3], double gradient
     const double ds_star_1_x_q3 = tfbf3c7 + s2 * t0cf932;
     const double ds_star_1_y_q3 = t330d1e + s_star_2_x * c2;
     {
-        states[0] = swingarm_classify(u1_j1, u2_j1, s_star_0_norm2, &theta[0]);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
         if (states[0] == SWINGARM_REGULAR) {
             const double s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x
                     + s_star_0_y * s_star_0_y);
@@ -673,7 +691,7 @@ void planar3r_gradients_into(const double q[3], double theta[3], double gradient
     const double u2_j2 = -(t4f36b5 + s_star_1_x * s1);
     const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
             const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
                     + s_star_1_y * s_star_1_y);
@@ -694,7 +712,7 @@ void planar3r_gradients_into(const double q[3], double theta[3], double gradient
     const double u2_j3 = -(s_star_2_x * g_2_x + g_2_y * t5db9b7);
     const double s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
             gradient[6] = -1.0;
             gradient[7] = -1.0;
@@ -703,6 +721,9 @@ void planar3r_gradients_into(const double q[3], double theta[3], double gradient
             swingarm_clear(&gradient[6], 3);
         }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
 }
 
 /* hessians_into. */
@@ -746,7 +767,7 @@ void planar3r_hessians_into(const double q[3], double theta[3], double gradient[
     const double tdd6bcc = s2 * t5db9b7;
     const double d2s_star_1_x_q3_q3 = tdd6bcc + c2 * t0cf932;
     {
-        states[0] = swingarm_classify(u1_j1, u2_j1, s_star_0_norm2, &theta[0]);
+        states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
         if (states[0] == SWINGARM_REGULAR) {
             const double s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x
                     + s_star_0_y * s_star_0_y);
@@ -797,7 +818,7 @@ void planar3r_hessians_into(const double q[3], double theta[3], double gradient[
     const double u2_j2 = -(t4f36b5 + s_star_1_x * s1);
     const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
             const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
                     + s_star_1_y * s_star_1_y);
@@ -824,7 +845,7 @@ void planar3r_hessians_into(const double q[3], double theta[3], double gradient[
     const double u2_j3 = -(s_star_2_x * g_2_x + g_2_y * t5db9b7);
     const double s_star_2_norm2 = 0.09765625 * c3 * c3 + 0.09765625 * s3 * s3;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
             gradient[6] = -1.0;
             gradient[7] = -1.0;
@@ -835,6 +856,9 @@ void planar3r_hessians_into(const double q[3], double theta[3], double gradient[
             swingarm_clear(&hessian[18], 9);
         }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
 }
 
 /* hand_pose_of. */

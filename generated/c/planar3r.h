@@ -73,28 +73,28 @@ extern const swingarm_known_entry planar3r_known_gradient[9];
 swingarm_terms planar3r_terms_joint_1(const double q[3]);
 
 /**
- * Joint 1's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 1's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state planar3r_value_joint_1(const double q[3], double *theta);
+swingarm_swing_state planar3r_value_joint_1_into(const double q[3], double theta[1]);
 
 /**
- * Joint 1's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 1's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state planar3r_gradient_joint_1(const double q[3], double *theta,
+swingarm_swing_state planar3r_gradient_joint_1_into(const double q[3], double theta[1],
         double gradient[3]);
 
 /**
- * Joint 1's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[3j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 1's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[3j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state planar3r_hessian_joint_1(const double q[3], double *theta,
+swingarm_swing_state planar3r_hessian_joint_1_into(const double q[3], double theta[1],
         double gradient[3], double hessian[9]);
 
 /**
@@ -104,28 +104,28 @@ swingarm_swing_state planar3r_hessian_joint_1(const double q[3], double *theta,
 swingarm_terms planar3r_terms_joint_2(const double q[3]);
 
 /**
- * Joint 2's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 2's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state planar3r_value_joint_2(const double q[3], double *theta);
+swingarm_swing_state planar3r_value_joint_2_into(const double q[3], double theta[1]);
 
 /**
- * Joint 2's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 2's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state planar3r_gradient_joint_2(const double q[3], double *theta,
+swingarm_swing_state planar3r_gradient_joint_2_into(const double q[3], double theta[1],
         double gradient[3]);
 
 /**
- * Joint 2's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[3j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 2's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[3j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state planar3r_hessian_joint_2(const double q[3], double *theta,
+swingarm_swing_state planar3r_hessian_joint_2_into(const double q[3], double theta[1],
         double gradient[3], double hessian[9]);
 
 /**
@@ -135,28 +135,28 @@ swingarm_swing_state planar3r_hessian_joint_2(const double q[3], double *theta,
 swingarm_terms planar3r_terms_joint_3(const double q[3]);
 
 /**
- * Joint 3's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 3's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state planar3r_value_joint_3(const double q[3], double *theta);
+swingarm_swing_state planar3r_value_joint_3_into(const double q[3], double theta[1]);
 
 /**
- * Joint 3's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 3's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state planar3r_gradient_joint_3(const double q[3], double *theta,
+swingarm_swing_state planar3r_gradient_joint_3_into(const double q[3], double theta[1],
         double gradient[3]);
 
 /**
- * Joint 3's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[3j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 3's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[3j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state planar3r_hessian_joint_3(const double q[3], double *theta,
+swingarm_swing_state planar3r_hessian_joint_3_into(const double q[3], double theta[1],
         double gradient[3], double hessian[9]);
 
 /**

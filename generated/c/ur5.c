@@ -53,105 +53,36 @@ static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scal
     return terms;
 }
 
-/* Atan2(u1, u2) classified given (||s*|| ||g||)^2, its angle written to *angle (0 by
-   Eq. 7, pi when inverted). The terms are those of a finite configuration. */
-static inline swingarm_swing_state swingarm_classify(double u1, double u2,
-                                                     double scale_squared, double *angle)
+/* Which case Atan2(u1, u2) is, given (||s*|| ||g||)^2, without the arctangent: Eq. 7
+   when u is negligible against the scale, inverted when the angle is within the
+   tolerance of pi. The terms are those of a finite configuration. */
+static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
+                                                     double scale_squared)
 {
     const double tolerance = SWINGARM_AXIS_TOLERANCE * SWINGARM_AXIS_TOLERANCE;
     if (u1 * u1 + u2 * u2 <= tolerance * scale_squared) {
-        *angle = 0.0;
         return SWINGARM_AXIS_ALIGNED;
     }
-    const double a = atan2(u1, u2);
-    if (SWINGARM_PI - fabs(a) <= SWINGARM_INVERTED_TOLERANCE) {
-        *angle = SWINGARM_PI;
+    if (u2 < 0.0 && fabs(u1) <= SWINGARM_INVERTED_TOLERANCE * -u2) {
         return SWINGARM_INVERTED;
     }
-    *angle = a;
     return SWINGARM_REGULAR;
 }
 
-/* The swing angle from its terms: Invalid (and 0) for terms that are not finite. */
-static inline swingarm_swing_state swingarm_from_terms(swingarm_terms t, double *theta)
+/* The swing angle of a state: the arctangent where regular, 0 by Eq. 7 (and where
+   invalid), pi when inverted. */
+static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
 {
-    if (!(isfinite(t.u1) && isfinite(t.u2) && isfinite(t.scale))) {
-        *theta = 0.0;
-        return SWINGARM_INVALID;
+    switch (state) {
+    case SWINGARM_REGULAR:
+        return arctangent;
+    case SWINGARM_INVERTED:
+        return SWINGARM_PI;
+    case SWINGARM_AXIS_ALIGNED:
+    case SWINGARM_INVALID:
+    default:
+        return 0.0;
     }
-    return swingarm_classify(t.u1, t.u2, t.scale * t.scale, theta);
-}
-
-/* Eq. 8: (du1_j u2 - du2_j u1) / (u1^2 + u2^2), or the known value. */
-static inline void swingarm_quotient_gradient(int n, swingarm_terms t, const double *du1,
-                                              const double *du2,
-                                              const swingarm_known_entry *known,
-                                              double *gradient)
-{
-    const double inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    const double p = t.u2 * inverse;
-    const double m = t.u1 * inverse;
-    int j;
-    for (j = 0; j < n; ++j) {
-        gradient[j] = known[j].known ? known[j].value : p * du1[j] - m * du2[j];
-    }
-}
-
-/* The swing angle and its gradient from the terms and their first partials. */
-static inline swingarm_swing_state swingarm_from_partials(int n, swingarm_terms t,
-                                                          const double *du1,
-                                                          const double *du2,
-                                                          const swingarm_known_entry *known,
-                                                          double *theta, double *gradient)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    return state;
-}
-
-/* The swing angle, its gradient and its Hessian (row-major, n by n) from the terms and
-   their first and second partials (row-major; only j <= k is read). Known entries of
-   the gradient are taken as given, their rows and columns of the Hessian are 0. */
-static inline swingarm_swing_state swingarm_from_second_partials(
-    int n, swingarm_terms t, const double *du1, const double *du2, const double *d2u1,
-    const double *d2u2, const swingarm_known_entry *known, double *theta, double *gradient,
-    double *hessian)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    double inverse;
-    double p;
-    double m;
-    int j;
-    int k;
-    swingarm_clear(hessian, n * n);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    p = t.u2 * inverse;
-    m = t.u1 * inverse;
-    for (j = 0; j < n; ++j) {
-        for (k = j; k < n; ++k) {
-            /* Half of d ln r^2 / dq, for j and k. */
-            const double ej = m * du1[j] + p * du2[j];
-            const double ek = m * du1[k] + p * du2[k];
-            double entry;
-            if (known[j].known || known[k].known) {
-                continue;
-            }
-            entry = p * d2u1[n * j + k] - m * d2u2[n * j + k]
-                    - (gradient[j] * ek + gradient[k] * ej);
-            hessian[n * j + k] = entry;
-            hessian[n * k + j] = entry;
-        }
-    }
-    return state;
 }
 #endif
 
@@ -177,63 +108,66 @@ swingarm_terms ur5_terms_joint_1(const double q[6])
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
+    const double t42fbbd = 0.0044461837500000025 * c4;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-    const double t53f7cc = tfad59b * s3 + t5d7fad * c3 - 1.108230625;
-    const double s_star_1_x = s_star_2_x * c2 - t53f7cc * s2;
-    const double s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-    const double u1_j2 = 4.8965888601467475e-12 * s_star_1_x - s_star_1_y;
-    const double s_star_0_x = u1_j2 * c1 - 0.33754507124999994 * s1;
-    const double s_star_0_y = u1_j2 * s1 + 0.33754507124999994 * c1;
-    const double s_star_0_z = -s_star_1_x - 4.8965888601467475e-12 * s_star_1_y;
+    const double s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+    const double t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
+    const double s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+    const double t5f7010 = -s_star_1_y;
+    const double s_star_0_x = c1 * t5f7010 - 0.33754507124999994 * s1;
+    const double s_star_0_y = s1 * t5f7010 + 0.33754507124999994 * c1;
+    const double u2_j2 = s_star_2_x * c2 - t76de64 * s2;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
-            + s_star_0_z * s_star_0_z;
+            + u2_j2 * u2_j2;
     return swingarm_terms_of(0.0 * 39.24, 0.0 * 39.24, sqrt(s_star_0_norm2) * 39.24);
 }
 
-/* value_joint_1. */
-swingarm_swing_state ur5_value_joint_1(const double q[6], double *theta)
+/* value_joint_1_into. */
+swingarm_swing_state ur5_value_joint_1_into(const double q[6], double theta[1])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    return states[0];
 }
 
-/* gradient_joint_1. */
-swingarm_swing_state ur5_gradient_joint_1(const double q[6], double *theta, double gradient[6])
+/* gradient_joint_1_into. */
+swingarm_swing_state ur5_gradient_joint_1_into(const double q[6], double theta[1],
+        double gradient[6])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 6);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 6);
+    return states[0];
 }
 
-/* hessian_joint_1. */
-swingarm_swing_state ur5_hessian_joint_1(const double q[6], double *theta, double gradient[6],
-        double hessian[36])
+/* hessian_joint_1_into. */
+swingarm_swing_state ur5_hessian_joint_1_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         swingarm_clear(hessian, 36);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 6);
-    swingarm_clear(hessian, 36);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 6);
+    swingarm_clear(&hessian[0], 36);
+    return states[0];
 }
 
 /* terms_joint_2. */
@@ -245,199 +179,195 @@ swingarm_terms ur5_terms_joint_2(const double q[6])
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
+    const double t42fbbd = 0.0044461837500000025 * c4;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-    const double t53f7cc = tfad59b * s3 + t5d7fad * c3 - 1.108230625;
-    const double s_star_1_x = s_star_2_x * c2 - t53f7cc * s2;
-    const double s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-    const double u1_j2 = 4.8965888601467475e-12 * s_star_1_x - s_star_1_y;
-    const double s_star_0_z = -s_star_1_x - 4.8965888601467475e-12 * s_star_1_y;
-    const double u2_j2 = -s_star_0_z;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + 0.01298437631023506;
+    const double s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+    const double t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
+    const double u2_j2 = s_star_2_x * c2 - t76de64 * s2;
+    const double s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+    const double u1_j2 = -s_star_1_y;
+    const double s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y + 0.01298437631023506;
     return swingarm_terms_of(u1_j2 * 39.24, u2_j2 * 39.24, sqrt(s_star_1_norm2) * 39.24);
 }
 
-/* value_joint_2. */
-swingarm_swing_state ur5_value_joint_2(const double q[6], double *theta)
+/* value_joint_2_into. */
+swingarm_swing_state ur5_value_joint_2_into(const double q[6], double theta[1])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
+    const double t42fbbd = 0.0044461837500000025 * c4;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-    const double t53f7cc = tfad59b * s3 + t5d7fad * c3 - 1.108230625;
-    const double s_star_1_x = s_star_2_x * c2 - t53f7cc * s2;
-    const double s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-    const double u1_j2 = 4.8965888601467475e-12 * s_star_1_x - s_star_1_y;
-    const double s_star_0_z = -s_star_1_x - 4.8965888601467475e-12 * s_star_1_y;
-    const double u2_j2 = -s_star_0_z;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + 0.01298437631023506;
-    return swingarm_from_terms(swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), theta);
+    const double s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+    const double t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
+    const double u2_j2 = s_star_2_x * c2 - t76de64 * s2;
+    const double s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+    const double u1_j2 = -s_star_1_y;
+    const double s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y + 0.01298437631023506;
+    {
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* gradient_joint_2. */
-swingarm_swing_state ur5_gradient_joint_2(const double q[6], double *theta, double gradient[6])
+/* gradient_joint_2_into. */
+swingarm_swing_state ur5_gradient_joint_2_into(const double q[6], double theta[1],
+        double gradient[6])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
+    const double t42fbbd = 0.0044461837500000025 * c4;
+    const double td44387 = c3 * t42fbbd;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-    const double t28f3a9 = s_star_2_x * c2;
-    const double t2c21f4 = t5d7fad * c3;
-    const double t53f7cc = tfad59b * s3 + t2c21f4 - 1.108230625;
+    const double t264801 = -t782dcd;
+    const double s_star_2_x = td44387 + s3 * t264801;
+    const double ta0d192 = s_star_2_x * c2;
+    const double t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
     const double t752b98 = -s2;
-    const double s_star_1_x = t28f3a9 + t53f7cc * t752b98;
-    const double s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-    const double u1_j2 = 4.8965888601467475e-12 * s_star_1_x - s_star_1_y;
-    const double s_star_0_z = -s_star_1_x - 4.8965888601467475e-12 * s_star_1_y;
-    const double u2_j2 = -s_star_0_z;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + 0.01298437631023506;
-    const double t7a2806 = tfad59b * tf4b02b - t2c21f4;
-    const double ds_star_1_x_q3 = c2 * t7a2806 + s_star_2_x * t752b98;
-    const double ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-    const double du1_j2_q3 = 4.8965888601467475e-12 * ds_star_1_x_q3 - ds_star_1_y_q3;
-    const double du2_j2_q3 = -(-ds_star_1_x_q3 - 4.8965888601467475e-12 * ds_star_1_y_q3);
-    const double t9decc9 = 2.1771133820415502e-14 * c4 - 0.0044461837500000025 * s4;
-    const double t7da8d4 = 0.0044461837500000025 * c4 + 2.1771133820415502e-14 * s4;
-    const double ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
-    const double ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-    const double ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
-    const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-    const double du1_j2_q4 = 4.8965888601467475e-12 * ds_star_1_x_q4 - ds_star_1_y_q4;
-    const double du2_j2_q4 = -(-ds_star_1_x_q4 - 4.8965888601467475e-12 * ds_star_1_y_q4);
+    const double u2_j2 = ta0d192 + t76de64 * t752b98;
+    const double s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+    const double u1_j2 = -s_star_1_y;
+    const double s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y + 0.01298437631023506;
     {
-        const double first_u1[6] = {0.0, 0.0, du1_j2_q3, du1_j2_q4, 0.0, 0.0};
-        const double first_u2[6] = {0.0, 0.0, du2_j2_q3, du2_j2_q4, 0.0, 0.0};
-        return swingarm_from_partials(6, swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)),
-                first_u1, first_u2, &ur5_known_gradient[6], theta, gradient);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+            const double s_star_1_xn = u2_j2 * s_star_1_inverse;
+            const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
+            const double te7f335 = -0.0044461837500000025 * c4 * s3;
+            const double t60ba0f = te7f335 + c3 * t264801;
+            const double ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+            const double du2_j2_q3 = s_star_2_x * t752b98 + c2 * t60ba0f;
+            const double dtheta_j2_q3 = s_star_1_yn * du2_j2_q3 - s_star_1_xn * ds_star_1_y_q3;
+            gradient[2] = dtheta_j2_q3;
+            const double t4d94f5 = -0.0044461837500000025 * s4;
+            const double ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+            const double ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+            const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+            const double du2_j2_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
+            const double dtheta_j2_q4 = s_star_1_yn * du2_j2_q4 - s_star_1_xn * ds_star_1_y_q4;
+            gradient[3] = dtheta_j2_q4;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            swingarm_clear(&gradient[4], 2);
+        } else {
+            swingarm_clear(&gradient[0], 6);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* hessian_joint_2. */
-swingarm_swing_state ur5_hessian_joint_2(const double q[6], double *theta, double gradient[6],
-        double hessian[36])
+/* hessian_joint_2_into. */
+swingarm_swing_state ur5_hessian_joint_2_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         swingarm_clear(hessian, 36);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
+    const double t42fbbd = 0.0044461837500000025 * c4;
+    const double td44387 = c3 * t42fbbd;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-    const double t28f3a9 = s_star_2_x * c2;
-    const double t53f7cc = tfad59b * s3 + t5d7fad * c3 - 1.108230625;
+    const double t264801 = -t782dcd;
+    const double s_star_2_x = td44387 + s3 * t264801;
+    const double ta0d192 = s_star_2_x * c2;
+    const double t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
     const double t752b98 = -s2;
-    const double s_star_1_x = t28f3a9 + t53f7cc * t752b98;
-    const double s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-    const double u1_j2 = 4.8965888601467475e-12 * s_star_1_x - s_star_1_y;
-    const double s_star_0_z = -s_star_1_x - 4.8965888601467475e-12 * s_star_1_y;
-    const double u2_j2 = -s_star_0_z;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + 0.01298437631023506;
-    const double t923469 = -c3;
-    const double t7a2806 = tfad59b * tf4b02b + t5d7fad * t923469;
-    const double t35cb3e = c2 * t7a2806;
-    const double ds_star_1_x_q3 = t35cb3e + s_star_2_x * t752b98;
-    const double ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-    const double du1_j2_q3 = 4.8965888601467475e-12 * ds_star_1_x_q3 - ds_star_1_y_q3;
-    const double du2_j2_q3 = -(-ds_star_1_x_q3 - 4.8965888601467475e-12 * ds_star_1_y_q3);
-    const double t9decc9 = 2.1771133820415502e-14 * c4 - 0.0044461837500000025 * s4;
-    const double t9a0599 = c3 * t9decc9;
-    const double t7da8d4 = 0.0044461837500000025 * c4 + 2.1771133820415502e-14 * s4;
-    const double ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
-    const double te520aa = c2 * ds_star_2_x_q4;
-    const double ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-    const double ds_star_1_x_q4 = te520aa + ds_star_2_y_q4 * t752b98;
-    const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-    const double du1_j2_q4 = 4.8965888601467475e-12 * ds_star_1_x_q4 - ds_star_1_y_q4;
-    const double du2_j2_q4 = -(-ds_star_1_x_q4 - 4.8965888601467475e-12 * ds_star_1_y_q4);
-    const double t6976fe = t5d7fad * s3 + tfad59b * t923469;
-    const double d2s_star_1_x_q3_q3 = c2 * t6976fe + t7a2806 * t752b98;
-    const double d2s_star_1_y_q3_q3 = t35cb3e + s2 * t6976fe;
-    const double d2u1_j2_q3_q3 = 4.8965888601467475e-12 * d2s_star_1_x_q3_q3
-            - d2s_star_1_y_q3_q3;
-    const double d2u2_j2_q3_q3 = -(-d2s_star_1_x_q3_q3
-            - 4.8965888601467475e-12 * d2s_star_1_y_q3_q3);
-    const double te119e1 = t9decc9 * tf4b02b;
-    const double t9ddc96 = te119e1 + t7da8d4 * t923469;
-    const double d2s_star_1_x_q3_q4 = c2 * t9ddc96 + ds_star_2_x_q4 * t752b98;
-    const double d2s_star_1_y_q3_q4 = te520aa + s2 * t9ddc96;
-    const double d2u1_j2_q3_q4 = 4.8965888601467475e-12 * d2s_star_1_x_q3_q4
-            - d2s_star_1_y_q3_q4;
-    const double d2u2_j2_q3_q4 = -(-d2s_star_1_x_q3_q4
-            - 4.8965888601467475e-12 * d2s_star_1_y_q3_q4);
-    const double tf0af64 = s_star_3_y - 2.1771133820415502e-14 * s4;
-    const double d2s_star_2_x_q4_q4 = te119e1 + c3 * tf0af64;
-    const double d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
-    const double d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4 + d2s_star_2_y_q4_q4 * t752b98;
-    const double d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * d2s_star_2_y_q4_q4;
-    const double d2u1_j2_q4_q4 = 4.8965888601467475e-12 * d2s_star_1_x_q4_q4
-            - d2s_star_1_y_q4_q4;
-    const double d2u2_j2_q4_q4 = -(-d2s_star_1_x_q4_q4
-            - 4.8965888601467475e-12 * d2s_star_1_y_q4_q4);
+    const double u2_j2 = ta0d192 + t76de64 * t752b98;
+    const double s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+    const double u1_j2 = -s_star_1_y;
+    const double s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y + 0.01298437631023506;
     {
-        const double first_u1[6] = {0.0, 0.0, du1_j2_q3, du1_j2_q4, 0.0, 0.0};
-        const double first_u2[6] = {0.0, 0.0, du2_j2_q3, du2_j2_q4, 0.0, 0.0};
-        const double second_u1[36] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, d2u1_j2_q3_q3, d2u1_j2_q3_q4, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j2_q4_q4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0};
-        const double second_u2[36] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, d2u2_j2_q3_q3, d2u2_j2_q3_q4, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j2_q4_q4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0};
-        return swingarm_from_second_partials(6,
-                swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &ur5_known_gradient[6], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+            const double s_star_1_xn = u2_j2 * s_star_1_inverse;
+            const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
+            const double tff6523 = -0.0044461837500000025 * c4;
+            const double te7f335 = s3 * tff6523;
+            const double t60ba0f = te7f335 + c3 * t264801;
+            const double ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+            const double te895f9 = c2 * t60ba0f;
+            const double du2_j2_q3 = s_star_2_x * t752b98 + te895f9;
+            const double dtheta_j2_q3 = s_star_1_yn * du2_j2_q3 - s_star_1_xn * ds_star_1_y_q3;
+            gradient[2] = dtheta_j2_q3;
+            const double dln_s_star_1_q3 = s_star_1_xn * du2_j2_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+            const double t4d94f5 = -0.0044461837500000025 * s4;
+            const double ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+            const double ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+            const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+            const double ta2f976 = c2 * ds_star_2_x_q4;
+            const double du2_j2_q4 = ta2f976 + ds_star_2_y_q4 * t752b98;
+            const double dtheta_j2_q4 = s_star_1_yn * du2_j2_q4 - s_star_1_xn * ds_star_1_y_q4;
+            gradient[3] = dtheta_j2_q4;
+            const double dln_s_star_1_q4 = s_star_1_xn * du2_j2_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            swingarm_clear(&gradient[4], 2);
+            const double t0e4319 = c3 * tff6523;
+            const double t1ff0db = t782dcd * s3 + t0e4319;
+            const double d2s_star_1_y_q3_q3 = te895f9 + s2 * t1ff0db;
+            const double d2u2_j2_q3_q3 = t60ba0f * t752b98 + c2 * t1ff0db;
+            hessian[14] = s_star_1_yn * d2u2_j2_q3_q3 - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+            const double d2s_star_2_x_q4_q4 = t0e4319 + s_star_3_x * s3;
+            const double d2s_star_1_y_q3_q4 = ta2f976 + s2 * d2s_star_2_x_q4_q4;
+            const double d2u2_j2_q3_q4 = ds_star_2_x_q4 * t752b98 + c2 * d2s_star_2_x_q4_q4;
+            const double d2theta_j2_q3_q4 = s_star_1_yn * d2u2_j2_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+            hessian[15] = d2theta_j2_q3_q4;
+            hessian[20] = d2theta_j2_q3_q4;
+            hessian[21] = s_star_1_yn * d2u2_j2_q3_q4 - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+            swingarm_clear(&hessian[0], 14);
+            swingarm_clear(&hessian[16], 4);
+            swingarm_clear(&hessian[22], 14);
+        } else {
+            swingarm_clear(&gradient[0], 6);
+            swingarm_clear(&hessian[0], 36);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
 /* terms_joint_3. */
@@ -449,154 +379,165 @@ swingarm_terms ur5_terms_joint_3(const double q[6])
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
+    const double t42fbbd = 0.0044461837500000025 * c4;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+    const double s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+    const double s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+    const double tca84fe = -s_star_2_x;
+    const double u1_j3 = s2 * tca84fe - s_star_2_y * c2;
+    const double u2_j3 = -(c2 * tca84fe + s_star_2_y * s2);
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
     return swingarm_terms_of(u1_j3 * 39.24, u2_j3 * 39.24, sqrt(s_star_2_norm2) * 39.24);
 }
 
-/* value_joint_3. */
-swingarm_swing_state ur5_value_joint_3(const double q[6], double *theta)
+/* value_joint_3_into. */
+swingarm_swing_state ur5_value_joint_3_into(const double q[6], double theta[1])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
+    const double t42fbbd = 0.0044461837500000025 * c4;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double s_star_2_x = tfad59b * c3 - t5d7fad * s3;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+    const double s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+    const double s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+    const double tca84fe = -s_star_2_x;
+    const double u1_j3 = s2 * tca84fe - s_star_2_y * c2;
+    const double u2_j3 = -(c2 * tca84fe + s_star_2_y * s2);
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
-    return swingarm_from_terms(swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
-/* gradient_joint_3. */
-swingarm_swing_state ur5_gradient_joint_3(const double q[6], double *theta, double gradient[6])
+/* gradient_joint_3_into. */
+swingarm_swing_state ur5_gradient_joint_3_into(const double q[6], double theta[1],
+        double gradient[6])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
+    const double t42fbbd = 0.0044461837500000025 * c4;
+    const double td44387 = c3 * t42fbbd;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double t6b66cb = -g_2_y;
-    const double u1_j3 = s_star_2_y * g_2_x + s_star_2_x * t6b66cb;
-    const double u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+    const double s_star_2_x = td44387 - t782dcd * s3;
+    const double s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+    const double tca84fe = -s_star_2_x;
+    const double u1_j3 = s2 * tca84fe - s_star_2_y * c2;
+    const double u2_j3 = -(c2 * tca84fe + s_star_2_y * s2);
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
-    const double t9decc9 = 2.1771133820415502e-14 * c4 - 0.0044461837500000025 * s4;
-    const double t7da8d4 = 0.0044461837500000025 * c4 + 2.1771133820415502e-14 * s4;
-    const double ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-    const double ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
-    const double du1_j3_q4 = g_2_x * ds_star_2_y_q4 + ds_star_2_x_q4 * t6b66cb;
-    const double du2_j3_q4 = -(g_2_x * ds_star_2_x_q4 + g_2_y * ds_star_2_y_q4);
     {
-        const double first_u1[6] = {0.0, 0.0, 0.0, du1_j3_q4, 0.0, 0.0};
-        const double first_u2[6] = {0.0, 0.0, 0.0, du2_j3_q4, 0.0, 0.0};
-        return swingarm_from_partials(6, swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)),
-                first_u1, first_u2, &ur5_known_gradient[12], theta, gradient);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
+                    + s_star_2_y * s_star_2_y);
+            const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
+            const double s_star_2_yn = s_star_2_y * s_star_2_inverse;
+            const double t4d94f5 = -0.0044461837500000025 * s4;
+            const double ds_star_2_x_q4 = c3 * t4d94f5 - 0.0044461837500000025 * c4 * s3;
+            const double ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+            const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+            gradient[3] = dtheta_j3_q4;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            gradient[2] = -1.0;
+            swingarm_clear(&gradient[4], 2);
+        } else {
+            swingarm_clear(&gradient[0], 6);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
-/* hessian_joint_3. */
-swingarm_swing_state ur5_hessian_joint_3(const double q[6], double *theta, double gradient[6],
-        double hessian[36])
+/* hessian_joint_3_into. */
+swingarm_swing_state ur5_hessian_joint_3_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         swingarm_clear(hessian, 36);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
+    const double t42fbbd = 0.0044461837500000025 * c4;
+    const double td44387 = c3 * t42fbbd;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double t6b66cb = -g_2_y;
-    const double u1_j3 = s_star_2_y * g_2_x + s_star_2_x * t6b66cb;
-    const double u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+    const double s_star_2_x = td44387 - t782dcd * s3;
+    const double s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+    const double tca84fe = -s_star_2_x;
+    const double u1_j3 = s2 * tca84fe - s_star_2_y * c2;
+    const double u2_j3 = -(c2 * tca84fe + s_star_2_y * s2);
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
-    const double t9decc9 = 2.1771133820415502e-14 * c4 - 0.0044461837500000025 * s4;
-    const double t7da8d4 = 0.0044461837500000025 * c4 + 2.1771133820415502e-14 * s4;
-    const double ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-    const double t9a0599 = c3 * t9decc9;
-    const double ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
-    const double du1_j3_q4 = g_2_x * ds_star_2_y_q4 + ds_star_2_x_q4 * t6b66cb;
-    const double du2_j3_q4 = -(g_2_x * ds_star_2_x_q4 + g_2_y * ds_star_2_y_q4);
-    const double tf0af64 = s_star_3_y - 2.1771133820415502e-14 * s4;
-    const double d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
-    const double d2s_star_2_x_q4_q4 = t9decc9 * tf4b02b + c3 * tf0af64;
-    const double d2u1_j3_q4_q4 = g_2_x * d2s_star_2_y_q4_q4 + d2s_star_2_x_q4_q4 * t6b66cb;
-    const double d2u2_j3_q4_q4 = -(g_2_x * d2s_star_2_x_q4_q4 + g_2_y * d2s_star_2_y_q4_q4);
     {
-        const double first_u1[6] = {0.0, 0.0, 0.0, du1_j3_q4, 0.0, 0.0};
-        const double first_u2[6] = {0.0, 0.0, 0.0, du2_j3_q4, 0.0, 0.0};
-        const double second_u1[36] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q4_q4, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[36] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q4_q4, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(6,
-                swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &ur5_known_gradient[12], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
+                    + s_star_2_y * s_star_2_y);
+            const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
+            const double s_star_2_yn = s_star_2_y * s_star_2_inverse;
+            const double tff6523 = -0.0044461837500000025 * c4;
+            const double t4d94f5 = -0.0044461837500000025 * s4;
+            const double ds_star_2_x_q4 = s3 * tff6523 + c3 * t4d94f5;
+            const double ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+            const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+            gradient[3] = dtheta_j3_q4;
+            const double dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            gradient[2] = -1.0;
+            swingarm_clear(&gradient[4], 2);
+            const double d2s_star_2_x_q4_q4 = c3 * tff6523 + s_star_3_x * s3;
+            hessian[21] = s_star_2_yn * d2s_star_2_x_q4_q4 - s_star_2_xn * ds_star_2_x_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+            swingarm_clear(&hessian[0], 21);
+            swingarm_clear(&hessian[22], 14);
+        } else {
+            swingarm_clear(&gradient[0], 6);
+            swingarm_clear(&hessian[0], 36);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
 /* terms_joint_4. */
@@ -608,120 +549,126 @@ swingarm_terms ur5_terms_joint_4(const double q[6])
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double t6cee4f = c3 * g_2_y - s3 * g_2_x;
-    const double t83c966 = c3 * g_2_x + s3 * g_2_y;
-    const double g_3_x = t6cee4f + 4.8965888601467475e-12 * t83c966;
-    const double tff6523 = -0.0044461837500000025 * c4;
-    const double g_3_y = 4.8965888601467475e-12 * t6cee4f - t83c966;
-    const double u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
-    const double u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
+    const double g_3_x = s3 * c2 + c3 * s2;
+    const double t953b8b = s3 * s2 - c3 * c2;
+    const double t68ef41 = 0.0044461837500000025 * s4;
+    const double u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
+    const double u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
     const double s_star_3_norm2 = 0.001069971903680625 + 1.9768549938764084e-5 * s4 * s4
             + 1.9768549938764084e-5 * c4 * c4;
     return swingarm_terms_of(u1_j4 * 39.24, u2_j4 * 39.24, sqrt(s_star_3_norm2) * 39.24);
 }
 
-/* value_joint_4. */
-swingarm_swing_state ur5_value_joint_4(const double q[6], double *theta)
+/* value_joint_4_into. */
+swingarm_swing_state ur5_value_joint_4_into(const double q[6], double theta[1])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double t6cee4f = c3 * g_2_y - s3 * g_2_x;
-    const double t83c966 = c3 * g_2_x + s3 * g_2_y;
-    const double g_3_x = t6cee4f + 4.8965888601467475e-12 * t83c966;
-    const double tff6523 = -0.0044461837500000025 * c4;
-    const double g_3_y = 4.8965888601467475e-12 * t6cee4f - t83c966;
-    const double u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
-    const double u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
-    const double s_star_3_norm2 = 0.001069971903680625 + 1.9768549938764084e-5 * s4 * s4
-            + 1.9768549938764084e-5 * c4 * c4;
-    return swingarm_from_terms(swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)), theta);
-}
-
-/* gradient_joint_4. */
-swingarm_swing_state ur5_gradient_joint_4(const double q[6], double *theta, double gradient[6])
-{
-    if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
-        swingarm_clear(gradient, 6);
-        return SWINGARM_INVALID;
-    }
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double t6cee4f = c3 * g_2_y - s3 * g_2_x;
-    const double t83c966 = c3 * g_2_x + s3 * g_2_y;
-    const double g_3_x = t6cee4f + 4.8965888601467475e-12 * t83c966;
-    const double tff6523 = -0.0044461837500000025 * c4;
-    const double g_3_y = 4.8965888601467475e-12 * t6cee4f - t83c966;
-    const double u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
-    const double u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
+    const double g_3_x = s3 * c2 + c3 * s2;
+    const double t953b8b = s3 * s2 - c3 * c2;
+    const double t68ef41 = 0.0044461837500000025 * s4;
+    const double u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
+    const double u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
     const double s_star_3_norm2 = 0.001069971903680625 + 1.9768549938764084e-5 * s4 * s4
             + 1.9768549938764084e-5 * c4 * c4;
     {
-        const double first_u1[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double first_u2[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_partials(6, swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)),
-                first_u1, first_u2, &ur5_known_gradient[18], theta, gradient);
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
-/* hessian_joint_4. */
-swingarm_swing_state ur5_hessian_joint_4(const double q[6], double *theta, double gradient[6],
-        double hessian[36])
+/* gradient_joint_4_into. */
+swingarm_swing_state ur5_gradient_joint_4_into(const double q[6], double theta[1],
+        double gradient[6])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
+        swingarm_clear(gradient, 6);
+        return SWINGARM_INVALID;
+    }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    const double s2 = sin(q[1]);
+    const double c2 = cos(q[1]);
+    const double s3 = sin(q[2]);
+    const double c3 = cos(q[2]);
+    const double s4 = sin(q[3]);
+    const double c4 = cos(q[3]);
+    const double g_3_x = s3 * c2 + c3 * s2;
+    const double t953b8b = s3 * s2 - c3 * c2;
+    const double t68ef41 = 0.0044461837500000025 * s4;
+    const double u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
+    const double u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
+    const double s_star_3_norm2 = 0.001069971903680625 + 1.9768549938764084e-5 * s4 * s4
+            + 1.9768549938764084e-5 * c4 * c4;
+    {
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            gradient[2] = -1.0;
+            gradient[3] = -1.0;
+            swingarm_clear(&gradient[4], 2);
+        } else {
+            swingarm_clear(&gradient[0], 6);
+        }
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
+}
+
+/* hessian_joint_4_into. */
+swingarm_swing_state ur5_hessian_joint_4_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36])
+{
+    if (!swingarm_finite(q, 6)) {
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         swingarm_clear(hessian, 36);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double t6cee4f = c3 * g_2_y - s3 * g_2_x;
-    const double t83c966 = c3 * g_2_x + s3 * g_2_y;
-    const double g_3_x = t6cee4f + 4.8965888601467475e-12 * t83c966;
-    const double tff6523 = -0.0044461837500000025 * c4;
-    const double g_3_y = 4.8965888601467475e-12 * t6cee4f - t83c966;
-    const double u1_j4 = g_3_x * tff6523 - 0.0044461837500000025 * s4 * g_3_y;
-    const double u2_j4 = -(0.0044461837500000025 * s4 * g_3_x + g_3_y * tff6523);
+    const double g_3_x = s3 * c2 + c3 * s2;
+    const double t953b8b = s3 * s2 - c3 * c2;
+    const double t68ef41 = 0.0044461837500000025 * s4;
+    const double u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
+    const double u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
     const double s_star_3_norm2 = 0.001069971903680625 + 1.9768549938764084e-5 * s4 * s4
             + 1.9768549938764084e-5 * c4 * c4;
     {
-        const double first_u1[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double first_u2[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u1[36] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[36] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(6,
-                swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &ur5_known_gradient[18], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            gradient[2] = -1.0;
+            gradient[3] = -1.0;
+            swingarm_clear(&gradient[4], 2);
+            swingarm_clear(&hessian[0], 36);
+        } else {
+            swingarm_clear(&gradient[0], 6);
+            swingarm_clear(&hessian[0], 36);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
 /* terms_joint_5. */
@@ -731,44 +678,51 @@ swingarm_terms ur5_terms_joint_5(const double q[6])
     return swingarm_terms_of(0.0 * 39.24, 0.0 * 39.24, sqrt(1.9768549938764084e-5) * 39.24);
 }
 
-/* value_joint_5. */
-swingarm_swing_state ur5_value_joint_5(const double q[6], double *theta)
+/* value_joint_5_into. */
+swingarm_swing_state ur5_value_joint_5_into(const double q[6], double theta[1])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    return states[0];
 }
 
-/* gradient_joint_5. */
-swingarm_swing_state ur5_gradient_joint_5(const double q[6], double *theta, double gradient[6])
+/* gradient_joint_5_into. */
+swingarm_swing_state ur5_gradient_joint_5_into(const double q[6], double theta[1],
+        double gradient[6])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 6);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 6);
+    return states[0];
 }
 
-/* hessian_joint_5. */
-swingarm_swing_state ur5_hessian_joint_5(const double q[6], double *theta, double gradient[6],
-        double hessian[36])
+/* hessian_joint_5_into. */
+swingarm_swing_state ur5_hessian_joint_5_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         swingarm_clear(hessian, 36);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 6);
-    swingarm_clear(hessian, 36);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 6);
+    swingarm_clear(&hessian[0], 36);
+    return states[0];
 }
 
 /* terms_joint_6. */
@@ -778,44 +732,51 @@ swingarm_terms ur5_terms_joint_6(const double q[6])
     return swingarm_terms_of(0.0 * 39.24, 0.0 * 39.24, sqrt(0.0) * 39.24);
 }
 
-/* value_joint_6. */
-swingarm_swing_state ur5_value_joint_6(const double q[6], double *theta)
+/* value_joint_6_into. */
+swingarm_swing_state ur5_value_joint_6_into(const double q[6], double theta[1])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    return states[0];
 }
 
-/* gradient_joint_6. */
-swingarm_swing_state ur5_gradient_joint_6(const double q[6], double *theta, double gradient[6])
+/* gradient_joint_6_into. */
+swingarm_swing_state ur5_gradient_joint_6_into(const double q[6], double theta[1],
+        double gradient[6])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 6);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 6);
+    return states[0];
 }
 
-/* hessian_joint_6. */
-swingarm_swing_state ur5_hessian_joint_6(const double q[6], double *theta, double gradient[6],
-        double hessian[36])
+/* hessian_joint_6_into. */
+swingarm_swing_state ur5_hessian_joint_6_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36])
 {
     if (!swingarm_finite(q, 6)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 6);
         swingarm_clear(hessian, 36);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 6);
-    swingarm_clear(hessian, 36);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 6);
+    swingarm_clear(&hessian[0], 36);
+    return states[0];
 }
 
 /* values_into. */
@@ -834,48 +795,42 @@ void ur5_values_into(const double q[6], double theta[6], swingarm_swing_state st
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
     theta[0] = 0.0;
+    const double t42fbbd = 0.0044461837500000025 * c4;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-    const double s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-    const double t53f7cc = s_star_2_y - 1.108230625;
-    const double s_star_1_x = s_star_2_x * c2 - t53f7cc * s2;
-    const double s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-    const double u1_j2 = 4.8965888601467475e-12 * s_star_1_x - s_star_1_y;
-    const double s_star_0_z = -s_star_1_x - 4.8965888601467475e-12 * s_star_1_y;
-    const double u2_j2 = -s_star_0_z;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + 0.01298437631023506;
+    const double s_star_2_x = c3 * t42fbbd - t782dcd * s3;
+    const double s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+    const double t76de64 = s_star_2_y - 1.108230625;
+    const double t752b98 = -s2;
+    const double u2_j2 = s_star_2_x * c2 + t76de64 * t752b98;
+    const double s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+    const double u1_j2 = -s_star_1_y;
+    const double s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y + 0.01298437631023506;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
     }
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+    const double td7d561 = -c2;
+    const double u1_j3 = s_star_2_y * td7d561 + s_star_2_x * t752b98;
+    const double u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
     }
-    const double t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-    const double t83c966 = c3 * g_2_x + s3 * g_2_y;
-    const double g_3_x = t6cee4f + 4.8965888601467475e-12 * t83c966;
-    const double g_3_y = 4.8965888601467475e-12 * t6cee4f - t83c966;
-    const double u1_j4 = s_star_3_y * g_3_x - 0.0044461837500000025 * s4 * g_3_y;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+    const double g_3_x = s3 * c2 + c3 * s2;
+    const double t953b8b = c3 * td7d561 + s3 * s2;
+    const double u1_j4 = s_star_3_x * t953b8b - 0.0044461837500000025 * c4 * g_3_x;
+    const double u2_j4 = -(s_star_3_x * g_3_x + t953b8b * t42fbbd);
     const double s_star_3_norm2 = 0.001069971903680625 + 1.9768549938764084e-5 * s4 * s4
             + 1.9768549938764084e-5 * c4 * c4;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
     }
     theta[4] = 0.0;
     theta[5] = 0.0;
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
 }
 
 /* gradients_into. */
@@ -897,48 +852,40 @@ void ur5_gradients_into(const double q[6], double theta[6], double gradient[36],
     const double c4 = cos(q[3]);
     theta[0] = 0.0;
     swingarm_clear(&gradient[0], 6);
+    const double t42fbbd = 0.0044461837500000025 * c4;
+    const double td44387 = c3 * t42fbbd;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-    const double t2c21f4 = t5d7fad * c3;
-    const double s_star_2_y = tfad59b * s3 + t2c21f4;
-    const double t28f3a9 = s_star_2_x * c2;
-    const double t53f7cc = s_star_2_y - 1.108230625;
+    const double t264801 = -t782dcd;
+    const double s_star_2_x = td44387 + s3 * t264801;
+    const double s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+    const double ta0d192 = s_star_2_x * c2;
+    const double t76de64 = s_star_2_y - 1.108230625;
     const double t752b98 = -s2;
-    const double s_star_1_x = t28f3a9 + t53f7cc * t752b98;
-    const double s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-    const double u1_j2 = 4.8965888601467475e-12 * s_star_1_x - s_star_1_y;
-    const double s_star_0_z = -s_star_1_x - 4.8965888601467475e-12 * s_star_1_y;
-    const double u2_j2 = -s_star_0_z;
+    const double u2_j2 = ta0d192 + t76de64 * t752b98;
+    const double s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+    const double u1_j2 = -s_star_1_y;
+    const double tc685b3 = s_star_2_x * t752b98;
+    const double tff6523 = -0.0044461837500000025 * c4;
+    const double s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y + 0.01298437631023506;
+    const double te7f335 = s3 * tff6523;
     const double t4d94f5 = -0.0044461837500000025 * s4;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + 0.01298437631023506;
-    const double t9decc9 = t4d94f5 + 2.1771133820415502e-14 * c4;
-    const double t7da8d4 = 0.0044461837500000025 * c4 + 2.1771133820415502e-14 * s4;
-    const double ds_star_2_x_q4 = c3 * t9decc9 + t7da8d4 * tf4b02b;
-    const double ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
+    const double ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+    const double ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
-            const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
-                    + s_star_1_y * s_star_1_y);
-            const double s_star_1_xn = s_star_1_x * s_star_1_inverse;
+            const double s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+            const double s_star_1_xn = u2_j2 * s_star_1_inverse;
             const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
-            const double t7a2806 = tfad59b * tf4b02b - t2c21f4;
-            const double ds_star_1_x_q3 = c2 * t7a2806 + s_star_2_x * t752b98;
-            const double ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-            const double dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
-                    - s_star_1_xn * ds_star_1_y_q3;
+            const double t60ba0f = te7f335 + c3 * t264801;
+            const double ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+            const double du2_j2_q3 = tc685b3 + c2 * t60ba0f;
+            const double dtheta_j2_q3 = s_star_1_yn * du2_j2_q3 - s_star_1_xn * ds_star_1_y_q3;
             gradient[8] = dtheta_j2_q3;
-            const double ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
             const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-            const double dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
-                    - s_star_1_xn * ds_star_1_y_q4;
+            const double du2_j2_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
+            const double dtheta_j2_q4 = s_star_1_yn * du2_j2_q4 - s_star_1_xn * ds_star_1_y_q4;
             gradient[9] = dtheta_j2_q4;
             gradient[6] = 0.0;
             gradient[7] = -1.0;
@@ -947,14 +894,13 @@ void ur5_gradients_into(const double q[6], double theta[6], double gradient[36],
             swingarm_clear(&gradient[6], 6);
         }
     }
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+    const double td7d561 = -c2;
+    const double u1_j3 = s_star_2_y * td7d561 + tc685b3;
+    const double u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
             const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
                     + s_star_2_y * s_star_2_y);
@@ -971,16 +917,14 @@ void ur5_gradients_into(const double q[6], double theta[6], double gradient[36],
             swingarm_clear(&gradient[12], 6);
         }
     }
-    const double t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-    const double t83c966 = c3 * g_2_x + s3 * g_2_y;
-    const double g_3_x = t6cee4f + 4.8965888601467475e-12 * t83c966;
-    const double g_3_y = 4.8965888601467475e-12 * t6cee4f - t83c966;
-    const double u1_j4 = s_star_3_y * g_3_x + t4d94f5 * g_3_y;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+    const double g_3_x = s3 * c2 + c3 * s2;
+    const double t953b8b = c3 * td7d561 + s3 * s2;
+    const double u1_j4 = g_3_x * tff6523 + s_star_3_x * t953b8b;
+    const double u2_j4 = -(s_star_3_x * g_3_x + t953b8b * t42fbbd);
     const double s_star_3_norm2 = 0.001069971903680625 + 1.9768549938764084e-5 * s4 * s4
             + 1.9768549938764084e-5 * c4 * c4;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
         if (states[3] == SWINGARM_REGULAR) {
             gradient[18] = 0.0;
             gradient[19] = -1.0;
@@ -995,6 +939,9 @@ void ur5_gradients_into(const double q[6], double theta[6], double gradient[36],
     swingarm_clear(&gradient[24], 6);
     theta[5] = 0.0;
     swingarm_clear(&gradient[30], 6);
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
 }
 
 /* hessians_into. */
@@ -1018,80 +965,65 @@ void ur5_hessians_into(const double q[6], double theta[6], double gradient[36],
     theta[0] = 0.0;
     swingarm_clear(&gradient[0], 6);
     swingarm_clear(&hessian[0], 36);
+    const double t42fbbd = 0.0044461837500000025 * c4;
+    const double td44387 = c3 * t42fbbd;
     const double s_star_3_x = 0.0044461837500000025 * s4;
     const double t782dcd = s_star_3_x - 0.39968981875;
-    const double s_star_3_y = -0.0044461837500000025 * c4;
-    const double tebabfb = s_star_3_y - 1.9571167140053227e-12;
-    const double tfad59b = 4.8965888601467475e-12 * t782dcd - tebabfb;
-    const double t5d7fad = t782dcd + 4.8965888601467475e-12 * tebabfb;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = tfad59b * c3 + t5d7fad * tf4b02b;
-    const double s_star_2_y = tfad59b * s3 + t5d7fad * c3;
-    const double t28f3a9 = s_star_2_x * c2;
-    const double t53f7cc = s_star_2_y - 1.108230625;
+    const double t264801 = -t782dcd;
+    const double s_star_2_x = td44387 + s3 * t264801;
+    const double s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+    const double ta0d192 = s_star_2_x * c2;
+    const double t76de64 = s_star_2_y - 1.108230625;
     const double t752b98 = -s2;
-    const double s_star_1_x = t28f3a9 + t53f7cc * t752b98;
-    const double s_star_1_y = s_star_2_x * s2 + t53f7cc * c2;
-    const double u1_j2 = 4.8965888601467475e-12 * s_star_1_x - s_star_1_y;
-    const double s_star_0_z = -s_star_1_x - 4.8965888601467475e-12 * s_star_1_y;
-    const double u2_j2 = -s_star_0_z;
+    const double u2_j2 = ta0d192 + t76de64 * t752b98;
+    const double s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+    const double u1_j2 = -s_star_1_y;
+    const double tc685b3 = s_star_2_x * t752b98;
+    const double tff6523 = -0.0044461837500000025 * c4;
+    const double s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y + 0.01298437631023506;
+    const double te7f335 = s3 * tff6523;
     const double t4d94f5 = -0.0044461837500000025 * s4;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + 0.01298437631023506;
-    const double t9decc9 = t4d94f5 + 2.1771133820415502e-14 * c4;
-    const double t9a0599 = c3 * t9decc9;
-    const double t7da8d4 = 0.0044461837500000025 * c4 + 2.1771133820415502e-14 * s4;
-    const double ds_star_2_x_q4 = t9a0599 + t7da8d4 * tf4b02b;
-    const double ds_star_2_y_q4 = s3 * t9decc9 + c3 * t7da8d4;
-    const double te119e1 = t9decc9 * tf4b02b;
-    const double tf0af64 = s_star_3_y - 2.1771133820415502e-14 * s4;
-    const double d2s_star_2_x_q4_q4 = te119e1 + c3 * tf0af64;
-    const double d2s_star_2_y_q4_q4 = t9a0599 + s3 * tf0af64;
+    const double ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+    const double ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+    const double t0e4319 = c3 * tff6523;
+    const double d2s_star_2_x_q4_q4 = t0e4319 + s_star_3_x * s3;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
-            const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
-                    + s_star_1_y * s_star_1_y);
-            const double s_star_1_xn = s_star_1_x * s_star_1_inverse;
+            const double s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+            const double s_star_1_xn = u2_j2 * s_star_1_inverse;
             const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
-            const double t923469 = -c3;
-            const double t7a2806 = tfad59b * tf4b02b + t5d7fad * t923469;
-            const double t35cb3e = c2 * t7a2806;
-            const double ds_star_1_x_q3 = t35cb3e + s_star_2_x * t752b98;
-            const double ds_star_1_y_q3 = t28f3a9 + s2 * t7a2806;
-            const double dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
-                    - s_star_1_xn * ds_star_1_y_q3;
+            const double t60ba0f = te7f335 + c3 * t264801;
+            const double ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+            const double te895f9 = c2 * t60ba0f;
+            const double du2_j2_q3 = tc685b3 + te895f9;
+            const double dtheta_j2_q3 = s_star_1_yn * du2_j2_q3 - s_star_1_xn * ds_star_1_y_q3;
             gradient[8] = dtheta_j2_q3;
-            const double dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+            const double dln_s_star_1_q3 = s_star_1_xn * du2_j2_q3
                     + s_star_1_yn * ds_star_1_y_q3;
-            const double te520aa = c2 * ds_star_2_x_q4;
-            const double ds_star_1_x_q4 = te520aa + ds_star_2_y_q4 * t752b98;
             const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-            const double dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
-                    - s_star_1_xn * ds_star_1_y_q4;
+            const double ta2f976 = c2 * ds_star_2_x_q4;
+            const double du2_j2_q4 = ta2f976 + ds_star_2_y_q4 * t752b98;
+            const double dtheta_j2_q4 = s_star_1_yn * du2_j2_q4 - s_star_1_xn * ds_star_1_y_q4;
             gradient[9] = dtheta_j2_q4;
-            const double dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
+            const double dln_s_star_1_q4 = s_star_1_xn * du2_j2_q4
                     + s_star_1_yn * ds_star_1_y_q4;
             gradient[6] = 0.0;
             gradient[7] = -1.0;
             swingarm_clear(&gradient[10], 2);
-            const double t6976fe = t5d7fad * s3 + tfad59b * t923469;
-            const double d2s_star_1_x_q3_q3 = c2 * t6976fe + t7a2806 * t752b98;
-            const double d2s_star_1_y_q3_q3 = t35cb3e + s2 * t6976fe;
-            hessian[50] = s_star_1_yn * d2s_star_1_x_q3_q3 - s_star_1_xn * d2s_star_1_y_q3_q3
+            const double t1ff0db = t782dcd * s3 + t0e4319;
+            const double d2s_star_1_y_q3_q3 = te895f9 + s2 * t1ff0db;
+            const double d2u2_j2_q3_q3 = t60ba0f * t752b98 + c2 * t1ff0db;
+            hessian[50] = s_star_1_yn * d2u2_j2_q3_q3 - s_star_1_xn * d2s_star_1_y_q3_q3
                     - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
-            const double t9ddc96 = te119e1 + t7da8d4 * t923469;
-            const double d2s_star_1_x_q3_q4 = c2 * t9ddc96 + ds_star_2_x_q4 * t752b98;
-            const double d2s_star_1_y_q3_q4 = te520aa + s2 * t9ddc96;
-            const double d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
+            const double d2s_star_1_y_q3_q4 = ta2f976 + s2 * d2s_star_2_x_q4_q4;
+            const double d2u2_j2_q3_q4 = ds_star_2_x_q4 * t752b98 + c2 * d2s_star_2_x_q4_q4;
+            const double d2theta_j2_q3_q4 = s_star_1_yn * d2u2_j2_q3_q4
                     - s_star_1_xn * d2s_star_1_y_q3_q4
                     - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
             hessian[51] = d2theta_j2_q3_q4;
             hessian[56] = d2theta_j2_q3_q4;
-            const double d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4
-                    + d2s_star_2_y_q4_q4 * t752b98;
-            const double d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * d2s_star_2_y_q4_q4;
-            hessian[57] = s_star_1_yn * d2s_star_1_x_q4_q4 - s_star_1_xn * d2s_star_1_y_q4_q4
+            hessian[57] = s_star_1_yn * d2u2_j2_q3_q4 - s_star_1_xn * d2s_star_1_y_q3_q4
                     - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
             swingarm_clear(&hessian[36], 14);
             swingarm_clear(&hessian[52], 4);
@@ -1101,14 +1033,13 @@ void ur5_hessians_into(const double q[6], double theta[6], double gradient[36],
             swingarm_clear(&hessian[36], 36);
         }
     }
-    const double g_2_x = -c2 - 4.8965888601467475e-12 * s2;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+    const double td7d561 = -c2;
+    const double u1_j3 = s_star_2_y * td7d561 + tc685b3;
+    const double u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
             const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
                     + s_star_2_y * s_star_2_y);
@@ -1123,7 +1054,7 @@ void ur5_hessians_into(const double q[6], double theta[6], double gradient[36],
             gradient[13] = -1.0;
             gradient[14] = -1.0;
             swingarm_clear(&gradient[16], 2);
-            hessian[93] = s_star_2_yn * d2s_star_2_x_q4_q4 - s_star_2_xn * d2s_star_2_y_q4_q4
+            hessian[93] = s_star_2_yn * d2s_star_2_x_q4_q4 - s_star_2_xn * ds_star_2_x_q4
                     - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
             swingarm_clear(&hessian[72], 21);
             swingarm_clear(&hessian[94], 14);
@@ -1132,16 +1063,14 @@ void ur5_hessians_into(const double q[6], double theta[6], double gradient[36],
             swingarm_clear(&hessian[72], 36);
         }
     }
-    const double t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-    const double t83c966 = c3 * g_2_x + s3 * g_2_y;
-    const double g_3_x = t6cee4f + 4.8965888601467475e-12 * t83c966;
-    const double g_3_y = 4.8965888601467475e-12 * t6cee4f - t83c966;
-    const double u1_j4 = s_star_3_y * g_3_x + t4d94f5 * g_3_y;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+    const double g_3_x = s3 * c2 + c3 * s2;
+    const double t953b8b = c3 * td7d561 + s3 * s2;
+    const double u1_j4 = g_3_x * tff6523 + s_star_3_x * t953b8b;
+    const double u2_j4 = -(s_star_3_x * g_3_x + t953b8b * t42fbbd);
     const double s_star_3_norm2 = 0.001069971903680625 + 1.9768549938764084e-5 * s4 * s4
             + 1.9768549938764084e-5 * c4 * c4;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
         if (states[3] == SWINGARM_REGULAR) {
             gradient[18] = 0.0;
             gradient[19] = -1.0;
@@ -1160,6 +1089,9 @@ void ur5_hessians_into(const double q[6], double theta[6], double gradient[36],
     theta[5] = 0.0;
     swingarm_clear(&gradient[30], 6);
     swingarm_clear(&hessian[180], 36);
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
 }
 
 /* hand_pose_of. */
@@ -1177,75 +1109,59 @@ void ur5_hand_pose_of(const double q[6], double position[3], double rotation[9])
     const double c5 = cos(q[4]);
     const double s6 = sin(q[5]);
     const double c6 = cos(q[5]);
-    const double tf5e3c8 = 4.8965888601467475e-12 * c2;
-    const double t752b98 = -s2;
-    const double r_2_11 = c1 * tf5e3c8 + c1 * t752b98;
-    const double tf4b02b = -s3;
-    const double t9c8b26 = -4.8965888601467475e-12 * s2;
-    const double td7d561 = -c2;
-    const double r_2_12 = c1 * t9c8b26 + c1 * td7d561;
-    const double t5bc524 = r_2_11 * tf4b02b + c3 * r_2_12;
-    const double t94bfd6 = c3 * r_2_11 + s3 * r_2_12;
-    const double r_3_11 = t5bc524 + 4.8965888601467475e-12 * t94bfd6;
-    const double r_3_12 = 4.8965888601467475e-12 * t5bc524 - t94bfd6;
-    const double r_4_11 = c4 * r_3_11 + s4 * r_3_12;
-    const double tfdaace = -s5;
-    const double r_5_11 = c5 * r_4_11 + s1 * tfdaace;
+    const double t3b1529 = s3 * c2;
+    const double g_3_x = t3b1529 + c3 * s2;
+    const double t923469 = -c3;
+    const double te65141 = s3 * s2;
+    const double t953b8b = c2 * t923469 + te65141;
     const double tbb04d9 = -s4;
-    const double r_5_12 = r_3_11 * tbb04d9 + c4 * r_3_12;
-    const double r_6_11 = c6 * r_5_11 + s6 * r_5_12;
-    const double r_2_21 = s1 * tf5e3c8 + s1 * t752b98;
-    const double r_2_22 = s1 * t9c8b26 + s1 * td7d561;
-    const double t9de3be = r_2_21 * tf4b02b + c3 * r_2_22;
-    const double tfac458 = c3 * r_2_21 + s3 * r_2_22;
-    const double r_3_21 = t9de3be + 4.8965888601467475e-12 * tfac458;
-    const double r_3_22 = 4.8965888601467475e-12 * t9de3be - tfac458;
-    const double r_4_21 = c4 * r_3_21 + s4 * r_3_22;
-    const double r_5_21 = c5 * r_4_21 + s5 * c1;
-    const double r_5_22 = r_3_21 * tbb04d9 + c4 * r_3_22;
-    const double r_6_21 = c6 * r_5_21 + s6 * r_5_22;
-    const double g_2_x = td7d561 + t9c8b26;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-    const double t83c966 = c3 * g_2_x + s3 * g_2_y;
-    const double g_3_x = t6cee4f + 4.8965888601467475e-12 * t83c966;
-    const double g_3_y = 4.8965888601467475e-12 * t6cee4f - t83c966;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double tff7663 = c5 * g_4_x;
-    const double g_5_y = c4 * g_3_y + g_3_x * tbb04d9;
-    const double r_6_31 = c6 * tff7663 + s6 * g_5_y;
-    const double r_5_13 = r_4_11 * tfdaace - c5 * s1;
-    const double p_6_x = 0.0823 * r_5_13 - 0.425 * r_2_12 - 0.39225 * t5bc524 - 0.10915 * s1
-            - 0.09465 * r_5_12;
-    const double r_5_23 = r_4_21 * tfdaace + c5 * c1;
-    const double p_6_y = 0.10915 * c1 + 0.0823 * r_5_23 - 0.425 * r_2_22 - 0.39225 * t9de3be
-            - 0.09465 * r_5_22;
-    const double tbc31e1 = s5 * g_4_x;
-    const double p_6_z = 0.089159 - 0.425 * g_2_y - 0.39225 * t6cee4f - 0.09465 * g_5_y
-            - 0.0823 * tbc31e1;
-    const double ta04ab9 = -s6;
-    const double te0b49a = r_5_11 * ta04ab9 + c6 * r_5_12;
-    const double r_6_12 = te0b49a + 4.8965888601467475e-12 * r_5_13;
-    const double r_6_13 = r_5_13 - 4.8965888601467475e-12 * te0b49a;
-    const double t5af888 = r_5_21 * ta04ab9 + c6 * r_5_22;
-    const double r_6_22 = t5af888 + 4.8965888601467475e-12 * r_5_23;
-    const double r_6_23 = r_5_23 - 4.8965888601467475e-12 * t5af888;
-    const double t24f6b5 = ta04ab9 * tff7663 + c6 * g_5_y;
-    const double r_6_32 = t24f6b5 - 4.8965888601467475e-12 * tbc31e1;
+    const double g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+    const double tfdaace = -s5;
     const double g_5_z = g_4_x * tfdaace;
-    const double r_6_33 = g_5_z - 4.8965888601467475e-12 * t24f6b5;
+    const double t08e3a0 = c2 * t923469;
+    const double r_3_11 = c1 * te65141 + c1 * t08e3a0;
+    const double t4d2f99 = s2 * t923469;
+    const double t10c9da = c1 * t4d2f99 - c1 * t3b1529;
+    const double r_4_11 = c4 * r_3_11 + t10c9da * tbb04d9;
+    const double t21ef89 = -s1;
+    const double r_5_13 = r_4_11 * tfdaace + c5 * t21ef89;
+    const double r_3_21 = s1 * te65141 + s1 * t08e3a0;
+    const double t46abbe = s1 * t4d2f99 + t3b1529 * t21ef89;
+    const double r_4_21 = c4 * r_3_21 + t46abbe * tbb04d9;
+    const double r_5_23 = r_4_21 * tfdaace + c5 * c1;
+    const double r_5_11 = c5 * r_4_11 + s1 * tfdaace;
+    const double t2a3c33 = -c4;
+    const double r_5_12 = r_3_11 * tbb04d9 + t10c9da * t2a3c33;
+    const double r_6_11 = c6 * r_5_11 + s6 * r_5_12;
+    const double ta04ab9 = -s6;
+    const double r_6_12 = r_5_11 * ta04ab9 + c6 * r_5_12;
+    const double r_5_21 = c5 * r_4_21 + s5 * c1;
+    const double r_5_22 = r_3_21 * tbb04d9 + t46abbe * t2a3c33;
+    const double r_6_21 = c6 * r_5_21 + s6 * r_5_22;
+    const double r_6_22 = r_5_21 * ta04ab9 + c6 * r_5_22;
+    const double t6aa0ec = c5 * g_4_x;
+    const double g_5_y = g_3_x * tbb04d9 + t953b8b * t2a3c33;
+    const double r_6_31 = c6 * t6aa0ec + s6 * g_5_y;
+    const double r_6_32 = ta04ab9 * t6aa0ec + c6 * g_5_y;
+    const double t85f8e0 = 0.425 * c2;
+    const double p_6_x = c1 * t85f8e0 + 0.0823 * r_5_13 - 0.39225 * r_3_11 - 0.10915 * s1
+            - 0.09465 * r_5_12;
+    const double p_6_y = s1 * t85f8e0 + 0.10915 * c1 + 0.0823 * r_5_23 - 0.39225 * r_3_21
+            - 0.09465 * r_5_22;
+    const double p_6_z = 0.089159 - 0.425 * s2 - 0.39225 * g_3_x - 0.09465 * g_5_y
+            - 0.0823 * s5 * g_4_x;
     position[0] = p_6_x;
     position[1] = p_6_y;
     position[2] = p_6_z;
     rotation[0] = r_6_11;
     rotation[1] = r_6_12;
-    rotation[2] = r_6_13;
+    rotation[2] = r_5_13;
     rotation[3] = r_6_21;
     rotation[4] = r_6_22;
-    rotation[5] = r_6_23;
+    rotation[5] = r_5_23;
     rotation[6] = r_6_31;
     rotation[7] = r_6_32;
-    rotation[8] = r_6_33;
+    rotation[8] = g_5_z;
 }
 
 /* jacobian_of. */
@@ -1262,103 +1178,94 @@ void ur5_jacobian_of(const double q[6], double jacobian[36])
     const double s5 = sin(q[4]);
     const double c5 = cos(q[4]);
     const double r_1_13 = -s1;
-    const double t9c8b26 = -4.8965888601467475e-12 * s2;
-    const double g_2_x = t9c8b26 - c2;
-    const double g_2_y = s2 - 4.8965888601467475e-12 * c2;
-    const double t83c966 = c3 * g_2_x + s3 * g_2_y;
-    const double tf4b02b = -s3;
-    const double t6cee4f = g_2_x * tf4b02b + c3 * g_2_y;
-    const double g_3_y = 4.8965888601467475e-12 * t6cee4f - t83c966;
-    const double g_3_x = t6cee4f + 4.8965888601467475e-12 * t83c966;
+    const double t3b1529 = s3 * c2;
+    const double t3708eb = c3 * s2;
+    const double g_3_x = t3b1529 + t3708eb;
     const double tbb04d9 = -s4;
-    const double g_5_y = c4 * g_3_y + g_3_x * tbb04d9;
+    const double t5bdf83 = c3 * c2;
+    const double te65141 = s3 * s2;
+    const double t953b8b = te65141 - t5bdf83;
+    const double t2a3c33 = -c4;
+    const double g_5_y = g_3_x * tbb04d9 + t953b8b * t2a3c33;
     const double g_4_z = -g_5_y;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
+    const double g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
     const double tfdaace = -s5;
     const double g_5_z = g_4_x * tfdaace;
-    const double tf5e3c8 = 4.8965888601467475e-12 * c2;
     const double t4d5b2f = -c1;
-    const double r_2_11 = c1 * tf5e3c8 + s2 * t4d5b2f;
-    const double r_2_12 = c1 * t9c8b26 + c2 * t4d5b2f;
-    const double t5bc524 = r_2_11 * tf4b02b + c3 * r_2_12;
-    const double t94bfd6 = c3 * r_2_11 + s3 * r_2_12;
-    const double r_3_11 = t5bc524 + 4.8965888601467475e-12 * t94bfd6;
-    const double r_3_12 = 4.8965888601467475e-12 * t5bc524 - t94bfd6;
-    const double r_5_12 = r_3_11 * tbb04d9 + c4 * r_3_12;
+    const double r_3_11 = c1 * te65141 + t4d5b2f * t5bdf83;
+    const double t10c9da = t3708eb * t4d5b2f + t3b1529 * t4d5b2f;
+    const double r_5_12 = r_3_11 * tbb04d9 + t10c9da * t2a3c33;
     const double r_4_13 = -r_5_12;
-    const double r_2_21 = s1 * tf5e3c8 + s2 * r_1_13;
-    const double r_2_22 = s1 * t9c8b26 + c2 * r_1_13;
-    const double t9de3be = r_2_21 * tf4b02b + c3 * r_2_22;
-    const double tfac458 = c3 * r_2_21 + s3 * r_2_22;
-    const double r_3_21 = t9de3be + 4.8965888601467475e-12 * tfac458;
-    const double r_3_22 = 4.8965888601467475e-12 * t9de3be - tfac458;
-    const double r_5_22 = r_3_21 * tbb04d9 + c4 * r_3_22;
+    const double r_3_21 = s1 * te65141 + r_1_13 * t5bdf83;
+    const double t46abbe = r_1_13 * t3708eb + r_1_13 * t3b1529;
+    const double r_5_22 = r_3_21 * tbb04d9 + t46abbe * t2a3c33;
     const double r_4_23 = -r_5_22;
-    const double r_4_11 = c4 * r_3_11 + s4 * r_3_12;
+    const double r_4_11 = c4 * r_3_11 + t10c9da * tbb04d9;
     const double r_5_13 = r_4_11 * tfdaace + c5 * r_1_13;
-    const double r_4_21 = c4 * r_3_21 + s4 * r_3_22;
+    const double r_4_21 = c4 * r_3_21 + t46abbe * tbb04d9;
     const double r_5_23 = r_4_21 * tfdaace + c5 * c1;
     const double t1afba9 = -0.10915 * s1;
-    const double tf65ef4 = -0.425 * r_2_12;
-    const double t28f6cf = tf65ef4 - 0.39225 * t5bc524;
-    const double tc43dd8 = t1afba9 + t28f6cf;
-    const double ta3f7b5 = -0.09465 * r_5_12;
-    const double tbe0bc3 = ta3f7b5 + 0.0823 * r_5_13;
-    const double p_6_x = tc43dd8 + tbe0bc3;
+    const double t85f8e0 = 0.425 * c2;
+    const double t8e1894 = c1 * t85f8e0;
+    const double t212c3d = t8e1894 - 0.39225 * r_3_11;
+    const double t8aea78 = t1afba9 + t212c3d;
+    const double t3edad1 = -0.09465 * r_5_12;
+    const double tb59882 = t3edad1 + 0.0823 * r_5_13;
+    const double p_6_x = t8aea78 + tb59882;
     const double tc98822 = 0.10915 * c1;
-    const double t0bd97c = -0.425 * r_2_22;
-    const double t20f2da = t0bd97c - 0.39225 * t9de3be;
-    const double t88184f = tc98822 + t20f2da;
-    const double t1f2dbb = -0.09465 * r_5_22;
-    const double tb8c18a = t1f2dbb + 0.0823 * r_5_23;
-    const double p_6_y = t88184f + tb8c18a;
+    const double tb5a5a1 = s1 * t85f8e0;
+    const double t9de6ff = tb5a5a1 - 0.39225 * r_3_21;
+    const double ta26168 = tc98822 + t9de6ff;
+    const double t3361d3 = -0.09465 * r_5_22;
+    const double te2fb55 = t3361d3 + 0.0823 * r_5_23;
+    const double p_6_y = ta26168 + te2fb55;
     const double jacobian_1_1 = -p_6_y;
-    const double ta6eb4d = -0.425 * g_2_y;
-    const double t0bd389 = -0.39225 * t6cee4f;
-    const double tdb253a = -0.09465 * g_5_y;
-    const double tbc31e1 = s5 * g_4_x;
-    const double tb24721 = tdb253a - 0.0823 * tbc31e1;
-    const double t26ceaf = ta6eb4d + t0bd389 + tb24721;
-    const double jacobian_1_2 = c1 * t26ceaf;
-    const double jacobian_2_2 = s1 * t26ceaf;
-    const double jacobian_3_2 = r_1_13 * (t20f2da + tb8c18a - 0.0267 * c1)
-            + (0.0267 * s1 + t28f6cf + tbe0bc3) * t4d5b2f;
-    const double p_2_z = 0.089159 + ta6eb4d;
-    const double tb81a4f = p_2_z + t0bd389;
-    const double t23a8bc = tb81a4f + tb24721;
-    const double t32cf0c = t23a8bc - p_2_z;
-    const double jacobian_1_3 = c1 * t32cf0c;
-    const double jacobian_2_3 = s1 * t32cf0c;
+    const double t2c7176 = -0.425 * s2;
+    const double tb98ddf = -0.39225 * g_3_x;
+    const double t6f381b = -0.09465 * g_5_y;
+    const double t25181c = s5 * g_4_x;
+    const double td4ed2b = t6f381b - 0.0823 * t25181c;
+    const double tcb758c = t2c7176 + tb98ddf + td4ed2b;
+    const double jacobian_1_2 = c1 * tcb758c;
+    const double jacobian_2_2 = s1 * tcb758c;
+    const double jacobian_3_2 = r_1_13 * (t9de6ff + te2fb55 - 0.0267 * c1)
+            + (0.0267 * s1 + t212c3d + tb59882) * t4d5b2f;
+    const double p_2_z = 0.089159 + t2c7176;
+    const double t09d353 = p_2_z + tb98ddf;
+    const double t186c89 = t09d353 + td4ed2b;
+    const double t50b8b6 = t186c89 - p_2_z;
+    const double jacobian_1_3 = c1 * t50b8b6;
+    const double jacobian_2_3 = s1 * t50b8b6;
     const double t4a6e73 = 0.016149999999999998 * c1;
-    const double p_2_y = t0bd97c + t4a6e73;
-    const double t0e69ac = t88184f + tb8c18a;
+    const double p_2_y = tb5a5a1 + t4a6e73;
+    const double t885e4f = ta26168 + te2fb55;
     const double t47479d = -0.016149999999999998 * s1;
-    const double p_2_x = tf65ef4 + t47479d;
-    const double tf76e34 = tc43dd8 + tbe0bc3;
-    const double jacobian_3_3 = r_1_13 * (t0e69ac - p_2_y) + (tf76e34 - p_2_x) * t4d5b2f;
-    const double p_3_z = p_2_z + t0bd389;
-    const double tf1c3a3 = t23a8bc - p_3_z;
-    const double jacobian_1_4 = c1 * tf1c3a3;
-    const double jacobian_2_4 = s1 * tf1c3a3;
-    const double p_3_y = t4a6e73 + t20f2da;
-    const double p_3_x = t47479d + t28f6cf;
-    const double jacobian_3_4 = r_1_13 * (t0e69ac - p_3_y) + (tf76e34 - p_3_x) * t4d5b2f;
-    const double p_4_y = tc98822 + t20f2da;
-    const double tcbf3c7 = t0e69ac - p_4_y;
-    const double jacobian_1_5 = r_4_23 * tf1c3a3 + g_5_y * tcbf3c7;
-    const double p_4_x = t1afba9 + t28f6cf;
-    const double tdafcad = tf76e34 - p_4_x;
-    const double jacobian_2_5 = g_4_z * tdafcad + r_5_12 * tf1c3a3;
-    const double jacobian_3_5 = r_4_13 * tcbf3c7 + r_5_22 * tdafcad;
-    const double p_5_z = tdb253a + tb81a4f;
-    const double t801a71 = t23a8bc - p_5_z;
-    const double p_5_y = t1f2dbb + t88184f;
-    const double tf48b3c = t0e69ac - p_5_y;
-    const double jacobian_1_6 = r_5_23 * t801a71 + tf48b3c * tbc31e1;
-    const double p_5_x = ta3f7b5 + tc43dd8;
-    const double t7105b4 = tf76e34 - p_5_x;
-    const double jacobian_2_6 = t7105b4 * g_4_x * tfdaace - r_5_13 * t801a71;
-    const double jacobian_3_6 = r_5_13 * tf48b3c - r_5_23 * t7105b4;
+    const double p_2_x = t8e1894 + t47479d;
+    const double t387b43 = t8aea78 + tb59882;
+    const double jacobian_3_3 = r_1_13 * (t885e4f - p_2_y) + (t387b43 - p_2_x) * t4d5b2f;
+    const double p_3_z = p_2_z + tb98ddf;
+    const double te54f03 = t186c89 - p_3_z;
+    const double jacobian_1_4 = c1 * te54f03;
+    const double jacobian_2_4 = s1 * te54f03;
+    const double p_3_y = t4a6e73 + t9de6ff;
+    const double p_3_x = t47479d + t212c3d;
+    const double jacobian_3_4 = r_1_13 * (t885e4f - p_3_y) + (t387b43 - p_3_x) * t4d5b2f;
+    const double p_4_y = tc98822 + t9de6ff;
+    const double tae45a6 = t885e4f - p_4_y;
+    const double jacobian_1_5 = r_4_23 * te54f03 + g_5_y * tae45a6;
+    const double p_4_x = t1afba9 + t212c3d;
+    const double t654640 = t387b43 - p_4_x;
+    const double jacobian_2_5 = g_4_z * t654640 + r_5_12 * te54f03;
+    const double jacobian_3_5 = r_4_13 * tae45a6 + r_5_22 * t654640;
+    const double p_5_z = t6f381b + t09d353;
+    const double t93219e = t186c89 - p_5_z;
+    const double p_5_y = t3361d3 + ta26168;
+    const double t8d280a = t885e4f - p_5_y;
+    const double jacobian_1_6 = r_5_23 * t93219e + t8d280a * t25181c;
+    const double p_5_x = t3edad1 + t8aea78;
+    const double t8664c5 = t387b43 - p_5_x;
+    const double jacobian_2_6 = t8664c5 * g_4_x * tfdaace - r_5_13 * t93219e;
+    const double jacobian_3_6 = r_5_13 * t8d280a - r_5_23 * t8664c5;
     jacobian[0] = jacobian_1_1;
     jacobian[1] = p_6_x;
     jacobian[2] = 0.0;

@@ -73,31 +73,32 @@ extern const swingarm_known_entry ur5_known_gradient[36];
 swingarm_terms ur5_terms_joint_1(const double q[6]);
 
 /**
- * Joint 1's swing angle (value only) into *theta. Identically zero (Eq. 7):
+ * Joint 1's swing angle (value only) into theta[0]. Identically zero (Eq. 7):
  * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_value_joint_1(const double q[6], double *theta);
+swingarm_swing_state ur5_value_joint_1_into(const double q[6], double theta[1]);
 
 /**
- * Joint 1's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 1's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Identically zero (Eq. 7): SWINGARM_AXIS_ALIGNED for every finite configuration.
  * Returns the state; where it is not regular the derivatives are 0 (undefined there) and the
  * angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and returns
  * SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_gradient_joint_1(const double q[6], double *theta, double gradient[6]);
+swingarm_swing_state ur5_gradient_joint_1_into(const double q[6], double theta[1],
+        double gradient[6]);
 
 /**
- * Joint 1's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1). Identically zero (Eq. 7):
- * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
+ * Joint 1's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1) (both triangles). Identically zero (Eq.
+ * 7): SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_hessian_joint_1(const double q[6], double *theta, double gradient[6],
-        double hessian[36]);
+swingarm_swing_state ur5_hessian_joint_1_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36]);
 
 /**
  * Joint 2's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -106,28 +107,29 @@ swingarm_swing_state ur5_hessian_joint_1(const double q[6], double *theta, doubl
 swingarm_terms ur5_terms_joint_2(const double q[6]);
 
 /**
- * Joint 2's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 2's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_value_joint_2(const double q[6], double *theta);
+swingarm_swing_state ur5_value_joint_2_into(const double q[6], double theta[1]);
 
 /**
- * Joint 2's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 2's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_gradient_joint_2(const double q[6], double *theta, double gradient[6]);
+swingarm_swing_state ur5_gradient_joint_2_into(const double q[6], double theta[1],
+        double gradient[6]);
 
 /**
- * Joint 2's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 2's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_hessian_joint_2(const double q[6], double *theta, double gradient[6],
-        double hessian[36]);
+swingarm_swing_state ur5_hessian_joint_2_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36]);
 
 /**
  * Joint 3's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -136,28 +138,29 @@ swingarm_swing_state ur5_hessian_joint_2(const double q[6], double *theta, doubl
 swingarm_terms ur5_terms_joint_3(const double q[6]);
 
 /**
- * Joint 3's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 3's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_value_joint_3(const double q[6], double *theta);
+swingarm_swing_state ur5_value_joint_3_into(const double q[6], double theta[1]);
 
 /**
- * Joint 3's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 3's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_gradient_joint_3(const double q[6], double *theta, double gradient[6]);
+swingarm_swing_state ur5_gradient_joint_3_into(const double q[6], double theta[1],
+        double gradient[6]);
 
 /**
- * Joint 3's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 3's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_hessian_joint_3(const double q[6], double *theta, double gradient[6],
-        double hessian[36]);
+swingarm_swing_state ur5_hessian_joint_3_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36]);
 
 /**
  * Joint 4's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -166,28 +169,29 @@ swingarm_swing_state ur5_hessian_joint_3(const double q[6], double *theta, doubl
 swingarm_terms ur5_terms_joint_4(const double q[6]);
 
 /**
- * Joint 4's swing angle (value only) into *theta. Returns the state; where it is not regular
+ * Joint 4's swing angle (value only) into theta[0]. Returns the state; where it is not regular
  * the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a configuration that
  * is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_value_joint_4(const double q[6], double *theta);
+swingarm_swing_state ur5_value_joint_4_into(const double q[6], double theta[1]);
 
 /**
- * Joint 4's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 4's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Returns the state; where it is not regular the derivatives are 0 (undefined there)
  * and the angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and
  * returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_gradient_joint_4(const double q[6], double *theta, double gradient[6]);
+swingarm_swing_state ur5_gradient_joint_4_into(const double q[6], double theta[1],
+        double gradient[6]);
 
 /**
- * Joint 4's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1). Returns the state; where it is not
- * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
- * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
+ * Joint 4's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1) (both triangles). Returns the state;
+ * where it is not regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or
+ * pi; a configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_hessian_joint_4(const double q[6], double *theta, double gradient[6],
-        double hessian[36]);
+swingarm_swing_state ur5_hessian_joint_4_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36]);
 
 /**
  * Joint 5's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -196,31 +200,32 @@ swingarm_swing_state ur5_hessian_joint_4(const double q[6], double *theta, doubl
 swingarm_terms ur5_terms_joint_5(const double q[6]);
 
 /**
- * Joint 5's swing angle (value only) into *theta. Identically zero (Eq. 7):
+ * Joint 5's swing angle (value only) into theta[0]. Identically zero (Eq. 7):
  * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_value_joint_5(const double q[6], double *theta);
+swingarm_swing_state ur5_value_joint_5_into(const double q[6], double theta[1]);
 
 /**
- * Joint 5's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 5's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Identically zero (Eq. 7): SWINGARM_AXIS_ALIGNED for every finite configuration.
  * Returns the state; where it is not regular the derivatives are 0 (undefined there) and the
  * angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and returns
  * SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_gradient_joint_5(const double q[6], double *theta, double gradient[6]);
+swingarm_swing_state ur5_gradient_joint_5_into(const double q[6], double theta[1],
+        double gradient[6]);
 
 /**
- * Joint 5's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1). Identically zero (Eq. 7):
- * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
+ * Joint 5's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1) (both triangles). Identically zero (Eq.
+ * 7): SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_hessian_joint_5(const double q[6], double *theta, double gradient[6],
-        double hessian[36]);
+swingarm_swing_state ur5_hessian_joint_5_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36]);
 
 /**
  * Joint 6's terms of Eq. 6: u_i1, u_i2 and ||s*|| ||g|| (NaN for a configuration that is not
@@ -229,31 +234,32 @@ swingarm_swing_state ur5_hessian_joint_5(const double q[6], double *theta, doubl
 swingarm_terms ur5_terms_joint_6(const double q[6]);
 
 /**
- * Joint 6's swing angle (value only) into *theta. Identically zero (Eq. 7):
+ * Joint 6's swing angle (value only) into theta[0]. Identically zero (Eq. 7):
  * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_value_joint_6(const double q[6], double *theta);
+swingarm_swing_state ur5_value_joint_6_into(const double q[6], double theta[1]);
 
 /**
- * Joint 6's swing angle (with its gradient) into *theta, and gradient[j], its partial by
+ * Joint 6's swing angle (with its gradient) into theta[0], and gradient[j], its partial by
  * q_(j+1). Identically zero (Eq. 7): SWINGARM_AXIS_ALIGNED for every finite configuration.
  * Returns the state; where it is not regular the derivatives are 0 (undefined there) and the
  * angle 0 (Eq. 7) or pi; a configuration that is not finite writes 0 everywhere and returns
  * SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_gradient_joint_6(const double q[6], double *theta, double gradient[6]);
+swingarm_swing_state ur5_gradient_joint_6_into(const double q[6], double theta[1],
+        double gradient[6]);
 
 /**
- * Joint 6's swing angle (with its gradient and Hessian) into *theta, gradient[j], its partial
- * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1). Identically zero (Eq. 7):
- * SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
+ * Joint 6's swing angle (with its gradient and Hessian) into theta[0], gradient[j], its partial
+ * by q_(j+1), and hessian[6j+k], by q_(j+1) and q_(k+1) (both triangles). Identically zero (Eq.
+ * 7): SWINGARM_AXIS_ALIGNED for every finite configuration. Returns the state; where it is not
  * regular the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or pi; a
  * configuration that is not finite writes 0 everywhere and returns SWINGARM_INVALID.
  */
-swingarm_swing_state ur5_hessian_joint_6(const double q[6], double *theta, double gradient[6],
-        double hessian[36]);
+swingarm_swing_state ur5_hessian_joint_6_into(const double q[6], double theta[1],
+        double gradient[6], double hessian[36]);
 
 /**
  * Every joint's swing angle (value only) written into flat arrays, sharing all work: theta[i]

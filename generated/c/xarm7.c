@@ -53,105 +53,36 @@ static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scal
     return terms;
 }
 
-/* Atan2(u1, u2) classified given (||s*|| ||g||)^2, its angle written to *angle (0 by
-   Eq. 7, pi when inverted). The terms are those of a finite configuration. */
-static inline swingarm_swing_state swingarm_classify(double u1, double u2,
-                                                     double scale_squared, double *angle)
+/* Which case Atan2(u1, u2) is, given (||s*|| ||g||)^2, without the arctangent: Eq. 7
+   when u is negligible against the scale, inverted when the angle is within the
+   tolerance of pi. The terms are those of a finite configuration. */
+static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
+                                                     double scale_squared)
 {
     const double tolerance = SWINGARM_AXIS_TOLERANCE * SWINGARM_AXIS_TOLERANCE;
     if (u1 * u1 + u2 * u2 <= tolerance * scale_squared) {
-        *angle = 0.0;
         return SWINGARM_AXIS_ALIGNED;
     }
-    const double a = atan2(u1, u2);
-    if (SWINGARM_PI - fabs(a) <= SWINGARM_INVERTED_TOLERANCE) {
-        *angle = SWINGARM_PI;
+    if (u2 < 0.0 && fabs(u1) <= SWINGARM_INVERTED_TOLERANCE * -u2) {
         return SWINGARM_INVERTED;
     }
-    *angle = a;
     return SWINGARM_REGULAR;
 }
 
-/* The swing angle from its terms: Invalid (and 0) for terms that are not finite. */
-static inline swingarm_swing_state swingarm_from_terms(swingarm_terms t, double *theta)
+/* The swing angle of a state: the arctangent where regular, 0 by Eq. 7 (and where
+   invalid), pi when inverted. */
+static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
 {
-    if (!(isfinite(t.u1) && isfinite(t.u2) && isfinite(t.scale))) {
-        *theta = 0.0;
-        return SWINGARM_INVALID;
+    switch (state) {
+    case SWINGARM_REGULAR:
+        return arctangent;
+    case SWINGARM_INVERTED:
+        return SWINGARM_PI;
+    case SWINGARM_AXIS_ALIGNED:
+    case SWINGARM_INVALID:
+    default:
+        return 0.0;
     }
-    return swingarm_classify(t.u1, t.u2, t.scale * t.scale, theta);
-}
-
-/* Eq. 8: (du1_j u2 - du2_j u1) / (u1^2 + u2^2), or the known value. */
-static inline void swingarm_quotient_gradient(int n, swingarm_terms t, const double *du1,
-                                              const double *du2,
-                                              const swingarm_known_entry *known,
-                                              double *gradient)
-{
-    const double inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    const double p = t.u2 * inverse;
-    const double m = t.u1 * inverse;
-    int j;
-    for (j = 0; j < n; ++j) {
-        gradient[j] = known[j].known ? known[j].value : p * du1[j] - m * du2[j];
-    }
-}
-
-/* The swing angle and its gradient from the terms and their first partials. */
-static inline swingarm_swing_state swingarm_from_partials(int n, swingarm_terms t,
-                                                          const double *du1,
-                                                          const double *du2,
-                                                          const swingarm_known_entry *known,
-                                                          double *theta, double *gradient)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    return state;
-}
-
-/* The swing angle, its gradient and its Hessian (row-major, n by n) from the terms and
-   their first and second partials (row-major; only j <= k is read). Known entries of
-   the gradient are taken as given, their rows and columns of the Hessian are 0. */
-static inline swingarm_swing_state swingarm_from_second_partials(
-    int n, swingarm_terms t, const double *du1, const double *du2, const double *d2u1,
-    const double *d2u2, const swingarm_known_entry *known, double *theta, double *gradient,
-    double *hessian)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    double inverse;
-    double p;
-    double m;
-    int j;
-    int k;
-    swingarm_clear(hessian, n * n);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    p = t.u2 * inverse;
-    m = t.u1 * inverse;
-    for (j = 0; j < n; ++j) {
-        for (k = j; k < n; ++k) {
-            /* Half of d ln r^2 / dq, for j and k. */
-            const double ej = m * du1[j] + p * du2[j];
-            const double ek = m * du1[k] + p * du2[k];
-            double entry;
-            if (known[j].known || known[k].known) {
-                continue;
-            }
-            entry = p * d2u1[n * j + k] - m * d2u2[n * j + k]
-                    - (gradient[j] * ek + gradient[k] * ej);
-            hessian[n * j + k] = entry;
-            hessian[n * k + j] = entry;
-        }
-    }
-    return state;
 }
 #endif
 
@@ -160,7 +91,7 @@ const int xarm7_unit_self_slope[7] = {0, 1, 1, 1, 1, 1, 1};
 const swingarm_known_entry xarm7_known_gradient[49] = {
     {0, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0},
     {1, 0.0}, {1, -1.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0},
-    {1, 0.0}, {0, 0.0}, {1, -1.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0},
+    {1, 0.0}, {1, 0.0}, {1, -1.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0},
     {1, 0.0}, {0, 0.0}, {0, 0.0}, {1, -1.0}, {0, 0.0}, {0, 0.0}, {0, 0.0},
     {1, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {1, -1.0}, {0, 0.0}, {0, 0.0},
     {1, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {0, 0.0}, {1, -1.0}, {0, 0.0},
@@ -186,80 +117,71 @@ swingarm_terms xarm7_terms_joint_1(const double q[7])
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-    const double t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-    const double te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 3.673205103346574e-6 * t68d4ef;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double t7bc581 = t26ace8 * c3 + 0.00020559000000000002 - t381678 * s3;
-    const double t83cabd = t26ace8 * s3 + t381678 * c3 + 0.016217342175020643;
-    const double t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 3.673205103346574e-6 * te48228;
-    const double t88e0ab = -3.673205103346574e-6 * t83cabd - 0.9999999999932537 * t0af84d;
-    const double t476d0a = t7bc581 * c2 - t88e0ab * s2 - 0.00023820000000000002;
-    const double t61d365 = t7bc581 * s2 + t88e0ab * c2 + 0.014684902912330502;
-    const double t610fdd = 0.9999999999932537 * t83cabd + 0.03459860394089373
-            - 3.673205103346574e-6 * t0af84d;
-    const double t010d04 = 0.9999999999932537 * t610fdd - 3.673205103346574e-6 * t61d365;
-    const double s_star_0_x = t476d0a * c1 - t010d04 * s1;
-    const double s_star_0_y = t476d0a * s1 + t010d04 * c1;
-    const double s_star_0_z = -0.9999999999932537 * t61d365 - 3.673205103346574e-6 * t610fdd;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+    const double t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+    const double tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
+    const double te3a21e = t7b09b5 * s4 + 1.0192914979999999 - t8f1e53 * c4;
+    const double t3a3393 = tc4860d * c2 + te3a21e * s2 - 0.00023820000000000002;
+    const double t247092 = tbaaa43 * s3 + 0.050812125 - t7c7ac4 * c3;
+    const double s_star_0_x = t3a3393 * c1 - t247092 * s1;
+    const double s_star_0_y = t3a3393 * s1 + t247092 * c1;
+    const double t4baf20 = tc4860d * s2 + 0.014685030000000002 - te3a21e * c2;
     const double s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
-            + s_star_0_z * s_star_0_z;
+            + t4baf20 * t4baf20;
     return swingarm_terms_of(0.0 * 19.62, 0.0 * 19.62, sqrt(s_star_0_norm2) * 19.62);
 }
 
-/* value_joint_1. */
-swingarm_swing_state xarm7_value_joint_1(const double q[7], double *theta)
+/* value_joint_1_into. */
+swingarm_swing_state xarm7_value_joint_1_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    return states[0];
 }
 
-/* gradient_joint_1. */
-swingarm_swing_state xarm7_gradient_joint_1(const double q[7], double *theta,
+/* gradient_joint_1_into. */
+swingarm_swing_state xarm7_gradient_joint_1_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 7);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 7);
+    return states[0];
 }
 
-/* hessian_joint_1. */
-swingarm_swing_state xarm7_hessian_joint_1(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_1_into. */
+swingarm_swing_state xarm7_hessian_joint_1_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
-    *theta = 0.0;
-    swingarm_clear(gradient, 7);
-    swingarm_clear(hessian, 49);
-    return SWINGARM_AXIS_ALIGNED;
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
+    theta[0] = 0.0;
+    swingarm_clear(&gradient[0], 7);
+    swingarm_clear(&hessian[0], 49);
+    return states[0];
 }
 
 /* terms_joint_2. */
@@ -279,45 +201,32 @@ swingarm_terms xarm7_terms_joint_2(const double q[7])
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-    const double t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-    const double te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 3.673205103346574e-6 * t68d4ef;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double t7bc581 = t26ace8 * c3 + 0.00020559000000000002 - t381678 * s3;
-    const double t83cabd = t26ace8 * s3 + t381678 * c3 + 0.016217342175020643;
-    const double t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 3.673205103346574e-6 * te48228;
-    const double t88e0ab = -3.673205103346574e-6 * t83cabd - 0.9999999999932537 * t0af84d;
-    const double s_star_1_x = t7bc581 * c2 - t88e0ab * s2;
-    const double u1_j2 = 0.9999999999932537 * s_star_1_x;
-    const double s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-    const double u2_j2 = 0.9999999999932537 * s_star_1_y;
-    const double s_star_1_z = 0.9999999999932537 * t83cabd - 3.673205103346574e-6 * t0af84d;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+    const double t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+    const double tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
+    const double te3a21e = t7b09b5 * s4 + 1.0192914979999999 - t8f1e53 * c4;
+    const double u1_j2 = tc4860d * c2 + te3a21e * s2;
+    const double u2_j2 = tc4860d * s2 - te3a21e * c2;
+    const double s_star_1_z = tbaaa43 * s3 + 0.016213575 - t7c7ac4 * c3;
+    const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
     return swingarm_terms_of(u1_j2 * 19.62, u2_j2 * 19.62, sqrt(s_star_1_norm2) * 19.62);
 }
 
-/* value_joint_2. */
-swingarm_swing_state xarm7_value_joint_2(const double q[7], double *theta)
+/* value_joint_2_into. */
+swingarm_swing_state xarm7_value_joint_2_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -332,47 +241,38 @@ swingarm_swing_state xarm7_value_joint_2(const double q[7], double *theta)
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-    const double t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-    const double te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 3.673205103346574e-6 * t68d4ef;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double t7bc581 = t26ace8 * c3 + 0.00020559000000000002 - t381678 * s3;
-    const double t83cabd = t26ace8 * s3 + t381678 * c3 + 0.016217342175020643;
-    const double t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 3.673205103346574e-6 * te48228;
-    const double t88e0ab = -3.673205103346574e-6 * t83cabd - 0.9999999999932537 * t0af84d;
-    const double s_star_1_x = t7bc581 * c2 - t88e0ab * s2;
-    const double u1_j2 = 0.9999999999932537 * s_star_1_x;
-    const double s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-    const double u2_j2 = 0.9999999999932537 * s_star_1_y;
-    const double s_star_1_z = 0.9999999999932537 * t83cabd - 3.673205103346574e-6 * t0af84d;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), theta);
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+    const double t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+    const double tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
+    const double te3a21e = t7b09b5 * s4 + 1.0192914979999999 - t8f1e53 * c4;
+    const double u1_j2 = tc4860d * c2 + te3a21e * s2;
+    const double u2_j2 = tc4860d * s2 - te3a21e * c2;
+    const double s_star_1_z = tbaaa43 * s3 + 0.016213575 - t7c7ac4 * c3;
+    const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+    {
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* gradient_joint_2. */
-swingarm_swing_state xarm7_gradient_joint_2(const double q[7], double *theta,
+/* gradient_joint_2_into. */
+swingarm_swing_state xarm7_gradient_joint_2_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -387,139 +287,100 @@ swingarm_swing_state xarm7_gradient_joint_2(const double q[7], double *theta,
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double t854e7d = s_star_5_x - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t412bdc = -t983ed4;
-    const double s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
+    const double t7b09b5 = s_star_4_x + 0.16994019649999997;
     const double t00481b = t993d1c * s6;
-    const double tc82ca1 = t00481b + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double t6d873b = s_star_4_x + 0.16994019649999997;
-    const double t96d9bb = t02de1f * c5;
-    const double t409128 = t738028 * s5 + t96d9bb + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-    const double t26ace8 = s_star_3_x + 0.15740514;
-    const double tafbc6b = t2d0837 * c4;
-    const double t5cd4fa = t6d873b * s4 + tafbc6b - 0.006290997890603754;
-    const double te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 3.673205103346574e-6 * t68d4ef;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-    const double t7bc581 = s_star_2_x + 0.00020559000000000002;
-    const double tc36bf3 = t381678 * c3;
-    const double t83cabd = t26ace8 * s3 + tc36bf3 + 0.016217342175020643;
-    const double t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 3.673205103346574e-6 * te48228;
-    const double t88e0ab = -3.673205103346574e-6 * t83cabd - 0.9999999999932537 * t0af84d;
-    const double t752b98 = -s2;
-    const double s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-    const double u1_j2 = 0.9999999999932537 * s_star_1_x;
-    const double s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-    const double u2_j2 = 0.9999999999932537 * s_star_1_y;
-    const double s_star_1_z = 0.9999999999932537 * t83cabd - 3.673205103346574e-6 * t0af84d;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-    const double t118324 = t26ace8 * tf4b02b - tc36bf3;
-    const double ds_star_1_x_q3 = c2 * t118324 + 3.673205103346574e-6 * s_star_2_x * s2;
-    const double du1_j2_q3 = 0.9999999999932537 * ds_star_1_x_q3;
-    const double ds_star_1_y_q3 = s2 * t118324 - 3.673205103346574e-6 * s_star_2_x * c2;
-    const double du2_j2_q3 = 0.9999999999932537 * ds_star_1_y_q3;
-    const double tf00c71 = t6d873b * tbb04d9 - tafbc6b;
-    const double ds_star_2_x_q4 = c3 * tf00c71 + 3.673205103346574e-6 * s_star_3_x * s3;
-    const double ds_star_2_y_q4 = s3 * tf00c71 - 3.673205103346574e-6 * s_star_3_x * c3;
-    const double t2d6f82 = -3.673205103346574e-6 * ds_star_2_y_q4
-            - 0.9999999999865075 * s_star_3_x;
-    const double ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-    const double du1_j2_q4 = 0.9999999999932537 * ds_star_1_x_q4;
-    const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-    const double du2_j2_q4 = 0.9999999999932537 * ds_star_1_y_q4;
-    const double tebffb4 = t738028 * tfdaace - t96d9bb;
-    const double ds_star_3_x_q5 = c4 * tebffb4 + 3.673205103346574e-6 * s_star_4_x * s4;
-    const double ds_star_3_y_q5 = s4 * tebffb4 - 3.673205103346574e-6 * s_star_4_x * c4;
-    const double tdade24 = -3.673205103346574e-6 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-    const double ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-    const double ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-    const double t7d4065 = -3.673205103346574e-6 * ds_star_2_y_q5
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q5
-            - 3.6732051033217936e-6 * s_star_4_x);
-    const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-    const double du1_j2_q5 = 0.9999999999932537 * ds_star_1_x_q5;
-    const double ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-    const double du2_j2_q5 = 0.9999999999932537 * ds_star_1_y_q5;
-    const double t370950 = c6 * t412bdc - t00481b;
-    const double ds_star_4_x_q6 = c5 * t370950 + 3.673205103346574e-6 * s_star_5_x * s5;
-    const double ds_star_4_y_q6 = s5 * t370950 - 3.673205103346574e-6 * s_star_5_x * c5;
-    const double t3466e6 = -3.673205103346574e-6 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-    const double ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-    const double ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-    const double t367555 = 0.9999999999932537 * ds_star_4_y_q6
-            - 3.6732051033217936e-6 * s_star_5_x;
-    const double t192c8b = -3.673205103346574e-6 * ds_star_3_y_q6
-            - 0.9999999999932537 * t367555;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-    const double ta7571f = -3.673205103346574e-6 * ds_star_2_y_q6
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q6
-            - 3.673205103346574e-6 * t367555);
-    const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-    const double du1_j2_q6 = 0.9999999999932537 * ds_star_1_x_q6;
-    const double ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-    const double du2_j2_q6 = 0.9999999999932537 * ds_star_1_y_q6;
-    const double ta5379b = 0.00057545 * c7;
-    const double ds_star_5_x_q7 = c6 * ta5379b + 2.113745876720786e-9 * s7 * s6;
-    const double ds_star_5_y_q7 = s6 * ta5379b - 2.113745876720786e-9 * s7 * c6;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double t1a6990 = 0.9999999999932537 * ds_star_5_y_q7 + 2.1137458767065265e-9 * s7;
-    const double t79f148 = -3.673205103346574e-6 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-    const double t67b25a = 0.9999999999932537 * ds_star_4_y_q7 - 3.673205103346574e-6 * t1a6990;
-    const double tf3475b = -3.673205103346574e-6 * ds_star_3_y_q7
-            - 0.9999999999932537 * t67b25a;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-    const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-    const double ta642dc = -3.673205103346574e-6 * ds_star_2_y_q7
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q7
-            - 3.673205103346574e-6 * t67b25a);
-    const double ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-    const double du1_j2_q7 = 0.9999999999932537 * ds_star_1_x_q7;
-    const double ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-    const double du2_j2_q7 = 0.9999999999932537 * ds_star_1_y_q7;
+    const double t8f1e53 = t00481b + 0.02902845 * c6 + 0.5649005625;
+    const double s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+    const double tbaaa43 = s_star_3_x + 0.15740514;
+    const double tebaa11 = t854e7d * s5;
+    const double td75e2c = t782617 * c5;
+    const double t7c7ac4 = tebaa11 + 0.030537064500000002 - td75e2c;
+    const double tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
+    const double t57c8f3 = t7b09b5 * s4;
+    const double t2a3c33 = -c4;
+    const double te3a21e = t57c8f3 + t8f1e53 * t2a3c33 + 1.0192914979999999;
+    const double u1_j2 = tc4860d * c2 + te3a21e * s2;
+    const double td7d561 = -c2;
+    const double u2_j2 = tc4860d * s2 + te3a21e * td7d561;
+    const double tabf096 = tbaaa43 * s3;
+    const double ta0f3a0 = t7c7ac4 * c3;
+    const double s_star_1_z = tabf096 + 0.016213575 - ta0f3a0;
+    const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
     {
-        const double first_u1[7] = {0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6,
-                du1_j2_q7};
-        const double first_u2[7] = {0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6,
-                du2_j2_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)),
-                first_u1, first_u2, &xarm7_known_gradient[7], theta, gradient);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+            const double s_star_1_xn = u1_j2 * s_star_1_inverse;
+            const double s_star_1_yn = u2_j2 * s_star_1_inverse;
+            const double t779793 = ta0f3a0 - tabf096;
+            const double du1_j2_q3 = c2 * t779793;
+            const double du2_j2_q3 = s2 * t779793;
+            const double dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+            gradient[2] = dtheta_j2_q3;
+            const double t9b8ad8 = c3 * (t8f1e53 * c4 - t57c8f3);
+            const double du1_j2_q4 = c2 * t9b8ad8 + s_star_3_x * s2;
+            const double du2_j3_q4 = s2 * t9b8ad8;
+            const double du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+            const double dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+            gradient[3] = dtheta_j2_q4;
+            const double t35bfe0 = td75e2c - tebaa11;
+            const double ds_star_2_x_q5 = c4 * c3 * t35bfe0 + s_star_4_x * s3;
+            const double t9d0eb8 = s4 * t35bfe0;
+            const double du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * t9d0eb8;
+            const double du2_j3_q5 = s2 * ds_star_2_x_q5;
+            const double du2_j2_q5 = du2_j3_q5 + td7d561 * t9d0eb8;
+            const double dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+            gradient[4] = dtheta_j2_q5;
+            const double t44497b = -t00481b - 0.02902845 * c6;
+            const double t6f2255 = c5 * t44497b;
+            const double ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * s3 * t44497b;
+            const double ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
+            const double du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+            const double du2_j3_q6 = s2 * ds_star_2_x_q6;
+            const double du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+            const double dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+            gradient[5] = dtheta_j2_q6;
+            const double ta5379b = 0.00057545 * c7;
+            const double tb5f853 = c6 * ta5379b;
+            const double ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
+            const double ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+            const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+            const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
+            const double du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+            const double du2_j3_q7 = s2 * ds_star_2_x_q7;
+            const double du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+            const double dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+            gradient[6] = dtheta_j2_q7;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
-/* hessian_joint_2. */
-swingarm_swing_state xarm7_hessian_joint_2(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_2_into. */
+swingarm_swing_state xarm7_hessian_joint_2_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -534,325 +395,243 @@ swingarm_swing_state xarm7_hessian_joint_2(const double q[7], double *theta, dou
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double t854e7d = s_star_5_x - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t412bdc = -t983ed4;
-    const double s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double t6d873b = s_star_4_x + 0.16994019649999997;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-    const double t26ace8 = s_star_3_x + 0.15740514;
-    const double t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-    const double te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 3.673205103346574e-6 * t68d4ef;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-    const double t7bc581 = s_star_2_x + 0.00020559000000000002;
-    const double t83cabd = t26ace8 * s3 + t381678 * c3 + 0.016217342175020643;
-    const double t0af84d = 0.9999999999932537 * t5cd4fa + 1.0255825104372949
-            - 3.673205103346574e-6 * te48228;
-    const double t88e0ab = -3.673205103346574e-6 * t83cabd - 0.9999999999932537 * t0af84d;
-    const double t752b98 = -s2;
-    const double s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-    const double u1_j2 = 0.9999999999932537 * s_star_1_x;
-    const double s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-    const double u2_j2 = 0.9999999999932537 * s_star_1_y;
-    const double s_star_1_z = 0.9999999999932537 * t83cabd - 3.673205103346574e-6 * t0af84d;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-    const double t923469 = -c3;
-    const double t118324 = t26ace8 * tf4b02b + t381678 * t923469;
-    const double t84eb0f = 3.673205103346574e-6 * s2;
-    const double ds_star_1_x_q3 = c2 * t118324 + s_star_2_x * t84eb0f;
-    const double du1_j2_q3 = 0.9999999999932537 * ds_star_1_x_q3;
-    const double tb25378 = -3.673205103346574e-6 * c2;
-    const double ds_star_1_y_q3 = s2 * t118324 + s_star_2_x * tb25378;
-    const double du2_j2_q3 = 0.9999999999932537 * ds_star_1_y_q3;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
+    const double t7b09b5 = s_star_4_x + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+    const double tbaaa43 = s_star_3_x + 0.15740514;
+    const double t3dfed3 = -t782617;
+    const double t7c7ac4 = t854e7d * s5 + c5 * t3dfed3 + 0.030537064500000002;
+    const double tc4860d = tbaaa43 * c3 + t7c7ac4 * s3 + 0.00020559000000000002;
     const double t2a3c33 = -c4;
-    const double tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-    const double tec24ac = 3.673205103346574e-6 * s3;
-    const double ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
-    const double t3196bb = -3.673205103346574e-6 * c3;
-    const double ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
-    const double t2d6f82 = -3.673205103346574e-6 * ds_star_2_y_q4
-            - 0.9999999999865075 * s_star_3_x;
-    const double ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-    const double du1_j2_q4 = 0.9999999999932537 * ds_star_1_x_q4;
-    const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-    const double du2_j2_q4 = 0.9999999999932537 * ds_star_1_y_q4;
-    const double t1023df = -c5;
-    const double tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-    const double t5eea71 = 3.673205103346574e-6 * s4;
-    const double ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-    const double t8e99ed = -3.673205103346574e-6 * c4;
-    const double ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-    const double tdade24 = -3.673205103346574e-6 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-    const double ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-    const double ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-    const double t7d4065 = -3.673205103346574e-6 * ds_star_2_y_q5
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q5
-            - 3.6732051033217936e-6 * s_star_4_x);
-    const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-    const double du1_j2_q5 = 0.9999999999932537 * ds_star_1_x_q5;
-    const double ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-    const double du2_j2_q5 = 0.9999999999932537 * ds_star_1_y_q5;
-    const double t21c74c = -t993d1c;
-    const double t370950 = s6 * t21c74c + c6 * t412bdc;
-    const double tb742ab = 3.673205103346574e-6 * s5;
-    const double ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-    const double tf1eeee = -3.673205103346574e-6 * c5;
-    const double ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-    const double t3466e6 = -3.673205103346574e-6 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-    const double ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-    const double ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-    const double t367555 = 0.9999999999932537 * ds_star_4_y_q6
-            - 3.6732051033217936e-6 * s_star_5_x;
-    const double t192c8b = -3.673205103346574e-6 * ds_star_3_y_q6
-            - 0.9999999999932537 * t367555;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-    const double ta7571f = -3.673205103346574e-6 * ds_star_2_y_q6
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q6
-            - 3.673205103346574e-6 * t367555);
-    const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-    const double du1_j2_q6 = 0.9999999999932537 * ds_star_1_x_q6;
-    const double ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-    const double du2_j2_q6 = 0.9999999999932537 * ds_star_1_y_q6;
-    const double t800523 = c7 * c6;
-    const double t8c5ac8 = s7 * s6;
-    const double ds_star_5_x_q7 = 0.00057545 * t800523 + 2.113745876720786e-9 * t8c5ac8;
-    const double t32a4a4 = c7 * s6;
-    const double t9c470f = s7 * c6;
-    const double ds_star_5_y_q7 = 0.00057545 * t32a4a4 - 2.113745876720786e-9 * t9c470f;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double t1a6990 = 0.9999999999932537 * ds_star_5_y_q7 + 2.1137458767065265e-9 * s7;
-    const double t79f148 = -3.673205103346574e-6 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-    const double t67b25a = 0.9999999999932537 * ds_star_4_y_q7 - 3.673205103346574e-6 * t1a6990;
-    const double tf3475b = -3.673205103346574e-6 * ds_star_3_y_q7
-            - 0.9999999999932537 * t67b25a;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-    const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-    const double ta642dc = -3.673205103346574e-6 * ds_star_2_y_q7
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q7
-            - 3.673205103346574e-6 * t67b25a);
-    const double ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-    const double du1_j2_q7 = 0.9999999999932537 * ds_star_1_x_q7;
-    const double ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-    const double du2_j2_q7 = 0.9999999999932537 * ds_star_1_y_q7;
-    const double tdbde99 = t381678 * s3 + t26ace8 * t923469;
-    const double d2s_star_1_x_q3_q3 = c2 * tdbde99 + t118324 * t84eb0f;
-    const double d2u1_j2_q3_q3 = 0.9999999999932537 * d2s_star_1_x_q3_q3;
-    const double d2s_star_1_y_q3_q3 = s2 * tdbde99 + t118324 * tb25378;
-    const double d2u2_j2_q3_q3 = 0.9999999999932537 * d2s_star_1_y_q3_q3;
-    const double t81bbff = tf00c71 * tf4b02b + 3.673205103346574e-6 * s_star_3_x * c3;
-    const double d2s_star_1_x_q3_q4 = c2 * t81bbff + ds_star_2_x_q4 * t84eb0f;
-    const double d2u1_j2_q3_q4 = 0.9999999999932537 * d2s_star_1_x_q3_q4;
-    const double d2s_star_1_y_q3_q4 = s2 * t81bbff + ds_star_2_x_q4 * tb25378;
-    const double d2u2_j2_q3_q4 = 0.9999999999932537 * d2s_star_1_y_q3_q4;
-    const double t9096f5 = ds_star_3_x_q5 * tf4b02b + tdade24 * t923469;
-    const double d2s_star_1_x_q3_q5 = c2 * t9096f5 + ds_star_2_x_q5 * t84eb0f;
-    const double d2u1_j2_q3_q5 = 0.9999999999932537 * d2s_star_1_x_q3_q5;
-    const double d2s_star_1_y_q3_q5 = s2 * t9096f5 + ds_star_2_x_q5 * tb25378;
-    const double d2u2_j2_q3_q5 = 0.9999999999932537 * d2s_star_1_y_q3_q5;
-    const double t83024f = ds_star_3_x_q6 * tf4b02b + t192c8b * t923469;
-    const double d2s_star_1_x_q3_q6 = c2 * t83024f + ds_star_2_x_q6 * t84eb0f;
-    const double d2u1_j2_q3_q6 = 0.9999999999932537 * d2s_star_1_x_q3_q6;
-    const double d2s_star_1_y_q3_q6 = s2 * t83024f + ds_star_2_x_q6 * tb25378;
-    const double d2u2_j2_q3_q6 = 0.9999999999932537 * d2s_star_1_y_q3_q6;
-    const double t9dffd0 = ds_star_3_x_q7 * tf4b02b + tf3475b * t923469;
-    const double d2s_star_1_x_q3_q7 = c2 * t9dffd0 + ds_star_2_x_q7 * t84eb0f;
-    const double d2u1_j2_q3_q7 = 0.9999999999932537 * d2s_star_1_x_q3_q7;
-    const double d2s_star_1_y_q3_q7 = s2 * t9dffd0 + ds_star_2_x_q7 * tb25378;
-    const double d2u2_j2_q3_q7 = 0.9999999999932537 * d2s_star_1_y_q3_q7;
-    const double t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
-    const double d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
-    const double d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
-    const double td99cf0 = -3.673205103346574e-6 * d2s_star_2_y_q4_q4
-            - 0.9999999999865075 * tf00c71;
-    const double d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4 + td99cf0 * t752b98;
-    const double d2u1_j2_q4_q4 = 0.9999999999932537 * d2s_star_1_x_q4_q4;
-    const double d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * td99cf0;
-    const double d2u2_j2_q4_q4 = 0.9999999999932537 * d2s_star_1_y_q4_q4;
-    const double tc81821 = tebffb4 * tbb04d9 + 3.673205103346574e-6 * s_star_4_x * c4;
-    const double d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
-    const double d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
-    const double ta5ebae = -3.673205103346574e-6 * d2s_star_2_y_q4_q5
-            - 0.9999999999865075 * ds_star_3_x_q5;
-    const double d2s_star_1_x_q4_q5 = c2 * d2s_star_2_x_q4_q5 + ta5ebae * t752b98;
-    const double d2u1_j2_q4_q5 = 0.9999999999932537 * d2s_star_1_x_q4_q5;
-    const double d2s_star_1_y_q4_q5 = s2 * d2s_star_2_x_q4_q5 + c2 * ta5ebae;
-    const double d2u2_j2_q4_q5 = 0.9999999999932537 * d2s_star_1_y_q4_q5;
-    const double t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
-    const double d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
-    const double d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
-    const double t0d48ea = -3.673205103346574e-6 * d2s_star_2_y_q4_q6
-            - 0.9999999999865075 * ds_star_3_x_q6;
-    const double d2s_star_1_x_q4_q6 = c2 * d2s_star_2_x_q4_q6 + t0d48ea * t752b98;
-    const double d2u1_j2_q4_q6 = 0.9999999999932537 * d2s_star_1_x_q4_q6;
-    const double d2s_star_1_y_q4_q6 = s2 * d2s_star_2_x_q4_q6 + c2 * t0d48ea;
-    const double d2u2_j2_q4_q6 = 0.9999999999932537 * d2s_star_1_y_q4_q6;
-    const double t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
-    const double d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
-    const double d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
-    const double tfe59eb = -3.673205103346574e-6 * d2s_star_2_y_q4_q7
-            - 0.9999999999865075 * ds_star_3_x_q7;
-    const double d2s_star_1_x_q4_q7 = c2 * d2s_star_2_x_q4_q7 + tfe59eb * t752b98;
-    const double d2u1_j2_q4_q7 = 0.9999999999932537 * d2s_star_1_x_q4_q7;
-    const double d2s_star_1_y_q4_q7 = s2 * d2s_star_2_x_q4_q7 + c2 * tfe59eb;
-    const double d2u2_j2_q4_q7 = 0.9999999999932537 * d2s_star_1_y_q4_q7;
-    const double t928b68 = t02de1f * s5 + t738028 * t1023df;
-    const double d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-    const double d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-    const double tb3de89 = -3.673205103346574e-6 * d2s_star_3_y_q5_q5
-            - 0.9999999999865075 * tebffb4;
-    const double d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
-    const double d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
-    const double t75c140 = -3.673205103346574e-6 * d2s_star_2_y_q5_q5
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q5_q5
-            - 3.6732051033217936e-6 * tebffb4);
-    const double d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t75c140 * t752b98;
-    const double d2u1_j2_q5_q5 = 0.9999999999932537 * d2s_star_1_x_q5_q5;
-    const double d2s_star_1_y_q5_q5 = s2 * d2s_star_2_x_q5_q5 + c2 * t75c140;
-    const double d2u2_j2_q5_q5 = 0.9999999999932537 * d2s_star_1_y_q5_q5;
-    const double ta5b451 = t370950 * tfdaace + 3.673205103346574e-6 * s_star_5_x * c5;
-    const double d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-    const double d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-    const double td1e323 = -3.673205103346574e-6 * d2s_star_3_y_q5_q6
-            - 0.9999999999865075 * ds_star_4_x_q6;
-    const double d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
-    const double d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
-    const double tc96596 = -3.673205103346574e-6 * d2s_star_2_y_q5_q6
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q5_q6
-            - 3.6732051033217936e-6 * ds_star_4_x_q6);
-    const double d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + tc96596 * t752b98;
-    const double d2u1_j2_q5_q6 = 0.9999999999932537 * d2s_star_1_x_q5_q6;
-    const double d2s_star_1_y_q5_q6 = s2 * d2s_star_2_x_q5_q6 + c2 * tc96596;
-    const double d2u2_j2_q5_q6 = 0.9999999999932537 * d2s_star_1_y_q5_q6;
-    const double tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-    const double d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-    const double d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-    const double tb430af = -3.673205103346574e-6 * d2s_star_3_y_q5_q7
-            - 0.9999999999865075 * ds_star_4_x_q7;
-    const double d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
-    const double d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
-    const double t882233 = -3.673205103346574e-6 * d2s_star_2_y_q5_q7
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q5_q7
-            - 3.6732051033217936e-6 * ds_star_4_x_q7);
-    const double d2s_star_1_x_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t882233 * t752b98;
-    const double d2u1_j2_q5_q7 = 0.9999999999932537 * d2s_star_1_x_q5_q7;
-    const double d2s_star_1_y_q5_q7 = s2 * d2s_star_2_x_q5_q7 + c2 * t882233;
-    const double d2u2_j2_q5_q7 = 0.9999999999932537 * d2s_star_1_y_q5_q7;
-    const double t07a145 = t983ed4 * s6 + c6 * t21c74c;
-    const double d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-    const double d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-    const double tfb8341 = -3.673205103346574e-6 * d2s_star_4_y_q6_q6
-            - 0.9999999999865075 * t370950;
-    const double d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-    const double d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-    const double tbbe50d = 0.9999999999932537 * d2s_star_4_y_q6_q6
-            - 3.6732051033217936e-6 * t370950;
-    const double tbd41f8 = -3.673205103346574e-6 * d2s_star_3_y_q6_q6
-            - 0.9999999999932537 * tbbe50d;
-    const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
-    const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
-    const double tafa0e4 = -3.673205103346574e-6 * d2s_star_2_y_q6_q6
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q6_q6
-            - 3.673205103346574e-6 * tbbe50d);
-    const double d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + tafa0e4 * t752b98;
-    const double d2u1_j2_q6_q6 = 0.9999999999932537 * d2s_star_1_x_q6_q6;
-    const double d2s_star_1_y_q6_q6 = s2 * d2s_star_2_x_q6_q6 + c2 * tafa0e4;
-    const double d2u2_j2_q6_q6 = 0.9999999999932537 * d2s_star_1_y_q6_q6;
-    const double t0de70b = 2.113745876720786e-9 * t9c470f - 0.00057545 * t32a4a4;
-    const double d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-    const double d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-    const double t9103d6 = -3.673205103346574e-6 * d2s_star_4_y_q6_q7
-            - 0.9999999999865075 * ds_star_5_x_q7;
-    const double d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-    const double d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-    const double t9c32e3 = 0.9999999999932537 * d2s_star_4_y_q6_q7
-            - 3.6732051033217936e-6 * ds_star_5_x_q7;
-    const double tdfdef0 = -3.673205103346574e-6 * d2s_star_3_y_q6_q7
-            - 0.9999999999932537 * t9c32e3;
-    const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
-    const double d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
-    const double t635bb0 = -3.673205103346574e-6 * d2s_star_2_y_q6_q7
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q6_q7
-            - 3.673205103346574e-6 * t9c32e3);
-    const double d2s_star_1_x_q6_q7 = c2 * d2s_star_2_x_q6_q7 + t635bb0 * t752b98;
-    const double d2u1_j2_q6_q7 = 0.9999999999932537 * d2s_star_1_x_q6_q7;
-    const double d2s_star_1_y_q6_q7 = s2 * d2s_star_2_x_q6_q7 + c2 * t635bb0;
-    const double d2u2_j2_q6_q7 = 0.9999999999932537 * d2s_star_1_y_q6_q7;
-    const double d2s_star_5_x_q7_q7 = 2.113745876720786e-9 * t32a4a4 - 0.00057545 * t9c470f;
-    const double d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8 - 2.113745876720786e-9 * t800523;
-    const double t0b80e9 = 0.0005754499999922358 * c7
-            - 3.673205103346574e-6 * d2s_star_5_y_q7_q7;
-    const double d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-    const double d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-    const double t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7 + 2.1137458767065265e-9 * c7;
-    const double tc7e8a1 = -3.673205103346574e-6 * d2s_star_4_y_q7_q7
-            - 0.9999999999932537 * t8bce76;
-    const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-    const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-    const double tc80f62 = 0.9999999999932537 * d2s_star_4_y_q7_q7
-            - 3.673205103346574e-6 * t8bce76;
-    const double t5da11d = -3.673205103346574e-6 * d2s_star_3_y_q7_q7
-            - 0.9999999999932537 * tc80f62;
-    const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
-    const double d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
-    const double ta516c0 = -3.673205103346574e-6 * d2s_star_2_y_q7_q7
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q7_q7
-            - 3.673205103346574e-6 * tc80f62);
-    const double d2s_star_1_x_q7_q7 = c2 * d2s_star_2_x_q7_q7 + ta516c0 * t752b98;
-    const double d2u1_j2_q7_q7 = 0.9999999999932537 * d2s_star_1_x_q7_q7;
-    const double d2s_star_1_y_q7_q7 = s2 * d2s_star_2_x_q7_q7 + c2 * ta516c0;
-    const double d2u2_j2_q7_q7 = 0.9999999999932537 * d2s_star_1_y_q7_q7;
+    const double te3a21e = t7b09b5 * s4 + t8f1e53 * t2a3c33 + 1.0192914979999999;
+    const double u1_j2 = tc4860d * c2 + te3a21e * s2;
+    const double td7d561 = -c2;
+    const double u2_j2 = tc4860d * s2 + te3a21e * td7d561;
+    const double t923469 = -c3;
+    const double s_star_1_z = tbaaa43 * s3 + t7c7ac4 * t923469 + 0.016213575;
+    const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
     {
-        const double first_u1[7] = {0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6,
-                du1_j2_q7};
-        const double first_u2[7] = {0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6,
-                du2_j2_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q3_q3, d2u1_j2_q3_q4, d2u1_j2_q3_q5,
-                d2u1_j2_q3_q6, d2u1_j2_q3_q7, 0.0, 0.0, 0.0, d2u1_j2_q4_q4, d2u1_j2_q4_q5,
-                d2u1_j2_q4_q6, d2u1_j2_q4_q7, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q5_q5, d2u1_j2_q5_q6,
-                d2u1_j2_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q6_q6, d2u1_j2_q6_q7, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u1_j2_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q3_q3, d2u2_j2_q3_q4, d2u2_j2_q3_q5,
-                d2u2_j2_q3_q6, d2u2_j2_q3_q7, 0.0, 0.0, 0.0, d2u2_j2_q4_q4, d2u2_j2_q4_q5,
-                d2u2_j2_q4_q6, d2u2_j2_q4_q7, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q5_q5, d2u2_j2_q5_q6,
-                d2u2_j2_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q6_q6, d2u2_j2_q6_q7, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u2_j2_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j2, u2_j2, sqrt(s_star_1_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &xarm7_known_gradient[7], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+            const double s_star_1_xn = u1_j2 * s_star_1_inverse;
+            const double s_star_1_yn = u2_j2 * s_star_1_inverse;
+            const double tf4b02b = -s3;
+            const double t779793 = t7c7ac4 * c3 + tbaaa43 * tf4b02b;
+            const double du1_j2_q3 = c2 * t779793;
+            const double du2_j2_q3 = s2 * t779793;
+            const double dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+            gradient[2] = dtheta_j2_q3;
+            const double dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+            const double tbb04d9 = -s4;
+            const double t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
+            const double t5bdf83 = c3 * c2;
+            const double du1_j2_q4 = t9230a3 * t5bdf83 + s_star_3_x * s2;
+            const double t3708eb = c3 * s2;
+            const double du2_j3_q4 = t9230a3 * t3708eb;
+            const double du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+            const double dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+            gradient[3] = dtheta_j2_q4;
+            const double dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+            const double t5a4b54 = -t854e7d;
+            const double t35bfe0 = t782617 * c5 + s5 * t5a4b54;
+            const double ta0e5b1 = c4 * c3;
+            const double ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
+            const double t0c4bbe = s4 * s2;
+            const double du1_j2_q5 = c2 * ds_star_2_x_q5 + t35bfe0 * t0c4bbe;
+            const double du2_j3_q5 = s2 * ds_star_2_x_q5;
+            const double t7ce44a = s4 * td7d561;
+            const double du2_j2_q5 = du2_j3_q5 + t35bfe0 * t7ce44a;
+            const double dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+            gradient[4] = dtheta_j2_q5;
+            const double dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+            const double t21c74c = -t993d1c;
+            const double t44497b = s6 * t21c74c - 0.02902845 * c6;
+            const double t6f2255 = c5 * t44497b;
+            const double ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+            const double t412d33 = s5 * t44497b;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t412d33;
+            const double ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
+            const double du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+            const double du2_j3_q6 = s2 * ds_star_2_x_q6;
+            const double du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+            const double dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+            gradient[5] = dtheta_j2_q6;
+            const double dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+            const double ta5379b = 0.00057545 * c7;
+            const double t64d4b7 = c6 * c5;
+            const double t0fedbc = -0.00057545 * s7;
+            const double ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+            const double t81ce10 = s6 * s4;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
+            const double t620010 = c6 * s5;
+            const double ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+            const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+            const double tb406fa = s_star_6_y * s6;
+            const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
+            const double du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+            const double du2_j3_q7 = s2 * ds_star_2_x_q7;
+            const double du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+            const double dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+            gradient[6] = dtheta_j2_q7;
+            const double dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
+            gradient[0] = 0.0;
+            gradient[1] = -1.0;
+            const double ta464ac = t7c7ac4 * tf4b02b + tbaaa43 * t923469;
+            const double d2u1_j2_q3_q3 = c2 * ta464ac;
+            const double d2u2_j2_q3_q3 = s2 * ta464ac;
+            hessian[16] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+            const double d2u1_j2_q3_q4 = s3 * t9230a3 * td7d561;
+            const double t2da708 = s2 * t9230a3;
+            const double d2u2_j2_q3_q4 = t2da708 * tf4b02b;
+            const double d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+            hessian[17] = d2theta_j2_q3_q4;
+            hessian[23] = d2theta_j2_q3_q4;
+            const double t078935 = s3 * t35bfe0;
+            const double tc43cd3 = s_star_4_x * c3 + t078935 * t2a3c33;
+            const double d2u1_j2_q3_q5 = c2 * tc43cd3;
+            const double d2u2_j2_q3_q5 = s2 * tc43cd3;
+            const double d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+            hessian[18] = d2theta_j2_q3_q5;
+            hessian[30] = d2theta_j2_q3_q5;
+            const double t8adbbe = c3 * t412d33 + ds_star_3_x_q6 * tf4b02b;
+            const double d2u1_j2_q3_q6 = c2 * t8adbbe;
+            const double d2u2_j2_q3_q6 = s2 * t8adbbe;
+            const double d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+            hessian[19] = d2theta_j2_q3_q6;
+            hessian[37] = d2theta_j2_q3_q6;
+            const double t1043de = c3 * ds_star_4_y_q7 + ds_star_3_x_q7 * tf4b02b;
+            const double d2u1_j2_q3_q7 = c2 * t1043de;
+            const double d2u2_j2_q3_q7 = s2 * t1043de;
+            const double d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+            hessian[20] = d2theta_j2_q3_q7;
+            hessian[44] = d2theta_j2_q3_q7;
+            const double tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
+            const double d2u1_j2_q4_q4 = tc4e772 * t5bdf83 + t2da708;
+            const double d2u2_j3_q4_q4 = tc4e772 * t3708eb;
+            const double d2u2_j2_q4_q4 = t9230a3 * td7d561 + d2u2_j3_q4_q4;
+            hessian[24] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+            const double t5f9b77 = c4 * t35bfe0;
+            const double d2u1_j2_q4_q5 = c3 * t35bfe0 * t7ce44a + s2 * t5f9b77;
+            const double d2u2_j3_q4_q5 = t35bfe0 * tbb04d9 * t3708eb;
+            const double d2u2_j2_q4_q5 = td7d561 * t5f9b77 + d2u2_j3_q4_q5;
+            const double d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+            hessian[25] = d2theta_j2_q4_q5;
+            hessian[31] = d2theta_j2_q4_q5;
+            const double tbd83ab = s_star_5_x * c4 + tbb04d9 * t6f2255;
+            const double d2u1_j2_q4_q6 = tbd83ab * t5bdf83 + s2 * ds_star_3_x_q6;
+            const double d2u2_j3_q4_q6 = tbd83ab * t3708eb;
+            const double d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
+            const double d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+            hessian[26] = d2theta_j2_q4_q6;
+            hessian[38] = d2theta_j2_q4_q6;
+            const double td49244 = s6 * c4;
+            const double t7a048d = ta5379b * td49244 + ds_star_4_x_q7 * tbb04d9;
+            const double d2u1_j2_q4_q7 = t7a048d * t5bdf83 + s2 * ds_star_3_x_q7;
+            const double d2u2_j3_q4_q7 = t7a048d * t3708eb;
+            const double d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
+            const double d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+            hessian[27] = d2theta_j2_q4_q7;
+            hessian[45] = d2theta_j2_q4_q7;
+            const double te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
+            const double d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + t078935;
+            const double d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + te561c4 * t0c4bbe;
+            const double d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+            const double d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + te561c4 * t7ce44a;
+            hessian[32] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+            const double d2s_star_2_x_q5_q6 = t2a3c33 * c3 * t412d33 + s3 * t6f2255;
+            const double d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * tbb04d9 * t412d33;
+            const double d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+            const double d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * t412d33;
+            const double d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+            hessian[33] = d2theta_j2_q5_q6;
+            hessian[39] = d2theta_j2_q5_q6;
+            const double t64479a = c5 * t0fedbc + s_star_6_y * t620010;
+            const double d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
+            const double d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t64479a * t0c4bbe;
+            const double d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+            const double d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t64479a * t7ce44a;
+            const double d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+            hessian[34] = d2theta_j2_q5_q7;
+            hessian[46] = d2theta_j2_q5_q7;
+            const double t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+            const double t028cfa = c5 * c4;
+            const double d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
+            const double t8fdf8a = s5 * s3;
+            const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
+            const double t8b78bc = c5 * s4;
+            const double d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
+            const double d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+            const double d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+            const double d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
+            hessian[40] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+            const double d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
+            const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tb406fa * t8fdf8a;
+            const double d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + s_star_6_y * c6 * c4;
+            const double d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+            const double d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+            const double d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
+            const double d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+            hessian[41] = d2theta_j2_q6_q7;
+            hessian[47] = d2theta_j2_q6_q7;
+            const double d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+            const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
+            const double d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+            const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
+            const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * td49244;
+            const double d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+            const double d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+            const double d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
+            hessian[48] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+            swingarm_clear(&hessian[0], 16);
+            swingarm_clear(&hessian[21], 2);
+            swingarm_clear(&hessian[28], 2);
+            swingarm_clear(&hessian[35], 2);
+            swingarm_clear(&hessian[42], 2);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    return states[0];
 }
 
 /* terms_joint_3. */
 swingarm_terms xarm7_terms_joint_3(const double q[7])
 {
     const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
@@ -865,44 +644,34 @@ swingarm_terms xarm7_terms_joint_3(const double q[7])
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-    const double t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-    const double te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 3.673205103346574e-6 * t68d4ef;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double s_star_2_y = t26ace8 * s3 + t381678 * c3;
-    const double t240f38 = -0.9999999999932537 * s2;
-    const double s_star_2_x = t26ace8 * c3 - t381678 * s3;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double u1_j3 = s_star_2_y * t240f38 - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
-    const double s_star_2_z = 0.9999999999932537 * t5cd4fa - 3.673205103346574e-6 * te48228;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+    const double t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+    const double s_star_2_y = tbaaa43 * s3 - t7c7ac4 * c3;
+    const double u1_j3 = -s_star_2_y * s2;
+    const double s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+    const double u2_j3 = s_star_2_x * s2;
+    const double s_star_2_z = t7b09b5 * s4 - t8f1e53 * c4 - 0.006291072000000001;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
     return swingarm_terms_of(u1_j3 * 19.62, u2_j3 * 19.62, sqrt(s_star_2_norm2) * 19.62);
 }
 
-/* value_joint_3. */
-swingarm_swing_state xarm7_value_joint_3(const double q[7], double *theta)
+/* value_joint_3_into. */
+swingarm_swing_state xarm7_value_joint_3_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
@@ -915,46 +684,40 @@ swingarm_swing_state xarm7_value_joint_3(const double q[7], double *theta)
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double t26ace8 = t6d873b * c4 + 0.15740514 - t2d0837 * s4;
-    const double t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-    const double te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 3.673205103346574e-6 * t68d4ef;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double s_star_2_y = t26ace8 * s3 + t381678 * c3;
-    const double t240f38 = -0.9999999999932537 * s2;
-    const double s_star_2_x = t26ace8 * c3 - t381678 * s3;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double u1_j3 = s_star_2_y * t240f38 - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
-    const double s_star_2_z = 0.9999999999932537 * t5cd4fa - 3.673205103346574e-6 * te48228;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+    const double t7c7ac4 = t854e7d * s5 + 0.030537064500000002 - t782617 * c5;
+    const double s_star_2_y = tbaaa43 * s3 - t7c7ac4 * c3;
+    const double u1_j3 = -s_star_2_y * s2;
+    const double s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+    const double u2_j3 = s_star_2_x * s2;
+    const double s_star_2_z = t7b09b5 * s4 - t8f1e53 * c4 - 0.006291072000000001;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
-/* gradient_joint_3. */
-swingarm_swing_state xarm7_gradient_joint_3(const double q[7], double *theta,
+/* gradient_joint_3_into. */
+swingarm_swing_state xarm7_gradient_joint_3_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
@@ -967,114 +730,89 @@ swingarm_swing_state xarm7_gradient_joint_3(const double q[7], double *theta,
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double t854e7d = s_star_5_x - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t412bdc = -t983ed4;
-    const double s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
+    const double t7b09b5 = s_star_4_x + 0.16994019649999997;
     const double t00481b = t993d1c * s6;
-    const double tc82ca1 = t00481b + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double t6d873b = s_star_4_x + 0.16994019649999997;
-    const double t96d9bb = t02de1f * c5;
-    const double t409128 = t738028 * s5 + t96d9bb + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-    const double t26ace8 = s_star_3_x + 0.15740514;
-    const double tafbc6b = t2d0837 * c4;
-    const double t5cd4fa = t6d873b * s4 + tafbc6b - 0.006290997890603754;
-    const double te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 3.673205103346574e-6 * t68d4ef;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double s_star_2_y = t26ace8 * s3 + t381678 * c3;
-    const double t240f38 = -0.9999999999932537 * s2;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double t5bf904 = -g_2_y;
-    const double u1_j3 = s_star_2_y * t240f38 + s_star_2_x * t5bf904;
-    const double u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
-    const double s_star_2_z = 0.9999999999932537 * t5cd4fa - 3.673205103346574e-6 * te48228;
+    const double t8f1e53 = t00481b + 0.02902845 * c6 + 0.5649005625;
+    const double tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+    const double tebaa11 = t854e7d * s5;
+    const double td75e2c = t782617 * c5;
+    const double t7c7ac4 = tebaa11 + 0.030537064500000002 - td75e2c;
+    const double s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+    const double t923469 = -c3;
+    const double s_star_2_y = tbaaa43 * s3 + t7c7ac4 * t923469;
+    const double u1_j3 = -s_star_2_y * s2;
+    const double u2_j3 = s_star_2_x * s2;
+    const double tdd23e4 = t8f1e53 * c4;
+    const double t57c8f3 = t7b09b5 * s4;
+    const double s_star_2_z = t57c8f3 - tdd23e4 - 0.006291072000000001;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-    const double t1bb97c = -0.9999999999932537 * c2;
-    const double du1_j3_q2 = s_star_2_y * t1bb97c + 3.6732051033217936e-6 * s_star_2_x * s2;
-    const double du2_j3_q2 = -(s_star_2_x * t1bb97c - 3.6732051033217936e-6 * s_star_2_y * s2);
-    const double tf00c71 = t6d873b * tbb04d9 - tafbc6b;
-    const double ds_star_2_y_q4 = s3 * tf00c71 - 3.673205103346574e-6 * s_star_3_x * c3;
-    const double ds_star_2_x_q4 = c3 * tf00c71 + 3.673205103346574e-6 * s_star_3_x * s3;
-    const double du1_j3_q4 = ds_star_2_y_q4 * t240f38 + ds_star_2_x_q4 * t5bf904;
-    const double du2_j3_q4 = -(ds_star_2_x_q4 * t240f38 + g_2_y * ds_star_2_y_q4);
-    const double tebffb4 = t738028 * tfdaace - t96d9bb;
-    const double ds_star_3_x_q5 = c4 * tebffb4 + 3.673205103346574e-6 * s_star_4_x * s4;
-    const double ds_star_3_y_q5 = s4 * tebffb4 - 3.673205103346574e-6 * s_star_4_x * c4;
-    const double tdade24 = -3.673205103346574e-6 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-    const double ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-    const double ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-    const double du1_j3_q5 = ds_star_2_y_q5 * t240f38 + ds_star_2_x_q5 * t5bf904;
-    const double du2_j3_q5 = -(ds_star_2_x_q5 * t240f38 + g_2_y * ds_star_2_y_q5);
-    const double t370950 = c6 * t412bdc - t00481b;
-    const double ds_star_4_x_q6 = c5 * t370950 + 3.673205103346574e-6 * s_star_5_x * s5;
-    const double ds_star_4_y_q6 = s5 * t370950 - 3.673205103346574e-6 * s_star_5_x * c5;
-    const double t3466e6 = -3.673205103346574e-6 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-    const double ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-    const double ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-    const double t192c8b = -3.673205103346574e-6 * ds_star_3_y_q6
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_4_y_q6
-            - 3.6732051033217936e-6 * s_star_5_x);
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-    const double du1_j3_q6 = ds_star_2_y_q6 * t240f38 + ds_star_2_x_q6 * t5bf904;
-    const double du2_j3_q6 = -(ds_star_2_x_q6 * t240f38 + g_2_y * ds_star_2_y_q6);
-    const double ta5379b = 0.00057545 * c7;
-    const double ds_star_5_x_q7 = c6 * ta5379b + 2.113745876720786e-9 * s7 * s6;
-    const double ds_star_5_y_q7 = s6 * ta5379b - 2.113745876720786e-9 * s7 * c6;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double t1a6990 = 0.9999999999932537 * ds_star_5_y_q7 + 2.1137458767065265e-9 * s7;
-    const double t79f148 = -3.673205103346574e-6 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-    const double tf3475b = -3.673205103346574e-6 * ds_star_3_y_q7
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_4_y_q7
-            - 3.673205103346574e-6 * t1a6990);
-    const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-    const double du1_j3_q7 = ds_star_2_y_q7 * t240f38 + ds_star_2_x_q7 * t5bf904;
-    const double du2_j3_q7 = -(ds_star_2_x_q7 * t240f38 + g_2_y * ds_star_2_y_q7);
     {
-        const double first_u1[7] = {0.0, du1_j3_q2, 0.0, du1_j3_q4, du1_j3_q5, du1_j3_q6,
-                du1_j3_q7};
-        const double first_u2[7] = {0.0, du2_j3_q2, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6,
-                du2_j3_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)),
-                first_u1, first_u2, &xarm7_known_gradient[14], theta, gradient);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
+                    + s_star_2_y * s_star_2_y);
+            const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
+            const double s_star_2_yn = s_star_2_y * s_star_2_inverse;
+            const double t9230a3 = tdd23e4 - t57c8f3;
+            const double ds_star_2_x_q4 = c3 * t9230a3;
+            const double ds_star_2_y_q4 = s3 * t9230a3;
+            const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+            gradient[3] = dtheta_j3_q4;
+            const double t5f9b77 = c4 * (td75e2c - tebaa11);
+            const double ds_star_2_x_q5 = c3 * t5f9b77 + s_star_4_x * s3;
+            const double ds_star_2_y_q5 = s3 * t5f9b77 + s_star_4_x * t923469;
+            const double dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+            gradient[4] = dtheta_j3_q5;
+            const double t44497b = -t00481b - 0.02902845 * c6;
+            const double ds_star_3_x_q6 = c5 * c4 * t44497b + s_star_5_x * s4;
+            const double t412d33 = s5 * t44497b;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t412d33;
+            const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t923469 * t412d33;
+            const double dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+            gradient[5] = dtheta_j3_q6;
+            const double ta5379b = 0.00057545 * c7;
+            const double tb5f853 = c6 * ta5379b;
+            const double ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
+            const double ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+            const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+            const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+            const double dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+            gradient[6] = dtheta_j3_q7;
+            swingarm_clear(&gradient[0], 2);
+            gradient[2] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
-/* hessian_joint_3. */
-swingarm_swing_state xarm7_hessian_joint_3(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_3_into. */
+swingarm_swing_state xarm7_hessian_joint_3_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
@@ -1087,230 +825,167 @@ swingarm_swing_state xarm7_hessian_joint_3(const double q[7], double *theta, dou
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double t854e7d = s_star_5_x - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t412bdc = -t983ed4;
-    const double s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double t6d873b = s_star_4_x + 0.16994019649999997;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-    const double t26ace8 = s_star_3_x + 0.15740514;
-    const double t5cd4fa = t6d873b * s4 + t2d0837 * c4 - 0.006290997890603754;
-    const double te48228 = 0.9999999999932537 * t409128 + 0.020175687608261664
-            - 3.673205103346574e-6 * t68d4ef;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double s_star_2_y = t26ace8 * s3 + t381678 * c3;
-    const double t240f38 = -0.9999999999932537 * s2;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-    const double te33ae5 = 3.6732051033217936e-6 * c2;
-    const double g_2_y = te33ae5 - 3.6732051033217936e-6;
-    const double t5bf904 = -g_2_y;
-    const double u1_j3 = s_star_2_y * t240f38 + s_star_2_x * t5bf904;
-    const double u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
-    const double s_star_2_z = 0.9999999999932537 * t5cd4fa - 3.673205103346574e-6 * te48228;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
+    const double t7b09b5 = s_star_4_x + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
+    const double t3dfed3 = -t782617;
+    const double t7c7ac4 = t854e7d * s5 + c5 * t3dfed3 + 0.030537064500000002;
+    const double s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+    const double t923469 = -c3;
+    const double s_star_2_y = tbaaa43 * s3 + t7c7ac4 * t923469;
+    const double u1_j3 = -s_star_2_y * s2;
+    const double u2_j3 = s_star_2_x * s2;
+    const double t2a3c33 = -c4;
+    const double s_star_2_z = t7b09b5 * s4 + t8f1e53 * t2a3c33 - 0.006291072000000001;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-    const double t1bb97c = -0.9999999999932537 * c2;
-    const double tbd5c8a = 3.6732051033217936e-6 * s2;
-    const double du1_j3_q2 = s_star_2_y * t1bb97c + s_star_2_x * tbd5c8a;
-    const double t650893 = -3.6732051033217936e-6 * s2;
-    const double du2_j3_q2 = -(s_star_2_x * t1bb97c + s_star_2_y * t650893);
-    const double t2a3c33 = -c4;
-    const double tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-    const double t3196bb = -3.673205103346574e-6 * c3;
-    const double ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
-    const double tec24ac = 3.673205103346574e-6 * s3;
-    const double ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
-    const double du1_j3_q4 = ds_star_2_y_q4 * t240f38 + ds_star_2_x_q4 * t5bf904;
-    const double du2_j3_q4 = -(ds_star_2_x_q4 * t240f38 + g_2_y * ds_star_2_y_q4);
-    const double t1023df = -c5;
-    const double tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-    const double t5eea71 = 3.673205103346574e-6 * s4;
-    const double ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-    const double t8e99ed = -3.673205103346574e-6 * c4;
-    const double ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-    const double tdade24 = -3.673205103346574e-6 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-    const double ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-    const double ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-    const double du1_j3_q5 = ds_star_2_y_q5 * t240f38 + ds_star_2_x_q5 * t5bf904;
-    const double du2_j3_q5 = -(ds_star_2_x_q5 * t240f38 + g_2_y * ds_star_2_y_q5);
-    const double t21c74c = -t993d1c;
-    const double t370950 = s6 * t21c74c + c6 * t412bdc;
-    const double tb742ab = 3.673205103346574e-6 * s5;
-    const double ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-    const double tf1eeee = -3.673205103346574e-6 * c5;
-    const double ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-    const double t3466e6 = -3.673205103346574e-6 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-    const double ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-    const double ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-    const double t192c8b = -3.673205103346574e-6 * ds_star_3_y_q6
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_4_y_q6
-            - 3.6732051033217936e-6 * s_star_5_x);
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-    const double du1_j3_q6 = ds_star_2_y_q6 * t240f38 + ds_star_2_x_q6 * t5bf904;
-    const double du2_j3_q6 = -(ds_star_2_x_q6 * t240f38 + g_2_y * ds_star_2_y_q6);
-    const double t800523 = c7 * c6;
-    const double t8c5ac8 = s7 * s6;
-    const double ds_star_5_x_q7 = 0.00057545 * t800523 + 2.113745876720786e-9 * t8c5ac8;
-    const double t32a4a4 = c7 * s6;
-    const double t9c470f = s7 * c6;
-    const double ds_star_5_y_q7 = 0.00057545 * t32a4a4 - 2.113745876720786e-9 * t9c470f;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double t1a6990 = 0.9999999999932537 * ds_star_5_y_q7 + 2.1137458767065265e-9 * s7;
-    const double t79f148 = -3.673205103346574e-6 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-    const double tf3475b = -3.673205103346574e-6 * ds_star_3_y_q7
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_4_y_q7
-            - 3.673205103346574e-6 * t1a6990);
-    const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-    const double du1_j3_q7 = ds_star_2_y_q7 * t240f38 + ds_star_2_x_q7 * t5bf904;
-    const double du2_j3_q7 = -(ds_star_2_x_q7 * t240f38 + g_2_y * ds_star_2_y_q7);
-    const double tc46dba = 0.9999999999932537 * s2;
-    const double d2u1_j3_q2_q2 = s_star_2_y * tc46dba + s_star_2_x * te33ae5;
-    const double d2u2_j3_q2_q2 = -(s_star_2_x * tc46dba
-            - 3.6732051033217936e-6 * s_star_2_y * c2);
-    const double d2u1_j3_q2_q4 = ds_star_2_y_q4 * t1bb97c + ds_star_2_x_q4 * tbd5c8a;
-    const double d2u2_j3_q2_q4 = -(ds_star_2_x_q4 * t1bb97c + ds_star_2_y_q4 * t650893);
-    const double d2u1_j3_q2_q5 = ds_star_2_y_q5 * t1bb97c + ds_star_2_x_q5 * tbd5c8a;
-    const double d2u2_j3_q2_q5 = -(ds_star_2_x_q5 * t1bb97c + ds_star_2_y_q5 * t650893);
-    const double d2u1_j3_q2_q6 = ds_star_2_y_q6 * t1bb97c + ds_star_2_x_q6 * tbd5c8a;
-    const double d2u2_j3_q2_q6 = -(ds_star_2_x_q6 * t1bb97c + ds_star_2_y_q6 * t650893);
-    const double d2u1_j3_q2_q7 = ds_star_2_y_q7 * t1bb97c + ds_star_2_x_q7 * tbd5c8a;
-    const double d2u2_j3_q2_q7 = -(ds_star_2_x_q7 * t1bb97c + ds_star_2_y_q7 * t650893);
-    const double t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
-    const double d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
-    const double d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
-    const double d2u1_j3_q4_q4 = d2s_star_2_y_q4_q4 * t240f38 + d2s_star_2_x_q4_q4 * t5bf904;
-    const double d2u2_j3_q4_q4 = -(d2s_star_2_x_q4_q4 * t240f38 + g_2_y * d2s_star_2_y_q4_q4);
-    const double tc81821 = tebffb4 * tbb04d9 + 3.673205103346574e-6 * s_star_4_x * c4;
-    const double d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
-    const double d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
-    const double d2u1_j3_q4_q5 = d2s_star_2_y_q4_q5 * t240f38 + d2s_star_2_x_q4_q5 * t5bf904;
-    const double d2u2_j3_q4_q5 = -(d2s_star_2_x_q4_q5 * t240f38 + g_2_y * d2s_star_2_y_q4_q5);
-    const double t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
-    const double d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
-    const double d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
-    const double d2u1_j3_q4_q6 = d2s_star_2_y_q4_q6 * t240f38 + d2s_star_2_x_q4_q6 * t5bf904;
-    const double d2u2_j3_q4_q6 = -(d2s_star_2_x_q4_q6 * t240f38 + g_2_y * d2s_star_2_y_q4_q6);
-    const double t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
-    const double d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
-    const double d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
-    const double d2u1_j3_q4_q7 = d2s_star_2_y_q4_q7 * t240f38 + d2s_star_2_x_q4_q7 * t5bf904;
-    const double d2u2_j3_q4_q7 = -(d2s_star_2_x_q4_q7 * t240f38 + g_2_y * d2s_star_2_y_q4_q7);
-    const double t928b68 = t02de1f * s5 + t738028 * t1023df;
-    const double d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-    const double d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-    const double tb3de89 = -3.673205103346574e-6 * d2s_star_3_y_q5_q5
-            - 0.9999999999865075 * tebffb4;
-    const double d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
-    const double d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
-    const double d2u1_j3_q5_q5 = d2s_star_2_y_q5_q5 * t240f38 + d2s_star_2_x_q5_q5 * t5bf904;
-    const double d2u2_j3_q5_q5 = -(d2s_star_2_x_q5_q5 * t240f38 + g_2_y * d2s_star_2_y_q5_q5);
-    const double ta5b451 = t370950 * tfdaace + 3.673205103346574e-6 * s_star_5_x * c5;
-    const double d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-    const double d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-    const double td1e323 = -3.673205103346574e-6 * d2s_star_3_y_q5_q6
-            - 0.9999999999865075 * ds_star_4_x_q6;
-    const double d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
-    const double d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
-    const double d2u1_j3_q5_q6 = d2s_star_2_y_q5_q6 * t240f38 + d2s_star_2_x_q5_q6 * t5bf904;
-    const double d2u2_j3_q5_q6 = -(d2s_star_2_x_q5_q6 * t240f38 + g_2_y * d2s_star_2_y_q5_q6);
-    const double tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-    const double d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-    const double d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-    const double tb430af = -3.673205103346574e-6 * d2s_star_3_y_q5_q7
-            - 0.9999999999865075 * ds_star_4_x_q7;
-    const double d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
-    const double d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
-    const double d2u1_j3_q5_q7 = d2s_star_2_y_q5_q7 * t240f38 + d2s_star_2_x_q5_q7 * t5bf904;
-    const double d2u2_j3_q5_q7 = -(d2s_star_2_x_q5_q7 * t240f38 + g_2_y * d2s_star_2_y_q5_q7);
-    const double t07a145 = t983ed4 * s6 + c6 * t21c74c;
-    const double d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-    const double d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-    const double tfb8341 = -3.673205103346574e-6 * d2s_star_4_y_q6_q6
-            - 0.9999999999865075 * t370950;
-    const double d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-    const double d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-    const double tbd41f8 = -3.673205103346574e-6 * d2s_star_3_y_q6_q6
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_4_y_q6_q6
-            - 3.6732051033217936e-6 * t370950);
-    const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
-    const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
-    const double d2u1_j3_q6_q6 = d2s_star_2_y_q6_q6 * t240f38 + d2s_star_2_x_q6_q6 * t5bf904;
-    const double d2u2_j3_q6_q6 = -(d2s_star_2_x_q6_q6 * t240f38 + g_2_y * d2s_star_2_y_q6_q6);
-    const double t0de70b = 2.113745876720786e-9 * t9c470f - 0.00057545 * t32a4a4;
-    const double d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-    const double d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-    const double t9103d6 = -3.673205103346574e-6 * d2s_star_4_y_q6_q7
-            - 0.9999999999865075 * ds_star_5_x_q7;
-    const double d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-    const double d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-    const double tdfdef0 = -3.673205103346574e-6 * d2s_star_3_y_q6_q7
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_4_y_q6_q7
-            - 3.6732051033217936e-6 * ds_star_5_x_q7);
-    const double d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
-    const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
-    const double d2u1_j3_q6_q7 = d2s_star_2_y_q6_q7 * t240f38 + d2s_star_2_x_q6_q7 * t5bf904;
-    const double d2u2_j3_q6_q7 = -(d2s_star_2_x_q6_q7 * t240f38 + g_2_y * d2s_star_2_y_q6_q7);
-    const double d2s_star_5_x_q7_q7 = 2.113745876720786e-9 * t32a4a4 - 0.00057545 * t9c470f;
-    const double d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8 - 2.113745876720786e-9 * t800523;
-    const double t0b80e9 = 0.0005754499999922358 * c7
-            - 3.673205103346574e-6 * d2s_star_5_y_q7_q7;
-    const double d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-    const double d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-    const double t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7 + 2.1137458767065265e-9 * c7;
-    const double tc7e8a1 = -3.673205103346574e-6 * d2s_star_4_y_q7_q7
-            - 0.9999999999932537 * t8bce76;
-    const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-    const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-    const double t5da11d = -3.673205103346574e-6 * d2s_star_3_y_q7_q7
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_4_y_q7_q7
-            - 3.673205103346574e-6 * t8bce76);
-    const double d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
-    const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
-    const double d2u1_j3_q7_q7 = d2s_star_2_y_q7_q7 * t240f38 + d2s_star_2_x_q7_q7 * t5bf904;
-    const double d2u2_j3_q7_q7 = -(d2s_star_2_x_q7_q7 * t240f38 + g_2_y * d2s_star_2_y_q7_q7);
     {
-        const double first_u1[7] = {0.0, du1_j3_q2, 0.0, du1_j3_q4, du1_j3_q5, du1_j3_q6,
-                du1_j3_q7};
-        const double first_u2[7] = {0.0, du2_j3_q2, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6,
-                du2_j3_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q2_q2,
-                0.0, d2u1_j3_q2_q4, d2u1_j3_q2_q5, d2u1_j3_q2_q6, d2u1_j3_q2_q7, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q4_q4, d2u1_j3_q4_q5, d2u1_j3_q4_q6,
-                d2u1_j3_q4_q7, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q5_q5, d2u1_j3_q5_q6, d2u1_j3_q5_q7,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q6_q6, d2u1_j3_q6_q7, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, d2u1_j3_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q2_q2,
-                0.0, d2u2_j3_q2_q4, d2u2_j3_q2_q5, d2u2_j3_q2_q6, d2u2_j3_q2_q7, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q4_q4, d2u2_j3_q4_q5, d2u2_j3_q4_q6,
-                d2u2_j3_q4_q7, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q5_q5, d2u2_j3_q5_q6, d2u2_j3_q5_q7,
-                0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q6_q6, d2u2_j3_q6_q7, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, d2u2_j3_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j3, u2_j3, sqrt(s_star_2_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &xarm7_known_gradient[14], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
+                    + s_star_2_y * s_star_2_y);
+            const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
+            const double s_star_2_yn = s_star_2_y * s_star_2_inverse;
+            const double tbb04d9 = -s4;
+            const double t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
+            const double ds_star_2_x_q4 = c3 * t9230a3;
+            const double ds_star_2_y_q4 = s3 * t9230a3;
+            const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+            gradient[3] = dtheta_j3_q4;
+            const double dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+            const double t5a4b54 = -t854e7d;
+            const double t35bfe0 = t782617 * c5 + s5 * t5a4b54;
+            const double ta0e5b1 = c4 * c3;
+            const double ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
+            const double t692ceb = c4 * s3;
+            const double ds_star_2_y_q5 = t35bfe0 * t692ceb + s_star_4_x * t923469;
+            const double dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+            gradient[4] = dtheta_j3_q5;
+            const double dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+            const double t21c74c = -t993d1c;
+            const double t44497b = s6 * t21c74c - 0.02902845 * c6;
+            const double t6f2255 = c5 * t44497b;
+            const double ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+            const double t8fdf8a = s5 * s3;
+            const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t44497b * t8fdf8a;
+            const double t8fe81b = s5 * t923469;
+            const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t44497b * t8fe81b;
+            const double dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+            gradient[5] = dtheta_j3_q6;
+            const double dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+            const double ta5379b = 0.00057545 * c7;
+            const double t64d4b7 = c6 * c5;
+            const double t0fedbc = -0.00057545 * s7;
+            const double ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+            const double t23e8a3 = s6 * ta5379b;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t23e8a3;
+            const double t620010 = c6 * s5;
+            const double ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+            const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+            const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+            const double dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+            gradient[6] = dtheta_j3_q7;
+            const double dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+            swingarm_clear(&gradient[0], 2);
+            gradient[2] = -1.0;
+            const double tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
+            const double d2s_star_2_x_q4_q4 = c3 * tc4e772;
+            const double d2s_star_2_y_q4_q4 = s3 * tc4e772;
+            hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4 - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+            const double t078935 = s3 * t35bfe0;
+            const double d2s_star_2_x_q4_q5 = s4 * t35bfe0 * t923469;
+            const double d2s_star_2_y_q4_q5 = t078935 * tbb04d9;
+            const double d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+            hessian[25] = d2theta_j3_q4_q5;
+            hessian[31] = d2theta_j3_q4_q5;
+            const double tbd83ab = s_star_5_x * c4 + tbb04d9 * t6f2255;
+            const double d2s_star_2_x_q4_q6 = c3 * tbd83ab;
+            const double d2s_star_2_y_q4_q6 = s3 * tbd83ab;
+            const double d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+            hessian[26] = d2theta_j3_q4_q6;
+            hessian[38] = d2theta_j3_q4_q6;
+            const double t7a048d = c4 * t23e8a3 + ds_star_4_x_q7 * tbb04d9;
+            const double d2s_star_2_x_q4_q7 = c3 * t7a048d;
+            const double d2s_star_2_y_q4_q7 = s3 * t7a048d;
+            const double d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+            hessian[27] = d2theta_j3_q4_q7;
+            hessian[45] = d2theta_j3_q4_q7;
+            const double te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
+            const double d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + t078935;
+            const double d2s_star_2_y_q5_q5 = te561c4 * t692ceb + t35bfe0 * t923469;
+            hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5 - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+            const double d2s_star_2_x_q5_q6 = c4 * t44497b * t8fe81b + s3 * t6f2255;
+            const double d2s_star_2_y_q5_q6 = t2a3c33 * t44497b * t8fdf8a + t923469 * t6f2255;
+            const double d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+            hessian[33] = d2theta_j3_q5_q6;
+            hessian[39] = d2theta_j3_q5_q6;
+            const double t64479a = c5 * t0fedbc + s_star_6_y * t620010;
+            const double d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
+            const double d2s_star_2_y_q5_q7 = t64479a * t692ceb + ds_star_4_x_q7 * t923469;
+            const double d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+            hessian[34] = d2theta_j3_q5_q7;
+            hessian[46] = d2theta_j3_q5_q7;
+            const double t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+            const double t028cfa = c5 * c4;
+            const double d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
+            const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
+            const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fe81b;
+            hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6 - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+            const double tb406fa = s_star_6_y * s6;
+            const double d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
+            const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + t8fdf8a * tb406fa;
+            const double d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + s5 * c3 * t23e8a3;
+            const double d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+            hessian[41] = d2theta_j3_q6_q7;
+            hessian[47] = d2theta_j3_q6_q7;
+            const double d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+            const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s6 * s4 * t0fedbc;
+            const double d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+            const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
+            const double d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * t923469;
+            hessian[48] = s_star_2_yn * d2s_star_2_x_q7_q7 - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+            swingarm_clear(&hessian[0], 24);
+            swingarm_clear(&hessian[28], 3);
+            swingarm_clear(&hessian[35], 3);
+            swingarm_clear(&hessian[42], 3);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    return states[0];
 }
 
 /* terms_joint_4. */
@@ -1318,7 +993,6 @@ swingarm_terms xarm7_terms_joint_4(const double q[7])
 {
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
@@ -1330,43 +1004,36 @@ swingarm_terms xarm7_terms_joint_4(const double q[7])
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double s_star_3_x = t6d873b * c4 - t2d0837 * s4;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
-    const double s_star_3_z = 0.9999999999932537 * t409128 - 3.673205103346574e-6 * t68d4ef;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double s_star_3_y = t7b09b5 * s4 - t8f1e53 * c4;
+    const double t3708eb = c3 * s2;
+    const double s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+    const double tb7260b = -s_star_3_x;
+    const double u1_j4 = c2 * tb7260b - s_star_3_y * t3708eb;
+    const double d2u2_j4_q3_q3 = tb7260b * t3708eb;
+    const double u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+    const double s_star_3_z = t854e7d * s5 + 0.010361400000000002 - t782617 * c5;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
     return swingarm_terms_of(u1_j4 * 19.62, u2_j4 * 19.62, sqrt(s_star_3_norm2) * 19.62);
 }
 
-/* value_joint_4. */
-swingarm_swing_state xarm7_value_joint_4(const double q[7], double *theta)
+/* value_joint_4_into. */
+swingarm_swing_state xarm7_value_joint_4_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
     const double c3 = cos(q[2]);
     const double s4 = sin(q[3]);
     const double c4 = cos(q[3]);
@@ -1378,42 +1045,40 @@ swingarm_swing_state xarm7_value_joint_4(const double q[7], double *theta)
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double t6d873b = t738028 * c5 + 0.16994019649999997 - t02de1f * s5;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double s_star_3_x = t6d873b * c4 - t2d0837 * s4;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
-    const double s_star_3_z = 0.9999999999932537 * t409128 - 3.673205103346574e-6 * t68d4ef;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double s_star_3_y = t7b09b5 * s4 - t8f1e53 * c4;
+    const double t3708eb = c3 * s2;
+    const double s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+    const double tb7260b = -s_star_3_x;
+    const double u1_j4 = c2 * tb7260b - s_star_3_y * t3708eb;
+    const double d2u2_j4_q3_q3 = tb7260b * t3708eb;
+    const double u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+    const double s_star_3_z = t854e7d * s5 + 0.010361400000000002 - t782617 * c5;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
-/* gradient_joint_4. */
-swingarm_swing_state xarm7_gradient_joint_4(const double q[7], double *theta,
+/* gradient_joint_4_into. */
+swingarm_swing_state xarm7_gradient_joint_4_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1428,98 +1093,86 @@ swingarm_swing_state xarm7_gradient_joint_4(const double q[7], double *theta,
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double t854e7d = s_star_5_x - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t412bdc = -t983ed4;
-    const double s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
     const double t00481b = t993d1c * s6;
-    const double tc82ca1 = t00481b + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double t6d873b = s_star_4_x + 0.16994019649999997;
-    const double t96d9bb = t02de1f * c5;
-    const double t409128 = t738028 * s5 + t96d9bb + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-    const double t3708eb = c3 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double t47842c = s3 * g_2_y;
-    const double g_3_x = t47842c - 0.9999999999932537 * t3708eb;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-    const double td34353 = 0.9999999999932537 * s3;
-    const double dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double t8c7de2 = -g_3_y;
-    const double u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t8c7de2;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
-    const double s_star_3_z = 0.9999999999932537 * t409128 - 3.673205103346574e-6 * t68d4ef;
+    const double t8f1e53 = t00481b + 0.02902845 * c6 + 0.5649005625;
+    const double s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+    const double t2a3c33 = -c4;
+    const double s_star_3_y = t7b09b5 * s4 + t8f1e53 * t2a3c33;
+    const double t923469 = -c3;
+    const double t4d2f99 = s2 * t923469;
+    const double u1_j4 = s_star_3_y * t4d2f99 - s_star_3_x * c2;
+    const double d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+    const double u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+    const double td75e2c = t782617 * c5;
+    const double tebaa11 = t854e7d * s5;
+    const double s_star_3_z = tebaa11 + 0.010361400000000002 - td75e2c;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-    const double dg_3_x_q2 = -0.9999999999932537 * c3 * c2 - 3.6732051033217936e-6 * s3 * s2;
-    const double d2g_3_x_q2_q3 = c2 * td34353 - 3.6732051033217936e-6 * t3708eb;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double du1_j4_q2 = s_star_3_y * dg_3_x_q2 - s_star_3_x * dg_3_y_q2;
-    const double du2_j4_q2 = -(s_star_3_x * dg_3_x_q2 + s_star_3_y * dg_3_y_q2);
-    const double d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-    const double du1_j4_q3 = s_star_3_y * dg_3_x_q3
-            + 3.673205103346574e-6 * s_star_3_x * d2g_3_x_q3_q3;
-    const double du2_j4_q3 = -(s_star_3_x * dg_3_x_q3
-            - 3.673205103346574e-6 * s_star_3_y * d2g_3_x_q3_q3);
-    const double tebffb4 = t738028 * tfdaace - t96d9bb;
-    const double ds_star_3_y_q5 = s4 * tebffb4 - 3.673205103346574e-6 * s_star_4_x * c4;
-    const double ds_star_3_x_q5 = c4 * tebffb4 + 3.673205103346574e-6 * s_star_4_x * s4;
-    const double du1_j4_q5 = g_3_x * ds_star_3_y_q5 + ds_star_3_x_q5 * t8c7de2;
-    const double du2_j4_q5 = -(g_3_x * ds_star_3_x_q5 + g_3_y * ds_star_3_y_q5);
-    const double t370950 = c6 * t412bdc - t00481b;
-    const double ds_star_4_x_q6 = c5 * t370950 + 3.673205103346574e-6 * s_star_5_x * s5;
-    const double ds_star_4_y_q6 = s5 * t370950 - 3.673205103346574e-6 * s_star_5_x * c5;
-    const double t3466e6 = -3.673205103346574e-6 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-    const double ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-    const double ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-    const double du1_j4_q6 = g_3_x * ds_star_3_y_q6 + ds_star_3_x_q6 * t8c7de2;
-    const double du2_j4_q6 = -(g_3_x * ds_star_3_x_q6 + g_3_y * ds_star_3_y_q6);
-    const double ta5379b = 0.00057545 * c7;
-    const double ds_star_5_x_q7 = c6 * ta5379b + 2.113745876720786e-9 * s7 * s6;
-    const double ds_star_5_y_q7 = s6 * ta5379b - 2.113745876720786e-9 * s7 * c6;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double t79f148 = -3.673205103346574e-6 * ds_star_4_y_q7
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_5_y_q7
-            + 2.1137458767065265e-9 * s7);
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-    const double du1_j4_q7 = g_3_x * ds_star_3_y_q7 + ds_star_3_x_q7 * t8c7de2;
-    const double du2_j4_q7 = -(g_3_x * ds_star_3_x_q7 + g_3_y * ds_star_3_y_q7);
     {
-        const double first_u1[7] = {0.0, du1_j4_q2, du1_j4_q3, 0.0, du1_j4_q5, du1_j4_q6,
-                du1_j4_q7};
-        const double first_u2[7] = {0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6,
-                du2_j4_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)),
-                first_u1, first_u2, &xarm7_known_gradient[21], theta, gradient);
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_3_x = s2 * t923469;
+            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+            const double g_3_xn = g_3_x * g_3_inverse;
+            const double g_3_yn = c2 * g_3_inverse;
+            const double s_star_3_inverse = 1.0 / (s_star_3_x * s_star_3_x
+                    + s_star_3_y * s_star_3_y);
+            const double s_star_3_xn = s_star_3_x * s_star_3_inverse;
+            const double s_star_3_yn = s_star_3_y * s_star_3_inverse;
+            const double g_2_x = -s2;
+            const double dg_3_x_q2 = c2 * t923469;
+            const double dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+            gradient[1] = dtheta_j4_q2;
+            const double dg_3_x_q3 = s3 * s2;
+            const double dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
+            gradient[2] = dtheta_j4_q3;
+            const double t35bfe0 = td75e2c - tebaa11;
+            const double ds_star_3_x_q5 = c4 * t35bfe0;
+            const double ds_star_3_y_q5 = s4 * t35bfe0;
+            const double dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+            gradient[4] = dtheta_j4_q5;
+            const double t6f2255 = c5 * (-t00481b - 0.02902845 * c6);
+            const double ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+            const double ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
+            const double dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+            gradient[5] = dtheta_j4_q6;
+            const double ta5379b = 0.00057545 * c7;
+            const double ds_star_4_x_q7 = c6 * c5 * ta5379b - 0.00057545 * s7 * s5;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
+            const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
+            const double dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+            gradient[6] = dtheta_j4_q7;
+            gradient[0] = 0.0;
+            gradient[3] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
-/* hessian_joint_4. */
-swingarm_swing_state xarm7_hessian_joint_4(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_4_into. */
+swingarm_swing_state xarm7_hessian_joint_4_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1534,182 +1187,141 @@ swingarm_swing_state xarm7_hessian_joint_4(const double q[7], double *theta, dou
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double t854e7d = s_star_5_x - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t412bdc = -t983ed4;
-    const double s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double t6d873b = s_star_4_x + 0.16994019649999997;
-    const double t409128 = t738028 * s5 + t02de1f * c5 + 0.010363538042084232;
-    const double t68d4ef = 0.9999999999932537 * tc82ca1 + 0.5820644244365258
-            - 3.673205103346574e-6 * t7e32b9;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-    const double t3708eb = c3 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-    const double te65141 = s3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * te65141 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double t8c7de2 = -g_3_y;
-    const double u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t8c7de2;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
-    const double s_star_3_z = 0.9999999999932537 * t409128 - 3.673205103346574e-6 * t68d4ef;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
+    const double t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+    const double s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+    const double t2a3c33 = -c4;
+    const double s_star_3_y = t7b09b5 * s4 + t8f1e53 * t2a3c33;
+    const double d2g_3_y_q2_q2 = -c2;
+    const double t923469 = -c3;
+    const double t4d2f99 = s2 * t923469;
+    const double u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * d2g_3_y_q2_q2;
+    const double d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+    const double u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+    const double t1023df = -c5;
+    const double s_star_3_z = t854e7d * s5 + t782617 * t1023df + 0.010361400000000002;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-    const double t5bdf83 = c3 * c2;
-    const double dg_3_x_q2 = -0.9999999999932537 * t5bdf83 - 3.6732051033217936e-6 * te65141;
-    const double t3b1529 = s3 * c2;
-    const double d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529 - 3.6732051033217936e-6 * t3708eb;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double t253b53 = -dg_3_y_q2;
-    const double du1_j4_q2 = s_star_3_y * dg_3_x_q2 + s_star_3_x * t253b53;
-    const double du2_j4_q2 = -(s_star_3_x * dg_3_x_q2 + s_star_3_y * dg_3_y_q2);
-    const double t5bf904 = -g_2_y;
-    const double t764bec = 0.9999999999932537 * t3708eb;
-    const double d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-    const double t3d5028 = 3.673205103346574e-6 * d2g_3_x_q3_q3;
-    const double du1_j4_q3 = s_star_3_y * dg_3_x_q3 + s_star_3_x * t3d5028;
-    const double tcfbe5e = -3.673205103346574e-6 * d2g_3_x_q3_q3;
-    const double du2_j4_q3 = -(s_star_3_x * dg_3_x_q3 + s_star_3_y * tcfbe5e);
-    const double t1023df = -c5;
-    const double tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-    const double t8e99ed = -3.673205103346574e-6 * c4;
-    const double ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-    const double t5eea71 = 3.673205103346574e-6 * s4;
-    const double ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-    const double du1_j4_q5 = g_3_x * ds_star_3_y_q5 + ds_star_3_x_q5 * t8c7de2;
-    const double du2_j4_q5 = -(g_3_x * ds_star_3_x_q5 + g_3_y * ds_star_3_y_q5);
-    const double t21c74c = -t993d1c;
-    const double t370950 = s6 * t21c74c + c6 * t412bdc;
-    const double tb742ab = 3.673205103346574e-6 * s5;
-    const double ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-    const double tf1eeee = -3.673205103346574e-6 * c5;
-    const double ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-    const double t3466e6 = -3.673205103346574e-6 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-    const double ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-    const double ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-    const double du1_j4_q6 = g_3_x * ds_star_3_y_q6 + ds_star_3_x_q6 * t8c7de2;
-    const double du2_j4_q6 = -(g_3_x * ds_star_3_x_q6 + g_3_y * ds_star_3_y_q6);
-    const double t800523 = c7 * c6;
-    const double t8c5ac8 = s7 * s6;
-    const double ds_star_5_x_q7 = 0.00057545 * t800523 + 2.113745876720786e-9 * t8c5ac8;
-    const double t32a4a4 = c7 * s6;
-    const double t9c470f = s7 * c6;
-    const double ds_star_5_y_q7 = 0.00057545 * t32a4a4 - 2.113745876720786e-9 * t9c470f;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double t79f148 = -3.673205103346574e-6 * ds_star_4_y_q7
-            - 0.9999999999932537 * (0.9999999999932537 * ds_star_5_y_q7
-            + 2.1137458767065265e-9 * s7);
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-    const double du1_j4_q7 = g_3_x * ds_star_3_y_q7 + ds_star_3_x_q7 * t8c7de2;
-    const double du2_j4_q7 = -(g_3_x * ds_star_3_x_q7 + g_3_y * ds_star_3_y_q7);
-    const double d2g_3_x_q2_q2 = t764bec - 3.6732051033217936e-6 * t3b1529;
-    const double tf17785 = -0.9999999999932537 * te65141;
-    const double d2g_3_y_q2_q2 = -3.673205103346574e-6 * (tf17785
-            - 3.6732051033217936e-6 * t5bdf83) - 0.9999999999797612 * c2;
-    const double d2u1_j4_q2_q2 = s_star_3_y * d2g_3_x_q2_q2 - s_star_3_x * d2g_3_y_q2_q2;
-    const double d2u2_j4_q2_q2 = -(s_star_3_x * d2g_3_x_q2_q2 + s_star_3_y * d2g_3_y_q2_q2);
-    const double t0f2886 = 0.9999999999932537 * t5bdf83 + 3.6732051033217936e-6 * te65141;
-    const double t344839 = 3.673205103346574e-6 * s_star_3_x;
-    const double d2u1_j4_q2_q3 = s_star_3_y * d2g_3_x_q2_q3 + t0f2886 * t344839;
-    const double t22167a = -3.673205103346574e-6 * s_star_3_y;
-    const double d2u2_j4_q2_q3 = -(s_star_3_x * d2g_3_x_q2_q3 + t0f2886 * t22167a);
-    const double d2u1_j4_q2_q5 = ds_star_3_y_q5 * dg_3_x_q2 + ds_star_3_x_q5 * t253b53;
-    const double d2u2_j4_q2_q5 = -(ds_star_3_x_q5 * dg_3_x_q2 + ds_star_3_y_q5 * dg_3_y_q2);
-    const double d2u1_j4_q2_q6 = ds_star_3_y_q6 * dg_3_x_q2 + ds_star_3_x_q6 * t253b53;
-    const double d2u2_j4_q2_q6 = -(ds_star_3_x_q6 * dg_3_x_q2 + ds_star_3_y_q6 * dg_3_y_q2);
-    const double d2u1_j4_q2_q7 = ds_star_3_y_q7 * dg_3_x_q2 + ds_star_3_x_q7 * t253b53;
-    const double d2u2_j4_q2_q7 = -(ds_star_3_x_q7 * dg_3_x_q2 + ds_star_3_y_q7 * dg_3_y_q2);
-    const double t1393c5 = tf17785 + c3 * t5bf904;
-    const double d2u1_j4_q3_q3 = s_star_3_y * d2g_3_x_q3_q3 + t1393c5 * t344839;
-    const double d2u2_j4_q3_q3 = -(s_star_3_x * d2g_3_x_q3_q3 + t1393c5 * t22167a);
-    const double d2u1_j4_q3_q5 = dg_3_x_q3 * ds_star_3_y_q5 + ds_star_3_x_q5 * t3d5028;
-    const double d2u2_j4_q3_q5 = -(dg_3_x_q3 * ds_star_3_x_q5 + ds_star_3_y_q5 * tcfbe5e);
-    const double d2u1_j4_q3_q6 = dg_3_x_q3 * ds_star_3_y_q6 + ds_star_3_x_q6 * t3d5028;
-    const double d2u2_j4_q3_q6 = -(dg_3_x_q3 * ds_star_3_x_q6 + ds_star_3_y_q6 * tcfbe5e);
-    const double d2u1_j4_q3_q7 = dg_3_x_q3 * ds_star_3_y_q7 + ds_star_3_x_q7 * t3d5028;
-    const double d2u2_j4_q3_q7 = -(dg_3_x_q3 * ds_star_3_x_q7 + ds_star_3_y_q7 * tcfbe5e);
-    const double t928b68 = t02de1f * s5 + t738028 * t1023df;
-    const double d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-    const double d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-    const double d2u1_j4_q5_q5 = g_3_x * d2s_star_3_y_q5_q5 + d2s_star_3_x_q5_q5 * t8c7de2;
-    const double d2u2_j4_q5_q5 = -(g_3_x * d2s_star_3_x_q5_q5 + g_3_y * d2s_star_3_y_q5_q5);
-    const double ta5b451 = t370950 * tfdaace + 3.673205103346574e-6 * s_star_5_x * c5;
-    const double d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-    const double d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-    const double d2u1_j4_q5_q6 = g_3_x * d2s_star_3_y_q5_q6 + d2s_star_3_x_q5_q6 * t8c7de2;
-    const double d2u2_j4_q5_q6 = -(g_3_x * d2s_star_3_x_q5_q6 + g_3_y * d2s_star_3_y_q5_q6);
-    const double tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-    const double d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-    const double d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-    const double d2u1_j4_q5_q7 = g_3_x * d2s_star_3_y_q5_q7 + d2s_star_3_x_q5_q7 * t8c7de2;
-    const double d2u2_j4_q5_q7 = -(g_3_x * d2s_star_3_x_q5_q7 + g_3_y * d2s_star_3_y_q5_q7);
-    const double t07a145 = t983ed4 * s6 + c6 * t21c74c;
-    const double d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-    const double d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-    const double tfb8341 = -3.673205103346574e-6 * d2s_star_4_y_q6_q6
-            - 0.9999999999865075 * t370950;
-    const double d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-    const double d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-    const double d2u1_j4_q6_q6 = g_3_x * d2s_star_3_y_q6_q6 + d2s_star_3_x_q6_q6 * t8c7de2;
-    const double d2u2_j4_q6_q6 = -(g_3_x * d2s_star_3_x_q6_q6 + g_3_y * d2s_star_3_y_q6_q6);
-    const double t0de70b = 2.113745876720786e-9 * t9c470f - 0.00057545 * t32a4a4;
-    const double d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-    const double d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-    const double t9103d6 = -3.673205103346574e-6 * d2s_star_4_y_q6_q7
-            - 0.9999999999865075 * ds_star_5_x_q7;
-    const double d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-    const double d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-    const double d2u1_j4_q6_q7 = g_3_x * d2s_star_3_y_q6_q7 + d2s_star_3_x_q6_q7 * t8c7de2;
-    const double d2u2_j4_q6_q7 = -(g_3_x * d2s_star_3_x_q6_q7 + g_3_y * d2s_star_3_y_q6_q7);
-    const double d2s_star_5_x_q7_q7 = 2.113745876720786e-9 * t32a4a4 - 0.00057545 * t9c470f;
-    const double d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8 - 2.113745876720786e-9 * t800523;
-    const double t0b80e9 = 0.0005754499999922358 * c7
-            - 3.673205103346574e-6 * d2s_star_5_y_q7_q7;
-    const double d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-    const double d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-    const double tc7e8a1 = -3.673205103346574e-6 * d2s_star_4_y_q7_q7
-            - 0.9999999999932537 * (0.9999999999932537 * d2s_star_5_y_q7_q7
-            + 2.1137458767065265e-9 * c7);
-    const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-    const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-    const double d2u1_j4_q7_q7 = g_3_x * d2s_star_3_y_q7_q7 + d2s_star_3_x_q7_q7 * t8c7de2;
-    const double d2u2_j4_q7_q7 = -(g_3_x * d2s_star_3_x_q7_q7 + g_3_y * d2s_star_3_y_q7_q7);
     {
-        const double first_u1[7] = {0.0, du1_j4_q2, du1_j4_q3, 0.0, du1_j4_q5, du1_j4_q6,
-                du1_j4_q7};
-        const double first_u2[7] = {0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6,
-                du2_j4_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q2_q2,
-                d2u1_j4_q2_q3, 0.0, d2u1_j4_q2_q5, d2u1_j4_q2_q6, d2u1_j4_q2_q7, 0.0, 0.0,
-                d2u1_j4_q3_q3, 0.0, d2u1_j4_q3_q5, d2u1_j4_q3_q6, d2u1_j4_q3_q7, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q5_q5, d2u1_j4_q5_q6,
-                d2u1_j4_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q6_q6, d2u1_j4_q6_q7, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u1_j4_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q2_q2,
-                d2u2_j4_q2_q3, 0.0, d2u2_j4_q2_q5, d2u2_j4_q2_q6, d2u2_j4_q2_q7, 0.0, 0.0,
-                d2u2_j4_q3_q3, 0.0, d2u2_j4_q3_q5, d2u2_j4_q3_q6, d2u2_j4_q3_q7, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q5_q5, d2u2_j4_q5_q6,
-                d2u2_j4_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q6_q6, d2u2_j4_q6_q7, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u2_j4_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j4, u2_j4, sqrt(s_star_3_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &xarm7_known_gradient[21], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_3_x = s2 * t923469;
+            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+            const double g_3_xn = g_3_x * g_3_inverse;
+            const double g_3_yn = c2 * g_3_inverse;
+            const double s_star_3_inverse = 1.0 / (s_star_3_x * s_star_3_x
+                    + s_star_3_y * s_star_3_y);
+            const double s_star_3_xn = s_star_3_x * s_star_3_inverse;
+            const double s_star_3_yn = s_star_3_y * s_star_3_inverse;
+            const double g_2_x = -s2;
+            const double dg_3_x_q2 = c2 * t923469;
+            const double dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+            gradient[1] = dtheta_j4_q2;
+            const double dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+            const double dg_3_x_q3 = s3 * s2;
+            const double dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
+            gradient[2] = dtheta_j4_q3;
+            const double dln_g_3_q3 = g_3_xn * dg_3_x_q3;
+            const double tfdaace = -s5;
+            const double t35bfe0 = t782617 * c5 + t854e7d * tfdaace;
+            const double ds_star_3_x_q5 = c4 * t35bfe0;
+            const double ds_star_3_y_q5 = s4 * t35bfe0;
+            const double dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+            gradient[4] = dtheta_j4_q5;
+            const double dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+            const double t21c74c = -t993d1c;
+            const double t44497b = s6 * t21c74c - 0.02902845 * c6;
+            const double t028cfa = c5 * c4;
+            const double ds_star_3_x_q6 = t44497b * t028cfa + s_star_5_x * s4;
+            const double t8b78bc = c5 * s4;
+            const double ds_star_3_y_q6 = t44497b * t8b78bc + s_star_5_x * t2a3c33;
+            const double dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+            gradient[5] = dtheta_j4_q6;
+            const double dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+            const double ta5379b = 0.00057545 * c7;
+            const double t64d4b7 = c6 * c5;
+            const double t0fedbc = -0.00057545 * s7;
+            const double ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+            const double t81ce10 = s6 * s4;
+            const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
+            const double tb406fa = s_star_6_y * s6;
+            const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
+            const double dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+            gradient[6] = dtheta_j4_q7;
+            const double dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+            gradient[0] = 0.0;
+            gradient[3] = -1.0;
+            const double d2g_3_x_q2_q2 = c3 * s2;
+            hessian[8] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+            const double d2g_3_x_q2_q3 = s3 * c2;
+            const double d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+            hessian[9] = d2theta_j4_q2_q3;
+            hessian[15] = d2theta_j4_q2_q3;
+            hessian[16] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+            const double te561c4 = t782617 * tfdaace + t854e7d * t1023df;
+            const double d2s_star_3_x_q5_q5 = c4 * te561c4;
+            const double d2s_star_3_y_q5_q5 = s4 * te561c4;
+            hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5 - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+            const double t43147e = s4 * t44497b;
+            const double d2s_star_3_x_q5_q6 = c4 * t44497b * tfdaace;
+            const double d2s_star_3_y_q5_q6 = t43147e * tfdaace;
+            const double d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+            hessian[33] = d2theta_j4_q5_q6;
+            hessian[39] = d2theta_j4_q5_q6;
+            const double t3458a3 = s_star_6_y * c6;
+            const double t64479a = c5 * t0fedbc + s5 * t3458a3;
+            const double d2s_star_3_x_q5_q7 = c4 * t64479a;
+            const double d2s_star_3_y_q5_q7 = s4 * t64479a;
+            const double d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+            hessian[34] = d2theta_j4_q5_q7;
+            hessian[46] = d2theta_j4_q5_q7;
+            const double t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+            const double d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + t43147e;
+            const double d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
+            hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6 - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+            const double d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
+            const double d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + c4 * t3458a3;
+            const double d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+            hessian[41] = d2theta_j4_q6_q7;
+            hessian[47] = d2theta_j4_q6_q7;
+            const double d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+            const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
+            const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * s6 * c4;
+            hessian[48] = s_star_3_yn * d2s_star_3_x_q7_q7 - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+            swingarm_clear(&hessian[0], 8);
+            swingarm_clear(&hessian[10], 5);
+            swingarm_clear(&hessian[17], 15);
+            swingarm_clear(&hessian[35], 4);
+            swingarm_clear(&hessian[42], 4);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    return states[0];
 }
 
 /* terms_joint_5. */
@@ -1729,39 +1341,31 @@ swingarm_terms xarm7_terms_joint_5(const double q[7])
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double s_star_4_y = t738028 * s5 + t02de1f * c5;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double s_star_4_x = t738028 * c5 - t02de1f * s5;
-    const double dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
-    const double s_star_4_z = 0.9999999999932537 * tc82ca1 - 3.673205103346574e-6 * t7e32b9;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_y = t854e7d * s5 - t782617 * c5;
+    const double t752b98 = -s2;
+    const double g_4_x = c4 * c3 * t752b98 + s4 * c2;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
+    const double u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * s2;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * t752b98);
+    const double s_star_4_z = t993d1c * s6 + 0.02902845 * c6 - 0.0171639;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
     return swingarm_terms_of(u1_j5 * 19.62, u2_j5 * 19.62, sqrt(s_star_4_norm2) * 19.62);
 }
 
-/* value_joint_5. */
-swingarm_swing_state xarm7_value_joint_5(const double q[7], double *theta)
+/* value_joint_5_into. */
+swingarm_swing_state xarm7_value_joint_5_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1776,41 +1380,37 @@ swingarm_swing_state xarm7_value_joint_5(const double q[7], double *theta)
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t738028 = t993d1c * c6 - t983ed4 * s6 - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double s_star_4_y = t738028 * s5 + t02de1f * c5;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double s_star_4_x = t738028 * c5 - t02de1f * s5;
-    const double dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
-    const double s_star_4_z = 0.9999999999932537 * tc82ca1 - 3.673205103346574e-6 * t7e32b9;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_y = t854e7d * s5 - t782617 * c5;
+    const double t752b98 = -s2;
+    const double g_4_x = c4 * c3 * t752b98 + s4 * c2;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
+    const double u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * s2;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * t752b98);
+    const double s_star_4_z = t993d1c * s6 + 0.02902845 * c6 - 0.0171639;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j5, u2_j5, sqrt(s_star_4_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    return states[0];
 }
 
-/* gradient_joint_5. */
-swingarm_swing_state xarm7_gradient_joint_5(const double q[7], double *theta,
+/* gradient_joint_5_into. */
+swingarm_swing_state xarm7_gradient_joint_5_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1825,95 +1425,80 @@ swingarm_swing_state xarm7_gradient_joint_5(const double q[7], double *theta,
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t412bdc = -t983ed4;
-    const double s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
+    const double s_star_4_y = t854e7d * s5 - t782617 * c5;
+    const double t752b98 = -s2;
+    const double ta0e5b1 = c4 * c3;
+    const double g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+    const double te65141 = s3 * s2;
+    const double u1_j5 = s_star_4_y * g_4_x + s_star_4_x * te65141;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * t752b98);
     const double t00481b = t993d1c * s6;
-    const double tc82ca1 = t00481b + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double s_star_4_y = t738028 * s5 + t02de1f * c5;
-    const double t3708eb = c3 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double t47842c = s3 * g_2_y;
-    const double g_3_x = t47842c - 0.9999999999932537 * t3708eb;
-    const double tdab41f = c4 * g_3_x;
-    const double td34353 = 0.9999999999932537 * s3;
-    const double dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = tdab41f + s4 * g_3_y;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double tbee6f4 = -s_star_4_x;
-    const double u1_j5 = s_star_4_y * g_4_x + g_4_y * tbee6f4;
-    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
-    const double s_star_4_z = 0.9999999999932537 * tc82ca1 - 3.673205103346574e-6 * t7e32b9;
+    const double s_star_4_z = t00481b + 0.02902845 * c6 - 0.0171639;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-    const double dg_3_x_q2 = -0.9999999999932537 * c3 * c2 - 3.6732051033217936e-6 * s3 * s2;
-    const double d2g_3_x_q2_q3 = c2 * td34353 - 3.6732051033217936e-6 * t3708eb;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-    const double d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-    const double dg_4_y_q2 = 0.9999999999932537 * (3.673205103297013e-6 * s2
-            - 0.9999999999932537 * d2g_3_x_q2_q3) - 3.673205103346574e-6 * d2g_4_x_q2_q4;
-    const double du1_j5_q2 = s_star_4_y * dg_4_x_q2 + dg_4_y_q2 * tbee6f4;
-    const double du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * dg_4_y_q2);
-    const double d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-    const double tcfbe5e = -3.673205103346574e-6 * d2g_3_x_q3_q3;
-    const double dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
-    const double d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
-    const double dg_4_y_q3 = -3.673205103346574e-6 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-    const double du1_j5_q3 = s_star_4_y * dg_4_x_q3 + dg_4_y_q3 * tbee6f4;
-    const double du2_j5_q3 = -(s_star_4_x * dg_4_x_q3 + s_star_4_y * dg_4_y_q3);
-    const double d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
-    const double du1_j5_q4 = s_star_4_y * dg_4_x_q4
-            + 3.673205103346574e-6 * s_star_4_x * d2g_4_x_q4_q4;
-    const double du2_j5_q4 = -(s_star_4_x * dg_4_x_q4
-            - 3.673205103346574e-6 * s_star_4_y * d2g_4_x_q4_q4);
-    const double t370950 = c6 * t412bdc - t00481b;
-    const double ds_star_4_y_q6 = s5 * t370950 - 3.673205103346574e-6 * s_star_5_x * c5;
-    const double ds_star_4_x_q6 = c5 * t370950 + 3.673205103346574e-6 * s_star_5_x * s5;
-    const double t0eb214 = -g_4_y;
-    const double du1_j5_q6 = g_4_x * ds_star_4_y_q6 + ds_star_4_x_q6 * t0eb214;
-    const double du2_j5_q6 = -(g_4_x * ds_star_4_x_q6 + g_4_y * ds_star_4_y_q6);
-    const double ta5379b = 0.00057545 * c7;
-    const double ds_star_5_x_q7 = c6 * ta5379b + 2.113745876720786e-9 * s7 * s6;
-    const double ds_star_5_y_q7 = s6 * ta5379b - 2.113745876720786e-9 * s7 * c6;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * t0eb214;
-    const double du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + g_4_y * ds_star_4_y_q7);
     {
-        const double first_u1[7] = {0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6,
-                du1_j5_q7};
-        const double first_u2[7] = {0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6,
-                du2_j5_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j5, u2_j5, sqrt(s_star_4_norm2)),
-                first_u1, first_u2, &xarm7_known_gradient[28], theta, gradient);
+        states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_3_z = s3 * t752b98;
+            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+            const double g_4_xn = g_4_x * g_4_inverse;
+            const double g_4_yn = g_3_z * g_4_inverse;
+            const double s_star_4_inverse = 1.0 / (s_star_4_x * s_star_4_x
+                    + s_star_4_y * s_star_4_y);
+            const double s_star_4_xn = s_star_4_x * s_star_4_inverse;
+            const double s_star_4_yn = s_star_4_y * s_star_4_inverse;
+            const double td7d561 = -c2;
+            const double dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+            const double dg_4_y_q2 = s3 * td7d561;
+            const double dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+            gradient[1] = dtheta_j5_q2;
+            const double g_3_x = c3 * t752b98;
+            const double dg_4_x_q3 = c4 * te65141;
+            const double dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
+            gradient[2] = dtheta_j5_q3;
+            const double d2g_5_y_q3_q3 = s4 * c3 * s2;
+            const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+            const double dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
+            gradient[3] = dtheta_j5_q4;
+            const double t44497b = -t00481b - 0.02902845 * c6;
+            const double ds_star_4_x_q6 = c5 * t44497b;
+            const double ds_star_4_y_q6 = s5 * t44497b;
+            const double dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+            gradient[5] = dtheta_j5_q6;
+            const double tb5f853 = c6 * 0.00057545 * c7;
+            const double ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
+            const double ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+            const double dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+            gradient[6] = dtheta_j5_q7;
+            gradient[0] = 0.0;
+            gradient[4] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    return states[0];
 }
 
-/* hessian_joint_5. */
-swingarm_swing_state xarm7_hessian_joint_5(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_5_into. */
+swingarm_swing_state xarm7_hessian_joint_5_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -1928,170 +1513,125 @@ swingarm_swing_state xarm7_hessian_joint_5(const double q[7], double *theta, dou
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double t412bdc = -t983ed4;
-    const double s_star_5_x = t993d1c * c6 + s6 * t412bdc;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
-    const double tc82ca1 = t993d1c * s6 + t983ed4 * c6 - 0.017163938894740445;
-    const double t7e32b9 = -0.9999999999932537 * ta7b2d8 - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double s_star_4_y = t738028 * s5 + t02de1f * c5;
-    const double t3708eb = c3 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
-    const double te65141 = s3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * te65141 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double tbee6f4 = -s_star_4_x;
-    const double u1_j5 = s_star_4_y * g_4_x + g_4_y * tbee6f4;
-    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
-    const double s_star_4_z = 0.9999999999932537 * tc82ca1 - 3.673205103346574e-6 * t7e32b9;
+    const double s_star_5_z = -(s_star_6_y - 0.014184124999999999);
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
+    const double s_star_4_y = t854e7d * s5 - t782617 * c5;
+    const double t752b98 = -s2;
+    const double dg_3_x_q3 = s3 * s2;
+    const double ta0e5b1 = c4 * c3;
+    const double g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+    const double u1_j5 = s_star_4_y * g_4_x + s_star_4_x * dg_3_x_q3;
+    const double t8a25ef = s3 * t752b98;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t8a25ef);
+    const double s_star_4_z = t993d1c * s6 + 0.02902845 * c6 - 0.0171639;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-    const double t5bdf83 = c3 * c2;
-    const double dg_3_x_q2 = -0.9999999999932537 * t5bdf83 - 3.6732051033217936e-6 * te65141;
-    const double t3b1529 = s3 * c2;
-    const double d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529 - 3.6732051033217936e-6 * t3708eb;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-    const double d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-    const double dg_4_y_q2 = 0.9999999999932537 * (3.673205103297013e-6 * s2
-            - 0.9999999999932537 * d2g_3_x_q2_q3) - 3.673205103346574e-6 * d2g_4_x_q2_q4;
-    const double du1_j5_q2 = s_star_4_y * dg_4_x_q2 + dg_4_y_q2 * tbee6f4;
-    const double du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * dg_4_y_q2);
-    const double t5bf904 = -g_2_y;
-    const double t764bec = 0.9999999999932537 * t3708eb;
-    const double d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-    const double td23afc = -3.673205103346574e-6 * s4;
-    const double dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-    const double t8e99ed = -3.673205103346574e-6 * c4;
-    const double d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-    const double dg_4_y_q3 = -3.673205103346574e-6 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-    const double du1_j5_q3 = s_star_4_y * dg_4_x_q3 + dg_4_y_q3 * tbee6f4;
-    const double du2_j5_q3 = -(s_star_4_x * dg_4_x_q3 + s_star_4_y * dg_4_y_q3);
-    const double t2a3c33 = -c4;
-    const double d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-    const double tfdf23e = 3.673205103346574e-6 * s_star_4_x;
-    const double du1_j5_q4 = s_star_4_y * dg_4_x_q4 + d2g_4_x_q4_q4 * tfdf23e;
-    const double tdb26e9 = -3.673205103346574e-6 * s_star_4_y;
-    const double du2_j5_q4 = -(s_star_4_x * dg_4_x_q4 + d2g_4_x_q4_q4 * tdb26e9);
-    const double t21c74c = -t993d1c;
-    const double t370950 = s6 * t21c74c + c6 * t412bdc;
-    const double tf1eeee = -3.673205103346574e-6 * c5;
-    const double ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-    const double tb742ab = 3.673205103346574e-6 * s5;
-    const double ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-    const double t0eb214 = -g_4_y;
-    const double du1_j5_q6 = g_4_x * ds_star_4_y_q6 + ds_star_4_x_q6 * t0eb214;
-    const double du2_j5_q6 = -(g_4_x * ds_star_4_x_q6 + g_4_y * ds_star_4_y_q6);
-    const double t800523 = c7 * c6;
-    const double t8c5ac8 = s7 * s6;
-    const double ds_star_5_x_q7 = 0.00057545 * t800523 + 2.113745876720786e-9 * t8c5ac8;
-    const double t32a4a4 = c7 * s6;
-    const double t9c470f = s7 * c6;
-    const double ds_star_5_y_q7 = 0.00057545 * t32a4a4 - 2.113745876720786e-9 * t9c470f;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * t0eb214;
-    const double du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + g_4_y * ds_star_4_y_q7);
-    const double d2g_3_x_q2_q2 = t764bec - 3.6732051033217936e-6 * t3b1529;
-    const double tf17785 = -0.9999999999932537 * te65141;
-    const double t1ba48f = tf17785 - 3.6732051033217936e-6 * t5bdf83;
-    const double d2g_3_y_q2_q2 = -3.673205103346574e-6 * t1ba48f - 0.9999999999797612 * c2;
-    const double d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-    const double d2g_4_y_q2_q2 = 0.9999999999932537 * (3.673205103297013e-6 * c2
-            - 0.9999999999932537 * t1ba48f)
-            - 3.673205103346574e-6 * (d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2);
-    const double d2u1_j5_q2_q2 = s_star_4_y * d2g_4_x_q2_q2 + d2g_4_y_q2_q2 * tbee6f4;
-    const double d2u2_j5_q2_q2 = -(s_star_4_x * d2g_4_x_q2_q2 + s_star_4_y * d2g_4_y_q2_q2);
-    const double t0f2886 = 0.9999999999932537 * t5bdf83 + 3.6732051033217936e-6 * te65141;
-    const double d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-    const double d2g_4_y_q2_q3 = -3.673205103346574e-6 * (d2g_3_x_q2_q3 * tbb04d9
-            + t0f2886 * t8e99ed) - 0.9999999999865075 * t0f2886;
-    const double d2u1_j5_q2_q3 = s_star_4_y * d2g_4_x_q2_q3 + d2g_4_y_q2_q3 * tbee6f4;
-    const double d2u2_j5_q2_q3 = -(s_star_4_x * d2g_4_x_q2_q3 + s_star_4_y * d2g_4_y_q2_q3);
-    const double t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-    const double d2u1_j5_q2_q4 = s_star_4_y * d2g_4_x_q2_q4 + t411fcc * tfdf23e;
-    const double d2u2_j5_q2_q4 = -(s_star_4_x * d2g_4_x_q2_q4 + t411fcc * tdb26e9);
-    const double tb87693 = -ds_star_4_x_q6;
-    const double d2u1_j5_q2_q6 = ds_star_4_y_q6 * dg_4_x_q2 + dg_4_y_q2 * tb87693;
-    const double d2u2_j5_q2_q6 = -(ds_star_4_x_q6 * dg_4_x_q2 + ds_star_4_y_q6 * dg_4_y_q2);
-    const double t7cc0b1 = -ds_star_4_x_q7;
-    const double d2u1_j5_q2_q7 = ds_star_4_y_q7 * dg_4_x_q2 + dg_4_y_q2 * t7cc0b1;
-    const double d2u2_j5_q2_q7 = -(ds_star_4_x_q7 * dg_4_x_q2 + ds_star_4_y_q7 * dg_4_y_q2);
-    const double t1393c5 = tf17785 + c3 * t5bf904;
-    const double d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-    const double d2g_4_y_q3_q3 = -3.673205103346574e-6 * (d2g_3_x_q3_q3 * tbb04d9
-            + t1393c5 * t8e99ed) - 0.9999999999865075 * t1393c5;
-    const double d2u1_j5_q3_q3 = s_star_4_y * d2g_4_x_q3_q3 + d2g_4_y_q3_q3 * tbee6f4;
-    const double d2u2_j5_q3_q3 = -(s_star_4_x * d2g_4_x_q3_q3 + s_star_4_y * d2g_4_y_q3_q3);
-    const double t118692 = dg_3_x_q3 * t2a3c33 + 3.673205103346574e-6 * s4 * d2g_3_x_q3_q3;
-    const double d2u1_j5_q3_q4 = s_star_4_y * d2g_4_x_q3_q4 + t118692 * tfdf23e;
-    const double d2u2_j5_q3_q4 = -(s_star_4_x * d2g_4_x_q3_q4 + t118692 * tdb26e9);
-    const double d2u1_j5_q3_q6 = ds_star_4_y_q6 * dg_4_x_q3 + dg_4_y_q3 * tb87693;
-    const double d2u2_j5_q3_q6 = -(ds_star_4_x_q6 * dg_4_x_q3 + ds_star_4_y_q6 * dg_4_y_q3);
-    const double d2u1_j5_q3_q7 = ds_star_4_y_q7 * dg_4_x_q3 + dg_4_y_q3 * t7cc0b1;
-    const double d2u2_j5_q3_q7 = -(ds_star_4_x_q7 * dg_4_x_q3 + ds_star_4_y_q7 * dg_4_y_q3);
-    const double t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
-    const double d2u1_j5_q4_q4 = s_star_4_y * d2g_4_x_q4_q4 + t05e6dc * tfdf23e;
-    const double d2u2_j5_q4_q4 = -(s_star_4_x * d2g_4_x_q4_q4 + t05e6dc * tdb26e9);
-    const double te5ce33 = 3.673205103346574e-6 * d2g_4_x_q4_q4;
-    const double d2u1_j5_q4_q6 = dg_4_x_q4 * ds_star_4_y_q6 + ds_star_4_x_q6 * te5ce33;
-    const double ta00c54 = -3.673205103346574e-6 * d2g_4_x_q4_q4;
-    const double d2u2_j5_q4_q6 = -(dg_4_x_q4 * ds_star_4_x_q6 + ds_star_4_y_q6 * ta00c54);
-    const double d2u1_j5_q4_q7 = dg_4_x_q4 * ds_star_4_y_q7 + ds_star_4_x_q7 * te5ce33;
-    const double d2u2_j5_q4_q7 = -(dg_4_x_q4 * ds_star_4_x_q7 + ds_star_4_y_q7 * ta00c54);
-    const double t07a145 = t983ed4 * s6 + c6 * t21c74c;
-    const double d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-    const double d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-    const double d2u1_j5_q6_q6 = g_4_x * d2s_star_4_y_q6_q6 + d2s_star_4_x_q6_q6 * t0eb214;
-    const double d2u2_j5_q6_q6 = -(g_4_x * d2s_star_4_x_q6_q6 + g_4_y * d2s_star_4_y_q6_q6);
-    const double t0de70b = 2.113745876720786e-9 * t9c470f - 0.00057545 * t32a4a4;
-    const double d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-    const double d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-    const double d2u1_j5_q6_q7 = g_4_x * d2s_star_4_y_q6_q7 + d2s_star_4_x_q6_q7 * t0eb214;
-    const double d2u2_j5_q6_q7 = -(g_4_x * d2s_star_4_x_q6_q7 + g_4_y * d2s_star_4_y_q6_q7);
-    const double d2s_star_5_x_q7_q7 = 2.113745876720786e-9 * t32a4a4 - 0.00057545 * t9c470f;
-    const double d2s_star_5_y_q7_q7 = -0.00057545 * t8c5ac8 - 2.113745876720786e-9 * t800523;
-    const double t0b80e9 = 0.0005754499999922358 * c7
-            - 3.673205103346574e-6 * d2s_star_5_y_q7_q7;
-    const double d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-    const double d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-    const double d2u1_j5_q7_q7 = g_4_x * d2s_star_4_y_q7_q7 + d2s_star_4_x_q7_q7 * t0eb214;
-    const double d2u2_j5_q7_q7 = -(g_4_x * d2s_star_4_x_q7_q7 + g_4_y * d2s_star_4_y_q7_q7);
     {
-        const double first_u1[7] = {0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6,
-                du1_j5_q7};
-        const double first_u2[7] = {0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6,
-                du2_j5_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q2_q2,
-                d2u1_j5_q2_q3, d2u1_j5_q2_q4, 0.0, d2u1_j5_q2_q6, d2u1_j5_q2_q7, 0.0, 0.0,
-                d2u1_j5_q3_q3, d2u1_j5_q3_q4, 0.0, d2u1_j5_q3_q6, d2u1_j5_q3_q7, 0.0, 0.0, 0.0,
-                d2u1_j5_q4_q4, 0.0, d2u1_j5_q4_q6, d2u1_j5_q4_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q6_q6, d2u1_j5_q6_q7, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, d2u1_j5_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q2_q2,
-                d2u2_j5_q2_q3, d2u2_j5_q2_q4, 0.0, d2u2_j5_q2_q6, d2u2_j5_q2_q7, 0.0, 0.0,
-                d2u2_j5_q3_q3, d2u2_j5_q3_q4, 0.0, d2u2_j5_q3_q6, d2u2_j5_q3_q7, 0.0, 0.0, 0.0,
-                d2u2_j5_q4_q4, 0.0, d2u2_j5_q4_q6, d2u2_j5_q4_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q6_q6, d2u2_j5_q6_q7, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, d2u2_j5_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j5, u2_j5, sqrt(s_star_4_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &xarm7_known_gradient[28], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_3_z = s3 * t752b98;
+            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+            const double g_4_xn = g_4_x * g_4_inverse;
+            const double g_4_yn = g_3_z * g_4_inverse;
+            const double s_star_4_inverse = 1.0 / (s_star_4_x * s_star_4_x
+                    + s_star_4_y * s_star_4_y);
+            const double s_star_4_xn = s_star_4_x * s_star_4_inverse;
+            const double s_star_4_yn = s_star_4_y * s_star_4_inverse;
+            const double td7d561 = -c2;
+            const double dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+            const double dg_4_y_q2 = s3 * td7d561;
+            const double dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+            gradient[1] = dtheta_j5_q2;
+            const double dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * dg_4_y_q2;
+            const double g_3_x = c3 * t752b98;
+            const double dg_4_x_q3 = c4 * dg_3_x_q3;
+            const double dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
+            gradient[2] = dtheta_j5_q3;
+            const double dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * g_3_x;
+            const double tea5dc5 = s4 * c3;
+            const double d2g_5_y_q3_q3 = s2 * tea5dc5;
+            const double t46469f = c4 * c2;
+            const double dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
+            const double dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
+            gradient[3] = dtheta_j5_q4;
+            const double dln_g_4_q4 = g_4_xn * dg_4_x_q4;
+            const double t21c74c = -t993d1c;
+            const double t44497b = s6 * t21c74c - 0.02902845 * c6;
+            const double ds_star_4_x_q6 = c5 * t44497b;
+            const double ds_star_4_y_q6 = s5 * t44497b;
+            const double dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+            gradient[5] = dtheta_j5_q6;
+            const double dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+            const double ta5379b = 0.00057545 * c7;
+            const double t64d4b7 = c6 * c5;
+            const double t0fedbc = -0.00057545 * s7;
+            const double ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+            const double t620010 = c6 * s5;
+            const double ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+            const double dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+            gradient[6] = dtheta_j5_q7;
+            const double dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+            gradient[0] = 0.0;
+            gradient[4] = -1.0;
+            const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+            hessian[8] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+            const double dg_3_x_q2 = c3 * td7d561;
+            const double d2g_4_x_q2_q3 = s3 * t46469f;
+            const double d2theta_j5_q2_q3 = g_4_xn * dg_3_x_q2 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+            hessian[9] = d2theta_j5_q2_q3;
+            hessian[15] = d2theta_j5_q2_q3;
+            const double d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+            const double d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+            hessian[10] = d2theta_j5_q2_q4;
+            hessian[22] = d2theta_j5_q2_q4;
+            hessian[16] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+            const double d2g_4_x_q3_q4 = s4 * t8a25ef;
+            const double d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+            hessian[17] = d2theta_j5_q3_q4;
+            hessian[23] = d2theta_j5_q3_q4;
+            hessian[24] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+            const double t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+            const double d2s_star_4_x_q6_q6 = c5 * t9ad724;
+            const double d2s_star_4_y_q6_q6 = s5 * t9ad724;
+            hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6 - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+            const double tb406fa = s_star_6_y * s6;
+            const double d2s_star_4_x_q6_q7 = c5 * tb406fa;
+            const double d2s_star_4_y_q6_q7 = s5 * tb406fa;
+            const double d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+            hessian[41] = d2theta_j5_q6_q7;
+            hessian[47] = d2theta_j5_q6_q7;
+            const double d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+            const double d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+            hessian[48] = s_star_4_yn * d2s_star_4_x_q7_q7 - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+            swingarm_clear(&hessian[0], 8);
+            swingarm_clear(&hessian[11], 4);
+            swingarm_clear(&hessian[18], 4);
+            swingarm_clear(&hessian[25], 15);
+            swingarm_clear(&hessian[42], 5);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    return states[0];
 }
 
 /* terms_joint_6. */
@@ -2111,39 +1651,31 @@ swingarm_terms xarm7_terms_joint_6(const double q[7])
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+    const double t752b98 = -s2;
+    const double g_4_x = c4 * c3 * t752b98 + s4 * c2;
+    const double g_5_x = c5 * g_4_x + s5 * s3 * t752b98;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double d2g_5_y_q3_q3 = s4 * c3 * s2;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+    const double u2_j6 = -(s_star_5_x * g_5_x - s_star_5_y * dg_4_x_q4);
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-    const double dg_5_x_q5 = c5 * g_4_y - s5 * g_4_x;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-    const double s_star_5_z = -0.9999999999932537 * ta7b2d8 - 1.0662725930310339e-7;
+    const double t7a1e2d = s_star_6_y - 0.014184124999999999;
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
+            + t7a1e2d * t7a1e2d;
     return swingarm_terms_of(u1_j6 * 19.62, u2_j6 * 19.62, sqrt(s_star_5_norm2) * 19.62);
 }
 
-/* value_joint_6. */
-swingarm_swing_state xarm7_value_joint_6(const double q[7], double *theta)
+/* value_joint_6_into. */
+swingarm_swing_state xarm7_value_joint_6_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -2158,41 +1690,37 @@ swingarm_swing_state xarm7_value_joint_6(const double q[7], double *theta)
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+    const double t752b98 = -s2;
+    const double g_4_x = c4 * c3 * t752b98 + s4 * c2;
+    const double g_5_x = c5 * g_4_x + s5 * s3 * t752b98;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double d2g_5_y_q3_q3 = s4 * c3 * s2;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+    const double u2_j6 = -(s_star_5_x * g_5_x - s_star_5_y * dg_4_x_q4);
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-    const double dg_5_x_q5 = c5 * g_4_y - s5 * g_4_x;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-    const double s_star_5_z = -0.9999999999932537 * ta7b2d8 - 1.0662725930310339e-7;
+    const double t7a1e2d = s_star_6_y - 0.014184124999999999;
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-    return swingarm_from_terms(swingarm_terms_of(u1_j6, u2_j6, sqrt(s_star_5_norm2)), theta);
+            + t7a1e2d * t7a1e2d;
+    {
+        states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    return states[0];
 }
 
-/* gradient_joint_6. */
-swingarm_swing_state xarm7_gradient_joint_6(const double q[7], double *theta,
+/* gradient_joint_6_into. */
+swingarm_swing_state xarm7_gradient_joint_6_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -2207,101 +1735,82 @@ swingarm_swing_state xarm7_gradient_joint_6(const double q[7], double *theta,
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+    const double tea5dc5 = s4 * c3;
+    const double d2g_5_y_q3_q3 = s2 * tea5dc5;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double g_4_z = -dg_4_x_q4;
+    const double t752b98 = -s2;
+    const double ta0e5b1 = c4 * c3;
+    const double g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+    const double t8fdf8a = s5 * s3;
+    const double g_5_x = c5 * g_4_x + t752b98 * t8fdf8a;
+    const double u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-    const double t3708eb = c3 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double t47842c = s3 * g_2_y;
-    const double g_3_x = t47842c - 0.9999999999932537 * t3708eb;
-    const double tdab41f = c4 * g_3_x;
-    const double td34353 = 0.9999999999932537 * s3;
-    const double dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = tdab41f + s4 * g_3_y;
-    const double t38d1d1 = c5 * g_4_x;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double g_5_x = t38d1d1 + s5 * g_4_y;
-    const double tfdaace = -s5;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-    const double tda0092 = -s_star_5_x;
-    const double u1_j6 = s_star_5_y * g_5_x + g_5_y * tda0092;
-    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-    const double s_star_5_z = -0.9999999999932537 * ta7b2d8 - 1.0662725930310339e-7;
+    const double t7a1e2d = s_star_6_y - 0.014184124999999999;
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-    const double dg_3_x_q2 = -0.9999999999932537 * c3 * c2 - 3.6732051033217936e-6 * s3 * s2;
-    const double d2g_3_x_q2_q3 = c2 * td34353 - 3.6732051033217936e-6 * t3708eb;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-    const double d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-    const double ta72606 = 3.673205103297013e-6 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-    const double dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 3.673205103346574e-6 * d2g_4_x_q2_q4;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-    const double dg_5_y_q2 = 0.9999999999932537 * (-0.9999999999932537 * d2g_4_x_q2_q4
-            - 3.673205103346574e-6 * ta72606) - 3.673205103346574e-6 * d2g_5_x_q2_q5;
-    const double du1_j6_q2 = s_star_5_y * dg_5_x_q2 + dg_5_y_q2 * tda0092;
-    const double du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * dg_5_y_q2);
-    const double d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-    const double tcfbe5e = -3.673205103346574e-6 * d2g_3_x_q3_q3;
-    const double dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
-    const double d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
-    const double dg_4_y_q3 = -3.673205103346574e-6 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-    const double dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-    const double d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-    const double dg_5_y_q3 = 0.9999999999932537 * (3.6732051033217936e-6 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4) - 3.673205103346574e-6 * d2g_5_x_q3_q5;
-    const double du1_j6_q3 = s_star_5_y * dg_5_x_q3 + dg_5_y_q3 * tda0092;
-    const double du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * dg_5_y_q3);
-    const double d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
-    const double ta00c54 = -3.673205103346574e-6 * d2g_4_x_q4_q4;
-    const double dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * ta00c54;
-    const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * ta00c54;
-    const double dg_5_y_q4 = -3.673205103346574e-6 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-    const double du1_j6_q4 = s_star_5_y * dg_5_x_q4 + dg_5_y_q4 * tda0092;
-    const double du2_j6_q4 = -(s_star_5_x * dg_5_x_q4 + s_star_5_y * dg_5_y_q4);
-    const double d2g_5_x_q5_q5 = g_4_y * tfdaace - t38d1d1;
-    const double du1_j6_q5 = s_star_5_y * dg_5_x_q5
-            + 3.673205103346574e-6 * s_star_5_x * d2g_5_x_q5_q5;
-    const double du2_j6_q5 = -(s_star_5_x * dg_5_x_q5
-            - 3.673205103346574e-6 * s_star_5_y * d2g_5_x_q5_q5);
-    const double ta5379b = 0.00057545 * c7;
-    const double ds_star_5_y_q7 = s6 * ta5379b - 2.113745876720786e-9 * s7 * c6;
-    const double ds_star_5_x_q7 = c6 * ta5379b + 2.113745876720786e-9 * s7 * s6;
-    const double du1_j6_q7 = g_5_x * ds_star_5_y_q7 - g_5_y * ds_star_5_x_q7;
-    const double du2_j6_q7 = -(g_5_x * ds_star_5_x_q7 + g_5_y * ds_star_5_y_q7);
+            + t7a1e2d * t7a1e2d;
     {
-        const double first_u1[7] = {0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0,
-                du1_j6_q7};
-        const double first_u2[7] = {0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0,
-                du2_j6_q7};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j6, u2_j6, sqrt(s_star_5_norm2)),
-                first_u1, first_u2, &xarm7_known_gradient[35], theta, gradient);
+        states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+            const double g_5_xn = g_5_x * g_5_inverse;
+            const double g_5_yn = g_4_z * g_5_inverse;
+            const double s_star_5_inverse = 1.0 / (s_star_5_x * s_star_5_x
+                    + s_star_5_y * s_star_5_y);
+            const double s_star_5_xn = s_star_5_x * s_star_5_inverse;
+            const double s_star_5_yn = s_star_5_y * s_star_5_inverse;
+            const double td7d561 = -c2;
+            const double dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
+            const double d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+            const double dg_5_y_q2 = -d2g_4_x_q2_q4;
+            const double dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+            gradient[1] = dtheta_j6_q2;
+            const double t155102 = c5 * s3;
+            const double dg_5_y_q3 = s4 * s3 * s2;
+            const double dg_5_x_q3 = c4 * s2 * t155102 + s5 * c3 * t752b98;
+            const double dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+            gradient[2] = dtheta_j6_q3;
+            const double dg_5_x_q4 = c5 * dg_4_x_q4;
+            const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+            const double dg_5_y_q4 = -d2g_4_x_q2_q2;
+            const double dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+            gradient[3] = dtheta_j6_q4;
+            const double g_6_y = t752b98 * t155102 - s5 * g_4_x;
+            const double dtheta_j6_q5 = -g_5_yn * g_6_y;
+            gradient[4] = dtheta_j6_q5;
+            const double ta5379b = 0.00057545 * c7;
+            const double ds_star_5_x_q7 = c6 * ta5379b;
+            const double ds_star_5_y_q7 = s6 * ta5379b;
+            const double dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+            gradient[6] = dtheta_j6_q7;
+            gradient[0] = 0.0;
+            gradient[5] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    return states[0];
 }
 
-/* hessian_joint_6. */
-swingarm_swing_state xarm7_hessian_joint_6(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_6_into. */
+swingarm_swing_state xarm7_hessian_joint_6_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -2316,189 +1825,137 @@ swingarm_swing_state xarm7_hessian_joint_6(const double q[7], double *theta, dou
     const double c7 = cos(q[6]);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+    const double tea5dc5 = s4 * c3;
+    const double d2g_5_y_q3_q3 = s2 * tea5dc5;
+    const double t46469f = c4 * c2;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
+    const double g_4_z = -dg_4_x_q4;
+    const double t752b98 = -s2;
+    const double ta0e5b1 = c4 * c3;
+    const double g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+    const double tcdc2bc = c5 * g_4_x;
+    const double t8fdf8a = s5 * s3;
+    const double g_5_x = tcdc2bc + t752b98 * t8fdf8a;
+    const double u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-    const double t3708eb = c3 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
-    const double te65141 = s3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * te65141 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double tfdaace = -s5;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double s_star_5_x = t993d1c * c6 - t983ed4 * s6;
-    const double tda0092 = -s_star_5_x;
-    const double u1_j6 = s_star_5_y * g_5_x + g_5_y * tda0092;
-    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-    const double s_star_5_z = -0.9999999999932537 * ta7b2d8 - 1.0662725930310339e-7;
+    const double t7a1e2d = s_star_6_y - 0.014184124999999999;
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-    const double t5bdf83 = c3 * c2;
-    const double dg_3_x_q2 = -0.9999999999932537 * t5bdf83 - 3.6732051033217936e-6 * te65141;
-    const double t3b1529 = s3 * c2;
-    const double d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529 - 3.6732051033217936e-6 * t3708eb;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-    const double d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-    const double ta72606 = 3.673205103297013e-6 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-    const double dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 3.673205103346574e-6 * d2g_4_x_q2_q4;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-    const double dg_5_y_q2 = 0.9999999999932537 * (-0.9999999999932537 * d2g_4_x_q2_q4
-            - 3.673205103346574e-6 * ta72606) - 3.673205103346574e-6 * d2g_5_x_q2_q5;
-    const double du1_j6_q2 = s_star_5_y * dg_5_x_q2 + dg_5_y_q2 * tda0092;
-    const double du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + s_star_5_y * dg_5_y_q2);
-    const double t5bf904 = -g_2_y;
-    const double t764bec = 0.9999999999932537 * t3708eb;
-    const double d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-    const double td23afc = -3.673205103346574e-6 * s4;
-    const double dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-    const double t8e99ed = -3.673205103346574e-6 * c4;
-    const double d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-    const double dg_4_y_q3 = -3.673205103346574e-6 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-    const double dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-    const double d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-    const double dg_5_y_q3 = 0.9999999999932537 * (3.6732051033217936e-6 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4) - 3.673205103346574e-6 * d2g_5_x_q3_q5;
-    const double du1_j6_q3 = s_star_5_y * dg_5_x_q3 + dg_5_y_q3 * tda0092;
-    const double du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * dg_5_y_q3);
-    const double t2a3c33 = -c4;
-    const double d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-    const double tae5792 = -3.673205103346574e-6 * s5;
-    const double dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
-    const double tf1eeee = -3.673205103346574e-6 * c5;
-    const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
-    const double dg_5_y_q4 = -3.673205103346574e-6 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-    const double du1_j6_q4 = s_star_5_y * dg_5_x_q4 + dg_5_y_q4 * tda0092;
-    const double du2_j6_q4 = -(s_star_5_x * dg_5_x_q4 + s_star_5_y * dg_5_y_q4);
-    const double t1023df = -c5;
-    const double d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-    const double t1a11d5 = 3.673205103346574e-6 * s_star_5_x;
-    const double du1_j6_q5 = s_star_5_y * dg_5_x_q5 + d2g_5_x_q5_q5 * t1a11d5;
-    const double t425b49 = -3.673205103346574e-6 * s_star_5_y;
-    const double du2_j6_q5 = -(s_star_5_x * dg_5_x_q5 + d2g_5_x_q5_q5 * t425b49);
-    const double ta5379b = 0.00057545 * c7;
-    const double tcb155b = -2.113745876720786e-9 * c6;
-    const double ds_star_5_y_q7 = s6 * ta5379b + s7 * tcb155b;
-    const double tab050b = 2.113745876720786e-9 * s6;
-    const double ds_star_5_x_q7 = c6 * ta5379b + s7 * tab050b;
-    const double tb78a9c = -ds_star_5_x_q7;
-    const double du1_j6_q7 = g_5_x * ds_star_5_y_q7 + g_5_y * tb78a9c;
-    const double du2_j6_q7 = -(g_5_x * ds_star_5_x_q7 + g_5_y * ds_star_5_y_q7);
-    const double d2g_3_x_q2_q2 = t764bec - 3.6732051033217936e-6 * t3b1529;
-    const double tf17785 = -0.9999999999932537 * te65141;
-    const double t1ba48f = tf17785 - 3.6732051033217936e-6 * t5bdf83;
-    const double d2g_3_y_q2_q2 = -3.673205103346574e-6 * t1ba48f - 0.9999999999797612 * c2;
-    const double d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-    const double t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
-    const double t7eeec0 = 3.673205103297013e-6 * c2 - 0.9999999999932537 * t1ba48f;
-    const double d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0 - 3.673205103346574e-6 * t527c62;
-    const double d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
-    const double d2g_5_y_q2_q2 = 0.9999999999932537 * (-0.9999999999932537 * t527c62
-            - 3.673205103346574e-6 * t7eeec0)
-            - 3.673205103346574e-6 * (d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2);
-    const double d2u1_j6_q2_q2 = s_star_5_y * d2g_5_x_q2_q2 + d2g_5_y_q2_q2 * tda0092;
-    const double d2u2_j6_q2_q2 = -(s_star_5_x * d2g_5_x_q2_q2 + s_star_5_y * d2g_5_y_q2_q2);
-    const double t0f2886 = 0.9999999999932537 * t5bdf83 + 3.6732051033217936e-6 * te65141;
-    const double d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-    const double tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
-    const double d2g_4_y_q2_q3 = -3.673205103346574e-6 * tf97fa4 - 0.9999999999865075 * t0f2886;
-    const double d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
-    const double d2g_5_y_q2_q3 = 0.9999999999932537 * (3.6732051033217936e-6 * t0f2886
-            - 0.9999999999932537 * tf97fa4)
-            - 3.673205103346574e-6 * (d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3);
-    const double d2u1_j6_q2_q3 = s_star_5_y * d2g_5_x_q2_q3 + d2g_5_y_q2_q3 * tda0092;
-    const double d2u2_j6_q2_q3 = -(s_star_5_x * d2g_5_x_q2_q3 + s_star_5_y * d2g_5_y_q2_q3);
-    const double t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-    const double d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
-    const double d2g_5_y_q2_q4 = -3.673205103346574e-6 * (d2g_4_x_q2_q4 * tfdaace
-            + t411fcc * tf1eeee) - 0.9999999999865075 * t411fcc;
-    const double d2u1_j6_q2_q4 = s_star_5_y * d2g_5_x_q2_q4 + d2g_5_y_q2_q4 * tda0092;
-    const double d2u2_j6_q2_q4 = -(s_star_5_x * d2g_5_x_q2_q4 + s_star_5_y * d2g_5_y_q2_q4);
-    const double t8fef29 = dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace;
-    const double d2u1_j6_q2_q5 = s_star_5_y * d2g_5_x_q2_q5 + t8fef29 * t1a11d5;
-    const double d2u2_j6_q2_q5 = -(s_star_5_x * d2g_5_x_q2_q5 + t8fef29 * t425b49);
-    const double d2u1_j6_q2_q7 = ds_star_5_y_q7 * dg_5_x_q2 + dg_5_y_q2 * tb78a9c;
-    const double d2u2_j6_q2_q7 = -(ds_star_5_x_q7 * dg_5_x_q2 + ds_star_5_y_q7 * dg_5_y_q2);
-    const double t1393c5 = tf17785 + c3 * t5bf904;
-    const double d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-    const double t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
-    const double d2g_4_y_q3_q3 = -3.673205103346574e-6 * t8efa1d - 0.9999999999865075 * t1393c5;
-    const double d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
-    const double d2g_5_y_q3_q3 = 0.9999999999932537 * (3.6732051033217936e-6 * t1393c5
-            - 0.9999999999932537 * t8efa1d)
-            - 3.673205103346574e-6 * (d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3);
-    const double d2u1_j6_q3_q3 = s_star_5_y * d2g_5_x_q3_q3 + d2g_5_y_q3_q3 * tda0092;
-    const double d2u2_j6_q3_q3 = -(s_star_5_x * d2g_5_x_q3_q3 + s_star_5_y * d2g_5_y_q3_q3);
-    const double t118692 = dg_3_x_q3 * t2a3c33 + 3.673205103346574e-6 * s4 * d2g_3_x_q3_q3;
-    const double d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
-    const double d2g_5_y_q3_q4 = -3.673205103346574e-6 * (d2g_4_x_q3_q4 * tfdaace
-            + t118692 * tf1eeee) - 0.9999999999865075 * t118692;
-    const double d2u1_j6_q3_q4 = s_star_5_y * d2g_5_x_q3_q4 + d2g_5_y_q3_q4 * tda0092;
-    const double d2u2_j6_q3_q4 = -(s_star_5_x * d2g_5_x_q3_q4 + s_star_5_y * d2g_5_y_q3_q4);
-    const double tcb4947 = dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace;
-    const double d2u1_j6_q3_q5 = s_star_5_y * d2g_5_x_q3_q5 + tcb4947 * t1a11d5;
-    const double d2u2_j6_q3_q5 = -(s_star_5_x * d2g_5_x_q3_q5 + tcb4947 * t425b49);
-    const double d2u1_j6_q3_q7 = ds_star_5_y_q7 * dg_5_x_q3 + dg_5_y_q3 * tb78a9c;
-    const double d2u2_j6_q3_q7 = -(ds_star_5_x_q7 * dg_5_x_q3 + ds_star_5_y_q7 * dg_5_y_q3);
-    const double t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
-    const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
-    const double d2g_5_y_q4_q4 = -3.673205103346574e-6 * (d2g_4_x_q4_q4 * tfdaace
-            + t05e6dc * tf1eeee) - 0.9999999999865075 * t05e6dc;
-    const double d2u1_j6_q4_q4 = s_star_5_y * d2g_5_x_q4_q4 + d2g_5_y_q4_q4 * tda0092;
-    const double d2u2_j6_q4_q4 = -(s_star_5_x * d2g_5_x_q4_q4 + s_star_5_y * d2g_5_y_q4_q4);
-    const double t84a619 = dg_4_x_q4 * t1023df + 3.673205103346574e-6 * s5 * d2g_4_x_q4_q4;
-    const double d2u1_j6_q4_q5 = s_star_5_y * d2g_5_x_q4_q5 + t84a619 * t1a11d5;
-    const double d2u2_j6_q4_q5 = -(s_star_5_x * d2g_5_x_q4_q5 + t84a619 * t425b49);
-    const double d2u1_j6_q4_q7 = ds_star_5_y_q7 * dg_5_x_q4 + dg_5_y_q4 * tb78a9c;
-    const double d2u2_j6_q4_q7 = -(ds_star_5_x_q7 * dg_5_x_q4 + ds_star_5_y_q7 * dg_5_y_q4);
-    const double t5d2b6d = s5 * g_4_x + g_4_y * t1023df;
-    const double d2u1_j6_q5_q5 = s_star_5_y * d2g_5_x_q5_q5 + t5d2b6d * t1a11d5;
-    const double d2u2_j6_q5_q5 = -(s_star_5_x * d2g_5_x_q5_q5 + t5d2b6d * t425b49);
-    const double d2u1_j6_q5_q7 = dg_5_x_q5 * ds_star_5_y_q7
-            + 3.673205103346574e-6 * ds_star_5_x_q7 * d2g_5_x_q5_q5;
-    const double d2u2_j6_q5_q7 = -(dg_5_x_q5 * ds_star_5_x_q7
-            - 3.673205103346574e-6 * ds_star_5_y_q7 * d2g_5_x_q5_q5);
-    const double t0fedbc = -0.00057545 * s7;
-    const double d2s_star_5_y_q7_q7 = s6 * t0fedbc + c7 * tcb155b;
-    const double d2s_star_5_x_q7_q7 = c6 * t0fedbc + c7 * tab050b;
-    const double d2u1_j6_q7_q7 = g_5_x * d2s_star_5_y_q7_q7 - g_5_y * d2s_star_5_x_q7_q7;
-    const double d2u2_j6_q7_q7 = -(g_5_x * d2s_star_5_x_q7_q7 + g_5_y * d2s_star_5_y_q7_q7);
+            + t7a1e2d * t7a1e2d;
     {
-        const double first_u1[7] = {0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0,
-                du1_j6_q7};
-        const double first_u2[7] = {0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0,
-                du2_j6_q7};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j6_q2_q2,
-                d2u1_j6_q2_q3, d2u1_j6_q2_q4, d2u1_j6_q2_q5, 0.0, d2u1_j6_q2_q7, 0.0, 0.0,
-                d2u1_j6_q3_q3, d2u1_j6_q3_q4, d2u1_j6_q3_q5, 0.0, d2u1_j6_q3_q7, 0.0, 0.0, 0.0,
-                d2u1_j6_q4_q4, d2u1_j6_q4_q5, 0.0, d2u1_j6_q4_q7, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j6_q5_q5, 0.0, d2u1_j6_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u1_j6_q7_q7};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j6_q2_q2,
-                d2u2_j6_q2_q3, d2u2_j6_q2_q4, d2u2_j6_q2_q5, 0.0, d2u2_j6_q2_q7, 0.0, 0.0,
-                d2u2_j6_q3_q3, d2u2_j6_q3_q4, d2u2_j6_q3_q5, 0.0, d2u2_j6_q3_q7, 0.0, 0.0, 0.0,
-                d2u2_j6_q4_q4, d2u2_j6_q4_q5, 0.0, d2u2_j6_q4_q7, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j6_q5_q5, 0.0, d2u2_j6_q5_q7, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-                0.0, 0.0, 0.0, 0.0, d2u2_j6_q7_q7};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j6, u2_j6, sqrt(s_star_5_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &xarm7_known_gradient[35], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+            const double g_5_xn = g_5_x * g_5_inverse;
+            const double g_5_yn = g_4_z * g_5_inverse;
+            const double s_star_5_inverse = 1.0 / (s_star_5_x * s_star_5_x
+                    + s_star_5_y * s_star_5_y);
+            const double s_star_5_xn = s_star_5_x * s_star_5_inverse;
+            const double s_star_5_yn = s_star_5_y * s_star_5_inverse;
+            const double td7d561 = -c2;
+            const double dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
+            const double d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+            const double dg_5_y_q2 = -d2g_4_x_q2_q4;
+            const double dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+            gradient[1] = dtheta_j6_q2;
+            const double dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+            const double t155102 = c5 * s3;
+            const double tecdb3b = c4 * s2;
+            const double tbbc076 = s4 * s3;
+            const double dg_5_y_q3 = s2 * tbbc076;
+            const double t709462 = s5 * c3;
+            const double dg_5_x_q3 = t155102 * tecdb3b + t752b98 * t709462;
+            const double dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+            gradient[2] = dtheta_j6_q3;
+            const double dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * dg_5_y_q3;
+            const double dg_5_x_q4 = c5 * dg_4_x_q4;
+            const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+            const double dg_5_y_q4 = -d2g_4_x_q2_q2;
+            const double dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+            gradient[3] = dtheta_j6_q4;
+            const double dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
+            const double tfdaace = -s5;
+            const double g_6_y = g_4_x * tfdaace + t752b98 * t155102;
+            const double dtheta_j6_q5 = -g_5_yn * g_6_y;
+            gradient[4] = dtheta_j6_q5;
+            const double dln_g_5_q5 = g_5_xn * g_6_y;
+            const double ta5379b = 0.00057545 * c7;
+            const double ds_star_5_x_q7 = c6 * ta5379b;
+            const double ds_star_5_y_q7 = s6 * ta5379b;
+            const double dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+            gradient[6] = dtheta_j6_q7;
+            const double dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+            gradient[0] = 0.0;
+            gradient[5] = -1.0;
+            const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+            const double t913132 = s2 * t8fdf8a;
+            const double d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+            const double d2g_5_y_q2_q2 = -(t752b98 * tea5dc5 + c4 * td7d561);
+            hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+            const double d2g_5_x_q2_q3 = t46469f * t155102 + td7d561 * t709462;
+            const double d2g_5_y_q2_q3 = c2 * tbbc076;
+            const double d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+            hessian[9] = d2theta_j6_q2_q3;
+            hessian[15] = d2theta_j6_q2_q3;
+            const double d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+            const double d2g_5_y_q2_q4 = -(c2 * ta0e5b1 + s4 * s2);
+            const double d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+            hessian[10] = d2theta_j6_q2_q4;
+            hessian[22] = d2theta_j6_q2_q4;
+            const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
+            const double d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+            hessian[11] = d2theta_j6_q2_q5;
+            hessian[29] = d2theta_j6_q2_q5;
+            const double d2g_5_x_q3_q3 = t913132 + c5 * s2 * ta0e5b1;
+            hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+            const double dg_4_x_q3 = s3 * tecdb3b;
+            const double d2g_5_x_q3_q4 = t155102 * s4 * t752b98;
+            const double d2theta_j6_q3_q4 = g_5_xn * dg_4_x_q3 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+            hessian[17] = d2theta_j6_q3_q4;
+            hessian[23] = d2theta_j6_q3_q4;
+            const double d2g_5_x_q3_q5 = t8fdf8a * c4 * t752b98 + c5 * c3 * t752b98;
+            const double d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+            hessian[18] = d2theta_j6_q3_q5;
+            hessian[30] = d2theta_j6_q3_q5;
+            hessian[24] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+            const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+            const double d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+            hessian[25] = d2theta_j6_q4_q5;
+            hessian[31] = d2theta_j6_q4_q5;
+            const double d2g_5_x_q5_q5 = t913132 - tcdc2bc;
+            hessian[32] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+            const double t0fedbc = -0.00057545 * s7;
+            const double d2s_star_5_x_q7_q7 = c6 * t0fedbc;
+            const double d2s_star_5_y_q7_q7 = s6 * t0fedbc;
+            hessian[48] = s_star_5_yn * d2s_star_5_x_q7_q7 - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+            swingarm_clear(&hessian[0], 8);
+            swingarm_clear(&hessian[12], 3);
+            swingarm_clear(&hessian[19], 3);
+            swingarm_clear(&hessian[26], 3);
+            swingarm_clear(&hessian[33], 15);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    return states[0];
 }
 
 /* terms_joint_7. */
@@ -2516,24 +1973,15 @@ swingarm_terms xarm7_terms_joint_7(const double q[7])
     const double c6 = cos(q[5]);
     const double s7 = sin(q[6]);
     const double c7 = cos(q[6]);
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double dg_5_x_q5 = c5 * g_4_y - s5 * g_4_x;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double g_6_x = c6 * g_5_x + s6 * g_5_y;
+    const double t752b98 = -s2;
+    const double g_4_x = c4 * c3 * t752b98 + s4 * c2;
+    const double t8a25ef = s3 * t752b98;
+    const double g_5_x = c5 * g_4_x + s5 * t8a25ef;
+    const double d2g_5_y_q3_q3 = s4 * c3 * s2;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double g_6_x = c6 * g_5_x - s6 * dg_4_x_q4;
     const double tfc0a70 = -0.00057545 * c7;
-    const double dg_6_x_q6 = c6 * g_5_y - s6 * g_5_x;
-    const double g_5_z = -0.9999999999932537 * dg_5_x_q5 - 3.673205103346574e-6 * g_4_z;
-    const double g_6_y = -3.673205103346574e-6 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+    const double g_6_y = c5 * t8a25ef - s5 * g_4_x;
     const double u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
     const double u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
     const double s_star_6_norm2 = 3.3114270250000005e-7 * s7 * s7
@@ -2541,13 +1989,15 @@ swingarm_terms xarm7_terms_joint_7(const double q[7])
     return swingarm_terms_of(u1_j7 * 19.62, u2_j7 * 19.62, sqrt(s_star_6_norm2) * 19.62);
 }
 
-/* value_joint_7. */
-swingarm_swing_state xarm7_value_joint_7(const double q[7], double *theta)
+/* value_joint_7_into. */
+swingarm_swing_state xarm7_value_joint_7_into(const double q[7], double theta[1])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -2560,40 +2010,37 @@ swingarm_swing_state xarm7_value_joint_7(const double q[7], double *theta)
     const double c6 = cos(q[5]);
     const double s7 = sin(q[6]);
     const double c7 = cos(q[6]);
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double dg_4_x_q4 = c4 * g_3_y - s4 * g_3_x;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double dg_5_x_q5 = c5 * g_4_y - s5 * g_4_x;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double g_6_x = c6 * g_5_x + s6 * g_5_y;
+    const double t752b98 = -s2;
+    const double g_4_x = c4 * c3 * t752b98 + s4 * c2;
+    const double t8a25ef = s3 * t752b98;
+    const double g_5_x = c5 * g_4_x + s5 * t8a25ef;
+    const double d2g_5_y_q3_q3 = s4 * c3 * s2;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double g_6_x = c6 * g_5_x - s6 * dg_4_x_q4;
     const double tfc0a70 = -0.00057545 * c7;
-    const double dg_6_x_q6 = c6 * g_5_y - s6 * g_5_x;
-    const double g_5_z = -0.9999999999932537 * dg_5_x_q5 - 3.673205103346574e-6 * g_4_z;
-    const double g_6_y = -3.673205103346574e-6 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+    const double g_6_y = c5 * t8a25ef - s5 * g_4_x;
     const double u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
     const double u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
     const double s_star_6_norm2 = 3.3114270250000005e-7 * s7 * s7
             + 3.3114270250000005e-7 * c7 * c7 + 8.710488900000001e-7;
-    return swingarm_from_terms(swingarm_terms_of(u1_j7, u2_j7, sqrt(s_star_6_norm2)), theta);
+    {
+        states[0] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
+    }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j7, u2_j7));
+    return states[0];
 }
 
-/* gradient_joint_7. */
-swingarm_swing_state xarm7_gradient_joint_7(const double q[7], double *theta,
+/* gradient_joint_7_into. */
+swingarm_swing_state xarm7_gradient_joint_7_into(const double q[7], double theta[1],
         double gradient[7])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -2606,123 +2053,81 @@ swingarm_swing_state xarm7_gradient_joint_7(const double q[7], double *theta,
     const double c6 = cos(q[5]);
     const double s7 = sin(q[6]);
     const double c7 = cos(q[6]);
-    const double t3708eb = c3 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double t47842c = s3 * g_2_y;
-    const double g_3_x = t47842c - 0.9999999999932537 * t3708eb;
-    const double tdab41f = c4 * g_3_x;
-    const double td34353 = 0.9999999999932537 * s3;
-    const double dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = tdab41f + s4 * g_3_y;
-    const double t38d1d1 = c5 * g_4_x;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double g_5_x = t38d1d1 + s5 * g_4_y;
-    const double t51cdd9 = c6 * g_5_x;
+    const double t752b98 = -s2;
+    const double ta0e5b1 = c4 * c3;
+    const double g_4_x = t752b98 * ta0e5b1 + s4 * c2;
     const double tfdaace = -s5;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double g_6_x = t51cdd9 + s6 * g_5_y;
-    const double tfc0a70 = -0.00057545 * c7;
+    const double t155102 = c5 * s3;
+    const double g_6_y = g_4_x * tfdaace + t752b98 * t155102;
+    const double tcdc2bc = c5 * g_4_x;
+    const double t8fdf8a = s5 * s3;
+    const double g_5_x = tcdc2bc + t752b98 * t8fdf8a;
+    const double tea5dc5 = s4 * c3;
+    const double d2g_5_y_q3_q3 = s2 * tea5dc5;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
     const double ta04ab9 = -s6;
-    const double dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-    const double g_5_z = -0.9999999999932537 * dg_5_x_q5 - 3.673205103346574e-6 * g_4_z;
-    const double g_6_y = -3.673205103346574e-6 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
-    const double t0fedbc = -0.00057545 * s7;
-    const double u1_j7 = g_6_x * tfc0a70 + g_6_y * t0fedbc;
-    const double t491d0d = 0.00057545 * s7;
-    const double u2_j7 = -(g_6_x * t491d0d + g_6_y * tfc0a70);
+    const double g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+    const double tfc0a70 = -0.00057545 * c7;
+    const double u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
+    const double u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
     const double s_star_6_norm2 = 3.3114270250000005e-7 * s7 * s7
             + 3.3114270250000005e-7 * c7 * c7 + 8.710488900000001e-7;
-    const double dg_3_x_q2 = -0.9999999999932537 * c3 * c2 - 3.6732051033217936e-6 * s3 * s2;
-    const double d2g_3_x_q2_q3 = c2 * td34353 - 3.6732051033217936e-6 * t3708eb;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-    const double d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-    const double ta72606 = 3.673205103297013e-6 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-    const double dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 3.673205103346574e-6 * d2g_4_x_q2_q4;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-    const double t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4 - 3.673205103346574e-6 * ta72606;
-    const double dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-            - 3.673205103346574e-6 * d2g_5_x_q2_q5;
-    const double dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-    const double d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-    const double dg_6_y_q2 = -3.673205103346574e-6 * d2g_6_x_q2_q6
-            - 0.9999999999932537 * (-0.9999999999932537 * d2g_5_x_q2_q5
-            - 3.673205103346574e-6 * t7c3a75);
-    const double du1_j7_q2 = dg_6_x_q2 * tfc0a70 + dg_6_y_q2 * t0fedbc;
-    const double du2_j7_q2 = -(dg_6_x_q2 * t491d0d + dg_6_y_q2 * tfc0a70);
-    const double d2g_3_x_q3_q3 = 0.9999999999932537 * t3708eb - t47842c;
-    const double tcfbe5e = -3.673205103346574e-6 * d2g_3_x_q3_q3;
-    const double dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * tcfbe5e;
-    const double d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * tcfbe5e;
-    const double dg_4_y_q3 = -3.673205103346574e-6 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-    const double dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-    const double d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-    const double tfb6dc0 = 3.6732051033217936e-6 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4;
-    const double dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-            - 3.673205103346574e-6 * d2g_5_x_q3_q5;
-    const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-    const double d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-    const double dg_6_y_q3 = -3.673205103346574e-6 * d2g_6_x_q3_q6
-            - 0.9999999999932537 * (-0.9999999999932537 * d2g_5_x_q3_q5
-            - 3.673205103346574e-6 * tfb6dc0);
-    const double du1_j7_q3 = dg_6_x_q3 * tfc0a70 + dg_6_y_q3 * t0fedbc;
-    const double du2_j7_q3 = -(dg_6_x_q3 * t491d0d + dg_6_y_q3 * tfc0a70);
-    const double d2g_4_x_q4_q4 = g_3_y * tbb04d9 - tdab41f;
-    const double ta00c54 = -3.673205103346574e-6 * d2g_4_x_q4_q4;
-    const double dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * ta00c54;
-    const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * ta00c54;
-    const double dg_5_y_q4 = -3.673205103346574e-6 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-    const double dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-    const double d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-    const double dg_6_y_q4 = -3.673205103346574e-6 * d2g_6_x_q4_q6
-            - 0.9999999999932537 * (3.6732051033217936e-6 * d2g_4_x_q4_q4
-            - 0.9999999999932537 * d2g_5_x_q4_q5);
-    const double du1_j7_q4 = dg_6_x_q4 * tfc0a70 + dg_6_y_q4 * t0fedbc;
-    const double du2_j7_q4 = -(dg_6_x_q4 * t491d0d + dg_6_y_q4 * tfc0a70);
-    const double d2g_5_x_q5_q5 = g_4_y * tfdaace - t38d1d1;
-    const double t3c79c9 = -3.673205103346574e-6 * d2g_5_x_q5_q5;
-    const double dg_6_x_q5 = c6 * dg_5_x_q5 + s6 * t3c79c9;
-    const double d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + c6 * t3c79c9;
-    const double dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-            - 3.673205103346574e-6 * d2g_6_x_q5_q6;
-    const double du1_j7_q5 = dg_6_x_q5 * tfc0a70 + dg_6_y_q5 * t0fedbc;
-    const double du2_j7_q5 = -(dg_6_x_q5 * t491d0d + dg_6_y_q5 * tfc0a70);
-    const double d2g_6_x_q6_q6 = g_5_y * ta04ab9 - t51cdd9;
-    const double t287130 = 2.113745876720786e-9 * d2g_6_x_q6_q6;
-    const double du1_j7_q6 = dg_6_x_q6 * tfc0a70 + s7 * t287130;
-    const double du2_j7_q6 = -(dg_6_x_q6 * t491d0d + c7 * t287130);
     {
-        const double first_u1[7] = {0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6,
-                0.0};
-        const double first_u2[7] = {0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6,
-                0.0};
-        return swingarm_from_partials(7, swingarm_terms_of(u1_j7, u2_j7, sqrt(s_star_6_norm2)),
-                first_u1, first_u2, &xarm7_known_gradient[42], theta, gradient);
+        states[0] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+            const double g_6_xn = g_6_x * g_6_inverse;
+            const double g_6_yn = g_6_y * g_6_inverse;
+            const double td7d561 = -c2;
+            const double dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+            const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + s3 * c2 * tfdaace;
+            const double d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+            const double dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+            const double dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+            gradient[1] = dtheta_j7_q2;
+            const double t4d2f99 = c3 * t752b98;
+            const double d2g_5_x_q3_q5 = t8fdf8a * c4 * t752b98 + c5 * t4d2f99;
+            const double dg_5_x_q3 = c4 * s2 * t155102 + s5 * t4d2f99;
+            const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s4 * s3 * s2;
+            const double dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+            gradient[2] = dtheta_j7_q3;
+            const double t2b169e = c6 * dg_4_x_q4;
+            const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+            const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+            const double dg_6_x_q4 = c5 * t2b169e + d2g_4_x_q2_q2 * ta04ab9;
+            const double dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+            gradient[3] = dtheta_j7_q4;
+            const double d2g_5_x_q5_q5 = s2 * t8fdf8a - tcdc2bc;
+            const double dg_6_x_q5 = c6 * g_6_y;
+            const double dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+            gradient[4] = dtheta_j7_q5;
+            const double g_6_z = g_5_x * ta04ab9 - t2b169e;
+            const double dtheta_j7_q6 = -g_6_yn * g_6_z;
+            gradient[5] = dtheta_j7_q6;
+            gradient[0] = 0.0;
+            gradient[6] = -1.0;
+        } else {
+            swingarm_clear(&gradient[0], 7);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j7, u2_j7));
+    return states[0];
 }
 
-/* hessian_joint_7. */
-swingarm_swing_state xarm7_hessian_joint_7(const double q[7], double *theta, double gradient[7],
-        double hessian[49])
+/* hessian_joint_7_into. */
+swingarm_swing_state xarm7_hessian_joint_7_into(const double q[7], double theta[1],
+        double gradient[7], double hessian[49])
 {
     if (!swingarm_finite(q, 7)) {
-        *theta = 0.0;
+        swingarm_clear(theta, 1);
         swingarm_clear(gradient, 7);
         swingarm_clear(hessian, 49);
         return SWINGARM_INVALID;
     }
+    swingarm_swing_state states[1];
+    swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
     const double s2 = sin(q[1]);
     const double c2 = cos(q[1]);
     const double s3 = sin(q[2]);
@@ -2736,251 +2141,166 @@ swingarm_swing_state xarm7_hessian_joint_7(const double q[7], double *theta, dou
     const double s7 = sin(q[6]);
     const double c7 = cos(q[6]);
     const double t3708eb = c3 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * t3708eb;
-    const double te65141 = s3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * te65141 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
+    const double tc980aa = c4 * t3708eb;
+    const double teca7bd = s4 * c2;
+    const double g_4_x = teca7bd - tc980aa;
     const double tfdaace = -s5;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double g_6_x = c6 * g_5_x + s6 * g_5_y;
-    const double tfc0a70 = -0.00057545 * c7;
+    const double te65141 = s3 * s2;
+    const double t1023df = -c5;
+    const double g_6_y = g_4_x * tfdaace + te65141 * t1023df;
+    const double g_5_x = c5 * g_4_x + tfdaace * te65141;
+    const double d2g_5_y_q3_q3 = s4 * t3708eb;
+    const double t46469f = c4 * c2;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
     const double ta04ab9 = -s6;
-    const double dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-    const double g_5_z = -0.9999999999932537 * dg_5_x_q5 - 3.673205103346574e-6 * g_4_z;
-    const double g_6_y = -3.673205103346574e-6 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
-    const double t0fedbc = -0.00057545 * s7;
-    const double u1_j7 = g_6_x * tfc0a70 + g_6_y * t0fedbc;
-    const double t491d0d = 0.00057545 * s7;
-    const double u2_j7 = -(g_6_x * t491d0d + g_6_y * tfc0a70);
+    const double g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+    const double tfc0a70 = -0.00057545 * c7;
+    const double u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
+    const double u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
     const double s_star_6_norm2 = 3.3114270250000005e-7 * s7 * s7
             + 3.3114270250000005e-7 * c7 * c7 + 8.710488900000001e-7;
-    const double t5bdf83 = c3 * c2;
-    const double dg_3_x_q2 = -0.9999999999932537 * t5bdf83 - 3.6732051033217936e-6 * te65141;
-    const double t3b1529 = s3 * c2;
-    const double d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529 - 3.6732051033217936e-6 * t3708eb;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-    const double d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-    const double ta72606 = 3.673205103297013e-6 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-    const double dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 3.673205103346574e-6 * d2g_4_x_q2_q4;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-    const double t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4 - 3.673205103346574e-6 * ta72606;
-    const double dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-            - 3.673205103346574e-6 * d2g_5_x_q2_q5;
-    const double dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-    const double d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-    const double dg_6_y_q2 = -3.673205103346574e-6 * d2g_6_x_q2_q6
-            - 0.9999999999932537 * (-0.9999999999932537 * d2g_5_x_q2_q5
-            - 3.673205103346574e-6 * t7c3a75);
-    const double du1_j7_q2 = dg_6_x_q2 * tfc0a70 + dg_6_y_q2 * t0fedbc;
-    const double du2_j7_q2 = -(dg_6_x_q2 * t491d0d + dg_6_y_q2 * tfc0a70);
-    const double t5bf904 = -g_2_y;
-    const double t764bec = 0.9999999999932537 * t3708eb;
-    const double d2g_3_x_q3_q3 = s3 * t5bf904 + t764bec;
-    const double td23afc = -3.673205103346574e-6 * s4;
-    const double dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-    const double t8e99ed = -3.673205103346574e-6 * c4;
-    const double d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-    const double dg_4_y_q3 = -3.673205103346574e-6 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-    const double dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-    const double d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-    const double tfb6dc0 = 3.6732051033217936e-6 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4;
-    const double dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-            - 3.673205103346574e-6 * d2g_5_x_q3_q5;
-    const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-    const double d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-    const double dg_6_y_q3 = -3.673205103346574e-6 * d2g_6_x_q3_q6
-            - 0.9999999999932537 * (-0.9999999999932537 * d2g_5_x_q3_q5
-            - 3.673205103346574e-6 * tfb6dc0);
-    const double du1_j7_q3 = dg_6_x_q3 * tfc0a70 + dg_6_y_q3 * t0fedbc;
-    const double du2_j7_q3 = -(dg_6_x_q3 * t491d0d + dg_6_y_q3 * tfc0a70);
-    const double t2a3c33 = -c4;
-    const double d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-    const double tae5792 = -3.673205103346574e-6 * s5;
-    const double dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
-    const double tf1eeee = -3.673205103346574e-6 * c5;
-    const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
-    const double dg_5_y_q4 = -3.673205103346574e-6 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-    const double dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-    const double d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-    const double dg_6_y_q4 = -3.673205103346574e-6 * d2g_6_x_q4_q6
-            - 0.9999999999932537 * (3.6732051033217936e-6 * d2g_4_x_q4_q4
-            - 0.9999999999932537 * d2g_5_x_q4_q5);
-    const double du1_j7_q4 = dg_6_x_q4 * tfc0a70 + dg_6_y_q4 * t0fedbc;
-    const double du2_j7_q4 = -(dg_6_x_q4 * t491d0d + dg_6_y_q4 * tfc0a70);
-    const double t1023df = -c5;
-    const double d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-    const double te314e8 = -3.673205103346574e-6 * s6;
-    const double dg_6_x_q5 = c6 * dg_5_x_q5 + d2g_5_x_q5_q5 * te314e8;
-    const double t6b486b = -3.673205103346574e-6 * c6;
-    const double d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + d2g_5_x_q5_q5 * t6b486b;
-    const double dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-            - 3.673205103346574e-6 * d2g_6_x_q5_q6;
-    const double du1_j7_q5 = dg_6_x_q5 * tfc0a70 + dg_6_y_q5 * t0fedbc;
-    const double du2_j7_q5 = -(dg_6_x_q5 * t491d0d + dg_6_y_q5 * tfc0a70);
-    const double t9e0756 = -c6;
-    const double d2g_6_x_q6_q6 = g_5_y * ta04ab9 + g_5_x * t9e0756;
-    const double t5afb69 = 2.113745876720786e-9 * s7;
-    const double du1_j7_q6 = dg_6_x_q6 * tfc0a70 + d2g_6_x_q6_q6 * t5afb69;
-    const double t576ea4 = 2.113745876720786e-9 * c7;
-    const double du2_j7_q6 = -(dg_6_x_q6 * t491d0d + d2g_6_x_q6_q6 * t576ea4);
-    const double d2g_3_x_q2_q2 = t764bec - 3.6732051033217936e-6 * t3b1529;
-    const double tf17785 = -0.9999999999932537 * te65141;
-    const double t1ba48f = tf17785 - 3.6732051033217936e-6 * t5bdf83;
-    const double d2g_3_y_q2_q2 = -3.673205103346574e-6 * t1ba48f - 0.9999999999797612 * c2;
-    const double d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-    const double t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
-    const double t7eeec0 = 3.673205103297013e-6 * c2 - 0.9999999999932537 * t1ba48f;
-    const double d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0 - 3.673205103346574e-6 * t527c62;
-    const double d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
-    const double t408d19 = d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2;
-    const double tcb47ce = -0.9999999999932537 * t527c62 - 3.673205103346574e-6 * t7eeec0;
-    const double d2g_5_y_q2_q2 = 0.9999999999932537 * tcb47ce - 3.673205103346574e-6 * t408d19;
-    const double d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + s6 * d2g_5_y_q2_q2;
-    const double d2g_6_y_q2_q2 = -3.673205103346574e-6 * (d2g_5_x_q2_q2 * ta04ab9
-            + c6 * d2g_5_y_q2_q2)
-            - 0.9999999999932537 * (-0.9999999999932537 * t408d19
-            - 3.673205103346574e-6 * tcb47ce);
-    const double d2u1_j7_q2_q2 = d2g_6_x_q2_q2 * tfc0a70 + d2g_6_y_q2_q2 * t0fedbc;
-    const double d2u2_j7_q2_q2 = -(d2g_6_x_q2_q2 * t491d0d + d2g_6_y_q2_q2 * tfc0a70);
-    const double t0f2886 = 0.9999999999932537 * t5bdf83 + 3.6732051033217936e-6 * te65141;
-    const double d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-    const double tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
-    const double d2g_4_y_q2_q3 = -3.673205103346574e-6 * tf97fa4 - 0.9999999999865075 * t0f2886;
-    const double d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
-    const double teff395 = d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3;
-    const double t5cc748 = 3.6732051033217936e-6 * t0f2886 - 0.9999999999932537 * tf97fa4;
-    const double d2g_5_y_q2_q3 = 0.9999999999932537 * t5cc748 - 3.673205103346574e-6 * teff395;
-    const double d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * d2g_5_y_q2_q3;
-    const double d2g_6_y_q2_q3 = -3.673205103346574e-6 * (d2g_5_x_q2_q3 * ta04ab9
-            + c6 * d2g_5_y_q2_q3)
-            - 0.9999999999932537 * (-0.9999999999932537 * teff395
-            - 3.673205103346574e-6 * t5cc748);
-    const double d2u1_j7_q2_q3 = d2g_6_x_q2_q3 * tfc0a70 + d2g_6_y_q2_q3 * t0fedbc;
-    const double d2u2_j7_q2_q3 = -(d2g_6_x_q2_q3 * t491d0d + d2g_6_y_q2_q3 * tfc0a70);
-    const double t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-    const double d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
-    const double t500670 = d2g_4_x_q2_q4 * tfdaace + t411fcc * tf1eeee;
-    const double d2g_5_y_q2_q4 = -3.673205103346574e-6 * t500670 - 0.9999999999865075 * t411fcc;
-    const double d2g_6_x_q2_q4 = c6 * d2g_5_x_q2_q4 + s6 * d2g_5_y_q2_q4;
-    const double d2g_6_y_q2_q4 = -3.673205103346574e-6 * (d2g_5_x_q2_q4 * ta04ab9
-            + c6 * d2g_5_y_q2_q4)
-            - 0.9999999999932537 * (3.6732051033217936e-6 * t411fcc
-            - 0.9999999999932537 * t500670);
-    const double d2u1_j7_q2_q4 = d2g_6_x_q2_q4 * tfc0a70 + d2g_6_y_q2_q4 * t0fedbc;
-    const double d2u2_j7_q2_q4 = -(d2g_6_x_q2_q4 * t491d0d + d2g_6_y_q2_q4 * tfc0a70);
-    const double t8fef29 = dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace;
-    const double d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5 + t8fef29 * te314e8;
-    const double d2g_6_y_q2_q5 = 0.9999999999865075 * t8fef29
-            - 3.673205103346574e-6 * (d2g_5_x_q2_q5 * ta04ab9 + t8fef29 * t6b486b);
-    const double d2u1_j7_q2_q5 = d2g_6_x_q2_q5 * tfc0a70 + d2g_6_y_q2_q5 * t0fedbc;
-    const double d2u2_j7_q2_q5 = -(d2g_6_x_q2_q5 * t491d0d + d2g_6_y_q2_q5 * tfc0a70);
-    const double t452cd4 = dg_5_x_q2 * t9e0756 + dg_5_y_q2 * ta04ab9;
-    const double d2u1_j7_q2_q6 = d2g_6_x_q2_q6 * tfc0a70 + t452cd4 * t5afb69;
-    const double d2u2_j7_q2_q6 = -(d2g_6_x_q2_q6 * t491d0d + t452cd4 * t576ea4);
-    const double t1393c5 = tf17785 + c3 * t5bf904;
-    const double d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-    const double t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
-    const double d2g_4_y_q3_q3 = -3.673205103346574e-6 * t8efa1d - 0.9999999999865075 * t1393c5;
-    const double d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
-    const double t908d6c = d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3;
-    const double t8a9823 = 3.6732051033217936e-6 * t1393c5 - 0.9999999999932537 * t8efa1d;
-    const double d2g_5_y_q3_q3 = 0.9999999999932537 * t8a9823 - 3.673205103346574e-6 * t908d6c;
-    const double d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * d2g_5_y_q3_q3;
-    const double d2g_6_y_q3_q3 = -3.673205103346574e-6 * (d2g_5_x_q3_q3 * ta04ab9
-            + c6 * d2g_5_y_q3_q3)
-            - 0.9999999999932537 * (-0.9999999999932537 * t908d6c
-            - 3.673205103346574e-6 * t8a9823);
-    const double d2u1_j7_q3_q3 = d2g_6_x_q3_q3 * tfc0a70 + d2g_6_y_q3_q3 * t0fedbc;
-    const double d2u2_j7_q3_q3 = -(d2g_6_x_q3_q3 * t491d0d + d2g_6_y_q3_q3 * tfc0a70);
-    const double t118692 = dg_3_x_q3 * t2a3c33 + 3.673205103346574e-6 * s4 * d2g_3_x_q3_q3;
-    const double d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
-    const double t906311 = d2g_4_x_q3_q4 * tfdaace + t118692 * tf1eeee;
-    const double d2g_5_y_q3_q4 = -3.673205103346574e-6 * t906311 - 0.9999999999865075 * t118692;
-    const double d2g_6_x_q3_q4 = c6 * d2g_5_x_q3_q4 + s6 * d2g_5_y_q3_q4;
-    const double d2g_6_y_q3_q4 = -3.673205103346574e-6 * (d2g_5_x_q3_q4 * ta04ab9
-            + c6 * d2g_5_y_q3_q4)
-            - 0.9999999999932537 * (3.6732051033217936e-6 * t118692
-            - 0.9999999999932537 * t906311);
-    const double d2u1_j7_q3_q4 = d2g_6_x_q3_q4 * tfc0a70 + d2g_6_y_q3_q4 * t0fedbc;
-    const double d2u2_j7_q3_q4 = -(d2g_6_x_q3_q4 * t491d0d + d2g_6_y_q3_q4 * tfc0a70);
-    const double tcb4947 = dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace;
-    const double d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5 + tcb4947 * te314e8;
-    const double d2g_6_y_q3_q5 = 0.9999999999865075 * tcb4947
-            - 3.673205103346574e-6 * (d2g_5_x_q3_q5 * ta04ab9 + tcb4947 * t6b486b);
-    const double d2u1_j7_q3_q5 = d2g_6_x_q3_q5 * tfc0a70 + d2g_6_y_q3_q5 * t0fedbc;
-    const double d2u2_j7_q3_q5 = -(d2g_6_x_q3_q5 * t491d0d + d2g_6_y_q3_q5 * tfc0a70);
-    const double t7bb632 = dg_5_x_q3 * t9e0756 + dg_5_y_q3 * ta04ab9;
-    const double d2u1_j7_q3_q6 = d2g_6_x_q3_q6 * tfc0a70 + t7bb632 * t5afb69;
-    const double d2u2_j7_q3_q6 = -(d2g_6_x_q3_q6 * t491d0d + t7bb632 * t576ea4);
-    const double t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
-    const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
-    const double t189eae = d2g_4_x_q4_q4 * tfdaace + t05e6dc * tf1eeee;
-    const double d2g_5_y_q4_q4 = -3.673205103346574e-6 * t189eae - 0.9999999999865075 * t05e6dc;
-    const double d2g_6_x_q4_q4 = c6 * d2g_5_x_q4_q4 + s6 * d2g_5_y_q4_q4;
-    const double d2g_6_y_q4_q4 = -3.673205103346574e-6 * (d2g_5_x_q4_q4 * ta04ab9
-            + c6 * d2g_5_y_q4_q4)
-            - 0.9999999999932537 * (3.6732051033217936e-6 * t05e6dc
-            - 0.9999999999932537 * t189eae);
-    const double d2u1_j7_q4_q4 = d2g_6_x_q4_q4 * tfc0a70 + d2g_6_y_q4_q4 * t0fedbc;
-    const double d2u2_j7_q4_q4 = -(d2g_6_x_q4_q4 * t491d0d + d2g_6_y_q4_q4 * tfc0a70);
-    const double t84a619 = dg_4_x_q4 * t1023df + 3.673205103346574e-6 * s5 * d2g_4_x_q4_q4;
-    const double d2g_6_x_q4_q5 = c6 * d2g_5_x_q4_q5 + t84a619 * te314e8;
-    const double d2g_6_y_q4_q5 = 0.9999999999865075 * t84a619
-            - 3.673205103346574e-6 * (d2g_5_x_q4_q5 * ta04ab9 + t84a619 * t6b486b);
-    const double d2u1_j7_q4_q5 = d2g_6_x_q4_q5 * tfc0a70 + d2g_6_y_q4_q5 * t0fedbc;
-    const double d2u2_j7_q4_q5 = -(d2g_6_x_q4_q5 * t491d0d + d2g_6_y_q4_q5 * tfc0a70);
-    const double te81935 = dg_5_x_q4 * t9e0756 + dg_5_y_q4 * ta04ab9;
-    const double d2u1_j7_q4_q6 = d2g_6_x_q4_q6 * tfc0a70 + te81935 * t5afb69;
-    const double d2u2_j7_q4_q6 = -(d2g_6_x_q4_q6 * t491d0d + te81935 * t576ea4);
-    const double t5d2b6d = s5 * g_4_x + g_4_y * t1023df;
-    const double d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5 + t5d2b6d * te314e8;
-    const double d2g_6_y_q5_q5 = 0.9999999999865075 * t5d2b6d
-            - 3.673205103346574e-6 * (d2g_5_x_q5_q5 * ta04ab9 + t5d2b6d * t6b486b);
-    const double d2u1_j7_q5_q5 = d2g_6_x_q5_q5 * tfc0a70 + d2g_6_y_q5_q5 * t0fedbc;
-    const double d2u2_j7_q5_q5 = -(d2g_6_x_q5_q5 * t491d0d + d2g_6_y_q5_q5 * tfc0a70);
-    const double tec6d02 = dg_5_x_q5 * t9e0756 + 3.673205103346574e-6 * s6 * d2g_5_x_q5_q5;
-    const double d2u1_j7_q5_q6 = d2g_6_x_q5_q6 * tfc0a70 + tec6d02 * t5afb69;
-    const double d2u2_j7_q5_q6 = -(d2g_6_x_q5_q6 * t491d0d + tec6d02 * t576ea4);
-    const double t0f7e87 = s6 * g_5_x + g_5_y * t9e0756;
-    const double d2u1_j7_q6_q6 = d2g_6_x_q6_q6 * tfc0a70 + t0f7e87 * t5afb69;
-    const double d2u2_j7_q6_q6 = -(d2g_6_x_q6_q6 * t491d0d + t0f7e87 * t576ea4);
     {
-        const double first_u1[7] = {0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6,
-                0.0};
-        const double first_u2[7] = {0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6,
-                0.0};
-        const double second_u1[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j7_q2_q2,
-                d2u1_j7_q2_q3, d2u1_j7_q2_q4, d2u1_j7_q2_q5, d2u1_j7_q2_q6, 0.0, 0.0, 0.0,
-                d2u1_j7_q3_q3, d2u1_j7_q3_q4, d2u1_j7_q3_q5, d2u1_j7_q3_q6, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j7_q4_q4, d2u1_j7_q4_q5, d2u1_j7_q4_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u1_j7_q5_q5, d2u1_j7_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j7_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        const double second_u2[49] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j7_q2_q2,
-                d2u2_j7_q2_q3, d2u2_j7_q2_q4, d2u2_j7_q2_q5, d2u2_j7_q2_q6, 0.0, 0.0, 0.0,
-                d2u2_j7_q3_q3, d2u2_j7_q3_q4, d2u2_j7_q3_q5, d2u2_j7_q3_q6, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j7_q4_q4, d2u2_j7_q4_q5, d2u2_j7_q4_q6, 0.0, 0.0, 0.0, 0.0, 0.0,
-                d2u2_j7_q5_q5, d2u2_j7_q5_q6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j7_q6_q6, 0.0,
-                0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        return swingarm_from_second_partials(7,
-                swingarm_terms_of(u1_j7, u2_j7, sqrt(s_star_6_norm2)), first_u1, first_u2,
-                second_u1, second_u2, &xarm7_known_gradient[42], theta, gradient, hessian);
+        states[0] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
+        if (states[0] == SWINGARM_REGULAR) {
+            const double g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+            const double g_6_xn = g_6_x * g_6_inverse;
+            const double g_6_yn = g_6_y * g_6_inverse;
+            const double t752b98 = -s2;
+            const double dg_4_x_q2 = c3 * (-t46469f) + s4 * t752b98;
+            const double t3b1529 = s3 * c2;
+            const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + t1023df * t3b1529;
+            const double dg_5_x_q2 = c5 * dg_4_x_q2 + tfdaace * t3b1529;
+            const double d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+            const double dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+            const double dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+            gradient[1] = dtheta_j7_q2;
+            const double dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * d2g_5_x_q2_q5;
+            const double t322b58 = c4 * te65141;
+            const double d2g_5_x_q3_q5 = tfdaace * t322b58 + t3708eb * t1023df;
+            const double dg_5_x_q3 = c5 * t322b58 + tfdaace * t3708eb;
+            const double te7116d = s4 * te65141;
+            const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * te7116d;
+            const double dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+            gradient[2] = dtheta_j7_q3;
+            const double dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * d2g_5_x_q3_q5;
+            const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+            const double t64d4b7 = c6 * c5;
+            const double d2g_4_x_q3_q3 = c4 * t3708eb;
+            const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+            const double dg_6_x_q4 = dg_4_x_q4 * t64d4b7 + d2g_4_x_q2_q2 * ta04ab9;
+            const double dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+            gradient[3] = dtheta_j7_q4;
+            const double dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * d2g_5_x_q4_q5;
+            const double t913132 = s5 * te65141;
+            const double d2g_5_x_q5_q5 = t913132 + g_4_x * t1023df;
+            const double dg_6_x_q5 = c6 * g_6_y;
+            const double dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+            gradient[4] = dtheta_j7_q5;
+            const double dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * d2g_5_x_q5_q5;
+            const double t9e0756 = -c6;
+            const double g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+            const double dtheta_j7_q6 = -g_6_yn * g_6_z;
+            gradient[5] = dtheta_j7_q6;
+            const double dln_g_6_q6 = g_6_xn * g_6_z;
+            gradient[0] = 0.0;
+            gradient[6] = -1.0;
+            const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+            const double d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+            const double te54326 = s4 * t3708eb;
+            const double t47a50e = (-te54326 - t46469f) * ta04ab9;
+            const double d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t47a50e;
+            const double d2g_6_y_q4_q4 = d2g_4_x_q2_q2 * tfdaace;
+            const double teddbe2 = c5 * te65141;
+            const double d2g_6_y_q2_q2 = teddbe2 + d2g_6_y_q4_q4;
+            hessian[8] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+            const double tf4c212 = s3 * t46469f;
+            const double t5bdf83 = c3 * c2;
+            const double d2g_5_x_q2_q3 = c5 * tf4c212 + tfdaace * t5bdf83;
+            const double d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * s3 * teca7bd;
+            const double d2g_6_y_q2_q3 = tfdaace * tf4c212 + t1023df * t5bdf83;
+            const double d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+            hessian[9] = d2theta_j7_q2_q3;
+            hessian[15] = d2theta_j7_q2_q3;
+            const double d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7
+                    + (c3 * t46469f + s4 * s2) * ta04ab9;
+            const double d2g_6_y_q2_q4 = d2g_4_x_q2_q4 * tfdaace;
+            const double d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+            hessian[10] = d2theta_j7_q2_q4;
+            hessian[22] = d2theta_j7_q2_q4;
+            const double d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+            const double d2g_6_y_q2_q5 = s5 * t3b1529 + dg_4_x_q2 * t1023df;
+            const double d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+            hessian[11] = d2theta_j7_q2_q5;
+            hessian[29] = d2theta_j7_q2_q5;
+            const double d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + d2g_4_x_q2_q4 * t9e0756;
+            const double d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+            hessian[12] = d2theta_j7_q2_q6;
+            hessian[36] = d2theta_j7_q2_q6;
+            const double d2g_5_x_q3_q3 = t913132 + c5 * tc980aa;
+            const double d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * te54326;
+            const double d2g_6_y_q3_q3 = teddbe2 + tfdaace * tc980aa;
+            hessian[16] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+            const double d2g_6_x_q3_q4 = t1023df * c6 * te7116d + s6 * t322b58;
+            const double d2g_6_y_q3_q4 = s5 * te7116d;
+            const double d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+            hessian[17] = d2theta_j7_q3_q4;
+            hessian[23] = d2theta_j7_q3_q4;
+            const double d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+            const double d2g_6_y_q3_q5 = s5 * t3708eb + t1023df * t322b58;
+            const double d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+            hessian[18] = d2theta_j7_q3_q5;
+            hessian[30] = d2theta_j7_q3_q5;
+            const double d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * te7116d;
+            const double d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+            hessian[19] = d2theta_j7_q3_q6;
+            hessian[37] = d2theta_j7_q3_q6;
+            const double d2g_6_x_q4_q4 = t47a50e + d2g_4_x_q2_q2 * t64d4b7;
+            hessian[24] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+            const double d2g_6_x_q4_q5 = c6 * dg_4_x_q4 * tfdaace;
+            const double d2g_6_y_q4_q5 = dg_4_x_q4 * t1023df;
+            const double d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+            hessian[25] = d2theta_j7_q4_q5;
+            hessian[31] = d2theta_j7_q4_q5;
+            const double d2g_6_x_q4_q6 = c5 * dg_4_x_q4 * ta04ab9 + d2g_4_x_q2_q2 * t9e0756;
+            const double d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+            hessian[26] = d2theta_j7_q4_q6;
+            hessian[38] = d2theta_j7_q4_q6;
+            const double d2g_6_y_q5_q5 = s5 * g_4_x + teddbe2;
+            const double d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+            hessian[32] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+            const double d2g_6_x_q5_q6 = g_6_y * ta04ab9;
+            const double d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+            hessian[33] = d2theta_j7_q5_q6;
+            hessian[39] = d2theta_j7_q5_q6;
+            const double d2g_6_x_q6_q6 = s6 * dg_4_x_q4 + g_5_x * t9e0756;
+            hessian[40] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+            swingarm_clear(&hessian[0], 8);
+            swingarm_clear(&hessian[13], 2);
+            swingarm_clear(&hessian[20], 2);
+            swingarm_clear(&hessian[27], 2);
+            swingarm_clear(&hessian[34], 2);
+            swingarm_clear(&hessian[41], 8);
+        } else {
+            swingarm_clear(&gradient[0], 7);
+            swingarm_clear(&hessian[0], 49);
+        }
     }
+    theta[0] = swingarm_angle(states[0], atan2(u1_j7, u2_j7));
+    return states[0];
 }
 
 /* values_into. */
@@ -3007,104 +2327,88 @@ void xarm7_values_into(const double q[7], double theta[7], swingarm_swing_state 
     theta[0] = 0.0;
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double t854e7d = s_star_5_x - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double ta04ab9 = -s6;
-    const double s_star_5_x = t993d1c * c6 + t983ed4 * ta04ab9;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
-    const double s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-    const double tc82ca1 = s_star_5_y - 0.017163938894740445;
-    const double t49c86c = -0.9999999999932537 * ta7b2d8;
-    const double t7e32b9 = t49c86c - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double t6d873b = s_star_4_x + 0.16994019649999997;
-    const double s_star_4_y = t738028 * s5 + t02de1f * c5;
-    const double t409128 = s_star_4_y + 0.010363538042084232;
-    const double s_star_4_z = 0.9999999999932537 * tc82ca1 - 3.673205103346574e-6 * t7e32b9;
-    const double t68d4ef = s_star_4_z + 0.5820644244365258;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-    const double t26ace8 = s_star_3_x + 0.15740514;
-    const double s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-    const double t5cd4fa = s_star_3_y - 0.006290997890603754;
-    const double s_star_3_z = 0.9999999999932537 * t409128 - 3.673205103346574e-6 * t68d4ef;
-    const double te48228 = s_star_3_z + 0.020175687608261664;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double s_star_2_x = t26ace8 * c3 - t381678 * s3;
-    const double t7bc581 = s_star_2_x + 0.00020559000000000002;
-    const double s_star_2_y = t26ace8 * s3 + t381678 * c3;
-    const double t83cabd = s_star_2_y + 0.016217342175020643;
-    const double s_star_2_z = 0.9999999999932537 * t5cd4fa - 3.673205103346574e-6 * te48228;
-    const double t0af84d = s_star_2_z + 1.0255825104372949;
-    const double t88e0ab = -3.673205103346574e-6 * t83cabd - 0.9999999999932537 * t0af84d;
-    const double s_star_1_x = t7bc581 * c2 - t88e0ab * s2;
-    const double u1_j2 = 0.9999999999932537 * s_star_1_x;
-    const double s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-    const double u2_j2 = 0.9999999999932537 * s_star_1_y;
-    const double s_star_1_z = 0.9999999999932537 * t83cabd - 3.673205103346574e-6 * t0af84d;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
+    const double t7a1e2d = s_star_6_y - 0.014184124999999999;
+    const double s_star_5_z = -t7a1e2d;
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
+    const double t7b09b5 = s_star_4_x + 0.16994019649999997;
+    const double s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+    const double t8f1e53 = s_star_5_y + 0.5649005625;
+    const double s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+    const double tbaaa43 = s_star_3_x + 0.15740514;
+    const double s_star_4_y = t854e7d * s5 - t782617 * c5;
+    const double t7c7ac4 = s_star_4_y + 0.030537064500000002;
+    const double s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+    const double tc4860d = s_star_2_x + 0.00020559000000000002;
+    const double s_star_3_y = t7b09b5 * s4 - t8f1e53 * c4;
+    const double te3a21e = s_star_3_y + 1.0192914979999999;
+    const double u1_j2 = tc4860d * c2 + te3a21e * s2;
+    const double td7d561 = -c2;
+    const double u2_j2 = tc4860d * s2 + te3a21e * td7d561;
+    const double s_star_2_y = tbaaa43 * s3 - t7c7ac4 * c3;
+    const double s_star_1_z = s_star_2_y + 0.016213575;
+    const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
     }
-    const double t240f38 = -0.9999999999932537 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double u1_j3 = s_star_2_y * t240f38 - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * t240f38 + s_star_2_y * g_2_y);
+    const double t752b98 = -s2;
+    const double u1_j3 = s_star_2_y * t752b98;
+    const double u2_j3 = s_star_2_x * s2;
+    const double s_star_2_z = s_star_3_y - 0.006291072000000001;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
     }
-    const double g_3_x = c3 * t240f38 + s3 * g_2_y;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+    const double t4d2f99 = c3 * t752b98;
+    const double u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+    const double d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+    const double u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+    const double s_star_3_z = s_star_4_y + 0.010361400000000002;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
     }
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+    const double g_4_x = c4 * t4d2f99 + s4 * c2;
+    const double u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * s2;
+    const double t8a25ef = s3 * t752b98;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t8a25ef);
+    const double s_star_4_z = s_star_5_y - 0.0171639;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
     {
-        states[4] = swingarm_classify(u1_j5, u2_j5, s_star_4_norm2, &theta[4]);
+        states[4] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
     }
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-    const double s_star_5_z = t49c86c - 1.0662725930310339e-7;
+    const double g_5_x = c5 * g_4_x + s5 * t8a25ef;
+    const double d2g_5_y_q3_q3 = s4 * c3 * s2;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+    const double t5f614b = -dg_4_x_q4;
+    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * t5f614b);
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
+            + t7a1e2d * t7a1e2d;
     {
-        states[5] = swingarm_classify(u1_j6, u2_j6, s_star_5_norm2, &theta[5]);
+        states[5] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
     }
-    const double g_6_x = c6 * g_5_x + s6 * g_5_y;
-    const double dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-    const double g_5_z = -0.9999999999932537 * dg_5_x_q5 - 3.673205103346574e-6 * g_4_z;
-    const double g_6_y = -3.673205103346574e-6 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+    const double g_6_x = c6 * g_5_x + s6 * t5f614b;
+    const double g_6_y = c5 * t8a25ef - s5 * g_4_x;
     const double u1_j7 = s_star_6_y * g_6_x - 0.00057545 * s7 * g_6_y;
     const double u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
     const double s_star_6_norm2 = 3.3114270250000005e-7 * s7 * s7
             + 3.3114270250000005e-7 * c7 * c7 + 8.710488900000001e-7;
     {
-        states[6] = swingarm_classify(u1_j7, u2_j7, s_star_6_norm2, &theta[6]);
+        states[6] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
     }
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
+    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
+    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
+    theta[6] = swingarm_angle(states[6], atan2(u1_j7, u2_j7));
 }
 
 /* gradients_into. */
@@ -3134,135 +2438,89 @@ void xarm7_gradients_into(const double q[7], double theta[7], double gradient[49
     swingarm_clear(&gradient[0], 7);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+    const double t854e7d = s_star_5_x - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double ta04ab9 = -s6;
-    const double s_star_5_x = t993d1c * c6 + t983ed4 * ta04ab9;
-    const double s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
-    const double tc82ca1 = s_star_5_y - 0.017163938894740445;
-    const double t49c86c = -0.9999999999932537 * ta7b2d8;
-    const double t7e32b9 = t49c86c - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double s_star_4_y = t738028 * s5 + t02de1f * c5;
-    const double t6d873b = s_star_4_x + 0.16994019649999997;
-    const double t409128 = s_star_4_y + 0.010363538042084232;
-    const double s_star_4_z = 0.9999999999932537 * tc82ca1 - 3.673205103346574e-6 * t7e32b9;
-    const double t68d4ef = s_star_4_z + 0.5820644244365258;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-    const double s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-    const double t26ace8 = s_star_3_x + 0.15740514;
-    const double t5cd4fa = s_star_3_y - 0.006290997890603754;
-    const double s_star_3_z = 0.9999999999932537 * t409128 - 3.673205103346574e-6 * t68d4ef;
-    const double te48228 = s_star_3_z + 0.020175687608261664;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-    const double tc36bf3 = t381678 * c3;
-    const double s_star_2_y = t26ace8 * s3 + tc36bf3;
-    const double t7bc581 = s_star_2_x + 0.00020559000000000002;
-    const double t83cabd = s_star_2_y + 0.016217342175020643;
-    const double s_star_2_z = 0.9999999999932537 * t5cd4fa - 3.673205103346574e-6 * te48228;
-    const double t0af84d = s_star_2_z + 1.0255825104372949;
-    const double t88e0ab = -3.673205103346574e-6 * t83cabd - 0.9999999999932537 * t0af84d;
-    const double t752b98 = -s2;
-    const double s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-    const double s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-    const double u1_j2 = 0.9999999999932537 * s_star_1_x;
-    const double u2_j2 = 0.9999999999932537 * s_star_1_y;
-    const double s_star_1_z = 0.9999999999932537 * t83cabd - 3.673205103346574e-6 * t0af84d;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-    const double t2a3c33 = -c4;
-    const double tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-    const double ds_star_2_x_q4 = c3 * tf00c71 + 3.673205103346574e-6 * s_star_3_x * s3;
-    const double ds_star_2_y_q4 = s3 * tf00c71 - 3.673205103346574e-6 * s_star_3_x * c3;
+    const double t7a1e2d = s_star_6_y - 0.014184124999999999;
+    const double s_star_5_z = -t7a1e2d;
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
     const double t1023df = -c5;
-    const double tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-    const double ds_star_3_x_q5 = c4 * tebffb4 + 3.673205103346574e-6 * s_star_4_x * s4;
-    const double ds_star_3_y_q5 = s4 * tebffb4 - 3.673205103346574e-6 * s_star_4_x * c4;
-    const double tdade24 = -3.673205103346574e-6 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-    const double ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-    const double ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
-    const double t9e0756 = -c6;
-    const double t370950 = t993d1c * ta04ab9 + t983ed4 * t9e0756;
-    const double ds_star_4_x_q6 = c5 * t370950 + 3.673205103346574e-6 * s_star_5_x * s5;
-    const double ds_star_4_y_q6 = s5 * t370950 - 3.673205103346574e-6 * s_star_5_x * c5;
-    const double t3466e6 = -3.673205103346574e-6 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-    const double ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-    const double ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-    const double t367555 = 0.9999999999932537 * ds_star_4_y_q6
-            - 3.6732051033217936e-6 * s_star_5_x;
-    const double t192c8b = -3.673205103346574e-6 * ds_star_3_y_q6
-            - 0.9999999999932537 * t367555;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
+    const double s_star_4_y = t854e7d * s5 + t782617 * t1023df;
+    const double t7b09b5 = s_star_4_x + 0.16994019649999997;
+    const double t8f1e53 = s_star_5_y + 0.5649005625;
+    const double s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+    const double t57c8f3 = t7b09b5 * s4;
+    const double t2a3c33 = -c4;
+    const double s_star_3_y = t57c8f3 + t8f1e53 * t2a3c33;
+    const double tbaaa43 = s_star_3_x + 0.15740514;
+    const double t7c7ac4 = s_star_4_y + 0.030537064500000002;
+    const double s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+    const double tabf096 = tbaaa43 * s3;
+    const double t923469 = -c3;
+    const double s_star_2_y = tabf096 + t7c7ac4 * t923469;
+    const double tc4860d = s_star_2_x + 0.00020559000000000002;
+    const double te3a21e = s_star_3_y + 1.0192914979999999;
+    const double u1_j2 = tc4860d * c2 + te3a21e * s2;
+    const double td7d561 = -c2;
+    const double u2_j2 = tc4860d * s2 + te3a21e * td7d561;
+    const double t623917 = s_star_3_x * td7d561;
+    const double tfdaace = -s5;
+    const double ta04ab9 = -s6;
+    const double t0fedbc = -0.00057545 * s7;
+    const double s_star_1_z = s_star_2_y + 0.016213575;
+    const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+    const double t9230a3 = t8f1e53 * c4 - t57c8f3;
+    const double ds_star_2_x_q4 = c3 * t9230a3;
+    const double t35bfe0 = t782617 * c5 + t854e7d * tfdaace;
+    const double ta0e5b1 = c4 * c3;
+    const double ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
+    const double ds_star_3_y_q5 = s4 * t35bfe0;
+    const double t44497b = t993d1c * ta04ab9 - 0.02902845 * c6;
+    const double ds_star_4_x_q6 = c5 * t44497b;
+    const double ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + s_star_5_x * s4;
+    const double ds_star_4_y_q6 = s5 * t44497b;
+    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * ds_star_4_y_q6;
+    const double ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + s_star_5_x * t2a3c33;
     const double ta5379b = 0.00057545 * c7;
-    const double ds_star_5_x_q7 = c6 * ta5379b + 2.113745876720786e-9 * s7 * s6;
-    const double ds_star_5_y_q7 = s6 * ta5379b - 2.113745876720786e-9 * s7 * c6;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double t1a6990 = 0.9999999999932537 * ds_star_5_y_q7 + 2.1137458767065265e-9 * s7;
-    const double t79f148 = -3.673205103346574e-6 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-    const double t67b25a = 0.9999999999932537 * ds_star_4_y_q7 - 3.673205103346574e-6 * t1a6990;
-    const double tf3475b = -3.673205103346574e-6 * ds_star_3_y_q7
-            - 0.9999999999932537 * t67b25a;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-    const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
+    const double tb5f853 = c6 * ta5379b;
+    const double ds_star_4_x_q7 = c5 * tb5f853 + s5 * t0fedbc;
+    const double t81ce10 = s6 * s4;
+    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
+    const double ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
-            const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
-                    + s_star_1_y * s_star_1_y);
-            const double s_star_1_xn = s_star_1_x * s_star_1_inverse;
-            const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
-            const double t118324 = t26ace8 * tf4b02b - tc36bf3;
-            const double ds_star_1_x_q3 = c2 * t118324 + 3.673205103346574e-6 * s_star_2_x * s2;
-            const double ds_star_1_y_q3 = s2 * t118324 - 3.673205103346574e-6 * s_star_2_x * c2;
-            const double dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
-                    - s_star_1_xn * ds_star_1_y_q3;
+            const double s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+            const double s_star_1_xn = u1_j2 * s_star_1_inverse;
+            const double s_star_1_yn = u2_j2 * s_star_1_inverse;
+            const double t779793 = t7c7ac4 * c3 - tabf096;
+            const double du1_j2_q3 = c2 * t779793;
+            const double du2_j2_q3 = s2 * t779793;
+            const double dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
             gradient[9] = dtheta_j2_q3;
-            const double t2d6f82 = -3.673205103346574e-6 * ds_star_2_y_q4
-                    - 0.9999999999865075 * s_star_3_x;
-            const double ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-            const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-            const double dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
-                    - s_star_1_xn * ds_star_1_y_q4;
+            const double du1_j2_q4 = c2 * ds_star_2_x_q4 + s_star_3_x * s2;
+            const double du2_j3_q4 = s2 * ds_star_2_x_q4;
+            const double du2_j2_q4 = t623917 + du2_j3_q4;
+            const double dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
             gradient[10] = dtheta_j2_q4;
-            const double t7d4065 = -3.673205103346574e-6 * ds_star_2_y_q5
-                    - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q5
-                    - 3.6732051033217936e-6 * s_star_4_x);
-            const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-            const double ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-            const double dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
-                    - s_star_1_xn * ds_star_1_y_q5;
+            const double du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * ds_star_3_y_q5;
+            const double du2_j3_q5 = s2 * ds_star_2_x_q5;
+            const double du2_j2_q5 = du2_j3_q5 + ds_star_3_y_q5 * td7d561;
+            const double dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
             gradient[11] = dtheta_j2_q5;
-            const double ta7571f = -3.673205103346574e-6 * ds_star_2_y_q6
-                    - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q6
-                    - 3.673205103346574e-6 * t367555);
-            const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-            const double ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-            const double dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
-                    - s_star_1_xn * ds_star_1_y_q6;
+            const double du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+            const double du2_j3_q6 = s2 * ds_star_2_x_q6;
+            const double du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+            const double dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
             gradient[12] = dtheta_j2_q6;
-            const double ta642dc = -3.673205103346574e-6 * ds_star_2_y_q7
-                    - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q7
-                    - 3.673205103346574e-6 * t67b25a);
-            const double ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-            const double ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-            const double dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
-                    - s_star_1_xn * ds_star_1_y_q7;
+            const double du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+            const double du2_j3_q7 = s2 * ds_star_2_x_q7;
+            const double du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+            const double dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
             gradient[13] = dtheta_j2_q7;
             gradient[7] = 0.0;
             gradient[8] = -1.0;
@@ -3270,71 +2528,65 @@ void xarm7_gradients_into(const double q[7], double theta[7], double gradient[49
             swingarm_clear(&gradient[7], 7);
         }
     }
-    const double dg_2_x_q2 = -0.9999999999932537 * c2;
-    const double g_2_x = -0.9999999999932537 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+    const double g_2_x = -s2;
+    const double u1_j3 = s_star_2_y * g_2_x;
+    const double u2_j3 = s_star_2_x * s2;
+    const double ds_star_3_x_q5 = c4 * t35bfe0;
+    const double s_star_2_z = s_star_3_y - 0.006291072000000001;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-    const double dg_2_y_q2 = -3.6732051033217936e-6 * s2;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
-            const double g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
-            const double g_2_xn = g_2_x * g_2_inverse;
-            const double g_2_yn = g_2_y * g_2_inverse;
             const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
                     + s_star_2_y * s_star_2_y);
             const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
             const double s_star_2_yn = s_star_2_y * s_star_2_inverse;
-            const double dtheta_j3_q2 = g_2_xn * dg_2_y_q2 - g_2_yn * dg_2_x_q2;
-            gradient[15] = dtheta_j3_q2;
+            const double ds_star_2_y_q4 = s3 * t9230a3;
             const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
                     - s_star_2_xn * ds_star_2_y_q4;
             gradient[17] = dtheta_j3_q4;
+            const double ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + s_star_4_x * t923469;
             const double dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
                     - s_star_2_xn * ds_star_2_y_q5;
             gradient[18] = dtheta_j3_q5;
+            const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t44497b * tfdaace;
             const double dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
                     - s_star_2_xn * ds_star_2_y_q6;
             gradient[19] = dtheta_j3_q6;
+            const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
             const double dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
                     - s_star_2_xn * ds_star_2_y_q7;
             gradient[20] = dtheta_j3_q7;
-            gradient[14] = 0.0;
+            swingarm_clear(&gradient[14], 2);
             gradient[16] = -1.0;
         } else {
             swingarm_clear(&gradient[14], 7);
         }
     }
-    const double g_3_x = c3 * g_2_x + s3 * g_2_y;
-    const double td34353 = 0.9999999999932537 * s3;
-    const double dg_3_x_q3 = s2 * td34353 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+    const double g_3_x = c3 * g_2_x;
+    const double dg_3_x_q3 = s3 * s2;
+    const double td05918 = c3 * g_2_x;
+    const double u1_j4 = s_star_3_y * td05918 + t623917;
+    const double d2u2_j4_q3_q3 = s_star_3_x * td05918;
+    const double u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+    const double s_star_3_z = s_star_4_y + 0.010361400000000002;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-    const double dg_3_x_q2 = c3 * dg_2_x_q2 + s3 * dg_2_y_q2;
-    const double d2g_3_x_q2_q3 = c2 * td34353 + c3 * dg_2_y_q2;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double d2g_3_x_q3_q3 = g_2_y * tf4b02b + 0.9999999999932537 * c3 * s2;
-    const double dg_3_y_q3 = -3.673205103346574e-6 * d2g_3_x_q3_q3;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
         if (states[3] == SWINGARM_REGULAR) {
-            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
             const double g_3_xn = g_3_x * g_3_inverse;
-            const double g_3_yn = g_3_y * g_3_inverse;
+            const double g_3_yn = c2 * g_3_inverse;
             const double s_star_3_inverse = 1.0 / (s_star_3_x * s_star_3_x
                     + s_star_3_y * s_star_3_y);
             const double s_star_3_xn = s_star_3_x * s_star_3_inverse;
             const double s_star_3_yn = s_star_3_y * s_star_3_inverse;
-            const double dtheta_j4_q2 = g_3_xn * dg_3_y_q2 - g_3_yn * dg_3_x_q2;
+            const double dg_3_x_q2 = c3 * td7d561;
+            const double dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
             gradient[22] = dtheta_j4_q2;
-            const double dtheta_j4_q3 = g_3_xn * dg_3_y_q3 - g_3_yn * dg_3_x_q3;
+            const double dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
             gradient[23] = dtheta_j4_q3;
             const double dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
                     - s_star_3_xn * ds_star_3_y_q5;
@@ -3351,40 +2603,35 @@ void xarm7_gradients_into(const double q[7], double theta[7], double gradient[49
             swingarm_clear(&gradient[21], 7);
         }
     }
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+    const double g_4_x = c4 * td05918 + s4 * c2;
+    const double tea5dc5 = s4 * c3;
+    const double d2g_5_y_q3_q3 = s2 * tea5dc5;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double u1_j5 = s_star_4_y * g_4_x + s_star_4_x * dg_3_x_q3;
+    const double t7cb6c7 = s3 * g_2_x;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t7cb6c7);
+    const double s_star_4_z = s_star_5_y - 0.0171639;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-    const double dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-    const double d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-    const double ta72606 = 3.673205103297013e-6 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-    const double dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 3.673205103346574e-6 * d2g_4_x_q2_q4;
-    const double dg_4_x_q3 = c4 * dg_3_x_q3 + s4 * dg_3_y_q3;
-    const double d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + c4 * dg_3_y_q3;
-    const double dg_4_y_q3 = -3.673205103346574e-6 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-    const double d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-    const double dg_4_y_q4 = -3.673205103346574e-6 * d2g_4_x_q4_q4;
+    const double dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * g_2_x;
     {
-        states[4] = swingarm_classify(u1_j5, u2_j5, s_star_4_norm2, &theta[4]);
+        states[4] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
         if (states[4] == SWINGARM_REGULAR) {
-            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+            const double g_3_z = s3 * g_2_x;
+            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
             const double g_4_xn = g_4_x * g_4_inverse;
-            const double g_4_yn = g_4_y * g_4_inverse;
+            const double g_4_yn = g_3_z * g_4_inverse;
             const double s_star_4_inverse = 1.0 / (s_star_4_x * s_star_4_x
                     + s_star_4_y * s_star_4_y);
             const double s_star_4_xn = s_star_4_x * s_star_4_inverse;
             const double s_star_4_yn = s_star_4_y * s_star_4_inverse;
+            const double dg_4_y_q2 = s3 * td7d561;
             const double dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
             gradient[29] = dtheta_j5_q2;
-            const double dtheta_j5_q3 = g_4_xn * dg_4_y_q3 - g_4_yn * dg_4_x_q3;
+            const double dg_4_x_q3 = c4 * dg_3_x_q3;
+            const double dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
             gradient[30] = dtheta_j5_q3;
-            const double dtheta_j5_q4 = g_4_xn * dg_4_y_q4 - g_4_yn * dg_4_x_q4;
+            const double dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
             gradient[31] = dtheta_j5_q4;
             const double dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
                     - s_star_4_xn * ds_star_4_y_q6;
@@ -3398,50 +2645,43 @@ void xarm7_gradients_into(const double q[7], double theta[7], double gradient[49
             swingarm_clear(&gradient[28], 7);
         }
     }
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-    const double s_star_5_z = t49c86c - 1.0662725930310339e-7;
+    const double g_4_z = -dg_4_x_q4;
+    const double g_5_x = c5 * g_4_x + s5 * t7cb6c7;
+    const double g_6_y = g_4_x * tfdaace + c5 * t7cb6c7;
+    const double u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-    const double t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4 - 3.673205103346574e-6 * ta72606;
-    const double dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-            - 3.673205103346574e-6 * d2g_5_x_q2_q5;
-    const double dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-    const double d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-    const double tfb6dc0 = 3.6732051033217936e-6 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4;
-    const double dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-            - 3.673205103346574e-6 * d2g_5_x_q3_q5;
-    const double dg_5_x_q4 = c5 * dg_4_x_q4 + s5 * dg_4_y_q4;
-    const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + c5 * dg_4_y_q4;
-    const double dg_5_y_q4 = -3.673205103346574e-6 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-    const double d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-    const double dg_5_y_q5 = -3.673205103346574e-6 * d2g_5_x_q5_q5;
+            + t7a1e2d * t7a1e2d;
+    const double tb47c76 = s3 * td7d561;
+    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb47c76;
+    const double dg_5_x_q3 = c5 * c4 * dg_3_x_q3 + s5 * td05918;
+    const double dg_5_x_q4 = c5 * dg_4_x_q4;
+    const double d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * g_2_x;
+    const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+    const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
     {
-        states[5] = swingarm_classify(u1_j6, u2_j6, s_star_5_norm2, &theta[5]);
+        states[5] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
         if (states[5] == SWINGARM_REGULAR) {
-            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
             const double g_5_xn = g_5_x * g_5_inverse;
-            const double g_5_yn = g_5_y * g_5_inverse;
+            const double g_5_yn = g_4_z * g_5_inverse;
             const double s_star_5_inverse = 1.0 / (s_star_5_x * s_star_5_x
                     + s_star_5_y * s_star_5_y);
             const double s_star_5_xn = s_star_5_x * s_star_5_inverse;
             const double s_star_5_yn = s_star_5_y * s_star_5_inverse;
+            const double dg_5_y_q2 = -d2g_4_x_q2_q4;
             const double dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
             gradient[36] = dtheta_j6_q2;
+            const double dg_5_y_q3 = s4 * dg_3_x_q3;
             const double dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
             gradient[37] = dtheta_j6_q3;
+            const double dg_5_y_q4 = -d2g_4_x_q2_q2;
             const double dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
             gradient[38] = dtheta_j6_q4;
-            const double dtheta_j6_q5 = g_5_xn * dg_5_y_q5 - g_5_yn * dg_5_x_q5;
+            const double dtheta_j6_q5 = -g_5_yn * g_6_y;
             gradient[39] = dtheta_j6_q5;
+            const double ds_star_5_x_q7 = c6 * ta5379b;
+            const double ds_star_5_y_q7 = s6 * ta5379b;
             const double dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
                     - s_star_5_xn * ds_star_5_y_q7;
             gradient[41] = dtheta_j6_q7;
@@ -3451,50 +2691,35 @@ void xarm7_gradients_into(const double q[7], double theta[7], double gradient[49
             swingarm_clear(&gradient[35], 7);
         }
     }
-    const double g_6_x = c6 * g_5_x + s6 * g_5_y;
-    const double dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-    const double g_5_z = -0.9999999999932537 * dg_5_x_q5 - 3.673205103346574e-6 * g_4_z;
-    const double g_6_y = -3.673205103346574e-6 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
-    const double u1_j7 = s_star_6_y * g_6_x - 0.00057545 * s7 * g_6_y;
+    const double g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+    const double u1_j7 = s_star_6_y * g_6_x + g_6_y * t0fedbc;
     const double u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
     const double s_star_6_norm2 = 3.3114270250000005e-7 * s7 * s7
             + 3.3114270250000005e-7 * c7 * c7 + 8.710488900000001e-7;
     {
-        states[6] = swingarm_classify(u1_j7, u2_j7, s_star_6_norm2, &theta[6]);
+        states[6] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
         if (states[6] == SWINGARM_REGULAR) {
             const double g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
             const double g_6_xn = g_6_x * g_6_inverse;
             const double g_6_yn = g_6_y * g_6_inverse;
-            const double dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-            const double d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-            const double dg_6_y_q2 = -3.673205103346574e-6 * d2g_6_x_q2_q6
-                    - 0.9999999999932537 * (-0.9999999999932537 * d2g_5_x_q2_q5
-                    - 3.673205103346574e-6 * t7c3a75);
-            const double dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+            const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb47c76;
+            const double dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+            const double dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
             gradient[43] = dtheta_j7_q2;
-            const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-            const double d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-            const double dg_6_y_q3 = -3.673205103346574e-6 * d2g_6_x_q3_q6
-                    - 0.9999999999932537 * (-0.9999999999932537 * d2g_5_x_q3_q5
-                    - 3.673205103346574e-6 * tfb6dc0);
-            const double dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+            const double d2g_5_x_q3_q5 = c4 * s5 * t7cb6c7 + c5 * td05918;
+            const double dg_6_x_q3 = c6 * dg_5_x_q3 + dg_3_x_q3 * t81ce10;
+            const double dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
             gradient[44] = dtheta_j7_q3;
-            const double dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-            const double d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-            const double dg_6_y_q4 = -3.673205103346574e-6 * d2g_6_x_q4_q6
-                    - 0.9999999999932537 * (3.6732051033217936e-6 * d2g_4_x_q4_q4
-                    - 0.9999999999932537 * d2g_5_x_q4_q5);
-            const double dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+            const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+            const double dg_6_x_q4 = c6 * dg_5_x_q4 + d2g_4_x_q2_q2 * ta04ab9;
+            const double dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
             gradient[45] = dtheta_j7_q4;
-            const double dg_6_x_q5 = c6 * dg_5_x_q5 + s6 * dg_5_y_q5;
-            const double d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + c6 * dg_5_y_q5;
-            const double dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-                    - 3.673205103346574e-6 * d2g_6_x_q5_q6;
-            const double dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+            const double d2g_5_x_q5_q5 = s5 * dg_3_x_q3 + g_4_x * t1023df;
+            const double dg_6_x_q5 = c6 * g_6_y;
+            const double dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
             gradient[46] = dtheta_j7_q5;
-            const double d2g_6_x_q6_q6 = g_5_y * ta04ab9 + g_5_x * t9e0756;
-            const double dg_6_y_q6 = -3.673205103346574e-6 * d2g_6_x_q6_q6;
-            const double dtheta_j7_q6 = g_6_xn * dg_6_y_q6 - g_6_yn * dg_6_x_q6;
+            const double g_6_z = g_5_x * ta04ab9 + c6 * g_4_z;
+            const double dtheta_j7_q6 = -g_6_yn * g_6_z;
             gradient[47] = dtheta_j7_q6;
             gradient[42] = 0.0;
             gradient[48] = -1.0;
@@ -3502,6 +2727,12 @@ void xarm7_gradients_into(const double q[7], double theta[7], double gradient[49
             swingarm_clear(&gradient[42], 7);
         }
     }
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
+    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
+    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
+    theta[6] = swingarm_angle(states[6], atan2(u1_j7, u2_j7));
 }
 
 /* hessians_into. */
@@ -3533,355 +2764,241 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
     swingarm_clear(&hessian[0], 49);
     const double s_star_6_x = 0.00057545 * s7;
     const double t993d1c = s_star_6_x + 0.04931712499999999;
+    const double s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+    const double s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+    const double t854e7d = s_star_5_x - 0.00021124800000000003;
     const double s_star_6_y = -0.00057545 * c7;
-    const double ta7b2d8 = s_star_6_y - 0.014184235055557314;
-    const double t983ed4 = 0.02902839789840169 - 3.673205103346574e-6 * ta7b2d8;
-    const double ta04ab9 = -s6;
-    const double s_star_5_x = t993d1c * c6 + t983ed4 * ta04ab9;
-    const double s_star_5_y = t993d1c * s6 + t983ed4 * c6;
-    const double t738028 = s_star_5_x - 0.00021124800000000003;
-    const double tc82ca1 = s_star_5_y - 0.017163938894740445;
-    const double t49c86c = -0.9999999999932537 * ta7b2d8;
-    const double t7e32b9 = t49c86c - 0.010588849580662796;
-    const double t02de1f = -3.673205103346574e-6 * tc82ca1 - 0.9999999999932537 * t7e32b9;
-    const double tfdaace = -s5;
-    const double s_star_4_x = t738028 * c5 + t02de1f * tfdaace;
-    const double s_star_4_y = t738028 * s5 + t02de1f * c5;
-    const double t6d873b = s_star_4_x + 0.16994019649999997;
-    const double t409128 = s_star_4_y + 0.010363538042084232;
-    const double s_star_4_z = 0.9999999999932537 * tc82ca1 - 3.673205103346574e-6 * t7e32b9;
-    const double t68d4ef = s_star_4_z + 0.5820644244365258;
-    const double t2d0837 = -3.673205103346574e-6 * t409128 - 0.9999999999932537 * t68d4ef;
-    const double tbb04d9 = -s4;
-    const double s_star_3_x = t6d873b * c4 + t2d0837 * tbb04d9;
-    const double s_star_3_y = t6d873b * s4 + t2d0837 * c4;
-    const double t26ace8 = s_star_3_x + 0.15740514;
-    const double t5cd4fa = s_star_3_y - 0.006290997890603754;
-    const double s_star_3_z = 0.9999999999932537 * t409128 - 3.673205103346574e-6 * t68d4ef;
-    const double te48228 = s_star_3_z + 0.020175687608261664;
-    const double t381678 = -3.673205103346574e-6 * t5cd4fa - 0.9999999999932537 * te48228;
-    const double tf4b02b = -s3;
-    const double s_star_2_x = t26ace8 * c3 + t381678 * tf4b02b;
-    const double s_star_2_y = t26ace8 * s3 + t381678 * c3;
-    const double t7bc581 = s_star_2_x + 0.00020559000000000002;
-    const double t83cabd = s_star_2_y + 0.016217342175020643;
-    const double s_star_2_z = 0.9999999999932537 * t5cd4fa - 3.673205103346574e-6 * te48228;
-    const double t0af84d = s_star_2_z + 1.0255825104372949;
-    const double t88e0ab = -3.673205103346574e-6 * t83cabd - 0.9999999999932537 * t0af84d;
-    const double t752b98 = -s2;
-    const double s_star_1_x = t7bc581 * c2 + t88e0ab * t752b98;
-    const double s_star_1_y = t7bc581 * s2 + t88e0ab * c2;
-    const double u1_j2 = 0.9999999999932537 * s_star_1_x;
-    const double u2_j2 = 0.9999999999932537 * s_star_1_y;
-    const double t0fedbc = -0.00057545 * s7;
-    const double s_star_1_z = 0.9999999999932537 * t83cabd - 3.673205103346574e-6 * t0af84d;
-    const double s_star_1_norm2 = s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y
-            + s_star_1_z * s_star_1_z;
-    const double t923469 = -c3;
-    const double t2a3c33 = -c4;
-    const double tf00c71 = t6d873b * tbb04d9 + t2d0837 * t2a3c33;
-    const double tec24ac = 3.673205103346574e-6 * s3;
-    const double ds_star_2_x_q4 = c3 * tf00c71 + s_star_3_x * tec24ac;
-    const double t3196bb = -3.673205103346574e-6 * c3;
-    const double ds_star_2_y_q4 = s3 * tf00c71 + s_star_3_x * t3196bb;
+    const double t7a1e2d = s_star_6_y - 0.014184124999999999;
+    const double s_star_5_z = -t7a1e2d;
+    const double t782617 = s_star_5_z - 0.010588806;
+    const double s_star_4_x = t854e7d * c5 + t782617 * s5;
     const double t1023df = -c5;
-    const double tebffb4 = t738028 * tfdaace + t02de1f * t1023df;
-    const double t5eea71 = 3.673205103346574e-6 * s4;
-    const double ds_star_3_x_q5 = c4 * tebffb4 + s_star_4_x * t5eea71;
-    const double t8e99ed = -3.673205103346574e-6 * c4;
-    const double ds_star_3_y_q5 = s4 * tebffb4 + s_star_4_x * t8e99ed;
-    const double tdade24 = -3.673205103346574e-6 * ds_star_3_y_q5
-            - 0.9999999999865075 * s_star_4_x;
-    const double ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + tdade24 * tf4b02b;
-    const double ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + c3 * tdade24;
+    const double s_star_4_y = t854e7d * s5 + t782617 * t1023df;
+    const double t7b09b5 = s_star_4_x + 0.16994019649999997;
+    const double t8f1e53 = s_star_5_y + 0.5649005625;
+    const double s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+    const double t2a3c33 = -c4;
+    const double s_star_3_y = t7b09b5 * s4 + t8f1e53 * t2a3c33;
+    const double tbaaa43 = s_star_3_x + 0.15740514;
+    const double t7c7ac4 = s_star_4_y + 0.030537064500000002;
+    const double s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+    const double t923469 = -c3;
+    const double s_star_2_y = tbaaa43 * s3 + t7c7ac4 * t923469;
+    const double tc4860d = s_star_2_x + 0.00020559000000000002;
+    const double te3a21e = s_star_3_y + 1.0192914979999999;
+    const double u1_j2 = tc4860d * c2 + te3a21e * s2;
+    const double d2g_3_y_q2_q2 = -c2;
+    const double u2_j2 = tc4860d * s2 + te3a21e * d2g_3_y_q2_q2;
+    const double g_2_x = -s2;
+    const double d2g_3_x_q2_q2 = c3 * s2;
+    const double td05918 = c3 * g_2_x;
+    const double t623917 = s_star_3_x * d2g_3_y_q2_q2;
+    const double ta0e5b1 = c4 * c3;
+    const double tacab9e = s_star_4_x * s3;
+    const double t7cb6c7 = s3 * g_2_x;
+    const double t8fdf8a = s5 * s3;
+    const double tfdaace = -s5;
+    const double t155102 = c5 * s3;
+    const double ta04ab9 = -s6;
     const double t9e0756 = -c6;
-    const double t370950 = t993d1c * ta04ab9 + t983ed4 * t9e0756;
-    const double tb742ab = 3.673205103346574e-6 * s5;
-    const double ds_star_4_x_q6 = c5 * t370950 + s_star_5_x * tb742ab;
-    const double tf1eeee = -3.673205103346574e-6 * c5;
-    const double ds_star_4_y_q6 = s5 * t370950 + s_star_5_x * tf1eeee;
-    const double t3466e6 = -3.673205103346574e-6 * ds_star_4_y_q6
-            - 0.9999999999865075 * s_star_5_x;
-    const double ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + t3466e6 * tbb04d9;
-    const double ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + c4 * t3466e6;
-    const double t367555 = 0.9999999999932537 * ds_star_4_y_q6
-            - 3.6732051033217936e-6 * s_star_5_x;
-    const double t192c8b = -3.673205103346574e-6 * ds_star_3_y_q6
-            - 0.9999999999932537 * t367555;
-    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t192c8b * tf4b02b;
-    const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t192c8b;
+    const double t0fedbc = -0.00057545 * s7;
+    const double s_star_1_z = s_star_2_y + 0.016213575;
+    const double s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+    const double tbb04d9 = -s4;
+    const double t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
+    const double t5bdf83 = c3 * c2;
+    const double t35bfe0 = t782617 * c5 + t854e7d * tfdaace;
+    const double ds_star_3_x_q5 = c4 * t35bfe0;
+    const double ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + tacab9e;
+    const double ds_star_3_y_q5 = s4 * t35bfe0;
+    const double t44497b = t993d1c * ta04ab9 - 0.02902845 * c6;
+    const double t028cfa = c5 * c4;
+    const double ds_star_3_x_q6 = t44497b * t028cfa + s_star_5_x * s4;
+    const double ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t44497b * t8fdf8a;
+    const double t43147e = s4 * t44497b;
+    const double ds_star_3_y_q6 = c5 * t43147e + s_star_5_x * t2a3c33;
     const double ta5379b = 0.00057545 * c7;
-    const double tab050b = 2.113745876720786e-9 * s6;
-    const double ds_star_5_x_q7 = c6 * ta5379b + s7 * tab050b;
-    const double t9c470f = s7 * c6;
-    const double ds_star_5_y_q7 = s6 * ta5379b - 2.113745876720786e-9 * t9c470f;
-    const double t522fde = 0.0005754499999922358 * s7 - 3.673205103346574e-6 * ds_star_5_y_q7;
-    const double ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + t522fde * tfdaace;
-    const double ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + c5 * t522fde;
-    const double t1a6990 = 0.9999999999932537 * ds_star_5_y_q7 + 2.1137458767065265e-9 * s7;
-    const double t79f148 = -3.673205103346574e-6 * ds_star_4_y_q7
-            - 0.9999999999932537 * t1a6990;
-    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t79f148 * tbb04d9;
-    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t79f148;
-    const double t67b25a = 0.9999999999932537 * ds_star_4_y_q7 - 3.673205103346574e-6 * t1a6990;
-    const double tf3475b = -3.673205103346574e-6 * ds_star_3_y_q7
-            - 0.9999999999932537 * t67b25a;
-    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + tf3475b * tf4b02b;
-    const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * tf3475b;
-    const double t1361f2 = t2d0837 * s4 + t6d873b * t2a3c33;
-    const double d2s_star_2_x_q4_q4 = c3 * t1361f2 + tf00c71 * tec24ac;
-    const double d2s_star_2_y_q4_q4 = s3 * t1361f2 + tf00c71 * t3196bb;
-    const double tc81821 = tebffb4 * tbb04d9 + 3.673205103346574e-6 * s_star_4_x * c4;
-    const double d2s_star_2_x_q4_q5 = c3 * tc81821 + ds_star_3_x_q5 * tec24ac;
-    const double d2s_star_2_y_q4_q5 = s3 * tc81821 + ds_star_3_x_q5 * t3196bb;
-    const double t1a2132 = ds_star_4_x_q6 * tbb04d9 + t3466e6 * t2a3c33;
-    const double d2s_star_2_x_q4_q6 = c3 * t1a2132 + ds_star_3_x_q6 * tec24ac;
-    const double d2s_star_2_y_q4_q6 = s3 * t1a2132 + ds_star_3_x_q6 * t3196bb;
-    const double t113594 = ds_star_4_x_q7 * tbb04d9 + t79f148 * t2a3c33;
-    const double d2s_star_2_x_q4_q7 = c3 * t113594 + ds_star_3_x_q7 * tec24ac;
-    const double d2s_star_2_y_q4_q7 = s3 * t113594 + ds_star_3_x_q7 * t3196bb;
-    const double t928b68 = t02de1f * s5 + t738028 * t1023df;
-    const double d2s_star_3_x_q5_q5 = c4 * t928b68 + tebffb4 * t5eea71;
-    const double d2s_star_3_y_q5_q5 = s4 * t928b68 + tebffb4 * t8e99ed;
-    const double tb3de89 = -3.673205103346574e-6 * d2s_star_3_y_q5_q5
-            - 0.9999999999865075 * tebffb4;
-    const double d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + tb3de89 * tf4b02b;
-    const double d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * tb3de89;
-    const double ta5b451 = t370950 * tfdaace + 3.673205103346574e-6 * s_star_5_x * c5;
-    const double d2s_star_3_x_q5_q6 = c4 * ta5b451 + ds_star_4_x_q6 * t5eea71;
-    const double d2s_star_3_y_q5_q6 = s4 * ta5b451 + ds_star_4_x_q6 * t8e99ed;
-    const double td1e323 = -3.673205103346574e-6 * d2s_star_3_y_q5_q6
-            - 0.9999999999865075 * ds_star_4_x_q6;
-    const double d2s_star_2_x_q5_q6 = c3 * d2s_star_3_x_q5_q6 + td1e323 * tf4b02b;
-    const double d2s_star_2_y_q5_q6 = s3 * d2s_star_3_x_q5_q6 + c3 * td1e323;
-    const double tcad103 = ds_star_5_x_q7 * tfdaace + t522fde * t1023df;
-    const double d2s_star_3_x_q5_q7 = c4 * tcad103 + ds_star_4_x_q7 * t5eea71;
-    const double d2s_star_3_y_q5_q7 = s4 * tcad103 + ds_star_4_x_q7 * t8e99ed;
-    const double tb430af = -3.673205103346574e-6 * d2s_star_3_y_q5_q7
-            - 0.9999999999865075 * ds_star_4_x_q7;
-    const double d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + tb430af * tf4b02b;
-    const double d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * tb430af;
-    const double t07a145 = t983ed4 * s6 + t993d1c * t9e0756;
-    const double d2s_star_4_x_q6_q6 = c5 * t07a145 + t370950 * tb742ab;
-    const double d2s_star_4_y_q6_q6 = s5 * t07a145 + t370950 * tf1eeee;
-    const double tfb8341 = -3.673205103346574e-6 * d2s_star_4_y_q6_q6
-            - 0.9999999999865075 * t370950;
-    const double d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tfb8341 * tbb04d9;
-    const double d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tfb8341;
-    const double tbbe50d = 0.9999999999932537 * d2s_star_4_y_q6_q6
-            - 3.6732051033217936e-6 * t370950;
-    const double tbd41f8 = -3.673205103346574e-6 * d2s_star_3_y_q6_q6
-            - 0.9999999999932537 * tbbe50d;
-    const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tbd41f8 * tf4b02b;
-    const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * tbd41f8;
-    const double t0de70b = s_star_6_y * s6 + 2.113745876720786e-9 * t9c470f;
-    const double d2s_star_4_x_q6_q7 = c5 * t0de70b + ds_star_5_x_q7 * tb742ab;
-    const double d2s_star_4_y_q6_q7 = s5 * t0de70b + ds_star_5_x_q7 * tf1eeee;
-    const double t9103d6 = -3.673205103346574e-6 * d2s_star_4_y_q6_q7
-            - 0.9999999999865075 * ds_star_5_x_q7;
-    const double d2s_star_3_x_q6_q7 = c4 * d2s_star_4_x_q6_q7 + t9103d6 * tbb04d9;
-    const double d2s_star_3_y_q6_q7 = s4 * d2s_star_4_x_q6_q7 + c4 * t9103d6;
-    const double t9c32e3 = 0.9999999999932537 * d2s_star_4_y_q6_q7
-            - 3.6732051033217936e-6 * ds_star_5_x_q7;
-    const double tdfdef0 = -3.673205103346574e-6 * d2s_star_3_y_q6_q7
-            - 0.9999999999932537 * t9c32e3;
-    const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tdfdef0 * tf4b02b;
-    const double d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + c3 * tdfdef0;
-    const double d2s_star_5_x_q7_q7 = c6 * t0fedbc + c7 * tab050b;
-    const double d2s_star_5_y_q7_q7 = s6 * t0fedbc - 2.113745876720786e-9 * c7 * c6;
-    const double t0b80e9 = 0.0005754499999922358 * c7
-            - 3.673205103346574e-6 * d2s_star_5_y_q7_q7;
-    const double d2s_star_4_x_q7_q7 = c5 * d2s_star_5_x_q7_q7 + t0b80e9 * tfdaace;
-    const double d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t0b80e9;
-    const double t8bce76 = 0.9999999999932537 * d2s_star_5_y_q7_q7 + 2.1137458767065265e-9 * c7;
-    const double tc7e8a1 = -3.673205103346574e-6 * d2s_star_4_y_q7_q7
-            - 0.9999999999932537 * t8bce76;
-    const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tc7e8a1 * tbb04d9;
-    const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tc7e8a1;
-    const double tc80f62 = 0.9999999999932537 * d2s_star_4_y_q7_q7
-            - 3.673205103346574e-6 * t8bce76;
-    const double t5da11d = -3.673205103346574e-6 * d2s_star_3_y_q7_q7
-            - 0.9999999999932537 * tc80f62;
-    const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + t5da11d * tf4b02b;
-    const double d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * t5da11d;
+    const double t64d4b7 = c6 * c5;
+    const double ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+    const double t23e8a3 = s6 * ta5379b;
+    const double ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t23e8a3;
+    const double t620010 = c6 * s5;
+    const double ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+    const double ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+    const double tb406fa = s_star_6_y * s6;
+    const double ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
+    const double t692ceb = c4 * s3;
+    const double tc505ad = -t35bfe0;
+    const double t709462 = s5 * c3;
+    const double tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
+    const double t900198 = c3 * d2g_3_y_q2_q2;
+    const double tbd83ab = s_star_5_x * c4 + t43147e * t1023df;
+    const double t7a048d = c4 * t23e8a3 + ds_star_4_x_q7 * tbb04d9;
+    const double te561c4 = t782617 * tfdaace + t854e7d * t1023df;
+    const double d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + s3 * t35bfe0;
+    const double t0c4bbe = s4 * s2;
+    const double tec45d3 = t44497b * tfdaace;
+    const double d2s_star_2_x_q5_q6 = ta0e5b1 * tec45d3 + t44497b * t155102;
+    const double tb592d2 = s5 * g_2_x;
+    const double t64479a = c5 * t0fedbc + s_star_6_y * t620010;
+    const double d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
+    const double t9ad724 = 0.02902845 * s6 + t993d1c * t9e0756;
+    const double d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + t43147e;
+    const double d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
+    const double t8b78bc = c5 * s4;
+    const double d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
+    const double d2s_star_3_x_q6_q7 = tb406fa * t028cfa + s4 * c6 * ta5379b;
+    const double d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + t8fdf8a * tb406fa;
+    const double d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + s_star_6_y * c6 * c4;
+    const double d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+    const double t81ce10 = s6 * s4;
+    const double d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
+    const double d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+    const double d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
+    const double d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * s6 * c4;
     {
-        states[1] = swingarm_classify(u1_j2, u2_j2, s_star_1_norm2, &theta[1]);
+        states[1] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
         if (states[1] == SWINGARM_REGULAR) {
-            const double s_star_1_inverse = 1.0 / (s_star_1_x * s_star_1_x
-                    + s_star_1_y * s_star_1_y);
-            const double s_star_1_xn = s_star_1_x * s_star_1_inverse;
-            const double s_star_1_yn = s_star_1_y * s_star_1_inverse;
-            const double t118324 = t26ace8 * tf4b02b + t381678 * t923469;
-            const double t84eb0f = 3.673205103346574e-6 * s2;
-            const double ds_star_1_x_q3 = c2 * t118324 + s_star_2_x * t84eb0f;
-            const double tb25378 = -3.673205103346574e-6 * c2;
-            const double ds_star_1_y_q3 = s2 * t118324 + s_star_2_x * tb25378;
-            const double dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
-                    - s_star_1_xn * ds_star_1_y_q3;
+            const double s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+            const double s_star_1_xn = u1_j2 * s_star_1_inverse;
+            const double s_star_1_yn = u2_j2 * s_star_1_inverse;
+            const double tf4b02b = -s3;
+            const double t779793 = t7c7ac4 * c3 + tbaaa43 * tf4b02b;
+            const double du1_j2_q3 = c2 * t779793;
+            const double du2_j2_q3 = s2 * t779793;
+            const double dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
             gradient[9] = dtheta_j2_q3;
-            const double dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
-                    + s_star_1_yn * ds_star_1_y_q3;
-            const double t2d6f82 = -3.673205103346574e-6 * ds_star_2_y_q4
-                    - 0.9999999999865075 * s_star_3_x;
-            const double ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + t2d6f82 * t752b98;
-            const double ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * t2d6f82;
-            const double dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
-                    - s_star_1_xn * ds_star_1_y_q4;
+            const double dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+            const double du1_j2_q4 = t9230a3 * t5bdf83 + s_star_3_x * s2;
+            const double du2_j3_q4 = d2g_3_x_q2_q2 * t9230a3;
+            const double du2_j2_q4 = t623917 + du2_j3_q4;
+            const double dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
             gradient[10] = dtheta_j2_q4;
-            const double dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
-                    + s_star_1_yn * ds_star_1_y_q4;
-            const double t7d4065 = -3.673205103346574e-6 * ds_star_2_y_q5
-                    - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q5
-                    - 3.6732051033217936e-6 * s_star_4_x);
-            const double ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t7d4065 * t752b98;
-            const double ds_star_1_y_q5 = s2 * ds_star_2_x_q5 + c2 * t7d4065;
-            const double dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
-                    - s_star_1_xn * ds_star_1_y_q5;
+            const double dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+            const double du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * ds_star_3_y_q5;
+            const double du2_j3_q5 = s2 * ds_star_2_x_q5;
+            const double du2_j2_q5 = du2_j3_q5 + d2g_3_y_q2_q2 * ds_star_3_y_q5;
+            const double dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
             gradient[11] = dtheta_j2_q5;
-            const double dln_s_star_1_q5 = s_star_1_xn * ds_star_1_x_q5
-                    + s_star_1_yn * ds_star_1_y_q5;
-            const double ta7571f = -3.673205103346574e-6 * ds_star_2_y_q6
-                    - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q6
-                    - 3.673205103346574e-6 * t367555);
-            const double ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ta7571f * t752b98;
-            const double ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ta7571f;
-            const double dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
-                    - s_star_1_xn * ds_star_1_y_q6;
+            const double dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+            const double du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+            const double du2_j3_q6 = s2 * ds_star_2_x_q6;
+            const double du2_j2_q6 = du2_j3_q6 + d2g_3_y_q2_q2 * ds_star_3_y_q6;
+            const double dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
             gradient[12] = dtheta_j2_q6;
-            const double dln_s_star_1_q6 = s_star_1_xn * ds_star_1_x_q6
-                    + s_star_1_yn * ds_star_1_y_q6;
-            const double ta642dc = -3.673205103346574e-6 * ds_star_2_y_q7
-                    - 0.9999999999932537 * (0.9999999999932537 * ds_star_3_y_q7
-                    - 3.673205103346574e-6 * t67b25a);
-            const double ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ta642dc * t752b98;
-            const double ds_star_1_y_q7 = s2 * ds_star_2_x_q7 + c2 * ta642dc;
-            const double dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
-                    - s_star_1_xn * ds_star_1_y_q7;
+            const double dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+            const double du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+            const double du2_j3_q7 = s2 * ds_star_2_x_q7;
+            const double du2_j2_q7 = du2_j3_q7 + d2g_3_y_q2_q2 * ds_star_3_y_q7;
+            const double dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
             gradient[13] = dtheta_j2_q7;
-            const double dln_s_star_1_q7 = s_star_1_xn * ds_star_1_x_q7
-                    + s_star_1_yn * ds_star_1_y_q7;
+            const double dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
             gradient[7] = 0.0;
             gradient[8] = -1.0;
-            const double tdbde99 = t381678 * s3 + t26ace8 * t923469;
-            const double d2s_star_1_x_q3_q3 = c2 * tdbde99 + t118324 * t84eb0f;
-            const double d2s_star_1_y_q3_q3 = s2 * tdbde99 + t118324 * tb25378;
-            hessian[65] = s_star_1_yn * d2s_star_1_x_q3_q3 - s_star_1_xn * d2s_star_1_y_q3_q3
+            const double ta464ac = t7c7ac4 * tf4b02b + tbaaa43 * t923469;
+            const double d2u1_j2_q3_q3 = c2 * ta464ac;
+            const double d2u2_j2_q3_q3 = s2 * ta464ac;
+            hessian[65] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
                     - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
-            const double t81bbff = tf00c71 * tf4b02b + 3.673205103346574e-6 * s_star_3_x * c3;
-            const double d2s_star_1_x_q3_q4 = c2 * t81bbff + ds_star_2_x_q4 * t84eb0f;
-            const double d2s_star_1_y_q3_q4 = s2 * t81bbff + ds_star_2_x_q4 * tb25378;
-            const double d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
-                    - s_star_1_xn * d2s_star_1_y_q3_q4
+            const double d2u1_j2_q3_q4 = t9230a3 * s3 * d2g_3_y_q2_q2;
+            const double d2u2_j2_q3_q4 = t9230a3 * t7cb6c7;
+            const double d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
                     - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
             hessian[66] = d2theta_j2_q3_q4;
             hessian[72] = d2theta_j2_q3_q4;
-            const double t9096f5 = ds_star_3_x_q5 * tf4b02b + tdade24 * t923469;
-            const double d2s_star_1_x_q3_q5 = c2 * t9096f5 + ds_star_2_x_q5 * t84eb0f;
-            const double d2s_star_1_y_q3_q5 = s2 * t9096f5 + ds_star_2_x_q5 * tb25378;
-            const double d2theta_j2_q3_q5 = s_star_1_yn * d2s_star_1_x_q3_q5
-                    - s_star_1_xn * d2s_star_1_y_q3_q5
+            const double tc43cd3 = s_star_4_x * c3 + t692ceb * tc505ad;
+            const double d2u1_j2_q3_q5 = c2 * tc43cd3;
+            const double d2u2_j2_q3_q5 = s2 * tc43cd3;
+            const double d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
                     - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
             hessian[67] = d2theta_j2_q3_q5;
             hessian[79] = d2theta_j2_q3_q5;
-            const double t83024f = ds_star_3_x_q6 * tf4b02b + t192c8b * t923469;
-            const double d2s_star_1_x_q3_q6 = c2 * t83024f + ds_star_2_x_q6 * t84eb0f;
-            const double d2s_star_1_y_q3_q6 = s2 * t83024f + ds_star_2_x_q6 * tb25378;
-            const double d2theta_j2_q3_q6 = s_star_1_yn * d2s_star_1_x_q3_q6
-                    - s_star_1_xn * d2s_star_1_y_q3_q6
+            const double t8adbbe = t44497b * t709462 + ds_star_3_x_q6 * tf4b02b;
+            const double d2u1_j2_q3_q6 = c2 * t8adbbe;
+            const double d2u2_j2_q3_q6 = s2 * t8adbbe;
+            const double d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
                     - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
             hessian[68] = d2theta_j2_q3_q6;
             hessian[86] = d2theta_j2_q3_q6;
-            const double t9dffd0 = ds_star_3_x_q7 * tf4b02b + tf3475b * t923469;
-            const double d2s_star_1_x_q3_q7 = c2 * t9dffd0 + ds_star_2_x_q7 * t84eb0f;
-            const double d2s_star_1_y_q3_q7 = s2 * t9dffd0 + ds_star_2_x_q7 * tb25378;
-            const double d2theta_j2_q3_q7 = s_star_1_yn * d2s_star_1_x_q3_q7
-                    - s_star_1_xn * d2s_star_1_y_q3_q7
+            const double t1043de = c3 * ds_star_4_y_q7 + ds_star_3_x_q7 * tf4b02b;
+            const double d2u1_j2_q3_q7 = c2 * t1043de;
+            const double d2u2_j2_q3_q7 = s2 * t1043de;
+            const double d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
                     - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
             hessian[69] = d2theta_j2_q3_q7;
             hessian[93] = d2theta_j2_q3_q7;
-            const double td99cf0 = -3.673205103346574e-6 * d2s_star_2_y_q4_q4
-                    - 0.9999999999865075 * tf00c71;
-            const double d2s_star_1_x_q4_q4 = c2 * d2s_star_2_x_q4_q4 + td99cf0 * t752b98;
-            const double d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4 + c2 * td99cf0;
-            hessian[73] = s_star_1_yn * d2s_star_1_x_q4_q4 - s_star_1_xn * d2s_star_1_y_q4_q4
+            const double d2u1_j2_q4_q4 = tc4e772 * t5bdf83 + s2 * t9230a3;
+            const double d2u2_j3_q4_q4 = d2g_3_x_q2_q2 * tc4e772;
+            const double d2u2_j2_q4_q4 = d2g_3_y_q2_q2 * t9230a3 + d2u2_j3_q4_q4;
+            hessian[73] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
                     - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
-            const double ta5ebae = -3.673205103346574e-6 * d2s_star_2_y_q4_q5
-                    - 0.9999999999865075 * ds_star_3_x_q5;
-            const double d2s_star_1_x_q4_q5 = c2 * d2s_star_2_x_q4_q5 + ta5ebae * t752b98;
-            const double d2s_star_1_y_q4_q5 = s2 * d2s_star_2_x_q4_q5 + c2 * ta5ebae;
-            const double d2theta_j2_q4_q5 = s_star_1_yn * d2s_star_1_x_q4_q5
-                    - s_star_1_xn * d2s_star_1_y_q4_q5
+            const double d2u1_j2_q4_q5 = ds_star_3_y_q5 * t900198 + s2 * ds_star_3_x_q5;
+            const double d2u2_j3_q4_q5 = ds_star_3_y_q5 * td05918;
+            const double d2u2_j2_q4_q5 = d2g_3_y_q2_q2 * ds_star_3_x_q5 + d2u2_j3_q4_q5;
+            const double d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
                     - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
             hessian[74] = d2theta_j2_q4_q5;
             hessian[80] = d2theta_j2_q4_q5;
-            const double t0d48ea = -3.673205103346574e-6 * d2s_star_2_y_q4_q6
-                    - 0.9999999999865075 * ds_star_3_x_q6;
-            const double d2s_star_1_x_q4_q6 = c2 * d2s_star_2_x_q4_q6 + t0d48ea * t752b98;
-            const double d2s_star_1_y_q4_q6 = s2 * d2s_star_2_x_q4_q6 + c2 * t0d48ea;
-            const double d2theta_j2_q4_q6 = s_star_1_yn * d2s_star_1_x_q4_q6
-                    - s_star_1_xn * d2s_star_1_y_q4_q6
+            const double d2u1_j2_q4_q6 = tbd83ab * t5bdf83 + s2 * ds_star_3_x_q6;
+            const double d2u2_j3_q4_q6 = d2g_3_x_q2_q2 * tbd83ab;
+            const double d2u2_j2_q4_q6 = d2g_3_y_q2_q2 * ds_star_3_x_q6 + d2u2_j3_q4_q6;
+            const double d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
                     - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
             hessian[75] = d2theta_j2_q4_q6;
             hessian[87] = d2theta_j2_q4_q6;
-            const double tfe59eb = -3.673205103346574e-6 * d2s_star_2_y_q4_q7
-                    - 0.9999999999865075 * ds_star_3_x_q7;
-            const double d2s_star_1_x_q4_q7 = c2 * d2s_star_2_x_q4_q7 + tfe59eb * t752b98;
-            const double d2s_star_1_y_q4_q7 = s2 * d2s_star_2_x_q4_q7 + c2 * tfe59eb;
-            const double d2theta_j2_q4_q7 = s_star_1_yn * d2s_star_1_x_q4_q7
-                    - s_star_1_xn * d2s_star_1_y_q4_q7
+            const double d2u1_j2_q4_q7 = t7a048d * t5bdf83 + s2 * ds_star_3_x_q7;
+            const double d2u2_j3_q4_q7 = d2g_3_x_q2_q2 * t7a048d;
+            const double d2u2_j2_q4_q7 = d2g_3_y_q2_q2 * ds_star_3_x_q7 + d2u2_j3_q4_q7;
+            const double d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
                     - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
             hessian[76] = d2theta_j2_q4_q7;
             hessian[94] = d2theta_j2_q4_q7;
-            const double t75c140 = -3.673205103346574e-6 * d2s_star_2_y_q5_q5
-                    - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q5_q5
-                    - 3.6732051033217936e-6 * tebffb4);
-            const double d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t75c140 * t752b98;
-            const double d2s_star_1_y_q5_q5 = s2 * d2s_star_2_x_q5_q5 + c2 * t75c140;
-            hessian[81] = s_star_1_yn * d2s_star_1_x_q5_q5 - s_star_1_xn * d2s_star_1_y_q5_q5
+            const double d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + te561c4 * t0c4bbe;
+            const double d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+            const double ta91814 = s4 * d2g_3_y_q2_q2;
+            const double d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + te561c4 * ta91814;
+            hessian[81] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
                     - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
-            const double tc96596 = -3.673205103346574e-6 * d2s_star_2_y_q5_q6
-                    - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q5_q6
-                    - 3.6732051033217936e-6 * ds_star_4_x_q6);
-            const double d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + tc96596 * t752b98;
-            const double d2s_star_1_y_q5_q6 = s2 * d2s_star_2_x_q5_q6 + c2 * tc96596;
-            const double d2theta_j2_q5_q6 = s_star_1_yn * d2s_star_1_x_q5_q6
-                    - s_star_1_xn * d2s_star_1_y_q5_q6
+            const double d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + t43147e * tb592d2;
+            const double d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+            const double d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s5 * c2 * t43147e;
+            const double d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
                     - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
             hessian[82] = d2theta_j2_q5_q6;
             hessian[88] = d2theta_j2_q5_q6;
-            const double t882233 = -3.673205103346574e-6 * d2s_star_2_y_q5_q7
-                    - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q5_q7
-                    - 3.6732051033217936e-6 * ds_star_4_x_q7);
-            const double d2s_star_1_x_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t882233 * t752b98;
-            const double d2s_star_1_y_q5_q7 = s2 * d2s_star_2_x_q5_q7 + c2 * t882233;
-            const double d2theta_j2_q5_q7 = s_star_1_yn * d2s_star_1_x_q5_q7
-                    - s_star_1_xn * d2s_star_1_y_q5_q7
+            const double d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t64479a * t0c4bbe;
+            const double d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+            const double d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t64479a * ta91814;
+            const double d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
                     - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
             hessian[83] = d2theta_j2_q5_q7;
             hessian[95] = d2theta_j2_q5_q7;
-            const double tafa0e4 = -3.673205103346574e-6 * d2s_star_2_y_q6_q6
-                    - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q6_q6
-                    - 3.673205103346574e-6 * tbbe50d);
-            const double d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + tafa0e4 * t752b98;
-            const double d2s_star_1_y_q6_q6 = s2 * d2s_star_2_x_q6_q6 + c2 * tafa0e4;
-            hessian[89] = s_star_1_yn * d2s_star_1_x_q6_q6 - s_star_1_xn * d2s_star_1_y_q6_q6
+            const double d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+            const double d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+            const double d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2g_3_y_q2_q2 * d2s_star_3_y_q6_q6;
+            hessian[89] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
                     - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
-            const double t635bb0 = -3.673205103346574e-6 * d2s_star_2_y_q6_q7
-                    - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q6_q7
-                    - 3.673205103346574e-6 * t9c32e3);
-            const double d2s_star_1_x_q6_q7 = c2 * d2s_star_2_x_q6_q7 + t635bb0 * t752b98;
-            const double d2s_star_1_y_q6_q7 = s2 * d2s_star_2_x_q6_q7 + c2 * t635bb0;
-            const double d2theta_j2_q6_q7 = s_star_1_yn * d2s_star_1_x_q6_q7
-                    - s_star_1_xn * d2s_star_1_y_q6_q7
+            const double d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+            const double d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+            const double d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2g_3_y_q2_q2 * d2s_star_3_y_q6_q7;
+            const double d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
                     - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
             hessian[90] = d2theta_j2_q6_q7;
             hessian[96] = d2theta_j2_q6_q7;
-            const double ta516c0 = -3.673205103346574e-6 * d2s_star_2_y_q7_q7
-                    - 0.9999999999932537 * (0.9999999999932537 * d2s_star_3_y_q7_q7
-                    - 3.673205103346574e-6 * tc80f62);
-            const double d2s_star_1_x_q7_q7 = c2 * d2s_star_2_x_q7_q7 + ta516c0 * t752b98;
-            const double d2s_star_1_y_q7_q7 = s2 * d2s_star_2_x_q7_q7 + c2 * ta516c0;
-            hessian[97] = s_star_1_yn * d2s_star_1_x_q7_q7 - s_star_1_xn * d2s_star_1_y_q7_q7
+            const double d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+            const double d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+            const double d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2g_3_y_q2_q2 * d2s_star_3_y_q7_q7;
+            hessian[97] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
                     - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
             swingarm_clear(&hessian[49], 16);
             swingarm_clear(&hessian[70], 2);
@@ -3893,93 +3010,101 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
             swingarm_clear(&hessian[49], 49);
         }
     }
-    const double d2g_2_x_q2_q2 = 0.9999999999932537 * s2;
-    const double g_2_x = -0.9999999999932537 * s2;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
-    const double u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+    const double u1_j3 = s_star_2_y * g_2_x;
+    const double u2_j3 = s_star_2_x * s2;
+    const double ds_star_4_x_q6 = c5 * t44497b;
+    const double s_star_2_z = s_star_3_y - 0.006291072000000001;
     const double s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-    const double dg_2_y_q2 = -3.6732051033217936e-6 * s2;
+    const double tbbc076 = s4 * s3;
     {
-        states[2] = swingarm_classify(u1_j3, u2_j3, s_star_2_norm2, &theta[2]);
+        states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
         if (states[2] == SWINGARM_REGULAR) {
-            const double g_2_inverse = 1.0 / (g_2_x * g_2_x + g_2_y * g_2_y);
-            const double g_2_xn = g_2_x * g_2_inverse;
-            const double g_2_yn = g_2_y * g_2_inverse;
             const double s_star_2_inverse = 1.0 / (s_star_2_x * s_star_2_x
                     + s_star_2_y * s_star_2_y);
             const double s_star_2_xn = s_star_2_x * s_star_2_inverse;
             const double s_star_2_yn = s_star_2_y * s_star_2_inverse;
-            const double dg_2_x_q2 = -0.9999999999932537 * c2;
-            const double dtheta_j3_q2 = g_2_xn * dg_2_y_q2 - g_2_yn * dg_2_x_q2;
-            gradient[15] = dtheta_j3_q2;
-            const double dln_g_2_q2 = g_2_xn * dg_2_x_q2 + g_2_yn * dg_2_y_q2;
+            const double ds_star_2_x_q4 = c3 * t9230a3;
+            const double ds_star_2_y_q4 = s3 * t9230a3;
             const double dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
                     - s_star_2_xn * ds_star_2_y_q4;
             gradient[17] = dtheta_j3_q4;
             const double dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
                     + s_star_2_yn * ds_star_2_y_q4;
+            const double ds_star_2_y_q5 = t35bfe0 * t692ceb + s_star_4_x * t923469;
             const double dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
                     - s_star_2_xn * ds_star_2_y_q5;
             gradient[18] = dtheta_j3_q5;
             const double dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
                     + s_star_2_yn * ds_star_2_y_q5;
+            const double ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * tec45d3;
             const double dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
                     - s_star_2_xn * ds_star_2_y_q6;
             gradient[19] = dtheta_j3_q6;
             const double dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
                     + s_star_2_yn * ds_star_2_y_q6;
+            const double ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
             const double dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
                     - s_star_2_xn * ds_star_2_y_q7;
             gradient[20] = dtheta_j3_q7;
             const double dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
                     + s_star_2_yn * ds_star_2_y_q7;
-            gradient[14] = 0.0;
+            swingarm_clear(&gradient[14], 2);
             gradient[16] = -1.0;
-            const double d2g_2_y_q2_q2 = -3.6732051033217936e-6 * c2;
-            hessian[106] = g_2_xn * d2g_2_y_q2_q2 - g_2_yn * d2g_2_x_q2_q2
-                    - 2.0 * dln_g_2_q2 * dtheta_j3_q2;
+            const double d2s_star_2_x_q4_q4 = c3 * tc4e772;
+            const double d2s_star_2_y_q4_q4 = s3 * tc4e772;
             hessian[122] = s_star_2_yn * d2s_star_2_x_q4_q4 - s_star_2_xn * d2s_star_2_y_q4_q4
                     - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+            const double d2s_star_2_x_q4_q5 = ds_star_3_y_q5 * t923469;
+            const double d2s_star_2_y_q4_q5 = tbbc076 * tc505ad;
             const double d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
                     - s_star_2_xn * d2s_star_2_y_q4_q5
                     - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
             hessian[123] = d2theta_j3_q4_q5;
             hessian[129] = d2theta_j3_q4_q5;
+            const double d2s_star_2_x_q4_q6 = c3 * tbd83ab;
+            const double d2s_star_2_y_q4_q6 = s3 * tbd83ab;
             const double d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
                     - s_star_2_xn * d2s_star_2_y_q4_q6
                     - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
             hessian[124] = d2theta_j3_q4_q6;
             hessian[136] = d2theta_j3_q4_q6;
+            const double d2s_star_2_x_q4_q7 = c3 * t7a048d;
+            const double d2s_star_2_y_q4_q7 = s3 * t7a048d;
             const double d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
                     - s_star_2_xn * d2s_star_2_y_q4_q7
                     - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
             hessian[125] = d2theta_j3_q4_q7;
             hessian[143] = d2theta_j3_q4_q7;
+            const double d2s_star_2_y_q5_q5 = te561c4 * t692ceb + t35bfe0 * t923469;
             hessian[130] = s_star_2_yn * d2s_star_2_x_q5_q5 - s_star_2_xn * d2s_star_2_y_q5_q5
                     - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+            const double d2s_star_2_y_q5_q6 = t692ceb * tec45d3 + ds_star_4_x_q6 * t923469;
             const double d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
                     - s_star_2_xn * d2s_star_2_y_q5_q6
                     - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
             hessian[131] = d2theta_j3_q5_q6;
             hessian[137] = d2theta_j3_q5_q6;
+            const double d2s_star_2_y_q5_q7 = t64479a * t692ceb + ds_star_4_x_q7 * t923469;
             const double d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
                     - s_star_2_xn * d2s_star_2_y_q5_q7
                     - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
             hessian[132] = d2theta_j3_q5_q7;
             hessian[144] = d2theta_j3_q5_q7;
+            const double d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * t9ad724 * tfdaace;
             hessian[138] = s_star_2_yn * d2s_star_2_x_q6_q6 - s_star_2_xn * d2s_star_2_y_q6_q6
                     - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+            const double d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + t23e8a3 * t709462;
             const double d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
                     - s_star_2_xn * d2s_star_2_y_q6_q7
                     - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
             hessian[139] = d2theta_j3_q6_q7;
             hessian[145] = d2theta_j3_q6_q7;
+            const double d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * t923469;
             hessian[146] = s_star_2_yn * d2s_star_2_x_q7_q7 - s_star_2_xn * d2s_star_2_y_q7_q7
                     - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
-            swingarm_clear(&hessian[98], 8);
-            swingarm_clear(&hessian[107], 15);
+            swingarm_clear(&hessian[98], 24);
             swingarm_clear(&hessian[126], 3);
             swingarm_clear(&hessian[133], 3);
             swingarm_clear(&hessian[140], 3);
@@ -3988,44 +3113,31 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
             swingarm_clear(&hessian[98], 49);
         }
     }
-    const double g_3_x = c3 * g_2_x + s3 * g_2_y;
-    const double dg_3_x_q3 = s3 * d2g_2_x_q2_q2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double u1_j4 = s_star_3_y * g_3_x - s_star_3_x * g_3_y;
-    const double u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * g_3_y);
+    const double g_3_x = c3 * g_2_x;
+    const double dg_3_x_q3 = s3 * s2;
+    const double u1_j4 = s_star_3_y * td05918 + t623917;
+    const double d2u2_j4_q3_q3 = s_star_3_x * td05918;
+    const double u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+    const double s_star_3_z = s_star_4_y + 0.010361400000000002;
     const double s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-    const double t5bdf83 = c3 * c2;
-    const double dg_3_x_q2 = s3 * dg_2_y_q2 - 0.9999999999932537 * t5bdf83;
-    const double t3b1529 = s3 * c2;
-    const double d2g_3_x_q2_q3 = 0.9999999999932537 * t3b1529 + c3 * dg_2_y_q2;
-    const double dg_3_y_q2 = -3.673205103346574e-6 * d2g_3_x_q2_q3 - 0.9999999999797612 * s2;
-    const double t764bec = c3 * d2g_2_x_q2_q2;
-    const double d2g_3_x_q3_q3 = g_2_y * tf4b02b + t764bec;
-    const double d2g_3_x_q2_q2 = t764bec - 3.6732051033217936e-6 * t3b1529;
-    const double tf17785 = s3 * g_2_x;
-    const double t1ba48f = tf17785 - 3.6732051033217936e-6 * t5bdf83;
-    const double d2g_3_y_q2_q2 = -3.673205103346574e-6 * t1ba48f - 0.9999999999797612 * c2;
-    const double t0f2886 = 0.9999999999932537 * t5bdf83 + 3.6732051033217936e-6 * s3 * s2;
-    const double t1393c5 = tf17785 + g_2_y * t923469;
+    const double dg_3_x_q2 = c3 * d2g_3_y_q2_q2;
     {
-        states[3] = swingarm_classify(u1_j4, u2_j4, s_star_3_norm2, &theta[3]);
+        states[3] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
         if (states[3] == SWINGARM_REGULAR) {
-            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+            const double g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
             const double g_3_xn = g_3_x * g_3_inverse;
-            const double g_3_yn = g_3_y * g_3_inverse;
+            const double g_3_yn = c2 * g_3_inverse;
             const double s_star_3_inverse = 1.0 / (s_star_3_x * s_star_3_x
                     + s_star_3_y * s_star_3_y);
             const double s_star_3_xn = s_star_3_x * s_star_3_inverse;
             const double s_star_3_yn = s_star_3_y * s_star_3_inverse;
-            const double dtheta_j4_q2 = g_3_xn * dg_3_y_q2 - g_3_yn * dg_3_x_q2;
+            const double dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
             gradient[22] = dtheta_j4_q2;
-            const double dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * dg_3_y_q2;
-            const double dg_3_y_q3 = -3.673205103346574e-6 * d2g_3_x_q3_q3;
-            const double dtheta_j4_q3 = g_3_xn * dg_3_y_q3 - g_3_yn * dg_3_x_q3;
+            const double dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+            const double dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
             gradient[23] = dtheta_j4_q3;
-            const double dln_g_3_q3 = g_3_xn * dg_3_x_q3 + g_3_yn * dg_3_y_q3;
+            const double dln_g_3_q3 = g_3_xn * dg_3_x_q3;
             const double dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
                     - s_star_3_xn * ds_star_3_y_q5;
             gradient[25] = dtheta_j4_q5;
@@ -4045,21 +3157,25 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
             gradient[24] = -1.0;
             hessian[155] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
                     - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
-            const double d2g_3_y_q2_q3 = -3.673205103346574e-6 * t0f2886;
-            const double d2theta_j4_q2_q3 = g_3_xn * d2g_3_y_q2_q3 - g_3_yn * d2g_3_x_q2_q3
+            const double d2g_3_x_q2_q3 = s3 * c2;
+            const double d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
                     - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
             hessian[156] = d2theta_j4_q2_q3;
             hessian[162] = d2theta_j4_q2_q3;
-            const double d2g_3_y_q3_q3 = -3.673205103346574e-6 * t1393c5;
-            hessian[163] = g_3_xn * d2g_3_y_q3_q3 - g_3_yn * d2g_3_x_q3_q3
-                    - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+            hessian[163] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+            const double d2s_star_3_x_q5_q5 = c4 * te561c4;
+            const double d2s_star_3_y_q5_q5 = s4 * te561c4;
             hessian[179] = s_star_3_yn * d2s_star_3_x_q5_q5 - s_star_3_xn * d2s_star_3_y_q5_q5
                     - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+            const double d2s_star_3_x_q5_q6 = c4 * tec45d3;
+            const double d2s_star_3_y_q5_q6 = t43147e * tfdaace;
             const double d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
                     - s_star_3_xn * d2s_star_3_y_q5_q6
                     - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
             hessian[180] = d2theta_j4_q5_q6;
             hessian[186] = d2theta_j4_q5_q6;
+            const double d2s_star_3_x_q5_q7 = c4 * t64479a;
+            const double d2s_star_3_y_q5_q7 = s4 * t64479a;
             const double d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
                     - s_star_3_xn * d2s_star_3_y_q5_q7
                     - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
@@ -4084,58 +3200,41 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
             swingarm_clear(&hessian[147], 49);
         }
     }
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
-    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+    const double d2g_4_x_q3_q3 = s2 * ta0e5b1;
+    const double d2g_5_y_q3_q3 = s4 * d2g_3_x_q2_q2;
+    const double g_4_x = g_2_x * ta0e5b1 + s4 * c2;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double u1_j5 = s_star_4_y * g_4_x + s2 * tacab9e;
+    const double u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t7cb6c7);
+    const double s_star_4_z = s_star_5_y - 0.0171639;
     const double s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-    const double dg_4_x_q2 = c4 * dg_3_x_q2 + s4 * dg_3_y_q2;
-    const double d2g_4_x_q2_q4 = dg_3_x_q2 * tbb04d9 + c4 * dg_3_y_q2;
-    const double ta72606 = 3.673205103297013e-6 * s2 - 0.9999999999932537 * d2g_3_x_q2_q3;
-    const double dg_4_y_q2 = 0.9999999999932537 * ta72606
-            - 3.673205103346574e-6 * d2g_4_x_q2_q4;
-    const double td23afc = -3.673205103346574e-6 * s4;
-    const double dg_4_x_q3 = c4 * dg_3_x_q3 + d2g_3_x_q3_q3 * td23afc;
-    const double d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9 + d2g_3_x_q3_q3 * t8e99ed;
-    const double dg_4_y_q3 = -3.673205103346574e-6 * d2g_4_x_q3_q4
-            - 0.9999999999865075 * d2g_3_x_q3_q3;
-    const double d2g_4_x_q4_q4 = g_3_y * tbb04d9 + g_3_x * t2a3c33;
-    const double d2g_4_x_q2_q2 = c4 * d2g_3_x_q2_q2 + s4 * d2g_3_y_q2_q2;
-    const double t527c62 = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
-    const double t7eeec0 = 3.673205103297013e-6 * c2 - 0.9999999999932537 * t1ba48f;
-    const double d2g_4_y_q2_q2 = 0.9999999999932537 * t7eeec0 - 3.673205103346574e-6 * t527c62;
-    const double d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3 + t0f2886 * td23afc;
-    const double tf97fa4 = d2g_3_x_q2_q3 * tbb04d9 + t0f2886 * t8e99ed;
-    const double d2g_4_y_q2_q3 = -3.673205103346574e-6 * tf97fa4 - 0.9999999999865075 * t0f2886;
-    const double t411fcc = dg_3_x_q2 * t2a3c33 + dg_3_y_q2 * tbb04d9;
-    const double d2g_4_x_q3_q3 = c4 * d2g_3_x_q3_q3 + t1393c5 * td23afc;
-    const double t8efa1d = d2g_3_x_q3_q3 * tbb04d9 + t1393c5 * t8e99ed;
-    const double d2g_4_y_q3_q3 = -3.673205103346574e-6 * t8efa1d - 0.9999999999865075 * t1393c5;
-    const double t118692 = dg_3_x_q3 * t2a3c33 + d2g_3_x_q3_q3 * t5eea71;
-    const double t05e6dc = s4 * g_3_x + g_3_y * t2a3c33;
+    const double dg_4_x_q2 = d2g_3_y_q2_q2 * ta0e5b1 + s4 * g_2_x;
+    const double dg_4_x_q3 = s2 * t692ceb;
+    const double d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * d2g_3_y_q2_q2;
+    const double d2g_4_x_q2_q4 = s4 * t5bdf83 + c4 * g_2_x;
     {
-        states[4] = swingarm_classify(u1_j5, u2_j5, s_star_4_norm2, &theta[4]);
+        states[4] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
         if (states[4] == SWINGARM_REGULAR) {
-            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+            const double g_3_z = s3 * g_2_x;
+            const double g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
             const double g_4_xn = g_4_x * g_4_inverse;
-            const double g_4_yn = g_4_y * g_4_inverse;
+            const double g_4_yn = g_3_z * g_4_inverse;
             const double s_star_4_inverse = 1.0 / (s_star_4_x * s_star_4_x
                     + s_star_4_y * s_star_4_y);
             const double s_star_4_xn = s_star_4_x * s_star_4_inverse;
             const double s_star_4_yn = s_star_4_y * s_star_4_inverse;
+            const double dg_4_y_q2 = s3 * d2g_3_y_q2_q2;
             const double dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
             gradient[29] = dtheta_j5_q2;
             const double dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * dg_4_y_q2;
-            const double dtheta_j5_q3 = g_4_xn * dg_4_y_q3 - g_4_yn * dg_4_x_q3;
+            const double dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
             gradient[30] = dtheta_j5_q3;
-            const double dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * dg_4_y_q3;
-            const double dg_4_y_q4 = -3.673205103346574e-6 * d2g_4_x_q4_q4;
-            const double dtheta_j5_q4 = g_4_xn * dg_4_y_q4 - g_4_yn * dg_4_x_q4;
+            const double dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * g_3_x;
+            const double dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
             gradient[31] = dtheta_j5_q4;
-            const double dln_g_4_q4 = g_4_xn * dg_4_x_q4 + g_4_yn * dg_4_y_q4;
+            const double dln_g_4_q4 = g_4_xn * dg_4_x_q4;
+            const double ds_star_4_y_q6 = s5 * t44497b;
             const double dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
                     - s_star_4_xn * ds_star_4_y_q6;
             gradient[33] = dtheta_j5_q6;
@@ -4148,29 +3247,31 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
                     + s_star_4_yn * ds_star_4_y_q7;
             gradient[28] = 0.0;
             gradient[32] = -1.0;
-            hessian[204] = g_4_xn * d2g_4_y_q2_q2 - g_4_yn * d2g_4_x_q2_q2
+            hessian[204] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q2_q2
                     - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
-            const double d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+            const double d2g_4_x_q2_q3 = c2 * t692ceb;
+            const double d2theta_j5_q2_q3 = g_4_xn * dg_3_x_q2 - g_4_yn * d2g_4_x_q2_q3
                     - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
             hessian[205] = d2theta_j5_q2_q3;
             hessian[211] = d2theta_j5_q2_q3;
-            const double d2g_4_y_q2_q4 = -3.673205103346574e-6 * t411fcc;
-            const double d2theta_j5_q2_q4 = g_4_xn * d2g_4_y_q2_q4 - g_4_yn * d2g_4_x_q2_q4
+            const double d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
                     - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
             hessian[206] = d2theta_j5_q2_q4;
             hessian[218] = d2theta_j5_q2_q4;
-            hessian[212] = g_4_xn * d2g_4_y_q3_q3 - g_4_yn * d2g_4_x_q3_q3
+            hessian[212] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q3_q3
                     - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
-            const double d2g_4_y_q3_q4 = -3.673205103346574e-6 * t118692;
-            const double d2theta_j5_q3_q4 = g_4_xn * d2g_4_y_q3_q4 - g_4_yn * d2g_4_x_q3_q4
+            const double d2g_4_x_q3_q4 = g_2_x * tbbc076;
+            const double d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
                     - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
             hessian[213] = d2theta_j5_q3_q4;
             hessian[219] = d2theta_j5_q3_q4;
-            const double d2g_4_y_q4_q4 = -3.673205103346574e-6 * t05e6dc;
-            hessian[220] = g_4_xn * d2g_4_y_q4_q4 - g_4_yn * d2g_4_x_q4_q4
-                    - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+            hessian[220] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+            const double d2s_star_4_x_q6_q6 = c5 * t9ad724;
+            const double d2s_star_4_y_q6_q6 = s5 * t9ad724;
             hessian[236] = s_star_4_yn * d2s_star_4_x_q6_q6 - s_star_4_xn * d2s_star_4_y_q6_q6
                     - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+            const double d2s_star_4_x_q6_q7 = c5 * tb406fa;
+            const double d2s_star_4_y_q6_q7 = s5 * tb406fa;
             const double d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
                     - s_star_4_xn * d2s_star_4_y_q6_q7
                     - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
@@ -4188,80 +3289,56 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
             swingarm_clear(&hessian[196], 49);
         }
     }
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
-    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
-    const double s_star_5_z = t49c86c - 1.0662725930310339e-7;
+    const double g_4_z = -dg_4_x_q4;
+    const double g_5_x = c5 * g_4_x + g_2_x * t8fdf8a;
+    const double g_6_y = g_4_x * tfdaace + g_2_x * t155102;
+    const double u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+    const double u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
     const double s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
-            + s_star_5_z * s_star_5_z;
-    const double dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * dg_4_y_q2;
-    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * dg_4_y_q2;
-    const double t7c3a75 = -0.9999999999932537 * d2g_4_x_q2_q4 - 3.673205103346574e-6 * ta72606;
-    const double dg_5_y_q2 = 0.9999999999932537 * t7c3a75
-            - 3.673205103346574e-6 * d2g_5_x_q2_q5;
-    const double dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * dg_4_y_q3;
-    const double d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * dg_4_y_q3;
-    const double tfb6dc0 = 3.6732051033217936e-6 * d2g_3_x_q3_q3
-            - 0.9999999999932537 * d2g_4_x_q3_q4;
-    const double dg_5_y_q3 = 0.9999999999932537 * tfb6dc0
-            - 3.673205103346574e-6 * d2g_5_x_q3_q5;
-    const double tae5792 = -3.673205103346574e-6 * s5;
-    const double dg_5_x_q4 = c5 * dg_4_x_q4 + d2g_4_x_q4_q4 * tae5792;
-    const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace + d2g_4_x_q4_q4 * tf1eeee;
-    const double dg_5_y_q4 = -3.673205103346574e-6 * d2g_5_x_q4_q5
-            - 0.9999999999865075 * d2g_4_x_q4_q4;
-    const double d2g_5_x_q5_q5 = g_4_y * tfdaace + g_4_x * t1023df;
-    const double d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * d2g_4_y_q2_q2;
-    const double t408d19 = d2g_4_x_q2_q2 * tfdaace + c5 * d2g_4_y_q2_q2;
-    const double tcb47ce = -0.9999999999932537 * t527c62 - 3.673205103346574e-6 * t7eeec0;
-    const double d2g_5_y_q2_q2 = 0.9999999999932537 * tcb47ce - 3.673205103346574e-6 * t408d19;
-    const double d2g_5_x_q2_q3 = c5 * d2g_4_x_q2_q3 + s5 * d2g_4_y_q2_q3;
-    const double teff395 = d2g_4_x_q2_q3 * tfdaace + c5 * d2g_4_y_q2_q3;
-    const double t5cc748 = 3.6732051033217936e-6 * t0f2886 - 0.9999999999932537 * tf97fa4;
-    const double d2g_5_y_q2_q3 = 0.9999999999932537 * t5cc748 - 3.673205103346574e-6 * teff395;
-    const double d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4 + t411fcc * tae5792;
-    const double t500670 = d2g_4_x_q2_q4 * tfdaace + t411fcc * tf1eeee;
-    const double d2g_5_y_q2_q4 = -3.673205103346574e-6 * t500670 - 0.9999999999865075 * t411fcc;
-    const double t8fef29 = dg_4_x_q2 * t1023df + dg_4_y_q2 * tfdaace;
-    const double d2g_5_x_q3_q3 = c5 * d2g_4_x_q3_q3 + s5 * d2g_4_y_q3_q3;
-    const double t908d6c = d2g_4_x_q3_q3 * tfdaace + c5 * d2g_4_y_q3_q3;
-    const double t8a9823 = 3.6732051033217936e-6 * t1393c5 - 0.9999999999932537 * t8efa1d;
-    const double d2g_5_y_q3_q3 = 0.9999999999932537 * t8a9823 - 3.673205103346574e-6 * t908d6c;
-    const double d2g_5_x_q3_q4 = c5 * d2g_4_x_q3_q4 + t118692 * tae5792;
-    const double t906311 = d2g_4_x_q3_q4 * tfdaace + t118692 * tf1eeee;
-    const double d2g_5_y_q3_q4 = -3.673205103346574e-6 * t906311 - 0.9999999999865075 * t118692;
-    const double tcb4947 = dg_4_x_q3 * t1023df + dg_4_y_q3 * tfdaace;
-    const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4 + t05e6dc * tae5792;
-    const double t189eae = d2g_4_x_q4_q4 * tfdaace + t05e6dc * tf1eeee;
-    const double d2g_5_y_q4_q4 = -3.673205103346574e-6 * t189eae - 0.9999999999865075 * t05e6dc;
-    const double t84a619 = dg_4_x_q4 * t1023df + d2g_4_x_q4_q4 * tb742ab;
-    const double t5d2b6d = s5 * g_4_x + g_4_y * t1023df;
+            + t7a1e2d * t7a1e2d;
+    const double dg_5_x_q2 = c5 * dg_4_x_q2 + d2g_3_y_q2_q2 * t8fdf8a;
+    const double t1fcbb4 = c5 * t692ceb;
+    const double dg_5_x_q3 = s2 * t1fcbb4 + s5 * td05918;
+    const double dg_5_x_q4 = c5 * dg_4_x_q4;
+    const double d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+    const double t913132 = s2 * t8fdf8a;
+    const double d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+    const double d2g_5_x_q2_q3 = c2 * t1fcbb4 + s5 * t900198;
+    const double d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + d2g_3_y_q2_q2 * t155102;
+    const double d2g_5_x_q3_q3 = t913132 + c5 * s2 * ta0e5b1;
+    const double t32171e = g_2_x * tbbc076;
+    const double d2g_5_x_q3_q5 = t692ceb * tb592d2 + c5 * td05918;
+    const double d2g_5_x_q5_q5 = t913132 + g_4_x * t1023df;
+    const double t36b04e = s4 * td05918 + c4 * d2g_3_y_q2_q2;
+    const double t4b197f = c2 * ta0e5b1 + t0c4bbe;
+    const double d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
     {
-        states[5] = swingarm_classify(u1_j6, u2_j6, s_star_5_norm2, &theta[5]);
+        states[5] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
         if (states[5] == SWINGARM_REGULAR) {
-            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+            const double g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
             const double g_5_xn = g_5_x * g_5_inverse;
-            const double g_5_yn = g_5_y * g_5_inverse;
+            const double g_5_yn = g_4_z * g_5_inverse;
             const double s_star_5_inverse = 1.0 / (s_star_5_x * s_star_5_x
                     + s_star_5_y * s_star_5_y);
             const double s_star_5_xn = s_star_5_x * s_star_5_inverse;
             const double s_star_5_yn = s_star_5_y * s_star_5_inverse;
+            const double dg_5_y_q2 = -d2g_4_x_q2_q4;
             const double dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
             gradient[36] = dtheta_j6_q2;
             const double dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+            const double dg_5_y_q3 = s2 * tbbc076;
             const double dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
             gradient[37] = dtheta_j6_q3;
             const double dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * dg_5_y_q3;
+            const double dg_5_y_q4 = -d2g_4_x_q2_q2;
             const double dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
             gradient[38] = dtheta_j6_q4;
             const double dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
-            const double dg_5_y_q5 = -3.673205103346574e-6 * d2g_5_x_q5_q5;
-            const double dtheta_j6_q5 = g_5_xn * dg_5_y_q5 - g_5_yn * dg_5_x_q5;
+            const double dtheta_j6_q5 = -g_5_yn * g_6_y;
             gradient[39] = dtheta_j6_q5;
-            const double dln_g_5_q5 = g_5_xn * dg_5_x_q5 + g_5_yn * dg_5_y_q5;
+            const double dln_g_5_q5 = g_5_xn * g_6_y;
+            const double ds_star_5_x_q7 = c6 * ta5379b;
+            const double ds_star_5_y_q7 = s6 * ta5379b;
             const double dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
                     - s_star_5_xn * ds_star_5_y_q7;
             gradient[41] = dtheta_j6_q7;
@@ -4269,42 +3346,44 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
                     + s_star_5_yn * ds_star_5_y_q7;
             gradient[35] = 0.0;
             gradient[40] = -1.0;
+            const double d2g_5_y_q2_q2 = -t36b04e;
             hessian[253] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
                     - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+            const double d2g_5_y_q2_q3 = c2 * tbbc076;
             const double d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
                     - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
             hessian[254] = d2theta_j6_q2_q3;
             hessian[260] = d2theta_j6_q2_q3;
+            const double d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+            const double d2g_5_y_q2_q4 = -t4b197f;
             const double d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
                     - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
             hessian[255] = d2theta_j6_q2_q4;
             hessian[267] = d2theta_j6_q2_q4;
-            const double d2g_5_y_q2_q5 = -3.673205103346574e-6 * t8fef29;
-            const double d2theta_j6_q2_q5 = g_5_xn * d2g_5_y_q2_q5 - g_5_yn * d2g_5_x_q2_q5
+            const double d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
                     - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
             hessian[256] = d2theta_j6_q2_q5;
             hessian[274] = d2theta_j6_q2_q5;
             hessian[261] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
                     - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
-            const double d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+            const double d2g_5_x_q3_q4 = c5 * t32171e;
+            const double d2theta_j6_q3_q4 = g_5_xn * dg_4_x_q3 - g_5_yn * d2g_5_x_q3_q4
                     - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
             hessian[262] = d2theta_j6_q3_q4;
             hessian[268] = d2theta_j6_q3_q4;
-            const double d2g_5_y_q3_q5 = -3.673205103346574e-6 * tcb4947;
-            const double d2theta_j6_q3_q5 = g_5_xn * d2g_5_y_q3_q5 - g_5_yn * d2g_5_x_q3_q5
+            const double d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
                     - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
             hessian[263] = d2theta_j6_q3_q5;
             hessian[275] = d2theta_j6_q3_q5;
-            hessian[269] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
+            hessian[269] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
                     - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
-            const double d2g_5_y_q4_q5 = -3.673205103346574e-6 * t84a619;
-            const double d2theta_j6_q4_q5 = g_5_xn * d2g_5_y_q4_q5 - g_5_yn * d2g_5_x_q4_q5
+            const double d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
                     - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
             hessian[270] = d2theta_j6_q4_q5;
             hessian[276] = d2theta_j6_q4_q5;
-            const double d2g_5_y_q5_q5 = -3.673205103346574e-6 * t5d2b6d;
-            hessian[277] = g_5_xn * d2g_5_y_q5_q5 - g_5_yn * d2g_5_x_q5_q5
-                    - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+            hessian[277] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+            const double d2s_star_5_x_q7_q7 = c6 * t0fedbc;
+            const double d2s_star_5_y_q7_q7 = s6 * t0fedbc;
             hessian[293] = s_star_5_yn * d2s_star_5_x_q7_q7 - s_star_5_xn * d2s_star_5_y_q7_q7
                     - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
             swingarm_clear(&hessian[245], 8);
@@ -4317,161 +3396,116 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
             swingarm_clear(&hessian[245], 49);
         }
     }
-    const double g_6_x = c6 * g_5_x + s6 * g_5_y;
-    const double dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-    const double g_5_z = -0.9999999999932537 * dg_5_x_q5 - 3.673205103346574e-6 * g_4_z;
-    const double g_6_y = -3.673205103346574e-6 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+    const double g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
     const double u1_j7 = s_star_6_y * g_6_x + g_6_y * t0fedbc;
     const double u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
     const double s_star_6_norm2 = 3.3114270250000005e-7 * s7 * s7
             + 3.3114270250000005e-7 * c7 * c7 + 8.710488900000001e-7;
     {
-        states[6] = swingarm_classify(u1_j7, u2_j7, s_star_6_norm2, &theta[6]);
+        states[6] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
         if (states[6] == SWINGARM_REGULAR) {
             const double g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
             const double g_6_xn = g_6_x * g_6_inverse;
             const double g_6_yn = g_6_y * g_6_inverse;
-            const double dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * dg_5_y_q2;
-            const double d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * dg_5_y_q2;
-            const double dg_6_y_q2 = -3.673205103346574e-6 * d2g_6_x_q2_q6
-                    - 0.9999999999932537 * (-0.9999999999932537 * d2g_5_x_q2_q5
-                    - 3.673205103346574e-6 * t7c3a75);
-            const double dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+            const double dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+            const double dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
             gradient[43] = dtheta_j7_q2;
-            const double dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * dg_6_y_q2;
-            const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * dg_5_y_q3;
-            const double d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * dg_5_y_q3;
-            const double dg_6_y_q3 = -3.673205103346574e-6 * d2g_6_x_q3_q6
-                    - 0.9999999999932537 * (-0.9999999999932537 * d2g_5_x_q3_q5
-                    - 3.673205103346574e-6 * tfb6dc0);
-            const double dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+            const double dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * d2g_5_x_q2_q5;
+            const double te7116d = s2 * tbbc076;
+            const double dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * te7116d;
+            const double dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
             gradient[44] = dtheta_j7_q3;
-            const double dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * dg_6_y_q3;
-            const double dg_6_x_q4 = c6 * dg_5_x_q4 + s6 * dg_5_y_q4;
-            const double d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * dg_5_y_q4;
-            const double dg_6_y_q4 = -3.673205103346574e-6 * d2g_6_x_q4_q6
-                    - 0.9999999999932537 * (3.6732051033217936e-6 * d2g_4_x_q4_q4
-                    - 0.9999999999932537 * d2g_5_x_q4_q5);
-            const double dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+            const double dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * d2g_5_x_q3_q5;
+            const double dg_6_x_q4 = dg_4_x_q4 * t64d4b7 + d2g_4_x_q2_q2 * ta04ab9;
+            const double dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
             gradient[45] = dtheta_j7_q4;
-            const double dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * dg_6_y_q4;
-            const double te314e8 = -3.673205103346574e-6 * s6;
-            const double dg_6_x_q5 = c6 * dg_5_x_q5 + d2g_5_x_q5_q5 * te314e8;
-            const double t6b486b = -3.673205103346574e-6 * c6;
-            const double d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9 + d2g_5_x_q5_q5 * t6b486b;
-            const double dg_6_y_q5 = 0.9999999999865075 * d2g_5_x_q5_q5
-                    - 3.673205103346574e-6 * d2g_6_x_q5_q6;
-            const double dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+            const double dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * d2g_5_x_q4_q5;
+            const double dg_6_x_q5 = c6 * g_6_y;
+            const double dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
             gradient[46] = dtheta_j7_q5;
-            const double dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * dg_6_y_q5;
-            const double d2g_6_x_q6_q6 = g_5_y * ta04ab9 + g_5_x * t9e0756;
-            const double dg_6_y_q6 = -3.673205103346574e-6 * d2g_6_x_q6_q6;
-            const double dtheta_j7_q6 = g_6_xn * dg_6_y_q6 - g_6_yn * dg_6_x_q6;
+            const double dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * d2g_5_x_q5_q5;
+            const double g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+            const double dtheta_j7_q6 = -g_6_yn * g_6_z;
             gradient[47] = dtheta_j7_q6;
-            const double dln_g_6_q6 = g_6_xn * dg_6_x_q6 + g_6_yn * dg_6_y_q6;
+            const double dln_g_6_q6 = g_6_xn * g_6_z;
             gradient[42] = 0.0;
             gradient[48] = -1.0;
-            const double d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + s6 * d2g_5_y_q2_q2;
-            const double d2g_6_y_q2_q2 = -3.673205103346574e-6 * (d2g_5_x_q2_q2 * ta04ab9
-                    + c6 * d2g_5_y_q2_q2)
-                    - 0.9999999999932537 * (-0.9999999999932537 * t408d19
-                    - 3.673205103346574e-6 * tcb47ce);
+            const double t47a50e = t36b04e * ta04ab9;
+            const double d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t47a50e;
+            const double d2g_6_y_q4_q4 = d2g_4_x_q2_q2 * tfdaace;
+            const double teddbe2 = s2 * t155102;
+            const double d2g_6_y_q2_q2 = teddbe2 + d2g_6_y_q4_q4;
             hessian[302] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
                     - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
-            const double d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * d2g_5_y_q2_q3;
-            const double d2g_6_y_q2_q3 = -3.673205103346574e-6 * (d2g_5_x_q2_q3 * ta04ab9
-                    + c6 * d2g_5_y_q2_q3)
-                    - 0.9999999999932537 * (-0.9999999999932537 * teff395
-                    - 3.673205103346574e-6 * t5cc748);
+            const double d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * c2 * tbbc076;
+            const double d2g_6_y_q2_q3 = s5 * d2g_3_y_q2_q2 * t692ceb + c5 * t900198;
             const double d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
                     - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
             hessian[303] = d2theta_j7_q2_q3;
             hessian[309] = d2theta_j7_q2_q3;
-            const double d2g_6_x_q2_q4 = c6 * d2g_5_x_q2_q4 + s6 * d2g_5_y_q2_q4;
-            const double d2g_6_y_q2_q4 = -3.673205103346574e-6 * (d2g_5_x_q2_q4 * ta04ab9
-                    + c6 * d2g_5_y_q2_q4)
-                    - 0.9999999999932537 * (3.6732051033217936e-6 * t411fcc
-                    - 0.9999999999932537 * t500670);
+            const double d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + t4b197f * ta04ab9;
+            const double d2g_6_y_q2_q4 = d2g_4_x_q2_q4 * tfdaace;
             const double d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
                     - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
             hessian[304] = d2theta_j7_q2_q4;
             hessian[316] = d2theta_j7_q2_q4;
-            const double d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5 + t8fef29 * te314e8;
-            const double d2g_6_y_q2_q5 = 0.9999999999865075 * t8fef29
-                    - 3.673205103346574e-6 * (d2g_5_x_q2_q5 * ta04ab9 + t8fef29 * t6b486b);
+            const double d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+            const double d2g_6_y_q2_q5 = c2 * t8fdf8a + dg_4_x_q2 * t1023df;
             const double d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
                     - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
             hessian[305] = d2theta_j7_q2_q5;
             hessian[323] = d2theta_j7_q2_q5;
-            const double d2g_6_y_q2_q6 = -3.673205103346574e-6 * (dg_5_x_q2 * t9e0756
-                    + dg_5_y_q2 * ta04ab9);
-            const double d2theta_j7_q2_q6 = g_6_xn * d2g_6_y_q2_q6 - g_6_yn * d2g_6_x_q2_q6
+            const double d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + d2g_4_x_q2_q4 * t9e0756;
+            const double d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
                     - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
             hessian[306] = d2theta_j7_q2_q6;
             hessian[330] = d2theta_j7_q2_q6;
-            const double d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * d2g_5_y_q3_q3;
-            const double d2g_6_y_q3_q3 = -3.673205103346574e-6 * (d2g_5_x_q3_q3 * ta04ab9
-                    + c6 * d2g_5_y_q3_q3)
-                    - 0.9999999999932537 * (-0.9999999999932537 * t908d6c
-                    - 3.673205103346574e-6 * t8a9823);
+            const double d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + d2g_3_x_q2_q2 * t81ce10;
+            const double d2g_6_y_q3_q3 = teddbe2 + ta0e5b1 * tb592d2;
             hessian[310] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
                     - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
-            const double d2g_6_x_q3_q4 = c6 * d2g_5_x_q3_q4 + s6 * d2g_5_y_q3_q4;
-            const double d2g_6_y_q3_q4 = -3.673205103346574e-6 * (d2g_5_x_q3_q4 * ta04ab9
-                    + c6 * d2g_5_y_q3_q4)
-                    - 0.9999999999932537 * (3.6732051033217936e-6 * t118692
-                    - 0.9999999999932537 * t906311);
+            const double d2g_6_x_q3_q4 = t64d4b7 * t32171e + s6 * s2 * t692ceb;
+            const double d2g_6_y_q3_q4 = s5 * te7116d;
             const double d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
                     - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
             hessian[311] = d2theta_j7_q3_q4;
             hessian[317] = d2theta_j7_q3_q4;
-            const double d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5 + tcb4947 * te314e8;
-            const double d2g_6_y_q3_q5 = 0.9999999999865075 * tcb4947
-                    - 3.673205103346574e-6 * (d2g_5_x_q3_q5 * ta04ab9 + tcb4947 * t6b486b);
+            const double d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+            const double d2g_6_y_q3_q5 = s5 * d2g_3_x_q2_q2 + g_2_x * t1fcbb4;
             const double d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
                     - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
             hessian[312] = d2theta_j7_q3_q5;
             hessian[324] = d2theta_j7_q3_q5;
-            const double d2g_6_y_q3_q6 = -3.673205103346574e-6 * (dg_5_x_q3 * t9e0756
-                    + dg_5_y_q3 * ta04ab9);
-            const double d2theta_j7_q3_q6 = g_6_xn * d2g_6_y_q3_q6 - g_6_yn * d2g_6_x_q3_q6
+            const double d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * te7116d;
+            const double d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
                     - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
             hessian[313] = d2theta_j7_q3_q6;
             hessian[331] = d2theta_j7_q3_q6;
-            const double d2g_6_x_q4_q4 = c6 * d2g_5_x_q4_q4 + s6 * d2g_5_y_q4_q4;
-            const double d2g_6_y_q4_q4 = -3.673205103346574e-6 * (d2g_5_x_q4_q4 * ta04ab9
-                    + c6 * d2g_5_y_q4_q4)
-                    - 0.9999999999932537 * (3.6732051033217936e-6 * t05e6dc
-                    - 0.9999999999932537 * t189eae);
+            const double d2g_6_x_q4_q4 = t47a50e + d2g_4_x_q2_q2 * t64d4b7;
             hessian[318] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
                     - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
-            const double d2g_6_x_q4_q5 = c6 * d2g_5_x_q4_q5 + t84a619 * te314e8;
-            const double d2g_6_y_q4_q5 = 0.9999999999865075 * t84a619
-                    - 3.673205103346574e-6 * (d2g_5_x_q4_q5 * ta04ab9 + t84a619 * t6b486b);
+            const double d2g_6_x_q4_q5 = c6 * dg_4_x_q4 * tfdaace;
+            const double d2g_6_y_q4_q5 = dg_4_x_q4 * t1023df;
             const double d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
                     - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
             hessian[319] = d2theta_j7_q4_q5;
             hessian[325] = d2theta_j7_q4_q5;
-            const double d2g_6_y_q4_q6 = -3.673205103346574e-6 * (dg_5_x_q4 * t9e0756
-                    + dg_5_y_q4 * ta04ab9);
-            const double d2theta_j7_q4_q6 = g_6_xn * d2g_6_y_q4_q6 - g_6_yn * d2g_6_x_q4_q6
+            const double d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + d2g_4_x_q2_q2 * t9e0756;
+            const double d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
                     - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
             hessian[320] = d2theta_j7_q4_q6;
             hessian[332] = d2theta_j7_q4_q6;
-            const double d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5 + t5d2b6d * te314e8;
-            const double d2g_6_y_q5_q5 = 0.9999999999865075 * t5d2b6d
-                    - 3.673205103346574e-6 * (d2g_5_x_q5_q5 * ta04ab9 + t5d2b6d * t6b486b);
+            const double d2g_6_y_q5_q5 = s5 * g_4_x + teddbe2;
+            const double d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
             hessian[326] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
                     - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
-            const double d2g_6_y_q5_q6 = -3.673205103346574e-6 * (dg_5_x_q5 * t9e0756
-                    + 3.673205103346574e-6 * s6 * d2g_5_x_q5_q5);
-            const double d2theta_j7_q5_q6 = g_6_xn * d2g_6_y_q5_q6 - g_6_yn * d2g_6_x_q5_q6
+            const double d2g_6_x_q5_q6 = g_6_y * ta04ab9;
+            const double d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
                     - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
             hessian[327] = d2theta_j7_q5_q6;
             hessian[333] = d2theta_j7_q5_q6;
-            const double d2g_6_y_q6_q6 = -3.673205103346574e-6 * (s6 * g_5_x + g_5_y * t9e0756);
-            hessian[334] = g_6_xn * d2g_6_y_q6_q6 - g_6_yn * d2g_6_x_q6_q6
-                    - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+            const double d2g_6_x_q6_q6 = s6 * dg_4_x_q4 + g_5_x * t9e0756;
+            hessian[334] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
             swingarm_clear(&hessian[294], 8);
             swingarm_clear(&hessian[307], 2);
             swingarm_clear(&hessian[314], 2);
@@ -4483,6 +3517,12 @@ void xarm7_hessians_into(const double q[7], double theta[7], double gradient[49]
             swingarm_clear(&hessian[294], 49);
         }
     }
+    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
+    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
+    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
+    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
+    theta[6] = swingarm_angle(states[6], atan2(u1_j7, u2_j7));
 }
 
 /* hand_pose_of. */
@@ -4502,84 +3542,54 @@ void xarm7_hand_pose_of(const double q[7], double position[3], double rotation[9
     const double c6 = cos(q[5]);
     const double s7 = sin(q[6]);
     const double c7 = cos(q[6]);
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double tbb04d9 = -s4;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double ta04ab9 = -s6;
+    const double tecdb3b = c4 * s2;
+    const double t923469 = -c3;
+    const double g_4_x = tecdb3b * t923469 + s4 * c2;
     const double tfdaace = -s5;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-    const double g_5_z = -0.9999999999932537 * dg_5_x_q5 - 3.673205103346574e-6 * g_4_z;
-    const double g_6_z = 0.9999999999932537 * dg_6_x_q6 - 3.673205103346574e-6 * g_5_z;
-    const double t752b98 = -s2;
-    const double t9936a7 = c2 * s1;
-    const double t409c13 = c1 * t752b98 + 3.673205103346574e-6 * t9936a7;
-    const double p_2_x = -0.293 * t409c13;
-    const double r_2_11 = c2 * c1 + 3.673205103346574e-6 * s2 * s1;
-    const double r_2_12 = -3.673205103346574e-6 * t409c13 - 0.9999999999865075 * s1;
-    const double r_3_11 = c3 * r_2_11 + s3 * r_2_12;
+    const double g_5_x = c5 * g_4_x + s3 * s2 * tfdaace;
+    const double ta04ab9 = -s6;
+    const double t0c4bbe = s4 * s2;
+    const double d2g_5_y_q3_q3 = c3 * t0c4bbe;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double t9e0756 = -c6;
+    const double g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+    const double t5bdf83 = c3 * c2;
     const double tf4b02b = -s3;
-    const double tf8b84b = r_2_11 * tf4b02b + c3 * r_2_12;
-    const double r_2_13 = 3.6732051033217936e-6 * s1 - 0.9999999999932537 * t409c13;
-    const double r_3_12 = 0.9999999999932537 * r_2_13 - 3.673205103346574e-6 * tf8b84b;
-    const double r_4_11 = c4 * r_3_11 + s4 * r_3_12;
-    const double tf64698 = r_3_11 * tbb04d9 + c4 * r_3_12;
-    const double r_3_13 = -0.9999999999932537 * tf8b84b - 3.673205103346574e-6 * r_2_13;
-    const double r_4_12 = 0.9999999999932537 * r_3_13 - 3.673205103346574e-6 * tf64698;
-    const double r_5_11 = c5 * r_4_11 + s5 * r_4_12;
-    const double t7c7477 = r_4_11 * tfdaace + c5 * r_4_12;
-    const double r_4_13 = -0.9999999999932537 * tf64698 - 3.673205103346574e-6 * r_3_13;
-    const double r_5_12 = 0.9999999999932537 * r_4_13 - 3.673205103346574e-6 * t7c7477;
-    const double r_6_11 = c6 * r_5_11 + s6 * r_5_12;
-    const double t2fe612 = r_5_11 * ta04ab9 + c6 * r_5_12;
+    const double r_3_11 = c1 * t5bdf83 + s1 * tf4b02b;
+    const double r_4_11 = c4 * r_3_11 + c1 * t0c4bbe;
+    const double tb47c76 = c2 * tf4b02b;
+    const double t6492f9 = c1 * tb47c76 + s1 * t923469;
+    const double r_5_11 = c5 * r_4_11 + t6492f9 * tfdaace;
+    const double tbb04d9 = -s4;
+    const double t9e11f3 = r_3_11 * tbb04d9 + c1 * tecdb3b;
+    const double r_6_13 = r_5_11 * ta04ab9 + t9e11f3 * t9e0756;
+    const double r_3_21 = s1 * t5bdf83 + s3 * c1;
+    const double r_4_21 = c4 * r_3_21 + s1 * t0c4bbe;
+    const double tee2df2 = s1 * tb47c76 + c3 * c1;
+    const double r_5_21 = c5 * r_4_21 + tee2df2 * tfdaace;
+    const double t256b6a = r_3_21 * tbb04d9 + s1 * tecdb3b;
+    const double r_6_23 = r_5_21 * ta04ab9 + t256b6a * t9e0756;
+    const double t624938 = 0.293 * s2;
+    const double p_2_x = c1 * t624938;
+    const double r_6_11 = c6 * r_5_11 + t9e11f3 * ta04ab9;
     const double p_6_x = p_2_x + 0.0525 * r_3_11 + 0.0775 * r_4_11 + 0.076 * r_6_11
-            + 0.097 * t2fe612 - 0.3425 * tf64698;
-    const double t6fdf06 = -3.673205103346574e-6 * c1;
-    const double t2a97f6 = s1 * t752b98 + c2 * t6fdf06;
-    const double p_2_y = -0.293 * t2a97f6;
-    const double r_2_21 = t9936a7 + s2 * t6fdf06;
-    const double r_2_22 = 0.9999999999865075 * c1 - 3.673205103346574e-6 * t2a97f6;
-    const double r_3_21 = c3 * r_2_21 + s3 * r_2_22;
-    const double t6079bc = r_2_21 * tf4b02b + c3 * r_2_22;
-    const double r_2_23 = -0.9999999999932537 * t2a97f6 - 3.6732051033217936e-6 * c1;
-    const double r_3_22 = 0.9999999999932537 * r_2_23 - 3.673205103346574e-6 * t6079bc;
-    const double r_4_21 = c4 * r_3_21 + s4 * r_3_22;
-    const double tb5487f = r_3_21 * tbb04d9 + c4 * r_3_22;
-    const double r_3_23 = -0.9999999999932537 * t6079bc - 3.673205103346574e-6 * r_2_23;
-    const double r_4_22 = 0.9999999999932537 * r_3_23 - 3.673205103346574e-6 * tb5487f;
-    const double r_5_21 = c5 * r_4_21 + s5 * r_4_22;
-    const double tacf304 = r_4_21 * tfdaace + c5 * r_4_22;
-    const double r_4_23 = -0.9999999999932537 * tb5487f - 3.673205103346574e-6 * r_3_23;
-    const double r_5_22 = 0.9999999999932537 * r_4_23 - 3.673205103346574e-6 * tacf304;
-    const double r_6_21 = c6 * r_5_21 + s6 * r_5_22;
-    const double tbeaf96 = r_5_21 * ta04ab9 + c6 * r_5_22;
+            + 0.097 * r_6_13 - 0.3425 * t9e11f3;
+    const double p_2_y = s1 * t624938;
+    const double r_6_21 = c6 * r_5_21 + t256b6a * ta04ab9;
     const double p_6_y = p_2_y + 0.0525 * r_3_21 + 0.0775 * r_4_21 + 0.076 * r_6_21
-            + 0.097 * tbeaf96 - 0.3425 * tb5487f;
-    const double g_6_x = c6 * g_5_x + s6 * g_5_y;
-    const double p_6_z = 0.267 + 0.29299999999802334 * c2 + 0.0525 * g_3_x + 0.0775 * g_4_x
-            + 0.076 * g_6_x + 0.097 * dg_6_x_q6 - 0.3425 * dg_4_x_q4;
-    const double r_5_13 = -0.9999999999932537 * t7c7477 - 3.673205103346574e-6 * r_4_13;
-    const double r_6_13 = 0.9999999999932537 * t2fe612 - 3.673205103346574e-6 * r_5_13;
-    const double r_5_23 = -0.9999999999932537 * tacf304 - 3.673205103346574e-6 * r_4_23;
-    const double r_6_23 = 0.9999999999932537 * tbeaf96 - 3.673205103346574e-6 * r_5_23;
-    const double r_6_12 = -3.673205103346574e-6 * t2fe612 - 0.9999999999932537 * r_5_13;
+            + 0.097 * r_6_23 - 0.3425 * t256b6a;
+    const double g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+    const double p_6_z = 0.267 + 0.293 * c2 + 0.0775 * g_4_x + 0.076 * g_6_x + 0.097 * g_6_z
+            - 0.0525 * c3 * s2 - 0.3425 * dg_4_x_q4;
+    const double t1023df = -c5;
+    const double r_6_12 = r_4_11 * tfdaace + t6492f9 * t1023df;
     const double r_7_11 = c7 * r_6_11 + s7 * r_6_12;
     const double tae8632 = -s7;
     const double r_7_12 = r_6_11 * tae8632 + c7 * r_6_12;
-    const double r_6_22 = -3.673205103346574e-6 * tbeaf96 - 0.9999999999932537 * r_5_23;
+    const double r_6_22 = r_4_21 * tfdaace + tee2df2 * t1023df;
     const double r_7_21 = c7 * r_6_21 + s7 * r_6_22;
     const double r_7_22 = r_6_21 * tae8632 + c7 * r_6_22;
-    const double g_6_y = -3.673205103346574e-6 * dg_6_x_q6 - 0.9999999999932537 * g_5_z;
+    const double g_6_y = g_4_x * tfdaace + c5 * s2 * tf4b02b;
     const double r_7_31 = c7 * g_6_x + s7 * g_6_y;
     const double r_7_32 = c7 * g_6_y + g_6_x * tae8632;
     position[0] = p_6_x;
@@ -4611,127 +3621,103 @@ void xarm7_jacobian_of(const double q[7], double jacobian[42])
     const double c5 = cos(q[4]);
     const double s6 = sin(q[5]);
     const double c6 = cos(q[5]);
-    const double g_2_z = 0.9999999999865075 * c2 + 1.3492435731251315e-11;
-    const double g_2_y = 3.6732051033217936e-6 * c2 - 3.6732051033217936e-6;
-    const double dg_3_x_q3 = 0.9999999999932537 * s3 * s2 + c3 * g_2_y;
-    const double g_3_z = -0.9999999999932537 * dg_3_x_q3 - 3.673205103346574e-6 * g_2_z;
-    const double g_3_x = s3 * g_2_y - 0.9999999999932537 * c3 * s2;
-    const double tbb04d9 = -s4;
-    const double g_3_y = 0.9999999999932537 * g_2_z - 3.673205103346574e-6 * dg_3_x_q3;
-    const double dg_4_x_q4 = g_3_x * tbb04d9 + c4 * g_3_y;
-    const double g_4_z = -0.9999999999932537 * dg_4_x_q4 - 3.673205103346574e-6 * g_3_z;
-    const double g_4_x = c4 * g_3_x + s4 * g_3_y;
-    const double tfdaace = -s5;
-    const double g_4_y = 0.9999999999932537 * g_3_z - 3.673205103346574e-6 * dg_4_x_q4;
-    const double dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
-    const double g_5_z = -0.9999999999932537 * dg_5_x_q5 - 3.673205103346574e-6 * g_4_z;
-    const double g_5_x = c5 * g_4_x + s5 * g_4_y;
-    const double ta04ab9 = -s6;
-    const double g_5_y = 0.9999999999932537 * g_4_z - 3.673205103346574e-6 * dg_5_x_q5;
-    const double dg_6_x_q6 = g_5_x * ta04ab9 + c6 * g_5_y;
-    const double g_6_z = 0.9999999999932537 * dg_6_x_q6 - 3.673205103346574e-6 * g_5_z;
-    const double r_1_13 = -0.9999999999932537 * s1;
-    const double r_1_23 = 0.9999999999932537 * c1;
-    const double t752b98 = -s2;
-    const double t9936a7 = c2 * s1;
-    const double t409c13 = c1 * t752b98 + 3.673205103346574e-6 * t9936a7;
-    const double r_2_13 = 3.6732051033217936e-6 * s1 - 0.9999999999932537 * t409c13;
-    const double t6fdf06 = -3.673205103346574e-6 * c1;
-    const double t2a97f6 = s1 * t752b98 + c2 * t6fdf06;
-    const double r_2_23 = -0.9999999999932537 * t2a97f6 - 3.6732051033217936e-6 * c1;
-    const double r_2_11 = c2 * c1 + 3.673205103346574e-6 * s2 * s1;
+    const double r_1_13 = -s1;
     const double tf4b02b = -s3;
-    const double r_2_12 = -3.673205103346574e-6 * t409c13 - 0.9999999999865075 * s1;
-    const double tf8b84b = r_2_11 * tf4b02b + c3 * r_2_12;
-    const double r_3_13 = -0.9999999999932537 * tf8b84b - 3.673205103346574e-6 * r_2_13;
-    const double r_2_21 = t9936a7 + s2 * t6fdf06;
-    const double r_2_22 = 0.9999999999865075 * c1 - 3.673205103346574e-6 * t2a97f6;
-    const double t6079bc = r_2_21 * tf4b02b + c3 * r_2_22;
-    const double r_3_23 = -0.9999999999932537 * t6079bc - 3.673205103346574e-6 * r_2_23;
-    const double r_3_11 = c3 * r_2_11 + s3 * r_2_12;
-    const double r_3_12 = 0.9999999999932537 * r_2_13 - 3.673205103346574e-6 * tf8b84b;
-    const double tf64698 = r_3_11 * tbb04d9 + c4 * r_3_12;
-    const double r_4_13 = -0.9999999999932537 * tf64698 - 3.673205103346574e-6 * r_3_13;
-    const double r_3_21 = c3 * r_2_21 + s3 * r_2_22;
-    const double r_3_22 = 0.9999999999932537 * r_2_23 - 3.673205103346574e-6 * t6079bc;
-    const double tb5487f = r_3_21 * tbb04d9 + c4 * r_3_22;
-    const double r_4_23 = -0.9999999999932537 * tb5487f - 3.673205103346574e-6 * r_3_23;
-    const double r_4_11 = c4 * r_3_11 + s4 * r_3_12;
-    const double r_4_12 = 0.9999999999932537 * r_3_13 - 3.673205103346574e-6 * tf64698;
-    const double t7c7477 = r_4_11 * tfdaace + c5 * r_4_12;
-    const double r_5_13 = -0.9999999999932537 * t7c7477 - 3.673205103346574e-6 * r_4_13;
-    const double r_4_21 = c4 * r_3_21 + s4 * r_3_22;
-    const double r_4_22 = 0.9999999999932537 * r_3_23 - 3.673205103346574e-6 * tb5487f;
-    const double tacf304 = r_4_21 * tfdaace + c5 * r_4_22;
-    const double r_5_23 = -0.9999999999932537 * tacf304 - 3.673205103346574e-6 * r_4_23;
-    const double p_2_x = -0.293 * t409c13;
-    const double te1e6f0 = 0.0525 * r_3_11;
-    const double p_3_x = p_2_x + te1e6f0;
-    const double t40b873 = 0.0775 * r_4_11 - 0.3425 * tf64698;
-    const double t0b61be = p_3_x + t40b873;
-    const double r_5_11 = c5 * r_4_11 + s5 * r_4_12;
-    const double r_5_12 = 0.9999999999932537 * r_4_13 - 3.673205103346574e-6 * t7c7477;
-    const double r_6_11 = c6 * r_5_11 + s6 * r_5_12;
-    const double t2fe612 = r_5_11 * ta04ab9 + c6 * r_5_12;
-    const double ted991a = 0.076 * r_6_11 + 0.097 * t2fe612;
-    const double p_6_x = t0b61be + ted991a;
-    const double r_6_13 = 0.9999999999932537 * t2fe612 - 3.673205103346574e-6 * r_5_13;
-    const double r_5_21 = c5 * r_4_21 + s5 * r_4_22;
-    const double r_5_22 = 0.9999999999932537 * r_4_23 - 3.673205103346574e-6 * tacf304;
-    const double tbeaf96 = r_5_21 * ta04ab9 + c6 * r_5_22;
-    const double r_6_23 = 0.9999999999932537 * tbeaf96 - 3.673205103346574e-6 * r_5_23;
-    const double p_2_y = -0.293 * t2a97f6;
-    const double t48e945 = 0.0525 * r_3_21;
-    const double p_3_y = p_2_y + t48e945;
-    const double t45d833 = 0.0775 * r_4_21 - 0.3425 * tb5487f;
-    const double t1a7311 = p_3_y + t45d833;
-    const double r_6_21 = c6 * r_5_21 + s6 * r_5_22;
-    const double tcb8bbb = 0.076 * r_6_21 + 0.097 * tbeaf96;
-    const double p_6_y = t1a7311 + tcb8bbb;
+    const double g_3_z = s2 * tf4b02b;
+    const double t3708eb = c3 * s2;
+    const double d2g_5_y_q3_q3 = s4 * t3708eb;
+    const double dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+    const double g_4_z = -dg_4_x_q4;
+    const double g_4_x = s4 * c2 - c4 * t3708eb;
+    const double tfdaace = -s5;
+    const double t8a25ef = s2 * tf4b02b;
+    const double g_6_y = g_4_x * tfdaace + c5 * t8a25ef;
+    const double g_5_z = -g_6_y;
+    const double g_5_x = c5 * g_4_x + s5 * t8a25ef;
+    const double ta04ab9 = -s6;
+    const double t9e0756 = -c6;
+    const double g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+    const double r_2_13 = s2 * c1;
+    const double r_2_23 = s2 * s1;
+    const double tb47c76 = c2 * tf4b02b;
+    const double t6492f9 = c1 * tb47c76 + c3 * r_1_13;
+    const double r_3_13 = -t6492f9;
+    const double tee2df2 = s1 * tb47c76 + c3 * c1;
+    const double r_3_23 = -tee2df2;
+    const double t5bdf83 = c3 * c2;
+    const double r_3_11 = c1 * t5bdf83 + s1 * tf4b02b;
+    const double tbb04d9 = -s4;
+    const double t9e11f3 = r_3_11 * tbb04d9 + c4 * r_2_13;
+    const double r_4_13 = -t9e11f3;
+    const double r_3_21 = s1 * t5bdf83 + s3 * c1;
+    const double t256b6a = r_3_21 * tbb04d9 + c4 * r_2_23;
+    const double r_4_23 = -t256b6a;
+    const double r_4_11 = c4 * r_3_11 + s4 * r_2_13;
+    const double r_6_12 = r_4_11 * tfdaace + c5 * r_3_13;
+    const double r_5_13 = -r_6_12;
+    const double r_4_21 = c4 * r_3_21 + s4 * r_2_23;
+    const double r_6_22 = r_4_21 * tfdaace + c5 * r_3_23;
+    const double r_5_23 = -r_6_22;
+    const double r_5_11 = c5 * r_4_11 + t6492f9 * tfdaace;
+    const double r_6_13 = r_5_11 * ta04ab9 + t9e11f3 * t9e0756;
+    const double r_5_21 = c5 * r_4_21 + tee2df2 * tfdaace;
+    const double r_6_23 = r_5_21 * ta04ab9 + t256b6a * t9e0756;
+    const double p_2_x = 0.293 * r_2_13;
+    const double t5e2f65 = 0.0525 * r_3_11;
+    const double p_3_x = p_2_x + t5e2f65;
+    const double tc36348 = 0.0775 * r_4_11 - 0.3425 * t9e11f3;
+    const double t1e4188 = p_3_x + tc36348;
+    const double r_6_11 = c6 * r_5_11 + t9e11f3 * ta04ab9;
+    const double tfa395a = 0.076 * r_6_11 + 0.097 * r_6_13;
+    const double p_6_x = t1e4188 + tfa395a;
+    const double p_2_y = 0.293 * r_2_23;
+    const double t1fe265 = 0.0525 * r_3_21;
+    const double p_3_y = p_2_y + t1fe265;
+    const double tcd62cb = 0.0775 * r_4_21 - 0.3425 * t256b6a;
+    const double t200a12 = p_3_y + tcd62cb;
+    const double r_6_21 = c6 * r_5_21 + t256b6a * ta04ab9;
+    const double t216a43 = 0.076 * r_6_21 + 0.097 * r_6_23;
+    const double p_6_y = t200a12 + t216a43;
     const double jacobian_1_1 = -p_6_y;
-    const double tf3fc45 = 0.29299999999802334 * c2;
-    const double t396ab3 = 0.0525 * g_3_x;
-    const double t581476 = 0.0775 * g_4_x - 0.3425 * dg_4_x_q4;
-    const double g_6_x = c6 * g_5_x + s6 * g_5_y;
-    const double t89bd95 = 0.076 * g_6_x + 0.097 * dg_6_x_q6;
-    const double t6777bd = tf3fc45 + t396ab3 + t581476 + t89bd95;
-    const double jacobian_1_2 = r_1_23 * t6777bd + 3.673205103346574e-6 * p_6_y;
-    const double jacobian_2_2 = 0.9999999999932537 * s1 * t6777bd
-            - 3.673205103346574e-6 * p_6_x;
-    const double jacobian_3_2 = r_1_13 * p_6_y - 0.9999999999932537 * c1 * p_6_x;
-    const double p_2_z = 0.267 + tf3fc45;
-    const double t54770e = p_2_z + t396ab3;
-    const double te5c671 = t89bd95 + (t54770e + t581476);
-    const double t78a6ef = te5c671 - p_2_z;
-    const double t7f888a = t48e945 + t45d833 + tcb8bbb;
-    const double jacobian_1_3 = r_2_23 * t78a6ef - g_2_z * t7f888a;
-    const double t611c6a = te1e6f0 + t40b873 + ted991a;
-    const double jacobian_2_3 = g_2_z * t611c6a - r_2_13 * t78a6ef;
-    const double jacobian_3_3 = r_2_13 * t7f888a - r_2_23 * t611c6a;
-    const double p_3_z = p_2_z + t396ab3;
-    const double tf24b80 = te5c671 - p_3_z;
-    const double tfa88f5 = t1a7311 + tcb8bbb;
-    const double t76b182 = tfa88f5 - p_3_y;
-    const double jacobian_1_4 = r_3_23 * tf24b80 - g_3_z * t76b182;
-    const double t77b30f = t0b61be + ted991a;
-    const double t935a43 = t77b30f - p_3_x;
-    const double jacobian_2_4 = g_3_z * t935a43 - r_3_13 * tf24b80;
-    const double jacobian_3_4 = r_3_13 * t76b182 - r_3_23 * t935a43;
-    const double p_4_z = t54770e + t581476;
-    const double t6a0b07 = te5c671 - p_4_z;
-    const double p_4_y = p_3_y + t45d833;
-    const double t38659a = tfa88f5 - p_4_y;
-    const double tea67ad = -t38659a;
-    const double jacobian_1_5 = r_4_23 * t6a0b07 + g_4_z * tea67ad;
-    const double p_4_x = p_3_x + t40b873;
-    const double te9ca88 = t77b30f - p_4_x;
-    const double t1d3714 = -t6a0b07;
-    const double jacobian_2_5 = g_4_z * te9ca88 + r_4_13 * t1d3714;
-    const double t389a5c = -te9ca88;
-    const double jacobian_3_5 = r_4_13 * t38659a + r_4_23 * t389a5c;
-    const double jacobian_1_6 = r_5_23 * t6a0b07 + g_5_z * tea67ad;
-    const double jacobian_2_6 = g_5_z * te9ca88 + r_5_13 * t1d3714;
-    const double jacobian_3_6 = r_5_13 * t38659a + r_5_23 * t389a5c;
+    const double t795871 = 0.293 * c2;
+    const double te01801 = -0.0525 * t3708eb;
+    const double tf258bf = 0.0775 * g_4_x - 0.3425 * dg_4_x_q4;
+    const double g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+    const double t518e65 = 0.076 * g_6_x + 0.097 * g_6_z;
+    const double t67f6b8 = t795871 + te01801 + tf258bf + t518e65;
+    const double jacobian_1_2 = c1 * t67f6b8;
+    const double jacobian_2_2 = s1 * t67f6b8;
+    const double jacobian_3_2 = r_1_13 * p_6_y - c1 * p_6_x;
+    const double p_2_z = 0.267 + t795871;
+    const double t803c69 = p_2_z + te01801;
+    const double t59033a = t518e65 + (t803c69 + tf258bf);
+    const double t0ddd5e = t59033a - p_2_z;
+    const double t44794f = t1fe265 + tcd62cb + t216a43;
+    const double jacobian_1_3 = r_2_23 * t0ddd5e - c2 * t44794f;
+    const double t98113c = t5e2f65 + tc36348 + tfa395a;
+    const double jacobian_2_3 = c2 * t98113c - r_2_13 * t0ddd5e;
+    const double jacobian_3_3 = r_2_13 * t44794f - r_2_23 * t98113c;
+    const double p_3_z = p_2_z + te01801;
+    const double tfb1763 = t59033a - p_3_z;
+    const double t268f79 = t200a12 + t216a43;
+    const double t1f92ad = t268f79 - p_3_y;
+    const double jacobian_1_4 = r_3_23 * tfb1763 + s3 * s2 * t1f92ad;
+    const double t1db83f = t1e4188 + tfa395a;
+    const double t536b66 = t1db83f - p_3_x;
+    const double jacobian_2_4 = t536b66 * t8a25ef + t6492f9 * tfb1763;
+    const double jacobian_3_4 = r_3_13 * t1f92ad + tee2df2 * t536b66;
+    const double p_4_z = t803c69 + tf258bf;
+    const double t853201 = t59033a - p_4_z;
+    const double p_4_y = p_3_y + tcd62cb;
+    const double t5c1f0b = t268f79 - p_4_y;
+    const double jacobian_1_5 = r_4_23 * t853201 + dg_4_x_q4 * t5c1f0b;
+    const double p_4_x = p_3_x + tc36348;
+    const double t868b01 = t1db83f - p_4_x;
+    const double jacobian_2_5 = g_4_z * t868b01 + t9e11f3 * t853201;
+    const double jacobian_3_5 = r_4_13 * t5c1f0b + t256b6a * t868b01;
+    const double jacobian_1_6 = r_5_23 * t853201 + g_6_y * t5c1f0b;
+    const double jacobian_2_6 = g_5_z * t868b01 + r_6_12 * t853201;
+    const double jacobian_3_6 = r_5_13 * t5c1f0b + r_6_22 * t868b01;
     jacobian[0] = jacobian_1_1;
     jacobian[1] = p_6_x;
     jacobian[2] = 0.0;
@@ -4742,14 +3728,14 @@ void xarm7_jacobian_of(const double q[7], double jacobian[42])
     jacobian[7] = jacobian_2_2;
     jacobian[8] = jacobian_3_2;
     jacobian[9] = r_1_13;
-    jacobian[10] = r_1_23;
-    jacobian[11] = -3.673205103346574e-6;
+    jacobian[10] = c1;
+    jacobian[11] = 0.0;
     jacobian[12] = jacobian_1_3;
     jacobian[13] = jacobian_2_3;
     jacobian[14] = jacobian_3_3;
     jacobian[15] = r_2_13;
     jacobian[16] = r_2_23;
-    jacobian[17] = g_2_z;
+    jacobian[17] = c2;
     jacobian[18] = jacobian_1_4;
     jacobian[19] = jacobian_2_4;
     jacobian[20] = jacobian_3_4;

@@ -221,11 +221,10 @@ Joint 6
     /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_1(q: &::swingarm::Config<6>) -> ::swingarm::Terms {
-        let q: [f64; 6] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([s1, s2, s3, s4, ..], [c1, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
@@ -244,41 +243,112 @@ Joint 6
             scale: ::swingarm::math::sqrt(s_star_0_norm2) * 39.24,
         }
     }
-    /// Joint 1's swing angle (value only).
-    pub fn value_joint_1(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 1's swing angle (with its gradient).
+    /// Joint 1's swing angle (value only): [`Self::value_joint_1_into`] as a `Swing`.
+    pub fn value_joint_1(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient): [`Self::gradient_joint_1_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_1(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_1_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 1's swing angle (with its gradient and Hessian).
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        ::swingarm::math::clear(hessian, 0, 36);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_1_into`] as a `Swing`.
     pub fn hessian_joint_1(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_1_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_2(q: &::swingarm::Config<6>) -> ::swingarm::Terms {
-        let q: [f64; 6] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
@@ -295,15 +365,23 @@ Joint 6
             scale: ::swingarm::math::sqrt(s_star_1_norm2) * 39.24,
         }
     }
-    /// Joint 2's swing angle (value only).
-    pub fn value_joint_2(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
@@ -314,23 +392,118 @@ Joint 6
         let u1_j2 = -s_star_1_y;
         let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j2,
-            u2: u2_j2,
-            scale: ::swingarm::math::sqrt(s_star_1_norm2),
-        })
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
     }
-    /// Joint 2's swing angle (with its gradient).
+    /// Joint 2's swing angle (value only): [`Self::value_joint_2_into`] as a `Swing`.
+    pub fn value_joint_2(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t42fbbd = 0.0044461837500000025 * c4;
+        let td44387 = c3 * t42fbbd;
+        let s_star_3_x = 0.0044461837500000025 * s4;
+        let t782dcd = s_star_3_x - 0.39968981875;
+        let t264801 = -t782dcd;
+        let s_star_2_x = td44387 + s3 * t264801;
+        let ta0d192 = s_star_2_x * c2;
+        let t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
+        let t752b98 = -s2;
+        let u2_j2 = ta0d192 + t76de64 * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
+            + 0.01298437631023506;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = u2_j2 * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let te7f335 = -0.0044461837500000025 * c4 * s3;
+                let t60ba0f = te7f335 + c3 * t264801;
+                let ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+                let du2_j2_q3 = s_star_2_x * t752b98 + c2 * t60ba0f;
+                let dtheta_j2_q3 = s_star_1_yn * du2_j2_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let t4d94f5 = -0.0044461837500000025 * s4;
+                let ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+                let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+                let du2_j2_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
+                let dtheta_j2_q4 = s_star_1_yn * du2_j2_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient): [`Self::gradient_joint_2_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_2(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_2_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t42fbbd = 0.0044461837500000025 * c4;
         let td44387 = c3 * t42fbbd;
         let s_star_3_x = 0.0044461837500000025 * s4;
@@ -345,116 +518,91 @@ Joint 6
         let u1_j2 = -s_star_1_y;
         let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
-        let te7f335 = -0.0044461837500000025 * c4 * s3;
-        let t60ba0f = te7f335 + c3 * t264801;
-        let ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
-        let du1_j2_q3 = -ds_star_1_y_q3;
-        let du2_j2_q3 = s_star_2_x * t752b98 + c2 * t60ba0f;
-        let t4d94f5 = -0.0044461837500000025 * s4;
-        let ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
-        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
-        let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-        let du1_j2_q4 = -ds_star_1_y_q4;
-        let du2_j2_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, 0.0, 0.0],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, 0.0, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = u2_j2 * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let tff6523 = -0.0044461837500000025 * c4;
+                let te7f335 = s3 * tff6523;
+                let t60ba0f = te7f335 + c3 * t264801;
+                let ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
+                let te895f9 = c2 * t60ba0f;
+                let du2_j2_q3 = s_star_2_x * t752b98 + te895f9;
+                let dtheta_j2_q3 = s_star_1_yn * du2_j2_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * du2_j2_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                let t4d94f5 = -0.0044461837500000025 * s4;
+                let ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
+                let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+                let ta2f976 = c2 * ds_star_2_x_q4;
+                let du2_j2_q4 = ta2f976 + ds_star_2_y_q4 * t752b98;
+                let dtheta_j2_q4 = s_star_1_yn * du2_j2_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * du2_j2_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+                let t0e4319 = c3 * tff6523;
+                let t1ff0db = t782dcd * s3 + t0e4319;
+                let d2s_star_1_y_q3_q3 = te895f9 + s2 * t1ff0db;
+                let d2u2_j2_q3_q3 = t60ba0f * t752b98 + c2 * t1ff0db;
+                hessian[14] = s_star_1_yn * d2u2_j2_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let d2s_star_2_x_q4_q4 = t0e4319 + s_star_3_x * s3;
+                let d2s_star_1_y_q3_q4 = ta2f976 + s2 * d2s_star_2_x_q4_q4;
+                let d2u2_j2_q3_q4 = ds_star_2_x_q4 * t752b98 + c2 * d2s_star_2_x_q4_q4;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u2_j2_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[15] = d2theta_j2_q3_q4;
+                hessian[20] = d2theta_j2_q3_q4;
+                hessian[21] = s_star_1_yn * d2u2_j2_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                ::swingarm::math::clear(hessian, 0, 14);
+                ::swingarm::math::clear(hessian, 16, 4);
+                ::swingarm::math::clear(hessian, 22, 14);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
     }
-    /// Joint 2's swing angle (with its gradient and Hessian).
+    /// Joint 2's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_2_into`] as a `Swing`.
     pub fn hessian_joint_2(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let t42fbbd = 0.0044461837500000025 * c4;
-        let td44387 = c3 * t42fbbd;
-        let s_star_3_x = 0.0044461837500000025 * s4;
-        let t782dcd = s_star_3_x - 0.39968981875;
-        let t264801 = -t782dcd;
-        let s_star_2_x = td44387 + s3 * t264801;
-        let ta0d192 = s_star_2_x * c2;
-        let t76de64 = s3 * t42fbbd + t782dcd * c3 - 1.108230625;
-        let t752b98 = -s2;
-        let u2_j2 = ta0d192 + t76de64 * t752b98;
-        let s_star_1_y = s_star_2_x * s2 + t76de64 * c2;
-        let u1_j2 = -s_star_1_y;
-        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
-            + 0.01298437631023506;
-        let tff6523 = -0.0044461837500000025 * c4;
-        let te7f335 = s3 * tff6523;
-        let t60ba0f = te7f335 + c3 * t264801;
-        let ds_star_1_y_q3 = ta0d192 + s2 * t60ba0f;
-        let du1_j2_q3 = -ds_star_1_y_q3;
-        let te895f9 = c2 * t60ba0f;
-        let du2_j2_q3 = s_star_2_x * t752b98 + te895f9;
-        let t4d94f5 = -0.0044461837500000025 * s4;
-        let ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
-        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
-        let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
-        let du1_j2_q4 = -ds_star_1_y_q4;
-        let ta2f976 = c2 * ds_star_2_x_q4;
-        let du2_j2_q4 = ta2f976 + ds_star_2_y_q4 * t752b98;
-        let t0e4319 = c3 * tff6523;
-        let t1ff0db = t782dcd * s3 + t0e4319;
-        let d2s_star_1_y_q3_q3 = te895f9 + s2 * t1ff0db;
-        let d2u1_j2_q3_q3 = -d2s_star_1_y_q3_q3;
-        let d2u2_j2_q3_q3 = t60ba0f * t752b98 + c2 * t1ff0db;
-        let d2s_star_2_x_q4_q4 = t0e4319 + s_star_3_x * s3;
-        let d2s_star_1_y_q3_q4 = ta2f976 + s2 * d2s_star_2_x_q4_q4;
-        let d2u1_j2_q3_q4 = -d2s_star_1_y_q3_q4;
-        let d2u2_j2_q3_q4 = ds_star_2_x_q4 * t752b98 + c2 * d2s_star_2_x_q4_q4;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, 0.0, 0.0],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, 0.0, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, d2u1_j2_q3_q3, d2u1_j2_q3_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u1_j2_q3_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, d2u2_j2_q3_q3, d2u2_j2_q3_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u2_j2_q3_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_2_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_3(q: &::swingarm::Config<6>) -> ::swingarm::Terms {
-        let q: [f64; 6] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
@@ -471,15 +619,23 @@ Joint 6
             scale: ::swingarm::math::sqrt(s_star_2_norm2) * 39.24,
         }
     }
-    /// Joint 3's swing angle (value only).
-    pub fn value_joint_3(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
@@ -490,124 +646,178 @@ Joint 6
         let u2_j3 = -(c2 * tca84fe + s_star_2_y * s2);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j3,
-            u2: u2_j3,
-            scale: ::swingarm::math::sqrt(s_star_2_norm2),
-        })
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
     }
-    /// Joint 3's swing angle (with its gradient).
+    /// Joint 3's swing angle (value only): [`Self::value_joint_3_into`] as a `Swing`.
+    pub fn value_joint_3(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t42fbbd = 0.0044461837500000025 * c4;
+        let td44387 = c3 * t42fbbd;
+        let s_star_3_x = 0.0044461837500000025 * s4;
+        let t782dcd = s_star_3_x - 0.39968981875;
+        let s_star_2_x = td44387 - t782dcd * s3;
+        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+        let tca84fe = -s_star_2_x;
+        let u1_j3 = s2 * tca84fe - s_star_2_y * c2;
+        let u2_j3 = -(c2 * tca84fe + s_star_2_y * s2);
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + 0.001069971903680625;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t4d94f5 = -0.0044461837500000025 * s4;
+                let ds_star_2_x_q4 = c3 * t4d94f5 - 0.0044461837500000025 * c4 * s3;
+                let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient): [`Self::gradient_joint_3_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_3(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_3_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t42fbbd = 0.0044461837500000025 * c4;
+        let td44387 = c3 * t42fbbd;
         let s_star_3_x = 0.0044461837500000025 * s4;
         let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
-        let td7d561 = -c2;
-        let td44387 = c3 * t42fbbd;
         let s_star_2_x = td44387 - t782dcd * s3;
-        let t752b98 = -s2;
-        let u1_j3 = s_star_2_y * td7d561 + s_star_2_x * t752b98;
-        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
+        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
+        let tca84fe = -s_star_2_x;
+        let u1_j3 = s2 * tca84fe - s_star_2_y * c2;
+        let u2_j3 = -(c2 * tca84fe + s_star_2_y * s2);
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
-        let t4d94f5 = -0.0044461837500000025 * s4;
-        let ds_star_2_x_q4 = c3 * t4d94f5 - 0.0044461837500000025 * c4 * s3;
-        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
-        let du1_j3_q4 = ds_star_2_x_q4 * t752b98 + ds_star_2_y_q4 * td7d561;
-        let du2_j3_q4 = -(s2 * ds_star_2_y_q4 + ds_star_2_x_q4 * td7d561);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, du1_j3_q4, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0, du2_j3_q4, 0.0, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let tff6523 = -0.0044461837500000025 * c4;
+                let t4d94f5 = -0.0044461837500000025 * s4;
+                let ds_star_2_x_q4 = s3 * tff6523 + c3 * t4d94f5;
+                let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+                let d2s_star_2_x_q4_q4 = c3 * tff6523 + s_star_3_x * s3;
+                hessian[21] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * ds_star_2_x_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                ::swingarm::math::clear(hessian, 0, 21);
+                ::swingarm::math::clear(hessian, 22, 14);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
     }
-    /// Joint 3's swing angle (with its gradient and Hessian).
+    /// Joint 3's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_3_into`] as a `Swing`.
     pub fn hessian_joint_3(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let t42fbbd = 0.0044461837500000025 * c4;
-        let s_star_3_x = 0.0044461837500000025 * s4;
-        let t782dcd = s_star_3_x - 0.39968981875;
-        let s_star_2_y = s3 * t42fbbd + t782dcd * c3;
-        let td7d561 = -c2;
-        let td44387 = c3 * t42fbbd;
-        let s_star_2_x = td44387 - t782dcd * s3;
-        let t752b98 = -s2;
-        let u1_j3 = s_star_2_y * td7d561 + s_star_2_x * t752b98;
-        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
-        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
-            + 0.001069971903680625;
-        let tff6523 = -0.0044461837500000025 * c4;
-        let t4d94f5 = -0.0044461837500000025 * s4;
-        let ds_star_2_x_q4 = s3 * tff6523 + c3 * t4d94f5;
-        let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
-        let du1_j3_q4 = ds_star_2_x_q4 * t752b98 + ds_star_2_y_q4 * td7d561;
-        let ta91193 = ds_star_2_x_q4 * td7d561;
-        let du2_j3_q4 = -(s2 * ds_star_2_y_q4 + ta91193);
-        let d2s_star_2_x_q4_q4 = c3 * tff6523 + s_star_3_x * s3;
-        let d2u1_j3_q4_q4 = ta91193 + d2s_star_2_x_q4_q4 * t752b98;
-        let d2u2_j3_q4_q4 = -(s2 * ds_star_2_x_q4 + d2s_star_2_x_q4_q4 * td7d561);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, du1_j3_q4, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0, du2_j3_q4, 0.0, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u1_j3_q4_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, d2u2_j3_q4_q4, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_3_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_4(q: &::swingarm::Config<6>) -> ::swingarm::Terms {
-        let q: [f64; 6] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_3_x = s3 * c2 + c3 * s2;
         let t953b8b = s3 * s2 - c3 * c2;
         let t68ef41 = 0.0044461837500000025 * s4;
@@ -621,15 +831,23 @@ Joint 6
             scale: ::swingarm::math::sqrt(s_star_3_norm2) * 39.24,
         }
     }
-    /// Joint 4's swing angle (value only).
-    pub fn value_joint_4(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_3_x = s3 * c2 + c3 * s2;
         let t953b8b = s3 * s2 - c3 * c2;
         let t68ef41 = 0.0044461837500000025 * s4;
@@ -637,23 +855,95 @@ Joint 6
         let u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j4,
-            u2: u2_j4,
-            scale: ::swingarm::math::sqrt(s_star_3_norm2),
-        })
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
     }
-    /// Joint 4's swing angle (with its gradient).
+    /// Joint 4's swing angle (value only): [`Self::value_joint_4_into`] as a `Swing`.
+    pub fn value_joint_4(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let t68ef41 = 0.0044461837500000025 * s4;
+        let u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
+        let u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
+        let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
+            + 0.000019768549938764084 * c4 * c4;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                gradient[3] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient): [`Self::gradient_joint_4_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_4(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_4_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let g_3_x = s3 * c2 + c3 * s2;
         let t953b8b = s3 * s2 - c3 * c2;
         let t68ef41 = 0.0044461837500000025 * s4;
@@ -661,67 +951,40 @@ Joint 6
         let u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                gradient[3] = -1.0;
+                ::swingarm::math::clear(gradient, 4, 2);
+                ::swingarm::math::clear(hessian, 0, 36);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
     }
-    /// Joint 4's swing angle (with its gradient and Hessian).
+    /// Joint 4's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_4_into`] as a `Swing`.
     pub fn hessian_joint_4(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let g_3_x = s3 * c2 + c3 * s2;
-        let t953b8b = s3 * s2 - c3 * c2;
-        let t68ef41 = 0.0044461837500000025 * s4;
-        let u1_j4 = t953b8b * t68ef41 - 0.0044461837500000025 * c4 * g_3_x;
-        let u2_j4 = -(g_3_x * t68ef41 + 0.0044461837500000025 * c4 * t953b8b);
-        let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
-            + 0.000019768549938764084 * c4 * c4;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                u2: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_4_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -733,33 +996,104 @@ Joint 6
             scale: ::swingarm::math::sqrt(0.000019768549938764084) * 39.24,
         }
     }
-    /// Joint 5's swing angle (value only).
-    pub fn value_joint_5(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 5's swing angle (with its gradient).
+    /// Joint 5's swing angle (value only): [`Self::value_joint_5_into`] as a `Swing`.
+    pub fn value_joint_5(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient): [`Self::gradient_joint_5_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_5(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_5_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 5's swing angle (with its gradient and Hessian).
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        ::swingarm::math::clear(hessian, 0, 36);
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_5_into`] as a `Swing`.
     pub fn hessian_joint_5(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_5_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
@@ -771,33 +1105,104 @@ Joint 6
             scale: ::swingarm::math::sqrt(0.0) * 39.24,
         }
     }
-    /// Joint 6's swing angle (value only).
-    pub fn value_joint_6(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 6's swing angle (with its gradient).
+    /// Joint 6's swing angle (value only): [`Self::value_joint_6_into`] as a `Swing`.
+    pub fn value_joint_6(q: &::swingarm::Config<6>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient): [`Self::gradient_joint_6_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_6(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_6_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 6's swing angle (with its gradient and Hessian).
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_into(
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        ::swingarm::math::clear(hessian, 0, 36);
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_6_into`] as a `Swing`.
     pub fn hessian_joint_6(
         q: &::swingarm::Config<6>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
-        let q: [f64; 6] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_6_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
     /// `θ̂_{i+1}`, `gradient[6 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[36 i + 6 j + k]`
@@ -814,9 +1219,9 @@ Joint 6
             return [::swingarm::SwingState::Invalid; 6];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 6];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         let t42fbbd = 0.0044461837500000025 * c4;
         let s_star_3_x = 0.0044461837500000025 * s4;
@@ -831,12 +1236,7 @@ Joint 6
         let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
             + 0.01298437631023506;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
         }
         let td7d561 = -c2;
@@ -845,12 +1245,7 @@ Joint 6
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
         }
         let g_3_x = s3 * c2 + c3 * s2;
@@ -860,16 +1255,18 @@ Joint 6
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
         }
         theta[4] = 0.0;
         theta[5] = 0.0;
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4],
+            &[u2_j2, u2_j3, u2_j4],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
         states
     }
     /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
@@ -889,9 +1286,9 @@ Joint 6
             return [::swingarm::SwingState::Invalid; 6];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 6];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 6);
         let t42fbbd = 0.0044461837500000025 * c4;
@@ -916,12 +1313,7 @@ Joint 6
         let ds_star_2_x_q4 = te7f335 + c3 * t4d94f5;
         let ds_star_2_y_q4 = td44387 + s3 * t4d94f5;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
@@ -951,12 +1343,7 @@ Joint 6
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -981,12 +1368,7 @@ Joint 6
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[18] = 0.0;
@@ -1002,6 +1384,13 @@ Joint 6
         ::swingarm::math::clear(gradient, 24, 6);
         theta[5] = 0.0;
         ::swingarm::math::clear(gradient, 30, 6);
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4],
+            &[u2_j2, u2_j3, u2_j4],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
         states
     }
     /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
@@ -1023,9 +1412,9 @@ Joint 6
             return [::swingarm::SwingState::Invalid; 6];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 6];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
+        let ([_, s2, s3, s4, ..], [_, c2, c3, c4, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 6);
         ::swingarm::math::clear(hessian, 0, 36);
@@ -1053,12 +1442,7 @@ Joint 6
         let t0e4319 = c3 * tff6523;
         let d2s_star_2_x_q4_q4 = t0e4319 + s_star_3_x * s3;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
@@ -1114,12 +1498,7 @@ Joint 6
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + 0.001069971903680625;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -1152,12 +1531,7 @@ Joint 6
         let s_star_3_norm2 = 0.001069971903680625 + 0.000019768549938764084 * s4 * s4
             + 0.000019768549938764084 * c4 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 gradient[18] = 0.0;
@@ -1177,17 +1551,21 @@ Joint 6
         theta[5] = 0.0;
         ::swingarm::math::clear(gradient, 30, 6);
         ::swingarm::math::clear(hessian, 180, 36);
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4],
+            &[u2_j2, u2_j3, u2_j4],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
         states
     }
     /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
     pub fn hand_pose_of(q: &::swingarm::Config<6>) -> ::swingarm::Pose {
-        let q: [f64; 6] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3b1529 = s3 * c2;
         let g_3_x = t3b1529 + c3 * s2;
         let t923469 = -c3;
@@ -1246,12 +1624,10 @@ Joint 6
     }
     /// The geometric Jacobian (Eq. 17).
     pub fn jacobian_of(q: &::swingarm::Config<6>) -> ::swingarm::Jacobian<6> {
-        let q: [f64; 6] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
+        let q: &[f64; 6] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, ..], [c1, c2, c3, c4, c5, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let r_1_13 = -s1;
         let t3b1529 = s3 * c2;
         let t3708eb = c3 * s2;

@@ -383,14 +383,10 @@ Joint 7
     /// Joint 1's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
@@ -416,44 +412,112 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_0_norm2) * 19.62,
         }
     }
-    /// Joint 1's swing angle (value only).
-    pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        ::swingarm::Swing::AxisAligned
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
     }
-    /// Joint 1's swing angle (with its gradient).
+    /// Joint 1's swing angle (value only): [`Self::value_joint_1_into`] as a `Swing`.
+    pub fn value_joint_1(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient): [`Self::gradient_joint_1_into`] as a
+    /// `Swing`.
     pub fn gradient_joint_1(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_1_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
     }
-    /// Joint 1's swing angle (with its gradient and Hessian).
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        ::swingarm::math::clear(hessian, 0, 49);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_1_into`] as a `Swing`.
     pub fn hessian_joint_1(
         q: &::swingarm::Config<7>,
     ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
-        }
-        ::swingarm::Swing::AxisAligned
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_1_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 2's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
@@ -476,18 +540,23 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_1_norm2) * 19.62,
         }
     }
-    /// Joint 2's swing angle (value only).
-    pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
@@ -504,26 +573,40 @@ Joint 7
         let u2_j2 = tc4860d * s2 - te3a21e * c2;
         let s_star_1_z = tbaaa43 * s3 + 0.016213575 - t7c7ac4 * c3;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j2,
-            u2: u2_j2,
-            scale: ::swingarm::math::sqrt(s_star_1_norm2),
-        })
-    }
-    /// Joint 2's swing angle (with its gradient).
-    pub fn gradient_joint_2(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only): [`Self::value_joint_2_into`] as a `Swing`.
+    pub fn value_joint_2(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
@@ -551,64 +634,95 @@ Joint 7
         let ta0f3a0 = t7c7ac4 * c3;
         let s_star_1_z = tabf096 + 0.016213575 - ta0f3a0;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
-        let t779793 = ta0f3a0 - tabf096;
-        let du1_j2_q3 = c2 * t779793;
-        let du2_j2_q3 = s2 * t779793;
-        let t9b8ad8 = c3 * (t8f1e53 * c4 - t57c8f3);
-        let du1_j2_q4 = c2 * t9b8ad8 + s_star_3_x * s2;
-        let du2_j3_q4 = s2 * t9b8ad8;
-        let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
-        let t35bfe0 = td75e2c - tebaa11;
-        let ds_star_2_x_q5 = c4 * c3 * t35bfe0 + s_star_4_x * s3;
-        let t9d0eb8 = s4 * t35bfe0;
-        let du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * t9d0eb8;
-        let du2_j3_q5 = s2 * ds_star_2_x_q5;
-        let du2_j2_q5 = du2_j3_q5 + td7d561 * t9d0eb8;
-        let t44497b = -t00481b - 0.02902845 * c6;
-        let t6f2255 = c5 * t44497b;
-        let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * s3 * t44497b;
-        let ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
-        let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
-        let du2_j3_q6 = s2 * ds_star_2_x_q6;
-        let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
-        let ta5379b = 0.00057545 * c7;
-        let tb5f853 = c6 * ta5379b;
-        let ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
-        let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
-        let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
-        let du2_j3_q7 = s2 * ds_star_2_x_q7;
-        let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, du1_j2_q7],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, du2_j2_q7],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
-    }
-    /// Joint 2's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_2(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let t779793 = ta0f3a0 - tabf096;
+                let du1_j2_q3 = c2 * t779793;
+                let du2_j2_q3 = s2 * t779793;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[2] = dtheta_j2_q3;
+                let t9b8ad8 = c3 * (t8f1e53 * c4 - t57c8f3);
+                let du1_j2_q4 = c2 * t9b8ad8 + s_star_3_x * s2;
+                let du2_j3_q4 = s2 * t9b8ad8;
+                let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[3] = dtheta_j2_q4;
+                let t35bfe0 = td75e2c - tebaa11;
+                let ds_star_2_x_q5 = c4 * c3 * t35bfe0 + s_star_4_x * s3;
+                let t9d0eb8 = s4 * t35bfe0;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * t9d0eb8;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let du2_j2_q5 = du2_j3_q5 + td7d561 * t9d0eb8;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[4] = dtheta_j2_q5;
+                let t44497b = -t00481b - 0.02902845 * c6;
+                let t6f2255 = c5 * t44497b;
+                let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * s3 * t44497b;
+                let ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[5] = dtheta_j2_q6;
+                let ta5379b = 0.00057545 * c7;
+                let tb5f853 = c6 * ta5379b;
+                let ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
+                let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[6] = dtheta_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient): [`Self::gradient_joint_2_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_2(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_2_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
@@ -632,196 +746,243 @@ Joint 7
         let t923469 = -c3;
         let s_star_1_z = tbaaa43 * s3 + t7c7ac4 * t923469 + 0.016213575;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
-        let tf4b02b = -s3;
-        let t779793 = t7c7ac4 * c3 + tbaaa43 * tf4b02b;
-        let du1_j2_q3 = c2 * t779793;
-        let du2_j2_q3 = s2 * t779793;
-        let tbb04d9 = -s4;
-        let t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
-        let t5bdf83 = c3 * c2;
-        let du1_j2_q4 = t9230a3 * t5bdf83 + s_star_3_x * s2;
-        let t3708eb = c3 * s2;
-        let du2_j3_q4 = t9230a3 * t3708eb;
-        let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
-        let t5a4b54 = -t854e7d;
-        let t35bfe0 = t782617 * c5 + s5 * t5a4b54;
-        let ta0e5b1 = c4 * c3;
-        let ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
-        let t0c4bbe = s4 * s2;
-        let du1_j2_q5 = c2 * ds_star_2_x_q5 + t35bfe0 * t0c4bbe;
-        let du2_j3_q5 = s2 * ds_star_2_x_q5;
-        let t7ce44a = s4 * td7d561;
-        let du2_j2_q5 = du2_j3_q5 + t35bfe0 * t7ce44a;
-        let t21c74c = -t993d1c;
-        let t44497b = s6 * t21c74c - 0.02902845 * c6;
-        let t6f2255 = c5 * t44497b;
-        let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
-        let t412d33 = s5 * t44497b;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t412d33;
-        let ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
-        let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
-        let du2_j3_q6 = s2 * ds_star_2_x_q6;
-        let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
-        let ta5379b = 0.00057545 * c7;
-        let t64d4b7 = c6 * c5;
-        let t0fedbc = -0.00057545 * s7;
-        let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
-        let t81ce10 = s6 * s4;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
-        let t620010 = c6 * s5;
-        let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
-        let tb406fa = s_star_6_y * s6;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
-        let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
-        let du2_j3_q7 = s2 * ds_star_2_x_q7;
-        let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
-        let ta464ac = t7c7ac4 * tf4b02b + tbaaa43 * t923469;
-        let d2u1_j2_q3_q3 = c2 * ta464ac;
-        let d2u2_j2_q3_q3 = s2 * ta464ac;
-        let d2u1_j2_q3_q4 = s3 * t9230a3 * td7d561;
-        let t2da708 = s2 * t9230a3;
-        let d2u2_j2_q3_q4 = t2da708 * tf4b02b;
-        let t078935 = s3 * t35bfe0;
-        let tc43cd3 = s_star_4_x * c3 + t078935 * t2a3c33;
-        let d2u1_j2_q3_q5 = c2 * tc43cd3;
-        let d2u2_j2_q3_q5 = s2 * tc43cd3;
-        let t8adbbe = c3 * t412d33 + ds_star_3_x_q6 * tf4b02b;
-        let d2u1_j2_q3_q6 = c2 * t8adbbe;
-        let d2u2_j2_q3_q6 = s2 * t8adbbe;
-        let t1043de = c3 * ds_star_4_y_q7 + ds_star_3_x_q7 * tf4b02b;
-        let d2u1_j2_q3_q7 = c2 * t1043de;
-        let d2u2_j2_q3_q7 = s2 * t1043de;
-        let tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
-        let d2u1_j2_q4_q4 = tc4e772 * t5bdf83 + t2da708;
-        let d2u2_j3_q4_q4 = tc4e772 * t3708eb;
-        let d2u2_j2_q4_q4 = t9230a3 * td7d561 + d2u2_j3_q4_q4;
-        let t5f9b77 = c4 * t35bfe0;
-        let d2u1_j2_q4_q5 = c3 * t35bfe0 * t7ce44a + s2 * t5f9b77;
-        let d2u2_j3_q4_q5 = t35bfe0 * tbb04d9 * t3708eb;
-        let d2u2_j2_q4_q5 = td7d561 * t5f9b77 + d2u2_j3_q4_q5;
-        let tbd83ab = s_star_5_x * c4 + tbb04d9 * t6f2255;
-        let d2u1_j2_q4_q6 = tbd83ab * t5bdf83 + s2 * ds_star_3_x_q6;
-        let d2u2_j3_q4_q6 = tbd83ab * t3708eb;
-        let d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
-        let td49244 = s6 * c4;
-        let t7a048d = ta5379b * td49244 + ds_star_4_x_q7 * tbb04d9;
-        let d2u1_j2_q4_q7 = t7a048d * t5bdf83 + s2 * ds_star_3_x_q7;
-        let d2u2_j3_q4_q7 = t7a048d * t3708eb;
-        let d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
-        let te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
-        let d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + t078935;
-        let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + te561c4 * t0c4bbe;
-        let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
-        let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + te561c4 * t7ce44a;
-        let d2s_star_2_x_q5_q6 = t2a3c33 * c3 * t412d33 + s3 * t6f2255;
-        let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * tbb04d9 * t412d33;
-        let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
-        let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * t412d33;
-        let t64479a = c5 * t0fedbc + s_star_6_y * t620010;
-        let d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
-        let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t64479a * t0c4bbe;
-        let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
-        let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t64479a * t7ce44a;
-        let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
-        let t028cfa = c5 * c4;
-        let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
-        let t8fdf8a = s5 * s3;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
-        let t8b78bc = c5 * s4;
-        let d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
-        let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
-        let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
-        let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
-        let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
-        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tb406fa * t8fdf8a;
-        let d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + s_star_6_y * c6 * c4;
-        let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
-        let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
-        let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
-        let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
-        let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
-        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
-        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * td49244;
-        let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
-        let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
-        let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j2,
-                u2: u2_j2,
-                scale: ::swingarm::math::sqrt(s_star_1_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, du1_j2_q3, du1_j2_q4, du1_j2_q5, du1_j2_q6, du1_j2_q7],
-                u2: [0.0, 0.0, du2_j2_q3, du2_j2_q4, du2_j2_q5, du2_j2_q6, du2_j2_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j2_q3_q3,
-                        d2u1_j2_q3_q4,
-                        d2u1_j2_q3_q5,
-                        d2u1_j2_q3_q6,
-                        d2u1_j2_q3_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u1_j2_q4_q4,
-                        d2u1_j2_q4_q5,
-                        d2u1_j2_q4_q6,
-                        d2u1_j2_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j2_q5_q5, d2u1_j2_q5_q6, d2u1_j2_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q6_q6, d2u1_j2_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j2_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j2_q3_q3,
-                        d2u2_j2_q3_q4,
-                        d2u2_j2_q3_q5,
-                        d2u2_j2_q3_q6,
-                        d2u2_j2_q3_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u2_j2_q4_q4,
-                        d2u2_j2_q4_q5,
-                        d2u2_j2_q4_q6,
-                        d2u2_j2_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j2_q5_q5, d2u2_j2_q5_q6, d2u2_j2_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q6_q6, d2u2_j2_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j2_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[1],
-        )
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let tf4b02b = -s3;
+                let t779793 = t7c7ac4 * c3 + tbaaa43 * tf4b02b;
+                let du1_j2_q3 = c2 * t779793;
+                let du2_j2_q3 = s2 * t779793;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+                let tbb04d9 = -s4;
+                let t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
+                let t5bdf83 = c3 * c2;
+                let du1_j2_q4 = t9230a3 * t5bdf83 + s_star_3_x * s2;
+                let t3708eb = c3 * s2;
+                let du2_j3_q4 = t9230a3 * t3708eb;
+                let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+                let t5a4b54 = -t854e7d;
+                let t35bfe0 = t782617 * c5 + s5 * t5a4b54;
+                let ta0e5b1 = c4 * c3;
+                let ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
+                let t0c4bbe = s4 * s2;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + t35bfe0 * t0c4bbe;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let t7ce44a = s4 * td7d561;
+                let du2_j2_q5 = du2_j3_q5 + t35bfe0 * t7ce44a;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[4] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+                let t21c74c = -t993d1c;
+                let t44497b = s6 * t21c74c - 0.02902845 * c6;
+                let t6f2255 = c5 * t44497b;
+                let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+                let t412d33 = s5 * t44497b;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t412d33;
+                let ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[5] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+                let ta5379b = 0.00057545 * c7;
+                let t64d4b7 = c6 * c5;
+                let t0fedbc = -0.00057545 * s7;
+                let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+                let t81ce10 = s6 * s4;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
+                let t620010 = c6 * s5;
+                let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+                let tb406fa = s_star_6_y * s6;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[6] = dtheta_j2_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                let ta464ac = t7c7ac4 * tf4b02b + tbaaa43 * t923469;
+                let d2u1_j2_q3_q3 = c2 * ta464ac;
+                let d2u2_j2_q3_q3 = s2 * ta464ac;
+                hessian[16] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let d2u1_j2_q3_q4 = s3 * t9230a3 * td7d561;
+                let t2da708 = s2 * t9230a3;
+                let d2u2_j2_q3_q4 = t2da708 * tf4b02b;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[17] = d2theta_j2_q3_q4;
+                hessian[23] = d2theta_j2_q3_q4;
+                let t078935 = s3 * t35bfe0;
+                let tc43cd3 = s_star_4_x * c3 + t078935 * t2a3c33;
+                let d2u1_j2_q3_q5 = c2 * tc43cd3;
+                let d2u2_j2_q3_q5 = s2 * tc43cd3;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[18] = d2theta_j2_q3_q5;
+                hessian[30] = d2theta_j2_q3_q5;
+                let t8adbbe = c3 * t412d33 + ds_star_3_x_q6 * tf4b02b;
+                let d2u1_j2_q3_q6 = c2 * t8adbbe;
+                let d2u2_j2_q3_q6 = s2 * t8adbbe;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[19] = d2theta_j2_q3_q6;
+                hessian[37] = d2theta_j2_q3_q6;
+                let t1043de = c3 * ds_star_4_y_q7 + ds_star_3_x_q7 * tf4b02b;
+                let d2u1_j2_q3_q7 = c2 * t1043de;
+                let d2u2_j2_q3_q7 = s2 * t1043de;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+                hessian[20] = d2theta_j2_q3_q7;
+                hessian[44] = d2theta_j2_q3_q7;
+                let tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
+                let d2u1_j2_q4_q4 = tc4e772 * t5bdf83 + t2da708;
+                let d2u2_j3_q4_q4 = tc4e772 * t3708eb;
+                let d2u2_j2_q4_q4 = t9230a3 * td7d561 + d2u2_j3_q4_q4;
+                hessian[24] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let t5f9b77 = c4 * t35bfe0;
+                let d2u1_j2_q4_q5 = c3 * t35bfe0 * t7ce44a + s2 * t5f9b77;
+                let d2u2_j3_q4_q5 = t35bfe0 * tbb04d9 * t3708eb;
+                let d2u2_j2_q4_q5 = td7d561 * t5f9b77 + d2u2_j3_q4_q5;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[25] = d2theta_j2_q4_q5;
+                hessian[31] = d2theta_j2_q4_q5;
+                let tbd83ab = s_star_5_x * c4 + tbb04d9 * t6f2255;
+                let d2u1_j2_q4_q6 = tbd83ab * t5bdf83 + s2 * ds_star_3_x_q6;
+                let d2u2_j3_q4_q6 = tbd83ab * t3708eb;
+                let d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[26] = d2theta_j2_q4_q6;
+                hessian[38] = d2theta_j2_q4_q6;
+                let td49244 = s6 * c4;
+                let t7a048d = ta5379b * td49244 + ds_star_4_x_q7 * tbb04d9;
+                let d2u1_j2_q4_q7 = t7a048d * t5bdf83 + s2 * ds_star_3_x_q7;
+                let d2u2_j3_q4_q7 = t7a048d * t3708eb;
+                let d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+                hessian[27] = d2theta_j2_q4_q7;
+                hessian[45] = d2theta_j2_q4_q7;
+                let te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
+                let d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + t078935;
+                let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + te561c4 * t0c4bbe;
+                let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+                let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + te561c4 * t7ce44a;
+                hessian[32] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2s_star_2_x_q5_q6 = t2a3c33 * c3 * t412d33 + s3 * t6f2255;
+                let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * tbb04d9 * t412d33;
+                let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+                let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * t412d33;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[33] = d2theta_j2_q5_q6;
+                hessian[39] = d2theta_j2_q5_q6;
+                let t64479a = c5 * t0fedbc + s_star_6_y * t620010;
+                let d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
+                let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t64479a * t0c4bbe;
+                let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+                let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t64479a * t7ce44a;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+                hessian[34] = d2theta_j2_q5_q7;
+                hessian[46] = d2theta_j2_q5_q7;
+                let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+                let t028cfa = c5 * c4;
+                let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
+                let t8fdf8a = s5 * s3;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
+                let t8b78bc = c5 * s4;
+                let d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
+                let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+                let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+                let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
+                hessian[40] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + tb406fa * t8fdf8a;
+                let d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + s_star_6_y * c6 * c4;
+                let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+                let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+                let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+                hessian[41] = d2theta_j2_q6_q7;
+                hessian[47] = d2theta_j2_q6_q7;
+                let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
+                let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + s3 * d2s_star_4_y_q7_q7;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * td49244;
+                let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+                let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+                let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
+                hessian[48] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+                ::swingarm::math::clear(hessian, 0, 16);
+                ::swingarm::math::clear(hessian, 21, 2);
+                ::swingarm::math::clear(hessian, 28, 2);
+                ::swingarm::math::clear(hessian, 35, 2);
+                ::swingarm::math::clear(hessian, 42, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_2_into`] as a `Swing`.
+    pub fn hessian_joint_2(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_2_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 3's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
@@ -845,18 +1006,23 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_2_norm2) * 19.62,
         }
     }
-    /// Joint 3's swing angle (value only).
-    pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
@@ -874,26 +1040,40 @@ Joint 7
         let s_star_2_z = t7b09b5 * s4 - t8f1e53 * c4 - 0.006291072000000001;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j3,
-            u2: u2_j3,
-            scale: ::swingarm::math::sqrt(s_star_2_norm2),
-        })
-    }
-    /// Joint 3's swing angle (with its gradient).
-    pub fn gradient_joint_3(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
         }
-        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (value only): [`Self::value_joint_3_into`] as a `Swing`.
+    pub fn value_joint_3(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
@@ -909,68 +1089,95 @@ Joint 7
         let tebaa11 = t854e7d * s5;
         let td75e2c = t782617 * c5;
         let t7c7ac4 = tebaa11 + 0.030537064500000002 - td75e2c;
+        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
         let t923469 = -c3;
         let s_star_2_y = tbaaa43 * s3 + t7c7ac4 * t923469;
-        let t752b98 = -s2;
-        let u1_j3 = s_star_2_y * t752b98;
-        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+        let u1_j3 = -s_star_2_y * s2;
         let u2_j3 = s_star_2_x * s2;
         let tdd23e4 = t8f1e53 * c4;
         let t57c8f3 = t7b09b5 * s4;
-        let t9230a3 = tdd23e4 - t57c8f3;
-        let du2_j3_q4 = c3 * s2 * t9230a3;
-        let t5f9b77 = c4 * (td75e2c - tebaa11);
-        let ds_star_2_x_q5 = c3 * t5f9b77 + s_star_4_x * s3;
-        let du2_j3_q5 = s2 * ds_star_2_x_q5;
-        let t44497b = -t00481b - 0.02902845 * c6;
-        let ds_star_3_x_q6 = c5 * c4 * t44497b + s_star_5_x * s4;
-        let t412d33 = s5 * t44497b;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t412d33;
-        let du2_j3_q6 = s2 * ds_star_2_x_q6;
-        let ta5379b = 0.00057545 * c7;
-        let tb5f853 = c6 * ta5379b;
-        let ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
-        let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
-        let du2_j3_q7 = s2 * ds_star_2_x_q7;
-        let d2u2_j2_q3_q4 = s3 * t9230a3 * t752b98;
         let s_star_2_z = t57c8f3 - tdd23e4 - 0.006291072000000001;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        let ds_star_2_y_q5 = s3 * t5f9b77 + s_star_4_x * t923469;
-        let du1_j3_q5 = ds_star_2_y_q5 * t752b98;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t923469 * t412d33;
-        let du1_j3_q6 = ds_star_2_y_q6 * t752b98;
-        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
-        let du1_j3_q7 = ds_star_2_y_q7 * t752b98;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, d2u2_j2_q3_q4, du1_j3_q5, du1_j3_q6, du1_j3_q7],
-                u2: [0.0, 0.0, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
-    }
-    /// Joint 3's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_3(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t9230a3 = tdd23e4 - t57c8f3;
+                let ds_star_2_x_q4 = c3 * t9230a3;
+                let ds_star_2_y_q4 = s3 * t9230a3;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let t5f9b77 = c4 * (td75e2c - tebaa11);
+                let ds_star_2_x_q5 = c3 * t5f9b77 + s_star_4_x * s3;
+                let ds_star_2_y_q5 = s3 * t5f9b77 + s_star_4_x * t923469;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let t44497b = -t00481b - 0.02902845 * c6;
+                let ds_star_3_x_q6 = c5 * c4 * t44497b + s_star_5_x * s4;
+                let t412d33 = s5 * t44497b;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t412d33;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t923469 * t412d33;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let ta5379b = 0.00057545 * c7;
+                let tb5f853 = c6 * ta5379b;
+                let ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
+                let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                ::swingarm::math::clear(gradient, 0, 2);
+                gradient[2] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
-        let (s2, _) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient): [`Self::gradient_joint_3_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_3(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_3_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
@@ -984,157 +1191,187 @@ Joint 7
         let tbaaa43 = t7b09b5 * c4 + t8f1e53 * s4 + 0.15740514;
         let t3dfed3 = -t782617;
         let t7c7ac4 = t854e7d * s5 + c5 * t3dfed3 + 0.030537064500000002;
+        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
         let t923469 = -c3;
         let s_star_2_y = tbaaa43 * s3 + t7c7ac4 * t923469;
-        let t752b98 = -s2;
-        let u1_j3 = s_star_2_y * t752b98;
-        let s_star_2_x = tbaaa43 * c3 + t7c7ac4 * s3;
+        let u1_j3 = -s_star_2_y * s2;
         let u2_j3 = s_star_2_x * s2;
-        let tbb04d9 = -s4;
-        let t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
-        let t3708eb = c3 * s2;
-        let du2_j3_q4 = t9230a3 * t3708eb;
-        let t5a4b54 = -t854e7d;
-        let t35bfe0 = t782617 * c5 + s5 * t5a4b54;
-        let ta0e5b1 = c4 * c3;
-        let ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
-        let du2_j3_q5 = s2 * ds_star_2_x_q5;
-        let t21c74c = -t993d1c;
-        let t44497b = s6 * t21c74c - 0.02902845 * c6;
-        let t6f2255 = c5 * t44497b;
-        let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
-        let t8fdf8a = s5 * s3;
-        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t44497b * t8fdf8a;
-        let du2_j3_q6 = s2 * ds_star_2_x_q6;
-        let ta5379b = 0.00057545 * c7;
-        let t64d4b7 = c6 * c5;
-        let t0fedbc = -0.00057545 * s7;
-        let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
-        let t23e8a3 = s6 * ta5379b;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t23e8a3;
-        let t620010 = c6 * s5;
-        let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
-        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
-        let du2_j3_q7 = s2 * ds_star_2_x_q7;
-        let t8a25ef = s3 * t752b98;
-        let d2u2_j2_q3_q4 = t9230a3 * t8a25ef;
         let t2a3c33 = -c4;
-        let tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
-        let d2u2_j3_q4_q4 = tc4e772 * t3708eb;
-        let t9d0eb8 = s4 * t35bfe0;
-        let d2u2_j3_q4_q5 = c3 * t752b98 * t9d0eb8;
-        let tbd83ab = s_star_5_x * c4 + tbb04d9 * t6f2255;
-        let d2u2_j3_q4_q6 = tbd83ab * t3708eb;
-        let t7a048d = c4 * t23e8a3 + ds_star_4_x_q7 * tbb04d9;
-        let d2u2_j3_q4_q7 = t7a048d * t3708eb;
-        let te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
-        let d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + s3 * t35bfe0;
-        let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
-        let t8fe81b = s5 * t923469;
-        let d2s_star_2_x_q5_q6 = c4 * t44497b * t8fe81b + s3 * t6f2255;
-        let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
-        let t64479a = c5 * t0fedbc + s_star_6_y * t620010;
-        let d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
-        let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
-        let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
-        let t028cfa = c5 * c4;
-        let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
-        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
-        let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
-        let tb406fa = s_star_6_y * s6;
-        let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
-        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + t8fdf8a * tb406fa;
-        let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
-        let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s6 * s4 * t0fedbc;
-        let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
-        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
-        let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
         let s_star_2_z = t7b09b5 * s4 + t8f1e53 * t2a3c33 - 0.006291072000000001;
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
-        let t692ceb = c4 * s3;
-        let ds_star_2_y_q5 = t35bfe0 * t692ceb + s_star_4_x * t923469;
-        let du1_j3_q5 = ds_star_2_y_q5 * t752b98;
-        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t44497b * t8fe81b;
-        let du1_j3_q6 = ds_star_2_y_q6 * t752b98;
-        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
-        let du1_j3_q7 = ds_star_2_y_q7 * t752b98;
-        let d2u1_j3_q4_q4 = tc4e772 * t8a25ef;
-        let d2u1_j3_q4_q5 = s3 * s2 * t9d0eb8;
-        let d2u1_j3_q4_q6 = tbd83ab * t8a25ef;
-        let d2u1_j3_q4_q7 = t7a048d * t8a25ef;
-        let d2s_star_2_y_q5_q5 = te561c4 * t692ceb + t35bfe0 * t923469;
-        let d2u1_j3_q5_q5 = d2s_star_2_y_q5_q5 * t752b98;
-        let d2s_star_2_y_q5_q6 = t2a3c33 * t44497b * t8fdf8a + t923469 * t6f2255;
-        let d2u1_j3_q5_q6 = d2s_star_2_y_q5_q6 * t752b98;
-        let d2s_star_2_y_q5_q7 = t64479a * t692ceb + ds_star_4_x_q7 * t923469;
-        let d2u1_j3_q5_q7 = d2s_star_2_y_q5_q7 * t752b98;
-        let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fe81b;
-        let d2u1_j3_q6_q6 = d2s_star_2_y_q6_q6 * t752b98;
-        let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + s5 * c3 * t23e8a3;
-        let d2u1_j3_q6_q7 = d2s_star_2_y_q6_q7 * t752b98;
-        let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * t923469;
-        let d2u1_j3_q7_q7 = d2s_star_2_y_q7_q7 * t752b98;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j3,
-                u2: u2_j3,
-                scale: ::swingarm::math::sqrt(s_star_2_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, 0.0, 0.0, d2u2_j2_q3_q4, du1_j3_q5, du1_j3_q6, du1_j3_q7],
-                u2: [0.0, 0.0, 0.0, du2_j3_q4, du2_j3_q5, du2_j3_q6, du2_j3_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u1_j3_q4_q4,
-                        d2u1_j3_q4_q5,
-                        d2u1_j3_q4_q6,
-                        d2u1_j3_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j3_q5_q5, d2u1_j3_q5_q6, d2u1_j3_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q6_q6, d2u1_j3_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j3_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        0.0,
-                        0.0,
-                        d2u2_j3_q4_q4,
-                        d2u2_j3_q4_q5,
-                        d2u2_j3_q4_q6,
-                        d2u2_j3_q4_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j3_q5_q5, d2u2_j3_q5_q6, d2u2_j3_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q6_q6, d2u2_j3_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j3_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[2],
-        )
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let tbb04d9 = -s4;
+                let t9230a3 = t8f1e53 * c4 + t7b09b5 * tbb04d9;
+                let ds_star_2_x_q4 = c3 * t9230a3;
+                let ds_star_2_y_q4 = s3 * t9230a3;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let t5a4b54 = -t854e7d;
+                let t35bfe0 = t782617 * c5 + s5 * t5a4b54;
+                let ta0e5b1 = c4 * c3;
+                let ds_star_2_x_q5 = t35bfe0 * ta0e5b1 + s_star_4_x * s3;
+                let t692ceb = c4 * s3;
+                let ds_star_2_y_q5 = t35bfe0 * t692ceb + s_star_4_x * t923469;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let t21c74c = -t993d1c;
+                let t44497b = s6 * t21c74c - 0.02902845 * c6;
+                let t6f2255 = c5 * t44497b;
+                let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+                let t8fdf8a = s5 * s3;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t44497b * t8fdf8a;
+                let t8fe81b = s5 * t923469;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t44497b * t8fe81b;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                let ta5379b = 0.00057545 * c7;
+                let t64d4b7 = c6 * c5;
+                let t0fedbc = -0.00057545 * s7;
+                let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+                let t23e8a3 = s6 * ta5379b;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t23e8a3;
+                let t620010 = c6 * s5;
+                let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+                ::swingarm::math::clear(gradient, 0, 2);
+                gradient[2] = -1.0;
+                let tc4e772 = t8f1e53 * tbb04d9 + t7b09b5 * t2a3c33;
+                let d2s_star_2_x_q4_q4 = c3 * tc4e772;
+                let d2s_star_2_y_q4_q4 = s3 * tc4e772;
+                hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let t078935 = s3 * t35bfe0;
+                let d2s_star_2_x_q4_q5 = s4 * t35bfe0 * t923469;
+                let d2s_star_2_y_q4_q5 = t078935 * tbb04d9;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[25] = d2theta_j3_q4_q5;
+                hessian[31] = d2theta_j3_q4_q5;
+                let tbd83ab = s_star_5_x * c4 + tbb04d9 * t6f2255;
+                let d2s_star_2_x_q4_q6 = c3 * tbd83ab;
+                let d2s_star_2_y_q4_q6 = s3 * tbd83ab;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[26] = d2theta_j3_q4_q6;
+                hessian[38] = d2theta_j3_q4_q6;
+                let t7a048d = c4 * t23e8a3 + ds_star_4_x_q7 * tbb04d9;
+                let d2s_star_2_x_q4_q7 = c3 * t7a048d;
+                let d2s_star_2_y_q4_q7 = s3 * t7a048d;
+                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+                hessian[27] = d2theta_j3_q4_q7;
+                hessian[45] = d2theta_j3_q4_q7;
+                let te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
+                let d2s_star_2_x_q5_q5 = te561c4 * ta0e5b1 + t078935;
+                let d2s_star_2_y_q5_q5 = te561c4 * t692ceb + t35bfe0 * t923469;
+                hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2s_star_2_x_q5_q6 = c4 * t44497b * t8fe81b + s3 * t6f2255;
+                let d2s_star_2_y_q5_q6 = t2a3c33 * t44497b * t8fdf8a + t923469 * t6f2255;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[33] = d2theta_j3_q5_q6;
+                hessian[39] = d2theta_j3_q5_q6;
+                let t64479a = c5 * t0fedbc + s_star_6_y * t620010;
+                let d2s_star_2_x_q5_q7 = t64479a * ta0e5b1 + s3 * ds_star_4_x_q7;
+                let d2s_star_2_y_q5_q7 = t64479a * t692ceb + ds_star_4_x_q7 * t923469;
+                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+                hessian[34] = d2theta_j3_q5_q7;
+                hessian[46] = d2theta_j3_q5_q7;
+                let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+                let t028cfa = c5 * c4;
+                let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fdf8a;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + t9ad724 * t8fe81b;
+                hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let tb406fa = s_star_6_y * s6;
+                let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + t8fdf8a * tb406fa;
+                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + s5 * c3 * t23e8a3;
+                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+                hessian[41] = d2theta_j3_q6_q7;
+                hessian[47] = d2theta_j3_q6_q7;
+                let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s6 * s4 * t0fedbc;
+                let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + s3 * d2s_star_4_y_q7_q7;
+                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * t923469;
+                hessian[48] = s_star_2_yn * d2s_star_2_x_q7_q7
+                    - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+                ::swingarm::math::clear(hessian, 0, 24);
+                ::swingarm::math::clear(hessian, 28, 3);
+                ::swingarm::math::clear(hessian, 35, 3);
+                ::swingarm::math::clear(hessian, 42, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_3_into`] as a `Swing`.
+    pub fn hessian_joint_3(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_3_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 4's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (_, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, _, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
@@ -1159,18 +1396,23 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_3_norm2) * 19.62,
         }
     }
-    /// Joint 4's swing angle (value only).
-    pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (_, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, _, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
@@ -1189,26 +1431,40 @@ Joint 7
         let s_star_3_z = t854e7d * s5 + 0.010361400000000002 - t782617 * c5;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j4,
-            u2: u2_j4,
-            scale: ::swingarm::math::sqrt(s_star_3_norm2),
-        })
-    }
-    /// Joint 4's swing angle (with its gradient).
-    pub fn gradient_joint_4(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (value only): [`Self::value_joint_4_into`] as a `Swing`.
+    pub fn value_joint_4(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
@@ -1219,78 +1475,98 @@ Joint 7
         let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
         let t00481b = t993d1c * s6;
         let t8f1e53 = t00481b + 0.02902845 * c6 + 0.5649005625;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
         let t2a3c33 = -c4;
         let s_star_3_y = t7b09b5 * s4 + t8f1e53 * t2a3c33;
         let t923469 = -c3;
         let t4d2f99 = s2 * t923469;
-        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
-        let td7d561 = -c2;
-        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+        let u1_j4 = s_star_3_y * t4d2f99 - s_star_3_x * c2;
         let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
-        let t9bff2f = s_star_3_y * c2;
-        let u2_j4 = -(d2u2_j4_q3_q3 + t9bff2f);
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
         let td75e2c = t782617 * c5;
         let tebaa11 = t854e7d * s5;
-        let t35bfe0 = td75e2c - tebaa11;
-        let t5f9b77 = c4 * t35bfe0;
-        let t9d0eb8 = s4 * t35bfe0;
-        let d2u2_j3_q4_q5 = t4d2f99 * t9d0eb8;
-        let d2u2_j2_q4_q5 = td7d561 * t5f9b77 + d2u2_j3_q4_q5;
         let s_star_3_z = tebaa11 + 0.010361400000000002 - td75e2c;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        let du1_j4_q2 = s_star_3_x * s2 + t9bff2f * t923469;
-        let t752b98 = -s2;
-        let du2_j4_q2 = -(s_star_3_x * c2 * t923469 + s_star_3_y * t752b98);
-        let du1_j4_q3 = s_star_3_y * s3 * s2;
-        let du2_j4_q3 = s_star_3_x * s3 * t752b98;
-        let du2_j4_q5 = -(c2 * t9d0eb8 + t4d2f99 * t5f9b77);
-        let t6f2255 = c5 * (-t00481b - 0.02902845 * c6);
-        let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
-        let ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
-        let du1_j4_q6 = ds_star_3_x_q6 * td7d561 + ds_star_3_y_q6 * t4d2f99;
-        let du2_j4_q6 = -(c2 * ds_star_3_y_q6 + ds_star_3_x_q6 * t4d2f99);
-        let ta5379b = 0.00057545 * c7;
-        let ds_star_4_x_q7 = c6 * c5 * ta5379b - 0.00057545 * s7 * s5;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
-        let du1_j4_q7 = ds_star_3_x_q7 * td7d561 + ds_star_3_y_q7 * t4d2f99;
-        let du2_j4_q7 = -(c2 * ds_star_3_y_q7 + ds_star_3_x_q7 * t4d2f99);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [
-                    0.0,
-                    du1_j4_q2,
-                    du1_j4_q3,
-                    0.0,
-                    d2u2_j2_q4_q5,
-                    du1_j4_q6,
-                    du1_j4_q7,
-                ],
-                u2: [0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, du2_j4_q7],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
-    }
-    /// Joint 4's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_4(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = s2 * t923469;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let g_2_x = -s2;
+                let dg_3_x_q2 = c2 * t923469;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let dg_3_x_q3 = s3 * s2;
+                let dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
+                gradient[2] = dtheta_j4_q3;
+                let t35bfe0 = td75e2c - tebaa11;
+                let ds_star_3_x_q5 = c4 * t35bfe0;
+                let ds_star_3_y_q5 = s4 * t35bfe0;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let t6f2255 = c5 * (-t00481b - 0.02902845 * c6);
+                let ds_star_3_x_q6 = c4 * t6f2255 + s_star_5_x * s4;
+                let ds_star_3_y_q6 = s4 * t6f2255 + s_star_5_x * t2a3c33;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let ta5379b = 0.00057545 * c7;
+                let ds_star_4_x_q7 = c6 * c5 * ta5379b - 0.00057545 * s7 * s5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * ta5379b;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient): [`Self::gradient_joint_4_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_4(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_4_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
@@ -1300,184 +1576,163 @@ Joint 7
         let t782617 = s_star_5_z - 0.010588806;
         let t7b09b5 = t854e7d * c5 + t782617 * s5 + 0.16994019649999997;
         let t8f1e53 = t993d1c * s6 + 0.02902845 * c6 + 0.5649005625;
+        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
         let t2a3c33 = -c4;
         let s_star_3_y = t7b09b5 * s4 + t8f1e53 * t2a3c33;
-        let t3708eb = c3 * s2;
-        let d2u1_j4_q3_q3 = s_star_3_y * t3708eb;
-        let s_star_3_x = t7b09b5 * c4 + t8f1e53 * s4;
+        let d2g_3_y_q2_q2 = -c2;
         let t923469 = -c3;
         let t4d2f99 = s2 * t923469;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * d2g_3_y_q2_q2;
         let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
-        let td7d561 = -c2;
-        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
-        let t9bff2f = s_star_3_y * c2;
-        let u2_j4 = -(d2u2_j4_q3_q3 + t9bff2f);
-        let t08e3a0 = c2 * t923469;
-        let t5a4b54 = -t854e7d;
-        let t35bfe0 = t782617 * c5 + s5 * t5a4b54;
-        let t9d0eb8 = s4 * t35bfe0;
-        let t5f9b77 = c4 * t35bfe0;
-        let d2u1_j2_q4_q5 = t08e3a0 * t9d0eb8 + s2 * t5f9b77;
-        let d2u2_j3_q4_q5 = t4d2f99 * t9d0eb8;
-        let d2u2_j2_q4_q5 = td7d561 * t5f9b77 + d2u2_j3_q4_q5;
-        let te65141 = s3 * s2;
-        let d2u1_j3_q4_q5 = t9d0eb8 * te65141;
-        let t3dfed3 = -t782617;
-        let s_star_3_z = t854e7d * s5 + c5 * t3dfed3 + 0.010361400000000002;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let t1023df = -c5;
+        let s_star_3_z = t854e7d * s5 + t782617 * t1023df + 0.010361400000000002;
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
-        let du1_j4_q2 = s_star_3_x * s2 + s_star_3_y * t08e3a0;
-        let t752b98 = -s2;
-        let du2_j4_q2 = -(s_star_3_x * t08e3a0 + s_star_3_y * t752b98);
-        let du1_j4_q3 = s_star_3_y * te65141;
-        let t8a25ef = s3 * t752b98;
-        let du2_j4_q3 = s_star_3_x * t8a25ef;
-        let du2_j4_q5 = -(c2 * t9d0eb8 + t4d2f99 * t5f9b77);
-        let t21c74c = -t993d1c;
-        let t44497b = s6 * t21c74c - 0.02902845 * c6;
-        let t028cfa = c5 * c4;
-        let ds_star_3_x_q6 = t44497b * t028cfa + s_star_5_x * s4;
-        let t8b78bc = c5 * s4;
-        let ds_star_3_y_q6 = t44497b * t8b78bc + s_star_5_x * t2a3c33;
-        let du1_j4_q6 = ds_star_3_x_q6 * td7d561 + ds_star_3_y_q6 * t4d2f99;
-        let du2_j4_q6 = -(c2 * ds_star_3_y_q6 + ds_star_3_x_q6 * t4d2f99);
-        let ta5379b = 0.00057545 * c7;
-        let t64d4b7 = c6 * c5;
-        let t0fedbc = -0.00057545 * s7;
-        let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
-        let t81ce10 = s6 * s4;
-        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
-        let tb406fa = s_star_6_y * s6;
-        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
-        let du1_j4_q7 = ds_star_3_x_q7 * td7d561 + ds_star_3_y_q7 * t4d2f99;
-        let du2_j4_q7 = -(c2 * ds_star_3_y_q7 + ds_star_3_x_q7 * t4d2f99);
-        let d2u1_j4_q2_q2 = d2u1_j4_q3_q3 + s_star_3_x * c2;
-        let d2u2_j4_q2_q2 = -(s_star_3_x * t3708eb + s_star_3_y * td7d561);
-        let d2u1_j4_q2_q3 = s3 * t9bff2f;
-        let d2u2_j4_q2_q3 = s3 * s_star_3_x * td7d561;
-        let d2u2_j4_q2_q5 = -(t08e3a0 * t5f9b77 + t752b98 * t9d0eb8);
-        let d2u1_j4_q2_q6 = s2 * ds_star_3_x_q6 + ds_star_3_y_q6 * t08e3a0;
-        let d2u2_j4_q2_q6 = -(ds_star_3_x_q6 * t08e3a0 + ds_star_3_y_q6 * t752b98);
-        let d2u1_j4_q2_q7 = s2 * ds_star_3_x_q7 + ds_star_3_y_q7 * t08e3a0;
-        let d2u2_j4_q2_q7 = -(ds_star_3_x_q7 * t08e3a0 + ds_star_3_y_q7 * t752b98);
-        let d2u2_j4_q3_q5 = t5f9b77 * t8a25ef;
-        let d2u1_j4_q3_q6 = ds_star_3_y_q6 * te65141;
-        let d2u2_j4_q3_q6 = ds_star_3_x_q6 * t8a25ef;
-        let d2u1_j4_q3_q7 = ds_star_3_y_q7 * te65141;
-        let d2u2_j4_q3_q7 = ds_star_3_x_q7 * t8a25ef;
-        let te561c4 = s5 * t3dfed3 + c5 * t5a4b54;
-        let t7b058d = c4 * te561c4;
-        let td2ca6a = s4 * t4d2f99;
-        let d2u1_j4_q5_q5 = td7d561 * t7b058d + te561c4 * td2ca6a;
-        let teca7bd = s4 * c2;
-        let d2u2_j4_q5_q5 = -(te561c4 * teca7bd + t4d2f99 * t7b058d);
-        let t412d33 = s5 * t44497b;
-        let t435787 = c4 * t412d33;
-        let t94e916 = s4 * t412d33;
-        let d2u1_j4_q5_q6 = c2 * t435787 + t3708eb * t94e916;
-        let d2u2_j4_q5_q6 = -(td7d561 * t94e916 + t3708eb * t435787);
-        let t3458a3 = s_star_6_y * c6;
-        let t64479a = c5 * t0fedbc + s5 * t3458a3;
-        let t1e7777 = c4 * t64479a;
-        let d2u1_j4_q5_q7 = td7d561 * t1e7777 + t64479a * td2ca6a;
-        let d2u2_j4_q5_q7 = -(t64479a * teca7bd + t4d2f99 * t1e7777);
-        let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
-        let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + s4 * t44497b;
-        let d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
-        let d2u1_j4_q6_q6 = d2s_star_3_x_q6_q6 * td7d561 + d2s_star_3_y_q6_q6 * t4d2f99;
-        let d2u2_j4_q6_q6 = -(c2 * d2s_star_3_y_q6_q6 + d2s_star_3_x_q6_q6 * t4d2f99);
-        let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
-        let d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + c4 * t3458a3;
-        let d2u1_j4_q6_q7 = d2s_star_3_x_q6_q7 * td7d561 + d2s_star_3_y_q6_q7 * t4d2f99;
-        let d2u2_j4_q6_q7 = -(c2 * d2s_star_3_y_q6_q7 + d2s_star_3_x_q6_q7 * t4d2f99);
-        let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
-        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
-        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * s6 * c4;
-        let d2u1_j4_q7_q7 = d2s_star_3_x_q7_q7 * td7d561 + d2s_star_3_y_q7_q7 * t4d2f99;
-        let d2u2_j4_q7_q7 = -(c2 * d2s_star_3_y_q7_q7 + d2s_star_3_x_q7_q7 * t4d2f99);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j4,
-                u2: u2_j4,
-                scale: ::swingarm::math::sqrt(s_star_3_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [
-                    0.0,
-                    du1_j4_q2,
-                    du1_j4_q3,
-                    0.0,
-                    d2u2_j2_q4_q5,
-                    du1_j4_q6,
-                    du1_j4_q7,
-                ],
-                u2: [0.0, du2_j4_q2, du2_j4_q3, 0.0, du2_j4_q5, du2_j4_q6, du2_j4_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j4_q2_q2,
-                        d2u1_j4_q2_q3,
-                        0.0,
-                        d2u1_j2_q4_q5,
-                        d2u1_j4_q2_q6,
-                        d2u1_j4_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j4_q3_q3,
-                        0.0,
-                        d2u1_j3_q4_q5,
-                        d2u1_j4_q3_q6,
-                        d2u1_j4_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j4_q5_q5, d2u1_j4_q5_q6, d2u1_j4_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q6_q6, d2u1_j4_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j4_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j4_q2_q2,
-                        d2u2_j4_q2_q3,
-                        0.0,
-                        d2u2_j4_q2_q5,
-                        d2u2_j4_q2_q6,
-                        d2u2_j4_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j4_q3_q3,
-                        0.0,
-                        d2u2_j4_q3_q5,
-                        d2u2_j4_q3_q6,
-                        d2u2_j4_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j4_q5_q5, d2u2_j4_q5_q6, d2u2_j4_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q6_q6, d2u2_j4_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j4_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[3],
-        )
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = s2 * t923469;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let g_2_x = -s2;
+                let dg_3_x_q2 = c2 * t923469;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+                let dg_3_x_q3 = s3 * s2;
+                let dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
+                gradient[2] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * dg_3_x_q3;
+                let tfdaace = -s5;
+                let t35bfe0 = t782617 * c5 + t854e7d * tfdaace;
+                let ds_star_3_x_q5 = c4 * t35bfe0;
+                let ds_star_3_y_q5 = s4 * t35bfe0;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let t21c74c = -t993d1c;
+                let t44497b = s6 * t21c74c - 0.02902845 * c6;
+                let t028cfa = c5 * c4;
+                let ds_star_3_x_q6 = t44497b * t028cfa + s_star_5_x * s4;
+                let t8b78bc = c5 * s4;
+                let ds_star_3_y_q6 = t44497b * t8b78bc + s_star_5_x * t2a3c33;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                let ta5379b = 0.00057545 * c7;
+                let t64d4b7 = c6 * c5;
+                let t0fedbc = -0.00057545 * s7;
+                let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+                let t81ce10 = s6 * s4;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ta5379b * t81ce10;
+                let tb406fa = s_star_6_y * s6;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tb406fa;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+                let d2g_3_x_q2_q2 = c3 * s2;
+                hessian[8] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2g_3_x_q2_q3 = s3 * c2;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[9] = d2theta_j4_q2_q3;
+                hessian[15] = d2theta_j4_q2_q3;
+                hessian[16] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let te561c4 = t782617 * tfdaace + t854e7d * t1023df;
+                let d2s_star_3_x_q5_q5 = c4 * te561c4;
+                let d2s_star_3_y_q5_q5 = s4 * te561c4;
+                hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let t43147e = s4 * t44497b;
+                let d2s_star_3_x_q5_q6 = c4 * t44497b * tfdaace;
+                let d2s_star_3_y_q5_q6 = t43147e * tfdaace;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[33] = d2theta_j4_q5_q6;
+                hessian[39] = d2theta_j4_q5_q6;
+                let t3458a3 = s_star_6_y * c6;
+                let t64479a = c5 * t0fedbc + s5 * t3458a3;
+                let d2s_star_3_x_q5_q7 = c4 * t64479a;
+                let d2s_star_3_y_q5_q7 = s4 * t64479a;
+                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+                hessian[34] = d2theta_j4_q5_q7;
+                hessian[46] = d2theta_j4_q5_q7;
+                let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+                let d2s_star_3_x_q6_q6 = t9ad724 * t028cfa + t43147e;
+                let d2s_star_3_y_q6_q6 = t9ad724 * t8b78bc + t44497b * t2a3c33;
+                hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                let d2s_star_3_x_q6_q7 = tb406fa * t028cfa + c6 * s4 * ta5379b;
+                let d2s_star_3_y_q6_q7 = tb406fa * t8b78bc + c4 * t3458a3;
+                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+                hessian[41] = d2theta_j4_q6_q7;
+                hessian[47] = d2theta_j4_q6_q7;
+                let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t0fedbc * t81ce10;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * s6 * c4;
+                hessian[48] = s_star_3_yn * d2s_star_3_x_q7_q7
+                    - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 10, 5);
+                ::swingarm::math::clear(hessian, 17, 15);
+                ::swingarm::math::clear(hessian, 35, 4);
+                ::swingarm::math::clear(hessian, 42, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_4_into`] as a `Swing`.
+    pub fn hessian_joint_4(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_4_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 5's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
@@ -1499,18 +1754,23 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_4_norm2) * 19.62,
         }
     }
-    /// Joint 5's swing angle (value only).
-    pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
@@ -1526,260 +1786,285 @@ Joint 7
         let s_star_4_z = t993d1c * s6 + 0.02902845 * c6 - 0.0171639;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j5,
-            u2: u2_j5,
-            scale: ::swingarm::math::sqrt(s_star_4_norm2),
-        })
-    }
-    /// Joint 5's swing angle (with its gradient).
-    pub fn gradient_joint_5(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (value only): [`Self::value_joint_5_into`] as a `Swing`.
+    pub fn value_joint_5(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
         let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
         let t782617 = s_star_5_z - 0.010588806;
-        let s_star_4_y = t854e7d * s5 - t782617 * c5;
-        let t3708eb = c3 * s2;
-        let t2a3c33 = -c4;
-        let g_4_x = t3708eb * t2a3c33 + s4 * c2;
         let s_star_4_x = t854e7d * c5 + t782617 * s5;
+        let s_star_4_y = t854e7d * s5 - t782617 * c5;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
         let te65141 = s3 * s2;
         let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * te65141;
-        let t4fde97 = -s_star_4_y;
-        let u2_j5 = -(s_star_4_x * g_4_x + te65141 * t4fde97);
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * t752b98);
         let t00481b = t993d1c * s6;
         let s_star_4_z = t00481b + 0.02902845 * c6 - 0.0171639;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        let dg_4_x_q2 = c3 * c2 * t2a3c33 - s4 * s2;
-        let t3b1529 = s3 * c2;
-        let du1_j5_q2 = s_star_4_y * dg_4_x_q2 + s_star_4_x * t3b1529;
-        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + t4fde97 * t3b1529);
-        let du1_j5_q3 = s_star_4_y * c4 * te65141 + s_star_4_x * t3708eb;
-        let du2_j5_q3 = -(c4 * s_star_4_x * te65141 + t3708eb * t4fde97);
-        let d2g_5_y_q3_q3 = s4 * t3708eb;
-        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
-        let du1_j5_q4 = s_star_4_y * dg_4_x_q4;
-        let du2_j5_q4 = -s_star_4_x * dg_4_x_q4;
-        let t44497b = -t00481b - 0.02902845 * c6;
-        let t412d33 = s5 * t44497b;
-        let t6f2255 = c5 * t44497b;
-        let du1_j5_q6 = g_4_x * t412d33 + te65141 * t6f2255;
-        let t8a25ef = -te65141;
-        let du2_j5_q6 = -(g_4_x * t6f2255 + t8a25ef * t412d33);
-        let tb5f853 = c6 * 0.00057545 * c7;
-        let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
-        let ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
-        let du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * te65141;
-        let du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + ds_star_4_y_q7 * t8a25ef);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j5,
-                u2: u2_j5,
-                scale: ::swingarm::math::sqrt(s_star_4_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, du1_j5_q7],
-                u2: [0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, du2_j5_q7],
-            },
-            &Self::KNOWN_GRADIENT[4],
-        )
-    }
-    /// Joint 5's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_5(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_z = s3 * t752b98;
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let dg_4_y_q2 = s3 * td7d561;
+                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let g_3_x = c3 * t752b98;
+                let dg_4_x_q3 = c4 * te65141;
+                let dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let d2g_5_y_q3_q3 = s4 * c3 * s2;
+                let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+                let dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
+                gradient[3] = dtheta_j5_q4;
+                let t44497b = -t00481b - 0.02902845 * c6;
+                let ds_star_4_x_q6 = c5 * t44497b;
+                let ds_star_4_y_q6 = s5 * t44497b;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let tb5f853 = c6 * 0.00057545 * c7;
+                let ds_star_4_x_q7 = c5 * tb5f853 - 0.00057545 * s7 * s5;
+                let ds_star_4_y_q7 = s5 * tb5f853 + s_star_6_x * c5;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient): [`Self::gradient_joint_5_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_5(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_5_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let t854e7d = t993d1c * c6 - 0.02902845 * s6 - 0.00021124800000000003;
         let s_star_6_y = -0.00057545 * c7;
         let s_star_5_z = -(s_star_6_y - 0.014184124999999999);
         let t782617 = s_star_5_z - 0.010588806;
-        let s_star_4_y = t854e7d * s5 - t782617 * c5;
-        let t3708eb = c3 * s2;
-        let t4d2f99 = -t3708eb;
-        let g_4_x = c4 * t4d2f99 + s4 * c2;
         let s_star_4_x = t854e7d * c5 + t782617 * s5;
-        let te65141 = s3 * s2;
-        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * te65141;
-        let t8a25ef = -te65141;
+        let s_star_4_y = t854e7d * s5 - t782617 * c5;
+        let t752b98 = -s2;
+        let dg_3_x_q3 = s3 * s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * dg_3_x_q3;
+        let t8a25ef = s3 * t752b98;
         let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t8a25ef);
         let s_star_4_z = t993d1c * s6 + 0.02902845 * c6 - 0.0171639;
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
-        let t5bdf83 = c3 * c2;
-        let t2a3c33 = -c4;
-        let tbb04d9 = -s4;
-        let dg_4_x_q2 = t5bdf83 * t2a3c33 + s2 * tbb04d9;
-        let t3b1529 = s3 * c2;
-        let du1_j5_q2 = s_star_4_y * dg_4_x_q2 + s_star_4_x * t3b1529;
-        let tb47c76 = -t3b1529;
-        let du2_j5_q2 = -(s_star_4_x * dg_4_x_q2 + s_star_4_y * tb47c76);
-        let t322b58 = c4 * te65141;
-        let du1_j5_q3 = s_star_4_y * t322b58 + s_star_4_x * t3708eb;
-        let du2_j5_q3 = -(s_star_4_x * t322b58 + s_star_4_y * t4d2f99);
-        let d2g_5_y_q3_q3 = s4 * t3708eb;
-        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
-        let du1_j5_q4 = s_star_4_y * dg_4_x_q4;
-        let t3892f6 = -s_star_4_x;
-        let du2_j5_q4 = dg_4_x_q4 * t3892f6;
-        let t21c74c = -t993d1c;
-        let t44497b = s6 * t21c74c - 0.02902845 * c6;
-        let t412d33 = s5 * t44497b;
-        let t6f2255 = c5 * t44497b;
-        let du1_j5_q6 = g_4_x * t412d33 + te65141 * t6f2255;
-        let du2_j5_q6 = -(g_4_x * t6f2255 + t8a25ef * t412d33);
-        let ta5379b = 0.00057545 * c7;
-        let t620010 = c6 * s5;
-        let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
-        let t64d4b7 = c6 * c5;
-        let t0fedbc = -0.00057545 * s7;
-        let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
-        let du1_j5_q7 = g_4_x * ds_star_4_y_q7 + ds_star_4_x_q7 * te65141;
-        let du2_j5_q7 = -(g_4_x * ds_star_4_x_q7 + ds_star_4_y_q7 * t8a25ef);
-        let d2g_4_x_q3_q3 = c4 * t3708eb;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + c2 * tbb04d9;
-        let d2u1_j5_q4_q4 = s_star_4_y * d2g_4_x_q2_q2;
-        let taf37d4 = s_star_4_x * t8a25ef;
-        let d2u1_j5_q2_q2 = taf37d4 + d2u1_j5_q4_q4;
-        let t82d7ac = s_star_4_y * te65141;
-        let d2u2_j5_q2_q2 = -(t82d7ac + s_star_4_x * d2g_4_x_q2_q2);
-        let d2u1_j5_q2_q3 = s_star_4_y * c4 * t3b1529 + s_star_4_x * t5bdf83;
-        let d2u2_j5_q2_q3 = -(c4 * s_star_4_x * t3b1529 - s_star_4_y * t5bdf83);
-        let d2g_4_x_q2_q4 = s4 * t5bdf83 + s2 * t2a3c33;
-        let d2u1_j5_q2_q4 = s_star_4_y * d2g_4_x_q2_q4;
-        let d2u2_j5_q2_q4 = d2g_4_x_q2_q4 * t3892f6;
-        let d2u1_j5_q2_q6 = dg_4_x_q2 * t412d33 + t3b1529 * t6f2255;
-        let d2u2_j5_q2_q6 = -(dg_4_x_q2 * t6f2255 + t412d33 * tb47c76);
-        let d2u1_j5_q2_q7 = ds_star_4_y_q7 * dg_4_x_q2 + ds_star_4_x_q7 * t3b1529;
-        let d2u2_j5_q2_q7 = -(ds_star_4_x_q7 * dg_4_x_q2 + ds_star_4_y_q7 * tb47c76);
-        let tc980aa = c4 * t3708eb;
-        let d2u1_j5_q3_q3 = taf37d4 + s_star_4_y * tc980aa;
-        let d2u2_j5_q3_q3 = -(t82d7ac + s_star_4_x * tc980aa);
-        let d2u1_j5_q3_q4 = s4 * s_star_4_y * t8a25ef;
-        let d2u2_j5_q3_q4 = s4 * s_star_4_x * te65141;
-        let d2u1_j5_q3_q6 = t412d33 * t322b58 + t3708eb * t6f2255;
-        let d2u2_j5_q3_q6 = -(t6f2255 * t322b58 + t412d33 * t4d2f99);
-        let d2u1_j5_q3_q7 = ds_star_4_y_q7 * t322b58 + ds_star_4_x_q7 * t3708eb;
-        let d2u2_j5_q3_q7 = -(ds_star_4_x_q7 * t322b58 + ds_star_4_y_q7 * t4d2f99);
-        let d2u2_j5_q4_q4 = d2g_4_x_q2_q2 * t3892f6;
-        let d2u1_j5_q4_q6 = dg_4_x_q4 * t412d33;
-        let t5f614b = -dg_4_x_q4;
-        let d2u2_j5_q4_q6 = t6f2255 * t5f614b;
-        let d2u1_j5_q4_q7 = dg_4_x_q4 * ds_star_4_y_q7;
-        let d2u2_j5_q4_q7 = ds_star_4_x_q7 * t5f614b;
-        let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
-        let t664a12 = s5 * g_4_x;
-        let teddbe2 = c5 * te65141;
-        let d2u1_j5_q6_q6 = t9ad724 * t664a12 + t9ad724 * teddbe2;
-        let tcdc2bc = c5 * g_4_x;
-        let d2u2_j5_q6_q6 = -(t9ad724 * tcdc2bc + s5 * t9ad724 * t8a25ef);
-        let tb406fa = s_star_6_y * s6;
-        let d2u1_j5_q6_q7 = tb406fa * t664a12 + tb406fa * teddbe2;
-        let d2u2_j5_q6_q7 = -(tb406fa * tcdc2bc + s6 * s5 * te65141 * ta5379b);
-        let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
-        let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
-        let d2u1_j5_q7_q7 = g_4_x * d2s_star_4_y_q7_q7 + d2s_star_4_x_q7_q7 * te65141;
-        let d2u2_j5_q7_q7 = -(g_4_x * d2s_star_4_x_q7_q7 + d2s_star_4_y_q7_q7 * t8a25ef);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j5,
-                u2: u2_j5,
-                scale: ::swingarm::math::sqrt(s_star_4_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j5_q2, du1_j5_q3, du1_j5_q4, 0.0, du1_j5_q6, du1_j5_q7],
-                u2: [0.0, du2_j5_q2, du2_j5_q3, du2_j5_q4, 0.0, du2_j5_q6, du2_j5_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j5_q2_q2,
-                        d2u1_j5_q2_q3,
-                        d2u1_j5_q2_q4,
-                        0.0,
-                        d2u1_j5_q2_q6,
-                        d2u1_j5_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j5_q3_q3,
-                        d2u1_j5_q3_q4,
-                        0.0,
-                        d2u1_j5_q3_q6,
-                        d2u1_j5_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j5_q4_q4, 0.0, d2u1_j5_q4_q6, d2u1_j5_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q6_q6, d2u1_j5_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j5_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j5_q2_q2,
-                        d2u2_j5_q2_q3,
-                        d2u2_j5_q2_q4,
-                        0.0,
-                        d2u2_j5_q2_q6,
-                        d2u2_j5_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j5_q3_q3,
-                        d2u2_j5_q3_q4,
-                        0.0,
-                        d2u2_j5_q3_q6,
-                        d2u2_j5_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j5_q4_q4, 0.0, d2u2_j5_q4_q6, d2u2_j5_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q6_q6, d2u2_j5_q6_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j5_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[4],
-        )
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_z = s3 * t752b98;
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let dg_4_y_q2 = s3 * td7d561;
+                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * dg_4_y_q2;
+                let g_3_x = c3 * t752b98;
+                let dg_4_x_q3 = c4 * dg_3_x_q3;
+                let dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * g_3_x;
+                let tea5dc5 = s4 * c3;
+                let d2g_5_y_q3_q3 = s2 * tea5dc5;
+                let t46469f = c4 * c2;
+                let dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
+                let dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
+                gradient[3] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * dg_4_x_q4;
+                let t21c74c = -t993d1c;
+                let t44497b = s6 * t21c74c - 0.02902845 * c6;
+                let ds_star_4_x_q6 = c5 * t44497b;
+                let ds_star_4_y_q6 = s5 * t44497b;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                let ta5379b = 0.00057545 * c7;
+                let t64d4b7 = c6 * c5;
+                let t0fedbc = -0.00057545 * s7;
+                let ds_star_4_x_q7 = ta5379b * t64d4b7 + s5 * t0fedbc;
+                let t620010 = c6 * s5;
+                let ds_star_4_y_q7 = ta5379b * t620010 + s_star_6_x * c5;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                hessian[8] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let dg_3_x_q2 = c3 * td7d561;
+                let d2g_4_x_q2_q3 = s3 * t46469f;
+                let d2theta_j5_q2_q3 = g_4_xn * dg_3_x_q2 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[9] = d2theta_j5_q2_q3;
+                hessian[15] = d2theta_j5_q2_q3;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[10] = d2theta_j5_q2_q4;
+                hessian[22] = d2theta_j5_q2_q4;
+                hessian[16] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2g_4_x_q3_q4 = s4 * t8a25ef;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[17] = d2theta_j5_q3_q4;
+                hessian[23] = d2theta_j5_q3_q4;
+                hessian[24] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                let t9ad724 = 0.02902845 * s6 + c6 * t21c74c;
+                let d2s_star_4_x_q6_q6 = c5 * t9ad724;
+                let d2s_star_4_y_q6_q6 = s5 * t9ad724;
+                hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let tb406fa = s_star_6_y * s6;
+                let d2s_star_4_x_q6_q7 = c5 * tb406fa;
+                let d2s_star_4_y_q6_q7 = s5 * tb406fa;
+                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+                hessian[41] = d2theta_j5_q6_q7;
+                hessian[47] = d2theta_j5_q6_q7;
+                let d2s_star_4_x_q7_q7 = t0fedbc * t64d4b7 + s_star_6_y * s5;
+                let d2s_star_4_y_q7_q7 = t0fedbc * t620010 + c5 * ta5379b;
+                hessian[48] = s_star_4_yn * d2s_star_4_x_q7_q7
+                    - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 11, 4);
+                ::swingarm::math::clear(hessian, 18, 4);
+                ::swingarm::math::clear(hessian, 25, 15);
+                ::swingarm::math::clear(hessian, 42, 5);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_5_into`] as a `Swing`.
+    pub fn hessian_joint_5(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_5_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 6's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
@@ -1801,18 +2086,23 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_5_norm2) * 19.62,
         }
     }
-    /// Joint 6's swing angle (value only).
-    pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
         let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
@@ -1828,271 +2118,298 @@ Joint 7
         let t7a1e2d = s_star_6_y - 0.014184124999999999;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + t7a1e2d * t7a1e2d;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j6,
-            u2: u2_j6,
-            scale: ::swingarm::math::sqrt(s_star_5_norm2),
-        })
-    }
-    /// Joint 6's swing angle (with its gradient).
-    pub fn gradient_joint_6(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (value only): [`Self::value_joint_6_into`] as a `Swing`.
+    pub fn value_joint_6(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
-        let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
-        let t752b98 = -s2;
-        let ta0e5b1 = c4 * c3;
-        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
-        let t8a25ef = s3 * t752b98;
-        let g_5_x = c5 * g_4_x + s5 * t8a25ef;
         let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
+        let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
         let tea5dc5 = s4 * c3;
         let d2g_5_y_q3_q3 = s2 * tea5dc5;
         let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
-        let t651b98 = s_star_5_x * dg_4_x_q4;
-        let u1_j6 = s_star_5_y * g_5_x + t651b98;
-        let tb588d2 = -s_star_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + dg_4_x_q4 * tb588d2);
+        let g_4_z = -dg_4_x_q4;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let t8fdf8a = s5 * s3;
+        let g_5_x = c5 * g_4_x + t752b98 * t8fdf8a;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
         let s_star_6_y = -0.00057545 * c7;
         let t7a1e2d = s_star_6_y - 0.014184124999999999;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + t7a1e2d * t7a1e2d;
-        let td7d561 = -c2;
-        let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * td7d561;
-        let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
-        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + s_star_5_x * d2g_4_x_q2_q4;
-        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + d2g_4_x_q2_q4 * tb588d2);
-        let te65141 = s3 * s2;
-        let dg_5_x_q3 = c5 * c4 * te65141 + s5 * c3 * t752b98;
-        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + s_star_5_x * s4 * t8a25ef;
-        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + s_star_5_y * s4 * te65141);
-        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
-        let du1_j6_q4 = s_star_5_y * c5 * dg_4_x_q4 + s_star_5_x * d2g_4_x_q2_q2;
-        let du2_j6_q4 = -(c5 * t651b98 + d2g_4_x_q2_q2 * tb588d2);
-        let g_6_y = c5 * t8a25ef - s5 * g_4_x;
-        let du1_j6_q5 = s_star_5_y * g_6_y;
-        let du2_j6_q5 = -s_star_5_x * g_6_y;
-        let ta5379b = 0.00057545 * c7;
-        let tb5f853 = c6 * ta5379b;
-        let du1_j6_q7 = s6 * g_5_x * ta5379b + dg_4_x_q4 * tb5f853;
-        let du2_j6_q7 = -(g_5_x * tb5f853 + s_star_6_y * s6 * dg_4_x_q4);
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j6,
-                u2: u2_j6,
-                scale: ::swingarm::math::sqrt(s_star_5_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, du1_j6_q7],
-                u2: [0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, du2_j6_q7],
-            },
-            &Self::KNOWN_GRADIENT[5],
-        )
-    }
-    /// Joint 6's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_6(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let dg_5_y_q2 = -d2g_4_x_q2_q4;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let t155102 = c5 * s3;
+                let dg_5_y_q3 = s4 * s3 * s2;
+                let dg_5_x_q3 = c4 * s2 * t155102 + s5 * c3 * t752b98;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let dg_5_x_q4 = c5 * dg_4_x_q4;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_5_y_q4 = -d2g_4_x_q2_q2;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let g_6_y = t752b98 * t155102 - s5 * g_4_x;
+                let dtheta_j6_q5 = -g_5_yn * g_6_y;
+                gradient[4] = dtheta_j6_q5;
+                let ta5379b = 0.00057545 * c7;
+                let ds_star_5_x_q7 = c6 * ta5379b;
+                let ds_star_5_y_q7 = s6 * ta5379b;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient): [`Self::gradient_joint_6_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_6(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_6_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
+        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
         let s_star_5_y = t993d1c * s6 + 0.02902845 * c6;
+        let tea5dc5 = s4 * c3;
+        let d2g_5_y_q3_q3 = s2 * tea5dc5;
+        let t46469f = c4 * c2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
+        let g_4_z = -dg_4_x_q4;
         let t752b98 = -s2;
         let ta0e5b1 = c4 * c3;
         let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
         let tcdc2bc = c5 * g_4_x;
         let t8fdf8a = s5 * s3;
         let g_5_x = tcdc2bc + t752b98 * t8fdf8a;
-        let s_star_5_x = t993d1c * c6 - 0.02902845 * s6;
-        let tea5dc5 = s4 * c3;
-        let d2g_5_y_q3_q3 = s2 * tea5dc5;
-        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
-        let t651b98 = s_star_5_x * dg_4_x_q4;
-        let u1_j6 = s_star_5_y * g_5_x + t651b98;
-        let tb588d2 = -s_star_5_y;
-        let u2_j6 = -(s_star_5_x * g_5_x + dg_4_x_q4 * tb588d2);
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
         let s_star_6_y = -0.00057545 * c7;
         let t7a1e2d = s_star_6_y - 0.014184124999999999;
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + t7a1e2d * t7a1e2d;
-        let td7d561 = -c2;
-        let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
-        let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
-        let du1_j6_q2 = s_star_5_y * dg_5_x_q2 + s_star_5_x * d2g_4_x_q2_q4;
-        let du2_j6_q2 = -(s_star_5_x * dg_5_x_q2 + d2g_4_x_q2_q4 * tb588d2);
-        let t692ceb = c4 * s3;
-        let tb9e370 = c5 * s2;
-        let t709462 = s5 * c3;
-        let dg_5_x_q3 = t692ceb * tb9e370 + t752b98 * t709462;
-        let tbbc076 = s4 * s3;
-        let t679b63 = s_star_5_x * t752b98;
-        let du1_j6_q3 = s_star_5_y * dg_5_x_q3 + tbbc076 * t679b63;
-        let td0fc4f = s_star_5_y * s2;
-        let du2_j6_q3 = -(s_star_5_x * dg_5_x_q3 + tbbc076 * td0fc4f);
-        let tdfaca4 = s_star_5_y * c5;
-        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
-        let du1_j6_q4 = dg_4_x_q4 * tdfaca4 + s_star_5_x * d2g_4_x_q2_q2;
-        let t7562c1 = s_star_5_x * c5;
-        let du2_j6_q4 = -(dg_4_x_q4 * t7562c1 + d2g_4_x_q2_q2 * tb588d2);
-        let tfdaace = -s5;
-        let t155102 = c5 * s3;
-        let g_6_y = g_4_x * tfdaace + t752b98 * t155102;
-        let du1_j6_q5 = s_star_5_y * g_6_y;
-        let ta67772 = -s_star_5_x;
-        let du2_j6_q5 = g_6_y * ta67772;
-        let ta5379b = 0.00057545 * c7;
-        let t23e8a3 = s6 * ta5379b;
-        let tb5f853 = c6 * ta5379b;
-        let du1_j6_q7 = g_5_x * t23e8a3 + dg_4_x_q4 * tb5f853;
-        let tb406fa = s_star_6_y * s6;
-        let du2_j6_q7 = -(g_5_x * tb5f853 + dg_4_x_q4 * tb406fa);
-        let t913132 = s2 * t8fdf8a;
-        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
-        let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
-        let t36b04e = t752b98 * tea5dc5 + c4 * td7d561;
-        let t44d54f = s_star_5_x * t36b04e;
-        let d2u1_j6_q2_q2 = s_star_5_y * d2g_5_x_q2_q2 + t44d54f;
-        let tc3e179 = t36b04e * tb588d2;
-        let d2u2_j6_q2_q2 = -(s_star_5_x * d2g_5_x_q2_q2 + tc3e179);
-        let d2g_5_x_q2_q3 = c5 * c2 * t692ceb + td7d561 * t709462;
-        let d2u1_j6_q2_q3 = s_star_5_y * d2g_5_x_q2_q3 + s_star_5_x * tbbc076 * td7d561;
-        let d2u2_j6_q2_q3 = -(s_star_5_x * d2g_5_x_q2_q3 + s_star_5_y * c2 * tbbc076);
-        let t4b197f = c2 * ta0e5b1 + s4 * s2;
-        let d2u1_j6_q2_q4 = d2g_4_x_q2_q4 * tdfaca4 + s_star_5_x * t4b197f;
-        let d2u2_j6_q2_q4 = -(d2g_4_x_q2_q4 * t7562c1 + t4b197f * tb588d2);
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
-        let d2u1_j6_q2_q5 = s_star_5_y * d2g_5_x_q2_q5;
-        let d2u2_j6_q2_q5 = d2g_5_x_q2_q5 * ta67772;
-        let d2u1_j6_q2_q7 = dg_5_x_q2 * t23e8a3 + d2g_4_x_q2_q4 * tb5f853;
-        let d2u2_j6_q2_q7 = -(dg_5_x_q2 * tb5f853 + d2g_4_x_q2_q4 * tb406fa);
-        let d2g_5_x_q3_q3 = t913132 + ta0e5b1 * tb9e370;
-        let d2u1_j6_q3_q3 = s_star_5_y * d2g_5_x_q3_q3 + tea5dc5 * t679b63;
-        let d2u2_j6_q3_q3 = -(s_star_5_x * d2g_5_x_q3_q3 + tea5dc5 * td0fc4f);
-        let tce53b5 = t752b98 * tbbc076;
-        let d2u1_j6_q3_q4 = tdfaca4 * tce53b5 + t692ceb * t679b63;
-        let d2u2_j6_q3_q4 = -(t7562c1 * tce53b5 + t692ceb * td0fc4f);
-        let d2g_5_x_q3_q5 = s5 * t752b98 * t692ceb + c5 * c3 * t752b98;
-        let d2u1_j6_q3_q5 = s_star_5_y * d2g_5_x_q3_q5;
-        let d2u2_j6_q3_q5 = d2g_5_x_q3_q5 * ta67772;
-        let t3458a3 = s_star_6_y * c6;
-        let te7116d = s2 * tbbc076;
-        let d2u1_j6_q3_q7 = dg_5_x_q3 * t23e8a3 + t3458a3 * te7116d;
-        let d2u2_j6_q3_q7 = -(dg_5_x_q3 * tb5f853 + t23e8a3 * te7116d);
-        let d2u1_j6_q4_q4 = t44d54f + d2g_4_x_q2_q2 * tdfaca4;
-        let d2u2_j6_q4_q4 = -(tc3e179 + d2g_4_x_q2_q2 * t7562c1);
-        let d2u1_j6_q4_q5 = s5 * dg_4_x_q4 * tb588d2;
-        let d2u2_j6_q4_q5 = s5 * t651b98;
-        let t5f2f78 = c5 * dg_4_x_q4;
-        let d2u1_j6_q4_q7 = t23e8a3 * t5f2f78 + d2g_4_x_q2_q2 * tb5f853;
-        let d2u2_j6_q4_q7 = -(tb5f853 * t5f2f78 + d2g_4_x_q2_q2 * tb406fa);
-        let d2g_5_x_q5_q5 = t913132 - tcdc2bc;
-        let d2u1_j6_q5_q5 = s_star_5_y * d2g_5_x_q5_q5;
-        let d2u2_j6_q5_q5 = d2g_5_x_q5_q5 * ta67772;
-        let d2u1_j6_q5_q7 = g_6_y * t23e8a3;
-        let d2u2_j6_q5_q7 = g_6_y * t3458a3;
-        let t0fedbc = -0.00057545 * s7;
-        let t9c8fce = c6 * t0fedbc;
-        let d2u1_j6_q7_q7 = s6 * g_5_x * t0fedbc + dg_4_x_q4 * t9c8fce;
-        let d2u2_j6_q7_q7 = -(g_5_x * t9c8fce + s_star_6_x * s6 * dg_4_x_q4);
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j6,
-                u2: u2_j6,
-                scale: ::swingarm::math::sqrt(s_star_5_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j6_q2, du1_j6_q3, du1_j6_q4, du1_j6_q5, 0.0, du1_j6_q7],
-                u2: [0.0, du2_j6_q2, du2_j6_q3, du2_j6_q4, du2_j6_q5, 0.0, du2_j6_q7],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j6_q2_q2,
-                        d2u1_j6_q2_q3,
-                        d2u1_j6_q2_q4,
-                        d2u1_j6_q2_q5,
-                        0.0,
-                        d2u1_j6_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j6_q3_q3,
-                        d2u1_j6_q3_q4,
-                        d2u1_j6_q3_q5,
-                        0.0,
-                        d2u1_j6_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j6_q4_q4, d2u1_j6_q4_q5, 0.0, d2u1_j6_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j6_q5_q5, 0.0, d2u1_j6_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j6_q7_q7],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j6_q2_q2,
-                        d2u2_j6_q2_q3,
-                        d2u2_j6_q2_q4,
-                        d2u2_j6_q2_q5,
-                        0.0,
-                        d2u2_j6_q2_q7,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j6_q3_q3,
-                        d2u2_j6_q3_q4,
-                        d2u2_j6_q3_q5,
-                        0.0,
-                        d2u2_j6_q3_q7,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j6_q4_q4, d2u2_j6_q4_q5, 0.0, d2u2_j6_q4_q7],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j6_q5_q5, 0.0, d2u2_j6_q5_q7],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j6_q7_q7],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[5],
-        )
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let dg_5_y_q2 = -d2g_4_x_q2_q4;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+                let t155102 = c5 * s3;
+                let tecdb3b = c4 * s2;
+                let tbbc076 = s4 * s3;
+                let dg_5_y_q3 = s2 * tbbc076;
+                let t709462 = s5 * c3;
+                let dg_5_x_q3 = t155102 * tecdb3b + t752b98 * t709462;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * dg_5_y_q3;
+                let dg_5_x_q4 = c5 * dg_4_x_q4;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_5_y_q4 = -d2g_4_x_q2_q2;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
+                let tfdaace = -s5;
+                let g_6_y = g_4_x * tfdaace + t752b98 * t155102;
+                let dtheta_j6_q5 = -g_5_yn * g_6_y;
+                gradient[4] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * g_6_y;
+                let ta5379b = 0.00057545 * c7;
+                let ds_star_5_x_q7 = c6 * ta5379b;
+                let ds_star_5_y_q7 = s6 * ta5379b;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+                let t913132 = s2 * t8fdf8a;
+                let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+                let d2g_5_y_q2_q2 = -(t752b98 * tea5dc5 + c4 * td7d561);
+                hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_x_q2_q3 = t46469f * t155102 + td7d561 * t709462;
+                let d2g_5_y_q2_q3 = c2 * tbbc076;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[9] = d2theta_j6_q2_q3;
+                hessian[15] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2g_5_y_q2_q4 = -(c2 * ta0e5b1 + s4 * s2);
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[10] = d2theta_j6_q2_q4;
+                hessian[22] = d2theta_j6_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[11] = d2theta_j6_q2_q5;
+                hessian[29] = d2theta_j6_q2_q5;
+                let d2g_5_x_q3_q3 = t913132 + c5 * s2 * ta0e5b1;
+                hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let dg_4_x_q3 = s3 * tecdb3b;
+                let d2g_5_x_q3_q4 = t155102 * s4 * t752b98;
+                let d2theta_j6_q3_q4 = g_5_xn * dg_4_x_q3 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[17] = d2theta_j6_q3_q4;
+                hessian[23] = d2theta_j6_q3_q4;
+                let d2g_5_x_q3_q5 = t8fdf8a * c4 * t752b98 + c5 * c3 * t752b98;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[18] = d2theta_j6_q3_q5;
+                hessian[30] = d2theta_j6_q3_q5;
+                hessian[24] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[25] = d2theta_j6_q4_q5;
+                hessian[31] = d2theta_j6_q4_q5;
+                let d2g_5_x_q5_q5 = t913132 - tcdc2bc;
+                hessian[32] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                let t0fedbc = -0.00057545 * s7;
+                let d2s_star_5_x_q7_q7 = c6 * t0fedbc;
+                let d2s_star_5_y_q7_q7 = s6 * t0fedbc;
+                hessian[48] = s_star_5_yn * d2s_star_5_x_q7_q7
+                    - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 12, 3);
+                ::swingarm::math::clear(hessian, 19, 3);
+                ::swingarm::math::clear(hessian, 26, 3);
+                ::swingarm::math::clear(hessian, 33, 15);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_6_into`] as a `Swing`.
+    pub fn hessian_joint_6(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_6_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Joint 7's terms of Eq. 6: `u_i1`, `u_i2` and `‖s*‖ ‖g‖` (NaN for a configuration
     /// that is not finite).
     pub fn terms_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Terms {
-        let q: [f64; 7] = (*q).into();
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t752b98 = -s2;
         let g_4_x = c4 * c3 * t752b98 + s4 * c2;
         let t8a25ef = s3 * t752b98;
@@ -2112,18 +2429,23 @@ Joint 7
             scale: ::swingarm::math::sqrt(s_star_6_norm2) * 19.62,
         }
     }
-    /// Joint 7's swing angle (value only).
-    pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+    /// Joint 7's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_7`,
+    /// `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_7/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t752b98 = -s2;
         let g_4_x = c4 * c3 * t752b98 + s4 * c2;
         let t8a25ef = s3 * t752b98;
@@ -2137,29 +2459,46 @@ Joint 7
         let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
-        ::swingarm::Swing::from_terms(::swingarm::Terms {
-            u1: u1_j7,
-            u2: u2_j7,
-            scale: ::swingarm::math::sqrt(s_star_6_norm2),
-        })
-    }
-    /// Joint 7's swing angle (with its gradient).
-    pub fn gradient_joint_7(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (value only): [`Self::value_joint_7_into`] as a `Swing`.
+    pub fn value_joint_7(q: &::swingarm::Config<7>) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_7_into(&(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// Joint 7's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t752b98 = -s2;
         let ta0e5b1 = c4 * c3;
         let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let tfdaace = -s5;
+        let t155102 = c5 * s3;
+        let g_6_y = g_4_x * tfdaace + t752b98 * t155102;
         let tcdc2bc = c5 * g_4_x;
         let t8fdf8a = s5 * s3;
         let g_5_x = tcdc2bc + t752b98 * t8fdf8a;
@@ -2169,253 +2508,265 @@ Joint 7
         let ta04ab9 = -s6;
         let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
         let tfc0a70 = -0.00057545 * c7;
-        let tfdaace = -s5;
-        let t155102 = c5 * s3;
-        let g_6_y = g_4_x * tfdaace + t752b98 * t155102;
-        let t0fedbc = -0.00057545 * s7;
-        let u1_j7 = g_6_x * tfc0a70 + g_6_y * t0fedbc;
-        let t491d0d = 0.00057545 * s7;
-        let u2_j7 = -(g_6_x * t491d0d + g_6_y * tfc0a70);
+        let u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
+        let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
-        let td7d561 = -c2;
-        let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
-        let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
-        let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
-        let du1_j7_q2 = dg_6_x_q2 * tfc0a70 + d2g_5_x_q2_q5 * t0fedbc;
-        let du2_j7_q2 = -(dg_6_x_q2 * t491d0d + d2g_5_x_q2_q5 * tfc0a70);
-        let t4d2f99 = c3 * t752b98;
-        let dg_5_x_q3 = c4 * s2 * t155102 + s5 * t4d2f99;
-        let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s4 * s3 * s2;
-        let d2g_5_x_q3_q5 = t8fdf8a * c4 * t752b98 + c5 * t4d2f99;
-        let du1_j7_q3 = dg_6_x_q3 * tfc0a70 + d2g_5_x_q3_q5 * t0fedbc;
-        let du2_j7_q3 = -(dg_6_x_q3 * t491d0d + d2g_5_x_q3_q5 * tfc0a70);
-        let t2b169e = c6 * dg_4_x_q4;
-        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
-        let dg_6_x_q4 = c5 * t2b169e + d2g_4_x_q2_q2 * ta04ab9;
-        let tf43a8f = s5 * dg_4_x_q4;
-        let du1_j7_q4 = dg_6_x_q4 * tfc0a70 + t491d0d * tf43a8f;
-        let du2_j7_q4 = -(dg_6_x_q4 * t491d0d + 0.00057545 * c7 * tf43a8f);
-        let t7ce136 = c6 * g_6_y;
-        let d2u2_j6_q5_q7 = tfc0a70 * t7ce136;
-        let d2g_5_x_q5_q5 = s2 * t8fdf8a - tcdc2bc;
-        let du1_j7_q5 = d2u2_j6_q5_q7 + d2g_5_x_q5_q5 * t0fedbc;
-        let du2_j7_q5 = -(t491d0d * t7ce136 + d2g_5_x_q5_q5 * tfc0a70);
-        let g_6_z = g_5_x * ta04ab9 - t2b169e;
-        let du1_j7_q6 = g_6_z * tfc0a70;
-        let du2_j7_q6 = g_6_z * t0fedbc;
-        ::swingarm::Swing::from_partials(
-            ::swingarm::Terms {
-                u1: u1_j7,
-                u2: u2_j7,
-                scale: ::swingarm::math::sqrt(s_star_6_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6, 0.0],
-                u2: [0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6, 0.0],
-            },
-            &Self::KNOWN_GRADIENT[6],
-        )
-    }
-    /// Joint 7's swing angle (with its gradient and Hessian).
-    pub fn hessian_joint_7(
-        q: &::swingarm::Config<7>,
-    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
-        let q: [f64; 7] = (*q).into();
-        if !::swingarm::math::finite(&q) {
-            return ::swingarm::Swing::Invalid;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_6_y * g_6_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s3 * c2 * tfdaace;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let t4d2f99 = c3 * t752b98;
+                let d2g_5_x_q3_q5 = t8fdf8a * c4 * t752b98 + c5 * t4d2f99;
+                let dg_5_x_q3 = c4 * s2 * t155102 + s5 * t4d2f99;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s4 * s3 * s2;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let t2b169e = c6 * dg_4_x_q4;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_6_x_q4 = c5 * t2b169e + d2g_4_x_q2_q2 * ta04ab9;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let d2g_5_x_q5_q5 = s2 * t8fdf8a - tcdc2bc;
+                let dg_6_x_q5 = c6 * g_6_y;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let g_6_z = g_5_x * ta04ab9 - t2b169e;
+                let dtheta_j7_q6 = -g_6_yn * g_6_z;
+                gradient[5] = dtheta_j7_q6;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
         }
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient): [`Self::gradient_joint_7_into`] as a
+    /// `Swing`.
+    pub fn gradient_joint_7(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_7_into(&(*q).into(), &mut theta, &mut gradient);
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_7_into(
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let t3708eb = c3 * s2;
         let tc980aa = c4 * t3708eb;
         let teca7bd = s4 * c2;
         let g_4_x = teca7bd - tc980aa;
-        let te65141 = s3 * s2;
         let tfdaace = -s5;
-        let g_5_x = c5 * g_4_x + te65141 * tfdaace;
+        let te65141 = s3 * s2;
+        let t1023df = -c5;
+        let g_6_y = g_4_x * tfdaace + te65141 * t1023df;
+        let g_5_x = c5 * g_4_x + tfdaace * te65141;
         let d2g_5_y_q3_q3 = s4 * t3708eb;
         let t46469f = c4 * c2;
         let dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
         let ta04ab9 = -s6;
         let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
         let tfc0a70 = -0.00057545 * c7;
-        let t1023df = -c5;
-        let g_6_y = g_4_x * tfdaace + te65141 * t1023df;
-        let t0fedbc = -0.00057545 * s7;
-        let u1_j7 = g_6_x * tfc0a70 + g_6_y * t0fedbc;
-        let t491d0d = 0.00057545 * s7;
-        let u2_j7 = -(g_6_x * t491d0d + g_6_y * tfc0a70);
-        let ta5379b = 0.00057545 * c7;
-        let t9e9307 = s6 * g_6_y;
-        let d2u1_j6_q5_q7 = ta5379b * t9e9307;
+        let u1_j7 = g_6_x * tfc0a70 - 0.00057545 * s7 * g_6_y;
+        let u2_j7 = -(0.00057545 * s7 * g_6_x + g_6_y * tfc0a70);
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
-        let t752b98 = -s2;
-        let dg_4_x_q2 = c3 * (-t46469f) + s4 * t752b98;
-        let t3b1529 = s3 * c2;
-        let dg_5_x_q2 = c5 * dg_4_x_q2 + tfdaace * t3b1529;
-        let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
-        let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
-        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + t1023df * t3b1529;
-        let du1_j7_q2 = dg_6_x_q2 * tfc0a70 + d2g_5_x_q2_q5 * t0fedbc;
-        let du2_j7_q2 = -(dg_6_x_q2 * t491d0d + d2g_5_x_q2_q5 * tfc0a70);
-        let t322b58 = c4 * te65141;
-        let dg_5_x_q3 = c5 * t322b58 + tfdaace * t3708eb;
-        let te7116d = s4 * te65141;
-        let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * te7116d;
-        let d2g_5_x_q3_q5 = tfdaace * t322b58 + t3708eb * t1023df;
-        let du1_j7_q3 = dg_6_x_q3 * tfc0a70 + d2g_5_x_q3_q5 * t0fedbc;
-        let du2_j7_q3 = -(dg_6_x_q3 * t491d0d + d2g_5_x_q3_q5 * tfc0a70);
-        let t5f2f78 = c5 * dg_4_x_q4;
-        let d2g_4_x_q3_q3 = c4 * t3708eb;
-        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
-        let dg_6_x_q4 = c6 * t5f2f78 + d2g_4_x_q2_q2 * ta04ab9;
-        let tf43a8f = s5 * dg_4_x_q4;
-        let du1_j7_q4 = dg_6_x_q4 * tfc0a70 + t491d0d * tf43a8f;
-        let du2_j7_q4 = -(dg_6_x_q4 * t491d0d + ta5379b * tf43a8f);
-        let tbed21b = c6 * tfc0a70;
-        let d2u2_j6_q5_q7 = g_6_y * tbed21b;
-        let t913132 = s5 * te65141;
-        let d2g_5_x_q5_q5 = t913132 + g_4_x * t1023df;
-        let du1_j7_q5 = d2u2_j6_q5_q7 + d2g_5_x_q5_q5 * t0fedbc;
-        let t3bc305 = c6 * t491d0d;
-        let du2_j7_q5 = -(g_6_y * t3bc305 + d2g_5_x_q5_q5 * tfc0a70);
-        let t9e0756 = -c6;
-        let g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
-        let du1_j7_q6 = g_6_z * tfc0a70;
-        let du2_j7_q6 = g_6_z * t0fedbc;
-        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
-        let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
-        let te54326 = s4 * t3708eb;
-        let t47a50e = (-te54326 - t46469f) * ta04ab9;
-        let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t47a50e;
-        let teddbe2 = c5 * te65141;
-        let d2g_6_y_q4_q4 = d2g_4_x_q2_q2 * tfdaace;
-        let d2g_6_y_q2_q2 = teddbe2 + d2g_6_y_q4_q4;
-        let d2u1_j7_q2_q2 = d2g_6_x_q2_q2 * tfc0a70 + d2g_6_y_q2_q2 * t0fedbc;
-        let d2u2_j7_q2_q2 = -(d2g_6_x_q2_q2 * t491d0d + d2g_6_y_q2_q2 * tfc0a70);
-        let tf4c212 = s3 * t46469f;
-        let t5bdf83 = c3 * c2;
-        let d2g_5_x_q2_q3 = c5 * tf4c212 + tfdaace * t5bdf83;
-        let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * s3 * teca7bd;
-        let d2g_6_y_q2_q3 = tfdaace * tf4c212 + t1023df * t5bdf83;
-        let d2u1_j7_q2_q3 = d2g_6_x_q2_q3 * tfc0a70 + d2g_6_y_q2_q3 * t0fedbc;
-        let d2u2_j7_q2_q3 = -(d2g_6_x_q2_q3 * t491d0d + d2g_6_y_q2_q3 * tfc0a70);
-        let t64d4b7 = c6 * c5;
-        let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + (c3 * t46469f + s4 * s2) * ta04ab9;
-        let t503d9b = s5 * d2g_4_x_q2_q4;
-        let d2u1_j7_q2_q4 = d2g_6_x_q2_q4 * tfc0a70 + t491d0d * t503d9b;
-        let d2u2_j7_q2_q4 = -(d2g_6_x_q2_q4 * t491d0d + ta5379b * t503d9b);
-        let d2g_6_y_q2_q5 = s5 * t3b1529 + dg_4_x_q2 * t1023df;
-        let d2u1_j7_q2_q5 = d2g_5_x_q2_q5 * tbed21b + d2g_6_y_q2_q5 * t0fedbc;
-        let d2u2_j7_q2_q5 = -(d2g_5_x_q2_q5 * t3bc305 + d2g_6_y_q2_q5 * tfc0a70);
-        let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + d2g_4_x_q2_q4 * t9e0756;
-        let d2u1_j7_q2_q6 = d2g_6_x_q2_q6 * tfc0a70;
-        let d2u2_j7_q2_q6 = d2g_6_x_q2_q6 * t0fedbc;
-        let d2g_5_x_q3_q3 = t913132 + c5 * tc980aa;
-        let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * te54326;
-        let d2g_6_y_q3_q3 = teddbe2 + tfdaace * tc980aa;
-        let d2u1_j7_q3_q3 = d2g_6_x_q3_q3 * tfc0a70 + d2g_6_y_q3_q3 * t0fedbc;
-        let d2u2_j7_q3_q3 = -(d2g_6_x_q3_q3 * t491d0d + d2g_6_y_q3_q3 * tfc0a70);
-        let d2g_6_x_q3_q4 = t1023df * c6 * te7116d + s6 * t322b58;
-        let t769c49 = s5 * te7116d;
-        let d2u1_j7_q3_q4 = d2g_6_x_q3_q4 * tfc0a70 + t0fedbc * t769c49;
-        let d2u2_j7_q3_q4 = -(d2g_6_x_q3_q4 * t491d0d + tfc0a70 * t769c49);
-        let d2g_6_y_q3_q5 = s5 * t3708eb + t1023df * t322b58;
-        let d2u1_j7_q3_q5 = d2g_5_x_q3_q5 * tbed21b + d2g_6_y_q3_q5 * t0fedbc;
-        let d2u2_j7_q3_q5 = -(d2g_5_x_q3_q5 * t3bc305 + d2g_6_y_q3_q5 * tfc0a70);
-        let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * te7116d;
-        let d2u1_j7_q3_q6 = d2g_6_x_q3_q6 * tfc0a70;
-        let d2u2_j7_q3_q6 = d2g_6_x_q3_q6 * t0fedbc;
-        let d2g_6_x_q4_q4 = t47a50e + d2g_4_x_q2_q2 * t64d4b7;
-        let t82a747 = s5 * d2g_4_x_q2_q2;
-        let d2u1_j7_q4_q4 = d2g_6_x_q4_q4 * tfc0a70 + t491d0d * t82a747;
-        let d2u2_j7_q4_q4 = -(d2g_6_x_q4_q4 * t491d0d + ta5379b * t82a747);
-        let t399e3d = c6 * tf43a8f;
-        let d2u1_j7_q4_q5 = ta5379b * t399e3d + t491d0d * t5f2f78;
-        let d2u2_j7_q4_q5 = -(t0fedbc * t399e3d + ta5379b * t5f2f78);
-        let d2g_6_x_q4_q6 = ta04ab9 * t5f2f78 + d2g_4_x_q2_q2 * t9e0756;
-        let d2u1_j7_q4_q6 = d2g_6_x_q4_q6 * tfc0a70;
-        let d2u2_j7_q4_q6 = d2g_6_x_q4_q6 * t0fedbc;
-        let d2g_6_y_q5_q5 = s5 * g_4_x + teddbe2;
-        let d2u1_j7_q5_q5 = d2g_5_x_q5_q5 * tbed21b + d2g_6_y_q5_q5 * t0fedbc;
-        let d2u2_j7_q5_q5 = -(d2g_5_x_q5_q5 * t3bc305 + d2g_6_y_q5_q5 * tfc0a70);
-        let d2u2_j7_q5_q6 = t491d0d * t9e9307;
-        let d2g_6_x_q6_q6 = s6 * dg_4_x_q4 + g_5_x * t9e0756;
-        let d2u1_j7_q6_q6 = d2g_6_x_q6_q6 * tfc0a70;
-        let d2u2_j7_q6_q6 = d2g_6_x_q6_q6 * t0fedbc;
-        ::swingarm::Swing::from_second_partials(
-            ::swingarm::Terms {
-                u1: u1_j7,
-                u2: u2_j7,
-                scale: ::swingarm::math::sqrt(s_star_6_norm2),
-            },
-            &::swingarm::FirstPartials {
-                u1: [0.0, du1_j7_q2, du1_j7_q3, du1_j7_q4, du1_j7_q5, du1_j7_q6, 0.0],
-                u2: [0.0, du2_j7_q2, du2_j7_q3, du2_j7_q4, du2_j7_q5, du2_j7_q6, 0.0],
-            },
-            &::swingarm::SecondPartials {
-                u1: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u1_j7_q2_q2,
-                        d2u1_j7_q2_q3,
-                        d2u1_j7_q2_q4,
-                        d2u1_j7_q2_q5,
-                        d2u1_j7_q2_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u1_j7_q3_q3,
-                        d2u1_j7_q3_q4,
-                        d2u1_j7_q3_q5,
-                        d2u1_j7_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u1_j7_q4_q4, d2u1_j7_q4_q5, d2u1_j7_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u1_j7_q5_q5, d2u1_j6_q5_q7, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u1_j7_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-                u2: [
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                    [
-                        0.0,
-                        d2u2_j7_q2_q2,
-                        d2u2_j7_q2_q3,
-                        d2u2_j7_q2_q4,
-                        d2u2_j7_q2_q5,
-                        d2u2_j7_q2_q6,
-                        0.0,
-                    ],
-                    [
-                        0.0,
-                        0.0,
-                        d2u2_j7_q3_q3,
-                        d2u2_j7_q3_q4,
-                        d2u2_j7_q3_q5,
-                        d2u2_j7_q3_q6,
-                        0.0,
-                    ],
-                    [0.0, 0.0, 0.0, d2u2_j7_q4_q4, d2u2_j7_q4_q5, d2u2_j7_q4_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, d2u2_j7_q5_q5, d2u2_j7_q5_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, d2u2_j7_q6_q6, 0.0],
-                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-                ],
-            },
-            &Self::KNOWN_GRADIENT[6],
-        )
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_6_y * g_6_inverse;
+                let t752b98 = -s2;
+                let dg_4_x_q2 = c3 * (-t46469f) + s4 * t752b98;
+                let t3b1529 = s3 * c2;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + t1023df * t3b1529;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + tfdaace * t3b1529;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * d2g_5_x_q2_q5;
+                let t322b58 = c4 * te65141;
+                let d2g_5_x_q3_q5 = tfdaace * t322b58 + t3708eb * t1023df;
+                let dg_5_x_q3 = c5 * t322b58 + tfdaace * t3708eb;
+                let te7116d = s4 * te65141;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * te7116d;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * d2g_5_x_q3_q5;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+                let t64d4b7 = c6 * c5;
+                let d2g_4_x_q3_q3 = c4 * t3708eb;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+                let dg_6_x_q4 = dg_4_x_q4 * t64d4b7 + d2g_4_x_q2_q2 * ta04ab9;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * d2g_5_x_q4_q5;
+                let t913132 = s5 * te65141;
+                let d2g_5_x_q5_q5 = t913132 + g_4_x * t1023df;
+                let dg_6_x_q5 = c6 * g_6_y;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * d2g_5_x_q5_q5;
+                let t9e0756 = -c6;
+                let g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+                let dtheta_j7_q6 = -g_6_yn * g_6_z;
+                gradient[5] = dtheta_j7_q6;
+                let dln_g_6_q6 = g_6_xn * g_6_z;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+                let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+                let te54326 = s4 * t3708eb;
+                let t47a50e = (-te54326 - t46469f) * ta04ab9;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t47a50e;
+                let d2g_6_y_q4_q4 = d2g_4_x_q2_q2 * tfdaace;
+                let teddbe2 = c5 * te65141;
+                let d2g_6_y_q2_q2 = teddbe2 + d2g_6_y_q4_q4;
+                hessian[8] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+                let tf4c212 = s3 * t46469f;
+                let t5bdf83 = c3 * c2;
+                let d2g_5_x_q2_q3 = c5 * tf4c212 + tfdaace * t5bdf83;
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * s3 * teca7bd;
+                let d2g_6_y_q2_q3 = tfdaace * tf4c212 + t1023df * t5bdf83;
+                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+                hessian[9] = d2theta_j7_q2_q3;
+                hessian[15] = d2theta_j7_q2_q3;
+                let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7
+                    + (c3 * t46469f + s4 * s2) * ta04ab9;
+                let d2g_6_y_q2_q4 = d2g_4_x_q2_q4 * tfdaace;
+                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+                hessian[10] = d2theta_j7_q2_q4;
+                hessian[22] = d2theta_j7_q2_q4;
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+                let d2g_6_y_q2_q5 = s5 * t3b1529 + dg_4_x_q2 * t1023df;
+                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+                hessian[11] = d2theta_j7_q2_q5;
+                hessian[29] = d2theta_j7_q2_q5;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + d2g_4_x_q2_q4 * t9e0756;
+                let d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+                hessian[12] = d2theta_j7_q2_q6;
+                hessian[36] = d2theta_j7_q2_q6;
+                let d2g_5_x_q3_q3 = t913132 + c5 * tc980aa;
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * te54326;
+                let d2g_6_y_q3_q3 = teddbe2 + tfdaace * tc980aa;
+                hessian[16] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+                let d2g_6_x_q3_q4 = t1023df * c6 * te7116d + s6 * t322b58;
+                let d2g_6_y_q3_q4 = s5 * te7116d;
+                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+                hessian[17] = d2theta_j7_q3_q4;
+                hessian[23] = d2theta_j7_q3_q4;
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+                let d2g_6_y_q3_q5 = s5 * t3708eb + t1023df * t322b58;
+                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+                hessian[18] = d2theta_j7_q3_q5;
+                hessian[30] = d2theta_j7_q3_q5;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * te7116d;
+                let d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+                hessian[19] = d2theta_j7_q3_q6;
+                hessian[37] = d2theta_j7_q3_q6;
+                let d2g_6_x_q4_q4 = t47a50e + d2g_4_x_q2_q2 * t64d4b7;
+                hessian[24] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+                let d2g_6_x_q4_q5 = c6 * dg_4_x_q4 * tfdaace;
+                let d2g_6_y_q4_q5 = dg_4_x_q4 * t1023df;
+                let d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+                hessian[25] = d2theta_j7_q4_q5;
+                hessian[31] = d2theta_j7_q4_q5;
+                let d2g_6_x_q4_q6 = c5 * dg_4_x_q4 * ta04ab9 + d2g_4_x_q2_q2 * t9e0756;
+                let d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+                hessian[26] = d2theta_j7_q4_q6;
+                hessian[38] = d2theta_j7_q4_q6;
+                let d2g_6_y_q5_q5 = s5 * g_4_x + teddbe2;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+                hessian[32] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+                let d2g_6_x_q5_q6 = g_6_y * ta04ab9;
+                let d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+                hessian[33] = d2theta_j7_q5_q6;
+                hessian[39] = d2theta_j7_q5_q6;
+                let d2g_6_x_q6_q6 = s6 * dg_4_x_q4 + g_5_x * t9e0756;
+                hessian[40] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 13, 2);
+                ::swingarm::math::clear(hessian, 20, 2);
+                ::swingarm::math::clear(hessian, 27, 2);
+                ::swingarm::math::clear(hessian, 34, 2);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian):
+    /// [`Self::hessian_joint_7_into`] as a `Swing`.
+    pub fn hessian_joint_7(
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_7_into(
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
     }
     /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
     /// `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j + k]`
@@ -2432,12 +2783,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         let s_star_6_x = 0.00057545 * s7;
         let t993d1c = s_star_6_x + 0.04931712499999999;
@@ -2466,12 +2814,7 @@ Joint 7
         let s_star_1_z = s_star_2_y + 0.016213575;
         let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
         }
         let t752b98 = -s2;
@@ -2481,12 +2824,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
         }
         let t4d2f99 = c3 * t752b98;
@@ -2497,12 +2835,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
         }
         let g_4_x = c4 * t4d2f99 + s4 * c2;
@@ -2513,12 +2846,7 @@ Joint 7
         let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
             + s_star_4_z * s_star_4_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
         }
         let g_5_x = c5 * g_4_x + s5 * t8a25ef;
@@ -2530,12 +2858,7 @@ Joint 7
         let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
             + t7a1e2d * t7a1e2d;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
         }
         let g_6_x = c6 * g_5_x + s6 * t5f614b;
@@ -2545,14 +2868,19 @@ Joint 7
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[6] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[6] = state;
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
@@ -2572,12 +2900,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 7);
         let s_star_6_x = 0.00057545 * s7;
@@ -2636,12 +2961,7 @@ Joint 7
         let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
         let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s_star_6_y * s6 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
@@ -2686,12 +3006,7 @@ Joint 7
         let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
             + s_star_2_z * s_star_2_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -2730,12 +3045,7 @@ Joint 7
         let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
             + s_star_3_z * s_star_3_z;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
@@ -2777,12 +3087,7 @@ Joint 7
             + s_star_4_z * s_star_4_z;
         let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * g_2_x;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_z = s3 * g_2_x;
@@ -2828,12 +3133,7 @@ Joint 7
         let d2g_4_x_q3_q3 = s2 * ta0e5b1;
         let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
@@ -2871,12 +3171,7 @@ Joint 7
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[6] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[6] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
@@ -2907,6 +3202,16 @@ Joint 7
                 ::swingarm::math::clear(gradient, 42, 7);
             }
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
@@ -2928,12 +3233,9 @@ Joint 7
             return [::swingarm::SwingState::Invalid; 7];
         }
         let mut states = [::swingarm::SwingState::AxisAligned; 7];
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         theta[0] = 0.0;
         ::swingarm::math::clear(gradient, 0, 7);
         ::swingarm::math::clear(hessian, 0, 49);
@@ -3032,12 +3334,7 @@ Joint 7
         let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
         let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + s_star_6_x * s6 * c4;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j2,
-                u2_j2,
-                s_star_1_norm2,
-            );
-            theta[1] = angle;
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
             states[1] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
@@ -3199,12 +3496,7 @@ Joint 7
             + s_star_2_z * s_star_2_z;
         let tbbc076 = s4 * s3;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j3,
-                u2_j3,
-                s_star_2_norm2,
-            );
-            theta[2] = angle;
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
             states[2] = state;
             if state == ::swingarm::SwingState::Regular {
                 let s_star_2_inverse = 1.0
@@ -3315,12 +3607,7 @@ Joint 7
             + s_star_3_z * s_star_3_z;
         let dg_3_x_q2 = c3 * d2g_3_y_q2_q2;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j4,
-                u2_j4,
-                s_star_3_norm2,
-            );
-            theta[3] = angle;
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
             states[3] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
@@ -3415,12 +3702,7 @@ Joint 7
         let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * d2g_3_y_q2_q2;
         let d2g_4_x_q2_q4 = s4 * t5bdf83 + c4 * g_2_x;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j5,
-                u2_j5,
-                s_star_4_norm2,
-            );
-            theta[4] = angle;
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
             states[4] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_3_z = s3 * g_2_x;
@@ -3522,12 +3804,7 @@ Joint 7
         let t4b197f = c2 * ta0e5b1 + t0c4bbe;
         let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j6,
-                u2_j6,
-                s_star_5_norm2,
-            );
-            theta[5] = angle;
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
             states[5] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
@@ -3618,12 +3895,7 @@ Joint 7
         let s_star_6_norm2 = 0.00000033114270250000005 * s7 * s7
             + 0.00000033114270250000005 * c7 * c7 + 0.0000008710488900000001;
         {
-            let (state, angle) = ::swingarm::SwingState::classify(
-                u1_j7,
-                u2_j7,
-                s_star_6_norm2,
-            );
-            theta[6] = angle;
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
             states[6] = state;
             if state == ::swingarm::SwingState::Regular {
                 let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
@@ -3739,18 +4011,24 @@ Joint 7
                 ::swingarm::math::clear(hessian, 294, 49);
             }
         }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
         states
     }
     /// The hand pose: origin and axes of the last frame in the base frame (Eq. 16).
     pub fn hand_pose_of(q: &::swingarm::Config<7>) -> ::swingarm::Pose {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
-        let (s7, c7) = ::swingarm::math::sin_cos(q[6]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let tecdb3b = c4 * s2;
         let t923469 = -c3;
         let g_4_x = tecdb3b * t923469 + s4 * c2;
@@ -3818,13 +4096,10 @@ Joint 7
     }
     /// The geometric Jacobian (Eq. 17).
     pub fn jacobian_of(q: &::swingarm::Config<7>) -> ::swingarm::Jacobian<7> {
-        let q: [f64; 7] = (*q).into();
-        let (s1, c1) = ::swingarm::math::sin_cos(q[0]);
-        let (s2, c2) = ::swingarm::math::sin_cos(q[1]);
-        let (s3, c3) = ::swingarm::math::sin_cos(q[2]);
-        let (s4, c4) = ::swingarm::math::sin_cos(q[3]);
-        let (s5, c5) = ::swingarm::math::sin_cos(q[4]);
-        let (s6, c6) = ::swingarm::math::sin_cos(q[5]);
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
         let r_1_13 = -s1;
         let tf4b02b = -s3;
         let g_3_z = s2 * tf4b02b;

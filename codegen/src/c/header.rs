@@ -5,7 +5,7 @@
 use super::print::Lines;
 use super::runtime::TYPES;
 use super::{Arm, source};
-use crate::derive::{Body, Kind, Order};
+use crate::derive::{Body, Kind, Order, Step};
 
 /// The header of `arm`.
 pub(super) fn header(arm: &Arm<'_>, banner: &str, source: &str) -> String {
@@ -90,19 +90,19 @@ fn describe(kind: &Kind, body: &Body, n: usize) -> String {
             joint + 1
         ),
         Kind::Swing { joint, order } => {
-            let zero = if matches!(body, Body::AxisAligned) {
+            let zero = if !matches!(body, Body::Flat(steps) if steps.iter().any(Step::classifies)) {
                 " Identically zero (Eq. 7): SWINGARM_AXIS_ALIGNED for every finite configuration."
             } else {
                 ""
             };
             let outputs = match order {
-                Order::Value => "into *theta".to_string(),
+                Order::Value => "into theta[0]".to_string(),
                 Order::Gradient => {
-                    "into *theta, and gradient[j], its partial by q_(j+1)".to_string()
+                    "into theta[0], and gradient[j], its partial by q_(j+1)".to_string()
                 }
                 Order::Hessian => format!(
-                    "into *theta, gradient[j], its partial by q_(j+1), and \
-                     hessian[{n}j+k], by q_(j+1) and q_(k+1)"
+                    "into theta[0], gradient[j], its partial by q_(j+1), and \
+                     hessian[{n}j+k], by q_(j+1) and q_(k+1) (both triangles)"
                 ),
             };
             format!(

@@ -1,7 +1,7 @@
 //! The C printer: a [`Derivation`]'s table of entry points printed as one C99 header and
 //! one source file, beside the Rust printer ([`crate::emit`]) and reading the same table.
 //! It adds no node, names nothing and counts nothing; what is Rust-only there (the
-//! runtime's `Swing::from_*`, `SwingState::classify`) is a few fixed `static inline`
+//! runtime's `SwingState::of` and `SwingState::angle`) is a few fixed `static inline`
 //! functions here ([`runtime`]), written operation for operation as the runtime's.
 //!
 //! Each entry point of the table becomes a function `<stem>_<name>`: the flat ones

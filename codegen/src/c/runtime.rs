@@ -1,8 +1,8 @@
 //! The fixed C text every file shares: the types of the header (the swing states as an
 //! enum, the terms, a proven-constant entry), and the runtime the source's functions call
-//! — the paper's classification (Eqs. 6–7) and the quotient rule of Eq. 8 and its
-//! derivative, as the Rust runtime's `SwingState::classify` and `Swing::from_*` do them,
-//! operation for operation, so the two languages agree to rounding.
+//! — the paper's classification (Eqs. 6–7) as the Rust runtime's `SwingState::of` and
+//! `SwingState::angle` do it, operation for operation, so the two languages agree to
+//! rounding.
 //!
 //! Both are guarded by a macro, so that several arms' headers can be included in one
 //! translation unit, and several arms' sources concatenated into one (a unity build).
@@ -91,105 +91,36 @@ static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scal
     return terms;
 }
 
-/* Atan2(u1, u2) classified given (||s*|| ||g||)^2, its angle written to *angle (0 by
-   Eq. 7, pi when inverted). The terms are those of a finite configuration. */
-static inline swingarm_swing_state swingarm_classify(double u1, double u2,
-                                                     double scale_squared, double *angle)
+/* Which case Atan2(u1, u2) is, given (||s*|| ||g||)^2, without the arctangent: Eq. 7
+   when u is negligible against the scale, inverted when the angle is within the
+   tolerance of pi. The terms are those of a finite configuration. */
+static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
+                                                     double scale_squared)
 {
     const double tolerance = SWINGARM_AXIS_TOLERANCE * SWINGARM_AXIS_TOLERANCE;
     if (u1 * u1 + u2 * u2 <= tolerance * scale_squared) {
-        *angle = 0.0;
         return SWINGARM_AXIS_ALIGNED;
     }
-    const double a = atan2(u1, u2);
-    if (SWINGARM_PI - fabs(a) <= SWINGARM_INVERTED_TOLERANCE) {
-        *angle = SWINGARM_PI;
+    if (u2 < 0.0 && fabs(u1) <= SWINGARM_INVERTED_TOLERANCE * -u2) {
         return SWINGARM_INVERTED;
     }
-    *angle = a;
     return SWINGARM_REGULAR;
 }
 
-/* The swing angle from its terms: Invalid (and 0) for terms that are not finite. */
-static inline swingarm_swing_state swingarm_from_terms(swingarm_terms t, double *theta)
+/* The swing angle of a state: the arctangent where regular, 0 by Eq. 7 (and where
+   invalid), pi when inverted. */
+static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
 {
-    if (!(isfinite(t.u1) && isfinite(t.u2) && isfinite(t.scale))) {
-        *theta = 0.0;
-        return SWINGARM_INVALID;
+    switch (state) {
+    case SWINGARM_REGULAR:
+        return arctangent;
+    case SWINGARM_INVERTED:
+        return SWINGARM_PI;
+    case SWINGARM_AXIS_ALIGNED:
+    case SWINGARM_INVALID:
+    default:
+        return 0.0;
     }
-    return swingarm_classify(t.u1, t.u2, t.scale * t.scale, theta);
-}
-
-/* Eq. 8: (du1_j u2 - du2_j u1) / (u1^2 + u2^2), or the known value. */
-static inline void swingarm_quotient_gradient(int n, swingarm_terms t, const double *du1,
-                                              const double *du2,
-                                              const swingarm_known_entry *known,
-                                              double *gradient)
-{
-    const double inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    const double p = t.u2 * inverse;
-    const double m = t.u1 * inverse;
-    int j;
-    for (j = 0; j < n; ++j) {
-        gradient[j] = known[j].known ? known[j].value : p * du1[j] - m * du2[j];
-    }
-}
-
-/* The swing angle and its gradient from the terms and their first partials. */
-static inline swingarm_swing_state swingarm_from_partials(int n, swingarm_terms t,
-                                                          const double *du1,
-                                                          const double *du2,
-                                                          const swingarm_known_entry *known,
-                                                          double *theta, double *gradient)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    return state;
-}
-
-/* The swing angle, its gradient and its Hessian (row-major, n by n) from the terms and
-   their first and second partials (row-major; only j <= k is read). Known entries of
-   the gradient are taken as given, their rows and columns of the Hessian are 0. */
-static inline swingarm_swing_state swingarm_from_second_partials(
-    int n, swingarm_terms t, const double *du1, const double *du2, const double *d2u1,
-    const double *d2u2, const swingarm_known_entry *known, double *theta, double *gradient,
-    double *hessian)
-{
-    const swingarm_swing_state state = swingarm_from_terms(t, theta);
-    double inverse;
-    double p;
-    double m;
-    int j;
-    int k;
-    swingarm_clear(hessian, n * n);
-    if (state != SWINGARM_REGULAR) {
-        swingarm_clear(gradient, n);
-        return state;
-    }
-    swingarm_quotient_gradient(n, t, du1, du2, known, gradient);
-    inverse = 1.0 / (t.u1 * t.u1 + t.u2 * t.u2);
-    p = t.u2 * inverse;
-    m = t.u1 * inverse;
-    for (j = 0; j < n; ++j) {
-        for (k = j; k < n; ++k) {
-            /* Half of d ln r^2 / dq, for j and k. */
-            const double ej = m * du1[j] + p * du2[j];
-            const double ek = m * du1[k] + p * du2[k];
-            double entry;
-            if (known[j].known || known[k].known) {
-                continue;
-            }
-            entry = p * d2u1[n * j + k] - m * d2u2[n * j + k]
-                    - (gradient[j] * ek + gradient[k] * ej);
-            hessian[n * j + k] = entry;
-            hessian[n * k + j] = entry;
-        }
-    }
-    return state;
 }
 #endif
 ";

@@ -61,19 +61,15 @@ fn constants(lines: &mut Lines, arm: &Arm<'_>) {
     lines.close("};");
 }
 
-/// The output parameters of a swing-angle entry point of `order` (`theta` a pointer for a
-/// single joint, an array for the flat ones).
+/// The output parameters of a swing-angle entry point of `order`: every joint's arrays,
+/// or one joint's (`theta[1]`, `gradient[n]`, `hessian[n n]`).
 fn outputs(order: Order, n: usize, flat: bool) -> String {
     let (n1, n2, n3) = if flat {
         (n, n * n, n * n * n)
     } else {
         (1, n, n * n)
     };
-    let theta = if flat {
-        format!("double theta[{n1}]")
-    } else {
-        "double *theta".to_string()
-    };
+    let theta = format!("double theta[{n1}]");
     match order {
         Order::Value => theta,
         Order::Gradient => format!("{theta}, double gradient[{n2}]"),
@@ -114,8 +110,12 @@ fn function(lines: &mut Lines, arm: &Arm<'_>, entry: &EntryPoint) {
             statements(lines, &entry.code);
             lines.statement(&format!("return {};", terms_of(terms)));
         }
-        (Kind::Swing { order, .. }, body) => swing(lines, arm, entry, *order, body),
-        (Kind::Flat { order }, Body::Flat(steps)) => flat(lines, arm, entry, *order, steps),
+        (Kind::Swing { order, .. }, Body::Flat(steps)) => {
+            flat(lines, arm, entry, *order, steps, true);
+        }
+        (Kind::Flat { order }, Body::Flat(steps)) => {
+            flat(lines, arm, entry, *order, steps, false);
+        }
         (Kind::HandPose, Body::Pose { position, rotation }) => {
             read_q(lines, &entry.code);
             statements(lines, &entry.code);
@@ -161,108 +161,59 @@ fn terms_of(terms: &TermsOut) -> String {
     }
 }
 
-/// The outputs of a single-joint entry point set for a state with no derivatives.
-fn no_derivatives(lines: &mut Lines, order: Order, n: usize, angle: &str) {
-    lines.line(&format!("*theta = {angle};"));
-    if order >= Order::Gradient {
-        lines.line(&format!("swingarm_clear(gradient, {n});"));
-    }
-    if order == Order::Hessian {
-        lines.line(&format!("swingarm_clear(hessian, {});", n * n));
-    }
-}
-
-/// `value_joint_i` and its kin: the runtime finishes what the code computed.
-fn swing(lines: &mut Lines, arm: &Arm<'_>, entry: &EntryPoint, order: Order, body: &Body) {
+/// A flat entry point, of every joint or of one (`single`): the invalid answer, then its
+/// steps; a single joint's state is `states[0]` of a local array, returned.
+fn flat(
+    lines: &mut Lines,
+    arm: &Arm<'_>,
+    entry: &EntryPoint,
+    order: Order,
+    steps: &[Step],
+    single: bool,
+) {
     let n = arm.n;
+    let joints = if single { 1 } else { n };
     lines.open(&format!("if (!swingarm_finite(q, {n})) {{"));
-    no_derivatives(lines, order, n, "0.0");
-    lines.line("return SWINGARM_INVALID;");
-    lines.close("}");
-    let Body::Swing {
-        joint,
-        terms,
-        first,
-        second,
-    } = body
-    else {
-        no_derivatives(lines, order, n, "0.0");
-        lines.line("return SWINGARM_AXIS_ALIGNED;");
-        return;
-    };
-    statements(lines, &entry.code);
-    let terms = terms_of(terms);
-    let known = format!("&{}_known_gradient[{}]", arm.stem, n * joint);
-    let list = |values: &[Expr]| values.iter().map(expr).collect::<Vec<_>>().join(", ");
-    let matrix = |rows: &[Vec<Expr>]| {
-        let entries: Vec<Expr> = rows.iter().flatten().cloned().collect();
-        list(&entries)
-    };
-    match (order, first, second) {
-        (Order::Value, None, None) => {
-            lines.statement(&format!("return swingarm_from_terms({terms}, theta);"));
-        }
-        (Order::Gradient, Some([a, b]), None) => {
-            lines.open("{");
-            lines.statement(&format!("const double first_u1[{n}] = {{{}}};", list(a)));
-            lines.statement(&format!("const double first_u2[{n}] = {{{}}};", list(b)));
-            lines.statement(&format!(
-                "return swingarm_from_partials({n}, {terms}, first_u1, first_u2, {known}, \
-                 theta, gradient);"
-            ));
-            lines.close("}");
-        }
-        (Order::Hessian, Some([a, b]), Some([c, e])) => {
-            let nn = n * n;
-            lines.open("{");
-            lines.statement(&format!("const double first_u1[{n}] = {{{}}};", list(a)));
-            lines.statement(&format!("const double first_u2[{n}] = {{{}}};", list(b)));
-            lines.statement(&format!(
-                "const double second_u1[{nn}] = {{{}}};",
-                matrix(c)
-            ));
-            lines.statement(&format!(
-                "const double second_u2[{nn}] = {{{}}};",
-                matrix(e)
-            ));
-            lines.statement(&format!(
-                "return swingarm_from_second_partials({n}, {terms}, first_u1, first_u2, \
-                 second_u1, second_u2, {known}, theta, gradient, hessian);"
-            ));
-            lines.close("}");
-        }
-        _ => lines.line("#error \"the table's partials do not match the order\""),
-    }
-}
-
-/// The flat entry point: the invalid answer, then its steps.
-fn flat(lines: &mut Lines, arm: &Arm<'_>, entry: &EntryPoint, order: Order, steps: &[Step]) {
-    let n = arm.n;
-    lines.open(&format!("if (!swingarm_finite(q, {n})) {{"));
-    for (array, size) in arrays(order, n) {
+    for (array, size) in arrays(order, n, single) {
         lines.line(&format!("swingarm_clear({array}, {size});"));
     }
-    lines.line(&format!("swingarm_fill(states, {n}, SWINGARM_INVALID);"));
-    lines.line("return;");
+    if single {
+        lines.line("return SWINGARM_INVALID;");
+    } else {
+        lines.line(&format!("swingarm_fill(states, {n}, SWINGARM_INVALID);"));
+        lines.line("return;");
+    }
     lines.close("}");
     // Joints whose swing angle is identically zero keep this state.
+    if single {
+        lines.line("swingarm_swing_state states[1];");
+    }
     lines.line(&format!(
-        "swingarm_fill(states, {n}, SWINGARM_AXIS_ALIGNED);"
+        "swingarm_fill(states, {joints}, SWINGARM_AXIS_ALIGNED);"
     ));
     let mut printer = Steps {
         lines,
         code: &entry.code,
         n,
+        single,
         classified: None,
     };
     for s in steps {
         printer.step(s);
     }
+    if single {
+        lines.line("return states[0];");
+    }
 }
 
-/// The output arrays of a flat entry point of `order`, with their sizes.
-fn arrays(order: Order, n: usize) -> Vec<(&'static str, usize)> {
-    let all = [("theta", n), ("gradient", n * n), ("hessian", n * n * n)];
+/// The output arrays of a flat entry point of `order` (of one joint when `single`), with
+/// their sizes.
+fn arrays(order: Order, n: usize, single: bool) -> Vec<(&'static str, usize)> {
+    let all = if single {
+        [("theta", 1), ("gradient", n), ("hessian", n * n)]
+    } else {
+        [("theta", n), ("gradient", n * n), ("hessian", n * n * n)]
+    };
     let count = match order {
         Order::Value => 1,
         Order::Gradient => 2,
@@ -272,21 +223,33 @@ fn arrays(order: Order, n: usize) -> Vec<(&'static str, usize)> {
 }
 
 /// The printer of a flat entry point's steps: the joint classified last is the one a
-/// [`Step::Regular`] tests.
+/// [`Step::Regular`] tests; a single joint's entries are at 0 of `theta` and `states`.
 struct Steps<'l, 'c> {
     lines: &'l mut Lines,
     code: &'c Code,
     n: usize,
+    single: bool,
     classified: Option<usize>,
 }
 
 impl Steps<'_, '_> {
     fn array(&self, a: Array) -> (&'static str, usize) {
+        let n = self.n;
+        let sizes = if self.single {
+            [1, n, n * n]
+        } else {
+            [n, n * n, n * n * n]
+        };
         match a {
-            Array::Theta => ("theta", self.n),
-            Array::Gradient => ("gradient", self.n * self.n),
-            Array::Hessian => ("hessian", self.n * self.n * self.n),
+            Array::Theta => ("theta", sizes[0]),
+            Array::Gradient => ("gradient", sizes[1]),
+            Array::Hessian => ("hessian", sizes[2]),
         }
+    }
+
+    /// The index of `joint`'s entry of `theta` and `states`.
+    fn index(&self, joint: usize) -> usize {
+        if self.single { 0 } else { joint }
     }
 
     fn step(&mut self, s: &Step) {
@@ -317,13 +280,24 @@ impl Steps<'_, '_> {
                 u2,
                 scale_squared,
             } => {
-                self.classified = Some(*joint);
+                let i = self.index(*joint);
+                self.classified = Some(i);
                 self.lines.statement(&format!(
-                    "states[{joint}] = swingarm_classify({}, {}, {}, &theta[{joint}]);",
+                    "states[{i}] = swingarm_state_of({}, {}, {});",
                     expr(u1),
                     expr(u2),
                     expr(scale_squared)
                 ));
+            }
+            Step::Angles(angles) => {
+                for a in angles {
+                    let i = self.index(a.joint);
+                    self.lines.statement(&format!(
+                        "theta[{i}] = swingarm_angle(states[{i}], atan2({}, {}));",
+                        expr(&a.u1),
+                        expr(&a.u2)
+                    ));
+                }
             }
             Step::Regular { then, otherwise } => {
                 let Some(joint) = self.classified else {

@@ -229,6 +229,19 @@ pub enum Step {
     Scope(Vec<Step>),
 }
 
+impl Step {
+    /// Whether this step classifies a joint, itself or in a step it holds: an entry point
+    /// none of whose steps does writes only identically-zero angles (Eq. 7).
+    pub fn classifies(&self) -> bool {
+        match self {
+            Step::Classify { .. } => true,
+            Step::Regular { then, otherwise } => then.iter().chain(otherwise).any(Step::classifies),
+            Step::Scope(steps) => steps.iter().any(Step::classifies),
+            _ => false,
+        }
+    }
+}
+
 /// One joint's angle in a [`Step::Angles`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Angle {

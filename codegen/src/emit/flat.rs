@@ -32,7 +32,7 @@ pub(super) fn function(entry: &EntryPoint, steps: &[Step], order: Order, n: usiz
     } else {
         quote!(let _ = q;)
     };
-    let classifies = steps.iter().any(classifies);
+    let classifies = steps.iter().any(Step::classifies);
     // Joints whose swing angle is identically zero keep the initial state.
     let states = if classifies {
         quote!(let mut states = [::swingarm::SwingState::AxisAligned; #n1];)
@@ -97,7 +97,7 @@ pub(super) fn joint_function(
         quote!(let _ = q;)
     };
     // A joint whose swing angle is identically zero keeps the initial state.
-    let states = if steps.iter().any(classifies) {
+    let states = if steps.iter().any(Step::classifies) {
         quote!(let mut states = [::swingarm::SwingState::AxisAligned];)
     } else {
         quote!(let states = [::swingarm::SwingState::AxisAligned];)
@@ -149,16 +149,6 @@ fn angles_step(angles: &[Angle], single: bool) -> TokenStream {
     quote! {
         let angles = ::swingarm::math::atan2_all(&[#(#u1),*], &[#(#u2),*]);
         #(#stores)*
-    }
-}
-
-/// Whether `s` classifies a joint (so the states change).
-fn classifies(s: &Step) -> bool {
-    match s {
-        Step::Classify { .. } => true,
-        Step::Regular { then, otherwise } => then.iter().chain(otherwise).any(classifies),
-        Step::Scope(steps) => steps.iter().any(classifies),
-        _ => false,
     }
 }
 
