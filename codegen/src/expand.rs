@@ -6,12 +6,12 @@
 
 use std::path::Path;
 
-use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
+use proc_macro2::{Delimiter, TokenStream, TokenTree};
 use quote::{quote, quote_spanned};
 use syn::LitStr;
 
 use crate::derive::derive;
-use crate::describe::tokens::{self, Source, combine};
+use crate::describe::tokens::{self, Place, Source, combine};
 use crate::describe::validate::{Problem, Validated};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::emit;
@@ -105,7 +105,7 @@ fn located(d: &Diagnostic) -> String {
 /// Reads and validates the description `path` names (TOML, a TOML pointing to a URDF, or
 /// a `.urdf`), relative to `CARGO_MANIFEST_DIR`; with the `include_str!`s that make the
 /// files read dependencies of the build. Messages name the file as written.
-fn from_file(path: &LitStr) -> (syn::Result<Validated<Span>>, TokenStream) {
+fn from_file(path: &LitStr) -> (syn::Result<Validated<Place>>, TokenStream) {
     let written = path.value();
     let Some(manifest_dir) = std::env::var_os("CARGO_MANIFEST_DIR") else {
         let message = format!(
@@ -137,7 +137,7 @@ fn from_file(path: &LitStr) -> (syn::Result<Validated<Span>>, TokenStream) {
         .filter_map(|source| source.to_str());
     let rebuild = quote! { #(const _: &str = ::core::include_str!(#tracked);)* };
     let at = |message: String, severity| Problem {
-        at: path.span(),
+        at: Place::at(path.span()),
         severity,
         message,
     };
@@ -163,9 +163,9 @@ fn from_file(path: &LitStr) -> (syn::Result<Validated<Span>>, TokenStream) {
 
 /// A warning at `problem.at`: the use of a `#[deprecated]` item whose note is the message
 /// (stable proc macros have no other way to warn).
-fn warning(problem: &Problem<Span>) -> TokenStream {
+fn warning(problem: &Problem<Place>) -> TokenStream {
     let note = &problem.message;
-    quote_spanned! {problem.at=>
+    quote_spanned! {problem.at.first=>
         const _: () = {
             #[deprecated(note = #note)]
             #[allow(non_camel_case_types)]

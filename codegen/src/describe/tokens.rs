@@ -40,7 +40,7 @@
 
 mod value;
 
-use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
+use proc_macro2::{Delimiter, Punct, Spacing, Span, TokenStream, TokenTree};
 use syn::ext::IdentExt;
 use syn::parse::{ParseStream, Parser};
 use syn::{Attribute, Ident, Lit, LitStr, Token, Visibility};
@@ -53,6 +53,39 @@ use super::raw::{Located, RawArm};
 use super::tree::Syntax;
 use super::validate::{Validated, validate};
 
+/// Where a value of `robot!`'s tokens is: the span of its first token and of its last.
+/// An error there covers both, as `syn::Error::new_spanned` marks tokens — so the error of
+/// a negative number covers its `-` and its digits; on stable, a proc macro cannot join
+/// two spans into one.
+#[derive(Clone, Copy, Debug)]
+pub struct Place {
+    /// The first token's span.
+    pub first: Span,
+    /// The last token's span.
+    pub last: Span,
+}
+
+impl Place {
+    /// The place of one token.
+    pub fn at(span: Span) -> Place {
+        Place {
+            first: span,
+            last: span,
+        }
+    }
+
+    /// An error from the first token through the last.
+    pub fn error(self, message: impl std::fmt::Display) -> syn::Error {
+        let token = |span| {
+            let mut punct = Punct::new('-', Spacing::Alone);
+            punct.set_span(span);
+            TokenTree::Punct(punct)
+        };
+        let tokens: TokenStream = [token(self.first), token(self.last)].into_iter().collect();
+        syn::Error::new_spanned(tokens, message)
+    }
+}
+
 /// A `robot!` input whose declaration could be read.
 pub struct Declared {
     /// The attributes, visibility and name of the struct to emit (also for a stub).
@@ -64,7 +97,7 @@ pub struct Declared {
 /// Where a `robot!` input's description is.
 pub enum Source {
     /// The inline form, read but not yet validated.
-    Inline(Box<RawArm<Span>>),
+    Inline(Box<RawArm<Place>>),
     /// The file form: the path literal as written.
     File(LitStr),
 }
@@ -120,10 +153,10 @@ pub fn parse(input: TokenStream) -> syn::Result<Declared> {
 
 /// Validates an inline description; each problem becomes a [`syn::Error`] at its token,
 /// all of them combined.
-pub fn validated(raw: &RawArm<Span>) -> syn::Result<Validated<Span>> {
+pub fn validated(raw: &RawArm<Place>) -> syn::Result<Validated<Place>> {
     validate(raw).map_err(|problems| {
-        let errors = (problems.into_iter()).map(|p| syn::Error::new(p.at, p.message));
-        combine(errors).unwrap_or_else(|| internal(raw.at))
+        let errors = (problems.into_iter()).map(|p| p.at.error(p.message));
+        combine(errors).unwrap_or_else(|| internal(raw.at.first))
     })
 }
 
@@ -157,17 +190,17 @@ fn body(stream: ParseStream<'_>, attrs: &[Attribute], name: &Ident) -> syn::Resu
     };
     let mut errors = Vec::new();
     let entries = entries(group.stream(), &mut errors);
-    let read = super::read::arm(&entries, name.span(), Syntax::Tokens);
+    let read = super::read::arm(&entries, Place::at(name.span()), Syntax::Tokens);
     let trailing = trailing(stream, "the closing `}`").err();
     match read {
         Ok(mut arm) if errors.is_empty() && trailing.is_none() => {
-            arm.name = Some(Located::new(name.unraw().to_string(), name.span()));
+            arm.name = Some(Located::new(name.unraw().to_string(), Place::at(name.span())));
             arm.summary = arm.summary.or_else(|| doc_summary(attrs));
             Ok(Source::Inline(Box::new(arm)))
         }
         read => {
             let problems = read.err().unwrap_or_default().into_iter();
-            let problems = problems.map(|p| syn::Error::new(p.at, p.message));
+            let problems = problems.map(|p| p.at.error(p.message));
             let all = errors.into_iter().chain(problems).chain(trailing);
             Err(combine(all).unwrap_or_else(|| internal(name.span())))
         }
@@ -190,7 +223,7 @@ fn trailing(stream: ParseStream<'_>, what: &str) -> syn::Result<()> {
 }
 
 /// The first paragraph of the doc comment, its lines trimmed and joined by spaces.
-fn doc_summary(attrs: &[Attribute]) -> Option<Located<String, Span>> {
+fn doc_summary(attrs: &[Attribute]) -> Option<Located<String, Place>> {
     let mut lines: Vec<String> = Vec::new();
     let mut at = None;
     let docs = attrs.iter().filter_map(|attr| match &attr.meta {
@@ -214,5 +247,5 @@ fn doc_summary(attrs: &[Attribute]) -> Option<Located<String, Span>> {
         }
     }
     let at = at?;
-    (!lines.is_empty()).then(|| Located::new(lines.join(" "), at))
+    (!lines.is_empty()).then(|| Located::new(lines.join(" "), Place::at(at)))
 }

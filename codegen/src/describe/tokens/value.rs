@@ -10,11 +10,12 @@ use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
 use syn::Lit;
 use syn::ext::IdentExt;
 
+use super::Place;
 use super::super::tree::{Entry, Kind, Value};
 
 /// The `key: value` entries of a table's tokens, in order; a malformed entry is
 /// reported to `errors` and skipped.
-pub(super) fn entries(tokens: TokenStream, errors: &mut Vec<syn::Error>) -> Vec<Entry<Span>> {
+pub(super) fn entries(tokens: TokenStream, errors: &mut Vec<syn::Error>) -> Vec<Entry<Place>> {
     let mut entries = Vec::new();
     for (tokens, comma) in split(tokens) {
         let mut tokens = tokens.into_iter();
@@ -51,7 +52,7 @@ pub(super) fn entries(tokens: TokenStream, errors: &mut Vec<syn::Error>) -> Vec<
         let value = value(rest, errors);
         entries.push(Entry {
             key: key.unraw().to_string(),
-            key_at: key.span(),
+            key_at: Place::at(key.span()),
             value,
         });
     }
@@ -59,7 +60,7 @@ pub(super) fn entries(tokens: TokenStream, errors: &mut Vec<syn::Error>) -> Vec<
 }
 
 /// The value written as `tokens` (not empty).
-fn value(tokens: Vec<TokenTree>, errors: &mut Vec<syn::Error>) -> Value<Span> {
+fn value(tokens: Vec<TokenTree>, errors: &mut Vec<syn::Error>) -> Value<Place> {
     let tokens = transparent(tokens);
     match tokens.as_slice() {
         [TokenTree::Group(group)] if group.delimiter() == Delimiter::Bracket => {
@@ -76,20 +77,22 @@ fn value(tokens: Vec<TokenTree>, errors: &mut Vec<syn::Error>) -> Value<Span> {
             }
             Value {
                 kind: Kind::List(items),
-                at: group.span(),
+                at: Place::at(group.span()),
             }
         }
         [TokenTree::Group(group)] if group.delimiter() == Delimiter::Brace => Value {
             kind: Kind::Table(entries(group.stream(), errors)),
-            at: group.span(),
+            at: Place::at(group.span()),
         },
         _ => scalar(&tokens),
     }
 }
 
 /// A number, string, word, or anything else, from tokens other than one `[…]` or `{…}`.
-fn scalar(tokens: &[TokenTree]) -> Value<Span> {
-    let at = tokens.first().map_or_else(Span::call_site, TokenTree::span);
+fn scalar(tokens: &[TokenTree]) -> Value<Place> {
+    let first = tokens.first().map_or_else(Span::call_site, TokenTree::span);
+    let last = tokens.last().map_or(first, TokenTree::span);
+    let at = Place { first, last };
     let written = tokens.iter().cloned().collect::<TokenStream>().to_string();
     let other = |found: String| Value {
         kind: Kind::Other(found),
@@ -104,7 +107,7 @@ fn scalar(tokens: &[TokenTree]) -> Value<Span> {
             Lit::Str(text) if sign > 0.0 => {
                 return Value {
                     kind: Kind::Text(text.value()),
-                    at: text.span(),
+                    at: Place::at(text.span()),
                 };
             }
             Lit::Int(n) if n.suffix().is_empty() => n.base10_parse::<f64>().ok(),
@@ -117,8 +120,7 @@ fn scalar(tokens: &[TokenTree]) -> Value<Span> {
             _ => None,
         };
         return match number {
-            // A negative number points at its digits: on stable, a span cannot join the
-            // `-` to them.
+            // A negative number's place runs from its `-` through its digits.
             Some(value) => Value {
                 kind: Kind::Number {
                     value: sign * value,
@@ -128,7 +130,7 @@ fn scalar(tokens: &[TokenTree]) -> Value<Span> {
                         literal.to_string()
                     },
                 },
-                at: literal.span(),
+                at,
             },
             None => other(format!("`{written}`")),
         };
@@ -146,7 +148,7 @@ fn scalar(tokens: &[TokenTree]) -> Value<Span> {
         _ if sign > 0.0 => {
             return Value {
                 kind: Kind::Word(text),
-                at: last,
+                at: Place::at(last),
             };
         }
         _ => return other(format!("`{written}`")),
@@ -162,7 +164,7 @@ fn scalar(tokens: &[TokenTree]) -> Value<Span> {
             value,
             written: written.to_owned(),
         },
-        at: last,
+        at: Place { first, last },
     }
 }
 
