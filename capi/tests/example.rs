@@ -40,14 +40,23 @@ fn root() -> PathBuf {
     manifest.parent().unwrap_or(manifest).to_path_buf()
 }
 
-/// The static library cargo built beside this test (`target/<profile>/`).
+/// The static library, built now: `cargo test` links the tests against the rlib and
+/// leaves the staticlib unbuilt, so this builds it with the cargo that runs the tests,
+/// into a target folder of its own (the test run holds the lock on its own).
 fn library() -> PathBuf {
-    let exe = std::env::current_exe().unwrap_or_else(|e| panic!("{e}"));
-    let profile = exe
-        .parent()
-        .and_then(Path::parent)
-        .unwrap_or_else(|| panic!("{exe:?}"));
-    let lib = profile.join("libswingarm_capi.a");
+    let target = Path::new(env!("CARGO_TARGET_TMPDIR")).join("capi-target");
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
+    let manifest = root().join("Cargo.toml");
+    let status = Command::new(&cargo)
+        .args(["build", "--quiet", "--offline", "-p", "swingarm-capi", "--lib"])
+        .arg("--manifest-path")
+        .arg(&manifest)
+        .arg("--target-dir")
+        .arg(&target)
+        .status()
+        .unwrap_or_else(|e| panic!("{cargo}: {e}"));
+    assert!(status.success(), "`cargo build -p swingarm-capi` failed");
+    let lib = target.join("debug").join("libswingarm_capi.a");
     assert!(lib.is_file(), "{} was not built", lib.display());
     lib
 }

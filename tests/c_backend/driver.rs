@@ -28,9 +28,9 @@ pub fn source(stem: &str, n: usize) -> String {
     }
     for j in 1..=n {
         calls.push_str(&format!(
-            "        fill(theta, 1); state({stem}_value_joint_{j}(q, theta)); nums(theta, 1);\n\
-             \x20       fill(theta, 1); fill(grad, N); state({stem}_gradient_joint_{j}(q, theta, grad)); nums(theta, 1); nums(grad, N);\n\
-             \x20       fill(theta, 1); fill(grad, N); fill(hess, N * N); state({stem}_hessian_joint_{j}(q, theta, grad, hess)); nums(theta, 1); nums(grad, N); nums(hess, N * N);\n"
+            "        fill(theta, 1); state({stem}_value_joint_{j}_into(q, theta)); nums(theta, 1);\n\
+             \x20       fill(theta, 1); fill(grad, N); state({stem}_gradient_joint_{j}_into(q, theta, grad)); nums(theta, 1); nums(grad, N);\n\
+             \x20       fill(theta, 1); fill(grad, N); fill(hess, N * N); state({stem}_hessian_joint_{j}_into(q, theta, grad, hess)); nums(theta, 1); nums(grad, N); nums(hess, N * N);\n"
         ));
     }
     format!(
