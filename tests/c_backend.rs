@@ -4,7 +4,8 @@
 //! builds the files with `-std=c99 -Wall -Wextra -Wpedantic -Werror` and links a driver
 //! that calls every entry point at 1,000 configurations (and at some that are not
 //! finite); each answer must agree with the generated Rust's to 1e-12 (relative, with an
-//! absolute floor), with the same swing states and the same entries written. A C++
+//! absolute floor, times the square of Eq. 8's conditioning where it exceeds 1), with
+//! the same swing states and the same entries written. A C++
 //! compiler must accept every header, all of them in one translation unit, and the C
 //! compiler the five bundled sources in one (a unity build).
 //!
@@ -105,16 +106,34 @@ fn configurations<const N: usize>(seed: u64, count: usize) -> Vec<[f64; N]> {
     all
 }
 
-/// Whether two words agree: the same state, or numbers within the tolerance (both the
+/// Whether two words agree: the same state, or numbers within `tolerance` (both the
 /// sentinel, or both NaN, counting as agreement).
-fn agree(c: Word, rust: Word) -> bool {
+fn agree(c: Word, rust: Word, tolerance: f64) -> bool {
     match (c, rust) {
         (Word::State(a), Word::State(b)) => a == b,
         (Word::Number(a), Word::Number(b)) => {
-            (a.is_nan() && b.is_nan()) || a == b || common::close(a, b, TOLERANCE)
+            (a.is_nan() && b.is_nan()) || a == b || common::close(a, b, tolerance)
         }
         _ => false,
     }
+}
+
+/// [`TOLERANCE`] times the square of the configuration's worst conditioning of Eq. 8,
+/// `(‖s*‖ ‖g‖ / |u|)²` (at least 1), read off the Rust answer's terms (its first `3 N`
+/// words), as the cross-checks against the reference scale theirs: the two languages'
+/// sines and arctangents differ by an ulp or so, and near Eq. 7 the derivatives amplify
+/// that by the square of the conditioning.
+fn tolerance(rust: &[Word], n: usize) -> f64 {
+    let conditioning = (rust.chunks(3).take(n))
+        .filter_map(|terms| match terms {
+            [Word::Number(u1), Word::Number(u2), Word::Number(scale)] => {
+                Some((scale / u1.hypot(*u2)).max(1.0))
+            }
+            _ => None,
+        })
+        .filter(|c| c.is_finite())
+        .fold(1.0, f64::max);
+    TOLERANCE * conditioning * conditioning
 }
 
 /// Builds `stem`'s C in `dir` with `compiler`, links the driver, runs it on every
@@ -170,7 +189,8 @@ fn check<A: Flat<N>, const N: usize>(
                 rust.len()
             ));
         }
-        if let Some(k) = (0..c.len()).find(|&k| !agree(c[k], rust[k])) {
+        let tolerance = tolerance(&rust, N);
+        if let Some(k) = (0..c.len()).find(|&k| !agree(c[k], rust[k], tolerance)) {
             return Err(format!(
                 "{stem} ({compiler}) at {q:?}: word {k} is {:?} in C and {:?} in Rust",
                 c[k], rust[k]

@@ -236,7 +236,11 @@ fn agrees<const N: usize>(
 }
 
 /// Central differences of the evaluator's angle and gradient against its gradient and
-/// Hessian, away from the degenerate cases.
+/// Hessian, away from the degenerate cases. Each is Richardson-extrapolated from steps
+/// `STEP` and `STEP / 2` (`(4 D(h/2) − D(h)) / 3`, error of order `h⁴`): near Eq. 7 the
+/// swing angle's higher derivatives grow as powers of the conditioning, and a plain
+/// central difference's `h²` error then exceeds [`DIFFERENCE`] where the derivatives
+/// themselves are right.
 fn differences<const N: usize>(
     evaluator: &Evaluator<'_>,
     joint: Joint<N>,
@@ -248,12 +252,13 @@ fn differences<const N: usize>(
         Swing::Regular { angle, .. } => PI - angle.abs() < MARGIN,
         Swing::AxisAligned | Swing::Inverted | Swing::Invalid => true,
     };
-    let steps: Vec<(Config<N>, Config<N>)> = (0..N)
-        .map(|j| {
-            let mut e = Config::<N>::zeros();
-            e[j] = STEP;
-            (q + e, q - e)
-        })
+    let pair = |j: usize, step: f64| {
+        let mut e = Config::<N>::zeros();
+        e[j] = step;
+        (q + e, q - e)
+    };
+    let steps: Vec<[(Config<N>, Config<N>); 2]> = (0..N)
+        .map(|j| [pair(j, STEP), pair(j, STEP / 2.0)])
         .collect();
     let conditioned = evaluator.d.joints[i].facts.swing_identically_zero
         || relative_norm(evaluator, i, q) < AXIS_MARGIN;
@@ -261,6 +266,7 @@ fn differences<const N: usize>(
         || near_degenerate(q)
         || steps
             .iter()
+            .flatten()
             .any(|(p, m)| near_degenerate(p) || near_degenerate(m))
     {
         return Ok(());
@@ -270,20 +276,34 @@ fn differences<const N: usize>(
         (h - h.transpose()).abs().max() <= 1e-12 * (1.0 + h.abs().max()),
         "{joint}: Hessian not symmetric at {q:?}"
     );
-    for (j, (plus, minus)) in steps.iter().enumerate() {
-        let (up, down) = (evaluator.swing(i, plus), evaluator.swing(i, minus));
-        let slope = (up.angle() - down.angle()) / (2.0 * STEP);
+    let richardson = |coarse: f64, fine: f64| (4.0 * fine - coarse) / 3.0;
+    for (j, [(plus, minus), (half_plus, half_minus)]) in steps.iter().enumerate() {
+        let swing = |p: &Config<N>| evaluator.swing(i, p);
+        let (up, down) = (swing(plus), swing(minus));
+        let (half_up, half_down) = (swing(half_plus), swing(half_minus));
+        let slope = richardson(
+            (up.angle() - down.angle()) / (2.0 * STEP),
+            (half_up.angle() - half_down.angle()) / STEP,
+        );
         let g = derivatives.gradient[j];
         prop_assert!(
             close(slope, g, DIFFERENCE),
             "{joint}: ∂/∂q{} is {g}, central difference {slope} at {q:?}",
             j + 1
         );
-        let (Some(gu), Some(gd)) = (up.gradient(), down.gradient()) else {
+        let (Some(gu), Some(gd), Some(hu), Some(hd)) = (
+            up.gradient(),
+            down.gradient(),
+            half_up.gradient(),
+            half_down.gradient(),
+        ) else {
             return Err(TestCaseError::fail("regular near a regular configuration"));
         };
         for k in 0..N {
-            let curvature = (gu[k] - gd[k]) / (2.0 * STEP);
+            let curvature = richardson(
+                (gu[k] - gd[k]) / (2.0 * STEP),
+                (hu[k] - hd[k]) / STEP,
+            );
             prop_assert!(
                 close(curvature, h[(k, j)], DIFFERENCE),
                 "{joint}: H[{}][{}] is {}, difference of the gradient {curvature} at {q:?}",
