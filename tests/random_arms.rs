@@ -300,10 +300,7 @@ fn differences<const N: usize>(
             return Err(TestCaseError::fail("regular near a regular configuration"));
         };
         for k in 0..N {
-            let curvature = richardson(
-                (gu[k] - gd[k]) / (2.0 * STEP),
-                (hu[k] - hd[k]) / STEP,
-            );
+            let curvature = richardson((gu[k] - gd[k]) / (2.0 * STEP), (hu[k] - hd[k]) / STEP);
             prop_assert!(
                 close(curvature, h[(k, j)], DIFFERENCE),
                 "{joint}: H[{}][{}] is {}, difference of the gradient {curvature} at {q:?}",

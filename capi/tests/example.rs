@@ -48,7 +48,14 @@ fn library() -> PathBuf {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
     let manifest = root().join("Cargo.toml");
     let status = Command::new(&cargo)
-        .args(["build", "--quiet", "--offline", "-p", "swingarm-capi", "--lib"])
+        .args([
+            "build",
+            "--quiet",
+            "--offline",
+            "-p",
+            "swingarm-capi",
+            "--lib",
+        ])
         .arg("--manifest-path")
         .arg(&manifest)
         .arg("--target-dir")

@@ -194,7 +194,10 @@ fn body(stream: ParseStream<'_>, attrs: &[Attribute], name: &Ident) -> syn::Resu
     let trailing = trailing(stream, "the closing `}`").err();
     match read {
         Ok(mut arm) if errors.is_empty() && trailing.is_none() => {
-            arm.name = Some(Located::new(name.unraw().to_string(), Place::at(name.span())));
+            arm.name = Some(Located::new(
+                name.unraw().to_string(),
+                Place::at(name.span()),
+            ));
             arm.summary = arm.summary.or_else(|| doc_summary(attrs));
             Ok(Source::Inline(Box::new(arm)))
         }

@@ -10,8 +10,8 @@ use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
 use syn::Lit;
 use syn::ext::IdentExt;
 
-use super::Place;
 use super::super::tree::{Entry, Kind, Value};
+use super::Place;
 
 /// The `key: value` entries of a table's tokens, in order; a malformed entry is
 /// reported to `errors` and skipped.
