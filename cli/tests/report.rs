@@ -88,6 +88,12 @@ fn report_writes_the_papers_results() {
         String::from_utf8_lossy(&output.stderr)
     );
     assert!(String::from_utf8_lossy(&output.stdout).contains("summary.md"));
+    // The README's main command prints no warning about the bundled robots.
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        !stderr.to_lowercase().contains("warning"),
+        "the bundled robots warn:\n{stderr}"
+    );
     let summary = std::fs::read_to_string(dir.join("summary.md")).unwrap_or_default();
     for expected in [
         "## Planar3R",
