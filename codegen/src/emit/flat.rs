@@ -12,26 +12,9 @@ use crate::expr::Code;
 
 /// The flat entry point `entry` (of `order`) of an arm of `n` joints, from its steps.
 pub(super) fn function(entry: &EntryPoint, steps: &[Step], order: Order, n: usize) -> TokenStream {
-    let lit = Literal::usize_unsuffixed;
-    let (n1, n2, n3) = (lit(n), lit(n * n), lit(n * n * n));
-    let (params, invalid) = match order {
-        Order::Value => (quote!(), quote!()),
-        Order::Gradient => (
-            quote!(gradient: &mut [f64; #n2]),
-            quote!(*gradient = [0.0; #n2];),
-        ),
-        Order::Hessian => (
-            quote!(gradient: &mut [f64; #n2], hessian: &mut [f64; #n3]),
-            quote!(*gradient = [0.0; #n2]; *hessian = [0.0; #n3];),
-        ),
-    };
-    let name = format_ident!("{}", entry.kind.name());
-    let code = &entry.code;
-    let read = if code.reads_q() {
-        TokenStream::new()
-    } else {
-        quote!(let _ = q;)
-    };
+    let n1 = Literal::usize_unsuffixed(n);
+    let (params, invalid) = derivative_arrays(order, n * n, n * n * n);
+    let (name, code, read) = preamble(entry);
     let classifies = steps.iter().any(Step::classifies);
     // Joints whose swing angle is identically zero keep the initial state.
     let states = if classifies {
@@ -76,26 +59,9 @@ pub(super) fn joint_function(
     order: Order,
     n: usize,
 ) -> TokenStream {
-    let lit = Literal::usize_unsuffixed;
-    let (n1, n2) = (lit(n), lit(n * n));
-    let (params, invalid) = match order {
-        Order::Value => (quote!(), quote!()),
-        Order::Gradient => (
-            quote!(gradient: &mut [f64; #n1]),
-            quote!(*gradient = [0.0; #n1];),
-        ),
-        Order::Hessian => (
-            quote!(gradient: &mut [f64; #n1], hessian: &mut [f64; #n2]),
-            quote!(*gradient = [0.0; #n1]; *hessian = [0.0; #n2];),
-        ),
-    };
-    let name = format_ident!("{}", entry.kind.name());
-    let code = &entry.code;
-    let read = if code.reads_q() {
-        TokenStream::new()
-    } else {
-        quote!(let _ = q;)
-    };
+    let n1 = Literal::usize_unsuffixed(n);
+    let (params, invalid) = derivative_arrays(order, n, n * n);
+    let (name, code, read) = preamble(entry);
     // A joint whose swing angle is identically zero keeps the initial state.
     let states = if steps.iter().any(Step::classifies) {
         quote!(let mut states = [::swingarm::SwingState::AxisAligned];)
@@ -131,6 +97,36 @@ pub(super) fn joint_function(
             state
         }
     }
+}
+
+/// The derivative parameters of an entry point of `order` (a gradient of `gradient`
+/// entries, a Hessian of `hessian`), and what clears them for an invalid configuration.
+fn derivative_arrays(order: Order, gradient: usize, hessian: usize) -> (TokenStream, TokenStream) {
+    let (g, h) = (
+        Literal::usize_unsuffixed(gradient),
+        Literal::usize_unsuffixed(hessian),
+    );
+    match order {
+        Order::Value => (quote!(), quote!()),
+        Order::Gradient => (
+            quote!(gradient: &mut [f64; #g]),
+            quote!(*gradient = [0.0; #g];),
+        ),
+        Order::Hessian => (
+            quote!(gradient: &mut [f64; #g], hessian: &mut [f64; #h]),
+            quote!(*gradient = [0.0; #g]; *hessian = [0.0; #h];),
+        ),
+    }
+}
+
+/// The entry point's name, its code, and `let _ = q;` where the code does not read `q`.
+fn preamble(entry: &EntryPoint) -> (proc_macro2::Ident, &Code, TokenStream) {
+    let read = if entry.code.reads_q() {
+        TokenStream::new()
+    } else {
+        quote!(let _ = q;)
+    };
+    (format_ident!("{}", entry.kind.name()), &entry.code, read)
 }
 
 /// The angles of the classified joints: one `atan2`, or every arctangent in one
