@@ -37,6 +37,7 @@ control_rate! {
     mod joint;
     pub mod math;
     mod parameter;
+    mod payload;
     pub mod sample;
     mod swing;
     mod traits;
@@ -59,6 +60,7 @@ pub use nalgebra;
 pub use chain::{Chain, ChainError, Frame, JointLimits, Link};
 pub use joint::Joint;
 pub use parameter::ParameterError;
+pub use payload::{Carry, Payload};
 #[cfg(feature = "std")]
 pub use reference::Reference;
 pub use swing::{

@@ -14,6 +14,8 @@ use num_dual::{Derivative, Dual2SVec64, DualSVec64};
 
 use crate::chain::{Chain, Frame};
 use crate::joint::Joint;
+use crate::parameter::ParameterError;
+use crate::payload::{Carry, Payload};
 use crate::swing::{Derivatives, Gradient, Swing, Terms};
 use crate::traits::{Arm, Config, Jacobian, Kinematics, Pose, SwingAngles};
 use scalar::{Recursion, Scalar, SwingTerms, atan2};
@@ -40,7 +42,11 @@ use scalar::{Recursion, Scalar, SwingTerms, atan2};
 #[derive(Clone, Debug, PartialEq)]
 pub struct Reference<const N: usize> {
     name: String,
+    /// The arm with the payload held now: what every evaluation reads.
     chain: Chain<N>,
+    /// The arm as described, with the empty hand.
+    empty: Chain<N>,
+    payload: Payload,
 }
 
 impl<const N: usize> Reference<N> {
@@ -49,6 +55,8 @@ impl<const N: usize> Reference<N> {
         Reference {
             name: name.into(),
             chain,
+            empty: chain,
+            payload: Payload::NONE,
         }
     }
 
@@ -84,6 +92,19 @@ impl<const N: usize> Arm<N> for Reference<N> {
 
     fn chain(&self) -> &Chain<N> {
         &self.chain
+    }
+}
+
+impl<const N: usize> Carry<N> for Reference<N> {
+    fn payload(&self) -> &Payload {
+        &self.payload
+    }
+
+    fn carry(&mut self, payload: Payload) -> Result<(), ParameterError> {
+        payload.check()?;
+        self.chain = self.empty.carrying(&payload);
+        self.payload = payload;
+        Ok(())
     }
 }
 
