@@ -1,11 +1,13 @@
 //! The C printer's output compiled and held to the generated Rust: for every bundled arm
 //! (`generated/c/`) and every compiled fixture (its C made now, from
 //! `tests/fixtures/random_arm_K.toml`), the system C compiler (and clang where present)
-//! builds the files with `-std=c99 -Wall -Wextra -Wpedantic -Werror` and links a driver
-//! that calls every entry point at 1,000 configurations (and at some that are not
-//! finite); each answer must agree with the generated Rust's to 1e-12 (relative, with an
-//! absolute floor, times the square of Eq. 8's conditioning where it exceeds 1), with
-//! the same swing states and the same entries written. A C++
+//! builds the files with `-std=c99 -ffp-contract=off -Wall -Wextra -Wpedantic -Werror`
+//! and links a driver that calls every entry point at 1,000 configurations (and at some
+//! that are not finite); each answer must be the generated Rust's bit for bit (the C
+//! runtime computes the sines, cosines and arctangents as the Rust's `swingarm::math`
+//! does, operation for operation, and without contraction into fused multiply-adds the
+//! two languages round alike), with the same swing states and the same entries written.
+//! It is stricter than the 1e-12. A C++
 //! compiler must accept every header, all of them in one translation unit, and the C
 //! compiler the five bundled sources in one (a unity build).
 //!
@@ -58,9 +60,6 @@ flat!(random_arm_4::RandomArm4, 5);
 /// The configurations drawn per arm.
 const CONFIGURATIONS: usize = 1000;
 
-/// How close C and Rust must be.
-const TOLERANCE: f64 = 1e-12;
-
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
@@ -106,34 +105,16 @@ fn configurations<const N: usize>(seed: u64, count: usize) -> Vec<[f64; N]> {
     all
 }
 
-/// Whether two words agree: the same state, or numbers within `tolerance` (both the
-/// sentinel, or both NaN, counting as agreement).
-fn agree(c: Word, rust: Word, tolerance: f64) -> bool {
+/// Whether two words agree: the same state, or the same bits (NaNs of any payload
+/// counting as one).
+fn agree(c: Word, rust: Word) -> bool {
     match (c, rust) {
         (Word::State(a), Word::State(b)) => a == b,
         (Word::Number(a), Word::Number(b)) => {
-            (a.is_nan() && b.is_nan()) || a == b || common::close(a, b, tolerance)
+            (a.is_nan() && b.is_nan()) || a.to_bits() == b.to_bits()
         }
         _ => false,
     }
-}
-
-/// [`TOLERANCE`] times the square of the configuration's worst conditioning of Eq. 8,
-/// `(‖s*‖ ‖g‖ / |u|)²` (at least 1), read off the Rust answer's terms (its first `3 N`
-/// words), as the cross-checks against the reference scale theirs: the two languages'
-/// sines and arctangents differ by an ulp or so, and near Eq. 7 the derivatives amplify
-/// that by the square of the conditioning.
-fn tolerance(rust: &[Word], n: usize) -> f64 {
-    let conditioning = (rust.chunks(3).take(n))
-        .filter_map(|terms| match terms {
-            [Word::Number(u1), Word::Number(u2), Word::Number(scale)] => {
-                Some((scale / u1.hypot(*u2)).max(1.0))
-            }
-            _ => None,
-        })
-        .filter(|c| c.is_finite())
-        .fold(1.0, f64::max);
-    TOLERANCE * conditioning * conditioning
 }
 
 /// Builds `stem`'s C in `dir` with `compiler`, links the driver, runs it on every
@@ -143,12 +124,13 @@ fn check<A: Flat<N>, const N: usize>(
     stem: &str,
     dir: &Path,
     compiler: &str,
+    optimisation: &str,
     seed: u64,
 ) -> Result<(), String> {
     write(&dir.join("driver.c"), &driver::source(stem, N));
     let source = format!("{stem}.c");
     let mut flags: Vec<&str> = tools::STRICT.to_vec();
-    flags.extend(["-O1", "-c", &source]);
+    flags.extend([optimisation, "-c", &source]);
     tools::run(dir, compiler, &flags)?;
     let mut flags: Vec<&str> = tools::STRICT.to_vec();
     flags.extend(["-O1", "-c", "driver.c"]);
@@ -189,8 +171,7 @@ fn check<A: Flat<N>, const N: usize>(
                 rust.len()
             ));
         }
-        let tolerance = tolerance(&rust, N);
-        if let Some(k) = (0..c.len()).find(|&k| !agree(c[k], rust[k], tolerance)) {
+        if let Some(k) = (0..c.len()).find(|&k| !agree(c[k], rust[k])) {
             return Err(format!(
                 "{stem} ({compiler}) at {q:?}: word {k} is {:?} in C and {:?} in Rust",
                 c[k], rust[k]
@@ -224,19 +205,23 @@ fn fixture(number: usize, dir: &Path) -> String {
     files.stem
 }
 
-/// Every compiler on one arm.
+/// Every compiler on one arm, the arm's C built at each of `optimisations` (`-O3`
+/// vectorises the runtime's four-lane batches, which must change no bit).
 fn check_all<A: Flat<N>, const N: usize>(
     arm: &A,
     tools: &tools::Tools,
     name: &str,
     stem_of: impl Fn(&Path) -> String,
+    optimisations: &[&str],
     seed: u64,
 ) {
     for compiler in &tools.c {
-        let dir = scratch(&format!("{name}-{compiler}"));
-        let stem = stem_of(&dir);
-        if let Err(why) = check(arm, &stem, &dir, compiler, seed) {
-            panic!("{why}");
+        for optimisation in optimisations {
+            let dir = scratch(&format!("{name}-{compiler}{optimisation}"));
+            let stem = stem_of(&dir);
+            if let Err(why) = check(arm, &stem, &dir, compiler, optimisation, seed) {
+                panic!("{why}");
+            }
         }
     }
 }
@@ -252,11 +237,25 @@ fn the_bundled_arms_c_agrees_with_their_rust() {
             stem.to_string()
         }
     };
-    check_all(&Planar3R, &tools, "planar3r", copy("planar3r"), 1);
-    check_all(&K1207i, &tools, "k1207i", copy("k1207i"), 2);
-    check_all(&Panda, &tools, "panda", copy("panda"), 3);
-    check_all(&UR5, &tools, "ur5", copy("ur5"), 4);
-    check_all(&XArm7, &tools, "xarm7", copy("xarm7"), 5);
+    check_all(
+        &Planar3R,
+        &tools,
+        "planar3r",
+        copy("planar3r"),
+        &["-O1", "-O3"],
+        1,
+    );
+    check_all(
+        &K1207i,
+        &tools,
+        "k1207i",
+        copy("k1207i"),
+        &["-O1", "-O3"],
+        2,
+    );
+    check_all(&Panda, &tools, "panda", copy("panda"), &["-O1", "-O3"], 3);
+    check_all(&UR5, &tools, "ur5", copy("ur5"), &["-O1", "-O3"], 4);
+    check_all(&XArm7, &tools, "xarm7", copy("xarm7"), &["-O1", "-O3"], 5);
 }
 
 #[test]
@@ -265,10 +264,38 @@ fn the_fixture_arms_c_agrees_with_their_rust() {
         return;
     };
     let made = |number: usize| move |dir: &Path| fixture(number, dir);
-    check_all(&random_arm_1::RandomArm1, &tools, "fixture1", made(1), 11);
-    check_all(&random_arm_2::RandomArm2, &tools, "fixture2", made(2), 12);
-    check_all(&random_arm_3::RandomArm3, &tools, "fixture3", made(3), 13);
-    check_all(&random_arm_4::RandomArm4, &tools, "fixture4", made(4), 14);
+    check_all(
+        &random_arm_1::RandomArm1,
+        &tools,
+        "fixture1",
+        made(1),
+        &["-O1"],
+        11,
+    );
+    check_all(
+        &random_arm_2::RandomArm2,
+        &tools,
+        "fixture2",
+        made(2),
+        &["-O1"],
+        12,
+    );
+    check_all(
+        &random_arm_3::RandomArm3,
+        &tools,
+        "fixture3",
+        made(3),
+        &["-O1"],
+        13,
+    );
+    check_all(
+        &random_arm_4::RandomArm4,
+        &tools,
+        "fixture4",
+        made(4),
+        &["-O1"],
+        14,
+    );
 }
 
 const STEMS: [&str; 5] = ["planar3r", "k1207i", "panda", "ur5", "xarm7"];
@@ -311,7 +338,7 @@ fn every_header_compiles_as_c_and_cxx_together_and_the_sources_as_one_unit() {
 }
 
 #[test]
-fn the_generated_c_needs_only_math_h() {
+fn the_generated_c_needs_only_standard_headers() {
     for stem in STEMS {
         for ext in ["h", "c"] {
             let path = root().join("generated/c").join(format!("{stem}.{ext}"));
@@ -323,6 +350,8 @@ fn the_generated_c_needs_only_math_h() {
             let allowed = [
                 format!("#include \"{stem}.h\""),
                 "#include <math.h>".to_string(),
+                "#include <stdint.h>".to_string(),
+                "#include <string.h>".to_string(),
             ];
             for include in includes {
                 assert!(

@@ -4,9 +4,9 @@
  */
 /**
  * Kinematics of `K1207i`, compiled from `robots/k1207i.toml`: its swing angles (Eq. 6) with
- * their gradients (Eq. 8) and Hessians, hand pose and Jacobian, in C99 that needs <math.h>
- * only, allocates nothing and keeps no mutable state. Arrays are row-major; joints are numbered
- * from 1 in names and from 0 in indices.
+ * their gradients (Eq. 8) and Hessians, hand pose and Jacobian, in C99 that needs the standard
+ * <math.h>, <stdint.h> and <string.h> only, allocates nothing and keeps no mutable state.
+ * Arrays are row-major; joints are numbered from 1 in names and from 0 in indices.
  */
 #ifndef SWINGARM_K1207I_H
 #define SWINGARM_K1207I_H

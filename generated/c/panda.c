@@ -5,16 +5,25 @@
 #include "panda.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #ifndef SWINGARM_RUNTIME
 #define SWINGARM_RUNTIME
+/* The runtime's functions are static inline, and an arm may not call every one of
+   them: clang warns of an unused one in a source file unless it is marked so. */
+#if defined(__GNUC__) || defined(__clang__)
+#define SWINGARM_UNUSED __attribute__((unused))
+#else
+#define SWINGARM_UNUSED
+#endif
 /* As the Rust runtime's AXIS_TOLERANCE and INVERTED_TOLERANCE. */
 #define SWINGARM_AXIS_TOLERANCE 1e-12
 #define SWINGARM_INVERTED_TOLERANCE 1e-12
 #define SWINGARM_PI 3.141592653589793
 
 /* Whether every entry of q is finite: x - x is 0 for a finite x and NaN otherwise. */
-static inline int swingarm_finite(const double *q, int n)
+SWINGARM_UNUSED static inline int swingarm_finite(const double *q, int n)
 {
     double sum = 0.0;
     int k;
@@ -25,7 +34,7 @@ static inline int swingarm_finite(const double *q, int n)
 }
 
 /* len entries of values set to 0. */
-static inline void swingarm_clear(double *values, int len)
+SWINGARM_UNUSED static inline void swingarm_clear(double *values, int len)
 {
     int k;
     for (k = 0; k < len; ++k) {
@@ -34,7 +43,7 @@ static inline void swingarm_clear(double *values, int len)
 }
 
 /* Every one of n states set to state. */
-static inline void swingarm_fill(swingarm_swing_state *states, int n,
+SWINGARM_UNUSED static inline void swingarm_fill(swingarm_swing_state *states, int n,
                                  swingarm_swing_state state)
 {
     int k;
@@ -44,7 +53,7 @@ static inline void swingarm_fill(swingarm_swing_state *states, int n,
 }
 
 /* The terms (u1, u2, scale). */
-static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scale)
+SWINGARM_UNUSED static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scale)
 {
     swingarm_terms terms;
     terms.u1 = u1;
@@ -56,7 +65,7 @@ static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scal
 /* Which case Atan2(u1, u2) is, given (||s*|| ||g||)^2, without the arctangent: Eq. 7
    when u is negligible against the scale, inverted when the angle is within the
    tolerance of pi. The terms are those of a finite configuration. */
-static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
+SWINGARM_UNUSED static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
                                                      double scale_squared)
 {
     const double tolerance = SWINGARM_AXIS_TOLERANCE * SWINGARM_AXIS_TOLERANCE;
@@ -71,7 +80,7 @@ static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
 
 /* The swing angle of a state: the arctangent where regular, 0 by Eq. 7 (and where
    invalid), pi when inverted. */
-static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
+SWINGARM_UNUSED static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
 {
     switch (state) {
     case SWINGARM_REGULAR:
@@ -82,6 +91,218 @@ static inline double swingarm_angle(swingarm_swing_state state, double arctangen
     case SWINGARM_INVALID:
     default:
         return 0.0;
+    }
+}
+/* The bits of x, and the double of bits b: memcpy, which compilers reduce to a move. */
+SWINGARM_UNUSED static inline uint64_t swingarm_bits(double x)
+{
+    uint64_t b;
+    memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+SWINGARM_UNUSED static inline double swingarm_double(uint64_t b)
+{
+    double x;
+    memcpy(&x, &b, sizeof x);
+    return x;
+}
+
+/* Lanes of a batch: four, one AVX register or two SSE2 registers. */
+#define SWINGARM_LANES 4
+/* Above this |x| the two-part Cody-Waite reduction by pi/2 loses accuracy (2^19). */
+#define SWINGARM_REDUCTION_LIMIT 524288.0
+#define SWINGARM_INV_PIO2 6.36619772367581382433e-01
+/* The first 33 bits of pi/2, and the rest. */
+#define SWINGARM_PIO2_1 1.57079632673412561417e+00
+#define SWINGARM_PIO2_1T 6.07710050650619224932e-11
+/* 1.5 * 2^52: adding and subtracting it rounds to the nearest integer. */
+#define SWINGARM_TO_INT 6755399441055744.0
+
+/* sin r for |r| <= pi/4 (fdlibm __kernel_sin with no tail). */
+SWINGARM_UNUSED static inline double swingarm_kernel_sin(double x)
+{
+    const double z = x * x;
+    const double w = z * z;
+    const double r = 8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04
+        + z * 2.75573137070700676789e-06) + z * w * (-2.50507602534068634195e-08
+        + z * 1.58969099521155010221e-10);
+    return x + z * x * (-1.66666666666666324348e-01 + z * r);
+}
+
+/* cos r for |r| <= pi/4 (fdlibm __kernel_cos with no tail). */
+SWINGARM_UNUSED static inline double swingarm_kernel_cos(double x)
+{
+    const double z = x * x;
+    const double w = z * z;
+    const double r = z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03
+        + z * 2.48015872894767294178e-05)) + w * w * (-2.75573143513906633035e-07
+        + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
+    const double hz = 0.5 * z;
+    const double v = 1.0 - hz;
+    return v + (((1.0 - v) - hz) + z * r);
+}
+
+/* sin x and cos x for |x| <= 2^19, with no branch: x = k pi/2 + r, the quadrant k mod 4
+   read from the bits of the rounded 2x/pi, the swap and the signs applied as masks. */
+SWINGARM_UNUSED static inline void swingarm_sin_cos_reducible(double x, double *sine, double *cosine)
+{
+    const double shifted = x * SWINGARM_INV_PIO2 + SWINGARM_TO_INT;
+    const double k = shifted - SWINGARM_TO_INT;
+    const double r = (x - k * SWINGARM_PIO2_1) - k * SWINGARM_PIO2_1T;
+    const uint64_t s = swingarm_bits(swingarm_kernel_sin(r));
+    const uint64_t c = swingarm_bits(swingarm_kernel_cos(r));
+    /* shifted is 2^52 + 2^51 + k in a binade of unit spacing: its low bits are k's. */
+    const uint64_t b = swingarm_bits(shifted);
+    const uint64_t swap = (uint64_t)0 - (b & 1u);
+    const uint64_t first = (s & ~swap) | (c & swap);
+    const uint64_t second = (c & ~swap) | (s & swap);
+    *sine = swingarm_double(first ^ ((b & 2u) << 62));
+    *cosine = swingarm_double(second ^ (((b + 1u) & 2u) << 62));
+}
+
+/* sin x and cos x. */
+SWINGARM_UNUSED static inline void swingarm_sin_cos(double x, double *sine, double *cosine)
+{
+    if (fabs(x) <= SWINGARM_REDUCTION_LIMIT) {
+        swingarm_sin_cos_reducible(x, sine, cosine);
+    } else {
+        *sine = sin(x);
+        *cosine = cos(x);
+    }
+}
+
+/* The sines and cosines of q[0..n): the values of swingarm_sin_cos, in batches of four
+   with no branch inside a batch (if one angle is outside the fast path, all are
+   computed one at a time), so the compiler keeps each batch in vector registers. */
+SWINGARM_UNUSED static inline void swingarm_sin_cos_all(const double *q, int n, double *sines,
+                                        double *cosines)
+{
+    int k, l, reducible = 1;
+    for (k = 0; k < n; ++k) {
+        reducible &= fabs(q[k]) <= SWINGARM_REDUCTION_LIMIT;
+    }
+    if (!reducible) {
+        for (k = 0; k < n; ++k) {
+            swingarm_sin_cos(q[k], &sines[k], &cosines[k]);
+        }
+        return;
+    }
+    for (k = 0; k < n; k += SWINGARM_LANES) {
+        double x[SWINGARM_LANES], s[SWINGARM_LANES], c[SWINGARM_LANES];
+        for (l = 0; l < SWINGARM_LANES; ++l) {
+            x[l] = k + l < n ? q[k + l] : 0.0;
+        }
+        for (l = 0; l < SWINGARM_LANES; ++l) {
+            swingarm_sin_cos_reducible(x[l], &s[l], &c[l]);
+        }
+        for (l = 0; l < SWINGARM_LANES && k + l < n; ++l) {
+            sines[k + l] = s[l];
+            cosines[k + l] = c[l];
+        }
+    }
+}
+
+/* tan(pi/8), and pi/4, pi/2 and pi in two parts. */
+#define SWINGARM_TAN_PI_8 0.4142135623730951
+#define SWINGARM_PIO4_HI 7.85398163397448278999e-01
+#define SWINGARM_PIO4_LO 3.06161699786838301793e-17
+#define SWINGARM_PIO2_HI 1.57079632679489655800e+00
+#define SWINGARM_PIO2_LO 6.12323399573676603587e-17
+#define SWINGARM_PI_HI 3.14159265358979311600e+00
+#define SWINGARM_PI_LO 1.2246467991473532072e-16
+
+/* a where mask is all ones, b where it is all zeros. */
+SWINGARM_UNUSED static inline double swingarm_select(uint64_t mask, double a, double b)
+{
+    return swingarm_double((swingarm_bits(a) & mask) | (swingarm_bits(b) & ~mask));
+}
+
+/* All ones where condition holds, else all zeros. */
+SWINGARM_UNUSED static inline uint64_t swingarm_mask(int condition)
+{
+    return (uint64_t)0 - (uint64_t)(condition != 0);
+}
+
+/* Whether swingarm_atan2_reducible serves (y, x): the larger magnitude positive and
+   finite (a NaN in the smaller propagates through it). */
+SWINGARM_UNUSED static inline int swingarm_atan2_fast(double y, double x)
+{
+    const double ax = fabs(x), ay = fabs(y);
+    const double d = ay > ax ? ay : ax;
+    return d > 0.0 && d <= 1.7976931348623157e308;
+}
+
+/* s with atan t = t - t s for |t| <= 7/16 (fdlibm atan's polynomial). */
+SWINGARM_UNUSED static inline double swingarm_atan_series(double t)
+{
+    const double z = t * t;
+    const double w = z * z;
+    const double odd = z * (3.33333333333329318027e-01 + w * (1.42857142725034663711e-01
+        + w * (9.09088713343650656196e-02 + w * (6.66107313738753120669e-02
+        + w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
+    const double even = w * (-1.99999999998764832476e-01 + w * (-1.11111104054623557880e-01
+        + w * (-7.69187620504482999495e-02 + w * (-5.83357013379057348645e-02
+        + w * -3.65315727442169155270e-02))));
+    return odd + even;
+}
+
+/* atan2(y, x) for a pair swingarm_atan2_fast admits, with mask selects only: atan(n/d)
+   with n <= d, reduced to |t| <= tan(pi/8) by one division. */
+SWINGARM_UNUSED static inline double swingarm_atan2_reducible(double y, double x)
+{
+    const double ax = fabs(x), ay = fabs(y);
+    const uint64_t swap = swingarm_mask(ay > ax);
+    const double n = swingarm_select(swap, ax, ay), d = swingarm_select(swap, ay, ax);
+    const uint64_t reduce = swingarm_mask(n > SWINGARM_TAN_PI_8 * d);
+    const double p = swingarm_select(reduce, n - d, n);
+    const double q = swingarm_select(reduce, n + d, d);
+    const double hi = swingarm_select(reduce, SWINGARM_PIO4_HI, 0.0);
+    const double lo = swingarm_select(reduce, SWINGARM_PIO4_LO, 0.0);
+    const double t = p / q;
+    double a = hi - ((t * swingarm_atan_series(t) - lo) - t);
+    a = swingarm_select(swap, (SWINGARM_PIO2_HI - a) + SWINGARM_PIO2_LO, a);
+    a = swingarm_select(swingarm_mask((int)(swingarm_bits(x) >> 63)),
+                        (SWINGARM_PI_HI - a) + SWINGARM_PI_LO, a);
+    return swingarm_double((swingarm_bits(a) & ~((uint64_t)1 << 63))
+                           | (swingarm_bits(y) & ((uint64_t)1 << 63)));
+}
+
+/* atan2(y, x). */
+SWINGARM_UNUSED static inline double swingarm_atan2(double y, double x)
+{
+    return swingarm_atan2_fast(y, x) ? swingarm_atan2_reducible(y, x) : atan2(y, x);
+}
+
+/* atan2(y[k], x[k]) for k in [0, n): the values of swingarm_atan2, in batches of four
+   with no branch inside a batch (if one pair is outside the fast path, all are computed
+   one at a time), the division too in vector registers. */
+SWINGARM_UNUSED static inline void swingarm_atan2_all(const double *y, const double *x, int n,
+                                      double *angles)
+{
+    int k, l, fast = 1;
+    for (k = 0; k < n; ++k) {
+        fast &= swingarm_atan2_fast(y[k], x[k]);
+    }
+    if (!fast) {
+        for (k = 0; k < n; ++k) {
+            angles[k] = swingarm_atan2(y[k], x[k]);
+        }
+        return;
+    }
+    for (k = 0; k < n; k += SWINGARM_LANES) {
+        /* Unused lanes hold atan2(0, 1). */
+        double ly[SWINGARM_LANES], lx[SWINGARM_LANES], a[SWINGARM_LANES];
+        for (l = 0; l < SWINGARM_LANES; ++l) {
+            ly[l] = k + l < n ? y[k + l] : 0.0;
+            lx[l] = k + l < n ? x[k + l] : 1.0;
+        }
+        for (l = 0; l < SWINGARM_LANES; ++l) {
+            a[l] = swingarm_atan2_reducible(ly[l], lx[l]);
+        }
+        for (l = 0; l < SWINGARM_LANES && k + l < n; ++l) {
+            angles[k + l] = a[l];
+        }
     }
 }
 #endif
@@ -101,20 +322,22 @@ const swingarm_known_entry panda_known_gradient[49] = {
 /* terms_joint_1. */
 swingarm_terms panda_terms_joint_1(const double q[7])
 {
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -187,18 +410,20 @@ swingarm_swing_state panda_hessian_joint_1_into(const double q[7], double theta[
 /* terms_joint_2. */
 swingarm_terms panda_terms_joint_2(const double q[7])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -227,18 +452,20 @@ swingarm_swing_state panda_value_joint_2_into(const double q[7], double theta[1]
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -258,7 +485,7 @@ swingarm_swing_state panda_value_joint_2_into(const double q[7], double theta[1]
     {
         states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j2, u2_j2));
     return states[0];
 }
 
@@ -273,18 +500,20 @@ swingarm_swing_state panda_gradient_joint_2_into(const double q[7], double theta
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
     const double t3ae08c = s_star_6_x + 0.057961888173750004;
     const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -365,7 +594,7 @@ swingarm_swing_state panda_gradient_joint_2_into(const double q[7], double theta
             swingarm_clear(&gradient[0], 7);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j2, u2_j2));
     return states[0];
 }
 
@@ -381,18 +610,20 @@ swingarm_swing_state panda_hessian_joint_2_into(const double q[7], double theta[
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
     const double t3ae08c = s_star_6_x + 0.057961888173750004;
     const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -623,24 +854,26 @@ swingarm_swing_state panda_hessian_joint_2_into(const double q[7], double theta[
             swingarm_clear(&hessian[0], 49);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j2, u2_j2));
     return states[0];
 }
 
 /* terms_joint_3. */
 swingarm_terms panda_terms_joint_3(const double q[7])
 {
-    const double s2 = sin(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -670,17 +903,19 @@ swingarm_swing_state panda_value_joint_3_into(const double q[7], double theta[1]
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -701,7 +936,7 @@ swingarm_swing_state panda_value_joint_3_into(const double q[7], double theta[1]
     {
         states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j3, u2_j3));
     return states[0];
 }
 
@@ -716,17 +951,19 @@ swingarm_swing_state panda_gradient_joint_3_into(const double q[7], double theta
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
     const double t3ae08c = s_star_6_x + 0.057961888173750004;
     const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -795,7 +1032,7 @@ swingarm_swing_state panda_gradient_joint_3_into(const double q[7], double theta
             swingarm_clear(&gradient[0], 7);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j3, u2_j3));
     return states[0];
 }
 
@@ -811,17 +1048,19 @@ swingarm_swing_state panda_hessian_joint_3_into(const double q[7], double theta[
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
     const double t3ae08c = s_star_6_x + 0.057961888173750004;
     const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -981,24 +1220,26 @@ swingarm_swing_state panda_hessian_joint_3_into(const double q[7], double theta[
             swingarm_clear(&hessian[0], 49);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j3, u2_j3));
     return states[0];
 }
 
 /* terms_joint_4. */
 swingarm_terms panda_terms_joint_4(const double q[7])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1028,17 +1269,19 @@ swingarm_swing_state panda_value_joint_4_into(const double q[7], double theta[1]
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1059,7 +1302,7 @@ swingarm_swing_state panda_value_joint_4_into(const double q[7], double theta[1]
     {
         states[0] = swingarm_state_of(u1_j4, u2_j4, s_star_3_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j4, u2_j4));
     return states[0];
 }
 
@@ -1074,18 +1317,20 @@ swingarm_swing_state panda_gradient_joint_4_into(const double q[7], double theta
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
     const double t3ae08c = s_star_6_x + 0.057961888173750004;
     const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -1152,7 +1397,7 @@ swingarm_swing_state panda_gradient_joint_4_into(const double q[7], double theta
             swingarm_clear(&gradient[0], 7);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j4, u2_j4));
     return states[0];
 }
 
@@ -1168,18 +1413,20 @@ swingarm_swing_state panda_hessian_joint_4_into(const double q[7], double theta[
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
     const double t3ae08c = s_star_6_x + 0.057961888173750004;
     const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -1312,25 +1559,27 @@ swingarm_swing_state panda_hessian_joint_4_into(const double q[7], double theta[
             swingarm_clear(&hessian[0], 49);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j4, u2_j4));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j4, u2_j4));
     return states[0];
 }
 
 /* terms_joint_5. */
 swingarm_terms panda_terms_joint_5(const double q[7])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1357,18 +1606,20 @@ swingarm_swing_state panda_value_joint_5_into(const double q[7], double theta[1]
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1386,7 +1637,7 @@ swingarm_swing_state panda_value_joint_5_into(const double q[7], double theta[1]
     {
         states[0] = swingarm_state_of(u1_j5, u2_j5, s_star_4_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j5, u2_j5));
     return states[0];
 }
 
@@ -1401,18 +1652,20 @@ swingarm_swing_state panda_gradient_joint_5_into(const double q[7], double theta
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
     const double t3ae08c = s_star_6_x + 0.057961888173750004;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1470,7 +1723,7 @@ swingarm_swing_state panda_gradient_joint_5_into(const double q[7], double theta
             swingarm_clear(&gradient[0], 7);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j5, u2_j5));
     return states[0];
 }
 
@@ -1486,18 +1739,20 @@ swingarm_swing_state panda_hessian_joint_5_into(const double q[7], double theta[
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
     const double t3ae08c = s_star_6_x + 0.057961888173750004;
     const double t9e4ee1 = t3ae08c * c6 + 0.04345117639225001 * s6 - 0.0036634331345;
@@ -1614,25 +1869,27 @@ swingarm_swing_state panda_hessian_joint_5_into(const double q[7], double theta[
             swingarm_clear(&hessian[0], 49);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j5, u2_j5));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j5, u2_j5));
     return states[0];
 }
 
 /* terms_joint_6. */
 swingarm_terms panda_terms_joint_6(const double q[7])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double s_star_5_y = t3ae08c * s6 - 0.04345117639225001 * c6;
@@ -1659,18 +1916,20 @@ swingarm_swing_state panda_value_joint_6_into(const double q[7], double theta[1]
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double s_star_5_y = t3ae08c * s6 - 0.04345117639225001 * c6;
@@ -1688,7 +1947,7 @@ swingarm_swing_state panda_value_joint_6_into(const double q[7], double theta[1]
     {
         states[0] = swingarm_state_of(u1_j6, u2_j6, s_star_5_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j6, u2_j6));
     return states[0];
 }
 
@@ -1703,18 +1962,20 @@ swingarm_swing_state panda_gradient_joint_6_into(const double q[7], double theta
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -1772,7 +2033,7 @@ swingarm_swing_state panda_gradient_joint_6_into(const double q[7], double theta
             swingarm_clear(&gradient[0], 7);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j6, u2_j6));
     return states[0];
 }
 
@@ -1788,18 +2049,20 @@ swingarm_swing_state panda_hessian_joint_6_into(const double q[7], double theta[
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t3ae08c = 0.0006434013428345505 * c7 + 0.057961888173750004
             - 0.0005086099896654491 * s7;
     const double s_star_5_x = t3ae08c * c6 + 0.04345117639225001 * s6;
@@ -1928,25 +2191,27 @@ swingarm_swing_state panda_hessian_joint_6_into(const double q[7], double theta[
             swingarm_clear(&hessian[0], 49);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j6, u2_j6));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j6, u2_j6));
     return states[0];
 }
 
 /* terms_joint_7. */
 swingarm_terms panda_terms_joint_7(const double q[7])
 {
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
     const double t3708eb = c3 * s2;
     const double g_4_x = s4 * c2 - c4 * t3708eb;
@@ -1972,18 +2237,20 @@ swingarm_swing_state panda_value_joint_7_into(const double q[7], double theta[1]
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double s_star_6_y = 0.0006434013428345505 * s7 + 0.0005086099896654491 * c7;
     const double t3708eb = c3 * s2;
     const double g_4_x = s4 * c2 - c4 * t3708eb;
@@ -2000,7 +2267,7 @@ swingarm_swing_state panda_value_joint_7_into(const double q[7], double theta[1]
     {
         states[0] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j7, u2_j7));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j7, u2_j7));
     return states[0];
 }
 
@@ -2015,18 +2282,20 @@ swingarm_swing_state panda_gradient_joint_7_into(const double q[7], double theta
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t752b98 = -s2;
     const double tffa91e = c4 * t752b98;
     const double teca7bd = s4 * c2;
@@ -2089,7 +2358,7 @@ swingarm_swing_state panda_gradient_joint_7_into(const double q[7], double theta
             swingarm_clear(&gradient[0], 7);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j7, u2_j7));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j7, u2_j7));
     return states[0];
 }
 
@@ -2105,18 +2374,20 @@ swingarm_swing_state panda_hessian_joint_7_into(const double q[7], double theta[
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double t752b98 = -s2;
     const double ta0e5b1 = c4 * c3;
     const double g_4_x = t752b98 * ta0e5b1 + s4 * c2;
@@ -2281,7 +2552,7 @@ swingarm_swing_state panda_hessian_joint_7_into(const double q[7], double theta[
             swingarm_clear(&hessian[0], 49);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j7, u2_j7));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j7, u2_j7));
     return states[0];
 }
 
@@ -2294,18 +2565,20 @@ void panda_values_into(const double q[7], double theta[7], swingarm_swing_state 
         return;
     }
     swingarm_fill(states, 7, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     theta[0] = 0.0;
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
     const double t3ae08c = s_star_6_x + 0.057961888173750004;
@@ -2383,12 +2656,18 @@ void panda_values_into(const double q[7], double theta[7], swingarm_swing_state 
     {
         states[6] = swingarm_state_of(u1_j7, u2_j7, s_star_6_norm2);
     }
-    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
-    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
-    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
-    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
-    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
-    theta[6] = swingarm_angle(states[6], atan2(u1_j7, u2_j7));
+    {
+        const double u1s[6] = {u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7};
+        const double u2s[6] = {u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7};
+        double angles[6];
+        swingarm_atan2_all(u1s, u2s, 6, angles);
+        theta[1] = swingarm_angle(states[1], angles[0]);
+        theta[2] = swingarm_angle(states[2], angles[1]);
+        theta[3] = swingarm_angle(states[3], angles[2]);
+        theta[4] = swingarm_angle(states[4], angles[3]);
+        theta[5] = swingarm_angle(states[5], angles[4]);
+        theta[6] = swingarm_angle(states[6], angles[5]);
+    }
 }
 
 /* gradients_into. */
@@ -2402,18 +2681,20 @@ void panda_gradients_into(const double q[7], double theta[7], double gradient[49
         return;
     }
     swingarm_fill(states, 7, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     theta[0] = 0.0;
     swingarm_clear(&gradient[0], 7);
     const double s_star_6_x = 0.0006434013428345505 * c7 - 0.0005086099896654491 * s7;
@@ -2703,12 +2984,18 @@ void panda_gradients_into(const double q[7], double theta[7], double gradient[49
             swingarm_clear(&gradient[42], 7);
         }
     }
-    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
-    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
-    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
-    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
-    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
-    theta[6] = swingarm_angle(states[6], atan2(u1_j7, u2_j7));
+    {
+        const double u1s[6] = {u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7};
+        const double u2s[6] = {u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7};
+        double angles[6];
+        swingarm_atan2_all(u1s, u2s, 6, angles);
+        theta[1] = swingarm_angle(states[1], angles[0]);
+        theta[2] = swingarm_angle(states[2], angles[1]);
+        theta[3] = swingarm_angle(states[3], angles[2]);
+        theta[4] = swingarm_angle(states[4], angles[3]);
+        theta[5] = swingarm_angle(states[5], angles[4]);
+        theta[6] = swingarm_angle(states[6], angles[5]);
+    }
 }
 
 /* hessians_into. */
@@ -2723,18 +3010,20 @@ void panda_hessians_into(const double q[7], double theta[7], double gradient[49]
         return;
     }
     swingarm_fill(states, 7, SWINGARM_AXIS_ALIGNED);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     theta[0] = 0.0;
     swingarm_clear(&gradient[0], 7);
     swingarm_clear(&hessian[0], 49);
@@ -3485,31 +3774,39 @@ void panda_hessians_into(const double q[7], double theta[7], double gradient[49]
             swingarm_clear(&hessian[294], 49);
         }
     }
-    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
-    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
-    theta[3] = swingarm_angle(states[3], atan2(u1_j4, u2_j4));
-    theta[4] = swingarm_angle(states[4], atan2(u1_j5, u2_j5));
-    theta[5] = swingarm_angle(states[5], atan2(u1_j6, u2_j6));
-    theta[6] = swingarm_angle(states[6], atan2(u1_j7, u2_j7));
+    {
+        const double u1s[6] = {u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7};
+        const double u2s[6] = {u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7};
+        double angles[6];
+        swingarm_atan2_all(u1s, u2s, 6, angles);
+        theta[1] = swingarm_angle(states[1], angles[0]);
+        theta[2] = swingarm_angle(states[2], angles[1]);
+        theta[3] = swingarm_angle(states[3], angles[2]);
+        theta[4] = swingarm_angle(states[4], angles[3]);
+        theta[5] = swingarm_angle(states[5], angles[4]);
+        theta[6] = swingarm_angle(states[6], angles[5]);
+    }
 }
 
 /* hand_pose_of. */
 void panda_hand_pose_of(const double q[7], double position[3], double rotation[9])
 {
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
-    const double s7 = sin(q[6]);
-    const double c7 = cos(q[6]);
+    double sines[7], cosines[7];
+    swingarm_sin_cos_all(q, 7, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
+    const double s7 = sines[6];
+    const double c7 = cosines[6];
     const double tecdb3b = c4 * s2;
     const double t923469 = -c3;
     const double g_4_x = tecdb3b * t923469 + s4 * c2;
@@ -3585,18 +3882,20 @@ void panda_hand_pose_of(const double q[7], double position[3], double rotation[9
 /* jacobian_of. */
 void panda_jacobian_of(const double q[7], double jacobian[42])
 {
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
-    const double s4 = sin(q[3]);
-    const double c4 = cos(q[3]);
-    const double s5 = sin(q[4]);
-    const double c5 = cos(q[4]);
-    const double s6 = sin(q[5]);
-    const double c6 = cos(q[5]);
+    double sines[6], cosines[6];
+    swingarm_sin_cos_all(q, 6, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
+    const double s4 = sines[3];
+    const double c4 = cosines[3];
+    const double s5 = sines[4];
+    const double c5 = cosines[4];
+    const double s6 = sines[5];
+    const double c6 = cosines[5];
     const double r_1_13 = -s1;
     const double te65141 = s3 * s2;
     const double g_3_z = -te65141;

@@ -5,16 +5,25 @@
 #include "planar3r.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #ifndef SWINGARM_RUNTIME
 #define SWINGARM_RUNTIME
+/* The runtime's functions are static inline, and an arm may not call every one of
+   them: clang warns of an unused one in a source file unless it is marked so. */
+#if defined(__GNUC__) || defined(__clang__)
+#define SWINGARM_UNUSED __attribute__((unused))
+#else
+#define SWINGARM_UNUSED
+#endif
 /* As the Rust runtime's AXIS_TOLERANCE and INVERTED_TOLERANCE. */
 #define SWINGARM_AXIS_TOLERANCE 1e-12
 #define SWINGARM_INVERTED_TOLERANCE 1e-12
 #define SWINGARM_PI 3.141592653589793
 
 /* Whether every entry of q is finite: x - x is 0 for a finite x and NaN otherwise. */
-static inline int swingarm_finite(const double *q, int n)
+SWINGARM_UNUSED static inline int swingarm_finite(const double *q, int n)
 {
     double sum = 0.0;
     int k;
@@ -25,7 +34,7 @@ static inline int swingarm_finite(const double *q, int n)
 }
 
 /* len entries of values set to 0. */
-static inline void swingarm_clear(double *values, int len)
+SWINGARM_UNUSED static inline void swingarm_clear(double *values, int len)
 {
     int k;
     for (k = 0; k < len; ++k) {
@@ -34,7 +43,7 @@ static inline void swingarm_clear(double *values, int len)
 }
 
 /* Every one of n states set to state. */
-static inline void swingarm_fill(swingarm_swing_state *states, int n,
+SWINGARM_UNUSED static inline void swingarm_fill(swingarm_swing_state *states, int n,
                                  swingarm_swing_state state)
 {
     int k;
@@ -44,7 +53,7 @@ static inline void swingarm_fill(swingarm_swing_state *states, int n,
 }
 
 /* The terms (u1, u2, scale). */
-static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scale)
+SWINGARM_UNUSED static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scale)
 {
     swingarm_terms terms;
     terms.u1 = u1;
@@ -56,7 +65,7 @@ static inline swingarm_terms swingarm_terms_of(double u1, double u2, double scal
 /* Which case Atan2(u1, u2) is, given (||s*|| ||g||)^2, without the arctangent: Eq. 7
    when u is negligible against the scale, inverted when the angle is within the
    tolerance of pi. The terms are those of a finite configuration. */
-static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
+SWINGARM_UNUSED static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
                                                      double scale_squared)
 {
     const double tolerance = SWINGARM_AXIS_TOLERANCE * SWINGARM_AXIS_TOLERANCE;
@@ -71,7 +80,7 @@ static inline swingarm_swing_state swingarm_state_of(double u1, double u2,
 
 /* The swing angle of a state: the arctangent where regular, 0 by Eq. 7 (and where
    invalid), pi when inverted. */
-static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
+SWINGARM_UNUSED static inline double swingarm_angle(swingarm_swing_state state, double arctangent)
 {
     switch (state) {
     case SWINGARM_REGULAR:
@@ -82,6 +91,218 @@ static inline double swingarm_angle(swingarm_swing_state state, double arctangen
     case SWINGARM_INVALID:
     default:
         return 0.0;
+    }
+}
+/* The bits of x, and the double of bits b: memcpy, which compilers reduce to a move. */
+SWINGARM_UNUSED static inline uint64_t swingarm_bits(double x)
+{
+    uint64_t b;
+    memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+SWINGARM_UNUSED static inline double swingarm_double(uint64_t b)
+{
+    double x;
+    memcpy(&x, &b, sizeof x);
+    return x;
+}
+
+/* Lanes of a batch: four, one AVX register or two SSE2 registers. */
+#define SWINGARM_LANES 4
+/* Above this |x| the two-part Cody-Waite reduction by pi/2 loses accuracy (2^19). */
+#define SWINGARM_REDUCTION_LIMIT 524288.0
+#define SWINGARM_INV_PIO2 6.36619772367581382433e-01
+/* The first 33 bits of pi/2, and the rest. */
+#define SWINGARM_PIO2_1 1.57079632673412561417e+00
+#define SWINGARM_PIO2_1T 6.07710050650619224932e-11
+/* 1.5 * 2^52: adding and subtracting it rounds to the nearest integer. */
+#define SWINGARM_TO_INT 6755399441055744.0
+
+/* sin r for |r| <= pi/4 (fdlibm __kernel_sin with no tail). */
+SWINGARM_UNUSED static inline double swingarm_kernel_sin(double x)
+{
+    const double z = x * x;
+    const double w = z * z;
+    const double r = 8.33333333332248946124e-03 + z * (-1.98412698298579493134e-04
+        + z * 2.75573137070700676789e-06) + z * w * (-2.50507602534068634195e-08
+        + z * 1.58969099521155010221e-10);
+    return x + z * x * (-1.66666666666666324348e-01 + z * r);
+}
+
+/* cos r for |r| <= pi/4 (fdlibm __kernel_cos with no tail). */
+SWINGARM_UNUSED static inline double swingarm_kernel_cos(double x)
+{
+    const double z = x * x;
+    const double w = z * z;
+    const double r = z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03
+        + z * 2.48015872894767294178e-05)) + w * w * (-2.75573143513906633035e-07
+        + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
+    const double hz = 0.5 * z;
+    const double v = 1.0 - hz;
+    return v + (((1.0 - v) - hz) + z * r);
+}
+
+/* sin x and cos x for |x| <= 2^19, with no branch: x = k pi/2 + r, the quadrant k mod 4
+   read from the bits of the rounded 2x/pi, the swap and the signs applied as masks. */
+SWINGARM_UNUSED static inline void swingarm_sin_cos_reducible(double x, double *sine, double *cosine)
+{
+    const double shifted = x * SWINGARM_INV_PIO2 + SWINGARM_TO_INT;
+    const double k = shifted - SWINGARM_TO_INT;
+    const double r = (x - k * SWINGARM_PIO2_1) - k * SWINGARM_PIO2_1T;
+    const uint64_t s = swingarm_bits(swingarm_kernel_sin(r));
+    const uint64_t c = swingarm_bits(swingarm_kernel_cos(r));
+    /* shifted is 2^52 + 2^51 + k in a binade of unit spacing: its low bits are k's. */
+    const uint64_t b = swingarm_bits(shifted);
+    const uint64_t swap = (uint64_t)0 - (b & 1u);
+    const uint64_t first = (s & ~swap) | (c & swap);
+    const uint64_t second = (c & ~swap) | (s & swap);
+    *sine = swingarm_double(first ^ ((b & 2u) << 62));
+    *cosine = swingarm_double(second ^ (((b + 1u) & 2u) << 62));
+}
+
+/* sin x and cos x. */
+SWINGARM_UNUSED static inline void swingarm_sin_cos(double x, double *sine, double *cosine)
+{
+    if (fabs(x) <= SWINGARM_REDUCTION_LIMIT) {
+        swingarm_sin_cos_reducible(x, sine, cosine);
+    } else {
+        *sine = sin(x);
+        *cosine = cos(x);
+    }
+}
+
+/* The sines and cosines of q[0..n): the values of swingarm_sin_cos, in batches of four
+   with no branch inside a batch (if one angle is outside the fast path, all are
+   computed one at a time), so the compiler keeps each batch in vector registers. */
+SWINGARM_UNUSED static inline void swingarm_sin_cos_all(const double *q, int n, double *sines,
+                                        double *cosines)
+{
+    int k, l, reducible = 1;
+    for (k = 0; k < n; ++k) {
+        reducible &= fabs(q[k]) <= SWINGARM_REDUCTION_LIMIT;
+    }
+    if (!reducible) {
+        for (k = 0; k < n; ++k) {
+            swingarm_sin_cos(q[k], &sines[k], &cosines[k]);
+        }
+        return;
+    }
+    for (k = 0; k < n; k += SWINGARM_LANES) {
+        double x[SWINGARM_LANES], s[SWINGARM_LANES], c[SWINGARM_LANES];
+        for (l = 0; l < SWINGARM_LANES; ++l) {
+            x[l] = k + l < n ? q[k + l] : 0.0;
+        }
+        for (l = 0; l < SWINGARM_LANES; ++l) {
+            swingarm_sin_cos_reducible(x[l], &s[l], &c[l]);
+        }
+        for (l = 0; l < SWINGARM_LANES && k + l < n; ++l) {
+            sines[k + l] = s[l];
+            cosines[k + l] = c[l];
+        }
+    }
+}
+
+/* tan(pi/8), and pi/4, pi/2 and pi in two parts. */
+#define SWINGARM_TAN_PI_8 0.4142135623730951
+#define SWINGARM_PIO4_HI 7.85398163397448278999e-01
+#define SWINGARM_PIO4_LO 3.06161699786838301793e-17
+#define SWINGARM_PIO2_HI 1.57079632679489655800e+00
+#define SWINGARM_PIO2_LO 6.12323399573676603587e-17
+#define SWINGARM_PI_HI 3.14159265358979311600e+00
+#define SWINGARM_PI_LO 1.2246467991473532072e-16
+
+/* a where mask is all ones, b where it is all zeros. */
+SWINGARM_UNUSED static inline double swingarm_select(uint64_t mask, double a, double b)
+{
+    return swingarm_double((swingarm_bits(a) & mask) | (swingarm_bits(b) & ~mask));
+}
+
+/* All ones where condition holds, else all zeros. */
+SWINGARM_UNUSED static inline uint64_t swingarm_mask(int condition)
+{
+    return (uint64_t)0 - (uint64_t)(condition != 0);
+}
+
+/* Whether swingarm_atan2_reducible serves (y, x): the larger magnitude positive and
+   finite (a NaN in the smaller propagates through it). */
+SWINGARM_UNUSED static inline int swingarm_atan2_fast(double y, double x)
+{
+    const double ax = fabs(x), ay = fabs(y);
+    const double d = ay > ax ? ay : ax;
+    return d > 0.0 && d <= 1.7976931348623157e308;
+}
+
+/* s with atan t = t - t s for |t| <= 7/16 (fdlibm atan's polynomial). */
+SWINGARM_UNUSED static inline double swingarm_atan_series(double t)
+{
+    const double z = t * t;
+    const double w = z * z;
+    const double odd = z * (3.33333333333329318027e-01 + w * (1.42857142725034663711e-01
+        + w * (9.09088713343650656196e-02 + w * (6.66107313738753120669e-02
+        + w * (4.97687799461593236017e-02 + w * 1.62858201153657823623e-02)))));
+    const double even = w * (-1.99999999998764832476e-01 + w * (-1.11111104054623557880e-01
+        + w * (-7.69187620504482999495e-02 + w * (-5.83357013379057348645e-02
+        + w * -3.65315727442169155270e-02))));
+    return odd + even;
+}
+
+/* atan2(y, x) for a pair swingarm_atan2_fast admits, with mask selects only: atan(n/d)
+   with n <= d, reduced to |t| <= tan(pi/8) by one division. */
+SWINGARM_UNUSED static inline double swingarm_atan2_reducible(double y, double x)
+{
+    const double ax = fabs(x), ay = fabs(y);
+    const uint64_t swap = swingarm_mask(ay > ax);
+    const double n = swingarm_select(swap, ax, ay), d = swingarm_select(swap, ay, ax);
+    const uint64_t reduce = swingarm_mask(n > SWINGARM_TAN_PI_8 * d);
+    const double p = swingarm_select(reduce, n - d, n);
+    const double q = swingarm_select(reduce, n + d, d);
+    const double hi = swingarm_select(reduce, SWINGARM_PIO4_HI, 0.0);
+    const double lo = swingarm_select(reduce, SWINGARM_PIO4_LO, 0.0);
+    const double t = p / q;
+    double a = hi - ((t * swingarm_atan_series(t) - lo) - t);
+    a = swingarm_select(swap, (SWINGARM_PIO2_HI - a) + SWINGARM_PIO2_LO, a);
+    a = swingarm_select(swingarm_mask((int)(swingarm_bits(x) >> 63)),
+                        (SWINGARM_PI_HI - a) + SWINGARM_PI_LO, a);
+    return swingarm_double((swingarm_bits(a) & ~((uint64_t)1 << 63))
+                           | (swingarm_bits(y) & ((uint64_t)1 << 63)));
+}
+
+/* atan2(y, x). */
+SWINGARM_UNUSED static inline double swingarm_atan2(double y, double x)
+{
+    return swingarm_atan2_fast(y, x) ? swingarm_atan2_reducible(y, x) : atan2(y, x);
+}
+
+/* atan2(y[k], x[k]) for k in [0, n): the values of swingarm_atan2, in batches of four
+   with no branch inside a batch (if one pair is outside the fast path, all are computed
+   one at a time), the division too in vector registers. */
+SWINGARM_UNUSED static inline void swingarm_atan2_all(const double *y, const double *x, int n,
+                                      double *angles)
+{
+    int k, l, fast = 1;
+    for (k = 0; k < n; ++k) {
+        fast &= swingarm_atan2_fast(y[k], x[k]);
+    }
+    if (!fast) {
+        for (k = 0; k < n; ++k) {
+            angles[k] = swingarm_atan2(y[k], x[k]);
+        }
+        return;
+    }
+    for (k = 0; k < n; k += SWINGARM_LANES) {
+        /* Unused lanes hold atan2(0, 1). */
+        double ly[SWINGARM_LANES], lx[SWINGARM_LANES], a[SWINGARM_LANES];
+        for (l = 0; l < SWINGARM_LANES; ++l) {
+            ly[l] = k + l < n ? y[k + l] : 0.0;
+            lx[l] = k + l < n ? x[k + l] : 1.0;
+        }
+        for (l = 0; l < SWINGARM_LANES; ++l) {
+            a[l] = swingarm_atan2_reducible(ly[l], lx[l]);
+        }
+        for (l = 0; l < SWINGARM_LANES && k + l < n; ++l) {
+            angles[k + l] = a[l];
+        }
     }
 }
 #endif
@@ -97,12 +318,14 @@ const swingarm_known_entry planar3r_known_gradient[9] = {
 /* terms_joint_1. */
 swingarm_terms planar3r_terms_joint_1(const double q[3])
 {
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double t56f86c = t794422 * c2 + 1.5625 - 0.3125 * s3 * s2;
@@ -124,12 +347,14 @@ swingarm_swing_state planar3r_value_joint_1_into(const double q[3], double theta
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double t56f86c = t794422 * c2 + 1.5625 - 0.3125 * s3 * s2;
@@ -142,7 +367,7 @@ swingarm_swing_state planar3r_value_joint_1_into(const double q[3], double theta
     {
         states[0] = swingarm_state_of(u1_j1, u2_j1, s_star_0_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j1, u2_j1));
     return states[0];
 }
 
@@ -157,12 +382,14 @@ swingarm_swing_state planar3r_gradient_joint_1_into(const double q[3], double th
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double t4a506d = -0.3125 * s2;
@@ -204,7 +431,7 @@ swingarm_swing_state planar3r_gradient_joint_1_into(const double q[3], double th
             swingarm_clear(&gradient[0], 3);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j1, u2_j1));
     return states[0];
 }
 
@@ -220,12 +447,14 @@ swingarm_swing_state planar3r_hessian_joint_1_into(const double q[3], double the
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double t80c9c0 = -0.3125 * s3;
@@ -294,19 +523,21 @@ swingarm_swing_state planar3r_hessian_joint_1_into(const double q[3], double the
             swingarm_clear(&hessian[0], 9);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j1, u2_j1));
     return states[0];
 }
 
 /* terms_joint_2. */
 swingarm_terms planar3r_terms_joint_2(const double q[3])
 {
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double s_star_1_y = t794422 * s2 + 0.3125 * s3 * c2;
@@ -326,12 +557,14 @@ swingarm_swing_state planar3r_value_joint_2_into(const double q[3], double theta
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double s_star_1_y = t794422 * s2 + 0.3125 * s3 * c2;
@@ -342,7 +575,7 @@ swingarm_swing_state planar3r_value_joint_2_into(const double q[3], double theta
     {
         states[0] = swingarm_state_of(u1_j2, u2_j2, s_star_1_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j2, u2_j2));
     return states[0];
 }
 
@@ -357,12 +590,14 @@ swingarm_swing_state planar3r_gradient_joint_2_into(const double q[3], double th
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double t4a506d = -0.3125 * s2;
@@ -391,7 +626,7 @@ swingarm_swing_state planar3r_gradient_joint_2_into(const double q[3], double th
             swingarm_clear(&gradient[0], 3);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j2, u2_j2));
     return states[0];
 }
 
@@ -407,12 +642,14 @@ swingarm_swing_state planar3r_hessian_joint_2_into(const double q[3], double the
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double t80c9c0 = -0.3125 * s3;
@@ -449,19 +686,21 @@ swingarm_swing_state planar3r_hessian_joint_2_into(const double q[3], double the
             swingarm_clear(&hessian[0], 9);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j2, u2_j2));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j2, u2_j2));
     return states[0];
 }
 
 /* terms_joint_3. */
 swingarm_terms planar3r_terms_joint_3(const double q[3])
 {
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double g_2_x = c2 * s1 + s2 * c1;
     const double t5db9b7 = 0.3125 * s3;
     const double g_2_y = c2 * c1 - s2 * s1;
@@ -480,12 +719,14 @@ swingarm_swing_state planar3r_value_joint_3_into(const double q[3], double theta
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double g_2_x = c2 * s1 + s2 * c1;
     const double t5db9b7 = 0.3125 * s3;
     const double g_2_y = c2 * c1 - s2 * s1;
@@ -495,7 +736,7 @@ swingarm_swing_state planar3r_value_joint_3_into(const double q[3], double theta
     {
         states[0] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j3, u2_j3));
     return states[0];
 }
 
@@ -510,12 +751,14 @@ swingarm_swing_state planar3r_gradient_joint_3_into(const double q[3], double th
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double g_2_x = c2 * s1 + s2 * c1;
     const double t5db9b7 = 0.3125 * s3;
     const double g_2_y = c2 * c1 - s2 * s1;
@@ -532,7 +775,7 @@ swingarm_swing_state planar3r_gradient_joint_3_into(const double q[3], double th
             swingarm_clear(&gradient[0], 3);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j3, u2_j3));
     return states[0];
 }
 
@@ -548,12 +791,14 @@ swingarm_swing_state planar3r_hessian_joint_3_into(const double q[3], double the
     }
     swingarm_swing_state states[1];
     swingarm_fill(states, 1, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double g_2_x = c2 * s1 + s2 * c1;
     const double t5db9b7 = 0.3125 * s3;
     const double g_2_y = c2 * c1 - s2 * s1;
@@ -572,7 +817,7 @@ swingarm_swing_state planar3r_hessian_joint_3_into(const double q[3], double the
             swingarm_clear(&hessian[0], 9);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j3, u2_j3));
+    theta[0] = swingarm_angle(states[0], swingarm_atan2(u1_j3, u2_j3));
     return states[0];
 }
 
@@ -585,12 +830,14 @@ void planar3r_values_into(const double q[3], double theta[3], swingarm_swing_sta
         return;
     }
     swingarm_fill(states, 3, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double s_star_1_x = t794422 * c2 - 0.3125 * s3 * s2;
@@ -621,9 +868,15 @@ void planar3r_values_into(const double q[3], double theta[3], swingarm_swing_sta
     {
         states[2] = swingarm_state_of(u1_j3, u2_j3, s_star_2_norm2);
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
-    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
-    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    {
+        const double u1s[3] = {u1_j1, u1_j2, u1_j3};
+        const double u2s[3] = {u2_j1, u2_j2, u2_j3};
+        double angles[3];
+        swingarm_atan2_all(u1s, u2s, 3, angles);
+        theta[0] = swingarm_angle(states[0], angles[0]);
+        theta[1] = swingarm_angle(states[1], angles[1]);
+        theta[2] = swingarm_angle(states[2], angles[2]);
+    }
 }
 
 /* gradients_into. */
@@ -637,12 +890,14 @@ void planar3r_gradients_into(const double q[3], double theta[3], double gradient
         return;
     }
     swingarm_fill(states, 3, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double t80c9c0 = -0.3125 * s3;
@@ -721,9 +976,15 @@ void planar3r_gradients_into(const double q[3], double theta[3], double gradient
             swingarm_clear(&gradient[6], 3);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
-    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
-    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    {
+        const double u1s[3] = {u1_j1, u1_j2, u1_j3};
+        const double u2s[3] = {u2_j1, u2_j2, u2_j3};
+        double angles[3];
+        swingarm_atan2_all(u1s, u2s, 3, angles);
+        theta[0] = swingarm_angle(states[0], angles[0]);
+        theta[1] = swingarm_angle(states[1], angles[1]);
+        theta[2] = swingarm_angle(states[2], angles[2]);
+    }
 }
 
 /* hessians_into. */
@@ -738,12 +999,14 @@ void planar3r_hessians_into(const double q[3], double theta[3], double gradient[
         return;
     }
     swingarm_fill(states, 3, SWINGARM_AXIS_ALIGNED);
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double s_star_2_x = 0.3125 * c3;
     const double t794422 = s_star_2_x + 0.9375;
     const double t80c9c0 = -0.3125 * s3;
@@ -856,20 +1119,28 @@ void planar3r_hessians_into(const double q[3], double theta[3], double gradient[
             swingarm_clear(&hessian[18], 9);
         }
     }
-    theta[0] = swingarm_angle(states[0], atan2(u1_j1, u2_j1));
-    theta[1] = swingarm_angle(states[1], atan2(u1_j2, u2_j2));
-    theta[2] = swingarm_angle(states[2], atan2(u1_j3, u2_j3));
+    {
+        const double u1s[3] = {u1_j1, u1_j2, u1_j3};
+        const double u2s[3] = {u2_j1, u2_j2, u2_j3};
+        double angles[3];
+        swingarm_atan2_all(u1s, u2s, 3, angles);
+        theta[0] = swingarm_angle(states[0], angles[0]);
+        theta[1] = swingarm_angle(states[1], angles[1]);
+        theta[2] = swingarm_angle(states[2], angles[2]);
+    }
 }
 
 /* hand_pose_of. */
 void planar3r_hand_pose_of(const double q[3], double position[3], double rotation[9])
 {
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double t752b98 = -s2;
     const double g_2_y = s1 * t752b98 + c2 * c1;
     const double t7c37f7 = c3 * g_2_y;
@@ -900,12 +1171,14 @@ void planar3r_hand_pose_of(const double q[3], double position[3], double rotatio
 /* jacobian_of. */
 void planar3r_jacobian_of(const double q[3], double jacobian[18])
 {
-    const double s1 = sin(q[0]);
-    const double c1 = cos(q[0]);
-    const double s2 = sin(q[1]);
-    const double c2 = cos(q[1]);
-    const double s3 = sin(q[2]);
-    const double c3 = cos(q[2]);
+    double sines[3], cosines[3];
+    swingarm_sin_cos_all(q, 3, sines, cosines);
+    const double s1 = sines[0];
+    const double c1 = cosines[0];
+    const double s2 = sines[1];
+    const double c2 = cosines[1];
+    const double s3 = sines[2];
+    const double c3 = cosines[2];
     const double t752b98 = -s2;
     const double g_2_y = s1 * t752b98 + c2 * c1;
     const double ta194e2 = c1 + g_2_y;

@@ -4,9 +4,9 @@
  */
 /**
  * Kinematics of `Planar3R`, compiled from `robots/planar3r.toml`: its swing angles (Eq. 6) with
- * their gradients (Eq. 8) and Hessians, hand pose and Jacobian, in C99 that needs <math.h>
- * only, allocates nothing and keeps no mutable state. Arrays are row-major; joints are numbered
- * from 1 in names and from 0 in indices.
+ * their gradients (Eq. 8) and Hessians, hand pose and Jacobian, in C99 that needs the standard
+ * <math.h>, <stdint.h> and <string.h> only, allocates nothing and keeps no mutable state.
+ * Arrays are row-major; joints are numbered from 1 in names and from 0 in indices.
  */
 #ifndef SWINGARM_PLANAR3R_H
 #define SWINGARM_PLANAR3R_H

@@ -4,9 +4,9 @@
  */
 /**
  * Kinematics of `XArm7`, compiled from `robots/xarm7.toml`: its swing angles (Eq. 6) with their
- * gradients (Eq. 8) and Hessians, hand pose and Jacobian, in C99 that needs <math.h> only,
- * allocates nothing and keeps no mutable state. Arrays are row-major; joints are numbered from
- * 1 in names and from 0 in indices.
+ * gradients (Eq. 8) and Hessians, hand pose and Jacobian, in C99 that needs the standard
+ * <math.h>, <stdint.h> and <string.h> only, allocates nothing and keeps no mutable state.
+ * Arrays are row-major; joints are numbered from 1 in names and from 0 in indices.
  */
 #ifndef SWINGARM_XARM7_H
 #define SWINGARM_XARM7_H

@@ -5,8 +5,17 @@
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-/// The flags generated C is held to.
-pub const STRICT: [&str; 5] = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror"];
+/// The flags generated C is held to: ISO C99, every warning an error, and no
+/// contraction of products into fused multiply-adds (gcc's default in ISO mode; clang
+/// contracts within an expression unless told not to), so that C rounds as Rust does.
+pub const STRICT: [&str; 6] = [
+    "-std=c99",
+    "-ffp-contract=off",
+    "-Wall",
+    "-Wextra",
+    "-Wpedantic",
+    "-Werror",
+];
 
 /// The flags a header is held to under C++.
 pub const STRICT_CXX: [&str; 7] = [

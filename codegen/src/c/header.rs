@@ -15,7 +15,7 @@ pub(super) fn header(arm: &Arm<'_>, banner: &str, source: &str) -> String {
     lines.comment(&format!(
         "Kinematics of `{}`, compiled from `{source}`: its swing angles (Eq. 6) with \
          their gradients (Eq. 8) and Hessians, hand pose and Jacobian, in C99 that needs \
-         <math.h> only, allocates nothing and keeps no mutable state. Arrays are \
+         the standard <math.h>, <stdint.h> and <string.h> only, allocates nothing and keeps no mutable state. Arrays are \
          row-major; joints are numbered from 1 in names and from 0 in indices.",
         model.name
     ));

@@ -8,8 +8,9 @@
 //! (`<stem>_hessians_into` …) with the Rust ones' row-major arrays and the states as an
 //! out-array; the single-joint ones writing the same layouts for their joint; the terms,
 //! the hand pose and the Jacobian (column by column, six rows each, as nalgebra stores
-//! it). The structural facts are `const` arrays. The files include `<math.h>` only,
-//! allocate nothing and keep no mutable global state.
+//! it). The structural facts are `const` arrays. The files include the standard
+//! `<math.h>`, `<stdint.h>` and `<string.h>` only, allocate nothing and keep no mutable
+//! global state.
 
 mod header;
 mod print;

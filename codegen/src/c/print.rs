@@ -236,22 +236,31 @@ pub(super) fn segment(lines: &mut Lines, code: &Code, k: usize) {
     }
 }
 
-/// One `sin` and one `cos` per joint the code reads, only what it reads.
+/// The sines and cosines the code reads, naming only those, as the Rust printer does:
+/// `swingarm_sin_cos` for one joint, else one `swingarm_sin_cos_all` for the joints up to
+/// the last one read.
 pub(super) fn trig(lines: &mut Lines, code: &Code) {
+    if let [t] = code.trig.as_slice() {
+        let j = t.joint + 1;
+        lines.line(&format!("double s{j}, c{j};"));
+        lines.line(&format!("swingarm_sin_cos(q[{}], &s{j}, &c{j});", t.joint));
+        return;
+    }
+    let Some(last) = code.trig.iter().map(|t| t.joint).max() else {
+        return;
+    };
+    let count = last + 1;
+    lines.line(&format!("double sines[{count}], cosines[{count}];"));
+    lines.line(&format!(
+        "swingarm_sin_cos_all(q, {count}, sines, cosines);"
+    ));
     for t in &code.trig {
+        let j = t.joint + 1;
         if t.sin {
-            lines.line(&format!(
-                "const double s{} = sin(q[{}]);",
-                t.joint + 1,
-                t.joint
-            ));
+            lines.line(&format!("const double s{j} = sines[{}];", t.joint));
         }
         if t.cos {
-            lines.line(&format!(
-                "const double c{} = cos(q[{}]);",
-                t.joint + 1,
-                t.joint
-            ));
+            lines.line(&format!("const double c{j} = cosines[{}];", t.joint));
         }
     }
 }

@@ -4,7 +4,7 @@
 use super::Arm;
 use super::print::{Lines, binding, expr, float, segment, statements, trig};
 use super::runtime::RUNTIME;
-use crate::derive::{Array, Body, EntryPoint, Kind, Order, Step, TermsOut};
+use crate::derive::{Angle, Array, Body, EntryPoint, Kind, Order, Step, TermsOut};
 use crate::expr::{Code, Expr};
 
 /// The source file of `arm`.
@@ -13,6 +13,8 @@ pub(super) fn source(arm: &Arm<'_>, banner: &str) -> String {
     lines.line(&format!("#include \"{}.h\"", arm.stem));
     lines.line("");
     lines.line("#include <math.h>");
+    lines.line("#include <stdint.h>");
+    lines.line("#include <string.h>");
     lines.line("");
     let mut text = format!("{banner}{}{RUNTIME}", lines.finish());
     let mut lines = Lines::default();
@@ -252,6 +254,40 @@ impl Steps<'_, '_> {
         if self.single { 0 } else { joint }
     }
 
+    /// The arctangents of `angles`, batched as the Rust's `atan2_all` where there are
+    /// several, each finished by its joint's state.
+    fn angles(&mut self, angles: &[Angle]) {
+        if let [a] = angles {
+            let i = self.index(a.joint);
+            self.lines.statement(&format!(
+                "theta[{i}] = swingarm_angle(states[{i}], swingarm_atan2({}, {}));",
+                expr(&a.u1),
+                expr(&a.u2)
+            ));
+            return;
+        }
+        let list = |part: fn(&Angle) -> &Expr| {
+            let items: Vec<String> = angles.iter().map(|a| expr(part(a))).collect();
+            items.join(", ")
+        };
+        let k = angles.len();
+        self.lines.open("{");
+        self.lines
+            .statement(&format!("const double u1s[{k}] = {{{}}};", list(|a| &a.u1)));
+        self.lines
+            .statement(&format!("const double u2s[{k}] = {{{}}};", list(|a| &a.u2)));
+        self.lines.line(&format!("double angles[{k}];"));
+        self.lines
+            .line(&format!("swingarm_atan2_all(u1s, u2s, {k}, angles);"));
+        for (slot, a) in angles.iter().enumerate() {
+            let i = self.index(a.joint);
+            self.lines.statement(&format!(
+                "theta[{i}] = swingarm_angle(states[{i}], angles[{slot}]);"
+            ));
+        }
+        self.lines.close("}");
+    }
+
     fn step(&mut self, s: &Step) {
         match s {
             Step::Code(0) => {
@@ -289,16 +325,7 @@ impl Steps<'_, '_> {
                     expr(scale_squared)
                 ));
             }
-            Step::Angles(angles) => {
-                for a in angles {
-                    let i = self.index(a.joint);
-                    self.lines.statement(&format!(
-                        "theta[{i}] = swingarm_angle(states[{i}], atan2({}, {}));",
-                        expr(&a.u1),
-                        expr(&a.u2)
-                    ));
-                }
-            }
+            Step::Angles(angles) => self.angles(angles),
             Step::Regular { then, otherwise } => {
                 let Some(joint) = self.classified else {
                     self.lines
