@@ -2,7 +2,8 @@
 # The generated C of the K-1207i on the peer bench, beside the generated Rust: two copies of
 # the harness (the folder given, default ../shared/peer-bench beside the checkout), run one
 # after the other on the same machine:
-#   target/peer-bench-c/rust : the harness as it is ("swingarm" is generated/src/k1207i.rs);
+#   target/peer-bench-c/rust : the harness ("swingarm" is generated/src/k1207i.rs), its joint-2
+#                              variants bound to the flat per-joint entry points;
 #   target/peer-bench-c/c    : "swingarm" is generated/c/k1207i.c, compiled by gcc with the C
 #                              peers' flags (-O3, -march=native for the times,
 #                              -march=x86-64-v3 for the instructions) behind
@@ -28,6 +29,30 @@ copy() {
 }
 copy "$root/rust"
 copy "$root/c"
+# The Rust's joint-2 variants through the flat per-joint entry points, as the C's are and as
+# the harness's README says the binding is to be changed once they exist (its "Joint-2
+# binding"; symbols and layout unchanged).
+binding=$root/rust/harness/rust_swingarm/src/lib.rs
+grep -q '^// ---- Joint-2 binding' "$binding" || {
+    echo "peer_c.sh: the harness's Rust binding has no Joint-2 section" >&2
+    exit 1
+}
+sed -i '/^\/\/ ---- Joint-2 binding/,$d' "$binding"
+cat >> "$binding" <<'RUST'
+// ---- Joint-2 binding: the flat per-joint entry points (bench/peer_c.sh).
+#[no_mangle]
+pub unsafe extern "C" fn sa_j2_tgh(q: *const f64, t: *mut f64, g: *mut f64, h: *mut f64) {
+    let _ = K1207i::hessian_joint_2_into(qin(q), arr::<1>(t), arr::<7>(g), arr::<49>(h));
+}
+#[no_mangle]
+pub unsafe extern "C" fn sa_j2_tg(q: *const f64, t: *mut f64, g: *mut f64, _h: *mut f64) {
+    let _ = K1207i::gradient_joint_2_into(qin(q), arr::<1>(t), arr::<7>(g));
+}
+#[no_mangle]
+pub unsafe extern "C" fn sa_j2_t(q: *const f64, t: *mut f64, _g: *mut f64, _h: *mut f64) {
+    let _ = K1207i::value_joint_2_into(qin(q), arr::<1>(t));
+}
+RUST
 build=$root/c/harness/build.sh
 # The Rust staticlib of the project is not built; the C objects join the C peers' objects
 # (which every bench binary links, the callgrind ones too).
@@ -40,8 +65,10 @@ if ! grep -q 'sa_c_wrap.o' "$build" || ! grep -q 'for n in sf wf; do' "$build"; 
     echo "peer_c.sh: the harness's build.sh is not the one this script knows; cannot bind the C" >&2
     exit 1
 fi
+# run.sh's summary of the Rust stops where valgrind cannot decode the v3 Rust build; the
+# compact table is printed from the raw results either way.
 for language in rust c; do
     echo "== swingarm as $language"
-    OUT=$root/$language "$root/$language/harness/run.sh" "$project" |
-        sed -n '/^swingarm vs best peer/,$p'
+    OUT=$root/$language "$root/$language/harness/run.sh" "$project" >"$root/$language.log" 2>&1
+    OUT=$root/$language python3 "$root/$language/harness/table.py"
 done
