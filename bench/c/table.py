@@ -18,23 +18,42 @@ PEERS = ["symforce_cpp", "symforce_rust", "wrenfold", "wrenfold_nosym", "casadi_
 OURS = [("C", "swingarm_c"), ("Rust", "swingarm")]
 
 
-def table(path):
-    """(implementation, variant) -> number, from one of the harness's text tables."""
+def number(token):
+    """Whether `token` is a number of the harness's tables (or its "n/a")."""
+    return token == "n/a" or re.fullmatch(r"[\d.]+", token) is not None
+
+
+def table(path, column=0):
+    """(implementation, variant) -> the number in `column` (0: the first), from one of the
+    harness's text tables (`name variant… number… [isa…]`)."""
     rows = {}
     if not os.path.exists(path):
         return rows
     for line in open(path).read().splitlines()[1:]:
-        m = re.match(r"(\S+)\s+(.+?)\s+([\d.]+|n/a)\s", line + " ")
-        if m and m.group(3) != "n/a":
-            rows[(m.group(1), m.group(2).strip())] = float(m.group(3))
+        tokens = line.split()
+        first = next((i for i in range(2, len(tokens)) if number(tokens[i])), None)
+        if first is None:
+            continue
+        numbers = []
+        for token in tokens[first:]:
+            if not number(token):
+                break
+            numbers.append(token)
+        if len(numbers) > column and numbers[column] != "n/a":
+            rows[(tokens[0], " ".join(tokens[1:first]))] = float(numbers[column])
     return rows
 
 
-runs = [table(f) for f in sorted(glob.glob(f"{RESULTS}/time_native*.txt"))]
-if not runs:
+paths = sorted(glob.glob(f"{RESULTS}/time_native*.txt"))
+if not paths:
     sys.exit(f"table.py: no timing results in {RESULTS}")
+runs = [table(f) for f in paths]
 keys = set().union(*runs)
 ns = {k: statistics.median(r[k] for r in runs if k in r) for k in keys}
+# The fastest sample of every process: on a loaded machine the medians carry the load,
+# the minimums much less of it.
+fastest = [table(f, 1) for f in paths]
+ns_min = {k: min(r[k] for r in fastest if k in r) for k in keys}
 instructions = table(f"{RESULTS}/callgrind.txt")
 
 
@@ -49,13 +68,13 @@ def cell(value, peer):
 
 print(f"swingarm's C and Rust vs the best peer, one run ({len(runs)} timing processes); "
       "value (ratio to the best peer)")
-print("| variant | best peer ns | C ns | Rust ns | best peer instr | C instr | Rust instr |")
-print("|---|---|---|---|---|---|---|")
+columns = [("median ns", ns), ("min ns", ns_min), ("instructions", instructions)]
+print("| variant | " + " | ".join(f"best peer {c} | C | Rust" for c, _ in columns) + " |")
+print("|---|" + "---|---|---|" * len(columns))
 for v in VARIANTS:
-    bn, pn = best(ns, v)
-    bi, pi = best(instructions, v)
-    cells = [f"{bn:.0f} {pn}" if bn else "-"]
-    cells += [cell(ns.get((name, v)), bn) for _, name in OURS]
-    cells += [f"{bi:.0f} {pi}" if bi else "-"]
-    cells += [cell(instructions.get((name, v)), bi) for _, name in OURS]
+    cells = []
+    for _, d in columns:
+        b, p = best(d, v)
+        cells += [f"{b:.0f} {p}" if b else "-"]
+        cells += [cell(d.get((name, v)), b) for _, name in OURS]
     print(f"| {v} | " + " | ".join(cells) + " |")
