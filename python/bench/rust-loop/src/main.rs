@@ -1,0 +1,46 @@
+//! The Rust loop `bench.py` compares `swingarm.arms.K1207i.swing(q, gradient=True)` with:
+//! the generated flat entry point `gradients_into` over `N` configurations (uniform in
+//! ±π, SplitMix64), into preallocated arrays laid out as the Python package's (`θ̂` `N × 7`,
+//! `∇` `N × 7 × 7`, states `N × 7`). Prints the best of five runs, in ns per
+//! configuration, as JSON.
+
+use std::time::Instant;
+
+use swingarm::SwingState;
+use swingarm::sample::Sampler;
+use swingarm_generated::K1207i;
+
+fn main() {
+    let count: usize = std::env::args()
+        .nth(1)
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(1_000_000);
+    let mut sampler = Sampler::new(7);
+    let q: Vec<[f64; 7]> = (0..count)
+        .map(|_| core::array::from_fn(|_| sampler.between(-core::f64::consts::PI, core::f64::consts::PI)))
+        .collect();
+    let mut theta = vec![[0.0; 7]; count];
+    let mut gradient = vec![[0.0; 49]; count];
+    let mut states = vec![[0u8; 7]; count];
+    let mut best = f64::INFINITY;
+    for _ in 0..5 {
+        let start = Instant::now();
+        for (((q, theta), gradient), states) in q.iter().zip(&mut theta).zip(&mut gradient).zip(&mut states) {
+            let found = K1207i::gradients_into(q, theta, gradient);
+            for (state, found) in states.iter_mut().zip(found) {
+                *state = match found {
+                    SwingState::Regular => 0,
+                    SwingState::AxisAligned => 1,
+                    SwingState::Inverted => 2,
+                    SwingState::Invalid => 3,
+                };
+            }
+        }
+        best = best.min(start.elapsed().as_secs_f64());
+    }
+    let checksum: f64 = theta.iter().flatten().sum::<f64>() + gradient.iter().flatten().sum::<f64>();
+    println!(
+        "{{\"configurations\": {count}, \"ns_per_configuration\": {}, \"checksum\": {checksum}}}",
+        best * 1e9 / count as f64
+    );
+}
