@@ -14,6 +14,7 @@ import argparse
 import json
 import os
 import pathlib
+import re
 import subprocess
 import time
 
@@ -42,14 +43,21 @@ def rust_loop(count):
         ["cargo", "run", "--quiet", "--release", "--manifest-path", str(manifest), "--", str(count)],
         capture_output=True, text=True, env=env, check=True,
     )
-    return json.loads(done.stdout)["ns_per_configuration"]
+    figures = json.loads(done.stdout)
+    return figures["ns_per_configuration"], figures["ns_per_configuration_fresh_outputs"]
 
 
 def pinocchio(count):
     """ns per configuration of Pinocchio's gravity and its derivatives, from Python."""
     import pinocchio as pin
 
-    model = pin.buildModelFromUrdf(str(ROOT / "robots" / "k1207i.urdf"))
+    # The paper gives no inertias, and URDF readers other than swingarm's want one per
+    # inertial element: zero ones change neither gravity nor its derivatives.
+    text = (ROOT / "robots" / "k1207i.urdf").read_text()
+    zero = '<inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>'
+    text = re.sub(r"(<mass [^>]*/>)", r"\1" + zero, text)
+    model = pin.buildModelFromXML(text)
+    assert model.nq == 7, model.nq
     model.gravity.linear = np.array([-9.8, 0.0, 0.0])  # the paper's "up" is +x
     data = model.createData()
     rng = np.random.default_rng(11)
@@ -77,7 +85,7 @@ def main():
     figures["python_chunks_of_1000"] = best(lambda: [arm.swing(c, gradient=True) for c in chunks]) * 1e9 / options.count
     singles = q[:10_000]
     figures["python_one_per_call"] = best(lambda: [arm.swing(r, gradient=True) for r in singles], repeat=3) * 1e9 / len(singles)
-    figures["rust_loop"] = rust_loop(options.count)
+    figures["rust_loop"], figures["rust_loop_fresh_outputs"] = rust_loop(options.count)
     try:
         figures["pinocchio_per_configuration"], version = pinocchio(options.pin_count)
         figures["pinocchio_version"] = version

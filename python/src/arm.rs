@@ -9,7 +9,9 @@ use pyo3::types::PyTuple;
 use swingarm_bridge::{WithDof, reference, with_dof};
 use swingarm_cli::args::{self, Angles, DescriptionArgs};
 use swingarm_cli::files::Inputs;
-use swingarm_cli::{eval, formulas, plan, ranges, scenario, settle, spatial, table, trace, workspace};
+use swingarm_cli::{
+    eval, formulas, plan, ranges, scenario, settle, spatial, table, trace, workspace,
+};
 use swingarm_codegen::Model;
 use swingarm_codegen::describe::Choice;
 
@@ -59,8 +61,14 @@ pub fn load(
         .and_then(|p| p.extract::<PathBuf>())
         .map_err(|_| argument("path: give a path to a description file (str or os.PathLike)"))?;
     let choice = Choice {
-        base: base.as_deref().map(|b| parsed("--base", b, args::link_name)).transpose()?,
-        tip: tip.as_deref().map(|t| parsed("--tip", t, args::link_name)).transpose()?,
+        base: base
+            .as_deref()
+            .map(|b| parsed("--base", b, args::link_name))
+            .transpose()?,
+        tip: tip
+            .as_deref()
+            .map(|t| parsed("--tip", t, args::link_name))
+            .transpose()?,
         snap: snap
             .map(|s| parsed("--snap", &convert::number(s), args::snap))
             .transpose()?,
@@ -78,11 +86,21 @@ pub fn load(
     let model = loaded.model;
     let evaluator = with_dof(model.dof(), Boxed(&model))
         .flatten()
-        .ok_or_else(|| error(Kind::Description, format!("{} has {} joints", model.name, model.dof())))?;
+        .ok_or_else(|| {
+            error(
+                Kind::Description,
+                format!("{} has {} joints", model.name, model.dof()),
+            )
+        })?;
     Ok(Arm {
         model,
         evaluator,
-        origin: Origin::File { path, base, tip, snap },
+        origin: Origin::File {
+            path,
+            base,
+            tip,
+            snap,
+        },
     })
 }
 
@@ -116,7 +134,9 @@ pub fn run_scenario<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyA
 
 /// Warns with `message`, as a `swingarm.DescriptionWarning`.
 fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
-    let category = py.import("swingarm._errors")?.getattr("DescriptionWarning")?;
+    let category = py
+        .import("swingarm._errors")?
+        .getattr("DescriptionWarning")?;
     py.import("warnings")?
         .call_method1("warn", (message, category, 2))?;
     Ok(())
@@ -189,7 +209,12 @@ impl Arm {
         let native = py.import("swingarm._native")?;
         match &self.origin {
             Origin::Bundled(name) => (native.getattr("bundled")?, (*name,)).into_pyobject(py),
-            Origin::File { path, base, tip, snap } => (
+            Origin::File {
+                path,
+                base,
+                tip,
+                snap,
+            } => (
                 native.getattr("load")?,
                 (path.clone(), base.clone(), tip.clone(), *snap),
             )
@@ -216,7 +241,10 @@ impl Arm {
             (true, false) => Order::Gradient,
             (false, false) => Order::Value,
         };
-        let asked = Asked { order, conditioning };
+        let asked = Asked {
+            order,
+            conditioning,
+        };
         let evaluator = &*self.evaluator;
         let out = py.detach(|| batch::evaluate(evaluator, &values, asked));
         Swings::new(py, out, asked, rows, n)
@@ -238,7 +266,11 @@ impl Arm {
     /// `swingarm table`: the tabulated configurations of Sec. 5.2, as the table file's
     /// text (`"text"`, which `lookup` reads) and its coverage per joint.
     #[pyo3(signature = (robot_name=None))]
-    fn table<'py>(&self, py: Python<'py>, robot_name: Option<String>) -> PyResult<Bound<'py, PyAny>> {
+    fn table<'py>(
+        &self,
+        py: Python<'py>,
+        robot_name: Option<String>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let robot = match robot_name {
             Some(name) => parsed("--robot-name", &name, args::robot_name)?,
             None => self.model.name.clone(),
@@ -270,7 +302,9 @@ impl Arm {
             value: parsed("--value", &convert::entry(value)?, args::one_angle)?,
             json: true,
         };
-        let report = py.detach(|| table::lookup(&self.model, &args, table)).or_raise()?;
+        let report = py
+            .detach(|| table::lookup(&self.model, &args, table))
+            .or_raise()?;
         convert::report(py, &report)
     }
 
@@ -354,7 +388,11 @@ impl Arm {
             to: parsed("--to", &list(to, "--to")?, args::point)?,
             duration: parsed("--duration", &or(duration, "8")?, args::duration)?,
             steps: match steps {
-                Some(steps) => parsed("--steps", &whole(steps, "--steps")?.to_string(), args::steps)?,
+                Some(steps) => parsed(
+                    "--steps",
+                    &whole(steps, "--steps")?.to_string(),
+                    args::steps,
+                )?,
                 None => 200,
             },
             json: true,
@@ -381,7 +419,9 @@ impl Arm {
         motor_friction: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let args = self.settle_args(joint, q, motor_inertia, motor_friction)?;
-        let report = py.detach(|| settle::settle(&self.model, &args)).or_raise()?;
+        let report = py
+            .detach(|| settle::settle(&self.model, &args))
+            .or_raise()?;
         convert::report(py, &report)
     }
 
@@ -406,7 +446,9 @@ impl Arm {
             svg: None,
             csv: None,
         };
-        let report = py.detach(|| settle::release_joint(&self.model, &args)).or_raise()?;
+        let report = py
+            .detach(|| settle::release_joint(&self.model, &args))
+            .or_raise()?;
         convert::report(py, &report)
     }
 
@@ -440,9 +482,15 @@ impl Arm {
     /// `swingarm formulas`: each joint's swing angle and gradient as formulas (Eqs. 6, 8),
     /// of `joint` only when given, in LaTeX when `latex` is set.
     #[pyo3(signature = (joint=None, *, latex=false))]
-    fn formulas(&self, py: Python<'_>, joint: Option<&Bound<'_, PyAny>>, latex: bool) -> PyResult<String> {
+    fn formulas(
+        &self,
+        py: Python<'_>,
+        joint: Option<&Bound<'_, PyAny>>,
+        latex: bool,
+    ) -> PyResult<String> {
         let joint = joint.map(|j| whole(j, "--joint")).transpose()?;
-        py.detach(|| formulas::render(&self.model, joint, latex)).or_raise()
+        py.detach(|| formulas::render(&self.model, joint, latex))
+            .or_raise()
     }
 
     /// `swingarm scenario NAME --json`: a bundled scenario of this arm, run on its

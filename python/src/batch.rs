@@ -4,7 +4,7 @@
 //! become numpy's without a copy.
 
 use ndarray::{ArrayD, IxDyn};
-use numpy::{PyArray, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use numpy::{PyArray, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
 use swingarm::{Config, Joint, Reference, SwingAngles, SwingState};
 
@@ -143,7 +143,9 @@ impl<const N: usize> Evaluator for Reference<N> {
                     write(&swings, &mut out.theta[theta], &mut out.state[state]);
                     let gradient = &mut out.gradient[r * N * N..(r + 1) * N * N];
                     let hessian = &mut out.hessian[r * N * N * N..(r + 1) * N * N * N];
-                    let per_joint = gradient.chunks_exact_mut(N).zip(hessian.chunks_exact_mut(N * N));
+                    let per_joint = gradient
+                        .chunks_exact_mut(N)
+                        .zip(hessian.chunks_exact_mut(N * N));
                     for (swing, (g_row, h_block)) in swings.iter().zip(per_joint) {
                         if let Some(d) = swing.derivatives() {
                             g_row.copy_from_slice(d.gradient.as_slice());
@@ -177,7 +179,12 @@ fn write<D>(swings: &[swingarm::Swing<D>], theta: &mut [f64], state: &mut [u8]) 
 /// The rows of `q` for an arm of `dof` joints: any array-like of real numbers of shape
 /// `(dof,)` or `(N, dof)`, converted to contiguous float64 (a copy when it is not
 /// already), or an `ArgumentError` saying what is wrong.
-pub fn rows(py: Python<'_>, q: &Bound<'_, PyAny>, robot: &str, dof: usize) -> PyResult<(Vec<f64>, usize)> {
+pub fn rows(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    robot: &str,
+    dof: usize,
+) -> PyResult<(Vec<f64>, usize)> {
     let numpy = py.import("numpy")?;
     let array = numpy
         .call_method1("asarray", (q,))
@@ -190,21 +197,21 @@ pub fn rows(py: Python<'_>, q: &Bound<'_, PyAny>, robot: &str, dof: usize) -> Py
             dtype.str()?
         )));
     }
+    let shape: Vec<usize> = array.getattr("shape")?.extract()?;
+    let count = match shape.as_slice() {
+        [n] if *n == dof => 1,
+        [count, n] if *n == dof => *count,
+        _ => {
+            let shape = array.getattr("shape")?.repr()?.to_string();
+            return Err(argument(format!(
+                "q has shape {shape} but {robot} has {dof} joints: give an array of shape ({dof},) or (N, {dof})"
+            )));
+        }
+    };
     let array = numpy.call_method1("ascontiguousarray", (array, "float64"))?;
     let array: PyReadonlyArrayDyn<'_, f64> = array
         .extract()
         .map_err(|e| error(Kind::Internal, format!("q as float64: {e}")))?;
-    let count = match array.shape() {
-        [n] if *n == dof => 1,
-        [count, n] if *n == dof => *count,
-        shape => {
-            let shape: Vec<String> = shape.iter().map(usize::to_string).collect();
-            return Err(argument(format!(
-                "q has shape ({}) but {robot} has {dof} joints: give an array of shape ({dof},) or (N, {dof})",
-                shape.join(", ")
-            )));
-        }
-    };
     let values = array
         .as_slice()
         .map_err(|e| error(Kind::Internal, format!("q not contiguous: {e}")))?
@@ -246,13 +253,22 @@ impl Swings {
                 asked.push(name);
             }
         }
-        Ok(format!("Swings(shape={shape}, arrays={})", asked.join(", ")))
+        Ok(format!(
+            "Swings(shape={shape}, arrays={})",
+            asked.join(", ")
+        ))
     }
 }
 
 impl Swings {
     /// The arrays of `out` for `rows` configurations of `n` joints.
-    pub fn new(py: Python<'_>, out: Outputs, asked: Asked, rows: usize, n: usize) -> PyResult<Swings> {
+    pub fn new(
+        py: Python<'_>,
+        out: Outputs,
+        asked: Asked,
+        rows: usize,
+        n: usize,
+    ) -> PyResult<Swings> {
         let array = |data: Vec<f64>, k: u32, asked: bool| -> PyResult<Py<PyAny>> {
             if !asked {
                 return Ok(py.None());
@@ -278,4 +294,3 @@ fn shaped(py: Python<'_>, data: Vec<f64>, shape: &[usize]) -> PyResult<Py<PyAny>
         .map_err(|e| error(Kind::Internal, e.to_string()))?;
     Ok(PyArray::from_owned_array(py, array).into_any().unbind())
 }
-

@@ -72,7 +72,9 @@ impl Bundled {
         let shown = format!("robots/{}", self.file);
         let urdf = self.urdf;
         let mut resolve = |written: &str| match urdf {
-            Some((file, text)) if written == file => Ok((text.to_owned(), format!("robots/{file}"))),
+            Some((file, text)) if written == file => {
+                Ok((text.to_owned(), format!("robots/{file}")))
+            }
             _ => Err(Unread::Failed(std::io::Error::new(
                 std::io::ErrorKind::NotFound,
                 format!("{written} is not bundled"),

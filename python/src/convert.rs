@@ -144,7 +144,11 @@ pub fn parsed<T, E: std::fmt::Display>(
 /// `error` with `name: ` before its message, the same class.
 fn prefixed(name: &str, error: PyErr) -> PyErr {
     Python::attach(|py| {
-        let message = error.value(py).str().map(|s| s.to_string()).unwrap_or_default();
+        let message = error
+            .value(py)
+            .str()
+            .map(|s| s.to_string())
+            .unwrap_or_default();
         argument(format!("{name}: {message}"))
     })
 }
@@ -152,7 +156,9 @@ fn prefixed(name: &str, error: PyErr) -> PyErr {
 /// A whole number for `--name` (a joint, a count), refused with a message when it is not.
 pub fn whole(value: &Bound<'_, PyAny>, name: &str) -> PyResult<usize> {
     if value.is_instance_of::<pyo3::types::PyBool>() {
-        return Err(argument(format!("{name}: give a whole number, not a truth value")));
+        return Err(argument(format!(
+            "{name}: give a whole number, not a truth value"
+        )));
     }
     value.extract::<usize>().map_err(|_| {
         argument(format!(

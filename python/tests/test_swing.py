@@ -105,9 +105,9 @@ def test_other_dtypes_and_layouts_are_converted(swingarm):
         got = arm.swing(variant, gradient=True)
         np.testing.assert_array_equal(got.theta, expected.theta)
         np.testing.assert_array_equal(got.gradient, expected.gradient)
-    reversed_rows = arm.swing(q[::-1])
+    reversed_rows = arm.swing(q[::-1], gradient=True)
     np.testing.assert_array_equal(reversed_rows.theta, expected.theta[::-1])
-    as_float32 = arm.swing(q.astype(np.float32))
+    as_float32 = arm.swing(q.astype(np.float32))  # the same order on both sides: values_into and gradients_into may differ in the last bit
     np.testing.assert_array_equal(as_float32.theta, arm.swing(q.astype(np.float32).astype(np.float64)).theta)
     integers = arm.swing(np.zeros((2, 7), dtype=np.int32))
     np.testing.assert_array_equal(integers.theta, arm.swing(np.zeros((2, 7))).theta)
@@ -116,7 +116,7 @@ def test_other_dtypes_and_layouts_are_converted(swingarm):
 @pytest.mark.parametrize(
     "q, message",
     [
-        (np.zeros(6), "q has shape (6) but K1207i has 7 joints: give an array of shape (7,) or (N, 7)"),
+        (np.zeros(6), "q has shape (6,) but K1207i has 7 joints: give an array of shape (7,) or (N, 7)"),
         (np.zeros((3, 8)), "q has shape (3, 8) but K1207i has 7 joints"),
         (np.zeros((2, 3, 7)), "q has shape (2, 3, 7)"),
         (0.5, "q has shape () but K1207i has 7 joints"),
