@@ -138,7 +138,7 @@ fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
         .import("swingarm._errors")?
         .getattr("DescriptionWarning")?;
     py.import("warnings")?
-        .call_method1("warn", (message, category, 2))?;
+        .call_method1("warn", (message, category, 1))?;
     Ok(())
 }
 

@@ -151,7 +151,7 @@ class Arm:
         motor_friction: float = 0.0,
     ) -> Report:
         """``swingarm release --json``: the release experiment of Fig. 3 (settling
-        figures, periods, and the series ``time``, ``nonlinear``, ``linear``)."""
+        figures, the equilibrium, and the predicted, linear and nonlinear periods)."""
     def workspace(self, *, voxel: float | None = None, convergence: bool = False) -> Report:
         """``swingarm workspace --json``: areas of a planar arm's guaranteed workspaces
         (Fig. 4: ``{"robot", "free_swinging": {"any", "per_joint"}, "locking",

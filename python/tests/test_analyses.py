@@ -10,7 +10,6 @@ from conftest import ROBOTS, plain
 
 K1207I = ROBOTS / "k1207i.toml"
 PLANAR = ROBOTS / "planar3r.toml"
-FIG5_START = "-1.9106332362490186,1.0471975511965976,1.3181160716528177"
 
 
 def test_ranges_equal_the_cli(swingarm, cli):
@@ -45,17 +44,21 @@ def test_table_and_lookup_equal_the_cli(swingarm, cli, tmp_path):
 
 def test_plan_trace_settle_release_equal_the_cli(swingarm, cli):
     arm = swingarm.load(PLANAR)
-    start = [float(x) for x in FIG5_START.split(",")]
-    plan = arm.plan(1, start, [2.5, 0.5], weights=[9, 4, 1])
-    assert plain(plan) == cli("plan", PLANAR, "--failed", 1, "--start", FIG5_START, "--target", "2.5,0.5", "--weights", "9,4,1")
-    trace = arm.trace(1, "free", start, [2.0, 1.0], duration=4, steps=50)
-    assert plain(trace) == cli("trace", PLANAR, "--failed", 1, "--mode", "free", "--start", FIG5_START, "--to", "2,1", "--duration", 4, "--steps", 50)
+    lock = "-2.498091544796509,-0.6435011087932844"
+    plan = arm.plan(1, [-1.2, 0.4, 0.3], [-2.5, 0], weights=[9, 4, 1], lock_range=[float(x) for x in lock.split(",")])
+    assert plain(plan) == cli("plan", PLANAR, "--failed", 1, "--start", "-1.2,0.4,0.3", "--target", "-2.5,0", "--weights", "9,4,1", "--lock-range", lock)
+    # Fig. 5: the plan locks, releases, and locks again.
+    assert [step["mode"] for step in plan["steps"]] == ["locked", "free", "locked"]
+    start = "-1.445344724925507,-0.000371306315941414,-1.6802048967686498"
+    q = [float(x) for x in start.split(",")]
+    trace = arm.trace(1, "free", q, [-0.75, 0], duration=4, steps=50)
+    assert plain(trace) == cli("trace", PLANAR, "--failed", 1, "--mode", "free", "--start", start, "--to", "-0.75,0", "--duration", 4, "--steps", 50)
     assert trace["samples"][0]["q"].shape == (3,)
-    settle = arm.settle(2, start, motor_friction=0.5)
-    assert plain(settle) == cli("settle", PLANAR, "--joint", 2, "--q", FIG5_START, "--motor-friction", 0.5)
-    release = arm.release(2, start, duration=2)
-    assert plain(release) == cli("release", PLANAR, "--joint", 2, "--q", FIG5_START, "--duration", 2)
-    assert release["time"].ndim == 1 and release["time"].shape == release["linear"].shape
+    settle = arm.settle(2, q, motor_friction=0.5)
+    assert plain(settle) == cli("settle", PLANAR, "--joint", 2, "--q", start, "--motor-friction", 0.5)
+    release = arm.release(2, q, duration=2)
+    assert plain(release) == cli("release", PLANAR, "--joint", 2, "--q", start, "--duration", 2)
+    assert release["settling"]["joint"] == 2 and release["duration"] == 2
 
 
 def test_workspace_formulas_scenario_equal_the_cli(swingarm, cli):
@@ -113,8 +116,11 @@ def test_description_errors(swingarm, tmp_path, cli):
         swingarm.load(tmp_path / "none.toml")
     assert isinstance(missing.value, OSError)
     assert str(missing.value) == cli.fails("ranges", tmp_path / "none.toml")
-    with pytest.raises(swingarm.ArgumentError):
+    with pytest.raises(swingarm.DescriptionError) as named:
         swingarm.load(PLANAR, base="base_link")
+    assert str(named.value) == cli.fails("ranges", PLANAR, "--base", "base_link")
+    with pytest.raises(swingarm.ArgumentError):
+        swingarm.load(PLANAR, base="")
     with pytest.raises(swingarm.ArgumentError):
         swingarm.load(ROBOTS / "ur5.urdf", snap=0.5)
     with pytest.raises(swingarm.ArgumentError):
@@ -125,4 +131,6 @@ def test_description_errors(swingarm, tmp_path, cli):
 
 def test_warnings_are_python_warnings(swingarm):
     with pytest.warns(swingarm.DescriptionWarning):
-        swingarm.load(ROBOTS / "ur5.urdf", snap=1e-4)
+        swingarm.load(ROBOTS / "ur5.urdf", tip="tool0")
+    with pytest.warns(swingarm.DescriptionWarning, match="snapped 5 angles"):
+        swingarm.load(ROBOTS / "ur5.urdf", tip="tool0", snap=1e-4)
