@@ -311,6 +311,7 @@ impl Arm {
     /// `swingarm plan --json`: after joint `failed` fails locked at `start`, reach `target`
     /// (x, y or x, y, z in metres) by switching its brake (Sec. 4).
     #[pyo3(signature = (failed, start, target, *, weights=None, lock=None, lock_range=None))]
+    #[allow(clippy::too_many_arguments)]
     fn plan<'py>(
         &self,
         py: Python<'py>,
@@ -496,7 +497,7 @@ impl Arm {
     /// `swingarm scenario NAME --json`: a bundled scenario of this arm, run on its
     /// generated code.
     fn scenario<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
-        let own = scenario::NAMES.iter().any(|n| *n == name);
+        let own = scenario::NAMES.contains(&name);
         if !own {
             return Err(argument(format!(
                 "`{name}` is no scenario; the bundled ones are {}",

@@ -117,7 +117,7 @@ pub fn number(x: f64) -> String {
 /// A sequence of values as the command line's comma-separated list.
 pub fn list(values: &Bound<'_, PyAny>, name: &str) -> PyResult<String> {
     if values.is_instance_of::<PyString>() {
-        return Ok(values.extract::<String>()?);
+        return values.extract::<String>();
     }
     let items = values.try_iter().map_err(|_| {
         argument(format!(
