@@ -42,6 +42,8 @@ control_rate! {
     mod traits;
     pub mod trajectory;
 }
+#[cfg(feature = "std")]
+pub mod batch;
 #[cfg(feature = "analysis")]
 pub mod plan;
 #[cfg(feature = "analysis")]

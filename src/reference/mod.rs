@@ -16,6 +16,7 @@ use crate::chain::{Chain, Frame};
 use crate::joint::Joint;
 use crate::swing::{Derivatives, Gradient, Swing, Terms};
 use crate::traits::{Arm, Config, Jacobian, Kinematics, Pose, SwingAngles};
+pub(crate) use scalar::Normalised;
 use scalar::{Recursion, Scalar, SwingTerms, atan2};
 
 /// An arm evaluated from its numbers at run time.

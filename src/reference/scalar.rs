@@ -119,10 +119,25 @@ fn length_scale<const N: usize>(chain: &Chain<N>) -> f64 {
     binade(lengths.fold(0.0_f64, |m, x| m.max(libm::fabs(x))))
 }
 
-impl<'a, D: Scalar, const N: usize> Recursion<'a, D, N> {
-    /// Prepares the sines and cosines of `q`, the mass fractions, their composites
-    /// (Eq. 2), the direction of gravity and the scale of the lengths.
-    pub(crate) fn new(chain: &'a Chain<N>, q: &[D; N]) -> Self {
+/// The numbers of a chain the recursions run on: unit gravity, mass fractions and their
+/// composites (Eq. 2), and the scale of the lengths.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Normalised<const N: usize> {
+    /// The direction of gravity.
+    pub(crate) gravity: [f64; 3],
+    /// The link masses, normalised.
+    pub(crate) masses: [f64; N],
+    /// The composite masses (Eq. 2), normalised.
+    pub(crate) composite: [f64; N],
+    /// The largest length (translation or centre of mass) of the links.
+    pub(crate) length: f64,
+    /// `‖g‖` times the total mass times the largest length.
+    pub(crate) physical: f64,
+}
+
+impl<const N: usize> Normalised<N> {
+    /// The normalised numbers of `chain`.
+    pub(crate) fn of(chain: &Chain<N>) -> Self {
         let (gravity, gravity_norm) = direction(chain.gravity_up);
         let (masses, total) = fractions(chain);
         let length = length_scale(chain);
@@ -132,6 +147,27 @@ impl<'a, D: Scalar, const N: usize> Recursion<'a, D, N> {
             sum += masses[k];
             composite[k] = sum;
         }
+        Normalised {
+            gravity,
+            masses,
+            composite,
+            length,
+            physical: gravity_norm * total * length,
+        }
+    }
+}
+
+impl<'a, D: Scalar, const N: usize> Recursion<'a, D, N> {
+    /// Prepares the sines and cosines of `q`, the mass fractions, their composites
+    /// (Eq. 2), the direction of gravity and the scale of the lengths.
+    pub(crate) fn new(chain: &'a Chain<N>, q: &[D; N]) -> Self {
+        let Normalised {
+            gravity,
+            masses,
+            composite,
+            length,
+            physical,
+        } = Normalised::of(chain);
         Recursion {
             chain,
             sin_cos: core::array::from_fn(|k| q[k].sin_cos()),
@@ -139,7 +175,7 @@ impl<'a, D: Scalar, const N: usize> Recursion<'a, D, N> {
             composite,
             gravity,
             length,
-            physical: gravity_norm * total * length,
+            physical,
         }
     }
 
