@@ -5,6 +5,7 @@ use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 use crate::chain::Chain;
 use crate::joint::Joint;
+use crate::parameter::ParameterError;
 use crate::swing::{Derivatives, Gradient, Swing, Terms};
 
 /// A configuration `q = [q_1 … q_N]ᵀ` (Eq. 1), in radians.
@@ -74,4 +75,61 @@ pub trait SwingAngles<const N: usize>: Arm<N> {
     fn swing_hessians(&self, q: &Config<N>) -> [Swing<Derivatives<N>>; N] {
         Joint::each(|joint| self.swing_hessian(joint, q))
     }
+
+    /// `θ̂_i` of `joint` at every configuration of `q`, written to `out` in order: the
+    /// batch entry point of the analyses. Defaults to one configuration at a time;
+    /// `swingarm::batch::BatchReference` evaluates several per call in vector registers.
+    /// An error, with nothing written, when `out` is not as long as `q`.
+    fn swing_angles_batch(
+        &self,
+        joint: Joint<N>,
+        q: &[Config<N>],
+        out: &mut [Swing<()>],
+    ) -> Result<(), ParameterError> {
+        batch_length(q.len(), out.len())?;
+        for (q, out) in q.iter().zip(out) {
+            *out = self.swing_angle(joint, q);
+        }
+        Ok(())
+    }
+
+    /// `θ̂_i` and `∇θ̂_i` of `joint` at every configuration of `q`, written to `out`.
+    fn swing_gradients_batch(
+        &self,
+        joint: Joint<N>,
+        q: &[Config<N>],
+        out: &mut [Swing<Gradient<N>>],
+    ) -> Result<(), ParameterError> {
+        batch_length(q.len(), out.len())?;
+        for (q, out) in q.iter().zip(out) {
+            *out = self.swing_gradient(joint, q);
+        }
+        Ok(())
+    }
+
+    /// `θ̂_i`, `∇θ̂_i` and `H(θ̂_i)` of `joint` at every configuration of `q`, written to
+    /// `out`.
+    fn swing_hessians_batch(
+        &self,
+        joint: Joint<N>,
+        q: &[Config<N>],
+        out: &mut [Swing<Derivatives<N>>],
+    ) -> Result<(), ParameterError> {
+        batch_length(q.len(), out.len())?;
+        for (q, out) in q.iter().zip(out) {
+            *out = self.swing_hessian(joint, q);
+        }
+        Ok(())
+    }
+}
+
+/// `Ok` when a batch's output has one entry per configuration.
+pub(crate) fn batch_length(configurations: usize, out: usize) -> Result<(), ParameterError> {
+    ParameterError::check(
+        "swing batch output length",
+        out as f64,
+        "one entry per configuration",
+        out == configurations,
+    )
+    .map(|_| ())
 }

@@ -7,6 +7,7 @@ pub mod interpret;
 
 use std::path::{Path, PathBuf};
 
+use swingarm::batch::BatchReference;
 use swingarm::{Chain, Frame, JointLimits, Link, Reference};
 use swingarm_codegen::describe::snap::Snapped;
 use swingarm_codegen::describe::{Choice, MAX_JOINTS};
@@ -95,6 +96,13 @@ fn frame(transform: &Transform) -> Frame {
 /// The numeric reference for `model`, or `None` when it does not have `N` joints.
 pub fn reference<const N: usize>(model: &Model) -> Option<Reference<N>> {
     Some(Reference::new(model.name.clone(), chain::<N>(model)?))
+}
+
+/// The batch evaluator for `model` (the reference's answers, several times faster, and
+/// [`swingarm::batch::LANES`] configurations a call), or `None` when it does not have `N`
+/// joints.
+pub fn batch_reference<const N: usize>(model: &Model) -> Option<BatchReference<N>> {
+    reference::<N>(model).map(BatchReference::from_reference)
 }
 
 /// Something to run with the joint count as a const generic.

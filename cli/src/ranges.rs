@@ -10,7 +10,7 @@ use swingarm::JointLimits;
 use swingarm::ranges::{JointRange, RangeOptions, joint_ranges};
 use swingarm_codegen::model::Model;
 
-use swingarm_bridge::{WithDof, reference, with_dof};
+use swingarm_bridge::{WithDof, batch_reference, with_dof};
 
 use crate::args::DescriptionArgs;
 use crate::files::Inputs;
@@ -92,7 +92,7 @@ impl WithDof for RangesJob<'_> {
     type Output = Result<RangesReport, CliError>;
 
     fn run<const N: usize>(self) -> Result<RangesReport, CliError> {
-        let arm = reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
+        let arm = batch_reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
         let facts = swingarm_codegen::trig::facts(self.model);
         let joints = joint_ranges(&arm, &RangeOptions::default())
             .map_err(|source| CliError::Ranges {

@@ -11,7 +11,7 @@ use swingarm::table::{JointTable, Table, TableError};
 use swingarm::{Arm, Joint, Reference, SwingAngles};
 use swingarm_codegen::model::Model;
 
-use swingarm_bridge::{WithDof, reference, with_dof};
+use swingarm_bridge::{WithDof, batch_reference, reference, with_dof};
 
 use crate::args;
 use crate::args::DescriptionArgs;
@@ -89,7 +89,7 @@ impl WithDof for BuildJob<'_> {
     type Output = Result<(String, Coverage), CliError>;
 
     fn run<const N: usize>(self) -> Self::Output {
-        let arm = reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
+        let arm = batch_reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
         let robot = || self.model.name.clone();
         let ranges =
             joint_ranges(&arm, &RangeOptions::default()).map_err(|source| CliError::Ranges {

@@ -13,12 +13,14 @@
 //!
 //! [`BatchReference`] implements [`SwingAngles`] (one configuration: the same kernel on
 //! one lane) and [`Kinematics`] (the reference's), so every analysis runs on it; the
-//! range finder and the table use it from the command line. Its batch methods take a
-//! slice of configurations and fill a slice of answers, [`LANES`] at a time:
+//! range finder and the table use it from the command line. Its batch methods (the
+//! `*_batch` methods of [`SwingAngles`], which other arms answer one configuration at a
+//! time) take a slice of configurations and fill a slice of answers, [`LANES`] at a
+//! time; [`BatchReference::swing_gradients_into`] takes and fills flat row-major arrays:
 //!
 //! ```
 //! use swingarm::batch::BatchReference;
-//! use swingarm::{Chain, Config, Frame, Joint, JointLimits, Link, Swing};
+//! use swingarm::{Chain, Config, Frame, Joint, JointLimits, Link, Swing, SwingAngles};
 //! let link = |a: f64| Link {
 //!     fixed: Frame::dh(a, 0.0, (1.0, 0.0), (1.0, 0.0)),
 //!     mass: 1.0,
@@ -43,7 +45,7 @@ use crate::joint::Joint;
 use crate::parameter::ParameterError;
 use crate::reference::Reference;
 use crate::swing::{Derivatives, Gradient, Swing, Terms};
-use crate::traits::{Arm, Config, Jacobian, Kinematics, Pose, SwingAngles};
+use crate::traits::{Arm, Config, Jacobian, Kinematics, Pose, SwingAngles, batch_length};
 use lanes::{Lane, Prepared};
 
 /// Configurations evaluated per kernel call: four `f64` lanes fill an AVX register (two
@@ -77,39 +79,6 @@ impl<const N: usize> BatchReference<N> {
     /// The numeric reference of the same arm.
     pub fn reference(&self) -> &Reference<N> {
         &self.reference
-    }
-
-    /// `θ̂_i` of `joint` at every configuration of `q`, written to `out` (one entry per
-    /// configuration, in order); an error, with nothing written, when the two lengths
-    /// differ.
-    pub fn swing_angles_batch(
-        &self,
-        joint: Joint<N>,
-        q: &[Config<N>],
-        out: &mut [Swing<()>],
-    ) -> Result<(), ParameterError> {
-        self.batch(q, out, |lanes| lanes::angles(&self.prepared, joint.index(), lanes))
-    }
-
-    /// `θ̂_i` and `∇θ̂_i` of `joint` at every configuration of `q`, written to `out`.
-    pub fn swing_gradients_batch(
-        &self,
-        joint: Joint<N>,
-        q: &[Config<N>],
-        out: &mut [Swing<Gradient<N>>],
-    ) -> Result<(), ParameterError> {
-        self.batch(q, out, |lanes| lanes::gradients(&self.prepared, joint.index(), lanes))
-    }
-
-    /// `θ̂_i`, `∇θ̂_i` and `H(θ̂_i)` of `joint` at every configuration of `q`, written to
-    /// `out`.
-    pub fn swing_hessians_batch(
-        &self,
-        joint: Joint<N>,
-        q: &[Config<N>],
-        out: &mut [Swing<Derivatives<N>>],
-    ) -> Result<(), ParameterError> {
-        self.batch(q, out, |lanes| lanes::hessians(&self.prepared, joint.index(), lanes))
     }
 
     /// `θ̂_i` and `∇θ̂_i` of `joint` for `n` configurations given as flat row-major
@@ -158,17 +127,11 @@ impl<const N: usize> BatchReference<N> {
     /// `q` and `out` in chunks of [`LANES`], each transposed into lanes and evaluated by
     /// `kernel` (a short last chunk repeats its last configuration in the unused lanes).
     fn batch<T: Copy>(
-        &self,
         q: &[Config<N>],
         out: &mut [T],
         kernel: impl Fn(&[Lane<LANES>; N]) -> [T; LANES],
     ) -> Result<(), ParameterError> {
-        ParameterError::check(
-            "swing batch output length",
-            out.len() as f64,
-            "one entry per configuration",
-            out.len() == q.len(),
-        )?;
+        batch_length(q.len(), out.len())?;
         for (q, out) in q.chunks(LANES).zip(out.chunks_mut(LANES)) {
             let answers = kernel(&transposed(q));
             out.copy_from_slice(&answers[..out.len()]);
@@ -239,5 +202,32 @@ impl<const N: usize> SwingAngles<N> for BatchReference<N> {
     fn swing_hessian(&self, joint: Joint<N>, q: &Config<N>) -> Swing<Derivatives<N>> {
         let [swing] = lanes::hessians(&self.prepared, joint.index(), &single(q));
         swing
+    }
+
+    fn swing_angles_batch(
+        &self,
+        joint: Joint<N>,
+        q: &[Config<N>],
+        out: &mut [Swing<()>],
+    ) -> Result<(), ParameterError> {
+        Self::batch(q, out, |lanes| lanes::angles(&self.prepared, joint.index(), lanes))
+    }
+
+    fn swing_gradients_batch(
+        &self,
+        joint: Joint<N>,
+        q: &[Config<N>],
+        out: &mut [Swing<Gradient<N>>],
+    ) -> Result<(), ParameterError> {
+        Self::batch(q, out, |lanes| lanes::gradients(&self.prepared, joint.index(), lanes))
+    }
+
+    fn swing_hessians_batch(
+        &self,
+        joint: Joint<N>,
+        q: &[Config<N>],
+        out: &mut [Swing<Derivatives<N>>],
+    ) -> Result<(), ParameterError> {
+        Self::batch(q, out, |lanes| lanes::hessians(&self.prepared, joint.index(), lanes))
     }
 }

@@ -116,16 +116,18 @@ fn sample<A: SwingAngles<N>, const N: usize>(
 ) -> Vec<(f64, Config<N>)> {
     let seed = options.seed ^ (search.joint.index() as u64).wrapping_mul(0x1000_0001);
     let mut sampler = Sampler::new(seed);
-    let mut samples: Vec<(f64, Config<N>)> = Vec::with_capacity(options.samples);
-    for _ in 0..options.samples {
-        let q = Config::<N>::from_fn(|k, _| {
-            let b = search.bounds[k];
-            sampler.between(b.lower, b.upper)
-        });
-        if let Some(phi) = search.phi(&q) {
-            samples.push((turn(phi), q));
-        }
-    }
+    let drawn: Vec<Config<N>> = (0..options.samples)
+        .map(|_| {
+            Config::<N>::from_fn(|k, _| {
+                let b = search.bounds[k];
+                sampler.between(b.lower, b.upper)
+            })
+        })
+        .collect();
+    let phis = search.phis(&drawn);
+    let mut samples: Vec<(f64, Config<N>)> = (drawn.into_iter().zip(phis))
+        .filter_map(|(q, phi)| phi.map(|phi| (turn(phi), q)))
+        .collect();
     samples.sort_by(|a, b| a.0.total_cmp(&b.0));
     samples
 }

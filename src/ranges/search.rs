@@ -69,6 +69,16 @@ pub(super) fn apart(phi: f64, value: f64) -> f64 {
     ((phi - value + PI).rem_euclid(TAU) - PI).abs()
 }
 
+/// The settle angle a swing angle gives, where it is usable: regular with a finite
+/// value, or `π`.
+fn usable(swing: &Swing<()>) -> Option<f64> {
+    match swing {
+        Swing::Regular { angle, .. } if angle.is_finite() => Some(*angle),
+        Swing::Inverted => Some(PI),
+        _ => None,
+    }
+}
+
 /// `sign · ψ` with its gradient and Hessian over the healthy joints.
 type Objective<const N: usize> = (f64, Config<N>, SMatrix<f64, N, N>);
 
@@ -96,11 +106,24 @@ impl<'a, A: SwingAngles<N>, const N: usize> Search<'a, A, N> {
     pub(super) fn phi(&self, q: &Config<N>) -> Option<f64> {
         let mut q = *q;
         q[self.joint.index()] = 0.0;
-        match self.arm.swing_angle(self.joint, &q) {
-            Swing::Regular { angle, .. } if angle.is_finite() => Some(angle),
-            Swing::Inverted => Some(PI),
-            _ => None,
+        usable(&self.arm.swing_angle(self.joint, &q))
+    }
+
+    /// [`Search::phi`] at every configuration of `q`, in one batch call of the arm.
+    pub(super) fn phis(&self, q: &[Config<N>]) -> Vec<Option<f64>> {
+        let i = self.joint.index();
+        let settled: Vec<Config<N>> = (q.iter())
+            .map(|q| {
+                let mut q = *q;
+                q[i] = 0.0;
+                q
+            })
+            .collect();
+        let mut swings = vec![Swing::Invalid; settled.len()];
+        if self.arm.swing_angles_batch(self.joint, &settled, &mut swings).is_err() {
+            return q.iter().map(|q| self.phi(q)).collect();
         }
+        swings.iter().map(usable).collect()
     }
 
     /// `sign · ψ`, its gradient and Hessian over the healthy joints, where
