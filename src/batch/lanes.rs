@@ -13,8 +13,9 @@
 //! entries read off the rotated vector: no dual number, no product rule.
 //!
 //! `u_i1`, `u_i2` and the scale are computed operation for operation as the reference
-//! computes them in `f64`, so the swing angle and its classification are the reference's
-//! to the bit; the derivatives agree with its dual numbers to rounding.
+//! computes them in `f64`, from the sines and cosines generated code takes
+//! (`math::sin_cos_all`, within an ulp or two of libm's), so the swing angle agrees with
+//! the reference's to rounding and the derivatives with its dual numbers.
 
 use nalgebra::SMatrix;
 
@@ -141,13 +142,16 @@ struct Partials<const N: usize, const L: usize> {
     dd: [[V3<L>; N]; N],
 }
 
-/// The two projected vectors of one joint, in its frame, with their partials: `G`'s over
-/// the joints before it, `S`'s over it and the joints after (the index sets are
-/// disjoint, so one [`Partials`] holds both).
-struct Projected<const N: usize, const L: usize> {
-    g: V3<L>,
-    s: V3<L>,
-    partials: Partials<N, L>,
+impl<const N: usize, const L: usize> Partials<N, L> {
+    /// Storage for the partials of one joint's two projected vectors, `G`'s over the
+    /// joints before it and `S`'s over it and the joints after (the index sets are
+    /// disjoint, so one holds both).
+    fn new() -> Self {
+        Partials {
+            d: [[[0.0; L]; 3]; N],
+            dd: [[[[0.0; L]; 3]; N]; N],
+        }
+    }
 }
 
 /// The lanes' sines and cosines of every joint.
@@ -157,14 +161,13 @@ pub(super) struct Trig<const N: usize, const L: usize> {
 }
 
 impl<const N: usize, const L: usize> Trig<N, L> {
-    /// `sin q_k`, `cos q_k` of every lane, as the reference takes them (`f64::sin_cos`).
+    /// `sin q_k`, `cos q_k` of every lane, a joint's lanes at a time in vector registers
+    /// (`math::sin_cos_all`, what generated code calls).
     pub(super) fn of(q: &[Lane<L>; N]) -> Self {
         let mut sin = [[0.0; L]; N];
         let mut cos = [[0.0; L]; N];
         for k in 0..N {
-            for l in 0..L {
-                (sin[k][l], cos[k][l]) = q[k][l].sin_cos();
-            }
+            (sin[k], cos[k]) = crate::math::sin_cos_all(&q[k]);
         }
         Trig { sin, cos }
     }
@@ -181,12 +184,9 @@ fn projected<const N: usize, const L: usize>(
     trig: &Trig<N, L>,
     i: usize,
     order: Order,
-) -> Projected<N, L> {
+    p: &mut Partials<N, L>,
+) -> (V3<L>, V3<L>) {
     let second = order == Order::Hessian;
-    let mut p = Partials {
-        d: [[[0.0; L]; 3]; N],
-        dd: [[[[0.0; L]; 3]; N]; N],
-    };
     // Gravity pulled forward: g_{k+1} = fixed_kᵀ RotZ(q_k)ᵀ g_k.
     let mut g: V3<L> = prepared.gravity.map(|x| [x; L]);
     for k in 0..i {
@@ -234,7 +234,7 @@ fn projected<const N: usize, const L: usize>(
         }
         p.d[k] = quarter(&s);
     }
-    Projected { g, s, partials: p }
+    (g, s)
 }
 
 /// `G` and `S` of joint `i` (zero-based) without partials.
@@ -287,11 +287,13 @@ fn argument<const N: usize, const L: usize>(
         gradient[j] = sign * (q[j] / r2);
     }
     if let Some(h) = hessian {
-        let r4 = r2 * r2;
+        let inverse = 1.0 / r2;
+        let inverse2 = inverse * inverse;
         for j in joints.clone() {
             for k in j..joints.end {
                 let dd = &partials.dd[j][k];
-                let entry = (x * dd[1][l] - y * dd[0][l]) / r2 - (p[j] * q[k] + q[j] * p[k]) / r4;
+                let entry = (x * dd[1][l] - y * dd[0][l]) * inverse
+                    - (p[j] * q[k] + q[j] * p[k]) * inverse2;
                 h[(j, k)] = sign * entry;
                 h[(k, j)] = sign * entry;
             }
@@ -324,16 +326,17 @@ pub(super) fn gradients<const N: usize, const L: usize>(
     q: &[Lane<L>; N],
 ) -> [Swing<Gradient<N>>; L] {
     let trig = Trig::of(q);
-    let v = projected(prepared, &trig, i, Order::Gradient);
+    let mut partials = Partials::new();
+    let (g, s) = projected(prepared, &trig, i, Order::Gradient, &mut partials);
     core::array::from_fn(|l| {
         if !finite(q, l) {
             return Swing::Invalid;
         }
-        let (u1, u2, scale) = terms(&v.g, &v.s, l);
+        let (u1, u2, scale) = terms(&g, &s, l);
         Swing::classify(u1, u2, scale, |_| {
             let mut gradient = Gradient::<N>::zeros();
-            argument(&v.g, &v.partials, 0..i, l, None, 1.0, &mut gradient);
-            argument(&v.s, &v.partials, i..N, l, None, -1.0, &mut gradient);
+            argument(&g, &partials, 0..i, l, None, 1.0, &mut gradient);
+            argument(&s, &partials, i..N, l, None, -1.0, &mut gradient);
             gradient
         })
     })
@@ -346,18 +349,19 @@ pub(super) fn hessians<const N: usize, const L: usize>(
     q: &[Lane<L>; N],
 ) -> [Swing<Derivatives<N>>; L] {
     let trig = Trig::of(q);
-    let v = projected(prepared, &trig, i, Order::Hessian);
+    let mut partials = Partials::new();
+    let (g, s) = projected(prepared, &trig, i, Order::Hessian, &mut partials);
     core::array::from_fn(|l| {
         if !finite(q, l) {
             return Swing::Invalid;
         }
-        let (u1, u2, scale) = terms(&v.g, &v.s, l);
+        let (u1, u2, scale) = terms(&g, &s, l);
         Swing::classify(u1, u2, scale, |_| {
             let mut gradient = Gradient::<N>::zeros();
             let mut hessian = SMatrix::<f64, N, N>::zeros();
-            let (g, s) = (&v.g, &v.s);
-            argument(g, &v.partials, 0..i, l, Some(&mut hessian), 1.0, &mut gradient);
-            argument(s, &v.partials, i..N, l, Some(&mut hessian), -1.0, &mut gradient);
+            let p = &partials;
+            argument(&g, p, 0..i, l, Some(&mut hessian), 1.0, &mut gradient);
+            argument(&s, p, i..N, l, Some(&mut hessian), -1.0, &mut gradient);
             Derivatives { gradient, hessian }
         })
     })

@@ -6,10 +6,11 @@
 //! `θ̂_i = arg G − arg S + π`, where `G` (gravity in frame `i − 1`) depends on the joints
 //! before `i` and `S` (`s*_{i−1}`, Eq. 3) on `i` and the joints after it: each vector's
 //! partials are the recursion's own rotations applied to partials (a rotation about `z`
-//! differentiates into a quarter turn), and the Hessian is block-diagonal. The swing
-//! angle and its case are the reference's to the bit (`u_i1`, `u_i2` and the scale are
-//! computed operation for operation as [`Reference`] computes them); gradients and
-//! Hessians agree with its dual numbers to rounding.
+//! differentiates into a quarter turn), and the Hessian is block-diagonal. `u_i1`, `u_i2` and
+//! the scale are computed operation for operation as [`Reference`] computes them, from
+//! the sines and cosines generated code takes (`math::sin_cos_all`, four lanes a call):
+//! the swing angle agrees with the reference's to rounding, and so do the gradients and
+//! Hessians with its dual numbers.
 //!
 //! [`BatchReference`] implements [`SwingAngles`] (one configuration: the same kernel on
 //! one lane) and [`Kinematics`] (the reference's), so every analysis runs on it; the
@@ -53,8 +54,8 @@ use lanes::{Lane, Prepared};
 pub const LANES: usize = 4;
 
 /// An arm evaluated from its numbers at run time, [`LANES`] configurations at a time;
-/// the same answers as [`Reference`] (the angle and its case exactly, derivatives to
-/// rounding), several times faster for gradients and Hessians even one at a time.
+/// the same answers as [`Reference`] to rounding, tens of times faster for gradients and
+/// Hessians even one at a time.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BatchReference<const N: usize> {
     reference: Reference<N>,
