@@ -44,10 +44,17 @@ fn check<const N: usize>(file: &str) {
                 arm.swing_gradients_batch(joint, &q, &mut gradients),
                 arm.swing_hessians_batch(joint, &q, &mut hessians),
             ];
-            assert!(answers.iter().all(Result::is_ok), "{file} {joint}: {answers:?}");
+            assert!(
+                answers.iter().all(Result::is_ok),
+                "{file} {joint}: {answers:?}"
+            );
             for (r, q) in q.iter().enumerate() {
                 let want = reference.swing_angle(joint, q);
-                assert_eq!(values[r], arm.swing_angle(joint, q), "{file} {joint} at {r}");
+                assert_eq!(
+                    values[r],
+                    arm.swing_angle(joint, q),
+                    "{file} {joint} at {r}"
+                );
                 assert_eq!(gradients[r], arm.swing_gradient(joint, q));
                 assert_eq!(hessians[r], arm.swing_hessian(joint, q));
                 assert_eq!(values[r].state(), want.state(), "{file} {joint} at {r}");
@@ -72,7 +79,8 @@ fn the_bundled_arms_agree_with_the_reference() {
 #[test]
 fn random_arms_agree_with_the_reference() {
     for number in 1..=4 {
-        let path = common::robot_path("../tests/fixtures").join(format!("random_arm_{number}.toml"));
+        let path =
+            common::robot_path("../tests/fixtures").join(format!("random_arm_{number}.toml"));
         let described = swingarm_codegen::load(&path)
             .unwrap_or_else(|errors| panic!("{}: {errors}", path.display()));
         struct Job(swingarm_codegen::model::Model);
@@ -95,11 +103,21 @@ fn flat_arrays_are_rows_of_configurations() {
     let flat: Vec<f64> = q.iter().flat_map(|q| q.iter().copied()).collect();
     let joint = Joint::new(2).expect("joint 2");
     let (mut theta, mut gradient) = (vec![0.0; 6], vec![0.0; 42]);
-    assert!(arm.swing_gradients_into(joint, &flat, &mut theta, &mut gradient).is_ok());
+    assert!(
+        arm.swing_gradients_into(joint, &flat, &mut theta, &mut gradient)
+            .is_ok()
+    );
     for (r, q) in q.iter().enumerate() {
         let want = reference.swing_gradient(joint, q);
-        assert!(common::close(theta[r], want.angle(), 1e-12), "{} vs {}", theta[r], want.angle());
-        let g = want.gradient().map(|g| g.iter().copied().collect::<Vec<_>>());
+        assert!(
+            common::close(theta[r], want.angle(), 1e-12),
+            "{} vs {}",
+            theta[r],
+            want.angle()
+        );
+        let g = want
+            .gradient()
+            .map(|g| g.iter().copied().collect::<Vec<_>>());
         let g = g.unwrap_or_else(|| vec![0.0; 7]);
         for (x, y) in gradient[7 * r..7 * r + 7].iter().zip(&g) {
             assert!((x - y).abs() <= 1e-10 * y.abs().max(1.0), "{x} vs {y}");

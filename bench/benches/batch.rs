@@ -36,16 +36,32 @@ macro_rules! order {
         group.throughput(Throughput::Elements(COUNT as u64));
         let mut out = vec![Swing::Invalid; COUNT];
         group.bench_function("reference/one_at_a_time", |b| {
-            b.iter(|| q.iter().map(|q| reference.$one(joint, black_box(q))).fold(0.0, |s, w| s + w.angle()))
+            b.iter(|| {
+                q.iter()
+                    .map(|q| reference.$one(joint, black_box(q)))
+                    .fold(0.0, |s, w| s + w.angle())
+            })
         });
         group.bench_function("batch/one_at_a_time", |b| {
-            b.iter(|| q.iter().map(|q| batch.$one(joint, black_box(q))).fold(0.0, |s, w| s + w.angle()))
+            b.iter(|| {
+                q.iter()
+                    .map(|q| batch.$one(joint, black_box(q)))
+                    .fold(0.0, |s, w| s + w.angle())
+            })
         });
         group.bench_function("batch/lanes", |b| {
-            b.iter(|| batch.$many(joint, black_box(q), &mut out).map(|()| out[COUNT - 1].angle()))
+            b.iter(|| {
+                batch
+                    .$many(joint, black_box(q), &mut out)
+                    .map(|()| out[COUNT - 1].angle())
+            })
         });
         group.bench_function("generated/one_at_a_time", |b| {
-            b.iter(|| q.iter().map(|q| K1207i.$one(joint, black_box(q))).fold(0.0, |s, w| s + w.angle()))
+            b.iter(|| {
+                q.iter()
+                    .map(|q| K1207i.$one(joint, black_box(q)))
+                    .fold(0.0, |s, w| s + w.angle())
+            })
         });
         group.finish();
     }};

@@ -1,4 +1,4 @@
-//! `swingarm ranges`: every joint's post-failure range `K_i` (Sec. 5.1) on the numeric
+//! `swingarm ranges`: every joint's post-failure range `K_i` (Sec. 5.1) on the batch
 //! reference, as the paper's Table 5 prints them, with the witness configurations that
 //! attain each segment end (like Eqs. 53–54); text or JSON.
 

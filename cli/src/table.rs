@@ -1,5 +1,5 @@
 //! `swingarm table` and `swingarm lookup`: the tabulated post-failure configurations of
-//! Sec. 5.2 (`swingarm::table`), built from the ranges on the numeric reference and
+//! Sec. 5.2 (`swingarm::table`), built from the ranges on the batch reference and
 //! written to a file, and looked up for one joint and value; coverage, text, JSON.
 
 use std::fmt::Write as _;

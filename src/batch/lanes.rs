@@ -64,8 +64,7 @@ impl<const N: usize> Prepared<N> {
         });
         let own = core::array::from_fn(|k| {
             let link = &chain.links[k];
-            link.com
-                .map(|c| scales.masses[k] * (c / scales.length))
+            link.com.map(|c| scales.masses[k] * (c / scales.length))
         });
         Prepared {
             gravity,

@@ -144,9 +144,7 @@ impl<const N: usize> BatchReference<N> {
 /// Up to [`LANES`] configurations as lanes: `lanes[k][l]` is joint `k` of configuration
 /// `l`; missing configurations repeat the last one.
 fn transposed<const N: usize>(q: &[Config<N>]) -> [Lane<LANES>; N] {
-    core::array::from_fn(|k| {
-        core::array::from_fn(|l| q.get(l).or(q.last()).map_or(0.0, |q| q[k]))
-    })
+    core::array::from_fn(|k| core::array::from_fn(|l| q.get(l).or(q.last()).map_or(0.0, |q| q[k])))
 }
 
 /// Up to [`LANES`] row-major configurations of `N` values as lanes.
@@ -211,7 +209,9 @@ impl<const N: usize> SwingAngles<N> for BatchReference<N> {
         q: &[Config<N>],
         out: &mut [Swing<()>],
     ) -> Result<(), ParameterError> {
-        Self::batch(q, out, |lanes| lanes::angles(&self.prepared, joint.index(), lanes))
+        Self::batch(q, out, |lanes| {
+            lanes::angles(&self.prepared, joint.index(), lanes)
+        })
     }
 
     fn swing_gradients_batch(
@@ -220,7 +220,9 @@ impl<const N: usize> SwingAngles<N> for BatchReference<N> {
         q: &[Config<N>],
         out: &mut [Swing<Gradient<N>>],
     ) -> Result<(), ParameterError> {
-        Self::batch(q, out, |lanes| lanes::gradients(&self.prepared, joint.index(), lanes))
+        Self::batch(q, out, |lanes| {
+            lanes::gradients(&self.prepared, joint.index(), lanes)
+        })
     }
 
     fn swing_hessians_batch(
@@ -229,6 +231,8 @@ impl<const N: usize> SwingAngles<N> for BatchReference<N> {
         q: &[Config<N>],
         out: &mut [Swing<Derivatives<N>>],
     ) -> Result<(), ParameterError> {
-        Self::batch(q, out, |lanes| lanes::hessians(&self.prepared, joint.index(), lanes))
+        Self::batch(q, out, |lanes| {
+            lanes::hessians(&self.prepared, joint.index(), lanes)
+        })
     }
 }

@@ -120,7 +120,11 @@ impl<'a, A: SwingAngles<N>, const N: usize> Search<'a, A, N> {
             })
             .collect();
         let mut swings = vec![Swing::Invalid; settled.len()];
-        if self.arm.swing_angles_batch(self.joint, &settled, &mut swings).is_err() {
+        if self
+            .arm
+            .swing_angles_batch(self.joint, &settled, &mut swings)
+            .is_err()
+        {
             return q.iter().map(|q| self.phi(q)).collect();
         }
         swings.iter().map(usable).collect()
