@@ -1,4 +1,4 @@
-//! `swingarm ranges`: every joint's post-failure range `K_i` (Sec. 5.1) on the numeric
+//! `swingarm ranges`: every joint's post-failure range `K_i` (Sec. 5.1) on the batch
 //! reference, as the paper's Table 5 prints them, with the witness configurations that
 //! attain each segment end (like Eqs. 53–54); text or JSON.
 
@@ -10,7 +10,7 @@ use swingarm::JointLimits;
 use swingarm::ranges::{JointRange, RangeOptions, joint_ranges};
 use swingarm_codegen::model::Model;
 
-use swingarm_bridge::{WithDof, reference, with_dof};
+use swingarm_bridge::{WithDof, batch_reference, with_dof};
 
 use crate::args::DescriptionArgs;
 use crate::files::Inputs;
@@ -92,7 +92,7 @@ impl WithDof for RangesJob<'_> {
     type Output = Result<RangesReport, CliError>;
 
     fn run<const N: usize>(self) -> Result<RangesReport, CliError> {
-        let arm = reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
+        let arm = batch_reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
         let facts = swingarm_codegen::trig::facts(self.model);
         let joints = joint_ranges(&arm, &RangeOptions::default())
             .map_err(|source| CliError::Ranges {

@@ -18,6 +18,7 @@ use crate::parameter::ParameterError;
 use crate::payload::{Carry, Payload};
 use crate::swing::{Derivatives, Gradient, Swing, Terms};
 use crate::traits::{Arm, Config, Jacobian, Kinematics, Pose, SwingAngles};
+pub(crate) use scalar::Normalised;
 use scalar::{Recursion, Scalar, SwingTerms, atan2};
 
 /// An arm evaluated from its numbers at run time.
