@@ -59,6 +59,7 @@ pub fn run(args: &CompileArgs) -> Result<String, CliError> {
         robot: model.name.clone(),
         source,
     })?;
+    within_precision(&derivation);
     let text = swingarm_codegen::emit::source_file(&derivation, &source, &command)?;
     if args.stats {
         note(format_args!(
@@ -89,6 +90,22 @@ pub fn run(args: &CompileArgs) -> Result<String, CliError> {
     }
 }
 
+/// Names, on stderr, each joint compiled as degenerate to within the description's
+/// precision (its code answers "axis-aligned" at every configuration).
+fn within_precision(derivation: &swingarm_codegen::derive::Derivation) {
+    for facts in derivation.facts() {
+        if facts.within_precision.is_some()
+            && let Some(why) = facts.degeneracy()
+        {
+            note(format_args!(
+                "joint {}: degenerate {why}; compiled so (θ̂_{} ≡ 0, Eq. 7)",
+                facts.joint + 1,
+                facts.joint + 1
+            ));
+        }
+    }
+}
+
 /// `--lang c`: the header and the source file, planned in `dir` (created when missing)
 /// before anything is derived and written together.
 fn run_c(
@@ -111,6 +128,7 @@ fn run_c(
         robot: model.name.clone(),
         source,
     })?;
+    within_precision(&derivation);
     let files = swingarm_codegen::c::files(&derivation, &source, &command);
     if args.stats {
         note(format_args!(

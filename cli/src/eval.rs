@@ -37,8 +37,15 @@ pub struct JointReport {
     pub joint: usize,
     /// `θ̂_i` (Eq. 6; 0 by Eq. 7; π when inverted).
     pub swing_angle: f64,
-    /// Whether Eq. 7 applies (`s*_{i−1}` or `g` parallel to the axis).
+    /// Whether Eq. 7 applies (`s*_{i−1}` or `g` parallel to the axis), here or, for a
+    /// joint degenerate to within the description's precision, everywhere.
     pub degenerate: bool,
+    /// The joint's conditioning `max_q |u_i| / (|s*_{i−1}| |g|)` (0 when `u ≡ 0`), which
+    /// decides whether it is degenerate to within the description's precision.
+    pub conditioning: f64,
+    /// Why the joint is degenerate at every configuration (exactly, or to within the
+    /// description's precision), as `ranges` and `formulas` say it; `None` otherwise.
+    pub degeneracy: Option<String>,
     /// `∇θ̂_i` (Eq. 8), `None` exactly when undefined.
     pub gradient: Option<Vec<f64>>,
     /// `H(θ̂_i)` row by row, `None` exactly when undefined.
@@ -98,20 +105,38 @@ impl WithDof for Evaluate<'_> {
     fn run<const N: usize>(self) -> Option<EvalReport> {
         let arm = reference::<N>(self.model)?;
         let q = Config::<N>::from_row_slice(self.q);
+        let facts = swingarm_codegen::trig::facts(self.model);
         let joints = arm
             .swing_hessians(&q)
             .iter()
             .zip(Joint::<N>::all())
-            .map(|(swing, joint)| JointReport {
-                joint: joint.number(),
-                swing_angle: swing.angle(),
-                degenerate: swing.is_axis_aligned(),
-                gradient: swing.gradient().map(|g| g.iter().copied().collect()),
-                hessian: swing.hessian().map(|h| {
-                    h.row_iter()
-                        .map(|row| row.iter().copied().collect())
-                        .collect()
-                }),
+            .zip(&facts)
+            .map(|((swing, joint), facts)| {
+                let report = JointReport {
+                    joint: joint.number(),
+                    swing_angle: swing.angle(),
+                    degenerate: swing.is_axis_aligned(),
+                    conditioning: facts.conditioning,
+                    degeneracy: facts.degeneracy(),
+                    gradient: swing.gradient().map(|g| g.iter().copied().collect()),
+                    hessian: swing.hessian().map(|h| {
+                        h.row_iter()
+                            .map(|row| row.iter().copied().collect())
+                            .collect()
+                    }),
+                };
+                if facts.within_precision.is_none() {
+                    return report;
+                }
+                // What the reference computes here is the rounding's noise: the joint is
+                // degenerate as the compiler classifies it, and its code says so too.
+                JointReport {
+                    swing_angle: 0.0,
+                    degenerate: true,
+                    gradient: None,
+                    hessian: None,
+                    ..report
+                }
             })
             .collect();
         let pose = arm.hand_pose(&q);
@@ -142,6 +167,7 @@ pub fn render_text(report: &EvalReport) -> String {
     for joint in &report.joints {
         let state = match (&joint.gradient, joint.degenerate) {
             (Some(_), _) => "regular",
+            (None, true) if joint.degeneracy.is_some() && joint.conditioning > 0.0 => "degenerate*",
             (None, true) => "axis-aligned",
             (None, false) => "inverted",
         };
@@ -154,6 +180,13 @@ pub fn render_text(report: &EvalReport) -> String {
             "{:>5}  {:>11.6}  {state:<12}  {gradient}",
             joint.joint, joint.swing_angle
         );
+    }
+    for joint in &report.joints {
+        if joint.conditioning > 0.0
+            && let Some(why) = &joint.degeneracy
+        {
+            let _ = writeln!(out, "  * joint {}: degenerate {why}", joint.joint);
+        }
     }
     for joint in &report.joints {
         if let Some(hessian) = &joint.hessian {

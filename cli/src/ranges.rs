@@ -41,8 +41,9 @@ pub struct RangeReport {
     /// without one (rad).
     pub witnesses: Vec<Vec<f64>>,
     /// Why the joint is degenerate (`θ̂_i ≡ 0` by Eq. 7 everywhere, decided exactly at
-    /// compile time), e.g. "its axis is parallel to gravity"; `None` otherwise.
-    pub degenerate: Option<&'static str>,
+    /// compile time, e.g. "its axis is parallel to gravity", or to within the
+    /// description's precision, with its conditioning); `None` otherwise.
+    pub degenerate: Option<String>,
     /// Which segment end each witness attains, in the same order (not in the JSON).
     #[serde(skip)]
     pub witness_ends: Vec<WitnessEnd>,
@@ -101,15 +102,32 @@ impl WithDof for RangesJob<'_> {
             })?
             .iter()
             .zip(&facts)
-            .map(|(range, facts)| RangeReport {
-                degenerate: facts.degeneracy(),
-                ..joint_report(range)
-            })
+            .map(|(range, facts)| classified(joint_report(range), facts))
             .collect();
         Ok(RangesReport {
             robot: self.model.name.clone(),
             joints,
         })
+    }
+}
+
+/// `report` as the compiler classifies its joint: a joint degenerate to within the
+/// description's precision has no range to speak of (what the reference finds there is
+/// the rounding's noise), so its segments and witnesses are dropped.
+fn classified(report: RangeReport, facts: &swingarm_codegen::trig::JointFacts) -> RangeReport {
+    if facts.within_precision.is_some() {
+        return RangeReport {
+            full_range: false,
+            postfailure: Vec::new(),
+            witnesses: Vec::new(),
+            witness_ends: Vec::new(),
+            degenerate: facts.degeneracy(),
+            ..report
+        };
+    }
+    RangeReport {
+        degenerate: facts.degeneracy(),
+        ..report
     }
 }
 
@@ -210,7 +228,7 @@ pub fn render_text(report: &RangesReport) -> String {
 /// `K_i` in the last column: `full`, `none`, `none, degenerate: WHY …`, or its segments to four
 /// decimals.
 pub(crate) fn range_text(joint: &RangeReport) -> String {
-    if let Some(why) = joint.degenerate {
+    if let Some(why) = &joint.degenerate {
         return format!("none, degenerate: {why} (θ̂_{} ≡ 0, Eq. 7)", joint.joint);
     }
     if joint.full_range {

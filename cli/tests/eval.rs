@@ -39,7 +39,15 @@ fn json_has_the_documented_shape() {
             .unwrap_or_default();
         assert_eq!(
             keys,
-            ["joint", "swing_angle", "degenerate", "gradient", "hessian"]
+            [
+                "joint",
+                "swing_angle",
+                "degenerate",
+                "conditioning",
+                "degeneracy",
+                "gradient",
+                "hessian"
+            ]
         );
         assert_eq!(joint["joint"], k + 1, "joints are numbered from 1");
         let defined = joint["gradient"].is_array();

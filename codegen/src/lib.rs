@@ -65,7 +65,7 @@ pub use describe::{Declaration, Described, parse_toml};
 pub use diagnostic::{Diagnostic, Errors, Severity};
 pub use emit::EmitError;
 pub use expand::robot_macro;
-pub use model::{Convention, DhRow, Geometry, Limits, Link, Model, Transform};
+pub use model::{Convention, DhRow, Geometry, Limits, Link, Model, Precision, Transform};
 
 /// Reads and validates the description at `path` (messages name it as given): a TOML
 /// D-H table, a TOML file pointing to a URDF (`urdf = "arm.urdf"`), or a `.urdf` file.

@@ -202,6 +202,53 @@ pub struct Model {
     pub base: Transform,
     /// Links `1..=n`, base to hand; never empty.
     pub links: Vec<Link>,
+    /// How precisely the description wrote the angles its frames are made of.
+    pub precision: Precision,
+}
+
+/// How precisely a description wrote the angles of its chain's frames: what its rounding
+/// alone can make of a joint's conditioning (`describe::precision`).
+///
+/// A joint whose conditioning `max_q |u_i| / (|s*_{i−1}| |g|)` (the product of the sines
+/// of the angles `s*_{i−1}` and `g` make with its axis) is at most [`Precision::bound`] is
+/// *degenerate to within the description's precision*: tilting frames by the rounding of
+/// the quarter turns the file wrote, `rounded` angles of at most `rounding` each, turns an
+/// axis by at most `rounded · rounding`, so a conditioning that small is what rounding
+/// alone leaves of a joint parallel to gravity (or to its load's centre of mass).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Precision {
+    /// The largest rounding among the chain's rounded quarter turns (rad): half a unit in
+    /// the last written digit; 0 when the chain wrote none.
+    pub rounding: f64,
+    /// How many rounded quarter turns the chain's frames compose.
+    pub rounded: usize,
+}
+
+impl Precision {
+    /// A description whose quarter turns are exact (a D-H table, `"pi/2"`).
+    pub const EXACT: Precision = Precision {
+        rounding: 0.0,
+        rounded: 0,
+    };
+
+    /// Counts one rounded quarter turn of rounding `rounding`.
+    pub fn add(&mut self, rounding: f64) {
+        self.rounded += 1;
+        self.rounding = self.rounding.max(rounding);
+    }
+
+    /// Both counts together.
+    pub fn join(&mut self, other: Precision) {
+        self.rounded += other.rounded;
+        self.rounding = self.rounding.max(other.rounding);
+    }
+
+    /// The conditioning at or below which a joint is degenerate to within the
+    /// description's precision: `rounded · rounding`; 0 (only exact degeneracy) when the
+    /// description rounded nothing.
+    pub fn bound(&self) -> f64 {
+        self.rounded as f64 * self.rounding
+    }
 }
 
 impl Model {

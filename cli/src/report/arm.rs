@@ -189,7 +189,11 @@ fn table_5_rows(ranges: &RangesReport) -> Vec<Vec<String>> {
 
 /// What a row of Table 5 says beside its numbers.
 fn note(joint: &RangeReport) -> String {
-    match (joint.degenerate, joint.full_range, joint.postfailure.len()) {
+    match (
+        joint.degenerate.as_deref(),
+        joint.full_range,
+        joint.postfailure.len(),
+    ) {
         (Some(why), _, _) => escape(&format!("degenerate: {why} (θ̂_{} ≡ 0, Eq. 7)", joint.joint)),
         (None, true, _) => "all values within the limits (unchanged)".to_owned(),
         (None, false, 0) => "no value can be held".to_owned(),

@@ -36,7 +36,7 @@ fn constants(lines: &mut Lines, arm: &Arm<'_>) {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let defined = flags(&|i| facts.get(i).is_some_and(|f| !f.swing_identically_zero));
+    let defined = flags(&|i| facts.get(i).is_some_and(|f| !f.is_degenerate()));
     let unit = flags(&|i| facts.get(i).is_some_and(|f| f.self_slope_is_minus_one));
     lines.line(&format!(
         "const int {stem}_swing_defined[{n}] = {{{defined}}};"

@@ -6,7 +6,7 @@ use super::DeriveError;
 use super::normalise::{Scales, normalised};
 use crate::kinematics::SwingTerms;
 use crate::model::Model;
-use crate::trig::{JointFacts, TrigPoly, joint_facts, swing_expansions, swing_trains};
+use crate::trig::{JointFacts, TrigPoly, classify, joint_facts, swing_expansions, swing_trains};
 
 /// The facts of every joint and its swing terms in canonical form where small.
 #[derive(Clone, Debug)]
@@ -39,9 +39,10 @@ pub fn canonical(model: &Model) -> Result<Canonical, DeriveError> {
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let facts = (swing_trains(&normalised).iter().enumerate())
+    let mut facts: Vec<JointFacts> = (swing_trains(&normalised).iter().enumerate())
         .map(|(joint, t)| joint_facts(joint, n, t))
         .collect();
+    classify(&mut facts, model.precision);
     Ok(Canonical {
         model: model.clone(),
         normalised,

@@ -64,8 +64,7 @@ impl SwingForms {
         n: usize,
     ) -> Self {
         let pruned = |j: usize| {
-            facts.swing_identically_zero
-                || facts.gradient_constant.get(j).is_some_and(Option::is_some)
+            facts.is_degenerate() || facts.gradient_constant.get(j).is_some_and(Option::is_some)
         };
         let squares: Vec<Id> = (terms.s_star.iter())
             .map(|&s| arena.product(&[s, s]))
@@ -102,9 +101,10 @@ impl SwingForms {
         }
     }
 
-    /// Whether the swing angle is identically zero (Eq. 7 everywhere).
+    /// Whether the swing angle is identically zero (Eq. 7 everywhere, exactly or to
+    /// within the description's precision).
     pub fn is_zero(&self) -> bool {
-        self.facts.swing_identically_zero
+        self.facts.is_degenerate()
     }
 
     /// Whether entry `j` of the gradient is computed (not proven constant).

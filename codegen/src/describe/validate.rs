@@ -14,7 +14,7 @@ use super::tree::shortened;
 use super::urdf::UrdfOptions;
 use crate::angle::Angle;
 use crate::diagnostic::Severity;
-use crate::model::{Convention, DhRow, Geometry, Limits, Link, Model, Transform};
+use crate::model::{Convention, DhRow, Geometry, Limits, Link, Model, Precision, Transform};
 
 /// One error or warning, at a front end's location.
 #[derive(Clone, Debug, PartialEq)]
@@ -198,6 +198,7 @@ impl<L: Clone> Checker<L> {
             gravity_up: gravity_up?,
             base: Transform::IDENTITY,
             links: links?,
+            precision: Precision::EXACT,
         })
     }
 

@@ -14,7 +14,7 @@ pub(super) fn constants(derivation: &Derivation) -> TokenStream {
     let facts = derivation.facts();
     let n = Literal::usize_unsuffixed(facts.len());
     let chain = chain::chain(derivation.model());
-    let defined = facts.iter().map(|f| !f.swing_identically_zero);
+    let defined = facts.iter().map(|f| !f.is_degenerate());
     let unit = facts.iter().map(|f| f.self_slope_is_minus_one);
     let known = known_gradient(facts);
     let formulas = raw_string(&render(&derivation.canonical, None, Style::Text));

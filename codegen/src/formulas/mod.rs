@@ -155,7 +155,7 @@ fn selected_formulas(canonical: &Canonical, joint: Option<usize>) -> Vec<JointFo
 /// Chooses the form of `formulas` (which holds the unscaled `u`) and fills in the
 /// gradient.
 fn shape(mut formulas: JointFormulas) -> JointFormulas {
-    if formulas.facts.swing_identically_zero {
+    if formulas.facts.is_degenerate() {
         return formulas;
     }
     fn printable(p: &Option<TrigPoly>) -> Option<TrigPoly> {

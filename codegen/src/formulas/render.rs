@@ -194,6 +194,14 @@ impl JointFormulas {
                 format!("$\\hat{{z}}_{{{k}}}$"),
             ),
         };
+        if let Some(bound) = self.facts.within_precision {
+            return format!(
+                "degenerate to within the description's precision: {s} or {g} is parallel \
+                 to {z} up to the rounding of its quarter turns (conditioning {:.1e}, below \
+                 the bound {bound:.1e})",
+                self.facts.conditioning
+            );
+        }
         match (self.facts.s_star_along_axis, self.facts.gravity_along_axis) {
             _ if self.facts.s_star_zero => format!("{s} = 0 everywhere"),
             (true, true) => format!("{s} and {g} are parallel to {z} everywhere"),

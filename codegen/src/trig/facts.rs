@@ -6,7 +6,7 @@ use super::TrigPoly;
 use super::chain::swing_trains;
 use super::train::Train;
 use crate::kinematics::SwingTerms;
-use crate::model::Model;
+use crate::model::{Model, Precision};
 
 /// What deciding the facts needs of a form of trig polynomials: exact zero tests, exact
 /// derivatives, sums, products, values (for screening) and constant ratios.
@@ -121,23 +121,47 @@ pub struct JointFacts {
     /// `q1`); all `None` when the swing angle is identically zero (Eq. 7 everywhere: no
     /// gradient to speak of).
     pub gradient_constant: Vec<Option<f64>>,
+    /// The joint's conditioning `max_q |u_i| / (|s*_{i−1}| |g|)`, the product of the
+    /// sines of the angles `s*_{i−1}` and `g` make with its axis, at [`CONDITIONING_PROBES`]
+    /// configurations (0 when `u` vanishes identically, or `s*` at every one).
+    pub conditioning: f64,
+    /// `Some(bound)` when the swing angle is not identically zero but the conditioning is
+    /// at most the description's precision bound ([`Precision::bound`]): the joint is
+    /// degenerate to within the description's precision, and treated as degenerate.
+    pub within_precision: Option<f64>,
 }
 
 impl JointFacts {
     /// Why the joint is degenerate — `θ̂_i ≡ 0` because Eq. 7 holds everywhere — in words;
     /// `None` when its swing angle is not identically zero.
-    pub fn degeneracy(&self) -> Option<&'static str> {
+    pub fn degeneracy(&self) -> Option<String> {
+        if let Some(bound) = self.within_precision {
+            return Some(format!(
+                "to within the description's precision (conditioning {:.1e}, at most the \
+                 bound {bound:.1e} its rounded quarter turns allow)",
+                self.conditioning
+            ));
+        }
         if !self.swing_identically_zero {
             return None;
         }
-        Some(match (self.s_star_along_axis, self.gravity_along_axis) {
-            (true, true) => {
-                "its axis is parallel to gravity and the centre of mass it carries lies on it"
+        Some(
+            match (self.s_star_along_axis, self.gravity_along_axis) {
+                (true, true) => {
+                    "its axis is parallel to gravity and the centre of mass it carries lies on it"
+                }
+                (false, true) => "its axis is parallel to gravity",
+                (true, false) => "the centre of mass it carries lies on its axis",
+                (false, false) => "u_i1 and u_i2 vanish everywhere",
             }
-            (false, true) => "its axis is parallel to gravity",
-            (true, false) => "the centre of mass it carries lies on its axis",
-            (false, false) => "u_i1 and u_i2 vanish everywhere",
-        })
+            .to_owned(),
+        )
+    }
+
+    /// Whether the joint is degenerate — `θ̂_i ≡ 0` by Eq. 7 — exactly or to within the
+    /// description's precision: the one classification every command and printer uses.
+    pub fn is_degenerate(&self) -> bool {
+        self.swing_identically_zero || self.within_precision.is_some()
     }
 
     /// Whether `u_i1` or `u_i2` changes with `q_{joint+1}`; when neither does, entry
@@ -148,14 +172,51 @@ impl JointFacts {
     }
 }
 
-/// The facts of every joint of `model`, base to hand, decided on its trains.
+/// The facts of every joint of `model`, base to hand, decided on its trains and
+/// [`classify`]d by the description's precision.
 pub fn facts(model: &Model) -> Vec<JointFacts> {
     let n = model.dof();
-    swing_trains(model)
+    let mut facts: Vec<JointFacts> = swing_trains(model)
         .iter()
         .enumerate()
         .map(|(joint, terms)| joint_facts(joint, n, terms))
-        .collect()
+        .collect();
+    classify(&mut facts, model.precision);
+    facts
+}
+
+/// The one decision of which joints are degenerate to within the description's
+/// precision: those whose swing angle is not identically zero and whose conditioning is
+/// at most `precision.bound()` (never, when the description rounded nothing). Such a
+/// joint is treated as the exactly degenerate ones are: no gradient, no constant entries.
+pub fn classify(facts: &mut [JointFacts], precision: Precision) {
+    let bound = precision.bound();
+    for f in facts {
+        if !f.swing_identically_zero && bound > 0.0 && f.conditioning <= bound {
+            f.within_precision = Some(bound);
+            f.self_slope_is_minus_one = false;
+            f.gradient_constant = vec![None; f.gradient_constant.len()];
+        }
+    }
+}
+
+/// How many configurations a joint's conditioning is the largest of.
+pub const CONDITIONING_PROBES: usize = 16;
+
+/// `max_q |u| / (|s*| |g|)` over [`CONDITIONING_PROBES`] configurations; `|u|² =
+/// (g_x² + g_y²)(s*_x² + s*_y²)`, so it is the product of the two sines.
+fn conditioning<P: Exact>(terms: &SwingTerms<P>) -> f64 {
+    let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    (0..CONDITIONING_PROBES)
+        .filter_map(|p| {
+            let q = probe(p, PROBE_JOINTS);
+            let u = norm(&[terms.u1.value(&q), terms.u2.value(&q)]);
+            let s: Vec<f64> = terms.s_star.iter().map(|x| x.value(&q)).collect();
+            let g: Vec<f64> = terms.gravity.iter().map(|x| x.value(&q)).collect();
+            let den = norm(&s) * norm(&g);
+            (den > 0.0 && den.is_finite()).then(|| (u / den).min(1.0))
+        })
+        .fold(0.0, f64::max)
 }
 
 /// The facts of joint `joint` (zero-based) of an arm of `n` joints, from its swing terms
@@ -190,6 +251,12 @@ pub fn joint_facts<P: Exact>(joint: usize, n: usize, terms: &SwingTerms<P>) -> J
         u1_depends_on: (0..n).map(|j| !u1.derivative(j).vanishes()).collect(),
         u2_depends_on: (0..n).map(|j| !u2.derivative(j).vanishes()).collect(),
         gradient_constant,
+        conditioning: if swing_identically_zero {
+            0.0
+        } else {
+            conditioning(terms)
+        },
+        within_precision: None,
     }
 }
 

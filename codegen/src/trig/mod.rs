@@ -46,7 +46,7 @@ mod train;
 use std::collections::BTreeMap;
 
 pub use chain::swing_trains;
-pub use facts::{Exact, JointFacts, facts, joint_facts};
+pub use facts::{CONDITIONING_PROBES, Exact, JointFacts, classify, facts, joint_facts};
 pub use ring::{
     BoundedRing, MAX_EXPANDED_PAIRS, MAX_EXPANDED_TERMS, TrigRing, swing_expansions,
     swing_polynomials,

@@ -8,7 +8,9 @@ use super::xml::Pose;
 use super::{Group, UrdfProblems};
 use crate::angle::Angle;
 use crate::describe::bounds::Quantity;
+use crate::describe::precision;
 use crate::describe::tree::shortened;
+use crate::model::Precision;
 
 /// The first child element called `tag`.
 pub(super) fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
@@ -124,9 +126,25 @@ pub(super) fn origin(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems)
     let rpy = triple(origin, "rpy", [0.0; 3], ctx, problems)?;
     let at = offset_of(origin, "rpy");
     let labels = ["roll", "pitch", "yaw"];
-    let rpy =
-        core::array::from_fn(|k| angle(rpy[k], at, &format!("{ctx}rpy {}", labels[k]), problems));
-    Some(Pose { xyz: xyz?, rpy })
+    let words: Vec<&str> = origin
+        .attribute("rpy")
+        .map_or_else(Vec::new, |t| t.split_whitespace().collect());
+    let mut rounding = Precision::EXACT;
+    let rpy = core::array::from_fn(|k| {
+        let label = format!("{ctx}rpy {}", labels[k]);
+        let value = angle(rpy[k], at, &label, problems);
+        if !value.is_exact()
+            && let Some(word) = words.get(k)
+        {
+            precision::count(&mut rounding, precision::rounded_quarter_turn(word, rpy[k]));
+        }
+        value
+    });
+    Some(Pose {
+        xyz: xyz?,
+        rpy,
+        rounding,
+    })
 }
 
 /// How close (relative) a number must be to a multiple of π/2 to be read as that multiple:

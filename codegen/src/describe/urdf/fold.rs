@@ -10,7 +10,9 @@ use crate::angle::Angle;
 use crate::describe::bounds::{self, Site};
 use crate::describe::ident;
 use crate::describe::validate::MAX_JOINTS;
-use crate::model::{Convention, Geometry, Limits, Link, Model, Transform, mat_mul, transpose};
+use crate::model::{
+    Convention, Geometry, Limits, Link, Model, Precision, Transform, mat_mul, transpose,
+};
 
 /// A body's mass properties in some frame.
 #[derive(Clone, Copy, Debug, Default)]
@@ -171,9 +173,20 @@ pub(super) fn model(
         gravity_up: options.gravity_up,
         base: segments.frame(0),
         links: links(document, &moving, &segments),
+        precision: precision(document, chain),
     };
     admissible(&model, document, &moving, problems);
     Some(model)
+}
+
+/// The rounded quarter turns of the origins of the chain's joints (moving and fixed):
+/// what the frames of the chain are composed of.
+fn precision(document: &Document, chain: &Chain) -> Precision {
+    let mut precision = Precision::EXACT;
+    for &j in &chain.path {
+        precision.join(document.joints[j].origin.rounding);
+    }
+    precision
 }
 
 /// Reports every folded number of `model` outside its admissible range, at the moving

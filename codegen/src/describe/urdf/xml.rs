@@ -13,18 +13,22 @@ use crate::angle::Angle;
 use crate::describe::bounds::{self, Quantity};
 use crate::describe::inertia::Plausible;
 use crate::describe::tree::shortened;
+use crate::model::Precision;
 
 /// A pose as URDF writes it: `xyz` (m) then `rpy` (roll, pitch, yaw about fixed x, y, z).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct Pose {
     pub xyz: [f64; 3],
     pub rpy: [Angle; 3],
+    /// The rounded quarter turns among `rpy` (`describe::precision`).
+    pub rounding: Precision,
 }
 
 impl Pose {
     pub(super) const ZERO: Pose = Pose {
         xyz: [0.0; 3],
         rpy: [Angle::ZERO; 3],
+        rounding: Precision::EXACT,
     };
 }
 
