@@ -1,10 +1,12 @@
-//! Descriptions read from files: a TOML D-H table, a TOML file that points to a URDF, or a
-//! URDF itself; with every file read, so that the macro can rebuild when one changes.
+//! Descriptions read from files: a TOML D-H table, a TOML file that points to a URDF or an
+//! MJCF model, or a URDF (`.urdf`, or `.xml` whose top element is `<robot>`) or an MJCF
+//! model (`.xml` whose top element is `<mujoco>`) itself; with every file read, so that the macro can rebuild when one changes.
 //! Only regular files are read, each no further than [`MAX_DESCRIPTION_BYTES`].
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
+use super::mjcf;
 use super::snap::Snap;
 use super::toml::Span;
 use super::urdf::{self, Place, UrdfOptions};
@@ -65,11 +67,12 @@ pub fn load(path: &Path, shown: &str) -> Loaded {
 pub fn load_chosen(path: &Path, shown: &str, choice: &Choice) -> Loaded {
     let mut sources = vec![path.to_path_buf()];
     let described = read(path, shown).and_then(|text| {
-        if path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
-        {
+        let extension = |x: &str| path.extension().is_some_and(|e| e.eq_ignore_ascii_case(x));
+        if extension("urdf") || (extension("xml") && !mjcf::is_mjcf(&text)) {
             return urdf::parse(&text, shown, &choice.over(&UrdfOptions::default()));
+        }
+        if extension("xml") {
+            return mjcf::parse(&text, shown, &choice.over(&UrdfOptions::default()));
         }
         described_chosen(&text, shown, choice, &mut |written: &str| {
             let (opened, named) = pointed(path, shown, written);
@@ -254,7 +257,12 @@ fn from_pointer(
             ))
         }
     })?;
-    let read = urdf::read(&urdf, &pointer.options).map_err(|problems| {
+    let read = if mjcf::is_mjcf(&urdf) {
+        mjcf::read(&urdf, &pointer.options)
+    } else {
+        urdf::read(&urdf, &pointer.options)
+    };
+    let read = read.map_err(|problems| {
         let (options, in_urdf): (Vec<_>, Vec<_>) = (problems.into_iter()).partition(|p| {
             matches!(
                 (p.place, &pointer.base_at, &pointer.tip_at),

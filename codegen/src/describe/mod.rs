@@ -72,6 +72,7 @@ pub mod declaration;
 mod ident;
 mod inertia;
 mod load;
+pub mod mjcf;
 pub mod precision;
 pub mod raw;
 pub mod read;

@@ -201,12 +201,15 @@ fn trains_agree_with_the_canonical_form() {
             }
         }
         for (joint, (p, t)) in polys.iter().zip(&trains).enumerate() {
-            assert_eq!(
+            let (on_polys, mut on_trains) = (
                 super::joint_facts(joint, n, p),
                 super::joint_facts(joint, n, t),
-                "{file}: joint {}",
-                joint + 1
             );
+            // The conditioning is a number evaluated two ways: equal to rounding.
+            let (a, b) = (on_polys.conditioning, on_trains.conditioning);
+            assert!((a - b).abs() <= 1e-12 * a.max(1e-300), "{file}: {a} vs {b}");
+            on_trains.conditioning = a;
+            assert_eq!(on_polys, on_trains, "{file}: joint {}", joint + 1);
         }
     }
 }

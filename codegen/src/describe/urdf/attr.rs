@@ -144,6 +144,7 @@ pub(super) fn origin(node: Node<'_, '_>, ctx: &str, problems: &mut UrdfProblems)
         xyz: xyz?,
         rpy,
         rounding,
+        rotation: None,
     })
 }
 

@@ -38,7 +38,7 @@ fn rpy(rpy: &[Angle; 3]) -> [[f64; 3]; 3] {
 /// A URDF `<origin>` as a transform.
 fn pose(pose: &Pose) -> Transform {
     Transform {
-        rotation: rpy(&pose.rpy),
+        rotation: pose.rotation.unwrap_or_else(|| rpy(&pose.rpy)),
         translation: pose.xyz,
     }
 }

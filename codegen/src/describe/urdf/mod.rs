@@ -36,7 +36,7 @@ mod attr;
 mod fold;
 mod inspect;
 mod tree;
-mod xml;
+pub(crate) mod xml;
 
 pub use self::inspect::{Inspection, JointView, LinkView, inspect};
 
@@ -132,7 +132,7 @@ pub(crate) enum Owner {
 }
 
 impl Problem {
-    fn error(place: Place, message: String) -> Problem {
+    pub(crate) fn error(place: Place, message: String) -> Problem {
         Problem {
             place,
             severity: Severity::Error,
@@ -164,7 +164,7 @@ impl Problem {
 }
 
 /// A link's or joint's name as a message quotes it (cut when very long).
-pub(super) fn quoted(name: &str) -> String {
+pub(crate) fn quoted(name: &str) -> String {
     format!("{:?}", crate::describe::tree::shortened(name))
 }
 
@@ -191,13 +191,13 @@ pub(crate) struct UrdfProblems {
     /// when the chain carries the link), or only warnings.
     owned_errors: bool,
     /// The snapping tolerance, if asked for.
-    snap: Option<Snap>,
+    pub(crate) snap: Option<Snap>,
     /// What snapping changed.
-    snapped: Option<Snapped>,
+    pub(crate) snapped: Option<Snapped>,
 }
 
 impl UrdfProblems {
-    fn new(snap: Option<Snap>) -> UrdfProblems {
+    pub(crate) fn new(snap: Option<Snap>) -> UrdfProblems {
         UrdfProblems {
             snap,
             snapped: snap.map(Snapped::under),
@@ -205,7 +205,7 @@ impl UrdfProblems {
         }
     }
 
-    fn push(&mut self, problem: Problem) {
+    pub(crate) fn push(&mut self, problem: Problem) {
         let waits = problem.severity == Severity::Warning || self.owned_errors;
         let owner = if waits { self.owner } else { None };
         self.list.push((problem, owner));
@@ -213,7 +213,12 @@ impl UrdfProblems {
 
     /// Reads what `read` reads with its problems concerning `owner` (errors too, when
     /// `errors` is set).
-    fn owned<T>(&mut self, owner: Owner, errors: bool, read: impl FnOnce(&mut Self) -> T) -> T {
+    pub(crate) fn owned<T>(
+        &mut self,
+        owner: Owner,
+        errors: bool,
+        read: impl FnOnce(&mut Self) -> T,
+    ) -> T {
         let outer = (self.owner, self.owned_errors);
         (self.owner, self.owned_errors) = (Some(owner), errors);
         let value = read(self);
@@ -221,11 +226,11 @@ impl UrdfProblems {
         value
     }
 
-    fn error_at(&mut self, offset: usize, message: String) {
+    pub(crate) fn error_at(&mut self, offset: usize, message: String) {
         self.push(Problem::error(Place::Offset(offset), message));
     }
 
-    fn warn_at(&mut self, offset: usize, group: Group, message: String) {
+    pub(crate) fn warn_at(&mut self, offset: usize, group: Group, message: String) {
         self.push(Problem {
             place: Place::Offset(offset),
             severity: Severity::Warning,
@@ -235,7 +240,7 @@ impl UrdfProblems {
     }
 
     /// Whether an error was found that stops the reading: one not waiting for the chain.
-    fn has_errors(&self) -> bool {
+    pub(crate) fn has_errors(&self) -> bool {
         (self.list.iter()).any(|(p, owner)| p.severity == Severity::Error && owner.is_none())
     }
 
@@ -330,7 +335,19 @@ fn lines_listed(lines: &[usize]) -> String {
 /// every error found (warnings dropped).
 pub fn read(text: &str, options: &UrdfOptions) -> Result<UrdfModel, Vec<Problem>> {
     let mut problems = UrdfProblems::new(options.snap);
-    let model = xml::read(text, &mut problems).and_then(|document| {
+    let document = xml::read(text, &mut problems);
+    from_document(document, problems, options)
+}
+
+/// The chain `options` chooses from `document` (read by the URDF or the MJCF front end,
+/// `None` after an error), its problems so far in `problems`: the tree checks, the fold,
+/// the validation that follows the chain.
+pub(crate) fn from_document(
+    document: Option<xml::Document>,
+    mut problems: UrdfProblems,
+    options: &UrdfOptions,
+) -> Result<UrdfModel, Vec<Problem>> {
+    let model = document.and_then(|document| {
         let tree = tree::Tree::new(&document, &mut problems)?;
         let chain = tree.chain(
             options.base.as_deref(),

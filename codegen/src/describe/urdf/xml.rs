@@ -17,24 +17,28 @@ use crate::model::Precision;
 
 /// A pose as URDF writes it: `xyz` (m) then `rpy` (roll, pitch, yaw about fixed x, y, z).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct Pose {
+pub(crate) struct Pose {
     pub xyz: [f64; 3],
     pub rpy: [Angle; 3],
     /// The rounded quarter turns among `rpy` (`describe::precision`).
     pub rounding: Precision,
+    /// The rotation, when a front end gives it as a matrix (MJCF's `quat`, `euler`, …)
+    /// instead of `rpy`; it then stands for `rpy`.
+    pub rotation: Option<[[f64; 3]; 3]>,
 }
 
 impl Pose {
-    pub(super) const ZERO: Pose = Pose {
+    pub(crate) const ZERO: Pose = Pose {
         xyz: [0.0; 3],
         rpy: [Angle::ZERO; 3],
         rounding: Precision::EXACT,
+        rotation: None,
     };
 }
 
 /// A link's `<inertial>`: mass, centre of mass and inertia in the link frame.
 #[derive(Clone, Debug, PartialEq)]
-pub(super) struct Inertial {
+pub(crate) struct Inertial {
     pub origin: Pose,
     pub mass: f64,
     /// About the centre of mass, in the `<origin>`'s rotated frame.
@@ -43,7 +47,7 @@ pub(super) struct Inertial {
 
 /// A `<link>`.
 #[derive(Clone, Debug, PartialEq)]
-pub(super) struct UrdfLink {
+pub(crate) struct UrdfLink {
     pub name: String,
     pub at: usize,
     pub inertial: Option<Inertial>,
@@ -53,7 +57,7 @@ pub(super) struct UrdfLink {
 
 /// A joint's `type`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum Kind {
+pub(crate) enum Kind {
     Revolute,
     Continuous,
     Prismatic,
@@ -64,7 +68,7 @@ pub(super) enum Kind {
 
 /// A `<joint>`.
 #[derive(Clone, Debug, PartialEq)]
-pub(super) struct UrdfJoint {
+pub(crate) struct UrdfJoint {
     pub name: String,
     pub at: usize,
     pub kind: Kind,
@@ -85,7 +89,7 @@ pub(super) struct UrdfJoint {
 
 /// The links and joints of a URDF, in file order.
 #[derive(Debug, Default)]
-pub(super) struct Document {
+pub(crate) struct Document {
     pub name: String,
     /// Where `<robot name>` was written (its value, or the element).
     pub name_at: usize,
@@ -94,10 +98,10 @@ pub(super) struct Document {
 }
 
 /// How far (relative) an axis may be from unit length and still be read as unit.
-pub(super) const AXIS_TOLERANCE: f64 = 1e-6;
+pub(crate) const AXIS_TOLERANCE: f64 = 1e-6;
 
 /// Reads the `<robot>` element of `text`; `None` after any error.
-pub(super) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> {
+pub(crate) fn read(text: &str, problems: &mut UrdfProblems) -> Option<Document> {
     if text.trim().is_empty() {
         let message = "the URDF is empty; a URDF is a <robot name=\"…\"> element".to_owned();
         problems.push(Problem::error(Place::Whole, message));
