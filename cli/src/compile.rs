@@ -20,7 +20,7 @@ pub enum Lang {
 /// `swingarm compile`'s arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct CompileArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF).
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`).
     pub file: PathBuf,
     /// How the description's chain is chosen and read.
     #[command(flatten)]

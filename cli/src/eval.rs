@@ -64,7 +64,7 @@ pub struct HandReport {
 /// `swingarm eval`'s arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct EvalArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF).
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`).
     pub file: PathBuf,
     /// How the description's chain is chosen and read.
     #[command(flatten)]

@@ -14,7 +14,7 @@ use crate::{CliError, load};
 /// `swingarm formulas`' arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct FormulasArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF).
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`).
     pub file: PathBuf,
     /// How the description's chain is chosen and read.
     #[command(flatten)]

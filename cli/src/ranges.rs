@@ -63,7 +63,7 @@ pub struct WitnessEnd {
 /// `swingarm ranges`' arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct RangesArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF).
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`).
     pub file: PathBuf,
     /// How the description's chain is chosen and read.
     #[command(flatten)]

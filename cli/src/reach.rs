@@ -21,7 +21,7 @@ use crate::{json_or_text, load};
 /// `swingarm reach`'s arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct ReachArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF).
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`).
     pub file: PathBuf,
     /// How the description's chain is chosen and read.
     #[command(flatten)]

@@ -60,7 +60,7 @@ const ROBOT_FILES: [&str; 7] = [
 /// `swingarm report`'s arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct ReportArgs {
-    /// Robot descriptions (D-H TOML, TOML pointer or URDF); none means the bundled robots.
+    /// Robot descriptions (D-H TOML, TOML pointer, URDF or MJCF `.xml`); none means the bundled robots.
     pub files: Vec<PathBuf>,
     /// The folder to write (created if needed); it may hold none of the descriptions.
     #[arg(short, long, value_name = "DIR", default_value = "report")]

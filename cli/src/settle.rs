@@ -303,7 +303,7 @@ pub fn release_csv(report: &ReleaseReport) -> String {
 /// `swingarm settle`'s arguments.
 #[derive(Clone, Debug, PartialEq, clap::Args)]
 pub struct SettleArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF).
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`).
     pub file: PathBuf,
     /// How the description's chain is chosen and read.
     #[command(flatten)]

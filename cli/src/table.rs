@@ -43,7 +43,7 @@ pub struct JointCoverage {
 /// `swingarm table`'s arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct TableArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF).
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`).
     pub file: PathBuf,
     /// How the description's chain is chosen and read.
     #[command(flatten)]
@@ -153,7 +153,7 @@ pub fn render_coverage(coverage: &Coverage) -> String {
 pub struct LookupArgs {
     /// The table file written by `swingarm table` (a regular file of at most 1 MiB).
     pub table: PathBuf,
-    /// The robot description (D-H TOML, TOML pointer or URDF) the table was built from.
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`) the table was built from.
     #[arg(long, value_name = "FILE")]
     pub description: PathBuf,
     /// How the description's chain is chosen and read.

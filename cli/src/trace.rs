@@ -35,7 +35,7 @@ pub enum TraceMode {
 /// `swingarm trace`'s arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct TraceArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF).
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`).
     pub file: PathBuf,
     /// How the description's chain is chosen and read.
     #[command(flatten)]

@@ -42,7 +42,7 @@ pub struct WorkspaceReport {
 /// `swingarm workspace`'s arguments.
 #[derive(Clone, Debug, clap::Args)]
 pub struct WorkspaceArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF) of a planar arm.
+    /// The robot description (D-H TOML, TOML pointer, URDF or MJCF `.xml`) of a planar arm.
     pub file: PathBuf,
     /// How the description's chain is chosen and read.
     #[command(flatten)]

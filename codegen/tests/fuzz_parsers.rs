@@ -57,6 +57,11 @@ const PARSERS: &[Parser] = &[
         run: urdf,
     },
     Parser {
+        name: "MJCF",
+        extension: "xml",
+        run: mjcf,
+    },
+    Parser {
         name: "TOML pointing to a URDF",
         extension: "pointer",
         run: pointer,
@@ -103,6 +108,14 @@ pub(crate) fn inline_model(input: TokenStream) {
 
 pub(crate) fn urdf(text: &str) {
     if let Ok(read) = urdf::parse(text, "fuzz.urdf", &UrdfOptions::default()) {
+        admissible(&read.model);
+    }
+}
+
+pub(crate) fn mjcf(text: &str) {
+    if let Ok(read) =
+        swingarm_codegen::describe::mjcf::parse(text, "fuzz.xml", &UrdfOptions::default())
+    {
         admissible(&read.model);
     }
 }

@@ -83,7 +83,8 @@ const REFUSED: [(&str, &str); 4] = [
     ("attach", "it attaches another model"),
 ];
 
-fn document(text: &str, problems: &mut UrdfProblems) -> Option<Document> {
+/// The links and joints of the MJCF `text`, `None` after an error (in `problems`).
+pub(crate) fn document(text: &str, problems: &mut UrdfProblems) -> Option<Document> {
     if text.trim().is_empty() {
         let message = "the MJCF file is empty; an MJCF model is a <mujoco> element".to_owned();
         problems.push(Problem::error(Place::Whole, message));

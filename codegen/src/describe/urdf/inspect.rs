@@ -52,11 +52,16 @@ pub struct Inspection {
     pub leaves: Vec<(usize, usize)>,
 }
 
-/// The tree of the URDF `text`, or every error that keeps it from being one.
+/// The tree of the URDF (or MJCF) `text`, or every error that keeps it from being one.
 pub fn inspect(text: &str) -> Result<Inspection, Vec<Problem>> {
     let mut problems = UrdfProblems::new(None);
-    let found = xml::read(text, &mut problems)
-        .and_then(|document| Some((Tree::new(&document, &mut problems)?, document)));
+    let document = if crate::describe::mjcf::is_mjcf(text) {
+        crate::describe::mjcf::document(text, &mut problems)
+    } else {
+        xml::read(text, &mut problems)
+    };
+    let found =
+        document.and_then(|document| Some((Tree::new(&document, &mut problems)?, document)));
     let Some((tree, document)) = found else {
         return Err(problems.into_problems());
     };
