@@ -246,6 +246,16 @@ fn code_equals_reference<const N: usize>(arm: &Arm, model: &Model, reference: &R
                 .unwrap_or_else(|e| panic!("{}: {e}", arm.name));
             let numeric = reference.swing_gradient(joint, &q);
             let what = format!("{} joint {} at sample {sample}", arm.name, i + 1);
+            if derivation.facts()[i].within_precision.is_some() {
+                // Degenerate to within the file's precision: the code says so, whatever
+                // the rounding leaves in the reference's numbers.
+                assert!(
+                    matches!(code, Swing::AxisAligned),
+                    "{what}: {:?}",
+                    code.state()
+                );
+                continue;
+            }
             match (&code, &numeric) {
                 (
                     Swing::Regular {
@@ -352,8 +362,8 @@ fn ranges_are_clean(arm: &Arm, model: &Model, ranges: &RangesReport) -> Vec<usiz
         }
         assert_eq!(
             joint.degenerate.is_some(),
-            facts.swing_identically_zero,
-            "{}: joint {} is named degenerate by ranges exactly when the compiler proves it",
+            facts.is_degenerate(),
+            "{}: joint {} is named degenerate by ranges exactly when the compiler classifies it so",
             arm.name,
             joint.joint
         );

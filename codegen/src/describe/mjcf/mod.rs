@@ -1,6 +1,6 @@
 //! The MJCF front end: a MuJoCo model (`<mujoco>`, as MuJoCo Menagerie publishes arms)
 //! to the same located links and joints as a URDF, so that the chain is chosen, folded and
-//! validated by the URDF front end's stages ([`urdf::from_document`]).
+//! validated by the URDF front end's stages (`urdf::from_document`).
 //!
 //! # How MJCF bodies become the links and joints
 //!
