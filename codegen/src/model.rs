@@ -202,11 +202,202 @@ pub struct Model {
     pub base: Transform,
     /// Links `1..=n`, base to hand; never empty.
     pub links: Vec<Link>,
+    /// The inertial numbers taken at run time (none unless the description declares a
+    /// payload or `parameters`).
+    pub parameters: Parameters,
 }
 
 impl Model {
     /// The number of joints `n`.
     pub fn dof(&self) -> usize {
         self.links.len()
+    }
+}
+
+/// The inertial numbers a generated arm takes at run time: a payload held in the hand
+/// and the masses and centres of mass of chosen links, each with the description's value
+/// as its default.
+///
+/// The swing terms are linear in each body's mass and first moment (Eq. 3), so the
+/// derivation keeps them as symbols ([`crate::derive::parametric`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Parameters {
+    /// The payload, when the description declares one (`[payload]`): its mass and
+    /// centre of mass are parameters, its values the defaults.
+    pub payload: Option<Payload>,
+    /// The links whose mass or centre of mass is a parameter, base to hand, each once.
+    pub links: Vec<LinkParameters>,
+}
+
+/// A payload as described: a rigid body fixed to frame `n`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Payload {
+    /// Mass (kg), the default of `payload_mass`.
+    pub mass: f64,
+    /// Centre of mass in frame `n` (m), the default of `payload_com`.
+    pub com: [f64; 3],
+    /// Inertia about the centre of mass in frame `n` (kg·m²), if given (a point mass
+    /// otherwise); it does not enter the swing angles.
+    pub inertia: Option<[[f64; 3]; 3]>,
+}
+
+/// Which numbers of one link are parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LinkParameters {
+    /// The link, zero-based (link `link + 1` of the paper).
+    pub link: usize,
+    /// `link{i}_mass` is a parameter.
+    pub mass: bool,
+    /// `link{i}_com` is a parameter.
+    pub com: bool,
+}
+
+/// The body a parameter belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Body {
+    /// The payload, fixed to frame `n`.
+    Payload,
+    /// Link `k + 1` (zero-based `k`).
+    Link(usize),
+}
+
+impl Body {
+    /// `payload` or `link3`: the prefix of the body's parameter names.
+    pub fn prefix(self) -> String {
+        match self {
+            Body::Payload => "payload".to_string(),
+            Body::Link(k) => format!("link{}", k + 1),
+        }
+    }
+}
+
+/// One scalar parameter: a body's mass or one coordinate of its centre of mass.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Scalar {
+    /// Whose number it is.
+    pub body: Body,
+    /// `None` for the mass, `Some(a)` for coordinate `a` (0 = x) of the centre of mass.
+    pub axis: Option<usize>,
+}
+
+impl Scalar {
+    /// The name a user writes: `payload_mass`, `link7_com.x`.
+    pub fn name(self) -> String {
+        match self.axis {
+            None => format!("{}_mass", self.body.prefix()),
+            Some(a) => format!("{}_com.{}", self.body.prefix(), ["x", "y", "z"][a]),
+        }
+    }
+
+    /// The name as an identifier: `payload_mass`, `link7_com_x`.
+    pub fn ident(self) -> String {
+        self.name().replace('.', "_")
+    }
+
+    /// The field of the parameter type it is read from (`payload_com`) and its index
+    /// (`Some(0)` for `.x`).
+    pub fn field(self) -> (String, Option<usize>) {
+        match self.axis {
+            None => (format!("{}_mass", self.body.prefix()), None),
+            Some(a) => (format!("{}_com", self.body.prefix()), Some(a)),
+        }
+    }
+}
+
+impl Parameters {
+    /// Whether the description has no run-time parameters.
+    pub fn is_empty(&self) -> bool {
+        self.payload.is_none() && self.links.is_empty()
+    }
+
+    /// Every scalar parameter, in the order of the parameter type's fields: the
+    /// payload's mass and centre of mass, then each link's, base to hand.
+    pub fn scalars(&self) -> Vec<Scalar> {
+        let mut out = Vec::new();
+        let mut body = |body: Body, mass: bool, com: bool| {
+            if mass {
+                out.push(Scalar { body, axis: None });
+            }
+            if com {
+                out.extend((0..3).map(|a| Scalar {
+                    body,
+                    axis: Some(a),
+                }));
+            }
+        };
+        if self.payload.is_some() {
+            body(Body::Payload, true, true);
+        }
+        for link in &self.links {
+            body(Body::Link(link.link), link.mass, link.com);
+        }
+        out
+    }
+
+    /// The parameters of link `k` (zero-based), if any.
+    pub fn of_link(&self, k: usize) -> Option<&LinkParameters> {
+        self.links.iter().find(|l| l.link == k)
+    }
+}
+
+impl Model {
+    /// The default of `scalar`: the description's value.
+    pub fn default_of(&self, scalar: Scalar) -> f64 {
+        let (mass, com) = match scalar.body {
+            Body::Payload => match &self.parameters.payload {
+                Some(p) => (p.mass, p.com),
+                None => (0.0, [0.0; 3]),
+            },
+            Body::Link(k) => (self.links[k].mass, self.links[k].com),
+        };
+        match scalar.axis {
+            None => mass,
+            Some(a) => com[a],
+        }
+    }
+
+    /// The arm with every parameter at its default and no parameters left: the payload,
+    /// when its mass is not zero, merged into link `n` (mass, centre of mass, and
+    /// inertia about the new centre by the parallel-axis theorem). What the fixed-value
+    /// entry points are derived from.
+    pub fn at_defaults(&self) -> Model {
+        let mut model = self.clone();
+        model.parameters = Parameters::default();
+        let (Some(payload), Some(hand)) = (&self.parameters.payload, model.links.last_mut())
+        else {
+            return model;
+        };
+        let mass = hand.mass + payload.mass;
+        if payload.mass == 0.0 || mass == 0.0 {
+            return model;
+        }
+        let com: [f64; 3] = core::array::from_fn(|k| {
+            (hand.mass * hand.com[k] + payload.mass * payload.com[k]) / mass
+        });
+        let inertia = match (hand.inertia, payload.inertia) {
+            (None, None) if hand.mass == 0.0 => None,
+            (link, held) => {
+                let zero = [[0.0; 3]; 3];
+                let mut sum = [[0.0; 3]; 3];
+                for (m, c, tensor) in [
+                    (hand.mass, hand.com, link.unwrap_or(zero)),
+                    (payload.mass, payload.com, held.unwrap_or(zero)),
+                ] {
+                    let d: [f64; 3] = core::array::from_fn(|k| c[k] - com[k]);
+                    let squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                    for r in 0..3 {
+                        for s in 0..3 {
+                            let identity = if r == s { squared } else { 0.0 };
+                            sum[r][s] += tensor[r][s] + m * (identity - d[r] * d[s]);
+                        }
+                    }
+                }
+                Some(sum)
+            }
+        };
+        hand.mass = mass;
+        hand.com = com;
+        hand.inertia = inertia;
+        model
     }
 }

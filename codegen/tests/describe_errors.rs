@@ -78,7 +78,7 @@ fn unknown_field_says_which_are_allowed() {
         &edit(&[("name = \"Arm\"\n", "name = \"Arm\"\ngravity = 9.8\n")]),
         "arm.toml:2:1: error: unknown field `gravity` at the top level; did you mean \
          `gravity_up`? allowed fields are `name`, `summary`, `convention`, `gravity_up`, `link`, \
-         `warnings`",
+         `payload`, `parameters`, `warnings`",
     );
     check(
         &edit(&[("ixx = 0.0, iyy", "ixx = 0.0, foo = 1.0, iyy")]),

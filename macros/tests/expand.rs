@@ -133,9 +133,9 @@ fn key_and_type_errors_are_reported_together() {
             }
         },
         "unknown field `gravity` at the top level; did you mean `gravity_up`? allowed fields \
-         are `summary`, `convention`, `gravity_up`, `links`, `warnings`\n\
+         are `summary`, `convention`, `gravity_up`, `links`, `payload`, `parameters`, `warnings`\n\
          unknown field `link` at the top level; did you mean `links`? allowed fields are \
-         `summary`, `convention`, `gravity_up`, `links`, `warnings`\n\
+         `summary`, `convention`, `gravity_up`, `links`, `payload`, `parameters`, `warnings`\n\
          duplicate field `convention` at the top level; give each field once\n\
          missing required field `links` (the links, base to hand: `links: [{ a: …, d: …, \
          alpha: …, mass: …, com: […], limits: … }, …]`)",

@@ -109,6 +109,25 @@ pub struct RawArm<L> {
     /// `warnings`: `"warn"` (the default) or `"allow"`, which silences the description's
     /// warnings (in `robot!` and on the command line alike).
     pub warnings: Option<Located<String, L>>,
+    /// `payload`: a body held in the hand, whose mass and centre of mass are run-time
+    /// parameters, optional.
+    pub payload: Option<RawPayload<L>>,
+    /// `parameters`: the links' masses and centres of mass taken at run time
+    /// (`"link7_mass"`, `"link7_com"`), optional.
+    pub parameters: Option<Located<Vec<Located<String, L>>, L>>,
+}
+
+/// A payload as written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RawPayload<L> {
+    /// Where the table was written; its missing fields are reported here.
+    pub at: L,
+    /// `mass` (kg), required.
+    pub mass: Option<Located<f64, L>>,
+    /// `com` (m, in frame n), required.
+    pub com: Option<Located<Vec<Located<f64, L>>, L>>,
+    /// `inertia`, optional.
+    pub inertia: Option<RawInertia<L>>,
 }
 
 /// A description that points to a URDF: the file, the chain's ends, limit overrides.
@@ -138,6 +157,8 @@ pub const ARM_KEYS: &[&str] = &[
     "convention",
     "gravity_up",
     "link",
+    "payload",
+    "parameters",
     "warnings",
 ];
 
@@ -152,6 +173,8 @@ pub const URDF_KEYS: &[&str] = &[
     "limits",
     "snap",
     "held",
+    "payload",
+    "parameters",
     "warnings",
 ];
 
@@ -159,6 +182,9 @@ pub const URDF_KEYS: &[&str] = &[
 pub const LINK_KEYS: &[&str] = &[
     "a", "d", "alpha", "offset", "mass", "com", "inertia", "limits", "friction",
 ];
+
+/// The keys a payload table may use, in documentation order.
+pub const PAYLOAD_KEYS: &[&str] = &["mass", "com", "inertia"];
 
 /// The keys an inertia table may use, in documentation order.
 pub const INERTIA_KEYS: &[&str] = &["ixx", "iyy", "izz", "ixy", "ixz", "iyz"];

@@ -6,15 +6,23 @@
 //! this found nothing wrong.
 
 use super::raw::{
-    ARM_KEYS, INERTIA_KEYS, LINK_KEYS, LimitOverride, Located, RawAngle, RawArm, RawInertia,
-    RawLimits, RawLink, RawUrdf, URDF_KEYS,
+    ARM_KEYS, INERTIA_KEYS, LINK_KEYS, LimitOverride, Located, PAYLOAD_KEYS, RawAngle, RawArm,
+    RawInertia, RawLimits, RawLink, RawPayload, RawUrdf, URDF_KEYS,
 };
 use super::tree::{Entry, Kind, Syntax, Value, shortened};
 use super::validate::Problem;
 use crate::diagnostic::Severity;
 
 /// The fields `robot!`'s inline form allows at its top level, in documentation order.
-pub const INLINE_KEYS: &[&str] = &["summary", "convention", "gravity_up", "links", "warnings"];
+pub const INLINE_KEYS: &[&str] = &[
+    "summary",
+    "convention",
+    "gravity_up",
+    "links",
+    "payload",
+    "parameters",
+    "warnings",
+];
 
 /// How `robot!` asks for its links.
 const LINKS_EXAMPLE: &str = "`links: [{ a: …, d: …, alpha: …, mass: …, com: […], limits: … }, …]`";
@@ -110,6 +118,8 @@ impl<L: Clone> Reader<L> {
             summary: string(self, "summary"),
             convention: string(self, "convention"),
             warnings: string(self, "warnings"),
+            payload: fields.get("payload").and_then(|v| self.payload(v)),
+            parameters: fields.get("parameters").and_then(|v| self.parameters(v)),
             gravity_up: (fields.get("gravity_up")).and_then(|v| self.numbers(v, "", "gravity_up")),
             links: match self.syntax {
                 Syntax::Toml => fields.get("link").and_then(|v| self.links(v)),
@@ -238,6 +248,48 @@ impl<L: Clone> Reader<L> {
             friction: number(self, "friction", "viscous friction V_ii, N·m·s/rad, >= 0"),
             at: at.clone(),
         }
+    }
+
+    /// `payload = { mass = …, com = […], inertia = { … } }`.
+    fn payload(&mut self, value: &Value<L>) -> Option<RawPayload<L>> {
+        let Kind::Table(entries) = &value.kind else {
+            let found = value.found(self.syntax);
+            let [mass, com] = [("mass", "2.0"), ("com", "[0.0, 0.0, 0.1]")]
+                .map(|(key, value)| self.syntax.entry(key, value));
+            let message = format!(
+                "`payload` must be a table such as {{ {mass}, {com} }} (kg; m, in the hand \
+                 frame), found {found}"
+            );
+            self.error(&value.at, message);
+            return None;
+        };
+        let ctx = "payload: ";
+        let fields = self.fields(entries, PAYLOAD_KEYS, ctx, " in `payload`");
+        Some(RawPayload {
+            mass: (fields.get("mass")).and_then(|v| self.number(v, ctx, "`mass`", "kg, >= 0")),
+            com: (fields.get("com")).and_then(|v| self.numbers(v, ctx, "com")),
+            inertia: (fields.get("inertia")).and_then(|v| self.inertia(v, ctx)),
+            at: value.at.clone(),
+        })
+    }
+
+    /// `parameters = ["link7_mass", "link7_com"]`.
+    fn parameters(&mut self, value: &Value<L>) -> Option<Located<Vec<Located<String, L>>, L>> {
+        let Kind::List(items) = &value.kind else {
+            let found = value.found(self.syntax);
+            let list = self.syntax.list();
+            let message = format!(
+                "`parameters` must be {list} of names such as [\"link7_mass\", \"link7_com\"], \
+                 found {found}"
+            );
+            self.error(&value.at, message);
+            return None;
+        };
+        let names = (items.iter())
+            .map(|item| self.string(item, "parameters"))
+            .collect::<Vec<_>>();
+        let names = names.into_iter().collect::<Option<Vec<_>>>()?;
+        Some(Located::new(names, value.at.clone()))
     }
 
     fn inertia(&mut self, value: &Value<L>, ctx: &str) -> Option<RawInertia<L>> {

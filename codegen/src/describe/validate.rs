@@ -5,6 +5,8 @@
 //! Checks are independent, so one pass reports all of them; joints and links are
 //! numbered from 1 in messages, as in the paper.
 
+mod parameters;
+
 use super::bounds::{self, Quantity, number};
 use super::ident;
 use super::inertia::{Plausible, check};
@@ -14,7 +16,7 @@ use super::tree::shortened;
 use super::urdf::UrdfOptions;
 use crate::angle::Angle;
 use crate::diagnostic::Severity;
-use crate::model::{Convention, DhRow, Geometry, Limits, Link, Model, Transform};
+use crate::model::{Convention, DhRow, Geometry, Limits, Link, Model, Parameters, Transform};
 
 /// One error or warning, at a front end's location.
 #[derive(Clone, Debug, PartialEq)]
@@ -70,6 +72,31 @@ pub struct Pointer<L> {
     pub held: Vec<Located<String, L>>,
     /// `warnings = "allow"`: the description's warnings, and its URDF's, are silenced.
     pub quiet: bool,
+    /// The payload, checked; the link parameters are checked by [`pointer_parameters`]
+    /// once the URDF's chain is known.
+    pub parameters: Parameters,
+    /// `parameters` as written.
+    pub parameter_names: Option<Located<Vec<Located<String, L>>, L>>,
+}
+
+/// `pointer`'s parameters for a chain of `n` links: the payload checked before, and the
+/// names of `parameters` checked now; every error at its place in the pointer.
+pub fn pointer_parameters<L: Clone>(
+    pointer: &Pointer<L>,
+    n: usize,
+) -> Result<Parameters, Vec<Problem<L>>> {
+    let mut checker = Checker {
+        problems: Vec::new(),
+    };
+    let links = match &pointer.parameter_names {
+        None => Some(Vec::new()),
+        Some(names) => checker.parameter_names(names, n),
+    };
+    let parameters = links.map(|links| Parameters {
+        links,
+        ..pointer.parameters.clone()
+    });
+    checker.finish(parameters).map(|(parameters, _)| parameters)
 }
 
 /// Checks a description with `urdf = "…"`: the same checks of `name`, `gravity_up` and
@@ -87,6 +114,7 @@ pub fn validate_pointer<L: Clone>(raw: &RawArm<L>, urdf: &RawUrdf<L>) -> Checked
         })
         .collect();
     let quiet = checker.quiet(raw);
+    let parameters = checker.parameters(raw.payload.as_ref(), None, None);
     let snap = urdf.snap.as_ref().map(|tolerance| {
         Snap::new(tolerance.value)
             .map_err(|why| checker.error(&tolerance.at, format!("`snap`: {why}")))
@@ -110,6 +138,8 @@ pub fn validate_pointer<L: Clone>(raw: &RawArm<L>, urdf: &RawUrdf<L>) -> Checked
             limits: limits.into_iter().collect::<Option<Vec<_>>>()?,
             held: urdf.held.clone(),
             quiet,
+            parameters: parameters?,
+            parameter_names: raw.parameters.clone(),
         })
     })();
     checker.finish(pointer)
@@ -191,6 +221,8 @@ impl<L: Clone> Checker<L> {
         let convention = self.convention(raw);
         let gravity_up = self.gravity(raw);
         let links = self.links(raw);
+        let n = links.as_ref().map(Vec::len);
+        let parameters = self.parameters(raw.payload.as_ref(), raw.parameters.as_ref(), n);
         Some(Model {
             name: name?,
             summary,
@@ -198,6 +230,7 @@ impl<L: Clone> Checker<L> {
             gravity_up: gravity_up?,
             base: Transform::IDENTITY,
             links: links?,
+            parameters: parameters?,
         })
     }
 

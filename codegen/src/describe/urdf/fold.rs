@@ -171,6 +171,7 @@ pub(super) fn model(
         gravity_up: options.gravity_up,
         base: segments.frame(0),
         links: links(document, &moving, &segments),
+        parameters: crate::model::Parameters::default(),
     };
     admissible(&model, document, &moving, problems);
     Some(model)
