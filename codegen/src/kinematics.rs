@@ -65,8 +65,17 @@ fn constant<R: Ring>(ring: &mut R, v: &[f64; 3]) -> Vec3<R::Expr> {
     core::array::from_fn(|k| ring.num(v[k]))
 }
 
-/// Eqs. 3–5 for every joint, base to hand.
-pub fn swing_terms<R: Ring>(model: &Model, ring: &mut R) -> Vec<SwingTerms<R::Expr>> {
+/// `p_{k→k+1}`, the origin of frame `k + 1` from that of frame `k` turned through
+/// `q_{k+1}`, in frame `k + 1`: `Rᵀ t` of link `k`'s fixed part (zero-based `k`).
+pub fn link_offset(model: &Model, k: usize) -> [f64; 3] {
+    let fixed = model.links[k].fixed();
+    let (rotation, translation) = (fixed.rotation, fixed.translation);
+    core::array::from_fn(|c| (0..3).map(|r| rotation[r][c] * translation[r]).sum())
+}
+
+/// The offsets of Eq. 3 for the model's own masses: link `k`'s first moment about the
+/// origin of frame `k + 1` plus the composite mass of links `k..n` times `p_{k→k+1}`.
+pub fn mass_offsets(model: &Model) -> Vec<[f64; 3]> {
     let n = model.dof();
     let mut composite = vec![0.0; n];
     let mut total = 0.0;
@@ -74,19 +83,36 @@ pub fn swing_terms<R: Ring>(model: &Model, ring: &mut R) -> Vec<SwingTerms<R::Ex
         total += model.links[k].mass;
         composite[k] = total;
     }
+    (0..n)
+        .map(|k| {
+            let link = &model.links[k];
+            let p = link_offset(model, k);
+            core::array::from_fn(|r| link.mass * link.com[r] + composite[k] * p[r])
+        })
+        .collect()
+}
+
+/// Eqs. 3–5 for every joint, base to hand.
+pub fn swing_terms<R: Ring>(model: &Model, ring: &mut R) -> Vec<SwingTerms<R::Expr>> {
+    let offsets = mass_offsets(model);
+    swing_terms_with(model, ring, &mut |ring, k| constant(ring, &offsets[k]))
+}
+
+/// Eqs. 3–5 for every joint with the offsets of Eq. 3 given as expressions: `offset(ring,
+/// k)` is link `k`'s (zero-based) term of `s*` in frame `k + 1`, asked for from the hand
+/// back to the base (the run-time parameters' symbols enter here).
+pub fn swing_terms_with<R: Ring>(
+    model: &Model,
+    ring: &mut R,
+    offset: &mut dyn FnMut(&mut R, usize) -> Vec3<R::Expr>,
+) -> Vec<SwingTerms<R::Expr>> {
+    let n = model.dof();
     // s*_{k} for k = n−1 down to 0 (zero-based link k is the paper's link k + 1).
     let mut s_star = vec![constant(ring, &[0.0; 3]); n];
     let mut s = constant(ring, &[0.0; 3]);
     for k in (0..n).rev() {
-        let link = &model.links[k];
-        let fixed = link.fixed();
-        let (rotation, translation) = (fixed.rotation, fixed.translation);
-        // p_{k→k+1} in frame k+1 is constant: Rᵀ t of the fixed part.
-        let p: [f64; 3] =
-            core::array::from_fn(|c| (0..3).map(|r| rotation[r][c] * translation[r]).sum());
-        let offset: [f64; 3] =
-            core::array::from_fn(|r| link.mass * link.com[r] + composite[k] * p[r]);
-        let offset = constant(ring, &offset);
+        let rotation = model.links[k].fixed().rotation;
+        let offset = offset(ring, k);
         let v: Vec3<R::Expr> = core::array::from_fn(|r| ring.add(&s[r], &offset[r]));
         let turned = mul_const(ring, &rotation, &v);
         s = rot_z(ring, k, &turned, false);

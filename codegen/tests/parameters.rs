@@ -225,3 +225,49 @@ fn robot_tokens_take_a_payload_and_parameters() {
     assert_eq!(model.parameters.payload.map(|p| p.mass), Some(1.5));
     assert_eq!(model.parameters.scalars().len(), 7);
 }
+
+/// θ̂_i from an arena's terms.
+fn angle(u1: f64, u2: f64) -> f64 {
+    u1.atan2(u2)
+}
+
+#[test]
+fn the_symbolic_terms_are_those_of_the_arm_with_the_values_set() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/k1207i.toml");
+    let mut model = swingarm_codegen::load(std::path::Path::new(path))
+        .expect("valid")
+        .model;
+    model.parameters.links.push(LinkParameters {
+        link: 6,
+        mass: true,
+        com: true,
+    });
+    let derivation = swingarm_codegen::derive(&model).expect("derived");
+    let parametric = derivation.parametric.as_ref().expect("parameters");
+    // Joint 7's swing angle is no longer identically zero: the payload may lie off its axis.
+    assert!(derivation.facts()[6].swing_identically_zero);
+    assert!(!parametric.facts[6].swing_identically_zero);
+    assert_eq!(parametric.facts[6].gradient_constant[6], Some(-1.0));
+    // ∂θ̂_2/∂q1 ≡ 0 is a property of gravity alone and survives.
+    assert_eq!(parametric.facts[1].gradient_constant[0], Some(0.0));
+    let values = [2.0, 0.03, -0.02, 0.1, 0.4, 0.01, 0.0, -0.03];
+    let mut held = model.clone();
+    held.parameters.payload = Some(Payload {
+        mass: values[0],
+        com: [values[1], values[2], values[3]],
+        inertia: None,
+    });
+    held.links[6].mass = values[4];
+    held.links[6].com = [values[5], values[6], values[7]];
+    let fixed = swingarm_codegen::derive(&held).expect("derived");
+    let q = [0.3, -1.1, -2.0, -0.7, 1.3, -0.4, 0.9];
+    let ours = parametric.arena.evaluate_with(&q, &values);
+    let theirs = fixed.arena.evaluate(&q);
+    for (i, (a, b)) in parametric.joints.iter().zip(&fixed.joints).enumerate() {
+        let (mine, reference) = (
+            angle(ours[a.u1.index()], ours[a.u2.index()]),
+            angle(theirs[b.u1.index()], theirs[b.u2.index()]),
+        );
+        assert!((mine - reference).abs() < 1e-12, "joint {}: {mine} {reference}", i + 1);
+    }
+}

@@ -23,6 +23,7 @@ mod flat;
 mod forms;
 mod names;
 pub mod normalise;
+pub mod parametric;
 mod single;
 mod table;
 
@@ -30,6 +31,7 @@ pub use crate::trig::JointFacts;
 pub use canonical::{Canonical, canonical};
 pub use forms::{Side, SwingForms};
 pub use normalise::Scales;
+pub use parametric::Parametric;
 pub use table::{
     Angle, Array, Body, EntryPoint, EntryStats, Kind, Operations, Order, Step, TermsOut,
 };
@@ -82,11 +84,19 @@ pub struct Derivation {
     /// all-joint ones
     /// (value, gradient, Hessian); then `hand_pose_of` and `jacobian_of`.
     pub entry_points: Vec<EntryPoint>,
+    /// The derivation with the run-time parameters as symbols, when the description
+    /// has any; the rest of the derivation is for their defaults.
+    pub parametric: Option<Parametric>,
 }
 
 /// Derives every closed form of `model` and its entry points, deciding its structural
-/// facts first; an error where its numbers cannot be carried through `f64`.
+/// facts first; an error where its numbers cannot be carried through `f64`. The
+/// fixed-value entry points are those of the parameters' defaults
+/// ([`Model::at_defaults`]); with parameters, [`Derivation::parametric`] holds them as
+/// symbols.
 pub fn derive(model: &Model) -> Result<Derivation, DeriveError> {
+    let parametric = parametric::parametric(model)?;
+    let model = &model.at_defaults();
     let canonical = canonical(model)?;
     let n = model.dof();
     let mut arena = Arena::new();
@@ -128,6 +138,7 @@ pub fn derive(model: &Model) -> Result<Derivation, DeriveError> {
         rotation,
         jacobian,
         entry_points,
+        parametric,
     })
 }
 

@@ -46,7 +46,7 @@ impl Program {
             let op = match arena.node(id) {
                 Node::Add(children) => Op::Nary(Kind::Add, operands(&of_arena, children)),
                 Node::Mul(children) => Op::Nary(Kind::Mul, operands(&of_arena, children)),
-                Node::Num(_) | Node::Cos(_) | Node::Sin(_) => Op::Leaf(id),
+                Node::Num(_) | Node::Cos(_) | Node::Sin(_) | Node::Param(_) => Op::Leaf(id),
             };
             of_arena.insert(id, ops.len());
             ops.push(op);

@@ -39,6 +39,9 @@ pub enum Node {
     Cos(u16),
     /// `sin q_{k+1}`.
     Sin(u16),
+    /// Run-time parameter `p` ([`Arena::parameter`]): an input of the code, constant in
+    /// every joint angle.
+    Param(u16),
     /// A sum.
     Add(Box<[Id]>),
     /// A product.
@@ -56,7 +59,18 @@ pub struct Arena {
     /// Whether some constant came out infinite or NaN (an overflow of the description's
     /// numbers); it is stored as 0 and [`Arena::overflowed`] says so.
     overflowed: bool,
+    /// The names of the run-time parameters, by index: identifiers the code reads them
+    /// by (`payload_mass`, `payload_com_x`).
+    parameters: Vec<String>,
 }
+
+/// The variable a derivative is taken by: joint `k` is variable `k`, parameter `p`
+/// variable `PARAMETER_BASE + p`, each one bit of a node's dependencies.
+pub const PARAMETER_BASE: usize = crate::describe::MAX_JOINTS;
+
+/// The most run-time parameters an arena holds (the bits left beside the joints'): a
+/// payload and every link of the longest arm, four numbers each.
+pub const MAX_PARAMETERS: usize = 64 - PARAMETER_BASE;
 
 impl Arena {
     /// An empty arena.
@@ -106,6 +120,7 @@ impl Arena {
         let deps = match &node {
             Node::Num(_) => 0,
             Node::Cos(k) | Node::Sin(k) => 1 << k,
+            Node::Param(p) => 1 << (PARAMETER_BASE + usize::from(*p)),
             Node::Add(children) | Node::Mul(children) => {
                 debug_assert!(
                     children.iter().all(|c| *c < id),
@@ -120,6 +135,35 @@ impl Arena {
         self.deps.push(deps);
         self.memo.insert(node, id);
         id
+    }
+
+    /// Run-time parameter `name` (an identifier), the same node for the same name; the
+    /// variable of its derivatives is [`Arena::parameter_variable`].
+    pub fn parameter(&mut self, name: &str) -> Id {
+        let p = match self.parameters.iter().position(|n| n == name) {
+            Some(p) => p,
+            None => {
+                self.parameters.push(name.to_string());
+                self.parameters.len() - 1
+            }
+        };
+        assert!(p < MAX_PARAMETERS, "at most {MAX_PARAMETERS} parameters");
+        self.intern(Node::Param(p as u16))
+    }
+
+    /// The name of parameter `p`.
+    pub fn parameter_name(&self, p: usize) -> &str {
+        &self.parameters[p]
+    }
+
+    /// The number of parameters.
+    pub fn parameter_count(&self) -> usize {
+        self.parameters.len()
+    }
+
+    /// The variable `∂/∂(parameter p)` is taken by in [`Arena::derivative`].
+    pub fn parameter_variable(p: usize) -> usize {
+        PARAMETER_BASE + p
     }
 
     /// The constant `value`. A value that is not finite (numbers too large for `f64`
@@ -234,7 +278,8 @@ impl Arena {
         }
     }
 
-    /// `∂id/∂q_{k+1}`, exact and memoised.
+    /// `∂id/∂q_{k+1}`, exact and memoised; for `k` from [`PARAMETER_BASE`] on, the
+    /// partial by parameter `k − PARAMETER_BASE`.
     pub fn derivative(&mut self, id: Id, k: usize) -> Id {
         if !self.depends_on(id, k) {
             return self.number(0.0);
@@ -249,6 +294,8 @@ impl Arena {
                 self.scaled(-1.0, s)
             }
             Node::Sin(j) => self.intern(Node::Cos(j)),
+            // It depends on variable `k`, so it is that parameter.
+            Node::Param(_) => self.number(1.0),
             Node::Add(children) => {
                 let terms: Vec<Id> = children.iter().map(|&c| self.derivative(c, k)).collect();
                 self.sum(&terms)
@@ -275,14 +322,22 @@ impl Arena {
         d
     }
 
-    /// The value of every node at `q` (zero-based joints), in arena order.
+    /// The value of every node at `q` (zero-based joints), in arena order; every
+    /// parameter 0.
     pub fn evaluate(&self, q: &[f64]) -> Vec<f64> {
+        self.evaluate_with(q, &[])
+    }
+
+    /// The value of every node at `q` with parameter `p` at `parameters[p]` (0 beyond
+    /// the slice), in arena order.
+    pub fn evaluate_with(&self, q: &[f64], parameters: &[f64]) -> Vec<f64> {
         let mut values = Vec::with_capacity(self.nodes.len());
         for node in &self.nodes {
             let v = match node {
                 Node::Num(bits) => f64::from_bits(*bits),
                 Node::Cos(k) => q[*k as usize].cos(),
                 Node::Sin(k) => q[*k as usize].sin(),
+                Node::Param(p) => parameters.get(usize::from(*p)).copied().unwrap_or(0.0),
                 Node::Add(children) => children.iter().map(|c| values[c.index()]).sum(),
                 Node::Mul(children) => children.iter().map(|c| values[c.index()]).product(),
             };

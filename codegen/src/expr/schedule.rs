@@ -203,6 +203,8 @@ fn expression(arena: &Arena, program: &Program, n: usize, exprs: &HashMap<usize,
             Node::Num(bits) => Expr::Number(f64::from_bits(*bits)),
             Node::Cos(k) => Expr::Cos(usize::from(*k)),
             Node::Sin(k) => Expr::Sin(usize::from(*k)),
+            // A parameter is an input the entry point binds by its name.
+            Node::Param(p) => Expr::Var(Name::new(arena.parameter_name(usize::from(*p)))),
             Node::Add(_) | Node::Mul(_) => unreachable!("a leaf is a constant, a sine or a cosine"),
         },
         Op::Nary(Kind::Mul, args) => {
@@ -283,6 +285,7 @@ fn node_hash(arena: &Arena, id: Id, memo: &mut HashMap<Id, u64>) -> u64 {
         Node::Num(bits) => combine(1, vec![*bits]),
         Node::Cos(k) => combine(2, vec![u64::from(*k)]),
         Node::Sin(k) => combine(3, vec![u64::from(*k)]),
+        Node::Param(p) => combine(6, vec![u64::from(*p)]),
         Node::Add(children) | Node::Mul(children) => {
             let tag = if matches!(arena.node(id), Node::Add(_)) {
                 4

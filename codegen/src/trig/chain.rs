@@ -86,27 +86,19 @@ fn unit(a: usize, len: usize) -> Vec<f64> {
 /// `s*_{i−1}`, `g` in frame `i − 1`, `u_i1`, `u_i2` of every joint of `model` as trains
 /// (empty for an arm without joints).
 pub fn swing_trains(model: &Model) -> Vec<SwingTerms<Train>> {
+    swing_trains_with(model, &crate::kinematics::mass_offsets(model))
+}
+
+/// [`swing_trains`] with the offsets of Eq. 3 given (one per link, as
+/// [`crate::kinematics::mass_offsets`] gives the model's own): the trains of one
+/// component of terms that are linear in the bodies' masses and first moments.
+pub fn swing_trains_with(model: &Model, offsets: &[[f64; 3]]) -> Vec<SwingTerms<Train>> {
     let n = model.dof();
     if n == 0 {
         return Vec::new();
     }
-    let mut composite = vec![0.0; n];
-    let mut total = 0.0;
-    for k in (0..n).rev() {
-        total += model.links[k].mass;
-        composite[k] = total;
-    }
     let steps: Vec<[[[f64; 4]; 4]; 3]> = (0..n)
-        .map(|k| {
-            let link = &model.links[k];
-            let fixed = link.fixed();
-            let (rotation, translation) = (fixed.rotation, fixed.translation);
-            let p: [f64; 3] =
-                core::array::from_fn(|c| (0..3).map(|r| rotation[r][c] * translation[r]).sum());
-            let offset: [f64; 3] =
-                core::array::from_fn(|r| link.mass * link.com[r] + composite[k] * p[r]);
-            homogeneous(&rotation, &offset)
-        })
+        .map(|k| homogeneous(&model.links[k].fixed().rotation, &offsets[k]))
         .collect();
     let gravity: Vec<TrigMatrix> = (model.links.iter())
         .map(|link| gravity_step(&link.fixed().rotation))

@@ -45,7 +45,7 @@ mod train;
 
 use std::collections::BTreeMap;
 
-pub use chain::swing_trains;
+pub use chain::{swing_trains, swing_trains_with};
 pub use facts::{Exact, JointFacts, facts, joint_facts};
 pub use ring::{
     BoundedRing, MAX_EXPANDED_PAIRS, MAX_EXPANDED_TERMS, TrigRing, swing_expansions,
