@@ -4322,3 +4322,6137 @@ impl ::swingarm::SwingAngles<7> for K1207i {
         Self::hessians_all(q)
     }
 }
+/// The run-time inertial parameters of [`K1207i`]: the swing angles of
+/// [`K1207i::hessians_with_into`] and its kin, and of [`K1207iParameterised`], are
+/// those of the arm with these values. `Default` gives the description's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct K1207iParams {
+    /// The payload's mass (kg).
+    pub payload_mass: f64,
+    /// The payload's centre of mass in the hand frame (m).
+    pub payload_com: [f64; 3],
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+impl K1207iParams {
+    /// The description's values.
+    pub const DEFAULT: K1207iParams = K1207iParams {
+        payload_mass: 0.0,
+        payload_com: [0.0, 0.0, 0.0],
+    };
+    /// The scalar parameters, in the order of [`Self::to_array`].
+    pub const NAMES: [&'static str; 4] = [
+        "payload_mass",
+        "payload_com.x",
+        "payload_com.y",
+        "payload_com.z",
+    ];
+    /// Every scalar parameter, in the order of [`Self::NAMES`].
+    pub fn to_array(&self) -> [f64; 4] {
+        [
+            self.payload_mass,
+            self.payload_com[0],
+            self.payload_com[1],
+            self.payload_com[2],
+        ]
+    }
+    /// The parameters from their scalars, in the order of [`Self::NAMES`].
+    pub fn from_array(values: [f64; 4]) -> Self {
+        let mut params = Self::DEFAULT;
+        params.payload_mass = values[0];
+        params.payload_com[0] = values[1];
+        params.payload_com[1] = values[2];
+        params.payload_com[2] = values[3];
+        params
+    }
+    /// `Ok` when every parameter is admissible (a mass zero or from 1e-6 to 1e6
+    /// kg, a coordinate within 1e3 m), else the first that is not, named.
+    pub fn check(&self) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        let value = self.payload_mass;
+        if !(value == 0.0
+            || (::swingarm::admissible::MIN_MASS..=::swingarm::admissible::MAX_MASS)
+                .contains(&value))
+        {
+            return Err(::swingarm::ParameterError {
+                name: "K1207iParams::payload_mass",
+                value,
+                admissible: "zero or a finite number from 1e-6 to 1e6 kg",
+            });
+        }
+        let value = self.payload_com[0];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "K1207iParams::payload_com.x",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[1];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "K1207iParams::payload_com.y",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[2];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "K1207iParams::payload_com.z",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        Ok(())
+    }
+}
+impl ::core::default::Default for K1207iParams {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl K1207i {
+    /// Joint 1's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_1_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let t76cf1d = ta0800e * c5 + 0.00535625 * payload_mass + 0.07037576875
+            - tcd3d27 * s5;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tc2ad6b * s6 + t3fb3f6 - t9c176f * c6 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let ta449e7 = t76cf1d * c4 + tfee2a4 * s4 - 0.00535625 * payload_mass
+            - 0.129899775;
+        let ta7fd13 = ta0800e * s5 + tcd3d27 * c5 + 0.0044452;
+        let t53a892 = ta449e7 * c3 + 0.00635 * payload_mass + 0.21304884999999998
+            - ta7fd13 * s3;
+        let s_star_2_z = -(t3fb3f6 + t76cf1d * s4 - tfee2a4 * c4 - 0.827751075);
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let t8b5dad = t53a892 * c2 + tf81ad9 * s2 - 0.00635 * payload_mass
+            - 0.3340226999999999;
+        let t3e4960 = ta449e7 * s3 + ta7fd13 * c3 - 0.0035720624999999997;
+        let u1_j1 = t8b5dad * s1 + t3e4960 * c1;
+        let s_star_0_x = t8b5dad * c1 - t3e4960 * s1;
+        let u2_j1 = -s_star_0_x;
+        let s_star_1_y = t53a892 * s2 - tf81ad9 * c2;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
+            + s_star_1_y * s_star_1_y;
+        ::swingarm::Terms {
+            u1: u1_j1 * 156.8,
+            u2: u2_j1 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_0_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let t76cf1d = ta0800e * c5 + 0.00535625 * payload_mass + 0.07037576875
+            - tcd3d27 * s5;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tc2ad6b * s6 + t3fb3f6 - t9c176f * c6 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let ta449e7 = t76cf1d * c4 + tfee2a4 * s4 - 0.00535625 * payload_mass
+            - 0.129899775;
+        let ta7fd13 = ta0800e * s5 + tcd3d27 * c5 + 0.0044452;
+        let t53a892 = ta449e7 * c3 + 0.00635 * payload_mass + 0.21304884999999998
+            - ta7fd13 * s3;
+        let s_star_2_z = -(t3fb3f6 + t76cf1d * s4 - tfee2a4 * c4 - 0.827751075);
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let t8b5dad = t53a892 * c2 + tf81ad9 * s2 - 0.00635 * payload_mass
+            - 0.3340226999999999;
+        let t3e4960 = ta449e7 * s3 + ta7fd13 * c3 - 0.0035720624999999997;
+        let u1_j1 = t8b5dad * s1 + t3e4960 * c1;
+        let s_star_0_x = t8b5dad * c1 - t3e4960 * s1;
+        let u2_j1 = -s_star_0_x;
+        let s_star_1_y = t53a892 * s2 - tf81ad9 * c2;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
+            + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_1_with_into`] as a `Swing`.
+    pub fn value_joint_1_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tb6d70b = -0.0625 * payload_mass;
+        let s_star_6_x = payload_com_x * c7 * tfdddc6 + payload_com_y * s7 * tb6d70b;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let tdc0875 = tc2ad6b * s6;
+        let t291684 = t9c176f * c6;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tdc0875 + t3fb3f6 - t291684 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let ta449e7 = s_star_3_x - 0.00535625 * payload_mass - 0.129899775;
+        let t9da0a6 = tcd3d27 * c5;
+        let ta7fd13 = ta0800e * s5 + t9da0a6 + 0.0044452;
+        let tf4b02b = -s3;
+        let s_star_2_x = ta449e7 * c3 + ta7fd13 * tf4b02b;
+        let t53a892 = s_star_2_x + 0.00635 * payload_mass + 0.21304884999999998;
+        let t0eb093 = tfee2a4 * c4;
+        let s_star_2_z = -(t3fb3f6 + t76cf1d * s4 - t0eb093 - 0.827751075);
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let t8b5dad = t53a892 * c2 + tf81ad9 * s2 - 0.00635 * payload_mass
+            - 0.3340226999999999;
+        let td35907 = ta7fd13 * c3;
+        let t3e4960 = ta449e7 * s3 + td35907 - 0.0035720624999999997;
+        let t21ef89 = -s1;
+        let s_star_0_x = t8b5dad * c1 + t3e4960 * t21ef89;
+        let u1_j1 = t8b5dad * s1 + t3e4960 * c1;
+        let u2_j1 = -s_star_0_x;
+        let tb2f5f3 = tf81ad9 * c2;
+        let s_star_1_y = t53a892 * s2 - tb2f5f3;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
+            + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = u1_j1 * s_star_0_inverse;
+                let t752b98 = -s2;
+                let t41543c = tb2f5f3 + t53a892 * t752b98;
+                let du1_j1_q2 = s1 * t41543c;
+                let ds_star_0_x_q2 = c1 * t41543c;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * du1_j1_q2;
+                gradient[1] = dtheta_j1_q2;
+                let t0257a9 = c2 * (ta449e7 * tf4b02b - td35907);
+                let du1_j1_q3 = s1 * t0257a9 + s_star_2_x * c1;
+                let ds_star_0_x_q3 = s_star_2_x * t21ef89 + c1 * t0257a9;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * du1_j1_q3;
+                gradient[2] = dtheta_j1_q3;
+                let tbb04d9 = -s4;
+                let tca6fb4 = t0eb093 + t76cf1d * tbb04d9;
+                let ds_star_1_x_q4 = c3 * c2 * tca6fb4 + s_star_3_x * t752b98;
+                let du1_j1_q4 = s1 * ds_star_1_x_q4 + s3 * c1 * tca6fb4;
+                let ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + s1 * tca6fb4 * tf4b02b;
+                let dtheta_j1_q4 = s_star_0_yn * ds_star_0_x_q4
+                    - s_star_0_xn * du1_j1_q4;
+                gradient[3] = dtheta_j1_q4;
+                let t8d296c = ta0800e * tfdaace - t9da0a6;
+                let t3474d3 = c4 * t8d296c;
+                let ds_star_2_x_q5 = c3 * t3474d3 + s_star_4_x * tf4b02b;
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s4 * t8d296c * t752b98;
+                let ds_star_2_y_q5 = s3 * t3474d3 + s_star_4_x * c3;
+                let du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
+                let ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
+                let dtheta_j1_q5 = s_star_0_yn * ds_star_0_x_q5
+                    - s_star_0_xn * du1_j1_q5;
+                gradient[4] = dtheta_j1_q5;
+                let t95c1c6 = t291684 - tdc0875;
+                let t73b66c = c5 * t95c1c6;
+                let ds_star_3_x_q6 = c4 * t73b66c + s_star_5_x * tbb04d9;
+                let t79f9f4 = s5 * t95c1c6;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t79f9f4;
+                let ds_star_3_y_q6 = s4 * t73b66c + s_star_5_x * c4;
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t79f9f4;
+                let du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
+                let ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
+                let dtheta_j1_q6 = s_star_0_yn * ds_star_0_x_q6
+                    - s_star_0_xn * du1_j1_q6;
+                gradient[5] = dtheta_j1_q6;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ta6d285 = c6 * t4497b5;
+                let ds_star_4_x_q7 = c5 * ta6d285 + s_star_6_x * tfdaace;
+                let t502830 = s6 * t4497b5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t502830;
+                let ds_star_4_y_q7 = s5 * ta6d285 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t502830;
+                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ds_star_3_y_q7 * t752b98;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * ds_star_4_y_q7;
+                let du1_j1_q7 = s1 * ds_star_1_x_q7 + c1 * ds_star_2_y_q7;
+                let ds_star_0_x_q7 = c1 * ds_star_1_x_q7 + ds_star_2_y_q7 * t21ef89;
+                let dtheta_j1_q7 = s_star_0_yn * ds_star_0_x_q7
+                    - s_star_0_xn * du1_j1_q7;
+                gradient[6] = dtheta_j1_q7;
+                gradient[0] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_1_with_into`] as a `Swing`.
+    pub fn gradient_joint_1_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t31f29f = payload_com_x * c7;
+        let tb6d70b = -0.0625 * payload_mass;
+        let tabe8d1 = payload_com_y * s7;
+        let s_star_6_x = tfdddc6 * t31f29f + tb6d70b * tabe8d1;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let t253ad1 = -t9c176f;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tc2ad6b * s6 + c6 * t253ad1 + t3fb3f6 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let ta449e7 = s_star_3_x - 0.00535625 * payload_mass - 0.129899775;
+        let ta7fd13 = ta0800e * s5 + tcd3d27 * c5 + 0.0044452;
+        let tf4b02b = -s3;
+        let s_star_2_x = ta449e7 * c3 + ta7fd13 * tf4b02b;
+        let t53a892 = s_star_2_x + 0.00635 * payload_mass + 0.21304884999999998;
+        let t2a3c33 = -c4;
+        let s_star_2_z = -(t3fb3f6 + t76cf1d * s4 + tfee2a4 * t2a3c33 - 0.827751075);
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let t8b5dad = t53a892 * c2 + tf81ad9 * s2 - 0.00635 * payload_mass
+            - 0.3340226999999999;
+        let t3e4960 = ta449e7 * s3 + ta7fd13 * c3 - 0.0035720624999999997;
+        let t21ef89 = -s1;
+        let s_star_0_x = t8b5dad * c1 + t3e4960 * t21ef89;
+        let u1_j1 = t8b5dad * s1 + t3e4960 * c1;
+        let u2_j1 = -s_star_0_x;
+        let td7d561 = -c2;
+        let s_star_1_y = t53a892 * s2 + tf81ad9 * td7d561;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1
+            + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = u1_j1 * s_star_0_inverse;
+                let t752b98 = -s2;
+                let t41543c = tf81ad9 * c2 + t53a892 * t752b98;
+                let du1_j1_q2 = s1 * t41543c;
+                let ds_star_0_x_q2 = c1 * t41543c;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * du1_j1_q2;
+                gradient[1] = dtheta_j1_q2;
+                let dln_s_star_0_q2 = s_star_0_xn * ds_star_0_x_q2
+                    + s_star_0_yn * du1_j1_q2;
+                let t923469 = -c3;
+                let t7d614d = ta449e7 * tf4b02b + ta7fd13 * t923469;
+                let t9936a7 = c2 * s1;
+                let du1_j1_q3 = t7d614d * t9936a7 + s_star_2_x * c1;
+                let tddb974 = c2 * c1;
+                let ds_star_0_x_q3 = s_star_2_x * t21ef89 + t7d614d * tddb974;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * du1_j1_q3;
+                gradient[2] = dtheta_j1_q3;
+                let dln_s_star_0_q3 = s_star_0_xn * ds_star_0_x_q3
+                    + s_star_0_yn * du1_j1_q3;
+                let tbb04d9 = -s4;
+                let tca6fb4 = tfee2a4 * c4 + t76cf1d * tbb04d9;
+                let t5bdf83 = c3 * c2;
+                let ds_star_1_x_q4 = tca6fb4 * t5bdf83 + s_star_3_x * t752b98;
+                let t662bc1 = s3 * c1;
+                let du1_j1_q4 = s1 * ds_star_1_x_q4 + tca6fb4 * t662bc1;
+                let t3d5631 = s3 * t21ef89;
+                let ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + tca6fb4 * t3d5631;
+                let dtheta_j1_q4 = s_star_0_yn * ds_star_0_x_q4
+                    - s_star_0_xn * du1_j1_q4;
+                gradient[3] = dtheta_j1_q4;
+                let dln_s_star_0_q4 = s_star_0_xn * ds_star_0_x_q4
+                    + s_star_0_yn * du1_j1_q4;
+                let t1023df = -c5;
+                let t8d296c = ta0800e * tfdaace + tcd3d27 * t1023df;
+                let ta0e5b1 = c4 * c3;
+                let ds_star_2_x_q5 = t8d296c * ta0e5b1 + s_star_4_x * tf4b02b;
+                let t5638a4 = s4 * t8d296c;
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t752b98 * t5638a4;
+                let t692ceb = c4 * s3;
+                let ds_star_2_y_q5 = t8d296c * t692ceb + s_star_4_x * c3;
+                let du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
+                let ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + ds_star_2_y_q5 * t21ef89;
+                let dtheta_j1_q5 = s_star_0_yn * ds_star_0_x_q5
+                    - s_star_0_xn * du1_j1_q5;
+                gradient[4] = dtheta_j1_q5;
+                let dln_s_star_0_q5 = s_star_0_xn * ds_star_0_x_q5
+                    + s_star_0_yn * du1_j1_q5;
+                let t80add2 = -tc2ad6b;
+                let t95c1c6 = t9c176f * c6 + s6 * t80add2;
+                let t73b66c = c5 * t95c1c6;
+                let ds_star_3_x_q6 = c4 * t73b66c + s_star_5_x * tbb04d9;
+                let t79f9f4 = s5 * t95c1c6;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t79f9f4;
+                let ds_star_3_y_q6 = s4 * t73b66c + s_star_5_x * c4;
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t79f9f4;
+                let du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
+                let ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + ds_star_2_y_q6 * t21ef89;
+                let dtheta_j1_q6 = s_star_0_yn * ds_star_0_x_q6
+                    - s_star_0_xn * du1_j1_q6;
+                gradient[5] = dtheta_j1_q6;
+                let dln_s_star_0_q6 = s_star_0_xn * ds_star_0_x_q6
+                    + s_star_0_yn * du1_j1_q6;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ta6d285 = c6 * t4497b5;
+                let ds_star_4_x_q7 = c5 * ta6d285 + s_star_6_x * tfdaace;
+                let t502830 = s6 * t4497b5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t502830;
+                let ds_star_4_y_q7 = s5 * ta6d285 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t502830;
+                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ds_star_3_y_q7 * t752b98;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * ds_star_4_y_q7;
+                let du1_j1_q7 = s1 * ds_star_1_x_q7 + c1 * ds_star_2_y_q7;
+                let ds_star_0_x_q7 = c1 * ds_star_1_x_q7 + ds_star_2_y_q7 * t21ef89;
+                let dtheta_j1_q7 = s_star_0_yn * ds_star_0_x_q7
+                    - s_star_0_xn * du1_j1_q7;
+                gradient[6] = dtheta_j1_q7;
+                let dln_s_star_0_q7 = s_star_0_xn * ds_star_0_x_q7
+                    + s_star_0_yn * du1_j1_q7;
+                gradient[0] = -1.0;
+                let t40fc43 = tf81ad9 * t752b98 + t53a892 * td7d561;
+                let d2u1_j1_q2_q2 = s1 * t40fc43;
+                let d2s_star_0_x_q2_q2 = c1 * t40fc43;
+                hessian[8] = s_star_0_yn * d2s_star_0_x_q2_q2
+                    - s_star_0_xn * d2u1_j1_q2_q2 - 2.0 * dln_s_star_0_q2 * dtheta_j1_q2;
+                let d2u1_j1_q2_q3 = s2 * t7d614d * t21ef89;
+                let ta8af42 = c1 * t7d614d;
+                let d2s_star_0_x_q2_q3 = ta8af42 * t752b98;
+                let d2theta_j1_q2_q3 = s_star_0_yn * d2s_star_0_x_q2_q3
+                    - s_star_0_xn * d2u1_j1_q2_q3
+                    - (dln_s_star_0_q2 * dtheta_j1_q3 + dtheta_j1_q2 * dln_s_star_0_q3);
+                hessian[9] = d2theta_j1_q2_q3;
+                hessian[15] = d2theta_j1_q2_q3;
+                let teb0e5d = c3 * tca6fb4;
+                let tc397d6 = s_star_3_x * td7d561 + t752b98 * teb0e5d;
+                let d2u1_j1_q2_q4 = s1 * tc397d6;
+                let d2s_star_0_x_q2_q4 = c1 * tc397d6;
+                let d2theta_j1_q2_q4 = s_star_0_yn * d2s_star_0_x_q2_q4
+                    - s_star_0_xn * d2u1_j1_q2_q4
+                    - (dln_s_star_0_q2 * dtheta_j1_q4 + dtheta_j1_q2 * dln_s_star_0_q4);
+                hessian[10] = d2theta_j1_q2_q4;
+                hessian[22] = d2theta_j1_q2_q4;
+                let tdeba3e = t8d296c * tbb04d9;
+                let t8da98a = c2 * tdeba3e + ds_star_2_x_q5 * t752b98;
+                let d2u1_j1_q2_q5 = s1 * t8da98a;
+                let d2s_star_0_x_q2_q5 = c1 * t8da98a;
+                let d2theta_j1_q2_q5 = s_star_0_yn * d2s_star_0_x_q2_q5
+                    - s_star_0_xn * d2u1_j1_q2_q5
+                    - (dln_s_star_0_q2 * dtheta_j1_q5 + dtheta_j1_q2 * dln_s_star_0_q5);
+                hessian[11] = d2theta_j1_q2_q5;
+                hessian[29] = d2theta_j1_q2_q5;
+                let t728ad9 = ds_star_3_y_q6 * td7d561 + ds_star_2_x_q6 * t752b98;
+                let d2u1_j1_q2_q6 = s1 * t728ad9;
+                let d2s_star_0_x_q2_q6 = c1 * t728ad9;
+                let d2theta_j1_q2_q6 = s_star_0_yn * d2s_star_0_x_q2_q6
+                    - s_star_0_xn * d2u1_j1_q2_q6
+                    - (dln_s_star_0_q2 * dtheta_j1_q6 + dtheta_j1_q2 * dln_s_star_0_q6);
+                hessian[12] = d2theta_j1_q2_q6;
+                hessian[36] = d2theta_j1_q2_q6;
+                let ta3a69b = ds_star_3_y_q7 * td7d561 + ds_star_2_x_q7 * t752b98;
+                let d2u1_j1_q2_q7 = s1 * ta3a69b;
+                let d2s_star_0_x_q2_q7 = c1 * ta3a69b;
+                let d2theta_j1_q2_q7 = s_star_0_yn * d2s_star_0_x_q2_q7
+                    - s_star_0_xn * d2u1_j1_q2_q7
+                    - (dln_s_star_0_q2 * dtheta_j1_q7 + dtheta_j1_q2 * dln_s_star_0_q7);
+                hessian[13] = d2theta_j1_q2_q7;
+                hessian[43] = d2theta_j1_q2_q7;
+                let taf096d = ta7fd13 * s3 + ta449e7 * t923469;
+                let d2u1_j1_q3_q3 = taf096d * t9936a7 + ta8af42;
+                let d2s_star_0_x_q3_q3 = t7d614d * t21ef89 + taf096d * tddb974;
+                hessian[16] = s_star_0_yn * d2s_star_0_x_q3_q3
+                    - s_star_0_xn * d2u1_j1_q3_q3 - 2.0 * dln_s_star_0_q3 * dtheta_j1_q3;
+                let d2u1_j1_q3_q4 = c2 * tca6fb4 * t3d5631 + c1 * teb0e5d;
+                let d2s_star_0_x_q3_q4 = t21ef89 * teb0e5d + tca6fb4 * tf4b02b * tddb974;
+                let d2theta_j1_q3_q4 = s_star_0_yn * d2s_star_0_x_q3_q4
+                    - s_star_0_xn * d2u1_j1_q3_q4
+                    - (dln_s_star_0_q3 * dtheta_j1_q4 + dtheta_j1_q3 * dln_s_star_0_q4);
+                hessian[17] = d2theta_j1_q3_q4;
+                hessian[23] = d2theta_j1_q3_q4;
+                let t3474d3 = c4 * t8d296c;
+                let t9010ae = tf4b02b * t3474d3 + s_star_4_x * t923469;
+                let d2u1_j1_q3_q5 = t9010ae * t9936a7 + c1 * ds_star_2_x_q5;
+                let d2s_star_0_x_q3_q5 = ds_star_2_x_q5 * t21ef89 + t9010ae * tddb974;
+                let d2theta_j1_q3_q5 = s_star_0_yn * d2s_star_0_x_q3_q5
+                    - s_star_0_xn * d2u1_j1_q3_q5
+                    - (dln_s_star_0_q3 * dtheta_j1_q5 + dtheta_j1_q3 * dln_s_star_0_q5);
+                hessian[18] = d2theta_j1_q3_q5;
+                hessian[30] = d2theta_j1_q3_q5;
+                let t8fe81b = c3 * tfdaace;
+                let t308219 = ds_star_3_x_q6 * tf4b02b + t95c1c6 * t8fe81b;
+                let d2u1_j1_q3_q6 = t308219 * t9936a7 + c1 * ds_star_2_x_q6;
+                let d2s_star_0_x_q3_q6 = ds_star_2_x_q6 * t21ef89 + t308219 * tddb974;
+                let d2theta_j1_q3_q6 = s_star_0_yn * d2s_star_0_x_q3_q6
+                    - s_star_0_xn * d2u1_j1_q3_q6
+                    - (dln_s_star_0_q3 * dtheta_j1_q6 + dtheta_j1_q3 * dln_s_star_0_q6);
+                hessian[19] = d2theta_j1_q3_q6;
+                hessian[37] = d2theta_j1_q3_q6;
+                let t8bfb95 = ds_star_3_x_q7 * tf4b02b + ds_star_4_y_q7 * t923469;
+                let d2u1_j1_q3_q7 = t8bfb95 * t9936a7 + c1 * ds_star_2_x_q7;
+                let d2s_star_0_x_q3_q7 = ds_star_2_x_q7 * t21ef89 + t8bfb95 * tddb974;
+                let d2theta_j1_q3_q7 = s_star_0_yn * d2s_star_0_x_q3_q7
+                    - s_star_0_xn * d2u1_j1_q3_q7
+                    - (dln_s_star_0_q3 * dtheta_j1_q7 + dtheta_j1_q3 * dln_s_star_0_q7);
+                hessian[20] = d2theta_j1_q3_q7;
+                hessian[44] = d2theta_j1_q3_q7;
+                let t62097c = tfee2a4 * tbb04d9 + t76cf1d * t2a3c33;
+                let d2s_star_1_x_q4_q4 = t62097c * t5bdf83 + tca6fb4 * t752b98;
+                let d2u1_j1_q4_q4 = s1 * d2s_star_1_x_q4_q4 + t62097c * t662bc1;
+                let d2s_star_0_x_q4_q4 = c1 * d2s_star_1_x_q4_q4 + t62097c * t3d5631;
+                hessian[24] = s_star_0_yn * d2s_star_0_x_q4_q4
+                    - s_star_0_xn * d2u1_j1_q4_q4 - 2.0 * dln_s_star_0_q4 * dtheta_j1_q4;
+                let d2s_star_1_x_q4_q5 = t5bdf83 * tdeba3e + t752b98 * t3474d3;
+                let d2u1_j1_q4_q5 = s1 * d2s_star_1_x_q4_q5 + c1 * tf4b02b * t5638a4;
+                let d2s_star_0_x_q4_q5 = c1 * d2s_star_1_x_q4_q5 + s3 * s1 * t5638a4;
+                let d2theta_j1_q4_q5 = s_star_0_yn * d2s_star_0_x_q4_q5
+                    - s_star_0_xn * d2u1_j1_q4_q5
+                    - (dln_s_star_0_q4 * dtheta_j1_q5 + dtheta_j1_q4 * dln_s_star_0_q5);
+                hessian[25] = d2theta_j1_q4_q5;
+                hessian[31] = d2theta_j1_q4_q5;
+                let t2c09b0 = s_star_5_x * t2a3c33 + tbb04d9 * t73b66c;
+                let d2s_star_1_x_q4_q6 = t2c09b0 * t5bdf83 + ds_star_3_x_q6 * t752b98;
+                let d2u1_j1_q4_q6 = s1 * d2s_star_1_x_q4_q6 + t2c09b0 * t662bc1;
+                let d2s_star_0_x_q4_q6 = c1 * d2s_star_1_x_q4_q6 + t2c09b0 * t3d5631;
+                let d2theta_j1_q4_q6 = s_star_0_yn * d2s_star_0_x_q4_q6
+                    - s_star_0_xn * d2u1_j1_q4_q6
+                    - (dln_s_star_0_q4 * dtheta_j1_q6 + dtheta_j1_q4 * dln_s_star_0_q6);
+                hessian[26] = d2theta_j1_q4_q6;
+                hessian[38] = d2theta_j1_q4_q6;
+                let t4aba99 = t502830 * t2a3c33 + ds_star_4_x_q7 * tbb04d9;
+                let d2s_star_1_x_q4_q7 = t4aba99 * t5bdf83 + ds_star_3_x_q7 * t752b98;
+                let d2u1_j1_q4_q7 = s1 * d2s_star_1_x_q4_q7 + t4aba99 * t662bc1;
+                let d2s_star_0_x_q4_q7 = c1 * d2s_star_1_x_q4_q7 + t4aba99 * t3d5631;
+                let d2theta_j1_q4_q7 = s_star_0_yn * d2s_star_0_x_q4_q7
+                    - s_star_0_xn * d2u1_j1_q4_q7
+                    - (dln_s_star_0_q4 * dtheta_j1_q7 + dtheta_j1_q4 * dln_s_star_0_q7);
+                hessian[27] = d2theta_j1_q4_q7;
+                hessian[45] = d2theta_j1_q4_q7;
+                let t8867fb = tcd3d27 * s5 + ta0800e * t1023df;
+                let d2s_star_2_x_q5_q5 = t8867fb * ta0e5b1 + t8d296c * tf4b02b;
+                let t28b4df = s4 * t752b98;
+                let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t8867fb * t28b4df;
+                let d2s_star_2_y_q5_q5 = t8867fb * t692ceb + c3 * t8d296c;
+                let d2u1_j1_q5_q5 = s1 * d2s_star_1_x_q5_q5 + c1 * d2s_star_2_y_q5_q5;
+                let d2s_star_0_x_q5_q5 = c1 * d2s_star_1_x_q5_q5
+                    + d2s_star_2_y_q5_q5 * t21ef89;
+                hessian[32] = s_star_0_yn * d2s_star_0_x_q5_q5
+                    - s_star_0_xn * d2u1_j1_q5_q5 - 2.0 * dln_s_star_0_q5 * dtheta_j1_q5;
+                let d2s_star_2_x_q5_q6 = t95c1c6 * tfdaace * ta0e5b1 + tf4b02b * t73b66c;
+                let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * t79f9f4;
+                let d2s_star_2_y_q5_q6 = c4 * tf4b02b * t79f9f4 + c3 * t73b66c;
+                let d2u1_j1_q5_q6 = s1 * d2s_star_1_x_q5_q6 + c1 * d2s_star_2_y_q5_q6;
+                let d2s_star_0_x_q5_q6 = c1 * d2s_star_1_x_q5_q6
+                    + d2s_star_2_y_q5_q6 * t21ef89;
+                let d2theta_j1_q5_q6 = s_star_0_yn * d2s_star_0_x_q5_q6
+                    - s_star_0_xn * d2u1_j1_q5_q6
+                    - (dln_s_star_0_q5 * dtheta_j1_q6 + dtheta_j1_q5 * dln_s_star_0_q6);
+                hessian[33] = d2theta_j1_q5_q6;
+                hessian[39] = d2theta_j1_q5_q6;
+                let t125960 = tfdaace * ta6d285 + s_star_6_x * t1023df;
+                let d2s_star_2_x_q5_q7 = t125960 * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+                let d2s_star_1_x_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t125960 * t28b4df;
+                let d2s_star_2_y_q5_q7 = t125960 * t692ceb + c3 * ds_star_4_x_q7;
+                let d2u1_j1_q5_q7 = s1 * d2s_star_1_x_q5_q7 + c1 * d2s_star_2_y_q5_q7;
+                let d2s_star_0_x_q5_q7 = c1 * d2s_star_1_x_q5_q7
+                    + d2s_star_2_y_q5_q7 * t21ef89;
+                let d2theta_j1_q5_q7 = s_star_0_yn * d2s_star_0_x_q5_q7
+                    - s_star_0_xn * d2u1_j1_q5_q7
+                    - (dln_s_star_0_q5 * dtheta_j1_q7 + dtheta_j1_q5 * dln_s_star_0_q7);
+                hessian[34] = d2theta_j1_q5_q7;
+                hessian[46] = d2theta_j1_q5_q7;
+                let tc7cb54 = s6 * t253ad1 + c6 * t80add2;
+                let t7b53df = c5 * tc7cb54;
+                let d2s_star_3_x_q6_q6 = c4 * t7b53df + t95c1c6 * tbb04d9;
+                let t17451f = s5 * tc7cb54;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * t17451f;
+                let d2s_star_3_y_q6_q6 = s4 * t7b53df + c4 * t95c1c6;
+                let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6
+                    + d2s_star_3_y_q6_q6 * t752b98;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * t17451f;
+                let d2u1_j1_q6_q6 = s1 * d2s_star_1_x_q6_q6 + c1 * d2s_star_2_y_q6_q6;
+                let d2s_star_0_x_q6_q6 = c1 * d2s_star_1_x_q6_q6
+                    + d2s_star_2_y_q6_q6 * t21ef89;
+                hessian[40] = s_star_0_yn * d2s_star_0_x_q6_q6
+                    - s_star_0_xn * d2u1_j1_q6_q6 - 2.0 * dln_s_star_0_q6 * dtheta_j1_q6;
+                let t73af3a = c5 * t502830;
+                let d2s_star_3_x_q6_q7 = t2a3c33 * t73af3a + tbb04d9 * ta6d285;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t502830;
+                let d2s_star_3_y_q6_q7 = tbb04d9 * t73af3a + c4 * ta6d285;
+                let d2s_star_1_x_q6_q7 = c2 * d2s_star_2_x_q6_q7
+                    + d2s_star_3_y_q6_q7 * t752b98;
+                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + t502830 * t8fe81b;
+                let d2u1_j1_q6_q7 = s1 * d2s_star_1_x_q6_q7 + c1 * d2s_star_2_y_q6_q7;
+                let d2s_star_0_x_q6_q7 = c1 * d2s_star_1_x_q6_q7
+                    + d2s_star_2_y_q6_q7 * t21ef89;
+                let d2theta_j1_q6_q7 = s_star_0_yn * d2s_star_0_x_q6_q7
+                    - s_star_0_xn * d2u1_j1_q6_q7
+                    - (dln_s_star_0_q6 * dtheta_j1_q7 + dtheta_j1_q6 * dln_s_star_0_q7);
+                hessian[41] = d2theta_j1_q6_q7;
+                hessian[47] = d2theta_j1_q6_q7;
+                let t8d2eaa = tfdddc6 * tabe8d1 + tb6d70b * t31f29f;
+                let t9c1d82 = c6 * t8d2eaa;
+                let d2s_star_4_x_q7_q7 = c5 * t9c1d82 + t4497b5 * tfdaace;
+                let tcfb407 = s6 * t8d2eaa;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tcfb407;
+                let d2s_star_4_y_q7_q7 = s5 * t9c1d82 + c5 * t4497b5;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * tf4b02b;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tcfb407;
+                let d2s_star_1_x_q7_q7 = c2 * d2s_star_2_x_q7_q7
+                    + d2s_star_3_y_q7_q7 * t752b98;
+                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7
+                    + c3 * d2s_star_4_y_q7_q7;
+                let d2u1_j1_q7_q7 = s1 * d2s_star_1_x_q7_q7 + c1 * d2s_star_2_y_q7_q7;
+                let d2s_star_0_x_q7_q7 = c1 * d2s_star_1_x_q7_q7
+                    + d2s_star_2_y_q7_q7 * t21ef89;
+                hessian[48] = s_star_0_yn * d2s_star_0_x_q7_q7
+                    - s_star_0_xn * d2u1_j1_q7_q7 - 2.0 * dln_s_star_0_q7 * dtheta_j1_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                hessian[14] = 0.0;
+                hessian[21] = 0.0;
+                hessian[28] = 0.0;
+                hessian[35] = 0.0;
+                hessian[42] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_1_with_into`] as a `Swing`.
+    pub fn hessian_joint_1_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 2's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_2_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let t76cf1d = ta0800e * c5 + 0.00535625 * payload_mass + 0.07037576875
+            - tcd3d27 * s5;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tc2ad6b * s6 + t3fb3f6 - t9c176f * c6 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let ta449e7 = t76cf1d * c4 + tfee2a4 * s4 - 0.00535625 * payload_mass
+            - 0.129899775;
+        let ta7fd13 = ta0800e * s5 + tcd3d27 * c5 + 0.0044452;
+        let t53a892 = ta449e7 * c3 + 0.00635 * payload_mass + 0.21304884999999998
+            - ta7fd13 * s3;
+        let s_star_2_z = -(t3fb3f6 + t76cf1d * s4 - tfee2a4 * c4 - 0.827751075);
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let s_star_1_y = t53a892 * s2 - tf81ad9 * c2;
+        let u1_j2 = s_star_1_y * c1;
+        let s_star_1_x = t53a892 * c2 + tf81ad9 * s2;
+        let u2_j2 = -s_star_1_x * c1;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
+            + s_star_1_z * s_star_1_z;
+        ::swingarm::Terms {
+            u1: u1_j2 * 156.8,
+            u2: u2_j2 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_1_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let t76cf1d = ta0800e * c5 + 0.00535625 * payload_mass + 0.07037576875
+            - tcd3d27 * s5;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tc2ad6b * s6 + t3fb3f6 - t9c176f * c6 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let ta449e7 = t76cf1d * c4 + tfee2a4 * s4 - 0.00535625 * payload_mass
+            - 0.129899775;
+        let ta7fd13 = ta0800e * s5 + tcd3d27 * c5 + 0.0044452;
+        let t53a892 = ta449e7 * c3 + 0.00635 * payload_mass + 0.21304884999999998
+            - ta7fd13 * s3;
+        let s_star_2_z = -(t3fb3f6 + t76cf1d * s4 - tfee2a4 * c4 - 0.827751075);
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let s_star_1_y = t53a892 * s2 - tf81ad9 * c2;
+        let u1_j2 = s_star_1_y * c1;
+        let s_star_1_x = t53a892 * c2 + tf81ad9 * s2;
+        let u2_j2 = -s_star_1_x * c1;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
+            + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_2_with_into`] as a `Swing`.
+    pub fn value_joint_2_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tb6d70b = -0.0625 * payload_mass;
+        let s_star_6_x = payload_com_x * c7 * tfdddc6 + payload_com_y * s7 * tb6d70b;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let tdc0875 = tc2ad6b * s6;
+        let t291684 = t9c176f * c6;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tdc0875 + t3fb3f6 - t291684 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let ta449e7 = s_star_3_x - 0.00535625 * payload_mass - 0.129899775;
+        let t9da0a6 = tcd3d27 * c5;
+        let ta7fd13 = ta0800e * s5 + t9da0a6 + 0.0044452;
+        let tf4b02b = -s3;
+        let t53a892 = ta449e7 * c3 + ta7fd13 * tf4b02b + 0.00635 * payload_mass
+            + 0.21304884999999998;
+        let t0eb093 = tfee2a4 * c4;
+        let s_star_2_z = -(t3fb3f6 + t76cf1d * s4 - t0eb093 - 0.827751075);
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let s_star_1_x = t53a892 * c2 + tf81ad9 * s2;
+        let s_star_1_y = t53a892 * s2 - tf81ad9 * c2;
+        let u1_j2 = s_star_1_y * c1;
+        let u2_j2 = -s_star_1_x * c1;
+        let td35907 = ta7fd13 * c3;
+        let s_star_1_z = ta449e7 * s3 + td35907;
+        let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
+            + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t7d614d = ta449e7 * tf4b02b - td35907;
+                let ds_star_1_x_q3 = c2 * t7d614d;
+                let ds_star_1_y_q3 = s2 * t7d614d;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let tbb04d9 = -s4;
+                let teb0e5d = c3 * (t0eb093 + t76cf1d * tbb04d9);
+                let t752b98 = -s2;
+                let ds_star_1_x_q4 = c2 * teb0e5d + s_star_3_x * t752b98;
+                let ds_star_1_y_q4 = s_star_3_x * c2 + s2 * teb0e5d;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let t8d296c = ta0800e * tfdaace - t9da0a6;
+                let ds_star_2_x_q5 = c4 * c3 * t8d296c + s_star_4_x * tf4b02b;
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * t8d296c * tbb04d9;
+                let ds_star_1_y_q5 = s4 * c2 * t8d296c + s2 * ds_star_2_x_q5;
+                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[4] = dtheta_j2_q5;
+                let t95c1c6 = t291684 - tdc0875;
+                let t73b66c = c5 * t95c1c6;
+                let ds_star_3_x_q6 = c4 * t73b66c + s_star_5_x * tbb04d9;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t95c1c6 * tf4b02b;
+                let ds_star_3_y_q6 = s4 * t73b66c + s_star_5_x * c4;
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+                let ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
+                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[5] = dtheta_j2_q6;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ta6d285 = c6 * t4497b5;
+                let ds_star_4_x_q7 = c5 * ta6d285 + s_star_6_x * tfdaace;
+                let t502830 = s6 * t4497b5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t502830;
+                let ds_star_4_y_q7 = s5 * ta6d285 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t502830;
+                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ds_star_3_y_q7 * t752b98;
+                let ds_star_1_y_q7 = c2 * ds_star_3_y_q7 + s2 * ds_star_2_x_q7;
+                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
+                    - s_star_1_xn * ds_star_1_y_q7;
+                gradient[6] = dtheta_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_2_with_into`] as a `Swing`.
+    pub fn gradient_joint_2_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t31f29f = payload_com_x * c7;
+        let tb6d70b = -0.0625 * payload_mass;
+        let tabe8d1 = payload_com_y * s7;
+        let s_star_6_x = tfdddc6 * t31f29f + tb6d70b * tabe8d1;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let t253ad1 = -t9c176f;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tc2ad6b * s6 + c6 * t253ad1 + t3fb3f6 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let ta449e7 = s_star_3_x - 0.00535625 * payload_mass - 0.129899775;
+        let ta7fd13 = ta0800e * s5 + tcd3d27 * c5 + 0.0044452;
+        let tf4b02b = -s3;
+        let t53a892 = ta449e7 * c3 + ta7fd13 * tf4b02b + 0.00635 * payload_mass
+            + 0.21304884999999998;
+        let t2a3c33 = -c4;
+        let s_star_2_z = -(t3fb3f6 + t76cf1d * s4 + tfee2a4 * t2a3c33 - 0.827751075);
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let s_star_1_x = t53a892 * c2 + tf81ad9 * s2;
+        let s_star_1_y = t53a892 * s2 - tf81ad9 * c2;
+        let u1_j2 = s_star_1_y * c1;
+        let u2_j2 = -s_star_1_x * c1;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let s_star_1_norm2 = s_star_1_y * s_star_1_y + s_star_1_x * s_star_1_x
+            + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t923469 = -c3;
+                let t7d614d = ta449e7 * tf4b02b + ta7fd13 * t923469;
+                let ds_star_1_x_q3 = c2 * t7d614d;
+                let ds_star_1_y_q3 = s2 * t7d614d;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                let tbb04d9 = -s4;
+                let tca6fb4 = tfee2a4 * c4 + t76cf1d * tbb04d9;
+                let t5bdf83 = c3 * c2;
+                let t752b98 = -s2;
+                let ds_star_1_x_q4 = tca6fb4 * t5bdf83 + s_star_3_x * t752b98;
+                let t3708eb = c3 * s2;
+                let ds_star_1_y_q4 = s_star_3_x * c2 + tca6fb4 * t3708eb;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+                let t1023df = -c5;
+                let t8d296c = ta0800e * tfdaace + tcd3d27 * t1023df;
+                let ta0e5b1 = c4 * c3;
+                let ds_star_2_x_q5 = t8d296c * ta0e5b1 + s_star_4_x * tf4b02b;
+                let t28b4df = s2 * tbb04d9;
+                let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + t8d296c * t28b4df;
+                let teca7bd = s4 * c2;
+                let ds_star_1_y_q5 = t8d296c * teca7bd + s2 * ds_star_2_x_q5;
+                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[4] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * ds_star_1_x_q5
+                    + s_star_1_yn * ds_star_1_y_q5;
+                let t80add2 = -tc2ad6b;
+                let t95c1c6 = t9c176f * c6 + s6 * t80add2;
+                let t73b66c = c5 * t95c1c6;
+                let ds_star_3_x_q6 = c4 * t73b66c + s_star_5_x * tbb04d9;
+                let t79f9f4 = s5 * t95c1c6;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t79f9f4;
+                let ds_star_3_y_q6 = s4 * t73b66c + s_star_5_x * c4;
+                let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+                let ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
+                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[5] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * ds_star_1_x_q6
+                    + s_star_1_yn * ds_star_1_y_q6;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ta6d285 = c6 * t4497b5;
+                let ds_star_4_x_q7 = c5 * ta6d285 + s_star_6_x * tfdaace;
+                let t502830 = s6 * t4497b5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t502830;
+                let ds_star_4_y_q7 = s5 * ta6d285 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t502830;
+                let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ds_star_3_y_q7 * t752b98;
+                let ds_star_1_y_q7 = c2 * ds_star_3_y_q7 + s2 * ds_star_2_x_q7;
+                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
+                    - s_star_1_xn * ds_star_1_y_q7;
+                gradient[6] = dtheta_j2_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * ds_star_1_x_q7
+                    + s_star_1_yn * ds_star_1_y_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                let taf096d = ta7fd13 * s3 + ta449e7 * t923469;
+                let d2s_star_1_x_q3_q3 = c2 * taf096d;
+                let d2s_star_1_y_q3_q3 = s2 * taf096d;
+                hessian[16] = s_star_1_yn * d2s_star_1_x_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let t72e283 = c2 * tca6fb4;
+                let d2s_star_1_x_q3_q4 = t72e283 * tf4b02b;
+                let d2s_star_1_y_q3_q4 = s2 * tca6fb4 * tf4b02b;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[17] = d2theta_j2_q3_q4;
+                hessian[23] = d2theta_j2_q3_q4;
+                let t3474d3 = c4 * t8d296c;
+                let t9010ae = tf4b02b * t3474d3 + s_star_4_x * t923469;
+                let d2s_star_1_x_q3_q5 = c2 * t9010ae;
+                let d2s_star_1_y_q3_q5 = s2 * t9010ae;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2s_star_1_x_q3_q5
+                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[18] = d2theta_j2_q3_q5;
+                hessian[30] = d2theta_j2_q3_q5;
+                let td0ef3e = t95c1c6 * tfdaace;
+                let t308219 = ds_star_3_x_q6 * tf4b02b + c3 * td0ef3e;
+                let d2s_star_1_x_q3_q6 = c2 * t308219;
+                let d2s_star_1_y_q3_q6 = s2 * t308219;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2s_star_1_x_q3_q6
+                    - s_star_1_xn * d2s_star_1_y_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[19] = d2theta_j2_q3_q6;
+                hessian[37] = d2theta_j2_q3_q6;
+                let t8bfb95 = ds_star_3_x_q7 * tf4b02b + ds_star_4_y_q7 * t923469;
+                let d2s_star_1_x_q3_q7 = c2 * t8bfb95;
+                let d2s_star_1_y_q3_q7 = s2 * t8bfb95;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2s_star_1_x_q3_q7
+                    - s_star_1_xn * d2s_star_1_y_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+                hessian[20] = d2theta_j2_q3_q7;
+                hessian[44] = d2theta_j2_q3_q7;
+                let t62097c = tfee2a4 * tbb04d9 + t76cf1d * t2a3c33;
+                let d2s_star_1_x_q4_q4 = t62097c * t5bdf83 + tca6fb4 * t752b98;
+                let d2s_star_1_y_q4_q4 = t72e283 + t62097c * t3708eb;
+                hessian[24] = s_star_1_yn * d2s_star_1_x_q4_q4
+                    - s_star_1_xn * d2s_star_1_y_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let tdeba3e = t8d296c * tbb04d9;
+                let d2s_star_1_x_q4_q5 = t5bdf83 * tdeba3e + t752b98 * t3474d3;
+                let d2s_star_1_y_q4_q5 = c2 * t3474d3 + t3708eb * tdeba3e;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2s_star_1_x_q4_q5
+                    - s_star_1_xn * d2s_star_1_y_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[25] = d2theta_j2_q4_q5;
+                hessian[31] = d2theta_j2_q4_q5;
+                let t2c09b0 = s_star_5_x * t2a3c33 + tbb04d9 * t73b66c;
+                let d2s_star_1_x_q4_q6 = t2c09b0 * t5bdf83 + ds_star_3_x_q6 * t752b98;
+                let d2s_star_1_y_q4_q6 = c2 * ds_star_3_x_q6 + t2c09b0 * t3708eb;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2s_star_1_x_q4_q6
+                    - s_star_1_xn * d2s_star_1_y_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[26] = d2theta_j2_q4_q6;
+                hessian[38] = d2theta_j2_q4_q6;
+                let t4aba99 = t502830 * t2a3c33 + ds_star_4_x_q7 * tbb04d9;
+                let d2s_star_1_x_q4_q7 = t4aba99 * t5bdf83 + ds_star_3_x_q7 * t752b98;
+                let d2s_star_1_y_q4_q7 = c2 * ds_star_3_x_q7 + t4aba99 * t3708eb;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2s_star_1_x_q4_q7
+                    - s_star_1_xn * d2s_star_1_y_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+                hessian[27] = d2theta_j2_q4_q7;
+                hessian[45] = d2theta_j2_q4_q7;
+                let t8867fb = tcd3d27 * s5 + ta0800e * t1023df;
+                let d2s_star_2_x_q5_q5 = t8867fb * ta0e5b1 + t8d296c * tf4b02b;
+                let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t8867fb * t28b4df;
+                let d2s_star_1_y_q5_q5 = t8867fb * teca7bd + s2 * d2s_star_2_x_q5_q5;
+                hessian[32] = s_star_1_yn * d2s_star_1_x_q5_q5
+                    - s_star_1_xn * d2s_star_1_y_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2s_star_2_x_q5_q6 = ta0e5b1 * td0ef3e + tf4b02b * t73b66c;
+                let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * t79f9f4;
+                let d2s_star_1_y_q5_q6 = c2 * tbb04d9 * t79f9f4
+                    + s2 * d2s_star_2_x_q5_q6;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2s_star_1_x_q5_q6
+                    - s_star_1_xn * d2s_star_1_y_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[33] = d2theta_j2_q5_q6;
+                hessian[39] = d2theta_j2_q5_q6;
+                let t125960 = tfdaace * ta6d285 + s_star_6_x * t1023df;
+                let d2s_star_2_x_q5_q7 = t125960 * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+                let d2s_star_1_x_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t125960 * t28b4df;
+                let d2s_star_1_y_q5_q7 = t125960 * teca7bd + s2 * d2s_star_2_x_q5_q7;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2s_star_1_x_q5_q7
+                    - s_star_1_xn * d2s_star_1_y_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+                hessian[34] = d2theta_j2_q5_q7;
+                hessian[46] = d2theta_j2_q5_q7;
+                let tc7cb54 = s6 * t253ad1 + c6 * t80add2;
+                let t7b53df = c5 * tc7cb54;
+                let d2s_star_3_x_q6_q6 = c4 * t7b53df + t95c1c6 * tbb04d9;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6
+                    + s5 * tc7cb54 * tf4b02b;
+                let d2s_star_3_y_q6_q6 = s4 * t7b53df + c4 * t95c1c6;
+                let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6
+                    + d2s_star_3_y_q6_q6 * t752b98;
+                let d2s_star_1_y_q6_q6 = c2 * d2s_star_3_y_q6_q6
+                    + s2 * d2s_star_2_x_q6_q6;
+                hessian[40] = s_star_1_yn * d2s_star_1_x_q6_q6
+                    - s_star_1_xn * d2s_star_1_y_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                let t73af3a = c5 * t502830;
+                let d2s_star_3_x_q6_q7 = t2a3c33 * t73af3a + tbb04d9 * ta6d285;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t502830;
+                let d2s_star_3_y_q6_q7 = tbb04d9 * t73af3a + c4 * ta6d285;
+                let d2s_star_1_x_q6_q7 = c2 * d2s_star_2_x_q6_q7
+                    + d2s_star_3_y_q6_q7 * t752b98;
+                let d2s_star_1_y_q6_q7 = c2 * d2s_star_3_y_q6_q7
+                    + s2 * d2s_star_2_x_q6_q7;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2s_star_1_x_q6_q7
+                    - s_star_1_xn * d2s_star_1_y_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+                hessian[41] = d2theta_j2_q6_q7;
+                hessian[47] = d2theta_j2_q6_q7;
+                let t8d2eaa = tfdddc6 * tabe8d1 + tb6d70b * t31f29f;
+                let t9c1d82 = c6 * t8d2eaa;
+                let d2s_star_4_x_q7_q7 = c5 * t9c1d82 + t4497b5 * tfdaace;
+                let tcfb407 = s6 * t8d2eaa;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * tcfb407;
+                let d2s_star_4_y_q7_q7 = s5 * t9c1d82 + c5 * t4497b5;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * tf4b02b;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * tcfb407;
+                let d2s_star_1_x_q7_q7 = c2 * d2s_star_2_x_q7_q7
+                    + d2s_star_3_y_q7_q7 * t752b98;
+                let d2s_star_1_y_q7_q7 = c2 * d2s_star_3_y_q7_q7
+                    + s2 * d2s_star_2_x_q7_q7;
+                hessian[48] = s_star_1_yn * d2s_star_1_x_q7_q7
+                    - s_star_1_xn * d2s_star_1_y_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+                ::swingarm::math::clear(hessian, 0, 16);
+                ::swingarm::math::clear(hessian, 21, 2);
+                ::swingarm::math::clear(hessian, 28, 2);
+                ::swingarm::math::clear(hessian, 35, 2);
+                ::swingarm::math::clear(hessian, 42, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_2_with_into`] as a `Swing`.
+    pub fn hessian_joint_2_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 3's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_3_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, _, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let t76cf1d = ta0800e * c5 + 0.00535625 * payload_mass + 0.07037576875
+            - tcd3d27 * s5;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tc2ad6b * s6 + t3fb3f6 - t9c176f * c6 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let ta449e7 = t76cf1d * c4 + tfee2a4 * s4 - 0.00535625 * payload_mass
+            - 0.129899775;
+        let ta7fd13 = ta0800e * s5 + tcd3d27 * c5 + 0.0044452;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let tddb974 = c2 * c1;
+        let s_star_2_x = ta449e7 * c3 - ta7fd13 * s3;
+        let u1_j3 = s_star_1_z * tddb974 + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * tddb974;
+        let u2_j3 = -(d2u2_j3_q2_q2 - s_star_1_z * s1);
+        let t183481 = t3fb3f6 + t76cf1d * s4 - tfee2a4 * c4 - 0.827751075;
+        let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
+            + t183481 * t183481;
+        ::swingarm::Terms {
+            u1: u1_j3 * 156.8,
+            u2: u2_j3 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_2_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, _, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let t76cf1d = ta0800e * c5 + 0.00535625 * payload_mass + 0.07037576875
+            - tcd3d27 * s5;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tc2ad6b * s6 + t3fb3f6 - t9c176f * c6 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let ta449e7 = t76cf1d * c4 + tfee2a4 * s4 - 0.00535625 * payload_mass
+            - 0.129899775;
+        let ta7fd13 = ta0800e * s5 + tcd3d27 * c5 + 0.0044452;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let tddb974 = c2 * c1;
+        let s_star_2_x = ta449e7 * c3 - ta7fd13 * s3;
+        let u1_j3 = s_star_1_z * tddb974 + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * tddb974;
+        let u2_j3 = -(d2u2_j3_q2_q2 - s_star_1_z * s1);
+        let t183481 = t3fb3f6 + t76cf1d * s4 - tfee2a4 * c4 - 0.827751075;
+        let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
+            + t183481 * t183481;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_3_with_into`] as a `Swing`.
+    pub fn value_joint_3_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tb6d70b = -0.0625 * payload_mass;
+        let s_star_6_x = payload_com_x * c7 * tfdddc6 + payload_com_y * s7 * tb6d70b;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let tdc0875 = tc2ad6b * s6;
+        let t291684 = t9c176f * c6;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tdc0875 + t3fb3f6 - t291684 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let ta449e7 = t76cf1d * c4 + tfee2a4 * s4 - 0.00535625 * payload_mass
+            - 0.129899775;
+        let t9da0a6 = tcd3d27 * c5;
+        let ta7fd13 = ta0800e * s5 + t9da0a6 + 0.0044452;
+        let tf4b02b = -s3;
+        let s_star_2_x = ta449e7 * c3 + ta7fd13 * tf4b02b;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let g_1_z = -s1;
+        let g_2_x = c2 * c1;
+        let u1_j3 = s_star_1_z * g_2_x + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * g_2_x;
+        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
+        let t0eb093 = tfee2a4 * c4;
+        let t183481 = t3fb3f6 + t76cf1d * s4 - t0eb093 - 0.827751075;
+        let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
+            + t183481 * t183481;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
+                let g_2_xn = g_2_x * g_2_inverse;
+                let g_2_yn = g_1_z * g_2_inverse;
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_1_z * s_star_1_z);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_1_z * s_star_2_inverse;
+                let dg_2_y_q1 = -c1;
+                let dg_2_x_q1 = c2 * g_1_z;
+                let dtheta_j3_q1 = g_2_xn * dg_2_y_q1 - g_2_yn * dg_2_x_q1;
+                gradient[0] = dtheta_j3_q1;
+                let g_3_y = s2 * dg_2_y_q1;
+                let dtheta_j3_q2 = -g_2_yn * g_3_y;
+                gradient[1] = dtheta_j3_q2;
+                let tbb04d9 = -s4;
+                let tca6fb4 = t0eb093 + t76cf1d * tbb04d9;
+                let ds_star_2_x_q4 = c3 * tca6fb4;
+                let ds_star_2_y_q4 = s3 * tca6fb4;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let t3474d3 = c4 * (ta0800e * tfdaace - t9da0a6);
+                let ds_star_2_x_q5 = c3 * t3474d3 + s_star_4_x * tf4b02b;
+                let ds_star_2_y_q5 = s3 * t3474d3 + s_star_4_x * c3;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let t95c1c6 = t291684 - tdc0875;
+                let ds_star_3_x_q6 = c5 * c4 * t95c1c6 + s_star_5_x * tbb04d9;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t95c1c6 * tfdaace;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + s5 * c3 * t95c1c6;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ta6d285 = c6 * t4497b5;
+                let ds_star_4_x_q7 = c5 * ta6d285 + s_star_6_x * tfdaace;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * t4497b5 * tbb04d9;
+                let ds_star_4_y_q7 = s5 * ta6d285 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * ds_star_4_y_q7;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                gradient[2] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_3_with_into`] as a `Swing`.
+    pub fn gradient_joint_3_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t31f29f = payload_com_x * c7;
+        let tb6d70b = -0.0625 * payload_mass;
+        let tabe8d1 = payload_com_y * s7;
+        let s_star_6_x = tfdddc6 * t31f29f + tb6d70b * tabe8d1;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let t253ad1 = -t9c176f;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let s_star_4_z = -(tc2ad6b * s6 + c6 * t253ad1 + t3fb3f6 - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let ta449e7 = t76cf1d * c4 + tfee2a4 * s4 - 0.00535625 * payload_mass
+            - 0.129899775;
+        let ta7fd13 = ta0800e * s5 + tcd3d27 * c5 + 0.0044452;
+        let tf4b02b = -s3;
+        let s_star_2_x = ta449e7 * c3 + ta7fd13 * tf4b02b;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let g_1_z = -s1;
+        let g_2_x = c2 * c1;
+        let u1_j3 = s_star_1_z * g_2_x + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * g_2_x;
+        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
+        let t2a3c33 = -c4;
+        let t183481 = t3fb3f6 + t76cf1d * s4 + tfee2a4 * t2a3c33 - 0.827751075;
+        let s_star_2_norm2 = s_star_1_z * s_star_1_z + s_star_2_x * s_star_2_x
+            + t183481 * t183481;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
+                let g_2_xn = g_2_x * g_2_inverse;
+                let g_2_yn = g_1_z * g_2_inverse;
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_1_z * s_star_1_z);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_1_z * s_star_2_inverse;
+                let dg_2_y_q1 = -c1;
+                let dg_2_x_q1 = c2 * g_1_z;
+                let dtheta_j3_q1 = g_2_xn * dg_2_y_q1 - g_2_yn * dg_2_x_q1;
+                gradient[0] = dtheta_j3_q1;
+                let dln_g_2_q1 = g_2_xn * dg_2_x_q1 + g_2_yn * dg_2_y_q1;
+                let g_3_y = s2 * dg_2_y_q1;
+                let dtheta_j3_q2 = -g_2_yn * g_3_y;
+                gradient[1] = dtheta_j3_q2;
+                let dln_g_2_q2 = g_2_xn * g_3_y;
+                let tbb04d9 = -s4;
+                let tca6fb4 = tfee2a4 * c4 + t76cf1d * tbb04d9;
+                let ds_star_2_x_q4 = c3 * tca6fb4;
+                let ds_star_2_y_q4 = s3 * tca6fb4;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let t1023df = -c5;
+                let t8d296c = ta0800e * tfdaace + tcd3d27 * t1023df;
+                let ta0e5b1 = c4 * c3;
+                let ds_star_2_x_q5 = t8d296c * ta0e5b1 + s_star_4_x * tf4b02b;
+                let t692ceb = c4 * s3;
+                let ds_star_2_y_q5 = t8d296c * t692ceb + s_star_4_x * c3;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let t80add2 = -tc2ad6b;
+                let t95c1c6 = t9c176f * c6 + s6 * t80add2;
+                let t73b66c = c5 * t95c1c6;
+                let ds_star_3_x_q6 = c4 * t73b66c + s_star_5_x * tbb04d9;
+                let td0ef3e = t95c1c6 * tfdaace;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * td0ef3e;
+                let t709462 = s5 * c3;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t95c1c6 * t709462;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ta6d285 = c6 * t4497b5;
+                let ds_star_4_x_q7 = c5 * ta6d285 + s_star_6_x * tfdaace;
+                let t502830 = s6 * t4497b5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t502830;
+                let ds_star_4_y_q7 = s5 * ta6d285 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * ds_star_4_y_q7;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+                gradient[2] = -1.0;
+                let d2g_2_x_q1_q1 = -g_2_x;
+                hessian[0] = g_2_xn * s1 - g_2_yn * d2g_2_x_q1_q1
+                    - 2.0 * dln_g_2_q1 * dtheta_j3_q1;
+                let d2g_2_x_q1_q2 = s2 * s1;
+                let d2theta_j3_q1_q2 = -g_2_yn * d2g_2_x_q1_q2
+                    - (dln_g_2_q1 * dtheta_j3_q2 + dtheta_j3_q1 * dln_g_2_q2);
+                hessian[1] = d2theta_j3_q1_q2;
+                hessian[7] = d2theta_j3_q1_q2;
+                hessian[8] = -g_2_yn * d2g_2_x_q1_q1 - 2.0 * dln_g_2_q2 * dtheta_j3_q2;
+                let t62097c = tfee2a4 * tbb04d9 + t76cf1d * t2a3c33;
+                let d2s_star_2_x_q4_q4 = c3 * t62097c;
+                let d2s_star_2_y_q4_q4 = s3 * t62097c;
+                hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let ta76776 = c3 * t8d296c;
+                let d2s_star_2_x_q4_q5 = ta76776 * tbb04d9;
+                let d2s_star_2_y_q4_q5 = s3 * t8d296c * tbb04d9;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[25] = d2theta_j3_q4_q5;
+                hessian[31] = d2theta_j3_q4_q5;
+                let t2c09b0 = s_star_5_x * t2a3c33 + tbb04d9 * t73b66c;
+                let d2s_star_2_x_q4_q6 = c3 * t2c09b0;
+                let d2s_star_2_y_q4_q6 = s3 * t2c09b0;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[26] = d2theta_j3_q4_q6;
+                hessian[38] = d2theta_j3_q4_q6;
+                let t4aba99 = t2a3c33 * t502830 + ds_star_4_x_q7 * tbb04d9;
+                let d2s_star_2_x_q4_q7 = c3 * t4aba99;
+                let d2s_star_2_y_q4_q7 = s3 * t4aba99;
+                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+                hessian[27] = d2theta_j3_q4_q7;
+                hessian[45] = d2theta_j3_q4_q7;
+                let t8867fb = tcd3d27 * s5 + ta0800e * t1023df;
+                let d2s_star_2_x_q5_q5 = t8867fb * ta0e5b1 + t8d296c * tf4b02b;
+                let d2s_star_2_y_q5_q5 = t8867fb * t692ceb + ta76776;
+                hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2s_star_2_x_q5_q6 = ta0e5b1 * td0ef3e + tf4b02b * t73b66c;
+                let d2s_star_2_y_q5_q6 = t692ceb * td0ef3e + c3 * t73b66c;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[33] = d2theta_j3_q5_q6;
+                hessian[39] = d2theta_j3_q5_q6;
+                let t125960 = tfdaace * ta6d285 + s_star_6_x * t1023df;
+                let d2s_star_2_x_q5_q7 = t125960 * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+                let d2s_star_2_y_q5_q7 = t125960 * t692ceb + c3 * ds_star_4_x_q7;
+                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+                hessian[34] = d2theta_j3_q5_q7;
+                hessian[46] = d2theta_j3_q5_q7;
+                let tc7cb54 = s6 * t253ad1 + c6 * t80add2;
+                let d2s_star_3_x_q6_q6 = c5 * c4 * tc7cb54 + t95c1c6 * tbb04d9;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6
+                    + s3 * tc7cb54 * tfdaace;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + tc7cb54 * t709462;
+                hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let d2s_star_3_x_q6_q7 = c5 * t2a3c33 * t502830 + tbb04d9 * ta6d285;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t502830;
+                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7
+                    + c3 * tfdaace * t502830;
+                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+                hessian[41] = d2theta_j3_q6_q7;
+                hessian[47] = d2theta_j3_q6_q7;
+                let t8d2eaa = tfdddc6 * tabe8d1 + tb6d70b * t31f29f;
+                let t9c1d82 = c6 * t8d2eaa;
+                let d2s_star_4_x_q7_q7 = c5 * t9c1d82 + t4497b5 * tfdaace;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7
+                    + s6 * t8d2eaa * tbb04d9;
+                let d2s_star_4_y_q7_q7 = s5 * t9c1d82 + c5 * t4497b5;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * tf4b02b;
+                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7
+                    + c3 * d2s_star_4_y_q7_q7;
+                hessian[48] = s_star_2_yn * d2s_star_2_x_q7_q7
+                    - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+                ::swingarm::math::clear(hessian, 2, 5);
+                ::swingarm::math::clear(hessian, 9, 15);
+                ::swingarm::math::clear(hessian, 28, 3);
+                ::swingarm::math::clear(hessian, 35, 3);
+                ::swingarm::math::clear(hessian, 42, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_3_with_into`] as a `Swing`.
+    pub fn hessian_joint_3_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 4's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_4_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let t76cf1d = ta0800e * c5 + 0.00535625 * payload_mass + 0.07037576875
+            - tcd3d27 * s5;
+        let s_star_4_z = -(tc2ad6b * s6 - t9c176f * c6 - 0.03413125 * payload_mass
+            - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_y = t76cf1d * s4 - tfee2a4 * c4;
+        let g_3_x = c3 * c2 * c1 - s3 * s1;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let tf9c895 = s2 * c1;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * tf9c895;
+        let u2_j4 = -(s_star_3_x * g_3_x - s_star_3_y * tf9c895);
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        ::swingarm::Terms {
+            u1: u1_j4 * 156.8,
+            u2: u2_j4 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_3_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let t76cf1d = ta0800e * c5 + 0.00535625 * payload_mass + 0.07037576875
+            - tcd3d27 * s5;
+        let s_star_4_z = -(tc2ad6b * s6 - t9c176f * c6 - 0.03413125 * payload_mass
+            - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_y = t76cf1d * s4 - tfee2a4 * c4;
+        let g_3_x = c3 * c2 * c1 - s3 * s1;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let tf9c895 = s2 * c1;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * tf9c895;
+        let u2_j4 = -(s_star_3_x * g_3_x - s_star_3_y * tf9c895);
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_4_with_into`] as a `Swing`.
+    pub fn value_joint_4_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tb6d70b = -0.0625 * payload_mass;
+        let s_star_6_x = payload_com_x * c7 * tfdddc6 + payload_com_y * s7 * tb6d70b;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let t76cf1d = ta0800e * c5 + tcd3d27 * tfdaace + 0.00535625 * payload_mass
+            + 0.07037576875;
+        let t291684 = t9c176f * c6;
+        let s_star_4_z = -(tc2ad6b * s6 - t291684 - 0.03413125 * payload_mass
+            - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let s_star_3_y = t76cf1d * s4 - tfee2a4 * c4;
+        let t4d5b2f = -c1;
+        let t5bdf83 = c3 * c2;
+        let t21ef89 = -s1;
+        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * s2 * c1;
+        let tb33f5e = s2 * t4d5b2f;
+        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * tb33f5e);
+        let t9da0a6 = tcd3d27 * c5;
+        let s_star_3_z = ta0800e * s5 + t9da0a6;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_y = s2 * t4d5b2f;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = g_3_y * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let d2g_2_x_q1_q2 = s2 * s1;
+                let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+                let dtheta_j4_q1 = g_3_xn * d2g_2_x_q1_q2 - g_3_yn * dg_3_x_q1;
+                gradient[0] = dtheta_j4_q1;
+                let d2g_2_x_q1_q1 = c2 * t4d5b2f;
+                let dg_3_x_q2 = c3 * tb33f5e;
+                let dtheta_j4_q2 = g_3_xn * d2g_2_x_q1_q1 - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let g_3_z = c2 * s3 * t4d5b2f + c3 * t21ef89;
+                let dtheta_j4_q3 = -g_3_yn * g_3_z;
+                gradient[2] = dtheta_j4_q3;
+                let t8d296c = ta0800e * tfdaace - t9da0a6;
+                let ds_star_3_x_q5 = c4 * t8d296c;
+                let ds_star_3_y_q5 = s4 * t8d296c;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let ta04ab9 = -s6;
+                let t73b66c = c5 * (t291684 + tc2ad6b * ta04ab9);
+                let ds_star_3_x_q6 = c4 * t73b66c - s_star_5_x * s4;
+                let ds_star_3_y_q6 = s4 * t73b66c + s_star_5_x * c4;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ds_star_4_x_q7 = c6 * c5 * t4497b5 + s_star_6_x * tfdaace;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t4497b5 * ta04ab9;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + s6 * c4 * t4497b5;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                gradient[3] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_4_with_into`] as a `Swing`.
+    pub fn gradient_joint_4_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_4_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t31f29f = payload_com_x * c7;
+        let tb6d70b = -0.0625 * payload_mass;
+        let tabe8d1 = payload_com_y * s7;
+        let s_star_6_x = tfdddc6 * t31f29f + tb6d70b * tabe8d1;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let t76cf1d = ta0800e * c5 + tcd3d27 * tfdaace + 0.00535625 * payload_mass
+            + 0.07037576875;
+        let t9e0756 = -c6;
+        let s_star_4_z = -(tc2ad6b * s6 + t9c176f * t9e0756 - 0.03413125 * payload_mass
+            - 0.2471785125);
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let s_star_3_y = t76cf1d * s4 - tfee2a4 * c4;
+        let g_2_z = s2 * c1;
+        let t4d5b2f = -c1;
+        let t5bdf83 = c3 * c2;
+        let t21ef89 = -s1;
+        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * g_2_z;
+        let tb33f5e = s2 * t4d5b2f;
+        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * tb33f5e);
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_y = s2 * t4d5b2f;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = g_3_y * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let d2g_2_x_q1_q2 = s2 * s1;
+                let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+                let dtheta_j4_q1 = g_3_xn * d2g_2_x_q1_q2 - g_3_yn * dg_3_x_q1;
+                gradient[0] = dtheta_j4_q1;
+                let dln_g_3_q1 = g_3_xn * dg_3_x_q1 + g_3_yn * d2g_2_x_q1_q2;
+                let d2g_2_x_q1_q1 = c2 * t4d5b2f;
+                let dg_3_x_q2 = c3 * tb33f5e;
+                let dtheta_j4_q2 = g_3_xn * d2g_2_x_q1_q1 - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * d2g_2_x_q1_q1;
+                let t3b1529 = s3 * c2;
+                let g_3_z = t4d5b2f * t3b1529 + c3 * t21ef89;
+                let dtheta_j4_q3 = -g_3_yn * g_3_z;
+                gradient[2] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * g_3_z;
+                let t1023df = -c5;
+                let t8d296c = ta0800e * tfdaace + tcd3d27 * t1023df;
+                let ds_star_3_x_q5 = c4 * t8d296c;
+                let ds_star_3_y_q5 = s4 * t8d296c;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let ta04ab9 = -s6;
+                let t95c1c6 = t9c176f * c6 + tc2ad6b * ta04ab9;
+                let t028cfa = c5 * c4;
+                let tbb04d9 = -s4;
+                let ds_star_3_x_q6 = t95c1c6 * t028cfa + s_star_5_x * tbb04d9;
+                let t8b78bc = c5 * s4;
+                let ds_star_3_y_q6 = t95c1c6 * t8b78bc + s_star_5_x * c4;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ta6d285 = c6 * t4497b5;
+                let ds_star_4_x_q7 = c5 * ta6d285 + s_star_6_x * tfdaace;
+                let ta12845 = t4497b5 * ta04ab9;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * ta12845;
+                let td49244 = s6 * c4;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + t4497b5 * td49244;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+                gradient[3] = -1.0;
+                let d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
+                let d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
+                hessian[0] = g_3_xn * g_2_z - g_3_yn * d2g_3_x_q1_q1
+                    - 2.0 * dln_g_3_q1 * dtheta_j4_q1;
+                let d2g_3_y_q1_q2 = c2 * s1;
+                let d2g_3_x_q1_q2 = c3 * d2g_2_x_q1_q2;
+                let d2theta_j4_q1_q2 = g_3_xn * d2g_3_y_q1_q2 - g_3_yn * d2g_3_x_q1_q2
+                    - (dln_g_3_q1 * dtheta_j4_q2 + dtheta_j4_q1 * dln_g_3_q2);
+                hessian[1] = d2theta_j4_q1_q2;
+                hessian[7] = d2theta_j4_q1_q2;
+                let d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
+                let d2theta_j4_q1_q3 = -g_3_yn * d2g_3_x_q1_q3
+                    - (dln_g_3_q1 * dtheta_j4_q3 + dtheta_j4_q1 * dln_g_3_q3);
+                hessian[2] = d2theta_j4_q1_q3;
+                hessian[14] = d2theta_j4_q1_q3;
+                hessian[8] = g_3_xn * g_2_z - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2g_3_x_q2_q3 = s3 * g_2_z;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[9] = d2theta_j4_q2_q3;
+                hessian[15] = d2theta_j4_q2_q3;
+                hessian[16] = -g_3_yn * d2g_3_x_q1_q1 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let t8867fb = tcd3d27 * s5 + ta0800e * t1023df;
+                let d2s_star_3_x_q5_q5 = c4 * t8867fb;
+                let d2s_star_3_y_q5_q5 = s4 * t8867fb;
+                hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let t348727 = c4 * t95c1c6;
+                let d2s_star_3_x_q5_q6 = t348727 * tfdaace;
+                let d2s_star_3_y_q5_q6 = s4 * t95c1c6 * tfdaace;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[33] = d2theta_j4_q5_q6;
+                hessian[39] = d2theta_j4_q5_q6;
+                let t125960 = tfdaace * ta6d285 + s_star_6_x * t1023df;
+                let d2s_star_3_x_q5_q7 = c4 * t125960;
+                let d2s_star_3_y_q5_q7 = s4 * t125960;
+                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+                hessian[34] = d2theta_j4_q5_q7;
+                hessian[46] = d2theta_j4_q5_q7;
+                let tc7cb54 = t9c176f * ta04ab9 + tc2ad6b * t9e0756;
+                let d2s_star_3_x_q6_q6 = tc7cb54 * t028cfa + t95c1c6 * tbb04d9;
+                let d2s_star_3_y_q6_q6 = tc7cb54 * t8b78bc + t348727;
+                hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                let d2s_star_3_x_q6_q7 = t028cfa * ta12845 + ta6d285 * tbb04d9;
+                let d2s_star_3_y_q6_q7 = t8b78bc * ta12845 + c4 * ta6d285;
+                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+                hessian[41] = d2theta_j4_q6_q7;
+                hessian[47] = d2theta_j4_q6_q7;
+                let t8d2eaa = tfdddc6 * tabe8d1 + tb6d70b * t31f29f;
+                let d2s_star_4_x_q7_q7 = c6 * c5 * t8d2eaa + t4497b5 * tfdaace;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7
+                    + s4 * t8d2eaa * ta04ab9;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + t8d2eaa * td49244;
+                hessian[48] = s_star_3_yn * d2s_star_3_x_q7_q7
+                    - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+                ::swingarm::math::clear(hessian, 3, 4);
+                ::swingarm::math::clear(hessian, 10, 4);
+                ::swingarm::math::clear(hessian, 17, 15);
+                ::swingarm::math::clear(hessian, 35, 4);
+                ::swingarm::math::clear(hessian, 42, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_4_with_into`] as a `Swing`.
+    pub fn hessian_joint_4_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_4_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 5's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_5_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let tddb974 = c2 * c1;
+        let tf4b02b = -s3;
+        let g_3_x = c3 * tddb974 + s1 * tf4b02b;
+        let g_4_x = c4 * g_3_x - s4 * s2 * c1;
+        let s_star_4_x = ta0800e * c5 - tcd3d27 * s5;
+        let g_3_z = tf4b02b * tddb974 - c3 * s1;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
+        let t788667 = tc2ad6b * s6 - t9c176f * c6 - 0.03413125 * payload_mass
+            - 0.2471785125;
+        let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
+            + t788667 * t788667;
+        ::swingarm::Terms {
+            u1: u1_j5 * 156.8,
+            u2: u2_j5 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_4_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let tcd3d27 = s7 * tff7875 + payload_com_y * c7 * tfdddc6
+            + 0.0036004499999999994;
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let tddb974 = c2 * c1;
+        let tf4b02b = -s3;
+        let g_3_x = c3 * tddb974 + s1 * tf4b02b;
+        let g_4_x = c4 * g_3_x - s4 * s2 * c1;
+        let s_star_4_x = ta0800e * c5 - tcd3d27 * s5;
+        let g_3_z = tf4b02b * tddb974 - c3 * s1;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
+        let t788667 = tc2ad6b * s6 - t9c176f * c6 - 0.03413125 * payload_mass
+            - 0.2471785125;
+        let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
+            + t788667 * t788667;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_5_with_into`] as a `Swing`.
+    pub fn value_joint_5_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tb6d70b = -0.0625 * payload_mass;
+        let s_star_6_x = payload_com_x * c7 * tfdddc6 + payload_com_y * s7 * tb6d70b;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let t4d5b2f = -c1;
+        let t3b1529 = s3 * c2;
+        let t21ef89 = -s1;
+        let g_3_z = t4d5b2f * t3b1529 + c3 * t21ef89;
+        let t5bdf83 = c3 * c2;
+        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+        let tb33f5e = s2 * t4d5b2f;
+        let g_4_x = c4 * g_3_x + s4 * tb33f5e;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
+        let t291684 = t9c176f * c6;
+        let tdc0875 = tc2ad6b * s6;
+        let t788667 = tdc0875 - t291684 - 0.03413125 * payload_mass - 0.2471785125;
+        let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
+            + t788667 * t788667;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_3_z * s_star_3_z);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_3_z * s_star_4_inverse;
+                let d2g_3_x_q1_q3 = s1 * t3b1529 + c3 * t4d5b2f;
+                let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * s2 * s1;
+                let dtheta_j5_q1 = g_4_xn * d2g_3_x_q1_q3 - g_4_yn * dg_4_x_q1;
+                gradient[0] = dtheta_j5_q1;
+                let d2g_3_x_q2_q3 = s3 * s2 * c1;
+                let dg_4_x_q2 = c3 * c4 * tb33f5e + s4 * c2 * t4d5b2f;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
+                let d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
+                let dg_4_x_q3 = c4 * g_3_z;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q1_q1 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let g_5_y = c4 * tb33f5e - s4 * g_3_x;
+                let dtheta_j5_q4 = -g_4_yn * g_5_y;
+                gradient[3] = dtheta_j5_q4;
+                let t95c1c6 = t291684 - tdc0875;
+                let ds_star_4_x_q6 = c5 * t95c1c6;
+                let ds_star_4_y_q6 = s5 * t95c1c6;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let ta6d285 = c6 * (tb6d70b * t3f71cd + tb6d70b * t4f4d5a);
+                let ds_star_4_x_q7 = c5 * ta6d285 + s_star_6_x * tfdaace;
+                let ds_star_4_y_q7 = s5 * ta6d285 + s_star_6_x * c5;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                gradient[4] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_5_with_into`] as a `Swing`.
+    pub fn gradient_joint_5_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_5_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t31f29f = payload_com_x * c7;
+        let tb6d70b = -0.0625 * payload_mass;
+        let tabe8d1 = payload_com_y * s7;
+        let s_star_6_x = tfdddc6 * t31f29f + tb6d70b * tabe8d1;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let ta0800e = tc2ad6b * c6 + t9c176f * s6 - 0.00369375 * payload_mass
+            - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let tcd3d27 = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let t4d5b2f = -c1;
+        let t0eca1d = c2 * t4d5b2f;
+        let t21ef89 = -s1;
+        let g_3_z = s3 * t0eca1d + c3 * t21ef89;
+        let t5bdf83 = c3 * c2;
+        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+        let t83468f = c4 * g_3_x;
+        let t0c4bbe = s4 * s2;
+        let g_4_x = t83468f + t4d5b2f * t0c4bbe;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
+        let t9e0756 = -c6;
+        let t788667 = tc2ad6b * s6 + t9c176f * t9e0756 - 0.03413125 * payload_mass
+            - 0.2471785125;
+        let s_star_4_norm2 = s_star_3_z * s_star_3_z + s_star_4_x * s_star_4_x
+            + t788667 * t788667;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_3_z * s_star_3_z);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_3_z * s_star_4_inverse;
+                let t2875e2 = s3 * s1;
+                let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+                let dg_3_x_q1 = t5bdf83 * t21ef89 + s3 * t4d5b2f;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
+                let dtheta_j5_q1 = g_4_xn * d2g_3_x_q1_q3 - g_4_yn * dg_4_x_q1;
+                gradient[0] = dtheta_j5_q1;
+                let dln_g_4_q1 = g_4_xn * dg_4_x_q1 + g_4_yn * d2g_3_x_q1_q3;
+                let t662bc1 = s3 * c1;
+                let tecdb3b = c4 * s2;
+                let d2g_3_x_q2_q3 = s2 * t662bc1;
+                let dg_4_x_q2 = tecdb3b * c3 * t4d5b2f + s4 * t0eca1d;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * d2g_3_x_q2_q3;
+                let d2g_3_x_q2_q2 = t4d5b2f * t5bdf83;
+                let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+                let dg_4_x_q3 = c4 * g_3_z;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q1_q1 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * d2g_3_x_q1_q1;
+                let tbb04d9 = -s4;
+                let g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
+                let dtheta_j5_q4 = -g_4_yn * g_5_y;
+                gradient[3] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * g_5_y;
+                let ta04ab9 = -s6;
+                let t95c1c6 = t9c176f * c6 + tc2ad6b * ta04ab9;
+                let ds_star_4_x_q6 = c5 * t95c1c6;
+                let ds_star_4_y_q6 = s5 * t95c1c6;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let t7348c4 = c5 * t4497b5;
+                let ds_star_4_x_q7 = c6 * t7348c4 + s_star_6_x * tfdaace;
+                let t620010 = c6 * s5;
+                let ds_star_4_y_q7 = t4497b5 * t620010 + s_star_6_x * c5;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+                gradient[4] = -1.0;
+                let d2g_4_y_q2_q2 = c2 * t662bc1;
+                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
+                let t890575 = c1 * t0c4bbe;
+                let d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
+                let t668ee7 = c3 * s1;
+                let d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + t668ee7;
+                hessian[0] = g_4_xn * d2g_4_y_q1_q1 - g_4_yn * d2g_4_x_q1_q1
+                    - 2.0 * dln_g_4_q1 * dtheta_j5_q1;
+                let d2g_4_x_q1_q2 = t668ee7 * tecdb3b + s4 * c2 * s1;
+                let d2g_4_y_q1_q2 = s2 * s3 * t21ef89;
+                let d2theta_j5_q1_q2 = g_4_xn * d2g_4_y_q1_q2 - g_4_yn * d2g_4_x_q1_q2
+                    - (dln_g_4_q1 * dtheta_j5_q2 + dtheta_j5_q1 * dln_g_4_q2);
+                hessian[1] = d2theta_j5_q1_q2;
+                hessian[7] = d2theta_j5_q1_q2;
+                let d2g_4_x_q1_q3 = c4 * d2g_3_x_q1_q3;
+                let d2g_4_y_q1_q3 = s1 * t5bdf83 + t662bc1;
+                let d2theta_j5_q1_q3 = g_4_xn * d2g_4_y_q1_q3 - g_4_yn * d2g_4_x_q1_q3
+                    - (dln_g_4_q1 * dtheta_j5_q3 + dtheta_j5_q1 * dln_g_4_q3);
+                hessian[2] = d2theta_j5_q1_q3;
+                hessian[14] = d2theta_j5_q1_q3;
+                let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
+                let d2theta_j5_q1_q4 = -g_4_yn * d2g_4_x_q1_q4
+                    - (dln_g_4_q1 * dtheta_j5_q4 + dtheta_j5_q1 * dln_g_4_q4);
+                hessian[3] = d2theta_j5_q1_q4;
+                hessian[21] = d2theta_j5_q1_q4;
+                let d2g_4_x_q2_q2 = t890575 + c4 * t4d5b2f * t5bdf83;
+                hessian[8] = g_4_xn * d2g_4_y_q2_q2 - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let tead130 = c3 * c1;
+                let d2g_4_y_q2_q3 = s2 * tead130;
+                let d2g_4_x_q2_q3 = t662bc1 * tecdb3b;
+                let d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[9] = d2theta_j5_q2_q3;
+                hessian[15] = d2theta_j5_q2_q3;
+                let d2g_4_x_q2_q4 = t0c4bbe * tead130 + c4 * t0eca1d;
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[10] = d2theta_j5_q2_q4;
+                hessian[22] = d2theta_j5_q2_q4;
+                hessian[16] = g_4_xn * d2g_4_y_q1_q1 - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[17] = d2theta_j5_q3_q4;
+                hessian[23] = d2theta_j5_q3_q4;
+                let d2g_4_x_q4_q4 = t890575 - t83468f;
+                hessian[24] = -g_4_yn * d2g_4_x_q4_q4 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                let tc7cb54 = t9c176f * ta04ab9 + tc2ad6b * t9e0756;
+                let d2s_star_4_x_q6_q6 = c5 * tc7cb54;
+                let d2s_star_4_y_q6_q6 = s5 * tc7cb54;
+                hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let d2s_star_4_x_q6_q7 = t7348c4 * ta04ab9;
+                let d2s_star_4_y_q6_q7 = s5 * t4497b5 * ta04ab9;
+                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+                hessian[41] = d2theta_j5_q6_q7;
+                hessian[47] = d2theta_j5_q6_q7;
+                let t8d2eaa = tfdddc6 * tabe8d1 + tb6d70b * t31f29f;
+                let d2s_star_4_x_q7_q7 = c6 * c5 * t8d2eaa + t4497b5 * tfdaace;
+                let d2s_star_4_y_q7_q7 = t8d2eaa * t620010 + t7348c4;
+                hessian[48] = s_star_4_yn * d2s_star_4_x_q7_q7
+                    - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+                ::swingarm::math::clear(hessian, 4, 3);
+                ::swingarm::math::clear(hessian, 11, 3);
+                ::swingarm::math::clear(hessian, 18, 3);
+                ::swingarm::math::clear(hessian, 25, 15);
+                ::swingarm::math::clear(hessian, 42, 5);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_5_with_into`] as a `Swing`.
+    pub fn hessian_joint_5_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_5_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 6's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_6_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_y = tc2ad6b * s6 - t9c176f * c6;
+        let t21ef89 = -s1;
+        let g_3_x = c3 * c2 * c1 + s3 * t21ef89;
+        let t4d5b2f = -c1;
+        let tb33f5e = s2 * t4d5b2f;
+        let g_4_x = c4 * g_3_x + s4 * tb33f5e;
+        let g_3_z = s3 * c2 * t4d5b2f + c3 * t21ef89;
+        let g_5_x = c5 * g_4_x + s5 * g_3_z;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let g_5_y = c4 * tb33f5e - s4 * g_3_x;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
+        let s_star_5_z = s7 * tff7875 + payload_com_y * c7 * tfdddc6;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        ::swingarm::Terms {
+            u1: u1_j6 * 156.8,
+            u2: u2_j6 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_5_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let tc2ad6b = c7 * tff7875 + 0.00369375 * payload_mass + 0.009995287499999998
+            - 0.0625 * payload_mass * payload_com_y * s7;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_y = tc2ad6b * s6 - t9c176f * c6;
+        let t21ef89 = -s1;
+        let g_3_x = c3 * c2 * c1 + s3 * t21ef89;
+        let t4d5b2f = -c1;
+        let tb33f5e = s2 * t4d5b2f;
+        let g_4_x = c4 * g_3_x + s4 * tb33f5e;
+        let g_3_z = s3 * c2 * t4d5b2f + c3 * t21ef89;
+        let g_5_x = c5 * g_4_x + s5 * g_3_z;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let g_5_y = c4 * tb33f5e - s4 * g_3_x;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
+        let s_star_5_z = s7 * tff7875 + payload_com_y * c7 * tfdddc6;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_6_with_into`] as a `Swing`.
+    pub fn value_joint_6_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tb6d70b = -0.0625 * payload_mass;
+        let tc2ad6b = payload_com_x * c7 * tfdddc6 + payload_com_y * s7 * tb6d70b
+            + 0.00369375 * payload_mass + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let s_star_5_y = tc2ad6b * s6 - t9c176f * c6;
+        let t5bdf83 = c3 * c2;
+        let t21ef89 = -s1;
+        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+        let tbb04d9 = -s4;
+        let t4d5b2f = -c1;
+        let tecdb3b = c4 * s2;
+        let g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
+        let t83468f = c4 * g_3_x;
+        let t0c4bbe = s4 * s2;
+        let g_4_x = t83468f + t4d5b2f * t0c4bbe;
+        let t0eca1d = c2 * t4d5b2f;
+        let g_3_z = s3 * t0eca1d + c3 * t21ef89;
+        let g_5_x = c5 * g_4_x + s5 * g_3_z;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let s_star_5_z = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+                let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
+                let t2875e2 = s3 * s1;
+                let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+                let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+                let dtheta_j6_q1 = g_5_xn * d2g_4_x_q1_q4 - g_5_yn * dg_5_x_q1;
+                gradient[0] = dtheta_j6_q1;
+                let d2g_4_x_q2_q4 = c3 * c1 * t0c4bbe + c4 * t0eca1d;
+                let dg_4_x_q2 = tecdb3b * c3 * t4d5b2f + s4 * t0eca1d;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * s2 * c1;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let ted17dd = c5 * g_3_z;
+                let d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+                let d2g_3_x_q2_q2 = c3 * t0eca1d;
+                let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+                let dg_5_x_q3 = c4 * ted17dd + s5 * d2g_3_x_q1_q1;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let d2g_4_x_q4_q4 = c1 * t0c4bbe - t83468f;
+                let dg_5_x_q4 = c5 * g_5_y;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q4_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let g_5_z = ted17dd - s5 * g_4_x;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[4] = dtheta_j6_q5;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ds_star_5_x_q7 = c6 * t4497b5;
+                let ds_star_5_y_q7 = s6 * t4497b5;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                gradient[5] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_6_with_into`] as a `Swing`.
+    pub fn gradient_joint_6_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_6_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t31f29f = payload_com_x * c7;
+        let tb6d70b = -0.0625 * payload_mass;
+        let tabe8d1 = payload_com_y * s7;
+        let tc2ad6b = tfdddc6 * t31f29f + tb6d70b * tabe8d1 + 0.00369375 * payload_mass
+            + 0.009995287499999998;
+        let t9c176f = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.021345556249999998;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let s_star_5_y = tc2ad6b * s6 - t9c176f * c6;
+        let tddb974 = c2 * c1;
+        let t2875e2 = s3 * s1;
+        let g_3_x = c3 * tddb974 - t2875e2;
+        let tbb04d9 = -s4;
+        let tf9c895 = s2 * c1;
+        let t2a3c33 = -c4;
+        let g_5_y = g_3_x * tbb04d9 + tf9c895 * t2a3c33;
+        let g_4_x = c4 * g_3_x + tf9c895 * tbb04d9;
+        let t3324c8 = c5 * g_4_x;
+        let t4a782a = s3 * tddb974;
+        let t668ee7 = c3 * s1;
+        let g_3_z = -t4a782a - t668ee7;
+        let t7c3087 = s5 * g_3_z;
+        let g_5_x = t3324c8 + t7c3087;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let s_star_5_z = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let t4d5b2f = -c1;
+                let dg_3_x_q1 = c2 * (-t668ee7) + s3 * t4d5b2f;
+                let tb7fe42 = s2 * s1;
+                let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + c4 * tb7fe42;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * tb7fe42;
+                let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+                let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+                let dtheta_j6_q1 = g_5_xn * d2g_4_x_q1_q4 - g_5_yn * dg_5_x_q1;
+                gradient[0] = dtheta_j6_q1;
+                let dln_g_5_q1 = g_5_xn * dg_5_x_q1 + g_5_yn * d2g_4_x_q1_q4;
+                let tbb4fbe = c3 * tf9c895;
+                let d2g_4_x_q2_q4 = s4 * tbb4fbe + tddb974 * t2a3c33;
+                let dg_4_x_q2 = t2a3c33 * tbb4fbe + tbb04d9 * tddb974;
+                let tb2cfb1 = s3 * tf9c895;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb2cfb1;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * d2g_4_x_q2_q4;
+                let d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+                let t028cfa = c5 * c4;
+                let t72272f = c3 * tddb974;
+                let d2g_3_x_q2_q2 = -t72272f;
+                let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+                let dg_5_x_q3 = g_3_z * t028cfa + s5 * d2g_3_x_q1_q1;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * d2g_4_x_q3_q4;
+                let t890575 = s4 * tf9c895;
+                let d2g_4_x_q4_q4 = t890575 + g_3_x * t2a3c33;
+                let dg_5_x_q4 = c5 * g_5_y;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q4_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * d2g_4_x_q4_q4;
+                let tfdaace = -s5;
+                let ted17dd = c5 * g_3_z;
+                let g_5_z = g_4_x * tfdaace + ted17dd;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[4] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * g_5_z;
+                let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+                let ds_star_5_x_q7 = c6 * t4497b5;
+                let ds_star_5_y_q7 = s6 * t4497b5;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+                gradient[5] = -1.0;
+                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
+                let d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
+                let d2g_4_y_q2_q2 = s3 * tddb974;
+                let d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + t668ee7;
+                let t6ba01d = s5 * d2g_4_y_q1_q1;
+                let d2g_5_x_q1_q1 = c5 * d2g_4_x_q1_q1 + t6ba01d;
+                let d2g_5_y_q3_q3 = d2g_3_x_q1_q1 * tbb04d9;
+                let t58d4f6 = c4 * tf9c895;
+                let d2g_5_y_q1_q1 = t58d4f6 + d2g_5_y_q3_q3;
+                hessian[0] = g_5_xn * d2g_5_y_q1_q1 - g_5_yn * d2g_5_x_q1_q1
+                    - 2.0 * dln_g_5_q1 * dtheta_j6_q1;
+                let t82ba8b = s2 * t668ee7;
+                let t9936a7 = c2 * s1;
+                let d2g_4_x_q1_q2 = c4 * t82ba8b + s4 * t9936a7;
+                let d2g_5_x_q1_q2 = c5 * d2g_4_x_q1_q2 + s2 * t2875e2 * tfdaace;
+                let d2g_5_y_q1_q2 = tbb04d9 * t82ba8b + c4 * t9936a7;
+                let d2theta_j6_q1_q2 = g_5_xn * d2g_5_y_q1_q2 - g_5_yn * d2g_5_x_q1_q2
+                    - (dln_g_5_q1 * dtheta_j6_q2 + dtheta_j6_q1 * dln_g_5_q2);
+                hessian[1] = d2theta_j6_q1_q2;
+                hessian[7] = d2theta_j6_q1_q2;
+                let d2g_4_y_q1_q3 = c2 * t668ee7 + s3 * c1;
+                let d2g_5_x_q1_q3 = d2g_3_x_q1_q3 * t028cfa + s5 * d2g_4_y_q1_q3;
+                let d2g_5_y_q1_q3 = d2g_3_x_q1_q3 * tbb04d9;
+                let d2theta_j6_q1_q3 = g_5_xn * d2g_5_y_q1_q3 - g_5_yn * d2g_5_x_q1_q3
+                    - (dln_g_5_q1 * dtheta_j6_q3 + dtheta_j6_q1 * dln_g_5_q3);
+                hessian[2] = d2theta_j6_q1_q3;
+                hessian[14] = d2theta_j6_q1_q3;
+                let d2g_5_x_q1_q4 = c5 * d2g_4_x_q1_q4;
+                let d2g_5_y_q1_q4 = dg_3_x_q1 * t2a3c33 + tbb04d9 * tb7fe42;
+                let d2theta_j6_q1_q4 = g_5_xn * d2g_5_y_q1_q4 - g_5_yn * d2g_5_x_q1_q4
+                    - (dln_g_5_q1 * dtheta_j6_q4 + dtheta_j6_q1 * dln_g_5_q4);
+                hessian[3] = d2theta_j6_q1_q4;
+                hessian[21] = d2theta_j6_q1_q4;
+                let d2g_5_x_q1_q5 = dg_4_x_q1 * tfdaace + c5 * d2g_3_x_q1_q3;
+                let d2theta_j6_q1_q5 = -g_5_yn * d2g_5_x_q1_q5
+                    - (dln_g_5_q1 * dtheta_j6_q5 + dtheta_j6_q1 * dln_g_5_q5);
+                hessian[4] = d2theta_j6_q1_q5;
+                hessian[28] = d2theta_j6_q1_q5;
+                let d2g_4_x_q2_q2 = t890575 + t2a3c33 * t72272f;
+                let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * t4a782a;
+                let d2g_5_y_q2_q2 = t58d4f6 + s4 * t72272f;
+                hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_x_q2_q3 = t028cfa * tb2cfb1 + s5 * tbb4fbe;
+                let d2g_5_y_q2_q3 = tbb04d9 * tb2cfb1;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[9] = d2theta_j6_q2_q3;
+                hessian[15] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2g_5_y_q2_q4 = c4 * tbb4fbe + s4 * tddb974;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[10] = d2theta_j6_q2_q4;
+                hessian[22] = d2theta_j6_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb2cfb1;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[11] = d2theta_j6_q2_q5;
+                hessian[29] = d2theta_j6_q2_q5;
+                let d2g_5_x_q3_q3 = t6ba01d + d2g_3_x_q1_q1 * t028cfa;
+                hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let d2g_5_x_q3_q4 = ted17dd * tbb04d9;
+                let d2g_5_y_q3_q4 = g_3_z * t2a3c33;
+                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[17] = d2theta_j6_q3_q4;
+                hessian[23] = d2theta_j6_q3_q4;
+                let d2g_5_x_q3_q5 = t7c3087 * t2a3c33 + c5 * d2g_3_x_q1_q1;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[18] = d2theta_j6_q3_q5;
+                hessian[30] = d2theta_j6_q3_q5;
+                let d2g_5_y_q4_q4 = s4 * g_3_x + t58d4f6;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4;
+                hessian[24] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_x_q4_q5 = g_5_y * tfdaace;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[25] = d2theta_j6_q4_q5;
+                hessian[31] = d2theta_j6_q4_q5;
+                let d2g_5_x_q5_q5 = g_3_z * tfdaace - t3324c8;
+                hessian[32] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                let t8d2eaa = tfdddc6 * tabe8d1 + tb6d70b * t31f29f;
+                let d2s_star_5_x_q7_q7 = c6 * t8d2eaa;
+                let d2s_star_5_y_q7_q7 = s6 * t8d2eaa;
+                hessian[48] = s_star_5_yn * d2s_star_5_x_q7_q7
+                    - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+                ::swingarm::math::clear(hessian, 5, 2);
+                ::swingarm::math::clear(hessian, 12, 2);
+                ::swingarm::math::clear(hessian, 19, 2);
+                ::swingarm::math::clear(hessian, 26, 2);
+                ::swingarm::math::clear(hessian, 33, 15);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_6_with_into`] as a `Swing`.
+    pub fn hessian_joint_6_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_6_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 7's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_7_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let s_star_5_z = s7 * tff7875 + payload_com_y * c7 * tfdddc6;
+        let t21ef89 = -s1;
+        let g_3_x = c3 * c2 * c1 + s3 * t21ef89;
+        let t4d5b2f = -c1;
+        let tb33f5e = s2 * t4d5b2f;
+        let g_4_x = c4 * g_3_x + s4 * tb33f5e;
+        let g_3_z = s3 * c2 * t4d5b2f + c3 * t21ef89;
+        let g_5_x = c5 * g_4_x + s5 * g_3_z;
+        let g_5_y = c4 * tb33f5e - s4 * g_3_x;
+        let g_6_x = c6 * g_5_x + s6 * g_5_y;
+        let s_star_6_x = c7 * tff7875 - 0.0625 * payload_mass * payload_com_y * s7;
+        let g_5_z = c5 * g_3_z - s5 * g_4_x;
+        let u1_j7 = s_star_5_z * g_6_x - s_star_6_x * g_5_z;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_5_z * g_5_z);
+        let s_star_6_z = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.0032053125000000003;
+        let s_star_6_norm2 = s_star_5_z * s_star_5_z + s_star_6_x * s_star_6_x
+            + s_star_6_z * s_star_6_z;
+        ::swingarm::Terms {
+            u1: u1_j7 * 156.8,
+            u2: u2_j7 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_6_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 7's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_7`,
+    /// `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_7/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_7_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let s_star_5_z = s7 * tff7875 + payload_com_y * c7 * tfdddc6;
+        let t21ef89 = -s1;
+        let g_3_x = c3 * c2 * c1 + s3 * t21ef89;
+        let t4d5b2f = -c1;
+        let tb33f5e = s2 * t4d5b2f;
+        let g_4_x = c4 * g_3_x + s4 * tb33f5e;
+        let g_3_z = s3 * c2 * t4d5b2f + c3 * t21ef89;
+        let g_5_x = c5 * g_4_x + s5 * g_3_z;
+        let g_5_y = c4 * tb33f5e - s4 * g_3_x;
+        let g_6_x = c6 * g_5_x + s6 * g_5_y;
+        let s_star_6_x = c7 * tff7875 - 0.0625 * payload_mass * payload_com_y * s7;
+        let g_5_z = c5 * g_3_z - s5 * g_4_x;
+        let u1_j7 = s_star_5_z * g_6_x - s_star_6_x * g_5_z;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_5_z * g_5_z);
+        let s_star_6_z = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.0032053125000000003;
+        let s_star_6_norm2 = s_star_5_z * s_star_5_z + s_star_6_x * s_star_6_x
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_7_with_into`] as a `Swing`.
+    pub fn value_joint_7_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_7_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 7's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_7_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t5bdf83 = c3 * c2;
+        let t21ef89 = -s1;
+        let g_3_x = c1 * t5bdf83 + s3 * t21ef89;
+        let t83468f = c4 * g_3_x;
+        let t4d5b2f = -c1;
+        let t0c4bbe = s4 * s2;
+        let g_4_x = t83468f + t4d5b2f * t0c4bbe;
+        let tfdaace = -s5;
+        let t0eca1d = c2 * t4d5b2f;
+        let g_3_z = s3 * t0eca1d + c3 * t21ef89;
+        let ted17dd = c5 * g_3_z;
+        let g_5_z = g_4_x * tfdaace + ted17dd;
+        let t3324c8 = c5 * g_4_x;
+        let g_5_x = t3324c8 + s5 * g_3_z;
+        let tbb04d9 = -s4;
+        let tecdb3b = c4 * s2;
+        let g_5_y = g_3_x * tbb04d9 + t4d5b2f * tecdb3b;
+        let g_6_x = c6 * g_5_x + s6 * g_5_y;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let s_star_5_z = s7 * tff7875 + payload_com_y * c7 * tfdddc6;
+        let s_star_6_x = c7 * tff7875 - 0.0625 * payload_mass * payload_com_y * s7;
+        let u1_j7 = s_star_5_z * g_6_x - s_star_6_x * g_5_z;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_5_z * g_5_z);
+        let s_star_6_z = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.0032053125000000003;
+        let s_star_6_norm2 = s_star_5_z * s_star_5_z + s_star_6_x * s_star_6_x
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let dg_3_x_q1 = t21ef89 * t5bdf83 + s3 * t4d5b2f;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s1 * t0c4bbe;
+                let t2875e2 = s3 * s1;
+                let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * t4d5b2f;
+                let d2g_5_x_q1_q5 = dg_4_x_q1 * tfdaace + c5 * d2g_3_x_q1_q3;
+                let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+                let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + s1 * tecdb3b;
+                let dg_6_x_q1 = c6 * dg_5_x_q1 + s6 * d2g_4_x_q1_q4;
+                let dtheta_j7_q1 = g_6_xn * d2g_5_x_q1_q5 - g_6_yn * dg_6_x_q1;
+                gradient[0] = dtheta_j7_q1;
+                let dg_4_x_q2 = tecdb3b * c3 * t4d5b2f + s4 * t0eca1d;
+                let tb2cfb1 = c1 * s3 * s2;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb2cfb1;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb2cfb1;
+                let d2g_4_x_q2_q4 = c3 * c1 * t0c4bbe + c4 * t0eca1d;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let d2g_3_x_q2_q2 = c3 * t0eca1d;
+                let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+                let d2g_5_x_q3_q5 = c4 * g_3_z * tfdaace + c5 * d2g_3_x_q1_q1;
+                let dg_5_x_q3 = c4 * ted17dd + s5 * d2g_3_x_q1_q1;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * g_3_z * tbb04d9;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let te02fdf = c6 * g_5_y;
+                let d2g_5_x_q4_q5 = g_5_y * tfdaace;
+                let d2g_4_x_q4_q4 = c1 * t0c4bbe - t83468f;
+                let dg_6_x_q4 = c5 * te02fdf + s6 * d2g_4_x_q4_q4;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let d2g_5_x_q5_q5 = g_3_z * tfdaace - t3324c8;
+                let dg_6_x_q5 = c6 * g_5_z;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let dg_6_x_q6 = te02fdf - s6 * g_5_x;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[5] = dtheta_j7_q6;
+                gradient[6] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_7_with_into`] as a `Swing`.
+    pub fn gradient_joint_7_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_7_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 7's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_7_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tddb974 = c2 * c1;
+        let tf4b02b = -s3;
+        let g_3_x = c3 * tddb974 + s1 * tf4b02b;
+        let tf9c895 = s2 * c1;
+        let tbb04d9 = -s4;
+        let g_4_x = c4 * g_3_x + tf9c895 * tbb04d9;
+        let tfdaace = -s5;
+        let t4a782a = s3 * tddb974;
+        let t923469 = -c3;
+        let g_3_z = s1 * t923469 - t4a782a;
+        let g_5_z = g_4_x * tfdaace + c5 * g_3_z;
+        let t7c3087 = s5 * g_3_z;
+        let g_5_x = c5 * g_4_x + t7c3087;
+        let tbf1b74 = c6 * g_5_x;
+        let t2a3c33 = -c4;
+        let g_5_y = g_3_x * tbb04d9 + tf9c895 * t2a3c33;
+        let g_6_x = tbf1b74 + s6 * g_5_y;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let s_star_5_z = s7 * tff7875 + payload_com_y * c7 * tfdddc6;
+        let s_star_6_x = c7 * tff7875 - 0.0625 * payload_mass * payload_com_y * s7;
+        let u1_j7 = s_star_5_z * g_6_x - s_star_6_x * g_5_z;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_5_z * g_5_z);
+        let s_star_6_z = 0.0111125 * payload_mass + payload_com_z * tfdddc6
+            + 0.0032053125000000003;
+        let s_star_6_norm2 = s_star_5_z * s_star_5_z + s_star_6_x * s_star_6_x
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let t9936a7 = c2 * s1;
+                let dg_3_x_q1 = t9936a7 * t923469 + c1 * tf4b02b;
+                let tb7fe42 = s2 * s1;
+                let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * tb7fe42;
+                let d2g_3_x_q1_q3 = s3 * t9936a7 + c1 * t923469;
+                let d2g_5_x_q1_q5 = dg_4_x_q1 * tfdaace + c5 * d2g_3_x_q1_q3;
+                let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+                let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + c4 * tb7fe42;
+                let dg_6_x_q1 = c6 * dg_5_x_q1 + s6 * d2g_4_x_q1_q4;
+                let dtheta_j7_q1 = g_6_xn * d2g_5_x_q1_q5 - g_6_yn * dg_6_x_q1;
+                gradient[0] = dtheta_j7_q1;
+                let dln_g_6_q1 = g_6_xn * dg_6_x_q1 + g_6_yn * d2g_5_x_q1_q5;
+                let tbb4fbe = c3 * tf9c895;
+                let dg_4_x_q2 = t2a3c33 * tbb4fbe + tbb04d9 * tddb974;
+                let tb2cfb1 = s3 * tf9c895;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb2cfb1;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb2cfb1;
+                let d2g_4_x_q2_q4 = s4 * tbb4fbe + tddb974 * t2a3c33;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * d2g_5_x_q2_q5;
+                let t76eeb5 = c4 * tfdaace;
+                let d2g_3_x_q2_q2 = tddb974 * t923469;
+                let d2g_3_x_q1_q1 = s3 * s1 + d2g_3_x_q2_q2;
+                let d2g_5_x_q3_q5 = g_3_z * t76eeb5 + c5 * d2g_3_x_q1_q1;
+                let t028cfa = c5 * c4;
+                let dg_5_x_q3 = g_3_z * t028cfa + s5 * d2g_3_x_q1_q1;
+                let t33174c = s6 * tbb04d9;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + g_3_z * t33174c;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * d2g_5_x_q3_q5;
+                let d2g_5_x_q4_q5 = g_5_y * tfdaace;
+                let t64d4b7 = c6 * c5;
+                let t890575 = s4 * tf9c895;
+                let d2g_4_x_q4_q4 = t890575 + g_3_x * t2a3c33;
+                let dg_6_x_q4 = g_5_y * t64d4b7 + s6 * d2g_4_x_q4_q4;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * d2g_5_x_q4_q5;
+                let t1023df = -c5;
+                let d2g_5_x_q5_q5 = g_3_z * tfdaace + g_4_x * t1023df;
+                let dg_6_x_q5 = c6 * g_5_z;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * d2g_5_x_q5_q5;
+                let ta04ab9 = -s6;
+                let te02fdf = c6 * g_5_y;
+                let dg_6_x_q6 = g_5_x * ta04ab9 + te02fdf;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[5] = dtheta_j7_q6;
+                let dln_g_6_q6 = g_6_xn * dg_6_x_q6;
+                gradient[6] = -1.0;
+                let d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
+                let d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
+                let d2g_4_y_q2_q2 = s3 * tddb974;
+                let d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + c3 * s1;
+                let t6ba01d = s5 * d2g_4_y_q1_q1;
+                let d2g_5_x_q1_q1 = c5 * d2g_4_x_q1_q1 + t6ba01d;
+                let t58d4f6 = c4 * tf9c895;
+                let d2g_5_y_q3_q3 = d2g_3_x_q1_q1 * tbb04d9;
+                let d2g_5_y_q1_q1 = t58d4f6 + d2g_5_y_q3_q3;
+                let d2g_6_x_q1_q1 = c6 * d2g_5_x_q1_q1 + s6 * d2g_5_y_q1_q1;
+                let t90f3db = c5 * d2g_4_y_q1_q1;
+                let d2g_6_y_q1_q1 = d2g_4_x_q1_q1 * tfdaace + t90f3db;
+                hessian[0] = g_6_xn * d2g_6_y_q1_q1 - g_6_yn * d2g_6_x_q1_q1
+                    - 2.0 * dln_g_6_q1 * dtheta_j7_q1;
+                let d2g_4_x_q1_q2 = c3 * c4 * tb7fe42 + s4 * t9936a7;
+                let td7f61e = s3 * tb7fe42;
+                let d2g_5_x_q1_q2 = c5 * d2g_4_x_q1_q2 + tfdaace * td7f61e;
+                let d2g_5_y_q1_q2 = c3 * tbb04d9 * tb7fe42 + c4 * t9936a7;
+                let d2g_6_x_q1_q2 = c6 * d2g_5_x_q1_q2 + s6 * d2g_5_y_q1_q2;
+                let d2g_6_y_q1_q2 = d2g_4_x_q1_q2 * tfdaace + t1023df * td7f61e;
+                let d2theta_j7_q1_q2 = g_6_xn * d2g_6_y_q1_q2 - g_6_yn * d2g_6_x_q1_q2
+                    - (dln_g_6_q1 * dtheta_j7_q2 + dtheta_j7_q1 * dln_g_6_q2);
+                hessian[1] = d2theta_j7_q1_q2;
+                hessian[7] = d2theta_j7_q1_q2;
+                let d2g_4_y_q1_q3 = c3 * t9936a7 + s3 * c1;
+                let d2g_5_x_q1_q3 = d2g_3_x_q1_q3 * t028cfa + s5 * d2g_4_y_q1_q3;
+                let d2g_6_x_q1_q3 = c6 * d2g_5_x_q1_q3 + d2g_3_x_q1_q3 * t33174c;
+                let d2g_6_y_q1_q3 = d2g_3_x_q1_q3 * t76eeb5 + c5 * d2g_4_y_q1_q3;
+                let d2theta_j7_q1_q3 = g_6_xn * d2g_6_y_q1_q3 - g_6_yn * d2g_6_x_q1_q3
+                    - (dln_g_6_q1 * dtheta_j7_q3 + dtheta_j7_q1 * dln_g_6_q3);
+                hessian[2] = d2theta_j7_q1_q3;
+                hessian[14] = d2theta_j7_q1_q3;
+                let d2g_5_y_q1_q4 = dg_3_x_q1 * t2a3c33 + tbb04d9 * tb7fe42;
+                let d2g_6_x_q1_q4 = d2g_4_x_q1_q4 * t64d4b7 + s6 * d2g_5_y_q1_q4;
+                let d2g_6_y_q1_q4 = d2g_4_x_q1_q4 * tfdaace;
+                let d2theta_j7_q1_q4 = g_6_xn * d2g_6_y_q1_q4 - g_6_yn * d2g_6_x_q1_q4
+                    - (dln_g_6_q1 * dtheta_j7_q4 + dtheta_j7_q1 * dln_g_6_q4);
+                hessian[3] = d2theta_j7_q1_q4;
+                hessian[21] = d2theta_j7_q1_q4;
+                let d2g_6_x_q1_q5 = c6 * d2g_5_x_q1_q5;
+                let d2g_6_y_q1_q5 = dg_4_x_q1 * t1023df + d2g_3_x_q1_q3 * tfdaace;
+                let d2theta_j7_q1_q5 = g_6_xn * d2g_6_y_q1_q5 - g_6_yn * d2g_6_x_q1_q5
+                    - (dln_g_6_q1 * dtheta_j7_q5 + dtheta_j7_q1 * dln_g_6_q5);
+                hessian[4] = d2theta_j7_q1_q5;
+                hessian[28] = d2theta_j7_q1_q5;
+                let d2g_6_x_q1_q6 = dg_5_x_q1 * ta04ab9 + c6 * d2g_4_x_q1_q4;
+                let d2theta_j7_q1_q6 = -g_6_yn * d2g_6_x_q1_q6
+                    - (dln_g_6_q1 * dtheta_j7_q6 + dtheta_j7_q1 * dln_g_6_q6);
+                hessian[5] = d2theta_j7_q1_q6;
+                hessian[35] = d2theta_j7_q1_q6;
+                let t72272f = c3 * tddb974;
+                let d2g_4_x_q2_q2 = t890575 + t2a3c33 * t72272f;
+                let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * t4a782a;
+                let d2g_5_y_q2_q2 = t58d4f6 + s4 * t72272f;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + s6 * d2g_5_y_q2_q2;
+                let d2g_6_y_q2_q2 = d2g_4_x_q2_q2 * tfdaace + c5 * t4a782a;
+                hessian[8] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+                let d2g_5_x_q2_q3 = tb2cfb1 * t028cfa + s5 * tbb4fbe;
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + tb2cfb1 * t33174c;
+                let d2g_6_y_q2_q3 = tb2cfb1 * t76eeb5 + c5 * tbb4fbe;
+                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+                hessian[9] = d2theta_j7_q2_q3;
+                hessian[15] = d2theta_j7_q2_q3;
+                let d2g_5_y_q2_q4 = c4 * tbb4fbe + s4 * tddb974;
+                let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + s6 * d2g_5_y_q2_q4;
+                let d2g_6_y_q2_q4 = d2g_4_x_q2_q4 * tfdaace;
+                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+                hessian[10] = d2theta_j7_q2_q4;
+                hessian[22] = d2theta_j7_q2_q4;
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+                let d2g_6_y_q2_q5 = dg_4_x_q2 * t1023df + tfdaace * tb2cfb1;
+                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+                hessian[11] = d2theta_j7_q2_q5;
+                hessian[29] = d2theta_j7_q2_q5;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * d2g_4_x_q2_q4;
+                let d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+                hessian[12] = d2theta_j7_q2_q6;
+                hessian[36] = d2theta_j7_q2_q6;
+                let d2g_5_x_q3_q3 = t6ba01d + d2g_3_x_q1_q1 * t028cfa;
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + d2g_3_x_q1_q1 * t33174c;
+                let d2g_6_y_q3_q3 = t90f3db + d2g_3_x_q1_q1 * t76eeb5;
+                hessian[16] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+                let t6d597f = g_3_z * tbb04d9;
+                let t5af4e5 = c4 * g_3_z;
+                let d2g_6_x_q3_q4 = t64d4b7 * t6d597f + ta04ab9 * t5af4e5;
+                let d2g_6_y_q3_q4 = s4 * t7c3087;
+                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+                hessian[17] = d2theta_j7_q3_q4;
+                hessian[23] = d2theta_j7_q3_q4;
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+                let d2g_6_y_q3_q5 = t1023df * t5af4e5 + d2g_3_x_q1_q1 * tfdaace;
+                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+                hessian[18] = d2theta_j7_q3_q5;
+                hessian[30] = d2theta_j7_q3_q5;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * t6d597f;
+                let d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+                hessian[19] = d2theta_j7_q3_q6;
+                hessian[37] = d2theta_j7_q3_q6;
+                let d2g_5_y_q4_q4 = s4 * g_3_x + t58d4f6;
+                let d2g_6_x_q4_q4 = d2g_4_x_q4_q4 * t64d4b7 + s6 * d2g_5_y_q4_q4;
+                let d2g_6_y_q4_q4 = d2g_4_x_q4_q4 * tfdaace;
+                hessian[24] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+                let d2g_6_x_q4_q5 = te02fdf * tfdaace;
+                let d2g_6_y_q4_q5 = g_5_y * t1023df;
+                let d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+                hessian[25] = d2theta_j7_q4_q5;
+                hessian[31] = d2theta_j7_q4_q5;
+                let d2g_6_x_q4_q6 = c5 * g_5_y * ta04ab9 + c6 * d2g_4_x_q4_q4;
+                let d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+                hessian[26] = d2theta_j7_q4_q6;
+                hessian[38] = d2theta_j7_q4_q6;
+                let d2g_6_y_q5_q5 = s5 * g_4_x + g_3_z * t1023df;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+                hessian[32] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+                let d2g_6_x_q5_q6 = g_5_z * ta04ab9;
+                let d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+                hessian[33] = d2theta_j7_q5_q6;
+                hessian[39] = d2theta_j7_q5_q6;
+                let d2g_6_x_q6_q6 = g_5_y * ta04ab9 - tbf1b74;
+                hessian[40] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                hessian[6] = 0.0;
+                hessian[13] = 0.0;
+                hessian[20] = 0.0;
+                hessian[27] = 0.0;
+                hessian[34] = 0.0;
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_7_with_into`] as a `Swing`.
+    pub fn hessian_joint_7_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_7_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j + k]`
+    /// is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The
+    /// states say which joints are regular; the derivatives of the others are 0 (undefined
+    /// there), their angles 0 (Eq. 7) or π. A configuration that is not finite writes 0
+    /// everywhere and answers `Invalid` for every joint.
+    pub fn values_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tff7875 = payload_com_x * tfdddc6;
+        let s_star_6_x = c7 * tff7875 - 0.0625 * payload_mass * payload_com_y * s7;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let ta621e2 = 0.0111125 * payload_mass + payload_com_z * tfdddc6;
+        let t9c176f = 0.021345556249999998 + ta621e2;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let s_star_5_z = s7 * tff7875 + payload_com_y * c7 * tfdddc6;
+        let tcd3d27 = s_star_5_z + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let s_star_5_y = tc2ad6b * s6 - t9c176f * c6;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let t788667 = s_star_5_y + t3fb3f6 - 0.2471785125;
+        let s_star_4_z = -t788667;
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let ta449e7 = s_star_3_x - 0.00535625 * payload_mass - 0.129899775;
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let ta7fd13 = s_star_3_z + 0.0044452;
+        let s_star_2_x = ta449e7 * c3 - ta7fd13 * s3;
+        let t53a892 = s_star_2_x + 0.00635 * payload_mass + 0.21304884999999998;
+        let s_star_3_y = t76cf1d * s4 - tfee2a4 * c4;
+        let t183481 = t3fb3f6 + s_star_3_y - 0.827751075;
+        let s_star_2_z = -t183481;
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let s_star_1_x = t53a892 * c2 + tf81ad9 * s2;
+        let t8b5dad = s_star_1_x - 0.00635 * payload_mass - 0.3340226999999999;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let t3e4960 = s_star_1_z - 0.0035720624999999997;
+        let u1_j1 = t8b5dad * s1 + t3e4960 * c1;
+        let t21ef89 = -s1;
+        let s_star_0_x = t8b5dad * c1 + t3e4960 * t21ef89;
+        let u2_j1 = -s_star_0_x;
+        let s_star_1_y = t53a892 * s2 - tf81ad9 * c2;
+        let t55a571 = s_star_1_y * s_star_1_y;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1 + t55a571;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+        }
+        let u1_j2 = s_star_1_y * c1;
+        let t4d5b2f = -c1;
+        let u2_j2 = s_star_1_x * t4d5b2f;
+        let tc1cb1d = s_star_1_z * s_star_1_z;
+        let s_star_1_norm2 = t55a571 + s_star_1_x * s_star_1_x + tc1cb1d;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+        }
+        let tddb974 = c2 * c1;
+        let u1_j3 = s_star_1_z * tddb974 + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * tddb974;
+        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * t21ef89);
+        let s_star_2_norm2 = tc1cb1d + s_star_2_x * s_star_2_x + t183481 * t183481;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+        }
+        let g_3_x = c3 * tddb974 + s3 * t21ef89;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * s2 * c1;
+        let tb33f5e = s2 * t4d5b2f;
+        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * tb33f5e);
+        let t067274 = s_star_3_z * s_star_3_z;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y + t067274;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+        }
+        let g_4_x = c4 * g_3_x + s4 * tb33f5e;
+        let g_3_z = s3 * c2 * t4d5b2f + c3 * t21ef89;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
+        let s_star_4_norm2 = t067274 + s_star_4_x * s_star_4_x + t788667 * t788667;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+        }
+        let g_5_x = c5 * g_4_x + s5 * g_3_z;
+        let g_5_y = c4 * tb33f5e - s4 * g_3_x;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
+        let teff85e = s_star_5_z * s_star_5_z;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y + teff85e;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+        }
+        let g_6_x = c6 * g_5_x + s6 * g_5_y;
+        let g_5_z = g_4_x * tfdaace + c5 * g_3_z;
+        let u1_j7 = s_star_5_z * g_6_x - s_star_6_x * g_5_z;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_5_z * g_5_z);
+        let s_star_6_z = 0.0032053125000000003 + ta621e2;
+        let s_star_6_norm2 = teff85e + s_star_6_x * s_star_6_x + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j1, u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        theta[3] = states[3].angle(angles[3]);
+        theta[4] = states[4].angle(angles[4]);
+        theta[5] = states[5].angle(angles[5]);
+        theta[6] = states[6].angle(angles[6]);
+        states
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
+    /// is `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j +
+    /// k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once.
+    /// The states say which joints are regular; the derivatives of the others are 0
+    /// (undefined there), their angles 0 (Eq. 7) or π. A configuration that is not finite
+    /// writes 0 everywhere and answers `Invalid` for every joint.
+    pub fn gradients_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+        gradient: &mut [f64; 49],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            *gradient = [0.0; 49];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tb6d70b = -0.0625 * payload_mass;
+        let s_star_6_x = payload_com_x * c7 * tfdddc6 + payload_com_y * s7 * tb6d70b;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let ta621e2 = 0.0111125 * payload_mass + payload_com_z * tfdddc6;
+        let t9c176f = 0.021345556249999998 + ta621e2;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let t291684 = t9c176f * c6;
+        let s_star_5_y = tc2ad6b * s6 - t291684;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let s_star_5_z = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a;
+        let tcd3d27 = s_star_5_z + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let t788667 = s_star_5_y + t3fb3f6 - 0.2471785125;
+        let s_star_4_z = -t788667;
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t76cf1d * s4 + tfee2a4 * t2a3c33;
+        let ta449e7 = s_star_3_x - 0.00535625 * payload_mass - 0.129899775;
+        let ta7fd13 = s_star_3_z + 0.0044452;
+        let tf4b02b = -s3;
+        let s_star_2_x = ta449e7 * c3 + ta7fd13 * tf4b02b;
+        let td35907 = ta7fd13 * c3;
+        let s_star_1_z = ta449e7 * s3 + td35907;
+        let t53a892 = s_star_2_x + 0.00635 * payload_mass + 0.21304884999999998;
+        let t183481 = t3fb3f6 + s_star_3_y - 0.827751075;
+        let s_star_2_z = -t183481;
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let s_star_1_x = t53a892 * c2 + tf81ad9 * s2;
+        let tb2f5f3 = tf81ad9 * c2;
+        let s_star_1_y = t53a892 * s2 - tb2f5f3;
+        let t8b5dad = s_star_1_x - 0.00635 * payload_mass - 0.3340226999999999;
+        let t3e4960 = s_star_1_z - 0.0035720624999999997;
+        let g_1_z = -s1;
+        let s_star_0_x = t8b5dad * c1 + t3e4960 * g_1_z;
+        let u1_j1 = t8b5dad * s1 + t3e4960 * c1;
+        let u2_j1 = -s_star_0_x;
+        let g_2_x = c2 * c1;
+        let tbb04d9 = -s4;
+        let ta04ab9 = -s6;
+        let t55a571 = s_star_1_y * s_star_1_y;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1 + t55a571;
+        let t752b98 = -s2;
+        let t7d614d = ta449e7 * tf4b02b - td35907;
+        let ds_star_1_x_q3 = c2 * t7d614d;
+        let tca6fb4 = tfee2a4 * c4 + t76cf1d * tbb04d9;
+        let ds_star_2_x_q4 = c3 * tca6fb4;
+        let ds_star_1_x_q4 = c2 * ds_star_2_x_q4 + s_star_3_x * t752b98;
+        let ds_star_2_y_q4 = s3 * tca6fb4;
+        let t1023df = -c5;
+        let t8d296c = ta0800e * tfdaace + tcd3d27 * t1023df;
+        let ds_star_3_x_q5 = c4 * t8d296c;
+        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + s_star_4_x * tf4b02b;
+        let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * t8d296c * tbb04d9;
+        let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + s_star_4_x * c3;
+        let t95c1c6 = t291684 + tc2ad6b * ta04ab9;
+        let ds_star_4_x_q6 = c5 * t95c1c6;
+        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + s_star_5_x * tbb04d9;
+        let ds_star_4_y_q6 = s5 * t95c1c6;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * t95c1c6 * tfdaace;
+        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + s_star_5_x * c4;
+        let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * ds_star_4_y_q6;
+        let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+        let ds_star_5_x_q7 = c6 * t4497b5;
+        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + s_star_6_x * tfdaace;
+        let ds_star_5_y_q7 = s6 * t4497b5;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ds_star_5_y_q7 * tbb04d9;
+        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * ds_star_5_y_q7;
+        let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ds_star_3_y_q7 * t752b98;
+        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * ds_star_4_y_q7;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = u1_j1 * s_star_0_inverse;
+                let t41543c = tb2f5f3 + t53a892 * t752b98;
+                let du1_j1_q2 = s1 * t41543c;
+                let ds_star_0_x_q2 = c1 * t41543c;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * du1_j1_q2;
+                gradient[1] = dtheta_j1_q2;
+                let du1_j1_q3 = s1 * ds_star_1_x_q3 + s_star_2_x * c1;
+                let ds_star_0_x_q3 = s_star_2_x * g_1_z + g_2_x * t7d614d;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * du1_j1_q3;
+                gradient[2] = dtheta_j1_q3;
+                let du1_j1_q4 = s1 * ds_star_1_x_q4 + c1 * ds_star_2_y_q4;
+                let ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + g_1_z * ds_star_2_y_q4;
+                let dtheta_j1_q4 = s_star_0_yn * ds_star_0_x_q4
+                    - s_star_0_xn * du1_j1_q4;
+                gradient[3] = dtheta_j1_q4;
+                let du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
+                let ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + g_1_z * ds_star_2_y_q5;
+                let dtheta_j1_q5 = s_star_0_yn * ds_star_0_x_q5
+                    - s_star_0_xn * du1_j1_q5;
+                gradient[4] = dtheta_j1_q5;
+                let du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
+                let ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + g_1_z * ds_star_2_y_q6;
+                let dtheta_j1_q6 = s_star_0_yn * ds_star_0_x_q6
+                    - s_star_0_xn * du1_j1_q6;
+                gradient[5] = dtheta_j1_q6;
+                let du1_j1_q7 = s1 * ds_star_1_x_q7 + c1 * ds_star_2_y_q7;
+                let ds_star_0_x_q7 = c1 * ds_star_1_x_q7 + g_1_z * ds_star_2_y_q7;
+                let dtheta_j1_q7 = s_star_0_yn * ds_star_0_x_q7
+                    - s_star_0_xn * du1_j1_q7;
+                gradient[6] = dtheta_j1_q7;
+                gradient[0] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        let u1_j2 = s_star_1_y * c1;
+        let dg_2_y_q1 = -c1;
+        let u2_j2 = s_star_1_x * dg_2_y_q1;
+        let ds_star_3_y_q5 = s4 * t8d296c;
+        let tc1cb1d = s_star_1_z * s_star_1_z;
+        let s_star_1_norm2 = t55a571 + s_star_1_x * s_star_1_x + tc1cb1d;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let ds_star_1_y_q3 = s2 * t7d614d;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[9] = dtheta_j2_q3;
+                let ds_star_1_y_q4 = s_star_3_x * c2 + s2 * ds_star_2_x_q4;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[10] = dtheta_j2_q4;
+                let ds_star_1_y_q5 = c2 * ds_star_3_y_q5 + s2 * ds_star_2_x_q5;
+                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[11] = dtheta_j2_q5;
+                let ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
+                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[12] = dtheta_j2_q6;
+                let ds_star_1_y_q7 = c2 * ds_star_3_y_q7 + s2 * ds_star_2_x_q7;
+                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
+                    - s_star_1_xn * ds_star_1_y_q7;
+                gradient[13] = dtheta_j2_q7;
+                gradient[7] = 0.0;
+                gradient[8] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 7, 7);
+            }
+        }
+        let g_3_y = s2 * dg_2_y_q1;
+        let u1_j3 = s_star_1_z * g_2_x + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * g_2_x;
+        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
+        let s_star_2_norm2 = tc1cb1d + s_star_2_x * s_star_2_x + t183481 * t183481;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
+                let g_2_xn = g_2_x * g_2_inverse;
+                let g_2_yn = g_1_z * g_2_inverse;
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_1_z * s_star_1_z);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_1_z * s_star_2_inverse;
+                let dg_2_x_q1 = c2 * g_1_z;
+                let dtheta_j3_q1 = g_2_xn * dg_2_y_q1 - g_2_yn * dg_2_x_q1;
+                gradient[14] = dtheta_j3_q1;
+                let dtheta_j3_q2 = -g_2_yn * g_3_y;
+                gradient[15] = dtheta_j3_q2;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[17] = dtheta_j3_q4;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[18] = dtheta_j3_q5;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[19] = dtheta_j3_q6;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[20] = dtheta_j3_q7;
+                gradient[16] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 14, 7);
+            }
+        }
+        let g_3_x = c3 * g_2_x + s3 * g_1_z;
+        let t730014 = c2 * dg_2_y_q1;
+        let g_3_z = s3 * t730014 + c3 * g_1_z;
+        let tf9c895 = s2 * c1;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * tf9c895;
+        let t02c75c = s2 * dg_2_y_q1;
+        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * t02c75c);
+        let d2g_2_x_q1_q2 = s2 * s1;
+        let t067274 = s_star_3_z * s_star_3_z;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y + t067274;
+        let dg_3_x_q1 = c2 * c3 * g_1_z + s3 * dg_2_y_q1;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = g_3_y * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let dtheta_j4_q1 = g_3_xn * d2g_2_x_q1_q2 - g_3_yn * dg_3_x_q1;
+                gradient[21] = dtheta_j4_q1;
+                let d2g_2_x_q1_q1 = c2 * dg_2_y_q1;
+                let dg_3_x_q2 = c3 * t02c75c;
+                let dtheta_j4_q2 = g_3_xn * d2g_2_x_q1_q1 - g_3_yn * dg_3_x_q2;
+                gradient[22] = dtheta_j4_q2;
+                let dtheta_j4_q3 = -g_3_yn * g_3_z;
+                gradient[23] = dtheta_j4_q3;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[25] = dtheta_j4_q5;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[26] = dtheta_j4_q6;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[27] = dtheta_j4_q7;
+                gradient[24] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 21, 7);
+            }
+        }
+        let g_4_x = c4 * g_3_x + s4 * t02c75c;
+        let g_5_y = g_3_x * tbb04d9 + c4 * t02c75c;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
+        let t2875e2 = s3 * s1;
+        let d2g_3_x_q2_q2 = c3 * t730014;
+        let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+        let d2g_3_x_q1_q3 = c2 * t2875e2 + c3 * dg_2_y_q1;
+        let s_star_4_norm2 = t067274 + s_star_4_x * s_star_4_x + t788667 * t788667;
+        let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * d2g_2_x_q1_q2;
+        let dg_4_x_q2 = c3 * c4 * t02c75c + s4 * t730014;
+        let dg_4_x_q3 = c4 * g_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_3_z * s_star_3_z);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_3_z * s_star_4_inverse;
+                let dtheta_j5_q1 = g_4_xn * d2g_3_x_q1_q3 - g_4_yn * dg_4_x_q1;
+                gradient[28] = dtheta_j5_q1;
+                let d2g_3_x_q2_q3 = s3 * tf9c895;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[29] = dtheta_j5_q2;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q1_q1 - g_4_yn * dg_4_x_q3;
+                gradient[30] = dtheta_j5_q3;
+                let dtheta_j5_q4 = -g_4_yn * g_5_y;
+                gradient[31] = dtheta_j5_q4;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[33] = dtheta_j5_q6;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[34] = dtheta_j5_q7;
+                gradient[32] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 28, 7);
+            }
+        }
+        let g_5_x = c5 * g_4_x + s5 * g_3_z;
+        let g_5_z = g_4_x * tfdaace + c5 * g_3_z;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
+        let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + c4 * d2g_2_x_q1_q2;
+        let d2g_4_x_q2_q4 = c3 * s4 * tf9c895 + c4 * t730014;
+        let d2g_4_x_q4_q4 = s4 * tf9c895 + g_3_x * t2a3c33;
+        let teff85e = s_star_5_z * s_star_5_z;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y + teff85e;
+        let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+        let tb2cfb1 = s3 * tf9c895;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb2cfb1;
+        let dg_5_x_q3 = c5 * dg_4_x_q3 + s5 * d2g_3_x_q1_q1;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dtheta_j6_q1 = g_5_xn * d2g_4_x_q1_q4 - g_5_yn * dg_5_x_q1;
+                gradient[35] = dtheta_j6_q1;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[36] = dtheta_j6_q2;
+                let d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[37] = dtheta_j6_q3;
+                let dg_5_x_q4 = c5 * g_5_y;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q4_q4 - g_5_yn * dg_5_x_q4;
+                gradient[38] = dtheta_j6_q4;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[39] = dtheta_j6_q5;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[41] = dtheta_j6_q7;
+                gradient[40] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 35, 7);
+            }
+        }
+        let g_6_x = c6 * g_5_x + s6 * g_5_y;
+        let u1_j7 = s_star_5_z * g_6_x - s_star_6_x * g_5_z;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_5_z * g_5_z);
+        let s_star_6_z = 0.0032053125000000003 + ta621e2;
+        let s_star_6_norm2 = teff85e + s_star_6_x * s_star_6_x + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let d2g_5_x_q1_q5 = dg_4_x_q1 * tfdaace + c5 * d2g_3_x_q1_q3;
+                let dg_6_x_q1 = c6 * dg_5_x_q1 + s6 * d2g_4_x_q1_q4;
+                let dtheta_j7_q1 = g_6_xn * d2g_5_x_q1_q5 - g_6_yn * dg_6_x_q1;
+                gradient[42] = dtheta_j7_q1;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb2cfb1;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[43] = dtheta_j7_q2;
+                let d2g_5_x_q3_q5 = dg_4_x_q3 * tfdaace + c5 * d2g_3_x_q1_q1;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * g_3_z * tbb04d9;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[44] = dtheta_j7_q3;
+                let te02fdf = c6 * g_5_y;
+                let d2g_5_x_q4_q5 = g_5_y * tfdaace;
+                let dg_6_x_q4 = c5 * te02fdf + s6 * d2g_4_x_q4_q4;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[45] = dtheta_j7_q4;
+                let d2g_5_x_q5_q5 = g_3_z * tfdaace + g_4_x * t1023df;
+                let dg_6_x_q5 = c6 * g_5_z;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[46] = dtheta_j7_q5;
+                let dg_6_x_q6 = g_5_x * ta04ab9 + te02fdf;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[47] = dtheta_j7_q6;
+                gradient[48] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 42, 7);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j1, u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        theta[3] = states[3].angle(angles[3]);
+        theta[4] = states[4].angle(angles[4]);
+        theta[5] = states[5].angle(angles[5]);
+        theta[6] = states[6].angle(angles[6]);
+        states
+    }
+    /// With the run-time parameters `params` ([`K1207iParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[i]` is `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i
+    /// + 7 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is
+    /// written once. The states say which joints are regular; the derivatives of the others
+    /// are 0 (undefined there), their angles 0 (Eq. 7) or π. A configuration that is not
+    /// finite writes 0 everywhere and answers `Invalid` for every joint.
+    pub fn hessians_with_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+        gradient: &mut [f64; 49],
+        hessian: &mut [f64; 343],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            *gradient = [0.0; 49];
+            *hessian = [0.0; 343];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t31f29f = payload_com_x * c7;
+        let tb6d70b = -0.0625 * payload_mass;
+        let tabe8d1 = payload_com_y * s7;
+        let s_star_6_x = tfdddc6 * t31f29f + tb6d70b * tabe8d1;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let ta621e2 = 0.0111125 * payload_mass + payload_com_z * tfdddc6;
+        let t9c176f = 0.021345556249999998 + ta621e2;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let t9e0756 = -c6;
+        let s_star_5_y = tc2ad6b * s6 + t9c176f * t9e0756;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let t3f71cd = payload_com_x * s7;
+        let t4f4d5a = payload_com_y * c7;
+        let s_star_5_z = tfdddc6 * t3f71cd + tfdddc6 * t4f4d5a;
+        let tcd3d27 = s_star_5_z + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let t788667 = s_star_5_y + t3fb3f6 - 0.2471785125;
+        let s_star_4_z = -t788667;
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t76cf1d * s4 + tfee2a4 * t2a3c33;
+        let ta449e7 = s_star_3_x - 0.00535625 * payload_mass - 0.129899775;
+        let ta7fd13 = s_star_3_z + 0.0044452;
+        let tf4b02b = -s3;
+        let s_star_2_x = ta449e7 * c3 + ta7fd13 * tf4b02b;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let t53a892 = s_star_2_x + 0.00635 * payload_mass + 0.21304884999999998;
+        let t183481 = t3fb3f6 + s_star_3_y - 0.827751075;
+        let s_star_2_z = -t183481;
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let s_star_1_x = t53a892 * c2 + tf81ad9 * s2;
+        let td7d561 = -c2;
+        let s_star_1_y = t53a892 * s2 + tf81ad9 * td7d561;
+        let t8b5dad = s_star_1_x - 0.00635 * payload_mass - 0.3340226999999999;
+        let t3e4960 = s_star_1_z - 0.0035720624999999997;
+        let g_1_z = -s1;
+        let s_star_0_x = t8b5dad * c1 + t3e4960 * g_1_z;
+        let u1_j1 = t8b5dad * s1 + t3e4960 * c1;
+        let u2_j1 = -s_star_0_x;
+        let g_2_x = c2 * c1;
+        let g_2_z = s2 * c1;
+        let t5d2d52 = -g_2_z;
+        let tbb04d9 = -s4;
+        let ta04ab9 = -s6;
+        let t55a571 = s_star_1_y * s_star_1_y;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1 + t55a571;
+        let t752b98 = -s2;
+        let t923469 = -c3;
+        let t7d614d = ta449e7 * tf4b02b + ta7fd13 * t923469;
+        let d2g_3_y_q1_q2 = c2 * s1;
+        let tca6fb4 = tfee2a4 * c4 + t76cf1d * tbb04d9;
+        let ds_star_2_x_q4 = c3 * tca6fb4;
+        let t5bdf83 = c3 * c2;
+        let ds_star_1_x_q4 = tca6fb4 * t5bdf83 + s_star_3_x * t752b98;
+        let t662bc1 = s3 * c1;
+        let ta041fd = s3 * g_1_z;
+        let t1023df = -c5;
+        let t8d296c = ta0800e * tfdaace + tcd3d27 * t1023df;
+        let ds_star_3_x_q5 = c4 * t8d296c;
+        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + s_star_4_x * tf4b02b;
+        let ds_star_3_y_q5 = s4 * t8d296c;
+        let tdeba3e = t8d296c * tbb04d9;
+        let ds_star_1_x_q5 = c2 * ds_star_2_x_q5 + s2 * tdeba3e;
+        let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + s_star_4_x * c3;
+        let t95c1c6 = t9c176f * c6 + tc2ad6b * ta04ab9;
+        let ds_star_4_x_q6 = c5 * t95c1c6;
+        let t028cfa = c5 * c4;
+        let ds_star_3_x_q6 = t95c1c6 * t028cfa + s_star_5_x * tbb04d9;
+        let ds_star_4_y_q6 = s5 * t95c1c6;
+        let t8df47f = s3 * tfdaace;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + t95c1c6 * t8df47f;
+        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + s_star_5_x * c4;
+        let ds_star_1_x_q6 = c2 * ds_star_2_x_q6 + ds_star_3_y_q6 * t752b98;
+        let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * ds_star_4_y_q6;
+        let t4497b5 = tb6d70b * t3f71cd + tb6d70b * t4f4d5a;
+        let ds_star_5_x_q7 = c6 * t4497b5;
+        let t64d4b7 = c6 * c5;
+        let ds_star_4_x_q7 = t4497b5 * t64d4b7 + s_star_6_x * tfdaace;
+        let ds_star_5_y_q7 = s6 * t4497b5;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ds_star_5_y_q7 * tbb04d9;
+        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * ds_star_5_y_q7;
+        let ds_star_1_x_q7 = c2 * ds_star_2_x_q7 + ds_star_3_y_q7 * t752b98;
+        let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + c3 * ds_star_4_y_q7;
+        let ds_star_1_y_q3 = s2 * t7d614d;
+        let taf096d = ta7fd13 * s3 + ta449e7 * t923469;
+        let t72e283 = c2 * tca6fb4;
+        let t9010ae = s3 * t8d296c * t2a3c33 + s_star_4_x * t923469;
+        let t8fe81b = c3 * tfdaace;
+        let t308219 = ds_star_3_x_q6 * tf4b02b + t95c1c6 * t8fe81b;
+        let t8bfb95 = ds_star_3_x_q7 * tf4b02b + ds_star_4_y_q7 * t923469;
+        let t62097c = tfee2a4 * tbb04d9 + t76cf1d * t2a3c33;
+        let d2s_star_1_x_q4_q4 = t62097c * t5bdf83 + tca6fb4 * t752b98;
+        let d2s_star_1_x_q4_q5 = tdeba3e * t5bdf83 + ds_star_3_x_q5 * t752b98;
+        let t2875e2 = s3 * s1;
+        let t2c09b0 = s_star_5_x * t2a3c33 + ds_star_4_x_q6 * tbb04d9;
+        let d2s_star_1_x_q4_q6 = t2c09b0 * t5bdf83 + ds_star_3_x_q6 * t752b98;
+        let t4aba99 = ds_star_5_y_q7 * t2a3c33 + ds_star_4_x_q7 * tbb04d9;
+        let d2s_star_1_x_q4_q7 = t4aba99 * t5bdf83 + ds_star_3_x_q7 * t752b98;
+        let t8867fb = tcd3d27 * s5 + ta0800e * t1023df;
+        let d2s_star_3_x_q5_q5 = c4 * t8867fb;
+        let d2s_star_2_x_q5_q5 = c3 * d2s_star_3_x_q5_q5 + t8d296c * tf4b02b;
+        let t28b4df = s2 * tbb04d9;
+        let d2s_star_1_x_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t8867fb * t28b4df;
+        let d2s_star_2_y_q5_q5 = s3 * d2s_star_3_x_q5_q5 + c3 * t8d296c;
+        let t76eeb5 = c4 * tfdaace;
+        let t43d34b = t95c1c6 * t76eeb5;
+        let d2s_star_2_x_q5_q6 = c3 * t43d34b + ds_star_4_x_q6 * tf4b02b;
+        let d2s_star_1_x_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s4 * s2 * ds_star_4_y_q6;
+        let d2s_star_2_y_q5_q6 = s3 * t43d34b + c3 * ds_star_4_x_q6;
+        let t125960 = ds_star_5_x_q7 * tfdaace + s_star_6_x * t1023df;
+        let d2s_star_3_x_q5_q7 = c4 * t125960;
+        let d2s_star_2_x_q5_q7 = c3 * d2s_star_3_x_q5_q7 + ds_star_4_x_q7 * tf4b02b;
+        let d2s_star_1_x_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t125960 * t28b4df;
+        let d2s_star_2_y_q5_q7 = s3 * d2s_star_3_x_q5_q7 + c3 * ds_star_4_x_q7;
+        let tc7cb54 = t9c176f * ta04ab9 + tc2ad6b * t9e0756;
+        let d2s_star_3_x_q6_q6 = tc7cb54 * t028cfa + t95c1c6 * tbb04d9;
+        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tc7cb54 * t8df47f;
+        let d2s_star_4_x_q6_q6 = c5 * tc7cb54;
+        let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * t95c1c6;
+        let d2s_star_1_x_q6_q6 = c2 * d2s_star_2_x_q6_q6 + d2s_star_3_y_q6_q6 * t752b98;
+        let d2s_star_4_y_q6_q6 = s5 * tc7cb54;
+        let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + c3 * d2s_star_4_y_q6_q6;
+        let t5b0684 = c5 * ds_star_5_y_q7;
+        let d2s_star_3_x_q6_q7 = t2a3c33 * t5b0684 + ds_star_5_x_q7 * tbb04d9;
+        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * ds_star_5_y_q7;
+        let d2s_star_3_y_q6_q7 = tbb04d9 * t5b0684 + c4 * ds_star_5_x_q7;
+        let d2s_star_1_x_q6_q7 = c2 * d2s_star_2_x_q6_q7 + d2s_star_3_y_q6_q7 * t752b98;
+        let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + ds_star_5_y_q7 * t8fe81b;
+        let t8d2eaa = tfdddc6 * tabe8d1 + tb6d70b * t31f29f;
+        let d2s_star_4_x_q7_q7 = t8d2eaa * t64d4b7 + t4497b5 * tfdaace;
+        let t33174c = s6 * tbb04d9;
+        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + t8d2eaa * t33174c;
+        let d2s_star_5_x_q7_q7 = c6 * t8d2eaa;
+        let t7348c4 = c5 * t4497b5;
+        let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + t7348c4;
+        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * tf4b02b;
+        let d2s_star_5_y_q7_q7 = s6 * t8d2eaa;
+        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * d2s_star_5_y_q7_q7;
+        let d2s_star_1_x_q7_q7 = c2 * d2s_star_2_x_q7_q7 + d2s_star_3_y_q7_q7 * t752b98;
+        let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7 + c3 * d2s_star_4_y_q7_q7;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = u1_j1 * s_star_0_inverse;
+                let t41543c = tf81ad9 * c2 + t53a892 * t752b98;
+                let du1_j1_q2 = s1 * t41543c;
+                let ds_star_0_x_q2 = c1 * t41543c;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * du1_j1_q2;
+                gradient[1] = dtheta_j1_q2;
+                let dln_s_star_0_q2 = s_star_0_xn * ds_star_0_x_q2
+                    + s_star_0_yn * du1_j1_q2;
+                let du1_j1_q3 = t7d614d * d2g_3_y_q1_q2 + s_star_2_x * c1;
+                let ds_star_0_x_q3 = s_star_2_x * g_1_z + g_2_x * t7d614d;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * du1_j1_q3;
+                gradient[2] = dtheta_j1_q3;
+                let dln_s_star_0_q3 = s_star_0_xn * ds_star_0_x_q3
+                    + s_star_0_yn * du1_j1_q3;
+                let du1_j1_q4 = s1 * ds_star_1_x_q4 + tca6fb4 * t662bc1;
+                let ds_star_0_x_q4 = c1 * ds_star_1_x_q4 + tca6fb4 * ta041fd;
+                let dtheta_j1_q4 = s_star_0_yn * ds_star_0_x_q4
+                    - s_star_0_xn * du1_j1_q4;
+                gradient[3] = dtheta_j1_q4;
+                let dln_s_star_0_q4 = s_star_0_xn * ds_star_0_x_q4
+                    + s_star_0_yn * du1_j1_q4;
+                let du1_j1_q5 = s1 * ds_star_1_x_q5 + c1 * ds_star_2_y_q5;
+                let ds_star_0_x_q5 = c1 * ds_star_1_x_q5 + g_1_z * ds_star_2_y_q5;
+                let dtheta_j1_q5 = s_star_0_yn * ds_star_0_x_q5
+                    - s_star_0_xn * du1_j1_q5;
+                gradient[4] = dtheta_j1_q5;
+                let dln_s_star_0_q5 = s_star_0_xn * ds_star_0_x_q5
+                    + s_star_0_yn * du1_j1_q5;
+                let du1_j1_q6 = s1 * ds_star_1_x_q6 + c1 * ds_star_2_y_q6;
+                let ds_star_0_x_q6 = c1 * ds_star_1_x_q6 + g_1_z * ds_star_2_y_q6;
+                let dtheta_j1_q6 = s_star_0_yn * ds_star_0_x_q6
+                    - s_star_0_xn * du1_j1_q6;
+                gradient[5] = dtheta_j1_q6;
+                let dln_s_star_0_q6 = s_star_0_xn * ds_star_0_x_q6
+                    + s_star_0_yn * du1_j1_q6;
+                let du1_j1_q7 = s1 * ds_star_1_x_q7 + c1 * ds_star_2_y_q7;
+                let ds_star_0_x_q7 = c1 * ds_star_1_x_q7 + g_1_z * ds_star_2_y_q7;
+                let dtheta_j1_q7 = s_star_0_yn * ds_star_0_x_q7
+                    - s_star_0_xn * du1_j1_q7;
+                gradient[6] = dtheta_j1_q7;
+                let dln_s_star_0_q7 = s_star_0_xn * ds_star_0_x_q7
+                    + s_star_0_yn * du1_j1_q7;
+                gradient[0] = -1.0;
+                let t40fc43 = tf81ad9 * t752b98 + t53a892 * td7d561;
+                let d2u1_j1_q2_q2 = s1 * t40fc43;
+                let d2s_star_0_x_q2_q2 = c1 * t40fc43;
+                hessian[8] = s_star_0_yn * d2s_star_0_x_q2_q2
+                    - s_star_0_xn * d2u1_j1_q2_q2 - 2.0 * dln_s_star_0_q2 * dtheta_j1_q2;
+                let d2u1_j1_q2_q3 = g_1_z * ds_star_1_y_q3;
+                let d2s_star_0_x_q2_q3 = t7d614d * t5d2d52;
+                let d2theta_j1_q2_q3 = s_star_0_yn * d2s_star_0_x_q2_q3
+                    - s_star_0_xn * d2u1_j1_q2_q3
+                    - (dln_s_star_0_q2 * dtheta_j1_q3 + dtheta_j1_q2 * dln_s_star_0_q3);
+                hessian[9] = d2theta_j1_q2_q3;
+                hessian[15] = d2theta_j1_q2_q3;
+                let tc397d6 = s_star_3_x * td7d561 + ds_star_2_x_q4 * t752b98;
+                let d2u1_j1_q2_q4 = s1 * tc397d6;
+                let d2s_star_0_x_q2_q4 = c1 * tc397d6;
+                let d2theta_j1_q2_q4 = s_star_0_yn * d2s_star_0_x_q2_q4
+                    - s_star_0_xn * d2u1_j1_q2_q4
+                    - (dln_s_star_0_q2 * dtheta_j1_q4 + dtheta_j1_q2 * dln_s_star_0_q4);
+                hessian[10] = d2theta_j1_q2_q4;
+                hessian[22] = d2theta_j1_q2_q4;
+                let t8da98a = c2 * tdeba3e + ds_star_2_x_q5 * t752b98;
+                let d2u1_j1_q2_q5 = s1 * t8da98a;
+                let d2s_star_0_x_q2_q5 = c1 * t8da98a;
+                let d2theta_j1_q2_q5 = s_star_0_yn * d2s_star_0_x_q2_q5
+                    - s_star_0_xn * d2u1_j1_q2_q5
+                    - (dln_s_star_0_q2 * dtheta_j1_q5 + dtheta_j1_q2 * dln_s_star_0_q5);
+                hessian[11] = d2theta_j1_q2_q5;
+                hessian[29] = d2theta_j1_q2_q5;
+                let t728ad9 = ds_star_3_y_q6 * td7d561 + ds_star_2_x_q6 * t752b98;
+                let d2u1_j1_q2_q6 = s1 * t728ad9;
+                let d2s_star_0_x_q2_q6 = c1 * t728ad9;
+                let d2theta_j1_q2_q6 = s_star_0_yn * d2s_star_0_x_q2_q6
+                    - s_star_0_xn * d2u1_j1_q2_q6
+                    - (dln_s_star_0_q2 * dtheta_j1_q6 + dtheta_j1_q2 * dln_s_star_0_q6);
+                hessian[12] = d2theta_j1_q2_q6;
+                hessian[36] = d2theta_j1_q2_q6;
+                let ta3a69b = ds_star_3_y_q7 * td7d561 + ds_star_2_x_q7 * t752b98;
+                let d2u1_j1_q2_q7 = s1 * ta3a69b;
+                let d2s_star_0_x_q2_q7 = c1 * ta3a69b;
+                let d2theta_j1_q2_q7 = s_star_0_yn * d2s_star_0_x_q2_q7
+                    - s_star_0_xn * d2u1_j1_q2_q7
+                    - (dln_s_star_0_q2 * dtheta_j1_q7 + dtheta_j1_q2 * dln_s_star_0_q7);
+                hessian[13] = d2theta_j1_q2_q7;
+                hessian[43] = d2theta_j1_q2_q7;
+                let d2u1_j1_q3_q3 = taf096d * d2g_3_y_q1_q2 + c1 * t7d614d;
+                let d2s_star_0_x_q3_q3 = g_1_z * t7d614d + g_2_x * taf096d;
+                hessian[16] = s_star_0_yn * d2s_star_0_x_q3_q3
+                    - s_star_0_xn * d2u1_j1_q3_q3 - 2.0 * dln_s_star_0_q3 * dtheta_j1_q3;
+                let d2u1_j1_q3_q4 = t72e283 * ta041fd + c1 * ds_star_2_x_q4;
+                let d2s_star_0_x_q3_q4 = g_1_z * ds_star_2_x_q4
+                    + tca6fb4 * g_2_x * tf4b02b;
+                let d2theta_j1_q3_q4 = s_star_0_yn * d2s_star_0_x_q3_q4
+                    - s_star_0_xn * d2u1_j1_q3_q4
+                    - (dln_s_star_0_q3 * dtheta_j1_q4 + dtheta_j1_q3 * dln_s_star_0_q4);
+                hessian[17] = d2theta_j1_q3_q4;
+                hessian[23] = d2theta_j1_q3_q4;
+                let d2u1_j1_q3_q5 = t9010ae * d2g_3_y_q1_q2 + c1 * ds_star_2_x_q5;
+                let d2s_star_0_x_q3_q5 = g_1_z * ds_star_2_x_q5 + g_2_x * t9010ae;
+                let d2theta_j1_q3_q5 = s_star_0_yn * d2s_star_0_x_q3_q5
+                    - s_star_0_xn * d2u1_j1_q3_q5
+                    - (dln_s_star_0_q3 * dtheta_j1_q5 + dtheta_j1_q3 * dln_s_star_0_q5);
+                hessian[18] = d2theta_j1_q3_q5;
+                hessian[30] = d2theta_j1_q3_q5;
+                let d2u1_j1_q3_q6 = t308219 * d2g_3_y_q1_q2 + c1 * ds_star_2_x_q6;
+                let d2s_star_0_x_q3_q6 = g_1_z * ds_star_2_x_q6 + g_2_x * t308219;
+                let d2theta_j1_q3_q6 = s_star_0_yn * d2s_star_0_x_q3_q6
+                    - s_star_0_xn * d2u1_j1_q3_q6
+                    - (dln_s_star_0_q3 * dtheta_j1_q6 + dtheta_j1_q3 * dln_s_star_0_q6);
+                hessian[19] = d2theta_j1_q3_q6;
+                hessian[37] = d2theta_j1_q3_q6;
+                let d2u1_j1_q3_q7 = t8bfb95 * d2g_3_y_q1_q2 + c1 * ds_star_2_x_q7;
+                let d2s_star_0_x_q3_q7 = g_1_z * ds_star_2_x_q7 + g_2_x * t8bfb95;
+                let d2theta_j1_q3_q7 = s_star_0_yn * d2s_star_0_x_q3_q7
+                    - s_star_0_xn * d2u1_j1_q3_q7
+                    - (dln_s_star_0_q3 * dtheta_j1_q7 + dtheta_j1_q3 * dln_s_star_0_q7);
+                hessian[20] = d2theta_j1_q3_q7;
+                hessian[44] = d2theta_j1_q3_q7;
+                let d2u1_j1_q4_q4 = s1 * d2s_star_1_x_q4_q4 + t62097c * t662bc1;
+                let d2s_star_0_x_q4_q4 = c1 * d2s_star_1_x_q4_q4 + t62097c * ta041fd;
+                hessian[24] = s_star_0_yn * d2s_star_0_x_q4_q4
+                    - s_star_0_xn * d2u1_j1_q4_q4 - 2.0 * dln_s_star_0_q4 * dtheta_j1_q4;
+                let d2u1_j1_q4_q5 = s1 * d2s_star_1_x_q4_q5 + t662bc1 * tdeba3e;
+                let d2s_star_0_x_q4_q5 = c1 * d2s_star_1_x_q4_q5
+                    + t2875e2 * ds_star_3_y_q5;
+                let d2theta_j1_q4_q5 = s_star_0_yn * d2s_star_0_x_q4_q5
+                    - s_star_0_xn * d2u1_j1_q4_q5
+                    - (dln_s_star_0_q4 * dtheta_j1_q5 + dtheta_j1_q4 * dln_s_star_0_q5);
+                hessian[25] = d2theta_j1_q4_q5;
+                hessian[31] = d2theta_j1_q4_q5;
+                let d2u1_j1_q4_q6 = s1 * d2s_star_1_x_q4_q6 + t2c09b0 * t662bc1;
+                let d2s_star_0_x_q4_q6 = c1 * d2s_star_1_x_q4_q6 + t2c09b0 * ta041fd;
+                let d2theta_j1_q4_q6 = s_star_0_yn * d2s_star_0_x_q4_q6
+                    - s_star_0_xn * d2u1_j1_q4_q6
+                    - (dln_s_star_0_q4 * dtheta_j1_q6 + dtheta_j1_q4 * dln_s_star_0_q6);
+                hessian[26] = d2theta_j1_q4_q6;
+                hessian[38] = d2theta_j1_q4_q6;
+                let d2u1_j1_q4_q7 = s1 * d2s_star_1_x_q4_q7 + t4aba99 * t662bc1;
+                let d2s_star_0_x_q4_q7 = c1 * d2s_star_1_x_q4_q7 + t4aba99 * ta041fd;
+                let d2theta_j1_q4_q7 = s_star_0_yn * d2s_star_0_x_q4_q7
+                    - s_star_0_xn * d2u1_j1_q4_q7
+                    - (dln_s_star_0_q4 * dtheta_j1_q7 + dtheta_j1_q4 * dln_s_star_0_q7);
+                hessian[27] = d2theta_j1_q4_q7;
+                hessian[45] = d2theta_j1_q4_q7;
+                let d2u1_j1_q5_q5 = s1 * d2s_star_1_x_q5_q5 + c1 * d2s_star_2_y_q5_q5;
+                let d2s_star_0_x_q5_q5 = c1 * d2s_star_1_x_q5_q5
+                    + g_1_z * d2s_star_2_y_q5_q5;
+                hessian[32] = s_star_0_yn * d2s_star_0_x_q5_q5
+                    - s_star_0_xn * d2u1_j1_q5_q5 - 2.0 * dln_s_star_0_q5 * dtheta_j1_q5;
+                let d2u1_j1_q5_q6 = s1 * d2s_star_1_x_q5_q6 + c1 * d2s_star_2_y_q5_q6;
+                let d2s_star_0_x_q5_q6 = c1 * d2s_star_1_x_q5_q6
+                    + g_1_z * d2s_star_2_y_q5_q6;
+                let d2theta_j1_q5_q6 = s_star_0_yn * d2s_star_0_x_q5_q6
+                    - s_star_0_xn * d2u1_j1_q5_q6
+                    - (dln_s_star_0_q5 * dtheta_j1_q6 + dtheta_j1_q5 * dln_s_star_0_q6);
+                hessian[33] = d2theta_j1_q5_q6;
+                hessian[39] = d2theta_j1_q5_q6;
+                let d2u1_j1_q5_q7 = s1 * d2s_star_1_x_q5_q7 + c1 * d2s_star_2_y_q5_q7;
+                let d2s_star_0_x_q5_q7 = c1 * d2s_star_1_x_q5_q7
+                    + g_1_z * d2s_star_2_y_q5_q7;
+                let d2theta_j1_q5_q7 = s_star_0_yn * d2s_star_0_x_q5_q7
+                    - s_star_0_xn * d2u1_j1_q5_q7
+                    - (dln_s_star_0_q5 * dtheta_j1_q7 + dtheta_j1_q5 * dln_s_star_0_q7);
+                hessian[34] = d2theta_j1_q5_q7;
+                hessian[46] = d2theta_j1_q5_q7;
+                let d2u1_j1_q6_q6 = s1 * d2s_star_1_x_q6_q6 + c1 * d2s_star_2_y_q6_q6;
+                let d2s_star_0_x_q6_q6 = c1 * d2s_star_1_x_q6_q6
+                    + g_1_z * d2s_star_2_y_q6_q6;
+                hessian[40] = s_star_0_yn * d2s_star_0_x_q6_q6
+                    - s_star_0_xn * d2u1_j1_q6_q6 - 2.0 * dln_s_star_0_q6 * dtheta_j1_q6;
+                let d2u1_j1_q6_q7 = s1 * d2s_star_1_x_q6_q7 + c1 * d2s_star_2_y_q6_q7;
+                let d2s_star_0_x_q6_q7 = c1 * d2s_star_1_x_q6_q7
+                    + g_1_z * d2s_star_2_y_q6_q7;
+                let d2theta_j1_q6_q7 = s_star_0_yn * d2s_star_0_x_q6_q7
+                    - s_star_0_xn * d2u1_j1_q6_q7
+                    - (dln_s_star_0_q6 * dtheta_j1_q7 + dtheta_j1_q6 * dln_s_star_0_q7);
+                hessian[41] = d2theta_j1_q6_q7;
+                hessian[47] = d2theta_j1_q6_q7;
+                let d2u1_j1_q7_q7 = s1 * d2s_star_1_x_q7_q7 + c1 * d2s_star_2_y_q7_q7;
+                let d2s_star_0_x_q7_q7 = c1 * d2s_star_1_x_q7_q7
+                    + g_1_z * d2s_star_2_y_q7_q7;
+                hessian[48] = s_star_0_yn * d2s_star_0_x_q7_q7
+                    - s_star_0_xn * d2u1_j1_q7_q7 - 2.0 * dln_s_star_0_q7 * dtheta_j1_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                hessian[14] = 0.0;
+                hessian[21] = 0.0;
+                hessian[28] = 0.0;
+                hessian[35] = 0.0;
+                hessian[42] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        let u1_j2 = s_star_1_y * c1;
+        let dg_2_y_q1 = -c1;
+        let u2_j2 = s_star_1_x * dg_2_y_q1;
+        let ds_star_2_y_q4 = s3 * tca6fb4;
+        let tc1cb1d = s_star_1_z * s_star_1_z;
+        let s_star_1_norm2 = t55a571 + s_star_1_x * s_star_1_x + tc1cb1d;
+        let t3708eb = c3 * s2;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let ds_star_1_x_q3 = c2 * t7d614d;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[9] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                let ds_star_1_y_q4 = s_star_3_x * c2 + tca6fb4 * t3708eb;
+                let dtheta_j2_q4 = s_star_1_yn * ds_star_1_x_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[10] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * ds_star_1_x_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+                let teca7bd = s4 * c2;
+                let ds_star_1_y_q5 = t8d296c * teca7bd + s2 * ds_star_2_x_q5;
+                let dtheta_j2_q5 = s_star_1_yn * ds_star_1_x_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[11] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * ds_star_1_x_q5
+                    + s_star_1_yn * ds_star_1_y_q5;
+                let ds_star_1_y_q6 = c2 * ds_star_3_y_q6 + s2 * ds_star_2_x_q6;
+                let dtheta_j2_q6 = s_star_1_yn * ds_star_1_x_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[12] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * ds_star_1_x_q6
+                    + s_star_1_yn * ds_star_1_y_q6;
+                let ds_star_1_y_q7 = c2 * ds_star_3_y_q7 + s2 * ds_star_2_x_q7;
+                let dtheta_j2_q7 = s_star_1_yn * ds_star_1_x_q7
+                    - s_star_1_xn * ds_star_1_y_q7;
+                gradient[13] = dtheta_j2_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * ds_star_1_x_q7
+                    + s_star_1_yn * ds_star_1_y_q7;
+                gradient[7] = 0.0;
+                gradient[8] = -1.0;
+                let d2s_star_1_x_q3_q3 = c2 * taf096d;
+                let d2s_star_1_y_q3_q3 = s2 * taf096d;
+                hessian[65] = s_star_1_yn * d2s_star_1_x_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let d2s_star_1_x_q3_q4 = t72e283 * tf4b02b;
+                let d2s_star_1_y_q3_q4 = ds_star_2_y_q4 * t752b98;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2s_star_1_x_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[66] = d2theta_j2_q3_q4;
+                hessian[72] = d2theta_j2_q3_q4;
+                let d2s_star_1_x_q3_q5 = c2 * t9010ae;
+                let d2s_star_1_y_q3_q5 = s2 * t9010ae;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2s_star_1_x_q3_q5
+                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[67] = d2theta_j2_q3_q5;
+                hessian[79] = d2theta_j2_q3_q5;
+                let d2s_star_1_x_q3_q6 = c2 * t308219;
+                let d2s_star_1_y_q3_q6 = s2 * t308219;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2s_star_1_x_q3_q6
+                    - s_star_1_xn * d2s_star_1_y_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[68] = d2theta_j2_q3_q6;
+                hessian[86] = d2theta_j2_q3_q6;
+                let d2s_star_1_x_q3_q7 = c2 * t8bfb95;
+                let d2s_star_1_y_q3_q7 = s2 * t8bfb95;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2s_star_1_x_q3_q7
+                    - s_star_1_xn * d2s_star_1_y_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+                hessian[69] = d2theta_j2_q3_q7;
+                hessian[93] = d2theta_j2_q3_q7;
+                let d2s_star_1_y_q4_q4 = t72e283 + t62097c * t3708eb;
+                hessian[73] = s_star_1_yn * d2s_star_1_x_q4_q4
+                    - s_star_1_xn * d2s_star_1_y_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let d2s_star_1_y_q4_q5 = c2 * ds_star_3_x_q5 + t3708eb * tdeba3e;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2s_star_1_x_q4_q5
+                    - s_star_1_xn * d2s_star_1_y_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[74] = d2theta_j2_q4_q5;
+                hessian[80] = d2theta_j2_q4_q5;
+                let d2s_star_1_y_q4_q6 = c2 * ds_star_3_x_q6 + t2c09b0 * t3708eb;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2s_star_1_x_q4_q6
+                    - s_star_1_xn * d2s_star_1_y_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[75] = d2theta_j2_q4_q6;
+                hessian[87] = d2theta_j2_q4_q6;
+                let d2s_star_1_y_q4_q7 = c2 * ds_star_3_x_q7 + t4aba99 * t3708eb;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2s_star_1_x_q4_q7
+                    - s_star_1_xn * d2s_star_1_y_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+                hessian[76] = d2theta_j2_q4_q7;
+                hessian[94] = d2theta_j2_q4_q7;
+                let d2s_star_1_y_q5_q5 = t8867fb * teca7bd + s2 * d2s_star_2_x_q5_q5;
+                hessian[81] = s_star_1_yn * d2s_star_1_x_q5_q5
+                    - s_star_1_xn * d2s_star_1_y_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2s_star_1_y_q5_q6 = c2 * ds_star_4_y_q6 * tbb04d9
+                    + s2 * d2s_star_2_x_q5_q6;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2s_star_1_x_q5_q6
+                    - s_star_1_xn * d2s_star_1_y_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[82] = d2theta_j2_q5_q6;
+                hessian[88] = d2theta_j2_q5_q6;
+                let d2s_star_1_y_q5_q7 = t125960 * teca7bd + s2 * d2s_star_2_x_q5_q7;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2s_star_1_x_q5_q7
+                    - s_star_1_xn * d2s_star_1_y_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+                hessian[83] = d2theta_j2_q5_q7;
+                hessian[95] = d2theta_j2_q5_q7;
+                let d2s_star_1_y_q6_q6 = c2 * d2s_star_3_y_q6_q6
+                    + s2 * d2s_star_2_x_q6_q6;
+                hessian[89] = s_star_1_yn * d2s_star_1_x_q6_q6
+                    - s_star_1_xn * d2s_star_1_y_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                let d2s_star_1_y_q6_q7 = c2 * d2s_star_3_y_q6_q7
+                    + s2 * d2s_star_2_x_q6_q7;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2s_star_1_x_q6_q7
+                    - s_star_1_xn * d2s_star_1_y_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+                hessian[90] = d2theta_j2_q6_q7;
+                hessian[96] = d2theta_j2_q6_q7;
+                let d2s_star_1_y_q7_q7 = c2 * d2s_star_3_y_q7_q7
+                    + s2 * d2s_star_2_x_q7_q7;
+                hessian[97] = s_star_1_yn * d2s_star_1_x_q7_q7
+                    - s_star_1_xn * d2s_star_1_y_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+                ::swingarm::math::clear(hessian, 49, 16);
+                ::swingarm::math::clear(hessian, 70, 2);
+                ::swingarm::math::clear(hessian, 77, 2);
+                ::swingarm::math::clear(hessian, 84, 2);
+                ::swingarm::math::clear(hessian, 91, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 7, 7);
+                ::swingarm::math::clear(hessian, 49, 49);
+            }
+        }
+        let g_3_y = -g_2_z;
+        let u1_j3 = s_star_1_z * g_2_x + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * g_2_x;
+        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * g_1_z);
+        let s_star_2_norm2 = tc1cb1d + s_star_2_x * s_star_2_x + t183481 * t183481;
+        let d2g_2_x_q1_q1 = -g_2_x;
+        let d2g_2_x_q1_q2 = s2 * s1;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_2_inverse = 1.0 / (g_2_x * g_2_x + g_1_z * g_1_z);
+                let g_2_xn = g_2_x * g_2_inverse;
+                let g_2_yn = g_1_z * g_2_inverse;
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_1_z * s_star_1_z);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_1_z * s_star_2_inverse;
+                let dg_2_x_q1 = c2 * g_1_z;
+                let dtheta_j3_q1 = g_2_xn * dg_2_y_q1 - g_2_yn * dg_2_x_q1;
+                gradient[14] = dtheta_j3_q1;
+                let dln_g_2_q1 = g_2_xn * dg_2_x_q1 + g_2_yn * dg_2_y_q1;
+                let dtheta_j3_q2 = -g_2_yn * g_3_y;
+                gradient[15] = dtheta_j3_q2;
+                let dln_g_2_q2 = g_2_xn * g_3_y;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[17] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[18] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[19] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[20] = dtheta_j3_q7;
+                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+                gradient[16] = -1.0;
+                hessian[98] = g_2_xn * s1 - g_2_yn * d2g_2_x_q1_q1
+                    - 2.0 * dln_g_2_q1 * dtheta_j3_q1;
+                let d2theta_j3_q1_q2 = -g_2_yn * d2g_2_x_q1_q2
+                    - (dln_g_2_q1 * dtheta_j3_q2 + dtheta_j3_q1 * dln_g_2_q2);
+                hessian[99] = d2theta_j3_q1_q2;
+                hessian[105] = d2theta_j3_q1_q2;
+                hessian[106] = -g_2_yn * d2g_2_x_q1_q1 - 2.0 * dln_g_2_q2 * dtheta_j3_q2;
+                let d2s_star_2_x_q4_q4 = c3 * t62097c;
+                let d2s_star_2_y_q4_q4 = s3 * t62097c;
+                hessian[122] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let d2s_star_2_x_q4_q5 = c3 * tdeba3e;
+                let d2s_star_2_y_q4_q5 = s3 * tdeba3e;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[123] = d2theta_j3_q4_q5;
+                hessian[129] = d2theta_j3_q4_q5;
+                let d2s_star_2_x_q4_q6 = c3 * t2c09b0;
+                let d2s_star_2_y_q4_q6 = s3 * t2c09b0;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[124] = d2theta_j3_q4_q6;
+                hessian[136] = d2theta_j3_q4_q6;
+                let d2s_star_2_x_q4_q7 = c3 * t4aba99;
+                let d2s_star_2_y_q4_q7 = s3 * t4aba99;
+                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+                hessian[125] = d2theta_j3_q4_q7;
+                hessian[143] = d2theta_j3_q4_q7;
+                hessian[130] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[131] = d2theta_j3_q5_q6;
+                hessian[137] = d2theta_j3_q5_q6;
+                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+                hessian[132] = d2theta_j3_q5_q7;
+                hessian[144] = d2theta_j3_q5_q7;
+                hessian[138] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+                hessian[139] = d2theta_j3_q6_q7;
+                hessian[145] = d2theta_j3_q6_q7;
+                hessian[146] = s_star_2_yn * d2s_star_2_x_q7_q7
+                    - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+                ::swingarm::math::clear(hessian, 100, 5);
+                ::swingarm::math::clear(hessian, 107, 15);
+                ::swingarm::math::clear(hessian, 126, 3);
+                ::swingarm::math::clear(hessian, 133, 3);
+                ::swingarm::math::clear(hessian, 140, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 14, 7);
+                ::swingarm::math::clear(hessian, 98, 49);
+            }
+        }
+        let g_3_x = c3 * g_2_x + s3 * g_1_z;
+        let g_3_z = g_2_x * tf4b02b + c3 * g_1_z;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * g_2_z;
+        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * t5d2d52);
+        let t067274 = s_star_3_z * s_star_3_z;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y + t067274;
+        let dg_3_x_q1 = g_1_z * t5bdf83 + c1 * tf4b02b;
+        let d2g_3_x_q2_q2 = g_2_x * t923469;
+        let d2g_3_x_q1_q1 = t2875e2 + d2g_3_x_q2_q2;
+        let d2g_3_x_q1_q3 = s3 * d2g_3_y_q1_q2 + c1 * t923469;
+        let d2g_3_x_q2_q3 = s3 * g_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + g_3_y * g_3_y);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = g_3_y * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let dtheta_j4_q1 = g_3_xn * d2g_2_x_q1_q2 - g_3_yn * dg_3_x_q1;
+                gradient[21] = dtheta_j4_q1;
+                let dln_g_3_q1 = g_3_xn * dg_3_x_q1 + g_3_yn * d2g_2_x_q1_q2;
+                let dg_3_x_q2 = g_2_z * t923469;
+                let dtheta_j4_q2 = g_3_xn * d2g_2_x_q1_q1 - g_3_yn * dg_3_x_q2;
+                gradient[22] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * d2g_2_x_q1_q1;
+                let dtheta_j4_q3 = -g_3_yn * g_3_z;
+                gradient[23] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * g_3_z;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[25] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[26] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[27] = dtheta_j4_q7;
+                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+                gradient[24] = -1.0;
+                hessian[147] = g_3_xn * g_2_z - g_3_yn * d2g_3_x_q1_q1
+                    - 2.0 * dln_g_3_q1 * dtheta_j4_q1;
+                let d2g_3_x_q1_q2 = s1 * t3708eb;
+                let d2theta_j4_q1_q2 = g_3_xn * d2g_3_y_q1_q2 - g_3_yn * d2g_3_x_q1_q2
+                    - (dln_g_3_q1 * dtheta_j4_q2 + dtheta_j4_q1 * dln_g_3_q2);
+                hessian[148] = d2theta_j4_q1_q2;
+                hessian[154] = d2theta_j4_q1_q2;
+                let d2theta_j4_q1_q3 = -g_3_yn * d2g_3_x_q1_q3
+                    - (dln_g_3_q1 * dtheta_j4_q3 + dtheta_j4_q1 * dln_g_3_q3);
+                hessian[149] = d2theta_j4_q1_q3;
+                hessian[161] = d2theta_j4_q1_q3;
+                hessian[155] = g_3_xn * g_2_z - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[156] = d2theta_j4_q2_q3;
+                hessian[162] = d2theta_j4_q2_q3;
+                hessian[163] = -g_3_yn * d2g_3_x_q1_q1 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let d2s_star_3_y_q5_q5 = s4 * t8867fb;
+                hessian[179] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = t95c1c6 * t76eeb5;
+                let d2s_star_3_y_q5_q6 = ds_star_4_y_q6 * tbb04d9;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[180] = d2theta_j4_q5_q6;
+                hessian[186] = d2theta_j4_q5_q6;
+                let d2s_star_3_y_q5_q7 = s4 * t125960;
+                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+                hessian[181] = d2theta_j4_q5_q7;
+                hessian[193] = d2theta_j4_q5_q7;
+                hessian[187] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+                hessian[188] = d2theta_j4_q6_q7;
+                hessian[194] = d2theta_j4_q6_q7;
+                hessian[195] = s_star_3_yn * d2s_star_3_x_q7_q7
+                    - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+                ::swingarm::math::clear(hessian, 150, 4);
+                ::swingarm::math::clear(hessian, 157, 4);
+                ::swingarm::math::clear(hessian, 164, 15);
+                ::swingarm::math::clear(hessian, 182, 4);
+                ::swingarm::math::clear(hessian, 189, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 21, 7);
+                ::swingarm::math::clear(hessian, 147, 49);
+            }
+        }
+        let d2g_4_y_q2_q2 = s3 * g_2_x;
+        let g_4_x = c4 * g_3_x + g_2_z * tbb04d9;
+        let g_5_y = g_3_x * tbb04d9 + g_2_z * t2a3c33;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
+        let s_star_4_norm2 = t067274 + s_star_4_x * s_star_4_x + t788667 * t788667;
+        let dg_4_x_q1 = c4 * dg_3_x_q1 + s4 * d2g_2_x_q1_q2;
+        let tc41350 = c3 * g_2_z;
+        let dg_4_x_q2 = t2a3c33 * tc41350 + g_2_x * tbb04d9;
+        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q1_q1;
+        let t890575 = s4 * g_2_z;
+        let d2g_4_x_q1_q1 = t890575 + d2g_4_x_q3_q3;
+        let d2g_4_y_q1_q1 = d2g_4_y_q2_q2 + c3 * s1;
+        let t7b4700 = s1 * t3708eb;
+        let d2g_4_x_q1_q2 = c4 * t7b4700 + s4 * d2g_3_y_q1_q2;
+        let d2g_4_y_q1_q3 = c3 * d2g_3_y_q1_q2 + t662bc1;
+        let d2g_4_x_q1_q4 = dg_3_x_q1 * tbb04d9 + c4 * d2g_2_x_q1_q2;
+        let t9ea7ff = c3 * g_2_x;
+        let d2g_4_x_q2_q2 = t890575 + t2a3c33 * t9ea7ff;
+        let t2923ec = s3 * g_2_z;
+        let d2g_4_x_q2_q4 = s4 * tc41350 + g_2_x * t2a3c33;
+        let d2g_4_x_q4_q4 = t890575 + g_3_x * t2a3c33;
+        let d2g_4_x_q3_q4 = g_3_z * tbb04d9;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_3_z * s_star_3_z);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_3_z * s_star_4_inverse;
+                let dtheta_j5_q1 = g_4_xn * d2g_3_x_q1_q3 - g_4_yn * dg_4_x_q1;
+                gradient[28] = dtheta_j5_q1;
+                let dln_g_4_q1 = g_4_xn * dg_4_x_q1 + g_4_yn * d2g_3_x_q1_q3;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[29] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * d2g_3_x_q2_q3;
+                let dg_4_x_q3 = c4 * g_3_z;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q1_q1 - g_4_yn * dg_4_x_q3;
+                gradient[30] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * d2g_3_x_q1_q1;
+                let dtheta_j5_q4 = -g_4_yn * g_5_y;
+                gradient[31] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * g_5_y;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[33] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[34] = dtheta_j5_q7;
+                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+                gradient[32] = -1.0;
+                hessian[196] = g_4_xn * d2g_4_y_q1_q1 - g_4_yn * d2g_4_x_q1_q1
+                    - 2.0 * dln_g_4_q1 * dtheta_j5_q1;
+                let d2g_4_y_q1_q2 = s2 * ta041fd;
+                let d2theta_j5_q1_q2 = g_4_xn * d2g_4_y_q1_q2 - g_4_yn * d2g_4_x_q1_q2
+                    - (dln_g_4_q1 * dtheta_j5_q2 + dtheta_j5_q1 * dln_g_4_q2);
+                hessian[197] = d2theta_j5_q1_q2;
+                hessian[203] = d2theta_j5_q1_q2;
+                let d2g_4_x_q1_q3 = c4 * d2g_3_x_q1_q3;
+                let d2theta_j5_q1_q3 = g_4_xn * d2g_4_y_q1_q3 - g_4_yn * d2g_4_x_q1_q3
+                    - (dln_g_4_q1 * dtheta_j5_q3 + dtheta_j5_q1 * dln_g_4_q3);
+                hessian[198] = d2theta_j5_q1_q3;
+                hessian[210] = d2theta_j5_q1_q3;
+                let d2theta_j5_q1_q4 = -g_4_yn * d2g_4_x_q1_q4
+                    - (dln_g_4_q1 * dtheta_j5_q4 + dtheta_j5_q1 * dln_g_4_q4);
+                hessian[199] = d2theta_j5_q1_q4;
+                hessian[217] = d2theta_j5_q1_q4;
+                hessian[204] = g_4_xn * d2g_4_y_q2_q2 - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let d2g_4_y_q2_q3 = c3 * g_2_z;
+                let d2g_4_x_q2_q3 = c4 * t2923ec;
+                let d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[205] = d2theta_j5_q2_q3;
+                hessian[211] = d2theta_j5_q2_q3;
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[206] = d2theta_j5_q2_q4;
+                hessian[218] = d2theta_j5_q2_q4;
+                hessian[212] = g_4_xn * d2g_4_y_q1_q1 - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[213] = d2theta_j5_q3_q4;
+                hessian[219] = d2theta_j5_q3_q4;
+                hessian[220] = -g_4_yn * d2g_4_x_q4_q4 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                hessian[236] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let d2s_star_4_x_q6_q7 = t7348c4 * ta04ab9;
+                let d2s_star_4_y_q6_q7 = ds_star_5_y_q7 * tfdaace;
+                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+                hessian[237] = d2theta_j5_q6_q7;
+                hessian[243] = d2theta_j5_q6_q7;
+                hessian[244] = s_star_4_yn * d2s_star_4_x_q7_q7
+                    - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+                ::swingarm::math::clear(hessian, 200, 3);
+                ::swingarm::math::clear(hessian, 207, 3);
+                ::swingarm::math::clear(hessian, 214, 3);
+                ::swingarm::math::clear(hessian, 221, 15);
+                ::swingarm::math::clear(hessian, 238, 5);
+            } else {
+                ::swingarm::math::clear(gradient, 28, 7);
+                ::swingarm::math::clear(hessian, 196, 49);
+            }
+        }
+        let t7c3087 = s5 * g_3_z;
+        let g_5_x = c5 * g_4_x + t7c3087;
+        let g_5_z = g_4_x * tfdaace + c5 * g_3_z;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
+        let teff85e = s_star_5_z * s_star_5_z;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y + teff85e;
+        let dg_5_x_q1 = c5 * dg_4_x_q1 + s5 * d2g_3_x_q1_q3;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * t2923ec;
+        let dg_5_x_q3 = g_3_z * t028cfa + s5 * d2g_3_x_q1_q1;
+        let dg_5_x_q4 = c5 * g_5_y;
+        let t6ba01d = s5 * d2g_4_y_q1_q1;
+        let d2g_5_x_q1_q1 = c5 * d2g_4_x_q1_q1 + t6ba01d;
+        let d2g_5_y_q3_q3 = d2g_3_x_q1_q1 * tbb04d9;
+        let t58d4f6 = c4 * g_2_z;
+        let d2g_5_y_q1_q1 = t58d4f6 + d2g_5_y_q3_q3;
+        let d2g_5_x_q1_q2 = c5 * d2g_4_x_q1_q2 + d2g_2_x_q1_q2 * t8df47f;
+        let d2g_5_y_q1_q2 = tbb04d9 * t7b4700 + c4 * d2g_3_y_q1_q2;
+        let d2g_5_x_q1_q3 = d2g_3_x_q1_q3 * t028cfa + s5 * d2g_4_y_q1_q3;
+        let d2g_5_y_q1_q4 = dg_3_x_q1 * t2a3c33 + d2g_2_x_q1_q2 * tbb04d9;
+        let d2g_5_x_q1_q5 = dg_4_x_q1 * tfdaace + c5 * d2g_3_x_q1_q3;
+        let tc1a57a = s3 * g_2_x;
+        let d2g_5_x_q2_q2 = c5 * d2g_4_x_q2_q2 + s5 * tc1a57a;
+        let d2g_5_y_q2_q2 = t58d4f6 + s4 * t9ea7ff;
+        let d2g_5_x_q2_q3 = t2923ec * t028cfa + s5 * tc41350;
+        let d2g_5_y_q2_q4 = c4 * tc41350 + s4 * g_2_x;
+        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * t2923ec;
+        let d2g_5_x_q3_q3 = t6ba01d + d2g_3_x_q1_q1 * t028cfa;
+        let t6d597f = g_3_z * tbb04d9;
+        let d2g_5_x_q3_q5 = g_3_z * t76eeb5 + c5 * d2g_3_x_q1_q1;
+        let d2g_5_y_q4_q4 = s4 * g_3_x + t58d4f6;
+        let d2g_5_x_q5_q5 = g_3_z * tfdaace + g_4_x * t1023df;
+        let d2g_5_x_q4_q5 = g_5_y * tfdaace;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dtheta_j6_q1 = g_5_xn * d2g_4_x_q1_q4 - g_5_yn * dg_5_x_q1;
+                gradient[35] = dtheta_j6_q1;
+                let dln_g_5_q1 = g_5_xn * dg_5_x_q1 + g_5_yn * d2g_4_x_q1_q4;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[36] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * d2g_4_x_q2_q4;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[37] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * d2g_4_x_q3_q4;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q4_q4 - g_5_yn * dg_5_x_q4;
+                gradient[38] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * d2g_4_x_q4_q4;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[39] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * g_5_z;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[41] = dtheta_j6_q7;
+                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+                gradient[40] = -1.0;
+                hessian[245] = g_5_xn * d2g_5_y_q1_q1 - g_5_yn * d2g_5_x_q1_q1
+                    - 2.0 * dln_g_5_q1 * dtheta_j6_q1;
+                let d2theta_j6_q1_q2 = g_5_xn * d2g_5_y_q1_q2 - g_5_yn * d2g_5_x_q1_q2
+                    - (dln_g_5_q1 * dtheta_j6_q2 + dtheta_j6_q1 * dln_g_5_q2);
+                hessian[246] = d2theta_j6_q1_q2;
+                hessian[252] = d2theta_j6_q1_q2;
+                let d2g_5_y_q1_q3 = d2g_3_x_q1_q3 * tbb04d9;
+                let d2theta_j6_q1_q3 = g_5_xn * d2g_5_y_q1_q3 - g_5_yn * d2g_5_x_q1_q3
+                    - (dln_g_5_q1 * dtheta_j6_q3 + dtheta_j6_q1 * dln_g_5_q3);
+                hessian[247] = d2theta_j6_q1_q3;
+                hessian[259] = d2theta_j6_q1_q3;
+                let d2g_5_x_q1_q4 = c5 * d2g_4_x_q1_q4;
+                let d2theta_j6_q1_q4 = g_5_xn * d2g_5_y_q1_q4 - g_5_yn * d2g_5_x_q1_q4
+                    - (dln_g_5_q1 * dtheta_j6_q4 + dtheta_j6_q1 * dln_g_5_q4);
+                hessian[248] = d2theta_j6_q1_q4;
+                hessian[266] = d2theta_j6_q1_q4;
+                let d2theta_j6_q1_q5 = -g_5_yn * d2g_5_x_q1_q5
+                    - (dln_g_5_q1 * dtheta_j6_q5 + dtheta_j6_q1 * dln_g_5_q5);
+                hessian[249] = d2theta_j6_q1_q5;
+                hessian[273] = d2theta_j6_q1_q5;
+                hessian[253] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_y_q2_q3 = tbb04d9 * t2923ec;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[254] = d2theta_j6_q2_q3;
+                hessian[260] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[255] = d2theta_j6_q2_q4;
+                hessian[267] = d2theta_j6_q2_q4;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[256] = d2theta_j6_q2_q5;
+                hessian[274] = d2theta_j6_q2_q5;
+                hessian[261] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let d2g_5_x_q3_q4 = c5 * t6d597f;
+                let d2g_5_y_q3_q4 = g_3_z * t2a3c33;
+                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[262] = d2theta_j6_q3_q4;
+                hessian[268] = d2theta_j6_q3_q4;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[263] = d2theta_j6_q3_q5;
+                hessian[275] = d2theta_j6_q3_q5;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q4_q4;
+                hessian[269] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[270] = d2theta_j6_q4_q5;
+                hessian[276] = d2theta_j6_q4_q5;
+                hessian[277] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                hessian[293] = s_star_5_yn * d2s_star_5_x_q7_q7
+                    - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+                ::swingarm::math::clear(hessian, 250, 2);
+                ::swingarm::math::clear(hessian, 257, 2);
+                ::swingarm::math::clear(hessian, 264, 2);
+                ::swingarm::math::clear(hessian, 271, 2);
+                ::swingarm::math::clear(hessian, 278, 15);
+            } else {
+                ::swingarm::math::clear(gradient, 35, 7);
+                ::swingarm::math::clear(hessian, 245, 49);
+            }
+        }
+        let g_6_x = c6 * g_5_x + s6 * g_5_y;
+        let u1_j7 = s_star_5_z * g_6_x - s_star_6_x * g_5_z;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_5_z * g_5_z);
+        let s_star_6_z = 0.0032053125000000003 + ta621e2;
+        let s_star_6_norm2 = teff85e + s_star_6_x * s_star_6_x + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let dg_6_x_q1 = c6 * dg_5_x_q1 + s6 * d2g_4_x_q1_q4;
+                let dtheta_j7_q1 = g_6_xn * d2g_5_x_q1_q5 - g_6_yn * dg_6_x_q1;
+                gradient[42] = dtheta_j7_q1;
+                let dln_g_6_q1 = g_6_xn * dg_6_x_q1 + g_6_yn * d2g_5_x_q1_q5;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[43] = dtheta_j7_q2;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * d2g_5_x_q2_q5;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + g_3_z * t33174c;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[44] = dtheta_j7_q3;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * d2g_5_x_q3_q5;
+                let dg_6_x_q4 = g_5_y * t64d4b7 + s6 * d2g_4_x_q4_q4;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[45] = dtheta_j7_q4;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * d2g_5_x_q4_q5;
+                let dg_6_x_q5 = c6 * g_5_z;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[46] = dtheta_j7_q5;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * d2g_5_x_q5_q5;
+                let te02fdf = c6 * g_5_y;
+                let dg_6_x_q6 = g_5_x * ta04ab9 + te02fdf;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[47] = dtheta_j7_q6;
+                let dln_g_6_q6 = g_6_xn * dg_6_x_q6;
+                gradient[48] = -1.0;
+                let d2g_6_x_q1_q1 = c6 * d2g_5_x_q1_q1 + s6 * d2g_5_y_q1_q1;
+                let t90f3db = c5 * d2g_4_y_q1_q1;
+                let d2g_6_y_q1_q1 = d2g_4_x_q1_q1 * tfdaace + t90f3db;
+                hessian[294] = g_6_xn * d2g_6_y_q1_q1 - g_6_yn * d2g_6_x_q1_q1
+                    - 2.0 * dln_g_6_q1 * dtheta_j7_q1;
+                let d2g_6_x_q1_q2 = c6 * d2g_5_x_q1_q2 + s6 * d2g_5_y_q1_q2;
+                let d2g_6_y_q1_q2 = d2g_4_x_q1_q2 * tfdaace + c5 * s2 * ta041fd;
+                let d2theta_j7_q1_q2 = g_6_xn * d2g_6_y_q1_q2 - g_6_yn * d2g_6_x_q1_q2
+                    - (dln_g_6_q1 * dtheta_j7_q2 + dtheta_j7_q1 * dln_g_6_q2);
+                hessian[295] = d2theta_j7_q1_q2;
+                hessian[301] = d2theta_j7_q1_q2;
+                let d2g_6_x_q1_q3 = c6 * d2g_5_x_q1_q3 + d2g_3_x_q1_q3 * t33174c;
+                let d2g_6_y_q1_q3 = d2g_3_x_q1_q3 * t76eeb5 + c5 * d2g_4_y_q1_q3;
+                let d2theta_j7_q1_q3 = g_6_xn * d2g_6_y_q1_q3 - g_6_yn * d2g_6_x_q1_q3
+                    - (dln_g_6_q1 * dtheta_j7_q3 + dtheta_j7_q1 * dln_g_6_q3);
+                hessian[296] = d2theta_j7_q1_q3;
+                hessian[308] = d2theta_j7_q1_q3;
+                let d2g_6_x_q1_q4 = d2g_4_x_q1_q4 * t64d4b7 + s6 * d2g_5_y_q1_q4;
+                let d2g_6_y_q1_q4 = d2g_4_x_q1_q4 * tfdaace;
+                let d2theta_j7_q1_q4 = g_6_xn * d2g_6_y_q1_q4 - g_6_yn * d2g_6_x_q1_q4
+                    - (dln_g_6_q1 * dtheta_j7_q4 + dtheta_j7_q1 * dln_g_6_q4);
+                hessian[297] = d2theta_j7_q1_q4;
+                hessian[315] = d2theta_j7_q1_q4;
+                let d2g_6_x_q1_q5 = c6 * d2g_5_x_q1_q5;
+                let d2g_6_y_q1_q5 = dg_4_x_q1 * t1023df + d2g_3_x_q1_q3 * tfdaace;
+                let d2theta_j7_q1_q5 = g_6_xn * d2g_6_y_q1_q5 - g_6_yn * d2g_6_x_q1_q5
+                    - (dln_g_6_q1 * dtheta_j7_q5 + dtheta_j7_q1 * dln_g_6_q5);
+                hessian[298] = d2theta_j7_q1_q5;
+                hessian[322] = d2theta_j7_q1_q5;
+                let d2g_6_x_q1_q6 = dg_5_x_q1 * ta04ab9 + c6 * d2g_4_x_q1_q4;
+                let d2theta_j7_q1_q6 = -g_6_yn * d2g_6_x_q1_q6
+                    - (dln_g_6_q1 * dtheta_j7_q6 + dtheta_j7_q1 * dln_g_6_q6);
+                hessian[299] = d2theta_j7_q1_q6;
+                hessian[329] = d2theta_j7_q1_q6;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + s6 * d2g_5_y_q2_q2;
+                let d2g_6_y_q2_q2 = d2g_4_x_q2_q2 * tfdaace + c5 * tc1a57a;
+                hessian[302] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + t2923ec * t33174c;
+                let d2g_6_y_q2_q3 = t2923ec * t76eeb5 + c5 * tc41350;
+                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+                hessian[303] = d2theta_j7_q2_q3;
+                hessian[309] = d2theta_j7_q2_q3;
+                let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + s6 * d2g_5_y_q2_q4;
+                let d2g_6_y_q2_q4 = d2g_4_x_q2_q4 * tfdaace;
+                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+                hessian[304] = d2theta_j7_q2_q4;
+                hessian[316] = d2theta_j7_q2_q4;
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+                let d2g_6_y_q2_q5 = dg_4_x_q2 * t1023df + tfdaace * t2923ec;
+                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+                hessian[305] = d2theta_j7_q2_q5;
+                hessian[323] = d2theta_j7_q2_q5;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * d2g_4_x_q2_q4;
+                let d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+                hessian[306] = d2theta_j7_q2_q6;
+                hessian[330] = d2theta_j7_q2_q6;
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + d2g_3_x_q1_q1 * t33174c;
+                let d2g_6_y_q3_q3 = t90f3db + d2g_3_x_q1_q1 * t76eeb5;
+                hessian[310] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+                let tc48e91 = g_3_z * t2a3c33;
+                let d2g_6_x_q3_q4 = t64d4b7 * t6d597f + s6 * tc48e91;
+                let d2g_6_y_q3_q4 = s4 * t7c3087;
+                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+                hessian[311] = d2theta_j7_q3_q4;
+                hessian[317] = d2theta_j7_q3_q4;
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+                let d2g_6_y_q3_q5 = c5 * tc48e91 + d2g_3_x_q1_q1 * tfdaace;
+                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+                hessian[312] = d2theta_j7_q3_q5;
+                hessian[324] = d2theta_j7_q3_q5;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * t6d597f;
+                let d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+                hessian[313] = d2theta_j7_q3_q6;
+                hessian[331] = d2theta_j7_q3_q6;
+                let d2g_6_x_q4_q4 = d2g_4_x_q4_q4 * t64d4b7 + s6 * d2g_5_y_q4_q4;
+                let d2g_6_y_q4_q4 = d2g_4_x_q4_q4 * tfdaace;
+                hessian[318] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+                let d2g_6_x_q4_q5 = te02fdf * tfdaace;
+                let d2g_6_y_q4_q5 = g_5_y * t1023df;
+                let d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+                hessian[319] = d2theta_j7_q4_q5;
+                hessian[325] = d2theta_j7_q4_q5;
+                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * d2g_4_x_q4_q4;
+                let d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+                hessian[320] = d2theta_j7_q4_q6;
+                hessian[332] = d2theta_j7_q4_q6;
+                let d2g_6_y_q5_q5 = s5 * g_4_x + g_3_z * t1023df;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+                hessian[326] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+                let d2g_6_x_q5_q6 = g_5_z * ta04ab9;
+                let d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+                hessian[327] = d2theta_j7_q5_q6;
+                hessian[333] = d2theta_j7_q5_q6;
+                let d2g_6_x_q6_q6 = g_5_y * ta04ab9 + g_5_x * t9e0756;
+                hessian[334] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                hessian[300] = 0.0;
+                hessian[307] = 0.0;
+                hessian[314] = 0.0;
+                hessian[321] = 0.0;
+                hessian[328] = 0.0;
+                ::swingarm::math::clear(hessian, 335, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 42, 7);
+                ::swingarm::math::clear(hessian, 294, 49);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j1, u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        theta[3] = states[3].angle(angles[3]);
+        theta[4] = states[4].angle(angles[4]);
+        theta[5] = states[5].angle(angles[5]);
+        theta[6] = states[6].angle(angles[6]);
+        states
+    }
+    /// Every joint's swing angle (value only) with the run-time parameters `params`
+    /// ([`Self::values_with_into`]).
+    pub fn values_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<()>; 7] {
+        let mut theta = [0.0; 7];
+        let states = Self::values_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::all_from_flat(&states, &theta)
+    }
+    /// Every joint's swing angle with its gradient, with the run-time parameters
+    /// `params` ([`Self::gradients_with_into`]).
+    pub fn gradients_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<7>>; 7] {
+        let (mut theta, mut gradient) = ([0.0; 7], [0.0; 49]);
+        let states = Self::gradients_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Gradient<7>,
+        >::all_from_flat(&states, &theta, &gradient)
+    }
+    /// Every joint's swing angle with its gradient and Hessian, with the run-time
+    /// parameters `params` ([`Self::hessians_with_into`]).
+    pub fn hessians_with(
+        params: &K1207iParams,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<7>>; 7] {
+        let (mut theta, mut gradient, mut hessian) = ([0.0; 7], [0.0; 49], [0.0; 343]);
+        let states = Self::hessians_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::all_from_flat(&states, &theta, &gradient, &hessian)
+    }
+    /// Every joint's swing angle and its partials by the run-time parameters: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[4 i + p]` is `∂θ̂_{i+1}/∂π_p` for the parameters in the order
+    /// of [`K1207iParams::NAMES`] (`payload_mass`, `payload_com.x`, `payload_com.y`,
+    /// `payload_com.z`). The states say which joints are regular; the partials of the
+    /// others are 0 (undefined there). A configuration that is not finite writes 0
+    /// everywhere and answers `Invalid`.
+    pub fn parameter_gradients_into(
+        params: &K1207iParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+        gradient: &mut [f64; 28],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            *gradient = [0.0; 28];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t0247a8 = c7 * tfdddc6;
+        let tb6d70b = -0.0625 * payload_mass;
+        let t58a3b2 = s7 * tb6d70b;
+        let s_star_6_x = payload_com_x * t0247a8 + payload_com_y * t58a3b2;
+        let t46983f = s7 * tfdddc6;
+        let s_star_5_z = payload_com_x * t46983f + payload_com_y * t0247a8;
+        let tc2ad6b = s_star_6_x + 0.00369375 * payload_mass + 0.009995287499999998;
+        let ta621e2 = 0.0111125 * payload_mass + payload_com_z * tfdddc6;
+        let t9c176f = 0.021345556249999998 + ta621e2;
+        let s_star_5_x = tc2ad6b * c6 + t9c176f * s6;
+        let t9e0756 = -c6;
+        let s_star_5_y = tc2ad6b * s6 + t9c176f * t9e0756;
+        let ta0800e = s_star_5_x - 0.00369375 * payload_mass - 0.026750137499999996;
+        let tcd3d27 = s_star_5_z + 0.0036004499999999994;
+        let tfdaace = -s5;
+        let s_star_4_x = ta0800e * c5 + tcd3d27 * tfdaace;
+        let s_star_3_z = ta0800e * s5 + tcd3d27 * c5;
+        let t76cf1d = s_star_4_x + 0.00535625 * payload_mass + 0.07037576875;
+        let t3fb3f6 = -0.03413125 * payload_mass;
+        let t788667 = s_star_5_y + t3fb3f6 - 0.2471785125;
+        let s_star_4_z = -t788667;
+        let tfee2a4 = s_star_4_z + 0.11794;
+        let s_star_3_x = t76cf1d * c4 + tfee2a4 * s4;
+        let s_star_3_y = t76cf1d * s4 - tfee2a4 * c4;
+        let ta449e7 = s_star_3_x - 0.00535625 * payload_mass - 0.129899775;
+        let ta7fd13 = s_star_3_z + 0.0044452;
+        let tf4b02b = -s3;
+        let s_star_2_x = ta449e7 * c3 + ta7fd13 * tf4b02b;
+        let s_star_1_z = ta449e7 * s3 + ta7fd13 * c3;
+        let t53a892 = s_star_2_x + 0.00635 * payload_mass + 0.21304884999999998;
+        let t183481 = t3fb3f6 + s_star_3_y - 0.827751075;
+        let s_star_2_z = -t183481;
+        let tf81ad9 = s_star_2_z + 0.18824663125;
+        let s_star_1_x = t53a892 * c2 + tf81ad9 * s2;
+        let s_star_1_y = t53a892 * s2 - tf81ad9 * c2;
+        let t8b5dad = s_star_1_x - 0.00635 * payload_mass - 0.3340226999999999;
+        let t3e4960 = s_star_1_z - 0.0035720624999999997;
+        let t21ef89 = -s1;
+        let s_star_0_x = t8b5dad * c1 + t3e4960 * t21ef89;
+        let u1_j1 = t8b5dad * s1 + t3e4960 * c1;
+        let u2_j1 = -s_star_0_x;
+        let t752b98 = -s2;
+        let tbb04d9 = -s4;
+        let t55a571 = s_star_1_y * s_star_1_y;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + u1_j1 * u1_j1 + t55a571;
+        let tc084d1 = 0.0625 * payload_com_x;
+        let t1a6dcb = s7 * tc084d1 + 0.0625 * payload_com_y * c7;
+        let t48bc0e = c7 * tc084d1 - 0.0625 * payload_com_y * s7;
+        let t1ab7d4 = 0.00369375 + t48bc0e;
+        let te07b47 = 0.0111125 + 0.0625 * payload_com_z;
+        let t1a2e45 = c6 * t1ab7d4 + s6 * te07b47;
+        let taeeee7 = t1a2e45 - 0.00369375;
+        let t27ae08 = s5 * taeeee7 + c5 * t1a6dcb;
+        let t96c69a = c5 * taeeee7 + t1a6dcb * tfdaace;
+        let tc9676b = 0.00535625 + t96c69a;
+        let te0cf2b = s6 * t1ab7d4 + te07b47 * t9e0756;
+        let tc0e6ec = te0cf2b - 0.03413125;
+        let tcc233a = c4 * tc9676b + tc0e6ec * tbb04d9;
+        let t3d0f3f = tcc233a - 0.00535625;
+        let t4c77ea = s3 * t3d0f3f + c3 * t27ae08;
+        let t89b4f8 = c3 * t3d0f3f + t27ae08 * tf4b02b;
+        let t04e608 = 0.00635 + t89b4f8;
+        let t2ef02f = s4 * tc9676b + c4 * tc0e6ec;
+        let t4cd3bb = t2ef02f - 0.03413125;
+        let t1a6fca = c2 * t04e608 + t4cd3bb * t752b98;
+        let t277344_2 = c6 * t0247a8;
+        let t0c060f = c5 * t277344_2 + s5 * t58a3b2;
+        let t22cc1f = c7 * tb6d70b;
+        let t3971f4 = c4 * t0c060f + s6 * s4 * t22cc1f;
+        let t1bae4c = s5 * t277344_2 + c5 * t46983f;
+        let t29aa1b = c3 * t3971f4 + t1bae4c * tf4b02b;
+        let td49244 = s6 * c4;
+        let t904e58 = s4 * t0c060f + t0247a8 * td49244;
+        let t5f941a = c2 * t29aa1b + t904e58 * t752b98;
+        let t3aa332 = s3 * t3971f4 + c3 * t1bae4c;
+        let t0afd62_2 = c6 * t58a3b2;
+        let t250115 = c5 * t0afd62_2 + s5 * t22cc1f;
+        let t40c85c = s6 * tfdddc6;
+        let t3042a4 = c4 * t250115 + s7 * s4 * t40c85c;
+        let t62ff53 = s5 * t0afd62_2 + c5 * t0247a8;
+        let t481502 = c3 * t3042a4 + t62ff53 * tf4b02b;
+        let t960404 = s4 * t250115 + t58a3b2 * td49244;
+        let t4b732b = c2 * t481502 + t960404 * t752b98;
+        let ta4138e = s3 * t3042a4 + c3 * t62ff53;
+        let t692131_2 = c5 * t40c85c;
+        let ta5b88a = c4 * t692131_2 + c6 * s4 * tfdddc6;
+        let t0f9810 = c3 * ta5b88a + s6 * s5 * s3 * tb6d70b;
+        let tb8c8fd = s4 * t692131_2 + c4 * c6 * tb6d70b;
+        let t1a37da = c2 * t0f9810 + tb8c8fd * t752b98;
+        let t3da007 = s3 * ta5b88a + c3 * s5 * t40c85c;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0 / (s_star_0_x * s_star_0_x + u1_j1 * u1_j1);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = u1_j1 * s_star_0_inverse;
+                let t605b05 = t1a6fca - 0.00635;
+                let t3342cf = c1 * t605b05 + t4c77ea * t21ef89;
+                let t9d4aa5 = s1 * t605b05 + c1 * t4c77ea;
+                gradient[0] = s_star_0_yn * t3342cf - s_star_0_xn * t9d4aa5;
+                let td17df8 = c1 * t5f941a + t3aa332 * t21ef89;
+                let tab8616 = s1 * t5f941a + c1 * t3aa332;
+                gradient[1] = s_star_0_yn * td17df8 - s_star_0_xn * tab8616;
+                let t33e58b = c1 * t4b732b + ta4138e * t21ef89;
+                let ta0fd56 = s1 * t4b732b + c1 * ta4138e;
+                gradient[2] = s_star_0_yn * t33e58b - s_star_0_xn * ta0fd56;
+                let t93c653 = c1 * t1a37da + t3da007 * t21ef89;
+                let tfcde2d = s1 * t1a37da + c1 * t3da007;
+                gradient[3] = s_star_0_yn * t93c653 - s_star_0_xn * tfcde2d;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 4);
+            }
+        }
+        let u1_j2 = s_star_1_y * c1;
+        let u2_j2 = -s_star_1_x * c1;
+        let tc1cb1d = s_star_1_z * s_star_1_z;
+        let s_star_1_norm2 = t55a571 + s_star_1_x * s_star_1_x + tc1cb1d;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t2ffe24 = s2 * t04e608 + c2 * t4cd3bb;
+                gradient[4] = s_star_1_yn * t1a6fca - s_star_1_xn * t2ffe24;
+                let t90374f = s2 * t29aa1b + c2 * t904e58;
+                gradient[5] = s_star_1_yn * t5f941a - s_star_1_xn * t90374f;
+                let t08f8fb = s2 * t481502 + c2 * t960404;
+                gradient[6] = s_star_1_yn * t4b732b - s_star_1_xn * t08f8fb;
+                let t28a41a = s2 * t0f9810 + c2 * tb8c8fd;
+                gradient[7] = s_star_1_yn * t1a37da - s_star_1_xn * t28a41a;
+            } else {
+                ::swingarm::math::clear(gradient, 4, 4);
+            }
+        }
+        let tddb974 = c2 * c1;
+        let u1_j3 = s_star_1_z * tddb974 + s_star_2_x * s1;
+        let d2u2_j3_q2_q2 = s_star_2_x * tddb974;
+        let u2_j3 = -(d2u2_j3_q2_q2 + s_star_1_z * t21ef89);
+        let s_star_2_norm2 = tc1cb1d + s_star_2_x * s_star_2_x + t183481 * t183481;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_1_z * s_star_1_z);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_1_z * s_star_2_inverse;
+                gradient[8] = s_star_2_yn * t89b4f8 - s_star_2_xn * t4c77ea;
+                gradient[9] = s_star_2_yn * t29aa1b - s_star_2_xn * t3aa332;
+                gradient[10] = s_star_2_yn * t481502 - s_star_2_xn * ta4138e;
+                gradient[11] = s_star_2_yn * t0f9810 - s_star_2_xn * t3da007;
+            } else {
+                ::swingarm::math::clear(gradient, 8, 4);
+            }
+        }
+        let g_3_x = c3 * tddb974 + s3 * t21ef89;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * s2 * c1;
+        let tb33f5e = c1 * t752b98;
+        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * tb33f5e);
+        let t067274 = s_star_3_z * s_star_3_z;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y + t067274;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                gradient[12] = s_star_3_yn * tcc233a - s_star_3_xn * t2ef02f;
+                gradient[13] = s_star_3_yn * t3971f4 - s_star_3_xn * t904e58;
+                gradient[14] = s_star_3_yn * t3042a4 - s_star_3_xn * t960404;
+                gradient[15] = s_star_3_yn * ta5b88a - s_star_3_xn * tb8c8fd;
+            } else {
+                ::swingarm::math::clear(gradient, 12, 4);
+            }
+        }
+        let g_4_x = c4 * g_3_x + s4 * tb33f5e;
+        let g_3_z = tf4b02b * tddb974 + c3 * t21ef89;
+        let u1_j5 = s_star_3_z * g_4_x - s_star_4_x * g_3_z;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_3_z * g_3_z);
+        let s_star_4_norm2 = t067274 + s_star_4_x * s_star_4_x + t788667 * t788667;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_3_z * s_star_3_z);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_3_z * s_star_4_inverse;
+                gradient[16] = s_star_4_yn * t96c69a - s_star_4_xn * t27ae08;
+                gradient[17] = s_star_4_yn * t0c060f - s_star_4_xn * t1bae4c;
+                gradient[18] = s_star_4_yn * t250115 - s_star_4_xn * t62ff53;
+                let t692131 = c5 * t40c85c;
+                let t66bad8 = s5 * t40c85c;
+                gradient[19] = s_star_4_yn * t692131 - s_star_4_xn * t66bad8;
+            } else {
+                ::swingarm::math::clear(gradient, 16, 4);
+            }
+        }
+        let g_5_x = c5 * g_4_x + s5 * g_3_z;
+        let g_5_y = g_3_x * tbb04d9 + c4 * tb33f5e;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_5_y);
+        let teff85e = s_star_5_z * s_star_5_z;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y + teff85e;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                gradient[20] = s_star_5_yn * t1a2e45 - s_star_5_xn * te0cf2b;
+                let t277344 = c6 * t0247a8;
+                let t2362b8 = s6 * t0247a8;
+                gradient[21] = s_star_5_yn * t277344 - s_star_5_xn * t2362b8;
+                let t0afd62 = c6 * t58a3b2;
+                let t4c09ac = s6 * t58a3b2;
+                gradient[22] = s_star_5_yn * t0afd62 - s_star_5_xn * t4c09ac;
+                let t40c85c_2 = s6 * tfdddc6;
+                let t665573 = c6 * tb6d70b;
+                gradient[23] = s_star_5_yn * t40c85c_2 - s_star_5_xn * t665573;
+            } else {
+                ::swingarm::math::clear(gradient, 20, 4);
+            }
+        }
+        let g_6_x = c6 * g_5_x + s6 * g_5_y;
+        let g_5_z = g_4_x * tfdaace + c5 * g_3_z;
+        let u1_j7 = s_star_5_z * g_6_x - s_star_6_x * g_5_z;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_5_z * g_5_z);
+        let s_star_6_z = 0.0032053125000000003 + ta621e2;
+        let s_star_6_norm2 = teff85e + s_star_6_x * s_star_6_x + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_6_inverse = 1.0
+                    / (s_star_6_x * s_star_6_x + s_star_5_z * s_star_5_z);
+                let s_star_6_xn = s_star_6_x * s_star_6_inverse;
+                let s_star_6_yn = s_star_5_z * s_star_6_inverse;
+                gradient[24] = s_star_6_yn * t48bc0e - s_star_6_xn * t1a6dcb;
+                let t0247a8_2 = c7 * tfdddc6;
+                let t46983f_2 = s7 * tfdddc6;
+                gradient[25] = s_star_6_yn * t0247a8_2 - s_star_6_xn * t46983f_2;
+                let t58a3b2_2 = s7 * tb6d70b;
+                gradient[26] = s_star_6_yn * t58a3b2_2 - s_star_6_xn * t0247a8_2;
+                gradient[27] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 24, 4);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j1, u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        theta[3] = states[3].angle(angles[3]);
+        theta[4] = states[4].angle(angles[4]);
+        theta[5] = states[5].angle(angles[5]);
+        theta[6] = states[6].angle(angles[6]);
+        states
+    }
+}
+/// [`K1207i`] with its run-time parameters held: the runtime's traits evaluate the arm
+/// as it is now, and `::swingarm::Carry` changes its payload between evaluations
+/// without allocating. `Default` holds the description's values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct K1207iParameterised {
+    params: K1207iParams,
+    payload: ::swingarm::Payload,
+    chain: ::swingarm::Chain<7>,
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl K1207iParameterised {
+    /// The description's links, before any parameter is applied and with no
+    /// payload.
+    pub const BARE_CHAIN: ::swingarm::Chain<7> = ::swingarm::Chain {
+        base: ::swingarm::Frame::IDENTITY,
+        links: [
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
+                    translation: [-0.1016, 0.0, 0.0],
+                },
+                mass: 19.051,
+                com: [0.0, 0.0, -0.003],
+                inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -3.141,
+                    upper: 3.141,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.1016, 0.0, 0.0],
+                },
+                mass: 9.299,
+                com: [0.0, 0.0, 0.3239],
+                inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -3.051,
+                    upper: -0.0543,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
+                    translation: [-0.0857, 0.0, 0.5461],
+                },
+                mass: 11.113,
+                com: [0.0, 0.0, 0.0064],
+                inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.28,
+                    upper: 0.0,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0857, 0.0, 0.0],
+                },
+                mass: 5.897,
+                com: [0.0, 0.0, 0.32],
+                inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -3.051,
+                    upper: 0.0,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
+                    translation: [-0.0591, 0.0, 0.5461],
+                },
+                mass: 4.536,
+                com: [0.0, 0.0, 0.0127],
+                inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.28,
+                    upper: 6.28,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0591, 0.0, 0.0],
+                },
+                mass: 2.381,
+                com: [0.0, 0.0, 0.1219],
+                inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -2.967,
+                    upper: 0.61,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                    translation: [0.0, 0.0, 0.1778],
+                },
+                mass: 0.325,
+                com: [0.0, 0.0, -0.02],
+                inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.28,
+                    upper: 6.28,
+                },
+                friction: 0.0,
+            },
+        ],
+        gravity_up: [9.8, 0.0, 0.0],
+    };
+    /// The payload the description gives: its values and its inertia.
+    pub const DEFAULT_PAYLOAD: ::swingarm::Payload = ::swingarm::Payload {
+        mass: K1207iParams::DEFAULT.payload_mass,
+        com: K1207iParams::DEFAULT.payload_com,
+        inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+    };
+    /// The arm with `params`, each checked ([`#params::check`]).
+    pub fn new(
+        params: K1207iParams,
+    ) -> ::core::result::Result<Self, ::swingarm::ParameterError> {
+        let mut arm = Self::default();
+        arm.set_params(params)?;
+        Ok(arm)
+    }
+    /// The parameters held now.
+    pub fn params(&self) -> &K1207iParams {
+        &self.params
+    }
+    /// Hold `params` from the next evaluation on; inadmissible ones are refused
+    /// and the ones held before kept.
+    pub fn set_params(
+        &mut self,
+        params: K1207iParams,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        params.check()?;
+        self.params = params;
+        self.payload.mass = params.payload_mass;
+        self.payload.com = params.payload_com;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+    /// The chain with `params` and `payload`.
+    fn chain_of(
+        params: &K1207iParams,
+        payload: &::swingarm::Payload,
+    ) -> ::swingarm::Chain<7> {
+        let chain = Self::BARE_CHAIN;
+        let _ = params;
+        chain.carrying(payload)
+    }
+}
+impl ::core::default::Default for K1207iParameterised {
+    fn default() -> Self {
+        let params = K1207iParams::DEFAULT;
+        Self {
+            params,
+            payload: Self::DEFAULT_PAYLOAD,
+            chain: Self::chain_of(&params, &Self::DEFAULT_PAYLOAD),
+        }
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Arm<7> for K1207iParameterised {
+    fn name(&self) -> &str {
+        "K1207i"
+    }
+    fn chain(&self) -> &::swingarm::Chain<7> {
+        &self.chain
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Kinematics<7> for K1207iParameterised {
+    fn hand_pose(&self, q: &::swingarm::Config<7>) -> ::swingarm::Pose {
+        K1207i::hand_pose_of(q)
+    }
+    fn jacobian(&self, q: &::swingarm::Config<7>) -> ::swingarm::Jacobian<7> {
+        K1207i::jacobian_of(q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::SwingAngles<7> for K1207iParameterised {
+    fn swing_terms(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        match joint.index() {
+            0 => K1207i::terms_joint_1_with(&self.params, q),
+            1 => K1207i::terms_joint_2_with(&self.params, q),
+            2 => K1207i::terms_joint_3_with(&self.params, q),
+            3 => K1207i::terms_joint_4_with(&self.params, q),
+            4 => K1207i::terms_joint_5_with(&self.params, q),
+            5 => K1207i::terms_joint_6_with(&self.params, q),
+            _ => K1207i::terms_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_angle(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        match joint.index() {
+            0 => K1207i::value_joint_1_with(&self.params, q),
+            1 => K1207i::value_joint_2_with(&self.params, q),
+            2 => K1207i::value_joint_3_with(&self.params, q),
+            3 => K1207i::value_joint_4_with(&self.params, q),
+            4 => K1207i::value_joint_5_with(&self.params, q),
+            5 => K1207i::value_joint_6_with(&self.params, q),
+            _ => K1207i::value_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_gradient(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        match joint.index() {
+            0 => K1207i::gradient_joint_1_with(&self.params, q),
+            1 => K1207i::gradient_joint_2_with(&self.params, q),
+            2 => K1207i::gradient_joint_3_with(&self.params, q),
+            3 => K1207i::gradient_joint_4_with(&self.params, q),
+            4 => K1207i::gradient_joint_5_with(&self.params, q),
+            5 => K1207i::gradient_joint_6_with(&self.params, q),
+            _ => K1207i::gradient_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_hessian(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        match joint.index() {
+            0 => K1207i::hessian_joint_1_with(&self.params, q),
+            1 => K1207i::hessian_joint_2_with(&self.params, q),
+            2 => K1207i::hessian_joint_3_with(&self.params, q),
+            3 => K1207i::hessian_joint_4_with(&self.params, q),
+            4 => K1207i::hessian_joint_5_with(&self.params, q),
+            5 => K1207i::hessian_joint_6_with(&self.params, q),
+            _ => K1207i::hessian_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_angles(&self, q: &::swingarm::Config<7>) -> [::swingarm::Swing<()>; 7] {
+        K1207i::values_with(&self.params, q)
+    }
+    fn swing_gradients(
+        &self,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<7>>; 7] {
+        K1207i::gradients_with(&self.params, q)
+    }
+    fn swing_hessians(
+        &self,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<7>>; 7] {
+        K1207i::hessians_with(&self.params, q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Carry<7> for K1207iParameterised {
+    fn payload(&self) -> &::swingarm::Payload {
+        &self.payload
+    }
+    fn carry(
+        &mut self,
+        payload: ::swingarm::Payload,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        payload.check()?;
+        self.params.payload_mass = payload.mass;
+        self.params.payload_com = payload.com;
+        self.payload = payload;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+}

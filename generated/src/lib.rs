@@ -18,7 +18,7 @@ mod ur5;
 #[rustfmt::skip]
 mod xarm7;
 
-pub use k1207i::K1207i;
+pub use k1207i::{K1207i, K1207iParameterised, K1207iParams};
 pub use panda::Panda;
 pub use planar3r::Planar3R;
 pub use ur5::UR5;

@@ -10,11 +10,39 @@ use crate::derive::{Angle, Array, EntryPoint, Order, Step};
 use crate::doc::doc;
 use crate::expr::Code;
 
+/// What a parameterised entry point adds to a fixed one's form: its name, the
+/// arguments before `q`, the statements that bind the parameters its code reads, and a
+/// first paragraph of its documentation.
+#[derive(Default)]
+pub(super) struct Inputs {
+    /// The name, when not the table's.
+    pub name: Option<proc_macro2::Ident>,
+    /// Arguments before `q` (with their trailing comma).
+    pub leading: TokenStream,
+    /// Statements after the check of `q`.
+    pub bindings: TokenStream,
+    /// Documentation before the table's.
+    pub doc: TokenStream,
+}
+
 /// The flat entry point `entry` (of `order`) of an arm of `n` joints, from its steps.
 pub(super) fn function(entry: &EntryPoint, steps: &[Step], order: Order, n: usize) -> TokenStream {
+    function_with(entry, steps, order, n, &Inputs::default())
+}
+
+/// [`function`] with `inputs`.
+pub(super) fn function_with(
+    entry: &EntryPoint,
+    steps: &[Step],
+    order: Order,
+    n: usize,
+    inputs: &Inputs,
+) -> TokenStream {
     let n1 = Literal::usize_unsuffixed(n);
     let (params, invalid) = derivative_arrays(order, n * n, n * n * n);
     let (name, code, read) = preamble(entry);
+    let name = inputs.name.clone().unwrap_or(name);
+    let (leading, bindings, first_doc) = (&inputs.leading, &inputs.bindings, &inputs.doc);
     let classifies = steps.iter().any(Step::classifies);
     // Joints whose swing angle is identically zero keep the initial state.
     let states = if classifies {
@@ -35,13 +63,15 @@ pub(super) fn function(entry: &EntryPoint, steps: &[Step], order: Order, n: usiz
         order.describe()
     ));
     quote! {
+        #first_doc
         #doc
-        pub fn #name(q: &[f64; #n1], theta: &mut [f64; #n1], #params) -> [::swingarm::SwingState; #n1] {
+        pub fn #name(#leading q: &[f64; #n1], theta: &mut [f64; #n1], #params) -> [::swingarm::SwingState; #n1] {
             if !::swingarm::math::finite(q) {
                 *theta = [0.0; #n1];
                 #invalid
                 return [::swingarm::SwingState::Invalid; #n1];
             }
+            #bindings
             #read
             #states
             #body
@@ -59,9 +89,23 @@ pub(super) fn joint_function(
     order: Order,
     n: usize,
 ) -> TokenStream {
+    joint_function_with(entry, steps, joint, order, n, &Inputs::default())
+}
+
+/// [`joint_function`] with `inputs`.
+pub(super) fn joint_function_with(
+    entry: &EntryPoint,
+    steps: &[Step],
+    joint: usize,
+    order: Order,
+    n: usize,
+    inputs: &Inputs,
+) -> TokenStream {
     let n1 = Literal::usize_unsuffixed(n);
     let (params, invalid) = derivative_arrays(order, n, n * n);
     let (name, code, read) = preamble(entry);
+    let name = inputs.name.clone().unwrap_or(name);
+    let (leading, bindings, first_doc) = (&inputs.leading, &inputs.bindings, &inputs.doc);
     // A joint whose swing angle is identically zero keeps the initial state.
     let states = if steps.iter().any(Step::classifies) {
         quote!(let mut states = [::swingarm::SwingState::AxisAligned];)
@@ -83,13 +127,15 @@ pub(super) fn joint_function(
         joint + 1,
     ));
     quote! {
+        #first_doc
         #doc
-        pub fn #name(q: &[f64; #n1], theta: &mut [f64; 1], #params) -> ::swingarm::SwingState {
+        pub fn #name(#leading q: &[f64; #n1], theta: &mut [f64; 1], #params) -> ::swingarm::SwingState {
             if !::swingarm::math::finite(q) {
                 *theta = [0.0];
                 #invalid
                 return ::swingarm::SwingState::Invalid;
             }
+            #bindings
             #read
             #states
             #body
@@ -159,7 +205,7 @@ fn array(a: Array) -> proc_macro2::Ident {
 
 /// One step as Rust; `single` for a single-joint entry point, whose `theta` and states
 /// have one entry.
-fn step(code: &Code, s: &Step, single: bool) -> TokenStream {
+pub(super) fn step(code: &Code, s: &Step, single: bool) -> TokenStream {
     match s {
         Step::Code(0) => {
             let mut out = trig(code);

@@ -12,6 +12,7 @@
 mod chain;
 mod consts;
 mod flat;
+mod parametric;
 mod print;
 mod single;
 mod source;
@@ -30,13 +31,13 @@ use single::{function, swing_type};
 /// The lints generated items allow, each for a reason: literals are the description's
 /// numbers as written (`approx_constant` would flag a limit of 3.141 as π), and the
 /// functions are long straight-line code by design.
-fn allowed_lints() -> TokenStream {
+pub(super) fn allowed_lints() -> TokenStream {
     quote!(#[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::many_single_char_names, clippy::similar_names)])
 }
 
 /// The lints generated code is held to, denied on every emitted `impl`: a real-time loop
 /// runs it, so no `unwrap`, `expect`, `panic!` or indexing that can go out of bounds.
-fn denied_lints() -> TokenStream {
+pub(super) fn denied_lints() -> TokenStream {
     quote!(#[deny(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)])
 }
 
@@ -55,6 +56,7 @@ pub fn arm(derivation: &Derivation, declaration: &Declaration) -> TokenStream {
     let all = all_functions(n);
     let dispatch = dispatch(name, n);
     let structure = unit_struct(declaration);
+    let parameterised = parametric::parametric(derivation, declaration);
     quote! {
         #structure
 
@@ -89,6 +91,8 @@ pub fn arm(derivation: &Derivation, declaration: &Declaration) -> TokenStream {
         }
 
         #dispatch
+
+        #parameterised
     }
 }
 
