@@ -18,8 +18,8 @@ use swingarm::failure::{
 };
 use swingarm::nalgebra::{SVector, Vector3};
 use swingarm::trajectory::{Segment, Tracer, Trapezoid};
-use swingarm::{Config, Joint, Kinematics, Swing, SwingAngles};
-use swingarm_generated::{K1207i, Planar3R};
+use swingarm::{Carry, Config, Joint, Kinematics, Payload, Swing, SwingAngles};
+use swingarm_generated::{K1207i, K1207iParameterised, K1207iParams, Planar3R};
 
 /// What a [`cycle`] computed: the sum of its finite results, so that no call can be
 /// optimised away, and how many results were NaN or infinite (an error value, such as
@@ -220,6 +220,30 @@ pub fn planar3r_cycle(q: &Config<3>) -> Tally {
 /// [`cycle`] on the K-1207i of Sec. 6.2, as generated.
 pub fn k1207i_cycle(q: &Config<7>) -> Tally {
     cycle(&K1207i, q)
+}
+
+/// [`cycle`] on the K-1207i with run-time parameters: a grasp of `mass` at `com` in the
+/// hand (`Carry`), the cycle on the arm as it is then, the parameters set back and forth
+/// through their array form, and the partials of the swing angles by the parameters.
+pub fn k1207i_parameterised_cycle(q: &Config<7>, mass: f64, com: [f64; 3]) -> Tally {
+    let mut sum = Tally::default();
+    let mut arm = K1207iParameterised::default();
+    if arm.carry(Payload::point(mass, com)).is_err() {
+        sum.non_finite += 1;
+        return sum;
+    }
+    sum.merge(cycle(&arm, q));
+    let params = K1207iParams::from_array(arm.params().to_array());
+    if params.check().is_ok() && arm.set_params(params).is_ok() {
+        sum.add(arm.params().payload_mass);
+    }
+    if let Ok(again) = K1207iParameterised::new(params) {
+        sum.add(again.payload().mass);
+    }
+    let (mut theta, mut gradient) = ([0.0; 7], [0.0; 28]);
+    let _states = K1207i::parameter_gradients_into(&params, &(*q).into(), &mut theta, &mut gradient);
+    sum.all(theta.iter().chain(gradient.iter()));
+    sum
 }
 
 /// The panic handler a bare-metal controller provides. Defining one is an error (a

@@ -17,7 +17,7 @@ use std::f64::consts::PI;
 use std::hint::black_box;
 
 use swingarm::Config;
-use swingarm_nostd_check::{k1207i_cycle, planar3r_cycle};
+use swingarm_nostd_check::{k1207i_cycle, k1207i_parameterised_cycle, planar3r_cycle};
 
 thread_local! {
     /// Allocations made by this thread while counting is on; `None` while it is off.
@@ -97,6 +97,8 @@ fn the_control_rate_functions_allocate_nothing() {
         }
         for q in &k1207i {
             non_finite += black_box(k1207i_cycle(black_box(q))).non_finite;
+            let held = k1207i_parameterised_cycle(black_box(q), 2.0, [0.05, 0.0, 0.1]);
+            non_finite += black_box(held).non_finite;
         }
     });
     assert_eq!(non_finite, 0, "the cycles' results are finite");
@@ -133,7 +135,7 @@ fn entry_points(file: &str) -> BTreeSet<String> {
 /// the flat ones the last three run (`value_joint_i_into` …), the
 /// three all-joint functions and the flat ones they run (`values_into` …), the pose and the
 /// Jacobian; `formulas` is a constant string.
-fn reached(joints: usize) -> BTreeSet<String> {
+fn reached(joints: usize, parameters: bool) -> BTreeSet<String> {
     let mut names: BTreeSet<String> = ["values_all", "gradients_all", "hessians_all"]
         .into_iter()
         .chain(["values_into", "gradients_into", "hessians_into"])
@@ -148,15 +150,33 @@ fn reached(joints: usize) -> BTreeSet<String> {
             names.insert(format!("{prefix}_joint_{joint}_into"));
         }
     }
+    if parameters {
+        // The parameterised arm's traits reach the `_with` forms of each; its own
+        // methods, the parameter type's and the parameters' partials are called by name.
+        let with: Vec<String> = (names.iter())
+            .filter(|n| *n != "formulas" && *n != "hand_pose_of" && *n != "jacobian_of")
+            .map(|n| match n.strip_suffix("_into") {
+                Some(stem) => format!("{stem}_with_into"),
+                None => format!("{}_with", n.trim_end_matches("_all")),
+            })
+            .collect();
+        names.extend(with);
+        names.extend(
+            ["parameter_gradients_into", "check", "to_array", "from_array"]
+                .into_iter()
+                .chain(["new", "params", "set_params"])
+                .map(String::from),
+        );
+    }
     names
 }
 
 #[test]
 fn the_cycle_reaches_every_generated_entry_point() {
-    for (file, joints) in [("planar3r.rs", 3), ("k1207i.rs", 7)] {
+    for (file, joints, parameters) in [("planar3r.rs", 3, false), ("k1207i.rs", 7, true)] {
         assert_eq!(
             entry_points(file),
-            reached(joints),
+            reached(joints, parameters),
             "{file}: the generated entry points and those `cycle` calls differ; extend \
              swingarm_nostd_check::cycle to call the new ones"
         );
