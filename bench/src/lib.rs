@@ -15,11 +15,12 @@
 
 pub mod chain;
 pub mod control;
+pub mod held;
 
 use std::sync::LazyLock;
 
 use swingarm::{Config, Joint, Reference, Swing, SwingAngles};
-use swingarm_generated::K1207i;
+use swingarm_generated::{K1207i, K1207iParams};
 
 /// Joints of the K-1207i.
 pub const N: usize = 7;
@@ -68,10 +69,24 @@ pub struct Variant {
 }
 
 /// Every variant, generated first.
-pub const VARIANTS: [Variant; 18] = [
+pub const VARIANTS: [Variant; 24] = [
     variant("generated/values", Order::Value, generated_values),
     variant("generated/gradients", Order::Gradient, generated_gradients),
     variant("generated/hessians", Order::Hessian, generated_hessians),
+    variant("baked/values", Order::Value, baked_values),
+    variant("baked/gradients", Order::Gradient, baked_gradients),
+    variant("baked/hessians", Order::Hessian, baked_hessians),
+    variant("parameterised/values", Order::Value, parameterised_values),
+    variant(
+        "parameterised/gradients",
+        Order::Gradient,
+        parameterised_gradients,
+    ),
+    variant(
+        "parameterised/hessians",
+        Order::Hessian,
+        parameterised_hessians,
+    ),
     variant(
         "generated/joint2_value",
         Order::Value,
@@ -245,6 +260,77 @@ fn generated_gradients(q: &[f64; N], out: &mut Outputs) {
 
 fn generated_hessians(q: &[f64; N], out: &mut Outputs) {
     k1207i_hessians(q, &mut out.theta, &mut out.gradient, &mut out.hessian);
+}
+
+/// The payload of the `parameterised/…` variants: 2 kg off joint 7's axis, so that every
+/// joint's swing angle is computed.
+pub const PAYLOAD: K1207iParams = K1207iParams {
+    payload_mass: 2.0,
+    payload_com: [0.05, 0.02, 0.1],
+};
+
+/// θ̂ of every joint with the run-time payload [`PAYLOAD`].
+#[inline(never)]
+pub fn k1207i_values_with(params: &K1207iParams, q: &[f64; N], theta: &mut [f64; N]) {
+    let _ = K1207i::values_with_into(params, q, theta);
+}
+
+/// θ̂ and ∇θ̂ of every joint with a run-time payload.
+#[inline(never)]
+pub fn k1207i_gradients_with(
+    params: &K1207iParams,
+    q: &[f64; N],
+    theta: &mut [f64; N],
+    grad: &mut [f64; N * N],
+) {
+    let _ = K1207i::gradients_with_into(params, q, theta, grad);
+}
+
+/// θ̂, ∇θ̂ and the Hessian of every joint with a run-time payload.
+#[inline(never)]
+pub fn k1207i_hessians_with(
+    params: &K1207iParams,
+    q: &[f64; N],
+    theta: &mut [f64; N],
+    grad: &mut [f64; N * N],
+    hess: &mut [f64; N * N * N],
+) {
+    let _ = K1207i::hessians_with_into(params, q, theta, grad, hess);
+}
+
+/// θ̂, ∇θ̂ and the Hessian of every joint of the K-1207i with [`PAYLOAD`] baked in.
+#[inline(never)]
+pub fn k1207i_held_hessians(
+    q: &[f64; N],
+    theta: &mut [f64; N],
+    grad: &mut [f64; N * N],
+    hess: &mut [f64; N * N * N],
+) {
+    let _ = held::K1207iHeld::hessians_into(q, theta, grad, hess);
+}
+
+fn baked_values(q: &[f64; N], out: &mut Outputs) {
+    let _ = held::K1207iHeld::values_into(q, &mut out.theta);
+}
+
+fn baked_gradients(q: &[f64; N], out: &mut Outputs) {
+    let _ = held::K1207iHeld::gradients_into(q, &mut out.theta, &mut out.gradient);
+}
+
+fn baked_hessians(q: &[f64; N], out: &mut Outputs) {
+    k1207i_held_hessians(q, &mut out.theta, &mut out.gradient, &mut out.hessian);
+}
+
+fn parameterised_values(q: &[f64; N], out: &mut Outputs) {
+    k1207i_values_with(&PAYLOAD, q, &mut out.theta);
+}
+
+fn parameterised_gradients(q: &[f64; N], out: &mut Outputs) {
+    k1207i_gradients_with(&PAYLOAD, q, &mut out.theta, &mut out.gradient);
+}
+
+fn parameterised_hessians(q: &[f64; N], out: &mut Outputs) {
+    k1207i_hessians_with(&PAYLOAD, q, &mut out.theta, &mut out.gradient, &mut out.hessian);
 }
 
 /// One joint's swing angle into row `i` of the arrays (zeros where undefined).
