@@ -36,13 +36,21 @@ fn parameterised_k1207i_matches_the_reference_carrying_the_same_payload() {
     let mut sampler = Sampler::new(19);
     let mut expected = reference::<7>("k1207i.toml");
     let mut arm = K1207iParameterised::default();
-    assert_eq!(arm.chain(), &K1207i::CHAIN, "the defaults are the fixed arm");
+    assert_eq!(
+        arm.chain(),
+        &K1207i::CHAIN,
+        "the defaults are the fixed arm"
+    );
     for k in 0..20 {
         let held = payload(k, &mut sampler);
         arm.carry(held).unwrap_or_else(|e| panic!("{e}"));
         expected.carry(held).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(arm.payload(), &held);
-        assert_eq!(arm.chain(), expected.chain(), "set {k}: the chain carries it");
+        assert_eq!(
+            arm.chain(),
+            expected.chain(),
+            "set {k}: the chain carries it"
+        );
         agree(&arm, &expected, 1207 + k as u64, 1e-10);
     }
 }
@@ -69,7 +77,11 @@ fn a_payload_off_the_axis_gives_joint_seven_a_swing_angle() {
         })
         .is_err()
     );
-    assert_eq!(arm.payload(), &Payload::NONE, "a refused payload is not held");
+    assert_eq!(
+        arm.payload(),
+        &Payload::NONE,
+        "a refused payload is not held"
+    );
 }
 
 #[test]
@@ -94,7 +106,10 @@ fn parameter_partials_equal_central_differences() {
         let states = K1207i::parameter_gradients_into(&params, &q, &mut theta, &mut gradient);
         let (_, values) = angles(&params, &q);
         for (a, b) in theta.iter().zip(&values) {
-            assert!(close(*a, *b, 1e-14), "the angles of values_with_into: {a} {b}");
+            assert!(
+                close(*a, *b, 1e-14),
+                "the angles of values_with_into: {a} {b}"
+            );
         }
         let base = params.to_array();
         for p in 0..4 {
@@ -103,12 +118,16 @@ fn parameter_partials_equal_central_differences() {
                 v[p] += h;
                 angles(&K1207iParams::from_array(v), &q)
             };
-            let (up, down, half_up, half_down) =
-                (moved(STEP), moved(-STEP), moved(STEP / 2.0), moved(-STEP / 2.0));
+            let (up, down, half_up, half_down) = (
+                moved(STEP),
+                moved(-STEP),
+                moved(STEP / 2.0),
+                moved(-STEP / 2.0),
+            );
             for i in 0..7 {
-                let regular = [&up, &down, &half_up, &half_down]
-                    .iter()
-                    .all(|(s, t)| s[i] == SwingState::Regular && (std::f64::consts::PI - t[i].abs()) > 1e-3);
+                let regular = [&up, &down, &half_up, &half_down].iter().all(|(s, t)| {
+                    s[i] == SwingState::Regular && (std::f64::consts::PI - t[i].abs()) > 1e-3
+                });
                 if states[i] != SwingState::Regular || !regular {
                     continue;
                 }

@@ -1,6 +1,6 @@
 //! Compile cost: what `robot!` does for the K-1207i (load and validate the description,
 //! derive, decide the facts, emit every entry point) and what `swingarm compile` adds
-//! (formatting with prettyplease); the same for general spatial chains of 4, 8 and 12
+//! (formatting with prettyplease), with its run-time payload and without; the same for general spatial chains of 4, 8 and 12
 //! joints (`swingarm_bench::chain`; `bench/compile_cost.sh` adds peak memory, 2 to 12).
 
 #![allow(clippy::expect_used, missing_docs, reason = "benchmark harness")]
@@ -22,6 +22,17 @@ fn compile(c: &mut Criterion) {
             let model = swingarm_codegen::load(black_box(&path))
                 .expect("the bundled K-1207i loads")
                 .model;
+            let derivation = swingarm_codegen::derive(&model).expect("the K-1207i derives");
+            swingarm_codegen::emit::arm(&derivation, &declaration)
+        })
+    });
+    // The same without the run-time parameters: what the payload's code adds.
+    group.bench_function("load_and_emit_without_parameters", |b| {
+        b.iter(|| {
+            let mut model = swingarm_codegen::load(black_box(&path))
+                .expect("the bundled K-1207i loads")
+                .model;
+            model.parameters = Default::default();
             let derivation = swingarm_codegen::derive(&model).expect("the K-1207i derives");
             swingarm_codegen::emit::arm(&derivation, &declaration)
         })

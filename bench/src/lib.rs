@@ -330,7 +330,13 @@ fn parameterised_gradients(q: &[f64; N], out: &mut Outputs) {
 }
 
 fn parameterised_hessians(q: &[f64; N], out: &mut Outputs) {
-    k1207i_hessians_with(&PAYLOAD, q, &mut out.theta, &mut out.gradient, &mut out.hessian);
+    k1207i_hessians_with(
+        &PAYLOAD,
+        q,
+        &mut out.theta,
+        &mut out.gradient,
+        &mut out.hessian,
+    );
 }
 
 /// One joint's swing angle into row `i` of the arrays (zeros where undefined).

@@ -363,8 +363,7 @@ impl Model {
     pub fn at_defaults(&self) -> Model {
         let mut model = self.clone();
         model.parameters = Parameters::default();
-        let (Some(payload), Some(hand)) = (&self.parameters.payload, model.links.last_mut())
-        else {
+        let (Some(payload), Some(hand)) = (&self.parameters.payload, model.links.last_mut()) else {
             return model;
         };
         let mass = hand.mass + payload.mass;

@@ -34,7 +34,12 @@ fn with(extra: &str) -> String {
 /// The first error's text, `LINE:COLUMN: message`.
 fn error(text: &str) -> String {
     let errors = parse_toml(text, "arm.toml").expect_err("an error");
-    errors.to_string().lines().next().unwrap_or_default().to_string()
+    errors
+        .to_string()
+        .lines()
+        .next()
+        .unwrap_or_default()
+        .to_string()
 }
 
 #[test]
@@ -48,7 +53,10 @@ fn a_payload_and_link_parameters_are_read_with_their_defaults() {
         "name = \"Pendulum\"\nparameters = [\"link2_com\", \"link1_mass\"]",
         1,
     );
-    let text = text.replace("parameters = [\"link2_com\", \"link1_mass\"]\n[payload]", "[payload]");
+    let text = text.replace(
+        "parameters = [\"link2_com\", \"link1_mass\"]\n[payload]",
+        "[payload]",
+    );
     let model = parse_toml(&text, "arm.toml").expect("valid").model;
     let parameters = &model.parameters;
     assert_eq!(
@@ -182,15 +190,15 @@ fn a_pointer_to_a_urdf_takes_a_payload_and_link_parameters() {
         "/../robots/k1207i.urdf"
     ))
     .expect("the bundled URDF");
-    let pointer = |extra: &str| {
-        format!("{extra}\nurdf = \"k1207i.urdf\"\ngravity_up = [9.8, 0.0, 0.0]\n")
-    };
+    let pointer =
+        |extra: &str| format!("{extra}\nurdf = \"k1207i.urdf\"\ngravity_up = [9.8, 0.0, 0.0]\n");
     let read = |text: &str| {
         swingarm_codegen::describe::described(text, "arm.toml", &mut |_| {
             Ok((urdf.clone(), "k1207i.urdf".to_string()))
         })
     };
-    let text = pointer("parameters = [\"link7_com\"]\npayload = { mass = 2.0, com = [0.0, 0.05, 0.1] }");
+    let text =
+        pointer("parameters = [\"link7_com\"]\npayload = { mass = 2.0, com = [0.0, 0.05, 0.1] }");
     let model = read(&text).expect("valid").model;
     assert_eq!(model.parameters.payload.map(|p| p.mass), Some(2.0));
     assert_eq!(model.parameters.links.len(), 1);
@@ -268,6 +276,10 @@ fn the_symbolic_terms_are_those_of_the_arm_with_the_values_set() {
             angle(ours[a.u1.index()], ours[a.u2.index()]),
             angle(theirs[b.u1.index()], theirs[b.u2.index()]),
         );
-        assert!((mine - reference).abs() < 1e-12, "joint {}: {mine} {reference}", i + 1);
+        assert!(
+            (mine - reference).abs() < 1e-12,
+            "joint {}: {mine} {reference}",
+            i + 1
+        );
     }
 }

@@ -241,7 +241,8 @@ pub fn k1207i_parameterised_cycle(q: &Config<7>, mass: f64, com: [f64; 3]) -> Ta
         sum.add(again.payload().mass);
     }
     let (mut theta, mut gradient) = ([0.0; 7], [0.0; 28]);
-    let _states = K1207i::parameter_gradients_into(&params, &(*q).into(), &mut theta, &mut gradient);
+    let _states =
+        K1207i::parameter_gradients_into(&params, &(*q).into(), &mut theta, &mut gradient);
     sum.all(theta.iter().chain(gradient.iter()));
     sum
 }

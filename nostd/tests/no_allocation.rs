@@ -162,10 +162,15 @@ fn reached(joints: usize, parameters: bool) -> BTreeSet<String> {
             .collect();
         names.extend(with);
         names.extend(
-            ["parameter_gradients_into", "check", "to_array", "from_array"]
-                .into_iter()
-                .chain(["new", "params", "set_params"])
-                .map(String::from),
+            [
+                "parameter_gradients_into",
+                "check",
+                "to_array",
+                "from_array",
+            ]
+            .into_iter()
+            .chain(["new", "params", "set_params"])
+            .map(String::from),
         );
     }
     names

@@ -161,7 +161,9 @@ impl Parametric {
 /// payload, in normalised units.
 fn bodies(model: &Model, normalised: &Model, scalars: &[Scalar], scales: &Scales) -> Vec<Mass> {
     let symbol = |body: Owner, axis: Option<usize>| {
-        let p = scalars.iter().position(|s| s.body == body && s.axis == axis)?;
+        let p = scalars
+            .iter()
+            .position(|s| s.body == body && s.axis == axis)?;
         let factor = match axis {
             None => 1.0 / scales.mass,
             Some(_) => 1.0 / scales.length,
@@ -246,7 +248,11 @@ fn components(model: &Model, bodies: &[Mass]) -> Vec<Vec<[f64; 3]>> {
     let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     for body in bodies {
         let com: Option<[f64; 3]> = match body.com {
-            [Number::Constant(x), Number::Constant(y), Number::Constant(z)] => Some([x, y, z]),
+            [
+                Number::Constant(x),
+                Number::Constant(y),
+                Number::Constant(z),
+            ] => Some([x, y, z]),
             _ => None,
         };
         match (body.mass, com) {
@@ -321,7 +327,9 @@ fn combined(i: usize, n: usize, parts: Vec<&JointFacts>) -> JointFacts {
                     return None;
                 }
                 let first = moving.first().and_then(|f| f.gradient_constant[j])?;
-                (moving.iter()).all(|f| f.gradient_constant[j] == Some(first)).then_some(first)
+                (moving.iter())
+                    .all(|f| f.gradient_constant[j] == Some(first))
+                    .then_some(first)
             })
             .collect()
     };
@@ -356,7 +364,11 @@ fn parameter_gradient(
         if joint.is_zero() {
             continue;
         }
-        segments.push(Segment::outside(vec![joint.u1, joint.u2, joint.norm_squared]));
+        segments.push(Segment::outside(vec![
+            joint.u1,
+            joint.u2,
+            joint.norm_squared,
+        ]));
         let inside = |roots: Vec<Id>| Segment {
             roots,
             scope: Scope::Inside(i),

@@ -315,9 +315,7 @@ fn from_pointer(
     }
     match super::validate::pointer_parameters(pointer, model.dof()) {
         Ok(parameters) => model.parameters = parameters,
-        Err(problems) => errors.extend(
-            (problems.into_iter()).map(|p| at(&p.at, p.message)),
-        ),
+        Err(problems) => errors.extend((problems.into_iter()).map(|p| at(&p.at, p.message))),
     }
     if let Some(errors) = Errors::new(errors) {
         return Err(errors);

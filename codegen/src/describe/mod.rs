@@ -34,7 +34,14 @@
 //!                                   # both within [-4pi, 4pi]
 //! friction = 15.0                   # optional viscous friction V_ii (N m s/rad),
 //!                                   # default 0, 0 <= friction <= 1e6
+//!
+//! [payload]                         # optional: a body held in the hand, whose mass and
+//! mass = 2.0                        # centre of mass (in frame n) are run-time parameters,
+//! com = [0.0, 0.0, 0.1]             # these their defaults; `inertia` as a link's, optional
 //! ```
+//!
+//! A top-level `parameters = ["link3_mass", "link3_com"]` (before the tables) makes links'
+//! masses and centres of mass run-time parameters too, the file's values their defaults.
 //!
 //! The kinematics follow Paul's Denavit–Hartenberg convention (see
 //! [`Convention::DhPaul`](crate::model::Convention::DhPaul)): joint `i` turns about the z

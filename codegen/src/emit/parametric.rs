@@ -265,7 +265,9 @@ fn step_exprs(s: &Step, visit: &mut dyn FnMut(&Expr)) {
             visit(&a.u2);
         }),
         Step::Regular { then, otherwise } => {
-            then.iter().chain(otherwise).for_each(|s| step_exprs(s, visit));
+            then.iter()
+                .chain(otherwise)
+                .for_each(|s| step_exprs(s, visit));
         }
         Step::Scope(steps) => steps.iter().for_each(|s| step_exprs(s, visit)),
         Step::Code(_) | Step::Clear { .. } => {}

@@ -77,7 +77,11 @@ impl<L: Clone> Checker<L> {
                     links.last_mut()?
                 }
             };
-            let flag = if mass { &mut entry.mass } else { &mut entry.com };
+            let flag = if mass {
+                &mut entry.mass
+            } else {
+                &mut entry.com
+            };
             if std::mem::replace(flag, true) {
                 let message = format!(
                     "`parameters`: {:?} is listed twice; list each parameter once",
@@ -119,9 +123,8 @@ impl<L: Clone> Checker<L> {
             return None;
         };
         if i == 0 || i > n {
-            let message = format!(
-                "`parameters`: {shown:?} names link {i}, but the arm's links are 1 to {n}"
-            );
+            let message =
+                format!("`parameters`: {shown:?} names link {i}, but the arm's links are 1 to {n}");
             self.error(&name.at, message);
             return None;
         }
