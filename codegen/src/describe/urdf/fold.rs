@@ -174,6 +174,7 @@ pub(super) fn model(
         base: segments.frame(0),
         links: links(document, &moving, &segments),
         precision: precision(document, chain),
+        parameters: crate::model::Parameters::default(),
     };
     admissible(&model, document, &moving, problems);
     Some(model)
