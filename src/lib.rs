@@ -43,6 +43,7 @@ control_rate! {
     mod traits;
     pub mod trajectory;
 }
+pub mod inertial;
 #[cfg(feature = "analysis")]
 pub mod plan;
 #[cfg(feature = "analysis")]

@@ -19,6 +19,7 @@
 //! mass matrix, a joint without inertia or without gravity stiffness) is a
 //! [`DynamicsError`], never NaN.
 
+mod regressor;
 mod rigid;
 mod settle;
 
@@ -45,6 +46,7 @@ use rigid::{Geometry, cholesky, solve_cholesky};
 
 #[cfg(feature = "analysis")]
 pub use release::{Release, ReleaseOptions, release};
+pub use regressor::{GravityRegressor, Moments, gravity_regressor, moments};
 pub use settle::{Motor, Settling, settling};
 #[cfg(feature = "analysis")]
 pub use simulate::{Gains, SimulationOptions, Tracking, oscillation_period, track};
