@@ -4,6 +4,7 @@
 
 use nalgebra::Vector3;
 
+use super::carry::Paused;
 use super::phase::{Line, Phase};
 use super::search::LockSearch;
 use super::sensing;
@@ -94,6 +95,43 @@ impl<'a, A: FailureKinematics<N>, const N: usize> Controller<'a, A, N> {
             gravity,
             engaged: [false; N],
         })
+    }
+
+    /// Its state without the arm, knowing the arm to hold `payload`.
+    pub(super) fn into_paused(self, payload: crate::payload::Payload) -> Paused<A, N> {
+        Paused::new(
+            self.settings,
+            self.ranges,
+            self.target,
+            self.phase,
+            self.ticks,
+            self.reference,
+            self.last,
+            self.gravity,
+            self.engaged,
+            payload,
+        )
+    }
+
+    /// The controller of a paused state on `arm`.
+    pub(super) fn from_paused(arm: &'a A, paused: Paused<A, N>) -> Self {
+        Controller {
+            arm,
+            settings: paused.settings,
+            ranges: paused.ranges,
+            target: paused.target,
+            phase: paused.phase,
+            ticks: paused.ticks,
+            reference: paused.reference,
+            last: paused.last,
+            gravity: paused.gravity,
+            engaged: paused.engaged,
+        }
+    }
+
+    /// The lock ranges `K_i` it chooses in.
+    pub fn ranges(&self) -> &[Option<LockRange>; N] {
+        &self.ranges
     }
 
     /// Where it is in the plan.
@@ -302,7 +340,7 @@ fn within_limits<const N: usize>(
 }
 
 /// `Ok` when every lock range is finite, ordered and inside its joint's limits.
-fn check_ranges<const N: usize>(
+pub(super) fn check_ranges<const N: usize>(
     chain: &Chain<N>,
     ranges: &[Option<LockRange>; N],
 ) -> Result<(), ControlError> {

@@ -5,6 +5,7 @@ use core::fmt;
 
 use crate::dynamics::DynamicsError;
 use crate::failure::FailureError;
+use crate::parameter::ParameterError;
 use crate::trajectory::ProfileError;
 
 /// Why the controller stopped, or could not be built.
@@ -59,6 +60,9 @@ pub enum ControlError {
         /// The failed joint's number, from 1.
         joint: usize,
     },
+    /// A payload the arm cannot carry ([`crate::Payload::check`]): refused, the one held
+    /// before kept.
+    Payload(ParameterError),
     /// A healthy joint's configuration would leave its limits.
     JointLimit {
         /// The joint's number, from 1.
@@ -117,6 +121,7 @@ impl ControlError {
             ControlError::Failure(FailureError::TorqueOutOfRange { ratio }) => ratio,
             ControlError::Failure(FailureError::NoConvergence { remaining }) => remaining,
             ControlError::JointLimit { value, .. } => value,
+            ControlError::Payload(error) => error.value,
             _ => 0.0,
         };
         if carried.is_nan() {
@@ -165,6 +170,9 @@ impl fmt::Display for ControlError {
             ),
             ControlError::JointLimit { joint, value } => {
                 write!(f, "joint {joint} would leave its limits (at {value:.4} rad)")
+            }
+            ControlError::Payload(error) => {
+                write!(f, "payload refused, the one held before kept: {error}")
             }
         }
     }

@@ -69,6 +69,7 @@
 )]
 
 mod brake;
+mod carry;
 mod controller;
 mod error;
 mod phase;
@@ -83,6 +84,7 @@ mod torque;
 mod work;
 
 pub use brake::{Brake, Brakes};
+pub use carry::Paused;
 pub use controller::Controller;
 pub use error::{ControlError, SensorFault};
 pub use phase::{Line, Phase};

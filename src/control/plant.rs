@@ -76,6 +76,15 @@ impl<'a, const N: usize> Plant<'a, N> {
         })
     }
 
+    /// Simulates `chain` from now on (checked as by [`Plant::new`]): the same arm after a
+    /// grasp or a release, its payload merged into link `N` ([`Chain::carrying`]). The
+    /// state, the failed actuator and the brakes stay; on an error nothing changes.
+    pub fn rechain(&mut self, chain: &'a Chain<N>) -> Result<(), DynamicsError> {
+        chain.check()?;
+        self.chain = chain;
+        Ok(())
+    }
+
     /// What a controller measures: the joint values and rates.
     pub fn measure(&self) -> Measurement<N> {
         Measurement {

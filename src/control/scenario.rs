@@ -3,6 +3,8 @@
 //! target anyway; the bundled cases, a recorded timeline, and [`Run`], the same loop tick
 //! by tick for a caller that alters what the controller reads.
 
+mod grasp;
+
 use std::time::Instant;
 
 use nalgebra::Vector3;
@@ -16,6 +18,8 @@ use crate::failure::{FailureKinematics, Weight};
 use crate::joint::Joint;
 use crate::ranges::{RangeOptions, joint_range};
 use crate::traits::{Config, SwingAngles};
+
+pub use grasp::{GraspScenario, K1207I_GRASP};
 
 /// A task and the failure that interrupts it.
 #[derive(Clone, Copy, Debug, PartialEq)]
