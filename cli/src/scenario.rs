@@ -9,9 +9,10 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 use swingarm::Reference;
 use swingarm::control::scenario::{
-    K1207I_JOINT2, PLANAR_FIG5, PLANAR_LINE, Scenario, Timeline, lock_ranges,
+    GraspScenario, K1207I_GRASP, K1207I_JOINT2, PLANAR_FIG5, PLANAR_LINE, Scenario, Timeline,
+    lock_ranges,
 };
-use swingarm::control::{Event, FailureKind};
+use swingarm::control::{Event, FailureKind, LockRange};
 use swingarm::failure::FailureKinematics;
 use swingarm_generated::{K1207i, Planar3R};
 
@@ -22,7 +23,12 @@ use crate::json_or_text;
 use crate::plots::{self, Aspect, Plot, Series};
 
 /// The bundled scenarios' names.
-pub const NAMES: [&str; 3] = [PLANAR_FIG5.name, PLANAR_LINE.name, K1207I_JOINT2.name];
+pub const NAMES: [&str; 4] = [
+    PLANAR_FIG5.name,
+    PLANAR_LINE.name,
+    K1207I_JOINT2.name,
+    K1207I_GRASP.scenario.name,
+];
 
 /// Time between recorded samples (s).
 const RECORD: f64 = 0.02;
@@ -56,6 +62,29 @@ pub struct ScenarioReport {
     pub worst_step_us: f64,
     /// The mean controller step (µs, wall-clock).
     pub mean_step_us: f64,
+    /// What the controller evaluated the arm with: `the generated` code or `the numeric
+    /// reference of the generated` chain (not in the JSON).
+    #[serde(skip)]
+    pub code: &'static str,
+    /// The payload grasped on the way, for a scenario with a grasp.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grasp: Option<GraspReport>,
+}
+
+/// A grasp on the way, and the failed joint's `K_i` with the empty hand and loaded.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GraspReport {
+    /// When (s).
+    pub t: f64,
+    /// The payload's mass (kg).
+    pub mass: f64,
+    /// Its centre of mass in the hand's frame (m).
+    pub com: [f64; 3],
+    /// The failed joint's `K_i` (the segment the controller chooses in) with the empty
+    /// hand, `[lower, upper]` (rad); `None` when empty.
+    pub empty_range: Option<[f64; 2]>,
+    /// The same for the arm holding the payload: what the lock value is chosen in.
+    pub loaded_range: Option<[f64; 2]>,
 }
 
 /// One timed event.
@@ -133,6 +162,7 @@ pub fn run(name: &str) -> Result<ScenarioOutcome, CliError> {
         n if n == PLANAR_FIG5.name => run_on(&Planar3R, &PLANAR_FIG5),
         n if n == PLANAR_LINE.name => run_on(&Planar3R, &PLANAR_LINE),
         n if n == K1207I_JOINT2.name => run_on(&K1207i, &K1207I_JOINT2),
+        n if n == K1207I_GRASP.scenario.name => run_grasp(&K1207i, &K1207I_GRASP),
         other => Err(ArgumentError::Refused {
             argument: "NAME",
             message: format!(
@@ -169,6 +199,77 @@ fn run_on<A: FailureKinematics<N>, const N: usize>(
             .collect(),
         report,
     })
+}
+
+/// Runs the grasp `scenario` on the numeric reference of the generated `arm`'s chain
+/// (which carries a payload at run time, [`swingarm::Carry`]), its lock ranges from the
+/// range finder on the empty and on the loaded arm.
+fn run_grasp<A: FailureKinematics<N>, const N: usize>(
+    arm: &A,
+    scenario: &GraspScenario<N>,
+) -> Result<ScenarioOutcome, CliError> {
+    let mut reference = Reference::new(arm.name(), *arm.chain());
+    let empty = lock_ranges(&reference);
+    let loaded_chain = arm.chain().carrying(&scenario.payload);
+    let loaded = lock_ranges(&Reference::new(arm.name(), loaded_chain));
+    let timeline = scenario
+        .run(&mut reference, empty, loaded, RECORD)
+        .map_err(|source| CliError::Scenario {
+            name: scenario.scenario.name,
+            source,
+        })?;
+    let failed = scenario.scenario.failed.saturating_sub(1);
+    let pair = |ranges: &[Option<LockRange>; N]| {
+        ranges
+            .get(failed)
+            .copied()
+            .flatten()
+            .map(|r| [r.lower, r.upper])
+    };
+    let grasp = GraspReport {
+        t: scenario.grasp_time,
+        mass: scenario.payload.mass,
+        com: scenario.payload.com,
+        empty_range: pair(&empty),
+        loaded_range: pair(&loaded),
+    };
+    let mut report = report(arm.name(), &scenario.scenario, &timeline);
+    report.events.insert(0, grasp_event(&grasp, scenario.scenario.failed));
+    report.grasp = Some(grasp);
+    report.code = "the numeric reference of the generated";
+    Ok(ScenarioOutcome {
+        plot: timeline_plot(&report),
+        drawing: snapshots(&reference, &scenario.scenario, &timeline),
+        frames: timeline
+            .records
+            .iter()
+            .map(|r| draw::origins(&reference, &r.q))
+            .collect(),
+        report,
+    })
+}
+
+/// `[lower, upper]` to four decimals, or `none`.
+fn range_text(range: Option<[f64; 2]>) -> String {
+    range.map_or_else(
+        || "none".to_owned(),
+        |[lower, upper]| format!("[{lower:.4}, {upper:.4}]"),
+    )
+}
+
+/// The grasp as an event of the timeline.
+fn grasp_event(grasp: &GraspReport, joint: usize) -> EventReport {
+    let [x, y, z] = grasp.com;
+    EventReport {
+        t: grasp.t,
+        event: "grasp".into(),
+        text: format!(
+            "the hand grasps {} kg (centre ({x}, {y}, {z}) m in the hand's frame); K_{joint} of the loaded arm {} (empty hand {})",
+            grasp.mass,
+            range_text(grasp.loaded_range),
+            range_text(grasp.empty_range)
+        ),
+    }
 }
 
 /// The report of a run.
@@ -217,6 +318,8 @@ fn report<const N: usize>(
         hand_error: timeline.hand_error,
         worst_step_us: timeline.worst_step * 1e6,
         mean_step_us: timeline.mean_step * 1e6,
+        code: "the generated",
+        grasp: None,
     }
 }
 
@@ -269,9 +372,20 @@ pub fn render_text(report: &ScenarioReport) -> String {
     let mut out = format!("{}: {}\n", report.scenario, report.summary);
     let _ = writeln!(
         out,
-        "controller: 1 kHz on the generated {} code; worst step {:.1} µs, mean {:.1} µs\n",
-        report.robot, report.worst_step_us, report.mean_step_us
+        "controller: 1 kHz on {} {} code; worst step {:.1} µs, mean {:.1} µs\n",
+        report.code, report.robot, report.worst_step_us, report.mean_step_us
     );
+    if let Some(grasp) = &report.grasp {
+        let i = report.failed;
+        let _ = writeln!(
+            out,
+            "payload: {} kg at {:.1} s; K_{i} empty hand {}, loaded {} (the lock value is chosen in the loaded one)\n",
+            grasp.mass,
+            grasp.t,
+            range_text(grasp.empty_range),
+            range_text(grasp.loaded_range)
+        );
+    }
     out.push_str("    t (s)  event\n");
     for event in &report.events {
         let _ = writeln!(out, "{:>9.3}  {}", event.t, event.text);

@@ -15,6 +15,7 @@
 #[cfg(feature = "analysis")]
 pub mod design;
 #[cfg(feature = "analysis")]
+#[allow(clippy::indexing_slicing, reason = "an off-line fit on matrices of checked shapes")]
 pub mod identify;
 mod stiff;
 #[cfg(feature = "analysis")]
