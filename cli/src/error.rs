@@ -146,6 +146,36 @@ pub enum CliError {
         #[source]
         source: WorkspaceError,
     },
+    /// An analysis over inertial parameters (a sweep, a design query) refused its input.
+    #[error("{robot}: {source}")]
+    Inertial {
+        /// The arm's name.
+        robot: String,
+        /// Why.
+        #[source]
+        source: swingarm::inertial::sweep::InertialError,
+    },
+    /// The identification refused its poses or could not fit them.
+    #[error("{robot}: {source}")]
+    Identify {
+        /// The arm's name.
+        robot: String,
+        /// Why.
+        #[source]
+        source: swingarm::inertial::identify::IdentifyError,
+    },
+    /// A data file with a problem at a line and column.
+    #[error("{}:{line}:{column}: {message}", path.display())]
+    Data {
+        /// The file, as given.
+        path: PathBuf,
+        /// The line, from 1.
+        line: usize,
+        /// The column, from 1.
+        column: usize,
+        /// What is wrong.
+        message: String,
+    },
     /// A bundled scenario failed.
     #[error("scenario {name}: {source}")]
     Scenario {

@@ -11,6 +11,8 @@ pub mod eval;
 pub mod figure;
 pub mod files;
 pub mod formulas;
+pub mod identify;
+pub mod inertial;
 pub mod inspect;
 pub mod plan;
 pub mod plots;

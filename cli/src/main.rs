@@ -8,8 +8,8 @@ use std::process::ExitCode;
 use clap::error::ErrorKind;
 use clap::{Parser, Subcommand};
 use swingarm_cli::{
-    CliError, compile, eval, formulas, inspect, plan, ranges, reach, report, scenario, settle,
-    table, trace, workspace,
+    CliError, compile, eval, formulas, identify, inertial, inspect, plan, ranges, reach, report,
+    scenario, settle, table, trace, workspace,
 };
 
 /// Kinematics for robot arms that keep working after a joint fails: compile a robot
@@ -58,6 +58,12 @@ enum Command {
     /// Write the paper's results for each description (the bundled robots by default):
     /// formulas, ranges, tables, workspaces, and a Markdown summary.
     Report(report::ReportArgs),
+    /// The smallest change of an inertial parameter (a payload's or a link's mass or centre
+    /// of mass) that makes a joint's K_i non-empty, or gives it a width.
+    Design(inertial::DesignArgs),
+    /// Fit the links' masses and centres of mass to static poses (q, τ) by least squares
+    /// and write the corrected description.
+    Identify(identify::IdentifyArgs),
     /// Run a bundled scenario: a controller at 1 kHz on generated code, a joint failing on
     /// the way, braking and switching to finish the task; prints its timeline.
     Scenario(scenario::ScenarioArgs),
@@ -82,6 +88,8 @@ impl Command {
             Command::Reach(args) => reach::run(args),
             Command::Report(args) => report::run(args),
             Command::Scenario(args) => scenario::run_command(args),
+            Command::Design(args) => inertial::run_design(args),
+            Command::Identify(args) => identify::run(args),
         }
     }
 }

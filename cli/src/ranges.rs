@@ -70,10 +70,20 @@ pub struct RangesArgs {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Sweep an inertial parameter, NAME=START..END:STEP (payload_mass=0..5:0.5,
+    /// link7_com.x=0..0.1:0.01): every joint's K_i at each value.
+    #[arg(long, value_name = "NAME=START..END:STEP", value_parser = crate::inertial::sweep_arg)]
+    pub param: Option<crate::inertial::SweepArg>,
+    /// With --param, also plot K_i against the parameter to this SVG file.
+    #[arg(long, value_name = "OUT.svg", requires = "param")]
+    pub svg: Option<PathBuf>,
 }
 
 /// Runs `ranges`: the text or JSON to print.
 pub fn run(args: &RangesArgs) -> Result<String, CliError> {
+    if let Some(sweep) = &args.param {
+        return crate::inertial::run_sweep(&args.file, &args.chain, sweep, args.svg.as_deref(), args.json);
+    }
     let model = load(&args.file, &args.chain, &mut Inputs::new())?;
     json_or_text(args.json, &ranges(&model)?, render_text)
 }

@@ -213,6 +213,9 @@ fn distinct_folders(robots: &[Robot], out: &Path) -> Result<(), SameFolder> {
 fn files_of(robot: &Robot, bundled: bool) -> Vec<String> {
     let mut names: Vec<String> = ROBOT_FILES.iter().map(|&name| name.to_owned()).collect();
     names.push(table_name(robot));
+    if swept(robot, bundled) {
+        names.extend(crate::inertial::REPORT_FILES.iter().map(|&name| name.to_owned()));
+    }
     if showcased(robot, bundled) {
         names.extend(
             crate::showcase::DYNAMICS_FILES
@@ -231,6 +234,11 @@ fn table_name(robot: &Robot) -> String {
 /// Whether the report adds the planar arm's dynamics for `robot`.
 fn showcased(robot: &Robot, bundled: bool) -> bool {
     bundled && robot.model.name == "Planar3R"
+}
+
+/// Whether the report adds `K_i` against the payload for `robot`.
+fn swept(robot: &Robot, bundled: bool) -> bool {
+    bundled && robot.model.name == "K1207i"
 }
 
 /// One arm's section of the summary, its files put in `folder` and its chapter on
@@ -252,6 +260,15 @@ fn section(
         progress.set_message(format!("{}: {stage}", model.name));
         summary.push_str(&run(robot, folder, page)?);
         progress.inc(1);
+    }
+    if swept(robot, bundled) {
+        progress.set_message(format!("{}: K_i against the payload", model.name));
+        summary.push_str(&crate::inertial::report_section(
+            model,
+            folder,
+            &robot.folder,
+            page,
+        )?);
     }
     if showcased(robot, bundled) {
         progress.set_message(format!("{}: dynamics", model.name));
