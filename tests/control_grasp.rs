@@ -7,15 +7,17 @@
 //! With a counting allocator; the tests take one lock, so only the counted calls are
 //! inside the counted window.
 
-#![allow(clippy::panic, clippy::unwrap_used, reason = "a test fails by panicking")]
+#![allow(
+    clippy::panic,
+    clippy::unwrap_used,
+    reason = "a test fails by panicking"
+)]
 
 use std::alloc::System;
 
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
 use swingarm::control::scenario::{K1207I_GRASP, lock_ranges};
-use swingarm::control::{
-    ControlError, Controller, Event, LockRange, Measurement, Phase, Plant,
-};
+use swingarm::control::{ControlError, Controller, Event, LockRange, Measurement, Phase, Plant};
 use swingarm::dynamics::{JointVector, gravity_torques};
 use swingarm::{Arm, Carry, Config, Joint, Payload, Reference};
 
@@ -26,7 +28,9 @@ static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 fn alone() -> std::sync::MutexGuard<'static, ()> {
-    ONE_AT_A_TIME.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+    ONE_AT_A_TIME
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
 fn k1207i() -> Reference<7> {
@@ -51,9 +55,17 @@ fn the_k1207i_grasps_2_kg_and_locks_joint_2_inside_the_loaded_k2() {
     let (k2_empty, k2_loaded) = (*two.of(&empty), *two.of(&loaded));
     let (e, l) = (k2_empty.unwrap(), k2_loaded.unwrap());
     // Table 5's K_2 = [−2.2801, −1.2477] with the empty hand; the load widens it.
-    assert!((e.lower - -2.2801).abs() < 1e-3 && (e.upper - -1.2477).abs() < 1e-3, "{e:?}");
-    assert!(l.lower < e.lower - 0.01 && l.upper > e.upper + 0.01, "{l:?} against {e:?}");
-    let timeline = scenario.run(&mut arm, empty, loaded, 0.02).unwrap_or_else(|why| panic!("{why}"));
+    assert!(
+        (e.lower - -2.2801).abs() < 1e-3 && (e.upper - -1.2477).abs() < 1e-3,
+        "{e:?}"
+    );
+    assert!(
+        l.lower < e.lower - 0.01 && l.upper > e.upper + 0.01,
+        "{l:?} against {e:?}"
+    );
+    let timeline = scenario
+        .run(&mut arm, empty, loaded, 0.02)
+        .unwrap_or_else(|why| panic!("{why}"));
     assert_eq!(*arm.payload(), scenario.payload);
     let chosen = timeline
         .events
@@ -73,8 +85,15 @@ fn the_k1207i_grasps_2_kg_and_locks_joint_2_inside_the_loaded_k2() {
         })
         .unwrap();
     let tolerance = K1207I_GRASP.scenario.settings().lock_tolerance;
-    assert!((locked - chosen).abs() <= tolerance, "locked at {locked}, chosen {chosen}");
-    assert!(timeline.hand_error < 1e-3, "hand error {}", timeline.hand_error);
+    assert!(
+        (locked - chosen).abs() <= tolerance,
+        "locked at {locked}, chosen {chosen}"
+    );
+    assert!(
+        timeline.hand_error < 1e-3,
+        "hand error {}",
+        timeline.hand_error
+    );
 }
 
 /// A controller tracking on `arm` from the scenario's start, and that start at rest.
@@ -104,7 +123,13 @@ fn a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm() {
     let scenario = &K1207I_GRASP.scenario;
     let loaded_chain = arm.chain().carrying(&K1207I_GRASP.payload);
     let empty_chain = *arm.chain();
-    let mut plant = Plant::new(&empty_chain, scenario.motor, Config::from(scenario.start), 1).unwrap();
+    let mut plant = Plant::new(
+        &empty_chain,
+        scenario.motor,
+        Config::from(scenario.start),
+        1,
+    )
+    .unwrap();
     let (mut controller, _) = tracking(&arm);
     for _ in 0..20 {
         let command = controller.step(&plant.measure());
@@ -112,7 +137,9 @@ fn a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm() {
     }
     let region = Region::new(GLOBAL);
     let mut paused = controller.pause();
-    paused.carry(&mut arm, K1207I_GRASP.payload, [None; 7]).unwrap();
+    paused
+        .carry(&mut arm, K1207I_GRASP.payload, [None; 7])
+        .unwrap();
     plant.rechain(&loaded_chain).unwrap();
     let mut controller = paused.attach(&arm).unwrap();
     for _ in 0..200 {
@@ -128,7 +155,10 @@ fn a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm() {
     let q = plant.measure().q;
     let g_loaded = gravity_torques(&loaded_chain, &q).unwrap();
     let g_empty = gravity_torques(&empty_chain, &q).unwrap();
-    assert!((g_loaded - g_empty).norm() > 1.0, "the payload changes the gravity torques");
+    assert!(
+        (g_loaded - g_empty).norm() > 1.0,
+        "the payload changes the gravity torques"
+    );
 }
 
 #[test]
@@ -149,7 +179,18 @@ fn an_inadmissible_payload_is_refused_and_the_old_one_kept() {
         assert_eq!(*paused.payload(), Payload::NONE);
     }
     // A lock range outside the joint's limits is refused too, before the arm is touched.
-    let outside = [Some(LockRange { lower: -9.0, upper: -8.0 }), None, None, None, None, None, None];
+    let outside = [
+        Some(LockRange {
+            lower: -9.0,
+            upper: -8.0,
+        }),
+        None,
+        None,
+        None,
+        None,
+        None,
+        None,
+    ];
     assert!(matches!(
         paused.carry(&mut arm, Payload::point(2.0, [0.0; 3]), outside),
         Err(ControlError::Range { joint: 1, .. })
@@ -157,7 +198,10 @@ fn an_inadmissible_payload_is_refused_and_the_old_one_kept() {
     assert_eq!(*arm.payload(), Payload::NONE);
     // The arm's payload changed behind the paused controller: attaching refuses.
     arm.carry(Payload::point(1.0, [0.0; 3])).unwrap();
-    assert!(matches!(before.attach(&arm), Err(ControlError::Invalid { .. })));
+    assert!(matches!(
+        before.attach(&arm),
+        Err(ControlError::Invalid { .. })
+    ));
     arm.carry(Payload::NONE).unwrap();
     assert!(paused.attach(&arm).is_ok());
 }
@@ -174,7 +218,9 @@ fn the_safe_state_holds_the_arm_as_it_now_is() {
     assert!(matches!(command.event, Some(Event::Fault(_))));
     let empty_hold = command.torque;
     let mut paused = controller.pause();
-    paused.carry(&mut arm, K1207I_GRASP.payload, [None; 7]).unwrap();
+    paused
+        .carry(&mut arm, K1207I_GRASP.payload, [None; 7])
+        .unwrap();
     let mut controller = paused.attach(&arm).unwrap();
     let command = controller.step(&measured);
     assert!(controller.fault().is_some(), "the fault stays latched");

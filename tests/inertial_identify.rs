@@ -2,7 +2,11 @@
 //! regressor against the dynamics, and a perturbed K-1207i identified from noisy torques,
 //! its swing angles recovered to the accuracy the noise allows.
 
-#![allow(clippy::panic, clippy::unwrap_used, reason = "a test fails by panicking")]
+#![allow(
+    clippy::panic,
+    clippy::unwrap_used,
+    reason = "a test fails by panicking"
+)]
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -35,7 +39,10 @@ fn the_regressor_gives_the_holding_torques_of_the_dynamics() {
         let y = gravity_regressor(&chain, &q).unwrap();
         let expected = gravity_torques(&chain.carrying(&payload), &q).unwrap();
         let got = y.torques(&chain, &payload);
-        assert!((got - expected).norm() <= 1e-10 * expected.norm().max(1.0), "{got} {expected}");
+        assert!(
+            (got - expected).norm() <= 1e-10 * expected.norm().max(1.0),
+            "{got} {expected}"
+        );
     }
 }
 
@@ -65,12 +72,27 @@ fn a_perturbed_k1207i_is_identified_from_noisy_torques_to_the_accuracy_the_noise
         .collect();
     let prior = Inertials::empty(k1207i());
     let fit = identify(&prior, &poses, &IdentifyOptions::default()).unwrap();
-    assert!(fit.residual_rms < 1.5 * sigma && fit.residual_rms > 0.5 * sigma, "{}", fit.residual_rms);
-    assert!(fit.prior_rms > 10.0 * sigma, "the perturbation is visible: {}", fit.prior_rms);
-    assert!((fit.noise - sigma).abs() < 0.2 * sigma, "noise estimated {}", fit.noise);
+    assert!(
+        fit.residual_rms < 1.5 * sigma && fit.residual_rms > 0.5 * sigma,
+        "{}",
+        fit.residual_rms
+    );
+    assert!(
+        fit.prior_rms > 10.0 * sigma,
+        "the perturbation is visible: {}",
+        fit.prior_rms
+    );
+    assert!(
+        (fit.noise - sigma).abs() < 0.2 * sigma,
+        "noise estimated {}",
+        fit.noise
+    );
     // Every combination the poses cannot see changes no holding torque anywhere.
     assert_eq!(fit.rank + fit.null_space.len(), 28);
-    assert!(!fit.null_space.is_empty(), "joint 1's torque does not see link 1's moment along its axis");
+    assert!(
+        !fit.null_space.is_empty(),
+        "joint 1's torque does not see link 1's moment along its axis"
+    );
     let names = parameter_names::<7>();
     for _ in 0..50 {
         let q = sampler.config(&truth.limits());
@@ -88,7 +110,10 @@ fn a_perturbed_k1207i_is_identified_from_noisy_torques_to_the_accuracy_the_noise
                         .sum()
                 })
                 .collect();
-            assert!(torque.iter().all(|t| t.abs() < 1e-8), "{combination}: {torque:?}");
+            assert!(
+                torque.iter().all(|t| t.abs() < 1e-8),
+                "{combination}: {torque:?}"
+            );
         }
     }
     // The swing angles: θ̂_i = atan2(−g_i(q), g_i(q + π/2 e_i)) with |u_i| the gravity
@@ -110,14 +135,18 @@ fn a_perturbed_k1207i_is_identified_from_noisy_torques_to_the_accuracy_the_noise
             let mut turned = q;
             *joint.entry_mut(&mut turned) += FRAC_PI_2;
             let spread_turned = fit.torque_spread(&turned).unwrap();
-            let bound = 6.0 * sigma * (joint.entry(&spread) + joint.entry(&spread_turned)) / stiffness;
+            let bound =
+                6.0 * sigma * (joint.entry(&spread) + joint.entry(&spread_turned)) / stiffness;
             if !(bound < 0.5) {
                 continue;
             }
             let angle = |arm: &Reference<7>| arm.swing_angle(joint, &q).angle();
             let wrap = |a: f64| (a + PI).rem_euclid(2.0 * PI) - PI;
             let error = wrap(angle(&fitted) - angle(&true_arm)).abs();
-            assert!(error <= bound, "joint {joint} at {q}: |δθ̂| = {error:e} > {bound:e}");
+            assert!(
+                error <= bound,
+                "joint {joint} at {q}: |δθ̂| = {error:e} > {bound:e}"
+            );
             worst = worst.max(error / bound);
             checked += 1;
             if wrap(angle(&nominal) - angle(&true_arm)).abs() > bound {
@@ -127,6 +156,11 @@ fn a_perturbed_k1207i_is_identified_from_noisy_torques_to_the_accuracy_the_noise
     }
     assert!(checked > 5000, "{checked} angles checked");
     // The bound is tight enough to tell: the description's own angles break it mostly.
-    assert!(nominal_outside > checked / 2, "{nominal_outside} of {checked}");
-    println!("{checked} swing angles within the bound, the worst at {worst:.3} of it; the nominal arm outside it at {nominal_outside}");
+    assert!(
+        nominal_outside > checked / 2,
+        "{nominal_outside} of {checked}"
+    );
+    println!(
+        "{checked} swing angles within the bound, the worst at {worst:.3} of it; the nominal arm outside it at {nominal_outside}"
+    );
 }

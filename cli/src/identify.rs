@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 use swingarm::inertial::Inertials;
-use swingarm::inertial::identify::{IdentifyOptions, Identified, StaticPose, identify};
+use swingarm::inertial::identify::{Identified, IdentifyOptions, StaticPose, identify};
 use swingarm::{Arm, Config};
 use swingarm_bridge::{WithDof, reference, with_dof};
 use swingarm_codegen::model::Model;
@@ -133,7 +133,9 @@ fn link_spans(file: &Path, text: &str, dof: usize) -> Result<Vec<LinkSpans>, Cli
         return Err(refuse("identify corrects D-H TOML descriptions; this one points to a URDF, whose masses it cannot rewrite".into()));
     }
     let Some(DeValue::Array(links)) = table.get("link").map(|v| v.get_ref()) else {
-        return Err(refuse("identify corrects D-H TOML descriptions with [[link]] tables".into()));
+        return Err(refuse(
+            "identify corrects D-H TOML descriptions with [[link]] tables".into(),
+        ));
     };
     let mut spans = Vec::new();
     for (k, link) in links.iter().enumerate() {
@@ -147,7 +149,10 @@ fn link_spans(file: &Path, text: &str, dof: usize) -> Result<Vec<LinkSpans>, Cli
                     path: file.to_owned(),
                     line: at.0,
                     column: at.1,
-                    message: format!("link {} has no `{key}` to correct: write it (`{key} = …`) first", k + 1),
+                    message: format!(
+                        "link {} has no `{key}` to correct: write it (`{key} = …`) first",
+                        k + 1
+                    ),
                 }
             })
         };
@@ -157,7 +162,10 @@ fn link_spans(file: &Path, text: &str, dof: usize) -> Result<Vec<LinkSpans>, Cli
         });
     }
     if spans.len() != dof {
-        return Err(refuse(format!("{} [[link]] tables for {dof} joints", spans.len())));
+        return Err(refuse(format!(
+            "{} [[link]] tables for {dof} joints",
+            spans.len()
+        )));
     }
     Ok(spans)
 }
@@ -266,7 +274,11 @@ pub fn read_poses<const N: usize>(path: &Path, text: &str) -> Result<Vec<StaticP
         .map(|(k, line)| (k + 1, line))
         .filter(|(_, line)| !line.trim().is_empty() && !line.trim_start().starts_with('#'));
     let Some((number, header)) = lines.next() else {
-        return Err(error(1, 1, format!("no header: the first line must be {}", expected.join(","))));
+        return Err(error(
+            1,
+            1,
+            format!("no header: the first line must be {}", expected.join(",")),
+        ));
     };
     let fields = |line: &str| -> Vec<(usize, String)> {
         let mut column = 1;
@@ -283,27 +295,67 @@ pub fn read_poses<const N: usize>(path: &Path, text: &str) -> Result<Vec<StaticP
         match header_fields.get(k) {
             Some((_, given)) if given == name => {}
             Some((column, given)) => {
-                return Err(error(number, *column, format!("column {} is `{given}`, expected `{name}` (the header is {})", k + 1, expected.join(","))));
+                return Err(error(
+                    number,
+                    *column,
+                    format!(
+                        "column {} is `{given}`, expected `{name}` (the header is {})",
+                        k + 1,
+                        expected.join(",")
+                    ),
+                ));
             }
             None => {
-                return Err(error(number, header.chars().count() + 1, format!("the header ends after {k} columns; expected {} ({})", 2 * N, expected.join(","))));
+                return Err(error(
+                    number,
+                    header.chars().count() + 1,
+                    format!(
+                        "the header ends after {k} columns; expected {} ({})",
+                        2 * N,
+                        expected.join(",")
+                    ),
+                ));
             }
         }
     }
     if let Some((column, extra)) = header_fields.get(2 * N) {
-        return Err(error(number, *column, format!("an extra column `{extra}`: the header is {}", expected.join(","))));
+        return Err(error(
+            number,
+            *column,
+            format!(
+                "an extra column `{extra}`: the header is {}",
+                expected.join(",")
+            ),
+        ));
     }
     let mut poses = Vec::new();
     for (number, line) in lines {
         let values = fields(line);
         if values.len() != 2 * N {
-            let column = values.get(2 * N).map_or(line.chars().count() + 1, |(c, _)| *c);
-            return Err(error(number, column, format!("{} values, expected {} (q1..q{N}, tau1..tau{N})", values.len(), 2 * N)));
+            let column = values
+                .get(2 * N)
+                .map_or(line.chars().count() + 1, |(c, _)| *c);
+            return Err(error(
+                number,
+                column,
+                format!(
+                    "{} values, expected {} (q1..q{N}, tau1..tau{N})",
+                    values.len(),
+                    2 * N
+                ),
+            ));
         }
         let mut numbers = [0.0; 64];
         for (k, (column, field)) in values.iter().enumerate() {
             let value: f64 = field.parse().map_err(|_| {
-                error(number, *column, format!("`{field}` is not a number ({})", expected.get(k).map_or("", String::as_str)))
+                error(
+                    number,
+                    *column,
+                    format!(
+                        "`{field}` is not a number ({})",
+                        expected.get(k).map_or("", String::as_str)
+                    ),
+                )
             })?;
             if !value.is_finite() {
                 return Err(error(number, *column, format!("`{field}` is not finite")));

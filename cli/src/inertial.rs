@@ -46,8 +46,12 @@ pub fn sweep_arg(text: &str) -> Result<SweepArg, String> {
             .parse::<f64>()
             .map_err(|_| format!("the {what} `{s}` is not a number"))
     };
-    let values = values(number("start", start)?, number("end", end)?, number("step", step)?)
-        .map_err(|error| error.to_string())?;
+    let values = values(
+        number("start", start)?,
+        number("end", end)?,
+        number("step", step)?,
+    )
+    .map_err(|error| error.to_string())?;
     Ok(SweepArg {
         name: name.trim().to_owned(),
         values,
@@ -55,7 +59,10 @@ pub fn sweep_arg(text: &str) -> Result<SweepArg, String> {
 }
 
 /// The parameter `name` of an `N`-joint arm, or the located argument error.
-pub fn parameter<const N: usize>(argument: &'static str, name: &str) -> Result<Inertial<N>, CliError> {
+pub fn parameter<const N: usize>(
+    argument: &'static str,
+    name: &str,
+) -> Result<Inertial<N>, CliError> {
     Inertial::<N>::parse(name).map_err(|error| {
         ArgumentError::Refused {
             argument,
@@ -144,8 +151,13 @@ impl WithDof for SweepJob<'_> {
         let arm = reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
         let parameter = parameter::<N>("--param", &self.argument.name)?;
         let inertials = Inertials::empty(*arm.chain());
-        let points = sweep(&inertials, parameter, &self.argument.values, &RangeOptions::default())
-            .map_err(|source| inertial_error(self.model, source))?;
+        let points = sweep(
+            &inertials,
+            parameter,
+            &self.argument.values,
+            &RangeOptions::default(),
+        )
+        .map_err(|source| inertial_error(self.model, source))?;
         Ok(SweepReport {
             robot: self.model.name.clone(),
             parameter: parameter.to_string(),
@@ -197,12 +209,18 @@ pub fn sweep_plot(report: &SweepReport) -> Plot {
             .iter()
             .filter_map(|r| r.joints.get(k).map(|e| (r.value, e)))
             .collect();
-        let first = entries.first().map(|(_, e)| (e.full_range, e.postfailure.clone()));
+        let first = entries
+            .first()
+            .map(|(_, e)| (e.full_range, e.postfailure.clone()));
         if entries
             .iter()
             .all(|(_, e)| Some((e.full_range, e.postfailure.clone())) == first)
         {
-            constant.push(format!("K_{} {}", k + 1, entries.first().map_or_else(String::new, |(_, e)| e.text())));
+            constant.push(format!(
+                "K_{} {}",
+                k + 1,
+                entries.first().map_or_else(String::new, |(_, e)| e.text())
+            ));
             continue;
         }
         let end = |upper: bool| {
@@ -220,7 +238,11 @@ pub fn sweep_plot(report: &SweepReport) -> Plot {
         };
         for upper in [true, false] {
             series.push(Series {
-                label: format!("K_{} {} end (rad)", k + 1, if upper { "upper" } else { "lower" }),
+                label: format!(
+                    "K_{} {} end (rad)",
+                    k + 1,
+                    if upper { "upper" } else { "lower" }
+                ),
                 points: end(upper),
                 reference: false,
             });
@@ -235,7 +257,11 @@ pub fn sweep_plot(report: &SweepReport) -> Plot {
             "The ends of the post-failure ranges K_i (Sec. 5.1, Table 5) of {} as {} changes; unchanged over the sweep: {}",
             report.robot,
             report.parameter,
-            if constant.is_empty() { "none".to_owned() } else { constant.join(", ") }
+            if constant.is_empty() {
+                "none".to_owned()
+            } else {
+                constant.join(", ")
+            }
         ),
         aspect: Aspect::Free,
     }
@@ -326,8 +352,14 @@ pub struct DesignReport {
 /// Runs `design`.
 pub fn run_design(args: &DesignArgs) -> Result<String, CliError> {
     let model = load(&args.file, &args.chain, &mut Inputs::new())?;
-    let report = with_dof(model.dof(), DesignJob { model: &model, args })
-        .unwrap_or_else(|| Err(CliError::too_many(&model)))?;
+    let report = with_dof(
+        model.dof(),
+        DesignJob {
+            model: &model,
+            args,
+        },
+    )
+    .unwrap_or_else(|| Err(CliError::too_many(&model)))?;
     json_or_text(args.json, &report, design_text)
 }
 
@@ -348,7 +380,10 @@ impl WithDof for DesignJob<'_> {
             robot: model.name.clone(),
             dof: N,
         })?;
-        let name = args.param.clone().unwrap_or_else(|| format!("link{N}_com.x"));
+        let name = args
+            .param
+            .clone()
+            .unwrap_or_else(|| format!("link{N}_com.x"));
         let parameter = parameter::<N>("--param", &name)?;
         let goal = args.width.map_or(Goal::NonEmpty, Goal::Width);
         let options = DesignOptions {
@@ -356,11 +391,24 @@ impl WithDof for DesignJob<'_> {
             ..DesignOptions::default()
         };
         let inertials = Inertials::empty(*arm.chain());
-        let now = swingarm::inertial::sweep::range_of(&inertials, joint, &options.ranges, options.stiffness)
-            .map_err(|source| inertial_error(model, source))?;
+        let now = swingarm::inertial::sweep::range_of(
+            &inertials,
+            joint,
+            &options.ranges,
+            options.stiffness,
+        )
+        .map_err(|source| inertial_error(model, source))?;
         let answer = design(&inertials, joint, parameter, goal, &options)
             .map_err(|source| inertial_error(model, source))?;
-        Ok(design_report(model, joint, parameter, goal, &options, &now, answer.as_ref()))
+        Ok(design_report(
+            model,
+            joint,
+            parameter,
+            goal,
+            &options,
+            &now,
+            answer.as_ref(),
+        ))
     }
 }
 
@@ -394,6 +442,15 @@ fn design_report<const N: usize>(
     }
 }
 
+/// `x` to six decimals, or in scientific notation when that would hide it.
+fn number(x: f64) -> String {
+    if x != 0.0 && x.abs() < 1e-3 {
+        format!("{x:.4e}")
+    } else {
+        format!("{x:.6}")
+    }
+}
+
 /// The answer as a person reads it.
 pub fn design_text(report: &DesignReport) -> String {
     let i = report.joint;
@@ -405,28 +462,48 @@ pub fn design_text(report: &DesignReport) -> String {
         report.goal
     );
     if report.stiffness > 0.0 {
-        let _ = write!(out, ", counting gravity stiffness >= {} N·m/rad", report.stiffness);
+        let _ = write!(
+            out,
+            ", counting gravity stiffness >= {} N·m/rad",
+            report.stiffness
+        );
     }
     out.push('\n');
     match (report.to, report.change, &report.at) {
         (Some(to), Some(change), Some(at)) if change == 0.0 => {
-            let _ = writeln!(out, "met already at {} = {to} {unit}: K_{i} = {}", report.parameter, at.text());
+            let _ = writeln!(
+                out,
+                "met already at {} = {to} {unit}: K_{i} = {}",
+                report.parameter,
+                at.text()
+            );
         }
         (Some(to), Some(change), Some(at)) => {
             let _ = writeln!(
                 out,
-                "smallest change of {}: {} → {to:.6} {unit} ({change:+.6} {unit})\n  at {to:.6} {unit}: K_{i} = {} (width {:.4} rad)",
+                "smallest change of {}: {} → {} {unit} ({}{} {unit})\n  at {} {unit}: K_{i} = {} (width {:.4} rad)",
                 report.parameter,
                 report.from,
+                number(to),
+                if change > 0.0 { "+" } else { "" },
+                number(change),
+                number(to),
                 at.text(),
                 at.width
             );
             if let (Some(below), Some(range)) = (report.below, &report.below_range) {
                 let _ = writeln!(
                     out,
-                    "  at {below:.6} {unit}, just short of it: K_{i} = {} (width {:.4} rad)",
+                    "  at {} {unit}, just short of it: K_{i} = {} (width {:.4} rad)",
+                    number(below),
                     range.text(),
                     range.width
+                );
+            }
+            if report.stiffness == 0.0 && change.abs() < 1e-6 {
+                let _ = writeln!(
+                    out,
+                    "  (any change opens it: only Eq. 7's tolerance tells it from zero; ask for a gravity stiffness, --stiffness S, for an answer that holds the joint)"
                 );
             }
         }
@@ -447,7 +524,11 @@ pub fn design_text(report: &DesignReport) -> String {
 pub const REPORT_SWEEP: &str = "payload_mass=0..5:0.5";
 
 /// The files the sweep adds to the K-1207i's folder of the report.
-pub const REPORT_FILES: [&str; 3] = ["payload_sweep.txt", "payload_sweep.json", "payload_sweep.svg"];
+pub const REPORT_FILES: [&str; 3] = [
+    "payload_sweep.txt",
+    "payload_sweep.json",
+    "payload_sweep.svg",
+];
 
 /// The report's section on `K_i` against the payload's mass for `model` (the bundled
 /// K-1207i): its files put in `folder`, a part added to `page`, the Markdown returned.
@@ -464,7 +545,10 @@ pub(crate) fn report_section(
     folder.put("payload_sweep.json", crate::to_json(&report)?)?;
     let plot = sweep_plot(&report);
     let path = folder.path("payload_sweep.svg");
-    folder.put("payload_sweep.svg", crate::draw::drawn(plots::svg(&plot), "-o", &path)?)?;
+    folder.put(
+        "payload_sweep.svg",
+        crate::draw::drawn(plots::svg(&plot), "-o", &path)?,
+    )?;
     let bare = Plot {
         caption: String::new(),
         ..plot.clone()

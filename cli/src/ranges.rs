@@ -82,7 +82,13 @@ pub struct RangesArgs {
 /// Runs `ranges`: the text or JSON to print.
 pub fn run(args: &RangesArgs) -> Result<String, CliError> {
     if let Some(sweep) = &args.param {
-        return crate::inertial::run_sweep(&args.file, &args.chain, sweep, args.svg.as_deref(), args.json);
+        return crate::inertial::run_sweep(
+            &args.file,
+            &args.chain,
+            sweep,
+            args.svg.as_deref(),
+            args.json,
+        );
     }
     let model = load(&args.file, &args.chain, &mut Inputs::new())?;
     json_or_text(args.json, &ranges(&model)?, render_text)

@@ -214,7 +214,11 @@ fn files_of(robot: &Robot, bundled: bool) -> Vec<String> {
     let mut names: Vec<String> = ROBOT_FILES.iter().map(|&name| name.to_owned()).collect();
     names.push(table_name(robot));
     if swept(robot, bundled) {
-        names.extend(crate::inertial::REPORT_FILES.iter().map(|&name| name.to_owned()));
+        names.extend(
+            crate::inertial::REPORT_FILES
+                .iter()
+                .map(|&name| name.to_owned()),
+        );
     }
     if showcased(robot, bundled) {
         names.extend(

@@ -62,8 +62,8 @@ pub struct ScenarioReport {
     pub worst_step_us: f64,
     /// The mean controller step (µs, wall-clock).
     pub mean_step_us: f64,
-    /// What the controller evaluated the arm with: `the generated` code or `the numeric
-    /// reference of the generated` chain (not in the JSON).
+    /// What the controller evaluated the arm with, before the arm's name: `the generated`
+    /// code, or `the numeric reference of the` arm (not in the JSON).
     #[serde(skip)]
     pub code: &'static str,
     /// The payload grasped on the way, for a scenario with a grasp.
@@ -234,9 +234,11 @@ fn run_grasp<A: FailureKinematics<N>, const N: usize>(
         loaded_range: pair(&loaded),
     };
     let mut report = report(arm.name(), &scenario.scenario, &timeline);
-    report.events.insert(0, grasp_event(&grasp, scenario.scenario.failed));
+    report
+        .events
+        .insert(0, grasp_event(&grasp, scenario.scenario.failed));
     report.grasp = Some(grasp);
-    report.code = "the numeric reference of the generated";
+    report.code = "the numeric reference of the";
     Ok(ScenarioOutcome {
         plot: timeline_plot(&report),
         drawing: snapshots(&reference, &scenario.scenario, &timeline),

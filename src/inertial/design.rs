@@ -147,7 +147,9 @@ pub fn design<const N: usize>(
             "above 0 and at most 2π rad",
         )?;
     }
-    arm.loaded().check().map_err(crate::ranges::RangeError::from)?;
+    arm.loaded()
+        .check()
+        .map_err(crate::ranges::RangeError::from)?;
     let from = arm.get(parameter);
     let now = range_of(arm, joint, &options.ranges, options.stiffness)?;
     if goal.met(&now) {
@@ -165,7 +167,15 @@ pub fn design<const N: usize>(
     let mut evaluations = 1;
     let mut best: Option<Design<N>> = None;
     for direction in [1.0, -1.0] {
-        let found = search(arm, joint, parameter, goal, options, direction, &mut evaluations)?;
+        let found = search(
+            arm,
+            joint,
+            parameter,
+            goal,
+            options,
+            direction,
+            &mut evaluations,
+        )?;
         if let Some(found) = found
             && best
                 .as_ref()
@@ -208,7 +218,14 @@ fn search<const N: usize>(
 ) -> Result<Option<Design<N>>, InertialError> {
     let from = arm.get(parameter);
     let at = |change: f64, evaluations: &mut usize| {
-        range_at(arm, joint, parameter, from + direction * change, options, evaluations)
+        range_at(
+            arm,
+            joint,
+            parameter,
+            from + direction * change,
+            options,
+            evaluations,
+        )
     };
     let (mut low, mut low_range) = (0.0, None);
     let mut change = options.first;

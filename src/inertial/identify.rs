@@ -104,7 +104,11 @@ impl core::fmt::Display for Combination {
             let magnitude = coefficient.abs();
             match (k, (magnitude - 1.0).abs() < 1e-12) {
                 (0, true) if *coefficient > 0.0 => write!(f, "{name}")?,
-                (0, _) => write!(f, "{}{magnitude:.6}·{name}", if *coefficient < 0.0 { "−" } else { "" })?,
+                (0, _) => write!(
+                    f,
+                    "{}{magnitude:.6}·{name}",
+                    if *coefficient < 0.0 { "−" } else { "" }
+                )?,
                 (_, true) => write!(f, " {sign} {name}")?,
                 (_, false) => write!(f, " {sign} {magnitude:.6}·{name}")?,
             }
@@ -172,7 +176,12 @@ pub fn identify<const N: usize>(
 ) -> Result<Identified<N>, IdentifyError> {
     prior.loaded().check()?;
     prior.payload.check()?;
-    ParameterError::count("identify poses", poses.len(), (1, MAX_POSES), "1 to 20000 poses")?;
+    ParameterError::count(
+        "identify poses",
+        poses.len(),
+        (1, MAX_POSES),
+        "1 to 20000 poses",
+    )?;
     ParameterError::within(
         "IdentifyOptions::rank_tolerance",
         options.rank_tolerance,
@@ -184,7 +193,11 @@ pub fn identify<const N: usize>(
     let mut b = DVector::zeros(rows);
     let pi0 = DVector::from_iterator(
         columns,
-        prior.chain.links.iter().flat_map(|l| moments(l.mass, l.com)),
+        prior
+            .chain
+            .links
+            .iter()
+            .flat_map(|l| moments(l.mass, l.com)),
     );
     for (p, pose) in poses.iter().enumerate() {
         if let Some(joint) = Joint::<N>::all().find(|j| !j.entry(&pose.tau).is_finite()) {
@@ -193,8 +206,11 @@ pub fn identify<const N: usize>(
                 joint: joint.number(),
             });
         }
-        let regressor = gravity_regressor(&prior.chain, &pose.q)
-            .map_err(|source| IdentifyError::Pose { pose: p + 1, source })?;
+        let regressor =
+            gravity_regressor(&prior.chain, &pose.q).map_err(|source| IdentifyError::Pose {
+                pose: p + 1,
+                source,
+            })?;
         // The payload is known: its torque is taken off the measurement.
         let held = regressor.torques(&zero_links(&prior.chain), &prior.payload);
         let y = block(&regressor);
@@ -204,7 +220,10 @@ pub fn identify<const N: usize>(
         }
     }
     let residual0 = &b - &a * &pi0;
-    let svd = a.clone().try_svd(true, true, f64::EPSILON, 10_000).ok_or(IdentifyError::NoConvergence)?;
+    let svd = a
+        .clone()
+        .try_svd(true, true, f64::EPSILON, 10_000)
+        .ok_or(IdentifyError::NoConvergence)?;
     let (u, v_t) = match (&svd.u, &svd.v_t) {
         (Some(u), Some(v_t)) => (u, v_t),
         _ => return Err(IdentifyError::NoConvergence),
@@ -261,7 +280,10 @@ fn zero_links<const N: usize>(chain: &crate::chain::Chain<N>) -> crate::chain::C
 }
 
 /// The arm with `pi`'s masses and centres of mass.
-fn corrected<const N: usize>(prior: &Inertials<N>, pi: &DVector<f64>) -> Result<Inertials<N>, IdentifyError> {
+fn corrected<const N: usize>(
+    prior: &Inertials<N>,
+    pi: &DVector<f64>,
+) -> Result<Inertials<N>, IdentifyError> {
     let mut arm = *prior;
     for (l, link) in arm.chain.links.iter_mut().enumerate() {
         let mass = pi[4 * l];
@@ -335,7 +357,9 @@ impl<const N: usize> Identified<N> {
         let y = block(&gravity_regressor(&self.inertials.chain, q)?);
         Ok(JointVector::from_fn(|i, _| {
             let row = y.row(i);
-            (row * &self.spread * row.transpose())[(0, 0)].max(0.0).sqrt()
+            (row * &self.spread * row.transpose())[(0, 0)]
+                .max(0.0)
+                .sqrt()
         }))
     }
 }

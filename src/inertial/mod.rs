@@ -15,7 +15,10 @@
 #[cfg(feature = "analysis")]
 pub mod design;
 #[cfg(feature = "analysis")]
-#[allow(clippy::indexing_slicing, reason = "an off-line fit on matrices of checked shapes")]
+#[allow(
+    clippy::indexing_slicing,
+    reason = "an off-line fit on matrices of checked shapes"
+)]
 pub mod identify;
 mod stiff;
 #[cfg(feature = "analysis")]
@@ -226,9 +229,9 @@ impl<const N: usize> Inertial<N> {
             end,
             dof: N,
         };
-        let (owner, quantity) = name
-            .split_once('_')
-            .ok_or(error(NameProblem::Unknown, 0, name.len()))?;
+        let (owner, quantity) =
+            name.split_once('_')
+                .ok_or(error(NameProblem::Unknown, 0, name.len()))?;
         let at = owner.len() + 1;
         let link = if owner == "payload" {
             None
@@ -325,6 +328,9 @@ mod tests {
         check("mass", NameProblem::Unknown, 0);
         check("payload_mass.x", NameProblem::Unknown, 8);
         let message = Inertial::<7>::parse("link9_mass").unwrap_err().to_string();
-        assert!(message.contains("no link 9") && message.contains("1 to 7"), "{message}");
+        assert!(
+            message.contains("no link 9") && message.contains("1 to 7"),
+            "{message}"
+        );
     }
 }

@@ -32,7 +32,12 @@ impl<A> Stiff<'_, A> {
     }
 
     /// `swing`, or [`Swing::AxisAligned`] where the joint is too soft.
-    fn filtered<D, const N: usize>(&self, joint: Joint<N>, q: &Config<N>, swing: Swing<D>) -> Swing<D>
+    fn filtered<D, const N: usize>(
+        &self,
+        joint: Joint<N>,
+        q: &Config<N>,
+        swing: Swing<D>,
+    ) -> Swing<D>
     where
         A: SwingAngles<N>,
     {

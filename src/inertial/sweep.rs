@@ -121,5 +121,11 @@ pub fn width<const N: usize>(range: &JointRange<N>) -> f64 {
             JointLimits::Range { lower, upper } => upper - lower,
         };
     }
-    range.segments.iter().map(|s| s.upper - s.lower).sum()
+    // `+ 0.0`: an empty sum is −0.
+    range
+        .segments
+        .iter()
+        .map(|s| s.upper - s.lower)
+        .sum::<f64>()
+        + 0.0
 }
