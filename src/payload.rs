@@ -98,21 +98,25 @@ fn combined(link: &Link, payload: &Payload) -> Link {
         add(&mut inertia, &payload.inertia, 1.0);
         return Link { inertia, ..*link };
     }
-    let com: [f64; 3] = core::array::from_fn(|k| {
-        (link.mass * link.com[k] + payload.mass * payload.com[k]) / mass
-    });
+    let mut com = [0.0; 3];
+    for ((x, l), p) in com.iter_mut().zip(link.com).zip(payload.com) {
+        *x = (link.mass * l + payload.mass * p) / mass;
+    }
     let mut inertia = [[0.0; 3]; 3];
     for (body_mass, body_com, body_inertia) in [
         (link.mass, link.com, &link.inertia),
         (payload.mass, payload.com, &payload.inertia),
     ] {
         add(&mut inertia, body_inertia, 1.0);
-        let d: [f64; 3] = core::array::from_fn(|k| body_com[k] - com[k]);
-        let squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        for (r, row) in inertia.iter_mut().enumerate() {
-            for (c, entry) in row.iter_mut().enumerate() {
+        let mut d = [0.0; 3];
+        for ((x, b), c) in d.iter_mut().zip(body_com).zip(com) {
+            *x = b - c;
+        }
+        let squared: f64 = d.iter().map(|x| x * x).sum();
+        for (r, (row, dr)) in inertia.iter_mut().zip(d).enumerate() {
+            for (c, (entry, dc)) in row.iter_mut().zip(d).enumerate() {
                 let identity = if r == c { squared } else { 0.0 };
-                *entry += body_mass * (identity - d[r] * d[c]);
+                *entry += body_mass * (identity - dr * dc);
             }
         }
     }

@@ -137,7 +137,7 @@ fn a_perturbed_k1207i_is_identified_from_noisy_torques_to_the_accuracy_the_noise
             let spread_turned = fit.torque_spread(&turned).unwrap();
             let bound =
                 6.0 * sigma * (joint.entry(&spread) + joint.entry(&spread_turned)) / stiffness;
-            if !(bound < 0.5) {
+            if bound.is_nan() || bound >= 0.5 {
                 continue;
             }
             let angle = |arm: &Reference<7>| arm.swing_angle(joint, &q).angle();

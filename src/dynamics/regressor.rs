@@ -65,9 +65,19 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+fn plus(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    let ([a0, a1, a2], [b0, b1, b2]) = (a, b);
+    [a0 + b0, a1 + b1, a2 + b2]
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    plus(a, b.map(|x| -x))
+}
+
 /// `m · n`, row-major.
 fn multiply(m: &[[f64; 3]; 3], n: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    m.map(|row| core::array::from_fn(|c| row[0] * n[0][c] + row[1] * n[1][c] + row[2] * n[2][c]))
+    let [n0, n1, n2] = *n;
+    m.map(|[a, b, c]| plus(plus(n0.map(|x| a * x), n1.map(|x| b * x)), n2.map(|x| c * x)))
 }
 
 /// `Y(q)` of `chain` (every number of `q` finite).
@@ -90,8 +100,7 @@ pub fn gravity_regressor<const N: usize>(
         let (s, c) = libm::sincos(k.entry(q));
         let turned = multiply(&rotation, &[[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]);
         let step = link.fixed.translation;
-        let moved: [f64; 3] = core::array::from_fn(|r| dot(turned[r], step));
-        origin = core::array::from_fn(|r| origin[r] + moved[r]);
+        origin = plus(origin, turned.map(|row| dot(row, step)));
         rotation = multiply(&turned, &link.fixed.rotation);
         *k.of_mut(&mut origins) = origin;
         *k.of_mut(&mut rotations) = rotation;
@@ -105,7 +114,7 @@ pub fn gravity_regressor<const N: usize>(
         let rows = l.of_mut(&mut regressor.links);
         for i in Joint::<N>::all().take(l.number()) {
             let (z, p) = (*i.of(&axes), *i.of(&points));
-            let lever: [f64; 3] = core::array::from_fn(|k| o[k] - p[k]);
+            let lever = sub(o, p);
             let row = i.of_mut(rows);
             *row = [
                 dot(z, cross(lever, g)),
