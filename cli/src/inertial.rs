@@ -470,7 +470,7 @@ pub fn design_text(report: &DesignReport) -> String {
     }
     out.push('\n');
     match (report.to, report.change, &report.at) {
-        (Some(to), Some(change), Some(at)) if change == 0.0 => {
+        (Some(to), Some(0.0), Some(at)) => {
             let _ = writeln!(
                 out,
                 "met already at {} = {to} {unit}: K_{i} = {}",
