@@ -110,3 +110,36 @@ fn an_unknown_scenario_is_named_with_the_bundled_ones() {
         "{message}"
     );
 }
+
+#[test]
+fn the_k1207i_grasps_a_payload_and_locks_joint_2_inside_the_loaded_k2() {
+    // Issue 19, §2: both K_2 shown, the lock value chosen in the loaded arm's.
+    let output = swingarm(&["scenario", "k1207i-grasp", "--json"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let report = json(&output);
+    let grasp = &report["grasp"];
+    let range = |key: &str| {
+        let pair = grasp[key].as_array().unwrap_or_else(|| panic!("{grasp}"));
+        (number(&pair[0]), number(&pair[1]))
+    };
+    let (empty, loaded) = (range("empty_range"), range("loaded_range"));
+    assert!(
+        (empty.0 - -2.2801).abs() < 1e-3 && (empty.1 - -1.2477).abs() < 1e-3,
+        "{empty:?}"
+    );
+    assert!(
+        loaded.0 < empty.0 && loaded.1 > empty.1,
+        "{loaded:?} against {empty:?}"
+    );
+    let events = report["events"]
+        .as_array()
+        .unwrap_or_else(|| panic!("{report}"));
+    assert!(events.iter().any(|e| e["event"] == "grasp"));
+    assert!(events.iter().any(|e| e["event"] == "arrived"));
+    assert!(number(&report["hand_error"]) < 1e-3);
+    let text = stdout(&swingarm(&["scenario", "k1207i-grasp"]));
+    assert!(
+        text.contains("K_2 empty hand [-2.2801, -1.2477], loaded ["),
+        "{text}"
+    );
+}
