@@ -4,8 +4,8 @@
 //! refused with a typed error, the old one kept, and the safe state holds the arm as it
 //! now is.
 //!
-//! With a counting allocator; the tests take one lock, so only the counted calls are
-//! inside the counted window.
+//! With a counting allocator, and one test that runs the checks in turn, so no other
+//! test's thread allocates while the grasp is counted.
 
 #![allow(
     clippy::panic,
@@ -24,15 +24,6 @@ use swingarm::{Arm, Carry, Config, Joint, Payload, Reference};
 #[global_allocator]
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
 
-/// Taken by every test, so that none allocates while another counts.
-static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
-
-fn alone() -> std::sync::MutexGuard<'static, ()> {
-    ONE_AT_A_TIME
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner)
-}
-
 fn k1207i() -> Reference<7> {
     Reference::new("K1207i", *swingarm_generated::K1207i.chain())
 }
@@ -41,9 +32,7 @@ fn inside(value: f64, range: Option<LockRange>) -> bool {
     range.is_some_and(|r| r.lower < value && value < r.upper)
 }
 
-#[test]
 fn the_k1207i_grasps_2_kg_and_locks_joint_2_inside_the_loaded_k2() {
-    let _alone = alone();
     let scenario = &K1207I_GRASP;
     let mut arm = k1207i();
     let empty = lock_ranges(&arm);
@@ -116,9 +105,7 @@ fn tracking(arm: &Reference<7>) -> (Controller<'_, Reference<7>, 7>, Measurement
     (controller, measured)
 }
 
-#[test]
 fn a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm() {
-    let _alone = alone();
     let mut arm = k1207i();
     let scenario = &K1207I_GRASP.scenario;
     let loaded_chain = arm.chain().carrying(&K1207I_GRASP.payload);
@@ -161,9 +148,7 @@ fn a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm() {
     );
 }
 
-#[test]
 fn an_inadmissible_payload_is_refused_and_the_old_one_kept() {
-    let _alone = alone();
     let mut arm = k1207i();
     let (controller, _) = tracking(&arm);
     let mut paused = controller.pause();
@@ -206,9 +191,7 @@ fn an_inadmissible_payload_is_refused_and_the_old_one_kept() {
     assert!(paused.attach(&arm).is_ok());
 }
 
-#[test]
 fn the_safe_state_holds_the_arm_as_it_now_is() {
-    let _alone = alone();
     let mut arm = k1207i();
     let (mut controller, measured) = tracking(&arm);
     // A NaN reading faults the controller; it holds gravity at the last measurement.
@@ -227,4 +210,12 @@ fn the_safe_state_holds_the_arm_as_it_now_is() {
     let loaded = gravity_torques(arm.chain(), &measured.q).unwrap();
     assert!((command.torque - loaded).norm() < 1e-9 * loaded.norm());
     assert!((command.torque - empty_hold).norm() > 1.0);
+}
+
+#[test]
+fn a_payload_changes_between_ticks() {
+    the_k1207i_grasps_2_kg_and_locks_joint_2_inside_the_loaded_k2();
+    a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm();
+    an_inadmissible_payload_is_refused_and_the_old_one_kept();
+    the_safe_state_holds_the_arm_as_it_now_is();
 }
