@@ -45,6 +45,7 @@ control_rate! {
 }
 #[cfg(feature = "std")]
 pub mod batch;
+pub mod inertial;
 #[cfg(feature = "analysis")]
 pub mod plan;
 #[cfg(feature = "analysis")]
