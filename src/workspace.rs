@@ -219,6 +219,9 @@ pub enum WorkspaceError {
     /// The range finder refused its options.
     #[error("the range finder: {0}")]
     Ranges(#[from] RangeError),
+    /// Results of a spatial computation's units that do not make its workspaces.
+    #[error("the spatial workspaces' units: {0}")]
+    Units(#[from] spatial::AssembleError),
 }
 
 impl WorkspaceOptions {

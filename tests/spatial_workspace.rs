@@ -11,8 +11,8 @@ use std::sync::LazyLock;
 
 use swingarm::Joint;
 use swingarm::workspace::spatial::{
-    Hold, ReachOptions, SpatialOptions, SpatialWorkspaces, Voxels, convergence, reach,
-    spatial_workspaces, witness,
+    AssembleError, Hold, Plan, ReachOptions, SpatialOptions, SpatialWorkspaces, Voxels,
+    convergence, reach, spatial_workspaces, witness,
 };
 use swingarm::workspace::{Kind, WorkspaceError};
 use swingarm_generated::{K1207i, Planar3R};
@@ -315,4 +315,45 @@ fn options_out_of_range_are_refused() {
         &ReachOptions::default(),
     );
     assert!(matches!(far, Err(WorkspaceError::Parameter(_))));
+}
+
+/// Issue 22 §5: the computation's units in 4 shards, each run alone and in another
+/// order, assemble into exactly the single run's workspaces; a shard missing or given
+/// twice is refused.
+#[test]
+fn four_shards_assemble_into_the_single_run() {
+    let options = SpatialOptions {
+        voxel: 0.1,
+        section: true,
+        ..SpatialOptions::default()
+    };
+    let single = match spatial_workspaces(&Planar3R, &options) {
+        Ok(found) => found,
+        Err(error) => panic!("{error}"),
+    };
+    let plan = match Plan::new(&Planar3R, &options) {
+        Ok(plan) => plan,
+        Err(error) => panic!("{error}"),
+    };
+    let shards: Vec<_> = (0..4)
+        .rev()
+        .map(|k| plan.run(&plan.shard(k, 4), &|_| {}))
+        .collect();
+    assert_eq!(
+        shards.iter().map(Vec::len).sum::<usize>(),
+        plan.units().len()
+    );
+    let all: Vec<_> = shards.iter().flatten().cloned().collect();
+    match plan.assemble(all.clone()) {
+        Ok(merged) => assert!(merged == single, "the merged shards differ from the single run"),
+        Err(error) => panic!("{error}"),
+    }
+    let missing: Vec<_> = shards[1..].iter().flatten().cloned().collect();
+    assert!(matches!(
+        plan.assemble(missing),
+        Err(AssembleError::Missing { .. })
+    ));
+    let mut twice = all;
+    twice.push(twice[0].clone());
+    assert!(matches!(plan.assemble(twice), Err(AssembleError::Twice(_))));
 }

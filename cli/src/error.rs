@@ -155,6 +155,9 @@ pub enum CliError {
         #[source]
         source: ScenarioError,
     },
+    /// A spatial workspace's unit file (a shard, a work folder's unit) that cannot be used.
+    #[error(transparent)]
+    Shard(#[from] crate::shard::ShardError),
     /// A drawing could not be made.
     #[error("{argument}: cannot draw {}: {message}", path.display())]
     Draw {

@@ -33,7 +33,7 @@ const NAME_FONT: f64 = 17.0;
 const AREA_FONT: f64 = 15.0;
 
 /// The colour of each kind's regions, in the order of `Kind::ALL`.
-const KINDS: [(&str, RGBColor); 3] = [
+pub(crate) const KINDS: [(&str, RGBColor); 3] = [
     ("free-swinging", RGBColor(0xd9, 0x82, 0x2b)),
     ("locking", RGBColor(0x2b, 0x6c, 0xb0)),
     ("switching", RGBColor(0x2f, 0x85, 0x5a)),

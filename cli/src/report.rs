@@ -47,7 +47,7 @@ pub const BUNDLED: [&str; 5] = [
 const HEADER: &str = "# swingarm report\n\nFailure tolerance through active braking, computed for each arm: its swing angles\n(Eq. 6) in closed form, the values each joint can still be locked at after it fails\n(Sec. 5.1, as Table 5), a configuration for every degree of those ranges (Sec. 5.2), and\nfor planar arms the hand's guaranteed post-failure workspaces (Fig. 4).\n";
 
 /// The files of every arm's folder, beside its table `NAME.table`.
-const ROBOT_FILES: [&str; 7] = [
+const ROBOT_FILES: [&str; 10] = [
     "formulas.txt",
     "formulas.tex",
     "ranges.txt",
@@ -55,6 +55,9 @@ const ROBOT_FILES: [&str; 7] = [
     "workspace.txt",
     "workspace.json",
     "workspace.svg",
+    "slice-xy.svg",
+    "slice-xz.svg",
+    "slice-yz.svg",
 ];
 
 /// `swingarm report`'s arguments.

@@ -3,20 +3,25 @@
 //! convergence table at `h`, `h/2`, `h/4`, and the regions as PLY point clouds.
 
 use std::fmt::Write as _;
+use std::path::Path;
 
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use swingarm::Arm;
 use swingarm::workspace::Kind;
 use swingarm::workspace::spatial::{
-    Convergence, Measures, SpatialOptions, SpatialWorkspaces, Voxels, is_planar, spatial_workspaces,
+    Convergence, Measures, Plan, SpatialOptions, SpatialWorkspaces, UnitResult, Voxels, is_planar,
 };
 use swingarm_bridge::{WithDof, reference, with_dof};
 use swingarm_codegen::Model;
 
 use crate::args::{EntryError, ValueError};
+use crate::error::ArgumentError;
 use crate::files::{Folder, Inputs, Outputs};
-use crate::workspace::{KindAreas, WorkspaceArgs};
-use crate::{CliError, json_or_text, note};
+use crate::shard::{self, Shard, UnitFile, Work};
+use crate::slices::{self, Cut, Plane};
+use crate::workspace::{KindAreas, MergeArgs, WorkspaceArgs};
+use crate::{CliError, draw, json_or_text, note};
 
 /// The default voxel (m): coarse enough that a seven-joint arm takes seconds.
 pub const DEFAULT_VOXEL: f64 = 0.2;
@@ -146,32 +151,149 @@ pub fn planar(model: &Model) -> Result<bool, CliError> {
         .ok_or_else(|| CliError::too_many(model))
 }
 
-/// Runs `workspace` on the voxel lattice, writing `--ply`: the text or JSON to print.
+/// What to do with the regions once computed: print them as JSON or text, write PLY
+/// point clouds, draw slices.
+struct Pictures<'a> {
+    json: bool,
+    ply: Option<&'a Path>,
+    slices: Option<&'a Path>,
+    through: [f64; 3],
+}
+
+/// The pictures' folders, planned before anything is computed.
+struct Planned {
+    ply: Option<Folder>,
+    slices: Option<Folder>,
+}
+
+impl Pictures<'_> {
+    /// Checks and plans every file the pictures write.
+    fn plan(&self, outputs: &mut Outputs<'_>, dof: usize, section: bool) -> Result<Planned, CliError> {
+        let mut folder = |argument: &'static str, dir: Option<&Path>, names: &[String]| {
+            dir.map(|dir| -> Result<Folder, CliError> {
+                outputs.folder_without_inputs(argument, dir)?;
+                Ok(Folder::plan(outputs, argument, dir, names)?)
+            })
+            .transpose()
+        };
+        let slices: Vec<String> = Plane::of(section).iter().map(|p| p.file().to_owned()).collect();
+        Ok(Planned {
+            ply: folder("--ply", self.ply, &ply_names(dof))?,
+            slices: folder("--slices", self.slices, &slices)?,
+        })
+    }
+
+    /// Writes the planned files of `found`, then the text or JSON to print.
+    fn finish(
+        &self,
+        planned: Planned,
+        robot: &str,
+        report: &SpatialReport,
+        found: &SpatialWorkspaces,
+    ) -> Result<String, CliError> {
+        if let (Some(mut folder), Some(dir)) = (planned.ply, self.ply) {
+            let names = ply_names(found.joints.len());
+            for (name, voxels) in names.iter().zip(regions(found)) {
+                folder.put(name, ply(robot, name, voxels))?;
+            }
+            folder.write()?;
+            note(format!("wrote {} PLY files to {}", names.len(), dir.display()));
+        }
+        if let (Some(mut folder), Some(dir)) = (planned.slices, self.slices) {
+            let Some(cut) = Cut::nearest(found.any(Kind::Locking), self.through) else {
+                let [x, y, z] = self.through;
+                let edge = found.any(Kind::Locking).half() as f64 * found.voxel;
+                return Err(ArgumentError::Refused {
+                    argument: "--through",
+                    message: format!(
+                        "{x},{y},{z} is beyond the voxels, which reach {edge} m from the base along each axis; give a point within them"
+                    ),
+                }
+                .into());
+            };
+            for plane in Plane::of(found.section) {
+                let path = folder.path(plane.file());
+                let svg = draw::drawn(slices::figure(robot, found, *plane, &cut), "--slices", &path)?;
+                folder.put(plane.file(), svg)?;
+            }
+            folder.write()?;
+            note(format!("wrote the slices to {}", dir.display()));
+        }
+        json_or_text(self.json, report, render_text)
+    }
+}
+
+/// Runs `workspace` on the voxel lattice, writing `--ply`, `--slices`, `--work` and the
+/// shard file: the text or JSON to print.
 pub fn run(model: &Model, args: &WorkspaceArgs, inputs: &Inputs) -> Result<String, CliError> {
+    let mut read = inputs.clone();
     let mut outputs = Outputs::new(inputs);
     let section = planar(model)?;
     let voxel = args.voxel.unwrap_or(DEFAULT_VOXEL);
-    let names = ply_names(model.dof());
-    let mut folder = match &args.ply {
-        Some(dir) => {
-            outputs.folder_without_inputs("--ply", dir)?;
-            Some(Folder::plan(&mut outputs, "--ply", dir, &names)?)
-        }
-        None => None,
+    let pictures = Pictures {
+        json: args.json,
+        ply: args.ply.as_deref(),
+        slices: args.slices.as_deref(),
+        through: args.through.map_or([0.0; 3], |p| p.0),
     };
-    let (report, found) = compute(model, voxel, section, args.convergence)?;
-    if let (Some(folder), Some(dir)) = (&mut folder, &args.ply) {
-        for (name, voxels) in names.iter().zip(regions(&found)) {
-            folder.put(name, ply(&model.name, name, voxels))?;
-        }
-        folder.write()?;
-        note(format!(
-            "wrote {} PLY files to {}",
-            names.len(),
-            dir.display()
-        ));
+    let planned = pictures.plan(&mut outputs, model.dof(), section)?;
+    let shard_file = match (&args.shard, &args.output) {
+        (Some(_), Some(path)) => Some(outputs.file("--output", path)?),
+        _ => None,
+    };
+    if let Some(dir) = &args.work {
+        outputs.folder_without_inputs("--work", dir)?;
     }
-    json_or_text(args.json, &report, render_text)
+    let job = Job {
+        model,
+        voxel,
+        section,
+        convergence: args.convergence,
+        shard: args.shard,
+        work: args.work.as_deref(),
+        inputs: &mut read,
+    };
+    match with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))? {
+        Outcome::Shard { text, units, of } => {
+            let (Some(output), Some(shard)) = (shard_file, args.shard) else {
+                return Err(CliError::Internal("a shard without its file"));
+            };
+            output.write(text.as_bytes())?;
+            note(format!("wrote {}", output.path().display()));
+            Ok(format!(
+                "{}: shard {}/{} of the spatial workspaces on {voxel} m voxels, {units} of {of} units\n",
+                model.name, shard.k, shard.of
+            ))
+        }
+        Outcome::Found(report, found) => pictures.finish(planned, &model.name, &report, &found),
+    }
+}
+
+/// `workspace merge`: the shards' results assembled, printed and drawn as the unsharded
+/// run would.
+pub fn merge(args: &MergeArgs) -> Result<String, CliError> {
+    let mut inputs = Inputs::new();
+    let model = crate::load(&args.file, &args.chain, &mut inputs)?;
+    let mut files = Vec::with_capacity(args.shards.len());
+    for path in &args.shards {
+        files.push((path.clone(), shard::read(&mut inputs, path)?));
+    }
+    let mut outputs = Outputs::new(&inputs);
+    let pictures = Pictures {
+        json: args.json,
+        ply: args.ply.as_deref(),
+        slices: args.slices.as_deref(),
+        through: args.through.map_or([0.0; 3], |p| p.0),
+    };
+    let section = files.first().is_some_and(|(_, f)| f.section);
+    let planned = pictures.plan(&mut outputs, model.dof(), section)?;
+    let job = Merge {
+        model: &model,
+        files,
+    };
+    let (report, found) =
+        with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(&model)))?;
+    pictures.finish(planned, &model.name, &report, &found)
 }
 
 /// The regions of `model` on voxels of side `voxel` (sections `z = 0` when `section`),
@@ -182,13 +304,20 @@ pub fn compute(
     section: bool,
     convergence: bool,
 ) -> Result<(SpatialReport, SpatialWorkspaces), CliError> {
+    let mut inputs = Inputs::new();
     let job = Job {
         model,
         voxel,
         section,
         convergence,
+        shard: None,
+        work: None,
+        inputs: &mut inputs,
     };
-    with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))
+    match with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))? {
+        Outcome::Found(report, found) => Ok((report, found)),
+        Outcome::Shard { .. } => Err(CliError::Internal("a shard computed unasked")),
+    }
 }
 
 /// The PLY files: each kind per joint, then for any joint.
@@ -232,21 +361,38 @@ pub fn ply(robot: &str, name: &str, voxels: &Voxels) -> String {
     out
 }
 
+/// What a computation gives: the whole result, or one shard's unit file.
+enum Outcome {
+    Found(SpatialReport, SpatialWorkspaces),
+    Shard {
+        /// The shard file's text.
+        text: String,
+        /// Units it holds.
+        units: usize,
+        /// Of how many.
+        of: usize,
+    },
+}
+
 /// The computation, once the joint count is a const generic.
 struct Job<'a> {
     model: &'a Model,
     voxel: f64,
     section: bool,
     convergence: bool,
+    shard: Option<Shard>,
+    work: Option<&'a Path>,
+    inputs: &'a mut Inputs,
 }
 
 impl WithDof for Job<'_> {
-    type Output = Result<(SpatialReport, SpatialWorkspaces), CliError>;
+    type Output = Result<Outcome, CliError>;
 
     fn run<const N: usize>(self) -> Self::Output {
-        let arm = reference::<N>(self.model).ok_or_else(|| CliError::too_many(self.model))?;
+        let model = self.model;
+        let arm = reference::<N>(model).ok_or_else(|| CliError::too_many(model))?;
         let failed = |source| CliError::Workspace {
-            robot: self.model.name.clone(),
+            robot: model.name.clone(),
             source,
         };
         let at = |voxel: f64| SpatialOptions {
@@ -254,13 +400,34 @@ impl WithDof for Job<'_> {
             section: self.section,
             ..SpatialOptions::default()
         };
-        let found = spatial_workspaces(&arm, &at(self.voxel)).map_err(failed)?;
+        let plan = Plan::new(&arm, &at(self.voxel)).map_err(failed)?;
+        let every: Vec<usize> = (0..plan.units().len()).collect();
+        let indices = match self.shard {
+            Some(s) => plan.shard(s.k - 1, s.of),
+            None => every,
+        };
+        let label = format!("{} m voxels", self.voxel);
+        let results = execute(&model.name, &plan, &indices, self.work, self.inputs, &label)?;
+        if let Some(s) = self.shard {
+            let mut header = shard::header(&model.name, &plan);
+            header.shard = Some([s.k, s.of]);
+            return Ok(Outcome::Shard {
+                text: shard::text(header, &results)?,
+                units: indices.len(),
+                of: plan.units().len(),
+            });
+        }
+        let found = plan.assemble(results).map_err(|e| failed(e.into()))?;
         let convergence = if self.convergence {
             let mut rows = vec![Measures::of(&found)];
             for level in 1..3 {
-                let finer = at(self.voxel / f64::from(1u32 << level));
+                let voxel = self.voxel / f64::from(1u32 << level);
+                let finer = Plan::new(&arm, &at(voxel)).map_err(failed)?;
+                let all: Vec<usize> = (0..finer.units().len()).collect();
+                let label = format!("{voxel} m voxels");
+                let results = execute(&model.name, &finer, &all, self.work, self.inputs, &label)?;
                 rows.push(Measures::of(
-                    &spatial_workspaces(&arm, &finer).map_err(failed)?,
+                    &finer.assemble(results).map_err(|e| failed(e.into()))?,
                 ));
             }
             Convergence::from_rows(rows).map(|table| ConvergenceReport {
@@ -270,7 +437,125 @@ impl WithDof for Job<'_> {
         } else {
             None
         };
-        Ok((report(&self.model.name, &found, convergence), found))
+        Ok(Outcome::Found(report(&model.name, &found, convergence), found))
+    }
+}
+
+/// Runs the units `indices` of `plan` on all cores with a progress bar (on stderr, when
+/// it is a terminal), first taking those a work folder holds and keeping there each one
+/// finished.
+fn execute<A, const N: usize>(
+    robot: &str,
+    plan: &Plan<'_, A, N>,
+    indices: &[usize],
+    work: Option<&Path>,
+    inputs: &mut Inputs,
+    label: &str,
+) -> Result<Vec<UnitResult>, CliError>
+where
+    A: swingarm::failure::FailureKinematics<N> + Sync,
+{
+    let (work, mut done) = match work {
+        Some(dir) => {
+            let (work, done) = Work::open(dir, shard::header(robot, plan), indices, inputs)?;
+            (Some(work), done)
+        }
+        None => (None, Vec::new()),
+    };
+    let finished: Vec<usize> = done.iter().map(|r| r.unit).collect();
+    let pending: Vec<usize> = indices
+        .iter()
+        .copied()
+        .filter(|k| !finished.contains(k))
+        .collect();
+    if !finished.is_empty() {
+        note(format!(
+            "resuming: {} of {} units ({label}) read back from the work folder",
+            finished.len(),
+            indices.len()
+        ));
+    }
+    let bar = progress(indices.len(), finished.len(), label);
+    let ran = plan.run(&pending, &|result| {
+        if let Some(work) = &work {
+            work.save(result);
+        }
+        bar.inc(1);
+    });
+    bar.finish_and_clear();
+    if let Some(work) = work {
+        work.finish()?;
+    }
+    done.extend(ran);
+    Ok(done)
+}
+
+/// A progress bar of `len` units, `done` of them already, drawn on stderr only when it is
+/// a terminal.
+fn progress(len: usize, done: usize, label: &str) -> ProgressBar {
+    use std::io::IsTerminal as _;
+    let target = if std::io::stderr().is_terminal() {
+        ProgressDrawTarget::stderr()
+    } else {
+        ProgressDrawTarget::hidden()
+    };
+    let bar = ProgressBar::with_draw_target(Some(len as u64), target);
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:30} {pos}/{len} units {msg} ({elapsed}, about {eta} left)")
+    {
+        bar.set_style(style);
+    }
+    bar.set_message(label.to_owned());
+    bar.set_position(done as u64);
+    bar
+}
+
+/// `workspace merge`, once the joint count is a const generic.
+struct Merge<'a> {
+    model: &'a Model,
+    files: Vec<(std::path::PathBuf, UnitFile)>,
+}
+
+impl WithDof for Merge<'_> {
+    type Output = Result<(SpatialReport, SpatialWorkspaces), CliError>;
+
+    fn run<const N: usize>(self) -> Self::Output {
+        let model = self.model;
+        let arm = reference::<N>(model).ok_or_else(|| CliError::too_many(model))?;
+        let failed = |source| CliError::Workspace {
+            robot: model.name.clone(),
+            source,
+        };
+        let Some((_, first)) = self.files.first() else {
+            return Err(CliError::Internal("a merge of no shards"));
+        };
+        let options = SpatialOptions {
+            voxel: first.voxel,
+            section: first.section,
+            ..SpatialOptions::default()
+        };
+        let advice = "; merge the shards of one computation, made with the same description and options";
+        let plan = match Plan::new(&arm, &options) {
+            Ok(plan) => plan,
+            Err(_) if !(first.voxel.is_finite() && first.voxel > 0.0) => {
+                let path = self.files[0].0.clone();
+                return Err(shard::ShardError::Malformed {
+                    path,
+                    why: format!("its voxel {} is not a length", first.voxel),
+                }
+                .into());
+            }
+            Err(e) => return Err(failed(e)),
+        };
+        let expected = shard::header(&model.name, &plan);
+        let mut results = Vec::new();
+        for (path, file) in self.files {
+            results.extend(shard::results(&path, file, &expected, advice)?);
+        }
+        let found = plan
+            .assemble(results)
+            .map_err(shard::ShardError::Incomplete)?;
+        Ok((report(&model.name, &found, None), found))
     }
 }
 

@@ -41,9 +41,14 @@ pub struct WorkspaceReport {
 
 /// `swingarm workspace`'s arguments.
 #[derive(Clone, Debug, clap::Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub struct WorkspaceArgs {
-    /// The robot description (D-H TOML, TOML pointer or URDF) of a planar arm.
-    pub file: PathBuf,
+    /// `workspace merge`: shards' results assembled.
+    #[command(subcommand)]
+    pub command: Option<WorkspaceCommand>,
+    /// The robot description (D-H TOML, TOML pointer or URDF).
+    #[arg(required = true)]
+    pub file: Option<PathBuf>,
     /// How the description's chain is chosen and read.
     #[command(flatten)]
     pub chain: DescriptionArgs,
@@ -64,13 +69,75 @@ pub struct WorkspaceArgs {
     /// into this folder, one file per mode and joint (`locking-joint2.ply`, `switching-any.ply`).
     #[arg(long, value_name = "DIR", conflicts_with = "svg")]
     pub ply: Option<PathBuf>,
+    /// With the voxel lattice: draw the regions cut by the planes x–y, x–z and y–z (only
+    /// x–y for a planar arm) as SVG into this folder, one figure per plane
+    /// (`slice-xy.svg`), a panel per mode and joint.
+    #[arg(long, value_name = "DIR", conflicts_with = "svg")]
+    pub slices: Option<PathBuf>,
+    /// Where the slices cut, x,y or x,y,z in frame 0, metres (default the base, 0,0,0).
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y[,Z]", value_parser = crate::args::point, requires = "slices")]
+    pub through: Option<crate::args::Point>,
+    /// Compute only shard K of N (by joint and lock value) and write its results to
+    /// `--output`; `swingarm workspace merge` assembles the shards.
+    #[arg(long, value_name = "K/N", value_parser = crate::shard::shard, requires = "output", conflicts_with_all = ["svg", "convergence", "ply", "slices", "json"])]
+    pub shard: Option<crate::shard::Shard>,
+    /// The shard file `--shard` writes.
+    #[arg(short, long, value_name = "FILE", requires = "shard")]
+    pub output: Option<PathBuf>,
+    /// With the voxel lattice: keep each finished unit of the computation in this folder,
+    /// and reuse those already there, so an interrupted run resumes where it stopped.
+    #[arg(long, value_name = "DIR", conflicts_with = "svg")]
+    pub work: Option<PathBuf>,
+}
+
+/// `swingarm workspace`'s subcommands.
+#[derive(Clone, Debug, clap::Subcommand)]
+pub enum WorkspaceCommand {
+    /// Assemble the shards of one spatial computation (`workspace --shard K/N -o FILE`)
+    /// into its result, exactly that of the unsharded run.
+    Merge(MergeArgs),
+}
+
+/// `swingarm workspace merge`'s arguments.
+#[derive(Clone, Debug, clap::Args)]
+pub struct MergeArgs {
+    /// The robot description the shards were computed for.
+    pub file: PathBuf,
+    /// The shard files, every shard of the computation once.
+    #[arg(required = true, value_name = "SHARD")]
+    pub shards: Vec<PathBuf>,
+    /// How the description's chain is chosen and read.
+    #[command(flatten)]
+    pub chain: DescriptionArgs,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write each region's voxel centres as PLY into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub ply: Option<PathBuf>,
+    /// Draw the regions' slices as SVG into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub slices: Option<PathBuf>,
+    /// Where the slices cut, x,y or x,y,z (m).
+    #[arg(long, allow_hyphen_values = true, value_name = "X,Y[,Z]", value_parser = crate::args::point, requires = "slices")]
+    pub through: Option<crate::args::Point>,
 }
 
 /// Runs `workspace`, writing `--svg`: the text or JSON to print.
 pub fn run(args: &WorkspaceArgs) -> Result<String, CliError> {
+    let file = match (&args.command, &args.file) {
+        (Some(WorkspaceCommand::Merge(merge)), _) => return crate::spatial::merge(merge),
+        (None, Some(file)) => file,
+        (None, None) => return Err(CliError::Internal("workspace without a description")),
+    };
     let mut inputs = Inputs::new();
-    let model = load(&args.file, &args.chain, &mut inputs)?;
-    let voxels = args.voxel.is_some() || args.convergence || args.ply.is_some();
+    let model = load(file, &args.chain, &mut inputs)?;
+    let voxels = args.voxel.is_some()
+        || args.convergence
+        || args.ply.is_some()
+        || args.slices.is_some()
+        || args.shard.is_some()
+        || args.work.is_some();
     if voxels || !crate::spatial::planar(&model)? {
         return crate::spatial::run(&model, args, &inputs);
     }

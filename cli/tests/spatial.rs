@@ -1,10 +1,12 @@
 //! `swingarm workspace` on the voxel lattice as a user runs it: a spatial arm's volumes,
 //! the planar arm's section with its convergence table (Fig. 4's areas), the PLY point
-//! clouds, and arguments refused.
+//! clouds, the slices as SVG, shards merged to the single run's result, a run resumed
+//! from its work folder, and arguments refused.
 
 #![allow(clippy::panic, reason = "a test helper fails the test by panicking")]
 
 mod common;
+mod svg;
 
 use std::path::PathBuf;
 
@@ -175,6 +177,195 @@ fn bad_voxel_arguments_are_refused() {
     let out = swingarm(&["workspace", "robots/ur5.toml", "--ply", "robots/ur5.toml"]);
     assert!(
         !out.status.success() && stderr(&out).contains("--ply"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+/// Issue 22 §5: the UR5's computation in 4 shards, merged, prints the single run's JSON
+/// byte for byte and writes the same PLY files.
+#[test]
+fn four_shards_merge_to_the_single_run_bit_for_bit() {
+    let dir = scratch("shards");
+    let path = |name: &str| dir.join(name).display().to_string();
+    let single = swingarm(&[
+        "workspace",
+        "robots/ur5.toml",
+        "--voxel",
+        "0.3",
+        "--json",
+        "--ply",
+        &path("single"),
+    ]);
+    assert!(single.status.success(), "{}", stderr(&single));
+    let mut shards = Vec::new();
+    for k in 1..=4 {
+        let file = path(&format!("shard-{k}.json"));
+        let out = swingarm(&[
+            "workspace",
+            "robots/ur5.toml",
+            "--voxel",
+            "0.3",
+            "--shard",
+            &format!("{k}/4"),
+            "-o",
+            &file,
+        ]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        assert!(common::stdout(&out).contains(&format!("shard {k}/4")));
+        shards.push(file);
+    }
+    let mut args = vec!["workspace", "merge", "robots/ur5.toml"];
+    // In another order than computed: the merge does not depend on it.
+    args.extend(shards.iter().rev().map(String::as_str));
+    let ply = path("merged");
+    args.extend(["--json", "--ply", &ply]);
+    let merged = swingarm(&args);
+    assert!(merged.status.success(), "{}", stderr(&merged));
+    assert_eq!(common::stdout(&merged), common::stdout(&single));
+    let names: Vec<String> = std::fs::read_dir(dir.join("single"))
+        .map(|d| {
+            d.flatten()
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    assert_eq!(names.len(), 3 * 7);
+    for name in &names {
+        let read = |sub: &str| std::fs::read(dir.join(sub).join(name)).unwrap_or_default();
+        assert!(!read("single").is_empty() && read("single") == read("merged"), "{name}");
+    }
+    // Three shards of four are not the computation; nor is a shard of another voxel.
+    let out = swingarm(&[
+        "workspace",
+        "merge",
+        "robots/ur5.toml",
+        &shards[0],
+        &shards[1],
+        &shards[2],
+    ]);
+    assert!(
+        !out.status.success() && stderr(&out).contains("missing"),
+        "{}",
+        stderr(&out)
+    );
+    let out = swingarm(&["workspace", "merge", "robots/ur5.toml", &shards[0], &shards[0]]);
+    assert!(!out.status.success() && stderr(&out).contains("twice"));
+    let out = swingarm(&["workspace", "merge", "robots/k1207i.toml", &shards[0]]);
+    assert!(
+        !out.status.success() && stderr(&out).contains("fingerprint"),
+        "{}",
+        stderr(&out)
+    );
+    for bad in ["0/4", "5/4", "x", "1/0"] {
+        let out = swingarm(&["workspace", "robots/ur5.toml", "--shard", bad, "-o", "x.json"]);
+        assert!(!out.status.success() && stderr(&out).contains("--shard"), "{bad}");
+    }
+}
+
+/// An interrupted run resumes from the units its work folder holds (here: those left
+/// after deleting some), and ends with the uninterrupted run's result; a file in the way
+/// that is not one of its units is refused and left as it is.
+#[test]
+fn a_run_resumes_from_its_work_folder() {
+    let dir = scratch("work");
+    let work = dir.display().to_string();
+    let run = || {
+        swingarm(&[
+            "workspace",
+            "robots/ur5.toml",
+            "--voxel",
+            "0.3",
+            "--json",
+            "--work",
+            &work,
+        ])
+    };
+    let whole = run();
+    assert!(whole.status.success(), "{}", stderr(&whole));
+    let mut units: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map(|d| d.flatten().map(|e| e.path()).collect())
+        .unwrap_or_default();
+    units.sort();
+    assert!(units.len() > 20, "{} units", units.len());
+    for gone in units.iter().step_by(3) {
+        let _ = std::fs::remove_file(gone);
+    }
+    let resumed = run();
+    assert!(resumed.status.success(), "{}", stderr(&resumed));
+    let kept = units.len() - units.iter().step_by(3).count();
+    assert!(
+        stderr(&resumed).contains(&format!("resuming: {kept} of {}", units.len())),
+        "{}",
+        stderr(&resumed)
+    );
+    assert_eq!(common::stdout(&resumed), common::stdout(&whole));
+    // A user's file where a unit would go.
+    let _ = std::fs::write(&units[0], "my notes\n");
+    let refused = run();
+    assert!(
+        !refused.status.success() && stderr(&refused).contains("not a file of swingarm"),
+        "{}",
+        stderr(&refused)
+    );
+    assert_eq!(std::fs::read_to_string(&units[0]).unwrap_or_default(), "my notes\n");
+}
+
+/// Slices like Fig. 4's panels: one figure per plane, a panel per mode and joint and for
+/// any joint, axes in metres named for the plane; a section has only x–y.
+#[test]
+fn slices_are_drawn_per_plane_mode_and_joint() {
+    let dir = scratch("slices");
+    let out = swingarm(&[
+        "workspace",
+        "robots/ur5.toml",
+        "--voxel",
+        "0.3",
+        "--slices",
+        &dir.display().to_string(),
+        "--through",
+        "0,0,0.3",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    for (file, across, up) in [
+        ("slice-xy.svg", "x (m)", "y (m)"),
+        ("slice-xz.svg", "x (m)", "z (m)"),
+        ("slice-yz.svg", "y (m)", "z (m)"),
+    ] {
+        let text = std::fs::read_to_string(dir.join(file)).unwrap_or_default();
+        let figure = match svg::read(&text) {
+            Ok(figure) => figure,
+            Err(why) => panic!("{file}: {why}"),
+        };
+        assert_eq!(figure.data.len(), 3 * 7, "{file}");
+        assert!(figure.data.iter().all(|d| d.x_unit == "m" && d.y_unit == "m"));
+        let texts: Vec<&str> = figure.labels.iter().map(|l| l.text.as_str()).collect();
+        assert!(texts.contains(&across) && texts.contains(&up), "{file}: {texts:?}");
+        assert!(texts.iter().any(|t| t.ends_with("m²")), "{file}");
+    }
+    let planar = scratch("slices-planar");
+    let out = swingarm(&[
+        "workspace",
+        "robots/planar3r.toml",
+        "--voxel",
+        "0.2",
+        "--slices",
+        &planar.display().to_string(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(planar.join("slice-xy.svg").is_file() && !planar.join("slice-xz.svg").exists());
+    let out = swingarm(&[
+        "workspace",
+        "robots/ur5.toml",
+        "--voxel",
+        "0.3",
+        "--slices",
+        &dir.display().to_string(),
+        "--through",
+        "40,0,0",
+    ]);
+    assert!(
+        !out.status.success() && stderr(&out).contains("--through"),
         "{}",
         stderr(&out)
     );

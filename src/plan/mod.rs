@@ -6,10 +6,17 @@
 //! the lock value `ℓ` with Eq. 32 and apply the brake; (3) locked at `ℓ`, move the hand
 //! along a straight line to the target with Eq. 21.
 //!
+//! Every joint stays within its limits on every step: a candidate lock value is usable
+//! only when its zeroed swing angle and its reach of the target are within them, and
+//! steps 2 and 3 are tried at the usable candidates, best first, until a plan keeps every
+//! joint within its limits (a limit checked only after planning would refuse plans that
+//! another lock value makes possible).
+//!
 //! Bounded work: each candidate lock value costs at most `50 · max_iterations` steps of
-//! Eq. 29 and one Newton search of 400 iterations; steps 1 and 2 at most
-//! `50 · max_iterations` steps each; step 3 `approach_samples` samples of at most
-//! `max_iterations` Newton steps. [`PlanOptions::check`] bounds every count.
+//! Eq. 29 and one Newton search of 400 iterations; step 1 at most `50 · max_iterations`
+//! steps; steps 2 and 3, at each of at most 16 candidates, `50 · max_iterations` steps
+//! and `approach_samples` samples of at most `max_iterations` Newton steps.
+//! [`PlanOptions::check`] bounds every count.
 
 mod steps;
 
@@ -244,7 +251,7 @@ pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
         options,
     };
     let i = failed.index();
-    let lock_value = planner.choose_lock(start, lock)?;
+    let candidates = planner.lock_candidates(start, lock)?;
     let at = |step: usize| move |error: FailureError| PlanError::Step { step, error };
     // Step 1: locked where it failed, swing angle to zero (Eq. 29), release.
     let mut state = FailedJoint {
@@ -252,19 +259,72 @@ pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
         mode: Mode::Locked { at: start[i] },
     };
     let first = planner.zero_swing(start).map_err(at(1))?;
+    planner.check_limits(&first)?;
     let released_at = first.last().copied().unwrap_or(*start);
     let swing_angle = arm.swing_angle(failed, &released_at).angle();
     arm.release_brake(&mut state, &released_at, options.tolerances.release)
         .map_err(at(1))?;
-    // Step 2: free-swinging, the failed joint to the lock value (Eq. 32), apply.
+    let first = Step {
+        mode: Mode::Locked { at: start[i] },
+        brake_after: Some(BrakeEvent::Release { swing_angle }),
+        path: first,
+    };
+    // Steps 2 and 3 at each candidate lock value, best first, until one keeps every joint
+    // within its limits; else the first candidate's failure.
+    let mut first_failure = None;
+    for &lock_value in candidates.iter().take(MAX_TRIED) {
+        match finish(&planner, state, &released_at, lock_value) {
+            Ok((second, third)) => {
+                let final_q = third.path.last().copied().unwrap_or(released_at);
+                let final_hand = arm.hand_pose(&final_q).position;
+                let lock_value = final_q[i];
+                return Ok(Plan {
+                    failed,
+                    lock_value,
+                    steps: vec![first, second, third],
+                    final_q,
+                    final_hand,
+                    hand_error: (final_hand - target).norm(),
+                });
+            }
+            Err(error) => {
+                first_failure.get_or_insert(error);
+            }
+        }
+    }
+    Err(first_failure.unwrap_or(PlanError::Unreachable {
+        joint: failed.number(),
+        lower: start[i],
+        upper: start[i],
+    }))
+}
+
+/// Candidate lock values whose steps 2 and 3 are tried before the planner gives up.
+const MAX_TRIED: usize = 16;
+
+/// Steps 2 and 3 from the configuration the brake was released at: free-swinging, the
+/// failed joint to `lock_value` (Eq. 32) and the brake applied; locked, a straight hand
+/// line to the target (Eq. 21). Every joint must stay within its limits.
+fn finish<A: FailureKinematics<N>, const N: usize>(
+    planner: &Planner<'_, A, N>,
+    mut state: FailedJoint<N>,
+    released_at: &Config<N>,
+    lock_value: f64,
+) -> Result<(Step<N>, Step<N>), PlanError> {
+    let (arm, options) = (planner.arm, planner.options);
+    let i = planner.failed.index();
+    let at = |step: usize| move |error: FailureError| PlanError::Step { step, error };
     let second = planner
-        .move_free_joint(&released_at, lock_value)
+        .move_free_joint(released_at, lock_value)
         .map_err(at(2))?;
-    let locked_at = second.last().copied().unwrap_or(released_at);
+    planner.check_limits(&second)?;
+    let locked_at = second.last().copied().unwrap_or(*released_at);
     arm.apply_brake(&mut state, &locked_at);
-    // Step 3: locked, a straight hand line to the target (Eq. 21).
     let from = arm.hand_pose(&locked_at).position;
-    let line = Segment { from, to: target };
+    let line = Segment {
+        from,
+        to: planner.target,
+    };
     let profile = Trapezoid::new(1.0).map_err(|_| PlanError::Step {
         step: 3,
         error: FailureError::NoConvergence { remaining: 0.0 },
@@ -274,7 +334,7 @@ pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
         &line,
         profile,
         state,
-        *weight,
+        *planner.weight,
         locked_at,
         options.approach_samples,
     )?
@@ -283,14 +343,8 @@ pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
         .map(|sample| sample.map(|s| s.q))
         .collect::<Result<Vec<_>, _>>()
         .map_err(at(3))?;
-    let final_q = third.last().copied().unwrap_or(locked_at);
-    let final_hand = arm.hand_pose(&final_q).position;
-    let steps = vec![
-        Step {
-            mode: Mode::Locked { at: start[i] },
-            brake_after: Some(BrakeEvent::Release { swing_angle }),
-            path: first,
-        },
+    planner.check_limits(&third)?;
+    Ok((
         Step {
             mode: Mode::FreeSwinging,
             brake_after: Some(BrakeEvent::Apply { at: locked_at[i] }),
@@ -301,16 +355,5 @@ pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
             brake_after: None,
             path: third,
         },
-    ];
-    for step in &steps {
-        planner.check_limits(&step.path)?;
-    }
-    Ok(Plan {
-        failed,
-        lock_value: locked_at[i],
-        steps,
-        final_q,
-        final_hand,
-        hand_error: (final_hand - target).norm(),
-    })
+    ))
 }

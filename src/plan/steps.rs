@@ -49,14 +49,16 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
         Ok(())
     }
 
-    /// The lock value: the given one, or the middle of the longest run of candidates at
-    /// which the swing angle can be zeroed with the joint locked there (so the value is
-    /// in `K_i`) and the hand can then reach the target.
-    pub(super) fn choose_lock(
+    /// The lock values to try, best first: the given one, or the candidates at which the
+    /// swing angle can be zeroed with the joint locked there (so the value is in `K_i`)
+    /// and the hand can then reach the target, every joint within its limits on the
+    /// way — the middle of the longest run of them first, then the others by their
+    /// distance from it.
+    pub(super) fn lock_candidates(
         &self,
         start: &Config<N>,
         lock: LockChoice,
-    ) -> Result<f64, PlanError> {
+    ) -> Result<Vec<f64>, PlanError> {
         let (lower, upper) = match lock {
             LockChoice::Value(v) => (v, v),
             LockChoice::Within { lower, upper } => (lower.min(upper), lower.max(upper)),
@@ -82,7 +84,16 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
             upper,
         };
         let (a, b) = longest_run(&usable).ok_or(unreachable)?;
-        Ok(candidate((a + b - 1) / 2))
+        let best = (a + b - 1) / 2;
+        let mut order: Vec<usize> = (0..count).filter(|&k| usable[k]).collect();
+        order.sort_by_key(|&k| (k.abs_diff(best), k));
+        Ok(order.into_iter().map(candidate).collect())
+    }
+
+    /// Whether every joint of `q` is within its limits.
+    fn within_limits(&self, q: &Config<N>) -> bool {
+        let limits = self.arm.chain().limits();
+        limits.iter().enumerate().all(|(k, l)| l.contains(q[k]))
     }
 
     /// Whether the joint can be locked at `value` with zero swing angle and the hand then
@@ -93,6 +104,9 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
         let Ok(path) = self.zero_swing(&seed) else {
             return false;
         };
+        if !path.iter().all(|q| self.within_limits(q)) {
+            return false;
+        }
         let balanced = path.last().copied().unwrap_or(seed);
         let locked = FailedJoint {
             joint: self.failed,
@@ -114,7 +128,7 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
             &goal,
             &tolerances,
         );
-        reached.is_ok()
+        reached.is_ok_and(|q| self.within_limits(&q))
     }
 
     /// Step 1: with the joint locked, Eq. 29 in steps of at most `swing_step` until the

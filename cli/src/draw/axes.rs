@@ -101,6 +101,17 @@ pub(crate) fn metric(
     labels: Labels,
     step: f64,
 ) -> Result<(), AreaError> {
+    metric_named(root, frame, labels, step, ("x", "y"))
+}
+
+/// As [`metric`], the axes named `names` (horizontal, vertical: `x`, `z`) in their labels.
+pub(crate) fn metric_named(
+    root: &Area<'_>,
+    frame: &Frame,
+    labels: Labels,
+    step: f64,
+    names: (&str, &str),
+) -> Result<(), AreaError> {
     let step = if step > 0.0 {
         step
     } else {
@@ -135,13 +146,13 @@ pub(crate) fn metric(
     if labels.x_label {
         let at = (left + w / 2, top + h + TICK_ROOM.0 + 2);
         let pos = Pos::new(HPos::Center, VPos::Top);
-        root.draw(&Text::new("x (m)", at, axis.pos(pos)))?;
+        root.draw(&Text::new(format!("{} (m)", names.0), at, axis.pos(pos)))?;
     }
     if labels.y_label {
         let at = (left - TICK_ROOM.1 - 4, top + h / 2);
         let upright = axis.transform(FontTransform::Rotate270);
         let pos = Pos::new(HPos::Center, VPos::Bottom);
-        root.draw(&Text::new("y (m)", at, upright.pos(pos)))?;
+        root.draw(&Text::new(format!("{} (m)", names.1), at, upright.pos(pos)))?;
     }
     Ok(())
 }

@@ -86,14 +86,17 @@ pub enum FileError {
     },
     /// An input above the size cap, refused unread.
     #[error(
-        "{} is {bytes} bytes, more than the {MAX_TABLE_BYTES} bytes (1 MiB) swingarm reads",
-        path.display()
+        "{} is {bytes} bytes, more than the {cap} bytes ({} MiB) swingarm reads from such a file",
+        path.display(),
+        cap / (1 << 20)
     )]
     TooLarge {
         /// The path, as given.
         path: PathBuf,
         /// Its size, or the cap plus one when it grew while read.
         bytes: u64,
+        /// The cap (bytes).
+        cap: u64,
     },
     /// Reading failed.
     #[error("cannot read {}: {source}", path.display())]
@@ -213,6 +216,11 @@ impl Inputs {
     /// Reads a regular file of at most [`MAX_TABLE_BYTES`] (checked before it is opened,
     /// so a pipe or a device never blocks or floods the command), remembering it.
     pub fn read(&mut self, path: &Path) -> Result<String, FileError> {
+        self.read_up_to(path, MAX_TABLE_BYTES)
+    }
+
+    /// As [`Inputs::read`], for a file of at most `cap` bytes.
+    pub fn read_up_to(&mut self, path: &Path, cap: u64) -> Result<String, FileError> {
         self.add(path)?;
         let read = |source| FileError::Read {
             path: path.to_path_buf(),
@@ -222,16 +230,17 @@ impl Inputs {
         let too_large = |bytes| FileError::TooLarge {
             path: path.to_path_buf(),
             bytes,
+            cap,
         };
-        if size > MAX_TABLE_BYTES {
+        if size > cap {
             return Err(too_large(size));
         }
         let mut bytes = Vec::new();
         File::open(path)
-            .and_then(|file| file.take(MAX_TABLE_BYTES + 1).read_to_end(&mut bytes))
+            .and_then(|file| file.take(cap + 1).read_to_end(&mut bytes))
             .map_err(read)?;
-        if bytes.len() as u64 > MAX_TABLE_BYTES {
-            return Err(too_large(MAX_TABLE_BYTES + 1));
+        if bytes.len() as u64 > cap {
+            return Err(too_large(cap + 1));
         }
         String::from_utf8(bytes).map_err(|e| read(io::Error::new(io::ErrorKind::InvalidData, e)))
     }

@@ -11,7 +11,9 @@ use super::Robot;
 use super::page::{self, Level, Page, escape, figure, file_link, paragraph, table};
 use crate::files::Folder;
 use crate::ranges::{RangeReport, RangesReport, range_text};
+use crate::slices::{self, Cut, Plane};
 use crate::{CliError, draw, to_json};
+use swingarm::workspace::Kind;
 
 /// A stage of an arm's report.
 pub(super) type Stage = fn(&Robot, &mut Folder, &mut Page) -> Result<String, CliError>;
@@ -309,15 +311,37 @@ fn spatial_section(
     page: &mut Page,
     id: &str,
 ) -> Result<String, CliError> {
-    let (report, _) = crate::spatial::compute(&robot.model, REPORT_VOXEL, false, false)?;
+    let (report, found) = crate::spatial::compute(&robot.model, REPORT_VOXEL, false, false)?;
     let text = crate::spatial::render_text(&report);
     folder.put("workspace.txt", text.as_str())?;
     folder.put("workspace.json", to_json(&report)?)?;
+    let mut figures = String::new();
+    let mut links = Vec::new();
+    if let Some(cut) = Cut::nearest(found.any(Kind::Locking), [0.0; 3]) {
+        for &plane in Plane::of(found.section) {
+            let path = folder.path(plane.file());
+            let svg = draw::drawn(
+                slices::figure(&robot.model.name, &found, plane, &cut),
+                "-o",
+                &path,
+            )?;
+            figures.push_str(&figure(
+                &svg,
+                &format!(
+                    "The post-failure regions cut by the plane through the base ({}), as Fig. 4's panels: a row per kind of failure (free-swinging, locking, switching), a column per failed joint and one for any joint.",
+                    plane.file()
+                ),
+            ));
+            links.push(format!("![{}]({}/{})", plane.file(), robot.folder, plane.file()));
+            folder.put(plane.file(), svg)?;
+        }
+    }
     let summary = format!(
         "For any single joint failure the hand can still reach {:.2} m³ if the joint swings freely, {:.2} m³ if it is locked where it failed (whatever the value), and {:.2} m³ when the brake can switch it between the two; on {} m voxels, each counted only where a configuration within every limit reaches its centre (`swingarm workspace --convergence` refines them).",
         report.free_swinging.any, report.locking.any, report.switching.any, REPORT_VOXEL
     );
     let mut body = format!("<p>{}</p>\n", escape(&summary));
+    body.push_str(&figures);
     body.push_str(&page::preformatted(&text));
     page.push(
         Level::Part,
@@ -326,7 +350,8 @@ fn spatial_section(
         body,
     );
     Ok(format!(
-        "\n### Post-failure volumes (Fig. 4 in three dimensions)\n\n{summary}\n\n```text\n{text}```\n"
+        "\n### Post-failure volumes (Fig. 4 in three dimensions)\n\n{summary}\n\n```text\n{text}```\n\n{}\n",
+        links.join("\n")
     ))
 }
 

@@ -48,22 +48,21 @@
 mod flood;
 mod reach;
 mod solve;
+mod units;
 mod voxels;
 
 use core::f64::consts::{PI, TAU};
 
 pub use reach::{Hold, LockRun, ReachOptions, Reachability, reach, witness};
 pub use solve::WITNESS_TOLERANCE;
+pub use units::{AssembleError, LOCK_BLOCK, Piece, Plan, Unit, UnitResult};
 pub use voxels::{Cell, Voxels};
 
 use super::{Kind, WorkspaceError};
 use crate::chain::JointLimits;
 use crate::failure::FailureKinematics;
-use crate::joint::Joint;
 use crate::parameter::ParameterError;
-use crate::ranges::{RangeOptions, joint_ranges};
-use flood::{Filled, carry, fill, starts};
-use solve::{Failed, Solver};
+use crate::ranges::RangeOptions;
 
 /// The most voxels of a raster (2²⁴: a 256-voxel cube).
 pub const MAX_VOXELS: usize = 1 << 24;
@@ -270,159 +269,10 @@ pub fn spatial_workspaces<A, const N: usize>(
 where
     A: FailureKinematics<N> + Sync,
 {
-    arm.chain().check()?;
-    let levers = levers(arm);
-    let reach = levers.first().copied().unwrap_or(0.0);
-    if reach.is_nan() || reach <= 0.0 {
-        return Err(WorkspaceError::NoReach);
-    }
-    options.check(reach)?;
-    let ranges = joint_ranges(arm, &options.ranges)?;
-    let empty = Voxels::empty(
-        options.voxel,
-        half_width(reach, options.voxel),
-        options.section,
-    );
-    let jobs: Vec<_> = Joint::<N>::all()
-        .zip(&ranges)
-        .map(|(joint, range)| {
-            let segments = range
-                .segments
-                .iter()
-                .map(|s| (s.lower, s.upper))
-                .collect::<Vec<_>>();
-            (joint, segments)
-        })
-        .collect();
-    let joints = on_all_cores(&jobs, |(joint, segments)| {
-        one_joint(
-            arm,
-            *joint,
-            segments,
-            levers[joint.index()],
-            &empty,
-            options,
-        )
-    });
-    let any = Kind::ALL.map(|kind| {
-        let mut all = joints
-            .first()
-            .map_or_else(|| empty.clone(), |j| j.get(kind).clone());
-        for j in &joints {
-            all.intersect(j.get(kind));
-        }
-        all
-    });
-    Ok(SpatialWorkspaces {
-        voxel: options.voxel,
-        section: options.section,
-        joints,
-        any,
-    })
-}
-
-/// `work` on every job, on as many threads as there are cores (and jobs), in order.
-fn on_all_cores<J: Sync, R: Send>(jobs: &[J], work: impl Fn(&J) -> R + Sync) -> Vec<R> {
-    use std::sync::Mutex;
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    let threads = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(jobs.len())
-        .max(1);
-    let next = AtomicUsize::new(0);
-    let done: Mutex<Vec<(usize, R)>> = Mutex::new(Vec::with_capacity(jobs.len()));
-    std::thread::scope(|scope| {
-        for _ in 0..threads {
-            scope.spawn(|| {
-                loop {
-                    let k = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(job) = jobs.get(k) else { break };
-                    let result = work(job);
-                    if let Ok(mut done) = done.lock() {
-                        done.push((k, result));
-                    }
-                }
-            });
-        }
-    });
-    let mut done = done.into_inner().unwrap_or_default();
-    done.sort_by_key(|(k, _)| *k);
-    done.into_iter().map(|(_, r)| r).collect()
-}
-
-/// The regions of one failed joint.
-fn one_joint<A: FailureKinematics<N>, const N: usize>(
-    arm: &A,
-    joint: Joint<N>,
-    segments: &[(f64, f64)],
-    lever: f64,
-    empty: &Voxels,
-    options: &SpatialOptions,
-) -> JointWorkspace {
-    let i = joint.index();
-    let reach = lever.max(options.voxel);
-    let (lower, upper) = lock_range(arm.chain().links[i].limits);
-    let span = upper - lower;
-    let locks = options.locks.unwrap_or_else(|| {
-        let fine = (span * lever / options.voxel).ceil().min(MAX_LOCKS as f64) as usize + 1;
-        fine.clamp(3, MAX_LOCKS)
-    });
-    // Within the limits exactly: `lower + span` may round above `upper`.
-    let at = |k: usize, of: usize| (lower + span * k as f64 / (of - 1).max(1) as f64).min(upper);
-    let seed = |k: u64| options.seed ^ ((i as u64 + 1) << 40) ^ k.wrapping_mul(0x9e37_79b9);
-    let searches = core::cell::Cell::new(0);
-    let count = |n: u64| searches.set(searches.get() + n);
-    let run = |failed: Failed, tag: u64| -> Filled<N> {
-        let solver = Solver::new(arm, joint, failed, reach);
-        let from = starts(&solver, empty, options.starts, seed(tag));
-        let filled = fill(&solver, empty, from, None);
-        count(filled.searches);
-        filled
-    };
-    // Locking: the intersection over the lock values, carried from one to the next.
-    let mut kept = run(Failed::Locked(at(0, locks)), 0);
-    let per_lock_first = kept.voxels.measure();
-    for k in 1..locks {
-        let solver = Solver::new(arm, joint, Failed::Locked(at(k, locks)), reach);
-        kept = carry(&solver, &kept, seed(1000 + k as u64));
-        count(kept.searches);
-    }
-    let diagonal = if options.section { 2f64 } else { 3f64 }.sqrt();
-    let step = span / (locks - 1) as f64;
-    let margin = lever * step / 2.0 + diagonal * options.voxel;
-    let locking = kept.voxels.eroded(margin);
-    // Whole regions at a few lock values.
-    let per_lock = (0..options.reported)
-        .map(|k| {
-            let value = at(k, options.reported);
-            let measure = if k == 0 {
-                per_lock_first
-            } else {
-                run(Failed::Locked(value), 1 + k as u64).voxels.measure()
-            };
-            LockMeasure { at: value, measure }
-        })
-        .collect();
-    let free_swinging = run(Failed::Settled, 100).voxels;
-    let mut switching = locking.clone();
-    switching.unite(&free_swinging);
-    for (k, &(low, high)) in segments.iter().enumerate() {
-        switching.unite(&run(Failed::Within(low, high), 200 + k as u64).voxels);
-    }
-    JointWorkspace {
-        joint: joint.number(),
-        lock_range: (lower, upper),
-        locks,
-        margin,
-        lever,
-        sampled: kept.voxels.count(),
-        locking,
-        per_lock,
-        free_swinging,
-        switching,
-        segments: segments.to_vec(),
-        searches: searches.get(),
-    }
+    let plan = Plan::new(arm, options)?;
+    let all: Vec<usize> = (0..plan.units().len()).collect();
+    let results = plan.run(&all, &|_| {});
+    Ok(plan.assemble(results)?)
 }
 
 /// The measures of one resolution: per kind (in the order of [`Kind::ALL`]), per joint

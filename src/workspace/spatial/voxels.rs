@@ -36,6 +36,51 @@ impl Voxels {
         }
     }
 
+    /// Lattice steps from the base to the raster's edge along x and y (and z, unless a
+    /// section): `width = 2·half + 1`.
+    pub fn half(&self) -> usize {
+        self.half
+    }
+
+    /// The raster as run lengths, voxel index ascending: voxels not set, then set, then
+    /// not set, …, summing to [`Voxels::len`] (the first run may be 0). Compact for
+    /// regions, which are blobs.
+    pub fn runs(&self) -> Vec<usize> {
+        let mut runs = Vec::new();
+        let (mut state, mut length) = (false, 0);
+        for k in 0..self.len() {
+            if self.holds(k) != state {
+                runs.push(length);
+                (state, length) = (!state, 0);
+            }
+            length += 1;
+        }
+        runs.push(length);
+        runs
+    }
+
+    /// The raster of side `cell` about the base, `half` steps each way (one layer when
+    /// `section`), from its [`Voxels::runs`]; `None` when they do not sum to its voxels
+    /// or the raster would have more than [`MAX_VOXELS`](super::MAX_VOXELS).
+    pub fn from_runs(cell: f64, half: usize, section: bool, runs: &[usize]) -> Option<Voxels> {
+        let width = half.checked_mul(2)?.checked_add(1)?;
+        let layers = if section { 1 } else { width };
+        let len = width.checked_mul(width)?.checked_mul(layers)?;
+        if len > super::MAX_VOXELS || !(cell.is_finite() && cell > 0.0) {
+            return None;
+        }
+        let mut out = Voxels::empty(cell, half, section);
+        let mut at = 0usize;
+        for (n, &run) in runs.iter().enumerate() {
+            let end = at.checked_add(run).filter(|&e| e <= len)?;
+            if n % 2 == 1 {
+                (at..end).for_each(|k| out.set(k));
+            }
+            at = end;
+        }
+        (at == len).then_some(out)
+    }
+
     /// Whether this is a section of the plane `z = 0` (one layer) rather than a volume.
     pub fn is_section(&self) -> bool {
         self.layers == 1
@@ -167,7 +212,7 @@ impl Voxels {
         })
     }
 
-    fn same_cells(&self, other: &Voxels) -> bool {
+    pub(crate) fn same_cells(&self, other: &Voxels) -> bool {
         self.cell == other.cell
             && self.width == other.width
             && self.layers == other.layers
@@ -268,5 +313,10 @@ mod tests {
         s.set(s.index([4, 4, 0]));
         assert_eq!(s.neighbours(s.index([4, 4, 0])).count(), 4);
         assert_eq!(s.measure(), 0.25);
+        let runs = v.runs();
+        assert_eq!(runs.iter().sum::<usize>(), v.len());
+        assert_eq!(Voxels::from_runs(0.5, 4, false, &runs), Some(v.clone()));
+        assert_eq!(Voxels::from_runs(0.5, 4, false, &runs[1..]), None);
+        assert_eq!(Voxels::from_runs(0.5, 4, true, &s.runs()), Some(s));
     }
 }
