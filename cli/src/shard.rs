@@ -228,6 +228,7 @@ impl Work {
         indices: &[usize],
         inputs: &mut Inputs,
     ) -> Result<(Work, Vec<UnitResult>), ShardError> {
+        Outputs::new(inputs).folder_without_inputs("--work", dir)?;
         let mut done = Vec::new();
         let mut paths = Vec::new();
         for &k in indices {
@@ -247,8 +248,8 @@ impl Work {
                 paths.push((k, path));
             }
         }
+        // The unit files read back are inputs now; none of them is written.
         let mut outputs = Outputs::new(inputs);
-        outputs.folder_without_inputs("--work", dir)?;
         let pending = paths
             .into_iter()
             .map(|(k, path)| Ok((k, outputs.created("--work", &path)?)))
