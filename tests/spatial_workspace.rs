@@ -345,7 +345,10 @@ fn four_shards_assemble_into_the_single_run() {
     );
     let all: Vec<_> = shards.iter().flatten().cloned().collect();
     match plan.assemble(all.clone()) {
-        Ok(merged) => assert!(merged == single, "the merged shards differ from the single run"),
+        Ok(merged) => assert!(
+            merged == single,
+            "the merged shards differ from the single run"
+        ),
         Err(error) => panic!("{error}"),
     }
     let missing: Vec<_> = shards[1..].iter().flatten().cloned().collect();

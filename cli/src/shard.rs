@@ -235,7 +235,8 @@ impl Work {
             let path = dir.join(format!("unit-{}-{k}.json", header.fingerprint));
             if path.exists() {
                 let file = read(inputs, &path)?;
-                let advice = "; it is not this run's, so it is left as it is: choose another --work folder";
+                let advice =
+                    "; it is not this run's, so it is left as it is: choose another --work folder";
                 let found = results(&path, file, &header, advice)?;
                 if found.len() != 1 || found[0].unit != k {
                     return Err(ShardError::Malformed {

@@ -122,7 +122,11 @@ impl Slice {
 
     /// The area of the slice (m²): its voxels set times `h²`.
     pub fn area(&self) -> f64 {
-        let count: usize = self.set.iter().map(|r| r.iter().filter(|&&b| b).count()).sum();
+        let count: usize = self
+            .set
+            .iter()
+            .map(|r| r.iter().filter(|&&b| b).count())
+            .sum();
         count as f64 * self.cell * self.cell
     }
 }
@@ -172,11 +176,7 @@ pub fn figure(
     let caption = crate::draw::wrap(
         &format!(
             "{robot}'s post-failure workspaces cut by the {}–{} plane {} = {:.3} m ({} m voxels): a row per kind of failure, a column per failed joint and one for any joint (their intersection); each slice's area above its panel, the base's projection as a dot. Every voxel drawn has its centre reached by a configuration within every limit.",
-            NAMES[across],
-            NAMES[up],
-            NAMES[fixed],
-            cut.at[fixed],
-            found.voxel
+            NAMES[across], NAMES[up], NAMES[fixed], cut.at[fixed], found.voxel
         ),
         width - 16,
         CAPTION_FONT,
@@ -279,12 +279,7 @@ fn panel(
 
 /// The slice's voxels as runs of filled rectangles, downsampled to at most
 /// [`MAX_CELLS`] a side (a coarse cell is filled when any of its fine ones is).
-fn cells(
-    root: &Area<'_>,
-    slice: &Slice,
-    frame: &Frame,
-    colour: RGBColor,
-) -> Result<(), AreaError> {
+fn cells(root: &Area<'_>, slice: &Slice, frame: &Frame, colour: RGBColor) -> Result<(), AreaError> {
     let step = slice.width.div_ceil(MAX_CELLS).max(1);
     let n = slice.width.div_ceil(step);
     let scale = f64::from(PANEL) * step as f64 / slice.width.max(1) as f64;

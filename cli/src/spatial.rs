@@ -168,7 +168,12 @@ struct Planned {
 
 impl Pictures<'_> {
     /// Checks and plans every file the pictures write.
-    fn plan(&self, outputs: &mut Outputs<'_>, dof: usize, section: bool) -> Result<Planned, CliError> {
+    fn plan(
+        &self,
+        outputs: &mut Outputs<'_>,
+        dof: usize,
+        section: bool,
+    ) -> Result<Planned, CliError> {
         let mut folder = |argument: &'static str, dir: Option<&Path>, names: &[String]| {
             dir.map(|dir| -> Result<Folder, CliError> {
                 outputs.folder_without_inputs(argument, dir)?;
@@ -176,7 +181,10 @@ impl Pictures<'_> {
             })
             .transpose()
         };
-        let slices: Vec<String> = Plane::of(section).iter().map(|p| p.file().to_owned()).collect();
+        let slices: Vec<String> = Plane::of(section)
+            .iter()
+            .map(|p| p.file().to_owned())
+            .collect();
         Ok(Planned {
             ply: folder("--ply", self.ply, &ply_names(dof))?,
             slices: folder("--slices", self.slices, &slices)?,
@@ -197,7 +205,11 @@ impl Pictures<'_> {
                 folder.put(name, ply(robot, name, voxels))?;
             }
             folder.write()?;
-            note(format!("wrote {} PLY files to {}", names.len(), dir.display()));
+            note(format!(
+                "wrote {} PLY files to {}",
+                names.len(),
+                dir.display()
+            ));
         }
         if let (Some(mut folder), Some(dir)) = (planned.slices, self.slices) {
             let Some(cut) = Cut::nearest(found.any(Kind::Locking), self.through) else {
@@ -213,7 +225,11 @@ impl Pictures<'_> {
             };
             for plane in Plane::of(found.section) {
                 let path = folder.path(plane.file());
-                let svg = draw::drawn(slices::figure(robot, found, *plane, &cut), "--slices", &path)?;
+                let svg = draw::drawn(
+                    slices::figure(robot, found, *plane, &cut),
+                    "--slices",
+                    &path,
+                )?;
                 folder.put(plane.file(), svg)?;
             }
             folder.write()?;
@@ -265,7 +281,7 @@ pub fn run(model: &Model, args: &WorkspaceArgs, inputs: &Inputs) -> Result<Strin
                 model.name, shard.k, shard.of
             ))
         }
-        Outcome::Found(report, found) => pictures.finish(planned, &model.name, &report, &found),
+        Outcome::Found(found) => pictures.finish(planned, &model.name, &found.0, &found.1),
     }
 }
 
@@ -315,7 +331,7 @@ pub fn compute(
         inputs: &mut inputs,
     };
     match with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))? {
-        Outcome::Found(report, found) => Ok((report, found)),
+        Outcome::Found(found) => Ok(*found),
         Outcome::Shard { .. } => Err(CliError::Internal("a shard computed unasked")),
     }
 }
@@ -363,7 +379,7 @@ pub fn ply(robot: &str, name: &str, voxels: &Voxels) -> String {
 
 /// What a computation gives: the whole result, or one shard's unit file.
 enum Outcome {
-    Found(SpatialReport, SpatialWorkspaces),
+    Found(Box<(SpatialReport, SpatialWorkspaces)>),
     Shard {
         /// The shard file's text.
         text: String,
@@ -437,7 +453,10 @@ impl WithDof for Job<'_> {
         } else {
             None
         };
-        Ok(Outcome::Found(report(&model.name, &found, convergence), found))
+        Ok(Outcome::Found(
+            report(&model.name, &found, convergence),
+            found,
+        ))
     }
 }
 
@@ -500,9 +519,9 @@ fn progress(len: usize, done: usize, label: &str) -> ProgressBar {
         ProgressDrawTarget::hidden()
     };
     let bar = ProgressBar::with_draw_target(Some(len as u64), target);
-    if let Ok(style) =
-        ProgressStyle::with_template("{bar:30} {pos}/{len} units {msg} ({elapsed}, about {eta} left)")
-    {
+    if let Ok(style) = ProgressStyle::with_template(
+        "{bar:30} {pos}/{len} units {msg} ({elapsed}, about {eta} left)",
+    ) {
         bar.set_style(style);
     }
     bar.set_message(label.to_owned());
@@ -534,7 +553,8 @@ impl WithDof for Merge<'_> {
             section: first.section,
             ..SpatialOptions::default()
         };
-        let advice = "; merge the shards of one computation, made with the same description and options";
+        let advice =
+            "; merge the shards of one computation, made with the same description and options";
         let plan = match Plan::new(&arm, &options) {
             Ok(plan) => plan,
             Err(_) if !(first.voxel.is_finite() && first.voxel > 0.0) => {

@@ -233,7 +233,10 @@ fn four_shards_merge_to_the_single_run_bit_for_bit() {
     assert_eq!(names.len(), 3 * 7);
     for name in &names {
         let read = |sub: &str| std::fs::read(dir.join(sub).join(name)).unwrap_or_default();
-        assert!(!read("single").is_empty() && read("single") == read("merged"), "{name}");
+        assert!(
+            !read("single").is_empty() && read("single") == read("merged"),
+            "{name}"
+        );
     }
     // Three shards of four are not the computation; nor is a shard of another voxel.
     let out = swingarm(&[
@@ -249,7 +252,13 @@ fn four_shards_merge_to_the_single_run_bit_for_bit() {
         "{}",
         stderr(&out)
     );
-    let out = swingarm(&["workspace", "merge", "robots/ur5.toml", &shards[0], &shards[0]]);
+    let out = swingarm(&[
+        "workspace",
+        "merge",
+        "robots/ur5.toml",
+        &shards[0],
+        &shards[0],
+    ]);
     assert!(!out.status.success() && stderr(&out).contains("twice"));
     let out = swingarm(&["workspace", "merge", "robots/k1207i.toml", &shards[0]]);
     assert!(
@@ -258,8 +267,18 @@ fn four_shards_merge_to_the_single_run_bit_for_bit() {
         stderr(&out)
     );
     for bad in ["0/4", "5/4", "x", "1/0"] {
-        let out = swingarm(&["workspace", "robots/ur5.toml", "--shard", bad, "-o", "x.json"]);
-        assert!(!out.status.success() && stderr(&out).contains("--shard"), "{bad}");
+        let out = swingarm(&[
+            "workspace",
+            "robots/ur5.toml",
+            "--shard",
+            bad,
+            "-o",
+            "x.json",
+        ]);
+        assert!(
+            !out.status.success() && stderr(&out).contains("--shard"),
+            "{bad}"
+        );
     }
 }
 
@@ -308,7 +327,10 @@ fn a_run_resumes_from_its_work_folder() {
         "{}",
         stderr(&refused)
     );
-    assert_eq!(std::fs::read_to_string(&units[0]).unwrap_or_default(), "my notes\n");
+    assert_eq!(
+        std::fs::read_to_string(&units[0]).unwrap_or_default(),
+        "my notes\n"
+    );
 }
 
 /// Slices like Fig. 4's panels: one figure per plane, a panel per mode and joint and for
@@ -338,9 +360,17 @@ fn slices_are_drawn_per_plane_mode_and_joint() {
             Err(why) => panic!("{file}: {why}"),
         };
         assert_eq!(figure.data.len(), 3 * 7, "{file}");
-        assert!(figure.data.iter().all(|d| d.x_unit == "m" && d.y_unit == "m"));
+        assert!(
+            figure
+                .data
+                .iter()
+                .all(|d| d.x_unit == "m" && d.y_unit == "m")
+        );
         let texts: Vec<&str> = figure.labels.iter().map(|l| l.text.as_str()).collect();
-        assert!(texts.contains(&across) && texts.contains(&up), "{file}: {texts:?}");
+        assert!(
+            texts.contains(&across) && texts.contains(&up),
+            "{file}: {texts:?}"
+        );
         assert!(texts.iter().any(|t| t.ends_with("m²")), "{file}");
     }
     let planar = scratch("slices-planar");

@@ -332,7 +332,12 @@ fn spatial_section(
                     plane.file()
                 ),
             ));
-            links.push(format!("![{}]({}/{})", plane.file(), robot.folder, plane.file()));
+            links.push(format!(
+                "![{}]({}/{})",
+                plane.file(),
+                robot.folder,
+                plane.file()
+            ));
             folder.put(plane.file(), svg)?;
         }
     }

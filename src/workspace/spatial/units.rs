@@ -209,11 +209,7 @@ where
     /// Runs the units `indices` on all cores, calling `done` as each finishes (from the
     /// thread that ran it); the results in the order of `indices`. An index beyond the
     /// units is skipped.
-    pub fn run(
-        &self,
-        indices: &[usize],
-        done: &(dyn Fn(&UnitResult) + Sync),
-    ) -> Vec<UnitResult> {
+    pub fn run(&self, indices: &[usize], done: &(dyn Fn(&UnitResult) + Sync)) -> Vec<UnitResult> {
         indices
             .par_iter()
             .filter(|&&k| k < self.units.len())
@@ -243,7 +239,10 @@ where
         };
         let voxels = match unit.piece {
             Piece::Locks { from, to } => {
-                let mut kept = run(Failed::Locked(plan.at(from, plan.locks)), 3000 + from as u64);
+                let mut kept = run(
+                    Failed::Locked(plan.at(from, plan.locks)),
+                    3000 + from as u64,
+                );
                 for k in from + 1..to {
                     let at = plan.at(k, plan.locks);
                     let solver = Solver::new(self.arm, plan.joint, Failed::Locked(at), reach);
@@ -301,9 +300,10 @@ where
             .map(|plan| self.joint(plan, &results))
             .collect::<Vec<_>>();
         let any = Kind::ALL.map(|kind| {
-            let mut all = joints
-                .first()
-                .map_or_else(|| self.empty.clone(), |j: &JointWorkspace| j.get(kind).clone());
+            let mut all = joints.first().map_or_else(
+                || self.empty.clone(),
+                |j: &JointWorkspace| j.get(kind).clone(),
+            );
             for j in &joints {
                 all.intersect(j.get(kind));
             }
