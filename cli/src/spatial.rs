@@ -453,10 +453,10 @@ impl WithDof for Job<'_> {
         } else {
             None
         };
-        Ok(Outcome::Found(
+        Ok(Outcome::Found(Box::new((
             report(&model.name, &found, convergence),
             found,
-        ))
+        ))))
     }
 }
 

@@ -95,7 +95,7 @@ pub struct WorkspaceArgs {
 pub enum WorkspaceCommand {
     /// Assemble the shards of one spatial computation (`workspace --shard K/N -o FILE`)
     /// into its result, exactly that of the unsharded run.
-    Merge(MergeArgs),
+    Merge(Box<MergeArgs>),
 }
 
 /// `swingarm workspace merge`'s arguments.
