@@ -39,7 +39,11 @@
 //!   region holds each cube of the lattice whose eight corners it holds — no holes and
 //!   no features thinner than a voxel. So the intersection is **eroded** by that radius
 //!   ([`JointWorkspace::margin`]): an under-estimate, by about the margin at its
-//!   boundary. By default `K` makes `R_i δℓ/2 ≤ h/2`, so the margin shrinks with `h`.
+//!   boundary. By default `K` makes `R_i δℓ/2 ≤ h/2`, so the margin shrinks with `h`:
+//!   about `2.2·h`, a shell that is a large part of a region a metre across at 10–20 cm
+//!   voxels. The locking volumes therefore converge slowly from below (first order, the
+//!   margin times the boundary's area), while the sampled intersection before the erosion
+//!   ([`JointWorkspace::sampled`]) hardly changes with `h`.
 //! - A **volume** is the voxels set times `h³`: with a raster exact at the centres, it
 //!   would err either way by about half a voxel layer of the boundary. The convergence
 //!   table ([`convergence`]) shows it at `h`, `h/2`, `h/4`; its error estimate is the
@@ -248,7 +252,7 @@ fn lock_range(limits: JointLimits) -> (f64, f64) {
 
 /// The post-failure workspaces of a spatial arm (or, with `options.section`, their
 /// sections by the plane `z = 0`): locking, per lock value, free-swinging and switching
-/// for each joint, and for any joint. Joints are computed on all cores.
+/// for each joint, and for any joint. The [`Plan`]'s units are computed on all cores.
 ///
 /// ```
 /// use swingarm::workspace::Kind;
