@@ -153,3 +153,29 @@ fn bad_arguments_are_refused_with_their_names() {
     ]);
     assert!(!out.status.success() && stderr(&out).contains("missing.toml"));
 }
+
+/// The switching planner keeps every joint within its limits while it chooses the lock
+/// value: on the K-1207i it plans to a target after joint 4 or joint 6 fails, where a
+/// limit checked only after planning refused the only candidate it planned with.
+#[test]
+fn the_k1207i_plans_within_its_limits_after_joints_4_and_6_fail() {
+    for joint in ["1", "3", "4", "6"] {
+        let out = swingarm(&[
+            "reach",
+            "robots/k1207i.toml",
+            "--failed",
+            joint,
+            "--target",
+            "0.4,0.3,0.6",
+            "--json",
+        ]);
+        let v = json(&out);
+        let plan = &v["switching"]["plan"];
+        assert!(
+            !plan.is_null(),
+            "joint {joint}: {}",
+            v["switching"]["plan_error"]
+        );
+        assert!(number(&plan["hand_error"]) < 1e-6, "joint {joint}");
+    }
+}
