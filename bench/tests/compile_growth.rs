@@ -29,12 +29,17 @@ fn facts_on_trains_are_those_of_the_expansion() {
         let decided = trig::facts(&model);
         let expanded = swing_polynomials(&model);
         for (joint, (facts, terms)) in decided.iter().zip(&expanded).enumerate() {
-            assert_eq!(
-                facts,
-                &joint_facts(joint, joints, terms),
-                "{joints} joints, joint {}",
+            let mut expected = joint_facts(joint, joints, terms);
+            // The conditioning is a sampled number, evaluated once on trains and once on
+            // the expansion: equal to rounding; every decided fact exactly.
+            let (a, b) = (facts.conditioning, expected.conditioning);
+            assert!(
+                (a - b).abs() <= 1e-12 * a.abs().max(b.abs()).max(1e-300),
+                "{joints} joints, joint {}: conditioning {a:e} against {b:e}",
                 joint + 1
             );
+            expected.conditioning = facts.conditioning;
+            assert_eq!(facts, &expected, "{joints} joints, joint {}", joint + 1);
             // Sec. 3.2: a revolute joint's own entry is −1, proven on every general chain.
             assert!(
                 facts.self_slope_is_minus_one,

@@ -254,7 +254,7 @@ pub fn sweep_plot(report: &SweepReport) -> Plot {
         y_label: "q_i (rad)".into(),
         series,
         caption: format!(
-            "The ends of the post-failure ranges K_i (Sec. 5.1, Table 5) of {} as {} changes; unchanged over the sweep: {}",
+            "The ends of the post-failure ranges K_i (Sec. 5.1, Table 5; from the swing angles of Eq. 6) of {} as {} changes; unchanged over the sweep: {}",
             report.robot,
             report.parameter,
             if constant.is_empty() {

@@ -241,7 +241,7 @@ fn the_page_is_self_contained_and_navigable() {
         );
     }
     assert!(page.contains("<math display=\"block\">"));
-    assert_eq!(page.matches("<figure class=\"playback\"").count(), 3);
+    assert_eq!(page.matches("<figure class=\"playback\"").count(), 4); // the four bundled scenarios, the grasp among them
     for file in [
         "planar3r/formulas.tex",
         "planar3r/ranges.json",

@@ -32,7 +32,7 @@
 //! };
 //! let chain = Chain { base: Frame::IDENTITY, links: [link(1.0), link(0.5)], gravity_up: [0.0, 9.81, 0.0] };
 //! let arm = BatchReference::new("Double pendulum", chain);
-//! let configurations: Vec<Config<2>> = (0..10).map(|k| Config::new(0.1 * k as f64, 0.2)).collect();
+//! let configurations: Vec<Config<2>> = (0..10).map(|k| Config::from([0.1 * k as f64, 0.2])).collect();
 //! let mut swings = vec![Swing::Invalid; configurations.len()];
 //! let joint = Joint::new(1).expect("joint 1");
 //! arm.swing_gradients_batch(joint, &configurations, &mut swings).expect("one answer each");
