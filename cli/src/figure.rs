@@ -18,19 +18,19 @@ use crate::draw::{Area, AreaError, CAPTION_FONT, DrawError, INK, LINE};
 /// Side of one panel (px).
 const PANEL: i32 = 190;
 /// Room between two panels of a row: the next one's tick numbers (px).
-const GAP_X: i32 = axes::TICK_ROOM.1 + 12;
+pub(crate) const GAP_X: i32 = axes::TICK_ROOM.1 + 12;
 /// Room between two rows: the tick numbers, and the next row's area labels (px).
-const GAP_Y: i32 = axes::TICK_ROOM.0 + 26;
+pub(crate) const GAP_Y: i32 = axes::TICK_ROOM.0 + 26;
 /// Room left of the panels for the row names, the y label and the tick numbers (px).
-const LEFT: i32 = 112 + axes::LABEL_ROOM + axes::TICK_ROOM.1;
+pub(crate) const LEFT: i32 = 112 + axes::LABEL_ROOM + axes::TICK_ROOM.1;
 /// Room above the first row for the column names and the area labels (px).
-const TOP: i32 = 50;
+pub(crate) const TOP: i32 = 50;
 /// The most raster cells drawn along a side.
-const MAX_CELLS: usize = 200;
+pub(crate) const MAX_CELLS: usize = 200;
 /// Font size of row and column names.
-const NAME_FONT: f64 = 17.0;
+pub(crate) const NAME_FONT: f64 = 17.0;
 /// Font size of the area labels.
-const AREA_FONT: f64 = 15.0;
+pub(crate) const AREA_FONT: f64 = 15.0;
 
 /// The colour of each kind's regions, in the order of `Kind::ALL`.
 pub(crate) const KINDS: [(&str, RGBColor); 3] = [
@@ -38,7 +38,7 @@ pub(crate) const KINDS: [(&str, RGBColor); 3] = [
     ("locking", RGBColor(0x2b, 0x6c, 0xb0)),
     ("switching", RGBColor(0x2f, 0x85, 0x5a)),
 ];
-const FRAME: RGBColor = RGBColor(0x99, 0x99, 0x99);
+pub(crate) const FRAME: RGBColor = RGBColor(0x99, 0x99, 0x99);
 const BASE: RGBColor = RGBColor(0x22, 0x22, 0x22);
 const REACH: RGBColor = RGBColor(0x55, 0x55, 0x55);
 

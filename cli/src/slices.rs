@@ -15,25 +15,11 @@ use swingarm::workspace::spatial::{SpatialWorkspaces, Voxels};
 use crate::draw::axes::{self, Frame, Labels};
 use crate::draw::layout::Layout;
 use crate::draw::{Area, AreaError, CAPTION_FONT, DrawError, INK, LINE};
-use crate::figure::KINDS;
+// The layout of Fig. 4's figure, with smaller panels.
+use crate::figure::{AREA_FONT, FRAME, GAP_X, GAP_Y, KINDS, LEFT, MAX_CELLS, NAME_FONT, TOP};
 
 /// Side of one panel (px).
 const PANEL: i32 = 170;
-/// Room between two panels of a row (px).
-const GAP_X: i32 = axes::TICK_ROOM.1 + 12;
-/// Room between two rows (px).
-const GAP_Y: i32 = axes::TICK_ROOM.0 + 26;
-/// Room left of the panels for the row names, the axis label and the tick numbers (px).
-const LEFT: i32 = 112 + axes::LABEL_ROOM + axes::TICK_ROOM.1;
-/// Room above the first row for the column names and the area labels (px).
-const TOP: i32 = 50;
-/// The most voxels drawn along a side.
-const MAX_CELLS: usize = 200;
-/// Font size of row and column names.
-const NAME_FONT: f64 = 17.0;
-/// Font size of the area labels.
-const AREA_FONT: f64 = 15.0;
-const FRAME: RGBColor = RGBColor(0x99, 0x99, 0x99);
 const BASE: RGBColor = RGBColor(0x22, 0x22, 0x22);
 
 /// A cutting plane, by the two axes it spans.
