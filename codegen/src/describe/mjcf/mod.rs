@@ -368,7 +368,7 @@ impl<'a, 'i> Reader<'_, 'a, 'i> {
         let axis = vector("axis", [0.0, 0.0, 1.0], problems).and_then(|axis| {
             let norm = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
             if norm > 0.0 && norm.is_finite() {
-                Some(self.compiler.snap_axis(axis.map(|x| x / norm), problems))
+                Some(problems.snap_axis(axis.map(|x| x / norm)))
             } else {
                 let owner = look("axis").map_or(node, |(_, n)| n);
                 problems.error_at(

@@ -110,19 +110,6 @@ impl Compiler {
         )
     }
 
-    /// A unit joint axis as a coordinate axis when snapping asks for it.
-    pub(super) fn snap_axis(&self, axis: [f64; 3], problems: &mut UrdfProblems) -> [f64; 3] {
-        match problems.snap.and_then(|snap| snap.axis(axis)) {
-            Some((snapped, change)) => {
-                if let Some(summary) = &mut problems.snapped {
-                    summary.axis(change);
-                }
-                snapped
-            }
-            None => axis,
-        }
-    }
-
     /// The pose of `node` (a body or an inertial): `pos` and at most one orientation.
     pub(super) fn pose(
         &self,

@@ -226,6 +226,20 @@ impl UrdfProblems {
         value
     }
 
+    /// A unit joint axis as a coordinate axis, when snapping asks for it and it is within
+    /// the tolerance (counted for the summary); otherwise as it is.
+    pub(crate) fn snap_axis(&mut self, axis: [f64; 3]) -> [f64; 3] {
+        match self.snap.and_then(|snap| snap.axis(axis)) {
+            Some((snapped, change)) => {
+                if let Some(summary) = &mut self.snapped {
+                    summary.axis(change);
+                }
+                snapped
+            }
+            None => axis,
+        }
+    }
+
     pub(crate) fn error_at(&mut self, offset: usize, message: String) {
         self.push(Problem::error(Place::Offset(offset), message));
     }

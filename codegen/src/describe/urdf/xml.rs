@@ -405,15 +405,7 @@ fn snapped_axis(axis: [f64; 3], kind: Kind, problems: &mut UrdfProblems) -> [f64
     if kind == Kind::Fixed {
         return axis;
     }
-    match problems.snap.and_then(|snap| snap.axis(axis)) {
-        Some((snapped, change)) => {
-            if let Some(summary) = &mut problems.snapped {
-                summary.axis(change);
-            }
-            snapped
-        }
-        None => axis,
-    }
+    problems.snap_axis(axis)
 }
 
 /// `xyz` as a unit axis, or an error for a zero or non-unit one (fixed joints ignore it).
