@@ -1,11 +1,12 @@
 //! `swingarm.Arm`: one arm, its model (for the analyses, which run on the numeric
 //! reference as the command line runs them) and its batch evaluator (generated code for a
-//! bundled arm, the reference for a description read at run time).
+//! bundled arm, the reference's batch evaluator for a description read at run time).
 
 use std::path::{Path, PathBuf};
 
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
+use swingarm::batch::BatchReference;
 use swingarm_bridge::{WithDof, reference, with_dof};
 use swingarm_cli::args::{self, Angles, DescriptionArgs};
 use swingarm_cli::files::Inputs;
@@ -142,14 +143,17 @@ fn warn(py: Python<'_>, message: &str) -> PyResult<()> {
     Ok(())
 }
 
-/// The reference of a model as a boxed evaluator, once its joint count is a const generic.
+/// The batch evaluator of a model's reference ([`BatchReference`], several
+/// configurations in vector lanes), once its joint count is a const generic.
 struct Boxed<'a>(&'a Model);
 
 impl WithDof for Boxed<'_> {
     type Output = Option<Box<dyn Evaluator>>;
 
     fn run<const N: usize>(self) -> Self::Output {
-        Some(Box::new(reference::<N>(self.0)?))
+        Some(Box::new(BatchReference::from_reference(reference::<N>(
+            self.0,
+        )?)))
     }
 }
 

@@ -1,12 +1,13 @@
 //! Swing angles of many configurations at once: the rows of `q` through an arm's
-//! evaluator (the generated code's flat entry points for a bundled arm, the numeric
-//! reference for a description read at run time), outside the GIL, into arrays that
-//! become numpy's without a copy.
+//! evaluator (the generated code's flat entry points for a bundled arm; for a description
+//! read at run time, the batch entry points of [`BatchReference`], several configurations
+//! in vector lanes), outside the GIL, into arrays that become numpy's without a copy.
 
 use ndarray::{ArrayD, IxDyn};
 use numpy::{PyArray, PyReadonlyArrayDyn};
 use pyo3::prelude::*;
-use swingarm::{Config, Joint, Reference, SwingAngles, SwingState};
+use swingarm::batch::BatchReference;
+use swingarm::{Config, Joint, ParameterError, Swing, SwingAngles, SwingState};
 
 use crate::errors::{Kind, argument, error};
 
@@ -112,46 +113,47 @@ pub fn conditioning_of<A: SwingAngles<N>, const N: usize>(arm: &A, q: &[f64], ou
     }
 }
 
-/// The numeric reference of a description read at run time.
-impl<const N: usize> Evaluator for Reference<N> {
+/// A description read at run time: joint by joint, every row in one call of the batch
+/// entry points (`swing_*_batch`), then each answer written to its row.
+impl<const N: usize> Evaluator for BatchReference<N> {
     fn dof(&self) -> usize {
         N
     }
 
     fn evaluate(&self, q: &[f64], order: Order, out: &mut Outputs) {
-        let rows = q.chunks_exact(N).enumerate();
-        for (r, row) in rows {
-            let config = Config::<N>::from_row_slice(row);
-            let (theta, state) = (r * N..(r + 1) * N, r * N..(r + 1) * N);
+        let configs: Vec<Config<N>> = q.chunks_exact(N).map(Config::<N>::from_row_slice).collect();
+        for joint in Joint::<N>::all() {
+            let i = joint.index();
             match order {
                 Order::Value => {
-                    let swings = self.swing_angles(&config);
-                    write(&swings, &mut out.theta[theta], &mut out.state[state]);
+                    let swings = answers(&configs, |q, out| self.swing_angles_batch(joint, q, out));
+                    for (r, swing) in swings.iter().enumerate() {
+                        write(swing, r * N + i, out);
+                    }
                 }
                 Order::Gradient => {
-                    let swings = self.swing_gradients(&config);
-                    write(&swings, &mut out.theta[theta], &mut out.state[state]);
-                    let gradient = &mut out.gradient[r * N * N..(r + 1) * N * N];
-                    for (swing, row) in swings.iter().zip(gradient.chunks_exact_mut(N)) {
+                    let swings =
+                        answers(&configs, |q, out| self.swing_gradients_batch(joint, q, out));
+                    for (r, swing) in swings.iter().enumerate() {
+                        write(swing, r * N + i, out);
                         if let Some(g) = swing.gradient() {
-                            row.copy_from_slice(g.as_slice());
+                            let row = (r * N + i) * N;
+                            out.gradient[row..row + N].copy_from_slice(g.as_slice());
                         }
                     }
                 }
                 Order::Hessian => {
-                    let swings = self.swing_hessians(&config);
-                    write(&swings, &mut out.theta[theta], &mut out.state[state]);
-                    let gradient = &mut out.gradient[r * N * N..(r + 1) * N * N];
-                    let hessian = &mut out.hessian[r * N * N * N..(r + 1) * N * N * N];
-                    let per_joint = gradient
-                        .chunks_exact_mut(N)
-                        .zip(hessian.chunks_exact_mut(N * N));
-                    for (swing, (g_row, h_block)) in swings.iter().zip(per_joint) {
+                    let swings =
+                        answers(&configs, |q, out| self.swing_hessians_batch(joint, q, out));
+                    for (r, swing) in swings.iter().enumerate() {
+                        write(swing, r * N + i, out);
                         if let Some(d) = swing.derivatives() {
-                            g_row.copy_from_slice(d.gradient.as_slice());
+                            let row = (r * N + i) * N;
+                            out.gradient[row..row + N].copy_from_slice(d.gradient.as_slice());
                             // nalgebra is column-major; the Hessian is symmetric, but
                             // write it row by row all the same.
-                            for (j, h_row) in h_block.chunks_exact_mut(N).enumerate() {
+                            let block = &mut out.hessian[row * N..(row + N) * N];
+                            for (j, h_row) in block.chunks_exact_mut(N).enumerate() {
                                 for (k, entry) in h_row.iter_mut().enumerate() {
                                     *entry = d.hessian[(j, k)];
                                 }
@@ -168,12 +170,25 @@ impl<const N: usize> Evaluator for Reference<N> {
     }
 }
 
-/// The angles and states of one row, as the flat entry points write them.
-fn write<D>(swings: &[swingarm::Swing<D>], theta: &mut [f64], state: &mut [u8]) {
-    for ((swing, theta), state) in swings.iter().zip(theta).zip(state) {
-        *theta = swing.defined_angle().unwrap_or(0.0);
-        *state = state_code(swing.state());
+/// One joint's answers for every configuration, from a batch entry point.
+fn answers<D: Clone, const N: usize>(
+    configs: &[Config<N>],
+    batch: impl FnOnce(&[Config<N>], &mut [Swing<D>]) -> Result<(), ParameterError>,
+) -> Vec<Swing<D>> {
+    let mut out = vec![Swing::Invalid; configs.len()];
+    // A batch entry point's one error is a length mismatch, and `out` has the input's
+    // length; were it otherwise, every answer would read as invalid, never as a stale one.
+    if batch(configs, &mut out).is_err() {
+        out.fill(Swing::Invalid);
     }
+    out
+}
+
+/// One answer's angle and state at `index` of the `theta` and `state` arrays, as the
+/// flat entry points write them (0 where the angle is undefined).
+fn write<D>(swing: &Swing<D>, index: usize, out: &mut Outputs) {
+    out.theta[index] = swing.defined_angle().unwrap_or(0.0);
+    out.state[index] = state_code(swing.state());
 }
 
 /// The rows of `q` for an arm of `dof` joints: any array-like of real numbers of shape

@@ -29,6 +29,11 @@ pub enum Kind {
     Dynamics,
     /// The workspaces could not be computed.
     Workspace,
+    /// An analysis over inertial parameters (a sweep, a design query, an
+    /// identification) refused its input or could not answer.
+    Inertial,
+    /// A data file (measured poses) with a problem at a line and column.
+    Data,
     /// A bundled scenario failed.
     Scenario,
     /// What the package assumed did not hold.
@@ -49,6 +54,8 @@ impl Kind {
             Kind::Trace => "TraceError",
             Kind::Dynamics => "DynamicsError",
             Kind::Workspace => "WorkspaceError",
+            Kind::Inertial => "InertialError",
+            Kind::Data => "DataError",
             Kind::Scenario => "ScenarioError",
             Kind::Internal => "InternalError",
         }
@@ -69,7 +76,9 @@ impl Kind {
             CliError::Plan(_) => Kind::Plan,
             CliError::Tracer { .. } | CliError::Trace { .. } => Kind::Trace,
             CliError::Dynamics { .. } => Kind::Dynamics,
-            CliError::Workspace { .. } => Kind::Workspace,
+            CliError::Workspace { .. } | CliError::Shard(_) => Kind::Workspace,
+            CliError::Inertial { .. } | CliError::Identify { .. } => Kind::Inertial,
+            CliError::Data { .. } => Kind::Data,
             CliError::Scenario { .. } => Kind::Scenario,
             CliError::Emit(_)
             | CliError::Draw { .. }

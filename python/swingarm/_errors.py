@@ -48,6 +48,15 @@ class WorkspaceError(Error):
     """The workspaces could not be computed."""
 
 
+class InertialError(Error):
+    """An analysis over inertial parameters (a sweep, a design query, an identification)
+    refused its input or could not answer."""
+
+
+class DataError(Error, ValueError):
+    """A data file (measured poses) with a problem: ``FILE:LINE:COLUMN: …``."""
+
+
 class ScenarioError(Error):
     """A bundled scenario failed."""
 
@@ -73,6 +82,8 @@ __all__ = [
     "TraceError",
     "DynamicsError",
     "WorkspaceError",
+    "InertialError",
+    "DataError",
     "ScenarioError",
     "InternalError",
     "DescriptionWarning",

@@ -59,7 +59,7 @@ class Swings:
 
 class Arm:
     """A robot arm: batches of swing angles on its generated code (a bundled arm) or the
-    numeric reference (a description read by ``load``), and the command line's analyses
+    numeric reference's batch evaluator (a description read by ``load``), and the command line's analyses
     on the numeric reference."""
 
     @property
@@ -173,7 +173,9 @@ def load(
     """Reads a description as the command line does (a D-H TOML, a TOML pointer to a
     URDF, or a URDF), its chain from link ``base`` to link ``tip``, angles and axes within
     ``snap`` rad of a quarter turn or an axis read as exact; warnings are
-    ``swingarm.DescriptionWarning``s. Its batches run on the numeric reference."""
+    ``swingarm.DescriptionWarning``s. Its batches run on the numeric reference's batch
+    evaluator (several configurations in vector lanes): ``evaluate`` is ``eval`` exactly,
+    batches agree with it to rounding."""
 
 def bundled(name: str) -> Arm:
     """The bundled arm ``name`` (one of ``BUNDLED``), on its generated code."""

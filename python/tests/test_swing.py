@@ -2,6 +2,7 @@
 line's `eval --json`; conversion of arrays of other dtypes and layouts; errors."""
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -72,22 +73,25 @@ def joints_of(report):
 
 @pytest.mark.parametrize("robot", ["k1207i.toml", "planar3r.toml", "ur5.toml"])
 def test_batch_equals_eval_json(swingarm, cli, robot):
-    """A loaded arm runs the reference, as `eval` does: the same numbers, exactly; the
-    bundled arm of the same description (generated code) agrees to 1e-10."""
-    loaded = swingarm.load(ROBOTS / robot)
+    """`evaluate` is `eval --json`, exactly. A batch of a loaded arm runs the reference's
+    batch evaluator (vector lanes, the same formulas in another order) and the bundled arm
+    of the same description its generated code: both agree with `eval` to rounding."""
+    with warnings.catch_warnings():
+        # The UR5's note on its snapped angles: test_warnings_are_python_warnings.
+        warnings.simplefilter("ignore", swingarm.DescriptionWarning)
+        loaded = swingarm.load(ROBOTS / robot)
     bundled = swingarm.bundled(loaded.name)
     q = configurations(loaded.dof, 6)
-    mine = loaded.swing(q, hessian=True)
-    generated = bundled.swing(q, hessian=True)
+    batches = [loaded.swing(q, hessian=True), bundled.swing(q, hessian=True)]
     for r, row in enumerate(q):
         report = cli("eval", ROBOTS / robot, "--q", q_text(row))
         theta, gradient, hessian = joints_of(report)
-        np.testing.assert_array_equal(mine.theta[r], theta)
-        np.testing.assert_array_equal(mine.gradient[r], gradient)
-        np.testing.assert_array_equal(mine.hessian[r], hessian)
-        np.testing.assert_allclose(generated.theta[r], theta, rtol=0, atol=1e-10)
-        np.testing.assert_allclose(generated.gradient[r], gradient, rtol=0, atol=1e-9)
-        np.testing.assert_allclose(generated.hessian[r], hessian, rtol=0, atol=1e-8)
+        for batch in batches:
+            np.testing.assert_allclose(batch.theta[r], theta, rtol=0, atol=1e-10)
+            np.testing.assert_allclose(batch.gradient[r], gradient, rtol=0, atol=1e-9)
+            np.testing.assert_allclose(batch.hessian[r], hessian, rtol=0, atol=1e-8)
+            regular = [j["gradient"] is not None for j in report["joints"]]
+            assert (batch.state[r] == swingarm.State.REGULAR).tolist() == regular
         evaluated = loaded.evaluate(list(row))
         assert evaluated["q"].tolist() == report["q"]
         assert [j["swing_angle"] for j in evaluated["joints"]] == list(theta)
