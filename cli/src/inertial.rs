@@ -352,15 +352,14 @@ pub struct DesignReport {
 /// Runs `design`.
 pub fn run_design(args: &DesignArgs) -> Result<String, CliError> {
     let model = load(&args.file, &args.chain, &mut Inputs::new())?;
-    let report = with_dof(
-        model.dof(),
-        DesignJob {
-            model: &model,
-            args,
-        },
-    )
-    .unwrap_or_else(|| Err(CliError::too_many(&model)))?;
-    json_or_text(args.json, &report, design_text)
+    json_or_text(args.json, &design_query(&model, args)?, design_text)
+}
+
+/// The design query of `args` (its joint, parameter, width and stiffness; not its file)
+/// on `model`, already read.
+pub fn design_query(model: &Model, args: &DesignArgs) -> Result<DesignReport, CliError> {
+    with_dof(model.dof(), DesignJob { model, args })
+        .unwrap_or_else(|| Err(CliError::too_many(model)))
 }
 
 struct DesignJob<'a> {

@@ -11,7 +11,7 @@ use swingarm_bridge::{WithDof, reference, with_dof};
 use swingarm_cli::args::{self, Angles, DescriptionArgs};
 use swingarm_cli::files::Inputs;
 use swingarm_cli::{
-    eval, formulas, plan, ranges, scenario, settle, spatial, table, trace, workspace,
+    eval, formulas, inertial, plan, ranges, scenario, settle, spatial, table, trace, workspace,
 };
 use swingarm_codegen::Model;
 use swingarm_codegen::describe::Choice;
@@ -261,9 +261,55 @@ impl Arm {
         convert::report(py, &report)
     }
 
-    /// `swingarm ranges --json`: every joint's post-failure range `K_i` (Sec. 5.1).
-    fn ranges<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let report = py.detach(|| ranges::ranges(&self.model)).or_raise()?;
+    /// `swingarm ranges --json`: every joint's post-failure range `K_i` (Sec. 5.1); with
+    /// `param` (`"payload_mass=0..5:0.5"`), `ranges --param`: every `K_i` at each value
+    /// of that inertial parameter.
+    #[pyo3(signature = (param=None))]
+    fn ranges<'py>(&self, py: Python<'py>, param: Option<&str>) -> PyResult<Bound<'py, PyAny>> {
+        match param {
+            None => {
+                let report = py.detach(|| ranges::ranges(&self.model)).or_raise()?;
+                convert::report(py, &report)
+            }
+            Some(text) => {
+                let sweep = parsed("--param", text, inertial::sweep_arg)?;
+                let report = py
+                    .detach(|| inertial::sweep_report(&self.model, &sweep))
+                    .or_raise()?;
+                convert::report(py, &report)
+            }
+        }
+    }
+
+    /// `swingarm design --json`: the smallest change of inertial parameter `param`
+    /// (default: the last link's centre of mass along x) that makes joint `joint`'s `K_i`
+    /// non-empty, or `width` rad wide (Sec. 6.2.3).
+    #[pyo3(signature = (joint, param=None, *, width=None, stiffness=None))]
+    fn design<'py>(
+        &self,
+        py: Python<'py>,
+        joint: &Bound<'py, PyAny>,
+        param: Option<String>,
+        width: Option<&Bound<'py, PyAny>>,
+        stiffness: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let args = inertial::DesignArgs {
+            file: self.file(),
+            chain: DescriptionArgs::default(),
+            joint: whole(joint, "--joint")?,
+            param,
+            width: match width {
+                Some(w) if !w.is_none() => {
+                    Some(parsed("--width", &convert::entry(w)?, str::parse::<f64>)?)
+                }
+                _ => None,
+            },
+            stiffness: parsed("--stiffness", &or(stiffness, "0")?, str::parse::<f64>)?,
+            json: true,
+        };
+        let report = py
+            .detach(|| inertial::design_query(&self.model, &args))
+            .or_raise()?;
         convert::report(py, &report)
     }
 

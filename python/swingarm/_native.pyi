@@ -90,10 +90,25 @@ class Arm:
     def evaluate(self, q: Angles) -> Report:
         """``swingarm eval --json``: swing angles, gradients, Hessians and the hand pose
         at one configuration, on the numeric reference."""
-    def ranges(self) -> Report:
+    def ranges(self, param: str | None = None) -> Report:
         """``swingarm ranges --json``: ``{"robot", "joints": [{"joint", "limits",
         "full_range", "postfailure", "witnesses", "degenerate"}, …]}`` — every joint's
-        post-failure range ``K_i`` (Sec. 5.1, Table 5)."""
+        post-failure range ``K_i`` (Sec. 5.1, Table 5). With ``param``
+        (``"payload_mass=0..5:0.5"``), ``ranges --param``: ``{"robot", "parameter",
+        "unit", "values": [{"value", "joints"}, …]}``, every ``K_i`` at each value of
+        that inertial parameter."""
+    def design(
+        self,
+        joint: int,
+        param: str | None = None,
+        *,
+        width: float | None = None,
+        stiffness: float | None = None,
+    ) -> Report:
+        """``swingarm design --json``: the smallest change of inertial parameter
+        ``param`` (``"link7_com.x"``, ``"payload_com.y"``, …; default the last link's
+        centre of mass along x) that makes joint ``joint``'s ``K_i`` non-empty, or
+        ``width`` rad wide (Sec. 6.2.3), with a joint ``stiffness`` (N·m/rad) if given."""
     def table(self, robot_name: str | None = None) -> Report:
         """``swingarm table``: ``{"robot", "joints": [{"joint", "filled", "bins"}, …],
         "text"}`` — the table of Sec. 5.2 as its file's text, and its coverage in 1°

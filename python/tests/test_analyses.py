@@ -24,6 +24,24 @@ def test_ranges_equal_the_cli(swingarm, cli):
     assert swingarm.arms.K1207i.ranges()["joints"][6]["witnesses"] == []
 
 
+def test_sweeps_and_design_queries_equal_the_cli(swingarm, cli):
+    arm = swingarm.load(PLANAR)
+    sweep = arm.ranges(param="link3_mass=1..3:1")
+    assert plain(sweep) == cli("ranges", PLANAR, "--param", "link3_mass=1..3:1")
+    assert [point["value"] for point in sweep["values"]] == [1.0, 2.0, 3.0]
+    design = arm.design(3, "link3_com.x", width=1.0)
+    assert plain(design) == cli("design", PLANAR, "--joint", 3, "--param", "link3_com.x", "--width", 1.0)
+    assert plain(arm.design(2)) == cli("design", PLANAR, "--joint", 2)
+    with pytest.raises(swingarm.ArgumentError) as bad:
+        arm.ranges(param="link3_mass=1..3")
+    assert str(bad.value).split(": ", 1)[-1] in cli.fails("ranges", PLANAR, "--param", "link3_mass=1..3")
+    with pytest.raises(swingarm.ArgumentError):
+        arm.design(4)
+    with pytest.raises(swingarm.InertialError) as refused:
+        arm.design(3, width=float("nan"))
+    assert str(refused.value) == cli.fails("design", PLANAR, "--joint", 3, "--width", "nan")
+
+
 def test_table_and_lookup_equal_the_cli(swingarm, cli, tmp_path):
     arm = swingarm.arms.Planar3R
     table = arm.table()
