@@ -20,7 +20,7 @@ if [ -n "${CPU:-}" ]; then
     bin=$dir/release/instructions
 else
     cargo build --quiet --release -p swingarm-bench --bin instructions
-    bin=target/release/instructions
+    bin=${CARGO_TARGET_DIR:-target}/release/instructions
 fi
 count() {
     valgrind --tool=callgrind --callgrind-out-file=/dev/null \

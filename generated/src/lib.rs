@@ -19,7 +19,7 @@ mod ur5;
 mod xarm7;
 
 pub use k1207i::{K1207i, K1207iParameterised, K1207iParams};
-pub use panda::Panda;
-pub use planar3r::Planar3R;
-pub use ur5::UR5;
-pub use xarm7::XArm7;
+pub use panda::{Panda, PandaParameterised, PandaParams};
+pub use planar3r::{Planar3R, Planar3RParameterised, Planar3RParams};
+pub use ur5::{UR5, UR5Parameterised, UR5Params};
+pub use xarm7::{XArm7, XArm7Parameterised, XArm7Params};

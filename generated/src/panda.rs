@@ -4365,3 +4365,5534 @@ impl ::swingarm::SwingAngles<7> for Panda {
         Self::hessians_all(q)
     }
 }
+/// The run-time inertial parameters of [`Panda`]: the swing angles of
+/// [`Panda::hessians_with_into`] and its kin, and of [`PandaParameterised`], are those
+/// of the arm with these values. `Default` gives the description's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PandaParams {
+    /// The payload's mass (kg).
+    pub payload_mass: f64,
+    /// The payload's centre of mass in the hand frame (m).
+    pub payload_com: [f64; 3],
+    /// Link 7's mass (kg).
+    pub link7_mass: f64,
+    /// Link 7's centre of mass in frame 7 (m).
+    pub link7_com: [f64; 3],
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+impl PandaParams {
+    /// The description's values.
+    pub const DEFAULT: PandaParams = PandaParams {
+        payload_mass: 0.0,
+        payload_com: [0.0, 0.0, 0.0],
+        link7_mass: 1.4955219999999998,
+        link7_com: [0.0002549260522310805, 0.0021787577186146386, -0.1099147188513442],
+    };
+    /// The scalar parameters, in the order of [`Self::to_array`].
+    pub const NAMES: [&'static str; 8] = [
+        "payload_mass",
+        "payload_com.x",
+        "payload_com.y",
+        "payload_com.z",
+        "link7_mass",
+        "link7_com.x",
+        "link7_com.y",
+        "link7_com.z",
+    ];
+    /// Every scalar parameter, in the order of [`Self::NAMES`].
+    pub fn to_array(&self) -> [f64; 8] {
+        [
+            self.payload_mass,
+            self.payload_com[0],
+            self.payload_com[1],
+            self.payload_com[2],
+            self.link7_mass,
+            self.link7_com[0],
+            self.link7_com[1],
+            self.link7_com[2],
+        ]
+    }
+    /// The parameters from their scalars, in the order of [`Self::NAMES`].
+    pub fn from_array(values: [f64; 8]) -> Self {
+        let mut params = Self::DEFAULT;
+        params.payload_mass = values[0];
+        params.payload_com[0] = values[1];
+        params.payload_com[1] = values[2];
+        params.payload_com[2] = values[3];
+        params.link7_mass = values[4];
+        params.link7_com[0] = values[5];
+        params.link7_com[1] = values[6];
+        params.link7_com[2] = values[7];
+        params
+    }
+    /// `Ok` when every parameter is admissible (a mass zero or from 1e-6 to 1e6
+    /// kg, a coordinate within 1e3 m), else the first that is not, named.
+    pub fn check(&self) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        let value = self.payload_mass;
+        if !(value == 0.0
+            || (::swingarm::admissible::MIN_MASS..=::swingarm::admissible::MAX_MASS)
+                .contains(&value))
+        {
+            return Err(::swingarm::ParameterError {
+                name: "PandaParams::payload_mass",
+                value,
+                admissible: "zero or a finite number from 1e-6 to 1e6 kg",
+            });
+        }
+        let value = self.payload_com[0];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "PandaParams::payload_com.x",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[1];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "PandaParams::payload_com.y",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[2];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "PandaParams::payload_com.z",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link7_mass;
+        if !(value == 0.0
+            || (::swingarm::admissible::MIN_MASS..=::swingarm::admissible::MAX_MASS)
+                .contains(&value))
+        {
+            return Err(::swingarm::ParameterError {
+                name: "PandaParams::link7_mass",
+                value,
+                admissible: "zero or a finite number from 1e-6 to 1e6 kg",
+            });
+        }
+        let value = self.link7_com[0];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "PandaParams::link7_com.x",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link7_com[1];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "PandaParams::link7_com.y",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link7_com[2];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "PandaParams::link7_com.z",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        Ok(())
+    }
+}
+impl ::core::default::Default for PandaParams {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl Panda {
+    /// Joint 1's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_1_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let t94e698 = tdcc432 * s7 + t155b57 * c7 - 0.01696765785625;
+        let t5ad634 = te94c22 * c5 + t94e698 * s5 - 0.020625 * link7_mass
+            - 0.020625 * payload_mass - 0.10734992741249999;
+        let t0a7189 = tc84382 * s6 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t543f37 * c6;
+        let tb924c7 = t5ad634 * c4 + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718 - t0a7189 * s4;
+        let s_star_3_z = -(te94c22 * s5 - t94e698 * c5 - 0.0246255173325);
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let t6c40ee = tb924c7 * c3 + t587d9f * s3 - 0.0005079986415;
+        let tfafa51 = t5ad634 * s4 + t0a7189 * c4 + 0.079 * link7_mass
+            + 0.079 * payload_mass + 0.717978772878;
+        let t75f6d2 = t6c40ee * c2 + tfafa51 * s2 + 0.004815350125;
+        let tecd698 = tb924c7 * s3 + 0.0031512499435000004 - t587d9f * c3;
+        let s_star_0_x = t75f6d2 * c1 - tecd698 * s1;
+        let s_star_0_y = t75f6d2 * s1 + tecd698 * c1;
+        let tc99a52 = t6c40ee * s2 + 0.059175993020000005 - tfafa51 * c2;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
+            + tc99a52 * tc99a52;
+        ::swingarm::Terms {
+            u1: 0.0 * 39.24,
+            u2: 0.0 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_0_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = params;
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_1_with_into`] as a `Swing`.
+    pub fn value_joint_1_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = params;
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_1_with_into`] as a `Swing`.
+    pub fn gradient_joint_1_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = params;
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        ::swingarm::math::clear(hessian, 0, 49);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_1_with_into`] as a `Swing`.
+    pub fn hessian_joint_1_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 2's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_2_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let t94e698 = tdcc432 * s7 + t155b57 * c7 - 0.01696765785625;
+        let t5ad634 = te94c22 * c5 + t94e698 * s5 - 0.020625 * link7_mass
+            - 0.020625 * payload_mass - 0.10734992741249999;
+        let t0a7189 = tc84382 * s6 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t543f37 * c6;
+        let tb924c7 = t5ad634 * c4 + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718 - t0a7189 * s4;
+        let s_star_3_z = -(te94c22 * s5 - t94e698 * c5 - 0.0246255173325);
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let t6c40ee = tb924c7 * c3 + t587d9f * s3 - 0.0005079986415;
+        let tfafa51 = t5ad634 * s4 + t0a7189 * c4 + 0.079 * link7_mass
+            + 0.079 * payload_mass + 0.717978772878;
+        let u1_j2 = t6c40ee * c2 + tfafa51 * s2;
+        let u2_j2 = t6c40ee * s2 - tfafa51 * c2;
+        let s_star_1_z = tb924c7 * s3 + 0.0005652515924999999 - t587d9f * c3;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        ::swingarm::Terms {
+            u1: u1_j2 * 39.24,
+            u2: u2_j2 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_1_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let t94e698 = tdcc432 * s7 + t155b57 * c7 - 0.01696765785625;
+        let t5ad634 = te94c22 * c5 + t94e698 * s5 - 0.020625 * link7_mass
+            - 0.020625 * payload_mass - 0.10734992741249999;
+        let t0a7189 = tc84382 * s6 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t543f37 * c6;
+        let tb924c7 = t5ad634 * c4 + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718 - t0a7189 * s4;
+        let s_star_3_z = -(te94c22 * s5 - t94e698 * c5 - 0.0246255173325);
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let t6c40ee = tb924c7 * c3 + t587d9f * s3 - 0.0005079986415;
+        let tfafa51 = t5ad634 * s4 + t0a7189 * c4 + 0.079 * link7_mass
+            + 0.079 * payload_mass + 0.717978772878;
+        let u1_j2 = t6c40ee * c2 + tfafa51 * s2;
+        let u2_j2 = t6c40ee * s2 - tfafa51 * c2;
+        let s_star_1_z = tb924c7 * s3 + 0.0005652515924999999 - t587d9f * c3;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_2_with_into`] as a `Swing`.
+    pub fn value_joint_2_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let t94e698 = td64f95 + teca2aa - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t5ad634 = s_star_4_x - 0.020625 * link7_mass - 0.020625 * payload_mass
+            - 0.10734992741249999;
+        let t94da19 = tc84382 * s6;
+        let t85f555 = t543f37 * c6;
+        let t0a7189 = t94da19 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t85f555;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t5ad634 * c4 + t0a7189 * tbb04d9;
+        let tb924c7 = s_star_3_x + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718;
+        let t93c22a = te94c22 * s5;
+        let t1023df = -c5;
+        let s_star_3_z = -(t93c22a + t94e698 * t1023df - 0.0246255173325);
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let t6c40ee = tb924c7 * c3 + t587d9f * s3 - 0.0005079986415;
+        let t6b73cf = t0a7189 * c4;
+        let tfafa51 = t5ad634 * s4 + t6b73cf + 0.079 * link7_mass + 0.079 * payload_mass
+            + 0.717978772878;
+        let u1_j2 = t6c40ee * c2 + tfafa51 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = t6c40ee * s2 + tfafa51 * td7d561;
+        let t90ddbc = t587d9f * c3;
+        let s_star_1_z = tb924c7 * s3 + 0.0005652515924999999 - t90ddbc;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let tf4b02b = -s3;
+                let t17eea9 = t90ddbc + tb924c7 * tf4b02b;
+                let du1_j2_q3 = c2 * t17eea9;
+                let du2_j2_q3 = s2 * t17eea9;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[2] = dtheta_j2_q3;
+                let t7bfdc1 = c3 * (t5ad634 * tbb04d9 - t6b73cf);
+                let du1_j2_q4 = c2 * t7bfdc1 + s_star_3_x * s2;
+                let du2_j3_q4 = s2 * t7bfdc1;
+                let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[3] = dtheta_j2_q4;
+                let t5ae805 = t94e698 * c5 - t93c22a;
+                let ds_star_2_x_q5 = c4 * c3 * t5ae805 + s_star_4_x * tf4b02b;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + s4 * s2 * t5ae805;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let du2_j2_q5 = du2_j3_q5 + c2 * t5ae805 * tbb04d9;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[4] = dtheta_j2_q5;
+                let tc7f61a = t85f555 - t94da19;
+                let tce2946 = c5 * tc7f61a;
+                let ds_star_3_x_q6 = c4 * tce2946 + s_star_5_x * tbb04d9;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * tc7f61a * tf4b02b;
+                let ds_star_3_y_q6 = s4 * tce2946 + s_star_5_x * c4;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[5] = dtheta_j2_q6;
+                let t9c9b25 = -td64f95 - teca2aa;
+                let t910417 = c6 * t9c9b25;
+                let ds_star_4_x_q7 = c5 * t910417 + s_star_6_x * s5;
+                let t53f7a5 = s6 * t9c9b25;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t53f7a5;
+                let ds_star_4_y_q7 = s5 * t910417 + s_star_6_x * t1023df;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t53f7a5;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[6] = dtheta_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_2_with_into`] as a `Swing`.
+    pub fn gradient_joint_2_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t470d48 = tdcc432 * c7;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tf6e672 = t155b57 * s7;
+        let s_star_6_x = t470d48 - tf6e672;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let t94e698 = td64f95 + teca2aa - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t5ad634 = s_star_4_x - 0.020625 * link7_mass - 0.020625 * payload_mass
+            - 0.10734992741249999;
+        let t7f915e = -t543f37;
+        let t0a7189 = tc84382 * s6 + c6 * t7f915e + 0.096 * link7_mass
+            + 0.096 * payload_mass + 0.35956077640074996;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t5ad634 * c4 + t0a7189 * tbb04d9;
+        let tb924c7 = s_star_3_x + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718;
+        let t1023df = -c5;
+        let s_star_3_z = -(te94c22 * s5 + t94e698 * t1023df - 0.0246255173325);
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let t6c40ee = tb924c7 * c3 + t587d9f * s3 - 0.0005079986415;
+        let tfafa51 = t5ad634 * s4 + t0a7189 * c4 + 0.079 * link7_mass
+            + 0.079 * payload_mass + 0.717978772878;
+        let u1_j2 = t6c40ee * c2 + tfafa51 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = t6c40ee * s2 + tfafa51 * td7d561;
+        let t923469 = -c3;
+        let s_star_1_z = tb924c7 * s3 + t587d9f * t923469 + 0.0005652515924999999;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let tf4b02b = -s3;
+                let t17eea9 = t587d9f * c3 + tb924c7 * tf4b02b;
+                let du1_j2_q3 = c2 * t17eea9;
+                let du2_j2_q3 = s2 * t17eea9;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+                let t2a3c33 = -c4;
+                let t8057c4 = t5ad634 * tbb04d9 + t0a7189 * t2a3c33;
+                let t5bdf83 = c3 * c2;
+                let du1_j2_q4 = t8057c4 * t5bdf83 + s_star_3_x * s2;
+                let t3708eb = c3 * s2;
+                let du2_j3_q4 = t8057c4 * t3708eb;
+                let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+                let tfdaace = -s5;
+                let t5ae805 = t94e698 * c5 + te94c22 * tfdaace;
+                let tc59056 = c4 * t5ae805;
+                let ds_star_2_x_q5 = c3 * tc59056 + s_star_4_x * tf4b02b;
+                let t0c4bbe = s4 * s2;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + t5ae805 * t0c4bbe;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let t7ce44a = c2 * tbb04d9;
+                let du2_j2_q5 = du2_j3_q5 + t5ae805 * t7ce44a;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[4] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+                let t9714f4 = -tc84382;
+                let tc7f61a = t543f37 * c6 + s6 * t9714f4;
+                let tce2946 = c5 * tc7f61a;
+                let ds_star_3_x_q6 = c4 * tce2946 + s_star_5_x * tbb04d9;
+                let t4e0f1a = s5 * tc7f61a;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t4e0f1a;
+                let ds_star_3_y_q6 = s4 * tce2946 + s_star_5_x * c4;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[5] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+                let t9c9b25 = -td64f95 - teca2aa;
+                let t910417 = c6 * t9c9b25;
+                let ds_star_4_x_q7 = c5 * t910417 + s_star_6_x * s5;
+                let t53f7a5 = s6 * t9c9b25;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t53f7a5;
+                let ds_star_4_y_q7 = s5 * t910417 + s_star_6_x * t1023df;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t53f7a5;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[6] = dtheta_j2_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                let t312ce7 = t587d9f * tf4b02b + tb924c7 * t923469;
+                let d2u1_j2_q3_q3 = c2 * t312ce7;
+                let d2u2_j2_q3_q3 = s2 * t312ce7;
+                hessian[16] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let d2u1_j2_q3_q4 = c2 * t8057c4 * tf4b02b;
+                let t6352ee = s2 * t8057c4;
+                let d2u2_j2_q3_q4 = t6352ee * tf4b02b;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[17] = d2theta_j2_q3_q4;
+                hessian[23] = d2theta_j2_q3_q4;
+                let t00bd7c = s_star_4_x * t923469 + tf4b02b * tc59056;
+                let d2u1_j2_q3_q5 = c2 * t00bd7c;
+                let d2u2_j2_q3_q5 = s2 * t00bd7c;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[18] = d2theta_j2_q3_q5;
+                hessian[30] = d2theta_j2_q3_q5;
+                let t71c5bb = t923469 * t4e0f1a + ds_star_3_x_q6 * tf4b02b;
+                let d2u1_j2_q3_q6 = c2 * t71c5bb;
+                let d2u2_j2_q3_q6 = s2 * t71c5bb;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[19] = d2theta_j2_q3_q6;
+                hessian[37] = d2theta_j2_q3_q6;
+                let t1d4495 = ds_star_4_y_q7 * t923469 + ds_star_3_x_q7 * tf4b02b;
+                let d2u1_j2_q3_q7 = c2 * t1d4495;
+                let d2u2_j2_q3_q7 = s2 * t1d4495;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+                hessian[20] = d2theta_j2_q3_q7;
+                hessian[44] = d2theta_j2_q3_q7;
+                let tf91ca1 = t0a7189 * s4 + t5ad634 * t2a3c33;
+                let d2u1_j2_q4_q4 = tf91ca1 * t5bdf83 + t6352ee;
+                let d2u2_j3_q4_q4 = tf91ca1 * t3708eb;
+                let d2u2_j2_q4_q4 = t8057c4 * td7d561 + d2u2_j3_q4_q4;
+                hessian[24] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let t713341 = t5ae805 * tbb04d9;
+                let d2u1_j2_q4_q5 = t5bdf83 * t713341 + s2 * tc59056;
+                let d2u2_j3_q4_q5 = t3708eb * t713341;
+                let d2u2_j2_q4_q5 = td7d561 * tc59056 + d2u2_j3_q4_q5;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[25] = d2theta_j2_q4_q5;
+                hessian[31] = d2theta_j2_q4_q5;
+                let t1612d6 = tbb04d9 * tce2946 + s_star_5_x * t2a3c33;
+                let d2u1_j2_q4_q6 = t1612d6 * t5bdf83 + s2 * ds_star_3_x_q6;
+                let d2u2_j3_q4_q6 = t1612d6 * t3708eb;
+                let d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[26] = d2theta_j2_q4_q6;
+                hessian[38] = d2theta_j2_q4_q6;
+                let td421d9 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t53f7a5;
+                let d2u1_j2_q4_q7 = td421d9 * t5bdf83 + s2 * ds_star_3_x_q7;
+                let d2u2_j3_q4_q7 = td421d9 * t3708eb;
+                let d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+                hessian[27] = d2theta_j2_q4_q7;
+                hessian[45] = d2theta_j2_q4_q7;
+                let tb64ee5 = t94e698 * tfdaace + te94c22 * t1023df;
+                let ta0e5b1 = c4 * c3;
+                let d2s_star_2_x_q5_q5 = tb64ee5 * ta0e5b1 + t5ae805 * tf4b02b;
+                let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + tb64ee5 * t0c4bbe;
+                let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+                let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + tb64ee5 * t7ce44a;
+                hessian[32] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2s_star_2_x_q5_q6 = c3 * t2a3c33 * t4e0f1a + tf4b02b * tce2946;
+                let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * tbb04d9 * t4e0f1a;
+                let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+                let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * t4e0f1a;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[33] = d2theta_j2_q5_q6;
+                hessian[39] = d2theta_j2_q5_q6;
+                let t1e927d = s_star_6_x * c5 + t910417 * tfdaace;
+                let d2s_star_2_x_q5_q7 = t1e927d * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+                let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t1e927d * t0c4bbe;
+                let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+                let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t1e927d * t7ce44a;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+                hessian[34] = d2theta_j2_q5_q7;
+                hessian[46] = d2theta_j2_q5_q7;
+                let t0705e2 = s6 * t7f915e + c6 * t9714f4;
+                let td776af = c5 * t0705e2;
+                let d2s_star_3_x_q6_q6 = c4 * td776af + tc7f61a * tbb04d9;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6
+                    + s5 * t0705e2 * tf4b02b;
+                let d2s_star_3_y_q6_q6 = s4 * td776af + c4 * tc7f61a;
+                let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+                let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+                let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
+                hessian[40] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                let ta9cb10 = c5 * t53f7a5;
+                let d2s_star_3_x_q6_q7 = t2a3c33 * ta9cb10 + tbb04d9 * t910417;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t53f7a5;
+                let d2s_star_3_y_q6_q7 = tbb04d9 * ta9cb10 + c4 * t910417;
+                let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+                let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+                let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+                hessian[41] = d2theta_j2_q6_q7;
+                hessian[47] = d2theta_j2_q6_q7;
+                let t2a63c0 = tf6e672 - t470d48;
+                let t4454c2 = c6 * t2a63c0;
+                let d2s_star_4_x_q7_q7 = c5 * t4454c2 + s5 * t9c9b25;
+                let t6a6c70 = s6 * t2a63c0;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * t6a6c70;
+                let d2s_star_4_y_q7_q7 = s5 * t4454c2 + t9c9b25 * t1023df;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * tf4b02b;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * t6a6c70;
+                let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+                let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+                let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
+                hessian[48] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+                ::swingarm::math::clear(hessian, 0, 16);
+                ::swingarm::math::clear(hessian, 21, 2);
+                ::swingarm::math::clear(hessian, 28, 2);
+                ::swingarm::math::clear(hessian, 35, 2);
+                ::swingarm::math::clear(hessian, 42, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_2_with_into`] as a `Swing`.
+    pub fn hessian_joint_2_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 3's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_3_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let t94e698 = tdcc432 * s7 + t155b57 * c7 - 0.01696765785625;
+        let t5ad634 = te94c22 * c5 + t94e698 * s5 - 0.020625 * link7_mass
+            - 0.020625 * payload_mass - 0.10734992741249999;
+        let t0a7189 = tc84382 * s6 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t543f37 * c6;
+        let tb924c7 = t5ad634 * c4 + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718 - t0a7189 * s4;
+        let s_star_3_z = -(te94c22 * s5 - t94e698 * c5 - 0.0246255173325);
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let s_star_2_y = tb924c7 * s3 - t587d9f * c3;
+        let u1_j3 = -s_star_2_y * s2;
+        let s_star_2_x = tb924c7 * c3 + t587d9f * s3;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = t5ad634 * s4 + t0a7189 * c4 - 0.053677155802;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        ::swingarm::Terms {
+            u1: u1_j3 * 39.24,
+            u2: u2_j3 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_2_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let t94e698 = tdcc432 * s7 + t155b57 * c7 - 0.01696765785625;
+        let t5ad634 = te94c22 * c5 + t94e698 * s5 - 0.020625 * link7_mass
+            - 0.020625 * payload_mass - 0.10734992741249999;
+        let t0a7189 = tc84382 * s6 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t543f37 * c6;
+        let tb924c7 = t5ad634 * c4 + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718 - t0a7189 * s4;
+        let s_star_3_z = -(te94c22 * s5 - t94e698 * c5 - 0.0246255173325);
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let s_star_2_y = tb924c7 * s3 - t587d9f * c3;
+        let u1_j3 = -s_star_2_y * s2;
+        let s_star_2_x = tb924c7 * c3 + t587d9f * s3;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = t5ad634 * s4 + t0a7189 * c4 - 0.053677155802;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_3_with_into`] as a `Swing`.
+    pub fn value_joint_3_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let t94e698 = td64f95 + teca2aa - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t5ad634 = s_star_4_x - 0.020625 * link7_mass - 0.020625 * payload_mass
+            - 0.10734992741249999;
+        let t94da19 = tc84382 * s6;
+        let t85f555 = t543f37 * c6;
+        let t0a7189 = t94da19 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t85f555;
+        let tbb04d9 = -s4;
+        let tb924c7 = t5ad634 * c4 + t0a7189 * tbb04d9 + 0.020625 * link7_mass
+            + 0.020625 * payload_mass + 0.155869348718;
+        let t93c22a = te94c22 * s5;
+        let t1023df = -c5;
+        let s_star_3_z = -(t93c22a + t94e698 * t1023df - 0.0246255173325);
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let s_star_2_x = tb924c7 * c3 + t587d9f * s3;
+        let s_star_2_y = tb924c7 * s3 - t587d9f * c3;
+        let u1_j3 = -s_star_2_y * s2;
+        let u2_j3 = s_star_2_x * s2;
+        let t6b73cf = t0a7189 * c4;
+        let s_star_2_z = t5ad634 * s4 + t6b73cf - 0.053677155802;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t8057c4 = t5ad634 * tbb04d9 - t6b73cf;
+                let ds_star_2_x_q4 = c3 * t8057c4;
+                let ds_star_2_y_q4 = s3 * t8057c4;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let tc59056 = c4 * (t94e698 * c5 - t93c22a);
+                let tf4b02b = -s3;
+                let ds_star_2_x_q5 = c3 * tc59056 + s_star_4_x * tf4b02b;
+                let ds_star_2_y_q5 = s_star_4_x * c3 + s3 * tc59056;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let tc7f61a = t85f555 - t94da19;
+                let ds_star_3_x_q6 = c5 * c4 * tc7f61a + s_star_5_x * tbb04d9;
+                let t4e0f1a = s5 * tc7f61a;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t4e0f1a;
+                let ds_star_2_y_q6 = c3 * t4e0f1a + s3 * ds_star_3_x_q6;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let t9c9b25 = -td64f95 - teca2aa;
+                let t910417 = c6 * t9c9b25;
+                let ds_star_4_x_q7 = c5 * t910417 + s_star_6_x * s5;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * t9c9b25 * tbb04d9;
+                let ds_star_4_y_q7 = s5 * t910417 + s_star_6_x * t1023df;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                ::swingarm::math::clear(gradient, 0, 2);
+                gradient[2] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_3_with_into`] as a `Swing`.
+    pub fn gradient_joint_3_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t470d48 = tdcc432 * c7;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tf6e672 = t155b57 * s7;
+        let s_star_6_x = t470d48 - tf6e672;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let t94e698 = td64f95 + teca2aa - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t5ad634 = s_star_4_x - 0.020625 * link7_mass - 0.020625 * payload_mass
+            - 0.10734992741249999;
+        let t7f915e = -t543f37;
+        let t0a7189 = tc84382 * s6 + c6 * t7f915e + 0.096 * link7_mass
+            + 0.096 * payload_mass + 0.35956077640074996;
+        let tbb04d9 = -s4;
+        let tb924c7 = t5ad634 * c4 + t0a7189 * tbb04d9 + 0.020625 * link7_mass
+            + 0.020625 * payload_mass + 0.155869348718;
+        let t1023df = -c5;
+        let s_star_3_z = -(te94c22 * s5 + t94e698 * t1023df - 0.0246255173325);
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let s_star_2_x = tb924c7 * c3 + t587d9f * s3;
+        let s_star_2_y = tb924c7 * s3 - t587d9f * c3;
+        let u1_j3 = -s_star_2_y * s2;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = t5ad634 * s4 + t0a7189 * c4 - 0.053677155802;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t2a3c33 = -c4;
+                let t8057c4 = t5ad634 * tbb04d9 + t0a7189 * t2a3c33;
+                let ds_star_2_x_q4 = c3 * t8057c4;
+                let ds_star_2_y_q4 = s3 * t8057c4;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let tfdaace = -s5;
+                let t5ae805 = t94e698 * c5 + te94c22 * tfdaace;
+                let ta0e5b1 = c4 * c3;
+                let tf4b02b = -s3;
+                let ds_star_2_x_q5 = t5ae805 * ta0e5b1 + s_star_4_x * tf4b02b;
+                let t692ceb = c4 * s3;
+                let ds_star_2_y_q5 = s_star_4_x * c3 + t5ae805 * t692ceb;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let t9714f4 = -tc84382;
+                let tc7f61a = t543f37 * c6 + s6 * t9714f4;
+                let tce2946 = c5 * tc7f61a;
+                let ds_star_3_x_q6 = c4 * tce2946 + s_star_5_x * tbb04d9;
+                let t4e0f1a = s5 * tc7f61a;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + tf4b02b * t4e0f1a;
+                let ds_star_2_y_q6 = c3 * t4e0f1a + s3 * ds_star_3_x_q6;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                let t9c9b25 = -td64f95 - teca2aa;
+                let t910417 = c6 * t9c9b25;
+                let ds_star_4_x_q7 = c5 * t910417 + s_star_6_x * s5;
+                let t53f7a5 = s6 * t9c9b25;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t53f7a5;
+                let ds_star_4_y_q7 = s5 * t910417 + s_star_6_x * t1023df;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+                let ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+                ::swingarm::math::clear(gradient, 0, 2);
+                gradient[2] = -1.0;
+                let tf91ca1 = t0a7189 * s4 + t5ad634 * t2a3c33;
+                let d2s_star_2_x_q4_q4 = c3 * tf91ca1;
+                let d2s_star_2_y_q4_q4 = s3 * tf91ca1;
+                hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let t5c902b = c3 * t5ae805;
+                let d2s_star_2_x_q4_q5 = t5c902b * tbb04d9;
+                let d2s_star_2_y_q4_q5 = s3 * t5ae805 * tbb04d9;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[25] = d2theta_j3_q4_q5;
+                hessian[31] = d2theta_j3_q4_q5;
+                let t1612d6 = tbb04d9 * tce2946 + s_star_5_x * t2a3c33;
+                let d2s_star_2_x_q4_q6 = c3 * t1612d6;
+                let d2s_star_2_y_q4_q6 = s3 * t1612d6;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[26] = d2theta_j3_q4_q6;
+                hessian[38] = d2theta_j3_q4_q6;
+                let td421d9 = ds_star_4_x_q7 * tbb04d9 + t2a3c33 * t53f7a5;
+                let d2s_star_2_x_q4_q7 = c3 * td421d9;
+                let d2s_star_2_y_q4_q7 = s3 * td421d9;
+                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+                hessian[27] = d2theta_j3_q4_q7;
+                hessian[45] = d2theta_j3_q4_q7;
+                let tb64ee5 = t94e698 * tfdaace + te94c22 * t1023df;
+                let d2s_star_2_x_q5_q5 = tb64ee5 * ta0e5b1 + t5ae805 * tf4b02b;
+                let d2s_star_2_y_q5_q5 = t5c902b + tb64ee5 * t692ceb;
+                hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2s_star_2_x_q5_q6 = t2a3c33 * c3 * t4e0f1a + tf4b02b * tce2946;
+                let d2s_star_2_y_q5_q6 = c3 * tce2946 + c4 * tf4b02b * t4e0f1a;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[33] = d2theta_j3_q5_q6;
+                hessian[39] = d2theta_j3_q5_q6;
+                let t1e927d = s_star_6_x * c5 + tfdaace * t910417;
+                let d2s_star_2_x_q5_q7 = t1e927d * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+                let d2s_star_2_y_q5_q7 = c3 * ds_star_4_x_q7 + t1e927d * t692ceb;
+                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+                hessian[34] = d2theta_j3_q5_q7;
+                hessian[46] = d2theta_j3_q5_q7;
+                let t0705e2 = s6 * t7f915e + c6 * t9714f4;
+                let d2s_star_3_x_q6_q6 = c5 * c4 * t0705e2 + tc7f61a * tbb04d9;
+                let t5720e1 = s5 * t0705e2;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + tf4b02b * t5720e1;
+                let d2s_star_2_y_q6_q6 = c3 * t5720e1 + s3 * d2s_star_3_x_q6_q6;
+                hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let d2s_star_3_x_q6_q7 = c5 * t2a3c33 * t53f7a5 + tbb04d9 * t910417;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * t53f7a5;
+                let d2s_star_2_y_q6_q7 = c3 * t53f7a5 * tfdaace
+                    + s3 * d2s_star_3_x_q6_q7;
+                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+                hessian[41] = d2theta_j3_q6_q7;
+                hessian[47] = d2theta_j3_q6_q7;
+                let t2a63c0 = tf6e672 - t470d48;
+                let t4454c2 = c6 * t2a63c0;
+                let d2s_star_4_x_q7_q7 = c5 * t4454c2 + s5 * t9c9b25;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7
+                    + s6 * t2a63c0 * tbb04d9;
+                let d2s_star_4_y_q7_q7 = s5 * t4454c2 + t9c9b25 * t1023df;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * tf4b02b;
+                let d2s_star_2_y_q7_q7 = c3 * d2s_star_4_y_q7_q7
+                    + s3 * d2s_star_3_x_q7_q7;
+                hessian[48] = s_star_2_yn * d2s_star_2_x_q7_q7
+                    - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+                ::swingarm::math::clear(hessian, 0, 24);
+                ::swingarm::math::clear(hessian, 28, 3);
+                ::swingarm::math::clear(hessian, 35, 3);
+                ::swingarm::math::clear(hessian, 42, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_3_with_into`] as a `Swing`.
+    pub fn hessian_joint_3_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 4's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_4_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, _, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let t94e698 = tdcc432 * s7 + t155b57 * c7 - 0.01696765785625;
+        let t5ad634 = te94c22 * c5 + t94e698 * s5 - 0.020625 * link7_mass
+            - 0.020625 * payload_mass - 0.10734992741249999;
+        let t0a7189 = tc84382 * s6 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t543f37 * c6;
+        let s_star_3_y = t5ad634 * s4 + t0a7189 * c4;
+        let t3708eb = c3 * s2;
+        let s_star_3_x = t5ad634 * c4 - t0a7189 * s4;
+        let t83bd15 = -s_star_3_x;
+        let u1_j4 = c2 * t83bd15 - s_star_3_y * t3708eb;
+        let d2u2_j4_q3_q3 = t83bd15 * t3708eb;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let td84b2c = te94c22 * s5 - t94e698 * c5 - 0.0246255173325;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + td84b2c * td84b2c;
+        ::swingarm::Terms {
+            u1: u1_j4 * 39.24,
+            u2: u2_j4 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_3_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, _, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let t94e698 = tdcc432 * s7 + t155b57 * c7 - 0.01696765785625;
+        let t5ad634 = te94c22 * c5 + t94e698 * s5 - 0.020625 * link7_mass
+            - 0.020625 * payload_mass - 0.10734992741249999;
+        let t0a7189 = tc84382 * s6 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t543f37 * c6;
+        let s_star_3_y = t5ad634 * s4 + t0a7189 * c4;
+        let t3708eb = c3 * s2;
+        let s_star_3_x = t5ad634 * c4 - t0a7189 * s4;
+        let t83bd15 = -s_star_3_x;
+        let u1_j4 = c2 * t83bd15 - s_star_3_y * t3708eb;
+        let d2u2_j4_q3_q3 = t83bd15 * t3708eb;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let td84b2c = te94c22 * s5 - t94e698 * c5 - 0.0246255173325;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + td84b2c * td84b2c;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_4_with_into`] as a `Swing`.
+    pub fn value_joint_4_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let t94e698 = td64f95 + teca2aa - 0.01696765785625;
+        let t5ad634 = te94c22 * c5 + t94e698 * s5 - 0.020625 * link7_mass
+            - 0.020625 * payload_mass - 0.10734992741249999;
+        let t94da19 = tc84382 * s6;
+        let t85f555 = t543f37 * c6;
+        let t0a7189 = t94da19 + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996 - t85f555;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t5ad634 * c4 + t0a7189 * tbb04d9;
+        let s_star_3_y = t5ad634 * s4 + t0a7189 * c4;
+        let t923469 = -c3;
+        let t4d2f99 = s2 * t923469;
+        let u1_j4 = s_star_3_y * t4d2f99 - s_star_3_x * c2;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let tbd6180 = t94e698 * c5;
+        let t93c22a = te94c22 * s5;
+        let td84b2c = t93c22a - tbd6180 - 0.0246255173325;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + td84b2c * td84b2c;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = s2 * t923469;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let g_2_x = -s2;
+                let dg_3_x_q2 = c2 * t923469;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let g_4_y = s3 * s2;
+                let dtheta_j4_q3 = -g_3_yn * g_4_y;
+                gradient[2] = dtheta_j4_q3;
+                let t5ae805 = tbd6180 - t93c22a;
+                let ds_star_3_x_q5 = c4 * t5ae805;
+                let ds_star_3_y_q5 = s4 * t5ae805;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let tce2946 = c5 * (t85f555 - t94da19);
+                let ds_star_3_x_q6 = c4 * tce2946 + s_star_5_x * tbb04d9;
+                let ds_star_3_y_q6 = s4 * tce2946 + s_star_5_x * c4;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let t9c9b25 = -td64f95 - teca2aa;
+                let ds_star_4_x_q7 = c6 * c5 * t9c9b25 + s_star_6_x * s5;
+                let t53f7a5 = s6 * t9c9b25;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t53f7a5;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t53f7a5;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_4_with_into`] as a `Swing`.
+    pub fn gradient_joint_4_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_4_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t470d48 = tdcc432 * c7;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tf6e672 = t155b57 * s7;
+        let s_star_6_x = t470d48 - tf6e672;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let t94e698 = td64f95 + teca2aa - 0.01696765785625;
+        let t5ad634 = te94c22 * c5 + t94e698 * s5 - 0.020625 * link7_mass
+            - 0.020625 * payload_mass - 0.10734992741249999;
+        let t7f915e = -t543f37;
+        let t0a7189 = tc84382 * s6 + c6 * t7f915e + 0.096 * link7_mass
+            + 0.096 * payload_mass + 0.35956077640074996;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t5ad634 * c4 + t0a7189 * tbb04d9;
+        let s_star_3_y = t5ad634 * s4 + t0a7189 * c4;
+        let d2g_3_y_q2_q2 = -c2;
+        let t923469 = -c3;
+        let t4d2f99 = s2 * t923469;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * d2g_3_y_q2_q2;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let t1023df = -c5;
+        let td84b2c = te94c22 * s5 + t94e698 * t1023df - 0.0246255173325;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + td84b2c * td84b2c;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = s2 * t923469;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let g_2_x = -s2;
+                let dg_3_x_q2 = c2 * t923469;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+                let g_4_y = s3 * s2;
+                let dtheta_j4_q3 = -g_3_yn * g_4_y;
+                gradient[2] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * g_4_y;
+                let tfdaace = -s5;
+                let t5ae805 = t94e698 * c5 + te94c22 * tfdaace;
+                let ds_star_3_x_q5 = c4 * t5ae805;
+                let ds_star_3_y_q5 = s4 * t5ae805;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let t9714f4 = -tc84382;
+                let tc7f61a = t543f37 * c6 + s6 * t9714f4;
+                let t9757df = c4 * tc7f61a;
+                let ds_star_3_x_q6 = c5 * t9757df + s_star_5_x * tbb04d9;
+                let t8b78bc = c5 * s4;
+                let ds_star_3_y_q6 = tc7f61a * t8b78bc + s_star_5_x * c4;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                let t9c9b25 = -td64f95 - teca2aa;
+                let t910417 = c6 * t9c9b25;
+                let ds_star_4_x_q7 = c5 * t910417 + s_star_6_x * s5;
+                let t53f7a5 = s6 * t9c9b25;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + tbb04d9 * t53f7a5;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t53f7a5;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+                let d2g_3_x_q2_q2 = c3 * s2;
+                hessian[8] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2g_3_x_q2_q3 = s3 * c2;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[9] = d2theta_j4_q2_q3;
+                hessian[15] = d2theta_j4_q2_q3;
+                hessian[16] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let tb64ee5 = t94e698 * tfdaace + te94c22 * t1023df;
+                let d2s_star_3_x_q5_q5 = c4 * tb64ee5;
+                let d2s_star_3_y_q5_q5 = s4 * tb64ee5;
+                hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = t9757df * tfdaace;
+                let d2s_star_3_y_q5_q6 = s5 * tc7f61a * tbb04d9;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[33] = d2theta_j4_q5_q6;
+                hessian[39] = d2theta_j4_q5_q6;
+                let t1e927d = s_star_6_x * c5 + tfdaace * t910417;
+                let d2s_star_3_x_q5_q7 = c4 * t1e927d;
+                let d2s_star_3_y_q5_q7 = s4 * t1e927d;
+                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+                hessian[34] = d2theta_j4_q5_q7;
+                hessian[46] = d2theta_j4_q5_q7;
+                let t0705e2 = s6 * t7f915e + c6 * t9714f4;
+                let d2s_star_3_x_q6_q6 = c5 * c4 * t0705e2 + tc7f61a * tbb04d9;
+                let d2s_star_3_y_q6_q6 = t0705e2 * t8b78bc + t9757df;
+                hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                let d2s_star_3_x_q6_q7 = t1023df * c4 * t53f7a5 + tbb04d9 * t910417;
+                let d2s_star_3_y_q6_q7 = c5 * tbb04d9 * t53f7a5 + c4 * t910417;
+                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+                hessian[41] = d2theta_j4_q6_q7;
+                hessian[47] = d2theta_j4_q6_q7;
+                let t2a63c0 = tf6e672 - t470d48;
+                let d2s_star_4_x_q7_q7 = c6 * c5 * t2a63c0 + s5 * t9c9b25;
+                let t6a6c70 = s6 * t2a63c0;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + tbb04d9 * t6a6c70;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * t6a6c70;
+                hessian[48] = s_star_3_yn * d2s_star_3_x_q7_q7
+                    - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 10, 5);
+                ::swingarm::math::clear(hessian, 17, 15);
+                ::swingarm::math::clear(hessian, 35, 4);
+                ::swingarm::math::clear(hessian, 42, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_4_with_into`] as a `Swing`.
+    pub fn hessian_joint_4_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_4_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 5's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_5_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let t94e698 = tdcc432 * s7 + t155b57 * c7 - 0.01696765785625;
+        let s_star_4_y = te94c22 * s5 - t94e698 * c5;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * t752b98;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * s2);
+        let s_star_4_z = tc84382 * s6 - t543f37 * c6 - 0.0117804216005;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        ::swingarm::Terms {
+            u1: u1_j5 * 39.24,
+            u2: u2_j5 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_4_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let t94e698 = tdcc432 * s7 + t155b57 * c7 - 0.01696765785625;
+        let s_star_4_y = te94c22 * s5 - t94e698 * c5;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * t752b98;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * s2);
+        let s_star_4_z = tc84382 * s6 - t543f37 * c6 - 0.0117804216005;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_5_with_into`] as a `Swing`.
+    pub fn value_joint_5_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let t94e698 = td64f95 + teca2aa - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t1023df = -c5;
+        let s_star_4_y = te94c22 * s5 + t94e698 * t1023df;
+        let d2g_3_x_q2_q2 = c3 * s2;
+        let g_4_y = s3 * s2;
+        let t2a3c33 = -c4;
+        let g_4_x = d2g_3_x_q2_q2 * t2a3c33 + s4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x - s_star_4_x * g_4_y;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+        let t85f555 = t543f37 * c6;
+        let t94da19 = tc84382 * s6;
+        let s_star_4_z = t94da19 - t85f555 - 0.0117804216005;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_4_y * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let d2g_3_x_q2_q3 = s3 * c2;
+                let dg_4_x_q2 = c3 * c2 * t2a3c33 - s4 * s2;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let dg_4_x_q3 = c4 * g_4_y;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q2_q2 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let g_4_z = s4 * d2g_3_x_q2_q2 + c4 * c2;
+                let dtheta_j5_q4 = -g_4_yn * g_4_z;
+                gradient[3] = dtheta_j5_q4;
+                let tc7f61a = t85f555 - t94da19;
+                let ds_star_4_x_q6 = c5 * tc7f61a;
+                let ds_star_4_y_q6 = s5 * tc7f61a;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let t910417 = c6 * (-td64f95 - teca2aa);
+                let ds_star_4_x_q7 = c5 * t910417 + s_star_6_x * s5;
+                let ds_star_4_y_q7 = s5 * t910417 + s_star_6_x * t1023df;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_5_with_into`] as a `Swing`.
+    pub fn gradient_joint_5_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_5_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t470d48 = tdcc432 * c7;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tf6e672 = t155b57 * s7;
+        let s_star_6_x = t470d48 - tf6e672;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let te94c22 = tc84382 * c6 + t543f37 * s6 - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let t94e698 = td64f95 + teca2aa - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t1023df = -c5;
+        let s_star_4_y = te94c22 * s5 + t94e698 * t1023df;
+        let g_4_y = s3 * s2;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let teca7bd = s4 * c2;
+        let g_4_x = t752b98 * ta0e5b1 + teca7bd;
+        let t8a25ef = s3 * t752b98;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * t8a25ef;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+        let t9e0756 = -c6;
+        let s_star_4_z = tc84382 * s6 + t543f37 * t9e0756 - 0.0117804216005;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_4_y * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let d2g_3_x_q2_q3 = s3 * c2;
+                let dg_4_x_q2 = s4 * t752b98 - c2 * ta0e5b1;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * d2g_3_x_q2_q3;
+                let d2g_3_x_q2_q2 = c3 * s2;
+                let dg_4_x_q3 = c4 * g_4_y;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q2_q2 - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * d2g_3_x_q2_q2;
+                let t46469f = c4 * c2;
+                let g_4_z = s4 * d2g_3_x_q2_q2 + t46469f;
+                let dtheta_j5_q4 = -g_4_yn * g_4_z;
+                gradient[3] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * g_4_z;
+                let ta04ab9 = -s6;
+                let tc7f61a = t543f37 * c6 + tc84382 * ta04ab9;
+                let ds_star_4_x_q6 = c5 * tc7f61a;
+                let ds_star_4_y_q6 = s5 * tc7f61a;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                let t9c9b25 = -td64f95 - teca2aa;
+                let t64d4b7 = c6 * c5;
+                let ds_star_4_x_q7 = t9c9b25 * t64d4b7 + s_star_6_x * s5;
+                let tc39319 = s5 * t9c9b25;
+                let ds_star_4_y_q7 = c6 * tc39319 + s_star_6_x * t1023df;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+                let g_3_z = s3 * t752b98;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+                hessian[8] = g_4_xn * g_3_z - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let d2g_4_y_q2_q3 = c3 * c2;
+                let d2g_4_x_q2_q3 = s3 * t46469f;
+                let d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[9] = d2theta_j5_q2_q3;
+                hessian[15] = d2theta_j5_q2_q3;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[10] = d2theta_j5_q2_q4;
+                hessian[22] = d2theta_j5_q2_q4;
+                hessian[16] = g_4_xn * g_3_z - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2g_4_x_q3_q4 = s4 * t8a25ef;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[17] = d2theta_j5_q3_q4;
+                hessian[23] = d2theta_j5_q3_q4;
+                hessian[24] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                let t0705e2 = t543f37 * ta04ab9 + tc84382 * t9e0756;
+                let d2s_star_4_x_q6_q6 = c5 * t0705e2;
+                let d2s_star_4_y_q6_q6 = s5 * t0705e2;
+                hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let d2s_star_4_x_q6_q7 = c5 * t9c9b25 * ta04ab9;
+                let d2s_star_4_y_q6_q7 = tc39319 * ta04ab9;
+                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+                hessian[41] = d2theta_j5_q6_q7;
+                hessian[47] = d2theta_j5_q6_q7;
+                let t2a63c0 = tf6e672 - t470d48;
+                let d2s_star_4_x_q7_q7 = t2a63c0 * t64d4b7 + tc39319;
+                let d2s_star_4_y_q7_q7 = c6 * s5 * t2a63c0 + t9c9b25 * t1023df;
+                hessian[48] = s_star_4_yn * d2s_star_4_x_q7_q7
+                    - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 11, 4);
+                ::swingarm::math::clear(hessian, 18, 4);
+                ::swingarm::math::clear(hessian, 25, 15);
+                ::swingarm::math::clear(hessian, 42, 5);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_5_with_into`] as a `Swing`.
+    pub fn hessian_joint_5_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_5_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 6's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_6_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_y = tc84382 * s6 - t543f37 * c6;
+        let t3708eb = c3 * s2;
+        let g_4_x = s4 * c2 - c4 * t3708eb;
+        let g_5_x = c5 * g_4_x + s5 * s3 * s2;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let g_4_z = s4 * t3708eb + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let s_star_5_z = tdcc432 * s7 + t155b57 * c7 - 0.0043817897337500005;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        ::swingarm::Terms {
+            u1: u1_j6 * 39.24,
+            u2: u2_j6 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_5_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_y = tc84382 * s6 - t543f37 * c6;
+        let t3708eb = c3 * s2;
+        let g_4_x = s4 * c2 - c4 * t3708eb;
+        let g_5_x = c5 * g_4_x + s5 * s3 * s2;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let g_4_z = s4 * t3708eb + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let s_star_5_z = tdcc432 * s7 + t155b57 * c7 - 0.0043817897337500005;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_6_with_into`] as a `Swing`.
+    pub fn value_joint_6_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tc84382 = tdcc432 * c7 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - t155b57 * s7;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let s_star_5_y = tc84382 * s6 - t543f37 * c6;
+        let t3708eb = c3 * s2;
+        let g_4_z = s4 * t3708eb + c4 * c2;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let teca7bd = s4 * c2;
+        let g_4_x = t752b98 * ta0e5b1 + teca7bd;
+        let te65141 = s3 * s2;
+        let g_5_x = c5 * g_4_x + s5 * te65141;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let s_star_5_z = td64f95 + teca2aa - 0.0043817897337500005;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let dg_4_x_q2 = s4 * t752b98 - c2 * ta0e5b1;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * s3 * c2;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let d2g_4_x_q3_q4 = s3 * s4 * t752b98;
+                let dg_5_x_q3 = c4 * c5 * te65141 + s5 * t3708eb;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+                let dg_5_x_q4 = c5 * g_4_z;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q2_q2 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
+                let dtheta_j6_q5 = -g_5_yn * dg_5_x_q5;
+                gradient[4] = dtheta_j6_q5;
+                let t9c9b25 = -td64f95 - teca2aa;
+                let ds_star_5_x_q7 = c6 * t9c9b25;
+                let ds_star_5_y_q7 = s6 * t9c9b25;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_6_with_into`] as a `Swing`.
+    pub fn gradient_joint_6_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_6_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t470d48 = tdcc432 * c7;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tf6e672 = t155b57 * s7;
+        let tc84382 = t470d48 + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375 - tf6e672;
+        let t543f37 = 0.0526 * link7_mass + link7_com_z * t3d6bde + 0.0526 * payload_mass
+            + payload_com_z * t97b9e6 + 0.00588168923375;
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let s_star_5_y = tc84382 * s6 - t543f37 * c6;
+        let t3708eb = c3 * s2;
+        let t46469f = c4 * c2;
+        let g_4_z = s4 * t3708eb + t46469f;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let teca7bd = s4 * c2;
+        let g_4_x = t752b98 * ta0e5b1 + teca7bd;
+        let tcdc2bc = c5 * g_4_x;
+        let t8fdf8a = s5 * s3;
+        let g_5_x = tcdc2bc + s2 * t8fdf8a;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let s_star_5_z = td64f95 + teca2aa - 0.0043817897337500005;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let td7d561 = -c2;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let dg_4_x_q2 = ta0e5b1 * td7d561 + s4 * t752b98;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + c2 * t8fdf8a;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * d2g_4_x_q2_q4;
+                let t155102 = c5 * s3;
+                let t28b4df = s4 * t752b98;
+                let d2g_4_x_q3_q4 = s3 * t28b4df;
+                let dg_5_x_q3 = c4 * s2 * t155102 + s5 * t3708eb;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * d2g_4_x_q3_q4;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_5_x_q4 = c5 * g_4_z;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q2_q2 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * d2g_4_x_q2_q2;
+                let tfdaace = -s5;
+                let dg_5_x_q5 = g_4_x * tfdaace + s2 * t155102;
+                let dtheta_j6_q5 = -g_5_yn * dg_5_x_q5;
+                gradient[4] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * dg_5_x_q5;
+                let t9c9b25 = -td64f95 - teca2aa;
+                let ds_star_5_x_q7 = c6 * t9c9b25;
+                let ds_star_5_y_q7 = s6 * t9c9b25;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+                let tdc581d = t752b98 * t8fdf8a;
+                let d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
+                let d2g_5_y_q3_q3 = c3 * t28b4df;
+                let d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c4 * td7d561;
+                hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_x_q2_q3 = t46469f * t155102 + s5 * c3 * c2;
+                let d2g_5_y_q2_q3 = s3 * s4 * td7d561;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[9] = d2theta_j6_q2_q3;
+                hessian[15] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2g_5_y_q2_q4 = c2 * ta0e5b1 + s4 * s2;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[10] = d2theta_j6_q2_q4;
+                hessian[22] = d2theta_j6_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c2 * t155102;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[11] = d2theta_j6_q2_q5;
+                hessian[29] = d2theta_j6_q2_q5;
+                let d2g_5_x_q3_q3 = tdc581d + c5 * s2 * ta0e5b1;
+                hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let d2g_5_x_q3_q4 = t155102 * t28b4df;
+                let tffa91e = c4 * t752b98;
+                let d2g_5_y_q3_q4 = s3 * tffa91e;
+                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[17] = d2theta_j6_q3_q4;
+                hessian[23] = d2theta_j6_q3_q4;
+                let d2g_5_x_q3_q5 = t8fdf8a * tffa91e + c5 * t3708eb;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[18] = d2theta_j6_q3_q5;
+                hessian[30] = d2theta_j6_q3_q5;
+                hessian[24] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_x_q4_q5 = g_4_z * tfdaace;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[25] = d2theta_j6_q4_q5;
+                hessian[31] = d2theta_j6_q4_q5;
+                let d2g_5_x_q5_q5 = tdc581d - tcdc2bc;
+                hessian[32] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                let t2a63c0 = tf6e672 - t470d48;
+                let d2s_star_5_x_q7_q7 = c6 * t2a63c0;
+                let d2s_star_5_y_q7_q7 = s6 * t2a63c0;
+                hessian[48] = s_star_5_yn * d2s_star_5_x_q7_q7
+                    - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 12, 3);
+                ::swingarm::math::clear(hessian, 19, 3);
+                ::swingarm::math::clear(hessian, 26, 3);
+                ::swingarm::math::clear(hessian, 33, 15);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_6_with_into`] as a `Swing`.
+    pub fn hessian_joint_6_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_6_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 7's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_7_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_y = tdcc432 * s7 + t155b57 * c7;
+        let t3708eb = c3 * s2;
+        let g_4_x = s4 * c2 - c4 * t3708eb;
+        let te65141 = s3 * s2;
+        let g_5_x = c5 * g_4_x + s5 * te65141;
+        let g_4_z = s4 * t3708eb + c4 * c2;
+        let g_6_x = c6 * g_5_x + s6 * g_4_z;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x - s_star_6_y * dg_5_x_q5);
+        let s_star_6_z = 0.0526 * link7_mass + link7_com_z * t3d6bde
+            + 0.0526 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        ::swingarm::Terms {
+            u1: u1_j7 * 39.24,
+            u2: u2_j7 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_6_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 7's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_7`,
+    /// `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_7/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_7_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_y = tdcc432 * s7 + t155b57 * c7;
+        let t3708eb = c3 * s2;
+        let g_4_x = s4 * c2 - c4 * t3708eb;
+        let te65141 = s3 * s2;
+        let g_5_x = c5 * g_4_x + s5 * te65141;
+        let g_4_z = s4 * t3708eb + c4 * c2;
+        let g_6_x = c6 * g_5_x + s6 * g_4_z;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x - s_star_6_y * dg_5_x_q5);
+        let s_star_6_z = 0.0526 * link7_mass + link7_com_z * t3d6bde
+            + 0.0526 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_7_with_into`] as a `Swing`.
+    pub fn value_joint_7_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_7_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 7's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_7_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t752b98 = -s2;
+        let tffa91e = c4 * t752b98;
+        let teca7bd = s4 * c2;
+        let g_4_x = c3 * tffa91e + teca7bd;
+        let tfdaace = -s5;
+        let t155102 = c5 * s3;
+        let dg_5_x_q5 = g_4_x * tfdaace + s2 * t155102;
+        let g_5_z = -dg_5_x_q5;
+        let tcdc2bc = c5 * g_4_x;
+        let t8fdf8a = s5 * s3;
+        let g_5_x = tcdc2bc + s2 * t8fdf8a;
+        let t3708eb = c3 * s2;
+        let t46469f = c4 * c2;
+        let g_4_z = s4 * t3708eb + t46469f;
+        let g_6_x = c6 * g_5_x + s6 * g_4_z;
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_y = tdcc432 * s7 + t155b57 * c7;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_5_z);
+        let s_star_6_z = 0.0526 * link7_mass + link7_com_z * t3d6bde
+            + 0.0526 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let dg_4_x_q2 = s4 * t752b98 - c3 * t46469f;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + c2 * t8fdf8a;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c2 * t155102;
+                let dg_6_y_q2 = -d2g_5_x_q2_q5;
+                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let dg_5_x_q3 = c4 * s2 * t155102 + s5 * t3708eb;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s3 * s4 * t752b98;
+                let d2g_5_x_q3_q5 = t8fdf8a * tffa91e + c5 * t3708eb;
+                let dg_6_y_q3 = -d2g_5_x_q3_q5;
+                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let t2b169e = c6 * g_4_z;
+                let dg_6_y_q4 = s5 * g_4_z;
+                let d2g_4_x_q3_q3 = c4 * t3708eb;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+                let dg_6_x_q4 = c5 * t2b169e + s6 * d2g_4_x_q2_q2;
+                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let dg_6_x_q5 = c6 * dg_5_x_q5;
+                let d2g_5_x_q5_q5 = t752b98 * t8fdf8a - tcdc2bc;
+                let dg_6_y_q5 = -d2g_5_x_q5_q5;
+                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let dg_6_x_q6 = t2b169e - s6 * g_5_x;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[5] = dtheta_j7_q6;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_7_with_into`] as a `Swing`.
+    pub fn gradient_joint_7_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_7_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 7's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_7_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let tfdaace = -s5;
+        let tb9e370 = c5 * s2;
+        let dg_5_x_q5 = g_4_x * tfdaace + s3 * tb9e370;
+        let g_5_z = -dg_5_x_q5;
+        let g_5_x = c5 * g_4_x + s5 * s3 * s2;
+        let t8a6b17 = c6 * g_5_x;
+        let tea5dc5 = s4 * c3;
+        let g_4_z = s2 * tea5dc5 + c4 * c2;
+        let g_6_x = t8a6b17 + s6 * g_4_z;
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_y = tdcc432 * s7 + t155b57 * c7;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_5_z);
+        let s_star_6_z = 0.0526 * link7_mass + link7_com_z * t3d6bde
+            + 0.0526 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = ta0e5b1 * td7d561 + s4 * t752b98;
+                let t3b1529 = s3 * c2;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * t3b1529;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * t3b1529;
+                let dg_6_y_q2 = -d2g_5_x_q2_q5;
+                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * dg_6_y_q2;
+                let t709462 = s5 * c3;
+                let dg_5_x_q3 = c4 * s3 * tb9e370 + s2 * t709462;
+                let t8a25ef = s3 * t752b98;
+                let tce53b5 = s4 * t8a25ef;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * tce53b5;
+                let t1a9c5f = c4 * t8a25ef;
+                let d2g_5_x_q3_q5 = s5 * t1a9c5f + c3 * tb9e370;
+                let dg_6_y_q3 = -d2g_5_x_q3_q5;
+                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * dg_6_y_q3;
+                let dg_6_y_q4 = s5 * g_4_z;
+                let t64d4b7 = c6 * c5;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_6_x_q4 = g_4_z * t64d4b7 + s6 * d2g_4_x_q2_q2;
+                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * dg_6_y_q4;
+                let dg_6_x_q5 = c6 * dg_5_x_q5;
+                let tdc581d = s5 * t8a25ef;
+                let t1023df = -c5;
+                let d2g_5_x_q5_q5 = tdc581d + g_4_x * t1023df;
+                let dg_6_y_q5 = -d2g_5_x_q5_q5;
+                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * dg_6_y_q5;
+                let ta04ab9 = -s6;
+                let t2b169e = c6 * g_4_z;
+                let dg_6_x_q6 = g_5_x * ta04ab9 + t2b169e;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[5] = dtheta_j7_q6;
+                let dln_g_6_q6 = g_6_xn * dg_6_x_q6;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+                let d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
+                let d2g_5_y_q3_q3 = t752b98 * tea5dc5;
+                let d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c4 * td7d561;
+                let t9315e6 = s6 * d2g_5_y_q2_q2;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t9315e6;
+                let t6fa933 = c5 * t8a25ef;
+                let d2g_6_y_q2_q2 = -(d2g_4_x_q2_q2 * tfdaace + t6fa933);
+                hessian[8] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+                let d2g_5_x_q2_q3 = c4 * c5 * t3b1529 + c2 * t709462;
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s4 * ta04ab9 * t3b1529;
+                let d2g_6_y_q2_q3 = -(c4 * tfdaace * t3b1529 + c5 * c3 * c2);
+                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+                hessian[9] = d2theta_j7_q2_q3;
+                hessian[15] = d2theta_j7_q2_q3;
+                let d2g_5_y_q2_q4 = c2 * ta0e5b1 + s4 * s2;
+                let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + s6 * d2g_5_y_q2_q4;
+                let d2g_6_y_q2_q4 = s5 * d2g_4_x_q2_q4;
+                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+                hessian[10] = d2theta_j7_q2_q4;
+                hessian[22] = d2theta_j7_q2_q4;
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+                let d2g_6_y_q2_q5 = -(dg_4_x_q2 * t1023df + tfdaace * t3b1529);
+                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+                hessian[11] = d2theta_j7_q2_q5;
+                hessian[29] = d2theta_j7_q2_q5;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * d2g_4_x_q2_q4;
+                let d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+                hessian[12] = d2theta_j7_q2_q6;
+                hessian[36] = d2theta_j7_q2_q6;
+                let d2g_5_x_q3_q3 = tdc581d + ta0e5b1 * tb9e370;
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * t752b98 * tea5dc5;
+                let d2g_6_y_q3_q3 = -(t6fa933 + s5 * t752b98 * ta0e5b1);
+                hessian[16] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+                let d2g_6_x_q3_q4 = t64d4b7 * tce53b5 + s6 * t1a9c5f;
+                let d2g_6_y_q3_q4 = s5 * tce53b5;
+                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+                hessian[17] = d2theta_j7_q3_q4;
+                hessian[23] = d2theta_j7_q3_q4;
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+                let d2g_6_y_q3_q5 = -(c5 * t1a9c5f + t752b98 * t709462);
+                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+                hessian[18] = d2theta_j7_q3_q5;
+                hessian[30] = d2theta_j7_q3_q5;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * tce53b5;
+                let d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+                hessian[19] = d2theta_j7_q3_q6;
+                hessian[37] = d2theta_j7_q3_q6;
+                let d2g_6_y_q4_q4 = s5 * d2g_4_x_q2_q2;
+                let d2g_6_x_q4_q4 = t9315e6 + d2g_4_x_q2_q2 * t64d4b7;
+                hessian[24] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+                let dg_5_x_q4 = c5 * g_4_z;
+                let d2g_6_x_q4_q5 = t2b169e * tfdaace;
+                let d2theta_j7_q4_q5 = g_6_xn * dg_5_x_q4 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+                hessian[25] = d2theta_j7_q4_q5;
+                hessian[31] = d2theta_j7_q4_q5;
+                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * d2g_4_x_q2_q2;
+                let d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+                hessian[26] = d2theta_j7_q4_q6;
+                hessian[38] = d2theta_j7_q4_q6;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+                let d2g_6_y_q5_q5 = -(s5 * g_4_x + t6fa933);
+                hessian[32] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+                let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9;
+                let d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+                hessian[33] = d2theta_j7_q5_q6;
+                hessian[39] = d2theta_j7_q5_q6;
+                let d2g_6_x_q6_q6 = g_4_z * ta04ab9 - t8a6b17;
+                hessian[40] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 13, 2);
+                ::swingarm::math::clear(hessian, 20, 2);
+                ::swingarm::math::clear(hessian, 27, 2);
+                ::swingarm::math::clear(hessian, 34, 2);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_7_with_into`] as a `Swing`.
+    pub fn hessian_joint_7_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_7_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j + k]`
+    /// is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The
+    /// states say which joints are regular; the derivatives of the others are 0 (undefined
+    /// there), their angles 0 (Eq. 7) or π. A configuration that is not finite writes 0
+    /// everywhere and answers `Invalid` for every joint.
+    pub fn values_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t306fdc = 0.0526 * link7_mass + link7_com_z * t3d6bde;
+        let tb25950 = 0.0526 * payload_mass + payload_com_z * t97b9e6;
+        let t543f37 = 0.00588168923375 + (t306fdc + tb25950);
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let s_star_6_y = tdcc432 * s7 + t155b57 * c7;
+        let t94e698 = s_star_6_y - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t5ad634 = s_star_4_x - 0.020625 * link7_mass - 0.020625 * payload_mass
+            - 0.10734992741249999;
+        let s_star_5_y = tc84382 * s6 - t543f37 * c6;
+        let t0a7189 = s_star_5_y + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996;
+        let s_star_3_x = t5ad634 * c4 - t0a7189 * s4;
+        let tb924c7 = s_star_3_x + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718;
+        let s_star_4_y = te94c22 * s5 - t94e698 * c5;
+        let td84b2c = s_star_4_y - 0.0246255173325;
+        let s_star_3_z = -td84b2c;
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let s_star_2_x = tb924c7 * c3 + t587d9f * s3;
+        let t6c40ee = s_star_2_x - 0.0005079986415;
+        let s_star_3_y = t5ad634 * s4 + t0a7189 * c4;
+        let tfafa51 = s_star_3_y + 0.079 * link7_mass + 0.079 * payload_mass
+            + 0.717978772878;
+        let u1_j2 = t6c40ee * c2 + tfafa51 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = t6c40ee * s2 + tfafa51 * td7d561;
+        let s_star_2_y = tb924c7 * s3 - t587d9f * c3;
+        let s_star_1_z = s_star_2_y + 0.0005652515924999999;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+        }
+        let t752b98 = -s2;
+        let u1_j3 = s_star_2_y * t752b98;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = s_star_3_y - 0.053677155802;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+        }
+        let t4d2f99 = c3 * t752b98;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + td84b2c * td84b2c;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+        }
+        let g_4_x = c4 * t4d2f99 + s4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * t752b98;
+        let te65141 = s3 * s2;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * te65141);
+        let s_star_4_z = s_star_5_y - 0.0117804216005;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+        }
+        let g_5_x = c5 * g_4_x + s5 * te65141;
+        let g_4_z = s4 * c3 * s2 + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let s_star_5_z = s_star_6_y - 0.0043817897337500005;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+        }
+        let g_6_x = c6 * g_5_x + s6 * g_4_z;
+        let dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x - s_star_6_y * dg_5_x_q5);
+        let s_star_6_z = t306fdc + tb25950;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
+        states
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
+    /// is `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j +
+    /// k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once.
+    /// The states say which joints are regular; the derivatives of the others are 0
+    /// (undefined there), their angles 0 (Eq. 7) or π. A configuration that is not finite
+    /// writes 0 everywhere and answers `Invalid` for every joint.
+    pub fn gradients_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+        gradient: &mut [f64; 49],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            *gradient = [0.0; 49];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let s_star_6_x = tdcc432 * c7 - t155b57 * s7;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t306fdc = 0.0526 * link7_mass + link7_com_z * t3d6bde;
+        let tb25950 = 0.0526 * payload_mass + payload_com_z * t97b9e6;
+        let t543f37 = 0.00588168923375 + (t306fdc + tb25950);
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let t85f555 = t543f37 * c6;
+        let s_star_5_y = tc84382 * s6 - t85f555;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let s_star_6_y = td64f95 + teca2aa;
+        let t94e698 = s_star_6_y - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t1023df = -c5;
+        let s_star_4_y = te94c22 * s5 + t94e698 * t1023df;
+        let t5ad634 = s_star_4_x - 0.020625 * link7_mass - 0.020625 * payload_mass
+            - 0.10734992741249999;
+        let t0a7189 = s_star_5_y + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t5ad634 * c4 + t0a7189 * tbb04d9;
+        let t6b73cf = t0a7189 * c4;
+        let s_star_3_y = t5ad634 * s4 + t6b73cf;
+        let tb924c7 = s_star_3_x + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718;
+        let td84b2c = s_star_4_y - 0.0246255173325;
+        let s_star_3_z = -td84b2c;
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let s_star_2_x = tb924c7 * c3 + t587d9f * s3;
+        let t90ddbc = t587d9f * c3;
+        let s_star_2_y = tb924c7 * s3 - t90ddbc;
+        let t6c40ee = s_star_2_x - 0.0005079986415;
+        let tfafa51 = s_star_3_y + 0.079 * link7_mass + 0.079 * payload_mass
+            + 0.717978772878;
+        let u1_j2 = t6c40ee * c2 + tfafa51 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = t6c40ee * s2 + tfafa51 * td7d561;
+        let d2g_3_x_q2_q2 = c3 * s2;
+        let tac8b19 = s_star_3_x * td7d561;
+        let tfdaace = -s5;
+        let ta04ab9 = -s6;
+        let s_star_1_z = s_star_2_y + 0.0005652515924999999;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let tf4b02b = -s3;
+        let t8057c4 = t5ad634 * tbb04d9 - t6b73cf;
+        let ds_star_2_x_q4 = c3 * t8057c4;
+        let t5ae805 = t94e698 * c5 + te94c22 * tfdaace;
+        let ds_star_3_x_q5 = c4 * t5ae805;
+        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + s_star_4_x * tf4b02b;
+        let ds_star_3_y_q5 = s4 * t5ae805;
+        let tc7f61a = t85f555 + tc84382 * ta04ab9;
+        let ds_star_4_x_q6 = c5 * tc7f61a;
+        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + s_star_5_x * tbb04d9;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * tc7f61a * tfdaace;
+        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + s_star_5_x * c4;
+        let t9c9b25 = -td64f95 - teca2aa;
+        let ds_star_5_x_q7 = c6 * t9c9b25;
+        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + s_star_6_x * s5;
+        let ds_star_5_y_q7 = s6 * t9c9b25;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ds_star_5_y_q7 * tbb04d9;
+        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + s_star_6_x * t1023df;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * ds_star_5_y_q7;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let t17eea9 = t90ddbc + tb924c7 * tf4b02b;
+                let du1_j2_q3 = c2 * t17eea9;
+                let du2_j2_q3 = s2 * t17eea9;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[9] = dtheta_j2_q3;
+                let du1_j2_q4 = c2 * ds_star_2_x_q4 + s_star_3_x * s2;
+                let du2_j3_q4 = d2g_3_x_q2_q2 * t8057c4;
+                let du2_j2_q4 = tac8b19 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[10] = dtheta_j2_q4;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * ds_star_3_y_q5;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let du2_j2_q5 = du2_j3_q5 + ds_star_3_y_q5 * td7d561;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[11] = dtheta_j2_q5;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[12] = dtheta_j2_q6;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[13] = dtheta_j2_q7;
+                gradient[7] = 0.0;
+                gradient[8] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 7, 7);
+            }
+        }
+        let g_2_x = -s2;
+        let u1_j3 = s_star_2_y * g_2_x;
+        let u2_j3 = s_star_2_x * s2;
+        let ds_star_4_y_q6 = s5 * tc7f61a;
+        let s_star_2_z = s_star_3_y - 0.053677155802;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let ds_star_2_y_q4 = s3 * t8057c4;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[17] = dtheta_j3_q4;
+                let ds_star_2_y_q5 = s_star_4_x * c3 + s3 * ds_star_3_x_q5;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[18] = dtheta_j3_q5;
+                let ds_star_2_y_q6 = c3 * ds_star_4_y_q6 + s3 * ds_star_3_x_q6;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[19] = dtheta_j3_q6;
+                let ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[20] = dtheta_j3_q7;
+                ::swingarm::math::clear(gradient, 14, 2);
+                gradient[16] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 14, 7);
+            }
+        }
+        let g_4_y = s3 * s2;
+        let td05918 = c3 * g_2_x;
+        let u1_j4 = s_star_3_y * td05918 + tac8b19;
+        let d2u2_j4_q3_q3 = s_star_3_x * td05918;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + td84b2c * td84b2c;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = c3 * g_2_x;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let dg_3_x_q2 = c3 * td7d561;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[22] = dtheta_j4_q2;
+                let dtheta_j4_q3 = -g_3_yn * g_4_y;
+                gradient[23] = dtheta_j4_q3;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[25] = dtheta_j4_q5;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[26] = dtheta_j4_q6;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[27] = dtheta_j4_q7;
+                gradient[21] = 0.0;
+                gradient[24] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 21, 7);
+            }
+        }
+        let teca7bd = s4 * c2;
+        let g_4_x = c4 * td05918 + teca7bd;
+        let g_4_z = s4 * d2g_3_x_q2_q2 + c4 * c2;
+        let t7cb6c7 = s3 * g_2_x;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * t7cb6c7;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+        let d2g_3_x_q2_q3 = s3 * c2;
+        let s_star_4_z = s_star_5_y - 0.0117804216005;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        let dg_4_x_q2 = c4 * c3 * td7d561 + s4 * g_2_x;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_4_y * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[29] = dtheta_j5_q2;
+                let dg_4_x_q3 = c4 * g_4_y;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q2_q2 - g_4_yn * dg_4_x_q3;
+                gradient[30] = dtheta_j5_q3;
+                let dtheta_j5_q4 = -g_4_yn * g_4_z;
+                gradient[31] = dtheta_j5_q4;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[33] = dtheta_j5_q6;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[34] = dtheta_j5_q7;
+                gradient[28] = 0.0;
+                gradient[32] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 28, 7);
+            }
+        }
+        let g_5_x = c5 * g_4_x + s5 * g_4_y;
+        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q2_q2;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+        let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * g_2_x;
+        let s_star_5_z = s_star_6_y - 0.0043817897337500005;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * d2g_3_x_q2_q3;
+        let dg_5_x_q3 = c4 * c5 * g_4_y + s5 * d2g_3_x_q2_q2;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[36] = dtheta_j6_q2;
+                let d2g_4_x_q3_q4 = s4 * t7cb6c7;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[37] = dtheta_j6_q3;
+                let dg_5_x_q4 = c5 * g_4_z;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q2_q2 - g_5_yn * dg_5_x_q4;
+                gradient[38] = dtheta_j6_q4;
+                let dtheta_j6_q5 = -g_5_yn * dg_5_x_q5;
+                gradient[39] = dtheta_j6_q5;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[41] = dtheta_j6_q7;
+                gradient[35] = 0.0;
+                gradient[40] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 35, 7);
+            }
+        }
+        let g_5_z = -dg_5_x_q5;
+        let g_6_x = c6 * g_5_x + s6 * g_4_z;
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_5_z);
+        let s_star_6_z = t306fdc + tb25950;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * d2g_3_x_q2_q3;
+                let dg_6_y_q2 = -d2g_5_x_q2_q5;
+                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                gradient[43] = dtheta_j7_q2;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s4 * t7cb6c7;
+                let d2g_5_x_q3_q5 = c4 * s5 * t7cb6c7 + c5 * d2g_3_x_q2_q2;
+                let dg_6_y_q3 = -d2g_5_x_q3_q5;
+                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                gradient[44] = dtheta_j7_q3;
+                let t2b169e = c6 * g_4_z;
+                let dg_6_y_q4 = s5 * g_4_z;
+                let dg_6_x_q4 = c5 * t2b169e + s6 * d2g_4_x_q2_q2;
+                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                gradient[45] = dtheta_j7_q4;
+                let dg_6_x_q5 = c6 * dg_5_x_q5;
+                let d2g_5_x_q5_q5 = s5 * t7cb6c7 + g_4_x * t1023df;
+                let dg_6_y_q5 = -d2g_5_x_q5_q5;
+                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                gradient[46] = dtheta_j7_q5;
+                let dg_6_x_q6 = g_5_x * ta04ab9 + t2b169e;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[47] = dtheta_j7_q6;
+                gradient[42] = 0.0;
+                gradient[48] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 42, 7);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
+        states
+    }
+    /// With the run-time parameters `params` ([`PandaParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[i]` is `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i
+    /// + 7 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is
+    /// written once. The states say which joints are regular; the derivatives of the others
+    /// are 0 (undefined there), their angles 0 (Eq. 7) or π. A configuration that is not
+    /// finite writes 0 everywhere and answers `Invalid` for every joint.
+    pub fn hessians_with_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+        gradient: &mut [f64; 49],
+        hessian: &mut [f64; 343],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            *gradient = [0.0; 49];
+            *hessian = [0.0; 343];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        ::swingarm::math::clear(hessian, 0, 49);
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t470d48 = tdcc432 * c7;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tf6e672 = t155b57 * s7;
+        let s_star_6_x = t470d48 - tf6e672;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t306fdc = 0.0526 * link7_mass + link7_com_z * t3d6bde;
+        let tb25950 = 0.0526 * payload_mass + payload_com_z * t97b9e6;
+        let t543f37 = 0.00588168923375 + (t306fdc + tb25950);
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let t9e0756 = -c6;
+        let s_star_5_y = tc84382 * s6 + t543f37 * t9e0756;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let td64f95 = tdcc432 * s7;
+        let teca2aa = t155b57 * c7;
+        let s_star_6_y = td64f95 + teca2aa;
+        let t94e698 = s_star_6_y - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t1023df = -c5;
+        let s_star_4_y = te94c22 * s5 + t94e698 * t1023df;
+        let t5ad634 = s_star_4_x - 0.020625 * link7_mass - 0.020625 * payload_mass
+            - 0.10734992741249999;
+        let t0a7189 = s_star_5_y + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t5ad634 * c4 + t0a7189 * tbb04d9;
+        let s_star_3_y = t5ad634 * s4 + t0a7189 * c4;
+        let tb924c7 = s_star_3_x + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718;
+        let td84b2c = s_star_4_y - 0.0246255173325;
+        let s_star_3_z = -td84b2c;
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let s_star_2_x = tb924c7 * c3 + t587d9f * s3;
+        let t923469 = -c3;
+        let s_star_2_y = tb924c7 * s3 + t587d9f * t923469;
+        let t6c40ee = s_star_2_x - 0.0005079986415;
+        let tfafa51 = s_star_3_y + 0.079 * link7_mass + 0.079 * payload_mass
+            + 0.717978772878;
+        let u1_j2 = t6c40ee * c2 + tfafa51 * s2;
+        let d2g_3_y_q2_q2 = -c2;
+        let u2_j2 = t6c40ee * s2 + tfafa51 * d2g_3_y_q2_q2;
+        let d2g_3_x_q2_q2 = c3 * s2;
+        let tf4b02b = -s3;
+        let tac8b19 = s_star_3_x * d2g_3_y_q2_q2;
+        let t2a3c33 = -c4;
+        let teca7bd = s4 * c2;
+        let t8a25ef = s2 * tf4b02b;
+        let tfdaace = -s5;
+        let ta04ab9 = -s6;
+        let s_star_1_z = s_star_2_y + 0.0005652515924999999;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let t8057c4 = t5ad634 * tbb04d9 + t0a7189 * t2a3c33;
+        let d2g_4_y_q2_q3 = c3 * c2;
+        let t5ae805 = t94e698 * c5 + te94c22 * tfdaace;
+        let ds_star_3_x_q5 = c4 * t5ae805;
+        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + s_star_4_x * tf4b02b;
+        let t0c4bbe = s4 * s2;
+        let tc7f61a = t543f37 * c6 + tc84382 * ta04ab9;
+        let ds_star_4_x_q6 = c5 * tc7f61a;
+        let t028cfa = c5 * c4;
+        let ds_star_3_x_q6 = tc7f61a * t028cfa + s_star_5_x * tbb04d9;
+        let ds_star_4_y_q6 = s5 * tc7f61a;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + ds_star_4_y_q6 * tf4b02b;
+        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + s_star_5_x * c4;
+        let t9c9b25 = -td64f95 - teca2aa;
+        let ds_star_5_x_q7 = c6 * t9c9b25;
+        let t64d4b7 = c6 * c5;
+        let ds_star_4_x_q7 = t9c9b25 * t64d4b7 + s_star_6_x * s5;
+        let ds_star_5_y_q7 = s6 * t9c9b25;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + ds_star_5_y_q7 * tbb04d9;
+        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + s_star_6_x * t1023df;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + ds_star_4_y_q7 * tf4b02b;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * ds_star_5_y_q7;
+        let tb47c76 = c2 * tf4b02b;
+        let t5c9a1d = tc7f61a * tfdaace;
+        let tf91ca1 = t0a7189 * s4 + t5ad634 * t2a3c33;
+        let t3f2326 = d2g_3_x_q2_q2 * tbb04d9;
+        let t1612d6 = ds_star_4_x_q6 * tbb04d9 + s_star_5_x * t2a3c33;
+        let tcdfe9f = t9c9b25 * ta04ab9;
+        let td421d9 = ds_star_4_x_q7 * tbb04d9 + c4 * tcdfe9f;
+        let tb64ee5 = t94e698 * tfdaace + te94c22 * t1023df;
+        let ta0e5b1 = c4 * c3;
+        let d2s_star_2_x_q5_q5 = tb64ee5 * ta0e5b1 + t5ae805 * tf4b02b;
+        let d2s_star_2_x_q5_q6 = ta0e5b1 * t5c9a1d + ds_star_4_x_q6 * tf4b02b;
+        let t1e927d = s_star_6_x * c5 + ds_star_5_x_q7 * tfdaace;
+        let d2s_star_2_x_q5_q7 = t1e927d * ta0e5b1 + ds_star_4_x_q7 * tf4b02b;
+        let t0705e2 = t543f37 * ta04ab9 + tc84382 * t9e0756;
+        let d2s_star_3_x_q6_q6 = t0705e2 * t028cfa + tc7f61a * tbb04d9;
+        let d2s_star_4_y_q6_q6 = s5 * t0705e2;
+        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + d2s_star_4_y_q6_q6 * tf4b02b;
+        let d2s_star_4_x_q6_q6 = c5 * t0705e2;
+        let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tc7f61a;
+        let d2s_star_3_x_q6_q7 = t028cfa * tcdfe9f + ds_star_5_x_q7 * tbb04d9;
+        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s5 * s3 * ds_star_5_y_q7;
+        let d2s_star_3_y_q6_q7 = c5 * ds_star_5_y_q7 * tbb04d9 + c4 * ds_star_5_x_q7;
+        let t2a63c0 = tf6e672 - t470d48;
+        let d2s_star_4_x_q7_q7 = t2a63c0 * t64d4b7 + s5 * t9c9b25;
+        let d2s_star_5_y_q7_q7 = s6 * t2a63c0;
+        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + d2s_star_5_y_q7_q7 * tbb04d9;
+        let d2s_star_5_x_q7_q7 = c6 * t2a63c0;
+        let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + t9c9b25 * t1023df;
+        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + d2s_star_4_y_q7_q7 * tf4b02b;
+        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * d2s_star_5_y_q7_q7;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let t17eea9 = t587d9f * c3 + tb924c7 * tf4b02b;
+                let du1_j2_q3 = c2 * t17eea9;
+                let du2_j2_q3 = s2 * t17eea9;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[9] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+                let du1_j2_q4 = t8057c4 * d2g_4_y_q2_q3 + s_star_3_x * s2;
+                let du2_j3_q4 = d2g_3_x_q2_q2 * t8057c4;
+                let du2_j2_q4 = tac8b19 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[10] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + t5ae805 * t0c4bbe;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let t7ce44a = c2 * tbb04d9;
+                let du2_j2_q5 = du2_j3_q5 + t5ae805 * t7ce44a;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[11] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + d2g_3_y_q2_q2 * ds_star_3_y_q6;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[12] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + d2g_3_y_q2_q2 * ds_star_3_y_q7;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[13] = dtheta_j2_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
+                gradient[7] = 0.0;
+                gradient[8] = -1.0;
+                let t312ce7 = t587d9f * tf4b02b + tb924c7 * t923469;
+                let d2u1_j2_q3_q3 = c2 * t312ce7;
+                let d2u2_j2_q3_q3 = s2 * t312ce7;
+                hessian[65] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let d2u1_j2_q3_q4 = t8057c4 * tb47c76;
+                let d2u2_j2_q3_q4 = t8057c4 * t8a25ef;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[66] = d2theta_j2_q3_q4;
+                hessian[72] = d2theta_j2_q3_q4;
+                let t00bd7c = s_star_4_x * t923469 + ds_star_3_x_q5 * tf4b02b;
+                let d2u1_j2_q3_q5 = c2 * t00bd7c;
+                let d2u2_j2_q3_q5 = s2 * t00bd7c;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[67] = d2theta_j2_q3_q5;
+                hessian[79] = d2theta_j2_q3_q5;
+                let t71c5bb = c3 * t5c9a1d + ds_star_3_x_q6 * tf4b02b;
+                let d2u1_j2_q3_q6 = c2 * t71c5bb;
+                let d2u2_j2_q3_q6 = s2 * t71c5bb;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[68] = d2theta_j2_q3_q6;
+                hessian[86] = d2theta_j2_q3_q6;
+                let t1d4495 = ds_star_4_y_q7 * t923469 + ds_star_3_x_q7 * tf4b02b;
+                let d2u1_j2_q3_q7 = c2 * t1d4495;
+                let d2u2_j2_q3_q7 = s2 * t1d4495;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+                hessian[69] = d2theta_j2_q3_q7;
+                hessian[93] = d2theta_j2_q3_q7;
+                let d2u1_j2_q4_q4 = tf91ca1 * d2g_4_y_q2_q3 + s2 * t8057c4;
+                let d2u2_j3_q4_q4 = d2g_3_x_q2_q2 * tf91ca1;
+                let d2u2_j2_q4_q4 = d2g_3_y_q2_q2 * t8057c4 + d2u2_j3_q4_q4;
+                hessian[73] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let d2u1_j2_q4_q5 = t5ae805 * d2g_4_y_q2_q3 * tbb04d9
+                    + s2 * ds_star_3_x_q5;
+                let d2u2_j3_q4_q5 = t5ae805 * t3f2326;
+                let d2u2_j2_q4_q5 = d2g_3_y_q2_q2 * ds_star_3_x_q5 + d2u2_j3_q4_q5;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[74] = d2theta_j2_q4_q5;
+                hessian[80] = d2theta_j2_q4_q5;
+                let d2u1_j2_q4_q6 = t1612d6 * d2g_4_y_q2_q3 + s2 * ds_star_3_x_q6;
+                let d2u2_j3_q4_q6 = d2g_3_x_q2_q2 * t1612d6;
+                let d2u2_j2_q4_q6 = d2g_3_y_q2_q2 * ds_star_3_x_q6 + d2u2_j3_q4_q6;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[75] = d2theta_j2_q4_q6;
+                hessian[87] = d2theta_j2_q4_q6;
+                let d2u1_j2_q4_q7 = td421d9 * d2g_4_y_q2_q3 + s2 * ds_star_3_x_q7;
+                let d2u2_j3_q4_q7 = d2g_3_x_q2_q2 * td421d9;
+                let d2u2_j2_q4_q7 = d2g_3_y_q2_q2 * ds_star_3_x_q7 + d2u2_j3_q4_q7;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+                hessian[76] = d2theta_j2_q4_q7;
+                hessian[94] = d2theta_j2_q4_q7;
+                let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + tb64ee5 * t0c4bbe;
+                let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+                let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + tb64ee5 * t7ce44a;
+                hessian[81] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6
+                    + ds_star_4_y_q6 * s2 * tbb04d9;
+                let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+                let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + teca7bd * ds_star_4_y_q6;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[82] = d2theta_j2_q5_q6;
+                hessian[88] = d2theta_j2_q5_q6;
+                let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t1e927d * t0c4bbe;
+                let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+                let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t1e927d * t7ce44a;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+                hessian[83] = d2theta_j2_q5_q7;
+                hessian[95] = d2theta_j2_q5_q7;
+                let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+                let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+                let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2g_3_y_q2_q2 * d2s_star_3_y_q6_q6;
+                hessian[89] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+                let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+                let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2g_3_y_q2_q2 * d2s_star_3_y_q6_q7;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+                hessian[90] = d2theta_j2_q6_q7;
+                hessian[96] = d2theta_j2_q6_q7;
+                let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+                let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+                let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2g_3_y_q2_q2 * d2s_star_3_y_q7_q7;
+                hessian[97] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+                ::swingarm::math::clear(hessian, 49, 16);
+                ::swingarm::math::clear(hessian, 70, 2);
+                ::swingarm::math::clear(hessian, 77, 2);
+                ::swingarm::math::clear(hessian, 84, 2);
+                ::swingarm::math::clear(hessian, 91, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 7, 7);
+                ::swingarm::math::clear(hessian, 49, 49);
+            }
+        }
+        let g_2_x = -s2;
+        let u1_j3 = s_star_2_y * g_2_x;
+        let u2_j3 = s_star_2_x * s2;
+        let ds_star_3_y_q5 = s4 * t5ae805;
+        let s_star_2_z = s_star_3_y - 0.053677155802;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let ds_star_2_x_q4 = c3 * t8057c4;
+                let ds_star_2_y_q4 = s3 * t8057c4;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[17] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let ds_star_2_y_q5 = s_star_4_x * c3 + s3 * ds_star_3_x_q5;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[18] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let ds_star_2_y_q6 = c3 * ds_star_4_y_q6 + s3 * ds_star_3_x_q6;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[19] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                let ds_star_2_y_q7 = c3 * ds_star_4_y_q7 + s3 * ds_star_3_x_q7;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[20] = dtheta_j3_q7;
+                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+                ::swingarm::math::clear(gradient, 14, 2);
+                gradient[16] = -1.0;
+                let d2s_star_2_x_q4_q4 = c3 * tf91ca1;
+                let d2s_star_2_y_q4_q4 = s3 * tf91ca1;
+                hessian[122] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let t5c902b = c3 * t5ae805;
+                let d2s_star_2_x_q4_q5 = t5c902b * tbb04d9;
+                let d2s_star_2_y_q4_q5 = ds_star_3_y_q5 * tf4b02b;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[123] = d2theta_j3_q4_q5;
+                hessian[129] = d2theta_j3_q4_q5;
+                let d2s_star_2_x_q4_q6 = c3 * t1612d6;
+                let d2s_star_2_y_q4_q6 = s3 * t1612d6;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[124] = d2theta_j3_q4_q6;
+                hessian[136] = d2theta_j3_q4_q6;
+                let d2s_star_2_x_q4_q7 = c3 * td421d9;
+                let d2s_star_2_y_q4_q7 = s3 * td421d9;
+                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+                hessian[125] = d2theta_j3_q4_q7;
+                hessian[143] = d2theta_j3_q4_q7;
+                let t692ceb = c4 * s3;
+                let d2s_star_2_y_q5_q5 = t5c902b + tb64ee5 * t692ceb;
+                hessian[130] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2s_star_2_y_q5_q6 = c3 * ds_star_4_x_q6
+                    + c4 * ds_star_4_y_q6 * tf4b02b;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[131] = d2theta_j3_q5_q6;
+                hessian[137] = d2theta_j3_q5_q6;
+                let d2s_star_2_y_q5_q7 = c3 * ds_star_4_x_q7 + t1e927d * t692ceb;
+                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+                hessian[132] = d2theta_j3_q5_q7;
+                hessian[144] = d2theta_j3_q5_q7;
+                let d2s_star_2_y_q6_q6 = c3 * d2s_star_4_y_q6_q6
+                    + s3 * d2s_star_3_x_q6_q6;
+                hessian[138] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let d2s_star_2_y_q6_q7 = c3 * ds_star_5_y_q7 * tfdaace
+                    + s3 * d2s_star_3_x_q6_q7;
+                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+                hessian[139] = d2theta_j3_q6_q7;
+                hessian[145] = d2theta_j3_q6_q7;
+                let d2s_star_2_y_q7_q7 = c3 * d2s_star_4_y_q7_q7
+                    + s3 * d2s_star_3_x_q7_q7;
+                hessian[146] = s_star_2_yn * d2s_star_2_x_q7_q7
+                    - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+                ::swingarm::math::clear(hessian, 98, 24);
+                ::swingarm::math::clear(hessian, 126, 3);
+                ::swingarm::math::clear(hessian, 133, 3);
+                ::swingarm::math::clear(hessian, 140, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 14, 7);
+                ::swingarm::math::clear(hessian, 98, 49);
+            }
+        }
+        let g_4_y = s3 * s2;
+        let tc4f5a1 = -d2g_3_x_q2_q2;
+        let u1_j4 = s_star_3_y * tc4f5a1 + tac8b19;
+        let d2u2_j4_q3_q3 = s_star_3_x * tc4f5a1;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + td84b2c * td84b2c;
+        let d2g_3_x_q2_q3 = s3 * c2;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = -d2g_3_x_q2_q2;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let dg_3_x_q2 = c3 * d2g_3_y_q2_q2;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[22] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+                let dtheta_j4_q3 = -g_3_yn * g_4_y;
+                gradient[23] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * g_4_y;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[25] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[26] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[27] = dtheta_j4_q7;
+                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+                gradient[21] = 0.0;
+                gradient[24] = -1.0;
+                hessian[155] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[156] = d2theta_j4_q2_q3;
+                hessian[162] = d2theta_j4_q2_q3;
+                hessian[163] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let d2s_star_3_x_q5_q5 = c4 * tb64ee5;
+                let d2s_star_3_y_q5_q5 = s4 * tb64ee5;
+                hessian[179] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = c4 * t5c9a1d;
+                let d2s_star_3_y_q5_q6 = ds_star_4_y_q6 * tbb04d9;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[180] = d2theta_j4_q5_q6;
+                hessian[186] = d2theta_j4_q5_q6;
+                let d2s_star_3_x_q5_q7 = c4 * t1e927d;
+                let d2s_star_3_y_q5_q7 = s4 * t1e927d;
+                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+                hessian[181] = d2theta_j4_q5_q7;
+                hessian[193] = d2theta_j4_q5_q7;
+                hessian[187] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+                hessian[188] = d2theta_j4_q6_q7;
+                hessian[194] = d2theta_j4_q6_q7;
+                hessian[195] = s_star_3_yn * d2s_star_3_x_q7_q7
+                    - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+                ::swingarm::math::clear(hessian, 147, 8);
+                ::swingarm::math::clear(hessian, 157, 5);
+                ::swingarm::math::clear(hessian, 164, 15);
+                ::swingarm::math::clear(hessian, 182, 4);
+                ::swingarm::math::clear(hessian, 189, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 21, 7);
+                ::swingarm::math::clear(hessian, 147, 49);
+            }
+        }
+        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q2_q2;
+        let g_4_x = d2g_3_x_q2_q2 * t2a3c33 + teca7bd;
+        let g_4_z = s4 * d2g_3_x_q2_q2 + c4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * t8a25ef;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * g_4_y);
+        let s_star_4_z = s_star_5_y - 0.0117804216005;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        let dg_4_x_q2 = d2g_3_y_q2_q2 * ta0e5b1 + s2 * tbb04d9;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + c2 * tbb04d9;
+        let d2g_4_x_q2_q4 = s4 * d2g_4_y_q2_q3 + s2 * t2a3c33;
+        let d2g_4_x_q3_q4 = s4 * t8a25ef;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_4_y * g_4_y);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_4_y * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let dtheta_j5_q2 = g_4_xn * d2g_3_x_q2_q3 - g_4_yn * dg_4_x_q2;
+                gradient[29] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * d2g_3_x_q2_q3;
+                let dg_4_x_q3 = c4 * g_4_y;
+                let dtheta_j5_q3 = g_4_xn * d2g_3_x_q2_q2 - g_4_yn * dg_4_x_q3;
+                gradient[30] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * d2g_3_x_q2_q2;
+                let dtheta_j5_q4 = -g_4_yn * g_4_z;
+                gradient[31] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * g_4_z;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[33] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[34] = dtheta_j5_q7;
+                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+                gradient[28] = 0.0;
+                gradient[32] = -1.0;
+                let g_3_z = s2 * tf4b02b;
+                hessian[204] = g_4_xn * g_3_z - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3;
+                let d2theta_j5_q2_q3 = g_4_xn * d2g_4_y_q2_q3 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[205] = d2theta_j5_q2_q3;
+                hessian[211] = d2theta_j5_q2_q3;
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[206] = d2theta_j5_q2_q4;
+                hessian[218] = d2theta_j5_q2_q4;
+                hessian[212] = g_4_xn * g_3_z - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[213] = d2theta_j5_q3_q4;
+                hessian[219] = d2theta_j5_q3_q4;
+                hessian[220] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                hessian[236] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let d2s_star_4_x_q6_q7 = c5 * tcdfe9f;
+                let d2s_star_4_y_q6_q7 = ds_star_5_y_q7 * tfdaace;
+                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+                hessian[237] = d2theta_j5_q6_q7;
+                hessian[243] = d2theta_j5_q6_q7;
+                hessian[244] = s_star_4_yn * d2s_star_4_x_q7_q7
+                    - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+                ::swingarm::math::clear(hessian, 196, 8);
+                ::swingarm::math::clear(hessian, 207, 4);
+                ::swingarm::math::clear(hessian, 214, 4);
+                ::swingarm::math::clear(hessian, 221, 15);
+                ::swingarm::math::clear(hessian, 238, 5);
+            } else {
+                ::swingarm::math::clear(gradient, 28, 7);
+                ::swingarm::math::clear(hessian, 196, 49);
+            }
+        }
+        let g_5_x = c5 * g_4_x + s5 * g_4_y;
+        let dg_5_x_q5 = g_4_x * tfdaace + c5 * g_4_y;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let s_star_5_z = s_star_6_y - 0.0043817897337500005;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * d2g_3_x_q2_q3;
+        let dg_5_x_q3 = g_4_y * t028cfa + s5 * d2g_3_x_q2_q2;
+        let dg_5_x_q4 = c5 * g_4_z;
+        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+        let tdc581d = s5 * t8a25ef;
+        let d2g_5_x_q2_q2 = tdc581d + d2g_5_x_q4_q4;
+        let d2g_5_y_q3_q3 = d2g_3_x_q2_q2 * tbb04d9;
+        let d2g_5_y_q2_q2 = d2g_5_y_q3_q3 + c4 * d2g_3_y_q2_q2;
+        let d2g_5_x_q2_q3 = d2g_3_x_q2_q3 * t028cfa + s5 * d2g_4_y_q2_q3;
+        let d2g_5_y_q2_q4 = c4 * d2g_4_y_q2_q3 + t0c4bbe;
+        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * d2g_3_x_q2_q3;
+        let d2g_5_x_q3_q3 = tdc581d + d2g_3_x_q2_q2 * t028cfa;
+        let tce53b5 = s4 * t8a25ef;
+        let t1a9c5f = c4 * t8a25ef;
+        let d2g_5_x_q3_q5 = s5 * t1a9c5f + c5 * d2g_3_x_q2_q2;
+        let d2g_5_x_q5_q5 = tdc581d + g_4_x * t1023df;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dtheta_j6_q2 = g_5_xn * d2g_4_x_q2_q4 - g_5_yn * dg_5_x_q2;
+                gradient[36] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * d2g_4_x_q2_q4;
+                let dtheta_j6_q3 = g_5_xn * d2g_4_x_q3_q4 - g_5_yn * dg_5_x_q3;
+                gradient[37] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * d2g_4_x_q3_q4;
+                let dtheta_j6_q4 = g_5_xn * d2g_4_x_q2_q2 - g_5_yn * dg_5_x_q4;
+                gradient[38] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * d2g_4_x_q2_q2;
+                let dtheta_j6_q5 = -g_5_yn * dg_5_x_q5;
+                gradient[39] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * dg_5_x_q5;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[41] = dtheta_j6_q7;
+                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+                gradient[35] = 0.0;
+                gradient[40] = -1.0;
+                hessian[253] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_y_q2_q3 = s4 * tb47c76;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[254] = d2theta_j6_q2_q3;
+                hessian[260] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[255] = d2theta_j6_q2_q4;
+                hessian[267] = d2theta_j6_q2_q4;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[256] = d2theta_j6_q2_q5;
+                hessian[274] = d2theta_j6_q2_q5;
+                hessian[261] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let d2g_5_x_q3_q4 = c5 * tce53b5;
+                let d2g_5_y_q3_q4 = c4 * t8a25ef;
+                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q3_q4 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[262] = d2theta_j6_q3_q4;
+                hessian[268] = d2theta_j6_q3_q4;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[263] = d2theta_j6_q3_q5;
+                hessian[275] = d2theta_j6_q3_q5;
+                hessian[269] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_x_q4_q5 = g_4_z * tfdaace;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[270] = d2theta_j6_q4_q5;
+                hessian[276] = d2theta_j6_q4_q5;
+                hessian[277] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                hessian[293] = s_star_5_yn * d2s_star_5_x_q7_q7
+                    - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+                ::swingarm::math::clear(hessian, 245, 8);
+                ::swingarm::math::clear(hessian, 257, 3);
+                ::swingarm::math::clear(hessian, 264, 3);
+                ::swingarm::math::clear(hessian, 271, 3);
+                ::swingarm::math::clear(hessian, 278, 15);
+            } else {
+                ::swingarm::math::clear(gradient, 35, 7);
+                ::swingarm::math::clear(hessian, 245, 49);
+            }
+        }
+        let g_5_z = -dg_5_x_q5;
+        let g_6_x = c6 * g_5_x + s6 * g_4_z;
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_5_z);
+        let s_star_6_z = t306fdc + tb25950;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_5_z * g_5_z);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_5_z * g_6_inverse;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + s6 * d2g_4_x_q2_q4;
+                let dg_6_y_q2 = -d2g_5_x_q2_q5;
+                let dtheta_j7_q2 = g_6_xn * dg_6_y_q2 - g_6_yn * dg_6_x_q2;
+                gradient[43] = dtheta_j7_q2;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * dg_6_y_q2;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * tce53b5;
+                let dg_6_y_q3 = -d2g_5_x_q3_q5;
+                let dtheta_j7_q3 = g_6_xn * dg_6_y_q3 - g_6_yn * dg_6_x_q3;
+                gradient[44] = dtheta_j7_q3;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * dg_6_y_q3;
+                let dg_6_y_q4 = s5 * g_4_z;
+                let dg_6_x_q4 = g_4_z * t64d4b7 + s6 * d2g_4_x_q2_q2;
+                let dtheta_j7_q4 = g_6_xn * dg_6_y_q4 - g_6_yn * dg_6_x_q4;
+                gradient[45] = dtheta_j7_q4;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * dg_6_y_q4;
+                let dg_6_x_q5 = c6 * dg_5_x_q5;
+                let dg_6_y_q5 = -d2g_5_x_q5_q5;
+                let dtheta_j7_q5 = g_6_xn * dg_6_y_q5 - g_6_yn * dg_6_x_q5;
+                gradient[46] = dtheta_j7_q5;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * dg_6_y_q5;
+                let t2b169e = c6 * g_4_z;
+                let dg_6_x_q6 = g_5_x * ta04ab9 + t2b169e;
+                let dtheta_j7_q6 = -g_6_yn * dg_6_x_q6;
+                gradient[47] = dtheta_j7_q6;
+                let dln_g_6_q6 = g_6_xn * dg_6_x_q6;
+                gradient[42] = 0.0;
+                gradient[48] = -1.0;
+                let t9315e6 = s6 * d2g_5_y_q2_q2;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t9315e6;
+                let t6fa933 = c5 * t8a25ef;
+                let d2g_6_y_q2_q2 = -(d2g_4_x_q2_q2 * tfdaace + t6fa933);
+                hessian[302] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * s4 * tb47c76;
+                let d2g_6_y_q2_q3 = -(c4 * s5 * tb47c76 + c5 * d2g_4_y_q2_q3);
+                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+                hessian[303] = d2theta_j7_q2_q3;
+                hessian[309] = d2theta_j7_q2_q3;
+                let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + s6 * d2g_5_y_q2_q4;
+                let d2g_6_y_q2_q4 = s5 * d2g_4_x_q2_q4;
+                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+                hessian[304] = d2theta_j7_q2_q4;
+                hessian[316] = d2theta_j7_q2_q4;
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+                let d2g_6_y_q2_q5 = -(dg_4_x_q2 * t1023df + s5 * tb47c76);
+                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+                hessian[305] = d2theta_j7_q2_q5;
+                hessian[323] = d2theta_j7_q2_q5;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + c6 * d2g_4_x_q2_q4;
+                let d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+                hessian[306] = d2theta_j7_q2_q6;
+                hessian[330] = d2theta_j7_q2_q6;
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * t3f2326;
+                let d2g_6_y_q3_q3 = -(t6fa933 + tfdaace * c4 * d2g_3_x_q2_q2);
+                hessian[310] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+                let d2g_6_x_q3_q4 = t64d4b7 * tce53b5 + s6 * t1a9c5f;
+                let d2g_6_y_q3_q4 = s5 * tce53b5;
+                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+                hessian[311] = d2theta_j7_q3_q4;
+                hessian[317] = d2theta_j7_q3_q4;
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+                let d2g_6_y_q3_q5 = -(t8a25ef * t028cfa + d2g_3_x_q2_q2 * tfdaace);
+                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+                hessian[312] = d2theta_j7_q3_q5;
+                hessian[324] = d2theta_j7_q3_q5;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * tce53b5;
+                let d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+                hessian[313] = d2theta_j7_q3_q6;
+                hessian[331] = d2theta_j7_q3_q6;
+                let d2g_6_y_q4_q4 = s5 * d2g_4_x_q2_q2;
+                let d2g_6_x_q4_q4 = t9315e6 + d2g_4_x_q2_q2 * t64d4b7;
+                hessian[318] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+                let d2g_6_x_q4_q5 = t2b169e * tfdaace;
+                let d2theta_j7_q4_q5 = g_6_xn * dg_5_x_q4 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+                hessian[319] = d2theta_j7_q4_q5;
+                hessian[325] = d2theta_j7_q4_q5;
+                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + c6 * d2g_4_x_q2_q2;
+                let d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+                hessian[320] = d2theta_j7_q4_q6;
+                hessian[332] = d2theta_j7_q4_q6;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+                let d2g_6_y_q5_q5 = -(s5 * g_4_x + t6fa933);
+                hessian[326] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+                let d2g_6_x_q5_q6 = dg_5_x_q5 * ta04ab9;
+                let d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+                hessian[327] = d2theta_j7_q5_q6;
+                hessian[333] = d2theta_j7_q5_q6;
+                let d2g_6_x_q6_q6 = g_4_z * ta04ab9 + g_5_x * t9e0756;
+                hessian[334] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                ::swingarm::math::clear(hessian, 294, 8);
+                ::swingarm::math::clear(hessian, 307, 2);
+                ::swingarm::math::clear(hessian, 314, 2);
+                ::swingarm::math::clear(hessian, 321, 2);
+                ::swingarm::math::clear(hessian, 328, 2);
+                ::swingarm::math::clear(hessian, 335, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 42, 7);
+                ::swingarm::math::clear(hessian, 294, 49);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
+        states
+    }
+    /// Every joint's swing angle (value only) with the run-time parameters `params`
+    /// ([`Self::values_with_into`]).
+    pub fn values_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<()>; 7] {
+        let mut theta = [0.0; 7];
+        let states = Self::values_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::all_from_flat(&states, &theta)
+    }
+    /// Every joint's swing angle with its gradient, with the run-time parameters
+    /// `params` ([`Self::gradients_with_into`]).
+    pub fn gradients_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<7>>; 7] {
+        let (mut theta, mut gradient) = ([0.0; 7], [0.0; 49]);
+        let states = Self::gradients_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Gradient<7>,
+        >::all_from_flat(&states, &theta, &gradient)
+    }
+    /// Every joint's swing angle with its gradient and Hessian, with the run-time
+    /// parameters `params` ([`Self::hessians_with_into`]).
+    pub fn hessians_with(
+        params: &PandaParams,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<7>>; 7] {
+        let (mut theta, mut gradient, mut hessian) = ([0.0; 7], [0.0; 49], [0.0; 343]);
+        let states = Self::hessians_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::all_from_flat(&states, &theta, &gradient, &hessian)
+    }
+    /// Every joint's swing angle and its partials by the run-time parameters: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[8 i + p]` is `∂θ̂_{i+1}/∂π_p` for the parameters in the order
+    /// of [`PandaParams::NAMES`] (`payload_mass`, `payload_com.x`, `payload_com.y`,
+    /// `payload_com.z`, `link7_mass`, `link7_com.x`, `link7_com.y`, `link7_com.z`). The
+    /// states say which joints are regular; the partials of the others are 0 (undefined
+    /// there). A configuration that is not finite writes 0 everywhere and answers
+    /// `Invalid`.
+    pub fn parameter_gradients_into(
+        params: &PandaParams,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+        gradient: &mut [f64; 56],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            *gradient = [0.0; 56];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 8);
+        let t3d6bde = 0.25 * link7_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link7_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link7_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let tdcc432 = 0.7071067811865476 * ta38cd7 + 0.7071067811865475 * te8f391;
+        let t155b57 = 0.7071067811865476 * te8f391 - 0.7071067811865475 * ta38cd7;
+        let tae8632 = -s7;
+        let s_star_6_x = tdcc432 * c7 + t155b57 * tae8632;
+        let s_star_6_y = tdcc432 * s7 + t155b57 * c7;
+        let tc84382 = s_star_6_x + 0.022 * link7_mass + 0.022 * payload_mass
+            + 0.02506040417375;
+        let t306fdc = 0.0526 * link7_mass + link7_com_z * t3d6bde;
+        let tb25950 = 0.0526 * payload_mass + payload_com_z * t97b9e6;
+        let t543f37 = 0.00588168923375 + (t306fdc + tb25950);
+        let s_star_5_x = tc84382 * c6 + t543f37 * s6;
+        let t9e0756 = -c6;
+        let s_star_5_y = tc84382 * s6 + t543f37 * t9e0756;
+        let te94c22 = s_star_5_x - 0.0036634331345;
+        let t94e698 = s_star_6_y - 0.01696765785625;
+        let s_star_4_x = te94c22 * c5 + t94e698 * s5;
+        let t1023df = -c5;
+        let s_star_4_y = te94c22 * s5 + t94e698 * t1023df;
+        let t5ad634 = s_star_4_x - 0.020625 * link7_mass - 0.020625 * payload_mass
+            - 0.10734992741249999;
+        let t0a7189 = s_star_5_y + 0.096 * link7_mass + 0.096 * payload_mass
+            + 0.35956077640074996;
+        let tbb04d9 = -s4;
+        let s_star_3_x = t5ad634 * c4 + t0a7189 * tbb04d9;
+        let s_star_3_y = t5ad634 * s4 + t0a7189 * c4;
+        let tb924c7 = s_star_3_x + 0.020625 * link7_mass + 0.020625 * payload_mass
+            + 0.155869348718;
+        let td84b2c = s_star_4_y - 0.0246255173325;
+        let s_star_3_z = -td84b2c;
+        let t587d9f = s_star_3_z - 0.031682291052;
+        let s_star_2_x = tb924c7 * c3 + t587d9f * s3;
+        let t923469 = -c3;
+        let s_star_2_y = tb924c7 * s3 + t587d9f * t923469;
+        let t6c40ee = s_star_2_x - 0.0005079986415;
+        let tfafa51 = s_star_3_y + 0.079 * link7_mass + 0.079 * payload_mass
+            + 0.717978772878;
+        let u1_j2 = t6c40ee * c2 + tfafa51 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = t6c40ee * s2 + tfafa51 * td7d561;
+        let tf4b02b = -s3;
+        let t8fdf8a = s5 * s3;
+        let s_star_1_z = s_star_2_y + 0.0005652515924999999;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let t67bb17 = 0.1767766952966369 * payload_com_x
+            + 0.17677669529663687 * payload_com_y;
+        let t19bc96 = 0.1767766952966369 * payload_com_y
+            - 0.17677669529663687 * payload_com_x;
+        let tbe0f90 = c7 * t67bb17 + t19bc96 * tae8632;
+        let t6b10b3 = 0.022 + tbe0f90;
+        let tb15b35 = 0.0526 + 0.25 * payload_com_z;
+        let t83788c = c6 * t6b10b3 + s6 * tb15b35;
+        let t20f88d = s7 * t67bb17 + c7 * t19bc96;
+        let t7fd8f4 = s5 * t83788c + t20f88d * t1023df;
+        let t2ca8c3 = c5 * t83788c + s5 * t20f88d;
+        let tc17f19 = t2ca8c3 - 0.020625;
+        let tb00453 = s6 * t6b10b3 + tb15b35 * t9e0756;
+        let t91b97b = 0.096 + tb00453;
+        let te06ead = c4 * tc17f19 + t91b97b * tbb04d9;
+        let t2acb09 = 0.020625 + te06ead;
+        let t973fa9 = c3 * t2acb09 + t7fd8f4 * tf4b02b;
+        let tfb8dd7 = s4 * tc17f19 + c4 * t91b97b;
+        let td26880 = payload_mass * c7;
+        let t65c31a = payload_mass * s7;
+        let tef8b64 = 0.1767766952966369 * td26880 + 0.17677669529663687 * t65c31a;
+        let td36c9f = 0.1767766952966369 * t65c31a - 0.17677669529663687 * td26880;
+        let t64d4b7 = c6 * c5;
+        let te63bad = tef8b64 * t64d4b7 + s5 * td36c9f;
+        let t33174c = s6 * tbb04d9;
+        let t606e8b = c4 * te63bad + tef8b64 * t33174c;
+        let t620010 = c6 * s5;
+        let t44f6fa = tef8b64 * t620010 + td36c9f * t1023df;
+        let t47b9bb = c3 * t606e8b + t44f6fa * tf4b02b;
+        let td49244 = s6 * c4;
+        let td75483 = s4 * te63bad + tef8b64 * td49244;
+        let t6ad026 = 0.17677669529663687 * td26880 - 0.1767766952966369 * t65c31a;
+        let t7fa931 = t6ad026 * t64d4b7 + s5 * tef8b64;
+        let t11a049 = c4 * t7fa931 + t6ad026 * t33174c;
+        let te1ea86 = t6ad026 * t620010 + tef8b64 * t1023df;
+        let t297853 = c3 * t11a049 + te1ea86 * tf4b02b;
+        let ta799d3 = s4 * t7fa931 + t6ad026 * td49244;
+        let t1432a1 = 0.25 * s6;
+        let t523a0c_2 = payload_mass * t1432a1;
+        let t38f947 = -0.25 * c6;
+        let tf16cb2_2 = c5 * t523a0c_2;
+        let t60823c = c6 * s4;
+        let t1ca2f8 = c4 * tf16cb2_2 + t97b9e6 * t60823c;
+        let t48fdf9 = t8fdf8a * (-0.25 * s6);
+        let t5c28f5 = c3 * t1ca2f8 + payload_mass * t48fdf9;
+        let tbc2104 = s4 * tf16cb2_2 + c4 * payload_mass * t38f947;
+        let t52fb04 = 0.1767766952966369 * link7_com_x
+            + 0.17677669529663687 * link7_com_y;
+        let t02da76 = 0.1767766952966369 * link7_com_y
+            - 0.17677669529663687 * link7_com_x;
+        let t865a6d = c7 * t52fb04 + t02da76 * tae8632;
+        let t172d59 = 0.022 + t865a6d;
+        let t6ed937 = 0.0526 + 0.25 * link7_com_z;
+        let t8d2aa2 = c6 * t172d59 + s6 * t6ed937;
+        let t69f6ec = s7 * t52fb04 + c7 * t02da76;
+        let t3b665d = s5 * t8d2aa2 + t69f6ec * t1023df;
+        let t7c0281 = c5 * t8d2aa2 + s5 * t69f6ec;
+        let teffec2 = t7c0281 - 0.020625;
+        let t64fec2 = s6 * t172d59 + t6ed937 * t9e0756;
+        let t144a3e = 0.096 + t64fec2;
+        let t42bd46 = c4 * teffec2 + t144a3e * tbb04d9;
+        let tad3652 = 0.020625 + t42bd46;
+        let tc6452a = c3 * tad3652 + t3b665d * tf4b02b;
+        let t9d7d3e = s4 * teffec2 + c4 * t144a3e;
+        let tc08f91 = link7_mass * c7;
+        let t5f7616 = link7_mass * s7;
+        let tc07d93 = 0.1767766952966369 * tc08f91 + 0.17677669529663687 * t5f7616;
+        let t8d25f3 = 0.1767766952966369 * t5f7616 - 0.17677669529663687 * tc08f91;
+        let tb47a3e = tc07d93 * t64d4b7 + s5 * t8d25f3;
+        let tb0072d = c4 * tb47a3e + tc07d93 * t33174c;
+        let tb37970 = tc07d93 * t620010 + t8d25f3 * t1023df;
+        let tbb381f = c3 * tb0072d + tb37970 * tf4b02b;
+        let t97426d = s4 * tb47a3e + tc07d93 * td49244;
+        let t2fee87 = 0.17677669529663687 * tc08f91 - 0.1767766952966369 * t5f7616;
+        let tc94c3f = t2fee87 * t64d4b7 + s5 * tc07d93;
+        let t8f11ac = c4 * tc94c3f + t2fee87 * t33174c;
+        let t705663 = t2fee87 * t620010 + tc07d93 * t1023df;
+        let td39547 = c3 * t8f11ac + t705663 * tf4b02b;
+        let t0dbfcc = s4 * tc94c3f + t2fee87 * td49244;
+        let t9d7014_2 = link7_mass * t1432a1;
+        let td634dc_2 = c5 * t9d7014_2;
+        let tb876d4 = c4 * td634dc_2 + t3d6bde * t60823c;
+        let t816bd5 = c3 * tb876d4 + link7_mass * t48fdf9;
+        let tf15400 = s4 * td634dc_2 + c4 * link7_mass * t38f947;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let t7f4112 = 0.079 + tfb8dd7;
+                let t989829 = c2 * t973fa9 + s2 * t7f4112;
+                let tca2daa = s2 * t973fa9 + t7f4112 * td7d561;
+                gradient[8] = s_star_1_yn * t989829 - s_star_1_xn * tca2daa;
+                let tba83a3 = c2 * t47b9bb + s2 * td75483;
+                let t076196 = s2 * t47b9bb + td75483 * td7d561;
+                gradient[9] = s_star_1_yn * tba83a3 - s_star_1_xn * t076196;
+                let tf40290 = c2 * t297853 + s2 * ta799d3;
+                let t779acb = s2 * t297853 + ta799d3 * td7d561;
+                gradient[10] = s_star_1_yn * tf40290 - s_star_1_xn * t779acb;
+                let t283044 = c2 * t5c28f5 + s2 * tbc2104;
+                let t786bc6 = s2 * t5c28f5 + tbc2104 * td7d561;
+                gradient[11] = s_star_1_yn * t283044 - s_star_1_xn * t786bc6;
+                let t7eb9a5 = 0.079 + t9d7d3e;
+                let t776ae8 = c2 * tc6452a + s2 * t7eb9a5;
+                let t41ffbd = s2 * tc6452a + t7eb9a5 * td7d561;
+                gradient[12] = s_star_1_yn * t776ae8 - s_star_1_xn * t41ffbd;
+                let t88c51b = c2 * tbb381f + s2 * t97426d;
+                let ta9e03e = s2 * tbb381f + t97426d * td7d561;
+                gradient[13] = s_star_1_yn * t88c51b - s_star_1_xn * ta9e03e;
+                let t099018 = c2 * td39547 + s2 * t0dbfcc;
+                let t3df57b = s2 * td39547 + t0dbfcc * td7d561;
+                gradient[14] = s_star_1_yn * t099018 - s_star_1_xn * t3df57b;
+                let t2cf65c = c2 * t816bd5 + s2 * tf15400;
+                let tfe6b40 = s2 * t816bd5 + tf15400 * td7d561;
+                gradient[15] = s_star_1_yn * t2cf65c - s_star_1_xn * tfe6b40;
+            } else {
+                ::swingarm::math::clear(gradient, 8, 8);
+            }
+        }
+        let u1_j3 = -s_star_2_y * s2;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = s_star_3_y - 0.053677155802;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t3e8e4e = s3 * t2acb09 + c3 * t7fd8f4;
+                gradient[16] = s_star_2_yn * t973fa9 - s_star_2_xn * t3e8e4e;
+                let t60840a = s3 * t606e8b + c3 * t44f6fa;
+                gradient[17] = s_star_2_yn * t47b9bb - s_star_2_xn * t60840a;
+                let tf6b4d0 = s3 * t11a049 + c3 * te1ea86;
+                gradient[18] = s_star_2_yn * t297853 - s_star_2_xn * tf6b4d0;
+                let t709462 = s5 * c3;
+                let tb9f25d = s3 * t1ca2f8 + t523a0c_2 * t709462;
+                gradient[19] = s_star_2_yn * t5c28f5 - s_star_2_xn * tb9f25d;
+                let t228dc6 = s3 * tad3652 + c3 * t3b665d;
+                gradient[20] = s_star_2_yn * tc6452a - s_star_2_xn * t228dc6;
+                let t6b3b08 = s3 * tb0072d + c3 * tb37970;
+                gradient[21] = s_star_2_yn * tbb381f - s_star_2_xn * t6b3b08;
+                let tf2b04a = s3 * t8f11ac + c3 * t705663;
+                gradient[22] = s_star_2_yn * td39547 - s_star_2_xn * tf2b04a;
+                let td5fcae = s3 * tb876d4 + t9d7014_2 * t709462;
+                gradient[23] = s_star_2_yn * t816bd5 - s_star_2_xn * td5fcae;
+            } else {
+                ::swingarm::math::clear(gradient, 16, 8);
+            }
+        }
+        let t4d2f99 = s2 * t923469;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + td84b2c * td84b2c;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                gradient[24] = s_star_3_yn * te06ead - s_star_3_xn * tfb8dd7;
+                gradient[25] = s_star_3_yn * t606e8b - s_star_3_xn * td75483;
+                gradient[26] = s_star_3_yn * t11a049 - s_star_3_xn * ta799d3;
+                gradient[27] = s_star_3_yn * t1ca2f8 - s_star_3_xn * tbc2104;
+                gradient[28] = s_star_3_yn * t42bd46 - s_star_3_xn * t9d7d3e;
+                gradient[29] = s_star_3_yn * tb0072d - s_star_3_xn * t97426d;
+                gradient[30] = s_star_3_yn * t8f11ac - s_star_3_xn * t0dbfcc;
+                gradient[31] = s_star_3_yn * tb876d4 - s_star_3_xn * tf15400;
+            } else {
+                ::swingarm::math::clear(gradient, 24, 8);
+            }
+        }
+        let g_4_x = c4 * t4d2f99 + s4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s2 * tf4b02b;
+        let te65141 = s3 * s2;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * te65141);
+        let s_star_4_z = s_star_5_y - 0.0117804216005;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                gradient[32] = s_star_4_yn * t2ca8c3 - s_star_4_xn * t7fd8f4;
+                gradient[33] = s_star_4_yn * te63bad - s_star_4_xn * t44f6fa;
+                gradient[34] = s_star_4_yn * t7fa931 - s_star_4_xn * te1ea86;
+                let tf16cb2 = c5 * t523a0c_2;
+                let t8b7f04 = s5 * t523a0c_2;
+                gradient[35] = s_star_4_yn * tf16cb2 - s_star_4_xn * t8b7f04;
+                gradient[36] = s_star_4_yn * t7c0281 - s_star_4_xn * t3b665d;
+                gradient[37] = s_star_4_yn * tb47a3e - s_star_4_xn * tb37970;
+                gradient[38] = s_star_4_yn * tc94c3f - s_star_4_xn * t705663;
+                let td634dc = c5 * t9d7014_2;
+                let t1ee92b = s5 * t9d7014_2;
+                gradient[39] = s_star_4_yn * td634dc - s_star_4_xn * t1ee92b;
+            } else {
+                ::swingarm::math::clear(gradient, 32, 8);
+            }
+        }
+        let g_5_x = c5 * g_4_x + s2 * t8fdf8a;
+        let g_4_z = s4 * c3 * s2 + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_4_z;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let s_star_5_z = s_star_6_y - 0.0043817897337500005;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                gradient[40] = s_star_5_yn * t83788c - s_star_5_xn * tb00453;
+                let t1fdc40 = c6 * tef8b64;
+                let tc81b30 = s6 * tef8b64;
+                gradient[41] = s_star_5_yn * t1fdc40 - s_star_5_xn * tc81b30;
+                let tb6ab13 = c6 * t6ad026;
+                let t923691 = s6 * t6ad026;
+                gradient[42] = s_star_5_yn * tb6ab13 - s_star_5_xn * t923691;
+                let t523a0c = payload_mass * t1432a1;
+                let t09cc96 = payload_mass * t38f947;
+                gradient[43] = s_star_5_yn * t523a0c - s_star_5_xn * t09cc96;
+                gradient[44] = s_star_5_yn * t8d2aa2 - s_star_5_xn * t64fec2;
+                let t702ffd = c6 * tc07d93;
+                let t0eebe5 = s6 * tc07d93;
+                gradient[45] = s_star_5_yn * t702ffd - s_star_5_xn * t0eebe5;
+                let tdaf1f2 = c6 * t2fee87;
+                let t91541d = s6 * t2fee87;
+                gradient[46] = s_star_5_yn * tdaf1f2 - s_star_5_xn * t91541d;
+                let t9d7014 = link7_mass * t1432a1;
+                let t233fc6 = link7_mass * t38f947;
+                gradient[47] = s_star_5_yn * t9d7014 - s_star_5_xn * t233fc6;
+            } else {
+                ::swingarm::math::clear(gradient, 40, 8);
+            }
+        }
+        let g_6_x = c6 * g_5_x + s6 * g_4_z;
+        let dg_5_x_q5 = c5 * te65141 - s5 * g_4_x;
+        let u1_j7 = s_star_6_y * g_6_x + s_star_6_x * dg_5_x_q5;
+        let u2_j7 = -(s_star_6_x * g_6_x - s_star_6_y * dg_5_x_q5);
+        let s_star_6_z = t306fdc + tb25950;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_6_inverse = 1.0
+                    / (s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y);
+                let s_star_6_xn = s_star_6_x * s_star_6_inverse;
+                let s_star_6_yn = s_star_6_y * s_star_6_inverse;
+                gradient[48] = s_star_6_yn * tbe0f90 - s_star_6_xn * t20f88d;
+                gradient[49] = s_star_6_yn * tef8b64 - s_star_6_xn * td36c9f;
+                gradient[50] = s_star_6_yn * t6ad026 - s_star_6_xn * tef8b64;
+                gradient[51] = 0.0;
+                gradient[52] = s_star_6_yn * t865a6d - s_star_6_xn * t69f6ec;
+                gradient[53] = s_star_6_yn * tc07d93 - s_star_6_xn * t8d25f3;
+                gradient[54] = s_star_6_yn * t2fee87 - s_star_6_xn * tc07d93;
+                gradient[55] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 48, 8);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
+        states
+    }
+    /// The gravity torque's regressor `Y(q)`: the torques holding the arm still against
+    /// gravity are `τ_g(q) = Y(q) · π`, linear in every link's mass and first moment, `π =
+    /// (m_1, m_1 c_1x, m_1 c_1y, m_1 c_1z, m_2, …)` (28 numbers, `c_l` in frame `l`, kg and
+    /// kg·m; a payload adds to link 7's). `regressor[28 i + 4 l + k]` is joint `i + 1`'s
+    /// coefficient of link `l + 1`'s moment `k` (0 the mass, 1–3 the first moment's x, y,
+    /// z), in N·m per kg or per kg·m; every entry is written, allocating nothing. A
+    /// configuration that is not finite writes 0 everywhere and is an error.
+    pub fn gravity_regressor_into(
+        q: &[f64; 7],
+        regressor: &mut [f64; 196],
+    ) -> ::core::result::Result<(), ::swingarm::dynamics::DynamicsError> {
+        if !::swingarm::math::finite(q) {
+            *regressor = [0.0; 196];
+            return Err(::swingarm::dynamics::DynamicsError::NonFinite {
+                what: "q",
+            });
+        }
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t1e55a2 = -9.81 * c2;
+        let t65355b = -9.81 * s2;
+        let t9a9759 = c3 * t65355b;
+        let tad927d = 9.81 * s2;
+        let t30d5da = s3 * tad927d;
+        let t31db4e = -3.0999600000000003 * s2;
+        let t5bdf83 = c3 * c2;
+        let tfd3730 = -9.81 * (0.316 * s2 + 0.0825 * t5bdf83);
+        let te9c4e9 = 0.8093250000000001 * s3 * s2;
+        let tbfa7a0 = c3 * t1e55a2;
+        let t0fa2d2 = c3 * tad927d;
+        let t4dd77e = s3 * t1e55a2;
+        let tb7abbe = 9.81 * c2;
+        let tfd6b1a = s3 * tb7abbe;
+        let td5df0d = -0.0825 * c4 - 0.384 * s4;
+        let t8722eb = 0.0825 + td5df0d;
+        let t3f8b3c = 0.384 * c4 - 0.0825 * s4;
+        let t87ec51 = -9.81 * (t8722eb * t5bdf83 + s2 * (0.316 + t3f8b3c));
+        let t30d5da_2 = s3 * tad927d;
+        let t572fdf = t8722eb * t30d5da_2;
+        let tfec9c9 = c3 * t65355b;
+        let t5eaab7 = -(t3f8b3c * tfec9c9 + t1e55a2 * td5df0d);
+        let t0a94f8 = -9.81 * (c4 * t5bdf83 + s4 * s2);
+        let t4a28ac = c4 * tfec9c9 + s4 * tb7abbe;
+        let tc3229a = -t4a28ac;
+        let t5e48b1 = c4 * t30d5da_2;
+        let t53744e = -(s4 * tfec9c9 + c4 * t1e55a2);
+        let tbb04d9 = -s4;
+        let t99a060 = -9.81 * (tbb04d9 * t5bdf83 + c4 * s2);
+        let tea57f9 = s3 * t65355b;
+        let t9be11b = s4 * tea57f9;
+        let tf4b02b = -s3;
+        let t8b78bc = c5 * s4;
+        let ta3f97d = -9.81 * (c2 * (c5 * c4 * c3 + s5 * tf4b02b) + s2 * t8b78bc);
+        let t155102 = c5 * s3;
+        let t709462 = s5 * c3;
+        let t314762 = (c4 * t155102 + t709462) * tad927d;
+        let tbc0a98 = c4 * t1e55a2;
+        let ta4805b = -(tfec9c9 * t8b78bc + c5 * tbc0a98);
+        let t311640 = s5 * t4a28ac;
+        let t2ffa54 = -(t311640 + t65355b * t155102);
+        let t07deeb = s5 * s4;
+        let t5ab926 = -9.81 * (c2 * (c4 * t709462 + t155102) + s2 * t07deeb);
+        let t1023df = -c5;
+        let t8ab6df = (s5 * c4 * s3 + c3 * t1023df) * tad927d;
+        let tcd3932 = -(tfec9c9 * t07deeb + s5 * tbc0a98);
+        let te9ed42 = -(s5 * tea57f9 + t4a28ac * t1023df);
+        let t64d4b7 = c6 * c5;
+        let tc82ca0 = 0.088 * t64d4b7 - 0.0825;
+        let t731f87 = 0.088 * s6;
+        let tda9b5c = 0.384 + t731f87;
+        let t6ba9d6 = c4 * tc82ca0 + tda9b5c * tbb04d9;
+        let tb382d2 = 0.0825 + t6ba9d6;
+        let t620010 = c6 * s5;
+        let tb97868 = s4 * tc82ca0 + c4 * tda9b5c;
+        let td17a3f = -9.81
+            * (c2 * (c3 * tb382d2 - 0.088 * s3 * t620010) + s2 * (0.316 + tb97868));
+        let t0c9de1 = (s3 * tb382d2 + 0.088 * c3 * t620010) * tad927d;
+        let t985323 = -(tb97868 * tfec9c9 + t1e55a2 * t6ba9d6);
+        let tc93eb5 = -(0.088 * t4a28ac * t620010 - 0.86328 * c6 * s2 * t155102);
+        let t27dcce = c5 * t4a28ac + s5 * t30d5da_2;
+        let t4e3d8d = s6 * t27dcce;
+        let t2853da = s4 * c3 * tad927d + c4 * tb7abbe;
+        let t09d9d6 = -(0.088 * t4e3d8d - 0.088 * c6 * t2853da);
+        let tfe5924 = c4 * t64d4b7 + s6 * tbb04d9;
+        let td49244 = s6 * c4;
+        let tdfc0b2 = s4 * t64d4b7 + td49244;
+        let t00c8e8 = -9.81 * (c2 * (c3 * tfe5924 + t620010 * tf4b02b) + s2 * tdfc0b2);
+        let tf0030a = (c3 * t620010 + s3 * tfe5924) * tad927d;
+        let t569b92 = -(tdfc0b2 * tfec9c9 + t1e55a2 * tfe5924);
+        let ta0cb8e = t65355b * t155102;
+        let t04c68f = -(t4a28ac * t620010 + c6 * ta0cb8e);
+        let t9e0756 = -c6;
+        let tfcfd70 = -(t4e3d8d + t2853da * t9e0756);
+        let t2be732 = c5 * td49244 + c6 * s4;
+        let t8df47f = s5 * tf4b02b;
+        let t086f35 = s6 * t8b78bc + c4 * t9e0756;
+        let t95c5a3 = -9.81 * (c2 * (c3 * t2be732 + s6 * t8df47f) + s2 * t086f35);
+        let ta17084 = (s3 * t2be732 + s6 * t709462) * tad927d;
+        let t7f73d2 = -(t086f35 * tfec9c9 + t1e55a2 * t2be732);
+        let t043be7 = -(s6 * t311640 + s6 * ta0cb8e);
+        let ta4fe7f = -t2853da;
+        let t047309 = -(s6 * ta4fe7f + t27dcce * t9e0756);
+        let t59bb1f = 0.088 * c6 + 0.2104 * s6;
+        let td30b1c = c5 * t59bb1f - 0.0825;
+        let t474a38 = -0.2104 * c6;
+        let tbc181e = tda9b5c + t474a38;
+        let tb771ac = c4 * td30b1c + tbc181e * tbb04d9;
+        let tdb88f5 = 0.0825 + tb771ac;
+        let t3ff11e = s4 * td30b1c + c4 * tbc181e;
+        let tcc1c2f = -9.81
+            * (c2 * (c3 * tdb88f5 + t59bb1f * t8df47f) + s2 * (0.316 + t3ff11e));
+        let t7c2f06 = (s3 * tdb88f5 + t709462 * t59bb1f) * tad927d;
+        let t2216a5 = -(t3ff11e * tfec9c9 + t1e55a2 * tb771ac);
+        let tcb795e = -(t311640 * t59bb1f + t59bb1f * ta0cb8e);
+        let te249ba = -(t27dcce * (t731f87 + t474a38) + t59bb1f * ta4fe7f);
+        let tae36ac = 0.7071067811865476 * c7 + 0.7071067811865475 * s7;
+        let t2587ad = 0.7071067811865476 * s7 - 0.7071067811865475 * c7;
+        let t9563a3 = tae36ac * t64d4b7 + s5 * t2587ad;
+        let t33174c = s6 * tbb04d9;
+        let tf1283a = c4 * t9563a3 + tae36ac * t33174c;
+        let t0b26e4 = tae36ac * t620010 + t2587ad * t1023df;
+        let t2f4d87 = s4 * t9563a3 + td49244 * tae36ac;
+        let tee2a0f = -9.81 * (c2 * (c3 * tf1283a + t0b26e4 * tf4b02b) + s2 * t2f4d87);
+        let t731c48 = (s3 * tf1283a + c3 * t0b26e4) * tad927d;
+        let t1f3698 = -(t2f4d87 * tfec9c9 + t1e55a2 * tf1283a);
+        let t5dc747 = -(t4a28ac * t0b26e4 + t9563a3 * tea57f9);
+        let t3d0a09 = t2853da * t9e0756;
+        let t2d683d = -(t4e3d8d * tae36ac + tae36ac * t3d0a09);
+        let t267167 = c6 * t27dcce + s6 * t2853da;
+        let t20e07f = t155102 * tad927d - t311640;
+        let t98fb22 = -(t267167 * t2587ad + t20e07f * tae36ac);
+        let t8b0713 = 0.7071067811865475 * c7 - 0.7071067811865476 * s7;
+        let t9ca7ba = t8b0713 * t64d4b7 + s5 * tae36ac;
+        let te32e55 = c4 * t9ca7ba + t8b0713 * t33174c;
+        let t807c7f = t8b0713 * t620010 + tae36ac * t1023df;
+        let t0a2a3e = s4 * t9ca7ba + td49244 * t8b0713;
+        let td5c1d7 = -9.81 * (c2 * (c3 * te32e55 + t807c7f * tf4b02b) + s2 * t0a2a3e);
+        let t27f5c7 = (s3 * te32e55 + c3 * t807c7f) * tad927d;
+        let t280f63 = -(t0a2a3e * tfec9c9 + t1e55a2 * te32e55);
+        let ta061ff = -(t4a28ac * t807c7f + t9ca7ba * tea57f9);
+        let t311efe = -(t4e3d8d * t8b0713 + t8b0713 * t3d0a09);
+        let t4a4e20 = -(t267167 * tae36ac + t20e07f * t8b0713);
+        ::swingarm::math::clear(regressor, 0, 32);
+        regressor[32] = t31db4e;
+        regressor[33] = t1e55a2;
+        regressor[34] = 0.0;
+        regressor[35] = t65355b;
+        regressor[36] = tfd3730;
+        regressor[37] = tbfa7a0;
+        regressor[38] = t65355b;
+        regressor[39] = t4dd77e;
+        regressor[40] = t87ec51;
+        regressor[41] = t0a94f8;
+        regressor[42] = tfd6b1a;
+        regressor[43] = t99a060;
+        regressor[44] = t87ec51;
+        regressor[45] = ta3f97d;
+        regressor[46] = t99a060;
+        regressor[47] = t5ab926;
+        regressor[48] = td17a3f;
+        regressor[49] = t00c8e8;
+        regressor[50] = t5ab926;
+        regressor[51] = t95c5a3;
+        regressor[52] = tcc1c2f;
+        regressor[53] = tee2a0f;
+        regressor[54] = td5c1d7;
+        regressor[55] = t95c5a3;
+        ::swingarm::math::clear(regressor, 56, 8);
+        regressor[64] = te9c4e9;
+        regressor[65] = t30d5da;
+        regressor[66] = 0.0;
+        regressor[67] = t9a9759;
+        regressor[68] = t572fdf;
+        regressor[69] = t5e48b1;
+        regressor[70] = t0fa2d2;
+        regressor[71] = t9be11b;
+        regressor[72] = t572fdf;
+        regressor[73] = t314762;
+        regressor[74] = t9be11b;
+        regressor[75] = t8ab6df;
+        regressor[76] = t0c9de1;
+        regressor[77] = tf0030a;
+        regressor[78] = t8ab6df;
+        regressor[79] = ta17084;
+        regressor[80] = t7c2f06;
+        regressor[81] = t731c48;
+        regressor[82] = t27f5c7;
+        regressor[83] = ta17084;
+        ::swingarm::math::clear(regressor, 84, 12);
+        regressor[96] = t5eaab7;
+        regressor[97] = t53744e;
+        regressor[98] = 0.0;
+        regressor[99] = tc3229a;
+        regressor[100] = t5eaab7;
+        regressor[101] = ta4805b;
+        regressor[102] = tc3229a;
+        regressor[103] = tcd3932;
+        regressor[104] = t985323;
+        regressor[105] = t569b92;
+        regressor[106] = tcd3932;
+        regressor[107] = t7f73d2;
+        regressor[108] = t2216a5;
+        regressor[109] = t1f3698;
+        regressor[110] = t280f63;
+        regressor[111] = t7f73d2;
+        ::swingarm::math::clear(regressor, 112, 17);
+        regressor[129] = t2ffa54;
+        regressor[130] = 0.0;
+        regressor[131] = te9ed42;
+        regressor[132] = tc93eb5;
+        regressor[133] = t04c68f;
+        regressor[134] = te9ed42;
+        regressor[135] = t043be7;
+        regressor[136] = tcb795e;
+        regressor[137] = t5dc747;
+        regressor[138] = ta061ff;
+        regressor[139] = t043be7;
+        ::swingarm::math::clear(regressor, 140, 20);
+        regressor[160] = t09d9d6;
+        regressor[161] = tfcfd70;
+        regressor[162] = 0.0;
+        regressor[163] = t047309;
+        regressor[164] = te249ba;
+        regressor[165] = t2d683d;
+        regressor[166] = t311efe;
+        regressor[167] = t047309;
+        ::swingarm::math::clear(regressor, 168, 25);
+        regressor[193] = t98fb22;
+        regressor[194] = t4a4e20;
+        regressor[195] = 0.0;
+        Ok(())
+    }
+}
+/// [`Panda`] with its run-time parameters held: the runtime's traits evaluate the arm
+/// as it is now, and `::swingarm::Carry` changes its payload between evaluations
+/// without allocating. `Default` holds the description's values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PandaParameterised {
+    params: PandaParams,
+    payload: ::swingarm::Payload,
+    chain: ::swingarm::Chain<7>,
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl PandaParameterised {
+    /// The description's links, before any parameter is applied and with no
+    /// payload.
+    pub const BARE_CHAIN: ::swingarm::Chain<7> = ::swingarm::Chain {
+        base: ::swingarm::Frame {
+            rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            translation: [0.0, 0.0, 0.333],
+        },
+        links: [
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
+                    translation: [0.0, 0.0, 0.0],
+                },
+                mass: 4.970684,
+                com: [0.003875, 0.04762, 0.002081],
+                inertia: [
+                    [0.70337, -0.006772, -0.000139],
+                    [-0.006772, 0.009117, -0.019169],
+                    [-0.000139, -0.019169, 0.70661],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -2.8973,
+                    upper: 2.8973,
+                },
+                friction: 0.003,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0, -0.316, 0.0],
+                },
+                mass: 0.646926,
+                com: [-0.003141, 0.0034949999999999994, -0.28728],
+                inertia: [
+                    [0.007962, 0.010254, 0.003925],
+                    [0.010254, 0.025995, -0.000704],
+                    [0.003925, -0.000704, 0.02811],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -1.7628,
+                    upper: 1.7628,
+                },
+                friction: 0.003,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0825, 0.0, 0.0],
+                },
+                mass: 3.228604,
+                com: [-0.054982, -0.066502, -0.03925200000000001],
+                inertia: [
+                    [0.037242, -0.011396, 0.004761],
+                    [-0.011396, 0.01083, 0.012805],
+                    [0.004761, 0.012805, 0.036155],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -2.8973,
+                    upper: 2.8973,
+                },
+                friction: 0.003,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
+                    translation: [-0.0825, 0.384, 0.0],
+                },
+                mass: 3.587895,
+                com: [0.029330000000000002, -0.027454, -0.279581],
+                inertia: [
+                    [0.025853, 0.001332, 0.007796],
+                    [0.001332, 0.028323, -0.008641],
+                    [0.007796, -0.008641, 0.019552],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -3.0718,
+                    upper: -0.0698,
+                },
+                friction: 0.003,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0, 0.0, 0.0],
+                },
+                mass: 1.225946,
+                com: [-0.011953, -0.038437, -0.041065],
+                inertia: [
+                    [0.035549, -0.004037, 0.002117],
+                    [-0.004037, 0.008627, -0.000229],
+                    [0.002117, -0.000229, 0.029474],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -2.8973,
+                    upper: 2.8973,
+                },
+                friction: 0.003,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.088, 0.0, 0.0],
+                },
+                mass: 1.666555,
+                com: [-0.027850999999999994, -0.010517000000000002, 0.014117],
+                inertia: [
+                    [0.001964, -0.001158, -0.000109],
+                    [-0.001158, 0.005433, -0.000341],
+                    [-0.000109, -0.000341, 0.004354],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -0.0175,
+                    upper: 3.7525,
+                },
+                friction: 0.003,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [
+                        [0.7071067811865476, 0.7071067811865475, 0.0],
+                        [-0.7071067811865475, 0.7071067811865476, 0.0],
+                        [0.0, 0.0, 1.0],
+                    ],
+                    translation: [0.0, 0.0, 0.2104],
+                },
+                mass: 1.4955219999999998,
+                com: [0.0002549260522310805, 0.0021787577186146386, -0.1099147188513442],
+                inertia: [
+                    [0.014923658880279056, 0.001211302535236397, 0.0002435343752850705],
+                    [0.001211302535236397, 0.01571344347451741, -0.001242953033706991],
+                    [0.0002435343752850705, -0.001242953033706991, 0.006676955556640956],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -2.8973,
+                    upper: 2.8973,
+                },
+                friction: 0.003,
+            },
+        ],
+        gravity_up: [0.0, 0.0, 9.81],
+    };
+    /// The payload the description gives: its values and its inertia.
+    pub const DEFAULT_PAYLOAD: ::swingarm::Payload = ::swingarm::Payload {
+        mass: PandaParams::DEFAULT.payload_mass,
+        com: PandaParams::DEFAULT.payload_com,
+        inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+    };
+    /// The arm with `params`, each checked ([`#params::check`]).
+    pub fn new(
+        params: PandaParams,
+    ) -> ::core::result::Result<Self, ::swingarm::ParameterError> {
+        let mut arm = Self::default();
+        arm.set_params(params)?;
+        Ok(arm)
+    }
+    /// The parameters held now.
+    pub fn params(&self) -> &PandaParams {
+        &self.params
+    }
+    /// Hold `params` from the next evaluation on; inadmissible ones are refused
+    /// and the ones held before kept.
+    pub fn set_params(
+        &mut self,
+        params: PandaParams,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        params.check()?;
+        self.params = params;
+        self.payload.mass = params.payload_mass;
+        self.payload.com = params.payload_com;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+    /// The chain with `params` and `payload`.
+    fn chain_of(
+        params: &PandaParams,
+        payload: &::swingarm::Payload,
+    ) -> ::swingarm::Chain<7> {
+        let mut chain = Self::BARE_CHAIN;
+        chain.links[6].mass = params.link7_mass;
+        chain.links[6].com = params.link7_com;
+        chain.carrying(payload)
+    }
+}
+impl ::core::default::Default for PandaParameterised {
+    fn default() -> Self {
+        let params = PandaParams::DEFAULT;
+        Self {
+            params,
+            payload: Self::DEFAULT_PAYLOAD,
+            chain: Self::chain_of(&params, &Self::DEFAULT_PAYLOAD),
+        }
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Arm<7> for PandaParameterised {
+    fn name(&self) -> &str {
+        "Panda"
+    }
+    fn chain(&self) -> &::swingarm::Chain<7> {
+        &self.chain
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Kinematics<7> for PandaParameterised {
+    fn hand_pose(&self, q: &::swingarm::Config<7>) -> ::swingarm::Pose {
+        Panda::hand_pose_of(q)
+    }
+    fn jacobian(&self, q: &::swingarm::Config<7>) -> ::swingarm::Jacobian<7> {
+        Panda::jacobian_of(q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::SwingAngles<7> for PandaParameterised {
+    fn swing_terms(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        match joint.index() {
+            0 => Panda::terms_joint_1_with(&self.params, q),
+            1 => Panda::terms_joint_2_with(&self.params, q),
+            2 => Panda::terms_joint_3_with(&self.params, q),
+            3 => Panda::terms_joint_4_with(&self.params, q),
+            4 => Panda::terms_joint_5_with(&self.params, q),
+            5 => Panda::terms_joint_6_with(&self.params, q),
+            _ => Panda::terms_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_angle(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        match joint.index() {
+            0 => Panda::value_joint_1_with(&self.params, q),
+            1 => Panda::value_joint_2_with(&self.params, q),
+            2 => Panda::value_joint_3_with(&self.params, q),
+            3 => Panda::value_joint_4_with(&self.params, q),
+            4 => Panda::value_joint_5_with(&self.params, q),
+            5 => Panda::value_joint_6_with(&self.params, q),
+            _ => Panda::value_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_gradient(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        match joint.index() {
+            0 => Panda::gradient_joint_1_with(&self.params, q),
+            1 => Panda::gradient_joint_2_with(&self.params, q),
+            2 => Panda::gradient_joint_3_with(&self.params, q),
+            3 => Panda::gradient_joint_4_with(&self.params, q),
+            4 => Panda::gradient_joint_5_with(&self.params, q),
+            5 => Panda::gradient_joint_6_with(&self.params, q),
+            _ => Panda::gradient_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_hessian(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        match joint.index() {
+            0 => Panda::hessian_joint_1_with(&self.params, q),
+            1 => Panda::hessian_joint_2_with(&self.params, q),
+            2 => Panda::hessian_joint_3_with(&self.params, q),
+            3 => Panda::hessian_joint_4_with(&self.params, q),
+            4 => Panda::hessian_joint_5_with(&self.params, q),
+            5 => Panda::hessian_joint_6_with(&self.params, q),
+            _ => Panda::hessian_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_angles(&self, q: &::swingarm::Config<7>) -> [::swingarm::Swing<()>; 7] {
+        Panda::values_with(&self.params, q)
+    }
+    fn swing_gradients(
+        &self,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<7>>; 7] {
+        Panda::gradients_with(&self.params, q)
+    }
+    fn swing_hessians(
+        &self,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<7>>; 7] {
+        Panda::hessians_with(&self.params, q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Carry<7> for PandaParameterised {
+    fn payload(&self) -> &::swingarm::Payload {
+        &self.payload
+    }
+    fn carry(
+        &mut self,
+        payload: ::swingarm::Payload,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        payload.check()?;
+        self.params.payload_mass = payload.mass;
+        self.params.payload_com = payload.com;
+        self.payload = payload;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+}

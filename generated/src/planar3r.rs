@@ -1228,3 +1228,1972 @@ impl ::swingarm::SwingAngles<3> for Planar3R {
         Self::hessians_all(q)
     }
 }
+/// The run-time inertial parameters of [`Planar3R`]: the swing angles of
+/// [`Planar3R::hessians_with_into`] and its kin, and of [`Planar3RParameterised`], are
+/// those of the arm with these values. `Default` gives the description's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Planar3RParams {
+    /// The payload's mass (kg).
+    pub payload_mass: f64,
+    /// The payload's centre of mass in the hand frame (m).
+    pub payload_com: [f64; 3],
+    /// Link 3's mass (kg).
+    pub link3_mass: f64,
+    /// Link 3's centre of mass in frame 3 (m).
+    pub link3_com: [f64; 3],
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+impl Planar3RParams {
+    /// The description's values.
+    pub const DEFAULT: Planar3RParams = Planar3RParams {
+        payload_mass: 0.0,
+        payload_com: [0.0, 0.0, 0.0],
+        link3_mass: 10.0,
+        link3_com: [-0.5, 0.0, 0.0],
+    };
+    /// The scalar parameters, in the order of [`Self::to_array`].
+    pub const NAMES: [&'static str; 8] = [
+        "payload_mass",
+        "payload_com.x",
+        "payload_com.y",
+        "payload_com.z",
+        "link3_mass",
+        "link3_com.x",
+        "link3_com.y",
+        "link3_com.z",
+    ];
+    /// Every scalar parameter, in the order of [`Self::NAMES`].
+    pub fn to_array(&self) -> [f64; 8] {
+        [
+            self.payload_mass,
+            self.payload_com[0],
+            self.payload_com[1],
+            self.payload_com[2],
+            self.link3_mass,
+            self.link3_com[0],
+            self.link3_com[1],
+            self.link3_com[2],
+        ]
+    }
+    /// The parameters from their scalars, in the order of [`Self::NAMES`].
+    pub fn from_array(values: [f64; 8]) -> Self {
+        let mut params = Self::DEFAULT;
+        params.payload_mass = values[0];
+        params.payload_com[0] = values[1];
+        params.payload_com[1] = values[2];
+        params.payload_com[2] = values[3];
+        params.link3_mass = values[4];
+        params.link3_com[0] = values[5];
+        params.link3_com[1] = values[6];
+        params.link3_com[2] = values[7];
+        params
+    }
+    /// `Ok` when every parameter is admissible (a mass zero or from 1e-6 to 1e6
+    /// kg, a coordinate within 1e3 m), else the first that is not, named.
+    pub fn check(&self) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        let value = self.payload_mass;
+        if !(value == 0.0
+            || (::swingarm::admissible::MIN_MASS..=::swingarm::admissible::MAX_MASS)
+                .contains(&value))
+        {
+            return Err(::swingarm::ParameterError {
+                name: "Planar3RParams::payload_mass",
+                value,
+                admissible: "zero or a finite number from 1e-6 to 1e6 kg",
+            });
+        }
+        let value = self.payload_com[0];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "Planar3RParams::payload_com.x",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[1];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "Planar3RParams::payload_com.y",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[2];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "Planar3RParams::payload_com.z",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link3_mass;
+        if !(value == 0.0
+            || (::swingarm::admissible::MIN_MASS..=::swingarm::admissible::MAX_MASS)
+                .contains(&value))
+        {
+            return Err(::swingarm::ParameterError {
+                name: "Planar3RParams::link3_mass",
+                value,
+                admissible: "zero or a finite number from 1e-6 to 1e6 kg",
+            });
+        }
+        let value = self.link3_com[0];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "Planar3RParams::link3_com.x",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link3_com[1];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "Planar3RParams::link3_com.y",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link3_com[2];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "Planar3RParams::link3_com.z",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        Ok(())
+    }
+}
+impl ::core::default::Default for Planar3RParams {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl Planar3R {
+    /// Joint 1's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_1_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let q: &[f64; 3] = &(*q).into();
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let t18b7e5 = t1461b2 * c3 + 0.3125 + tc9a221 - tbc23f7 * s3;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let tb9b6e0 = t18b7e5 * c2 + 0.9375 + tc9a221 - s_star_2_y * s2;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let s_star_0_x = tb9b6e0 * c1 - s_star_1_y * s1;
+        let u1_j1 = -s_star_0_x;
+        let s_star_0_y = tb9b6e0 * s1 + s_star_1_y * c1;
+        let u2_j1 = -s_star_0_y;
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
+            + s_star_0_z * s_star_0_z;
+        ::swingarm::Terms {
+            u1: u1_j1 * 156.8,
+            u2: u2_j1 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_0_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[3 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let t18b7e5 = t1461b2 * c3 + 0.3125 + tc9a221 - tbc23f7 * s3;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let tb9b6e0 = t18b7e5 * c2 + 0.9375 + tc9a221 - s_star_2_y * s2;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let s_star_0_x = tb9b6e0 * c1 - s_star_1_y * s1;
+        let u1_j1 = -s_star_0_x;
+        let s_star_0_y = tb9b6e0 * s1 + s_star_1_y * c1;
+        let u2_j1 = -s_star_0_y;
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
+            + s_star_0_z * s_star_0_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_1_with_into`] as a `Swing`.
+    pub fn value_joint_1_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let s_star_2_x = t1461b2 * c3 - tbc23f7 * s3;
+        let t18b7e5 = s_star_2_x + 0.3125 + tc9a221;
+        let t670f16 = t1461b2 * s3;
+        let t00325d = tbc23f7 * c3;
+        let s_star_2_y = t670f16 + t00325d;
+        let t752b98 = -s2;
+        let s_star_1_x = t18b7e5 * c2 + s_star_2_y * t752b98;
+        let tb9b6e0 = s_star_1_x + 0.9375 + tc9a221;
+        let t9258b9 = s_star_2_y * c2;
+        let s_star_1_y = t18b7e5 * s2 + t9258b9;
+        let t21ef89 = -s1;
+        let s_star_0_x = tb9b6e0 * c1 + s_star_1_y * t21ef89;
+        let s_star_0_y = tb9b6e0 * s1 + s_star_1_y * c1;
+        let u1_j1 = -s_star_0_x;
+        let u2_j1 = -s_star_0_y;
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
+            + s_star_0_z * s_star_0_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0
+                    / (s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = s_star_0_y * s_star_0_inverse;
+                let t2b6ec4 = t18b7e5 * t752b98 - t9258b9;
+                let ds_star_0_x_q2 = c1 * t2b6ec4 + s_star_1_x * t21ef89;
+                let ds_star_0_y_q2 = s_star_1_x * c1 + s1 * t2b6ec4;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * ds_star_0_y_q2;
+                gradient[1] = dtheta_j1_q2;
+                let tfde4eb = -t670f16 - t00325d;
+                let ds_star_1_x_q3 = c2 * tfde4eb + s_star_2_x * t752b98;
+                let ds_star_1_y_q3 = s2 * tfde4eb + s_star_2_x * c2;
+                let ds_star_0_x_q3 = c1 * ds_star_1_x_q3 + ds_star_1_y_q3 * t21ef89;
+                let ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * ds_star_0_y_q3;
+                gradient[2] = dtheta_j1_q3;
+                gradient[0] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_1_with_into`] as a `Swing`.
+    pub fn gradient_joint_1_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<3>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 3]);
+        let state = Self::gradient_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<3>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+        hessian: &mut [f64; 9],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            *hessian = [0.0; 9];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let t87d971 = t1461b2 * c3;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let t1cde67 = tbc23f7 * s3;
+        let s_star_2_x = t87d971 - t1cde67;
+        let t18b7e5 = s_star_2_x + 0.3125 + tc9a221;
+        let t670f16 = t1461b2 * s3;
+        let t00325d = tbc23f7 * c3;
+        let s_star_2_y = t670f16 + t00325d;
+        let t752b98 = -s2;
+        let s_star_1_x = t18b7e5 * c2 + s_star_2_y * t752b98;
+        let tb9b6e0 = s_star_1_x + 0.9375 + tc9a221;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let t21ef89 = -s1;
+        let s_star_0_x = tb9b6e0 * c1 + s_star_1_y * t21ef89;
+        let s_star_0_y = tb9b6e0 * s1 + s_star_1_y * c1;
+        let u1_j1 = -s_star_0_x;
+        let u2_j1 = -s_star_0_y;
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
+            + s_star_0_z * s_star_0_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0
+                    / (s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = s_star_0_y * s_star_0_inverse;
+                let td7d561 = -c2;
+                let t2b6ec4 = t18b7e5 * t752b98 + s_star_2_y * td7d561;
+                let t030e80 = c1 * t2b6ec4;
+                let ds_star_0_x_q2 = t030e80 + s_star_1_x * t21ef89;
+                let ds_star_0_y_q2 = s_star_1_x * c1 + s1 * t2b6ec4;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * ds_star_0_y_q2;
+                gradient[1] = dtheta_j1_q2;
+                let dln_s_star_0_q2 = s_star_0_xn * ds_star_0_x_q2
+                    + s_star_0_yn * ds_star_0_y_q2;
+                let tfde4eb = -t670f16 - t00325d;
+                let t02b4a4 = c2 * tfde4eb;
+                let ds_star_1_x_q3 = t02b4a4 + s_star_2_x * t752b98;
+                let t98ac94 = c1 * ds_star_1_x_q3;
+                let ds_star_1_y_q3 = s2 * tfde4eb + s_star_2_x * c2;
+                let ds_star_0_x_q3 = t98ac94 + ds_star_1_y_q3 * t21ef89;
+                let ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * ds_star_0_y_q3;
+                gradient[2] = dtheta_j1_q3;
+                let dln_s_star_0_q3 = s_star_0_xn * ds_star_0_x_q3
+                    + s_star_0_yn * ds_star_0_y_q3;
+                gradient[0] = -1.0;
+                let t2a8186 = s_star_2_y * s2 + t18b7e5 * td7d561;
+                let d2s_star_0_x_q2_q2 = c1 * t2a8186 + t2b6ec4 * t21ef89;
+                let d2s_star_0_y_q2_q2 = t030e80 + s1 * t2a8186;
+                hessian[4] = s_star_0_yn * d2s_star_0_x_q2_q2
+                    - s_star_0_xn * d2s_star_0_y_q2_q2
+                    - 2.0 * dln_s_star_0_q2 * dtheta_j1_q2;
+                let te07164 = tfde4eb * t752b98;
+                let t4a8198 = te07164 + s_star_2_x * td7d561;
+                let d2s_star_0_x_q2_q3 = c1 * t4a8198 + ds_star_1_x_q3 * t21ef89;
+                let d2s_star_0_y_q2_q3 = t98ac94 + s1 * t4a8198;
+                let d2theta_j1_q2_q3 = s_star_0_yn * d2s_star_0_x_q2_q3
+                    - s_star_0_xn * d2s_star_0_y_q2_q3
+                    - (dln_s_star_0_q2 * dtheta_j1_q3 + dtheta_j1_q2 * dln_s_star_0_q3);
+                hessian[5] = d2theta_j1_q2_q3;
+                hessian[7] = d2theta_j1_q2_q3;
+                let tbc6ef7 = t1cde67 - t87d971;
+                let d2s_star_1_x_q3_q3 = te07164 + c2 * tbc6ef7;
+                let d2s_star_1_y_q3_q3 = t02b4a4 + s2 * tbc6ef7;
+                let d2s_star_0_x_q3_q3 = c1 * d2s_star_1_x_q3_q3
+                    + d2s_star_1_y_q3_q3 * t21ef89;
+                let d2s_star_0_y_q3_q3 = s1 * d2s_star_1_x_q3_q3
+                    + c1 * d2s_star_1_y_q3_q3;
+                hessian[8] = s_star_0_yn * d2s_star_0_x_q3_q3
+                    - s_star_0_xn * d2s_star_0_y_q3_q3
+                    - 2.0 * dln_s_star_0_q3 * dtheta_j1_q3;
+                ::swingarm::math::clear(hessian, 0, 4);
+                hessian[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+                ::swingarm::math::clear(hessian, 0, 9);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j1, u2_j1));
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_1_with_into`] as a `Swing`.
+    pub fn hessian_joint_1_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<3>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 3], [0.0; 9]);
+        let state = Self::hessian_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<3>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 2's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_2_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let q: &[f64; 3] = &(*q).into();
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let t18b7e5 = t1461b2 * c3 + 0.3125 + tc9a221 - tbc23f7 * s3;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let s_star_1_x = t18b7e5 * c2 - s_star_2_y * s2;
+        let u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
+        let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_1_norm2 = s_star_0_z * s_star_0_z + s_star_1_x * s_star_1_x
+            + s_star_1_y * s_star_1_y;
+        ::swingarm::Terms {
+            u1: u1_j2 * 156.8,
+            u2: u2_j2 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_1_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[3 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let t18b7e5 = t1461b2 * c3 + 0.3125 + tc9a221 - tbc23f7 * s3;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let s_star_1_x = t18b7e5 * c2 - s_star_2_y * s2;
+        let u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
+        let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_1_norm2 = s_star_0_z * s_star_0_z + s_star_1_x * s_star_1_x
+            + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_2_with_into`] as a `Swing`.
+    pub fn value_joint_2_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let s_star_2_x = t1461b2 * c3 - tbc23f7 * s3;
+        let t18b7e5 = s_star_2_x + 0.3125 + tc9a221;
+        let t670f16 = t1461b2 * s3;
+        let t00325d = tbc23f7 * c3;
+        let s_star_2_y = t670f16 + t00325d;
+        let t752b98 = -s2;
+        let s_star_1_x = t18b7e5 * c2 + s_star_2_y * t752b98;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
+        let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_1_norm2 = s_star_0_z * s_star_0_z + s_star_1_x * s_star_1_x
+            + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let tfde4eb = -t670f16 - t00325d;
+                let ds_star_1_x_q3 = c2 * tfde4eb + s_star_2_x * t752b98;
+                let ds_star_1_y_q3 = s2 * tfde4eb + s_star_2_x * c2;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                gradient[0] = -1.0;
+                gradient[1] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_2_with_into`] as a `Swing`.
+    pub fn gradient_joint_2_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<3>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 3]);
+        let state = Self::gradient_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<3>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+        hessian: &mut [f64; 9],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            *hessian = [0.0; 9];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let t87d971 = t1461b2 * c3;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let t1cde67 = tbc23f7 * s3;
+        let s_star_2_x = t87d971 - t1cde67;
+        let t18b7e5 = s_star_2_x + 0.3125 + tc9a221;
+        let t670f16 = t1461b2 * s3;
+        let t00325d = tbc23f7 * c3;
+        let s_star_2_y = t670f16 + t00325d;
+        let t752b98 = -s2;
+        let s_star_1_x = t18b7e5 * c2 + s_star_2_y * t752b98;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
+        let u2_j2 = -(s_star_1_y * c1 + s_star_1_x * s1);
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_1_norm2 = s_star_0_z * s_star_0_z + s_star_1_x * s_star_1_x
+            + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let tfde4eb = -t670f16 - t00325d;
+                let t02b4a4 = c2 * tfde4eb;
+                let ds_star_1_x_q3 = t02b4a4 + s_star_2_x * t752b98;
+                let ds_star_1_y_q3 = s2 * tfde4eb + s_star_2_x * c2;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                gradient[0] = -1.0;
+                gradient[1] = -1.0;
+                let tbc6ef7 = t1cde67 - t87d971;
+                let d2s_star_1_x_q3_q3 = tfde4eb * t752b98 + c2 * tbc6ef7;
+                let d2s_star_1_y_q3_q3 = t02b4a4 + s2 * tbc6ef7;
+                hessian[8] = s_star_1_yn * d2s_star_1_x_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                ::swingarm::math::clear(hessian, 0, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+                ::swingarm::math::clear(hessian, 0, 9);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_2_with_into`] as a `Swing`.
+    pub fn hessian_joint_2_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<3>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 3], [0.0; 9]);
+        let state = Self::hessian_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<3>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 3's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_3_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let q: &[f64; 3] = &(*q).into();
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t1461b2 = t2358f1 + link3_com_x * t2358f1 + tfdddc6
+            + payload_com_x * tfdddc6;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let g_2_x = c2 * s1 + s2 * c1;
+        let s_star_2_x = t1461b2 * c3 - tbc23f7 * s3;
+        let g_2_y = c2 * c1 - s2 * s1;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_2_norm2 = s_star_0_z * s_star_0_z + s_star_2_x * s_star_2_x
+            + s_star_2_y * s_star_2_y;
+        ::swingarm::Terms {
+            u1: u1_j3 * 156.8,
+            u2: u2_j3 * 156.8,
+            scale: ::swingarm::math::sqrt(s_star_2_norm2) * 156.8,
+        }
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[3 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t1461b2 = t2358f1 + link3_com_x * t2358f1 + tfdddc6
+            + payload_com_x * tfdddc6;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let g_2_x = c2 * s1 + s2 * c1;
+        let s_star_2_x = t1461b2 * c3 - tbc23f7 * s3;
+        let g_2_y = c2 * c1 - s2 * s1;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_2_norm2 = s_star_0_z * s_star_0_z + s_star_2_x * s_star_2_x
+            + s_star_2_y * s_star_2_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_3_with_into`] as a `Swing`.
+    pub fn value_joint_3_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t1461b2 = t2358f1 + link3_com_x * t2358f1 + tfdddc6
+            + payload_com_x * tfdddc6;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let g_2_x = c2 * s1 + s2 * c1;
+        let s_star_2_x = t1461b2 * c3 - tbc23f7 * s3;
+        let g_2_y = c2 * c1 - s2 * s1;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_2_norm2 = s_star_0_z * s_star_0_z + s_star_2_x * s_star_2_x
+            + s_star_2_y * s_star_2_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[0] = -1.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_3_with_into`] as a `Swing`.
+    pub fn gradient_joint_3_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<3>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 3]);
+        let state = Self::gradient_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<3>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[3 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 3],
+        hessian: &mut [f64; 9],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 3];
+            *hessian = [0.0; 9];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let t1461b2 = t2358f1 + link3_com_x * t2358f1 + tfdddc6
+            + payload_com_x * tfdddc6;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let g_2_x = c2 * s1 + s2 * c1;
+        let s_star_2_x = t1461b2 * c3 - tbc23f7 * s3;
+        let g_2_y = c2 * c1 - s2 * s1;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let s_star_2_norm2 = s_star_0_z * s_star_0_z + s_star_2_x * s_star_2_x
+            + s_star_2_y * s_star_2_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[0] = -1.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                ::swingarm::math::clear(hessian, 0, 9);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+                ::swingarm::math::clear(hessian, 0, 9);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_3_with_into`] as a `Swing`.
+    pub fn hessian_joint_3_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<3>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 3], [0.0; 9]);
+        let state = Self::hessian_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<3>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[3 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[9 i + 3 j + k]` is
+    /// `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The
+    /// states say which joints are regular; the derivatives of the others are 0 (undefined
+    /// there), their angles 0 (Eq. 7) or π. A configuration that is not finite writes 0
+    /// everywhere and answers `Invalid` for every joint.
+    pub fn values_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 3],
+    ) -> [::swingarm::SwingState; 3] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 3];
+            return [::swingarm::SwingState::Invalid; 3];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 3];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let s_star_2_x = t1461b2 * c3 - tbc23f7 * s3;
+        let t18b7e5 = s_star_2_x + 0.3125 + tc9a221;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let t752b98 = -s2;
+        let s_star_1_x = t18b7e5 * c2 + s_star_2_y * t752b98;
+        let tb9b6e0 = s_star_1_x + 0.9375 + tc9a221;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let ta8a44d = s_star_1_y * s1;
+        let s_star_0_x = tb9b6e0 * c1 - ta8a44d;
+        let u1_j1 = -s_star_0_x;
+        let t9bcc4f = s_star_1_y * c1;
+        let s_star_0_y = tb9b6e0 * s1 + t9bcc4f;
+        let u2_j1 = -s_star_0_y;
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let ta9afcd = s_star_0_z * s_star_0_z;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y + ta9afcd;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+        }
+        let u1_j2 = ta8a44d - s_star_1_x * c1;
+        let u2_j2 = -(t9bcc4f + s_star_1_x * s1);
+        let s_star_1_norm2 = ta9afcd + s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+        }
+        let g_2_x = c2 * s1 + s2 * c1;
+        let g_2_y = s1 * t752b98 + c2 * c1;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_2_norm2 = ta9afcd + s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3],
+            &[u2_j1, u2_j2, u2_j3],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        states
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
+    /// is `θ̂_{i+1}`, `gradient[3 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[9 i + 3 j + k]`
+    /// is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The
+    /// states say which joints are regular; the derivatives of the others are 0 (undefined
+    /// there), their angles 0 (Eq. 7) or π. A configuration that is not finite writes 0
+    /// everywhere and answers `Invalid` for every joint.
+    pub fn gradients_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 3],
+        gradient: &mut [f64; 9],
+    ) -> [::swingarm::SwingState; 3] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 3];
+            *gradient = [0.0; 9];
+            return [::swingarm::SwingState::Invalid; 3];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 3];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let s_star_2_x = t1461b2 * c3 - tbc23f7 * s3;
+        let t18b7e5 = s_star_2_x + 0.3125 + tc9a221;
+        let t670f16 = t1461b2 * s3;
+        let t00325d = tbc23f7 * c3;
+        let s_star_2_y = t670f16 + t00325d;
+        let t752b98 = -s2;
+        let s_star_1_x = t18b7e5 * c2 + s_star_2_y * t752b98;
+        let t9258b9 = s_star_2_y * c2;
+        let s_star_1_y = t18b7e5 * s2 + t9258b9;
+        let tb9b6e0 = s_star_1_x + 0.9375 + tc9a221;
+        let t21ef89 = -s1;
+        let s_star_0_x = tb9b6e0 * c1 + s_star_1_y * t21ef89;
+        let t9bcc4f = s_star_1_y * c1;
+        let s_star_0_y = tb9b6e0 * s1 + t9bcc4f;
+        let u1_j1 = -s_star_0_x;
+        let u2_j1 = -s_star_0_y;
+        let t1a21f4 = s_star_1_x * c1;
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let ta9afcd = s_star_0_z * s_star_0_z;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y + ta9afcd;
+        let tfde4eb = -t670f16 - t00325d;
+        let ds_star_1_x_q3 = c2 * tfde4eb + s_star_2_x * t752b98;
+        let ds_star_1_y_q3 = s2 * tfde4eb + s_star_2_x * c2;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0
+                    / (s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = s_star_0_y * s_star_0_inverse;
+                let t2b6ec4 = t18b7e5 * t752b98 - t9258b9;
+                let ds_star_0_x_q2 = c1 * t2b6ec4 + s_star_1_x * t21ef89;
+                let ds_star_0_y_q2 = t1a21f4 + s1 * t2b6ec4;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * ds_star_0_y_q2;
+                gradient[1] = dtheta_j1_q2;
+                let ds_star_0_x_q3 = c1 * ds_star_1_x_q3 + ds_star_1_y_q3 * t21ef89;
+                let ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * ds_star_0_y_q3;
+                gradient[2] = dtheta_j1_q3;
+                gradient[0] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+            }
+        }
+        let u1_j2 = s_star_1_y * s1 - t1a21f4;
+        let u2_j2 = -(t9bcc4f + s_star_1_x * s1);
+        let s_star_1_norm2 = ta9afcd + s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[5] = dtheta_j2_q3;
+                gradient[3] = -1.0;
+                gradient[4] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 3, 3);
+            }
+        }
+        let g_2_x = c2 * s1 + s2 * c1;
+        let g_2_y = s1 * t752b98 + c2 * c1;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_2_norm2 = ta9afcd + s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[6] = -1.0;
+                gradient[7] = -1.0;
+                gradient[8] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 6, 3);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3],
+            &[u2_j1, u2_j2, u2_j3],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        states
+    }
+    /// With the run-time parameters `params` ([`Planar3RParams`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[i]` is `θ̂_{i+1}`, `gradient[3 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[9 i
+    /// + 3 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is
+    /// written once. The states say which joints are regular; the derivatives of the others
+    /// are 0 (undefined there), their angles 0 (Eq. 7) or π. A configuration that is not
+    /// finite writes 0 everywhere and answers `Invalid` for every joint.
+    pub fn hessians_with_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 3],
+        gradient: &mut [f64; 9],
+        hessian: &mut [f64; 27],
+    ) -> [::swingarm::SwingState; 3] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 3];
+            *gradient = [0.0; 9];
+            *hessian = [0.0; 27];
+            return [::swingarm::SwingState::Invalid; 3];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 3];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let t87d971 = t1461b2 * c3;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let t1cde67 = tbc23f7 * s3;
+        let s_star_2_x = t87d971 - t1cde67;
+        let t18b7e5 = s_star_2_x + 0.3125 + tc9a221;
+        let t670f16 = t1461b2 * s3;
+        let t00325d = tbc23f7 * c3;
+        let s_star_2_y = t670f16 + t00325d;
+        let t752b98 = -s2;
+        let s_star_1_x = t18b7e5 * c2 + s_star_2_y * t752b98;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let tb9b6e0 = s_star_1_x + 0.9375 + tc9a221;
+        let t21ef89 = -s1;
+        let s_star_0_x = tb9b6e0 * c1 + s_star_1_y * t21ef89;
+        let t9bcc4f = s_star_1_y * c1;
+        let s_star_0_y = tb9b6e0 * s1 + t9bcc4f;
+        let u1_j1 = -s_star_0_x;
+        let u2_j1 = -s_star_0_y;
+        let t1a21f4 = s_star_1_x * c1;
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let ta9afcd = s_star_0_z * s_star_0_z;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y + ta9afcd;
+        let tfde4eb = -t670f16 - t00325d;
+        let t02b4a4 = c2 * tfde4eb;
+        let ds_star_1_x_q3 = t02b4a4 + s_star_2_x * t752b98;
+        let ds_star_1_y_q3 = s2 * tfde4eb + s_star_2_x * c2;
+        let te07164 = tfde4eb * t752b98;
+        let tbc6ef7 = t1cde67 - t87d971;
+        let d2s_star_1_x_q3_q3 = te07164 + c2 * tbc6ef7;
+        let d2s_star_1_y_q3_q3 = t02b4a4 + s2 * tbc6ef7;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0
+                    / (s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = s_star_0_y * s_star_0_inverse;
+                let td7d561 = -c2;
+                let t2b6ec4 = t18b7e5 * t752b98 + s_star_2_y * td7d561;
+                let t030e80 = c1 * t2b6ec4;
+                let ds_star_0_x_q2 = t030e80 + s_star_1_x * t21ef89;
+                let ds_star_0_y_q2 = t1a21f4 + s1 * t2b6ec4;
+                let dtheta_j1_q2 = s_star_0_yn * ds_star_0_x_q2
+                    - s_star_0_xn * ds_star_0_y_q2;
+                gradient[1] = dtheta_j1_q2;
+                let dln_s_star_0_q2 = s_star_0_xn * ds_star_0_x_q2
+                    + s_star_0_yn * ds_star_0_y_q2;
+                let t98ac94 = c1 * ds_star_1_x_q3;
+                let ds_star_0_x_q3 = t98ac94 + ds_star_1_y_q3 * t21ef89;
+                let ds_star_0_y_q3 = s1 * ds_star_1_x_q3 + c1 * ds_star_1_y_q3;
+                let dtheta_j1_q3 = s_star_0_yn * ds_star_0_x_q3
+                    - s_star_0_xn * ds_star_0_y_q3;
+                gradient[2] = dtheta_j1_q3;
+                let dln_s_star_0_q3 = s_star_0_xn * ds_star_0_x_q3
+                    + s_star_0_yn * ds_star_0_y_q3;
+                gradient[0] = -1.0;
+                let t2a8186 = s_star_2_y * s2 + t18b7e5 * td7d561;
+                let d2s_star_0_x_q2_q2 = c1 * t2a8186 + t2b6ec4 * t21ef89;
+                let d2s_star_0_y_q2_q2 = t030e80 + s1 * t2a8186;
+                hessian[4] = s_star_0_yn * d2s_star_0_x_q2_q2
+                    - s_star_0_xn * d2s_star_0_y_q2_q2
+                    - 2.0 * dln_s_star_0_q2 * dtheta_j1_q2;
+                let t4a8198 = te07164 + s_star_2_x * td7d561;
+                let d2s_star_0_x_q2_q3 = c1 * t4a8198 + ds_star_1_x_q3 * t21ef89;
+                let d2s_star_0_y_q2_q3 = t98ac94 + s1 * t4a8198;
+                let d2theta_j1_q2_q3 = s_star_0_yn * d2s_star_0_x_q2_q3
+                    - s_star_0_xn * d2s_star_0_y_q2_q3
+                    - (dln_s_star_0_q2 * dtheta_j1_q3 + dtheta_j1_q2 * dln_s_star_0_q3);
+                hessian[5] = d2theta_j1_q2_q3;
+                hessian[7] = d2theta_j1_q2_q3;
+                let d2s_star_0_x_q3_q3 = c1 * d2s_star_1_x_q3_q3
+                    + d2s_star_1_y_q3_q3 * t21ef89;
+                let d2s_star_0_y_q3_q3 = s1 * d2s_star_1_x_q3_q3
+                    + c1 * d2s_star_1_y_q3_q3;
+                hessian[8] = s_star_0_yn * d2s_star_0_x_q3_q3
+                    - s_star_0_xn * d2s_star_0_y_q3_q3
+                    - 2.0 * dln_s_star_0_q3 * dtheta_j1_q3;
+                ::swingarm::math::clear(hessian, 0, 4);
+                hessian[6] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 3);
+                ::swingarm::math::clear(hessian, 0, 9);
+            }
+        }
+        let u1_j2 = s_star_1_y * s1 - t1a21f4;
+        let u2_j2 = -(t9bcc4f + s_star_1_x * s1);
+        let s_star_1_norm2 = ta9afcd + s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let dtheta_j2_q3 = s_star_1_yn * ds_star_1_x_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[5] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * ds_star_1_x_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                gradient[3] = -1.0;
+                gradient[4] = -1.0;
+                hessian[17] = s_star_1_yn * d2s_star_1_x_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                ::swingarm::math::clear(hessian, 9, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 3, 3);
+                ::swingarm::math::clear(hessian, 9, 9);
+            }
+        }
+        let g_2_x = c2 * s1 + s2 * c1;
+        let g_2_y = s2 * t21ef89 + c2 * c1;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_2_norm2 = ta9afcd + s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                gradient[6] = -1.0;
+                gradient[7] = -1.0;
+                gradient[8] = -1.0;
+                ::swingarm::math::clear(hessian, 18, 9);
+            } else {
+                ::swingarm::math::clear(gradient, 6, 3);
+                ::swingarm::math::clear(hessian, 18, 9);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3],
+            &[u2_j1, u2_j2, u2_j3],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        states
+    }
+    /// Every joint's swing angle (value only) with the run-time parameters `params`
+    /// ([`Self::values_with_into`]).
+    pub fn values_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> [::swingarm::Swing<()>; 3] {
+        let mut theta = [0.0; 3];
+        let states = Self::values_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::all_from_flat(&states, &theta)
+    }
+    /// Every joint's swing angle with its gradient, with the run-time parameters
+    /// `params` ([`Self::gradients_with_into`]).
+    pub fn gradients_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<3>>; 3] {
+        let (mut theta, mut gradient) = ([0.0; 3], [0.0; 9]);
+        let states = Self::gradients_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Gradient<3>,
+        >::all_from_flat(&states, &theta, &gradient)
+    }
+    /// Every joint's swing angle with its gradient and Hessian, with the run-time
+    /// parameters `params` ([`Self::hessians_with_into`]).
+    pub fn hessians_with(
+        params: &Planar3RParams,
+        q: &::swingarm::Config<3>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<3>>; 3] {
+        let (mut theta, mut gradient, mut hessian) = ([0.0; 3], [0.0; 9], [0.0; 27]);
+        let states = Self::hessians_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<3>,
+        >::all_from_flat(&states, &theta, &gradient, &hessian)
+    }
+    /// Every joint's swing angle and its partials by the run-time parameters: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[8 i + p]` is `∂θ̂_{i+1}/∂π_p` for the parameters in the order
+    /// of [`Planar3RParams::NAMES`] (`payload_mass`, `payload_com.x`, `payload_com.y`,
+    /// `payload_com.z`, `link3_mass`, `link3_com.x`, `link3_com.y`, `link3_com.z`). The
+    /// states say which joints are regular; the partials of the others are 0 (undefined
+    /// there). A configuration that is not finite writes 0 everywhere and answers
+    /// `Invalid`.
+    pub fn parameter_gradients_into(
+        params: &Planar3RParams,
+        q: &[f64; 3],
+        theta: &mut [f64; 3],
+        gradient: &mut [f64; 24],
+    ) -> [::swingarm::SwingState; 3] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 3];
+            *gradient = [0.0; 24];
+            return [::swingarm::SwingState::Invalid; 3];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link3_mass = params.link3_mass;
+        let link3_com_x = params.link3_com[0];
+        let link3_com_y = params.link3_com[1];
+        let link3_com_z = params.link3_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 3];
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t2358f1 = 0.0625 * link3_mass;
+        let tfdddc6 = 0.0625 * payload_mass;
+        let tc9a221 = t2358f1 + tfdddc6;
+        let t1461b2 = link3_com_x * t2358f1 + payload_com_x * tfdddc6 + tc9a221;
+        let tbc23f7 = link3_com_y * t2358f1 + payload_com_y * tfdddc6;
+        let s_star_2_x = t1461b2 * c3 - tbc23f7 * s3;
+        let s_star_2_y = t1461b2 * s3 + tbc23f7 * c3;
+        let t18b7e5 = s_star_2_x + 0.3125 + tc9a221;
+        let t752b98 = -s2;
+        let s_star_1_x = t18b7e5 * c2 + s_star_2_y * t752b98;
+        let s_star_1_y = t18b7e5 * s2 + s_star_2_y * c2;
+        let tb9b6e0 = s_star_1_x + 0.9375 + tc9a221;
+        let t21ef89 = -s1;
+        let s_star_0_x = tb9b6e0 * c1 + s_star_1_y * t21ef89;
+        let t9bcc4f = s_star_1_y * c1;
+        let s_star_0_y = tb9b6e0 * s1 + t9bcc4f;
+        let u1_j1 = -s_star_0_x;
+        let u2_j1 = -s_star_0_y;
+        let s_star_0_z = link3_com_z * t2358f1 + payload_com_z * tfdddc6;
+        let ta9afcd = s_star_0_z * s_star_0_z;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y + ta9afcd;
+        let ta4c742 = 0.0625 + 0.0625 * payload_com_x;
+        let t8b6279 = 0.0625 * c3;
+        let tedf750 = s3 * ta4c742 + payload_com_y * t8b6279;
+        let ta13869 = -0.0625 * s3;
+        let tec9078 = c3 * ta4c742 + payload_com_y * ta13869;
+        let tc4cabf = 0.0625 + tec9078;
+        let t07fe5e = s2 * tc4cabf + c2 * tedf750;
+        let tfa3927 = c2 * tc4cabf + tedf750 * t752b98;
+        let tf2809b = payload_mass * ta13869;
+        let t6907cc = c2 * tfdddc6 * c3 + s2 * tf2809b;
+        let t3708eb = c3 * s2;
+        let t12a22f = tfdddc6 * t3708eb + c2 * tfdddc6 * s3;
+        let t6d7421 = -0.0625 * t3708eb;
+        let ta3f1d3 = c2 * tf2809b + payload_mass * t6d7421;
+        let tc0b478 = 0.0625 + 0.0625 * link3_com_x;
+        let tb8f3e6 = s3 * tc0b478 + link3_com_y * t8b6279;
+        let tf61dd4 = c3 * tc0b478 + link3_com_y * ta13869;
+        let ta028db = 0.0625 + tf61dd4;
+        let t4ef72b = s2 * ta028db + c2 * tb8f3e6;
+        let t40d708 = c2 * ta028db + tb8f3e6 * t752b98;
+        let t1429c2 = link3_mass * ta13869;
+        let tb2aa8f = c2 * t2358f1 * c3 + s2 * t1429c2;
+        let t26d0de = t2358f1 * t3708eb + c2 * t2358f1 * s3;
+        let t3c797b = c2 * t1429c2 + link3_mass * t6d7421;
+        {
+            let state = ::swingarm::SwingState::of(u1_j1, u2_j1, s_star_0_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_0_inverse = 1.0
+                    / (s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y);
+                let s_star_0_xn = s_star_0_x * s_star_0_inverse;
+                let s_star_0_yn = s_star_0_y * s_star_0_inverse;
+                let ta60cd6 = 0.0625 + tfa3927;
+                let t554bd4 = c1 * ta60cd6 + t07fe5e * t21ef89;
+                let t9074f2 = s1 * ta60cd6 + c1 * t07fe5e;
+                gradient[0] = s_star_0_yn * t554bd4 - s_star_0_xn * t9074f2;
+                let tc946dc = c1 * t6907cc;
+                let t7d9b58 = tc946dc + t12a22f * t21ef89;
+                let t091996 = s1 * t6907cc + c1 * t12a22f;
+                gradient[1] = s_star_0_yn * t7d9b58 - s_star_0_xn * t091996;
+                let tbc3b56 = c1 * ta3f1d3 + t6907cc * t21ef89;
+                let tc1aabd = tc946dc + s1 * ta3f1d3;
+                gradient[2] = s_star_0_yn * tbc3b56 - s_star_0_xn * tc1aabd;
+                gradient[3] = 0.0;
+                let t72392b = 0.0625 + t40d708;
+                let t86435f = c1 * t72392b + t4ef72b * t21ef89;
+                let tcf8dd8 = s1 * t72392b + c1 * t4ef72b;
+                gradient[4] = s_star_0_yn * t86435f - s_star_0_xn * tcf8dd8;
+                let tf924f0 = c1 * tb2aa8f;
+                let t028a80 = tf924f0 + t26d0de * t21ef89;
+                let t95e194 = s1 * tb2aa8f + c1 * t26d0de;
+                gradient[5] = s_star_0_yn * t028a80 - s_star_0_xn * t95e194;
+                let t3fb986 = c1 * t3c797b + tb2aa8f * t21ef89;
+                let tc5c0a8 = tf924f0 + s1 * t3c797b;
+                gradient[6] = s_star_0_yn * t3fb986 - s_star_0_xn * tc5c0a8;
+                gradient[7] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 8);
+            }
+        }
+        let u1_j2 = s_star_1_y * s1 - s_star_1_x * c1;
+        let u2_j2 = -(t9bcc4f + s_star_1_x * s1);
+        let s_star_1_norm2 = ta9afcd + s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0
+                    / (s_star_1_x * s_star_1_x + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = s_star_1_x * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                gradient[8] = s_star_1_yn * tfa3927 - s_star_1_xn * t07fe5e;
+                gradient[9] = s_star_1_yn * t6907cc - s_star_1_xn * t12a22f;
+                gradient[10] = s_star_1_yn * ta3f1d3 - s_star_1_xn * t6907cc;
+                gradient[11] = 0.0;
+                gradient[12] = s_star_1_yn * t40d708 - s_star_1_xn * t4ef72b;
+                gradient[13] = s_star_1_yn * tb2aa8f - s_star_1_xn * t26d0de;
+                gradient[14] = s_star_1_yn * t3c797b - s_star_1_xn * tb2aa8f;
+                gradient[15] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 8, 8);
+            }
+        }
+        let g_2_x = c2 * s1 + s2 * c1;
+        let g_2_y = s2 * t21ef89 + c2 * c1;
+        let u1_j3 = s_star_2_y * g_2_x - s_star_2_x * g_2_y;
+        let u2_j3 = -(s_star_2_x * g_2_x + s_star_2_y * g_2_y);
+        let s_star_2_norm2 = ta9afcd + s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                gradient[16] = s_star_2_yn * tec9078 - s_star_2_xn * tedf750;
+                let t7e47bd = tfdddc6 * c3;
+                let t6b42c4 = tfdddc6 * s3;
+                gradient[17] = s_star_2_yn * t7e47bd - s_star_2_xn * t6b42c4;
+                let tf2809b_2 = payload_mass * ta13869;
+                gradient[18] = s_star_2_yn * tf2809b_2 - s_star_2_xn * t7e47bd;
+                gradient[19] = 0.0;
+                gradient[20] = s_star_2_yn * tf61dd4 - s_star_2_xn * tb8f3e6;
+                let t9ccd15 = t2358f1 * c3;
+                let tf99bdc = t2358f1 * s3;
+                gradient[21] = s_star_2_yn * t9ccd15 - s_star_2_xn * tf99bdc;
+                let t1429c2_2 = link3_mass * ta13869;
+                gradient[22] = s_star_2_yn * t1429c2_2 - s_star_2_xn * t9ccd15;
+                gradient[23] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 16, 8);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j1, u1_j2, u1_j3],
+            &[u2_j1, u2_j2, u2_j3],
+        );
+        theta[0] = states[0].angle(angles[0]);
+        theta[1] = states[1].angle(angles[1]);
+        theta[2] = states[2].angle(angles[2]);
+        states
+    }
+    /// The gravity torque's regressor `Y(q)`: the torques holding the arm still against
+    /// gravity are `τ_g(q) = Y(q) · π`, linear in every link's mass and first moment, `π =
+    /// (m_1, m_1 c_1x, m_1 c_1y, m_1 c_1z, m_2, …)` (12 numbers, `c_l` in frame `l`, kg and
+    /// kg·m; a payload adds to link 3's). `regressor[12 i + 4 l + k]` is joint `i + 1`'s
+    /// coefficient of link `l + 1`'s moment `k` (0 the mass, 1–3 the first moment's x, y,
+    /// z), in N·m per kg or per kg·m; every entry is written, allocating nothing. A
+    /// configuration that is not finite writes 0 everywhere and is an error.
+    pub fn gravity_regressor_into(
+        q: &[f64; 3],
+        regressor: &mut [f64; 36],
+    ) -> ::core::result::Result<(), ::swingarm::dynamics::DynamicsError> {
+        if !::swingarm::math::finite(q) {
+            *regressor = [0.0; 36];
+            return Err(::swingarm::dynamics::DynamicsError::NonFinite {
+                what: "q",
+            });
+        }
+        let ([s1, s2, s3, ..], [c1, c2, c3, ..]) = ::swingarm::math::sin_cos_all(q);
+        let t83fc64 = 9.8 * c1;
+        let t76a576 = -9.8 * s1;
+        let t21ef89 = -s1;
+        let t2f3a6d = s2 * t21ef89;
+        let tf3384e = 9.8 * (c1 * (1.0 + c2) + t2f3a6d);
+        let t058d98 = 9.8 * s1;
+        let t8c5265 = c2 * t058d98 + s2 * t83fc64;
+        let tf71271 = -t8c5265;
+        let t6e9eba = -9.8 * c1;
+        let t9ed303 = -(s2 * t058d98 + c2 * t6e9eba);
+        let t4b0402 = 9.8 * (c2 * c1 + t2f3a6d);
+        let t752b98 = -s2;
+        let t0ae463 = 9.8 * (c1 * t752b98 + c2 * t21ef89);
+        let t3b46ed = 1.0 + c3;
+        let t8a25ef = s3 * t752b98;
+        let t7fc6bf = c2 * t3b46ed + t8a25ef;
+        let t3b1529 = s3 * c2;
+        let t55b70f = s2 * t3b46ed + t3b1529;
+        let t49bc84 = 9.8 * (c1 * (1.0 + t7fc6bf) + t55b70f * t21ef89);
+        let t4f13fe = s2 * t76a576 + c2 * t83fc64;
+        let t02225b = -(c3 * t8c5265 + s3 * t4f13fe);
+        let t72a976 = -(t55b70f * t058d98 + t7fc6bf * t6e9eba);
+        let t2b903f = -(s3 * t8c5265 - c3 * t4f13fe);
+        let tf855ec = t8a25ef + c3 * c2;
+        let tb87355 = t3b1529 + c3 * s2;
+        let t6b06f6 = 9.8 * (c1 * tf855ec + tb87355 * t21ef89);
+        let t7e421f = -(tb87355 * t058d98 + tf855ec * t6e9eba);
+        let tc92741 = c3 * t752b98 - t3b1529;
+        let t42ff33 = 9.8 * (c1 * tc92741 + tf855ec * t21ef89);
+        let tbb224b = -(tf855ec * t058d98 + tc92741 * t6e9eba);
+        regressor[0] = t83fc64;
+        regressor[1] = t83fc64;
+        regressor[2] = t76a576;
+        regressor[3] = 0.0;
+        regressor[4] = tf3384e;
+        regressor[5] = t4b0402;
+        regressor[6] = t0ae463;
+        regressor[7] = 0.0;
+        regressor[8] = t49bc84;
+        regressor[9] = t6b06f6;
+        regressor[10] = t42ff33;
+        ::swingarm::math::clear(regressor, 11, 5);
+        regressor[16] = t9ed303;
+        regressor[17] = t9ed303;
+        regressor[18] = tf71271;
+        regressor[19] = 0.0;
+        regressor[20] = t72a976;
+        regressor[21] = t7e421f;
+        regressor[22] = tbb224b;
+        ::swingarm::math::clear(regressor, 23, 9);
+        regressor[32] = t2b903f;
+        regressor[33] = t2b903f;
+        regressor[34] = t02225b;
+        regressor[35] = 0.0;
+        Ok(())
+    }
+}
+/// [`Planar3R`] with its run-time parameters held: the runtime's traits evaluate the
+/// arm as it is now, and `::swingarm::Carry` changes its payload between evaluations
+/// without allocating. `Default` holds the description's values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Planar3RParameterised {
+    params: Planar3RParams,
+    payload: ::swingarm::Payload,
+    chain: ::swingarm::Chain<3>,
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl Planar3RParameterised {
+    /// The description's links, before any parameter is applied and with no
+    /// payload.
+    pub const BARE_CHAIN: ::swingarm::Chain<3> = ::swingarm::Chain {
+        base: ::swingarm::Frame::IDENTITY,
+        links: [
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                    translation: [1.0, 0.0, 0.0],
+                },
+                mass: 10.0,
+                com: [-0.5, 0.0, 0.0],
+                inertia: [
+                    [0.0, 0.0, 0.0],
+                    [0.0, 0.8333333333333334, 0.0],
+                    [0.0, 0.0, 0.8333333333333334],
+                ],
+                limits: ::swingarm::JointLimits::Free,
+                friction: 15.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                    translation: [1.0, 0.0, 0.0],
+                },
+                mass: 10.0,
+                com: [-0.5, 0.0, 0.0],
+                inertia: [
+                    [0.0, 0.0, 0.0],
+                    [0.0, 0.8333333333333334, 0.0],
+                    [0.0, 0.0, 0.8333333333333334],
+                ],
+                limits: ::swingarm::JointLimits::Free,
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                    translation: [1.0, 0.0, 0.0],
+                },
+                mass: 10.0,
+                com: [-0.5, 0.0, 0.0],
+                inertia: [
+                    [0.0, 0.0, 0.0],
+                    [0.0, 0.8333333333333334, 0.0],
+                    [0.0, 0.0, 0.8333333333333334],
+                ],
+                limits: ::swingarm::JointLimits::Free,
+                friction: 0.0,
+            },
+        ],
+        gravity_up: [0.0, 9.8, 0.0],
+    };
+    /// The payload the description gives: its values and its inertia.
+    pub const DEFAULT_PAYLOAD: ::swingarm::Payload = ::swingarm::Payload {
+        mass: Planar3RParams::DEFAULT.payload_mass,
+        com: Planar3RParams::DEFAULT.payload_com,
+        inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+    };
+    /// The arm with `params`, each checked ([`#params::check`]).
+    pub fn new(
+        params: Planar3RParams,
+    ) -> ::core::result::Result<Self, ::swingarm::ParameterError> {
+        let mut arm = Self::default();
+        arm.set_params(params)?;
+        Ok(arm)
+    }
+    /// The parameters held now.
+    pub fn params(&self) -> &Planar3RParams {
+        &self.params
+    }
+    /// Hold `params` from the next evaluation on; inadmissible ones are refused
+    /// and the ones held before kept.
+    pub fn set_params(
+        &mut self,
+        params: Planar3RParams,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        params.check()?;
+        self.params = params;
+        self.payload.mass = params.payload_mass;
+        self.payload.com = params.payload_com;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+    /// The chain with `params` and `payload`.
+    fn chain_of(
+        params: &Planar3RParams,
+        payload: &::swingarm::Payload,
+    ) -> ::swingarm::Chain<3> {
+        let mut chain = Self::BARE_CHAIN;
+        chain.links[2].mass = params.link3_mass;
+        chain.links[2].com = params.link3_com;
+        chain.carrying(payload)
+    }
+}
+impl ::core::default::Default for Planar3RParameterised {
+    fn default() -> Self {
+        let params = Planar3RParams::DEFAULT;
+        Self {
+            params,
+            payload: Self::DEFAULT_PAYLOAD,
+            chain: Self::chain_of(&params, &Self::DEFAULT_PAYLOAD),
+        }
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Arm<3> for Planar3RParameterised {
+    fn name(&self) -> &str {
+        "Planar3R"
+    }
+    fn chain(&self) -> &::swingarm::Chain<3> {
+        &self.chain
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Kinematics<3> for Planar3RParameterised {
+    fn hand_pose(&self, q: &::swingarm::Config<3>) -> ::swingarm::Pose {
+        Planar3R::hand_pose_of(q)
+    }
+    fn jacobian(&self, q: &::swingarm::Config<3>) -> ::swingarm::Jacobian<3> {
+        Planar3R::jacobian_of(q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::SwingAngles<3> for Planar3RParameterised {
+    fn swing_terms(
+        &self,
+        joint: ::swingarm::Joint<3>,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Terms {
+        match joint.index() {
+            0 => Planar3R::terms_joint_1_with(&self.params, q),
+            1 => Planar3R::terms_joint_2_with(&self.params, q),
+            _ => Planar3R::terms_joint_3_with(&self.params, q),
+        }
+    }
+    fn swing_angle(
+        &self,
+        joint: ::swingarm::Joint<3>,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<()> {
+        match joint.index() {
+            0 => Planar3R::value_joint_1_with(&self.params, q),
+            1 => Planar3R::value_joint_2_with(&self.params, q),
+            _ => Planar3R::value_joint_3_with(&self.params, q),
+        }
+    }
+    fn swing_gradient(
+        &self,
+        joint: ::swingarm::Joint<3>,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<3>> {
+        match joint.index() {
+            0 => Planar3R::gradient_joint_1_with(&self.params, q),
+            1 => Planar3R::gradient_joint_2_with(&self.params, q),
+            _ => Planar3R::gradient_joint_3_with(&self.params, q),
+        }
+    }
+    fn swing_hessian(
+        &self,
+        joint: ::swingarm::Joint<3>,
+        q: &::swingarm::Config<3>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<3>> {
+        match joint.index() {
+            0 => Planar3R::hessian_joint_1_with(&self.params, q),
+            1 => Planar3R::hessian_joint_2_with(&self.params, q),
+            _ => Planar3R::hessian_joint_3_with(&self.params, q),
+        }
+    }
+    fn swing_angles(&self, q: &::swingarm::Config<3>) -> [::swingarm::Swing<()>; 3] {
+        Planar3R::values_with(&self.params, q)
+    }
+    fn swing_gradients(
+        &self,
+        q: &::swingarm::Config<3>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<3>>; 3] {
+        Planar3R::gradients_with(&self.params, q)
+    }
+    fn swing_hessians(
+        &self,
+        q: &::swingarm::Config<3>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<3>>; 3] {
+        Planar3R::hessians_with(&self.params, q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Carry<3> for Planar3RParameterised {
+    fn payload(&self) -> &::swingarm::Payload {
+        &self.payload
+    }
+    fn carry(
+        &mut self,
+        payload: ::swingarm::Payload,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        payload.check()?;
+        self.params.payload_mass = payload.mass;
+        self.params.payload_com = payload.com;
+        self.payload = payload;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+}

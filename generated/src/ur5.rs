@@ -1869,3 +1869,4013 @@ impl ::swingarm::SwingAngles<6> for UR5 {
         Self::hessians_all(q)
     }
 }
+/// The run-time inertial parameters of [`UR5`]: the swing angles of
+/// [`UR5::hessians_with_into`] and its kin, and of [`UR5Parameterised`], are those of
+/// the arm with these values. `Default` gives the description's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UR5Params {
+    /// The payload's mass (kg).
+    pub payload_mass: f64,
+    /// The payload's centre of mass in the hand frame (m).
+    pub payload_com: [f64; 3],
+    /// Link 6's mass (kg).
+    pub link6_mass: f64,
+    /// Link 6's centre of mass in frame 6 (m).
+    pub link6_com: [f64; 3],
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+impl UR5Params {
+    /// The description's values.
+    pub const DEFAULT: UR5Params = UR5Params {
+        payload_mass: 0.0,
+        payload_com: [0.0, 0.0, 0.0],
+        link6_mass: 0.1879,
+        link6_com: [0.0, 0.0, -0.0823],
+    };
+    /// The scalar parameters, in the order of [`Self::to_array`].
+    pub const NAMES: [&'static str; 8] = [
+        "payload_mass",
+        "payload_com.x",
+        "payload_com.y",
+        "payload_com.z",
+        "link6_mass",
+        "link6_com.x",
+        "link6_com.y",
+        "link6_com.z",
+    ];
+    /// Every scalar parameter, in the order of [`Self::NAMES`].
+    pub fn to_array(&self) -> [f64; 8] {
+        [
+            self.payload_mass,
+            self.payload_com[0],
+            self.payload_com[1],
+            self.payload_com[2],
+            self.link6_mass,
+            self.link6_com[0],
+            self.link6_com[1],
+            self.link6_com[2],
+        ]
+    }
+    /// The parameters from their scalars, in the order of [`Self::NAMES`].
+    pub fn from_array(values: [f64; 8]) -> Self {
+        let mut params = Self::DEFAULT;
+        params.payload_mass = values[0];
+        params.payload_com[0] = values[1];
+        params.payload_com[1] = values[2];
+        params.payload_com[2] = values[3];
+        params.link6_mass = values[4];
+        params.link6_com[0] = values[5];
+        params.link6_com[1] = values[6];
+        params.link6_com[2] = values[7];
+        params
+    }
+    /// `Ok` when every parameter is admissible (a mass zero or from 1e-6 to 1e6
+    /// kg, a coordinate within 1e3 m), else the first that is not, named.
+    pub fn check(&self) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        let value = self.payload_mass;
+        if !(value == 0.0
+            || (::swingarm::admissible::MIN_MASS..=::swingarm::admissible::MAX_MASS)
+                .contains(&value))
+        {
+            return Err(::swingarm::ParameterError {
+                name: "UR5Params::payload_mass",
+                value,
+                admissible: "zero or a finite number from 1e-6 to 1e6 kg",
+            });
+        }
+        let value = self.payload_com[0];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "UR5Params::payload_com.x",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[1];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "UR5Params::payload_com.y",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[2];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "UR5Params::payload_com.z",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link6_mass;
+        if !(value == 0.0
+            || (::swingarm::admissible::MIN_MASS..=::swingarm::admissible::MAX_MASS)
+                .contains(&value))
+        {
+            return Err(::swingarm::ParameterError {
+                name: "UR5Params::link6_mass",
+                value,
+                admissible: "zero or a finite number from 1e-6 to 1e6 kg",
+            });
+        }
+        let value = self.link6_com[0];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "UR5Params::link6_com.x",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link6_com[1];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "UR5Params::link6_com.y",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link6_com[2];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "UR5Params::link6_com.z",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        Ok(())
+    }
+}
+impl ::core::default::Default for UR5Params {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl UR5 {
+    /// Joint 1's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_1_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let q: &[f64; 6] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, ..], [c1, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let t5f156b = ta38cd7 * s6 + te8f391 * c6 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t44139a = -s_star_3_y;
+        let tfd4bd9 = s_star_4_x * c4 - t5f156b * s4 - 0.0980625 * link6_mass
+            - 0.0980625 * payload_mass - 0.38126387500000003;
+        let s_star_2_x = c3 * t44139a - tfd4bd9 * s3;
+        let tf9dbae = s3 * t44139a + tfd4bd9 * c3 - 0.10625 * link6_mass
+            - 0.10625 * payload_mass - 1.0882662500000002;
+        let s_star_1_y = s_star_2_x * s2 + tf9dbae * c2;
+        let t2dabc0 = -s_star_1_y;
+        let t601ceb = s_star_5_x * s5 + s_star_5_z * c5 + 0.33241775
+            + 0.0272875 * payload_mass + 0.0272875 * link6_mass;
+        let s_star_0_x = c1 * t2dabc0 - t601ceb * s1;
+        let s_star_0_y = s1 * t2dabc0 + t601ceb * c1;
+        let u2_j2 = s_star_2_x * c2 - tf9dbae * s2;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
+            + u2_j2 * u2_j2;
+        ::swingarm::Terms {
+            u1: 0.0 * 39.24,
+            u2: 0.0 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_0_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = params;
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_1_with_into`] as a `Swing`.
+    pub fn value_joint_1_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = params;
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_1_with_into`] as a `Swing`.
+    pub fn gradient_joint_1_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = params;
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        ::swingarm::math::clear(hessian, 0, 36);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_1_with_into`] as a `Swing`.
+    pub fn hessian_joint_1_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 2's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_2_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let t5f156b = ta38cd7 * s6 + te8f391 * c6 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t44139a = -s_star_3_y;
+        let tfd4bd9 = s_star_4_x * c4 - t5f156b * s4 - 0.0980625 * link6_mass
+            - 0.0980625 * payload_mass - 0.38126387500000003;
+        let s_star_2_x = c3 * t44139a - tfd4bd9 * s3;
+        let tf9dbae = s3 * t44139a + tfd4bd9 * c3 - 0.10625 * link6_mass
+            - 0.10625 * payload_mass - 1.0882662500000002;
+        let u2_j2 = s_star_2_x * c2 - tf9dbae * s2;
+        let s_star_1_y = s_star_2_x * s2 + tf9dbae * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_z = s_star_5_x * s5 + s_star_5_z * c5 - 0.11269477500000002
+            - 0.006675 * payload_mass - 0.006675 * link6_mass;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
+            + s_star_1_z * s_star_1_z;
+        ::swingarm::Terms {
+            u1: u1_j2 * 39.24,
+            u2: u2_j2 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_1_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let t5f156b = ta38cd7 * s6 + te8f391 * c6 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t44139a = -s_star_3_y;
+        let tfd4bd9 = s_star_4_x * c4 - t5f156b * s4 - 0.0980625 * link6_mass
+            - 0.0980625 * payload_mass - 0.38126387500000003;
+        let s_star_2_x = c3 * t44139a - tfd4bd9 * s3;
+        let tf9dbae = s3 * t44139a + tfd4bd9 * c3 - 0.10625 * link6_mass
+            - 0.10625 * payload_mass - 1.0882662500000002;
+        let u2_j2 = s_star_2_x * c2 - tf9dbae * s2;
+        let s_star_1_y = s_star_2_x * s2 + tf9dbae * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_z = s_star_5_x * s5 + s_star_5_z * c5 - 0.11269477500000002
+            - 0.006675 * payload_mass - 0.006675 * link6_mass;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
+            + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_2_with_into`] as a `Swing`.
+    pub fn value_joint_2_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let t61bb52 = -s_star_5_z;
+        let s_star_4_x = s_star_5_x * c5 + s5 * t61bb52;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let t5f156b = td97394 + t27a6a3 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let t32b6b4 = t5f156b * c4;
+        let s_star_3_y = s_star_4_x * s4 + t32b6b4;
+        let t923469 = -c3;
+        let tbb04d9 = -s4;
+        let s_star_3_x = s_star_4_x * c4 + t5f156b * tbb04d9;
+        let tfd4bd9 = s_star_3_x - 0.0980625 * link6_mass - 0.0980625 * payload_mass
+            - 0.38126387500000003;
+        let tf4b02b = -s3;
+        let s_star_2_x = s_star_3_y * t923469 + tfd4bd9 * tf4b02b;
+        let tefd369 = s_star_2_x * c2;
+        let tf9dbae = s_star_3_y * tf4b02b + tfd4bd9 * c3 - 0.10625 * link6_mass
+            - 0.10625 * payload_mass - 1.0882662500000002;
+        let t752b98 = -s2;
+        let u2_j2 = tefd369 + tf9dbae * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + tf9dbae * c2;
+        let u1_j2 = -s_star_1_y;
+        let ta21a84 = s_star_5_x * s5;
+        let s_star_1_z = ta21a84 + s_star_5_z * c5 - 0.11269477500000002
+            - 0.006675 * payload_mass - 0.006675 * link6_mass;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
+            + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = u2_j2 * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t91068c = s_star_3_y * s3 + tfd4bd9 * t923469;
+                let ds_star_1_y_q3 = tefd369 + s2 * t91068c;
+                let du2_j2_q3 = s_star_2_x * t752b98 + c2 * t91068c;
+                let dtheta_j2_q3 = s_star_1_yn * du2_j2_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let ta346c0 = s_star_4_x * tbb04d9 - t32b6b4;
+                let ds_star_2_x_q4 = s_star_3_x * t923469 + ta346c0 * tf4b02b;
+                let ds_star_2_y_q4 = s_star_3_x * tf4b02b + c3 * ta346c0;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+                let du2_j2_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
+                let dtheta_j2_q4 = s_star_1_yn * du2_j2_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let te98b23 = c5 * t61bb52 - ta21a84;
+                let t3503a4 = s4 * te98b23;
+                let t45fd29 = c4 * te98b23;
+                let d2s_star_2_y_q4_q5 = t923469 * t3503a4 + tf4b02b * t45fd29;
+                let ds_star_2_y_q5 = tf4b02b * t3503a4 + c3 * t45fd29;
+                let ds_star_1_y_q5 = s2 * d2s_star_2_y_q4_q5 + c2 * ds_star_2_y_q5;
+                let du2_j2_q5 = c2 * d2s_star_2_y_q4_q5 + ds_star_2_y_q5 * t752b98;
+                let dtheta_j2_q5 = s_star_1_yn * du2_j2_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[4] = dtheta_j2_q5;
+                let tb27b3f = c5 * (-td97394 - t27a6a3);
+                let ds_star_3_y_q6 = s4 * tb27b3f + s_star_5_x * c4;
+                let ds_star_3_x_q6 = c4 * tb27b3f + s_star_5_x * tbb04d9;
+                let ds_star_2_x_q6 = ds_star_3_y_q6 * t923469 + ds_star_3_x_q6 * tf4b02b;
+                let ds_star_2_y_q6 = ds_star_3_y_q6 * tf4b02b + c3 * ds_star_3_x_q6;
+                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ds_star_2_y_q6;
+                let du2_j2_q6 = c2 * ds_star_2_x_q6 + ds_star_2_y_q6 * t752b98;
+                let dtheta_j2_q6 = s_star_1_yn * du2_j2_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[5] = dtheta_j2_q6;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_2_with_into`] as a `Swing`.
+    pub fn gradient_joint_2_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let t95fb3b = ta38cd7 * c6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let t119288 = te8f391 * s6;
+        let s_star_5_x = t95fb3b - t119288;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let t61bb52 = -s_star_5_z;
+        let s_star_4_x = s_star_5_x * c5 + s5 * t61bb52;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let t5f156b = td97394 + t27a6a3 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t923469 = -c3;
+        let tbb04d9 = -s4;
+        let s_star_3_x = s_star_4_x * c4 + t5f156b * tbb04d9;
+        let tfd4bd9 = s_star_3_x - 0.0980625 * link6_mass - 0.0980625 * payload_mass
+            - 0.38126387500000003;
+        let tf4b02b = -s3;
+        let s_star_2_x = s_star_3_y * t923469 + tfd4bd9 * tf4b02b;
+        let tefd369 = s_star_2_x * c2;
+        let tf9dbae = s_star_3_y * tf4b02b + tfd4bd9 * c3 - 0.10625 * link6_mass
+            - 0.10625 * payload_mass - 1.0882662500000002;
+        let t752b98 = -s2;
+        let u2_j2 = tefd369 + tf9dbae * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + tf9dbae * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_z = s_star_5_x * s5 + s_star_5_z * c5 - 0.11269477500000002
+            - 0.006675 * payload_mass - 0.006675 * link6_mass;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
+            + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = u2_j2 * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t91068c = s_star_3_y * s3 + tfd4bd9 * t923469;
+                let ds_star_1_y_q3 = tefd369 + s2 * t91068c;
+                let tab1036 = c2 * t91068c;
+                let du2_j2_q3 = s_star_2_x * t752b98 + tab1036;
+                let dtheta_j2_q3 = s_star_1_yn * du2_j2_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * du2_j2_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                let t2a3c33 = -c4;
+                let ta346c0 = s_star_4_x * tbb04d9 + t5f156b * t2a3c33;
+                let t7251cb = ta346c0 * tf4b02b;
+                let ds_star_2_x_q4 = s_star_3_x * t923469 + t7251cb;
+                let ds_star_2_y_q4 = s_star_3_x * tf4b02b + c3 * ta346c0;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+                let t809d55 = c2 * ds_star_2_x_q4;
+                let du2_j2_q4 = t809d55 + ds_star_2_y_q4 * t752b98;
+                let dtheta_j2_q4 = s_star_1_yn * du2_j2_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * du2_j2_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+                let t2157e8 = -s_star_5_x;
+                let te98b23 = s5 * t2157e8 + c5 * t61bb52;
+                let t3503a4 = s4 * te98b23;
+                let t45fd29 = c4 * te98b23;
+                let d2s_star_2_y_q4_q5 = t923469 * t3503a4 + tf4b02b * t45fd29;
+                let ds_star_2_y_q5 = tf4b02b * t3503a4 + c3 * t45fd29;
+                let ds_star_1_y_q5 = s2 * d2s_star_2_y_q4_q5 + c2 * ds_star_2_y_q5;
+                let t0ce218 = c2 * d2s_star_2_y_q4_q5;
+                let du2_j2_q5 = t0ce218 + ds_star_2_y_q5 * t752b98;
+                let dtheta_j2_q5 = s_star_1_yn * du2_j2_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[4] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * du2_j2_q5
+                    + s_star_1_yn * ds_star_1_y_q5;
+                let tf90244 = -td97394 - t27a6a3;
+                let tb27b3f = c5 * tf90244;
+                let ds_star_3_y_q6 = s4 * tb27b3f + s_star_5_x * c4;
+                let ds_star_3_x_q6 = c4 * tb27b3f + s_star_5_x * tbb04d9;
+                let t6c4ea3 = ds_star_3_x_q6 * tf4b02b;
+                let ds_star_2_x_q6 = ds_star_3_y_q6 * t923469 + t6c4ea3;
+                let ds_star_2_y_q6 = ds_star_3_y_q6 * tf4b02b + c3 * ds_star_3_x_q6;
+                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ds_star_2_y_q6;
+                let t3fb8dd = c2 * ds_star_2_x_q6;
+                let du2_j2_q6 = t3fb8dd + ds_star_2_y_q6 * t752b98;
+                let dtheta_j2_q6 = s_star_1_yn * du2_j2_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[5] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * du2_j2_q6
+                    + s_star_1_yn * ds_star_1_y_q6;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                let tdf3700 = s_star_3_y * c3 + tfd4bd9 * s3;
+                let d2s_star_1_y_q3_q3 = tab1036 + s2 * tdf3700;
+                let d2u2_j2_q3_q3 = t91068c * t752b98 + c2 * tdf3700;
+                hessian[14] = s_star_1_yn * d2u2_j2_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let t722927 = ta346c0 * t923469;
+                let tf7dd12 = s_star_3_x * s3 + t722927;
+                let d2s_star_1_y_q3_q4 = t809d55 + s2 * tf7dd12;
+                let d2u2_j2_q3_q4 = ds_star_2_x_q4 * t752b98 + c2 * tf7dd12;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u2_j2_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[15] = d2theta_j2_q3_q4;
+                hessian[20] = d2theta_j2_q3_q4;
+                let d2s_star_2_x_q4_q5 = s3 * t3503a4 + t923469 * t45fd29;
+                let d2s_star_1_y_q3_q5 = t0ce218 + s2 * d2s_star_2_x_q4_q5;
+                let d2u2_j2_q3_q5 = d2s_star_2_y_q4_q5 * t752b98
+                    + c2 * d2s_star_2_x_q4_q5;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2u2_j2_q3_q5
+                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[16] = d2theta_j2_q3_q5;
+                hessian[26] = d2theta_j2_q3_q5;
+                let tbd0526 = ds_star_3_x_q6 * t923469;
+                let t56cfe9 = s3 * ds_star_3_y_q6 + tbd0526;
+                let d2s_star_1_y_q3_q6 = t3fb8dd + s2 * t56cfe9;
+                let d2u2_j2_q3_q6 = ds_star_2_x_q6 * t752b98 + c2 * t56cfe9;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2u2_j2_q3_q6
+                    - s_star_1_xn * d2s_star_1_y_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[17] = d2theta_j2_q3_q6;
+                hessian[32] = d2theta_j2_q3_q6;
+                let tad723c = t5f156b * s4 + s_star_4_x * t2a3c33;
+                let d2s_star_2_x_q4_q4 = t722927 + tad723c * tf4b02b;
+                let d2s_star_2_y_q4_q4 = t7251cb + c3 * tad723c;
+                let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4
+                    + c2 * d2s_star_2_y_q4_q4;
+                let d2u2_j2_q4_q4 = c2 * d2s_star_2_x_q4_q4
+                    + d2s_star_2_y_q4_q4 * t752b98;
+                hessian[21] = s_star_1_yn * d2u2_j2_q4_q4
+                    - s_star_1_xn * d2s_star_1_y_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2u2_j2_q3_q5
+                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[22] = d2theta_j2_q4_q5;
+                hessian[27] = d2theta_j2_q4_q5;
+                let tabdf45 = tbb04d9 * tb27b3f + c4 * t2157e8;
+                let d2s_star_2_x_q4_q6 = tbd0526 + tabdf45 * tf4b02b;
+                let d2s_star_2_y_q4_q6 = t6c4ea3 + c3 * tabdf45;
+                let d2s_star_1_y_q4_q6 = s2 * d2s_star_2_x_q4_q6
+                    + c2 * d2s_star_2_y_q4_q6;
+                let d2u2_j2_q4_q6 = c2 * d2s_star_2_x_q4_q6
+                    + d2s_star_2_y_q4_q6 * t752b98;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2u2_j2_q4_q6
+                    - s_star_1_xn * d2s_star_1_y_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[23] = d2theta_j2_q4_q6;
+                hessian[33] = d2theta_j2_q4_q6;
+                let t216d39 = s_star_5_z * s5 + c5 * t2157e8;
+                let t2bbfd4 = s4 * t216d39;
+                let taeaf03 = c4 * t216d39;
+                let d2s_star_2_x_q5_q5 = t923469 * t2bbfd4 + tf4b02b * taeaf03;
+                let d2s_star_2_y_q5_q5 = tf4b02b * t2bbfd4 + c3 * taeaf03;
+                let d2s_star_1_y_q5_q5 = s2 * d2s_star_2_x_q5_q5
+                    + c2 * d2s_star_2_y_q5_q5;
+                let d2u2_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5
+                    + d2s_star_2_y_q5_q5 * t752b98;
+                hessian[28] = s_star_1_yn * d2u2_j2_q5_q5
+                    - s_star_1_xn * d2s_star_1_y_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let tcd3de3 = s5 * tf90244;
+                let te0be72 = s4 * tcd3de3;
+                let ta5c503 = c4 * tcd3de3;
+                let d2s_star_2_x_q5_q6 = c3 * te0be72 + s3 * ta5c503;
+                let d2s_star_2_y_q5_q6 = s3 * te0be72 + t923469 * ta5c503;
+                let d2s_star_1_y_q5_q6 = s2 * d2s_star_2_x_q5_q6
+                    + c2 * d2s_star_2_y_q5_q6;
+                let d2u2_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6
+                    + d2s_star_2_y_q5_q6 * t752b98;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2u2_j2_q5_q6
+                    - s_star_1_xn * d2s_star_1_y_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[29] = d2theta_j2_q5_q6;
+                hessian[34] = d2theta_j2_q5_q6;
+                let t54f784 = c5 * (t119288 - t95fb3b);
+                let d2s_star_3_y_q6_q6 = s4 * t54f784 + c4 * tf90244;
+                let d2s_star_3_x_q6_q6 = c4 * t54f784 + tf90244 * tbb04d9;
+                let d2s_star_2_x_q6_q6 = d2s_star_3_y_q6_q6 * t923469
+                    + d2s_star_3_x_q6_q6 * tf4b02b;
+                let d2s_star_2_y_q6_q6 = d2s_star_3_y_q6_q6 * tf4b02b
+                    + c3 * d2s_star_3_x_q6_q6;
+                let d2s_star_1_y_q6_q6 = s2 * d2s_star_2_x_q6_q6
+                    + c2 * d2s_star_2_y_q6_q6;
+                let d2u2_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6
+                    + d2s_star_2_y_q6_q6 * t752b98;
+                hessian[35] = s_star_1_yn * d2u2_j2_q6_q6
+                    - s_star_1_xn * d2s_star_1_y_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                ::swingarm::math::clear(hessian, 0, 14);
+                ::swingarm::math::clear(hessian, 18, 2);
+                ::swingarm::math::clear(hessian, 24, 2);
+                ::swingarm::math::clear(hessian, 30, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_2_with_into`] as a `Swing`.
+    pub fn hessian_joint_2_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 3's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_3_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let t5f156b = ta38cd7 * s6 + te8f391 * c6 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t44139a = -s_star_3_y;
+        let tfd4bd9 = s_star_4_x * c4 - t5f156b * s4 - 0.0980625 * link6_mass
+            - 0.0980625 * payload_mass - 0.38126387500000003;
+        let s_star_2_y = s3 * t44139a + tfd4bd9 * c3;
+        let s_star_2_x = c3 * t44139a - tfd4bd9 * s3;
+        let ta9a78f = -s_star_2_x;
+        let u1_j3 = s2 * ta9a78f - s_star_2_y * c2;
+        let u2_j3 = -(c2 * ta9a78f + s_star_2_y * s2);
+        let s_star_2_z = s_star_5_x * s5 + s_star_5_z * c5 + 0.028341750000000002
+            + 0.02325 * link6_mass + 0.02325 * payload_mass;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        ::swingarm::Terms {
+            u1: u1_j3 * 39.24,
+            u2: u2_j3 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_2_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let t5f156b = ta38cd7 * s6 + te8f391 * c6 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t44139a = -s_star_3_y;
+        let tfd4bd9 = s_star_4_x * c4 - t5f156b * s4 - 0.0980625 * link6_mass
+            - 0.0980625 * payload_mass - 0.38126387500000003;
+        let s_star_2_y = s3 * t44139a + tfd4bd9 * c3;
+        let s_star_2_x = c3 * t44139a - tfd4bd9 * s3;
+        let ta9a78f = -s_star_2_x;
+        let u1_j3 = s2 * ta9a78f - s_star_2_y * c2;
+        let u2_j3 = -(c2 * ta9a78f + s_star_2_y * s2);
+        let s_star_2_z = s_star_5_x * s5 + s_star_5_z * c5 + 0.028341750000000002
+            + 0.02325 * link6_mass + 0.02325 * payload_mass;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_3_with_into`] as a `Swing`.
+    pub fn value_joint_3_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let t61bb52 = -s_star_5_z;
+        let s_star_4_x = s_star_5_x * c5 + s5 * t61bb52;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let t5f156b = td97394 + t27a6a3 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let t32b6b4 = t5f156b * c4;
+        let s_star_3_y = s_star_4_x * s4 + t32b6b4;
+        let t923469 = -c3;
+        let tbb04d9 = -s4;
+        let s_star_3_x = s_star_4_x * c4 + t5f156b * tbb04d9;
+        let tfd4bd9 = s_star_3_x - 0.0980625 * link6_mass - 0.0980625 * payload_mass
+            - 0.38126387500000003;
+        let tf4b02b = -s3;
+        let s_star_2_x = s_star_3_y * t923469 + tfd4bd9 * tf4b02b;
+        let s_star_2_y = s_star_3_y * tf4b02b + tfd4bd9 * c3;
+        let ta9a78f = -s_star_2_x;
+        let u1_j3 = s2 * ta9a78f - s_star_2_y * c2;
+        let u2_j3 = -(c2 * ta9a78f + s_star_2_y * s2);
+        let ta21a84 = s_star_5_x * s5;
+        let s_star_2_z = ta21a84 + s_star_5_z * c5 + 0.028341750000000002
+            + 0.02325 * link6_mass + 0.02325 * payload_mass;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let ta346c0 = s_star_4_x * tbb04d9 - t32b6b4;
+                let ds_star_2_x_q4 = s_star_3_x * t923469 + ta346c0 * tf4b02b;
+                let ds_star_2_y_q4 = s_star_3_x * tf4b02b + c3 * ta346c0;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let te98b23 = c5 * t61bb52 - ta21a84;
+                let t45fd29 = c4 * te98b23;
+                let d2s_star_2_y_q4_q5 = c3 * te98b23 * tbb04d9 + tf4b02b * t45fd29;
+                let ds_star_2_y_q5 = s4 * te98b23 * tf4b02b + c3 * t45fd29;
+                let dtheta_j3_q5 = s_star_2_yn * d2s_star_2_y_q4_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let tb27b3f = c5 * (-td97394 - t27a6a3);
+                let ds_star_3_y_q6 = s4 * tb27b3f + s_star_5_x * c4;
+                let ds_star_3_x_q6 = c4 * tb27b3f + s_star_5_x * tbb04d9;
+                let ds_star_2_x_q6 = ds_star_3_y_q6 * t923469 + ds_star_3_x_q6 * tf4b02b;
+                let ds_star_2_y_q6 = ds_star_3_y_q6 * tf4b02b + c3 * ds_star_3_x_q6;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_3_with_into`] as a `Swing`.
+    pub fn gradient_joint_3_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let t95fb3b = ta38cd7 * c6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let t119288 = te8f391 * s6;
+        let s_star_5_x = t95fb3b - t119288;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let t61bb52 = -s_star_5_z;
+        let s_star_4_x = s_star_5_x * c5 + s5 * t61bb52;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let t5f156b = td97394 + t27a6a3 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t923469 = -c3;
+        let tbb04d9 = -s4;
+        let s_star_3_x = s_star_4_x * c4 + t5f156b * tbb04d9;
+        let tfd4bd9 = s_star_3_x - 0.0980625 * link6_mass - 0.0980625 * payload_mass
+            - 0.38126387500000003;
+        let tf4b02b = -s3;
+        let s_star_2_x = s_star_3_y * t923469 + tfd4bd9 * tf4b02b;
+        let s_star_2_y = s_star_3_y * tf4b02b + tfd4bd9 * c3;
+        let ta9a78f = -s_star_2_x;
+        let u1_j3 = s2 * ta9a78f - s_star_2_y * c2;
+        let u2_j3 = -(c2 * ta9a78f + s_star_2_y * s2);
+        let s_star_2_z = s_star_5_x * s5 + s_star_5_z * c5 + 0.028341750000000002
+            + 0.02325 * link6_mass + 0.02325 * payload_mass;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t2a3c33 = -c4;
+                let ta346c0 = s_star_4_x * tbb04d9 + t5f156b * t2a3c33;
+                let t7251cb = ta346c0 * tf4b02b;
+                let ds_star_2_x_q4 = s_star_3_x * t923469 + t7251cb;
+                let ds_star_2_y_q4 = s_star_3_x * tf4b02b + c3 * ta346c0;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let t2157e8 = -s_star_5_x;
+                let te98b23 = s5 * t2157e8 + c5 * t61bb52;
+                let t3503a4 = s4 * te98b23;
+                let t45fd29 = c4 * te98b23;
+                let d2s_star_2_y_q4_q5 = t923469 * t3503a4 + tf4b02b * t45fd29;
+                let ds_star_2_y_q5 = tf4b02b * t3503a4 + c3 * t45fd29;
+                let dtheta_j3_q5 = s_star_2_yn * d2s_star_2_y_q4_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * d2s_star_2_y_q4_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let tf90244 = -td97394 - t27a6a3;
+                let tb27b3f = c5 * tf90244;
+                let ds_star_3_y_q6 = s4 * tb27b3f + s_star_5_x * c4;
+                let ds_star_3_x_q6 = c4 * tb27b3f + s_star_5_x * tbb04d9;
+                let t6c4ea3 = ds_star_3_x_q6 * tf4b02b;
+                let ds_star_2_x_q6 = ds_star_3_y_q6 * t923469 + t6c4ea3;
+                let ds_star_2_y_q6 = ds_star_3_y_q6 * tf4b02b + c3 * ds_star_3_x_q6;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                let tad723c = t5f156b * s4 + s_star_4_x * t2a3c33;
+                let d2s_star_2_x_q4_q4 = ta346c0 * t923469 + tad723c * tf4b02b;
+                let d2s_star_2_y_q4_q4 = t7251cb + c3 * tad723c;
+                hessian[21] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let d2s_star_2_x_q4_q5 = s3 * t3503a4 + t923469 * t45fd29;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[22] = d2theta_j3_q4_q5;
+                hessian[27] = d2theta_j3_q4_q5;
+                let tabdf45 = tbb04d9 * tb27b3f + c4 * t2157e8;
+                let d2s_star_2_x_q4_q6 = ds_star_3_x_q6 * t923469 + tabdf45 * tf4b02b;
+                let d2s_star_2_y_q4_q6 = t6c4ea3 + c3 * tabdf45;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[23] = d2theta_j3_q4_q6;
+                hessian[33] = d2theta_j3_q4_q6;
+                let t216d39 = s_star_5_z * s5 + c5 * t2157e8;
+                let t2bbfd4 = s4 * t216d39;
+                let taeaf03 = c4 * t216d39;
+                let d2s_star_2_x_q5_q5 = t923469 * t2bbfd4 + tf4b02b * taeaf03;
+                let d2s_star_2_y_q5_q5 = tf4b02b * t2bbfd4 + c3 * taeaf03;
+                hessian[28] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let tcd3de3 = s5 * tf90244;
+                let te0be72 = s4 * tcd3de3;
+                let ta5c503 = c4 * tcd3de3;
+                let d2s_star_2_x_q5_q6 = c3 * te0be72 + s3 * ta5c503;
+                let d2s_star_2_y_q5_q6 = s3 * te0be72 + t923469 * ta5c503;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[29] = d2theta_j3_q5_q6;
+                hessian[34] = d2theta_j3_q5_q6;
+                let t54f784 = c5 * (t119288 - t95fb3b);
+                let d2s_star_3_y_q6_q6 = s4 * t54f784 + c4 * tf90244;
+                let d2s_star_3_x_q6_q6 = c4 * t54f784 + tf90244 * tbb04d9;
+                let d2s_star_2_x_q6_q6 = d2s_star_3_y_q6_q6 * t923469
+                    + d2s_star_3_x_q6_q6 * tf4b02b;
+                let d2s_star_2_y_q6_q6 = d2s_star_3_y_q6_q6 * tf4b02b
+                    + c3 * d2s_star_3_x_q6_q6;
+                hessian[35] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                ::swingarm::math::clear(hessian, 0, 21);
+                ::swingarm::math::clear(hessian, 24, 3);
+                ::swingarm::math::clear(hessian, 30, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_3_with_into`] as a `Swing`.
+    pub fn hessian_joint_3_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 4's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_4_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let t5f156b = ta38cd7 * s6 + te8f391 * c6 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let s_star_3_x = s_star_4_x * c4 - t5f156b * s4;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x - s_star_3_y * t953b8b);
+        let s_star_2_z = s_star_5_x * s5 + s_star_5_z * c5 + 0.028341750000000002
+            + 0.02325 * link6_mass + 0.02325 * payload_mass;
+        let s_star_3_norm2 = s_star_2_z * s_star_2_z + s_star_3_x * s_star_3_x
+            + s_star_3_y * s_star_3_y;
+        ::swingarm::Terms {
+            u1: u1_j4 * 39.24,
+            u2: u2_j4 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_3_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let t5f156b = ta38cd7 * s6 + te8f391 * c6 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let s_star_3_x = s_star_4_x * c4 - t5f156b * s4;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x - s_star_3_y * t953b8b);
+        let s_star_2_z = s_star_5_x * s5 + s_star_5_z * c5 + 0.028341750000000002
+            + 0.02325 * link6_mass + 0.02325 * payload_mass;
+        let s_star_3_norm2 = s_star_2_z * s_star_2_z + s_star_3_x * s_star_3_x
+            + s_star_3_y * s_star_3_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_4_with_into`] as a `Swing`.
+    pub fn value_joint_4_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let t61bb52 = -s_star_5_z;
+        let s_star_4_x = s_star_5_x * c5 + s5 * t61bb52;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let t5f156b = td97394 + t27a6a3 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_3_x = s_star_4_x * c4 - t5f156b * s4;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x - s_star_3_y * t953b8b);
+        let s_star_2_z = s_star_5_x * s5 + s_star_5_z * c5 + 0.028341750000000002
+            + 0.02325 * link6_mass + 0.02325 * payload_mass;
+        let s_star_3_norm2 = s_star_2_z * s_star_2_z + s_star_3_x * s_star_3_x
+            + s_star_3_y * s_star_3_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let t2157e8 = -s_star_5_x;
+                let te98b23 = s5 * t2157e8 + c5 * t61bb52;
+                let ds_star_3_y_q5 = s4 * te98b23;
+                let ds_star_3_x_q5 = c4 * te98b23;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let tb27b3f = c5 * (-td97394 - t27a6a3);
+                let ds_star_3_y_q6 = s4 * tb27b3f + s_star_5_x * c4;
+                let ds_star_3_x_q6 = c4 * tb27b3f + s4 * t2157e8;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                gradient[3] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_4_with_into`] as a `Swing`.
+    pub fn gradient_joint_4_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_4_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let t95fb3b = ta38cd7 * c6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let t119288 = te8f391 * s6;
+        let s_star_5_x = t95fb3b - t119288;
+        let t563480 = s_star_5_x * c5;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let tfdaace = -s5;
+        let s_star_4_x = t563480 + s_star_5_z * tfdaace;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let t5f156b = td97394 + t27a6a3 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let tbb04d9 = -s4;
+        let s_star_3_x = s_star_4_x * c4 + t5f156b * tbb04d9;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x - s_star_3_y * t953b8b);
+        let t6d0020 = s_star_5_z * c5;
+        let s_star_2_z = s_star_5_x * s5 + t6d0020 + 0.028341750000000002
+            + 0.02325 * link6_mass + 0.02325 * payload_mass;
+        let s_star_3_norm2 = s_star_2_z * s_star_2_z + s_star_3_x * s_star_3_x
+            + s_star_3_y * s_star_3_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let te98b23 = s_star_5_x * tfdaace - t6d0020;
+                let ds_star_3_y_q5 = s4 * te98b23;
+                let ds_star_3_x_q5 = c4 * te98b23;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let tf90244 = -td97394 - t27a6a3;
+                let t8b78bc = c5 * s4;
+                let ds_star_3_y_q6 = tf90244 * t8b78bc + s_star_5_x * c4;
+                let tf7c608 = c4 * tf90244;
+                let ds_star_3_x_q6 = c5 * tf7c608 + s_star_5_x * tbb04d9;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                gradient[2] = -1.0;
+                gradient[3] = -1.0;
+                let t216d39 = s_star_5_z * s5 - t563480;
+                let d2s_star_3_x_q5_q5 = c4 * t216d39;
+                let d2s_star_3_y_q5_q5 = s4 * t216d39;
+                hessian[28] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = tf7c608 * tfdaace;
+                let d2s_star_3_y_q5_q6 = s4 * tf90244 * tfdaace;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[29] = d2theta_j4_q5_q6;
+                hessian[34] = d2theta_j4_q5_q6;
+                let tda5930 = t119288 - t95fb3b;
+                let d2s_star_3_y_q6_q6 = tda5930 * t8b78bc + tf7c608;
+                let d2s_star_3_x_q6_q6 = c5 * c4 * tda5930 + tf90244 * tbb04d9;
+                hessian[35] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                ::swingarm::math::clear(hessian, 0, 28);
+                ::swingarm::math::clear(hessian, 30, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_4_with_into`] as a `Swing`.
+    pub fn hessian_joint_4_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_4_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 5's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_5_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_y = s_star_5_x * s5 + s_star_5_z * c5;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let g_4_x = c4 * g_3_x - s4 * (s3 * s2 - c3 * c2);
+        let u1_j5 = s_star_4_y * g_4_x;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let u2_j5 = -s_star_4_x * g_4_x;
+        let t5f156b = ta38cd7 * s6 + te8f391 * c6 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + t5f156b * t5f156b;
+        ::swingarm::Terms {
+            u1: u1_j5 * 39.24,
+            u2: u2_j5 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_4_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_y = s_star_5_x * s5 + s_star_5_z * c5;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let g_4_x = c4 * g_3_x - s4 * (s3 * s2 - c3 * c2);
+        let u1_j5 = s_star_4_y * g_4_x;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let u2_j5 = -s_star_4_x * g_4_x;
+        let t5f156b = ta38cd7 * s6 + te8f391 * c6 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + t5f156b * t5f156b;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_5_with_into`] as a `Swing`.
+    pub fn value_joint_5_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let s_star_4_y = s_star_5_x * s5 + s_star_5_z * c5;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let g_4_x = c4 * g_3_x - s4 * (s3 * s2 - c3 * c2);
+        let u1_j5 = s_star_4_y * g_4_x;
+        let u2_j5 = -s_star_4_x * g_4_x;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let t5f156b = td97394 + t27a6a3 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + t5f156b * t5f156b;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let tf90244 = -td97394 - t27a6a3;
+                let ds_star_4_x_q6 = c5 * tf90244;
+                let ds_star_4_y_q6 = s5 * tf90244;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                ::swingarm::math::clear(gradient, 0, 4);
+                gradient[4] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_5_with_into`] as a `Swing`.
+    pub fn gradient_joint_5_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_5_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let t95fb3b = ta38cd7 * c6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let t119288 = te8f391 * s6;
+        let s_star_5_x = t95fb3b - t119288;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = s_star_5_x * c5 - s_star_5_z * s5;
+        let s_star_4_y = s_star_5_x * s5 + s_star_5_z * c5;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let g_4_x = c4 * g_3_x - s4 * (s3 * s2 - c3 * c2);
+        let u1_j5 = s_star_4_y * g_4_x;
+        let u2_j5 = -s_star_4_x * g_4_x;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let t5f156b = td97394 + t27a6a3 - 0.0236625 * link6_mass
+            - 0.0236625 * payload_mass;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + t5f156b * t5f156b;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let tf90244 = -td97394 - t27a6a3;
+                let ds_star_4_x_q6 = c5 * tf90244;
+                let ds_star_4_y_q6 = s5 * tf90244;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                ::swingarm::math::clear(gradient, 0, 4);
+                gradient[4] = -1.0;
+                let tda5930 = t119288 - t95fb3b;
+                let d2s_star_4_x_q6_q6 = c5 * tda5930;
+                let d2s_star_4_y_q6_q6 = s5 * tda5930;
+                hessian[35] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                ::swingarm::math::clear(hessian, 0, 35);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_5_with_into`] as a `Swing`.
+    pub fn hessian_joint_5_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_5_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 6's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_6_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let q: &[f64; 6] = &(*q).into();
+        let ([_, s2, s3, s4, _, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_y = ta38cd7 * s6 + te8f391 * c6;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let tbb04d9 = -s4;
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+        let t6aa0ec = c5 * g_4_x;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let g_5_y = g_3_x * tbb04d9 - c4 * t953b8b;
+        let u1_j6 = s_star_5_y * t6aa0ec - s_star_5_x * g_5_y;
+        let d2u2_j6_q5_q5 = s_star_5_x * t6aa0ec;
+        let u2_j6 = -(d2u2_j6_q5_q5 + s_star_5_y * g_5_y);
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        ::swingarm::Terms {
+            u1: u1_j6 * 39.24,
+            u2: u2_j6 * 39.24,
+            scale: ::swingarm::math::sqrt(s_star_5_norm2) * 39.24,
+        }
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[6 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, _, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_y = ta38cd7 * s6 + te8f391 * c6;
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = s3 * s2 - c3 * c2;
+        let tbb04d9 = -s4;
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+        let t6aa0ec = c5 * g_4_x;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let g_5_y = g_3_x * tbb04d9 - c4 * t953b8b;
+        let u1_j6 = s_star_5_y * t6aa0ec - s_star_5_x * g_5_y;
+        let d2u2_j6_q5_q5 = s_star_5_x * t6aa0ec;
+        let u2_j6 = -(d2u2_j6_q5_q5 + s_star_5_y * g_5_y);
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_6_with_into`] as a `Swing`.
+    pub fn value_joint_6_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let g_3_x = s3 * c2 + c3 * s2;
+        let tbb04d9 = -s4;
+        let t0a9488 = g_3_x * tbb04d9;
+        let t5bdf83 = c3 * c2;
+        let te65141 = s3 * s2;
+        let t953b8b = te65141 - t5bdf83;
+        let t2a3c33 = -c4;
+        let g_5_y = t0a9488 + t953b8b * t2a3c33;
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+        let g_5_x = c5 * g_4_x;
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_y = ta38cd7 * s6 + te8f391 * c6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let d2u2_j6_q5_q5 = s_star_5_x * g_5_x;
+        let u2_j6 = -(d2u2_j6_q5_q5 + s_star_5_y * g_5_y);
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let tf855ec = t5bdf83 - te65141;
+                let t764134 = g_3_x * t2a3c33;
+                let dg_5_y_q2 = tf855ec * tbb04d9 + t764134;
+                let dg_5_x_q2 = c5 * (t0a9488 + c4 * tf855ec);
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[2] = dtheta_j6_q3;
+                let dg_5_y_q4 = s4 * t953b8b + t764134;
+                let dg_5_x_q4 = c5 * g_5_y;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let g_5_z = -s5 * g_4_x;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[4] = dtheta_j6_q5;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_6_with_into`] as a `Swing`.
+    pub fn gradient_joint_6_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 6]);
+        let state = Self::gradient_joint_6_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<6>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[6 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 6],
+        hessian: &mut [f64; 36],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 6];
+            *hessian = [0.0; 36];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let g_3_x = s3 * c2 + c3 * s2;
+        let tbb04d9 = -s4;
+        let t0a9488 = g_3_x * tbb04d9;
+        let t923469 = -c3;
+        let t953b8b = c2 * t923469 + s3 * s2;
+        let t2a3c33 = -c4;
+        let g_5_y = t0a9488 + t953b8b * t2a3c33;
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+        let g_5_x = c5 * g_4_x;
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_y = ta38cd7 * s6 + te8f391 * c6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let d2u2_j6_q5_q5 = s_star_5_x * g_5_x;
+        let u2_j6 = -(d2u2_j6_q5_q5 + s_star_5_y * g_5_y);
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let tf4b02b = -s3;
+                let tf855ec = c3 * c2 + s2 * tf4b02b;
+                let ta7629e = tf855ec * tbb04d9;
+                let t764134 = g_3_x * t2a3c33;
+                let dg_5_y_q2 = ta7629e + t764134;
+                let t6e8e04 = t0a9488 + c4 * tf855ec;
+                let dg_5_x_q2 = c5 * t6e8e04;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[2] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+                let dg_5_y_q4 = s4 * t953b8b + t764134;
+                let dg_5_x_q4 = c5 * g_5_y;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
+                let tfdaace = -s5;
+                let g_5_z = g_4_x * tfdaace;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[4] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * g_5_z;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+                let tc92741 = s2 * t923469 + c2 * tf4b02b;
+                let t66a70a = tf855ec * t2a3c33;
+                let d2g_5_y_q2_q2 = tc92741 * tbb04d9 + t66a70a;
+                let d2g_5_x_q2_q2 = c5 * (ta7629e + c4 * tc92741);
+                hessian[7] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[8] = d2theta_j6_q2_q3;
+                hessian[13] = d2theta_j6_q2_q3;
+                let t3cbafd = s4 * g_3_x;
+                let d2g_5_y_q2_q4 = t3cbafd + t66a70a;
+                let d2g_5_x_q2_q4 = c5 * dg_5_y_q2;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[9] = d2theta_j6_q2_q4;
+                hessian[19] = d2theta_j6_q2_q4;
+                let d2g_5_x_q2_q5 = t6e8e04 * tfdaace;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[10] = d2theta_j6_q2_q5;
+                hessian[25] = d2theta_j6_q2_q5;
+                hessian[14] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[15] = d2theta_j6_q3_q4;
+                hessian[20] = d2theta_j6_q3_q4;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[16] = d2theta_j6_q3_q5;
+                hessian[26] = d2theta_j6_q3_q5;
+                let d2g_5_y_q4_q4 = t3cbafd + c4 * t953b8b;
+                let d2g_5_x_q4_q4 = c5 * dg_5_y_q4;
+                hessian[21] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_x_q4_q5 = g_5_y * tfdaace;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[22] = d2theta_j6_q4_q5;
+                hessian[27] = d2theta_j6_q4_q5;
+                let d2g_5_x_q5_q5 = -g_5_x;
+                hessian[28] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                ::swingarm::math::clear(hessian, 0, 7);
+                ::swingarm::math::clear(hessian, 11, 2);
+                ::swingarm::math::clear(hessian, 17, 2);
+                ::swingarm::math::clear(hessian, 23, 2);
+                ::swingarm::math::clear(hessian, 29, 7);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 6);
+                ::swingarm::math::clear(hessian, 0, 36);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_6_with_into`] as a `Swing`.
+    pub fn hessian_joint_6_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 6], [0.0; 36]);
+        let state = Self::hessian_joint_6_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[6 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[36 i + 6 j + k]`
+    /// is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The
+    /// states say which joints are regular; the derivatives of the others are 0 (undefined
+    /// there), their angles 0 (Eq. 7) or π. A configuration that is not finite writes 0
+    /// everywhere and answers `Invalid` for every joint.
+    pub fn values_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 6],
+    ) -> [::swingarm::SwingState; 6] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 6];
+            return [::swingarm::SwingState::Invalid; 6];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 6];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let t563480 = s_star_5_x * c5;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let s_star_4_x = t563480 - s_star_5_z * s5;
+        let s_star_5_y = ta38cd7 * s6 + te8f391 * c6;
+        let t5f156b = s_star_5_y - 0.0236625 * link6_mass - 0.0236625 * payload_mass;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t44139a = -s_star_3_y;
+        let tbb04d9 = -s4;
+        let s_star_3_x = s_star_4_x * c4 + t5f156b * tbb04d9;
+        let tfd4bd9 = s_star_3_x - 0.0980625 * link6_mass - 0.0980625 * payload_mass
+            - 0.38126387500000003;
+        let s_star_2_x = c3 * t44139a - tfd4bd9 * s3;
+        let s_star_2_y = s3 * t44139a + tfd4bd9 * c3;
+        let tf9dbae = s_star_2_y - 0.10625 * link6_mass - 0.10625 * payload_mass
+            - 1.0882662500000002;
+        let t752b98 = -s2;
+        let u2_j2 = s_star_2_x * c2 + tf9dbae * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + tf9dbae * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_4_y = s_star_5_x * s5 + s_star_5_z * c5;
+        let s_star_1_z = s_star_4_y - 0.11269477500000002 - 0.006675 * payload_mass
+            - 0.006675 * link6_mass;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
+            + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+        }
+        let td7d561 = -c2;
+        let u1_j3 = s_star_2_y * td7d561 + s_star_2_x * t752b98;
+        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
+        let s_star_2_z = s_star_4_y + 0.028341750000000002 + 0.02325 * link6_mass
+            + 0.02325 * payload_mass;
+        let ta962bf = s_star_2_z * s_star_2_z;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y + ta962bf;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+        }
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = c3 * td7d561 + s3 * s2;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x + t953b8b * t44139a);
+        let s_star_3_norm2 = ta962bf + s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+        }
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+        let u1_j5 = s_star_4_y * g_4_x;
+        let u2_j5 = -s_star_4_x * g_4_x;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + t5f156b * t5f156b;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+        }
+        let g_5_y = g_3_x * tbb04d9 - c4 * t953b8b;
+        let u1_j6 = s_star_5_y * c5 * g_4_x - s_star_5_x * g_5_y;
+        let d2u2_j6_q5_q5 = t563480 * g_4_x;
+        let u2_j6 = -(d2u2_j6_q5_q5 + s_star_5_y * g_5_y);
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        states
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
+    /// is `θ̂_{i+1}`, `gradient[6 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[36 i + 6 j +
+    /// k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once.
+    /// The states say which joints are regular; the derivatives of the others are 0
+    /// (undefined there), their angles 0 (Eq. 7) or π. A configuration that is not finite
+    /// writes 0 everywhere and answers `Invalid` for every joint.
+    pub fn gradients_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 6],
+        gradient: &mut [f64; 36],
+    ) -> [::swingarm::SwingState; 6] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 6];
+            *gradient = [0.0; 36];
+            return [::swingarm::SwingState::Invalid; 6];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 6];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let tfdaace = -s5;
+        let s_star_4_x = s_star_5_x * c5 + s_star_5_z * tfdaace;
+        let t6d0020 = s_star_5_z * c5;
+        let s_star_4_y = s_star_5_x * s5 + t6d0020;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let s_star_5_y = td97394 + t27a6a3;
+        let t5f156b = s_star_5_y - 0.0236625 * link6_mass - 0.0236625 * payload_mass;
+        let tbb04d9 = -s4;
+        let s_star_3_x = s_star_4_x * c4 + t5f156b * tbb04d9;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t923469 = -c3;
+        let tfd4bd9 = s_star_3_x - 0.0980625 * link6_mass - 0.0980625 * payload_mass
+            - 0.38126387500000003;
+        let tf4b02b = -s3;
+        let s_star_2_x = s_star_3_y * t923469 + tfd4bd9 * tf4b02b;
+        let s_star_2_y = s_star_3_y * tf4b02b + tfd4bd9 * c3;
+        let tefd369 = s_star_2_x * c2;
+        let tf9dbae = s_star_2_y - 0.10625 * link6_mass - 0.10625 * payload_mass
+            - 1.0882662500000002;
+        let t752b98 = -s2;
+        let u2_j2 = tefd369 + tf9dbae * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + tf9dbae * c2;
+        let u1_j2 = -s_star_1_y;
+        let tecd5b9 = s_star_2_x * t752b98;
+        let t2a3c33 = -c4;
+        let s_star_1_z = s_star_4_y - 0.11269477500000002 - 0.006675 * payload_mass
+            - 0.006675 * link6_mass;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
+            + s_star_1_z * s_star_1_z;
+        let ta346c0 = s_star_4_x * tbb04d9 + t5f156b * t2a3c33;
+        let ds_star_2_x_q4 = s_star_3_x * t923469 + ta346c0 * tf4b02b;
+        let ds_star_2_y_q4 = s_star_3_x * tf4b02b + c3 * ta346c0;
+        let te98b23 = s_star_5_x * tfdaace - t6d0020;
+        let ds_star_3_y_q5 = s4 * te98b23;
+        let ds_star_3_x_q5 = c4 * te98b23;
+        let d2s_star_2_y_q4_q5 = c3 * te98b23 * tbb04d9 + ds_star_3_x_q5 * tf4b02b;
+        let ds_star_2_y_q5 = ds_star_3_y_q5 * tf4b02b + c3 * ds_star_3_x_q5;
+        let tf90244 = -td97394 - t27a6a3;
+        let ds_star_4_x_q6 = c5 * tf90244;
+        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + s_star_5_x * c4;
+        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + s_star_5_x * tbb04d9;
+        let ds_star_2_x_q6 = ds_star_3_y_q6 * t923469 + ds_star_3_x_q6 * tf4b02b;
+        let ds_star_2_y_q6 = ds_star_3_y_q6 * tf4b02b + c3 * ds_star_3_x_q6;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = u2_j2 * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t91068c = s_star_3_y * s3 + tfd4bd9 * t923469;
+                let ds_star_1_y_q3 = tefd369 + s2 * t91068c;
+                let du2_j2_q3 = tecd5b9 + c2 * t91068c;
+                let dtheta_j2_q3 = s_star_1_yn * du2_j2_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[8] = dtheta_j2_q3;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+                let du2_j2_q4 = c2 * ds_star_2_x_q4 + ds_star_2_y_q4 * t752b98;
+                let dtheta_j2_q4 = s_star_1_yn * du2_j2_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[9] = dtheta_j2_q4;
+                let ds_star_1_y_q5 = s2 * d2s_star_2_y_q4_q5 + c2 * ds_star_2_y_q5;
+                let du2_j2_q5 = c2 * d2s_star_2_y_q4_q5 + ds_star_2_y_q5 * t752b98;
+                let dtheta_j2_q5 = s_star_1_yn * du2_j2_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[10] = dtheta_j2_q5;
+                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ds_star_2_y_q6;
+                let du2_j2_q6 = c2 * ds_star_2_x_q6 + ds_star_2_y_q6 * t752b98;
+                let dtheta_j2_q6 = s_star_1_yn * du2_j2_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[11] = dtheta_j2_q6;
+                gradient[6] = 0.0;
+                gradient[7] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 6, 6);
+            }
+        }
+        let td7d561 = -c2;
+        let u1_j3 = s_star_2_y * td7d561 + tecd5b9;
+        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
+        let s_star_2_z = s_star_4_y + 0.028341750000000002 + 0.02325 * link6_mass
+            + 0.02325 * payload_mass;
+        let ta962bf = s_star_2_z * s_star_2_z;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y + ta962bf;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[15] = dtheta_j3_q4;
+                let dtheta_j3_q5 = s_star_2_yn * d2s_star_2_y_q4_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[16] = dtheta_j3_q5;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[17] = dtheta_j3_q6;
+                gradient[12] = 0.0;
+                gradient[13] = -1.0;
+                gradient[14] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 12, 6);
+            }
+        }
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = c2 * t923469 + s3 * s2;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x - s_star_3_y * t953b8b);
+        let s_star_3_norm2 = ta962bf + s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[22] = dtheta_j4_q5;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[23] = dtheta_j4_q6;
+                gradient[18] = 0.0;
+                gradient[19] = -1.0;
+                gradient[20] = -1.0;
+                gradient[21] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 18, 6);
+            }
+        }
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+        let u1_j5 = s_star_4_y * g_4_x;
+        let u2_j5 = -s_star_4_x * g_4_x;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + t5f156b * t5f156b;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let ds_star_4_y_q6 = s5 * tf90244;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[29] = dtheta_j5_q6;
+                ::swingarm::math::clear(gradient, 24, 4);
+                gradient[28] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 24, 6);
+            }
+        }
+        let t0a9488 = g_3_x * tbb04d9;
+        let g_5_y = t0a9488 + t953b8b * t2a3c33;
+        let g_5_x = c5 * g_4_x;
+        let u1_j6 = s_star_5_y * g_5_x - s_star_5_x * g_5_y;
+        let d2u2_j6_q5_q5 = s_star_5_x * g_5_x;
+        let u2_j6 = -(d2u2_j6_q5_q5 + s_star_5_y * g_5_y);
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let tf855ec = c3 * c2 + s2 * tf4b02b;
+                let t764134 = g_3_x * t2a3c33;
+                let dg_5_y_q2 = tf855ec * tbb04d9 + t764134;
+                let dg_5_x_q2 = c5 * (t0a9488 + c4 * tf855ec);
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[31] = dtheta_j6_q2;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[32] = dtheta_j6_q3;
+                let dg_5_y_q4 = s4 * t953b8b + t764134;
+                let dg_5_x_q4 = c5 * g_5_y;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[33] = dtheta_j6_q4;
+                let g_5_z = g_4_x * tfdaace;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[34] = dtheta_j6_q5;
+                gradient[30] = 0.0;
+                gradient[35] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 30, 6);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        states
+    }
+    /// With the run-time parameters `params` ([`UR5Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[i]` is `θ̂_{i+1}`, `gradient[6 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[36 i
+    /// + 6 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is
+    /// written once. The states say which joints are regular; the derivatives of the others
+    /// are 0 (undefined there), their angles 0 (Eq. 7) or π. A configuration that is not
+    /// finite writes 0 everywhere and answers `Invalid` for every joint.
+    pub fn hessians_with_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 6],
+        gradient: &mut [f64; 36],
+        hessian: &mut [f64; 216],
+    ) -> [::swingarm::SwingState; 6] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 6];
+            *gradient = [0.0; 36];
+            *hessian = [0.0; 216];
+            return [::swingarm::SwingState::Invalid; 6];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 6];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 6);
+        ::swingarm::math::clear(hessian, 0, 36);
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let t95fb3b = ta38cd7 * c6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let t119288 = te8f391 * s6;
+        let s_star_5_x = t95fb3b - t119288;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let tfdaace = -s5;
+        let s_star_4_x = s_star_5_x * c5 + s_star_5_z * tfdaace;
+        let t6d0020 = s_star_5_z * c5;
+        let s_star_4_y = s_star_5_x * s5 + t6d0020;
+        let td97394 = ta38cd7 * s6;
+        let t27a6a3 = te8f391 * c6;
+        let s_star_5_y = td97394 + t27a6a3;
+        let t5f156b = s_star_5_y - 0.0236625 * link6_mass - 0.0236625 * payload_mass;
+        let tbb04d9 = -s4;
+        let s_star_3_x = s_star_4_x * c4 + t5f156b * tbb04d9;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t923469 = -c3;
+        let tfd4bd9 = s_star_3_x - 0.0980625 * link6_mass - 0.0980625 * payload_mass
+            - 0.38126387500000003;
+        let tf4b02b = -s3;
+        let s_star_2_x = s_star_3_y * t923469 + tfd4bd9 * tf4b02b;
+        let s_star_2_y = s_star_3_y * tf4b02b + tfd4bd9 * c3;
+        let tefd369 = s_star_2_x * c2;
+        let tf9dbae = s_star_2_y - 0.10625 * link6_mass - 0.10625 * payload_mass
+            - 1.0882662500000002;
+        let t752b98 = -s2;
+        let u2_j2 = tefd369 + tf9dbae * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + tf9dbae * c2;
+        let u1_j2 = -s_star_1_y;
+        let tecd5b9 = s_star_2_x * t752b98;
+        let t2a3c33 = -c4;
+        let t2157e8 = -s_star_5_x;
+        let s_star_1_z = s_star_4_y - 0.11269477500000002 - 0.006675 * payload_mass
+            - 0.006675 * link6_mass;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
+            + s_star_1_z * s_star_1_z;
+        let ta346c0 = s_star_4_x * tbb04d9 + t5f156b * t2a3c33;
+        let t7251cb = ta346c0 * tf4b02b;
+        let ds_star_2_x_q4 = s_star_3_x * t923469 + t7251cb;
+        let ds_star_2_y_q4 = s_star_3_x * tf4b02b + c3 * ta346c0;
+        let te98b23 = s_star_5_x * tfdaace - t6d0020;
+        let ds_star_3_y_q5 = s4 * te98b23;
+        let ds_star_3_x_q5 = c4 * te98b23;
+        let t5a18b6 = c3 * tbb04d9;
+        let d2s_star_2_y_q4_q5 = te98b23 * t5a18b6 + ds_star_3_x_q5 * tf4b02b;
+        let ds_star_2_y_q5 = ds_star_3_y_q5 * tf4b02b + c3 * ds_star_3_x_q5;
+        let tf90244 = -td97394 - t27a6a3;
+        let ds_star_4_x_q6 = c5 * tf90244;
+        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + s_star_5_x * c4;
+        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + s_star_5_x * tbb04d9;
+        let t6c4ea3 = ds_star_3_x_q6 * tf4b02b;
+        let ds_star_2_x_q6 = ds_star_3_y_q6 * t923469 + t6c4ea3;
+        let ds_star_2_y_q6 = ds_star_3_y_q6 * tf4b02b + c3 * ds_star_3_x_q6;
+        let t722927 = ta346c0 * t923469;
+        let d2s_star_2_x_q4_q5 = s3 * ds_star_3_y_q5 + ds_star_3_x_q5 * t923469;
+        let tbd0526 = ds_star_3_x_q6 * t923469;
+        let tad723c = t5f156b * s4 + s_star_4_x * t2a3c33;
+        let d2s_star_2_x_q4_q4 = t722927 + tad723c * tf4b02b;
+        let d2s_star_2_y_q4_q4 = t7251cb + c3 * tad723c;
+        let tabdf45 = ds_star_4_x_q6 * tbb04d9 + s_star_5_x * t2a3c33;
+        let d2s_star_2_x_q4_q6 = tbd0526 + tabdf45 * tf4b02b;
+        let d2s_star_2_y_q4_q6 = t6c4ea3 + c3 * tabdf45;
+        let t216d39 = s_star_5_z * s5 + c5 * t2157e8;
+        let d2s_star_3_x_q5_q5 = c4 * t216d39;
+        let d2s_star_2_x_q5_q5 = t216d39 * t5a18b6 + d2s_star_3_x_q5_q5 * tf4b02b;
+        let d2s_star_3_y_q5_q5 = s4 * t216d39;
+        let d2s_star_2_y_q5_q5 = d2s_star_3_y_q5_q5 * tf4b02b + c3 * d2s_star_3_x_q5_q5;
+        let ds_star_4_y_q6 = s5 * tf90244;
+        let t22e708 = s4 * ds_star_4_y_q6;
+        let t459eaa = c4 * ds_star_4_y_q6;
+        let d2s_star_2_x_q5_q6 = c3 * t22e708 + s3 * t459eaa;
+        let d2s_star_2_y_q5_q6 = s3 * t22e708 + t923469 * t459eaa;
+        let tda5930 = t119288 - t95fb3b;
+        let d2s_star_4_x_q6_q6 = c5 * tda5930;
+        let d2s_star_3_y_q6_q6 = s4 * d2s_star_4_x_q6_q6 + c4 * tf90244;
+        let d2s_star_3_x_q6_q6 = c4 * d2s_star_4_x_q6_q6 + tf90244 * tbb04d9;
+        let d2s_star_2_x_q6_q6 = d2s_star_3_y_q6_q6 * t923469
+            + d2s_star_3_x_q6_q6 * tf4b02b;
+        let d2s_star_2_y_q6_q6 = d2s_star_3_y_q6_q6 * tf4b02b + c3 * d2s_star_3_x_q6_q6;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = u2_j2 * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t91068c = s_star_3_y * s3 + tfd4bd9 * t923469;
+                let ds_star_1_y_q3 = tefd369 + s2 * t91068c;
+                let tab1036 = c2 * t91068c;
+                let du2_j2_q3 = tecd5b9 + tab1036;
+                let dtheta_j2_q3 = s_star_1_yn * du2_j2_q3
+                    - s_star_1_xn * ds_star_1_y_q3;
+                gradient[8] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * du2_j2_q3
+                    + s_star_1_yn * ds_star_1_y_q3;
+                let ds_star_1_y_q4 = s2 * ds_star_2_x_q4 + c2 * ds_star_2_y_q4;
+                let t809d55 = c2 * ds_star_2_x_q4;
+                let du2_j2_q4 = t809d55 + ds_star_2_y_q4 * t752b98;
+                let dtheta_j2_q4 = s_star_1_yn * du2_j2_q4
+                    - s_star_1_xn * ds_star_1_y_q4;
+                gradient[9] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * du2_j2_q4
+                    + s_star_1_yn * ds_star_1_y_q4;
+                let ds_star_1_y_q5 = s2 * d2s_star_2_y_q4_q5 + c2 * ds_star_2_y_q5;
+                let t0ce218 = c2 * d2s_star_2_y_q4_q5;
+                let du2_j2_q5 = t0ce218 + ds_star_2_y_q5 * t752b98;
+                let dtheta_j2_q5 = s_star_1_yn * du2_j2_q5
+                    - s_star_1_xn * ds_star_1_y_q5;
+                gradient[10] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * du2_j2_q5
+                    + s_star_1_yn * ds_star_1_y_q5;
+                let ds_star_1_y_q6 = s2 * ds_star_2_x_q6 + c2 * ds_star_2_y_q6;
+                let t3fb8dd = c2 * ds_star_2_x_q6;
+                let du2_j2_q6 = t3fb8dd + ds_star_2_y_q6 * t752b98;
+                let dtheta_j2_q6 = s_star_1_yn * du2_j2_q6
+                    - s_star_1_xn * ds_star_1_y_q6;
+                gradient[11] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * du2_j2_q6
+                    + s_star_1_yn * ds_star_1_y_q6;
+                gradient[6] = 0.0;
+                gradient[7] = -1.0;
+                let tdf3700 = s_star_3_y * c3 + tfd4bd9 * s3;
+                let d2s_star_1_y_q3_q3 = tab1036 + s2 * tdf3700;
+                let d2u2_j2_q3_q3 = t91068c * t752b98 + c2 * tdf3700;
+                hessian[50] = s_star_1_yn * d2u2_j2_q3_q3
+                    - s_star_1_xn * d2s_star_1_y_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let tf7dd12 = s_star_3_x * s3 + t722927;
+                let d2s_star_1_y_q3_q4 = t809d55 + s2 * tf7dd12;
+                let d2u2_j2_q3_q4 = ds_star_2_x_q4 * t752b98 + c2 * tf7dd12;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u2_j2_q3_q4
+                    - s_star_1_xn * d2s_star_1_y_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[51] = d2theta_j2_q3_q4;
+                hessian[56] = d2theta_j2_q3_q4;
+                let d2s_star_1_y_q3_q5 = t0ce218 + s2 * d2s_star_2_x_q4_q5;
+                let d2u2_j2_q3_q5 = d2s_star_2_y_q4_q5 * t752b98
+                    + c2 * d2s_star_2_x_q4_q5;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2u2_j2_q3_q5
+                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[52] = d2theta_j2_q3_q5;
+                hessian[62] = d2theta_j2_q3_q5;
+                let t56cfe9 = s3 * ds_star_3_y_q6 + tbd0526;
+                let d2s_star_1_y_q3_q6 = t3fb8dd + s2 * t56cfe9;
+                let d2u2_j2_q3_q6 = ds_star_2_x_q6 * t752b98 + c2 * t56cfe9;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2u2_j2_q3_q6
+                    - s_star_1_xn * d2s_star_1_y_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[53] = d2theta_j2_q3_q6;
+                hessian[68] = d2theta_j2_q3_q6;
+                let d2s_star_1_y_q4_q4 = s2 * d2s_star_2_x_q4_q4
+                    + c2 * d2s_star_2_y_q4_q4;
+                let d2u2_j2_q4_q4 = c2 * d2s_star_2_x_q4_q4
+                    + d2s_star_2_y_q4_q4 * t752b98;
+                hessian[57] = s_star_1_yn * d2u2_j2_q4_q4
+                    - s_star_1_xn * d2s_star_1_y_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2u2_j2_q3_q5
+                    - s_star_1_xn * d2s_star_1_y_q3_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[58] = d2theta_j2_q4_q5;
+                hessian[63] = d2theta_j2_q4_q5;
+                let d2s_star_1_y_q4_q6 = s2 * d2s_star_2_x_q4_q6
+                    + c2 * d2s_star_2_y_q4_q6;
+                let d2u2_j2_q4_q6 = c2 * d2s_star_2_x_q4_q6
+                    + d2s_star_2_y_q4_q6 * t752b98;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2u2_j2_q4_q6
+                    - s_star_1_xn * d2s_star_1_y_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[59] = d2theta_j2_q4_q6;
+                hessian[69] = d2theta_j2_q4_q6;
+                let d2s_star_1_y_q5_q5 = s2 * d2s_star_2_x_q5_q5
+                    + c2 * d2s_star_2_y_q5_q5;
+                let d2u2_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5
+                    + d2s_star_2_y_q5_q5 * t752b98;
+                hessian[64] = s_star_1_yn * d2u2_j2_q5_q5
+                    - s_star_1_xn * d2s_star_1_y_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2s_star_1_y_q5_q6 = s2 * d2s_star_2_x_q5_q6
+                    + c2 * d2s_star_2_y_q5_q6;
+                let d2u2_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6
+                    + d2s_star_2_y_q5_q6 * t752b98;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2u2_j2_q5_q6
+                    - s_star_1_xn * d2s_star_1_y_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[65] = d2theta_j2_q5_q6;
+                hessian[70] = d2theta_j2_q5_q6;
+                let d2s_star_1_y_q6_q6 = s2 * d2s_star_2_x_q6_q6
+                    + c2 * d2s_star_2_y_q6_q6;
+                let d2u2_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6
+                    + d2s_star_2_y_q6_q6 * t752b98;
+                hessian[71] = s_star_1_yn * d2u2_j2_q6_q6
+                    - s_star_1_xn * d2s_star_1_y_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                ::swingarm::math::clear(hessian, 36, 14);
+                ::swingarm::math::clear(hessian, 54, 2);
+                ::swingarm::math::clear(hessian, 60, 2);
+                ::swingarm::math::clear(hessian, 66, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 6, 6);
+                ::swingarm::math::clear(hessian, 36, 36);
+            }
+        }
+        let td7d561 = -c2;
+        let u1_j3 = s_star_2_y * td7d561 + tecd5b9;
+        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
+        let s_star_2_z = s_star_4_y + 0.028341750000000002 + 0.02325 * link6_mass
+            + 0.02325 * payload_mass;
+        let ta962bf = s_star_2_z * s_star_2_z;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y + ta962bf;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[15] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let dtheta_j3_q5 = s_star_2_yn * d2s_star_2_y_q4_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[16] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * d2s_star_2_y_q4_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[17] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                gradient[12] = 0.0;
+                gradient[13] = -1.0;
+                gradient[14] = -1.0;
+                hessian[93] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[94] = d2theta_j3_q4_q5;
+                hessian[99] = d2theta_j3_q4_q5;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[95] = d2theta_j3_q4_q6;
+                hessian[105] = d2theta_j3_q4_q6;
+                hessian[100] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[101] = d2theta_j3_q5_q6;
+                hessian[106] = d2theta_j3_q5_q6;
+                hessian[107] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                ::swingarm::math::clear(hessian, 72, 21);
+                ::swingarm::math::clear(hessian, 96, 3);
+                ::swingarm::math::clear(hessian, 102, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 12, 6);
+                ::swingarm::math::clear(hessian, 72, 36);
+            }
+        }
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = c2 * t923469 + s3 * s2;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x - s_star_3_y * t953b8b);
+        let s_star_3_norm2 = ta962bf + s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[22] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[23] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                gradient[18] = 0.0;
+                gradient[19] = -1.0;
+                gradient[20] = -1.0;
+                gradient[21] = -1.0;
+                hessian[136] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = ds_star_4_y_q6 * t2a3c33;
+                let d2s_star_3_y_q5_q6 = ds_star_4_y_q6 * tbb04d9;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[137] = d2theta_j4_q5_q6;
+                hessian[142] = d2theta_j4_q5_q6;
+                hessian[143] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                ::swingarm::math::clear(hessian, 108, 28);
+                ::swingarm::math::clear(hessian, 138, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 18, 6);
+                ::swingarm::math::clear(hessian, 108, 36);
+            }
+        }
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+        let u1_j5 = s_star_4_y * g_4_x;
+        let u2_j5 = -s_star_4_x * g_4_x;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + t5f156b * t5f156b;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[29] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                ::swingarm::math::clear(gradient, 24, 4);
+                gradient[28] = -1.0;
+                let d2s_star_4_y_q6_q6 = s5 * tda5930;
+                hessian[179] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                ::swingarm::math::clear(hessian, 144, 35);
+            } else {
+                ::swingarm::math::clear(gradient, 24, 6);
+                ::swingarm::math::clear(hessian, 144, 36);
+            }
+        }
+        let t0a9488 = g_3_x * tbb04d9;
+        let g_5_y = t0a9488 + t953b8b * t2a3c33;
+        let g_5_x = c5 * g_4_x;
+        let u1_j6 = s_star_5_y * g_5_x + g_5_y * t2157e8;
+        let d2u2_j6_q5_q5 = s_star_5_x * g_5_x;
+        let u2_j6 = -(d2u2_j6_q5_q5 + s_star_5_y * g_5_y);
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_5_y * g_5_y);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_5_y * g_5_inverse;
+                let tf855ec = c3 * c2 + s2 * tf4b02b;
+                let ta7629e = tf855ec * tbb04d9;
+                let t764134 = g_3_x * t2a3c33;
+                let dg_5_y_q2 = ta7629e + t764134;
+                let t6e8e04 = t0a9488 + c4 * tf855ec;
+                let dg_5_x_q2 = c5 * t6e8e04;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[31] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[32] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+                let dg_5_y_q4 = s4 * t953b8b + t764134;
+                let dg_5_x_q4 = c5 * g_5_y;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[33] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
+                let g_5_z = g_4_x * tfdaace;
+                let dtheta_j6_q5 = -g_5_yn * g_5_z;
+                gradient[34] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * g_5_z;
+                gradient[30] = 0.0;
+                gradient[35] = -1.0;
+                let tc92741 = c3 * t752b98 + c2 * tf4b02b;
+                let t66a70a = tf855ec * t2a3c33;
+                let d2g_5_y_q2_q2 = tc92741 * tbb04d9 + t66a70a;
+                let d2g_5_x_q2_q2 = c5 * (ta7629e + c4 * tc92741);
+                hessian[187] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[188] = d2theta_j6_q2_q3;
+                hessian[193] = d2theta_j6_q2_q3;
+                let t3cbafd = s4 * g_3_x;
+                let d2g_5_y_q2_q4 = t3cbafd + t66a70a;
+                let d2g_5_x_q2_q4 = c5 * dg_5_y_q2;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[189] = d2theta_j6_q2_q4;
+                hessian[199] = d2theta_j6_q2_q4;
+                let d2g_5_x_q2_q5 = t6e8e04 * tfdaace;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[190] = d2theta_j6_q2_q5;
+                hessian[205] = d2theta_j6_q2_q5;
+                hessian[194] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let d2theta_j6_q3_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[195] = d2theta_j6_q3_q4;
+                hessian[200] = d2theta_j6_q3_q4;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[196] = d2theta_j6_q3_q5;
+                hessian[206] = d2theta_j6_q3_q5;
+                let d2g_5_y_q4_q4 = t3cbafd + c4 * t953b8b;
+                let d2g_5_x_q4_q4 = c5 * dg_5_y_q4;
+                hessian[201] = g_5_xn * d2g_5_y_q4_q4 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_x_q4_q5 = g_5_y * tfdaace;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[202] = d2theta_j6_q4_q5;
+                hessian[207] = d2theta_j6_q4_q5;
+                let d2g_5_x_q5_q5 = -g_5_x;
+                hessian[208] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                ::swingarm::math::clear(hessian, 180, 7);
+                ::swingarm::math::clear(hessian, 191, 2);
+                ::swingarm::math::clear(hessian, 197, 2);
+                ::swingarm::math::clear(hessian, 203, 2);
+                ::swingarm::math::clear(hessian, 209, 7);
+            } else {
+                ::swingarm::math::clear(gradient, 30, 6);
+                ::swingarm::math::clear(hessian, 180, 36);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        states
+    }
+    /// Every joint's swing angle (value only) with the run-time parameters `params`
+    /// ([`Self::values_with_into`]).
+    pub fn values_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> [::swingarm::Swing<()>; 6] {
+        let mut theta = [0.0; 6];
+        let states = Self::values_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::all_from_flat(&states, &theta)
+    }
+    /// Every joint's swing angle with its gradient, with the run-time parameters
+    /// `params` ([`Self::gradients_with_into`]).
+    pub fn gradients_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<6>>; 6] {
+        let (mut theta, mut gradient) = ([0.0; 6], [0.0; 36]);
+        let states = Self::gradients_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Gradient<6>,
+        >::all_from_flat(&states, &theta, &gradient)
+    }
+    /// Every joint's swing angle with its gradient and Hessian, with the run-time
+    /// parameters `params` ([`Self::hessians_with_into`]).
+    pub fn hessians_with(
+        params: &UR5Params,
+        q: &::swingarm::Config<6>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<6>>; 6] {
+        let (mut theta, mut gradient, mut hessian) = ([0.0; 6], [0.0; 36], [0.0; 216]);
+        let states = Self::hessians_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<6>,
+        >::all_from_flat(&states, &theta, &gradient, &hessian)
+    }
+    /// Every joint's swing angle and its partials by the run-time parameters: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[8 i + p]` is `∂θ̂_{i+1}/∂π_p` for the parameters in the order
+    /// of [`UR5Params::NAMES`] (`payload_mass`, `payload_com.x`, `payload_com.y`,
+    /// `payload_com.z`, `link6_mass`, `link6_com.x`, `link6_com.y`, `link6_com.z`). The
+    /// states say which joints are regular; the partials of the others are 0 (undefined
+    /// there). A configuration that is not finite writes 0 everywhere and answers
+    /// `Invalid`.
+    pub fn parameter_gradients_into(
+        params: &UR5Params,
+        q: &[f64; 6],
+        theta: &mut [f64; 6],
+        gradient: &mut [f64; 48],
+    ) -> [::swingarm::SwingState; 6] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 6];
+            *gradient = [0.0; 48];
+            return [::swingarm::SwingState::Invalid; 6];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link6_mass = params.link6_mass;
+        let link6_com_x = params.link6_com[0];
+        let link6_com_y = params.link6_com[1];
+        let link6_com_z = params.link6_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 6];
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 8);
+        let t3d6bde = 0.25 * link6_mass;
+        let t97b9e6 = 0.25 * payload_mass;
+        let ta38cd7 = link6_com_x * t3d6bde + payload_com_x * t97b9e6;
+        let te8f391 = link6_com_y * t3d6bde + payload_com_y * t97b9e6;
+        let s_star_5_x = ta38cd7 * c6 - te8f391 * s6;
+        let s_star_5_y = ta38cd7 * s6 + te8f391 * c6;
+        let t563480 = s_star_5_x * c5;
+        let s_star_5_z = 0.020575 * link6_mass + link6_com_z * t3d6bde
+            + 0.020575 * payload_mass + payload_com_z * t97b9e6;
+        let tfdaace = -s5;
+        let s_star_4_x = t563480 + s_star_5_z * tfdaace;
+        let s_star_4_y = s_star_5_x * s5 + s_star_5_z * c5;
+        let t5f156b = s_star_5_y - 0.0236625 * link6_mass - 0.0236625 * payload_mass;
+        let tbb04d9 = -s4;
+        let s_star_3_x = s_star_4_x * c4 + t5f156b * tbb04d9;
+        let s_star_3_y = s_star_4_x * s4 + t5f156b * c4;
+        let t923469 = -c3;
+        let tfd4bd9 = s_star_3_x - 0.0980625 * link6_mass - 0.0980625 * payload_mass
+            - 0.38126387500000003;
+        let tf4b02b = -s3;
+        let s_star_2_x = s_star_3_y * t923469 + tfd4bd9 * tf4b02b;
+        let s_star_2_y = s_star_3_y * tf4b02b + tfd4bd9 * c3;
+        let tf9dbae = s_star_2_y - 0.10625 * link6_mass - 0.10625 * payload_mass
+            - 1.0882662500000002;
+        let t752b98 = -s2;
+        let u2_j2 = s_star_2_x * c2 + tf9dbae * t752b98;
+        let s_star_1_y = s_star_2_x * s2 + tf9dbae * c2;
+        let u1_j2 = -s_star_1_y;
+        let s_star_1_z = s_star_4_y - 0.11269477500000002 - 0.006675 * payload_mass
+            - 0.006675 * link6_mass;
+        let s_star_1_norm2 = u2_j2 * u2_j2 + s_star_1_y * s_star_1_y
+            + s_star_1_z * s_star_1_z;
+        let tba7580 = 0.25 * c6;
+        let t12fb40 = -0.25 * s6;
+        let tc9ea89 = payload_com_x * tba7580 + payload_com_y * t12fb40;
+        let t7ad5f9 = 0.020575 + 0.25 * payload_com_z;
+        let t320e31 = c5 * tc9ea89 + t7ad5f9 * tfdaace;
+        let t1432a1 = 0.25 * s6;
+        let t469851 = payload_com_x * t1432a1 + payload_com_y * tba7580;
+        let t937578 = t469851 - 0.0236625;
+        let t420e3a = s4 * t320e31 + c4 * t937578;
+        let t556afe = c4 * t320e31 + t937578 * tbb04d9;
+        let tcd059c = t556afe - 0.0980625;
+        let t1639a8 = t420e3a * t923469 + tcd059c * tf4b02b;
+        let t904372 = t420e3a * tf4b02b + c3 * tcd059c;
+        let tdbf172 = payload_mass * c5;
+        let td18ab4 = s4 * tba7580;
+        let td49244 = s6 * c4;
+        let tae2dd0 = tdbf172 * td18ab4 + t97b9e6 * td49244;
+        let t2f8265 = c4 * tba7580;
+        let tfe133f = s4 * t12fb40;
+        let t8f12b7 = tdbf172 * t2f8265 + payload_mass * tfe133f;
+        let t2f5864 = tae2dd0 * t923469 + t8f12b7 * tf4b02b;
+        let tf2d008 = tae2dd0 * tf4b02b + c3 * t8f12b7;
+        let tc5b903 = tdbf172 * tfe133f + payload_mass * t2f8265;
+        let t420e2f = c4 * t12fb40;
+        let t299a31 = -0.25 * c6 * s4;
+        let ta8ec04 = tdbf172 * t420e2f + payload_mass * t299a31;
+        let t99a84d = tc5b903 * t923469 + ta8ec04 * tf4b02b;
+        let tdeb109 = tc5b903 * tf4b02b + c3 * ta8ec04;
+        let tfa66db = -0.25 * s5;
+        let tce1b86_2 = payload_mass * tfa66db;
+        let t07deeb = s5 * s4;
+        let tbf376c = c3 * t07deeb;
+        let t2c95da = s5 * c4;
+        let tfaadd3 = s3 * t97b9e6;
+        let t7d18c3 = t97b9e6 * tbf376c + t2c95da * tfaadd3;
+        let ta0e5b1 = c4 * c3;
+        let t6ec264 = t07deeb * tfaadd3 + tce1b86_2 * ta0e5b1;
+        let t54e702 = link6_com_x * tba7580 + link6_com_y * t12fb40;
+        let t331920 = 0.020575 + 0.25 * link6_com_z;
+        let ta7e9dd = c5 * t54e702 + t331920 * tfdaace;
+        let taf8db0 = link6_com_x * t1432a1 + link6_com_y * tba7580;
+        let t1e4a06 = taf8db0 - 0.0236625;
+        let t2821d3 = s4 * ta7e9dd + c4 * t1e4a06;
+        let t8e6b07 = c4 * ta7e9dd + t1e4a06 * tbb04d9;
+        let t18de28 = t8e6b07 - 0.0980625;
+        let t2df068 = t2821d3 * t923469 + t18de28 * tf4b02b;
+        let t3554b9 = t2821d3 * tf4b02b + c3 * t18de28;
+        let t29ccbc = link6_mass * c5;
+        let t3ee9eb = t29ccbc * td18ab4 + t3d6bde * td49244;
+        let t8b6dfb = t29ccbc * t2f8265 + link6_mass * tfe133f;
+        let t861f93 = t3ee9eb * t923469 + t8b6dfb * tf4b02b;
+        let tea8a91 = t3ee9eb * tf4b02b + c3 * t8b6dfb;
+        let t639267 = t29ccbc * tfe133f + link6_mass * t2f8265;
+        let t10c061 = t29ccbc * t420e2f + link6_mass * t299a31;
+        let t280199 = t639267 * t923469 + t10c061 * tf4b02b;
+        let t277ef6 = t639267 * tf4b02b + c3 * t10c061;
+        let tf05503_2 = link6_mass * tfa66db;
+        let t5f678f = s3 * t3d6bde;
+        let t9fd137 = t3d6bde * tbf376c + t2c95da * t5f678f;
+        let tdf98ab = t07deeb * t5f678f + tf05503_2 * ta0e5b1;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u2_j2 * u2_j2 + s_star_1_y * s_star_1_y);
+                let s_star_1_xn = u2_j2 * s_star_1_inverse;
+                let s_star_1_yn = s_star_1_y * s_star_1_inverse;
+                let t4386f4 = t904372 - 0.10625;
+                let t2971cf = s2 * t1639a8 + c2 * t4386f4;
+                let t3fdb85 = c2 * t1639a8 + t4386f4 * t752b98;
+                gradient[8] = s_star_1_yn * t3fdb85 - s_star_1_xn * t2971cf;
+                let t33027d = s2 * t2f5864 + c2 * tf2d008;
+                let tdb14ec = c2 * t2f5864 + tf2d008 * t752b98;
+                gradient[9] = s_star_1_yn * tdb14ec - s_star_1_xn * t33027d;
+                let t2be505 = s2 * t99a84d + c2 * tdeb109;
+                let t25a01d = c2 * t99a84d + tdeb109 * t752b98;
+                gradient[10] = s_star_1_yn * t25a01d - s_star_1_xn * t2be505;
+                let tf992a8 = s2 * t7d18c3 + c2 * t6ec264;
+                let t662581 = c2 * t7d18c3 + t6ec264 * t752b98;
+                gradient[11] = s_star_1_yn * t662581 - s_star_1_xn * tf992a8;
+                let t29475e = t3554b9 - 0.10625;
+                let t2249c3 = s2 * t2df068 + c2 * t29475e;
+                let t3bb035 = c2 * t2df068 + t29475e * t752b98;
+                gradient[12] = s_star_1_yn * t3bb035 - s_star_1_xn * t2249c3;
+                let tabe726 = s2 * t861f93 + c2 * tea8a91;
+                let td5e50e = c2 * t861f93 + tea8a91 * t752b98;
+                gradient[13] = s_star_1_yn * td5e50e - s_star_1_xn * tabe726;
+                let teeee70 = s2 * t280199 + c2 * t277ef6;
+                let t101982 = c2 * t280199 + t277ef6 * t752b98;
+                gradient[14] = s_star_1_yn * t101982 - s_star_1_xn * teeee70;
+                let te5863f = s2 * t9fd137 + c2 * tdf98ab;
+                let tb4859c = c2 * t9fd137 + tdf98ab * t752b98;
+                gradient[15] = s_star_1_yn * tb4859c - s_star_1_xn * te5863f;
+            } else {
+                ::swingarm::math::clear(gradient, 8, 8);
+            }
+        }
+        let td7d561 = -c2;
+        let u1_j3 = s_star_2_y * td7d561 + s_star_2_x * t752b98;
+        let u2_j3 = -(s_star_2_x * td7d561 + s_star_2_y * s2);
+        let s_star_2_z = s_star_4_y + 0.028341750000000002 + 0.02325 * link6_mass
+            + 0.02325 * payload_mass;
+        let ta962bf = s_star_2_z * s_star_2_z;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y + ta962bf;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                gradient[16] = s_star_2_yn * t1639a8 - s_star_2_xn * t904372;
+                gradient[17] = s_star_2_yn * t2f5864 - s_star_2_xn * tf2d008;
+                gradient[18] = s_star_2_yn * t99a84d - s_star_2_xn * tdeb109;
+                gradient[19] = s_star_2_yn * t7d18c3 - s_star_2_xn * t6ec264;
+                gradient[20] = s_star_2_yn * t2df068 - s_star_2_xn * t3554b9;
+                gradient[21] = s_star_2_yn * t861f93 - s_star_2_xn * tea8a91;
+                gradient[22] = s_star_2_yn * t280199 - s_star_2_xn * t277ef6;
+                gradient[23] = s_star_2_yn * t9fd137 - s_star_2_xn * tdf98ab;
+            } else {
+                ::swingarm::math::clear(gradient, 16, 8);
+            }
+        }
+        let g_3_x = s3 * c2 + c3 * s2;
+        let t953b8b = c2 * t923469 + s3 * s2;
+        let u1_j4 = s_star_3_y * g_3_x + s_star_3_x * t953b8b;
+        let t7b947f = -t953b8b;
+        let u2_j4 = -(s_star_3_x * g_3_x + s_star_3_y * t7b947f);
+        let s_star_3_norm2 = ta962bf + s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                gradient[24] = s_star_3_yn * t556afe - s_star_3_xn * t420e3a;
+                gradient[25] = s_star_3_yn * t8f12b7 - s_star_3_xn * tae2dd0;
+                gradient[26] = s_star_3_yn * ta8ec04 - s_star_3_xn * tc5b903;
+                let tca2232 = s4 * tce1b86_2;
+                let t2eaa13 = c4 * tce1b86_2;
+                gradient[27] = s_star_3_yn * t2eaa13 - s_star_3_xn * tca2232;
+                gradient[28] = s_star_3_yn * t8e6b07 - s_star_3_xn * t2821d3;
+                gradient[29] = s_star_3_yn * t8b6dfb - s_star_3_xn * t3ee9eb;
+                gradient[30] = s_star_3_yn * t10c061 - s_star_3_xn * t639267;
+                let tfbfaca = s4 * tf05503_2;
+                let t6eba56 = c4 * tf05503_2;
+                gradient[31] = s_star_3_yn * t6eba56 - s_star_3_xn * tfbfaca;
+            } else {
+                ::swingarm::math::clear(gradient, 24, 8);
+            }
+        }
+        let g_4_x = c4 * g_3_x + t953b8b * tbb04d9;
+        let u1_j5 = s_star_4_y * g_4_x;
+        let u2_j5 = -s_star_4_x * g_4_x;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + t5f156b * t5f156b;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let td81f67 = s5 * tc9ea89 + c5 * t7ad5f9;
+                gradient[32] = s_star_4_yn * t320e31 - s_star_4_xn * td81f67;
+                let t1c41c5 = tba7580 * tdbf172;
+                let ted3c13 = payload_mass * s5;
+                let t52a83a = tba7580 * ted3c13;
+                gradient[33] = s_star_4_yn * t1c41c5 - s_star_4_xn * t52a83a;
+                let t9ca641 = t12fb40 * tdbf172;
+                let t278ae0 = t12fb40 * ted3c13;
+                gradient[34] = s_star_4_yn * t9ca641 - s_star_4_xn * t278ae0;
+                let tce1b86 = payload_mass * tfa66db;
+                let tdce11e = c5 * t97b9e6;
+                gradient[35] = s_star_4_yn * tce1b86 - s_star_4_xn * tdce11e;
+                let t37e6c5 = s5 * t54e702 + c5 * t331920;
+                gradient[36] = s_star_4_yn * ta7e9dd - s_star_4_xn * t37e6c5;
+                let t5af10e = tba7580 * t29ccbc;
+                let tc705f7 = link6_mass * s5;
+                let t8b415a = tba7580 * tc705f7;
+                gradient[37] = s_star_4_yn * t5af10e - s_star_4_xn * t8b415a;
+                let t36f406 = t12fb40 * t29ccbc;
+                let t3f7d2c = t12fb40 * tc705f7;
+                gradient[38] = s_star_4_yn * t36f406 - s_star_4_xn * t3f7d2c;
+                let tf05503 = link6_mass * tfa66db;
+                let td8903b = c5 * t3d6bde;
+                gradient[39] = s_star_4_yn * tf05503 - s_star_4_xn * td8903b;
+            } else {
+                ::swingarm::math::clear(gradient, 32, 8);
+            }
+        }
+        let g_5_y = g_3_x * tbb04d9 + c4 * t7b947f;
+        let u1_j6 = s_star_5_y * c5 * g_4_x - s_star_5_x * g_5_y;
+        let d2u2_j6_q5_q5 = t563480 * g_4_x;
+        let u2_j6 = -(d2u2_j6_q5_q5 + s_star_5_y * g_5_y);
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + s_star_5_z * s_star_5_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                gradient[40] = s_star_5_yn * tc9ea89 - s_star_5_xn * t469851;
+                let td94915 = payload_mass * tba7580;
+                let t523a0c = s6 * t97b9e6;
+                gradient[41] = s_star_5_yn * td94915 - s_star_5_xn * t523a0c;
+                let t549a18 = payload_mass * t12fb40;
+                gradient[42] = s_star_5_yn * t549a18 - s_star_5_xn * td94915;
+                gradient[43] = 0.0;
+                gradient[44] = s_star_5_yn * t54e702 - s_star_5_xn * taf8db0;
+                let tdf8326 = link6_mass * tba7580;
+                let t9d7014 = s6 * t3d6bde;
+                gradient[45] = s_star_5_yn * tdf8326 - s_star_5_xn * t9d7014;
+                let te26523 = link6_mass * t12fb40;
+                gradient[46] = s_star_5_yn * te26523 - s_star_5_xn * tdf8326;
+                gradient[47] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 40, 8);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        states
+    }
+    /// The gravity torque's regressor `Y(q)`: the torques holding the arm still against
+    /// gravity are `τ_g(q) = Y(q) · π`, linear in every link's mass and first moment, `π =
+    /// (m_1, m_1 c_1x, m_1 c_1y, m_1 c_1z, m_2, …)` (24 numbers, `c_l` in frame `l`, kg and
+    /// kg·m; a payload adds to link 6's). `regressor[24 i + 4 l + k]` is joint `i + 1`'s
+    /// coefficient of link `l + 1`'s moment `k` (0 the mass, 1–3 the first moment's x, y,
+    /// z), in N·m per kg or per kg·m; every entry is written, allocating nothing. A
+    /// configuration that is not finite writes 0 everywhere and is an error.
+    pub fn gravity_regressor_into(
+        q: &[f64; 6],
+        regressor: &mut [f64; 144],
+    ) -> ::core::result::Result<(), ::swingarm::dynamics::DynamicsError> {
+        if !::swingarm::math::finite(q) {
+            *regressor = [0.0; 144];
+            return Err(::swingarm::dynamics::DynamicsError::NonFinite {
+                what: "q",
+            });
+        }
+        let ([_, s2, s3, s4, s5, s6, ..], [_, c2, c3, c4, c5, c6, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tad927d = 9.81 * s2;
+        let t1e55a2 = -9.81 * c2;
+        let te65141 = s3 * s2;
+        let t5ca74c = c3 * t1e55a2 + 9.81 * te65141;
+        let t3a3cb5 = -t5ca74c;
+        let tb7abbe = 9.81 * c2;
+        let t9b6bcd = s3 * tb7abbe + c3 * tad927d;
+        let t29fb75 = c4 * t9b6bcd;
+        let tbb04d9 = -s4;
+        let t9b6eed = t29fb75 + t5ca74c * tbb04d9;
+        let t40c873 = -t9b6eed;
+        let t2af773 = s5 * t40c873;
+        let t8ed38c = -4.16925 * c2;
+        let t98bc69 = 9.81 * (0.39225 * te65141 + c2 * (-0.425 - 0.39225 * c3));
+        let t5bdf83 = c3 * c2;
+        let tc4535e = -(3.8479725 * t5bdf83 - 3.8479725 * te65141);
+        let tf4b02b = -s3;
+        let t923469 = -c3;
+        let td68c37 = 9.81 * (c2 * tf4b02b + s2 * t923469);
+        let td552f7 = -t9b6bcd;
+        let t5f29ca = 9.81 * (t5bdf83 + s2 * tf4b02b);
+        let t604273 = c3 * tbb04d9 + c4 * tf4b02b;
+        let ta0e5b1 = c4 * c3;
+        let tb0410f = s4 * tf4b02b + ta0e5b1;
+        let tb5e863 = 9.81 * (s2 * t604273 + c2 * tb0410f);
+        let t65355b = -9.81 * s2;
+        let t080720 = -(tb0410f * t1e55a2 + t604273 * t65355b);
+        let t524faf = -(s4 * t9b6bcd + c4 * t5ca74c);
+        let t692ceb = c4 * s3;
+        let td5020e = s4 * c3 + t692ceb;
+        let ta8ff1c = 9.81 * (s2 * tb0410f + c2 * td5020e);
+        let t8f3ac8 = -(td5020e * t1e55a2 + tb0410f * t65355b);
+        let t084d59 = s4 * t5ca74c;
+        let t2a3c33 = -c4;
+        let t9723bf = -(t084d59 + t9b6bcd * t2a3c33);
+        let t7355fc = 0.09465 * s4;
+        let t642b54 = t7355fc - 0.39225;
+        let tb17e1e = 0.09465 * ta0e5b1 + t642b54 * tf4b02b;
+        let tef991d = 0.09465 * t692ceb + c3 * t642b54;
+        let t839081 = 9.81 * (s2 * tb17e1e + c2 * (tef991d - 0.425));
+        let tc9b987 = -(tef991d * t1e55a2 + tb17e1e * t65355b);
+        let tf37b30 = -(0.09465 * t084d59 - 0.09465 * t29fb75);
+        let t8bca07 = c5 * t40c873;
+        let t028cfa = c5 * c4;
+        let t0f5193 = c5 * c3 * tbb04d9 + tf4b02b * t028cfa;
+        let t8b78bc = c5 * s4;
+        let td9f2cf = tf4b02b * t8b78bc + c3 * t028cfa;
+        let t6bccfe = 9.81 * (s2 * t0f5193 + c2 * td9f2cf);
+        let tef5a98 = -(td9f2cf * t1e55a2 + t0f5193 * t65355b);
+        let t3a7c26 = -(t9b6bcd * t8b78bc + t5ca74c * t028cfa);
+        let t145538 = s4 * s3 + c3 * t2a3c33;
+        let tddf1a3 = 9.81 * (c2 * t604273 + s2 * t145538);
+        let t15d7f6 = -(t604273 * t1e55a2 + t145538 * t65355b);
+        let t07deeb = s5 * s4;
+        let t432be1 = c3 * t07deeb + s5 * t692ceb;
+        let t76eeb5 = s5 * t2a3c33;
+        let t7945e8 = s3 * t07deeb + c3 * t76eeb5;
+        let tba1d15 = 9.81 * (s2 * t432be1 + c2 * t7945e8);
+        let taf3d65 = -(t7945e8 * t1e55a2 + t432be1 * t65355b);
+        let t8983aa = -(s5 * t9b6bcd * tbb04d9 + t5ca74c * t76eeb5);
+        let tab8412 = -0.09465 * c4 - 0.0823 * t07deeb;
+        let t689c19 = -0.0823 * s5 * c4;
+        let tb31707 = t642b54 + t689c19;
+        let tb78c90 = tab8412 * t923469 + tb31707 * tf4b02b;
+        let t493e2c = tab8412 * tf4b02b + c3 * tb31707;
+        let tacd18d = 9.81 * (s2 * tb78c90 + c2 * (t493e2c - 0.425));
+        let ta21536 = -(t493e2c * t1e55a2 + tb78c90 * t65355b);
+        let t461d83 = -(t9b6bcd * tab8412 + t5ca74c * (t7355fc + t689c19));
+        let t0d3dd6 = c5 * t9b6eed;
+        let t57a3ba = -0.0823 * t0d3dd6;
+        let t82657c = t9b6bcd * tbb04d9 + t5ca74c * t2a3c33;
+        let t85f3fd = -(c6 * t0d3dd6 + s6 * t82657c);
+        let tdfc0b2 = c6 * t8b78bc + s6 * c4;
+        let tfe5924 = c6 * t028cfa + s6 * tbb04d9;
+        let t45113d = tdfc0b2 * t923469 + tfe5924 * tf4b02b;
+        let t91bcb3 = tdfc0b2 * tf4b02b + c3 * tfe5924;
+        let t60f67c = 9.81 * (s2 * t45113d + c2 * t91bcb3);
+        let tb2841d = -(t91bcb3 * t1e55a2 + t45113d * t65355b);
+        let t4dc302 = -(t9b6bcd * tdfc0b2 + t5ca74c * tfe5924);
+        let tb9db87 = c6 * s5 * t40c873;
+        let t7b412f = s6 * c5;
+        let t586ca4 = -(t9b6eed * t7b412f - c6 * t82657c);
+        let ta29704 = s6 * s5 * t9b6eed;
+        let t85c60b = tbb04d9 * t7b412f + c6 * c4;
+        let t703339 = t2a3c33 * t7b412f + c6 * tbb04d9;
+        let t3c31b9 = t85c60b * t923469 + t703339 * tf4b02b;
+        let t8af7a7 = t85c60b * tf4b02b + c3 * t703339;
+        let t343257 = 9.81 * (s2 * t3c31b9 + c2 * t8af7a7);
+        let ta52400 = -(t8af7a7 * t1e55a2 + t3c31b9 * t65355b);
+        let t9eb212 = -(t9b6bcd * t85c60b + t5ca74c * t703339);
+        ::swingarm::math::clear(regressor, 0, 28);
+        regressor[28] = t8ed38c;
+        regressor[29] = tad927d;
+        regressor[30] = tb7abbe;
+        regressor[31] = 0.0;
+        regressor[32] = t98bc69;
+        regressor[33] = t5f29ca;
+        regressor[34] = td68c37;
+        regressor[35] = 0.0;
+        regressor[36] = t98bc69;
+        regressor[37] = tb5e863;
+        regressor[38] = 0.0;
+        regressor[39] = ta8ff1c;
+        regressor[40] = t839081;
+        regressor[41] = t6bccfe;
+        regressor[42] = tddf1a3;
+        regressor[43] = tba1d15;
+        regressor[44] = tacd18d;
+        regressor[45] = t60f67c;
+        regressor[46] = t343257;
+        regressor[47] = tba1d15;
+        ::swingarm::math::clear(regressor, 48, 8);
+        regressor[56] = tc4535e;
+        regressor[57] = t3a3cb5;
+        regressor[58] = td552f7;
+        regressor[59] = 0.0;
+        regressor[60] = tc4535e;
+        regressor[61] = t080720;
+        regressor[62] = 0.0;
+        regressor[63] = t8f3ac8;
+        regressor[64] = tc9b987;
+        regressor[65] = tef5a98;
+        regressor[66] = t15d7f6;
+        regressor[67] = taf3d65;
+        regressor[68] = ta21536;
+        regressor[69] = tb2841d;
+        regressor[70] = ta52400;
+        regressor[71] = taf3d65;
+        ::swingarm::math::clear(regressor, 72, 13);
+        regressor[85] = t524faf;
+        regressor[86] = 0.0;
+        regressor[87] = t9723bf;
+        regressor[88] = tf37b30;
+        regressor[89] = t3a7c26;
+        regressor[90] = t40c873;
+        regressor[91] = t8983aa;
+        regressor[92] = t461d83;
+        regressor[93] = t4dc302;
+        regressor[94] = t9eb212;
+        regressor[95] = t8983aa;
+        ::swingarm::math::clear(regressor, 96, 17);
+        regressor[113] = t2af773;
+        regressor[114] = 0.0;
+        regressor[115] = t8bca07;
+        regressor[116] = t57a3ba;
+        regressor[117] = tb9db87;
+        regressor[118] = ta29704;
+        regressor[119] = t8bca07;
+        ::swingarm::math::clear(regressor, 120, 21);
+        regressor[141] = t586ca4;
+        regressor[142] = t85f3fd;
+        regressor[143] = 0.0;
+        Ok(())
+    }
+}
+/// [`UR5`] with its run-time parameters held: the runtime's traits evaluate the arm as
+/// it is now, and `::swingarm::Carry` changes its payload between evaluations without
+/// allocating. `Default` holds the description's values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UR5Parameterised {
+    params: UR5Params,
+    payload: ::swingarm::Payload,
+    chain: ::swingarm::Chain<6>,
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl UR5Parameterised {
+    /// The description's links, before any parameter is applied and with no
+    /// payload.
+    pub const BARE_CHAIN: ::swingarm::Chain<6> = ::swingarm::Chain {
+        base: ::swingarm::Frame {
+            rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            translation: [0.0, 0.0, 0.089159],
+        },
+        links: [
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]],
+                    translation: [0.0, 0.13585, 0.0],
+                },
+                mass: 3.7,
+                com: [0.0, 0.0, -0.13585],
+                inertia: [
+                    [0.00666, 0.0, 0.0],
+                    [0.0, 0.010267495893, 0.0],
+                    [0.0, 0.0, 0.010267495893],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.28318530718,
+                    upper: 6.28318530718,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                    translation: [0.0, -0.425, -0.1197],
+                },
+                mass: 8.393,
+                com: [0.0, 0.14499999999999996, 0.1197],
+                inertia: [
+                    [0.22689067591, 0.0, 0.0],
+                    [0.0, 0.0151074, 0.0],
+                    [0.0, 0.0, 0.22689067591],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.28318530718,
+                    upper: 6.28318530718,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]],
+                    translation: [0.0, -0.39225, 0.0],
+                },
+                mass: 2.275,
+                com: [0.14225, 0.0, 0.0],
+                inertia: [
+                    [0.004095, 0.0, 0.0],
+                    [0.0, 0.049443313556, 0.0],
+                    [0.0, 0.0, 0.049443313556],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -3.14159265359,
+                    upper: 3.14159265359,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0, 0.0, 0.093],
+                },
+                mass: 1.219,
+                com: [0.0, -0.093, 0.0],
+                inertia: [
+                    [0.111172755531, 0.0, 0.0],
+                    [0.0, 0.111172755531, 0.0],
+                    [0.0, 0.0, 0.21942],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.28318530718,
+                    upper: 6.28318530718,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
+                    translation: [0.0, 0.0, 0.09465],
+                },
+                mass: 1.219,
+                com: [0.0, 0.09465, 0.0],
+                inertia: [
+                    [0.111172755531, 0.0, 0.0],
+                    [0.0, 0.21942, 0.0],
+                    [0.0, 0.0, 0.111172755531],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.28318530718,
+                    upper: 6.28318530718,
+                },
+                friction: 0.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                    translation: [0.0, 0.0, 0.0823],
+                },
+                mass: 0.1879,
+                com: [0.0, 0.0, -0.0823],
+                inertia: [
+                    [0.0171364731454, 0.0, 0.0],
+                    [0.0, 0.033822, 0.0],
+                    [0.0, 0.0, 0.0171364731454],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.28318530718,
+                    upper: 6.28318530718,
+                },
+                friction: 0.0,
+            },
+        ],
+        gravity_up: [0.0, 0.0, 9.81],
+    };
+    /// The payload the description gives: its values and its inertia.
+    pub const DEFAULT_PAYLOAD: ::swingarm::Payload = ::swingarm::Payload {
+        mass: UR5Params::DEFAULT.payload_mass,
+        com: UR5Params::DEFAULT.payload_com,
+        inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+    };
+    /// The arm with `params`, each checked ([`#params::check`]).
+    pub fn new(
+        params: UR5Params,
+    ) -> ::core::result::Result<Self, ::swingarm::ParameterError> {
+        let mut arm = Self::default();
+        arm.set_params(params)?;
+        Ok(arm)
+    }
+    /// The parameters held now.
+    pub fn params(&self) -> &UR5Params {
+        &self.params
+    }
+    /// Hold `params` from the next evaluation on; inadmissible ones are refused
+    /// and the ones held before kept.
+    pub fn set_params(
+        &mut self,
+        params: UR5Params,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        params.check()?;
+        self.params = params;
+        self.payload.mass = params.payload_mass;
+        self.payload.com = params.payload_com;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+    /// The chain with `params` and `payload`.
+    fn chain_of(
+        params: &UR5Params,
+        payload: &::swingarm::Payload,
+    ) -> ::swingarm::Chain<6> {
+        let mut chain = Self::BARE_CHAIN;
+        chain.links[5].mass = params.link6_mass;
+        chain.links[5].com = params.link6_com;
+        chain.carrying(payload)
+    }
+}
+impl ::core::default::Default for UR5Parameterised {
+    fn default() -> Self {
+        let params = UR5Params::DEFAULT;
+        Self {
+            params,
+            payload: Self::DEFAULT_PAYLOAD,
+            chain: Self::chain_of(&params, &Self::DEFAULT_PAYLOAD),
+        }
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Arm<6> for UR5Parameterised {
+    fn name(&self) -> &str {
+        "UR5"
+    }
+    fn chain(&self) -> &::swingarm::Chain<6> {
+        &self.chain
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Kinematics<6> for UR5Parameterised {
+    fn hand_pose(&self, q: &::swingarm::Config<6>) -> ::swingarm::Pose {
+        UR5::hand_pose_of(q)
+    }
+    fn jacobian(&self, q: &::swingarm::Config<6>) -> ::swingarm::Jacobian<6> {
+        UR5::jacobian_of(q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::SwingAngles<6> for UR5Parameterised {
+    fn swing_terms(
+        &self,
+        joint: ::swingarm::Joint<6>,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Terms {
+        match joint.index() {
+            0 => UR5::terms_joint_1_with(&self.params, q),
+            1 => UR5::terms_joint_2_with(&self.params, q),
+            2 => UR5::terms_joint_3_with(&self.params, q),
+            3 => UR5::terms_joint_4_with(&self.params, q),
+            4 => UR5::terms_joint_5_with(&self.params, q),
+            _ => UR5::terms_joint_6_with(&self.params, q),
+        }
+    }
+    fn swing_angle(
+        &self,
+        joint: ::swingarm::Joint<6>,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<()> {
+        match joint.index() {
+            0 => UR5::value_joint_1_with(&self.params, q),
+            1 => UR5::value_joint_2_with(&self.params, q),
+            2 => UR5::value_joint_3_with(&self.params, q),
+            3 => UR5::value_joint_4_with(&self.params, q),
+            4 => UR5::value_joint_5_with(&self.params, q),
+            _ => UR5::value_joint_6_with(&self.params, q),
+        }
+    }
+    fn swing_gradient(
+        &self,
+        joint: ::swingarm::Joint<6>,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<6>> {
+        match joint.index() {
+            0 => UR5::gradient_joint_1_with(&self.params, q),
+            1 => UR5::gradient_joint_2_with(&self.params, q),
+            2 => UR5::gradient_joint_3_with(&self.params, q),
+            3 => UR5::gradient_joint_4_with(&self.params, q),
+            4 => UR5::gradient_joint_5_with(&self.params, q),
+            _ => UR5::gradient_joint_6_with(&self.params, q),
+        }
+    }
+    fn swing_hessian(
+        &self,
+        joint: ::swingarm::Joint<6>,
+        q: &::swingarm::Config<6>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<6>> {
+        match joint.index() {
+            0 => UR5::hessian_joint_1_with(&self.params, q),
+            1 => UR5::hessian_joint_2_with(&self.params, q),
+            2 => UR5::hessian_joint_3_with(&self.params, q),
+            3 => UR5::hessian_joint_4_with(&self.params, q),
+            4 => UR5::hessian_joint_5_with(&self.params, q),
+            _ => UR5::hessian_joint_6_with(&self.params, q),
+        }
+    }
+    fn swing_angles(&self, q: &::swingarm::Config<6>) -> [::swingarm::Swing<()>; 6] {
+        UR5::values_with(&self.params, q)
+    }
+    fn swing_gradients(
+        &self,
+        q: &::swingarm::Config<6>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<6>>; 6] {
+        UR5::gradients_with(&self.params, q)
+    }
+    fn swing_hessians(
+        &self,
+        q: &::swingarm::Config<6>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<6>>; 6] {
+        UR5::hessians_with(&self.params, q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Carry<6> for UR5Parameterised {
+    fn payload(&self) -> &::swingarm::Payload {
+        &self.payload
+    }
+    fn carry(
+        &mut self,
+        payload: ::swingarm::Payload,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        payload.check()?;
+        self.params.payload_mass = payload.mass;
+        self.params.payload_com = payload.com;
+        self.payload = payload;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+}

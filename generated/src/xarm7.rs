@@ -4354,3 +4354,5478 @@ impl ::swingarm::SwingAngles<7> for XArm7 {
         Self::hessians_all(q)
     }
 }
+/// The run-time inertial parameters of [`XArm7`]: the swing angles of
+/// [`XArm7::hessians_with_into`] and its kin, and of [`XArm7Parameterised`], are those
+/// of the arm with these values. `Default` gives the description's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct XArm7Params {
+    /// The payload's mass (kg).
+    pub payload_mass: f64,
+    /// The payload's centre of mass in the hand frame (m).
+    pub payload_com: [f64; 3],
+    /// Link 7's mass (kg).
+    pub link7_mass: f64,
+    /// Link 7's centre of mass in frame 7 (m).
+    pub link7_com: [f64; 3],
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+impl XArm7Params {
+    /// The description's values.
+    pub const DEFAULT: XArm7Params = XArm7Params {
+        payload_mass: 0.0,
+        payload_com: [0.0, 0.0, 0.0],
+        link7_mass: 0.17,
+        link7_com: [0.0, -0.00677, -0.01098],
+    };
+    /// The scalar parameters, in the order of [`Self::to_array`].
+    pub const NAMES: [&'static str; 8] = [
+        "payload_mass",
+        "payload_com.x",
+        "payload_com.y",
+        "payload_com.z",
+        "link7_mass",
+        "link7_com.x",
+        "link7_com.y",
+        "link7_com.z",
+    ];
+    /// Every scalar parameter, in the order of [`Self::NAMES`].
+    pub fn to_array(&self) -> [f64; 8] {
+        [
+            self.payload_mass,
+            self.payload_com[0],
+            self.payload_com[1],
+            self.payload_com[2],
+            self.link7_mass,
+            self.link7_com[0],
+            self.link7_com[1],
+            self.link7_com[2],
+        ]
+    }
+    /// The parameters from their scalars, in the order of [`Self::NAMES`].
+    pub fn from_array(values: [f64; 8]) -> Self {
+        let mut params = Self::DEFAULT;
+        params.payload_mass = values[0];
+        params.payload_com[0] = values[1];
+        params.payload_com[1] = values[2];
+        params.payload_com[2] = values[3];
+        params.link7_mass = values[4];
+        params.link7_com[0] = values[5];
+        params.link7_com[1] = values[6];
+        params.link7_com[2] = values[7];
+        params
+    }
+    /// `Ok` when every parameter is admissible (a mass zero or from 1e-6 to 1e6
+    /// kg, a coordinate within 1e3 m), else the first that is not, named.
+    pub fn check(&self) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        let value = self.payload_mass;
+        if !(value == 0.0
+            || (::swingarm::admissible::MIN_MASS..=::swingarm::admissible::MAX_MASS)
+                .contains(&value))
+        {
+            return Err(::swingarm::ParameterError {
+                name: "XArm7Params::payload_mass",
+                value,
+                admissible: "zero or a finite number from 1e-6 to 1e6 kg",
+            });
+        }
+        let value = self.payload_com[0];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "XArm7Params::payload_com.x",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[1];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "XArm7Params::payload_com.y",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.payload_com[2];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "XArm7Params::payload_com.z",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link7_mass;
+        if !(value == 0.0
+            || (::swingarm::admissible::MIN_MASS..=::swingarm::admissible::MAX_MASS)
+                .contains(&value))
+        {
+            return Err(::swingarm::ParameterError {
+                name: "XArm7Params::link7_mass",
+                value,
+                admissible: "zero or a finite number from 1e-6 to 1e6 kg",
+            });
+        }
+        let value = self.link7_com[0];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "XArm7Params::link7_com.x",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link7_com[1];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "XArm7Params::link7_com.y",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        let value = self.link7_com[2];
+        if !(-::swingarm::admissible::MAX_LENGTH..=::swingarm::admissible::MAX_LENGTH)
+            .contains(&value)
+        {
+            return Err(::swingarm::ParameterError {
+                name: "XArm7Params::link7_com.z",
+                value,
+                admissible: "a finite number from -1e3 to 1e3 m",
+            });
+        }
+        Ok(())
+    }
+}
+impl ::core::default::Default for XArm7Params {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl XArm7 {
+    /// Joint 1's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_1_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([s1, s2, s3, s4, s5, s6, s7, ..], [c1, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let t723c1d = tddea75 * c6 - t853668 * s6 - 0.00021124800000000003;
+        let s_star_5_z = -(t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let t2d194a = t723c1d * c5 + t437e8f * s5 + 0.03875 * link7_mass
+            + 0.03875 * payload_mass + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let t118a71 = t2d194a * c4 + ta9693d * s4 + 0.02625 * link7_mass
+            + 0.02625 * payload_mass + 0.15294264000000002;
+        let t9e9391 = t723c1d * s5 + 0.030537064500000002 - t437e8f * c5;
+        let td032af = t118a71 * c3 + t9e9391 * s3 + 0.00020559000000000002;
+        let tc5f128 = t2d194a * s4 + 0.1465 * link7_mass + 0.1465 * payload_mass
+            + 0.9943864979999999 - ta9693d * c4;
+        let t0a6465 = td032af * c2 + tc5f128 * s2 - 0.00023820000000000002;
+        let t32f909 = t118a71 * s3 + 0.050812125 - t9e9391 * c3;
+        let s_star_0_x = t0a6465 * c1 - t32f909 * s1;
+        let s_star_0_y = t0a6465 * s1 + t32f909 * c1;
+        let t63c2d1 = td032af * s2 + 0.014685030000000002 - tc5f128 * c2;
+        let s_star_0_norm2 = s_star_0_x * s_star_0_x + s_star_0_y * s_star_0_y
+            + t63c2d1 * t63c2d1;
+        ::swingarm::Terms {
+            u1: 0.0 * 19.62,
+            u2: 0.0 * 19.62,
+            scale: ::swingarm::math::sqrt(s_star_0_norm2) * 19.62,
+        }
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_1`,
+    /// `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_1/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_1_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = params;
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_1_with_into`] as a `Swing`.
+    pub fn value_joint_1_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_1_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_1_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = params;
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_1_with_into`] as a `Swing`.
+    pub fn gradient_joint_1_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 1's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_1`, `gradient[j]` is `∂θ̂_1/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_1/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_1_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let _ = params;
+        let _ = q;
+        let states = [::swingarm::SwingState::AxisAligned];
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        ::swingarm::math::clear(hessian, 0, 49);
+        let [state] = states;
+        state
+    }
+    /// Joint 1's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_1_with_into`] as a `Swing`.
+    pub fn hessian_joint_1_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_1_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 2's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_2_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let t723c1d = tddea75 * c6 - t853668 * s6 - 0.00021124800000000003;
+        let s_star_5_z = -(t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let t2d194a = t723c1d * c5 + t437e8f * s5 + 0.03875 * link7_mass
+            + 0.03875 * payload_mass + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let t118a71 = t2d194a * c4 + ta9693d * s4 + 0.02625 * link7_mass
+            + 0.02625 * payload_mass + 0.15294264000000002;
+        let t9e9391 = t723c1d * s5 + 0.030537064500000002 - t437e8f * c5;
+        let td032af = t118a71 * c3 + t9e9391 * s3 + 0.00020559000000000002;
+        let tc5f128 = t2d194a * s4 + 0.1465 * link7_mass + 0.1465 * payload_mass
+            + 0.9943864979999999 - ta9693d * c4;
+        let u1_j2 = td032af * c2 + tc5f128 * s2;
+        let u2_j2 = td032af * s2 - tc5f128 * c2;
+        let s_star_1_z = t118a71 * s3 + 0.016213575 - t9e9391 * c3;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        ::swingarm::Terms {
+            u1: u1_j2 * 19.62,
+            u2: u2_j2 * 19.62,
+            scale: ::swingarm::math::sqrt(s_star_1_norm2) * 19.62,
+        }
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_2`,
+    /// `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_2/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_2_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let t723c1d = tddea75 * c6 - t853668 * s6 - 0.00021124800000000003;
+        let s_star_5_z = -(t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let t2d194a = t723c1d * c5 + t437e8f * s5 + 0.03875 * link7_mass
+            + 0.03875 * payload_mass + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let t118a71 = t2d194a * c4 + ta9693d * s4 + 0.02625 * link7_mass
+            + 0.02625 * payload_mass + 0.15294264000000002;
+        let t9e9391 = t723c1d * s5 + 0.030537064500000002 - t437e8f * c5;
+        let td032af = t118a71 * c3 + t9e9391 * s3 + 0.00020559000000000002;
+        let tc5f128 = t2d194a * s4 + 0.1465 * link7_mass + 0.1465 * payload_mass
+            + 0.9943864979999999 - ta9693d * c4;
+        let u1_j2 = td032af * c2 + tc5f128 * s2;
+        let u2_j2 = td032af * s2 - tc5f128 * c2;
+        let s_star_1_z = t118a71 * s3 + 0.016213575 - t9e9391 * c3;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_2_with_into`] as a `Swing`.
+    pub fn value_joint_2_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_2_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_2_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let ta04ab9 = -s6;
+        let s_star_5_x = tddea75 * c6 + t853668 * ta04ab9;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_5_z = -(tcd39ec + t33e176 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let t2d194a = s_star_4_x + 0.03875 * link7_mass + 0.03875 * payload_mass
+            + 0.1633526965;
+        let t89ee11 = t853668 * c6;
+        let ta9693d = tddea75 * s6 + t89ee11 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let t118a71 = s_star_3_x + 0.02625 * link7_mass + 0.02625 * payload_mass
+            + 0.15294264000000002;
+        let t1a7c78 = t437e8f * c5;
+        let t9e9391 = t723c1d * s5 + 0.030537064500000002 - t1a7c78;
+        let td032af = t118a71 * c3 + t9e9391 * s3 + 0.00020559000000000002;
+        let ted2ec4 = t2d194a * s4;
+        let t2a3c33 = -c4;
+        let tc5f128 = ted2ec4 + ta9693d * t2a3c33 + 0.1465 * link7_mass
+            + 0.1465 * payload_mass + 0.9943864979999999;
+        let u1_j2 = td032af * c2 + tc5f128 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = td032af * s2 + tc5f128 * td7d561;
+        let t0f13de = t118a71 * s3;
+        let td32ff8 = t9e9391 * c3;
+        let s_star_1_z = t0f13de + 0.016213575 - td32ff8;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let t3f55cf = td32ff8 - t0f13de;
+                let du1_j2_q3 = c2 * t3f55cf;
+                let du2_j2_q3 = s2 * t3f55cf;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[2] = dtheta_j2_q3;
+                let t3da9d9 = c3 * (ta9693d * c4 - ted2ec4);
+                let du1_j2_q4 = c2 * t3da9d9 + s_star_3_x * s2;
+                let du2_j3_q4 = s2 * t3da9d9;
+                let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[3] = dtheta_j2_q4;
+                let tfdaace = -s5;
+                let t272299 = t1a7c78 + t723c1d * tfdaace;
+                let ds_star_2_x_q5 = c4 * c3 * t272299 + s_star_4_x * s3;
+                let t1a91fd = s4 * t272299;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * t1a91fd;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let du2_j2_q5 = du2_j3_q5 + td7d561 * t1a91fd;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[4] = dtheta_j2_q5;
+                let t90c616 = tddea75 * ta04ab9 - t89ee11;
+                let ta41b75 = c5 * t90c616;
+                let ds_star_3_x_q6 = c4 * ta41b75 + s_star_5_x * s4;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * s3 * t90c616;
+                let ds_star_3_y_q6 = s4 * ta41b75 + s_star_5_x * t2a3c33;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[5] = dtheta_j2_q6;
+                let t7655dd = -tcd39ec - t33e176;
+                let t7e8e60 = c6 * t7655dd;
+                let ds_star_4_x_q7 = c5 * t7e8e60 + s_star_6_x * tfdaace;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * t7655dd;
+                let ds_star_4_y_q7 = s5 * t7e8e60 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t7655dd * ta04ab9;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[6] = dtheta_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_2_with_into`] as a `Swing`.
+    pub fn gradient_joint_2_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 2's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_2`, `gradient[j]` is `∂θ̂_2/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_2/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_2_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let te46b70 = t0fc398 * c7;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tab1cac = t03dbf1 * s7;
+        let s_star_6_x = te46b70 - tab1cac;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let tabd37b = -t853668;
+        let s_star_5_x = tddea75 * c6 + s6 * tabd37b;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_5_z = -(tcd39ec + t33e176 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let t2d194a = s_star_4_x + 0.03875 * link7_mass + 0.03875 * payload_mass
+            + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let t118a71 = s_star_3_x + 0.02625 * link7_mass + 0.02625 * payload_mass
+            + 0.15294264000000002;
+        let t1023df = -c5;
+        let t9e9391 = t723c1d * s5 + t437e8f * t1023df + 0.030537064500000002;
+        let td032af = t118a71 * c3 + t9e9391 * s3 + 0.00020559000000000002;
+        let t2a3c33 = -c4;
+        let tc5f128 = t2d194a * s4 + ta9693d * t2a3c33 + 0.1465 * link7_mass
+            + 0.1465 * payload_mass + 0.9943864979999999;
+        let u1_j2 = td032af * c2 + tc5f128 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = td032af * s2 + tc5f128 * td7d561;
+        let t923469 = -c3;
+        let s_star_1_z = t118a71 * s3 + t9e9391 * t923469 + 0.016213575;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let tf4b02b = -s3;
+                let t3f55cf = t9e9391 * c3 + t118a71 * tf4b02b;
+                let du1_j2_q3 = c2 * t3f55cf;
+                let du2_j2_q3 = s2 * t3f55cf;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[2] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+                let tbb04d9 = -s4;
+                let t4554f5 = ta9693d * c4 + t2d194a * tbb04d9;
+                let t5bdf83 = c3 * c2;
+                let du1_j2_q4 = t4554f5 * t5bdf83 + s_star_3_x * s2;
+                let t3708eb = c3 * s2;
+                let du2_j3_q4 = t4554f5 * t3708eb;
+                let du2_j2_q4 = s_star_3_x * td7d561 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[3] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+                let tfdaace = -s5;
+                let t272299 = t437e8f * c5 + t723c1d * tfdaace;
+                let ta0e5b1 = c4 * c3;
+                let ds_star_2_x_q5 = t272299 * ta0e5b1 + s_star_4_x * s3;
+                let t0c4bbe = s4 * s2;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + t272299 * t0c4bbe;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let t7ce44a = s4 * td7d561;
+                let du2_j2_q5 = du2_j3_q5 + t272299 * t7ce44a;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[4] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+                let td9e978 = -tddea75;
+                let t90c616 = s6 * td9e978 + c6 * tabd37b;
+                let ta41b75 = c5 * t90c616;
+                let ds_star_3_x_q6 = c4 * ta41b75 + s_star_5_x * s4;
+                let tf1998f = s5 * t90c616;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * tf1998f;
+                let ds_star_3_y_q6 = s4 * ta41b75 + s_star_5_x * t2a3c33;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[5] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+                let t7655dd = -tcd39ec - t33e176;
+                let t7e8e60 = c6 * t7655dd;
+                let ds_star_4_x_q7 = c5 * t7e8e60 + s_star_6_x * tfdaace;
+                let t14f782 = s6 * t7655dd;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t14f782;
+                let ds_star_4_y_q7 = s5 * t7e8e60 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + t2a3c33 * t14f782;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[6] = dtheta_j2_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
+                gradient[0] = 0.0;
+                gradient[1] = -1.0;
+                let t840d88 = t9e9391 * tf4b02b + t118a71 * t923469;
+                let d2u1_j2_q3_q3 = c2 * t840d88;
+                let d2u2_j2_q3_q3 = s2 * t840d88;
+                hessian[16] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let d2u1_j2_q3_q4 = s3 * t4554f5 * td7d561;
+                let t3ffc47 = s2 * t4554f5;
+                let d2u2_j2_q3_q4 = t3ffc47 * tf4b02b;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[17] = d2theta_j2_q3_q4;
+                hessian[23] = d2theta_j2_q3_q4;
+                let t8b1c66 = s3 * t272299;
+                let t182b1b = s_star_4_x * c3 + t8b1c66 * t2a3c33;
+                let d2u1_j2_q3_q5 = c2 * t182b1b;
+                let d2u2_j2_q3_q5 = s2 * t182b1b;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[18] = d2theta_j2_q3_q5;
+                hessian[30] = d2theta_j2_q3_q5;
+                let t3c8e33 = c3 * tf1998f + ds_star_3_x_q6 * tf4b02b;
+                let d2u1_j2_q3_q6 = c2 * t3c8e33;
+                let d2u2_j2_q3_q6 = s2 * t3c8e33;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[19] = d2theta_j2_q3_q6;
+                hessian[37] = d2theta_j2_q3_q6;
+                let ta2250e = c3 * ds_star_4_y_q7 + ds_star_3_x_q7 * tf4b02b;
+                let d2u1_j2_q3_q7 = c2 * ta2250e;
+                let d2u2_j2_q3_q7 = s2 * ta2250e;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+                hessian[20] = d2theta_j2_q3_q7;
+                hessian[44] = d2theta_j2_q3_q7;
+                let t981e7f = ta9693d * tbb04d9 + t2d194a * t2a3c33;
+                let d2u1_j2_q4_q4 = t981e7f * t5bdf83 + t3ffc47;
+                let d2u2_j3_q4_q4 = t981e7f * t3708eb;
+                let d2u2_j2_q4_q4 = t4554f5 * td7d561 + d2u2_j3_q4_q4;
+                hessian[24] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let t7b8ffd = c4 * t272299;
+                let d2u1_j2_q4_q5 = c3 * t272299 * t7ce44a + s2 * t7b8ffd;
+                let d2u2_j3_q4_q5 = t272299 * tbb04d9 * t3708eb;
+                let d2u2_j2_q4_q5 = td7d561 * t7b8ffd + d2u2_j3_q4_q5;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[25] = d2theta_j2_q4_q5;
+                hessian[31] = d2theta_j2_q4_q5;
+                let t249bb1 = s_star_5_x * c4 + tbb04d9 * ta41b75;
+                let d2u1_j2_q4_q6 = t249bb1 * t5bdf83 + s2 * ds_star_3_x_q6;
+                let d2u2_j3_q4_q6 = t249bb1 * t3708eb;
+                let d2u2_j2_q4_q6 = ds_star_3_x_q6 * td7d561 + d2u2_j3_q4_q6;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[26] = d2theta_j2_q4_q6;
+                hessian[38] = d2theta_j2_q4_q6;
+                let t40422e = c4 * t14f782 + ds_star_4_x_q7 * tbb04d9;
+                let d2u1_j2_q4_q7 = t40422e * t5bdf83 + s2 * ds_star_3_x_q7;
+                let d2u2_j3_q4_q7 = t40422e * t3708eb;
+                let d2u2_j2_q4_q7 = ds_star_3_x_q7 * td7d561 + d2u2_j3_q4_q7;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+                hessian[27] = d2theta_j2_q4_q7;
+                hessian[45] = d2theta_j2_q4_q7;
+                let t810122 = t437e8f * tfdaace + t723c1d * t1023df;
+                let d2s_star_2_x_q5_q5 = t810122 * ta0e5b1 + t8b1c66;
+                let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t810122 * t0c4bbe;
+                let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+                let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + t810122 * t7ce44a;
+                hessian[32] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2s_star_2_x_q5_q6 = t2a3c33 * c3 * tf1998f + s3 * ta41b75;
+                let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6
+                    + t90c616 * tfdaace * t0c4bbe;
+                let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+                let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s4 * c2 * tf1998f;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[33] = d2theta_j2_q5_q6;
+                hessian[39] = d2theta_j2_q5_q6;
+                let t42fe6c = s_star_6_x * t1023df + tfdaace * t7e8e60;
+                let d2s_star_2_x_q5_q7 = t42fe6c * ta0e5b1 + s3 * ds_star_4_x_q7;
+                let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t42fe6c * t0c4bbe;
+                let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+                let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t42fe6c * t7ce44a;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+                hessian[34] = d2theta_j2_q5_q7;
+                hessian[46] = d2theta_j2_q5_q7;
+                let t8b39ab = t853668 * s6 + c6 * td9e978;
+                let t27ecf0 = c5 * t8b39ab;
+                let d2s_star_3_x_q6_q6 = c4 * t27ecf0 + s4 * t90c616;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + s5 * s3 * t8b39ab;
+                let d2s_star_3_y_q6_q6 = s4 * t27ecf0 + t90c616 * t2a3c33;
+                let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+                let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+                let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2s_star_3_y_q6_q6 * td7d561;
+                hessian[40] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                let t754d4d = c5 * t14f782;
+                let d2s_star_3_x_q6_q7 = t2a3c33 * t754d4d + s4 * t7e8e60;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7
+                    + s3 * tfdaace * t14f782;
+                let d2s_star_3_y_q6_q7 = tbb04d9 * t754d4d + t2a3c33 * t7e8e60;
+                let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+                let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+                let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2s_star_3_y_q6_q7 * td7d561;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+                hessian[41] = d2theta_j2_q6_q7;
+                hessian[47] = d2theta_j2_q6_q7;
+                let ta928cd = tab1cac - te46b70;
+                let t0cbfc9 = c6 * ta928cd;
+                let d2s_star_4_x_q7_q7 = c5 * t0cbfc9 + t7655dd * tfdaace;
+                let t4ac60d = s6 * ta928cd;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s4 * t4ac60d;
+                let d2s_star_4_y_q7_q7 = s5 * t0cbfc9 + c5 * t7655dd;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + s3 * d2s_star_4_y_q7_q7;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + t2a3c33 * t4ac60d;
+                let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+                let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+                let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2s_star_3_y_q7_q7 * td7d561;
+                hessian[48] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+                ::swingarm::math::clear(hessian, 0, 16);
+                ::swingarm::math::clear(hessian, 21, 2);
+                ::swingarm::math::clear(hessian, 28, 2);
+                ::swingarm::math::clear(hessian, 35, 2);
+                ::swingarm::math::clear(hessian, 42, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j2, u2_j2));
+        let [state] = states;
+        state
+    }
+    /// Joint 2's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_2_with_into`] as a `Swing`.
+    pub fn hessian_joint_2_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_2_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 3's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_3_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let t723c1d = tddea75 * c6 - t853668 * s6 - 0.00021124800000000003;
+        let s_star_5_z = -(t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let t2d194a = t723c1d * c5 + t437e8f * s5 + 0.03875 * link7_mass
+            + 0.03875 * payload_mass + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let t118a71 = t2d194a * c4 + ta9693d * s4 + 0.02625 * link7_mass
+            + 0.02625 * payload_mass + 0.15294264000000002;
+        let t9e9391 = t723c1d * s5 + 0.030537064500000002 - t437e8f * c5;
+        let s_star_2_y = t118a71 * s3 - t9e9391 * c3;
+        let u1_j3 = -s_star_2_y * s2;
+        let s_star_2_x = t118a71 * c3 + t9e9391 * s3;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = t2d194a * s4 - ta9693d * c4 - 0.006291072000000001;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        ::swingarm::Terms {
+            u1: u1_j3 * 19.62,
+            u2: u2_j3 * 19.62,
+            scale: ::swingarm::math::sqrt(s_star_2_norm2) * 19.62,
+        }
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_3`,
+    /// `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_3/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_3_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let t723c1d = tddea75 * c6 - t853668 * s6 - 0.00021124800000000003;
+        let s_star_5_z = -(t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let t2d194a = t723c1d * c5 + t437e8f * s5 + 0.03875 * link7_mass
+            + 0.03875 * payload_mass + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let t118a71 = t2d194a * c4 + ta9693d * s4 + 0.02625 * link7_mass
+            + 0.02625 * payload_mass + 0.15294264000000002;
+        let t9e9391 = t723c1d * s5 + 0.030537064500000002 - t437e8f * c5;
+        let s_star_2_y = t118a71 * s3 - t9e9391 * c3;
+        let u1_j3 = -s_star_2_y * s2;
+        let s_star_2_x = t118a71 * c3 + t9e9391 * s3;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = t2d194a * s4 - ta9693d * c4 - 0.006291072000000001;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_3_with_into`] as a `Swing`.
+    pub fn value_joint_3_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_3_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_3_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let tabd37b = -t853668;
+        let s_star_5_x = tddea75 * c6 + s6 * tabd37b;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_5_z = -(tcd39ec + t33e176 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let t2d194a = s_star_4_x + 0.03875 * link7_mass + 0.03875 * payload_mass
+            + 0.1633526965;
+        let t09c8d6 = tddea75 * s6;
+        let ta9693d = t09c8d6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let t118a71 = t2d194a * c4 + ta9693d * s4 + 0.02625 * link7_mass
+            + 0.02625 * payload_mass + 0.15294264000000002;
+        let t1a7c78 = t437e8f * c5;
+        let t9e9391 = t723c1d * s5 + 0.030537064500000002 - t1a7c78;
+        let s_star_2_x = t118a71 * c3 + t9e9391 * s3;
+        let t923469 = -c3;
+        let s_star_2_y = t118a71 * s3 + t9e9391 * t923469;
+        let u1_j3 = -s_star_2_y * s2;
+        let u2_j3 = s_star_2_x * s2;
+        let tc770da = ta9693d * c4;
+        let ted2ec4 = t2d194a * s4;
+        let s_star_2_z = ted2ec4 - tc770da - 0.006291072000000001;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t4554f5 = tc770da - ted2ec4;
+                let ds_star_2_x_q4 = c3 * t4554f5;
+                let ds_star_2_y_q4 = s3 * t4554f5;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let tfdaace = -s5;
+                let t7b8ffd = c4 * (t1a7c78 + t723c1d * tfdaace);
+                let ds_star_2_x_q5 = c3 * t7b8ffd + s_star_4_x * s3;
+                let ds_star_2_y_q5 = s3 * t7b8ffd + s_star_4_x * t923469;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let t90c616 = c6 * tabd37b - t09c8d6;
+                let ds_star_3_x_q6 = c5 * c4 * t90c616 + s_star_5_x * s4;
+                let tf1998f = s5 * t90c616;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * tf1998f;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t923469 * tf1998f;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let t7655dd = -tcd39ec - t33e176;
+                let t7e8e60 = c6 * t7655dd;
+                let ds_star_4_x_q7 = c5 * t7e8e60 + s_star_6_x * tfdaace;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * t7655dd;
+                let ds_star_4_y_q7 = s5 * t7e8e60 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                ::swingarm::math::clear(gradient, 0, 2);
+                gradient[2] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_3_with_into`] as a `Swing`.
+    pub fn gradient_joint_3_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 3's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_3`, `gradient[j]` is `∂θ̂_3/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_3/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_3_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, _, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let te46b70 = t0fc398 * c7;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tab1cac = t03dbf1 * s7;
+        let s_star_6_x = te46b70 - tab1cac;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let tabd37b = -t853668;
+        let s_star_5_x = tddea75 * c6 + s6 * tabd37b;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_5_z = -(tcd39ec + t33e176 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let t2d194a = s_star_4_x + 0.03875 * link7_mass + 0.03875 * payload_mass
+            + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let t118a71 = t2d194a * c4 + ta9693d * s4 + 0.02625 * link7_mass
+            + 0.02625 * payload_mass + 0.15294264000000002;
+        let t1023df = -c5;
+        let t9e9391 = t723c1d * s5 + t437e8f * t1023df + 0.030537064500000002;
+        let s_star_2_x = t118a71 * c3 + t9e9391 * s3;
+        let t923469 = -c3;
+        let s_star_2_y = t118a71 * s3 + t9e9391 * t923469;
+        let u1_j3 = -s_star_2_y * s2;
+        let u2_j3 = s_star_2_x * s2;
+        let t2a3c33 = -c4;
+        let s_star_2_z = t2d194a * s4 + ta9693d * t2a3c33 - 0.006291072000000001;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let tbb04d9 = -s4;
+                let t4554f5 = ta9693d * c4 + t2d194a * tbb04d9;
+                let ds_star_2_x_q4 = c3 * t4554f5;
+                let ds_star_2_y_q4 = s3 * t4554f5;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[3] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let tfdaace = -s5;
+                let t272299 = t437e8f * c5 + t723c1d * tfdaace;
+                let ta0e5b1 = c4 * c3;
+                let ds_star_2_x_q5 = t272299 * ta0e5b1 + s_star_4_x * s3;
+                let t692ceb = c4 * s3;
+                let ds_star_2_y_q5 = t272299 * t692ceb + s_star_4_x * t923469;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[4] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let td9e978 = -tddea75;
+                let t90c616 = s6 * td9e978 + c6 * tabd37b;
+                let ta41b75 = c5 * t90c616;
+                let ds_star_3_x_q6 = c4 * ta41b75 + s_star_5_x * s4;
+                let tf1998f = s5 * t90c616;
+                let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * tf1998f;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + t923469 * tf1998f;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[5] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                let t7655dd = -tcd39ec - t33e176;
+                let t7e8e60 = c6 * t7655dd;
+                let ds_star_4_x_q7 = c5 * t7e8e60 + s_star_6_x * tfdaace;
+                let t14f782 = s6 * t7655dd;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t14f782;
+                let ds_star_4_y_q7 = s5 * t7e8e60 + s_star_6_x * c5;
+                let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[6] = dtheta_j3_q7;
+                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+                ::swingarm::math::clear(gradient, 0, 2);
+                gradient[2] = -1.0;
+                let t981e7f = ta9693d * tbb04d9 + t2d194a * t2a3c33;
+                let d2s_star_2_x_q4_q4 = c3 * t981e7f;
+                let d2s_star_2_y_q4_q4 = s3 * t981e7f;
+                hessian[24] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let t8b1c66 = s3 * t272299;
+                let d2s_star_2_x_q4_q5 = s4 * t272299 * t923469;
+                let d2s_star_2_y_q4_q5 = t8b1c66 * tbb04d9;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[25] = d2theta_j3_q4_q5;
+                hessian[31] = d2theta_j3_q4_q5;
+                let t3133e5 = s4 * t90c616;
+                let t249bb1 = s_star_5_x * c4 + t3133e5 * t1023df;
+                let d2s_star_2_x_q4_q6 = c3 * t249bb1;
+                let d2s_star_2_y_q4_q6 = s3 * t249bb1;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[26] = d2theta_j3_q4_q6;
+                hessian[38] = d2theta_j3_q4_q6;
+                let t40422e = c4 * t14f782 + ds_star_4_x_q7 * tbb04d9;
+                let d2s_star_2_x_q4_q7 = c3 * t40422e;
+                let d2s_star_2_y_q4_q7 = s3 * t40422e;
+                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+                hessian[27] = d2theta_j3_q4_q7;
+                hessian[45] = d2theta_j3_q4_q7;
+                let t810122 = t437e8f * tfdaace + t723c1d * t1023df;
+                let d2s_star_2_x_q5_q5 = t810122 * ta0e5b1 + t8b1c66;
+                let d2s_star_2_y_q5_q5 = t810122 * t692ceb + t272299 * t923469;
+                hessian[32] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2s_star_2_x_q5_q6 = c4 * t923469 * tf1998f + s3 * ta41b75;
+                let d2s_star_2_y_q5_q6 = t90c616 * tfdaace * t692ceb + t923469 * ta41b75;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[33] = d2theta_j3_q5_q6;
+                hessian[39] = d2theta_j3_q5_q6;
+                let t42fe6c = s_star_6_x * t1023df + tfdaace * t7e8e60;
+                let d2s_star_2_x_q5_q7 = t42fe6c * ta0e5b1 + s3 * ds_star_4_x_q7;
+                let d2s_star_2_y_q5_q7 = t42fe6c * t692ceb + ds_star_4_x_q7 * t923469;
+                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+                hessian[34] = d2theta_j3_q5_q7;
+                hessian[46] = d2theta_j3_q5_q7;
+                let t8b39ab = t853668 * s6 + c6 * td9e978;
+                let d2s_star_3_x_q6_q6 = c5 * c4 * t8b39ab + t3133e5;
+                let tf4ab8e = s5 * t8b39ab;
+                let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + s3 * tf4ab8e;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6 + t923469 * tf4ab8e;
+                hessian[40] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let d2s_star_3_x_q6_q7 = t1023df * c4 * t14f782 + s4 * t7e8e60;
+                let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7
+                    + s3 * tfdaace * t14f782;
+                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7 + s5 * c3 * t14f782;
+                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+                hessian[41] = d2theta_j3_q6_q7;
+                hessian[47] = d2theta_j3_q6_q7;
+                let ta928cd = tab1cac - te46b70;
+                let t0cbfc9 = c6 * ta928cd;
+                let d2s_star_4_x_q7_q7 = c5 * t0cbfc9 + t7655dd * tfdaace;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s6 * s4 * ta928cd;
+                let d2s_star_4_y_q7_q7 = s5 * t0cbfc9 + c5 * t7655dd;
+                let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7
+                    + s3 * d2s_star_4_y_q7_q7;
+                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * t923469;
+                hessian[48] = s_star_2_yn * d2s_star_2_x_q7_q7
+                    - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+                ::swingarm::math::clear(hessian, 0, 24);
+                ::swingarm::math::clear(hessian, 28, 3);
+                ::swingarm::math::clear(hessian, 35, 3);
+                ::swingarm::math::clear(hessian, 42, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j3, u2_j3));
+        let [state] = states;
+        state
+    }
+    /// Joint 3's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_3_with_into`] as a `Swing`.
+    pub fn hessian_joint_3_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_3_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 4's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_4_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, _, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let t723c1d = tddea75 * c6 - t853668 * s6 - 0.00021124800000000003;
+        let s_star_5_z = -(t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let t2d194a = t723c1d * c5 + t437e8f * s5 + 0.03875 * link7_mass
+            + 0.03875 * payload_mass + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let s_star_3_y = t2d194a * s4 - ta9693d * c4;
+        let t3708eb = c3 * s2;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let teb847e = -s_star_3_x;
+        let u1_j4 = c2 * teb847e - s_star_3_y * t3708eb;
+        let d2u2_j4_q3_q3 = teb847e * t3708eb;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = t723c1d * s5 + 0.010361400000000002 - t437e8f * c5;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        ::swingarm::Terms {
+            u1: u1_j4 * 19.62,
+            u2: u2_j4 * 19.62,
+            scale: ::swingarm::math::sqrt(s_star_3_norm2) * 19.62,
+        }
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_4`,
+    /// `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_4/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_4_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, _, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let t723c1d = tddea75 * c6 - t853668 * s6 - 0.00021124800000000003;
+        let s_star_5_z = -(t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let t2d194a = t723c1d * c5 + t437e8f * s5 + 0.03875 * link7_mass
+            + 0.03875 * payload_mass + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let s_star_3_y = t2d194a * s4 - ta9693d * c4;
+        let t3708eb = c3 * s2;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let teb847e = -s_star_3_x;
+        let u1_j4 = c2 * teb847e - s_star_3_y * t3708eb;
+        let d2u2_j4_q3_q3 = teb847e * t3708eb;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = t723c1d * s5 + 0.010361400000000002 - t437e8f * c5;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_4_with_into`] as a `Swing`.
+    pub fn value_joint_4_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_4_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_4_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let ta04ab9 = -s6;
+        let s_star_5_x = tddea75 * c6 + t853668 * ta04ab9;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_5_z = -(tcd39ec + t33e176 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let t2d194a = t723c1d * c5 + t437e8f * s5 + 0.03875 * link7_mass
+            + 0.03875 * payload_mass + 0.1633526965;
+        let t89ee11 = t853668 * c6;
+        let ta9693d = tddea75 * s6 + t89ee11 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t2d194a * s4 + ta9693d * t2a3c33;
+        let t923469 = -c3;
+        let t4d2f99 = s2 * t923469;
+        let u1_j4 = s_star_3_y * t4d2f99 - s_star_3_x * c2;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let t1a7c78 = t437e8f * c5;
+        let s_star_3_z = t723c1d * s5 + 0.010361400000000002 - t1a7c78;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = s2 * t923469;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let g_2_x = -s2;
+                let dg_3_x_q2 = c2 * t923469;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let dg_3_x_q3 = s3 * s2;
+                let dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
+                gradient[2] = dtheta_j4_q3;
+                let tfdaace = -s5;
+                let t272299 = t1a7c78 + t723c1d * tfdaace;
+                let ds_star_3_x_q5 = c4 * t272299;
+                let ds_star_3_y_q5 = s4 * t272299;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let ta41b75 = c5 * (tddea75 * ta04ab9 - t89ee11);
+                let ds_star_3_x_q6 = c4 * ta41b75 + s_star_5_x * s4;
+                let ds_star_3_y_q6 = s4 * ta41b75 + s_star_5_x * t2a3c33;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let t7655dd = -tcd39ec - t33e176;
+                let ds_star_4_x_q7 = c6 * c5 * t7655dd + s_star_6_x * tfdaace;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s6 * s4 * t7655dd;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t7655dd * ta04ab9;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_4_with_into`] as a `Swing`.
+    pub fn gradient_joint_4_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_4_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 4's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_4`, `gradient[j]` is `∂θ̂_4/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_4/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_4_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let te46b70 = t0fc398 * c7;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tab1cac = t03dbf1 * s7;
+        let s_star_6_x = te46b70 - tab1cac;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let tabd37b = -t853668;
+        let s_star_5_x = tddea75 * c6 + s6 * tabd37b;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_5_z = -(tcd39ec + t33e176 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let t2d194a = t723c1d * c5 + t437e8f * s5 + 0.03875 * link7_mass
+            + 0.03875 * payload_mass + 0.1633526965;
+        let ta9693d = tddea75 * s6 + t853668 * c6 + 0.17125 * link7_mass
+            + 0.17125 * payload_mass + 0.5357880625;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t2d194a * s4 + ta9693d * t2a3c33;
+        let d2g_3_y_q2_q2 = -c2;
+        let t923469 = -c3;
+        let t4d2f99 = s2 * t923469;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * d2g_3_y_q2_q2;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let t1023df = -c5;
+        let s_star_3_z = t723c1d * s5 + t437e8f * t1023df + 0.010361400000000002;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_x = s2 * t923469;
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let g_2_x = -s2;
+                let dg_3_x_q2 = c2 * t923469;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[1] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+                let dg_3_x_q3 = s3 * s2;
+                let dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
+                gradient[2] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * dg_3_x_q3;
+                let tfdaace = -s5;
+                let t272299 = t437e8f * c5 + t723c1d * tfdaace;
+                let ds_star_3_x_q5 = c4 * t272299;
+                let ds_star_3_y_q5 = s4 * t272299;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[4] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let td9e978 = -tddea75;
+                let t90c616 = s6 * td9e978 + c6 * tabd37b;
+                let t028cfa = c5 * c4;
+                let ds_star_3_x_q6 = t90c616 * t028cfa + s_star_5_x * s4;
+                let t3133e5 = s4 * t90c616;
+                let ds_star_3_y_q6 = c5 * t3133e5 + s_star_5_x * t2a3c33;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[5] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                let t7655dd = -tcd39ec - t33e176;
+                let t7e8e60 = c6 * t7655dd;
+                let ds_star_4_x_q7 = c5 * t7e8e60 + s_star_6_x * tfdaace;
+                let t14f782 = s6 * t7655dd;
+                let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * t14f782;
+                let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + t2a3c33 * t14f782;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[6] = dtheta_j4_q7;
+                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+                gradient[0] = 0.0;
+                gradient[3] = -1.0;
+                let d2g_3_x_q2_q2 = c3 * s2;
+                hessian[8] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2g_3_x_q2_q3 = s3 * c2;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[9] = d2theta_j4_q2_q3;
+                hessian[15] = d2theta_j4_q2_q3;
+                hessian[16] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let t810122 = t437e8f * tfdaace + t723c1d * t1023df;
+                let d2s_star_3_x_q5_q5 = c4 * t810122;
+                let d2s_star_3_y_q5_q5 = s4 * t810122;
+                hessian[32] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = s5 * t90c616 * t2a3c33;
+                let d2s_star_3_y_q5_q6 = t3133e5 * tfdaace;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[33] = d2theta_j4_q5_q6;
+                hessian[39] = d2theta_j4_q5_q6;
+                let t42fe6c = s_star_6_x * t1023df + tfdaace * t7e8e60;
+                let d2s_star_3_x_q5_q7 = c4 * t42fe6c;
+                let d2s_star_3_y_q5_q7 = s4 * t42fe6c;
+                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+                hessian[34] = d2theta_j4_q5_q7;
+                hessian[46] = d2theta_j4_q5_q7;
+                let t8b39ab = t853668 * s6 + c6 * td9e978;
+                let d2s_star_3_x_q6_q6 = t8b39ab * t028cfa + t3133e5;
+                let d2s_star_3_y_q6_q6 = c5 * s4 * t8b39ab + t90c616 * t2a3c33;
+                hessian[40] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                let d2s_star_3_x_q6_q7 = c5 * t2a3c33 * t14f782 + s4 * t7e8e60;
+                let d2s_star_3_y_q6_q7 = t1023df * s4 * t14f782 + t2a3c33 * t7e8e60;
+                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+                hessian[41] = d2theta_j4_q6_q7;
+                hessian[47] = d2theta_j4_q6_q7;
+                let ta928cd = tab1cac - te46b70;
+                let d2s_star_4_x_q7_q7 = c6 * c5 * ta928cd + t7655dd * tfdaace;
+                let t4ac60d = s6 * ta928cd;
+                let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + s4 * t4ac60d;
+                let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + t2a3c33 * t4ac60d;
+                hessian[48] = s_star_3_yn * d2s_star_3_x_q7_q7
+                    - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 10, 5);
+                ::swingarm::math::clear(hessian, 17, 15);
+                ::swingarm::math::clear(hessian, 35, 4);
+                ::swingarm::math::clear(hessian, 42, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j4, u2_j4));
+        let [state] = states;
+        state
+    }
+    /// Joint 4's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_4_with_into`] as a `Swing`.
+    pub fn hessian_joint_4_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_4_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 5's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_5_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let t723c1d = tddea75 * c6 - t853668 * s6 - 0.00021124800000000003;
+        let s_star_5_z = -(t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_y = t723c1d * s5 - t437e8f * c5;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * s2;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * t752b98);
+        let s_star_4_z = tddea75 * s6 + t853668 * c6 - 0.0171639;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        ::swingarm::Terms {
+            u1: u1_j5 * 19.62,
+            u2: u2_j5 * 19.62,
+            scale: ::swingarm::math::sqrt(s_star_4_norm2) * 19.62,
+        }
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_5`,
+    /// `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_5/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_5_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let t723c1d = tddea75 * c6 - t853668 * s6 - 0.00021124800000000003;
+        let s_star_5_z = -(t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_y = t723c1d * s5 - t437e8f * c5;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * s2;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * t752b98);
+        let s_star_4_z = tddea75 * s6 + t853668 * c6 - 0.0171639;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_5_with_into`] as a `Swing`.
+    pub fn value_joint_5_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_5_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_5_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let tabd37b = -t853668;
+        let t723c1d = tddea75 * c6 + s6 * tabd37b - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_5_z = -(tcd39ec + t33e176 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let s_star_4_y = t723c1d * s5 - t437e8f * c5;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let te65141 = s3 * s2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * te65141;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * s3 * t752b98);
+        let t09c8d6 = tddea75 * s6;
+        let s_star_4_z = t09c8d6 + t853668 * c6 - 0.0171639;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_z = s3 * t752b98;
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let dg_4_y_q2 = s3 * td7d561;
+                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let g_3_x = c3 * t752b98;
+                let dg_4_x_q3 = c4 * te65141;
+                let dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let d2g_5_y_q3_q3 = s4 * c3 * s2;
+                let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+                let dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
+                gradient[3] = dtheta_j5_q4;
+                let t90c616 = c6 * tabd37b - t09c8d6;
+                let ds_star_4_x_q6 = c5 * t90c616;
+                let ds_star_4_y_q6 = s5 * t90c616;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let t7e8e60 = c6 * (-tcd39ec - t33e176);
+                let ds_star_4_x_q7 = c5 * t7e8e60 - s_star_6_x * s5;
+                let ds_star_4_y_q7 = s5 * t7e8e60 + s_star_6_x * c5;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_5_with_into`] as a `Swing`.
+    pub fn gradient_joint_5_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_5_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 5's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_5`, `gradient[j]` is `∂θ̂_5/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_5/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_5_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let te46b70 = t0fc398 * c7;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tab1cac = t03dbf1 * s7;
+        let s_star_6_x = te46b70 - tab1cac;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let ta04ab9 = -s6;
+        let t723c1d = tddea75 * c6 + t853668 * ta04ab9 - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_5_z = -(tcd39ec + t33e176 - 0.014184124999999999);
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let s_star_4_y = t723c1d * s5 - t437e8f * c5;
+        let t752b98 = -s2;
+        let dg_3_x_q3 = s3 * s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * dg_3_x_q3;
+        let t8a25ef = s3 * t752b98;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t8a25ef);
+        let s_star_4_z = tddea75 * s6 + t853668 * c6 - 0.0171639;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_z = s3 * t752b98;
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let dg_4_y_q2 = s3 * td7d561;
+                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+                gradient[1] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * dg_4_y_q2;
+                let g_3_x = c3 * t752b98;
+                let dg_4_x_q3 = c4 * dg_3_x_q3;
+                let dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
+                gradient[2] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * g_3_x;
+                let tea5dc5 = s4 * c3;
+                let d2g_5_y_q3_q3 = s2 * tea5dc5;
+                let t46469f = c4 * c2;
+                let dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
+                let dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
+                gradient[3] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * dg_4_x_q4;
+                let t9e0756 = -c6;
+                let t90c616 = tddea75 * ta04ab9 + t853668 * t9e0756;
+                let ds_star_4_x_q6 = c5 * t90c616;
+                let ds_star_4_y_q6 = s5 * t90c616;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[5] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                let t7655dd = -tcd39ec - t33e176;
+                let tc5177e = c5 * t7655dd;
+                let ds_star_4_x_q7 = c6 * tc5177e - s_star_6_x * s5;
+                let td38aa3 = s5 * t7655dd;
+                let ds_star_4_y_q7 = c6 * td38aa3 + s_star_6_x * c5;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[6] = dtheta_j5_q7;
+                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+                gradient[0] = 0.0;
+                gradient[4] = -1.0;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                hessian[8] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let dg_3_x_q2 = c3 * td7d561;
+                let d2g_4_x_q2_q3 = s3 * t46469f;
+                let d2theta_j5_q2_q3 = g_4_xn * dg_3_x_q2 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[9] = d2theta_j5_q2_q3;
+                hessian[15] = d2theta_j5_q2_q3;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[10] = d2theta_j5_q2_q4;
+                hessian[22] = d2theta_j5_q2_q4;
+                hessian[16] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2g_4_x_q3_q4 = s4 * t8a25ef;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[17] = d2theta_j5_q3_q4;
+                hessian[23] = d2theta_j5_q3_q4;
+                hessian[24] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                let t8b39ab = t853668 * s6 + tddea75 * t9e0756;
+                let d2s_star_4_x_q6_q6 = c5 * t8b39ab;
+                let d2s_star_4_y_q6_q6 = s5 * t8b39ab;
+                hessian[40] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let d2s_star_4_x_q6_q7 = tc5177e * ta04ab9;
+                let d2s_star_4_y_q6_q7 = ta04ab9 * td38aa3;
+                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+                hessian[41] = d2theta_j5_q6_q7;
+                hessian[47] = d2theta_j5_q6_q7;
+                let t0cbfc9 = c6 * (tab1cac - te46b70);
+                let d2s_star_4_x_q7_q7 = c5 * t0cbfc9 - td38aa3;
+                let d2s_star_4_y_q7_q7 = s5 * t0cbfc9 + tc5177e;
+                hessian[48] = s_star_4_yn * d2s_star_4_x_q7_q7
+                    - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 11, 4);
+                ::swingarm::math::clear(hessian, 18, 4);
+                ::swingarm::math::clear(hessian, 25, 15);
+                ::swingarm::math::clear(hessian, 42, 5);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j5, u2_j5));
+        let [state] = states;
+        state
+    }
+    /// Joint 5's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_5_with_into`] as a `Swing`.
+    pub fn hessian_joint_5_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_5_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 6's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_6_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let s_star_5_y = tddea75 * s6 + t853668 * c6;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let g_5_x = c5 * g_4_x + s5 * s3 * t752b98;
+        let s_star_5_x = tddea75 * c6 - t853668 * s6;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x - s_star_5_y * dg_4_x_q4);
+        let t9a1318 = t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + t9a1318 * t9a1318;
+        ::swingarm::Terms {
+            u1: u1_j6 * 19.62,
+            u2: u2_j6 * 19.62,
+            scale: ::swingarm::math::sqrt(s_star_5_norm2) * 19.62,
+        }
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_6`,
+    /// `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_6/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_6_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let s_star_5_y = tddea75 * s6 + t853668 * c6;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let g_5_x = c5 * g_4_x + s5 * s3 * t752b98;
+        let s_star_5_x = tddea75 * c6 - t853668 * s6;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x - s_star_5_y * dg_4_x_q4);
+        let t9a1318 = t0fc398 * s7 + t03dbf1 * c7 - 0.014184124999999999;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + t9a1318 * t9a1318;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_6_with_into`] as a `Swing`.
+    pub fn value_joint_6_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_6_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_6_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tddea75 = t0fc398 * c7 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - t03dbf1 * s7;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let s_star_5_x = tddea75 * c6 - t853668 * s6;
+        let s_star_5_y = tddea75 * s6 + t853668 * c6;
+        let tea5dc5 = s4 * c3;
+        let d2g_5_y_q3_q3 = s2 * tea5dc5;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let g_4_z = -dg_4_x_q4;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let t8fdf8a = s5 * s3;
+        let g_5_x = c5 * g_4_x + t752b98 * t8fdf8a;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let t9a1318 = tcd39ec + t33e176 - 0.014184124999999999;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + t9a1318 * t9a1318;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let dg_5_y_q2 = -d2g_4_x_q2_q4;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let t155102 = c5 * s3;
+                let dg_5_y_q3 = s4 * s3 * s2;
+                let dg_5_x_q3 = c4 * s2 * t155102 + s5 * c3 * t752b98;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let dg_5_x_q4 = c5 * dg_4_x_q4;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_5_y_q4 = -d2g_4_x_q2_q2;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let g_6_y = t752b98 * t155102 - s5 * g_4_x;
+                let dtheta_j6_q5 = -g_5_yn * g_6_y;
+                gradient[4] = dtheta_j6_q5;
+                let t7655dd = -tcd39ec - t33e176;
+                let ds_star_5_x_q7 = c6 * t7655dd;
+                let ds_star_5_y_q7 = s6 * t7655dd;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_6_with_into`] as a `Swing`.
+    pub fn gradient_joint_6_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_6_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 6's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_6`, `gradient[j]` is `∂θ̂_6/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_6/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_6_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let te46b70 = t0fc398 * c7;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tab1cac = t03dbf1 * s7;
+        let tddea75 = te46b70 + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996 - tab1cac;
+        let t853668 = link7_com_z * tce6d01 + payload_com_z * t01f768
+            + 0.0485 * link7_mass + 0.0485 * payload_mass + 0.02171675;
+        let s_star_5_x = tddea75 * c6 - t853668 * s6;
+        let s_star_5_y = tddea75 * s6 + t853668 * c6;
+        let tea5dc5 = s4 * c3;
+        let d2g_5_y_q3_q3 = s2 * tea5dc5;
+        let t46469f = c4 * c2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
+        let g_4_z = -dg_4_x_q4;
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let tcdc2bc = c5 * g_4_x;
+        let t8fdf8a = s5 * s3;
+        let g_5_x = tcdc2bc + t752b98 * t8fdf8a;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let t9a1318 = tcd39ec + t33e176 - 0.014184124999999999;
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + t9a1318 * t9a1318;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + td7d561 * t8fdf8a;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let dg_5_y_q2 = -d2g_4_x_q2_q4;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[1] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+                let t155102 = c5 * s3;
+                let tecdb3b = c4 * s2;
+                let tbbc076 = s4 * s3;
+                let dg_5_y_q3 = s2 * tbbc076;
+                let t709462 = s5 * c3;
+                let dg_5_x_q3 = t155102 * tecdb3b + t752b98 * t709462;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+                gradient[2] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * dg_5_y_q3;
+                let dg_5_x_q4 = c5 * dg_4_x_q4;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_5_y_q4 = -d2g_4_x_q2_q2;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[3] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
+                let tfdaace = -s5;
+                let g_6_y = g_4_x * tfdaace + t752b98 * t155102;
+                let dtheta_j6_q5 = -g_5_yn * g_6_y;
+                gradient[4] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * g_6_y;
+                let t7655dd = -tcd39ec - t33e176;
+                let ds_star_5_x_q7 = c6 * t7655dd;
+                let ds_star_5_y_q7 = s6 * t7655dd;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[6] = dtheta_j6_q7;
+                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+                gradient[0] = 0.0;
+                gradient[5] = -1.0;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+                let t913132 = s2 * t8fdf8a;
+                let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+                let d2g_5_y_q2_q2 = -(t752b98 * tea5dc5 + c4 * td7d561);
+                hessian[8] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_x_q2_q3 = t46469f * t155102 + td7d561 * t709462;
+                let d2g_5_y_q2_q3 = c2 * tbbc076;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[9] = d2theta_j6_q2_q3;
+                hessian[15] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2g_5_y_q2_q4 = -(c2 * ta0e5b1 + s4 * s2);
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[10] = d2theta_j6_q2_q4;
+                hessian[22] = d2theta_j6_q2_q4;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[11] = d2theta_j6_q2_q5;
+                hessian[29] = d2theta_j6_q2_q5;
+                let d2g_5_x_q3_q3 = t913132 + c5 * s2 * ta0e5b1;
+                hessian[16] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let dg_4_x_q3 = s3 * tecdb3b;
+                let d2g_5_x_q3_q4 = t155102 * s4 * t752b98;
+                let d2theta_j6_q3_q4 = g_5_xn * dg_4_x_q3 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[17] = d2theta_j6_q3_q4;
+                hessian[23] = d2theta_j6_q3_q4;
+                let d2g_5_x_q3_q5 = t8fdf8a * c4 * t752b98 + c5 * c3 * t752b98;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[18] = d2theta_j6_q3_q5;
+                hessian[30] = d2theta_j6_q3_q5;
+                hessian[24] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[25] = d2theta_j6_q4_q5;
+                hessian[31] = d2theta_j6_q4_q5;
+                let d2g_5_x_q5_q5 = t913132 - tcdc2bc;
+                hessian[32] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                let ta928cd = tab1cac - te46b70;
+                let d2s_star_5_x_q7_q7 = c6 * ta928cd;
+                let d2s_star_5_y_q7_q7 = s6 * ta928cd;
+                hessian[48] = s_star_5_yn * d2s_star_5_x_q7_q7
+                    - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 12, 3);
+                ::swingarm::math::clear(hessian, 19, 3);
+                ::swingarm::math::clear(hessian, 26, 3);
+                ::swingarm::math::clear(hessian, 33, 15);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j6, u2_j6));
+        let [state] = states;
+        state
+    }
+    /// Joint 6's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_6_with_into`] as a `Swing`.
+    pub fn hessian_joint_6_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_6_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// Joint 7's terms of Eq. 6 with the run-time parameters `params`: `u_i1`, `u_i2` and
+    /// `‖s*‖ ‖g‖` (NaN for a configuration that is not finite).
+    pub fn terms_joint_7_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let q: &[f64; 7] = &(*q).into();
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_y = t0fc398 * s7 + t03dbf1 * c7;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let t8a25ef = s3 * t752b98;
+        let g_5_x = c5 * g_4_x + s5 * t8a25ef;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let g_6_x = c6 * g_5_x - s6 * dg_4_x_q4;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let g_6_y = c5 * t8a25ef - s5 * g_4_x;
+        let u1_j7 = s_star_6_y * g_6_x - s_star_6_x * g_6_y;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
+        let s_star_6_z = link7_com_z * tce6d01 + payload_com_z * t01f768;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        ::swingarm::Terms {
+            u1: u1_j7 * 19.62,
+            u2: u2_j7 * 19.62,
+            scale: ::swingarm::math::sqrt(s_star_6_norm2) * 19.62,
+        }
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 7's swing angle (value only) written into flat arrays: `theta[0]` is `θ̂_7`,
+    /// `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is `∂²θ̂_7/∂q_{j+1}∂q_{k+1}`
+    /// (both triangles); every entry is written once. The state says whether it is regular;
+    /// if not, the derivatives are 0 (undefined there) and the angle 0 (Eq. 7) or π. A
+    /// configuration that is not finite writes 0 everywhere and answers `Invalid`.
+    pub fn value_joint_7_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_y = t0fc398 * s7 + t03dbf1 * c7;
+        let t752b98 = -s2;
+        let g_4_x = c4 * c3 * t752b98 + s4 * c2;
+        let t8a25ef = s3 * t752b98;
+        let g_5_x = c5 * g_4_x + s5 * t8a25ef;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let g_6_x = c6 * g_5_x - s6 * dg_4_x_q4;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let g_6_y = c5 * t8a25ef - s5 * g_4_x;
+        let u1_j7 = s_star_6_y * g_6_x - s_star_6_x * g_6_y;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
+        let s_star_6_z = link7_com_z * tce6d01 + payload_com_z * t01f768;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (value only) with the run-time parameters `params`:
+    /// [`Self::value_joint_7_with_into`] as a `Swing`.
+    pub fn value_joint_7_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        let mut theta = [0.0];
+        let state = Self::value_joint_7_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::from_flat(state, theta)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 7's swing angle (with its gradient) written into flat arrays: `theta[0]` is
+    /// `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn gradient_joint_7_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t752b98 = -s2;
+        let ta0e5b1 = c4 * c3;
+        let g_4_x = t752b98 * ta0e5b1 + s4 * c2;
+        let tfdaace = -s5;
+        let t155102 = c5 * s3;
+        let g_6_y = g_4_x * tfdaace + t752b98 * t155102;
+        let tcdc2bc = c5 * g_4_x;
+        let t8fdf8a = s5 * s3;
+        let g_5_x = tcdc2bc + t752b98 * t8fdf8a;
+        let tea5dc5 = s4 * c3;
+        let d2g_5_y_q3_q3 = s2 * tea5dc5;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let ta04ab9 = -s6;
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_y = t0fc398 * s7 + t03dbf1 * c7;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let u1_j7 = s_star_6_y * g_6_x - s_star_6_x * g_6_y;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
+        let s_star_6_z = link7_com_z * tce6d01 + payload_com_z * t01f768;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_6_y * g_6_inverse;
+                let td7d561 = -c2;
+                let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * t752b98;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + td7d561 * t155102;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + s3 * c2 * tfdaace;
+                let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * t752b98;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let t4d2f99 = c3 * t752b98;
+                let d2g_5_x_q3_q5 = t8fdf8a * c4 * t752b98 + c5 * t4d2f99;
+                let dg_5_x_q3 = c4 * s2 * t155102 + s5 * t4d2f99;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * s4 * s3 * s2;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let t2b169e = c6 * dg_4_x_q4;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+                let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+                let dg_6_x_q4 = c5 * t2b169e + d2g_4_x_q2_q2 * ta04ab9;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let d2g_5_x_q5_q5 = s2 * t8fdf8a - tcdc2bc;
+                let dg_6_x_q5 = c6 * g_6_y;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let g_6_z = g_5_x * ta04ab9 - t2b169e;
+                let dtheta_j7_q6 = -g_6_yn * g_6_z;
+                gradient[5] = dtheta_j7_q6;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient) with the run-time parameters `params`:
+    /// [`Self::gradient_joint_7_with_into`] as a `Swing`.
+    pub fn gradient_joint_7_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        let (mut theta, mut gradient) = ([0.0], [0.0; 7]);
+        let state = Self::gradient_joint_7_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<::swingarm::Gradient<7>>::from_flat(state, theta, &gradient)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Joint 7's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[0]` is `θ̂_7`, `gradient[j]` is `∂θ̂_7/∂q_{j+1}`, `hessian[7 j + k]` is
+    /// `∂²θ̂_7/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The state
+    /// says whether it is regular; if not, the derivatives are 0 (undefined there) and the
+    /// angle 0 (Eq. 7) or π. A configuration that is not finite writes 0 everywhere and
+    /// answers `Invalid`.
+    pub fn hessian_joint_7_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 1],
+        gradient: &mut [f64; 7],
+        hessian: &mut [f64; 49],
+    ) -> ::swingarm::SwingState {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0];
+            *gradient = [0.0; 7];
+            *hessian = [0.0; 49];
+            return ::swingarm::SwingState::Invalid;
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t3708eb = c3 * s2;
+        let tc980aa = c4 * t3708eb;
+        let teca7bd = s4 * c2;
+        let g_4_x = teca7bd - tc980aa;
+        let tfdaace = -s5;
+        let te65141 = s3 * s2;
+        let t1023df = -c5;
+        let g_6_y = g_4_x * tfdaace + te65141 * t1023df;
+        let g_5_x = c5 * g_4_x + tfdaace * te65141;
+        let d2g_5_y_q3_q3 = s4 * t3708eb;
+        let t46469f = c4 * c2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + t46469f;
+        let ta04ab9 = -s6;
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_y = t0fc398 * s7 + t03dbf1 * c7;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let u1_j7 = s_star_6_y * g_6_x - s_star_6_x * g_6_y;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
+        let s_star_6_z = link7_com_z * tce6d01 + payload_com_z * t01f768;
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[0] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_6_y * g_6_inverse;
+                let t752b98 = -s2;
+                let dg_4_x_q2 = c3 * (-t46469f) + s4 * t752b98;
+                let t3b1529 = s3 * c2;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + t1023df * t3b1529;
+                let dg_5_x_q2 = c5 * dg_4_x_q2 + tfdaace * t3b1529;
+                let d2g_4_x_q2_q4 = c3 * teca7bd + c4 * t752b98;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[1] = dtheta_j7_q2;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * d2g_5_x_q2_q5;
+                let t322b58 = c4 * te65141;
+                let d2g_5_x_q3_q5 = tfdaace * t322b58 + t3708eb * t1023df;
+                let dg_5_x_q3 = c5 * t322b58 + tfdaace * t3708eb;
+                let te7116d = s4 * te65141;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * te7116d;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[2] = dtheta_j7_q3;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * d2g_5_x_q3_q5;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+                let t64d4b7 = c6 * c5;
+                let d2g_4_x_q3_q3 = c4 * t3708eb;
+                let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 - teca7bd;
+                let dg_6_x_q4 = dg_4_x_q4 * t64d4b7 + d2g_4_x_q2_q2 * ta04ab9;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[3] = dtheta_j7_q4;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * d2g_5_x_q4_q5;
+                let t913132 = s5 * te65141;
+                let d2g_5_x_q5_q5 = t913132 + g_4_x * t1023df;
+                let dg_6_x_q5 = c6 * g_6_y;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[4] = dtheta_j7_q5;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * d2g_5_x_q5_q5;
+                let t9e0756 = -c6;
+                let g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+                let dtheta_j7_q6 = -g_6_yn * g_6_z;
+                gradient[5] = dtheta_j7_q6;
+                let dln_g_6_q6 = g_6_xn * g_6_z;
+                gradient[0] = 0.0;
+                gradient[6] = -1.0;
+                let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+                let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+                let te54326 = s4 * t3708eb;
+                let t47a50e = (-te54326 - t46469f) * ta04ab9;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t47a50e;
+                let d2g_6_y_q4_q4 = d2g_4_x_q2_q2 * tfdaace;
+                let teddbe2 = c5 * te65141;
+                let d2g_6_y_q2_q2 = teddbe2 + d2g_6_y_q4_q4;
+                hessian[8] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+                let tf4c212 = s3 * t46469f;
+                let t5bdf83 = c3 * c2;
+                let d2g_5_x_q2_q3 = c5 * tf4c212 + tfdaace * t5bdf83;
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + s6 * s3 * teca7bd;
+                let d2g_6_y_q2_q3 = tfdaace * tf4c212 + t1023df * t5bdf83;
+                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+                hessian[9] = d2theta_j7_q2_q3;
+                hessian[15] = d2theta_j7_q2_q3;
+                let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7
+                    + (c3 * t46469f + s4 * s2) * ta04ab9;
+                let d2g_6_y_q2_q4 = d2g_4_x_q2_q4 * tfdaace;
+                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+                hessian[10] = d2theta_j7_q2_q4;
+                hessian[22] = d2theta_j7_q2_q4;
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+                let d2g_6_y_q2_q5 = s5 * t3b1529 + dg_4_x_q2 * t1023df;
+                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+                hessian[11] = d2theta_j7_q2_q5;
+                hessian[29] = d2theta_j7_q2_q5;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + d2g_4_x_q2_q4 * t9e0756;
+                let d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+                hessian[12] = d2theta_j7_q2_q6;
+                hessian[36] = d2theta_j7_q2_q6;
+                let d2g_5_x_q3_q3 = t913132 + c5 * tc980aa;
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + s6 * te54326;
+                let d2g_6_y_q3_q3 = teddbe2 + tfdaace * tc980aa;
+                hessian[16] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+                let d2g_6_x_q3_q4 = t1023df * c6 * te7116d + s6 * t322b58;
+                let d2g_6_y_q3_q4 = s5 * te7116d;
+                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+                hessian[17] = d2theta_j7_q3_q4;
+                hessian[23] = d2theta_j7_q3_q4;
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+                let d2g_6_y_q3_q5 = s5 * t3708eb + t1023df * t322b58;
+                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+                hessian[18] = d2theta_j7_q3_q5;
+                hessian[30] = d2theta_j7_q3_q5;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * te7116d;
+                let d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+                hessian[19] = d2theta_j7_q3_q6;
+                hessian[37] = d2theta_j7_q3_q6;
+                let d2g_6_x_q4_q4 = t47a50e + d2g_4_x_q2_q2 * t64d4b7;
+                hessian[24] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+                let d2g_6_x_q4_q5 = c6 * dg_4_x_q4 * tfdaace;
+                let d2g_6_y_q4_q5 = dg_4_x_q4 * t1023df;
+                let d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+                hessian[25] = d2theta_j7_q4_q5;
+                hessian[31] = d2theta_j7_q4_q5;
+                let d2g_6_x_q4_q6 = c5 * dg_4_x_q4 * ta04ab9 + d2g_4_x_q2_q2 * t9e0756;
+                let d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+                hessian[26] = d2theta_j7_q4_q6;
+                hessian[38] = d2theta_j7_q4_q6;
+                let d2g_6_y_q5_q5 = s5 * g_4_x + teddbe2;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+                hessian[32] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+                let d2g_6_x_q5_q6 = g_6_y * ta04ab9;
+                let d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+                hessian[33] = d2theta_j7_q5_q6;
+                hessian[39] = d2theta_j7_q5_q6;
+                let d2g_6_x_q6_q6 = s6 * dg_4_x_q4 + g_5_x * t9e0756;
+                hessian[40] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                ::swingarm::math::clear(hessian, 0, 8);
+                ::swingarm::math::clear(hessian, 13, 2);
+                ::swingarm::math::clear(hessian, 20, 2);
+                ::swingarm::math::clear(hessian, 27, 2);
+                ::swingarm::math::clear(hessian, 34, 2);
+                ::swingarm::math::clear(hessian, 41, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 0, 7);
+                ::swingarm::math::clear(hessian, 0, 49);
+            }
+        }
+        theta[0] = states[0].angle(::swingarm::math::atan2(u1_j7, u2_j7));
+        let [state] = states;
+        state
+    }
+    /// Joint 7's swing angle (with its gradient and Hessian) with the run-time parameters
+    /// `params`: [`Self::hessian_joint_7_with_into`] as a `Swing`.
+    pub fn hessian_joint_7_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        let (mut theta, mut gradient, mut hessian) = ([0.0], [0.0; 7], [0.0; 49]);
+        let state = Self::hessian_joint_7_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::from_flat(state, theta, &gradient, &hessian)
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (value only) written into flat arrays: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j + k]`
+    /// is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once. The
+    /// states say which joints are regular; the derivatives of the others are 0 (undefined
+    /// there), their angles 0 (Eq. 7) or π. A configuration that is not finite writes 0
+    /// everywhere and answers `Invalid` for every joint.
+    pub fn values_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let s_star_6_z = link7_com_z * tce6d01 + payload_com_z * t01f768;
+        let t853668 = s_star_6_z + 0.0485 * link7_mass + 0.0485 * payload_mass
+            + 0.02171675;
+        let ta04ab9 = -s6;
+        let s_star_5_x = tddea75 * c6 + t853668 * ta04ab9;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let s_star_6_y = t0fc398 * s7 + t03dbf1 * c7;
+        let t9a1318 = s_star_6_y - 0.014184124999999999;
+        let s_star_5_z = -t9a1318;
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let t2d194a = s_star_4_x + 0.03875 * link7_mass + 0.03875 * payload_mass
+            + 0.1633526965;
+        let s_star_5_y = tddea75 * s6 + t853668 * c6;
+        let ta9693d = s_star_5_y + 0.17125 * link7_mass + 0.17125 * payload_mass
+            + 0.5357880625;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let t118a71 = s_star_3_x + 0.02625 * link7_mass + 0.02625 * payload_mass
+            + 0.15294264000000002;
+        let s_star_4_y = t723c1d * s5 - t437e8f * c5;
+        let t9e9391 = s_star_4_y + 0.030537064500000002;
+        let s_star_2_x = t118a71 * c3 + t9e9391 * s3;
+        let td032af = s_star_2_x + 0.00020559000000000002;
+        let s_star_3_y = t2d194a * s4 - ta9693d * c4;
+        let tc5f128 = s_star_3_y + 0.1465 * link7_mass + 0.1465 * payload_mass
+            + 0.9943864979999999;
+        let u1_j2 = td032af * c2 + tc5f128 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = td032af * s2 + tc5f128 * td7d561;
+        let s_star_2_y = t118a71 * s3 - t9e9391 * c3;
+        let s_star_1_z = s_star_2_y + 0.016213575;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+        }
+        let t752b98 = -s2;
+        let u1_j3 = s_star_2_y * t752b98;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = s_star_3_y - 0.006291072000000001;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+        }
+        let t4d2f99 = c3 * t752b98;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = s_star_4_y + 0.010361400000000002;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+        }
+        let g_4_x = c4 * t4d2f99 + s4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * s3 * s2;
+        let t8a25ef = s3 * t752b98;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t8a25ef);
+        let s_star_4_z = s_star_5_y - 0.0171639;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+        }
+        let g_5_x = c5 * g_4_x + s5 * t8a25ef;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x - s_star_5_y * dg_4_x_q4);
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + t9a1318 * t9a1318;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+        }
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let g_6_y = c5 * t8a25ef - s5 * g_4_x;
+        let u1_j7 = s_star_6_y * g_6_x - s_star_6_x * g_6_y;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
+        states
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient) written into flat arrays: `theta[i]`
+    /// is `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i + 7 j +
+    /// k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is written once.
+    /// The states say which joints are regular; the derivatives of the others are 0
+    /// (undefined there), their angles 0 (Eq. 7) or π. A configuration that is not finite
+    /// writes 0 everywhere and answers `Invalid` for every joint.
+    pub fn gradients_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+        gradient: &mut [f64; 49],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            *gradient = [0.0; 49];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let s_star_6_z = link7_com_z * tce6d01 + payload_com_z * t01f768;
+        let t853668 = s_star_6_z + 0.0485 * link7_mass + 0.0485 * payload_mass
+            + 0.02171675;
+        let ta04ab9 = -s6;
+        let s_star_5_x = tddea75 * c6 + t853668 * ta04ab9;
+        let t89ee11 = t853668 * c6;
+        let s_star_5_y = tddea75 * s6 + t89ee11;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_6_y = tcd39ec + t33e176;
+        let t9a1318 = s_star_6_y - 0.014184124999999999;
+        let s_star_5_z = -t9a1318;
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let t1023df = -c5;
+        let s_star_4_y = t723c1d * s5 + t437e8f * t1023df;
+        let t2d194a = s_star_4_x + 0.03875 * link7_mass + 0.03875 * payload_mass
+            + 0.1633526965;
+        let ta9693d = s_star_5_y + 0.17125 * link7_mass + 0.17125 * payload_mass
+            + 0.5357880625;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let ted2ec4 = t2d194a * s4;
+        let t2a3c33 = -c4;
+        let s_star_3_y = ted2ec4 + ta9693d * t2a3c33;
+        let t118a71 = s_star_3_x + 0.02625 * link7_mass + 0.02625 * payload_mass
+            + 0.15294264000000002;
+        let t9e9391 = s_star_4_y + 0.030537064500000002;
+        let s_star_2_x = t118a71 * c3 + t9e9391 * s3;
+        let t0f13de = t118a71 * s3;
+        let t923469 = -c3;
+        let s_star_2_y = t0f13de + t9e9391 * t923469;
+        let td032af = s_star_2_x + 0.00020559000000000002;
+        let tc5f128 = s_star_3_y + 0.1465 * link7_mass + 0.1465 * payload_mass
+            + 0.9943864979999999;
+        let u1_j2 = td032af * c2 + tc5f128 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = td032af * s2 + tc5f128 * td7d561;
+        let t491793 = s_star_3_x * td7d561;
+        let tfdaace = -s5;
+        let s_star_1_z = s_star_2_y + 0.016213575;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let t4554f5 = ta9693d * c4 - ted2ec4;
+        let ds_star_2_x_q4 = c3 * t4554f5;
+        let t272299 = t437e8f * c5 + t723c1d * tfdaace;
+        let ta0e5b1 = c4 * c3;
+        let ds_star_2_x_q5 = t272299 * ta0e5b1 + s_star_4_x * s3;
+        let ds_star_3_y_q5 = s4 * t272299;
+        let t90c616 = tddea75 * ta04ab9 - t89ee11;
+        let ds_star_4_x_q6 = c5 * t90c616;
+        let ds_star_3_x_q6 = c4 * ds_star_4_x_q6 + s_star_5_x * s4;
+        let ds_star_4_y_q6 = s5 * t90c616;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s3 * ds_star_4_y_q6;
+        let ds_star_3_y_q6 = s4 * ds_star_4_x_q6 + s_star_5_x * t2a3c33;
+        let t7655dd = -tcd39ec - t33e176;
+        let ds_star_5_x_q7 = c6 * t7655dd;
+        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + s_star_6_x * tfdaace;
+        let t81ce10 = s6 * s4;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + t7655dd * t81ce10;
+        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * t7655dd * ta04ab9;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let t3f55cf = t9e9391 * c3 - t0f13de;
+                let du1_j2_q3 = c2 * t3f55cf;
+                let du2_j2_q3 = s2 * t3f55cf;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[9] = dtheta_j2_q3;
+                let du1_j2_q4 = c2 * ds_star_2_x_q4 + s_star_3_x * s2;
+                let du2_j3_q4 = s2 * ds_star_2_x_q4;
+                let du2_j2_q4 = t491793 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[10] = dtheta_j2_q4;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + s2 * ds_star_3_y_q5;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let du2_j2_q5 = du2_j3_q5 + ds_star_3_y_q5 * td7d561;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[11] = dtheta_j2_q5;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + ds_star_3_y_q6 * td7d561;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[12] = dtheta_j2_q6;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + ds_star_3_y_q7 * td7d561;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[13] = dtheta_j2_q7;
+                gradient[7] = 0.0;
+                gradient[8] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 7, 7);
+            }
+        }
+        let g_2_x = -s2;
+        let u1_j3 = s_star_2_y * g_2_x;
+        let u2_j3 = s_star_2_x * s2;
+        let ds_star_3_x_q5 = c4 * t272299;
+        let s_star_2_z = s_star_3_y - 0.006291072000000001;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let ds_star_2_y_q4 = s3 * t4554f5;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[17] = dtheta_j3_q4;
+                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + s_star_4_x * t923469;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[18] = dtheta_j3_q5;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + c3 * t90c616 * tfdaace;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[19] = dtheta_j3_q6;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[20] = dtheta_j3_q7;
+                ::swingarm::math::clear(gradient, 14, 2);
+                gradient[16] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 14, 7);
+            }
+        }
+        let g_3_x = c3 * g_2_x;
+        let dg_3_x_q3 = s3 * s2;
+        let td05918 = c3 * g_2_x;
+        let u1_j4 = s_star_3_y * td05918 + t491793;
+        let d2u2_j4_q3_q3 = s_star_3_x * td05918;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = s_star_4_y + 0.010361400000000002;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let dg_3_x_q2 = c3 * td7d561;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[22] = dtheta_j4_q2;
+                let dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
+                gradient[23] = dtheta_j4_q3;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[25] = dtheta_j4_q5;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[26] = dtheta_j4_q6;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[27] = dtheta_j4_q7;
+                gradient[21] = 0.0;
+                gradient[24] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 21, 7);
+            }
+        }
+        let g_4_x = c4 * td05918 + s4 * c2;
+        let tea5dc5 = s4 * c3;
+        let d2g_5_y_q3_q3 = s2 * tea5dc5;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * dg_3_x_q3;
+        let t7cb6c7 = s3 * g_2_x;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t7cb6c7);
+        let s_star_4_z = s_star_5_y - 0.0171639;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        let dg_4_x_q2 = td7d561 * ta0e5b1 + s4 * g_2_x;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_z = s3 * g_2_x;
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let dg_4_y_q2 = s3 * td7d561;
+                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+                gradient[29] = dtheta_j5_q2;
+                let dg_4_x_q3 = c4 * dg_3_x_q3;
+                let dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
+                gradient[30] = dtheta_j5_q3;
+                let dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
+                gradient[31] = dtheta_j5_q4;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[33] = dtheta_j5_q6;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[34] = dtheta_j5_q7;
+                gradient[28] = 0.0;
+                gradient[32] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 28, 7);
+            }
+        }
+        let g_4_z = -dg_4_x_q4;
+        let g_5_x = c5 * g_4_x + s5 * t7cb6c7;
+        let g_6_y = g_4_x * tfdaace + c5 * t7cb6c7;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + t9a1318 * t9a1318;
+        let tb47c76 = s3 * td7d561;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + s5 * tb47c76;
+        let dg_5_x_q3 = c5 * c4 * dg_3_x_q3 + s5 * td05918;
+        let dg_5_x_q4 = c5 * dg_4_x_q4;
+        let d2g_4_x_q2_q4 = c2 * tea5dc5 + c4 * g_2_x;
+        let d2g_4_x_q3_q3 = s2 * ta0e5b1;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * td7d561;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dg_5_y_q2 = -d2g_4_x_q2_q4;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[36] = dtheta_j6_q2;
+                let dg_5_y_q3 = s4 * dg_3_x_q3;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+                gradient[37] = dtheta_j6_q3;
+                let dg_5_y_q4 = -d2g_4_x_q2_q2;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[38] = dtheta_j6_q4;
+                let dtheta_j6_q5 = -g_5_yn * g_6_y;
+                gradient[39] = dtheta_j6_q5;
+                let ds_star_5_y_q7 = s6 * t7655dd;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[41] = dtheta_j6_q7;
+                gradient[35] = 0.0;
+                gradient[40] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 35, 7);
+            }
+        }
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let u1_j7 = s_star_6_y * g_6_x - s_star_6_x * g_6_y;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_6_y * g_6_inverse;
+                let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * tb47c76;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[43] = dtheta_j7_q2;
+                let d2g_5_x_q3_q5 = c4 * s5 * t7cb6c7 + c5 * td05918;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + dg_3_x_q3 * t81ce10;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[44] = dtheta_j7_q3;
+                let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+                let dg_6_x_q4 = c6 * dg_5_x_q4 + d2g_4_x_q2_q2 * ta04ab9;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[45] = dtheta_j7_q4;
+                let d2g_5_x_q5_q5 = s5 * dg_3_x_q3 + g_4_x * t1023df;
+                let dg_6_x_q5 = c6 * g_6_y;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[46] = dtheta_j7_q5;
+                let g_6_z = g_5_x * ta04ab9 + c6 * g_4_z;
+                let dtheta_j7_q6 = -g_6_yn * g_6_z;
+                gradient[47] = dtheta_j7_q6;
+                gradient[42] = 0.0;
+                gradient[48] = -1.0;
+            } else {
+                ::swingarm::math::clear(gradient, 42, 7);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
+        states
+    }
+    /// With the run-time parameters `params` ([`XArm7Params`]); the same with the
+    /// description's values is the fixed-value entry point of the same name without
+    /// `_with`.
+    /// Every joint's swing angle (with its gradient and Hessian) written into flat arrays:
+    /// `theta[i]` is `θ̂_{i+1}`, `gradient[7 i + j]` is `∂θ̂_{i+1}/∂q_{j+1}`, `hessian[49 i
+    /// + 7 j + k]` is `∂²θ̂_{i+1}/∂q_{j+1}∂q_{k+1}` (both triangles); every entry is
+    /// written once. The states say which joints are regular; the derivatives of the others
+    /// are 0 (undefined there), their angles 0 (Eq. 7) or π. A configuration that is not
+    /// finite writes 0 everywhere and answers `Invalid` for every joint.
+    pub fn hessians_with_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+        gradient: &mut [f64; 49],
+        hessian: &mut [f64; 343],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            *gradient = [0.0; 49];
+            *hessian = [0.0; 343];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 7);
+        ::swingarm::math::clear(hessian, 0, 49);
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let te46b70 = t0fc398 * c7;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let tab1cac = t03dbf1 * s7;
+        let s_star_6_x = te46b70 - tab1cac;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let s_star_6_z = link7_com_z * tce6d01 + payload_com_z * t01f768;
+        let t853668 = s_star_6_z + 0.0485 * link7_mass + 0.0485 * payload_mass
+            + 0.02171675;
+        let ta04ab9 = -s6;
+        let s_star_5_x = tddea75 * c6 + t853668 * ta04ab9;
+        let s_star_5_y = tddea75 * s6 + t853668 * c6;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let tcd39ec = t0fc398 * s7;
+        let t33e176 = t03dbf1 * c7;
+        let s_star_6_y = tcd39ec + t33e176;
+        let t9a1318 = s_star_6_y - 0.014184124999999999;
+        let s_star_5_z = -t9a1318;
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let t1023df = -c5;
+        let s_star_4_y = t723c1d * s5 + t437e8f * t1023df;
+        let t2d194a = s_star_4_x + 0.03875 * link7_mass + 0.03875 * payload_mass
+            + 0.1633526965;
+        let ta9693d = s_star_5_y + 0.17125 * link7_mass + 0.17125 * payload_mass
+            + 0.5357880625;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t2d194a * s4 + ta9693d * t2a3c33;
+        let t118a71 = s_star_3_x + 0.02625 * link7_mass + 0.02625 * payload_mass
+            + 0.15294264000000002;
+        let t9e9391 = s_star_4_y + 0.030537064500000002;
+        let s_star_2_x = t118a71 * c3 + t9e9391 * s3;
+        let t923469 = -c3;
+        let s_star_2_y = t118a71 * s3 + t9e9391 * t923469;
+        let td032af = s_star_2_x + 0.00020559000000000002;
+        let tc5f128 = s_star_3_y + 0.1465 * link7_mass + 0.1465 * payload_mass
+            + 0.9943864979999999;
+        let u1_j2 = td032af * c2 + tc5f128 * s2;
+        let d2g_3_y_q2_q2 = -c2;
+        let u2_j2 = td032af * s2 + tc5f128 * d2g_3_y_q2_q2;
+        let d2g_3_x_q2_q2 = c3 * s2;
+        let dg_3_x_q3 = s3 * s2;
+        let t491793 = s_star_3_x * d2g_3_y_q2_q2;
+        let t31aec4 = -dg_3_x_q3;
+        let tfdaace = -s5;
+        let t9e0756 = -c6;
+        let s_star_1_z = s_star_2_y + 0.016213575;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let tbb04d9 = -s4;
+        let t4554f5 = ta9693d * c4 + t2d194a * tbb04d9;
+        let t5bdf83 = c3 * c2;
+        let t272299 = t437e8f * c5 + t723c1d * tfdaace;
+        let ds_star_3_x_q5 = c4 * t272299;
+        let ds_star_2_x_q5 = c3 * ds_star_3_x_q5 + s_star_4_x * s3;
+        let t0c4bbe = s4 * s2;
+        let t90c616 = tddea75 * ta04ab9 + t853668 * t9e0756;
+        let t028cfa = c5 * c4;
+        let ds_star_3_x_q6 = t90c616 * t028cfa + s_star_5_x * s4;
+        let t2368e4 = s3 * t90c616;
+        let ds_star_2_x_q6 = c3 * ds_star_3_x_q6 + s5 * t2368e4;
+        let t3133e5 = s4 * t90c616;
+        let ds_star_3_y_q6 = c5 * t3133e5 + s_star_5_x * t2a3c33;
+        let t7655dd = -tcd39ec - t33e176;
+        let ds_star_5_x_q7 = c6 * t7655dd;
+        let ds_star_4_x_q7 = c5 * ds_star_5_x_q7 + s_star_6_x * tfdaace;
+        let ds_star_5_y_q7 = s6 * t7655dd;
+        let ds_star_3_x_q7 = c4 * ds_star_4_x_q7 + s4 * ds_star_5_y_q7;
+        let ds_star_4_y_q7 = s5 * ds_star_5_x_q7 + s_star_6_x * c5;
+        let ds_star_2_x_q7 = c3 * ds_star_3_x_q7 + s3 * ds_star_4_y_q7;
+        let tad0edd = t7655dd * ta04ab9;
+        let ds_star_3_y_q7 = s4 * ds_star_4_x_q7 + c4 * tad0edd;
+        let t70c48b = s3 * d2g_3_y_q2_q2;
+        let t8b1c66 = s3 * t272299;
+        let tf6f0ac = c3 * t90c616;
+        let t981e7f = ta9693d * tbb04d9 + t2d194a * t2a3c33;
+        let t24106c = c3 * t272299;
+        let t249bb1 = s_star_5_x * c4 + t3133e5 * t1023df;
+        let t40422e = c4 * ds_star_5_y_q7 + ds_star_4_x_q7 * tbb04d9;
+        let t810122 = t437e8f * tfdaace + t723c1d * t1023df;
+        let ta0e5b1 = c4 * c3;
+        let d2s_star_2_x_q5_q5 = t810122 * ta0e5b1 + t8b1c66;
+        let t76eeb5 = c4 * tfdaace;
+        let d2s_star_2_x_q5_q6 = t76eeb5 * tf6f0ac + c5 * t2368e4;
+        let t42fe6c = s_star_6_x * t1023df + ds_star_5_x_q7 * tfdaace;
+        let d2s_star_2_x_q5_q7 = t42fe6c * ta0e5b1 + s3 * ds_star_4_x_q7;
+        let t8b39ab = t853668 * s6 + tddea75 * t9e0756;
+        let d2s_star_3_x_q6_q6 = t8b39ab * t028cfa + t3133e5;
+        let d2s_star_4_y_q6_q6 = s5 * t8b39ab;
+        let d2s_star_2_x_q6_q6 = c3 * d2s_star_3_x_q6_q6 + s3 * d2s_star_4_y_q6_q6;
+        let t8b78bc = c5 * s4;
+        let d2s_star_3_y_q6_q6 = t8b39ab * t8b78bc + t90c616 * t2a3c33;
+        let d2s_star_3_x_q6_q7 = t028cfa * tad0edd + s4 * ds_star_5_x_q7;
+        let d2s_star_2_x_q6_q7 = c3 * d2s_star_3_x_q6_q7 + s3 * ds_star_5_y_q7 * tfdaace;
+        let d2s_star_3_y_q6_q7 = tad0edd * t8b78bc + ds_star_5_x_q7 * t2a3c33;
+        let ta928cd = tab1cac - te46b70;
+        let t64d4b7 = c6 * c5;
+        let d2s_star_4_x_q7_q7 = ta928cd * t64d4b7 + t7655dd * tfdaace;
+        let t81ce10 = s6 * s4;
+        let d2s_star_3_x_q7_q7 = c4 * d2s_star_4_x_q7_q7 + ta928cd * t81ce10;
+        let d2s_star_5_x_q7_q7 = c6 * ta928cd;
+        let d2s_star_4_y_q7_q7 = s5 * d2s_star_5_x_q7_q7 + c5 * t7655dd;
+        let d2s_star_2_x_q7_q7 = c3 * d2s_star_3_x_q7_q7 + s3 * d2s_star_4_y_q7_q7;
+        let d2s_star_3_y_q7_q7 = s4 * d2s_star_4_x_q7_q7 + c4 * ta928cd * ta04ab9;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let tf4b02b = -s3;
+                let t3f55cf = t9e9391 * c3 + t118a71 * tf4b02b;
+                let du1_j2_q3 = c2 * t3f55cf;
+                let du2_j2_q3 = s2 * t3f55cf;
+                let dtheta_j2_q3 = s_star_1_yn * du1_j2_q3 - s_star_1_xn * du2_j2_q3;
+                gradient[9] = dtheta_j2_q3;
+                let dln_s_star_1_q3 = s_star_1_xn * du1_j2_q3 + s_star_1_yn * du2_j2_q3;
+                let du1_j2_q4 = t4554f5 * t5bdf83 + s_star_3_x * s2;
+                let du2_j3_q4 = d2g_3_x_q2_q2 * t4554f5;
+                let du2_j2_q4 = t491793 + du2_j3_q4;
+                let dtheta_j2_q4 = s_star_1_yn * du1_j2_q4 - s_star_1_xn * du2_j2_q4;
+                gradient[10] = dtheta_j2_q4;
+                let dln_s_star_1_q4 = s_star_1_xn * du1_j2_q4 + s_star_1_yn * du2_j2_q4;
+                let du1_j2_q5 = c2 * ds_star_2_x_q5 + t272299 * t0c4bbe;
+                let du2_j3_q5 = s2 * ds_star_2_x_q5;
+                let ta91814 = s4 * d2g_3_y_q2_q2;
+                let du2_j2_q5 = du2_j3_q5 + t272299 * ta91814;
+                let dtheta_j2_q5 = s_star_1_yn * du1_j2_q5 - s_star_1_xn * du2_j2_q5;
+                gradient[11] = dtheta_j2_q5;
+                let dln_s_star_1_q5 = s_star_1_xn * du1_j2_q5 + s_star_1_yn * du2_j2_q5;
+                let du1_j2_q6 = c2 * ds_star_2_x_q6 + s2 * ds_star_3_y_q6;
+                let du2_j3_q6 = s2 * ds_star_2_x_q6;
+                let du2_j2_q6 = du2_j3_q6 + d2g_3_y_q2_q2 * ds_star_3_y_q6;
+                let dtheta_j2_q6 = s_star_1_yn * du1_j2_q6 - s_star_1_xn * du2_j2_q6;
+                gradient[12] = dtheta_j2_q6;
+                let dln_s_star_1_q6 = s_star_1_xn * du1_j2_q6 + s_star_1_yn * du2_j2_q6;
+                let du1_j2_q7 = c2 * ds_star_2_x_q7 + s2 * ds_star_3_y_q7;
+                let du2_j3_q7 = s2 * ds_star_2_x_q7;
+                let du2_j2_q7 = du2_j3_q7 + d2g_3_y_q2_q2 * ds_star_3_y_q7;
+                let dtheta_j2_q7 = s_star_1_yn * du1_j2_q7 - s_star_1_xn * du2_j2_q7;
+                gradient[13] = dtheta_j2_q7;
+                let dln_s_star_1_q7 = s_star_1_xn * du1_j2_q7 + s_star_1_yn * du2_j2_q7;
+                gradient[7] = 0.0;
+                gradient[8] = -1.0;
+                let t840d88 = t9e9391 * tf4b02b + t118a71 * t923469;
+                let d2u1_j2_q3_q3 = c2 * t840d88;
+                let d2u2_j2_q3_q3 = s2 * t840d88;
+                hessian[65] = s_star_1_yn * d2u1_j2_q3_q3 - s_star_1_xn * d2u2_j2_q3_q3
+                    - 2.0 * dln_s_star_1_q3 * dtheta_j2_q3;
+                let d2u1_j2_q3_q4 = t4554f5 * t70c48b;
+                let d2u2_j2_q3_q4 = t4554f5 * t31aec4;
+                let d2theta_j2_q3_q4 = s_star_1_yn * d2u1_j2_q3_q4
+                    - s_star_1_xn * d2u2_j2_q3_q4
+                    - (dln_s_star_1_q3 * dtheta_j2_q4 + dtheta_j2_q3 * dln_s_star_1_q4);
+                hessian[66] = d2theta_j2_q3_q4;
+                hessian[72] = d2theta_j2_q3_q4;
+                let t182b1b = s_star_4_x * c3 + t8b1c66 * t2a3c33;
+                let d2u1_j2_q3_q5 = c2 * t182b1b;
+                let d2u2_j2_q3_q5 = s2 * t182b1b;
+                let d2theta_j2_q3_q5 = s_star_1_yn * d2u1_j2_q3_q5
+                    - s_star_1_xn * d2u2_j2_q3_q5
+                    - (dln_s_star_1_q3 * dtheta_j2_q5 + dtheta_j2_q3 * dln_s_star_1_q5);
+                hessian[67] = d2theta_j2_q3_q5;
+                hessian[79] = d2theta_j2_q3_q5;
+                let t3c8e33 = s5 * tf6f0ac + ds_star_3_x_q6 * tf4b02b;
+                let d2u1_j2_q3_q6 = c2 * t3c8e33;
+                let d2u2_j2_q3_q6 = s2 * t3c8e33;
+                let d2theta_j2_q3_q6 = s_star_1_yn * d2u1_j2_q3_q6
+                    - s_star_1_xn * d2u2_j2_q3_q6
+                    - (dln_s_star_1_q3 * dtheta_j2_q6 + dtheta_j2_q3 * dln_s_star_1_q6);
+                hessian[68] = d2theta_j2_q3_q6;
+                hessian[86] = d2theta_j2_q3_q6;
+                let ta2250e = c3 * ds_star_4_y_q7 + ds_star_3_x_q7 * tf4b02b;
+                let d2u1_j2_q3_q7 = c2 * ta2250e;
+                let d2u2_j2_q3_q7 = s2 * ta2250e;
+                let d2theta_j2_q3_q7 = s_star_1_yn * d2u1_j2_q3_q7
+                    - s_star_1_xn * d2u2_j2_q3_q7
+                    - (dln_s_star_1_q3 * dtheta_j2_q7 + dtheta_j2_q3 * dln_s_star_1_q7);
+                hessian[69] = d2theta_j2_q3_q7;
+                hessian[93] = d2theta_j2_q3_q7;
+                let d2u1_j2_q4_q4 = t981e7f * t5bdf83 + s2 * t4554f5;
+                let d2u2_j3_q4_q4 = d2g_3_x_q2_q2 * t981e7f;
+                let d2u2_j2_q4_q4 = d2g_3_y_q2_q2 * t4554f5 + d2u2_j3_q4_q4;
+                hessian[73] = s_star_1_yn * d2u1_j2_q4_q4 - s_star_1_xn * d2u2_j2_q4_q4
+                    - 2.0 * dln_s_star_1_q4 * dtheta_j2_q4;
+                let d2u1_j2_q4_q5 = ta91814 * t24106c + s2 * ds_star_3_x_q5;
+                let d2u2_j3_q4_q5 = t272299 * d2g_3_x_q2_q2 * tbb04d9;
+                let d2u2_j2_q4_q5 = d2g_3_y_q2_q2 * ds_star_3_x_q5 + d2u2_j3_q4_q5;
+                let d2theta_j2_q4_q5 = s_star_1_yn * d2u1_j2_q4_q5
+                    - s_star_1_xn * d2u2_j2_q4_q5
+                    - (dln_s_star_1_q4 * dtheta_j2_q5 + dtheta_j2_q4 * dln_s_star_1_q5);
+                hessian[74] = d2theta_j2_q4_q5;
+                hessian[80] = d2theta_j2_q4_q5;
+                let d2u1_j2_q4_q6 = t249bb1 * t5bdf83 + s2 * ds_star_3_x_q6;
+                let d2u2_j3_q4_q6 = d2g_3_x_q2_q2 * t249bb1;
+                let d2u2_j2_q4_q6 = d2g_3_y_q2_q2 * ds_star_3_x_q6 + d2u2_j3_q4_q6;
+                let d2theta_j2_q4_q6 = s_star_1_yn * d2u1_j2_q4_q6
+                    - s_star_1_xn * d2u2_j2_q4_q6
+                    - (dln_s_star_1_q4 * dtheta_j2_q6 + dtheta_j2_q4 * dln_s_star_1_q6);
+                hessian[75] = d2theta_j2_q4_q6;
+                hessian[87] = d2theta_j2_q4_q6;
+                let d2u1_j2_q4_q7 = t40422e * t5bdf83 + s2 * ds_star_3_x_q7;
+                let d2u2_j3_q4_q7 = d2g_3_x_q2_q2 * t40422e;
+                let d2u2_j2_q4_q7 = d2g_3_y_q2_q2 * ds_star_3_x_q7 + d2u2_j3_q4_q7;
+                let d2theta_j2_q4_q7 = s_star_1_yn * d2u1_j2_q4_q7
+                    - s_star_1_xn * d2u2_j2_q4_q7
+                    - (dln_s_star_1_q4 * dtheta_j2_q7 + dtheta_j2_q4 * dln_s_star_1_q7);
+                hessian[76] = d2theta_j2_q4_q7;
+                hessian[94] = d2theta_j2_q4_q7;
+                let d2u1_j2_q5_q5 = c2 * d2s_star_2_x_q5_q5 + t810122 * t0c4bbe;
+                let d2u2_j3_q5_q5 = s2 * d2s_star_2_x_q5_q5;
+                let d2u2_j2_q5_q5 = d2u2_j3_q5_q5 + t810122 * ta91814;
+                hessian[81] = s_star_1_yn * d2u1_j2_q5_q5 - s_star_1_xn * d2u2_j2_q5_q5
+                    - 2.0 * dln_s_star_1_q5 * dtheta_j2_q5;
+                let d2u1_j2_q5_q6 = c2 * d2s_star_2_x_q5_q6 + s2 * t3133e5 * tfdaace;
+                let d2u2_j3_q5_q6 = s2 * d2s_star_2_x_q5_q6;
+                let d2u2_j2_q5_q6 = d2u2_j3_q5_q6 + s5 * c2 * t3133e5;
+                let d2theta_j2_q5_q6 = s_star_1_yn * d2u1_j2_q5_q6
+                    - s_star_1_xn * d2u2_j2_q5_q6
+                    - (dln_s_star_1_q5 * dtheta_j2_q6 + dtheta_j2_q5 * dln_s_star_1_q6);
+                hessian[82] = d2theta_j2_q5_q6;
+                hessian[88] = d2theta_j2_q5_q6;
+                let d2u1_j2_q5_q7 = c2 * d2s_star_2_x_q5_q7 + t42fe6c * t0c4bbe;
+                let d2u2_j3_q5_q7 = s2 * d2s_star_2_x_q5_q7;
+                let d2u2_j2_q5_q7 = d2u2_j3_q5_q7 + t42fe6c * ta91814;
+                let d2theta_j2_q5_q7 = s_star_1_yn * d2u1_j2_q5_q7
+                    - s_star_1_xn * d2u2_j2_q5_q7
+                    - (dln_s_star_1_q5 * dtheta_j2_q7 + dtheta_j2_q5 * dln_s_star_1_q7);
+                hessian[83] = d2theta_j2_q5_q7;
+                hessian[95] = d2theta_j2_q5_q7;
+                let d2u1_j2_q6_q6 = c2 * d2s_star_2_x_q6_q6 + s2 * d2s_star_3_y_q6_q6;
+                let d2u2_j3_q6_q6 = s2 * d2s_star_2_x_q6_q6;
+                let d2u2_j2_q6_q6 = d2u2_j3_q6_q6 + d2g_3_y_q2_q2 * d2s_star_3_y_q6_q6;
+                hessian[89] = s_star_1_yn * d2u1_j2_q6_q6 - s_star_1_xn * d2u2_j2_q6_q6
+                    - 2.0 * dln_s_star_1_q6 * dtheta_j2_q6;
+                let d2u1_j2_q6_q7 = c2 * d2s_star_2_x_q6_q7 + s2 * d2s_star_3_y_q6_q7;
+                let d2u2_j3_q6_q7 = s2 * d2s_star_2_x_q6_q7;
+                let d2u2_j2_q6_q7 = d2u2_j3_q6_q7 + d2g_3_y_q2_q2 * d2s_star_3_y_q6_q7;
+                let d2theta_j2_q6_q7 = s_star_1_yn * d2u1_j2_q6_q7
+                    - s_star_1_xn * d2u2_j2_q6_q7
+                    - (dln_s_star_1_q6 * dtheta_j2_q7 + dtheta_j2_q6 * dln_s_star_1_q7);
+                hessian[90] = d2theta_j2_q6_q7;
+                hessian[96] = d2theta_j2_q6_q7;
+                let d2u1_j2_q7_q7 = c2 * d2s_star_2_x_q7_q7 + s2 * d2s_star_3_y_q7_q7;
+                let d2u2_j3_q7_q7 = s2 * d2s_star_2_x_q7_q7;
+                let d2u2_j2_q7_q7 = d2u2_j3_q7_q7 + d2g_3_y_q2_q2 * d2s_star_3_y_q7_q7;
+                hessian[97] = s_star_1_yn * d2u1_j2_q7_q7 - s_star_1_xn * d2u2_j2_q7_q7
+                    - 2.0 * dln_s_star_1_q7 * dtheta_j2_q7;
+                ::swingarm::math::clear(hessian, 49, 16);
+                ::swingarm::math::clear(hessian, 70, 2);
+                ::swingarm::math::clear(hessian, 77, 2);
+                ::swingarm::math::clear(hessian, 84, 2);
+                ::swingarm::math::clear(hessian, 91, 2);
+            } else {
+                ::swingarm::math::clear(gradient, 7, 7);
+                ::swingarm::math::clear(hessian, 49, 49);
+            }
+        }
+        let g_2_x = -s2;
+        let u1_j3 = s_star_2_y * g_2_x;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = s_star_3_y - 0.006291072000000001;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let ds_star_2_x_q4 = c3 * t4554f5;
+                let ds_star_2_y_q4 = s3 * t4554f5;
+                let dtheta_j3_q4 = s_star_2_yn * ds_star_2_x_q4
+                    - s_star_2_xn * ds_star_2_y_q4;
+                gradient[17] = dtheta_j3_q4;
+                let dln_s_star_2_q4 = s_star_2_xn * ds_star_2_x_q4
+                    + s_star_2_yn * ds_star_2_y_q4;
+                let ds_star_2_y_q5 = s3 * ds_star_3_x_q5 + s_star_4_x * t923469;
+                let dtheta_j3_q5 = s_star_2_yn * ds_star_2_x_q5
+                    - s_star_2_xn * ds_star_2_y_q5;
+                gradient[18] = dtheta_j3_q5;
+                let dln_s_star_2_q5 = s_star_2_xn * ds_star_2_x_q5
+                    + s_star_2_yn * ds_star_2_y_q5;
+                let ds_star_2_y_q6 = s3 * ds_star_3_x_q6 + tfdaace * tf6f0ac;
+                let dtheta_j3_q6 = s_star_2_yn * ds_star_2_x_q6
+                    - s_star_2_xn * ds_star_2_y_q6;
+                gradient[19] = dtheta_j3_q6;
+                let dln_s_star_2_q6 = s_star_2_xn * ds_star_2_x_q6
+                    + s_star_2_yn * ds_star_2_y_q6;
+                let ds_star_2_y_q7 = s3 * ds_star_3_x_q7 + ds_star_4_y_q7 * t923469;
+                let dtheta_j3_q7 = s_star_2_yn * ds_star_2_x_q7
+                    - s_star_2_xn * ds_star_2_y_q7;
+                gradient[20] = dtheta_j3_q7;
+                let dln_s_star_2_q7 = s_star_2_xn * ds_star_2_x_q7
+                    + s_star_2_yn * ds_star_2_y_q7;
+                ::swingarm::math::clear(gradient, 14, 2);
+                gradient[16] = -1.0;
+                let d2s_star_2_x_q4_q4 = c3 * t981e7f;
+                let d2s_star_2_y_q4_q4 = s3 * t981e7f;
+                hessian[122] = s_star_2_yn * d2s_star_2_x_q4_q4
+                    - s_star_2_xn * d2s_star_2_y_q4_q4
+                    - 2.0 * dln_s_star_2_q4 * dtheta_j3_q4;
+                let d2s_star_2_x_q4_q5 = tbb04d9 * t24106c;
+                let d2s_star_2_y_q4_q5 = t8b1c66 * tbb04d9;
+                let d2theta_j3_q4_q5 = s_star_2_yn * d2s_star_2_x_q4_q5
+                    - s_star_2_xn * d2s_star_2_y_q4_q5
+                    - (dln_s_star_2_q4 * dtheta_j3_q5 + dtheta_j3_q4 * dln_s_star_2_q5);
+                hessian[123] = d2theta_j3_q4_q5;
+                hessian[129] = d2theta_j3_q4_q5;
+                let d2s_star_2_x_q4_q6 = c3 * t249bb1;
+                let d2s_star_2_y_q4_q6 = s3 * t249bb1;
+                let d2theta_j3_q4_q6 = s_star_2_yn * d2s_star_2_x_q4_q6
+                    - s_star_2_xn * d2s_star_2_y_q4_q6
+                    - (dln_s_star_2_q4 * dtheta_j3_q6 + dtheta_j3_q4 * dln_s_star_2_q6);
+                hessian[124] = d2theta_j3_q4_q6;
+                hessian[136] = d2theta_j3_q4_q6;
+                let d2s_star_2_x_q4_q7 = c3 * t40422e;
+                let d2s_star_2_y_q4_q7 = s3 * t40422e;
+                let d2theta_j3_q4_q7 = s_star_2_yn * d2s_star_2_x_q4_q7
+                    - s_star_2_xn * d2s_star_2_y_q4_q7
+                    - (dln_s_star_2_q4 * dtheta_j3_q7 + dtheta_j3_q4 * dln_s_star_2_q7);
+                hessian[125] = d2theta_j3_q4_q7;
+                hessian[143] = d2theta_j3_q4_q7;
+                let t692ceb = c4 * s3;
+                let d2s_star_2_y_q5_q5 = t810122 * t692ceb + t272299 * t923469;
+                hessian[130] = s_star_2_yn * d2s_star_2_x_q5_q5
+                    - s_star_2_xn * d2s_star_2_y_q5_q5
+                    - 2.0 * dln_s_star_2_q5 * dtheta_j3_q5;
+                let d2s_star_2_y_q5_q6 = t76eeb5 * t2368e4 + t1023df * tf6f0ac;
+                let d2theta_j3_q5_q6 = s_star_2_yn * d2s_star_2_x_q5_q6
+                    - s_star_2_xn * d2s_star_2_y_q5_q6
+                    - (dln_s_star_2_q5 * dtheta_j3_q6 + dtheta_j3_q5 * dln_s_star_2_q6);
+                hessian[131] = d2theta_j3_q5_q6;
+                hessian[137] = d2theta_j3_q5_q6;
+                let d2s_star_2_y_q5_q7 = t42fe6c * t692ceb + ds_star_4_x_q7 * t923469;
+                let d2theta_j3_q5_q7 = s_star_2_yn * d2s_star_2_x_q5_q7
+                    - s_star_2_xn * d2s_star_2_y_q5_q7
+                    - (dln_s_star_2_q5 * dtheta_j3_q7 + dtheta_j3_q5 * dln_s_star_2_q7);
+                hessian[132] = d2theta_j3_q5_q7;
+                hessian[144] = d2theta_j3_q5_q7;
+                let d2s_star_2_y_q6_q6 = s3 * d2s_star_3_x_q6_q6
+                    + c3 * t8b39ab * tfdaace;
+                hessian[138] = s_star_2_yn * d2s_star_2_x_q6_q6
+                    - s_star_2_xn * d2s_star_2_y_q6_q6
+                    - 2.0 * dln_s_star_2_q6 * dtheta_j3_q6;
+                let d2s_star_2_y_q6_q7 = s3 * d2s_star_3_x_q6_q7
+                    + s5 * c3 * ds_star_5_y_q7;
+                let d2theta_j3_q6_q7 = s_star_2_yn * d2s_star_2_x_q6_q7
+                    - s_star_2_xn * d2s_star_2_y_q6_q7
+                    - (dln_s_star_2_q6 * dtheta_j3_q7 + dtheta_j3_q6 * dln_s_star_2_q7);
+                hessian[139] = d2theta_j3_q6_q7;
+                hessian[145] = d2theta_j3_q6_q7;
+                let d2s_star_2_y_q7_q7 = s3 * d2s_star_3_x_q7_q7
+                    + d2s_star_4_y_q7_q7 * t923469;
+                hessian[146] = s_star_2_yn * d2s_star_2_x_q7_q7
+                    - s_star_2_xn * d2s_star_2_y_q7_q7
+                    - 2.0 * dln_s_star_2_q7 * dtheta_j3_q7;
+                ::swingarm::math::clear(hessian, 98, 24);
+                ::swingarm::math::clear(hessian, 126, 3);
+                ::swingarm::math::clear(hessian, 133, 3);
+                ::swingarm::math::clear(hessian, 140, 3);
+            } else {
+                ::swingarm::math::clear(gradient, 14, 7);
+                ::swingarm::math::clear(hessian, 98, 49);
+            }
+        }
+        let g_3_x = -d2g_3_x_q2_q2;
+        let tc4f5a1 = -d2g_3_x_q2_q2;
+        let u1_j4 = s_star_3_y * tc4f5a1 + t491793;
+        let d2u2_j4_q3_q3 = s_star_3_x * tc4f5a1;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = s_star_4_y + 0.010361400000000002;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        let dg_3_x_q2 = c3 * d2g_3_y_q2_q2;
+        let d2g_3_x_q2_q3 = s3 * c2;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_inverse = 1.0 / (g_3_x * g_3_x + c2 * c2);
+                let g_3_xn = g_3_x * g_3_inverse;
+                let g_3_yn = c2 * g_3_inverse;
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                let dtheta_j4_q2 = g_3_xn * g_2_x - g_3_yn * dg_3_x_q2;
+                gradient[22] = dtheta_j4_q2;
+                let dln_g_3_q2 = g_3_xn * dg_3_x_q2 + g_3_yn * g_2_x;
+                let dtheta_j4_q3 = -g_3_yn * dg_3_x_q3;
+                gradient[23] = dtheta_j4_q3;
+                let dln_g_3_q3 = g_3_xn * dg_3_x_q3;
+                let ds_star_3_y_q5 = s4 * t272299;
+                let dtheta_j4_q5 = s_star_3_yn * ds_star_3_x_q5
+                    - s_star_3_xn * ds_star_3_y_q5;
+                gradient[25] = dtheta_j4_q5;
+                let dln_s_star_3_q5 = s_star_3_xn * ds_star_3_x_q5
+                    + s_star_3_yn * ds_star_3_y_q5;
+                let dtheta_j4_q6 = s_star_3_yn * ds_star_3_x_q6
+                    - s_star_3_xn * ds_star_3_y_q6;
+                gradient[26] = dtheta_j4_q6;
+                let dln_s_star_3_q6 = s_star_3_xn * ds_star_3_x_q6
+                    + s_star_3_yn * ds_star_3_y_q6;
+                let dtheta_j4_q7 = s_star_3_yn * ds_star_3_x_q7
+                    - s_star_3_xn * ds_star_3_y_q7;
+                gradient[27] = dtheta_j4_q7;
+                let dln_s_star_3_q7 = s_star_3_xn * ds_star_3_x_q7
+                    + s_star_3_yn * ds_star_3_y_q7;
+                gradient[21] = 0.0;
+                gradient[24] = -1.0;
+                hessian[155] = g_3_xn * d2g_3_y_q2_q2 - g_3_yn * d2g_3_x_q2_q2
+                    - 2.0 * dln_g_3_q2 * dtheta_j4_q2;
+                let d2theta_j4_q2_q3 = -g_3_yn * d2g_3_x_q2_q3
+                    - (dln_g_3_q2 * dtheta_j4_q3 + dtheta_j4_q2 * dln_g_3_q3);
+                hessian[156] = d2theta_j4_q2_q3;
+                hessian[162] = d2theta_j4_q2_q3;
+                hessian[163] = -g_3_yn * d2g_3_x_q2_q2 - 2.0 * dln_g_3_q3 * dtheta_j4_q3;
+                let d2s_star_3_x_q5_q5 = c4 * t810122;
+                let d2s_star_3_y_q5_q5 = s4 * t810122;
+                hessian[179] = s_star_3_yn * d2s_star_3_x_q5_q5
+                    - s_star_3_xn * d2s_star_3_y_q5_q5
+                    - 2.0 * dln_s_star_3_q5 * dtheta_j4_q5;
+                let d2s_star_3_x_q5_q6 = t90c616 * t76eeb5;
+                let d2s_star_3_y_q5_q6 = t3133e5 * tfdaace;
+                let d2theta_j4_q5_q6 = s_star_3_yn * d2s_star_3_x_q5_q6
+                    - s_star_3_xn * d2s_star_3_y_q5_q6
+                    - (dln_s_star_3_q5 * dtheta_j4_q6 + dtheta_j4_q5 * dln_s_star_3_q6);
+                hessian[180] = d2theta_j4_q5_q6;
+                hessian[186] = d2theta_j4_q5_q6;
+                let d2s_star_3_x_q5_q7 = c4 * t42fe6c;
+                let d2s_star_3_y_q5_q7 = s4 * t42fe6c;
+                let d2theta_j4_q5_q7 = s_star_3_yn * d2s_star_3_x_q5_q7
+                    - s_star_3_xn * d2s_star_3_y_q5_q7
+                    - (dln_s_star_3_q5 * dtheta_j4_q7 + dtheta_j4_q5 * dln_s_star_3_q7);
+                hessian[181] = d2theta_j4_q5_q7;
+                hessian[193] = d2theta_j4_q5_q7;
+                hessian[187] = s_star_3_yn * d2s_star_3_x_q6_q6
+                    - s_star_3_xn * d2s_star_3_y_q6_q6
+                    - 2.0 * dln_s_star_3_q6 * dtheta_j4_q6;
+                let d2theta_j4_q6_q7 = s_star_3_yn * d2s_star_3_x_q6_q7
+                    - s_star_3_xn * d2s_star_3_y_q6_q7
+                    - (dln_s_star_3_q6 * dtheta_j4_q7 + dtheta_j4_q6 * dln_s_star_3_q7);
+                hessian[188] = d2theta_j4_q6_q7;
+                hessian[194] = d2theta_j4_q6_q7;
+                hessian[195] = s_star_3_yn * d2s_star_3_x_q7_q7
+                    - s_star_3_xn * d2s_star_3_y_q7_q7
+                    - 2.0 * dln_s_star_3_q7 * dtheta_j4_q7;
+                ::swingarm::math::clear(hessian, 147, 8);
+                ::swingarm::math::clear(hessian, 157, 5);
+                ::swingarm::math::clear(hessian, 164, 15);
+                ::swingarm::math::clear(hessian, 182, 4);
+                ::swingarm::math::clear(hessian, 189, 4);
+            } else {
+                ::swingarm::math::clear(gradient, 21, 7);
+                ::swingarm::math::clear(hessian, 147, 49);
+            }
+        }
+        let d2g_4_x_q3_q3 = c4 * d2g_3_x_q2_q2;
+        let d2g_5_y_q3_q3 = s4 * d2g_3_x_q2_q2;
+        let g_4_x = d2g_3_x_q2_q2 * t2a3c33 + s4 * c2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * dg_3_x_q3;
+        let u2_j5 = -(s_star_4_x * g_4_x + s_star_4_y * t31aec4);
+        let s_star_4_z = s_star_5_y - 0.0171639;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        let dg_4_x_q2 = d2g_3_y_q2_q2 * ta0e5b1 + s2 * tbb04d9;
+        let dg_4_x_q3 = c4 * dg_3_x_q3;
+        let d2g_4_x_q2_q2 = d2g_4_x_q3_q3 + s4 * d2g_3_y_q2_q2;
+        let d2g_4_x_q2_q4 = s4 * t5bdf83 + s2 * t2a3c33;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_3_z = -dg_3_x_q3;
+                let g_4_inverse = 1.0 / (g_4_x * g_4_x + g_3_z * g_3_z);
+                let g_4_xn = g_4_x * g_4_inverse;
+                let g_4_yn = g_3_z * g_4_inverse;
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                let dg_4_y_q2 = s3 * d2g_3_y_q2_q2;
+                let dtheta_j5_q2 = g_4_xn * dg_4_y_q2 - g_4_yn * dg_4_x_q2;
+                gradient[29] = dtheta_j5_q2;
+                let dln_g_4_q2 = g_4_xn * dg_4_x_q2 + g_4_yn * dg_4_y_q2;
+                let dtheta_j5_q3 = g_4_xn * g_3_x - g_4_yn * dg_4_x_q3;
+                gradient[30] = dtheta_j5_q3;
+                let dln_g_4_q3 = g_4_xn * dg_4_x_q3 + g_4_yn * g_3_x;
+                let dtheta_j5_q4 = -g_4_yn * dg_4_x_q4;
+                gradient[31] = dtheta_j5_q4;
+                let dln_g_4_q4 = g_4_xn * dg_4_x_q4;
+                let ds_star_4_x_q6 = c5 * t90c616;
+                let ds_star_4_y_q6 = s5 * t90c616;
+                let dtheta_j5_q6 = s_star_4_yn * ds_star_4_x_q6
+                    - s_star_4_xn * ds_star_4_y_q6;
+                gradient[33] = dtheta_j5_q6;
+                let dln_s_star_4_q6 = s_star_4_xn * ds_star_4_x_q6
+                    + s_star_4_yn * ds_star_4_y_q6;
+                let dtheta_j5_q7 = s_star_4_yn * ds_star_4_x_q7
+                    - s_star_4_xn * ds_star_4_y_q7;
+                gradient[34] = dtheta_j5_q7;
+                let dln_s_star_4_q7 = s_star_4_xn * ds_star_4_x_q7
+                    + s_star_4_yn * ds_star_4_y_q7;
+                gradient[28] = 0.0;
+                gradient[32] = -1.0;
+                hessian[204] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q2_q2
+                    - 2.0 * dln_g_4_q2 * dtheta_j5_q2;
+                let d2g_4_x_q2_q3 = c4 * d2g_3_x_q2_q3;
+                let d2theta_j5_q2_q3 = g_4_xn * dg_3_x_q2 - g_4_yn * d2g_4_x_q2_q3
+                    - (dln_g_4_q2 * dtheta_j5_q3 + dtheta_j5_q2 * dln_g_4_q3);
+                hessian[205] = d2theta_j5_q2_q3;
+                hessian[211] = d2theta_j5_q2_q3;
+                let d2theta_j5_q2_q4 = -g_4_yn * d2g_4_x_q2_q4
+                    - (dln_g_4_q2 * dtheta_j5_q4 + dtheta_j5_q2 * dln_g_4_q4);
+                hessian[206] = d2theta_j5_q2_q4;
+                hessian[218] = d2theta_j5_q2_q4;
+                hessian[212] = g_4_xn * dg_3_x_q3 - g_4_yn * d2g_4_x_q3_q3
+                    - 2.0 * dln_g_4_q3 * dtheta_j5_q3;
+                let d2g_4_x_q3_q4 = dg_3_x_q3 * tbb04d9;
+                let d2theta_j5_q3_q4 = -g_4_yn * d2g_4_x_q3_q4
+                    - (dln_g_4_q3 * dtheta_j5_q4 + dtheta_j5_q3 * dln_g_4_q4);
+                hessian[213] = d2theta_j5_q3_q4;
+                hessian[219] = d2theta_j5_q3_q4;
+                hessian[220] = -g_4_yn * d2g_4_x_q2_q2 - 2.0 * dln_g_4_q4 * dtheta_j5_q4;
+                let d2s_star_4_x_q6_q6 = c5 * t8b39ab;
+                hessian[236] = s_star_4_yn * d2s_star_4_x_q6_q6
+                    - s_star_4_xn * d2s_star_4_y_q6_q6
+                    - 2.0 * dln_s_star_4_q6 * dtheta_j5_q6;
+                let d2s_star_4_x_q6_q7 = c5 * tad0edd;
+                let d2s_star_4_y_q6_q7 = ds_star_5_y_q7 * tfdaace;
+                let d2theta_j5_q6_q7 = s_star_4_yn * d2s_star_4_x_q6_q7
+                    - s_star_4_xn * d2s_star_4_y_q6_q7
+                    - (dln_s_star_4_q6 * dtheta_j5_q7 + dtheta_j5_q6 * dln_s_star_4_q7);
+                hessian[237] = d2theta_j5_q6_q7;
+                hessian[243] = d2theta_j5_q6_q7;
+                hessian[244] = s_star_4_yn * d2s_star_4_x_q7_q7
+                    - s_star_4_xn * d2s_star_4_y_q7_q7
+                    - 2.0 * dln_s_star_4_q7 * dtheta_j5_q7;
+                ::swingarm::math::clear(hessian, 196, 8);
+                ::swingarm::math::clear(hessian, 207, 4);
+                ::swingarm::math::clear(hessian, 214, 4);
+                ::swingarm::math::clear(hessian, 221, 15);
+                ::swingarm::math::clear(hessian, 238, 5);
+            } else {
+                ::swingarm::math::clear(gradient, 28, 7);
+                ::swingarm::math::clear(hessian, 196, 49);
+            }
+        }
+        let g_4_z = -dg_4_x_q4;
+        let g_5_x = c5 * g_4_x + dg_3_x_q3 * tfdaace;
+        let g_6_y = g_4_x * tfdaace + dg_3_x_q3 * t1023df;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x + s_star_5_y * g_4_z);
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + t9a1318 * t9a1318;
+        let dg_5_x_q2 = c5 * dg_4_x_q2 + d2g_3_x_q2_q3 * tfdaace;
+        let dg_5_x_q3 = dg_3_x_q3 * t028cfa + d2g_3_x_q2_q2 * tfdaace;
+        let dg_5_x_q4 = c5 * dg_4_x_q4;
+        let d2g_5_x_q4_q4 = c5 * d2g_4_x_q2_q2;
+        let t913132 = s5 * dg_3_x_q3;
+        let d2g_5_x_q2_q2 = t913132 + d2g_5_x_q4_q4;
+        let d2g_5_x_q2_q3 = d2g_3_x_q2_q3 * t028cfa + tfdaace * t5bdf83;
+        let d2g_5_x_q2_q5 = dg_4_x_q2 * tfdaace + c5 * t70c48b;
+        let d2g_5_x_q3_q3 = t913132 + d2g_3_x_q2_q2 * t028cfa;
+        let te90943 = s4 * dg_3_x_q3;
+        let d2g_5_x_q3_q5 = dg_3_x_q3 * t76eeb5 + d2g_3_x_q2_q2 * t1023df;
+        let d2g_5_x_q5_q5 = t913132 + g_4_x * t1023df;
+        let t36b04e = d2g_3_x_q2_q2 * tbb04d9 + c4 * d2g_3_y_q2_q2;
+        let t4b197f = c4 * t5bdf83 + t0c4bbe;
+        let d2g_5_x_q4_q5 = dg_4_x_q4 * tfdaace;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_5_inverse = 1.0 / (g_5_x * g_5_x + g_4_z * g_4_z);
+                let g_5_xn = g_5_x * g_5_inverse;
+                let g_5_yn = g_4_z * g_5_inverse;
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                let dg_5_y_q2 = -d2g_4_x_q2_q4;
+                let dtheta_j6_q2 = g_5_xn * dg_5_y_q2 - g_5_yn * dg_5_x_q2;
+                gradient[36] = dtheta_j6_q2;
+                let dln_g_5_q2 = g_5_xn * dg_5_x_q2 + g_5_yn * dg_5_y_q2;
+                let dg_5_y_q3 = s4 * dg_3_x_q3;
+                let dtheta_j6_q3 = g_5_xn * dg_5_y_q3 - g_5_yn * dg_5_x_q3;
+                gradient[37] = dtheta_j6_q3;
+                let dln_g_5_q3 = g_5_xn * dg_5_x_q3 + g_5_yn * dg_5_y_q3;
+                let dg_5_y_q4 = -d2g_4_x_q2_q2;
+                let dtheta_j6_q4 = g_5_xn * dg_5_y_q4 - g_5_yn * dg_5_x_q4;
+                gradient[38] = dtheta_j6_q4;
+                let dln_g_5_q4 = g_5_xn * dg_5_x_q4 + g_5_yn * dg_5_y_q4;
+                let dtheta_j6_q5 = -g_5_yn * g_6_y;
+                gradient[39] = dtheta_j6_q5;
+                let dln_g_5_q5 = g_5_xn * g_6_y;
+                let dtheta_j6_q7 = s_star_5_yn * ds_star_5_x_q7
+                    - s_star_5_xn * ds_star_5_y_q7;
+                gradient[41] = dtheta_j6_q7;
+                let dln_s_star_5_q7 = s_star_5_xn * ds_star_5_x_q7
+                    + s_star_5_yn * ds_star_5_y_q7;
+                gradient[35] = 0.0;
+                gradient[40] = -1.0;
+                let d2g_5_y_q2_q2 = -t36b04e;
+                hessian[253] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q2_q2
+                    - 2.0 * dln_g_5_q2 * dtheta_j6_q2;
+                let d2g_5_y_q2_q3 = s4 * d2g_3_x_q2_q3;
+                let d2theta_j6_q2_q3 = g_5_xn * d2g_5_y_q2_q3 - g_5_yn * d2g_5_x_q2_q3
+                    - (dln_g_5_q2 * dtheta_j6_q3 + dtheta_j6_q2 * dln_g_5_q3);
+                hessian[254] = d2theta_j6_q2_q3;
+                hessian[260] = d2theta_j6_q2_q3;
+                let d2g_5_x_q2_q4 = c5 * d2g_4_x_q2_q4;
+                let d2g_5_y_q2_q4 = -t4b197f;
+                let d2theta_j6_q2_q4 = g_5_xn * d2g_5_y_q2_q4 - g_5_yn * d2g_5_x_q2_q4
+                    - (dln_g_5_q2 * dtheta_j6_q4 + dtheta_j6_q2 * dln_g_5_q4);
+                hessian[255] = d2theta_j6_q2_q4;
+                hessian[267] = d2theta_j6_q2_q4;
+                let d2theta_j6_q2_q5 = -g_5_yn * d2g_5_x_q2_q5
+                    - (dln_g_5_q2 * dtheta_j6_q5 + dtheta_j6_q2 * dln_g_5_q5);
+                hessian[256] = d2theta_j6_q2_q5;
+                hessian[274] = d2theta_j6_q2_q5;
+                hessian[261] = g_5_xn * d2g_5_y_q3_q3 - g_5_yn * d2g_5_x_q3_q3
+                    - 2.0 * dln_g_5_q3 * dtheta_j6_q3;
+                let d2g_5_x_q3_q4 = t1023df * te90943;
+                let d2theta_j6_q3_q4 = g_5_xn * dg_4_x_q3 - g_5_yn * d2g_5_x_q3_q4
+                    - (dln_g_5_q3 * dtheta_j6_q4 + dtheta_j6_q3 * dln_g_5_q4);
+                hessian[262] = d2theta_j6_q3_q4;
+                hessian[268] = d2theta_j6_q3_q4;
+                let d2theta_j6_q3_q5 = -g_5_yn * d2g_5_x_q3_q5
+                    - (dln_g_5_q3 * dtheta_j6_q5 + dtheta_j6_q3 * dln_g_5_q5);
+                hessian[263] = d2theta_j6_q3_q5;
+                hessian[275] = d2theta_j6_q3_q5;
+                hessian[269] = g_5_xn * d2g_5_y_q2_q2 - g_5_yn * d2g_5_x_q4_q4
+                    - 2.0 * dln_g_5_q4 * dtheta_j6_q4;
+                let d2theta_j6_q4_q5 = -g_5_yn * d2g_5_x_q4_q5
+                    - (dln_g_5_q4 * dtheta_j6_q5 + dtheta_j6_q4 * dln_g_5_q5);
+                hessian[270] = d2theta_j6_q4_q5;
+                hessian[276] = d2theta_j6_q4_q5;
+                hessian[277] = -g_5_yn * d2g_5_x_q5_q5 - 2.0 * dln_g_5_q5 * dtheta_j6_q5;
+                let d2s_star_5_y_q7_q7 = s6 * ta928cd;
+                hessian[293] = s_star_5_yn * d2s_star_5_x_q7_q7
+                    - s_star_5_xn * d2s_star_5_y_q7_q7
+                    - 2.0 * dln_s_star_5_q7 * dtheta_j6_q7;
+                ::swingarm::math::clear(hessian, 245, 8);
+                ::swingarm::math::clear(hessian, 257, 3);
+                ::swingarm::math::clear(hessian, 264, 3);
+                ::swingarm::math::clear(hessian, 271, 3);
+                ::swingarm::math::clear(hessian, 278, 15);
+            } else {
+                ::swingarm::math::clear(gradient, 35, 7);
+                ::swingarm::math::clear(hessian, 245, 49);
+            }
+        }
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let u1_j7 = s_star_6_y * g_6_x - s_star_6_x * g_6_y;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let g_6_inverse = 1.0 / (g_6_x * g_6_x + g_6_y * g_6_y);
+                let g_6_xn = g_6_x * g_6_inverse;
+                let g_6_yn = g_6_y * g_6_inverse;
+                let dg_6_x_q2 = c6 * dg_5_x_q2 + d2g_4_x_q2_q4 * ta04ab9;
+                let dtheta_j7_q2 = g_6_xn * d2g_5_x_q2_q5 - g_6_yn * dg_6_x_q2;
+                gradient[43] = dtheta_j7_q2;
+                let dln_g_6_q2 = g_6_xn * dg_6_x_q2 + g_6_yn * d2g_5_x_q2_q5;
+                let dg_6_x_q3 = c6 * dg_5_x_q3 + s6 * te90943;
+                let dtheta_j7_q3 = g_6_xn * d2g_5_x_q3_q5 - g_6_yn * dg_6_x_q3;
+                gradient[44] = dtheta_j7_q3;
+                let dln_g_6_q3 = g_6_xn * dg_6_x_q3 + g_6_yn * d2g_5_x_q3_q5;
+                let dg_6_x_q4 = dg_4_x_q4 * t64d4b7 + d2g_4_x_q2_q2 * ta04ab9;
+                let dtheta_j7_q4 = g_6_xn * d2g_5_x_q4_q5 - g_6_yn * dg_6_x_q4;
+                gradient[45] = dtheta_j7_q4;
+                let dln_g_6_q4 = g_6_xn * dg_6_x_q4 + g_6_yn * d2g_5_x_q4_q5;
+                let dg_6_x_q5 = c6 * g_6_y;
+                let dtheta_j7_q5 = g_6_xn * d2g_5_x_q5_q5 - g_6_yn * dg_6_x_q5;
+                gradient[46] = dtheta_j7_q5;
+                let dln_g_6_q5 = g_6_xn * dg_6_x_q5 + g_6_yn * d2g_5_x_q5_q5;
+                let g_6_z = g_5_x * ta04ab9 + dg_4_x_q4 * t9e0756;
+                let dtheta_j7_q6 = -g_6_yn * g_6_z;
+                gradient[47] = dtheta_j7_q6;
+                let dln_g_6_q6 = g_6_xn * g_6_z;
+                gradient[42] = 0.0;
+                gradient[48] = -1.0;
+                let t47a50e = t36b04e * ta04ab9;
+                let d2g_6_x_q2_q2 = c6 * d2g_5_x_q2_q2 + t47a50e;
+                let d2g_6_y_q4_q4 = d2g_4_x_q2_q2 * tfdaace;
+                let teddbe2 = c5 * dg_3_x_q3;
+                let d2g_6_y_q2_q2 = teddbe2 + d2g_6_y_q4_q4;
+                hessian[302] = g_6_xn * d2g_6_y_q2_q2 - g_6_yn * d2g_6_x_q2_q2
+                    - 2.0 * dln_g_6_q2 * dtheta_j7_q2;
+                let d2g_6_x_q2_q3 = c6 * d2g_5_x_q2_q3 + d2g_3_x_q2_q3 * t81ce10;
+                let d2g_6_y_q2_q3 = d2g_3_x_q2_q3 * t76eeb5 + c5 * c3 * d2g_3_y_q2_q2;
+                let d2theta_j7_q2_q3 = g_6_xn * d2g_6_y_q2_q3 - g_6_yn * d2g_6_x_q2_q3
+                    - (dln_g_6_q2 * dtheta_j7_q3 + dtheta_j7_q2 * dln_g_6_q3);
+                hessian[303] = d2theta_j7_q2_q3;
+                hessian[309] = d2theta_j7_q2_q3;
+                let d2g_6_x_q2_q4 = d2g_4_x_q2_q4 * t64d4b7 + t4b197f * ta04ab9;
+                let d2g_6_y_q2_q4 = d2g_4_x_q2_q4 * tfdaace;
+                let d2theta_j7_q2_q4 = g_6_xn * d2g_6_y_q2_q4 - g_6_yn * d2g_6_x_q2_q4
+                    - (dln_g_6_q2 * dtheta_j7_q4 + dtheta_j7_q2 * dln_g_6_q4);
+                hessian[304] = d2theta_j7_q2_q4;
+                hessian[316] = d2theta_j7_q2_q4;
+                let d2g_6_x_q2_q5 = c6 * d2g_5_x_q2_q5;
+                let d2g_6_y_q2_q5 = s5 * d2g_3_x_q2_q3 + dg_4_x_q2 * t1023df;
+                let d2theta_j7_q2_q5 = g_6_xn * d2g_6_y_q2_q5 - g_6_yn * d2g_6_x_q2_q5
+                    - (dln_g_6_q2 * dtheta_j7_q5 + dtheta_j7_q2 * dln_g_6_q5);
+                hessian[305] = d2theta_j7_q2_q5;
+                hessian[323] = d2theta_j7_q2_q5;
+                let d2g_6_x_q2_q6 = dg_5_x_q2 * ta04ab9 + d2g_4_x_q2_q4 * t9e0756;
+                let d2theta_j7_q2_q6 = -g_6_yn * d2g_6_x_q2_q6
+                    - (dln_g_6_q2 * dtheta_j7_q6 + dtheta_j7_q2 * dln_g_6_q6);
+                hessian[306] = d2theta_j7_q2_q6;
+                hessian[330] = d2theta_j7_q2_q6;
+                let d2g_6_x_q3_q3 = c6 * d2g_5_x_q3_q3 + d2g_3_x_q2_q2 * t81ce10;
+                let d2g_6_y_q3_q3 = teddbe2 + d2g_3_x_q2_q2 * t76eeb5;
+                hessian[310] = g_6_xn * d2g_6_y_q3_q3 - g_6_yn * d2g_6_x_q3_q3
+                    - 2.0 * dln_g_6_q3 * dtheta_j7_q3;
+                let t49add3 = c4 * dg_3_x_q3;
+                let d2g_6_x_q3_q4 = t1023df * c6 * te90943 + s6 * t49add3;
+                let d2g_6_y_q3_q4 = s5 * te90943;
+                let d2theta_j7_q3_q4 = g_6_xn * d2g_6_y_q3_q4 - g_6_yn * d2g_6_x_q3_q4
+                    - (dln_g_6_q3 * dtheta_j7_q4 + dtheta_j7_q3 * dln_g_6_q4);
+                hessian[311] = d2theta_j7_q3_q4;
+                hessian[317] = d2theta_j7_q3_q4;
+                let d2g_6_x_q3_q5 = c6 * d2g_5_x_q3_q5;
+                let d2g_6_y_q3_q5 = s5 * d2g_3_x_q2_q2 + t1023df * t49add3;
+                let d2theta_j7_q3_q5 = g_6_xn * d2g_6_y_q3_q5 - g_6_yn * d2g_6_x_q3_q5
+                    - (dln_g_6_q3 * dtheta_j7_q5 + dtheta_j7_q3 * dln_g_6_q5);
+                hessian[312] = d2theta_j7_q3_q5;
+                hessian[324] = d2theta_j7_q3_q5;
+                let d2g_6_x_q3_q6 = dg_5_x_q3 * ta04ab9 + c6 * te90943;
+                let d2theta_j7_q3_q6 = -g_6_yn * d2g_6_x_q3_q6
+                    - (dln_g_6_q3 * dtheta_j7_q6 + dtheta_j7_q3 * dln_g_6_q6);
+                hessian[313] = d2theta_j7_q3_q6;
+                hessian[331] = d2theta_j7_q3_q6;
+                let d2g_6_x_q4_q4 = t47a50e + d2g_4_x_q2_q2 * t64d4b7;
+                hessian[318] = g_6_xn * d2g_6_y_q4_q4 - g_6_yn * d2g_6_x_q4_q4
+                    - 2.0 * dln_g_6_q4 * dtheta_j7_q4;
+                let d2g_6_x_q4_q5 = c6 * dg_4_x_q4 * tfdaace;
+                let d2g_6_y_q4_q5 = dg_4_x_q4 * t1023df;
+                let d2theta_j7_q4_q5 = g_6_xn * d2g_6_y_q4_q5 - g_6_yn * d2g_6_x_q4_q5
+                    - (dln_g_6_q4 * dtheta_j7_q5 + dtheta_j7_q4 * dln_g_6_q5);
+                hessian[319] = d2theta_j7_q4_q5;
+                hessian[325] = d2theta_j7_q4_q5;
+                let d2g_6_x_q4_q6 = dg_5_x_q4 * ta04ab9 + d2g_4_x_q2_q2 * t9e0756;
+                let d2theta_j7_q4_q6 = -g_6_yn * d2g_6_x_q4_q6
+                    - (dln_g_6_q4 * dtheta_j7_q6 + dtheta_j7_q4 * dln_g_6_q6);
+                hessian[320] = d2theta_j7_q4_q6;
+                hessian[332] = d2theta_j7_q4_q6;
+                let d2g_6_y_q5_q5 = s5 * g_4_x + teddbe2;
+                let d2g_6_x_q5_q5 = c6 * d2g_5_x_q5_q5;
+                hessian[326] = g_6_xn * d2g_6_y_q5_q5 - g_6_yn * d2g_6_x_q5_q5
+                    - 2.0 * dln_g_6_q5 * dtheta_j7_q5;
+                let d2g_6_x_q5_q6 = g_6_y * ta04ab9;
+                let d2theta_j7_q5_q6 = -g_6_yn * d2g_6_x_q5_q6
+                    - (dln_g_6_q5 * dtheta_j7_q6 + dtheta_j7_q5 * dln_g_6_q6);
+                hessian[327] = d2theta_j7_q5_q6;
+                hessian[333] = d2theta_j7_q5_q6;
+                let d2g_6_x_q6_q6 = s6 * dg_4_x_q4 + g_5_x * t9e0756;
+                hessian[334] = -g_6_yn * d2g_6_x_q6_q6 - 2.0 * dln_g_6_q6 * dtheta_j7_q6;
+                ::swingarm::math::clear(hessian, 294, 8);
+                ::swingarm::math::clear(hessian, 307, 2);
+                ::swingarm::math::clear(hessian, 314, 2);
+                ::swingarm::math::clear(hessian, 321, 2);
+                ::swingarm::math::clear(hessian, 328, 2);
+                ::swingarm::math::clear(hessian, 335, 8);
+            } else {
+                ::swingarm::math::clear(gradient, 42, 7);
+                ::swingarm::math::clear(hessian, 294, 49);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
+        states
+    }
+    /// Every joint's swing angle (value only) with the run-time parameters `params`
+    /// ([`Self::values_with_into`]).
+    pub fn values_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<()>; 7] {
+        let mut theta = [0.0; 7];
+        let states = Self::values_with_into(params, &(*q).into(), &mut theta);
+        ::swingarm::Swing::<()>::all_from_flat(&states, &theta)
+    }
+    /// Every joint's swing angle with its gradient, with the run-time parameters
+    /// `params` ([`Self::gradients_with_into`]).
+    pub fn gradients_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<7>>; 7] {
+        let (mut theta, mut gradient) = ([0.0; 7], [0.0; 49]);
+        let states = Self::gradients_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Gradient<7>,
+        >::all_from_flat(&states, &theta, &gradient)
+    }
+    /// Every joint's swing angle with its gradient and Hessian, with the run-time
+    /// parameters `params` ([`Self::hessians_with_into`]).
+    pub fn hessians_with(
+        params: &XArm7Params,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<7>>; 7] {
+        let (mut theta, mut gradient, mut hessian) = ([0.0; 7], [0.0; 49], [0.0; 343]);
+        let states = Self::hessians_with_into(
+            params,
+            &(*q).into(),
+            &mut theta,
+            &mut gradient,
+            &mut hessian,
+        );
+        ::swingarm::Swing::<
+            ::swingarm::Derivatives<7>,
+        >::all_from_flat(&states, &theta, &gradient, &hessian)
+    }
+    /// Every joint's swing angle and its partials by the run-time parameters: `theta[i]` is
+    /// `θ̂_{i+1}`, `gradient[8 i + p]` is `∂θ̂_{i+1}/∂π_p` for the parameters in the order
+    /// of [`XArm7Params::NAMES`] (`payload_mass`, `payload_com.x`, `payload_com.y`,
+    /// `payload_com.z`, `link7_mass`, `link7_com.x`, `link7_com.y`, `link7_com.z`). The
+    /// states say which joints are regular; the partials of the others are 0 (undefined
+    /// there). A configuration that is not finite writes 0 everywhere and answers
+    /// `Invalid`.
+    pub fn parameter_gradients_into(
+        params: &XArm7Params,
+        q: &[f64; 7],
+        theta: &mut [f64; 7],
+        gradient: &mut [f64; 56],
+    ) -> [::swingarm::SwingState; 7] {
+        if !::swingarm::math::finite(q) {
+            *theta = [0.0; 7];
+            *gradient = [0.0; 56];
+            return [::swingarm::SwingState::Invalid; 7];
+        }
+        let payload_mass = params.payload_mass;
+        let payload_com_x = params.payload_com[0];
+        let payload_com_y = params.payload_com[1];
+        let payload_com_z = params.payload_com[2];
+        let link7_mass = params.link7_mass;
+        let link7_com_x = params.link7_com[0];
+        let link7_com_y = params.link7_com[1];
+        let link7_com_z = params.link7_com[2];
+        let mut states = [::swingarm::SwingState::AxisAligned; 7];
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        theta[0] = 0.0;
+        ::swingarm::math::clear(gradient, 0, 8);
+        let tce6d01 = 0.5 * link7_mass;
+        let t01f768 = 0.5 * payload_mass;
+        let t0fc398 = link7_com_x * tce6d01 + payload_com_x * t01f768;
+        let t03dbf1 = link7_com_y * tce6d01 + payload_com_y * t01f768;
+        let s_star_6_x = t0fc398 * c7 - t03dbf1 * s7;
+        let s_star_6_y = t0fc398 * s7 + t03dbf1 * c7;
+        let tddea75 = s_star_6_x + 0.038 * link7_mass + 0.038 * payload_mass
+            + 0.042857124999999996;
+        let s_star_6_z = link7_com_z * tce6d01 + payload_com_z * t01f768;
+        let t853668 = s_star_6_z + 0.0485 * link7_mass + 0.0485 * payload_mass
+            + 0.02171675;
+        let ta04ab9 = -s6;
+        let s_star_5_x = tddea75 * c6 + t853668 * ta04ab9;
+        let s_star_5_y = tddea75 * s6 + t853668 * c6;
+        let t723c1d = s_star_5_x - 0.00021124800000000003;
+        let t9a1318 = s_star_6_y - 0.014184124999999999;
+        let s_star_5_z = -t9a1318;
+        let t437e8f = s_star_5_z - 0.010588806;
+        let s_star_4_x = t723c1d * c5 + t437e8f * s5;
+        let t1023df = -c5;
+        let s_star_4_y = t723c1d * s5 + t437e8f * t1023df;
+        let t2d194a = s_star_4_x + 0.03875 * link7_mass + 0.03875 * payload_mass
+            + 0.1633526965;
+        let ta9693d = s_star_5_y + 0.17125 * link7_mass + 0.17125 * payload_mass
+            + 0.5357880625;
+        let s_star_3_x = t2d194a * c4 + ta9693d * s4;
+        let t2a3c33 = -c4;
+        let s_star_3_y = t2d194a * s4 + ta9693d * t2a3c33;
+        let t118a71 = s_star_3_x + 0.02625 * link7_mass + 0.02625 * payload_mass
+            + 0.15294264000000002;
+        let t9e9391 = s_star_4_y + 0.030537064500000002;
+        let s_star_2_x = t118a71 * c3 + t9e9391 * s3;
+        let t923469 = -c3;
+        let s_star_2_y = t118a71 * s3 + t9e9391 * t923469;
+        let td032af = s_star_2_x + 0.00020559000000000002;
+        let tc5f128 = s_star_3_y + 0.1465 * link7_mass + 0.1465 * payload_mass
+            + 0.9943864979999999;
+        let u1_j2 = td032af * c2 + tc5f128 * s2;
+        let td7d561 = -c2;
+        let u2_j2 = td032af * s2 + tc5f128 * td7d561;
+        let tfdaace = -s5;
+        let s_star_1_z = s_star_2_y + 0.016213575;
+        let s_star_1_norm2 = u1_j2 * u1_j2 + u2_j2 * u2_j2 + s_star_1_z * s_star_1_z;
+        let te2112f = 0.5 * c7;
+        let tf115ec = -0.5 * s7;
+        let t23e42b = payload_com_x * te2112f + payload_com_y * tf115ec;
+        let t0ec90c = 0.038 + t23e42b;
+        let t194c49 = 0.0485 + 0.5 * payload_com_z;
+        let t302798 = c6 * t0ec90c + t194c49 * ta04ab9;
+        let t46e49e = 0.5 * s7;
+        let t21bdcb = payload_com_x * t46e49e + payload_com_y * te2112f;
+        let tb280d6 = s5 * t302798 + c5 * t21bdcb;
+        let t3b41bf = c5 * t302798 + t21bdcb * tfdaace;
+        let t169df2 = 0.03875 + t3b41bf;
+        let t0808dc = s6 * t0ec90c + c6 * t194c49;
+        let t682953 = 0.17125 + t0808dc;
+        let t6d5453 = c4 * t169df2 + s4 * t682953;
+        let ta17b0b = 0.02625 + t6d5453;
+        let t755849 = c3 * ta17b0b + s3 * tb280d6;
+        let t2bdcec = s4 * t169df2 + t682953 * t2a3c33;
+        let t5aa514 = payload_mass * c6;
+        let tf37713_2 = te2112f * t5aa514;
+        let t898377 = s5 * tf115ec;
+        let ta2aa8c = c5 * tf37713_2 + payload_mass * t898377;
+        let tb8dc67_2 = payload_mass * te2112f;
+        let t81ce10 = s6 * s4;
+        let t05bf9c = c4 * ta2aa8c + tb8dc67_2 * t81ce10;
+        let t05e1b0_2 = s7 * t01f768;
+        let tde1f78 = s5 * tf37713_2 + c5 * t05e1b0_2;
+        let t2ac802 = c3 * t05bf9c + s3 * tde1f78;
+        let tc32744 = -0.5 * s6;
+        let t083151 = payload_mass * tc32744;
+        let tb8d0d2 = c7 * c4;
+        let t598db9 = s4 * ta2aa8c + t083151 * tb8d0d2;
+        let t9b2237 = c5 * tf115ec;
+        let t800999 = -0.5 * c7 * s5;
+        let tb4a71c = t5aa514 * t9b2237 + payload_mass * t800999;
+        let tb9294b = s7 * s4;
+        let tac148d = c4 * tb4a71c + t083151 * tb9294b;
+        let t7a6192 = t5aa514 * t898377 + c5 * tb8dc67_2;
+        let t5a1c9a = c3 * tac148d + s3 * t7a6192;
+        let td49244 = s6 * c4;
+        let tbeb1f8 = s4 * tb4a71c + t05e1b0_2 * td49244;
+        let t2ab8c2_2 = c5 * t083151;
+        let t60823c = c6 * s4;
+        let t6172d7 = c4 * t2ab8c2_2 + t01f768 * t60823c;
+        let t8fdf8a = s5 * s3;
+        let tf799a3 = c3 * t6172d7 + t083151 * t8fdf8a;
+        let te450ec = -0.5 * c4;
+        let t901aee = s4 * t2ab8c2_2 + t5aa514 * te450ec;
+        let ta80348 = link7_com_x * te2112f + link7_com_y * tf115ec;
+        let taabe3c = 0.038 + ta80348;
+        let t876fda = 0.0485 + 0.5 * link7_com_z;
+        let td3e27f = c6 * taabe3c + t876fda * ta04ab9;
+        let t559b65 = link7_com_x * t46e49e + link7_com_y * te2112f;
+        let t75f43f = s5 * td3e27f + c5 * t559b65;
+        let t09069a = c5 * td3e27f + t559b65 * tfdaace;
+        let t4fe2d0 = 0.03875 + t09069a;
+        let t09f7b4 = s6 * taabe3c + c6 * t876fda;
+        let t899b15 = 0.17125 + t09f7b4;
+        let tf370e5 = c4 * t4fe2d0 + s4 * t899b15;
+        let t5b883c = 0.02625 + tf370e5;
+        let t8128a3 = c3 * t5b883c + s3 * t75f43f;
+        let t82f3c3 = s4 * t4fe2d0 + t899b15 * t2a3c33;
+        let tabb193 = link7_mass * c6;
+        let tcd7501_2 = te2112f * tabb193;
+        let tf7c030 = c5 * tcd7501_2 + link7_mass * t898377;
+        let tad0c84_2 = link7_mass * te2112f;
+        let t1d03c2 = c4 * tf7c030 + tad0c84_2 * t81ce10;
+        let t9559e0_2 = s7 * tce6d01;
+        let t0817a4 = s5 * tcd7501_2 + c5 * t9559e0_2;
+        let t416636 = c3 * t1d03c2 + s3 * t0817a4;
+        let t277277 = link7_mass * tc32744;
+        let tcfafd2 = s4 * tf7c030 + t277277 * tb8d0d2;
+        let td738b8 = tabb193 * t9b2237 + link7_mass * t800999;
+        let t871b48 = c4 * td738b8 + t277277 * tb9294b;
+        let t00d81a = tabb193 * t898377 + c5 * tad0c84_2;
+        let t61635a = c3 * t871b48 + s3 * t00d81a;
+        let t1ce24d = s4 * td738b8 + t9559e0_2 * td49244;
+        let t1b69a8_2 = c5 * t277277;
+        let taa2515 = c4 * t1b69a8_2 + tce6d01 * t60823c;
+        let t7001cb = c3 * taa2515 + t277277 * t8fdf8a;
+        let tf36a29 = s4 * t1b69a8_2 + tabb193 * te450ec;
+        {
+            let state = ::swingarm::SwingState::of(u1_j2, u2_j2, s_star_1_norm2);
+            states[1] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_1_inverse = 1.0 / (u1_j2 * u1_j2 + u2_j2 * u2_j2);
+                let s_star_1_xn = u1_j2 * s_star_1_inverse;
+                let s_star_1_yn = u2_j2 * s_star_1_inverse;
+                let t05a331 = 0.1465 + t2bdcec;
+                let ta5dcf9 = c2 * t755849 + s2 * t05a331;
+                let t64223f = s2 * t755849 + t05a331 * td7d561;
+                gradient[8] = s_star_1_yn * ta5dcf9 - s_star_1_xn * t64223f;
+                let t92515e = c2 * t2ac802 + s2 * t598db9;
+                let t770768 = s2 * t2ac802 + t598db9 * td7d561;
+                gradient[9] = s_star_1_yn * t92515e - s_star_1_xn * t770768;
+                let tdfd1a8 = c2 * t5a1c9a + s2 * tbeb1f8;
+                let t79cc74 = s2 * t5a1c9a + tbeb1f8 * td7d561;
+                gradient[10] = s_star_1_yn * tdfd1a8 - s_star_1_xn * t79cc74;
+                let t31e0cf = c2 * tf799a3 + s2 * t901aee;
+                let t60f902 = s2 * tf799a3 + t901aee * td7d561;
+                gradient[11] = s_star_1_yn * t31e0cf - s_star_1_xn * t60f902;
+                let t72803d = 0.1465 + t82f3c3;
+                let t5ccde8 = c2 * t8128a3 + s2 * t72803d;
+                let tf76129 = s2 * t8128a3 + t72803d * td7d561;
+                gradient[12] = s_star_1_yn * t5ccde8 - s_star_1_xn * tf76129;
+                let td8cc97 = c2 * t416636 + s2 * tcfafd2;
+                let t0ff863 = s2 * t416636 + tcfafd2 * td7d561;
+                gradient[13] = s_star_1_yn * td8cc97 - s_star_1_xn * t0ff863;
+                let td9496f = c2 * t61635a + s2 * t1ce24d;
+                let t6185a3 = s2 * t61635a + t1ce24d * td7d561;
+                gradient[14] = s_star_1_yn * td9496f - s_star_1_xn * t6185a3;
+                let t62175c = c2 * t7001cb + s2 * tf36a29;
+                let ta8ede0 = s2 * t7001cb + tf36a29 * td7d561;
+                gradient[15] = s_star_1_yn * t62175c - s_star_1_xn * ta8ede0;
+            } else {
+                ::swingarm::math::clear(gradient, 8, 8);
+            }
+        }
+        let u1_j3 = -s_star_2_y * s2;
+        let u2_j3 = s_star_2_x * s2;
+        let s_star_2_z = s_star_3_y - 0.006291072000000001;
+        let s_star_2_norm2 = s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y
+            + s_star_2_z * s_star_2_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j3, u2_j3, s_star_2_norm2);
+            states[2] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_2_inverse = 1.0
+                    / (s_star_2_x * s_star_2_x + s_star_2_y * s_star_2_y);
+                let s_star_2_xn = s_star_2_x * s_star_2_inverse;
+                let s_star_2_yn = s_star_2_y * s_star_2_inverse;
+                let t6d8a3d = s3 * ta17b0b + tb280d6 * t923469;
+                gradient[16] = s_star_2_yn * t755849 - s_star_2_xn * t6d8a3d;
+                let t10a843 = s3 * t05bf9c + tde1f78 * t923469;
+                gradient[17] = s_star_2_yn * t2ac802 - s_star_2_xn * t10a843;
+                let tb96326 = s3 * tac148d + t7a6192 * t923469;
+                gradient[18] = s_star_2_yn * t5a1c9a - s_star_2_xn * tb96326;
+                let t20ded2 = c3 * s6 * s5;
+                let t1e79c9 = s3 * t6172d7 + t01f768 * t20ded2;
+                gradient[19] = s_star_2_yn * tf799a3 - s_star_2_xn * t1e79c9;
+                let tc6c280 = s3 * t5b883c + t75f43f * t923469;
+                gradient[20] = s_star_2_yn * t8128a3 - s_star_2_xn * tc6c280;
+                let t584fb4 = s3 * t1d03c2 + t0817a4 * t923469;
+                gradient[21] = s_star_2_yn * t416636 - s_star_2_xn * t584fb4;
+                let t75b4d3 = s3 * t871b48 + t00d81a * t923469;
+                gradient[22] = s_star_2_yn * t61635a - s_star_2_xn * t75b4d3;
+                let tefb657 = s3 * taa2515 + tce6d01 * t20ded2;
+                gradient[23] = s_star_2_yn * t7001cb - s_star_2_xn * tefb657;
+            } else {
+                ::swingarm::math::clear(gradient, 16, 8);
+            }
+        }
+        let t4d2f99 = s2 * t923469;
+        let u1_j4 = s_star_3_y * t4d2f99 + s_star_3_x * td7d561;
+        let d2u2_j4_q3_q3 = s_star_3_x * t4d2f99;
+        let u2_j4 = -(d2u2_j4_q3_q3 + s_star_3_y * c2);
+        let s_star_3_z = s_star_4_y + 0.010361400000000002;
+        let s_star_3_norm2 = s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y
+            + s_star_3_z * s_star_3_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j4, u2_j4, s_star_3_norm2);
+            states[3] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_3_inverse = 1.0
+                    / (s_star_3_x * s_star_3_x + s_star_3_y * s_star_3_y);
+                let s_star_3_xn = s_star_3_x * s_star_3_inverse;
+                let s_star_3_yn = s_star_3_y * s_star_3_inverse;
+                gradient[24] = s_star_3_yn * t6d5453 - s_star_3_xn * t2bdcec;
+                gradient[25] = s_star_3_yn * t05bf9c - s_star_3_xn * t598db9;
+                gradient[26] = s_star_3_yn * tac148d - s_star_3_xn * tbeb1f8;
+                gradient[27] = s_star_3_yn * t6172d7 - s_star_3_xn * t901aee;
+                gradient[28] = s_star_3_yn * tf370e5 - s_star_3_xn * t82f3c3;
+                gradient[29] = s_star_3_yn * t1d03c2 - s_star_3_xn * tcfafd2;
+                gradient[30] = s_star_3_yn * t871b48 - s_star_3_xn * t1ce24d;
+                gradient[31] = s_star_3_yn * taa2515 - s_star_3_xn * tf36a29;
+            } else {
+                ::swingarm::math::clear(gradient, 24, 8);
+            }
+        }
+        let g_4_x = c4 * t4d2f99 + s4 * c2;
+        let te65141 = s3 * s2;
+        let u1_j5 = s_star_4_y * g_4_x + s_star_4_x * te65141;
+        let u2_j5 = -(s_star_4_x * g_4_x - s_star_4_y * te65141);
+        let s_star_4_z = s_star_5_y - 0.0171639;
+        let s_star_4_norm2 = s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y
+            + s_star_4_z * s_star_4_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j5, u2_j5, s_star_4_norm2);
+            states[4] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_4_inverse = 1.0
+                    / (s_star_4_x * s_star_4_x + s_star_4_y * s_star_4_y);
+                let s_star_4_xn = s_star_4_x * s_star_4_inverse;
+                let s_star_4_yn = s_star_4_y * s_star_4_inverse;
+                gradient[32] = s_star_4_yn * t3b41bf - s_star_4_xn * tb280d6;
+                gradient[33] = s_star_4_yn * ta2aa8c - s_star_4_xn * tde1f78;
+                gradient[34] = s_star_4_yn * tb4a71c - s_star_4_xn * t7a6192;
+                let t2ab8c2 = c5 * t083151;
+                let td7624a = s5 * t083151;
+                gradient[35] = s_star_4_yn * t2ab8c2 - s_star_4_xn * td7624a;
+                gradient[36] = s_star_4_yn * t09069a - s_star_4_xn * t75f43f;
+                gradient[37] = s_star_4_yn * tf7c030 - s_star_4_xn * t0817a4;
+                gradient[38] = s_star_4_yn * td738b8 - s_star_4_xn * t00d81a;
+                let t1b69a8 = c5 * t277277;
+                let t22bfdb = s5 * t277277;
+                gradient[39] = s_star_4_yn * t1b69a8 - s_star_4_xn * t22bfdb;
+            } else {
+                ::swingarm::math::clear(gradient, 32, 8);
+            }
+        }
+        let g_5_x = c5 * g_4_x + tfdaace * te65141;
+        let d2g_5_y_q3_q3 = s4 * c3 * s2;
+        let dg_4_x_q4 = d2g_5_y_q3_q3 + c4 * c2;
+        let u1_j6 = s_star_5_y * g_5_x + s_star_5_x * dg_4_x_q4;
+        let u2_j6 = -(s_star_5_x * g_5_x - s_star_5_y * dg_4_x_q4);
+        let s_star_5_norm2 = s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y
+            + t9a1318 * t9a1318;
+        {
+            let state = ::swingarm::SwingState::of(u1_j6, u2_j6, s_star_5_norm2);
+            states[5] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_5_inverse = 1.0
+                    / (s_star_5_x * s_star_5_x + s_star_5_y * s_star_5_y);
+                let s_star_5_xn = s_star_5_x * s_star_5_inverse;
+                let s_star_5_yn = s_star_5_y * s_star_5_inverse;
+                gradient[40] = s_star_5_yn * t302798 - s_star_5_xn * t0808dc;
+                let tf37713 = te2112f * t5aa514;
+                let t1a0fdf = s6 * tb8dc67_2;
+                gradient[41] = s_star_5_yn * tf37713 - s_star_5_xn * t1a0fdf;
+                let td6d53c = tf115ec * t5aa514;
+                let t4e07d5 = s7 * t083151;
+                gradient[42] = s_star_5_yn * td6d53c - s_star_5_xn * t4e07d5;
+                let t083151_2 = payload_mass * tc32744;
+                let t79bf87 = c6 * t01f768;
+                gradient[43] = s_star_5_yn * t083151_2 - s_star_5_xn * t79bf87;
+                gradient[44] = s_star_5_yn * td3e27f - s_star_5_xn * t09f7b4;
+                let tcd7501 = te2112f * tabb193;
+                let t45417e = s6 * tad0c84_2;
+                gradient[45] = s_star_5_yn * tcd7501 - s_star_5_xn * t45417e;
+                let ta866b6 = tf115ec * tabb193;
+                let t879412 = s7 * t277277;
+                gradient[46] = s_star_5_yn * ta866b6 - s_star_5_xn * t879412;
+                let t277277_2 = link7_mass * tc32744;
+                let t225e00 = c6 * tce6d01;
+                gradient[47] = s_star_5_yn * t277277_2 - s_star_5_xn * t225e00;
+            } else {
+                ::swingarm::math::clear(gradient, 40, 8);
+            }
+        }
+        let g_6_x = c6 * g_5_x + dg_4_x_q4 * ta04ab9;
+        let g_6_y = g_4_x * tfdaace + te65141 * t1023df;
+        let u1_j7 = s_star_6_y * g_6_x - s_star_6_x * g_6_y;
+        let u2_j7 = -(s_star_6_x * g_6_x + s_star_6_y * g_6_y);
+        let s_star_6_norm2 = s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y
+            + s_star_6_z * s_star_6_z;
+        {
+            let state = ::swingarm::SwingState::of(u1_j7, u2_j7, s_star_6_norm2);
+            states[6] = state;
+            if state == ::swingarm::SwingState::Regular {
+                let s_star_6_inverse = 1.0
+                    / (s_star_6_x * s_star_6_x + s_star_6_y * s_star_6_y);
+                let s_star_6_xn = s_star_6_x * s_star_6_inverse;
+                let s_star_6_yn = s_star_6_y * s_star_6_inverse;
+                gradient[48] = s_star_6_yn * t23e42b - s_star_6_xn * t21bdcb;
+                let tb8dc67 = payload_mass * te2112f;
+                let t05e1b0 = s7 * t01f768;
+                gradient[49] = s_star_6_yn * tb8dc67 - s_star_6_xn * t05e1b0;
+                let t8c9127 = payload_mass * tf115ec;
+                gradient[50] = s_star_6_yn * t8c9127 - s_star_6_xn * tb8dc67;
+                gradient[51] = 0.0;
+                gradient[52] = s_star_6_yn * ta80348 - s_star_6_xn * t559b65;
+                let tad0c84 = link7_mass * te2112f;
+                let t9559e0 = s7 * tce6d01;
+                gradient[53] = s_star_6_yn * tad0c84 - s_star_6_xn * t9559e0;
+                let t89b461 = link7_mass * tf115ec;
+                gradient[54] = s_star_6_yn * t89b461 - s_star_6_xn * tad0c84;
+                gradient[55] = 0.0;
+            } else {
+                ::swingarm::math::clear(gradient, 48, 8);
+            }
+        }
+        let angles = ::swingarm::math::atan2_all(
+            &[u1_j2, u1_j3, u1_j4, u1_j5, u1_j6, u1_j7],
+            &[u2_j2, u2_j3, u2_j4, u2_j5, u2_j6, u2_j7],
+        );
+        theta[1] = states[1].angle(angles[0]);
+        theta[2] = states[2].angle(angles[1]);
+        theta[3] = states[3].angle(angles[2]);
+        theta[4] = states[4].angle(angles[3]);
+        theta[5] = states[5].angle(angles[4]);
+        theta[6] = states[6].angle(angles[5]);
+        states
+    }
+    /// The gravity torque's regressor `Y(q)`: the torques holding the arm still against
+    /// gravity are `τ_g(q) = Y(q) · π`, linear in every link's mass and first moment, `π =
+    /// (m_1, m_1 c_1x, m_1 c_1y, m_1 c_1z, m_2, …)` (28 numbers, `c_l` in frame `l`, kg and
+    /// kg·m; a payload adds to link 7's). `regressor[28 i + 4 l + k]` is joint `i + 1`'s
+    /// coefficient of link `l + 1`'s moment `k` (0 the mass, 1–3 the first moment's x, y,
+    /// z), in N·m per kg or per kg·m; every entry is written, allocating nothing. A
+    /// configuration that is not finite writes 0 everywhere and is an error.
+    pub fn gravity_regressor_into(
+        q: &[f64; 7],
+        regressor: &mut [f64; 196],
+    ) -> ::core::result::Result<(), ::swingarm::dynamics::DynamicsError> {
+        if !::swingarm::math::finite(q) {
+            *regressor = [0.0; 196];
+            return Err(::swingarm::dynamics::DynamicsError::NonFinite {
+                what: "q",
+            });
+        }
+        let ([_, s2, s3, s4, s5, s6, s7, ..], [_, c2, c3, c4, c5, c6, c7, ..]) = ::swingarm::math::sin_cos_all(
+            q,
+        );
+        let t1e55a2 = -9.81 * c2;
+        let t65355b = -9.81 * s2;
+        let t9a9759 = c3 * t65355b;
+        let tad927d = 9.81 * s2;
+        let t30d5da = s3 * tad927d;
+        let t3a248f = -2.87433 * s2;
+        let t5bdf83 = c3 * c2;
+        let t95cddb = -9.81 * (0.293 * s2 + 0.0525 * t5bdf83);
+        let ta12aec = 0.515025 * s3 * s2;
+        let tbfa7a0 = c3 * t1e55a2;
+        let t4dd77e = s3 * t1e55a2;
+        let taf3aeb = 0.0775 * c4 + 0.3425 * s4;
+        let t8b64cc = 0.0525 + taf3aeb;
+        let tf150ac = 0.0775 * s4 - 0.3425 * c4;
+        let t1cb8de = -9.81 * (t8b64cc * t5bdf83 + s2 * (0.293 + tf150ac));
+        let t30d5da_2 = s3 * tad927d;
+        let t378134 = t8b64cc * t30d5da_2;
+        let tfec9c9 = c3 * t65355b;
+        let tfbf718 = -(tf150ac * tfec9c9 + t1e55a2 * taf3aeb);
+        let ta0e5b1 = c4 * c3;
+        let t0c4bbe = s4 * s2;
+        let t0a94f8 = -9.81 * (c2 * ta0e5b1 + t0c4bbe);
+        let t5e48b1 = c4 * t30d5da_2;
+        let t53744e = -(s4 * tfec9c9 + c4 * t1e55a2);
+        let tea5dc5 = s4 * c3;
+        let t2a3c33 = -c4;
+        let t236ace = -9.81 * (c2 * tea5dc5 + s2 * t2a3c33);
+        let t5842fc = s4 * t30d5da_2;
+        let t7d9f23 = -(s4 * t1e55a2 + tad927d * ta0e5b1);
+        let t8fdf8a = s5 * s3;
+        let tca3797 = -9.81 * (c2 * (c5 * ta0e5b1 + t8fdf8a) + c5 * t0c4bbe);
+        let tb7abbe = 9.81 * c2;
+        let t4a28ac = c4 * tfec9c9 + s4 * tb7abbe;
+        let t0928ed = c5 * t4a28ac;
+        let t6b356f = t0928ed + t65355b * t8fdf8a;
+        let t481b41 = -t6b356f;
+        let t155102 = c5 * s3;
+        let tfdaace = -s5;
+        let tcbbd57 = (c4 * t155102 + c3 * tfdaace) * tad927d;
+        let t0cef0e = s4 * tfec9c9;
+        let tbc0a98 = c4 * t1e55a2;
+        let ta4805b = -(c5 * t0cef0e + c5 * tbc0a98);
+        let t311640 = s5 * t4a28ac;
+        let t52dca8 = -(t311640 + c5 * t30d5da_2);
+        let tc53245 = -9.81 * (c2 * (s5 * ta0e5b1 - t155102) + s5 * t0c4bbe);
+        let tfd4d17 = (c4 * t8fdf8a + c5 * c3) * tad927d;
+        let tcd3932 = -(s5 * t0cef0e + s5 * tbc0a98);
+        let t493c2a = -(s5 * t30d5da_2 - t0928ed);
+        let t1bfddf = 0.076 * c6 - 0.097 * s6;
+        let td6ac55 = c5 * t1bfddf;
+        let t9ede3d = 0.0775 + td6ac55;
+        let t55498b = 0.076 * s6 + 0.097 * c6;
+        let t6dff16 = 0.3425 + t55498b;
+        let tf18e79 = c4 * t9ede3d + s4 * t6dff16;
+        let te7edef = 0.0525 + tf18e79;
+        let tb5a2c0 = s4 * t9ede3d + t6dff16 * t2a3c33;
+        let t9bc78e = -9.81
+            * (c2 * (c3 * te7edef + t8fdf8a * t1bfddf) + s2 * (0.293 + tb5a2c0));
+        let t8fe81b = c3 * tfdaace;
+        let t9089f7 = (s3 * te7edef + t1bfddf * t8fe81b) * tad927d;
+        let t4ce83f = -(tb5a2c0 * tfec9c9 + t1e55a2 * tf18e79);
+        let t80194b = -(t311640 * t1bfddf + td6ac55 * t30d5da_2);
+        let t2853da = tad927d * tea5dc5 + c4 * tb7abbe;
+        let td2238f = -(t6b356f * t55498b + t2853da * t1bfddf);
+        let t64d4b7 = c6 * c5;
+        let t1a6fab = c4 * t64d4b7 + s6 * s4;
+        let ta04ab9 = -s6;
+        let t378cb1 = s4 * t64d4b7 + c4 * ta04ab9;
+        let t243b40 = -9.81 * (c2 * (c3 * t1a6fab + c6 * t8fdf8a) + s2 * t378cb1);
+        let tb2e430 = c6 * t6b356f + t2853da * ta04ab9;
+        let t34a83f = -tb2e430;
+        let t490326 = (s3 * t1a6fab + c6 * t8fe81b) * tad927d;
+        let t51ffff = -(t378cb1 * tfec9c9 + t1e55a2 * t1a6fab);
+        let t12e975 = -(c6 * t311640 + t30d5da_2 * t64d4b7);
+        let tb14816 = c6 * t2853da;
+        let t2a7d26 = -(s6 * t6b356f + tb14816);
+        let t00d65f = -9.81 * (t0c4bbe * tfdaace + c2 * (t155102 + tfdaace * ta0e5b1));
+        let t923469 = -c3;
+        let t16dd0a = (c4 * s3 * tfdaace + c5 * t923469) * tad927d;
+        let tf043f2 = -(s5 * c4 * tb7abbe + s5 * tad927d * tea5dc5);
+        let tdf58b3 = c4 * ta04ab9;
+        let t117141 = c5 * tdf58b3 + c6 * s4;
+        let tc641b4 = s6 * tfdaace;
+        let t22294e = c5 * s4 * ta04ab9 + c6 * t2a3c33;
+        let t7a1d3d = -9.81 * (c2 * (c3 * t117141 + s3 * tc641b4) + s2 * t22294e);
+        let t2c461c = (s3 * t117141 + s6 * s5 * c3) * tad927d;
+        let t3c33a4 = -(t22294e * tfec9c9 + t1e55a2 * t117141);
+        let te6d010 = -(t4a28ac * tc641b4 + s6 * t65355b * t155102);
+        let taa30db = c7 * t64d4b7 + s7 * tfdaace;
+        let t32a4a4 = c7 * s6;
+        let t645a66 = c4 * taa30db + s4 * t32a4a4;
+        let t4d0cdb = c7 * c6 * s5 + s7 * c5;
+        let tace258 = s4 * taa30db + c7 * tdf58b3;
+        let ta2bc4e = -9.81 * (c2 * (c3 * t645a66 + s3 * t4d0cdb) + s2 * tace258);
+        let t6fc0ba = t4a28ac * tfdaace + t65355b * t155102;
+        let t482115 = -(c7 * tb2e430 + s7 * t6fc0ba);
+        let ta431a4 = (s3 * t645a66 + t4d0cdb * t923469) * tad927d;
+        let t7b4d85 = -(tace258 * tfec9c9 + t1e55a2 * t645a66);
+        let t5d46d6 = -(t4a28ac * t4d0cdb + taa30db * t30d5da_2);
+        let tccb9ff = -(t6b356f * t32a4a4 + c7 * tb14816);
+        let t5d5e18 = -(s7 * tb2e430 - c7 * t6fc0ba);
+        let tae8632 = -s7;
+        let t31a39f = t64d4b7 * tae8632 + c7 * tfdaace;
+        let t3cb1fb = s7 * ta04ab9;
+        let tfe3372 = c4 * t31a39f + s4 * t3cb1fb;
+        let tb75eee = c6 * s7 * tfdaace + c7 * c5;
+        let tbf40f5 = s4 * t31a39f + s7 * s6 * c4;
+        let t407abd = -9.81 * (c2 * (c3 * tfe3372 + s3 * tb75eee) + s2 * tbf40f5);
+        let t21ed79 = (s3 * tfe3372 + tb75eee * t923469) * tad927d;
+        let t88fa42 = -(tbf40f5 * tfec9c9 + t1e55a2 * tfe3372);
+        let t22594d = -(t4a28ac * tb75eee + t31a39f * t30d5da_2);
+        let t4bcf7b = -(t6b356f * t3cb1fb + tb14816 * tae8632);
+        ::swingarm::math::clear(regressor, 0, 32);
+        regressor[32] = t3a248f;
+        regressor[33] = t1e55a2;
+        regressor[34] = 0.0;
+        regressor[35] = t65355b;
+        regressor[36] = t95cddb;
+        regressor[37] = tbfa7a0;
+        regressor[38] = t65355b;
+        regressor[39] = t4dd77e;
+        regressor[40] = t1cb8de;
+        regressor[41] = t0a94f8;
+        regressor[42] = t4dd77e;
+        regressor[43] = t236ace;
+        regressor[44] = t1cb8de;
+        regressor[45] = tca3797;
+        regressor[46] = t236ace;
+        regressor[47] = tc53245;
+        regressor[48] = t9bc78e;
+        regressor[49] = t243b40;
+        regressor[50] = t00d65f;
+        regressor[51] = t7a1d3d;
+        regressor[52] = t9bc78e;
+        regressor[53] = ta2bc4e;
+        regressor[54] = t407abd;
+        regressor[55] = t7a1d3d;
+        ::swingarm::math::clear(regressor, 56, 8);
+        regressor[64] = ta12aec;
+        regressor[65] = t30d5da;
+        regressor[66] = 0.0;
+        regressor[67] = t9a9759;
+        regressor[68] = t378134;
+        regressor[69] = t5e48b1;
+        regressor[70] = t9a9759;
+        regressor[71] = t5842fc;
+        regressor[72] = t378134;
+        regressor[73] = tcbbd57;
+        regressor[74] = t5842fc;
+        regressor[75] = tfd4d17;
+        regressor[76] = t9089f7;
+        regressor[77] = t490326;
+        regressor[78] = t16dd0a;
+        regressor[79] = t2c461c;
+        regressor[80] = t9089f7;
+        regressor[81] = ta431a4;
+        regressor[82] = t21ed79;
+        regressor[83] = t2c461c;
+        ::swingarm::math::clear(regressor, 84, 12);
+        regressor[96] = tfbf718;
+        regressor[97] = t53744e;
+        regressor[98] = 0.0;
+        regressor[99] = t7d9f23;
+        regressor[100] = tfbf718;
+        regressor[101] = ta4805b;
+        regressor[102] = t7d9f23;
+        regressor[103] = tcd3932;
+        regressor[104] = t4ce83f;
+        regressor[105] = t51ffff;
+        regressor[106] = tf043f2;
+        regressor[107] = t3c33a4;
+        regressor[108] = t4ce83f;
+        regressor[109] = t7b4d85;
+        regressor[110] = t88fa42;
+        regressor[111] = t3c33a4;
+        ::swingarm::math::clear(regressor, 112, 17);
+        regressor[129] = t52dca8;
+        regressor[130] = 0.0;
+        regressor[131] = t493c2a;
+        regressor[132] = t80194b;
+        regressor[133] = t12e975;
+        regressor[134] = t481b41;
+        regressor[135] = te6d010;
+        regressor[136] = t80194b;
+        regressor[137] = t5d46d6;
+        regressor[138] = t22594d;
+        regressor[139] = te6d010;
+        ::swingarm::math::clear(regressor, 140, 20);
+        regressor[160] = td2238f;
+        regressor[161] = t2a7d26;
+        regressor[162] = 0.0;
+        regressor[163] = t34a83f;
+        regressor[164] = td2238f;
+        regressor[165] = tccb9ff;
+        regressor[166] = t4bcf7b;
+        regressor[167] = t34a83f;
+        ::swingarm::math::clear(regressor, 168, 25);
+        regressor[193] = t5d5e18;
+        regressor[194] = t482115;
+        regressor[195] = 0.0;
+        Ok(())
+    }
+}
+/// [`XArm7`] with its run-time parameters held: the runtime's traits evaluate the arm
+/// as it is now, and `::swingarm::Carry` changes its payload between evaluations
+/// without allocating. `Default` holds the description's values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct XArm7Parameterised {
+    params: XArm7Params,
+    payload: ::swingarm::Payload,
+    chain: ::swingarm::Chain<7>,
+}
+#[allow(
+    clippy::approx_constant,
+    clippy::excessive_precision,
+    clippy::unreadable_literal,
+    clippy::too_many_lines,
+    clippy::many_single_char_names,
+    clippy::similar_names
+)]
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl XArm7Parameterised {
+    /// The description's links, before any parameter is applied and with no
+    /// payload.
+    pub const BARE_CHAIN: ::swingarm::Chain<7> = ::swingarm::Chain {
+        base: ::swingarm::Frame {
+            rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            translation: [0.0, 0.0, 0.267],
+        },
+        links: [
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
+                    translation: [0.0, 0.0, 0.0],
+                },
+                mass: 2.382,
+                com: [-0.0002, 0.01233, 0.029049999999999996],
+                inertia: [
+                    [0.0056905, -0.000005125, -0.00001579],
+                    [-0.000005125, 0.003316654, 0.000873378],
+                    [-0.00001579, 0.000873378, 0.0049566],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.283185307179586,
+                    upper: 6.283185307179586,
+                },
+                friction: 10.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0, -0.293, 0.0],
+                },
+                mass: 1.869,
+                com: [0.00022, 0.01735, -0.16443999999999998],
+                inertia: [
+                    [0.0095989, 0.00000556, -0.000001541],
+                    [0.00000556, 0.007565669, 0.00317156],
+                    [-0.000001541, 0.00317156, 0.00382472],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -2.059,
+                    upper: 2.0944,
+                },
+                friction: 10.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0525, 0.0, 0.0],
+                },
+                mass: 1.6383,
+                com: [-0.005899999999999989, -0.00768, 0.02463],
+                inertia: [
+                    [0.00310955, -0.00058453, -0.00030837],
+                    [-0.00058453, 0.0026624, -0.000338893],
+                    [-0.00030837, -0.000338893, 0.00264483],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.283185307179586,
+                    upper: 6.283185307179586,
+                },
+                friction: 5.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0775, -0.3425, 0.0],
+                },
+                mass: 1.7269,
+                com: [-0.007029999999999995, 0.012, -0.22675],
+                inertia: [
+                    [0.005889, 0.00088143, -0.00137112],
+                    [0.00088143, 0.00543244, 0.001762155],
+                    [-0.00137112, 0.001762155, 0.00359703],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -0.19198,
+                    upper: 3.927,
+                },
+                friction: 5.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]],
+                    translation: [0.0, 0.0, 0.0],
+                },
+                mass: 1.3203,
+                com: [-0.00032, -0.026, -0.01604],
+                inertia: [
+                    [0.00534665, -0.000000369, -0.000015117],
+                    [-0.000000369, 0.0013624, 0.00022132],
+                    [-0.000015117, 0.00022132, 0.0049779],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.283185307179586,
+                    upper: 6.283185307179586,
+                },
+                friction: 5.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]],
+                    translation: [0.076, 0.097, 0.0],
+                },
+                mass: 1.325,
+                com: [-0.01131, -0.02141, -0.06422],
+                inertia: [
+                    [0.0014745, -0.0002953, -0.000488],
+                    [-0.0002953, 0.0023652, -0.00014749],
+                    [-0.000488, -0.00014749, 0.0019037],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -1.69297,
+                    upper: 3.141592653589793,
+                },
+                friction: 2.0,
+            },
+            ::swingarm::Link {
+                fixed: ::swingarm::Frame {
+                    rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                    translation: [0.0, 0.0, 0.0],
+                },
+                mass: 0.17,
+                com: [0.0, -0.00677, -0.01098],
+                inertia: [
+                    [0.000093, 0.0, 0.0],
+                    [0.0, 0.0000587, -0.0000036],
+                    [0.0, -0.0000036, 0.000132],
+                ],
+                limits: ::swingarm::JointLimits::Range {
+                    lower: -6.283185307179586,
+                    upper: 6.283185307179586,
+                },
+                friction: 2.0,
+            },
+        ],
+        gravity_up: [0.0, 0.0, 9.81],
+    };
+    /// The payload the description gives: its values and its inertia.
+    pub const DEFAULT_PAYLOAD: ::swingarm::Payload = ::swingarm::Payload {
+        mass: XArm7Params::DEFAULT.payload_mass,
+        com: XArm7Params::DEFAULT.payload_com,
+        inertia: [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]],
+    };
+    /// The arm with `params`, each checked ([`#params::check`]).
+    pub fn new(
+        params: XArm7Params,
+    ) -> ::core::result::Result<Self, ::swingarm::ParameterError> {
+        let mut arm = Self::default();
+        arm.set_params(params)?;
+        Ok(arm)
+    }
+    /// The parameters held now.
+    pub fn params(&self) -> &XArm7Params {
+        &self.params
+    }
+    /// Hold `params` from the next evaluation on; inadmissible ones are refused
+    /// and the ones held before kept.
+    pub fn set_params(
+        &mut self,
+        params: XArm7Params,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        params.check()?;
+        self.params = params;
+        self.payload.mass = params.payload_mass;
+        self.payload.com = params.payload_com;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+    /// The chain with `params` and `payload`.
+    fn chain_of(
+        params: &XArm7Params,
+        payload: &::swingarm::Payload,
+    ) -> ::swingarm::Chain<7> {
+        let mut chain = Self::BARE_CHAIN;
+        chain.links[6].mass = params.link7_mass;
+        chain.links[6].com = params.link7_com;
+        chain.carrying(payload)
+    }
+}
+impl ::core::default::Default for XArm7Parameterised {
+    fn default() -> Self {
+        let params = XArm7Params::DEFAULT;
+        Self {
+            params,
+            payload: Self::DEFAULT_PAYLOAD,
+            chain: Self::chain_of(&params, &Self::DEFAULT_PAYLOAD),
+        }
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Arm<7> for XArm7Parameterised {
+    fn name(&self) -> &str {
+        "XArm7"
+    }
+    fn chain(&self) -> &::swingarm::Chain<7> {
+        &self.chain
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Kinematics<7> for XArm7Parameterised {
+    fn hand_pose(&self, q: &::swingarm::Config<7>) -> ::swingarm::Pose {
+        XArm7::hand_pose_of(q)
+    }
+    fn jacobian(&self, q: &::swingarm::Config<7>) -> ::swingarm::Jacobian<7> {
+        XArm7::jacobian_of(q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::SwingAngles<7> for XArm7Parameterised {
+    fn swing_terms(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Terms {
+        match joint.index() {
+            0 => XArm7::terms_joint_1_with(&self.params, q),
+            1 => XArm7::terms_joint_2_with(&self.params, q),
+            2 => XArm7::terms_joint_3_with(&self.params, q),
+            3 => XArm7::terms_joint_4_with(&self.params, q),
+            4 => XArm7::terms_joint_5_with(&self.params, q),
+            5 => XArm7::terms_joint_6_with(&self.params, q),
+            _ => XArm7::terms_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_angle(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<()> {
+        match joint.index() {
+            0 => XArm7::value_joint_1_with(&self.params, q),
+            1 => XArm7::value_joint_2_with(&self.params, q),
+            2 => XArm7::value_joint_3_with(&self.params, q),
+            3 => XArm7::value_joint_4_with(&self.params, q),
+            4 => XArm7::value_joint_5_with(&self.params, q),
+            5 => XArm7::value_joint_6_with(&self.params, q),
+            _ => XArm7::value_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_gradient(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Gradient<7>> {
+        match joint.index() {
+            0 => XArm7::gradient_joint_1_with(&self.params, q),
+            1 => XArm7::gradient_joint_2_with(&self.params, q),
+            2 => XArm7::gradient_joint_3_with(&self.params, q),
+            3 => XArm7::gradient_joint_4_with(&self.params, q),
+            4 => XArm7::gradient_joint_5_with(&self.params, q),
+            5 => XArm7::gradient_joint_6_with(&self.params, q),
+            _ => XArm7::gradient_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_hessian(
+        &self,
+        joint: ::swingarm::Joint<7>,
+        q: &::swingarm::Config<7>,
+    ) -> ::swingarm::Swing<::swingarm::Derivatives<7>> {
+        match joint.index() {
+            0 => XArm7::hessian_joint_1_with(&self.params, q),
+            1 => XArm7::hessian_joint_2_with(&self.params, q),
+            2 => XArm7::hessian_joint_3_with(&self.params, q),
+            3 => XArm7::hessian_joint_4_with(&self.params, q),
+            4 => XArm7::hessian_joint_5_with(&self.params, q),
+            5 => XArm7::hessian_joint_6_with(&self.params, q),
+            _ => XArm7::hessian_joint_7_with(&self.params, q),
+        }
+    }
+    fn swing_angles(&self, q: &::swingarm::Config<7>) -> [::swingarm::Swing<()>; 7] {
+        XArm7::values_with(&self.params, q)
+    }
+    fn swing_gradients(
+        &self,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Gradient<7>>; 7] {
+        XArm7::gradients_with(&self.params, q)
+    }
+    fn swing_hessians(
+        &self,
+        q: &::swingarm::Config<7>,
+    ) -> [::swingarm::Swing<::swingarm::Derivatives<7>>; 7] {
+        XArm7::hessians_with(&self.params, q)
+    }
+}
+#[deny(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+impl ::swingarm::Carry<7> for XArm7Parameterised {
+    fn payload(&self) -> &::swingarm::Payload {
+        &self.payload
+    }
+    fn carry(
+        &mut self,
+        payload: ::swingarm::Payload,
+    ) -> ::core::result::Result<(), ::swingarm::ParameterError> {
+        payload.check()?;
+        self.params.payload_mass = payload.mass;
+        self.params.payload_com = payload.com;
+        self.payload = payload;
+        self.chain = Self::chain_of(&self.params, &self.payload);
+        Ok(())
+    }
+}

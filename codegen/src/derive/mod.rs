@@ -24,6 +24,7 @@ mod forms;
 mod names;
 pub mod normalise;
 pub mod parametric;
+pub mod regressor;
 mod single;
 mod table;
 
@@ -32,6 +33,7 @@ pub use canonical::{Canonical, canonical};
 pub use forms::{Side, SwingForms};
 pub use normalise::Scales;
 pub use parametric::Parametric;
+pub use regressor::Regressor;
 pub use table::{
     Angle, Array, Body, EntryPoint, EntryStats, Kind, Operations, Order, Step, TermsOut,
 };

@@ -21,6 +21,7 @@
 
 use super::forms::{Side, SwingForms};
 use super::normalise::{Scales, normalised};
+use super::regressor::{Regressor, regressor};
 use super::table::{Angle, Array, Body, EntryPoint, Kind, Operations, Order, Step};
 use super::{DeriveError, flat, names, single};
 use crate::expr::{Arena, Code, Expr, Id, Let, Name, Names, Scope, Segment, schedule};
@@ -49,6 +50,9 @@ pub struct Parametric {
     /// parameters' gradient ([`Kind::Flat`] of [`Order::Gradient`] by the parameters,
     /// last).
     pub entry_points: Vec<EntryPoint>,
+    /// The gravity torque's regressor `Y(q)` (§4 of issue 19), linear in every link's
+    /// mass and first moment.
+    pub regressor: Regressor,
 }
 
 impl Parametric {
@@ -143,6 +147,7 @@ pub fn parametric(model: &Model) -> Result<Option<Parametric>, DeriveError> {
         arena,
         joints,
         entry_points,
+        regressor: regressor(model),
     }))
 }
 

@@ -14,6 +14,7 @@ mod consts;
 mod flat;
 mod parametric;
 mod print;
+mod regressor;
 mod single;
 mod source;
 mod stub;

@@ -3,7 +3,8 @@
 //! values), the parameterised entry points beside the fixed-value ones
 //! (`hessians_with_into(params, q, …)` and their kin, `parameter_gradients_into`), and
 //! an arm value holding its parameters (`K1207iParameterised`) that implements the
-//! runtime's traits, and `::swingarm::Carry` when a payload is declared.
+//! runtime's traits, and `::swingarm::Carry` when a payload is declared; beside them the
+//! gravity torque's regressor (`gravity_regressor_into`, [`super::regressor`]).
 
 use std::collections::BTreeSet;
 
@@ -49,6 +50,7 @@ pub(super) fn parametric(derivation: &Derivation, declaration: &Declaration) -> 
         .map(|e| parameter_gradient(parametric, e, &names, n))
         .unwrap_or_default();
     let all = all_functions(&names, n);
+    let regressor = super::regressor::function(&parametric.regressor);
     let value = arm_value(parametric, &names, vis, n);
     let (lints, denied) = (super::allowed_lints(), denied_lints());
     quote! {
@@ -60,6 +62,7 @@ pub(super) fn parametric(derivation: &Derivation, declaration: &Declaration) -> 
             #functions
             #all
             #gradient
+            #regressor
         }
 
         #value
@@ -274,10 +277,15 @@ fn step_exprs(s: &Step, visit: &mut dyn FnMut(&Expr)) {
     }
 }
 
-/// `let payload_mass = params.payload_mass;` for each parameter the entry point reads.
+/// `let payload_mass = params.payload_mass;` for each parameter the entry point reads;
+/// `let _ = params;` when it reads none (a joint whose swing angle no parameter moves).
 fn bindings(parametric: &Parametric, code: &Code, steps: &[Step]) -> TokenStream {
     let params = quote!(params);
-    (read_parameters(parametric, code, steps).into_iter())
+    let read_parameters = read_parameters(parametric, code, steps);
+    if read_parameters.is_empty() {
+        return quote!(let _ = params;);
+    }
+    (read_parameters.into_iter())
         .map(|p| {
             let ident = format_ident!("{}", parametric.ident(p));
             let value = read(parametric, p, &params);
