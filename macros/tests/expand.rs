@@ -59,6 +59,8 @@ fn summary_field_wins_over_the_doc_comment_and_integers_are_numbers() -> Result<
             summary: "Three-link planar arm of Sec. 6.1 (English & Maciejewski, Failure Tolerance through Active Braking)",
             convention: "dh-paul",
             gravity_up: [0, 9.8, 0],
+            parameters: ["link3_mass", "link3_com"],
+            payload: { mass: 0, com: [0, 0, 0] },
             links: [
                 { a: 1, d: 0, alpha: 0, mass: 10, com: [-0.5, 0, 0], #rod, limits: "free", friction: 15 },
                 { a: 1, d: 0, alpha: "0", mass: 10, com: [-0.5, 0, 0], #rod, limits: free },
