@@ -19,7 +19,9 @@ use swingarm::failure::{
 use swingarm::nalgebra::{SVector, Vector3};
 use swingarm::trajectory::{Segment, Tracer, Trapezoid};
 use swingarm::{Carry, Config, Joint, Kinematics, Payload, Swing, SwingAngles};
-use swingarm_generated::{K1207i, K1207iParameterised, K1207iParams, Planar3R};
+use swingarm_generated::{
+    K1207i, K1207iParameterised, K1207iParams, Planar3R, Planar3RParameterised, Planar3RParams,
+};
 
 /// What a [`cycle`] computed: the sum of its finite results, so that no call can be
 /// optimised away, and how many results were NaN or infinite (an error value, such as
@@ -222,30 +224,52 @@ pub fn k1207i_cycle(q: &Config<7>) -> Tally {
     cycle(&K1207i, q)
 }
 
-/// [`cycle`] on the K-1207i with run-time parameters: a grasp of `mass` at `com` in the
-/// hand (`Carry`), the cycle on the arm as it is then, the parameters set back and forth
-/// through their array form, and the partials of the swing angles by the parameters.
-pub fn k1207i_parameterised_cycle(q: &Config<7>, mass: f64, com: [f64; 3]) -> Tally {
-    let mut sum = Tally::default();
-    let mut arm = K1207iParameterised::default();
-    if arm.carry(Payload::point(mass, com)).is_err() {
-        sum.non_finite += 1;
-        return sum;
-    }
-    sum.merge(cycle(&arm, q));
-    let params = K1207iParams::from_array(arm.params().to_array());
-    if params.check().is_ok() && arm.set_params(params).is_ok() {
-        sum.add(arm.params().payload_mass);
-    }
-    if let Ok(again) = K1207iParameterised::new(params) {
-        sum.add(again.payload().mass);
-    }
-    let (mut theta, mut gradient) = ([0.0; 7], [0.0; 28]);
-    let _states =
-        K1207i::parameter_gradients_into(&params, &(*q).into(), &mut theta, &mut gradient);
-    sum.all(theta.iter().chain(gradient.iter()));
-    sum
+/// `$name(q, mass, com)`: [`cycle`] on arm `$arm` with run-time parameters: a grasp of
+/// `mass` at `com` in the hand (`Carry`), the cycle on the arm as it is then, the
+/// parameters set back and forth through their array form, the partials of the swing
+/// angles by the parameters (`$partials` of them) and the gravity regressor.
+macro_rules! parameterised_cycle {
+    ($(#[$doc:meta])* $name:ident, $fixed:ident, $value:ident, $params:ident, $n:literal, $partials:literal) => {
+        $(#[$doc])*
+        pub fn $name(q: &Config<$n>, mass: f64, com: [f64; 3]) -> Tally {
+            let mut sum = Tally::default();
+            let mut arm = $value::default();
+            if arm.carry(Payload::point(mass, com)).is_err() {
+                sum.non_finite += 1;
+                return sum;
+            }
+            sum.merge(cycle(&arm, q));
+            let params = $params::from_array(arm.params().to_array());
+            if params.check().is_ok() && arm.set_params(params).is_ok() {
+                sum.add(arm.params().payload_mass);
+            }
+            if let Ok(again) = $value::new(params) {
+                sum.add(again.payload().mass);
+            }
+            let (mut theta, mut gradient) = ([0.0; $n], [0.0; $partials]);
+            let _states =
+                $fixed::parameter_gradients_into(&params, &(*q).into(), &mut theta, &mut gradient);
+            sum.all(theta.iter().chain(gradient.iter()));
+            let mut regressor = [0.0; $n * 4 * $n];
+            if $fixed::gravity_regressor_into(&(*q).into(), &mut regressor).is_ok() {
+                sum.all(regressor.iter());
+            }
+            sum
+        }
+    };
 }
+
+parameterised_cycle!(
+    /// [`cycle`] on the K-1207i with a payload at run time, its parameters and its
+    /// regressor.
+    k1207i_parameterised_cycle, K1207i, K1207iParameterised, K1207iParams, 7, 28
+);
+
+parameterised_cycle!(
+    /// [`cycle`] on the planar arm with a payload at run time, its parameters (the
+    /// payload and link 3's) and its regressor.
+    planar3r_parameterised_cycle, Planar3R, Planar3RParameterised, Planar3RParams, 3, 24
+);
 
 /// The panic handler a bare-metal controller provides. Defining one is an error (a
 /// duplicate `panic_impl` lang item) wherever std is linked, so this build fails if the

@@ -17,7 +17,9 @@ use std::f64::consts::PI;
 use std::hint::black_box;
 
 use swingarm::Config;
-use swingarm_nostd_check::{k1207i_cycle, k1207i_parameterised_cycle, planar3r_cycle};
+use swingarm_nostd_check::{
+    k1207i_cycle, k1207i_parameterised_cycle, planar3r_cycle, planar3r_parameterised_cycle,
+};
 
 thread_local! {
     /// Allocations made by this thread while counting is on; `None` while it is off.
@@ -94,6 +96,8 @@ fn the_control_rate_functions_allocate_nothing() {
     let counted = allocations(|| {
         for q in &planar {
             non_finite += black_box(planar3r_cycle(black_box(q))).non_finite;
+            let held = planar3r_parameterised_cycle(black_box(q), 2.0, [0.1, 0.05, 0.0]);
+            non_finite += black_box(held).non_finite;
         }
         for q in &k1207i {
             non_finite += black_box(k1207i_cycle(black_box(q))).non_finite;
@@ -164,6 +168,7 @@ fn reached(joints: usize, parameters: bool) -> BTreeSet<String> {
         names.extend(
             [
                 "parameter_gradients_into",
+                "gravity_regressor_into",
                 "check",
                 "to_array",
                 "from_array",
@@ -178,7 +183,7 @@ fn reached(joints: usize, parameters: bool) -> BTreeSet<String> {
 
 #[test]
 fn the_cycle_reaches_every_generated_entry_point() {
-    for (file, joints, parameters) in [("planar3r.rs", 3, false), ("k1207i.rs", 7, true)] {
+    for (file, joints, parameters) in [("planar3r.rs", 3, true), ("k1207i.rs", 7, true)] {
         assert_eq!(
             entry_points(file),
             reached(joints, parameters),
