@@ -1,8 +1,9 @@
 //! A payload grasped between two ticks (issue 19, §2): the K-1207i picks up 2 kg, then
 //! joint 2 fails, and the controller locks it inside the loaded arm's `K_2`, which is not
-//! the empty hand's; a payload change allocates nothing; an inadmissible payload is
-//! refused with a typed error, the old one kept, and the safe state holds the arm as it
-//! now is.
+//! the empty hand's; on generated code (`K1207iParameterised`, its payload a run-time
+//! parameter) the run ends where the reference's does; a payload change allocates
+//! nothing, on the reference and on generated code; an inadmissible payload is refused
+//! with a typed error, the old one kept, and the safe state holds the arm as it now is.
 //!
 //! With a counting allocator, and one test that runs the checks in turn, so no other
 //! test's thread allocates while the grasp is counted.
@@ -16,10 +17,12 @@
 use std::alloc::System;
 
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
-use swingarm::control::scenario::{K1207I_GRASP, lock_ranges};
+use swingarm::control::scenario::{K1207I_GRASP, Timeline, lock_ranges};
 use swingarm::control::{ControlError, Controller, Event, LockRange, Measurement, Phase, Plant};
 use swingarm::dynamics::{JointVector, gravity_torques};
+use swingarm::failure::FailureKinematics;
 use swingarm::{Arm, Carry, Config, Joint, Payload, Reference};
+use swingarm_generated::K1207iParameterised;
 
 #[global_allocator]
 static GLOBAL: &StatsAlloc<System> = &INSTRUMENTED_SYSTEM;
@@ -85,8 +88,56 @@ fn the_k1207i_grasps_2_kg_and_locks_joint_2_inside_the_loaded_k2() {
     );
 }
 
+/// The grasp run on `arm`, its lock ranges from the range finder on `arm` itself, empty
+/// and loaded (as `swingarm scenario k1207i-grasp` runs it).
+fn grasp<A: Carry<7> + FailureKinematics<7> + Clone>(mut arm: A) -> Timeline<7> {
+    let empty = lock_ranges(&arm);
+    let mut holding = arm.clone();
+    holding.carry(K1207I_GRASP.payload).unwrap();
+    let loaded = lock_ranges(&holding);
+    K1207I_GRASP
+        .run(&mut arm, empty, loaded, 0.02)
+        .unwrap_or_else(|why| panic!("{why}"))
+}
+
+/// Generated code evaluates the closed forms the reference's recursions give to 1e-10
+/// (`parameters_vs_reference.rs`); over the 16.8 s of the run, whose lock value comes from
+/// a range finder and whose free swing is a simulation, those differences stay below
+/// 1e-9 rad in the lock value and the final configuration (measured: the same lock value,
+/// the final configurations 3.5e-14 rad apart).
+const RUN_TOLERANCE: f64 = 1e-9;
+
+fn on_generated_code_the_grasp_ends_where_the_reference_does() {
+    let generated = grasp(K1207iParameterised::default());
+    let reference = grasp(k1207i());
+    let chosen = |timeline: &Timeline<7>| {
+        timeline
+            .events
+            .iter()
+            .find_map(|r| match r.event {
+                Event::LockChosen { value, .. } => Some((r.t, value)),
+                _ => None,
+            })
+            .unwrap()
+    };
+    let ((t_generated, generated_lock), (t_reference, reference_lock)) =
+        (chosen(&generated), chosen(&reference));
+    assert_eq!(
+        t_generated, t_reference,
+        "the lock value is chosen in the same tick"
+    );
+    assert!(
+        (generated_lock - reference_lock).abs() < RUN_TOLERANCE,
+        "ℓ = {generated_lock} on generated code, {reference_lock} on the reference"
+    );
+    assert_eq!(generated.events.len(), reference.events.len());
+    let apart = (generated.final_q - reference.final_q).amax();
+    assert!(apart < RUN_TOLERANCE, "final q {apart:e} apart");
+    assert!(generated.hand_error < 1e-3, "{}", generated.hand_error);
+}
+
 /// A controller tracking on `arm` from the scenario's start, and that start at rest.
-fn tracking(arm: &Reference<7>) -> (Controller<'_, Reference<7>, 7>, Measurement<7>) {
+fn tracking<A: FailureKinematics<7>>(arm: &A) -> (Controller<'_, A, 7>, Measurement<7>) {
     let scenario = &K1207I_GRASP.scenario;
     let start = Config::from(scenario.start);
     let controller = Controller::new(
@@ -105,8 +156,11 @@ fn tracking(arm: &Reference<7>) -> (Controller<'_, Reference<7>, 7>, Measurement
     (controller, measured)
 }
 
-fn a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm() {
-    let mut arm = k1207i();
+fn a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm<
+    A: Carry<7> + FailureKinematics<7>,
+>(
+    mut arm: A,
+) {
     let scenario = &K1207I_GRASP.scenario;
     let loaded_chain = arm.chain().carrying(&K1207I_GRASP.payload);
     let empty_chain = *arm.chain();
@@ -215,7 +269,9 @@ fn the_safe_state_holds_the_arm_as_it_now_is() {
 #[test]
 fn a_payload_changes_between_ticks() {
     the_k1207i_grasps_2_kg_and_locks_joint_2_inside_the_loaded_k2();
-    a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm();
+    on_generated_code_the_grasp_ends_where_the_reference_does();
+    a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm(k1207i());
+    a_grasp_between_ticks_allocates_nothing_and_holds_the_loaded_arm(K1207iParameterised::default());
     an_inadmissible_payload_is_refused_and_the_old_one_kept();
     the_safe_state_holds_the_arm_as_it_now_is();
 }

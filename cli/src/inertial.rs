@@ -555,7 +555,7 @@ pub(crate) fn report_section(
     };
     let svg = crate::draw::drawn(plots::svg(&bare), "-o", &path)?;
     let mut body = crate::report::paragraph(&format!(
-        "The post-failure ranges K_i (Sec. 5.1, Table 5) as the hand holds a payload of 0 to 5 kg at the origin of frame {}: the arm's numbers change at run time (issue 19), and so does what a failed joint can be locked at. `swingarm ranges FILE --param {REPORT_SWEEP}` computes it.",
+        "The post-failure ranges K_i (Sec. 5.1, Table 5) as the hand holds a payload of 0 to 5 kg at the origin of frame {}: the arm's numbers change at run time (issue 19), and so does what a failed joint can be locked at. Computed by the range finder on the numeric reference of the chain carrying each payload (the reference reads any description at run time); the scenario `k1207i-grasp` runs the controller on the generated code with the same payload as a run-time parameter. `swingarm ranges FILE --param {REPORT_SWEEP}` computes it.",
         model.dof()
     ));
     body.push_str(&crate::report::figure(&svg, &plot.caption));
@@ -566,6 +566,6 @@ pub(crate) fn report_section(
         body,
     );
     Ok(format!(
-        "\n### K_i against the payload's mass\n\n```text\n{text}```\n\n![K_i against the payload]({name}/payload_sweep.svg)\n"
+        "\n### K_i against the payload's mass\n\nThe range finder on the numeric reference of the chain carrying each payload (`swingarm ranges FILE --param {REPORT_SWEEP}`); the scenario `k1207i-grasp` runs the controller on the generated code with the payload as a run-time parameter.\n\n```text\n{text}```\n\n![K_i against the payload]({name}/payload_sweep.svg)\n"
     ))
 }

@@ -7,14 +7,15 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use serde::Serialize;
-use swingarm::Reference;
+use swingarm::control::scenario::ScenarioError;
 use swingarm::control::scenario::{
     GraspScenario, K1207I_GRASP, K1207I_JOINT2, PLANAR_FIG5, PLANAR_LINE, Scenario, Timeline,
     lock_ranges,
 };
-use swingarm::control::{Event, FailureKind, LockRange};
+use swingarm::control::{ControlError, Event, FailureKind, LockRange};
 use swingarm::failure::FailureKinematics;
-use swingarm_generated::{K1207i, Planar3R};
+use swingarm::{Carry, Reference};
+use swingarm_generated::{K1207i, K1207iParameterised, Planar3R};
 
 use crate::draw::{self, Drawing, Panel};
 use crate::error::{ArgumentError, CliError};
@@ -162,7 +163,9 @@ pub fn run(name: &str) -> Result<ScenarioOutcome, CliError> {
         n if n == PLANAR_FIG5.name => run_on(&Planar3R, &PLANAR_FIG5),
         n if n == PLANAR_LINE.name => run_on(&Planar3R, &PLANAR_LINE),
         n if n == K1207I_JOINT2.name => run_on(&K1207i, &K1207I_JOINT2),
-        n if n == K1207I_GRASP.scenario.name => run_grasp(&K1207i, &K1207I_GRASP),
+        n if n == K1207I_GRASP.scenario.name => {
+            run_grasp(K1207iParameterised::default(), &K1207I_GRASP)
+        }
         other => Err(ArgumentError::Refused {
             argument: "NAME",
             message: format!(
@@ -201,27 +204,33 @@ fn run_on<A: FailureKinematics<N>, const N: usize>(
     })
 }
 
-/// Runs the grasp `scenario` on the numeric reference of the generated `arm`'s chain
-/// (which carries a payload at run time, [`swingarm::Carry`]), its lock ranges from the
-/// range finder on the empty and on the loaded arm.
-fn run_grasp<A: FailureKinematics<N>, const N: usize>(
-    arm: &A,
+/// Runs the grasp `scenario` on generated code holding its parameters (`arm`, which
+/// starts with an empty hand and carries the payload at run time, [`swingarm::Carry`]),
+/// its lock ranges from the range finder on the same generated arm, empty and loaded.
+fn run_grasp<A: Carry<N> + FailureKinematics<N> + Clone, const N: usize>(
+    mut arm: A,
     scenario: &GraspScenario<N>,
 ) -> Result<ScenarioOutcome, CliError> {
-    let mut reference = Reference::new(arm.name(), *arm.chain());
-    let empty = lock_ranges(&reference);
-    let loaded_chain = arm.chain().carrying(&scenario.payload);
-    let loaded = lock_ranges(&Reference::new(arm.name(), loaded_chain));
+    let failed = |source| CliError::Scenario {
+        name: scenario.scenario.name,
+        source,
+    };
+    let empty = lock_ranges(&arm);
+    let mut holding = arm.clone();
+    holding.carry(scenario.payload).map_err(|why| {
+        failed(ScenarioError::Control {
+            t: scenario.grasp_time,
+            error: ControlError::Payload(why),
+        })
+    })?;
+    let loaded = lock_ranges(&holding);
     let timeline = scenario
-        .run(&mut reference, empty, loaded, RECORD)
-        .map_err(|source| CliError::Scenario {
-            name: scenario.scenario.name,
-            source,
-        })?;
-    let failed = scenario.scenario.failed.saturating_sub(1);
+        .run(&mut arm, empty, loaded, RECORD)
+        .map_err(failed)?;
+    let joint = scenario.scenario.failed.saturating_sub(1);
     let pair = |ranges: &[Option<LockRange>; N]| {
         ranges
-            .get(failed)
+            .get(joint)
             .copied()
             .flatten()
             .map(|r| [r.lower, r.upper])
@@ -238,7 +247,9 @@ fn run_grasp<A: FailureKinematics<N>, const N: usize>(
         .events
         .insert(0, grasp_event(&grasp, scenario.scenario.failed));
     report.grasp = Some(grasp);
-    report.code = "the numeric reference of the";
+    report.code = "the generated parameterised";
+    // The drawings need the frames only, which no payload moves.
+    let reference = Reference::new(arm.name(), *arm.chain());
     Ok(ScenarioOutcome {
         plot: timeline_plot(&report),
         drawing: snapshots(&reference, &scenario.scenario, &timeline),

@@ -277,7 +277,11 @@ const SCENARIOS: &str =
 of a bundled arm, simulated with Eq. 9: a joint fails on the way to the target, and the
 controller detects it, brakes, balances the swing angle (Eq. 29), releases, moves the
 joint to a lock value inside `K_i` (Eq. 32), brakes again and finishes on a straight
-line (Eq. 21). `swingarm scenario NAME` runs one.";
+line (Eq. 21). In `k1207i-grasp` the hand grasps a payload on the way: the controller
+runs on `K1207iParameterised`, the generated code with the payload as a run-time
+parameter, paused between two ticks to carry it (no allocation), and chooses the lock
+value in the loaded arm's `K_i`, shown beside the empty hand's. `swingarm scenario NAME`
+runs one.";
 
 /// One scenario's part of the page: its events, the playback, the timeline and the
 /// snapshots.
@@ -297,8 +301,8 @@ fn scenario_html(
         .collect();
     body.push_str(&crate::report::table(&["t (s)", "event"], &rows));
     body.push_str(&crate::report::paragraph(&format!(
-        "Final hand error {:.2e} m; controller step {:.1} µs at worst, {:.1} µs on average (wall-clock, this run). The files: scenarios/{name}.txt, scenarios/{name}.json.",
-        report.hand_error, report.worst_step_us, report.mean_step_us
+        "The controller ran on {} {} code. Final hand error {:.2e} m; controller step {:.1} µs at worst, {:.1} µs on average (wall-clock, this run). The files: scenarios/{name}.txt, scenarios/{name}.json.",
+        report.code, report.robot, report.hand_error, report.worst_step_us, report.mean_step_us
     )));
     body.push_str(playback);
     body.push_str(&crate::report::figure(

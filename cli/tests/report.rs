@@ -110,6 +110,12 @@ fn report_writes_the_papers_results() {
         "### `planar-fig5`",
         "### `k1207i-joint2`",
         "brake applied at q2 =",
+        // Issue 19: the payload as symbols in the formulas, the grasp on generated code.
+        "m_p = payload_mass (default 0 kg)",
+        "### `k1207i-grasp`",
+        "controller: 1 kHz on the generated parameterised K1207i code",
+        "K_2 empty hand [-2.2801, -1.2477], loaded [",
+        "runs on `K1207iParameterised`",
     ] {
         assert!(
             summary.contains(expected),
@@ -129,9 +135,15 @@ fn report_writes_the_papers_results() {
         "scenarios/planar-fig5.svg",
         "scenarios/planar-line_arm.svg",
         "scenarios/k1207i-joint2.json",
+        "scenarios/k1207i-grasp.json",
     ] {
         assert!(dir.join(file).is_file(), "{file} missing");
     }
+    let formulas = std::fs::read_to_string(dir.join("k1207i/formulas.txt")).unwrap_or_default();
+    assert!(
+        formulas.contains("θ̂_7 ≡ 0 (Eq. 7) while m_p·c_p,x = m_p·c_p,y = 0"),
+        "{formulas}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -142,4 +142,9 @@ fn the_k1207i_grasps_a_payload_and_locks_joint_2_inside_the_loaded_k2() {
         text.contains("K_2 empty hand [-2.2801, -1.2477], loaded ["),
         "{text}"
     );
+    // §2's "done when": the controller ran on generated code holding its payload.
+    assert!(
+        text.contains("controller: 1 kHz on the generated parameterised K1207i code"),
+        "{text}"
+    );
 }

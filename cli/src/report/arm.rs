@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use swingarm_codegen::formulas::{Style, formulas, joint_formulas};
+use swingarm_codegen::formulas::{Style, joint_formulas, parameterised};
 
 use super::Robot;
 use super::page::{self, Level, Page, escape, figure, file_link, paragraph, table};
@@ -69,11 +69,11 @@ fn formulas_section(
     let derived = |e| crate::formulas::derive_error(model, e);
     folder.put(
         "formulas.txt",
-        formulas(model, None, Style::Text).map_err(derived)?,
+        parameterised(model, None, Style::Text).map_err(derived)?,
     )?;
     folder.put(
         "formulas.tex",
-        formulas(model, None, Style::Latex).map_err(derived)?,
+        parameterised(model, None, Style::Latex).map_err(derived)?,
     )?;
     let name = &robot.folder;
     let mut body = paragraph(
@@ -85,7 +85,15 @@ fn formulas_section(
         file_link(&format!("{name}/formulas.txt")),
         file_link(&format!("{name}/formulas.tex"))
     );
-    let all = joint_formulas(model).map_err(derived)?;
+    let scalars = model.parameters.scalars();
+    if !scalars.is_empty() {
+        let names: Vec<String> = scalars.iter().map(|s| s.name()).collect();
+        body.push_str(&paragraph(&format!(
+            "The run-time parameters ({}) enter the text and LaTeX files as symbols where they enter u_i1, u_i2 and s* (linear in each body's mass and first moment, Eq. 3), with their defaults; a fact that holds only at some of their values is written there as a run-time state, which the generated code classifies as it evaluates. Below, the formulas at the defaults, as the fixed-value entry points compute them (`swingarm formulas --fixed`).",
+            names.join(", ")
+        )));
+    }
+    let all = joint_formulas(&model.at_defaults()).map_err(derived)?;
     let open = all.len() <= 3;
     for joint in &all {
         let i = joint.joint + 1;
@@ -105,7 +113,7 @@ fn formulas_section(
     Ok(format!(
         "### Swing angles\n\nJoint 1 (all joints in `{0}/formulas.txt`, LaTeX in `{0}/formulas.tex`):\n\n```text\n{1}```\n\n",
         name,
-        formulas(model, Some(0), Style::Text).map_err(derived)?
+        parameterised(model, Some(0), Style::Text).map_err(derived)?
     ))
 }
 

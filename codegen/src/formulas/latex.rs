@@ -86,7 +86,7 @@ fn bmatrix(entries: &[String]) -> String {
 
 /// Definitions `name = poly` in an `aligned` block, long ones broken; too large ones as a
 /// comment with their size.
-fn latex_definitions(out: &mut String, definitions: &[(&str, Option<&TrigPoly>)]) {
+pub(super) fn latex_definitions(out: &mut String, definitions: &[(&str, Option<&TrigPoly>)]) {
     let mut rows = Vec::new();
     for &(name, poly) in definitions {
         let Some(poly) = poly else {

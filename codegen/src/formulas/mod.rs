@@ -20,14 +20,18 @@ mod latex;
 mod mathml;
 mod number;
 mod print;
+mod printed;
 mod render;
+mod symbols;
 mod text;
 
 use crate::derive::{Canonical, DeriveError, canonical};
 use crate::model::Model;
 use crate::trig::{JointFacts, TrigPoly};
 
+pub use printed::parameterised;
 pub use render::{formulas, render};
+pub use symbols::{JointSymbols, Linear, RuntimeState, Symbol, Symbolic, symbolic};
 
 /// The most terms an expanded numerator or denominator may have; a joint with a larger
 /// one is printed in a structured form.

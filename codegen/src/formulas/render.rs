@@ -39,7 +39,7 @@ pub fn render(canonical: &Canonical, joint: Option<usize>, style: Style) -> Stri
 }
 
 /// `% ` in LaTeX, nothing in text.
-fn comment(style: Style) -> &'static str {
+pub(super) fn comment(style: Style) -> &'static str {
     match style {
         Style::Text => "",
         Style::Latex => "% ",
@@ -47,7 +47,7 @@ fn comment(style: Style) -> &'static str {
 }
 
 /// The robot's name and summary, its joints and gravity, and the conventions.
-fn header(model: &Model, style: Style) -> String {
+pub(super) fn header(model: &Model, style: Style) -> String {
     let c = comment(style);
     let mut out = String::new();
     let _ = writeln!(

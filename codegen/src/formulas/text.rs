@@ -109,7 +109,7 @@ impl JointFormulas {
 }
 
 /// `links 4 to 7`, `links 6 and 7`, `link 7`.
-fn links(first: usize, last: usize) -> String {
+pub(super) fn links(first: usize, last: usize) -> String {
     match last.saturating_sub(first) {
         0 => format!("link {first}"),
         1 => format!("links {first} and {last}"),
@@ -118,7 +118,7 @@ fn links(first: usize, last: usize) -> String {
 }
 
 /// `    {lead} poly`, broken into lines, or a note of its size when it is too large.
-fn text_definition(out: &mut String, lead: &str, poly: Option<&TrigPoly>) {
+pub(super) fn text_definition(out: &mut String, lead: &str, poly: Option<&TrigPoly>) {
     let name = lead.trim_end_matches(" =");
     let Some(poly) = poly else {
         let _ = writeln!(out, "    {name}: {}", expanded_size(None));
@@ -157,7 +157,7 @@ pub(super) fn expanded_size(poly: Option<&TrigPoly>) -> String {
 }
 
 /// `i` in superscript digits (`¹`, `¹²`), for `ⁱ∇θ̂_i`.
-fn superscript(i: usize) -> String {
+pub(super) fn superscript(i: usize) -> String {
     const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
     i.to_string()
         .bytes()
