@@ -92,6 +92,21 @@ pub fn mass_offsets(model: &Model) -> Vec<[f64; 3]> {
         .collect()
 }
 
+/// The offsets of Eq. 3 one body gives: mass `mass` fixed to link `l` (zero-based) with
+/// first moment `moment` about the origin of frame `l + 1` adds `mass · p_{k→k+1}` at
+/// every link `k ≤ l` that carries it and `moment` at link `l`; the sum over an arm's
+/// bodies is [`mass_offsets`]. The run-time parameters' components are made of these.
+pub fn body_offsets(model: &Model, l: usize, mass: f64, moment: [f64; 3]) -> Vec<[f64; 3]> {
+    (0..model.dof())
+        .map(|k| {
+            let own = if k == l { moment } else { [0.0; 3] };
+            let carried = if k <= l { mass } else { 0.0 };
+            let lever = link_offset(model, k);
+            core::array::from_fn(|r| carried * lever[r] + own[r])
+        })
+        .collect()
+}
+
 /// Eqs. 3–5 for every joint, base to hand.
 pub fn swing_terms<R: Ring>(model: &Model, ring: &mut R) -> Vec<SwingTerms<R::Expr>> {
     let offsets = mass_offsets(model);

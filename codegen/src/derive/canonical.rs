@@ -34,7 +34,7 @@ pub fn canonical(model: &Model) -> Result<Canonical, DeriveError> {
     let expansions = swing_expansions(&normalised);
     let physical = (expansions.iter().enumerate())
         .map(|(i, t)| {
-            physical(t, &scales).ok_or_else(|| DeriveError::Overflow {
+            physical(t, &scales, 1.0).ok_or_else(|| DeriveError::Overflow {
                 what: format!("the torques of joint {}", i + 1),
             })
         })
@@ -52,11 +52,14 @@ pub fn canonical(model: &Model) -> Result<Canonical, DeriveError> {
     })
 }
 
-/// `terms` in physical units, `None` when a coefficient would not be finite (the
-/// canonical form drops what it cannot carry, so that is checked before scaling).
-fn physical(
+/// `terms` in physical units, divided by `divisor` (1, or the scale of a run-time
+/// parameter's symbol: the terms per unit of it), `None` when a coefficient would not be
+/// finite (the canonical form drops what it cannot carry, so that is checked before
+/// scaling).
+pub fn physical(
     terms: &SwingTerms<Option<TrigPoly>>,
     scales: &Scales,
+    divisor: f64,
 ) -> Option<SwingTerms<Option<TrigPoly>>> {
     let scale = |p: &Option<TrigPoly>, factor: f64| match p {
         None => Some(None),
@@ -66,7 +69,7 @@ fn physical(
     };
     let [sx, sy, sz] = &terms.s_star;
     let [gx, gy, gz] = &terms.gravity;
-    let moments = scales.moments();
+    let moments = scales.moments() / divisor;
     Some(SwingTerms {
         s_star: [
             scale(sx, moments)?,
@@ -78,7 +81,7 @@ fn physical(
             scale(gy, scales.gravity)?,
             scale(gz, scales.gravity)?,
         ],
-        u1: scale(&terms.u1, scales.terms())?,
-        u2: scale(&terms.u2, scales.terms())?,
+        u1: scale(&terms.u1, scales.terms() / divisor)?,
+        u2: scale(&terms.u2, scales.terms() / divisor)?,
     })
 }

@@ -28,7 +28,7 @@ mod single;
 mod table;
 
 pub use crate::trig::JointFacts;
-pub use canonical::{Canonical, canonical};
+pub use canonical::{Canonical, canonical, physical};
 pub use forms::{Side, SwingForms};
 pub use normalise::Scales;
 pub use parametric::Parametric;

@@ -231,20 +231,9 @@ fn offset(arena: &mut Arena, model: &Model, bodies: &[Mass], k: usize) -> Vec3<I
 /// bodies' part, then for each body with a parameter the directions its mass and first
 /// moment move the offsets in.
 fn components(model: &Model, bodies: &[Mass]) -> Vec<Vec<[f64; 3]>> {
-    let n = model.dof();
-    let levers: Vec<[f64; 3]> = (0..n).map(|k| link_offset(model, k)).collect();
-    let mut fixed = vec![[0.0; 3]; n];
+    let mut fixed = vec![[0.0; 3]; model.dof()];
     let mut out = Vec::new();
-    // The offsets a unit mass at link `l` with first moment `moment` gives.
-    let unit = |l: usize, mass: f64, moment: [f64; 3]| -> Vec<[f64; 3]> {
-        (0..n)
-            .map(|k| {
-                let own = if k == l { moment } else { [0.0; 3] };
-                let carried = if k <= l { mass } else { 0.0 };
-                core::array::from_fn(|r| carried * levers[k][r] + own[r])
-            })
-            .collect()
-    };
+    let unit = |l, mass, moment| kinematics::body_offsets(model, l, mass, moment);
     let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     for body in bodies {
         let com: Option<[f64; 3]> = match body.com {

@@ -44,13 +44,7 @@ impl JointFormulas {
                 );
             }
             Form::Decomposed => {
-                let (u1, u2) = self.eq4_eq5(Style::Latex);
-                let _ = writeln!(
-                    out,
-                    "\\[\n{} = {u1}, \\quad {} = {u2}\n\\]",
-                    self.u(1, Style::Latex),
-                    self.u(2, Style::Latex)
-                );
+                self.latex_eq4_eq5(&mut out);
                 let pieces: Vec<(&str, Option<&TrigPoly>)> = self
                     .pieces()
                     .iter()
@@ -60,6 +54,25 @@ impl JointFormulas {
             }
             _ => {}
         }
+        self.latex_gradient(&mut out);
+        out
+    }
+
+    /// Eqs. 4–5 as display math, for [`Form::Decomposed`].
+    pub(super) fn latex_eq4_eq5(&self, out: &mut String) {
+        let (u1, u2) = self.eq4_eq5(Style::Latex);
+        let _ = writeln!(
+            out,
+            "\\[\n{} = {u1}, \\quad {} = {u2}\n\\]",
+            self.u(1, Style::Latex),
+            self.u(2, Style::Latex)
+        );
+    }
+
+    /// The gradient and the reduced gradient as `bmatrix` columns.
+    pub(super) fn latex_gradient(&self, out: &mut String) {
+        let i = self.joint + 1;
+        let theta = format!("\\hat{{\\theta}}_{{{i}}}");
         let all: Vec<String> = (0..self.gradient.len())
             .map(|j| self.entry(j, Style::Latex))
             .collect();
@@ -69,7 +82,6 @@ impl JointFormulas {
             "\\[\n{{}}^{{{i}}}\\nabla{theta} = {}\n\\]",
             bmatrix(&self.reduced_entries(Style::Latex))
         );
-        out
     }
 }
 

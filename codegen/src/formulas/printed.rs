@@ -6,10 +6,10 @@
 use std::fmt::Write as _;
 
 use super::latex::latex_definitions;
-use super::render::{comment, header, joints, number};
+use super::render::{comment, header, joints, no_joint, number};
 use super::symbols::{JointSymbols, Linear, RuntimeState, Symbol, Symbolic, symbolic};
-use super::text::{links, superscript, text_definition};
-use super::{Entry, Form, JointFormulas, MAX_DEFINED_TERMS, Style, WIDTH, print};
+use super::text::{links, text_definition, written_lines};
+use super::{Form, JointFormulas, MAX_DEFINED_TERMS, Style, WIDTH, print};
 use crate::derive::DeriveError;
 use crate::model::{Body, Model};
 use crate::trig::TrigPoly;
@@ -32,13 +32,8 @@ pub fn parameterised(
 fn document(model: &Model, symbolic: &Symbolic, joint: Option<usize>, style: Style) -> String {
     let mut out = header(model, style);
     out.push_str(&parameters(model, style));
-    if let Some(j) = joint.filter(|&j| j >= model.dof()) {
-        let line = format!(
-            "no joint {}: the joints are numbered 1 to {}",
-            j + 1,
-            model.dof()
-        );
-        let _ = writeln!(out, "\n{}{line}", comment(style));
+    if let Some(line) = no_joint(model, joint, style) {
+        out.push_str(&line);
         return out;
     }
     for (i, symbols) in symbolic.joints.iter().enumerate() {
@@ -202,22 +197,7 @@ impl<'a> Section<'a> {
                 let _ = writeln!(out, "    {}", self.state(state, Style::Text));
             }
         }
-        let _ = writeln!(out, "  ∇θ̂_{i}:");
-        for j in 0..f.gradient.len() {
-            let _ = writeln!(out, "    ∂θ̂_{i}/∂q{} = {}", j + 1, f.entry(j, Style::Text));
-        }
-        let reduced: Vec<String> = (f.reduced_gradient())
-            .map(|(j, entry)| match entry {
-                Entry::Constant(c) => number(*c, Style::Text),
-                _ => format!("∂θ̂_{i}/∂q{}", j + 1),
-            })
-            .collect();
-        let _ = writeln!(
-            out,
-            "  {}∇θ̂_{i} = [{}]  (∇θ̂_{i} without entry {i})",
-            superscript(i),
-            reduced.join(", ")
-        );
+        f.text_gradient(out);
     }
 
     /// The section in LaTeX, after its first line.
@@ -239,13 +219,7 @@ impl<'a> Section<'a> {
                 latex_linear(out, &mut rows, &f.u(k + 1, Style::Latex), u);
             }
         } else {
-            let (u1, u2) = f.eq4_eq5(Style::Latex);
-            let _ = writeln!(
-                out,
-                "\\[\n{} = {u1}, \\quad {} = {u2}\n\\]",
-                f.u(1, Style::Latex),
-                f.u(2, Style::Latex)
-            );
+            f.latex_eq4_eq5(out);
             let [gx, gy] = &self.symbols.gravity;
             latex_definitions(out, &[("g_x", gx.as_ref()), ("g_y", gy.as_ref())]);
             for (name, s) in ["s^*_x", "s^*_y"].iter().zip(&self.symbols.s_star) {
@@ -263,21 +237,7 @@ impl<'a> Section<'a> {
             let _ = writeln!(out, "% run-time state: {}", self.state(state, Style::Text));
             let _ = writeln!(out, "\\[\n{}\n\\]", self.state(state, Style::Latex));
         }
-        let all: Vec<String> = (0..f.gradient.len())
-            .map(|j| f.entry(j, Style::Latex))
-            .collect();
-        let matrix = |entries: &[String]| {
-            format!(
-                "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
-                entries.join(" \\\\ ")
-            )
-        };
-        let _ = writeln!(out, "\\[\n\\nabla{theta} = {}\n\\]", matrix(&all));
-        let _ = writeln!(
-            out,
-            "\\[\n{{}}^{{{i}}}\\nabla{theta} = {}\n\\]",
-            matrix(&f.reduced_entries(Style::Latex))
-        );
+        f.latex_gradient(out);
     }
 
     /// A run-time state as a sentence (text) or display math with its words (LaTeX).
@@ -440,16 +400,7 @@ fn too_large(linear: &Linear) -> String {
 /// `    {lead} …` in text, broken into lines, or a note of its size.
 fn text_linear(out: &mut String, lead: &str, linear: &Linear) {
     match lines(linear, Style::Text) {
-        Ok(lines) => {
-            let indent = " ".repeat(lead.chars().count() + 5);
-            for (index, line) in lines.iter().enumerate() {
-                if index == 0 {
-                    let _ = writeln!(out, "    {lead} {line}");
-                } else {
-                    let _ = writeln!(out, "{indent}{line}");
-                }
-            }
-        }
+        Ok(lines) => written_lines(out, lead, &lines),
         Err(size) => {
             let _ = writeln!(out, "    {}: {size}", lead.trim_end_matches(" ="));
         }

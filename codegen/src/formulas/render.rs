@@ -22,13 +22,8 @@ pub fn formulas(model: &Model, joint: Option<usize>, style: Style) -> Result<Str
 pub fn render(canonical: &Canonical, joint: Option<usize>, style: Style) -> String {
     let model = &canonical.model;
     let mut out = header(model, style);
-    if let Some(j) = joint.filter(|&j| j >= model.dof()) {
-        let line = format!(
-            "no joint {}: the joints are numbered 1 to {}",
-            j + 1,
-            model.dof()
-        );
-        let _ = writeln!(out, "\n{}{line}", comment(style));
+    if let Some(line) = no_joint(model, joint, style) {
+        out.push_str(&line);
         return out;
     }
     for formulas in selected_formulas(canonical, joint) {
@@ -36,6 +31,17 @@ pub fn render(canonical: &Canonical, joint: Option<usize>, style: Style) -> Stri
         out.push_str(&formulas.render(style));
     }
     out
+}
+
+/// The line saying which joints there are, when `joint` (zero-based) is not one.
+pub(super) fn no_joint(model: &Model, joint: Option<usize>, style: Style) -> Option<String> {
+    let j = joint.filter(|&j| j >= model.dof())?;
+    Some(format!(
+        "\n{}no joint {}: the joints are numbered 1 to {}\n",
+        comment(style),
+        j + 1,
+        model.dof()
+    ))
 }
 
 /// `% ` in LaTeX, nothing in text.

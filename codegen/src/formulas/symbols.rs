@@ -11,8 +11,8 @@
 use super::Style;
 use crate::derive::normalise::{Scales, normalised};
 use crate::derive::parametric::parametric;
-use crate::derive::{Canonical, DeriveError, canonical};
-use crate::kinematics::{self, SwingTerms, link_offset};
+use crate::derive::{Canonical, DeriveError, canonical, physical};
+use crate::kinematics::{self, SwingTerms};
 use crate::model::{Body, Model};
 use crate::trig::{BoundedRing, JointFacts, TrigPoly, joint_facts, swing_trains_with};
 
@@ -203,55 +203,13 @@ pub fn symbolic(model: &Model) -> Result<Option<Symbolic>, DeriveError> {
     Ok(Some(Symbolic { defaults, joints }))
 }
 
-/// `terms` of one component in physical units per unit of its symbol, `None` when a
-/// coefficient would not be finite.
-fn physical(
-    terms: &SwingTerms<Option<TrigPoly>>,
-    scales: &Scales,
-    divisor: f64,
-) -> Option<SwingTerms<Option<TrigPoly>>> {
-    let scale = |p: &Option<TrigPoly>, factor: f64| match p {
-        None => Some(None),
-        Some(p) => (p.max_abs() * factor)
-            .is_finite()
-            .then(|| Some(p.scale(factor))),
-    };
-    let (moments, torques) = (scales.moments() / divisor, scales.terms() / divisor);
-    let [sx, sy, sz] = &terms.s_star;
-    let [gx, gy, gz] = &terms.gravity;
-    Some(SwingTerms {
-        s_star: [
-            scale(sx, moments)?,
-            scale(sy, moments)?,
-            scale(sz, moments)?,
-        ],
-        gravity: [
-            scale(gx, scales.gravity)?,
-            scale(gy, scales.gravity)?,
-            scale(gz, scales.gravity)?,
-        ],
-        u1: scale(&terms.u1, torques)?,
-        u2: scale(&terms.u2, torques)?,
-    })
-}
-
 /// The fixed bodies' offsets, then one component per symbol, in normalised units: a
 /// body whose mass is a parameter gives `m_b` (and `m_b·c_b,a` when its centre of mass
 /// is one too), a body of fixed mass whose centre is a parameter gives `c_b,a` times its
 /// mass.
 fn components(model: &Model, normalised: &Model) -> Vec<Component> {
     let n = model.dof();
-    let levers: Vec<[f64; 3]> = (0..n).map(|k| link_offset(normalised, k)).collect();
-    // The offsets of a mass `mass` at link `l` with first moment `moment`.
-    let unit = |l: usize, mass: f64, moment: [f64; 3]| -> Vec<[f64; 3]> {
-        (0..n)
-            .map(|k| {
-                let own = if k == l { moment } else { [0.0; 3] };
-                let carried = if k <= l { mass } else { 0.0 };
-                core::array::from_fn(|r| carried * levers[k][r] + own[r])
-            })
-            .collect()
-    };
+    let unit = |l, mass, moment| kinematics::body_offsets(normalised, l, mass, moment);
     let parameters = &model.parameters;
     // The fixed bodies alone: every parameterised number zero (Eq. 3's offsets as the
     // fixed form computes them, so that its numbers print alike).

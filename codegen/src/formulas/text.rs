@@ -47,6 +47,13 @@ impl JointFormulas {
             Form::Decomposed => self.text_decomposition(&mut out),
             _ => {}
         }
+        self.text_gradient(&mut out);
+        out
+    }
+
+    /// The gradient entry by entry and the reduced gradient, in text.
+    pub(super) fn text_gradient(&self, out: &mut String) {
+        let i = self.joint + 1;
         let _ = writeln!(out, "  ∇θ̂_{i}:");
         for j in 0..self.gradient.len() {
             let _ = writeln!(
@@ -69,7 +76,6 @@ impl JointFormulas {
             superscript(i),
             reduced.join(", ")
         );
-        out
     }
 
     /// Eqs. 4–5 and the components of `g` and `s*`, in text.
@@ -133,7 +139,11 @@ pub(super) fn text_definition(out: &mut String, lead: &str, poly: Option<&TrigPo
         );
         return;
     }
-    let lines = print::lines(poly, Style::Text, WIDTH);
+    written_lines(out, lead, &print::lines(poly, Style::Text, WIDTH));
+}
+
+/// `    {lead} first line`, the others under it.
+pub(super) fn written_lines(out: &mut String, lead: &str, lines: &[String]) {
     let indent = " ".repeat(lead.chars().count() + 5);
     for (index, line) in lines.iter().enumerate() {
         if index == 0 {
@@ -157,7 +167,7 @@ pub(super) fn expanded_size(poly: Option<&TrigPoly>) -> String {
 }
 
 /// `i` in superscript digits (`¹`, `¹²`), for `ⁱ∇θ̂_i`.
-pub(super) fn superscript(i: usize) -> String {
+fn superscript(i: usize) -> String {
     const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
     i.to_string()
         .bytes()
