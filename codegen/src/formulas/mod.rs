@@ -15,6 +15,11 @@
 //! [`MAX_PRINTED_TERMS`] terms is printed in a structured form instead: Eq. 8 in terms of
 //! named `u1`, `u2`, these written out when they are small, and otherwise in turn by
 //! Eqs. 4–5 in terms of the components of `g` and `s*_{i−1}`.
+//!
+//! An arm with run-time parameters (a payload, link masses and centres of mass) prints,
+//! by [`parameterised`], each quantity as its fixed bodies' part plus one part per
+//! symbol (`m_p·c_p,x·(…)`, [`symbolic`]), and the facts of the defaults that other values
+//! break as run-time states; [`formulas`] and [`render`] print the fixed form.
 
 mod latex;
 mod mathml;

@@ -96,6 +96,8 @@ struct Section<'a> {
 }
 
 impl<'a> Section<'a> {
+    /// Joint `i` (zero-based) of `model`, its form chosen as the fixed printer chooses
+    /// (`Named` where every part of `u` can be written out, else `Decomposed`).
     fn new(model: &Model, i: usize, symbols: &'a JointSymbols) -> Section<'a> {
         let printable = |l: &Linear| {
             (l.parts.iter()).all(|(_, p)| p.as_ref().is_some_and(|p| p.len() <= MAX_DEFINED_TERMS))
@@ -135,6 +137,7 @@ impl<'a> Section<'a> {
         }
     }
 
+    /// The section in `style`; a joint zero for every value as the fixed printer has it.
     fn render(&self, style: Style) -> String {
         let f = &self.formulas;
         if f.form == Form::Zero {
@@ -324,11 +327,10 @@ fn lines(linear: &Linear, style: Style) -> Result<Vec<String>, String> {
             (Some(symbol), [term]) => (term.negative, vec![single(*symbol, &term.body, style)]),
             (Some(symbol), _) => {
                 let mut piece = print::lines(poly, style, WIDTH);
-                let count = piece.len();
                 if let Some(first) = piece.first_mut() {
                     *first = format!("{}{times}{open}{first}", symbol.written(style));
                 }
-                if let Some(last) = piece.get_mut(count - 1) {
+                if let Some(last) = piece.last_mut() {
                     last.push_str(close);
                 }
                 (false, piece)
