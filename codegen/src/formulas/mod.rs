@@ -15,19 +15,28 @@
 //! [`MAX_PRINTED_TERMS`] terms is printed in a structured form instead: Eq. 8 in terms of
 //! named `u1`, `u2`, these written out when they are small, and otherwise in turn by
 //! Eqs. 4–5 in terms of the components of `g` and `s*_{i−1}`.
+//!
+//! An arm with run-time parameters (a payload, link masses and centres of mass) prints,
+//! by [`parameterised`], each quantity as its fixed bodies' part plus one part per
+//! symbol (`m_p·c_p,x·(…)`, [`symbolic`]), and the facts of the defaults that other values
+//! break as run-time states; [`formulas`] and [`render`] print the fixed form.
 
 mod latex;
 mod mathml;
 mod number;
 mod print;
+mod printed;
 mod render;
+mod symbols;
 mod text;
 
 use crate::derive::{Canonical, DeriveError, canonical};
 use crate::model::Model;
 use crate::trig::{JointFacts, TrigPoly};
 
+pub use printed::parameterised;
 pub use render::{formulas, render};
+pub use symbols::{JointSymbols, Linear, RuntimeState, Symbol, Symbolic, symbolic};
 
 /// The most terms an expanded numerator or denominator may have; a joint with a larger
 /// one is printed in a structured form.

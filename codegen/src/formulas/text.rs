@@ -47,6 +47,13 @@ impl JointFormulas {
             Form::Decomposed => self.text_decomposition(&mut out),
             _ => {}
         }
+        self.text_gradient(&mut out);
+        out
+    }
+
+    /// The gradient entry by entry and the reduced gradient, in text.
+    pub(super) fn text_gradient(&self, out: &mut String) {
+        let i = self.joint + 1;
         let _ = writeln!(out, "  ∇θ̂_{i}:");
         for j in 0..self.gradient.len() {
             let _ = writeln!(
@@ -69,7 +76,6 @@ impl JointFormulas {
             superscript(i),
             reduced.join(", ")
         );
-        out
     }
 
     /// Eqs. 4–5 and the components of `g` and `s*`, in text.
@@ -109,7 +115,7 @@ impl JointFormulas {
 }
 
 /// `links 4 to 7`, `links 6 and 7`, `link 7`.
-fn links(first: usize, last: usize) -> String {
+pub(super) fn links(first: usize, last: usize) -> String {
     match last.saturating_sub(first) {
         0 => format!("link {first}"),
         1 => format!("links {first} and {last}"),
@@ -118,7 +124,7 @@ fn links(first: usize, last: usize) -> String {
 }
 
 /// `    {lead} poly`, broken into lines, or a note of its size when it is too large.
-fn text_definition(out: &mut String, lead: &str, poly: Option<&TrigPoly>) {
+pub(super) fn text_definition(out: &mut String, lead: &str, poly: Option<&TrigPoly>) {
     let name = lead.trim_end_matches(" =");
     let Some(poly) = poly else {
         let _ = writeln!(out, "    {name}: {}", expanded_size(None));
@@ -133,7 +139,11 @@ fn text_definition(out: &mut String, lead: &str, poly: Option<&TrigPoly>) {
         );
         return;
     }
-    let lines = print::lines(poly, Style::Text, WIDTH);
+    written_lines(out, lead, &print::lines(poly, Style::Text, WIDTH));
+}
+
+/// `    {lead} first line`, the others under it.
+pub(super) fn written_lines(out: &mut String, lead: &str, lines: &[String]) {
     let indent = " ".repeat(lead.chars().count() + 5);
     for (index, line) in lines.iter().enumerate() {
         if index == 0 {
