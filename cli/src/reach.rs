@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use serde::Serialize;
 use swingarm::workspace::spatial::{ReachOptions, Reachability, reach};
 use swingarm::{Config, Joint};
-use swingarm_bridge::{WithDof, reference, with_dof};
+use swingarm_bridge::{WithDof, batch_reference, with_dof};
 use swingarm_codegen::model::{Limits, Model};
 
 use crate::args::{self, Angles, DescriptionArgs, LockRange, Point};
@@ -99,6 +99,9 @@ pub struct SwitchingReport {
     pub k_segments: Vec<[f64; 2]>,
     /// A configuration reaching the target with the joint locked in K_i, or null.
     pub witness: Option<Vec<f64>>,
+    /// More such configurations, the farthest from the limits first: the plan's other
+    /// starts.
+    pub interior: Vec<Vec<f64>>,
     /// The plan from the start, as `swingarm plan --json` prints it, or null.
     pub plan: Option<PlanReport>,
     /// The configuration the plan starts from (rad), or null.
@@ -162,18 +165,17 @@ pub fn compute(model: &Model, args: &ReachArgs) -> Result<ReachReport, CliError>
         with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))?;
     if let Some(lock) = plan_range(&report) {
         // The given start; by default home with the failed joint in K_i, then the
-        // switching witness (the planner takes the arm away from it and back).
-        let starts = match given {
+        // switching witnesses well inside the limits, then the first one (the planner
+        // takes the arm away from a witness and back).
+        let starts: Vec<Vec<f64>> = match given {
             Some(start) => vec![start],
-            None => [
-                Some(start_in_k(model, &report)),
-                report.switching.witness.clone(),
-            ]
-            .into_iter()
-            .flatten()
-            .collect(),
+            None => std::iter::once(start_in_k(model, &report))
+                .chain(report.switching.interior.iter().cloned())
+                .chain(report.switching.witness.clone())
+                .collect(),
         };
-        for start in starts {
+        let mut first_error = None;
+        for start in &starts {
             let request = PlanArgs {
                 file: args.file.clone(),
                 chain: args.chain.clone(),
@@ -189,13 +191,21 @@ pub fn compute(model: &Model, args: &ReachArgs) -> Result<ReachReport, CliError>
             match plan(model, &request) {
                 Ok(outcome) => {
                     report.switching.plan = Some(outcome.report);
-                    report.switching.plan_start = Some(start);
-                    report.switching.plan_error = None;
+                    report.switching.plan_start = Some(start.clone());
+                    first_error = None;
                     break;
                 }
-                Err(error) => report.switching.plan_error = Some(error.to_string()),
+                Err(error) => {
+                    first_error.get_or_insert(error.to_string());
+                }
             }
         }
+        report.switching.plan_error = first_error.map(|error| match starts.len() {
+            1 => error,
+            n => format!(
+                "no plan within the limits from any of {n} starts (home, then switching witnesses); from home: {error}"
+            ),
+        });
     }
     Ok(report)
 }
@@ -250,7 +260,7 @@ impl WithDof for ReachJob<'_> {
 
     fn run<const N: usize>(self) -> Self::Output {
         let too_many = || CliError::too_many(self.model);
-        let arm = reference::<N>(self.model).ok_or_else(too_many)?;
+        let arm = batch_reference::<N>(self.model).ok_or_else(too_many)?;
         let joint = Joint::<N>::new(self.failed).ok_or_else(too_many)?;
         let options = ReachOptions {
             starts: 32,
@@ -309,6 +319,7 @@ fn report<const N: usize>(robot: &str, found: &Reachability<N>) -> ReachReport {
         switching: SwitchingReport {
             k_segments: found.segments.iter().map(|&(a, b)| [a, b]).collect(),
             witness: found.switching.as_ref().map(listed),
+            interior: found.interior.iter().map(listed).collect(),
             plan: None,
             plan_start: None,
             plan_error: None,

@@ -12,7 +12,7 @@ use swingarm::workspace::Kind;
 use swingarm::workspace::spatial::{
     Convergence, Measures, Plan, SpatialOptions, SpatialWorkspaces, UnitResult, Voxels, is_planar,
 };
-use swingarm_bridge::{WithDof, reference, with_dof};
+use swingarm_bridge::{WithDof, batch_reference, reference, with_dof};
 use swingarm_codegen::Model;
 
 use crate::args::{EntryError, ValueError};
@@ -406,7 +406,7 @@ impl WithDof for Job<'_> {
 
     fn run<const N: usize>(self) -> Self::Output {
         let model = self.model;
-        let arm = reference::<N>(model).ok_or_else(|| CliError::too_many(model))?;
+        let arm = batch_reference::<N>(model).ok_or_else(|| CliError::too_many(model))?;
         let failed = |source| CliError::Workspace {
             robot: model.name.clone(),
             source,
@@ -540,7 +540,7 @@ impl WithDof for Merge<'_> {
 
     fn run<const N: usize>(self) -> Self::Output {
         let model = self.model;
-        let arm = reference::<N>(model).ok_or_else(|| CliError::too_many(model))?;
+        let arm = batch_reference::<N>(model).ok_or_else(|| CliError::too_many(model))?;
         let failed = |source| CliError::Workspace {
             robot: model.name.clone(),
             source,

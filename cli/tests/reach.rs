@@ -179,3 +179,35 @@ fn the_k1207i_plans_within_its_limits_after_joints_4_and_6_fail() {
         assert!(number(&plan["hand_error"]) < 1e-6, "joint {joint}");
     }
 }
+
+#[test]
+fn k1207i_joint_5_plans_from_a_witness_inside_the_limits() {
+    // Home's plan drives joint 6 past its upper limit; a switching witness well inside
+    // the limits gives a plan (issue 22 §3).
+    let v = json(&swingarm(&[
+        "reach",
+        "robots/k1207i.toml",
+        "--failed",
+        "5",
+        "--target",
+        "0.5,0.3,0.4",
+        "--json",
+    ]));
+    assert_eq!(v["reachable"], true);
+    let interior = v["switching"]["interior"]
+        .as_array()
+        .cloned()
+        .unwrap_or_default();
+    assert!(!interior.is_empty() && interior.len() <= 4, "{interior:?}");
+    let plan = &v["switching"]["plan"];
+    assert!(
+        number(&plan["hand_error"]) < 1e-6,
+        "{}",
+        v["switching"]["plan_error"]
+    );
+    let start = v["switching"]["plan_start"].clone();
+    assert!(
+        interior.contains(&start),
+        "{start} is one of the interior witnesses"
+    );
+}

@@ -4,10 +4,14 @@
 //! From a locked failure the plan has three steps: (1) locked, drive the swing angle to
 //! zero with Eq. 29 and release the brake; (2) free-swinging, drive the failed joint to
 //! the lock value `ℓ` with Eq. 32 and apply the brake; (3) locked at `ℓ`, move the hand
-//! along a straight line to the target with Eq. 21.
+//! along a straight line to the target with Eq. 21 — or, where that line would take a
+//! joint beyond its limits, along a straight line in joint space to a configuration
+//! that puts the hand on the target (a witness of the spatial workspaces' search), which
+//! stays within the limits since they are a box.
 //!
 //! Every joint stays within its limits on every step: a candidate lock value is usable
-//! only when its zeroed swing angle and its reach of the target are within them, and
+//! only when its zeroed swing angle and its reach of the target (by Eq. 21's local
+//! search, or a witness) are within them, and
 //! steps 2 and 3 are tried at the usable candidates, best first, until a plan keeps every
 //! joint within its limits (a limit checked only after planning would refuse plans that
 //! another lock value makes possible).
@@ -15,7 +19,9 @@
 //! Bounded work: each candidate lock value costs at most `50 · max_iterations` steps of
 //! Eq. 29 and one Newton search of 400 iterations; step 1 at most `50 · max_iterations`
 //! steps; steps 2 and 3, at each of at most 16 candidates, `50 · max_iterations` steps
-//! and `approach_samples` samples of at most `max_iterations` Newton steps.
+//! and `approach_samples` samples of at most `max_iterations` Newton steps; the witness
+//! searches (of a usable candidate, and of step 3 in joint space) at most 17 searches
+//! of 40 steps each.
 //! [`PlanOptions::check`] bounds every count.
 
 mod steps;
@@ -339,10 +345,17 @@ fn finish<A: FailureKinematics<N>, const N: usize>(
         options.approach_samples,
     )?
     .with_tolerances(options.tolerances)?;
-    let third = tracer
+    let traced = tracer
         .map(|sample| sample.map(|s| s.q))
         .collect::<Result<Vec<_>, _>>()
-        .map_err(at(3))?;
+        .map_err(at(3))
+        .and_then(|path| planner.check_limits(&path).map(|()| path));
+    // Where the hand's straight line leaves the limits (or Eq. 21 fails), a straight
+    // line in joint space to a configuration on the target, when there is one.
+    let third = match traced {
+        Ok(path) => path,
+        Err(error) => planner.joint_line(&locked_at).ok_or(error)?,
+    };
     planner.check_limits(&third)?;
     Ok((
         Step {

@@ -10,9 +10,13 @@ use crate::failure::{
 };
 use crate::joint::Joint;
 use crate::traits::{Config, Pose};
+use crate::workspace::spatial::{Hold, witness_near};
 
 /// Steps of Eq. 29 or Eq. 32 per iteration of the tolerances, before giving up.
 const STEPS_PER_ITERATION: usize = 50;
+
+/// Random starts of the witness search of [`Planner::witness`].
+const WITNESS_STARTS: usize = 16;
 
 /// How close the failed joint comes to the lock value in step 2 (rad).
 const LOCK_REACHED: f64 = 1e-9;
@@ -128,7 +132,36 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
             &goal,
             &tolerances,
         );
-        reached.is_ok_and(|q| self.within_limits(&q))
+        reached.is_ok_and(|q| self.within_limits(&q)) || self.witness(&balanced, value).is_some()
+    }
+
+    /// A configuration within every limit, the joint locked at `value`, whose hand is on
+    /// the target: searched from `from`, then from [`WITNESS_STARTS`] random starts.
+    pub(super) fn witness(&self, from: &Config<N>, value: f64) -> Option<Config<N>> {
+        let t = self.target;
+        let hold = Hold::Locked(value);
+        witness_near(
+            self.arm,
+            self.failed,
+            hold,
+            [t.x, t.y, t.z],
+            from,
+            WITNESS_STARTS,
+        )
+    }
+
+    /// Step 3 when the straight hand line would leave the limits: locked, a straight line
+    /// in joint space from `from` to a [`Planner::witness`] at the lock value, in
+    /// `approach_samples` steps; within the limits all the way, as they are a box.
+    pub(super) fn joint_line(&self, from: &Config<N>) -> Option<Vec<Config<N>>> {
+        let i = self.failed.index();
+        let to = self.witness(from, from[i])?;
+        let n = self.options.approach_samples;
+        Some(
+            (0..=n)
+                .map(|k| from + (to - from) * (k as f64 / n as f64))
+                .collect(),
+        )
     }
 
     /// Step 1: with the joint locked, Eq. 29 in steps of at most `swing_step` until the

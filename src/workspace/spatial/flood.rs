@@ -42,7 +42,7 @@ pub(crate) fn starts<A: Kinematics<N> + SwingAngles<N>, const N: usize>(
     (0..count)
         .filter_map(|_| {
             let q = solver.place(&sampler.config(&limits))?;
-            let p = solver.arm.hand_pose(&q).position;
+            let p = solver.position(&q);
             let cell = voxels.nearest([p.x, p.y, p.z])?;
             Some((voxels.index(cell), q))
         })
@@ -90,20 +90,27 @@ pub(crate) fn fill<A: Kinematics<N> + SwingAngles<N>, const N: usize>(
 /// neighbour's leads to one.
 const RESTARTS: usize = 8;
 
-/// Carries a region to the next lock value: each voxel of `previous` is searched from
-/// its own witness first, then the voxels left are filled from their solved neighbours,
-/// then from [`RESTARTS`] random configurations (`seed`) each (within `previous` only:
-/// the intersection cannot grow).
+/// Carries a region to the next lock value: each voxel of `previous` that is not
+/// `known` (reached at this lock value by the argument of [`super::units`]) is searched
+/// from its own witness first, then the voxels left are filled from their solved
+/// neighbours, then from [`RESTARTS`] random configurations (`seed`) each (within
+/// `previous` only: the intersection cannot grow). A known voxel keeps its witness.
 pub(crate) fn carry<A: Kinematics<N> + SwingAngles<N>, const N: usize>(
     solver: &Solver<'_, A, N>,
     previous: &Filled<N>,
     seed: u64,
+    known: &dyn Fn(usize) -> bool,
 ) -> Filled<N> {
     let mut voxels = previous.voxels.cleared();
     let mut witnesses = Vec::with_capacity(previous.witnesses.len());
     let mut searches = 0;
     let mut missed = Vec::new();
     for &(k, seed) in &previous.witnesses {
+        if known(k) {
+            voxels.set(k);
+            witnesses.push((k, seed));
+            continue;
+        }
         searches += 1;
         match solver.solve(&seed, &centre(&voxels, k)) {
             Some(q) => {

@@ -44,12 +44,20 @@
 //!   voxels. The locking volumes therefore converge slowly from below (first order, the
 //!   margin times the boundary's area), while the sampled intersection before the erosion
 //!   ([`JointWorkspace::sampled`]) hardly changes with `h`.
+//! - The same argument spares most searches of the intersection: a voxel whose
+//!   clearance (the distance to the nearest centre not reached at `ℓ_k`) exceeds
+//!   `ρ + √3·h` is reached at every `ℓ` with `R_i |ℓ − ℓ_k| ≤ ρ`, so it is searched again
+//!   only at the first sampled value beyond (`units.rs`, `Plan::carried`); only a shell
+//!   of about `R_i δℓ + √3·h` inside the region's boundary is searched at every value.
+//!   The searches of the intersection then grow as `h⁻³` rather than `h⁻⁴`. It errs the
+//!   same way as the erosion, under the same assumption.
 //! - A **volume** is the voxels set times `h³`: with a raster exact at the centres, it
 //!   would err either way by about half a voxel layer of the boundary. The convergence
 //!   table ([`convergence`]) shows it at `h`, `h/2`, `h/4`; its error estimate is the
 //!   last change, `|V(h/4) − V(h/2)|` (first order in `h`).
 
 mod flood;
+mod hand;
 mod reach;
 mod solve;
 mod units;
@@ -57,7 +65,8 @@ mod voxels;
 
 use core::f64::consts::{PI, TAU};
 
-pub use reach::{Hold, LockRun, ReachOptions, Reachability, reach, witness};
+pub(crate) use reach::witness_near;
+pub use reach::{Hold, INTERIOR, LockRun, ReachOptions, Reachability, reach, witness};
 pub use solve::WITNESS_TOLERANCE;
 pub use units::{AssembleError, LOCK_BLOCK, Piece, Plan, Unit, UnitResult};
 pub use voxels::{Cell, Voxels};

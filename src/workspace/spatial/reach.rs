@@ -8,6 +8,7 @@ use nalgebra::Vector3;
 use super::solve::{Failed, Solver};
 use super::{WorkspaceError, levers, lock_range};
 use crate::admissible::MAX_HAND_DISTANCE;
+use crate::chain::JointLimits;
 use crate::failure::FailureKinematics;
 use crate::joint::Joint;
 use crate::parameter::ParameterError;
@@ -53,6 +54,22 @@ pub fn witness<A: FailureKinematics<N>, const N: usize>(
     let mut sampler = Sampler::new(seed);
     let target = Vector3::from(target);
     (0..starts).find_map(|_| solver.solve(&sampler.config(&limits), &target))
+}
+
+/// As [`witness`], searched from `from` first (its failed joint placed as `hold` puts it).
+pub(crate) fn witness_near<A: FailureKinematics<N>, const N: usize>(
+    arm: &A,
+    joint: Joint<N>,
+    hold: Hold,
+    target: [f64; 3],
+    from: &Config<N>,
+    starts: usize,
+) -> Option<Config<N>> {
+    let lever = levers(arm)[joint.index()].max(1e-3);
+    let solver = Solver::new(arm, joint, hold.failed(), lever);
+    solver
+        .solve(from, &Vector3::from(target))
+        .or_else(|| witness(arm, joint, hold, target, starts, 0x22_5ba7))
 }
 
 /// How thoroughly [`reach`] searches.
@@ -114,6 +131,10 @@ pub struct Reachability<const N: usize> {
     pub segments: Vec<(f64, f64)>,
     /// A witness with the joint locked in `K_i`: reachable by switching the brake.
     pub switching: Option<Config<N>>,
+    /// Up to [`INTERIOR`] more such witnesses, the farthest from every joint's limits
+    /// first (a planner moving the arm from one has room to move), no two within 0.1
+    /// rad of each other in every joint.
+    pub interior: Vec<Config<N>>,
     /// When no mode reaches it, the nearest hand position found that switching reaches,
     /// and its configuration.
     pub nearest: Option<([f64; 3], Config<N>)>,
@@ -199,12 +220,61 @@ pub fn reach<A: FailureKinematics<N>, const N: usize>(
         free_swinging,
         segments,
         switching,
+        interior: Vec::new(),
         nearest: None,
     };
+    found.interior = interior(arm, joint, &found.segments, target, options);
     if !found.reachable() {
         found.nearest = nearest(arm, joint, &found.segments, target, options);
     }
     Ok(found)
+}
+
+/// The most witnesses of [`Reachability::interior`].
+pub const INTERIOR: usize = 4;
+
+/// Witnesses with the joint locked in a segment of `K_i`, from `options.starts` random
+/// starts in each segment, ranked by their clearance: the least distance of a joint to
+/// one of its limits (rad).
+fn interior<A: FailureKinematics<N>, const N: usize>(
+    arm: &A,
+    joint: Joint<N>,
+    segments: &[(f64, f64)],
+    target: [f64; 3],
+    options: &ReachOptions,
+) -> Vec<Config<N>> {
+    let lever = levers(arm)[joint.index()].max(1e-3);
+    let limits = arm.chain().limits();
+    let clearance = |q: &Config<N>| {
+        limits
+            .iter()
+            .zip(q.iter())
+            .map(|(l, &v)| match *l {
+                JointLimits::Range { lower, upper } => (v - lower).min(upper - v),
+                JointLimits::Free => f64::INFINITY,
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let goal = Vector3::from(target);
+    let mut found: Vec<(f64, Config<N>)> = Vec::new();
+    for (k, &(lo, hi)) in segments.iter().enumerate() {
+        let solver = Solver::new(arm, joint, Failed::Within(lo, hi), lever);
+        let mut sampler = Sampler::new(options.seed ^ (4 << 32) ^ k as u64);
+        for _ in 0..options.starts {
+            if let Some(q) = solver.solve(&sampler.config(&limits), &goal) {
+                found.push((clearance(&q), q));
+            }
+        }
+    }
+    found.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let mut kept: Vec<Config<N>> = Vec::new();
+    for (_, q) in found {
+        let apart = |p: &Config<N>| (p - q).amax() > 0.1;
+        if kept.len() < INTERIOR && kept.iter().all(apart) {
+            kept.push(q);
+        }
+    }
+    kept
 }
 
 /// The runs of consecutive hits, each with the witness nearest its middle.

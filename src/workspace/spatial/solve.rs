@@ -8,6 +8,7 @@ use core::f64::consts::{PI, TAU};
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
+use super::hand::Hand;
 use crate::chain::JointLimits;
 use crate::joint::Joint;
 use crate::swing::Swing;
@@ -41,6 +42,8 @@ pub(crate) struct Solver<'a, A, const N: usize> {
     pub(crate) arm: &'a A,
     pub(crate) joint: Joint<N>,
     pub(crate) failed: Failed,
+    /// The hand's position and Jacobian, one pass over the chain.
+    hand: Hand<N>,
     /// Every joint's limits, `(−∞, ∞)` for a free one.
     bounds: [(f64, f64); N],
     /// Damping of the normal equations (m²).
@@ -58,6 +61,7 @@ impl<'a, A: Kinematics<N> + SwingAngles<N>, const N: usize> Solver<'a, A, N> {
             arm,
             joint,
             failed,
+            hand: Hand::new(arm.chain()),
             bounds,
             damping: 1e-10 * reach * reach,
         }
@@ -99,13 +103,16 @@ impl<'a, A: Kinematics<N> + SwingAngles<N>, const N: usize> Solver<'a, A, N> {
         Some(q)
     }
 
-    /// The columns of the hand-position Jacobian that the search moves: the healthy
-    /// joints, and the failed one when its value is chosen; free-swinging, each healthy
-    /// column carries the settled joint along (`∂q_i/∂q_k = ∂θ̂_i/∂q_k`, Sec. 3.2).
-    fn jacobian(&self, q: &Config<N>) -> Option<SMatrix<f64, 3, N>> {
+    /// The hand's position at `q`.
+    pub(crate) fn position(&self, q: &Config<N>) -> Vector3<f64> {
+        self.hand.at(q, None)
+    }
+
+    /// The columns of the hand-position Jacobian `j` (at `q`) that the search moves: the
+    /// healthy joints, and the failed one when its value is chosen; free-swinging, each
+    /// healthy column carries the settled joint along (`∂q_i/∂q_k = ∂θ̂_i/∂q_k`, Sec. 3.2).
+    fn moved(&self, q: &Config<N>, mut j: SMatrix<f64, 3, N>) -> Option<SMatrix<f64, 3, N>> {
         let i = self.joint.index();
-        let full = self.arm.jacobian(q);
-        let mut j: SMatrix<f64, 3, N> = full.fixed_rows::<3>(0).into_owned();
         match self.failed {
             Failed::Locked(_) => j.column_mut(i).fill(0.0),
             Failed::Within(..) => {}
@@ -156,8 +163,9 @@ impl<'a, A: Kinematics<N> + SwingAngles<N>, const N: usize> Solver<'a, A, N> {
     ) -> Option<(Config<N>, f64)> {
         let mut q = self.place(seed)?;
         let mut last = f64::INFINITY;
+        let mut full = SMatrix::<f64, 3, N>::zeros();
         for _ in 0..steps {
-            let error = target - self.arm.hand_pose(&q).position;
+            let error = target - self.hand.at(&q, Some(&mut full));
             let size = error.norm();
             if size <= WITNESS_TOLERANCE {
                 return self.admits(&q).then_some((q, size));
@@ -166,7 +174,7 @@ impl<'a, A: Kinematics<N> + SwingAngles<N>, const N: usize> Solver<'a, A, N> {
                 return None; // diverging (or NaN)
             }
             last = size;
-            let mut j = self.jacobian(&q)?;
+            let mut j = self.moved(&q, full)?;
             // Levenberg–Marquardt with the damping `‖e‖²` (Yamashita and Fukushima): fast
             // even where the solution is singular, as on the rim of the reach. A joint at
             // a limit that the step would push beyond is held there (an active set).
@@ -193,7 +201,7 @@ impl<'a, A: Kinematics<N> + SwingAngles<N>, const N: usize> Solver<'a, A, N> {
             };
             q = self.place(&(q + step * scale))?;
         }
-        let size = (target - self.arm.hand_pose(&q).position).norm();
+        let size = (target - self.position(&q)).norm();
         self.admits(&q).then_some((q, size))
     }
 

@@ -239,17 +239,13 @@ where
         };
         let voxels = match unit.piece {
             Piece::Locks { from, to } => {
-                let mut kept = run(
+                let first = run(
                     Failed::Locked(plan.at(from, plan.locks)),
                     3000 + from as u64,
                 );
-                for k in from + 1..to {
-                    let at = plan.at(k, plan.locks);
-                    let solver = Solver::new(self.arm, plan.joint, Failed::Locked(at), reach);
-                    kept = carry(&solver, &kept, seed(1000 + k as u64));
-                    searches += kept.searches;
-                }
-                kept.voxels
+                let (voxels, carried) = self.carried(plan, first, from..to, &seed);
+                searches += carried;
+                voxels
             }
             Piece::Reported(k) => {
                 let at = plan.at(k, options.reported);
@@ -266,6 +262,56 @@ where
             voxels,
             searches,
         }
+    }
+
+    /// The voxels reached at every lock value of `locks` (sample indices), from `first`,
+    /// the fill at the first: carried to each next value, each voxel searched again only
+    /// when the argument below does not already place it (and the searches run).
+    ///
+    /// A voxel of clearance `d` (m, [`Voxels::clearances`]) in the region at `ℓ_k` has
+    /// every lattice centre nearer than `d` reached there, so (no features thinner than a
+    /// voxel) the whole ball of radius `ρ < d − √3·h` (`√2` in a section); by the
+    /// argument of the module's docs it stays reached while `R_i |ℓ − ℓ_k| ≤ ρ`, so it is
+    /// not searched again for the next `⌊ρ / (R_i δℓ)⌋` values. The clearances are taken
+    /// at every value, so only the shell within about `R_i δℓ + √3·h` of the boundary is
+    /// searched at each; a voxel a search dropped is dropped for good (the intersection
+    /// cannot grow), whatever a clearance said before.
+    fn carried(
+        &self,
+        plan: &JointPlan<N>,
+        first: Filled<N>,
+        locks: core::ops::Range<usize>,
+        seed: &dyn Fn(u64) -> u64,
+    ) -> (Voxels, u64) {
+        let reach = plan.lever.max(self.options.voxel);
+        let h = self.options.voxel;
+        let diagonal = if self.options.section { 2f64 } else { 3f64 }.sqrt();
+        let (lower, upper) = plan.lock_range;
+        let move_per_step = plan.lever * (upper - lower) / (plan.locks - 1).max(1) as f64;
+        let mut until = vec![0usize; self.empty.len()];
+        let mut searches = 0;
+        let mut kept = first;
+        let refresh = |kept: &Filled<N>, k: usize, until: &mut Vec<usize>| {
+            for (v, d2) in kept.voxels.clearances().into_iter().enumerate() {
+                // Strictly within the clearance, as every centre nearer is set.
+                let radius = (d2.sqrt() * (1.0 - 1e-12) - diagonal) * h;
+                if radius > 0.0 && move_per_step > 0.0 {
+                    let steps = (radius / move_per_step).floor().min(1e9) as usize;
+                    until[v] = until[v].max(k + steps);
+                }
+            }
+        };
+        refresh(&kept, locks.start, &mut until);
+        for k in locks.start + 1..locks.end {
+            let at = plan.at(k, plan.locks);
+            let solver = Solver::new(self.arm, plan.joint, Failed::Locked(at), reach);
+            kept = carry(&solver, &kept, seed(1000 + k as u64), &|v| until[v] >= k);
+            searches += kept.searches;
+            if k + 1 < locks.end {
+                refresh(&kept, k, &mut until);
+            }
+        }
+        (kept.voxels, searches)
     }
 
     /// The workspaces from the results of every unit, each exactly once, in any order.

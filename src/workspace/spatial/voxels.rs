@@ -251,6 +251,38 @@ impl Voxels {
         })
     }
 
+    /// The clearance of every voxel: the squared distance (in voxels², exact) from its
+    /// centre to the nearest lattice centre not set, every centre beyond the raster
+    /// counting as not set; 0 where the voxel is not set. Every centre strictly nearer
+    /// than `√clearance · h` is set. The separable transform of Felzenszwalb and
+    /// Huttenlocher (2012), one pass per axis (x, y, then z unless a section).
+    pub(crate) fn clearances(&self) -> Vec<f64> {
+        let mut out: Vec<f64> = (0..self.len())
+            .map(|k| if self.holds(k) { UNSET_FAR } else { 0.0 })
+            .collect();
+        let w = self.width;
+        let mut line = Vec::with_capacity(w + 2);
+        let mut envelope = Envelope::default();
+        let strides: &[(usize, usize)] = if self.is_section() {
+            &[(1, w), (w, w)]
+        } else {
+            &[(1, w), (w, w), (w * w, w)]
+        };
+        for &(stride, n) in strides {
+            for start in (0..self.len()).filter(|&k| (k / stride) % n == 0) {
+                line.clear();
+                line.push(0.0); // beyond the raster
+                line.extend((0..n).map(|t| out[start + t * stride]));
+                line.push(0.0);
+                envelope.transform(&mut line);
+                for t in 0..n {
+                    out[start + t * stride] = line[t + 1];
+                }
+            }
+        }
+        out
+    }
+
     /// The erosion by `radius` (m): a voxel stays only when every centre of the lattice
     /// within `radius` of its own is set (centres beyond the raster count as not set).
     pub(crate) fn eroded(&self, radius: f64) -> Voxels {
@@ -286,6 +318,55 @@ impl Voxels {
     }
 }
 
+/// A squared distance larger than any in a raster (of at most 2²⁴ voxels), standing in
+/// for "no centre not set on this line yet"; small enough that sums stay exact.
+const UNSET_FAR: f64 = 1e12;
+
+/// The lower envelope of parabolas of one line of the distance transform, its buffers
+/// kept between lines.
+#[derive(Default)]
+struct Envelope {
+    /// The parabolas' apexes, in order.
+    apex: Vec<usize>,
+    /// Where each parabola starts being the lowest.
+    from: Vec<f64>,
+}
+
+impl Envelope {
+    /// `f[q] ← min_p f[p] + (q − p)²`, in place.
+    fn transform(&mut self, f: &mut [f64]) {
+        let n = f.len();
+        self.apex.clear();
+        self.from.clear();
+        self.apex.push(0);
+        self.from.push(f64::NEG_INFINITY);
+        let meet = |f: &[f64], p: usize, q: usize| {
+            let (p2, q2) = ((p * p) as f64, (q * q) as f64);
+            ((f[q] + q2) - (f[p] + p2)) / (2.0 * (q as f64 - p as f64))
+        };
+        for q in 1..n {
+            let mut s = meet(f, self.apex[self.apex.len() - 1], q);
+            while self.apex.len() > 1 && s <= self.from[self.from.len() - 1] {
+                self.apex.pop();
+                self.from.pop();
+                s = meet(f, self.apex[self.apex.len() - 1], q);
+            }
+            self.apex.push(q);
+            self.from.push(s);
+        }
+        let values: Vec<f64> = f.to_vec();
+        let mut k = 0;
+        for (q, out) in f.iter_mut().enumerate() {
+            while k + 1 < self.apex.len() && self.from[k + 1] < q as f64 {
+                k += 1;
+            }
+            let p = self.apex[k];
+            let d = q as f64 - p as f64;
+            *out = values[p] + d * d;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -313,6 +394,31 @@ mod tests {
         s.set(s.index([4, 4, 0]));
         assert_eq!(s.neighbours(s.index([4, 4, 0])).count(), 4);
         assert_eq!(s.measure(), 0.25);
+        // The clearance: the squared distance to the nearest centre not set, or beyond.
+        let clearance = v.clearances();
+        let brute = |k: usize| -> f64 {
+            if !v.holds(k) {
+                return 0.0;
+            }
+            let c = v.cell_of(k).map(|c| c as isize);
+            let mut best = f64::INFINITY;
+            for z in -1..=9isize {
+                for y in -1..=9isize {
+                    for x in -1..=9isize {
+                        let n = [x, y, z];
+                        let out = n.iter().any(|&a| !(0..9).contains(&a));
+                        if out || !v.contains(n.map(|a| a as usize)) {
+                            let d = (0..3).map(|a| ((n[a] - c[a]) as f64).powi(2)).sum();
+                            best = f64::min(best, d);
+                        }
+                    }
+                }
+            }
+            best
+        };
+        assert!((0..v.len()).all(|k| clearance[k] == brute(k)));
+        // The ball of norm ≤ 3 voxels: (2, 2, 1) cells away (norm 3) is in, (3, 1, 0) not.
+        assert_eq!(clearance[v.index([4, 4, 4])], 10.0);
         let runs = v.runs();
         assert_eq!(runs.iter().sum::<usize>(), v.len());
         assert_eq!(Voxels::from_runs(0.5, 4, false, &runs), Some(v.clone()));
