@@ -11,8 +11,8 @@ use std::sync::LazyLock;
 
 use swingarm::Joint;
 use swingarm::workspace::spatial::{
-    AssembleError, Hold, Plan, ReachOptions, SpatialOptions, SpatialWorkspaces, Voxels,
-    convergence, reach, spatial_workspaces, witness,
+    AssembleError, Convergence, Hold, Plan, ReachOptions, SpatialOptions, SpatialWorkspaces,
+    Voxels, convergence, reach, spatial_workspaces, witness,
 };
 use swingarm::workspace::{Kind, WorkspaceError};
 use swingarm_generated::{K1207i, Planar3R};
@@ -215,8 +215,30 @@ fn convergence_of_the_planar_section() {
         "{locked:?}"
     );
     let switching = |r: usize| table.rows[r].any[2];
-    assert!((table.error.any[2] - (switching(2) - switching(1)).abs()).abs() < 1e-12);
+    let (last, previous) = (switching(2) - switching(1), switching(1) - switching(0));
+    let expected = Convergence::estimate(last, Some(previous));
+    assert!(table.error.any[2] == expected && expected >= last.abs());
     assert!(table.error.any[2] < 0.05 * 19.835);
+}
+
+/// The error estimate of a convergence table: a first-order series leaves its last
+/// change, a slower one the rest of its geometric series, one that does not shrink has
+/// no estimate.
+#[test]
+fn the_error_estimate_follows_the_observed_ratio() {
+    let check = |last: f64, previous: Option<f64>, expected: f64| {
+        let got = Convergence::estimate(last, previous);
+        assert!(
+            (got - expected).abs() <= 1e-12 * expected.abs() || got == expected,
+            "{last} after {previous:?}: {got}, not {expected}"
+        );
+    };
+    check(0.5, Some(1.0), 0.5); // first order: as much again is left
+    check(-0.25, Some(-1.0), 0.25); // faster: at least the last change
+    check(0.6, Some(1.0), 0.9); // r = 0.6: 0.6 · 0.6 / 0.4
+    check(0.3, Some(-1.0), 0.3); // changes of both signs: the last change
+    check(0.3, None, 0.3); // two resolutions
+    check(1.0, Some(1.0), f64::INFINITY); // not shrinking: not converged
 }
 
 /// Sec. 6.1.2's target `(−2.5, 0)` after joint 1 fails: locked, only `q_1` with

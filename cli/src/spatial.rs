@@ -110,7 +110,8 @@ impl RowReport {
 pub struct ConvergenceReport {
     /// `h`, `h/2`, `h/4`.
     pub rows: Vec<RowReport>,
-    /// The estimated error of the finest row, `|V(h/4) − V(h/2)|`.
+    /// The estimated error of the finest row: `|V(h/4) − V(h/2)|`, or more where the
+    /// changes shrink slower than by half; null where they do not shrink (not converged).
     pub error: RowReport,
 }
 

@@ -122,8 +122,23 @@ fn the_planar_section_converges_to_fig_4_and_writes_ply() {
             (fine - fig4).abs() <= 0.02 * 19.835,
             "{kind}: {fine} vs Fig. 4 {fig4}"
         );
-        let change = (fine - number(&rows[1][kind]["any"])).abs();
-        assert!((number(&v["convergence"]["error"][kind]["any"]) - change).abs() < 1e-12);
+        // The last change, or the rest of the geometric series of the last two changes
+        // when they shrink slower than by half (null when they do not shrink).
+        let last = fine - number(&rows[1][kind]["any"]);
+        let previous = number(&rows[1][kind]["any"]) - number(&rows[0][kind]["any"]);
+        let ratio = last.abs() / previous.abs();
+        let slower = previous != 0.0 && last.signum() == previous.signum() && ratio > 0.5;
+        let error = &v["convergence"]["error"][kind]["any"];
+        if slower && ratio >= 1.0 {
+            assert!(error.is_null(), "{kind}: not converged, yet {error}");
+        } else {
+            let expected = if slower {
+                last.abs() * ratio / (1.0 - ratio)
+            } else {
+                last.abs()
+            };
+            assert!((number(error) - expected).abs() < 1e-12, "{kind}: {error}");
+        }
     }
     assert!(stderr(&out).contains("PLY"));
     let names: Vec<String> = ["free-swinging", "locking", "switching"]

@@ -54,7 +54,9 @@
 //! - A **volume** is the voxels set times `h³`: with a raster exact at the centres, it
 //!   would err either way by about half a voxel layer of the boundary. The convergence
 //!   table ([`convergence`]) shows it at `h`, `h/2`, `h/4`; its error estimate is the
-//!   last change, `|V(h/4) − V(h/2)|` (first order in `h`).
+//!   last change, `|V(h/4) − V(h/2)|` (first order in `h`), or the remainder of a
+//!   geometric series with the observed ratio of the last two changes when they shrink
+//!   slower ([`Convergence::estimate`]).
 
 mod flood;
 mod hand;
@@ -312,9 +314,9 @@ impl Measures {
     }
 }
 
-/// The measures at `h`, `h/2`, … (`levels` resolutions, 1 to 4) and, for each
-/// quantity, the estimated error of the finest: `|V(h/2^{n−1}) − V(h/2^{n−2})|`, the
-/// last change, for an error first order in `h`.
+/// The measures at `h`, `h/2`, … (`levels` resolutions, 2 to 4) and, for each
+/// quantity, the estimated error of the finest ([`Convergence::estimate`]): the last
+/// change `Δ`, or more when the changes shrink slower than by half.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Convergence {
     /// One row per resolution, coarsest first.
@@ -330,18 +332,45 @@ impl Convergence {
         let [.., coarse, fine] = rows.as_slice() else {
             return None;
         };
+        let before = rows.len().checked_sub(3).and_then(|k| rows.get(k));
+        let estimate = |fine: f64, coarse: f64, before: Option<f64>| {
+            Convergence::estimate(fine - coarse, before.map(|b| coarse - b))
+        };
         let error = Measures {
             voxel: fine.voxel,
             joints: core::array::from_fn(|k| {
-                fine.joints[k]
-                    .iter()
-                    .zip(&coarse.joints[k])
-                    .map(|(a, b)| (a - b).abs())
+                (0..fine.joints[k].len())
+                    .map(|j| {
+                        let at = |m: &Measures| m.joints[k].get(j).copied().unwrap_or(0.0);
+                        estimate(at(fine), at(coarse), before.map(at))
+                    })
                     .collect()
             }),
-            any: core::array::from_fn(|k| (fine.any[k] - coarse.any[k]).abs()),
+            any: core::array::from_fn(|k| {
+                estimate(fine.any[k], coarse.any[k], before.map(|b| b.any[k]))
+            }),
         };
         Some(Convergence { rows, error })
+    }
+
+    /// The error of the finest measure from its last change `last` and, with three
+    /// resolutions, the change before it `previous`. An error `C·h^p` changes by a ratio
+    /// `r = 2^{−p}` each halving and has `|last|·r/(1 − r)` left; first order (`r = 1/2`)
+    /// leaves `|last|`. The estimate is `|last|`, or that remainder with the observed
+    /// ratio when the two changes have one sign and `1/2 < r < 1` (slower than first
+    /// order, as the locking volumes are while the erosion's shell dominates); when they
+    /// do not shrink (`r ≥ 1`), infinity: the table has not converged.
+    pub fn estimate(last: f64, previous: Option<f64>) -> f64 {
+        let size = last.abs();
+        let Some(previous) = previous.filter(|p| *p != 0.0 && p.signum() == last.signum()) else {
+            return size;
+        };
+        let ratio = size / previous.abs();
+        if ratio >= 1.0 {
+            f64::INFINITY
+        } else {
+            size * (ratio / (1.0 - ratio)).max(1.0)
+        }
     }
 }
 
