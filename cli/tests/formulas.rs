@@ -45,8 +45,9 @@ fn fixed_prints_the_formulas_at_the_defaults() {
     );
     assert!(!fixed.contains("payload_mass") && !fixed.contains("m_p"));
     // An arm without parameters prints the same either way.
+    let fixed_arm = "tests/fixtures/random_arm_1.toml";
     assert_eq!(
-        printed(&["formulas", "robots/planar3r.toml", "--fixed"]),
-        printed(&["formulas", "robots/planar3r.toml"])
+        printed(&["formulas", fixed_arm, "--fixed"]),
+        printed(&["formulas", fixed_arm])
     );
 }

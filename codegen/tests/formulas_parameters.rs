@@ -22,16 +22,37 @@ fn robot(file: &str) -> Result<Model, Errors> {
     Ok(load(&path)?.model)
 }
 
+/// The bundled planar arm's description with its run-time parameters and payload
+/// table taken out (`parameters` then `payload`, the last table), and `parameters`
+/// and `payload` added in their place.
+fn planar_text(parameters: &str, payload: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/planar3r.toml");
+    let text = std::fs::read_to_string(&path).unwrap_or_default();
+    let text = text
+        .split("\n[payload]")
+        .next()
+        .unwrap_or_default()
+        .to_owned();
+    let declared = text
+        .lines()
+        .find(|line| line.starts_with("parameters = "))
+        .map(str::to_owned)
+        .unwrap_or_default();
+    text.replacen(&format!("{declared}\n"), parameters, 1) + payload
+}
+
+/// The planar arm of Sec. 6.1 with no run-time parameters at all.
+fn planar_fixed() -> Result<Model, Errors> {
+    Ok(parse_toml(&planar_text("", ""), "planar_fixed.toml")?.model)
+}
+
 /// The planar arm of Sec. 6.1 with link 3's mass and link 2's centre of mass as
 /// parameters and a payload of 1.5 kg at (0.2, 0.1, 0) m in frame 3.
 fn planar_with_parameters() -> Result<Model, Errors> {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../robots/planar3r.toml");
-    let text = std::fs::read_to_string(&path).unwrap_or_default();
-    let text = text.replacen(
-        "convention = \"dh-paul\"",
-        "convention = \"dh-paul\"\nparameters = [\"link3_mass\", \"link2_com\"]",
-        1,
-    ) + "\n[payload]\nmass = 1.5\ncom = [0.2, 0.1, 0.0]\n";
+    let text = planar_text(
+        "parameters = [\"link3_mass\", \"link2_com\"]\n",
+        "\n[payload]\nmass = 1.5\ncom = [0.2, 0.1, 0.0]\n",
+    );
     Ok(parse_toml(&text, "planar_parameters.toml")?.model)
 }
 
@@ -76,7 +97,8 @@ fn the_k1207i_prints_its_payload_as_symbols_and_joint_7_as_a_run_time_state() ->
 
 #[test]
 fn an_arm_without_parameters_prints_as_before() -> Result<(), Errors> {
-    let model = robot("planar3r.toml")?;
+    let model = planar_fixed()?;
+    assert!(model.parameters.payload.is_none() && model.parameters.links.is_empty());
     for style in [Style::Text, Style::Latex] {
         assert_eq!(
             printed(&model, None, style),
