@@ -354,9 +354,12 @@ fn finish<A: FailureKinematics<N>, const N: usize>(
     // line in joint space to a configuration on the target, when there is one.
     let third = match traced {
         Ok(path) => path,
-        Err(error) => planner.joint_line(&locked_at).ok_or(error)?,
+        Err(error) => {
+            let line = planner.joint_line(&locked_at).ok_or(error)?;
+            planner.check_limits(&line)?;
+            line
+        }
     };
-    planner.check_limits(&third)?;
     Ok((
         Step {
             mode: Mode::FreeSwinging,
