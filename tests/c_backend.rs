@@ -6,7 +6,9 @@
 //! that are not finite); each answer must be the generated Rust's bit for bit (the C
 //! runtime computes the sines, cosines and arctangents as the Rust's `swingarm::math`
 //! does, operation for operation, and without contraction into fused multiply-adds the
-//! two languages round alike), with the same swing states and the same entries written.
+//! two languages round alike), with the same swing states and the same entries written,
+//! whether the runtime's batches are vectors (gcc's and clang's extensions, in SSE2 or
+//! the machine's own registers) or computed lane by lane (`-DSWINGARM_NO_VECTORS`).
 //! It is stricter than the 1e-12. A C++
 //! compiler must accept every header, all of them in one translation unit, and the C
 //! compiler the five bundled sources in one (a unity build).
@@ -130,7 +132,8 @@ fn check<A: Flat<N>, const N: usize>(
     write(&dir.join("driver.c"), &driver::source(stem, N));
     let source = format!("{stem}.c");
     let mut flags: Vec<&str> = tools::STRICT.to_vec();
-    flags.extend([optimisation, "-c", &source]);
+    flags.extend(optimisation.split_whitespace());
+    flags.extend(["-c", &source]);
     tools::run(dir, compiler, &flags)?;
     let mut flags: Vec<&str> = tools::STRICT.to_vec();
     flags.extend(["-O1", "-c", "driver.c"]);
@@ -205,8 +208,11 @@ fn fixture(number: usize, dir: &Path) -> String {
     files.stem
 }
 
-/// Every compiler on one arm, the arm's C built at each of `optimisations` (`-O3`
-/// vectorises the runtime's four-lane batches, which must change no bit).
+/// Every compiler on one arm, the arm's C built with each of `optimisations` (flags
+/// separated by spaces): the runtime's four-lane batches as vectors, in SSE2 registers
+/// or (`-march=native`) in those the machine has, or lane by lane
+/// (`-DSWINGARM_NO_VECTORS`, the code of a compiler without vector extensions); none may
+/// change a bit.
 fn check_all<A: Flat<N>, const N: usize>(
     arm: &A,
     tools: &tools::Tools,
@@ -217,7 +223,8 @@ fn check_all<A: Flat<N>, const N: usize>(
 ) {
     for compiler in &tools.c {
         for optimisation in optimisations {
-            let dir = scratch(&format!("{name}-{compiler}{optimisation}"));
+            let flags = optimisation.replace(' ', "");
+            let dir = scratch(&format!("{name}-{compiler}{flags}"));
             let stem = stem_of(&dir);
             if let Err(why) = check(arm, &stem, &dir, compiler, optimisation, seed) {
                 panic!("{why}");
@@ -225,6 +232,18 @@ fn check_all<A: Flat<N>, const N: usize>(
         }
     }
 }
+
+/// The builds of a bundled arm's C: lightly and fully optimised, for the machine the
+/// test runs on (its AVX or AVX-512 registers for the runtime's vectors; gcc 12's
+/// straight-line vectoriser is off there, as it forms fused multiply-add-subtracts of
+/// the bodies' products in spite of `-ffp-contract=off`), and without the vector
+/// extensions.
+const BATCHES: &[&str] = &[
+    "-O1",
+    "-O3",
+    "-O3 -march=native -fno-tree-slp-vectorize",
+    "-O3 -DSWINGARM_NO_VECTORS",
+];
 
 #[test]
 fn the_bundled_arms_c_agrees_with_their_rust() {
@@ -237,25 +256,11 @@ fn the_bundled_arms_c_agrees_with_their_rust() {
             stem.to_string()
         }
     };
-    check_all(
-        &Planar3R,
-        &tools,
-        "planar3r",
-        copy("planar3r"),
-        &["-O1", "-O3"],
-        1,
-    );
-    check_all(
-        &K1207i,
-        &tools,
-        "k1207i",
-        copy("k1207i"),
-        &["-O1", "-O3"],
-        2,
-    );
-    check_all(&Panda, &tools, "panda", copy("panda"), &["-O1", "-O3"], 3);
-    check_all(&UR5, &tools, "ur5", copy("ur5"), &["-O1", "-O3"], 4);
-    check_all(&XArm7, &tools, "xarm7", copy("xarm7"), &["-O1", "-O3"], 5);
+    check_all(&Planar3R, &tools, "planar3r", copy("planar3r"), BATCHES, 1);
+    check_all(&K1207i, &tools, "k1207i", copy("k1207i"), BATCHES, 2);
+    check_all(&Panda, &tools, "panda", copy("panda"), BATCHES, 3);
+    check_all(&UR5, &tools, "ur5", copy("ur5"), BATCHES, 4);
+    check_all(&XArm7, &tools, "xarm7", copy("xarm7"), BATCHES, 5);
 }
 
 #[test]
@@ -269,7 +274,7 @@ fn the_fixture_arms_c_agrees_with_their_rust() {
         &tools,
         "fixture1",
         made(1),
-        &["-O1"],
+        &["-O1", "-O1 -DSWINGARM_NO_VECTORS"],
         11,
     );
     check_all(
@@ -277,7 +282,7 @@ fn the_fixture_arms_c_agrees_with_their_rust() {
         &tools,
         "fixture2",
         made(2),
-        &["-O1"],
+        &["-O1", "-O1 -DSWINGARM_NO_VECTORS"],
         12,
     );
     check_all(
@@ -285,7 +290,7 @@ fn the_fixture_arms_c_agrees_with_their_rust() {
         &tools,
         "fixture3",
         made(3),
-        &["-O1"],
+        &["-O1", "-O1 -DSWINGARM_NO_VECTORS"],
         13,
     );
     check_all(
@@ -293,7 +298,7 @@ fn the_fixture_arms_c_agrees_with_their_rust() {
         &tools,
         "fixture4",
         made(4),
-        &["-O1"],
+        &["-O1", "-O1 -DSWINGARM_NO_VECTORS"],
         14,
     );
 }

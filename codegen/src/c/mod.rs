@@ -16,6 +16,7 @@ mod header;
 mod print;
 mod runtime;
 mod source;
+mod trig;
 
 use crate::derive::Derivation;
 use crate::model::Model;

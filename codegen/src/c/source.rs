@@ -4,6 +4,7 @@
 use super::Arm;
 use super::print::{Lines, binding, expr, float, segment, statements, trig};
 use super::runtime::RUNTIME;
+use super::trig::TRIG;
 use crate::derive::{Angle, Array, Body, EntryPoint, Kind, Order, Step, TermsOut};
 use crate::expr::{Code, Expr};
 
@@ -16,7 +17,9 @@ pub(super) fn source(arm: &Arm<'_>, banner: &str) -> String {
     lines.line("#include <stdint.h>");
     lines.line("#include <string.h>");
     lines.line("");
-    let mut text = format!("{banner}{}{RUNTIME}", lines.finish());
+    let runtime =
+        format!("#ifndef SWINGARM_RUNTIME\n#define SWINGARM_RUNTIME\n{RUNTIME}{TRIG}#endif\n");
+    let mut text = format!("{banner}{}{runtime}", lines.finish());
     let mut lines = Lines::default();
     lines.line("");
     constants(&mut lines, arm);
