@@ -120,23 +120,26 @@ pub(crate) fn carry<A: Kinematics<N> + SwingAngles<N>, const N: usize>(
             None => missed.push(k),
         }
     }
-    // The missed voxels, started from solved neighbours.
+    // The missed voxels, started from solved neighbours; only they are still open.
     missed.sort_unstable();
-    let starts: Vec<(usize, Config<N>)> = witnesses
-        .iter()
-        .flat_map(|&(k, q)| {
-            let grid = &voxels;
-            grid.neighbours(k)
-                .filter(|&n| missed.binary_search(&n).is_ok())
-                .map(move |n| (n, q))
-                .collect::<Vec<_>>()
-        })
-        .collect();
-    let mut allowed = previous.voxels.clone();
-    for &(k, _) in &witnesses {
-        // Only the missed voxels are still open.
-        allowed.clear(k);
+    let mut allowed = previous.voxels.cleared();
+    for &k in &missed {
+        allowed.set(k);
     }
+    let starts: Vec<(usize, Config<N>)> = if missed.is_empty() {
+        Vec::new()
+    } else {
+        witnesses
+            .iter()
+            .flat_map(|&(k, q)| {
+                let open = &allowed;
+                voxels
+                    .neighbours(k)
+                    .filter(move |&n| open.holds(n))
+                    .map(move |n| (n, q))
+            })
+            .collect()
+    };
     let refill = fill(solver, &voxels, starts, Some(&allowed));
     searches += refill.searches;
     voxels.unite(&refill.voxels);

@@ -255,32 +255,40 @@ impl Voxels {
     /// centre to the nearest lattice centre not set, every centre beyond the raster
     /// counting as not set; 0 where the voxel is not set. Every centre strictly nearer
     /// than `√clearance · h` is set. The separable transform of Felzenszwalb and
-    /// Huttenlocher (2012), one pass per axis (x, y, then z unless a section).
+    /// Huttenlocher (2012), one pass per axis: along x the distance to the nearest centre
+    /// not set in the row (two scans), then the lower envelope of parabolas along y and
+    /// (unless a section) z, skipping lines with no voxel set, which stay 0.
     pub(crate) fn clearances(&self) -> Vec<f64> {
-        let mut out: Vec<f64> = (0..self.len())
-            .map(|k| if self.holds(k) { UNSET_FAR } else { 0.0 })
-            .collect();
         let w = self.width;
-        let mut line = Vec::with_capacity(w + 2);
+        let mut out = vec![0.0; self.len()];
+        for (row, values) in out.chunks_exact_mut(w).enumerate() {
+            self.row_distances(row * w, values);
+        }
         let mut envelope = Envelope::default();
-        let strides: &[(usize, usize)] = if self.is_section() {
-            &[(1, w), (w, w)]
-        } else {
-            &[(1, w), (w, w), (w * w, w)]
-        };
-        for &(stride, n) in strides {
-            for start in (0..self.len()).filter(|&k| (k / stride) % n == 0) {
-                line.clear();
-                line.push(0.0); // beyond the raster
-                line.extend((0..n).map(|t| out[start + t * stride]));
-                line.push(0.0);
-                envelope.transform(&mut line);
-                for t in 0..n {
-                    out[start + t * stride] = line[t + 1];
-                }
-            }
+        let planes = w * w;
+        // Along y: in each layer, one line per x; then along z, one line per (x, y).
+        let ys = (0..self.layers).flat_map(|z| (z * planes..).take(w));
+        envelope.lines(&mut out, ys, w, w);
+        if !self.is_section() {
+            envelope.lines(&mut out, 0..planes, planes, self.layers);
         }
         out
+    }
+
+    /// The squared distance along x from each voxel of the row starting at `start` to the
+    /// nearest centre not set in the row (or beyond its ends), into `values`.
+    fn row_distances(&self, start: usize, values: &mut [f64]) {
+        let mut run = 0usize; // steps since the last centre not set
+        for (t, value) in values.iter_mut().enumerate() {
+            run = if self.holds(start + t) { run + 1 } else { 0 };
+            *value = run as f64;
+        }
+        let mut run = 0usize;
+        for (t, value) in values.iter_mut().enumerate().rev() {
+            run = if self.holds(start + t) { run + 1 } else { 0 };
+            let d = value.min(run as f64);
+            *value = d * d;
+        }
     }
 
     /// The erosion by `radius` (m): a voxel stays only when every centre of the lattice
@@ -318,10 +326,6 @@ impl Voxels {
     }
 }
 
-/// A squared distance larger than any in a raster (of at most 2²⁴ voxels), standing in
-/// for "no centre not set on this line yet"; small enough that sums stay exact.
-const UNSET_FAR: f64 = 1e12;
-
 /// The lower envelope of parabolas of one line of the distance transform, its buffers
 /// kept between lines.
 #[derive(Default)]
@@ -330,9 +334,39 @@ struct Envelope {
     apex: Vec<usize>,
     /// Where each parabola starts being the lowest.
     from: Vec<f64>,
+    /// The line before the transform.
+    values: Vec<f64>,
+    /// The line being transformed, with a centre not set beyond each end.
+    line: Vec<f64>,
 }
 
 impl Envelope {
+    /// Transforms the lines of `n` values `stride` apart in `out` starting at `starts`; a
+    /// line with no voxel set stays 0.
+    fn lines(
+        &mut self,
+        out: &mut [f64],
+        starts: impl Iterator<Item = usize>,
+        stride: usize,
+        n: usize,
+    ) {
+        let mut line = core::mem::take(&mut self.line);
+        for start in starts {
+            line.clear();
+            line.push(0.0); // beyond the raster
+            line.extend((0..n).map(|t| out[start + t * stride]));
+            line.push(0.0);
+            if line.iter().all(|&v| v == 0.0) {
+                continue;
+            }
+            self.transform(&mut line);
+            for (t, &value) in line[1..=n].iter().enumerate() {
+                out[start + t * stride] = value;
+            }
+        }
+        self.line = line;
+    }
+
     /// `f[q] ← min_p f[p] + (q − p)²`, in place.
     fn transform(&mut self, f: &mut [f64]) {
         let n = f.len();
@@ -354,7 +388,9 @@ impl Envelope {
             self.apex.push(q);
             self.from.push(s);
         }
-        let values: Vec<f64> = f.to_vec();
+        self.values.clear();
+        self.values.extend_from_slice(f);
+        let values = &self.values;
         let mut k = 0;
         for (q, out) in f.iter_mut().enumerate() {
             while k + 1 < self.apex.len() && self.from[k + 1] < q as f64 {
@@ -394,6 +430,10 @@ mod tests {
         s.set(s.index([4, 4, 0]));
         assert_eq!(s.neighbours(s.index([4, 4, 0])).count(), 4);
         assert_eq!(s.measure(), 0.25);
+        // In a section, one voxel set alone: its face neighbours are not set.
+        let lone = s.clearances();
+        assert_eq!(lone[s.index([4, 4, 0])], 1.0);
+        assert_eq!(lone.iter().filter(|&&d| d != 0.0).count(), 1);
         // The clearance: the squared distance to the nearest centre not set, or beyond.
         let clearance = v.clearances();
         let brute = |k: usize| -> f64 {
