@@ -25,7 +25,10 @@
 //!   ([`solve`]). So no region ever holds a centre the arm cannot reach: each raster is
 //!   an **under-estimate** of its region's centres. Centres are missed where the search
 //!   fails (near the region's boundary, or a part of the region no start and no
-//!   neighbour leads to: [`flood`] fills each connected part it starts in).
+//!   neighbour leads to: [`flood`] fills each connected part it starts in). A search
+//!   that stalls (its distance shrinks by less than 5 % in six steps) is given up, which
+//!   also drops the rare voxel a slow search would still have reached: fewer voxels,
+//!   never more.
 //! - The **union over `K_i`** (switching) is one search with `q_i` free in each segment
 //!   of `K_i`: a witness has its lock value in `K_i`, so switching can get there.
 //! - The **intersection over every `ℓ`** (locking) is taken over `K` lock values a step
@@ -39,9 +42,10 @@
 //!   region holds each cube of the lattice whose eight corners it holds — no holes and
 //!   no features thinner than a voxel. So the intersection is **eroded** by that radius
 //!   ([`JointWorkspace::margin`]): an under-estimate, by about the margin at its
-//!   boundary. By default `K` makes `R_i δℓ/2 ≤ h/2`, so the margin shrinks with `h`:
-//!   about `2.2·h`, a shell that is a large part of a region a metre across at 10–20 cm
-//!   voxels. The locking volumes therefore converge slowly from below (first order, the
+//!   boundary. By default `K` makes `R_i δℓ ≤ 2h` ([`LOCK_SPACING`]), so the margin
+//!   shrinks with `h`: about `(1 + √3)·h ≈ 2.7·h`, a shell that is a large part of a
+//!   region a metre across at 10–20 cm voxels. (A spacing of one voxel would make it
+//!   `2.2·h`, at twice the lock values and about 1.4 times the searches.) The locking volumes therefore converge slowly from below (first order, the
 //!   margin times the boundary's area), while the sampled intersection before the erosion
 //!   ([`JointWorkspace::sampled`]) hardly changes with `h`.
 //! - The same argument spares most searches of the intersection: a voxel whose
@@ -70,7 +74,7 @@ use core::f64::consts::{PI, TAU};
 pub(crate) use reach::witness_near;
 pub use reach::{Hold, INTERIOR, LockRun, ReachOptions, Reachability, reach, witness};
 pub use solve::WITNESS_TOLERANCE;
-pub use units::{AssembleError, LOCK_BLOCK, Piece, Plan, Unit, UnitResult};
+pub use units::{AssembleError, LOCK_BLOCK, LOCK_SPACING, Piece, Plan, REVISION, Unit, UnitResult};
 pub use voxels::{Cell, Voxels};
 
 use super::{Kind, WorkspaceError};
@@ -92,8 +96,8 @@ pub struct SpatialOptions {
     /// raster, at most [`MAX_VOXELS`] voxels.
     pub voxel: f64,
     /// Lock values sampled for the locking intersection, 2 to [`MAX_LOCKS`]; `None`: as
-    /// many as keep the hand within half a voxel between two, `⌈span · R_i / h⌉ + 1`
-    /// (at least 3, at most [`MAX_LOCKS`]).
+    /// many as keep the hand within [`LOCK_SPACING`] voxels between two (so within one
+    /// voxel of the nearest), `⌈span · R_i / (2h)⌉ + 1` (at least 3, at most [`MAX_LOCKS`]).
     pub locks: Option<usize>,
     /// Lock values, evenly spread over the limits, at which `reach(i, ℓ)` is reported
     /// whole: 0 to 64.

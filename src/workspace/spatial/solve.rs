@@ -20,6 +20,17 @@ pub const WITNESS_TOLERANCE: f64 = 1e-9;
 /// Gauss–Newton steps per search.
 const MAX_STEPS: usize = 40;
 
+/// A search gives up when its distance has shrunk by less than the factor
+/// [`STALL_RATIO`] over this many steps. Of the searches that fail, most end at a local
+/// minimum of the distance off the target, where 40 steps bring no progress; the rule
+/// ends them after a few. It drops also the rare search that would still have
+/// converged (slowly, or after a plateau), so it only removes voxels: each region stays
+/// an under-estimate.
+const STALL_STEPS: usize = 6;
+
+/// The least a search must shrink its distance by over [`STALL_STEPS`] steps to go on.
+const STALL_RATIO: f64 = 0.95;
+
 /// Steps of a search for the nearest point.
 const CLOSEST_STEPS: usize = 200;
 
@@ -152,7 +163,8 @@ impl<'a, A: Kinematics<N> + SwingAngles<N>, const N: usize> Solver<'a, A, N> {
     }
 
     /// Damped Gauss–Newton steps from `seed` towards `target`, until the hand is within
-    /// [`WITNESS_TOLERANCE`] or `steps` are taken (or, when `give_up`, the error grows):
+    /// [`WITNESS_TOLERANCE`] or `steps` are taken (or, when `give_up`, the error grows
+    /// fourfold in a step or shrinks by less than [`STALL_RATIO`] in [`STALL_STEPS`]):
     /// the configuration and its hand's distance, if admissible.
     fn descend(
         &self,
@@ -164,7 +176,9 @@ impl<'a, A: Kinematics<N> + SwingAngles<N>, const N: usize> Solver<'a, A, N> {
         let mut q = self.place(seed)?;
         let mut last = f64::INFINITY;
         let mut full = SMatrix::<f64, 3, N>::zeros();
-        for _ in 0..steps {
+        // The distances of the last `STALL_STEPS` steps, the oldest at `taken % STALL_STEPS`.
+        let mut history = [f64::INFINITY; STALL_STEPS];
+        for taken in 0..steps {
             let error = target - self.hand.at(&q, Some(&mut full));
             let size = error.norm();
             if size <= WITNESS_TOLERANCE {
@@ -173,6 +187,11 @@ impl<'a, A: Kinematics<N> + SwingAngles<N>, const N: usize> Solver<'a, A, N> {
             if !size.is_finite() || (give_up && size >= 4.0 * last) {
                 return None; // diverging (or NaN)
             }
+            let oldest = &mut history[taken % STALL_STEPS];
+            if give_up && size > STALL_RATIO * *oldest {
+                return None; // stalled: a local minimum off the target, or too slow to reach it
+            }
+            *oldest = size;
             last = size;
             let mut j = self.moved(&q, full)?;
             // Levenberg–Marquardt with the damping `‖e‖²` (Yamashita and Fukushima): fast

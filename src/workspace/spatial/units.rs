@@ -22,6 +22,19 @@ use crate::workspace::{Kind, WorkspaceError};
 /// carried to the next ones.
 pub const LOCK_BLOCK: usize = 32;
 
+/// The revision of the algorithm that computes a unit: bumped with every change to the
+/// sampling of lock values, the spared searches, the erosion, the fills or the witness
+/// search, anything that can change a unit's result for the same arm and options. It is
+/// part of [`Plan::fingerprint`], so units of an older build are never mixed with this
+/// one's.
+///
+/// 2: lock values a hand's two voxels apart (were one), searches that stall given up.
+pub const REVISION: u32 = 2;
+
+/// How far the hand moves between two sampled lock values by default, in voxels: the
+/// erosion's margin is then `R_i δℓ/2 + √3·h ≤ (1 + √3)·h`.
+pub const LOCK_SPACING: f64 = 2.0;
+
 /// What one unit computes for its joint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Piece {
@@ -145,7 +158,10 @@ where
             let (lower, upper) = lock_range(arm.chain().links[joint.index()].limits);
             let span = upper - lower;
             let locks = options.locks.unwrap_or_else(|| {
-                let fine = (span * lever / options.voxel).ceil().min(MAX_LOCKS as f64) as usize + 1;
+                let fine = (span * lever / (LOCK_SPACING * options.voxel))
+                    .ceil()
+                    .min(MAX_LOCKS as f64) as usize
+                    + 1;
                 fine.clamp(3, MAX_LOCKS)
             });
             let segments: Vec<(f64, f64)> =
@@ -189,11 +205,15 @@ where
             .collect()
     }
 
-    /// A 64-bit FNV-1a hash of the arm's numbers and the options: units of two plans
-    /// with the same fingerprint are interchangeable.
+    /// A 64-bit FNV-1a hash of the arm's numbers, the options and what else decides a
+    /// unit's result (the algorithm's [`REVISION`], [`LOCK_BLOCK`], [`LOCK_SPACING`]):
+    /// units of two plans with the same fingerprint are interchangeable.
     pub fn fingerprint(&self) -> u64 {
         let mut hash = crate::table::description_hash(self.arm.chain());
-        let options = format!("{:?} {}", self.options, LOCK_BLOCK);
+        let options = format!(
+            "{:?} {LOCK_BLOCK} {LOCK_SPACING:?} revision {REVISION}",
+            self.options
+        );
         for byte in options.bytes() {
             hash ^= u64::from(byte);
             hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
