@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use serde::{Deserialize, Serialize};
-use swingarm::workspace::spatial::{AssembleError, Plan, UnitResult, Voxels};
+use swingarm::workspace::spatial::{AssembleError, Plan, REVISION, UnitResult, Voxels};
 
 use crate::args::ValueError;
 use crate::files::{FileError, Inputs, Output, Outputs};
@@ -73,6 +73,22 @@ pub enum ShardError {
         /// What to do.
         advice: &'static str,
     },
+    /// A unit file an older (or newer) build of the algorithm computed.
+    #[error(
+        "{}: its units were computed by {} of the spatial workspaces' algorithm, not by this build's revision {expected}{advice}",
+        path.display(),
+        revision_name(*found)
+    )]
+    Revision {
+        /// The file, as given.
+        path: PathBuf,
+        /// Its revision.
+        found: u32,
+        /// This build's, [`REVISION`].
+        expected: u32,
+        /// What to do.
+        advice: &'static str,
+    },
     /// A unit whose region is not on the computation's voxels.
     #[error("{}: unit {unit}'s region does not fit this computation's voxels", path.display())]
     Region {
@@ -96,8 +112,13 @@ pub struct UnitFile {
     pub format: String,
     /// The arm's name.
     pub robot: String,
-    /// The computation's fingerprint (hex).
+    /// The computation's fingerprint (hex): the arm, the options and the algorithm's
+    /// revision.
     pub fingerprint: String,
+    /// The algorithm's revision ([`REVISION`]) that computed the units; 0 in files of
+    /// builds before revisions were recorded.
+    #[serde(default)]
+    pub revision: u32,
     /// The voxel side (m).
     pub voxel: f64,
     /// A section `z = 0` rather than volumes.
@@ -144,6 +165,7 @@ where
         format: FORMAT.to_owned(),
         robot: robot.to_owned(),
         fingerprint: format!("{:016x}", plan.fingerprint()),
+        revision: REVISION,
         voxel: voxels.cell,
         section: voxels.is_section(),
         units: plan.units().len(),
@@ -181,6 +203,14 @@ pub fn results(
     expected: &UnitFile,
     advice: &'static str,
 ) -> Result<Vec<UnitResult>, ShardError> {
+    if file.revision != expected.revision {
+        return Err(ShardError::Revision {
+            path: path.to_path_buf(),
+            found: file.revision,
+            expected: expected.revision,
+            advice,
+        });
+    }
     if file.fingerprint != expected.fingerprint || file.units != expected.units {
         return Err(ShardError::Other {
             path: path.to_path_buf(),
@@ -216,6 +246,8 @@ pub struct Work {
     pending: Vec<(usize, Output)>,
     /// The first failure writing one.
     failed: Mutex<Option<FileError>>,
+    /// What the folder holds of other computations, to tell the user.
+    stale: Option<String>,
 }
 
 impl Work {
@@ -255,14 +287,22 @@ impl Work {
             .into_iter()
             .map(|(k, path)| Ok((k, outputs.created("--work", &path)?)))
             .collect::<Result<_, FileError>>()?;
+        let stale = stale(dir, &header, inputs);
         Ok((
             Work {
                 header,
                 pending,
                 failed: Mutex::new(None),
+                stale,
             },
             done,
         ))
+    }
+
+    /// A note on the folder's unit files of other computations (another build's
+    /// algorithm, another arm or options), which are neither reused nor touched.
+    pub fn stale(&self) -> Option<&str> {
+        self.stale.as_deref()
     }
 
     /// Writes a finished unit's file (atomically); the first failure is kept for
@@ -292,5 +332,55 @@ impl Work {
             Some(error) => Err(error.into()),
             None => Ok(()),
         }
+    }
+}
+
+/// A note on the unit files in `dir` that are not of the computation `header` describes
+/// (named for another fingerprint), naming the algorithm's revision of the first one when
+/// it differs; `None` when there are none. They are read (as inputs, so never written)
+/// only to say so.
+fn stale(dir: &Path, header: &UnitFile, inputs: &mut Inputs) -> Option<String> {
+    let own = format!("unit-{}-", header.fingerprint);
+    let mut others: Vec<PathBuf> = std::fs::read_dir(dir)
+        .ok()?
+        .flatten()
+        .map(|entry| entry.path())
+        .filter(|path| {
+            path.file_name()
+                .and_then(|name| name.to_str())
+                .is_some_and(|name| {
+                    name.starts_with("unit-") && name.ends_with(".json") && !name.starts_with(&own)
+                })
+        })
+        .collect();
+    others.sort();
+    let first = others.first()?;
+    let why = match read(inputs, first) {
+        Ok(file) if file.revision != header.revision => format!(
+            "{} of the algorithm, this build's is {}",
+            revision_name(file.revision),
+            header.revision
+        ),
+        Ok(file) => format!(
+            "fingerprint {}, this computation's is {}",
+            file.fingerprint, header.fingerprint
+        ),
+        Err(_) => "not a readable unit file".to_owned(),
+    };
+    Some(format!(
+        "{}: {} unit file(s) of another computation ({}: {why}) are not reused and left as they are",
+        dir.display(),
+        others.len(),
+        first
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
+    ))
+}
+
+/// "revision R", saying what revision 0 means.
+fn revision_name(revision: u32) -> String {
+    match revision {
+        0 => "revision 0 (a build from before revisions were recorded)".to_owned(),
+        r => format!("revision {r}"),
     }
 }

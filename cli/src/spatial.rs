@@ -482,6 +482,9 @@ where
         }
         None => (None, Vec::new()),
     };
+    if let Some(stale) = work.as_ref().and_then(Work::stale) {
+        note(stale.to_owned());
+    }
     let finished: Vec<usize> = done.iter().map(|r| r.unit).collect();
     let pending: Vec<usize> = indices
         .iter()

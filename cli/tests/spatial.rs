@@ -348,6 +348,87 @@ fn a_run_resumes_from_its_work_folder() {
     );
 }
 
+/// A work folder an older build filled (units of another revision of the algorithm,
+/// named for its fingerprint) is not reused: the run says so, computes every unit again
+/// and leaves the old files as they are. A shard of another revision does not merge.
+#[test]
+fn a_work_folder_of_another_revision_is_not_reused() {
+    let dir = scratch("work-revision");
+    let work = dir.display().to_string();
+    let run = || {
+        swingarm(&[
+            "workspace",
+            "robots/ur5.toml",
+            "--voxel",
+            "0.3",
+            "--json",
+            "--work",
+            &work,
+        ])
+    };
+    let whole = run();
+    assert!(whole.status.success(), "{}", stderr(&whole));
+    let units: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .map(|d| d.flatten().map(|e| e.path()).collect())
+        .unwrap_or_default();
+    assert!(units.len() > 20, "{} units", units.len());
+    // As a build before revisions were recorded wrote them: no revision, its fingerprint.
+    let mut old = Vec::new();
+    for (k, path) in units.iter().enumerate() {
+        let text = std::fs::read_to_string(path).unwrap_or_default();
+        let mut file: Value = serde_json::from_str(&text).unwrap_or_default();
+        if let Some(fields) = file.as_object_mut() {
+            fields.remove("revision");
+            fields.insert("fingerprint".into(), "0123456789abcdef".into());
+        }
+        let renamed = dir.join(format!("unit-0123456789abcdef-{k}.json"));
+        let _ = std::fs::write(&renamed, file.to_string());
+        let _ = std::fs::remove_file(path);
+        old.push((renamed, file.to_string()));
+    }
+    let again = run();
+    assert!(again.status.success(), "{}", stderr(&again));
+    let told = stderr(&again);
+    assert!(
+        told.contains(&format!(
+            "{} unit file(s) of another computation",
+            units.len()
+        )) && told.contains("revision 0 (a build from before revisions were recorded)")
+            && told.contains("not reused")
+            && !told.contains("resuming"),
+        "{told}"
+    );
+    assert_eq!(common::stdout(&again), common::stdout(&whole));
+    for (path, text) in &old {
+        assert_eq!(&std::fs::read_to_string(path).unwrap_or_default(), text);
+    }
+    // A shard of an older revision is refused by the merge, naming the revision.
+    let shard = dir.join("shard.json").display().to_string();
+    let out = swingarm(&[
+        "workspace",
+        "robots/ur5.toml",
+        "--voxel",
+        "0.3",
+        "--shard",
+        "1/1",
+        "-o",
+        &shard,
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = std::fs::read_to_string(&shard).unwrap_or_default();
+    let mut file: Value = serde_json::from_str(&text).unwrap_or_default();
+    if let Some(fields) = file.as_object_mut() {
+        fields.insert("revision".into(), 1.into());
+    }
+    let _ = std::fs::write(&shard, file.to_string());
+    let merged = swingarm(&["workspace", "merge", "robots/ur5.toml", &shard]);
+    assert!(
+        !merged.status.success() && stderr(&merged).contains("computed by revision 1"),
+        "{}",
+        stderr(&merged)
+    );
+}
+
 /// Slices like Fig. 4's panels: one figure per plane, a panel per mode and joint and for
 /// any joint, axes in metres named for the plane; a section has only x–y.
 #[test]
