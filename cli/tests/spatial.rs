@@ -197,6 +197,20 @@ fn bad_voxel_arguments_are_refused() {
     );
 }
 
+/// Shard `k_of_n` (as `2/4`) of the UR5's workspaces on 30 cm voxels, written to `file`.
+fn ur5_shard(k_of_n: &str, file: &str) -> std::process::Output {
+    swingarm(&[
+        "workspace",
+        "robots/ur5.toml",
+        "--voxel",
+        "0.3",
+        "--shard",
+        k_of_n,
+        "-o",
+        file,
+    ])
+}
+
 /// Issue 22 §5: the UR5's computation in 4 shards, merged, prints the single run's JSON
 /// byte for byte and writes the same PLY files.
 #[test]
@@ -216,16 +230,7 @@ fn four_shards_merge_to_the_single_run_bit_for_bit() {
     let mut shards = Vec::new();
     for k in 1..=4 {
         let file = path(&format!("shard-{k}.json"));
-        let out = swingarm(&[
-            "workspace",
-            "robots/ur5.toml",
-            "--voxel",
-            "0.3",
-            "--shard",
-            &format!("{k}/4"),
-            "-o",
-            &file,
-        ]);
+        let out = ur5_shard(&format!("{k}/4"), &file);
         assert!(out.status.success(), "{}", stderr(&out));
         assert!(common::stdout(&out).contains(&format!("shard {k}/4")));
         shards.push(file);
@@ -297,31 +302,46 @@ fn four_shards_merge_to_the_single_run_bit_for_bit() {
     }
 }
 
+/// The UR5's workspaces on 30 cm voxels as JSON, keeping its units in the folder `work`.
+fn ur5_with_work(work: &std::path::Path) -> std::process::Output {
+    let work = work.display().to_string();
+    swingarm(&[
+        "workspace",
+        "robots/ur5.toml",
+        "--voxel",
+        "0.3",
+        "--json",
+        "--work",
+        &work,
+    ])
+}
+
+/// A work folder `name` filled by a whole run: the folder, the run and its unit files.
+fn filled_work_folder(name: &str) -> (PathBuf, std::process::Output, Vec<PathBuf>) {
+    let dir = scratch(name);
+    let whole = ur5_with_work(&dir);
+    assert!(whole.status.success(), "{}", stderr(&whole));
+    let units = files_in(&dir);
+    assert!(units.len() > 20, "{} units", units.len());
+    (dir, whole, units)
+}
+
+/// The files in `dir`, sorted.
+fn files_in(dir: &std::path::Path) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|d| d.flatten().map(|e| e.path()).collect())
+        .unwrap_or_default();
+    files.sort();
+    files
+}
+
 /// An interrupted run resumes from the units its work folder holds (here: those left
 /// after deleting some), and ends with the uninterrupted run's result; a file in the way
 /// that is not one of its units is refused and left as it is.
 #[test]
 fn a_run_resumes_from_its_work_folder() {
-    let dir = scratch("work");
-    let work = dir.display().to_string();
-    let run = || {
-        swingarm(&[
-            "workspace",
-            "robots/ur5.toml",
-            "--voxel",
-            "0.3",
-            "--json",
-            "--work",
-            &work,
-        ])
-    };
-    let whole = run();
-    assert!(whole.status.success(), "{}", stderr(&whole));
-    let mut units: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .map(|d| d.flatten().map(|e| e.path()).collect())
-        .unwrap_or_default();
-    units.sort();
-    assert!(units.len() > 20, "{} units", units.len());
+    let (dir, whole, units) = filled_work_folder("work");
+    let run = || ur5_with_work(&dir);
     for gone in units.iter().step_by(3) {
         let _ = std::fs::remove_file(gone);
     }
@@ -353,25 +373,8 @@ fn a_run_resumes_from_its_work_folder() {
 /// and leaves the old files as they are. A shard of another revision does not merge.
 #[test]
 fn a_work_folder_of_another_revision_is_not_reused() {
-    let dir = scratch("work-revision");
-    let work = dir.display().to_string();
-    let run = || {
-        swingarm(&[
-            "workspace",
-            "robots/ur5.toml",
-            "--voxel",
-            "0.3",
-            "--json",
-            "--work",
-            &work,
-        ])
-    };
-    let whole = run();
-    assert!(whole.status.success(), "{}", stderr(&whole));
-    let units: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .map(|d| d.flatten().map(|e| e.path()).collect())
-        .unwrap_or_default();
-    assert!(units.len() > 20, "{} units", units.len());
+    let (dir, whole, units) = filled_work_folder("work-revision");
+    let run = || ur5_with_work(&dir);
     // As a build before revisions were recorded wrote them: no revision, its fingerprint.
     let mut old = Vec::new();
     for (k, path) in units.iter().enumerate() {
@@ -404,16 +407,7 @@ fn a_work_folder_of_another_revision_is_not_reused() {
     }
     // A shard of an older revision is refused by the merge, naming the revision.
     let shard = dir.join("shard.json").display().to_string();
-    let out = swingarm(&[
-        "workspace",
-        "robots/ur5.toml",
-        "--voxel",
-        "0.3",
-        "--shard",
-        "1/1",
-        "-o",
-        &shard,
-    ]);
+    let out = ur5_shard("1/1", &shard);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = std::fs::read_to_string(&shard).unwrap_or_default();
     let mut file: Value = serde_json::from_str(&text).unwrap_or_default();
