@@ -311,8 +311,11 @@ where
         let mut until = vec![0usize; self.empty.len()];
         let mut searches = 0;
         let mut kept = first;
-        let refresh = |kept: &Filled<N>, k: usize, until: &mut Vec<usize>| {
-            for (v, d2) in kept.voxels.clearances().into_iter().enumerate() {
+        // One buffer for every value's clearances (20 MB at 2 cm), not one each.
+        let mut clearances = Vec::new();
+        let mut refresh = |kept: &Filled<N>, k: usize, until: &mut Vec<usize>| {
+            kept.voxels.clearances(&mut clearances);
+            for (v, &d2) in clearances.iter().enumerate() {
                 // Strictly within the clearance, as every centre nearer is set.
                 let radius = (d2.sqrt() * (1.0 - 1e-12) - diagonal) * h;
                 if radius > 0.0 && move_per_step > 0.0 {

@@ -258,9 +258,12 @@ impl Voxels {
     /// Huttenlocher (2012), one pass per axis: along x the distance to the nearest centre
     /// not set in the row (two scans), then the lower envelope of parabolas along y and
     /// (unless a section) z, skipping lines with no voxel set, which stay 0.
-    pub(crate) fn clearances(&self) -> Vec<f64> {
+    /// Written into `out`, whose buffer is reused (a raster's worth of `f64`, 20 MB at
+    /// 2 cm on the K-1207i).
+    pub(crate) fn clearances(&self, out: &mut Vec<f64>) {
         let w = self.width;
-        let mut out = vec![0.0; self.len()];
+        out.clear();
+        out.resize(self.len(), 0.0);
         for (row, values) in out.chunks_exact_mut(w).enumerate() {
             self.row_distances(row * w, values);
         }
@@ -268,11 +271,10 @@ impl Voxels {
         let planes = w * w;
         // Along y: in each layer, one line per x; then along z, one line per (x, y).
         let ys = (0..self.layers).flat_map(|z| (z * planes..).take(w));
-        envelope.lines(&mut out, ys, w, w);
+        envelope.lines(out, ys, w, w);
         if !self.is_section() {
-            envelope.lines(&mut out, 0..planes, planes, self.layers);
+            envelope.lines(out, 0..planes, planes, self.layers);
         }
-        out
     }
 
     /// The squared distance along x from each voxel of the row starting at `start` to the
@@ -431,11 +433,13 @@ mod tests {
         assert_eq!(s.neighbours(s.index([4, 4, 0])).count(), 4);
         assert_eq!(s.measure(), 0.25);
         // In a section, one voxel set alone: its face neighbours are not set.
-        let lone = s.clearances();
+        let mut lone = Vec::new();
+        s.clearances(&mut lone);
         assert_eq!(lone[s.index([4, 4, 0])], 1.0);
         assert_eq!(lone.iter().filter(|&&d| d != 0.0).count(), 1);
         // The clearance: the squared distance to the nearest centre not set, or beyond.
-        let clearance = v.clearances();
+        let mut clearance = Vec::new();
+        v.clearances(&mut clearance);
         let brute = |k: usize| -> f64 {
             if !v.holds(k) {
                 return 0.0;
