@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use serde::Serialize;
 use swingarm::failure::{Mode, Weight};
 use swingarm::nalgebra::{SVector, Vector3};
-use swingarm::plan::{BrakeEvent, LockChoice, Plan, PlanOptions, plan_switching};
+use swingarm::plan::{BrakeEvent, LockChoice, Plan, PlanOptions, plan_locked, plan_switching};
 use swingarm::{Arm, Config, Joint, Reference};
 use swingarm_codegen::model::{Limits, Model};
 
@@ -150,6 +150,26 @@ pub struct PlanOutcome {
 
 /// Plans for `model` what `args` asks, with the planner's default options.
 pub fn plan(model: &Model, args: &PlanArgs) -> Result<PlanOutcome, CliError> {
+    plan_as(model, args, Switch::Brake)
+}
+
+/// Plans for `model` one locked step from `args`' start to its target, the failed joint
+/// held where it failed (`swingarm::plan::plan_locked`; the lock arguments unused).
+pub fn plan_where_failed(model: &Model, args: &PlanArgs) -> Result<PlanOutcome, CliError> {
+    plan_as(model, args, Switch::Never)
+}
+
+/// Whether a plan may switch the brake.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Switch {
+    /// Release it and lock again elsewhere (Fig. 5's three steps).
+    Brake,
+    /// Keep the joint locked where it failed (one step).
+    Never,
+}
+
+/// [`plan`] or [`plan_where_failed`].
+fn plan_as(model: &Model, args: &PlanArgs, switch: Switch) -> Result<PlanOutcome, CliError> {
     let failed = joint_of(model, "--failed", args.failed)?;
     let start = per_joint(model, "--start", "joint value(s)", &args.start.0)?;
     let ones = vec![1.0; model.dof()];
@@ -164,6 +184,7 @@ pub fn plan(model: &Model, args: &PlanArgs) -> Result<PlanOutcome, CliError> {
         target: args.target.0,
         weights,
         lock: lock_choice(model, failed, args),
+        switch,
     };
     with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))
 }
@@ -196,6 +217,7 @@ struct PlanJob<'a> {
     target: [f64; 3],
     weights: &'a [f64],
     lock: LockChoice,
+    switch: Switch,
 }
 
 impl WithDof for PlanJob<'_> {
@@ -207,15 +229,13 @@ impl WithDof for PlanJob<'_> {
         let joint = Joint::<N>::new(self.failed).ok_or_else(too_many)?;
         let start = Config::<N>::from_row_slice(self.start);
         let weight = Weight::<N>::from_diagonal(&SVector::<f64, N>::from_row_slice(self.weights));
-        let plan = plan_switching(
-            &arm,
-            joint,
-            &start,
-            Vector3::from(self.target),
-            &weight,
-            self.lock,
-            &PlanOptions::default(),
-        )?;
+        let (target, options) = (Vector3::from(self.target), PlanOptions::default());
+        let plan = match self.switch {
+            Switch::Brake => {
+                plan_switching(&arm, joint, &start, target, &weight, self.lock, &options)?
+            }
+            Switch::Never => plan_locked(&arm, joint, &start, target, &weight, &options)?,
+        };
         let drawing = drawing(&arm, &plan, self.target);
         Ok(PlanOutcome {
             report: report(self.model, &plan, self.target),

@@ -15,7 +15,7 @@ use crate::args::{self, Angles, DescriptionArgs, LockRange, Point};
 use crate::error::{CliError, joint_of, per_joint};
 use crate::eval::numbers;
 use crate::files::Inputs;
-use crate::plan::{PlanArgs, PlanReport, plan};
+use crate::plan::{PlanArgs, PlanReport, plan, plan_where_failed};
 use crate::{json_or_text, load};
 
 /// `swingarm reach`'s arguments.
@@ -79,6 +79,22 @@ pub struct LockedReport {
     pub every_lock_value: bool,
     /// The runs of scanned values that reach it, each with a configuration.
     pub runs: Vec<RunReport>,
+    /// Locked where it failed: the start's value.
+    pub where_failed: WhereFailedReport,
+}
+
+/// Locked at the value where the joint failed (the start's), without switching.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WhereFailedReport {
+    /// The value (rad).
+    pub value: f64,
+    /// Whether it lies within a run of scanned lock values that reach the target.
+    pub reaches: bool,
+    /// When it does, one locked step from the start to the target (as `swingarm plan
+    /// --json` prints a plan), or null.
+    pub plan: Option<PlanReport>,
+    /// Why there is no such plan although the value reaches the target, or null.
+    pub plan_error: Option<String>,
 }
 
 /// A run of lock values that reach the target.
@@ -163,32 +179,22 @@ pub fn compute(model: &Model, args: &ReachArgs) -> Result<ReachReport, CliError>
     };
     let mut report =
         with_dof(model.dof(), job).unwrap_or_else(|| Err(CliError::too_many(model)))?;
+    let start = given.unwrap_or_else(|| start_in_k(model, &report));
+    report.locked.where_failed = where_failed(model, args, &report, &start);
     if let Some(lock) = plan_range(&report) {
         // The given start; by default home with the failed joint in K_i, then the
         // switching witnesses well inside the limits, then the first one (the planner
         // takes the arm away from a witness and back).
-        let starts: Vec<Vec<f64>> = match given {
-            Some(start) => vec![start],
-            None => std::iter::once(start_in_k(model, &report))
+        let starts: Vec<Vec<f64>> = match &args.start {
+            Some(_) => vec![start],
+            None => std::iter::once(start)
                 .chain(report.switching.interior.iter().cloned())
                 .chain(report.switching.witness.clone())
                 .collect(),
         };
         let mut first_error = None;
         for start in &starts {
-            let request = PlanArgs {
-                file: args.file.clone(),
-                chain: args.chain.clone(),
-                failed,
-                start: Angles(start.clone()),
-                target: args.target,
-                weights: None,
-                lock: None,
-                lock_range: Some(lock),
-                json: true,
-                svg: None,
-            };
-            match plan(model, &request) {
+            match plan(model, &plan_request(args, failed, start, Some(lock))) {
                 Ok(outcome) => {
                     report.switching.plan = Some(outcome.report);
                     report.switching.plan_start = Some(start.clone());
@@ -208,6 +214,63 @@ pub fn compute(model: &Model, args: &ReachArgs) -> Result<ReachReport, CliError>
         });
     }
     Ok(report)
+}
+
+/// What `plan` is asked for a plan from `start`, the lock value chosen in `lock`.
+fn plan_request(
+    args: &ReachArgs,
+    failed: usize,
+    start: &[f64],
+    lock: Option<LockRange>,
+) -> PlanArgs {
+    PlanArgs {
+        file: args.file.clone(),
+        chain: args.chain.clone(),
+        failed,
+        start: Angles(start.to_vec()),
+        target: args.target,
+        weights: None,
+        lock: None,
+        lock_range: lock,
+        json: true,
+        svg: None,
+    }
+}
+
+/// Locked where it failed, at `start`'s value of the failed joint: whether that value
+/// lies in a run of lock values reaching the target (a joint that turns without end
+/// taken within one turn of the scan), and then one locked step to it from `start`.
+fn where_failed(
+    model: &Model,
+    args: &ReachArgs,
+    report: &ReachReport,
+    start: &[f64],
+) -> WhereFailedReport {
+    let value = start.get(report.failed - 1).copied().unwrap_or(0.0);
+    let [lower, upper] = report.locked.lock_range;
+    let scanned = if upper - lower >= std::f64::consts::TAU - 1e-9 {
+        lower + (value - lower).rem_euclid(std::f64::consts::TAU)
+    } else {
+        value
+    };
+    let reaches = report
+        .locked
+        .runs
+        .iter()
+        .any(|r| r.lower <= scanned && scanned <= r.upper);
+    let mut found = WhereFailedReport {
+        value,
+        reaches,
+        plan: None,
+        plan_error: None,
+    };
+    if reaches {
+        match plan_where_failed(model, &plan_request(args, report.failed, start, None)) {
+            Ok(outcome) => found.plan = Some(outcome.report),
+            Err(error) => found.plan_error = Some(error.to_string()),
+        }
+    }
+    found
 }
 
 /// The default start: every joint at home ([`home`]), the failed one at the
@@ -314,6 +377,12 @@ fn report<const N: usize>(robot: &str, found: &Reachability<N>) -> ReachReport {
                     witness: listed(&r.witness),
                 })
                 .collect(),
+            where_failed: WhereFailedReport {
+                value: 0.0,
+                reaches: false,
+                plan: None,
+                plan_error: None,
+            },
         },
         free_swinging: found.free_swinging.as_ref().map(listed),
         switching: SwitchingReport {
@@ -387,6 +456,27 @@ pub fn render_text(report: &ReachReport) -> String {
             ": all of them"
         } else {
             ""
+        }
+    );
+    let here = &locked.where_failed;
+    let _ = writeln!(
+        out,
+        "where failed:  {}",
+        match (&here.plan, &here.plan_error) {
+            (Some(plan), _) => format!(
+                "reachable locked where it failed (q{i} = {:.6}): {} step, no switching; hand error {:.3e} m",
+                here.value,
+                plan.steps.len(),
+                plan.hand_error
+            ),
+            (None, Some(why)) => format!(
+                "q{i} = {:.6} reaches it locked, but no locked plan: {why}",
+                here.value
+            ),
+            (None, None) => format!(
+                "not reachable locked at q{i} = {:.6}: switching needed",
+                here.value
+            ),
         }
     );
     let _ = writeln!(

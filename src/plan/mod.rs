@@ -24,6 +24,7 @@
 //! of 40 steps each.
 //! [`PlanOptions::check`] bounds every count.
 
+mod limits;
 mod steps;
 
 use nalgebra::Vector3;
@@ -308,58 +309,67 @@ pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
 /// Candidate lock values whose steps 2 and 3 are tried before the planner gives up.
 const MAX_TRIED: usize = 16;
 
+/// Plans one step from `start`, `failed` locked where it is, to the hand position
+/// `target`: step 3 of [`plan_switching`] without the switching (Eq. 21's straight hand
+/// line, or a joint-space line to a witness where that line would leave the limits),
+/// after the same checks. For a target reachable locked where the joint failed.
+pub fn plan_locked<A: FailureKinematics<N>, const N: usize>(
+    arm: &A,
+    failed: Joint<N>,
+    start: &Config<N>,
+    target: Vector3<f64>,
+    weight: &Weight<N>,
+    options: &PlanOptions,
+) -> Result<Plan<N>, PlanError> {
+    arm.chain().check()?;
+    options.check()?;
+    let lock_value = start[failed.index()];
+    check_inputs(start, &target, weight, LockChoice::Value(lock_value))?;
+    let planner = Planner {
+        arm,
+        failed,
+        target,
+        weight,
+        options,
+    };
+    let state = FailedJoint {
+        joint: failed,
+        mode: Mode::Locked { at: lock_value },
+    };
+    let path = approach(&planner, state, start)?;
+    let final_q = path.last().copied().unwrap_or(*start);
+    let final_hand = arm.hand_pose(&final_q).position;
+    Ok(Plan {
+        failed,
+        lock_value,
+        steps: vec![Step {
+            mode: Mode::Locked { at: lock_value },
+            brake_after: None,
+            path,
+        }],
+        final_q,
+        final_hand,
+        hand_error: (final_hand - target).norm(),
+    })
+}
+
 /// Steps 2 and 3 from the configuration the brake was released at: free-swinging, the
-/// failed joint to `lock_value` (Eq. 32) and the brake applied; locked, a straight hand
-/// line to the target (Eq. 21). Every joint must stay within its limits.
+/// failed joint to `lock_value` (Eq. 32) and the brake applied; locked, to the target
+/// ([`approach`]). Every joint must stay within its limits.
 fn finish<A: FailureKinematics<N>, const N: usize>(
     planner: &Planner<'_, A, N>,
     mut state: FailedJoint<N>,
     released_at: &Config<N>,
     lock_value: f64,
 ) -> Result<(Step<N>, Step<N>), PlanError> {
-    let (arm, options) = (planner.arm, planner.options);
     let i = planner.failed.index();
-    let at = |step: usize| move |error: FailureError| PlanError::Step { step, error };
     let second = planner
         .move_free_joint(released_at, lock_value)
-        .map_err(at(2))?;
+        .map_err(|error| PlanError::Step { step: 2, error })?;
     planner.check_limits(&second)?;
     let locked_at = second.last().copied().unwrap_or(*released_at);
-    arm.apply_brake(&mut state, &locked_at);
-    let from = arm.hand_pose(&locked_at).position;
-    let line = Segment {
-        from,
-        to: planner.target,
-    };
-    let profile = Trapezoid::new(1.0).map_err(|_| PlanError::Step {
-        step: 3,
-        error: FailureError::NoConvergence { remaining: 0.0 },
-    })?;
-    let tracer = Tracer::new(
-        arm,
-        &line,
-        profile,
-        state,
-        *planner.weight,
-        locked_at,
-        options.approach_samples,
-    )?
-    .with_tolerances(options.tolerances)?;
-    let traced = tracer
-        .map(|sample| sample.map(|s| s.q))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(at(3))
-        .and_then(|path| planner.check_limits(&path).map(|()| path));
-    // Where the hand's straight line leaves the limits (or Eq. 21 fails), a straight
-    // line in joint space to a configuration on the target, when there is one.
-    let third = match traced {
-        Ok(path) => path,
-        Err(error) => {
-            let line = planner.joint_line(&locked_at).ok_or(error)?;
-            planner.check_limits(&line)?;
-            line
-        }
-    };
+    planner.arm.apply_brake(&mut state, &locked_at);
+    let third = approach(planner, state, &locked_at)?;
     Ok((
         Step {
             mode: Mode::FreeSwinging,
@@ -372,4 +382,49 @@ fn finish<A: FailureKinematics<N>, const N: usize>(
             path: third,
         },
     ))
+}
+
+/// Step 3, the joint locked (`state`) at `locked_at`: the hand along a straight line to
+/// the target with Eq. 21; where that line leaves the limits (or Eq. 21 fails), a
+/// straight line in joint space to a configuration on the target, when there is one.
+/// Every configuration within the limits.
+fn approach<A: FailureKinematics<N>, const N: usize>(
+    planner: &Planner<'_, A, N>,
+    state: FailedJoint<N>,
+    locked_at: &Config<N>,
+) -> Result<Vec<Config<N>>, PlanError> {
+    let (arm, options) = (planner.arm, planner.options);
+    let failed_step = PlanError::Step {
+        step: 3,
+        error: FailureError::NoConvergence { remaining: 0.0 },
+    };
+    let from = arm.hand_pose(locked_at).position;
+    let line = Segment {
+        from,
+        to: planner.target,
+    };
+    let profile = Trapezoid::new(1.0).map_err(|_| failed_step)?;
+    let tracer = Tracer::new(
+        arm,
+        &line,
+        profile,
+        state,
+        *planner.weight,
+        *locked_at,
+        options.approach_samples,
+    )?
+    .with_tolerances(options.tolerances)?;
+    let traced = tracer
+        .map(|sample| sample.map(|s| s.q))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|error| PlanError::Step { step: 3, error })
+        .and_then(|path| planner.check_limits(&path).map(|()| path));
+    match traced {
+        Ok(path) => Ok(path),
+        Err(error) => {
+            let line = planner.joint_line(locked_at).ok_or(error)?;
+            planner.check_limits(&line)?;
+            Ok(line)
+        }
+    }
 }

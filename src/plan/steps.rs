@@ -3,10 +3,11 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::limits::{Limits, limited_step};
 use super::{LockChoice, PlanError, PlanOptions};
 use crate::failure::{
     FailedJoint, FailureError, FailureKinematics, Mode, Task, Tolerances, Weight, locked_weight,
-    rates_for_joint_rate, rates_for_swing_rate, reduced_gradient,
+    reduced_gradient,
 };
 use crate::joint::Joint;
 use crate::traits::{Config, Pose};
@@ -165,10 +166,12 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
     }
 
     /// Step 1: with the joint locked, Eq. 29 in steps of at most `swing_step` until the
-    /// swing angle is below a thousandth of the release tolerance.
+    /// swing angle is below a thousandth of the release tolerance; the healthy joints
+    /// kept within their limits in the task's null space ([`limited_step`]).
     pub(super) fn zero_swing(&self, start: &Config<N>) -> Result<Vec<Config<N>>, FailureError> {
         let (arm, failed, options) = (self.arm, self.failed, self.options);
         let reduced_weight = locked_weight(self.weight, failed);
+        let limits = Limits::new(&arm.chain().limits());
         let mut q = *start;
         let mut path = vec![q];
         let goal = options.tolerances.release * 1e-3;
@@ -179,7 +182,16 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
             }
             let gradient = reduced_gradient(&arm.swing_gradient_of(failed, &q)?, failed);
             let change = (-theta).clamp(-options.swing_step, options.swing_step);
-            q += rates_for_swing_rate(&reduced_weight, &gradient, change)?;
+            let push = options.swing_step;
+            q = limited_step(
+                &q,
+                &reduced_weight,
+                &gradient,
+                change,
+                failed,
+                &limits,
+                push,
+            )?;
             path.push(q);
         }
         Err(FailureError::NoConvergence {
@@ -188,7 +200,8 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
     }
 
     /// Step 2: free-swinging, Eq. 32 in steps of at most `joint_step`, each followed by
-    /// the free-swinging correction, until the joint is within 1e-9 rad of `value`.
+    /// the free-swinging correction, until the joint is within 1e-9 rad of `value`; the
+    /// healthy joints kept within their limits in the task's null space ([`limited_step`]).
     pub(super) fn move_free_joint(
         &self,
         start: &Config<N>,
@@ -200,6 +213,7 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
             joint: failed,
             mode: Mode::FreeSwinging,
         };
+        let limits = Limits::new(&arm.chain().limits());
         let mut q = *start;
         let mut path = vec![q];
         for _ in 0..self.step_budget() {
@@ -210,7 +224,8 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
             let gradient = reduced_gradient(&arm.swing_gradient_of(failed, &q)?, failed);
             let induced = arm.failure_weight(&free, &q, self.weight)?;
             let change = left.clamp(-options.joint_step, options.joint_step);
-            q += rates_for_joint_rate(&induced, &gradient, change)?;
+            let push = options.joint_step;
+            q = limited_step(&q, &induced, &gradient, change, failed, &limits, push)?;
             q = arm.settle(failed, &q);
             path.push(q);
         }
