@@ -1,6 +1,8 @@
 //! `swingarm reach` as a user runs it: Sec. 6.1.2's target after joint 1 of the planar
 //! arm fails (reachable by switching, with a plan), a target beyond the reach (the
-//! nearest point instead), a spatial arm, the JSON shape, and arguments refused.
+//! nearest point instead), a spatial arm, the JSON shape, plans within the K-1207i's
+//! limits (Table 3), a target reachable locked where the joint failed, and arguments
+//! refused.
 
 #![allow(clippy::panic, reason = "a test helper fails the test by panicking")]
 
@@ -51,6 +53,11 @@ fn sec_6_1_2_target_is_reached_by_switching_with_a_plan() {
     let lock = number(&plan["lock_value"]);
     assert!(lock.cos() <= -0.65 && lock >= number(&k[0]), "{lock}");
     assert!(number(&plan["hand_error"]) < 1e-6);
+    // Home puts q1 at the middle of K_1, −π/2, where the target is not reachable locked.
+    let here = &v["locked"]["where_failed"];
+    assert!((number(&here["value"]) + std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    assert_eq!(here["reaches"], false);
+    assert!(here["plan"].is_null() && here["plan_error"].is_null());
     let text = stdout(&swingarm(&[
         "reach",
         "robots/planar3r.toml",
@@ -60,7 +67,9 @@ fn sec_6_1_2_target_is_reached_by_switching_with_a_plan() {
         "-2.5,0",
     ]));
     assert!(
-        text.contains("reachable: locked, switching") && text.contains("plan:"),
+        text.contains("reachable: locked, switching")
+            && text.contains("plan:")
+            && text.contains("not reachable locked at q1 = -1.570796: switching needed"),
         "{text}"
     );
 }
@@ -181,9 +190,9 @@ fn the_k1207i_plans_within_its_limits_after_joints_4_and_6_fail() {
 }
 
 #[test]
-fn k1207i_joint_5_plans_from_a_witness_inside_the_limits() {
-    // Home's plan drives joint 6 past its upper limit; a switching witness well inside
-    // the limits gives a plan (issue 22 §3).
+fn k1207i_joint_5_plans_from_home_within_the_limits() {
+    // Eq. 29 alone drove joint 6 past its upper limit from home; with the limits avoided
+    // in its null space (and saturated short of them) home gives a plan (issue 22 §3).
     let v = json(&swingarm(&[
         "reach",
         "robots/k1207i.toml",
@@ -205,9 +214,119 @@ fn k1207i_joint_5_plans_from_a_witness_inside_the_limits() {
         "{}",
         v["switching"]["plan_error"]
     );
-    let start = v["switching"]["plan_start"].clone();
+    // Home: 0, or mid-range where 0 is within 0.3 rad of a limit (joints 2, 3, 4).
+    let home = TABLE_3.map(|[lower, upper]| {
+        if lower + 0.3 < 0.0 && 0.3 < upper {
+            0.0
+        } else {
+            0.5 * (lower + upper)
+        }
+    });
+    let start = numbers(&v["switching"]["plan_start"]);
+    assert_eq!(start.len(), 7);
+    let apart = start.iter().zip(home).map(|(a, b)| (a - b).abs());
+    assert!(apart.fold(0.0, f64::max) < 1e-12, "{start:?}");
+    within_table_3(plan, 0.0);
+}
+
+/// The K-1207i's joint limits, Table 3 (rad), `[lower, upper]`.
+#[allow(
+    clippy::approx_constant,
+    reason = "Table 3's limits as printed, to four decimals; they are not pi"
+)]
+const TABLE_3: [[f64; 2]; 7] = [
+    [-3.1410, 3.1410],
+    [-3.0510, -0.0543],
+    [-6.2800, 0.0],
+    [-3.0510, 0.0],
+    [-6.28, 6.28],
+    [-2.967, 0.61],
+    [-6.28, 6.28],
+];
+
+/// The numbers of a JSON array.
+fn numbers(v: &serde_json::Value) -> Vec<f64> {
+    v.as_array()
+        .map(|a| a.iter().map(number).collect())
+        .unwrap_or_default()
+}
+
+/// The least distance of a joint to one of its Table 3 limits over `steps`' paths (rad).
+fn clearance(steps: &[serde_json::Value]) -> f64 {
+    steps
+        .iter()
+        .flat_map(|step| step["path"].as_array().cloned().unwrap_or_default())
+        .flat_map(|q| {
+            numbers(&q)
+                .into_iter()
+                .zip(TABLE_3)
+                .map(|(x, [lower, upper])| (x - lower).min(upper - x))
+                .collect::<Vec<_>>()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Every configuration of `plan` at least `margin` inside Table 3's limits.
+fn within_table_3(plan: &serde_json::Value, margin: f64) {
+    let steps = plan["steps"].as_array().cloned().unwrap_or_default();
+    assert!(!steps.is_empty(), "{plan}");
+    let least = clearance(&steps);
     assert!(
-        interior.contains(&start),
-        "{start} is one of the interior witnesses"
+        least >= margin,
+        "a joint comes within {least} rad of a limit"
+    );
+}
+
+/// Joint 2 fails: from home every lock value's Eq. 29 drove joint 3 or 4 past its upper
+/// limit 0. With the limits avoided in the task's null space and saturated 0.05 rad
+/// short of them, steps 1 and 2 keep every joint that far inside Table 3's limits, and the
+/// whole plan within them; and the target is reachable locked where the joint failed.
+#[test]
+fn k1207i_joint_2_plans_within_its_limits_and_reaches_locked_where_it_failed() {
+    let args = [
+        "reach",
+        "robots/k1207i.toml",
+        "--failed",
+        "2",
+        "--target",
+        "0.5,0.3,0.4",
+    ];
+    let mut with_json = args.to_vec();
+    with_json.push("--json");
+    let v = json(&swingarm(&with_json));
+    let plan = &v["switching"]["plan"];
+    assert!(!plan.is_null(), "{}", v["switching"]["plan_error"]);
+    assert_eq!(plan["steps"].as_array().map(Vec::len), Some(3));
+    assert!(number(&plan["hand_error"]) < 1e-9);
+    within_table_3(plan, 0.0);
+    let switching = plan["steps"].as_array().cloned().unwrap_or_default();
+    let least = clearance(switching.get(..2).unwrap_or_default());
+    assert!(
+        least >= 0.05 - 1e-12,
+        "steps 1 and 2 come within {least} rad"
+    );
+    // Home has q2 at the middle of K_2, inside the run of lock values that reach it.
+    let here = &v["locked"]["where_failed"];
+    assert_eq!(here["reaches"], true);
+    let locked = &here["plan"];
+    assert_eq!(locked["steps"].as_array().map(Vec::len), Some(1));
+    assert_eq!(locked["steps"][0]["mode"], "locked");
+    assert!(number(&locked["hand_error"]) < 1e-9);
+    within_table_3(locked, 0.0);
+    let value = number(&here["value"]);
+    let path = locked["steps"][0]["path"]
+        .as_array()
+        .cloned()
+        .unwrap_or_default();
+    assert!(
+        path.iter().all(|q| number(&q[1]) == value),
+        "q2 stays locked"
+    );
+    let text = stdout(&swingarm(&args));
+    assert!(
+        text.contains("reachable locked where it failed (q2 = ")
+            && text.contains("1 step, no switching")
+            && text.contains("plan:          3 steps"),
+        "{text}"
     );
 }

@@ -9,6 +9,14 @@
 //! that puts the hand on the target (a witness of the spatial workspaces' search), which
 //! stays within the limits since they are a box.
 //!
+//! Steps 1 and 2 are limit-aware (`limits.rs`): Eq. 29 or 32 is the primary task, a
+//! joint within a band of its limits is pushed away from them in the task's null space,
+//! and one the task still drives there is saturated 0.05 rad short of the limit while the
+//! other healthy joints take up the task. The term is exactly zero while every joint is
+//! farther than the band and the margin (at most 0.3 rad) from its limits, so on an arm
+//! whose joints are free (Fig. 5's planar arm) the steps are the paper's.
+//! [`plan_locked`] is step 3 alone, for a target reachable where the joint failed.
+//!
 //! Every joint stays within its limits on every step: a candidate lock value is usable
 //! only when its zeroed swing angle and its reach of the target (by Eq. 21's local
 //! search, or a witness) are within them, and
@@ -16,7 +24,8 @@
 //! joint within its limits (a limit checked only after planning would refuse plans that
 //! another lock value makes possible).
 //!
-//! Bounded work: each candidate lock value costs at most `50 · max_iterations` steps of
+//! Bounded work (each sample of steps 1 and 2 solves the task at most `N` times, once
+//! per saturated joint): each candidate lock value costs at most `50 · max_iterations` steps of
 //! Eq. 29 and one Newton search of 400 iterations; step 1 at most `50 · max_iterations`
 //! steps; steps 2 and 3, at each of at most 16 candidates, `50 · max_iterations` steps
 //! and `approach_samples` samples of at most `max_iterations` Newton steps; the witness
@@ -282,17 +291,7 @@ pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
     for &lock_value in candidates.iter().take(MAX_TRIED) {
         match finish(&planner, state, &released_at, lock_value) {
             Ok((second, third)) => {
-                let final_q = third.path.last().copied().unwrap_or(released_at);
-                let final_hand = arm.hand_pose(&final_q).position;
-                let lock_value = final_q[i];
-                return Ok(Plan {
-                    failed,
-                    lock_value,
-                    steps: vec![first, second, third],
-                    final_q,
-                    final_hand,
-                    hand_error: (final_hand - target).norm(),
-                });
+                return Ok(planner.assemble(vec![first, second, third], &released_at));
             }
             Err(error) => {
                 first_failure.get_or_insert(error);
@@ -337,20 +336,33 @@ pub fn plan_locked<A: FailureKinematics<N>, const N: usize>(
         mode: Mode::Locked { at: lock_value },
     };
     let path = approach(&planner, state, start)?;
-    let final_q = path.last().copied().unwrap_or(*start);
-    let final_hand = arm.hand_pose(&final_q).position;
-    Ok(Plan {
-        failed,
-        lock_value,
-        steps: vec![Step {
-            mode: Mode::Locked { at: lock_value },
-            brake_after: None,
-            path,
-        }],
-        final_q,
-        final_hand,
-        hand_error: (final_hand - target).norm(),
-    })
+    let step = Step {
+        mode: Mode::Locked { at: lock_value },
+        brake_after: None,
+        path,
+    };
+    Ok(planner.assemble(vec![step], start))
+}
+
+impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
+    /// The plan of `steps`: it ends where the last step's path ends (at `otherwise` when
+    /// that is empty), locked at that configuration's value of the failed joint.
+    fn assemble(&self, steps: Vec<Step<N>>, otherwise: &Config<N>) -> Plan<N> {
+        let final_q = steps
+            .last()
+            .and_then(|step| step.path.last())
+            .copied()
+            .unwrap_or(*otherwise);
+        let final_hand = self.arm.hand_pose(&final_q).position;
+        Plan {
+            failed: self.failed,
+            lock_value: final_q[self.failed.index()],
+            steps,
+            final_q,
+            final_hand,
+            hand_error: (final_hand - self.target).norm(),
+        }
+    }
 }
 
 /// Steps 2 and 3 from the configuration the brake was released at: free-swinging, the
