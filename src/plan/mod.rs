@@ -9,6 +9,14 @@
 //! that puts the hand on the target (a witness of the spatial workspaces' search), which
 //! stays within the limits since they are a box.
 //!
+//! Steps 1 and 2 are limit-aware (`limits.rs`): Eq. 29 or 32 is the primary task, a
+//! joint within a band of its limits is pushed away from them in the task's null space,
+//! and one the task still drives there is saturated 0.05 rad short of the limit while the
+//! other healthy joints take up the task. The term is exactly zero while every joint is
+//! farther than the band and the margin (at most 0.3 rad) from its limits, so on an arm
+//! whose joints are free (Fig. 5's planar arm) the steps are the paper's.
+//! [`plan_locked`] is step 3 alone, for a target reachable where the joint failed.
+//!
 //! Every joint stays within its limits on every step: a candidate lock value is usable
 //! only when its zeroed swing angle and its reach of the target (by Eq. 21's local
 //! search, or a witness) are within them, and
@@ -16,7 +24,8 @@
 //! joint within its limits (a limit checked only after planning would refuse plans that
 //! another lock value makes possible).
 //!
-//! Bounded work: each candidate lock value costs at most `50 · max_iterations` steps of
+//! Bounded work (each sample of steps 1 and 2 solves the task at most `N` times, once
+//! per saturated joint): each candidate lock value costs at most `50 · max_iterations` steps of
 //! Eq. 29 and one Newton search of 400 iterations; step 1 at most `50 · max_iterations`
 //! steps; steps 2 and 3, at each of at most 16 candidates, `50 · max_iterations` steps
 //! and `approach_samples` samples of at most `max_iterations` Newton steps; the witness
@@ -24,6 +33,7 @@
 //! of 40 steps each.
 //! [`PlanOptions::check`] bounds every count.
 
+mod limits;
 mod steps;
 
 use nalgebra::Vector3;
@@ -281,17 +291,7 @@ pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
     for &lock_value in candidates.iter().take(MAX_TRIED) {
         match finish(&planner, state, &released_at, lock_value) {
             Ok((second, third)) => {
-                let final_q = third.path.last().copied().unwrap_or(released_at);
-                let final_hand = arm.hand_pose(&final_q).position;
-                let lock_value = final_q[i];
-                return Ok(Plan {
-                    failed,
-                    lock_value,
-                    steps: vec![first, second, third],
-                    final_q,
-                    final_hand,
-                    hand_error: (final_hand - target).norm(),
-                });
+                return Ok(planner.assemble(vec![first, second, third], &released_at));
             }
             Err(error) => {
                 first_failure.get_or_insert(error);
@@ -308,58 +308,80 @@ pub fn plan_switching<A: FailureKinematics<N>, const N: usize>(
 /// Candidate lock values whose steps 2 and 3 are tried before the planner gives up.
 const MAX_TRIED: usize = 16;
 
+/// Plans one step from `start`, `failed` locked where it is, to the hand position
+/// `target`: step 3 of [`plan_switching`] without the switching (Eq. 21's straight hand
+/// line, or a joint-space line to a witness where that line would leave the limits),
+/// after the same checks. For a target reachable locked where the joint failed.
+pub fn plan_locked<A: FailureKinematics<N>, const N: usize>(
+    arm: &A,
+    failed: Joint<N>,
+    start: &Config<N>,
+    target: Vector3<f64>,
+    weight: &Weight<N>,
+    options: &PlanOptions,
+) -> Result<Plan<N>, PlanError> {
+    arm.chain().check()?;
+    options.check()?;
+    let lock_value = start[failed.index()];
+    check_inputs(start, &target, weight, LockChoice::Value(lock_value))?;
+    let planner = Planner {
+        arm,
+        failed,
+        target,
+        weight,
+        options,
+    };
+    let state = FailedJoint {
+        joint: failed,
+        mode: Mode::Locked { at: lock_value },
+    };
+    let path = approach(&planner, state, start)?;
+    let step = Step {
+        mode: Mode::Locked { at: lock_value },
+        brake_after: None,
+        path,
+    };
+    Ok(planner.assemble(vec![step], start))
+}
+
+impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
+    /// The plan of `steps`: it ends where the last step's path ends (at `otherwise` when
+    /// that is empty), locked at that configuration's value of the failed joint.
+    fn assemble(&self, steps: Vec<Step<N>>, otherwise: &Config<N>) -> Plan<N> {
+        let final_q = steps
+            .last()
+            .and_then(|step| step.path.last())
+            .copied()
+            .unwrap_or(*otherwise);
+        let final_hand = self.arm.hand_pose(&final_q).position;
+        Plan {
+            failed: self.failed,
+            lock_value: final_q[self.failed.index()],
+            steps,
+            final_q,
+            final_hand,
+            hand_error: (final_hand - self.target).norm(),
+        }
+    }
+}
+
 /// Steps 2 and 3 from the configuration the brake was released at: free-swinging, the
-/// failed joint to `lock_value` (Eq. 32) and the brake applied; locked, a straight hand
-/// line to the target (Eq. 21). Every joint must stay within its limits.
+/// failed joint to `lock_value` (Eq. 32) and the brake applied; locked, to the target
+/// ([`approach`]). Every joint must stay within its limits.
 fn finish<A: FailureKinematics<N>, const N: usize>(
     planner: &Planner<'_, A, N>,
     mut state: FailedJoint<N>,
     released_at: &Config<N>,
     lock_value: f64,
 ) -> Result<(Step<N>, Step<N>), PlanError> {
-    let (arm, options) = (planner.arm, planner.options);
     let i = planner.failed.index();
-    let at = |step: usize| move |error: FailureError| PlanError::Step { step, error };
     let second = planner
         .move_free_joint(released_at, lock_value)
-        .map_err(at(2))?;
+        .map_err(|error| PlanError::Step { step: 2, error })?;
     planner.check_limits(&second)?;
     let locked_at = second.last().copied().unwrap_or(*released_at);
-    arm.apply_brake(&mut state, &locked_at);
-    let from = arm.hand_pose(&locked_at).position;
-    let line = Segment {
-        from,
-        to: planner.target,
-    };
-    let profile = Trapezoid::new(1.0).map_err(|_| PlanError::Step {
-        step: 3,
-        error: FailureError::NoConvergence { remaining: 0.0 },
-    })?;
-    let tracer = Tracer::new(
-        arm,
-        &line,
-        profile,
-        state,
-        *planner.weight,
-        locked_at,
-        options.approach_samples,
-    )?
-    .with_tolerances(options.tolerances)?;
-    let traced = tracer
-        .map(|sample| sample.map(|s| s.q))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(at(3))
-        .and_then(|path| planner.check_limits(&path).map(|()| path));
-    // Where the hand's straight line leaves the limits (or Eq. 21 fails), a straight
-    // line in joint space to a configuration on the target, when there is one.
-    let third = match traced {
-        Ok(path) => path,
-        Err(error) => {
-            let line = planner.joint_line(&locked_at).ok_or(error)?;
-            planner.check_limits(&line)?;
-            line
-        }
-    };
+    planner.arm.apply_brake(&mut state, &locked_at);
+    let third = approach(planner, state, &locked_at)?;
     Ok((
         Step {
             mode: Mode::FreeSwinging,
@@ -372,4 +394,49 @@ fn finish<A: FailureKinematics<N>, const N: usize>(
             path: third,
         },
     ))
+}
+
+/// Step 3, the joint locked (`state`) at `locked_at`: the hand along a straight line to
+/// the target with Eq. 21; where that line leaves the limits (or Eq. 21 fails), a
+/// straight line in joint space to a configuration on the target, when there is one.
+/// Every configuration within the limits.
+fn approach<A: FailureKinematics<N>, const N: usize>(
+    planner: &Planner<'_, A, N>,
+    state: FailedJoint<N>,
+    locked_at: &Config<N>,
+) -> Result<Vec<Config<N>>, PlanError> {
+    let (arm, options) = (planner.arm, planner.options);
+    let failed_step = PlanError::Step {
+        step: 3,
+        error: FailureError::NoConvergence { remaining: 0.0 },
+    };
+    let from = arm.hand_pose(locked_at).position;
+    let line = Segment {
+        from,
+        to: planner.target,
+    };
+    let profile = Trapezoid::new(1.0).map_err(|_| failed_step)?;
+    let tracer = Tracer::new(
+        arm,
+        &line,
+        profile,
+        state,
+        *planner.weight,
+        *locked_at,
+        options.approach_samples,
+    )?
+    .with_tolerances(options.tolerances)?;
+    let traced = tracer
+        .map(|sample| sample.map(|s| s.q))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|error| PlanError::Step { step: 3, error })
+        .and_then(|path| planner.check_limits(&path).map(|()| path));
+    match traced {
+        Ok(path) => Ok(path),
+        Err(error) => {
+            let line = planner.joint_line(locked_at).ok_or(error)?;
+            planner.check_limits(&line)?;
+            Ok(line)
+        }
+    }
 }
