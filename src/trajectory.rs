@@ -317,6 +317,12 @@ impl<'a, A: FailureKinematics<N>, P: HandPath, const N: usize> Tracer<'a, A, P, 
         })
     }
 
+    /// Continues from `q` rather than the last sample's configuration: a correction made
+    /// between two samples (the planner's self-motion away from the limits) carries on.
+    pub fn continue_from(&mut self, q: Config<N>) {
+        self.q = q;
+    }
+
     /// The same tracer with other tolerances, once they are within their bounds
     /// ([`Tolerances::check`]).
     pub fn with_tolerances(mut self, tolerances: Tolerances) -> Result<Self, TraceError> {

@@ -279,8 +279,9 @@ fn within_table_3(plan: &serde_json::Value, margin: f64) {
 
 /// Joint 2 fails: from home every lock value's Eq. 29 drove joint 3 or 4 past its upper
 /// limit 0. With the limits avoided in the task's null space and saturated 0.05 rad
-/// short of them, steps 1 and 2 keep every joint that far inside Table 3's limits, and the
-/// whole plan within them; and the target is reachable locked where the joint failed.
+/// short of them, steps 1 and 2 keep every joint that far inside Table 3's limits; step 3
+/// (here a joint-space line to a witness cleared of the limits on the target) too; and the
+/// target is reachable locked where the joint failed.
 #[test]
 fn k1207i_joint_2_plans_within_its_limits_and_reaches_locked_where_it_failed() {
     let args = [
@@ -298,13 +299,7 @@ fn k1207i_joint_2_plans_within_its_limits_and_reaches_locked_where_it_failed() {
     assert!(!plan.is_null(), "{}", v["switching"]["plan_error"]);
     assert_eq!(plan["steps"].as_array().map(Vec::len), Some(3));
     assert!(number(&plan["hand_error"]) < 1e-9);
-    within_table_3(plan, 0.0);
-    let switching = plan["steps"].as_array().cloned().unwrap_or_default();
-    let least = clearance(switching.get(..2).unwrap_or_default());
-    assert!(
-        least >= 0.05 - 1e-12,
-        "steps 1 and 2 come within {least} rad"
-    );
+    within_table_3(plan, 0.05 - 1e-12);
     // Home has q2 at the middle of K_2, inside the run of lock values that reach it.
     let here = &v["locked"]["where_failed"];
     assert_eq!(here["reaches"], true);
@@ -329,4 +324,25 @@ fn k1207i_joint_2_plans_within_its_limits_and_reaches_locked_where_it_failed() {
             && text.contains("plan:          3 steps"),
         "{text}"
     );
+}
+
+/// Joint 4 fails: step 3's straight hand line would leave the limits, and the witness its
+/// joint-space line ended at had joint 6 on its upper limit (0.61 rad). Cleared of the
+/// limits on the target first, every step keeps every joint 0.05 rad inside Table 3's
+/// limits.
+#[test]
+fn k1207i_joint_4_plan_ends_clear_of_the_limits() {
+    let v = json(&swingarm(&[
+        "reach",
+        "robots/k1207i.toml",
+        "--failed",
+        "4",
+        "--target",
+        "0.5,0.3,0.4",
+        "--json",
+    ]));
+    let plan = &v["switching"]["plan"];
+    assert!(!plan.is_null(), "{}", v["switching"]["plan_error"]);
+    assert!(number(&plan["hand_error"]) < 1e-9);
+    within_table_3(plan, 0.05 - 1e-12);
 }

@@ -76,7 +76,7 @@ impl<const N: usize> Limits<N> {
     /// The avoidance force at `q`: per joint, `push` times how far it is into the band
     /// next to its lower limit (positive) or upper limit (negative), from 0 at the band's
     /// edge to 1 on the limit; zero outside the bands.
-    fn avoidance(&self, q: &Config<N>, push: f64) -> Gradient<N> {
+    pub(super) fn avoidance(&self, q: &Config<N>, push: f64) -> Gradient<N> {
         let depth = |distance: f64, band: f64| ((band - distance) / band).clamp(0.0, 1.0);
         Gradient::<N>::from_fn(|k, _| match self.ranges[k] {
             Some((lower, upper, band)) if band > 0.0 => {

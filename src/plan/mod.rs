@@ -9,6 +9,12 @@
 //! that puts the hand on the target (a witness of the spatial workspaces' search), which
 //! stays within the limits since they are a box.
 //!
+//! Step 3 keeps away from the limits too: after each sample of the hand line the same
+//! avoidance, projected onto the null space of the locked hand's position Jacobian,
+//! moves the healthy joints, and Newton corrections put the hand back on the line (none
+//! of it while every joint is outside its band); the joint-space line's witness is first
+//! moved the same way on the target, so the line does not end on a limit.
+//!
 //! Steps 1 and 2 are limit-aware (`limits.rs`): Eq. 29 or 32 is the primary task, a
 //! joint within a band of its limits is pushed away from them in the task's null space,
 //! and one the task still drives there is saturated 0.05 rad short of the limit while the
@@ -28,9 +34,10 @@
 //! per saturated joint): each candidate lock value costs at most `50 · max_iterations` steps of
 //! Eq. 29 and one Newton search of 400 iterations; step 1 at most `50 · max_iterations`
 //! steps; steps 2 and 3, at each of at most 16 candidates, `50 · max_iterations` steps
-//! and `approach_samples` samples of at most `max_iterations` Newton steps; the witness
-//! searches (of a usable candidate, and of step 3 in joint space) at most 17 searches
-//! of 40 steps each.
+//! and `approach_samples` samples of at most `2 · max_iterations` Newton steps (the
+//! second after the self-motion away from the limits); the witness searches (of a usable
+//! candidate, and of step 3 in joint space) at most 17 searches of 40 steps each, and
+//! that witness at most 50 self-motions of `max_iterations` Newton steps.
 //! [`PlanOptions::check`] bounds every count.
 
 mod limits;
@@ -45,6 +52,7 @@ use crate::joint::Joint;
 use crate::parameter::ParameterError;
 use crate::traits::Config;
 use crate::trajectory::{Segment, TraceError, Tracer, Trapezoid};
+use limits::Limits;
 use steps::Planner;
 
 /// Where the lock value may be chosen.
@@ -416,7 +424,7 @@ fn approach<A: FailureKinematics<N>, const N: usize>(
         to: planner.target,
     };
     let profile = Trapezoid::new(1.0).map_err(|_| failed_step)?;
-    let tracer = Tracer::new(
+    let mut tracer = Tracer::new(
         arm,
         &line,
         profile,
@@ -426,11 +434,25 @@ fn approach<A: FailureKinematics<N>, const N: usize>(
         options.approach_samples,
     )?
     .with_tolerances(options.tolerances)?;
-    let traced = tracer
-        .map(|sample| sample.map(|s| s.q))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|error| PlanError::Step { step: 3, error })
-        .and_then(|path| planner.check_limits(&path).map(|()| path));
+    let limits = Limits::new(&arm.chain().limits());
+    let mut path = Vec::with_capacity(options.approach_samples + 1);
+    let mut failure = None;
+    while let Some(sample) = tracer.next() {
+        match sample.and_then(|s| planner.clear_of_limits(&state, &limits, &s.q, &s.target)) {
+            Ok(q) => {
+                tracer.continue_from(q);
+                path.push(q);
+            }
+            Err(error) => {
+                failure = Some(error);
+                break;
+            }
+        }
+    }
+    let traced = match failure {
+        Some(error) => Err(PlanError::Step { step: 3, error }),
+        None => planner.check_limits(&path).map(|()| path),
+    };
     match traced {
         Ok(path) => Ok(path),
         Err(error) => {

@@ -1,7 +1,7 @@
 //! The planner's parts: the choice of the lock value and the first two steps, Eq. 29 with
 //! the joint locked and Eq. 32 with it free-swinging.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, SVector, Vector3};
 
 use super::limits::{Limits, limited_step};
 use super::{LockChoice, PlanError, PlanOptions};
@@ -18,6 +18,10 @@ const STEPS_PER_ITERATION: usize = 50;
 
 /// Random starts of the witness search of [`Planner::witness`].
 const WITNESS_STARTS: usize = 16;
+
+/// Self-motions of a step 3 witness away from the limits, at most `joint_step` rad a
+/// joint each (rad; enough to cross the band next to a limit at its widest).
+const CLEARING_STEPS: usize = 50;
 
 /// How close the failed joint comes to the lock value in step 2 (rad).
 const LOCK_REACHED: f64 = 1e-9;
@@ -153,15 +157,63 @@ impl<A: FailureKinematics<N>, const N: usize> Planner<'_, A, N> {
 
     /// Step 3 when the straight hand line would leave the limits: locked, a straight line
     /// in joint space from `from` to a [`Planner::witness`] at the lock value, in
-    /// `approach_samples` steps; within the limits all the way, as they are a box.
+    /// `approach_samples` steps; within the limits all the way, as they are a box. The
+    /// witness is first moved away from the limits on the target ([`Planner::clear_of_limits`],
+    /// at most [`CLEARING_STEPS`] times), so the line does not end on a limit.
     pub(super) fn joint_line(&self, from: &Config<N>) -> Option<Vec<Config<N>>> {
         let i = self.failed.index();
-        let to = self.witness(from, from[i])?;
+        let mut to = self.witness(from, from[i])?;
+        let state = FailedJoint {
+            joint: self.failed,
+            mode: Mode::Locked { at: from[i] },
+        };
+        let limits = Limits::new(&self.arm.chain().limits());
+        for _ in 0..CLEARING_STEPS {
+            match self.clear_of_limits(&state, &limits, &to, &self.target) {
+                Ok(next) if next != to && self.within_limits(&next) => to = next,
+                _ => break,
+            }
+        }
         let n = self.options.approach_samples;
         Some(
             (0..=n)
                 .map(|k| from + (to - from) * (k as f64 / n as f64))
                 .collect(),
+        )
+    }
+
+    /// Step 3's self-motion at a sample `q` whose hand is on `target`: the avoidance of
+    /// `limits` (at most `joint_step` rad a joint, in a band next to a limit) projected
+    /// onto the null space of the locked hand's position Jacobian (Eq. 21's, in `W`'s
+    /// metric), then Newton corrections back onto `target` for what the projection leaves
+    /// to second order. `q` itself, bit for bit, while no joint is within its band.
+    pub(super) fn clear_of_limits(
+        &self,
+        state: &FailedJoint<N>,
+        limits: &Limits<N>,
+        q: &Config<N>,
+        target: &Vector3<f64>,
+    ) -> Result<Config<N>, FailureError> {
+        let push = limits.avoidance(q, self.options.joint_step);
+        if push.iter().all(|&p| p == 0.0) {
+            return Ok(*q);
+        }
+        let still = SVector::<f64, 6>::zeros();
+        let arm = self.arm;
+        let motion =
+            arm.failure_rates(state, q, self.weight, Task::Position, &still, Some(&push))?;
+        let pose = Pose {
+            position: *target,
+            rotation: Matrix3::identity(),
+        };
+        let tolerances = &self.options.tolerances;
+        arm.reach(
+            state,
+            &(q + motion),
+            self.weight,
+            Task::Position,
+            &pose,
+            tolerances,
         )
     }
 
