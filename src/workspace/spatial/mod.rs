@@ -10,7 +10,7 @@
 //! - **free-swinging**: `W_free,i = { hand(q) : θ̂_i(q) = 0, every joint within its
 //!   limits }`;
 //! - **switching**: `W_switch,i = W_lock,i ∪ W_free,i ∪ ⋃_{ℓ ∈ K_i} reach(i, ℓ)`, with
-//!   `K_i` from [`joint_ranges`];
+//!   `K_i` from [`joint_ranges`](crate::ranges::joint_ranges);
 //! - **any joint**: the intersection over `i` of each.
 //!
 //! A voxel belongs to a region when the region holds its centre, as a cell does in the
@@ -22,10 +22,10 @@
 //!
 //! - A voxel is set only when a **witness** was found: a configuration within every limit
 //!   (the failed joint as its mode demands) whose hand is within 10⁻⁹ m of the centre
-//!   ([`solve`]). So no region ever holds a centre the arm cannot reach: each raster is
+//!   (`solve.rs`). So no region ever holds a centre the arm cannot reach: each raster is
 //!   an **under-estimate** of its region's centres. Centres are missed where the search
 //!   fails (near the region's boundary, or a part of the region no start and no
-//!   neighbour leads to: [`flood`] fills each connected part it starts in). A search
+//!   neighbour leads to: `flood.rs` fills each connected part it starts in). A search
 //!   that stalls (its distance shrinks by less than 5 % in six steps) is given up, which
 //!   also drops the rare voxel a slow search would still have reached: fewer voxels,
 //!   never more.
