@@ -313,8 +313,8 @@ fn workspace_section(
     ))
 }
 
-/// The voxel of a report's spatial workspaces (m): seconds per arm.
-const REPORT_VOXEL: f64 = 0.3;
+/// The voxel of a report's spatial workspaces (m): about two CPU seconds for the K-1207i.
+const REPORT_VOXEL: f64 = 0.1;
 
 /// A spatial arm's post-failure volumes on the voxel lattice (issue 22).
 fn spatial_section(
