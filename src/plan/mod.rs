@@ -435,24 +435,19 @@ fn approach<A: FailureKinematics<N>, const N: usize>(
     )?
     .with_tolerances(options.tolerances)?;
     let limits = Limits::new(&arm.chain().limits());
-    let mut path = Vec::with_capacity(options.approach_samples + 1);
-    let mut failure = None;
-    while let Some(sample) = tracer.next() {
-        match sample.and_then(|s| planner.clear_of_limits(&state, &limits, &s.q, &s.target)) {
-            Ok(q) => {
-                tracer.continue_from(q);
-                path.push(q);
-            }
-            Err(error) => {
-                failure = Some(error);
-                break;
-            }
+    let mut trace = || -> Result<Vec<Config<N>>, FailureError> {
+        let mut path = Vec::with_capacity(options.approach_samples + 1);
+        while let Some(sample) = tracer.next() {
+            let sample = sample?;
+            let q = planner.clear_of_limits(&state, &limits, &sample.q, &sample.target)?;
+            tracer.continue_from(q);
+            path.push(q);
         }
-    }
-    let traced = match failure {
-        Some(error) => Err(PlanError::Step { step: 3, error }),
-        None => planner.check_limits(&path).map(|()| path),
+        Ok(path)
     };
+    let traced = trace()
+        .map_err(|error| PlanError::Step { step: 3, error })
+        .and_then(|path| planner.check_limits(&path).map(|()| path));
     match traced {
         Ok(path) => Ok(path),
         Err(error) => {
